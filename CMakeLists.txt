@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.22)
+# The one place the version is set: the executables, the package and the database read it.
+project(Seeker VERSION 0.1.0 DESCRIPTION "UAV multi-target search planner" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SEEKER_BUILD_TESTS "Build the test suites" ON)
+option(SEEKER_BUILD_BENCH "Build seeker-bench" ON)
+
+# Unchanged sources are not rebuilt across clean clones on the same machine (CI included).
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+set(SEEKER_WARNINGS -Wall -Wextra -Wno-unused-parameter)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(box2d 2.4 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+set(SEEKER_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+configure_file(cmake/version.h.in ${SEEKER_GENERATED_DIR}/seeker_version.h @ONLY)
+
+add_subdirectory(engine)
+add_subdirectory(app)
+if(SEEKER_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(SEEKER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,11 @@
+add_executable(seeker-cli
+    cli/main.cpp
+    cli/args.cpp
+    cli/cmd_scenario.cpp
+    cli/cmd_render.cpp
+    cli/cmd_simulate.cpp
+)
+target_link_libraries(seeker-cli PRIVATE seeker_engine)
+target_compile_options(seeker-cli PRIVATE ${SEEKER_WARNINGS})
+target_compile_definitions(seeker-cli PRIVATE SEEKER_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+target_include_directories(seeker-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

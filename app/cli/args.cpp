@@ -1,0 +1,110 @@
+#include "cli/args.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+namespace seeker::cli {
+
+bool Args::parse(const std::vector<std::string>& argv, const std::vector<OptionSpec>& spec, std::string& error) {
+    bool onlyPositional = false;
+    for (size_t i = 0; i < argv.size(); ++i) {
+        const std::string& a = argv[i];
+        if (onlyPositional || a.size() < 2 || a[0] != '-') {
+            positional_.push_back(a);
+            continue;
+        }
+        if (a == "--") {
+            onlyPositional = true;
+            continue;
+        }
+        std::string name = a, inlineValue;
+        bool hasInline = false;
+        if (a.rfind("--", 0) == 0) {
+            auto eq = a.find('=');
+            if (eq != std::string::npos) {
+                name = a.substr(0, eq);
+                inlineValue = a.substr(eq + 1);
+                hasInline = true;
+            }
+        }
+        const OptionSpec* found = nullptr;
+        for (const auto& s : spec)
+            if (s.name == name || (!s.shortName.empty() && s.shortName == name)) found = &s;
+        if (!found) {
+            error = "unknown option " + name;
+            return false;
+        }
+        if (!found->takesValue) {
+            if (hasInline) {
+                error = found->name + " takes no value";
+                return false;
+            }
+            flags_.insert(found->name);
+            continue;
+        }
+        if (hasInline) {
+            values_[found->name] = inlineValue;
+        } else {
+            if (i + 1 >= argv.size()) {
+                error = found->name + " needs a value";
+                return false;
+            }
+            values_[found->name] = argv[++i];
+        }
+    }
+    return true;
+}
+
+std::optional<std::string> Args::value(const std::string& name) const {
+    auto it = values_.find(name);
+    if (it == values_.end()) return std::nullopt;
+    return it->second;
+}
+
+bool Args::integer(const std::string& name, long long& out, long long lo, long long hi, std::string& error) const {
+    auto v = value(name);
+    if (!v) return true;
+    errno = 0;
+    char* end = nullptr;
+    long long x = std::strtoll(v->c_str(), &end, 10);
+    if (v->empty() || *end || errno == ERANGE || x < lo || x > hi) {
+        error = name + " must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got '" + *v + "'";
+        return false;
+    }
+    out = x;
+    return true;
+}
+
+bool Args::unsignedInt(const std::string& name, unsigned long long& out, std::string& error) const {
+    auto v = value(name);
+    if (!v) return true;
+    errno = 0;
+    char* end = nullptr;
+    if (v->empty() || (*v)[0] == '-') {
+        error = name + " must be a non-negative integer, got '" + *v + "'";
+        return false;
+    }
+    unsigned long long x = std::strtoull(v->c_str(), &end, 10);
+    if (*end || errno == ERANGE) {
+        error = name + " must be a non-negative integer, got '" + *v + "'";
+        return false;
+    }
+    out = x;
+    return true;
+}
+
+bool Args::number(const std::string& name, double& out, std::string& error) const {
+    auto v = value(name);
+    if (!v) return true;
+    char* end = nullptr;
+    double x = std::strtod(v->c_str(), &end);
+    if (v->empty() || *end || !std::isfinite(x)) {
+        error = name + " must be a finite number, got '" + *v + "'";
+        return false;
+    }
+    out = x;
+    return true;
+}
+
+}  // namespace seeker::cli

@@ -1,0 +1,158 @@
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "env/environment.h"
+#include "gen/generator.h"
+#include "scenario/scenario_io.h"
+#include "sensing/detection.h"
+
+namespace seeker::cli {
+
+namespace {
+
+const char* kScenarioHelp = R"(Usage: seeker-cli scenario SUBCOMMAND ...
+
+  validate FILE...                 exit 0 when every file is a valid scenario; otherwise
+                                   exit 1 and print one line per problem:
+                                   FILE:LINE:COL: error: FIELD: MESSAGE
+  info FILE [--json]               describe a scenario (world, obstacles, targets, sensing,
+                                   observation layout, content hash)
+  generate --level N --seed S -o FILE [--targets H] [--name NAME]
+                                   make a map of clutter level N (1-4) with the model's
+                                   defaults for everything else, and save it
+)";
+
+int validate(const Argv& a) {
+    Args args;
+    std::string err;
+    if (!args.parse(a, {}, err)) return usageError("scenario validate", err);
+    if (args.positional().empty()) return usageError("scenario validate", "no FILE given");
+    int bad = 0;
+    for (const auto& f : args.positional()) {
+        auto r = loadScenarioFile(f);
+        if (r.ok()) {
+            std::cout << f << ": ok\n";
+            continue;
+        }
+        ++bad;
+        for (const auto& d : r.errors) std::cerr << d.str() << "\n";
+    }
+    return bad ? kExitFailure : kExitOk;
+}
+
+std::string fmtNum(double v) {
+    std::ostringstream os;
+    os << v;
+    return os.str();
+}
+
+int info(const Argv& a) {
+    Args args;
+    std::string err;
+    if (!args.parse(a, {{"--json", "", false}}, err)) return usageError("scenario info", err);
+    if (args.positional().size() != 1) return usageError("scenario info", "give exactly one FILE");
+    const std::string& f = args.positional()[0];
+    auto r = loadScenarioFile(f);
+    if (!r.ok()) {
+        for (const auto& d : r.errors) std::cerr << d.str() << "\n";
+        return kExitFailure;
+    }
+    const Scenario& s = *r.value;
+    int circles = 0, rects = 0, polys = 0;
+    for (const auto& o : s.obstacles) (o.index() == 0 ? circles : o.index() == 1 ? rects : polys)++;
+    Environment env(s);
+    const Detector det(s.sensing);
+    if (args.has("--json")) {
+        nlohmann::ordered_json j;
+        j["file"] = f;
+        j["name"] = s.name;
+        j["hash"] = scenarioHash(s);
+        j["world"] = {s.world.width, s.world.height};
+        j["obstacles"] = {{"circle", circles}, {"rect", rects}, {"polygon", polys}};
+        j["targets"] = s.targets.count;
+        j["visit_distance"] = det.visitDistance();
+        j["d_max"] = det.dMax();
+        j["observation_size"] = env.layout().size();
+        j["observation_signature"] = env.layout().signature();
+        std::cout << j.dump(2) << "\n";
+        return kExitOk;
+    }
+    std::cout << "file:         " << f << "\n"
+              << "name:         " << s.name << "\n";
+    if (!s.description.empty()) std::cout << "description:  " << s.description << "\n";
+    std::cout << "hash:         " << scenarioHash(s) << "\n"
+              << "world:        " << s.world.width << " x " << s.world.height << "\n"
+              << "obstacles:    " << s.obstacles.size() << " (" << circles << " circles, " << rects << " rectangles, " << polys
+              << " polygons)\n"
+              << "start zone:   [" << s.startZone.min.x() << ", " << s.startZone.max.x() << "] x [" << s.startZone.min.y() << ", "
+              << s.startZone.max.y() << "]\n"
+              << "goal:         N((" << s.goal.mean.x() << ", " << s.goal.mean.y() << "), " << s.goal.sigma << "^2)\n"
+              << "UAV:          start (" << s.uav.start.x() << ", " << s.uav.start.y() << "), L = " << s.uav.maxStep
+              << ", body radius " << s.uav.bodyRadius << "\n"
+              << "targets:      " << s.targets.count << " (alpha " << s.targets.motion.alpha << ", beta " << s.targets.motion.beta
+              << ", speed cap " << (std::isinf(s.targets.motion.maxSpeed) ? std::string("none") : fmtNum(s.targets.motion.maxSpeed))
+              << ")\n"
+              << "sensing:      D = " << s.sensing.k << " / max(d, " << s.sensing.d0 << ")^4 within r = " << s.sensing.foRadius
+              << "; visit at D >= " << s.sensing.dMin << " (d <= " << std::setprecision(4) << det.visitDistance() << ")\n"
+              << std::setprecision(6) << "episode:      T = " << s.episode.maxSteps << " steps\n"
+              << "observation:  " << env.layout().size() << " values: " << env.layout().signature() << "\n";
+    return kExitOk;
+}
+
+int generate(const Argv& a) {
+    Args args;
+    std::string err;
+    if (!args.parse(a, {{"--level", "", true}, {"--seed", "", true}, {"--output", "-o", true}, {"--targets", "", true}, {"--name", "", true}},
+                    err))
+        return usageError("scenario generate", err);
+    if (!args.positional().empty()) return usageError("scenario generate", "unexpected argument '" + args.positional()[0] + "'");
+    if (!args.has("--level")) return usageError("scenario generate", "--level is required");
+    if (!args.has("--output")) return usageError("scenario generate", "-o FILE is required");
+    long long level = 1, targets = 3;
+    unsigned long long seed = 1;
+    if (!args.integer("--level", level, 1, 4, err) || !args.unsignedInt("--seed", seed, err) ||
+        !args.integer("--targets", targets, 1, ScenarioLimits::maxTargets, err))
+        return usageError("scenario generate", err);
+    Scenario base;
+    base.targets.count = int(targets);
+    GeneratorConfig g;
+    g.level = int(level);
+    g.seed = seed;
+    auto s = generateScenario(g, base, &err);
+    if (!s) {
+        std::cerr << "seeker-cli scenario generate: error: " << err << "\n";
+        return kExitFailure;
+    }
+    if (auto n = args.value("--name")) s->name = *n;
+    const std::string out = *args.value("--output");
+    if (!saveScenarioFile(out, *s, err)) {
+        std::cerr << "seeker-cli scenario generate: error: " << err << "\n";
+        return kExitFailure;
+    }
+    std::cout << "wrote " << out << " (" << s->obstacles.size() << " obstacles, level " << level << ", seed " << seed << ")\n";
+    return kExitOk;
+}
+
+}  // namespace
+
+int cmdScenario(const Argv& a) {
+    if (a.empty() || a[0] == "--help" || a[0] == "-h") {
+        (a.empty() ? std::cerr : std::cout) << kScenarioHelp;
+        return a.empty() ? kExitUsage : kExitOk;
+    }
+    Argv rest(a.begin() + 1, a.end());
+    if (wantsHelp(rest)) {
+        std::cout << kScenarioHelp;
+        return kExitOk;
+    }
+    if (a[0] == "validate") return validate(rest);
+    if (a[0] == "info") return info(rest);
+    if (a[0] == "generate") return generate(rest);
+    return usageError("scenario", "unknown subcommand '" + a[0] + "'");
+}
+
+}  // namespace seeker::cli

@@ -1,0 +1,79 @@
+// seeker-cli: Seeker's headless face. Every command has --help; errors go to stderr;
+// exit 0 success, 1 failure (bad input, failed work), 2 usage error.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "seeker_version.h"
+
+namespace seeker::cli {
+
+int usageError(const std::string& command, const std::string& message) {
+    std::cerr << "seeker-cli " << command << ": error: " << message << "\n"
+              << "Try 'seeker-cli " << command << " --help'.\n";
+    return kExitUsage;
+}
+
+bool wantsHelp(const Argv& args) {
+    for (const auto& a : args)
+        if (a == "--help" || a == "-h") return true;
+    return false;
+}
+
+}  // namespace seeker::cli
+
+namespace {
+
+const char* kTopHelp = R"(seeker-cli - Seeker's headless mission planner
+
+Usage: seeker-cli COMMAND [ARGS...]
+
+Commands:
+  scenario validate FILE...   check scenario files; one error line per problem
+  scenario info FILE          describe a scenario
+  scenario generate           make a cluttered map (--level 1-4 --seed S -o FILE)
+  render FILE -o OUT.svg      draw a scenario (obstacles, zones, UAV start, target routes)
+  simulate FILE               run episodes of a policy and print their outcomes
+  demo                        simulate the shipped env1 and write its picture
+
+Options:
+  --help, -h                  help for seeker-cli or for one command
+  --version                   print the version
+
+Exit status: 0 success, 1 failure, 2 usage error.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace seeker::cli;
+    Argv args(argv + 1, argv + argc);
+    if (args.empty()) {
+        std::cerr << kTopHelp;
+        return kExitUsage;
+    }
+    const std::string cmd = args[0];
+    Argv rest(args.begin() + 1, args.end());
+    try {
+        if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+            std::cout << kTopHelp;
+            return kExitOk;
+        }
+        if (cmd == "--version") {
+            std::cout << "seeker-cli " << SEEKER_VERSION << "\n";
+            return kExitOk;
+        }
+        if (cmd == "scenario") return cmdScenario(rest);
+        if (cmd == "render") return cmdRender(rest);
+        if (cmd == "simulate") return cmdSimulate(rest);
+        if (cmd == "demo") return cmdDemo(rest);
+        std::cerr << "seeker-cli: error: unknown command '" << cmd << "'\nTry 'seeker-cli --help'.\n";
+        return kExitUsage;
+    } catch (const std::exception& e) {
+        // Expected failures are reported by the commands; this is the last guard.
+        std::cerr << "seeker-cli " << cmd << ": internal error: " << e.what() << "\n";
+        return kExitFailure;
+    }
+}

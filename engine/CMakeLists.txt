@@ -1,0 +1,21 @@
+# The engine: everything headless users and tests need. No Qt here.
+add_library(seeker_engine STATIC
+    core/file_io.cpp
+    core/hash.cpp
+    json/json_reader.cpp
+    scenario/scenario_io.cpp
+    scenario/validate.cpp
+    geometry/shape.cpp
+    world/world.cpp
+    planning/grid.cpp
+    targets/route.cpp
+    targets/targets.cpp
+    sensing/detection.cpp
+    env/environment.cpp
+    env/rollout.cpp
+    gen/generator.cpp
+    render/svg.cpp
+)
+target_include_directories(seeker_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${SEEKER_GENERATED_DIR})
+target_link_libraries(seeker_engine PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE box2d::box2d)
+target_compile_options(seeker_engine PRIVATE ${SEEKER_WARNINGS})

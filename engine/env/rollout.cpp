@@ -1,0 +1,62 @@
+#include "env/rollout.h"
+
+#include <chrono>
+
+namespace seeker {
+
+EpisodeOutcome runEpisode(Environment& env, Policy& policy, uint64_t seed, EpisodeTrace* trace) {
+    using clock = std::chrono::steady_clock;
+    EpisodeOutcome out;
+    out.seed = seed;
+    env.reset(seed);
+    policy.beginEpisode(seed);
+    const size_t h = env.targetCount();
+    out.targets = int(h);
+    auto record = [&] {
+        if (!trace) return;
+        trace->uav.push_back(env.uav());
+        std::vector<Vec2> ts(h);
+        for (size_t i = 0; i < h; ++i) ts[i] = env.target(i);
+        trace->targets.push_back(std::move(ts));
+    };
+    if (trace) *trace = EpisodeTrace{};
+    record();
+    int lastVisit = 0;
+    double pathAtLastVisit = 0.0;
+    while (!env.done()) {
+        const auto t0 = clock::now();
+        const Action a = policy.act(env.observation());
+        out.decisionSeconds += std::chrono::duration<double>(clock::now() - t0).count();
+        const StepResult r = env.step(a);
+        out.distance += r.info.distance;
+        out.returnSum += r.reward;
+        out.returnTerms.target += r.terms.target;
+        out.returnTerms.obstacle += r.terms.obstacle;
+        out.returnTerms.boundary += r.terms.boundary;
+        out.returnTerms.progress += r.terms.progress;
+        out.returnTerms.visit += r.terms.visit;
+        if (r.info.obstacleHit) ++out.obstacleHits;
+        if (r.info.nearBoundary) ++out.boundarySteps;
+        if (!r.info.newlyVisited.empty()) {
+            lastVisit = env.t();
+            pathAtLastVisit = out.distance;
+        }
+        if (trace) {
+            trace->rewards.push_back(r.reward);
+            if (r.info.obstacleHit) trace->hitSteps.push_back(env.t());
+        }
+        record();
+        out.terminated = r.terminated;
+        out.truncated = r.truncated;
+    }
+    out.steps = env.t();
+    out.visited = env.visitedCount();
+    out.success = out.visited == out.targets;
+    for (size_t i = 0; i < h; ++i) out.visitedStep.push_back(env.visitedStep(i));
+    // Until the last visit when all were visited; otherwise the whole episode (T).
+    out.stepsToLastVisit = out.success ? lastVisit : out.steps;
+    out.pathToLastVisit = out.success ? pathAtLastVisit : out.distance;
+    return out;
+}
+
+}  // namespace seeker

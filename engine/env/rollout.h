@@ -1,0 +1,72 @@
+#pragma once
+// Anything that flies (random, scripted, the benchmark, a trained policy) behind one interface,
+// and the loop that runs one episode of it.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/rng.h"
+#include "env/environment.h"
+
+namespace seeker {
+
+class Policy {
+public:
+    virtual ~Policy() = default;
+    virtual std::string name() const = 0;
+    // Called after env.reset(seed), before the first act().
+    virtual void beginEpisode(uint64_t seed) { (void)seed; }
+    // Decides from the observation only; oracles get what else they need at construction.
+    virtual Action act(const std::vector<float>& observation) = 0;
+};
+
+// Uniform random actions: l in [0, L], theta in [0, 2 pi).
+class RandomPolicy : public Policy {
+public:
+    explicit RandomPolicy(double maxStep, uint64_t salt = 0) : maxStep_(maxStep), salt_(salt) {}
+    std::string name() const override { return "random"; }
+    void beginEpisode(uint64_t seed) override { rng_ = Rng::derived(seed, 77 + salt_); }
+    Action act(const std::vector<float>&) override {
+        Action a;
+        a.length = rng_.uniform(0.0, maxStep_);
+        a.heading = rng_.uniform(0.0, 2 * kPi);
+        return a;
+    }
+
+private:
+    double maxStep_;
+    uint64_t salt_;
+    Rng rng_;
+};
+
+// Everything that happened in one episode, step by step (index 0 = the start).
+struct EpisodeTrace {
+    std::vector<Vec2> uav;
+    std::vector<std::vector<Vec2>> targets;  // [step][target]
+    std::vector<double> rewards;             // [step-1]
+    std::vector<int> hitSteps;               // steps whose move hit an obstacle
+};
+
+struct EpisodeOutcome {
+    uint64_t seed = 0;
+    int steps = 0;             // steps taken
+    int targets = 0;
+    int visited = 0;
+    bool success = false;      // every target visited
+    bool terminated = false;
+    bool truncated = false;
+    int obstacleHits = 0;
+    int boundarySteps = 0;
+    double distance = 0.0;     // whole flown path
+    int stepsToLastVisit = 0;  // MODEL.md's "time steps": until the last visit, or T
+    double pathToLastVisit = 0.0;
+    double returnSum = 0.0;
+    RewardTerms returnTerms;
+    std::vector<int> visitedStep;  // -1 where never visited
+    double decisionSeconds = 0.0;  // total time inside Policy::act
+};
+
+EpisodeOutcome runEpisode(Environment& env, Policy& policy, uint64_t seed, EpisodeTrace* trace = nullptr);
+
+}  // namespace seeker

@@ -1,0 +1,99 @@
+#include "gen/generator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/rng.h"
+#include "geometry/shape.h"
+#include "scenario/validate.h"
+
+namespace seeker {
+
+int obstacleCountForLevel(int level) {
+    static const int counts[] = {0, 5, 10, 16, 24};
+    return counts[std::clamp(level, 1, 4)];
+}
+
+std::optional<Scenario> generateScenario(const GeneratorConfig& cfg, const Scenario& base, std::string* error) {
+    if (cfg.level < 1 || cfg.level > 4) {
+        if (error) *error = "level must be 1 to 4";
+        return std::nullopt;
+    }
+    const double X = base.world.width, Y = base.world.height;
+    const int wanted = obstacleCountForLevel(cfg.level);
+    // Regions that stay free, as shapes, each with its margin already added.
+    const StartZone& z = base.startZone;
+    const double m = cfg.keepFreeMargin;
+    std::vector<Shape> keepFree = {
+        Shape::polygon({z.min - Vec2(m, m), {z.max.x() + m, z.min.y() - m}, z.max + Vec2(m, m), {z.min.x() - m, z.max.y() + m}}),
+        Shape::circle(base.goal.mean, std::max(3.0 * base.goal.sigma, base.targets.formation.radius) + m + 1.0),
+        Shape::circle(base.uav.start, base.uav.bodyRadius + m),
+    };
+    std::string lastProblem = "no attempt made";
+    for (int attempt = 0; attempt < cfg.maxAttempts; ++attempt) {
+        Rng rng = Rng::derived(cfg.seed, 1000 + uint64_t(attempt));
+        Scenario s = base;
+        s.obstacles.clear();
+        std::vector<Shape> placed;
+        for (int k = 0; k < wanted; ++k) {
+            for (int tries = 0; tries < 500; ++tries) {
+                Obstacle o;
+                if (rng.uniform() < 0.5) {
+                    CircleObstacle c;
+                    c.radius = rng.uniform(1.2, 3.2);
+                    c.center = Vec2(rng.uniform(0, X), rng.uniform(0, Y));
+                    o = c;
+                } else {
+                    RectObstacle r;
+                    r.halfSize = Vec2(rng.uniform(0.8, 3.5), rng.uniform(0.8, 3.5));
+                    r.angle = rng.uniform(0.0, kPi);
+                    r.center = Vec2(rng.uniform(0, X), rng.uniform(0, Y));
+                    // Round the numbers so the file reads cleanly.
+                    r.angle = std::round(r.angle * 1000.0) / 1000.0;
+                    o = r;
+                }
+                std::visit(
+                    [](auto& ob) {
+                        using T = std::decay_t<decltype(ob)>;
+                        auto r2 = [](double v) { return std::round(v * 100.0) / 100.0; };
+                        if constexpr (std::is_same_v<T, CircleObstacle>) {
+                            ob.center = Vec2(r2(ob.center.x()), r2(ob.center.y()));
+                            ob.radius = r2(ob.radius);
+                        } else if constexpr (std::is_same_v<T, RectObstacle>) {
+                            ob.center = Vec2(r2(ob.center.x()), r2(ob.center.y()));
+                            ob.halfSize = Vec2(r2(ob.halfSize.x()), r2(ob.halfSize.y()));
+                        }
+                    },
+                    o);
+                Shape sh = makeShape(o);
+                const Aabb& b = sh.box;
+                if (b.lo.x() < cfg.edgeMargin || b.lo.y() < cfg.edgeMargin || b.hi.x() > X - cfg.edgeMargin ||
+                    b.hi.y() > Y - cfg.edgeMargin)
+                    continue;
+                bool ok = true;
+                for (const auto& f : keepFree) ok = ok && !shapesCloserThan(sh, f, 0.0);
+                for (const auto& p : placed) ok = ok && !shapesCloserThan(sh, p, cfg.gap);
+                if (!ok) continue;
+                placed.push_back(sh);
+                s.obstacles.push_back(o);
+                break;
+            }
+        }
+        if (int(s.obstacles.size()) < wanted) {
+            lastProblem = "could not fit " + std::to_string(wanted) + " obstacles";
+            continue;
+        }
+        auto problems = validateScenario(s);
+        if (problems.empty()) {
+            s.name = "generated-level" + std::to_string(cfg.level) + "-seed" + std::to_string(cfg.seed);
+            s.description = "Clutter level " + std::to_string(cfg.level) + " generated with seed " + std::to_string(cfg.seed) +
+                            " (attempt " + std::to_string(attempt + 1) + ")";
+            return s;
+        }
+        lastProblem = problems.front().path + ": " + problems.front().message;
+    }
+    if (error) *error = "no valid map in " + std::to_string(cfg.maxAttempts) + " attempts; last problem: " + lastProblem;
+    return std::nullopt;
+}
+
+}  // namespace seeker

@@ -1,0 +1,27 @@
+#pragma once
+// Seeded clutter maps (levels 1..4): non-overlapping circles and rectangles, more with
+// each level, with S0, the goal area and the UAV start kept free and a target route guaranteed.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "scenario/scenario.h"
+
+namespace seeker {
+
+struct GeneratorConfig {
+    int level = 1;
+    uint64_t seed = 1;
+    double gap = 1.0;            // least distance between two obstacles
+    double edgeMargin = 0.5;     // obstacles keep this far from the world's edges
+    double keepFreeMargin = 2.0; // around S0, the goal area and the UAV start
+    int maxAttempts = 50;        // whole maps tried before giving up
+};
+
+int obstacleCountForLevel(int level);
+
+// Places obstacles into a copy of base (its world, zones and parameters are kept).
+// nullopt, with a reason, when no valid map was found within maxAttempts.
+std::optional<Scenario> generateScenario(const GeneratorConfig& cfg, const Scenario& base, std::string* error = nullptr);
+
+}  // namespace seeker

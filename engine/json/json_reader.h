@@ -1,0 +1,42 @@
+#pragma once
+// A strict JSON reader that remembers where every value stood, so that a semantic error
+// found later ("obstacles[3].radius: must be > 0") can still point at line and column.
+// nlohmann::json does the representation; this does the parsing with limits of its own:
+// nesting depth, duplicate keys, numbers out of double range, control bytes in strings.
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <string_view>
+#include <unordered_map>
+
+#include "core/diagnostic.h"
+
+namespace seeker {
+
+struct TextPos {
+    int line = 1;
+    int column = 1;
+};
+
+struct JsonDocument {
+    nlohmann::json root;
+    // Field path ("", "world.width", "obstacles[2].center") -> where its value starts.
+    std::unordered_map<std::string, TextPos> positions;
+
+    // The position of path, or of its nearest ancestor that the text contains.
+    TextPos locate(const std::string& path) const;
+};
+
+struct JsonLimits {
+    int maxDepth = 64;
+    size_t maxStringBytes = 1 << 20;
+};
+
+// Parses text; on failure returns false and fills error (file left empty for the caller).
+bool parseJson(std::string_view text, JsonDocument& doc, Diagnostic& error, const JsonLimits& limits = {});
+
+// "a.b" + "c" -> "a.b.c"; "" + "c" -> "c"; "a" + 3 -> "a[3]".
+std::string jsonPathJoin(const std::string& parent, const std::string& key);
+std::string jsonPathIndex(const std::string& parent, size_t index);
+
+}  // namespace seeker

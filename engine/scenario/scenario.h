@@ -1,0 +1,218 @@
+#pragma once
+// The whole problem of one mission, with MODEL.md's defaults in class. Each config struct
+// lists its fields once, in fields(); the file reader, the writer, the validator's range
+// checks and the editor's property panel all walk that list.
+#include <limits>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/vec.h"
+
+namespace seeker {
+
+// The admissible range of one numeric field; the reader reports "must be > 0" and the like.
+struct Range {
+    double lo = -std::numeric_limits<double>::infinity();
+    double hi = std::numeric_limits<double>::infinity();
+    bool loOpen = false;  // lo itself excluded
+    static Range any() { return {}; }
+    static Range positive(double hi = std::numeric_limits<double>::infinity()) { return {0.0, hi, true}; }
+    static Range nonNegative(double hi = std::numeric_limits<double>::infinity()) { return {0.0, hi, false}; }
+    static Range closed(double lo, double hi) { return {lo, hi, false}; }
+    bool contains(double v) const { return (loOpen ? v > lo : v >= lo) && v <= hi; }
+};
+
+struct CircleObstacle {
+    Vec2 center{0, 0};
+    double radius = 1.0;
+};
+struct RectObstacle {
+    Vec2 center{0, 0};
+    Vec2 halfSize{1, 1};
+    double angle = 0.0;  // radians, counter-clockwise
+};
+struct PolygonObstacle {
+    std::vector<Vec2> points;  // convex, either winding
+};
+using Obstacle = std::variant<CircleObstacle, RectObstacle, PolygonObstacle>;
+
+// The admissible-size limits that keep a file from asking for absurd work.
+struct ScenarioLimits {
+    static constexpr double maxWorldSize = 10000.0;
+    static constexpr size_t maxObstacles = 5000;
+    static constexpr size_t maxPolygonPoints = 64;
+    static constexpr int maxTargets = 64;
+    static constexpr int maxSteps = 100000;
+    static constexpr int maxRays = 360;
+    static constexpr size_t maxRouteGridCells = 4'000'000;
+};
+
+struct WorldConfig {
+    double width = 55.0;
+    double height = 55.0;
+    template <class V> void fields(V& v) {
+        v.num("width", width, Range::positive(ScenarioLimits::maxWorldSize), "world extent along x");
+        v.num("height", height, Range::positive(ScenarioLimits::maxWorldSize), "world extent along y");
+    }
+};
+
+// S0: where the targets start (axis-aligned box).
+struct StartZone {
+    Vec2 min{0, 0};
+    Vec2 max{6, 6};
+    template <class V> void fields(V& v) {
+        v.vec("min", min, "lower-left corner");
+        v.vec("max", max, "upper-right corner");
+    }
+};
+
+// The leader's end point is drawn from N(mean, sigma^2 I).
+struct GoalArea {
+    Vec2 mean{55, 55};
+    double sigma = 0.8;
+    template <class V> void fields(V& v) {
+        v.vec("mean", mean, "centre of the leader's end-point distribution");
+        v.num("sigma", sigma, Range::nonNegative(1000), "spread (standard deviation) of the end point");
+    }
+};
+
+struct UavConfig {
+    Vec2 start{27, 10};
+    double bodyRadius = 0.3;
+    double maxStep = 5.0;         // L
+    double boundaryMargin = 1.0;  // ending a step this close to an edge is penalised
+    template <class V> void fields(V& v) {
+        v.vec("start", start, "UAV start position p0");
+        v.num("body_radius", bodyRadius, Range::nonNegative(100), "radius swept by the UAV's body");
+        v.num("max_step", maxStep, Range::positive(1000), "longest move per step (L)");
+        v.num("boundary_margin", boundaryMargin, Range::nonNegative(1000), "distance to an edge that is penalised");
+    }
+};
+
+struct FormationConfig {
+    double radius = 1.5;             // followers' end points on a ring around the leader's
+    double startSeparation = 1.0;    // targets start at least this far apart
+    template <class V> void fields(V& v) {
+        v.num("radius", radius, Range::nonNegative(1000), "followers' end points lie on a ring of this radius");
+        v.num("start_separation", startSeparation, Range::nonNegative(100), "least distance between target starts");
+    }
+};
+
+struct MotionConfig {
+    double alpha = 0.2;  // leader's gain
+    double beta = 0.2;   // followers' gain
+    double maxSpeed = 1.0;  // arc length per step; infinity = no cap (the paper's preset)
+    template <class V> void fields(V& v) {
+        v.num("alpha", alpha, Range{0.0, 1.0, true}, "leader's gain toward its end point");
+        v.num("beta", beta, Range{0.0, 1.0, true}, "followers' gain toward the leader's progress");
+        v.numOrNone("max_speed", maxSpeed, Range::positive(), "leader's speed cap per step (null: no cap)");
+    }
+};
+
+struct RouteConfig {
+    double clearance = 0.5;  // obstacles inflated by this for the targets' shortest paths
+    double smoothing = 2.0;  // how far before a corner its Bezier curve may start
+    double gridCell = 0.5;   // resolution of the route search
+    template <class V> void fields(V& v) {
+        v.num("clearance", clearance, Range::nonNegative(100), "margin kept from obstacles by target routes");
+        v.num("smoothing", smoothing, Range::nonNegative(100), "corner rounding length of the Bezier smoothing");
+        v.num("grid_cell", gridCell, Range{0.01, 100, false}, "cell size of the route search grid");
+    }
+};
+
+struct TargetsConfig {
+    int count = 3;
+    FormationConfig formation;
+    MotionConfig motion;
+    RouteConfig route;
+    template <class V> void fields(V& v) {
+        v.integer("count", count, 1, ScenarioLimits::maxTargets, "number of targets H (one leader, H-1 followers)");
+        v.group("formation", formation);
+        v.group("motion", motion);
+        v.group("route", route);
+    }
+};
+
+enum class Occlusion { None, Block, Attenuate };
+
+struct SensingConfig {
+    double k = 512.0;
+    double d0 = 1.5;
+    double foRadius = 10.0;  // r, the field of observation
+    double dMin = 2.0;       // a target is visited at D >= dMin
+    Occlusion occlusion = Occlusion::None;
+    double attenuation = 0.5;  // factor per obstacle crossed, for Occlusion::Attenuate
+    int rays = 16;
+    template <class V> void fields(V& v) {
+        v.num("k", k, Range::positive(), "confidence scale: D = k / max(d, d0)^4");
+        v.num("d0", d0, Range::positive(1000), "distance below which D saturates");
+        v.num("fo_radius", foRadius, Range::positive(10000), "field of observation radius r");
+        v.num("d_min", dMin, Range::positive(), "confidence at which a target counts as visited");
+        v.choice("occlusion", occlusion, {{"none", Occlusion::None}, {"block", Occlusion::Block}, {"attenuate", Occlusion::Attenuate}},
+                 "how obstacles affect sensing");
+        v.num("attenuation", attenuation, Range::closed(0.0, 1.0), "factor per obstacle crossed (attenuate)");
+        v.integer("rays", rays, 1, ScenarioLimits::maxRays, "obstacle-distance rays in the observation");
+    }
+    double dMax() const;  // D(0)
+};
+
+enum class RewardVariant { Paper, Shaped };
+
+struct RewardConfig {
+    RewardVariant variant = RewardVariant::Paper;
+    double chi = 400.0;
+    double boundaryFactor = 2.0;
+    double progressWeight = 20.0;  // shaped: per unit closed toward the nearest seen target
+    double visitBonus = 200.0;     // shaped: once per visit
+    template <class V> void fields(V& v) {
+        v.choice("variant", variant, {{"paper", RewardVariant::Paper}, {"shaped", RewardVariant::Shaped}},
+                 "paper: eq. 11-12 only; shaped: adds progress and visit terms");
+        v.num("chi", chi, Range::nonNegative(), "penalty for an obstacle hit (chi)");
+        v.num("boundary_factor", boundaryFactor, Range::nonNegative(), "boundary penalty as a multiple of chi");
+        v.num("progress_weight", progressWeight, Range::nonNegative(), "shaped: reward per unit of progress");
+        v.num("visit_bonus", visitBonus, Range::nonNegative(), "shaped: reward per target visited");
+    }
+};
+
+struct EpisodeConfig {
+    int maxSteps = 200;  // T
+    template <class V> void fields(V& v) {
+        v.integer("max_steps", maxSteps, 1, ScenarioLimits::maxSteps, "episode length T in steps");
+    }
+};
+
+struct Scenario {
+    std::string name;
+    std::string description;
+    WorldConfig world;
+    std::vector<Obstacle> obstacles;
+    StartZone startZone;
+    GoalArea goal;
+    UavConfig uav;
+    TargetsConfig targets;
+    SensingConfig sensing;
+    RewardConfig reward;
+    EpisodeConfig episode;
+
+    // Everything but obstacles and texts, in file order.
+    template <class V> void groups(V& v) {
+        v.group("world", world);
+        v.group("start_zone", startZone);
+        v.group("goal", goal);
+        v.group("uav", uav);
+        v.group("targets", targets);
+        v.group("sensing", sensing);
+        v.group("reward", reward);
+        v.group("episode", episode);
+    }
+};
+
+bool operator==(const Scenario& a, const Scenario& b);
+inline bool operator!=(const Scenario& a, const Scenario& b) { return !(a == b); }
+
+// Obstacle outlines for geometry: a circle, or a convex polygon in counter-clockwise order.
+std::vector<Vec2> obstacleOutline(const Obstacle& o);  // empty for circles
+const char* obstacleTypeName(const Obstacle& o);
+
+}  // namespace seeker

@@ -1,0 +1,421 @@
+#include "scenario/scenario_io.h"
+
+#include <cmath>
+#include <set>
+
+#include "core/file_io.h"
+#include "core/hash.h"
+#include "json/json_reader.h"
+#include "scenario/validate.h"
+
+namespace seeker {
+
+using nlohmann::json;
+using ojson = nlohmann::ordered_json;
+
+namespace {
+
+std::string typeName(const json& v) {
+    if (v.is_null()) return "null";
+    if (v.is_boolean()) return "a boolean";
+    if (v.is_number()) return "a number";
+    if (v.is_string()) return "a string";
+    if (v.is_array()) return "an array";
+    return "an object";
+}
+
+// Reads one JSON object into a config struct through its fields() list: types only.
+// Ranges and cross-field rules are the validator's, so the editor reports the same.
+class FieldReader {
+public:
+    FieldReader(const json& obj, std::string path, std::vector<Diagnostic>& errs)
+        : obj_(obj), path_(std::move(path)), errs_(errs) {}
+
+    void num(const char* key, double& out, Range, const char*) {
+        const json* v = find(key);
+        if (!v) return;
+        if (!v->is_number()) return typeError(key, "a number", *v);
+        out = v->get<double>();
+    }
+    void numOrNone(const char* key, double& out, Range, const char*) {
+        const json* v = find(key);
+        if (!v) return;
+        if (v->is_null()) {
+            out = std::numeric_limits<double>::infinity();
+            return;
+        }
+        if (!v->is_number()) return typeError(key, "a number or null", *v);
+        out = v->get<double>();
+    }
+    void integer(const char* key, int& out, int lo, int hi, const char*) {
+        const json* v = find(key);
+        if (!v) return;
+        const double d = v->is_number() ? v->get<double>() : 0.0;
+        if (!v->is_number() || d != std::floor(d))
+            return error(key, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                                  ", found " + (v->is_number() ? v->dump() : typeName(*v)));
+        if (d < -2e9 || d > 2e9)
+            return error(key, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
+        out = int(d);
+    }
+    void vec(const char* key, Vec2& out, const char*) {
+        const json* v = find(key);
+        if (!v) return;
+        if (!readVec(*v, out)) typeError(key, "an array of two numbers [x, y]", *v);
+    }
+    void text(const char* key, std::string& out) {
+        const json* v = find(key);
+        if (!v) return;
+        if (!v->is_string()) return typeError(key, "a string", *v);
+        out = v->get<std::string>();
+    }
+    template <class E>
+    void choice(const char* key, E& out, std::initializer_list<std::pair<const char*, E>> options, const char*) {
+        const json* v = find(key);
+        if (!v) return;
+        std::string names;
+        for (const auto& o : options) names += std::string(names.empty() ? "" : ", ") + "\"" + o.first + "\"";
+        if (v->is_string())
+            for (const auto& o : options)
+                if (v->get<std::string>() == o.first) {
+                    out = o.second;
+                    return;
+                }
+        error(key, "must be one of " + names + ", found " + (v->is_string() ? v->dump() : typeName(*v)));
+    }
+    template <class G>
+    void group(const char* key, G& g) {
+        const json* v = find(key);
+        if (!v) return;
+        if (!v->is_object()) return typeError(key, "an object", *v);
+        FieldReader sub(*v, jsonPathJoin(path_, key), errs_);
+        g.fields(sub);
+        sub.finish();
+    }
+    // Marks a key as known without reading it (handled elsewhere).
+    void skip(const char* key) { seen_.insert(key); }
+    const json* find(const char* key) {
+        seen_.insert(key);
+        auto it = obj_.find(key);
+        return it == obj_.end() ? nullptr : &*it;
+    }
+    void finish() {
+        for (auto it = obj_.begin(); it != obj_.end(); ++it)
+            if (!seen_.count(it.key())) error(it.key().c_str(), "unknown field");
+    }
+    void error(const char* key, const std::string& msg) {
+        Diagnostic d;
+        d.path = jsonPathJoin(path_, key);
+        d.message = msg;
+        errs_.push_back(std::move(d));
+    }
+    static bool readVec(const json& v, Vec2& out) {
+        if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) return false;
+        out = Vec2(v[0].get<double>(), v[1].get<double>());
+        return true;
+    }
+
+private:
+    void typeError(const char* key, const char* expected, const json& found) {
+        error(key, std::string("must be ") + expected + ", found " + typeName(found));
+    }
+    const json& obj_;
+    std::string path_;
+    std::vector<Diagnostic>& errs_;
+    std::set<std::string> seen_;
+};
+
+class FieldWriter {
+public:
+    explicit FieldWriter(ojson& out) : out_(out) {}
+    void num(const char* key, double& v, Range, const char*) { out_[key] = v; }
+    void numOrNone(const char* key, double& v, Range, const char*) {
+        if (std::isinf(v)) out_[key] = nullptr;
+        else out_[key] = v;
+    }
+    void integer(const char* key, int& v, int, int, const char*) { out_[key] = v; }
+    void vec(const char* key, Vec2& v, const char*) { out_[key] = ojson::array({v.x(), v.y()}); }
+    template <class E>
+    void choice(const char* key, E& v, std::initializer_list<std::pair<const char*, E>> options, const char*) {
+        for (const auto& o : options)
+            if (o.second == v) out_[key] = o.first;
+    }
+    template <class G>
+    void group(const char* key, G& g) {
+        ojson sub = ojson::object();
+        FieldWriter w(sub);
+        g.fields(w);
+        out_[key] = std::move(sub);
+    }
+
+private:
+    ojson& out_;
+};
+
+ojson vecJson(const Vec2& v) { return ojson::array({v.x(), v.y()}); }
+
+void readObstacle(const json& v, const std::string& path, std::vector<Diagnostic>& errs, std::vector<Obstacle>& out) {
+    auto fail = [&](const std::string& p, const std::string& m) {
+        Diagnostic d;
+        d.path = p;
+        d.message = m;
+        errs.push_back(d);
+    };
+    if (!v.is_object()) return fail(path, "must be an object such as {\"type\": \"circle\", ...}, found " + typeName(v));
+    auto t = v.find("type");
+    if (t == v.end()) return fail(path, "missing \"type\" (\"circle\", \"rect\" or \"polygon\")");
+    if (!t->is_string()) return fail(jsonPathJoin(path, "type"), "must be \"circle\", \"rect\" or \"polygon\"");
+    const std::string type = t->get<std::string>();
+    const size_t before = errs.size();
+    FieldReader r(v, path, errs);
+    r.skip("type");
+    if (type == "circle") {
+        CircleObstacle c;
+        c.radius = std::numeric_limits<double>::quiet_NaN();
+        c.center = Vec2(std::nan(""), std::nan(""));
+        if (!r.find("center")) fail(path, "missing \"center\"");
+        if (!r.find("radius")) fail(path, "missing \"radius\"");
+        r.vec("center", c.center, "");
+        r.num("radius", c.radius, Range::positive(), "");
+        r.finish();
+        if (errs.size() == before) out.emplace_back(c);
+    } else if (type == "rect") {
+        RectObstacle rc;
+        if (!r.find("center")) fail(path, "missing \"center\"");
+        if (!r.find("half_size")) fail(path, "missing \"half_size\"");
+        r.vec("center", rc.center, "");
+        r.vec("half_size", rc.halfSize, "");
+        r.num("angle", rc.angle, Range::any(), "");
+        r.finish();
+        if (errs.size() == before) out.emplace_back(rc);
+    } else if (type == "polygon") {
+        PolygonObstacle pg;
+        const json* pts = r.find("points");
+        r.finish();
+        if (!pts) return fail(path, "missing \"points\"");
+        const std::string pp = jsonPathJoin(path, "points");
+        if (!pts->is_array()) return fail(pp, "must be an array of [x, y] points, found " + typeName(*pts));
+        if (pts->size() > ScenarioLimits::maxPolygonPoints)
+            return fail(pp, "has " + std::to_string(pts->size()) + " points, more than the limit of " +
+                                std::to_string(ScenarioLimits::maxPolygonPoints));
+        for (size_t i = 0; i < pts->size(); ++i) {
+            Vec2 q;
+            if (!FieldReader::readVec((*pts)[i], q)) fail(jsonPathIndex(pp, i), "must be an array of two numbers [x, y]");
+            pg.points.push_back(q);
+        }
+        if (errs.size() == before) out.emplace_back(pg);
+    } else {
+        fail(jsonPathJoin(path, "type"), "unknown obstacle type \"" + type + "\" (expected \"circle\", \"rect\" or \"polygon\")");
+    }
+}
+
+// Version 1: the first format. Later versions get a loader of their own beside it.
+std::optional<Scenario> loadV1(const json& root, std::vector<Diagnostic>& errs) {
+    Scenario s;
+    FieldReader r(root, "", errs);
+    r.skip("format");
+    r.skip("version");
+    r.text("name", s.name);
+    r.text("description", s.description);
+    s.groups(r);
+    if (const json* obs = r.find("obstacles")) {
+        if (!obs->is_array()) {
+            r.error("obstacles", "must be an array of obstacles, found " + typeName(*obs));
+        } else if (obs->size() > ScenarioLimits::maxObstacles) {
+            r.error("obstacles", "has " + std::to_string(obs->size()) + " obstacles, more than the limit of " +
+                                     std::to_string(ScenarioLimits::maxObstacles));
+        } else {
+            for (size_t i = 0; i < obs->size(); ++i) readObstacle((*obs)[i], jsonPathIndex("obstacles", i), errs, s.obstacles);
+        }
+    }
+    r.finish();
+    if (!errs.empty()) return std::nullopt;
+    return s;
+}
+
+void locate(std::vector<Diagnostic>& errs, const JsonDocument& doc, const std::string& label) {
+    for (auto& d : errs) {
+        d.file = label;
+        const bool written = doc.positions.count(d.path) > 0;
+        TextPos p = doc.locate(!written && !d.related.empty() ? d.related : d.path);
+        d.line = p.line;
+        d.column = p.column;
+    }
+}
+
+}  // namespace
+
+Loaded<Scenario> parseScenario(std::string_view text, const std::string& label) {
+    Loaded<Scenario> out;
+    JsonDocument doc;
+    Diagnostic syntax;
+    auto fail = [&](const std::string& path, const std::string& msg) {
+        Diagnostic d;
+        d.path = path;
+        d.message = msg;
+        out.errors.push_back(d);
+        locate(out.errors, doc, label);
+        return out;
+    };
+    if (!parseJson(text, doc, syntax)) {
+        size_t k = 0;
+        while (k < text.size() && (text[k] == ' ' || text[k] == '\n' || text[k] == '\r' || text[k] == '\t')) ++k;
+        if (k < text.size() && text[k] != '{' && text[k] != '[')
+            syntax.message = "not a Seeker scenario: the file is not JSON (" + syntax.message + ")";
+        syntax.file = label;
+        out.errors.push_back(syntax);
+        return out;
+    }
+    const json& root = doc.root;
+    if (!root.is_object()) return fail("", "not a Seeker scenario: expected a JSON object at the top level, found " + typeName(root));
+    auto f = root.find("format");
+    if (f == root.end())
+        return fail("", std::string("not a Seeker scenario: missing \"format\": \"") + kScenarioFormat + "\"");
+    if (!f->is_string() || f->get<std::string>() != kScenarioFormat)
+        return fail("format", std::string("is ") + f->dump() + ", expected \"" + kScenarioFormat + "\"");
+    auto v = root.find("version");
+    if (v == root.end()) return fail("", "missing \"version\"");
+    if (!v->is_number_integer()) return fail("version", "must be an integer, found " + v->dump());
+    const long long ver = v->get<long long>();
+    if (ver > kScenarioVersion)
+        return fail("version", "version " + std::to_string(ver) + " is newer than this Seeker reads (up to " +
+                                   std::to_string(kScenarioVersion) + "); update Seeker to open it");
+    std::optional<Scenario> s;
+    switch (ver) {
+        case 1: s = loadV1(root, out.errors); break;
+        default: return fail("version", "unknown version " + std::to_string(ver) + " (this Seeker reads version 1)");
+    }
+    if (s) {
+        out.errors = validateScenario(*s);
+        if (out.errors.empty()) out.value = std::move(s);
+    }
+    locate(out.errors, doc, label);
+    return out;
+}
+
+Loaded<Scenario> loadScenarioFile(const std::string& path) {
+    std::string text, err;
+    if (!readFileLimited(path, kMaxScenarioFileBytes, text, err)) {
+        Loaded<Scenario> out;
+        Diagnostic d;
+        d.file = path;
+        d.message = err;
+        out.errors.push_back(d);
+        return out;
+    }
+    return parseScenario(text, path);
+}
+
+ojson scenarioToJson(const Scenario& sc) {
+    Scenario s = sc;  // fields() visits mutable references
+    ojson j = ojson::object();
+    j["format"] = kScenarioFormat;
+    j["version"] = kScenarioVersion;
+    j["name"] = s.name;
+    if (!s.description.empty()) j["description"] = s.description;
+    FieldWriter w(j);
+    w.group("world", s.world);
+    ojson obs = ojson::array();
+    for (const auto& o : s.obstacles) {
+        ojson e = ojson::object();
+        e["type"] = obstacleTypeName(o);
+        if (auto c = std::get_if<CircleObstacle>(&o)) {
+            e["center"] = vecJson(c->center);
+            e["radius"] = c->radius;
+        } else if (auto r = std::get_if<RectObstacle>(&o)) {
+            e["center"] = vecJson(r->center);
+            e["half_size"] = vecJson(r->halfSize);
+            e["angle"] = r->angle;
+        } else {
+            ojson pts = ojson::array();
+            for (const auto& p : std::get<PolygonObstacle>(o).points) pts.push_back(vecJson(p));
+            e["points"] = pts;
+        }
+        obs.push_back(e);
+    }
+    j["obstacles"] = obs;
+    w.group("start_zone", s.startZone);
+    w.group("goal", s.goal);
+    w.group("uav", s.uav);
+    w.group("targets", s.targets);
+    w.group("sensing", s.sensing);
+    w.group("reward", s.reward);
+    w.group("episode", s.episode);
+    return j;
+}
+
+namespace {
+void pretty(const ojson& j, std::string& out, int indent) {
+    const std::string pad(size_t(indent), ' ');
+    if (j.is_object()) {
+        if (j.empty()) {
+            out += "{}";
+            return;
+        }
+        out += "{\n";
+        size_t k = 0;
+        for (auto it = j.begin(); it != j.end(); ++it, ++k) {
+            out += pad + "  " + ojson(it.key()).dump() + ": ";
+            pretty(it.value(), out, indent + 2);
+            out += k + 1 < j.size() ? ",\n" : "\n";
+        }
+        out += pad + "}";
+        return;
+    }
+    if (j.is_array()) {
+        bool flat = true;
+        for (const auto& e : j) flat = flat && !e.is_object();
+        if (flat) {
+            out += j.dump();
+            return;
+        }
+        out += "[\n";
+        for (size_t k = 0; k < j.size(); ++k) {
+            out += pad + "  ";
+            pretty(j[k], out, indent + 2);
+            out += k + 1 < j.size() ? ",\n" : "\n";
+        }
+        out += pad + "]";
+        return;
+    }
+    out += j.dump();
+}
+}  // namespace
+
+std::string prettyJson(const ojson& j) {
+    std::string out;
+    pretty(j, out, 0);
+    // A space after each comma of the one-line arrays; string contents are left alone.
+    std::string spaced;
+    spaced.reserve(out.size() + out.size() / 8);
+    bool inString = false, escaped = false;
+    for (size_t i = 0; i < out.size(); ++i) {
+        const char c = out[i];
+        if (inString) {
+            if (escaped) escaped = false;
+            else if (c == '\\') escaped = true;
+            else if (c == '"') inString = false;
+        } else if (c == '"') {
+            inString = true;
+        }
+        spaced += c;
+        if (!inString && c == ',' && i + 1 < out.size() && out[i + 1] != '\n') spaced += ' ';
+    }
+    return spaced + "\n";
+}
+
+std::string scenarioToText(const Scenario& s) { return prettyJson(scenarioToJson(s)); }
+
+bool saveScenarioFile(const std::string& path, const Scenario& s, std::string& error) {
+    if (!writeFileAtomic(path, scenarioToText(s), error)) {
+        error = path + ": " + error;
+        return false;
+    }
+    return true;
+}
+
+std::string scenarioHash(const Scenario& s) { return sha256Hex(scenarioToJson(s).dump()); }
+
+bool operator==(const Scenario& a, const Scenario& b) { return scenarioToJson(a) == scenarioToJson(b); }
+
+}  // namespace seeker

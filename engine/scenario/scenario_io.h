@@ -1,0 +1,33 @@
+#pragma once
+// Scenario files: versioned JSON ("format": "seeker-scenario", "version": 1).
+// Loading never throws and never half-loads: it yields a complete, valid Scenario or
+// diagnostics that name the file, the line and column, the field and the problem.
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <string_view>
+
+#include "core/diagnostic.h"
+#include "scenario/scenario.h"
+
+namespace seeker {
+
+constexpr const char* kScenarioFormat = "seeker-scenario";
+constexpr int kScenarioVersion = 1;
+constexpr size_t kMaxScenarioFileBytes = 8u << 20;
+
+// label names the input in diagnostics (usually the path as the user gave it).
+Loaded<Scenario> parseScenario(std::string_view text, const std::string& label);
+Loaded<Scenario> loadScenarioFile(const std::string& path);
+
+// The current version's representation, every field written.
+nlohmann::ordered_json scenarioToJson(const Scenario& s);
+// Pretty text: objects indented, arrays without objects on one line.
+std::string scenarioToText(const Scenario& s);
+std::string prettyJson(const nlohmann::ordered_json& j);
+bool saveScenarioFile(const std::string& path, const Scenario& s, std::string& error);
+
+// Content address of a scenario: SHA-256 of its canonical compact JSON.
+std::string scenarioHash(const Scenario& s);
+
+}  // namespace seeker
