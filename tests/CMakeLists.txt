@@ -2,10 +2,20 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(seeker_engine_tests
+    engine/test_util.cpp
     engine/test_json_reader.cpp
+    engine/test_geometry.cpp
+    engine/test_detection.cpp
+    engine/test_scenario_io.cpp
+    engine/test_routes.cpp
+    engine/test_generator.cpp
+    engine/test_environment.cpp
+    engine/test_determinism.cpp
 )
 target_link_libraries(seeker_engine_tests PRIVATE seeker_engine GTest::gtest_main)
 target_compile_definitions(seeker_engine_tests PRIVATE
     SEEKER_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
     SEEKER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(seeker_engine_tests DISCOVERY_TIMEOUT 60)
+
+add_test(NAME cli.seeker_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:seeker-cli> ${PROJECT_SOURCE_DIR})

@@ -87,6 +87,8 @@ void Environment::reset(uint64_t seed) {
     for (size_t i = 0; i < h; ++i)
         if (detector_.visits(conf_[i])) visitedStep_[i] = 0;
     done_ = visitedCount() == int(h);
+    for (size_t i = 0; i < h; ++i)
+        if (visitedStep_[i] < 0 && conf_[i] > 0) prevSeenDist_[i] = (motion_.position(i) - uav_).norm();
     buildObservation();
 }
 

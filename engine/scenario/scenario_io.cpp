@@ -229,7 +229,16 @@ std::optional<Scenario> loadV1(const json& root, std::vector<Diagnostic>& errs) 
         }
     }
     r.finish();
-    if (!errs.empty()) return std::nullopt;
+    if (!errs.empty()) {
+        // Report range problems of the fields that did read, so one pass shows them all;
+        // a field with a type error holds its default and adds nothing here.
+        for (auto& d : validateFieldRanges(s)) {
+            bool dup = false;
+            for (const auto& e : errs) dup = dup || e.path == d.path;
+            if (!dup) errs.push_back(std::move(d));
+        }
+        return std::nullopt;
+    }
     return s;
 }
 

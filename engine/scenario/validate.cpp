@@ -108,11 +108,17 @@ void checkObstacle(const Obstacle& o, size_t i, std::vector<Diagnostic>& errs) {
 
 }  // namespace
 
-std::vector<Diagnostic> validateScenario(const Scenario& sc) {
+std::vector<Diagnostic> validateFieldRanges(const Scenario& sc) {
     std::vector<Diagnostic> errs;
     Scenario s = sc;
     RangeChecker rc("", errs);
     s.groups(rc);
+    return errs;
+}
+
+std::vector<Diagnostic> validateScenario(const Scenario& sc) {
+    std::vector<Diagnostic> errs = validateFieldRanges(sc);
+    const Scenario& s = sc;
     if (s.obstacles.size() > ScenarioLimits::maxObstacles)
         add(errs, "obstacles", "more than " + std::to_string(ScenarioLimits::maxObstacles) + " obstacles");
     for (size_t i = 0; i < s.obstacles.size() && i < ScenarioLimits::maxObstacles; ++i) checkObstacle(s.obstacles[i], i, errs);

@@ -10,4 +10,7 @@ namespace seeker {
 // The file loader adds positions; the editor shows these live.
 std::vector<Diagnostic> validateScenario(const Scenario& s);
 
+// Only the per-field range checks (what fields() declares), for input whose other fields failed.
+std::vector<Diagnostic> validateFieldRanges(const Scenario& s);
+
 }  // namespace seeker

@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# seeker-cli as a user drives it: exit codes, messages on stderr, files written.
+# usage: test_cli.sh SEEKER_CLI REPO_ROOT
+set -u
+cli=$1
+root=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0
+fail=0
+
+check() {  # check NAME EXPECTED_EXIT CMD...
+  local name=$1 want=$2
+  shift 2
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  local got=$?
+  if [ "$got" -eq "$want" ]; then pass=$((pass + 1)); else
+    fail=$((fail + 1)); echo "FAIL $name: exit $got, wanted $want"; sed 's/^/  | /' "$tmp/err" | head -5
+  fi
+}
+contains() {  # contains NAME FILE TEXT
+  if grep -qF -- "$3" "$2"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL $1: '$3' not in $2:"; sed 's/^/  | /' "$2" | head -5; fi
+}
+
+check "help" 0 "$cli" --help
+contains "help lists commands" "$tmp/out" "scenario validate"
+check "no args is usage" 2 "$cli"
+check "unknown command" 2 "$cli" frobnicate
+check "version" 0 "$cli" --version
+for sub in "scenario validate" "scenario info" "scenario generate" render simulate demo; do
+  check "help of $sub" 0 "$cli" $sub --help
+  contains "help of $sub says usage" "$tmp/out" "Usage:"
+done
+
+check "validate shipped" 0 "$cli" scenario validate "$root"/scenarios/*.json
+check "validate bad" 1 "$cli" scenario validate "$root/tests/data/bad/negative-radius.json"
+contains "validate bad message" "$tmp/err" "negative-radius.json:6:54: error: obstacles[1].radius: must be > 0"
+check "validate mixed" 1 "$cli" scenario validate "$root/scenarios/env1.json" "$root/tests/data/bad/no-route.json"
+contains "validate mixed ok line" "$tmp/out" "env1.json: ok"
+check "validate no file" 2 "$cli" scenario validate
+check "validate unknown option" 2 "$cli" scenario validate --frob x.json
+check "validate missing file" 1 "$cli" scenario validate "$tmp/nope.json"
+contains "missing file named" "$tmp/err" "nope.json: error: cannot open"
+# Whatever the bytes: never a crash (exit 1, not a signal).
+head -c 200000 /dev/urandom >"$tmp/random.json"
+check "random bytes" 1 "$cli" scenario validate "$tmp/random.json"
+head -c 2000 "$root/scenarios/env4.json" >"$tmp/cut.json"
+check "truncated" 1 "$cli" scenario validate "$tmp/cut.json"
+contains "truncated names place" "$tmp/err" "cut.json:"
+
+check "info" 0 "$cli" scenario info "$root/scenarios/env4.json"
+contains "info obstacles" "$tmp/out" "obstacles:    24"
+check "info json" 0 "$cli" scenario info "$root/scenarios/env1.json" --json
+contains "info json signature" "$tmp/out" '"observation_signature": "seeker-obs/1 uav_position:2 time:1 targets:3x9 rays:16"'
+
+check "generate" 0 "$cli" scenario generate --level 2 --seed 7 -o "$tmp/g.json"
+check "generated validates" 0 "$cli" scenario validate "$tmp/g.json"
+check "generate bad level" 2 "$cli" scenario generate --level 9 --seed 7 -o "$tmp/g.json"
+check "generate needs output" 2 "$cli" scenario generate --level 2
+check "generate into missing dir" 1 "$cli" scenario generate --level 1 -o "$tmp/no/such/dir.json"
+
+check "render" 0 "$cli" render "$root/scenarios/env2.json" -o "$tmp/env2.svg"
+contains "render svg" "$tmp/env2.svg" "<svg"
+contains "render routes" "$tmp/env2.svg" "polyline"
+check "render needs output" 2 "$cli" render "$root/scenarios/env2.json"
+
+check "simulate json" 0 "$cli" simulate "$root/scenarios/env1.json" --policy random --episodes 3 --seed 5 --json
+contains "simulate seeds" "$tmp/out" '"seed": 7'
+cp "$tmp/out" "$tmp/sim1"
+"$cli" simulate "$root/scenarios/env1.json" --policy random --episodes 3 --seed 5 --json >"$tmp/sim2"
+if cmp -s "$tmp/sim1" "$tmp/sim2"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL simulate is not reproducible"; fi
+check "simulate bad policy" 2 "$cli" simulate "$root/scenarios/env1.json" --policy magic
+check "simulate bad episodes" 2 "$cli" simulate "$root/scenarios/env1.json" --episodes -3
+check "demo" 0 "$cli" demo -o "$tmp/demo/d.svg"
+contains "demo picture" "$tmp/demo/d.svg" "<svg"
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

@@ -1,0 +1,254 @@
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/file_io.h"
+#include "scenario/scenario_io.h"
+#include "scenario/validate.h"
+#include "test_util.h"
+
+using namespace seeker;
+using namespace seeker::test;
+
+namespace {
+std::string readText(const std::string& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+}
+}  // namespace
+
+TEST(ScenarioDefaults, MatchTheModel) {
+    Scenario s;
+    EXPECT_EQ(s.world.width, 55);
+    EXPECT_EQ(s.world.height, 55);
+    EXPECT_EQ(s.startZone.min, Vec2(0, 0));
+    EXPECT_EQ(s.startZone.max, Vec2(6, 6));
+    EXPECT_EQ(s.goal.mean, Vec2(55, 55));
+    EXPECT_EQ(s.goal.sigma, 0.8);
+    EXPECT_EQ(s.uav.start, Vec2(27, 10));
+    EXPECT_EQ(s.uav.bodyRadius, 0.3);
+    EXPECT_EQ(s.uav.maxStep, 5);
+    EXPECT_EQ(s.uav.boundaryMargin, 1.0);
+    EXPECT_EQ(s.targets.count, 3);
+    EXPECT_EQ(s.targets.formation.radius, 1.5);
+    EXPECT_EQ(s.targets.motion.alpha, 0.2);
+    EXPECT_EQ(s.targets.motion.beta, 0.2);
+    EXPECT_EQ(s.targets.motion.maxSpeed, 1.0);
+    EXPECT_EQ(s.targets.route.clearance, 0.5);
+    EXPECT_EQ(s.sensing.k, 512);
+    EXPECT_EQ(s.sensing.d0, 1.5);
+    EXPECT_EQ(s.sensing.foRadius, 10);
+    EXPECT_EQ(s.sensing.dMin, 2);
+    EXPECT_EQ(s.sensing.occlusion, Occlusion::None);
+    EXPECT_EQ(s.sensing.rays, 16);
+    EXPECT_EQ(s.reward.chi, 400);
+    EXPECT_EQ(s.reward.boundaryFactor, 2);
+    EXPECT_EQ(s.reward.variant, RewardVariant::Paper);
+    EXPECT_EQ(s.episode.maxSteps, 200);
+    EXPECT_TRUE(validateScenario(s).empty());
+}
+
+TEST(ScenarioIo, OmittedFieldsTakeDefaults) {
+    auto r = parseScenario(R"({"format": "seeker-scenario", "version": 1, "targets": {"count": 5}})", "mini.json");
+    ASSERT_TRUE(r.ok()) << r.errors.front().str();
+    Scenario expected;
+    expected.targets.count = 5;
+    EXPECT_EQ(*r.value, expected);
+}
+
+TEST(ScenarioIo, NullSpeedCapMeansNoCap) {
+    auto r = parseScenario(R"({"format": "seeker-scenario", "version": 1, "targets": {"motion": {"max_speed": null}}})", "p.json");
+    ASSERT_TRUE(r.ok());
+    EXPECT_TRUE(std::isinf(r.value->targets.motion.maxSpeed));
+    auto back = parseScenario(scenarioToText(*r.value), "again.json");
+    ASSERT_TRUE(back.ok());
+    EXPECT_TRUE(std::isinf(back.value->targets.motion.maxSpeed));
+}
+
+TEST(ScenarioIo, EveryShippedScenarioRoundTrips) {
+    TempDir dir;
+    for (const char* name : kShipped) {
+        Scenario s = loadShipped(name);
+        const std::string out = dir.path + "/" + name;
+        std::string err;
+        ASSERT_TRUE(saveScenarioFile(out, s, err)) << err;
+        auto back = loadScenarioFile(out);
+        ASSERT_TRUE(back.ok()) << name;
+        EXPECT_EQ(*back.value, s) << name;
+        EXPECT_EQ(scenarioHash(*back.value), scenarioHash(s));
+        // The shipped files are written in canonical form.
+        EXPECT_EQ(readText(out), readText(scenarioPath(name))) << name;
+    }
+}
+
+TEST(ScenarioIo, AllObstacleKindsRoundTrip) {
+    Scenario s;
+    s.obstacles.push_back(CircleObstacle{Vec2(20, 30), 2.25});
+    RectObstacle r;
+    r.center = Vec2(30, 30);
+    r.halfSize = Vec2(2, 1);
+    r.angle = 0.123456789;
+    s.obstacles.push_back(r);
+    s.obstacles.push_back(PolygonObstacle{{Vec2(40, 20), Vec2(44, 20), Vec2(42, 24.5)}});
+    s.sensing.occlusion = Occlusion::Attenuate;
+    s.reward.variant = RewardVariant::Shaped;
+    auto back = parseScenario(scenarioToText(s), "kinds.json");
+    ASSERT_TRUE(back.ok()) << back.errors.front().str();
+    EXPECT_EQ(*back.value, s);
+}
+
+// Each file of tests/data/bad must fail with exactly the message listed in EXPECTED.tsv.
+TEST(ScenarioIo, BadCorpusFailsWithTheExpectedMessages) {
+    std::ifstream list(dataPath("bad/EXPECTED.tsv"));
+    ASSERT_TRUE(list.good());
+    std::string line;
+    int checked = 0;
+    std::set<std::string> listed;
+    while (std::getline(list, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        const auto tab = line.find('\t');
+        ASSERT_NE(tab, std::string::npos) << line;
+        const std::string file = line.substr(0, tab), expected = line.substr(tab + 1);
+        listed.insert(file);
+        const std::string text = readText(dataPath("bad/" + file));
+        auto r = parseScenario(text, file);
+        EXPECT_FALSE(r.ok()) << file;
+        ASSERT_FALSE(r.errors.empty()) << file;
+        EXPECT_EQ(r.errors.front().str(), expected) << file;
+        ++checked;
+    }
+    EXPECT_GE(checked, 20);
+    // Every file in the folder is listed: a new bad file cannot go unchecked.
+    for (const auto& e : std::filesystem::directory_iterator(dataPath("bad")))
+        if (e.path().extension() == ".json") EXPECT_TRUE(listed.count(e.path().filename().string())) << e.path();
+}
+
+TEST(ScenarioIo, ReportsEveryProblemNotJustTheFirst) {
+    auto r = parseScenario(R"({"format": "seeker-scenario", "version": 1,
+      "world": {"width": -1, "height": "x"},
+      "targets": {"count": 0}})",
+                           "many.json");
+    ASSERT_FALSE(r.ok());
+    ASSERT_GE(r.errors.size(), 2u);  // the type error first; ranges wait for types to be right
+    auto r2 = parseScenario(R"({"format": "seeker-scenario", "version": 1,
+      "world": {"width": -1, "height": 0},
+      "targets": {"count": 0}})",
+                            "many.json");
+    ASSERT_EQ(r2.errors.size(), 3u);
+    EXPECT_EQ(r2.errors[0].str(), "many.json:2:26: error: world.width: must be > 0 and <= 10000, found -1");
+}
+
+TEST(ScenarioIo, JunkOfTenMegabytesFailsFast) {
+    TempDir dir;
+    const std::string p = dir.path + "/junk.json";
+    {
+        std::ofstream f(p, std::ios::binary);
+        std::string block(1 << 20, '\0');
+        for (size_t i = 0; i < block.size(); ++i) block[i] = char((i * 2654435761u) >> 13);
+        for (int k = 0; k < 10; ++k) f << block;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    auto r = loadScenarioFile(p);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.errors.front().str().find("10.0 MiB, over the 8.0 MiB limit"), std::string::npos) << r.errors.front().str();
+    EXPECT_NE(r.errors.front().str().find("junk.json"), std::string::npos);
+    (void)ms;  // no timing assertion: the point is that nothing is read
+    // Junk below the limit fails at its first byte.
+    std::string small(1 << 20, '\x89');
+    auto r2 = parseScenario(small, "small.bin");
+    ASSERT_FALSE(r2.ok());
+    EXPECT_EQ(r2.errors.front().str(), "small.bin:1:1: error: not a Seeker scenario: the file is not JSON (unexpected byte 0x89, expected a value)");
+}
+
+TEST(ScenarioIo, MissingFileAndDirectoryNameTheFile) {
+    auto r = loadScenarioFile("/nonexistent/seeker.json");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.errors.front().str(), "/nonexistent/seeker.json: error: cannot open: No such file or directory");
+    auto d = loadScenarioFile("/tmp");
+    ASSERT_FALSE(d.ok());
+    EXPECT_NE(d.errors.front().message.find("directory"), std::string::npos);
+}
+
+TEST(ScenarioIo, EveryTruncationOfAValidFileFailsCleanly) {
+    const std::string text = readText(scenarioPath("env2.json"));
+    for (size_t n = 0; n + 1 < text.size(); n += 7) {
+        auto r = parseScenario(text.substr(0, n), "cut.json");
+        EXPECT_FALSE(r.ok()) << "prefix of " << n << " bytes loaded";
+        EXPECT_FALSE(r.value.has_value());
+        ASSERT_FALSE(r.errors.empty());
+        EXPECT_EQ(r.errors.front().file, "cut.json");
+        EXPECT_GT(r.errors.front().line, 0);
+    }
+}
+
+TEST(ScenarioIo, AtomicSaveLeavesTheOldFileWhenItCannotWrite) {
+    if (::geteuid() == 0) {
+        // root ignores directory permissions; use a path whose directory does not exist instead.
+        std::string err;
+        EXPECT_FALSE(saveScenarioFile("/nonexistent-dir/x.json", Scenario{}, err));
+        EXPECT_NE(err.find("/nonexistent-dir/x.json"), std::string::npos);
+        return;
+    }
+    TempDir dir;
+    const std::string p = dir.path + "/keep.json";
+    std::string err;
+    Scenario a;
+    a.name = "first";
+    ASSERT_TRUE(saveScenarioFile(p, a, err));
+    ::chmod(dir.path.c_str(), 0555);
+    Scenario b;
+    b.name = "second";
+    EXPECT_FALSE(saveScenarioFile(p, b, err));
+    ::chmod(dir.path.c_str(), 0755);
+    auto back = loadScenarioFile(p);
+    ASSERT_TRUE(back.ok());
+    EXPECT_EQ(back.value->name, "first");
+}
+
+TEST(ScenarioIo, SaveReplacesAtomicallyAndLeavesNoTemporaryFiles) {
+    TempDir dir;
+    const std::string p = dir.path + "/s.json";
+    std::string err;
+    for (int k = 0; k < 5; ++k) {
+        Scenario s;
+        s.name = "v" + std::to_string(k);
+        ASSERT_TRUE(saveScenarioFile(p, s, err)) << err;
+    }
+    int files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir.path)) {
+        (void)e;
+        ++files;
+    }
+    EXPECT_EQ(files, 1);
+    EXPECT_EQ(loadScenarioFile(p).value->name, "v4");
+}
+
+TEST(Validate, PolygonEdgeCasesAndObstacleOutsideTheWorld) {
+    Scenario s;
+    s.obstacles.push_back(PolygonObstacle{{Vec2(20, 20), Vec2(20.001, 20), Vec2(20, 25)}});
+    auto e = validateScenario(s);
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0].path, "obstacles[0].points[0]");
+    s.obstacles = {RectObstacle{Vec2(54, 20), Vec2(2, 2), 0.0}};
+    e = validateScenario(s);
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0].path, "obstacles[0]");
+    EXPECT_NE(e[0].message.find("outside the world"), std::string::npos);
+    s.obstacles = {CircleObstacle{Vec2(20, 20), std::nan("")}};
+    e = validateScenario(s);
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0].path, "obstacles[0].radius");
+    Scenario inf;
+    inf.uav.maxStep = std::numeric_limits<double>::infinity();
+    e = validateScenario(inf);
+    ASSERT_EQ(e.size(), 1u);
+    EXPECT_EQ(e[0].path, "uav.max_step");
+}

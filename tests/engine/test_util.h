@@ -1,0 +1,28 @@
+#pragma once
+#include <string>
+
+#include "scenario/scenario.h"
+#include "scenario/scenario_io.h"
+
+namespace seeker::test {
+
+inline std::string scenarioPath(const std::string& name) { return std::string(SEEKER_SCENARIO_DIR) + "/" + name; }
+inline std::string dataPath(const std::string& name) { return std::string(SEEKER_TEST_DATA_DIR) + "/" + name; }
+
+inline Scenario loadShipped(const std::string& name) {
+    auto r = loadScenarioFile(scenarioPath(name));
+    if (!r.ok()) throw std::runtime_error("cannot load " + name + ": " + r.errors.front().str());
+    return *r.value;
+}
+
+inline const char* kShipped[] = {"env1.json", "env2.json", "env3.json", "env4.json",
+                                 "env3-targets-3.json", "env3-targets-5.json", "env3-targets-8.json", "env3-targets-12.json"};
+
+// A temporary directory removed at the end of the test.
+struct TempDir {
+    std::string path;
+    TempDir();
+    ~TempDir();
+};
+
+}  // namespace seeker::test

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Seeker's one-command set-up. Installs the Debian packages that are missing (quick when
+# all are present), configures and builds a Release tree in build/, then:
+#   tools/dev.sh run    runs the main job: the headless demo (simulate env1, write its picture)
+#   tools/dev.sh test   runs every test suite
+#   tools/dev.sh build  only builds
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(
+  cmake ninja-build g++ ccache pkgconf
+  libbox2d-dev libeigen3-dev nlohmann-json3-dev libsqlite3-dev
+  libgtest-dev libgmock-dev
+  librsvg2-bin
+)
+
+as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
+
+install_packages() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ ${#missing[@]} -gt 0 ]; then
+    echo "== installing: ${missing[*]}"
+    as_root apt-get update -qq
+    as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  fi
+}
+
+build() {
+  # ccache keys on paths relative to the checkout, so a fresh clone reuses earlier work.
+  export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+  [ -f build/CMakeCache.txt ] || cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+  cmake --build build --parallel "$(nproc)"
+}
+
+cmd=${1:-run}
+case "$cmd" in
+  build) install_packages; build ;;
+  run)
+    install_packages; build
+    ./build/app/seeker-cli demo --output out/demo-env1.svg
+    ;;
+  test)
+    install_packages; build
+    ctest --test-dir build --output-on-failure --parallel "$(nproc)" --timeout 900
+    ;;
+  *) echo "usage: tools/dev.sh [run|test|build]" >&2; exit 2 ;;
+esac
