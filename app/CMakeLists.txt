@@ -4,6 +4,8 @@ add_executable(seeker-cli
     cli/cmd_scenario.cpp
     cli/cmd_render.cpp
     cli/cmd_simulate.cpp
+    cli/cmd_evaluate.cpp
+    cli/cmd_runs.cpp
 )
 target_link_libraries(seeker-cli PRIVATE seeker_engine)
 target_compile_options(seeker-cli PRIVATE ${SEEKER_WARNINGS})

@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
 include(GoogleTest)
 
 add_executable(seeker_engine_tests
@@ -11,8 +12,11 @@ add_executable(seeker_engine_tests
     engine/test_generator.cpp
     engine/test_environment.cpp
     engine/test_determinism.cpp
+    engine/test_dijkstra.cpp
+    engine/test_store.cpp
+    engine/test_eval.cpp
 )
-target_link_libraries(seeker_engine_tests PRIVATE seeker_engine GTest::gtest_main)
+target_link_libraries(seeker_engine_tests PRIVATE seeker_engine SQLite::SQLite3 GTest::gtest_main Threads::Threads)
 target_compile_definitions(seeker_engine_tests PRIVATE
     SEEKER_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
     SEEKER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")

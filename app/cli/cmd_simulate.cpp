@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "core/file_io.h"
 #include "env/rollout.h"
+#include "eval/evaluate.h"
 #include "render/svg.h"
 #include "scenario/scenario_io.h"
 
@@ -20,7 +21,7 @@ namespace seeker::cli {
 
 namespace {
 
-const char* kSimulateHelp = R"(Usage: seeker-cli simulate FILE [--policy random] [--episodes N] [--seed S] [--json]
+const char* kSimulateHelp = R"(Usage: seeker-cli simulate FILE [--policy random|dijkstra] [--episodes N] [--seed S] [--json]
                            [--svg OUT.svg]
 
 Runs N episodes (default 1) of the policy on scenario FILE. Episode k uses the seed S + k
@@ -29,10 +30,11 @@ Prints one line per episode, or with --json one JSON object with per-episode out
 --svg draws the first episode's flown path and the targets' trails.
 )";
 
-const char* kDemoHelp = R"(Usage: seeker-cli demo [--scenario FILE] [-o OUT.svg] [--seed S]
+const char* kDemoHelp = R"(Usage: seeker-cli demo [--scenario FILE] [-o OUT.svg] [--seed S] [--policy dijkstra|random]
 
-Simulates one episode of the shipped env1 scenario (or FILE) headless and writes its
-picture (default out/demo-env1.svg): the map, the UAV's path and the targets' trails.
+Simulates one episode of the shipped env1 scenario (or FILE) headless, flown by the Dijkstra
+benchmark (or --policy), and writes its picture (default out/demo-env1.svg): the map, the
+UAV's path and the targets' trails.
 )";
 
 nlohmann::ordered_json outcomeJson(const EpisodeOutcome& o) {
@@ -99,14 +101,16 @@ int cmdSimulate(const Argv& a) {
     if (!args.integer("--episodes", episodes, 1, 1000000, err) || !args.unsignedInt("--seed", seed, err))
         return usageError("simulate", err);
     const std::string policyName = args.value("--policy").value_or("random");
-    if (policyName != "random") return usageError("simulate", "unknown policy '" + policyName + "' (available: random)");
+    if (policyName != "random" && policyName != "dijkstra")
+        return usageError("simulate", "unknown policy '" + policyName + "' (available: random, dijkstra)");
     auto r = loadScenarioFile(args.positional()[0]);
     if (!r.ok()) {
         for (const auto& d : r.errors) std::cerr << d.str() << "\n";
         return kExitFailure;
     }
     Environment env(*r.value);
-    RandomPolicy policy(r.value->uav.maxStep);
+    auto policyPtr = makePlanner(policyName, env);
+    Policy& policy = *policyPtr;
     nlohmann::ordered_json all = nlohmann::ordered_json::array();
     const bool json = args.has("--json");
     EpisodeTrace first;
@@ -144,7 +148,11 @@ int cmdDemo(const Argv& a) {
     }
     Args args;
     std::string err;
-    if (!args.parse(a, {{"--scenario", "", true}, {"--output", "-o", true}, {"--seed", "", true}}, err)) return usageError("demo", err);
+    if (!args.parse(a, {{"--scenario", "", true}, {"--output", "-o", true}, {"--seed", "", true}, {"--policy", "", true}}, err))
+        return usageError("demo", err);
+    const std::string policyName = args.value("--policy").value_or("dijkstra");
+    if (policyName != "random" && policyName != "dijkstra")
+        return usageError("demo", "unknown policy '" + policyName + "' (available: dijkstra, random)");
     unsigned long long seed = 1;
     if (!args.unsignedInt("--seed", seed, err)) return usageError("demo", err);
     const std::string file = args.value("--scenario").value_or(std::string(SEEKER_SCENARIO_DIR) + "/env1.json");
@@ -155,7 +163,8 @@ int cmdDemo(const Argv& a) {
         return kExitFailure;
     }
     Environment env(*r.value);
-    RandomPolicy policy(r.value->uav.maxStep);
+    auto policyPtr = makePlanner(policyName, env);
+    Policy& policy = *policyPtr;
     EpisodeTrace trace;
     const EpisodeOutcome o = runEpisode(env, policy, seed, &trace);
     std::cout << "Seeker demo: " << r.value->name << " (" << r.value->obstacles.size() << " obstacles, " << o.targets

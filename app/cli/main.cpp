@@ -34,8 +34,11 @@ Commands:
   scenario validate FILE...   check scenario files; one error line per problem
   scenario info FILE          describe a scenario
   scenario generate           make a cluttered map (--level 1-4 --seed S -o FILE)
-  render FILE -o OUT.svg      draw a scenario (obstacles, zones, UAV start, target routes)
+  render FILE -o OUT.svg      draw a scenario (obstacles, zones, UAV start, target routes),
+                              or flown paths with --trajectories T.json
   simulate FILE               run episodes of a policy and print their outcomes
+  evaluate SCENARIO           the paper's metrics of a planner over N shared seeds, stored
+  runs list|show|export       the runs in the results database
   demo                        simulate the shipped env1 and write its picture
 
 Options:
@@ -69,6 +72,8 @@ int main(int argc, char** argv) {
         if (cmd == "render") return cmdRender(rest);
         if (cmd == "simulate") return cmdSimulate(rest);
         if (cmd == "demo") return cmdDemo(rest);
+        if (cmd == "evaluate") return cmdEvaluate(rest);
+        if (cmd == "runs") return cmdRuns(rest);
         std::cerr << "seeker-cli: error: unknown command '" << cmd << "'\nTry 'seeker-cli --help'.\n";
         return kExitUsage;
     } catch (const std::exception& e) {

@@ -112,6 +112,7 @@ StepResult Environment::step(const Action& a) {
     }
     const double l = std::clamp(std::isfinite(a.length) ? a.length : 0.0, 0.0, s_.uav.maxStep);
     const double th = std::isfinite(a.heading) ? a.heading : 0.0;
+    r.info.applied = Action{l, th};
     const Vec2 wanted = uav_ + l * Vec2(std::cos(th), std::sin(th));
     const SweepResult mv = world_->sweep(uav_, wanted, s_.uav.bodyRadius);
     r.info.distance = (mv.end - uav_).norm();

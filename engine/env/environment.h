@@ -48,6 +48,7 @@ struct RewardTerms {
 };
 
 struct StepInfo {
+    Action applied;  // the action after clamping (l into [0, L], non-finite values to 0)
     bool obstacleHit = false;
     int obstacle = -1;
     bool nearBoundary = false;

@@ -43,6 +43,7 @@ EpisodeOutcome runEpisode(Environment& env, Policy& policy, uint64_t seed, Episo
         }
         if (trace) {
             trace->rewards.push_back(r.reward);
+            trace->actions.push_back(r.info.applied);
             if (r.info.obstacleHit) trace->hitSteps.push_back(env.t());
         }
         record();
@@ -50,6 +51,7 @@ EpisodeOutcome runEpisode(Environment& env, Policy& policy, uint64_t seed, Episo
         out.truncated = r.truncated;
     }
     out.steps = env.t();
+    out.planningSeconds = policy.planningSeconds();
     out.visited = env.visitedCount();
     out.success = out.visited == out.targets;
     for (size_t i = 0; i < h; ++i) out.visitedStep.push_back(env.visitedStep(i));

@@ -19,6 +19,8 @@ public:
     virtual void beginEpisode(uint64_t seed) { (void)seed; }
     // Decides from the observation only; oracles get what else they need at construction.
     virtual Action act(const std::vector<float>& observation) = 0;
+    // Time spent planning in the current episode (planners that plan ahead report it).
+    virtual double planningSeconds() const { return 0.0; }
 };
 
 // Uniform random actions: l in [0, L], theta in [0, 2 pi).
@@ -40,11 +42,25 @@ private:
     Rng rng_;
 };
 
+// Plays a fixed list of actions, then stays in place: for tests and hand-made demonstrations.
+class ScriptedPolicy : public Policy {
+public:
+    explicit ScriptedPolicy(std::vector<Action> script) : script_(std::move(script)) {}
+    std::string name() const override { return "scripted"; }
+    void beginEpisode(uint64_t) override { next_ = 0; }
+    Action act(const std::vector<float>&) override { return next_ < script_.size() ? script_[next_++] : Action{0.0, 0.0}; }
+
+private:
+    std::vector<Action> script_;
+    size_t next_ = 0;
+};
+
 // Everything that happened in one episode, step by step (index 0 = the start).
 struct EpisodeTrace {
     std::vector<Vec2> uav;
     std::vector<std::vector<Vec2>> targets;  // [step][target]
     std::vector<double> rewards;             // [step-1]
+    std::vector<Action> actions;             // [step-1], as applied
     std::vector<int> hitSteps;               // steps whose move hit an obstacle
 };
 
@@ -65,6 +81,7 @@ struct EpisodeOutcome {
     RewardTerms returnTerms;
     std::vector<int> visitedStep;  // -1 where never visited
     double decisionSeconds = 0.0;  // total time inside Policy::act
+    double planningSeconds = 0.0;  // as the policy reports it
 };
 
 EpisodeOutcome runEpisode(Environment& env, Policy& policy, uint64_t seed, EpisodeTrace* trace = nullptr);

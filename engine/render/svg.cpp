@@ -57,7 +57,7 @@ std::string polyline(const Canvas& cv, const std::vector<Vec2>& pts) {
 std::string renderScenarioSvg(const Scenario& s, const SvgOptions& opt) {
     const double X = s.world.width, Y = s.world.height;
     const Canvas cv(X, Y, opt.pixelsPerUnit);
-    const double legendH = opt.showLegend ? 28.0 : 0.0;
+    const double legendH = (opt.showLegend ? 28.0 : 0.0) + (opt.caption.empty() ? 0.0 : 18.0);
     std::ostringstream o;
     o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << cv.num(X) << "\" height=\"" << cv.x(Y) + legendH
       << "\" viewBox=\"0 0 " << cv.num(X) << " " << cv.x(Y) + legendH << "\">\n";
@@ -122,6 +122,9 @@ std::string renderScenarioSvg(const Scenario& s, const SvgOptions& opt) {
           << "\" fill=\"#ff7f0e\"/><text x=\"342\" y=\"" << ly << "\">UAV start, FO r=" << s.sensing.foRadius << "</text>";
         o << "</g>\n";
     }
+    if (!opt.caption.empty())
+        o << "<text x=\"6\" y=\"" << cv.x(Y) + legendH - 6 << "\" font-family=\"sans-serif\" font-size=\"12\" fill=\"#222\">"
+          << escapeXml(opt.caption) << "</text>\n";
     o << "</svg>\n";
     return o.str();
 }

@@ -24,6 +24,7 @@ struct SvgOptions {
     bool showLegend = true;
     std::vector<SvgPath> paths;     // flown trajectories, target trails, ...
     std::vector<Vec2> marks;        // e.g. obstacle hits
+    std::string caption;            // one line under the legend
 };
 
 std::string renderScenarioSvg(const Scenario& s, const SvgOptions& opt = {});

@@ -74,5 +74,41 @@ check "simulate bad episodes" 2 "$cli" simulate "$root/scenarios/env1.json" --ep
 check "demo" 0 "$cli" demo -o "$tmp/demo/d.svg"
 contains "demo picture" "$tmp/demo/d.svg" "<svg"
 
+# evaluate, the store, runs, trajectories
+db="$tmp/db/seeker.db"
+check "evaluate" 0 "$cli" evaluate "$root/scenarios/env2.json" --planner dijkstra --episodes 5 --seed 3 --db "$db"
+contains "evaluate table" "$tmp/out" "success %"
+contains "evaluate stored" "$tmp/out" "stored as run 1"
+check "evaluate json" 0 "$cli" evaluate "$root/scenarios/env2.json" --episodes 4 --json --db "$db" --trajectories "$tmp/t.json"
+for key in success_rate episode_success_rate path_length steps obstacle_hits_per_episode '"episodes"' run_id; do
+  contains "evaluate json has $key" "$tmp/out" "$key"
+done
+contains "benchmark is perfect" "$tmp/out" '"success_rate": 100.0'
+contains "trajectories format" "$tmp/t.json" '"format":"seeker-trajectories"'
+check "evaluate random" 0 "$cli" evaluate "$root/scenarios/env1.json" --planner random --episodes 2 --db "$db"
+check "evaluate bad planner" 2 "$cli" evaluate "$root/scenarios/env1.json" --planner oracle9 --no-store
+check "evaluate bad scenario" 1 "$cli" evaluate "$root/tests/data/bad/no-route.json" --no-store
+check "evaluate db is a directory" 1 "$cli" evaluate "$root/scenarios/env1.json" --episodes 1 --db "$tmp"
+contains "db error names file" "$tmp/err" "is a directory"
+printf 'garbage that is not sqlite %.0s' $(seq 1 300) >"$tmp/junk.db"
+check "evaluate db not sqlite" 1 "$cli" evaluate "$root/scenarios/env1.json" --episodes 1 --db "$tmp/junk.db"
+contains "junk db message" "$tmp/err" "not a SQLite database"
+check "runs list" 0 "$cli" runs list --db "$db"
+contains "runs list has runs" "$tmp/out" "env2"
+check "runs show" 0 "$cli" runs show 1 --db "$db"
+contains "runs show metrics" "$tmp/out" "path_length"
+check "runs show missing" 1 "$cli" runs show 99 --db "$db"
+check "runs export csv" 0 "$cli" runs export 1 --csv --db "$db"
+contains "csv header" "$tmp/out" "run_id,planner,episode,seed,success_rate"
+check "runs export json" 0 "$cli" runs export 2 --json --db "$db" -o "$tmp/run2.json"
+contains "json export" "$tmp/run2.json" '"format": "seeker-run"'
+check "runs export needs a format" 2 "$cli" runs export 1 --db "$db"
+check "runs list no db" 1 "$cli" runs list --db "$tmp/none.db"
+check "render trajectories" 0 "$cli" render "$root/scenarios/env2.json" --trajectories "$tmp/t.json" -o "$tmp/t.svg"
+contains "render trajectories caption" "$tmp/t.svg" "flown paths, episode 0: dijkstra"
+check "render trajectories all" 0 "$cli" render "$root/scenarios/env2.json" --trajectories "$tmp/t.json" --episode all -o "$tmp/t.svg"
+head -c 3000 "$tmp/t.json" >"$tmp/cut-t.json"
+check "render cut trajectories" 1 "$cli" render "$root/scenarios/env2.json" --trajectories "$tmp/cut-t.json" -o "$tmp/t.svg"
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

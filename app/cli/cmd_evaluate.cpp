@@ -1,0 +1,175 @@
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "core/file_io.h"
+#include "eval/evaluate.h"
+#include "eval/trajectories.h"
+#include "scenario/scenario_io.h"
+#include "store/store.h"
+
+namespace seeker::cli {
+
+namespace {
+
+const char* kEvaluateHelp = R"(Usage: seeker-cli evaluate SCENARIO [--planner dijkstra|dijkstra-exact|random] [--episodes N]
+                           [--seed S] [--json] [--trajectories OUT.json] [--db PATH] [--no-store]
+
+Runs N episodes (default 20) of the planner on SCENARIO with seeds S, S+1, ... (default S = 1),
+so planners evaluated with the same S face the same target trajectories. Prints the paper's
+metrics (Table II's columns, mean and spread), or with --json one JSON object with the means
+(success_rate, episode_success_rate, path_length, steps, obstacle_hits_per_episode), the
+spread of every metric and per-episode rows.
+
+  --planner NAME        dijkstra (benchmark, greedy earliest intercept; default),
+                        dijkstra-exact (best visit order by dynamic programming, H <= 8),
+                        random
+  --trajectories FILE   write every episode's trajectory (format: docs/trajectories.md)
+  --db PATH             results database (default $XDG_DATA_HOME/seeker/seeker.db)
+  --no-store            do not record the run in the database
+)";
+
+std::string cell(const Stat& s, int precision) {
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(precision) << s.mean;
+    if (s.n > 1) os << " ±" << std::setprecision(precision) << s.stddev;
+    return os.str();
+}
+
+}  // namespace
+
+namespace {
+// Pads to a width counted in characters, not bytes ("±" is two bytes).
+std::string pad(const std::string& s, size_t width) {
+    size_t chars = 0;
+    for (unsigned char c : s) chars += (c & 0xC0) != 0x80;
+    return s + std::string(chars < width ? width - chars : 1, ' ');
+}
+std::string fixed(double v, int precision) {
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(precision) << v;
+    return os.str();
+}
+}  // namespace
+
+void printTable(std::ostream& os, const std::vector<EvalResult>& results) {
+    os << pad("planner", 16) << pad("success %", 13) << pad("all found %", 13) << pad("path length", 16) << pad("steps", 13)
+       << pad("hits/ep", 13) << pad("hit % steps", 13) << pad("decide ms/st", 14) << "plan ms/ep\n";
+    for (const auto& r : results) {
+        const auto s = r.summary();
+        os << pad(r.planner, 16) << pad(cell(s.at("success_rate"), 1), 13) << pad(cell(s.at("episode_success_rate"), 1), 13)
+           << pad(cell(s.at("path_length"), 2), 16) << pad(cell(s.at("steps"), 1), 13)
+           << pad(cell(s.at("obstacle_hits_per_episode"), 2), 13) << pad(cell(s.at("hit_percent_steps"), 2), 13)
+           << pad(fixed(s.at("decision_ms_per_step").mean, 4), 14) << fixed(s.at("planning_ms_per_episode").mean, 2) << "\n";
+    }
+}
+
+// Records a finished evaluation; on a failed write the run is marked failed (best effort).
+bool storeResults(Store& store, const Scenario& s, const std::string& kind, uint64_t seed, const std::string& configJson,
+                  const std::vector<EvalResult>& results, int64_t& runId, std::string& error) {
+    int64_t scenarioId = 0;
+    Status st = store.upsertScenario(s.name, scenarioHash(s), scenarioToText(s), scenarioId);
+    if (st) st = store.beginRun(kind, scenarioId, int64_t(seed), configJson, runId);
+    if (!st) {
+        error = st.error;
+        return false;
+    }
+    for (const auto& r : results) {
+        for (size_t k = 0; k < r.episodes.size() && st; ++k) {
+            int64_t eid = 0;
+            const std::string traj = trajectoryEpisodeJson(trajectoryFromEpisode(r.planner, r.episodes[k])).dump();
+            st = store.addEpisode(runId, r.planner, int(k), int64_t(r.episodes[k].outcome.seed), r.episodes[k].metrics.json().dump(),
+                                  traj, eid);
+        }
+    }
+    if (!st) {
+        error = st.error;
+        store.finishRun(runId, "failed", st.error);
+        return false;
+    }
+    const bool cancelled = !results.empty() && results.front().cancelled;
+    st = store.finishRun(runId, cancelled ? "cancelled" : "completed");
+    if (!st) error = st.error;
+    return bool(st);
+}
+
+int cmdEvaluate(const Argv& a) {
+    if (wantsHelp(a)) {
+        std::cout << kEvaluateHelp;
+        return kExitOk;
+    }
+    Args args;
+    std::string err;
+    if (!args.parse(a, {{"--planner", "", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--json", "", false},
+                        {"--trajectories", "", true}, {"--db", "", true}, {"--no-store", "", false}},
+                    err))
+        return usageError("evaluate", err);
+    if (args.positional().size() != 1) return usageError("evaluate", "give exactly one SCENARIO file");
+    long long episodes = 20;
+    unsigned long long seed = 1;
+    if (!args.integer("--episodes", episodes, 1, 100000, err) || !args.unsignedInt("--seed", seed, err)) return usageError("evaluate", err);
+    const std::string plannerName = args.value("--planner").value_or("dijkstra");
+    auto loaded = loadScenarioFile(args.positional()[0]);
+    if (!loaded.ok()) {
+        for (const auto& d : loaded.errors) std::cerr << d.str() << "\n";
+        return kExitFailure;
+    }
+    const Scenario& s = *loaded.value;
+    Environment env(s);
+    auto planner = makePlanner(plannerName, env);
+    if (!planner) return usageError("evaluate", "unknown planner '" + plannerName + "' (available: dijkstra, dijkstra-exact, random)");
+    std::unique_ptr<Store> store;
+    if (!args.has("--no-store")) {
+        store = Store::open(args.value("--db").value_or(Store::defaultPath()), Store::Mode::ReadWrite, err);
+        if (!store) {
+            std::cerr << "seeker-cli evaluate: error: " << err << "\n(use --no-store to evaluate without recording)\n";
+            return kExitFailure;
+        }
+    }
+    EvalConfig cfg;
+    cfg.episodes = int(episodes);
+    cfg.seed = seed;
+    cfg.keepTraces = true;
+    const bool tty = ::isatty(2);
+    EvalResult r = evaluate(env, *planner, cfg, {}, [&](int done, int total) {
+        if (tty) std::cerr << "\r" << planner->name() << ": episode " << done << "/" << total << std::flush;
+    });
+    if (tty) std::cerr << "\r\033[K";
+    int status = kExitOk;
+    if (auto out = args.value("--trajectories")) {
+        std::vector<TrajectoryEpisode> eps;
+        for (const auto& e : r.episodes) eps.push_back(trajectoryFromEpisode(r.planner, e));
+        if (!writeFileAtomic(*out, trajectoriesToText(s, eps), err)) {
+            std::cerr << "seeker-cli evaluate: error: " << *out << ": " << err << "\n";
+            status = kExitFailure;
+        }
+    }
+    int64_t runId = 0;
+    if (store) {
+        nlohmann::ordered_json config = {{"planner", plannerName}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[0]}};
+        if (!storeResults(*store, s, "eval", seed, config.dump(), {r}, runId, err)) {
+            std::cerr << "seeker-cli evaluate: error: results not fully stored: " << err << "\n";
+            status = kExitFailure;
+        }
+    }
+    if (args.has("--json")) {
+        nlohmann::ordered_json j = r.json();
+        j["scenario"] = s.name;
+        j["scenario_hash"] = scenarioHash(s);
+        if (runId) j["run_id"] = runId;
+        std::cout << j.dump(2) << "\n";
+    } else {
+        std::cout << "scenario " << s.name << " (" << args.positional()[0] << "), " << r.episodes.size() << " episodes, seeds " << seed
+                  << ".." << seed + r.episodes.size() - 1 << "\n\n";
+        printTable(std::cout, {r});
+        std::cout << "\n(mean ±sample standard deviation; path length and steps until the last visit, or T)\n";
+        if (runId) std::cout << "stored as run " << runId << " in " << store->path() << "\n";
+    }
+    return status;
+}
+
+}  // namespace seeker::cli

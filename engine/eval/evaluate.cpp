@@ -1,0 +1,129 @@
+#include "eval/evaluate.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "bench/dijkstra_planner.h"
+
+namespace seeker {
+
+Stat summarize(const std::vector<double>& v) {
+    Stat s;
+    s.n = int(v.size());
+    if (v.empty()) return s;
+    double sum = 0;
+    for (double x : v) sum += x;
+    s.mean = sum / double(v.size());
+    double sq = 0;
+    for (double x : v) sq += (x - s.mean) * (x - s.mean);
+    s.stddev = v.size() > 1 ? std::sqrt(sq / double(v.size() - 1)) : 0.0;  // sample spread
+    s.min = *std::min_element(v.begin(), v.end());
+    s.max = *std::max_element(v.begin(), v.end());
+    return s;
+}
+
+EpisodeMetrics EpisodeMetrics::from(const EpisodeOutcome& o) {
+    EpisodeMetrics m;
+    m.successRate = o.targets > 0 ? 100.0 * o.visited / o.targets : 0.0;
+    m.episodeSuccess = o.success ? 1.0 : 0.0;
+    m.pathLength = o.pathToLastVisit;
+    m.steps = o.stepsToLastVisit;
+    m.obstacleHits = o.obstacleHits;
+    m.hitPercentSteps = o.steps > 0 ? 100.0 * o.obstacleHits / o.steps : 0.0;
+    m.decisionMsPerStep = o.steps > 0 ? 1e3 * o.decisionSeconds / o.steps : 0.0;
+    m.planningMs = 1e3 * o.planningSeconds;
+    m.distanceTotal = o.distance;
+    m.stepsTotal = o.steps;
+    m.returnSum = o.returnSum;
+    return m;
+}
+
+nlohmann::ordered_json EpisodeMetrics::json() const {
+    return {{"success_rate", successRate},       {"episode_success", episodeSuccess},
+            {"path_length", pathLength},         {"steps", steps},
+            {"obstacle_hits", obstacleHits},     {"hit_percent_steps", hitPercentSteps},
+            {"decision_ms_per_step", decisionMsPerStep}, {"planning_ms", planningMs},
+            {"distance_total", distanceTotal},   {"steps_total", stepsTotal},
+            {"return", returnSum}};
+}
+
+std::map<std::string, Stat> EvalResult::summary() const {
+    std::map<std::string, std::vector<double>> cols;
+    for (const auto& e : episodes) {
+        const EpisodeMetrics& m = e.metrics;
+        cols["success_rate"].push_back(m.successRate);
+        cols["episode_success_rate"].push_back(100.0 * m.episodeSuccess);
+        cols["path_length"].push_back(m.pathLength);
+        cols["steps"].push_back(m.steps);
+        cols["obstacle_hits_per_episode"].push_back(m.obstacleHits);
+        cols["hit_percent_steps"].push_back(m.hitPercentSteps);
+        cols["decision_ms_per_step"].push_back(m.decisionMsPerStep);
+        cols["planning_ms_per_episode"].push_back(m.planningMs);
+    }
+    std::map<std::string, Stat> out;
+    for (auto& [k, v] : cols) out[k] = summarize(v);
+    return out;
+}
+
+nlohmann::ordered_json EvalResult::json() const {
+    nlohmann::ordered_json j;
+    j["planner"] = planner;
+    j["seed"] = seed;
+    j["episodes_run"] = episodes.size();
+    j["cancelled"] = cancelled;
+    const auto s = summary();
+    for (const char* k : {"success_rate", "episode_success_rate", "path_length", "steps", "obstacle_hits_per_episode"})
+        j[k] = s.count(k) ? s.at(k).mean : 0.0;
+    nlohmann::ordered_json spread;
+    for (const auto& [k, st] : s) spread[k] = {{"mean", st.mean}, {"std", st.stddev}, {"min", st.min}, {"max", st.max}};
+    j["summary"] = spread;
+    j["wall_seconds"] = wallSeconds;
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    for (size_t k = 0; k < episodes.size(); ++k) {
+        nlohmann::ordered_json r;
+        r["episode"] = k;
+        r["seed"] = episodes[k].outcome.seed;
+        r["visited"] = episodes[k].outcome.visited;
+        r["targets"] = episodes[k].outcome.targets;
+        const nlohmann::ordered_json m = episodes[k].metrics.json();  // items() must not outlive it
+        for (auto it = m.begin(); it != m.end(); ++it) r[it.key()] = *it;
+        rows.push_back(r);
+    }
+    j["episodes"] = rows;
+    return j;
+}
+
+EvalResult evaluate(Environment& env, Policy& policy, const EvalConfig& cfg, const CancelPredicate& cancel,
+                    const EvalProgress& progress) {
+    const auto t0 = std::chrono::steady_clock::now();
+    EvalResult r;
+    r.planner = policy.name();
+    r.seed = cfg.seed;
+    for (int k = 0; k < cfg.episodes; ++k) {
+        if (cancel && cancel()) {
+            r.cancelled = true;
+            break;
+        }
+        EvaluatedEpisode e;
+        e.outcome = runEpisode(env, policy, cfg.seed + uint64_t(k), cfg.keepTraces ? &e.trace : nullptr);
+        e.metrics = EpisodeMetrics::from(e.outcome);
+        r.episodes.push_back(std::move(e));
+        if (progress) progress(k + 1, cfg.episodes);
+    }
+    r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+}
+
+std::unique_ptr<Policy> makePlanner(const std::string& name, const Environment& env) {
+    if (name == "dijkstra") return std::make_unique<DijkstraPlanner>(env);
+    if (name == "dijkstra-exact") {
+        DijkstraConfig c;
+        c.exactOrder = true;
+        return std::make_unique<DijkstraPlanner>(env, c);
+    }
+    if (name == "random") return std::make_unique<RandomPolicy>(env.scenario().uav.maxStep);
+    return nullptr;
+}
+
+}  // namespace seeker

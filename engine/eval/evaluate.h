@@ -1,0 +1,73 @@
+#pragma once
+// Evaluation over N episodes with shared seeds (episode k uses seed + k), so every planner
+// faces the same target trajectories; the paper's metrics per episode and aggregated.
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "env/rollout.h"
+
+namespace seeker {
+
+struct Stat {
+    double mean = 0, stddev = 0, min = 0, max = 0;
+    int n = 0;
+};
+Stat summarize(const std::vector<double>& values);
+
+// Per-episode metrics, named as in the JSON and the database.
+struct EpisodeMetrics {
+    double successRate = 0;       // % of targets visited
+    double episodeSuccess = 0;    // 1 if all were visited
+    double pathLength = 0;        // flown until the last visit (or T)
+    double steps = 0;             // until the last visit (or T)
+    double obstacleHits = 0;
+    double hitPercentSteps = 0;   // % of steps with a hit
+    double decisionMsPerStep = 0;
+    double planningMs = 0;
+    double distanceTotal = 0;
+    double stepsTotal = 0;
+    double returnSum = 0;
+    static EpisodeMetrics from(const EpisodeOutcome& o);
+    nlohmann::ordered_json json() const;
+};
+
+struct EvalConfig {
+    int episodes = 20;
+    uint64_t seed = 1;
+    bool keepTraces = false;
+};
+
+struct EvaluatedEpisode {
+    EpisodeOutcome outcome;
+    EpisodeMetrics metrics;
+    EpisodeTrace trace;  // filled when keepTraces
+};
+
+struct EvalResult {
+    std::string planner;
+    uint64_t seed = 1;
+    bool cancelled = false;
+    std::vector<EvaluatedEpisode> episodes;
+    double wallSeconds = 0;
+
+    // Aggregates: success_rate, episode_success_rate (both %), path_length, steps,
+    // obstacle_hits_per_episode, hit_percent_steps, decision_ms_per_step, planning_ms_per_episode.
+    std::map<std::string, Stat> summary() const;
+    nlohmann::ordered_json json() const;
+};
+
+using CancelPredicate = std::function<bool()>;
+using EvalProgress = std::function<void(int done, int total)>;
+
+EvalResult evaluate(Environment& env, Policy& policy, const EvalConfig& cfg, const CancelPredicate& cancel = {},
+                    const EvalProgress& progress = {});
+
+// The planners available by name ("dijkstra", "random"); nullptr for an unknown name.
+std::unique_ptr<Policy> makePlanner(const std::string& name, const Environment& env);
+
+}  // namespace seeker

@@ -1,0 +1,485 @@
+#include "store/store.h"
+
+#include <sqlite3.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "seeker_version.h"
+
+namespace seeker {
+
+namespace {
+
+const char* kSchemaV1 = R"SQL(
+CREATE TABLE scenarios (
+  id INTEGER PRIMARY KEY,
+  hash TEXT NOT NULL UNIQUE,
+  name TEXT NOT NULL,
+  content TEXT NOT NULL,
+  created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))
+);
+CREATE TABLE runs (
+  id INTEGER PRIMARY KEY,
+  kind TEXT NOT NULL CHECK (kind IN ('train', 'eval', 'compare')),
+  status TEXT NOT NULL CHECK (status IN ('running', 'completed', 'failed', 'cancelled', 'interrupted')),
+  scenario_id INTEGER REFERENCES scenarios(id),
+  seed INTEGER,
+  started_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  finished_at TEXT,
+  program_version TEXT NOT NULL,
+  config TEXT NOT NULL DEFAULT '{}',
+  message TEXT,
+  pid INTEGER,
+  host TEXT
+);
+CREATE TABLE params (
+  run_id INTEGER NOT NULL REFERENCES runs(id) ON DELETE CASCADE,
+  key TEXT NOT NULL,
+  value TEXT NOT NULL,
+  PRIMARY KEY (run_id, key)
+);
+CREATE TABLE metric_series (
+  run_id INTEGER NOT NULL REFERENCES runs(id) ON DELETE CASCADE,
+  key TEXT NOT NULL,
+  step INTEGER NOT NULL,
+  value REAL,
+  special TEXT CHECK (special IN ('nan', 'inf', '-inf')),
+  PRIMARY KEY (run_id, key, step)
+) WITHOUT ROWID;
+CREATE TABLE episodes (
+  id INTEGER PRIMARY KEY,
+  run_id INTEGER NOT NULL REFERENCES runs(id) ON DELETE CASCADE,
+  planner TEXT NOT NULL,
+  episode_index INTEGER NOT NULL,
+  seed INTEGER NOT NULL,
+  metrics TEXT NOT NULL,
+  UNIQUE (run_id, planner, episode_index)
+);
+CREATE TABLE trajectories (
+  episode_id INTEGER PRIMARY KEY REFERENCES episodes(id) ON DELETE CASCADE,
+  data TEXT NOT NULL
+);
+CREATE TABLE artifacts (
+  id INTEGER PRIMARY KEY,
+  run_id INTEGER REFERENCES runs(id) ON DELETE CASCADE,
+  kind TEXT NOT NULL,
+  path TEXT NOT NULL,
+  sha256 TEXT NOT NULL,
+  created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))
+);
+)SQL";
+
+// Version 2: runs get a user label; episodes are found by run quickly.
+const char* kSchemaV2 = R"SQL(
+ALTER TABLE runs ADD COLUMN label TEXT;
+CREATE INDEX episodes_by_run ON episodes(run_id);
+)SQL";
+
+class Stmt {
+public:
+    Stmt(sqlite3* db, const char* sql) { rc_ = sqlite3_prepare_v2(db, sql, -1, &s_, nullptr); }
+    ~Stmt() { sqlite3_finalize(s_); }
+    bool ok() const { return rc_ == SQLITE_OK; }
+    Stmt& bind(int i, int64_t v) { sqlite3_bind_int64(s_, i, v); return *this; }
+    Stmt& bind(int i, double v) { sqlite3_bind_double(s_, i, v); return *this; }
+    Stmt& bind(int i, const std::string& v) { sqlite3_bind_text(s_, i, v.data(), int(v.size()), SQLITE_TRANSIENT); return *this; }
+    Stmt& bindNull(int i) { sqlite3_bind_null(s_, i); return *this; }
+    int step() { return rc_ = sqlite3_step(s_); }
+    void reset() {
+        sqlite3_reset(s_);
+        sqlite3_clear_bindings(s_);
+    }
+    int rc() const { return rc_; }
+    int64_t i64(int c) const { return sqlite3_column_int64(s_, c); }
+    double f64(int c) const { return sqlite3_column_double(s_, c); }
+    bool isNull(int c) const { return sqlite3_column_type(s_, c) == SQLITE_NULL; }
+    std::string text(int c) const {
+        const unsigned char* t = sqlite3_column_text(s_, c);
+        return t ? std::string(reinterpret_cast<const char*>(t), size_t(sqlite3_column_bytes(s_, c))) : std::string();
+    }
+
+private:
+    sqlite3_stmt* s_ = nullptr;
+    int rc_;
+};
+
+std::string explain(sqlite3* db, int rc) {
+    const int primary = rc & 0xff;
+    const std::string detail = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
+    switch (primary) {
+        case SQLITE_FULL: return "the disk is full (" + detail + ")";
+        case SQLITE_READONLY: return "the database is read-only (" + detail + ")";
+        case SQLITE_BUSY:
+        case SQLITE_LOCKED: return "the database is locked by another program (waited 5 s)";
+        case SQLITE_NOTADB: return "not a SQLite database";
+        case SQLITE_CORRUPT: return "the database is damaged (" + detail + ")";
+        case SQLITE_CANTOPEN: return "cannot open the file (" + detail + ")";
+        case SQLITE_IOERR: return "input/output error (" + detail + ")";
+        default: return detail;
+    }
+}
+
+std::string hostName() {
+    char buf[256] = {};
+    if (gethostname(buf, sizeof buf - 1) != 0) return "unknown";
+    return buf;
+}
+
+bool processAlive(int64_t pid) {
+    if (pid <= 0) return false;
+    return ::kill(pid_t(pid), 0) == 0 || errno == EPERM;
+}
+
+bool makeParentDirs(const std::string& path) {
+    const auto slash = path.rfind('/');
+    if (slash == std::string::npos || slash == 0) return true;
+    const std::string dir = path.substr(0, slash);
+    for (size_t i = 1; i <= dir.size(); ++i)
+        if (i == dir.size() || dir[i] == '/') {
+            const std::string part = dir.substr(0, i);
+            if (::mkdir(part.c_str(), 0755) != 0 && errno != EEXIST) return false;
+        }
+    return true;
+}
+
+}  // namespace
+
+std::string encodeNumberJson(double v) {
+    if (std::isnan(v)) return "\"nan\"";
+    if (std::isinf(v)) return v > 0 ? "\"inf\"" : "\"-inf\"";
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+
+const std::vector<const char*>& Store::migrations() {
+    static const std::vector<const char*> m = {kSchemaV1, kSchemaV2};
+    return m;
+}
+
+std::string Store::defaultPath() {
+    const char* xdg = std::getenv("XDG_DATA_HOME");
+    if (xdg && *xdg == '/') return std::string(xdg) + "/seeker/seeker.db";
+    const char* home = std::getenv("HOME");
+    return std::string(home && *home ? home : ".") + "/.local/share/seeker/seeker.db";
+}
+
+std::unique_ptr<Store> Store::open(const std::string& path, Mode mode, std::string& error) {
+    auto failWith = [&](sqlite3* db, const std::string& why) -> std::unique_ptr<Store> {
+        error = path + ": " + why;
+        if (db) sqlite3_close(db);
+        return nullptr;
+    };
+    struct stat st {};
+    const bool exists = ::stat(path.c_str(), &st) == 0;
+    if (mode == Mode::ReadOnly && !exists) return failWith(nullptr, "no database here");
+    if (exists && S_ISDIR(st.st_mode)) return failWith(nullptr, "is a directory, not a database file");
+    if (mode == Mode::ReadWrite && !makeParentDirs(path)) return failWith(nullptr, "cannot create its directory");
+    sqlite3* db = nullptr;
+    const int flags = (mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) |
+                      SQLITE_OPEN_NOMUTEX;
+    int rc = sqlite3_open_v2(path.c_str(), &db, flags, nullptr);
+    if (rc != SQLITE_OK) return failWith(db, explain(db, rc));
+    sqlite3_extended_result_codes(db, 1);
+    sqlite3_busy_timeout(db, 5000);
+    if (mode == Mode::ReadWrite && sqlite3_db_readonly(db, "main") == 1)
+        return failWith(db, "the database is read-only (no permission to write it or its folder): cannot record runs");
+    {
+        Stmt q(db, "PRAGMA quick_check");
+        if (!q.ok()) return failWith(db, explain(db, sqlite3_errcode(db)));
+        rc = q.step();
+        if (rc != SQLITE_ROW) return failWith(db, explain(db, rc));
+        const std::string verdict = q.text(0);
+        if (verdict != "ok") return failWith(db, "the database is damaged (quick_check: " + verdict + ")");
+    }
+    std::unique_ptr<Store> s(new Store(db, path, mode));
+    if (Status fk = s->exec("PRAGMA foreign_keys = ON"); !fk) {
+        error = fk.error;
+        return nullptr;
+    }
+    const int version = s->schemaVersion();
+    if (version > kSchemaVersion) {
+        error = path + ": made by a newer Seeker (schema version " + std::to_string(version) + "; this Seeker knows up to " +
+                std::to_string(kSchemaVersion) + "): not opened, not changed";
+        return nullptr;
+    }
+    if (mode == Mode::ReadOnly) {
+        if (version < kSchemaVersion) {
+            error = path + ": schema version " + std::to_string(version) + " is older than this Seeker's (" +
+                    std::to_string(kSchemaVersion) + "); open it once for writing to upgrade it";
+            return nullptr;
+        }
+        return s;
+    }
+    {
+        Stmt wal(db, "PRAGMA journal_mode = WAL");
+        if (wal.step() != SQLITE_ROW) {
+            error = path + ": cannot switch to WAL journaling: " + explain(db, wal.rc());
+            return nullptr;
+        }
+    }
+    for (int v = version; v < kSchemaVersion; ++v) {
+        Status m = s->inTransaction([&]() -> Status {
+            if (s->schemaVersion() != v) return {};  // another process migrated meanwhile
+            if (Status e = s->exec(migrations()[size_t(v)]); !e) return e;
+            return s->exec(("PRAGMA user_version = " + std::to_string(v + 1)).c_str());
+        });
+        if (!m) {
+            error = path + ": cannot upgrade the schema to version " + std::to_string(v + 1) + ": " + m.error;
+            return nullptr;
+        }
+    }
+    // Runs left "running" by a process on this machine that no longer exists were interrupted.
+    std::vector<int64_t> dead;
+    {
+        Stmt q(db, "SELECT id, pid FROM runs WHERE status = 'running' AND host = ?1");
+        q.bind(1, hostName());
+        while (q.step() == SQLITE_ROW)
+            if (!processAlive(q.i64(1))) dead.push_back(q.i64(0));
+    }
+    for (int64_t id : dead) s->finishRun(id, "interrupted", "the process recording this run ended before it finished");
+    return s;
+}
+
+Store::~Store() {
+    if (db_) sqlite3_close(db_);
+}
+
+int Store::schemaVersion() const {
+    Stmt q(db_, "PRAGMA user_version");
+    return q.step() == SQLITE_ROW ? int(q.i64(0)) : -1;
+}
+
+Status Store::fail(const char* what) const {
+    return Status::failure(path_ + ": " + what + ": " + explain(db_, sqlite3_extended_errcode(db_)));
+}
+
+Status Store::exec(const char* sql) {
+    char* msg = nullptr;
+    const int rc = sqlite3_exec(db_, sql, nullptr, nullptr, &msg);
+    sqlite3_free(msg);
+    if (rc != SQLITE_OK) return Status::failure(path_ + ": " + explain(db_, rc));
+    return {};
+}
+
+Status Store::inTransaction(const std::function<Status()>& body) {
+    if (Status b = exec("BEGIN IMMEDIATE"); !b) return b;
+    Status r = body();
+    if (r) r = exec("COMMIT");
+    if (!r) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    return r;
+}
+
+Status Store::upsertScenario(const std::string& name, const std::string& hash, const std::string& content, int64_t& id) {
+    return inTransaction([&]() -> Status {
+        Stmt ins(db_, "INSERT INTO scenarios (hash, name, content) VALUES (?1, ?2, ?3) ON CONFLICT (hash) DO NOTHING");
+        ins.bind(1, hash).bind(2, name).bind(3, content);
+        if (ins.step() != SQLITE_DONE) return fail("saving the scenario");
+        Stmt q(db_, "SELECT id FROM scenarios WHERE hash = ?1");
+        q.bind(1, hash);
+        if (q.step() != SQLITE_ROW) return fail("finding the scenario");
+        id = q.i64(0);
+        return {};
+    });
+}
+
+Status Store::beginRun(const std::string& kind, int64_t scenarioId, int64_t seed, const std::string& configJson, int64_t& runId) {
+    return inTransaction([&]() -> Status {
+        Stmt ins(db_,
+                 "INSERT INTO runs (kind, status, scenario_id, seed, program_version, config, pid, host) "
+                 "VALUES (?1, 'running', ?2, ?3, ?4, ?5, ?6, ?7)");
+        ins.bind(1, kind);
+        if (scenarioId > 0) ins.bind(2, scenarioId);
+        else ins.bindNull(2);
+        ins.bind(3, seed).bind(4, std::string(SEEKER_VERSION)).bind(5, configJson).bind(6, int64_t(::getpid())).bind(7, hostName());
+        if (ins.step() != SQLITE_DONE) return fail("recording the run");
+        runId = sqlite3_last_insert_rowid(db_);
+        return {};
+    });
+}
+
+Status Store::finishRun(int64_t runId, const std::string& status, const std::string& message) {
+    return inTransaction([&]() -> Status {
+        Stmt up(db_,
+                "UPDATE runs SET status = ?1, message = ?2, finished_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ?3");
+        up.bind(1, status);
+        if (message.empty()) up.bindNull(2);
+        else up.bind(2, message);
+        up.bind(3, runId);
+        if (up.step() != SQLITE_DONE) return fail("finishing the run");
+        return {};
+    });
+}
+
+Status Store::setParams(int64_t runId, const std::map<std::string, std::string>& params) {
+    return inTransaction([&]() -> Status {
+        Stmt one(db_, "INSERT OR REPLACE INTO params (run_id, key, value) VALUES (?1, ?2, ?3)");
+        for (const auto& [k, v] : params) {
+            one.reset();
+            one.bind(1, runId).bind(2, k).bind(3, v);
+            if (one.step() != SQLITE_DONE) return fail("saving parameters");
+        }
+        return {};
+    });
+}
+
+Status Store::appendMetrics(int64_t runId, const std::string& key, const std::vector<MetricPoint>& points) {
+    return inTransaction([&]() -> Status {
+        Stmt ins(db_, "INSERT OR REPLACE INTO metric_series (run_id, key, step, value, special) VALUES (?1, ?2, ?3, ?4, ?5)");
+        for (const auto& p : points) {
+            ins.reset();
+            ins.bind(1, runId).bind(2, key).bind(3, p.step);
+            if (std::isfinite(p.value)) {
+                ins.bind(4, p.value).bindNull(5);
+            } else {
+                ins.bindNull(4).bind(5, std::string(std::isnan(p.value) ? "nan" : p.value > 0 ? "inf" : "-inf"));
+            }
+            if (ins.step() != SQLITE_DONE) return fail("saving metrics");
+        }
+        return {};
+    });
+}
+
+Status Store::addEpisode(int64_t runId, const std::string& planner, int index, int64_t seed, const std::string& metricsJson,
+                         const std::string& trajectoryJson, int64_t& episodeId) {
+    return inTransaction([&]() -> Status {
+        Stmt ins(db_, "INSERT INTO episodes (run_id, planner, episode_index, seed, metrics) VALUES (?1, ?2, ?3, ?4, ?5)");
+        ins.bind(1, runId).bind(2, planner).bind(3, int64_t(index)).bind(4, seed).bind(5, metricsJson);
+        if (ins.step() != SQLITE_DONE) return fail("saving an episode");
+        episodeId = sqlite3_last_insert_rowid(db_);
+        if (!trajectoryJson.empty()) {
+            Stmt tr(db_, "INSERT INTO trajectories (episode_id, data) VALUES (?1, ?2)");
+            tr.bind(1, episodeId).bind(2, trajectoryJson);
+            if (tr.step() != SQLITE_DONE) return fail("saving a trajectory");
+        }
+        return {};
+    });
+}
+
+Status Store::addArtifact(int64_t runId, const std::string& kind, const std::string& path, const std::string& sha256) {
+    return inTransaction([&]() -> Status {
+        Stmt ins(db_, "INSERT INTO artifacts (run_id, kind, path, sha256) VALUES (?1, ?2, ?3, ?4)");
+        ins.bind(1, runId).bind(2, kind).bind(3, path).bind(4, sha256);
+        if (ins.step() != SQLITE_DONE) return fail("saving an artifact");
+        return {};
+    });
+}
+
+namespace {
+const char* kRunColumns =
+    "SELECT r.id, r.kind, r.status, IFNULL(r.scenario_id, 0), IFNULL(s.name, ''), IFNULL(r.seed, 0), r.started_at, "
+    "IFNULL(r.finished_at, ''), r.program_version, r.config, IFNULL(r.message, ''), IFNULL(r.label, '') "
+    "FROM runs r LEFT JOIN scenarios s ON s.id = r.scenario_id ";
+
+RunRecord readRun(const Stmt& q) {
+    RunRecord r;
+    r.id = q.i64(0);
+    r.kind = q.text(1);
+    r.status = q.text(2);
+    r.scenarioId = q.i64(3);
+    r.scenarioName = q.text(4);
+    r.seed = q.i64(5);
+    r.startedAt = q.text(6);
+    r.finishedAt = q.text(7);
+    r.programVersion = q.text(8);
+    r.config = q.text(9);
+    r.message = q.text(10);
+    r.label = q.text(11);
+    return r;
+}
+}  // namespace
+
+std::vector<RunRecord> Store::runs(std::string* error) const {
+    std::vector<RunRecord> out;
+    Stmt q(db_, (std::string(kRunColumns) + "ORDER BY r.id").c_str());
+    int rc;
+    while ((rc = q.step()) == SQLITE_ROW) out.push_back(readRun(q));
+    if (rc != SQLITE_DONE && error) *error = path_ + ": reading runs: " + explain(db_, rc);
+    return out;
+}
+
+std::optional<RunRecord> Store::run(int64_t id, std::string* error) const {
+    Stmt q(db_, (std::string(kRunColumns) + "WHERE r.id = ?1").c_str());
+    q.bind(1, id);
+    const int rc = q.step();
+    if (rc == SQLITE_ROW) return readRun(q);
+    if (rc != SQLITE_DONE && error) *error = path_ + ": reading run: " + explain(db_, rc);
+    return std::nullopt;
+}
+
+std::vector<EpisodeRecord> Store::episodes(int64_t runId) const {
+    std::vector<EpisodeRecord> out;
+    Stmt q(db_, "SELECT id, run_id, planner, episode_index, seed, metrics FROM episodes WHERE run_id = ?1 ORDER BY planner, episode_index");
+    q.bind(1, runId);
+    while (q.step() == SQLITE_ROW) {
+        EpisodeRecord e;
+        e.id = q.i64(0);
+        e.runId = q.i64(1);
+        e.planner = q.text(2);
+        e.index = int(q.i64(3));
+        e.seed = q.i64(4);
+        e.metrics = q.text(5);
+        out.push_back(std::move(e));
+    }
+    return out;
+}
+
+std::optional<std::string> Store::trajectory(int64_t episodeId) const {
+    Stmt q(db_, "SELECT data FROM trajectories WHERE episode_id = ?1");
+    q.bind(1, episodeId);
+    if (q.step() == SQLITE_ROW) return q.text(0);
+    return std::nullopt;
+}
+
+std::vector<MetricPoint> Store::metricSeries(int64_t runId, const std::string& key) const {
+    std::vector<MetricPoint> out;
+    Stmt q(db_, "SELECT step, value, special FROM metric_series WHERE run_id = ?1 AND key = ?2 ORDER BY step");
+    q.bind(1, runId).bind(2, key);
+    while (q.step() == SQLITE_ROW) {
+        double v = q.f64(1);
+        if (q.isNull(1)) {
+            const std::string sp = q.text(2);
+            v = sp == "inf" ? INFINITY : sp == "-inf" ? -INFINITY : NAN;
+        }
+        out.push_back({q.i64(0), v});
+    }
+    return out;
+}
+
+std::vector<std::string> Store::metricKeys(int64_t runId) const {
+    std::vector<std::string> out;
+    Stmt q(db_, "SELECT DISTINCT key FROM metric_series WHERE run_id = ?1 ORDER BY key");
+    q.bind(1, runId);
+    while (q.step() == SQLITE_ROW) out.push_back(q.text(0));
+    return out;
+}
+
+std::map<std::string, std::string> Store::params(int64_t runId) const {
+    std::map<std::string, std::string> out;
+    Stmt q(db_, "SELECT key, value FROM params WHERE run_id = ?1");
+    q.bind(1, runId);
+    while (q.step() == SQLITE_ROW) out[q.text(0)] = q.text(1);
+    return out;
+}
+
+std::optional<std::string> Store::scenarioContent(int64_t scenarioId) const {
+    Stmt q(db_, "SELECT content FROM scenarios WHERE id = ?1");
+    q.bind(1, scenarioId);
+    if (q.step() == SQLITE_ROW) return q.text(0);
+    return std::nullopt;
+}
+
+std::string Store::integrityCheck() const {
+    Stmt q(db_, "PRAGMA integrity_check");
+    std::string out;
+    while (q.step() == SQLITE_ROW) out += (out.empty() ? "" : "; ") + q.text(0);
+    return out;
+}
+
+}  // namespace seeker

@@ -1,0 +1,117 @@
+#pragma once
+// The results store: one SQLite database (C API). Foreign keys on, WAL journal, every write
+// in a transaction, non-finite numbers stored explicitly. The schema is versioned with
+// PRAGMA user_version and brought up to date by ordered migrations; a database from a newer
+// Seeker is refused and left untouched. One Store per thread: a writer and any number of
+// readers (each with its own Store) can work on one file at once.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+struct sqlite3;
+struct sqlite3_stmt;
+
+namespace seeker {
+
+struct Status {
+    bool ok = true;
+    std::string error;
+    static Status failure(std::string e) { return {false, std::move(e)}; }
+    explicit operator bool() const { return ok; }
+};
+
+struct RunRecord {
+    int64_t id = 0;
+    std::string kind;    // train, eval, compare
+    std::string status;  // running, completed, failed, cancelled, interrupted
+    int64_t scenarioId = 0;
+    std::string scenarioName;
+    int64_t seed = 0;
+    std::string startedAt, finishedAt;
+    std::string programVersion;
+    std::string config;  // JSON
+    std::string message;
+    std::string label;
+};
+
+struct EpisodeRecord {
+    int64_t id = 0;
+    int64_t runId = 0;
+    std::string planner;
+    int index = 0;
+    int64_t seed = 0;
+    std::string metrics;  // JSON, non-finite values as "nan", "inf", "-inf"
+};
+
+struct MetricPoint {
+    int64_t step;
+    double value;
+};
+
+class Store {
+public:
+    enum class Mode { ReadWrite, ReadOnly };
+
+    // The default database: $XDG_DATA_HOME/seeker/seeker.db, else ~/.local/share/seeker/seeker.db.
+    static std::string defaultPath();
+
+    // Opens (creating it and its directory in ReadWrite mode), checks it (quick_check),
+    // migrates it, and marks runs whose process died as interrupted. nullptr with a message
+    // naming the file when it cannot.
+    static std::unique_ptr<Store> open(const std::string& path, Mode mode, std::string& error);
+
+    ~Store();
+    Store(const Store&) = delete;
+    Store& operator=(const Store&) = delete;
+
+    static constexpr int kSchemaVersion = 2;
+    // SQL of each migration: entry k brings user_version k to k + 1.
+    static const std::vector<const char*>& migrations();
+
+    const std::string& path() const { return path_; }
+    int schemaVersion() const;
+
+    // Writes. Each is one transaction: it happens whole or not at all.
+    Status upsertScenario(const std::string& name, const std::string& hash, const std::string& content, int64_t& id);
+    Status beginRun(const std::string& kind, int64_t scenarioId, int64_t seed, const std::string& configJson, int64_t& runId);
+    Status finishRun(int64_t runId, const std::string& status, const std::string& message = {});
+    Status setParams(int64_t runId, const std::map<std::string, std::string>& params);
+    // A batch of points of one series (one transaction for the batch).
+    Status appendMetrics(int64_t runId, const std::string& key, const std::vector<MetricPoint>& points);
+    Status addEpisode(int64_t runId, const std::string& planner, int index, int64_t seed, const std::string& metricsJson,
+                      const std::string& trajectoryJson, int64_t& episodeId);
+    Status addArtifact(int64_t runId, const std::string& kind, const std::string& path, const std::string& sha256);
+
+    // Reads.
+    std::vector<RunRecord> runs(std::string* error = nullptr) const;
+    std::optional<RunRecord> run(int64_t id, std::string* error = nullptr) const;
+    std::vector<EpisodeRecord> episodes(int64_t runId) const;
+    std::optional<std::string> trajectory(int64_t episodeId) const;
+    std::vector<MetricPoint> metricSeries(int64_t runId, const std::string& key) const;
+    std::vector<std::string> metricKeys(int64_t runId) const;
+    std::map<std::string, std::string> params(int64_t runId) const;
+    std::optional<std::string> scenarioContent(int64_t scenarioId) const;
+
+    // The integrity check's verdict: "ok" or SQLite's list of problems.
+    std::string integrityCheck() const;
+    sqlite3* handle() const { return db_; }
+
+private:
+    Store(sqlite3* db, std::string path, Mode mode) : db_(db), path_(std::move(path)), mode_(mode) {}
+    Status exec(const char* sql);
+    Status inTransaction(const std::function<Status()>& body);
+    Status fail(const char* what) const;
+
+    sqlite3* db_;
+    std::string path_;
+    Mode mode_;
+};
+
+// Encodes a double for JSON text columns: finite numbers as numbers, others as "nan"/"inf"/"-inf".
+std::string encodeNumberJson(double v);
+
+}  // namespace seeker

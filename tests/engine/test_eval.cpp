@@ -1,0 +1,254 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bench/dijkstra_planner.h"
+#include "eval/evaluate.h"
+#include "eval/trajectories.h"
+#include "test_util.h"
+
+using namespace seeker;
+using namespace seeker::test;
+
+namespace {
+
+// One still target near (40, 10); the UAV starts at (27, 10).
+Scenario stillTarget() {
+    Scenario s;
+    s.targets.count = 1;
+    s.startZone.min = Vec2(39.9, 9.9);
+    s.startZone.max = Vec2(40.1, 10.1);
+    s.targets.motion.maxSpeed = 1e-9;
+    return s;
+}
+
+}  // namespace
+
+TEST(Metrics, HandComputedEpisode) {
+    Environment env(stillTarget());
+    // Two moves of 5 east: (32, 10) is 8 from the target, (37, 10) about 3: visited at step 2.
+    ScriptedPolicy p({{5.0, 0.0}, {5.0, 0.0}, {5.0, 0.0}});
+    const EpisodeOutcome o = runEpisode(env, p, 1);
+    const EpisodeMetrics m = EpisodeMetrics::from(o);
+    EXPECT_EQ(o.steps, 2);
+    EXPECT_DOUBLE_EQ(m.successRate, 100.0);
+    EXPECT_DOUBLE_EQ(m.episodeSuccess, 1.0);
+    EXPECT_DOUBLE_EQ(m.steps, 2.0);
+    EXPECT_NEAR(m.pathLength, 10.0, 1e-12);
+    EXPECT_DOUBLE_EQ(m.obstacleHits, 0.0);
+    EXPECT_DOUBLE_EQ(m.hitPercentSteps, 0.0);
+}
+
+TEST(Metrics, HitsAndFailureUseTheWholeEpisode) {
+    Scenario s = stillTarget();
+    s.obstacles.push_back(CircleObstacle{Vec2(31, 10), 1.0});
+    s.episode.maxSteps = 4;
+    Environment env(s);
+    // East into the circle every step: stopped at x = 29.7, a hit each step, never visiting.
+    ScriptedPolicy p({{5.0, 0.0}, {5.0, 0.0}, {5.0, 0.0}, {5.0, 0.0}});
+    const EpisodeOutcome o = runEpisode(env, p, 1);
+    const EpisodeMetrics m = EpisodeMetrics::from(o);
+    EXPECT_EQ(o.obstacleHits, 4);
+    EXPECT_DOUBLE_EQ(m.hitPercentSteps, 100.0);
+    EXPECT_DOUBLE_EQ(m.successRate, 0.0);
+    EXPECT_DOUBLE_EQ(m.steps, 4.0);                    // T, since not every target was visited
+    EXPECT_NEAR(m.pathLength, 31 - 1 - 0.3 - 27, 1e-5);  // the flown distance, all of it
+}
+
+TEST(Metrics, SummaryStatistics) {
+    const Stat s = summarize({1, 2, 3, 4});
+    EXPECT_DOUBLE_EQ(s.mean, 2.5);
+    EXPECT_NEAR(s.stddev, std::sqrt(5.0 / 3.0), 1e-12);
+    EXPECT_EQ(s.min, 1);
+    EXPECT_EQ(s.max, 4);
+    EXPECT_EQ(summarize({}).n, 0);
+}
+
+TEST(Evaluate, SharedSeedsGiveSameTargetsToEveryPlanner) {
+    Environment env(loadShipped("env2.json"));
+    auto a = makePlanner("dijkstra", env);
+    auto b = makePlanner("random", env);
+    EvalConfig cfg;
+    cfg.episodes = 4;
+    cfg.seed = 11;
+    cfg.keepTraces = true;
+    const EvalResult ra = evaluate(env, *a, cfg), rb = evaluate(env, *b, cfg);
+    ASSERT_EQ(ra.episodes.size(), 4u);
+    for (size_t k = 0; k < 4; ++k) {
+        EXPECT_EQ(ra.episodes[k].outcome.seed, 11 + k);
+        EXPECT_EQ(ra.episodes[k].trace.targets[0], rb.episodes[k].trace.targets[0]);
+    }
+    const auto s = ra.summary();
+    EXPECT_DOUBLE_EQ(s.at("success_rate").mean, 100.0);
+    EXPECT_DOUBLE_EQ(s.at("obstacle_hits_per_episode").mean, 0.0);
+    const auto j = ra.json();
+    for (const char* k : {"success_rate", "episode_success_rate", "path_length", "steps", "obstacle_hits_per_episode"})
+        EXPECT_TRUE(j.contains(k)) << k;
+    EXPECT_EQ(j["episodes"].size(), 4u);
+}
+
+TEST(Evaluate, CancelStopsBetweenEpisodes) {
+    Environment env(loadShipped("env1.json"));
+    auto p = makePlanner("dijkstra", env);
+    EvalConfig cfg;
+    cfg.episodes = 20;
+    int calls = 0;
+    const EvalResult r = evaluate(env, *p, cfg, [&] { return ++calls > 3; });
+    EXPECT_TRUE(r.cancelled);
+    EXPECT_EQ(r.episodes.size(), 3u);
+}
+
+// A reader of the file alone (JSON and the model's formulas, no engine code) gets our numbers.
+TEST(Trajectories, RoundTripAndIndependentRecomputation) {
+    const Scenario s = loadShipped("env3.json");
+    Environment env(s);
+    std::vector<TrajectoryEpisode> eps;
+    for (const char* name : {"dijkstra", "random"}) {
+        auto p = makePlanner(name, env);
+        EvalConfig cfg;
+        cfg.episodes = 3;
+        cfg.keepTraces = true;
+        for (const auto& e : evaluate(env, *p, cfg).episodes) eps.push_back(trajectoryFromEpisode(name, e));
+    }
+    const std::string text = trajectoriesToText(s, eps);
+    auto back = parseTrajectories(text, "t.json");
+    ASSERT_TRUE(back.ok()) << back.errors.front().str();
+    EXPECT_EQ(back.value->scenario, s);
+    ASSERT_EQ(back.value->episodes.size(), eps.size());
+    for (size_t k = 0; k < eps.size(); ++k) {
+        EXPECT_EQ(back.value->episodes[k].uav, eps[k].uav);
+        EXPECT_EQ(back.value->episodes[k].targets, eps[k].targets);
+    }
+
+    const nlohmann::json j = nlohmann::json::parse(text);
+    const auto& sc = j["scenario"];
+    const double k = sc["sensing"]["k"], d0 = sc["sensing"]["d0"], r = sc["sensing"]["fo_radius"], dmin = sc["sensing"]["d_min"];
+    const double X = sc["world"]["width"], Y = sc["world"]["height"];
+    for (const auto& e : j["episodes"]) {
+        const auto& uav = e["uav"];
+        const auto& tg = e["targets"];
+        const size_t h = tg[0].size();
+        std::vector<int> visited(h, -1);
+        for (size_t t = 0; t < uav.size(); ++t)
+            for (size_t i = 0; i < h; ++i) {
+                const double dx = double(tg[t][i][0]) - double(uav[t][0]), dy = double(tg[t][i][1]) - double(uav[t][1]);
+                const double d = std::sqrt(dx * dx + dy * dy);
+                const double D = d <= r ? k / std::pow(std::max(d, d0), 4) : 0.0;
+                if (visited[i] < 0 && D >= dmin) visited[i] = int(t);
+            }
+        int last = 0;
+        bool all = true;
+        for (size_t i = 0; i < h; ++i) {
+            EXPECT_EQ(e["visited_step"][i].is_null() ? -1 : e["visited_step"][i].get<int>(), visited[i]);
+            all = all && visited[i] >= 0;
+            last = std::max(last, visited[i]);
+        }
+        const int until = all ? last : int(uav.size()) - 1;
+        double path = 0;
+        int hits = 0;
+        for (int t = 0; t < until; ++t) {
+            const double dx = double(uav[t + 1][0]) - double(uav[t][0]), dy = double(uav[t + 1][1]) - double(uav[t][1]);
+            path += std::sqrt(dx * dx + dy * dy);
+        }
+        for (size_t t = 0; t + 1 < uav.size(); ++t) {
+            // A hit: the move came up short of the requested length without reaching an edge.
+            const double dx = double(uav[t + 1][0]) - double(uav[t][0]), dy = double(uav[t + 1][1]) - double(uav[t][1]);
+            const double flown = std::sqrt(dx * dx + dy * dy), asked = e["actions"][t][0];
+            const double x = uav[t + 1][0], y = uav[t + 1][1];
+            const bool atEdge = x <= 1e-9 || y <= 1e-9 || x >= X - 1e-9 || y >= Y - 1e-9;
+            if (flown < asked - 1e-7 && !atEdge) ++hits;
+        }
+        EXPECT_NEAR(path, double(e["metrics"]["path_length"]), 1e-6);
+        EXPECT_EQ(double(until), double(e["metrics"]["steps"]));
+        EXPECT_EQ(hits, e["obstacle_hits"].get<int>());
+        EXPECT_EQ(double(hits), double(e["metrics"]["obstacle_hits"]));
+    }
+}
+
+TEST(Trajectories, DamagedFilesAreRefusedWithAPlace) {
+    auto r = parseTrajectories(R"({"format": "seeker-trajectories", "version": 3})", "t.json");
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.errors[0].str().find("newer"), std::string::npos);
+    auto r2 = parseTrajectories(R"({"format": "seeker-trajectories", "version": 1, "scenario": {"format": "seeker-scenario", "version": 1},
+        "episodes": [{"planner": "x", "seed": 1, "uav": [[1, 2], [3]], "targets": [], "visited_step": []}]})",
+                                "t.json");
+    ASSERT_FALSE(r2.ok());
+    EXPECT_NE(r2.errors[0].str().find("episodes[0].uav[1]: must be a point"), std::string::npos) << r2.errors[0].str();
+    auto r3 = parseTrajectories("{\"format\": \"seeker-trajectories\", \"version\": 1, \"episodes\": [", "cut.json");
+    ASSERT_FALSE(r3.ok());
+}
+
+TEST(DijkstraIntercept, MatchesBruteForceOverEveryCell) {
+    for (const char* name : {"env1.json", "env4.json", "env3-targets-5.json"}) {
+        Environment env(loadShipped(name));
+        DijkstraPlanner planner(env);
+        const OccupancyGrid& g = planner.grid();
+        GridSearch search;
+        for (uint64_t seed = 1; seed <= 5; ++seed) {
+            env.reset(seed);
+            TargetOracle oracle(env);
+            Rng rng(seed);
+            for (int trial = 0; trial < 4; ++trial) {
+                const int src = g.nearestFree(Vec2(rng.uniform(0, 55), rng.uniform(0, 55)));
+                const Vec2 from = g.center(src);
+                const int fromStep = int(rng.below(30));
+                std::vector<double> field;
+                search.distances(g, src, field);
+                for (size_t i = 0; i < oracle.count(); ++i) {
+                    const Intercept ic = planner.earliestIntercept(oracle, i, fromStep, from, field);
+                    // Brute force: every step, every free cell, no pruning.
+                    int bruteStep = -1;
+                    double brutePath = 0;
+                    const double range = env.detector().visitDistance() - DijkstraConfig{}.rangeSlack;
+                    for (int t = fromStep + 1; t <= oracle.horizon() && bruteStep < 0; ++t) {
+                        double best = INFINITY;
+                        for (int c = 0; c < int(g.size()); ++c)
+                            if (!g.blocked(c) && (g.center(c) - oracle.position(i, t)).norm() <= range) best = std::min(best, field[size_t(c)]);
+                        if (best <= env.scenario().uav.maxStep * (t - fromStep)) {
+                            bruteStep = t;
+                            brutePath = best;
+                        }
+                    }
+                    ASSERT_EQ(ic.step, bruteStep) << name << " seed " << seed << " target " << i;
+                    if (bruteStep >= 0) EXPECT_NEAR(ic.pathLength, brutePath, 1e-9);
+                }
+            }
+        }
+    }
+}
+
+TEST(DijkstraIntercept, FlownLegsReachTheTargetByThePlannedStep) {
+    Environment env(loadShipped("env4.json"));
+    DijkstraPlanner p(env);
+    GridSearch search;
+    for (uint64_t seed = 1; seed <= 20; ++seed) {
+        env.reset(seed);
+        TargetOracle oracle(env);
+        std::vector<double> field;
+        search.distances(p.grid(), p.sourceCell(env.uav()), field);
+        int planned = INT32_MAX;
+        for (size_t i = 0; i < oracle.count(); ++i) {
+            const Intercept ic = p.earliestIntercept(oracle, i, 0, env.uav(), field);
+            if (ic.step >= 0) planned = std::min(planned, ic.step);
+        }
+        const EpisodeOutcome o = runEpisode(env, p, seed);
+        const int firstVisit = *std::min_element(o.visitedStep.begin(), o.visitedStep.end());
+        EXPECT_LE(firstVisit, planned) << "seed " << seed;
+    }
+}
+
+TEST(DijkstraOrder, ExactOrderIsNeverSlowerThanGreedyOnAverage) {
+    Environment env(loadShipped("env3-targets-5.json"));
+    DijkstraConfig exact;
+    exact.exactOrder = true;
+    DijkstraPlanner greedy(env), best(env, exact);
+    double g = 0, b = 0;
+    for (uint64_t seed = 1; seed <= 10; ++seed) {
+        const EpisodeOutcome og = runEpisode(env, greedy, seed), ob = runEpisode(env, best, seed);
+        EXPECT_EQ(ob.visited, ob.targets);
+        EXPECT_EQ(ob.obstacleHits, 0);
+        g += og.stepsToLastVisit;
+        b += ob.stepsToLastVisit;
+    }
+    EXPECT_LE(b, g);
+}

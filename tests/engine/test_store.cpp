@@ -1,0 +1,305 @@
+#include <gtest/gtest.h>
+
+#include <sqlite3.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "core/hash.h"
+#include "store/store.h"
+#include "test_util.h"
+
+using namespace seeker;
+using namespace seeker::test;
+
+namespace {
+
+std::unique_ptr<Store> openRw(const std::string& p) {
+    std::string err;
+    auto s = Store::open(p, Store::Mode::ReadWrite, err);
+    EXPECT_TRUE(s) << err;
+    return s;
+}
+
+std::string fileBytes(const std::string& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+}
+
+void rawExec(const std::string& path, const std::string& sql) {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+    char* msg = nullptr;
+    EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &msg), SQLITE_OK) << (msg ? msg : "");
+    sqlite3_free(msg);
+    sqlite3_close(db);
+}
+
+}  // namespace
+
+TEST(Store, CreatesTheSchemaFromAnEmptyFile) {
+    TempDir d;
+    const std::string p = d.path + "/nested/dir/seeker.db";
+    auto s = openRw(p);
+    ASSERT_TRUE(s);
+    EXPECT_EQ(s->schemaVersion(), Store::kSchemaVersion);
+    EXPECT_EQ(s->integrityCheck(), "ok");
+    int64_t sc = 0, run = 0;
+    ASSERT_TRUE(s->upsertScenario("env1", "abc", "{}", sc));
+    int64_t again = 0;
+    ASSERT_TRUE(s->upsertScenario("env1", "abc", "{}", again));
+    EXPECT_EQ(sc, again);  // content-addressed: stored once
+    ASSERT_TRUE(s->beginRun("eval", sc, 7, R"({"planner":"dijkstra"})", run));
+    ASSERT_TRUE(s->setParams(run, {{"lr", "0.001"}, {"batch", "64"}}));
+    ASSERT_TRUE(s->appendMetrics(run, "reward", {{0, 1.5}, {1, NAN}, {2, INFINITY}, {3, -INFINITY}}));
+    int64_t ep = 0;
+    ASSERT_TRUE(s->addEpisode(run, "dijkstra", 0, 7, R"({"steps":6})", R"({"uav":[]})", ep));
+    ASSERT_TRUE(s->addArtifact(run, "report", "/tmp/r.pdf", sha256Hex("x")));
+    ASSERT_TRUE(s->finishRun(run, "completed"));
+    auto r = s->run(run);
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, "completed");
+    EXPECT_EQ(r->scenarioName, "env1");
+    EXPECT_EQ(r->seed, 7);
+    EXPECT_FALSE(r->finishedAt.empty());
+    const auto series = s->metricSeries(run, "reward");
+    ASSERT_EQ(series.size(), 4u);
+    EXPECT_EQ(series[0].value, 1.5);
+    EXPECT_TRUE(std::isnan(series[1].value));  // stored explicitly, not as a silent NULL
+    EXPECT_EQ(series[2].value, INFINITY);
+    EXPECT_EQ(series[3].value, -INFINITY);
+    EXPECT_EQ(s->params(run).at("batch"), "64");
+    EXPECT_EQ(*s->trajectory(ep), R"({"uav":[]})");
+    // Foreign keys are enforced.
+    int64_t bad = 0;
+    EXPECT_FALSE(s->addEpisode(999, "x", 0, 0, "{}", "", bad));
+    EXPECT_FALSE(s->finishRun(run, "bogus-status"));
+}
+
+TEST(Store, MigratesAVersionOneDatabaseAndKeepsItsRows) {
+    TempDir d;
+    const std::string p = d.path + "/v1.db";
+    rawExec(p, std::string(Store::migrations()[0]) +
+                   "PRAGMA user_version = 1;"
+                   "INSERT INTO runs (kind, status, program_version) VALUES ('eval', 'completed', '0.0.1');");
+    auto s = openRw(p);
+    ASSERT_TRUE(s);
+    EXPECT_EQ(s->schemaVersion(), 2);
+    auto runs = s->runs();
+    ASSERT_EQ(runs.size(), 1u);
+    EXPECT_EQ(runs[0].programVersion, "0.0.1");
+    EXPECT_EQ(runs[0].label, "");  // the column version 2 added
+}
+
+TEST(Store, RefusesADatabaseFromANewerSeekerAndLeavesItUntouched) {
+    TempDir d;
+    const std::string p = d.path + "/future.db";
+    rawExec(p, "CREATE TABLE x (a); PRAGMA user_version = 99;");
+    const std::string before = fileBytes(p);
+    std::string err;
+    EXPECT_FALSE(Store::open(p, Store::Mode::ReadWrite, err));
+    EXPECT_NE(err.find("made by a newer Seeker (schema version 99"), std::string::npos) << err;
+    EXPECT_NE(err.find(p), std::string::npos);
+    EXPECT_EQ(fileBytes(p), before);
+}
+
+TEST(Store, NotADatabaseAndDamagedDatabase) {
+    TempDir d;
+    const std::string junk = d.path + "/junk.db";
+    {
+        std::ofstream f(junk, std::ios::binary);
+        for (int k = 0; k < 5000; ++k) f << "this is not sqlite ";
+    }
+    std::string err;
+    EXPECT_FALSE(Store::open(junk, Store::Mode::ReadWrite, err));
+    EXPECT_NE(err.find("not a SQLite database"), std::string::npos) << err;
+    // A real database with pages overwritten in the middle.
+    const std::string p = d.path + "/damaged.db";
+    {
+        auto s = openRw(p);
+        int64_t run = 0;
+        ASSERT_TRUE(s->beginRun("eval", 0, 1, "{}", run));
+        std::vector<MetricPoint> pts;
+        for (int k = 0; k < 20000; ++k) pts.push_back({k, double(k)});
+        ASSERT_TRUE(s->appendMetrics(run, "m", pts));
+    }
+    rawExec(p, "PRAGMA wal_checkpoint(TRUNCATE);");
+    {
+        std::fstream f(p, std::ios::in | std::ios::out | std::ios::binary);
+        f.seekp(4096 * 3);
+        const std::string garbage(4096 * 4, '\x5a');
+        f.write(garbage.data(), std::streamsize(garbage.size()));
+    }
+    EXPECT_FALSE(Store::open(p, Store::Mode::ReadWrite, err));
+    EXPECT_NE(err.find("damaged"), std::string::npos) << err;
+}
+
+TEST(Store, ReadOnlyDatabase) {
+    TempDir d;
+    const std::string p = d.path + "/ro.db";
+    { openRw(p); }
+    std::string err;
+    // Read-only mode reads but never writes.
+    auto ro = Store::open(p, Store::Mode::ReadOnly, err);
+    ASSERT_TRUE(ro) << err;
+    int64_t run = 0;
+    Status st = ro->beginRun("eval", 0, 1, "{}", run);
+    EXPECT_FALSE(st);
+    EXPECT_NE(st.error.find("read-only"), std::string::npos) << st.error;
+    EXPECT_FALSE(Store::open(d.path + "/missing.db", Store::Mode::ReadOnly, err));
+    EXPECT_NE(err.find("no database here"), std::string::npos);
+    ::chmod(p.c_str(), 0444);
+    if (::geteuid() != 0) {
+        EXPECT_FALSE(Store::open(p, Store::Mode::ReadWrite, err));
+        EXPECT_NE(err.find("read-only"), std::string::npos) << err;
+        return;
+    }
+    // Root writes through permissions: try as "nobody" in a child process.
+    ::chmod(d.path.c_str(), 0755);
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        if (setgid(65534) != 0 || setuid(65534) != 0) _exit(10);
+        std::string e;
+        auto s = Store::open(p, Store::Mode::ReadWrite, e);
+        _exit(s ? 11 : e.find("read-only") != std::string::npos ? 0 : 12);
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "10: could not drop privileges, 11: opened for writing, 12: unclear message";
+}
+
+TEST(Store, LockedDatabaseGivesAClearError) {
+    TempDir d;
+    const std::string p = d.path + "/locked.db";
+    auto s = openRw(p);
+    sqlite3* other = nullptr;
+    ASSERT_EQ(sqlite3_open(p.c_str(), &other), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(other, "BEGIN EXCLUSIVE", nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_busy_timeout(s->handle(), 200);  // no need to wait the full 5 s here
+    int64_t run = 0;
+    Status st = s->beginRun("eval", 0, 1, "{}", run);
+    EXPECT_FALSE(st);
+    EXPECT_NE(st.error.find("locked"), std::string::npos) << st.error;
+    sqlite3_exec(other, "ROLLBACK", nullptr, nullptr, nullptr);
+    sqlite3_close(other);
+    EXPECT_TRUE(s->beginRun("eval", 0, 1, "{}", run));
+}
+
+TEST(Store, DiskFullFailsTheWriteAndKeepsEarlierRows) {
+    TempDir d;
+    const std::string p = d.path + "/full.db";
+    auto s = openRw(p);
+    int64_t run = 0;
+    ASSERT_TRUE(s->beginRun("train", 0, 1, "{}", run));
+    ASSERT_TRUE(s->appendMetrics(run, "early", {{0, 1.0}, {1, 2.0}}));
+    // Cap the file at its current size: the next growth is a "disk full".
+    sqlite3_exec(s->handle(), "PRAGMA wal_checkpoint(TRUNCATE)", nullptr, nullptr, nullptr);
+    sqlite3_stmt* q = nullptr;
+    sqlite3_prepare_v2(s->handle(), "PRAGMA page_count", -1, &q, nullptr);
+    sqlite3_step(q);
+    const int pages = sqlite3_column_int(q, 0);
+    sqlite3_finalize(q);
+    sqlite3_exec(s->handle(), ("PRAGMA max_page_count = " + std::to_string(pages)).c_str(), nullptr, nullptr, nullptr);
+    std::vector<MetricPoint> many;
+    for (int k = 0; k < 50000; ++k) many.push_back({k, double(k)});
+    Status st = s->appendMetrics(run, "late", many);
+    ASSERT_FALSE(st);
+    EXPECT_NE(st.error.find("disk is full"), std::string::npos) << st.error;
+    EXPECT_TRUE(s->finishRun(run, "failed", st.error));  // marking fits in the existing pages
+    EXPECT_EQ(s->metricSeries(run, "early").size(), 2u);
+    EXPECT_TRUE(s->metricSeries(run, "late").empty());  // the failed batch left nothing half-written
+    EXPECT_EQ(s->run(run)->status, "failed");
+    EXPECT_EQ(s->integrityCheck(), "ok");
+}
+
+TEST(Store, ConcurrentReaderWhileOneThreadWrites) {
+    TempDir d;
+    const std::string p = d.path + "/conc.db";
+    auto w = openRw(p);
+    int64_t run = 0;
+    ASSERT_TRUE(w->beginRun("train", 0, 1, "{}", run));
+    std::atomic<bool> done{false};
+    std::atomic<int> readerErrors{0}, reads{0};
+    std::thread reader([&] {
+        std::string err;
+        auto r = Store::open(p, Store::Mode::ReadOnly, err);
+        if (!r) {
+            ++readerErrors;
+            return;
+        }
+        size_t last = 0;
+        while (!done) {
+            const size_t n = r->metricSeries(run, "loss").size();
+            if (n < last) ++readerErrors;  // committed rows never disappear
+            last = n;
+            ++reads;
+        }
+    });
+    for (int batch = 0; batch < 200; ++batch) {
+        std::vector<MetricPoint> pts;
+        for (int k = 0; k < 10; ++k) pts.push_back({batch * 10 + k, 0.5 * k});
+        ASSERT_TRUE(w->appendMetrics(run, "loss", pts));
+    }
+    done = true;
+    reader.join();
+    EXPECT_EQ(readerErrors, 0);
+    EXPECT_GT(reads, 0);
+    EXPECT_EQ(w->metricSeries(run, "loss").size(), 2000u);
+}
+
+TEST(Store, ARunKilledMidWriteLeavesAConsistentDatabase) {
+    TempDir d;
+    const std::string p = d.path + "/killed.db";
+    { openRw(p); }
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        std::string err;
+        auto s = Store::open(p, Store::Mode::ReadWrite, err);
+        int64_t run = 0;
+        if (!s || !s->beginRun("train", 0, 1, "{}", run)) _exit(3);
+        for (int batch = 0;; ++batch) {
+            std::vector<MetricPoint> pts;
+            for (int k = 0; k < 100; ++k) pts.push_back({batch * 100 + k, double(k)});
+            s->appendMetrics(run, "reward", pts);
+        }
+    }
+    // Let it write for a while, then kill it without warning.
+    for (int k = 0; k < 200; ++k) {
+        usleep(10000);
+        std::string err;
+        auto r = Store::open(p, Store::Mode::ReadOnly, err);
+        if (r && !r->runs().empty() && r->metricSeries(r->runs()[0].id, "reward").size() >= 1000) break;
+    }
+    ::kill(child, SIGKILL);
+    int status = 0;
+    waitpid(child, &status, 0);
+    auto s = openRw(p);
+    ASSERT_TRUE(s);
+    EXPECT_EQ(s->integrityCheck(), "ok");
+    auto runs = s->runs();
+    ASSERT_EQ(runs.size(), 1u);
+    EXPECT_EQ(runs[0].status, "interrupted");
+    const size_t n = s->metricSeries(runs[0].id, "reward").size();
+    EXPECT_GE(n, 1000u);
+    EXPECT_EQ(n % 100, 0u);  // whole batches only: each was one transaction
+}
+
+TEST(Store, DefaultPathFollowsXdg) {
+    ::setenv("XDG_DATA_HOME", "/tmp/xdg-test", 1);
+    EXPECT_EQ(Store::defaultPath(), "/tmp/xdg-test/seeker/seeker.db");
+    ::unsetenv("XDG_DATA_HOME");
+    ::setenv("HOME", "/home/pilot", 1);
+    EXPECT_EQ(Store::defaultPath(), "/home/pilot/.local/share/seeker/seeker.db");
+}
