@@ -25,6 +25,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(box2d 2.4 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(Torch REQUIRED)
 
 set(SEEKER_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
 configure_file(cmake/version.h.in ${SEEKER_GENERATED_DIR}/seeker_version.h @ONLY)

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "agent/checkpoint.h"
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/file_io.h"
@@ -16,8 +17,9 @@ namespace seeker::cli {
 
 namespace {
 
-const char* kEvaluateHelp = R"(Usage: seeker-cli evaluate SCENARIO [--planner dijkstra|dijkstra-exact|random] [--episodes N]
-                           [--seed S] [--json] [--trajectories OUT.json] [--db PATH] [--no-store]
+const char* kEvaluateHelp = R"(Usage: seeker-cli evaluate SCENARIO [--planner dijkstra|dijkstra-exact|random | --policy POLICY]
+                           [--episodes N] [--seed S] [--json] [--trajectories OUT.json]
+                           [--db PATH] [--no-store]
 
 Runs N episodes (default 20) of the planner on SCENARIO with seeds S, S+1, ... (default S = 1),
 so planners evaluated with the same S face the same target trajectories. Prints the paper's
@@ -28,6 +30,7 @@ spread of every metric and per-episode rows.
   --planner NAME        dijkstra (benchmark, greedy earliest intercept; default),
                         dijkstra-exact (best visit order by dynamic programming, H <= 8),
                         random
+  --policy POLICY       a trained policy (checkpoint from seeker-cli train)
   --trajectories FILE   write every episode's trajectory (format: docs/trajectories.md)
   --db PATH             results database (default $XDG_DATA_HOME/seeker/seeker.db)
   --no-store            do not record the run in the database
@@ -97,6 +100,13 @@ bool storeResults(Store& store, const Scenario& s, const std::string& kind, uint
     return bool(st);
 }
 
+std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& policyFile, const Environment& env, std::string& error) {
+    if (!policyFile.empty()) return makeTrainedPolicy(policyFile, env, error);
+    auto p = makePlanner(name, env);
+    if (!p) error = "unknown planner '" + name + "' (available: dijkstra, dijkstra-exact, random, or --policy FILE)";
+    return p;
+}
+
 int cmdEvaluate(const Argv& a) {
     if (wantsHelp(a)) {
         std::cout << kEvaluateHelp;
@@ -105,9 +115,10 @@ int cmdEvaluate(const Argv& a) {
     Args args;
     std::string err;
     if (!args.parse(a, {{"--planner", "", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--json", "", false},
-                        {"--trajectories", "", true}, {"--db", "", true}, {"--no-store", "", false}},
+                        {"--trajectories", "", true}, {"--db", "", true}, {"--no-store", "", false}, {"--policy", "", true}},
                     err))
         return usageError("evaluate", err);
+    if (args.has("--policy") && args.has("--planner")) return usageError("evaluate", "give --planner or --policy, not both");
     if (args.positional().size() != 1) return usageError("evaluate", "give exactly one SCENARIO file");
     long long episodes = 20;
     unsigned long long seed = 1;
@@ -120,8 +131,13 @@ int cmdEvaluate(const Argv& a) {
     }
     const Scenario& s = *loaded.value;
     Environment env(s);
-    auto planner = makePlanner(plannerName, env);
-    if (!planner) return usageError("evaluate", "unknown planner '" + plannerName + "' (available: dijkstra, dijkstra-exact, random)");
+    const std::string policyFile = args.value("--policy").value_or("");
+    auto planner = plannerFor(plannerName, policyFile, env, err);
+    if (!planner && policyFile.empty()) return usageError("evaluate", err);
+    if (!planner) {
+        std::cerr << "seeker-cli evaluate: error: " << err << "\n";
+        return kExitFailure;
+    }
     std::unique_ptr<Store> store;
     if (!args.has("--no-store")) {
         store = Store::open(args.value("--db").value_or(Store::defaultPath()), Store::Mode::ReadWrite, err);
@@ -150,7 +166,8 @@ int cmdEvaluate(const Argv& a) {
     }
     int64_t runId = 0;
     if (store) {
-        nlohmann::ordered_json config = {{"planner", plannerName}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[0]}};
+        nlohmann::ordered_json config = {{"planner", planner->name()}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[0]}};
+        if (!policyFile.empty()) config["policy"] = policyFile;
         if (!storeResults(*store, s, "eval", seed, config.dump(), {r}, runId, err)) {
             std::cerr << "seeker-cli evaluate: error: results not fully stored: " << err << "\n";
             status = kExitFailure;

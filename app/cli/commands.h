@@ -1,6 +1,14 @@
 #pragma once
+#include <iosfwd>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "eval/evaluate.h"
+
+namespace seeker {
+class Store;
+}
 
 namespace seeker::cli {
 
@@ -12,6 +20,17 @@ int cmdSimulate(const Argv& args);
 int cmdDemo(const Argv& args);
 int cmdEvaluate(const Argv& args);
 int cmdRuns(const Argv& args);
+int cmdTrain(const Argv& args);
+int cmdCompare(const Argv& args);
+int cmdReproduce(const Argv& args);
+
+// Table II's layout, one row per result.
+void printTable(std::ostream& os, const std::vector<EvalResult>& results);
+// Records finished evaluations (one run, every planner's episodes and trajectories).
+bool storeResults(Store& store, const Scenario& s, const std::string& kind, uint64_t seed, const std::string& configJson,
+                  const std::vector<EvalResult>& results, int64_t& runId, std::string& error);
+// "dijkstra", "dijkstra-exact", "random", or a trained policy from a checkpoint file.
+std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& policyFile, const Environment& env, std::string& error);
 
 // Prints "seeker-cli CMD: error: MSG" and the hint to use --help; returns kExitUsage.
 int usageError(const std::string& command, const std::string& message);

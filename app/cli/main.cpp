@@ -39,6 +39,9 @@ Commands:
   simulate FILE               run episodes of a policy and print their outcomes
   evaluate SCENARIO           the paper's metrics of a planner over N shared seeds, stored
   runs list|show|export       the runs in the results database
+  train SCENARIO -o POLICY    train a DDPG policy (progress, checkpoints, resume)
+  compare SCENARIO --policy P DDPG beside the Dijkstra benchmark on the same seeds
+  reproduce table2|table3     train, compare and write the paper's tables with ours
   demo                        simulate the shipped env1 and write its picture
 
 Options:
@@ -74,6 +77,9 @@ int main(int argc, char** argv) {
         if (cmd == "demo") return cmdDemo(rest);
         if (cmd == "evaluate") return cmdEvaluate(rest);
         if (cmd == "runs") return cmdRuns(rest);
+        if (cmd == "train") return cmdTrain(rest);
+        if (cmd == "compare") return cmdCompare(rest);
+        if (cmd == "reproduce") return cmdReproduce(rest);
         std::cerr << "seeker-cli: error: unknown command '" << cmd << "'\nTry 'seeker-cli --help'.\n";
         return kExitUsage;
     } catch (const std::exception& e) {

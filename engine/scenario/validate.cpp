@@ -6,6 +6,7 @@
 #include <set>
 
 #include "geometry/shape.h"
+#include "json/field_io.h"
 #include "json/json_reader.h"
 #include "planning/grid.h"
 #include "world/world.h"
@@ -16,60 +17,6 @@ namespace {
 
 // Box2D welds vertices closer than half its linear slop (0.0025): keep well clear of that.
 constexpr double kMinPolygonEdge = 0.01;
-
-std::string fmt(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
-
-std::string rangeText(const Range& r) {
-    const bool lo = std::isfinite(r.lo), hi = std::isfinite(r.hi);
-    if (lo && hi && !r.loOpen) return "must be between " + fmt(r.lo) + " and " + fmt(r.hi);
-    std::string s = "must be";
-    if (lo) s += std::string(r.loOpen ? " > " : " >= ") + fmt(r.lo);
-    if (hi) s += std::string(lo ? " and" : "") + " <= " + fmt(r.hi);
-    return s;
-}
-
-// Walks the same fields() lists as the file reader and checks each value's range.
-class RangeChecker {
-public:
-    RangeChecker(std::string path, std::vector<Diagnostic>& errs) : path_(std::move(path)), errs_(errs) {}
-    void num(const char* key, double& v, Range r, const char*) {
-        if (!std::isfinite(v)) return add(key, "must be a finite number");
-        if (!r.contains(v)) add(key, rangeText(r) + ", found " + fmt(v));
-    }
-    void numOrNone(const char* key, double& v, Range r, const char*) {
-        if (std::isinf(v) && v > 0) return;
-        num(key, v, r, "");
-    }
-    void integer(const char* key, int& v, int lo, int hi, const char*) {
-        if (v < lo || v > hi)
-            add(key, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", found " +
-                         std::to_string(v));
-    }
-    void vec(const char* key, Vec2& v, const char*) {
-        if (!isFinite(v)) add(key, "must hold finite numbers");
-    }
-    template <class E>
-    void choice(const char*, E&, std::initializer_list<std::pair<const char*, E>>, const char*) {}
-    template <class G>
-    void group(const char* key, G& g) {
-        RangeChecker sub(jsonPathJoin(path_, key), errs_);
-        g.fields(sub);
-    }
-
-private:
-    void add(const char* key, const std::string& msg) {
-        Diagnostic d;
-        d.path = jsonPathJoin(path_, key);
-        d.message = msg;
-        errs_.push_back(d);
-    }
-    std::string path_;
-    std::vector<Diagnostic>& errs_;
-};
 
 void add(std::vector<Diagnostic>& errs, const std::string& path, const std::string& msg, const std::string& related = {}) {
     Diagnostic d;
@@ -85,7 +32,7 @@ void checkObstacle(const Obstacle& o, size_t i, std::vector<Diagnostic>& errs) {
     const std::string p = obstaclePath(i);
     if (auto c = std::get_if<CircleObstacle>(&o)) {
         if (!isFinite(c->center)) add(errs, p + ".center", "must hold finite numbers");
-        if (!std::isfinite(c->radius) || c->radius <= 0) add(errs, p + ".radius", "must be > 0, found " + fmt(c->radius));
+        if (!std::isfinite(c->radius) || c->radius <= 0) add(errs, p + ".radius", "must be > 0, found " + fmtNumber(c->radius));
     } else if (auto r = std::get_if<RectObstacle>(&o)) {
         if (!isFinite(r->center)) add(errs, p + ".center", "must hold finite numbers");
         if (!isFinite(r->halfSize) || r->halfSize.x() <= 0 || r->halfSize.y() <= 0)
@@ -101,7 +48,7 @@ void checkObstacle(const Obstacle& o, size_t i, std::vector<Diagnostic>& errs) {
         if (!isConvexPolygon(pts)) return add(errs, p + ".points", "the polygon must be convex, without repeated or collinear points");
         for (size_t k = 0; k < pts.size(); ++k)
             if ((pts[k] - pts[(k + 1) % pts.size()]).norm() < kMinPolygonEdge)
-                return add(errs, jsonPathIndex(p + ".points", k), "edge to the next point is shorter than " + fmt(kMinPolygonEdge));
+                return add(errs, jsonPathIndex(p + ".points", k), "edge to the next point is shorter than " + fmtNumber(kMinPolygonEdge));
         if (std::fabs(polygonSignedArea(pts)) < 1e-4) add(errs, p + ".points", "the polygon has no area");
     }
 }
@@ -125,7 +72,7 @@ std::vector<Diagnostic> validateScenario(const Scenario& sc) {
     if (!errs.empty()) return errs;  // geometry below needs sane numbers
 
     const double X = s.world.width, Y = s.world.height;
-    const std::string worldText = "[0, " + fmt(X) + "] x [0, " + fmt(Y) + "]";
+    const std::string worldText = "[0, " + fmtNumber(X) + "] x [0, " + fmtNumber(Y) + "]";
     std::vector<Shape> shapes;
     for (size_t i = 0; i < s.obstacles.size(); ++i) {
         shapes.push_back(makeShape(s.obstacles[i]));
@@ -193,7 +140,7 @@ std::vector<Diagnostic> validateScenario(const Scenario& sc) {
     }
     if (!connected)
         add(errs, "goal", "no obstacle-free route from start_zone to the goal area (obstacles inflated by targets.route.clearance = " +
-                              fmt(s.targets.route.clearance) + ")",
+                              fmtNumber(s.targets.route.clearance) + ")",
             "obstacles");
     return errs;
 }

@@ -1,0 +1,291 @@
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+#include "agent/checkpoint.h"
+#include "agent/trainer.h"
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "core/file_io.h"
+#include "eval/paper_results.h"
+#include "eval/trajectories.h"
+#include "scenario/scenario_io.h"
+#include "seeker_version.h"
+#include "store/store.h"
+
+#ifndef SEEKER_SCENARIO_DIR
+#define SEEKER_SCENARIO_DIR "scenarios"
+#endif
+
+namespace seeker::cli {
+
+namespace {
+
+const char* kCompareHelp = R"(Usage: seeker-cli compare SCENARIO --policy POLICY [--episodes N] [--seed S] [--json]
+                          [--trajectories OUT.json] [--db PATH] [--no-store]
+
+Flies the trained POLICY (DDPG) and the Dijkstra benchmark on the same N episodes (default 20,
+seeds S, S+1, ...; S = 1) and prints one row each in Table II's layout, with the paper's
+numbers beside them for the paper's scenarios. The comparison is stored as one run.
+)";
+
+const char* kReproduceHelp = R"(Usage: seeker-cli reproduce table2|table3 [--out DIR] [--episodes N] [--seed S]
+                            [--eval-episodes N] [--no-shaped] [--db PATH] [--no-store]
+
+Reproduces the paper's Table II (env1..env4, 3 targets) or Table III (env3 with 3, 5, 8, 12
+targets): for each scenario, trains DDPG with the paper's reward (and, unless --no-shaped,
+with the shaped reward too), compares each policy with the Dijkstra benchmark on the same
+20 seeds, and writes DIR/tableN.md and DIR/tableN.csv with the paper's numbers beside ours
+(default DIR: out/reproduce). Policies are kept in DIR.
+)";
+
+struct Row {
+    std::string scenario, reward;
+    EvalResult ddpg, bench;
+    double trainSeconds = 0;
+    int trainEpisodes = 0;
+    double bestEval = -1;
+};
+
+std::string num(double v, int p) {
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(p) << v;
+    return os.str();
+}
+
+void printPaper(std::ostream& os, const std::string& scenario) {
+    auto p = paperRowFor(scenario);
+    if (!p) return;
+    os << "\npaper (Table " << p->table << ", " << p->label << "): success " << p->successDdpg << " / " << p->successBench << " %, path "
+       << p->pathDdpg << " / " << p->pathBench << ", steps " << p->stepsDdpg << " / " << p->stepsBench << ", hits " << p->hitsDdpg
+       << " / " << p->hitsBench << "  (DDPG / benchmark)\n";
+}
+
+nlohmann::ordered_json rowJson(const EvalResult& r) {
+    nlohmann::ordered_json j = r.json();
+    j.erase("episodes");
+    return j;
+}
+
+}  // namespace
+
+int cmdCompare(const Argv& a) {
+    if (wantsHelp(a)) {
+        std::cout << kCompareHelp;
+        return kExitOk;
+    }
+    Args args;
+    std::string err;
+    if (!args.parse(a, {{"--policy", "", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--json", "", false},
+                        {"--trajectories", "", true}, {"--db", "", true}, {"--no-store", "", false}},
+                    err))
+        return usageError("compare", err);
+    if (args.positional().size() != 1) return usageError("compare", "give exactly one SCENARIO file");
+    if (!args.has("--policy")) return usageError("compare", "--policy POLICY is required");
+    long long episodes = 20;
+    unsigned long long seed = 1;
+    if (!args.integer("--episodes", episodes, 1, 100000, err) || !args.unsignedInt("--seed", seed, err)) return usageError("compare", err);
+    auto loaded = loadScenarioFile(args.positional()[0]);
+    if (!loaded.ok()) {
+        for (const auto& d : loaded.errors) std::cerr << d.str() << "\n";
+        return kExitFailure;
+    }
+    const Scenario& s = *loaded.value;
+    Environment env(s);
+    auto ddpg = makeTrainedPolicy(*args.value("--policy"), env, err);
+    if (!ddpg) {
+        std::cerr << "seeker-cli compare: error: " << err << "\n";
+        return kExitFailure;
+    }
+    std::unique_ptr<Store> store;
+    if (!args.has("--no-store")) {
+        store = Store::open(args.value("--db").value_or(Store::defaultPath()), Store::Mode::ReadWrite, err);
+        if (!store) {
+            std::cerr << "seeker-cli compare: error: " << err << "\n(use --no-store to compare without recording)\n";
+            return kExitFailure;
+        }
+    }
+    auto bench = makePlanner("dijkstra", env);
+    EvalConfig cfg;
+    cfg.episodes = int(episodes);
+    cfg.seed = seed;
+    cfg.keepTraces = true;
+    std::vector<EvalResult> results = {evaluate(env, *ddpg, cfg), evaluate(env, *bench, cfg)};
+    int status = kExitOk;
+    if (auto out = args.value("--trajectories")) {
+        std::vector<TrajectoryEpisode> eps;
+        for (const auto& r : results)
+            for (const auto& e : r.episodes) eps.push_back(trajectoryFromEpisode(r.planner, e));
+        if (!writeFileAtomic(*out, trajectoriesToText(s, eps), err)) {
+            std::cerr << "seeker-cli compare: error: " << *out << ": " << err << "\n";
+            status = kExitFailure;
+        }
+    }
+    int64_t runId = 0;
+    if (store) {
+        nlohmann::ordered_json config = {{"policy", *args.value("--policy")}, {"episodes", episodes}, {"seed", seed},
+                                         {"scenario_file", args.positional()[0]}};
+        if (!storeResults(*store, s, "compare", seed, config.dump(), results, runId, err)) {
+            std::cerr << "seeker-cli compare: error: results not fully stored: " << err << "\n";
+            status = kExitFailure;
+        }
+    }
+    if (args.has("--json")) {
+        nlohmann::ordered_json j;
+        j["scenario"] = s.name;
+        j["episodes"] = episodes;
+        j["seed"] = seed;
+        j["ddpg"] = results[0].json();
+        j["benchmark"] = results[1].json();
+        if (auto p = paperRowFor(s.name))
+            j["paper"] = {{"table", p->table}, {"success", {p->successDdpg, p->successBench}}, {"path_length", {p->pathDdpg, p->pathBench}},
+                          {"steps", {p->stepsDdpg, p->stepsBench}}, {"obstacle_hits_per_episode", {p->hitsDdpg, p->hitsBench}}};
+        if (runId) j["run_id"] = runId;
+        std::cout << j.dump(2) << "\n";
+        return status;
+    }
+    std::cout << "scenario " << s.name << ", " << episodes << " episodes, seeds " << seed << ".." << seed + uint64_t(episodes) - 1 << "\n\n";
+    printTable(std::cout, results);
+    printPaper(std::cout, s.name);
+    if (runId) std::cout << "stored as run " << runId << "\n";
+    return status;
+}
+
+int cmdReproduce(const Argv& a) {
+    if (wantsHelp(a)) {
+        std::cout << kReproduceHelp;
+        return kExitOk;
+    }
+    Args args;
+    std::string err;
+    if (!args.parse(a, {{"--out", "", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--eval-episodes", "", true},
+                        {"--no-shaped", "", false}, {"--db", "", true}, {"--no-store", "", false}, {"--scenarios", "", true}},
+                    err))
+        return usageError("reproduce", err);
+    if (args.positional().size() != 1 || (args.positional()[0] != "table2" && args.positional()[0] != "table3"))
+        return usageError("reproduce", "say which table: table2 or table3");
+    const std::string table = args.positional()[0];
+    long long episodes = 1500, evalEpisodes = 20;
+    unsigned long long seed = 1;
+    if (!args.integer("--episodes", episodes, 1, 10000000, err) || !args.unsignedInt("--seed", seed, err) ||
+        !args.integer("--eval-episodes", evalEpisodes, 1, 100000, err))
+        return usageError("reproduce", err);
+    const std::string dir = args.value("--out").value_or("out/reproduce");
+    const std::string scenDir = args.value("--scenarios").value_or(SEEKER_SCENARIO_DIR);
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) {
+        std::cerr << "seeker-cli reproduce: error: " << dir << ": " << ec.message() << "\n";
+        return kExitFailure;
+    }
+    std::unique_ptr<Store> store;
+    if (!args.has("--no-store")) {
+        store = Store::open(args.value("--db").value_or(Store::defaultPath()), Store::Mode::ReadWrite, err);
+        if (!store) {
+            std::cerr << "seeker-cli reproduce: error: " << err << "\n(use --no-store to run without recording)\n";
+            return kExitFailure;
+        }
+    }
+    const std::vector<std::string> names = table == "table2" ? std::vector<std::string>{"env1", "env2", "env3", "env4"}
+                                                             : std::vector<std::string>{"env3-targets-3", "env3-targets-5", "env3-targets-8", "env3-targets-12"};
+    std::vector<RewardChoice> rewards = {RewardChoice::Paper};
+    if (!args.has("--no-shaped")) rewards.push_back(RewardChoice::Shaped);
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<Row> rows;
+    for (const auto& name : names) {
+        auto loaded = loadScenarioFile(scenDir + "/" + name + ".json");
+        if (!loaded.ok()) {
+            for (const auto& d : loaded.errors) std::cerr << d.str() << "\n";
+            return kExitFailure;
+        }
+        for (RewardChoice rc : rewards) {
+            Row row;
+            row.scenario = name;
+            row.reward = rc == RewardChoice::Paper ? "paper" : "shaped";
+            TrainConfig cfg;
+            cfg.episodes = int(episodes);
+            cfg.seed = seed;
+            cfg.reward = rc;
+            const std::string policy = dir + "/" + name + "-" + row.reward + ".ckpt";
+            std::cerr << "== " << name << ", " << row.reward << " reward: training " << episodes << " episodes\n";
+            Trainer trainer(*loaded.value, cfg, policy, store.get());
+            const TrainOutcome o = trainer.run();
+            if (o.status != TrainStatus::Completed) {
+                std::cerr << "seeker-cli reproduce: error: training on " << name << " " << trainStatusName(o.status) << ": " << o.message << "\n";
+                return kExitFailure;
+            }
+            row.trainSeconds = o.wallSeconds;
+            row.trainEpisodes = o.episodes;
+            row.bestEval = o.bestEvalSuccess;
+            // Both planners are judged on the scenario as shipped (the paper's reward only shapes learning).
+            Environment env(*loaded.value);
+            auto ddpg = makeTrainedPolicy(policy, env, err);
+            if (!ddpg) {
+                std::cerr << "seeker-cli reproduce: error: " << err << "\n";
+                return kExitFailure;
+            }
+            auto bench = makePlanner("dijkstra", env);
+            EvalConfig ec;
+            ec.episodes = int(evalEpisodes);
+            ec.seed = 1;
+            ec.keepTraces = true;
+            row.ddpg = evaluate(env, *ddpg, ec);
+            row.bench = evaluate(env, *bench, ec);
+            if (store) {
+                int64_t runId = 0;
+                nlohmann::ordered_json config = {{"policy", policy}, {"episodes", evalEpisodes}, {"seed", 1}, {"reproduce", table},
+                                                 {"reward", row.reward}};
+                if (!storeResults(*store, *loaded.value, "compare", 1, config.dump(), {row.ddpg, row.bench}, runId, err))
+                    std::cerr << "seeker-cli reproduce: warning: " << err << "\n";
+            }
+            const auto sd = row.ddpg.summary(), sb = row.bench.summary();
+            std::cerr << "   DDPG " << num(sd.at("success_rate").mean, 1) << "% success, path " << num(sd.at("path_length").mean, 2)
+                      << ", hits " << num(sd.at("obstacle_hits_per_episode").mean, 2) << "; benchmark " << num(sb.at("success_rate").mean, 1)
+                      << "%, path " << num(sb.at("path_length").mean, 2) << " (trained in " << num(o.wallSeconds, 0) << " s)\n";
+            rows.push_back(std::move(row));
+        }
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::ostringstream md, csv;
+    md << "# Table " << (table == "table2" ? "II" : "III") << ", reproduced\n\n"
+       << "Command: `seeker-cli reproduce " << table << " --episodes " << episodes << " --seed " << seed << "` (Seeker " << SEEKER_VERSION
+       << "); training seed " << seed << ", evaluation seeds 1.." << evalEpisodes << " shared by both planners; wall time "
+       << num(wall / 60.0, 1) << " min on this machine.\n\n"
+       << "Each cell: ours (paper). Success: targets visited %; path: distance flown until the last visit; steps: until the last visit; "
+          "hits: obstacle hits per episode.\n\n"
+       << "| scenario | reward | success DDPG | success bench | path DDPG | path bench | path ratio | steps DDPG | steps bench | hits DDPG | hits bench | train |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    csv << "scenario,reward,success_ddpg,success_bench,path_ddpg,path_bench,steps_ddpg,steps_bench,hits_ddpg,hits_bench,"
+           "paper_success_ddpg,paper_success_bench,paper_path_ddpg,paper_path_bench,paper_steps_ddpg,paper_steps_bench,paper_hits_ddpg,"
+           "paper_hits_bench,train_episodes,train_seconds\n";
+    for (const auto& r : rows) {
+        const auto d = r.ddpg.summary(), b = r.bench.summary();
+        const auto p = paperRowFor(r.scenario);
+        auto cellp = [&](double ours, double paper, int prec) { return num(ours, prec) + " (" + num(paper, prec) + ")"; };
+        md << "| " << r.scenario << " | " << r.reward << " | " << cellp(d.at("success_rate").mean, p->successDdpg, 1) << " | "
+           << cellp(b.at("success_rate").mean, p->successBench, 1) << " | " << cellp(d.at("path_length").mean, p->pathDdpg, 2) << " | "
+           << cellp(b.at("path_length").mean, p->pathBench, 2) << " | " << num(d.at("path_length").mean / b.at("path_length").mean, 2)
+           << " | " << cellp(d.at("steps").mean, p->stepsDdpg, 1) << " | " << cellp(b.at("steps").mean, p->stepsBench, 1) << " | "
+           << cellp(d.at("obstacle_hits_per_episode").mean, p->hitsDdpg, 2) << " | "
+           << cellp(b.at("obstacle_hits_per_episode").mean, p->hitsBench, 2) << " | " << r.trainEpisodes << " ep, " << num(r.trainSeconds, 0)
+           << " s |\n";
+        csv << r.scenario << "," << r.reward << "," << d.at("success_rate").mean << "," << b.at("success_rate").mean << ","
+            << d.at("path_length").mean << "," << b.at("path_length").mean << "," << d.at("steps").mean << "," << b.at("steps").mean << ","
+            << d.at("obstacle_hits_per_episode").mean << "," << b.at("obstacle_hits_per_episode").mean << "," << p->successDdpg << ","
+            << p->successBench << "," << p->pathDdpg << "," << p->pathBench << "," << p->stepsDdpg << "," << p->stepsBench << ","
+            << p->hitsDdpg << "," << p->hitsBench << "," << r.trainEpisodes << "," << r.trainSeconds << "\n";
+    }
+    const std::string mdPath = dir + "/" + table + ".md", csvPath = dir + "/" + table + ".csv";
+    if (!writeFileAtomic(mdPath, md.str(), err) || !writeFileAtomic(csvPath, csv.str(), err)) {
+        std::cerr << "seeker-cli reproduce: error: " << err << "\n";
+        return kExitFailure;
+    }
+    std::cout << md.str() << "\nwrote " << mdPath << " and " << csvPath << "\n";
+    return kExitOk;
+}
+
+}  // namespace seeker::cli

@@ -1,0 +1,156 @@
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+#include "agent/checkpoint.h"
+#include "agent/trainer.h"
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "scenario/scenario_io.h"
+#include "store/store.h"
+
+namespace seeker::cli {
+
+namespace {
+
+const char* kTrainHelp = R"(Usage: seeker-cli train SCENARIO -o POLICY [--episodes N] [--seed S] [--config FILE]
+                        [--resume CKPT] [--algorithm ddpg|td3] [--reward scenario|paper|shaped]
+                        [--db PATH] [--no-store] [--quiet]
+
+Trains a DDPG policy (MODEL.md, Table I) on SCENARIO and writes it to POLICY: a checkpoint
+holding the networks, optimizers, replay buffer, configuration and counters, rewritten
+atomically every checkpoint_every episodes and at the end, so an interrupted run resumes
+with --resume POLICY. The policy kept is the one with the best periodic evaluation.
+
+  --config FILE      a training configuration ("format": "seeker-train-config"); the options
+                     below override its fields
+  --episodes N       training episodes (default 1500)
+  --seed S           the run seed: networks, sampling, exploration and episodes (default 1)
+  --resume CKPT      continue the run saved in CKPT (same scenario layout and networks)
+  --quiet            no progress output
+
+Ctrl-C stops cleanly: the checkpoint is written and the run is recorded as cancelled.
+)";
+
+std::atomic<bool> gInterrupted{false};
+void onInterrupt(int) {
+    if (gInterrupted) std::_Exit(130);
+    gInterrupted = true;
+}
+
+std::string duration(double s) {
+    if (!(s >= 0) || s > 1e7) return "?";
+    std::ostringstream os;
+    const long t = long(s + 0.5);
+    if (t >= 3600) os << t / 3600 << "h" << std::setw(2) << std::setfill('0') << (t % 3600) / 60 << "m";
+    else if (t >= 60) os << t / 60 << "m" << std::setw(2) << std::setfill('0') << t % 60 << "s";
+    else os << t << "s";
+    return os.str();
+}
+
+}  // namespace
+
+int cmdTrain(const Argv& a) {
+    if (wantsHelp(a)) {
+        std::cout << kTrainHelp;
+        return kExitOk;
+    }
+    Args args;
+    std::string err;
+    if (!args.parse(a, {{"--output", "-o", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--config", "", true},
+                        {"--resume", "", true}, {"--algorithm", "", true}, {"--reward", "", true}, {"--db", "", true},
+                        {"--no-store", "", false}, {"--quiet", "-q", false}},
+                    err))
+        return usageError("train", err);
+    if (args.positional().size() != 1) return usageError("train", "give exactly one SCENARIO file");
+    if (!args.has("--output")) return usageError("train", "-o POLICY is required");
+    TrainConfig cfg;
+    if (auto cf = args.value("--config")) {
+        auto c = loadTrainConfigFile(*cf);
+        if (!c.ok()) {
+            for (const auto& d : c.errors) std::cerr << d.str() << "\n";
+            return kExitFailure;
+        }
+        cfg = *c.value;
+    }
+    long long episodes = cfg.episodes;
+    unsigned long long seed = cfg.seed;
+    if (!args.integer("--episodes", episodes, 1, 10000000, err) || !args.unsignedInt("--seed", seed, err)) return usageError("train", err);
+    cfg.episodes = int(episodes);
+    cfg.seed = seed;
+    if (auto alg = args.value("--algorithm")) {
+        if (*alg == "ddpg") cfg.algorithm = Algorithm::Ddpg;
+        else if (*alg == "td3") cfg.algorithm = Algorithm::Td3;
+        else return usageError("train", "--algorithm must be ddpg or td3");
+    }
+    if (auto rw = args.value("--reward")) {
+        if (*rw == "scenario") cfg.reward = RewardChoice::Scenario;
+        else if (*rw == "paper") cfg.reward = RewardChoice::Paper;
+        else if (*rw == "shaped") cfg.reward = RewardChoice::Shaped;
+        else return usageError("train", "--reward must be scenario, paper or shaped");
+    }
+    auto loaded = loadScenarioFile(args.positional()[0]);
+    if (!loaded.ok()) {
+        for (const auto& d : loaded.errors) std::cerr << d.str() << "\n";
+        return kExitFailure;
+    }
+    std::unique_ptr<Store> store;
+    if (!args.has("--no-store")) {
+        store = Store::open(args.value("--db").value_or(Store::defaultPath()), Store::Mode::ReadWrite, err);
+        if (!store) {
+            std::cerr << "seeker-cli train: error: " << err << "\n(use --no-store to train without recording)\n";
+            return kExitFailure;
+        }
+    }
+    const std::string out = *args.value("--output");
+    Trainer trainer(*loaded.value, cfg, out, store.get());
+    if (auto r = args.value("--resume")) {
+        if (!trainer.resume(*r, err)) {
+            std::cerr << "seeker-cli train: error: " << err << "\n";
+            return kExitFailure;
+        }
+        std::cerr << "resuming " << *r << " at episode " << trainer.episodesDone() << "\n";
+    }
+    gInterrupted = false;
+    std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);
+    const bool quiet = args.has("--quiet");
+    const bool tty = ::isatty(2);
+    TrainHooks hooks;
+    hooks.cancel = [] { return gInterrupted.load(); };
+    hooks.progress = [&](const TrainProgress& p) {
+        if (quiet) return;
+        std::ostringstream line;
+        line << std::fixed << "episode " << p.episode << "/" << p.episodes << "  reward " << std::setprecision(0) << p.episodeReward
+             << "  visited " << p.visited << "/" << p.targets << "  eps " << std::setprecision(2) << p.epsilon;
+        if (p.evalSuccess >= 0) line << "  eval " << std::setprecision(1) << p.evalSuccess << "% (best " << p.bestEvalSuccess << "%)";
+        line << "  " << std::setprecision(0) << p.stepsPerSecond << " steps/s  ETA " << duration(p.etaSeconds);
+        if (tty) {
+            const int width = 24;
+            const int filled = int(double(width) * p.episode / std::max(1, p.episodes));
+            std::cerr << "\r\033[K[" << std::string(size_t(filled), '#') << std::string(size_t(width - filled), '.') << "] " << line.str()
+                      << std::flush;
+            if (p.evaluated) std::cerr << "\n";
+        } else if (p.evaluated || p.episode % 25 == 0 || p.episode == p.episodes) {
+            std::cerr << line.str() << "\n";
+        }
+    };
+    const TrainOutcome o = trainer.run(hooks);
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    if (tty && !quiet) std::cerr << "\n";
+    std::cout << "training " << trainStatusName(o.status) << ": " << o.episodes << " episodes, " << o.steps << " steps in "
+              << duration(o.wallSeconds) << "; best evaluation " << std::fixed << std::setprecision(1) << o.bestEvalSuccess
+              << "% success at episode " << o.bestEpisode << "\n"
+              << "policy: " << out << "\n";
+    if (o.runId) std::cout << "stored as run " << o.runId << "\n";
+    if (!o.message.empty() && o.status != TrainStatus::Completed) std::cerr << "seeker-cli train: " << o.message << "\n";
+    if (o.status == TrainStatus::Cancelled) return 130;
+    return o.status == TrainStatus::Completed ? kExitOk : kExitFailure;
+}
+
+}  // namespace seeker::cli

@@ -1,0 +1,77 @@
+// seeker-bench learner: DDPG updates per second (batch 64, 2 x 256, one thread) and the share
+// of the machine's GEMM throughput that the update reaches. JSON on stdout.
+#include <chrono>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "agent/ddpg.h"
+#include "agent/torch_setup.h"
+
+using namespace seeker;
+using clock_type = std::chrono::steady_clock;
+
+int main(int argc, char** argv) {
+    useSingleThreadedMath();
+    double seconds = argc > 1 ? std::atof(argv[1]) : 3.0;
+    const int obs = 46;
+    TrainConfig cfg;
+    torch::manual_seed(1);
+    DdpgAgent agent(obs, cfg);
+    ReplayBuffer buf(cfg.bufferSize, obs, 2);
+    Rng rng(1);
+    std::vector<float> o(obs), n(obs), a(2);
+    for (int k = 0; k < cfg.bufferSize; ++k) {
+        for (auto& v : o) v = float(rng.uniform(-1, 1));
+        for (auto& v : n) v = float(rng.uniform(-1, 1));
+        a = {float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1))};
+        buf.add(o.data(), a.data(), float(rng.uniform(-3, 0)), n.data(), rng.uniform() < 0.01);
+    }
+    for (int k = 0; k < 50; ++k) agent.update(buf, rng);
+    int updates = 0;
+    const auto t0 = clock_type::now();
+    double el = 0;
+    while (el < seconds) {
+        for (int k = 0; k < 20; ++k) agent.update(buf, rng);
+        updates += 20;
+        el = std::chrono::duration<double>(clock_type::now() - t0).count();
+    }
+    const double ups = updates / el;
+    // GEMM throughput at the update's own shapes.
+    torch::Tensor A = torch::randn({64, 256}), B = torch::randn({256, 256});
+    int mm = 0;
+    const auto g0 = clock_type::now();
+    double gel = 0;
+    while (gel < 1.0) {
+        for (int k = 0; k < 100; ++k) torch::mm(A, B);
+        mm += 100;
+        gel = std::chrono::duration<double>(clock_type::now() - g0).count();
+    }
+    const double gflops = 2.0 * 64 * 256 * 256 * mm / gel / 1e9;
+    // Multiply-adds of one update, counted layer by layer (forward, and backward at 2x).
+    auto mlp = [&](int in, int out) {
+        double m = double(in) * cfg.hiddenUnits;
+        for (int k = 1; k < cfg.hiddenLayers; ++k) m += double(cfg.hiddenUnits) * cfg.hiddenUnits;
+        return m + double(cfg.hiddenUnits) * out;
+    };
+    const double actorM = mlp(obs, 2), criticM = mlp(obs + 2, 1);
+    // target actor + target critic (forward), critic (forward + backward), actor update:
+    // actor forward + critic forward + backward through both (critic: input grads only, ~1x).
+    const double macs = cfg.batchSize * (actorM + criticM + 3 * criticM + actorM + criticM + criticM + 2 * actorM);
+    const double updateGflops = 2.0 * macs * ups / 1e9;
+    nlohmann::ordered_json j;
+    j["benchmark"] = "learner";
+    j["algorithm"] = "ddpg";
+    j["batch"] = cfg.batchSize;
+    j["hidden"] = {cfg.hiddenUnits, cfg.hiddenUnits};
+    j["threads"] = 1;
+    j["updates"] = updates;
+    j["seconds"] = el;
+    j["updates_per_second"] = ups;
+    j["requirement_updates_per_second"] = 700;
+    j["ratio_to_requirement"] = ups / 700.0;
+    j["gemm_gflops_64x256x256"] = gflops;
+    j["update_gflops"] = updateGflops;
+    j["share_of_gemm_throughput"] = updateGflops / gflops;
+    std::cout << j.dump(2) << "\n";
+}

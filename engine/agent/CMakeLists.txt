@@ -1,0 +1,15 @@
+# The learning agent: the one part of the engine that needs LibTorch. A library of its own so
+# that everything else builds and tests without it; torch's headers come precompiled.
+add_library(seeker_agent STATIC
+    torch_setup.cpp
+    train_config.cpp
+    replay_buffer.cpp
+    mlp.cpp
+    ddpg.cpp
+    checkpoint.cpp
+    trainer.cpp
+)
+target_link_libraries(seeker_agent PUBLIC seeker_engine ${TORCH_LIBRARIES})
+target_include_directories(seeker_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${TORCH_INCLUDE_DIRS})
+target_compile_options(seeker_agent PRIVATE ${SEEKER_WARNINGS})
+target_precompile_headers(seeker_agent PUBLIC <torch/torch.h>)

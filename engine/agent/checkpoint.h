@@ -1,0 +1,51 @@
+#pragma once
+// Checkpoint files: one file holds the actor, critic, their targets, both optimizers, the
+// replay buffer, the training config, the scenario's hash, the observation layout, counters
+// and RNG states ("seeker-checkpoint" version 1, a LibTorch archive with a JSON header).
+// Written atomically; read defensively (a damaged or foreign file is refused with a reason).
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "agent/mlp.h"
+#include "agent/train_config.h"
+#include "env/environment.h"
+
+namespace seeker {
+
+class Trainer;
+
+constexpr const char* kCheckpointFormat = "seeker-checkpoint";
+constexpr int kCheckpointVersion = 1;
+
+bool writeCheckpoint(Trainer& t, const std::string& path, std::string& error);
+bool readCheckpointInto(Trainer& t, const std::string& path, std::string& error);
+
+// A policy for inference: the best actor the training kept (or its last one).
+struct LoadedPolicy {
+    Mlp actor;
+    TrainConfig config;
+    std::string observationSignature;
+    int observationSize = 0;
+    std::string scenarioHash;
+    std::string scenarioName;
+    int episodes = 0;
+    double bestEvalSuccess = -1;
+    nlohmann::json meta;
+};
+
+std::optional<LoadedPolicy> loadPolicyFile(const std::string& path, std::string& error);
+// False, with a sentence saying why, when the policy cannot fly this environment.
+bool policyFits(const LoadedPolicy& p, const Environment& env, std::string& error);
+
+std::string fileSha256(const std::string& path);
+
+}  // namespace seeker
+
+namespace seeker {
+class Policy;
+// A Policy flying the trained actor of a checkpoint, refused when its layout does not fit env.
+std::unique_ptr<Policy> makeTrainedPolicy(const std::string& path, const Environment& env, std::string& error);
+}  // namespace seeker

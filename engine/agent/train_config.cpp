@@ -1,0 +1,102 @@
+#include "agent/train_config.h"
+
+#include "core/file_io.h"
+#include "json/field_io.h"
+
+namespace seeker {
+
+constexpr const char* kTrainConfigFormat = "seeker-train-config";
+
+nlohmann::ordered_json trainConfigToJson(const TrainConfig& c) {
+    TrainConfig copy = c;
+    nlohmann::ordered_json j;
+    j["format"] = kTrainConfigFormat;
+    j["version"] = 1;
+    j["seed"] = c.seed;
+    FieldWriter w(j);
+    copy.fields(w);
+    return j;
+}
+
+std::string trainConfigToText(const TrainConfig& c) { return trainConfigToJson(c).dump(2) + "\n"; }
+
+std::vector<Diagnostic> validateTrainConfig(const TrainConfig& c) {
+    std::vector<Diagnostic> errs;
+    TrainConfig copy = c;
+    RangeChecker rc("", errs);
+    copy.fields(rc);
+    if (c.epsilonMin > c.epsilonStart) {
+        Diagnostic d;
+        d.path = "epsilon_min";
+        d.message = "must not exceed epsilon_start";
+        errs.push_back(d);
+    }
+    return errs;
+}
+
+Loaded<TrainConfig> parseTrainConfig(std::string_view text, const std::string& label) {
+    Loaded<TrainConfig> out;
+    JsonDocument doc;
+    Diagnostic syntax;
+    if (!parseJson(text, doc, syntax)) {
+        syntax.file = label;
+        out.errors.push_back(syntax);
+        return out;
+    }
+    auto place = [&](std::vector<Diagnostic>& ds) {
+        for (auto& d : ds) {
+            d.file = label;
+            const TextPos p = doc.locate(d.path);
+            d.line = p.line;
+            d.column = p.column;
+        }
+    };
+    std::vector<Diagnostic> errs;
+    auto fail = [&](const std::string& path, const std::string& msg) {
+        Diagnostic d;
+        d.path = path;
+        d.message = msg;
+        errs.push_back(d);
+    };
+    const nlohmann::json& root = doc.root;
+    if (!root.is_object()) {
+        fail("", "expected a JSON object");
+    } else if (!root.contains("format") || root["format"] != kTrainConfigFormat) {
+        fail("format", std::string("not a training configuration (expected \"format\": \"") + kTrainConfigFormat + "\")");
+    } else if (!root.contains("version") || !root["version"].is_number_integer()) {
+        fail("version", "must be an integer");
+    } else if (root["version"].get<long long>() != 1) {
+        fail("version", root["version"].get<long long>() > 1 ? "newer than this Seeker reads (up to 1)" : "unknown version");
+    } else {
+        TrainConfig c;
+        FieldReader r(root, "", errs);
+        r.skip("format");
+        r.skip("version");
+        if (const nlohmann::json* s = r.find("seed")) {
+            if (!s->is_number_integer() || s->get<long long>() < 0) fail("seed", "must be a non-negative integer");
+            else c.seed = uint64_t(s->get<long long>());
+        }
+        c.fields(r);
+        r.finish();
+        if (errs.empty()) errs = validateTrainConfig(c);
+        if (errs.empty()) out.value = c;
+    }
+    place(errs);
+    out.errors = std::move(errs);
+    return out;
+}
+
+Loaded<TrainConfig> loadTrainConfigFile(const std::string& path) {
+    std::string text, err;
+    if (!readFileLimited(path, 1u << 20, text, err)) {
+        Loaded<TrainConfig> out;
+        Diagnostic d;
+        d.file = path;
+        d.message = err;
+        out.errors.push_back(d);
+        return out;
+    }
+    return parseTrainConfig(text, path);
+}
+
+}  // namespace seeker

@@ -1,0 +1,213 @@
+#pragma once
+// Field-by-field walkers over config structs' fields() lists: FieldReader reads JSON (types
+// only), FieldWriter writes it, RangeChecker checks each value against its declared Range.
+// Scenario files, training configs and the editor's property panel share them.
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/diagnostic.h"
+#include "core/vec.h"
+#include "json/json_reader.h"
+#include "scenario/scenario.h"
+
+namespace seeker {
+
+inline std::string typeName(const nlohmann::json& v) {
+    if (v.is_null()) return "null";
+    if (v.is_boolean()) return "a boolean";
+    if (v.is_number()) return "a number";
+    if (v.is_string()) return "a string";
+    if (v.is_array()) return "an array";
+    return "an object";
+}
+
+// Reads one JSON object into a config struct through its fields() list: types only.
+// Ranges and cross-field rules are the validator's, so the editor reports the same.
+class FieldReader {
+public:
+    FieldReader(const nlohmann::json& obj, std::string path, std::vector<Diagnostic>& errs)
+        : obj_(obj), path_(std::move(path)), errs_(errs) {}
+
+    void num(const char* key, double& out, Range, const char*) {
+        const nlohmann::json* v = find(key);
+        if (!v) return;
+        if (!v->is_number()) return typeError(key, "a number", *v);
+        out = v->get<double>();
+    }
+    void numOrNone(const char* key, double& out, Range, const char*) {
+        const nlohmann::json* v = find(key);
+        if (!v) return;
+        if (v->is_null()) {
+            out = std::numeric_limits<double>::infinity();
+            return;
+        }
+        if (!v->is_number()) return typeError(key, "a number or null", *v);
+        out = v->get<double>();
+    }
+    void integer(const char* key, int& out, int lo, int hi, const char*) {
+        const nlohmann::json* v = find(key);
+        if (!v) return;
+        const double d = v->is_number() ? v->get<double>() : 0.0;
+        if (!v->is_number() || d != std::floor(d))
+            return error(key, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                                  ", found " + (v->is_number() ? v->dump() : typeName(*v)));
+        if (d < -2e9 || d > 2e9)
+            return error(key, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
+        out = int(d);
+    }
+    void vec(const char* key, Vec2& out, const char*) {
+        const nlohmann::json* v = find(key);
+        if (!v) return;
+        if (!readVec(*v, out)) typeError(key, "an array of two numbers [x, y]", *v);
+    }
+    void text(const char* key, std::string& out) {
+        const nlohmann::json* v = find(key);
+        if (!v) return;
+        if (!v->is_string()) return typeError(key, "a string", *v);
+        out = v->get<std::string>();
+    }
+    template <class E>
+    void choice(const char* key, E& out, std::initializer_list<std::pair<const char*, E>> options, const char*) {
+        const nlohmann::json* v = find(key);
+        if (!v) return;
+        std::string names;
+        for (const auto& o : options) names += std::string(names.empty() ? "" : ", ") + "\"" + o.first + "\"";
+        if (v->is_string())
+            for (const auto& o : options)
+                if (v->get<std::string>() == o.first) {
+                    out = o.second;
+                    return;
+                }
+        error(key, "must be one of " + names + ", found " + (v->is_string() ? v->dump() : typeName(*v)));
+    }
+    template <class G>
+    void group(const char* key, G& g) {
+        const nlohmann::json* v = find(key);
+        if (!v) return;
+        if (!v->is_object()) return typeError(key, "an object", *v);
+        FieldReader sub(*v, jsonPathJoin(path_, key), errs_);
+        g.fields(sub);
+        sub.finish();
+    }
+    // Marks a key as known without reading it (handled elsewhere).
+    void skip(const char* key) { seen_.insert(key); }
+    const nlohmann::json* find(const char* key) {
+        seen_.insert(key);
+        auto it = obj_.find(key);
+        return it == obj_.end() ? nullptr : &*it;
+    }
+    void finish() {
+        for (auto it = obj_.begin(); it != obj_.end(); ++it)
+            if (!seen_.count(it.key())) error(it.key().c_str(), "unknown field");
+    }
+    void error(const char* key, const std::string& msg) {
+        Diagnostic d;
+        d.path = jsonPathJoin(path_, key);
+        d.message = msg;
+        errs_.push_back(std::move(d));
+    }
+    static bool readVec(const nlohmann::json& v, Vec2& out) {
+        if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) return false;
+        out = Vec2(v[0].get<double>(), v[1].get<double>());
+        return true;
+    }
+
+private:
+    void typeError(const char* key, const char* expected, const nlohmann::json& found) {
+        error(key, std::string("must be ") + expected + ", found " + typeName(found));
+    }
+    const nlohmann::json& obj_;
+    std::string path_;
+    std::vector<Diagnostic>& errs_;
+    std::set<std::string> seen_;
+};
+
+class FieldWriter {
+public:
+    explicit FieldWriter(nlohmann::ordered_json& out) : out_(out) {}
+    void num(const char* key, double& v, Range, const char*) { out_[key] = v; }
+    void numOrNone(const char* key, double& v, Range, const char*) {
+        if (std::isinf(v)) out_[key] = nullptr;
+        else out_[key] = v;
+    }
+    void integer(const char* key, int& v, int, int, const char*) { out_[key] = v; }
+    void vec(const char* key, Vec2& v, const char*) { out_[key] = nlohmann::ordered_json::array({v.x(), v.y()}); }
+    template <class E>
+    void choice(const char* key, E& v, std::initializer_list<std::pair<const char*, E>> options, const char*) {
+        for (const auto& o : options)
+            if (o.second == v) out_[key] = o.first;
+    }
+    template <class G>
+    void group(const char* key, G& g) {
+        nlohmann::ordered_json sub = nlohmann::ordered_json::object();
+        FieldWriter w(sub);
+        g.fields(w);
+        out_[key] = std::move(sub);
+    }
+
+private:
+    nlohmann::ordered_json& out_;
+};
+
+inline std::string fmtNumber(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+inline std::string rangeText(const Range& r) {
+    const bool lo = std::isfinite(r.lo), hi = std::isfinite(r.hi);
+    if (lo && hi && !r.loOpen) return "must be between " + fmtNumber(r.lo) + " and " + fmtNumber(r.hi);
+    std::string s = "must be";
+    if (lo) s += std::string(r.loOpen ? " > " : " >= ") + fmtNumber(r.lo);
+    if (hi) s += std::string(lo ? " and" : "") + " <= " + fmtNumber(r.hi);
+    return s;
+}
+
+// Walks the same fields() lists as the file reader and checks each value's range.
+class RangeChecker {
+public:
+    RangeChecker(std::string path, std::vector<Diagnostic>& errs) : path_(std::move(path)), errs_(errs) {}
+    void num(const char* key, double& v, Range r, const char*) {
+        if (!std::isfinite(v)) return add(key, "must be a finite number");
+        if (!r.contains(v)) add(key, rangeText(r) + ", found " + fmtNumber(v));
+    }
+    void numOrNone(const char* key, double& v, Range r, const char*) {
+        if (std::isinf(v) && v > 0) return;
+        num(key, v, r, "");
+    }
+    void integer(const char* key, int& v, int lo, int hi, const char*) {
+        if (v < lo || v > hi)
+            add(key, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", found " +
+                         std::to_string(v));
+    }
+    void vec(const char* key, Vec2& v, const char*) {
+        if (!isFinite(v)) add(key, "must hold finite numbers");
+    }
+    template <class E>
+    void choice(const char*, E&, std::initializer_list<std::pair<const char*, E>>, const char*) {}
+    template <class G>
+    void group(const char* key, G& g) {
+        RangeChecker sub(jsonPathJoin(path_, key), errs_);
+        g.fields(sub);
+    }
+
+private:
+    void add(const char* key, const std::string& msg) {
+        Diagnostic d;
+        d.path = jsonPathJoin(path_, key);
+        d.message = msg;
+        errs_.push_back(d);
+    }
+    std::string path_;
+    std::vector<Diagnostic>& errs_;
+};
+
+
+}  // namespace seeker
