@@ -1,7 +1,9 @@
 // seeker-bench learner: DDPG updates per second (batch 64, 2 x 256, one thread) and the share
 // of the machine's GEMM throughput that the update reaches. JSON on stdout.
 #include <chrono>
+#include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
@@ -59,6 +61,23 @@ int main(int argc, char** argv) {
     // actor forward + critic forward + backward through both (critic: input grads only, ~1x).
     const double macs = cfg.batchSize * (actorM + criticM + 3 * criticM + actorM + criticM + criticM + 2 * actorM);
     const double updateGflops = 2.0 * macs * ups / 1e9;
+    // The same update in PyTorch from Python (Debian's python3-torch), timed in this run.
+    nlohmann::json py = nullptr;
+    std::string pyError;
+    {
+        const std::string cmd = "OPENBLAS_NUM_THREADS=1 /usr/bin/python3 " + std::string(SEEKER_BENCH_DIR) + "/ddpg_update.py " +
+                                std::to_string(seconds) + " 2>&1";
+        std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+        std::string text;
+        char buf[4096];
+        while (pipe && fgets(buf, sizeof buf, pipe.get())) text += buf;
+        const auto brace = text.rfind('{');
+        py = brace == std::string::npos ? nlohmann::json(nullptr) : nlohmann::json::parse(text.substr(brace), nullptr, false);
+        if (!py.is_object()) {
+            pyError = "python3-torch not available: " + text.substr(0, 200);
+            py = nullptr;
+        }
+    }
     nlohmann::ordered_json j;
     j["benchmark"] = "learner";
     j["algorithm"] = "ddpg";
@@ -73,5 +92,13 @@ int main(int argc, char** argv) {
     j["gemm_gflops_64x256x256"] = gflops;
     j["update_gflops"] = updateGflops;
     j["share_of_gemm_throughput"] = updateGflops / gflops;
+    if (py.is_object()) {
+        j["python_updates_per_second"] = py["updates_per_second"];
+        j["ratio_to_python"] = ups / py["updates_per_second"].get<double>();
+        j["requirement_ratio_to_python"] = 1.5;
+    } else {
+        j["python_updates_per_second"] = nullptr;
+        j["python_error"] = pyError;
+    }
     std::cout << j.dump(2) << "\n";
 }

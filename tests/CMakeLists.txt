@@ -23,3 +23,15 @@ target_compile_definitions(seeker_engine_tests PRIVATE
 gtest_discover_tests(seeker_engine_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli.seeker_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:seeker-cli> ${PROJECT_SOURCE_DIR})
+
+add_executable(seeker_agent_tests
+    engine/test_util.cpp
+    agent/test_agent.cpp
+)
+target_link_libraries(seeker_agent_tests PRIVATE seeker_agent GTest::gtest_main)
+target_include_directories(seeker_agent_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_precompile_headers(seeker_agent_tests PRIVATE <torch/torch.h>)
+target_compile_definitions(seeker_agent_tests PRIVATE
+    SEEKER_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+    SEEKER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+gtest_discover_tests(seeker_agent_tests DISCOVERY_TIMEOUT 120)

@@ -10,6 +10,7 @@ cd "$(dirname "$0")/.."
 PACKAGES=(
   cmake ninja-build g++ ccache pkgconf
   libbox2d-dev libeigen3-dev nlohmann-json3-dev libsqlite3-dev
+  libtorch-dev libopenblas0-openmp
   libgtest-dev libgmock-dev
   librsvg2-bin
 )

@@ -6,8 +6,7 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "agent/checkpoint.h"
-#include "agent/trainer.h"
+#include "agent/session.h"
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/file_io.h"
@@ -212,7 +211,7 @@ int cmdReproduce(const Argv& a) {
             cfg.reward = rc;
             const std::string policy = dir + "/" + name + "-" + row.reward + ".ckpt";
             std::cerr << "== " << name << ", " << row.reward << " reward: training " << episodes << " episodes\n";
-            Trainer trainer(*loaded.value, cfg, policy, store.get());
+            TrainingSession trainer(*loaded.value, cfg, policy, store.get());
             const TrainOutcome o = trainer.run();
             if (o.status != TrainStatus::Completed) {
                 std::cerr << "seeker-cli reproduce: error: training on " << name << " " << trainStatusName(o.status) << ": " << o.message << "\n";

@@ -4,7 +4,7 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "agent/checkpoint.h"
+#include "agent/session.h"
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/file_io.h"

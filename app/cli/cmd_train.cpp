@@ -6,8 +6,7 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "agent/checkpoint.h"
-#include "agent/trainer.h"
+#include "agent/session.h"
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "scenario/scenario_io.h"
@@ -107,7 +106,7 @@ int cmdTrain(const Argv& a) {
         }
     }
     const std::string out = *args.value("--output");
-    Trainer trainer(*loaded.value, cfg, out, store.get());
+    TrainingSession trainer(*loaded.value, cfg, out, store.get());
     if (auto r = args.value("--resume")) {
         if (!trainer.resume(*r, err)) {
             std::cerr << "seeker-cli train: error: " << err << "\n";

@@ -8,8 +8,11 @@ add_library(seeker_agent STATIC
     ddpg.cpp
     checkpoint.cpp
     trainer.cpp
+    session.cpp
 )
 target_link_libraries(seeker_agent PUBLIC seeker_engine ${TORCH_LIBRARIES})
+# Consumers that include torch themselves (tests, the learner benchmark) compile it with:
+#   target_precompile_headers(TARGET PRIVATE <torch/torch.h>)
 target_include_directories(seeker_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${TORCH_INCLUDE_DIRS})
 target_compile_options(seeker_agent PRIVATE ${SEEKER_WARNINGS})
-target_precompile_headers(seeker_agent PUBLIC <torch/torch.h>)
+target_precompile_headers(seeker_agent PRIVATE <torch/torch.h>)

@@ -4,6 +4,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "agent/session.h"
 #include "agent/trainer.h"
 #include "core/file_io.h"
 #include "core/hash.h"

@@ -44,8 +44,3 @@ std::string fileSha256(const std::string& path);
 
 }  // namespace seeker
 
-namespace seeker {
-class Policy;
-// A Policy flying the trained actor of a checkpoint, refused when its layout does not fit env.
-std::unique_ptr<Policy> makeTrainedPolicy(const std::string& path, const Environment& env, std::string& error);
-}  // namespace seeker

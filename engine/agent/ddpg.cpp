@@ -15,14 +15,14 @@ DdpgAgent::DdpgAgent(int obsSize, const TrainConfig& cfg) : cfg_(cfg), obsSize_(
     criticTarget_.flat().copy_(critic_.flat());
     actorOpt_ = FlatAdam(actor_.flat(), cfg.actorLr);
     criticOpt_ = FlatAdam(critic_.flat(), cfg.criticLr);
-    gradActor_ = torch::zeros_like(actor_.flat());
-    gradCritic_ = torch::zeros_like(critic_.flat());
+    gradActor_ = actor_.makeGrad();
+    gradCritic_ = critic_.makeGrad();
     if (twin()) {
         critic2_ = Mlp(obsSize + A, 1, L, U, false);
         critic2Target_ = Mlp(obsSize + A, 1, L, U, false);
         critic2Target_.flat().copy_(critic2_.flat());
         critic2Opt_ = FlatAdam(critic2_.flat(), cfg.criticLr);
-        gradCritic2_ = torch::zeros_like(critic2_.flat());
+        gradCritic2_ = critic2_.makeGrad();
     }
     const int B = cfg.batchSize;
     bObs_ = torch::empty({B, obsSize});
@@ -80,13 +80,13 @@ UpdateLosses DdpgAgent::updateOn(const torch::Tensor& obs, const torch::Tensor& 
     // Critic: mean squared TD error.
     criticIn_.narrow(1, 0, D).copy_(obs);
     criticIn_.narrow(1, D, A).copy_(act);
-    auto fitCritic = [&](Mlp& net, Mlp::Cache& cache, FlatAdam& opt, torch::Tensor& grad) {
+    auto fitCritic = [&](Mlp& net, Mlp::Cache& cache, FlatAdam& opt, Mlp::Grad& grad) {
         const torch::Tensor& q = net.forward(criticIn_, cache);
         at::sub_out(dQ_, q, y_);
         const double loss = dQ_.square().mean().item<double>();
         dQ_.mul_(2.0 / B);
         net.backward(cache, dQ_, &grad);
-        opt.step(net.flat(), grad);
+        opt.step(net.flat(), grad.flat);
         return loss;
     };
     out.critic = fitCritic(critic_, cCritic_, criticOpt_, gradCritic_);
@@ -103,7 +103,7 @@ UpdateLosses DdpgAgent::updateOn(const torch::Tensor& obs, const torch::Tensor& 
     dQ_.fill_(-1.0 / B);
     critic_.backward(cCriticA_, dQ_, nullptr, D, A);
     actor_.backward(cActor_, cCriticA_.inputGrad, &gradActor_);
-    actorOpt_.step(actor_.flat(), gradActor_);
+    actorOpt_.step(actor_.flat(), gradActor_.flat);
     out.actorUpdated = true;
 
     softUpdate(actorTarget_.flat(), actor_.flat(), cfg_.tau);

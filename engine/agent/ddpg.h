@@ -63,7 +63,7 @@ private:
     std::vector<int> idx_;
     torch::Tensor bObs_, bAct_, bRew_, bNext_, bNotDone_;
     torch::Tensor criticIn_, nextIn_, y_, dQ_, actorGradOut_;
-    torch::Tensor gradActor_, gradCritic_, gradCritic2_;
+    Mlp::Grad gradActor_, gradCritic_, gradCritic2_;
     Mlp::Cache cActorT_, cCriticT_, cCritic2T_, cCritic_, cCritic2_, cActor_, cCriticA_, cAct1_;
     torch::Tensor act1In_;
 };

@@ -29,6 +29,16 @@ Mlp::Mlp(int in, int out, int hiddenLayers, int units, bool tanhOut, double fina
 void Mlp::bindViews() {
     W_ = weightViews(flat_);
     b_ = biasViews(flat_);
+    Wt_.clear();
+    for (const auto& w : W_) Wt_.push_back(w.t());
+}
+
+Mlp::Grad Mlp::makeGrad() const {
+    Grad g;
+    g.flat = torch::zeros_like(flat_);
+    g.W = weightViews(g.flat);
+    g.b = biasViews(g.flat);
+    return g;
 }
 
 std::vector<torch::Tensor> Mlp::weightViews(torch::Tensor& flat) const {
@@ -59,28 +69,23 @@ const torch::Tensor& Mlp::forward(const torch::Tensor& x, Cache& c) const {
     c.h[0] = x;
     const size_t n = W_.size();
     for (size_t l = 0; l < n; ++l) {
-        at::addmm_out(c.h[l + 1], b_[l], c.h[l], W_[l].t());
+        at::addmm_out(c.h[l + 1], b_[l], c.h[l], Wt_[l]);
         if (l + 1 < n) c.h[l + 1].relu_();
     }
     if (tanhOut_) c.h[n].tanh_();
     return c.h[n];
 }
 
-void Mlp::backward(Cache& c, const torch::Tensor& gradOut, torch::Tensor* gradFlat, int inputFrom, int inputCols) const {
+void Mlp::backward(Cache& c, const torch::Tensor& gradOut, Grad* grad, int inputFrom, int inputCols) const {
     const size_t n = W_.size();
     torch::Tensor& gTop = c.g[n];
     if (tanhOut_) at::tanh_backward_out(gTop, gradOut, c.h[n]);
     else gTop.copy_(gradOut);
-    std::vector<torch::Tensor> dW, db;
-    if (gradFlat) {
-        dW = weightViews(*gradFlat);
-        db = biasViews(*gradFlat);
-    }
     for (size_t l = n; l-- > 0;) {
         const torch::Tensor& g = c.g[l + 1];
-        if (gradFlat) {
-            at::mm_out(dW[l], g.t(), c.h[l]);
-            at::sum_out(db[l], g, {0});
+        if (grad) {
+            at::mm_out(grad->W[l], g.t(), c.h[l]);
+            at::sum_out(grad->b[l], g, {0});
         }
         if (l > 0) {
             at::mm_out(c.g[l], g, W_[l]);

@@ -3,7 +3,7 @@
 // preallocated LibTorch buffers: no autograd graph, no allocations per update. All parameters
 // live in one flat tensor, so Adam and the soft target update are a handful of fused ops.
 // Layout and maths follow torch::nn::Linear (weight out x in, y = x W^T + b); tests check the
-// gradients against autograd.
+// gradients against autograd. Like a torch module, a copy shares its parameters.
 #include <torch/torch.h>
 
 #include <vector>
@@ -36,10 +36,16 @@ public:
 
     // Forward pass; returns c.h.back() (batch x out).
     const torch::Tensor& forward(const torch::Tensor& x, Cache& c) const;
-    // Backward pass from dL/d(output). Adds nothing: writes dL/dparams into gradFlat (same
-    // layout as flat(), when defined) and, when inputCols > 0, dL/d(input[:, inputFrom:inputFrom+inputCols])
-    // into c.inputGrad.
-    void backward(Cache& c, const torch::Tensor& gradOut, torch::Tensor* gradFlat, int inputFrom = 0, int inputCols = 0) const;
+    // Parameter gradients in flat()'s layout, with their per-layer views made once.
+    struct Grad {
+        torch::Tensor flat;
+        std::vector<torch::Tensor> W, b;
+    };
+    Grad makeGrad() const;
+
+    // Backward pass from dL/d(output). Writes dL/dparams into grad (when given) and, when
+    // inputCols > 0, dL/d(input[:, inputFrom:inputFrom+inputCols]) into c.inputGrad.
+    void backward(Cache& c, const torch::Tensor& gradOut, Grad* grad, int inputFrom = 0, int inputCols = 0) const;
 
     // The same layout over another flat tensor (for gradients).
     std::vector<torch::Tensor> weightViews(torch::Tensor& flat) const;
@@ -51,7 +57,7 @@ private:
     bool tanhOut_ = false;
     std::vector<int> widths_;  // in, hidden..., out
     torch::Tensor flat_;
-    std::vector<torch::Tensor> W_, b_;
+    std::vector<torch::Tensor> W_, b_, Wt_;
     std::vector<int64_t> wOff_, bOff_;
 };
 

@@ -30,6 +30,9 @@ public:
     std::vector<float>& rew() { return rew_; }
     std::vector<float>& next() { return next_; }
     std::vector<float>& notDone() { return notDone_; }
+    const std::vector<float>& obs() const { return obs_; }
+    const std::vector<float>& rew() const { return rew_; }
+    const std::vector<float>& notDone() const { return notDone_; }
     void restore(int size, int head, int64_t added) {
         size_ = size;
         head_ = head;

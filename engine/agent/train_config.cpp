@@ -78,7 +78,12 @@ Loaded<TrainConfig> parseTrainConfig(std::string_view text, const std::string& l
         }
         c.fields(r);
         r.finish();
-        if (errs.empty()) errs = validateTrainConfig(c);
+        // Range problems too, so one pass shows them all (a mistyped field keeps its default).
+        for (auto& d : validateTrainConfig(c)) {
+            bool dup = false;
+            for (const auto& e : errs) dup = dup || e.path == d.path;
+            if (!dup) errs.push_back(std::move(d));
+        }
         if (errs.empty()) out.value = c;
     }
     place(errs);

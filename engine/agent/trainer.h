@@ -12,54 +12,13 @@
 #include "agent/ddpg.h"
 #include "agent/replay_buffer.h"
 #include "agent/train_config.h"
+#include "agent/train_types.h"
 #include "env/environment.h"
 #include "eval/evaluate.h"
 
 namespace seeker {
 
 class Store;
-
-struct TrainProgress {
-    int episode = 0;  // episodes finished
-    int episodes = 0;
-    int64_t totalSteps = 0;
-    int64_t updates = 0;
-    double episodeReward = 0;  // unscaled
-    RewardTerms rewardTerms;
-    int visited = 0, targets = 0;
-    int steps = 0;
-    double criticLoss = 0, actorLoss = 0;
-    double epsilon = 1;
-    bool evaluated = false;           // an evaluation ran after this episode
-    double evalSuccess = -1;          // last evaluation's success rate (%), -1 before the first
-    double evalEpisodeSuccess = -1;   // last evaluation's share of episodes with every target (%)
-    double bestEvalSuccess = -1;
-    double stepsPerSecond = 0;
-    double etaSeconds = 0;
-    double elapsedSeconds = 0;
-    std::vector<Vec2> trajectory;     // this episode's UAV path (for live views)
-};
-
-struct TrainHooks {
-    std::function<bool()> cancel;                       // polled every step
-    std::function<bool()> paused;                       // polled every step; training waits while true
-    std::function<void(const TrainProgress&)> progress; // after every episode
-    bool keepTrajectories = false;                      // fill TrainProgress::trajectory
-};
-
-enum class TrainStatus { Completed, Cancelled, Diverged, Failed };
-const char* trainStatusName(TrainStatus s);
-
-struct TrainOutcome {
-    TrainStatus status = TrainStatus::Completed;
-    std::string message;
-    int episodes = 0;
-    int64_t steps = 0;
-    double bestEvalSuccess = -1;
-    int bestEpisode = -1;
-    double wallSeconds = 0;
-    int64_t runId = 0;
-};
 
 class Trainer {
 public:
@@ -73,6 +32,8 @@ public:
     TrainOutcome run(const TrainHooks& hooks = {});
 
     DdpgAgent& agent() { return *agent_; }
+    const ReplayBuffer& buffer() const { return *buffer_; }
+    int64_t totalSteps() const { return totalSteps_; }
     const Scenario& trainingScenario() const { return scenario_; }
     int episodesDone() const { return episode_; }
     // Greedy evaluation of the current actor: success % and the full result.

@@ -110,5 +110,32 @@ check "render trajectories all" 0 "$cli" render "$root/scenarios/env2.json" --tr
 head -c 3000 "$tmp/t.json" >"$tmp/cut-t.json"
 check "render cut trajectories" 1 "$cli" render "$root/scenarios/env2.json" --trajectories "$tmp/cut-t.json" -o "$tmp/t.svg"
 
+# training, trained policies, comparison
+check "train" 0 "$cli" train "$root/scenarios/env1.json" -o "$tmp/p.ckpt" --episodes 30 --seed 2 --db "$db"
+contains "train summary" "$tmp/out" "training completed: 30 episodes"
+contains "train progress lines" "$tmp/err" "episode 25/30"
+check "train resume" 0 "$cli" train "$root/scenarios/env1.json" -o "$tmp/p2.ckpt" --episodes 40 --resume "$tmp/p.ckpt" --no-store
+contains "resumed" "$tmp/err" "resuming"
+contains "resume continued" "$tmp/out" "training completed: 40 episodes"
+check "train needs -o" 2 "$cli" train "$root/scenarios/env1.json"
+check "train bad config" 1 "$cli" train "$root/scenarios/env1.json" -o "$tmp/x.ckpt" --config "$root/tests/data/bad/negative-radius.json"
+contains "bad config named" "$tmp/err" "negative-radius.json"
+check "resume wrong layout" 1 "$cli" train "$root/scenarios/env3-targets-5.json" -o "$tmp/x.ckpt" --resume "$tmp/p.ckpt" --no-store
+contains "layout refusal" "$tmp/err" "observation layout"
+check "evaluate policy" 0 "$cli" evaluate "$root/scenarios/env1.json" --policy "$tmp/p.ckpt" --episodes 5 --db "$db"
+contains "evaluate policy row" "$tmp/out" "ddpg"
+check "evaluate policy wrong layout" 1 "$cli" evaluate "$root/scenarios/env3-targets-5.json" --policy "$tmp/p.ckpt" --no-store
+check "evaluate damaged policy" 1 "$cli" evaluate "$root/scenarios/env1.json" --policy "$root/scenarios/env1.json" --no-store
+contains "damaged policy message" "$tmp/err" "not a Seeker checkpoint"
+check "compare" 0 "$cli" compare "$root/scenarios/env1.json" --policy "$tmp/p.ckpt" --episodes 4 --db "$db" --trajectories "$tmp/c.json"
+contains "compare ddpg row" "$tmp/out" "ddpg"
+contains "compare bench row" "$tmp/out" "dijkstra"
+contains "compare paper" "$tmp/out" "paper (Table II, env1)"
+check "compare json" 0 "$cli" compare "$root/scenarios/env1.json" --policy "$tmp/p.ckpt" --episodes 2 --json --no-store
+contains "compare json paper" "$tmp/out" '"paper"'
+check "render compare trajectories" 0 "$cli" render "$root/scenarios/env1.json" --trajectories "$tmp/c.json" -o "$tmp/c.svg"
+contains "two planners drawn" "$tmp/c.svg" "ddpg (red), dijkstra (green)"
+check "reproduce usage" 2 "$cli" reproduce table9
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

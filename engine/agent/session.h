@@ -1,0 +1,43 @@
+#pragma once
+// The agent's face for programs that should not compile LibTorch's headers (the CLI, the
+// GUI): a training session and trained policies behind opaque pointers.
+#include <memory>
+#include <string>
+
+#include "agent/train_config.h"
+#include "agent/train_types.h"
+#include "env/rollout.h"
+
+namespace seeker {
+
+class Store;
+class Trainer;
+
+class TrainingSession {
+public:
+    TrainingSession(const Scenario& scenario, const TrainConfig& cfg, const std::string& checkpointPath, Store* store = nullptr);
+    ~TrainingSession();
+    TrainingSession(const TrainingSession&) = delete;
+    TrainingSession& operator=(const TrainingSession&) = delete;
+
+    bool resume(const std::string& checkpoint, std::string& error);
+    TrainOutcome run(const TrainHooks& hooks = {});
+    int episodesDone() const;
+
+private:
+    std::unique_ptr<Trainer> trainer_;
+};
+
+// What a checkpoint says about itself (without loading its networks).
+struct PolicyInfo {
+    std::string scenarioName, scenarioHash, observationSignature, programVersion;
+    int episodes = 0;
+    double bestEvalSuccess = -1;
+    TrainConfig config;
+};
+bool readPolicyInfo(const std::string& path, PolicyInfo& info, std::string& error);
+
+// A Policy flying the trained actor of a checkpoint, refused when its layout does not fit env.
+std::unique_ptr<Policy> makeTrainedPolicy(const std::string& path, const Environment& env, std::string& error);
+
+}  // namespace seeker

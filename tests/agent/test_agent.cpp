@@ -1,0 +1,368 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "agent/checkpoint.h"
+#include "agent/ddpg.h"
+#include "agent/mlp.h"
+#include "agent/session.h"
+#include "agent/torch_setup.h"
+#include "agent/trainer.h"
+#include "engine/test_util.h"
+#include "store/store.h"
+
+using namespace seeker;
+using namespace seeker::test;
+
+namespace {
+
+TrainConfig smallConfig(int episodes = 20) {
+    TrainConfig c;
+    c.episodes = episodes;
+    c.hiddenUnits = 32;
+    c.batchSize = 16;
+    c.warmupSteps = 50;
+    c.bufferSize = 2000;
+    c.evalEvery = 10;
+    c.evalEpisodes = 3;
+    c.checkpointEvery = 5;
+    return c;
+}
+
+// The autograd reference of an Mlp over a leaf copy of its flat parameters.
+torch::Tensor autogradForward(const Mlp& m, const torch::Tensor& leaf, const torch::Tensor& x, bool tanhOut) {
+    torch::Tensor flat = leaf;
+    auto W = m.weightViews(flat);
+    auto b = m.biasViews(flat);
+    torch::Tensor h = x;
+    for (size_t l = 0; l < W.size(); ++l) {
+        h = torch::addmm(b[l], h, W[l].t());
+        if (l + 1 < W.size()) h = torch::relu(h);
+    }
+    return tanhOut ? torch::tanh(h) : h;
+}
+
+}  // namespace
+
+TEST(ReplayBuffer, WrapsAroundAndSamplesInBounds) {
+    ReplayBuffer b(5, 2, 1);
+    for (int k = 0; k < 7; ++k) {
+        const float o[2] = {float(k), float(k)}, a[1] = {float(k)}, n[2] = {float(k + 1), 0};
+        b.add(o, a, float(k), n, k == 6);
+    }
+    EXPECT_EQ(b.size(), 5);
+    EXPECT_EQ(b.head(), 2);
+    EXPECT_EQ(b.added(), 7);
+    // Slots 0 and 1 hold transitions 5 and 6 (the oldest, 0 and 1, were overwritten).
+    EXPECT_EQ(b.rew()[0], 5.0f);
+    EXPECT_EQ(b.rew()[1], 6.0f);
+    EXPECT_EQ(b.notDone()[1], 0.0f);
+    EXPECT_EQ(b.notDone()[0], 1.0f);
+    Rng r1(9), r2(9);
+    std::vector<int> i1, i2;
+    b.sampleIndices(r1, 1000, i1);
+    b.sampleIndices(r2, 1000, i2);
+    EXPECT_EQ(i1, i2);
+    std::vector<int> hist(5, 0);
+    for (int i : i1) {
+        ASSERT_GE(i, 0);
+        ASSERT_LT(i, 5);
+        ++hist[size_t(i)];
+    }
+    for (int h : hist) EXPECT_GT(h, 150);  // roughly uniform
+    // A half-full buffer never hands out empty slots.
+    ReplayBuffer half(100, 1, 1);
+    const float z[1] = {0};
+    for (int k = 0; k < 10; ++k) half.add(z, z, 0, z, false);
+    half.sampleIndices(r1, 500, i1);
+    for (int i : i1) EXPECT_LT(i, 10);
+}
+
+TEST(Mlp, BackwardMatchesAutograd) {
+    useSingleThreadedMath();
+    torch::manual_seed(3);
+    for (bool tanhOut : {false, true}) {
+        Mlp m(7, 3, 2, 16, tanhOut, 0.5);
+        torch::Tensor x = torch::randn({5, 7});
+        torch::Tensor gOut = torch::randn({5, 3});
+        Mlp::Cache c;
+        const torch::Tensor y = m.forward(x, c).clone();
+        Mlp::Grad grad = m.makeGrad();
+        m.backward(c, gOut, &grad, 4, 3);
+        torch::Tensor leaf = m.flat().clone().set_requires_grad(true);
+        torch::Tensor xr = x.clone().set_requires_grad(true);
+        torch::Tensor ref = autogradForward(m, leaf, xr, tanhOut);
+        EXPECT_TRUE(torch::allclose(ref, y, 1e-5, 1e-6));
+        (ref * gOut).sum().backward();
+        EXPECT_TRUE(torch::allclose(leaf.grad(), grad.flat, 1e-4, 1e-6)) << (leaf.grad() - grad.flat).abs().max().item<float>();
+        EXPECT_TRUE(torch::allclose(xr.grad().narrow(1, 4, 3), c.inputGrad, 1e-4, 1e-6));
+    }
+}
+
+TEST(FlatAdam, MatchesTorchAdam) {
+    torch::manual_seed(4);
+    torch::Tensor p = torch::randn({50});
+    torch::Tensor q = p.clone().set_requires_grad(true);
+    FlatAdam mine(p, 1e-2);
+    torch::optim::Adam ref({q}, torch::optim::AdamOptions(1e-2));
+    for (int k = 0; k < 10; ++k) {
+        torch::Tensor g = torch::randn({50});
+        mine.step(p, g);
+        ref.zero_grad();
+        q.mutable_grad() = g.clone();
+        ref.step();
+    }
+    EXPECT_TRUE(torch::allclose(p, q.detach(), 1e-5, 1e-6));
+}
+
+TEST(DdpgAgent, SoftUpdateAndCriticTargetMath) {
+    torch::Tensor t = torch::full({4}, 1.0), s = torch::full({4}, 3.0);
+    DdpgAgent::softUpdate(t, s, 0.25);
+    EXPECT_TRUE(torch::allclose(t, torch::full({4}, 1.5)));
+
+    torch::manual_seed(5);
+    TrainConfig c = smallConfig();
+    c.batchSize = 4;
+    DdpgAgent a(3, c);
+    torch::Tensor obs = torch::randn({4, 3}), act = torch::rand({4, 2}) * 2 - 1, rew = torch::randn({4, 1}), next = torch::randn({4, 3});
+    torch::Tensor notDone = torch::tensor({1.0f, 0.0f, 1.0f, 1.0f}).view({4, 1});
+    // Hand computation before the update: y = r + gamma * notDone * Q'(s', pi'(s')).
+    Mlp::Cache c1, c2, c3;
+    torch::Tensor nextAct = a.actorTarget().forward(next, c1).clone();
+    torch::Tensor qNext = a.criticTarget().forward(torch::cat({next, nextAct}, 1), c2).clone();
+    torch::Tensor y = rew + c.gamma * notDone * qNext;
+    torch::Tensor q = a.critic().forward(torch::cat({obs, act}, 1), c3).clone();
+    const double expectedLoss = (q - y).square().mean().item<double>();
+    const torch::Tensor criticBefore = a.critic().flat().clone(), targetBefore = a.criticTarget().flat().clone();
+    const UpdateLosses l = a.updateOn(obs, act, rew, next, notDone);
+    EXPECT_NEAR(l.critic, expectedLoss, 1e-6 * std::max(1.0, expectedLoss));
+    EXPECT_TRUE(l.actorUpdated);
+    // Targets moved by tau toward the updated networks.
+    torch::Tensor expectTarget = targetBefore * (1 - c.tau) + a.critic().flat() * c.tau;
+    EXPECT_TRUE(torch::allclose(a.criticTarget().flat(), expectTarget, 1e-6, 1e-7));
+    EXPECT_FALSE(torch::equal(a.critic().flat(), criticBefore));
+}
+
+TEST(DdpgAgent, Td3DelaysTheActor) {
+    torch::manual_seed(6);
+    TrainConfig c = smallConfig();
+    c.algorithm = Algorithm::Td3;
+    c.batchSize = 8;
+    DdpgAgent a(3, c);
+    torch::Tensor obs = torch::randn({8, 3}), act = torch::zeros({8, 2}), rew = torch::ones({8, 1}), next = torch::randn({8, 3}),
+                  nd = torch::ones({8, 1});
+    EXPECT_FALSE(a.updateOn(obs, act, rew, next, nd).actorUpdated);
+    EXPECT_TRUE(a.updateOn(obs, act, rew, next, nd).actorUpdated);
+}
+
+TEST(Trainer, TruncationIsStoredAsNotTerminal) {
+    Scenario s;
+    s.episode.maxSteps = 5;
+    TrainConfig c = smallConfig(2);
+    Trainer t(s, c, "/tmp/seeker-trunc.ckpt");
+    t.run();
+    const ReplayBuffer& b = t.buffer();
+    ASSERT_EQ(b.size(), 10);
+    for (int k = 0; k < 10; ++k) EXPECT_EQ(b.notDone()[size_t(k)], 1.0f) << k;  // time limit, not terminal
+    // An episode that ends by visiting every target is terminal.
+    Scenario near;
+    near.targets.count = 1;
+    near.startZone.min = Vec2(30, 10);
+    near.startZone.max = Vec2(31, 11);
+    near.targets.motion.maxSpeed = 1e-6;
+    TrainConfig c2 = smallConfig(1);
+    Trainer t2(near, c2, "/tmp/seeker-term.ckpt");
+    t2.run();
+    EXPECT_EQ(t2.buffer().notDone()[size_t(t2.buffer().size() - 1)], 0.0f);
+    std::filesystem::remove("/tmp/seeker-trunc.ckpt");
+    std::filesystem::remove("/tmp/seeker-term.ckpt");
+}
+
+TEST(Trainer, SameSeedSameTrainingCurve) {
+    const Scenario s = loadShipped("env2.json");
+    auto curve = [&](uint64_t seed) {
+        TrainConfig c = smallConfig(15);
+        c.seed = seed;
+        TempDir d;
+        Trainer t(s, c, d.path + "/p.ckpt");
+        std::vector<double> v;
+        TrainHooks h;
+        h.progress = [&](const TrainProgress& p) {
+            v.push_back(p.episodeReward);
+            v.push_back(p.criticLoss);
+            v.push_back(p.actorLoss);
+        };
+        t.run(h);
+        v.push_back(t.agent().actor().flat().sum().item<double>());
+        return v;
+    };
+    EXPECT_EQ(curve(3), curve(3));
+    EXPECT_NE(curve(3), curve(4));
+}
+
+TEST(Checkpoint, RoundTripBitForBitAndResumeContinuesTheSameRun) {
+    const Scenario s = loadShipped("env1.json");
+    TempDir d;
+    TrainConfig full = smallConfig(20);
+    Trainer straight(s, full, d.path + "/straight.ckpt");
+    straight.run();
+
+    // The same run, stopped after ten episodes (its checkpoint written), then resumed.
+    Trainer first(s, full, d.path + "/half.ckpt");
+    bool stop = false;
+    TrainHooks h;
+    h.progress = [&](const TrainProgress& p) { stop = p.episode == 10; };
+    h.cancel = [&] { return stop; };
+    EXPECT_EQ(first.run(h).status, TrainStatus::Cancelled);
+    Trainer resumed(s, full, d.path + "/resumed.ckpt");
+    std::string err;
+    ASSERT_TRUE(resumed.resume(d.path + "/half.ckpt", err)) << err;
+    EXPECT_EQ(resumed.episodesDone(), 10);
+    EXPECT_TRUE(torch::equal(resumed.agent().actor().flat(), first.agent().actor().flat()));
+    EXPECT_TRUE(torch::equal(resumed.agent().critic().flat(), first.agent().critic().flat()));
+    EXPECT_TRUE(torch::equal(resumed.agent().criticOptimizer().expAvgSq(), first.agent().criticOptimizer().expAvgSq()));
+    EXPECT_EQ(resumed.agent().updates(), first.agent().updates());
+    EXPECT_EQ(resumed.buffer().obs(), first.buffer().obs());
+    resumed.run();
+    // Ten episodes, a checkpoint, ten more: the same networks as twenty straight.
+    EXPECT_TRUE(torch::equal(resumed.agent().actor().flat(), straight.agent().actor().flat()));
+    EXPECT_TRUE(torch::equal(resumed.agent().critic().flat(), straight.agent().critic().flat()));
+    EXPECT_EQ(resumed.totalSteps(), straight.totalSteps());
+}
+
+TEST(Checkpoint, PolicyLoadsAndRefusesAMismatchedLayout) {
+    TempDir d;
+    Trainer t(loadShipped("env1.json"), smallConfig(10), d.path + "/p.ckpt");
+    t.run();
+    std::string err;
+    Environment same(loadShipped("env2.json"));  // 3 targets, 16 rays: same layout, another map
+    EXPECT_TRUE(makeTrainedPolicy(d.path + "/p.ckpt", same, err)) << err;
+    Environment other(loadShipped("env3-targets-5.json"));
+    EXPECT_FALSE(makeTrainedPolicy(d.path + "/p.ckpt", other, err));
+    EXPECT_NE(err.find("targets:3x9"), std::string::npos) << err;
+    EXPECT_NE(err.find("targets:5x9"), std::string::npos) << err;
+    Trainer wrong(loadShipped("env3-targets-5.json"), smallConfig(10), d.path + "/w.ckpt");
+    EXPECT_FALSE(wrong.resume(d.path + "/p.ckpt", err));
+    EXPECT_NE(err.find("observation layout"), std::string::npos);
+}
+
+TEST(Checkpoint, DamagedAndForeignFilesAreRefused) {
+    TempDir d;
+    Trainer t(loadShipped("env1.json"), smallConfig(5), d.path + "/good.ckpt");
+    t.run();
+    std::ifstream in(d.path + "/good.ckpt", std::ios::binary);
+    const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    auto write = [&](const std::string& name, const std::string& bytes) {
+        std::ofstream f(d.path + "/" + name, std::ios::binary);
+        f << bytes;
+        return d.path + "/" + name;
+    };
+    Environment env(loadShipped("env1.json"));
+    std::string err;
+    for (size_t cut : {size_t(0), size_t(10), good.size() / 3, good.size() / 2, good.size() - 100}) {
+        EXPECT_FALSE(makeTrainedPolicy(write("cut.ckpt", good.substr(0, cut)), env, err)) << cut;
+        EXPECT_NE(err.find("cut.ckpt"), std::string::npos);
+    }
+    EXPECT_FALSE(makeTrainedPolicy(write("scenario.ckpt", "{\"format\": \"seeker-scenario\"}"), env, err));
+    EXPECT_NE(err.find("not a Seeker checkpoint"), std::string::npos);
+    std::string flipped = good;
+    for (size_t k = 200; k < flipped.size(); k += 997) flipped[k] = char(flipped[k] ^ 0x5A);
+    EXPECT_FALSE(makeTrainedPolicy(write("flipped.ckpt", flipped), env, err));
+    // A foreign LibTorch archive: valid zip, not ours.
+    torch::serialize::OutputArchive ar;
+    ar.write("weights", torch::ones({3}));
+    ar.save_to(d.path + "/foreign.ckpt");
+    EXPECT_FALSE(makeTrainedPolicy(d.path + "/foreign.ckpt", env, err));
+    EXPECT_NE(err.find("no header"), std::string::npos) << err;
+}
+
+TEST(Trainer, DivergenceStopsTheRunWithAReason) {
+    TrainConfig c = smallConfig(30);
+    c.criticLr = 1.0;
+    c.actorLr = 1.0;
+    c.rewardScale = 1e6;
+    c.maxLoss = 1e3;
+    TempDir d;
+    Trainer t(loadShipped("env1.json"), c, d.path + "/div.ckpt");
+    const TrainOutcome o = t.run();
+    EXPECT_EQ(o.status, TrainStatus::Diverged);
+    EXPECT_NE(o.message.find("diverged"), std::string::npos) << o.message;
+}
+
+TEST(Trainer, CancelIsPromptAndPauseWaits) {
+    TempDir d;
+    Trainer t(loadShipped("env1.json"), smallConfig(1000), d.path + "/c.ckpt");
+    int polls = 0;
+    TrainHooks h;
+    h.cancel = [&] { return ++polls > 300; };
+    const TrainOutcome o = t.run(h);
+    EXPECT_EQ(o.status, TrainStatus::Cancelled);
+    EXPECT_LE(o.steps, 300);  // stopped at the step it was asked to
+    EXPECT_TRUE(std::filesystem::exists(d.path + "/c.ckpt"));  // and saved its state
+    Trainer p(loadShipped("env1.json"), smallConfig(2), d.path + "/p.ckpt");
+    int pausedPolls = 0;
+    TrainHooks ph;
+    ph.paused = [&] { return ++pausedPolls < 5; };
+    EXPECT_EQ(p.run(ph).status, TrainStatus::Completed);
+    EXPECT_GE(pausedPolls, 5);
+}
+
+TEST(Trainer, RecordsTheRunAndItsSeriesInTheStore) {
+    TempDir d;
+    std::string err;
+    auto store = Store::open(d.path + "/s.db", Store::Mode::ReadWrite, err);
+    ASSERT_TRUE(store) << err;
+    Trainer t(loadShipped("env1.json"), smallConfig(12), d.path + "/p.ckpt", store.get());
+    const TrainOutcome o = t.run();
+    ASSERT_GT(o.runId, 0);
+    auto run = store->run(o.runId);
+    ASSERT_TRUE(run);
+    EXPECT_EQ(run->kind, "train");
+    EXPECT_EQ(run->status, "completed");
+    EXPECT_EQ(store->metricSeries(o.runId, "episode_reward").size(), 12u);
+    EXPECT_EQ(store->metricSeries(o.runId, "eval_success").size(), 2u);  // episodes 10 and 12
+    EXPECT_EQ(store->params(o.runId).at("actor_lr"), "0.0001");
+}
+
+TEST(TrainConfigFile, RoundTripAndErrors) {
+    TrainConfig c;
+    c.algorithm = Algorithm::Td3;
+    c.episodes = 77;
+    c.seed = 12345678901ull;
+    auto back = parseTrainConfig(trainConfigToText(c), "c.json");
+    ASSERT_TRUE(back.ok()) << back.errors.front().str();
+    EXPECT_EQ(trainConfigToText(*back.value), trainConfigToText(c));
+    auto bad = parseTrainConfig(R"({"format": "seeker-train-config", "version": 1, "gama": 0.9, "tau": 0})", "bad.json");
+    ASSERT_EQ(bad.errors.size(), 2u);
+    EXPECT_EQ(bad.errors[0].str(), "bad.json:1:57: error: gama: unknown field");
+    EXPECT_NE(bad.errors[1].str().find("tau: must be > 0"), std::string::npos);
+}
+
+// The learning test: no obstacles, one slow target near the start.
+TEST(Learning, TinyScenarioIsLearnedToNinetyPercent) {
+    Scenario s;
+    s.name = "tiny";
+    s.targets.count = 1;
+    s.startZone.min = Vec2(32, 14);
+    s.startZone.max = Vec2(38, 20);
+    s.targets.motion.maxSpeed = 0.2;
+    TrainConfig c;
+    c.episodes = 120;
+    c.hiddenUnits = 64;
+    c.evalEvery = 20;
+    TempDir d;
+    Trainer t(s, c, d.path + "/tiny.ckpt");
+    const TrainOutcome o = t.run();
+    ASSERT_EQ(o.status, TrainStatus::Completed);
+    std::string err;
+    Environment env(s);
+    auto p = makeTrainedPolicy(d.path + "/tiny.ckpt", env, err);
+    ASSERT_TRUE(p) << err;
+    EvalConfig ec;
+    ec.episodes = 50;
+    ec.seed = 5000;
+    const double success = evaluate(env, *p, ec).summary().at("success_rate").mean;
+    EXPECT_GE(success, 90.0) << "trained " << o.episodes << " episodes in " << o.wallSeconds << " s";
+}
