@@ -26,11 +26,13 @@ find_package(box2d 2.4 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Torch REQUIRED)
+find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Svg Test)
 
 set(SEEKER_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
 configure_file(cmake/version.h.in ${SEEKER_GENERATED_DIR}/seeker_version.h @ONLY)
 
 add_subdirectory(engine)
+add_subdirectory(ui)
 add_subdirectory(app)
 if(SEEKER_BUILD_BENCH)
   add_subdirectory(bench)

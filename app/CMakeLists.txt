@@ -13,3 +13,6 @@ target_link_libraries(seeker-cli PRIVATE seeker_agent)
 target_compile_options(seeker-cli PRIVATE ${SEEKER_WARNINGS})
 target_compile_definitions(seeker-cli PRIVATE SEEKER_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 target_include_directories(seeker-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_executable(seeker gui/main.cpp)
+target_link_libraries(seeker PRIVATE seeker_ui)

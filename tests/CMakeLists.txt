@@ -35,3 +35,12 @@ target_compile_definitions(seeker_agent_tests PRIVATE
     SEEKER_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
     SEEKER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(seeker_agent_tests DISCOVERY_TIMEOUT 120)
+
+set(CMAKE_AUTOMOC ON)
+add_executable(seeker_ui_tests ui/test_editor.cpp)
+target_link_libraries(seeker_ui_tests PRIVATE seeker_ui Qt6::Test)
+target_compile_definitions(seeker_ui_tests PRIVATE
+    SEEKER_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+    SEEKER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+add_test(NAME ui.editor COMMAND seeker_ui_tests)
+set_tests_properties(ui.editor PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Seeker's one-command set-up. Installs the Debian packages that are missing (quick when
 # all are present), configures and builds a Release tree in build/, then:
-#   tools/dev.sh run    runs the main job: the headless demo (simulate env1, write its picture)
+#   tools/dev.sh run    runs the main job: the desktop application on env1, or where there is no
+#                       display the headless demo (simulate env1, write its picture)
 #   tools/dev.sh test   runs every test suite
 #   tools/dev.sh build  only builds
 set -euo pipefail
@@ -11,6 +12,7 @@ PACKAGES=(
   cmake ninja-build g++ ccache pkgconf
   libbox2d-dev libeigen3-dev nlohmann-json3-dev libsqlite3-dev
   libtorch-dev libopenblas0-openmp
+  qt6-base-dev qt6-svg-dev qt6-charts-dev libqt6opengl6-dev
   libgtest-dev libgmock-dev
   librsvg2-bin
 )
@@ -41,11 +43,16 @@ case "$cmd" in
   build) install_packages; build ;;
   run)
     install_packages; build
-    ./build/app/seeker-cli demo --output out/demo-env1.svg
+    if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+      ./build/app/seeker scenarios/env1.json
+    else
+      echo "(no display: running the headless demo; the desktop application is build/app/seeker)"
+      ./build/app/seeker-cli demo --output out/demo-env1.svg
+    fi
     ;;
   test)
     install_packages; build
-    ctest --test-dir build --output-on-failure --parallel "$(nproc)" --timeout 900
+    QT_QPA_PLATFORM=offscreen ctest --test-dir build --output-on-failure --parallel "$(nproc)" --timeout 900
     ;;
   *) echo "usage: tools/dev.sh [run|test|build]" >&2; exit 2 ;;
 esac

@@ -3,6 +3,8 @@
 #include "agent/checkpoint.h"
 #include "agent/trainer.h"
 
+#include <torch/version.h>
+
 namespace seeker {
 
 TrainingSession::TrainingSession(const Scenario& scenario, const TrainConfig& cfg, const std::string& checkpointPath, Store* store)
@@ -11,6 +13,8 @@ TrainingSession::~TrainingSession() = default;
 bool TrainingSession::resume(const std::string& checkpoint, std::string& error) { return trainer_->resume(checkpoint, error); }
 TrainOutcome TrainingSession::run(const TrainHooks& hooks) { return trainer_->run(hooks); }
 int TrainingSession::episodesDone() const { return trainer_->episodesDone(); }
+
+std::string torchVersion() { return TORCH_VERSION; }
 
 bool readPolicyInfo(const std::string& path, PolicyInfo& info, std::string& error) {
     auto p = loadPolicyFile(path, error);

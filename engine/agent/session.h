@@ -37,6 +37,9 @@ struct PolicyInfo {
 };
 bool readPolicyInfo(const std::string& path, PolicyInfo& info, std::string& error);
 
+// "1.13.1": the LibTorch this build links.
+std::string torchVersion();
+
 // A Policy flying the trained actor of a checkpoint, refused when its layout does not fit env.
 std::unique_ptr<Policy> makeTrainedPolicy(const std::string& path, const Environment& env, std::string& error);
 

@@ -287,6 +287,43 @@ bool saveScenarioFile(const std::string& path, const Scenario& s, std::string& e
     return true;
 }
 
+std::string obstaclesToText(const std::vector<Obstacle>& obstacles) {
+    Scenario s;
+    s.obstacles = obstacles;
+    ojson j = ojson::object();
+    j["format"] = "seeker-obstacles";
+    j["version"] = 1;
+    j["obstacles"] = scenarioToJson(s)["obstacles"];
+    return prettyJson(j);
+}
+
+Loaded<std::vector<Obstacle>> parseObstacles(std::string_view text, const std::string& label) {
+    Loaded<std::vector<Obstacle>> out;
+    JsonDocument doc;
+    Diagnostic syntax;
+    if (!parseJson(text, doc, syntax)) {
+        syntax.file = label;
+        out.errors.push_back(syntax);
+        return out;
+    }
+    std::vector<Diagnostic> errs;
+    std::vector<Obstacle> obs;
+    const json& root = doc.root;
+    if (!root.is_object() || root.value("format", "") != "seeker-obstacles" || !root.contains("obstacles") || !root["obstacles"].is_array()) {
+        Diagnostic d;
+        d.message = "not a Seeker obstacle list";
+        errs.push_back(d);
+    } else {
+        for (size_t i = 0; i < root["obstacles"].size() && i < ScenarioLimits::maxObstacles; ++i)
+            readObstacle(root["obstacles"][i], jsonPathIndex("obstacles", i), errs, obs);
+        if (errs.empty()) errs = validateObstacleShapes(obs);
+    }
+    locate(errs, doc, label);
+    out.errors = std::move(errs);
+    if (out.errors.empty()) out.value = std::move(obs);
+    return out;
+}
+
 std::string scenarioHash(const Scenario& s) { return sha256Hex(scenarioToJson(s).dump()); }
 
 bool operator==(const Scenario& a, const Scenario& b) { return scenarioToJson(a) == scenarioToJson(b); }

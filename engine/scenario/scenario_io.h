@@ -27,6 +27,11 @@ std::string scenarioToText(const Scenario& s);
 std::string prettyJson(const nlohmann::ordered_json& j);
 bool saveScenarioFile(const std::string& path, const Scenario& s, std::string& error);
 
+// A list of obstacles on its own ("format": "seeker-obstacles"), for the clipboard and for
+// import: each obstacle read and checked as in a scenario file.
+std::string obstaclesToText(const std::vector<Obstacle>& obstacles);
+Loaded<std::vector<Obstacle>> parseObstacles(std::string_view text, const std::string& label);
+
 // Content address of a scenario: SHA-256 of its canonical compact JSON.
 std::string scenarioHash(const Scenario& s);
 

@@ -63,6 +63,12 @@ std::vector<Diagnostic> validateFieldRanges(const Scenario& sc) {
     return errs;
 }
 
+std::vector<Diagnostic> validateObstacleShapes(const std::vector<Obstacle>& obstacles) {
+    std::vector<Diagnostic> errs;
+    for (size_t i = 0; i < obstacles.size(); ++i) checkObstacle(obstacles[i], i, errs);
+    return errs;
+}
+
 std::vector<Diagnostic> validateScenario(const Scenario& sc) {
     std::vector<Diagnostic> errs = validateFieldRanges(sc);
     const Scenario& s = sc;

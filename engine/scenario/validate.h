@@ -12,5 +12,7 @@ std::vector<Diagnostic> validateScenario(const Scenario& s);
 
 // Only the per-field range checks (what fields() declares), for input whose other fields failed.
 std::vector<Diagnostic> validateFieldRanges(const Scenario& s);
+// Only each obstacle's own shape (sizes, convexity), not its place in a world.
+std::vector<Diagnostic> validateObstacleShapes(const std::vector<Obstacle>& obstacles);
 
 }  // namespace seeker

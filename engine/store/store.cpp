@@ -81,6 +81,18 @@ ALTER TABLE runs ADD COLUMN label TEXT;
 CREATE INDEX episodes_by_run ON episodes(run_id);
 )SQL";
 
+// Version 3: the scenario library, named entries over content-addressed scenarios.
+const char* kSchemaV3 = R"SQL(
+CREATE TABLE library (
+  id INTEGER PRIMARY KEY,
+  name TEXT NOT NULL UNIQUE,
+  scenario_id INTEGER NOT NULL REFERENCES scenarios(id),
+  thumbnail BLOB,
+  created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  modified_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))
+);
+)SQL";
+
 class Stmt {
 public:
     Stmt(sqlite3* db, const char* sql) { rc_ = sqlite3_prepare_v2(db, sql, -1, &s_, nullptr); }
@@ -90,6 +102,11 @@ public:
     Stmt& bind(int i, double v) { sqlite3_bind_double(s_, i, v); return *this; }
     Stmt& bind(int i, const std::string& v) { sqlite3_bind_text(s_, i, v.data(), int(v.size()), SQLITE_TRANSIENT); return *this; }
     Stmt& bindNull(int i) { sqlite3_bind_null(s_, i); return *this; }
+    Stmt& bindBlob(int i, const std::string& v) { sqlite3_bind_blob(s_, i, v.data(), int(v.size()), SQLITE_TRANSIENT); return *this; }
+    std::string blob(int c) const {
+        const void* b = sqlite3_column_blob(s_, c);
+        return b ? std::string(static_cast<const char*>(b), size_t(sqlite3_column_bytes(s_, c))) : std::string();
+    }
     int step() { return rc_ = sqlite3_step(s_); }
     void reset() {
         sqlite3_reset(s_);
@@ -159,9 +176,11 @@ std::string encodeNumberJson(double v) {
 }
 
 const std::vector<const char*>& Store::migrations() {
-    static const std::vector<const char*> m = {kSchemaV1, kSchemaV2};
+    static const std::vector<const char*> m = {kSchemaV1, kSchemaV2, kSchemaV3};
     return m;
 }
+
+std::string Store::sqliteVersion() { return sqlite3_libversion(); }
 
 std::string Store::defaultPath() {
     const char* xdg = std::getenv("XDG_DATA_HOME");
@@ -473,6 +492,100 @@ std::optional<std::string> Store::scenarioContent(int64_t scenarioId) const {
     q.bind(1, scenarioId);
     if (q.step() == SQLITE_ROW) return q.text(0);
     return std::nullopt;
+}
+
+Status Store::saveToLibrary(const std::string& name, const std::string& hash, const std::string& content, const std::string& thumbnail,
+                            int64_t& id) {
+    if (name.empty()) return Status::failure(path_ + ": a library entry needs a name");
+    return inTransaction([&]() -> Status {
+        Stmt ins(db_, "INSERT INTO scenarios (hash, name, content) VALUES (?1, ?2, ?3) ON CONFLICT (hash) DO NOTHING");
+        ins.bind(1, hash).bind(2, name).bind(3, content);
+        if (ins.step() != SQLITE_DONE) return fail("saving the scenario");
+        Stmt up(db_,
+                "INSERT INTO library (name, scenario_id, thumbnail) SELECT ?1, id, ?2 FROM scenarios WHERE hash = ?3 "
+                "ON CONFLICT (name) DO UPDATE SET scenario_id = excluded.scenario_id, thumbnail = excluded.thumbnail, "
+                "modified_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now')");
+        up.bind(1, name).bindBlob(2, thumbnail).bind(3, hash);
+        if (up.step() != SQLITE_DONE) return fail("saving into the library");
+        Stmt q(db_, "SELECT id FROM library WHERE name = ?1");
+        q.bind(1, name);
+        if (q.step() != SQLITE_ROW) return fail("finding the library entry");
+        id = q.i64(0);
+        return {};
+    });
+}
+
+std::vector<LibraryEntry> Store::library(const std::string& nameFilter) const {
+    std::vector<LibraryEntry> out;
+    Stmt q(db_,
+           "SELECT l.id, l.name, l.scenario_id, s.hash, l.created_at, l.modified_at, l.thumbnail FROM library l "
+           "JOIN scenarios s ON s.id = l.scenario_id WHERE l.name LIKE ?1 ESCAPE '\\' ORDER BY l.name COLLATE NOCASE");
+    std::string like = "%";
+    for (char c : nameFilter) {
+        if (c == '%' || c == '_' || c == '\\') like += '\\';
+        like += c;
+    }
+    like += "%";
+    q.bind(1, like);
+    while (q.step() == SQLITE_ROW) {
+        LibraryEntry e;
+        e.id = q.i64(0);
+        e.name = q.text(1);
+        e.scenarioId = q.i64(2);
+        e.hash = q.text(3);
+        e.createdAt = q.text(4);
+        e.modifiedAt = q.text(5);
+        e.thumbnail = q.blob(6);
+        out.push_back(std::move(e));
+    }
+    return out;
+}
+
+std::optional<std::string> Store::libraryContent(int64_t entryId) const {
+    Stmt q(db_, "SELECT s.content FROM library l JOIN scenarios s ON s.id = l.scenario_id WHERE l.id = ?1");
+    q.bind(1, entryId);
+    if (q.step() == SQLITE_ROW) return q.text(0);
+    return std::nullopt;
+}
+
+Status Store::renameLibraryEntry(int64_t entryId, const std::string& name) {
+    if (name.empty()) return Status::failure(path_ + ": a library entry needs a name");
+    return inTransaction([&]() -> Status {
+        Stmt up(db_, "UPDATE library SET name = ?1, modified_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ?2");
+        up.bind(1, name).bind(2, entryId);
+        if (up.step() != SQLITE_DONE) {
+            if ((sqlite3_extended_errcode(db_) & 0xff) == SQLITE_CONSTRAINT)
+                return Status::failure("a scenario named \"" + name + "\" is already in the library");
+            return fail("renaming");
+        }
+        if (sqlite3_changes(db_) == 0) return Status::failure("no library entry " + std::to_string(entryId));
+        return {};
+    });
+}
+
+Status Store::duplicateLibraryEntry(int64_t entryId, const std::string& name, int64_t& newId) {
+    return inTransaction([&]() -> Status {
+        Stmt ins(db_, "INSERT INTO library (name, scenario_id, thumbnail) SELECT ?1, scenario_id, thumbnail FROM library WHERE id = ?2");
+        ins.bind(1, name).bind(2, entryId);
+        if (ins.step() != SQLITE_DONE) {
+            if ((sqlite3_extended_errcode(db_) & 0xff) == SQLITE_CONSTRAINT)
+                return Status::failure("a scenario named \"" + name + "\" is already in the library");
+            return fail("duplicating");
+        }
+        if (sqlite3_changes(db_) == 0) return Status::failure("no library entry " + std::to_string(entryId));
+        newId = sqlite3_last_insert_rowid(db_);
+        return {};
+    });
+}
+
+Status Store::deleteLibraryEntry(int64_t entryId) {
+    // The scenario's content stays: runs may refer to it, and undo can put the entry back.
+    return inTransaction([&]() -> Status {
+        Stmt del(db_, "DELETE FROM library WHERE id = ?1");
+        del.bind(1, entryId);
+        if (del.step() != SQLITE_DONE) return fail("deleting");
+        return {};
+    });
 }
 
 std::string Store::integrityCheck() const {

@@ -47,6 +47,15 @@ struct EpisodeRecord {
     std::string metrics;  // JSON, non-finite values as "nan", "inf", "-inf"
 };
 
+struct LibraryEntry {
+    int64_t id = 0;
+    std::string name;
+    int64_t scenarioId = 0;
+    std::string hash;
+    std::string createdAt, modifiedAt;
+    std::string thumbnail;  // PNG bytes, may be empty
+};
+
 struct MetricPoint {
     int64_t step;
     double value;
@@ -58,6 +67,7 @@ public:
 
     // The default database: $XDG_DATA_HOME/seeker/seeker.db, else ~/.local/share/seeker/seeker.db.
     static std::string defaultPath();
+    static std::string sqliteVersion();
 
     // Opens (creating it and its directory in ReadWrite mode), checks it (quick_check),
     // migrates it, and marks runs whose process died as interrupted. nullptr with a message
@@ -68,7 +78,7 @@ public:
     Store(const Store&) = delete;
     Store& operator=(const Store&) = delete;
 
-    static constexpr int kSchemaVersion = 2;
+    static constexpr int kSchemaVersion = 3;
     // SQL of each migration: entry k brings user_version k to k + 1.
     static const std::vector<const char*>& migrations();
 
@@ -95,6 +105,15 @@ public:
     std::vector<std::string> metricKeys(int64_t runId) const;
     std::map<std::string, std::string> params(int64_t runId) const;
     std::optional<std::string> scenarioContent(int64_t scenarioId) const;
+
+    // The scenario library: named entries (unique names) over stored scenarios.
+    Status saveToLibrary(const std::string& name, const std::string& hash, const std::string& content, const std::string& thumbnailPng,
+                         int64_t& entryId);
+    std::vector<LibraryEntry> library(const std::string& nameFilter = {}) const;
+    std::optional<std::string> libraryContent(int64_t entryId) const;
+    Status renameLibraryEntry(int64_t entryId, const std::string& name);
+    Status duplicateLibraryEntry(int64_t entryId, const std::string& name, int64_t& newId);
+    Status deleteLibraryEntry(int64_t entryId);
 
     // The integrity check's verdict: "ok" or SQLite's list of problems.
     std::string integrityCheck() const;

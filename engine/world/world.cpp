@@ -47,6 +47,10 @@ public:
 
 }  // namespace
 
+std::string box2dVersion() {
+    return std::to_string(b2_version.major) + "." + std::to_string(b2_version.minor) + "." + std::to_string(b2_version.revision);
+}
+
 World::World(double width, double height, const std::vector<Obstacle>& obstacles)
     : width_(width), height_(height), b2_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
     b2BodyDef def;

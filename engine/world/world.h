@@ -4,6 +4,7 @@
 // come from the exact shapes in geometry/shape.h.
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/rng.h"
@@ -21,6 +22,9 @@ struct SweepResult {
     int obstacle = -1;     // which one
     bool clamped = false;  // the world's edge cut the move short
 };
+
+// "2.4.1": the Box2D this build links.
+std::string box2dVersion();
 
 class World {
 public:

@@ -93,7 +93,7 @@ TEST(Store, MigratesAVersionOneDatabaseAndKeepsItsRows) {
                    "INSERT INTO runs (kind, status, program_version) VALUES ('eval', 'completed', '0.0.1');");
     auto s = openRw(p);
     ASSERT_TRUE(s);
-    EXPECT_EQ(s->schemaVersion(), 2);
+    EXPECT_EQ(s->schemaVersion(), Store::kSchemaVersion);
     auto runs = s->runs();
     ASSERT_EQ(runs.size(), 1u);
     EXPECT_EQ(runs[0].programVersion, "0.0.1");
@@ -294,6 +294,31 @@ TEST(Store, ARunKilledMidWriteLeavesAConsistentDatabase) {
     const size_t n = s->metricSeries(runs[0].id, "reward").size();
     EXPECT_GE(n, 1000u);
     EXPECT_EQ(n % 100, 0u);  // whole batches only: each was one transaction
+}
+
+TEST(Store, ScenarioLibrary) {
+    TempDir d;
+    auto s = openRw(d.path + "/lib.db");
+    int64_t a = 0, b = 0, c = 0;
+    ASSERT_TRUE(s->saveToLibrary("alpha", "h1", "{\"a\":1}", "PNG", a));
+    ASSERT_TRUE(s->saveToLibrary("beta_1", "h2", "{\"b\":2}", "", b));
+    ASSERT_TRUE(s->saveToLibrary("alpha", "h3", "{\"a\":3}", "", c));  // saving under a name replaces it
+    EXPECT_EQ(c, a);
+    EXPECT_EQ(*s->libraryContent(a), "{\"a\":3}");
+    EXPECT_EQ(s->library().size(), 2u);
+    EXPECT_EQ(s->library("ALP").size(), 1u);  // search is case-insensitive
+    EXPECT_EQ(s->library("_").size(), 1u);    // wildcards are literal
+    Status clash = s->renameLibraryEntry(b, "alpha");
+    EXPECT_FALSE(clash);
+    EXPECT_NE(clash.error.find("already in the library"), std::string::npos);
+    ASSERT_TRUE(s->renameLibraryEntry(b, "gamma"));
+    int64_t dup = 0;
+    ASSERT_TRUE(s->duplicateLibraryEntry(b, "gamma copy", dup));
+    EXPECT_EQ(*s->libraryContent(dup), "{\"b\":2}");
+    ASSERT_TRUE(s->deleteLibraryEntry(b));
+    EXPECT_FALSE(s->libraryContent(b));
+    EXPECT_TRUE(s->libraryContent(dup));
+    EXPECT_EQ(s->library().size(), 2u);
 }
 
 TEST(Store, DefaultPathFollowsXdg) {

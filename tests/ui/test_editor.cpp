@@ -1,0 +1,288 @@
+// The editor as a user drives it, offscreen: tools by mouse, commands, undo, files, library,
+// autosave recovery.
+#include <QApplication>
+#include <QDockWidget>
+#include <QListWidget>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "editor/generator_dialog.h"
+#include "editor/map_scene.h"
+#include "editor/map_view.h"
+#include "editor/property_panel.h"
+#include "editor/scenario_document.h"
+#include "library/library_panel.h"
+#include "main_window.h"
+#include "scenario/scenario_io.h"
+#include "store/store.h"
+
+using namespace seeker;
+using namespace seeker::ui;
+
+namespace {
+QString shipped(const char* name) { return QString(SEEKER_SCENARIO_DIR) + "/" + name; }
+}  // namespace
+
+class EditorTest : public QObject {
+    Q_OBJECT
+    QTemporaryDir tmp_;
+    std::unique_ptr<MainWindow> w_;
+
+    QPoint at(double x, double y) { return w_->view()->mapFromScene(QPointF(x, y)); }
+    QWidget* viewport() { return w_->view()->viewport(); }
+    void useTool(Tool t, QGraphicsView::DragMode mode = QGraphicsView::NoDrag) {
+        w_->scene()->setTool(t);
+        w_->view()->setDragMode(mode);
+    }
+    void drag(QPointF from, QPointF to) {
+        QTest::mousePress(viewport(), Qt::LeftButton, {}, at(from.x(), from.y()));
+        QTest::mouseMove(viewport(), at((from.x() + to.x()) / 2, (from.y() + to.y()) / 2));
+        QTest::mouseMove(viewport(), at(to.x(), to.y()));
+        QTest::mouseRelease(viewport(), Qt::LeftButton, {}, at(to.x(), to.y()));
+    }
+
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void init() {
+        MainWindowOptions opt;
+        opt.databasePath = tmp_.filePath("seeker.db");
+        opt.offerRecovery = false;
+        w_ = std::make_unique<MainWindow>(opt);
+        w_->resize(1200, 800);
+        w_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
+        w_->document()->reset(Scenario{}, {});
+        w_->view()->fitWorld();
+        QApplication::processEvents();
+    }
+
+    void cleanup() {
+        w_->document()->undoStack()->setClean();
+        w_.reset();
+    }
+
+    void drawEachShapeWithTheMouse() {
+        ScenarioDocument* doc = w_->document();
+        const Scenario before = doc->scenario();
+        useTool(Tool::Circle);
+        drag({12, 40}, {14, 40});
+        QCOMPARE(doc->scenario().obstacles.size(), size_t(1));
+        auto* c = std::get_if<CircleObstacle>(&doc->scenario().obstacles[0]);
+        QVERIFY(c);
+        QCOMPARE(c->center, Vec2(12, 40));
+        QCOMPARE(c->radius, 2.0);
+        useTool(Tool::Rect);
+        drag({30, 30}, {34, 32});
+        QCOMPARE(doc->scenario().obstacles.size(), size_t(2));
+        auto* r = std::get_if<RectObstacle>(&doc->scenario().obstacles[1]);
+        QVERIFY(r);
+        QCOMPARE(r->center, Vec2(32, 31));
+        QCOMPARE(r->halfSize, Vec2(2, 1));
+        useTool(Tool::Polygon);
+        for (auto p : {QPointF(40, 20), QPointF(44, 20), QPointF(42, 24)}) QTest::mouseClick(viewport(), Qt::LeftButton, {}, at(p.x(), p.y()));
+        QTest::mouseDClick(viewport(), Qt::LeftButton, {}, at(42, 24));
+        QCOMPARE(doc->scenario().obstacles.size(), size_t(3));
+        QVERIFY(std::holds_alternative<PolygonObstacle>(doc->scenario().obstacles[2]));
+        QCOMPARE(std::get<PolygonObstacle>(doc->scenario().obstacles[2]).points.size(), size_t(3));
+        useTool(Tool::StartZone);
+        drag({1, 1}, {5, 7});
+        QCOMPARE(doc->scenario().startZone.min, Vec2(1, 1));
+        QCOMPARE(doc->scenario().startZone.max, Vec2(5, 7));
+        useTool(Tool::Goal);
+        drag({50, 50}, {53, 50});
+        QCOMPARE(doc->scenario().goal.mean, Vec2(50, 50));
+        QCOMPARE(doc->scenario().goal.sigma, 1.0);
+        useTool(Tool::Uav);
+        QTest::mouseClick(viewport(), Qt::LeftButton, {}, at(20, 12));
+        QCOMPARE(doc->scenario().uav.start, Vec2(20, 12));
+        QVERIFY(doc->isModified());
+        const Scenario after = doc->scenario();
+        // Undo to the start and redo to the end: the very same scenarios.
+        while (doc->undoStack()->canUndo()) doc->undoStack()->undo();
+        QVERIFY(doc->scenario() == before);
+        while (doc->undoStack()->canRedo()) doc->undoStack()->redo();
+        QVERIFY(doc->scenario() == after);
+        QCOMPARE(doc->undoStack()->count(), 6);
+    }
+
+    void dragMovesMergeIntoOneCommand() {
+        ScenarioDocument* doc = w_->document();
+        w_->scene()->addObstacle(CircleObstacle{Vec2(20, 30), 1.5}, "Add circle");
+        const int commands = doc->undoStack()->count();
+        useTool(Tool::Select, QGraphicsView::RubberBandDrag);
+        drag({20, 30}, {25, 33});
+        QCOMPARE(std::get<CircleObstacle>(doc->scenario().obstacles[0]).center, Vec2(25, 33));
+        QCOMPARE(doc->undoStack()->count(), commands + 1);  // the whole drag is one command
+        // Arrow keys nudge by a grid step.
+        QTest::keyClick(viewport(), Qt::Key_Left);
+        QCOMPARE(std::get<CircleObstacle>(doc->scenario().obstacles[0]).center, Vec2(24.5, 33));
+        // Radius handle.
+        drag({26, 33}, {27, 33});
+        QCOMPARE(std::get<CircleObstacle>(doc->scenario().obstacles[0]).radius, 2.5);
+        doc->undoStack()->undo();
+        QCOMPARE(std::get<CircleObstacle>(doc->scenario().obstacles[0]).radius, 1.5);
+    }
+
+    void rubberBandCopyPasteDuplicateDelete() {
+        MapScene* scene = w_->scene();
+        ScenarioDocument* doc = w_->document();
+        scene->addObstacle(CircleObstacle{Vec2(20, 30), 1}, "a");
+        scene->addObstacle(CircleObstacle{Vec2(24, 30), 1}, "b");
+        scene->addObstacle(CircleObstacle{Vec2(40, 40), 1}, "c");
+        scene->selectInRect(QRectF(QPointF(15, 25), QPointF(30, 35)), false);
+        QCOMPARE(scene->selectedObstacles().size(), size_t(2));
+        const QString text = scene->copySelection();
+        QVERIFY(text.contains("seeker-obstacles"));
+        QString err;
+        QVERIFY(scene->paste(text, err));
+        QCOMPARE(doc->scenario().obstacles.size(), size_t(5));
+        scene->duplicateSelection();
+        QCOMPARE(doc->scenario().obstacles.size(), size_t(7));
+        scene->deleteSelection();
+        QCOMPARE(doc->scenario().obstacles.size(), size_t(5));
+        QVERIFY(!scene->paste("not obstacles", err));
+        QVERIFY(!err.isEmpty());
+    }
+
+    void invalidPlacementsAreFlagged() {
+        ScenarioDocument* doc = w_->document();
+        QVERIFY(doc->isValid());
+        QVERIFY(doc->routes().has_value());
+        w_->scene()->addObstacle(CircleObstacle{Vec2(27, 10), 2}, "cover the UAV");
+        QVERIFY(!doc->isValid());
+        QCOMPARE(QString::fromStdString(doc->problems()[0].path), QString("uav.start"));
+        QVERIFY(!doc->routes().has_value());
+        auto* list = w_->findChild<QListWidget*>("problems");
+        QVERIFY(list->item(0)->text().contains("uav.start: lies inside obstacles[0]"));
+        // An obstacle reaching out of the world, and a non-convex polygon.
+        doc->undoStack()->undo();
+        w_->scene()->addObstacle(CircleObstacle{Vec2(54, 30), 3}, "outside");
+        QVERIFY(doc->problems()[0].message.find("outside the world") != std::string::npos);
+        doc->undoStack()->undo();
+        QVERIFY(doc->isValid());
+        useTool(Tool::Polygon);
+        for (auto p : {QPointF(20, 20), QPointF(30, 20), QPointF(25, 22), QPointF(30, 30), QPointF(20, 30)})
+            QTest::mouseClick(viewport(), Qt::LeftButton, {}, at(p.x(), p.y()));
+        QString err;
+        QVERIFY(!w_->scene()->finishPolygon(err));
+        QVERIFY(err.contains("not convex"));
+        QCOMPARE(doc->scenario().obstacles.size(), size_t(0));
+    }
+
+    void parametersEditAndReset() {
+        ScenarioDocument* doc = w_->document();
+        QVERIFY(w_->properties()->setParameter("sensing.fo_radius", 8));
+        QCOMPARE(doc->scenario().sensing.foRadius, 8.0);
+        QVERIFY(w_->properties()->setParameter("targets.count", 5));
+        QCOMPARE(doc->scenario().targets.count, 5);
+        QVERIFY(w_->properties()->resetParameter("sensing.fo_radius"));
+        QCOMPARE(doc->scenario().sensing.foRadius, 10.0);
+        doc->undoStack()->undo();
+        QCOMPARE(doc->scenario().sensing.foRadius, 8.0);
+        QVERIFY(!w_->properties()->setParameter("no.such.field", 1));
+    }
+
+    void saveReloadAndBadFiles() {
+        ScenarioDocument* doc = w_->document();
+        QVERIFY(w_->openFile(shipped("env4.json"), false));
+        QCOMPARE(doc->scenario().obstacles.size(), size_t(24));
+        QVERIFY(!doc->isModified());
+        w_->scene()->addObstacle(CircleObstacle{Vec2(45, 10), 1}, "add");
+        QVERIFY(doc->isModified());
+        QVERIFY(w_->windowTitle().contains("[*]"));
+        QString err;
+        const QString out = tmp_.filePath("saved.json");
+        QVERIFY(doc->saveAs(out, err));
+        QVERIFY(!doc->isModified());
+        ScenarioDocument other;
+        QVERIFY(other.open(out, err));
+        QVERIFY(other.scenario() == doc->scenario());
+        // A bad file opens nothing: the open document stays as it was.
+        const Scenario keep = doc->scenario();
+        QVERIFY(!w_->openFile(QString(SEEKER_TEST_DATA_DIR) + "/bad/negative-radius.json", false));
+        QVERIFY(doc->scenario() == keep);
+        QCOMPARE(doc->filePath(), out);
+        QVERIFY(!doc->open(QString(SEEKER_TEST_DATA_DIR) + "/bad/truncated.json", err));
+        QVERIFY(err.contains("truncated.json:"));
+    }
+
+    void libraryOperations() {
+        LibraryPanel* lib = w_->library();
+        QVERIFY(lib->store());
+        QString err;
+        w_->document()->reset(*loadScenarioFile(shipped("env2.json").toStdString()).value, {});
+        QVERIFY(lib->saveCurrent("mine", err));
+        QCOMPARE(lib->entryIds().size(), 1);
+        const qint64 id = lib->entryIds()[0];
+        QVERIFY(lib->duplicateEntry(id, "mine copy", err));
+        QCOMPARE(lib->entryIds().size(), 2);
+        QVERIFY(!lib->renameEntry(id, "mine copy", err));
+        QVERIFY(err.contains("already in the library"));
+        QVERIFY(lib->renameEntry(id, "renamed", err));
+        lib->setFilter("ren");
+        QCOMPARE(lib->entryIds().size(), 1);
+        lib->setFilter("");
+        QVERIFY(lib->deleteEntry(id, err));
+        QCOMPARE(lib->entryIds().size(), 1);
+        lib->undoStack()->undo();  // the deletion is undoable
+        QCOMPARE(lib->entryIds().size(), 2);
+        QStringList errors;
+        const int n = lib->importFiles({shipped("env1.json"), shipped("env3.json"), QString(SEEKER_TEST_DATA_DIR) + "/bad/no-route.json"}, errors);
+        QCOMPARE(n, 2);
+        QCOMPARE(errors.size(), 1);
+        QVERIFY(errors[0].contains("no-route.json"));
+        QCOMPARE(lib->entryIds().size(), 4);
+        const QString out = tmp_.filePath("exported.json");
+        qint64 env1 = 0;
+        for (qint64 e : lib->entryIds())
+            if (lib->entryName(e) == "env1") env1 = e;
+        QVERIFY(lib->exportEntry(env1, out, err));
+        QVERIFY(loadScenarioFile(out.toStdString()).value == loadScenarioFile(shipped("env1.json").toStdString()).value);
+        QVERIFY(lib->openEntry(env1, err));
+        QCOMPARE(QString::fromStdString(w_->document()->scenario().name), QString("env1"));
+    }
+
+    void autosaveIsRecoveredAfterACrash() {
+        ScenarioDocument* doc = w_->document();
+        QVERIFY(w_->openFile(shipped("env1.json"), false));
+        w_->scene()->addObstacle(CircleObstacle{Vec2(40, 30), 1.25}, "unsaved work");
+        const Scenario unsaved = doc->scenario();
+        QVERIFY(w_->autosaveNow());
+        // Pretend the process that wrote it died: rename it to a pid that does not run.
+        const QString mine = MainWindow::autosaveDirectory() + QString("/autosave-%1.json").arg(QCoreApplication::applicationPid());
+        const QString dead = MainWindow::autosaveDirectory() + "/autosave-999999999.json";
+        QFile::remove(dead);
+        QFile::remove(dead + ".origin");
+        QVERIFY(QFile::rename(mine, dead));
+        QVERIFY(QFile::rename(mine + ".origin", dead + ".origin"));
+        const auto orphans = MainWindow::orphanedAutosaves();
+        QCOMPARE(orphans.size(), 1);
+        QCOMPARE(orphans[0].second, shipped("env1.json"));
+        MainWindowOptions opt;
+        opt.databasePath = tmp_.filePath("seeker.db");
+        opt.offerRecovery = false;
+        MainWindow next(opt);
+        QVERIFY(next.recover(orphans[0].first, orphans[0].second));
+        QVERIFY(next.document()->scenario() == unsaved);
+        QVERIFY(next.document()->isModified());
+        QCOMPARE(next.document()->filePath(), shipped("env1.json"));
+        QVERIFY(!QFile::exists(dead));
+        next.document()->undoStack()->setClean();
+        next.document()->reset(Scenario{}, {});
+    }
+
+    void generatorDialogAppliesClutter() {
+        GeneratorDialog dlg(w_->document()->scenario());
+        dlg.setLevelAndSeed(3, 7);
+        QVERIFY(dlg.result().has_value());
+        QCOMPARE(dlg.result()->obstacles.size(), size_t(16));
+        dlg.setLevelAndSeed(4, 7);
+        QCOMPARE(dlg.result()->obstacles.size(), size_t(24));
+    }
+};
+
+QTEST_MAIN(EditorTest)
+#include "test_editor.moc"

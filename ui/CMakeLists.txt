@@ -1,0 +1,15 @@
+# The desktop application's widgets. Qt reaches the engine only through its public headers
+# (and the agent through agent/session.h, which keeps LibTorch's headers out of Qt code).
+set(CMAKE_AUTOMOC ON)
+add_library(seeker_ui STATIC
+    editor/scenario_document.cpp
+    editor/map_scene.cpp
+    editor/map_view.cpp
+    editor/property_panel.cpp
+    editor/generator_dialog.cpp
+    library/library_panel.cpp
+    main_window.cpp
+)
+target_include_directories(seeker_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(seeker_ui PUBLIC seeker_agent Qt6::Widgets Qt6::Svg)
+target_compile_options(seeker_ui PRIVATE ${SEEKER_WARNINGS})

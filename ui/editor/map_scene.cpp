@@ -1,0 +1,596 @@
+#include "editor/map_scene.h"
+
+#include <QGraphicsEllipseItem>
+#include <QGraphicsPathItem>
+#include <QGraphicsPixmapItem>
+#include <QGraphicsRectItem>
+#include <QGraphicsSceneMouseEvent>
+#include <QKeyEvent>
+#include <QPainter>
+
+#include <cmath>
+
+#include "geometry/shape.h"
+#include "json/json_reader.h"
+#include "scenario/scenario_io.h"
+#include "sensing/detection.h"
+#include "world/world.h"
+
+namespace seeker::ui {
+
+namespace {
+
+QPointF qp(const Vec2& v) { return {v.x(), v.y()}; }
+Vec2 vp(const QPointF& p) { return {p.x(), p.y()}; }
+
+const QColor kObstacle(120, 120, 120), kObstacleSelected(70, 110, 190), kInvalid(214, 39, 40);
+const QColor kStartZone(44, 160, 44), kGoal(148, 103, 189), kUav(255, 127, 14), kRoute(31, 119, 180);
+constexpr double kHandle = 0.45;  // world units
+
+QPolygonF outline(const Obstacle& o) {
+    QPolygonF poly;
+    for (const auto& v : obstacleOutline(o)) poly << qp(v);
+    return poly;
+}
+
+Obstacle moved(Obstacle o, double dx, double dy) {
+    const Vec2 d(dx, dy);
+    std::visit(
+        [&](auto& ob) {
+            using T = std::decay_t<decltype(ob)>;
+            if constexpr (std::is_same_v<T, PolygonObstacle>) {
+                for (auto& p : ob.points) p += d;
+            } else {
+                ob.center += d;
+            }
+        },
+        o);
+    return o;
+}
+
+// The viridis-like ramp of the paper's Fig. 2.
+QColor ramp(double t) {
+    t = std::clamp(t, 0.0, 1.0);
+    const double r = 0.267 + t * (0.993 - 0.267) * t, g = 0.005 + t * 0.9, b = 0.33 + 0.3 * std::sin(3.0 * t) - 0.2 * t;
+    return QColor::fromRgbF(float(std::clamp(r, 0.0, 1.0)), float(std::clamp(g, 0.0, 1.0)), float(std::clamp(b, 0.0, 1.0)));
+}
+
+}  // namespace
+
+MapScene::MapScene(ScenarioDocument* doc, QObject* parent) : QGraphicsScene(parent), doc_(doc) {
+    connect(doc_, &ScenarioDocument::changed, this, [this] {
+        // Drop selected indices that no longer exist (after undo of an addition, say).
+        std::set<Selected> keep;
+        for (const auto& s : selection_)
+            if (s.part != Part::Obstacle || s.index < int(doc_->scenario().obstacles.size())) keep.insert(s);
+        const bool changedSel = keep.size() != selection_.size();
+        selection_ = keep;
+        rebuild();
+        if (changedSel) emit selectionChanged();
+    });
+    rebuild();
+}
+
+void MapScene::setTool(Tool t) {
+    tool_ = t;
+    polygon_.clear();
+    drag_ = Drag::None;
+    rebuild();
+}
+
+QPointF MapScene::snapped(const QPointF& p) const {
+    if (!snap_) return p;
+    return {std::round(p.x() / grid_) * grid_, std::round(p.y() / grid_) * grid_};
+}
+
+int MapScene::obstacleAt(const QPointF& p, double tolerance) const {
+    const auto& obs = doc_->scenario().obstacles;
+    for (int i = int(obs.size()) - 1; i >= 0; --i)
+        if (signedDistance(makeShape(obs[size_t(i)]), vp(p)) <= tolerance) return i;
+    return -1;
+}
+
+std::vector<int> MapScene::selectedObstacles() const {
+    std::vector<int> out;
+    for (const auto& s : selection_)
+        if (s.part == Part::Obstacle) out.push_back(s.index);
+    return out;
+}
+
+void MapScene::setSelection(const std::set<Selected>& s) {
+    selection_ = s;
+    rebuild();
+    emit selectionChanged();
+}
+
+void MapScene::selectAll() {
+    std::set<Selected> all;
+    for (int i = 0; i < int(doc_->scenario().obstacles.size()); ++i) all.insert({Part::Obstacle, i});
+    setSelection(all);
+}
+
+void MapScene::selectInRect(const QRectF& r, bool add) {
+    std::set<Selected> s = add ? selection_ : std::set<Selected>{};
+    const auto& obs = doc_->scenario().obstacles;
+    for (int i = 0; i < int(obs.size()); ++i) {
+        const Aabb b = makeShape(obs[size_t(i)]).box;
+        if (r.contains(QRectF(QPointF(b.lo.x(), b.lo.y()), QPointF(b.hi.x(), b.hi.y())).normalized())) s.insert({Part::Obstacle, i});
+    }
+    setSelection(s);
+}
+
+bool MapScene::problemAt(const std::string& prefix) const {
+    for (const auto& d : doc_->problems())
+        if (d.path.rfind(prefix, 0) == 0 && (d.path.size() == prefix.size() || d.path[prefix.size()] == '.' || d.path[prefix.size()] == '[')) return true;
+    return false;
+}
+
+void MapScene::rebuild() {
+    preview_ = nullptr;
+    clear();
+    const Scenario& s = doc_->scenario();
+    const double X = s.world.width, Y = s.world.height;
+    setSceneRect(-0.1 * X, -0.1 * Y, 1.2 * X, 1.2 * Y);
+    // The world's fill and grid are the background; its edge is an item.
+    auto* world = addRect(QRectF(0, 0, X, Y), QPen(QColor(50, 50, 50), 0));
+    world->setZValue(-10);
+
+    if (showConfidence_) {
+        // Fig. 2: D around the UAV start, as the detector sees it (occlusion included).
+        const Detector det(s.sensing);
+        World w(s);
+        const double r = s.sensing.foRadius;
+        const int n = 160;
+        QImage img(n, n, QImage::Format_ARGB32);
+        img.fill(Qt::transparent);
+        const double dmax = det.dMax();
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                const Vec2 p = s.uav.start + Vec2((i + 0.5) / n * 2 * r - r, r - (j + 0.5) / n * 2 * r);
+                if ((p - s.uav.start).norm() > r || !w.inside(p)) continue;
+                const double D = det.sense(w, s.uav.start, p);
+                // A log scale: D spans four decades inside the FO.
+                const double t = D > 0 ? std::clamp(std::log10(D / dmax) / 4.0 + 1.0, 0.0, 1.0) : 0.0;
+                QColor c = ramp(t);
+                c.setAlphaF(0.75f);
+                img.setPixelColor(i, n - 1 - j, c);
+            }
+        auto* pix = addPixmap(QPixmap::fromImage(img));
+        pix->setTransformationMode(Qt::SmoothTransformation);
+        pix->setScale(2 * r / n);
+        pix->setPos(s.uav.start.x() - r, s.uav.start.y() - r);
+        pix->setZValue(-5);
+        // The visit boundary D = D_min.
+        const double vd = det.visitDistance();
+        addEllipse(QRectF(s.uav.start.x() - vd, s.uav.start.y() - vd, 2 * vd, 2 * vd), QPen(Qt::white, 0, Qt::DashLine))->setZValue(-4);
+    }
+
+    // Start zone and goal area.
+    const bool zoneSel = selection_.count({Part::StartZone, -1}) > 0;
+    QPen zonePen(problemAt("start_zone") ? kInvalid : kStartZone, 0);
+    if (zoneSel) zonePen.setWidthF(0.25);
+    QColor zf = kStartZone;
+    zf.setAlphaF(0.18f);
+    addRect(QRectF(qp(s.startZone.min), qp(s.startZone.max)).normalized(), zonePen, QBrush(zf))->setZValue(-3);
+    QColor gf = kGoal;
+    gf.setAlphaF(0.18f);
+    const double gr = std::max(3 * s.goal.sigma, 0.3);
+    QPen goalPen(problemAt("goal") ? kInvalid : kGoal, selection_.count({Part::Goal, -1}) ? 0.25 : 0, Qt::DashLine);
+    addEllipse(QRectF(s.goal.mean.x() - gr, s.goal.mean.y() - gr, 2 * gr, 2 * gr), goalPen, QBrush(gf))->setZValue(-3);
+
+    // Obstacles.
+    for (int i = 0; i < int(s.obstacles.size()); ++i) {
+        const Obstacle& o = s.obstacles[size_t(i)];
+        const bool sel = selection_.count({Part::Obstacle, i}) > 0;
+        const bool bad = problemAt(jsonPathIndex("obstacles", size_t(i)));
+        QPen pen(bad ? kInvalid : QColor(60, 60, 60), bad ? 0.25 : 0);
+        QBrush brush(sel ? kObstacleSelected : bad ? QColor(230, 140, 140) : kObstacle);
+        QGraphicsItem* item;
+        if (auto c = std::get_if<CircleObstacle>(&o))
+            item = addEllipse(QRectF(c->center.x() - c->radius, c->center.y() - c->radius, 2 * c->radius, 2 * c->radius), pen, brush);
+        else
+            item = addPolygon(outline(o), pen, brush);
+        item->setData(0, i);
+        item->setToolTip(QString("obstacles[%1] (%2)").arg(i).arg(obstacleTypeName(o)));
+    }
+
+    // Target routes of the preview episode.
+    if (showRoutes_ && doc_->routes()) {
+        const TargetPlan& plan = *doc_->routes();
+        for (size_t i = 0; i < plan.routes.size(); ++i) {
+            QPainterPath path;
+            const auto& pts = plan.routes[i].points();
+            if (pts.empty()) continue;
+            path.moveTo(qp(pts[0]));
+            for (size_t k = 1; k < pts.size(); ++k) path.lineTo(qp(pts[k]));
+            QPen pen(i == 0 ? kRoute : QColor(23, 190, 207), 0, Qt::DashLine);
+            addPath(path, pen)->setZValue(2);
+            addEllipse(QRectF(plan.starts[i].x() - 0.25, plan.starts[i].y() - 0.25, 0.5, 0.5), Qt::NoPen, QBrush(pen.color()))->setZValue(2);
+        }
+    }
+
+    // UAV start and its field of observation.
+    const Vec2& u = s.uav.start;
+    if (showFo_) {
+        const double r = s.sensing.foRadius;
+        QColor fo = kUav;
+        fo.setAlphaF(0.06f);
+        addEllipse(QRectF(u.x() - r, u.y() - r, 2 * r, 2 * r), QPen(kUav, 0, Qt::DotLine), QBrush(fo))->setZValue(-2);
+    }
+    QPolygonF tri;
+    tri << QPointF(u.x(), u.y() + 0.9) << QPointF(u.x() - 0.7, u.y() - 0.6) << QPointF(u.x() + 0.7, u.y() - 0.6);
+    const bool uavBad = problemAt("uav");
+    addPolygon(tri, QPen(uavBad ? kInvalid : QColor(160, 64, 0), selection_.count({Part::Uav, -1}) ? 0.2 : 0),
+               QBrush(uavBad ? kInvalid : kUav))
+        ->setZValue(5);
+
+    // Polygon being drawn.
+    if (tool_ == Tool::Polygon && !polygon_.empty()) {
+        QPainterPath path;
+        path.moveTo(polygon_[0]);
+        for (size_t k = 1; k < polygon_.size(); ++k) path.lineTo(polygon_[k]);
+        addPath(path, QPen(kObstacleSelected, 0.1))->setZValue(6);
+        for (const auto& p : polygon_) addEllipse(QRectF(p.x() - 0.2, p.y() - 0.2, 0.4, 0.4), Qt::NoPen, QBrush(kObstacleSelected))->setZValue(6);
+    }
+    addHandles();
+}
+
+void MapScene::addHandles() {
+    const auto sel = selectedObstacles();
+    if (sel.size() != 1 || tool_ != Tool::Select) return;
+    const Obstacle& o = doc_->scenario().obstacles[size_t(sel[0])];
+    auto handle = [&](const QPointF& p) {
+        addRect(QRectF(p.x() - kHandle / 2, p.y() - kHandle / 2, kHandle, kHandle), QPen(Qt::white, 0), QBrush(kObstacleSelected))->setZValue(8);
+    };
+    if (auto c = std::get_if<CircleObstacle>(&o)) handle(QPointF(c->center.x() + c->radius, c->center.y()));
+    if (auto r = std::get_if<RectObstacle>(&o)) {
+        const auto pts = obstacleOutline(o);
+        handle(qp(pts[2]));  // the +x +y corner resizes
+        const Vec2 up(-std::sin(r->angle), std::cos(r->angle));
+        const Vec2 rot = r->center + (r->halfSize.y() + 1.2) * up;
+        addEllipse(QRectF(rot.x() - kHandle / 2, rot.y() - kHandle / 2, kHandle, kHandle), QPen(Qt::white, 0), QBrush(kUav))->setZValue(8);
+    }
+}
+
+void MapScene::drawBackground(QPainter* p, const QRectF& rect) {
+    QGraphicsScene::drawBackground(p, rect);
+    const Scenario& s = doc_->scenario();
+    p->fillRect(QRectF(0, 0, s.world.width, s.world.height), QColor(251, 251, 248));
+    if (!snap_) return;
+    // A light grid inside the world, at least 6 px apart on screen.
+    const double scale = p->transform().m11();
+    double step = grid_;
+    while (step * std::fabs(scale) < 6) step *= 2;
+    QPen pen(QColor(228, 228, 220), 0);
+    p->setPen(pen);
+    for (double x = 0; x <= s.world.width; x += step) p->drawLine(QPointF(x, 0), QPointF(x, s.world.height));
+    for (double y = 0; y <= s.world.height; y += step) p->drawLine(QPointF(0, y), QPointF(s.world.width, y));
+}
+
+Scenario MapScene::translated(const Scenario& s0, const std::set<Selected>& sel, double dx, double dy) const {
+    Scenario s = s0;
+    for (const auto& e : sel) {
+        switch (e.part) {
+            case Part::Obstacle:
+                if (e.index < int(s.obstacles.size())) s.obstacles[size_t(e.index)] = moved(s.obstacles[size_t(e.index)], dx, dy);
+                break;
+            case Part::StartZone:
+                s.startZone.min += Vec2(dx, dy);
+                s.startZone.max += Vec2(dx, dy);
+                break;
+            case Part::Goal: s.goal.mean += Vec2(dx, dy); break;
+            case Part::Uav: s.uav.start += Vec2(dx, dy); break;
+        }
+    }
+    return s;
+}
+
+void MapScene::addObstacle(const Obstacle& o, const QString& what) {
+    Scenario s = doc_->scenario();
+    s.obstacles.push_back(o);
+    doc_->apply(what, s);
+    setSelection({{Part::Obstacle, int(s.obstacles.size()) - 1}});
+}
+
+bool MapScene::finishPolygon(QString& error) {
+    std::vector<Vec2> pts;
+    for (const auto& p : polygon_) pts.push_back(vp(p));
+    // A double-click also lands as a click: drop a repeated last point.
+    while (pts.size() >= 2 && (pts.back() - pts[pts.size() - 2]).norm() < 1e-9) pts.pop_back();
+    if (pts.size() < 3) {
+        error = "a polygon needs at least 3 points";
+        return false;
+    }
+    if (!isConvexPolygon(pts)) {
+        error = "the polygon is not convex: Seeker's obstacles are convex (split it into convex pieces)";
+        return false;
+    }
+    polygon_.clear();
+    addObstacle(PolygonObstacle{pts}, "Add polygon");
+    return true;
+}
+
+void MapScene::deleteSelection() {
+    const auto sel = selectedObstacles();
+    if (sel.empty()) return;
+    Scenario s = doc_->scenario();
+    for (auto it = sel.rbegin(); it != sel.rend(); ++it) s.obstacles.erase(s.obstacles.begin() + *it);
+    selection_.clear();
+    doc_->apply(sel.size() == 1 ? "Delete obstacle" : QString("Delete %1 obstacles").arg(sel.size()), s);
+    emit selectionChanged();
+}
+
+void MapScene::nudgeSelection(double dx, double dy) {
+    if (selection_.empty()) return;
+    doc_->apply("Move", translated(doc_->scenario(), selection_, dx, dy));
+}
+
+QString MapScene::copySelection() const {
+    std::vector<Obstacle> out;
+    for (int i : selectedObstacles()) out.push_back(doc_->scenario().obstacles[size_t(i)]);
+    if (out.empty()) return {};
+    return QString::fromStdString(obstaclesToText(out));
+}
+
+bool MapScene::paste(const QString& text, QString& error, const QPointF& offset) {
+    auto r = parseObstacles(text.toStdString(), "clipboard");
+    if (!r.ok()) {
+        error = r.errors.empty() ? "nothing to paste" : QString::fromStdString(r.errors.front().str());
+        return false;
+    }
+    Scenario s = doc_->scenario();
+    std::set<Selected> sel;
+    for (const auto& o : *r.value) {
+        s.obstacles.push_back(moved(o, offset.x(), offset.y()));
+        sel.insert({Part::Obstacle, int(s.obstacles.size()) - 1});
+    }
+    doc_->apply(r.value->size() == 1 ? "Paste obstacle" : QString("Paste %1 obstacles").arg(r.value->size()), s);
+    setSelection(sel);
+    return true;
+}
+
+void MapScene::duplicateSelection() {
+    const QString text = copySelection();
+    QString err;
+    if (!text.isEmpty()) paste(text, err, QPointF(grid_ * 2, -grid_ * 2));
+}
+
+void MapScene::updatePreview(const QPointF& p) {
+    if (preview_) {
+        removeItem(preview_);
+        delete preview_;
+        preview_ = nullptr;
+    }
+    const QPen pen(kObstacleSelected, 0, Qt::DashLine);
+    const QPointF a = dragStart_, b = snapped(p);
+    switch (tool_) {
+        case Tool::Circle: {
+            const double r = std::hypot(b.x() - a.x(), b.y() - a.y());
+            preview_ = addEllipse(QRectF(a.x() - r, a.y() - r, 2 * r, 2 * r), pen);
+            break;
+        }
+        case Tool::Rect:
+        case Tool::StartZone: preview_ = addRect(QRectF(a, b).normalized(), pen); break;
+        case Tool::Goal: {
+            const double r = std::hypot(b.x() - a.x(), b.y() - a.y());
+            preview_ = addEllipse(QRectF(a.x() - r, a.y() - r, 2 * r, 2 * r), QPen(kGoal, 0, Qt::DashLine));
+            break;
+        }
+        default: break;
+    }
+    if (preview_) preview_->setZValue(9);
+}
+
+void MapScene::mousePressEvent(QGraphicsSceneMouseEvent* e) {
+    if (e->button() != Qt::LeftButton) return QGraphicsScene::mousePressEvent(e);
+    const QPointF p = e->scenePos();
+    const Scenario& s = doc_->scenario();
+    dragStart_ = snapped(p);
+    dragScenario_ = s;
+    mergeId_ = doc_->newMergeId();
+    switch (tool_) {
+        case Tool::Select: {
+            const double tol = 0.05;
+            // Handles of a single selected obstacle first.
+            const auto sel = selectedObstacles();
+            if (sel.size() == 1) {
+                const Obstacle& o = s.obstacles[size_t(sel[0])];
+                if (auto c = std::get_if<CircleObstacle>(&o); c && QLineF(p, QPointF(c->center.x() + c->radius, c->center.y())).length() < kHandle) {
+                    drag_ = Drag::Radius;
+                    e->accept();
+                    return;
+                }
+                if (auto r = std::get_if<RectObstacle>(&o)) {
+                    const Vec2 corner = obstacleOutline(o)[2];
+                    const Vec2 up(-std::sin(r->angle), std::cos(r->angle));
+                    const Vec2 rot = r->center + (r->halfSize.y() + 1.2) * up;
+                    if ((vp(p) - corner).norm() < kHandle) {
+                        drag_ = Drag::RectCorner;
+                        e->accept();
+                        return;
+                    }
+                    if ((vp(p) - rot).norm() < kHandle) {
+                        drag_ = Drag::RectRotate;
+                        e->accept();
+                        return;
+                    }
+                }
+            }
+            std::optional<Selected> hit;
+            if ((vp(p) - s.uav.start).norm() < 0.9) hit = Selected{Part::Uav, -1};
+            else if (int i = obstacleAt(p, tol); i >= 0) hit = Selected{Part::Obstacle, i};
+            else if ((vp(p) - s.goal.mean).norm() < std::max(3 * s.goal.sigma, 0.5)) hit = Selected{Part::Goal, -1};
+            else if (QRectF(qp(s.startZone.min), qp(s.startZone.max)).normalized().contains(p)) hit = Selected{Part::StartZone, -1};
+            const bool shift = e->modifiers() & Qt::ShiftModifier;
+            if (!hit) {
+                if (!shift && !selection_.empty()) setSelection({});
+                e->ignore();  // empty space: the view draws a rubber band
+                return;
+            }
+            if (shift) {
+                auto sel2 = selection_;
+                if (sel2.count(*hit)) sel2.erase(*hit);
+                else sel2.insert(*hit);
+                setSelection(sel2);
+            } else if (!selection_.count(*hit)) {
+                setSelection({*hit});
+            }
+            if (selection_.count(*hit)) drag_ = Drag::Move;
+            e->accept();
+            return;
+        }
+        case Tool::Polygon: {
+            polygon_.push_back(snapped(p));
+            rebuild();
+            emit statusMessage(QString("Polygon: %1 points; double-click to close, Backspace removes the last, Esc cancels").arg(polygon_.size()));
+            e->accept();
+            return;
+        }
+        case Tool::Uav: {
+            Scenario n = s;
+            n.uav.start = vp(snapped(p));
+            doc_->apply("Place UAV start", n);
+            e->accept();
+            return;
+        }
+        default:
+            drag_ = Drag::Create;
+            e->accept();
+            return;
+    }
+}
+
+void MapScene::mouseMoveEvent(QGraphicsSceneMouseEvent* e) {
+    const QPointF p = e->scenePos();
+    if (drag_ == Drag::None) return QGraphicsScene::mouseMoveEvent(e);
+    const QPointF b = snapped(p);
+    Scenario s = dragScenario_;
+    const auto sel = selectedObstacles();
+    switch (drag_) {
+        case Drag::Move: {
+            const double dx = b.x() - dragStart_.x(), dy = b.y() - dragStart_.y();
+            doc_->apply("Move", translated(dragScenario_, selection_, dx, dy), mergeId_);
+            break;
+        }
+        case Drag::Radius: {
+            auto& c = std::get<CircleObstacle>(s.obstacles[size_t(sel[0])]);
+            c.radius = std::max(0.05, std::hypot(b.x() - c.center.x(), b.y() - c.center.y()));
+            doc_->apply("Resize circle", s, mergeId_);
+            break;
+        }
+        case Drag::RectCorner: {
+            auto& r = std::get<RectObstacle>(s.obstacles[size_t(sel[0])]);
+            const Vec2 d = vp(b) - r.center;
+            const double c = std::cos(r.angle), sn = std::sin(r.angle);
+            r.halfSize = Vec2(std::max(0.05, std::fabs(c * d.x() + sn * d.y())), std::max(0.05, std::fabs(-sn * d.x() + c * d.y())));
+            doc_->apply("Resize rectangle", s, mergeId_);
+            break;
+        }
+        case Drag::RectRotate: {
+            auto& r = std::get<RectObstacle>(s.obstacles[size_t(sel[0])]);
+            double ang = std::atan2(p.y() - r.center.y(), p.x() - r.center.x()) - kPi / 2;
+            if (snap_) ang = std::round(ang / (kPi / 36)) * (kPi / 36);  // 5 degree steps
+            r.angle = ang;
+            doc_->apply("Rotate rectangle", s, mergeId_);
+            break;
+        }
+        case Drag::Create: updatePreview(p); break;
+        default: break;
+    }
+    e->accept();
+}
+
+void MapScene::mouseReleaseEvent(QGraphicsSceneMouseEvent* e) {
+    if (drag_ != Drag::Create) {
+        drag_ = Drag::None;
+        return QGraphicsScene::mouseReleaseEvent(e);
+    }
+    drag_ = Drag::None;
+    const QPointF a = dragStart_, b = snapped(e->scenePos());
+    Scenario s = doc_->scenario();
+    switch (tool_) {
+        case Tool::Circle: {
+            const double r = std::hypot(b.x() - a.x(), b.y() - a.y());
+            if (r < 0.05) break;
+            addObstacle(CircleObstacle{vp(a), r}, "Add circle");
+            break;
+        }
+        case Tool::Rect: {
+            const QRectF q = QRectF(a, b).normalized();
+            if (q.width() < 0.1 || q.height() < 0.1) break;
+            RectObstacle r;
+            r.center = vp(q.center());
+            r.halfSize = Vec2(q.width() / 2, q.height() / 2);
+            addObstacle(r, "Add rectangle");
+            break;
+        }
+        case Tool::StartZone: {
+            const QRectF q = QRectF(a, b).normalized();
+            if (q.width() < 0.1 || q.height() < 0.1) break;
+            s.startZone.min = vp(q.topLeft());
+            s.startZone.max = vp(q.bottomRight());
+            doc_->apply("Set start zone", s);
+            break;
+        }
+        case Tool::Goal: {
+            s.goal.mean = vp(a);
+            const double r = std::hypot(b.x() - a.x(), b.y() - a.y());
+            if (r >= 0.1) s.goal.sigma = r / 3.0;
+            doc_->apply("Set goal area", s);
+            break;
+        }
+        default: break;
+    }
+    rebuild();
+    e->accept();
+}
+
+void MapScene::mouseDoubleClickEvent(QGraphicsSceneMouseEvent* e) {
+    if (tool_ == Tool::Polygon) {
+        QString err;
+        if (!finishPolygon(err)) emit statusMessage(err);
+        else emit statusMessage("Polygon added");
+        e->accept();
+        return;
+    }
+    QGraphicsScene::mouseDoubleClickEvent(e);
+}
+
+void MapScene::keyPressEvent(QKeyEvent* e) {
+    const double step = snap_ ? grid_ : 0.1;
+    switch (e->key()) {
+        case Qt::Key_Left: nudgeSelection(-step, 0); break;
+        case Qt::Key_Right: nudgeSelection(step, 0); break;
+        case Qt::Key_Up: nudgeSelection(0, step); break;
+        case Qt::Key_Down: nudgeSelection(0, -step); break;
+        case Qt::Key_Delete: deleteSelection(); break;
+        case Qt::Key_Backspace:
+            if (!polygon_.empty()) {
+                polygon_.pop_back();
+                rebuild();
+            } else {
+                deleteSelection();
+            }
+            break;
+        case Qt::Key_Escape:
+            if (!polygon_.empty()) {
+                polygon_.clear();
+                rebuild();
+                emit statusMessage("Polygon cancelled");
+            } else {
+                setSelection({});
+            }
+            break;
+        case Qt::Key_Return:
+        case Qt::Key_Enter:
+            if (tool_ == Tool::Polygon) {
+                QString err;
+                if (!finishPolygon(err)) emit statusMessage(err);
+            }
+            break;
+        default: QGraphicsScene::keyPressEvent(e); return;
+    }
+    e->accept();
+}
+
+}  // namespace seeker::ui

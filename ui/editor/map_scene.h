@@ -1,0 +1,101 @@
+#pragma once
+// The map: draws a ScenarioDocument (obstacles, S0, goal area, UAV start, target routes,
+// overlays) in world coordinates and turns mouse gestures of the current tool into
+// document edits. Selection is kept by index, so it survives undo and redo.
+#include <QGraphicsScene>
+#include <QPointF>
+
+#include <optional>
+#include <set>
+#include <vector>
+
+#include "editor/scenario_document.h"
+
+namespace seeker::ui {
+
+enum class Tool { Select, Circle, Rect, Polygon, StartZone, Goal, Uav };
+
+// What can be selected: an obstacle (index >= 0) or one of the zones.
+enum class Part { Obstacle, StartZone, Goal, Uav };
+struct Selected {
+    Part part = Part::Obstacle;
+    int index = -1;
+    bool operator<(const Selected& o) const { return part != o.part ? part < o.part : index < o.index; }
+    bool operator==(const Selected& o) const { return part == o.part && index == o.index; }
+};
+
+class MapScene : public QGraphicsScene {
+    Q_OBJECT
+public:
+    explicit MapScene(ScenarioDocument* doc, QObject* parent = nullptr);
+
+    void setTool(Tool t);
+    Tool tool() const { return tool_; }
+    void setSnap(bool on) { snap_ = on; }
+    bool snap() const { return snap_; }
+    void setGridSize(double g) { grid_ = g > 0 ? g : 1.0; update(); }
+    double gridSize() const { return grid_; }
+    void setShowFieldOfObservation(bool on) { showFo_ = on; rebuild(); }
+    void setShowConfidenceMap(bool on) { showConfidence_ = on; rebuild(); }
+    void setShowRoutes(bool on) { showRoutes_ = on; rebuild(); }
+    bool showFieldOfObservation() const { return showFo_; }
+    bool showConfidenceMap() const { return showConfidence_; }
+
+    const std::set<Selected>& selection() const { return selection_; }
+    std::vector<int> selectedObstacles() const;
+    void setSelection(const std::set<Selected>& s);
+    void selectInRect(const QRectF& worldRect, bool add);
+    void selectAll();
+
+    // Edits on the selection and the clipboard (each one undoable command).
+    void deleteSelection();
+    void nudgeSelection(double dx, double dy);
+    QString copySelection() const;  // obstacle list text, empty when nothing is selected
+    bool paste(const QString& text, QString& error, const QPointF& offset = QPointF(1, 1));
+    void duplicateSelection();
+
+    // The shapes the tools make, as commands (public so tests drive the command layer).
+    void addObstacle(const Obstacle& o, const QString& what);
+    bool finishPolygon(QString& error);
+    int pendingPolygonPoints() const { return int(polygon_.size()); }
+
+    QPointF snapped(const QPointF& p) const;
+    // Index of the topmost obstacle containing p (within tolerance), or -1.
+    int obstacleAt(const QPointF& p, double tolerance) const;
+
+signals:
+    void selectionChanged();
+    void statusMessage(const QString& text);
+
+protected:
+    void mousePressEvent(QGraphicsSceneMouseEvent* e) override;
+    void mouseMoveEvent(QGraphicsSceneMouseEvent* e) override;
+    void mouseReleaseEvent(QGraphicsSceneMouseEvent* e) override;
+    void mouseDoubleClickEvent(QGraphicsSceneMouseEvent* e) override;
+    void keyPressEvent(QKeyEvent* e) override;
+    void drawBackground(QPainter* p, const QRectF& rect) override;
+
+private:
+    enum class Drag { None, Move, Radius, RectCorner, RectRotate, Create };
+    void rebuild();
+    void addHandles();
+    bool problemAt(const std::string& pathPrefix) const;
+    Scenario translated(const Scenario& s, const std::set<Selected>& sel, double dx, double dy) const;
+    void updatePreview(const QPointF& p);
+
+    ScenarioDocument* doc_;
+    Tool tool_ = Tool::Select;
+    bool snap_ = true;
+    double grid_ = 0.5;
+    bool showFo_ = true, showConfidence_ = false, showRoutes_ = true;
+    std::set<Selected> selection_;
+
+    Drag drag_ = Drag::None;
+    QPointF dragStart_;
+    Scenario dragScenario_;
+    int mergeId_ = -1;
+    std::vector<QPointF> polygon_;
+    QGraphicsItem* preview_ = nullptr;
+};
+
+}  // namespace seeker::ui

@@ -1,0 +1,46 @@
+#pragma once
+// Numeric editing: the selection (an obstacle's centre, size, angle) and every scenario
+// parameter, grouped as in the file, each with MODEL.md's default and a reset button. The
+// parameter form is generated from the config structs' fields() lists.
+#include <QWidget>
+
+#include <functional>
+#include <map>
+#include <string>
+
+#include "editor/scenario_document.h"
+
+class QFormLayout;
+class QVBoxLayout;
+class QLineEdit;
+
+namespace seeker::ui {
+
+class MapScene;
+
+class PropertyPanel : public QWidget {
+    Q_OBJECT
+public:
+    PropertyPanel(ScenarioDocument* doc, MapScene* scene, QWidget* parent = nullptr);
+
+    // Sets a parameter by its file path ("sensing.fo_radius") as one undoable edit; for tests.
+    bool setParameter(const std::string& path, double value);
+    bool resetParameter(const std::string& path);
+
+private:
+    void buildParameters();
+    void refreshParameters();
+    void rebuildSelection();
+
+    ScenarioDocument* doc_;
+    MapScene* scene_;
+    QWidget* selectionBox_;
+    QVBoxLayout* selectionLayout_;
+    QLineEdit* name_;
+    QLineEdit* description_;
+    // One entry per parameter: how to show the document's value in its editor.
+    std::map<std::string, std::function<void(const Scenario&)>> refreshers_;
+    bool refreshing_ = false;
+};
+
+}  // namespace seeker::ui

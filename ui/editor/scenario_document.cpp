@@ -1,0 +1,111 @@
+#include "editor/scenario_document.h"
+
+#include <QFileInfo>
+
+#include "scenario/scenario_io.h"
+#include "scenario/validate.h"
+#include "world/world.h"
+
+namespace seeker::ui {
+
+namespace {
+
+class SnapshotCommand : public QUndoCommand {
+public:
+    SnapshotCommand(ScenarioDocument* doc, const QString& text, Scenario before, Scenario after, int mergeId)
+        : QUndoCommand(text), doc_(doc), before_(std::move(before)), after_(std::move(after)), mergeId_(mergeId) {}
+    void redo() override { doc_->setScenario(after_); }
+    void undo() override { doc_->setScenario(before_); }
+    int id() const override { return mergeId_; }
+    bool mergeWith(const QUndoCommand* other) override {
+        if (other->id() != id()) return false;
+        after_ = static_cast<const SnapshotCommand*>(other)->after_;
+        return true;
+    }
+
+private:
+    ScenarioDocument* doc_;
+    Scenario before_, after_;
+    int mergeId_;
+};
+
+}  // namespace
+
+ScenarioDocument::ScenarioDocument(QObject* parent) : QObject(parent) {
+    connect(&undo_, &QUndoStack::cleanChanged, this, [this](bool) { emit modifiedChanged(isModified()); });
+    scenario_.name = "untitled";
+    analyse();
+}
+
+void ScenarioDocument::apply(const QString& text, const Scenario& after, int mergeId) {
+    if (after == scenario_) return;
+    undo_.push(new SnapshotCommand(this, text, scenario_, after, mergeId));
+}
+
+void ScenarioDocument::setScenario(const Scenario& s) {
+    scenario_ = s;
+    analyse();
+    emit changed();
+}
+
+void ScenarioDocument::reset(const Scenario& s, const QString& filePath, bool modified) {
+    undo_.clear();
+    forcedModified_ = modified;
+    filePath_ = filePath;
+    setScenario(s);
+    emit filePathChanged(filePath_);
+    emit modifiedChanged(isModified());
+}
+
+bool ScenarioDocument::open(const QString& path, QString& error) {
+    // Build the new document first; the open one changes only when that succeeded.
+    auto r = loadScenarioFile(path.toStdString());
+    if (!r.ok()) {
+        QStringList lines;
+        for (const auto& d : r.errors) lines << QString::fromStdString(d.str());
+        error = lines.join('\n');
+        return false;
+    }
+    reset(*r.value, path);
+    return true;
+}
+
+bool ScenarioDocument::saveAs(const QString& path, QString& error) {
+    if (path.isEmpty()) {
+        error = "no file name given";
+        return false;
+    }
+    std::string err;
+    if (!saveScenarioFile(path.toStdString(), scenario_, err)) {
+        error = QString::fromStdString(err);
+        return false;
+    }
+    filePath_ = path;
+    forcedModified_ = false;
+    undo_.setClean();
+    emit filePathChanged(filePath_);
+    emit modifiedChanged(isModified());
+    return true;
+}
+
+QString ScenarioDocument::displayName() const {
+    if (!filePath_.isEmpty()) return QFileInfo(filePath_).fileName();
+    return QString::fromStdString(scenario_.name.empty() ? "untitled" : scenario_.name);
+}
+
+void ScenarioDocument::setPreviewSeed(uint64_t s) {
+    previewSeed_ = s;
+    analyse();
+    emit changed();
+}
+
+void ScenarioDocument::analyse() {
+    problems_ = validateScenario(scenario_);
+    routes_.reset();
+    if (!problems_.empty()) return;
+    World world(scenario_);
+    TargetPlanner planner(scenario_, world);
+    routes_ = planner.plan(previewSeed_);
+}
+
+}  // namespace seeker::ui

@@ -1,0 +1,71 @@
+#pragma once
+// The open scenario: the engine's Scenario, its file, its undo history, and what the engine
+// says of it (validation problems, the targets' routes). Every edit is one undoable command;
+// consecutive edits with the same merge id (a drag, a spin box held down) merge into one.
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+
+#include <optional>
+#include <vector>
+
+#include "core/diagnostic.h"
+#include "scenario/scenario.h"
+#include "targets/targets.h"
+
+namespace seeker::ui {
+
+class ScenarioDocument : public QObject {
+    Q_OBJECT
+public:
+    explicit ScenarioDocument(QObject* parent = nullptr);
+
+    const Scenario& scenario() const { return scenario_; }
+    QUndoStack* undoStack() { return &undo_; }
+
+    // Pushes an edit: `after` becomes the scenario; undo restores the one before.
+    void apply(const QString& text, const Scenario& after, int mergeId = -1);
+    // A fresh merge id for one continuous gesture (drag, wheel on a spin box).
+    int newMergeId() { return ++mergeSerial_; }
+
+    // Replaces the whole document (new, open, recover): history cleared.
+    void reset(const Scenario& s, const QString& filePath, bool modified = false);
+    // Opens a file; on failure the current document is untouched and error holds the engine's
+    // messages (file, line, column, field, problem), one per line.
+    bool open(const QString& path, QString& error);
+    bool saveAs(const QString& path, QString& error);
+    bool save(QString& error) { return saveAs(filePath_, error); }
+
+    const QString& filePath() const { return filePath_; }
+    QString displayName() const;
+    bool isModified() const { return !undo_.isClean() || forcedModified_; }
+
+    const std::vector<Diagnostic>& problems() const { return problems_; }
+    bool isValid() const { return problems_.empty(); }
+    // The preview routes (targets of episode seed previewSeed()); empty when invalid.
+    const std::optional<TargetPlan>& routes() const { return routes_; }
+    uint64_t previewSeed() const { return previewSeed_; }
+    void setPreviewSeed(uint64_t s);
+
+    // Internal: sets the scenario (used by the undo commands).
+    void setScenario(const Scenario& s);
+
+signals:
+    void changed();
+    void modifiedChanged(bool modified);
+    void filePathChanged(const QString& path);
+
+private:
+    void analyse();
+
+    Scenario scenario_;
+    QUndoStack undo_;
+    QString filePath_;
+    bool forcedModified_ = false;
+    int mergeSerial_ = 1000;
+    std::vector<Diagnostic> problems_;
+    std::optional<TargetPlan> routes_;
+    uint64_t previewSeed_ = 1;
+};
+
+}  // namespace seeker::ui

@@ -1,0 +1,417 @@
+#include "main_window.h"
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QClipboard>
+#include <QCloseEvent>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QInputDialog>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QUndoView>
+
+#include <signal.h>
+#include <unistd.h>
+
+#include "agent/session.h"
+#include "core/file_io.h"
+#include "editor/generator_dialog.h"
+#include "editor/map_scene.h"
+#include "editor/map_view.h"
+#include "editor/property_panel.h"
+#include "editor/scenario_document.h"
+#include "library/library_panel.h"
+#include "scenario/scenario_io.h"
+#include "seeker_version.h"
+#include "store/store.h"
+#include "world/world.h"
+
+namespace seeker::ui {
+
+namespace {
+constexpr int kMaxRecent = 8;
+}
+
+MainWindow::MainWindow(const MainWindowOptions& opt, QWidget* parent) : QMainWindow(parent), opt_(opt) {
+    setObjectName("MainWindow");
+    doc_ = new ScenarioDocument(this);
+    scene_ = new MapScene(doc_, this);
+    view_ = new MapView(scene_);
+    setCentralWidget(view_);
+    props_ = new PropertyPanel(doc_, scene_);
+    library_ = new LibraryPanel(doc_);
+    buildDocks();
+    buildActions();
+    cursorLabel_ = new QLabel;
+    validityLabel_ = new QLabel;
+    statusBar()->addPermanentWidget(validityLabel_);
+    statusBar()->addPermanentWidget(cursorLabel_);
+    connect(view_, &MapView::cursorMoved, this,
+            [this](const QPointF& p) { cursorLabel_->setText(QString("x %1  y %2").arg(p.x(), 0, 'f', 2).arg(p.y(), 0, 'f', 2)); });
+    connect(view_, &MapView::fileDropped, this, [this](const QString& path) {
+        if (maybeSave()) openFile(path);
+    });
+    connect(scene_, &MapScene::statusMessage, this, [this](const QString& m) { statusBar()->showMessage(m, 6000); });
+    connect(doc_, &ScenarioDocument::changed, this, &MainWindow::updateValidation);
+    connect(doc_, &ScenarioDocument::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(doc_, &ScenarioDocument::filePathChanged, this, &MainWindow::updateTitle);
+    QString err;
+    const QString db = opt.databasePath.isEmpty() ? QString::fromStdString(Store::defaultPath()) : opt.databasePath;
+    if (!library_->openDatabase(db, err)) statusBar()->showMessage("Scenario library unavailable: " + err, 10000);
+    QSettings settings;
+    restoreGeometry(settings.value("window/geometry").toByteArray());
+    restoreState(settings.value("window/state").toByteArray());
+    if (!settings.contains("window/state")) {
+        resize(1500, 950);
+        resizeDocks({findChild<QDockWidget*>("dock.properties"), findChild<QDockWidget*>("dock.library")}, {380, 230}, Qt::Horizontal);
+        resizeDocks({findChild<QDockWidget*>("dock.validation")}, {110}, Qt::Vertical);
+    }
+    updateTitle();
+    updateValidation();
+    autosave_.setInterval(opt.autosaveSeconds * 1000);
+    connect(&autosave_, &QTimer::timeout, this, &MainWindow::autosaveNow);
+    autosave_.start();
+    if (opt.offerRecovery) QTimer::singleShot(0, this, &MainWindow::offerRecovery);
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildDocks() {
+    auto dock = [&](const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(name);
+        d->setWidget(w);
+        addDockWidget(area, d);
+        return d;
+    };
+    auto* propDock = dock("Properties", "dock.properties", props_, Qt::RightDockWidgetArea);
+    auto* history = dock("History", "dock.history", new QUndoView(doc_->undoStack()), Qt::RightDockWidgetArea);
+    tabifyDockWidget(propDock, history);
+    propDock->raise();
+    problems_ = new QListWidget;
+    problems_->setObjectName("problems");
+    dock("Validation", "dock.validation", problems_, Qt::BottomDockWidgetArea);
+    dock("Scenario library", "dock.library", library_, Qt::LeftDockWidgetArea);
+    connect(problems_, &QListWidget::itemActivated, this, [this](QListWidgetItem* it) {
+        // Select what the problem is about.
+        const std::string path = it->data(Qt::UserRole).toString().toStdString();
+        if (path.rfind("obstacles[", 0) == 0) scene_->setSelection({{Part::Obstacle, std::atoi(path.c_str() + 10)}});
+        else if (path.rfind("start_zone", 0) == 0) scene_->setSelection({{Part::StartZone, -1}});
+        else if (path.rfind("uav", 0) == 0) scene_->setSelection({{Part::Uav, -1}});
+        else if (path.rfind("goal", 0) == 0) scene_->setSelection({{Part::Goal, -1}});
+    });
+}
+
+void MainWindow::buildActions() {
+    QMenu* file = menuBar()->addMenu("&File");
+    auto act = [&](QMenu* m, const QString& text, const QKeySequence& key, auto fn) {
+        QAction* a = m->addAction(text);
+        a->setShortcut(key);
+        connect(a, &QAction::triggered, this, fn);
+        return a;
+    };
+    act(file, "&New", QKeySequence::New, [this] {
+        if (maybeSave()) doc_->reset(Scenario{}, {});
+    });
+    act(file, "&Open...", QKeySequence::Open, [this] {
+        if (!maybeSave()) return;
+        const QString p = QFileDialog::getOpenFileName(this, "Open scenario", {}, "Seeker scenarios (*.json);;All files (*)");
+        if (!p.isEmpty()) openFile(p);
+    });
+    recentMenu_ = file->addMenu("Open &recent");
+    rebuildRecentMenu();
+    act(file, "&Save", QKeySequence::Save, [this] { save(); });
+    act(file, "Save &as...", QKeySequence::SaveAs, [this] { saveAs(); });
+    file->addSeparator();
+    act(file, "&Quit", QKeySequence::Quit, [this] { close(); });
+
+    QMenu* edit = menuBar()->addMenu("&Edit");
+    QAction* undo = doc_->undoStack()->createUndoAction(this, "&Undo");
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = doc_->undoStack()->createRedoAction(this, "&Redo");
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+    act(edit, "Undo library change", QKeySequence(), [this] { library_->undoStack()->undo(); });
+    edit->addSeparator();
+    act(edit, "&Copy", QKeySequence::Copy, [this] {
+        const QString t = scene_->copySelection();
+        if (!t.isEmpty()) QApplication::clipboard()->setText(t);
+    });
+    act(edit, "&Paste", QKeySequence::Paste, [this] {
+        QString err;
+        if (!scene_->paste(QApplication::clipboard()->text(), err)) statusBar()->showMessage("Nothing to paste: " + err, 6000);
+    });
+    act(edit, "&Duplicate", QKeySequence("Ctrl+D"), [this] { scene_->duplicateSelection(); });
+    act(edit, "De&lete", QKeySequence::Delete, [this] { scene_->deleteSelection(); });
+    act(edit, "Select &all", QKeySequence::SelectAll, [this] { scene_->selectAll(); });
+
+    QMenu* viewMenu = menuBar()->addMenu("&View");
+    act(viewMenu, "&Fit to world", QKeySequence("F"), [this] { view_->fitWorld(); });
+    act(viewMenu, "Zoom &in", QKeySequence::ZoomIn, [this] { view_->zoomBy(1.25); });
+    act(viewMenu, "Zoom &out", QKeySequence::ZoomOut, [this] { view_->zoomBy(0.8); });
+    viewMenu->addSeparator();
+    QSettings settings;
+    auto toggle = [&](const QString& text, const QString& key, bool def, const QKeySequence& ks, auto fn) {
+        QAction* a = viewMenu->addAction(text);
+        a->setCheckable(true);
+        a->setShortcut(ks);
+        a->setChecked(settings.value(key, def).toBool());
+        fn(a->isChecked());
+        connect(a, &QAction::toggled, this, [key, fn](bool on) {
+            QSettings().setValue(key, on);
+            fn(on);
+        });
+        return a;
+    };
+    toggle("Field of &observation", "view/fo", true, QKeySequence("Ctrl+1"), [this](bool on) { scene_->setShowFieldOfObservation(on); });
+    toggle("Detection &confidence map", "view/confidence", false, QKeySequence("Ctrl+2"), [this](bool on) { scene_->setShowConfidenceMap(on); });
+    toggle("Target &routes", "view/routes", true, QKeySequence("Ctrl+3"), [this](bool on) { scene_->setShowRoutes(on); });
+    QAction* snap = toggle("&Snap to grid", "view/snap", true, QKeySequence("Ctrl+G"), [this](bool on) {
+        scene_->setSnap(on);
+        scene_->update();
+    });
+    scene_->setGridSize(settings.value("view/grid", 0.5).toDouble());
+    act(viewMenu, "&Grid size...", QKeySequence(), [this] {
+        bool ok = false;
+        const double g = QInputDialog::getDouble(this, "Grid size", "Grid size (world units):", scene_->gridSize(), 0.05, 10, 2, &ok);
+        if (ok) {
+            scene_->setGridSize(g);
+            QSettings().setValue("view/grid", g);
+        }
+    });
+    act(viewMenu, "Preview &seed...", QKeySequence(), [this] {
+        bool ok = false;
+        const int s = QInputDialog::getInt(this, "Route preview", "Episode seed whose target routes are drawn:", int(doc_->previewSeed()), 0,
+                                           2000000000, 1, &ok);
+        if (ok) doc_->setPreviewSeed(uint64_t(s));
+    });
+
+    QMenu* toolsMenu = menuBar()->addMenu("&Tools");
+    QToolBar* bar = addToolBar("Tools");
+    bar->setObjectName("toolbar.tools");
+    tools_ = new QActionGroup(this);
+    struct ToolDef {
+        const char* text;
+        const char* key;
+        Tool tool;
+        const char* tip;
+    };
+    const ToolDef defs[] = {{"Select", "V", Tool::Select, "Select, move (drag, arrow keys), resize and rotate (handles)"},
+                            {"Circle", "C", Tool::Circle, "Drag from the centre out to the radius"},
+                            {"Rectangle", "R", Tool::Rect, "Drag from corner to corner"},
+                            {"Polygon", "P", Tool::Polygon, "Click the vertices, double-click to close (convex only)"},
+                            {"Start zone", "Z", Tool::StartZone, "Drag the box where the targets start (S0)"},
+                            {"Goal area", "O", Tool::Goal, "Click the centre of the targets' end points, drag out to 3 sigma"},
+                            {"UAV start", "U", Tool::Uav, "Click where the UAV starts"}};
+    for (const auto& d : defs) {
+        QAction* a = toolsMenu->addAction(d.text);
+        a->setCheckable(true);
+        a->setShortcut(QKeySequence(d.key));
+        a->setToolTip(QString("%1 (%2): %3").arg(d.text, d.key, d.tip));
+        a->setObjectName(QString("tool.") + d.text);
+        tools_->addAction(a);
+        bar->addAction(a);
+        const Tool t = d.tool;
+        connect(a, &QAction::triggered, this, [this, t] {
+            scene_->setTool(t);
+            view_->setDragMode(t == Tool::Select ? QGraphicsView::RubberBandDrag : QGraphicsView::NoDrag);
+        });
+        if (d.tool == Tool::Select) a->setChecked(true);
+    }
+    bar->addSeparator();
+    bar->addAction(snap);
+    toolsMenu->addSeparator();
+    QAction* gen = act(toolsMenu, "&Generate clutter...", QKeySequence("Ctrl+Shift+G"), [this] {
+        GeneratorDialog dlg(doc_->scenario(), this);
+        if (dlg.exec() == QDialog::Accepted && dlg.result()) {
+            Scenario s = doc_->scenario();
+            s.obstacles = dlg.result()->obstacles;
+            doc_->apply("Generate clutter", s);
+        }
+    });
+    bar->addAction(gen);
+
+    QMenu* help = menuBar()->addMenu("&Help");
+    act(help, "&About Seeker", QKeySequence(), [this] {
+        QMessageBox::about(this, "About Seeker",
+                           QString("<h3>Seeker %1</h3><p>UAV multi-target search planner: DDPG against a Dijkstra benchmark with "
+                                   "perfect knowledge.</p><p>Qt %2<br>LibTorch %3<br>Box2D %4<br>SQLite %5</p>")
+                               .arg(SEEKER_VERSION, qVersion(), QString::fromStdString(torchVersion()),
+                                    QString::fromStdString(box2dVersion()), QString::fromStdString(Store::sqliteVersion())));
+    });
+}
+
+void MainWindow::updateTitle() {
+    setWindowTitle(doc_->displayName() + "[*] \u2014 Seeker");
+    setWindowModified(doc_->isModified());
+}
+
+void MainWindow::updateValidation() {
+    problems_->clear();
+    for (const auto& d : doc_->problems()) {
+        auto* it = new QListWidgetItem(QString::fromStdString((d.path.empty() ? "" : d.path + ": ") + d.message));
+        it->setData(Qt::UserRole, QString::fromStdString(d.path));
+        it->setForeground(QColor(180, 30, 30));
+        problems_->addItem(it);
+    }
+    if (doc_->problems().empty()) {
+        problems_->addItem("The scenario is valid.");
+        validityLabel_->setText("valid");
+        validityLabel_->setStyleSheet("color: #2a7d2a;");
+    } else {
+        validityLabel_->setText(QString("%1 problem%2").arg(doc_->problems().size()).arg(doc_->problems().size() == 1 ? "" : "s"));
+        validityLabel_->setStyleSheet("color: #b41e1e; font-weight: bold;");
+    }
+}
+
+bool MainWindow::openFile(const QString& path, bool showErrors) {
+    QString err;
+    if (!doc_->open(path, err)) {
+        if (showErrors) QMessageBox::critical(this, "Cannot open " + QFileInfo(path).fileName(), err);
+        statusBar()->showMessage("Not opened: " + err.section('\n', 0, 0), 10000);
+        return false;
+    }
+    addRecent(path);
+    view_->fitWorld();
+    statusBar()->showMessage("Opened " + path, 4000);
+    return true;
+}
+
+bool MainWindow::save() {
+    if (doc_->filePath().isEmpty()) return saveAs();
+    QString err;
+    if (!doc_->save(err)) {
+        QMessageBox::critical(this, "Not saved", err + "\n\nThe file on disk is unchanged.");
+        return false;
+    }
+    addRecent(doc_->filePath());
+    removeAutosave();
+    return true;
+}
+
+bool MainWindow::saveAs() {
+    const QString p = QFileDialog::getSaveFileName(this, "Save scenario", doc_->filePath().isEmpty() ? doc_->displayName() + ".json" : doc_->filePath(),
+                                                   "Seeker scenarios (*.json)");
+    if (p.isEmpty()) return false;
+    QString err;
+    if (!doc_->saveAs(p, err)) {
+        QMessageBox::critical(this, "Not saved", err + "\n\nThe file on disk is unchanged.");
+        return false;
+    }
+    addRecent(p);
+    removeAutosave();
+    return true;
+}
+
+bool MainWindow::maybeSave() {
+    if (!doc_->isModified()) return true;
+    const auto r = QMessageBox::warning(this, "Unsaved changes", doc_->displayName() + " has unsaved changes. Save them?",
+                                        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (r == QMessageBox::Save) return save();
+    return r == QMessageBox::Discard;
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+    if (!maybeSave()) {
+        e->ignore();
+        return;
+    }
+    QSettings settings;
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
+    removeAutosave();
+    e->accept();
+}
+
+void MainWindow::addRecent(const QString& path) {
+    QSettings settings;
+    QStringList r = settings.value("recent").toStringList();
+    r.removeAll(path);
+    r.prepend(QFileInfo(path).absoluteFilePath());
+    while (r.size() > kMaxRecent) r.removeLast();
+    settings.setValue("recent", r);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+    recentMenu_->clear();
+    const QStringList r = QSettings().value("recent").toStringList();
+    for (const QString& p : r)
+        recentMenu_->addAction(QFileInfo(p).fileName() + "  (" + QFileInfo(p).path() + ")", this, [this, p] {
+            if (maybeSave()) openFile(p);
+        });
+    recentMenu_->setEnabled(!r.isEmpty());
+}
+
+QString MainWindow::autosaveDirectory() {
+    return QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) + "/autosave";
+}
+
+QString MainWindow::autosavePath() const { return autosaveDirectory() + QString("/autosave-%1.json").arg(::getpid()); }
+
+bool MainWindow::autosaveNow() {
+    if (!doc_->isModified()) return true;
+    QDir().mkpath(autosaveDirectory());
+    std::string err;
+    // The side file holds the scenario; the .origin beside it names the file it came from.
+    if (!writeFileAtomic(autosavePath().toStdString(), scenarioToText(doc_->scenario()), err)) {
+        statusBar()->showMessage("Autosave failed: " + QString::fromStdString(err), 8000);
+        return false;
+    }
+    writeFileAtomic((autosavePath() + ".origin").toStdString(), doc_->filePath().toStdString(), err);
+    return true;
+}
+
+void MainWindow::removeAutosave() {
+    QFile::remove(autosavePath());
+    QFile::remove(autosavePath() + ".origin");
+}
+
+QList<QPair<QString, QString>> MainWindow::orphanedAutosaves() {
+    QList<QPair<QString, QString>> out;
+    const QDir dir(autosaveDirectory());
+    for (const QFileInfo& f : dir.entryInfoList({"autosave-*.json"}, QDir::Files)) {
+        const qint64 pid = f.completeBaseName().section('-', 1).toLongLong();
+        if (pid > 0 && (::kill(pid_t(pid), 0) == 0) && pid != ::getpid()) continue;  // its Seeker still runs
+        if (pid == ::getpid()) continue;
+        QFile origin(f.absoluteFilePath() + ".origin");
+        QString originalPath;
+        if (origin.open(QIODevice::ReadOnly)) originalPath = QString::fromUtf8(origin.readAll());
+        out << qMakePair(f.absoluteFilePath(), originalPath);
+    }
+    return out;
+}
+
+bool MainWindow::recover(const QString& autosaveFile, const QString& originalPath) {
+    auto r = loadScenarioFile(autosaveFile.toStdString());
+    if (!r.ok()) return false;
+    doc_->reset(*r.value, originalPath, /*modified=*/true);
+    QFile::remove(autosaveFile);
+    QFile::remove(autosaveFile + ".origin");
+    autosaveNow();  // now under this process's name
+    return true;
+}
+
+void MainWindow::offerRecovery() {
+    for (const auto& [file, original] : orphanedAutosaves()) {
+        const QString what = original.isEmpty() ? "an unsaved scenario" : QFileInfo(original).fileName();
+        const auto answer = QMessageBox::question(this, "Recover unsaved work",
+                                                  "Seeker did not close properly last time. Recover the unsaved changes of " + what + "?",
+                                                  QMessageBox::Yes | QMessageBox::Discard);
+        if (answer == QMessageBox::Yes && recover(file, original)) return;
+        QFile::remove(file);
+        QFile::remove(file + ".origin");
+    }
+}
+
+}  // namespace seeker::ui

@@ -1,0 +1,80 @@
+#pragma once
+// Seeker's main window: the map editor in the middle; properties, validation, library and
+// history in docks (room for training and comparison panels); files with atomic saves, recent
+// files, drag and drop, autosave and crash recovery.
+#include <QMainWindow>
+#include <QTimer>
+
+class QAction;
+class QActionGroup;
+class QLabel;
+class QListWidget;
+class QMenu;
+
+namespace seeker::ui {
+
+class ScenarioDocument;
+class MapScene;
+class MapView;
+class PropertyPanel;
+class LibraryPanel;
+
+struct MainWindowOptions {
+    QString databasePath;         // empty: the default database
+    bool offerRecovery = true;    // ask about autosaves left by a crash
+    int autosaveSeconds = 60;
+};
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(const MainWindowOptions& opt = {}, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    ScenarioDocument* document() const { return doc_; }
+    MapScene* scene() const { return scene_; }
+    MapView* view() const { return view_; }
+    PropertyPanel* properties() const { return props_; }
+    LibraryPanel* library() const { return library_; }
+
+    // Opens a file; a bad file opens nothing and shows the engine's message.
+    bool openFile(const QString& path, bool showErrors = true);
+    // Writes the autosave file now (the timer does it every minute while there are changes).
+    bool autosaveNow();
+    static QString autosaveDirectory();
+    // Autosaves left by Seeker processes that no longer run: (file, original path).
+    static QList<QPair<QString, QString>> orphanedAutosaves();
+    bool recover(const QString& autosaveFile, const QString& originalPath);
+
+protected:
+    void closeEvent(QCloseEvent* e) override;
+
+private:
+    void buildActions();
+    void buildDocks();
+    void updateTitle();
+    void updateValidation();
+    void addRecent(const QString& path);
+    void rebuildRecentMenu();
+    bool maybeSave();
+    bool saveAs();
+    bool save();
+    void offerRecovery();
+    void removeAutosave();
+    QString autosavePath() const;
+
+    ScenarioDocument* doc_;
+    MapScene* scene_;
+    MapView* view_;
+    PropertyPanel* props_;
+    LibraryPanel* library_;
+    QListWidget* problems_;
+    QLabel* cursorLabel_;
+    QLabel* validityLabel_;
+    QMenu* recentMenu_;
+    QActionGroup* tools_;
+    QTimer autosave_;
+    MainWindowOptions opt_;
+};
+
+}  // namespace seeker::ui
