@@ -89,10 +89,7 @@ int cmdCompare(const Argv& a) {
     unsigned long long seed = 1;
     if (!args.integer("--episodes", episodes, 1, 100000, err) || !args.unsignedInt("--seed", seed, err)) return usageError("compare", err);
     auto loaded = loadScenarioFile(args.positional()[0]);
-    if (!loaded.ok()) {
-        for (const auto& d : loaded.errors) std::cerr << d.str() << "\n";
-        return kExitFailure;
-    }
+    if (reportFailure(loaded)) return kExitFailure;
     const Scenario& s = *loaded.value;
     Environment env(s);
     auto ddpg = makeTrainedPolicy(*args.value("--policy"), env, err);
@@ -101,13 +98,7 @@ int cmdCompare(const Argv& a) {
         return kExitFailure;
     }
     std::unique_ptr<Store> store;
-    if (!args.has("--no-store")) {
-        store = Store::open(args.value("--db").value_or(Store::defaultPath()), Store::Mode::ReadWrite, err);
-        if (!store) {
-            std::cerr << "seeker-cli compare: error: " << err << "\n(use --no-store to compare without recording)\n";
-            return kExitFailure;
-        }
-    }
+    if (!openStoreUnlessNoStore(args, "compare", store)) return kExitFailure;
     auto bench = makePlanner("dijkstra", env);
     EvalConfig cfg;
     cfg.episodes = int(episodes);
@@ -115,15 +106,7 @@ int cmdCompare(const Argv& a) {
     cfg.keepTraces = true;
     std::vector<EvalResult> results = {evaluate(env, *ddpg, cfg), evaluate(env, *bench, cfg)};
     int status = kExitOk;
-    if (auto out = args.value("--trajectories")) {
-        std::vector<TrajectoryEpisode> eps;
-        for (const auto& r : results)
-            for (const auto& e : r.episodes) eps.push_back(trajectoryFromEpisode(r.planner, e));
-        if (!writeFileAtomic(*out, trajectoriesToText(s, eps), err)) {
-            std::cerr << "seeker-cli compare: error: " << *out << ": " << err << "\n";
-            status = kExitFailure;
-        }
-    }
+    if (auto out = args.value("--trajectories"); out && !writeTrajectoriesFile(*out, s, results, "compare")) status = kExitFailure;
     int64_t runId = 0;
     if (store) {
         nlohmann::ordered_json config = {{"policy", *args.value("--policy")}, {"episodes", episodes}, {"seed", seed},
@@ -182,13 +165,7 @@ int cmdReproduce(const Argv& a) {
         return kExitFailure;
     }
     std::unique_ptr<Store> store;
-    if (!args.has("--no-store")) {
-        store = Store::open(args.value("--db").value_or(Store::defaultPath()), Store::Mode::ReadWrite, err);
-        if (!store) {
-            std::cerr << "seeker-cli reproduce: error: " << err << "\n(use --no-store to run without recording)\n";
-            return kExitFailure;
-        }
-    }
+    if (!openStoreUnlessNoStore(args, "reproduce", store)) return kExitFailure;
     const std::vector<std::string> names = table == "table2" ? std::vector<std::string>{"env1", "env2", "env3", "env4"}
                                                              : std::vector<std::string>{"env3-targets-3", "env3-targets-5", "env3-targets-8", "env3-targets-12"};
     std::vector<RewardChoice> rewards = {RewardChoice::Paper};

@@ -107,6 +107,25 @@ std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& p
     return p;
 }
 
+bool openStoreUnlessNoStore(const Args& args, const std::string& command, std::unique_ptr<Store>& store) {
+    if (args.has("--no-store")) return true;
+    std::string err;
+    store = Store::open(args.value("--db").value_or(Store::defaultPath()), Store::Mode::ReadWrite, err);
+    if (store) return true;
+    std::cerr << "seeker-cli " << command << ": error: " << err << "\n(use --no-store to run without recording)\n";
+    return false;
+}
+
+bool writeTrajectoriesFile(const std::string& path, const Scenario& s, const std::vector<EvalResult>& results, const std::string& command) {
+    std::vector<TrajectoryEpisode> eps;
+    for (const auto& r : results)
+        for (const auto& e : r.episodes) eps.push_back(trajectoryFromEpisode(r.planner, e));
+    std::string err;
+    if (writeFileAtomic(path, trajectoriesToText(s, eps), err)) return true;
+    std::cerr << "seeker-cli " << command << ": error: " << path << ": " << err << "\n";
+    return false;
+}
+
 int cmdEvaluate(const Argv& a) {
     if (wantsHelp(a)) {
         std::cout << kEvaluateHelp;
@@ -125,10 +144,7 @@ int cmdEvaluate(const Argv& a) {
     if (!args.integer("--episodes", episodes, 1, 100000, err) || !args.unsignedInt("--seed", seed, err)) return usageError("evaluate", err);
     const std::string plannerName = args.value("--planner").value_or("dijkstra");
     auto loaded = loadScenarioFile(args.positional()[0]);
-    if (!loaded.ok()) {
-        for (const auto& d : loaded.errors) std::cerr << d.str() << "\n";
-        return kExitFailure;
-    }
+    if (reportFailure(loaded)) return kExitFailure;
     const Scenario& s = *loaded.value;
     Environment env(s);
     const std::string policyFile = args.value("--policy").value_or("");
@@ -139,13 +155,7 @@ int cmdEvaluate(const Argv& a) {
         return kExitFailure;
     }
     std::unique_ptr<Store> store;
-    if (!args.has("--no-store")) {
-        store = Store::open(args.value("--db").value_or(Store::defaultPath()), Store::Mode::ReadWrite, err);
-        if (!store) {
-            std::cerr << "seeker-cli evaluate: error: " << err << "\n(use --no-store to evaluate without recording)\n";
-            return kExitFailure;
-        }
-    }
+    if (!openStoreUnlessNoStore(args, "evaluate", store)) return kExitFailure;
     EvalConfig cfg;
     cfg.episodes = int(episodes);
     cfg.seed = seed;
@@ -156,14 +166,7 @@ int cmdEvaluate(const Argv& a) {
     });
     if (tty) std::cerr << "\r\033[K";
     int status = kExitOk;
-    if (auto out = args.value("--trajectories")) {
-        std::vector<TrajectoryEpisode> eps;
-        for (const auto& e : r.episodes) eps.push_back(trajectoryFromEpisode(r.planner, e));
-        if (!writeFileAtomic(*out, trajectoriesToText(s, eps), err)) {
-            std::cerr << "seeker-cli evaluate: error: " << *out << ": " << err << "\n";
-            status = kExitFailure;
-        }
-    }
+    if (auto out = args.value("--trajectories"); out && !writeTrajectoriesFile(*out, s, {r}, "evaluate")) status = kExitFailure;
     int64_t runId = 0;
     if (store) {
         nlohmann::ordered_json config = {{"planner", planner->name()}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[0]}};

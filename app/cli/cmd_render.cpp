@@ -39,10 +39,7 @@ int cmdRender(const Argv& a) {
     unsigned long long seed = 0;
     if (!args.unsignedInt("--seed", seed, err)) return usageError("render", err);
     auto r = loadScenarioFile(args.positional()[0]);
-    if (!r.ok()) {
-        for (const auto& d : r.errors) std::cerr << d.str() << "\n";
-        return kExitFailure;
-    }
+    if (reportFailure(r)) return kExitFailure;
     SvgOptions opt;
     opt.routeSeed = seed;
     opt.showRoutes = !args.has("--no-routes");

@@ -57,10 +57,7 @@ int info(const Argv& a) {
     if (args.positional().size() != 1) return usageError("scenario info", "give exactly one FILE");
     const std::string& f = args.positional()[0];
     auto r = loadScenarioFile(f);
-    if (!r.ok()) {
-        for (const auto& d : r.errors) std::cerr << d.str() << "\n";
-        return kExitFailure;
-    }
+    if (reportFailure(r)) return kExitFailure;
     const Scenario& s = *r.value;
     int circles = 0, rects = 0, polys = 0;
     for (const auto& o : s.obstacles) (o.index() == 0 ? circles : o.index() == 1 ? rects : polys)++;

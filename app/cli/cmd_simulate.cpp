@@ -104,10 +104,7 @@ int cmdSimulate(const Argv& a) {
     if (policyName != "random" && policyName != "dijkstra")
         return usageError("simulate", "unknown policy '" + policyName + "' (available: random, dijkstra)");
     auto r = loadScenarioFile(args.positional()[0]);
-    if (!r.ok()) {
-        for (const auto& d : r.errors) std::cerr << d.str() << "\n";
-        return kExitFailure;
-    }
+    if (reportFailure(r)) return kExitFailure;
     Environment env(*r.value);
     auto policyPtr = makePlanner(policyName, env);
     Policy& policy = *policyPtr;
@@ -158,10 +155,7 @@ int cmdDemo(const Argv& a) {
     const std::string file = args.value("--scenario").value_or(std::string(SEEKER_SCENARIO_DIR) + "/env1.json");
     const std::string out = args.value("--output").value_or("out/demo-env1.svg");
     auto r = loadScenarioFile(file);
-    if (!r.ok()) {
-        for (const auto& d : r.errors) std::cerr << d.str() << "\n";
-        return kExitFailure;
-    }
+    if (reportFailure(r)) return kExitFailure;
     Environment env(*r.value);
     auto policyPtr = makePlanner(policyName, env);
     Policy& policy = *policyPtr;

@@ -93,18 +93,9 @@ int cmdTrain(const Argv& a) {
         else return usageError("train", "--reward must be scenario, paper or shaped");
     }
     auto loaded = loadScenarioFile(args.positional()[0]);
-    if (!loaded.ok()) {
-        for (const auto& d : loaded.errors) std::cerr << d.str() << "\n";
-        return kExitFailure;
-    }
+    if (reportFailure(loaded)) return kExitFailure;
     std::unique_ptr<Store> store;
-    if (!args.has("--no-store")) {
-        store = Store::open(args.value("--db").value_or(Store::defaultPath()), Store::Mode::ReadWrite, err);
-        if (!store) {
-            std::cerr << "seeker-cli train: error: " << err << "\n(use --no-store to train without recording)\n";
-            return kExitFailure;
-        }
-    }
+    if (!openStoreUnlessNoStore(args, "train", store)) return kExitFailure;
     const std::string out = *args.value("--output");
     TrainingSession trainer(*loaded.value, cfg, out, store.get());
     if (auto r = args.value("--resume")) {

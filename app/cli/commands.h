@@ -1,9 +1,11 @@
 #pragma once
-#include <iosfwd>
+#include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "cli/args.h"
+#include "core/diagnostic.h"
 #include "eval/evaluate.h"
 
 namespace seeker {
@@ -31,6 +33,18 @@ bool storeResults(Store& store, const Scenario& s, const std::string& kind, uint
                   const std::vector<EvalResult>& results, int64_t& runId, std::string& error);
 // "dijkstra", "dijkstra-exact", "random", or a trained policy from a checkpoint file.
 std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& policyFile, const Environment& env, std::string& error);
+
+// Prints every diagnostic of a failed load on stderr; true when the load failed.
+template <class T>
+bool reportFailure(const Loaded<T>& loaded) {
+    for (const auto& d : loaded.errors) std::cerr << d.str() << "\n";
+    return !loaded.ok();
+}
+// Opens the results database unless the command was given --no-store (then store stays null);
+// false, with the reason and the --no-store hint on stderr, when it cannot.
+bool openStoreUnlessNoStore(const Args& args, const std::string& command, std::unique_ptr<Store>& store);
+// Writes every episode of the results as a trajectory file; false (reported) on failure.
+bool writeTrajectoriesFile(const std::string& path, const Scenario& s, const std::vector<EvalResult>& results, const std::string& command);
 
 // Prints "seeker-cli CMD: error: MSG" and the hint to use --help; returns kExitUsage.
 int usageError(const std::string& command, const std::string& message);

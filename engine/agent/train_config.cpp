@@ -43,14 +43,6 @@ Loaded<TrainConfig> parseTrainConfig(std::string_view text, const std::string& l
         out.errors.push_back(syntax);
         return out;
     }
-    auto place = [&](std::vector<Diagnostic>& ds) {
-        for (auto& d : ds) {
-            d.file = label;
-            const TextPos p = doc.locate(d.path);
-            d.line = p.line;
-            d.column = p.column;
-        }
-    };
     std::vector<Diagnostic> errs;
     auto fail = [&](const std::string& path, const std::string& msg) {
         Diagnostic d;
@@ -86,7 +78,7 @@ Loaded<TrainConfig> parseTrainConfig(std::string_view text, const std::string& l
         }
         if (errs.empty()) out.value = c;
     }
-    place(errs);
+    placeDiagnostics(errs, doc, label);
     out.errors = std::move(errs);
     return out;
 }

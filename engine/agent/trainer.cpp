@@ -169,11 +169,7 @@ TrainOutcome Trainer::run(const TrainHooks& hooks) {
             buffer_->add(obs.data(), u.data(), float(r.reward * cfg_.rewardScale), env_->observation().data(), r.terminated);
             ++totalSteps_;
             p.episodeReward += r.reward;
-            p.rewardTerms.target += r.terms.target;
-            p.rewardTerms.obstacle += r.terms.obstacle;
-            p.rewardTerms.boundary += r.terms.boundary;
-            p.rewardTerms.progress += r.terms.progress;
-            p.rewardTerms.visit += r.terms.visit;
+            p.rewardTerms += r.terms;
             if (hooks.keepTrajectories) p.trajectory.push_back(env_->uav());
             if (totalSteps_ >= cfg_.warmupSteps && buffer_->size() >= cfg_.batchSize) {
                 for (int k = 0; k < cfg_.updatesPerStep; ++k) {

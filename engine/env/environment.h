@@ -45,6 +45,14 @@ struct RewardTerms {
     double progress = 0.0;  // shaped only
     double visit = 0.0;     // shaped only
     double total() const { return target + obstacle + boundary + progress + visit; }
+    RewardTerms& operator+=(const RewardTerms& o) {
+        target += o.target;
+        obstacle += o.obstacle;
+        boundary += o.boundary;
+        progress += o.progress;
+        visit += o.visit;
+        return *this;
+    }
 };
 
 struct StepInfo {

@@ -30,11 +30,7 @@ EpisodeOutcome runEpisode(Environment& env, Policy& policy, uint64_t seed, Episo
         const StepResult r = env.step(a);
         out.distance += r.info.distance;
         out.returnSum += r.reward;
-        out.returnTerms.target += r.terms.target;
-        out.returnTerms.obstacle += r.terms.obstacle;
-        out.returnTerms.boundary += r.terms.boundary;
-        out.returnTerms.progress += r.terms.progress;
-        out.returnTerms.visit += r.terms.visit;
+        out.returnTerms += r.terms;
         if (r.info.obstacleHit) ++out.obstacleHits;
         if (r.info.nearBoundary) ++out.boundarySteps;
         if (!r.info.newlyVisited.empty()) {

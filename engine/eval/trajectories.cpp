@@ -189,13 +189,10 @@ Loaded<TrajectoryFile> parseTrajectories(std::string_view text, const std::strin
     }
     auto fail = [&](const std::string& path, const std::string& msg) {
         Diagnostic d;
-        d.file = label;
         d.path = path;
         d.message = msg;
-        TextPos p = doc.locate(path);
-        d.line = p.line;
-        d.column = p.column;
         out.errors.push_back(d);
+        placeDiagnostics(out.errors, doc, label);
         return out;
     };
     const json& root = doc.root;
@@ -207,12 +204,7 @@ Loaded<TrajectoryFile> parseTrajectories(std::string_view text, const std::strin
     if (v != 1) return fail("version", "unknown version " + std::to_string(v));
     std::vector<Diagnostic> errs;
     auto f = readV1(root, doc, label, errs);
-    for (auto& d : errs) {
-        d.file = label;
-        TextPos p = doc.locate(d.path);
-        d.line = p.line;
-        d.column = p.column;
-    }
+    placeDiagnostics(errs, doc, label);
     out.errors = std::move(errs);
     if (f && out.errors.empty()) out.value = std::move(f);
     return out;

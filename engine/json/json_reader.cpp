@@ -15,6 +15,16 @@ std::string jsonPathIndex(const std::string& parent, size_t index) {
     return parent + "[" + std::to_string(index) + "]";
 }
 
+void placeDiagnostics(std::vector<Diagnostic>& ds, const JsonDocument& doc, const std::string& label) {
+    for (auto& d : ds) {
+        d.file = label;
+        const bool written = doc.positions.count(d.path) > 0;
+        const TextPos p = doc.locate(!written && !d.related.empty() ? d.related : d.path);
+        d.line = p.line;
+        d.column = p.column;
+    }
+}
+
 TextPos JsonDocument::locate(const std::string& path) const {
     std::string p = path;
     while (true) {

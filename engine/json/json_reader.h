@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <vector>
 
 #include "core/diagnostic.h"
 
@@ -34,6 +35,9 @@ struct JsonLimits {
 
 // Parses text; on failure returns false and fills error (file left empty for the caller).
 bool parseJson(std::string_view text, JsonDocument& doc, Diagnostic& error, const JsonLimits& limits = {});
+
+// Gives each diagnostic the file label and the line and column of its field path.
+void placeDiagnostics(std::vector<Diagnostic>& ds, const JsonDocument& doc, const std::string& label);
 
 // "a.b" + "c" -> "a.b.c"; "" + "c" -> "c"; "a" + 3 -> "a[3]".
 std::string jsonPathJoin(const std::string& parent, const std::string& key);

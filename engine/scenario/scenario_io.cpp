@@ -106,16 +106,6 @@ std::optional<Scenario> loadV1(const json& root, std::vector<Diagnostic>& errs) 
     return s;
 }
 
-void locate(std::vector<Diagnostic>& errs, const JsonDocument& doc, const std::string& label) {
-    for (auto& d : errs) {
-        d.file = label;
-        const bool written = doc.positions.count(d.path) > 0;
-        TextPos p = doc.locate(!written && !d.related.empty() ? d.related : d.path);
-        d.line = p.line;
-        d.column = p.column;
-    }
-}
-
 }  // namespace
 
 Loaded<Scenario> parseScenario(std::string_view text, const std::string& label) {
@@ -127,7 +117,7 @@ Loaded<Scenario> parseScenario(std::string_view text, const std::string& label) 
         d.path = path;
         d.message = msg;
         out.errors.push_back(d);
-        locate(out.errors, doc, label);
+        placeDiagnostics(out.errors, doc, label);
         return out;
     };
     if (!parseJson(text, doc, syntax)) {
@@ -162,7 +152,7 @@ Loaded<Scenario> parseScenario(std::string_view text, const std::string& label) 
         out.errors = validateScenario(*s);
         if (out.errors.empty()) out.value = std::move(s);
     }
-    locate(out.errors, doc, label);
+    placeDiagnostics(out.errors, doc, label);
     return out;
 }
 
@@ -318,7 +308,7 @@ Loaded<std::vector<Obstacle>> parseObstacles(std::string_view text, const std::s
             readObstacle(root["obstacles"][i], jsonPathIndex("obstacles", i), errs, obs);
         if (errs.empty()) errs = validateObstacleShapes(obs);
     }
-    locate(errs, doc, label);
+    placeDiagnostics(errs, doc, label);
     out.errors = std::move(errs);
     if (out.errors.empty()) out.value = std::move(obs);
     return out;

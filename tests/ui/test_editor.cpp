@@ -1,6 +1,7 @@
 // The editor as a user drives it, offscreen: tools by mouse, commands, undo, files, library,
 // autosave recovery.
 #include <QApplication>
+#include <QDir>
 #include <QDockWidget>
 #include <QListWidget>
 #include <QSignalSpy>
@@ -44,7 +45,10 @@ class EditorTest : public QObject {
     }
 
 private slots:
-    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        QDir(MainWindow::autosaveDirectory()).removeRecursively();  // test mode: a test-only folder
+    }
 
     void init() {
         MainWindowOptions opt;

@@ -25,6 +25,7 @@ namespace {
 
 // Gets or sets one field of a Scenario, found by its path, through the fields() lists.
 struct FieldAccess {
+    explicit FieldAccess(std::string t) : target(std::move(t)) {}
     std::string target;
     std::string prefix;
     const double* setNumber = nullptr;
