@@ -14,7 +14,7 @@ PACKAGES=(
   libtorch-dev libopenblas0-openmp
   qt6-base-dev qt6-svg-dev qt6-charts-dev libqt6opengl6-dev
   libgtest-dev libgmock-dev
-  librsvg2-bin
+  librsvg2-bin sqlite3
 )
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }

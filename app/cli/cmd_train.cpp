@@ -29,7 +29,8 @@ with --resume POLICY. The policy kept is the one with the best periodic evaluati
                      below override its fields
   --episodes N       training episodes (default 1500)
   --seed S           the run seed: networks, sampling, exploration and episodes (default 1)
-  --resume CKPT      continue the run saved in CKPT (same scenario layout and networks)
+  --resume CKPT      continue the run saved in CKPT (same scenario layout and networks) up to
+                     --episodes, or for --more N episodes beyond the checkpoint's
   --quiet            no progress output
 
 Ctrl-C stops cleanly: the checkpoint is written and the run is recorded as cancelled.
@@ -62,7 +63,7 @@ int cmdTrain(const Argv& a) {
     std::string err;
     if (!args.parse(a, {{"--output", "-o", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--config", "", true},
                         {"--resume", "", true}, {"--algorithm", "", true}, {"--reward", "", true}, {"--db", "", true},
-                        {"--no-store", "", false}, {"--quiet", "-q", false}},
+                        {"--no-store", "", false}, {"--quiet", "-q", false}, {"--more", "", true}},
                     err))
         return usageError("train", err);
     if (args.positional().size() != 1) return usageError("train", "give exactly one SCENARIO file");
@@ -103,7 +104,12 @@ int cmdTrain(const Argv& a) {
             std::cerr << "seeker-cli train: error: " << err << "\n";
             return kExitFailure;
         }
+        long long more = 0;
+        if (!args.integer("--more", more, 1, 10000000, err)) return usageError("train", err);
+        if (more > 0) trainer.setEpisodes(trainer.episodesDone() + int(more));
         std::cerr << "resuming " << *r << " at episode " << trainer.episodesDone() << "\n";
+    } else if (args.has("--more")) {
+        return usageError("train", "--more goes with --resume");
     }
     gInterrupted = false;
     std::signal(SIGINT, onInterrupt);

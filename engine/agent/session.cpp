@@ -13,6 +13,7 @@ TrainingSession::~TrainingSession() = default;
 bool TrainingSession::resume(const std::string& checkpoint, std::string& error) { return trainer_->resume(checkpoint, error); }
 TrainOutcome TrainingSession::run(const TrainHooks& hooks) { return trainer_->run(hooks); }
 int TrainingSession::episodesDone() const { return trainer_->episodesDone(); }
+void TrainingSession::setEpisodes(int episodes) { trainer_->setEpisodes(episodes); }
 
 std::string torchVersion() { return TORCH_VERSION; }
 

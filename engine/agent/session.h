@@ -23,6 +23,7 @@ public:
     bool resume(const std::string& checkpoint, std::string& error);
     TrainOutcome run(const TrainHooks& hooks = {});
     int episodesDone() const;
+    void setEpisodes(int episodes);
 
 private:
     std::unique_ptr<Trainer> trainer_;

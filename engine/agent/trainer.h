@@ -30,6 +30,8 @@ public:
     bool resume(const std::string& checkpoint, std::string& error);
 
     TrainOutcome run(const TrainHooks& hooks = {});
+    // Changes the episode total (after resume: train on to it); epsilon's schedule stretches with it.
+    void setEpisodes(int episodes) { cfg_.episodes = episodes; }
 
     DdpgAgent& agent() { return *agent_; }
     const ReplayBuffer& buffer() const { return *buffer_; }

@@ -137,5 +137,31 @@ check "render compare trajectories" 0 "$cli" render "$root/scenarios/env1.json" 
 contains "two planners drawn" "$tmp/c.svg" "ddpg (red), dijkstra (green)"
 check "reproduce usage" 2 "$cli" reproduce table9
 
+# A hard kill in the middle of training loses nothing that was committed.
+cat >"$tmp/often.json" <<'CFG'
+{"format": "seeker-train-config", "version": 1, "checkpoint_every": 5, "hidden_units": 64, "eval_every": 1000}
+CFG
+kdb="$tmp/kill/seeker.db"
+"$cli" train "$root/scenarios/env4.json" -o "$tmp/kill.ckpt" --episodes 100000 --config "$tmp/often.json" --db "$kdb" --quiet \
+  >"$tmp/kill.out" 2>&1 &
+trainer=$!
+for _ in $(seq 1 300); do [ -f "$tmp/kill.ckpt" ] && break; sleep 0.1; done
+sleep 1.5
+kill -9 "$trainer" 2>/dev/null
+wait "$trainer" 2>/dev/null
+if [ -f "$tmp/kill.ckpt" ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL no checkpoint before the kill"; fi
+check "runs after kill" 0 "$cli" runs list --db "$kdb"
+check "reopen for writing marks it" 0 "$cli" evaluate "$root/scenarios/env1.json" --episodes 1 --db "$kdb"
+check "runs show killed" 0 "$cli" runs show 1 --db "$kdb"
+contains "killed run is interrupted" "$tmp/out" "(train, interrupted)"
+check "integrity after kill" 0 sqlite3 "$kdb" "PRAGMA integrity_check"
+contains "integrity ok" "$tmp/out" "ok"
+check "killed checkpoint loads" 0 "$cli" evaluate "$root/scenarios/env4.json" --policy "$tmp/kill.ckpt" --episodes 2 --no-store
+check "resume after kill" 0 "$cli" train "$root/scenarios/env4.json" -o "$tmp/kill2.ckpt" --resume "$tmp/kill.ckpt" --config "$tmp/often.json" \
+  --more 3 --no-store
+contains "resumed after kill" "$tmp/err" "resuming"
+done_at=$(sed -n 's/.* at episode \([0-9]*\)$/\1/p' "$tmp/err")
+contains "resume trained three more" "$tmp/out" "training completed: $((done_at + 3)) episodes"
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
