@@ -34,6 +34,7 @@ configure_file(cmake/version.h.in ${SEEKER_GENERATED_DIR}/seeker_version.h @ONLY
 add_subdirectory(engine)
 add_subdirectory(ui)
 add_subdirectory(app)
+add_subdirectory(packaging)
 if(SEEKER_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

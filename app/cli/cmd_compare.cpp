@@ -157,7 +157,7 @@ int cmdReproduce(const Argv& a) {
         !args.integer("--eval-episodes", evalEpisodes, 1, 100000, err))
         return usageError("reproduce", err);
     const std::string dir = args.value("--out").value_or("out/reproduce");
-    const std::string scenDir = args.value("--scenarios").value_or(SEEKER_SCENARIO_DIR);
+    const std::string scenDir = args.value("--scenarios").value_or(scenarioDirectory());
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec) {

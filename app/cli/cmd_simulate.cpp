@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 #include <sys/stat.h>
+#include <unistd.h>
+#include <cstdlib>
 
 #include "cli/args.h"
 #include "cli/commands.h"
@@ -85,6 +87,21 @@ SvgOptions traceSvg(const EpisodeTrace& tr) {
 
 }  // namespace
 
+std::string scenarioDirectory() {
+    if (const char* env = std::getenv("SEEKER_SCENARIO_DIR"); env && *env) return env;
+    char exe[4096];
+    const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
+    if (n > 0) {
+        exe[n] = 0;
+        std::string dir(exe);
+        dir = dir.substr(0, dir.rfind('/'));
+        const std::string installed = dir + "/../share/seeker/scenarios";
+        struct stat st {};
+        if (::stat((installed + "/env1.json").c_str(), &st) == 0) return installed;
+    }
+    return SEEKER_SCENARIO_DIR;
+}
+
 int cmdSimulate(const Argv& a) {
     if (wantsHelp(a)) {
         std::cout << kSimulateHelp;
@@ -152,7 +169,7 @@ int cmdDemo(const Argv& a) {
         return usageError("demo", "unknown policy '" + policyName + "' (available: dijkstra, random)");
     unsigned long long seed = 1;
     if (!args.unsignedInt("--seed", seed, err)) return usageError("demo", err);
-    const std::string file = args.value("--scenario").value_or(std::string(SEEKER_SCENARIO_DIR) + "/env1.json");
+    const std::string file = args.value("--scenario").value_or(scenarioDirectory() + "/env1.json");
     const std::string out = args.value("--output").value_or("out/demo-env1.svg");
     auto r = loadScenarioFile(file);
     if (reportFailure(r)) return kExitFailure;

@@ -46,6 +46,10 @@ bool openStoreUnlessNoStore(const Args& args, const std::string& command, std::u
 // Writes every episode of the results as a trajectory file; false (reported) on failure.
 bool writeTrajectoriesFile(const std::string& path, const Scenario& s, const std::vector<EvalResult>& results, const std::string& command);
 
+// The shipped scenarios: $SEEKER_SCENARIO_DIR, else <prefix>/share/seeker/scenarios beside an
+// installed executable, else the source tree this was built from.
+std::string scenarioDirectory();
+
 // Prints "seeker-cli CMD: error: MSG" and the hint to use --help; returns kExitUsage.
 int usageError(const std::string& command, const std::string& message);
 bool wantsHelp(const Argv& args);
