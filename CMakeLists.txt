@@ -12,6 +12,8 @@ endif()
 
 option(SEEKER_BUILD_TESTS "Build the test suites" ON)
 option(SEEKER_BUILD_BENCH "Build seeker-bench" ON)
+# The fuzzing build (clang): the engine instrumented, the libFuzzer harnesses, nothing else.
+option(SEEKER_FUZZ "Build only the engine and its libFuzzer harnesses (clang, ASan, UBSan)" OFF)
 
 # Unchanged sources are not rebuilt across clean clones on the same machine (CI included).
 find_program(CCACHE_PROGRAM ccache)
@@ -25,6 +27,15 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(box2d 2.4 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(SQLite3 REQUIRED)
+if(SEEKER_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g -O1)
+  add_link_options(-fsanitize=address,undefined)
+  set(SEEKER_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+  configure_file(cmake/version.h.in ${SEEKER_GENERATED_DIR}/seeker_version.h @ONLY)
+  add_subdirectory(engine)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 find_package(Torch REQUIRED)
 find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Svg Test)
 

@@ -27,13 +27,16 @@ add_test(NAME cli.seeker_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_c
 add_executable(seeker_agent_tests
     engine/test_util.cpp
     agent/test_agent.cpp
+    fuzz/fuzz_targets.cpp
+    fuzz/test_corpus_replay.cpp
 )
 target_link_libraries(seeker_agent_tests PRIVATE seeker_agent GTest::gtest_main)
 target_include_directories(seeker_agent_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_precompile_headers(seeker_agent_tests PRIVATE <torch/torch.h>)
 target_compile_definitions(seeker_agent_tests PRIVATE
     SEEKER_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
-    SEEKER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+    SEEKER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+    SEEKER_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")
 gtest_discover_tests(seeker_agent_tests DISCOVERY_TIMEOUT 120)
 
 set(CMAKE_AUTOMOC ON)

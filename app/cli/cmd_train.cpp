@@ -124,7 +124,8 @@ int cmdTrain(const Argv& a) {
         line << std::fixed << "episode " << p.episode << "/" << p.episodes << "  reward " << std::setprecision(0) << p.episodeReward
              << "  visited " << p.visited << "/" << p.targets << "  eps " << std::setprecision(2) << p.epsilon;
         if (p.evalSuccess >= 0) line << "  eval " << std::setprecision(1) << p.evalSuccess << "% (best " << p.bestEvalSuccess << "%)";
-        line << "  " << std::setprecision(0) << p.stepsPerSecond << " steps/s  ETA " << duration(p.etaSeconds);
+        line << "  " << std::setprecision(0) << p.stepsPerSecond << " steps/s  elapsed " << duration(p.elapsedSeconds) << "  ETA "
+             << duration(p.etaSeconds);
         if (tty) {
             const int width = 24;
             const int filled = int(double(width) * p.episode / std::max(1, p.episodes));

@@ -1,0 +1,9 @@
+# Fuzzing (SEEKER_FUZZ=ON, clang): one libFuzzer binary per loader, with ASan and UBSan.
+set(SEEKER_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g -O1)
+foreach(target scenario trajectories train_config)
+  add_executable(fuzz_${target} fuzz_${target}.cpp fuzz_targets.cpp ${PROJECT_SOURCE_DIR}/engine/agent/train_config.cpp)
+  target_link_libraries(fuzz_${target} PRIVATE seeker_engine)
+  target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR}/engine)
+  target_compile_options(fuzz_${target} PRIVATE ${SEEKER_FUZZ_FLAGS})
+  target_link_options(fuzz_${target} PRIVATE ${SEEKER_FUZZ_FLAGS})
+endforeach()

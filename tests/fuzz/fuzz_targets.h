@@ -1,0 +1,14 @@
+#pragma once
+// The loaders under fuzzing, each as one function of bytes, shared by the libFuzzer harnesses
+// and by the corpus replay that runs in the normal test suite.
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+namespace seeker::fuzz {
+
+void scenario(std::string_view bytes);
+void trajectories(std::string_view bytes);
+void trainConfig(std::string_view bytes);
+
+}  // namespace seeker::fuzz

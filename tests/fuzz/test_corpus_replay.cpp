@@ -1,0 +1,27 @@
+// Every input the fuzzers kept (their corpora, crashes included once fixed) is fed again to the
+// same loaders in the normal test run.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "fuzz_targets.h"
+
+namespace {
+int replay(const char* dir, void (*target)(std::string_view)) {
+    int n = 0;
+    for (const auto& e : std::filesystem::directory_iterator(std::string(SEEKER_FUZZ_CORPUS_DIR) + "/" + dir)) {
+        std::ifstream f(e.path(), std::ios::binary);
+        std::stringstream ss;
+        ss << f.rdbuf();
+        target(ss.str());
+        ++n;
+    }
+    return n;
+}
+}  // namespace
+
+TEST(FuzzCorpus, Scenario) { EXPECT_GT(replay("scenario", seeker::fuzz::scenario), 10); }
+TEST(FuzzCorpus, Trajectories) { EXPECT_GT(replay("trajectories", seeker::fuzz::trajectories), 2); }
+TEST(FuzzCorpus, TrainConfig) { EXPECT_GT(replay("train_config", seeker::fuzz::trainConfig), 2); }
