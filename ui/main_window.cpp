@@ -30,6 +30,7 @@
 #include "editor/property_panel.h"
 #include "editor/scenario_document.h"
 #include "library/library_panel.h"
+#include "training/training_panel.h"
 #include "scenario/scenario_io.h"
 #include "seeker_version.h"
 #include "store/store.h"
@@ -49,6 +50,9 @@ MainWindow::MainWindow(const MainWindowOptions& opt, QWidget* parent) : QMainWin
     setCentralWidget(view_);
     props_ = new PropertyPanel(doc_, scene_);
     library_ = new LibraryPanel(doc_);
+    const QString dbPath = opt.databasePath.isEmpty() ? QString::fromStdString(Store::defaultPath()) : opt.databasePath;
+    training_ = new TrainingPanel(doc_, dbPath);
+    connect(training_, &TrainingPanel::trailChanged, scene_, &MapScene::setTrail);
     buildDocks();
     buildActions();
     cursorLabel_ = new QLabel;
@@ -65,8 +69,7 @@ MainWindow::MainWindow(const MainWindowOptions& opt, QWidget* parent) : QMainWin
     connect(doc_, &ScenarioDocument::modifiedChanged, this, &MainWindow::updateTitle);
     connect(doc_, &ScenarioDocument::filePathChanged, this, &MainWindow::updateTitle);
     QString err;
-    const QString db = opt.databasePath.isEmpty() ? QString::fromStdString(Store::defaultPath()) : opt.databasePath;
-    if (!library_->openDatabase(db, err)) statusBar()->showMessage("Scenario library unavailable: " + err, 10000);
+    if (!library_->openDatabase(dbPath, err)) statusBar()->showMessage("Scenario library unavailable: " + err, 10000);
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
     restoreState(settings.value("window/state").toByteArray());
@@ -101,6 +104,9 @@ void MainWindow::buildDocks() {
     problems_->setObjectName("problems");
     dock("Validation", "dock.validation", problems_, Qt::BottomDockWidgetArea);
     dock("Scenario library", "dock.library", library_, Qt::LeftDockWidgetArea);
+    auto* trainDock = dock("Training", "dock.training", training_, Qt::BottomDockWidgetArea);
+    tabifyDockWidget(findChild<QDockWidget*>("dock.validation"), trainDock);
+    findChild<QDockWidget*>("dock.validation")->raise();
     connect(problems_, &QListWidget::itemActivated, this, [this](QListWidgetItem* it) {
         // Select what the problem is about.
         const std::string path = it->data(Qt::UserRole).toString().toStdString();
@@ -326,6 +332,8 @@ void MainWindow::closeEvent(QCloseEvent* e) {
         e->ignore();
         return;
     }
+    // A training run stops cleanly: checkpoint written, run row finished.
+    training_->shutdown();
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());
     settings.setValue("window/state", saveState());

@@ -18,6 +18,7 @@ class MapScene;
 class MapView;
 class PropertyPanel;
 class LibraryPanel;
+class TrainingPanel;
 
 struct MainWindowOptions {
     QString databasePath;         // empty: the default database
@@ -36,6 +37,7 @@ public:
     MapView* view() const { return view_; }
     PropertyPanel* properties() const { return props_; }
     LibraryPanel* library() const { return library_; }
+    TrainingPanel* training() const { return training_; }
 
     // Opens a file; a bad file opens nothing and shows the engine's message.
     bool openFile(const QString& path, bool showErrors = true);
@@ -68,6 +70,7 @@ private:
     MapView* view_;
     PropertyPanel* props_;
     LibraryPanel* library_;
+    TrainingPanel* training_;
     QListWidget* problems_;
     QLabel* cursorLabel_;
     QLabel* validityLabel_;

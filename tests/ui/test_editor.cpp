@@ -16,8 +16,10 @@
 #include "editor/scenario_document.h"
 #include "library/library_panel.h"
 #include "main_window.h"
+#include "training/training_panel.h"
 #include "scenario/scenario_io.h"
 #include "store/store.h"
+#include "agent/train_config.h"
 
 using namespace seeker;
 using namespace seeker::ui;
@@ -276,6 +278,89 @@ private slots:
         QVERIFY(!QFile::exists(dead));
         next.document()->undoStack()->setClean();
         next.document()->reset(Scenario{}, {});
+    }
+
+    void trainsFromThePanelWithLiveCurves() {
+        QVERIFY(w_->openFile(shipped("env1.json"), false));
+        TrainingPanel* t = w_->training();
+        QSignalSpy finished(t, &TrainingPanel::trainingFinished);
+        QSignalSpy trail(t, &TrainingPanel::trailChanged);
+        TrainConfig c;
+        c.episodes = 12;
+        c.hiddenUnits = 32;
+        c.evalEvery = 6;
+        c.evalEpisodes = 3;
+        QString err;
+        QVERIFY2(t->start(c, tmp_.filePath("panel.ckpt"), err), qPrintable(err));
+        QVERIFY(t->isRunning());
+        QVERIFY(!t->start(c, tmp_.filePath("again.ckpt"), err));  // one run at a time
+        QVERIFY(finished.wait(120000));
+        const auto o = finished.takeFirst().at(0).value<seeker::TrainOutcome>();
+        QCOMPARE(int(o.status), int(TrainStatus::Completed));
+        QCOMPARE(t->pointCount("episode reward"), 12);
+        QCOMPARE(t->pointCount("evaluation success %"), 2);
+        QVERIFY(trail.count() > 0);
+        QVERIFY(!t->isRunning());
+        QVERIFY(QFile::exists(tmp_.filePath("panel.ckpt")));
+        std::string serr;
+        auto store = Store::open(tmp_.filePath("seeker.db").toStdString(), Store::Mode::ReadOnly, serr);
+        QVERIFY(store);
+        auto run = store->run(o.runId);
+        QVERIFY(run.has_value());
+        QCOMPARE(QString::fromStdString(run->status), QString("completed"));
+        QCOMPARE(store->metricSeries(o.runId, "episode_reward").size(), size_t(12));
+        // A past run's curves come back from the database.
+        QVERIFY(t->showRun(o.runId));
+        QCOMPARE(t->pointCount("episode reward"), 12);
+    }
+
+    void cancelAndPauseAreCleanAndPrompt() {
+        QVERIFY(w_->openFile(shipped("env4.json"), false));
+        TrainingPanel* t = w_->training();
+        QSignalSpy finished(t, &TrainingPanel::trainingFinished);
+        QSignalSpy progressed(t, &TrainingPanel::progressed);
+        TrainConfig c;
+        c.episodes = 1000000;
+        c.hiddenUnits = 32;
+        QString err;
+        QVERIFY(t->start(c, tmp_.filePath("cancel.ckpt"), err));
+        QVERIFY(progressed.wait(60000));
+        t->setPaused(true);
+        QTest::qWait(300);
+        const int during = progressed.count();
+        QTest::qWait(500);
+        QCOMPARE(progressed.count(), during);  // paused: no episode finishes
+        t->setPaused(false);
+        QVERIFY(progressed.wait(60000));
+        t->cancel();
+        QVERIFY(finished.wait(10000));
+        const auto o = finished.takeFirst().at(0).value<seeker::TrainOutcome>();
+        QCOMPARE(int(o.status), int(TrainStatus::Cancelled));
+        QVERIFY(QFile::exists(tmp_.filePath("cancel.ckpt")));
+    }
+
+    void closingTheWindowMidTrainingLosesNothing() {
+        QVERIFY(w_->openFile(shipped("env2.json"), false));
+        TrainingPanel* t = w_->training();
+        QSignalSpy progressed(t, &TrainingPanel::progressed);
+        TrainConfig c;
+        c.episodes = 1000000;
+        c.hiddenUnits = 32;
+        QString err;
+        QVERIFY(t->start(c, tmp_.filePath("closed.ckpt"), err));
+        while (progressed.count() < 15) QVERIFY(progressed.wait(60000));
+        w_->close();  // the document is unmodified: no question asked
+        QVERIFY(!t->isRunning());
+        std::string serr;
+        auto store = Store::open(tmp_.filePath("seeker.db").toStdString(), Store::Mode::ReadWrite, serr);
+        QVERIFY(store);
+        QCOMPARE(QString::fromStdString(store->integrityCheck()), QString("ok"));
+        const auto runs = store->runs();
+        QVERIFY(!runs.empty());
+        const auto& last = runs.back();
+        QCOMPARE(QString::fromStdString(last.status), QString("cancelled"));
+        QVERIFY(store->metricSeries(last.id, "episode_reward").size() >= 15);  // every finished episode was kept
+        QVERIFY(QFile::exists(tmp_.filePath("closed.ckpt")));
     }
 
     void generatorDialogAppliesClutter() {

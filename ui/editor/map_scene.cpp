@@ -127,6 +127,7 @@ bool MapScene::problemAt(const std::string& prefix) const {
 
 void MapScene::rebuild() {
     preview_ = nullptr;
+    trailItem_ = nullptr;
     clear();
     const Scenario& s = doc_->scenario();
     const double X = s.world.width, Y = s.world.height;
@@ -233,6 +234,26 @@ void MapScene::rebuild() {
         for (const auto& p : polygon_) addEllipse(QRectF(p.x() - 0.2, p.y() - 0.2, 0.4, 0.4), Qt::NoPen, QBrush(kObstacleSelected))->setZValue(6);
     }
     addHandles();
+    drawTrail();
+}
+
+void MapScene::setTrail(const std::vector<Vec2>& points) {
+    trail_ = points;
+    drawTrail();
+}
+
+void MapScene::drawTrail() {
+    if (trailItem_) {
+        removeItem(trailItem_);
+        delete trailItem_;
+        trailItem_ = nullptr;
+    }
+    if (trail_.size() < 2) return;
+    QPainterPath path;
+    path.moveTo(qp(trail_[0]));
+    for (size_t k = 1; k < trail_.size(); ++k) path.lineTo(qp(trail_[k]));
+    trailItem_ = addPath(path, QPen(QColor(214, 39, 40), 0.25, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    trailItem_->setZValue(7);
 }
 
 void MapScene::addHandles() {

@@ -41,6 +41,9 @@ public:
     bool showFieldOfObservation() const { return showFo_; }
     bool showConfidenceMap() const { return showConfidence_; }
 
+    // A flown path drawn over the map (the training run's current episode); empty hides it.
+    void setTrail(const std::vector<Vec2>& points);
+
     const std::set<Selected>& selection() const { return selection_; }
     std::vector<int> selectedObstacles() const;
     void setSelection(const std::set<Selected>& s);
@@ -96,6 +99,9 @@ private:
     int mergeId_ = -1;
     std::vector<QPointF> polygon_;
     QGraphicsItem* preview_ = nullptr;
+    std::vector<Vec2> trail_;
+    class QGraphicsPathItem* trailItem_ = nullptr;
+    void drawTrail();
 };
 
 }  // namespace seeker::ui

@@ -1,0 +1,355 @@
+#include "training/training_panel.h"
+
+#include <QComboBox>
+#include <QCoreApplication>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QVBoxLayout>
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QValueAxis>
+
+#include <algorithm>
+#include <cmath>
+
+#include "editor/scenario_document.h"
+#include "store/store.h"
+#include "training/training_worker.h"
+
+namespace seeker::ui {
+
+namespace {
+QString duration(double s) {
+    if (!(s >= 0) || s > 1e7) return "?";
+    const long t = long(s + 0.5);
+    if (t >= 3600) return QString("%1h%2m").arg(t / 3600).arg((t % 3600) / 60, 2, 10, QChar('0'));
+    if (t >= 60) return QString("%1m%2s").arg(t / 60).arg(t % 60, 2, 10, QChar('0'));
+    return QString("%1s").arg(t);
+}
+}  // namespace
+
+TrainingPanel::TrainingPanel(ScenarioDocument* doc, QString databasePath, QWidget* parent)
+    : QWidget(parent), doc_(doc), databasePath_(std::move(databasePath)) {
+    auto* v = new QVBoxLayout(this);
+    auto* top = new QHBoxLayout;
+    auto* form = new QFormLayout;
+    TrainConfig def;
+    episodes_ = new QSpinBox;
+    episodes_->setRange(1, 10000000);
+    episodes_->setValue(def.episodes);
+    seed_ = new QSpinBox;
+    seed_->setRange(0, 2000000000);
+    seed_->setValue(int(def.seed));
+    algorithm_ = new QComboBox;
+    algorithm_->addItems({"ddpg", "td3"});
+    reward_ = new QComboBox;
+    reward_->addItems({"scenario", "paper", "shaped"});
+    hidden_ = new QSpinBox;
+    hidden_->setRange(8, 4096);
+    hidden_->setValue(def.hiddenUnits);
+    actorLr_ = new QDoubleSpinBox;
+    actorLr_->setDecimals(6);
+    actorLr_->setRange(1e-6, 1);
+    actorLr_->setSingleStep(1e-5);
+    actorLr_->setValue(def.actorLr);
+    criticLr_ = new QDoubleSpinBox;
+    criticLr_->setDecimals(6);
+    criticLr_->setRange(1e-6, 1);
+    criticLr_->setSingleStep(1e-4);
+    criticLr_->setValue(def.criticLr);
+    checkpoint_ = new QLineEdit(QDir::home().filePath("seeker-policy.ckpt"));
+    form->addRow("episodes", episodes_);
+    form->addRow("seed", seed_);
+    form->addRow("algorithm", algorithm_);
+    form->addRow("reward", reward_);
+    form->addRow("hidden units", hidden_);
+    form->addRow("actor lr", actorLr_);
+    form->addRow("critic lr", criticLr_);
+    form->addRow("policy file", checkpoint_);
+    top->addLayout(form);
+    auto* side = new QVBoxLayout;
+    startButton_ = new QPushButton("Start");
+    pauseButton_ = new QPushButton("Pause");
+    cancelButton_ = new QPushButton("Cancel");
+    pauseButton_->setEnabled(false);
+    cancelButton_->setEnabled(false);
+    side->addWidget(startButton_);
+    side->addWidget(pauseButton_);
+    side->addWidget(cancelButton_);
+    side->addWidget(new QLabel("Past runs (click to redraw):"));
+    runs_ = new QListWidget;
+    side->addWidget(runs_, 1);
+    top->addLayout(side);
+    v->addLayout(top);
+    progress_ = new QProgressBar;
+    v->addWidget(progress_);
+    status_ = new QLabel("Not training.");
+    status_->setWordWrap(true);
+    latencyLabel_ = new QLabel;
+    v->addWidget(status_);
+    v->addWidget(latencyLabel_);
+    reward_s_ = new QLineSeries;
+    reward_s_->setName("episode reward");
+    rewardAvg_s_ = new QLineSeries;
+    rewardAvg_s_->setName("moving average (20)");
+    eval_s_ = new QLineSeries;
+    eval_s_->setName("evaluation success %");
+    critic_s_ = new QLineSeries;
+    critic_s_->setName("critic loss");
+    actor_s_ = new QLineSeries;
+    actor_s_->setName("actor loss");
+    eps_s_ = new QLineSeries;
+    eps_s_->setName("epsilon");
+    auto* grid = new QGridLayout;
+    grid->addWidget(makeChart("Reward", {reward_s_, rewardAvg_s_}), 0, 0);
+    grid->addWidget(makeChart("Evaluation", {eval_s_}), 0, 1);
+    grid->addWidget(makeChart("Losses", {critic_s_, actor_s_}), 1, 0);
+    grid->addWidget(makeChart("Exploration", {eps_s_}), 1, 1);
+    v->addLayout(grid, 1);
+
+    connect(startButton_, &QPushButton::clicked, this, [this] {
+        QString err;
+        if (!start(configFromForm(), checkpoint_->text(), err)) QMessageBox::warning(this, "Training", err);
+    });
+    connect(pauseButton_, &QPushButton::clicked, this, [this] { setPaused(pauseButton_->text() == "Pause"); });
+    connect(cancelButton_, &QPushButton::clicked, this, &TrainingPanel::cancel);
+    connect(runs_, &QListWidget::itemClicked, this, [this](QListWidgetItem* it) { showRun(it->data(Qt::UserRole).toLongLong()); });
+    ticker_.setInterval(10);
+    connect(&ticker_, &QTimer::timeout, this, [this] {
+        const double ms = tickClock_.nsecsElapsed() / 1e6;
+        tickClock_.restart();
+        latency_.push_back(std::max(0.0, ms - 10.0));
+    });
+    std::string err;
+    if (!databasePath_.isEmpty()) reader_ = Store::open(databasePath_.toStdString(), Store::Mode::ReadWrite, err);
+    refreshRuns();
+}
+
+TrainingPanel::~TrainingPanel() { shutdown(); }
+
+QWidget* TrainingPanel::makeChart(const QString& title, std::vector<QLineSeries*> series) {
+    auto* chart = new QChart;
+    chart->setTitle(title);
+    auto* x = new QValueAxis;
+    auto* y = new QValueAxis;
+    x->setTitleText("episode");
+    x->setLabelFormat("%d");
+    chart->addAxis(x, Qt::AlignBottom);
+    chart->addAxis(y, Qt::AlignLeft);
+    for (auto* s : series) {
+        chart->addSeries(s);
+        s->attachAxis(x);
+        s->attachAxis(y);
+    }
+    chart->legend()->setAlignment(Qt::AlignBottom);
+    auto* view = new QChartView(chart);
+    view->setRenderHint(QPainter::Antialiasing);
+    view->setMinimumHeight(180);
+    return view;
+}
+
+void TrainingPanel::append(QLineSeries* s, double x, double y) {
+    if (!std::isfinite(y)) return;
+    s->append(x, y);
+    // Keep both axes around everything the chart shows.
+    auto* chart = s->chart();
+    if (!chart) return;
+    auto* ax = qobject_cast<QValueAxis*>(chart->axes(Qt::Horizontal).value(0));
+    auto* ay = qobject_cast<QValueAxis*>(chart->axes(Qt::Vertical).value(0));
+    if (ax && x > ax->max()) ax->setMax(std::max(10.0, x * 1.1));
+    if (ay) {
+        const bool first = s->count() == 1 && ay->min() == 0 && ay->max() == 0;
+        if (first || y < ay->min()) ay->setMin(y - std::fabs(y) * 0.05 - 1e-9);
+        if (first || y > ay->max()) ay->setMax(y + std::fabs(y) * 0.05 + 1e-9);
+    }
+}
+
+void TrainingPanel::clearCharts() {
+    for (auto* s : {reward_s_, rewardAvg_s_, eval_s_, critic_s_, actor_s_, eps_s_}) {
+        s->clear();
+        if (auto* c = s->chart()) {
+            for (auto* a : c->axes()) {
+                if (auto* va = qobject_cast<QValueAxis*>(a)) va->setRange(0, 0);
+            }
+        }
+    }
+    recentRewards_.clear();
+}
+
+int TrainingPanel::pointCount(const QString& name) const {
+    for (auto* s : {reward_s_, rewardAvg_s_, eval_s_, critic_s_, actor_s_, eps_s_})
+        if (s->name() == name) return s->count();
+    return -1;
+}
+
+TrainConfig TrainingPanel::configFromForm() const {
+    TrainConfig c;
+    c.episodes = episodes_->value();
+    c.seed = uint64_t(seed_->value());
+    c.algorithm = algorithm_->currentText() == "td3" ? Algorithm::Td3 : Algorithm::Ddpg;
+    c.reward = reward_->currentText() == "paper" ? RewardChoice::Paper : reward_->currentText() == "shaped" ? RewardChoice::Shaped : RewardChoice::Scenario;
+    c.hiddenUnits = hidden_->value();
+    c.actorLr = actorLr_->value();
+    c.criticLr = criticLr_->value();
+    return c;
+}
+
+bool TrainingPanel::start(const TrainConfig& cfg, const QString& checkpoint, QString& error) {
+    if (thread_) return error = "a training run is already going", false;
+    if (!doc_->isValid()) return error = "the scenario has problems (see the Validation panel): fix them before training", false;
+    auto problems = validateTrainConfig(cfg);
+    if (!problems.empty()) return error = QString::fromStdString(problems.front().str()), false;
+    if (checkpoint.isEmpty()) return error = "choose a policy file", false;
+    clearCharts();
+    latency_.clear();
+    thread_ = new QThread(this);
+    worker_ = new TrainingWorker(doc_->scenario(), cfg, checkpoint, databasePath_);
+    worker_->moveToThread(thread_);
+    connect(thread_, &QThread::started, worker_, &TrainingWorker::run);
+    connect(worker_, &TrainingWorker::progress, this, &TrainingPanel::onProgress, Qt::QueuedConnection);
+    connect(worker_, &TrainingWorker::finished, this, &TrainingPanel::onFinished, Qt::QueuedConnection);
+    // quit() is thread-safe: called directly, so a GUI thread waiting for the worker cannot deadlock.
+    connect(worker_, &TrainingWorker::finished, thread_, &QThread::quit, Qt::DirectConnection);
+    connect(thread_, &QThread::finished, worker_, &QObject::deleteLater);
+    progress_->setRange(0, cfg.episodes);
+    progress_->setValue(0);
+    startButton_->setEnabled(false);
+    pauseButton_->setEnabled(true);
+    pauseButton_->setText("Pause");
+    cancelButton_->setEnabled(true);
+    status_->setText("Starting...");
+    tickClock_.start();
+    ticker_.start();
+    thread_->start();
+    return true;
+}
+
+void TrainingPanel::setPaused(bool on) {
+    if (!worker_) return;
+    worker_->setPaused(on);
+    pauseButton_->setText(on ? "Resume" : "Pause");
+    status_->setText(on ? "Paused." : "Training...");
+}
+
+void TrainingPanel::cancel() {
+    if (!worker_) return;
+    worker_->requestCancel();
+    status_->setText("Cancelling (the checkpoint is being written)...");
+}
+
+void TrainingPanel::shutdown() {
+    if (!thread_) return;
+    worker_->requestCancel();
+    thread_->quit();
+    thread_->wait();
+    // The queued finished() may not have been delivered: settle the panel's state here.
+    QCoreApplication::sendPostedEvents(this);
+    if (thread_) {
+        thread_->deleteLater();
+        thread_ = nullptr;
+        worker_ = nullptr;
+    }
+    ticker_.stop();
+}
+
+void TrainingPanel::onProgress(const TrainProgress& p) {
+    emit progressed(p);
+    append(reward_s_, p.episode, p.episodeReward);
+    recentRewards_.push_back(p.episodeReward);
+    if (recentRewards_.size() > 20) recentRewards_.erase(recentRewards_.begin());
+    double avg = 0;
+    for (double r : recentRewards_) avg += r;
+    append(rewardAvg_s_, p.episode, avg / double(recentRewards_.size()));
+    if (p.evaluated) append(eval_s_, p.episode, p.evalSuccess);
+    append(critic_s_, p.episode, p.criticLoss);
+    append(actor_s_, p.episode, p.actorLoss);
+    append(eps_s_, p.episode, p.epsilon);
+    progress_->setValue(p.episode);
+    status_->setText(QString("episode %1 / %2, %3 steps/s, elapsed %4, ETA %5; visited %6/%7; best evaluation %8")
+                         .arg(p.episode)
+                         .arg(p.episodes)
+                         .arg(p.stepsPerSecond, 0, 'f', 0)
+                         .arg(duration(p.elapsedSeconds), duration(p.etaSeconds))
+                         .arg(p.visited)
+                         .arg(p.targets)
+                         .arg(p.bestEvalSuccess >= 0 ? QString::number(p.bestEvalSuccess, 'f', 1) + " %" : QString("-")));
+    if (!latency_.empty()) latencyLabel_->setText(QString("UI event-loop lateness p99: %1 ms").arg(latencyP99Ms(), 0, 'f', 1));
+    if (!p.trajectory.empty()) emit trailChanged(p.trajectory);
+}
+
+void TrainingPanel::onFinished(const TrainOutcome& o) {
+    ticker_.stop();
+    if (thread_) {
+        thread_->quit();
+        thread_->wait();
+        thread_->deleteLater();
+    }
+    thread_ = nullptr;
+    worker_ = nullptr;
+    startButton_->setEnabled(true);
+    pauseButton_->setEnabled(false);
+    cancelButton_->setEnabled(false);
+    status_->setText(QString("Training %1 after %2 episodes in %3. %4")
+                         .arg(trainStatusName(o.status))
+                         .arg(o.episodes)
+                         .arg(duration(o.wallSeconds))
+                         .arg(QString::fromStdString(o.message)));
+    refreshRuns();
+    emit trainingFinished(o);
+}
+
+double TrainingPanel::latencyP99Ms() const {
+    if (latency_.empty()) return 0;
+    std::vector<double> s = latency_;
+    std::sort(s.begin(), s.end());
+    return s[std::min(s.size() - 1, size_t(0.99 * double(s.size())))];
+}
+
+void TrainingPanel::refreshRuns() {
+    runs_->clear();
+    if (!reader_) return;
+    for (const auto& r : reader_->runs())
+        if (r.kind == "train") {
+            auto* it = new QListWidgetItem(QString("#%1 %2 %3 (%4)").arg(r.id).arg(QString::fromStdString(r.scenarioName),
+                                                                             QString::fromStdString(r.startedAt.substr(0, 16)),
+                                                                             QString::fromStdString(r.status)));
+            it->setData(Qt::UserRole, qint64(r.id));
+            runs_->insertItem(0, it);
+        }
+}
+
+bool TrainingPanel::showRun(qint64 runId) {
+    if (!reader_ || thread_) return false;
+    if (!reader_->run(runId)) return false;
+    clearCharts();
+    const std::pair<const char*, QLineSeries*> map[] = {{"episode_reward", reward_s_}, {"eval_success", eval_s_}, {"critic_loss", critic_s_},
+                                                        {"actor_loss", actor_s_},      {"epsilon", eps_s_}};
+    for (const auto& [key, series] : map)
+        for (const auto& p : reader_->metricSeries(runId, key)) {
+            append(series, double(p.step), p.value);
+            if (series == reward_s_) {
+                recentRewards_.push_back(p.value);
+                if (recentRewards_.size() > 20) recentRewards_.erase(recentRewards_.begin());
+                double avg = 0;
+                for (double r : recentRewards_) avg += r;
+                append(rewardAvg_s_, double(p.step), avg / double(recentRewards_.size()));
+            }
+        }
+    status_->setText(QString("Run %1 redrawn from the database.").arg(runId));
+    return true;
+}
+
+}  // namespace seeker::ui
