@@ -76,7 +76,7 @@ MainWindow::MainWindow(const MainWindowOptions& opt, QWidget* parent) : QMainWin
     if (!settings.contains("window/state")) {
         resize(1500, 950);
         resizeDocks({findChild<QDockWidget*>("dock.properties"), findChild<QDockWidget*>("dock.library")}, {380, 230}, Qt::Horizontal);
-        resizeDocks({findChild<QDockWidget*>("dock.validation")}, {110}, Qt::Vertical);
+        resizeDocks({findChild<QDockWidget*>("dock.validation")}, {280}, Qt::Vertical);
     }
     updateTitle();
     updateValidation();

@@ -43,8 +43,12 @@ QString duration(double s) {
 
 TrainingPanel::TrainingPanel(ScenarioDocument* doc, QString databasePath, QWidget* parent)
     : QWidget(parent), doc_(doc), databasePath_(std::move(databasePath)) {
-    auto* v = new QVBoxLayout(this);
-    auto* top = new QHBoxLayout;
+    // Controls in a column on the left, the four charts beside them.
+    auto* outer = new QHBoxLayout(this);
+    auto* leftWidget = new QWidget;
+    leftWidget->setMaximumWidth(420);
+    auto* v = new QVBoxLayout(leftWidget);
+    v->setContentsMargins(0, 0, 0, 0);
     auto* form = new QFormLayout;
     TrainConfig def;
     episodes_ = new QSpinBox;
@@ -79,8 +83,8 @@ TrainingPanel::TrainingPanel(ScenarioDocument* doc, QString databasePath, QWidge
     form->addRow("actor lr", actorLr_);
     form->addRow("critic lr", criticLr_);
     form->addRow("policy file", checkpoint_);
-    top->addLayout(form);
-    auto* side = new QVBoxLayout;
+    v->addLayout(form);
+    auto* side = new QHBoxLayout;
     startButton_ = new QPushButton("Start");
     pauseButton_ = new QPushButton("Pause");
     cancelButton_ = new QPushButton("Cancel");
@@ -89,11 +93,7 @@ TrainingPanel::TrainingPanel(ScenarioDocument* doc, QString databasePath, QWidge
     side->addWidget(startButton_);
     side->addWidget(pauseButton_);
     side->addWidget(cancelButton_);
-    side->addWidget(new QLabel("Past runs (click to redraw):"));
-    runs_ = new QListWidget;
-    side->addWidget(runs_, 1);
-    top->addLayout(side);
-    v->addLayout(top);
+    v->addLayout(side);
     progress_ = new QProgressBar;
     v->addWidget(progress_);
     status_ = new QLabel("Not training.");
@@ -101,6 +101,10 @@ TrainingPanel::TrainingPanel(ScenarioDocument* doc, QString databasePath, QWidge
     latencyLabel_ = new QLabel;
     v->addWidget(status_);
     v->addWidget(latencyLabel_);
+    v->addWidget(new QLabel("Past runs (click to redraw):"));
+    runs_ = new QListWidget;
+    v->addWidget(runs_, 1);
+    outer->addWidget(leftWidget);
     reward_s_ = new QLineSeries;
     reward_s_->setName("episode reward");
     rewardAvg_s_ = new QLineSeries;
@@ -118,7 +122,7 @@ TrainingPanel::TrainingPanel(ScenarioDocument* doc, QString databasePath, QWidge
     grid->addWidget(makeChart("Evaluation", {eval_s_}), 0, 1);
     grid->addWidget(makeChart("Losses", {critic_s_, actor_s_}), 1, 0);
     grid->addWidget(makeChart("Exploration", {eps_s_}), 1, 1);
-    v->addLayout(grid, 1);
+    outer->addLayout(grid, 1);
 
     connect(startButton_, &QPushButton::clicked, this, [this] {
         QString err;
@@ -145,8 +149,14 @@ QWidget* TrainingPanel::makeChart(const QString& title, std::vector<QLineSeries*
     chart->setTitle(title);
     auto* x = new QValueAxis;
     auto* y = new QValueAxis;
-    x->setTitleText("episode");
     x->setLabelFormat("%d");
+    x->setTickCount(4);
+    y->setTickCount(4);
+    y->setLabelFormat("%.3g");
+    QFont small = x->labelsFont();
+    small.setPointSizeF(small.pointSizeF() * 0.8);
+    x->setLabelsFont(small);
+    y->setLabelsFont(small);
     chart->addAxis(x, Qt::AlignBottom);
     chart->addAxis(y, Qt::AlignLeft);
     for (auto* s : series) {
@@ -157,7 +167,8 @@ QWidget* TrainingPanel::makeChart(const QString& title, std::vector<QLineSeries*
     chart->legend()->setAlignment(Qt::AlignBottom);
     auto* view = new QChartView(chart);
     view->setRenderHint(QPainter::Antialiasing);
-    view->setMinimumHeight(180);
+    view->setMinimumHeight(140);
+    view->setMinimumWidth(260);
     return view;
 }
 
