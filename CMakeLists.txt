@@ -37,7 +37,7 @@ if(SEEKER_FUZZ)
   return()
 endif()
 find_package(Torch REQUIRED)
-find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Svg Charts Test)
+find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Svg Charts Concurrent Test)
 
 set(SEEKER_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
 configure_file(cmake/version.h.in ${SEEKER_GENERATED_DIR}/seeker_version.h @ONLY)

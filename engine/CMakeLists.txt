@@ -19,6 +19,7 @@ add_library(seeker_engine STATIC
     bench/dijkstra_planner.cpp
     eval/evaluate.cpp
     eval/trajectories.cpp
+    eval/record.cpp
     store/store.cpp
 )
 target_include_directories(seeker_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${SEEKER_GENERATED_DIR})

@@ -10,8 +10,9 @@ add_library(seeker_ui STATIC
     library/library_panel.cpp
     training/training_worker.cpp
     training/training_panel.cpp
+    compare/compare_view.cpp
     main_window.cpp
 )
 target_include_directories(seeker_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(seeker_ui PUBLIC seeker_agent Qt6::Widgets Qt6::Svg Qt6::Charts)
+target_link_libraries(seeker_ui PUBLIC seeker_agent Qt6::Widgets Qt6::Svg Qt6::Charts Qt6::Concurrent)
 target_compile_options(seeker_ui PRIVATE ${SEEKER_WARNINGS})

@@ -31,6 +31,7 @@
 #include "editor/scenario_document.h"
 #include "library/library_panel.h"
 #include "training/training_panel.h"
+#include "compare/compare_view.h"
 #include "scenario/scenario_io.h"
 #include "seeker_version.h"
 #include "store/store.h"
@@ -53,6 +54,7 @@ MainWindow::MainWindow(const MainWindowOptions& opt, QWidget* parent) : QMainWin
     const QString dbPath = opt.databasePath.isEmpty() ? QString::fromStdString(Store::defaultPath()) : opt.databasePath;
     training_ = new TrainingPanel(doc_, dbPath);
     connect(training_, &TrainingPanel::trailChanged, scene_, &MapScene::setTrail);
+    compare_ = new CompareView(doc_, dbPath);
     buildDocks();
     buildActions();
     cursorLabel_ = new QLabel;
@@ -106,6 +108,8 @@ void MainWindow::buildDocks() {
     dock("Scenario library", "dock.library", library_, Qt::LeftDockWidgetArea);
     auto* trainDock = dock("Training", "dock.training", training_, Qt::BottomDockWidgetArea);
     tabifyDockWidget(findChild<QDockWidget*>("dock.validation"), trainDock);
+    auto* compareDock = dock("Comparison", "dock.comparison", compare_, Qt::BottomDockWidgetArea);
+    tabifyDockWidget(trainDock, compareDock);
     findChild<QDockWidget*>("dock.validation")->raise();
     connect(problems_, &QListWidget::itemActivated, this, [this](QListWidgetItem* it) {
         // Select what the problem is about.

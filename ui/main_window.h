@@ -19,6 +19,7 @@ class MapView;
 class PropertyPanel;
 class LibraryPanel;
 class TrainingPanel;
+class CompareView;
 
 struct MainWindowOptions {
     QString databasePath;         // empty: the default database
@@ -38,6 +39,7 @@ public:
     PropertyPanel* properties() const { return props_; }
     LibraryPanel* library() const { return library_; }
     TrainingPanel* training() const { return training_; }
+    CompareView* comparison() const { return compare_; }
 
     // Opens a file; a bad file opens nothing and shows the engine's message.
     bool openFile(const QString& path, bool showErrors = true);
@@ -71,6 +73,7 @@ private:
     PropertyPanel* props_;
     LibraryPanel* library_;
     TrainingPanel* training_;
+    CompareView* compare_;
     QListWidget* problems_;
     QLabel* cursorLabel_;
     QLabel* validityLabel_;

@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "core/file_io.h"
 #include "eval/evaluate.h"
+#include "eval/record.h"
 #include "eval/trajectories.h"
 #include "scenario/scenario_io.h"
 #include "store/store.h"
@@ -71,33 +72,9 @@ void printTable(std::ostream& os, const std::vector<EvalResult>& results) {
     }
 }
 
-// Records a finished evaluation; on a failed write the run is marked failed (best effort).
 bool storeResults(Store& store, const Scenario& s, const std::string& kind, uint64_t seed, const std::string& configJson,
                   const std::vector<EvalResult>& results, int64_t& runId, std::string& error) {
-    int64_t scenarioId = 0;
-    Status st = store.upsertScenario(s.name, scenarioHash(s), scenarioToText(s), scenarioId);
-    if (st) st = store.beginRun(kind, scenarioId, int64_t(seed), configJson, runId);
-    if (!st) {
-        error = st.error;
-        return false;
-    }
-    for (const auto& r : results) {
-        for (size_t k = 0; k < r.episodes.size() && st; ++k) {
-            int64_t eid = 0;
-            const std::string traj = trajectoryEpisodeJson(trajectoryFromEpisode(r.planner, r.episodes[k])).dump();
-            st = store.addEpisode(runId, r.planner, int(k), int64_t(r.episodes[k].outcome.seed), r.episodes[k].metrics.json().dump(),
-                                  traj, eid);
-        }
-    }
-    if (!st) {
-        error = st.error;
-        store.finishRun(runId, "failed", st.error);
-        return false;
-    }
-    const bool cancelled = !results.empty() && results.front().cancelled;
-    st = store.finishRun(runId, cancelled ? "cancelled" : "completed");
-    if (!st) error = st.error;
-    return bool(st);
+    return recordEvaluation(store, s, kind, seed, configJson, results, runId, error);
 }
 
 std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& policyFile, const Environment& env, std::string& error) {

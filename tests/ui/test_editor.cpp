@@ -17,6 +17,9 @@
 #include "library/library_panel.h"
 #include "main_window.h"
 #include "training/training_panel.h"
+#include "compare/compare_view.h"
+#include "agent/session.h"
+#include <QTableWidget>
 #include "scenario/scenario_io.h"
 #include "store/store.h"
 #include "agent/train_config.h"
@@ -361,6 +364,57 @@ private slots:
         QCOMPARE(QString::fromStdString(last.status), QString("cancelled"));
         QVERIFY(store->metricSeries(last.id, "episode_reward").size() >= 15);  // every finished episode was kept
         QVERIFY(QFile::exists(tmp_.filePath("closed.ckpt")));
+    }
+
+    void comparisonMatchesTheEngineAndReplaysDeterministically() {
+        QVERIFY(w_->openFile(shipped("env1.json"), false));
+        TrainConfig c;
+        c.episodes = 40;
+        c.hiddenUnits = 32;
+        c.evalEvery = 20;
+        c.evalEpisodes = 3;
+        const QString policy = tmp_.filePath("cmp.ckpt");
+        TrainingSession session(w_->document()->scenario(), c, policy.toStdString());
+        QCOMPARE(int(session.run().status), int(TrainStatus::Completed));
+        CompareView* v = w_->comparison();
+        QString err;
+        QVERIFY2(v->compare(policy, 5, 4, err, /*wait=*/true), qPrintable(err));
+        QVERIFY(v->result().has_value());
+        // The same numbers as the engine's evaluation (what seeker-cli compare prints) on seeds 5..8.
+        Environment env(w_->document()->scenario());
+        std::string serr;
+        auto ddpg = makeTrainedPolicy(policy.toStdString(), env, serr);
+        QVERIFY(ddpg);
+        auto bench = makePlanner("dijkstra", env);
+        EvalConfig ec;
+        ec.episodes = 4;
+        ec.seed = 5;
+        const auto sd = evaluate(env, *ddpg, ec).summary(), sb = evaluate(env, *bench, ec).summary();
+        QTableWidget* t = v->summaryTable();
+        QCOMPARE(t->item(0, 0)->text(), QString("ddpg"));
+        QCOMPARE(t->item(0, 3)->text(), QString::number(sd.at("path_length").mean, 'f', 2));
+        QCOMPARE(t->item(1, 0)->text(), QString("dijkstra"));
+        QCOMPARE(t->item(1, 3)->text(), QString::number(sb.at("path_length").mean, 'f', 2));
+        QCOMPARE(t->item(1, 1)->text(), QString::number(sb.at("success_rate").mean, 'f', 1));
+        QCOMPARE(t->item(2, 0)->text(), QString("paper DDPG"));  // env1 is one of the paper's scenarios
+        QCOMPARE(v->episodeTable()->rowCount(), 4);
+        QCOMPARE(v->episodeTable()->item(2, 0)->text(), QString("7"));
+        // Replaying an episode is deterministic, and its last step shows the outcome.
+        v->showEpisode(1);
+        v->setStep(2);
+        const QString a = v->readout(1);
+        v->setStep(0);
+        v->setStep(2);
+        QCOMPARE(v->readout(1), a);
+        v->setStep(v->stepCount());
+        const int visited = v->result()->bench.episodes[1].outcome.visited;
+        QVERIFY(v->readout(1).contains(QString("visited %1/3").arg(visited)));
+        // The comparison was stored as a run.
+        auto store = Store::open(tmp_.filePath("seeker.db").toStdString(), Store::Mode::ReadOnly, serr);
+        QVERIFY(store);
+        bool found = false;
+        for (const auto& r : store->runs()) found = found || r.kind == "compare";
+        QVERIFY(found);
     }
 
     void generatorDialogAppliesClutter() {

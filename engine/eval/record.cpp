@@ -1,0 +1,37 @@
+#include "eval/record.h"
+
+#include "eval/trajectories.h"
+#include "scenario/scenario_io.h"
+#include "store/store.h"
+
+namespace seeker {
+
+bool recordEvaluation(Store& store, const Scenario& s, const std::string& kind, uint64_t seed, const std::string& configJson,
+                  const std::vector<EvalResult>& results, int64_t& runId, std::string& error) {
+    int64_t scenarioId = 0;
+    Status st = store.upsertScenario(s.name, scenarioHash(s), scenarioToText(s), scenarioId);
+    if (st) st = store.beginRun(kind, scenarioId, int64_t(seed), configJson, runId);
+    if (!st) {
+        error = st.error;
+        return false;
+    }
+    for (const auto& r : results) {
+        for (size_t k = 0; k < r.episodes.size() && st; ++k) {
+            int64_t eid = 0;
+            const std::string traj = trajectoryEpisodeJson(trajectoryFromEpisode(r.planner, r.episodes[k])).dump();
+            st = store.addEpisode(runId, r.planner, int(k), int64_t(r.episodes[k].outcome.seed), r.episodes[k].metrics.json().dump(),
+                                  traj, eid);
+        }
+    }
+    if (!st) {
+        error = st.error;
+        store.finishRun(runId, "failed", st.error);
+        return false;
+    }
+    const bool cancelled = !results.empty() && results.front().cancelled;
+    st = store.finishRun(runId, cancelled ? "cancelled" : "completed");
+    if (!st) error = st.error;
+    return bool(st);
+}
+
+}  // namespace seeker

@@ -1,0 +1,402 @@
+#include "compare/compare_view.h"
+
+#include <QComboBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QGraphicsEllipseItem>
+#include <QGraphicsPathItem>
+#include <QGraphicsPolygonItem>
+#include <QGraphicsScene>
+#include <QGraphicsView>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSlider>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrent>
+
+#include <cmath>
+
+#include "agent/session.h"
+#include "editor/scenario_document.h"
+#include "eval/paper_results.h"
+#include "eval/record.h"
+#include "geometry/shape.h"
+#include "sensing/detection.h"
+#include "store/store.h"
+
+namespace seeker::ui {
+
+namespace {
+QPointF qp(const Vec2& v) { return {v.x(), v.y()}; }
+const QColor kTargetColors[] = {QColor(31, 119, 180), QColor(23, 190, 207)};
+
+// Both planners on the same seeds, in whatever thread calls it.
+ComparisonResult runComparison(Scenario s, std::string policy, uint64_t seed, int episodes) {
+    ComparisonResult r;
+    r.scenario = s;
+    Environment env(s);
+    std::string err;
+    auto ddpg = makeTrainedPolicy(policy, env, err);
+    if (!ddpg) {
+        r.error = err;
+        return r;
+    }
+    auto bench = makePlanner("dijkstra", env);
+    EvalConfig cfg;
+    cfg.episodes = episodes;
+    cfg.seed = seed;
+    cfg.keepTraces = true;
+    r.ddpg = evaluate(env, *ddpg, cfg);
+    r.bench = evaluate(env, *bench, cfg);
+    return r;
+}
+}  // namespace
+
+ReplayPane::ReplayPane(const QString& title, QWidget* parent) : QWidget(parent) {
+    auto* v = new QVBoxLayout(this);
+    v->setContentsMargins(0, 0, 0, 0);
+    title_ = new QLabel("<b>" + title + "</b>");
+    v->addWidget(title_);
+    scene_ = new QGraphicsScene(this);
+    view_ = new QGraphicsView(scene_);
+    view_->setRenderHint(QPainter::Antialiasing);
+    view_->setTransform(QTransform::fromScale(6, -6));
+    view_->setInteractive(false);
+    view_->setMinimumSize(260, 260);
+    v->addWidget(view_, 1);
+    readout_ = new QLabel;
+    v->addWidget(readout_);
+}
+
+int ReplayPane::steps() const { return episode_ ? int(episode_->trace.uav.size()) - 1 : 0; }
+
+void ReplayPane::setEpisode(const Scenario& s, const EvaluatedEpisode* e) {
+    scenario_ = s;
+    episode_ = e;
+    scene_->clear();
+    trails_.clear();
+    targets_.clear();
+    hits_.clear();
+    const double X = s.world.width, Y = s.world.height;
+    scene_->addRect(QRectF(0, 0, X, Y), QPen(QColor(50, 50, 50), 0), QBrush(QColor(251, 251, 248)));
+    QColor zf(44, 160, 44);
+    zf.setAlphaF(0.18f);
+    scene_->addRect(QRectF(qp(s.startZone.min), qp(s.startZone.max)).normalized(), QPen(QColor(44, 160, 44), 0), QBrush(zf));
+    for (const auto& o : s.obstacles) {
+        if (auto c = std::get_if<CircleObstacle>(&o))
+            scene_->addEllipse(QRectF(c->center.x() - c->radius, c->center.y() - c->radius, 2 * c->radius, 2 * c->radius), QPen(Qt::darkGray, 0),
+                               QBrush(QColor(127, 127, 127)));
+        else {
+            QPolygonF poly;
+            for (const auto& p : obstacleOutline(o)) poly << qp(p);
+            scene_->addPolygon(poly, QPen(Qt::darkGray, 0), QBrush(QColor(127, 127, 127)));
+        }
+    }
+    QColor fo(255, 127, 14);
+    fo.setAlphaF(0.08f);
+    fo_ = scene_->addEllipse(QRectF(), QPen(QColor(255, 127, 14), 0, Qt::DotLine), QBrush(fo));
+    path_ = scene_->addPath(QPainterPath(), QPen(QColor(214, 39, 40), 0.3));
+    path_->setZValue(3);
+    const size_t h = e && !e->trace.targets.empty() ? e->trace.targets[0].size() : 0;
+    for (size_t i = 0; i < h; ++i) {
+        const QColor c = kTargetColors[i == 0 ? 0 : 1];
+        trails_.push_back(scene_->addPath(QPainterPath(), QPen(c, 0.15)));
+        targets_.push_back(scene_->addEllipse(QRectF(-0.5, -0.5, 1, 1), QPen(c.darker(), 0), QBrush(c)));
+        targets_.back()->setZValue(4);
+    }
+    QPolygonF tri;
+    tri << QPointF(0, 1.0) << QPointF(-0.8, -0.7) << QPointF(0.8, -0.7);
+    uav_ = scene_->addPolygon(tri, QPen(QColor(160, 64, 0), 0), QBrush(QColor(255, 127, 14)));
+    uav_->setZValue(5);
+    scene_->setSceneRect(-1, -1, X + 2, Y + 2);
+    view_->fitInView(scene_->sceneRect(), Qt::KeepAspectRatio);
+    showStep(0);
+}
+
+void ReplayPane::showStep(int t) {
+    if (!episode_ || episode_->trace.uav.empty()) {
+        readout_->setText("No episode.");
+        return;
+    }
+    const auto& tr = episode_->trace;
+    t = std::clamp(t, 0, int(tr.uav.size()) - 1);
+    QPainterPath p;
+    p.moveTo(qp(tr.uav[0]));
+    double flown = 0;
+    for (int k = 1; k <= t; ++k) {
+        p.lineTo(qp(tr.uav[size_t(k)]));
+        flown += (tr.uav[size_t(k)] - tr.uav[size_t(k - 1)]).norm();
+    }
+    path_->setPath(p);
+    const Vec2 u = tr.uav[size_t(t)];
+    uav_->setPos(qp(u));
+    const double r = scenario_.sensing.foRadius;
+    fo_->setRect(QRectF(u.x() - r, u.y() - r, 2 * r, 2 * r));
+    const Detector det(scenario_.sensing);
+    int visited = 0;
+    double best = 0;
+    for (size_t i = 0; i < targets_.size(); ++i) {
+        QPainterPath trail;
+        trail.moveTo(qp(tr.targets[0][i]));
+        for (int k = 1; k <= t; ++k) trail.lineTo(qp(tr.targets[size_t(k)][i]));
+        trails_[i]->setPath(trail);
+        const Vec2 at = tr.targets[size_t(t)][i];
+        targets_[i]->setPos(qp(at));
+        const int vs = episode_->outcome.visitedStep[i];
+        const bool seen = vs >= 0 && vs <= t;
+        visited += seen;
+        // Visited targets turn hollow.
+        targets_[i]->setBrush(seen ? QBrush(Qt::white) : QBrush(kTargetColors[i == 0 ? 0 : 1]));
+        if (!seen) best = std::max(best, det.confidence((at - u).norm()));
+    }
+    for (auto* h : hits_) {
+        scene_->removeItem(h);
+        delete h;
+    }
+    hits_.clear();
+    int hits = 0;
+    for (int hs : tr.hitSteps)
+        if (hs <= t) {
+            ++hits;
+            const Vec2 m = tr.uav[size_t(hs)];
+            QPainterPath x;
+            x.moveTo(m.x() - 0.7, m.y() - 0.7);
+            x.lineTo(m.x() + 0.7, m.y() + 0.7);
+            x.moveTo(m.x() - 0.7, m.y() + 0.7);
+            x.lineTo(m.x() + 0.7, m.y() - 0.7);
+            hits_.push_back(scene_->addPath(x, QPen(QColor(214, 39, 40), 0.3)));
+            hits_.back()->setZValue(6);
+        }
+    readout_->setText(QString("step %1: flown %2, visited %3/%4, hits %5, best unvisited confidence %6")
+                          .arg(t)
+                          .arg(flown, 0, 'f', 2)
+                          .arg(visited)
+                          .arg(targets_.size())
+                          .arg(hits)
+                          .arg(best, 0, 'f', 2));
+}
+
+QString ReplayPane::readout() const { return readout_->text(); }
+
+CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* parent)
+    : QWidget(parent), doc_(doc), databasePath_(std::move(databasePath)) {
+    auto* v = new QVBoxLayout(this);
+    auto* top = new QHBoxLayout;
+    policy_ = new QLineEdit;
+    policy_->setPlaceholderText("trained policy (checkpoint file)");
+    auto* browse = new QPushButton("...");
+    seed_ = new QSpinBox;
+    seed_->setRange(0, 2000000000);
+    seed_->setValue(1);
+    count_ = new QSpinBox;
+    count_->setRange(1, 10000);
+    count_->setValue(20);
+    run_ = new QPushButton("Compare");
+    top->addWidget(new QLabel("policy"));
+    top->addWidget(policy_, 1);
+    top->addWidget(browse);
+    top->addWidget(new QLabel("first seed"));
+    top->addWidget(seed_);
+    top->addWidget(new QLabel("episodes"));
+    top->addWidget(count_);
+    top->addWidget(run_);
+    v->addLayout(top);
+    auto* maps = new QHBoxLayout;
+    left_ = new ReplayPane("DDPG");
+    right_ = new ReplayPane("Dijkstra benchmark");
+    maps->addWidget(left_);
+    maps->addWidget(right_);
+    auto* tables = new QVBoxLayout;
+    summary_ = new QTableWidget(0, 7);
+    summary_->setHorizontalHeaderLabels({"planner", "success %", "all found %", "path", "steps", "hits/ep", "hit % steps"});
+    summary_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    summary_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    episodes_ = new QTableWidget(0, 9);
+    episodes_->setHorizontalHeaderLabels({"seed", "DDPG success", "DDPG path", "DDPG steps", "DDPG hits", "bench success", "bench path", "bench steps",
+                                          "bench hits"});
+    episodes_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    episodes_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    episodes_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    tables->addWidget(summary_);
+    tables->addWidget(episodes_, 1);
+    maps->addLayout(tables, 1);
+    v->addLayout(maps, 1);
+    auto* player = new QHBoxLayout;
+    play_ = new QPushButton("Play");
+    stepButton_ = new QPushButton("Step");
+    timeline_ = new QSlider(Qt::Horizontal);
+    speed_ = new QComboBox;
+    speed_->addItems({"2 steps/s", "5 steps/s", "10 steps/s", "25 steps/s"});
+    speed_->setCurrentIndex(1);
+    frame_ = new QLabel("step 0");
+    player->addWidget(play_);
+    player->addWidget(stepButton_);
+    player->addWidget(timeline_, 1);
+    player->addWidget(frame_);
+    player->addWidget(speed_);
+    v->addLayout(player);
+    status_ = new QLabel("Choose a trained policy and press Compare.");
+    status_->setWordWrap(true);
+    v->addWidget(status_);
+
+    connect(browse, &QPushButton::clicked, this, [this] {
+        const QString f = QFileDialog::getOpenFileName(this, "Trained policy", {}, "Seeker checkpoints (*.ckpt);;All files (*)");
+        if (!f.isEmpty()) policy_->setText(f);
+    });
+    connect(run_, &QPushButton::clicked, this, [this] {
+        QString err;
+        if (!compare(policy_->text(), uint64_t(seed_->value()), count_->value(), err)) QMessageBox::warning(this, "Comparison", err);
+    });
+    connect(timeline_, &QSlider::valueChanged, this, &CompareView::setStep);
+    connect(stepButton_, &QPushButton::clicked, this, [this] { setStep(step_ + 1); });
+    connect(play_, &QPushButton::clicked, this, [this] {
+        if (player_.isActive()) {
+            player_.stop();
+            play_->setText("Play");
+        } else {
+            if (step_ >= stepCount()) setStep(0);
+            const int rates[] = {2, 5, 10, 25};
+            player_.start(1000 / rates[speed_->currentIndex()]);
+            play_->setText("Pause");
+        }
+    });
+    connect(speed_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int i) {
+        const int rates[] = {2, 5, 10, 25};
+        if (player_.isActive()) player_.setInterval(1000 / rates[i]);
+    });
+    connect(&player_, &QTimer::timeout, this, [this] {
+        if (step_ >= stepCount()) {
+            player_.stop();
+            play_->setText("Play");
+            return;
+        }
+        setStep(step_ + 1);
+    });
+    connect(episodes_, &QTableWidget::cellClicked, this, [this](int row, int) { showEpisode(row); });
+}
+
+CompareView::~CompareView() {
+    if (watcher_) watcher_->waitForFinished();
+}
+
+bool CompareView::compare(const QString& policyFile, uint64_t seed, int episodes, QString& error, bool wait) {
+    if (watcher_) return error = "a comparison is already running", false;
+    if (!doc_->isValid()) return error = "the scenario has problems (see the Validation panel)", false;
+    if (policyFile.isEmpty()) return error = "choose a trained policy", false;
+    policy_->setText(policyFile);
+    const Scenario s = doc_->scenario();
+    if (wait) {
+        onFinished(runComparison(s, policyFile.toStdString(), seed, episodes));
+        return result_ && result_->error.empty() ? true : (error = QString::fromStdString(result_ ? result_->error : "failed"), false);
+    }
+    status_->setText(QString("Flying %1 episodes with both planners...").arg(episodes));
+    run_->setEnabled(false);
+    watcher_ = new QFutureWatcher<ComparisonResult>(this);
+    connect(watcher_, &QFutureWatcher<ComparisonResult>::finished, this, [this] {
+        ComparisonResult r = watcher_->result();
+        watcher_->deleteLater();
+        watcher_ = nullptr;
+        run_->setEnabled(true);
+        if (!r.error.empty()) QMessageBox::warning(this, "Comparison", QString::fromStdString(r.error));
+        onFinished(std::move(r));
+    });
+    watcher_->setFuture(QtConcurrent::run(runComparison, s, policyFile.toStdString(), seed, episodes));
+    return true;
+}
+
+void CompareView::onFinished(ComparisonResult r) {
+    if (!r.error.empty()) {
+        status_->setText("Comparison failed: " + QString::fromStdString(r.error));
+        result_ = std::move(r);
+        return;
+    }
+    result_ = std::move(r);
+    fillTables();
+    QString stored;
+    if (!databasePath_.isEmpty()) {
+        std::string err;
+        auto store = Store::open(databasePath_.toStdString(), Store::Mode::ReadWrite, err);
+        int64_t runId = 0;
+        const std::string cfg = "{\"policy\": \"" + policy_->text().toStdString() + "\", \"source\": \"gui\"}";
+        if (store && recordEvaluation(*store, result_->scenario, "compare", result_->ddpg.seed, cfg, {result_->ddpg, result_->bench}, runId, err))
+            stored = QString(", stored as run %1").arg(runId);
+        else
+            stored = ", not stored: " + QString::fromStdString(err);
+    }
+    status_->setText(QString("%1 episodes compared%2. Click an episode to replay it.").arg(result_->ddpg.episodes.size()).arg(stored));
+    showEpisode(0);
+    emit comparisonFinished();
+}
+
+void CompareView::fillTables() {
+    const auto& r = *result_;
+    summary_->setRowCount(0);
+    auto addRow = [&](const QString& name, double succ, double all, double path, double steps, double hits, double hitPct) {
+        const int row = summary_->rowCount();
+        summary_->insertRow(row);
+        const QStringList cells = {name,
+                                   QString::number(succ, 'f', 1),
+                                   all < 0 ? "-" : QString::number(all, 'f', 1),
+                                   QString::number(path, 'f', 2),
+                                   QString::number(steps, 'f', 1),
+                                   QString::number(hits, 'f', 2),
+                                   hitPct < 0 ? "-" : QString::number(hitPct, 'f', 2)};
+        for (int c = 0; c < cells.size(); ++c) summary_->setItem(row, c, new QTableWidgetItem(cells[c]));
+    };
+    for (const EvalResult* e : {&r.ddpg, &r.bench}) {
+        const auto s = e->summary();
+        addRow(QString::fromStdString(e->planner), s.at("success_rate").mean, s.at("episode_success_rate").mean, s.at("path_length").mean,
+               s.at("steps").mean, s.at("obstacle_hits_per_episode").mean, s.at("hit_percent_steps").mean);
+    }
+    if (auto p = paperRowFor(r.scenario.name)) {
+        addRow("paper DDPG", p->successDdpg, -1, p->pathDdpg, p->stepsDdpg, p->hitsDdpg, -1);
+        addRow("paper benchmark", p->successBench, -1, p->pathBench, p->stepsBench, p->hitsBench, -1);
+    }
+    episodes_->setRowCount(int(r.ddpg.episodes.size()));
+    for (size_t k = 0; k < r.ddpg.episodes.size(); ++k) {
+        const auto& a = r.ddpg.episodes[k].metrics;
+        const auto& b = r.bench.episodes[k].metrics;
+        const QStringList cells = {QString::number(r.ddpg.episodes[k].outcome.seed), QString::number(a.successRate, 'f', 1),
+                                   QString::number(a.pathLength, 'f', 2),               QString::number(a.steps, 'f', 0),
+                                   QString::number(a.obstacleHits, 'f', 0),             QString::number(b.successRate, 'f', 1),
+                                   QString::number(b.pathLength, 'f', 2),               QString::number(b.steps, 'f', 0),
+                                   QString::number(b.obstacleHits, 'f', 0)};
+        for (int c = 0; c < cells.size(); ++c) episodes_->setItem(int(k), c, new QTableWidgetItem(cells[c]));
+    }
+}
+
+void CompareView::showEpisode(int index) {
+    if (!result_ || !result_->error.empty() || index < 0 || index >= int(result_->ddpg.episodes.size())) return;
+    episode_ = index;
+    left_->setEpisode(result_->scenario, &result_->ddpg.episodes[size_t(index)]);
+    right_->setEpisode(result_->scenario, &result_->bench.episodes[size_t(index)]);
+    timeline_->blockSignals(true);
+    timeline_->setRange(0, stepCount());
+    timeline_->setValue(0);
+    timeline_->blockSignals(false);
+    setStep(0);
+}
+
+int CompareView::stepCount() const { return std::max(left_->steps(), right_->steps()); }
+
+void CompareView::setStep(int t) {
+    step_ = std::clamp(t, 0, stepCount());
+    left_->showStep(step_);
+    right_->showStep(step_);
+    if (timeline_->value() != step_) {
+        timeline_->blockSignals(true);
+        timeline_->setValue(step_);
+        timeline_->blockSignals(false);
+    }
+    frame_->setText(QString("step %1 / %2").arg(step_).arg(stepCount()));
+}
+
+QString CompareView::readout(int pane) const { return pane == 0 ? left_->readout() : right_->readout(); }
+
+}  // namespace seeker::ui

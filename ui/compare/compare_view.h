@@ -1,0 +1,105 @@
+#pragma once
+// Side by side: a trained policy (DDPG) and the Dijkstra benchmark flying the same seed in
+// lockstep (play, pause, step, scrub, speed), with fields of observation, target trails, visits
+// and hits; and a batch comparison over N seeds in Table II's layout, whose rows open that
+// episode in the maps. The batch runs in a worker thread; its results are stored as a run.
+#include <QFutureWatcher>
+#include <QTimer>
+#include <QWidget>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "eval/evaluate.h"
+
+class QGraphicsView;
+class QGraphicsScene;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QSlider;
+class QSpinBox;
+class QComboBox;
+class QTableWidget;
+class QGraphicsEllipseItem;
+class QGraphicsPathItem;
+class QGraphicsPolygonItem;
+
+namespace seeker::ui {
+
+class ScenarioDocument;
+
+struct ComparisonResult {
+    Scenario scenario;
+    EvalResult ddpg, bench;
+    std::string error;
+};
+
+// One planner's episode drawn at a chosen step.
+class ReplayPane : public QWidget {
+    Q_OBJECT
+public:
+    explicit ReplayPane(const QString& title, QWidget* parent = nullptr);
+    void setEpisode(const Scenario& s, const EvaluatedEpisode* e);
+    void showStep(int t);
+    QString readout() const;
+    int steps() const;
+
+private:
+    QGraphicsScene* scene_;
+    QGraphicsView* view_;
+    QLabel* title_;
+    QLabel* readout_;
+    Scenario scenario_;
+    const EvaluatedEpisode* episode_ = nullptr;
+    QGraphicsPathItem* path_ = nullptr;
+    QGraphicsEllipseItem* fo_ = nullptr;
+    QGraphicsPolygonItem* uav_ = nullptr;
+    std::vector<QGraphicsPathItem*> trails_;
+    std::vector<QGraphicsEllipseItem*> targets_;
+    std::vector<QGraphicsPathItem*> hits_;
+};
+
+class CompareView : public QWidget {
+    Q_OBJECT
+public:
+    CompareView(ScenarioDocument* doc, QString databasePath, QWidget* parent = nullptr);
+    ~CompareView() override;
+
+    // Runs the batch comparison (synchronously when wait is true, for tests and the CLI's twin).
+    bool compare(const QString& policyFile, uint64_t seed, int episodes, QString& error, bool wait = false);
+    const std::optional<ComparisonResult>& result() const { return result_; }
+    void showEpisode(int index);
+    void setStep(int t);
+    int step() const { return step_; }
+    int stepCount() const;
+    QString readout(int pane) const;
+    QTableWidget* summaryTable() const { return summary_; }
+    QTableWidget* episodeTable() const { return episodes_; }
+
+signals:
+    void comparisonFinished();
+
+private:
+    void onFinished(ComparisonResult r);
+    void fillTables();
+
+    ScenarioDocument* doc_;
+    QString databasePath_;
+    QLineEdit* policy_;
+    QSpinBox *seed_, *count_;
+    QPushButton *run_, *play_, *stepButton_;
+    QSlider* timeline_;
+    QComboBox* speed_;
+    QLabel *frame_, *status_;
+    ReplayPane *left_, *right_;
+    QTableWidget *summary_, *episodes_;
+    QTimer player_;
+    int step_ = 0;
+    int episode_ = 0;
+    std::optional<ComparisonResult> result_;
+    QFutureWatcher<ComparisonResult>* watcher_ = nullptr;
+};
+
+}  // namespace seeker::ui
