@@ -8,8 +8,9 @@ add_executable(seeker-cli
     cli/cmd_runs.cpp
     cli/cmd_train.cpp
     cli/cmd_compare.cpp
+    cli/cmd_report.cpp
 )
-target_link_libraries(seeker-cli PRIVATE seeker_agent)
+target_link_libraries(seeker-cli PRIVATE seeker_agent seeker_ui)
 target_compile_options(seeker-cli PRIVATE ${SEEKER_WARNINGS})
 target_compile_definitions(seeker-cli PRIVATE SEEKER_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 target_include_directories(seeker-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

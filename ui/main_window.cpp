@@ -32,6 +32,7 @@
 #include "library/library_panel.h"
 #include "training/training_panel.h"
 #include "compare/compare_view.h"
+#include "report/report.h"
 #include "scenario/scenario_io.h"
 #include "seeker_version.h"
 #include "store/store.h"
@@ -141,6 +142,28 @@ void MainWindow::buildActions() {
     rebuildRecentMenu();
     act(file, "&Save", QKeySequence::Save, [this] { save(); });
     act(file, "Save &as...", QKeySequence::SaveAs, [this] { saveAs(); });
+    file->addSeparator();
+    act(file, "&Export report...", QKeySequence("Ctrl+E"), [this] {
+        // The latest run by default; any run id of the database can be reported.
+        qint64 latest = 0;
+        if (library_->store())
+            for (const auto& r : library_->store()->runs()) latest = r.id;
+        if (latest == 0) {
+            QMessageBox::information(this, "Export report", "There is no run in the database yet: train or compare first.");
+            return;
+        }
+        bool ok = false;
+        const int id = QInputDialog::getInt(this, "Export report", "Run:", int(latest), 1, int(latest), 1, &ok);
+        if (!ok) return;
+        const QString path = QFileDialog::getSaveFileName(this, "Export report", QString("seeker-run-%1.pdf").arg(id),
+                                                          "PDF (*.pdf);;HTML (*.html);;CSV of the tables (*.csv)");
+        if (path.isEmpty()) return;
+        QString err;
+        if (!writeReport(QString::fromStdString(library_->store()->path()), id, path, err))
+            QMessageBox::critical(this, "Report not written", err);
+        else
+            statusBar()->showMessage("Wrote " + path, 6000);
+    });
     file->addSeparator();
     act(file, "&Quit", QKeySequence::Quit, [this] { close(); });
 

@@ -25,6 +25,7 @@ int cmdRuns(const Argv& args);
 int cmdTrain(const Argv& args);
 int cmdCompare(const Argv& args);
 int cmdReproduce(const Argv& args);
+int cmdReport(const Argv& args);
 
 // Table II's layout, one row per result.
 void printTable(std::ostream& os, const std::vector<EvalResult>& results);

@@ -42,6 +42,7 @@ Commands:
   train SCENARIO -o POLICY    train a DDPG policy (progress, checkpoints, resume)
   compare SCENARIO --policy P DDPG beside the Dijkstra benchmark on the same seeds
   reproduce table2|table3     train, compare and write the paper's tables with ours
+  report RUN -o FILE          a stored run as PDF, HTML or CSV
   demo                        simulate the shipped env1 and write its picture
 
 Options:
@@ -80,6 +81,7 @@ int main(int argc, char** argv) {
         if (cmd == "train") return cmdTrain(rest);
         if (cmd == "compare") return cmdCompare(rest);
         if (cmd == "reproduce") return cmdReproduce(rest);
+        if (cmd == "report") return cmdReport(rest);
         std::cerr << "seeker-cli: error: unknown command '" << cmd << "'\nTry 'seeker-cli --help'.\n";
         return kExitUsage;
     } catch (const std::exception& e) {

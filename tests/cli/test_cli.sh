@@ -136,6 +136,20 @@ contains "compare json paper" "$tmp/out" '"paper"'
 check "render compare trajectories" 0 "$cli" render "$root/scenarios/env1.json" --trajectories "$tmp/c.json" -o "$tmp/c.svg"
 contains "two planners drawn" "$tmp/c.svg" "ddpg (red), dijkstra (green)"
 check "reproduce usage" 2 "$cli" reproduce table9
+# Reports of the stored comparison, without a display.
+cmp_run=$("$cli" runs list --db "$db" | awk '$2 == "compare" {print $1}' | tail -1)
+check "report html" 0 env -u DISPLAY "$cli" report "$cmp_run" -o "$tmp/r.html" --db "$db"
+contains "report has the table" "$tmp/r.html" "<td>dijkstra</td>"
+contains "report has the paper" "$tmp/r.html" "paper benchmark"
+contains "report has versions" "$tmp/r.html" "LibTorch"
+check "report pdf" 0 env -u DISPLAY "$cli" report "$cmp_run" -o "$tmp/r.pdf" --db "$db"
+pages=$(grep -a -c "/Type /Page\b" "$tmp/r.pdf" || true)
+if [ "${pages:-0}" -ge 2 ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL report pdf has ${pages:-0} pages"; fi
+check "report csv" 0 "$cli" report "$cmp_run" -o "$tmp/r.csv" --db "$db"
+contains "report csv row" "$tmp/r.csv" "dijkstra,100.0"
+check "report bad extension" 1 "$cli" report "$cmp_run" -o "$tmp/r.doc" --db "$db"
+check "report missing run" 1 "$cli" report 999 -o "$tmp/x.pdf" --db "$db"
+check "report usage" 2 "$cli" report
 
 # A hard kill in the middle of training loses nothing that was committed.
 cat >"$tmp/often.json" <<'CFG'

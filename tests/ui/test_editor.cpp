@@ -18,6 +18,7 @@
 #include "main_window.h"
 #include "training/training_panel.h"
 #include "compare/compare_view.h"
+#include "report/report.h"
 #include "agent/session.h"
 #include <QTableWidget>
 #include "scenario/scenario_io.h"
@@ -412,9 +413,26 @@ private slots:
         // The comparison was stored as a run.
         auto store = Store::open(tmp_.filePath("seeker.db").toStdString(), Store::Mode::ReadOnly, serr);
         QVERIFY(store);
-        bool found = false;
-        for (const auto& r : store->runs()) found = found || r.kind == "compare";
-        QVERIFY(found);
+        qint64 compareRun = 0;
+        for (const auto& r : store->runs())
+            if (r.kind == "compare") compareRun = r.id;
+        QVERIFY(compareRun > 0);
+        // Its report: the table's values in the HTML, two pages or more in the PDF.
+        QVERIFY2(writeReport(tmp_.filePath("seeker.db"), compareRun, tmp_.filePath("r.html"), err), qPrintable(err));
+        QFile html(tmp_.filePath("r.html"));
+        QVERIFY(html.open(QIODevice::ReadOnly));
+        const QString text = QString::fromUtf8(html.readAll());
+        QVERIFY(text.contains("<td>" + t->item(0, 3)->text() + "</td>"));
+        QVERIFY(text.contains("<td>" + t->item(1, 3)->text() + "</td>"));
+        QVERIFY(text.contains("paper DDPG"));
+        QVERIFY2(writeReport(tmp_.filePath("seeker.db"), compareRun, tmp_.filePath("r.pdf"), err), qPrintable(err));
+        QFile pdf(tmp_.filePath("r.pdf"));
+        QVERIFY(pdf.open(QIODevice::ReadOnly));
+        const QByteArray bytes = pdf.readAll();
+        QVERIFY(bytes.startsWith("%PDF"));
+        QVERIFY(bytes.count("/Type /Page\n") + bytes.count("/Type /Page\r") + bytes.count("/Type /Page ") >= 2);
+        QVERIFY(!writeReport(tmp_.filePath("seeker.db"), 999999, tmp_.filePath("x.pdf"), err));
+        QVERIFY(err.contains("no run 999999"));
     }
 
     void generatorDialogAppliesClutter() {

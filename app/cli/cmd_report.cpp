@@ -1,0 +1,50 @@
+#include <QApplication>
+
+#include <iostream>
+
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "report/report.h"
+#include "store/store.h"
+
+namespace seeker::cli {
+
+namespace {
+const char* kReportHelp = R"(Usage: seeker-cli report RUN -o REPORT.pdf|REPORT.html|REPORT.csv [--db PATH]
+
+Writes a report of a stored run (see seeker-cli runs list): the scenario's picture, the
+configuration, the results in Table II's layout with the paper's numbers where they apply,
+the first episode's trajectories, the training curves, versions, seeds and date. The format
+follows the file's extension; .csv writes the results table only. Needs no display.
+)";
+}
+
+int cmdReport(const Argv& a) {
+    if (wantsHelp(a)) {
+        std::cout << kReportHelp;
+        return kExitOk;
+    }
+    Args args;
+    std::string err;
+    if (!args.parse(a, {{"--output", "-o", true}, {"--db", "", true}}, err)) return usageError("report", err);
+    if (args.positional().size() != 1) return usageError("report", "give one RUN id");
+    char* end = nullptr;
+    const long long id = std::strtoll(args.positional()[0].c_str(), &end, 10);
+    if (*end || id <= 0) return usageError("report", "RUN must be a run id, got '" + args.positional()[0] + "'");
+    if (!args.has("--output")) return usageError("report", "-o REPORT is required");
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    int argc = 1;
+    char name[] = "seeker-cli";
+    char* argv[] = {name, nullptr};
+    QApplication app(argc, argv);
+    QString error;
+    const QString out = QString::fromStdString(*args.value("--output"));
+    if (!seeker::ui::writeReport(QString::fromStdString(args.value("--db").value_or(Store::defaultPath())), id, out, error)) {
+        std::cerr << "seeker-cli report: error: " << error.toStdString() << "\n";
+        return kExitFailure;
+    }
+    std::cout << "wrote " << out.toStdString() << "\n";
+    return kExitOk;
+}
+
+}  // namespace seeker::cli
