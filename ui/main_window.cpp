@@ -56,6 +56,7 @@ MainWindow::MainWindow(const MainWindowOptions& opt, QWidget* parent) : QMainWin
     training_ = new TrainingPanel(doc_, dbPath);
     connect(training_, &TrainingPanel::trailChanged, scene_, &MapScene::setTrail);
     compare_ = new CompareView(doc_, dbPath);
+    connect(training_, &TrainingPanel::policyChosen, compare_, &CompareView::setPolicyFile);
     buildDocks();
     buildActions();
     cursorLabel_ = new QLabel;

@@ -588,6 +588,14 @@ Status Store::deleteLibraryEntry(int64_t entryId) {
     });
 }
 
+std::vector<ArtifactRecord> Store::artifacts(int64_t runId) const {
+    std::vector<ArtifactRecord> out;
+    Stmt q(db_, "SELECT kind, path, sha256, created_at FROM artifacts WHERE run_id = ?1 ORDER BY id");
+    q.bind(1, runId);
+    while (q.step() == SQLITE_ROW) out.push_back({q.text(0), q.text(1), q.text(2), q.text(3)});
+    return out;
+}
+
 std::string Store::integrityCheck() const {
     Stmt q(db_, "PRAGMA integrity_check");
     std::string out;

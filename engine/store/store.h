@@ -56,6 +56,10 @@ struct LibraryEntry {
     std::string thumbnail;  // PNG bytes, may be empty
 };
 
+struct ArtifactRecord {
+    std::string kind, path, sha256, createdAt;
+};
+
 struct MetricPoint {
     int64_t step;
     double value;
@@ -105,6 +109,7 @@ public:
     std::vector<std::string> metricKeys(int64_t runId) const;
     std::map<std::string, std::string> params(int64_t runId) const;
     std::optional<std::string> scenarioContent(int64_t scenarioId) const;
+    std::vector<ArtifactRecord> artifacts(int64_t runId) const;
 
     // The scenario library: named entries (unique names) over stored scenarios.
     Status saveToLibrary(const std::string& name, const std::string& hash, const std::string& content, const std::string& thumbnailPng,

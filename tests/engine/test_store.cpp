@@ -64,6 +64,8 @@ TEST(Store, CreatesTheSchemaFromAnEmptyFile) {
     int64_t ep = 0;
     ASSERT_TRUE(s->addEpisode(run, "dijkstra", 0, 7, R"({"steps":6})", R"({"uav":[]})", ep));
     ASSERT_TRUE(s->addArtifact(run, "report", "/tmp/r.pdf", sha256Hex("x")));
+    ASSERT_EQ(s->artifacts(run).size(), 1u);
+    EXPECT_EQ(s->artifacts(run)[0].path, "/tmp/r.pdf");
     ASSERT_TRUE(s->finishRun(run, "completed"));
     auto r = s->run(run);
     ASSERT_TRUE(r);

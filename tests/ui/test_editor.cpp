@@ -313,9 +313,11 @@ private slots:
         QVERIFY(run.has_value());
         QCOMPARE(QString::fromStdString(run->status), QString("completed"));
         QCOMPARE(store->metricSeries(o.runId, "episode_reward").size(), size_t(12));
-        // A past run's curves come back from the database.
+        // A past run's curves come back from the database, and its policy can be flown.
         QVERIFY(t->showRun(o.runId));
         QCOMPARE(t->pointCount("episode reward"), 12);
+        QCOMPARE(t->policyOfRun(o.runId), tmp_.filePath("panel.ckpt"));
+        QCOMPARE(w_->comparison()->policyFile(), tmp_.filePath("panel.ckpt"));  // handed over when training ended
     }
 
     void cancelAndPauseAreCleanAndPrompt() {

@@ -383,6 +383,9 @@ void CompareView::showEpisode(int index) {
     setStep(0);
 }
 
+void CompareView::setPolicyFile(const QString& path) { policy_->setText(path); }
+QString CompareView::policyFile() const { return policy_->text(); }
+
 int CompareView::stepCount() const { return std::max(left_->steps(), right_->steps()); }
 
 void CompareView::setStep(int t) {

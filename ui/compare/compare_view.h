@@ -71,6 +71,8 @@ public:
     bool compare(const QString& policyFile, uint64_t seed, int episodes, QString& error, bool wait = false);
     const std::optional<ComparisonResult>& result() const { return result_; }
     void showEpisode(int index);
+    void setPolicyFile(const QString& path);
+    QString policyFile() const;
     void setStep(int t);
     int step() const { return step_; }
     int stepCount() const;

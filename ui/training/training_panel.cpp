@@ -74,6 +74,24 @@ TrainingPanel::TrainingPanel(ScenarioDocument* doc, QString databasePath, QWidge
     criticLr_->setRange(1e-6, 1);
     criticLr_->setSingleStep(1e-4);
     criticLr_->setValue(def.criticLr);
+    auto dspin = [](double lo, double hi, double step, double value, int decimals) {
+        auto* sb = new QDoubleSpinBox;
+        sb->setDecimals(decimals);
+        sb->setRange(lo, hi);
+        sb->setSingleStep(step);
+        sb->setValue(value);
+        return sb;
+    };
+    epsStart_ = dspin(0, 1, 0.05, def.epsilonStart, 3);
+    epsMin_ = dspin(0, 1, 0.01, def.epsilonMin, 3);
+    epsDecay_ = dspin(0.01, 1, 0.05, def.epsilonDecayFraction, 2);
+    epsDecay_->setToolTip("epsilon reaches its minimum at this share of the episodes");
+    warmup_ = new QSpinBox;
+    warmup_->setRange(0, 100000000);
+    warmup_->setValue(def.warmupSteps);
+    evalEvery_ = new QSpinBox;
+    evalEvery_->setRange(1, 1000000);
+    evalEvery_->setValue(def.evalEvery);
     checkpoint_ = new QLineEdit(QDir::home().filePath("seeker-policy.ckpt"));
     form->addRow("episodes", episodes_);
     form->addRow("seed", seed_);
@@ -82,6 +100,17 @@ TrainingPanel::TrainingPanel(ScenarioDocument* doc, QString databasePath, QWidge
     form->addRow("hidden units", hidden_);
     form->addRow("actor lr", actorLr_);
     form->addRow("critic lr", criticLr_);
+    form->addRow("epsilon start / min", [&] {
+        auto* w = new QWidget;
+        auto* h = new QHBoxLayout(w);
+        h->setContentsMargins(0, 0, 0, 0);
+        h->addWidget(epsStart_);
+        h->addWidget(epsMin_);
+        return w;
+    }());
+    form->addRow("epsilon decay share", epsDecay_);
+    form->addRow("random warm-up steps", warmup_);
+    form->addRow("evaluate every", evalEvery_);
     form->addRow("policy file", checkpoint_);
     v->addLayout(form);
     auto* side = new QHBoxLayout;
@@ -101,7 +130,7 @@ TrainingPanel::TrainingPanel(ScenarioDocument* doc, QString databasePath, QWidge
     latencyLabel_ = new QLabel;
     v->addWidget(status_);
     v->addWidget(latencyLabel_);
-    v->addWidget(new QLabel("Past runs (click to redraw):"));
+    v->addWidget(new QLabel("Past runs (click to redraw, double-click to fly its policy):"));
     runs_ = new QListWidget;
     v->addWidget(runs_, 1);
     outer->addWidget(leftWidget);
@@ -131,6 +160,11 @@ TrainingPanel::TrainingPanel(ScenarioDocument* doc, QString databasePath, QWidge
     connect(pauseButton_, &QPushButton::clicked, this, [this] { setPaused(pauseButton_->text() == "Pause"); });
     connect(cancelButton_, &QPushButton::clicked, this, &TrainingPanel::cancel);
     connect(runs_, &QListWidget::itemClicked, this, [this](QListWidgetItem* it) { showRun(it->data(Qt::UserRole).toLongLong()); });
+    connect(runs_, &QListWidget::itemDoubleClicked, this, [this](QListWidgetItem* it) {
+        const QString p = policyOfRun(it->data(Qt::UserRole).toLongLong());
+        if (p.isEmpty()) status_->setText("That run recorded no policy file.");
+        else emit policyChosen(p);
+    });
     ticker_.setInterval(10);
     connect(&ticker_, &QTimer::timeout, this, [this] {
         const double ms = tickClock_.nsecsElapsed() / 1e6;
@@ -215,6 +249,11 @@ TrainConfig TrainingPanel::configFromForm() const {
     c.hiddenUnits = hidden_->value();
     c.actorLr = actorLr_->value();
     c.criticLr = criticLr_->value();
+    c.epsilonStart = epsStart_->value();
+    c.epsilonMin = epsMin_->value();
+    c.epsilonDecayFraction = epsDecay_->value();
+    c.warmupSteps = warmup_->value();
+    c.evalEvery = evalEvery_->value();
     return c;
 }
 
@@ -226,6 +265,7 @@ bool TrainingPanel::start(const TrainConfig& cfg, const QString& checkpoint, QSt
     if (checkpoint.isEmpty()) return error = "choose a policy file", false;
     clearCharts();
     latency_.clear();
+    runningCheckpoint_ = checkpoint;
     thread_ = new QThread(this);
     worker_ = new TrainingWorker(doc_->scenario(), cfg, checkpoint, databasePath_);
     worker_->moveToThread(thread_);
@@ -319,6 +359,7 @@ void TrainingPanel::onFinished(const TrainOutcome& o) {
                          .arg(duration(o.wallSeconds))
                          .arg(QString::fromStdString(o.message)));
     refreshRuns();
+    if (o.status == TrainStatus::Completed || o.status == TrainStatus::Cancelled) emit policyChosen(runningCheckpoint_);
     emit trainingFinished(o);
 }
 
@@ -340,6 +381,13 @@ void TrainingPanel::refreshRuns() {
             it->setData(Qt::UserRole, qint64(r.id));
             runs_->insertItem(0, it);
         }
+}
+
+QString TrainingPanel::policyOfRun(qint64 runId) const {
+    if (!reader_) return {};
+    for (const auto& a : reader_->artifacts(runId))
+        if (a.kind == "checkpoint") return QString::fromStdString(a.path);
+    return {};
 }
 
 bool TrainingPanel::showRun(qint64 runId) {

@@ -56,11 +56,14 @@ public:
     double latencyP99Ms() const;
     const std::vector<double>& latencySamplesMs() const { return latency_; }
     bool showRun(qint64 runId);  // redraw a past run's curves from the database
+    QString policyOfRun(qint64 runId) const;  // its checkpoint, empty when none was recorded
     void refreshRuns();
 
 signals:
     void trailChanged(const std::vector<Vec2>& uavPath);
     void trainingFinished(const seeker::TrainOutcome& outcome);
+    // A policy file chosen to fly elsewhere (a past run's, or the one just trained).
+    void policyChosen(const QString& path);
     void progressed(const seeker::TrainProgress& p);
 
 private:
@@ -78,8 +81,10 @@ private:
 
     QSpinBox *episodes_, *seed_, *hidden_;
     QComboBox *algorithm_, *reward_;
-    QDoubleSpinBox *actorLr_, *criticLr_;
+    QDoubleSpinBox *actorLr_, *criticLr_, *epsStart_, *epsMin_, *epsDecay_;
+    QSpinBox *warmup_, *evalEvery_;
     QLineEdit* checkpoint_;
+    QString runningCheckpoint_;  // the policy file of the run in progress
     QPushButton *startButton_, *pauseButton_, *cancelButton_;
     QProgressBar* progress_;
     QLabel *status_, *latencyLabel_;
