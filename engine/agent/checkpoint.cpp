@@ -329,6 +329,6 @@ std::unique_ptr<Policy> makeTrainedPolicy(const std::string& path, const Environ
         error = path + ": " + error;
         return nullptr;
     }
-    return std::make_unique<ActorPolicy>(p->actor, env.scenario().uav.maxStep, "ddpg");
+    return std::make_unique<ActorPolicy>(p->actor, env.scenario().uav.maxStep, p->config.algorithm == Algorithm::Td3 ? "td3" : "ddpg");
 }
 }  // namespace seeker

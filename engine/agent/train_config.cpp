@@ -85,14 +85,7 @@ Loaded<TrainConfig> parseTrainConfig(std::string_view text, const std::string& l
 
 Loaded<TrainConfig> loadTrainConfigFile(const std::string& path) {
     std::string text, err;
-    if (!readFileLimited(path, 1u << 20, text, err)) {
-        Loaded<TrainConfig> out;
-        Diagnostic d;
-        d.file = path;
-        d.message = err;
-        out.errors.push_back(d);
-        return out;
-    }
+    if (!readFileLimited(path, 1u << 20, text, err)) return loadFailure<TrainConfig>(path, err);
     return parseTrainConfig(text, path);
 }
 

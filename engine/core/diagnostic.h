@@ -34,4 +34,15 @@ struct Loaded {
     bool ok() const { return value.has_value() && errors.empty(); }
 };
 
+// A load that failed before parsing (the file could not be read): one diagnostic naming it.
+template <class T>
+Loaded<T> loadFailure(const std::string& file, const std::string& message) {
+    Loaded<T> out;
+    Diagnostic d;
+    d.file = file;
+    d.message = message;
+    out.errors.push_back(std::move(d));
+    return out;
+}
+
 }  // namespace seeker

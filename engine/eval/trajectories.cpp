@@ -212,14 +212,7 @@ Loaded<TrajectoryFile> parseTrajectories(std::string_view text, const std::strin
 
 Loaded<TrajectoryFile> loadTrajectoriesFile(const std::string& path) {
     std::string text, err;
-    if (!readFileLimited(path, kMaxTrajectoryFileBytes, text, err)) {
-        Loaded<TrajectoryFile> out;
-        Diagnostic d;
-        d.file = path;
-        d.message = err;
-        out.errors.push_back(d);
-        return out;
-    }
+    if (!readFileLimited(path, kMaxTrajectoryFileBytes, text, err)) return loadFailure<TrajectoryFile>(path, err);
     return parseTrajectories(text, path);
 }
 

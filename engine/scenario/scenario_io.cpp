@@ -158,14 +158,7 @@ Loaded<Scenario> parseScenario(std::string_view text, const std::string& label) 
 
 Loaded<Scenario> loadScenarioFile(const std::string& path) {
     std::string text, err;
-    if (!readFileLimited(path, kMaxScenarioFileBytes, text, err)) {
-        Loaded<Scenario> out;
-        Diagnostic d;
-        d.file = path;
-        d.message = err;
-        out.errors.push_back(d);
-        return out;
-    }
+    if (!readFileLimited(path, kMaxScenarioFileBytes, text, err)) return loadFailure<Scenario>(path, err);
     return parseScenario(text, path);
 }
 
