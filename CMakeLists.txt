@@ -14,6 +14,10 @@ option(SEEKER_BUILD_TESTS "Build the test suites" ON)
 option(SEEKER_BUILD_BENCH "Build seeker-bench" ON)
 # The fuzzing build (clang): the engine instrumented, the libFuzzer harnesses, nothing else.
 option(SEEKER_FUZZ "Build only the engine and its libFuzzer harnesses (clang, ASan, UBSan)" OFF)
+# The sanitizer builds (cmake/sanitize.cmake): "address" builds the engine and its tests under
+# AddressSanitizer + UBSan; "thread" builds the threaded parts and their tests under TSan.
+set(SEEKER_SANITIZE "" CACHE STRING "Sanitizer build: address or thread (empty: the normal build)")
+set(SEEKER_WITH_AGENT ON)
 
 # Unchanged sources are not rebuilt across clean clones on the same machine (CI included).
 find_program(CCACHE_PROGRAM ccache)
@@ -27,11 +31,18 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(box2d 2.4 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(SQLite3 REQUIRED)
+if(SEEKER_SANITIZE)
+  include(cmake/sanitize.cmake)
+  return()
+endif()
 if(SEEKER_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g -O1)
   add_link_options(-fsanitize=address,undefined)
   set(SEEKER_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
   configure_file(cmake/version.h.in ${SEEKER_GENERATED_DIR}/seeker_version.h @ONLY)
+  # The checkpoint harness needs LibTorch; the others build without it.
+  find_package(Torch QUIET)
+  set(SEEKER_WITH_AGENT ${Torch_FOUND})
   add_subdirectory(engine)
   add_subdirectory(tests/fuzz)
   return()

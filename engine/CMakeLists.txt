@@ -2,6 +2,7 @@
 add_library(seeker_engine STATIC
     core/file_io.cpp
     core/hash.cpp
+    core/zip_check.cpp
     json/json_reader.cpp
     scenario/scenario_io.cpp
     scenario/validate.cpp
@@ -25,6 +26,6 @@ add_library(seeker_engine STATIC
 target_include_directories(seeker_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${SEEKER_GENERATED_DIR})
 target_link_libraries(seeker_engine PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE box2d::box2d SQLite::SQLite3)
 target_compile_options(seeker_engine PRIVATE ${SEEKER_WARNINGS})
-if(NOT SEEKER_FUZZ)
+if(SEEKER_WITH_AGENT)
   add_subdirectory(agent)
 endif()

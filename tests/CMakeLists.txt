@@ -28,6 +28,7 @@ add_executable(seeker_agent_tests
     engine/test_util.cpp
     agent/test_agent.cpp
     fuzz/fuzz_targets.cpp
+    fuzz/fuzz_target_checkpoint.cpp
     fuzz/test_corpus_replay.cpp
 )
 target_link_libraries(seeker_agent_tests PRIVATE seeker_agent GTest::gtest_main)
@@ -42,6 +43,7 @@ gtest_discover_tests(seeker_agent_tests DISCOVERY_TIMEOUT 120)
 set(CMAKE_AUTOMOC ON)
 add_executable(seeker_ui_tests ui/test_editor.cpp)
 target_link_libraries(seeker_ui_tests PRIVATE seeker_ui Qt6::Test)
+target_include_directories(seeker_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(seeker_ui_tests PRIVATE
     SEEKER_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
     SEEKER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")

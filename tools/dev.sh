@@ -3,7 +3,9 @@
 # all are present), configures and builds a Release tree in build/, then:
 #   tools/dev.sh run    runs the main job: the desktop application on env1, or where there is no
 #                       display the headless demo (simulate env1, write its picture)
-#   tools/dev.sh test   runs every test suite
+#   tools/dev.sh test   runs every test suite: the Release tree's, then the engine's tests under
+#                       ASan + UBSan (build-asan/) and the threaded parts under TSan (build-tsan/);
+#                       SEEKER_SANITIZERS=0 skips the sanitizer trees for a quick local run
 #   tools/dev.sh build  only builds
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -38,6 +40,13 @@ build() {
   cmake --build build --parallel "$(nproc)"
 }
 
+# A sanitizer tree beside the Release one: $1 is address or thread (cmake/sanitize.cmake).
+sanitizer_build() {
+  export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=true CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+  [ -f "build-$1/CMakeCache.txt" ] || cmake -S . -B "build-$1" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEEKER_SANITIZE="$1"
+  cmake --build "build-$1" --parallel "$(nproc)"
+}
+
 cmd=${1:-run}
 case "$cmd" in
   build) install_packages; build ;;
@@ -53,6 +62,12 @@ case "$cmd" in
   test)
     install_packages; build
     QT_QPA_PLATFORM=offscreen ctest --test-dir build --output-on-failure --parallel "$(nproc)" --timeout 900
+    if [ "${SEEKER_SANITIZERS:-1}" != 0 ]; then
+      sanitizer_build address
+      ctest --test-dir build-address --output-on-failure --timeout 1800
+      sanitizer_build thread
+      ctest --test-dir build-thread --output-on-failure --timeout 1800
+    fi
     ;;
   *) echo "usage: tools/dev.sh [run|test|build]" >&2; exit 2 ;;
 esac

@@ -429,7 +429,8 @@ QList<QPair<QString, QString>> MainWindow::orphanedAutosaves() {
 }
 
 bool MainWindow::recover(const QString& autosaveFile, const QString& originalPath) {
-    auto r = loadScenarioFile(autosaveFile.toStdString());
+    // Work in progress comes back as it was, finished or not.
+    auto r = loadScenarioFile(autosaveFile.toStdString(), ScenarioChecks::Draft);
     if (!r.ok()) return false;
     doc_->reset(*r.value, originalPath, /*modified=*/true);
     QFile::remove(autosaveFile);

@@ -8,6 +8,7 @@
 #include "agent/trainer.h"
 #include "core/file_io.h"
 #include "core/hash.h"
+#include "core/zip_check.h"
 #include "scenario/scenario_io.h"
 #include "seeker_version.h"
 
@@ -57,15 +58,15 @@ bool readFlat(torch::serialize::InputArchive& ar, const std::string& key, int64_
     return true;
 }
 
-bool openArchive(const std::string& path, torch::serialize::InputArchive& ar, nlohmann::json& meta, std::string& error) {
-    std::string bytes, err;
-    if (!readFileLimited(path, kMaxCheckpointBytes, bytes, err)) {
-        error = path + ": " + err;
-        return false;
-    }
+bool openArchiveBytes(const std::string& bytes, const std::string& path, torch::serialize::InputArchive& ar, nlohmann::json& meta,
+                      std::string& error) {
     // A LibTorch archive is a zip file: refuse anything else before LibTorch sees it.
     if (bytes.size() < 64 || bytes.compare(0, 4, "PK\x03\x04") != 0) {
         error = path + ": not a Seeker checkpoint (not a LibTorch archive)";
+        return false;
+    }
+    if (std::string why; !checkStoredZip(bytes, why)) {
+        error = path + ": damaged checkpoint: " + why;
         return false;
     }
     try {
@@ -102,6 +103,23 @@ bool openArchive(const std::string& path, torch::serialize::InputArchive& ar, nl
         return false;
     }
     return true;
+}
+
+bool openArchive(const std::string& path, torch::serialize::InputArchive& ar, nlohmann::json& meta, std::string& error) {
+    std::string bytes, err;
+    if (!readFileLimited(path, kMaxCheckpointBytes, bytes, err)) {
+        error = path + ": " + err;
+        return false;
+    }
+    return openArchiveBytes(bytes, path, ar, meta, error);
+}
+
+// A header field of the wrong type (a crafted file) makes nlohmann::json throw; the caller
+// hears a sentence instead.
+bool malformedHeader(const std::string& path, const nlohmann::json::exception& e, std::string& error) {
+    std::string what = e.what();
+    error = path + ": damaged checkpoint: its header is malformed (" + what.substr(0, 120) + ")";
+    return false;
 }
 
 bool configFromMeta(const nlohmann::json& meta, TrainConfig& cfg, std::string& why) {
@@ -273,12 +291,28 @@ struct CheckpointIo {
 };
 
 bool writeCheckpoint(Trainer& t, const std::string& path, std::string& error) { return CheckpointIo::write(t, path, error); }
-bool readCheckpointInto(Trainer& t, const std::string& path, std::string& error) { return CheckpointIo::read(t, path, error); }
+bool readCheckpointInto(Trainer& t, const std::string& path, std::string& error) {
+    try {
+        return CheckpointIo::read(t, path, error);
+    } catch (const nlohmann::json::exception& e) {
+        return malformedHeader(path, e, error);
+    }
+}
 
 std::optional<LoadedPolicy> loadPolicyFile(const std::string& path, std::string& error) {
+    std::string bytes, err;
+    if (!readFileLimited(path, kMaxCheckpointBytes, bytes, err)) {
+        error = path + ": " + err;
+        return std::nullopt;
+    }
+    return loadPolicyBytes(bytes, path, error);
+}
+
+namespace {
+std::optional<LoadedPolicy> loadPolicyChecked(const std::string& bytes, const std::string& path, std::string& error) {
     torch::serialize::InputArchive ar;
     nlohmann::json meta;
-    if (!openArchive(path, ar, meta, error)) return std::nullopt;
+    if (!openArchiveBytes(bytes, path, ar, meta, error)) return std::nullopt;
     LoadedPolicy p;
     std::string why;
     if (!configFromMeta(meta, p.config, why)) {
@@ -309,6 +343,17 @@ std::optional<LoadedPolicy> loadPolicyFile(const std::string& path, std::string&
     }
     return p;
 }
+}  // namespace
+
+std::optional<LoadedPolicy> loadPolicyBytes(const std::string& bytes, const std::string& path, std::string& error) {
+    try {
+        return loadPolicyChecked(bytes, path, error);
+    } catch (const nlohmann::json::exception& e) {
+        malformedHeader(path, e, error);
+        return std::nullopt;
+    }
+}
+
 
 bool policyFits(const LoadedPolicy& p, const Environment& env, std::string& error) {
     if (p.observationSignature != env.layout().signature()) {

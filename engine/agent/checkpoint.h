@@ -37,6 +37,8 @@ struct LoadedPolicy {
 };
 
 std::optional<LoadedPolicy> loadPolicyFile(const std::string& path, std::string& error);
+// The same from bytes already read; `path` only names them in messages (the fuzzer's entry).
+std::optional<LoadedPolicy> loadPolicyBytes(const std::string& bytes, const std::string& path, std::string& error);
 // False, with a sentence saying why, when the policy cannot fly this environment.
 bool policyFits(const LoadedPolicy& p, const Environment& env, std::string& error);
 

@@ -108,7 +108,7 @@ std::optional<Scenario> loadV1(const json& root, std::vector<Diagnostic>& errs) 
 
 }  // namespace
 
-Loaded<Scenario> parseScenario(std::string_view text, const std::string& label) {
+Loaded<Scenario> parseScenario(std::string_view text, const std::string& label, ScenarioChecks checks) {
     Loaded<Scenario> out;
     JsonDocument doc;
     Diagnostic syntax;
@@ -149,17 +149,17 @@ Loaded<Scenario> parseScenario(std::string_view text, const std::string& label) 
         default: return fail("version", "unknown version " + std::to_string(ver) + " (this Seeker reads version 1)");
     }
     if (s) {
-        out.errors = validateScenario(*s);
+        out.errors = checks == ScenarioChecks::Full ? validateScenario(*s) : validateDraft(*s);
         if (out.errors.empty()) out.value = std::move(s);
     }
     placeDiagnostics(out.errors, doc, label);
     return out;
 }
 
-Loaded<Scenario> loadScenarioFile(const std::string& path) {
+Loaded<Scenario> loadScenarioFile(const std::string& path, ScenarioChecks checks) {
     std::string text, err;
     if (!readFileLimited(path, kMaxScenarioFileBytes, text, err)) return loadFailure<Scenario>(path, err);
-    return parseScenario(text, path);
+    return parseScenario(text, path, checks);
 }
 
 ojson scenarioToJson(const Scenario& sc) {

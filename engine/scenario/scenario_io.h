@@ -16,9 +16,14 @@ constexpr const char* kScenarioFormat = "seeker-scenario";
 constexpr int kScenarioVersion = 1;
 constexpr size_t kMaxScenarioFileBytes = 8u << 20;
 
+// Full: a scenario ready to fly. Draft: what the editor may hold and must reopen (a save in
+// progress, an autosave): well-formed, every field in range, but the scene may be unfinished
+// (an obstacle over the UAV's start, no route to the goal yet); the editor shows those itself.
+enum class ScenarioChecks { Full, Draft };
+
 // label names the input in diagnostics (usually the path as the user gave it).
-Loaded<Scenario> parseScenario(std::string_view text, const std::string& label);
-Loaded<Scenario> loadScenarioFile(const std::string& path);
+Loaded<Scenario> parseScenario(std::string_view text, const std::string& label, ScenarioChecks checks = ScenarioChecks::Full);
+Loaded<Scenario> loadScenarioFile(const std::string& path, ScenarioChecks checks = ScenarioChecks::Full);
 
 // The current version's representation, every field written.
 nlohmann::ordered_json scenarioToJson(const Scenario& s);

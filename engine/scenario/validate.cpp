@@ -69,12 +69,17 @@ std::vector<Diagnostic> validateObstacleShapes(const std::vector<Obstacle>& obst
     return errs;
 }
 
-std::vector<Diagnostic> validateScenario(const Scenario& sc) {
-    std::vector<Diagnostic> errs = validateFieldRanges(sc);
-    const Scenario& s = sc;
+std::vector<Diagnostic> validateDraft(const Scenario& s) {
+    std::vector<Diagnostic> errs = validateFieldRanges(s);
     if (s.obstacles.size() > ScenarioLimits::maxObstacles)
         add(errs, "obstacles", "more than " + std::to_string(ScenarioLimits::maxObstacles) + " obstacles");
     for (size_t i = 0; i < s.obstacles.size() && i < ScenarioLimits::maxObstacles; ++i) checkObstacle(s.obstacles[i], i, errs);
+    return errs;
+}
+
+std::vector<Diagnostic> validateScenario(const Scenario& sc) {
+    std::vector<Diagnostic> errs = validateDraft(sc);
+    const Scenario& s = sc;
     if (!errs.empty()) return errs;  // geometry below needs sane numbers
 
     const double X = s.world.width, Y = s.world.height;

@@ -192,7 +192,7 @@ std::string Store::defaultPath() {
 std::unique_ptr<Store> Store::open(const std::string& path, Mode mode, std::string& error) {
     auto failWith = [&](sqlite3* db, const std::string& why) -> std::unique_ptr<Store> {
         error = path + ": " + why;
-        if (db) sqlite3_close(db);
+        if (db) sqlite3_close_v2(db);  // _v2: a statement still open in this scope is finalised after
         return nullptr;
     };
     struct stat st {};
@@ -267,7 +267,7 @@ std::unique_ptr<Store> Store::open(const std::string& path, Mode mode, std::stri
 }
 
 Store::~Store() {
-    if (db_) sqlite3_close(db_);
+    if (db_) sqlite3_close_v2(db_);
 }
 
 int Store::schemaVersion() const {

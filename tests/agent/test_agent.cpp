@@ -10,6 +10,7 @@
 #include "agent/session.h"
 #include "agent/torch_setup.h"
 #include "agent/trainer.h"
+#include "engine/fs_faults.h"
 #include "engine/test_util.h"
 #include "store/store.h"
 
@@ -276,6 +277,66 @@ TEST(Checkpoint, DamagedAndForeignFilesAreRefused) {
     ar.save_to(d.path + "/foreign.ckpt");
     EXPECT_FALSE(makeTrainedPolicy(d.path + "/foreign.ckpt", env, err));
     EXPECT_NE(err.find("no header"), std::string::npos) << err;
+}
+
+TEST(Checkpoint, DiskFullFailsTheRunAndKeepsTheLastGoodCheckpoint) {
+    TempDir d;
+    const std::string path = d.path + "/full.ckpt";
+    Trainer t(loadShipped("env1.json"), smallConfig(20), path);  // a checkpoint every 5 episodes
+    std::unique_ptr<FileSizeCap> disk;
+    TrainHooks h;
+    // After the first checkpoint is written, the disk fills: the next one cannot be.
+    h.progress = [&](const TrainProgress& p) {
+        if (p.episode == 6) disk = std::make_unique<FileSizeCap>(4096);
+    };
+    const TrainOutcome o = t.run(h);
+    disk.reset();
+    EXPECT_EQ(o.status, TrainStatus::Failed);
+    EXPECT_EQ(o.episodes, 10);
+    EXPECT_NE(o.message.find(path), std::string::npos) << o.message;
+    EXPECT_NE(o.message.find("write failed"), std::string::npos) << o.message;
+    // The checkpoint of episode 5 is whole: it loads and a new run resumes from it.
+    std::string err;
+    Environment env(loadShipped("env1.json"));
+    EXPECT_TRUE(makeTrainedPolicy(path, env, err)) << err;
+    Trainer again(loadShipped("env1.json"), smallConfig(20), d.path + "/again.ckpt");
+    ASSERT_TRUE(again.resume(path, err)) << err;
+    EXPECT_EQ(again.episodesDone(), 5);
+    int files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(d.path)) files += e.path().filename().string().find(".tmp") == std::string::npos ? 1 : 100;
+    EXPECT_EQ(files, 1) << "a temporary file was left behind";
+}
+
+TEST(Checkpoint, ReadOnlyDirectoryFailsTheRunWithAClearMessage) {
+    TempDir d;
+    std::filesystem::create_directory(d.path + "/ro");
+    const std::string path = d.path + "/ro/r.ckpt";
+    Trainer t(loadShipped("env1.json"), smallConfig(10), path);
+    ReadOnlyDir ro(d.path + "/ro");
+    const TrainOutcome o = t.run();
+    EXPECT_EQ(o.status, TrainStatus::Failed);
+    EXPECT_EQ(o.episodes, 5);  // stopped at the first checkpoint, not run on unsaved
+    EXPECT_NE(o.message.find(path), std::string::npos) << o.message;
+    EXPECT_NE(o.message.find("Permission denied"), std::string::npos) << o.message;
+    EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+TEST(Checkpoint, ACraftedHeaderIsRefusedNotThrown) {
+    TempDir d;
+    Environment env(loadShipped("env1.json"));
+    std::string err;
+    // Valid archives whose header has fields of the wrong type.
+    for (const std::string header : {R"({"format": 7})", R"({"format": "seeker-checkpoint", "version": "one"})",
+                                     R"({"format": "seeker-checkpoint", "version": 1, "train_config": {}, "observation_size": "big"})"}) {
+        torch::serialize::OutputArchive ar;
+        ar.write("meta", c10::IValue(header));
+        ar.write("policy", torch::ones({4}));
+        ar.save_to(d.path + "/crafted.ckpt");
+        EXPECT_FALSE(makeTrainedPolicy(d.path + "/crafted.ckpt", env, err)) << header;
+        EXPECT_NE(err.find("crafted.ckpt: "), std::string::npos) << err;
+        Trainer t(loadShipped("env1.json"), smallConfig(5), d.path + "/t.ckpt");
+        EXPECT_FALSE(t.resume(d.path + "/crafted.ckpt", err)) << header;
+    }
 }
 
 TEST(Trainer, DivergenceStopsTheRunWithAReason) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "core/zip_check.h"
 #include "json/json_reader.h"
 
 using namespace seeker;
@@ -47,4 +48,49 @@ TEST(JsonReader, Utf8AndEscapes) {
     ASSERT_TRUE(parseJson(R"({"s": "caf\u00e9 \ud83d\ude00 é"})", doc, err));
     EXPECT_EQ(doc.root["s"].get<std::string>(), "café 😀 é");
     EXPECT_FALSE(parseJson("{\"s\": \"\xff\"}", doc, err));
+}
+
+// The archive check that runs before LibTorch reads a checkpoint (core/zip_check.h).
+namespace {
+void put(std::string& s, uint64_t v, int bytes) {
+    for (int k = 0; k < bytes; ++k) s.push_back(char((v >> (8 * k)) & 0xFF));
+}
+// A stored (uncompressed) zip of the given entries, as LibTorch writes them.
+std::string storedZip(const std::vector<std::pair<std::string, std::string>>& entries) {
+    std::string out, dir;
+    for (const auto& [name, data] : entries) {
+        const uint64_t at = out.size();
+        const uint32_t crc = seeker::crc32(data);
+        put(out, 0x04034b50, 4), put(out, 20, 2), put(out, 0, 2), put(out, 0, 2), put(out, 0, 4);
+        put(out, crc, 4), put(out, data.size(), 4), put(out, data.size(), 4), put(out, name.size(), 2), put(out, 0, 2);
+        out += name + data;
+        put(dir, 0x02014b50, 4), put(dir, 20, 2), put(dir, 20, 2), put(dir, 0, 2), put(dir, 0, 2), put(dir, 0, 4);
+        put(dir, crc, 4), put(dir, data.size(), 4), put(dir, data.size(), 4), put(dir, name.size(), 2), put(dir, 0, 2), put(dir, 0, 2);
+        put(dir, 0, 2), put(dir, 0, 2), put(dir, 0, 4), put(dir, at, 4);
+        dir += name;
+    }
+    const uint64_t dirAt = out.size();
+    out += dir;
+    put(out, 0x06054b50, 4), put(out, 0, 2), put(out, 0, 2), put(out, entries.size(), 2), put(out, entries.size(), 2);
+    put(out, dir.size(), 4), put(out, dirAt, 4), put(out, 0, 2);
+    return out;
+}
+}  // namespace
+
+TEST(ZipCheck, Crc32AndSoundAndDamagedArchives) {
+    EXPECT_EQ(seeker::crc32("123456789"), 0xCBF43926u);
+    const std::string zip = storedZip({{"archive/data.pkl", "pickled bytes"}, {"archive/version", "3\n"}});
+    std::string why;
+    EXPECT_TRUE(seeker::checkStoredZip(zip, why)) << why;
+    std::string flipped = zip;
+    flipped[30 + 16 + 3] ^= 0x20;  // inside the first entry's data (after its header and name)
+    EXPECT_FALSE(seeker::checkStoredZip(flipped, why));
+    EXPECT_NE(why.find("'archive/data.pkl' fails its checksum"), std::string::npos) << why;
+    for (size_t cut = 0; cut < zip.size(); ++cut) {
+        EXPECT_FALSE(seeker::checkStoredZip(zip.substr(0, cut), why)) << cut;
+        EXPECT_FALSE(why.empty());
+    }
+    std::string wrongOffset = zip;
+    wrongOffset[wrongOffset.size() - 6] = char(0x7F);  // the directory's offset now points past the end
+    EXPECT_FALSE(seeker::checkStoredZip(wrongOffset, why));
 }

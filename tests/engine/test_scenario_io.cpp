@@ -10,6 +10,7 @@
 #include "core/file_io.h"
 #include "scenario/scenario_io.h"
 #include "scenario/validate.h"
+#include "fs_faults.h"
 #include "test_util.h"
 
 using namespace seeker;
@@ -190,27 +191,48 @@ TEST(ScenarioIo, EveryTruncationOfAValidFileFailsCleanly) {
 }
 
 TEST(ScenarioIo, AtomicSaveLeavesTheOldFileWhenItCannotWrite) {
-    if (::geteuid() == 0) {
-        // root ignores directory permissions; use a path whose directory does not exist instead.
-        std::string err;
-        EXPECT_FALSE(saveScenarioFile("/nonexistent-dir/x.json", Scenario{}, err));
-        EXPECT_NE(err.find("/nonexistent-dir/x.json"), std::string::npos);
-        return;
-    }
     TempDir dir;
     const std::string p = dir.path + "/keep.json";
     std::string err;
     Scenario a;
     a.name = "first";
     ASSERT_TRUE(saveScenarioFile(p, a, err));
-    ::chmod(dir.path.c_str(), 0555);
     Scenario b;
     b.name = "second";
-    EXPECT_FALSE(saveScenarioFile(p, b, err));
-    ::chmod(dir.path.c_str(), 0755);
+    {
+        ReadOnlyDir ro(dir.path);
+        EXPECT_FALSE(saveScenarioFile(p, b, err));
+    }
+    EXPECT_NE(err.find(p), std::string::npos) << err;
+    EXPECT_NE(err.find("Permission denied"), std::string::npos) << err;
     auto back = loadScenarioFile(p);
     ASSERT_TRUE(back.ok());
     EXPECT_EQ(back.value->name, "first");
+    std::string err2;
+    EXPECT_FALSE(saveScenarioFile("/nonexistent-dir/x.json", Scenario{}, err2));
+    EXPECT_NE(err2.find("/nonexistent-dir/x.json"), std::string::npos);
+}
+
+TEST(ScenarioIo, DiskFullDuringSaveKeepsTheOldFileAndSaysWhy) {
+    TempDir dir;
+    const std::string p = dir.path + "/full.json";
+    std::string err;
+    Scenario a = loadShipped("env4.json");
+    a.name = "before";
+    ASSERT_TRUE(saveScenarioFile(p, a, err)) << err;
+    Scenario b = a;
+    b.name = "after";
+    {
+        FileSizeCap disk(512);  // env4's text is several KiB
+        EXPECT_FALSE(saveScenarioFile(p, b, err));
+    }
+    EXPECT_NE(err.find(p), std::string::npos) << err;
+    EXPECT_NE(err.find("write failed"), std::string::npos) << err;
+    auto back = loadScenarioFile(p);
+    ASSERT_TRUE(back.ok());
+    EXPECT_EQ(back.value->name, "before");
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path), std::filesystem::directory_iterator()), 1)
+        << "the temporary file was left behind";
 }
 
 TEST(ScenarioIo, SaveReplacesAtomicallyAndLeavesNoTemporaryFiles) {

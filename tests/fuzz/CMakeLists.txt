@@ -7,3 +7,14 @@ foreach(target scenario trajectories train_config)
   target_compile_options(fuzz_${target} PRIVATE ${SEEKER_FUZZ_FLAGS})
   target_link_options(fuzz_${target} PRIVATE ${SEEKER_FUZZ_FLAGS})
 endforeach()
+
+# The checkpoint loader needs LibTorch (uninstrumented; its archive reader is fed only what
+# our own checks let through, and ASan still sees every byte we hand it).
+if(TARGET seeker_agent)
+  add_executable(fuzz_checkpoint fuzz_checkpoint.cpp fuzz_target_checkpoint.cpp)
+  target_link_libraries(fuzz_checkpoint PRIVATE seeker_agent)
+  target_include_directories(fuzz_checkpoint PRIVATE ${PROJECT_SOURCE_DIR}/engine)
+  target_precompile_headers(fuzz_checkpoint PRIVATE <torch/torch.h>)
+  target_compile_options(fuzz_checkpoint PRIVATE ${SEEKER_FUZZ_FLAGS})
+  target_link_options(fuzz_checkpoint PRIVATE ${SEEKER_FUZZ_FLAGS})
+endif()

@@ -10,5 +10,7 @@ namespace seeker::fuzz {
 void scenario(std::string_view bytes);
 void trajectories(std::string_view bytes);
 void trainConfig(std::string_view bytes);
+// In fuzz_target_checkpoint.cpp (needs LibTorch).
+void checkpoint(std::string_view bytes);
 
 }  // namespace seeker::fuzz

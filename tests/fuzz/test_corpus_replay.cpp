@@ -25,3 +25,4 @@ int replay(const char* dir, void (*target)(std::string_view)) {
 TEST(FuzzCorpus, Scenario) { EXPECT_GT(replay("scenario", seeker::fuzz::scenario), 10); }
 TEST(FuzzCorpus, Trajectories) { EXPECT_GT(replay("trajectories", seeker::fuzz::trajectories), 2); }
 TEST(FuzzCorpus, TrainConfig) { EXPECT_GT(replay("train_config", seeker::fuzz::trainConfig), 2); }
+TEST(FuzzCorpus, Checkpoint) { EXPECT_GT(replay("checkpoint", seeker::fuzz::checkpoint), 2); }

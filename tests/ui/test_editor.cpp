@@ -8,6 +8,9 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QProcess>
+#include <QTimer>
+#include <csignal>
 
 #include "editor/generator_dialog.h"
 #include "editor/map_scene.h"
@@ -23,6 +26,7 @@
 #include <QTableWidget>
 #include "scenario/scenario_io.h"
 #include "store/store.h"
+#include "engine/fs_faults.h"
 #include "agent/train_config.h"
 
 using namespace seeker;
@@ -284,6 +288,55 @@ private slots:
         next.document()->reset(Scenario{}, {});
     }
 
+    void killedMidEditTheAutosaveBringsTheWorkBack() {
+        // A real Seeker window in another process, edited continuously, killed with SIGKILL.
+        QProcess child;
+        child.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+        child.start(QCoreApplication::applicationFilePath(), {"--edit-until-killed", tmp_.filePath("child.db")});
+        QVERIFY(child.waitForStarted());
+        const QString file = MainWindow::autosaveDirectory() + QString("/autosave-%1.json").arg(child.processId());
+        QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(file), 30000);
+        QTest::qWait(1700);  // more edits, another autosave or two, then the kill lands mid-edit
+        ::kill(pid_t(child.processId()), SIGKILL);
+        QVERIFY(child.waitForFinished(10000));  // reaped: a zombie would still count as running
+        QCOMPARE(child.exitStatus(), QProcess::CrashExit);
+        QString origin;
+        bool found = false;
+        for (const auto& [f, o] : MainWindow::orphanedAutosaves())
+            if (f == file) found = true, origin = o;
+        QVERIFY2(found, qPrintable(file));
+        QCOMPARE(origin, shipped("env1.json"));
+        MainWindowOptions opt;
+        opt.databasePath = tmp_.filePath("seeker.db");
+        opt.offerRecovery = false;
+        MainWindow next(opt);
+        QVERIFY(next.recover(file, origin));
+        const Scenario& back = next.document()->scenario();
+        const size_t before = loadScenarioFile(shipped("env1.json").toStdString()).value->obstacles.size();
+        QVERIFY2(back.obstacles.size() >= before + 3, qPrintable(QString::number(back.obstacles.size())));
+        QVERIFY(next.document()->isModified());
+        QCOMPARE(next.document()->filePath(), shipped("env1.json"));
+        // The first edit covered the UAV's start: an unfinished scene comes back all the same.
+        QVERIFY(!next.document()->isValid());
+        QVERIFY(!QFile::exists(file));
+        next.document()->undoStack()->setClean();
+        next.document()->reset(Scenario{}, {});
+    }
+
+    void anUnfinishedSceneSavesAndReopens() {
+        ScenarioDocument* doc = w_->document();
+        QVERIFY(w_->openFile(shipped("env1.json"), false));
+        const Vec2 start = doc->scenario().uav.start;
+        w_->scene()->addObstacle(CircleObstacle{start, 1.0}, "over the start");
+        QVERIFY(!doc->isValid());
+        QString err;
+        QVERIFY2(doc->saveAs(tmp_.filePath("draft.json"), err), qPrintable(err));
+        QVERIFY2(w_->openFile(tmp_.filePath("draft.json"), false), "a draft the editor saved must reopen in it");
+        QVERIFY(!doc->isValid());
+        // Tools that fly it still refuse it, naming the problem.
+        QVERIFY(!loadScenarioFile(tmp_.filePath("draft.json").toStdString()).ok());
+    }
+
     void trainsFromThePanelWithLiveCurves() {
         QVERIFY(w_->openFile(shipped("env1.json"), false));
         TrainingPanel* t = w_->training();
@@ -433,6 +486,35 @@ private slots:
         const QByteArray bytes = pdf.readAll();
         QVERIFY(bytes.startsWith("%PDF"));
         QVERIFY(bytes.count("/Type /Page\n") + bytes.count("/Type /Page\r") + bytes.count("/Type /Page ") >= 2);
+        // The disk fills during an export: a clear error naming the file, the older report intact.
+        QVERIFY2(writeReport(tmp_.filePath("seeker.db"), compareRun, tmp_.filePath("r.csv"), err), qPrintable(err));
+        for (const char* name : {"r.pdf", "r.html", "r.csv"}) {
+            QFile before(tmp_.filePath(name));
+            QVERIFY(before.open(QIODevice::ReadOnly));
+            const QByteArray old = before.readAll();
+            before.close();
+            bool written = true;
+            {
+                seeker::test::FileSizeCap disk(64);
+                written = writeReport(tmp_.filePath("seeker.db"), compareRun, tmp_.filePath(name), err);
+            }
+            QVERIFY2(!written, name);
+            QVERIFY2(err.contains(name) && err.contains("write failed"), qPrintable(err));
+            QFile after(tmp_.filePath(name));
+            QVERIFY(after.open(QIODevice::ReadOnly));
+            QCOMPARE(after.readAll(), old);
+            QVERIFY(!QFile::exists(tmp_.filePath(name) + ".tmp-" + QString::number(QCoreApplication::applicationPid())));
+        }
+        // A read-only folder: refused with the system's reason, the older report untouched.
+        QDir().mkpath(tmp_.filePath("ro"));
+        QVERIFY2(writeReport(tmp_.filePath("seeker.db"), compareRun, tmp_.filePath("ro/r.pdf"), err), qPrintable(err));
+        {
+            seeker::test::ReadOnlyDir ro(tmp_.filePath("ro").toStdString());
+            QVERIFY(!writeReport(tmp_.filePath("seeker.db"), compareRun, tmp_.filePath("ro/r.pdf"), err));
+        }
+        QVERIFY2(err.contains("ro/r.pdf") && err.contains("Permission denied"), qPrintable(err));
+        QFile kept(tmp_.filePath("ro/r.pdf"));
+        QVERIFY(kept.open(QIODevice::ReadOnly) && kept.readAll().startsWith("%PDF"));
         QVERIFY(!writeReport(tmp_.filePath("seeker.db"), 999999, tmp_.filePath("x.pdf"), err));
         QVERIFY(err.contains("no run 999999"));
     }
@@ -447,5 +529,37 @@ private slots:
     }
 };
 
-QTEST_MAIN(EditorTest)
+namespace {
+// The child of killedMidEditTheAutosaveBringsTheWorkBack: Seeker's main window on env1, an
+// obstacle added every 40 ms through the editor's undoable command, autosaving every second,
+// until the parent kills it.
+int editUntilKilled(QApplication& app, const QString& database) {
+    QStandardPaths::setTestModeEnabled(true);
+    MainWindowOptions opt;
+    opt.databasePath = database;
+    opt.offerRecovery = false;
+    opt.autosaveSeconds = 1;
+    MainWindow w(opt);
+    w.show();
+    if (!w.openFile(shipped("env1.json"), false)) return 3;
+    w.scene()->addObstacle(CircleObstacle{w.document()->scenario().uav.start, 1.0}, "over the start");
+    int n = 0;
+    QTimer edits;
+    QObject::connect(&edits, &QTimer::timeout, &w, [&] {
+        ++n;
+        w.scene()->addObstacle(CircleObstacle{Vec2(5 + (n * 7) % 45, 30 + (n * 3) % 20), 0.5}, "edit");
+    });
+    edits.start(40);
+    return app.exec();
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    app.setAttribute(Qt::AA_Use96Dpi, true);  // as QTEST_MAIN does
+    if (argc == 3 && QString(argv[1]) == "--edit-until-killed") return editUntilKilled(app, argv[2]);
+    EditorTest t;
+    QTEST_SET_MAIN_SOURCE_PATH
+    return QTest::qExec(&t, argc, argv);
+}
 #include "test_editor.moc"

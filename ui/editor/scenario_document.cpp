@@ -58,8 +58,9 @@ void ScenarioDocument::reset(const Scenario& s, const QString& filePath, bool mo
 }
 
 bool ScenarioDocument::open(const QString& path, QString& error) {
-    // Build the new document first; the open one changes only when that succeeded.
-    auto r = loadScenarioFile(path.toStdString());
+    // Build the new document first; the open one changes only when that succeeded. A draft
+    // opens (an unfinished scene is the editor's to show, in its validation panel).
+    auto r = loadScenarioFile(path.toStdString(), ScenarioChecks::Draft);
     if (!r.ok()) {
         QStringList lines;
         for (const auto& d : r.errors) lines << QString::fromStdString(d.str());

@@ -271,9 +271,13 @@ bool writeReport(const QString& databasePath, qint64 runId, const QString& outPa
     QTextDocument doc;
     for (const auto& [name, img] : images) doc.addResource(QTextDocument::ImageResource, QUrl("seeker://" + name), img);
     doc.setHtml(h);
-    const QString tmp = outPath + ".tmp";
+    // Rendered in memory and written through writeFileAtomic: QPdfWriter reports no write
+    // errors, so a full disk would otherwise replace an older report with a truncated one.
+    QByteArray pdfBytes;
     {
-        QPdfWriter pdf(tmp);
+        QBuffer sink(&pdfBytes);
+        sink.open(QIODevice::WriteOnly);
+        QPdfWriter pdf(&sink);
         pdf.setPageSize(QPageSize(QPageSize::A4));
         pdf.setResolution(110);
         pdf.setTitle("Seeker report, run " + QString::number(runId));
@@ -281,11 +285,8 @@ bool writeReport(const QString& databasePath, qint64 runId, const QString& outPa
         doc.setPageSize(QSizeF(pdf.width(), pdf.height()));
         doc.print(&pdf);
     }
-    // Written beside, then renamed: a failed export leaves an older report intact.
-    if (std::rename(tmp.toLocal8Bit().constData(), outPath.toLocal8Bit().constData()) != 0) {
-        std::remove(tmp.toLocal8Bit().constData());
-        return error = outPath + ": cannot write the report", false;
-    }
+    if (pdfBytes.isEmpty()) return error = outPath + ": the PDF could not be rendered", false;
+    if (!writeFileAtomic(outPath.toStdString(), pdfBytes.toStdString(), err)) return error = outPath + ": " + QString::fromStdString(err), false;
     return true;
 }
 

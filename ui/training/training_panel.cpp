@@ -274,7 +274,8 @@ bool TrainingPanel::start(const TrainConfig& cfg, const QString& checkpoint, QSt
     connect(worker_, &TrainingWorker::finished, this, &TrainingPanel::onFinished, Qt::QueuedConnection);
     // quit() is thread-safe: called directly, so a GUI thread waiting for the worker cannot deadlock.
     connect(worker_, &TrainingWorker::finished, thread_, &QThread::quit, Qt::DirectConnection);
-    connect(thread_, &QThread::finished, worker_, &QObject::deleteLater);
+    // The worker is deleted here, on the GUI thread, once its thread has ended (onFinished,
+    // shutdown): worker_ never dangles while a click may still reach it.
     progress_->setRange(0, cfg.episodes);
     progress_->setValue(0);
     startButton_->setEnabled(false);
@@ -309,6 +310,7 @@ void TrainingPanel::shutdown() {
     // The queued finished() may not have been delivered: settle the panel's state here.
     QCoreApplication::sendPostedEvents(this);
     if (thread_) {
+        if (worker_->hasReturned()) delete worker_;  // else its thread could not stop: leave it be
         thread_->deleteLater();
         thread_ = nullptr;
         worker_ = nullptr;
@@ -346,6 +348,7 @@ void TrainingPanel::onFinished(const TrainOutcome& o) {
     if (thread_) {
         thread_->quit();
         thread_->wait();
+        if (worker_->hasReturned()) delete worker_;
         thread_->deleteLater();
     }
     thread_ = nullptr;

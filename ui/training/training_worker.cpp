@@ -25,6 +25,7 @@ void TrainingWorker::run() {
             o.status = TrainStatus::Failed;
             o.message = err;
             emit finished(o);
+            returned_.store(true, std::memory_order_release);
             return;
         }
     }
@@ -45,7 +46,9 @@ void TrainingWorker::run() {
         lastTrail_ = now;
         emit progress(p);
     };
-    emit finished(session.run(hooks));
+    const TrainOutcome outcome = session.run(hooks);
+    emit finished(outcome);
+    returned_.store(true, std::memory_order_release);
 }
 
 }  // namespace seeker::ui

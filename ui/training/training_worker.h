@@ -23,6 +23,9 @@ public:
     void requestCancel() { cancel_ = true; }
     void setPaused(bool on) { paused_ = on; }
     bool paused() const { return paused_; }
+    // True once run() has returned: the GUI thread deletes the worker only then. (The flag is
+    // also the hand-off ThreadSanitizer can see; QThread::wait's own is inside Qt.)
+    bool hasReturned() const { return returned_.load(std::memory_order_acquire); }
 
 public slots:
     void run();
@@ -35,7 +38,7 @@ private:
     Scenario scenario_;
     TrainConfig cfg_;
     QString checkpoint_, databasePath_;
-    std::atomic<bool> cancel_{false}, paused_{false};
+    std::atomic<bool> cancel_{false}, paused_{false}, returned_{false};
     std::chrono::steady_clock::time_point lastTrail_{};
 };
 
