@@ -13,12 +13,16 @@
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 #include <QUndoView>
 
+#include <algorithm>
 #include <signal.h>
 #include <unistd.h>
 
@@ -78,9 +82,15 @@ MainWindow::MainWindow(const MainWindowOptions& opt, QWidget* parent) : QMainWin
     restoreGeometry(settings.value("window/geometry").toByteArray());
     restoreState(settings.value("window/state").toByteArray());
     if (!settings.contains("window/state")) {
-        resize(1500, 950);
-        resizeDocks({findChild<QDockWidget*>("dock.properties"), findChild<QDockWidget*>("dock.library")}, {380, 230}, Qt::Horizontal);
-        resizeDocks({findChild<QDockWidget*>("dock.validation")}, {280}, Qt::Vertical);
+        // First start: fit the screen (a laptop's too), then give the docks their share once the
+        // window is laid out; before that, resizeDocks can leave the map a sliver.
+        const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1500, 950);
+        resize(std::min(1500, avail.width() * 9 / 10), std::min(950, avail.height() * 9 / 10));
+        QTimer::singleShot(0, this, [this] {
+            resizeDocks({findChild<QDockWidget*>("dock.properties"), findChild<QDockWidget*>("dock.library")}, {380, 230}, Qt::Horizontal);
+            resizeDocks({findChild<QDockWidget*>("dock.validation")}, {std::min(280, height() / 5)}, Qt::Vertical);
+            QTimer::singleShot(0, view_, &MapView::fitWorld);  // the map's final size is known now
+        });
     }
     updateTitle();
     updateValidation();
@@ -108,9 +118,18 @@ void MainWindow::buildDocks() {
     problems_->setObjectName("problems");
     dock("Validation", "dock.validation", problems_, Qt::BottomDockWidgetArea);
     dock("Scenario library", "dock.library", library_, Qt::LeftDockWidgetArea);
-    auto* trainDock = dock("Training", "dock.training", training_, Qt::BottomDockWidgetArea);
+    // The tall panels scroll inside their docks: the bottom area's height must not be the tallest
+    // tab's minimum, or on a laptop screen the map shrinks to a sliver.
+    auto scrolling = [](QWidget* w) {
+        auto* area = new QScrollArea;
+        area->setWidget(w);
+        area->setWidgetResizable(true);
+        area->setFrameShape(QFrame::NoFrame);
+        return area;
+    };
+    auto* trainDock = dock("Training", "dock.training", scrolling(training_), Qt::BottomDockWidgetArea);
     tabifyDockWidget(findChild<QDockWidget*>("dock.validation"), trainDock);
-    auto* compareDock = dock("Comparison", "dock.comparison", compare_, Qt::BottomDockWidgetArea);
+    auto* compareDock = dock("Comparison", "dock.comparison", scrolling(compare_), Qt::BottomDockWidgetArea);
     tabifyDockWidget(trainDock, compareDock);
     findChild<QDockWidget*>("dock.validation")->raise();
     connect(problems_, &QListWidget::itemActivated, this, [this](QListWidgetItem* it) {

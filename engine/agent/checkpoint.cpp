@@ -1,7 +1,9 @@
 #include "agent/checkpoint.h"
 
+#include <cctype>
 #include <cstring>
 #include <mutex>
+#include <set>
 #include <sstream>
 
 #include "agent/session.h"
@@ -58,6 +60,43 @@ bool readFlat(torch::serialize::InputArchive& ar, const std::string& key, int64_
     return true;
 }
 
+// What LibTorch's archive reader insists on in its constructor, where a refusal leaks its zip
+// state (found by fuzzing): one top folder, no name twice, a version record holding a number it reads, a
+// data.pkl. Checked here so that such files never reach it.
+bool looksLikeLibTorchArchive(const std::string& bytes, const std::vector<ZipEntry>& entries, std::string& why) {
+    const size_t slash = entries.front().name.find('/');
+    if (slash == std::string::npos || slash == 0) return why = "its first entry is not in a folder", false;
+    const std::string top = entries.front().name.substr(0, slash + 1);
+    const ZipEntry* version = nullptr;
+    bool pickle = false;
+    // LibTorch looks names up ignoring case, and reads .data/version before version.
+    auto lower = [](std::string t) {
+        for (char& c : t) c = char(std::tolower(static_cast<unsigned char>(c)));
+        return t;
+    };
+    const std::string lowTop = lower(top);
+    std::set<std::string> names;
+    const ZipEntry* plainVersion = nullptr;
+    for (const ZipEntry& e : entries) {
+        const std::string name = lower(e.name);
+        if (name.compare(0, lowTop.size(), lowTop) != 0) return why = "entry '" + e.name + "' lies outside " + top, false;
+        if (!names.insert(name).second) return why = "entry '" + e.name + "' appears twice", false;
+        if (name == lowTop + ".data/version") version = &e;
+        if (name == lowTop + "version") plainVersion = &e;
+        if (name == lowTop + "data.pkl") pickle = e.stored;
+    }
+    if (!version) version = plainVersion;
+    if (!version || !version->stored || version->size == 0 || version->size > 8) return why = "it has no readable version record", false;
+    const std::string text = bytes.substr(version->dataOffset, version->size);
+    size_t digits = 0;
+    while (digits < text.size() && text[digits] >= '0' && text[digits] <= '9') ++digits;
+    if (digits == 0 || text.find_first_not_of("\r\n", digits) != std::string::npos) return why = "its version record is not a number", false;
+    const int v = std::stoi(text.substr(0, digits));
+    if (v < 1 || v > 10) return why = "its archive version " + std::to_string(v) + " is not one LibTorch 1.13 reads", false;
+    if (!pickle) return why = "it has no data.pkl", false;
+    return true;
+}
+
 bool openArchiveBytes(const std::string& bytes, const std::string& path, torch::serialize::InputArchive& ar, nlohmann::json& meta,
                       std::string& error) {
     // A LibTorch archive is a zip file: refuse anything else before LibTorch sees it.
@@ -65,8 +104,13 @@ bool openArchiveBytes(const std::string& bytes, const std::string& path, torch::
         error = path + ": not a Seeker checkpoint (not a LibTorch archive)";
         return false;
     }
-    if (std::string why; !checkStoredZip(bytes, why)) {
+    std::vector<ZipEntry> entries;
+    if (std::string why; !checkStoredZip(bytes, why, &entries)) {
         error = path + ": damaged checkpoint: " + why;
+        return false;
+    }
+    if (std::string why; !looksLikeLibTorchArchive(bytes, entries, why)) {
+        error = path + ": not a Seeker checkpoint (a zip archive, but " + why + ")";
         return false;
     }
     try {

@@ -35,7 +35,7 @@ uint32_t crc32(std::string_view data) {
     return c ^ 0xFFFFFFFFu;
 }
 
-bool checkStoredZip(std::string_view b, std::string& why) {
+bool checkStoredZip(std::string_view b, std::string& why, std::vector<ZipEntry>* list) {
     const size_t n = b.size();
     auto fits = [n](uint64_t at, uint64_t len) { return at <= n && len <= n - at; };
     // The end record: the last 22 bytes, or earlier when the archive has a comment.
@@ -46,6 +46,8 @@ bool checkStoredZip(std::string_view b, std::string& why) {
             break;
         }
     if (end == std::string_view::npos) return why = "no zip end record (the file is cut short or is not an archive)", false;
+    if (le(b, end + 4, 2) != 0 || le(b, end + 6, 2) != 0 || le(b, end + 8, 2) != le(b, end + 10, 2))
+        return why = "it is a multi-part archive", false;
     uint64_t entries = le(b, end + 10, 2), dirSize = le(b, end + 12, 4), dirOffset = le(b, end + 16, 4);
     if (entries == 0xFFFF || dirSize == 0xFFFFFFFF || dirOffset == 0xFFFFFFFF) {
         // Zip64: a locator just before the end record points at the zip64 end record.
@@ -58,15 +60,18 @@ bool checkStoredZip(std::string_view b, std::string& why) {
     }
     if (entries == 0 || entries > kMaxEntries) return why = "its zip directory lists " + std::to_string(entries) + " entries", false;
     if (!fits(dirOffset, dirSize)) return why = "its zip directory lies outside the file", false;
+    if (list) list->clear();
     size_t p = size_t(dirOffset);
     const size_t dirEnd = size_t(dirOffset + dirSize);
     for (uint64_t e = 0; e < entries; ++e) {
         if (p + 46 > dirEnd || le(b, p, 4) != kCentralHeader) return why = "its zip directory is damaged at entry " + std::to_string(e), false;
-        const uint64_t method = le(b, p + 10, 2), crc = le(b, p + 16, 4);
+        const uint64_t flags = le(b, p + 8, 2), method = le(b, p + 10, 2), crc = le(b, p + 16, 4), disk = le(b, p + 34, 2);
         uint64_t csize = le(b, p + 20, 4), usize = le(b, p + 24, 4), local = le(b, p + 42, 4);
         const size_t nameLen = size_t(le(b, p + 28, 2)), extraLen = size_t(le(b, p + 30, 2)), commentLen = size_t(le(b, p + 32, 2));
         if (p + 46 + nameLen + extraLen + commentLen > dirEnd) return why = "its zip directory is damaged at entry " + std::to_string(e), false;
-        const std::string name(b.substr(p + 46, nameLen));
+        std::string name(b.substr(p + 46, nameLen));
+        for (char& c : name)
+            if (uint8_t(c) < 0x20 || uint8_t(c) >= 0x7F) c = '?';  // names reach messages
         // Zip64 sizes and offset, in the order the spec gives, for the fields that overflowed.
         for (size_t x = p + 46 + nameLen, xEnd = x + extraLen; x + 4 <= xEnd;) {
             const uint64_t id = le(b, x, 2), len = le(b, x + 2, 2);
@@ -85,15 +90,21 @@ bool checkStoredZip(std::string_view b, std::string& why) {
             }
             x += 4 + size_t(len);
         }
+        // Only a data descriptor (bit 3) and UTF-8 names (bit 11) are allowed: no encryption.
+        if ((flags & ~uint64_t(0x0808)) != 0) return why = "entry '" + name + "' uses zip features Seeker does not write (encryption?)", false;
+        if (disk != 0) return why = "entry '" + name + "' belongs to a multi-part archive", false;
         // LibTorch stores tensors uncompressed and deflates a few small records (code, debug).
         if (method != 0 && method != 8) return why = "entry '" + name + "' uses an unknown compression method", false;
         if (method == 0 && csize != usize) return why = "entry '" + name + "' has inconsistent sizes", false;
         if (!fits(local, 30) || le(b, size_t(local), 4) != kLocalHeader)
             return why = "entry '" + name + "' has no local header where the directory says", false;
+        if (le(b, size_t(local) + 6, 2) != flags || le(b, size_t(local) + 8, 2) != method)
+            return why = "entry '" + name + "' has a local header that disagrees with the directory", false;
         const uint64_t dataAt = local + 30 + le(b, size_t(local) + 26, 2) + le(b, size_t(local) + 28, 2);
         if (!fits(dataAt, csize)) return why = "entry '" + name + "' runs past the end of the file (cut short?)", false;
         // Stored entries (every tensor) are checked here; deflated ones by the reader as it inflates.
         if (method == 0 && crc32(b.substr(size_t(dataAt), size_t(usize))) != crc) return why = "entry '" + name + "' fails its checksum", false;
+        if (list) list->push_back(ZipEntry{name, size_t(dataAt), size_t(csize), method == 0});
         p += 46 + nameLen + extraLen + commentLen;
     }
     return true;

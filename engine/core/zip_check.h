@@ -7,12 +7,21 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace seeker {
 
 uint32_t crc32(std::string_view data);
 
-// True when sound; otherwise false with `why` saying what is wrong (a sentence fragment).
-bool checkStoredZip(std::string_view bytes, std::string& why);
+struct ZipEntry {
+    std::string name;
+    size_t dataOffset = 0;  // where the entry's (possibly compressed) bytes begin
+    size_t size = 0;        // compressed size
+    bool stored = true;     // uncompressed: bytes.substr(dataOffset, size) is the content
+};
+
+// True when sound, with the entries listed when `entries` is given; otherwise false with `why`
+// saying what is wrong (a sentence fragment).
+bool checkStoredZip(std::string_view bytes, std::string& why, std::vector<ZipEntry>* entries = nullptr);
 
 }  // namespace seeker

@@ -10,6 +10,7 @@
 #include "agent/session.h"
 #include "agent/torch_setup.h"
 #include "agent/trainer.h"
+#include "agent/small_config.h"
 #include "engine/fs_faults.h"
 #include "engine/test_util.h"
 #include "store/store.h"
@@ -18,19 +19,6 @@ using namespace seeker;
 using namespace seeker::test;
 
 namespace {
-
-TrainConfig smallConfig(int episodes = 20) {
-    TrainConfig c;
-    c.episodes = episodes;
-    c.hiddenUnits = 32;
-    c.batchSize = 16;
-    c.warmupSteps = 50;
-    c.bufferSize = 2000;
-    c.evalEvery = 10;
-    c.evalEpisodes = 3;
-    c.checkpointEvery = 5;
-    return c;
-}
 
 // The autograd reference of an Mlp over a leaf copy of its flat parameters.
 torch::Tensor autogradForward(const Mlp& m, const torch::Tensor& leaf, const torch::Tensor& x, bool tanhOut) {

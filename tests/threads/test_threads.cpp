@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "agent/session.h"
+#include "agent/small_config.h"
 #include "agent/torch_setup.h"
 #include "engine/test_util.h"
 #include "store/store.h"
@@ -23,13 +24,8 @@ using namespace seeker::test;
 namespace {
 
 TrainConfig quickConfig(int episodes) {
-    TrainConfig c;
-    c.episodes = episodes;
-    c.hiddenUnits = 16;
-    c.batchSize = 8;
-    c.warmupSteps = 20;
-    c.bufferSize = 500;
-    c.evalEvery = 3;
+    TrainConfig c = smallConfig(episodes);
+    c.evalEvery = 3;  // evaluations and checkpoints while the other thread steers
     c.evalEpisodes = 1;
     c.checkpointEvery = 2;
     return c;
