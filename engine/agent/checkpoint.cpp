@@ -62,13 +62,13 @@ bool readFlat(torch::serialize::InputArchive& ar, const std::string& key, int64_
 
 // What LibTorch's archive reader insists on in its constructor, where a refusal leaks its zip
 // state (found by fuzzing): one top folder, no name twice, a version record holding a number it reads, a
-// data.pkl. Checked here so that such files never reach it.
+// data.pkl and a constants.pkl. Checked here so that such files never reach it.
 bool looksLikeLibTorchArchive(const std::string& bytes, const std::vector<ZipEntry>& entries, std::string& why) {
     const size_t slash = entries.front().name.find('/');
     if (slash == std::string::npos || slash == 0) return why = "its first entry is not in a folder", false;
     const std::string top = entries.front().name.substr(0, slash + 1);
     const ZipEntry* version = nullptr;
-    bool pickle = false;
+    bool pickle = false, constants = false;
     // LibTorch looks names up ignoring case, and reads .data/version before version.
     auto lower = [](std::string t) {
         for (char& c : t) c = char(std::tolower(static_cast<unsigned char>(c)));
@@ -84,6 +84,7 @@ bool looksLikeLibTorchArchive(const std::string& bytes, const std::vector<ZipEnt
         if (name == lowTop + ".data/version") version = &e;
         if (name == lowTop + "version") plainVersion = &e;
         if (name == lowTop + "data.pkl") pickle = e.stored;
+        if (name == lowTop + "constants.pkl") constants = e.stored;
     }
     if (!version) version = plainVersion;
     if (!version || !version->stored || version->size == 0 || version->size > 8) return why = "it has no readable version record", false;
@@ -93,7 +94,7 @@ bool looksLikeLibTorchArchive(const std::string& bytes, const std::vector<ZipEnt
     if (digits == 0 || text.find_first_not_of("\r\n", digits) != std::string::npos) return why = "its version record is not a number", false;
     const int v = std::stoi(text.substr(0, digits));
     if (v < 1 || v > 10) return why = "its archive version " + std::to_string(v) + " is not one LibTorch 1.13 reads", false;
-    if (!pickle) return why = "it has no data.pkl", false;
+    if (!pickle || !constants) return why = "it has no data.pkl or no constants.pkl", false;
     return true;
 }
 
