@@ -2,7 +2,7 @@
 add_library(seeker_engine STATIC
     core/file_io.cpp
     core/hash.cpp
-    core/zip_check.cpp
+    core/blob_file.cpp
     json/json_reader.cpp
     scenario/scenario_io.cpp
     scenario/validate.cpp

@@ -1,16 +1,13 @@
 #include "agent/checkpoint.h"
 
-#include <cctype>
 #include <cstring>
 #include <mutex>
-#include <set>
-#include <sstream>
 
 #include "agent/session.h"
 #include "agent/trainer.h"
 #include "core/file_io.h"
 #include "core/hash.h"
-#include "core/zip_check.h"
+#include "core/blob_file.h"
 #include "scenario/scenario_io.h"
 #include "seeker_version.h"
 
@@ -19,6 +16,8 @@ namespace seeker {
 namespace {
 
 constexpr size_t kMaxCheckpointBytes = size_t(1) << 30;
+constexpr const char* kCheckpointMagic = "SEEKCKPT";
+constexpr float kMaxPolicyWeight = 1e4f;
 
 nlohmann::json rngJson(const Rng& r) {
     const Rng::State s = r.state();
@@ -38,125 +37,77 @@ bool rngFromJson(const nlohmann::json& j, Rng& r) {
     return true;
 }
 
-torch::Tensor vectorTensor(std::vector<float>& v) { return torch::from_blob(v.data(), {int64_t(v.size())}).clone(); }
+void addTensor(BlobFileWriter& w, const std::string& name, const torch::Tensor& t) {
+    const torch::Tensor c = t.contiguous();
+    w.addF32(name, c.data_ptr<float>(), size_t(c.numel()));
+}
 
-// Reads a 1-D float tensor of exactly `numel` values; false with a reason otherwise.
-bool readFlat(torch::serialize::InputArchive& ar, const std::string& key, int64_t numel, torch::Tensor& out, std::string& why) {
-    torch::Tensor t;
-    try {
-        if (!ar.try_read(key, t)) {
-            why = "it has no \"" + key + "\"";
-            return false;
-        }
-    } catch (const std::exception&) {
-        why = "its \"" + key + "\" cannot be read";
-        return false;
-    }
-    if (t.scalar_type() != torch::kFloat || t.dim() != 1 || t.numel() != numel) {
-        why = "its \"" + key + "\" has " + std::to_string(t.numel()) + " values where " + std::to_string(numel) + " belong";
-        return false;
-    }
-    out = t.contiguous();
+void addVector(BlobFileWriter& w, const std::string& name, const std::vector<float>& v) { w.addF32(name, v.data(), v.size()); }
+
+// Copies a float array of exactly into.numel() values into a contiguous float tensor.
+bool takeTensor(const BlobFile& f, const std::string& name, torch::Tensor& into, std::string& why) {
+    std::string_view bytes;
+    if (!f.get(name, BlobType::F32, size_t(into.numel()), bytes, why)) return false;
+    std::memcpy(into.data_ptr<float>(), bytes.data(), bytes.size());
     return true;
 }
 
-// What LibTorch's archive reader insists on in its constructor, where a refusal leaks its zip
-// state (found by fuzzing): one top folder, no name twice, a version record holding a number it reads, a
-// data.pkl and a constants.pkl. Checked here so that such files never reach it.
-bool looksLikeLibTorchArchive(const std::string& bytes, const std::vector<ZipEntry>& entries, std::string& why) {
-    const size_t slash = entries.front().name.find('/');
-    if (slash == std::string::npos || slash == 0) return why = "its first entry is not in a folder", false;
-    const std::string top = entries.front().name.substr(0, slash + 1);
-    const ZipEntry* version = nullptr;
-    bool pickle = false, constants = false;
-    // LibTorch looks names up ignoring case, and reads .data/version before version.
-    auto lower = [](std::string t) {
-        for (char& c : t) c = char(std::tolower(static_cast<unsigned char>(c)));
-        return t;
-    };
-    const std::string lowTop = lower(top);
-    std::set<std::string> names;
-    const ZipEntry* plainVersion = nullptr;
-    for (const ZipEntry& e : entries) {
-        const std::string name = lower(e.name);
-        if (name.compare(0, lowTop.size(), lowTop) != 0) return why = "entry '" + e.name + "' lies outside " + top, false;
-        if (!names.insert(name).second) return why = "entry '" + e.name + "' appears twice", false;
-        if (name == lowTop + ".data/version") version = &e;
-        if (name == lowTop + "version") plainVersion = &e;
-        if (name == lowTop + "data.pkl") pickle = e.stored;
-        if (name == lowTop + "constants.pkl") constants = e.stored;
-    }
-    if (!version) version = plainVersion;
-    if (!version || !version->stored || version->size == 0 || version->size > 8) return why = "it has no readable version record", false;
-    const std::string text = bytes.substr(version->dataOffset, version->size);
-    size_t digits = 0;
-    while (digits < text.size() && text[digits] >= '0' && text[digits] <= '9') ++digits;
-    if (digits == 0 || text.find_first_not_of("\r\n", digits) != std::string::npos) return why = "its version record is not a number", false;
-    const int v = std::stoi(text.substr(0, digits));
-    if (v < 1 || v > 10) return why = "its archive version " + std::to_string(v) + " is not one LibTorch 1.13 reads", false;
-    if (!pickle || !constants) return why = "it has no data.pkl or no constants.pkl", false;
+bool takeVector(const BlobFile& f, const std::string& name, std::vector<float>& into, std::string& why) {
+    std::string_view bytes;
+    if (!f.get(name, BlobType::F32, into.size(), bytes, why)) return false;
+    std::memcpy(into.data(), bytes.data(), bytes.size());
     return true;
 }
 
-bool openArchiveBytes(const std::string& bytes, const std::string& path, torch::serialize::InputArchive& ar, nlohmann::json& meta,
-                      std::string& error) {
-    // A LibTorch archive is a zip file: refuse anything else before LibTorch sees it.
-    if (bytes.size() < 64 || bytes.compare(0, 4, "PK\x03\x04") != 0) {
-        error = path + ": not a Seeker checkpoint (not a LibTorch archive)";
+// Reads and checks the container and its header's format and version.
+bool openCheckpointBytes(const std::string& bytes, const std::string& path, BlobFile& file, nlohmann::json& meta, std::string& error) {
+    if (bytes.compare(0, 4, "PK\x03\x04") == 0) {
+        // LibTorch/PyTorch archives, including an early development build's checkpoints, are
+        // refused unread: their loader compiles code from the file and crashes on bad input.
+        error = path + ": not a Seeker checkpoint (a LibTorch/PyTorch archive; Seeker reads only its own checkpoint format)";
         return false;
     }
-    std::vector<ZipEntry> entries;
-    if (std::string why; !checkStoredZip(bytes, why, &entries)) {
+    std::string why;
+    if (bytes.compare(0, 8, kCheckpointMagic) != 0) {
+        error = path + ": not a Seeker checkpoint";
+        return false;
+    }
+    if (!file.parse(bytes, kCheckpointMagic, why)) {
         error = path + ": damaged checkpoint: " + why;
         return false;
     }
-    if (std::string why; !looksLikeLibTorchArchive(bytes, entries, why)) {
-        error = path + ": not a Seeker checkpoint (a zip archive, but " + why + ")";
-        return false;
-    }
-    try {
-        ar.load_from(bytes.data(), bytes.size());
-    } catch (const std::exception& e) {
-        std::string what = e.what();
-        what = what.substr(0, what.find('\n'));
-        error = path + ": not a readable checkpoint (damaged archive: " + what.substr(0, 160) + ")";
-        return false;
-    }
-    c10::IValue header;
-    try {
-        if (!ar.try_read("meta", header) || !header.isString()) {
-            error = path + ": not a Seeker checkpoint (no header)";
-            return false;
-        }
-    } catch (const std::exception&) {
-        error = path + ": not a Seeker checkpoint (unreadable header)";
-        return false;
-    }
-    meta = nlohmann::json::parse(header.toStringRef(), nullptr, false);
-    if (!meta.is_object() || meta.value("format", "") != kCheckpointFormat) {
+    meta = file.header();
+    const auto format = meta.find("format");
+    if (format == meta.end() || !format->is_string() || *format != kCheckpointFormat) {
         error = path + ": not a Seeker checkpoint (the header does not say \"" + std::string(kCheckpointFormat) + "\")";
         return false;
     }
-    const int v = meta.value("version", 0);
+    const auto version = meta.find("version");
+    if (version == meta.end() || !version->is_number_integer()) {
+        error = path + ": damaged checkpoint: its header has no version";
+        return false;
+    }
+    const int64_t v = version->get<int64_t>();
     if (v > kCheckpointVersion) {
         error = path + ": checkpoint version " + std::to_string(v) + " is newer than this Seeker reads (up to " +
                 std::to_string(kCheckpointVersion) + ")";
         return false;
     }
     if (v != kCheckpointVersion) {
-        error = path + ": unknown checkpoint version " + std::to_string(v);
+        error = path + ": checkpoint version " + std::to_string(v) + " is not read by this Seeker (it reads version " +
+                std::to_string(kCheckpointVersion) + ")";
         return false;
     }
     return true;
 }
 
-bool openArchive(const std::string& path, torch::serialize::InputArchive& ar, nlohmann::json& meta, std::string& error) {
-    std::string bytes, err;
+bool openCheckpoint(const std::string& path, BlobFile& file, std::string& bytes, nlohmann::json& meta, std::string& error) {
+    std::string err;
     if (!readFileLimited(path, kMaxCheckpointBytes, bytes, err)) {
         error = path + ": " + err;
         return false;
     }
-    return openArchiveBytes(bytes, path, ar, meta, error);
+    return openCheckpointBytes(bytes, path, file, meta, error);
 }
 
 // A header field of the wrong type (a crafted file) makes nlohmann::json throw; the caller
@@ -212,41 +163,35 @@ struct CheckpointIo {
         meta["sampler_rng"] = rngJson(t.samplerRng_);
         meta["explore_rng"] = rngJson(t.exploreRng_);
         meta["buffer"] = {{"size", t.buffer_->size()}, {"head", t.buffer_->head()}, {"added", t.buffer_->added()}};
-        torch::serialize::OutputArchive ar;
-        ar.write("meta", c10::IValue(meta.dump()));
-        ar.write("actor", a.actor().flat());
-        ar.write("actor_target", a.actorTarget().flat());
-        ar.write("critic", a.critic().flat());
-        ar.write("critic_target", a.criticTarget().flat());
-        ar.write("adam.actor.m", a.actorOptimizer().expAvg());
-        ar.write("adam.actor.v", a.actorOptimizer().expAvgSq());
-        ar.write("adam.critic.m", a.criticOptimizer().expAvg());
-        ar.write("adam.critic.v", a.criticOptimizer().expAvgSq());
+        BlobFileWriter w;
+        addTensor(w, "actor", a.actor().flat());
+        addTensor(w, "actor_target", a.actorTarget().flat());
+        addTensor(w, "critic", a.critic().flat());
+        addTensor(w, "critic_target", a.criticTarget().flat());
+        addTensor(w, "adam.actor.m", a.actorOptimizer().expAvg());
+        addTensor(w, "adam.actor.v", a.actorOptimizer().expAvgSq());
+        addTensor(w, "adam.critic.m", a.criticOptimizer().expAvg());
+        addTensor(w, "adam.critic.v", a.criticOptimizer().expAvgSq());
         if (a.twin()) {
-            ar.write("critic2", a.critic2().flat());
-            ar.write("critic2_target", a.critic2Target().flat());
-            ar.write("adam.critic2.m", a.critic2Optimizer().expAvg());
-            ar.write("adam.critic2.v", a.critic2Optimizer().expAvgSq());
+            addTensor(w, "critic2", a.critic2().flat());
+            addTensor(w, "critic2_target", a.critic2Target().flat());
+            addTensor(w, "adam.critic2.m", a.critic2Optimizer().expAvg());
+            addTensor(w, "adam.critic2.v", a.critic2Optimizer().expAvgSq());
         }
-        ar.write("policy", t.bestActor_.empty() ? a.actor().flat() : t.bestActor_[0]);
+        addTensor(w, "policy", t.bestActor_.empty() ? a.actor().flat() : t.bestActor_[0]);
         {
             at::Generator gen = at::detail::getDefaultCPUGenerator();
             std::lock_guard<std::mutex> lock(gen.mutex());
-            ar.write("torch_rng", gen.get_state());
+            const torch::Tensor state = gen.get_state().contiguous();
+            w.addU8("torch_rng", state.data_ptr<uint8_t>(), size_t(state.numel()));
         }
-        ar.write("buffer.obs", vectorTensor(t.buffer_->obs()));
-        ar.write("buffer.act", vectorTensor(t.buffer_->act()));
-        ar.write("buffer.rew", vectorTensor(t.buffer_->rew()));
-        ar.write("buffer.next", vectorTensor(t.buffer_->next()));
-        ar.write("buffer.not_done", vectorTensor(t.buffer_->notDone()));
-        std::ostringstream os;
-        try {
-            ar.save_to(os);
-        } catch (const std::exception& e) {
-            error = path + ": cannot serialise the checkpoint: " + e.what();
-            return false;
-        }
-        if (!writeFileAtomic(path, os.str(), error)) {
+        addVector(w, "buffer.obs", t.buffer_->obs());
+        addVector(w, "buffer.act", t.buffer_->act());
+        addVector(w, "buffer.rew", t.buffer_->rew());
+        addVector(w, "buffer.next", t.buffer_->next());
+        addVector(w, "buffer.not_done", t.buffer_->notDone());
+        const std::string bytes = w.finish(kCheckpointMagic, meta);
+        if (!writeFileAtomic(path, bytes, error)) {
             error = path + ": " + error;
             return false;
         }
@@ -254,9 +199,10 @@ struct CheckpointIo {
     }
 
     static bool read(Trainer& t, const std::string& path, std::string& error) {
-        torch::serialize::InputArchive ar;
+        BlobFile file;
+        std::string bytes;
         nlohmann::json meta;
-        if (!openArchive(path, ar, meta, error)) return false;
+        if (!openCheckpoint(path, file, bytes, meta, error)) return false;
         std::string why;
         TrainConfig cfg;
         if (!configFromMeta(meta, cfg, why)) {
@@ -273,62 +219,92 @@ struct CheckpointIo {
             error = path + ": its networks or buffer (algorithm, hidden layers and units, buffer size) differ from this configuration's";
             return false;
         }
+        // Everything is checked before anything is copied: a refused file leaves the trainer as it was.
+        static const char* kNets[] = {"actor", "actor_target", "critic", "critic_target", "adam.actor.m", "adam.actor.v", "adam.critic.m",
+                                      "adam.critic.v", "policy"};
+        static const char* kTwin[] = {"critic2", "critic2_target", "adam.critic2.m", "adam.critic2.v"};
         DdpgAgent& a = *t.agent_;
-        torch::Tensor v;
-        auto take = [&](const std::string& key, torch::Tensor& into) {
-            if (!readFlat(ar, key, into.numel(), v, why)) return false;
-            into.copy_(v);
-            return true;
-        };
-        const bool nets = take("actor", a.actor().flat()) && take("actor_target", a.actorTarget().flat()) &&
-                          take("critic", a.critic().flat()) && take("critic_target", a.criticTarget().flat()) &&
-                          take("adam.actor.m", a.actorOptimizer().expAvg()) && take("adam.actor.v", a.actorOptimizer().expAvgSq()) &&
-                          take("adam.critic.m", a.criticOptimizer().expAvg()) && take("adam.critic.v", a.criticOptimizer().expAvgSq()) &&
-                          (!a.twin() || (take("critic2", a.critic2().flat()) && take("critic2_target", a.critic2Target().flat()) &&
-                                         take("adam.critic2.m", a.critic2Optimizer().expAvg()) &&
-                                         take("adam.critic2.v", a.critic2Optimizer().expAvgSq())));
-        auto takeVec = [&](const std::string& key, std::vector<float>& into) {
-            if (!readFlat(ar, key, int64_t(into.size()), v, why)) return false;
-            std::memcpy(into.data(), v.data_ptr<float>(), sizeof(float) * into.size());
-            return true;
-        };
-        const bool buf = nets && takeVec("buffer.obs", t.buffer_->obs()) && takeVec("buffer.act", t.buffer_->act()) &&
-                         takeVec("buffer.rew", t.buffer_->rew()) && takeVec("buffer.next", t.buffer_->next()) &&
-                         takeVec("buffer.not_done", t.buffer_->notDone());
-        torch::Tensor policy = torch::empty_like(a.actor().flat());
-        if (!buf || !take("policy", policy)) {
+        std::string_view view;
+        const size_t actorSize = size_t(a.actor().flat().numel()), criticSize = size_t(a.critic().flat().numel());
+        bool ok = true;
+        for (const char* k : kNets) {
+            const std::string key = k;
+            const size_t n = key.rfind("actor") != std::string::npos || key == "policy" ? actorSize : criticSize;
+            ok = ok && file.get(key, BlobType::F32, n, view, why);
+        }
+        if (a.twin())
+            for (const char* k : kTwin) ok = ok && file.get(k, BlobType::F32, criticSize, view, why);
+        ok = ok && file.get("buffer.obs", BlobType::F32, t.buffer_->obs().size(), view, why) &&
+             file.get("buffer.act", BlobType::F32, t.buffer_->act().size(), view, why) &&
+             file.get("buffer.rew", BlobType::F32, t.buffer_->rew().size(), view, why) &&
+             file.get("buffer.next", BlobType::F32, t.buffer_->next().size(), view, why) &&
+             file.get("buffer.not_done", BlobType::F32, t.buffer_->notDone().size(), view, why);
+        at::Generator gen = at::detail::getDefaultCPUGenerator();
+        torch::Tensor rngState;
+        {
+            std::lock_guard<std::mutex> lock(gen.mutex());
+            rngState = gen.get_state().contiguous().clone();
+        }
+        ok = ok && file.get("torch_rng", BlobType::U8, size_t(rngState.numel()), view, why);
+        if (!ok) {
             error = path + ": damaged checkpoint: " + why;
             return false;
         }
+        std::memcpy(rngState.data_ptr<uint8_t>(), view.data(), view.size());
+        const auto& b = meta["buffer"];
+        const int size = b.value("size", -1), head = b.value("head", -1);
+        Rng sampler, explore;
+        if (size < 0 || size > t.buffer_->capacity() || head < 0 || head >= t.buffer_->capacity() || !rngFromJson(meta["sampler_rng"], sampler) ||
+            !rngFromJson(meta["explore_rng"], explore)) {
+            error = path + ": damaged checkpoint: its counters are out of range";
+            return false;
+        }
+        // Every header field read (a wrong type throws here, before anything changed).
+        const int64_t added = b.value("added", int64_t(size)), updates = meta.value("updates", int64_t(0));
+        const auto steps = meta.value("adam_steps", std::vector<int64_t>{0, 0, 0});
+        const int episode = meta.value("episode", 0), bestEpisode = meta.value("best_episode", -1);
+        const int64_t totalSteps = meta.value("total_steps", int64_t(0));
+        const double bestSuccess = meta.value("best_eval_success", -1.0), bestSteps = meta.value("best_eval_steps", -1.0);
         try {
-            torch::Tensor rng;
-            ar.read("torch_rng", rng);
-            at::Generator gen = at::detail::getDefaultCPUGenerator();
             std::lock_guard<std::mutex> lock(gen.mutex());
-            gen.set_state(rng);
+            gen.set_state(rngState);
         } catch (const std::exception&) {
             error = path + ": damaged checkpoint: its random generator state cannot be restored";
             return false;
         }
-        const auto& b = meta["buffer"];
-        const int size = b.value("size", -1), head = b.value("head", -1);
-        if (size < 0 || size > t.buffer_->capacity() || head < 0 || head >= t.buffer_->capacity() ||
-            !rngFromJson(meta["sampler_rng"], t.samplerRng_) || !rngFromJson(meta["explore_rng"], t.exploreRng_)) {
-            error = path + ": damaged checkpoint: its counters are out of range";
-            return false;
+        torch::Tensor policy = torch::empty_like(a.actor().flat());
+        takeTensor(file, "policy", policy, why);
+        takeTensor(file, "actor", a.actor().flat(), why);
+        takeTensor(file, "actor_target", a.actorTarget().flat(), why);
+        takeTensor(file, "critic", a.critic().flat(), why);
+        takeTensor(file, "critic_target", a.criticTarget().flat(), why);
+        takeTensor(file, "adam.actor.m", a.actorOptimizer().expAvg(), why);
+        takeTensor(file, "adam.actor.v", a.actorOptimizer().expAvgSq(), why);
+        takeTensor(file, "adam.critic.m", a.criticOptimizer().expAvg(), why);
+        takeTensor(file, "adam.critic.v", a.criticOptimizer().expAvgSq(), why);
+        if (a.twin()) {
+            takeTensor(file, "critic2", a.critic2().flat(), why);
+            takeTensor(file, "critic2_target", a.critic2Target().flat(), why);
+            takeTensor(file, "adam.critic2.m", a.critic2Optimizer().expAvg(), why);
+            takeTensor(file, "adam.critic2.v", a.critic2Optimizer().expAvgSq(), why);
         }
-        t.buffer_->restore(size, head, b.value("added", int64_t(size)));
-        a.setUpdates(meta.value("updates", int64_t(0)));
-        const auto steps = meta.value("adam_steps", std::vector<int64_t>{0, 0, 0});
+        takeVector(file, "buffer.obs", t.buffer_->obs(), why);
+        takeVector(file, "buffer.act", t.buffer_->act(), why);
+        takeVector(file, "buffer.rew", t.buffer_->rew(), why);
+        takeVector(file, "buffer.next", t.buffer_->next(), why);
+        takeVector(file, "buffer.not_done", t.buffer_->notDone(), why);
+        t.samplerRng_ = sampler;
+        t.exploreRng_ = explore;
+        t.buffer_->restore(size, head, added);
+        a.setUpdates(updates);
         a.actorOptimizer().setSteps(steps.size() > 0 ? steps[0] : 0);
         a.criticOptimizer().setSteps(steps.size() > 1 ? steps[1] : 0);
         if (a.twin()) a.critic2Optimizer().setSteps(steps.size() > 2 ? steps[2] : 0);
-        t.episode_ = meta.value("episode", 0);
-        t.totalSteps_ = meta.value("total_steps", int64_t(0));
-        t.bestEvalSuccess_ = meta.value("best_eval_success", -1.0);
-        const double bs = meta.value("best_eval_steps", -1.0);
-        t.bestEvalSteps_ = bs < 0 ? 1e300 : bs;
-        t.bestEpisode_ = meta.value("best_episode", -1);
+        t.episode_ = episode;
+        t.totalSteps_ = totalSteps;
+        t.bestEvalSuccess_ = bestSuccess;
+        t.bestEvalSteps_ = bestSteps < 0 ? 1e300 : bestSteps;
+        t.bestEpisode_ = bestEpisode;
         t.bestActor_ = {policy};
         // The run goes on to this configuration's episode count (it may extend the old one).
         return true;
@@ -355,9 +331,9 @@ std::optional<LoadedPolicy> loadPolicyFile(const std::string& path, std::string&
 
 namespace {
 std::optional<LoadedPolicy> loadPolicyChecked(const std::string& bytes, const std::string& path, std::string& error) {
-    torch::serialize::InputArchive ar;
+    BlobFile file;
     nlohmann::json meta;
-    if (!openArchiveBytes(bytes, path, ar, meta, error)) return std::nullopt;
+    if (!openCheckpointBytes(bytes, path, file, meta, error)) return std::nullopt;
     LoadedPolicy p;
     std::string why;
     if (!configFromMeta(meta, p.config, why)) {
@@ -368,6 +344,7 @@ std::optional<LoadedPolicy> loadPolicyChecked(const std::string& bytes, const st
     p.observationSignature = meta.value("observation_signature", "");
     p.scenarioHash = meta.value("scenario_hash", "");
     p.scenarioName = meta.value("scenario_name", "");
+    p.programVersion = meta.value("program_version", "");
     p.episodes = meta.value("episode", 0);
     p.bestEvalSuccess = meta.value("best_eval_success", -1.0);
     p.meta = meta;
@@ -375,15 +352,29 @@ std::optional<LoadedPolicy> loadPolicyChecked(const std::string& bytes, const st
         error = path + ": damaged checkpoint: observation size " + std::to_string(p.observationSize);
         return std::nullopt;
     }
-    p.actor = Mlp(p.observationSize, 2, p.config.hiddenLayers, p.config.hiddenUnits, true);
-    torch::Tensor v;
-    if (!readFlat(ar, "policy", p.actor.flat().numel(), v, why)) {
+    // The policy's size follows from the header; it must match the array before anything is
+    // allocated, so a crafted header cannot ask for gigabytes.
+    uint64_t params = 0, in = uint64_t(p.observationSize);
+    for (int l = 0; l <= p.config.hiddenLayers; ++l) {
+        const uint64_t out = l == p.config.hiddenLayers ? 2 : uint64_t(p.config.hiddenUnits);
+        params += in * out + out;
+        in = out;
+    }
+    std::string_view weights;
+    if (!file.get("policy", BlobType::F32, size_t(params), weights, why)) {
         error = path + ": damaged checkpoint: " + why;
         return std::nullopt;
     }
-    p.actor.flat().copy_(v);
+    p.actor = Mlp(p.observationSize, 2, p.config.hiddenLayers, p.config.hiddenUnits, true);
+    std::memcpy(p.actor.flat().data_ptr<float>(), weights.data(), weights.size());
     if (!torch::isfinite(p.actor.flat()).all().item<bool>()) {
         error = path + ": damaged checkpoint: the policy's weights are not finite";
+        return std::nullopt;
+    }
+    // Trained weights stay far below this; larger ones mean a damaged or crafted file.
+    if (const float biggest = p.actor.flat().abs().max().item<float>(); biggest > kMaxPolicyWeight) {
+        error = path + ": damaged checkpoint: a policy weight of magnitude " + std::to_string(biggest) + " (over " +
+                std::to_string(int(kMaxPolicyWeight)) + ")";
         return std::nullopt;
     }
     return p;
@@ -398,7 +389,6 @@ std::optional<LoadedPolicy> loadPolicyBytes(const std::string& bytes, const std:
         return std::nullopt;
     }
 }
-
 
 bool policyFits(const LoadedPolicy& p, const Environment& env, std::string& error) {
     if (p.observationSignature != env.layout().signature()) {

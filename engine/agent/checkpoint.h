@@ -1,7 +1,8 @@
 #pragma once
 // Checkpoint files: one file holds the actor, critic, their targets, both optimizers, the
 // replay buffer, the training config, the scenario's hash, the observation layout, counters
-// and RNG states ("seeker-checkpoint" version 1, a LibTorch archive with a JSON header).
+// and RNG states ("seeker-checkpoint" version 2: Seeker's own checksummed container,
+// core/blob_file.h, with the JSON header and the flat float arrays; LibTorch never parses it).
 // Written atomically; read defensively (a damaged or foreign file is refused with a reason).
 #include <memory>
 #include <optional>
@@ -18,7 +19,9 @@ namespace seeker {
 class Trainer;
 
 constexpr const char* kCheckpointFormat = "seeker-checkpoint";
-constexpr int kCheckpointVersion = 1;
+// Version 1, a LibTorch archive, was never released: its loader (LibTorch's) compiles code
+// from the file and crashed under fuzzing, so such files are refused unread.
+constexpr int kCheckpointVersion = 2;
 
 bool writeCheckpoint(Trainer& t, const std::string& path, std::string& error);
 bool readCheckpointInto(Trainer& t, const std::string& path, std::string& error);
@@ -31,6 +34,7 @@ struct LoadedPolicy {
     int observationSize = 0;
     std::string scenarioHash;
     std::string scenarioName;
+    std::string programVersion;
     int episodes = 0;
     double bestEvalSuccess = -1;
     nlohmann::json meta;

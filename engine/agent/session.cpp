@@ -23,7 +23,7 @@ bool readPolicyInfo(const std::string& path, PolicyInfo& info, std::string& erro
     info.scenarioName = p->scenarioName;
     info.scenarioHash = p->scenarioHash;
     info.observationSignature = p->observationSignature;
-    info.programVersion = p->meta.value("program_version", "");
+    info.programVersion = p->programVersion;
     info.episodes = p->episodes;
     info.bestEvalSuccess = p->bestEvalSuccess;
     info.config = p->config;

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "agent/checkpoint.h"
+#include "core/blob_file.h"
 #include "agent/ddpg.h"
 #include "agent/mlp.h"
 #include "agent/session.h"
@@ -259,12 +260,16 @@ TEST(Checkpoint, DamagedAndForeignFilesAreRefused) {
     std::string flipped = good;
     for (size_t k = 200; k < flipped.size(); k += 997) flipped[k] = char(flipped[k] ^ 0x5A);
     EXPECT_FALSE(makeTrainedPolicy(write("flipped.ckpt", flipped), env, err));
-    // A foreign LibTorch archive: valid zip, not ours.
+    EXPECT_NE(err.find("fails its checksum"), std::string::npos) << err;
+    // A LibTorch archive (what PyTorch and LibTorch save) is refused unread.
     torch::serialize::OutputArchive ar;
     ar.write("weights", torch::ones({3}));
     ar.save_to(d.path + "/foreign.ckpt");
     EXPECT_FALSE(makeTrainedPolicy(d.path + "/foreign.ckpt", env, err));
-    EXPECT_NE(err.find("no header"), std::string::npos) << err;
+    EXPECT_NE(err.find("not a Seeker checkpoint (a LibTorch/PyTorch archive"), std::string::npos) << err;
+    // Bytes added at the end, or an array cut short, are found.
+    EXPECT_FALSE(makeTrainedPolicy(write("longer.ckpt", good + "x"), env, err));
+    EXPECT_NE(err.find("beyond its last array"), std::string::npos) << err;
 }
 
 TEST(Checkpoint, DiskFullFailsTheRunAndKeepsTheLastGoodCheckpoint) {
@@ -313,17 +318,23 @@ TEST(Checkpoint, ACraftedHeaderIsRefusedNotThrown) {
     TempDir d;
     Environment env(loadShipped("env1.json"));
     std::string err;
-    // Valid archives whose header has fields of the wrong type.
-    for (const std::string header : {R"({"format": 7})", R"({"format": "seeker-checkpoint", "version": "one"})",
-                                     R"({"format": "seeker-checkpoint", "version": 1, "train_config": {}, "observation_size": "big"})"}) {
-        torch::serialize::OutputArchive ar;
-        ar.write("meta", c10::IValue(header));
-        ar.write("policy", torch::ones({4}));
-        ar.save_to(d.path + "/crafted.ckpt");
+    // Sound containers whose header has fields of the wrong type or asks for a huge network.
+    const float weights[4] = {1, 2, 3, 4};
+    for (const std::string header :
+         {R"({"format": 7})", R"({"format": "seeker-checkpoint", "version": "two"})",
+          R"({"format": "seeker-checkpoint", "version": 2, "train_config": {}, "observation_size": "big"})",
+          R"({"format": "seeker-checkpoint", "version": 2, "train_config": {"hidden_units": 4096, "hidden_layers": 8}, "observation_size": 99999})",
+          R"({"format": "seeker-checkpoint", "version": 2, "train_config": {}, "observation_size": 3, "buffer": 5})",
+          R"({"format": "seeker-checkpoint", "version": 1})"}) {
+        BlobFileWriter w;
+        w.addF32("policy", weights, 4);
+        const std::string bytes = w.finish("SEEKCKPT", nlohmann::json::parse(header));
+        std::ofstream(d.path + "/crafted.ckpt", std::ios::binary) << bytes;
         EXPECT_FALSE(makeTrainedPolicy(d.path + "/crafted.ckpt", env, err)) << header;
         EXPECT_NE(err.find("crafted.ckpt: "), std::string::npos) << err;
         Trainer t(loadShipped("env1.json"), smallConfig(5), d.path + "/t.ckpt");
         EXPECT_FALSE(t.resume(d.path + "/crafted.ckpt", err)) << header;
+        EXPECT_EQ(t.episodesDone(), 0);
     }
 }
 

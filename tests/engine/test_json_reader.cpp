@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "core/zip_check.h"
+#include <cstring>
+
+#include "core/blob_file.h"
 #include "json/json_reader.h"
 
 using namespace seeker;
@@ -50,47 +52,34 @@ TEST(JsonReader, Utf8AndEscapes) {
     EXPECT_FALSE(parseJson("{\"s\": \"\xff\"}", doc, err));
 }
 
-// The archive check that runs before LibTorch reads a checkpoint (core/zip_check.h).
-namespace {
-void put(std::string& s, uint64_t v, int bytes) {
-    for (int k = 0; k < bytes; ++k) s.push_back(char((v >> (8 * k)) & 0xFF));
-}
-// A stored (uncompressed) zip of the given entries, as LibTorch writes them.
-std::string storedZip(const std::vector<std::pair<std::string, std::string>>& entries) {
-    std::string out, dir;
-    for (const auto& [name, data] : entries) {
-        const uint64_t at = out.size();
-        const uint32_t crc = seeker::crc32(data);
-        put(out, 0x04034b50, 4), put(out, 20, 2), put(out, 0, 2), put(out, 0, 2), put(out, 0, 4);
-        put(out, crc, 4), put(out, data.size(), 4), put(out, data.size(), 4), put(out, name.size(), 2), put(out, 0, 2);
-        out += name + data;
-        put(dir, 0x02014b50, 4), put(dir, 20, 2), put(dir, 20, 2), put(dir, 0, 2), put(dir, 0, 2), put(dir, 0, 4);
-        put(dir, crc, 4), put(dir, data.size(), 4), put(dir, data.size(), 4), put(dir, name.size(), 2), put(dir, 0, 2), put(dir, 0, 2);
-        put(dir, 0, 2), put(dir, 0, 2), put(dir, 0, 4), put(dir, at, 4);
-        dir += name;
-    }
-    const uint64_t dirAt = out.size();
-    out += dir;
-    put(out, 0x06054b50, 4), put(out, 0, 2), put(out, 0, 2), put(out, entries.size(), 2), put(out, entries.size(), 2);
-    put(out, dir.size(), 4), put(out, dirAt, 4), put(out, 0, 2);
-    return out;
-}
-}  // namespace
-
-TEST(ZipCheck, Crc32AndSoundAndDamagedArchives) {
+// The container of Seeker's checkpoints (core/blob_file.h).
+TEST(BlobFile, RoundTripAndEveryDamageRefused) {
     EXPECT_EQ(seeker::crc32("123456789"), 0xCBF43926u);
-    const std::string zip = storedZip({{"archive/data.pkl", "pickled bytes"}, {"archive/version", "3\n"}});
+    const float a[3] = {1.5f, -2.0f, 3.25f};
+    const uint8_t b[2] = {7, 9};
+    seeker::BlobFileWriter w;
+    w.addF32("a", a, 3);
+    w.addU8("b", b, 2);
+    const std::string bytes = w.finish("SEEKTEST", {{"kind", "test"}});
+    seeker::BlobFile f;
     std::string why;
-    EXPECT_TRUE(seeker::checkStoredZip(zip, why)) << why;
-    std::string flipped = zip;
-    flipped[30 + 16 + 3] ^= 0x20;  // inside the first entry's data (after its header and name)
-    EXPECT_FALSE(seeker::checkStoredZip(flipped, why));
-    EXPECT_NE(why.find("'archive/data.pkl' fails its checksum"), std::string::npos) << why;
-    for (size_t cut = 0; cut < zip.size(); ++cut) {
-        EXPECT_FALSE(seeker::checkStoredZip(zip.substr(0, cut), why)) << cut;
-        EXPECT_FALSE(why.empty());
+    ASSERT_TRUE(f.parse(bytes, "SEEKTEST", why)) << why;
+    EXPECT_EQ(f.header().value("kind", ""), "test");
+    EXPECT_FALSE(f.header().contains("blobs"));
+    std::string_view v;
+    ASSERT_TRUE(f.get("a", seeker::BlobType::F32, 3, v, why)) << why;
+    float back[3];
+    std::memcpy(back, v.data(), sizeof back);
+    EXPECT_EQ(back[2], 3.25f);
+    EXPECT_FALSE(f.get("a", seeker::BlobType::F32, 4, v, why));
+    EXPECT_NE(why.find("has 3 f32 values where 4 f32 belong"), std::string::npos) << why;
+    EXPECT_FALSE(f.get("b", seeker::BlobType::F32, 2, v, why));
+    EXPECT_FALSE(f.get("c", seeker::BlobType::U8, 1, v, why));
+    EXPECT_FALSE(f.parse(bytes, "SEEKCKPT", why));  // another kind of file
+    for (size_t cut = 0; cut < bytes.size(); ++cut) EXPECT_FALSE(f.parse(bytes.substr(0, cut), "SEEKTEST", why)) << cut;
+    for (size_t at = 8; at < bytes.size(); ++at) {  // any one byte changed is caught
+        std::string flipped = bytes;
+        flipped[at] = char(flipped[at] ^ 0x01);
+        EXPECT_FALSE(f.parse(flipped, "SEEKTEST", why)) << at;
     }
-    std::string wrongOffset = zip;
-    wrongOffset[wrongOffset.size() - 6] = char(0x7F);  // the directory's offset now points past the end
-    EXPECT_FALSE(seeker::checkStoredZip(wrongOffset, why));
 }
