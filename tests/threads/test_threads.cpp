@@ -1,6 +1,6 @@
 // The threaded parts under ThreadSanitizer: a training run steered from another thread, and
-// the GUI's bridge (TrainingWorker on a QThread, queued signals back) driven as the training
-// panel drives it. The store's concurrency tests come from tests/engine/test_store.cpp.
+// the GUI's bridge (TrainingWorker on a QThread, its mailbox and queued signals) driven as the
+// training panel drives it. The store's concurrency tests come from tests/engine/test_store.cpp.
 #include <gtest/gtest.h>
 
 #include <QCoreApplication>
@@ -61,14 +61,21 @@ TEST(Threads, TrainingSteeredFromAnotherThread) {
         h.progress = [&](const TrainProgress& p) { episodes = p.episode; };
         outcome = session.run(h);
     });
-    while (episodes < 3) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    // Waits (with a deadline, so a failed run fails the test rather than hanging it).
+    auto waitFor = [&](int n) {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+        while (episodes < n && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        return episodes >= n;
+    };
+    if (!waitFor(3)) cancel = true;
+    EXPECT_GE(episodes, 3) << "training did not get going";
     paused = true;
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     const int atPause = episodes;
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
     EXPECT_LE(episodes - atPause, 1);  // at most the episode in flight finishes
     paused = false;
-    while (episodes < atPause + 2) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    EXPECT_TRUE(waitFor(atPause + 2)) << "training did not resume";
     cancel = true;
     worker.join();
     EXPECT_EQ(outcome.status, TrainStatus::Cancelled);
@@ -92,12 +99,14 @@ TEST(Threads, TrainingWorkerOnAQThreadAsTheGuiDrivesIt) {
     TrainOutcome outcome;
     QObject receiver;  // lives on this thread: the signals arrive queued, as in the panel
     QObject::connect(&thread, &QThread::started, worker, &ui::TrainingWorker::run);
-    QObject::connect(worker, &ui::TrainingWorker::progress, &receiver, [&](const TrainProgress& p) {
-        ++progressSeen;
-        lastEpisode = p.episode;
+    QObject::connect(worker, &ui::TrainingWorker::progressPosted, &receiver, [&] {
+        for (const TrainProgress& p : worker->takeProgress()) {
+            ++progressSeen;
+            lastEpisode = p.episode;
+        }
     });
-    QObject::connect(worker, &ui::TrainingWorker::finished, &receiver, [&](const TrainOutcome& o) {
-        outcome = o;
+    QObject::connect(worker, &ui::TrainingWorker::finished, &receiver, [&] {
+        outcome = worker->takeOutcome().value_or(TrainOutcome{});
         finished = true;
     });
     QObject::connect(worker, &ui::TrainingWorker::finished, &thread, &QThread::quit, Qt::DirectConnection);

@@ -270,8 +270,23 @@ bool TrainingPanel::start(const TrainConfig& cfg, const QString& checkpoint, QSt
     worker_ = new TrainingWorker(doc_->scenario(), cfg, checkpoint, databasePath_);
     worker_->moveToThread(thread_);
     connect(thread_, &QThread::started, worker_, &TrainingWorker::run);
-    connect(worker_, &TrainingWorker::progress, this, &TrainingPanel::onProgress, Qt::QueuedConnection);
-    connect(worker_, &TrainingWorker::finished, this, &TrainingPanel::onFinished, Qt::QueuedConnection);
+    // The signals carry nothing: the snapshots wait in the worker's mailbox (see training_worker.h).
+    auto drain = [this] {
+        if (!worker_) return;
+        for (const TrainProgress& p : worker_->takeProgress()) onProgress(p);
+    };
+    connect(worker_, &TrainingWorker::progressPosted, this, drain, Qt::QueuedConnection);
+    connect(worker_, &TrainingWorker::finished, this, [this, drain] {
+        if (!worker_) return;
+        drain();
+        std::optional<TrainOutcome> o = worker_->takeOutcome();
+        if (!o) {
+            o = TrainOutcome{};
+            o->status = TrainStatus::Failed;
+            o->message = "the training thread ended without an outcome";
+        }
+        onFinished(*o);
+    }, Qt::QueuedConnection);
     // quit() is thread-safe: called directly, so a GUI thread waiting for the worker cannot deadlock.
     connect(worker_, &TrainingWorker::finished, thread_, &QThread::quit, Qt::DirectConnection);
     // The worker is deleted here, on the GUI thread, once its thread has ended (onFinished,

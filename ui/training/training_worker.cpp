@@ -5,13 +5,35 @@
 namespace seeker::ui {
 
 TrainingWorker::TrainingWorker(const Scenario& scenario, const TrainConfig& cfg, const QString& checkpoint, const QString& databasePath)
-    : scenario_(scenario), cfg_(cfg), checkpoint_(checkpoint), databasePath_(databasePath) {
-    static const int registered = [] {
-        qRegisterMetaType<seeker::TrainProgress>();
-        qRegisterMetaType<seeker::TrainOutcome>();
-        return 0;
-    }();
-    (void)registered;
+    : scenario_(scenario), cfg_(cfg), checkpoint_(checkpoint), databasePath_(databasePath) {}
+
+std::vector<TrainProgress> TrainingWorker::takeProgress() {
+    std::lock_guard<std::mutex> lock(mailboxMutex_);
+    std::vector<TrainProgress> out;
+    out.swap(mailbox_);
+    return out;
+}
+
+std::optional<TrainOutcome> TrainingWorker::takeOutcome() {
+    std::lock_guard<std::mutex> lock(mailboxMutex_);
+    return std::exchange(outcome_, std::nullopt);
+}
+
+void TrainingWorker::post(TrainProgress p) {
+    {
+        std::lock_guard<std::mutex> lock(mailboxMutex_);
+        mailbox_.push_back(std::move(p));
+    }
+    emit progressPosted();
+}
+
+void TrainingWorker::finish(TrainOutcome o) {
+    {
+        std::lock_guard<std::mutex> lock(mailboxMutex_);
+        outcome_ = std::move(o);
+    }
+    emit finished();
+    returned_.store(true, std::memory_order_release);
 }
 
 void TrainingWorker::run() {
@@ -24,8 +46,7 @@ void TrainingWorker::run() {
             TrainOutcome o;
             o.status = TrainStatus::Failed;
             o.message = err;
-            emit finished(o);
-            returned_.store(true, std::memory_order_release);
+            finish(o);
             return;
         }
     }
@@ -40,15 +61,13 @@ void TrainingWorker::run() {
         if (now - lastTrail_ < std::chrono::milliseconds(50) && !p.evaluated && p.episode != p.episodes) {
             TrainProgress light = p;
             light.trajectory.clear();
-            emit progress(light);
+            post(std::move(light));
             return;
         }
         lastTrail_ = now;
-        emit progress(p);
+        post(p);
     };
-    const TrainOutcome outcome = session.run(hooks);
-    emit finished(outcome);
-    returned_.store(true, std::memory_order_release);
+    finish(session.run(hooks));
 }
 
 }  // namespace seeker::ui
