@@ -38,8 +38,8 @@ elseif(SEEKER_SANITIZE STREQUAL "thread")
   target_precompile_headers(seeker_thread_tests PRIVATE <torch/torch.h>)
   target_compile_definitions(seeker_thread_tests PRIVATE ${SEEKER_TEST_DEFINITIONS})
   add_test(NAME threads.tsan COMMAND seeker_thread_tests)
-  # Qt and LibTorch are not instrumented; the one report that is Qt's own is suppressed (why in
-  # the file). The bridge crosses threads through queued signals and atomics, which TSan sees.
+  # Qt and LibTorch are not instrumented; Qt's own hand-offs are suppressed (why in the file).
+  # The bridge passes data through a std::mutex mailbox and atomics, which TSan sees.
   set_tests_properties(threads.tsan PROPERTIES ENVIRONMENT
       "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${PROJECT_SOURCE_DIR}/tests/threads/tsan.supp;OPENBLAS_NUM_THREADS=1")
 else()

@@ -4,7 +4,7 @@
 #   tools/dev.sh run    runs the main job: the desktop application on env1, or where there is no
 #                       display the headless demo (simulate env1, write its picture)
 #   tools/dev.sh test   runs every test suite: the Release tree's, then the engine's tests under
-#                       ASan + UBSan (build-asan/) and the threaded parts under TSan (build-tsan/);
+#                       ASan + UBSan (build-address/) and the threaded parts under TSan (build-thread/);
 #                       SEEKER_SANITIZERS=0 skips the sanitizer trees for a quick local run
 #   tools/dev.sh build  only builds
 set -euo pipefail

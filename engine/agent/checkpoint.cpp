@@ -37,28 +37,6 @@ bool rngFromJson(const nlohmann::json& j, Rng& r) {
     return true;
 }
 
-void addTensor(BlobFileWriter& w, const std::string& name, const torch::Tensor& t) {
-    const torch::Tensor c = t.contiguous();
-    w.addF32(name, c.data_ptr<float>(), size_t(c.numel()));
-}
-
-void addVector(BlobFileWriter& w, const std::string& name, const std::vector<float>& v) { w.addF32(name, v.data(), v.size()); }
-
-// Copies a float array of exactly into.numel() values into a contiguous float tensor.
-bool takeTensor(const BlobFile& f, const std::string& name, torch::Tensor& into, std::string& why) {
-    std::string_view bytes;
-    if (!f.get(name, BlobType::F32, size_t(into.numel()), bytes, why)) return false;
-    std::memcpy(into.data_ptr<float>(), bytes.data(), bytes.size());
-    return true;
-}
-
-bool takeVector(const BlobFile& f, const std::string& name, std::vector<float>& into, std::string& why) {
-    std::string_view bytes;
-    if (!f.get(name, BlobType::F32, into.size(), bytes, why)) return false;
-    std::memcpy(into.data(), bytes.data(), bytes.size());
-    return true;
-}
-
 // Reads and checks the container and its header's format and version.
 bool openCheckpointBytes(const std::string& bytes, const std::string& path, BlobFile& file, nlohmann::json& meta, std::string& error) {
     if (bytes.compare(0, 4, "PK\x03\x04") == 0) {
@@ -141,6 +119,32 @@ std::string fileSha256(const std::string& path) {
 }
 
 struct CheckpointIo {
+    // Every float array of a checkpoint, named as in the file, with where it lives in the
+    // trainer: the writer and the reader walk the same list. The tensors are flat and contiguous.
+    struct FloatArray {
+        const char* name;
+        float* data;
+        size_t count;
+    };
+    static std::vector<FloatArray> floatArrays(Trainer& t, torch::Tensor& policy) {
+        DdpgAgent& a = *t.agent_;
+        auto tensor = [](const char* name, torch::Tensor& x) { return FloatArray{name, x.data_ptr<float>(), size_t(x.numel())}; };
+        auto vector = [](const char* name, std::vector<float>& v) { return FloatArray{name, v.data(), v.size()}; };
+        std::vector<FloatArray> out = {
+            tensor("actor", a.actor().flat()), tensor("actor_target", a.actorTarget().flat()), tensor("critic", a.critic().flat()),
+            tensor("critic_target", a.criticTarget().flat()), tensor("adam.actor.m", a.actorOptimizer().expAvg()),
+            tensor("adam.actor.v", a.actorOptimizer().expAvgSq()), tensor("adam.critic.m", a.criticOptimizer().expAvg()),
+            tensor("adam.critic.v", a.criticOptimizer().expAvgSq())};
+        if (a.twin())
+            out.insert(out.end(), {tensor("critic2", a.critic2().flat()), tensor("critic2_target", a.critic2Target().flat()),
+                                   tensor("adam.critic2.m", a.critic2Optimizer().expAvg()),
+                                   tensor("adam.critic2.v", a.critic2Optimizer().expAvgSq())});
+        out.insert(out.end(), {tensor("policy", policy), vector("buffer.obs", t.buffer_->obs()), vector("buffer.act", t.buffer_->act()),
+                               vector("buffer.rew", t.buffer_->rew()), vector("buffer.next", t.buffer_->next()),
+                               vector("buffer.not_done", t.buffer_->notDone())});
+        return out;
+    }
+
     static bool write(Trainer& t, const std::string& path, std::string& error) {
         DdpgAgent& a = *t.agent_;
         nlohmann::json meta;
@@ -164,32 +168,14 @@ struct CheckpointIo {
         meta["explore_rng"] = rngJson(t.exploreRng_);
         meta["buffer"] = {{"size", t.buffer_->size()}, {"head", t.buffer_->head()}, {"added", t.buffer_->added()}};
         BlobFileWriter w;
-        addTensor(w, "actor", a.actor().flat());
-        addTensor(w, "actor_target", a.actorTarget().flat());
-        addTensor(w, "critic", a.critic().flat());
-        addTensor(w, "critic_target", a.criticTarget().flat());
-        addTensor(w, "adam.actor.m", a.actorOptimizer().expAvg());
-        addTensor(w, "adam.actor.v", a.actorOptimizer().expAvgSq());
-        addTensor(w, "adam.critic.m", a.criticOptimizer().expAvg());
-        addTensor(w, "adam.critic.v", a.criticOptimizer().expAvgSq());
-        if (a.twin()) {
-            addTensor(w, "critic2", a.critic2().flat());
-            addTensor(w, "critic2_target", a.critic2Target().flat());
-            addTensor(w, "adam.critic2.m", a.critic2Optimizer().expAvg());
-            addTensor(w, "adam.critic2.v", a.critic2Optimizer().expAvgSq());
-        }
-        addTensor(w, "policy", t.bestActor_.empty() ? a.actor().flat() : t.bestActor_[0]);
+        torch::Tensor policy = (t.bestActor_.empty() ? a.actor().flat() : t.bestActor_[0]).contiguous();
+        for (const FloatArray& f : floatArrays(t, policy)) w.addF32(f.name, f.data, f.count);
         {
             at::Generator gen = at::detail::getDefaultCPUGenerator();
             std::lock_guard<std::mutex> lock(gen.mutex());
             const torch::Tensor state = gen.get_state().contiguous();
             w.addU8("torch_rng", state.data_ptr<uint8_t>(), size_t(state.numel()));
         }
-        addVector(w, "buffer.obs", t.buffer_->obs());
-        addVector(w, "buffer.act", t.buffer_->act());
-        addVector(w, "buffer.rew", t.buffer_->rew());
-        addVector(w, "buffer.next", t.buffer_->next());
-        addVector(w, "buffer.not_done", t.buffer_->notDone());
         const std::string bytes = w.finish(kCheckpointMagic, meta);
         if (!writeFileAtomic(path, bytes, error)) {
             error = path + ": " + error;
@@ -220,25 +206,12 @@ struct CheckpointIo {
             return false;
         }
         // Everything is checked before anything is copied: a refused file leaves the trainer as it was.
-        static const char* kNets[] = {"actor", "actor_target", "critic", "critic_target", "adam.actor.m", "adam.actor.v", "adam.critic.m",
-                                      "adam.critic.v", "policy"};
-        static const char* kTwin[] = {"critic2", "critic2_target", "adam.critic2.m", "adam.critic2.v"};
         DdpgAgent& a = *t.agent_;
+        torch::Tensor policy = torch::empty_like(a.actor().flat());
+        const std::vector<FloatArray> arrays = floatArrays(t, policy);
         std::string_view view;
-        const size_t actorSize = size_t(a.actor().flat().numel()), criticSize = size_t(a.critic().flat().numel());
         bool ok = true;
-        for (const char* k : kNets) {
-            const std::string key = k;
-            const size_t n = key.rfind("actor") != std::string::npos || key == "policy" ? actorSize : criticSize;
-            ok = ok && file.get(key, BlobType::F32, n, view, why);
-        }
-        if (a.twin())
-            for (const char* k : kTwin) ok = ok && file.get(k, BlobType::F32, criticSize, view, why);
-        ok = ok && file.get("buffer.obs", BlobType::F32, t.buffer_->obs().size(), view, why) &&
-             file.get("buffer.act", BlobType::F32, t.buffer_->act().size(), view, why) &&
-             file.get("buffer.rew", BlobType::F32, t.buffer_->rew().size(), view, why) &&
-             file.get("buffer.next", BlobType::F32, t.buffer_->next().size(), view, why) &&
-             file.get("buffer.not_done", BlobType::F32, t.buffer_->notDone().size(), view, why);
+        for (const FloatArray& f : arrays) ok = ok && file.get(f.name, BlobType::F32, f.count, view, why);
         at::Generator gen = at::detail::getDefaultCPUGenerator();
         torch::Tensor rngState;
         {
@@ -272,27 +245,10 @@ struct CheckpointIo {
             error = path + ": damaged checkpoint: its random generator state cannot be restored";
             return false;
         }
-        torch::Tensor policy = torch::empty_like(a.actor().flat());
-        takeTensor(file, "policy", policy, why);
-        takeTensor(file, "actor", a.actor().flat(), why);
-        takeTensor(file, "actor_target", a.actorTarget().flat(), why);
-        takeTensor(file, "critic", a.critic().flat(), why);
-        takeTensor(file, "critic_target", a.criticTarget().flat(), why);
-        takeTensor(file, "adam.actor.m", a.actorOptimizer().expAvg(), why);
-        takeTensor(file, "adam.actor.v", a.actorOptimizer().expAvgSq(), why);
-        takeTensor(file, "adam.critic.m", a.criticOptimizer().expAvg(), why);
-        takeTensor(file, "adam.critic.v", a.criticOptimizer().expAvgSq(), why);
-        if (a.twin()) {
-            takeTensor(file, "critic2", a.critic2().flat(), why);
-            takeTensor(file, "critic2_target", a.critic2Target().flat(), why);
-            takeTensor(file, "adam.critic2.m", a.critic2Optimizer().expAvg(), why);
-            takeTensor(file, "adam.critic2.v", a.critic2Optimizer().expAvgSq(), why);
+        for (const FloatArray& f : arrays) {
+            file.get(f.name, BlobType::F32, f.count, view, why);
+            std::memcpy(f.data, view.data(), view.size());
         }
-        takeVector(file, "buffer.obs", t.buffer_->obs(), why);
-        takeVector(file, "buffer.act", t.buffer_->act(), why);
-        takeVector(file, "buffer.rew", t.buffer_->rew(), why);
-        takeVector(file, "buffer.next", t.buffer_->next(), why);
-        takeVector(file, "buffer.not_done", t.buffer_->notDone(), why);
         t.samplerRng_ = sampler;
         t.exploreRng_ = explore;
         t.buffer_->restore(size, head, added);

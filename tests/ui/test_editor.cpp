@@ -519,6 +519,17 @@ private slots:
         QVERIFY(err.contains("no run 999999"));
     }
 
+    void tallPanelsDoNotForceTheBottomDocksTall() {
+        // The training and comparison panels scroll inside their docks, so the bottom dock area
+        // (and with it the window) need not be as tall as they are: a laptop screen keeps its map.
+        for (const char* name : {"dock.training", "dock.comparison"}) {
+            auto* dock = w_->findChild<QDockWidget*>(name);
+            QVERIFY(dock);
+            QVERIFY2(dock->minimumSizeHint().height() < 200, qPrintable(QString("%1: %2").arg(name).arg(dock->minimumSizeHint().height())));
+        }
+        QVERIFY(w_->minimumSizeHint().height() < 700);
+    }
+
     void generatorDialogAppliesClutter() {
         GeneratorDialog dlg(w_->document()->scenario());
         dlg.setLevelAndSeed(3, 7);
