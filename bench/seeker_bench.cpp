@@ -9,6 +9,7 @@
 
 #include <algorithm>
 
+#include "belief/consistency.h"
 #include "bench/dijkstra_planner.h"
 #include "env/rollout.h"
 #include "eval/evaluate.h"
@@ -19,13 +20,14 @@ using clock_type = std::chrono::steady_clock;
 
 namespace {
 
-int benchEnv(const std::string& file, double seconds) {
+// Steps/s of a random policy and the cost of a reset, with the belief updated every step or not.
+bool benchEnvOne(const std::string& file, double seconds, bool belief, double required, nlohmann::ordered_json& j) {
     auto r = loadScenarioFile(file);
     if (!r.ok()) {
         for (const auto& d : r.errors) std::cerr << d.str() << "\n";
-        return 1;
+        return false;
     }
-    Environment env(*r.value);
+    Environment env(*r.value, MissionOptions{belief});
     RandomPolicy policy(r.value->uav.maxStep);
     // Warm up caches and the allocator before timing.
     for (int k = 0; k < 20; ++k) runEpisode(env, policy, 1000 + uint64_t(k));
@@ -52,20 +54,46 @@ int benchEnv(const std::string& file, double seconds) {
     const int resetRuns = 200;
     for (int k = 0; k < resetRuns; ++k) env.reset(uint64_t(5000 + k));
     const double resetSec = std::chrono::duration<double>(clock_type::now() - r0).count() / resetRuns;
-    nlohmann::ordered_json j;
-    j["benchmark"] = "env";
     j["scenario"] = file;
     j["policy"] = "random";
+    j["belief"] = belief;
     j["threads"] = 1;
     j["episodes"] = episodes;
     j["steps"] = steps;
     j["seconds"] = elapsed;
     j["steps_per_second"] = double(steps) / elapsed;
+    j["requirement_steps_per_second"] = required;
+    j["ratio_to_requirement"] = double(steps) / elapsed / required;
     j["reset_ms"] = resetSec * 1e3;
-    j["requirement_steps_per_second"] = 50000;
-    j["ratio_to_requirement"] = double(steps) / elapsed / 50000.0;
     j["checksum"] = checksum;
-    std::cout << j.dump(2) << "\n";
+    return true;
+}
+
+// Without --scenario: env4 (version 1, belief off, >= 100 000 steps/s) and search4 (belief on,
+// >= 20 000 steps/s, reset <= 2 ms), in one run.
+int benchEnv(const std::string& file, double seconds, int belief) {
+    nlohmann::ordered_json out;
+    out["benchmark"] = "env";
+    out["runs"] = nlohmann::ordered_json::array();
+    const std::string dir = SEEKER_SCENARIO_DIR;
+    struct Case {
+        std::string file;
+        bool belief;
+        double required;
+    };
+    std::vector<Case> cases;
+    if (file.empty()) cases = {{dir + "/env4.json", belief == 1, 100000}, {dir + "/search4.json", belief != 0, 20000}};
+    else cases = {{file, belief != 0, belief != 0 ? 20000.0 : 100000.0}};
+    for (const auto& c : cases) {
+        nlohmann::ordered_json j;
+        if (!benchEnvOne(c.file, seconds, c.belief, c.required, j)) return 1;
+        if (c.belief) {
+            j["requirement_reset_ms"] = 2.0;
+            j["reset_ratio_to_requirement"] = j["reset_ms"].get<double>() / 2.0;
+        }
+        out["runs"].push_back(j);
+    }
+    std::cout << out.dump(2) << "\n";
     return 0;
 }
 
@@ -116,11 +144,50 @@ int benchOracle(const std::string& file, int episodes) {
     return 0;
 }
 
+// The belief's consistency (SEARCH.md) on every shipped search scenario: seeds 1..N flown by a
+// searcher that chases the belief's peak, so the filter sees both sightings and empty views.
+int benchBelief(int episodes) {
+    const std::string dir = SEEKER_SCENARIO_DIR;
+    nlohmann::ordered_json out;
+    out["benchmark"] = "belief";
+    out["episodes_per_scenario"] = episodes;
+    out["policy"] = "belief-peak";
+    out["scenarios"] = nlohmann::ordered_json::array();
+    for (const char* name : {"search1", "search2", "search3", "search4", "search3-targets-5", "search3-targets-8", "search3-targets-12",
+                             "search3-noisy"}) {
+        auto r = loadScenarioFile(dir + "/" + name + ".json");
+        if (!r.ok()) {
+            for (const auto& d : r.errors) std::cerr << d.str() << "\n";
+            return 1;
+        }
+        Environment env(*r.value);
+        BeliefPeakPolicy policy(env);
+        const auto t0 = clock_type::now();
+        const BeliefConsistency c = measureBeliefConsistency(env, policy, 1, episodes);
+        nlohmann::ordered_json j;
+        j["scenario"] = name;
+        j["samples"] = c.samples;
+        j["truth_in_support_percent"] = 100.0 * c.supportShare();
+        j["truth_in_own_cell_percent"] = 100.0 * c.cellShare();
+        j["mean_log_likelihood"] = c.meanLogLikelihood();
+        j["mean_log_likelihood_uniform"] = c.meanLogUniform();
+        j["grid_resets"] = c.resets;
+        j["seconds"] = std::chrono::duration<double>(clock_type::now() - t0).count();
+        out["scenarios"].push_back(j);
+    }
+    std::cout << out.dump(2) << "\n";
+    return 0;
+}
+
 const char* kHelp = R"(Usage: seeker-bench BENCHMARK [options]
 
 Benchmarks (JSON on stdout):
-  env [--scenario FILE] [--seconds S]   environment steps/s with a random policy on one core
-                                        (default scenarios/env4.json, 3 s)
+  env [--scenario FILE] [--seconds S] [--belief on|off]
+                                        environment steps/s with a random policy on one core and
+                                        the reset time (default: env4 without the belief, then
+                                        search4 with it, 3 s each)
+  belief [--episodes N]                 the belief's consistency on every search scenario
+                                        (default 200 seeds each)
   oracle [--scenario FILE] [--episodes N] the benchmark planner's planning time per episode
                                         (default env3-targets-12.json, 20 episodes) and the wall
                                         time of a 20-episode evaluation on env4
@@ -134,21 +201,32 @@ int main(int argc, char** argv) {
         return argc < 2 ? 2 : 0;
     }
     std::string which = argv[1];
-    std::string scenario = std::string(SEEKER_SCENARIO_DIR) + (which == "oracle" ? "/env3-targets-12.json" : "/env4.json");
+    std::string scenario = which == "oracle" ? std::string(SEEKER_SCENARIO_DIR) + "/env3-targets-12.json" : std::string();
+    int belief = -1;  // -1: the default per scenario
     double seconds = 3.0;
     int episodes = 20;
+    bool episodesGiven = false;
     for (int i = 2; i < argc; ++i) {
         std::string a = argv[i];
         if (a == "--scenario" && i + 1 < argc) scenario = argv[++i];
         else if (a == "--seconds" && i + 1 < argc) seconds = std::atof(argv[++i]);
-        else if (a == "--episodes" && i + 1 < argc) episodes = std::max(1, std::atoi(argv[++i]));
+        else if (a == "--episodes" && i + 1 < argc) episodes = std::max(1, std::atoi(argv[++i])), episodesGiven = true;
+        else if (a == "--belief" && i + 1 < argc) {
+            const std::string v = argv[++i];
+            if (v != "on" && v != "off") {
+                std::cerr << "seeker-bench: error: --belief takes on or off\n";
+                return 2;
+            }
+            belief = v == "on" ? 1 : 0;
+        }
         else {
             std::cerr << "seeker-bench: error: unknown argument " << a << "\n";
             return 2;
         }
     }
-    if (which == "env") return benchEnv(scenario, seconds);
+    if (which == "env") return benchEnv(scenario, seconds, belief);
     if (which == "oracle") return benchOracle(scenario, episodes);
+    if (which == "belief") return benchBelief(episodesGiven ? episodes : 200);
     std::cerr << "seeker-bench: error: unknown benchmark '" << which << "'\n" << kHelp;
     return 2;
 }

@@ -6,15 +6,21 @@ add_library(seeker_engine STATIC
     json/json_reader.cpp
     scenario/scenario_io.cpp
     scenario/validate.cpp
+    scenario/area.cpp
     geometry/shape.cpp
+    geometry/polygon.cpp
     world/world.cpp
     planning/grid.cpp
     targets/route.cpp
     targets/targets.cpp
     sensing/detection.cpp
+    belief/belief.cpp
+    belief/consistency.cpp
+    mission/mission.cpp
     env/environment.cpp
     env/rollout.cpp
     gen/generator.cpp
+    gen/mission_generator.cpp
     render/svg.cpp
     bench/oracle.cpp
     bench/dijkstra_planner.cpp

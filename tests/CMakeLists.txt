@@ -15,6 +15,7 @@ add_executable(seeker_engine_tests
     engine/test_dijkstra.cpp
     engine/test_store.cpp
     engine/test_eval.cpp
+    engine/test_search.cpp
 )
 target_link_libraries(seeker_engine_tests PRIVATE seeker_engine SQLite::SQLite3 GTest::gtest_main Threads::Threads)
 target_compile_definitions(seeker_engine_tests PRIVATE

@@ -5,6 +5,8 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/file_io.h"
+#include "env/environment.h"
+#include "eval/evaluate.h"
 #include "render/svg.h"
 #include "eval/trajectories.h"
 #include "scenario/scenario_io.h"
@@ -14,16 +16,58 @@ namespace seeker::cli {
 namespace {
 const char* kRenderHelp = R"(Usage: seeker-cli render FILE -o OUT.svg [--seed S] [--no-routes]
                          [--trajectories T.json [--episode K|all]]
+                         [--belief STEP [--policy PLANNER|CHECKPOINT]]
 
-Draws the scenario FILE as SVG: obstacles, start zone S0, goal area, UAV start with its
-field of observation, and the targets' routes for episode seed S (default 0).
+Draws the scenario FILE as SVG: obstacles, the targets' prior area, the goal (its 3-sigma disc
+or its area), the UAV's start (or start area) with its field of observation, and the targets'
+first routes for episode seed S (default 0).
 With --trajectories, draws the flown paths of episode K (default 0) of every planner in T.json
 instead of the routes: the UAV's path per planner, the targets' trails, obstacle hits as crosses.
+With --belief STEP, flies episode seed S with the policy (default random) up to STEP and draws
+the belief over the unvisited targets at that step as a heat map, the UAV's path so far and
+the targets' true positions.
 )";
 
 const char* kPlannerColors[] = {"#d62728", "#2ca02c", "#ff7f0e", "#8c564b", "#e377c2"};
 const char* kPlannerColorNames[] = {"red", "green", "orange", "brown", "pink"};
+
+// Flies episode `seed` with the policy up to `step` and puts the belief, the path so far and
+// the targets' true positions into opt.
+bool drawBeliefAt(const Scenario& s, uint64_t seed, int step, const std::string& policyName, SvgOptions& opt, std::string& err) {
+    Environment env(s);
+    const bool known = policyName == "random" || makePlanner(policyName, env) != nullptr;
+    auto policy = plannerFor(policyName, known ? std::string() : policyName, env, err);
+    if (!policy) return false;
+    env.reset(seed);
+    policy->beginEpisode(seed);
+    SvgPath path;
+    path.points.push_back(env.uav());
+    path.label = policyName + " seed " + std::to_string(seed);
+    while (env.t() < step && !env.done()) {
+        env.step(policy->act(env.observation()));
+        path.points.push_back(env.uav());
+    }
+    const Belief* b = env.belief();
+    const BeliefModel* m = env.mission()->belief();
+    opt.heat = b->combined();
+    opt.heatNx = m->nx();
+    opt.heatNy = m->ny();
+    opt.heatCell = m->cell();
+    opt.showRoutes = false;
+    opt.uavStarts.push_back(env.uavStart());
+    opt.paths.push_back(path);
+    for (size_t i = 0; i < env.targetCount(); ++i) {
+        SvgPath t;
+        t.points = {env.target(i), env.target(i)};
+        t.color = env.visited(i) ? "#7f7f7f" : (i == 0 ? "#1f77b4" : "#17becf");
+        t.label = "target " + std::to_string(i) + (env.visited(i) ? " (visited)" : "");
+        opt.paths.push_back(t);
+    }
+    opt.caption = "belief at step " + std::to_string(env.t()) + " of seed " + std::to_string(seed) + " (" + policyName + "), " +
+                  std::to_string(env.visitedCount()) + " of " + std::to_string(env.targetCount()) + " targets visited";
+    return true;
 }
+}  // namespace
 
 int cmdRender(const Argv& a) {
     if (wantsHelp(a)) {
@@ -32,8 +76,18 @@ int cmdRender(const Argv& a) {
     }
     Args args;
     std::string err;
-    if (!args.parse(a, {{"--output", "-o", true}, {"--seed", "", true}, {"--no-routes", "", false}, {"--trajectories", "", true}, {"--episode", "", true}}, err))
+    if (!args.parse(a,
+                    {{"--output", "-o", true},
+                     {"--seed", "", true},
+                     {"--no-routes", "", false},
+                     {"--trajectories", "", true},
+                     {"--episode", "", true},
+                     {"--belief", "", true},
+                     {"--policy", "", true}},
+                    err))
         return usageError("render", err);
+    if (args.has("--belief") && args.has("--trajectories")) return usageError("render", "give --belief or --trajectories, not both");
+    if (args.has("--policy") && !args.has("--belief")) return usageError("render", "--policy goes with --belief STEP");
     if (args.positional().size() != 1) return usageError("render", "give exactly one scenario FILE");
     if (!args.has("--output")) return usageError("render", "-o OUT.svg is required");
     unsigned long long seed = 0;
@@ -43,6 +97,18 @@ int cmdRender(const Argv& a) {
     SvgOptions opt;
     opt.routeSeed = seed;
     opt.showRoutes = !args.has("--no-routes");
+    if (args.has("--belief")) {
+        long long step = 0;
+        if (!args.integer("--belief", step, 0, r.value->episode.maxSteps, err)) return usageError("render", err);
+        if (!drawBeliefAt(*r.value, seed, int(step), args.value("--policy").value_or("random"), opt, err)) {
+            std::cerr << "seeker-cli render: error: " << err << "\n";
+            return kExitFailure;
+        }
+    } else {
+        Environment env(*r.value, MissionOptions{false});
+        env.reset(seed);
+        opt.uavStarts.push_back(env.uavStart());
+    }
     if (auto tfile = args.value("--trajectories")) {
         const std::string which = args.value("--episode").value_or("0");
         long long episode = which == "all" ? -1 : 0;

@@ -7,6 +7,8 @@
 #include "cli/commands.h"
 #include "env/environment.h"
 #include "gen/generator.h"
+#include "gen/mission_generator.h"
+#include "json/field_io.h"
 #include "scenario/scenario_io.h"
 #include "sensing/detection.h"
 
@@ -19,11 +21,19 @@ const char* kScenarioHelp = R"(Usage: seeker-cli scenario SUBCOMMAND ...
   validate FILE...                 exit 0 when every file is a valid scenario; otherwise
                                    exit 1 and print one line per problem:
                                    FILE:LINE:COL: error: FIELD: MESSAGE
-  info FILE [--json]               describe a scenario (world, obstacles, targets, sensing,
+  info FILE [--json]               describe a scenario (world, obstacles, the prior, goal and
+                                   UAV start areas with their free area, occlusion, detection,
                                    observation layout, content hash)
-  generate --level N --seed S -o FILE [--targets H] [--name NAME]
-                                   make a map of clutter level N (1-4) with the model's
-                                   defaults for everything else, and save it
+  generate --level N --seed S -o FILE [--targets H] [--name NAME] [--detection MODE]
+           [--base FILE] [--clutter-prior]
+                                   make a map of clutter level N (1-4) and save it: the model's
+                                   defaults for everything else, or those of the --base scenario
+                                   (its obstacles replaced); --clutter-prior lets obstacles fall
+                                   in the targets' prior area (draws are made in its free space)
+  generate --mission --level N --seed S -o FILE [--targets H]
+                                   a whole random search mission (SEARCH.md): map, prior area,
+                                   roaming targets, UAV start area, occlusion and T from the seed;
+                                   seeds below 1000000 are training missions, the rest evaluation
 )";
 
 int validate(const Argv& a) {
@@ -50,6 +60,14 @@ std::string fmtNum(double v) {
     return os.str();
 }
 
+const char* occlusionName(Occlusion o) {
+    switch (o) {
+        case Occlusion::Block: return "block";
+        case Occlusion::Attenuate: return "attenuate";
+        default: return "none";
+    }
+}
+
 int info(const Argv& a) {
     Args args;
     std::string err;
@@ -61,7 +79,8 @@ int info(const Argv& a) {
     const Scenario& s = *r.value;
     int circles = 0, rects = 0, polys = 0;
     for (const auto& o : s.obstacles) (o.index() == 0 ? circles : o.index() == 1 ? rects : polys)++;
-    Environment env(s);
+    Environment env(s, MissionOptions{false});
+    const World& world = env.world();
     const Detector det(s.sensing);
     if (args.has("--json")) {
         nlohmann::ordered_json j;
@@ -71,6 +90,15 @@ int info(const Argv& a) {
         j["world"] = {s.world.width, s.world.height};
         j["obstacles"] = {{"circle", circles}, {"rect", rects}, {"polygon", polys}};
         j["targets"] = s.targets.count;
+        j["prior"] = {{"area", areaJson(s.targets.prior)}, {"free_area", freeArea(world, s.targets.prior, s.targets.route.clearance)}};
+        if (s.goal.isArea) j["goal"] = {{"area", areaJson(s.goal.area)}, {"free_area", freeArea(world, s.goal.area, s.targets.route.clearance)}};
+        else j["goal"] = {{"mean", {s.goal.mean.x(), s.goal.mean.y()}}, {"sigma", s.goal.sigma}};
+        if (s.uav.startArea)
+            j["uav_start"] = {{"area", areaJson(*s.uav.startArea)}, {"free_area", freeArea(world, *s.uav.startArea, s.uav.bodyRadius)}};
+        else j["uav_start"] = {{"point", {s.uav.start.x(), s.uav.start.y()}}};
+        j["motion_mode"] = s.targets.motion.mode == MotionMode::Roam ? "roam" : "goal";
+        j["occlusion"] = occlusionName(s.sensing.occlusion);
+        j["detection"] = s.sensing.detection == Detection::Probabilistic ? "probabilistic" : "deterministic";
         j["visit_distance"] = det.visitDistance();
         j["d_max"] = det.dMax();
         j["observation_size"] = env.layout().size();
@@ -85,11 +113,23 @@ int info(const Argv& a) {
               << "world:        " << s.world.width << " x " << s.world.height << "\n"
               << "obstacles:    " << s.obstacles.size() << " (" << circles << " circles, " << rects << " rectangles, " << polys
               << " polygons)\n"
-              << "start zone:   [" << s.startZone.min.x() << ", " << s.startZone.max.x() << "] x [" << s.startZone.min.y() << ", "
-              << s.startZone.max.y() << "]\n"
-              << "goal:         N((" << s.goal.mean.x() << ", " << s.goal.mean.y() << "), " << s.goal.sigma << "^2)\n"
-              << "UAV:          start (" << s.uav.start.x() << ", " << s.uav.start.y() << "), L = " << s.uav.maxStep
-              << ", body radius " << s.uav.bodyRadius << "\n"
+              << "prior:        " << describeArea(s.targets.prior) << ", free area " << fmtNum(freeArea(world, s.targets.prior, s.targets.route.clearance))
+              << " unit^2\n"
+              << "formation:    "
+              << (std::isfinite(s.targets.formation.startRadius) ? "followers start on a ring of radius " + fmtNum(s.targets.formation.startRadius)
+                                                                  : std::string("every target drawn on its own in the prior"))
+              << "\n"
+              << "goal:         "
+              << (s.goal.isArea ? describeArea(s.goal.area) + ", free area " + fmtNum(freeArea(world, s.goal.area, s.targets.route.clearance)) + " unit^2"
+                                : "N((" + fmtNum(s.goal.mean.x()) + ", " + fmtNum(s.goal.mean.y()) + "), " + fmtNum(s.goal.sigma) + "^2)")
+              << ", motion " << (s.targets.motion.mode == MotionMode::Roam ? "roam" : "goal") << "\n"
+              << "UAV:          start "
+              << (s.uav.startArea ? describeArea(*s.uav.startArea) + " (free area " + fmtNum(freeArea(world, *s.uav.startArea, s.uav.bodyRadius)) + " unit^2)"
+                                  : "(" + fmtNum(s.uav.start.x()) + ", " + fmtNum(s.uav.start.y()) + ")")
+              << ", L = " << s.uav.maxStep << ", body radius " << s.uav.bodyRadius << "\n"
+              << "detection:    occlusion " << occlusionName(s.sensing.occlusion) << ", "
+              << (s.sensing.detection == Detection::Probabilistic ? "probabilistic (d_ref " + fmtNum(s.sensing.dRef) + ")" : std::string("deterministic"))
+              << "\n"
               << "targets:      " << s.targets.count << " (alpha " << s.targets.motion.alpha << ", beta " << s.targets.motion.beta
               << ", speed cap " << (std::isinf(s.targets.motion.maxSpeed) ? std::string("none") : fmtNum(s.targets.motion.maxSpeed))
               << ")\n"
@@ -103,34 +143,66 @@ int info(const Argv& a) {
 int generate(const Argv& a) {
     Args args;
     std::string err;
-    if (!args.parse(a, {{"--level", "", true}, {"--seed", "", true}, {"--output", "-o", true}, {"--targets", "", true}, {"--name", "", true}},
+    if (!args.parse(a,
+                    {{"--level", "", true},
+                     {"--seed", "", true},
+                     {"--output", "-o", true},
+                     {"--targets", "", true},
+                     {"--name", "", true},
+                     {"--mission", "", false},
+                     {"--base", "", true},
+                     {"--clutter-prior", "", false},
+                     {"--detection", "", true}},
                     err))
         return usageError("scenario generate", err);
     if (!args.positional().empty()) return usageError("scenario generate", "unexpected argument '" + args.positional()[0] + "'");
     if (!args.has("--level")) return usageError("scenario generate", "--level is required");
     if (!args.has("--output")) return usageError("scenario generate", "-o FILE is required");
+    if (args.has("--mission") && args.has("--base")) return usageError("scenario generate", "--mission draws its own layout: drop --base");
     long long level = 1, targets = 3;
     unsigned long long seed = 1;
     if (!args.integer("--level", level, 1, 4, err) || !args.unsignedInt("--seed", seed, err) ||
         !args.integer("--targets", targets, 1, ScenarioLimits::maxTargets, err))
         return usageError("scenario generate", err);
-    Scenario base;
-    base.targets.count = int(targets);
-    GeneratorConfig g;
-    g.level = int(level);
-    g.seed = seed;
-    auto s = generateScenario(g, base, &err);
+    const auto detection = args.value("--detection");
+    if (detection && *detection != "deterministic" && *detection != "probabilistic")
+        return usageError("scenario generate", "--detection must be deterministic or probabilistic");
+    std::optional<Scenario> s;
+    if (args.has("--mission")) {
+        MissionConfig m;
+        m.level = int(level);
+        m.seed = seed;
+        m.targets = int(targets);
+        s = generateMission(m, &err);
+    } else {
+        Scenario base;
+        if (auto b = args.value("--base")) {
+            auto loaded = loadScenarioFile(*b, ScenarioChecks::Draft);
+            if (reportFailure(loaded)) return kExitFailure;
+            base = *loaded.value;
+            base.obstacles.clear();
+        }
+        if (args.has("--targets")) base.targets.count = int(targets);
+        GeneratorConfig g;
+        g.level = int(level);
+        g.seed = seed;
+        g.keepPriorFree = !args.has("--clutter-prior");
+        s = generateScenario(g, base, &err);
+    }
     if (!s) {
         std::cerr << "seeker-cli scenario generate: error: " << err << "\n";
         return kExitFailure;
     }
+    if (detection) s->sensing.detection = *detection == "probabilistic" ? Detection::Probabilistic : Detection::Deterministic;
     if (auto n = args.value("--name")) s->name = *n;
     const std::string out = *args.value("--output");
     if (!saveScenarioFile(out, *s, err)) {
         std::cerr << "seeker-cli scenario generate: error: " << err << "\n";
         return kExitFailure;
     }
-    std::cout << "wrote " << out << " (" << s->obstacles.size() << " obstacles, level " << level << ", seed " << seed << ")\n";
+    std::cout << "wrote " << out << " (" << s->obstacles.size() << " obstacles, level " << level << ", seed " << seed;
+    if (args.has("--mission")) std::cout << ", " << missionSeedSetName(missionSeedSet(seed)) << " seed, T = " << s->episode.maxSteps;
+    std::cout << ")\n";
     return kExitOk;
 }
 

@@ -43,25 +43,54 @@ std::string ObservationLayout::signature() const {
     return os.str();
 }
 
-Environment::Environment(Scenario scenario)
-    : s_(std::move(scenario)),
-      world_(std::make_unique<World>(s_)),
-      planner_(std::make_unique<TargetPlanner>(s_, *world_)),
-      detector_(s_.sensing),
-      dMax_(detector_.dMax()) {
-    const int h = s_.targets.count;
+namespace {
+// Random streams of one episode seed (targets use 1 and 4, see targets.cpp).
+constexpr uint64_t kStreamUavStart = 2;
+constexpr uint64_t kStreamDetection = 3;
+}  // namespace
+
+Environment::Environment(std::shared_ptr<const Mission> mission)
+    : mission_(std::move(mission)),
+      planner_(mission_->scenario(), mission_->world(), mission_->routeGrid()),
+      dMax_(mission_->detector().dMax()) {
+    buildLayout();
+}
+
+Environment::Environment(Scenario scenario, MissionOptions options) : Environment(Mission::build(std::move(scenario), options)) {}
+
+Environment::Environment(const Environment& o)
+    : mission_(o.mission_),
+      planner_(mission_->scenario(), mission_->world(), mission_->routeGrid()),
+      layout_(o.layout_),
+      dMax_(o.dMax_),
+      seed_(o.seed_),
+      plan_(o.plan_),
+      motion_(o.motion_),
+      detectionRng_(o.detectionRng_),
+      belief_(o.belief_),
+      uav_(o.uav_),
+      uavStart_(o.uavStart_),
+      t_(o.t_),
+      done_(o.done_),
+      hits_(o.hits_),
+      conf_(o.conf_),
+      visitedStep_(o.visitedStep_),
+      lastSeenStep_(o.lastSeenStep_),
+      lastSeenPos_(o.lastSeenPos_),
+      prevSeenDist_(o.prevSeenDist_),
+      obs_(o.obs_) {}
+
+void Environment::buildLayout() {
+    const Scenario& s = scenario();
+    const int h = s.targets.count;
     layout_.blocks = {
         {"uav_position", 2, "UAV position divided by the world size (x/X, y/Y)"},
         {"time", 1, "step t divided by the episode length T"},
         {"targets", h * ObservationLayout::kPerTarget,
          "per target: seen now, D/D_max, dx/r, dy/r (seen now, else 0), visited, ever seen, "
          "last-seen dx, dy divided by the world's larger side, steps since seen / T"},
-        {"rays", s_.sensing.rays, "distance to the nearest obstacle or edge along evenly spaced rays, divided by r"},
+        {"rays", s.sensing.rays, "distance to the nearest obstacle or edge along evenly spaced rays, divided by r"},
     };
-    for (int k = 0; k < s_.sensing.rays; ++k) {
-        const double ang = 2.0 * kPi * double(k) / double(s_.sensing.rays);
-        rayDirs_.emplace_back(std::cos(ang), std::sin(ang));
-    }
     obs_.assign(size_t(layout_.size()), 0.0f);
 }
 
@@ -70,10 +99,17 @@ int Environment::visitedCount() const {
 }
 
 void Environment::reset(uint64_t seed) {
+    const Scenario& s = scenario();
     seed_ = seed;
-    plan_ = planner_->plan(seed);
-    motion_.reset(&plan_, s_.targets.motion);
-    uav_ = s_.uav.start;
+    plan_ = planner_.plan(seed);
+    motion_.reset(plan_, s.targets.motion);
+    detectionRng_ = Rng::derived(seed, kStreamDetection);
+    uavStart_ = s.uav.start;
+    if (s.uav.startArea) {
+        Rng rng = Rng::derived(seed, kStreamUavStart);
+        if (auto p = sampleFreeIn(world(), *s.uav.startArea, s.uav.bodyRadius, rng)) uavStart_ = *p;
+    }
+    uav_ = uavStart_;
     t_ = 0;
     hits_ = 0;
     done_ = false;
@@ -85,55 +121,81 @@ void Environment::reset(uint64_t seed) {
     prevSeenDist_.assign(h, -1.0);
     sense();
     for (size_t i = 0; i < h; ++i)
-        if (detector_.visits(conf_[i])) visitedStep_[i] = 0;
+        if (detector().visits(conf_[i])) visitedStep_[i] = 0;
     done_ = visitedCount() == int(h);
     for (size_t i = 0; i < h; ++i)
         if (visitedStep_[i] < 0 && conf_[i] > 0) prevSeenDist_[i] = (motion_.position(i) - uav_).norm();
+    if (const BeliefModel* bm = mission_->belief()) belief_.reset(*bm, h);
+    updateBelief(false);
     buildObservation();
 }
 
+// Deterministic detection sees every target in the field of observation and in line of sight;
+// probabilistic detection sees each with p = 1 - exp(-D / d_ref), one uniform draw per target
+// and step from the episode seed whether or not it is in sight (so planners share the draws).
 void Environment::sense() {
+    const SensingConfig& sc = scenario().sensing;
+    const bool probabilistic = sc.detection == Detection::Probabilistic;
+    sightings_.clear();
     for (size_t i = 0; i < conf_.size(); ++i) {
         const Vec2 p = motion_.position(i);
-        conf_[i] = detector_.sense(*world_, uav_, p);
-        if (conf_[i] > 0) {
+        double D = detector().sense(world(), uav_, p);
+        if (probabilistic) {
+            const double u = detectionRng_.uniform();
+            if (D > 0 && u >= 1.0 - std::exp(-D / sc.dRef)) D = 0.0;
+        }
+        conf_[i] = D;
+        if (D > 0) {
             lastSeenStep_[i] = t_;
             lastSeenPos_[i] = p;
+            sightings_.push_back({i, p});
         }
     }
 }
 
-StepResult Environment::step(const Action& a) {
-    StepResult r;
-    if (done_) {
-        r.terminated = visitedCount() == int(conf_.size());
-        r.truncated = !r.terminated;
-        return r;
-    }
-    const double l = std::clamp(std::isfinite(a.length) ? a.length : 0.0, 0.0, s_.uav.maxStep);
+StepInfo Environment::moveUav(const Action& a) {
+    const UavConfig& u = scenario().uav;
+    StepInfo info;
+    const double l = std::clamp(std::isfinite(a.length) ? a.length : 0.0, 0.0, u.maxStep);
     const double th = std::isfinite(a.heading) ? a.heading : 0.0;
-    r.info.applied = Action{l, th};
+    info.applied = Action{l, th};
     const Vec2 wanted = uav_ + l * Vec2(std::cos(th), std::sin(th));
-    const SweepResult mv = world_->sweep(uav_, wanted, s_.uav.bodyRadius);
-    r.info.distance = (mv.end - uav_).norm();
-    r.info.obstacleHit = mv.hit;
-    r.info.obstacle = mv.obstacle;
-    r.info.clampedAtEdge = mv.clamped;
+    const SweepResult mv = world().sweep(uav_, wanted, u.bodyRadius);
+    info.distance = (mv.end - uav_).norm();
+    info.obstacleHit = mv.hit;
+    info.obstacle = mv.obstacle;
+    info.clampedAtEdge = mv.clamped;
     uav_ = mv.end;
     ++t_;
     if (mv.hit) ++hits_;
+    const double m = u.boundaryMargin;
+    const Scenario& s = scenario();
+    info.nearBoundary = uav_.x() < m || uav_.y() < m || uav_.x() > s.world.width - m || uav_.y() > s.world.height - m;
+    return info;
+}
 
-    motion_.step();
-    sense();
+void Environment::moveTargets() { motion_.step(&planner_); }
 
-    const RewardConfig& rc = s_.reward;
-    const bool shaped = rc.variant == RewardVariant::Shaped;
+void Environment::recordVisits(StepInfo& info) {
     for (size_t i = 0; i < conf_.size(); ++i) {
-        if (visitedStep_[i] < 0 && detector_.visits(conf_[i])) {
+        if (visitedStep_[i] < 0 && detector().visits(conf_[i])) {
             visitedStep_[i] = t_;
-            r.info.newlyVisited.push_back(int(i));
+            info.newlyVisited.push_back(int(i));
         }
     }
+}
+
+void Environment::updateBelief(bool predict) {
+    const BeliefModel* bm = mission_->belief();
+    if (!bm) return;
+    if (predict) belief_.predict(*bm);
+    belief_.observe(*bm, detector(), uav_, sightings_, visitedStep_);
+}
+
+RewardTerms Environment::reward(const StepInfo& info) {
+    const RewardConfig& rc = scenario().reward;
+    const bool shaped = rc.variant == RewardVariant::Shaped;
+    RewardTerms terms;
     // Progress toward the nearest unvisited target in sight, measured only from what is seen.
     if (shaped) {
         int nearest = -1;
@@ -147,32 +209,45 @@ StepResult Environment::step(const Action& a) {
             }
         }
         if (nearest >= 0 && prevSeenDist_[size_t(nearest)] >= 0)
-            r.terms.progress = rc.progressWeight * (prevSeenDist_[size_t(nearest)] - nearestDist);
+            terms.progress = rc.progressWeight * (prevSeenDist_[size_t(nearest)] - nearestDist);
     }
     for (size_t i = 0; i < conf_.size(); ++i)
         prevSeenDist_[i] = (visitedStep_[i] < 0 && conf_[i] > 0) ? (motion_.position(i) - uav_).norm() : -1.0;
-
     for (size_t i = 0; i < conf_.size(); ++i)
-        if (visitedStep_[i] < 0) r.terms.target -= dMax_ - conf_[i];
-    if (mv.hit) r.terms.obstacle = -rc.chi;
-    const double m = s_.uav.boundaryMargin;
-    r.info.nearBoundary = uav_.x() < m || uav_.y() < m || uav_.x() > s_.world.width - m || uav_.y() > s_.world.height - m;
-    if (r.info.nearBoundary) r.terms.boundary = -rc.boundaryFactor * rc.chi;
-    if (shaped) r.terms.visit = rc.visitBonus * double(r.info.newlyVisited.size());
-    r.reward = r.terms.total();
+        if (visitedStep_[i] < 0) terms.target -= dMax_ - conf_[i];
+    if (info.obstacleHit) terms.obstacle = -rc.chi;
+    if (info.nearBoundary) terms.boundary = -rc.boundaryFactor * rc.chi;
+    if (shaped) terms.visit = rc.visitBonus * double(info.newlyVisited.size());
+    return terms;
+}
 
+StepResult Environment::step(const Action& a) {
+    StepResult r;
+    if (done_) {
+        r.terminated = visitedCount() == int(conf_.size());
+        r.truncated = !r.terminated;
+        return r;
+    }
+    r.info = moveUav(a);
+    moveTargets();
+    sense();
+    recordVisits(r.info);
+    updateBelief(true);
+    r.terms = reward(r.info);
+    r.reward = r.terms.total();
     r.terminated = visitedCount() == int(conf_.size());
-    r.truncated = !r.terminated && t_ >= s_.episode.maxSteps;
+    r.truncated = !r.terminated && t_ >= scenario().episode.maxSteps;
     done_ = r.terminated || r.truncated;
     buildObservation();
     return r;
 }
 
 void Environment::buildObservation() {
+    const Scenario& s = scenario();
     float* o = obs_.data();
-    const double X = s_.world.width, Y = s_.world.height;
-    const double r = s_.sensing.foRadius;
-    const double T = s_.episode.maxSteps;
+    const double X = s.world.width, Y = s.world.height;
+    const double r = s.sensing.foRadius;
+    const double T = s.episode.maxSteps;
     const double side = std::max(X, Y);
     *o++ = float(uav_.x() / X);
     *o++ = float(uav_.y() / Y);
@@ -192,7 +267,7 @@ void Environment::buildObservation() {
         *o++ = float(last.y());
         *o++ = known ? float(std::min(1.0, (t_ - lastSeenStep_[i]) / T)) : 1.0f;
     }
-    for (const Vec2& d : rayDirs_) *o++ = float(world_->rayWithWalls(uav_, d, r) / r);
+    for (const Vec2& d : mission_->rayDirections()) *o++ = float(world().rayWithWalls(uav_, d, r) / r);
 }
 
 }  // namespace seeker

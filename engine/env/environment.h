@@ -5,7 +5,10 @@
 #include <string>
 #include <vector>
 
+#include "belief/belief.h"
+#include "core/rng.h"
 #include "core/vec.h"
+#include "mission/mission.h"
 #include "scenario/scenario.h"
 #include "sensing/detection.h"
 #include "targets/targets.h"
@@ -73,16 +76,20 @@ struct StepResult {
     StepInfo info;
 };
 
+// One episode of a mission (MuJoCo's mjData beside the mission's mjModel): reset(seed) and
+// step(action). Copying an environment copies the episode and shares the mission.
 class Environment {
 public:
-    // The scenario must be valid (validateScenario); the environment keeps its own copy.
-    explicit Environment(Scenario scenario);
-    Environment(const Environment&) = delete;
+    explicit Environment(std::shared_ptr<const Mission> mission);
+    // The scenario must be valid (validateScenario); builds a mission of its own.
+    explicit Environment(Scenario scenario, MissionOptions options = {});
+    Environment(const Environment& other);
     Environment& operator=(const Environment&) = delete;
 
-    const Scenario& scenario() const { return s_; }
-    const World& world() const { return *world_; }
-    const Detector& detector() const { return detector_; }
+    const std::shared_ptr<const Mission>& mission() const { return mission_; }
+    const Scenario& scenario() const { return mission_->scenario(); }
+    const World& world() const { return mission_->world(); }
+    const Detector& detector() const { return mission_->detector(); }
     const ObservationLayout& layout() const { return layout_; }
 
     void reset(uint64_t seed);
@@ -93,35 +100,51 @@ public:
     int t() const { return t_; }
     uint64_t seed() const { return seed_; }
     const Vec2& uav() const { return uav_; }
+    const Vec2& uavStart() const { return uavStart_; }  // this episode's start (drawn from an area or fixed)
     size_t targetCount() const { return motion_.count(); }
     Vec2 target(size_t i) const { return motion_.position(i); }
     bool visited(size_t i) const { return visitedStep_[i] >= 0; }
     int visitedStep(size_t i) const { return visitedStep_[i]; }
+    const std::vector<int>& visitedSteps() const { return visitedStep_; }
     int visitedCount() const;
     double confidence(size_t i) const { return conf_[i]; }
+    bool seen(size_t i) const { return conf_[i] > 0; }  // sensed at this step
+    int lastSeenStep(size_t i) const { return lastSeenStep_[i]; }
+    const Vec2& lastSeenPosition(size_t i) const { return lastSeenPos_[i]; }
     bool done() const { return done_; }
     int obstacleHits() const { return hits_; }
+    // The belief over the unvisited targets (null when the mission was built without it).
+    const Belief* belief() const { return mission_->belief() ? &belief_ : nullptr; }
 
     // The targets' whole future: for oracles (the benchmark) and drawing. A learning policy
     // must never be given this.
     const TargetPlan& targetPlanForOracle() const { return plan_; }
-    TargetPlanner& targetPlanner() { return *planner_; }
+    const TargetMotion& targetMotionForOracle() const { return motion_; }
+    TargetPlanner& targetPlanner() { return planner_; }
 
 private:
+    void buildLayout();
+    // The phases of one step, in order.
+    StepInfo moveUav(const Action& a);
+    void moveTargets();
     void sense();
+    void recordVisits(StepInfo& info);
+    void updateBelief(bool predict);
+    RewardTerms reward(const StepInfo& info);
     void buildObservation();
 
-    Scenario s_;
-    std::unique_ptr<World> world_;
-    std::unique_ptr<TargetPlanner> planner_;
-    Detector detector_;
+    std::shared_ptr<const Mission> mission_;
+    TargetPlanner planner_;
     ObservationLayout layout_;
     double dMax_;
 
     uint64_t seed_ = 0;
     TargetPlan plan_;
     TargetMotion motion_;
+    Rng detectionRng_;
+    Belief belief_;
     Vec2 uav_{0, 0};
+    Vec2 uavStart_{0, 0};
     int t_ = 0;
     bool done_ = true;
     int hits_ = 0;
@@ -130,8 +153,8 @@ private:
     std::vector<int> lastSeenStep_;
     std::vector<Vec2> lastSeenPos_;
     std::vector<double> prevSeenDist_;
+    std::vector<Sighting> sightings_;
     std::vector<float> obs_;
-    std::vector<Vec2> rayDirs_;
 };
 
 }  // namespace seeker

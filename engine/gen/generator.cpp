@@ -22,13 +22,18 @@ std::optional<Scenario> generateScenario(const GeneratorConfig& cfg, const Scena
     const double X = base.world.width, Y = base.world.height;
     const int wanted = obstacleCountForLevel(cfg.level);
     // Regions that stay free, as shapes, each with its margin already added.
-    const StartZone& z = base.startZone;
+    // Areas (a search mission's prior, goal and start areas) may hold obstacles: draws are made
+    // in their free space. Version 1's box, Gaussian goal and start point stay clear.
     const double m = cfg.keepFreeMargin;
-    std::vector<Shape> keepFree = {
-        Shape::polygon({z.min - Vec2(m, m), {z.max.x() + m, z.min.y() - m}, z.max + Vec2(m, m), {z.min.x() - m, z.max.y() + m}}),
-        Shape::circle(base.goal.mean, std::max(3.0 * base.goal.sigma, base.targets.formation.radius) + m + 1.0),
-        Shape::circle(base.uav.start, base.uav.bodyRadius + m),
-    };
+    std::vector<Shape> keepFree;
+    if (cfg.keepPriorFree) {
+        const Aabb z = base.targets.prior.bounds();
+        keepFree.push_back(
+            Shape::polygon({z.lo - Vec2(m, m), {z.hi.x() + m, z.lo.y() - m}, z.hi + Vec2(m, m), {z.lo.x() - m, z.hi.y() + m}}));
+    }
+    if (!base.goal.isArea)
+        keepFree.push_back(Shape::circle(base.goal.mean, std::max(3.0 * base.goal.sigma, base.targets.formation.radius) + m + 1.0));
+    if (!base.uav.startArea) keepFree.push_back(Shape::circle(base.uav.start, base.uav.bodyRadius + m));
     std::string lastProblem = "no attempt made";
     for (int attempt = 0; attempt < cfg.maxAttempts; ++attempt) {
         Rng rng = Rng::derived(cfg.seed, 1000 + uint64_t(attempt));

@@ -16,6 +16,7 @@ struct GeneratorConfig {
     double edgeMargin = 0.5;     // obstacles keep this far from the world's edges
     double keepFreeMargin = 2.0; // around S0, the goal area and the UAV start
     int maxAttempts = 50;        // whole maps tried before giving up
+    bool keepPriorFree = true;   // keep the targets' prior area clear (version 1 maps); search missions do not
 };
 
 int obstacleCountForLevel(int level);

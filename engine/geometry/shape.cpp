@@ -1,5 +1,7 @@
 #include "geometry/shape.h"
 
+#include "geometry/polygon.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -90,6 +92,32 @@ const char* obstacleTypeName(const Obstacle& o) {
 Shape makeShape(const Obstacle& o) {
     if (auto c = std::get_if<CircleObstacle>(&o)) return Shape::circle(c->center, c->radius);
     return Shape::polygon(obstacleOutline(o));
+}
+
+std::vector<Shape> makeShapes(const Obstacle& o) {
+    const auto* pg = std::get_if<PolygonObstacle>(&o);
+    if (!pg || isConvexPolygon(pg->points)) return {makeShape(o)};
+    std::vector<Shape> out;
+    for (auto& piece : convexPieces(pg->points, 8)) out.push_back(Shape::polygon(std::move(piece)));
+    if (out.empty()) out.push_back(makeShape(o));
+    return out;
+}
+
+Aabb obstacleBounds(const Obstacle& o) {
+    if (std::get_if<CircleObstacle>(&o)) return makeShape(o).box;
+    const auto pts = obstacleOutline(o);
+    Aabb b{pts.front(), pts.front()};
+    for (const auto& q : pts) {
+        b.lo = b.lo.cwiseMin(q);
+        b.hi = b.hi.cwiseMax(q);
+    }
+    return b;
+}
+
+double signedDistance(const std::vector<Shape>& pieces, const Vec2& p) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& s : pieces) best = std::min(best, signedDistance(s, p));
+    return best;
 }
 
 double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {

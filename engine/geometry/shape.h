@@ -19,7 +19,15 @@ struct Shape {
     static Shape polygon(std::vector<Vec2> ccwVerts);
 };
 
+// The convex shape of a circle, a rect or a convex polygon (for a non-convex polygon: its
+// convex hull's outline as given, which is wrong; use makeShapes).
 Shape makeShape(const Obstacle& o);
+// An obstacle as convex pieces whose union it is (one piece unless it is a non-convex polygon);
+// polygons with more than 8 vertices stay one exact piece when convex.
+std::vector<Shape> makeShapes(const Obstacle& o);
+Aabb obstacleBounds(const Obstacle& o);
+// Signed distance to the union of pieces (exact outside; inside, at least as negative as the deepest piece).
+double signedDistance(const std::vector<Shape>& pieces, const Vec2& p);
 
 // Signed distance from p to the shape's boundary: negative inside.
 double signedDistance(const Shape& s, const Vec2& p);

@@ -31,8 +31,46 @@ inline std::string typeName(const nlohmann::json& v) {
 // Ranges and cross-field rules are the validator's, so the editor reports the same.
 class FieldReader {
 public:
-    FieldReader(const nlohmann::json& obj, std::string path, std::vector<Diagnostic>& errs)
-        : obj_(obj), path_(std::move(path)), errs_(errs) {}
+    // version: the file format version being read; fields newer than it are unknown fields.
+    FieldReader(const nlohmann::json& obj, std::string path, std::vector<Diagnostic>& errs, int version = 1000)
+        : obj_(obj), path_(std::move(path)), errs_(errs), version_(version) {}
+
+    bool since(int v) const { return version_ >= v; }
+    // {"type": "rect", "min", "max"} or {"type": "polygon", "points"}.
+    void area(const char* key, Area& out, const char*) {
+        const nlohmann::json* v = find(key);
+        if (!v) return;
+        readArea(*v, jsonPathJoin(path_, key), out);
+    }
+    // A point [x, y], or (version 2) an area.
+    void place(const char* key, Vec2& point, std::optional<Area>& area, const char*) {
+        const nlohmann::json* v = find(key);
+        if (!v) return;
+        if (v->is_object() && since(2)) {
+            Area a;
+            if (readArea(*v, jsonPathJoin(path_, key), a)) {
+                area = a;
+                point = a.centroid();
+            }
+            return;
+        }
+        if (!readVec(*v, point))
+            typeError(key, since(2) ? "an array of two numbers [x, y] or an area {\"type\": \"rect\" | \"polygon\", ...}"
+                                    : "an array of two numbers [x, y]",
+                      *v);
+        area.reset();
+    }
+    // The Gaussian {"mean", "sigma"}, or (version 2) an area.
+    void goal(const char* key, GoalArea& g) {
+        const nlohmann::json* v = find(key);
+        if (!v) return;
+        if (v->is_object() && v->contains("type") && since(2)) {
+            readArea(*v, jsonPathJoin(path_, key), g.area);
+            g.isArea = true;
+            return;
+        }
+        group(key, g);
+    }
 
     void num(const char* key, double& out, Range, const char*) {
         const nlohmann::json* v = find(key);
@@ -91,7 +129,7 @@ public:
         const nlohmann::json* v = find(key);
         if (!v) return;
         if (!v->is_object()) return typeError(key, "an object", *v);
-        FieldReader sub(*v, jsonPathJoin(path_, key), errs_);
+        FieldReader sub(*v, jsonPathJoin(path_, key), errs_, version_);
         g.fields(sub);
         sub.finish();
     }
@@ -117,6 +155,54 @@ public:
         out = Vec2(v[0].get<double>(), v[1].get<double>());
         return true;
     }
+    // Reads an area object at path; problems are reported there. True when it read.
+    bool readArea(const nlohmann::json& v, const std::string& path, Area& out) {
+        const size_t before = errs_.size();
+        auto fail = [&](const std::string& p, const std::string& m) {
+            Diagnostic d;
+            d.path = p;
+            d.message = m;
+            errs_.push_back(std::move(d));
+            return false;
+        };
+        if (!v.is_object()) return fail(path, "must be an area {\"type\": \"rect\" | \"polygon\", ...}, found " + typeName(v));
+        auto t = v.find("type");
+        if (t == v.end()) return fail(path, "missing \"type\" (\"rect\" or \"polygon\")");
+        const std::string type = t->is_string() ? t->get<std::string>() : std::string();
+        FieldReader r(v, path, errs_, version_);
+        r.skip("type");
+        Area a;
+        if (type == "rect") {
+            if (!r.find("min")) fail(path, "missing \"min\"");
+            if (!r.find("max")) fail(path, "missing \"max\"");
+            r.vec("min", a.min, "");
+            r.vec("max", a.max, "");
+        } else if (type == "polygon") {
+            a.kind = Area::Kind::Polygon;
+            const nlohmann::json* pts = r.find("points");
+            const std::string pp = jsonPathJoin(path, "points");
+            if (!pts) {
+                fail(path, "missing \"points\"");
+            } else if (!pts->is_array()) {
+                fail(pp, "must be an array of [x, y] points, found " + typeName(*pts));
+            } else if (pts->size() > ScenarioLimits::maxPolygonPointsV2) {
+                fail(pp, "has " + std::to_string(pts->size()) + " points, more than the limit of " +
+                             std::to_string(ScenarioLimits::maxPolygonPointsV2));
+            } else {
+                for (size_t i = 0; i < pts->size(); ++i) {
+                    Vec2 q;
+                    if (!readVec((*pts)[i], q)) fail(jsonPathIndex(pp, i), "must be an array of two numbers [x, y]");
+                    a.points.push_back(q);
+                }
+            }
+        } else {
+            return fail(jsonPathJoin(path, "type"), "must be \"rect\" or \"polygon\", found " + t->dump());
+        }
+        r.finish();
+        if (errs_.size() != before) return false;
+        out = std::move(a);
+        return true;
+    }
 
 private:
     void typeError(const char* key, const char* expected, const nlohmann::json& found) {
@@ -125,12 +211,25 @@ private:
     const nlohmann::json& obj_;
     std::string path_;
     std::vector<Diagnostic>& errs_;
+    int version_;
     std::set<std::string> seen_;
 };
+
+nlohmann::ordered_json areaJson(const Area& a);
 
 class FieldWriter {
 public:
     explicit FieldWriter(nlohmann::ordered_json& out) : out_(out) {}
+    bool since(int) const { return true; }
+    void area(const char* key, Area& a, const char*) { out_[key] = areaJson(a); }
+    void place(const char* key, Vec2& point, std::optional<Area>& area, const char*) {
+        if (area) out_[key] = areaJson(*area);
+        else out_[key] = nlohmann::ordered_json::array({point.x(), point.y()});
+    }
+    void goal(const char* key, GoalArea& g) {
+        if (g.isArea) out_[key] = areaJson(g.area);
+        else group(key, g);
+    }
     void num(const char* key, double& v, Range, const char*) { out_[key] = v; }
     void numOrNone(const char* key, double& v, Range, const char*) {
         if (std::isinf(v)) out_[key] = nullptr;
@@ -171,9 +270,23 @@ inline std::string rangeText(const Range& r) {
 }
 
 // Walks the same fields() lists as the file reader and checks each value's range.
+std::vector<Diagnostic> checkArea(const Area& a, const std::string& path);
+
 class RangeChecker {
 public:
     RangeChecker(std::string path, std::vector<Diagnostic>& errs) : path_(std::move(path)), errs_(errs) {}
+    bool since(int) const { return true; }
+    void area(const char* key, Area& a, const char*) {
+        for (auto& d : checkArea(a, jsonPathJoin(path_, key))) errs_.push_back(std::move(d));
+    }
+    void place(const char* key, Vec2& point, std::optional<Area>& area, const char* help) {
+        if (area) this->area(key, *area, help);
+        else vec(key, point, help);
+    }
+    void goal(const char* key, GoalArea& g) {
+        if (g.isArea) area(key, g.area, "");
+        else group(key, g);
+    }
     void num(const char* key, double& v, Range r, const char*) {
         if (!std::isfinite(v)) return add(key, "must be a finite number");
         if (!r.contains(v)) add(key, rangeText(r) + ", found " + fmtNumber(v));

@@ -52,6 +52,24 @@ std::string polyline(const Canvas& cv, const std::vector<Vec2>& pts) {
     return s;
 }
 
+// The heat map's cells as rectangles, shaded by value relative to the largest (zeros left out).
+void heatMap(std::ostringstream& o, const Canvas& cv, const SvgOptions& opt) {
+    float top = 0;
+    for (float v : opt.heat) top = std::max(top, v);
+    if (top <= 0) return;
+    o << "<g shape-rendering=\"crispEdges\"><title>belief</title>\n";
+    for (int j = 0; j < opt.heatNy; ++j)
+        for (int i = 0; i < opt.heatNx; ++i) {
+            const float v = opt.heat[size_t(j) * size_t(opt.heatNx) + size_t(i)];
+            if (v <= 0) continue;
+            const double a = std::sqrt(double(v / top));  // square root: faint mass stays visible
+            o << "<rect x=\"" << cv.x(i * opt.heatCell) << "\" y=\"" << cv.y((j + 1) * opt.heatCell) << "\" width=\""
+              << cv.num(opt.heatCell) << "\" height=\"" << cv.num(opt.heatCell) << "\" fill=\"#e6550d\" fill-opacity=\""
+              << std::round(a * 0.85 * 1000) / 1000 << "\"/>\n";
+        }
+    o << "</g>\n";
+}
+
 }  // namespace
 
 std::string renderScenarioSvg(const Scenario& s, const SvgOptions& opt) {
@@ -64,12 +82,19 @@ std::string renderScenarioSvg(const Scenario& s, const SvgOptions& opt) {
     o << "<title>" << escapeXml(s.name.empty() ? "scenario" : s.name) << "</title>\n";
     o << "<rect x=\"0\" y=\"0\" width=\"" << cv.num(X) << "\" height=\"" << cv.num(Y)
       << "\" fill=\"#fbfbf8\" stroke=\"#333\" stroke-width=\"2\"/>\n";
-    // Start zone S0 and the goal area (3 sigma).
-    const auto& z = s.startZone;
-    o << "<rect x=\"" << cv.x(z.min.x()) << "\" y=\"" << cv.y(z.max.y()) << "\" width=\"" << cv.num(z.max.x() - z.min.x())
-      << "\" height=\"" << cv.num(z.max.y() - z.min.y()) << "\" fill=\"#2ca02c\" fill-opacity=\"0.18\" stroke=\"#2ca02c\"/>\n";
-    o << "<circle cx=\"" << cv.x(s.goal.mean.x()) << "\" cy=\"" << cv.y(s.goal.mean.y()) << "\" r=\""
-      << cv.num(std::max(3 * s.goal.sigma, 0.3)) << "\" fill=\"#9467bd\" fill-opacity=\"0.18\" stroke=\"#9467bd\" stroke-dasharray=\"4 3\"/>\n";
+    if (!opt.heat.empty()) heatMap(o, cv, opt);
+    // The targets' prior area, the goal (3 sigma, or its area) and the UAV's start area.
+    o << "<polygon points=\"" << polyline(cv, s.targets.prior.outline())
+      << "\" fill=\"#2ca02c\" fill-opacity=\"0.18\" stroke=\"#2ca02c\"><title>targets' prior area</title></polygon>\n";
+    if (s.goal.isArea)
+        o << "<polygon points=\"" << polyline(cv, s.goal.area.outline())
+          << "\" fill=\"#9467bd\" fill-opacity=\"0.08\" stroke=\"#9467bd\" stroke-dasharray=\"4 3\"><title>goal area</title></polygon>\n";
+    else
+        o << "<circle cx=\"" << cv.x(s.goal.mean.x()) << "\" cy=\"" << cv.y(s.goal.mean.y()) << "\" r=\""
+          << cv.num(std::max(3 * s.goal.sigma, 0.3)) << "\" fill=\"#9467bd\" fill-opacity=\"0.18\" stroke=\"#9467bd\" stroke-dasharray=\"4 3\"/>\n";
+    if (s.uav.startArea)
+        o << "<polygon points=\"" << polyline(cv, s.uav.startArea->outline())
+          << "\" fill=\"#ff7f0e\" fill-opacity=\"0.15\" stroke=\"#ff7f0e\"><title>UAV start area</title></polygon>\n";
     for (const auto& ob : s.obstacles) {
         if (auto c = std::get_if<CircleObstacle>(&ob)) {
             o << "<circle cx=\"" << cv.x(c->center.x()) << "\" cy=\"" << cv.y(c->center.y()) << "\" r=\"" << cv.num(c->radius)
@@ -103,7 +128,7 @@ std::string renderScenarioSvg(const Scenario& s, const SvgOptions& opt) {
     for (const auto& m : opt.marks)
         o << "<path d=\"M " << cv.x(m.x()) - 5 << " " << cv.y(m.y()) - 5 << " l 10 10 m -10 0 l 10 -10\" stroke=\"#d62728\" stroke-width=\"2\"/>\n";
     // UAV start and its field of observation.
-    const Vec2& u = s.uav.start;
+    const Vec2& u = opt.uavStarts.empty() ? s.uav.start : opt.uavStarts.front();
     if (opt.showFieldOfObservation)
         o << "<circle cx=\"" << cv.x(u.x()) << "\" cy=\"" << cv.y(u.y()) << "\" r=\"" << cv.num(s.sensing.foRadius)
           << "\" fill=\"#ff7f0e\" fill-opacity=\"0.07\" stroke=\"#ff7f0e\" stroke-dasharray=\"2 3\"/>\n";
@@ -113,7 +138,7 @@ std::string renderScenarioSvg(const Scenario& s, const SvgOptions& opt) {
         const double ly = cv.x(Y) + 18;
         o << "<g font-family=\"sans-serif\" font-size=\"12\" fill=\"#222\">";
         o << "<rect x=\"6\" y=\"" << ly - 10 << "\" width=\"12\" height=\"12\" fill=\"#2ca02c\" fill-opacity=\"0.3\"/><text x=\"22\" y=\""
-          << ly << "\">start zone S0</text>";
+          << ly << "\">targets' prior</text>";
         o << "<circle cx=\"124\" cy=\"" << ly - 4 << "\" r=\"6\" fill=\"#9467bd\" fill-opacity=\"0.3\"/><text x=\"134\" y=\"" << ly
           << "\">goal area</text>";
         o << "<line x1=\"210\" y1=\"" << ly - 4 << "\" x2=\"232\" y2=\"" << ly - 4

@@ -3,6 +3,7 @@
 // lists its fields once, in fields(); the file reader, the writer, the validator's range
 // checks and the editor's property panel all walk that list.
 #include <limits>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -33,7 +34,7 @@ struct RectObstacle {
     double angle = 0.0;  // radians, counter-clockwise
 };
 struct PolygonObstacle {
-    std::vector<Vec2> points;  // convex, either winding
+    std::vector<Vec2> points;  // simple, either winding; convex in version 1 files
 };
 using Obstacle = std::variant<CircleObstacle, RectObstacle, PolygonObstacle>;
 
@@ -41,7 +42,8 @@ using Obstacle = std::variant<CircleObstacle, RectObstacle, PolygonObstacle>;
 struct ScenarioLimits {
     static constexpr double maxWorldSize = 10000.0;
     static constexpr size_t maxObstacles = 5000;
-    static constexpr size_t maxPolygonPoints = 64;
+    static constexpr size_t maxPolygonPoints = 64;      // obstacles of version 1 files
+    static constexpr size_t maxPolygonPointsV2 = 256;   // any polygon of a version 2 file
     static constexpr int maxTargets = 64;
     static constexpr int maxSteps = 100000;
     static constexpr int maxRays = 360;
@@ -57,7 +59,37 @@ struct WorldConfig {
     }
 };
 
-// S0: where the targets start (axis-aligned box).
+// A region of the plane: an axis-aligned rectangle or a simple polygon (convex or not).
+// Draws from an area are made in its free space.
+struct Area {
+    enum class Kind { Rect, Polygon };
+    Kind kind = Kind::Rect;
+    Vec2 min{0, 0};
+    Vec2 max{6, 6};
+    std::vector<Vec2> points;  // Kind::Polygon
+    static Area rect(const Vec2& lo, const Vec2& hi) {
+        Area a;
+        a.min = lo;
+        a.max = hi;
+        return a;
+    }
+    static Area polygon(std::vector<Vec2> pts) {
+        Area a;
+        a.kind = Kind::Polygon;
+        a.points = std::move(pts);
+        return a;
+    }
+    bool isRect() const { return kind == Kind::Rect; }
+    bool contains(const Vec2& p) const;
+    Aabb bounds() const;
+    std::vector<Vec2> outline() const;  // counter-clockwise
+    double area() const;                // ignoring obstacles
+    Vec2 centroid() const;
+    void translate(const Vec2& d);
+    bool operator==(const Area& o) const { return kind == o.kind && (isRect() ? min == o.min && max == o.max : points == o.points); }
+};
+
+// S0 of version 1 files: where the targets start (axis-aligned box); loads as a rect prior.
 struct StartZone {
     Vec2 min{0, 0};
     Vec2 max{6, 6};
@@ -67,10 +99,13 @@ struct StartZone {
     }
 };
 
-// The leader's end point is drawn from N(mean, sigma^2 I).
+// The leader's end point: drawn from N(mean, sigma^2 I), or (isArea) uniform in the free
+// space of an area. The file holds either {"mean", "sigma"} or an area object.
 struct GoalArea {
     Vec2 mean{55, 55};
     double sigma = 0.8;
+    bool isArea = false;
+    Area area;
     template <class V> void fields(V& v) {
         v.vec("mean", mean, "centre of the leader's end-point distribution");
         v.num("sigma", sigma, Range::nonNegative(1000), "spread (standard deviation) of the end point");
@@ -78,12 +113,13 @@ struct GoalArea {
 };
 
 struct UavConfig {
-    Vec2 start{27, 10};
+    Vec2 start{27, 10};              // the start point, or (startArea) the area's reference point
+    std::optional<Area> startArea;   // version 2: a free point of this area drawn per episode
     double bodyRadius = 0.3;
     double maxStep = 5.0;         // L
     double boundaryMargin = 1.0;  // ending a step this close to an edge is penalised
     template <class V> void fields(V& v) {
-        v.vec("start", start, "UAV start position p0");
+        v.place("start", start, startArea, "UAV start position p0, or an area to draw it from");
         v.num("body_radius", bodyRadius, Range::nonNegative(100), "radius swept by the UAV's body");
         v.num("max_step", maxStep, Range::positive(1000), "longest move per step (L)");
         v.num("boundary_margin", boundaryMargin, Range::nonNegative(1000), "distance to an edge that is penalised");
@@ -93,20 +129,32 @@ struct UavConfig {
 struct FormationConfig {
     double radius = 1.5;             // followers' end points on a ring around the leader's
     double startSeparation = 1.0;    // targets start at least this far apart
+    // Followers start evenly on a ring of this radius around the leader's start; infinity
+    // (null in the file, what version 1 files load as) draws every target on its own in the prior.
+    double startRadius = 1.5;
     template <class V> void fields(V& v) {
         v.num("radius", radius, Range::nonNegative(1000), "followers' end points lie on a ring of this radius");
         v.num("start_separation", startSeparation, Range::nonNegative(100), "least distance between target starts");
+        if (v.since(2))
+            v.numOrNone("start_radius", startRadius, Range::nonNegative(1000),
+                        "followers start on a ring of this radius around the leader (null: each drawn on its own)");
     }
 };
+
+enum class MotionMode { Goal, Roam };
 
 struct MotionConfig {
     double alpha = 0.2;  // leader's gain
     double beta = 0.2;   // followers' gain
-    double maxSpeed = 1.0;  // arc length per step; infinity = no cap (the paper's preset)
+    double maxSpeed = 1.0;  // arc length per step of every target; infinity = no cap (the paper's preset)
+    MotionMode mode = MotionMode::Goal;
     template <class V> void fields(V& v) {
         v.num("alpha", alpha, Range{0.0, 1.0, true}, "leader's gain toward its end point");
         v.num("beta", beta, Range{0.0, 1.0, true}, "followers' gain toward the leader's progress");
-        v.numOrNone("max_speed", maxSpeed, Range::positive(), "leader's speed cap per step (null: no cap)");
+        v.numOrNone("max_speed", maxSpeed, Range::positive(), "speed cap per step of every target (null: no cap)");
+        if (v.since(2))
+            v.choice("mode", mode, {{"goal", MotionMode::Goal}, {"roam", MotionMode::Roam}},
+                     "goal: the leader stops at its end point; roam: it draws a new one from the goal area");
     }
 };
 
@@ -123,11 +171,13 @@ struct RouteConfig {
 
 struct TargetsConfig {
     int count = 3;
+    Area prior;  // where the leader starts (version 1: start_zone)
     FormationConfig formation;
     MotionConfig motion;
     RouteConfig route;
     template <class V> void fields(V& v) {
         v.integer("count", count, 1, ScenarioLimits::maxTargets, "number of targets H (one leader, H-1 followers)");
+        if (v.since(2)) v.area("prior", prior, "where the leader may start: drawn uniformly from its free space");
         v.group("formation", formation);
         v.group("motion", motion);
         v.group("route", route);
@@ -135,6 +185,7 @@ struct TargetsConfig {
 };
 
 enum class Occlusion { None, Block, Attenuate };
+enum class Detection { Deterministic, Probabilistic };
 
 struct SensingConfig {
     double k = 512.0;
@@ -144,6 +195,8 @@ struct SensingConfig {
     Occlusion occlusion = Occlusion::None;
     double attenuation = 0.5;  // factor per obstacle crossed, for Occlusion::Attenuate
     int rays = 16;
+    Detection detection = Detection::Deterministic;
+    double dRef = 2.0;  // probabilistic: p = 1 - exp(-D / d_ref)
     template <class V> void fields(V& v) {
         v.num("k", k, Range::positive(), "confidence scale: D = k / max(d, d0)^4");
         v.num("d0", d0, Range::positive(1000), "distance below which D saturates");
@@ -153,6 +206,11 @@ struct SensingConfig {
                  "how obstacles affect sensing");
         v.num("attenuation", attenuation, Range::closed(0.0, 1.0), "factor per obstacle crossed (attenuate)");
         v.integer("rays", rays, 1, ScenarioLimits::maxRays, "obstacle-distance rays in the observation");
+        if (v.since(2)) {
+            v.choice("detection", detection, {{"deterministic", Detection::Deterministic}, {"probabilistic", Detection::Probabilistic}},
+                     "deterministic: every target in sight is seen; probabilistic: seen with p = 1 - exp(-D / d_ref)");
+            v.num("d_ref", dRef, Range::positive(1e6), "probabilistic detection's scale: p = 1 - exp(-D / d_ref)");
+        }
     }
     double dMax() const;  // D(0)
 };
@@ -187,7 +245,6 @@ struct Scenario {
     std::string description;
     WorldConfig world;
     std::vector<Obstacle> obstacles;
-    StartZone startZone;
     GoalArea goal;
     UavConfig uav;
     TargetsConfig targets;
@@ -195,17 +252,31 @@ struct Scenario {
     RewardConfig reward;
     EpisodeConfig episode;
 
-    // Everything but obstacles and texts, in file order.
+    // Everything but obstacles and texts, in file order (version 1's start_zone is its loader's).
     template <class V> void groups(V& v) {
         v.group("world", world);
-        v.group("start_zone", startZone);
-        v.group("goal", goal);
+        v.goal("goal", goal);
         v.group("uav", uav);
         v.group("targets", targets);
         v.group("sensing", sensing);
         v.group("reward", reward);
         v.group("episode", episode);
     }
+};
+
+// "rect [0, 25] x [0, 25]" or "polygon of 7 points around (12.5, 30.0)".
+std::string describeArea(const Area& a);
+
+// What a fields() visitor that has no use for version tags, areas or goal shapes inherits:
+// every field exists, an area is skipped, a place is its point, a goal its Gaussian.
+template <class Derived>
+struct FieldVisitorDefaults {
+    bool since(int) const { return true; }
+    void area(const char*, Area&, const char*) {}
+    void place(const char* key, Vec2& point, std::optional<Area>&, const char* help) {
+        static_cast<Derived*>(this)->vec(key, point, help);
+    }
+    void goal(const char* key, GoalArea& g) { static_cast<Derived*>(this)->group(key, g); }
 };
 
 bool operator==(const Scenario& a, const Scenario& b);

@@ -18,7 +18,8 @@ namespace {
 
 ojson vecJson(const Vec2& v) { return ojson::array({v.x(), v.y()}); }
 
-void readObstacle(const json& v, const std::string& path, std::vector<Diagnostic>& errs, std::vector<Obstacle>& out) {
+void readObstacle(const json& v, const std::string& path, std::vector<Diagnostic>& errs, std::vector<Obstacle>& out,
+                  int version) {
     auto fail = [&](const std::string& p, const std::string& m) {
         Diagnostic d;
         d.path = p;
@@ -59,9 +60,9 @@ void readObstacle(const json& v, const std::string& path, std::vector<Diagnostic
         if (!pts) return fail(path, "missing \"points\"");
         const std::string pp = jsonPathJoin(path, "points");
         if (!pts->is_array()) return fail(pp, "must be an array of [x, y] points, found " + typeName(*pts));
-        if (pts->size() > ScenarioLimits::maxPolygonPoints)
-            return fail(pp, "has " + std::to_string(pts->size()) + " points, more than the limit of " +
-                                std::to_string(ScenarioLimits::maxPolygonPoints));
+        const size_t limit = version >= 2 ? ScenarioLimits::maxPolygonPointsV2 : ScenarioLimits::maxPolygonPoints;
+        if (pts->size() > limit)
+            return fail(pp, "has " + std::to_string(pts->size()) + " points, more than the limit of " + std::to_string(limit));
         for (size_t i = 0; i < pts->size(); ++i) {
             Vec2 q;
             if (!FieldReader::readVec((*pts)[i], q)) fail(jsonPathIndex(pp, i), "must be an array of two numbers [x, y]");
@@ -73,34 +74,67 @@ void readObstacle(const json& v, const std::string& path, std::vector<Diagnostic
     }
 }
 
-// Version 1: the first format. Later versions get a loader of their own beside it.
+void readObstacles(FieldReader& r, std::vector<Diagnostic>& errs, std::vector<Obstacle>& out, int version) {
+    const json* obs = r.find("obstacles");
+    if (!obs) return;
+    if (!obs->is_array()) {
+        r.error("obstacles", "must be an array of obstacles, found " + typeName(*obs));
+    } else if (obs->size() > ScenarioLimits::maxObstacles) {
+        r.error("obstacles", "has " + std::to_string(obs->size()) + " obstacles, more than the limit of " +
+                                 std::to_string(ScenarioLimits::maxObstacles));
+    } else {
+        for (size_t i = 0; i < obs->size(); ++i) readObstacle((*obs)[i], jsonPathIndex("obstacles", i), errs, out, version);
+    }
+}
+
+// After a read with problems: the range problems of the fields that did read, so one pass
+// shows them all; a field with a type error holds its default and adds nothing here.
+void addRangeProblems(const Scenario& s, std::vector<Diagnostic>& errs) {
+    for (auto& d : validateFieldRanges(s)) {
+        bool dup = false;
+        for (const auto& e : errs) dup = dup || e.path == d.path;
+        if (!dup) errs.push_back(std::move(d));
+    }
+}
+
+// Version 1: the paper's world. Its start_zone becomes a rect prior, every target is drawn on
+// its own in it (start_radius null), goals are Gaussian, the UAV starts at a point, and
+// detection is deterministic: the in-memory model of version 2 holds all of that.
 std::optional<Scenario> loadV1(const json& root, std::vector<Diagnostic>& errs) {
     Scenario s;
-    FieldReader r(root, "", errs);
+    s.targets.formation.startRadius = std::numeric_limits<double>::infinity();
+    FieldReader r(root, "", errs, 1);
+    r.skip("format");
+    r.skip("version");
+    r.text("name", s.name);
+    r.text("description", s.description);
+    StartZone zone;
+    r.group("start_zone", zone);
+    s.targets.prior = Area::rect(zone.min, zone.max);
+    s.groups(r);
+    readObstacles(r, errs, s.obstacles, 1);
+    r.finish();
+    if (!errs.empty()) {
+        addRangeProblems(s, errs);
+        return std::nullopt;
+    }
+    return s;
+}
+
+// Version 2: search missions (SEARCH.md): prior areas, goal areas, UAV start areas, roaming
+// targets, probabilistic detection, non-convex polygons.
+std::optional<Scenario> loadV2(const json& root, std::vector<Diagnostic>& errs) {
+    Scenario s;
+    FieldReader r(root, "", errs, 2);
     r.skip("format");
     r.skip("version");
     r.text("name", s.name);
     r.text("description", s.description);
     s.groups(r);
-    if (const json* obs = r.find("obstacles")) {
-        if (!obs->is_array()) {
-            r.error("obstacles", "must be an array of obstacles, found " + typeName(*obs));
-        } else if (obs->size() > ScenarioLimits::maxObstacles) {
-            r.error("obstacles", "has " + std::to_string(obs->size()) + " obstacles, more than the limit of " +
-                                     std::to_string(ScenarioLimits::maxObstacles));
-        } else {
-            for (size_t i = 0; i < obs->size(); ++i) readObstacle((*obs)[i], jsonPathIndex("obstacles", i), errs, s.obstacles);
-        }
-    }
+    readObstacles(r, errs, s.obstacles, 2);
     r.finish();
     if (!errs.empty()) {
-        // Report range problems of the fields that did read, so one pass shows them all;
-        // a field with a type error holds its default and adds nothing here.
-        for (auto& d : validateFieldRanges(s)) {
-            bool dup = false;
-            for (const auto& e : errs) dup = dup || e.path == d.path;
-            if (!dup) errs.push_back(std::move(d));
-        }
+        addRangeProblems(s, errs);
         return std::nullopt;
     }
     return s;
@@ -146,10 +180,18 @@ Loaded<Scenario> parseScenario(std::string_view text, const std::string& label, 
     std::optional<Scenario> s;
     switch (ver) {
         case 1: s = loadV1(root, out.errors); break;
-        default: return fail("version", "unknown version " + std::to_string(ver) + " (this Seeker reads version 1)");
+        case 2: s = loadV2(root, out.errors); break;
+        default: return fail("version", "unknown version " + std::to_string(ver) + " (this Seeker reads versions 1 and 2)");
     }
     if (s) {
-        out.errors = checks == ScenarioChecks::Full ? validateScenario(*s) : validateDraft(*s);
+        const int rules = int(ver);
+        out.errors = checks == ScenarioChecks::Full ? validateScenario(*s, rules) : validateDraft(*s);
+        if (ver == 1) {
+            for (auto& d : validateVersion1Rules(*s, checks == ScenarioChecks::Full)) out.errors.push_back(std::move(d));
+            // Version 1 names the prior start_zone.
+            for (auto& d : out.errors)
+                if (d.path.rfind("targets.prior", 0) == 0) d.path = "start_zone" + d.path.substr(13);
+        }
         if (out.errors.empty()) out.value = std::move(s);
     }
     placeDiagnostics(out.errors, doc, label);
@@ -190,8 +232,7 @@ ojson scenarioToJson(const Scenario& sc) {
         obs.push_back(e);
     }
     j["obstacles"] = obs;
-    w.group("start_zone", s.startZone);
-    w.group("goal", s.goal);
+    w.goal("goal", s.goal);
     w.group("uav", s.uav);
     w.group("targets", s.targets);
     w.group("sensing", s.sensing);
@@ -275,7 +316,7 @@ std::string obstaclesToText(const std::vector<Obstacle>& obstacles) {
     s.obstacles = obstacles;
     ojson j = ojson::object();
     j["format"] = "seeker-obstacles";
-    j["version"] = 1;
+    j["version"] = 2;
     j["obstacles"] = scenarioToJson(s)["obstacles"];
     return prettyJson(j);
 }
@@ -298,7 +339,7 @@ Loaded<std::vector<Obstacle>> parseObstacles(std::string_view text, const std::s
         errs.push_back(d);
     } else {
         for (size_t i = 0; i < root["obstacles"].size() && i < ScenarioLimits::maxObstacles; ++i)
-            readObstacle(root["obstacles"][i], jsonPathIndex("obstacles", i), errs, obs);
+            readObstacle(root["obstacles"][i], jsonPathIndex("obstacles", i), errs, obs, 2);
         if (errs.empty()) errs = validateObstacleShapes(obs);
     }
     placeDiagnostics(errs, doc, label);

@@ -1,5 +1,6 @@
 #pragma once
-// Scenario files: versioned JSON ("format": "seeker-scenario", "version": 1).
+// Scenario files: versioned JSON ("format": "seeker-scenario", "version": 1 or 2), one loader
+// per version, each producing the one in-memory model; files are written as version 2.
 // Loading never throws and never half-loads: it yields a complete, valid Scenario or
 // diagnostics that name the file, the line and column, the field and the problem.
 #include <nlohmann/json.hpp>
@@ -13,7 +14,7 @@
 namespace seeker {
 
 constexpr const char* kScenarioFormat = "seeker-scenario";
-constexpr int kScenarioVersion = 1;
+constexpr int kScenarioVersion = 2;
 constexpr size_t kMaxScenarioFileBytes = 8u << 20;
 
 // Full: a scenario ready to fly. Draft: what the editor may hold and must reopen (a save in

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <set>
 
+#include "geometry/polygon.h"
 #include "geometry/shape.h"
 #include "json/field_io.h"
 #include "json/json_reader.h"
@@ -41,11 +42,13 @@ void checkObstacle(const Obstacle& o, size_t i, std::vector<Diagnostic>& errs) {
     } else {
         const auto& pts = std::get<PolygonObstacle>(o).points;
         if (pts.size() < 3) return add(errs, p + ".points", "a polygon needs at least 3 points, found " + std::to_string(pts.size()));
-        if (pts.size() > ScenarioLimits::maxPolygonPoints)
-            return add(errs, p + ".points", "more than " + std::to_string(ScenarioLimits::maxPolygonPoints) + " points");
+        if (pts.size() > ScenarioLimits::maxPolygonPointsV2)
+            return add(errs, p + ".points", "more than " + std::to_string(ScenarioLimits::maxPolygonPointsV2) + " points");
         for (size_t k = 0; k < pts.size(); ++k)
             if (!isFinite(pts[k])) return add(errs, jsonPathIndex(p + ".points", k), "must hold finite numbers");
-        if (!isConvexPolygon(pts)) return add(errs, p + ".points", "the polygon must be convex, without repeated or collinear points");
+        std::string why;
+        size_t where = 0;
+        if (!isSimplePolygon(pts, &why, &where)) return add(errs, jsonPathIndex(p + ".points", where), "the polygon " + why);
         for (size_t k = 0; k < pts.size(); ++k)
             if ((pts[k] - pts[(k + 1) % pts.size()]).norm() < kMinPolygonEdge)
                 return add(errs, jsonPathIndex(p + ".points", k), "edge to the next point is shorter than " + fmtNumber(kMinPolygonEdge));
@@ -77,82 +80,163 @@ std::vector<Diagnostic> validateDraft(const Scenario& s) {
     return errs;
 }
 
-std::vector<Diagnostic> validateScenario(const Scenario& sc) {
-    std::vector<Diagnostic> errs = validateDraft(sc);
-    const Scenario& s = sc;
+namespace {
+
+struct Checked {
+    const Scenario& s;
+    std::vector<Diagnostic>& errs;
+    std::string worldText;
+    int rules;  // file format version whose rules apply
+};
+
+bool insideWorld(const Aabb& b, const Scenario& s) {
+    const double tol = 1e-9 * std::max(s.world.width, s.world.height);
+    return b.lo.x() >= -tol && b.lo.y() >= -tol && b.hi.x() <= s.world.width + tol && b.hi.y() <= s.world.height + tol;
+}
+
+// An area must lie in the world and keep at least 1 unit^2 free of obstacles inflated by margin.
+bool checkAreaPlace(Checked& c, const World& world, const Area& a, const std::string& path, double margin, const char* marginName) {
+    if (!insideWorld(a.bounds(), c.s)) {
+        add(c.errs, path, "must lie inside the world " + c.worldText);
+        return false;
+    }
+    if (c.rules < 2) return true;  // version 1: the start zone must be clear of obstacles instead
+    const double free = freeArea(world, a, margin);
+    if (free < kMinFreeArea) {
+        add(c.errs, path, "has " + fmtNumber(free) + " unit^2 free of obstacles (kept " + fmtNumber(margin) + " away, " + marginName +
+                              "), less than the " + fmtNumber(kMinFreeArea) + " unit^2 needed",
+            "obstacles");
+        return false;
+    }
+    return true;
+}
+
+void checkUavStart(Checked& c, const World& world, const std::vector<Shape>& shapes, const std::vector<int>& owner) {
+    const Scenario& s = c.s;
+    if (s.uav.startArea) {
+        checkAreaPlace(c, world, *s.uav.startArea, "uav.start", s.uav.bodyRadius, "the body radius");
+        return;
+    }
+    const Vec2& u = s.uav.start;
+    if (u.x() < 0 || u.y() < 0 || u.x() > s.world.width || u.y() > s.world.height) {
+        add(c.errs, "uav.start", "must lie inside the world " + c.worldText);
+        return;
+    }
+    std::set<int> reported;
+    for (size_t k = 0; k < shapes.size(); ++k) {
+        const double d = signedDistance(shapes[k], u);
+        if (d < s.uav.bodyRadius && reported.insert(owner[k]).second)
+            add(c.errs, "uav.start", std::string(d < 0 ? "lies inside " : "is within the body radius of ") + obstaclePath(size_t(owner[k])),
+                obstaclePath(size_t(owner[k])));
+    }
+}
+
+// Free route-grid cells whose centres lie in the area (the cell nearest its centre if none does).
+std::set<int> componentsIn(const OccupancyGrid& grid, const Area& a) {
+    std::set<int> comps;
+    const Aabb b = a.bounds();
+    const double cell = grid.cell();
+    const int i0 = std::max(0, int(std::floor(b.lo.x() / cell))), i1 = std::min(grid.nx() - 1, int(std::floor(b.hi.x() / cell)));
+    const int j0 = std::max(0, int(std::floor(b.lo.y() / cell))), j1 = std::min(grid.ny() - 1, int(std::floor(b.hi.y() / cell)));
+    for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+            const int idx = grid.index(i, j);
+            if (!grid.blocked(idx) && a.contains(grid.center(idx))) comps.insert(grid.component(idx));
+        }
+    if (comps.empty()) {
+        const int near = grid.nearestFree(a.centroid());
+        if (near >= 0 && b.inflated(cell).contains(grid.center(near))) comps.insert(grid.component(near));
+    }
+    return comps;
+}
+
+void checkRoutes(Checked& c, const World& world) {
+    const Scenario& s = c.s;
+    const double cell = s.targets.route.gridCell;
+    OccupancyGrid grid(world, cell, s.targets.route.clearance);
+    const std::set<int> startComponents = componentsIn(grid, s.targets.prior);
+    if (startComponents.empty()) {
+        add(c.errs, "targets.prior", "has no room for targets: every point is within targets.route.clearance of an obstacle");
+        return;
+    }
+    bool connected = false;
+    if (s.goal.isArea) {
+        for (int comp : componentsIn(grid, s.goal.area)) connected = connected || startComponents.count(comp) > 0;
+    } else {
+        const Vec2& g = s.goal.mean;
+        const double reach = std::max({3.0 * s.goal.sigma, s.targets.formation.radius, 1.5 * cell});
+        const Vec2 gc(std::clamp(g.x(), 0.0, s.world.width), std::clamp(g.y(), 0.0, s.world.height));
+        for (int comp : startComponents) {
+            const int near = grid.nearestFree(gc, comp);
+            if (near >= 0 && (grid.center(near) - gc).norm() <= reach + cell) connected = true;
+        }
+    }
+    if (!connected)
+        add(c.errs, "goal", std::string("no obstacle-free route from ") + (c.rules < 2 ? "start_zone" : "the prior area") +
+                                " to the goal area (obstacles inflated by targets.route.clearance = " +
+                                fmtNumber(s.targets.route.clearance) + ")",
+            "obstacles");
+}
+
+}  // namespace
+
+std::vector<Diagnostic> validateScenario(const Scenario& s, int rules) {
+    std::vector<Diagnostic> errs = validateDraft(s);
     if (!errs.empty()) return errs;  // geometry below needs sane numbers
 
     const double X = s.world.width, Y = s.world.height;
-    const std::string worldText = "[0, " + fmtNumber(X) + "] x [0, " + fmtNumber(Y) + "]";
-    std::vector<Shape> shapes;
-    for (size_t i = 0; i < s.obstacles.size(); ++i) {
-        shapes.push_back(makeShape(s.obstacles[i]));
-        const Aabb& b = shapes.back().box;
-        const double tol = 1e-9 * std::max(X, Y);
-        if (b.lo.x() < -tol || b.lo.y() < -tol || b.hi.x() > X + tol || b.hi.y() > Y + tol)
-            add(errs, obstaclePath(i), "lies (partly) outside the world " + worldText);
-    }
-
-    const StartZone& z = s.startZone;
-    bool zoneOk = true;
-    if (!(z.min.x() < z.max.x() && z.min.y() < z.max.y())) {
-        add(errs, "start_zone", "min must lie below and left of max");
-        zoneOk = false;
-    } else if (z.min.x() < 0 || z.min.y() < 0 || z.max.x() > X || z.max.y() > Y) {
-        add(errs, "start_zone", "must lie inside the world " + worldText);
-        zoneOk = false;
-    }
-    if (zoneOk) {
-        Shape zone = Shape::polygon({z.min, {z.max.x(), z.min.y()}, z.max, {z.min.x(), z.max.y()}});
-        for (size_t i = 0; i < shapes.size(); ++i)
-            if (shapesCloserThan(zone, shapes[i], 0.0)) add(errs, "start_zone", "overlaps " + obstaclePath(i), obstaclePath(i));
-    }
-    const Vec2& g = s.goal.mean;
-    if (g.x() < 0 || g.y() < 0 || g.x() > X || g.y() > Y) add(errs, "goal.mean", "must lie inside the world " + worldText);
-    const Vec2& u = s.uav.start;
-    if (u.x() < 0 || u.y() < 0 || u.x() > X || u.y() > Y) {
-        add(errs, "uav.start", "must lie inside the world " + worldText);
-    } else {
-        for (size_t i = 0; i < shapes.size(); ++i)
-            if (signedDistance(shapes[i], u) < s.uav.bodyRadius)
-                add(errs, "uav.start", std::string(signedDistance(shapes[i], u) < 0 ? "lies inside " : "is within the body radius of ") +
-                                           obstaclePath(i),
-                    obstaclePath(i));
-    }
+    Checked c{s, errs, "[0, " + fmtNumber(X) + "] x [0, " + fmtNumber(Y) + "]", rules};
+    for (size_t i = 0; i < s.obstacles.size(); ++i)
+        if (!insideWorld(obstacleBounds(s.obstacles[i]), s)) add(errs, obstaclePath(i), "lies (partly) outside the world " + c.worldText);
     const double cell = s.targets.route.gridCell;
     if (std::ceil(X / cell) * std::ceil(Y / cell) > double(ScenarioLimits::maxRouteGridCells))
         add(errs, "targets.route.grid_cell", "too fine for this world: over " +
                                                  std::to_string(ScenarioLimits::maxRouteGridCells) + " cells; use a larger cell");
     if (!errs.empty()) return errs;
 
-    // Is there a route for the targets? Free cells of S0 and of the goal area must connect.
     World world(s);
-    OccupancyGrid grid(world, cell, s.targets.route.clearance);
-    std::set<int> startComponents;
-    for (int idx = 0; idx < int(grid.size()); ++idx) {
-        const Vec2 c = grid.center(idx);
-        if (!grid.blocked(idx) && c.x() >= z.min.x() && c.x() <= z.max.x() && c.y() >= z.min.y() && c.y() <= z.max.y())
-            startComponents.insert(grid.component(idx));
+    std::vector<Shape> shapes;
+    std::vector<int> owner;
+    for (size_t i = 0; i < s.obstacles.size(); ++i)
+        for (auto& piece : makeShapes(s.obstacles[i])) {
+            shapes.push_back(std::move(piece));
+            owner.push_back(int(i));
+        }
+    const bool priorOk = checkAreaPlace(c, world, s.targets.prior, "targets.prior", s.targets.route.clearance, "targets.route.clearance");
+    bool goalOk = true;
+    if (s.goal.isArea) {
+        goalOk = checkAreaPlace(c, world, s.goal.area, "goal", s.targets.route.clearance, "targets.route.clearance");
+    } else {
+        const Vec2& g = s.goal.mean;
+        if (g.x() < 0 || g.y() < 0 || g.x() > X || g.y() > Y) {
+            add(errs, "goal.mean", "must lie inside the world " + c.worldText);
+            goalOk = false;
+        }
     }
-    if (startComponents.empty()) {
-        const int near = grid.nearestFree(0.5 * (z.min + z.max));
-        if (near >= 0 && Aabb{z.min, z.max}.inflated(cell).contains(grid.center(near))) startComponents.insert(grid.component(near));
+    checkUavStart(c, world, shapes, owner);
+    if (!errs.empty() || !priorOk || !goalOk) return errs;
+    checkRoutes(c, world);
+    return errs;
+}
+
+std::vector<Diagnostic> validateVersion1Rules(const Scenario& s, bool placement) {
+    std::vector<Diagnostic> errs;
+    for (size_t i = 0; i < s.obstacles.size(); ++i) {
+        const auto* pg = std::get_if<PolygonObstacle>(&s.obstacles[i]);
+        if (pg && pg->points.size() >= 3 && !isConvexPolygon(pg->points))
+            add(errs, obstaclePath(i) + ".points", "the polygon must be convex, without repeated or collinear points (version 1 files; version 2 allows any simple polygon)");
     }
-    if (startComponents.empty()) {
-        add(errs, "start_zone", "has no room for targets: every point is within targets.route.clearance of an obstacle");
-        return errs;
+    if (!placement || !errs.empty()) return errs;
+    const Area& z = s.targets.prior;
+    if (z.isRect() && z.min.x() < z.max.x() && z.min.y() < z.max.y()) {
+        const Shape zone = Shape::polygon(z.outline());
+        for (size_t i = 0; i < s.obstacles.size(); ++i)
+            for (const auto& piece : makeShapes(s.obstacles[i]))
+                if (shapesCloserThan(zone, piece, 0.0)) {
+                    add(errs, "start_zone", "overlaps " + obstaclePath(i), obstaclePath(i));
+                    break;
+                }
     }
-    const double reach = std::max({3.0 * s.goal.sigma, s.targets.formation.radius, 1.5 * cell});
-    bool connected = false;
-    const Vec2 gc(std::clamp(g.x(), 0.0, X), std::clamp(g.y(), 0.0, Y));
-    for (int comp : startComponents) {
-        const int near = grid.nearestFree(gc, comp);
-        if (near >= 0 && (grid.center(near) - gc).norm() <= reach + cell) connected = true;
-    }
-    if (!connected)
-        add(errs, "goal", "no obstacle-free route from start_zone to the goal area (obstacles inflated by targets.route.clearance = " +
-                              fmtNumber(s.targets.route.clearance) + ")",
-            "obstacles");
     return errs;
 }
 

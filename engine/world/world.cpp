@@ -57,9 +57,14 @@ World::World(double width, double height, const std::vector<Obstacle>& obstacles
     def.type = b2_staticBody;
     b2Body* body = b2_->CreateBody(&def);
     shapes_.reserve(obstacles.size());
-    for (size_t i = 0; i < obstacles.size(); ++i) {
-        shapes_.push_back(makeShape(obstacles[i]));
-        const Shape& s = shapes_.back();
+    obstacleCount_ = obstacles.size();
+    for (size_t i = 0; i < obstacles.size(); ++i)
+        for (auto& piece : makeShapes(obstacles[i])) {
+            shapes_.push_back(std::move(piece));
+            owner_.push_back(int(i));
+        }
+    for (size_t i = 0; i < shapes_.size(); ++i) {
+        const Shape& s = shapes_[i];
         b2FixtureDef fd;
         fd.userData.pointer = uintptr_t(i);
         if (s.isCircle) {
@@ -133,7 +138,7 @@ SweepResult World::sweep(const Vec2& from, const Vec2& to, double radius) const 
         if (auto t = sweepDisk(shapes_[size_t(idx)], from, delta, radius)) {
             if (*t < tHit) {
                 tHit = *t;
-                r.obstacle = idx;
+                r.obstacle = owner_[size_t(idx)];
             }
         }
     }
@@ -188,6 +193,7 @@ int World::obstaclesCrossed(const Vec2& a, const Vec2& b) const {
         if (signedDistance(s, a) <= 0 || signedDistance(s, b) <= 0 || (shortRay && sweepDisk(s, a, b - a, 0.0)))
             cb.hits.push_back(idx);
     }
+    for (int& h : cb.hits) h = owner_[size_t(h)];  // pieces of one obstacle count once
     std::sort(cb.hits.begin(), cb.hits.end());
     return int(std::unique(cb.hits.begin(), cb.hits.end()) - cb.hits.begin());
 }
@@ -208,7 +214,7 @@ int World::obstacleNear(const Vec2& p, double clearance) const {
     Aabb box{p, p};
     candidates(box.inflated(clearance), scratch_);
     for (int idx : scratch_)
-        if (signedDistance(shapes_[size_t(idx)], p) < clearance) return idx;
+        if (signedDistance(shapes_[size_t(idx)], p) < clearance) return owner_[size_t(idx)];
     return -1;
 }
 
@@ -218,6 +224,42 @@ std::optional<Vec2> World::sampleFree(Rng& rng, const Aabb& region, double clear
         if (isFree(p, clearance)) return p;
     }
     return std::nullopt;
+}
+
+namespace {
+double latticeStep(const Aabb& b) {
+    const double extent = std::max(1e-9, (b.hi.x() - b.lo.x()) * (b.hi.y() - b.lo.y()));
+    return std::clamp(std::sqrt(extent / 40000.0), 0.05, 1e9);
+}
+template <class F>
+void forLattice(const Aabb& b, double h, F&& f) {
+    for (double y = b.lo.y() + 0.5 * h; y < b.hi.y(); y += h)
+        for (double x = b.lo.x() + 0.5 * h; x < b.hi.x(); x += h) f(Vec2(x, y));
+}
+}  // namespace
+
+double freeArea(const World& world, const Area& area, double clearance) {
+    const Aabb b = area.bounds();
+    const double h = latticeStep(b);
+    size_t n = 0;
+    forLattice(b, h, [&](const Vec2& p) {
+        if (world.inside(p) && area.contains(p) && world.isFree(p, clearance)) ++n;
+    });
+    return double(n) * h * h;
+}
+
+std::optional<Vec2> sampleFreeIn(const World& world, const Area& area, double clearance, Rng& rng) {
+    const Aabb b = area.bounds();
+    for (int i = 0; i < 2000; ++i) {
+        const Vec2 p(rng.uniform(b.lo.x(), b.hi.x()), rng.uniform(b.lo.y(), b.hi.y()));
+        if (world.inside(p) && area.contains(p) && world.isFree(p, clearance)) return p;
+    }
+    std::vector<Vec2> free;
+    forLattice(b, latticeStep(b), [&](const Vec2& p) {
+        if (world.inside(p) && area.contains(p) && world.isFree(p, clearance)) free.push_back(p);
+    });
+    if (free.empty()) return std::nullopt;
+    return free[size_t(rng.below(free.size()))];
 }
 
 }  // namespace seeker

@@ -36,7 +36,10 @@ public:
 
     double width() const { return width_; }
     double height() const { return height_; }
+    // Convex pieces of the obstacles (a non-convex polygon is several), and whose each is.
     const std::vector<Shape>& shapes() const { return shapes_; }
+    int owner(size_t piece) const { return owner_[piece]; }
+    size_t obstacleCount() const { return obstacleCount_; }
 
     // Moves a disk of the given radius from `from` toward `to`: the move is cut where it
     // would leave the world, then stopped just before the first contact with an obstacle.
@@ -59,14 +62,24 @@ public:
     // Uniform free point of the region (rejection sampling); nullopt after maxTries.
     std::optional<Vec2> sampleFree(Rng& rng, const Aabb& region, double clearance, int maxTries = 1000) const;
 
-    // Obstacle indices whose fixtures' boxes overlap box (sorted, unique).
+    // Piece indices whose fixtures' boxes overlap box (sorted, unique).
     void candidates(const Aabb& box, std::vector<int>& out) const;
 
 private:
     double width_, height_;
     std::vector<Shape> shapes_;
+    std::vector<int> owner_;
+    size_t obstacleCount_ = 0;
     std::unique_ptr<b2World> b2_;
     mutable std::vector<int> scratch_;
 };
+
+// Area of the region's points that keep `clearance` from every obstacle, estimated on a lattice
+// (spacing chosen so at most about 40 000 points are tested, never coarser than needed for 1 unit^2).
+double freeArea(const World& world, const Area& area, double clearance);
+
+// A uniform free point of the area (rejection sampling in its bounds), or, when rejection keeps
+// failing, a random free point of a lattice over it; nullopt when there is none.
+std::optional<Vec2> sampleFreeIn(const World& world, const Area& area, double clearance, Rng& rng);
 
 }  // namespace seeker

@@ -159,8 +159,8 @@ TEST(Trainer, TruncationIsStoredAsNotTerminal) {
     // An episode that ends by visiting every target is terminal.
     Scenario near;
     near.targets.count = 1;
-    near.startZone.min = Vec2(30, 10);
-    near.startZone.max = Vec2(31, 11);
+    near.targets.prior.min = Vec2(30, 10);
+    near.targets.prior.max = Vec2(31, 11);
     near.targets.motion.maxSpeed = 1e-6;
     TrainConfig c2 = smallConfig(1);
     Trainer t2(near, c2, "/tmp/seeker-term.ckpt");
@@ -405,8 +405,8 @@ TEST(Learning, TinyScenarioIsLearnedToNinetyPercent) {
     Scenario s;
     s.name = "tiny";
     s.targets.count = 1;
-    s.startZone.min = Vec2(32, 14);
-    s.startZone.max = Vec2(38, 20);
+    s.targets.prior.min = Vec2(32, 14);
+    s.targets.prior.max = Vec2(38, 20);
     s.targets.motion.maxSpeed = 0.2;
     TrainConfig c;
     c.episodes = 120;

@@ -72,8 +72,8 @@ TEST(Environment, ObstacleHitAndBoundaryPenalties) {
 TEST(Environment, TerminatesWhenEveryTargetIsVisited) {
     Scenario s = openField();
     s.targets.count = 2;
-    s.startZone.min = Vec2(30, 20);
-    s.startZone.max = Vec2(34, 24);
+    s.targets.prior.min = Vec2(30, 20);
+    s.targets.prior.max = Vec2(34, 24);
     Environment env(s);
     env.reset(11);
     StepResult r;
@@ -143,8 +143,8 @@ TEST(Environment, ObservationLayoutIsReportedAndFilled) {
 TEST(Environment, SeenTargetSlotsCarryRelativePositionAndMemory) {
     Scenario s = openField();
     s.targets.count = 1;
-    s.startZone.min = Vec2(30, 12);
-    s.startZone.max = Vec2(32, 14);
+    s.targets.prior.min = Vec2(30, 12);
+    s.targets.prior.max = Vec2(32, 14);
     s.targets.motion.maxSpeed = 1e-6;  // practically still
     Environment env(s);
     env.reset(5);
@@ -187,8 +187,8 @@ TEST(ActionMap, ContinuousAndInRange) {
 TEST(Environment, ShapedRewardAddsProgressAndVisitTerms) {
     Scenario s = openField();
     s.targets.count = 1;
-    s.startZone.min = Vec2(30, 16);
-    s.startZone.max = Vec2(32, 18);
+    s.targets.prior.min = Vec2(30, 16);
+    s.targets.prior.max = Vec2(32, 18);
     s.targets.motion.maxSpeed = 1e-6;
     s.reward.variant = RewardVariant::Shaped;
     Environment env(s);

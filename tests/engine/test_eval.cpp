@@ -16,8 +16,8 @@ namespace {
 Scenario stillTarget() {
     Scenario s;
     s.targets.count = 1;
-    s.startZone.min = Vec2(39.9, 9.9);
-    s.startZone.max = Vec2(40.1, 10.1);
+    s.targets.prior.min = Vec2(39.9, 9.9);
+    s.targets.prior.max = Vec2(40.1, 10.1);
     s.targets.motion.maxSpeed = 1e-9;
     return s;
 }

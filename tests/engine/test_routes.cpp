@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "gen/generator.h"
 #include "targets/targets.h"
 #include "test_util.h"
@@ -20,12 +22,20 @@ void expectCollisionFree(const World& w, const Route& r, const std::string& what
 // The leader, moved for the whole episode, ends in the goal area.
 void expectLeaderReachesGoal(const Scenario& s, const TargetPlan& plan, const std::string& what) {
     TargetMotion m;
-    m.reset(&plan, s.targets.motion);
-    for (int t = 0; t < s.episode.maxSteps; ++t) m.step();
+    m.reset(plan, s.targets.motion);
+    // The whole episode, or (long routes of search missions) long enough to cover the route.
+    const double v = std::isfinite(s.targets.motion.maxSpeed) ? s.targets.motion.maxSpeed : 1.0;
+    const int steps = std::max(s.episode.maxSteps, int(std::ceil(plan.routes[0].length() / v)) + 60);
+    for (int t = 0; t < steps; ++t) m.step();
     const Vec2 end = m.position(0);
     EXPECT_LT((end - plan.ends[0]).norm(), 0.05) << what;
-    // The end point was drawn from N(mean, sigma^2) and clipped into the world and free space.
-    EXPECT_LT((end - s.goal.mean).norm(), 5.0 * s.goal.sigma + s.targets.route.gridCell + s.targets.route.clearance) << what;
+    // The end point was drawn from N(mean, sigma^2) (or from the goal area) and clipped into the
+    // world and free space.
+    if (s.goal.isArea)
+        EXPECT_TRUE(s.goal.area.contains(end) || s.goal.area.bounds().inflated(s.targets.route.gridCell + s.targets.route.clearance).contains(end))
+            << what;
+    else
+        EXPECT_LT((end - s.goal.mean).norm(), 5.0 * s.goal.sigma + s.targets.route.gridCell + s.targets.route.clearance) << what;
 }
 
 }  // namespace
@@ -43,8 +53,9 @@ TEST(Routes, ShippedScenariosAreCollisionFreeAndReachTheGoal) {
                 expectCollisionFree(w, plan.routes[i], what);
                 EXPECT_EQ(plan.routes[i].points().front(), plan.starts[i]);
                 EXPECT_EQ(plan.routes[i].points().back(), plan.ends[i]);
-                // Starts lie in S0.
-                EXPECT_TRUE(Aabb({s.startZone.min, s.startZone.max}).contains(plan.starts[i])) << what;
+                // Starts lie in the prior (followers of a ring formation: on the ring around the leader).
+                if (i == 0 || !std::isfinite(s.targets.formation.startRadius)) EXPECT_TRUE(s.targets.prior.contains(plan.starts[i])) << what;
+                else EXPECT_LE((plan.starts[i] - plan.starts[0]).norm(), s.targets.formation.startRadius + 1.0) << what;
             }
             expectLeaderReachesGoal(s, plan, std::string(name) + " seed " + std::to_string(seed));
         }
@@ -105,12 +116,12 @@ TEST(TargetMotion, LeaderFollowsAlphaAndCapFollowersTrackWithBeta) {
     plan.routes = {Route::polyline({Vec2(0, 0), Vec2(100, 0)}), Route::polyline({Vec2(0, 1), Vec2(50, 1)})};
     MotionConfig m;  // alpha = beta = 0.2, cap 1
     TargetMotion tm;
-    tm.reset(&plan, m);
+    tm.reset(plan, m);
     tm.step();
     EXPECT_DOUBLE_EQ(tm.arc(0), 1.0);                   // min(0.2 * 100, 1)
     EXPECT_DOUBLE_EQ(tm.arc(1), 0.2 * (50 * 0.01 - 0));  // beta (S_i s_L / S_L - s_i)
     m.maxSpeed = std::numeric_limits<double>::infinity();
-    tm.reset(&plan, m);
+    tm.reset(plan, m);
     tm.step();
     EXPECT_DOUBLE_EQ(tm.arc(0), 20.0);
     tm.step();

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <sys/stat.h>
 
 #include <chrono>
@@ -29,8 +31,8 @@ TEST(ScenarioDefaults, MatchTheModel) {
     Scenario s;
     EXPECT_EQ(s.world.width, 55);
     EXPECT_EQ(s.world.height, 55);
-    EXPECT_EQ(s.startZone.min, Vec2(0, 0));
-    EXPECT_EQ(s.startZone.max, Vec2(6, 6));
+    EXPECT_EQ(s.targets.prior.min, Vec2(0, 0));
+    EXPECT_EQ(s.targets.prior.max, Vec2(6, 6));
     EXPECT_EQ(s.goal.mean, Vec2(55, 55));
     EXPECT_EQ(s.goal.sigma, 0.8);
     EXPECT_EQ(s.uav.start, Vec2(27, 10));
@@ -61,7 +63,13 @@ TEST(ScenarioIo, OmittedFieldsTakeDefaults) {
     ASSERT_TRUE(r.ok()) << r.errors.front().str();
     Scenario expected;
     expected.targets.count = 5;
+    // Version 1 draws every target on its own in the start zone.
+    expected.targets.formation.startRadius = std::numeric_limits<double>::infinity();
     EXPECT_EQ(*r.value, expected);
+    auto v2 = parseScenario(R"({"format": "seeker-scenario", "version": 2, "targets": {"count": 5}})", "mini2.json");
+    ASSERT_TRUE(v2.ok()) << v2.errors.front().str();
+    expected.targets.formation.startRadius = 1.5;
+    EXPECT_EQ(*v2.value, expected);
 }
 
 TEST(ScenarioIo, NullSpeedCapMeansNoCap) {
@@ -84,8 +92,10 @@ TEST(ScenarioIo, EveryShippedScenarioRoundTrips) {
         ASSERT_TRUE(back.ok()) << name;
         EXPECT_EQ(*back.value, s) << name;
         EXPECT_EQ(scenarioHash(*back.value), scenarioHash(s));
-        // The shipped files are written in canonical form.
-        EXPECT_EQ(readText(out), readText(scenarioPath(name))) << name;
+        // The shipped files are written in canonical form (version 1 files stay version 1 files:
+        // they load unchanged and are written back as version 2).
+        const std::string original = readText(scenarioPath(name));
+        if (original.find("\"version\": 2") != std::string::npos) EXPECT_EQ(readText(out), original) << name;
     }
 }
 

@@ -103,8 +103,8 @@ private slots:
         QCOMPARE(std::get<PolygonObstacle>(doc->scenario().obstacles[2]).points.size(), size_t(3));
         useTool(Tool::StartZone);
         drag({1, 1}, {5, 7});
-        QCOMPARE(doc->scenario().startZone.min, Vec2(1, 1));
-        QCOMPARE(doc->scenario().startZone.max, Vec2(5, 7));
+        QCOMPARE(doc->scenario().targets.prior.min, Vec2(1, 1));
+        QCOMPARE(doc->scenario().targets.prior.max, Vec2(5, 7));
         useTool(Tool::Goal);
         drag({50, 50}, {53, 50});
         QCOMPARE(doc->scenario().goal.mean, Vec2(50, 50));

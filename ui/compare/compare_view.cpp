@@ -87,7 +87,11 @@ void ReplayPane::setEpisode(const Scenario& s, const EvaluatedEpisode* e) {
     scene_->addRect(QRectF(0, 0, X, Y), QPen(QColor(50, 50, 50), 0), QBrush(QColor(251, 251, 248)));
     QColor zf(44, 160, 44);
     zf.setAlphaF(0.18f);
-    scene_->addRect(QRectF(qp(s.startZone.min), qp(s.startZone.max)).normalized(), QPen(QColor(44, 160, 44), 0), QBrush(zf));
+    {
+        QPolygonF prior;
+        for (const auto& v : s.targets.prior.outline()) prior << qp(v);
+        scene_->addPolygon(prior, QPen(QColor(44, 160, 44), 0), QBrush(zf));
+    }
     for (const auto& o : s.obstacles) {
         if (auto c = std::get_if<CircleObstacle>(&o))
             scene_->addEllipse(QRectF(c->center.x() - c->radius, c->center.y() - c->radius, 2 * c->radius, 2 * c->radius), QPen(Qt::darkGray, 0),

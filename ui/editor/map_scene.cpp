@@ -172,7 +172,21 @@ void MapScene::rebuild() {
     if (zoneSel) zonePen.setWidthF(0.25);
     QColor zf = kStartZone;
     zf.setAlphaF(0.18f);
-    addRect(QRectF(qp(s.startZone.min), qp(s.startZone.max)).normalized(), zonePen, QBrush(zf))->setZValue(-3);
+    {
+        QPolygonF prior;
+        for (const auto& v : s.targets.prior.outline()) prior << qp(v);
+        addPolygon(prior, zonePen, QBrush(zf))->setZValue(-3);
+    }
+    if (s.goal.isArea) {
+        QPolygonF goal;
+        for (const auto& v : s.goal.area.outline()) goal << qp(v);
+        addPolygon(goal, QPen(QColor(148, 103, 189), 0, Qt::DashLine), Qt::NoBrush)->setZValue(-3);
+    }
+    if (s.uav.startArea) {
+        QPolygonF start;
+        for (const auto& v : s.uav.startArea->outline()) start << qp(v);
+        addPolygon(start, QPen(QColor(255, 127, 14), 0), QBrush(QColor(255, 127, 14, 40)))->setZValue(-3);
+    }
     QColor gf = kGoal;
     gf.setAlphaF(0.18f);
     const double gr = std::max(3 * s.goal.sigma, 0.3);
@@ -296,8 +310,7 @@ Scenario MapScene::translated(const Scenario& s0, const std::set<Selected>& sel,
                 if (e.index < int(s.obstacles.size())) s.obstacles[size_t(e.index)] = moved(s.obstacles[size_t(e.index)], dx, dy);
                 break;
             case Part::StartZone:
-                s.startZone.min += Vec2(dx, dy);
-                s.startZone.max += Vec2(dx, dy);
+                s.targets.prior.translate(Vec2(dx, dy));
                 break;
             case Part::Goal: s.goal.mean += Vec2(dx, dy); break;
             case Part::Uav: s.uav.start += Vec2(dx, dy); break;
@@ -441,7 +454,7 @@ void MapScene::mousePressEvent(QGraphicsSceneMouseEvent* e) {
             if ((vp(p) - s.uav.start).norm() < 0.9) hit = Selected{Part::Uav, -1};
             else if (int i = obstacleAt(p, tol); i >= 0) hit = Selected{Part::Obstacle, i};
             else if ((vp(p) - s.goal.mean).norm() < std::max(3 * s.goal.sigma, 0.5)) hit = Selected{Part::Goal, -1};
-            else if (QRectF(qp(s.startZone.min), qp(s.startZone.max)).normalized().contains(p)) hit = Selected{Part::StartZone, -1};
+            else if (s.targets.prior.contains(vp(p))) hit = Selected{Part::StartZone, -1};
             const bool shift = e->modifiers() & Qt::ShiftModifier;
             if (!hit) {
                 if (!shift && !selection_.empty()) setSelection({});
@@ -548,8 +561,7 @@ void MapScene::mouseReleaseEvent(QGraphicsSceneMouseEvent* e) {
         case Tool::StartZone: {
             const QRectF q = QRectF(a, b).normalized();
             if (q.width() < 0.1 || q.height() < 0.1) break;
-            s.startZone.min = vp(q.topLeft());
-            s.startZone.max = vp(q.bottomRight());
+            s.targets.prior = Area::rect(vp(q.topLeft()).cwiseMin(vp(q.bottomRight())), vp(q.topLeft()).cwiseMax(vp(q.bottomRight())));
             doc_->apply("Set start zone", s);
             break;
         }

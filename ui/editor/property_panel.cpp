@@ -24,7 +24,7 @@ namespace seeker::ui {
 namespace {
 
 // Gets or sets one field of a Scenario, found by its path, through the fields() lists.
-struct FieldAccess {
+struct FieldAccess : FieldVisitorDefaults<FieldAccess> {
     explicit FieldAccess(std::string t) : target(std::move(t)) {}
     std::string target;
     std::string prefix;
@@ -88,7 +88,7 @@ QString labelFor(const std::string& key) {
 }
 
 // Builds one form row per field of a group, wired to the document.
-struct FormBuilder {
+struct FormBuilder : FieldVisitorDefaults<FormBuilder> {
     PropertyPanel* panel;
     ScenarioDocument* doc;
     std::map<std::string, std::function<void(const Scenario&)>>* refreshers;
@@ -303,7 +303,7 @@ PropertyPanel::PropertyPanel(ScenarioDocument* doc, MapScene* scene, QWidget* pa
     v->addStretch(1);
     scroll->setWidget(inner);
     outer->addWidget(scroll);
-    FormBuilder b{this, doc_, &refreshers_, &refreshing_, form, ""};
+    FormBuilder b{{}, this, doc_, &refreshers_, &refreshing_, form, ""};
     Scenario s;
     s.groups(b);
     connect(doc_, &ScenarioDocument::changed, this, [this] {

@@ -46,7 +46,11 @@ QImage mapImage(const Scenario& s, const std::vector<std::pair<std::vector<Vec2>
     p.setPen(QPen(QColor(50, 50, 50), 0));
     p.drawRect(QRectF(0, 0, s.world.width, s.world.height));
     p.setBrush(QColor(44, 160, 44, 50));
-    p.drawRect(QRectF(QPointF(s.startZone.min.x(), s.startZone.min.y()), QPointF(s.startZone.max.x(), s.startZone.max.y())));
+    {
+        QPolygonF prior;
+        for (const auto& v : s.targets.prior.outline()) prior << QPointF(v.x(), v.y());
+        p.drawPolygon(prior);
+    }
     p.setBrush(QColor(127, 127, 127));
     for (const auto& o : s.obstacles) {
         if (auto c = std::get_if<CircleObstacle>(&o)) {

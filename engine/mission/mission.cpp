@@ -1,0 +1,24 @@
+#include "mission/mission.h"
+
+#include <cmath>
+
+namespace seeker {
+
+Mission::Mission(Scenario s, MissionOptions options)
+    : s_(std::move(s)),
+      options_(options),
+      world_(std::make_unique<World>(s_)),
+      routeGrid_(std::make_shared<OccupancyGrid>(*world_, s_.targets.route.gridCell, s_.targets.route.clearance)),
+      detector_(s_.sensing) {
+    if (options_.belief) belief_ = std::make_unique<BeliefModel>(s_, *world_);
+    for (int k = 0; k < s_.sensing.rays; ++k) {
+        const double ang = 2.0 * kPi * double(k) / double(s_.sensing.rays);
+        rayDirs_.emplace_back(std::cos(ang), std::sin(ang));
+    }
+}
+
+std::shared_ptr<const Mission> Mission::build(Scenario s, MissionOptions options) {
+    return std::shared_ptr<const Mission>(new Mission(std::move(s), options));
+}
+
+}  // namespace seeker
