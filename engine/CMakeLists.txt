@@ -24,7 +24,11 @@ add_library(seeker_engine STATIC
     render/svg.cpp
     bench/oracle.cpp
     bench/dijkstra_planner.cpp
+    planners/flight.cpp
+    planners/pursuit.cpp
+    planners/search_planners.cpp
     eval/evaluate.cpp
+    eval/needs_search.cpp
     eval/trajectories.cpp
     eval/record.cpp
     store/store.cpp

@@ -8,6 +8,7 @@
 #include "env/environment.h"
 #include "gen/generator.h"
 #include "gen/mission_generator.h"
+#include "eval/needs_search.h"
 #include "json/field_io.h"
 #include "scenario/scenario_io.h"
 #include "sensing/detection.h"
@@ -25,11 +26,15 @@ const char* kScenarioHelp = R"(Usage: seeker-cli scenario SUBCOMMAND ...
                                    UAV start areas with their free area, occlusion, detection,
                                    observation layout, content hash)
   generate --level N --seed S -o FILE [--targets H] [--name NAME] [--detection MODE]
-           [--base FILE] [--clutter-prior]
+           [--steps T] [--base FILE] [--clutter-prior]
                                    make a map of clutter level N (1-4) and save it: the model's
                                    defaults for everything else, or those of the --base scenario
                                    (its obstacles replaced); --clutter-prior lets obstacles fall
                                    in the targets' prior area (draws are made in its free space)
+  needs-search FILE [--train-seeds N] [--test-seeds N] [--horizon H] [--json]
+                                   does the mission need search? The best of a family of blind
+                                   paths (chosen on training seeds) against lawnmower and
+                                   belief-greedy on other seeds, found-all within each T
   generate --mission --level N --seed S -o FILE [--targets H]
                                    a whole random search mission (SEARCH.md): map, prior area,
                                    roaming targets, UAV start area, occlusion and T from the seed;
@@ -152,7 +157,8 @@ int generate(const Argv& a) {
                      {"--mission", "", false},
                      {"--base", "", true},
                      {"--clutter-prior", "", false},
-                     {"--detection", "", true}},
+                     {"--detection", "", true},
+                     {"--steps", "", true}},
                     err))
         return usageError("scenario generate", err);
     if (!args.positional().empty()) return usageError("scenario generate", "unexpected argument '" + args.positional()[0] + "'");
@@ -164,6 +170,8 @@ int generate(const Argv& a) {
     if (!args.integer("--level", level, 1, 4, err) || !args.unsignedInt("--seed", seed, err) ||
         !args.integer("--targets", targets, 1, ScenarioLimits::maxTargets, err))
         return usageError("scenario generate", err);
+    long long steps = 0;
+    if (!args.integer("--steps", steps, 1, ScenarioLimits::maxSteps, err)) return usageError("scenario generate", err);
     const auto detection = args.value("--detection");
     if (detection && *detection != "deterministic" && *detection != "probabilistic")
         return usageError("scenario generate", "--detection must be deterministic or probabilistic");
@@ -194,6 +202,7 @@ int generate(const Argv& a) {
         return kExitFailure;
     }
     if (detection) s->sensing.detection = *detection == "probabilistic" ? Detection::Probabilistic : Detection::Deterministic;
+    if (args.has("--steps")) s->episode.maxSteps = int(steps);
     if (auto n = args.value("--name")) s->name = *n;
     const std::string out = *args.value("--output");
     if (!saveScenarioFile(out, *s, err)) {
@@ -203,6 +212,62 @@ int generate(const Argv& a) {
     std::cout << "wrote " << out << " (" << s->obstacles.size() << " obstacles, level " << level << ", seed " << seed;
     if (args.has("--mission")) std::cout << ", " << missionSeedSetName(missionSeedSet(seed)) << " seed, T = " << s->episode.maxSteps;
     std::cout << ")\n";
+    return kExitOk;
+}
+
+std::string pct(double share) {
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(1) << 100.0 * share;
+    return os.str();
+}
+
+int needsSearchCmd(const Argv& a) {
+    Args args;
+    std::string err;
+    if (!args.parse(a, {{"--train-seeds", "", true}, {"--test-seeds", "", true}, {"--horizon", "", true}, {"--json", "", false}}, err))
+        return usageError("scenario needs-search", err);
+    if (args.positional().size() != 1) return usageError("scenario needs-search", "give exactly one FILE");
+    NeedsSearchConfig c;
+    long long train = c.trainSeeds, test = c.testSeeds, horizon = c.horizon;
+    if (!args.integer("--train-seeds", train, 1, 10000, err) || !args.integer("--test-seeds", test, 1, 10000, err) ||
+        !args.integer("--horizon", horizon, 10, 2000, err))
+        return usageError("scenario needs-search", err);
+    c.trainSeeds = int(train);
+    c.testSeeds = int(test);
+    c.horizon = int(horizon);
+    auto r = loadScenarioFile(args.positional()[0]);
+    if (reportFailure(r)) return kExitFailure;
+    const NeedsSearchReport rep = needsSearch(*r.value, c, [](int done, int total) {
+        std::cerr << "\r" << done << " / " << total << " policies flown" << std::flush;
+    });
+    std::cerr << "\n";
+    if (args.has("--json")) {
+        nlohmann::ordered_json j;
+        j["scenario"] = args.positional()[0];
+        j["candidates"] = rep.candidates;
+        j["train_seeds"] = {c.trainSeed, c.trainSeed + uint64_t(c.trainSeeds) - 1};
+        j["test_seeds"] = {c.testSeed, c.testSeed + uint64_t(c.testSeeds) - 1};
+        j["window"] = {rep.windowLo, rep.windowHi};
+        j["seconds"] = rep.seconds;
+        j["rows"] = nlohmann::ordered_json::array();
+        for (const auto& row : rep.rows)
+            j["rows"].push_back({{"T", row.T}, {"blind_path", row.blindLabel}, {"blind_train", row.blindTrain}, {"blind_test", row.blindTest},
+                                 {"lawnmower", row.lawnmower}, {"belief_greedy", row.beliefGreedy}, {"in_window", row.inWindow()}});
+        std::cout << j.dump(2) << "\n";
+        return kExitOk;
+    }
+    std::cout << "found-all within T on " << c.testSeeds << " test seeds (blind path chosen on " << c.trainSeeds << " training seeds from "
+              << rep.candidates << " candidates):\n"
+              << "    T  blind  lawnmower  belief-greedy  best blind path\n";
+    for (const auto& row : rep.rows)
+        if (row.T % 5 == 0 || row.T == rep.windowLo || row.T == rep.windowHi)
+            std::cout << std::setw(5) << row.T << std::setw(7) << pct(row.blindTest) << std::setw(11) << pct(row.lawnmower) << std::setw(15)
+                      << pct(row.beliefGreedy) << "  " << row.blindLabel << (row.inWindow() ? "  (needs search)" : "") << "\n";
+    if (rep.windowLo < 0)
+        std::cout << "no T where the best blind path finds all on at most 60 % and a planner that looks on at least 95 %\n";
+    else
+        std::cout << "needs search for T from " << rep.windowLo << " to " << rep.windowHi << "\n";
+    std::cout << "(" << std::fixed << std::setprecision(1) << rep.seconds << " s)\n";
     return kExitOk;
 }
 
@@ -221,6 +286,7 @@ int cmdScenario(const Argv& a) {
     if (a[0] == "validate") return validate(rest);
     if (a[0] == "info") return info(rest);
     if (a[0] == "generate") return generate(rest);
+    if (a[0] == "needs-search") return needsSearchCmd(rest);
     return usageError("scenario", "unknown subcommand '" + a[0] + "'");
 }
 

@@ -53,8 +53,10 @@ Trainer::Trainer(const Scenario& scenario, const TrainConfig& cfg, std::string c
       samplerRng_(Rng::derived(cfg.seed, kStreamSampler)),
       exploreRng_(Rng::derived(cfg.seed, kStreamExplore)) {
     useSingleThreadedMath();
-    env_ = std::make_unique<Environment>(scenario_);
-    evalEnv_ = std::make_unique<Environment>(scenario_);
+    // One mission (world, route grid, belief model) for both: the episodes differ, the map does not.
+    auto mission = Mission::build(scenario_);
+    env_ = std::make_unique<Environment>(mission);
+    evalEnv_ = std::make_unique<Environment>(mission);
     uint64_t sm = cfg.seed ^ (kStreamEpisodes * 0x9E3779B97F4A7C15ull);
     trainSeedBase_ = splitmix64(sm) >> 1;
     torch::manual_seed(cfg.seed);

@@ -344,6 +344,17 @@ void Belief::observe(const BeliefModel& m, const Detector& det, const Vec2& uav,
     }
 }
 
+int beliefPeak(const BeliefModel& m, const std::vector<float>& map, const Vec2& from, double discount) {
+    int best = -1;
+    double bestScore = -1;
+    for (int c = 0; c < int(map.size()); ++c) {
+        if (map[size_t(c)] <= 0) continue;
+        const double score = double(map[size_t(c)]) / (1.0 + discount * (m.center(c) - from).norm());
+        if (score > bestScore) bestScore = score, best = c;
+    }
+    return best;
+}
+
 std::vector<float> Belief::combined() const {
     std::vector<float> out(grids_.empty() ? 0 : grids_[0].size(), 0.0f);
     for (size_t i = 0; i < grids_.size(); ++i)

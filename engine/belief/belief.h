@@ -69,6 +69,10 @@ struct Sighting {
     Vec2 position;
 };
 
+// The cell with the most mass discounted by distance from `from` (mass / (1 + discount x d)),
+// or -1 when the map is empty: where a searcher with nothing in sight heads next.
+int beliefPeak(const BeliefModel& m, const std::vector<float>& map, const Vec2& from, double discount);
+
 class Belief {
 public:
     void reset(const BeliefModel& m, size_t targets);

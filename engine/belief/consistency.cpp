@@ -82,14 +82,7 @@ Action BeliefPeakPolicy::act(const std::vector<float>&) {
             const Vec2 d = env_.lastSeenPosition(i) - env_.uav();
             return {std::min(d.norm(), env_.scenario().uav.maxStep), std::atan2(d.y(), d.x())};
         }
-    const std::vector<float> g = b->combined();
-    int best = -1;
-    double bestScore = -1;
-    for (int c = 0; c < int(g.size()); ++c) {
-        if (g[size_t(c)] <= 0) continue;
-        const double score = double(g[size_t(c)]) / (1.0 + 0.02 * (m->center(c) - env_.uav()).norm());
-        if (score > bestScore) bestScore = score, best = c;
-    }
+    const int best = beliefPeak(*m, b->combined(), env_.uav(), 0.02);
     if (best < 0) return {};
     const Vec2 d = m->center(best) - env_.uav();
     return {std::min(d.norm(), env_.scenario().uav.maxStep), std::atan2(d.y(), d.x())};

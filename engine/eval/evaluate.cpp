@@ -1,5 +1,7 @@
 #include "eval/evaluate.h"
 
+#include "planners/search_planners.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -123,7 +125,7 @@ std::unique_ptr<Policy> makePlanner(const std::string& name, const Environment& 
         return std::make_unique<DijkstraPlanner>(env, c);
     }
     if (name == "random") return std::make_unique<RandomPolicy>(env.scenario().uav.maxStep);
-    return nullptr;
+    return makeSearchPlanner(name, env);
 }
 
 }  // namespace seeker

@@ -20,6 +20,7 @@ Shape Shape::circle(const Vec2& c, double r) {
 Shape Shape::polygon(std::vector<Vec2> ccwVerts) {
     Shape s;
     s.verts = std::move(ccwVerts);
+    if (s.verts.empty()) return s;  // no area: callers validate polygons first
     Vec2 lo = s.verts.front(), hi = s.verts.front();
     Vec2 sum(0, 0);
     for (const auto& v : s.verts) {

@@ -187,7 +187,9 @@ Loaded<Scenario> parseScenario(std::string_view text, const std::string& label, 
         const int rules = int(ver);
         out.errors = checks == ScenarioChecks::Full ? validateScenario(*s, rules) : validateDraft(*s);
         if (ver == 1) {
-            for (auto& d : validateVersion1Rules(*s, checks == ScenarioChecks::Full)) out.errors.push_back(std::move(d));
+            // Placement rules need shapes that passed the common checks.
+            const bool placement = checks == ScenarioChecks::Full && out.errors.empty();
+            for (auto& d : validateVersion1Rules(*s, placement)) out.errors.push_back(std::move(d));
             // Version 1 names the prior start_zone.
             for (auto& d : out.errors)
                 if (d.path.rfind("targets.prior", 0) == 0) d.path = "start_zone" + d.path.substr(13);

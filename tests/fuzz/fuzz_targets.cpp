@@ -18,6 +18,14 @@ void scenario(std::string_view bytes) {
     Environment env(*r.value);
     env.reset(1);
     for (int k = 0; k < 5 && !env.done(); ++k) env.step(Action{1.0, 0.5 * k});
+    // The belief stays a distribution over free cells (or is off).
+    if (const Belief* b = env.belief())
+        for (size_t i = 0; i < b->targets(); ++i) {
+            if (!b->active(i)) continue;
+            double sum = 0;
+            for (float v : b->grid(i)) sum += v;
+            if (!(sum > 0.999 && sum < 1.001)) __builtin_trap();
+        }
 }
 
 void trajectories(std::string_view bytes) { (void)parseTrajectories(bytes, "fuzz.json"); }

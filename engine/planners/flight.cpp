@@ -1,0 +1,77 @@
+#include "planners/flight.h"
+
+#include <cmath>
+#include <limits>
+
+namespace seeker {
+
+namespace {
+// Grid cells keep the grid under about a million cells on any valid world.
+double flightCell(const Scenario& s) { return std::max(0.5, std::sqrt(s.world.width * s.world.height / 1.0e6)); }
+}  // namespace
+
+Action stepToward(const Vec2& from, const Vec2& to, double maxStep) {
+    const Vec2 d = to - from;
+    const double n = d.norm();
+    if (n < 1e-9) return {0.0, 0.0};
+    double h = std::atan2(d.y(), d.x());
+    if (h < 0) h += 2 * kPi;
+    return {std::min(n, maxStep), h};
+}
+
+FlightPlanner::FlightPlanner(const Scenario& s, const World& world)
+    : world_(world),
+      maxStep_(s.uav.maxStep),
+      inflate_(s.uav.bodyRadius + 0.05),
+      grid_(world, flightCell(s), s.uav.bodyRadius + std::max(0.4, 0.75 * flightCell(s))) {}
+
+Vec2 FlightPlanner::nearestFree(const Vec2& p) const {
+    const Vec2 q(std::clamp(p.x(), 0.0, world_.width()), std::clamp(p.y(), 0.0, world_.height()));
+    if (!grid_.blocked(grid_.cellOf(q)) && world_.isFree(q, inflate_)) return q;
+    const int c = grid_.nearestFree(q);
+    return c >= 0 ? grid_.center(c) : q;
+}
+
+bool FlightPlanner::plan(const Vec2& from, const Vec2& goal) {
+    path_.clear();
+    if (world_.segmentClear(from, goal, inflate_)) {
+        path_ = {from, goal};
+        return true;
+    }
+    const int a = grid_.nearestFree(from), b = grid_.nearestFree(goal);
+    if (a < 0 || b < 0 || grid_.component(a) != grid_.component(b) || !search_.shortestPath(grid_, a, b, cells_)) return false;
+    std::vector<Vec2> pts{from};
+    for (size_t k = 1; k + 1 < cells_.size(); ++k) pts.push_back(grid_.center(cells_[k]));
+    pts.push_back(world_.segmentClear(grid_.center(cells_.back()), goal, inflate_) ? goal : grid_.center(cells_.back()));
+    path_ = stringPull(world_, pts, inflate_);
+    return true;
+}
+
+Action FlightPlanner::toward(const Vec2& from, const Vec2& goal, bool* reachable) {
+    const bool ok = plan(from, goal);
+    if (reachable) *reachable = ok;
+    if (!ok || path_.size() < 2) return stepToward(from, goal, maxStep_);
+    // Follow the polyline for up to L, cutting to the farthest point still in clear sight.
+    double left = maxStep_;
+    Vec2 along = from, best = path_[1];
+    for (size_t k = 1; k < path_.size() && left > 1e-9; ++k) {
+        const Vec2 d = path_[k] - along;
+        const double n = d.norm();
+        const Vec2 q = n <= left ? path_[k] : Vec2(along + d * (left / n));
+        if (k > 1 && !world_.segmentClear(from, q, inflate_)) break;
+        best = q;
+        if (n > left) break;
+        along = path_[k];
+        left -= n;
+    }
+    return stepToward(from, best, maxStep_);
+}
+
+double FlightPlanner::pathLength(const Vec2& from, const Vec2& goal) {
+    if (!plan(from, goal)) return std::numeric_limits<double>::infinity();
+    double len = 0;
+    for (size_t k = 1; k < path_.size(); ++k) len += (path_[k] - path_[k - 1]).norm();
+    return len;
+}
+
+}  // namespace seeker

@@ -1,0 +1,40 @@
+#pragma once
+// Flying to a point: shortest obstacle-free paths on a grid over obstacles inflated by the body
+// radius plus a margin, string-pulled, flown at up to L per step. Shared by the search planners.
+#include <vector>
+
+#include "env/environment.h"
+#include "planning/grid.h"
+
+namespace seeker {
+
+class FlightPlanner {
+public:
+    explicit FlightPlanner(const Scenario& s, const World& world);
+
+    // The next action toward `goal` from `from` (a straight move when the line is clear, else
+    // the first leg of the grid path); a zero move when already there. reachable is false when
+    // no path exists (the action then heads straight for it and the move stops at the obstacle).
+    Action toward(const Vec2& from, const Vec2& goal, bool* reachable = nullptr);
+    // Length of the obstacle-free path (straight when clear); infinity when none.
+    double pathLength(const Vec2& from, const Vec2& goal);
+    // The free point nearest p (for waypoints that fall in obstacles).
+    Vec2 nearestFree(const Vec2& p) const;
+
+    const OccupancyGrid& grid() const { return grid_; }
+
+private:
+    bool plan(const Vec2& from, const Vec2& goal);
+    const World& world_;
+    double maxStep_;
+    double inflate_;
+    OccupancyGrid grid_;
+    GridSearch search_;
+    std::vector<int> cells_;
+    std::vector<Vec2> path_;
+};
+
+// Action moving from `from` toward `to` by at most maxStep.
+Action stepToward(const Vec2& from, const Vec2& to, double maxStep);
+
+}  // namespace seeker
