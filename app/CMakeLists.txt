@@ -9,6 +9,7 @@ add_executable(seeker-cli
     cli/cmd_train.cpp
     cli/cmd_compare.cpp
     cli/cmd_report.cpp
+    cli/cmd_benchmark.cpp
 )
 target_link_libraries(seeker-cli PRIVATE seeker_agent seeker_ui)
 target_compile_options(seeker-cli PRIVATE ${SEEKER_WARNINGS})

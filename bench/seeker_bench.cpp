@@ -179,6 +179,50 @@ int benchBelief(int episodes) {
     return 0;
 }
 
+// Decision time per step of every search planner on search4 (median, p99), episodes 1..N.
+int benchPlanners(int episodes) {
+    const std::string file = std::string(SEEKER_SCENARIO_DIR) + "/search4.json";
+    auto r = loadScenarioFile(file);
+    if (!r.ok()) {
+        for (const auto& d : r.errors) std::cerr << d.str() << "\n";
+        return 1;
+    }
+    Environment env(*r.value);
+    nlohmann::ordered_json out;
+    out["benchmark"] = "planners";
+    out["scenario"] = file;
+    out["episodes"] = episodes;
+    out["planners"] = nlohmann::ordered_json::array();
+    for (const char* name : {"lawnmower", "expanding-square", "belief-greedy", "dijkstra", "random"}) {
+        auto p = makePlanner(name, env);
+        std::vector<double> ms;
+        for (int k = 0; k < episodes; ++k) {
+            const uint64_t seed = uint64_t(k + 1);
+            env.reset(seed);
+            p->beginEpisode(seed);
+            while (!env.done()) {
+                const auto t0 = clock_type::now();
+                const Action a = p->act(env.observation());
+                ms.push_back(std::chrono::duration<double, std::milli>(clock_type::now() - t0).count());
+                env.step(a);
+            }
+        }
+        std::sort(ms.begin(), ms.end());
+        nlohmann::ordered_json j;
+        j["planner"] = name;
+        j["decisions"] = ms.size();
+        j["median_ms"] = ms.empty() ? 0.0 : ms[ms.size() / 2];
+        j["p99_ms"] = ms.empty() ? 0.0 : ms[std::min(ms.size() - 1, size_t(double(ms.size()) * 0.99))];
+        if (std::string(name) == "belief-greedy") {
+            j["requirement_median_ms"] = 1.0;
+            j["ratio_to_requirement"] = j["median_ms"].get<double>() / 1.0;
+        }
+        out["planners"].push_back(j);
+    }
+    std::cout << out.dump(2) << "\n";
+    return 0;
+}
+
 const char* kHelp = R"(Usage: seeker-bench BENCHMARK [options]
 
 Benchmarks (JSON on stdout):
@@ -186,6 +230,8 @@ Benchmarks (JSON on stdout):
                                         environment steps/s with a random policy on one core and
                                         the reset time (default: env4 without the belief, then
                                         search4 with it, 3 s each)
+  planners [--episodes N]               decision time per step of each planner on search4
+                                        (median and p99, default 50 episodes)
   belief [--episodes N]                 the belief's consistency on every search scenario
                                         (default 200 seeds each)
   oracle [--scenario FILE] [--episodes N] the benchmark planner's planning time per episode
@@ -227,6 +273,7 @@ int main(int argc, char** argv) {
     if (which == "env") return benchEnv(scenario, seconds, belief);
     if (which == "oracle") return benchOracle(scenario, episodes);
     if (which == "belief") return benchBelief(episodesGiven ? episodes : 200);
+    if (which == "planners") return benchPlanners(episodesGiven ? episodes : 50);
     std::cerr << "seeker-bench: error: unknown benchmark '" << which << "'\n" << kHelp;
     return 2;
 }

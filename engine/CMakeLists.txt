@@ -22,12 +22,14 @@ add_library(seeker_engine STATIC
     gen/generator.cpp
     gen/mission_generator.cpp
     render/svg.cpp
+    render/curves.cpp
     bench/oracle.cpp
     bench/dijkstra_planner.cpp
     planners/flight.cpp
     planners/pursuit.cpp
     planners/search_planners.cpp
     eval/evaluate.cpp
+    eval/benchmark.cpp
     eval/needs_search.cpp
     eval/trajectories.cpp
     eval/record.cpp

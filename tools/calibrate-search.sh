@@ -10,5 +10,7 @@ for f in scenarios/search1.json scenarios/search2.json scenarios/search3.json sc
          scenarios/search3-targets-5.json scenarios/search3-targets-8.json scenarios/search3-targets-12.json \
          scenarios/search3-noisy.json; do
   echo "== $f"
-  "$cli" scenario needs-search "$f" --train-seeds 100 --test-seeds 200 --horizon "${HORIZON:-80}" 2>/dev/null
+  horizon=80
+  case "$f" in *noisy*) horizon=130 ;; esac  # probabilistic detection needs longer episodes
+  "$cli" scenario needs-search "$f" --train-seeds 100 --test-seeds 200 --horizon "$horizon" 2>/dev/null
 done

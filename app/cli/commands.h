@@ -26,6 +26,7 @@ int cmdTrain(const Argv& args);
 int cmdCompare(const Argv& args);
 int cmdReproduce(const Argv& args);
 int cmdReport(const Argv& args);
+int cmdBenchmark(const Argv& args);
 
 // Table II's layout, one row per result.
 void printTable(std::ostream& os, const std::vector<EvalResult>& results);

@@ -33,11 +33,14 @@ Usage: seeker-cli COMMAND [ARGS...]
 Commands:
   scenario validate FILE...   check scenario files; one error line per problem
   scenario info FILE          describe a scenario
-  scenario generate           make a cluttered map (--level 1-4 --seed S -o FILE)
+  scenario generate           make a cluttered map (--level 1-4 --seed S -o FILE), or a whole
+                              random search mission (--mission)
+  scenario needs-search FILE  the best blind path against planners that look, for every T
   render FILE -o OUT.svg      draw a scenario (obstacles, zones, UAV start, target routes),
                               or flown paths with --trajectories T.json
   simulate FILE               run episodes of a policy and print their outcomes
   evaluate SCENARIO           the paper's metrics of a planner over N shared seeds, stored
+  benchmark SCENARIO...       every planner on the same seeds: found-all, steps, curves
   runs list|show|export       the runs in the results database
   train SCENARIO -o POLICY    train a DDPG policy (progress, checkpoints, resume)
   compare SCENARIO --policy P DDPG beside the Dijkstra benchmark on the same seeds
@@ -82,6 +85,7 @@ int main(int argc, char** argv) {
         if (cmd == "compare") return cmdCompare(rest);
         if (cmd == "reproduce") return cmdReproduce(rest);
         if (cmd == "report") return cmdReport(rest);
+        if (cmd == "benchmark") return cmdBenchmark(rest);
         std::cerr << "seeker-cli: error: unknown command '" << cmd << "'\nTry 'seeker-cli --help'.\n";
         return kExitUsage;
     } catch (const std::exception& e) {

@@ -21,6 +21,12 @@ EpisodeOutcome runEpisode(Environment& env, Policy& policy, uint64_t seed, Episo
     };
     if (trace) *trace = EpisodeTrace{};
     record();
+    auto sighting = [&] {
+        if (out.firstSightingStep >= 0) return;
+        for (size_t i = 0; i < h; ++i)
+            if (env.seen(i)) out.firstSightingStep = env.t();
+    };
+    sighting();
     int lastVisit = 0;
     double pathAtLastVisit = 0.0;
     while (!env.done()) {
@@ -43,6 +49,7 @@ EpisodeOutcome runEpisode(Environment& env, Policy& policy, uint64_t seed, Episo
             if (r.info.obstacleHit) trace->hitSteps.push_back(env.t());
         }
         record();
+        sighting();
         out.terminated = r.terminated;
         out.truncated = r.truncated;
     }

@@ -80,6 +80,7 @@ struct EpisodeOutcome {
     double returnSum = 0.0;
     RewardTerms returnTerms;
     std::vector<int> visitedStep;  // -1 where never visited
+    int firstSightingStep = -1;    // first step at which any target was sensed; -1 if none was
     double decisionSeconds = 0.0;  // total time inside Policy::act
     double planningSeconds = 0.0;  // as the policy reports it
 };

@@ -93,6 +93,31 @@ CREATE TABLE library (
 );
 )SQL";
 
+// Version 4: benchmark runs. SQLite cannot change a CHECK constraint in place, so the runs
+// table is rebuilt (its documented procedure: foreign keys off around it, the new table filled,
+// the old dropped, the new renamed; the children keep referring to "runs").
+const char* kSchemaV4 = R"SQL(
+CREATE TABLE runs_v4 (
+  id INTEGER PRIMARY KEY,
+  kind TEXT NOT NULL CHECK (kind IN ('train', 'eval', 'compare', 'benchmark')),
+  status TEXT NOT NULL CHECK (status IN ('running', 'completed', 'failed', 'cancelled', 'interrupted')),
+  scenario_id INTEGER REFERENCES scenarios(id),
+  seed INTEGER,
+  started_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  finished_at TEXT,
+  program_version TEXT NOT NULL,
+  config TEXT NOT NULL DEFAULT '{}',
+  message TEXT,
+  pid INTEGER,
+  host TEXT,
+  label TEXT
+);
+INSERT INTO runs_v4 (id, kind, status, scenario_id, seed, started_at, finished_at, program_version, config, message, pid, host, label)
+  SELECT id, kind, status, scenario_id, seed, started_at, finished_at, program_version, config, message, pid, host, label FROM runs;
+DROP TABLE runs;
+ALTER TABLE runs_v4 RENAME TO runs;
+)SQL";
+
 class Stmt {
 public:
     Stmt(sqlite3* db, const char* sql) { rc_ = sqlite3_prepare_v2(db, sql, -1, &s_, nullptr); }
@@ -176,7 +201,7 @@ std::string encodeNumberJson(double v) {
 }
 
 const std::vector<const char*>& Store::migrations() {
-    static const std::vector<const char*> m = {kSchemaV1, kSchemaV2, kSchemaV3};
+    static const std::vector<const char*> m = {kSchemaV1, kSchemaV2, kSchemaV3, kSchemaV4};
     return m;
 }
 
@@ -243,16 +268,27 @@ std::unique_ptr<Store> Store::open(const std::string& path, Mode mode, std::stri
             return nullptr;
         }
     }
+    // Foreign keys are off while the schema changes (a rebuilt table must not cascade), checked
+    // inside each migration's transaction, and on again after.
+    if (version < kSchemaVersion) s->exec("PRAGMA foreign_keys = OFF");
     for (int v = version; v < kSchemaVersion; ++v) {
         Status m = s->inTransaction([&]() -> Status {
             if (s->schemaVersion() != v) return {};  // another process migrated meanwhile
             if (Status e = s->exec(migrations()[size_t(v)]); !e) return e;
+            {
+                Stmt fk(s->db_, "PRAGMA foreign_key_check");
+                if (fk.step() == SQLITE_ROW) return Status::failure("the upgrade would break a reference between tables");
+            }
             return s->exec(("PRAGMA user_version = " + std::to_string(v + 1)).c_str());
         });
         if (!m) {
             error = path + ": cannot upgrade the schema to version " + std::to_string(v + 1) + ": " + m.error;
             return nullptr;
         }
+    }
+    if (Status fk = s->exec("PRAGMA foreign_keys = ON"); !fk) {
+        error = path + ": " + fk.error;
+        return nullptr;
     }
     // Runs left "running" by a process on this machine that no longer exists were interrupted.
     std::vector<int64_t> dead;

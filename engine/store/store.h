@@ -82,7 +82,7 @@ public:
     Store(const Store&) = delete;
     Store& operator=(const Store&) = delete;
 
-    static constexpr int kSchemaVersion = 3;
+    static constexpr int kSchemaVersion = 4;
     // SQL of each migration: entry k brings user_version k to k + 1.
     static const std::vector<const char*>& migrations();
 

@@ -177,5 +177,36 @@ contains "resumed after kill" "$tmp/err" "resuming"
 done_at=$(sed -n 's/.* at episode \([0-9]*\)$/\1/p' "$tmp/err")
 contains "resume trained three more" "$tmp/out" "training completed: $((done_at + 3)) episodes"
 
+# Search missions: generator, needs-search, the belief picture, the benchmark table.
+check "generate mission" 0 "$cli" scenario generate --mission --level 2 --seed 1000003 -o "$tmp/mission.json"
+contains "generate mission names the seed set" "$tmp/out" "evaluation seed"
+check "mission validates" 0 "$cli" scenario validate "$tmp/mission.json"
+check "mission with a base is usage" 2 "$cli" scenario generate --mission --base "$root/tools/search-base.json" --level 1 -o "$tmp/x.json"
+check "info of a search mission" 0 "$cli" scenario info "$root/scenarios/search3-noisy.json"
+contains "info prints the prior's free area" "$tmp/out" "prior:        rect [0, 32] x [0, 32], free area"
+contains "info prints detection" "$tmp/out" "occlusion block, probabilistic (d_ref 2)"
+check "render belief" 0 "$cli" render "$root/scenarios/search3.json" --belief 6 --seed 2 --policy belief-greedy -o "$tmp/belief.svg"
+contains "render belief draws the heat map" "$tmp/belief.svg" "<title>belief</title>"
+check "render belief step beyond T" 2 "$cli" render "$root/scenarios/search3.json" --belief 999 -o "$tmp/b2.svg"
+check "needs-search" 0 "$cli" scenario needs-search "$root/scenarios/search1.json" --train-seeds 5 --test-seeds 10 --horizon 20
+contains "needs-search prints a verdict" "$tmp/out" "blind path"
+check "help of benchmark" 0 "$cli" benchmark --help
+check "benchmark" 0 "$cli" benchmark "$root/scenarios/search1.json" "$root/scenarios/env1.json" --episodes 4 --db "$tmp/bench.db" \
+  --plot "$tmp/curve.svg"
+contains "benchmark marks the best" "$tmp/out" " *"
+contains "benchmark labels the paper's benchmark" "$tmp/out" "dijkstra (knows all)"
+contains "benchmark curve per scenario" "$tmp/curve-search1.svg" "episodes with all targets found"
+check "benchmark stored runs" 0 "$cli" runs list --db "$tmp/bench.db"
+contains "benchmark run kind" "$tmp/out" "benchmark"
+check "benchmark json" 0 "$cli" benchmark "$root/scenarios/search1.json" --episodes 2 --planners lawnmower,random --json --no-store
+contains "benchmark json rows" "$tmp/out" "\"found_all_percent\""
+check "benchmark csv" 0 "$cli" benchmark "$root/scenarios/search1.json" --episodes 2 --planners lawnmower --csv --no-store
+contains "benchmark csv header" "$tmp/out" "scenario,planner,perfect_knowledge"
+check "benchmark unknown planner" 2 "$cli" benchmark "$root/scenarios/search1.json" --planners lawnmower,psychic --no-store
+contains "benchmark names the unknown planner" "$tmp/err" "unknown planner 'psychic'"
+check "benchmark png refused" 2 "$cli" benchmark "$root/scenarios/search1.json" --plot "$tmp/c.png" --no-store
+check "benchmark bad scenario" 1 "$cli" benchmark "$root/tests/data/bad/v2-prior-outside.json" --no-store
+check "evaluate lawnmower" 0 "$cli" evaluate "$root/scenarios/search2.json" --planner lawnmower --episodes 3 --no-store
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -102,6 +102,39 @@ TEST(Store, MigratesAVersionOneDatabaseAndKeepsItsRows) {
     EXPECT_EQ(runs[0].label, "");  // the column version 2 added
 }
 
+TEST(Store, MigratesAVersionThreeDatabaseKeepingEpisodesAndTakesBenchmarkRuns) {
+    TempDir d;
+    const std::string p = d.path + "/v3.db";
+    rawExec(p, std::string(Store::migrations()[0]) + Store::migrations()[1] + Store::migrations()[2] +
+                   "PRAGMA user_version = 3;"
+                   "INSERT INTO scenarios (hash, name, content) VALUES ('h', 'env1', '{}');"
+                   "INSERT INTO runs (kind, status, scenario_id, program_version, label) VALUES ('eval', 'completed', 1, '0.0.3', 'kept');"
+                   "INSERT INTO episodes (run_id, planner, episode_index, seed, metrics) VALUES (1, 'dijkstra', 0, 1, '{}');"
+                   "INSERT INTO params (run_id, key, value) VALUES (1, 'k', 'v');");
+    auto s = openRw(p);
+    ASSERT_TRUE(s);
+    EXPECT_EQ(s->schemaVersion(), Store::kSchemaVersion);
+    auto runs = s->runs();
+    ASSERT_EQ(runs.size(), 1u);
+    EXPECT_EQ(runs[0].label, "kept");
+    EXPECT_EQ(s->episodes(1).size(), 1u);  // the rebuilt runs table cascaded nothing
+    int64_t id = 0;
+    ASSERT_TRUE(s->beginRun("benchmark", 1, 1, "{}", id));
+    EXPECT_FALSE(s->beginRun("bogus", 1, 1, "{}", id));
+    s.reset();
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(p.c_str(), &db), SQLITE_OK);
+    sqlite3_stmt* q = nullptr;
+    sqlite3_prepare_v2(db, "SELECT count(*) FROM params", -1, &q, nullptr);
+    ASSERT_EQ(sqlite3_step(q), SQLITE_ROW);
+    EXPECT_EQ(sqlite3_column_int(q, 0), 1);
+    sqlite3_finalize(q);
+    sqlite3_prepare_v2(db, "PRAGMA foreign_key_check", -1, &q, nullptr);
+    EXPECT_EQ(sqlite3_step(q), SQLITE_DONE);
+    sqlite3_finalize(q);
+    sqlite3_close(db);
+}
+
 TEST(Store, RefusesADatabaseFromANewerSeekerAndLeavesItUntouched) {
     TempDir d;
     const std::string p = d.path + "/future.db";

@@ -1,0 +1,214 @@
+// seeker-cli benchmark: every planner on the same seeds of one or more scenarios, one table.
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "core/file_io.h"
+#include "eval/benchmark.h"
+#include "render/curves.h"
+#include "scenario/scenario_io.h"
+#include "store/store.h"
+
+namespace seeker::cli {
+
+namespace {
+
+const char* kBenchmarkHelp = R"(Usage: seeker-cli benchmark SCENARIO... [--planners LIST] [--policy CHECKPOINT]
+                            [--episodes N] [--seed S] [--json | --csv] [--plot FILE.svg]
+                            [--db PATH | --no-store]
+
+Flies every planner on the same seeds (episode k uses seed S + k) of each scenario and prints
+one table per scenario: found-all % (episodes with every target visited), success % (targets
+visited), median and p90 steps to the last visit (T when not all), mean path, obstacle hits per
+episode, the median first sighting, the median ratio to the oracle's steps (when an oracle is in
+the list), and the decision time per step. The best planner that does not know everything is
+marked with *: found-all at least as high and median steps lower than every other.
+
+  --planners LIST   comma-separated (default lawnmower,expanding-square,belief-greedy,dijkstra,random);
+                    dijkstra is the paper's perfect-knowledge benchmark
+  --policy FILE     adds a trained policy (a checkpoint) as a row
+  --episodes N      seeds per scenario (default 200)
+  --plot FILE.svg   the cumulative found-all curve per planner (one file per scenario: with several
+                    scenarios, FILE-NAME.svg)
+  --db, --no-store  where the runs are recorded (one run per scenario, kind "benchmark")
+)";
+
+std::vector<std::string> splitList(const std::string& s) {
+    std::vector<std::string> out;
+    std::stringstream ss(s);
+    std::string item;
+    while (std::getline(ss, item, ','))
+        if (!item.empty()) out.push_back(item);
+    return out;
+}
+
+std::string num(double v, int digits) {
+    if (std::isnan(v)) return "-";
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(digits) << v;
+    return os.str();
+}
+
+void printBenchmark(std::ostream& os, const BenchmarkTable& t) {
+    os << "scenario " << t.scenario << ", " << t.episodes << " seeds from " << t.seed << ", T = " << t.maxSteps << "\n";
+    os << "  planner                found-all  success  median  p90   path    hits  1st seen  /oracle  ms/step\n";
+    for (size_t k = 0; k < t.rows.size(); ++k) {
+        const PlannerSummary& r = t.rows[k];
+        std::string name = r.planner + (int(k) == t.best ? " *" : "") + (isPerfectKnowledge(r.planner) ? " (knows all)" : "");
+        os << "  " << std::left << std::setw(23) << name << std::right << std::setw(9) << num(r.foundAllPercent, 1) << std::setw(9)
+           << num(r.successPercent, 1) << std::setw(8) << num(r.medianSteps, 1) << std::setw(6) << num(r.p90Steps, 1) << std::setw(7)
+           << num(r.meanPath, 1) << std::setw(8) << num(r.hitsPerEpisode, 2) << std::setw(10) << num(r.firstSightingMedian, 1)
+           << std::setw(9) << num(r.medianRatioToOracle, 2) << std::setw(9) << num(r.decisionMsPerStep, 3) << "\n";
+    }
+    os << "  (* the best planner that does not know everything; wall time " << num(t.wallSeconds, 1) << " s)\n";
+}
+
+nlohmann::ordered_json rowJson(const PlannerSummary& r, bool best) {
+    auto n = [](double v) { return std::isnan(v) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v); };
+    return {{"planner", r.planner},
+            {"perfect_knowledge", isPerfectKnowledge(r.planner)},
+            {"best", best},
+            {"episodes", r.episodes},
+            {"found_all_percent", r.foundAllPercent},
+            {"success_percent", r.successPercent},
+            {"median_steps", r.medianSteps},
+            {"p90_steps", r.p90Steps},
+            {"mean_path", r.meanPath},
+            {"hits_per_episode", r.hitsPerEpisode},
+            {"first_sighting_median", n(r.firstSightingMedian)},
+            {"median_ratio_to_oracle", n(r.medianRatioToOracle)},
+            {"decision_ms_per_step", r.decisionMsPerStep}};
+}
+
+std::string plotPath(const std::string& plot, const std::string& name, bool several) {
+    if (!several) return plot;
+    const size_t dot = plot.rfind('.');
+    return plot.substr(0, dot) + "-" + name + plot.substr(dot);
+}
+
+}  // namespace
+
+int cmdBenchmark(const Argv& a) {
+    if (wantsHelp(a)) {
+        std::cout << kBenchmarkHelp;
+        return kExitOk;
+    }
+    Args args;
+    std::string err;
+    if (!args.parse(a, {{"--planners", "", true}, {"--policy", "", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--json", "", false},
+                        {"--csv", "", false}, {"--plot", "", true}, {"--db", "", true}, {"--no-store", "", false}},
+                    err))
+        return usageError("benchmark", err);
+    if (args.positional().empty()) return usageError("benchmark", "give one or more SCENARIO files");
+    if (args.has("--json") && args.has("--csv")) return usageError("benchmark", "give --json or --csv, not both");
+    long long episodes = 200;
+    unsigned long long seed = 1;
+    if (!args.integer("--episodes", episodes, 1, 100000, err) || !args.unsignedInt("--seed", seed, err)) return usageError("benchmark", err);
+    const auto plot = args.value("--plot");
+    if (plot && (plot->size() < 5 || plot->substr(plot->size() - 4) != ".svg"))
+        return usageError("benchmark", "--plot writes SVG: give a FILE.svg (rsvg-convert turns it into PNG)");
+    const std::vector<std::string> names = splitList(args.value("--planners").value_or("lawnmower,expanding-square,belief-greedy,dijkstra,random"));
+    if (names.empty()) return usageError("benchmark", "--planners is empty");
+    // Every scenario loads, and every planner exists, before anything runs.
+    std::vector<Scenario> scenarios;
+    for (const auto& f : args.positional()) {
+        auto loaded = loadScenarioFile(f);
+        if (reportFailure(loaded)) return kExitFailure;
+        scenarios.push_back(*loaded.value);
+    }
+    {
+        Environment probe(scenarios.front());
+        for (const auto& n : names)
+            if (!makePlanner(n, probe))
+                return usageError("benchmark", "unknown planner '" + n + "' (available: lawnmower, expanding-square, belief-greedy, dijkstra, "
+                                                                     "dijkstra-exact, random; trained policies with --policy FILE)");
+    }
+    std::unique_ptr<Store> store;
+    if (!openStoreUnlessNoStore(args, "benchmark", store)) return kExitFailure;
+    const bool tty = ::isatty(2);
+    int status = kExitOk;
+    nlohmann::ordered_json all = nlohmann::ordered_json::array();
+    if (args.has("--csv"))
+        std::cout << "scenario,planner,perfect_knowledge,best,episodes,found_all_percent,success_percent,median_steps,p90_steps,mean_path,"
+                     "hits_per_episode,first_sighting_median,median_ratio_to_oracle,decision_ms_per_step\n";
+    for (size_t si = 0; si < scenarios.size(); ++si) {
+        const Scenario& s = scenarios[si];
+        BenchmarkTable t;
+        t.scenario = s.name;
+        t.seed = seed;
+        t.episodes = int(episodes);
+        t.maxSteps = s.episode.maxSteps;
+        Environment env(s);
+        EvalConfig cfg;
+        cfg.episodes = int(episodes);
+        cfg.seed = seed;
+        std::vector<std::unique_ptr<Policy>> policies;
+        for (const auto& n : names) policies.push_back(makePlanner(n, env));
+        if (auto pf = args.value("--policy")) {
+            auto p = plannerFor("", *pf, env, err);
+            if (!p) {
+                std::cerr << "seeker-cli benchmark: error: " << err << "\n";
+                return kExitFailure;
+            }
+            policies.push_back(std::move(p));
+        }
+        for (auto& p : policies) {
+            t.results.push_back(evaluate(env, *p, cfg, {}, [&](int done, int total) {
+                if (tty) std::cerr << "\r" << s.name << ": " << p->name() << " " << done << "/" << total << "\033[K" << std::flush;
+            }));
+            t.wallSeconds += t.results.back().wallSeconds;
+        }
+        if (tty) std::cerr << "\r\033[K";
+        const PlannerSummary* oracle = nullptr;
+        std::vector<PlannerSummary> rows;
+        for (const auto& r : t.results) rows.push_back(summarizePlanner(r));
+        for (const auto& r : rows)
+            if (r.planner == "oracle") oracle = &r;
+        for (size_t k = 0; k < t.results.size(); ++k) t.rows.push_back(summarizePlanner(t.results[k], oracle));
+        for (size_t k = 0; k < t.rows.size(); ++k)
+            if (!isPerfectKnowledge(t.rows[k].planner) && (t.best < 0 || betterPlanner(t.rows[k], t.rows[size_t(t.best)]))) t.best = int(k);
+        if (store) {
+            int64_t runId = 0;
+            nlohmann::ordered_json config = {{"planners", names}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[si]}};
+            if (!storeResults(*store, s, "benchmark", seed, config.dump(), t.results, runId, err)) {
+                std::cerr << "seeker-cli benchmark: error: results not fully stored: " << err << "\n";
+                status = kExitFailure;
+            } else if (!args.has("--json") && !args.has("--csv")) {
+                std::cout << "stored as run " << runId << "\n";
+            }
+        }
+        if (plot) {
+            std::vector<Curve> curves;
+            for (const auto& r : t.rows) curves.push_back({r.planner, foundAllCurve(r, t.maxSteps)});
+            const std::string out = plotPath(*plot, s.name, scenarios.size() > 1);
+            if (!writeFileAtomic(out, foundAllCurvesSvg(curves, s.name + ": episodes with all targets found, " + std::to_string(episodes) + " seeds"), err)) {
+                std::cerr << "seeker-cli benchmark: error: " << out << ": " << err << "\n";
+                status = kExitFailure;
+            }
+        }
+        if (args.has("--json")) {
+            nlohmann::ordered_json j = {{"scenario", s.name}, {"scenario_hash", scenarioHash(s)}, {"seed", seed}, {"episodes", episodes},
+                                        {"max_steps", t.maxSteps}, {"wall_seconds", t.wallSeconds}, {"rows", nlohmann::ordered_json::array()}};
+            for (size_t k = 0; k < t.rows.size(); ++k) j["rows"].push_back(rowJson(t.rows[k], int(k) == t.best));
+            all.push_back(j);
+        } else if (args.has("--csv")) {
+            for (size_t k = 0; k < t.rows.size(); ++k) {
+                const auto j = rowJson(t.rows[k], int(k) == t.best);
+                std::cout << s.name;
+                for (auto it = j.begin(); it != j.end(); ++it) std::cout << "," << (it.value().is_string() ? it.value().get<std::string>() : it.value().dump());
+                std::cout << "\n";
+            }
+        } else {
+            printBenchmark(std::cout, t);
+            std::cout << "\n";
+        }
+    }
+    if (args.has("--json")) std::cout << all.dump(2) << "\n";
+    return status;
+}
+
+}  // namespace seeker::cli

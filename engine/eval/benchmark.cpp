@@ -1,0 +1,73 @@
+#include "eval/benchmark.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace seeker {
+
+namespace {
+double quantile(std::vector<double> v, double q) {
+    if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+    std::sort(v.begin(), v.end());
+    const double pos = q * double(v.size() - 1);
+    const size_t lo = size_t(std::floor(pos)), hi = size_t(std::ceil(pos));
+    return v[lo] + (v[hi] - v[lo]) * (pos - double(lo));
+}
+}  // namespace
+
+bool isPerfectKnowledge(const std::string& p) { return p == "oracle" || p == "dijkstra" || p == "dijkstra-exact"; }
+
+bool betterPlanner(const PlannerSummary& a, const PlannerSummary& b) {
+    if (a.foundAllPercent != b.foundAllPercent) return a.foundAllPercent > b.foundAllPercent;
+    if (a.medianSteps != b.medianSteps) return a.medianSteps < b.medianSteps;
+    if (a.p90Steps != b.p90Steps) return a.p90Steps < b.p90Steps;
+    if (a.hitsPerEpisode != b.hitsPerEpisode) return a.hitsPerEpisode < b.hitsPerEpisode;
+    return a.meanPath < b.meanPath;
+}
+
+PlannerSummary summarizePlanner(const EvalResult& r, const PlannerSummary* oracle) {
+    PlannerSummary s;
+    s.planner = r.planner;
+    s.episodes = int(r.episodes.size());
+    if (r.episodes.empty()) return s;
+    std::vector<double> steps, sightings, ratios;
+    double found = 0, success = 0, path = 0, hits = 0, decision = 0;
+    long long decisions = 0;
+    for (size_t k = 0; k < r.episodes.size(); ++k) {
+        const EpisodeOutcome& o = r.episodes[k].outcome;
+        found += o.success;
+        success += o.targets ? double(o.visited) / o.targets : 0;
+        path += o.pathToLastVisit;
+        hits += o.obstacleHits;
+        decision += o.decisionSeconds;
+        decisions += o.steps;
+        steps.push_back(o.stepsToLastVisit);
+        s.stepsToAll.push_back(o.success ? o.stepsToLastVisit : -1);
+        if (o.firstSightingStep >= 0) sightings.push_back(o.firstSightingStep);
+        if (oracle && k < oracle->stepsToAll.size() && oracle->stepsToAll[k] > 0)
+            ratios.push_back(double(o.stepsToLastVisit) / double(oracle->stepsToAll[k]));
+    }
+    const double n = double(r.episodes.size());
+    s.foundAllPercent = 100.0 * found / n;
+    s.successPercent = 100.0 * success / n;
+    s.medianSteps = quantile(steps, 0.5);
+    s.p90Steps = quantile(steps, 0.9);
+    s.meanPath = path / n;
+    s.hitsPerEpisode = hits / n;
+    s.firstSightingMedian = quantile(sightings, 0.5);
+    if (!ratios.empty()) s.medianRatioToOracle = quantile(ratios, 0.5);
+    s.decisionMsPerStep = decisions ? 1e3 * decision / double(decisions) : 0;
+    return s;
+}
+
+std::vector<double> foundAllCurve(const PlannerSummary& s, int maxSteps) {
+    std::vector<double> curve(size_t(maxSteps) + 1, 0.0);
+    if (s.stepsToAll.empty()) return curve;
+    for (int k : s.stepsToAll)
+        if (k >= 0)
+            for (int t = k; t <= maxSteps; ++t) curve[size_t(t)] += 1.0;
+    for (double& v : curve) v = 100.0 * v / double(s.stepsToAll.size());
+    return curve;
+}
+
+}  // namespace seeker

@@ -1,0 +1,49 @@
+#pragma once
+// The benchmark table (SEARCH.md, "Metrics"): every planner on the same seeds of a scenario,
+// summarised in one typed row each, and the cumulative found-all curve search people read.
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "eval/evaluate.h"
+
+namespace seeker {
+
+struct PlannerSummary {
+    std::string planner;
+    int episodes = 0;
+    double foundAllPercent = 0;      // episodes with every target visited
+    double successPercent = 0;       // targets visited / targets
+    double medianSteps = 0;          // steps to the last visit (T when not all), median over seeds
+    double p90Steps = 0;
+    double meanPath = 0;             // path to the last visit (or T)
+    double hitsPerEpisode = 0;
+    double firstSightingMedian = std::numeric_limits<double>::quiet_NaN();  // over episodes with a sighting
+    double medianRatioToOracle = std::numeric_limits<double>::quiet_NaN();  // when an oracle ran
+    double decisionMsPerStep = 0;
+    std::vector<int> stepsToAll;     // per seed: step of the last visit, -1 when not all within T
+};
+
+// A is better than B: found-all higher, or as high with median steps lower (SEARCH.md); equal on
+// both, the lower p90 steps, then fewer hits, then the shorter path.
+bool betterPlanner(const PlannerSummary& a, const PlannerSummary& b);
+
+struct BenchmarkTable {
+    std::string scenario;
+    uint64_t seed = 1;
+    int episodes = 0;
+    int maxSteps = 0;
+    std::vector<PlannerSummary> rows;
+    std::vector<EvalResult> results;  // the episodes behind the rows (for the store and trajectories)
+    int best = -1;                    // the best row that is not a perfect-knowledge planner
+    double wallSeconds = 0;
+};
+
+PlannerSummary summarizePlanner(const EvalResult& r, const PlannerSummary* oracle = nullptr);
+bool isPerfectKnowledge(const std::string& planner);  // "oracle", "dijkstra", "dijkstra-exact"
+
+// Share of episodes with all targets found by each step 0..T (the cumulative curve).
+std::vector<double> foundAllCurve(const PlannerSummary& s, int maxSteps);
+
+}  // namespace seeker
