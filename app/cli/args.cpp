@@ -90,6 +90,11 @@ bool Args::unsignedInt(const std::string& name, unsigned long long& out, std::st
         error = name + " must be a non-negative integer, got '" + *v + "'";
         return false;
     }
+    // The results database stores seeds as signed 64-bit integers: keep them below 2^63.
+    if (x > 9223372036854775807ull) {
+        error = name + " must be below 2^63 (9223372036854775808), got '" + *v + "'";
+        return false;
+    }
     out = x;
     return true;
 }

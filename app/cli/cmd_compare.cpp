@@ -24,12 +24,14 @@ namespace seeker::cli {
 
 namespace {
 
-const char* kCompareHelp = R"(Usage: seeker-cli compare SCENARIO --policy POLICY [--episodes N] [--seed S] [--json]
-                          [--trajectories OUT.json] [--db PATH] [--no-store]
+const char* kCompareHelp = R"(Usage: seeker-cli compare SCENARIO --policy POLICY [--planner NAME] [--episodes N] [--seed S]
+                          [--json] [--trajectories OUT.json] [--db PATH] [--no-store]
 
-Flies the trained POLICY (DDPG) and the Dijkstra benchmark on the same N episodes (default 20,
-seeds S, S+1, ...; S = 1) and prints one row each in Table II's layout, with the paper's
-numbers beside them for the paper's scenarios. The comparison is stored as one run.
+Flies the trained POLICY (DDPG) and a planner on the same N episodes (default 20, seeds S,
+S+1, ...; S = 1) and prints one row each in Table II's layout. The planner is the paper's
+Dijkstra benchmark unless --planner names another (lawnmower, expanding-square, belief-greedy,
+dijkstra-exact, random); beside the benchmark, the paper's numbers are printed for the paper's
+scenarios. The comparison is stored as one run. Every planner at once: seeker-cli benchmark.
 )";
 
 const char* kReproduceHelp = R"(Usage: seeker-cli reproduce table2|table3 [--out DIR] [--episodes N] [--seed S]
@@ -79,8 +81,8 @@ int cmdCompare(const Argv& a) {
     }
     Args args;
     std::string err;
-    if (!args.parse(a, {{"--policy", "", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--json", "", false},
-                        {"--trajectories", "", true}, {"--db", "", true}, {"--no-store", "", false}},
+    if (!args.parse(a, {{"--policy", "", true}, {"--planner", "", true}, {"--episodes", "-n", true}, {"--seed", "", true},
+                        {"--json", "", false}, {"--trajectories", "", true}, {"--db", "", true}, {"--no-store", "", false}},
                     err))
         return usageError("compare", err);
     if (args.positional().size() != 1) return usageError("compare", "give exactly one SCENARIO file");
@@ -92,6 +94,11 @@ int cmdCompare(const Argv& a) {
     if (reportFailure(loaded)) return kExitFailure;
     const Scenario& s = *loaded.value;
     Environment env(s);
+    const std::string plannerName = args.value("--planner").value_or("dijkstra");
+    auto bench = makePlanner(plannerName, env);
+    if (!bench)
+        return usageError("compare", "unknown planner '" + plannerName +
+                                         "' (available: dijkstra, dijkstra-exact, lawnmower, expanding-square, belief-greedy, random)");
     auto ddpg = makeTrainedPolicy(*args.value("--policy"), env, err);
     if (!ddpg) {
         std::cerr << "seeker-cli compare: error: " << err << "\n";
@@ -99,7 +106,6 @@ int cmdCompare(const Argv& a) {
     }
     std::unique_ptr<Store> store;
     if (!openStoreUnlessNoStore(args, "compare", store)) return kExitFailure;
-    auto bench = makePlanner("dijkstra", env);
     EvalConfig cfg;
     cfg.episodes = int(episodes);
     cfg.seed = seed;
@@ -109,8 +115,8 @@ int cmdCompare(const Argv& a) {
     if (auto out = args.value("--trajectories"); out && !writeTrajectoriesFile(*out, s, results, "compare")) status = kExitFailure;
     int64_t runId = 0;
     if (store) {
-        nlohmann::ordered_json config = {{"policy", *args.value("--policy")}, {"episodes", episodes}, {"seed", seed},
-                                         {"scenario_file", args.positional()[0]}};
+        nlohmann::ordered_json config = {{"policy", *args.value("--policy")}, {"planner", plannerName}, {"episodes", episodes},
+                                         {"seed", seed}, {"scenario_file", args.positional()[0]}};
         if (!storeResults(*store, s, "compare", seed, config.dump(), results, runId, err)) {
             std::cerr << "seeker-cli compare: error: results not fully stored: " << err << "\n";
             status = kExitFailure;
@@ -123,7 +129,7 @@ int cmdCompare(const Argv& a) {
         j["seed"] = seed;
         j["ddpg"] = results[0].json();
         j["benchmark"] = results[1].json();
-        if (auto p = paperRowFor(s.name))
+        if (auto p = plannerName == "dijkstra" ? paperRowFor(s.name) : std::nullopt)
             j["paper"] = {{"table", p->table}, {"success", {p->successDdpg, p->successBench}}, {"path_length", {p->pathDdpg, p->pathBench}},
                           {"steps", {p->stepsDdpg, p->stepsBench}}, {"obstacle_hits_per_episode", {p->hitsDdpg, p->hitsBench}}};
         if (runId) j["run_id"] = runId;
@@ -132,7 +138,7 @@ int cmdCompare(const Argv& a) {
     }
     std::cout << "scenario " << s.name << ", " << episodes << " episodes, seeds " << seed << ".." << seed + uint64_t(episodes) - 1 << "\n\n";
     printTable(std::cout, results);
-    printPaper(std::cout, s.name);
+    if (plannerName == "dijkstra") printPaper(std::cout, s.name);
     if (runId) std::cout << "stored as run " << runId << "\n";
     return status;
 }

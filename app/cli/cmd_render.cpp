@@ -163,7 +163,7 @@ int cmdRender(const Argv& a) {
         std::cerr << "seeker-cli render: error: " << out << ": " << err << "\n";
         return kExitFailure;
     }
-    std::cout << "wrote " << out << "\n";
+    if (out != "-") std::cout << "wrote " << out << "\n";
     return kExitOk;
 }
 

@@ -8,6 +8,12 @@
 
 namespace seeker {
 
+std::string DijkstraPlanner::name() const {
+    if (!cfg_.exactOrder) return "dijkstra";
+    return env_.scenario().targets.count <= cfg_.maxExactTargets ? "dijkstra-exact" : "dijkstra-exact (greedy above " +
+                                                                                      std::to_string(cfg_.maxExactTargets) + " targets)";
+}
+
 namespace {
 using clock_type = std::chrono::steady_clock;
 constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -33,7 +33,9 @@ struct Intercept {
 class DijkstraPlanner : public Policy {
 public:
     DijkstraPlanner(const Environment& env, DijkstraConfig cfg = {});
-    std::string name() const override { return "dijkstra"; }
+    // dijkstra-exact plans the best visiting order up to maxExactTargets targets; beyond, it
+    // orders them greedily as dijkstra does, and says so in its name.
+    std::string name() const override;
     void beginEpisode(uint64_t seed) override;
     Action act(const std::vector<float>& observation) override;
 

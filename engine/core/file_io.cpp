@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -21,7 +22,8 @@ std::string sizeText(double bytes) {
 }  // namespace
 
 bool readFileLimited(const std::string& path, size_t maxBytes, std::string& out, std::string& error) {
-    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    // Non-blocking, so a FIFO (or a device) given as input is refused instead of waiting for a writer.
+    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
     if (fd < 0) {
         error = std::string("cannot open: ") + std::strerror(errno);
         return false;
@@ -29,7 +31,11 @@ bool readFileLimited(const std::string& path, size_t maxBytes, std::string& out,
     struct stat st {};
     if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
         ::close(fd);
-        error = S_ISDIR(st.st_mode) ? "is a directory, not a file" : "not a regular file";
+        error = S_ISDIR(st.st_mode)    ? "is a directory, not a file"
+                : S_ISFIFO(st.st_mode) ? "is a FIFO (named pipe), not a regular file"
+                : S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) ? "is a device, not a regular file"
+                : S_ISSOCK(st.st_mode) ? "is a socket, not a regular file"
+                                       : "not a regular file";
         return false;
     }
     if (size_t(st.st_size) > maxBytes) {
@@ -57,25 +63,82 @@ bool readFileLimited(const std::string& path, size_t maxBytes, std::string& out,
     return true;
 }
 
-bool writeFileAtomic(const std::string& path, const std::string& content, std::string& error) {
-    std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-    int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd < 0) {
-        error = "cannot create " + tmp + ": " + std::strerror(errno);
-        return false;
-    }
+namespace {
+
+bool writeAll(int fd, const std::string& content, std::string& error) {
     size_t done = 0;
     while (done < content.size()) {
         ssize_t n = ::write(fd, content.data() + done, content.size() - done);
         if (n < 0 && errno == EINTR) continue;
         if (n < 0) {
             error = std::string("write failed: ") + std::strerror(errno);
-            ::close(fd);
-            ::unlink(tmp.c_str());
             return false;
         }
         done += size_t(n);
     }
+    return true;
+}
+
+// Whether the file's mode lets this user write it, without the override root has: Seeker never
+// uses root's rights to replace what its owner protected.
+bool writableByMode(const struct stat& st) {
+    if (st.st_uid == ::geteuid()) return st.st_mode & S_IWUSR;
+    if (st.st_gid == ::getegid()) return st.st_mode & S_IWGRP;
+    return st.st_mode & S_IWOTH;
+}
+
+}  // namespace
+
+bool resolveOutputPath(const std::string& path, std::string& target, unsigned& mode, std::string& error) {
+    target = path;
+    mode = 0644;
+    struct stat st {};
+    if (::lstat(path.c_str(), &st) != 0) return true;  // a new file
+    if (S_ISLNK(st.st_mode)) {
+        char* real = ::realpath(path.c_str(), nullptr);
+        if (!real) {
+            error = "is a symbolic link to a missing file (" + std::string(std::strerror(errno)) + "): not written";
+            return false;
+        }
+        target = real;
+        std::free(real);
+        if (::stat(target.c_str(), &st) != 0) return true;
+    }
+    if (S_ISDIR(st.st_mode)) error = "is a directory: give a file name";
+    else if (S_ISFIFO(st.st_mode)) error = "is a FIFO (named pipe): Seeker writes regular files (or - for standard output)";
+    else if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) error = "is a device: Seeker writes regular files (or - for standard output)";
+    else if (S_ISSOCK(st.st_mode)) error = "is a socket: Seeker writes regular files";
+    else if (!S_ISREG(st.st_mode)) error = "is not a regular file";
+    else if (!writableByMode(st)) error = "is not writable by you (its permissions protect it): not replaced";
+    if (!error.empty()) return false;
+    mode = st.st_mode & 07777;
+    return true;
+}
+
+bool writeFileAtomic(const std::string& path, const std::string& content, std::string& error) {
+    if (path == "-") {
+        if (!writeAll(STDOUT_FILENO, content, error)) return false;
+        return true;
+    }
+    std::string target;
+    unsigned mode = 0644;
+    if (!resolveOutputPath(path, target, mode, error)) return false;
+    std::string tmp = target + ".tmp-" + std::to_string(::getpid());
+    int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0600);
+    if (fd < 0 && errno == EEXIST) {
+        ::unlink(tmp.c_str());  // left by an earlier process of the same id that died
+        fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0600);
+    }
+    if (fd < 0) {
+        error = "cannot create " + tmp + ": " + std::strerror(errno);
+        return false;
+    }
+    if (!writeAll(fd, content, error)) {
+        ::close(fd);
+        ::unlink(tmp.c_str());
+        return false;
+    }
+    ::fchmod(fd, mode_t(mode));  // the replaced file's permissions (0644 for a new one)
     if (::fsync(fd) != 0) {
         error = std::string("flush to disk failed: ") + std::strerror(errno);
         ::close(fd);
@@ -87,13 +150,13 @@ bool writeFileAtomic(const std::string& path, const std::string& content, std::s
         ::unlink(tmp.c_str());
         return false;
     }
-    if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    if (::rename(tmp.c_str(), target.c_str()) != 0) {
         error = std::string("cannot replace the file: ") + std::strerror(errno);
         ::unlink(tmp.c_str());
         return false;
     }
     // Make the rename itself durable.
-    std::string dir = path.find('/') == std::string::npos ? "." : path.substr(0, path.rfind('/'));
+    std::string dir = target.find('/') == std::string::npos ? "." : target.substr(0, target.rfind('/'));
     if (dir.empty()) dir = "/";
     int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (dfd >= 0) {

@@ -15,7 +15,7 @@ double quantile(std::vector<double> v, double q) {
 }
 }  // namespace
 
-bool isPerfectKnowledge(const std::string& p) { return p == "oracle" || p == "dijkstra" || p == "dijkstra-exact"; }
+bool isPerfectKnowledge(const std::string& p) { return p == "oracle" || p.rfind("dijkstra", 0) == 0; }
 
 bool betterPlanner(const PlannerSummary& a, const PlannerSummary& b) {
     if (a.foundAllPercent != b.foundAllPercent) return a.foundAllPercent > b.foundAllPercent;

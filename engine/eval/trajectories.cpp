@@ -147,7 +147,23 @@ std::optional<TrajectoryFile> readV1(const json& root, const JsonDocument& doc, 
             r.fail(p + ".visited_step", "must hold one entry per target");
             break;
         }
-        for (const auto& v : e["visited_step"]) t.visitedStep.push_back(v.is_number_integer() ? v.get<int>() : -1);
+        // A step of this episode (0 .. steps taken) or -1 for never; anything else is refused.
+        const long long taken = (long long)t.uav.size() - 1;
+        bool stepsOk = true;
+        for (size_t i = 0; i < h && stepsOk; ++i) {
+            const auto& v = e["visited_step"][i];
+            if (v.is_null()) {  // never visited
+                t.visitedStep.push_back(-1);
+                continue;
+            }
+            if (!v.is_number_integer() || v.get<long long>() < -1 || v.get<long long>() > taken) {
+                r.fail(jsonPathIndex(p + ".visited_step", i), "must be a step from 0 to " + std::to_string(taken) + " or null (never), found " + v.dump());
+                stepsOk = false;
+            } else {
+                t.visitedStep.push_back(v.get<int>());
+            }
+        }
+        if (!stepsOk) break;
         if (e.contains("actions")) {
             if (!e["actions"].is_array() || e["actions"].size() + 1 != t.uav.size()) {
                 r.fail(p + ".actions", "must hold one [l, theta] per step taken");
@@ -159,9 +175,30 @@ std::optional<TrajectoryFile> readV1(const json& root, const JsonDocument& doc, 
                 t.actions.push_back(Action{a.x(), a.y()});
             }
         }
-        if (e.contains("hit_steps") && e["hit_steps"].is_array())
-            for (const auto& v : e["hit_steps"]) t.hitSteps.push_back(v.is_number_integer() ? v.get<int>() : -1);
-        t.obstacleHits = e.value("obstacle_hits", 0);
+        if (e.contains("hit_steps")) {
+            if (!e["hit_steps"].is_array()) {
+                r.fail(p + ".hit_steps", "must be an array of steps");
+                break;
+            }
+            for (size_t k = 0; k < e["hit_steps"].size() && stepsOk; ++k) {
+                const auto& v = e["hit_steps"][k];
+                if (!v.is_number_integer() || v.get<long long>() < 1 || v.get<long long>() > taken) {
+                    r.fail(jsonPathIndex(p + ".hit_steps", k), "must be a step from 1 to " + std::to_string(taken) + ", found " + v.dump());
+                    stepsOk = false;
+                } else {
+                    t.hitSteps.push_back(v.get<int>());
+                }
+            }
+            if (!stepsOk) break;
+        }
+        if (e.contains("obstacle_hits")) {
+            const auto& v = e["obstacle_hits"];
+            if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > taken) {
+                r.fail(p + ".obstacle_hits", "must be a count from 0 to " + std::to_string(taken) + ", found " + v.dump());
+                break;
+            }
+            t.obstacleHits = v.get<int>();
+        }
         if (e.contains("metrics")) t.metrics = e["metrics"];
         for (const auto& p2 : t.uav)
             if (!isFinite(p2)) {

@@ -198,7 +198,7 @@ struct SensingConfig {
     Detection detection = Detection::Deterministic;
     double dRef = 2.0;  // probabilistic: p = 1 - exp(-D / d_ref)
     template <class V> void fields(V& v) {
-        v.num("k", k, Range::positive(), "confidence scale: D = k / max(d, d0)^4");
+        v.num("k", k, Range::positive(1e6), "confidence scale: D = k / max(d, d0)^4");
         v.num("d0", d0, Range::positive(1000), "distance below which D saturates");
         v.num("fo_radius", foRadius, Range::positive(10000), "field of observation radius r");
         v.num("d_min", dMin, Range::positive(), "confidence at which a target counts as visited");

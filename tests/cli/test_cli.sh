@@ -131,6 +131,9 @@ check "compare" 0 "$cli" compare "$root/scenarios/env1.json" --policy "$tmp/p.ck
 contains "compare ddpg row" "$tmp/out" "ddpg"
 contains "compare bench row" "$tmp/out" "dijkstra"
 contains "compare paper" "$tmp/out" "paper (Table II, env1)"
+check "compare with lawnmower" 0 "$cli" compare "$root/scenarios/env1.json" --policy "$tmp/p.ckpt" --planner lawnmower --episodes 2 --no-store
+contains "compare lawnmower row" "$tmp/out" "lawnmower"
+check "compare unknown planner" 2 "$cli" compare "$root/scenarios/env1.json" --policy "$tmp/p.ckpt" --planner psychic --no-store
 check "compare json" 0 "$cli" compare "$root/scenarios/env1.json" --policy "$tmp/p.ckpt" --episodes 2 --json --no-store
 contains "compare json paper" "$tmp/out" '"paper"'
 check "render compare trajectories" 0 "$cli" render "$root/scenarios/env1.json" --trajectories "$tmp/c.json" -o "$tmp/c.svg"
@@ -207,6 +210,16 @@ contains "benchmark names the unknown planner" "$tmp/err" "unknown planner 'psyc
 check "benchmark png refused" 2 "$cli" benchmark "$root/scenarios/search1.json" --plot "$tmp/c.png" --no-store
 check "benchmark bad scenario" 1 "$cli" benchmark "$root/tests/data/bad/v2-prior-outside.json" --no-store
 check "evaluate lawnmower" 0 "$cli" evaluate "$root/scenarios/search2.json" --planner lawnmower --episodes 3 --no-store
+
+# Outputs and inputs that are not regular files (issue 16).
+mkfifo "$tmp/in.fifo"
+check "fifo as scenario is refused" 1 timeout 10 "$cli" scenario validate "$tmp/in.fifo"
+contains "fifo named" "$tmp/err" "FIFO"
+check "render to a fifo is refused" 1 timeout 10 "$cli" render "$root/scenarios/env1.json" -o "$tmp/in.fifo"
+check "render to a directory is refused" 1 "$cli" render "$root/scenarios/env1.json" -o "$tmp"
+check "render to stdout" 0 "$cli" render "$root/scenarios/env1.json" -o -
+contains "render to stdout writes svg" "$tmp/out" "<svg"
+check "seed of 2^63 refused" 2 "$cli" evaluate "$root/scenarios/env1.json" --seed 9223372036854775808 --no-store
 
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
