@@ -10,6 +10,7 @@
 #include <algorithm>
 
 #include "belief/consistency.h"
+#include "bench/time_optimal.h"
 #include "bench/dijkstra_planner.h"
 #include "env/rollout.h"
 #include "eval/evaluate.h"
@@ -97,9 +98,9 @@ int benchEnv(const std::string& file, double seconds, int belief) {
     return 0;
 }
 
-// Planning time per episode of the benchmark on the 12-target scenario, and the wall time of a
-// whole 20-episode evaluation on env4.
-int benchOracle(const std::string& file, int episodes) {
+// Planning time per episode of the paper's benchmark on the 12-target scenario, and the wall time
+// of a whole 20-episode evaluation on env4.
+int benchDijkstra(const std::string& file, int episodes) {
     auto r = loadScenarioFile(file);
     if (!r.ok()) {
         for (const auto& d : r.errors) std::cerr << d.str() << "\n";
@@ -126,7 +127,7 @@ int benchOracle(const std::string& file, int episodes) {
     const EvalResult ev = evaluate(env4, *p4, cfg);
     const double evalSec = std::chrono::duration<double>(clock_type::now() - t0).count();
     nlohmann::ordered_json j;
-    j["benchmark"] = "oracle";
+    j["benchmark"] = "dijkstra";
     j["scenario"] = file;
     j["episodes"] = episodes;
     j["threads"] = 1;
@@ -139,7 +140,7 @@ int benchOracle(const std::string& file, int episodes) {
     j["eval_env4_20_episodes_seconds"] = evalSec;
     j["requirement_eval_seconds"] = 2.0;
     j["ratio_requirement_to_eval"] = 2.0 / evalSec;
-    j["eval_env4_success_rate"] = ev.summary().at("success_rate").mean;
+    j["eval_env4_success_rate"] = ev.summary().successRate.mean;
     std::cout << j.dump(2) << "\n";
     return 0;
 }
@@ -223,6 +224,56 @@ int benchPlanners(int episodes) {
     return 0;
 }
 
+// The time-optimal oracle's planning time per episode (every replan included) with 3 and with 8
+// targets, and how often its flight needed no replan (flown steps equal to its first plan's).
+bool benchOracleOne(const std::string& file, int episodes, double requiredMs, nlohmann::ordered_json& out) {
+    auto r = loadScenarioFile(file);
+    if (!r.ok()) {
+        for (const auto& d : r.errors) std::cerr << d.str() << "\n";
+        return false;
+    }
+    Environment env(*r.value);
+    TimeOptimalPlanner oracle(env);
+    std::vector<double> planning;
+    int allFound = 0, asPlanned = 0, replans = 0;
+    for (int k = 0; k < episodes; ++k) {
+        const EpisodeOutcome o = runEpisode(env, oracle, uint64_t(1 + k));
+        planning.push_back(o.planningSeconds * 1e3);
+        allFound += o.success;
+        asPlanned += oracle.firstPlan().steps >= 0 && o.success && o.steps == oracle.firstPlan().steps;
+        replans += oracle.replans() - 1;
+    }
+    std::sort(planning.begin(), planning.end());
+    nlohmann::ordered_json j;
+    j["scenario"] = file;
+    j["targets"] = r.value->targets.count;
+    j["episodes"] = episodes;
+    j["planning_ms_median"] = planning[planning.size() / 2];
+    j["planning_ms_p90"] = planning[std::min(planning.size() - 1, size_t(double(planning.size()) * 0.9))];
+    j["planning_ms_max"] = planning.back();
+    j["requirement_planning_ms_median"] = requiredMs;
+    j["ratio_requirement_to_median"] = requiredMs / std::max(1e-9, planning[planning.size() / 2]);
+    j["episodes_all_found"] = allFound;
+    j["episodes_flown_as_first_planned"] = asPlanned;
+    j["replans"] = replans;
+    out["scenarios"].push_back(j);
+    return true;
+}
+
+int benchOracle(const std::string& file, int episodes) {
+    nlohmann::ordered_json out;
+    out["benchmark"] = "oracle";
+    out["threads"] = 1;
+    out["scenarios"] = nlohmann::ordered_json::array();
+    const std::string dir = SEEKER_SCENARIO_DIR;
+    std::vector<std::pair<std::string, double>> cases{{dir + "/search3.json", 50.0}, {dir + "/search3-targets-8.json", 200.0}};
+    if (!file.empty()) cases = {{file, 200.0}};
+    for (const auto& [f, ms] : cases)
+        if (!benchOracleOne(f, episodes, ms, out)) return 1;
+    std::cout << out.dump(2) << "\n";
+    return 0;
+}
+
 const char* kHelp = R"(Usage: seeker-bench BENCHMARK [options]
 
 Benchmarks (JSON on stdout):
@@ -234,9 +285,12 @@ Benchmarks (JSON on stdout):
                                         (median and p99, default 50 episodes)
   belief [--episodes N]                 the belief's consistency on every search scenario
                                         (default 200 seeds each)
-  oracle [--scenario FILE] [--episodes N] the benchmark planner's planning time per episode
-                                        (default env3-targets-12.json, 20 episodes) and the wall
-                                        time of a 20-episode evaluation on env4
+  oracle [--scenario FILE] [--episodes N] the time-optimal oracle's planning time per episode
+                                        (default search3 and search3-targets-8, 20 episodes each)
+  dijkstra [--scenario FILE] [--episodes N]
+                                        the paper's benchmark planning time per episode (default
+                                        env3-targets-12.json, 20 episodes) and the wall time of a
+                                        20-episode evaluation on env4
 )";
 
 }  // namespace
@@ -247,7 +301,7 @@ int main(int argc, char** argv) {
         return argc < 2 ? 2 : 0;
     }
     std::string which = argv[1];
-    std::string scenario = which == "oracle" ? std::string(SEEKER_SCENARIO_DIR) + "/env3-targets-12.json" : std::string();
+    std::string scenario = which == "dijkstra" ? std::string(SEEKER_SCENARIO_DIR) + "/env3-targets-12.json" : std::string();
     int belief = -1;  // -1: the default per scenario
     double seconds = 3.0;
     int episodes = 20;
@@ -272,6 +326,7 @@ int main(int argc, char** argv) {
     }
     if (which == "env") return benchEnv(scenario, seconds, belief);
     if (which == "oracle") return benchOracle(scenario, episodes);
+    if (which == "dijkstra") return benchDijkstra(scenario, episodes);
     if (which == "belief") return benchBelief(episodesGiven ? episodes : 200);
     if (which == "planners") return benchPlanners(episodesGiven ? episodes : 50);
     std::cerr << "seeker-bench: error: unknown benchmark '" << which << "'\n" << kHelp;

@@ -25,11 +25,13 @@ add_library(seeker_engine STATIC
     render/curves.cpp
     bench/oracle.cpp
     bench/dijkstra_planner.cpp
+    bench/time_optimal.cpp
     planners/flight.cpp
     planners/pursuit.cpp
     planners/search_planners.cpp
     eval/evaluate.cpp
     eval/benchmark.cpp
+    eval/compare.cpp
     eval/needs_search.cpp
     eval/trajectories.cpp
     eval/record.cpp

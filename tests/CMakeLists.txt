@@ -17,6 +17,7 @@ add_executable(seeker_engine_tests
     engine/test_eval.cpp
     engine/test_search.cpp
     engine/test_planners.cpp
+    engine/test_oracle.cpp
     engine/test_outputs.cpp
 )
 target_link_libraries(seeker_engine_tests PRIVATE seeker_engine SQLite::SQLite3 GTest::gtest_main Threads::Threads)

@@ -12,6 +12,7 @@ add_library(seeker_ui STATIC
     training/training_panel.cpp
     compare/compare_view.cpp
     report/report.cpp
+    report/png.cpp
     main_window.cpp
 )
 target_include_directories(seeker_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

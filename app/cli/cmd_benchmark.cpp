@@ -1,11 +1,14 @@
 // seeker-cli benchmark: every planner on the same seeds of one or more scenarios, one table.
 #include <cmath>
 #include <iomanip>
+#include <QGuiApplication>
+
 #include <iostream>
 #include <sstream>
 #include <unistd.h>
 
 #include "cli/args.h"
+#include "report/png.h"
 #include "cli/commands.h"
 #include "core/file_io.h"
 #include "eval/benchmark.h"
@@ -18,7 +21,7 @@ namespace seeker::cli {
 namespace {
 
 const char* kBenchmarkHelp = R"(Usage: seeker-cli benchmark SCENARIO... [--planners LIST] [--policy CHECKPOINT]
-                            [--episodes N] [--seed S] [--json | --csv] [--plot FILE.svg]
+                            [--episodes N] [--seed S] [--json | --csv] [--plot FILE.svg|FILE.png]
                             [--db PATH | --no-store]
 
 Flies every planner on the same seeds (episode k uses seed S + k) of each scenario and prints
@@ -28,12 +31,13 @@ episode, the median first sighting, the median ratio to the oracle's steps (when
 the list), and the decision time per step. The best planner that does not know everything is
 marked with *: found-all at least as high and median steps lower than every other.
 
-  --planners LIST   comma-separated (default lawnmower,expanding-square,belief-greedy,dijkstra,random);
+  --planners LIST   comma-separated (default oracle,dijkstra,lawnmower,expanding-square,belief-greedy,
+                    random); oracle knows everything and takes the fewest steps (a lower bound),
                     dijkstra is the paper's perfect-knowledge benchmark
   --policy FILE     adds a trained policy (a checkpoint) as a row
   --episodes N      seeds per scenario (default 200)
-  --plot FILE.svg   the cumulative found-all curve per planner (one file per scenario: with several
-                    scenarios, FILE-NAME.svg)
+  --plot FILE       the cumulative found-all curve per planner, as SVG or PNG by the name's ending
+                    (one file per scenario: with several scenarios, FILE-NAME.svg or .png)
   --db, --no-store  where the runs are recorded (one run per scenario, kind "benchmark")
 )";
 
@@ -109,9 +113,18 @@ int cmdBenchmark(const Argv& a) {
     unsigned long long seed = 1;
     if (!args.integer("--episodes", episodes, 1, 100000, err) || !args.unsignedInt("--seed", seed, err)) return usageError("benchmark", err);
     const auto plot = args.value("--plot");
-    if (plot && (plot->size() < 5 || plot->substr(plot->size() - 4) != ".svg"))
-        return usageError("benchmark", "--plot writes SVG: give a FILE.svg (rsvg-convert turns it into PNG)");
-    const std::vector<std::string> names = splitList(args.value("--planners").value_or("lawnmower,expanding-square,belief-greedy,dijkstra,random"));
+    const bool png = plot && plot->size() >= 5 && plot->substr(plot->size() - 4) == ".png";
+    if (plot && !png && (plot->size() < 5 || plot->substr(plot->size() - 4) != ".svg"))
+        return usageError("benchmark", "--plot takes FILE.svg or FILE.png");
+    std::unique_ptr<QGuiApplication> gui;  // PNG drawing needs one
+    int qargc = 1;
+    char qname[] = "seeker-cli";
+    char* qargv[] = {qname, nullptr};
+    if (png) {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+        gui = std::make_unique<QGuiApplication>(qargc, qargv);
+    }
+    const std::vector<std::string> names = splitList(args.value("--planners").value_or("oracle,dijkstra,lawnmower,expanding-square,belief-greedy,random"));
     if (names.empty()) return usageError("benchmark", "--planners is empty");
     // Every scenario loads, and every planner exists, before anything runs.
     std::vector<Scenario> scenarios;
@@ -124,8 +137,8 @@ int cmdBenchmark(const Argv& a) {
         Environment probe(scenarios.front());
         for (const auto& n : names)
             if (!makePlanner(n, probe))
-                return usageError("benchmark", "unknown planner '" + n + "' (available: lawnmower, expanding-square, belief-greedy, dijkstra, "
-                                                                     "dijkstra-exact, random; trained policies with --policy FILE)");
+                return usageError("benchmark", "unknown planner '" + n + "' (available: oracle, dijkstra, dijkstra-exact, lawnmower, "
+                                                                     "expanding-square, belief-greedy, random; trained policies with --policy FILE)");
     }
     std::unique_ptr<Store> store;
     if (!openStoreUnlessNoStore(args, "benchmark", store)) return kExitFailure;
@@ -137,11 +150,6 @@ int cmdBenchmark(const Argv& a) {
                      "hits_per_episode,first_sighting_median,median_ratio_to_oracle,decision_ms_per_step\n";
     for (size_t si = 0; si < scenarios.size(); ++si) {
         const Scenario& s = scenarios[si];
-        BenchmarkTable t;
-        t.scenario = s.name;
-        t.seed = seed;
-        t.episodes = int(episodes);
-        t.maxSteps = s.episode.maxSteps;
         Environment env(s);
         EvalConfig cfg;
         cfg.episodes = int(episodes);
@@ -156,21 +164,12 @@ int cmdBenchmark(const Argv& a) {
             }
             policies.push_back(std::move(p));
         }
-        for (auto& p : policies) {
-            t.results.push_back(evaluate(env, *p, cfg, {}, [&](int done, int total) {
-                if (tty) std::cerr << "\r" << s.name << ": " << p->name() << " " << done << "/" << total << "\033[K" << std::flush;
-            }));
-            t.wallSeconds += t.results.back().wallSeconds;
-        }
+        std::vector<Policy*> flying;
+        for (auto& p : policies) flying.push_back(p.get());
+        BenchmarkTable t = runBenchmark(s, env, flying, cfg, {}, [&](const std::string& planner, int done, int total) {
+            if (tty) std::cerr << "\r" << s.name << ": " << planner << " " << done << "/" << total << "\033[K" << std::flush;
+        });
         if (tty) std::cerr << "\r\033[K";
-        const PlannerSummary* oracle = nullptr;
-        std::vector<PlannerSummary> rows;
-        for (const auto& r : t.results) rows.push_back(summarizePlanner(r));
-        for (const auto& r : rows)
-            if (r.planner == "oracle") oracle = &r;
-        for (size_t k = 0; k < t.results.size(); ++k) t.rows.push_back(summarizePlanner(t.results[k], oracle));
-        for (size_t k = 0; k < t.rows.size(); ++k)
-            if (!isPerfectKnowledge(t.rows[k].planner) && (t.best < 0 || betterPlanner(t.rows[k], t.rows[size_t(t.best)]))) t.best = int(k);
         if (store) {
             int64_t runId = 0;
             nlohmann::ordered_json config = {{"planners", names}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[si]}};
@@ -185,7 +184,11 @@ int cmdBenchmark(const Argv& a) {
             std::vector<Curve> curves;
             for (const auto& r : t.rows) curves.push_back({r.planner, foundAllCurve(r, t.maxSteps)});
             const std::string out = plotPath(*plot, s.name, scenarios.size() > 1);
-            if (!writeFileAtomic(out, foundAllCurvesSvg(curves, s.name + ": episodes with all targets found, " + std::to_string(episodes) + " seeds"), err)) {
+            std::string drawing = foundAllCurvesSvg(curves, s.name + ": episodes with all targets found, " + std::to_string(episodes) + " seeds");
+            if (png && !ui::svgToPng(std::string(drawing), 1200, drawing, err)) {
+                std::cerr << "seeker-cli benchmark: error: " << out << ": " << err << "\n";
+                status = kExitFailure;
+            } else if (!writeFileAtomic(out, drawing, err)) {
                 std::cerr << "seeker-cli benchmark: error: " << out << ": " << err << "\n";
                 status = kExitFailure;
             }

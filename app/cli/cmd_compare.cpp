@@ -1,4 +1,5 @@
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -10,7 +11,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/file_io.h"
-#include "eval/paper_results.h"
+#include "eval/compare.h"
 #include "eval/trajectories.h"
 #include "scenario/scenario_io.h"
 #include "seeker_version.h"
@@ -50,6 +51,7 @@ struct Row {
     double trainSeconds = 0;
     int trainEpisodes = 0;
     double bestEval = -1;
+    std::optional<PaperRow> paper;  // the paper's row when the map is the paper's, unedited
 };
 
 std::string num(double v, int p) {
@@ -58,18 +60,11 @@ std::string num(double v, int p) {
     return os.str();
 }
 
-void printPaper(std::ostream& os, const std::string& scenario) {
-    auto p = paperRowFor(scenario);
+void printPaper(std::ostream& os, const std::optional<PaperRow>& p) {
     if (!p) return;
     os << "\npaper (Table " << p->table << ", " << p->label << "): success " << p->successDdpg << " / " << p->successBench << " %, path "
        << p->pathDdpg << " / " << p->pathBench << ", steps " << p->stepsDdpg << " / " << p->stepsBench << ", hits " << p->hitsDdpg
        << " / " << p->hitsBench << "  (DDPG / benchmark)\n";
-}
-
-nlohmann::ordered_json rowJson(const EvalResult& r) {
-    nlohmann::ordered_json j = r.json();
-    j.erase("episodes");
-    return j;
 }
 
 }  // namespace
@@ -110,7 +105,8 @@ int cmdCompare(const Argv& a) {
     cfg.episodes = int(episodes);
     cfg.seed = seed;
     cfg.keepTraces = true;
-    std::vector<EvalResult> results = {evaluate(env, *ddpg, cfg), evaluate(env, *bench, cfg)};
+    const Comparison c = compareOnSameSeeds(s, env, *ddpg, *bench, cfg);
+    const std::vector<EvalResult> results = {c.first, c.second};
     int status = kExitOk;
     if (auto out = args.value("--trajectories"); out && !writeTrajectoriesFile(*out, s, results, "compare")) status = kExitFailure;
     int64_t runId = 0;
@@ -127,9 +123,11 @@ int cmdCompare(const Argv& a) {
         j["scenario"] = s.name;
         j["episodes"] = episodes;
         j["seed"] = seed;
-        j["ddpg"] = results[0].json();
-        j["benchmark"] = results[1].json();
-        if (auto p = plannerName == "dijkstra" ? paperRowFor(s.name) : std::nullopt)
+        j["ddpg"] = c.first.json();
+        j["benchmark"] = c.second.json();
+        j["verdict"] = {{"better", c.verdict.better < 0 ? "neither" : c.verdict.better == 0 ? "policy" : "planner"},
+                        {"sentence", c.verdict.sentence}};
+        if (const auto& p = c.paper)
             j["paper"] = {{"table", p->table}, {"success", {p->successDdpg, p->successBench}}, {"path_length", {p->pathDdpg, p->pathBench}},
                           {"steps", {p->stepsDdpg, p->stepsBench}}, {"obstacle_hits_per_episode", {p->hitsDdpg, p->hitsBench}}};
         if (runId) j["run_id"] = runId;
@@ -138,7 +136,8 @@ int cmdCompare(const Argv& a) {
     }
     std::cout << "scenario " << s.name << ", " << episodes << " episodes, seeds " << seed << ".." << seed + uint64_t(episodes) - 1 << "\n\n";
     printTable(std::cout, results);
-    if (plannerName == "dijkstra") printPaper(std::cout, s.name);
+    std::cout << "\n" << c.verdict.sentence << "\n";
+    printPaper(std::cout, c.paper);
     if (runId) std::cout << "stored as run " << runId << "\n";
     return status;
 }
@@ -215,8 +214,10 @@ int cmdReproduce(const Argv& a) {
             ec.episodes = int(evalEpisodes);
             ec.seed = 1;
             ec.keepTraces = true;
-            row.ddpg = evaluate(env, *ddpg, ec);
-            row.bench = evaluate(env, *bench, ec);
+            Comparison c = compareOnSameSeeds(*loaded.value, env, *ddpg, *bench, ec);
+            row.ddpg = std::move(c.first);
+            row.bench = std::move(c.second);
+            row.paper = c.paper;
             if (store) {
                 int64_t runId = 0;
                 nlohmann::ordered_json config = {{"policy", policy}, {"episodes", evalEpisodes}, {"seed", 1}, {"reproduce", table},
@@ -225,9 +226,9 @@ int cmdReproduce(const Argv& a) {
                     std::cerr << "seeker-cli reproduce: warning: " << err << "\n";
             }
             const auto sd = row.ddpg.summary(), sb = row.bench.summary();
-            std::cerr << "   DDPG " << num(sd.at("success_rate").mean, 1) << "% success, path " << num(sd.at("path_length").mean, 2)
-                      << ", hits " << num(sd.at("obstacle_hits_per_episode").mean, 2) << "; benchmark " << num(sb.at("success_rate").mean, 1)
-                      << "%, path " << num(sb.at("path_length").mean, 2) << " (trained in " << num(o.wallSeconds, 0) << " s)\n";
+            std::cerr << "   DDPG " << num(sd.successRate.mean, 1) << "% success, path " << num(sd.pathLength.mean, 2)
+                      << ", hits " << num(sd.obstacleHits.mean, 2) << "; benchmark " << num(sb.successRate.mean, 1)
+                      << "%, path " << num(sb.pathLength.mean, 2) << " (trained in " << num(o.wallSeconds, 0) << " s)\n";
             rows.push_back(std::move(row));
         }
     }
@@ -246,18 +247,19 @@ int cmdReproduce(const Argv& a) {
            "paper_hits_bench,train_episodes,train_seconds\n";
     for (const auto& r : rows) {
         const auto d = r.ddpg.summary(), b = r.bench.summary();
-        const auto p = paperRowFor(r.scenario);
-        auto cellp = [&](double ours, double paper, int prec) { return num(ours, prec) + " (" + num(paper, prec) + ")"; };
-        md << "| " << r.scenario << " | " << r.reward << " | " << cellp(d.at("success_rate").mean, p->successDdpg, 1) << " | "
-           << cellp(b.at("success_rate").mean, p->successBench, 1) << " | " << cellp(d.at("path_length").mean, p->pathDdpg, 2) << " | "
-           << cellp(b.at("path_length").mean, p->pathBench, 2) << " | " << num(d.at("path_length").mean / b.at("path_length").mean, 2)
-           << " | " << cellp(d.at("steps").mean, p->stepsDdpg, 1) << " | " << cellp(b.at("steps").mean, p->stepsBench, 1) << " | "
-           << cellp(d.at("obstacle_hits_per_episode").mean, p->hitsDdpg, 2) << " | "
-           << cellp(b.at("obstacle_hits_per_episode").mean, p->hitsBench, 2) << " | " << r.trainEpisodes << " ep, " << num(r.trainSeconds, 0)
+        const PaperRow none{"", "", "", "", NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
+        const PaperRow* p = r.paper ? &*r.paper : &none;  // an edited map has no paper row: "(nan)"
+        auto cellp = [&](double ours, double paper, int prec) { return num(ours, prec) + " (" + (std::isnan(paper) ? std::string("-") : num(paper, prec)) + ")"; };
+        md << "| " << r.scenario << " | " << r.reward << " | " << cellp(d.successRate.mean, p->successDdpg, 1) << " | "
+           << cellp(b.successRate.mean, p->successBench, 1) << " | " << cellp(d.pathLength.mean, p->pathDdpg, 2) << " | "
+           << cellp(b.pathLength.mean, p->pathBench, 2) << " | " << num(d.pathLength.mean / b.pathLength.mean, 2)
+           << " | " << cellp(d.steps.mean, p->stepsDdpg, 1) << " | " << cellp(b.steps.mean, p->stepsBench, 1) << " | "
+           << cellp(d.obstacleHits.mean, p->hitsDdpg, 2) << " | "
+           << cellp(b.obstacleHits.mean, p->hitsBench, 2) << " | " << r.trainEpisodes << " ep, " << num(r.trainSeconds, 0)
            << " s |\n";
-        csv << r.scenario << "," << r.reward << "," << d.at("success_rate").mean << "," << b.at("success_rate").mean << ","
-            << d.at("path_length").mean << "," << b.at("path_length").mean << "," << d.at("steps").mean << "," << b.at("steps").mean << ","
-            << d.at("obstacle_hits_per_episode").mean << "," << b.at("obstacle_hits_per_episode").mean << "," << p->successDdpg << ","
+        csv << r.scenario << "," << r.reward << "," << d.successRate.mean << "," << b.successRate.mean << ","
+            << d.pathLength.mean << "," << b.pathLength.mean << "," << d.steps.mean << "," << b.steps.mean << ","
+            << d.obstacleHits.mean << "," << b.obstacleHits.mean << "," << p->successDdpg << ","
             << p->successBench << "," << p->pathDdpg << "," << p->pathBench << "," << p->stepsDdpg << "," << p->stepsBench << ","
             << p->hitsDdpg << "," << p->hitsBench << "," << r.trainEpisodes << "," << r.trainSeconds << "\n";
     }

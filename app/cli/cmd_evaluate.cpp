@@ -65,10 +65,10 @@ void printTable(std::ostream& os, const std::vector<EvalResult>& results) {
        << pad("hits/ep", 13) << pad("hit % steps", 13) << pad("decide ms/st", 14) << "plan ms/ep\n";
     for (const auto& r : results) {
         const auto s = r.summary();
-        os << pad(r.planner, 16) << pad(cell(s.at("success_rate"), 1), 13) << pad(cell(s.at("episode_success_rate"), 1), 13)
-           << pad(cell(s.at("path_length"), 2), 16) << pad(cell(s.at("steps"), 1), 13)
-           << pad(cell(s.at("obstacle_hits_per_episode"), 2), 13) << pad(cell(s.at("hit_percent_steps"), 2), 13)
-           << pad(fixed(s.at("decision_ms_per_step").mean, 4), 14) << fixed(s.at("planning_ms_per_episode").mean, 2) << "\n";
+        os << pad(r.planner, 16) << pad(cell(s.successRate, 1), 13) << pad(cell(s.episodeSuccessRate, 1), 13)
+           << pad(cell(s.pathLength, 2), 16) << pad(cell(s.steps, 1), 13)
+           << pad(cell(s.obstacleHits, 2), 13) << pad(cell(s.hitPercentSteps, 2), 13)
+           << pad(fixed(s.decisionMsPerStep.mean, 4), 14) << fixed(s.planningMs.mean, 2) << "\n";
     }
 }
 

@@ -204,9 +204,9 @@ TrainOutcome Trainer::run(const TrainHooks& hooks) {
         if (episode_ % cfg_.evalEvery == 0 || episode_ == cfg_.episodes) {
             const EvalResult ev = evaluatePolicy(cfg_.evalEpisodes, uint64_t(cfg_.evalSeed));
             const auto s = ev.summary();
-            evalSuccess = s.at("success_rate").mean;
-            evalEpisodeSuccess = s.at("episode_success_rate").mean;
-            const double steps = s.at("steps").mean;
+            evalSuccess = s.successRate.mean;
+            evalEpisodeSuccess = s.episodeSuccessRate.mean;
+            const double steps = s.steps.mean;
             p.evaluated = true;
             if (evalSuccess > bestEvalSuccess_ || (evalSuccess == bestEvalSuccess_ && steps < bestEvalSteps_)) {
                 bestEvalSuccess_ = evalSuccess;
@@ -217,7 +217,7 @@ TrainOutcome Trainer::run(const TrainHooks& hooks) {
             pending["eval_success"].push_back({episode_, evalSuccess});
             pending["eval_episode_success"].push_back({episode_, evalEpisodeSuccess});
             pending["eval_steps"].push_back({episode_, steps});
-            pending["eval_hits"].push_back({episode_, s.at("obstacle_hits_per_episode").mean});
+            pending["eval_hits"].push_back({episode_, s.obstacleHits.mean});
         }
         p.evalSuccess = evalSuccess;
         p.evalEpisodeSuccess = evalEpisodeSuccess;

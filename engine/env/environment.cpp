@@ -133,17 +133,29 @@ void Environment::reset(uint64_t seed) {
 // Deterministic detection sees every target in the field of observation and in line of sight;
 // probabilistic detection sees each with p = 1 - exp(-D / d_ref), one uniform draw per target
 // and step from the episode seed whether or not it is in sight (so planners share the draws).
+double Environment::sensedConfidence(const Mission& m, const Vec2& uav, const Vec2& p, double draw) {
+    const SensingConfig& sc = m.scenario().sensing;
+    double D = m.detector().sense(m.world(), uav, p);
+    if (sc.detection == Detection::Probabilistic && D > 0 && draw >= 1.0 - std::exp(-D / sc.dRef)) D = 0.0;
+    return D;
+}
+
+std::vector<double> Environment::detectionDrawsForOracle() const {
+    std::vector<double> draws;
+    if (scenario().sensing.detection != Detection::Probabilistic) return draws;
+    Rng rng = Rng::derived(seed_, kStreamDetection);
+    draws.resize(size_t(scenario().episode.maxSteps + 1) * conf_.size());
+    for (double& u : draws) u = rng.uniform();
+    return draws;
+}
+
 void Environment::sense() {
-    const SensingConfig& sc = scenario().sensing;
-    const bool probabilistic = sc.detection == Detection::Probabilistic;
+    const bool probabilistic = scenario().sensing.detection == Detection::Probabilistic;
     sightings_.clear();
     for (size_t i = 0; i < conf_.size(); ++i) {
         const Vec2 p = motion_.position(i);
-        double D = detector().sense(world(), uav_, p);
-        if (probabilistic) {
-            const double u = detectionRng_.uniform();
-            if (D > 0 && u >= 1.0 - std::exp(-D / sc.dRef)) D = 0.0;
-        }
+        const double u = probabilistic ? detectionRng_.uniform() : 0.0;
+        const double D = sensedConfidence(*mission_, uav_, p, u);
         conf_[i] = D;
         if (D > 0) {
             lastSeenStep_[i] = t_;

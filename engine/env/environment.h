@@ -120,6 +120,12 @@ public:
     // must never be given this.
     const TargetPlan& targetPlanForOracle() const { return plan_; }
     const TargetMotion& targetMotionForOracle() const { return motion_; }
+    // The uniform draw of each target at each step 0..T ([t * H + i]) under probabilistic
+    // detection, empty under deterministic detection: for oracles.
+    std::vector<double> detectionDrawsForOracle() const;
+    // D as sensed from uav for a target at p with this step's draw (ignored when deterministic):
+    // the one rule sense() and the oracle apply.
+    static double sensedConfidence(const Mission& m, const Vec2& uav, const Vec2& p, double draw);
     TargetPlanner& targetPlanner() { return planner_; }
 
 private:

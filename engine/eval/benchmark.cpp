@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace seeker {
 
@@ -58,6 +59,36 @@ PlannerSummary summarizePlanner(const EvalResult& r, const PlannerSummary* oracl
     if (!ratios.empty()) s.medianRatioToOracle = quantile(ratios, 0.5);
     s.decisionMsPerStep = decisions ? 1e3 * decision / double(decisions) : 0;
     return s;
+}
+
+void summarizeTable(BenchmarkTable& t) {
+    t.rows.clear();
+    t.best = -1;
+    std::optional<PlannerSummary> oracle;
+    for (const EvalResult& r : t.results)
+        if (r.planner == "oracle") oracle = summarizePlanner(r);
+    for (const EvalResult& r : t.results) t.rows.push_back(summarizePlanner(r, oracle ? &*oracle : nullptr));
+    for (size_t k = 0; k < t.rows.size(); ++k)
+        if (!isPerfectKnowledge(t.rows[k].planner) && (t.best < 0 || betterPlanner(t.rows[k], t.rows[size_t(t.best)]))) t.best = int(k);
+}
+
+BenchmarkTable runBenchmark(const Scenario& s, Environment& env, const std::vector<Policy*>& policies, const EvalConfig& cfg,
+                            const CancelPredicate& cancel, const BenchmarkProgress& progress) {
+    BenchmarkTable t;
+    t.scenario = s.name;
+    t.seed = cfg.seed;
+    t.episodes = cfg.episodes;
+    t.maxSteps = s.episode.maxSteps;
+    for (Policy* p : policies) {
+        const std::string name = p->name();
+        t.results.push_back(evaluate(env, *p, cfg, cancel, [&](int done, int total) {
+            if (progress) progress(name, done, total);
+        }));
+        t.wallSeconds += t.results.back().wallSeconds;
+        if (t.results.back().cancelled) break;
+    }
+    summarizeTable(t);
+    return t;
 }
 
 std::vector<double> foundAllCurve(const PlannerSummary& s, int maxSteps) {

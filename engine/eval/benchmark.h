@@ -2,6 +2,7 @@
 // The benchmark table (SEARCH.md, "Metrics"): every planner on the same seeds of a scenario,
 // summarised in one typed row each, and the cumulative found-all curve search people read.
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -42,6 +43,15 @@ struct BenchmarkTable {
 
 PlannerSummary summarizePlanner(const EvalResult& r, const PlannerSummary* oracle = nullptr);
 bool isPerfectKnowledge(const std::string& planner);  // "oracle", "dijkstra", "dijkstra-exact"
+
+// Every policy on the same seeds cfg.seed, cfg.seed + 1, ...: one row each (with the per-seed
+// ratio to the oracle's steps when "oracle" is among them), the best planner that is not a
+// perfect-knowledge one marked. Progress names the policy flying.
+using BenchmarkProgress = std::function<void(const std::string& planner, int done, int total)>;
+BenchmarkTable runBenchmark(const Scenario& s, Environment& env, const std::vector<Policy*>& policies, const EvalConfig& cfg,
+                            const CancelPredicate& cancel = {}, const BenchmarkProgress& progress = {});
+// Rows and the best row from t.results (runBenchmark calls it; exposed for stored results).
+void summarizeTable(BenchmarkTable& t);
 
 // Share of episodes with all targets found by each step 0..T (the cumulative curve).
 std::vector<double> foundAllCurve(const PlannerSummary& s, int maxSteps);

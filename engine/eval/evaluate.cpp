@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "bench/dijkstra_planner.h"
+#include "bench/time_optimal.h"
 
 namespace seeker {
 
@@ -50,22 +51,23 @@ nlohmann::ordered_json EpisodeMetrics::json() const {
             {"return", returnSum}};
 }
 
-std::map<std::string, Stat> EvalResult::summary() const {
-    std::map<std::string, std::vector<double>> cols;
-    for (const auto& e : episodes) {
-        const EpisodeMetrics& m = e.metrics;
-        cols["success_rate"].push_back(m.successRate);
-        cols["episode_success_rate"].push_back(100.0 * m.episodeSuccess);
-        cols["path_length"].push_back(m.pathLength);
-        cols["steps"].push_back(m.steps);
-        cols["obstacle_hits_per_episode"].push_back(m.obstacleHits);
-        cols["hit_percent_steps"].push_back(m.hitPercentSteps);
-        cols["decision_ms_per_step"].push_back(m.decisionMsPerStep);
-        cols["planning_ms_per_episode"].push_back(m.planningMs);
-    }
-    std::map<std::string, Stat> out;
-    for (auto& [k, v] : cols) out[k] = summarize(v);
-    return out;
+EvalSummary EvalResult::summary() const {
+    auto column = [&](auto get) {
+        std::vector<double> v;
+        v.reserve(episodes.size());
+        for (const auto& e : episodes) v.push_back(get(e.metrics));
+        return summarize(v);
+    };
+    EvalSummary s;
+    s.successRate = column([](const EpisodeMetrics& m) { return m.successRate; });
+    s.episodeSuccessRate = column([](const EpisodeMetrics& m) { return 100.0 * m.episodeSuccess; });
+    s.pathLength = column([](const EpisodeMetrics& m) { return m.pathLength; });
+    s.steps = column([](const EpisodeMetrics& m) { return m.steps; });
+    s.obstacleHits = column([](const EpisodeMetrics& m) { return m.obstacleHits; });
+    s.hitPercentSteps = column([](const EpisodeMetrics& m) { return m.hitPercentSteps; });
+    s.decisionMsPerStep = column([](const EpisodeMetrics& m) { return m.decisionMsPerStep; });
+    s.planningMs = column([](const EpisodeMetrics& m) { return m.planningMs; });
+    return s;
 }
 
 nlohmann::ordered_json EvalResult::json() const {
@@ -74,11 +76,16 @@ nlohmann::ordered_json EvalResult::json() const {
     j["seed"] = seed;
     j["episodes_run"] = episodes.size();
     j["cancelled"] = cancelled;
-    const auto s = summary();
-    for (const char* k : {"success_rate", "episode_success_rate", "path_length", "steps", "obstacle_hits_per_episode"})
-        j[k] = s.count(k) ? s.at(k).mean : 0.0;
+    const EvalSummary s = summary();
+    j["success_rate"] = s.successRate.mean;
+    j["episode_success_rate"] = s.episodeSuccessRate.mean;
+    j["path_length"] = s.pathLength.mean;
+    j["steps"] = s.steps.mean;
+    j["obstacle_hits_per_episode"] = s.obstacleHits.mean;
     nlohmann::ordered_json spread;
-    for (const auto& [k, st] : s) spread[k] = {{"mean", st.mean}, {"std", st.stddev}, {"min", st.min}, {"max", st.max}};
+    s.forEach([&](const char* k, const Stat& st) {
+        spread[k] = {{"mean", st.mean}, {"std", st.stddev}, {"min", st.min}, {"max", st.max}};
+    });
     j["summary"] = spread;
     j["wall_seconds"] = wallSeconds;
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
@@ -118,6 +125,7 @@ EvalResult evaluate(Environment& env, Policy& policy, const EvalConfig& cfg, con
 }
 
 std::unique_ptr<Policy> makePlanner(const std::string& name, const Environment& env) {
+    if (name == "oracle") return std::make_unique<TimeOptimalPlanner>(env);
     if (name == "dijkstra") return std::make_unique<DijkstraPlanner>(env);
     if (name == "dijkstra-exact") {
         DijkstraConfig c;

@@ -36,6 +36,30 @@ struct EpisodeMetrics {
     nlohmann::ordered_json json() const;
 };
 
+// The aggregates over an evaluation's episodes: one typed field per metric.
+struct EvalSummary {
+    Stat successRate;         // % of targets visited
+    Stat episodeSuccessRate;  // % of episodes with every target visited
+    Stat pathLength;          // flown until the last visit (or T)
+    Stat steps;               // until the last visit (or T)
+    Stat obstacleHits;        // per episode
+    Stat hitPercentSteps;     // % of steps with a hit
+    Stat decisionMsPerStep;
+    Stat planningMs;          // per episode
+    // Each metric with the name it has in JSON and the database.
+    template <class F>
+    void forEach(F&& f) const {
+        f("success_rate", successRate);
+        f("episode_success_rate", episodeSuccessRate);
+        f("path_length", pathLength);
+        f("steps", steps);
+        f("obstacle_hits_per_episode", obstacleHits);
+        f("hit_percent_steps", hitPercentSteps);
+        f("decision_ms_per_step", decisionMsPerStep);
+        f("planning_ms_per_episode", planningMs);
+    }
+};
+
 struct EvalConfig {
     int episodes = 20;
     uint64_t seed = 1;
@@ -55,9 +79,7 @@ struct EvalResult {
     std::vector<EvaluatedEpisode> episodes;
     double wallSeconds = 0;
 
-    // Aggregates: success_rate, episode_success_rate (both %), path_length, steps,
-    // obstacle_hits_per_episode, hit_percent_steps, decision_ms_per_step, planning_ms_per_episode.
-    std::map<std::string, Stat> summary() const;
+    EvalSummary summary() const;
     nlohmann::ordered_json json() const;
 };
 

@@ -423,6 +423,16 @@ TEST(Learning, TinyScenarioIsLearnedToNinetyPercent) {
     EvalConfig ec;
     ec.episodes = 50;
     ec.seed = 5000;
-    const double success = evaluate(env, *p, ec).summary().at("success_rate").mean;
+    const EvalResult flown = evaluate(env, *p, ec);
+    const double success = flown.summary().successRate.mean;
     EXPECT_GE(success, 90.0) << "trained " << o.episodes << " episodes in " << o.wallSeconds << " s";
+    // The time-optimal oracle is a lower bound for the trained policy too.
+    auto oracle = makePlanner("oracle", env);
+    const EvalResult best = evaluate(env, *oracle, ec);
+    for (size_t k = 0; k < flown.episodes.size(); ++k) {
+        const EpisodeOutcome& a = flown.episodes[k].outcome;
+        const EpisodeOutcome& b = best.episodes[k].outcome;
+        ASSERT_TRUE(b.success) << "seed " << ec.seed + k;
+        if (a.success) EXPECT_GE(a.steps, b.steps) << "the policy beat the oracle on seed " << ec.seed + k;
+    }
 }

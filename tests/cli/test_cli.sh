@@ -207,7 +207,10 @@ check "benchmark csv" 0 "$cli" benchmark "$root/scenarios/search1.json" --episod
 contains "benchmark csv header" "$tmp/out" "scenario,planner,perfect_knowledge"
 check "benchmark unknown planner" 2 "$cli" benchmark "$root/scenarios/search1.json" --planners lawnmower,psychic --no-store
 contains "benchmark names the unknown planner" "$tmp/err" "unknown planner 'psychic'"
-check "benchmark png refused" 2 "$cli" benchmark "$root/scenarios/search1.json" --plot "$tmp/c.png" --no-store
+check "benchmark png" 0 "$cli" benchmark "$root/scenarios/search1.json" --episodes 2 --planners oracle,lawnmower --plot "$tmp/c.png" --no-store
+contains "benchmark png is a PNG" "$tmp/c.png" "PNG"
+contains "benchmark oracle row" "$tmp/out" "oracle"
+check "benchmark plot of another kind refused" 2 "$cli" benchmark "$root/scenarios/search1.json" --plot "$tmp/c.gif" --no-store
 check "benchmark bad scenario" 1 "$cli" benchmark "$root/tests/data/bad/v2-prior-outside.json" --no-store
 check "evaluate lawnmower" 0 "$cli" evaluate "$root/scenarios/search2.json" --planner lawnmower --episodes 3 --no-store
 

@@ -79,8 +79,8 @@ TEST(Evaluate, SharedSeedsGiveSameTargetsToEveryPlanner) {
         EXPECT_EQ(ra.episodes[k].trace.targets[0], rb.episodes[k].trace.targets[0]);
     }
     const auto s = ra.summary();
-    EXPECT_DOUBLE_EQ(s.at("success_rate").mean, 100.0);
-    EXPECT_DOUBLE_EQ(s.at("obstacle_hits_per_episode").mean, 0.0);
+    EXPECT_DOUBLE_EQ(s.successRate.mean, 100.0);
+    EXPECT_DOUBLE_EQ(s.obstacleHits.mean, 0.0);
     const auto j = ra.json();
     for (const char* k : {"success_rate", "episode_success_rate", "path_length", "steps", "obstacle_hits_per_episode"})
         EXPECT_TRUE(j.contains(k)) << k;

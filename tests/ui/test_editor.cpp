@@ -448,10 +448,10 @@ private slots:
         const auto sd = evaluate(env, *ddpg, ec).summary(), sb = evaluate(env, *bench, ec).summary();
         QTableWidget* t = v->summaryTable();
         QCOMPARE(t->item(0, 0)->text(), QString("ddpg"));
-        QCOMPARE(t->item(0, 3)->text(), QString::number(sd.at("path_length").mean, 'f', 2));
+        QCOMPARE(t->item(0, 3)->text(), QString::number(sd.pathLength.mean, 'f', 2));
         QCOMPARE(t->item(1, 0)->text(), QString("dijkstra"));
-        QCOMPARE(t->item(1, 3)->text(), QString::number(sb.at("path_length").mean, 'f', 2));
-        QCOMPARE(t->item(1, 1)->text(), QString::number(sb.at("success_rate").mean, 'f', 1));
+        QCOMPARE(t->item(1, 3)->text(), QString::number(sb.pathLength.mean, 'f', 2));
+        QCOMPARE(t->item(1, 1)->text(), QString::number(sb.successRate.mean, 'f', 1));
         QCOMPARE(t->item(2, 0)->text(), QString("paper DDPG"));  // env1 is one of the paper's scenarios
         QCOMPARE(v->episodeTable()->rowCount(), 4);
         QCOMPARE(v->episodeTable()->item(2, 0)->text(), QString("7"));

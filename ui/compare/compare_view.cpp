@@ -37,7 +37,17 @@ QPointF qp(const Vec2& v) { return {v.x(), v.y()}; }
 const QColor kTargetColors[] = {QColor(31, 119, 180), QColor(23, 190, 207)};
 
 // Both planners on the same seeds, in whatever thread calls it.
-ComparisonResult runComparison(Scenario s, std::string policy, uint64_t seed, int episodes) {
+// The planners a policy can be measured against, with what the operator reads.
+const std::pair<const char*, const char*> kPlanners[] = {
+    {"dijkstra", "Dijkstra (the paper's benchmark, knows everything)"},
+    {"oracle", "Oracle (knows everything, fewest steps)"},
+    {"lawnmower", "Lawnmower sweep"},
+    {"expanding-square", "Expanding square"},
+    {"belief-greedy", "Belief-greedy"},
+    {"random", "Random flight"},
+};
+
+ComparisonResult runComparison(Scenario s, std::string policy, std::string planner, uint64_t seed, int episodes) {
     ComparisonResult r;
     r.scenario = s;
     Environment env(s);
@@ -47,13 +57,20 @@ ComparisonResult runComparison(Scenario s, std::string policy, uint64_t seed, in
         r.error = err;
         return r;
     }
-    auto bench = makePlanner("dijkstra", env);
+    auto bench = makePlanner(planner, env);
+    if (!bench) {
+        r.error = "unknown planner " + planner;
+        return r;
+    }
     EvalConfig cfg;
     cfg.episodes = episodes;
     cfg.seed = seed;
     cfg.keepTraces = true;
-    r.ddpg = evaluate(env, *ddpg, cfg);
-    r.bench = evaluate(env, *bench, cfg);
+    Comparison c = compareOnSameSeeds(s, env, *ddpg, *bench, cfg);
+    r.ddpg = std::move(c.first);
+    r.bench = std::move(c.second);
+    r.paper = c.paper;
+    r.verdict = c.verdict;
     return r;
 }
 }  // namespace
@@ -73,6 +90,8 @@ ReplayPane::ReplayPane(const QString& title, QWidget* parent) : QWidget(parent) 
     readout_ = new QLabel;
     v->addWidget(readout_);
 }
+
+void ReplayPane::setTitle(const QString& title) { title_->setText("<b>" + title.toHtmlEscaped() + "</b>"); }
 
 int ReplayPane::steps() const { return episode_ ? int(episode_->trace.uav.size()) - 1 : 0; }
 
@@ -202,9 +221,13 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
     count_->setRange(1, 10000);
     count_->setValue(20);
     run_ = new QPushButton("Compare");
+    planner_ = new QComboBox;
+    for (const auto& [name, label] : kPlanners) planner_->addItem(label, QString(name));
     top->addWidget(new QLabel("policy"));
     top->addWidget(policy_, 1);
     top->addWidget(browse);
+    top->addWidget(new QLabel("against"));
+    top->addWidget(planner_);
     top->addWidget(new QLabel("first seed"));
     top->addWidget(seed_);
     top->addWidget(new QLabel("episodes"));
@@ -213,7 +236,7 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
     v->addLayout(top);
     auto* maps = new QHBoxLayout;
     left_ = new ReplayPane("DDPG");
-    right_ = new ReplayPane("Dijkstra benchmark");
+    right_ = new ReplayPane(QString(kPlanners[0].second));
     maps->addWidget(left_);
     maps->addWidget(right_);
     auto* tables = new QVBoxLayout;
@@ -245,9 +268,15 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
     player->addWidget(frame_);
     player->addWidget(speed_);
     v->addLayout(player);
+    verdict_ = new QLabel;
+    verdict_->setWordWrap(true);
+    verdict_->setStyleSheet("font-weight: bold");
+    v->addWidget(verdict_);
     status_ = new QLabel("Choose a trained policy and press Compare.");
     status_->setWordWrap(true);
     v->addWidget(status_);
+    connect(planner_, qOverload<int>(&QComboBox::currentIndexChanged), this,
+            [this](int) { right_->setTitle(planner_->currentText()); });
 
     connect(browse, &QPushButton::clicked, this, [this] {
         const QString f = QFileDialog::getOpenFileName(this, "Trained policy", {}, "Seeker checkpoints (*.ckpt);;All files (*)");
@@ -296,7 +325,7 @@ bool CompareView::compare(const QString& policyFile, uint64_t seed, int episodes
     policy_->setText(policyFile);
     const Scenario s = doc_->scenario();
     if (wait) {
-        onFinished(runComparison(s, policyFile.toStdString(), seed, episodes));
+        onFinished(runComparison(s, policyFile.toStdString(), planner().toStdString(), seed, episodes));
         return result_ && result_->error.empty() ? true : (error = QString::fromStdString(result_ ? result_->error : "failed"), false);
     }
     status_->setText(QString("Flying %1 episodes with both planners...").arg(episodes));
@@ -310,7 +339,7 @@ bool CompareView::compare(const QString& policyFile, uint64_t seed, int episodes
         if (!r.error.empty()) QMessageBox::warning(this, "Comparison", QString::fromStdString(r.error));
         onFinished(std::move(r));
     });
-    watcher_->setFuture(QtConcurrent::run(runComparison, s, policyFile.toStdString(), seed, episodes));
+    watcher_->setFuture(QtConcurrent::run(runComparison, s, policyFile.toStdString(), planner().toStdString(), seed, episodes));
     return true;
 }
 
@@ -355,10 +384,11 @@ void CompareView::fillTables() {
     };
     for (const EvalResult* e : {&r.ddpg, &r.bench}) {
         const auto s = e->summary();
-        addRow(QString::fromStdString(e->planner), s.at("success_rate").mean, s.at("episode_success_rate").mean, s.at("path_length").mean,
-               s.at("steps").mean, s.at("obstacle_hits_per_episode").mean, s.at("hit_percent_steps").mean);
+        addRow(QString::fromStdString(e->planner), s.successRate.mean, s.episodeSuccessRate.mean, s.pathLength.mean,
+               s.steps.mean, s.obstacleHits.mean, s.hitPercentSteps.mean);
     }
-    if (auto p = paperRowFor(r.scenario.name)) {
+    verdict_->setText(QString::fromStdString(r.verdict.sentence));
+    if (const auto& p = r.paper) {
         addRow("paper DDPG", p->successDdpg, -1, p->pathDdpg, p->stepsDdpg, p->hitsDdpg, -1);
         addRow("paper benchmark", p->successBench, -1, p->pathBench, p->stepsBench, p->hitsBench, -1);
     }
@@ -388,6 +418,15 @@ void CompareView::showEpisode(int index) {
 }
 
 void CompareView::setPolicyFile(const QString& path) { policy_->setText(path); }
+
+void CompareView::setPlanner(const QString& name) {
+    const int i = planner_->findData(name);
+    if (i >= 0) planner_->setCurrentIndex(i);
+}
+
+QString CompareView::planner() const { return planner_->currentData().toString(); }
+
+QString CompareView::verdictText() const { return verdict_->text(); }
 QString CompareView::policyFile() const { return policy_->text(); }
 
 int CompareView::stepCount() const { return std::max(left_->steps(), right_->steps()); }

@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "eval/compare.h"
 #include "eval/evaluate.h"
 
 class QGraphicsView;
@@ -32,7 +33,9 @@ class ScenarioDocument;
 
 struct ComparisonResult {
     Scenario scenario;
-    EvalResult ddpg, bench;
+    EvalResult ddpg, bench;          // the policy, then the planner it is measured against
+    std::optional<PaperRow> paper;   // the paper's row for its benchmark on its own map, unedited
+    Verdict verdict;
     std::string error;
 };
 
@@ -42,6 +45,7 @@ class ReplayPane : public QWidget {
 public:
     explicit ReplayPane(const QString& title, QWidget* parent = nullptr);
     void setEpisode(const Scenario& s, const EvaluatedEpisode* e);
+    void setTitle(const QString& title);
     void showStep(int t);
     QString readout() const;
     int steps() const;
@@ -72,6 +76,10 @@ public:
     const std::optional<ComparisonResult>& result() const { return result_; }
     void showEpisode(int index);
     void setPolicyFile(const QString& path);
+    // The planner the policy is measured against (a name makePlanner knows); dijkstra by default.
+    void setPlanner(const QString& name);
+    QString planner() const;
+    QString verdictText() const;
     QString policyFile() const;
     void setStep(int t);
     int step() const { return step_; }
@@ -93,8 +101,8 @@ private:
     QSpinBox *seed_, *count_;
     QPushButton *run_, *play_, *stepButton_;
     QSlider* timeline_;
-    QComboBox* speed_;
-    QLabel *frame_, *status_;
+    QComboBox *speed_, *planner_;
+    QLabel *frame_, *status_, *verdict_;
     ReplayPane *left_, *right_;
     QTableWidget *summary_, *episodes_;
     QTimer player_;

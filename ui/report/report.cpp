@@ -19,7 +19,7 @@
 #include "agent/session.h"
 #include "core/file_io.h"
 #include "eval/evaluate.h"
-#include "eval/paper_results.h"
+#include "eval/compare.h"
 #include "geometry/shape.h"
 #include "scenario/scenario_io.h"
 #include "seeker_version.h"
@@ -174,7 +174,7 @@ bool writeReport(const QString& databasePath, qint64 runId, const QString& outPa
                               QString::number(mean(c["steps"]), 'f', 1), QString::number(mean(c["obstacle_hits"]), 'f', 2),
                               QString::number(mean(c["hit_percent_steps"]), 'f', 2), QString::number(c["steps"].size())});
     }
-    const auto paper = paperRowFor(scenario.name);
+    const auto paper = paperRowFor(scenario);
     if (paper && !planners.empty()) {
         table.rows.push_back({"paper DDPG", QString::number(paper->successDdpg), "-", QString::number(paper->pathDdpg),
                               QString::number(paper->stepsDdpg), QString::number(paper->hitsDdpg), "-", "20"});

@@ -1,0 +1,80 @@
+#pragma once
+// The oracle (SEARCH.md, "Planners"): perfect knowledge and the fewest steps to visit every
+// target. It knows the map, every target's whole trajectory (TargetOracle) and, under
+// probabilistic detection, every detection draw of the episode.
+//
+// Method: reachable sets in time. Free space (obstacles inflated by the body radius) is a grid
+// of cells (0.25 units, coarser on very large worlds); for every step t and every set m of
+// targets visited so far, R[t][m] holds the cells the UAV can occupy at step t having visited
+// exactly m. One step dilates each set by a disk of radius L (centre distances, so a plan is a
+// sequence of moves of at most L) intersected with a geodesic dilation of the same reach (which
+// removes what lies behind obstacles); a cell whose centre visits more targets at t + 1 (the
+// environment's own sensing rule, occlusion and draws included) moves to the larger set. The
+// first step with the full set reached is the answer; the plan is read back step by step,
+// preferring the shortest straight, obstacle-free move (ties broken by path length, greedily).
+// Every visit set is kept up to 8 targets, so the search is exact over visiting orders, meeting
+// points and simultaneous visits at the grid's resolution; above 8 targets at most 64 sets are
+// kept per step (those with the most targets visited): a heuristic, and said so by exact().
+// The UAV flies the plan and plans again from where it is whenever the flight leaves the plan.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "bench/oracle.h"
+#include "env/rollout.h"
+
+namespace seeker {
+
+struct OracleConfig {
+    double cell = 0.125;            // grid cell; coarsened so the grid holds at most maxCells
+    long maxCells = 1L << 20;
+    int exactTargets = 8;           // every visit set is kept up to this many targets
+    int beamSets = 64;              // beyond: visit sets kept per step
+    size_t memoryBudget = size_t(768) << 20;  // bytes of reachable sets kept for reading the plan back
+};
+
+struct OraclePlan {
+    int startStep = 0;
+    int steps = -1;                 // step at which every target is visited; -1 when not within T
+    int bound = -1;                 // the first step with every target visited in the reachable sets:
+                                    // no flight does better (steps may exceed it where straight
+                                    // moves cannot follow the sets round obstacles)
+    uint64_t visited = 0;           // targets visited when the plan ends
+    std::vector<Vec2> waypoints;    // UAV position after steps startStep + 1, startStep + 2, ...
+    std::vector<uint64_t> masks;    // targets visited after each of those steps
+    bool exact = true;              // every visit set was kept (no beam)
+    bool withinBudget = true;       // false: the grid or the memory budget was too small
+};
+
+class TimeOptimalPlanner : public Policy {
+public:
+    explicit TimeOptimalPlanner(const Environment& env, OracleConfig cfg = {});
+    ~TimeOptimalPlanner() override;
+    std::string name() const override { return "oracle"; }
+    void beginEpisode(uint64_t seed) override;
+    Action act(const std::vector<float>& observation) override;
+    double planningSeconds() const override { return planningSeconds_; }
+
+    // The fewest-steps plan from the UAV at `from` at step t0 with `visited` already visited
+    // (bit i = target i), for the episode begun last. Exposed for tests and the bench.
+    OraclePlan plan(const Vec2& from, int t0, uint64_t visited);
+    // The first plan of the episode: its steps are the episode's lower bound.
+    const OraclePlan& firstPlan() const { return first_; }
+    int replans() const { return replans_; }
+
+private:
+    struct Impl;
+    bool onPlan() const;
+    void replan();
+
+    const Environment& env_;
+    OracleConfig cfg_;
+    std::unique_ptr<Impl> impl_;
+    OraclePlan plan_;
+    OraclePlan first_;
+    bool exhausted_ = false;
+    int replans_ = 0;
+    double planningSeconds_ = 0;
+};
+
+}  // namespace seeker

@@ -1,0 +1,74 @@
+#include "eval/compare.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "scenario/scenario_io.h"
+
+namespace seeker {
+
+namespace {
+std::string fmt(double v, int decimals) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+    return buf;
+}
+}  // namespace
+
+Verdict judge(const PlannerSummary& a, const PlannerSummary& b) {
+    Verdict v;
+    const bool ab = betterPlanner(a, b), ba = betterPlanner(b, a);
+    if (!ab && !ba) {
+        v.sentence = "Neither did better: " + a.planner + " and " + b.planner + " found all targets in " + fmt(a.foundAllPercent, 0) +
+                     " % of episodes, with the same median steps, hits and path.";
+        return v;
+    }
+    v.better = ab ? 0 : 1;
+    const PlannerSummary& w = ab ? a : b;
+    const PlannerSummary& l = ab ? b : a;
+    std::string why;
+    if (w.foundAllPercent != l.foundAllPercent)
+        why = "it found all targets in " + fmt(w.foundAllPercent, 0) + " % of episodes against " + fmt(l.foundAllPercent, 0) + " %";
+    else if (w.medianSteps != l.medianSteps)
+        why = "as often (" + fmt(w.foundAllPercent, 0) + " % of episodes) and faster: median " + fmt(w.medianSteps, 1) +
+              " steps against " + fmt(l.medianSteps, 1);
+    else if (w.p90Steps != l.p90Steps)
+        why = "the same found-all rate and median steps, and fewer slow episodes: 90th percentile " + fmt(w.p90Steps, 1) +
+              " steps against " + fmt(l.p90Steps, 1);
+    else if (w.hitsPerEpisode != l.hitsPerEpisode)
+        why = "equal on found-all and steps, with fewer obstacle hits: " + fmt(w.hitsPerEpisode, 2) + " per episode against " +
+              fmt(l.hitsPerEpisode, 2);
+    else
+        why = "equal on found-all, steps and hits, with a shorter path: " + fmt(w.meanPath, 1) + " against " + fmt(l.meanPath, 1);
+    v.sentence = w.planner + " did better than " + l.planner + ": " + why + ".";
+    return v;
+}
+
+std::optional<PaperRow> paperRowFor(const Scenario& s) {
+    auto row = paperRowNamed(s.name);
+    if (!row || scenarioHash(s) != row->hash) return std::nullopt;
+    return row;
+}
+
+Comparison compareOnSameSeeds(const Scenario& s, Environment& env, Policy& first, Policy& second, const EvalConfig& cfg,
+                              const CancelPredicate& cancel, const EvalProgress& progress) {
+    Comparison c;
+    c.scenario = s.name;
+    auto half = [&](int base) {
+        return [&progress, base, &cfg](int done, int) {
+            if (progress) progress(base + done, 2 * cfg.episodes);
+        };
+    };
+    c.first = evaluate(env, first, cfg, cancel, half(0));
+    c.second = evaluate(env, second, cfg, cancel, half(cfg.episodes));
+    const size_t n = std::min(c.first.episodes.size(), c.second.episodes.size());
+    c.first.episodes.resize(n);
+    c.second.episodes.resize(n);
+    c.firstSummary = summarizePlanner(c.first);
+    c.secondSummary = summarizePlanner(c.second);
+    if (c.second.planner == "dijkstra") c.paper = paperRowFor(s);
+    c.verdict = judge(c.firstSummary, c.secondSummary);
+    return c;
+}
+
+}  // namespace seeker

@@ -1,0 +1,110 @@
+// The time-optimal oracle (SEARCH.md, "Planners"): a known answer, and a lower bound that no
+// other planner beats on any seed: the paper's benchmark, the search planners, random flight and
+// every fixed blind path of the needs-search family. (A trained policy is checked in
+// tests/agent/test_agent.cpp, Learning.)
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+
+#include "bench/time_optimal.h"
+#include "eval/evaluate.h"
+#include "eval/needs_search.h"
+#include "test_util.h"
+
+using namespace seeker;
+using namespace seeker::test;
+
+namespace {
+
+// Steps to visit every target (-1 when not all within T) and hits, flown to the end.
+struct Flight {
+    int steps = -1;
+    int hits = 0;
+};
+Flight fly(Environment& env, Policy& p, uint64_t seed) {
+    const EpisodeOutcome o = runEpisode(env, p, seed);
+    return {o.success ? o.steps : -1, o.obstacleHits};
+}
+
+}  // namespace
+
+TEST(Oracle, KnownAnswerInOpenSpace) {
+    // One nearly still target 40 units away; visits need 4 units (k = 512, d_min = 2): 36 units
+    // at 5 per step is 7.2, so 8 steps, and no fewer.
+    Scenario s;
+    s.name = "open";
+    s.targets.count = 1;
+    s.targets.prior.min = Vec2(9.9, 49.9);
+    s.targets.prior.max = Vec2(10.1, 50.1);
+    s.targets.motion.maxSpeed = 0.001;
+    s.uav.start = Vec2(50, 50);
+    s.episode.maxSteps = 30;
+    Environment env(s);
+    TimeOptimalPlanner oracle(env);
+    for (uint64_t seed = 1; seed <= 5; ++seed) {
+        const Flight f = fly(env, oracle, seed);
+        EXPECT_EQ(f.steps, 8) << "seed " << seed;
+        EXPECT_EQ(oracle.firstPlan().steps, 8);
+        EXPECT_EQ(f.hits, 0);
+    }
+}
+
+TEST(Oracle, VisitsSeveralTargetsInOneStepWhenTheyAreClose) {
+    const Scenario s = loadShipped("search3-targets-8.json");
+    Environment env(s);
+    TimeOptimalPlanner oracle(env);
+    int together = 0;
+    for (uint64_t seed = 1; seed <= 10; ++seed) {
+        const EpisodeOutcome o = runEpisode(env, oracle, seed);
+        ASSERT_TRUE(o.success) << "seed " << seed;
+        EXPECT_EQ(o.obstacleHits, 0) << "seed " << seed;
+        int same = 0;
+        for (int v : env.visitedSteps()) same += v == o.steps;
+        together += same > 1;
+    }
+    EXPECT_GE(together, 5);
+}
+
+TEST(Oracle, NoPlannerVisitsAllTargetsInFewerSteps) {
+    std::vector<std::string> names{"search1.json", "search4.json", "search3-noisy.json", "env1.json", "env4.json"};
+    if (const char* only = std::getenv("SEEKER_ORACLE_SCENARIOS")) names = {only};
+    for (const std::string& name : names) {
+        const Scenario s = loadShipped(name);
+        Environment env(s);
+        TimeOptimalPlanner oracle(env);
+        std::vector<std::unique_ptr<Policy>> others;
+        for (const char* p : {"dijkstra", "dijkstra-exact", "lawnmower", "expanding-square", "belief-greedy", "random"})
+            others.push_back(makePlanner(p, env));
+        BlindFamilyConfig bc;
+        bc.spacings = {6, 10};
+        bc.delays = {0};
+        bc.grow = {0};
+        bc.parkingStep = 11;
+        for (const BlindPath& b : blindPathFamily(s, bc))
+            others.push_back(std::make_unique<FixedPathPolicy>(UavKnowledge(env), b.label, b.path));
+        const uint64_t seeds = std::getenv("SEEKER_ORACLE_SEEDS") ? std::strtoull(std::getenv("SEEKER_ORACLE_SEEDS"), nullptr, 10) : 12;
+        for (uint64_t seed = 1; seed <= seeds; ++seed) {
+            const Flight best = fly(env, oracle, seed);
+            ASSERT_GE(best.steps, 0) << name << " seed " << seed;
+            EXPECT_EQ(best.hits, 0) << name << " seed " << seed;
+            EXPECT_LE(best.steps, std::max(oracle.firstPlan().steps, 0) + 1) << name << " seed " << seed;
+            for (auto& p : others) {
+                const Flight f = fly(env, *p, seed);
+                if (f.steps >= 0) EXPECT_GE(f.steps, best.steps) << p->name() << " beat the oracle on " << name << " seed " << seed;
+            }
+        }
+    }
+}
+
+TEST(Oracle, ReplansWhenPushedOffItsPlan) {
+    const Scenario s = loadShipped("search2.json");
+    Environment env(s);
+    TimeOptimalPlanner oracle(env);
+    env.reset(3);
+    oracle.beginEpisode(3);
+    env.step(Action{5.0, 0.0});  // not the oracle's move
+    while (!env.done()) env.step(oracle.act(env.observation()));
+    EXPECT_EQ(env.visitedCount(), int(env.targetCount()));
+    EXPECT_GE(oracle.replans(), 2);
+}
