@@ -194,9 +194,10 @@ int benchPlanners(int episodes) {
     out["scenario"] = file;
     out["episodes"] = episodes;
     out["planners"] = nlohmann::ordered_json::array();
-    for (const char* name : {"lawnmower", "expanding-square", "belief-greedy", "dijkstra", "random"}) {
+    for (const char* name : {"oracle", "dijkstra", "lawnmower", "expanding-square", "belief-greedy", "random"}) {
         auto p = makePlanner(name, env);
         std::vector<double> ms;
+        double planning = 0;
         for (int k = 0; k < episodes; ++k) {
             const uint64_t seed = uint64_t(k + 1);
             env.reset(seed);
@@ -207,6 +208,7 @@ int benchPlanners(int episodes) {
                 ms.push_back(std::chrono::duration<double, std::milli>(clock_type::now() - t0).count());
                 env.step(a);
             }
+            planning += p->planningSeconds() * 1e3;
         }
         std::sort(ms.begin(), ms.end());
         nlohmann::ordered_json j;
@@ -214,6 +216,7 @@ int benchPlanners(int episodes) {
         j["decisions"] = ms.size();
         j["median_ms"] = ms.empty() ? 0.0 : ms[ms.size() / 2];
         j["p99_ms"] = ms.empty() ? 0.0 : ms[std::min(ms.size() - 1, size_t(double(ms.size()) * 0.99))];
+        j["planning_ms_per_episode"] = planning / episodes;  // planners that plan ahead (oracle, dijkstra)
         if (std::string(name) == "belief-greedy") {
             j["requirement_median_ms"] = 1.0;
             j["ratio_to_requirement"] = j["median_ms"].get<double>() / 1.0;

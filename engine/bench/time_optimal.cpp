@@ -374,7 +374,11 @@ OraclePlan TimeOptimalPlanner::Impl::search(const Vec2& from, int t0, Mask visit
     plan.bound = best == full ? bestT : -1;
     // The first step whose set can be flown back to the start with straight moves.
     for (int tEnd = bestT; tEnd <= T && plan.withinBudget; ++tEnd) {
-        if (size_t(tEnd - t0) > layers.size()) layers.push_back(propagate(layers.back(), tEnd));
+        if (size_t(tEnd - t0) > layers.size()) {
+            layers.push_back(propagate(layers.back(), tEnd));
+            for (const VisitSet& v : layers.back()) bytes += v.cells.bytes();
+            if (bytes > cfg.memoryBudget) plan.withinBudget = false;
+        }
         if (readBack(from, tEnd, best, plan)) {
             if (best == full) plan.steps = tEnd;
             return plan;
@@ -578,7 +582,24 @@ bool TimeOptimalPlanner::onPlan() const {
     return (env_.uav() - plan_.waypoints[size_t(k - 1)]).norm() < 1e-6 && visited == plan_.masks[size_t(k - 1)];
 }
 
+// Beyond the grid's budget (a move would not span two cells): straight at the nearest unvisited
+// target's true position, the simplest use of perfect knowledge.
+Action TimeOptimalPlanner::fallback() const {
+    int nearest = -1;
+    double best = 0;
+    for (size_t i = 0; i < env_.targetCount(); ++i) {
+        const double d = (env_.target(i) - env_.uav()).norm();
+        if (!env_.visited(i) && (nearest < 0 || d < best)) {
+            nearest = int(i);
+            best = d;
+        }
+    }
+    if (nearest < 0) return {0.0, 0.0};
+    return stepToward(env_.uav(), env_.target(size_t(nearest)), env_.scenario().uav.maxStep);
+}
+
 Action TimeOptimalPlanner::act(const std::vector<float>&) {
+    if (!first_.withinBudget) return fallback();
     if (!onPlan()) {
         if (exhausted_ && env_.t() >= plan_.startStep) return {0.0, 0.0};
         replan();

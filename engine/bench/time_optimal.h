@@ -15,7 +15,14 @@
 // Every visit set is kept up to 8 targets, so the search is exact over visiting orders, meeting
 // points and simultaneous visits at the grid's resolution; above 8 targets at most 64 sets are
 // kept per step (those with the most targets visited): a heuristic, and said so by exact().
+// Before the grid search, a straight dash at an even pace that visits every remaining target in
+// the same step is tried from the exact start (the grid's cell centres can miss the thin slivers
+// where a full-speed dash just reaches them all).
 // The UAV flies the plan and plans again from where it is whenever the flight leaves the plan.
+// Budgets: the grid covers the whole world when it fits maxCells at the base cell, else the box
+// around the start and every target position, coarsened to fit; when a move would then span
+// fewer than two cells, or the reachable sets kept exceed memoryBudget, the oracle says so
+// (withinBudget false) and flies straight at the nearest unvisited target instead.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -65,6 +72,7 @@ public:
 private:
     struct Impl;
     bool onPlan() const;
+    Action fallback() const;
     void replan();
 
     const Environment& env_;

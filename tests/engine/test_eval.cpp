@@ -103,7 +103,7 @@ TEST(Trajectories, RoundTripAndIndependentRecomputation) {
     const Scenario s = loadShipped("env3.json");
     Environment env(s);
     std::vector<TrajectoryEpisode> eps;
-    for (const char* name : {"dijkstra", "random"}) {
+    for (const char* name : {"oracle", "dijkstra", "dijkstra-exact", "lawnmower", "expanding-square", "belief-greedy", "random"}) {
         auto p = makePlanner(name, env);
         EvalConfig cfg;
         cfg.episodes = 3;

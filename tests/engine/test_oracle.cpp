@@ -108,3 +108,22 @@ TEST(Oracle, ReplansWhenPushedOffItsPlan) {
     EXPECT_EQ(env.visitedCount(), int(env.targetCount()));
     EXPECT_GE(oracle.replans(), 2);
 }
+
+TEST(Oracle, LargeWorldsStayWithinTheGridBudget) {
+    // 3 000 x 3 000 units: the grid covers only the box around the start and the targets' paths.
+    Scenario s;
+    s.name = "large";
+    s.world.width = s.world.height = 3000;
+    s.goal.mean = Vec2(2900, 2900);
+    s.targets.count = 3;
+    s.targets.prior.min = Vec2(140, 140);
+    s.targets.prior.max = Vec2(150, 150);
+    s.uav.start = Vec2(100, 100);
+    s.episode.maxSteps = 60;
+    Environment env(s);
+    TimeOptimalPlanner oracle(env);
+    const EpisodeOutcome o = runEpisode(env, oracle, 1);
+    EXPECT_TRUE(oracle.firstPlan().withinBudget);
+    EXPECT_TRUE(o.success);
+    EXPECT_EQ(o.steps, oracle.firstPlan().steps);
+}
