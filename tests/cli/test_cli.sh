@@ -128,6 +128,7 @@ check "evaluate policy wrong layout" 1 "$cli" evaluate "$root/scenarios/env3-tar
 check "evaluate damaged policy" 1 "$cli" evaluate "$root/scenarios/env1.json" --policy "$root/scenarios/env1.json" --no-store
 contains "damaged policy message" "$tmp/err" "not a Seeker checkpoint"
 check "compare" 0 "$cli" compare "$root/scenarios/env1.json" --policy "$tmp/p.ckpt" --episodes 4 --db "$db" --trajectories "$tmp/c.json"
+grep -qE "did better|^Neither did better" "$tmp/out" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL compare verdict"; }
 contains "compare ddpg row" "$tmp/out" "ddpg"
 contains "compare bench row" "$tmp/out" "dijkstra"
 contains "compare paper" "$tmp/out" "paper (Table II, env1)"

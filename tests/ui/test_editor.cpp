@@ -21,6 +21,7 @@
 #include "main_window.h"
 #include "training/training_panel.h"
 #include "compare/compare_view.h"
+#include "eval/compare.h"
 #include "report/report.h"
 #include "agent/session.h"
 #include <QTableWidget>
@@ -455,6 +456,10 @@ private slots:
         QCOMPARE(t->item(2, 0)->text(), QString("paper DDPG"));  // env1 is one of the paper's scenarios
         QCOMPARE(v->episodeTable()->rowCount(), 4);
         QCOMPARE(v->episodeTable()->item(2, 0)->text(), QString("7"));
+        // The verdict says who did better, as the engine's judge does.
+        const Verdict verdict = judge(summarizePlanner(v->result()->ddpg), summarizePlanner(v->result()->bench));
+        QCOMPARE(v->verdictText(), QString::fromStdString(verdict.sentence));
+        QVERIFY(v->verdictText().contains("did better") || v->verdictText().startsWith("Neither"));
         // Replaying an episode is deterministic, and its last step shows the outcome.
         v->showEpisode(1);
         v->setStep(2);
@@ -517,6 +522,18 @@ private slots:
         QVERIFY(kept.open(QIODevice::ReadOnly) && kept.readAll().startsWith("%PDF"));
         QVERIFY(!writeReport(tmp_.filePath("seeker.db"), 999999, tmp_.filePath("x.pdf"), err));
         QVERIFY(err.contains("no run 999999"));
+        // Against another planner: its row and its title; no paper rows, which are Dijkstra's.
+        v->setPlanner("lawnmower");
+        QCOMPARE(v->planner(), QString("lawnmower"));
+        QVERIFY2(v->compare(policy, 5, 2, err, /*wait=*/true), qPrintable(err));
+        QCOMPARE(t->item(1, 0)->text(), QString("lawnmower"));
+        QCOMPARE(t->rowCount(), 2);
+        // An edited env1 is not the paper's map: no paper rows beside Dijkstra either.
+        v->setPlanner("dijkstra");
+        Scenario edited = w_->document()->scenario();
+        edited.episode.maxSteps = 150;
+        QVERIFY(!paperRowFor(edited));
+        QVERIFY(paperRowFor(w_->document()->scenario()));
     }
 
     void tallPanelsDoNotForceTheBottomDocksTall() {
