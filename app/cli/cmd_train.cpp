@@ -93,6 +93,18 @@ int cmdTrain(const Argv& a) {
         else if (*rw == "shaped") cfg.reward = RewardChoice::Shaped;
         else return usageError("train", "--reward must be scenario, paper or shaped");
     }
+    if (auto r = args.value("--resume")) {
+        // A resumed run keeps its seed: an uninterrupted run and a resumed one are the same run.
+        PolicyInfo info;
+        if (!readPolicyInfo(*r, info, err)) {
+            std::cerr << "seeker-cli train: error: " << err << "\n";
+            return kExitFailure;
+        }
+        if (args.has("--seed") && seed != info.config.seed)
+            return usageError("train", *r + " was trained with seed " + std::to_string(info.config.seed) +
+                                           "; a resumed run keeps its seed (drop --seed, or start a new run without --resume)");
+        cfg.seed = info.config.seed;
+    }
     auto loaded = loadScenarioFile(args.positional()[0]);
     if (reportFailure(loaded)) return kExitFailure;
     std::unique_ptr<Store> store;
@@ -141,9 +153,12 @@ int cmdTrain(const Argv& a) {
     std::signal(SIGTERM, SIG_DFL);
     if (tty && !quiet) std::cerr << "\n";
     std::cout << "training " << trainStatusName(o.status) << ": " << o.episodes << " episodes, " << o.steps << " steps in "
-              << duration(o.wallSeconds) << "; best evaluation " << std::fixed << std::setprecision(1) << o.bestEvalSuccess
-              << "% success at episode " << o.bestEpisode << "\n"
-              << "policy: " << out << "\n";
+              << duration(o.wallSeconds);
+    if (o.bestEpisode >= 0)
+        std::cout << "; best evaluation " << std::fixed << std::setprecision(1) << o.bestEvalSuccess << "% success at episode " << o.bestEpisode;
+    std::cout << "\n";
+    // The policy line only names a file this run wrote (a failed run's message says what is left).
+    if (o.status != TrainStatus::Failed) std::cout << "policy: " << out << "\n";
     if (o.runId) std::cout << "stored as run " << o.runId << "\n";
     if (!o.message.empty() && o.status != TrainStatus::Completed) std::cerr << "seeker-cli train: " << o.message << "\n";
     if (o.status == TrainStatus::Cancelled) return 130;

@@ -200,6 +200,11 @@ struct CheckpointIo {
             error = path + ": trained with observation layout '" + sig + "', but this scenario's is '" + t.env_->layout().signature() + "'";
             return false;
         }
+        if (cfg.seed != t.cfg_.seed) {
+            error = path + ": trained with seed " + std::to_string(cfg.seed) + ", and a resumed run keeps its seed (this one was given " +
+                    std::to_string(t.cfg_.seed) + ")";
+            return false;
+        }
         if (cfg.algorithm != t.cfg_.algorithm || cfg.hiddenLayers != t.cfg_.hiddenLayers || cfg.hiddenUnits != t.cfg_.hiddenUnits ||
             cfg.bufferSize != t.cfg_.bufferSize) {
             error = path + ": its networks or buffer (algorithm, hidden layers and units, buffer size) differ from this configuration's";

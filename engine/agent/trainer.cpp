@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "agent/checkpoint.h"
+#include "core/file_io.h"
 #include "agent/torch_setup.h"
 #include "scenario/scenario_io.h"
 #include "store/store.h"
@@ -80,14 +81,29 @@ EvalResult Trainer::evaluatePolicy(int episodes, uint64_t seed) {
     return evaluate(*evalEnv_, p, ec);
 }
 
-bool Trainer::saveCheckpoint(std::string& error) { return writeCheckpoint(*this, checkpointPath_, error); }
+bool Trainer::saveCheckpoint(std::string& error) {
+    if (!writeCheckpoint(*this, checkpointPath_, error)) return false;
+    lastGoodEpisode_ = episode_;
+    return true;
+}
 
-bool Trainer::resume(const std::string& checkpoint, std::string& error) { return readCheckpointInto(*this, checkpoint, error); }
+bool Trainer::resume(const std::string& checkpoint, std::string& error) {
+    if (!readCheckpointInto(*this, checkpoint, error)) return false;
+    if (checkpoint == checkpointPath_) lastGoodEpisode_ = episode_;  // the file being continued is good
+    return true;
+}
 
 TrainOutcome Trainer::run(const TrainHooks& hooks) {
     TrainOutcome out;
     const auto t0 = clock_type::now();
     std::string err;
+    // A checkpoint that cannot be written fails the run before it starts, not after hours.
+    if (!checkOutputWritable(checkpointPath_, err)) {
+        out.status = TrainStatus::Failed;
+        out.message = "cannot write the checkpoint " + checkpointPath_ + ": " + err;
+        out.episodes = episode_;
+        return out;
+    }
     if (store_) {
         int64_t sid = 0;
         Status st = store_->upsertScenario(scenario_.name, scenarioHash(scenario_), scenarioToText(scenario_), sid);
@@ -125,7 +141,14 @@ TrainOutcome Trainer::run(const TrainHooks& hooks) {
     auto finish = [&](TrainStatus status, const std::string& message) {
         out.status = status;
         if (!message.empty()) out.message = message;
-        if (!saveCheckpoint(err) && out.message.empty()) out.message = err;
+        if (!saveCheckpoint(err)) {
+            // The last write failed: the run did not complete, whatever it was doing.
+            out.status = TrainStatus::Failed;
+            if (out.message.empty()) out.message = err;
+            out.message += lastGoodEpisode_ >= 0 ? "; the last good checkpoint, episode " + std::to_string(lastGoodEpisode_) + ", is " +
+                                                       checkpointPath_
+                                                 : "; no checkpoint was written";
+        }
         if (status != TrainStatus::Failed || out.message.find("disk") == std::string::npos) flushMetrics();
         if (store_ && runId_) {
             store_->finishRun(runId_, trainStatusName(out.status), out.message);

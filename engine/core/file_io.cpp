@@ -115,6 +115,29 @@ bool resolveOutputPath(const std::string& path, std::string& target, unsigned& m
     return true;
 }
 
+bool checkOutputWritable(const std::string& path, std::string& error) {
+    if (path == "-") return true;
+    std::string target;
+    unsigned mode = 0644;
+    if (!resolveOutputPath(path, target, mode, error)) return false;
+    const size_t slash = target.rfind('/');
+    const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : target.substr(0, slash);
+    struct stat st {};
+    if (::stat(dir.c_str(), &st) != 0) {
+        error = "its folder " + dir + " cannot be used (" + std::strerror(errno) + ")";
+        return false;
+    }
+    if (!S_ISDIR(st.st_mode)) {
+        error = "its folder " + dir + " is not a folder";
+        return false;
+    }
+    if (::faccessat(AT_FDCWD, dir.c_str(), W_OK | X_OK, AT_EACCESS) != 0) {
+        error = "its folder " + dir + " does not let you create files (" + std::strerror(errno) + ")";
+        return false;
+    }
+    return true;
+}
+
 bool writeFileAtomic(const std::string& path, const std::string& content, std::string& error) {
     if (path == "-") {
         if (!writeAll(STDOUT_FILENO, content, error)) return false;

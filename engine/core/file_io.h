@@ -19,4 +19,8 @@ bool writeFileAtomic(const std::string& path, const std::string& content, std::s
 // false with a sentence when it would refuse.
 bool resolveOutputPath(const std::string& path, std::string& target, unsigned& mode, std::string& error);
 
+// Whether writeFileAtomic could write path now: what resolveOutputPath checks, and that the
+// folder it goes into exists and lets this user create files. For long jobs, before they start.
+bool checkOutputWritable(const std::string& path, std::string& error);
+
 }  // namespace seeker

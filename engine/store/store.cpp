@@ -1,11 +1,15 @@
 #include "store/store.h"
 
+#include <algorithm>
+#include <cctype>
+
 #include <sqlite3.h>
 
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -190,6 +194,56 @@ bool makeParentDirs(const std::string& path) {
     return true;
 }
 
+bool folderWritable(const std::string& path) {
+    const size_t slash = path.rfind('/');
+    const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+    return ::faccessat(AT_FDCWD, dir.c_str(), W_OK | X_OK, AT_EACCESS) == 0;  // as this process acts, not as it started
+}
+
+// A file name as the path of a file: URI (RFC 3986), made absolute.
+std::string uriPath(const std::string& path) {
+    std::string abs = path;
+    if (path.empty() || path[0] != '/') {
+        char* cwd = ::getcwd(nullptr, 0);
+        abs = std::string(cwd ? cwd : ".") + "/" + path;
+        std::free(cwd);
+    }
+    std::string out;
+    for (unsigned char c : abs) {
+        if (std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') out += char(c);
+        else {
+            char buf[4];
+            std::snprintf(buf, sizeof buf, "%%%02X", c);
+            out += buf;
+        }
+    }
+    return out;
+}
+
+// Why a database is not Seeker's (empty when it is, or when it is empty): tables but no Seeker
+// schema version, or a schema version without Seeker's tables.
+std::string foreignDatabase(sqlite3* db) {
+    std::vector<std::string> tables;
+    {
+        Stmt q(db, "SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT LIKE 'sqlite_%' ORDER BY name");
+        while (q.step() == SQLITE_ROW) tables.push_back(q.text(0));
+    }
+    int version = 0;
+    {
+        Stmt q(db, "PRAGMA user_version");
+        if (q.step() == SQLITE_ROW) version = int(q.i64(0));
+    }
+    const bool hasRuns = std::find(tables.begin(), tables.end(), "runs") != tables.end();
+    const bool hasScenarios = std::find(tables.begin(), tables.end(), "scenarios") != tables.end();
+    if (tables.empty() && version == 0) return "";
+    if (version > 0 && hasRuns && hasScenarios) return "";
+    std::string list;
+    for (size_t i = 0; i < tables.size() && i < 5; ++i) list += (i ? ", " : "") + tables[i];
+    if (tables.size() > 5) list += ", ...";
+    return "not a Seeker database (" + (tables.empty() ? std::string("no tables") : "tables " + list) +
+           (version > 0 ? ", schema version " + std::to_string(version) : std::string(", no Seeker schema")) + ")";
+}
+
 }  // namespace
 
 std::string encodeNumberJson(double v) {
@@ -226,9 +280,16 @@ std::unique_ptr<Store> Store::open(const std::string& path, Mode mode, std::stri
     if (exists && S_ISDIR(st.st_mode)) return failWith(nullptr, "is a directory, not a database file");
     if (mode == Mode::ReadWrite && !makeParentDirs(path)) return failWith(nullptr, "cannot create its directory");
     sqlite3* db = nullptr;
-    const int flags = (mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) |
-                      SQLITE_OPEN_NOMUTEX;
-    int rc = sqlite3_open_v2(path.c_str(), &db, flags, nullptr);
+    int flags = (mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) | SQLITE_OPEN_NOMUTEX;
+    // Reading in a folder this user may not write: SQLite could not create the journal's shared
+    // memory beside the file, so the file is opened as immutable (what the last writer
+    // checkpointed is read; nothing is locked or written).
+    std::string name = path;
+    if (mode == Mode::ReadOnly && !folderWritable(path)) {
+        name = "file:" + uriPath(path) + "?immutable=1";
+        flags |= SQLITE_OPEN_URI;
+    }
+    int rc = sqlite3_open_v2(name.c_str(), &db, flags, nullptr);
     if (rc != SQLITE_OK) return failWith(db, explain(db, rc));
     sqlite3_extended_result_codes(db, 1);
     sqlite3_busy_timeout(db, 5000);
@@ -242,6 +303,8 @@ std::unique_ptr<Store> Store::open(const std::string& path, Mode mode, std::stri
         const std::string verdict = q.text(0);
         if (verdict != "ok") return failWith(db, "the database is damaged (quick_check: " + verdict + ")");
     }
+    // Another program's database is refused before anything in it changes.
+    if (std::string why = foreignDatabase(db); !why.empty()) return failWith(db, why + ": not opened, not changed");
     std::unique_ptr<Store> s(new Store(db, path, mode));
     if (Status fk = s->exec("PRAGMA foreign_keys = ON"); !fk) {
         error = fk.error;
@@ -429,7 +492,8 @@ Status Store::addArtifact(int64_t runId, const std::string& kind, const std::str
 namespace {
 const char* kRunColumns =
     "SELECT r.id, r.kind, r.status, IFNULL(r.scenario_id, 0), IFNULL(s.name, ''), IFNULL(r.seed, 0), r.started_at, "
-    "IFNULL(r.finished_at, ''), r.program_version, r.config, IFNULL(r.message, ''), IFNULL(r.label, '') "
+    "IFNULL(r.finished_at, ''), r.program_version, r.config, IFNULL(r.message, ''), IFNULL(r.label, ''), "
+    "IFNULL(r.pid, 0), IFNULL(r.host, '') "
     "FROM runs r LEFT JOIN scenarios s ON s.id = r.scenario_id ";
 
 RunRecord readRun(const Stmt& q) {
@@ -446,6 +510,12 @@ RunRecord readRun(const Stmt& q) {
     r.config = q.text(9);
     r.message = q.text(10);
     r.label = q.text(11);
+    // A run still marked running whose process on this machine is gone was interrupted, even
+    // where this connection may not write that down (a read-only open).
+    if (r.status == "running" && q.text(13) == hostName() && !processAlive(q.i64(12))) {
+        r.status = "interrupted";
+        r.message = "the process recording this run ended before it finished";
+    }
     return r;
 }
 }  // namespace

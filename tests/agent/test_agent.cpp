@@ -288,6 +288,7 @@ TEST(Checkpoint, DiskFullFailsTheRunAndKeepsTheLastGoodCheckpoint) {
     EXPECT_EQ(o.episodes, 10);
     EXPECT_NE(o.message.find(path), std::string::npos) << o.message;
     EXPECT_NE(o.message.find("write failed"), std::string::npos) << o.message;
+    EXPECT_NE(o.message.find("the last good checkpoint, episode 5"), std::string::npos) << o.message;
     // The checkpoint of episode 5 is whole: it loads and a new run resumes from it.
     std::string err;
     Environment env(loadShipped("env1.json"));
@@ -308,10 +309,58 @@ TEST(Checkpoint, ReadOnlyDirectoryFailsTheRunWithAClearMessage) {
     ReadOnlyDir ro(d.path + "/ro");
     const TrainOutcome o = t.run();
     EXPECT_EQ(o.status, TrainStatus::Failed);
-    EXPECT_EQ(o.episodes, 5);  // stopped at the first checkpoint, not run on unsaved
+    EXPECT_EQ(o.episodes, 0);  // refused before training, not after
     EXPECT_NE(o.message.find(path), std::string::npos) << o.message;
     EXPECT_NE(o.message.find("Permission denied"), std::string::npos) << o.message;
     EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+TEST(Checkpoint, AMissingFolderFailsTheRunBeforeItStarts) {
+    TempDir d;
+    Trainer t(loadShipped("env1.json"), smallConfig(5), d.path + "/missing-folder/p.ckpt");
+    const TrainOutcome o = t.run();
+    EXPECT_EQ(o.status, TrainStatus::Failed);
+    EXPECT_EQ(o.episodes, 0);
+    EXPECT_NE(o.message.find("missing-folder"), std::string::npos) << o.message;
+    EXPECT_NE(o.message.find("No such file or directory"), std::string::npos) << o.message;
+}
+
+TEST(Checkpoint, AFailedFinalCheckpointFailsTheRunAndNamesTheLastGoodOne) {
+    TempDir d;
+    const std::string path = d.path + "/final.ckpt";
+    Trainer t(loadShipped("env1.json"), smallConfig(7), path);  // checkpoints at 5, then the final one at 7
+    std::unique_ptr<FileSizeCap> disk;
+    TrainHooks h;
+    h.progress = [&](const TrainProgress& p) {
+        if (p.episode == 6) disk = std::make_unique<FileSizeCap>(4096);
+    };
+    const TrainOutcome o = t.run(h);
+    disk.reset();
+    EXPECT_EQ(o.status, TrainStatus::Failed);
+    EXPECT_EQ(o.episodes, 7);
+    EXPECT_NE(o.message.find("write failed"), std::string::npos) << o.message;
+    EXPECT_NE(o.message.find("the last good checkpoint, episode 5, is " + path), std::string::npos) << o.message;
+    Trainer again(loadShipped("env1.json"), smallConfig(7), d.path + "/again.ckpt");
+    std::string err;
+    ASSERT_TRUE(again.resume(path, err)) << err;
+    EXPECT_EQ(again.episodesDone(), 5);
+}
+
+TEST(Checkpoint, ResumeKeepsTheRunsSeed) {
+    TempDir d;
+    TrainConfig c = smallConfig(5);
+    c.seed = 3;
+    Trainer first(loadShipped("env1.json"), c, d.path + "/s.ckpt");
+    ASSERT_EQ(first.run().status, TrainStatus::Completed);
+    TrainConfig other = c;
+    other.seed = 4;
+    Trainer wrong(loadShipped("env1.json"), other, d.path + "/w.ckpt");
+    std::string err;
+    EXPECT_FALSE(wrong.resume(d.path + "/s.ckpt", err));
+    EXPECT_NE(err.find("trained with seed 3"), std::string::npos) << err;
+    PolicyInfo info;
+    ASSERT_TRUE(readPolicyInfo(d.path + "/s.ckpt", info, err)) << err;
+    EXPECT_EQ(info.config.seed, 3u);
 }
 
 TEST(Checkpoint, ACraftedHeaderIsRefusedNotThrown) {

@@ -225,5 +225,35 @@ check "render to stdout" 0 "$cli" render "$root/scenarios/env1.json" -o -
 contains "render to stdout writes svg" "$tmp/out" "<svg"
 check "seed of 2^63 refused" 2 "$cli" evaluate "$root/scenarios/env1.json" --seed 9223372036854775808 --no-store
 
+# Exit statuses and stored statuses that tell the truth (issue 16).
+check "train into a missing folder fails" 1 "$cli" train "$root/scenarios/env1.json" -o "$tmp/missing-folder/p.ckpt" --episodes 5 --no-store
+contains "train names the missing folder" "$tmp/err" "missing-folder"
+if grep -q "^policy:" "$tmp/out"; then fail=$((fail + 1)); echo "FAIL a failed train names a policy file"; else pass=$((pass + 1)); fi
+check "train seed 3" 0 "$cli" train "$root/scenarios/env1.json" -o "$tmp/s3.ckpt" --episodes 5 --seed 3 --db "$tmp/seed.db" -q
+check "resume with another seed refused" 2 "$cli" train "$root/scenarios/env1.json" -o "$tmp/s3.ckpt" --episodes 8 --resume "$tmp/s3.ckpt" --seed 4 --db "$tmp/seed.db" -q
+contains "resume refusal names the seed" "$tmp/err" "trained with seed 3"
+check "resume keeps the seed" 0 "$cli" train "$root/scenarios/env1.json" -o "$tmp/s3.ckpt" --episodes 8 --resume "$tmp/s3.ckpt" --db "$tmp/seed.db" -q
+check "runs after resume" 0 "$cli" runs list --db "$tmp/seed.db"
+[ "$(grep -c ' 3 ' "$tmp/out")" -eq 2 ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL the resumed run is stored with seed 3"; cat "$tmp/out"; }
+# Another program's database: refused, not changed (no WAL switch, no tables).
+python3 -c "import sqlite3; c=sqlite3.connect('$tmp/foreign.db'); c.execute('create table inventory (item)'); c.commit()"
+before=$(sha256sum "$tmp/foreign.db")
+check "foreign database refused" 1 "$cli" evaluate "$root/scenarios/env1.json" --episodes 1 --db "$tmp/foreign.db"
+contains "foreign database named" "$tmp/err" "not a Seeker database"
+[ "$before" = "$(sha256sum "$tmp/foreign.db")" ] && [ ! -e "$tmp/foreign.db-wal" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL the foreign database changed"; }
+# Reading in a read-only folder, as an unprivileged user (where setpriv can drop to nobody).
+mkdir "$tmp/rodb"
+check "a database to read" 0 "$cli" evaluate "$root/scenarios/env1.json" --episodes 1 --db "$tmp/rodb/seeker.db"
+# (Skipped where nobody cannot run this build, e.g. a checkout under /root; Store.ReadsInAReadOnlyFolder
+# covers the same with root's overrides dropped.)
+chmod o+rx "$tmp"
+if [ "$(id -u)" -eq 0 ] && command -v setpriv >/dev/null &&
+  setpriv --reuid=65534 --regid=65534 --clear-groups "$cli" --version >/dev/null 2>&1; then
+  chmod 555 "$tmp/rodb"
+  check "runs list in a read-only folder" 0 setpriv --reuid=65534 --regid=65534 --clear-groups "$cli" runs list --db "$tmp/rodb/seeker.db"
+  contains "runs list read the run" "$tmp/out" "completed"
+  chmod 755 "$tmp/rodb"
+fi
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

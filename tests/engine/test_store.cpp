@@ -14,6 +14,7 @@
 
 #include "core/hash.h"
 #include "store/store.h"
+#include "fs_faults.h"
 #include "test_util.h"
 
 using namespace seeker;
@@ -138,13 +139,58 @@ TEST(Store, MigratesAVersionThreeDatabaseKeepingEpisodesAndTakesBenchmarkRuns) {
 TEST(Store, RefusesADatabaseFromANewerSeekerAndLeavesItUntouched) {
     TempDir d;
     const std::string p = d.path + "/future.db";
-    rawExec(p, "CREATE TABLE x (a); PRAGMA user_version = 99;");
+    rawExec(p, "CREATE TABLE runs (a); CREATE TABLE scenarios (b); PRAGMA user_version = 99;");
     const std::string before = fileBytes(p);
     std::string err;
     EXPECT_FALSE(Store::open(p, Store::Mode::ReadWrite, err));
     EXPECT_NE(err.find("made by a newer Seeker (schema version 99"), std::string::npos) << err;
     EXPECT_NE(err.find(p), std::string::npos);
     EXPECT_EQ(fileBytes(p), before);
+}
+
+TEST(Store, AnotherProgramsDatabaseIsRefusedUntouched) {
+    TempDir d;
+    for (const char* sql : {"CREATE TABLE inventory (item TEXT, count INTEGER); INSERT INTO inventory VALUES ('bolt', 3);",
+                            "CREATE TABLE runs (x); PRAGMA user_version = 2;",  // a schema version, not Seeker's tables
+                            "CREATE TABLE runs (x); CREATE TABLE scenarios (y);"}) {
+        const std::string p = d.path + "/foreign.db";
+        ::unlink(p.c_str());
+        rawExec(p, sql);
+        const std::string before = fileBytes(p);
+        for (Store::Mode mode : {Store::Mode::ReadWrite, Store::Mode::ReadOnly}) {
+            std::string err;
+            EXPECT_FALSE(Store::open(p, mode, err)) << sql;
+            EXPECT_NE(err.find("not a Seeker database"), std::string::npos) << err;
+            EXPECT_NE(err.find("not changed"), std::string::npos) << err;
+        }
+        EXPECT_EQ(fileBytes(p), before) << sql;  // journal mode and tables as they were
+        std::ifstream wal(p + "-wal");
+        EXPECT_FALSE(wal.good()) << "a WAL file appeared beside " << p;
+    }
+}
+
+TEST(Store, ReadsInAReadOnlyFolder) {
+    TempDir d;
+    const std::string dir = d.path + "/ro";
+    ::mkdir(dir.c_str(), 0755);
+    const std::string p = dir + "/seeker.db";
+    {
+        auto s = openRw(p);
+        int64_t run = 0;
+        ASSERT_TRUE(s->beginRun("eval", 0, 1, "{}", run));
+        ASSERT_TRUE(s->finishRun(run, "completed", ""));
+    }
+    // As an unprivileged user: the folder 0555 and this thread without root's overrides.
+    seeker::test::ReadOnlyDir ro(dir);
+    std::string err;
+    auto r = Store::open(p, Store::Mode::ReadOnly, err);
+    ASSERT_TRUE(r) << "error: " << err;
+    std::string rerr;
+    const auto runs = r->runs(&rerr);
+    EXPECT_TRUE(rerr.empty()) << rerr;
+    ASSERT_EQ(runs.size(), 1u);
+    EXPECT_EQ(runs[0].status, "completed");
+    EXPECT_FALSE(Store::open(p, Store::Mode::ReadWrite, err));
 }
 
 TEST(Store, NotADatabaseAndDamagedDatabase) {
@@ -320,6 +366,15 @@ TEST(Store, ARunKilledMidWriteLeavesAConsistentDatabase) {
     ::kill(child, SIGKILL);
     int status = 0;
     waitpid(child, &status, 0);
+    {
+        // Read-only commands, which may not write it down, see the run as interrupted too.
+        std::string err;
+        auto r = Store::open(p, Store::Mode::ReadOnly, err);
+        ASSERT_TRUE(r) << err;
+        ASSERT_EQ(r->runs().size(), 1u);
+        EXPECT_EQ(r->runs()[0].status, "interrupted");
+        EXPECT_EQ(r->run(r->runs()[0].id)->status, "interrupted");
+    }
     auto s = openRw(p);
     ASSERT_TRUE(s);
     EXPECT_EQ(s->integrityCheck(), "ok");
