@@ -12,6 +12,7 @@
 #include "cli/commands.h"
 #include "core/file_io.h"
 #include "eval/compare.h"
+#include "eval/record.h"
 #include "eval/trajectories.h"
 #include "scenario/scenario_io.h"
 #include "seeker_version.h"
@@ -101,14 +102,17 @@ int cmdCompare(const Argv& a) {
     }
     std::unique_ptr<Store> store;
     if (!openStoreUnlessNoStore(args, "compare", store)) return kExitFailure;
+    TrajectoryOutput trajectories("compare");
+    if (!trajectories.open(args.value("--trajectories"), s)) return kExitFailure;
     EvalConfig cfg;
     cfg.episodes = int(episodes);
     cfg.seed = seed;
-    cfg.keepTraces = true;
+    cfg.tracesKept = kStoredTrajectoriesPerPlanner;  // what the database keeps
+    trajectories.attach(cfg);
     const Comparison c = compareOnSameSeeds(s, env, *ddpg, *bench, cfg);
     const std::vector<EvalResult> results = {c.first, c.second};
     int status = kExitOk;
-    if (auto out = args.value("--trajectories"); out && !writeTrajectoriesFile(*out, s, results, "compare")) status = kExitFailure;
+    if (!trajectories.finish()) status = kExitFailure;
     int64_t runId = 0;
     if (store) {
         nlohmann::ordered_json config = {{"policy", *args.value("--policy")}, {"planner", plannerName}, {"episodes", episodes},

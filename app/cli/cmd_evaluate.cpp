@@ -93,13 +93,35 @@ bool openStoreUnlessNoStore(const Args& args, const std::string& command, std::u
     return false;
 }
 
-bool writeTrajectoriesFile(const std::string& path, const Scenario& s, const std::vector<EvalResult>& results, const std::string& command) {
-    std::vector<TrajectoryEpisode> eps;
-    for (const auto& r : results)
-        for (const auto& e : r.episodes) eps.push_back(trajectoryFromEpisode(r.planner, e));
+bool TrajectoryOutput::open(const std::optional<std::string>& path, const Scenario& s) {
+    if (!path) return true;
+    path_ = *path;
     std::string err;
-    if (writeFileAtomic(path, trajectoriesToText(s, eps), err)) return true;
-    std::cerr << "seeker-cli " << command << ": error: " << path << ": " << err << "\n";
+    if (!writer_.open(path_, s, err)) {
+        std::cerr << "seeker-cli " << command_ << ": error: " << path_ << ": " << err << "\n";
+        return false;
+    }
+    active_ = true;
+    return true;
+}
+
+void TrajectoryOutput::attach(EvalConfig& cfg) {
+    if (!active_) return;
+    cfg.onEpisode = [this](const std::string& planner, const EvaluatedEpisode& e) {
+        std::string err;
+        if (writer_.add(trajectoryFromEpisode(planner, e), err)) return true;
+        std::cerr << "seeker-cli " << command_ << ": error: " << path_ << ": " << err << "\n";
+        failed_ = true;
+        return false;  // stop: the file cannot hold the rest
+    };
+}
+
+bool TrajectoryOutput::finish() {
+    if (!active_) return true;
+    if (failed_) return false;
+    std::string err;
+    if (writer_.commit(err)) return true;
+    std::cerr << "seeker-cli " << command_ << ": error: " << path_ << ": " << err << "\n";
     return false;
 }
 
@@ -133,17 +155,20 @@ int cmdEvaluate(const Argv& a) {
     }
     std::unique_ptr<Store> store;
     if (!openStoreUnlessNoStore(args, "evaluate", store)) return kExitFailure;
+    TrajectoryOutput trajectories("evaluate");
+    if (!trajectories.open(args.value("--trajectories"), s)) return kExitFailure;
     EvalConfig cfg;
     cfg.episodes = int(episodes);
     cfg.seed = seed;
-    cfg.keepTraces = true;
+    cfg.tracesKept = kStoredTrajectoriesPerPlanner;  // what the database keeps
+    trajectories.attach(cfg);
     const bool tty = ::isatty(2);
     EvalResult r = evaluate(env, *planner, cfg, {}, [&](int done, int total) {
         if (tty) std::cerr << "\r" << planner->name() << ": episode " << done << "/" << total << std::flush;
     });
     if (tty) std::cerr << "\r\033[K";
     int status = kExitOk;
-    if (auto out = args.value("--trajectories"); out && !writeTrajectoriesFile(*out, s, {r}, "evaluate")) status = kExitFailure;
+    if (!trajectories.finish()) status = kExitFailure;
     int64_t runId = 0;
     if (store) {
         nlohmann::ordered_json config = {{"planner", planner->name()}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[0]}};

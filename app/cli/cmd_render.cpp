@@ -113,23 +113,15 @@ int cmdRender(const Argv& a) {
         const std::string which = args.value("--episode").value_or("0");
         long long episode = which == "all" ? -1 : 0;
         if (which != "all" && !args.integer("--episode", episode, 0, 1000000, err)) return usageError("render", err);
-        auto t = loadTrajectoriesFile(*tfile);
-        if (!t.ok()) {
-            for (const auto& d : t.errors) std::cerr << d.str() << "\n";
-            return kExitFailure;
-        }
-        if (scenarioHash(t.value->scenario) != scenarioHash(*r.value))
-            std::cerr << "seeker-cli render: warning: " << *tfile << " was flown on a different scenario than " << args.positional()[0]
-                      << "\n";
+        // Read episode by episode: only the episodes drawn are kept.
         opt.showRoutes = false;
         std::vector<std::string> planners;
         std::map<std::string, int> seen;
         bool drewTargets = false;
-        for (const auto& e : t.value->episodes) {
+        auto draw = [&](size_t, TrajectoryEpisode&& e) {
             const int k = seen[e.planner]++;
-            if (episode >= 0 && k != episode) continue;
-            auto it = std::find(planners.begin(), planners.end(), e.planner);
-            if (it == planners.end()) planners.push_back(e.planner);
+            if (episode >= 0 && k != episode) return true;
+            if (std::find(planners.begin(), planners.end(), e.planner) == planners.end()) planners.push_back(e.planner);
             const size_t pi = size_t(std::find(planners.begin(), planners.end(), e.planner) - planners.begin());
             if (!drewTargets || episode < 0) {
                 for (size_t i = 0; !e.targets.empty() && i < e.targets[0].size() && !drewTargets; ++i) {
@@ -143,12 +135,23 @@ int cmdRender(const Argv& a) {
                 drewTargets = episode >= 0;
             }
             SvgPath p;
-            p.points = e.uav;
+            p.points = std::move(e.uav);
             p.color = kPlannerColors[pi % 5];
             p.label = e.planner + " seed " + std::to_string(e.seed);
-            opt.paths.push_back(p);
             for (int h : e.hitSteps)
-                if (h >= 0 && size_t(h) < e.uav.size()) opt.marks.push_back(e.uav[size_t(h)]);
+                if (h >= 0 && size_t(h) < p.points.size()) opt.marks.push_back(p.points[size_t(h)]);
+            opt.paths.push_back(std::move(p));
+            return true;
+        };
+        auto sameScenario = [&](const Scenario& flown) {
+            if (scenarioHash(flown) != scenarioHash(*r.value))
+                std::cerr << "seeker-cli render: warning: " << *tfile << " was flown on a different scenario than " << args.positional()[0]
+                          << "\n";
+        };
+        auto t = streamTrajectoriesFile(*tfile, sameScenario, draw);
+        if (!t.ok()) {
+            for (const auto& d : t.errors) std::cerr << d.str() << "\n";
+            return kExitFailure;
         }
         if (opt.paths.empty()) {
             std::cerr << "seeker-cli render: error: " << *tfile << " has no episode " << which << "\n";

@@ -7,6 +7,7 @@
 #include "cli/args.h"
 #include "core/diagnostic.h"
 #include "eval/evaluate.h"
+#include "eval/trajectories.h"
 
 namespace seeker {
 class Store;
@@ -45,8 +46,21 @@ bool reportFailure(const Loaded<T>& loaded) {
 // Opens the results database unless the command was given --no-store (then store stays null);
 // false, with the reason and the --no-store hint on stderr, when it cannot.
 bool openStoreUnlessNoStore(const Args& args, const std::string& command, std::unique_ptr<Store>& store);
-// Writes every episode of the results as a trajectory file; false (reported) on failure.
-bool writeTrajectoriesFile(const std::string& path, const Scenario& s, const std::vector<EvalResult>& results, const std::string& command);
+// --trajectories FILE: opened before any episode runs, each episode written as it ends (memory:
+// one episode), the file in place at finish(). Errors are reported on stderr as they happen.
+class TrajectoryOutput {
+public:
+    TrajectoryOutput(std::string command) : command_(std::move(command)) {}
+    // No path: does nothing. False (reported) when the output cannot be written.
+    bool open(const std::optional<std::string>& path, const Scenario& s);
+    void attach(EvalConfig& cfg);
+    bool finish();  // true when nothing was asked or the file was written whole
+
+private:
+    std::string command_, path_;
+    bool active_ = false, failed_ = false;
+    TrajectoryWriter writer_;
+};
 
 // The shipped scenarios: $SEEKER_SCENARIO_DIR, else <prefix>/share/seeker/scenarios beside an
 // installed executable, else the source tree this was built from.

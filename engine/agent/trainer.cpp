@@ -67,6 +67,11 @@ Trainer::Trainer(const Scenario& scenario, const TrainConfig& cfg, std::string c
 
 Trainer::~Trainer() = default;
 
+// What the database keeps of a run's per-episode series: every episode up to 100 000, then every
+// 10th up to 1 000 000, then every 100th: at most 280 000 points a series for the 10 million
+// episodes a run may have.
+bool keptInSeries(int episode) { return episode <= 100000 || (episode <= 1000000 ? episode % 10 == 0 : episode % 100 == 0); }
+
 double Trainer::epsilonAt(int episode) const {
     const double n = std::max(1.0, cfg_.epsilonDecayFraction * cfg_.episodes);
     const double decay = std::pow(std::max(cfg_.epsilonMin, 1e-12) / std::max(cfg_.epsilonStart, 1e-12), 1.0 / n);
@@ -251,13 +256,15 @@ TrainOutcome Trainer::run(const TrainHooks& hooks) {
         p.elapsedSeconds = elapsed;
         p.stepsPerSecond = elapsed > 0 ? double(totalSteps_ - startSteps) / elapsed : 0.0;
         p.etaSeconds = episodeSecondsAvg * double(cfg_.episodes - episode_);
-        pending["episode_reward"].push_back({episode_, p.episodeReward});
-        pending["episode_steps"].push_back({episode_, double(p.steps)});
-        pending["episode_visited"].push_back({episode_, double(p.visited)});
-        pending["critic_loss"].push_back({episode_, p.criticLoss});
-        pending["actor_loss"].push_back({episode_, p.actorLoss});
-        pending["epsilon"].push_back({episode_, p.epsilon});
-        pending["steps_per_second"].push_back({episode_, p.stepsPerSecond});
+        if (keptInSeries(episode_)) {
+            pending["episode_reward"].push_back({episode_, p.episodeReward});
+            pending["episode_steps"].push_back({episode_, double(p.steps)});
+            pending["episode_visited"].push_back({episode_, double(p.visited)});
+            pending["critic_loss"].push_back({episode_, p.criticLoss});
+            pending["actor_loss"].push_back({episode_, p.actorLoss});
+            pending["epsilon"].push_back({episode_, p.epsilon});
+            pending["steps_per_second"].push_back({episode_, p.stepsPerSecond});
+        }
         if (hooks.progress) hooks.progress(p);
         if (episode_ % 10 == 0 && !flushMetrics()) return finish(TrainStatus::Failed, out.message);
         if (episode_ % cfg_.checkpointEvery == 0 && !saveCheckpoint(err)) return finish(TrainStatus::Failed, err);

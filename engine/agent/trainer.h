@@ -20,6 +20,9 @@ namespace seeker {
 
 class Store;
 
+// Whether a training episode's metrics go into the database's series (a bound per run).
+bool keptInSeries(int episode);
+
 class Trainer {
 public:
     // The scenario must be valid. Checkpoints go to checkpointPath (atomic); store may be null.

@@ -19,10 +19,20 @@ using clock_type = std::chrono::steady_clock;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
+namespace {
+// The configured cell, coarsened to the grid budget on large worlds, with a margin that keeps
+// straight pieces between neighbouring centres clear (more than half a cell's diagonal).
+DijkstraConfig budgeted(const Scenario& s, DijkstraConfig c) {
+    c.gridCell = budgetedCell(s.world.width, s.world.height, c.gridCell, DijkstraConfig::kMaxCells);
+    c.safetyMargin = std::max(c.safetyMargin, 0.75 * c.gridCell);
+    return c;
+}
+}  // namespace
+
 DijkstraPlanner::DijkstraPlanner(const Environment& env, DijkstraConfig cfg)
     : env_(env),
-      cfg_(cfg),
-      grid_(env.world(), cfg.gridCell, env.scenario().uav.bodyRadius + cfg.safetyMargin),
+      cfg_(budgeted(env.scenario(), cfg)),
+      grid_(env.world(), cfg_.gridCell, env.scenario().uav.bodyRadius + cfg_.safetyMargin),
       range_(std::max(0.0, env.detector().visitDistance() - cfg.rangeSlack)) {}
 
 int DijkstraPlanner::sourceCell(const Vec2& p) const {

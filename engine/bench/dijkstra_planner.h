@@ -21,6 +21,9 @@ struct DijkstraConfig {
     double rangeSlack = 0.05;    // aim this much inside the visit distance
     bool exactOrder = false;     // dynamic programming over visit orders (H <= maxExactTargets)
     int maxExactTargets = 8;
+    // The grid's budget: on worlds where gridCell would give more cells, the cell grows to fit
+    // (and the margin with it); 4 million cells of 0.5 units cover 1 000 x 1 000.
+    static constexpr double kMaxCells = 4.0e6;
 };
 
 // Earliest intercept of one target from a start: step and the cell to be at.

@@ -21,14 +21,16 @@ std::string sizeText(double bytes) {
 }
 }  // namespace
 
-bool readFileLimited(const std::string& path, size_t maxBytes, std::string& out, std::string& error) {
+namespace {
+// Opens path for reading without blocking and checks it is a regular file within maxBytes; -1
+// with a sentence otherwise.
+int openRegular(const std::string& path, size_t maxBytes, struct stat& st, std::string& error) {
     // Non-blocking, so a FIFO (or a device) given as input is refused instead of waiting for a writer.
     int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
     if (fd < 0) {
         error = std::string("cannot open: ") + std::strerror(errno);
-        return false;
+        return -1;
     }
-    struct stat st {};
     if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
         ::close(fd);
         error = S_ISDIR(st.st_mode)    ? "is a directory, not a file"
@@ -36,14 +38,30 @@ bool readFileLimited(const std::string& path, size_t maxBytes, std::string& out,
                 : S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) ? "is a device, not a regular file"
                 : S_ISSOCK(st.st_mode) ? "is a socket, not a regular file"
                                        : "not a regular file";
-        return false;
+        return -1;
     }
     if (size_t(st.st_size) > maxBytes) {
         ::close(fd);
         error = "file is " + sizeText(double(st.st_size)) + ", over the " + sizeText(double(maxBytes)) +
                 " limit for this kind of file";
-        return false;
+        return -1;
     }
+    return fd;
+}
+}  // namespace
+
+bool checkRegularFile(const std::string& path, size_t maxBytes, std::string& error) {
+    struct stat st {};
+    const int fd = openRegular(path, maxBytes, st, error);
+    if (fd < 0) return false;
+    ::close(fd);
+    return true;
+}
+
+bool readFileLimited(const std::string& path, size_t maxBytes, std::string& out, std::string& error) {
+    struct stat st {};
+    const int fd = openRegular(path, maxBytes, st, error);
+    if (fd < 0) return false;
     out.clear();
     out.resize(size_t(st.st_size));
     size_t got = 0;
@@ -138,48 +156,71 @@ bool checkOutputWritable(const std::string& path, std::string& error) {
     return true;
 }
 
-bool writeFileAtomic(const std::string& path, const std::string& content, std::string& error) {
-    if (path == "-") {
-        if (!writeAll(STDOUT_FILENO, content, error)) return false;
-        return true;
+AtomicFile::~AtomicFile() { discard(); }
+
+void AtomicFile::discard() {
+    if (fd_ >= 0) {
+        ::close(fd_);
+        ::unlink(tmp_.c_str());
     }
-    std::string target;
-    unsigned mode = 0644;
-    if (!resolveOutputPath(path, target, mode, error)) return false;
-    std::string tmp = target + ".tmp-" + std::to_string(::getpid());
-    int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0600);
-    if (fd < 0 && errno == EEXIST) {
-        ::unlink(tmp.c_str());  // left by an earlier process of the same id that died
-        fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0600);
+    fd_ = -1;
+}
+
+bool AtomicFile::open(const std::string& path, std::string& error) {
+    discard();
+    stdout_ = path == "-";
+    if (stdout_) return true;
+    if (!resolveOutputPath(path, target_, mode_, error)) return false;
+    tmp_ = target_ + ".tmp-" + std::to_string(::getpid());
+    fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0600);
+    if (fd_ < 0 && errno == EEXIST) {
+        ::unlink(tmp_.c_str());  // left by an earlier process of the same id that died
+        fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0600);
     }
-    if (fd < 0) {
-        error = "cannot create " + tmp + ": " + std::strerror(errno);
+    if (fd_ < 0) {
+        error = "cannot create " + tmp_ + ": " + std::strerror(errno);
         return false;
     }
-    if (!writeAll(fd, content, error)) {
-        ::close(fd);
-        ::unlink(tmp.c_str());
+    return true;
+}
+
+bool AtomicFile::write(const std::string& data, std::string& error) {
+    if (stdout_) return writeAll(STDOUT_FILENO, data, error);
+    if (fd_ < 0) {
+        error = "not open";
         return false;
     }
-    ::fchmod(fd, mode_t(mode));  // the replaced file's permissions (0644 for a new one)
-    if (::fsync(fd) != 0) {
+    if (writeAll(fd_, data, error)) return true;
+    discard();
+    return false;
+}
+
+bool AtomicFile::commit(std::string& error) {
+    if (stdout_) return true;
+    if (fd_ < 0) {
+        error = "not open";
+        return false;
+    }
+    ::fchmod(fd_, mode_t(mode_));  // the replaced file's permissions (0644 for a new one)
+    if (::fsync(fd_) != 0) {
         error = std::string("flush to disk failed: ") + std::strerror(errno);
-        ::close(fd);
-        ::unlink(tmp.c_str());
+        discard();
         return false;
     }
+    const int fd = fd_;
+    fd_ = -1;
     if (::close(fd) != 0) {
         error = std::string("close failed: ") + std::strerror(errno);
-        ::unlink(tmp.c_str());
+        ::unlink(tmp_.c_str());
         return false;
     }
-    if (::rename(tmp.c_str(), target.c_str()) != 0) {
+    if (::rename(tmp_.c_str(), target_.c_str()) != 0) {
         error = std::string("cannot replace the file: ") + std::strerror(errno);
-        ::unlink(tmp.c_str());
+        ::unlink(tmp_.c_str());
         return false;
     }
     // Make the rename itself durable.
-    std::string dir = target.find('/') == std::string::npos ? "." : target.substr(0, target.rfind('/'));
+    std::string dir = target_.find('/') == std::string::npos ? "." : target_.substr(0, target_.rfind('/'));
     if (dir.empty()) dir = "/";
     int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (dfd >= 0) {
@@ -187,6 +228,11 @@ bool writeFileAtomic(const std::string& path, const std::string& content, std::s
         ::close(dfd);
     }
     return true;
+}
+
+bool writeFileAtomic(const std::string& path, const std::string& content, std::string& error) {
+    AtomicFile f;
+    return f.open(path, error) && f.write(content, error) && f.commit(error);
 }
 
 }  // namespace seeker

@@ -115,8 +115,15 @@ EvalResult evaluate(Environment& env, Policy& policy, const EvalConfig& cfg, con
             break;
         }
         EvaluatedEpisode e;
-        e.outcome = runEpisode(env, policy, cfg.seed + uint64_t(k), cfg.keepTraces ? &e.trace : nullptr);
+        const bool kept = cfg.keepTraces || k < cfg.tracesKept;
+        const bool trace = kept || cfg.onEpisode;
+        e.outcome = runEpisode(env, policy, cfg.seed + uint64_t(k), trace ? &e.trace : nullptr);
         e.metrics = EpisodeMetrics::from(e.outcome);
+        if (cfg.onEpisode && !cfg.onEpisode(r.planner, e)) {
+            r.cancelled = true;
+            break;
+        }
+        if (!kept) e.trace = EpisodeTrace{};
         r.episodes.push_back(std::move(e));
         if (progress) progress(k + 1, cfg.episodes);
     }

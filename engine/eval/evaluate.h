@@ -60,10 +60,17 @@ struct EvalSummary {
     }
 };
 
+struct EvaluatedEpisode;
+// Handed each episode as it ends, its trace recorded (e.g. to stream it to a file); false stops
+// the evaluation (the result is then marked cancelled).
+using EpisodeSink = std::function<bool(const std::string& planner, const EvaluatedEpisode& e)>;
+
 struct EvalConfig {
     int episodes = 20;
     uint64_t seed = 1;
-    bool keepTraces = false;
+    bool keepTraces = false;  // keep every episode's trace in the result (memory grows with them)
+    int tracesKept = 0;       // without keepTraces: the traces of the first this many episodes
+    EpisodeSink onEpisode;    // traces go here one episode at a time, whether kept or not
 };
 
 struct EvaluatedEpisode {

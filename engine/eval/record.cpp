@@ -18,7 +18,9 @@ bool recordEvaluation(Store& store, const Scenario& s, const std::string& kind, 
     for (const auto& r : results) {
         for (size_t k = 0; k < r.episodes.size() && st; ++k) {
             int64_t eid = 0;
-            const std::string traj = trajectoryEpisodeJson(trajectoryFromEpisode(r.planner, r.episodes[k])).dump();
+            const EpisodeTrace& tr = r.episodes[k].trace;
+            const bool keep = !tr.uav.empty() && tr.uav.size() <= kMaxStoredTrajectorySteps + 1;
+            const std::string traj = keep ? trajectoryEpisodeJson(trajectoryFromEpisode(r.planner, r.episodes[k])).dump() : std::string();
             st = store.addEpisode(runId, r.planner, int(k), int64_t(r.episodes[k].outcome.seed), r.episodes[k].metrics.json().dump(),
                                   traj, eid);
         }

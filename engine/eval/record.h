@@ -1,6 +1,8 @@
 #pragma once
 // Records finished evaluations in the store: the scenario, one run, every planner's episodes
-// with their metrics and trajectories. On a failed write the run is marked failed (best effort).
+// with their metrics, and the trajectories that were kept (EvalConfig::tracesKept) of at most
+// kMaxStoredTrajectorySteps steps: what the database keeps per run is bounded by the episodes'
+// count, not by their length. On a failed write the run is marked failed (best effort).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -10,6 +12,9 @@
 namespace seeker {
 
 class Store;
+
+constexpr int kStoredTrajectoriesPerPlanner = 20;   // the first episodes of each planner
+constexpr size_t kMaxStoredTrajectorySteps = 20000;
 
 bool recordEvaluation(Store& store, const Scenario& s, const std::string& kind, uint64_t seed, const std::string& configJson,
                       const std::vector<EvalResult>& results, int64_t& runId, std::string& error);

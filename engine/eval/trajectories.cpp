@@ -1,5 +1,7 @@
 #include "eval/trajectories.h"
 
+#include <fstream>
+
 #include <cmath>
 
 #include "core/file_io.h"
@@ -55,16 +57,40 @@ ojson trajectoryEpisodeJson(const TrajectoryEpisode& e) {
     return j;
 }
 
-std::string trajectoriesToText(const Scenario& s, const std::vector<TrajectoryEpisode>& episodes) {
+namespace {
+// The first line: everything before the episodes, up to and including the array's bracket.
+std::string headerLine(const Scenario& s) {
     ojson j;
     j["format"] = kTrajectoriesFormat;
     j["version"] = kTrajectoriesVersion;
     j["scenario"] = scenarioToJson(s);
-    ojson eps = ojson::array();
-    for (const auto& e : episodes) eps.push_back(trajectoryEpisodeJson(e));
-    j["episodes"] = eps;
-    return j.dump() + "\n";
+    j["episodes"] = ojson::array();
+    std::string text = j.dump();
+    text.resize(text.size() - 2);  // drop "]}"
+    return text + "\n";
 }
+constexpr const char* kFooter = "]}\n";
+}  // namespace
+
+std::string trajectoriesToText(const Scenario& s, const std::vector<TrajectoryEpisode>& episodes) {
+    std::string text = headerLine(s);
+    for (size_t k = 0; k < episodes.size(); ++k) text += trajectoryEpisodeJson(episodes[k]).dump() + (k + 1 < episodes.size() ? ",\n" : "\n");
+    return text + kFooter;
+}
+
+bool TrajectoryWriter::open(const std::string& path, const Scenario& s, std::string& error) {
+    count_ = 0;
+    return file_.open(path, error) && file_.write(headerLine(s), error);
+}
+
+bool TrajectoryWriter::add(const TrajectoryEpisode& e, std::string& error) {
+    const std::string line = (count_ ? ",\n" : "") + trajectoryEpisodeJson(e).dump();
+    if (!file_.write(line, error)) return false;
+    ++count_;
+    return true;
+}
+
+bool TrajectoryWriter::commit(std::string& error) { return file_.write(count_ ? "\n" : "", error) && file_.write(kFooter, error) && file_.commit(error); }
 
 namespace {
 
@@ -86,9 +112,8 @@ struct Reader {
     }
 };
 
-std::optional<TrajectoryFile> readV1(const json& root, const JsonDocument& doc, const std::string& label, std::vector<Diagnostic>& errs) {
-    Reader r{errs};
-    TrajectoryFile f;
+// The scenario of a trajectory file's header.
+std::optional<Scenario> readHeader(const json& root, const std::string& label, Reader& r) {
     auto sc = root.find("scenario");
     if (sc == root.end() || !sc->is_object()) {
         r.fail("scenario", "missing: the scenario, inline");
@@ -99,7 +124,123 @@ std::optional<TrajectoryFile> readV1(const json& root, const JsonDocument& doc, 
         for (auto& d : loaded.errors) r.fail("scenario." + d.path, d.message);
         return std::nullopt;
     }
-    f.scenario = *loaded.value;
+    return *loaded.value;
+}
+
+// An array of steps, each an integer from lo to hi (or null for -1 when nullable).
+bool readSteps(const json& v, const std::string& path, long long lo, long long hi, bool nullable, std::vector<int>& out, Reader& r) {
+    for (size_t i = 0; i < v.size(); ++i) {
+        const json& x = v[i];
+        if (nullable && x.is_null()) {  // never
+            out.push_back(-1);
+            continue;
+        }
+        if (!x.is_number_integer() || x.get<long long>() < lo || x.get<long long>() > hi) {
+            r.fail(jsonPathIndex(path, i), "must be a step from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                                               (nullable ? " or null (never)" : "") + ", found " + x.dump());
+            return false;
+        }
+        out.push_back(x.get<int>());
+    }
+    return true;
+}
+
+// The UAV's points and the targets' rows: one per step, start included.
+bool readPaths(const json& e, const std::string& p, size_t h, TrajectoryEpisode& t, Reader& r) {
+    if (!e.contains("uav") || !e["uav"].is_array() || e["uav"].empty()) {
+        r.fail(jsonPathJoin(p, "uav"), "must be a non-empty array of points");
+        return false;
+    }
+    for (size_t s = 0; s < e["uav"].size(); ++s) {
+        Vec2 q;
+        if (!r.point(e["uav"][s], jsonPathIndex(jsonPathJoin(p, "uav"), s), q)) return false;
+        if (!isFinite(q)) {
+            r.fail(jsonPathIndex(jsonPathJoin(p, "uav"), s), "holds a non-finite coordinate");
+            return false;
+        }
+        t.uav.push_back(q);
+    }
+    if (!e.contains("targets") || !e["targets"].is_array() || e["targets"].size() != t.uav.size()) {
+        r.fail(jsonPathJoin(p, "targets"), "must hold one row per step (" + std::to_string(t.uav.size()) + ")");
+        return false;
+    }
+    for (size_t s = 0; s < e["targets"].size(); ++s) {
+        const json& row = e["targets"][s];
+        const std::string rp = jsonPathIndex(jsonPathJoin(p, "targets"), s);
+        if (!row.is_array() || row.size() != h) {
+            r.fail(rp, "must hold one point per target (" + std::to_string(h) + ")");
+            return false;
+        }
+        std::vector<Vec2> pts(h);
+        for (size_t i = 0; i < h; ++i)
+            if (!r.point(row[i], jsonPathIndex(rp, i), pts[i])) return false;
+        t.targets.push_back(std::move(pts));
+    }
+    return true;
+}
+
+// Visits, actions, hits: each must be what an episode of this many steps can hold.
+bool readEvents(const json& e, const std::string& p, size_t h, TrajectoryEpisode& t, Reader& r) {
+    const long long taken = (long long)t.uav.size() - 1;
+    if (!e.contains("visited_step") || !e["visited_step"].is_array() || e["visited_step"].size() != h) {
+        r.fail(jsonPathJoin(p, "visited_step"), "must hold one entry per target");
+        return false;
+    }
+    if (!readSteps(e["visited_step"], jsonPathJoin(p, "visited_step"), 0, taken, true, t.visitedStep, r)) return false;
+    if (e.contains("actions")) {
+        if (!e["actions"].is_array() || e["actions"].size() + 1 != t.uav.size()) {
+            r.fail(jsonPathJoin(p, "actions"), "must hold one [l, theta] per step taken");
+            return false;
+        }
+        for (size_t s = 0; s < e["actions"].size(); ++s) {
+            Vec2 a;
+            if (!r.point(e["actions"][s], jsonPathIndex(jsonPathJoin(p, "actions"), s), a)) return false;
+            t.actions.push_back(Action{a.x(), a.y()});
+        }
+    }
+    if (e.contains("hit_steps")) {
+        if (!e["hit_steps"].is_array()) {
+            r.fail(jsonPathJoin(p, "hit_steps"), "must be an array of steps");
+            return false;
+        }
+        if (!readSteps(e["hit_steps"], jsonPathJoin(p, "hit_steps"), 1, taken, false, t.hitSteps, r)) return false;
+    }
+    if (e.contains("obstacle_hits")) {
+        const auto& v = e["obstacle_hits"];
+        if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > taken) {
+            r.fail(jsonPathJoin(p, "obstacle_hits"), "must be a count from 0 to " + std::to_string(taken) + ", found " + v.dump());
+            return false;
+        }
+        t.obstacleHits = v.get<int>();
+    }
+    return true;
+}
+
+// One episode at path p (its fields' paths are jsonPathJoin(p, "uav") and so on), for h targets.
+std::optional<TrajectoryEpisode> readEpisode(const json& e, const std::string& p, size_t h, Reader& r) {
+    TrajectoryEpisode t;
+    const size_t before = r.errs.size();
+    if (!e.is_object()) {
+        r.fail(p, "must be an object");
+        return std::nullopt;
+    }
+    if (!e.contains("planner") || !e["planner"].is_string()) r.fail(jsonPathJoin(p, "planner"), "must be a string");
+    else t.planner = e["planner"].get<std::string>();
+    if (!e.contains("seed") || !e["seed"].is_number_integer() || e["seed"].get<long long>() < 0)
+        r.fail(jsonPathJoin(p, "seed"), "must be a non-negative integer");
+    else t.seed = uint64_t(e["seed"].get<long long>());
+    if (!readPaths(e, p, h, t, r) || !readEvents(e, p, h, t, r)) return std::nullopt;
+    if (e.contains("metrics")) t.metrics = e["metrics"];
+    if (r.errs.size() != before) return std::nullopt;
+    return t;
+}
+
+std::optional<TrajectoryFile> readV1(const json& root, const std::string& label, std::vector<Diagnostic>& errs) {
+    Reader r{errs};
+    TrajectoryFile f;
+    auto sc = readHeader(root, label, r);
+    if (!sc) return std::nullopt;
+    f.scenario = *sc;
     const size_t h = size_t(f.scenario.targets.count);
     auto eps = root.find("episodes");
     if (eps == root.end() || !eps->is_array()) {
@@ -107,107 +248,10 @@ std::optional<TrajectoryFile> readV1(const json& root, const JsonDocument& doc, 
         return std::nullopt;
     }
     for (size_t k = 0; k < eps->size() && errs.empty(); ++k) {
-        const std::string p = jsonPathIndex("episodes", k);
-        const json& e = (*eps)[k];
-        TrajectoryEpisode t;
-        if (!e.is_object()) {
-            r.fail(p, "must be an object");
-            break;
-        }
-        if (!e.contains("planner") || !e["planner"].is_string()) r.fail(p + ".planner", "must be a string");
-        else t.planner = e["planner"].get<std::string>();
-        if (!e.contains("seed") || !e["seed"].is_number_integer() || e["seed"].get<long long>() < 0)
-            r.fail(p + ".seed", "must be a non-negative integer");
-        else t.seed = uint64_t(e["seed"].get<long long>());
-        if (!e.contains("uav") || !e["uav"].is_array() || e["uav"].empty()) {
-            r.fail(p + ".uav", "must be a non-empty array of points");
-            break;
-        }
-        for (size_t s = 0; s < e["uav"].size(); ++s) {
-            Vec2 q;
-            if (!r.point(e["uav"][s], jsonPathIndex(p + ".uav", s), q)) break;
-            t.uav.push_back(q);
-        }
-        if (!e.contains("targets") || !e["targets"].is_array() || e["targets"].size() != t.uav.size()) {
-            r.fail(p + ".targets", "must hold one row per step (" + std::to_string(t.uav.size()) + ")");
-            break;
-        }
-        for (size_t s = 0; s < e["targets"].size() && errs.empty(); ++s) {
-            const json& row = e["targets"][s];
-            if (!row.is_array() || row.size() != h) {
-                r.fail(jsonPathIndex(p + ".targets", s), "must hold one point per target (" + std::to_string(h) + ")");
-                break;
-            }
-            std::vector<Vec2> pts(h);
-            for (size_t i = 0; i < h; ++i)
-                if (!r.point(row[i], jsonPathIndex(jsonPathIndex(p + ".targets", s), i), pts[i])) break;
-            t.targets.push_back(std::move(pts));
-        }
-        if (!e.contains("visited_step") || !e["visited_step"].is_array() || e["visited_step"].size() != h) {
-            r.fail(p + ".visited_step", "must hold one entry per target");
-            break;
-        }
-        // A step of this episode (0 .. steps taken) or -1 for never; anything else is refused.
-        const long long taken = (long long)t.uav.size() - 1;
-        bool stepsOk = true;
-        for (size_t i = 0; i < h && stepsOk; ++i) {
-            const auto& v = e["visited_step"][i];
-            if (v.is_null()) {  // never visited
-                t.visitedStep.push_back(-1);
-                continue;
-            }
-            if (!v.is_number_integer() || v.get<long long>() < -1 || v.get<long long>() > taken) {
-                r.fail(jsonPathIndex(p + ".visited_step", i), "must be a step from 0 to " + std::to_string(taken) + " or null (never), found " + v.dump());
-                stepsOk = false;
-            } else {
-                t.visitedStep.push_back(v.get<int>());
-            }
-        }
-        if (!stepsOk) break;
-        if (e.contains("actions")) {
-            if (!e["actions"].is_array() || e["actions"].size() + 1 != t.uav.size()) {
-                r.fail(p + ".actions", "must hold one [l, theta] per step taken");
-                break;
-            }
-            for (size_t s = 0; s < e["actions"].size(); ++s) {
-                Vec2 a;
-                if (!r.point(e["actions"][s], jsonPathIndex(p + ".actions", s), a)) break;
-                t.actions.push_back(Action{a.x(), a.y()});
-            }
-        }
-        if (e.contains("hit_steps")) {
-            if (!e["hit_steps"].is_array()) {
-                r.fail(p + ".hit_steps", "must be an array of steps");
-                break;
-            }
-            for (size_t k = 0; k < e["hit_steps"].size() && stepsOk; ++k) {
-                const auto& v = e["hit_steps"][k];
-                if (!v.is_number_integer() || v.get<long long>() < 1 || v.get<long long>() > taken) {
-                    r.fail(jsonPathIndex(p + ".hit_steps", k), "must be a step from 1 to " + std::to_string(taken) + ", found " + v.dump());
-                    stepsOk = false;
-                } else {
-                    t.hitSteps.push_back(v.get<int>());
-                }
-            }
-            if (!stepsOk) break;
-        }
-        if (e.contains("obstacle_hits")) {
-            const auto& v = e["obstacle_hits"];
-            if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > taken) {
-                r.fail(p + ".obstacle_hits", "must be a count from 0 to " + std::to_string(taken) + ", found " + v.dump());
-                break;
-            }
-            t.obstacleHits = v.get<int>();
-        }
-        if (e.contains("metrics")) t.metrics = e["metrics"];
-        for (const auto& p2 : t.uav)
-            if (!isFinite(p2)) {
-                r.fail(p + ".uav", "holds a non-finite coordinate");
-                break;
-            }
-        f.episodes.push_back(std::move(t));
+        auto t = readEpisode((*eps)[k], jsonPathIndex("episodes", k), h, r);
+        if (!t) break;
+        f.episodes.push_back(std::move(*t));
     }
-    (void)doc;
     if (!errs.empty()) return std::nullopt;
     return f;
 }
@@ -240,10 +284,151 @@ Loaded<TrajectoryFile> parseTrajectories(std::string_view text, const std::strin
     if (v > kTrajectoriesVersion) return fail("version", "version " + std::to_string(v) + " is newer than this Seeker reads (up to 1)");
     if (v != 1) return fail("version", "unknown version " + std::to_string(v));
     std::vector<Diagnostic> errs;
-    auto f = readV1(root, doc, label, errs);
+    auto f = readV1(root, label, errs);
     placeDiagnostics(errs, doc, label);
     out.errors = std::move(errs);
     if (f && out.errors.empty()) out.value = std::move(f);
+    return out;
+}
+
+namespace {
+
+// Checks the header's format and version (the same sentences as a whole-file read).
+bool checkFormat(const json& root, Reader& r) {
+    if (!root.is_object() || !root.contains("format") || root["format"] != kTrajectoriesFormat) {
+        r.fail("format", std::string("not a Seeker trajectory file (expected \"format\": \"") + kTrajectoriesFormat + "\")");
+        return false;
+    }
+    if (!root.contains("version") || !root["version"].is_number_integer()) {
+        r.fail("version", "must be an integer");
+        return false;
+    }
+    const long long v = root["version"].get<long long>();
+    if (v > kTrajectoriesVersion) r.fail("version", "version " + std::to_string(v) + " is newer than this Seeker reads (up to 1)");
+    else if (v != 1) r.fail("version", "unknown version " + std::to_string(v));
+    return r.errs.empty();
+}
+
+// One line as JSON, its diagnostics placed at the file's line numbers under pathPrefix.
+bool parseLine(const std::string& text, int lineNo, const std::string& label, JsonDocument& doc, std::vector<Diagnostic>& errs) {
+    Diagnostic syntax;
+    if (parseJson(text, doc, syntax, JsonLimits{})) return true;
+    syntax.file = label;
+    if (syntax.line > 0) syntax.line += lineNo - 1;
+    errs.push_back(syntax);
+    return false;
+}
+
+void placeAt(std::vector<Diagnostic>& errs, size_t from, const JsonDocument& doc, const std::string& label, int lineNo,
+             const std::string& prefix) {
+    std::vector<Diagnostic> mine(errs.begin() + long(from), errs.end());
+    placeDiagnostics(mine, doc, label);
+    for (Diagnostic& d : mine) {
+        if (d.line > 0) d.line += lineNo - 1;
+        if (!prefix.empty()) d.path = d.path.empty() ? prefix : jsonPathJoin(prefix, d.path);
+    }
+    errs.resize(from);
+    errs.insert(errs.end(), mine.begin(), mine.end());
+}
+
+// One line (without its newline) of at most maxBytes; false at the end of the input or when the
+// line is longer (tooLong).
+bool readLine(std::istream& in, std::string& line, size_t maxBytes, bool& tooLong) {
+    line.clear();
+    tooLong = false;
+    char buf[1 << 16];
+    for (;;) {
+        in.getline(buf, sizeof buf);
+        const std::streamsize n = in.gcount();
+        if (in.bad()) return false;
+        if (in.eof()) {
+            line.append(buf, size_t(n));
+            return n > 0;
+        }
+        if (in.fail()) {  // the buffer filled before the newline
+            line.append(buf, size_t(n));
+            in.clear();
+            if (line.size() > maxBytes) {
+                tooLong = true;
+                return false;
+            }
+            continue;
+        }
+        line.append(buf, size_t(n > 0 ? n - 1 : 0));  // n counts the newline taken
+        return true;
+    }
+}
+
+// A file in Seeker's own layout, line by line; false (nothing consumed) when it is not in it.
+bool streamLines(std::istream& in, const std::string& label, const TrajectoryScenarioSink& onScenario,
+                 const TrajectoryEpisodeSink& onEpisode, std::vector<Diagnostic>& errs) {
+    std::string line;
+    bool tooLong = false;
+    if (!readLine(in, line, kMaxTrajectoryFileBytes, tooLong)) return false;
+    const std::string tail = "\"episodes\":[";
+    if (line.size() < tail.size() || line.compare(line.size() - tail.size(), tail.size(), tail) != 0) return false;
+    Reader r{errs};
+    JsonDocument head;
+    if (!parseLine(line + "]}", 1, label, head, errs)) return true;
+    if (!checkFormat(head.root, r)) {
+        placeAt(errs, 0, head, label, 1, "");
+        return true;
+    }
+    auto sc = readHeader(head.root, label, r);
+    if (!sc) {
+        placeAt(errs, 0, head, label, 1, "");
+        return true;
+    }
+    onScenario(*sc);
+    const size_t h = size_t(sc->targets.count);
+    int lineNo = 1;
+    size_t k = 0;
+    while (readLine(in, line, kMaxTrajectoryFileBytes, tooLong)) {
+        ++lineNo;
+        if (line == "]}") return true;
+        if (!line.empty() && line.back() == ',') line.pop_back();
+        JsonDocument doc;
+        if (!parseLine(line, lineNo, label, doc, errs)) return true;
+        const size_t before = errs.size();
+        auto t = readEpisode(doc.root, "", h, r);
+        if (!t) {
+            placeAt(errs, before, doc, label, lineNo, jsonPathIndex("episodes", k));
+            return true;
+        }
+        if (!onEpisode(k++, std::move(*t))) return true;
+    }
+    r.fail("episodes", tooLong ? "episode " + std::to_string(k) + " is longer than the " + std::to_string(kMaxTrajectoryFileBytes >> 20) +
+                                     " MB a line may hold"
+                               : std::string("the file ends before the episodes' closing \"]}\" (cut short?)"));
+    errs.back().file = label;
+    return true;
+}
+
+}  // namespace
+
+Loaded<bool> streamTrajectoriesFile(const std::string& path, const TrajectoryScenarioSink& onScenario,
+                                    const TrajectoryEpisodeSink& onEpisode) {
+    Loaded<bool> out;
+    std::string err;
+    if (!checkRegularFile(path, kMaxStreamedTrajectoryBytes, err)) return loadFailure<bool>(path, err);
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (!in) return loadFailure<bool>(path, "cannot open");
+        if (streamLines(in, path, onScenario, onEpisode, out.errors)) {
+            if (out.errors.empty()) out.value = true;
+            return out;
+        }
+    }
+    // Another layout: read whole (within the size limit) and hand the episodes on.
+    auto whole = loadTrajectoriesFile(path);
+    if (!whole.ok()) {
+        out.errors = std::move(whole.errors);
+        return out;
+    }
+    onScenario(whole.value->scenario);
+    for (size_t k = 0; k < whole.value->episodes.size(); ++k)
+        if (!onEpisode(k, std::move(whole.value->episodes[k]))) break;
+    out.value = true;
     return out;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Trajectory files ("format": "seeker-trajectories", "version": 1): everything a third party
 // needs to recompute path length, visits and collisions from scratch. See docs/trajectories.md.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -8,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/diagnostic.h"
+#include "core/file_io.h"
 #include "eval/evaluate.h"
 #include "scenario/scenario.h"
 
@@ -15,7 +17,8 @@ namespace seeker {
 
 constexpr const char* kTrajectoriesFormat = "seeker-trajectories";
 constexpr int kTrajectoriesVersion = 1;
-constexpr size_t kMaxTrajectoryFileBytes = 512u << 20;
+constexpr size_t kMaxTrajectoryFileBytes = 512u << 20;             // read whole; and one episode's line
+constexpr size_t kMaxStreamedTrajectoryBytes = size_t(64) << 30;  // read episode by episode
 
 struct TrajectoryEpisode {
     std::string planner;
@@ -38,7 +41,29 @@ TrajectoryEpisode trajectoryFromEpisode(const std::string& planner, const Evalua
 nlohmann::ordered_json trajectoryEpisodeJson(const TrajectoryEpisode& e);
 std::string trajectoriesToText(const Scenario& s, const std::vector<TrajectoryEpisode>& episodes);
 
+// Seeker writes the header on the first line and one episode per line after it, so a file can be
+// written and read back one episode at a time; any other layout of the same JSON reads whole.
+class TrajectoryWriter {
+public:
+    // Checks the output (core/file_io.h) and writes the header; nothing replaces path before commit.
+    bool open(const std::string& path, const Scenario& s, std::string& error);
+    bool add(const TrajectoryEpisode& e, std::string& error);
+    bool commit(std::string& error);
+    size_t episodes() const { return count_; }
+
+private:
+    AtomicFile file_;
+    size_t count_ = 0;
+};
+
 Loaded<TrajectoryFile> parseTrajectories(std::string_view text, const std::string& label);
 Loaded<TrajectoryFile> loadTrajectoriesFile(const std::string& path);
+// Reads a file episode by episode: onScenario once, then onEpisode for each (return false to
+// stop early); the errors, if any, in the result (value empty: episodes go to the callbacks).
+// Memory: one episode's line, for the files Seeker writes.
+using TrajectoryScenarioSink = std::function<void(const Scenario&)>;
+using TrajectoryEpisodeSink = std::function<bool(size_t index, TrajectoryEpisode&& e)>;
+Loaded<bool> streamTrajectoriesFile(const std::string& path, const TrajectoryScenarioSink& onScenario,
+                                    const TrajectoryEpisodeSink& onEpisode);
 
 }  // namespace seeker

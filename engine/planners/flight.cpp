@@ -7,7 +7,7 @@ namespace seeker {
 
 namespace {
 // Grid cells keep the grid under about a million cells on any valid world.
-double flightCell(const Scenario& s) { return std::max(0.5, std::sqrt(s.world.width * s.world.height / 1.0e6)); }
+double flightCell(const Scenario& s) { return budgetedCell(s.world.width, s.world.height, 0.5, 1.0e6); }
 }  // namespace
 
 Action stepToward(const Vec2& from, const Vec2& to, double maxStep) {

@@ -8,6 +8,10 @@
 
 namespace seeker {
 
+double budgetedCell(double width, double height, double base, double maxCells) {
+    return std::max(base, std::sqrt(width * height / maxCells));
+}
+
 OccupancyGrid::OccupancyGrid(const World& world, double cell, double inflate)
     : nx_(std::max(1, int(std::ceil(world.width() / cell)))),
       ny_(std::max(1, int(std::ceil(world.height() / cell)))),

@@ -10,6 +10,10 @@
 
 namespace seeker {
 
+// The cell size for a grid over a width x height world: `base`, or coarser so the grid holds at
+// most maxCells cells (the memory and time budget of every planner's grid).
+double budgetedCell(double width, double height, double base, double maxCells);
+
 class OccupancyGrid {
 public:
     OccupancyGrid(const World& world, double cell, double inflate);

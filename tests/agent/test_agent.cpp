@@ -485,3 +485,10 @@ TEST(Learning, TinyScenarioIsLearnedToNinetyPercent) {
         if (a.success) EXPECT_GE(a.steps, b.steps) << "the policy beat the oracle on seed " << ec.seed + k;
     }
 }
+
+TEST(Trainer, WhatTheDatabaseKeepsPerRunIsBounded) {
+    int kept = 0;
+    for (int e = 1; e <= 10000000; ++e) kept += keptInSeries(e);
+    EXPECT_LE(kept, 280000);
+    EXPECT_TRUE(keptInSeries(1) && keptInSeries(100000) && keptInSeries(100010) && !keptInSeries(100011));
+}

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "bench/dijkstra_planner.h"
 #include "eval/evaluate.h"
@@ -251,4 +253,81 @@ TEST(DijkstraOrder, ExactOrderIsNeverSlowerThanGreedyOnAverage) {
         b += ob.stepsToLastVisit;
     }
     EXPECT_LE(b, g);
+}
+
+// Trajectories go to disk one episode at a time and come back the same way (issue 16).
+TEST(Trajectories, StreamedEpisodeByEpisode) {
+    const Scenario s = loadShipped("env2.json");
+    Environment env(s);
+    auto p = makePlanner("random", env);
+    TempDir d;
+    const std::string path = d.path + "/t.json";
+    TrajectoryWriter w;
+    std::string err;
+    ASSERT_TRUE(w.open(path, s, err)) << err;
+    EvalConfig cfg;
+    cfg.episodes = 5;
+    std::vector<TrajectoryEpisode> written;
+    cfg.onEpisode = [&](const std::string& planner, const EvaluatedEpisode& e) {
+        written.push_back(trajectoryFromEpisode(planner, e));
+        return w.add(written.back(), err);
+    };
+    const EvalResult r = evaluate(env, *p, cfg);
+    ASSERT_TRUE(w.commit(err)) << err;
+    ASSERT_EQ(r.episodes.size(), 5u);
+    for (const auto& e : r.episodes) EXPECT_TRUE(e.trace.uav.empty()) << "a streamed trace stayed in memory";
+    // Read back one episode at a time: the same episodes as a whole read, and a stop stops.
+    std::vector<TrajectoryEpisode> back;
+    Scenario flown;
+    auto st = streamTrajectoriesFile(path, [&](const Scenario& sc) { flown = sc; }, [&](size_t, TrajectoryEpisode&& e) {
+        back.push_back(std::move(e));
+        return true;
+    });
+    ASSERT_TRUE(st.ok()) << st.errors.front().str();
+    EXPECT_EQ(flown, s);
+    ASSERT_EQ(back.size(), written.size());
+    for (size_t k = 0; k < back.size(); ++k) EXPECT_EQ(back[k].uav, written[k].uav);
+    auto whole = loadTrajectoriesFile(path);
+    ASSERT_TRUE(whole.ok());
+    EXPECT_EQ(whole.value->episodes.size(), 5u);
+    size_t calls = 0;
+    streamTrajectoriesFile(path, [](const Scenario&) {}, [&](size_t, TrajectoryEpisode&&) { return ++calls < 2; });
+    EXPECT_EQ(calls, 2u);
+    // A damaged episode is named with the file's own line (the header is line 1, episode k line k + 2).
+    std::string text;
+    {
+        std::ifstream in(path);
+        std::stringstream ss;
+        ss << in.rdbuf();
+        text = ss.str();
+    }
+    size_t line3 = 0;
+    for (int n = 0; n < 3; ++n) line3 = text.find('\n', line3) + 1;
+    const size_t at = text.find("\"visited_step\":[", line3);
+    text.replace(at, 16, "\"visited_step\":[\"x\",");
+    {
+        std::ofstream out(d.path + "/bad.json");
+        out << text;
+    }
+    auto bad = streamTrajectoriesFile(d.path + "/bad.json", [](const Scenario&) {}, [](size_t, TrajectoryEpisode&&) { return true; });
+    ASSERT_FALSE(bad.ok());
+    EXPECT_EQ(bad.errors.front().line, 4) << bad.errors.front().str();
+    EXPECT_NE(bad.errors.front().path.find("episodes[2].visited_step"), std::string::npos) << bad.errors.front().str();
+    // The same JSON laid out otherwise (pretty-printed) is read whole.
+    {
+        std::ofstream out(d.path + "/pretty.json");
+        out << nlohmann::json::parse(trajectoriesToText(s, written)).dump(2);
+    }
+    size_t pretty = 0;
+    auto pr = streamTrajectoriesFile(d.path + "/pretty.json", [](const Scenario&) {}, [&](size_t, TrajectoryEpisode&&) { return ++pretty > 0; });
+    ASSERT_TRUE(pr.ok()) << pr.errors.front().str();
+    EXPECT_EQ(pretty, 5u);
+    // Cut short: said so.
+    {
+        std::ofstream out(d.path + "/cut.json");
+        out << text.substr(0, line3);
+    }
+    auto cut = streamTrajectoriesFile(d.path + "/cut.json", [](const Scenario&) {}, [](size_t, TrajectoryEpisode&&) { return true; });
+    ASSERT_FALSE(cut.ok());
+    EXPECT_NE(cut.errors.front().message.find("cut short"), std::string::npos) << cut.errors.front().str();
 }
