@@ -170,6 +170,8 @@ int cmdBenchmark(const Argv& a) {
             if (tty) std::cerr << "\r" << s.name << ": " << planner << " " << done << "/" << total << "\033[K" << std::flush;
         });
         if (tty) std::cerr << "\r\033[K";
+        for (Policy* p : flying)
+            if (const std::string n = p->notice(); !n.empty()) std::cerr << "seeker-cli benchmark: note: " << s.name << ": " << n << "\n";
         if (store) {
             int64_t runId = 0;
             nlohmann::ordered_json config = {{"planners", names}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[si]}};

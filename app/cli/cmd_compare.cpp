@@ -110,6 +110,7 @@ int cmdCompare(const Argv& a) {
     cfg.tracesKept = kStoredTrajectoriesPerPlanner;  // what the database keeps
     trajectories.attach(cfg);
     const Comparison c = compareOnSameSeeds(s, env, *ddpg, *bench, cfg);
+    if (const std::string n = bench->notice(); !n.empty()) std::cerr << "seeker-cli compare: note: " << n << "\n";
     const std::vector<EvalResult> results = {c.first, c.second};
     int status = kExitOk;
     if (!trajectories.finish()) status = kExitFailure;

@@ -167,6 +167,7 @@ int cmdEvaluate(const Argv& a) {
         if (tty) std::cerr << "\r" << planner->name() << ": episode " << done << "/" << total << std::flush;
     });
     if (tty) std::cerr << "\r\033[K";
+    if (const std::string n = planner->notice(); !n.empty()) std::cerr << "seeker-cli evaluate: note: " << n << "\n";
     int status = kExitOk;
     if (!trajectories.finish()) status = kExitFailure;
     int64_t runId = 0;

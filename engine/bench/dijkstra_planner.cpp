@@ -4,6 +4,7 @@
 #include <chrono>
 #include <climits>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace seeker {
@@ -34,6 +35,14 @@ DijkstraPlanner::DijkstraPlanner(const Environment& env, DijkstraConfig cfg)
       cfg_(budgeted(env.scenario(), cfg)),
       grid_(env.world(), cfg_.gridCell, env.scenario().uav.bodyRadius + cfg_.safetyMargin),
       range_(std::max(0.0, env.detector().visitDistance() - cfg.rangeSlack)) {}
+
+std::string DijkstraPlanner::notice() const {
+    if (cfg_.gridCell <= DijkstraConfig{}.gridCell) return {};
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "%s plans on %.2f-unit cells on this %.0f x %.0f world (its budget is %.0f million cells)",
+                  name().c_str(), cfg_.gridCell, env_.world().width(), env_.world().height(), DijkstraConfig::kMaxCells / 1e6);
+    return buf;
+}
 
 int DijkstraPlanner::sourceCell(const Vec2& p) const {
     const int c = grid_.cellOf(p);

@@ -44,6 +44,7 @@ public:
 
     // Planning time spent in this episode so far.
     double planningSeconds() const override { return planningSeconds_; }
+    std::string notice() const override;
     const OccupancyGrid& grid() const { return grid_; }
 
     // Earliest step >= fromStep + 1 at which a UAV at `from` (at step fromStep) can be within

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "planners/flight.h"
@@ -580,6 +581,20 @@ bool TimeOptimalPlanner::onPlan() const {
     for (size_t i = 0; i < env_.targetCount(); ++i)
         if (env_.visited(i)) visited |= uint64_t(1) << i;
     return (env_.uav() - plan_.waypoints[size_t(k - 1)]).norm() < 1e-6 && visited == plan_.masks[size_t(k - 1)];
+}
+
+std::string TimeOptimalPlanner::notice() const {
+    if (!first_.withinBudget)
+        return "oracle: this mission is beyond its grid's budget (a move spans under two cells, or the reachable sets exceed " +
+               std::to_string(cfg_.memoryBudget >> 20) + " MB); it flies straight at the nearest unvisited target instead, "
+               "so it is no lower bound here";
+    if (impl_->cell > cfg_.cell * 1.0001) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "oracle: plans on %.2f-unit cells on this world (its budget is %ld cells); exact at that resolution",
+                      impl_->cell, cfg_.maxCells);
+        return buf;
+    }
+    return {};
 }
 
 // Beyond the grid's budget (a move would not span two cells): straight at the nearest unvisited

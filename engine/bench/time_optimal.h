@@ -61,6 +61,7 @@ public:
     void beginEpisode(uint64_t seed) override;
     Action act(const std::vector<float>& observation) override;
     double planningSeconds() const override { return planningSeconds_; }
+    std::string notice() const override;
 
     // The fewest-steps plan from the UAV at `from` at step t0 with `visited` already visited
     // (bit i = target i), for the episode begun last. Exposed for tests and the bench.

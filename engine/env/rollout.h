@@ -21,6 +21,9 @@ public:
     virtual Action act(const std::vector<float>& observation) = 0;
     // Time spent planning in the current episode (planners that plan ahead report it).
     virtual double planningSeconds() const { return 0.0; }
+    // What a user should know about how it flies this mission (e.g. a grid coarsened to stay in
+    // its memory budget on a large world); empty when nothing.
+    virtual std::string notice() const { return {}; }
 };
 
 // Uniform random actions: l in [0, L], theta in [0, 2 pi).

@@ -406,6 +406,15 @@ bool streamLines(std::istream& in, const std::string& label, const TrajectorySce
 
 }  // namespace
 
+Loaded<bool> streamTrajectories(std::istream& in, const std::string& label, const TrajectoryScenarioSink& onScenario,
+                                const TrajectoryEpisodeSink& onEpisode) {
+    Loaded<bool> out;
+    if (!streamLines(in, label, onScenario, onEpisode, out.errors))
+        return loadFailure<bool>(label, "not in Seeker's line layout (the header line must end with \"episodes\":[)");
+    if (out.errors.empty()) out.value = true;
+    return out;
+}
+
 Loaded<bool> streamTrajectoriesFile(const std::string& path, const TrajectoryScenarioSink& onScenario,
                                     const TrajectoryEpisodeSink& onEpisode) {
     Loaded<bool> out;

@@ -2,6 +2,7 @@
 // Trajectory files ("format": "seeker-trajectories", "version": 1): everything a third party
 // needs to recompute path length, visits and collisions from scratch. See docs/trajectories.md.
 #include <functional>
+#include <istream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -65,5 +66,8 @@ using TrajectoryScenarioSink = std::function<void(const Scenario&)>;
 using TrajectoryEpisodeSink = std::function<bool(size_t index, TrajectoryEpisode&& e)>;
 Loaded<bool> streamTrajectoriesFile(const std::string& path, const TrajectoryScenarioSink& onScenario,
                                     const TrajectoryEpisodeSink& onEpisode);
+// The same over any stream, for text in Seeker's own layout only (false value and an error otherwise).
+Loaded<bool> streamTrajectories(std::istream& in, const std::string& label, const TrajectoryScenarioSink& onScenario,
+                                const TrajectoryEpisodeSink& onEpisode);
 
 }  // namespace seeker

@@ -1,6 +1,9 @@
 #include "fuzz_targets.h"
 
+#include <sstream>
+
 #include "agent/train_config.h"
+#include "bench/time_optimal.h"
 #include "env/environment.h"
 #include "eval/trajectories.h"
 #include "scenario/scenario_io.h"
@@ -26,9 +29,24 @@ void scenario(std::string_view bytes) {
             for (float v : b->grid(i)) sum += v;
             if (!(sum > 0.999 && sum < 1.001)) __builtin_trap();
         }
+    // The oracle plans on whatever the loader accepts: a plan is as long as its steps say.
+    if (r.value->episode.maxSteps > 200) return;
+    TimeOptimalPlanner oracle(env);
+    env.reset(2);
+    oracle.beginEpisode(2);
+    const OraclePlan& p = oracle.firstPlan();
+    if (p.steps >= 0 && p.waypoints.size() != size_t(p.steps - p.startStep)) __builtin_trap();
+    for (int k = 0; k < 5 && !env.done(); ++k) env.step(oracle.act(env.observation()));
 }
 
-void trajectories(std::string_view bytes) { (void)parseTrajectories(bytes, "fuzz.json"); }
+void trajectories(std::string_view bytes) {
+    auto whole = parseTrajectories(bytes, "fuzz.json");
+    // Read as a stream too: what it accepts, a whole read accepts with the same episodes.
+    std::istringstream in{std::string(bytes)};
+    size_t streamed = 0;
+    auto st = streamTrajectories(in, "fuzz.json", [](const Scenario&) {}, [&](size_t, TrajectoryEpisode&&) { return ++streamed > 0; });
+    if (st.ok() && (!whole.ok() || whole.value->episodes.size() != streamed)) __builtin_trap();
+}
 
 void trainConfig(std::string_view bytes) {
     auto r = parseTrainConfig(bytes, "fuzz.json");
