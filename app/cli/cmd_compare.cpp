@@ -107,7 +107,8 @@ int cmdCompare(const Argv& a) {
     EvalConfig cfg;
     cfg.episodes = int(episodes);
     cfg.seed = seed;
-    cfg.tracesKept = kStoredTrajectoriesPerPlanner;  // what the database keeps
+    cfg.tracesKept = store ? kStoredTrajectoriesPerPlanner : 0;  // what the database keeps
+    cfg.tracesKeptMaxSteps = kMaxStoredTrajectorySteps;
     trajectories.attach(cfg);
     const Comparison c = compareOnSameSeeds(s, env, *ddpg, *bench, cfg);
     if (const std::string n = bench->notice(); !n.empty()) std::cerr << "seeker-cli compare: note: " << n << "\n";

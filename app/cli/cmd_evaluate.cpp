@@ -160,7 +160,8 @@ int cmdEvaluate(const Argv& a) {
     EvalConfig cfg;
     cfg.episodes = int(episodes);
     cfg.seed = seed;
-    cfg.tracesKept = kStoredTrajectoriesPerPlanner;  // what the database keeps
+    cfg.tracesKept = store ? kStoredTrajectoriesPerPlanner : 0;  // what the database keeps
+    cfg.tracesKeptMaxSteps = kMaxStoredTrajectorySteps;
     trajectories.attach(cfg);
     const bool tty = ::isatty(2);
     EvalResult r = evaluate(env, *planner, cfg, {}, [&](int done, int total) {

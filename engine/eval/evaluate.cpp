@@ -123,7 +123,7 @@ EvalResult evaluate(Environment& env, Policy& policy, const EvalConfig& cfg, con
             r.cancelled = true;
             break;
         }
-        if (!kept) e.trace = EpisodeTrace{};
+        if (!cfg.keepTraces && (!kept || e.trace.uav.size() > cfg.tracesKeptMaxSteps + 1)) e.trace = EpisodeTrace{};
         r.episodes.push_back(std::move(e));
         if (progress) progress(k + 1, cfg.episodes);
     }

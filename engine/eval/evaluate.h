@@ -69,7 +69,8 @@ struct EvalConfig {
     int episodes = 20;
     uint64_t seed = 1;
     bool keepTraces = false;  // keep every episode's trace in the result (memory grows with them)
-    int tracesKept = 0;       // without keepTraces: the traces of the first this many episodes
+    int tracesKept = 0;       // without keepTraces: the traces of the first this many episodes,
+    size_t tracesKeptMaxSteps = size_t(-1);  // of at most this many steps
     EpisodeSink onEpisode;    // traces go here one episode at a time, whether kept or not
 };
 
