@@ -119,7 +119,7 @@ int cmdCompare(const Argv& a) {
     if (store) {
         nlohmann::ordered_json config = {{"policy", *args.value("--policy")}, {"planner", plannerName}, {"episodes", episodes},
                                          {"seed", seed}, {"scenario_file", args.positional()[0]}};
-        if (!storeResults(*store, s, "compare", seed, config.dump(), results, runId, err)) {
+        if (!storeResults(*store, s, "compare", seed, config.dump(), results, runId, err, trajectories.failure())) {
             std::cerr << "seeker-cli compare: error: results not fully stored: " << err << "\n";
             status = kExitFailure;
         }

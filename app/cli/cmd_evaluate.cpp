@@ -73,8 +73,8 @@ void printTable(std::ostream& os, const std::vector<EvalResult>& results) {
 }
 
 bool storeResults(Store& store, const Scenario& s, const std::string& kind, uint64_t seed, const std::string& configJson,
-                  const std::vector<EvalResult>& results, int64_t& runId, std::string& error) {
-    return recordEvaluation(store, s, kind, seed, configJson, results, runId, error);
+                  const std::vector<EvalResult>& results, int64_t& runId, std::string& error, const std::string& failure) {
+    return recordEvaluation(store, s, kind, seed, configJson, results, runId, error, failure);
 }
 
 std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& policyFile, const Environment& env, std::string& error) {
@@ -112,6 +112,7 @@ void TrajectoryOutput::attach(EvalConfig& cfg) {
         if (writer_.add(trajectoryFromEpisode(planner, e), err)) return true;
         std::cerr << "seeker-cli " << command_ << ": error: " << path_ << ": " << err << "\n";
         failed_ = true;
+        failure_ = "the trajectory file " + path_ + " could not be written (" + err + "): the evaluation stopped";
         return false;  // stop: the file cannot hold the rest
     };
 }
@@ -122,6 +123,7 @@ bool TrajectoryOutput::finish() {
     std::string err;
     if (writer_.commit(err)) return true;
     std::cerr << "seeker-cli " << command_ << ": error: " << path_ << ": " << err << "\n";
+    failure_ = "the trajectory file " + path_ + " could not be written (" + err + ")";
     return false;
 }
 
@@ -175,7 +177,7 @@ int cmdEvaluate(const Argv& a) {
     if (store) {
         nlohmann::ordered_json config = {{"planner", planner->name()}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[0]}};
         if (!policyFile.empty()) config["policy"] = policyFile;
-        if (!storeResults(*store, s, "eval", seed, config.dump(), {r}, runId, err)) {
+        if (!storeResults(*store, s, "eval", seed, config.dump(), {r}, runId, err, trajectories.failure())) {
             std::cerr << "seeker-cli evaluate: error: results not fully stored: " << err << "\n";
             status = kExitFailure;
         }

@@ -33,7 +33,7 @@ int cmdBenchmark(const Argv& args);
 void printTable(std::ostream& os, const std::vector<EvalResult>& results);
 // Records finished evaluations (one run, every planner's episodes and trajectories).
 bool storeResults(Store& store, const Scenario& s, const std::string& kind, uint64_t seed, const std::string& configJson,
-                  const std::vector<EvalResult>& results, int64_t& runId, std::string& error);
+                  const std::vector<EvalResult>& results, int64_t& runId, std::string& error, const std::string& failure = {});
 // "dijkstra", "dijkstra-exact", "random", or a trained policy from a checkpoint file.
 std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& policyFile, const Environment& env, std::string& error);
 
@@ -55,9 +55,10 @@ public:
     bool open(const std::optional<std::string>& path, const Scenario& s);
     void attach(EvalConfig& cfg);
     bool finish();  // true when nothing was asked or the file was written whole
+    const std::string& failure() const { return failure_; }  // why it was not, for the stored run
 
 private:
-    std::string command_, path_;
+    std::string command_, path_, failure_;
     bool active_ = false, failed_ = false;
     TrajectoryWriter writer_;
 };

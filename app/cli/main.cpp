@@ -2,6 +2,7 @@
 // exit 0 success, 1 failure (bad input, failed work), 2 usage error.
 #include <cstdio>
 #include <exception>
+#include <csignal>
 #include <iostream>
 
 #include "cli/args.h"
@@ -59,6 +60,9 @@ Exit status: 0 success, 1 failure, 2 usage error.
 
 int main(int argc, char** argv) {
     using namespace seeker::cli;
+    // A file-size limit (ulimit -f) makes a write fail like a full disk instead of killing us, so
+    // the failure is reported and recorded.
+    std::signal(SIGXFSZ, SIG_IGN);
     Argv args(argv + 1, argv + argc);
     if (args.empty()) {
         std::cerr << kTopHelp;

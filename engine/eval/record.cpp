@@ -7,7 +7,7 @@
 namespace seeker {
 
 bool recordEvaluation(Store& store, const Scenario& s, const std::string& kind, uint64_t seed, const std::string& configJson,
-                  const std::vector<EvalResult>& results, int64_t& runId, std::string& error) {
+                  const std::vector<EvalResult>& results, int64_t& runId, std::string& error, const std::string& failure) {
     int64_t scenarioId = 0;
     Status st = store.upsertScenario(s.name, scenarioHash(s), scenarioToText(s), scenarioId);
     if (st) st = store.beginRun(kind, scenarioId, int64_t(seed), configJson, runId);
@@ -30,8 +30,9 @@ bool recordEvaluation(Store& store, const Scenario& s, const std::string& kind, 
         store.finishRun(runId, "failed", st.error);
         return false;
     }
-    const bool cancelled = !results.empty() && results.front().cancelled;
-    st = store.finishRun(runId, cancelled ? "cancelled" : "completed");
+    bool cancelled = false;
+    for (const auto& r : results) cancelled = cancelled || r.cancelled;
+    st = !failure.empty() ? store.finishRun(runId, "failed", failure) : store.finishRun(runId, cancelled ? "cancelled" : "completed");
     if (!st) error = st.error;
     return bool(st);
 }

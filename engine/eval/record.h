@@ -16,7 +16,9 @@ class Store;
 constexpr int kStoredTrajectoriesPerPlanner = 20;   // the first episodes of each planner
 constexpr size_t kMaxStoredTrajectorySteps = 20000;
 
+// failure: why the evaluation did not finish (e.g. its trajectory file could not be written);
+// the run is then stored as failed with it.
 bool recordEvaluation(Store& store, const Scenario& s, const std::string& kind, uint64_t seed, const std::string& configJson,
-                      const std::vector<EvalResult>& results, int64_t& runId, std::string& error);
+                      const std::vector<EvalResult>& results, int64_t& runId, std::string& error, const std::string& failure = {});
 
 }  // namespace seeker

@@ -235,6 +235,11 @@ contains "resume refusal names the seed" "$tmp/err" "trained with seed 3"
 check "resume keeps the seed" 0 "$cli" train "$root/scenarios/env1.json" -o "$tmp/s3.ckpt" --episodes 8 --resume "$tmp/s3.ckpt" --db "$tmp/seed.db" -q
 check "runs after resume" 0 "$cli" runs list --db "$tmp/seed.db"
 [ "$(grep -c ' 3 ' "$tmp/out")" -eq 2 ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL the resumed run is stored with seed 3"; cat "$tmp/out"; }
+# The trajectory file fills the disk mid-run (ulimit -f): exit 1, the reason, no file left half-written.
+(ulimit -f 40; "$cli" evaluate "$root/scenarios/env2.json" --planner random --episodes 20 --no-store --trajectories "$tmp/full-t.json" >"$tmp/out" 2>"$tmp/err"; echo $? >"$tmp/rc")
+[ "$(cat "$tmp/rc")" = 1 ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL a full disk under the trajectories: exit $(cat "$tmp/rc")"; }
+contains "full disk names the trajectory file" "$tmp/err" "full-t.json"
+[ ! -e "$tmp/full-t.json" ] && ! ls "$tmp"/full-t.json.tmp-* >/dev/null 2>&1 && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL a half-written trajectory file was left"; }
 # Another program's database: refused, not changed (no WAL switch, no tables).
 python3 -c "import sqlite3; c=sqlite3.connect('$tmp/foreign.db'); c.execute('create table inventory (item)'); c.commit()"
 before=$(sha256sum "$tmp/foreign.db")
