@@ -180,6 +180,7 @@ struct TimeOptimalPlanner::Impl {
     std::map<std::pair<int, Mask>, CellBits> dead;
     bool readBack(const Vec2& from, int tEnd, Mask end, OraclePlan& plan);
     bool dash(const Vec2& from, int t, Mask visited, OraclePlan& plan) const;
+    bool dashTo(const Vec2& from, const Vec2& q, int t, Mask visited, OraclePlan& plan) const;
     void writePlan(const std::vector<Node>& stack, OraclePlan& plan) const;
     const VisitSet* find(int t, Mask m) const;
     CellBits& deadSet(int t, Mask m);
@@ -412,7 +413,8 @@ Vec2 nearestInDisks(const Vec2& p, const std::vector<Vec2>& centres, double r) {
 
 // A straight dash from the exact start that visits every remaining target together at step t,
 // flown at an even pace: the grid's cells can miss the thin slivers where a dash at full speed
-// just reaches every target, and a planner flying blind in a straight line finds them.
+// just reaches every target, and a planner flying blind in a straight line finds them. First the
+// point of the visit disks' intersection nearest the start, then the outer band of the reach.
 bool TimeOptimalPlanner::Impl::dash(const Vec2& from, int t, Mask visited, OraclePlan& plan) const {
     const double n = double(t - start);
     std::vector<Vec2> centres;
@@ -421,11 +423,37 @@ bool TimeOptimalPlanner::Impl::dash(const Vec2& from, int t, Mask visited, Oracl
             centres.push_back(oracle->position(size_t(k), t));
             if ((centres.back() - from).norm() > n * L + visitRange) return false;  // out of reach
         }
-    const Vec2 q = nearestInDisks(from, centres, visitRange);
-    if ((q - from).norm() > n * L * (1.0 - 1e-12)) return false;
+    const double r = visitRange * (1.0 - 1e-9) - 1e-9;
+    const Vec2 q0 = nearestInDisks(from, centres, visitRange);
+    if ((q0 - from).norm() > n * L * (1.0 - 1e-12)) return false;
     for (const Vec2& c : centres)
-        if ((q - c).norm() > visitRange) return false;
+        if ((q0 - c).norm() > visitRange) return false;
+    if (dashTo(from, q0, t, visited, plan)) return true;
+    // Sight or obstacles rule the nearest point out: the outer band of the reach (the last 0.3
+    // units, where the grid's cells cannot follow a full-speed dash), sampled every 0.02 units.
+    const double reach = n * L * (1.0 - 1e-12), d0 = (q0 - from).norm();
+    if (d0 < 1e-9) return false;
+    const double th0 = std::atan2(q0.y() - from.y(), q0.x() - from.x());
+    const double half = std::asin(std::min(1.0, 2.0 * visitRange / d0));
+    for (double rad = reach; rad >= std::max(d0, reach - 0.3); rad -= 0.02) {
+        const double step = 0.02 / rad;
+        for (int k = 0; k * step <= half; ++k)
+            for (int sign : {1, -1}) {
+                if (k == 0 && sign < 0) continue;
+                const double th = th0 + sign * k * step;
+                const Vec2 q = from + rad * Vec2(std::cos(th), std::sin(th));
+                bool inQ = true;
+                for (const Vec2& c : centres) inQ = inQ && (q - c).norm() <= r;
+                if (inQ && dashTo(from, q, t, visited, plan)) return true;
+            }
+    }
+    return false;
+}
+
+// The dash to q in t - start even moves, if it is clear and visits everything by step t.
+bool TimeOptimalPlanner::Impl::dashTo(const Vec2& from, const Vec2& q, int t, Mask visited, OraclePlan& plan) const {
     if (!env.world().inside(q) || !env.world().segmentClear(from, q, body + 1e-6)) return false;
+    const double n = double(t - start);
     std::vector<Vec2> way;
     std::vector<Mask> masks;
     Mask m = visited;

@@ -10,6 +10,7 @@
 #include "bench/time_optimal.h"
 #include "eval/evaluate.h"
 #include "eval/needs_search.h"
+#include "gen/mission_generator.h"
 #include "test_util.h"
 
 using namespace seeker;
@@ -92,6 +93,40 @@ TEST(Oracle, NoPlannerVisitsAllTargetsInFewerSteps) {
             for (auto& p : others) {
                 const Flight f = fly(env, *p, seed);
                 if (f.steps >= 0) EXPECT_GE(f.steps, best.steps) << p->name() << " beat the oracle on " << name << " seed " << seed;
+            }
+        }
+    }
+}
+
+TEST(Oracle, IsALowerBoundOnRandomEvaluationMissions) {
+    // Held-out maps: generated missions of every clutter level, polygon priors included.
+    const int missions = std::getenv("SEEKER_ORACLE_MISSIONS") ? std::atoi(std::getenv("SEEKER_ORACLE_MISSIONS")) : 4;
+    BlindFamilyConfig bc;
+    bc.spacings = {6, 10};
+    bc.delays = {0};
+    bc.grow = {0};
+    bc.parkingStep = 11;
+    for (int m = 0; m < missions; ++m) {
+        MissionConfig mc;
+        mc.level = 1 + m % 4;
+        mc.seed = kFirstEvaluationMissionSeed + uint64_t(m);
+        mc.targets = m % 3 == 2 ? 5 : 3;
+        std::string why;
+        const auto s = generateMission(mc, &why);
+        ASSERT_TRUE(s) << why;
+        Environment env(*s);
+        TimeOptimalPlanner oracle(env);
+        std::vector<std::unique_ptr<Policy>> others;
+        for (const char* p : {"dijkstra", "lawnmower", "expanding-square", "belief-greedy"}) others.push_back(makePlanner(p, env));
+        for (const BlindPath& b : blindPathFamily(*s, bc))
+            others.push_back(std::make_unique<FixedPathPolicy>(UavKnowledge(env), b.label, b.path));
+        for (uint64_t seed = 1; seed <= 3; ++seed) {
+            const Flight best = fly(env, oracle, seed);
+            ASSERT_GE(best.steps, 0) << s->name << " seed " << seed;
+            EXPECT_EQ(best.hits, 0) << s->name << " seed " << seed;
+            for (auto& p : others) {
+                const Flight f = fly(env, *p, seed);
+                if (f.steps >= 0) EXPECT_GE(f.steps, best.steps) << p->name() << " beat the oracle on " << s->name << " seed " << seed;
             }
         }
     }
