@@ -137,8 +137,7 @@ int cmdBenchmark(const Argv& a) {
         Environment probe(scenarios.front());
         for (const auto& n : names)
             if (!makePlanner(n, probe))
-                return usageError("benchmark", "unknown planner '" + n + "' (available: oracle, dijkstra, dijkstra-exact, lawnmower, "
-                                                                     "expanding-square, belief-greedy, random; trained policies with --policy FILE)");
+                return usageError("benchmark", "unknown planner '" + n + "' (available: " + plannerNameList() + "; trained policies with --policy FILE)");
     }
     std::unique_ptr<Store> store;
     if (!openStoreUnlessNoStore(args, "benchmark", store)) return kExitFailure;

@@ -30,10 +30,12 @@ const char* kCompareHelp = R"(Usage: seeker-cli compare SCENARIO --policy POLICY
                           [--json] [--trajectories OUT.json] [--db PATH] [--no-store]
 
 Flies the trained POLICY (DDPG) and a planner on the same N episodes (default 20, seeds S,
-S+1, ...; S = 1) and prints one row each in Table II's layout. The planner is the paper's
-Dijkstra benchmark unless --planner names another (lawnmower, expanding-square, belief-greedy,
-dijkstra-exact, random); beside the benchmark, the paper's numbers are printed for the paper's
-scenarios. The comparison is stored as one run. Every planner at once: seeker-cli benchmark.
+S+1, ...; S = 1), prints one row each in Table II's layout and a sentence saying which did
+better (more episodes with every target found, then fewer median steps). The planner is the
+paper's Dijkstra benchmark unless --planner names another (oracle, dijkstra-exact, lawnmower,
+expanding-square, belief-greedy, random); beside the benchmark, the paper's numbers are printed
+for the paper's own maps as shipped (an edited env4 is not the paper's). The comparison is
+stored as one run. Every planner at once: seeker-cli benchmark.
 )";
 
 const char* kReproduceHelp = R"(Usage: seeker-cli reproduce table2|table3 [--out DIR] [--episodes N] [--seed S]
@@ -94,7 +96,7 @@ int cmdCompare(const Argv& a) {
     auto bench = makePlanner(plannerName, env);
     if (!bench)
         return usageError("compare", "unknown planner '" + plannerName +
-                                         "' (available: dijkstra, dijkstra-exact, lawnmower, expanding-square, belief-greedy, random)");
+                                         "' (available: " + plannerNameList() + ")");
     auto ddpg = makeTrainedPolicy(*args.value("--policy"), env, err);
     if (!ddpg) {
         std::cerr << "seeker-cli compare: error: " << err << "\n";
@@ -254,7 +256,7 @@ int cmdReproduce(const Argv& a) {
     for (const auto& r : rows) {
         const auto d = r.ddpg.summary(), b = r.bench.summary();
         const PaperRow none{"", "", "", "", NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
-        const PaperRow* p = r.paper ? &*r.paper : &none;  // an edited map has no paper row: "(nan)"
+        const PaperRow* p = r.paper ? &*r.paper : &none;  // an edited map has no paper row: "(-)"
         auto cellp = [&](double ours, double paper, int prec) { return num(ours, prec) + " (" + (std::isnan(paper) ? std::string("-") : num(paper, prec)) + ")"; };
         md << "| " << r.scenario << " | " << r.reward << " | " << cellp(d.successRate.mean, p->successDdpg, 1) << " | "
            << cellp(b.successRate.mean, p->successBench, 1) << " | " << cellp(d.pathLength.mean, p->pathDdpg, 2) << " | "

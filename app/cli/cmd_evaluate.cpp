@@ -18,7 +18,7 @@ namespace seeker::cli {
 
 namespace {
 
-const char* kEvaluateHelp = R"(Usage: seeker-cli evaluate SCENARIO [--planner dijkstra|dijkstra-exact|random | --policy POLICY]
+const char* kEvaluateHelp = R"(Usage: seeker-cli evaluate SCENARIO [--planner NAME | --policy POLICY]
                            [--episodes N] [--seed S] [--json] [--trajectories OUT.json]
                            [--db PATH] [--no-store]
 
@@ -28,11 +28,13 @@ metrics (Table II's columns, mean and spread), or with --json one JSON object wi
 (success_rate, episode_success_rate, path_length, steps, obstacle_hits_per_episode), the
 spread of every metric and per-episode rows.
 
-  --planner NAME        dijkstra (benchmark, greedy earliest intercept; default),
+  --planner NAME        dijkstra (the paper's benchmark, greedy earliest intercept; default),
                         dijkstra-exact (best visit order by dynamic programming, H <= 8),
-                        random
+                        oracle (perfect knowledge, the fewest steps: a lower bound),
+                        lawnmower, expanding-square, belief-greedy (search planners that
+                        see only what the UAV may know), random
   --policy POLICY       a trained policy (checkpoint from seeker-cli train)
-  --trajectories FILE   write every episode's trajectory (format: docs/trajectories.md)
+  --trajectories FILE   write every episode's trajectory as it ends (format: docs/trajectories.md)
   --db PATH             results database (default $XDG_DATA_HOME/seeker/seeker.db)
   --no-store            do not record the run in the database
 )";
@@ -80,7 +82,7 @@ bool storeResults(Store& store, const Scenario& s, const std::string& kind, uint
 std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& policyFile, const Environment& env, std::string& error) {
     if (!policyFile.empty()) return makeTrainedPolicy(policyFile, env, error);
     auto p = makePlanner(name, env);
-    if (!p) error = "unknown planner '" + name + "' (available: dijkstra, dijkstra-exact, random, or --policy FILE)";
+    if (!p) error = "unknown planner '" + name + "' (available: " + plannerNameList() + ", or --policy FILE)";
     return p;
 }
 

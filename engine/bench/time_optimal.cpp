@@ -391,7 +391,7 @@ OraclePlan TimeOptimalPlanner::Impl::search(const Vec2& from, int t0, Mask visit
 
 // The point nearest p of the intersection of disks (Dykstra's alternating projections); the
 // disks are shrunk by a hair so the answer lies inside each.
-Vec2 nearestInDisks(const Vec2& p, const std::vector<Vec2>& centres, double r) {
+static Vec2 nearestInDisks(const Vec2& p, const std::vector<Vec2>& centres, double r) {
     const double rr = r * (1.0 - 1e-9) - 1e-9;
     Vec2 x = p;
     std::vector<Vec2> inc(centres.size(), Vec2(0, 0));

@@ -15,8 +15,8 @@
 // Every visit set is kept up to 8 targets, so the search is exact over visiting orders, meeting
 // points and simultaneous visits at the grid's resolution; above 8 targets at most 64 sets are
 // kept per step (those with the most targets visited): a heuristic, and said so by exact().
-// Before the grid search, a straight dash at an even pace that visits every remaining target in
-// the same step is tried from the exact start (the grid's cell centres can miss the thin slivers
+// For every step before the grid's answer, a straight dash at an even pace that visits every
+// remaining target in that step is tried from the exact start (the grid's cell centres can miss the thin slivers
 // where a full-speed dash just reaches them all).
 // The UAV flies the plan and plans again from where it is whenever the flight leaves the plan.
 // Budgets: the grid covers the whole world when it fits maxCells at the base cell, else the box

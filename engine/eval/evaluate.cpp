@@ -131,6 +131,18 @@ EvalResult evaluate(Environment& env, Policy& policy, const EvalConfig& cfg, con
     return r;
 }
 
+const std::vector<std::string>& plannerNames() {
+    static const std::vector<std::string> names{"oracle",           "dijkstra",      "dijkstra-exact", "lawnmower",
+                                                "expanding-square", "belief-greedy", "random"};
+    return names;
+}
+
+std::string plannerNameList() {
+    std::string out;
+    for (const auto& n : plannerNames()) out += (out.empty() ? "" : ", ") + n;
+    return out;
+}
+
 std::unique_ptr<Policy> makePlanner(const std::string& name, const Environment& env) {
     if (name == "oracle") return std::make_unique<TimeOptimalPlanner>(env);
     if (name == "dijkstra") return std::make_unique<DijkstraPlanner>(env);

@@ -97,7 +97,10 @@ using EvalProgress = std::function<void(int done, int total)>;
 EvalResult evaluate(Environment& env, Policy& policy, const EvalConfig& cfg, const CancelPredicate& cancel = {},
                     const EvalProgress& progress = {});
 
-// The planners available by name ("dijkstra", "random"); nullptr for an unknown name.
+// The planners available by name (plannerNames()); nullptr for an unknown name.
 std::unique_ptr<Policy> makePlanner(const std::string& name, const Environment& env);
+// Every name makePlanner knows, and the same as one line for messages ("oracle, dijkstra, ...").
+const std::vector<std::string>& plannerNames();
+std::string plannerNameList();
 
 }  // namespace seeker

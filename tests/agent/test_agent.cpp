@@ -272,18 +272,22 @@ TEST(Checkpoint, DamagedAndForeignFilesAreRefused) {
     EXPECT_NE(err.find("beyond its last array"), std::string::npos) << err;
 }
 
+// Trains with the disk full (no file may grow past 4 KB) from the given episode on.
+TrainOutcome runWithDiskFullFrom(Trainer& t, int episode) {
+    std::unique_ptr<FileSizeCap> disk;
+    TrainHooks h;
+    h.progress = [&](const TrainProgress& p) {
+        if (p.episode == episode) disk = std::make_unique<FileSizeCap>(4096);
+    };
+    return t.run(h);
+}
+
 TEST(Checkpoint, DiskFullFailsTheRunAndKeepsTheLastGoodCheckpoint) {
     TempDir d;
     const std::string path = d.path + "/full.ckpt";
     Trainer t(loadShipped("env1.json"), smallConfig(20), path);  // a checkpoint every 5 episodes
-    std::unique_ptr<FileSizeCap> disk;
-    TrainHooks h;
     // After the first checkpoint is written, the disk fills: the next one cannot be.
-    h.progress = [&](const TrainProgress& p) {
-        if (p.episode == 6) disk = std::make_unique<FileSizeCap>(4096);
-    };
-    const TrainOutcome o = t.run(h);
-    disk.reset();
+    const TrainOutcome o = runWithDiskFullFrom(t, 6);
     EXPECT_EQ(o.status, TrainStatus::Failed);
     EXPECT_EQ(o.episodes, 10);
     EXPECT_NE(o.message.find(path), std::string::npos) << o.message;
@@ -329,13 +333,7 @@ TEST(Checkpoint, AFailedFinalCheckpointFailsTheRunAndNamesTheLastGoodOne) {
     TempDir d;
     const std::string path = d.path + "/final.ckpt";
     Trainer t(loadShipped("env1.json"), smallConfig(7), path);  // checkpoints at 5, then the final one at 7
-    std::unique_ptr<FileSizeCap> disk;
-    TrainHooks h;
-    h.progress = [&](const TrainProgress& p) {
-        if (p.episode == 6) disk = std::make_unique<FileSizeCap>(4096);
-    };
-    const TrainOutcome o = t.run(h);
-    disk.reset();
+    const TrainOutcome o = runWithDiskFullFrom(t, 6);
     EXPECT_EQ(o.status, TrainStatus::Failed);
     EXPECT_EQ(o.episodes, 7);
     EXPECT_NE(o.message.find("write failed"), std::string::npos) << o.message;

@@ -89,6 +89,13 @@ TEST(Evaluate, SharedSeedsGiveSameTargetsToEveryPlanner) {
     EXPECT_EQ(j["episodes"].size(), 4u);
 }
 
+TEST(Evaluate, EveryPlannerNameMakesAPlanner) {
+    Environment env(loadShipped("search2.json"));
+    for (const std::string& n : plannerNames()) EXPECT_TRUE(makePlanner(n, env)) << n;
+    EXPECT_FALSE(makePlanner("psychic", env));
+    EXPECT_NE(plannerNameList().find("oracle, dijkstra"), std::string::npos);
+}
+
 TEST(Evaluate, CancelStopsBetweenEpisodes) {
     Environment env(loadShipped("env1.json"));
     auto p = makePlanner("dijkstra", env);
