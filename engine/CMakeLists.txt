@@ -40,6 +40,7 @@ add_library(seeker_engine STATIC
 target_include_directories(seeker_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${SEEKER_GENERATED_DIR})
 target_link_libraries(seeker_engine PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE box2d::box2d SQLite::SQLite3)
 target_compile_options(seeker_engine PRIVATE ${SEEKER_WARNINGS})
+add_subdirectory(geo)
 if(SEEKER_WITH_AGENT)
   add_subdirectory(agent)
 endif()

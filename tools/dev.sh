@@ -16,7 +16,9 @@ PACKAGES=(
   libtorch-dev libopenblas0-openmp
   qt6-base-dev qt6-svg-dev qt6-charts-dev libqt6opengl6-dev
   libgtest-dev libgmock-dev
+  libproj-dev proj-data libgdal-dev gdal-bin
   librsvg2-bin sqlite3
+  xvfb xauth imagemagick
 )
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }

@@ -10,6 +10,7 @@
 #include "gen/mission_generator.h"
 #include "eval/needs_search.h"
 #include "json/field_io.h"
+#include "geo/geo_transform.h"
 #include "scenario/scenario_io.h"
 #include "sensing/detection.h"
 
@@ -39,6 +40,9 @@ const char* kScenarioHelp = R"(Usage: seeker-cli scenario SUBCOMMAND ...
                                    a whole random search mission (SEARCH.md): map, prior area,
                                    roaming targets, UAV start area, occlusion and T from the seed;
                                    seeds below 1000000 are training missions, the rest evaluation
+  import GIS -o FILE [options]     a geo-referenced search mission from a GIS file (GeoJSON, KML,
+                                   Shapefile, GeoPackage): obstacles, prior, goal, UAV start by
+                                   attribute or layer; see 'seeker-cli scenario import --help'
 )";
 
 int validate(const Argv& a) {
@@ -108,6 +112,9 @@ int info(const Argv& a) {
         j["d_max"] = det.dMax();
         j["observation_size"] = env.layout().size();
         j["observation_signature"] = env.layout().signature();
+        if (s.geo)
+            j["geo"] = {{"latitude", s.geo->latitude}, {"longitude", s.geo->longitude}, {"x_axis_bearing", s.geo->xAxisBearing},
+                        {"metres_per_unit", s.geo->metresPerUnit}, {"altitude", s.geo->altitude}, {"projection", localProjString(*s.geo)}};
         std::cout << j.dump(2) << "\n";
         return kExitOk;
     }
@@ -142,6 +149,11 @@ int info(const Argv& a) {
               << "; visit at D >= " << s.sensing.dMin << " (d <= " << std::setprecision(4) << det.visitDistance() << ")\n"
               << std::setprecision(6) << "episode:      T = " << s.episode.maxSteps << " steps\n"
               << "observation:  " << env.layout().size() << " values: " << env.layout().signature() << "\n";
+    if (s.geo)
+        std::cout << "geo:          (0, 0) at " << formatLatLon({s.geo->latitude, s.geo->longitude}) << ", x axis bearing "
+                  << fmtNum(s.geo->xAxisBearing) << " deg, " << fmtNum(s.geo->metresPerUnit) << " m per unit (world "
+                  << fmtNum(s.world.width * s.geo->metresPerUnit) << " x " << fmtNum(s.world.height * s.geo->metresPerUnit)
+                  << " m), altitude " << fmtNum(s.geo->altitude) << " m\n";
     return kExitOk;
 }
 
@@ -279,7 +291,7 @@ int cmdScenario(const Argv& a) {
         return a.empty() ? kExitUsage : kExitOk;
     }
     Argv rest(a.begin() + 1, a.end());
-    if (wantsHelp(rest)) {
+    if (wantsHelp(rest) && a[0] != "import") {
         std::cout << kScenarioHelp;
         return kExitOk;
     }
@@ -287,6 +299,7 @@ int cmdScenario(const Argv& a) {
     if (a[0] == "info") return info(rest);
     if (a[0] == "generate") return generate(rest);
     if (a[0] == "needs-search") return needsSearchCmd(rest);
+    if (a[0] == "import") return scenarioImport(rest);
     return usageError("scenario", "unknown subcommand '" + a[0] + "'");
 }
 

@@ -28,6 +28,8 @@ int cmdCompare(const Argv& args);
 int cmdReproduce(const Argv& args);
 int cmdReport(const Argv& args);
 int cmdBenchmark(const Argv& args);
+int cmdExport(const Argv& args);
+int scenarioImport(const Argv& args);
 
 // Table II's layout, one row per result.
 void printTable(std::ostream& os, const std::vector<EvalResult>& results);

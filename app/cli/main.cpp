@@ -37,6 +37,8 @@ Commands:
   scenario generate           make a cluttered map (--level 1-4 --seed S -o FILE), or a whole
                               random search mission (--mission)
   scenario needs-search FILE  the best blind path against planners that look, for every T
+  scenario import GIS -o FILE a geo-referenced search mission from GeoJSON, KML, Shapefile or
+                              GeoPackage obstacles and areas (GDAL)
   render FILE -o OUT.svg      draw a scenario (obstacles, zones, UAV start, target routes),
                               or flown paths with --trajectories T.json
   simulate FILE               run episodes of a policy and print their outcomes
@@ -46,6 +48,8 @@ Commands:
   train SCENARIO -o POLICY    train a DDPG policy (progress, checkpoints, resume)
   compare SCENARIO --policy P DDPG beside the Dijkstra benchmark on the same seeds
   reproduce table2|table3     train, compare and write the paper's tables with ours
+  export SCENARIO -o FILE     one simulated flight as a QGroundControl .plan, QGC WPL, KML or
+                              GeoJSON (--format, --planner or --policy, --seed)
   report RUN -o FILE          a stored run as PDF, HTML or CSV
   demo                        simulate the shipped env1 and write its picture
 
@@ -90,6 +94,7 @@ int main(int argc, char** argv) {
         if (cmd == "reproduce") return cmdReproduce(rest);
         if (cmd == "report") return cmdReport(rest);
         if (cmd == "benchmark") return cmdBenchmark(rest);
+        if (cmd == "export") return cmdExport(rest);
         std::cerr << "seeker-cli: error: unknown command '" << cmd << "'\nTry 'seeker-cli --help'.\n";
         return kExitUsage;
     } catch (const std::exception& e) {

@@ -240,6 +240,28 @@ struct EpisodeConfig {
     }
 };
 
+// Where the map lies on Earth (version 2, optional): the map's point (0, 0) at a WGS 84
+// latitude/longitude, its +x axis on a compass bearing, a scale, and the altitude flown. The
+// projection is a transverse Mercator centred on the origin (engine/geo/geo_transform.h).
+struct GeoReference {
+    double latitude = 0.0;        // degrees north, of the map's (0, 0)
+    double longitude = 0.0;       // degrees east
+    double xAxisBearing = 90.0;   // degrees clockwise from true north of the map's +x axis (90: x east, y north)
+    double metresPerUnit = 1.0;   // ground metres per map unit
+    double altitude = 50.0;       // cruise altitude above the take-off point, metres
+    template <class V> void fields(V& v) {
+        v.num("latitude", latitude, Range::closed(-85.0, 85.0), "latitude of the map's (0, 0), degrees (WGS 84)");
+        v.num("longitude", longitude, Range::closed(-180.0, 180.0), "longitude of the map's (0, 0), degrees (WGS 84)");
+        v.num("x_axis_bearing", xAxisBearing, Range::closed(-360.0, 360.0), "compass bearing of the map's x axis, degrees (90: east)");
+        v.num("metres_per_unit", metresPerUnit, Range::positive(10000.0), "ground metres per map unit");
+        v.num("altitude", altitude, Range::closed(1.0, 10000.0), "cruise altitude above the take-off point, metres");
+    }
+    bool operator==(const GeoReference& o) const {
+        return latitude == o.latitude && longitude == o.longitude && xAxisBearing == o.xAxisBearing && metresPerUnit == o.metresPerUnit &&
+               altitude == o.altitude;
+    }
+};
+
 struct Scenario {
     std::string name;
     std::string description;
@@ -251,6 +273,7 @@ struct Scenario {
     SensingConfig sensing;
     RewardConfig reward;
     EpisodeConfig episode;
+    std::optional<GeoReference> geo;  // version 2 only; absent: abstract units
 
     // Everything but obstacles and texts, in file order (version 1's start_zone is its loader's).
     template <class V> void groups(V& v) {

@@ -132,6 +132,13 @@ std::optional<Scenario> loadV2(const json& root, std::vector<Diagnostic>& errs) 
     r.text("description", s.description);
     s.groups(r);
     readObstacles(r, errs, s.obstacles, 2);
+    if (const json* gj = r.find("geo")) {
+        if (gj->is_object() && (!gj->contains("latitude") || !gj->contains("longitude")))
+            r.error("geo", "needs the \"latitude\" and \"longitude\" of the map's (0, 0)");
+        GeoReference g;
+        r.group("geo", g);
+        s.geo = g;
+    }
     r.finish();
     if (!errs.empty()) {
         addRangeProblems(s, errs);
@@ -240,6 +247,8 @@ ojson scenarioToJson(const Scenario& sc) {
     w.group("sensing", s.sensing);
     w.group("reward", s.reward);
     w.group("episode", s.episode);
+    // Only when present: a scenario without one keeps its content hash.
+    if (s.geo) w.group("geo", *s.geo);
     return j;
 }
 

@@ -63,6 +63,7 @@ std::vector<Diagnostic> validateFieldRanges(const Scenario& sc) {
     Scenario s = sc;
     RangeChecker rc("", errs);
     s.groups(rc);
+    if (s.geo) rc.group("geo", *s.geo);
     return errs;
 }
 

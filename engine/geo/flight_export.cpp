@@ -1,0 +1,277 @@
+#include "geo/flight_export.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "json/field_io.h"
+#include "scenario/scenario_io.h"
+
+namespace seeker {
+
+using ojson = nlohmann::ordered_json;
+
+std::optional<FlightFormat> flightFormatNamed(const std::string& s) {
+    for (FlightFormat f : {FlightFormat::Plan, FlightFormat::Wpl, FlightFormat::Kml, FlightFormat::GeoJson})
+        if (s == flightFormatName(f)) return f;
+    return std::nullopt;
+}
+
+const char* flightFormatName(FlightFormat f) {
+    switch (f) {
+        case FlightFormat::Plan: return "plan";
+        case FlightFormat::Wpl: return "wpl";
+        case FlightFormat::Kml: return "kml";
+        default: return "geojson";
+    }
+}
+
+const char* flightFormatNames() { return "plan, wpl, kml, geojson"; }
+
+std::string flightDescription(const Scenario& s, const FlownEpisode& e) {
+    const int steps = e.path.empty() ? 0 : int(e.path.size()) - 1;
+    return "Seeker mission '" + s.name + "': the open-loop replay of one simulated episode (planner " + e.planner + ", seed " +
+           std::to_string(e.seed) + ", " + std::to_string(steps) + " steps, " + std::to_string(e.visited) + " of " + std::to_string(e.targets) +
+           " simulated targets found" + (e.obstacleHits ? ", " + std::to_string(e.obstacleHits) + " obstacle hits" : std::string()) +
+           "). The waypoints are where the UAV flew in simulation against simulated targets; this is not the closed-loop policy, "
+           "which reacts to what it sees, and real targets will move differently. Altitude " +
+           fmtNumber(s.geo ? s.geo->altitude : 0.0) + " m above the take-off point.";
+}
+
+namespace {
+
+// The outline of an obstacle or area, counter-clockwise; circles as kCircleVertices points.
+std::vector<Vec2> outlineOf(const Obstacle& o) {
+    if (const auto* c = std::get_if<CircleObstacle>(&o)) {
+        std::vector<Vec2> pts;
+        for (int k = 0; k < kCircleVertices; ++k) {
+            const double a = 2.0 * kPi * k / kCircleVertices;
+            pts.push_back(c->center + c->radius * Vec2(std::cos(a), std::sin(a)));
+        }
+        return pts;
+    }
+    return obstacleOutline(o);
+}
+
+struct GeoFeature {
+    std::string role, name;
+    std::vector<LatLon> ring;   // polygon: closed on writing
+    std::vector<LatLon> line;   // the flown path
+    std::optional<LatLon> point;
+    double radiusMetres = 0.0;  // circles
+};
+
+std::vector<LatLon> toWgs(const GeoTransform& t, const std::vector<Vec2>& pts) {
+    std::vector<LatLon> out;
+    for (const auto& p : pts) out.push_back(t.toWgs84(p));
+    return out;
+}
+
+// Everything a GIS file shows: obstacles, prior, goal, UAV start, the flown path.
+std::vector<GeoFeature> mapFeatures(const Scenario& s, const GeoTransform& t, const FlownEpisode& e) {
+    std::vector<GeoFeature> fs;
+    for (size_t i = 0; i < s.obstacles.size(); ++i) {
+        GeoFeature f;
+        f.role = "obstacle";
+        f.name = "obstacle " + std::to_string(i + 1) + " (" + obstacleTypeName(s.obstacles[i]) + ")";
+        f.ring = toWgs(t, outlineOf(s.obstacles[i]));
+        if (const auto* c = std::get_if<CircleObstacle>(&s.obstacles[i])) f.radiusMetres = c->radius * s.geo->metresPerUnit;
+        fs.push_back(std::move(f));
+    }
+    fs.push_back({"prior", "prior area (where the targets may start)", toWgs(t, s.targets.prior.outline()), {}, {}, 0});
+    if (s.goal.isArea) fs.push_back({"goal", "goal area (where the targets head)", toWgs(t, s.goal.area.outline()), {}, {}, 0});
+    else fs.push_back({"goal", "goal (the leader's mean end point)", {}, {}, t.toWgs84(s.goal.mean), 0});
+    if (s.uav.startArea) fs.push_back({"uav_start", "UAV start area", toWgs(t, s.uav.startArea->outline()), {}, {}, 0});
+    if (!e.path.empty()) {
+        fs.push_back({"take_off", "take-off (this episode's UAV start)", {}, {}, t.toWgs84(e.path.front()), 0});
+        fs.push_back({"flown_path", "flown path (" + e.planner + ", seed " + std::to_string(e.seed) + ")", {}, toWgs(t, e.path), {}, 0});
+    }
+    return fs;
+}
+
+ojson lonLat(const LatLon& p, double alt = std::nan("")) {
+    ojson a = ojson::array({p.lon, p.lat});
+    if (std::isfinite(alt)) a.push_back(alt);
+    return a;
+}
+
+std::string geoJson(const Scenario& s, const GeoTransform& t, const FlownEpisode& e) {
+    ojson fc = ojson::object();
+    fc["type"] = "FeatureCollection";
+    fc["name"] = s.name;
+    fc["description"] = flightDescription(s, e);
+    ojson feats = ojson::array();
+    for (const auto& f : mapFeatures(s, t, e)) {
+        ojson g = ojson::object();
+        if (!f.ring.empty()) {
+            ojson ring = ojson::array();
+            for (const auto& p : f.ring) ring.push_back(lonLat(p));
+            ring.push_back(lonLat(f.ring.front()));
+            g["type"] = "Polygon";
+            g["coordinates"] = ojson::array({ring});
+        } else if (!f.line.empty()) {
+            ojson line = ojson::array();
+            for (const auto& p : f.line) line.push_back(lonLat(p, s.geo->altitude));
+            g["type"] = "LineString";
+            g["coordinates"] = line;
+        } else {
+            g["type"] = "Point";
+            g["coordinates"] = lonLat(*f.point);
+        }
+        ojson props = {{"role", f.role}, {"name", f.name}};
+        if (f.radiusMetres > 0) props["radius_m"] = f.radiusMetres;
+        feats.push_back({{"type", "Feature"}, {"properties", props}, {"geometry", g}});
+    }
+    fc["features"] = feats;
+    return fc.dump(1) + "\n";
+}
+
+std::string xmlEscape(const std::string& s) {
+    std::string o;
+    for (char c : s) {
+        if (c == '&') o += "&amp;";
+        else if (c == '<') o += "&lt;";
+        else if (c == '>') o += "&gt;";
+        else if (c == '"') o += "&quot;";
+        else o += c;
+    }
+    return o;
+}
+
+std::string kmlCoords(const std::vector<LatLon>& pts, double alt, bool close) {
+    std::string o;
+    char buf[96];
+    for (size_t i = 0; i < pts.size() + (close ? 1 : 0); ++i) {
+        const LatLon& p = pts[i % pts.size()];
+        std::snprintf(buf, sizeof buf, "%.10f,%.10f,%.3f ", p.lon, p.lat, alt);
+        o += buf;
+    }
+    return o;
+}
+
+std::string kml(const Scenario& s, const GeoTransform& t, const FlownEpisode& e) {
+    std::ostringstream o;
+    o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n"
+      << "<name>" << xmlEscape(s.name) << "</name>\n<description>" << xmlEscape(flightDescription(s, e)) << "</description>\n";
+    const std::pair<const char*, const char*> styles[] = {{"obstacle", "b0404040"}, {"prior", "5000a5ff"}, {"goal", "5000c000"},
+                                                         {"uav_start", "50ff8000"}, {"take_off", "ffff8000"}, {"flown_path", "ff0000e0"}};
+    for (const auto& [id, colour] : styles)
+        o << "<Style id=\"" << id << "\"><LineStyle><color>" << colour << "</color><width>2</width></LineStyle><PolyStyle><color>" << colour
+          << "</color></PolyStyle></Style>\n";
+    for (const auto& f : mapFeatures(s, t, e)) {
+        o << "<Placemark><name>" << xmlEscape(f.name) << "</name><styleUrl>#" << f.role << "</styleUrl>";
+        o << "<ExtendedData><Data name=\"role\"><value>" << f.role << "</value></Data></ExtendedData>";
+        if (!f.ring.empty())
+            o << "<Polygon><outerBoundaryIs><LinearRing><coordinates>" << kmlCoords(f.ring, 0, true)
+              << "</coordinates></LinearRing></outerBoundaryIs></Polygon>";
+        else if (!f.line.empty())
+            o << "<LineString><altitudeMode>relativeToGround</altitudeMode><coordinates>" << kmlCoords(f.line, s.geo->altitude, false)
+              << "</coordinates></LineString>";
+        else
+            o << "<Point><coordinates>" << kmlCoords({*f.point}, 0, false) << "</coordinates></Point>";
+        o << "</Placemark>\n";
+    }
+    o << "</Document>\n</kml>\n";
+    return o.str();
+}
+
+// QGroundControl's SimpleItem: MAVLink command, frame and its seven parameters.
+ojson simpleItem(int seq, int command, int frame, const ojson& params, double altitude) {
+    ojson it = ojson::object();
+    it["AMSLAltAboveTerrain"] = nullptr;
+    it["Altitude"] = altitude;
+    it["AltitudeMode"] = 1;  // relative to the launch point
+    it["autoContinue"] = true;
+    it["command"] = command;
+    it["doJumpId"] = seq;
+    it["frame"] = frame;
+    it["params"] = params;
+    it["type"] = "SimpleItem";
+    return it;
+}
+
+ojson planFence(const Scenario& s, const GeoTransform& t) {
+    ojson circles = ojson::array(), polygons = ojson::array();
+    auto polygon = [&](const std::vector<Vec2>& pts, bool inclusion) {
+        ojson poly = ojson::array();
+        for (const auto& p : pts) {
+            const LatLon ll = t.toWgs84(p);
+            poly.push_back({ll.lat, ll.lon});
+        }
+        polygons.push_back({{"inclusion", inclusion}, {"polygon", poly}, {"version", 1}});
+    };
+    for (const auto& o : s.obstacles) {
+        if (const auto* c = std::get_if<CircleObstacle>(&o)) {
+            const LatLon ll = t.toWgs84(c->center);
+            circles.push_back({{"circle", {{"center", {ll.lat, ll.lon}}, {"radius", c->radius * s.geo->metresPerUnit}}},
+                               {"inclusion", false},
+                               {"version", 1}});
+        } else {
+            polygon(obstacleOutline(o), false);
+        }
+    }
+    polygon(s.targets.prior.outline(), true);
+    return {{"circles", circles}, {"polygons", polygons}, {"version", 2}};
+}
+
+std::string plan(const Scenario& s, const GeoTransform& t, const FlownEpisode& e) {
+    const double alt = s.geo->altitude;
+    ojson items = ojson::array();
+    const LatLon home = t.toWgs84(e.path.front());
+    items.push_back(simpleItem(1, MavCommand::Takeoff, MavFrame::GlobalRelativeAltitude, {0, 0, 0, nullptr, home.lat, home.lon, alt}, alt));
+    for (size_t k = 1; k < e.path.size(); ++k) {
+        const LatLon p = t.toWgs84(e.path[k]);
+        items.push_back(simpleItem(int(k) + 1, MavCommand::Waypoint, MavFrame::GlobalRelativeAltitude, {0, 0, 0, nullptr, p.lat, p.lon, alt}, alt));
+    }
+    items.push_back(simpleItem(int(e.path.size()) + 1, MavCommand::ReturnToLaunch, MavFrame::Mission, {0, 0, 0, 0, 0, 0, 0}, 0));
+    ojson mission = ojson::object();
+    mission["cruiseSpeed"] = 15;
+    mission["firmwareType"] = 12;  // PX4; ArduPilot reads the same items
+    mission["globalPlanAltitudeMode"] = 1;
+    mission["hoverSpeed"] = 5;
+    mission["items"] = items;
+    mission["plannedHomePosition"] = {home.lat, home.lon, 0};
+    mission["vehicleType"] = 2;  // multirotor
+    mission["version"] = 2;
+    ojson root = ojson::object();
+    root["fileType"] = "Plan";
+    root["geoFence"] = planFence(s, t);
+    root["groundStation"] = "Seeker";
+    root["mission"] = mission;
+    root["rallyPoints"] = {{"points", ojson::array()}, {"version", 2}};
+    root["version"] = 1;
+    // Not read by QGroundControl (it ignores keys it does not know): what the plan is.
+    root["description"] = flightDescription(s, e);
+    return root.dump(4) + "\n";
+}
+
+std::string wpl(const Scenario& s, const GeoTransform& t, const FlownEpisode& e) {
+    const double alt = s.geo->altitude;
+    std::string o = "QGC WPL 110\n";
+    char buf[256];
+    auto line = [&](int idx, int current, int frame, int cmd, const LatLon& p, double z) {
+        std::snprintf(buf, sizeof buf, "%d\t%d\t%d\t%d\t0\t0\t0\t0\t%.10f\t%.10f\t%.3f\t1\n", idx, current, frame, cmd, p.lat, p.lon, z);
+        o += buf;
+    };
+    const LatLon home = t.toWgs84(e.path.front());
+    line(0, 1, MavFrame::Global, MavCommand::Waypoint, home, 0.0);  // home (the launch point)
+    line(1, 0, MavFrame::GlobalRelativeAltitude, MavCommand::Takeoff, home, alt);
+    for (size_t k = 1; k < e.path.size(); ++k) line(int(k) + 1, 0, MavFrame::GlobalRelativeAltitude, MavCommand::Waypoint, t.toWgs84(e.path[k]), alt);
+    line(int(e.path.size()) + 1, 0, MavFrame::Mission, MavCommand::ReturnToLaunch, {0, 0}, 0.0);
+    return o;
+}
+
+}  // namespace
+
+std::string exportFlight(const Scenario& s, const GeoTransform& t, const FlownEpisode& e, FlightFormat f) {
+    switch (f) {
+        case FlightFormat::Plan: return plan(s, t, e);
+        case FlightFormat::Wpl: return wpl(s, t, e);
+        case FlightFormat::Kml: return kml(s, t, e);
+        default: return geoJson(s, t, e);
+    }
+}
+
+}  // namespace seeker
