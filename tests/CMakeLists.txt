@@ -26,6 +26,14 @@ target_compile_definitions(seeker_engine_tests PRIVATE
     SEEKER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(seeker_engine_tests DISCOVERY_TIMEOUT 60)
 
+add_executable(seeker_geo_tests geo/test_geo.cpp)
+target_link_libraries(seeker_geo_tests PRIVATE seeker_geo GTest::gtest_main)
+target_compile_definitions(seeker_geo_tests PRIVATE
+    SEEKER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+    SEEKER_CLI="$<TARGET_FILE:seeker-cli>")
+add_dependencies(seeker_geo_tests seeker-cli)
+gtest_discover_tests(seeker_geo_tests DISCOVERY_TIMEOUT 60)
+
 add_test(NAME cli.seeker_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:seeker-cli> ${PROJECT_SOURCE_DIR})
 
 add_executable(seeker_agent_tests

@@ -204,7 +204,9 @@ bool collectParts(OGRGeometryH g, std::vector<Part>& parts, std::string& why) {
 std::optional<FeatureRole> roleOf(Context& c, OGRFeatureH f, const std::optional<FeatureRole>& layerRole, const std::string& where,
                                   bool& bad) {
     if (layerRole) return layerRole;
-    const int i = OGR_FD_GetFieldIndex(OGR_F_GetDefnRef(f), c.opt.roleField.c_str());
+    int i = OGR_FD_GetFieldIndex(OGR_F_GetDefnRef(f), c.opt.roleField.c_str());
+    // A Shapefile cuts field names to 10 characters: seeker_role is seeker_rol there.
+    if (i < 0 && c.opt.roleField.size() > 10) i = OGR_FD_GetFieldIndex(OGR_F_GetDefnRef(f), c.opt.roleField.substr(0, 10).c_str());
     if (i < 0 || !OGR_F_IsFieldSetAndNotNull(f, i)) return std::nullopt;
     const std::string v = OGR_F_GetFieldAsString(f, i);
     auto r = featureRoleNamed(v);

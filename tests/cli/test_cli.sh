@@ -260,5 +260,26 @@ if [ "$(id -u)" -eq 0 ] && command -v setpriv >/dev/null &&
   chmod 755 "$tmp/rodb"
 fi
 
+# Geo: import a GIS file, export every flight format, refuse what cannot be exported.
+check "import help" 0 "$cli" scenario import --help
+contains "import help says usage" "$tmp/out" "Usage:"
+check "import gis" 0 "$cli" scenario import "$root/tests/data/gis/tempelhof.geojson" -o "$tmp/geo.json"
+check "import lists layers" 0 "$cli" scenario import "$root/tests/data/gis/tempelhof.geojson" --list
+contains "import layer line" "$tmp/out" "tempelhof"
+check "import needs -o" 2 "$cli" scenario import "$root/tests/data/gis/tempelhof.geojson"
+check "import bad origin" 2 "$cli" scenario import "$root/tests/data/gis/tempelhof.geojson" --origin 99,13 -o "$tmp/x.json"
+for f in plan wpl kml geojson; do
+  check "export $f" 0 "$cli" export "$root/scenarios/geo-tempelhof.json" --planner belief-greedy --seed 2 --format $f -o "$tmp/flight.$f"
+done
+contains "plan is a plan" "$tmp/flight.plan" '"fileType": "Plan"'
+contains "plan says what it is" "$tmp/flight.plan" "open-loop replay"
+contains "wpl header" "$tmp/flight.wpl" "QGC WPL 110"
+check "export needs geo" 1 "$cli" export "$root/scenarios/search1.json" --planner lawnmower --format plan -o "$tmp/no.plan"
+contains "export needs geo says so" "$tmp/err" "has no geo-reference"
+check "export bad format" 2 "$cli" export "$root/scenarios/geo-tempelhof.json" --planner lawnmower --format gpx -o "$tmp/no.gpx"
+check "export unknown planner" 2 "$cli" export "$root/scenarios/geo-tempelhof.json" --planner nobody --format plan -o "$tmp/no.plan"
+check "export to a full disk" 1 "$cli" export "$root/scenarios/geo-tempelhof.json" --planner lawnmower --format kml -o /dev/full
+[ ! -e "$tmp/no.plan" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: a refused export wrote a file"; }
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

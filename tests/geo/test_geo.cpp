@@ -1,0 +1,454 @@
+// Geo-referenced missions: PROJ transforms, GIS import through GDAL, flight-plan export, read
+// back with GDAL's own command-line tools (ogr2ogr, ogrinfo, gdaltransform).
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "env/rollout.h"
+#include "eval/evaluate.h"
+#include "geo/flight_export.h"
+#include "geo/gis_import.h"
+#include "scenario/scenario_io.h"
+#include "scenario/validate.h"
+
+using namespace seeker;
+
+namespace {
+
+const std::string kGis = std::string(SEEKER_TEST_DATA_DIR) + "/gis/tempelhof.geojson";
+
+std::string run(const std::string& cmd) {
+    std::string out;
+    FILE* p = popen(("{ " + cmd + "; } 2>&1").c_str(), "r");
+    if (!p) return out;
+    char buf[4096];
+    size_t n;
+    while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+    pclose(p);
+    return out;
+}
+
+struct TempDir {
+    std::string path;
+    TempDir() {
+        char tmpl[] = "/tmp/seeker-geo-XXXXXX";
+        path = mkdtemp(tmpl);
+    }
+    ~TempDir() { run("rm -rf '" + path + "'"); }
+    std::string operator/(const std::string& f) const { return path + "/" + f; }
+};
+
+bool exists(const std::string& p) {
+    struct stat st;
+    return ::stat(p.c_str(), &st) == 0;
+}
+
+std::string slurp(const std::string& p) {
+    std::ifstream f(p);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+}
+
+// Every polygon ring of a GeoJSON file as (lon, lat) lists, in file order.
+std::vector<std::vector<LatLon>> geojsonRings(const std::string& path) {
+    const auto j = nlohmann::json::parse(slurp(path));
+    std::vector<std::vector<LatLon>> rings;
+    for (const auto& f : j["features"]) {
+        if (f["geometry"]["type"] != "Polygon") continue;
+        std::vector<LatLon> r;
+        for (const auto& c : f["geometry"]["coordinates"][0]) r.push_back({c[1].get<double>(), c[0].get<double>()});
+        r.pop_back();  // closing point
+        rings.push_back(r);
+    }
+    return rings;
+}
+
+// What ogrinfo prints of each feature's geometry, as (lon, lat) rings and lines.
+std::vector<std::vector<LatLon>> ogrinfoGeometries(const std::string& path) {
+    const std::string text = run("ogrinfo -ro -al -q '" + path + "'");
+    static const std::regex geom(R"((POLYGON|LINESTRING) (?:Z )?\(+([^)]*)\))");
+    static const std::regex number(R"(-?[0-9.]+(?:e-?[0-9]+)?)");
+    std::vector<std::vector<LatLon>> out;
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), geom); it != std::sregex_iterator(); ++it) {
+        std::stringstream pts((*it)[2].str());
+        std::string vertex;
+        std::vector<LatLon> ring;
+        while (std::getline(pts, vertex, ',')) {
+            std::vector<double> v;
+            for (auto n = std::sregex_iterator(vertex.begin(), vertex.end(), number); n != std::sregex_iterator(); ++n) v.push_back(std::stod(n->str()));
+            if (v.size() >= 2) ring.push_back({v[1], v[0]});
+        }
+        if ((*it)[1] == "POLYGON") ring.pop_back();
+        out.push_back(ring);
+    }
+    return out;
+}
+
+Scenario imported(const std::string& file, GisImportOptions o = {}) {
+    const GisImport r = importGis(file, o);
+    for (const auto& d : r.errors) ADD_FAILURE() << d.str();
+    EXPECT_TRUE(r.ok());
+    return r.ok() ? *r.scenario : Scenario{};
+}
+
+FlownEpisode fly(const Scenario& s, const std::string& planner, uint64_t seed) {
+    Environment env(s);
+    auto p = makePlanner(planner, env);
+    EpisodeTrace tr;
+    const EpisodeOutcome o = runEpisode(env, *p, seed, &tr);
+    return {p->name(), seed, tr.uav, o.targets, o.visited, o.obstacleHits};
+}
+
+bool insidePolygon(const std::vector<std::pair<double, double>>& poly, double x, double y) {
+    bool in = false;
+    for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+        const auto [xi, yi] = poly[i];
+        const auto [xj, yj] = poly[j];
+        if ((yi > y) != (yj > y) && x < (xj - xi) * (y - yi) / (yj - yi) + xi) in = !in;
+    }
+    return in;
+}
+
+}  // namespace
+
+TEST(GeoTransform, RoundTripsAndAgreesWithGdaltransform) {
+    GeoReference g;
+    g.latitude = 52.47;
+    g.longitude = 13.40;
+    g.xAxisBearing = 60;
+    g.metresPerUnit = 7.5;
+    std::string err;
+    auto t = GeoTransform::make(g, err);
+    ASSERT_TRUE(t) << err;
+    const Vec2 p(123.4, -56.7);
+    const LatLon ll = t->toWgs84(p);
+    EXPECT_NEAR((t->toMap(ll) - p).norm(), 0.0, 1e-7);
+    // The origin is the map's (0, 0); the x axis runs on bearing 60 (north-east, more east).
+    const LatLon o = t->toWgs84(Vec2(0, 0));
+    EXPECT_NEAR(o.lat, 52.47, 1e-12);
+    EXPECT_NEAR(o.lon, 13.40, 1e-12);
+    const LatLon x = t->toWgs84(Vec2(100, 0));
+    EXPECT_GT(x.lat, o.lat);
+    EXPECT_GT(x.lon - o.lon, 0.0);
+    // PROJ through GDAL's own tool, from the projected metres of the documented formula.
+    const Vec2 en = projectedFromMap(g, p);
+    char cmd[512];
+    std::snprintf(cmd, sizeof cmd, "echo '%.6f %.6f' | gdaltransform -s_srs '%s' -t_srs EPSG:4326", en.x(), en.y(), localProjString(g).c_str());
+    double lon = 0, lat = 0;
+    ASSERT_EQ(std::sscanf(run(cmd).c_str(), "%lf %lf", &lon, &lat), 2) << run(cmd);
+    EXPECT_NEAR(lat, ll.lat, 1e-9);
+    EXPECT_NEAR(lon, ll.lon, 1e-9);
+}
+
+TEST(GeoTransform, RefusesAnImpossibleReference) {
+    GeoReference g;
+    g.latitude = 89.5;
+    std::string err;
+    EXPECT_FALSE(GeoTransform::make(g, err));
+    EXPECT_NE(err.find("latitude"), std::string::npos);
+}
+
+TEST(GisImport, ShippedGeoJsonKeepsEveryVertex) {
+    const Scenario s = imported(kGis);
+    ASSERT_TRUE(s.geo);
+    EXPECT_EQ(s.obstacles.size(), 7u);
+    EXPECT_EQ(s.targets.prior.kind, Area::Kind::Polygon);
+    EXPECT_FALSE(s.uav.startArea);
+    EXPECT_TRUE(validateScenario(s, 2).empty());
+    std::string err;
+    auto t = GeoTransform::make(*s.geo, err);
+    const auto rings = geojsonRings(kGis);
+    ASSERT_EQ(rings.size(), 7u);  // six obstacles and the prior (the seventh obstacle is a point)
+    size_t ring = 0;
+    for (const auto& o : s.obstacles) {
+        const auto* pg = std::get_if<PolygonObstacle>(&o);
+        if (!pg) continue;
+        ASSERT_EQ(pg->points.size(), rings[ring].size());
+        for (size_t k = 0; k < pg->points.size(); ++k) {
+            const LatLon ll = t->toWgs84(pg->points[k]);
+            EXPECT_NEAR(ll.lat, rings[ring][k].lat, 1e-9);
+            EXPECT_NEAR(ll.lon, rings[ring][k].lon, 1e-9);
+        }
+        ++ring;
+    }
+    // The point obstacle: 25 m at 10 m per unit.
+    bool circle = false;
+    for (const auto& o : s.obstacles)
+        if (const auto* c = std::get_if<CircleObstacle>(&o)) {
+            circle = true;
+            EXPECT_DOUBLE_EQ(c->radius, 2.5);
+        }
+    EXPECT_TRUE(circle);
+}
+
+TEST(GisImport, SameMissionFromEveryFormatGdalWrites) {
+    TempDir d;
+    const Scenario ref = imported(kGis);
+    const std::string gpkg = d / "t.gpkg", kml = d / "t.kml";
+    run("ogr2ogr -f GPKG '" + gpkg + "' '" + kGis + "' -t_srs EPSG:25833");  // projected (UTM 33N)
+    run("ogr2ogr -f KML '" + kml + "' '" + kGis + "'");
+    run("mkdir '" + d / "shp" + "' && ogr2ogr -f 'ESRI Shapefile' '" + d / "shp/obstacles.shp" + "' '" + kGis +
+        "' -where \"seeker_role = 'obstacle'\" -nlt MULTIPOLYGON -skipfailures");
+    for (const std::string& f : {gpkg, kml}) {
+        const Scenario s = imported(f);
+        ASSERT_EQ(s.obstacles.size(), ref.obstacles.size()) << f;
+        EXPECT_NEAR(s.geo->latitude, ref.geo->latitude, 1e-9) << f;
+        EXPECT_NEAR(s.geo->longitude, ref.geo->longitude, 1e-9) << f;
+        for (size_t i = 0; i < s.obstacles.size(); ++i) {
+            const auto a = obstacleOutline(s.obstacles[i]), b = obstacleOutline(ref.obstacles[i]);
+            ASSERT_EQ(a.size(), b.size());
+            for (size_t k = 0; k < a.size(); ++k) EXPECT_LT((a[k] - b[k]).norm(), 1e-4) << f;  // a millimetre at 10 m per unit
+        }
+    }
+    // A Shapefile of the obstacles alone (multipolygons) has no prior, and the import says so.
+    const GisImport r = importGis(d / "shp/obstacles.shp", {});
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.errors[0].message.find("no prior"), std::string::npos) << r.errors[0].str();
+}
+
+TEST(GisImport, RolesByLayer) {
+    TempDir d;
+    const std::string gpkg = d / "layers.gpkg";
+    run("ogr2ogr -f GPKG '" + gpkg + "' '" + kGis + "' -nln buildings -where \"seeker_role = 'obstacle'\"");
+    run("ogr2ogr -f GPKG -update '" + gpkg + "' '" + kGis + "' -nln search -where \"seeker_role = 'prior'\"");
+    run("ogr2ogr -f GPKG -update '" + gpkg + "' '" + kGis + "' -nln base -where \"seeker_role = 'uav_start'\"");
+    GisImportOptions o;
+    o.obstaclesLayer = "buildings";
+    o.priorLayer = "search";
+    o.uavStartLayer = "base";
+    o.metresPerUnit = 20;
+    const Scenario s = imported(gpkg, o);
+    EXPECT_EQ(s.obstacles.size(), 7u);
+    EXPECT_DOUBLE_EQ(s.geo->metresPerUnit, 20.0);
+    o.priorLayer = "nowhere";
+    const GisImport bad = importGis(gpkg, o);
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.errors[0].message.find("no layer 'nowhere'"), std::string::npos);
+    EXPECT_NE(bad.errors[0].message.find("'buildings'"), std::string::npos);  // the layers it has
+}
+
+TEST(GisImport, HolesFilledMultipolygonsSplitFeaturesNamed) {
+    TempDir d;
+    const std::string f = d / "h.geojson";
+    std::ofstream(f) << R"({"type":"FeatureCollection","features":[
+ {"type":"Feature","properties":{"name":"Courtyard block"},"geometry":{"type":"Polygon","coordinates":[
+   [[13.40,52.470],[13.402,52.470],[13.402,52.4712],[13.40,52.4712],[13.40,52.470]],
+   [[13.4005,52.4703],[13.4015,52.4703],[13.4015,52.4709],[13.4005,52.4709],[13.4005,52.4703]]]}},
+ {"type":"Feature","properties":{"name":"Twin sheds"},"geometry":{"type":"MultiPolygon","coordinates":[
+   [[[13.404,52.470],[13.4045,52.470],[13.4045,52.4704],[13.404,52.470]]],
+   [[[13.406,52.470],[13.4065,52.470],[13.4065,52.4704],[13.406,52.470]]]]}},
+ {"type":"Feature","properties":{"seeker_role":"prior"},"geometry":{"type":"Polygon","coordinates":[
+   [[13.408,52.472],[13.412,52.472],[13.412,52.475],[13.408,52.475],[13.408,52.472]]]}},
+ {"type":"Feature","properties":{"seeker_role":"uav_start"},"geometry":{"type":"Point","coordinates":[13.399,52.4695]}}]})";
+    const GisImport r = importGis(f, {});
+    for (const auto& e : r.errors) ADD_FAILURE() << e.str();
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r.scenario->obstacles.size(), 3u);
+    ASSERT_EQ(r.notes.size(), 1u);
+    EXPECT_NE(r.notes[0].find("Courtyard block"), std::string::npos);
+    EXPECT_NE(r.notes[0].find("hole"), std::string::npos);
+}
+
+TEST(GisImport, ObstacleOverTheStartNamesTheFeature) {
+    TempDir d;
+    const std::string f = d / "o.geojson";
+    std::ofstream(f) << R"({"type":"FeatureCollection","features":[
+ {"type":"Feature","properties":{"name":"Barn"},"geometry":{"type":"Polygon","coordinates":[
+   [[13.3985,52.4690],[13.3995,52.4690],[13.3995,52.4700],[13.3985,52.4700],[13.3985,52.4690]]]}},
+ {"type":"Feature","properties":{"seeker_role":"prior"},"geometry":{"type":"Polygon","coordinates":[
+   [[13.408,52.472],[13.412,52.472],[13.412,52.475],[13.408,52.475],[13.408,52.472]]]}},
+ {"type":"Feature","properties":{"seeker_role":"uav_start"},"geometry":{"type":"Point","coordinates":[13.399,52.4695]}}]})";
+    const GisImport r = importGis(f, {});
+    ASSERT_FALSE(r.ok());
+    std::string all;
+    for (const auto& e : r.errors) all += e.str() + "\n";
+    EXPECT_NE(all.find("'Barn'"), std::string::npos) << all;
+    EXPECT_EQ(all.find("obstacles["), std::string::npos) << all;  // no field paths
+}
+
+// Each refused quickly, with a sentence naming the problem, and nothing written.
+TEST(GisImport, BadInputRefusedQuicklyWithASentence) {
+    TempDir d;
+    std::ofstream(d / "broken.geojson") << slurp(kGis).substr(0, 700);
+    run("ogr2ogr -f KML '" + d / "points.kml" + "' '" + kGis + "' -where \"seeker_role = 'uav_start'\"");
+    run("mkdir '" + d / "nodbf" + "' && ogr2ogr -f 'ESRI Shapefile' '" + d / "nodbf/a.shp" + "' '" + kGis +
+        "' -nlt MULTIPOLYGON -skipfailures; rm '" + d / "nodbf/a.dbf" + "'");
+    run("mkdir '" + d / "noproj" + "' && ogr2ogr -f 'ESRI Shapefile' '" + d / "noproj/a.shp" + "' '" + kGis +
+        "' -nlt MULTIPOLYGON -skipfailures; echo 'LOCAL_CS[\"site\",LOCAL_DATUM[\"x\",0],UNIT[\"metre\",1]]' > '" +
+        d / "noproj/a.prj" + "'");
+    {
+        std::ofstream big(d / "huge.geojson");
+        big << R"({"type":"FeatureCollection","features":[{"type":"Feature","properties":{"name":"coastline"},"geometry":{"type":"Polygon","coordinates":[[)";
+        const int n = 100000;
+        for (int k = 0; k <= n; ++k) {
+            const double a = 2 * kPi * (k % n) / n;
+            big << (k ? "," : "") << "[" << 13.40 + 0.002 * std::cos(a) << "," << 52.47 + 0.002 * std::sin(a) << "]";
+        }
+        big << "]]}}]}";
+    }
+    std::ofstream(d / "empty.geojson") << R"({"type":"FeatureCollection","features":[{"type":"Feature","properties":{"name":"ghost"},"geometry":{"type":"Polygon","coordinates":[]}}]})";
+    mkfifo((d / "fifo.geojson").c_str(), 0600);
+    const std::pair<std::string, std::string> cases[] = {
+        {"broken.geojson", "GDAL cannot read it"}, {"points.kml", "holds no polygons"},    {"nodbf/a.shp", "a.dbf is missing"},
+        {"noproj/a.shp", "cannot be transformed to WGS 84"}, {"huge.geojson", "100001 vertices"}, {"empty.geojson", "'ghost'"},
+        {"fifo.geojson", "not a regular file"}};
+    for (const auto& [file, says] : cases) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const std::string out = run(std::string(SEEKER_CLI) + " scenario import '" + d / file + "' -o '" + d / "out.json" + "'; echo rc=$?");
+        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        EXPECT_NE(out.find(says), std::string::npos) << file << ": " << out;
+        EXPECT_NE(out.find("rc=1"), std::string::npos) << file << ": " << out;
+        EXPECT_LT(secs, 5.0) << file;
+        EXPECT_FALSE(exists(d / "out.json")) << file;
+    }
+}
+
+TEST(FlightExport, GeoJsonAndKmlReadBackByOgrinfo) {
+    TempDir d;
+    const Scenario s = imported(kGis);
+    std::string err;
+    auto t = GeoTransform::make(*s.geo, err);
+    const FlownEpisode e = fly(s, "belief-greedy", 3);
+    ASSERT_GT(e.path.size(), 2u);
+    for (FlightFormat f : {FlightFormat::GeoJson, FlightFormat::Kml}) {
+        const std::string path = d / (std::string("out.") + flightFormatName(f));
+        std::ofstream(path) << exportFlight(s, *t, e, f);
+        const auto geoms = ogrinfoGeometries(path);
+        // Obstacles (the circle as a 72-gon), the prior, the goal, then the flown path.
+        ASSERT_EQ(geoms.size(), s.obstacles.size() + 3) << path;
+        const auto original = geojsonRings(kGis);
+        size_t ring = 0;
+        for (size_t i = 0; i < s.obstacles.size(); ++i) {
+            if (std::holds_alternative<CircleObstacle>(s.obstacles[i])) {
+                EXPECT_EQ(geoms[i].size(), size_t(kCircleVertices));
+                continue;
+            }
+            // Written counter-clockwise, so compare as sets of vertices.
+            for (const auto& v : original[ring++]) {
+                double best = 1e9;
+                for (const auto& w : geoms[i]) best = std::min(best, std::max(std::fabs(v.lat - w.lat), std::fabs(v.lon - w.lon)));
+                EXPECT_LT(best, 1e-6) << path << " obstacle " << i;
+            }
+            EXPECT_EQ(geoms[i].size(), original[ring - 1].size());
+        }
+        const auto& line = geoms.back();
+        ASSERT_EQ(line.size(), e.path.size()) << path;
+        for (size_t k = 0; k < line.size(); ++k) {
+            const LatLon ll = t->toWgs84(e.path[k]);
+            EXPECT_NEAR(line[k].lat, ll.lat, 1e-6);
+            EXPECT_NEAR(line[k].lon, ll.lon, 1e-6);
+        }
+    }
+}
+
+TEST(FlightExport, PlanFollowsQgcSchema) {
+    const Scenario s = imported(kGis);
+    std::string err;
+    auto t = GeoTransform::make(*s.geo, err);
+    const FlownEpisode e = fly(s, "lawnmower", 5);
+    const auto j = nlohmann::json::parse(exportFlight(s, *t, e, FlightFormat::Plan));
+    EXPECT_EQ(j["fileType"], "Plan");
+    EXPECT_EQ(j["version"], 1);
+    EXPECT_TRUE(j["groundStation"].is_string());
+    EXPECT_NE(j["description"].get<std::string>().find("open-loop replay"), std::string::npos);
+    const auto& m = j["mission"];
+    EXPECT_EQ(m["version"], 2);
+    ASSERT_TRUE(m["plannedHomePosition"].is_array());
+    EXPECT_EQ(m["plannedHomePosition"].size(), 3u);
+    const auto& items = m["items"];
+    ASSERT_EQ(items.size(), e.path.size() + 1);  // take-off, one waypoint per step, return
+    // Exclusion polygons (lat, lon) and circles, and the prior as the one inclusion polygon.
+    const auto& fence = j["geoFence"];
+    EXPECT_EQ(fence["version"], 2);
+    std::vector<std::vector<std::pair<double, double>>> exclusions;
+    int inclusions = 0;
+    for (const auto& p : fence["polygons"]) {
+        EXPECT_EQ(p["version"], 1);
+        std::vector<std::pair<double, double>> poly;
+        for (const auto& v : p["polygon"]) poly.push_back({v[1].get<double>(), v[0].get<double>()});
+        if (p["inclusion"].get<bool>()) ++inclusions;
+        else exclusions.push_back(poly);
+    }
+    EXPECT_EQ(inclusions, 1);
+    EXPECT_EQ(exclusions.size(), 6u);
+    ASSERT_EQ(fence["circles"].size(), 1u);
+    EXPECT_DOUBLE_EQ(fence["circles"][0]["circle"]["radius"].get<double>(), 25.0);
+    EXPECT_FALSE(fence["circles"][0]["inclusion"].get<bool>());
+    for (size_t k = 0; k < items.size(); ++k) {
+        const auto& it = items[k];
+        EXPECT_EQ(it["type"], "SimpleItem");
+        EXPECT_EQ(it["doJumpId"], int(k) + 1);
+        ASSERT_TRUE(it["params"].is_array());
+        ASSERT_EQ(it["params"].size(), 7u);
+        const int cmd = it["command"];
+        if (k == 0) EXPECT_EQ(cmd, MavCommand::Takeoff);
+        else if (k + 1 == items.size()) EXPECT_EQ(cmd, MavCommand::ReturnToLaunch);
+        else EXPECT_EQ(cmd, MavCommand::Waypoint);
+        if (cmd == MavCommand::ReturnToLaunch) {
+            EXPECT_EQ(it["frame"], MavFrame::Mission);
+            continue;
+        }
+        EXPECT_EQ(it["frame"], MavFrame::GlobalRelativeAltitude);
+        EXPECT_DOUBLE_EQ(it["params"][6].get<double>(), s.geo->altitude);
+        const double lat = it["params"][4], lon = it["params"][5];
+        const LatLon expect = t->toWgs84(e.path[k]);
+        EXPECT_NEAR(lat, expect.lat, 1e-12);
+        EXPECT_NEAR(lon, expect.lon, 1e-12);
+        for (const auto& poly : exclusions) EXPECT_FALSE(insidePolygon(poly, lon, lat)) << "waypoint " << k;
+        const auto& c = fence["circles"][0]["circle"];
+        const Vec2 centre = t->toMap({c["center"][0].get<double>(), c["center"][1].get<double>()});
+        EXPECT_GT((t->toMap({lat, lon}) - centre).norm() * s.geo->metresPerUnit, c["radius"].get<double>()) << "waypoint " << k;
+    }
+}
+
+TEST(FlightExport, WplIsTabSeparatedMavlinkText) {
+    const Scenario s = imported(kGis);
+    std::string err;
+    auto t = GeoTransform::make(*s.geo, err);
+    const FlownEpisode e = fly(s, "expanding-square", 2);
+    std::stringstream in(exportFlight(s, *t, e, FlightFormat::Wpl));
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "QGC WPL 110");
+    int idx = 0;
+    while (std::getline(in, line)) {
+        std::vector<std::string> f;
+        std::stringstream ls(line);
+        std::string cell;
+        while (std::getline(ls, cell, '\t')) f.push_back(cell);
+        ASSERT_EQ(f.size(), 12u) << line;
+        EXPECT_EQ(std::stoi(f[0]), idx);
+        EXPECT_EQ(f[1], idx == 0 ? "1" : "0");
+        EXPECT_EQ(f[11], "1");
+        ++idx;
+    }
+    EXPECT_EQ(idx, int(e.path.size()) + 2);  // home, take-off, waypoints, return
+}
+
+TEST(ScenarioGeo, WrittenReadAndRangeChecked) {
+    Scenario s = imported(kGis);
+    const auto back = parseScenario(scenarioToText(s), "geo.json");
+    ASSERT_TRUE(back.ok());
+    ASSERT_TRUE(back.value->geo);
+    EXPECT_EQ(*back.value->geo, *s.geo);
+    // A scenario without one keeps its hash (the paper's rows are found by it).
+    Scenario plain = s;
+    plain.geo.reset();
+    EXPECT_EQ(scenarioToJson(plain).count("geo"), 0u);
+    std::string text = scenarioToText(s);
+    text.replace(text.find("\"latitude\""), 10, "\"lat\"");
+    const auto bad = parseScenario(text, "geo.json");
+    ASSERT_FALSE(bad.ok());
+    std::string all;
+    for (const auto& d : bad.errors) all += d.str() + "\n";
+    EXPECT_NE(all.find("latitude"), std::string::npos) << all;
+}
