@@ -7,6 +7,7 @@ add_library(seeker_ui STATIC
     editor/map_view.cpp
     editor/property_panel.cpp
     editor/generator_dialog.cpp
+    editor/geo_actions.cpp
     library/library_panel.cpp
     training/training_worker.cpp
     training/training_panel.cpp
@@ -16,5 +17,5 @@ add_library(seeker_ui STATIC
     main_window.cpp
 )
 target_include_directories(seeker_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(seeker_ui PUBLIC seeker_agent Qt6::Widgets Qt6::Svg Qt6::Charts Qt6::Concurrent)
+target_link_libraries(seeker_ui PUBLIC seeker_agent seeker_geo Qt6::Widgets Qt6::Svg Qt6::Charts Qt6::Concurrent)
 target_compile_options(seeker_ui PRIVATE ${SEEKER_WARNINGS})

@@ -30,6 +30,7 @@
 #include "core/file_io.h"
 #include "editor/generator_dialog.h"
 #include "editor/map_scene.h"
+#include "editor/geo_actions.h"
 #include "editor/map_view.h"
 #include "editor/property_panel.h"
 #include "editor/scenario_document.h"
@@ -61,6 +62,8 @@ MainWindow::MainWindow(const MainWindowOptions& opt, QWidget* parent) : QMainWin
     connect(training_, &TrainingPanel::trailChanged, scene_, &MapScene::setTrail);
     compare_ = new CompareView(doc_, dbPath);
     connect(training_, &TrainingPanel::policyChosen, compare_, &CompareView::setPolicyFile);
+    geo_ = new GeoActions(this, doc_, scene_, view_);
+    connect(geo_, &GeoActions::status, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
     buildDocks();
     buildActions();
     cursorLabel_ = new QLabel;
@@ -68,7 +71,7 @@ MainWindow::MainWindow(const MainWindowOptions& opt, QWidget* parent) : QMainWin
     statusBar()->addPermanentWidget(validityLabel_);
     statusBar()->addPermanentWidget(cursorLabel_);
     connect(view_, &MapView::cursorMoved, this,
-            [this](const QPointF& p) { cursorLabel_->setText(QString("x %1  y %2").arg(p.x(), 0, 'f', 2).arg(p.y(), 0, 'f', 2)); });
+            [this](const QPointF& p) { cursorLabel_->setText(geo_->cursorText(p)); });
     connect(view_, &MapView::fileDropped, this, [this](const QString& path) {
         if (maybeSave()) openFile(path);
     });
@@ -185,6 +188,8 @@ void MainWindow::buildActions() {
             statusBar()->showMessage("Wrote " + path, 6000);
     });
     file->addSeparator();
+    geo_->addFileActions(file);
+    file->addSeparator();
     act(file, "&Quit", QKeySequence::Quit, [this] { close(); });
 
     QMenu* edit = menuBar()->addMenu("&Edit");
@@ -242,6 +247,7 @@ void MainWindow::buildActions() {
             QSettings().setValue("view/grid", g);
         }
     });
+    geo_->addViewActions(viewMenu);
     act(viewMenu, "Preview &seed...", QKeySequence(), [this] {
         bool ok = false;
         const int s = QInputDialog::getInt(this, "Route preview", "Episode seed whose target routes are drawn:", int(doc_->previewSeed()), 0,
@@ -282,6 +288,9 @@ void MainWindow::buildActions() {
         if (d.tool == Tool::Select) a->setChecked(true);
     }
     bar->addSeparator();
+    QAction* measure = geo_->addToolActions(toolsMenu);
+    tools_->addAction(measure);  // one tool at a time: measuring or editing
+    bar->addAction(measure);
     bar->addAction(snap);
     toolsMenu->addSeparator();
     QAction* gen = act(toolsMenu, "&Generate clutter...", QKeySequence("Ctrl+Shift+G"), [this] {

@@ -20,6 +20,7 @@ class PropertyPanel;
 class LibraryPanel;
 class TrainingPanel;
 class CompareView;
+class GeoActions;
 
 struct MainWindowOptions {
     QString databasePath;         // empty: the default database
@@ -40,6 +41,7 @@ public:
     LibraryPanel* library() const { return library_; }
     TrainingPanel* training() const { return training_; }
     CompareView* comparison() const { return compare_; }
+    GeoActions* geo() const { return geo_; }
 
     // Opens a file; a bad file opens nothing and shows the engine's message.
     bool openFile(const QString& path, bool showErrors = true);
@@ -74,6 +76,7 @@ private:
     LibraryPanel* library_;
     TrainingPanel* training_;
     CompareView* compare_;
+    GeoActions* geo_;
     QListWidget* problems_;
     QLabel* cursorLabel_;
     QLabel* validityLabel_;

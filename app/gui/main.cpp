@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "editor/geo_actions.h"
 #include "main_window.h"
 #include "seeker_version.h"
 
@@ -19,7 +20,9 @@ int main(int argc, char** argv) {
     p.addPositionalArgument("scenario", "a scenario file to open");
     QCommandLineOption db("db", "the results database", "path");
     QCommandLineOption noRecovery("no-recovery", "do not offer to recover autosaved work");
+    QCommandLineOption background("background", "a geo-referenced image under the map (GeoTIFF, or PNG/JPEG with a world file)", "image");
     p.addOption(db);
+    p.addOption(background);
     p.addOption(noRecovery);
     p.process(app);
     seeker::ui::MainWindowOptions opt;
@@ -28,5 +31,9 @@ int main(int argc, char** argv) {
     seeker::ui::MainWindow w(opt);
     w.show();
     if (!p.positionalArguments().isEmpty()) w.openFile(p.positionalArguments().front());
+    if (p.isSet(background)) {
+        QString err;
+        if (!w.geo()->loadBackground(p.value(background), err)) std::cerr << "seeker: " << p.value(background).toStdString() << ": " << err.toStdString() << "\n";
+    }
     return app.exec();
 }

@@ -13,6 +13,7 @@
 #include <csignal>
 
 #include "editor/generator_dialog.h"
+#include "editor/geo_actions.h"
 #include "editor/map_scene.h"
 #include "editor/map_view.h"
 #include "editor/property_panel.h"
@@ -554,6 +555,59 @@ private slots:
         QCOMPARE(dlg.result()->obstacles.size(), size_t(16));
         dlg.setLevelAndSeed(4, 7);
         QCOMPARE(dlg.result()->obstacles.size(), size_t(24));
+    }
+
+    // Issue 13's desktop: a GIS import, the background image, latitude and longitude under the
+    // cursor, the scale bar in metres, the measure tool, and a flight plan written.
+    void geoReferencedMapsInTheEditor() {
+        GeoActions* geo = w_->geo();
+        QVERIFY(!geo->cursorText(QPointF(1, 2)).contains(" N,"));  // abstract units: no latitude
+        QString err, notes;
+        const QString gis = QString(SEEKER_TEST_DATA_DIR) + "/gis/tempelhof.geojson";
+        QVERIFY2(geo->importGis(gis, 10, 3, 0, err, notes), qPrintable(err));
+        const Scenario& s = w_->document()->scenario();
+        QVERIFY(s.geo.has_value());
+        QCOMPARE(s.obstacles.size(), size_t(7));
+        QVERIFY(w_->document()->isModified());  // an import is new, unsaved work
+        QCOMPARE(w_->view()->metresPerUnit(), 10.0);
+        const QString at = geo->cursorText(QPointF(0, 0));
+        QVERIFY2(at.contains("52.4688") && at.contains(" N,") && at.contains(" E"), qPrintable(at));
+        // A refused import leaves the document as it was and says why in words.
+        QVERIFY(!geo->importGis(QString(SEEKER_TEST_DATA_DIR) + "/determinism.json", 10, 3, 0, err, notes));
+        QVERIFY2(err.contains("GDAL cannot read") || err.contains("no "), qPrintable(err));
+        QCOMPARE(w_->document()->scenario().obstacles.size(), size_t(7));
+        // The background GeoTIFF (UTM 33N) lands on the map where the map is.
+        QVERIFY2(geo->loadBackground(QString(SEEKER_TEST_DATA_DIR) + "/gis/tempelhof-basemap.tif", err), qPrintable(err));
+        QVERIFY(w_->scene()->hasBackgroundImage());
+        QVERIFY(!geo->loadBackground(gis, err));  // vector data is no image
+        // Scale bar: 1, 2 or 5 x 10^k metres; the measure reads metres and units.
+        QString label;
+        const double units = MapView::scaleBarUnits(2.0, 10.0, label);  // 2 px a unit: 140 px = 700 m
+        QCOMPARE(label, QString("500 m"));
+        QCOMPARE(units, 50.0);
+        MapView::scaleBarUnits(0.05, 10.0, label);
+        QCOMPARE(label, QString("20 km"));
+        MapView::scaleBarUnits(10.0, 0.0, label);
+        QCOMPARE(label, QString("10 units"));
+        QCOMPARE(w_->view()->distanceText(93.22), QString("932.2 m (93.22 units)"));
+        w_->view()->setMeasuring(true);
+        QSignalSpy measured(w_->view(), &MapView::measured);
+        drag(QPointF(20, 20), QPointF(50, 60));
+        QCOMPARE(measured.count(), 1);
+        const QString said = measured.at(0).at(0).toString();  // "Distance: 499.7 m (49.97 units)": 50 units, to a pixel
+        const double metres = said.section(' ', 1, 1).toDouble();
+        QVERIFY2(std::fabs(metres - 500.0) < 5.0 && said.contains(" m (") && said.contains(" units)"), qPrintable(said));
+        QCOMPARE(s.obstacles.size(), size_t(7));  // measuring edits nothing
+        w_->view()->setMeasuring(false);
+        QCOMPARE(w_->view()->dragMode(), QGraphicsView::RubberBandDrag);
+        const QString plan = tmp_.filePath("t.plan");
+        QVERIFY2(geo->exportFlight(plan, "expanding-square", 2, "plan", err), qPrintable(err));
+        QVERIFY(QFile(plan).size() > 1000);
+        // Without a geo-reference there is nothing to export, and the user is told how to add one.
+        w_->document()->reset(Scenario{}, {});
+        QVERIFY(!geo->exportFlight(tmp_.filePath("n.plan"), "lawnmower", 1, "plan", err));
+        QVERIFY(err.contains("Import GIS"));
+        QVERIFY(!QFile::exists(tmp_.filePath("n.plan")));
     }
 };
 

@@ -287,16 +287,30 @@ void MapScene::addHandles() {
     }
 }
 
+void MapScene::setBackgroundImage(const QImage& image, const QTransform& pixelsToMap) {
+    background_ = image;
+    backgroundTransform_ = pixelsToMap;
+    invalidate(sceneRect(), QGraphicsScene::BackgroundLayer);
+    update();
+}
+
 void MapScene::drawBackground(QPainter* p, const QRectF& rect) {
     QGraphicsScene::drawBackground(p, rect);
     const Scenario& s = doc_->scenario();
     p->fillRect(QRectF(0, 0, s.world.width, s.world.height), QColor(251, 251, 248));
+    if (!background_.isNull()) {
+        p->save();
+        p->setTransform(backgroundTransform_ * p->transform());
+        p->setRenderHint(QPainter::SmoothPixmapTransform);
+        p->drawImage(QPointF(0, 0), background_);
+        p->restore();
+    }
     if (!snap_) return;
     // A light grid inside the world, at least 6 px apart on screen.
     const double scale = p->transform().m11();
     double step = grid_;
     while (step * std::fabs(scale) < 6) step *= 2;
-    QPen pen(QColor(228, 228, 220), 0);
+    QPen pen(background_.isNull() ? QColor(228, 228, 220) : QColor(255, 255, 255, 60), 0);
     p->setPen(pen);
     for (double x = 0; x <= s.world.width; x += step) p->drawLine(QPointF(x, 0), QPointF(x, s.world.height));
     for (double y = 0; y <= s.world.height; y += step) p->drawLine(QPointF(0, y), QPointF(s.world.width, y));

@@ -3,7 +3,9 @@
 // overlays) in world coordinates and turns mouse gestures of the current tool into
 // document edits. Selection is kept by index, so it survives undo and redo.
 #include <QGraphicsScene>
+#include <QImage>
 #include <QPointF>
+#include <QTransform>
 
 #include <optional>
 #include <set>
@@ -40,6 +42,11 @@ public:
     void setShowRoutes(bool on) { showRoutes_ = on; rebuild(); }
     bool showFieldOfObservation() const { return showFo_; }
     bool showConfidenceMap() const { return showConfidence_; }
+
+    // An image under the map (a geo-referenced background): pixels placed by a transform from
+    // image pixels to map units. A null image removes it.
+    void setBackgroundImage(const QImage& image, const QTransform& pixelsToMap);
+    bool hasBackgroundImage() const { return !background_.isNull(); }
 
     // A flown path drawn over the map (the training run's current episode); empty hides it.
     void setTrail(const std::vector<Vec2>& points);
@@ -100,6 +107,8 @@ private:
     std::vector<QPointF> polygon_;
     QGraphicsItem* preview_ = nullptr;
     std::vector<Vec2> trail_;
+    QImage background_;
+    QTransform backgroundTransform_;
     class QGraphicsPathItem* trailItem_ = nullptr;
     void drawTrail();
 };

@@ -1,6 +1,7 @@
 #pragma once
 // The map's view: world coordinates with y up, zoom at the cursor with the wheel, pan with the
-// middle button (or Space + drag), fit to the world, rubber-band selection, file drops.
+// middle button (or Space + drag), fit to the world, rubber-band selection, file drops; a scale
+// bar (in metres when the map is geo-referenced) and a distance-measuring mode.
 #include <QGraphicsView>
 
 namespace seeker::ui {
@@ -13,10 +14,21 @@ public:
     explicit MapView(MapScene* scene, QWidget* parent = nullptr);
     void fitWorld();
     void zoomBy(double factor);
+    // Ground metres per map unit (0: the map is in abstract units): the scale bar and measures.
+    void setMetresPerUnit(double m);
+    double metresPerUnit() const { return metresPerUnit_; }
+    // Measuring: a left drag draws a line and its length (the editor's tools pause meanwhile).
+    void setMeasuring(bool on);
+    bool measuring() const { return measuring_; }
+    // "123.4 m (12.34 units)", or "12.34 units" without a geo-reference.
+    QString distanceText(double units) const;
+    // The scale bar's length in map units and its label, for a view scale in pixels per unit.
+    static double scaleBarUnits(double pixelsPerUnit, double metresPerUnit, QString& label);
 
 signals:
     void cursorMoved(const QPointF& world);
     void fileDropped(const QString& path);
+    void measured(const QString& text);
 
 protected:
     void wheelEvent(QWheelEvent* e) override;
@@ -29,12 +41,20 @@ protected:
     void dragMoveEvent(QDragMoveEvent* e) override;
     void dropEvent(QDropEvent* e) override;
     void resizeEvent(QResizeEvent* e) override;
+    void drawForeground(QPainter* p, const QRectF& rect) override;
 
 private:
     MapScene* map_;
     bool panning_ = false, spaceHeld_ = false, fitted_ = false;
     QPoint panFrom_;
     QRectF band_;
+    double metresPerUnit_ = 0.0;
+    bool measuring_ = false, measureDrag_ = false;
+    QPointF measureFrom_, measureTo_;
+    bool hasMeasure_ = false;
+    DragMode dragModeBefore_ = QGraphicsView::RubberBandDrag;
+    void drawScaleBar(QPainter* p);
+    void drawMeasure(QPainter* p);
 };
 
 }  // namespace seeker::ui

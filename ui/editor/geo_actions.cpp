@@ -1,0 +1,279 @@
+#include "editor/geo_actions.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QFutureWatcher>
+#include <QLabel>
+#include <QPushButton>
+#include <QMenu>
+#include <QMessageBox>
+#include <QSpinBox>
+#include <QtConcurrent>
+
+#include "core/file_io.h"
+#include "editor/map_scene.h"
+#include "editor/map_view.h"
+#include "editor/scenario_document.h"
+#include "env/rollout.h"
+#include "eval/evaluate.h"
+#include "geo/flight_export.h"
+#include "geo/geo_image.h"
+#include "geo/gis_import.h"
+#include "scenario/validate.h"
+
+namespace seeker::ui {
+
+namespace {
+
+// One simulated flight written as a flight plan: thread-safe (everything is its own).
+QString writeFlight(Scenario s, QString path, QString planner, quint64 seed, QString format) {
+    std::string err;
+    auto t = GeoTransform::make(*s.geo, err);
+    if (!t) return QString::fromStdString(err);
+    Environment env(s);
+    auto p = makePlanner(planner.toStdString(), env);
+    if (!p) return "unknown planner " + planner;
+    EpisodeTrace tr;
+    const EpisodeOutcome o = runEpisode(env, *p, seed, &tr);
+    const FlownEpisode e{p->name(), seed, tr.uav, o.targets, o.visited, o.obstacleHits};
+    const auto f = flightFormatNamed(format.toStdString());
+    if (!writeFileAtomic(path.toStdString(), exportFlight(s, *t, e, *f), err)) return path + ": " + QString::fromStdString(err);
+    return {};
+}
+
+QDoubleSpinBox* spin(double lo, double hi, double value, int decimals, const QString& suffix = {}) {
+    auto* b = new QDoubleSpinBox;
+    b->setRange(lo, hi);
+    b->setDecimals(decimals);
+    b->setValue(value);
+    b->setSuffix(suffix);
+    return b;
+}
+
+QDialogButtonBox* addOkCancel(QFormLayout* form, QDialog& dlg, QDialogButtonBox::StandardButtons extra = {}) {
+    auto* bb = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel | extra);
+    form->addRow(bb);
+    QObject::connect(bb, &QDialogButtonBox::accepted, &dlg, &QDialog::accept);
+    QObject::connect(bb, &QDialogButtonBox::rejected, &dlg, &QDialog::reject);
+    return bb;
+}
+
+}  // namespace
+
+GeoActions::GeoActions(QWidget* window, ScenarioDocument* doc, MapScene* scene, MapView* view)
+    : QObject(window), window_(window), doc_(doc), scene_(scene), view_(view) {
+    connect(doc_, &ScenarioDocument::changed, this, &GeoActions::syncGeo);
+    connect(view_, &MapView::measured, this, &GeoActions::status);
+    syncGeo();
+}
+
+GeoActions::~GeoActions() = default;
+
+void GeoActions::syncGeo() {
+    const auto& g = doc_->scenario().geo;
+    if (g && ref_ && *g == *ref_) return;
+    transform_.reset();
+    ref_.reset();
+    if (g) {
+        std::string err;
+        transform_ = GeoTransform::make(*g, err);
+        ref_ = std::make_unique<GeoReference>(*g);
+    }
+    view_->setMetresPerUnit(g ? g->metresPerUnit : 0.0);
+}
+
+QString GeoActions::cursorText(const QPointF& p) const {
+    QString t = QString("x %1  y %2").arg(p.x(), 0, 'f', 2).arg(p.y(), 0, 'f', 2);
+    if (transform_) t += "   " + QString::fromStdString(formatLatLon(transform_->toWgs84(Vec2(p.x(), p.y()))));
+    return t;
+}
+
+void GeoActions::addFileActions(QMenu* file) {
+    file->addAction("&Import GIS...", this, &GeoActions::importDialog);
+    file->addAction("Export &flight plan...", this, &GeoActions::exportDialog);
+    file->addAction("&Geo-reference...", this, &GeoActions::georeferenceDialog);
+}
+
+void GeoActions::addViewActions(QMenu* view) {
+    view->addAction("&Background image...", this, &GeoActions::backgroundDialog);
+    view->addAction("&Clear background image", this, [this] { scene_->setBackgroundImage({}, {}); });
+}
+
+QAction* GeoActions::addToolActions(QMenu* tools) {
+    QAction* a = tools->addAction("&Measure distance");
+    a->setCheckable(true);
+    a->setShortcut(QKeySequence("M"));
+    a->setToolTip("Measure distance (M): drag on the map; metres when the map is geo-referenced");
+    a->setObjectName("tool.Measure");
+    connect(a, &QAction::toggled, view_, &MapView::setMeasuring);
+    return a;
+}
+
+bool GeoActions::importGis(const QString& path, double metresPerUnit, int targets, double simplifyMetres, QString& error, QString& notes) {
+    GisImportOptions o;
+    o.metresPerUnit = metresPerUnit;
+    o.targets = targets;
+    o.simplifyMetres = simplifyMetres;
+    o.name = QFileInfo(path).completeBaseName().toStdString();
+    const GisImport r = seeker::importGis(path.toStdString(), o);
+    if (!r.ok()) {
+        QStringList lines;
+        for (size_t i = 0; i < r.errors.size() && i < 12; ++i) {
+            const auto& d = r.errors[i];
+            lines << QString::fromStdString((d.path.empty() ? "" : d.path + ": ") + d.message);
+        }
+        if (r.errors.size() > 12) lines << QString("... and %1 more").arg(r.errors.size() - 12);
+        error = lines.join("\n");
+        return false;
+    }
+    QStringList n;
+    for (const auto& s : r.notes) n << QString::fromStdString(s);
+    notes = n.join("\n");
+    doc_->reset(*r.scenario, {}, true);
+    return true;
+}
+
+void GeoActions::importDialog() {
+    const QString path = QFileDialog::getOpenFileName(window_, "Import GIS", {},
+                                                      "GIS files (*.geojson *.json *.kml *.kmz *.shp *.gpkg *.gml);;All files (*)");
+    if (path.isEmpty()) return;
+    QDialog dlg(window_);
+    dlg.setWindowTitle("Import " + QFileInfo(path).fileName());
+    auto* form = new QFormLayout(&dlg);
+    auto* mpu = spin(0.01, 1000, 10, 2, " m per unit");
+    auto* targets = new QSpinBox;
+    targets->setRange(1, ScenarioLimits::maxTargets);
+    targets->setValue(3);
+    auto* simplify = spin(0, 1000, 0, 2, " m");
+    form->addRow("Scale:", mpu);
+    form->addRow("Targets:", targets);
+    form->addRow("Simplify outlines by:", simplify);
+    form->addRow(new QLabel("Features take their role from seeker_role (obstacle, prior, goal, uav_start);\n"
+                            "polygons without one are obstacles. See the user guide."));
+    addOkCancel(form, dlg);
+    if (dlg.exec() != QDialog::Accepted) return;
+    QString err, notes;
+    if (!importGis(path, mpu->value(), targets->value(), simplify->value(), err, notes)) {
+        QMessageBox::warning(window_, "Nothing imported", QFileInfo(path).fileName() + " was not imported:\n\n" + err);
+        return;
+    }
+    emit status("Imported " + QFileInfo(path).fileName() + (notes.isEmpty() ? "" : ": " + notes.section('\n', 0, 0)));
+}
+
+bool GeoActions::exportFlight(const QString& path, const QString& planner, quint64 seed, const QString& format, QString& error) {
+    const Scenario& s = doc_->scenario();
+    if (!s.geo) return error = "The map has no geo-reference: import it from a GIS file (File > Import GIS) or set one (File > Geo-reference).", false;
+    if (!doc_->isValid()) return error = "The map has problems (see the Validation panel): fix them before exporting a flight.", false;
+    error = writeFlight(s, path, planner, seed, format);
+    return error.isEmpty();
+}
+
+void GeoActions::exportDialog() {
+    QString err;
+    if (!doc_->scenario().geo || !doc_->isValid()) {
+        exportFlight({}, {}, 0, {}, err);
+        QMessageBox::information(window_, "Export flight plan", err);
+        return;
+    }
+    QDialog dlg(window_);
+    dlg.setWindowTitle("Export flight plan");
+    auto* form = new QFormLayout(&dlg);
+    auto* planner = new QComboBox;
+    for (const auto& n : plannerNames()) planner->addItem(QString::fromStdString(n));
+    planner->setCurrentText("belief-greedy");
+    auto* seed = new QSpinBox;
+    seed->setRange(0, 2000000000);
+    seed->setValue(1);
+    auto* format = new QComboBox;
+    format->addItem("QGroundControl plan (.plan)", "plan");
+    format->addItem("QGC WPL 110 (.waypoints)", "wpl");
+    format->addItem("KML (.kml)", "kml");
+    format->addItem("GeoJSON (.geojson)", "geojson");
+    form->addRow("Planner:", planner);
+    form->addRow("Episode seed:", seed);
+    form->addRow("Format:", format);
+    form->addRow(new QLabel("The plan replays one simulated episode, open loop: where the UAV flew\n"
+                            "against simulated targets, not the closed-loop planner."));
+    addOkCancel(form, dlg);
+    if (dlg.exec() != QDialog::Accepted) return;
+    const QString fmt = format->currentData().toString();
+    const QString ext = fmt == "wpl" ? "waypoints" : fmt;
+    const QString path = QFileDialog::getSaveFileName(window_, "Export flight plan", QString::fromStdString(doc_->scenario().name) + "." + ext);
+    if (path.isEmpty()) return;
+    emit status("Flying seed " + QString::number(seed->value()) + " with " + planner->currentText() + "...");
+    auto* watcher = new QFutureWatcher<QString>(this);
+    connect(watcher, &QFutureWatcher<QString>::finished, this, [this, watcher, path] {
+        const QString e = watcher->result();
+        watcher->deleteLater();
+        if (e.isEmpty()) emit status("Wrote " + path);
+        else QMessageBox::critical(window_, "Flight plan not written", e);
+    });
+    watcher->setFuture(QtConcurrent::run(writeFlight, doc_->scenario(), path, planner->currentText(), quint64(seed->value()), fmt));
+}
+
+bool GeoActions::loadBackground(const QString& path, QString& error) {
+    GeoImage img;
+    std::string err;
+    if (!readGeoImage(path.toStdString(), transform_.get(), img, err)) return error = QString::fromStdString(err), false;
+    QImage q(img.rgba.data(), img.width, img.height, img.width * 4, QImage::Format_RGBA8888);
+    // Pixel (i, j) -> topLeft + i/w (topRight - topLeft) + j/h (bottomLeft - topLeft).
+    const Vec2 ex = (img.topRight - img.topLeft) / img.width, ey = (img.bottomLeft - img.topLeft) / img.height;
+    scene_->setBackgroundImage(q.copy(), QTransform(ex.x(), ex.y(), ey.x(), ey.y(), img.topLeft.x(), img.topLeft.y()));
+    return true;
+}
+
+void GeoActions::backgroundDialog() {
+    const QString path = QFileDialog::getOpenFileName(window_, "Background image", {},
+                                                      "Geo-referenced images (*.tif *.tiff *.png *.jpg *.jpeg);;All files (*)");
+    if (path.isEmpty()) return;
+    QString err;
+    if (!loadBackground(path, err)) QMessageBox::warning(window_, "No background image", QFileInfo(path).fileName() + ": " + err);
+    else emit status("Background: " + QFileInfo(path).fileName());
+}
+
+void GeoActions::georeferenceDialog() {
+    const Scenario& cur = doc_->scenario();
+    const GeoReference g = cur.geo ? *cur.geo : GeoReference{};
+    QDialog dlg(window_);
+    dlg.setWindowTitle("Geo-reference");
+    auto* form = new QFormLayout(&dlg);
+    auto* lat = spin(-85, 85, g.latitude, 7, " deg");
+    auto* lon = spin(-180, 180, g.longitude, 7, " deg");
+    auto* bearing = spin(-360, 360, g.xAxisBearing, 2, " deg");
+    auto* mpu = spin(0.001, 10000, g.metresPerUnit, 3, " m");
+    auto* alt = spin(1, 10000, g.altitude, 1, " m");
+    form->addRow("Latitude of (0, 0):", lat);
+    form->addRow("Longitude of (0, 0):", lon);
+    form->addRow("Bearing of the x axis:", bearing);
+    form->addRow("Metres per unit:", mpu);
+    form->addRow("Cruise altitude:", alt);
+    auto* bb = addOkCancel(form, dlg, QDialogButtonBox::Reset);
+    bb->button(QDialogButtonBox::Reset)->setText("Remove");
+    bool remove = false;
+    connect(bb->button(QDialogButtonBox::Reset), &QPushButton::clicked, &dlg, [&] {
+        remove = true;
+        dlg.accept();
+    });
+    if (dlg.exec() != QDialog::Accepted) return;
+    Scenario s = cur;
+    if (remove) {
+        s.geo.reset();
+    } else {
+        GeoReference n;
+        n.latitude = lat->value();
+        n.longitude = lon->value();
+        n.xAxisBearing = bearing->value();
+        n.metresPerUnit = mpu->value();
+        n.altitude = alt->value();
+        s.geo = n;
+    }
+    doc_->apply(remove ? "Remove geo-reference" : "Set geo-reference", s);
+}
+
+}  // namespace seeker::ui
