@@ -20,6 +20,13 @@ if(SEEKER_SANITIZE STREQUAL "address")
   target_compile_definitions(seeker_engine_tests_asan PRIVATE ${SEEKER_TEST_DEFINITIONS})
   add_test(NAME engine.asan COMMAND seeker_engine_tests_asan)
   set_tests_properties(engine.asan PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0;UBSAN_OPTIONS=print_stacktrace=1")
+  # The GIS import, the exporters and the image reader on hostile files (GDAL itself is not
+  # instrumented; Seeker's code around it is).
+  add_executable(seeker_geo_tests_asan ${PROJECT_SOURCE_DIR}/tests/geo/test_geo.cpp)
+  target_link_libraries(seeker_geo_tests_asan PRIVATE seeker_geo GTest::gtest_main Threads::Threads)
+  target_compile_definitions(seeker_geo_tests_asan PRIVATE ${SEEKER_TEST_DEFINITIONS})
+  add_test(NAME geo.asan COMMAND seeker_geo_tests_asan)
+  set_tests_properties(geo.asan PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0;UBSAN_OPTIONS=print_stacktrace=1")
 elseif(SEEKER_SANITIZE STREQUAL "thread")
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -g -O1)
   add_link_options(-fsanitize=thread)

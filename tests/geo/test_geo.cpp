@@ -15,6 +15,7 @@
 #include "env/rollout.h"
 #include "eval/evaluate.h"
 #include "geo/flight_export.h"
+#include "geo/geo_image.h"
 #include "geo/gis_import.h"
 #include "scenario/scenario_io.h"
 #include "scenario/validate.h"
@@ -303,7 +304,13 @@ TEST(GisImport, BadInputRefusedQuicklyWithASentence) {
         {"fifo.geojson", "not a regular file"}};
     for (const auto& [file, says] : cases) {
         const auto t0 = std::chrono::steady_clock::now();
+#ifdef SEEKER_CLI
         const std::string out = run(std::string(SEEKER_CLI) + " scenario import '" + d / file + "' -o '" + d / "out.json" + "'; echo rc=$?");
+#else  // the sanitizer tree has no CLI: the engine's refusal, as the CLI prints it
+        const GisImport r = importGis(d / file, {});
+        std::string out = r.ok() ? "rc=0" : "rc=1";
+        for (const auto& e : r.errors) out += "\n" + e.str();
+#endif
         const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         EXPECT_NE(out.find(says), std::string::npos) << file << ": " << out;
         EXPECT_NE(out.find("rc=1"), std::string::npos) << file << ": " << out;
@@ -451,4 +458,41 @@ TEST(ScenarioGeo, WrittenReadAndRangeChecked) {
     std::string all;
     for (const auto& d : bad.errors) all += d.str() + "\n";
     EXPECT_NE(all.find("latitude"), std::string::npos) << all;
+}
+
+TEST(GeoImage, PlacedThroughItsCrsOrRefusedWithASentence) {
+    const Scenario s = imported(kGis);
+    std::string err;
+    auto t = GeoTransform::make(*s.geo, err);
+    GeoImage img;
+    ASSERT_TRUE(readGeoImage(std::string(SEEKER_TEST_DATA_DIR) + "/gis/tempelhof-basemap.tif", t.get(), img, err)) << err;
+    EXPECT_NE(img.crs.find("UTM zone 33N"), std::string::npos);
+    EXPECT_EQ(img.rgba.size(), size_t(img.width) * size_t(img.height) * 4);
+    // Drawn in the map's own projection over [0, 1744] x [0, 1160] m and warped to UTM: its corners
+    // lie within 60 m (6 units) outside the map's (0, 0)-(174.4, 116) units (grid convergence widens the warp).
+    EXPECT_NEAR(img.topLeft.x(), 0.0, 6.0);
+    EXPECT_NEAR(img.bottomLeft.y(), 0.0, 6.0);
+    EXPECT_NEAR(img.topRight.x(), 174.4, 6.0);
+    EXPECT_NEAR(img.topLeft.y(), 116.0, 6.0);
+    // Without a geo-reference on the map there is nowhere to put it.
+    EXPECT_FALSE(readGeoImage(std::string(SEEKER_TEST_DATA_DIR) + "/gis/tempelhof-basemap.tif", nullptr, img, err));
+    EXPECT_NE(err.find("the map is not"), std::string::npos) << err;
+    // A PNG with a world file and no CRS: world-file coordinates are map units.
+    TempDir d;
+    run("gdal_translate -q -of PNG -outsize 40 30 '" + std::string(SEEKER_TEST_DATA_DIR) + "/gis/tempelhof-basemap.tif' '" + d / "a.png" + "'");
+    run("rm -f '" + d / "a.png.aux.xml" + "'");
+    std::ofstream(d / "a.pgw") << "0.5\n0\n0\n-0.5\n10.25\n29.75\n";  // pixel centres; 20 x 15 units from (10, 15)
+    ASSERT_TRUE(readGeoImage(d / "a.png", nullptr, img, err)) << err;
+    EXPECT_EQ(img.crs, "map units");
+    EXPECT_NEAR(img.topLeft.x(), 10.0, 1e-9);
+    EXPECT_NEAR(img.topLeft.y(), 30.0, 1e-9);
+    EXPECT_NEAR(img.bottomLeft.y(), 15.0, 1e-9);
+    EXPECT_NEAR(img.topRight.x(), 30.0, 1e-9);
+    run("rm '" + d / "a.pgw" + "'");
+    EXPECT_FALSE(readGeoImage(d / "a.png", nullptr, img, err));
+    EXPECT_NE(err.find("no georeferencing"), std::string::npos) << err;
+    EXPECT_FALSE(readGeoImage(kGis, t.get(), img, err));  // vector data
+    mkfifo((d / "fifo.tif").c_str(), 0600);
+    EXPECT_FALSE(readGeoImage(d / "fifo.tif", t.get(), img, err));
+    EXPECT_NE(err.find("not a regular file"), std::string::npos) << err;
 }
