@@ -11,8 +11,10 @@ add_executable(seeker-cli
     cli/cmd_report.cpp
     cli/cmd_benchmark.cpp
     cli/cmd_geo.cpp
+    cli/cmd_sweep.cpp
+    cli/sweep_exec.cpp
 )
-target_link_libraries(seeker-cli PRIVATE seeker_agent seeker_ui seeker_geo)
+target_link_libraries(seeker-cli PRIVATE seeker_agent seeker_ui seeker_geo seeker_sweep)
 target_compile_options(seeker-cli PRIVATE ${SEEKER_WARNINGS})
 target_compile_definitions(seeker-cli PRIVATE SEEKER_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 target_include_directories(seeker-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -35,6 +35,7 @@ add_library(seeker_engine STATIC
     eval/needs_search.cpp
     eval/trajectories.cpp
     eval/record.cpp
+    eval/statistics.cpp
     store/store.cpp
 )
 target_include_directories(seeker_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${SEEKER_GENERATED_DIR})
@@ -43,4 +44,5 @@ target_compile_options(seeker_engine PRIVATE ${SEEKER_WARNINGS})
 add_subdirectory(geo)
 if(SEEKER_WITH_AGENT)
   add_subdirectory(agent)
+  add_subdirectory(sweep)
 endif()

@@ -47,7 +47,11 @@ Commands:
   runs list|show|export       the runs in the results database
   train SCENARIO -o POLICY    train a DDPG policy (progress, checkpoints, resume)
   compare SCENARIO --policy P DDPG beside the Dijkstra benchmark on the same seeds
-  reproduce table2|table3     train, compare and write the paper's tables with ours
+  reproduce table2|table3     train, compare and write the paper's tables with ours (--seeds N:
+                              over N training seeds through a sweep, with 95 % intervals)
+  sweep plan|run|submit|status|collect|stats SWEEP
+                              sweeps over scenarios x seeds x settings, on this machine or as a
+                              Slurm job array; merged results and statistics
   export SCENARIO -o FILE     one simulated flight as a QGroundControl .plan, QGC WPL, KML or
                               GeoJSON (--format, --planner or --policy, --seed)
   report RUN -o FILE          a stored run as PDF, HTML or CSV
@@ -95,6 +99,7 @@ int main(int argc, char** argv) {
         if (cmd == "report") return cmdReport(rest);
         if (cmd == "benchmark") return cmdBenchmark(rest);
         if (cmd == "export") return cmdExport(rest);
+        if (cmd == "sweep") return cmdSweep(rest);
         std::cerr << "seeker-cli: error: unknown command '" << cmd << "'\nTry 'seeker-cli --help'.\n";
         return kExitUsage;
     } catch (const std::exception& e) {

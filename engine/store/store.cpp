@@ -520,6 +520,83 @@ RunRecord readRun(const Stmt& q) {
 }
 }  // namespace
 
+
+namespace {
+
+// One run of the attached database "other" copied into main, with its children; newId set.
+Status copyRun(sqlite3* db, int64_t oldId, const std::string& tag, int64_t& newId) {
+    auto failed = [&](const char* what) { return Status::failure(std::string("merging ") + what + ": " + sqlite3_errmsg(db)); };
+    Stmt run(db, "INSERT INTO main.runs (kind, status, scenario_id, seed, started_at, finished_at, program_version, config, message, pid, host, label) "
+                 "SELECT r.kind, r.status, (SELECT m.id FROM main.scenarios m JOIN other.scenarios o ON o.hash = m.hash WHERE o.id = r.scenario_id), "
+                 "r.seed, r.started_at, r.finished_at, r.program_version, r.config, r.message, NULL, r.host, r.label FROM other.runs r WHERE r.id = ?1");
+    run.bind(1, oldId);
+    if (run.step() != SQLITE_DONE) return failed("a run");
+    newId = sqlite3_last_insert_rowid(db);
+    const char* children[] = {
+        "INSERT INTO main.params (run_id, key, value) SELECT ?2, key, value FROM other.params WHERE run_id = ?1",
+        "INSERT INTO main.metric_series (run_id, key, step, value, special) SELECT ?2, key, step, value, special FROM other.metric_series WHERE run_id = ?1",
+        "INSERT INTO main.episodes (run_id, planner, episode_index, seed, metrics) SELECT ?2, planner, episode_index, seed, metrics "
+        "FROM other.episodes WHERE run_id = ?1 ORDER BY id",
+        "INSERT INTO main.trajectories (episode_id, data) SELECT n.id, t.data FROM other.trajectories t JOIN other.episodes o ON o.id = t.episode_id "
+        "JOIN main.episodes n ON n.run_id = ?2 AND n.planner = o.planner AND n.episode_index = o.episode_index WHERE o.run_id = ?1",
+        "INSERT INTO main.artifacts (run_id, kind, path, sha256, created_at) SELECT ?2, kind, path, sha256, created_at FROM other.artifacts WHERE run_id = ?1"};
+    for (const char* sql : children) {
+        Stmt c(db, sql);
+        c.bind(1, oldId).bind(2, newId);
+        if (c.step() != SQLITE_DONE) return failed("a run's records");
+    }
+    Stmt origin(db, "INSERT OR REPLACE INTO main.params (run_id, key, value) VALUES (?1, 'origin', ?2)");
+    origin.bind(1, newId).bind(2, tag);
+    if (origin.step() != SQLITE_DONE) return failed("the origin");
+    return {};
+}
+
+}  // namespace
+
+Status Store::mergeRunsFrom(const std::string& otherPath, const std::string& tag, int& runsMerged, bool& alreadyMerged) {
+    runsMerged = 0;
+    alreadyMerged = false;
+    if (mode_ != Mode::ReadWrite) return Status::failure(path_ + " is open read-only");
+    std::string err;
+    {
+        // The other database checked as any database is: readable, intact, this schema.
+        auto other = Store::open(otherPath, Mode::ReadOnly, err);
+        if (!other) return Status::failure(err);
+        if (other->schemaVersion() != kSchemaVersion)
+            return Status::failure(otherPath + " has schema version " + std::to_string(other->schemaVersion()) + ", this Seeker " +
+                                   std::to_string(kSchemaVersion) + ": open it with this Seeker first");
+    }
+    {
+        Stmt seen(db_, "SELECT 1 FROM params WHERE key = 'origin' AND value = ?1 LIMIT 1");
+        seen.bind(1, tag);
+        if (seen.step() == SQLITE_ROW) {
+            alreadyMerged = true;
+            return {};
+        }
+    }
+    Stmt attach(db_, "ATTACH DATABASE ?1 AS other");
+    attach.bind(1, otherPath);
+    if (attach.step() != SQLITE_DONE) return fail("attaching the database to merge");
+    Status st = inTransaction([&]() -> Status {
+        if (Status s = exec("INSERT INTO main.scenarios (hash, name, content, created_at) SELECT hash, name, content, created_at FROM other.scenarios "
+                            "WHERE true ON CONFLICT (hash) DO NOTHING");
+            !s)
+            return s;
+        std::vector<int64_t> ids;
+        Stmt q(db_, "SELECT id FROM other.runs ORDER BY id");
+        while (q.step() == SQLITE_ROW) ids.push_back(q.i64(0));
+        for (int64_t id : ids) {
+            int64_t newId = 0;
+            if (Status s = copyRun(db_, id, tag, newId); !s) return s;
+            ++runsMerged;
+        }
+        return {};
+    });
+    sqlite3_exec(db_, "DETACH DATABASE other", nullptr, nullptr, nullptr);
+    if (!st) runsMerged = 0;
+    return st;
+}
+
 std::vector<RunRecord> Store::runs(std::string* error) const {
     std::vector<RunRecord> out;
     Stmt q(db_, (std::string(kRunColumns) + "ORDER BY r.id").c_str());

@@ -100,6 +100,12 @@ public:
                       const std::string& trajectoryJson, int64_t& episodeId);
     Status addArtifact(int64_t runId, const std::string& kind, const std::string& path, const std::string& sha256);
 
+    // Copies every run of the database at otherPath (made by this Seeker: the same schema) into
+    // this one, in one transaction: scenarios (by hash), runs with their params, metric series,
+    // episodes, trajectories and artifacts, each run tagged with the param `origin` = tag. Nothing
+    // is copied when a run tagged so is here already (alreadyMerged then true).
+    Status mergeRunsFrom(const std::string& otherPath, const std::string& tag, int& runsMerged, bool& alreadyMerged);
+
     // Reads.
     std::vector<RunRecord> runs(std::string* error = nullptr) const;
     std::optional<RunRecord> run(int64_t id, std::string* error = nullptr) const;

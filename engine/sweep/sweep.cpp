@@ -1,0 +1,302 @@
+#include "sweep/sweep.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "core/file_io.h"
+#include "core/hash.h"
+#include "eval/evaluate.h"
+#include "json/field_io.h"
+#include "json/json_reader.h"
+#include "scenario/scenario_io.h"
+
+namespace seeker {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+using ojson = nlohmann::ordered_json;
+
+namespace {
+
+// The names of the training settings (TrainConfig::fields), for "unknown setting" messages.
+struct KeyCollector {
+    std::vector<std::string> keys;
+    template <class T, class... R> void num(const char* k, T&, R&&...) { keys.push_back(k); }
+    template <class T, class... R> void integer(const char* k, T&, R&&...) { keys.push_back(k); }
+    template <class E> void choice(const char* k, E&, std::initializer_list<std::pair<const char*, E>>, const char*) { keys.push_back(k); }
+};
+
+const std::vector<std::string>& trainingKeys() {
+    static const std::vector<std::string> keys = [] {
+        KeyCollector c;
+        TrainConfig t;
+        t.fields(c);
+        return c.keys;
+    }();
+    return keys;
+}
+
+struct Reader {
+    std::vector<Diagnostic>& errs;
+    void fail(const std::string& path, const std::string& message) {
+        Diagnostic d;
+        d.path = path;
+        d.message = message;
+        errs.push_back(std::move(d));
+    }
+    // An override key: a training setting other than the seed (training_seeds gives those).
+    bool knownKey(const std::string& path, const std::string& key) {
+        if (key == "seed") return fail(path, "the training seed comes from training_seeds, not from overrides"), false;
+        for (const auto& k : trainingKeys())
+            if (k == key) return true;
+        std::string all;
+        for (const auto& k : trainingKeys()) all += (all.empty() ? "" : ", ") + k;
+        fail(path, "unknown training setting \"" + key + "\" (known: " + all + ")");
+        return false;
+    }
+};
+
+bool isSeed(const json& v) { return v.is_number_integer() && v.get<long long>() >= 0; }
+
+std::string resolve(const std::string& base, const std::string& p) { return p.empty() || p[0] == '/' ? p : (fs::path(base) / p).string(); }
+
+void readScenarios(Reader& r, const json& root, const std::string& dir, SweepSpec& s) {
+    const auto it = root.find("scenarios");
+    if (it == root.end() || !it->is_array() || it->empty()) return r.fail("scenarios", "must be a non-empty array of scenario files");
+    for (size_t i = 0; i < it->size(); ++i) {
+        const std::string path = "scenarios[" + std::to_string(i) + "]";
+        if (!(*it)[i].is_string()) {
+            r.fail(path, "must be a file name");
+            continue;
+        }
+        const std::string file = resolve(dir, (*it)[i].get<std::string>());
+        auto loaded = loadScenarioFile(file);
+        if (!loaded.ok()) {
+            r.fail(path, "cannot use " + file + ": " + (loaded.errors.empty() ? std::string("unknown problem") : loaded.errors[0].message));
+            continue;
+        }
+        s.scenarioFiles.push_back(file);
+        s.scenarios.push_back(*loaded.value);
+    }
+}
+
+void readSeeds(Reader& r, const json& root, SweepSpec& s) {
+    const auto it = root.find("training_seeds");
+    if (it == root.end()) return r.fail("training_seeds", "is missing: a list of seeds [1, 2, 3] or {\"first\": 1, \"count\": 10}");
+    if (it->is_object()) {
+        const auto first = it->find("first"), count = it->find("count");
+        if (first == it->end() || !isSeed(*first) || count == it->end() || !count->is_number_integer() ||
+            count->get<long long>() < 1 || count->get<long long>() > 100000)
+            return r.fail("training_seeds", "must be {\"first\": SEED, \"count\": 1 to 100000}");
+        for (long long k = 0; k < count->get<long long>(); ++k) s.trainingSeeds.push_back(uint64_t(first->get<long long>()) + uint64_t(k));
+        return;
+    }
+    if (!it->is_array() || it->empty()) return r.fail("training_seeds", "must be a non-empty list of seeds or {\"first\", \"count\"}");
+    if (it->size() > 100000) return r.fail("training_seeds", "has more than 100000 seeds");
+    for (size_t i = 0; i < it->size(); ++i) {
+        if (!isSeed((*it)[i])) r.fail("training_seeds[" + std::to_string(i) + "]", "must be a non-negative integer");
+        else s.trainingSeeds.push_back(uint64_t((*it)[i].get<long long>()));
+    }
+}
+
+// The configurations: the grid's cartesian product (keys in file order), or the list, or one.
+void readConfigs(Reader& r, const json& root, SweepSpec& s, size_t cellsPerConfig) {
+    const auto grid = root.find("grid"), list = root.find("configs");
+    if (grid != root.end() && list != root.end()) return r.fail("configs", "give either grid or configs, not both");
+    s.configs = {ojson::object()};
+    if (grid != root.end()) {
+        if (!grid->is_object() || grid->empty()) return r.fail("grid", "must be an object of setting: [values] with at least one setting");
+        size_t total = 1;
+        for (auto it = grid->begin(); it != grid->end(); ++it) {
+            const std::string path = "grid." + it.key();
+            if (!r.knownKey(path, it.key())) continue;
+            if (!it->is_array() || it->empty()) return r.fail(path, "is empty: give at least one value, e.g. [" + std::string("1e-4, 3e-4]"));
+            total *= it->size();
+            if (total * cellsPerConfig > kMaxSweepCells)
+                return r.fail("grid", "makes more than " + std::to_string(kMaxSweepCells) + " cells with the scenarios and seeds");
+            std::vector<ojson> next;
+            for (const auto& c : s.configs)
+                for (const auto& v : *it) {
+                    ojson o = c;
+                    o[it.key()] = v;
+                    next.push_back(o);
+                }
+            s.configs = next;
+        }
+    } else if (list != root.end()) {
+        if (!list->is_array() || list->empty()) return r.fail("configs", "must be a non-empty list of override objects");
+        if (list->size() * cellsPerConfig > kMaxSweepCells)
+            return r.fail("configs", "makes more than " + std::to_string(kMaxSweepCells) + " cells with the scenarios and seeds");
+        s.configs.clear();
+        for (size_t i = 0; i < list->size(); ++i) {
+            const std::string path = "configs[" + std::to_string(i) + "]";
+            if (!(*list)[i].is_object()) {
+                r.fail(path, "must be an object of setting: value");
+                continue;
+            }
+            for (auto it = (*list)[i].begin(); it != (*list)[i].end(); ++it) r.knownKey(path + "." + it.key(), it.key());
+            s.configs.push_back(ojson((*list)[i]));
+        }
+    }
+}
+
+void readEvaluation(Reader& r, const json& root, SweepSpec& s) {
+    const auto it = root.find("evaluation");
+    if (it == root.end()) return;
+    if (!it->is_object()) return r.fail("evaluation", "must be an object {\"episodes\", \"seed\", \"planners\"}");
+    for (auto k = it->begin(); k != it->end(); ++k)
+        if (k.key() != "episodes" && k.key() != "seed" && k.key() != "planners") r.fail("evaluation." + k.key(), "unknown field (episodes, seed, planners)");
+    if (const auto e = it->find("episodes"); e != it->end()) {
+        if (!e->is_number_integer() || e->get<long long>() < 1 || e->get<long long>() > 100000) r.fail("evaluation.episodes", "must be 1 to 100000");
+        else s.evaluation.episodes = e->get<int>();
+    }
+    if (const auto e = it->find("seed"); e != it->end()) {
+        if (!isSeed(*e)) r.fail("evaluation.seed", "must be a non-negative integer");
+        else s.evaluation.seed = uint64_t(e->get<long long>());
+    }
+    if (const auto e = it->find("planners"); e != it->end()) {
+        if (!e->is_array()) return r.fail("evaluation.planners", "must be a list of planner names");
+        s.evaluation.planners.clear();
+        for (size_t i = 0; i < e->size(); ++i) {
+            const std::string name = (*e)[i].is_string() ? (*e)[i].get<std::string>() : "";
+            bool known = false;
+            for (const auto& n : plannerNames()) known = known || n == name;
+            if (!known) r.fail("evaluation.planners[" + std::to_string(i) + "]", "unknown planner (available: " + plannerNameList() + ")");
+            else s.evaluation.planners.push_back(name);
+        }
+    }
+}
+
+// Each configuration as the training reads it: errors named where the setting was given.
+std::vector<TrainConfig> parseConfigs(Reader& r, const SweepSpec& s, bool fromGrid) {
+    std::vector<TrainConfig> out;
+    for (size_t i = 0; i < s.configs.size(); ++i) {
+        ojson merged = {{"format", "seeker-train-config"}, {"version", 1}};
+        for (auto it = s.train.begin(); it != s.train.end(); ++it) merged[it.key()] = *it;
+        for (auto it = s.configs[i].begin(); it != s.configs[i].end(); ++it) merged[it.key()] = *it;
+        auto c = parseTrainConfig(merged.dump(), "");
+        for (const auto& d : c.errors) {
+            const bool overridden = s.configs[i].contains(d.path);
+            r.fail((overridden ? (fromGrid ? "grid." : "configs[" + std::to_string(i) + "].") : std::string("train.")) + d.path,
+                   d.message + (overridden && fromGrid ? " (in the combination " + s.configs[i].dump() + ")" : ""));
+        }
+        if (c.ok()) out.push_back(*c.value);
+    }
+    return out;
+}
+
+}  // namespace
+
+Loaded<SweepSpec> loadSweepFile(const std::string& path) {
+    Loaded<SweepSpec> out;
+    std::string text, err;
+    if (!readFileLimited(path, 1u << 20, text, err)) return loadFailure<SweepSpec>(path, err);
+    JsonDocument doc;
+    Diagnostic syntax;
+    if (!parseJson(text, doc, syntax)) {
+        syntax.file = path;
+        out.errors.push_back(syntax);
+        return out;
+    }
+    Reader r{out.errors};
+    const json& root = doc.root;
+    SweepSpec s;
+    s.file = path;
+    if (!root.is_object() || root.value("format", "") != kSweepFormat) {
+        r.fail("format", std::string("not a sweep file (expected \"format\": \"") + kSweepFormat + "\")");
+    } else if (!root.contains("version") || root["version"] != 1) {
+        r.fail("version", "must be 1 (this Seeker reads sweep files of version 1)");
+    } else {
+        static const char* known[] = {"format", "version", "name", "scenarios", "training_seeds", "train", "grid", "configs", "evaluation", "results"};
+        for (auto it = root.begin(); it != root.end(); ++it)
+            if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return it.key() == k; }) == std::end(known))
+                r.fail(it.key(), "unknown field");
+        const std::string dir = fs::path(path).parent_path().string();
+        s.name = root.value("name", fs::path(path).stem().string());
+        readScenarios(r, root, dir, s);
+        readSeeds(r, root, s);
+        if (const auto t = root.find("train"); t != root.end()) {
+            if (!t->is_object()) r.fail("train", "must be an object of setting: value");
+            else
+                for (auto it = t->begin(); it != t->end(); ++it)
+                    if (r.knownKey("train." + it.key(), it.key())) s.train[it.key()] = *it;
+        }
+        readConfigs(r, root, s, std::max<size_t>(1, s.scenarios.size() * s.trainingSeeds.size()));
+        readEvaluation(r, root, s);
+        const auto res = root.find("results");
+        s.resultsDir = res != root.end() && res->is_string() ? resolve(dir, res->get<std::string>())
+                                                             : (fs::path(path).parent_path() / (fs::path(path).stem().string() + ".results")).string();
+        if (out.errors.empty()) s.trainConfigs = parseConfigs(r, s, root.contains("grid"));
+    }
+    placeDiagnostics(out.errors, doc, path);
+    if (out.errors.empty()) out.value = std::move(s);
+    return out;
+}
+
+std::string SweepCell::label() const { return "seed " + std::to_string(seed) + (overrides.empty() ? "" : ", " + overrides); }
+
+std::vector<SweepCell> planSweep(const SweepSpec& spec) {
+    std::vector<SweepCell> cells;
+    for (size_t sc = 0; sc < spec.scenarios.size(); ++sc) {
+        const std::string hash = scenarioHash(spec.scenarios[sc]);
+        for (uint64_t seed : spec.trainingSeeds)
+            for (size_t c = 0; c < spec.trainConfigs.size(); ++c) {
+                SweepCell cell;
+                cell.index = int(cells.size());
+                cell.scenario = sc;
+                cell.config = c;
+                cell.seed = seed;
+                cell.train = spec.trainConfigs[c];
+                cell.train.seed = seed;
+                for (auto it = spec.configs[c].begin(); it != spec.configs[c].end(); ++it)
+                    cell.overrides += (cell.overrides.empty() ? "" : ", ") + it.key() + "=" + (it->is_string() ? it->get<std::string>() : it->dump());
+                const ojson what = {{"cell", "seeker-sweep-cell/1"},
+                                    {"scenario", hash},
+                                    {"train", trainConfigToJson(cell.train)},
+                                    {"evaluation", {{"episodes", spec.evaluation.episodes}, {"seed", spec.evaluation.seed}, {"planners", spec.evaluation.planners}}}};
+                cell.key = sha256Hex(what.dump()).substr(0, 16);
+                cells.push_back(std::move(cell));
+            }
+    }
+    return cells;
+}
+
+std::string cellDirectory(const SweepSpec& spec, const SweepCell& cell) { return spec.resultsDir + "/cells/" + cell.key; }
+std::string cellDoneFile(const SweepSpec& spec, const SweepCell& cell) { return cellDirectory(spec, cell) + "/done.json"; }
+std::string cellDatabase(const SweepSpec& spec, const SweepCell& cell) { return cellDirectory(spec, cell) + "/cell.db"; }
+std::string cellAttemptsFile(const SweepSpec& spec, const SweepCell& cell) { return spec.resultsDir + "/cells/" + cell.key + ".attempts"; }
+
+bool cellFinished(const SweepSpec& spec, const SweepCell& cell) {
+    CellResult r;
+    std::string err;
+    return readCellResult(spec, cell, r, err);
+}
+
+bool readCellResult(const SweepSpec& spec, const SweepCell& cell, CellResult& out, std::string& error) {
+    std::string text;
+    if (!readFileLimited(cellDoneFile(spec, cell), 1u << 20, text, error)) return false;
+    const json j = json::parse(text, nullptr, false);
+    if (j.is_discarded() || !j.is_object() || j.value("key", "") != cell.key || !j.contains("planners") || !j["planners"].is_array()) {
+        error = cellDoneFile(spec, cell) + " is not this cell's result";
+        return false;
+    }
+    out.key = cell.key;
+    out.trainSeconds = j.value("train_seconds", 0.0);
+    out.evalSeconds = j.value("eval_seconds", 0.0);
+    out.planners.clear();
+    for (const auto& p : j["planners"]) {
+        CellMetrics m;
+        m.planner = p.value("planner", "");
+        m.foundAll = p.value("found_all", 0.0);
+        m.success = p.value("success", 0.0);
+        m.steps = p.value("steps", 0.0);
+        m.path = p.value("path", 0.0);
+        m.hits = p.value("hits", 0.0);
+        out.planners.push_back(m);
+    }
+    return true;
+}
+
+}  // namespace seeker
