@@ -19,12 +19,19 @@ add_executable(seeker_engine_tests
     engine/test_planners.cpp
     engine/test_oracle.cpp
     engine/test_outputs.cpp
+    engine/test_statistics.cpp
 )
 target_link_libraries(seeker_engine_tests PRIVATE seeker_engine SQLite::SQLite3 GTest::gtest_main Threads::Threads)
 target_compile_definitions(seeker_engine_tests PRIVATE
     SEEKER_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
     SEEKER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(seeker_engine_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(seeker_sweep_tests sweep/test_sweep.cpp)
+target_link_libraries(seeker_sweep_tests PRIVATE seeker_sweep GTest::gtest_main)
+target_precompile_headers(seeker_sweep_tests PRIVATE <torch/torch.h>)
+target_compile_definitions(seeker_sweep_tests PRIVATE SEEKER_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+gtest_discover_tests(seeker_sweep_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(seeker_geo_tests geo/test_geo.cpp)
 target_link_libraries(seeker_geo_tests PRIVATE seeker_geo GTest::gtest_main)
@@ -33,6 +40,11 @@ target_compile_definitions(seeker_geo_tests PRIVATE
     SEEKER_CLI="$<TARGET_FILE:seeker-cli>")
 add_dependencies(seeker_geo_tests seeker-cli)
 gtest_discover_tests(seeker_geo_tests DISCOVERY_TIMEOUT 60)
+
+# A one-node Slurm cluster started by the test (tools/slurm-local.sh): submit, kill, resubmit,
+# collect, and the local executor's numbers beside the cluster's.
+add_test(NAME sweep.slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/test_slurm.sh $<TARGET_FILE:seeker-cli> ${PROJECT_SOURCE_DIR})
+set_tests_properties(sweep.slurm PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 
 add_test(NAME cli.seeker_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:seeker-cli> ${PROJECT_SOURCE_DIR})
 

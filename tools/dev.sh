@@ -17,6 +17,7 @@ PACKAGES=(
   qt6-base-dev qt6-svg-dev qt6-charts-dev libqt6opengl6-dev
   libgtest-dev libgmock-dev
   libproj-dev proj-data libgdal-dev gdal-bin
+  slurm-wlm munge
   librsvg2-bin sqlite3
   xvfb xauth imagemagick
 )

@@ -17,6 +17,8 @@
 #include "scenario/scenario_io.h"
 #include "seeker_version.h"
 #include "store/store.h"
+#include "cli/sweep_exec.h"
+#include "sweep/sweep.h"
 
 #ifndef SEEKER_SCENARIO_DIR
 #define SEEKER_SCENARIO_DIR "scenarios"
@@ -40,12 +42,20 @@ stored as one run. Every planner at once: seeker-cli benchmark.
 
 const char* kReproduceHelp = R"(Usage: seeker-cli reproduce table2|table3 [--out DIR] [--episodes N] [--seed S]
                             [--eval-episodes N] [--no-shaped] [--db PATH] [--no-store]
+                            [--seeds N [--jobs J | --slurm [--partition P --time T --mem M]]]
 
 Reproduces the paper's Table II (env1..env4, 3 targets) or Table III (env3 with 3, 5, 8, 12
 targets): for each scenario, trains DDPG with the paper's reward (and, unless --no-shaped,
 with the shaped reward too), compares each policy with the Dijkstra benchmark on the same
 20 seeds, and writes DIR/tableN.md and DIR/tableN.csv with the paper's numbers beside ours
 (default DIR: out/reproduce). Policies are kept in DIR.
+
+With --seeds N the tables are made over N training seeds (S, S+1, ...) through a sweep
+(DIR/tableN-seeds.json, docs/sweeps.md): each scenario and reward is trained N times, on this
+machine J at a time (default: one per core) or as a Slurm job array (--slurm, waiting for it);
+finished cells are reused, so an interrupted run resumes. The results are merged into the
+database and DIR/tableN-seeds.md shows mean, median, IQM and 95 % bootstrap intervals over the
+seeds and the probability that DDPG beats the benchmark.
 )";
 
 struct Row {
@@ -150,6 +160,54 @@ int cmdCompare(const Argv& a) {
     return status;
 }
 
+// The tables over training seeds: a sweep written to DIR, run (or submitted and waited for),
+// collected, and reported with intervals.
+int reproduceOverSeeds(const Args& args, const std::string& table, long long episodes, unsigned long long seed, long long evalEpisodes,
+                       long long seeds, const std::string& dir, const std::string& scenDir, Store* store) {
+    const std::vector<std::string> names = table == "table2" ? std::vector<std::string>{"env1", "env2", "env3", "env4"}
+                                                             : std::vector<std::string>{"env3-targets-3", "env3-targets-5", "env3-targets-8", "env3-targets-12"};
+    nlohmann::ordered_json j = {{"format", kSweepFormat}, {"version", 1}, {"name", table + "-seeds"}};
+    j["scenarios"] = nlohmann::ordered_json::array();
+    for (const auto& n : names) j["scenarios"].push_back(std::filesystem::absolute(scenDir + "/" + n + ".json").lexically_normal().string());
+    j["training_seeds"] = {{"first", seed}, {"count", seeds}};
+    j["train"] = {{"episodes", episodes}};
+    j["grid"] = {{"reward", args.has("--no-shaped") ? nlohmann::ordered_json::array({"paper"}) : nlohmann::ordered_json::array({"paper", "shaped"})}};
+    j["evaluation"] = {{"episodes", evalEpisodes}, {"seed", 1}, {"planners", {"dijkstra"}}};
+    j["results"] = table + "-seeds.results";
+    const std::string file = dir + "/" + table + "-seeds.json";
+    std::string err;
+    if (!writeFileAtomic(file, j.dump(2) + "\n", err)) {
+        std::cerr << "seeker-cli reproduce: error: " << file << ": " << err << "\n";
+        return kExitFailure;
+    }
+    auto loaded = loadSweepFile(file);
+    if (reportFailure(loaded)) return kExitFailure;
+    const SweepSpec& spec = *loaded.value;
+    const auto cells = planSweep(spec);
+    const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+    bool ran = true;
+    if (args.has("--slurm")) {
+        std::vector<std::string> jobs;
+        SlurmOptions o{args.value("--partition").value_or(""), args.value("--time").value_or(""), args.value("--mem").value_or("")};
+        ran = submitToSlurm(spec, cells, o, self, jobs, err) && (jobs.empty() || waitForSlurm(jobs, 1e9, err));
+        if (!ran) std::cerr << "seeker-cli reproduce: error: " << err << "\n";
+    } else {
+        long long jobs = std::max(1L, sysconf(_SC_NPROCESSORS_ONLN));
+        if (!args.integer("--jobs", jobs, 1, 1024, err)) return usageError("reproduce", err);
+        ran = runLocally(spec, cells, int(jobs), self);
+    }
+    if (store) collectCells(spec, cells, *store);
+    const SweepReport rep = sweepReport(spec, cells);
+    const std::string md = "# Table " + std::string(table == "table2" ? "II" : "III") + " over " + std::to_string(seeds) +
+                           " training seeds\n\nCommand: `seeker-cli reproduce " + table + " --seeds " + std::to_string(seeds) + " --episodes " +
+                           std::to_string(episodes) + " --seed " + std::to_string(seed) + "` (Seeker " + SEEKER_VERSION + ").\n\n" +
+                           sweepReportMarkdown(rep);
+    const std::string out = dir + "/" + table + "-seeds.md";
+    if (!writeFileAtomic(out, md, err)) std::cerr << "seeker-cli reproduce: error: " << out << ": " << err << "\n";
+    std::cout << md;
+    return ran && rep.cellsDone == rep.cellsTotal ? kExitOk : kExitFailure;
+}
+
 int cmdReproduce(const Argv& a) {
     if (wantsHelp(a)) {
         std::cout << kReproduceHelp;
@@ -158,7 +216,9 @@ int cmdReproduce(const Argv& a) {
     Args args;
     std::string err;
     if (!args.parse(a, {{"--out", "", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--eval-episodes", "", true},
-                        {"--no-shaped", "", false}, {"--db", "", true}, {"--no-store", "", false}, {"--scenarios", "", true}},
+                        {"--no-shaped", "", false}, {"--db", "", true}, {"--no-store", "", false}, {"--scenarios", "", true},
+                        {"--seeds", "", true}, {"--jobs", "-j", true}, {"--slurm", "", false}, {"--partition", "", true},
+                        {"--time", "", true}, {"--mem", "", true}},
                     err))
         return usageError("reproduce", err);
     if (args.positional().size() != 1 || (args.positional()[0] != "table2" && args.positional()[0] != "table3"))
@@ -179,6 +239,12 @@ int cmdReproduce(const Argv& a) {
     }
     std::unique_ptr<Store> store;
     if (!openStoreUnlessNoStore(args, "reproduce", store)) return kExitFailure;
+    if (args.has("--seeds")) {
+        long long seeds = 10;
+        if (!args.integer("--seeds", seeds, 1, 10000, err)) return usageError("reproduce", err);
+        return reproduceOverSeeds(args, table, episodes, seed, evalEpisodes, seeds, dir, scenDir, store.get());
+    }
+    if (args.has("--slurm") || args.has("--jobs")) return usageError("reproduce", "--jobs and --slurm go with --seeds N");
     const std::vector<std::string> names = table == "table2" ? std::vector<std::string>{"env1", "env2", "env3", "env4"}
                                                              : std::vector<std::string>{"env3-targets-3", "env3-targets-5", "env3-targets-8", "env3-targets-12"};
     std::vector<RewardChoice> rewards = {RewardChoice::Paper};

@@ -118,25 +118,7 @@ int collect(const Args& args) {
         std::cerr << "seeker-cli sweep collect: error: " << err << "\n";
         return kExitFailure;
     }
-    int merged = 0, skipped = 0, runs = 0, failed = 0;
-    for (const auto& c : cells) {
-        if (!cellFinished(spec, c)) continue;
-        int n = 0;
-        bool already = false;
-        Status st = store->mergeRunsFrom(cellDatabase(spec, c), "sweep " + spec.name + " cell " + c.key, n, already);
-        if (!st) {
-            std::cerr << "seeker-cli sweep collect: error: cell " << c.index << " (" << c.key << "): " << st.error << "\n";
-            ++failed;
-        } else if (already) {
-            ++skipped;
-        } else {
-            ++merged;
-            runs += n;
-        }
-    }
-    std::cout << "merged " << merged << " cells (" << runs << " runs) into " << store->path() << "; " << skipped << " merged before; "
-              << (int(cells.size()) - merged - skipped - failed) << " not finished\n";
-    return failed ? kExitFailure : kExitOk;
+    return collectCells(spec, cells, *store) ? kExitOk : kExitFailure;
 }
 
 int stats(const Args& args) {

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "core/file_io.h"
+#include "store/store.h"
 
 extern char** environ;
 
@@ -185,6 +186,28 @@ bool waitForSlurm(const std::vector<std::string>& jobIds, double timeoutSeconds,
         if (std::chrono::duration<double>(clock_type::now() - t0).count() > timeoutSeconds) return error = "the jobs are still queued or running", false;
         std::this_thread::sleep_for(std::chrono::seconds(2));
     }
+}
+
+bool collectCells(const SweepSpec& spec, const std::vector<SweepCell>& cells, Store& store) {
+    int merged = 0, skipped = 0, runs = 0, failed = 0;
+    for (const auto& c : cells) {
+        if (!cellFinished(spec, c)) continue;
+        int n = 0;
+        bool already = false;
+        Status st = store.mergeRunsFrom(cellDatabase(spec, c), "sweep " + spec.name + " cell " + c.key, n, already);
+        if (!st) {
+            std::cerr << "seeker-cli sweep collect: error: cell " << c.index << " (" << c.key << "): " << st.error << "\n";
+            ++failed;
+        } else if (already) {
+            ++skipped;
+        } else {
+            ++merged;
+            runs += n;
+        }
+    }
+    std::cout << "merged " << merged << " cells (" << runs << " runs) into " << store.path() << "; " << skipped << " merged before; "
+              << (int(cells.size()) - merged - skipped - failed) << " not finished\n";
+    return failed == 0;
 }
 
 bool printStatus(const SweepSpec& spec, const std::vector<SweepCell>& cells) {

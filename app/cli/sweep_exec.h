@@ -6,6 +6,10 @@
 
 #include "sweep/sweep.h"
 
+namespace seeker {
+class Store;
+}
+
 namespace seeker::cli {
 
 // Runs the unfinished cells, jobs at a time, each in its own process (single-threaded), with
@@ -22,6 +26,9 @@ bool submitToSlurm(const SweepSpec& spec, const std::vector<SweepCell>& cells, c
                    std::vector<std::string>& jobIds, std::string& error);
 // Polls squeue until none of the jobs is queued or running (or timeoutSeconds pass).
 bool waitForSlurm(const std::vector<std::string>& jobIds, double timeoutSeconds, std::string& error);
+// Merges the finished cells' databases into store (each once), reporting counts on stdout and
+// failures on stderr; false when any failed.
+bool collectCells(const SweepSpec& spec, const std::vector<SweepCell>& cells, Store& store);
 // The cells' states and the recorded jobs' states (squeue; sacct when accounting answers).
 bool printStatus(const SweepSpec& spec, const std::vector<SweepCell>& cells);
 

@@ -1,0 +1,127 @@
+// Sweep files: what is refused before anything runs, the plan, a cell run, and statistics.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "store/store.h"
+#include "sweep/sweep.h"
+
+using namespace seeker;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct TempDir {
+    fs::path path;
+    TempDir() {
+        char tmpl[] = "/tmp/seeker-sweep-XXXXXX";
+        path = mkdtemp(tmpl);
+    }
+    ~TempDir() { fs::remove_all(path); }
+};
+
+std::string write(const TempDir& d, const std::string& body) {
+    const std::string p = (d.path / "s.json").string();
+    std::ofstream(p) << R"({"format": "seeker-sweep", "version": 1, )" << body << "}";
+    return p;
+}
+
+const std::string kScenario = std::string("\"scenarios\": [\"") + SEEKER_SCENARIO_DIR + "/env1.json\"]";
+const std::string kTiny = R"("train": {"episodes": 4, "hidden_units": 16, "batch_size": 8, "warmup_steps": 20, "buffer_size": 500, "eval_every": 4, "eval_episodes": 2, "checkpoint_every": 2})";
+
+std::string problems(const Loaded<SweepSpec>& l) {
+    std::string all;
+    for (const auto& d : l.errors) all += d.str() + "\n";
+    return all;
+}
+
+}  // namespace
+
+TEST(SweepFile, RefusedBeforeAnythingRunsWithTheFieldNamed) {
+    TempDir d;
+    const std::pair<std::string, std::string> cases[] = {
+        {R"("scenarios": ["nowhere.json"], "training_seeds": [1])", "scenarios[0]: cannot use"},
+        {kScenario + R"(, "training_seeds": [1], "grid": {"actor_lr": []})", "grid.actor_lr: is empty"},
+        {kScenario + R"(, "training_seeds": {"first": 1, "count": 100000}, "grid": {"actor_lr": [1,2,3,4,5,6,7,8,9,10], "gamma": [0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9,0.95]})",
+         "grid: makes more than 100000 cells"},
+        {kScenario + R"(, "training_seeds": [1], "grid": {"learning_rate": [0.1]})", "grid.learning_rate: unknown training setting"},
+        {kScenario + R"(, "training_seeds": [1], "train": {"seed": 3})", "train.seed: the training seed comes from training_seeds"},
+        {kScenario + R"(, "training_seeds": [1], "grid": {"gamma": [0.5, 2.0]})", "grid.gamma: must be between 0 and 1"},
+        {kScenario + R"(, "training_seeds": [1], "grid": {"gamma": [0.5]}, "configs": [{}])", "configs: give either grid or configs"},
+        {kScenario + R"(, "training_seeds": [1], "evaluation": {"planners": ["dijkstra", "psychic"]})", "evaluation.planners[1]: unknown planner"},
+        {kScenario + R"(, "training_seeds": [])", "training_seeds: must be a non-empty list"},
+        {kScenario + R"(, "training_seeds": [1], "colour": "blue")", "colour: unknown field"}};
+    for (const auto& [body, says] : cases) {
+        const auto l = loadSweepFile(write(d, body));
+        EXPECT_FALSE(l.ok()) << body;
+        EXPECT_NE(problems(l).find(says), std::string::npos) << body << "\n" << problems(l);
+        EXPECT_FALSE(fs::exists(d.path / "s.results")) << body;
+    }
+}
+
+TEST(SweepFile, PlanIsTheProductWithStableKeys) {
+    TempDir d;
+    const auto l = loadSweepFile(write(d, kScenario + R"(, "training_seeds": {"first": 5, "count": 3}, "grid": {"algorithm": ["ddpg", "td3"], "gamma": [0.9, 0.99]})"));
+    ASSERT_TRUE(l.ok()) << problems(l);
+    const auto cells = planSweep(*l.value);
+    ASSERT_EQ(cells.size(), 12u);
+    EXPECT_EQ(cells[0].seed, 5u);
+    EXPECT_EQ(cells[0].overrides, "algorithm=ddpg, gamma=0.9");
+    EXPECT_EQ(cells[3].overrides, "algorithm=td3, gamma=0.99");
+    EXPECT_EQ(cells[3].train.algorithm, Algorithm::Td3);
+    EXPECT_EQ(cells[4].seed, 6u);
+    std::set<std::string> keys;
+    for (const auto& c : cells) keys.insert(c.key);
+    EXPECT_EQ(keys.size(), cells.size());
+    // The same cells from a reordered file keep their keys (a cell is what it computes).
+    const auto l2 = loadSweepFile(write(d, kScenario + R"(, "training_seeds": [7, 5, 6], "grid": {"gamma": [0.99, 0.9], "algorithm": ["td3", "ddpg"]})"));
+    ASSERT_TRUE(l2.ok());
+    std::set<std::string> keys2;
+    for (const auto& c : planSweep(*l2.value)) keys2.insert(c.key);
+    EXPECT_EQ(keys, keys2);
+}
+
+TEST(SweepCell, RunsOnceWritesItsFolderAndMerges) {
+    TempDir d;
+    const auto l = loadSweepFile(write(d, kScenario + ", \"training_seeds\": [1, 2], " + kTiny + R"(, "evaluation": {"episodes": 3, "planners": ["dijkstra"]})"));
+    ASSERT_TRUE(l.ok()) << problems(l);
+    const SweepSpec& spec = *l.value;
+    const auto cells = planSweep(spec);
+    std::string err;
+    ASSERT_TRUE(runSweepCell(spec, cells[0], err)) << err;
+    EXPECT_TRUE(cellFinished(spec, cells[0]));
+    EXPECT_FALSE(cellFinished(spec, cells[1]));
+    ASSERT_TRUE(runSweepCell(spec, cells[0], err));  // finished: not run again
+    std::ifstream attempts(cellAttemptsFile(spec, cells[0]));
+    int n = 0;
+    for (std::string line; std::getline(attempts, line);) ++n;
+    EXPECT_EQ(n, 1);
+    CellResult r;
+    ASSERT_TRUE(readCellResult(spec, cells[0], r, err)) << err;
+    ASSERT_EQ(r.planners.size(), 2u);
+    EXPECT_EQ(r.planners[1].planner, "dijkstra");
+    EXPECT_DOUBLE_EQ(r.planners[1].foundAll, 100.0);
+    // Nothing half-made is left in the results folder.
+    for (const auto& e : fs::directory_iterator(spec.resultsDir + "/cells")) EXPECT_EQ(e.path().filename().string().rfind(".tmp-", 0), std::string::npos);
+    // Merged once into a main database; the second time it is recognised.
+    auto store = Store::open((d.path / "main.db").string(), Store::Mode::ReadWrite, err);
+    ASSERT_TRUE(store) << err;
+    int runs = 0;
+    bool already = false;
+    ASSERT_TRUE(store->mergeRunsFrom(cellDatabase(spec, cells[0]), "cell " + cells[0].key, runs, already));
+    EXPECT_EQ(runs, 2);  // the training and the comparison
+    EXPECT_FALSE(already);
+    ASSERT_TRUE(store->mergeRunsFrom(cellDatabase(spec, cells[0]), "cell " + cells[0].key, runs, already));
+    EXPECT_TRUE(already);
+    const auto all = store->runs();
+    ASSERT_EQ(all.size(), 2u);
+    EXPECT_FALSE(store->metricKeys(all[0].id).empty());
+    EXPECT_EQ(store->episodes(all[1].id).size(), 6u);  // 3 episodes x (policy, dijkstra)
+    EXPECT_EQ(store->params(all[0].id).at("checkpoint"), cellDirectory(spec, cells[0]) + "/policy.ckpt");
+    const SweepReport rep = sweepReport(spec, cells);
+    EXPECT_EQ(rep.cellsDone, 1);
+    ASSERT_EQ(rep.rows.size(), 2u);
+    EXPECT_EQ(rep.rows[1].planner, "dijkstra");
+    EXPECT_EQ(rep.rows[1].foundAll.n, 1);
+}
