@@ -36,6 +36,7 @@ add_library(seeker_engine STATIC
     eval/trajectories.cpp
     eval/record.cpp
     eval/statistics.cpp
+    eval/seed_table.cpp
     store/store.cpp
 )
 target_include_directories(seeker_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${SEEKER_GENERATED_DIR})

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "eval/seed_table.h"
 #include "store/store.h"
 #include "sweep/sweep.h"
 
@@ -119,9 +120,25 @@ TEST(SweepCell, RunsOnceWritesItsFolderAndMerges) {
     EXPECT_FALSE(store->metricKeys(all[0].id).empty());
     EXPECT_EQ(store->episodes(all[1].id).size(), 6u);  // 3 episodes x (policy, dijkstra)
     EXPECT_EQ(store->params(all[0].id).at("checkpoint"), cellDirectory(spec, cells[0]) + "/policy.ckpt");
+    EXPECT_FALSE(seedTableForRun(*store, all[1].id));  // tagged "cell KEY": from no sweep
+    // A second seed merged: the report's table across seeds holds both.
+    ASSERT_TRUE(runSweepCell(spec, cells[1], err)) << err;
+    ASSERT_TRUE(store->mergeRunsFrom(cellDatabase(spec, cells[1]), "sweep " + spec.name + " cell " + cells[1].key, runs, already));
+    ASSERT_TRUE(store->mergeRunsFrom(cellDatabase(spec, cells[0]), "sweep " + spec.name + " cell " + cells[0].key, runs, already));
+    int64_t compareRun = 0;
+    for (const auto& r : store->runs())
+        if (r.kind == "compare" && store->params(r.id).at("origin").rfind("sweep ", 0) == 0) compareRun = r.id;
+    const auto table = seedTableForRun(*store, compareRun);
+    ASSERT_TRUE(table);
+    EXPECT_EQ(table->sweep, spec.name);
+    EXPECT_EQ(table->seeds, 2);  // the two seeds' merges tagged "sweep NAME cell KEY" (the first "cell KEY" one is no sweep's)
+    ASSERT_EQ(table->rows.size(), 2u);
+    EXPECT_EQ(table->rows[1].planner, "dijkstra");
+    EXPECT_DOUBLE_EQ(table->rows[1].foundAll.mean, 100.0);
+    EXPECT_FALSE(seedTableForRun(*store, all[1].id));  // merged without a sweep's tag
     const SweepReport rep = sweepReport(spec, cells);
-    EXPECT_EQ(rep.cellsDone, 1);
+    EXPECT_EQ(rep.cellsDone, 2);
     ASSERT_EQ(rep.rows.size(), 2u);
     EXPECT_EQ(rep.rows[1].planner, "dijkstra");
-    EXPECT_EQ(rep.rows[1].foundAll.n, 1);
+    EXPECT_EQ(rep.rows[1].foundAll.n, 2);
 }

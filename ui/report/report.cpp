@@ -23,6 +23,7 @@
 #include "geometry/shape.h"
 #include "scenario/scenario_io.h"
 #include "seeker_version.h"
+#include "eval/seed_table.h"
 #include "store/store.h"
 #include "world/world.h"
 
@@ -254,6 +255,20 @@ bool writeReport(const QString& databasePath, qint64 runId, const QString& outPa
                 legend += (i ? ", " : "") + QString::fromStdString(planners[i]) + QString(" (%1)").arg(i == 0 ? "red" : i == 1 ? "green" : "orange");
             h += "<h2>Trajectories (first episode)</h2><p>" + imgTag("trajectories", 360) + "</p><p>" + esc(legend) + "</p>";
         }
+    }
+    if (const auto seeds = seedTableForRun(*store, runId); seeds && seeds->seeds > 1) {
+        auto ci = [](const SeedStatistics& st, int d) {
+            return QString("%1 [%2, %3]<br><small>median %4, IQM %5</small>")
+                .arg(st.mean, 0, 'f', d).arg(st.meanCi.lo, 0, 'f', d).arg(st.meanCi.hi, 0, 'f', d).arg(st.median, 0, 'f', d).arg(st.iqm, 0, 'f', d);
+        };
+        h += QString("<h2>Across %1 training seeds</h2><p>The runs of sweep <b>%2</b> on this scenario with this run's training settings but "
+                     "other seeds: each seed's mean over its evaluation episodes, then the mean with its 95 % bootstrap interval over the seeds.</p>")
+                 .arg(seeds->seeds).arg(esc(seeds->sweep));
+        h += "<table><tr><th>planner</th><th>all found %</th><th>success %</th><th>steps</th><th>path length</th></tr>";
+        for (const auto& r : seeds->rows)
+            h += "<tr><td>" + esc(r.planner) + "</td><td>" + ci(r.foundAll, 1) + "</td><td>" + ci(r.success, 1) + "</td><td>" + ci(r.steps, 1) +
+                 "</td><td>" + ci(r.path, 2) + "</td></tr>";
+        h += "</table>";
     }
     bool curves = false;
     for (const char* key : {"episode_reward", "eval_success", "critic_loss", "epsilon"}) {
