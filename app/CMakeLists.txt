@@ -13,6 +13,7 @@ add_executable(seeker-cli
     cli/cmd_geo.cpp
     cli/cmd_sweep.cpp
     cli/sweep_exec.cpp
+    cli/cmd_generalist.cpp
 )
 target_link_libraries(seeker-cli PRIVATE seeker_agent seeker_ui seeker_geo seeker_sweep)
 target_compile_options(seeker-cli PRIVATE ${SEEKER_WARNINGS})

@@ -19,6 +19,7 @@ add_library(seeker_engine STATIC
     mission/mission.cpp
     env/environment.cpp
     env/rollout.cpp
+    env/search_observation.cpp
     gen/generator.cpp
     gen/mission_generator.cpp
     render/svg.cpp

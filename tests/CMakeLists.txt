@@ -51,6 +51,7 @@ add_test(NAME cli.seeker_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_c
 add_executable(seeker_agent_tests
     engine/test_util.cpp
     agent/test_agent.cpp
+    agent/test_generalist.cpp
     fuzz/fuzz_targets.cpp
     fuzz/fuzz_target_checkpoint.cpp
     fuzz/test_corpus_replay.cpp

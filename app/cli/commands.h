@@ -30,6 +30,7 @@ int cmdReport(const Argv& args);
 int cmdBenchmark(const Argv& args);
 int cmdExport(const Argv& args);
 int cmdSweep(const Argv& args);
+int cmdTrainGeneralist(const Argv& args);
 int scenarioImport(const Argv& args);
 
 // Table II's layout, one row per result.

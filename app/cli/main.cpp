@@ -46,6 +46,7 @@ Commands:
   benchmark SCENARIO...       every planner on the same seeds: found-all, steps, curves
   runs list|show|export       the runs in the results database
   train SCENARIO -o POLICY    train a DDPG policy (progress, checkpoints, resume)
+  train-generalist -o POLICY  one policy for any map, trained on random search missions
   compare SCENARIO --policy P DDPG beside the Dijkstra benchmark on the same seeds
   reproduce table2|table3     train, compare and write the paper's tables with ours (--seeds N:
                               over N training seeds through a sweep, with 95 % intervals)
@@ -100,6 +101,7 @@ int main(int argc, char** argv) {
         if (cmd == "benchmark") return cmdBenchmark(rest);
         if (cmd == "export") return cmdExport(rest);
         if (cmd == "sweep") return cmdSweep(rest);
+        if (cmd == "train-generalist") return cmdTrainGeneralist(rest);
         std::cerr << "seeker-cli: error: unknown command '" << cmd << "'\nTry 'seeker-cli --help'.\n";
         return kExitUsage;
     } catch (const std::exception& e) {

@@ -9,6 +9,8 @@ add_library(seeker_agent STATIC
     checkpoint.cpp
     trainer.cpp
     session.cpp
+    sac.cpp
+    generalist.cpp
 )
 target_link_libraries(seeker_agent PUBLIC seeker_engine ${TORCH_LIBRARIES})
 # Consumers that include torch themselves (tests, the learner benchmark) compile it with:

@@ -1,4 +1,5 @@
 #include "agent/checkpoint.h"
+#include "agent/generalist.h"
 
 #include <cstring>
 #include <mutex>
@@ -364,6 +365,12 @@ bool policyFits(const LoadedPolicy& p, const Environment& env, std::string& erro
 
 namespace seeker {
 std::unique_ptr<Policy> makeTrainedPolicy(const std::string& path, const Environment& env, std::string& error) {
+    // The generalist flies any map; a per-map policy only the layout it was trained on.
+    if (isGeneralistFile(path)) {
+        auto g = makeGeneralistPolicy(path, env, error);
+        if (!g) error = path + ": " + error;
+        return g;
+    }
     auto p = loadPolicyFile(path, error);
     if (!p) return nullptr;
     if (!policyFits(*p, env, error)) {

@@ -1,6 +1,7 @@
 #include "agent/session.h"
 
 #include "agent/checkpoint.h"
+#include "agent/generalist.h"
 #include "agent/trainer.h"
 
 #include <torch/version.h>
@@ -16,6 +17,35 @@ int TrainingSession::episodesDone() const { return trainer_->episodesDone(); }
 void TrainingSession::setEpisodes(int episodes) { trainer_->setEpisodes(episodes); }
 
 std::string torchVersion() { return TORCH_VERSION; }
+
+TrainOutcome trainGeneralist(const GeneralistConfig& cfg, const std::string& out, const std::string& checkpoint, bool resume,
+                             const std::string& command, const std::function<void(const GeneralistProgress&)>& progress,
+                             const std::function<bool()>& cancel, std::string& error) {
+    GeneralistTrainer t(cfg, out, checkpoint, command);
+    if (resume && !t.resume(error)) {
+        TrainOutcome o;
+        o.status = TrainStatus::Failed;
+        o.message = error;
+        return o;
+    }
+    return t.run(progress, cancel);
+}
+
+bool readGeneralistInfo(const std::string& path, GeneralistInfo& info, std::string& error) {
+    GeneralistFileHeader h;
+    if (!readGeneralistHeader(path, h, error)) return false;
+    info.kind = h.kind;
+    info.observation = h.observation;
+    info.programVersion = h.programVersion;
+    info.command = h.command;
+    info.steps = h.steps;
+    info.updates = h.updates;
+    info.episodes = h.episodes;
+    info.validationFoundAll = h.validationFoundAll;
+    info.validationMedianSteps = h.validationMedianSteps;
+    info.config = h.config;
+    return true;
+}
 
 bool readPolicyInfo(const std::string& path, PolicyInfo& info, std::string& error) {
     auto p = loadPolicyFile(path, error);

@@ -1,9 +1,11 @@
 #pragma once
 // The agent's face for programs that should not compile LibTorch's headers (the CLI, the
 // GUI): a training session and trained policies behind opaque pointers.
+#include <functional>
 #include <memory>
 #include <string>
 
+#include "agent/generalist_config.h"
 #include "agent/train_config.h"
 #include "agent/train_types.h"
 #include "env/rollout.h"
@@ -37,6 +39,20 @@ struct PolicyInfo {
     TrainConfig config;
 };
 bool readPolicyInfo(const std::string& path, PolicyInfo& info, std::string& error);
+
+// The generalist (docs/agent.md): trains to out (the best validated policy) with its checkpoint
+// beside; resume continues from the checkpoint. progress after every 1000 steps and evaluation.
+TrainOutcome trainGeneralist(const GeneralistConfig& cfg, const std::string& out, const std::string& checkpoint, bool resume,
+                             const std::string& command, const std::function<void(const GeneralistProgress&)>& progress,
+                             const std::function<bool()>& cancel, std::string& error);
+// What a generalist file says of itself; false when path is not one (or is damaged).
+struct GeneralistInfo {
+    std::string kind, observation, programVersion, command;
+    int64_t steps = 0, updates = 0, episodes = 0;
+    double validationFoundAll = -1, validationMedianSteps = 0;
+    GeneralistConfig config;
+};
+bool readGeneralistInfo(const std::string& path, GeneralistInfo& info, std::string& error);
 
 // "1.13.1": the LibTorch this build links.
 std::string torchVersion();

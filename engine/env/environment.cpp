@@ -32,11 +32,11 @@ int ObservationLayout::offset(const std::string& name) const {
 
 std::string ObservationLayout::signature() const {
     std::ostringstream os;
-    os << "seeker-obs/1";
+    os << "seeker-obs/" << version;
     for (const auto& b : blocks) {
         os << ' ' << b.name << ':';
         if (b.name == "targets")
-            os << b.size / kPerTarget << 'x' << kPerTarget;
+            os << b.size / perTarget << 'x' << perTarget;
         else
             os << b.size;
     }

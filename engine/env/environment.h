@@ -35,6 +35,8 @@ struct ObservationBlock {
 };
 struct ObservationLayout {
     std::vector<ObservationBlock> blocks;
+    int version = 1;       // 1: the paper's (Environment::observation); 2: search (env/search_observation.h)
+    int perTarget = kPerTarget;
     int size() const;
     int offset(const std::string& name) const;  // -1 if absent
     std::string signature() const;              // e.g. "seeker-obs/1 uav_position:2 time:1 targets:3x9 rays:16"

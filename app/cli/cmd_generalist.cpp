@@ -1,0 +1,106 @@
+// seeker-cli train-generalist: one policy for any map (docs/agent.md, "The generalist").
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "agent/session.h"
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "core/file_io.h"
+
+namespace seeker::cli {
+
+namespace {
+
+const char* kHelp = R"(Usage: seeker-cli train-generalist -o POLICY [--steps N] [--hours H] [--seed S]
+                                 [--threads 1|2] [--checkpoint FILE] [--resume]
+                                 [--targets MIN,MAX] [--max-level L]
+
+Trains the generalist: one soft actor-critic policy on the search observation (seeker-obs/2),
+on a stream of random missions (training seeds below 1 000 000, clutter levels 1 to L unlocked
+in turn, MIN to MAX targets), validated every 20 000 steps on 24 held-out missions (seeds from
+1 500 000); POLICY is the best validated policy so far, written atomically. With --threads 2
+(default) a collector thread steps the missions while the learner updates.
+  --steps N        environment steps (default 400000)
+  --hours H        wall-time cap (default 3)
+  --checkpoint F   the training state (default ~/.cache/seeker-train/POLICYNAME.gckpt), written at
+                   each validation; --resume continues from it (same --seed)
+The policy flies any scenario: seeker-cli evaluate|compare|benchmark ... --policy POLICY.
+)";
+
+volatile std::sig_atomic_t interrupted = 0;
+
+std::string defaultCheckpoint(const std::string& out) {
+    const char* home = std::getenv("HOME");
+    const std::string dir = std::string(home && *home ? home : "/tmp") + "/.cache/seeker-train";
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    return dir + "/" + std::filesystem::path(out).stem().string() + ".gckpt";
+}
+
+bool parseRange(const std::string& s, int& lo, int& hi) {
+    return std::sscanf(s.c_str(), "%d,%d", &lo, &hi) == 2 && lo >= 1 && hi >= lo && hi <= 16;
+}
+
+}  // namespace
+
+int cmdTrainGeneralist(const Argv& a) {
+    if (wantsHelp(a)) {
+        std::cout << kHelp;
+        return kExitOk;
+    }
+    Args args;
+    std::string err;
+    if (!args.parse(a,
+                    {{"--output", "-o", true}, {"--steps", "", true}, {"--hours", "", true}, {"--seed", "", true}, {"--threads", "", true},
+                     {"--checkpoint", "", true}, {"--resume", "", false}, {"--targets", "", true}, {"--max-level", "", true}},
+                    err))
+        return usageError("train-generalist", err);
+    if (!args.positional().empty()) return usageError("train-generalist", "unexpected argument '" + args.positional()[0] + "'");
+    if (!args.has("--output")) return usageError("train-generalist", "-o POLICY is required");
+    GeneralistConfig cfg;
+    long long steps = cfg.steps, threads = cfg.threads, level = cfg.maxLevel;
+    unsigned long long seed = cfg.seed;
+    if (!args.integer("--steps", steps, 1000, 100000000, err) || !args.number("--hours", cfg.maxHours, err) ||
+        !args.unsignedInt("--seed", seed, err) || !args.integer("--threads", threads, 1, 2, err) || !args.integer("--max-level", level, 1, 4, err))
+        return usageError("train-generalist", err);
+    if (auto t = args.value("--targets"); t && !parseRange(*t, cfg.minTargets, cfg.maxTargets))
+        return usageError("train-generalist", "--targets must be MIN,MAX with 1 <= MIN <= MAX <= 16");
+    if (!(cfg.maxHours > 0)) return usageError("train-generalist", "--hours must be > 0");
+    cfg.steps = steps;
+    cfg.seed = seed;
+    cfg.threads = int(threads);
+    cfg.maxLevel = int(level);
+    const std::string out = *args.value("--output");
+    const std::string ckpt = args.value("--checkpoint").value_or(defaultCheckpoint(out));
+    std::string command = "seeker-cli train-generalist";
+    for (const auto& s : a) command += " " + s;
+    std::signal(SIGINT, [](int) { interrupted = 1; });
+    std::signal(SIGTERM, [](int) { interrupted = 1; });
+    const bool tty = ::isatty(2);
+    auto progress = [&](const GeneralistProgress& p) {
+        if (!tty && !p.evaluated) return;
+        std::fprintf(stderr, "%s%lld/%lld steps, %lld episodes, %.0f steps/s, %.0f updates/s, levels 1-%d, alpha %.3f%s, ETA %.0f min",
+                     tty ? "\r" : "", (long long)p.steps, (long long)p.totalSteps, (long long)p.episodes, p.stepsPerSecond, p.updatesPerSecond,
+                     p.maxLevel, p.alpha, "", p.etaSeconds / 60);
+        if (p.evaluated)
+            std::fprintf(stderr, "\n  validation: found all %.1f %% (best %.1f), median steps %.0f, hits %.2f / episode\n", p.evalFoundAll,
+                         p.bestFoundAll, p.evalMedianSteps, p.evalHits);
+        std::fflush(stderr);
+    };
+    const TrainOutcome o = trainGeneralist(cfg, out, ckpt, args.has("--resume"), command, progress, [] { return interrupted != 0; }, err);
+    std::fprintf(stderr, "\n");
+    if (o.status == TrainStatus::Failed || o.status == TrainStatus::Diverged) {
+        std::cerr << "seeker-cli train-generalist: error: " << o.message << "\n";
+        return kExitFailure;
+    }
+    std::cout << (o.status == TrainStatus::Cancelled ? "stopped" : "finished") << " after " << o.steps << " steps (" << int(o.wallSeconds) << " s); "
+              << "best validation found-all " << o.bestEvalSuccess << " %\npolicy: " << out << "\ncheckpoint: " << ckpt << "\n";
+    return o.status == TrainStatus::Cancelled ? kExitFailure : kExitOk;
+}
+
+}  // namespace seeker::cli

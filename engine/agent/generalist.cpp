@@ -1,0 +1,462 @@
+#include "agent/generalist.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "agent/torch_setup.h"
+#include "core/file_io.h"
+#include "core/hash.h"
+#include "eval/evaluate.h"
+#include "gen/mission_generator.h"
+#include "seeker_version.h"
+
+namespace seeker {
+
+using ojson = nlohmann::ordered_json;
+using clock_type = std::chrono::steady_clock;
+
+namespace {
+
+constexpr uint64_t kStreamMissions = 21, kStreamSampler = 22;
+constexpr size_t kMaxGeneralistFileBytes = size_t(256) << 20;
+
+ojson configJson(const GeneralistConfig& c) {
+    return {{"seed", c.seed},
+            {"steps", c.steps},
+            {"max_hours", c.maxHours},
+            {"threads", c.threads},
+            {"batch", c.batch},
+            {"buffer", c.buffer},
+            {"warmup", c.warmup},
+            {"updates_per_step", c.updatesPerStep},
+            {"eval_every", c.evalEvery},
+            {"eval_missions", c.evalMissions},
+            {"episodes_per_mission", c.episodesPerMission},
+            {"targets", {c.minTargets, c.maxTargets}},
+            {"max_level", c.maxLevel},
+            {"world_size", c.worldSize},
+            {"reward", {{"time", c.reward.timePenalty}, {"visit", c.reward.visitBonus}, {"gain", c.reward.gainWeight}, {"hit", c.reward.hitPenalty}}},
+            {"sac", {{"hidden", c.sac.hidden}, {"actor_lr", c.sac.actorLr}, {"critic_lr", c.sac.criticLr}, {"gamma", c.sac.gamma}, {"tau", c.sac.tau}}}};
+}
+
+void readConfig(const nlohmann::json& j, GeneralistConfig& c) {
+    c.seed = j.value("seed", c.seed);
+    c.steps = j.value("steps", c.steps);
+    c.maxHours = j.value("max_hours", c.maxHours);
+    c.threads = j.value("threads", c.threads);
+    c.batch = j.value("batch", c.batch);
+    c.buffer = j.value("buffer", c.buffer);
+    c.warmup = j.value("warmup", c.warmup);
+    c.updatesPerStep = j.value("updates_per_step", c.updatesPerStep);
+    c.evalEvery = j.value("eval_every", c.evalEvery);
+    c.evalMissions = j.value("eval_missions", c.evalMissions);
+    c.episodesPerMission = j.value("episodes_per_mission", c.episodesPerMission);
+    if (j.contains("targets") && j["targets"].is_array() && j["targets"].size() == 2) c.minTargets = j["targets"][0], c.maxTargets = j["targets"][1];
+    c.maxLevel = j.value("max_level", c.maxLevel);
+    c.worldSize = j.value("world_size", c.worldSize);
+    if (j.contains("sac")) c.sac.hidden = j["sac"].value("hidden", c.sac.hidden), c.sac.gamma = j["sac"].value("gamma", c.sac.gamma);
+}
+
+// The file: magic, one line of JSON header, the archive's bytes.
+bool splitFile(const std::string& path, nlohmann::json& header, std::string& payload, std::string& error) {
+    std::string text;
+    if (!readFileLimited(path, kMaxGeneralistFileBytes, text, error)) return false;
+    const std::string magic = kGeneralistMagic;
+    if (text.compare(0, magic.size(), magic) != 0) return error = "not a Seeker generalist policy", false;
+    const size_t eol = text.find('\n', magic.size());
+    if (eol == std::string::npos) return error = "the generalist file is cut short (no header)", false;
+    header = nlohmann::json::parse(text.substr(magic.size(), eol - magic.size()), nullptr, false);
+    if (!header.is_object() || header.value("format", "") != "seeker-generalist") return error = "the generalist file's header is damaged", false;
+    payload = text.substr(eol + 1);
+    if (header.value("payload_bytes", int64_t(-1)) != int64_t(payload.size()) || header.value("payload_sha256", "") != sha256Hex(payload))
+        return error = "the generalist file is damaged (its checksum does not match: cut short or altered)", false;
+    if (header.value("observation", "") != SearchObservationLayout::layout().signature())
+        return error = "the generalist was trained on observation layout " + header.value("observation", std::string("?")) + ", this Seeker builds " +
+                       SearchObservationLayout::layout().signature(),
+               false;
+    return true;
+}
+
+// Uniform in the disk of unit actions (as the DDPG trainer's warm-up draws).
+std::array<float, 2> randomUnit(Rng& rng) {
+    const double l = std::sqrt(rng.uniform()), th = rng.uniform(0.0, 2 * kPi);
+    return {float(l * std::cos(th)), float(l * std::sin(th))};
+}
+
+}  // namespace
+
+bool isGeneralistFile(const std::string& path) {
+    std::string text, err;
+    if (!checkRegularFile(path, kMaxGeneralistFileBytes, err)) return false;
+    FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) return false;
+    char buf[32] = {0};
+    const size_t n = std::fread(buf, 1, std::strlen(kGeneralistMagic), f);
+    std::fclose(f);
+    return n == std::strlen(kGeneralistMagic) && std::memcmp(buf, kGeneralistMagic, n) == 0;
+}
+
+bool readGeneralistHeader(const std::string& path, GeneralistFileHeader& h, std::string& error) {
+    nlohmann::json j;
+    std::string payload;
+    if (!splitFile(path, j, payload, error)) return false;
+    h.kind = j.value("kind", "");
+    h.observation = j.value("observation", "");
+    h.programVersion = j.value("program_version", "");
+    h.command = j.value("command", "");
+    h.steps = j.value("steps", int64_t(0));
+    h.updates = j.value("updates", int64_t(0));
+    h.episodes = j.value("episodes", int64_t(0));
+    h.validationFoundAll = j.value("validation_found_all", -1.0);
+    h.validationMedianSteps = j.value("validation_median_steps", 0.0);
+    if (j.contains("config")) readConfig(j["config"], h.config);
+    return true;
+}
+
+GeneralistPolicy::GeneralistPolicy(SacActor actor, const Environment& env)
+    : actor_(std::move(actor)), obs_(UavKnowledge(env)), maxStep_(env.scenario().uav.maxStep) {
+    in_ = torch::empty({1, SearchObservationLayout::kSize});
+}
+
+Action GeneralistPolicy::act(const std::vector<float>&) {
+    torch::NoGradGuard ng;
+    const auto& o = obs_.build();
+    std::memcpy(in_.data_ptr<float>(), o.data(), sizeof(float) * o.size());
+    const torch::Tensor u = torch::tanh(actor_->forward(in_).first);
+    const float* p = u.data_ptr<float>();
+    return actionFromUnit(p[0], p[1], maxStep_);
+}
+
+std::unique_ptr<Policy> makeGeneralistPolicy(const std::string& path, const Environment& env, std::string& error) {
+    nlohmann::json header;
+    std::string payload;
+    if (!splitFile(path, header, payload, error)) return nullptr;
+    if (!env.mission()->belief()) return error = "the generalist needs the belief, and this mission was built without it", nullptr;
+    GeneralistConfig cfg;
+    if (header.contains("config")) readConfig(header["config"], cfg);
+    SacActor actor(cfg.sac.hidden);
+    try {
+        torch::serialize::InputArchive a;
+        std::istringstream in(payload);
+        a.load_from(in);
+        SacAgent::loadActor(actor, a);
+    } catch (const std::exception& e) {
+        return error = std::string("the generalist's networks cannot be read: ") + e.what(), nullptr;
+    }
+    actor->eval();
+    useSingleThreadedMath();
+    return std::make_unique<GeneralistPolicy>(actor, env);
+}
+
+}  // namespace seeker
+
+namespace seeker {
+
+// The collector: its own copy of the actor, a stream of training missions, one episode at a time.
+struct GeneralistTrainer::Collector {
+    GeneralistTrainer& t;
+    SacActor actor;
+    Rng rng;
+    std::unique_ptr<Environment> env;
+    std::unique_ptr<SearchObservation> obs;
+    int episodesLeft = 0;
+    std::vector<float> cur;
+    std::vector<std::pair<int, float>> visible;
+    int64_t lastSync = -1;
+
+    Collector(GeneralistTrainer& tr, uint64_t stream) : t(tr), actor(tr.cfg_.sac.hidden), rng(Rng::derived(tr.cfg_.seed, stream)) {}
+
+    int levelCap() const {
+        const double p = double(t.steps_.load()) / double(std::max<int64_t>(1, t.cfg_.steps));
+        return std::clamp(1 + int(p * 2.0 * t.cfg_.maxLevel), 1, t.cfg_.maxLevel);  // all levels by half-way
+    }
+
+    void nextMission() {
+        for (int attempt = 0; attempt < 10 && !env; ++attempt) {
+            MissionConfig m;
+            m.level = 1 + int(rng.below(uint64_t(levelCap())));
+            m.seed = rng.below(kFirstEvaluationMissionSeed);  // training seeds only
+            m.targets = t.cfg_.minTargets + int(rng.below(uint64_t(t.cfg_.maxTargets - t.cfg_.minTargets + 1)));
+            m.worldSize = t.cfg_.worldSize;
+            if (auto s = generateMission(m)) env = std::make_unique<Environment>(*s);
+        }
+        episodesLeft = t.cfg_.episodesPerMission;
+    }
+
+    void beginEpisode() {
+        if (!env || episodesLeft <= 0) {
+            env.reset();
+            nextMission();
+        }
+        --episodesLeft;
+        env->reset(rng.next());
+        obs = std::make_unique<SearchObservation>(UavKnowledge(*env));
+        cur = obs->build();
+    }
+
+    void syncActor() {
+        std::lock_guard<std::mutex> lock(t.weightsMutex_);
+        torch::NoGradGuard ng;
+        auto a = actor->parameters(), b = t.agent_->actor()->parameters();
+        for (size_t i = 0; i < a.size(); ++i) a[i].copy_(b[i]);
+        lastSync = t.steps_.load();
+    }
+
+    // The share of the belief's mass in sight of where the step ended (before this step's look).
+    double gain(const std::vector<float>& pre, double preMass) {
+        const BeliefModel* m = env->mission()->belief();
+        if (!m || preMass <= 0) return 0.0;
+        m->visibleCells(env->uav(), env->scenario().sensing.foRadius, [&](int i) { return pre[size_t(i)] > 0; }, visible);
+        double g = 0;
+        for (const auto& [c, d] : visible) g += pre[size_t(c)];
+        return g / preMass;
+    }
+
+    void step() {
+        if (!env || env->done()) beginEpisode();
+        if (lastSync < 0 || t.steps_.load() - lastSync >= 1000) syncActor();
+        std::array<float, 2> u;
+        if (t.steps_.load() < t.cfg_.warmup) u = randomUnit(rng);
+        else {
+            torch::NoGradGuard ng;
+            auto in = torch::from_blob(cur.data(), {1, SearchObservationLayout::kSize}).clone();
+            auto [mean, logStd] = actor->forward(in);
+            auto x = torch::tanh(mean + logStd.exp() * torch::randn_like(mean));
+            u = {x[0][0].item<float>(), x[0][1].item<float>()};
+        }
+        const std::vector<float> pre = env->belief() ? env->belief()->combined() : std::vector<float>();
+        double preMass = 0;
+        for (float v : pre) preMass += v;
+        const StepResult r = env->step(actionFromUnit(u[0], u[1], env->scenario().uav.maxStep));
+        const GeneralistReward& w = t.cfg_.reward;
+        const double reward = -w.timePenalty + w.visitBonus * double(r.info.newlyVisited.size()) + w.gainWeight * gain(pre, preMass) -
+                              (r.info.obstacleHit ? w.hitPenalty : 0.0);
+        const std::vector<float>& next = obs->build();
+        {
+            std::lock_guard<std::mutex> lock(t.bufferMutex_);
+            t.buffer_->add(cur.data(), u.data(), float(reward), next.data(), r.terminated);
+        }
+        cur = next;
+        ++t.steps_;
+        if (env->done()) ++t.episodes_;
+    }
+};
+
+GeneralistTrainer::GeneralistTrainer(const GeneralistConfig& cfg, std::string out, std::string checkpoint, std::string command)
+    : cfg_(cfg), out_(std::move(out)), checkpoint_(std::move(checkpoint)), command_(std::move(command)), samplerRng_(Rng::derived(cfg.seed, kStreamSampler)) {
+    useSingleThreadedMath();
+    torch::manual_seed(cfg.seed);
+    agent_ = std::make_unique<SacAgent>(cfg.sac);
+    buffer_ = std::make_unique<ReplayBuffer>(cfg.buffer, SearchObservationLayout::kSize, 2);
+    const int B = cfg.batch;
+    bObs_ = torch::empty({B, SearchObservationLayout::kSize});
+    bAct_ = torch::empty({B, 2});
+    bRew_ = torch::empty({B, 1});
+    bNext_ = torch::empty({B, SearchObservationLayout::kSize});
+    bNotDone_ = torch::empty({B, 1});
+}
+
+GeneralistTrainer::~GeneralistTrainer() = default;
+
+GeneralistProgress GeneralistTrainer::validate() {
+    GeneralistProgress p;
+    SacActor copy(cfg_.sac.hidden);
+    {
+        std::lock_guard<std::mutex> lock(weightsMutex_);
+        torch::NoGradGuard ng;
+        auto a = copy->parameters(), b = agent_->actor()->parameters();
+        for (size_t i = 0; i < a.size(); ++i) a[i].copy_(b[i]);
+    }
+    std::vector<double> steps;
+    double found = 0, hits = 0;
+    int n = 0;
+    for (int k = 0; k < cfg_.evalMissions; ++k) {
+        MissionConfig m;
+        m.level = 1 + k % 4;
+        m.seed = kFirstValidationMissionSeed + uint64_t(k);
+        m.targets = 3;
+        m.worldSize = cfg_.worldSize;
+        auto s = generateMission(m);
+        if (!s) continue;
+        Environment env(*s);
+        GeneralistPolicy policy(copy, env);
+        const EpisodeOutcome o = runEpisode(env, policy, uint64_t(k) + 1);
+        found += o.success ? 1 : 0;
+        hits += o.obstacleHits;
+        steps.push_back(o.stepsToLastVisit);
+        ++n;
+    }
+    std::sort(steps.begin(), steps.end());
+    p.evalFoundAll = n ? 100.0 * found / n : 0.0;
+    p.evalHits = n ? hits / n : 0.0;
+    p.evalMedianSteps = steps.empty() ? 0.0 : steps[steps.size() / 2];
+    return p;
+}
+
+bool GeneralistTrainer::writeFile(const std::string& path, bool full, std::string& error) {
+    torch::serialize::OutputArchive a;
+    {
+        std::lock_guard<std::mutex> lock(weightsMutex_);
+        if (full) agent_->save(a);
+        else SacAgent::saveActor(agent_->actor(), a);
+    }
+    std::ostringstream bytes;
+    a.save_to(bytes);
+    const std::string payload = bytes.str();
+    const ojson header = {{"format", "seeker-generalist"},
+                          {"version", 1},
+                          {"kind", full ? "checkpoint" : "policy"},
+                          {"observation", SearchObservationLayout::layout().signature()},
+                          {"program_version", SEEKER_VERSION},
+                          {"command", command_},
+                          {"steps", steps_.load()},
+                          {"updates", agent_->updates()},
+                          {"episodes", episodes_.load()},
+                          {"validation_found_all", bestFoundAll_},
+                          {"validation_median_steps", bestSteps_ < 1e299 ? bestSteps_ : 0.0},
+                          {"config", configJson(cfg_)},
+                          {"payload_bytes", payload.size()},
+                          {"payload_sha256", sha256Hex(payload)}};
+    return writeFileAtomic(path, std::string(kGeneralistMagic) + header.dump() + "\n" + payload, error);
+}
+
+bool GeneralistTrainer::resume(std::string& error) {
+    nlohmann::json header;
+    std::string payload;
+    if (!splitFile(checkpoint_, header, payload, error)) return false;
+    if (header.value("kind", "") != "checkpoint") return error = checkpoint_ + " is a policy, not a training checkpoint", false;
+    GeneralistConfig saved;
+    readConfig(header["config"], saved);
+    if (saved.seed != cfg_.seed || saved.sac.hidden != cfg_.sac.hidden)
+        return error = "the checkpoint was made with seed " + std::to_string(saved.seed) + " and " + std::to_string(saved.sac.hidden) +
+                       " hidden units; give the same to resume",
+               false;
+    try {
+        torch::serialize::InputArchive a;
+        std::istringstream in(payload);
+        a.load_from(in);
+        agent_->load(a);
+    } catch (const std::exception& e) {
+        return error = std::string("the checkpoint's networks cannot be read: ") + e.what(), false;
+    }
+    steps_ = header.value("steps", int64_t(0));
+    episodes_ = header.value("episodes", int64_t(0));
+    bestFoundAll_ = header.value("validation_found_all", -1.0);
+    const double s = header.value("validation_median_steps", 0.0);
+    bestSteps_ = bestFoundAll_ >= 0 ? s : 1e300;
+    return true;
+}
+
+bool GeneralistTrainer::learnOnce(GeneralistProgress& p) {
+    {
+        std::lock_guard<std::mutex> lock(bufferMutex_);
+        if (buffer_->size() < std::max(cfg_.warmup, cfg_.batch)) return false;
+        buffer_->sampleIndices(samplerRng_, cfg_.batch, idx_);
+        buffer_->gather(idx_, bObs_.data_ptr<float>(), bAct_.data_ptr<float>(), bRew_.data_ptr<float>(), bNext_.data_ptr<float>(),
+                        bNotDone_.data_ptr<float>());
+    }
+    SacLosses l;
+    {
+        std::lock_guard<std::mutex> lock(weightsMutex_);
+        l = agent_->update(bObs_, bAct_, bRew_, bNext_, bNotDone_);
+    }
+    ++updates_;
+    p.criticLoss = 0.99 * p.criticLoss + 0.01 * l.critic;
+    p.actorLoss = 0.99 * p.actorLoss + 0.01 * l.actor;
+    p.alpha = l.alpha;
+    p.entropy = l.entropy;
+    return std::isfinite(l.critic) && std::isfinite(l.actor);
+}
+
+void GeneralistTrainer::maybeEvaluate(GeneralistProgress& p, int64_t& nextEval, TrainOutcome& out) {
+    p.evaluated = false;
+    if (steps_.load() < nextEval) return;
+    nextEval += cfg_.evalEvery;
+    const GeneralistProgress v = validate();
+    p.evaluated = true;
+    p.evalFoundAll = v.evalFoundAll;
+    p.evalMedianSteps = v.evalMedianSteps;
+    p.evalHits = v.evalHits;
+    std::string err;
+    if (v.evalFoundAll > bestFoundAll_ || (v.evalFoundAll == bestFoundAll_ && v.evalMedianSteps < bestSteps_)) {
+        bestFoundAll_ = v.evalFoundAll;
+        bestSteps_ = v.evalMedianSteps;
+        if (!writeFile(out_, false, err)) out.message = "cannot write " + out_ + ": " + err;
+    }
+    p.bestFoundAll = bestFoundAll_;
+    if (!writeFile(checkpoint_, true, err)) out.message = "cannot write the checkpoint " + checkpoint_ + ": " + err;
+}
+
+TrainOutcome GeneralistTrainer::run(const std::function<void(const GeneralistProgress&)>& progress, const std::function<bool()>& cancel) {
+    TrainOutcome out;
+    std::string err;
+    if (!checkOutputWritable(out_, err) || !checkOutputWritable(checkpoint_, err)) {
+        out.status = TrainStatus::Failed;
+        out.message = err;
+        return out;
+    }
+    const auto t0 = clock_type::now();
+    startSteps_ = steps_.load();
+    updates_ = agent_->updates();
+    const int64_t startUpdates = updates_.load();
+    std::atomic<bool> stop{false};
+    Collector collector(*this, kStreamMissions + uint64_t(startSteps_) * 7919);
+    std::thread worker;
+    if (cfg_.threads >= 2)
+        worker = std::thread([&] {
+            useSingleThreadedMath();
+            while (!stop.load()) {
+                // Not too far ahead of the learner: the buffer should hold what the current policy does.
+                if (updates_.load() - startUpdates + 20000 < int64_t((steps_.load() - startSteps_ - cfg_.warmup) * cfg_.updatesPerStep))
+                    std::this_thread::sleep_for(std::chrono::microseconds(200));
+                else collector.step();
+            }
+        });
+    GeneralistProgress p;
+    p.totalSteps = cfg_.steps;
+    int64_t nextEval = (steps_.load() / cfg_.evalEvery + 1) * cfg_.evalEvery, nextReport = steps_.load() + 1000;
+    bool diverged = false;
+    while (steps_.load() < cfg_.steps && !diverged) {
+        if (cancel && cancel()) break;
+        const double elapsed = std::chrono::duration<double>(clock_type::now() - t0).count();
+        if (elapsed > cfg_.maxHours * 3600.0) break;
+        const int64_t owed = int64_t((steps_.load() - startSteps_ - cfg_.warmup) * cfg_.updatesPerStep) - (updates_.load() - startUpdates);
+        if (cfg_.threads < 2 && owed <= 0) collector.step();
+        else if (owed > 0 && buffer_->size() >= cfg_.batch) diverged = !learnOnce(p);
+        else std::this_thread::sleep_for(std::chrono::microseconds(100));
+        maybeEvaluate(p, nextEval, out);
+        if (steps_.load() >= nextReport || p.evaluated) {
+            nextReport = steps_.load() + 1000;
+            p.steps = steps_.load();
+            p.updates = updates_.load();
+            p.episodes = episodes_.load();
+            p.elapsedSeconds = elapsed;
+            p.stepsPerSecond = elapsed > 0 ? double(p.steps - startSteps_) / elapsed : 0;
+            p.updatesPerSecond = elapsed > 0 ? double(p.updates - startUpdates) / elapsed : 0;
+            p.etaSeconds = p.stepsPerSecond > 0 ? double(cfg_.steps - p.steps) / p.stepsPerSecond : 0;
+            p.maxLevel = collector.levelCap();
+            if (progress) progress(p);
+        }
+    }
+    stop = true;
+    if (worker.joinable()) worker.join();
+    out.wallSeconds = std::chrono::duration<double>(clock_type::now() - t0).count();
+    out.steps = steps_.load();
+    out.episodes = int(episodes_.load());
+    // A last validation, then the checkpoint: the run resumes from here.
+    nextEval = 0;
+    maybeEvaluate(p, nextEval, out);
+    out.bestEvalSuccess = bestFoundAll_;
+    if (diverged) out.status = TrainStatus::Diverged, out.message = "training diverged (a loss is not finite); lower the learning rates";
+    else if (cancel && cancel()) out.status = TrainStatus::Cancelled;
+    if (!out.message.empty() && out.status == TrainStatus::Completed) out.status = TrainStatus::Failed;
+    return out;
+}
+
+}  // namespace seeker

@@ -1,0 +1,77 @@
+#pragma once
+// The generalist: one SAC policy on the search observation, trained on a stream of random
+// missions (training seeds only), validated on held-out ones, flying any map (docs/agent.md).
+// Training overlaps environment stepping and learning: a collector thread fills the replay
+// buffer with a copy of the actor, refreshed every 1000 steps, while the learner updates.
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "agent/generalist_config.h"
+#include "agent/replay_buffer.h"
+#include "agent/sac.h"
+#include "agent/train_types.h"
+#include "env/rollout.h"
+#include "env/search_observation.h"
+
+namespace seeker {
+
+constexpr const char* kGeneralistMagic = "SEEKER-GENERALIST 1\n";
+
+// A file of the generalist's: the header (format, kind "policy" or "checkpoint", observation
+// signature, settings, progress, the payload's SHA-256) and the LibTorch archive.
+struct GeneralistFileHeader {
+    std::string kind, observation, programVersion, command;
+    int64_t steps = 0, updates = 0, episodes = 0;
+    double validationFoundAll = -1, validationMedianSteps = 0;
+    GeneralistConfig config;
+};
+bool isGeneralistFile(const std::string& path);
+bool readGeneralistHeader(const std::string& path, GeneralistFileHeader& h, std::string& error);
+
+class GeneralistPolicy : public Policy {
+public:
+    GeneralistPolicy(SacActor actor, const Environment& env);
+    std::string name() const override { return "generalist"; }
+    Action act(const std::vector<float>& observation) override;
+
+private:
+    SacActor actor_;
+    SearchObservation obs_;
+    double maxStep_;
+    torch::Tensor in_;
+};
+std::unique_ptr<Policy> makeGeneralistPolicy(const std::string& path, const Environment& env, std::string& error);
+
+class GeneralistTrainer {
+public:
+    // out: the best validated policy; checkpoint: everything to resume (the replay buffer aside).
+    GeneralistTrainer(const GeneralistConfig& cfg, std::string out, std::string checkpoint, std::string command = {});
+    ~GeneralistTrainer();
+    bool resume(std::string& error);
+    TrainOutcome run(const std::function<void(const GeneralistProgress&)>& progress = {}, const std::function<bool()>& cancel = {});
+    // The actor on the validation missions: found-all %, median steps, hits per episode.
+    GeneralistProgress validate();
+
+private:
+    struct Collector;
+    bool learnOnce(GeneralistProgress& p);
+    bool writeFile(const std::string& path, bool full, std::string& error);
+    void maybeEvaluate(GeneralistProgress& p, int64_t& nextEval, TrainOutcome& out);
+
+    GeneralistConfig cfg_;
+    std::string out_, checkpoint_, command_;
+    std::unique_ptr<SacAgent> agent_;
+    std::unique_ptr<ReplayBuffer> buffer_;
+    std::mutex bufferMutex_, weightsMutex_;
+    std::atomic<int64_t> steps_{0}, episodes_{0}, updates_{0};  // updates_: the learner's, readable by the collector
+    int64_t startSteps_ = 0;
+    Rng samplerRng_;
+    double bestFoundAll_ = -1, bestSteps_ = 1e300;
+    std::vector<int> idx_;
+    torch::Tensor bObs_, bAct_, bRew_, bNext_, bNotDone_;
+};
+
+}  // namespace seeker

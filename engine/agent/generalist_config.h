@@ -1,0 +1,60 @@
+#pragma once
+// The generalist's training settings and progress, without LibTorch (the CLI and the GUI see
+// these and agent/session.h only). docs/agent.md, "The generalist".
+#include <cstdint>
+#include <string>
+
+namespace seeker {
+
+struct SacConfig {
+    int hidden = 256;
+    double actorLr = 3e-4, criticLr = 3e-4, alphaLr = 3e-4;
+    double gamma = 0.97;
+    double tau = 0.005;
+    double initialAlpha = 0.2;
+    double targetEntropy = -2.0;  // - action dimensions
+};
+
+// The generalist's own reward (the scenarios' rewards are the paper's, for one map): per step
+// -timePenalty, +visitBonus per target visited, +gainWeight x the share of the belief's mass the
+// field of observation covers from where the step ended (what a look there could find), and
+// -hitPenalty per obstacle hit.
+struct GeneralistReward {
+    double timePenalty = 0.05;
+    double visitBonus = 1.0;
+    double gainWeight = 2.0;
+    double hitPenalty = 1.0;
+};
+
+struct GeneralistConfig {
+    uint64_t seed = 1;
+    int64_t steps = 400000;        // environment steps to train for
+    double maxHours = 3.0;         // and at most this wall time
+    int threads = 2;               // 2: a collector and a learner thread; 1: both in turn on one
+    int batch = 128;
+    int buffer = 200000;
+    int warmup = 5000;             // uniform random actions first
+    double updatesPerStep = 0.5;   // learner updates per environment step (both modes)
+    int64_t evalEvery = 20000;     // environment steps between evaluations
+    int evalMissions = 24;         // validation missions (seeds 1 500 000 + k; the final test uses 1 000 000 + k)
+    int64_t checkpointEvery = 20000;
+    int episodesPerMission = 4;
+    int minTargets = 1, maxTargets = 5;
+    int maxLevel = 4;              // clutter levels 1..maxLevel, the top level unlocked in turn (curriculum)
+    double worldSize = 55.0;
+    GeneralistReward reward;
+    SacConfig sac;
+};
+
+constexpr uint64_t kFirstValidationMissionSeed = 1'500'000;
+
+struct GeneralistProgress {
+    int64_t steps = 0, updates = 0, episodes = 0, totalSteps = 0;
+    double elapsedSeconds = 0, etaSeconds = 0, stepsPerSecond = 0, updatesPerSecond = 0;
+    double criticLoss = 0, actorLoss = 0, alpha = 0, entropy = 0;
+    int maxLevel = 1;
+    bool evaluated = false;
+    double evalFoundAll = -1, evalMedianSteps = 0, evalHits = 0, bestFoundAll = -1;
+};
+
+}  // namespace seeker

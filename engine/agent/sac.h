@@ -1,0 +1,78 @@
+#pragma once
+// Soft actor-critic (Haarnoja et al. 2018, with the entropy temperature tuned to a target entropy)
+// for the search observation (env/search_observation.h): each network reads the egocentric crop
+// with a small convolutional encoder (two 3 x 3 convolutions, 16 and 32 channels, the second with
+// stride 2, then 128 units), concatenated with the coarse belief map and the vector, into two
+// hidden layers. Autograd does the shape work here (hand-written passes pay for the MLPs of
+// ddpg.h, not for convolutions). Actions are tanh-squashed Gaussians in [-1, 1]^2 (actionFromUnit).
+#include <torch/torch.h>
+
+#include <array>
+
+#include "agent/generalist_config.h"
+
+namespace seeker {
+
+struct EncoderImpl : torch::nn::Module {
+    EncoderImpl();
+    torch::Tensor forward(const torch::Tensor& obs);  // [B, obs] -> [B, features()]
+    static int features();
+    torch::nn::Conv2d conv1{nullptr}, conv2{nullptr};
+    torch::nn::Linear fc{nullptr};
+};
+TORCH_MODULE(Encoder);
+
+struct SacActorImpl : torch::nn::Module {
+    explicit SacActorImpl(int hidden);
+    // Mean and log standard deviation (clamped to [-5, 2]) of the pre-tanh Gaussian.
+    std::pair<torch::Tensor, torch::Tensor> forward(const torch::Tensor& obs);
+    Encoder enc{nullptr};
+    torch::nn::Linear l1{nullptr}, l2{nullptr}, out{nullptr};
+};
+TORCH_MODULE(SacActor);
+
+struct SacCriticImpl : torch::nn::Module {
+    explicit SacCriticImpl(int hidden);
+    torch::Tensor forward(const torch::Tensor& obs, const torch::Tensor& act);  // [B, 1]
+    Encoder enc{nullptr};
+    torch::nn::Linear l1{nullptr}, l2{nullptr}, out{nullptr};
+};
+TORCH_MODULE(SacCritic);
+
+struct SacLosses {
+    double critic = 0, actor = 0, alpha = 0, entropy = 0;
+};
+
+class SacAgent {
+public:
+    // Initialises from torch's generator: seed it (torch::manual_seed) first.
+    explicit SacAgent(const SacConfig& c);
+
+    // u in [-1, 1]^2: the mean's tanh (deterministic) or a sample.
+    std::array<float, 2> act(const float* obs, bool deterministic);
+    // One gradient step on a batch (rewards and not-done as [B, 1] columns).
+    SacLosses update(const torch::Tensor& obs, const torch::Tensor& act, const torch::Tensor& rew, const torch::Tensor& next,
+                     const torch::Tensor& notDone);
+    int64_t updates() const { return updates_; }
+    double alpha() const { return logAlpha_.exp().item<double>(); }
+
+    SacActor& actor() { return actor_; }
+    // Everything a resumed training needs (networks, targets, optimisers, temperature), and the actor alone.
+    void save(torch::serialize::OutputArchive& a);
+    void load(torch::serialize::InputArchive& a);
+    static void saveActor(SacActor& actor, torch::serialize::OutputArchive& a);
+    static void loadActor(SacActor& actor, torch::serialize::InputArchive& a);
+
+private:
+    // A reparameterised sample and its log-probability under the squashed Gaussian.
+    std::pair<torch::Tensor, torch::Tensor> sample(SacActor& net, const torch::Tensor& obs);
+    SacConfig cfg_;
+    SacActor actor_;
+    SacCritic q1_, q2_, q1t_, q2t_;
+    torch::Tensor logAlpha_;
+    std::unique_ptr<torch::optim::Adam> actorOpt_, criticOpt_, alphaOpt_;
+    int64_t updates_ = 0;
+    torch::Tensor in1_;
+};
+
+}  // namespace seeker

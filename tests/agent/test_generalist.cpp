@@ -1,0 +1,118 @@
+// The generalist: its observation, its file, and that a short training learns.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "agent/generalist.h"
+#include "agent/session.h"
+#include "engine/test_util.h"
+#include "eval/evaluate.h"
+#include "gen/mission_generator.h"
+#include "scenario/scenario_io.h"
+
+using namespace seeker;
+using seeker::test::loadShipped;
+
+namespace {
+
+std::string tmpPath(const std::string& name) { return (std::filesystem::temp_directory_path() / ("seeker-gen-" + name)).string(); }
+
+GeneralistConfig tinyFamily(int64_t steps) {
+    GeneralistConfig c;
+    c.steps = steps;
+    c.threads = 1;  // deterministic: collection and learning in turn
+    c.warmup = 1000;
+    c.batch = 64;
+    c.buffer = 50000;
+    c.updatesPerStep = 1.0;
+    c.evalEvery = 1000000;
+    c.evalMissions = 4;
+    c.minTargets = c.maxTargets = 1;
+    c.maxLevel = 1;
+    c.worldSize = 45.0;
+    c.sac.hidden = 64;
+    return c;
+}
+
+// Found-all % of a policy on held-out missions of the tiny family.
+double foundAll(const std::function<std::unique_ptr<Policy>(const Environment&)>& make, int missions) {
+    int found = 0;
+    for (int k = 0; k < missions; ++k) {
+        MissionConfig m;
+        m.level = 1;
+        m.targets = 1;
+        m.worldSize = 45.0;
+        m.seed = kFirstEvaluationMissionSeed + 100 + uint64_t(k);
+        auto s = generateMission(m);
+        if (!s) continue;
+        Environment env(*s);
+        auto p = make(env);
+        found += runEpisode(env, *p, uint64_t(k) + 1).success;
+    }
+    return 100.0 * found / missions;
+}
+
+}  // namespace
+
+TEST(SearchObservation, FixedSizeOnEveryMapAndBuiltFromWhatTheUavKnows) {
+    for (const char* name : {"env1.json", "search3-targets-12.json", "search4.json"}) {
+        Environment env(loadShipped(name));
+        env.reset(3);
+        SearchObservation o{UavKnowledge(env)};
+        const auto& v = o.build();
+        ASSERT_EQ(int(v.size()), SearchObservationLayout::kSize) << name;
+        for (float x : v) ASSERT_TRUE(std::isfinite(x) && x >= -4.0f && x <= 4.0f) << name;
+        // The crop's belief channel holds the belief near the UAV; occupancy is 0 or 1.
+        for (int i = 0; i < 15 * 15; ++i) {
+            const float occ = v[size_t(15 * 15 + i)];
+            EXPECT_TRUE(occ == 0.0f || occ == 1.0f);
+        }
+    }
+    EXPECT_EQ(SearchObservationLayout::layout().signature().rfind("seeker-obs/2 crop:450 coarse_belief:64", 0), 0u)
+        << SearchObservationLayout::layout().signature();
+    EXPECT_EQ(SearchObservationLayout::layout().size(), SearchObservationLayout::kSize);
+}
+
+TEST(Generalist, AShortTrainingLearnsTheTinyFamilyAndItsFileFliesAnyMap) {
+    const std::string out = tmpPath("policy.gen"), ckpt = tmpPath("train.gckpt");
+    std::filesystem::remove(out);
+    std::filesystem::remove(ckpt);
+    std::string err;
+    const TrainOutcome o = trainGeneralist(tinyFamily(12000), out, ckpt, false, "test", {}, {}, err);
+    ASSERT_EQ(o.status, TrainStatus::Completed) << o.message;
+    ASSERT_TRUE(std::filesystem::exists(out));
+    GeneralistInfo info;
+    ASSERT_TRUE(readGeneralistInfo(out, info, err)) << err;
+    EXPECT_EQ(info.kind, "policy");
+    EXPECT_EQ(info.observation, SearchObservationLayout::layout().signature());
+    const double learned = foundAll([&](const Environment& env) { return makeTrainedPolicy(out, env, err); }, 20);
+    const double random = foundAll([](const Environment& env) { return std::unique_ptr<Policy>(new RandomPolicy(env.scenario().uav.maxStep)); }, 20);
+    std::cout << "tiny family, 20 held-out missions: generalist " << learned << " % found all, random " << random << " %\n";
+    EXPECT_GE(learned, random + 30.0);
+    // The same file flies maps of other sizes and target counts, finitely.
+    for (const char* name : {"env4.json", "search3-targets-12.json"}) {
+        Environment env(loadShipped(name));
+        auto p = makeTrainedPolicy(out, env, err);
+        ASSERT_TRUE(p) << err;
+        const EpisodeOutcome e = runEpisode(env, *p, 1);
+        EXPECT_TRUE(std::isfinite(e.distance)) << name;
+    }
+    // Resume continues from the checkpoint; a different seed is refused.
+    GeneralistConfig more = tinyFamily(12500);
+    EXPECT_EQ(trainGeneralist(more, out, ckpt, true, "test", {}, {}, err).status, TrainStatus::Completed);
+    more.seed = 2;
+    const TrainOutcome refused = trainGeneralist(more, out, ckpt, true, "test", {}, {}, err);
+    EXPECT_EQ(refused.status, TrainStatus::Failed);
+    EXPECT_NE(refused.message.find("seed"), std::string::npos) << refused.message;
+    // A damaged file is refused with a sentence, not flown.
+    {
+        std::fstream f(out, std::ios::in | std::ios::out | std::ios::binary);
+        f.seekp(-10, std::ios::end);
+        f.put('\x7f');
+    }
+    Environment env(loadShipped("search1.json"));
+    EXPECT_FALSE(makeTrainedPolicy(out, env, err));
+    EXPECT_NE(err.find("damaged"), std::string::npos) << err;
+}
