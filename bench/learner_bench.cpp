@@ -1,5 +1,9 @@
-// seeker-bench learner: DDPG updates per second (batch 64, 2 x 256, one thread) and the share
-// of the machine's GEMM throughput that the update reaches. JSON on stdout.
+// seeker-bench-learner [SECONDS]: DDPG updates per second (batch 64, 2 x 256, one thread) and the
+// share of the machine's GEMM throughput that the update reaches.
+// seeker-bench-learner sac [SECONDS]: the generalist's SAC update (convolutional encoder, batch
+// 128) likewise, beside the same update in PyTorch from Python, and the generalist's training
+// throughput in environment steps per second with one and with two threads, in one run.
+// JSON on stdout.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -8,13 +12,94 @@
 #include <nlohmann/json.hpp>
 
 #include "agent/ddpg.h"
+#include "agent/generalist.h"
+#include "agent/session.h"
 #include "agent/torch_setup.h"
 
 using namespace seeker;
 using clock_type = std::chrono::steady_clock;
 
+namespace {
+
+// The PyTorch-from-Python twin of an update, timed in this run; null with a reason when absent.
+nlohmann::json pythonUpdates(const std::string& script, double seconds, std::string& error) {
+    const std::string cmd = "OPENBLAS_NUM_THREADS=1 /usr/bin/python3 " + std::string(SEEKER_BENCH_DIR) + "/" + script + " " + std::to_string(seconds) + " 2>&1";
+    std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+    std::string text;
+    char buf[4096];
+    while (pipe && fgets(buf, sizeof buf, pipe.get())) text += buf;
+    const auto brace = text.rfind('{');
+    nlohmann::json py = brace == std::string::npos ? nlohmann::json(nullptr) : nlohmann::json::parse(text.substr(brace), nullptr, false);
+    if (py.is_object()) return py;
+    error = "python3-torch not available: " + text.substr(0, 200);
+    return nullptr;
+}
+
+// Environment steps per second of the generalist's training (learning included) for seconds.
+double trainingStepsPerSecond(int threads, double seconds) {
+    GeneralistConfig c;
+    c.threads = threads;
+    c.steps = 100000000;
+    c.maxHours = seconds / 3600.0;
+    c.warmup = 1000;
+    c.evalEvery = 1000000000;
+    c.evalMissions = 1;
+    const std::string dir = "/tmp/seeker-bench-generalist-" + std::to_string(threads);
+    std::string err;
+    const TrainOutcome o = trainGeneralist(c, dir + ".policy", dir + ".gckpt", false, "bench", {}, {}, err);
+    std::remove((dir + ".policy").c_str());
+    std::remove((dir + ".gckpt").c_str());
+    return o.wallSeconds > 0 ? double(o.steps) / o.wallSeconds : 0.0;
+}
+
+int sacBench(double seconds) {
+    SacConfig cfg;
+    torch::manual_seed(1);
+    SacAgent agent(cfg);
+    const int B = 128, D = SearchObservationLayout::kSize;
+    auto obs = torch::rand({B, D}), next = torch::rand({B, D}), act = torch::rand({B, 2}) * 2 - 1, rew = torch::rand({B, 1}) - 0.5,
+         nd = torch::ones({B, 1});
+    for (int k = 0; k < 10; ++k) agent.update(obs, act, rew, next, nd);
+    int updates = 0;
+    const auto t0 = clock_type::now();
+    double el = 0;
+    while (el < seconds) {
+        for (int k = 0; k < 5; ++k) agent.update(obs, act, rew, next, nd);
+        updates += 5;
+        el = std::chrono::duration<double>(clock_type::now() - t0).count();
+    }
+    const double ups = updates / el;
+    std::string pyError;
+    const nlohmann::json py = pythonUpdates("sac_update.py", seconds, pyError);
+    const double one = trainingStepsPerSecond(1, 4 * seconds), two = trainingStepsPerSecond(2, 4 * seconds);
+    nlohmann::ordered_json j;
+    j["benchmark"] = "learner";
+    j["algorithm"] = "sac";
+    j["observation"] = SearchObservationLayout::layout().signature();
+    j["batch"] = B;
+    j["threads"] = 1;
+    j["updates"] = updates;
+    j["seconds"] = el;
+    j["updates_per_second"] = ups;
+    if (py.is_object()) {
+        j["python_updates_per_second"] = py["updates_per_second"];
+        j["ratio_to_python"] = ups / py["updates_per_second"].get<double>();
+    } else {
+        j["python_updates_per_second"] = nullptr;
+        j["python_error"] = pyError;
+    }
+    j["training_steps_per_second_one_thread"] = one;
+    j["training_steps_per_second_two_threads"] = two;
+    j["two_thread_speedup"] = one > 0 ? two / one : 0.0;
+    std::cout << j.dump(2) << "\n";
+    return 0;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
     useSingleThreadedMath();
+    if (argc > 1 && std::string(argv[1]) == "sac") return sacBench(argc > 2 ? std::atof(argv[2]) : 3.0);
     double seconds = argc > 1 ? std::atof(argv[1]) : 3.0;
     const int obs = 46;
     TrainConfig cfg;

@@ -41,7 +41,7 @@ ojson configJson(const GeneralistConfig& c) {
             {"targets", {c.minTargets, c.maxTargets}},
             {"max_level", c.maxLevel},
             {"world_size", c.worldSize},
-            {"reward", {{"time", c.reward.timePenalty}, {"visit", c.reward.visitBonus}, {"gain", c.reward.gainWeight}, {"hit", c.reward.hitPenalty}}},
+            {"reward", {{"approach", c.reward.approachWeight}, {"time", c.reward.timePenalty}, {"visit", c.reward.visitBonus}, {"gain", c.reward.gainWeight}, {"hit", c.reward.hitPenalty}}},
             {"sac", {{"hidden", c.sac.hidden}, {"actor_lr", c.sac.actorLr}, {"critic_lr", c.sac.criticLr}, {"gamma", c.sac.gamma}, {"tau", c.sac.tau}}}};
 }
 
@@ -233,9 +233,15 @@ struct GeneralistTrainer::Collector {
         const std::vector<float> pre = env->belief() ? env->belief()->combined() : std::vector<float>();
         double preMass = 0;
         for (float v : pre) preMass += v;
-        const StepResult r = env->step(actionFromUnit(u[0], u[1], env->scenario().uav.maxStep));
+        // The peak the searchers head for, before the step: the shaping's potential is minus the distance to it.
+        const BeliefModel* m = env->mission()->belief();
+        const int peak = m && preMass > 0 ? beliefPeak(*m, pre, env->uav(), 0.05) : -1;
+        const Vec2 goal = peak >= 0 ? m->center(peak) : env->uav();
+        const double before = (goal - env->uav()).norm(), L = env->scenario().uav.maxStep;
+        const StepResult r = env->step(actionFromUnit(u[0], u[1], L));
         const GeneralistReward& w = t.cfg_.reward;
-        const double reward = -w.timePenalty + w.visitBonus * double(r.info.newlyVisited.size()) + w.gainWeight * gain(pre, preMass) -
+        const double reward = -w.timePenalty + w.visitBonus * double(r.info.newlyVisited.size()) + w.gainWeight * gain(pre, preMass) +
+                              (peak >= 0 ? w.approachWeight * (before - (goal - env->uav()).norm()) / L : 0.0) -
                               (r.info.obstacleHit ? w.hitPenalty : 0.0);
         const std::vector<float>& next = obs->build();
         {
@@ -413,7 +419,7 @@ TrainOutcome GeneralistTrainer::run(const std::function<void(const GeneralistPro
             useSingleThreadedMath();
             while (!stop.load()) {
                 // Not too far ahead of the learner: the buffer should hold what the current policy does.
-                if (updates_.load() - startUpdates + 20000 < int64_t((steps_.load() - startSteps_ - cfg_.warmup) * cfg_.updatesPerStep))
+                if (updates_.load() - startUpdates + 2000 < int64_t((steps_.load() - startSteps_ - cfg_.warmup) * cfg_.updatesPerStep))
                     std::this_thread::sleep_for(std::chrono::microseconds(200));
                 else collector.step();
             }

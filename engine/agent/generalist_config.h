@@ -17,9 +17,11 @@ struct SacConfig {
 
 // The generalist's own reward (the scenarios' rewards are the paper's, for one map): per step
 // -timePenalty, +visitBonus per target visited, +gainWeight x the share of the belief's mass the
-// field of observation covers from where the step ended (what a look there could find), and
-// -hitPenalty per obstacle hit.
+// field of observation covers from where the step ended (what a look there could find),
+// +approachWeight x the distance closed toward the belief's peak over L (potential-based shaping,
+// which keeps the optimal policy), and -hitPenalty per obstacle hit.
 struct GeneralistReward {
+    double approachWeight = 0.3;
     double timePenalty = 0.05;
     double visitBonus = 1.0;
     double gainWeight = 2.0;
