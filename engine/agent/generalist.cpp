@@ -45,7 +45,7 @@ ojson configJson(const GeneralistConfig& c) {
             {"sac", {{"hidden", c.sac.hidden}, {"actor_lr", c.sac.actorLr}, {"critic_lr", c.sac.criticLr}, {"gamma", c.sac.gamma}, {"tau", c.sac.tau}}}};
 }
 
-void readConfig(const nlohmann::json& j, GeneralistConfig& c) {
+void readConfigFields(const nlohmann::json& j, GeneralistConfig& c) {
     c.seed = j.value("seed", c.seed);
     c.steps = j.value("steps", c.steps);
     c.maxHours = j.value("max_hours", c.maxHours);
@@ -63,23 +63,37 @@ void readConfig(const nlohmann::json& j, GeneralistConfig& c) {
     if (j.contains("sac")) c.sac.hidden = j["sac"].value("hidden", c.sac.hidden), c.sac.gamma = j["sac"].value("gamma", c.sac.gamma);
 }
 
-// The file: magic, one line of JSON header, the archive's bytes.
-bool splitFile(const std::string& path, nlohmann::json& header, std::string& payload, std::string& error) {
-    std::string text;
-    if (!readFileLimited(path, kMaxGeneralistFileBytes, text, error)) return false;
-    const std::string magic = kGeneralistMagic;
-    if (text.compare(0, magic.size(), magic) != 0) return error = "not a Seeker generalist policy", false;
-    const size_t eol = text.find('\n', magic.size());
-    if (eol == std::string::npos) return error = "the generalist file is cut short (no header)", false;
-    header = nlohmann::json::parse(text.substr(magic.size(), eol - magic.size()), nullptr, false);
-    if (!header.is_object() || header.value("format", "") != "seeker-generalist") return error = "the generalist file's header is damaged", false;
-    payload = text.substr(eol + 1);
-    if (header.value("payload_bytes", int64_t(-1)) != int64_t(payload.size()) || header.value("payload_sha256", "") != sha256Hex(payload))
-        return error = "the generalist file is damaged (its checksum does not match: cut short or altered)", false;
-    if (header.value("observation", "") != SearchObservationLayout::layout().signature())
-        return error = "the generalist was trained on observation layout " + header.value("observation", std::string("?")) + ", this Seeker builds " +
+// A header's settings: false when a field has the wrong type (a damaged or crafted file).
+bool readConfig(const nlohmann::json& j, GeneralistConfig& c) {
+    try {
+        readConfigFields(j, c);
+        return c.minTargets >= 1 && c.maxTargets >= c.minTargets && c.maxTargets <= 64 && c.maxLevel >= 1 && c.maxLevel <= 4;
+    } catch (const nlohmann::json::exception&) {
+        return false;
+    }
+}
+
+// The file, checked: the container's checksums, the format, this observation layout.
+bool openFile(const std::string& path, BlobFile& f, std::string& bytes, std::string& error) {
+    if (!readFileLimited(path, kMaxGeneralistFileBytes, bytes, error)) return false;
+    std::string why;
+    if (!f.parse(bytes, kGeneralistMagic, why)) return error = "not a sound Seeker generalist file: " + why, false;
+    const nlohmann::json& h = f.header();
+    if (!h.is_object() || h.value("format", "") != "seeker-generalist" || h.value("version", 0) != 1)
+        return error = "not a Seeker generalist file of version 1", false;
+    if (h.value("observation", "") != SearchObservationLayout::layout().signature())
+        return error = "the generalist was trained on observation layout " + h.value("observation", std::string("?")) + ", this Seeker builds " +
                        SearchObservationLayout::layout().signature(),
                false;
+    GeneralistConfig c;
+    if (!h.contains("config") || !h["config"].is_object() || !readConfig(h["config"], c)) return error = "the generalist file's settings are damaged", false;
+    try {
+        (void)h.value("steps", int64_t(0)), (void)h.value("updates", int64_t(0)), (void)h.value("episodes", int64_t(0));
+        (void)h.value("validation_found_all", 0.0), (void)h.value("validation_median_steps", 0.0), (void)h.value("kind", std::string());
+        (void)h.value("command", std::string()), (void)h.value("program_version", std::string());
+    } catch (const nlohmann::json::exception&) {
+        return error = "the generalist file's header is damaged", false;
+    }
     return true;
 }
 
@@ -97,15 +111,16 @@ bool isGeneralistFile(const std::string& path) {
     FILE* f = std::fopen(path.c_str(), "rb");
     if (!f) return false;
     char buf[32] = {0};
-    const size_t n = std::fread(buf, 1, std::strlen(kGeneralistMagic), f);
+    const size_t n = std::fread(buf, 1, 8, f);
     std::fclose(f);
-    return n == std::strlen(kGeneralistMagic) && std::memcmp(buf, kGeneralistMagic, n) == 0;
+    return n == 8 && std::memcmp(buf, kGeneralistMagic, 8) == 0;
 }
 
 bool readGeneralistHeader(const std::string& path, GeneralistFileHeader& h, std::string& error) {
-    nlohmann::json j;
-    std::string payload;
-    if (!splitFile(path, j, payload, error)) return false;
+    BlobFile f;
+    std::string bytes;
+    if (!openFile(path, f, bytes, error)) return false;
+    const nlohmann::json& j = f.header();
     h.kind = j.value("kind", "");
     h.observation = j.value("observation", "");
     h.programVersion = j.value("program_version", "");
@@ -134,21 +149,16 @@ Action GeneralistPolicy::act(const std::vector<float>&) {
 }
 
 std::unique_ptr<Policy> makeGeneralistPolicy(const std::string& path, const Environment& env, std::string& error) {
-    nlohmann::json header;
-    std::string payload;
-    if (!splitFile(path, header, payload, error)) return nullptr;
+    BlobFile f;
+    std::string bytes;
+    if (!openFile(path, f, bytes, error)) return nullptr;
     if (!env.mission()->belief()) return error = "the generalist needs the belief, and this mission was built without it", nullptr;
     GeneralistConfig cfg;
-    if (header.contains("config")) readConfig(header["config"], cfg);
+    readConfig(f.header()["config"], cfg);
+    if (cfg.sac.hidden < 1 || cfg.sac.hidden > 4096) return error = "the generalist file's network size is out of range", nullptr;
     SacActor actor(cfg.sac.hidden);
-    try {
-        torch::serialize::InputArchive a;
-        std::istringstream in(payload);
-        a.load_from(in);
-        SacAgent::loadActor(actor, a);
-    } catch (const std::exception& e) {
-        return error = std::string("the generalist's networks cannot be read: ") + e.what(), nullptr;
-    }
+    std::string why;
+    if (!SacAgent::readModule(f, "actor", *actor, why)) return error = "the generalist's actor cannot be read: " + why, nullptr;
     actor->eval();
     useSingleThreadedMath();
     return std::make_unique<GeneralistPolicy>(actor, env);
@@ -306,51 +316,45 @@ GeneralistProgress GeneralistTrainer::validate() {
 }
 
 bool GeneralistTrainer::writeFile(const std::string& path, bool full, std::string& error) {
-    torch::serialize::OutputArchive a;
+    BlobFileWriter w;
+    int64_t updates = 0;
+    nlohmann::json adam = nlohmann::json::object();
     {
         std::lock_guard<std::mutex> lock(weightsMutex_);
-        if (full) agent_->save(a);
-        else SacAgent::saveActor(agent_->actor(), a);
+        if (full) agent_->writeBlobs(w, updates, adam);
+        else SacAgent::writeModule(w, "actor", *agent_->actor()), updates = agent_->updates();
     }
-    std::ostringstream bytes;
-    a.save_to(bytes);
-    const std::string payload = bytes.str();
-    const ojson header = {{"format", "seeker-generalist"},
-                          {"version", 1},
-                          {"kind", full ? "checkpoint" : "policy"},
-                          {"observation", SearchObservationLayout::layout().signature()},
-                          {"program_version", SEEKER_VERSION},
-                          {"command", command_},
-                          {"steps", steps_.load()},
-                          {"updates", agent_->updates()},
-                          {"episodes", episodes_.load()},
-                          {"validation_found_all", bestFoundAll_},
-                          {"validation_median_steps", bestSteps_ < 1e299 ? bestSteps_ : 0.0},
-                          {"config", configJson(cfg_)},
-                          {"payload_bytes", payload.size()},
-                          {"payload_sha256", sha256Hex(payload)}};
-    return writeFileAtomic(path, std::string(kGeneralistMagic) + header.dump() + "\n" + payload, error);
+    const nlohmann::json header = {{"format", "seeker-generalist"},
+                                   {"version", 1},
+                                   {"kind", full ? "checkpoint" : "policy"},
+                                   {"observation", SearchObservationLayout::layout().signature()},
+                                   {"program_version", SEEKER_VERSION},
+                                   {"command", command_},
+                                   {"steps", steps_.load()},
+                                   {"updates", updates},
+                                   {"episodes", episodes_.load()},
+                                   {"validation_found_all", bestFoundAll_},
+                                   {"validation_median_steps", bestSteps_ < 1e299 ? bestSteps_ : 0.0},
+                                   {"adam_steps", adam},
+                                   {"config", nlohmann::json::parse(configJson(cfg_).dump())}};
+    return writeFileAtomic(path, w.finish(kGeneralistMagic, header), error);
 }
 
 bool GeneralistTrainer::resume(std::string& error) {
-    nlohmann::json header;
-    std::string payload;
-    if (!splitFile(checkpoint_, header, payload, error)) return false;
+    BlobFile f;
+    std::string bytes;
+    if (!openFile(checkpoint_, f, bytes, error)) return false;
+    const nlohmann::json& header = f.header();
     if (header.value("kind", "") != "checkpoint") return error = checkpoint_ + " is a policy, not a training checkpoint", false;
     GeneralistConfig saved;
-    readConfig(header["config"], saved);
+    readConfig(header["config"], saved);  // checked by openFile
     if (saved.seed != cfg_.seed || saved.sac.hidden != cfg_.sac.hidden)
         return error = "the checkpoint was made with seed " + std::to_string(saved.seed) + " and " + std::to_string(saved.sac.hidden) +
                        " hidden units; give the same to resume",
                false;
-    try {
-        torch::serialize::InputArchive a;
-        std::istringstream in(payload);
-        a.load_from(in);
-        agent_->load(a);
-    } catch (const std::exception& e) {
-        return error = std::string("the checkpoint's networks cannot be read: ") + e.what(), false;
-    }
+    std::string why;
+    const nlohmann::json adam = header.contains("adam_steps") ? header["adam_steps"] : nlohmann::json::object();
+    if (!agent_->readBlobs(f, header.value("updates", int64_t(0)), adam, why)) return error = "the checkpoint cannot be read: " + why, false;
     steps_ = header.value("steps", int64_t(0));
     episodes_ = header.value("episodes", int64_t(0));
     bestFoundAll_ = header.value("validation_found_all", -1.0);

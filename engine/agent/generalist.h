@@ -18,10 +18,12 @@
 
 namespace seeker {
 
-constexpr const char* kGeneralistMagic = "SEEKER-GENERALIST 1\n";
+constexpr const char* kGeneralistMagic = "SEEKGENL";  // 8 bytes: Seeker's blob container (core/blob_file.h)
 
-// A file of the generalist's: the header (format, kind "policy" or "checkpoint", observation
-// signature, settings, progress, the payload's SHA-256) and the LibTorch archive.
+// A file of the generalist's, in Seeker's checksummed container: the header (format, kind
+// "policy" or "checkpoint", observation signature, settings, progress, the command) and the
+// networks' parameters (and for a checkpoint the critics, targets, Adam's moments, temperature)
+// as named float arrays. No LibTorch archive is read, so a hostile file meets only fuzzed code.
 struct GeneralistFileHeader {
     std::string kind, observation, programVersion, command;
     int64_t steps = 0, updates = 0, episodes = 0;

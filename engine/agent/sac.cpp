@@ -138,58 +138,99 @@ SacLosses SacAgent::update(const torch::Tensor& obs, const torch::Tensor& act, c
     return out;
 }
 
-void SacAgent::saveActor(SacActor& actor, torch::serialize::OutputArchive& a) {
-    torch::serialize::OutputArchive sub;
-    actor->save(sub);
-    a.write("actor", sub);
+void SacAgent::writeModule(BlobFileWriter& w, const std::string& prefix, torch::nn::Module& m) {
+    for (const auto& p : m.named_parameters()) {
+        const torch::Tensor t = p.value().detach().contiguous();
+        w.addF32(prefix + "/" + p.key(), t.data_ptr<float>(), size_t(t.numel()));
+    }
 }
 
-void SacAgent::loadActor(SacActor& actor, torch::serialize::InputArchive& a) {
-    torch::serialize::InputArchive sub;
-    a.read("actor", sub);
-    actor->load(sub);
+bool SacAgent::readModule(const BlobFile& f, const std::string& prefix, torch::nn::Module& m, std::string& why) {
+    torch::NoGradGuard ng;
+    for (auto& p : m.named_parameters()) {
+        std::string_view bytes;
+        if (!f.get(prefix + "/" + p.key(), BlobType::F32, size_t(p.value().numel()), bytes, why)) return false;
+        std::memcpy(p.value().data_ptr<float>(), bytes.data(), bytes.size());
+    }
+    return true;
 }
 
-void SacAgent::save(torch::serialize::OutputArchive& a) {
-    saveActor(actor_, a);
-    const std::pair<const char*, torch::nn::Module*> nets[] = {{"q1", q1_.get()}, {"q2", q2_.get()}, {"q1t", q1t_.get()}, {"q2t", q2t_.get()}};
-    for (const auto& [name, m] : nets) {
-        torch::serialize::OutputArchive sub;
-        m->save(sub);
-        a.write(name, sub);
+namespace {
+
+// Adam's per-parameter state (its step count and both moments), by the parameter's position.
+void writeAdam(BlobFileWriter& w, const std::string& prefix, torch::optim::Adam& opt, nlohmann::json& steps) {
+    auto& params = opt.param_groups()[0].params();
+    nlohmann::json s = nlohmann::json::array();
+    for (size_t k = 0; k < params.size(); ++k) {
+        auto it = opt.state().find(c10::guts::to_string(params[k].unsafeGetTensorImpl()));
+        if (it == opt.state().end()) {
+            s.push_back(0);
+            continue;
+        }
+        auto& st = static_cast<torch::optim::AdamParamState&>(*it->second);
+        s.push_back(st.step());
+        const torch::Tensor a = st.exp_avg().contiguous(), b = st.exp_avg_sq().contiguous();
+        w.addF32(prefix + "/" + std::to_string(k) + "/m", a.data_ptr<float>(), size_t(a.numel()));
+        w.addF32(prefix + "/" + std::to_string(k) + "/v", b.data_ptr<float>(), size_t(b.numel()));
     }
-    const std::pair<const char*, torch::optim::Optimizer*> opts[] = {{"actor_opt", actorOpt_.get()}, {"critic_opt", criticOpt_.get()}, {"alpha_opt", alphaOpt_.get()}};
-    for (const auto& [name, o] : opts) {
-        torch::serialize::OutputArchive sub;
-        o->save(sub);
-        a.write(name, sub);
-    }
-    a.write("log_alpha", logAlpha_.detach());
-    a.write("updates", torch::tensor(updates_));
+    steps[prefix] = s;
 }
 
-void SacAgent::load(torch::serialize::InputArchive& a) {
-    loadActor(actor_, a);
-    const std::pair<const char*, torch::nn::Module*> nets[] = {{"q1", q1_.get()}, {"q2", q2_.get()}, {"q1t", q1t_.get()}, {"q2t", q2t_.get()}};
-    for (const auto& [name, m] : nets) {
-        torch::serialize::InputArchive sub;
-        a.read(name, sub);
-        m->load(sub);
+bool readAdam(const BlobFile& f, const std::string& prefix, torch::optim::Adam& opt, const nlohmann::json& steps, std::string& why) {
+    auto& params = opt.param_groups()[0].params();
+    const auto it = steps.find(prefix);
+    if (it == steps.end() || !it->is_array() || it->size() != params.size()) return why = "the optimiser state " + prefix + " is missing", false;
+    for (size_t k = 0; k < params.size(); ++k) {
+        if (!(*it)[k].is_number_integer() || (*it)[k].get<int64_t>() < 0) return why = "the optimiser state " + prefix + " is damaged", false;
+        const int64_t step = (*it)[k].get<int64_t>();
+        if (step == 0) continue;
+        std::string_view m, v;
+        const size_t n = size_t(params[k].numel());
+        if (!f.get(prefix + "/" + std::to_string(k) + "/m", BlobType::F32, n, m, why) || !f.get(prefix + "/" + std::to_string(k) + "/v", BlobType::F32, n, v, why))
+            return false;
+        auto st = std::make_unique<torch::optim::AdamParamState>();
+        st->step(step);
+        st->exp_avg(torch::empty_like(params[k]));
+        st->exp_avg_sq(torch::empty_like(params[k]));
+        std::memcpy(st->exp_avg().data_ptr<float>(), m.data(), m.size());
+        std::memcpy(st->exp_avg_sq().data_ptr<float>(), v.data(), v.size());
+        opt.state()[c10::guts::to_string(params[k].unsafeGetTensorImpl())] = std::move(st);
     }
-    const std::pair<const char*, torch::optim::Optimizer*> opts[] = {{"actor_opt", actorOpt_.get()}, {"critic_opt", criticOpt_.get()}, {"alpha_opt", alphaOpt_.get()}};
-    for (const auto& [name, o] : opts) {
-        torch::serialize::InputArchive sub;
-        a.read(name, sub);
-        o->load(sub);
-    }
-    torch::Tensor la, up;
-    a.read("log_alpha", la);
-    a.read("updates", up);
+    return true;
+}
+
+}  // namespace
+
+void SacAgent::writeBlobs(BlobFileWriter& w, int64_t& updates, nlohmann::json& adamSteps) {
+    writeModule(w, "actor", *actor_);
+    writeModule(w, "q1", *q1_);
+    writeModule(w, "q2", *q2_);
+    writeModule(w, "q1t", *q1t_);
+    writeModule(w, "q2t", *q2t_);
+    writeAdam(w, "actor_opt", *actorOpt_, adamSteps);
+    writeAdam(w, "critic_opt", *criticOpt_, adamSteps);
+    writeAdam(w, "alpha_opt", *alphaOpt_, adamSteps);
+    const torch::Tensor la = logAlpha_.detach().contiguous();
+    w.addF32("log_alpha", la.data_ptr<float>(), 1);
+    updates = updates_;
+}
+
+bool SacAgent::readBlobs(const BlobFile& f, int64_t updates, const nlohmann::json& adamSteps, std::string& why) {
+    if (!readModule(f, "actor", *actor_, why) || !readModule(f, "q1", *q1_, why) || !readModule(f, "q2", *q2_, why) ||
+        !readModule(f, "q1t", *q1t_, why) || !readModule(f, "q2t", *q2t_, why) || !readAdam(f, "actor_opt", *actorOpt_, adamSteps, why) ||
+        !readAdam(f, "critic_opt", *criticOpt_, adamSteps, why) || !readAdam(f, "alpha_opt", *alphaOpt_, adamSteps, why))
+        return false;
+    std::string_view la;
+    if (!f.get("log_alpha", BlobType::F32, 1, la, why)) return false;
+    float v;
+    std::memcpy(&v, la.data(), sizeof v);
+    if (!std::isfinite(v)) return why = "the temperature is not a finite number", false;
     {
         torch::NoGradGuard ng;
-        logAlpha_.copy_(la);
+        logAlpha_.fill_(v);
     }
-    updates_ = up.item<int64_t>();
+    updates_ = updates;
+    return true;
 }
 
 }  // namespace seeker

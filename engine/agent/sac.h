@@ -10,6 +10,7 @@
 #include <array>
 
 #include "agent/generalist_config.h"
+#include "core/blob_file.h"
 
 namespace seeker {
 
@@ -57,11 +58,13 @@ public:
     double alpha() const { return logAlpha_.exp().item<double>(); }
 
     SacActor& actor() { return actor_; }
-    // Everything a resumed training needs (networks, targets, optimisers, temperature), and the actor alone.
-    void save(torch::serialize::OutputArchive& a);
-    void load(torch::serialize::InputArchive& a);
-    static void saveActor(SacActor& actor, torch::serialize::OutputArchive& a);
-    static void loadActor(SacActor& actor, torch::serialize::InputArchive& a);
+    // Everything a resumed training needs (networks, targets, Adam's moments, the temperature) as
+    // named float arrays of Seeker's own container (core/blob_file.h: no LibTorch archive is ever
+    // read), and the actor alone. Reading checks every array's presence and size.
+    void writeBlobs(BlobFileWriter& w, int64_t& updates, nlohmann::json& adamSteps);
+    bool readBlobs(const BlobFile& f, int64_t updates, const nlohmann::json& adamSteps, std::string& why);
+    static void writeModule(BlobFileWriter& w, const std::string& prefix, torch::nn::Module& m);
+    static bool readModule(const BlobFile& f, const std::string& prefix, torch::nn::Module& m, std::string& why);
 
 private:
     // A reparameterised sample and its log-probability under the squashed Gaussian.

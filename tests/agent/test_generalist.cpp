@@ -98,5 +98,5 @@ TEST(Generalist, AShortTrainingWritesAPolicyThatFliesAnyMapAndResumes) {
     }
     Environment env(loadShipped("search1.json"));
     EXPECT_FALSE(makeTrainedPolicy(out, env, err));
-    EXPECT_NE(err.find("damaged"), std::string::npos) << err;
+    EXPECT_NE(err.find("not a sound Seeker generalist file"), std::string::npos) << err;
 }
