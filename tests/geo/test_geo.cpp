@@ -276,6 +276,18 @@ TEST(GisImport, ObstacleOverTheStartNamesTheFeature) {
     EXPECT_EQ(all.find("obstacles["), std::string::npos) << all;  // no field paths
 }
 
+TEST(GisImport, AFeatureOutsideAGivenWorldIsNamed) {
+    GisImportOptions o;
+    o.world = Vec2(100, 100);  // 1 km square: the east of the field is outside
+    const GisImport r = importGis(kGis, o);
+    ASSERT_FALSE(r.ok());
+    std::string all;
+    for (const auto& e : r.errors) all += e.str() + "\n";
+    EXPECT_NE(all.find("Tree group east"), std::string::npos) << all;
+    EXPECT_NE(all.find("outside the world [0, 100] x [0, 100]"), std::string::npos) << all;
+    EXPECT_EQ(all.find("obstacles["), std::string::npos) << all;
+}
+
 // Each refused quickly, with a sentence naming the problem, and nothing written.
 TEST(GisImport, BadInputRefusedQuicklyWithASentence) {
     TempDir d;
