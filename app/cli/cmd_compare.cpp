@@ -184,7 +184,7 @@ int reproduceOverSeeds(const Args& args, const std::string& table, long long epi
     if (reportFailure(loaded)) return kExitFailure;
     const SweepSpec& spec = *loaded.value;
     const auto cells = planSweep(spec);
-    const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+    const std::string self = selfExecutable();
     bool ran = true;
     if (args.has("--slurm")) {
         std::vector<std::string> jobs;

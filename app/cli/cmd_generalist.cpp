@@ -84,9 +84,9 @@ int cmdTrainGeneralist(const Argv& a) {
     const bool tty = ::isatty(2);
     auto progress = [&](const GeneralistProgress& p) {
         if (!tty && !p.evaluated) return;
-        std::fprintf(stderr, "%s%lld/%lld steps, %lld episodes, %.0f steps/s, %.0f updates/s, levels 1-%d, alpha %.3f%s, ETA %.0f min",
+        std::fprintf(stderr, "%s%lld/%lld steps, %lld episodes, %.0f steps/s, %.0f updates/s, levels 1-%d, alpha %.3f, ETA %.0f min",
                      tty ? "\r" : "", (long long)p.steps, (long long)p.totalSteps, (long long)p.episodes, p.stepsPerSecond, p.updatesPerSecond,
-                     p.maxLevel, p.alpha, "", p.etaSeconds / 60);
+                     p.maxLevel, p.alpha, p.etaSeconds / 60);
         if (p.evaluated)
             std::fprintf(stderr, "\n  validation: found all %.1f %% (best %.1f), median steps %.0f, hits %.2f / episode\n", p.evalFoundAll,
                          p.bestFoundAll, p.evalMedianSteps, p.evalHits);

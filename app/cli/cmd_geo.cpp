@@ -208,14 +208,12 @@ int cmdExport(const Argv& a) {
         std::cerr << "seeker-cli export: error: " << err << "\n";
         return args.has("--planner") ? kExitUsage : kExitFailure;
     }
-    EpisodeTrace trace;
-    const EpisodeOutcome o = runEpisode(env, *planner, seed, &trace);
-    FlownEpisode e{planner->name(), seed, trace.uav, o.targets, o.visited, o.obstacleHits};
+    const FlownEpisode e = flyEpisode(env, *planner, seed);
     if (!writeFileAtomic(out, exportFlight(s, *transform, e, *format), err)) {
         std::cerr << "seeker-cli export: error: " << out << ": " << err << "\n";
         return kExitFailure;
     }
-    std::cout << "wrote " << out << ": " << flightFormatName(*format) << ", " << o.steps << " steps, " << o.visited << " of " << o.targets
+    std::cout << "wrote " << out << ": " << flightFormatName(*format) << ", " << e.path.size() - 1 << " steps, " << e.visited << " of " << e.targets
               << " targets found in simulation (seed " << seed << ", " << planner->name() << ")\n";
     return kExitOk;
 }

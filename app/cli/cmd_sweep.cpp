@@ -1,18 +1,10 @@
 // seeker-cli sweep: plan, run (local executor), submit (Slurm job array), status, collect, stats,
 // and cell (what both executors run for one cell).
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
-#include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <map>
-#include <sstream>
 
 #include "cli/args.h"
 #include "cli/commands.h"
@@ -21,11 +13,7 @@
 #include "store/store.h"
 #include "sweep/sweep.h"
 
-extern char** environ;
-
 namespace seeker::cli {
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -51,12 +39,6 @@ checkpoint, done.json) under the sweep's results folder; finished cells are neve
                                 seeds; probability of improvement of the policy over each planner
   cell SWEEP --index I          run one cell (what the executors run)
 )";
-
-std::string selfExecutable() {
-    std::error_code ec;
-    const auto p = fs::read_symlink("/proc/self/exe", ec);
-    return ec ? std::string("seeker-cli") : p.string();
-}
 
 bool loadSpec(const std::string& command, const Args& args, SweepSpec& spec, std::vector<SweepCell>& cells) {
     if (args.positional().size() != 1) {

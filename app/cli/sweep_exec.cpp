@@ -80,6 +80,12 @@ std::string quoted(const std::string& s) {
 
 }  // namespace
 
+std::string selfExecutable() {
+    std::error_code ec;
+    const auto p = fs::read_symlink("/proc/self/exe", ec);
+    return ec ? std::string("seeker-cli") : p.string();
+}
+
 bool runLocally(const SweepSpec& spec, const std::vector<SweepCell>& cells, int jobs, const std::string& self) {
     std::vector<const SweepCell*> todo;
     for (const auto& c : cells)

@@ -12,6 +12,9 @@ class Store;
 
 namespace seeker::cli {
 
+// This program's path (what the executors run for a cell): /proc/self/exe, else "seeker-cli".
+std::string selfExecutable();
+
 // Runs the unfinished cells, jobs at a time, each in its own process (single-threaded), with
 // progress and an ETA on stderr; its log in <results>/logs/<key>.log. True when all finished.
 bool runLocally(const SweepSpec& spec, const std::vector<SweepCell>& cells, int jobs, const std::string& self);

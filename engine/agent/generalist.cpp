@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -240,9 +239,9 @@ struct GeneralistTrainer::Collector {
             auto x = torch::tanh(mean + logStd.exp() * torch::randn_like(mean));
             u = {x[0][0].item<float>(), x[0][1].item<float>()};
         }
-        const std::vector<float> pre = env->belief() ? env->belief()->combined() : std::vector<float>();
-        double preMass = 0;
-        for (float v : pre) preMass += v;
+        // The belief the observation was built from is the belief before this step.
+        const std::vector<float> pre = obs->belief();
+        const double preMass = obs->beliefMass();
         // The peak the searchers head for, before the step: the shaping's potential is minus the distance to it.
         const BeliefModel* m = env->mission()->belief();
         const int peak = m && preMass > 0 ? beliefPeak(*m, pre, env->uav(), 0.05) : -1;

@@ -40,6 +40,10 @@ class SearchObservation {
 public:
     explicit SearchObservation(UavKnowledge k) : k_(k) {}
     const std::vector<float>& build();
+    // The combined belief and its mass as the last build() read them (the episode's current
+    // belief until the next step): for callers that need it too, without combining it again.
+    const std::vector<float>& belief() const { return belief_; }
+    double beliefMass() const { return mass_; }
 
 private:
     void crop(float* out);

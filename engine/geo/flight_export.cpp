@@ -30,6 +30,12 @@ const char* flightFormatName(FlightFormat f) {
 
 const char* flightFormatNames() { return "plan, wpl, kml, geojson"; }
 
+FlownEpisode flyEpisode(Environment& env, Policy& policy, uint64_t seed) {
+    EpisodeTrace trace;
+    const EpisodeOutcome o = runEpisode(env, policy, seed, &trace);
+    return {policy.name(), seed, std::move(trace.uav), o.targets, o.visited, o.obstacleHits};
+}
+
 std::string flightDescription(const Scenario& s, const FlownEpisode& e) {
     const int steps = e.path.empty() ? 0 : int(e.path.size()) - 1;
     return "Seeker mission '" + s.name + "': the open-loop replay of one simulated episode (planner " + e.planner + ", seed " +

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/vec.h"
+#include "env/rollout.h"
 #include "geo/geo_transform.h"
 #include "scenario/scenario.h"
 
@@ -26,6 +27,9 @@ struct FlownEpisode {
     std::vector<Vec2> path;
     int targets = 0, visited = 0, obstacleHits = 0;
 };
+
+// One episode of policy on env from seed, as the exporters take it (the CLI's export, the GUI's).
+FlownEpisode flyEpisode(Environment& env, Policy& policy, uint64_t seed);
 
 // The sentence every exported file carries about what it is.
 std::string flightDescription(const Scenario& s, const FlownEpisode& e);

@@ -1,4 +1,5 @@
 #include "geo/geo_image.h"
+#include "geo/gdal_session.h"
 
 #include <cpl_error.h>
 #include <gdal.h>
@@ -6,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 
 #include "core/file_io.h"
 
@@ -23,10 +23,7 @@ struct Raster {
     }
 };
 
-std::string lastError() {
-    const char* m = CPLGetLastErrorMsg();
-    return m && *m ? m : "not a raster format GDAL reads";
-}
+std::string lastError() { return gdal::lastError("not a raster format GDAL reads"); }
 
 // Georeferenced coordinates of pixel (px, py) by the affine geotransform gt.
 Vec2 georef(const double* gt, double px, double py) { return {gt[0] + px * gt[1] + py * gt[2], gt[3] + px * gt[4] + py * gt[5]}; }
@@ -104,10 +101,8 @@ bool readPixels(GDALDatasetH ds, GeoImage& out, std::string& error) {
 
 bool readGeoImage(const std::string& path, const GeoTransform* t, GeoImage& out, std::string& error) {
     if (!checkRegularFile(path, kMaxImageFileBytes, error)) return false;
-    static std::once_flag once;
-    std::call_once(once, [] { GDALAllRegister(); });
-    CPLPushErrorHandler(CPLQuietErrorHandler);
-    CPLErrorReset();
+    gdal::registerDrivers();
+    gdal::QuietErrors quiet;
     Raster ds{GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr)};
     bool ok = ds.h != nullptr;
     if (!ok) error = "GDAL cannot read it as an image: " + lastError();
@@ -116,9 +111,7 @@ bool readGeoImage(const std::string& path, const GeoTransform* t, GeoImage& out,
         error = "the image has no georeferencing: give a GeoTIFF, or a PNG/JPEG with its world file (.pgw, .jgw or .wld) beside it";
         ok = false;
     }
-    ok = ok && placeCorners(ds.h, gt, t, out, error) && readPixels(ds.h, out, error);
-    CPLPopErrorHandler();
-    return ok;
+    return ok && placeCorners(ds.h, gt, t, out, error) && readPixels(ds.h, out, error);
 }
 
 }  // namespace seeker

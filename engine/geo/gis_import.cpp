@@ -1,4 +1,5 @@
 #include "geo/gis_import.h"
+#include "geo/gdal_session.h"
 
 #include <cpl_conv.h>
 #include <cpl_error.h>
@@ -9,7 +10,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 #include <regex>
 
 #include "core/file_io.h"
@@ -61,23 +61,7 @@ struct MapFeature {
     std::vector<Vec2> points;
 };
 
-void initGdal() {
-    static std::once_flag once;
-    std::call_once(once, [] { GDALAllRegister(); });
-}
-
-// GDAL's messages are collected, not printed; the last one explains a failure.
-struct QuietGdal {
-    QuietGdal() {
-        CPLPushErrorHandler(CPLQuietErrorHandler);
-        CPLErrorReset();
-    }
-    ~QuietGdal() { CPLPopErrorHandler(); }
-};
-std::string gdalReason() {
-    const char* m = CPLGetLastErrorMsg();
-    return m && *m ? std::string(m) : std::string("not a format GDAL reads");
-}
+std::string gdalReason() { return gdal::lastError("not a format GDAL reads"); }
 
 struct DatasetHandle {
     GDALDatasetH h = nullptr;
@@ -328,8 +312,8 @@ bool readFeatures(Context& c, std::vector<RawFeature>& out) {
         return false;
     }
     if (!checkShapefileParts(c)) return false;
-    initGdal();
-    QuietGdal quiet;
+    gdal::registerDrivers();
+    gdal::QuietErrors quiet;
     DatasetHandle ds{GDALOpenEx(c.file.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr)};
     if (!ds.h) {
         c.fail("", "GDAL cannot read it as GIS data (GeoJSON, KML, Shapefile, GeoPackage): " + gdalReason());
@@ -612,8 +596,8 @@ GisImport importGis(const std::string& path, const GisImportOptions& options) {
 
 bool listGisLayers(const std::string& path, std::vector<GisLayerInfo>& layers, std::string& error) {
     if (!checkRegularFile(path, kMaxGisFileBytes, error)) return false;
-    initGdal();
-    QuietGdal quiet;
+    gdal::registerDrivers();
+    gdal::QuietErrors quiet;
     DatasetHandle ds{GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr)};
     if (!ds.h) {
         error = "GDAL cannot read it as GIS data: " + gdalReason();

@@ -104,9 +104,7 @@ Scenario imported(const std::string& file, GisImportOptions o = {}) {
 FlownEpisode fly(const Scenario& s, const std::string& planner, uint64_t seed) {
     Environment env(s);
     auto p = makePlanner(planner, env);
-    EpisodeTrace tr;
-    const EpisodeOutcome o = runEpisode(env, *p, seed, &tr);
-    return {p->name(), seed, tr.uav, o.targets, o.visited, o.obstacleHits};
+    return flyEpisode(env, *p, seed);
 }
 
 bool insidePolygon(const std::vector<std::pair<double, double>>& poly, double x, double y) {

@@ -39,9 +39,7 @@ QString writeFlight(Scenario s, QString path, QString planner, quint64 seed, QSt
     Environment env(s);
     auto p = makePlanner(planner.toStdString(), env);
     if (!p) return "unknown planner " + planner;
-    EpisodeTrace tr;
-    const EpisodeOutcome o = runEpisode(env, *p, seed, &tr);
-    const FlownEpisode e{p->name(), seed, tr.uav, o.targets, o.visited, o.obstacleHits};
+    const FlownEpisode e = flyEpisode(env, *p, seed);
     const auto f = flightFormatNamed(format.toStdString());
     if (!writeFileAtomic(path.toStdString(), exportFlight(s, *t, e, *f), err)) return path + ": " + QString::fromStdString(err);
     return {};
