@@ -18,7 +18,8 @@ namespace {
 
 const char* kHelp = R"(Usage: seeker-cli train-generalist -o POLICY [--steps N] [--hours H] [--seed S]
                                  [--threads 1|2] [--checkpoint FILE] [--resume]
-                                 [--targets MIN,MAX] [--max-level L]
+                                 [--targets MIN,MAX] [--max-level L] [--demonstrations SHARE]
+                                 [--imitation W] [--rl W] [--updates-per-step U]
 
 Trains the generalist: one soft actor-critic policy on the search observation (seeker-obs/2),
 on a stream of random missions (training seeds below 1 000 000, clutter levels 1 to L unlocked
@@ -27,6 +28,15 @@ in turn, MIN to MAX targets), validated every 20 000 steps on 24 held-out missio
 (default) a collector thread steps the missions while the learner updates.
   --steps N        environment steps (default 400000)
   --hours H        wall-time cap (default 3)
+  --demonstrations SHARE
+                   the share of early episodes the belief-greedy planner flies, falling to a
+                   fifth of it by half-way; the planner labels every state met (default 0.5;
+                   0: no planner at all)
+  --imitation W    weight of imitating the labels in the actor's loss (default 1)
+  --rl W           weight of SAC's own objective beside it (default 0: imitation alone, no
+                   critic; 1: SAC with the imitation term)
+  --updates-per-step U
+                   learner updates per environment step (default 1)
   --checkpoint F   the training state (default ~/.cache/seeker-train/POLICYNAME.gckpt), written at
                    each validation; --resume continues from it (same --seed)
 The policy flies any scenario: seeker-cli evaluate|compare|benchmark ... --policy POLICY.
@@ -57,7 +67,8 @@ int cmdTrainGeneralist(const Argv& a) {
     std::string err;
     if (!args.parse(a,
                     {{"--output", "-o", true}, {"--steps", "", true}, {"--hours", "", true}, {"--seed", "", true}, {"--threads", "", true},
-                     {"--checkpoint", "", true}, {"--resume", "", false}, {"--targets", "", true}, {"--max-level", "", true}},
+                     {"--checkpoint", "", true}, {"--resume", "", false}, {"--targets", "", true}, {"--max-level", "", true}, {"--demonstrations", "", true},
+                     {"--imitation", "", true}, {"--rl", "", true}, {"--updates-per-step", "", true}},
                     err))
         return usageError("train-generalist", err);
     if (!args.positional().empty()) return usageError("train-generalist", "unexpected argument '" + args.positional()[0] + "'");
@@ -70,6 +81,17 @@ int cmdTrainGeneralist(const Argv& a) {
         return usageError("train-generalist", err);
     if (auto t = args.value("--targets"); t && !parseRange(*t, cfg.minTargets, cfg.maxTargets))
         return usageError("train-generalist", "--targets must be MIN,MAX with 1 <= MIN <= MAX <= 16");
+    if (!args.number("--demonstrations", cfg.demoShare, err) || !args.number("--imitation", cfg.bcWeight, err) ||
+        !args.number("--rl", cfg.rlWeight, err) || !args.number("--updates-per-step", cfg.updatesPerStep, err))
+        return usageError("train-generalist", err);
+    if (!(cfg.bcWeight >= 0 && cfg.bcWeight <= 100) || !(cfg.rlWeight >= 0 && cfg.rlWeight <= 100))
+        return usageError("train-generalist", "--imitation and --rl must be weights in [0, 100]");
+    if (!(cfg.updatesPerStep > 0 && cfg.updatesPerStep <= 16)) return usageError("train-generalist", "--updates-per-step must be in (0, 16]");
+    if (cfg.rlWeight == 0 && (cfg.demoShare == 0 || cfg.bcWeight == 0))
+        return usageError("train-generalist", "with --rl 0 the actor learns by imitation only: give --demonstrations and --imitation above 0");
+    if (!(cfg.demoShare >= 0 && cfg.demoShare <= 1)) return usageError("train-generalist", "--demonstrations must be a share in [0, 1]");
+    cfg.demoFinal = cfg.demoShare / 5;
+    if (cfg.rlWeight > 0) cfg.demoBatch = cfg.batch / 2;  // beside SAC's batch, half as many labels
     if (!(cfg.maxHours > 0)) return usageError("train-generalist", "--hours must be > 0");
     cfg.steps = steps;
     cfg.seed = seed;
@@ -84,9 +106,9 @@ int cmdTrainGeneralist(const Argv& a) {
     const bool tty = ::isatty(2);
     auto progress = [&](const GeneralistProgress& p) {
         if (!tty && !p.evaluated) return;
-        std::fprintf(stderr, "%s%lld/%lld steps, %lld episodes, %.0f steps/s, %.0f updates/s, levels 1-%d, alpha %.3f, ETA %.0f min",
+        std::fprintf(stderr, "%s%lld/%lld steps, %lld episodes, %.0f steps/s, %.0f updates/s, levels 1-%d, alpha %.3f, imitation %.3f, ETA %.0f min",
                      tty ? "\r" : "", (long long)p.steps, (long long)p.totalSteps, (long long)p.episodes, p.stepsPerSecond, p.updatesPerSecond,
-                     p.maxLevel, p.alpha, p.etaSeconds / 60);
+                     p.maxLevel, p.alpha, p.cloningLoss, p.etaSeconds / 60);
         if (p.evaluated)
             std::fprintf(stderr, "\n  validation: found all %.1f %% (best %.1f), median steps %.0f, hits %.2f / episode\n", p.evalFoundAll,
                          p.bestFoundAll, p.evalMedianSteps, p.evalHits);

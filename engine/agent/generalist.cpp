@@ -13,6 +13,7 @@
 #include "core/hash.h"
 #include "eval/evaluate.h"
 #include "gen/mission_generator.h"
+#include "planners/search_planners.h"
 #include "seeker_version.h"
 
 namespace seeker {
@@ -36,6 +37,7 @@ ojson configJson(const GeneralistConfig& c) {
             {"updates_per_step", c.updatesPerStep},
             {"eval_every", c.evalEvery},
             {"eval_missions", c.evalMissions},
+            {"demonstrations", {{"share", c.demoShare}, {"final", c.demoFinal}, {"until", c.demoUntil}, {"bc_weight", c.bcWeight}, {"rl_weight", c.rlWeight}, {"batch", c.demoBatch}}},
             {"episodes_per_mission", c.episodesPerMission},
             {"targets", {c.minTargets, c.maxTargets}},
             {"max_level", c.maxLevel},
@@ -56,6 +58,11 @@ void readConfigFields(const nlohmann::json& j, GeneralistConfig& c) {
     c.evalEvery = j.value("eval_every", c.evalEvery);
     c.evalMissions = j.value("eval_missions", c.evalMissions);
     c.episodesPerMission = j.value("episodes_per_mission", c.episodesPerMission);
+    if (j.contains("demonstrations")) {
+        const auto& d = j["demonstrations"];
+        c.demoShare = d.value("share", c.demoShare), c.demoFinal = d.value("final", c.demoFinal), c.demoUntil = d.value("until", c.demoUntil);
+        c.bcWeight = d.value("bc_weight", c.bcWeight), c.rlWeight = d.value("rl_weight", c.rlWeight), c.demoBatch = d.value("batch", c.demoBatch);
+    }
     if (j.contains("targets") && j["targets"].is_array() && j["targets"].size() == 2) c.minTargets = j["targets"][0], c.maxTargets = j["targets"][1];
     c.maxLevel = j.value("max_level", c.maxLevel);
     c.worldSize = j.value("world_size", c.worldSize);
@@ -178,6 +185,8 @@ struct GeneralistTrainer::Collector {
     std::vector<float> cur;
     std::vector<std::pair<int, float>> visible;
     int64_t lastSync = -1;
+    std::unique_ptr<Policy> teacher;  // labels every state (and flies when teacherFlies)
+    bool teacherFlies = false;
 
     Collector(GeneralistTrainer& tr, uint64_t stream) : t(tr), actor(tr.cfg_.sac.hidden), rng(Rng::derived(tr.cfg_.seed, stream)) {}
 
@@ -204,9 +213,45 @@ struct GeneralistTrainer::Collector {
             nextMission();
         }
         --episodesLeft;
-        env->reset(rng.next());
+        const uint64_t seed = rng.next();
+        env->reset(seed);
         obs = std::make_unique<SearchObservation>(UavKnowledge(*env));
         cur = obs->build();
+        teacher.reset();
+        if (t.demos_) {
+            teacher = makeSearchPlanner("belief-greedy", *env);
+            teacher->beginEpisode(seed);
+        }
+        teacherFlies = teacher && rng.uniform() < demoShare();
+    }
+
+    // The share of episodes a demonstrator flies now: all during the warm-up, then demoShare
+    // falling linearly to demoFinal at demoUntil of the run.
+    double demoShare() const {
+        const GeneralistConfig& c = t.cfg_;
+        if (c.demoShare <= 0) return 0.0;
+        const int64_t s = t.steps_.load();
+        if (s < c.warmup) return 1.0;
+        const double p = double(s) / double(std::max<int64_t>(1, c.steps)) / std::max(1e-9, c.demoUntil);
+        return std::max(c.demoFinal, c.demoShare + (c.demoFinal - c.demoShare) * std::min(1.0, p));
+    }
+
+    // The teacher's action for the current state, in unit coordinates.
+    std::array<float, 2> label() {
+        const Action a = teacher->act(env->observation());
+        const double l = std::clamp(a.length / env->scenario().uav.maxStep, 0.0, 0.995);
+        return {float(l * std::cos(a.heading)), float(l * std::sin(a.heading))};
+    }
+
+    std::array<float, 2> policyAction() {
+        if (t.steps_.load() < t.cfg_.warmup) return randomUnit(rng);
+        torch::NoGradGuard ng;
+        auto in = torch::from_blob(cur.data(), {1, SearchObservationLayout::kSize}).clone();
+        auto [mean, logStd] = actor->forward(in);
+        torch::Tensor x;
+        if (t.cfg_.rlWeight > 0) x = torch::tanh(mean + logStd.exp() * torch::randn_like(mean));
+        else x = torch::clamp(torch::tanh(mean) + 0.1 * torch::randn_like(mean), -1.0, 1.0);
+        return {x[0][0].item<float>(), x[0][1].item<float>()};
     }
 
     void syncActor() {
@@ -230,15 +275,8 @@ struct GeneralistTrainer::Collector {
     void step() {
         if (!env || env->done()) beginEpisode();
         if (lastSync < 0 || t.steps_.load() - lastSync >= 1000) syncActor();
-        std::array<float, 2> u;
-        if (t.steps_.load() < t.cfg_.warmup) u = randomUnit(rng);
-        else {
-            torch::NoGradGuard ng;
-            auto in = torch::from_blob(cur.data(), {1, SearchObservationLayout::kSize}).clone();
-            auto [mean, logStd] = actor->forward(in);
-            auto x = torch::tanh(mean + logStd.exp() * torch::randn_like(mean));
-            u = {x[0][0].item<float>(), x[0][1].item<float>()};
-        }
+        const std::array<float, 2> taught = teacher ? label() : std::array<float, 2>{0, 0};
+        const std::array<float, 2> u = teacherFlies ? taught : policyAction();
         // The belief the observation was built from is the belief before this step.
         const std::vector<float> pre = obs->belief();
         const double preMass = obs->beliefMass();
@@ -256,6 +294,7 @@ struct GeneralistTrainer::Collector {
         {
             std::lock_guard<std::mutex> lock(t.bufferMutex_);
             t.buffer_->add(cur.data(), u.data(), float(reward), next.data(), r.terminated);
+            if (teacher) t.demos_->add(cur.data(), taught.data(), float(reward), next.data(), r.terminated);
         }
         cur = next;
         ++t.steps_;
@@ -269,6 +308,13 @@ GeneralistTrainer::GeneralistTrainer(const GeneralistConfig& cfg, std::string ou
     torch::manual_seed(cfg.seed);
     agent_ = std::make_unique<SacAgent>(cfg.sac);
     buffer_ = std::make_unique<ReplayBuffer>(cfg.buffer, SearchObservationLayout::kSize, 2);
+    if (cfg.demoShare > 0 && cfg.bcWeight > 0 && cfg.demoBatch > 0) demos_ = std::make_unique<ReplayBuffer>(cfg.buffer, SearchObservationLayout::kSize, 2);
+    const int D = std::max(1, cfg.demoBatch);
+    dObs_ = torch::empty({D, SearchObservationLayout::kSize});
+    dAct_ = torch::empty({D, 2});
+    dRew_ = torch::empty({D, 1});
+    dNext_ = torch::empty({D, SearchObservationLayout::kSize});
+    dNotDone_ = torch::empty({D, 1});
     const int B = cfg.batch;
     bObs_ = torch::empty({B, SearchObservationLayout::kSize});
     bAct_ = torch::empty({B, 2});
@@ -363,18 +409,28 @@ bool GeneralistTrainer::resume(std::string& error) {
 }
 
 bool GeneralistTrainer::learnOnce(GeneralistProgress& p) {
+    bool cloning = false;
     {
         std::lock_guard<std::mutex> lock(bufferMutex_);
         if (buffer_->size() < std::max(cfg_.warmup, cfg_.batch)) return false;
         buffer_->sampleIndices(samplerRng_, cfg_.batch, idx_);
         buffer_->gather(idx_, bObs_.data_ptr<float>(), bAct_.data_ptr<float>(), bRew_.data_ptr<float>(), bNext_.data_ptr<float>(),
                         bNotDone_.data_ptr<float>());
+        cloning = demos_ && cfg_.demoBatch > 0 && demos_->size() >= cfg_.demoBatch;
+        if (cloning) {
+            demos_->sampleIndices(samplerRng_, cfg_.demoBatch, idx_);
+            demos_->gather(idx_, dObs_.data_ptr<float>(), dAct_.data_ptr<float>(), dRew_.data_ptr<float>(), dNext_.data_ptr<float>(),
+                           dNotDone_.data_ptr<float>());
+        }
     }
     SacLosses l;
     {
         std::lock_guard<std::mutex> lock(weightsMutex_);
-        l = agent_->update(bObs_, bAct_, bRew_, bNext_, bNotDone_);
+        if (cfg_.rlWeight <= 0) l.cloning = cloning ? agent_->imitate(dObs_, dAct_) : 0.0, l.alpha = agent_->alpha();
+        else l = cloning ? agent_->update(bObs_, bAct_, bRew_, bNext_, bNotDone_, dObs_, dAct_, cfg_.bcWeight, cfg_.rlWeight)
+                    : agent_->update(bObs_, bAct_, bRew_, bNext_, bNotDone_);
     }
+    p.cloningLoss = 0.99 * p.cloningLoss + 0.01 * l.cloning;
     ++updates_;
     p.criticLoss = 0.99 * p.criticLoss + 0.01 * l.critic;
     p.actorLoss = 0.99 * p.actorLoss + 0.01 * l.actor;

@@ -66,7 +66,7 @@ private:
     GeneralistConfig cfg_;
     std::string out_, checkpoint_, command_;
     std::unique_ptr<SacAgent> agent_;
-    std::unique_ptr<ReplayBuffer> buffer_;
+    std::unique_ptr<ReplayBuffer> buffer_, demos_;  // demos_: the demonstrated transitions again
     std::mutex bufferMutex_, weightsMutex_;
     std::atomic<int64_t> steps_{0}, episodes_{0}, updates_{0};  // updates_: the learner's, readable by the collector
     int64_t startSteps_ = 0;
@@ -74,6 +74,7 @@ private:
     double bestFoundAll_ = -1, bestSteps_ = 1e300;
     std::vector<int> idx_;
     torch::Tensor bObs_, bAct_, bRew_, bNext_, bNotDone_;
+    torch::Tensor dObs_, dAct_, dRew_, dNext_, dNotDone_;
 };
 
 }  // namespace seeker

@@ -36,9 +36,20 @@ struct GeneralistConfig {
     int batch = 128;
     int buffer = 200000;
     int warmup = 5000;             // uniform random actions first
-    double updatesPerStep = 0.5;   // learner updates per environment step (both modes)
+    double updatesPerStep = 1.0;   // learner updates per environment step (both modes)
     int64_t evalEvery = 20000;     // environment steps between evaluations
-    int evalMissions = 24;         // validation missions (seeds 1 500 000 + k; the final test uses 1 000 000 + k)
+    int evalMissions = 24;
+    // Demonstrations (DAgger): the belief-greedy planner labels every state the collector meets
+    // with its own action, kept in a demonstration buffer; it also flies a share of the episodes
+    // (all of them during the warm-up), from demoShare at the start down to demoFinal by demoUntil
+    // of the run. Each update adds bcWeight x the squared distance of the actor's action to
+    // demoBatch labelled ones; rlWeight 0 trains by imitation alone (no critic, the collector's
+    // actions the actor's own plus noise 0.1). demoShare 0: SAC from its own episodes only.
+    double demoShare = 0.5, demoFinal = 0.1, demoUntil = 0.5;  // the CLI sets demoFinal = demoShare / 5
+    // The default is imitation alone (docs/agent.md, "The generalist": measured against SAC with
+    // and without the imitation term).
+    double bcWeight = 1.0, rlWeight = 0.0;
+    int demoBatch = 128;         // validation missions (seeds 1 500 000 + k; the final test uses 1 000 000 + k)
     int64_t checkpointEvery = 20000;
     int episodesPerMission = 4;
     int minTargets = 1, maxTargets = 5;
@@ -53,7 +64,7 @@ constexpr uint64_t kFirstValidationMissionSeed = 1'500'000;
 struct GeneralistProgress {
     int64_t steps = 0, updates = 0, episodes = 0, totalSteps = 0;
     double elapsedSeconds = 0, etaSeconds = 0, stepsPerSecond = 0, updatesPerSecond = 0;
-    double criticLoss = 0, actorLoss = 0, alpha = 0, entropy = 0;
+    double criticLoss = 0, actorLoss = 0, alpha = 0, entropy = 0, cloningLoss = 0;
     int maxLevel = 1;
     bool evaluated = false;
     double evalFoundAll = -1, evalMedianSteps = 0, evalHits = 0, bestFoundAll = -1;

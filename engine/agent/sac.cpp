@@ -101,7 +101,8 @@ std::array<float, 2> SacAgent::act(const float* obs, bool deterministic) {
 }
 
 SacLosses SacAgent::update(const torch::Tensor& obs, const torch::Tensor& act, const torch::Tensor& rew, const torch::Tensor& next,
-                           const torch::Tensor& notDone) {
+                           const torch::Tensor& notDone, const torch::Tensor& demoObs, const torch::Tensor& demoAct, double bcWeight,
+                           double rlWeight) {
     SacLosses out;
     const auto alpha = logAlpha_.exp().detach();
     torch::Tensor y;
@@ -119,7 +120,12 @@ SacLosses SacAgent::update(const torch::Tensor& obs, const torch::Tensor& act, c
 
     auto [a, logp] = sample(actor_, obs);
     auto qa = torch::min(q1_->forward(obs, a), q2_->forward(obs, a));
-    auto actorLoss = (alpha * logp - qa).mean();
+    auto actorLoss = rlWeight * (alpha * logp - qa).mean();
+    if (demoObs.defined() && bcWeight > 0) {
+        auto cloning = torch::mse_loss(torch::tanh(actor_->forward(demoObs).first), demoAct);
+        out.cloning = cloning.item<double>();
+        actorLoss = actorLoss + bcWeight * cloning;
+    }
     actorOpt_->zero_grad();
     actorLoss.backward();
     actorOpt_->step();
@@ -136,6 +142,15 @@ SacLosses SacAgent::update(const torch::Tensor& obs, const torch::Tensor& act, c
     softUpdate(*q2t_, *q2_, cfg_.tau);
     ++updates_;
     return out;
+}
+
+double SacAgent::imitate(const torch::Tensor& demoObs, const torch::Tensor& demoAct) {
+    auto loss = torch::mse_loss(torch::tanh(actor_->forward(demoObs).first), demoAct);
+    actorOpt_->zero_grad();
+    loss.backward();
+    actorOpt_->step();
+    ++updates_;
+    return loss.item<double>();
 }
 
 void SacAgent::writeModule(BlobFileWriter& w, const std::string& prefix, torch::nn::Module& m) {

@@ -41,7 +41,7 @@ struct SacCriticImpl : torch::nn::Module {
 TORCH_MODULE(SacCritic);
 
 struct SacLosses {
-    double critic = 0, actor = 0, alpha = 0, entropy = 0;
+    double critic = 0, actor = 0, alpha = 0, entropy = 0, cloning = 0;
 };
 
 class SacAgent {
@@ -52,8 +52,14 @@ public:
     // u in [-1, 1]^2: the mean's tanh (deterministic) or a sample.
     std::array<float, 2> act(const float* obs, bool deterministic);
     // One gradient step on a batch (rewards and not-done as [B, 1] columns).
+    // With demonstrations (demoObs defined), the actor's loss is rlWeight x SAC's plus bcWeight x
+    // the mean squared distance of its deterministic action to the demonstrated one.
     SacLosses update(const torch::Tensor& obs, const torch::Tensor& act, const torch::Tensor& rew, const torch::Tensor& next,
-                     const torch::Tensor& notDone);
+                     const torch::Tensor& notDone, const torch::Tensor& demoObs = {}, const torch::Tensor& demoAct = {}, double bcWeight = 0.0,
+                     double rlWeight = 1.0);
+    // Imitation only: one step of the actor's deterministic action toward the demonstrated one
+    // (mean squared distance); the critics and the temperature rest. Returns the loss.
+    double imitate(const torch::Tensor& demoObs, const torch::Tensor& demoAct);
     int64_t updates() const { return updates_; }
     double alpha() const { return logAlpha_.exp().item<double>(); }
 

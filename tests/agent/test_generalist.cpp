@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 
 #include "agent/generalist.h"
@@ -36,6 +38,27 @@ GeneralistConfig tinyFamily(int64_t steps) {
     return c;
 }
 
+// Found-all % over held-out missions of the tiny family (evaluation seeds).
+double foundAllOnHeldOut(const std::function<std::unique_ptr<Policy>(const Environment&)>& make, int missions) {
+    int found = 0;
+    for (int k = 0; k < missions; ++k) {
+        MissionConfig m;
+        m.seed = kFirstEvaluationMissionSeed + uint64_t(k);
+        m.targets = 1;
+        m.level = 1;
+        m.worldSize = 45.0;
+        auto s = generateMission(m);
+        EXPECT_TRUE(s);
+        if (!s) continue;
+        Environment env(*s);
+        auto p = make(env);
+        const EpisodeOutcome o = runEpisode(env, *p, uint64_t(k) + 1);
+        EXPECT_TRUE(std::isfinite(o.distance));
+        found += o.success ? 1 : 0;
+    }
+    return 100.0 * found / missions;
+}
+
 }  // namespace
 
 TEST(SearchObservation, FixedSizeOnEveryMapAndBuiltFromWhatTheUavKnows) {
@@ -57,8 +80,31 @@ TEST(SearchObservation, FixedSizeOnEveryMapAndBuiltFromWhatTheUavKnows) {
     EXPECT_EQ(SearchObservationLayout::layout().size(), SearchObservationLayout::kSize);
 }
 
-// The mechanics of a short training (minutes of learning are not enough to show learning on this
-// family yet: 12 000 steps gave 40 % found-all against random's 30 %, docs/results.md).
+// Seconds of imitation (the default method) on the tiny family fly held-out missions of it far
+// better than random flight: the labels are the belief-greedy planner's, the states the actor's.
+TEST(Generalist, AShortTrainingLearnsToFindTargetsOnHeldOutMissions) {
+    const std::string out = tmpPath("learn.gen"), ckpt = tmpPath("learn.gckpt");
+    std::filesystem::remove(out);
+    std::filesystem::remove(ckpt);
+    std::string err;
+    GeneralistConfig c = tinyFamily(6000);
+    ASSERT_EQ(c.rlWeight, 0.0);  // the default is what ships
+    const TrainOutcome o = trainGeneralist(c, out, ckpt, false, "test", {}, {}, err);
+    ASSERT_EQ(o.status, TrainStatus::Completed) << o.message;
+    const int missions = 16;
+    const double learned = foundAllOnHeldOut(
+        [&](const Environment& env) {
+            auto p = makeTrainedPolicy(out, env, err);
+            EXPECT_TRUE(p) << err;
+            return p;
+        },
+        missions);
+    const double random = foundAllOnHeldOut([](const Environment& env) -> std::unique_ptr<Policy> { return std::make_unique<RandomPolicy>(env.scenario().uav.maxStep); }, missions);
+    std::printf("found all on %d held-out missions: learned %.1f %%, random %.1f %%\n", missions, learned, random);
+    EXPECT_GE(learned, random + 30.0) << "learned " << learned << " %, random " << random << " %";
+}
+
+// The mechanics of a short training: the file, flying other maps, resuming, refusing damage.
 TEST(Generalist, AShortTrainingWritesAPolicyThatFliesAnyMapAndResumes) {
     const std::string out = tmpPath("policy.gen"), ckpt = tmpPath("train.gckpt");
     std::filesystem::remove(out);
