@@ -13,6 +13,7 @@
 #include "core/hash.h"
 #include "eval/evaluate.h"
 #include "gen/mission_generator.h"
+#include "planners/flight.h"
 #include "planners/search_planners.h"
 #include "seeker_version.h"
 
@@ -140,8 +141,8 @@ bool readGeneralistHeader(const std::string& path, GeneralistFileHeader& h, std:
     return true;
 }
 
-GeneralistPolicy::GeneralistPolicy(SacActor actor, const Environment& env)
-    : actor_(std::move(actor)), obs_(UavKnowledge(env)), maxStep_(env.scenario().uav.maxStep) {
+GeneralistPolicy::GeneralistPolicy(SacActor actor, const Environment& env, bool shield)
+    : actor_(std::move(actor)), obs_(UavKnowledge(env)), env_(env), shield_(shield), maxStep_(env.scenario().uav.maxStep) {
     in_ = torch::empty({1, SearchObservationLayout::kSize});
 }
 
@@ -151,7 +152,8 @@ Action GeneralistPolicy::act(const std::vector<float>&) {
     std::memcpy(in_.data_ptr<float>(), o.data(), sizeof(float) * o.size());
     const torch::Tensor u = torch::tanh(actor_->forward(in_).first);
     const float* p = u.data_ptr<float>();
-    return actionFromUnit(p[0], p[1], maxStep_);
+    const Action a = actionFromUnit(p[0], p[1], maxStep_);
+    return shield_ ? shieldAction(env_.world(), env_.uav(), a, env_.scenario().uav.bodyRadius) : a;
 }
 
 std::unique_ptr<Policy> makeGeneralistPolicy(const std::string& path, const Environment& env, std::string& error) {
@@ -276,7 +278,12 @@ struct GeneralistTrainer::Collector {
         if (!env || env->done()) beginEpisode();
         if (lastSync < 0 || t.steps_.load() - lastSync >= 1000) syncActor();
         const std::array<float, 2> taught = teacher ? label() : std::array<float, 2>{0, 0};
-        const std::array<float, 2> u = teacherFlies ? taught : policyAction();
+        std::array<float, 2> u = teacherFlies ? taught : policyAction();
+        if (!teacherFlies) {  // the actor flies through the shield, as in the product
+            const double L = env->scenario().uav.maxStep;
+            const Action a = shieldAction(env->world(), env->uav(), actionFromUnit(u[0], u[1], L), env->scenario().uav.bodyRadius);
+            u = {float(a.length / L * std::cos(a.heading)), float(a.length / L * std::sin(a.heading))};
+        }
         // The belief the observation was built from is the belief before this step.
         const std::vector<float> pre = obs->belief();
         const double preMass = obs->beliefMass();

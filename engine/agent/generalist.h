@@ -35,13 +35,17 @@ bool readGeneralistHeader(const std::string& path, GeneralistFileHeader& h, std:
 
 class GeneralistPolicy : public Policy {
 public:
-    GeneralistPolicy(SacActor actor, const Environment& env);
+    // shield: the actor's moves pass through shieldAction (planners/flight.h), as flown in the
+    // product; false flies the bare actor (its figures are reported beside).
+    GeneralistPolicy(SacActor actor, const Environment& env, bool shield = true);
     std::string name() const override { return "generalist"; }
     Action act(const std::vector<float>& observation) override;
 
 private:
     SacActor actor_;
     SearchObservation obs_;
+    const Environment& env_;
+    bool shield_;
     double maxStep_;
     torch::Tensor in_;
 };

@@ -19,6 +19,22 @@ Action stepToward(const Vec2& from, const Vec2& to, double maxStep) {
     return {std::min(n, maxStep), h};
 }
 
+Action shieldAction(const World& world, const Vec2& from, const Action& a, double radius, double margin) {
+    auto clear = [&](double l, double h) {
+        const Vec2 to = from + l * Vec2(std::cos(h), std::sin(h));
+        return !world.sweep(from, to, radius).hit && world.segmentClear(from, to, radius + margin);
+    };
+    if (a.length <= 1e-9 || clear(a.length, a.heading)) return a;
+    for (const double l : {a.length, a.length / 2, a.length / 4})
+        for (int k = 1; k <= 16; ++k)
+            for (const int side : {1, -1}) {
+                double h = a.heading + side * k * kPi / 16;
+                h = std::fmod(h + 4 * kPi, 2 * kPi);
+                if (clear(l, h)) return {l, h};
+            }
+    return {0.0, a.heading};
+}
+
 FlightPlanner::FlightPlanner(const Scenario& s, const World& world)
     : world_(world),
       maxStep_(s.uav.maxStep),
