@@ -17,7 +17,6 @@ add_executable(seeker-cli
 )
 target_link_libraries(seeker-cli PRIVATE seeker_agent seeker_ui seeker_geo seeker_sweep)
 target_compile_options(seeker-cli PRIVATE ${SEEKER_WARNINGS})
-target_compile_definitions(seeker-cli PRIVATE SEEKER_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 target_include_directories(seeker-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(seeker gui/main.cpp)

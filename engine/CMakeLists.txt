@@ -3,6 +3,7 @@ add_library(seeker_engine STATIC
     core/file_io.cpp
     core/hash.cpp
     core/blob_file.cpp
+    core/install_paths.cpp
     json/json_reader.cpp
     scenario/scenario_io.cpp
     scenario/validate.cpp
@@ -24,6 +25,7 @@ add_library(seeker_engine STATIC
     gen/mission_generator.cpp
     render/svg.cpp
     render/curves.cpp
+    render/axis.cpp
     bench/oracle.cpp
     bench/dijkstra_planner.cpp
     bench/time_optimal.cpp
@@ -43,6 +45,8 @@ add_library(seeker_engine STATIC
 target_include_directories(seeker_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${SEEKER_GENERATED_DIR})
 target_link_libraries(seeker_engine PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE box2d::box2d SQLite::SQLite3)
 target_compile_options(seeker_engine PRIVATE ${SEEKER_WARNINGS})
+# The source tree, where a build tree finds the shipped files (core/install_paths.h).
+set_source_files_properties(core/install_paths.cpp PROPERTIES COMPILE_DEFINITIONS SEEKER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_subdirectory(geo)
 if(SEEKER_WITH_AGENT)
   add_subdirectory(agent)

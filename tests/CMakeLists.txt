@@ -74,6 +74,11 @@ target_compile_definitions(seeker_ui_tests PRIVATE
     SEEKER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 add_test(NAME ui.editor COMMAND seeker_ui_tests)
 set_tests_properties(ui.editor PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+add_executable(seeker_desktop_tests ui/test_desktop.cpp)
+target_link_libraries(seeker_desktop_tests PRIVATE seeker_ui Qt6::Test)
+target_include_directories(seeker_desktop_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME ui.desktop COMMAND seeker_desktop_tests)
+set_tests_properties(ui.desktop PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
 add_test(NAME packaging.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_package.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(packaging.deb PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

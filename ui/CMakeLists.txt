@@ -11,6 +11,7 @@ add_library(seeker_ui STATIC
     library/library_panel.cpp
     training/training_worker.cpp
     training/training_panel.cpp
+    training/chart_frame.cpp
     compare/compare_view.cpp
     report/report.cpp
     report/png.cpp

@@ -5,6 +5,10 @@
 #include <QClipboard>
 #include <QCloseEvent>
 #include <QDir>
+#include <QVBoxLayout>
+#include <QTextBrowser>
+#include <QFile>
+#include <QDialog>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -28,6 +32,7 @@
 
 #include "agent/session.h"
 #include "core/file_io.h"
+#include "core/install_paths.h"
 #include "editor/generator_dialog.h"
 #include "editor/map_scene.h"
 #include "editor/geo_actions.h"
@@ -81,19 +86,20 @@ MainWindow::MainWindow(const MainWindowOptions& opt, QWidget* parent) : QMainWin
     connect(doc_, &ScenarioDocument::filePathChanged, this, &MainWindow::updateTitle);
     QString err;
     if (!library_->openDatabase(dbPath, err)) statusBar()->showMessage("Scenario library unavailable: " + err, 10000);
+    QStringList refused;
+    if (const int n = library_->addShippedScenariosIfFresh(refused); n > 0)
+        statusBar()->showMessage(QString("Welcome: the library holds the %1 shipped scenarios; double-click one to open it.").arg(n), 12000);
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
     restoreState(settings.value("window/state").toByteArray());
     if (!settings.contains("window/state")) {
         // First start: fit the screen (a laptop's too), then give the docks their share once the
         // window is laid out; before that, resizeDocks can leave the map a sliver.
+        // a laptop's screen is used whole, a large one up to 1600 x 1000
         const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1500, 950);
-        resize(std::min(1500, avail.width() * 9 / 10), std::min(950, avail.height() * 9 / 10));
-        QTimer::singleShot(0, this, [this] {
-            resizeDocks({findChild<QDockWidget*>("dock.properties"), findChild<QDockWidget*>("dock.library")}, {380, 230}, Qt::Horizontal);
-            resizeDocks({findChild<QDockWidget*>("dock.validation")}, {std::min(280, height() / 5)}, Qt::Vertical);
-            QTimer::singleShot(0, view_, &MapView::fitWorld);  // the map's final size is known now
-        });
+        if (avail.width() <= 1440) resize(avail.size());
+        else resize(std::min(1600, avail.width() * 9 / 10), std::min(1000, avail.height() * 9 / 10));
+        QTimer::singleShot(0, this, &MainWindow::applyDefaultLayout);
     }
     updateTitle();
     updateValidation();
@@ -130,9 +136,19 @@ void MainWindow::buildDocks() {
         area->setFrameShape(QFrame::NoFrame);
         return area;
     };
+    // A tab resized while hidden keeps its panel at the old size until told again: re-fit the
+    // panel to the visible height each time its tab comes up.
+    auto refitOnShow = [](QDockWidget* d) {
+        auto* area = qobject_cast<QScrollArea*>(d->widget());
+        connect(d, &QDockWidget::visibilityChanged, area, [area](bool visible) {
+            if (visible) QTimer::singleShot(0, area, [area] { area->setWidgetResizable(true); });
+        });
+    };
     auto* trainDock = dock("Training", "dock.training", scrolling(training_), Qt::BottomDockWidgetArea);
+    refitOnShow(trainDock);
     tabifyDockWidget(findChild<QDockWidget*>("dock.validation"), trainDock);
     auto* compareDock = dock("Comparison", "dock.comparison", scrolling(compare_), Qt::BottomDockWidgetArea);
+    refitOnShow(compareDock);
     tabifyDockWidget(trainDock, compareDock);
     findChild<QDockWidget*>("dock.validation")->raise();
     connect(problems_, &QListWidget::itemActivated, this, [this](QListWidgetItem* it) {
@@ -145,14 +161,88 @@ void MainWindow::buildDocks() {
     });
 }
 
+namespace {
+// A menu entry with a shortcut, connected to fn.
+template <class Fn>
+QAction* addEntry(QMenu* m, QObject* owner, const QString& text, const QKeySequence& key, Fn fn) {
+    QAction* a = m->addAction(text);
+    a->setShortcut(key);
+    QObject::connect(a, &QAction::triggered, owner, fn);
+    return a;
+}
+}  // namespace
+
 void MainWindow::buildActions() {
+    buildFileMenu();
+    QAction* snap = buildEditAndViewMenus();
+    buildToolsMenu(snap);
+    buildHelpMenu();
+    // View > Panels: every dock and tool bar, so a closed one comes back from a visible menu.
+    QMenu* panels = viewMenu_->addMenu("&Panels");
+    panels->setObjectName("menu.panels");
+    for (QDockWidget* d : findChildren<QDockWidget*>()) panels->addAction(d->toggleViewAction());
+    for (QToolBar* t : findChildren<QToolBar*>()) panels->addAction(t->toggleViewAction());
+    addEntry(viewMenu_, this, "&Reset layout", QKeySequence(), [this] { applyDefaultLayout(); });
+}
+
+bool MainWindow::openExample(const QString& path) {
+    // An example opens as a new, untitled document: saving asks where, the shipped file stays.
+    auto r = loadScenarioFile(path.toStdString());
+    if (!r.ok()) {
+        QMessageBox::critical(this, "Cannot open the example", QString::fromStdString(r.errors.front().message));
+        return false;
+    }
+    doc_->reset(*r.value, {});
+    statusBar()->showMessage("Opened the example " + QFileInfo(path).completeBaseName() + "; Save as keeps your changes in a file of your own.", 8000);
+    QTimer::singleShot(0, view_, &MapView::fitWorld);
+    return true;
+}
+
+QString MainWindow::runLabel(const RunRecord& r) {
+    QString kind = QString::fromStdString(r.kind);
+    if (kind == "train") kind = "training";
+    else if (kind == "eval") kind = "evaluation";
+    else if (kind == "compare") kind = "comparison";
+    const QString when = QString::fromStdString(r.startedAt).left(16).replace('T', ' ');
+    const QString name = r.label.empty() ? kind : QString::fromStdString(r.label);
+    return QString("%1 of %2, %3 (%4, run %5)").arg(name, QString::fromStdString(r.scenarioName), when, QString::fromStdString(r.status)).arg(r.id);
+}
+
+void MainWindow::applyDefaultLayout() {
+    // The map in the middle, properties and library at the sides, the bottom panels tall enough
+    // for Start, the charts and the replay controls (about 40 % of the window).
+    for (QDockWidget* d : findChildren<QDockWidget*>()) d->show();
+    resizeDocks({findChild<QDockWidget*>("dock.properties"), findChild<QDockWidget*>("dock.library")},
+                {std::clamp(width() * 3 / 10, 380, 460), std::clamp(width() / 8, 150, 240)}, Qt::Horizontal);
+    resizeDocks({findChild<QDockWidget*>("dock.training")}, {std::max(290, height() * 40 / 100)}, Qt::Vertical);
+    findChild<QDockWidget*>("dock.training")->raise();  // the problems count stays in the status bar
+    QTimer::singleShot(0, view_, &MapView::fitWorld);  // the map's final size is known now
+}
+
+void MainWindow::showUserGuide() {
+    const QDir docs(QString::fromStdString(shippedDirectory(ShippedData::Docs)));
+    QFile f(docs.filePath("user-guide.md"));
+    if (!f.open(QIODevice::ReadOnly)) {
+        QMessageBox::warning(this, "User guide", "The user guide is not installed (looked for " + f.fileName() + ").");
+        return;
+    }
+    auto* dlg = new QDialog(this);
+    dlg->setAttribute(Qt::WA_DeleteOnClose);
+    dlg->setObjectName("dialog.userGuide");
+    dlg->setWindowTitle("Seeker user guide");
+    auto* text = new QTextBrowser(dlg);
+    text->setOpenExternalLinks(true);
+    text->setSearchPaths({docs.absolutePath()});
+    text->setMarkdown(QString::fromUtf8(f.readAll()));
+    auto* layout = new QVBoxLayout(dlg);
+    layout->addWidget(text);
+    dlg->resize(std::min(900, width() * 9 / 10), std::min(800, height() * 9 / 10));
+    dlg->show();
+}
+
+void MainWindow::buildFileMenu() {
     QMenu* file = menuBar()->addMenu("&File");
-    auto act = [&](QMenu* m, const QString& text, const QKeySequence& key, auto fn) {
-        QAction* a = m->addAction(text);
-        a->setShortcut(key);
-        connect(a, &QAction::triggered, this, fn);
-        return a;
-    };
+    auto act = [&](QMenu* m, const QString& text, const QKeySequence& key, auto fn) { return addEntry(m, this, text, key, fn); };
     act(file, "&New", QKeySequence::New, [this] {
         if (maybeSave()) doc_->reset(Scenario{}, {});
     });
@@ -161,37 +251,53 @@ void MainWindow::buildActions() {
         const QString p = QFileDialog::getOpenFileName(this, "Open scenario", {}, "Seeker scenarios (*.json);;All files (*)");
         if (!p.isEmpty()) openFile(p);
     });
+    QMenu* examples = file->addMenu("Open e&xample");
+    examples->setObjectName("menu.examples");
+    for (const QString& path : LibraryPanel::shippedScenarioFiles()) {
+        QAction* a = examples->addAction(QFileInfo(path).completeBaseName());
+        connect(a, &QAction::triggered, this, [this, path] {
+            if (maybeSave()) openExample(path);
+        });
+    }
+    examples->setEnabled(!examples->isEmpty());
     recentMenu_ = file->addMenu("Open &recent");
     rebuildRecentMenu();
     act(file, "&Save", QKeySequence::Save, [this] { save(); });
     act(file, "Save &as...", QKeySequence::SaveAs, [this] { saveAs(); });
     file->addSeparator();
-    act(file, "&Export report...", QKeySequence("Ctrl+E"), [this] {
-        // The latest run by default; any run id of the database can be reported.
-        qint64 latest = 0;
-        if (library_->store())
-            for (const auto& r : library_->store()->runs()) latest = r.id;
-        if (latest == 0) {
-            QMessageBox::information(this, "Export report", "There is no run in the database yet: train or compare first.");
-            return;
-        }
-        bool ok = false;
-        const int id = QInputDialog::getInt(this, "Export report", "Run:", int(latest), 1, int(latest), 1, &ok);
-        if (!ok) return;
-        const QString path = QFileDialog::getSaveFileName(this, "Export report", QString("seeker-run-%1.pdf").arg(id),
-                                                          "PDF (*.pdf);;HTML (*.html);;CSV of the tables (*.csv)");
-        if (path.isEmpty()) return;
-        QString err;
-        if (!writeReport(QString::fromStdString(library_->store()->path()), id, path, err))
-            QMessageBox::critical(this, "Report not written", err);
-        else
-            statusBar()->showMessage("Wrote " + path, 6000);
-    });
+    act(file, "&Export report...", QKeySequence("Ctrl+E"), [this] { exportReport(); });
     file->addSeparator();
     geo_->addFileActions(file);
     file->addSeparator();
     act(file, "&Quit", QKeySequence::Quit, [this] { close(); });
+}
 
+void MainWindow::exportReport() {
+    // The runs by name, scenario and date, the newest first.
+    std::vector<RunRecord> runs;
+    if (library_->store()) runs = library_->store()->runs();
+    if (runs.empty()) {
+        QMessageBox::information(this, "Export report", "There is no run in the database yet: train or compare first.");
+        return;
+    }
+    QStringList items;
+    for (auto it = runs.rbegin(); it != runs.rend(); ++it) items << runLabel(*it);
+    bool ok = false;
+    const QString chosen = QInputDialog::getItem(this, "Export report", "Run to report:", items, 0, false, &ok);
+    if (!ok) return;
+    const RunRecord& run = runs[size_t(runs.size() - 1 - size_t(items.indexOf(chosen)))];
+    const QString path = QFileDialog::getSaveFileName(this, "Export report", QString("seeker-%1-run-%2.pdf").arg(QString::fromStdString(run.scenarioName)).arg(run.id),
+                                                      "PDF (*.pdf);;HTML (*.html);;CSV of the tables (*.csv)");
+    if (path.isEmpty()) return;
+    QString err;
+    if (!writeReport(QString::fromStdString(library_->store()->path()), run.id, path, err))
+        QMessageBox::critical(this, "Report not written", err);
+    else
+        statusBar()->showMessage("Wrote " + path, 6000);
+}
+
+QAction* MainWindow::buildEditAndViewMenus() {
+    auto act = [&](QMenu* m, const QString& text, const QKeySequence& key, auto fn) { return addEntry(m, this, text, key, fn); };
     QMenu* edit = menuBar()->addMenu("&Edit");
     QAction* undo = doc_->undoStack()->createUndoAction(this, "&Undo");
     undo->setShortcut(QKeySequence::Undo);
@@ -255,6 +361,13 @@ void MainWindow::buildActions() {
         if (ok) doc_->setPreviewSeed(uint64_t(s));
     });
 
+    viewMenu->addSeparator();
+    viewMenu_ = viewMenu;
+    return snap;
+}
+
+void MainWindow::buildToolsMenu(QAction* snap) {
+    auto act = [&](QMenu* m, const QString& text, const QKeySequence& key, auto fn) { return addEntry(m, this, text, key, fn); };
     QMenu* toolsMenu = menuBar()->addMenu("&Tools");
     QToolBar* bar = addToolBar("Tools");
     bar->setObjectName("toolbar.tools");
@@ -303,7 +416,12 @@ void MainWindow::buildActions() {
     });
     bar->addAction(gen);
 
+}
+
+void MainWindow::buildHelpMenu() {
+    auto act = [&](QMenu* m, const QString& text, const QKeySequence& key, auto fn) { return addEntry(m, this, text, key, fn); };
     QMenu* help = menuBar()->addMenu("&Help");
+    act(help, "&User guide", QKeySequence::HelpContents, [this] { showUserGuide(); });
     act(help, "&About Seeker", QKeySequence(), [this] {
         QMessageBox::about(this, "About Seeker",
                            QString("<h3>Seeker %1</h3><p>UAV multi-target search planner: DDPG against a Dijkstra benchmark with "

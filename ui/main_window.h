@@ -11,6 +11,10 @@ class QLabel;
 class QListWidget;
 class QMenu;
 
+namespace seeker {
+struct RunRecord;
+}
+
 namespace seeker::ui {
 
 class ScenarioDocument;
@@ -45,6 +49,12 @@ public:
 
     // Opens a file; a bad file opens nothing and shows the engine's message.
     bool openFile(const QString& path, bool showErrors = true);
+    // A shipped example as a new, untitled document (File > Open example).
+    bool openExample(const QString& path);
+    // The default layout: every panel shown, the map, the controls and the charts in sight.
+    void applyDefaultLayout();
+    // "training of search3, 2026-12-15 10:20 (completed, run 12)": a run as the operator reads it.
+    static QString runLabel(const RunRecord& r);
     // Writes the autosave file now (the timer does it every minute while there are changes).
     bool autosaveNow();
     static QString autosaveDirectory();
@@ -57,6 +67,12 @@ protected:
 
 private:
     void buildActions();
+    void buildFileMenu();
+    QAction* buildEditAndViewMenus();  // returns the snap toggle (the tool bar shows it)
+    void buildToolsMenu(QAction* snap);
+    void buildHelpMenu();
+    void exportReport();
+    void showUserGuide();
     void buildDocks();
     void updateTitle();
     void updateValidation();
@@ -81,6 +97,7 @@ private:
     QLabel* cursorLabel_;
     QLabel* validityLabel_;
     QMenu* recentMenu_;
+    QMenu* viewMenu_ = nullptr;
     QActionGroup* tools_;
     QTimer autosave_;
     MainWindowOptions opt_;

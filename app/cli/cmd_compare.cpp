@@ -20,10 +20,6 @@
 #include "cli/sweep_exec.h"
 #include "sweep/sweep.h"
 
-#ifndef SEEKER_SCENARIO_DIR
-#define SEEKER_SCENARIO_DIR "scenarios"
-#endif
-
 namespace seeker::cli {
 
 namespace {

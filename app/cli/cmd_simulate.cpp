@@ -4,20 +4,15 @@
 
 #include <nlohmann/json.hpp>
 #include <sys/stat.h>
-#include <unistd.h>
-#include <cstdlib>
 
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/file_io.h"
+#include "core/install_paths.h"
 #include "env/rollout.h"
 #include "eval/evaluate.h"
 #include "render/svg.h"
 #include "scenario/scenario_io.h"
-
-#ifndef SEEKER_SCENARIO_DIR
-#define SEEKER_SCENARIO_DIR "scenarios"
-#endif
 
 namespace seeker::cli {
 
@@ -87,20 +82,7 @@ SvgOptions traceSvg(const EpisodeTrace& tr) {
 
 }  // namespace
 
-std::string scenarioDirectory() {
-    if (const char* env = std::getenv("SEEKER_SCENARIO_DIR"); env && *env) return env;
-    char exe[4096];
-    const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (n > 0) {
-        exe[n] = 0;
-        std::string dir(exe);
-        dir = dir.substr(0, dir.rfind('/'));
-        const std::string installed = dir + "/../share/seeker/scenarios";
-        struct stat st {};
-        if (::stat((installed + "/env1.json").c_str(), &st) == 0) return installed;
-    }
-    return SEEKER_SCENARIO_DIR;
-}
+std::string scenarioDirectory() { return shippedDirectory(ShippedData::Scenarios); }
 
 int cmdSimulate(const Argv& a) {
     if (wantsHelp(a)) {

@@ -1,5 +1,7 @@
 #include "render/curves.h"
 
+#include "render/axis.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -20,14 +22,6 @@ std::string esc(const std::string& s) {
     return o;
 }
 
-// A tick step of 1, 2 or 5 times a power of ten giving about `target` ticks.
-double niceStep(double range, int target) {
-    const double raw = range / std::max(1, target);
-    const double p = std::pow(10.0, std::floor(std::log10(std::max(raw, 1e-9))));
-    for (double m : {1.0, 2.0, 5.0, 10.0})
-        if (m * p >= raw) return m * p;
-    return 10 * p;
-}
 }  // namespace
 
 std::string foundAllCurvesSvg(const std::vector<Curve>& curves, const std::string& title) {
@@ -49,7 +43,7 @@ std::string foundAllCurvesSvg(const std::vector<Curve>& curves, const std::strin
     const double xs = niceStep(maxX, 8);
     for (double t = 0; t <= maxX + 1e-9; t += xs) {
         o << "<line x1=\"" << X(t) << "\" y1=\"" << top + ph << "\" x2=\"" << X(t) << "\" y2=\"" << top + ph + 5 << "\" stroke=\"#333\"/>\n";
-        o << "<text x=\"" << X(t) << "\" y=\"" << top + ph + 18 << "\" text-anchor=\"middle\">" << t << "</text>\n";
+        o << "<text x=\"" << X(t) << "\" y=\"" << top + ph + 18 << "\" text-anchor=\"middle\">" << tickLabel(t, xs) << "</text>\n";
     }
     o << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << pw << "\" height=\"" << ph << "\" fill=\"none\" stroke=\"#333\"/>\n";
     o << "<text x=\"" << left + pw / 2 << "\" y=\"" << H - 14 << "\" text-anchor=\"middle\">step</text>\n";

@@ -122,6 +122,14 @@ DROP TABLE runs;
 ALTER TABLE runs_v4 RENAME TO runs;
 )SQL";
 
+// Version 5: facts about the database itself (e.g. that the shipped examples were added once).
+const char* kSchemaV5 = R"SQL(
+CREATE TABLE meta (
+  key TEXT PRIMARY KEY,
+  value TEXT NOT NULL
+);
+)SQL";
+
 class Stmt {
 public:
     Stmt(sqlite3* db, const char* sql) { rc_ = sqlite3_prepare_v2(db, sql, -1, &s_, nullptr); }
@@ -255,7 +263,7 @@ std::string encodeNumberJson(double v) {
 }
 
 const std::vector<const char*>& Store::migrations() {
-    static const std::vector<const char*> m = {kSchemaV1, kSchemaV2, kSchemaV3, kSchemaV4};
+    static const std::vector<const char*> m = {kSchemaV1, kSchemaV2, kSchemaV3, kSchemaV4, kSchemaV5};
     return m;
 }
 
@@ -759,6 +767,22 @@ Status Store::duplicateLibraryEntry(int64_t entryId, const std::string& name, in
         newId = sqlite3_last_insert_rowid(db_);
         return {};
     });
+}
+
+Status Store::setMeta(const std::string& key, const std::string& value) {
+    return inTransaction([&]() -> Status {
+        Stmt q(db_, "INSERT INTO meta (key, value) VALUES (?1, ?2) ON CONFLICT(key) DO UPDATE SET value = excluded.value");
+        q.bind(1, key).bind(2, value);
+        if (q.step() != SQLITE_DONE) return fail("recording a fact about the database");
+        return {};
+    });
+}
+
+std::optional<std::string> Store::meta(const std::string& key) const {
+    Stmt q(db_, "SELECT value FROM meta WHERE key = ?1");
+    q.bind(1, key);
+    if (q.step() != SQLITE_ROW) return std::nullopt;
+    return q.text(0);
 }
 
 Status Store::deleteLibraryEntry(int64_t entryId) {

@@ -82,7 +82,7 @@ public:
     Store(const Store&) = delete;
     Store& operator=(const Store&) = delete;
 
-    static constexpr int kSchemaVersion = 4;
+    static constexpr int kSchemaVersion = 5;
     // SQL of each migration: entry k brings user_version k to k + 1.
     static const std::vector<const char*>& migrations();
 
@@ -125,6 +125,10 @@ public:
     Status renameLibraryEntry(int64_t entryId, const std::string& name);
     Status duplicateLibraryEntry(int64_t entryId, const std::string& name, int64_t& newId);
     Status deleteLibraryEntry(int64_t entryId);
+
+    // Facts about the database itself, by key (schema 5): e.g. "examples_added".
+    Status setMeta(const std::string& key, const std::string& value);
+    std::optional<std::string> meta(const std::string& key) const;
 
     // The integrity check's verdict: "ok" or SQLite's list of problems.
     std::string integrityCheck() const;

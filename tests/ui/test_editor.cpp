@@ -229,6 +229,9 @@ private slots:
         LibraryPanel* lib = w_->library();
         QVERIFY(lib->store());
         QString err;
+        // The first start filled the library with the shipped examples: start from an empty one.
+        for (qint64 id : lib->entryIds()) QVERIFY(lib->deleteEntry(id, err));
+        lib->undoStack()->clear();
         w_->document()->reset(*loadScenarioFile(shipped("env2.json").toStdString()).value, {});
         QVERIFY(lib->saveCurrent("mine", err));
         QCOMPARE(lib->entryIds().size(), 1);

@@ -1,7 +1,10 @@
 #include "compare/compare_view.h"
 
+#include "label_lines.h"
+
 #include <QComboBox>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QGraphicsEllipseItem>
 #include <QGraphicsPathItem>
@@ -23,6 +26,7 @@
 #include <cmath>
 
 #include "agent/session.h"
+#include "core/install_paths.h"
 #include "editor/scenario_document.h"
 #include "eval/paper_results.h"
 #include "eval/record.h"
@@ -85,7 +89,7 @@ ReplayPane::ReplayPane(const QString& title, QWidget* parent) : QWidget(parent) 
     view_->setRenderHint(QPainter::Antialiasing);
     view_->setTransform(QTransform::fromScale(6, -6));
     view_->setInteractive(false);
-    view_->setMinimumSize(260, 260);
+    view_->setMinimumSize(160, 110);
     v->addWidget(view_, 1);
     readout_ = new QLabel;
     v->addWidget(readout_);
@@ -212,7 +216,9 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
     auto* v = new QVBoxLayout(this);
     auto* top = new QHBoxLayout;
     policy_ = new QLineEdit;
-    policy_->setPlaceholderText("trained policy (checkpoint file)");
+    policy_->setPlaceholderText("a trained policy file");
+    // The shipped generalist flies any map at once: the default until the operator picks another.
+    if (QFileInfo::exists(QString::fromStdString(shippedGeneralistPolicy()))) policy_->setText(QString::fromStdString(shippedGeneralistPolicy()));
     auto* browse = new QPushButton("...");
     seed_ = new QSpinBox;
     seed_->setRange(0, 2000000000);
@@ -234,6 +240,24 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
     top->addWidget(count_);
     top->addWidget(run_);
     v->addLayout(top);
+    // The replay's controls and the verdict above the maps: in sight in a short dock.
+    auto* player = new QHBoxLayout;
+    play_ = new QPushButton("Play");
+    stepButton_ = new QPushButton("Step");
+    timeline_ = new QSlider(Qt::Horizontal);
+    speed_ = new QComboBox;
+    speed_->addItems({"2 steps/s", "5 steps/s", "10 steps/s", "25 steps/s"});
+    speed_->setCurrentIndex(1);
+    frame_ = new QLabel("step 0");
+    player->addWidget(play_);
+    player->addWidget(stepButton_);
+    player->addWidget(timeline_, 1);
+    player->addWidget(frame_);
+    player->addWidget(speed_);
+    v->addLayout(player);
+    verdict_ = new LinesLabel({}, 3);
+    verdict_->setStyleSheet("font-weight: bold");
+    v->addWidget(verdict_);
     auto* maps = new QHBoxLayout;
     left_ = new ReplayPane("DDPG");
     right_ = new ReplayPane(QString(kPlanners[0].second));
@@ -254,26 +278,7 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
     tables->addWidget(episodes_, 1);
     maps->addLayout(tables, 1);
     v->addLayout(maps, 1);
-    auto* player = new QHBoxLayout;
-    play_ = new QPushButton("Play");
-    stepButton_ = new QPushButton("Step");
-    timeline_ = new QSlider(Qt::Horizontal);
-    speed_ = new QComboBox;
-    speed_->addItems({"2 steps/s", "5 steps/s", "10 steps/s", "25 steps/s"});
-    speed_->setCurrentIndex(1);
-    frame_ = new QLabel("step 0");
-    player->addWidget(play_);
-    player->addWidget(stepButton_);
-    player->addWidget(timeline_, 1);
-    player->addWidget(frame_);
-    player->addWidget(speed_);
-    v->addLayout(player);
-    verdict_ = new QLabel;
-    verdict_->setWordWrap(true);
-    verdict_->setStyleSheet("font-weight: bold");
-    v->addWidget(verdict_);
-    status_ = new QLabel("Choose a trained policy and press Compare.");
-    status_->setWordWrap(true);
+    status_ = new LinesLabel("Choose a trained policy and press Compare.", 2);
     v->addWidget(status_);
     connect(planner_, qOverload<int>(&QComboBox::currentIndexChanged), this,
             [this](int) { right_->setTitle(planner_->currentText()); });

@@ -70,6 +70,8 @@ class CompareView : public QWidget {
 public:
     CompareView(ScenarioDocument* doc, QString databasePath, QWidget* parent = nullptr);
     ~CompareView() override;
+    // In its dock's scroll area: the visible height, not the preferred one (as TrainingPanel).
+    bool hasHeightForWidth() const override { return false; }
 
     // Runs the batch comparison (synchronously when wait is true, for tests and the CLI's twin).
     bool compare(const QString& policyFile, uint64_t seed, int episodes, QString& error, bool wait = false);

@@ -31,6 +31,7 @@ MapView::MapView(MapScene* scene, QWidget* parent) : QGraphicsView(scene, parent
 }
 
 void MapView::fitWorld() {
+    autoFit_ = true;
     const QRectF r = map_->sceneRect();
     fitInView(r.adjusted(r.width() / 12, r.height() / 12, -r.width() / 12, -r.height() / 12), Qt::KeepAspectRatio);
 }
@@ -38,15 +39,14 @@ void MapView::fitWorld() {
 void MapView::zoomBy(double f) {
     const double s = std::fabs(transform().m11());
     if ((s > 400 && f > 1) || (s < 0.5 && f < 1)) return;
+    autoFit_ = false;  // the user's zoom is kept through resizes
     scale(f, f);
 }
 
 void MapView::resizeEvent(QResizeEvent* e) {
     QGraphicsView::resizeEvent(e);
-    if (!fitted_) {
-        fitWorld();
-        fitted_ = true;
-    }
+    // The whole map stays in sight as the window or the docks change size, until the user zooms.
+    if (autoFit_) fitWorld();
 }
 
 void MapView::wheelEvent(QWheelEvent* e) {
@@ -151,6 +151,7 @@ void MapView::mousePressEvent(QMouseEvent* e) {
     }
     if (e->button() == Qt::MiddleButton || (spaceHeld_ && e->button() == Qt::LeftButton)) {
         panning_ = true;
+        autoFit_ = false;  // a panned view stays where the user put it
         panFrom_ = e->pos();
         setCursor(Qt::ClosedHandCursor);
         e->accept();

@@ -45,7 +45,7 @@ protected:
 
 private:
     MapScene* map_;
-    bool panning_ = false, spaceHeld_ = false, fitted_ = false;
+    bool panning_ = false, spaceHeld_ = false, autoFit_ = true;
     QPoint panFrom_;
     QRectF band_;
     double metresPerUnit_ = 0.0;

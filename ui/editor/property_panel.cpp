@@ -273,6 +273,7 @@ PropertyPanel::PropertyPanel(ScenarioDocument* doc, MapScene* scene, QWidget* pa
     outer->setContentsMargins(0, 0, 0, 0);
     auto* scroll = new QScrollArea;
     scroll->setWidgetResizable(true);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);  // the fields narrow with the dock, nothing is cut off
     auto* inner = new QWidget;
     auto* v = new QVBoxLayout(inner);
     selectionBox_ = new QGroupBox("Selection");

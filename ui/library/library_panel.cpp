@@ -1,6 +1,7 @@
 #include "library/library_panel.h"
 
 #include <QBuffer>
+#include <QDir>
 #include <QFileInfo>
 #include <QFileDialog>
 #include <QHBoxLayout>
@@ -15,6 +16,7 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include "core/install_paths.h"
 #include "editor/map_scene.h"
 #include "editor/scenario_document.h"
 #include "scenario/scenario_io.h"
@@ -144,7 +146,7 @@ bool LibraryPanel::openDatabase(const QString& path, QString& error) {
         return false;
     }
     store_ = std::move(s);
-    status_->setText(QString::fromStdString(store_->path()));
+    status_->setToolTip(QString::fromStdString(store_->path()));
     refresh();
     return true;
 }
@@ -182,6 +184,7 @@ void LibraryPanel::refresh() {
         it->setToolTip(QString::fromStdString(e.name + "\nsaved " + e.modifiedAt));
         list_->addItem(it);
     }
+    status_->setText(list_->count() == 1 ? QString("1 scenario") : QString("%1 scenarios").arg(list_->count()));
 }
 
 void LibraryPanel::setFilter(const QString& text) {
@@ -255,6 +258,22 @@ bool LibraryPanel::deleteEntry(qint64 id, QString& error) {
         }
     error = "that entry is no longer in the library";
     return false;
+}
+
+QStringList LibraryPanel::shippedScenarioFiles() {
+    const QDir dir(QString::fromStdString(shippedDirectory(ShippedData::Scenarios)));
+    QStringList out;
+    for (const QString& f : dir.entryList({"env*.json", "search*.json", "geo-*.json"}, QDir::Files, QDir::Name)) out << dir.filePath(f);
+    return out;
+}
+
+int LibraryPanel::addShippedScenariosIfFresh(QStringList& errors) {
+    // Once per database: an operator who deletes the examples does not get them back.
+    if (!store_ || store_->meta("examples_added") || !store_->library().empty() || !store_->runs().empty()) return 0;
+    const int n = importFiles(shippedScenarioFiles(), errors);
+    if (Status st = store_->setMeta("examples_added", std::to_string(n)); !st) errors << QString::fromStdString(st.error);
+    refresh();
+    return n;
 }
 
 int LibraryPanel::importFiles(const QStringList& paths, QStringList& errors) {

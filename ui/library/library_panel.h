@@ -37,6 +37,11 @@ public:
     bool renameEntry(qint64 id, const QString& name, QString& error);
     bool deleteEntry(qint64 id, QString& error);  // undoable through undoStack()
     int importFiles(const QStringList& paths, QStringList& errors);
+    // On a fresh database (no library entry, no run), the shipped scenarios (env*, search*,
+    // geo-*) go into the library; returns how many. A database in use is left as it is.
+    int addShippedScenariosIfFresh(QStringList& errors);
+    // The shipped scenario files, sorted by name.
+    static QStringList shippedScenarioFiles();
     bool exportEntry(qint64 id, const QString& path, QString& error);
     QList<qint64> entryIds() const;
     QString entryName(qint64 id) const;

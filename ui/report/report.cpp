@@ -18,6 +18,7 @@
 
 #include "agent/session.h"
 #include "core/file_io.h"
+#include "render/axis.h"
 #include "eval/evaluate.h"
 #include "eval/compare.h"
 #include "geometry/shape.h"
@@ -77,43 +78,56 @@ QImage mapImage(const Scenario& s, const std::vector<std::pair<std::vector<Vec2>
     return img;
 }
 
-// A small line plot of one metric series.
-QImage plot(const QString& title, const std::vector<MetricPoint>& pts, int w = 520, int h = 220) {
+// A small line plot of one metric series: nice ticks on both axes (render/axis.h), the axes
+// titled, the percent axis from 0 to 100.
+QImage plot(const QString& title, const QString& yTitle, const std::vector<MetricPoint>& pts, bool percent = false, int w = 520, int h = 240) {
     QImage img(w, h, QImage::Format_RGB32);
     img.fill(Qt::white);
     QPainter p(&img);
     p.setRenderHint(QPainter::Antialiasing);
     p.drawText(QRect(0, 2, w, 18), Qt::AlignHCenter, title);
-    const QRectF area(50, 24, w - 60, h - 48);
-    p.setPen(QColor(180, 180, 180));
-    p.drawRect(area);
+    const QRectF area(70, 26, w - 84, h - 70);
     std::vector<MetricPoint> f;
     for (const auto& q : pts)
         if (std::isfinite(q.value)) f.push_back(q);
+    p.setPen(QColor(180, 180, 180));
+    p.drawRect(area);
     if (f.empty()) {
         p.drawText(area, Qt::AlignCenter, "no data");
         return img;
     }
-    double x0 = double(f.front().step), x1 = double(f.back().step), y0 = f[0].value, y1 = f[0].value;
-    for (const auto& q : f) {
-        y0 = std::min(y0, q.value);
-        y1 = std::max(y1, q.value);
-    }
-    if (x1 <= x0) x1 = x0 + 1;
-    if (y1 <= y0) y1 = y0 + 1;
+    double y0 = f[0].value, y1 = f[0].value;
+    for (const auto& q : f) y0 = std::min(y0, q.value), y1 = std::max(y1, q.value);
+    const AxisTicks xs = niceAxis(double(f.front().step), double(f.back().step), 6);
+    const AxisTicks ys = percent ? niceAxis(0, 100, 5) : niceAxis(y0, y1, 5);
     auto map = [&](double x, double y) {
-        return QPointF(area.left() + (x - x0) / (x1 - x0) * area.width(), area.bottom() - (y - y0) / (y1 - y0) * area.height());
+        return QPointF(area.left() + (x - xs.min) / (xs.max - xs.min) * area.width(), area.bottom() - (y - ys.min) / (ys.max - ys.min) * area.height());
     };
+    QFont small = p.font();
+    small.setPointSizeF(small.pointSizeF() * 0.85);
+    p.setFont(small);
+    for (double v : ys.values) {
+        const QPointF a = map(xs.min, v);
+        p.setPen(QColor(230, 230, 230));
+        p.drawLine(a, map(xs.max, v));
+        p.setPen(Qt::black);
+        p.drawText(QRectF(0, a.y() - 7, area.left() - 6, 14), Qt::AlignRight | Qt::AlignVCenter, QString::fromStdString(tickLabel(v, ys.step)));
+    }
+    for (double v : xs.values) {
+        const QPointF a = map(v, ys.min);
+        p.drawText(QRectF(a.x() - 40, area.bottom() + 3, 80, 14), Qt::AlignHCenter, QString::fromStdString(tickLabel(v, xs.step)));
+    }
+    p.drawText(QRectF(area.left(), area.bottom() + 18, area.width(), 16), Qt::AlignHCenter, "episode");
+    p.save();
+    p.translate(12, area.center().y());
+    p.rotate(-90);
+    p.drawText(QRectF(-area.height() / 2, -8, area.height(), 16), Qt::AlignHCenter, yTitle);
+    p.restore();
     QPainterPath path;
     path.moveTo(map(double(f[0].step), f[0].value));
     for (const auto& q : f) path.lineTo(map(double(q.step), q.value));
     p.setPen(QPen(QColor(31, 119, 180), 1.5));
     p.drawPath(path);
-    p.setPen(Qt::black);
-    p.drawText(QRectF(0, area.top() - 6, 48, 14), Qt::AlignRight, QString::number(y1, 'g', 4));
-    p.drawText(QRectF(0, area.bottom() - 8, 48, 14), Qt::AlignRight, QString::number(y0, 'g', 4));
-    p.drawText(QRectF(area.left(), area.bottom() + 4, 80, 14), Qt::AlignLeft, QString::number(x0, 'g', 6));
-    p.drawText(QRectF(area.right() - 80, area.bottom() + 4, 80, 14), Qt::AlignRight, QString("episode %1").arg(x1, 0, 'g', 6));
     return img;
 }
 
@@ -200,9 +214,15 @@ bool writeReport(const QString& databasePath, qint64 runId, const QString& outPa
     for (const auto& p : planners)
         if (!firstPath[p].empty()) flown.push_back({firstPath[p], colors[ci++ % 3]});
     if (!flown.empty()) images.push_back({"trajectories", mapImage(scenario, flown)});
-    for (const char* key : {"episode_reward", "eval_success", "critic_loss", "epsilon"}) {
-        const auto series = store->metricSeries(runId, key);
-        if (!series.empty()) images.push_back({key, plot(QString(key).replace('_', ' '), series)});
+    struct Chart {
+        const char *key, *title, *yTitle;
+        bool percent;
+    };
+    for (const Chart& c : {Chart{"episode_reward", "Reward per training episode", "reward", false},
+                           Chart{"eval_success", "Evaluation: targets visited", "targets visited (%)", true},
+                           Chart{"critic_loss", "Critic loss", "loss", false}, Chart{"epsilon", "Exploration", "epsilon", false}}) {
+        const auto series = store->metricSeries(runId, c.key);
+        if (!series.empty()) images.push_back({c.key, plot(c.title, c.yTitle, series, c.percent)});
     }
     const bool html = suffix != "pdf";
     auto imgTag = [&](const QString& name, int width) {

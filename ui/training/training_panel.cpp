@@ -1,5 +1,7 @@
 #include "training/training_panel.h"
 
+#include "label_lines.h"
+
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDir>
@@ -14,19 +16,22 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSpinBox>
+#include <QTabWidget>
 #include <QStandardPaths>
 #include <QVBoxLayout>
+#include <QtCharts/QCategoryAxis>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 #include <QtCharts/QLineSeries>
-#include <QtCharts/QValueAxis>
 
 #include <algorithm>
 #include <cmath>
 
 #include "editor/scenario_document.h"
 #include "store/store.h"
+#include "training/chart_frame.h"
 #include "training/training_worker.h"
 
 namespace seeker::ui {
@@ -43,12 +48,37 @@ QString duration(double s) {
 
 TrainingPanel::TrainingPanel(ScenarioDocument* doc, QString databasePath, QWidget* parent)
     : QWidget(parent), doc_(doc), databasePath_(std::move(databasePath)) {
-    // Controls in a column on the left, the four charts beside them.
+    // Start, progress and status at the top of the left column (in sight in a short dock), the
+    // settings below them, the four charts beside.
     auto* outer = new QHBoxLayout(this);
     auto* leftWidget = new QWidget;
     leftWidget->setMaximumWidth(420);
     auto* v = new QVBoxLayout(leftWidget);
     v->setContentsMargins(0, 0, 0, 0);
+    buildControls(v);
+    // The settings and the past runs share the rest of the column as tabs, each scrolling.
+    auto* tabs = new QTabWidget;
+    tabs->setObjectName("training.tabs");
+    auto* settings = new QWidget;
+    settings->setLayout(buildSettings());
+    auto* scroll = new QScrollArea;
+    scroll->setWidget(settings);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    tabs->addTab(scroll, "Settings");
+    runs_ = new QListWidget;
+    runs_->setToolTip("Click a run to redraw its curves, double-click to fly its policy in the comparison");
+    tabs->addTab(runs_, "Past runs");
+    v->addWidget(tabs, 1);
+    outer->addWidget(leftWidget);
+    outer->addLayout(buildCharts(), 1);
+    connectSignals();
+    std::string err;
+    if (!databasePath_.isEmpty()) reader_ = Store::open(databasePath_.toStdString(), Store::Mode::ReadWrite, err);
+    refreshRuns();
+}
+
+QFormLayout* TrainingPanel::buildSettings() {
     auto* form = new QFormLayout;
     TrainConfig def;
     episodes_ = new QSpinBox;
@@ -93,14 +123,14 @@ TrainingPanel::TrainingPanel(ScenarioDocument* doc, QString databasePath, QWidge
     evalEvery_->setRange(1, 1000000);
     evalEvery_->setValue(def.evalEvery);
     checkpoint_ = new QLineEdit(QDir::home().filePath("seeker-policy.ckpt"));
-    form->addRow("episodes", episodes_);
-    form->addRow("seed", seed_);
-    form->addRow("algorithm", algorithm_);
-    form->addRow("reward", reward_);
-    form->addRow("hidden units", hidden_);
-    form->addRow("actor lr", actorLr_);
-    form->addRow("critic lr", criticLr_);
-    form->addRow("epsilon start / min", [&] {
+    form->addRow("Episodes", episodes_);
+    form->addRow("Training seed", seed_);
+    form->addRow("Algorithm", algorithm_);
+    form->addRow("Reward", reward_);
+    form->addRow("Hidden units", hidden_);
+    form->addRow("Actor learning rate", actorLr_);
+    form->addRow("Critic learning rate", criticLr_);
+    form->addRow("Exploration start / end", [&] {
         auto* w = new QWidget;
         auto* h = new QHBoxLayout(w);
         h->setContentsMargins(0, 0, 0, 0);
@@ -108,11 +138,14 @@ TrainingPanel::TrainingPanel(ScenarioDocument* doc, QString databasePath, QWidge
         h->addWidget(epsMin_);
         return w;
     }());
-    form->addRow("epsilon decay share", epsDecay_);
-    form->addRow("random warm-up steps", warmup_);
-    form->addRow("evaluate every", evalEvery_);
-    form->addRow("policy file", checkpoint_);
-    v->addLayout(form);
+    form->addRow("Exploration decay share", epsDecay_);
+    form->addRow("Random warm-up steps", warmup_);
+    form->addRow("Evaluate every (episodes)", evalEvery_);
+    form->addRow("Policy file", checkpoint_);
+    return form;
+}
+
+void TrainingPanel::buildControls(QVBoxLayout* v) {
     auto* side = new QHBoxLayout;
     startButton_ = new QPushButton("Start");
     pauseButton_ = new QPushButton("Pause");
@@ -125,15 +158,11 @@ TrainingPanel::TrainingPanel(ScenarioDocument* doc, QString databasePath, QWidge
     v->addLayout(side);
     progress_ = new QProgressBar;
     v->addWidget(progress_);
-    status_ = new QLabel("Not training.");
-    status_->setWordWrap(true);
-    latencyLabel_ = new QLabel;
+    status_ = new LinesLabel("Not training.", 3);
     v->addWidget(status_);
-    v->addWidget(latencyLabel_);
-    v->addWidget(new QLabel("Past runs (click to redraw, double-click to fly its policy):"));
-    runs_ = new QListWidget;
-    v->addWidget(runs_, 1);
-    outer->addWidget(leftWidget);
+}
+
+QGridLayout* TrainingPanel::buildCharts() {
     reward_s_ = new QLineSeries;
     reward_s_->setName("episode reward");
     rewardAvg_s_ = new QLineSeries;
@@ -147,12 +176,14 @@ TrainingPanel::TrainingPanel(ScenarioDocument* doc, QString databasePath, QWidge
     eps_s_ = new QLineSeries;
     eps_s_->setName("epsilon");
     auto* grid = new QGridLayout;
-    grid->addWidget(makeChart("Reward", {reward_s_, rewardAvg_s_}), 0, 0);
-    grid->addWidget(makeChart("Evaluation", {eval_s_}), 0, 1);
-    grid->addWidget(makeChart("Losses", {critic_s_, actor_s_}), 1, 0);
-    grid->addWidget(makeChart("Exploration", {eps_s_}), 1, 1);
-    outer->addLayout(grid, 1);
+    grid->addWidget(makeChart("Reward", "reward", {reward_s_, rewardAvg_s_}, false), 0, 0);
+    grid->addWidget(makeChart("Evaluation", "targets visited (%)", {eval_s_}, true), 0, 1);
+    grid->addWidget(makeChart("Losses", "loss", {critic_s_, actor_s_}, false), 1, 0);
+    grid->addWidget(makeChart("Exploration", "epsilon", {eps_s_}, false), 1, 1);
+    return grid;
+}
 
+void TrainingPanel::connectSignals() {
     connect(startButton_, &QPushButton::clicked, this, [this] {
         QString err;
         if (!start(configFromForm(), checkpoint_->text(), err)) QMessageBox::warning(this, "Training", err);
@@ -171,37 +202,33 @@ TrainingPanel::TrainingPanel(ScenarioDocument* doc, QString databasePath, QWidge
         tickClock_.restart();
         latency_.push_back(std::max(0.0, ms - 10.0));
     });
-    std::string err;
-    if (!databasePath_.isEmpty()) reader_ = Store::open(databasePath_.toStdString(), Store::Mode::ReadWrite, err);
-    refreshRuns();
 }
 
 TrainingPanel::~TrainingPanel() { shutdown(); }
 
-QWidget* TrainingPanel::makeChart(const QString& title, std::vector<QLineSeries*> series) {
+QWidget* TrainingPanel::makeChart(const QString& title, const QString& yTitle, std::vector<QLineSeries*> series, bool percent) {
     auto* chart = new QChart;
     chart->setTitle(title);
-    auto* x = new QValueAxis;
-    auto* y = new QValueAxis;
-    x->setLabelFormat("%d");
-    x->setTickCount(4);
-    y->setTickCount(4);
-    y->setLabelFormat("%.3g");
-    QFont small = x->labelsFont();
-    small.setPointSizeF(small.pointSizeF() * 0.8);
-    x->setLabelsFont(small);
-    y->setLabelsFont(small);
-    chart->addAxis(x, Qt::AlignBottom);
-    chart->addAxis(y, Qt::AlignLeft);
+    frames_.push_back(std::make_unique<ChartFrame>(chart, "episode", yTitle, percent));
     for (auto* s : series) {
         chart->addSeries(s);
-        s->attachAxis(x);
-        s->attachAxis(y);
+        s->attachAxis(frames_.back()->x());
+        s->attachAxis(frames_.back()->y());
     }
-    chart->legend()->setAlignment(Qt::AlignBottom);
+    // Compact: a short dock shows both rows of charts.
+    chart->setMargins(QMargins(2, 2, 2, 2));
+    chart->setBackgroundRoundness(0);
+    QFont tf = chart->titleFont();
+    tf.setPointSizeF(tf.pointSizeF() * 0.9);
+    chart->setTitleFont(tf);
+    chart->legend()->setAlignment(Qt::AlignTop);
+    chart->legend()->setVisible(series.size() > 1);
+    QFont lf = chart->legend()->font();
+    lf.setPointSizeF(lf.pointSizeF() * 0.8);
+    chart->legend()->setFont(lf);
     auto* view = new QChartView(chart);
     view->setRenderHint(QPainter::Antialiasing);
-    view->setMinimumHeight(140);
+    view->setMinimumHeight(110);
     view->setMinimumWidth(260);
     return view;
 }
@@ -210,27 +237,13 @@ void TrainingPanel::append(QLineSeries* s, double x, double y) {
     if (!std::isfinite(y)) return;
     s->append(x, y);
     // Keep both axes around everything the chart shows.
-    auto* chart = s->chart();
-    if (!chart) return;
-    auto* ax = qobject_cast<QValueAxis*>(chart->axes(Qt::Horizontal).value(0));
-    auto* ay = qobject_cast<QValueAxis*>(chart->axes(Qt::Vertical).value(0));
-    if (ax && x > ax->max()) ax->setMax(std::max(10.0, x * 1.1));
-    if (ay) {
-        const bool first = s->count() == 1 && ay->min() == 0 && ay->max() == 0;
-        if (first || y < ay->min()) ay->setMin(y - std::fabs(y) * 0.05 - 1e-9);
-        if (first || y > ay->max()) ay->setMax(y + std::fabs(y) * 0.05 + 1e-9);
-    }
+    for (const auto& f : frames_)
+        if (s->attachedAxes().contains(static_cast<QAbstractAxis*>(f->x()))) f->include(x, y);
 }
 
 void TrainingPanel::clearCharts() {
-    for (auto* s : {reward_s_, rewardAvg_s_, eval_s_, critic_s_, actor_s_, eps_s_}) {
-        s->clear();
-        if (auto* c = s->chart()) {
-            for (auto* a : c->axes()) {
-                if (auto* va = qobject_cast<QValueAxis*>(a)) va->setRange(0, 0);
-            }
-        }
-    }
+    for (auto* s : {reward_s_, rewardAvg_s_, eval_s_, critic_s_, actor_s_, eps_s_}) s->clear();
+    for (const auto& f : frames_) f->reset();  // a new run starts from its own range
     recentRewards_.clear();
 }
 
@@ -354,12 +367,13 @@ void TrainingPanel::onProgress(const TrainProgress& p) {
                          .arg(p.visited)
                          .arg(p.targets)
                          .arg(p.bestEvalSuccess >= 0 ? QString::number(p.bestEvalSuccess, 'f', 1) + " %" : QString("-")));
-    if (!latency_.empty()) latencyLabel_->setText(QString("UI event-loop lateness p99: %1 ms").arg(latencyP99Ms(), 0, 'f', 1));
     if (!p.trajectory.empty()) emit trailChanged(p.trajectory);
 }
 
 void TrainingPanel::onFinished(const TrainOutcome& o) {
     ticker_.stop();
+    // A developer's figure: to the log, not in front of the operator.
+    if (!latency_.empty()) qInfo("training panel: event-loop lateness p99 %.1f ms", latencyP99Ms());
     if (thread_) {
         thread_->quit();
         thread_->wait();

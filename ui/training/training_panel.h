@@ -17,7 +17,9 @@
 
 class QChart;
 class QLineSeries;
-class QValueAxis;
+class QFormLayout;
+class QGridLayout;
+class QVBoxLayout;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -35,6 +37,7 @@ namespace seeker::ui {
 
 class ScenarioDocument;
 class TrainingWorker;
+class ChartFrame;
 
 class TrainingPanel : public QWidget {
     Q_OBJECT
@@ -50,6 +53,9 @@ public:
     void shutdown();
     bool isRunning() const { return thread_ != nullptr; }
     TrainConfig configFromForm() const;
+    // Never sized by height-for-width: in its dock's scroll area the panel takes the visible
+    // height (Start and the charts in sight), not the preferred one (label_lines.h).
+    bool hasHeightForWidth() const override { return false; }
 
     // For tests and the latency benchmark.
     int pointCount(const QString& series) const;
@@ -71,7 +77,11 @@ private:
     void onFinished(const TrainOutcome& o);
     void clearCharts();
     void append(QLineSeries* s, double x, double y);
-    QWidget* makeChart(const QString& title, std::vector<QLineSeries*> series);
+    QWidget* makeChart(const QString& title, const QString& yTitle, std::vector<QLineSeries*> series, bool percent);
+    QFormLayout* buildSettings();
+    void buildControls(QVBoxLayout* v);
+    QGridLayout* buildCharts();
+    void connectSignals();
 
     ScenarioDocument* doc_;
     QString databasePath_;
@@ -87,10 +97,11 @@ private:
     QString runningCheckpoint_;  // the policy file of the run in progress
     QPushButton *startButton_, *pauseButton_, *cancelButton_;
     QProgressBar* progress_;
-    QLabel *status_, *latencyLabel_;
+    QLabel* status_;
     QListWidget* runs_;
     QLineSeries *reward_s_, *rewardAvg_s_, *eval_s_, *critic_s_, *actor_s_, *eps_s_;
     std::vector<double> recentRewards_;
+    std::vector<std::unique_ptr<ChartFrame>> frames_;  // one per chart
 
     QTimer ticker_;  // measures the event loop's lateness while training
     QElapsedTimer tickClock_;

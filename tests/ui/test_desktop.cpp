@@ -1,0 +1,207 @@
+// The desktop as an operator meets it (issue 15): the first start, the menus that bring things
+// back, a layout with everything in sight at 1280 x 720, and charts that read like figures.
+#include <QApplication>
+#include <QDockWidget>
+#include <QMenu>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QtCharts/QCategoryAxis>
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+
+#include "compare/compare_view.h"
+#include "editor/map_view.h"
+#include "editor/scenario_document.h"
+#include "library/library_panel.h"
+#include "main_window.h"
+#include "render/axis.h"
+#include "training/chart_frame.h"
+#include "training/training_panel.h"
+
+using namespace seeker;
+using namespace seeker::ui;
+
+namespace {
+
+// The widget's whole rectangle is inside the window and not scrolled out of any scroll area.
+QString outOfSight(QWidget* w, QWidget* window) {
+    if (!w->isVisible()) return w->objectName() + " is hidden";
+    const QRect inWindow(w->mapTo(window, QPoint(0, 0)), w->size());
+    if (!window->rect().contains(inWindow))
+        return QString("%1 at %2,%3 %4x%5 is outside the %6x%7 window")
+            .arg(w->metaObject()->className())
+            .arg(inWindow.x())
+            .arg(inWindow.y())
+            .arg(inWindow.width())
+            .arg(inWindow.height())
+            .arg(window->width())
+            .arg(window->height());
+    for (QWidget* p = w->parentWidget(); p; p = p->parentWidget())
+        if (auto* area = qobject_cast<QScrollArea*>(p)) {
+            const QRect inViewport(w->mapTo(area->viewport(), QPoint(0, 0)), w->size());
+            if (!area->viewport()->rect().contains(inViewport))
+                return QString("%1 is scrolled out of sight (%2,%3 %4x%5 in a %6x%7 view)")
+                    .arg(w->metaObject()->className())
+                    .arg(inViewport.x())
+                    .arg(inViewport.y())
+                    .arg(inViewport.width())
+                    .arg(inViewport.height())
+                    .arg(area->viewport()->width())
+                    .arg(area->viewport()->height());
+        }
+    return {};
+}
+
+bool readsAsPlainNumber(const QString& s) {
+    return !s.contains('e') && !s.contains('E') && !s.isEmpty();
+}
+
+}  // namespace
+
+class DesktopTest : public QObject {
+    Q_OBJECT
+    QTemporaryDir tmp_;
+
+    std::unique_ptr<MainWindow> window(const QString& db, QSize size) {
+        MainWindowOptions opt;
+        opt.databasePath = tmp_.filePath(db);
+        opt.offerRecovery = false;
+        auto w = std::make_unique<MainWindow>(opt);
+        w->resize(size);
+        w->show();
+        if (!QTest::qWaitForWindowExposed(w.get())) return nullptr;
+        w->applyDefaultLayout();
+        QTest::qWait(50);
+        return w;
+    }
+
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void theFirstStartHasTheShippedScenarios() {
+        auto w = window("fresh.db", QSize(1280, 720));
+        QVERIFY(w);
+        const QStringList shipped = LibraryPanel::shippedScenarioFiles();
+        QVERIFY2(shipped.size() >= 8, qPrintable(QString::number(shipped.size())));
+        QCOMPARE(w->library()->entryIds().size(), shipped.size());
+        QStringList names;
+        for (qint64 id : w->library()->entryIds()) names << w->library()->entryName(id);
+        for (const char* n : {"env1", "env2", "env3", "env4", "search1", "search2", "search3", "search4"}) QVERIFY2(names.contains(n), n);
+        // File > Open example lists them and opens one as an untitled document.
+        auto* examples = w->findChild<QMenu*>("menu.examples");
+        QVERIFY(examples);
+        QCOMPARE(examples->actions().size(), shipped.size());
+        for (QAction* a : examples->actions())
+            if (a->text() == "search3") a->trigger();
+        QCOMPARE(QString::fromStdString(w->document()->scenario().name), QString("search3"));
+        QVERIFY(w->document()->filePath().isEmpty());
+        // A database in use is not refilled: a second start with the entries deleted stays empty.
+        QString err;
+        for (qint64 id : w->library()->entryIds()) QVERIFY(w->library()->deleteEntry(id, err));
+        w.reset();
+        auto again = window("fresh.db", QSize(1280, 720));
+        QVERIFY(again);
+        QCOMPARE(again->library()->entryIds().size(), 0);
+    }
+
+    void closedPanelsComeBackFromViewPanels() {
+        auto w = window("panels.db", QSize(1280, 720));
+        QVERIFY(w);
+        auto* panels = w->findChild<QMenu*>("menu.panels");
+        QVERIFY(panels);
+        const auto docks = w->findChildren<QDockWidget*>();
+        QVERIFY(docks.size() >= 6);
+        for (QDockWidget* d : docks) {
+            d->close();
+            QVERIFY(!d->isVisible());
+            QAction* toggle = nullptr;
+            for (QAction* a : panels->actions())
+                if (a == d->toggleViewAction()) toggle = a;
+            QVERIFY2(toggle, qPrintable(d->windowTitle()));
+            toggle->trigger();
+            QVERIFY2(d->isVisible(), qPrintable(d->windowTitle()));
+        }
+    }
+
+    void theDefaultLayoutKeepsStartChartsAndReplayInSight_data() {
+        QTest::addColumn<QSize>("size");
+        QTest::newRow("1280x720") << QSize(1280, 720);
+        QTest::newRow("1920x1080") << QSize(1920, 1080);
+    }
+
+    void theDefaultLayoutKeepsStartChartsAndReplayInSight() {
+        QFETCH(QSize, size);
+        auto w = window("layout.db", size);
+        QVERIFY(w);
+        w->findChild<QDockWidget*>("dock.training")->raise();
+        QTest::qWait(50);
+        QPushButton* start = nullptr;
+        for (auto* b : w->training()->findChildren<QPushButton*>())
+            if (b->text() == "Start") start = b;
+        QVERIFY(start);
+        QString why = outOfSight(start, w.get());
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+        const auto charts = w->training()->findChildren<QChartView*>();
+        QCOMPARE(charts.size(), 4);
+        for (auto* c : charts) {
+            why = outOfSight(c, w.get());
+            QVERIFY2(why.isEmpty(), qPrintable(c->chart()->title() + ": " + why));
+        }
+        w->findChild<QDockWidget*>("dock.comparison")->raise();
+        QTest::qWait(50);
+        auto* timeline = w->comparison()->findChild<QSlider*>();
+        QVERIFY(timeline);
+        why = outOfSight(timeline, w.get());
+        QVERIFY2(why.isEmpty(), qPrintable(why));
+        for (auto* b : w->comparison()->findChildren<QPushButton*>())
+            if (b->text() == "Play") {
+                why = outOfSight(b, w.get());
+                QVERIFY2(why.isEmpty(), qPrintable(why));
+            }
+        // The map is in sight too, and not a sliver.
+        QVERIFY2(w->view()->height() >= size.height() / 3, qPrintable(QString::number(w->view()->height())));
+    }
+
+    void chartAxesHaveTitlesAndPlainTicks() {
+        // The values training produces: losses near 0 with noise, rewards in the thousands,
+        // percentages that reach 100, a loss of 190 000.
+        QChart chart;
+        ChartFrame percent(&chart, "episode", "targets visited (%)", true);
+        for (double v : {0.0, 33.3, 100.0}) percent.include(12, v);
+        QCOMPARE(percent.y()->min(), 0.0);
+        QCOMPARE(percent.y()->max(), 100.0);
+        QChart other;
+        ChartFrame loss(&other, "episode", "loss", false);
+        for (double v : {-1e-9, -3.33e-10, 2e-9, 190000.0}) loss.include(1500, v);
+        for (QCategoryAxis* a : {percent.x(), percent.y(), loss.x(), loss.y()}) {
+            QVERIFY(!a->titleText().isEmpty());
+            QVERIFY(a->categoriesLabels().size() >= 2);
+            for (const QString& l : a->categoriesLabels()) QVERIFY2(readsAsPlainNumber(l), qPrintable(l));
+        }
+        QVERIFY(loss.y()->categoriesLabels().contains("200k"));
+        // A new run starts from its own range.
+        loss.reset();
+        QCOMPARE(loss.x()->max(), 10.0);
+        // The panel's own charts are titled on both axes.
+        auto w = window("charts.db", QSize(1280, 720));
+        QVERIFY(w);
+        for (auto* view : w->training()->findChildren<QChartView*>())
+            for (auto* axis : view->chart()->axes()) QVERIFY2(!axis->titleText().isEmpty(), qPrintable(view->chart()->title()));
+        QCOMPARE(QString::fromStdString(tickLabel(2.5, 0.5)), QString("2.5"));
+        QCOMPARE(QString::fromStdString(tickLabel(-1e-12, 0.2)), QString("0"));
+        QCOMPARE(QString::fromStdString(tickLabel(1.2e6, 2e5)), QString("1.2M"));
+    }
+};
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    app.setAttribute(Qt::AA_Use96Dpi, true);
+    DesktopTest t;
+    QTEST_SET_MAIN_SOURCE_PATH
+    return QTest::qExec(&t, argc, argv);
+}
+#include "test_desktop.moc"
