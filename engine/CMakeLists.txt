@@ -7,6 +7,7 @@ add_library(seeker_engine STATIC
     json/json_reader.cpp
     scenario/scenario_io.cpp
     scenario/validate.cpp
+    scenario/describe.cpp
     scenario/area.cpp
     geometry/shape.cpp
     geometry/polygon.cpp

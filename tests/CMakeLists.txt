@@ -20,6 +20,7 @@ add_executable(seeker_engine_tests
     engine/test_oracle.cpp
     engine/test_outputs.cpp
     engine/test_statistics.cpp
+    engine/test_describe.cpp
 )
 target_link_libraries(seeker_engine_tests PRIVATE seeker_engine SQLite::SQLite3 GTest::gtest_main Threads::Threads)
 target_compile_definitions(seeker_engine_tests PRIVATE

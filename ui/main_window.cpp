@@ -43,6 +43,7 @@
 #include "training/training_panel.h"
 #include "compare/compare_view.h"
 #include "report/report.h"
+#include "scenario/describe.h"
 #include "scenario/scenario_io.h"
 #include "seeker_version.h"
 #include "store/store.h"
@@ -439,7 +440,8 @@ void MainWindow::updateTitle() {
 void MainWindow::updateValidation() {
     problems_->clear();
     for (const auto& d : doc_->problems()) {
-        auto* it = new QListWidgetItem(QString::fromStdString((d.path.empty() ? "" : d.path + ": ") + d.message));
+        auto* it = new QListWidgetItem(QString::fromStdString(operatorMessage(doc_->scenario(), d)));
+        it->setToolTip(QString::fromStdString(d.path));  // the field, for those who edit the file
         it->setData(Qt::UserRole, QString::fromStdString(d.path));
         it->setForeground(QColor(180, 30, 30));
         problems_->addItem(it);
