@@ -382,10 +382,13 @@ void MainWindow::buildToolsMenu(QAction* snap) {
     const ToolDef defs[] = {{"Select", "V", Tool::Select, "Select, move (drag, arrow keys), resize and rotate (handles)"},
                             {"Circle", "C", Tool::Circle, "Drag from the centre out to the radius"},
                             {"Rectangle", "R", Tool::Rect, "Drag from corner to corner"},
-                            {"Polygon", "P", Tool::Polygon, "Click the vertices, double-click to close (convex only)"},
-                            {"Start zone", "Z", Tool::StartZone, "Drag the box where the targets start (S0)"},
+                            {"Polygon", "P", Tool::Polygon, "Click the corners, double-click to close (any shape that does not cross itself)"},
+                            {"Start zone", "Z", Tool::StartZone, "Drag the box where the targets may start (the prior area as a rectangle)"},
+                            {"Prior area", "A", Tool::PriorPolygon, "Click the corners of the area where the targets may start, double-click to close"},
                             {"Goal area", "O", Tool::Goal, "Click the centre of the targets' end points, drag out to 3 sigma"},
-                            {"UAV start", "U", Tool::Uav, "Click where the UAV starts"}};
+                            {"Goal polygon", "Shift+O", Tool::GoalPolygon, "Click the corners of the area the targets head for, double-click to close"},
+                            {"UAV start", "U", Tool::Uav, "Click where the UAV starts"},
+                            {"UAV start area", "Shift+U", Tool::UavArea, "Click the corners of the area the UAV starts anywhere in, double-click to close"}};
     for (const auto& d : defs) {
         QAction* a = toolsMenu->addAction(d.text);
         a->setCheckable(true);

@@ -14,6 +14,7 @@
 #include <QtCharts/QChartView>
 
 #include "compare/compare_view.h"
+#include "editor/map_scene.h"
 #include "editor/map_view.h"
 #include "editor/scenario_document.h"
 #include "library/library_panel.h"
@@ -164,6 +165,50 @@ private slots:
             }
         // The map is in sight too, and not a sliver.
         QVERIFY2(w->view()->height() >= size.height() / 3, qPrintable(QString::number(w->view()->height())));
+    }
+
+    void searchMissionAreasAreDrawnWithTheMouse() {
+        auto w = window("areas.db", QSize(1280, 720));
+        QVERIFY(w);
+        w->document()->reset(Scenario{}, {});
+        w->view()->fitWorld();
+        QApplication::processEvents();
+        QWidget* vp = w->view()->viewport();
+        auto at = [&](double x, double y) { return w->view()->mapFromScene(QPointF(x, y)); };
+        auto polygon = [&](Tool t, const std::vector<QPointF>& pts) {
+            w->scene()->setTool(t);
+            for (const auto& p : pts) QTest::mouseClick(vp, Qt::LeftButton, {}, at(p.x(), p.y()));
+            QTest::mouseDClick(vp, Qt::LeftButton, {}, at(pts.back().x(), pts.back().y()));
+        };
+        // A non-convex (L-shaped) prior area, a goal polygon and a UAV start area.
+        const std::vector<QPointF> ell = {{10, 30}, {30, 30}, {30, 35}, {15, 35}, {15, 45}, {10, 45}};
+        polygon(Tool::PriorPolygon, ell);
+        const Scenario& s = w->document()->scenario();
+        QVERIFY(!s.targets.prior.isRect());
+        QCOMPARE(s.targets.prior.points.size(), ell.size());
+        QVERIFY(s.targets.prior.contains(Vec2(12, 40)));
+        QVERIFY(!s.targets.prior.contains(Vec2(25, 40)));  // the notch is outside
+        polygon(Tool::GoalPolygon, {{40, 40}, {50, 40}, {50, 50}, {40, 50}});
+        QVERIFY(w->document()->scenario().goal.isArea);
+        QVERIFY(w->document()->scenario().goal.area.contains(Vec2(45, 45)));
+        polygon(Tool::UavArea, {{20, 2}, {34, 2}, {34, 8}, {20, 8}});
+        QVERIFY(w->document()->scenario().uav.startArea);
+        QVERIFY(w->document()->scenario().uav.startArea->contains(w->document()->scenario().uav.start));
+        // A polygon that crosses itself is refused, nothing changes.
+        const Scenario before = w->document()->scenario();
+        polygon(Tool::PriorPolygon, {{10, 10}, {20, 20}, {20, 10}, {10, 20}});
+        QVERIFY(w->document()->scenario().targets.prior == before.targets.prior);
+        // Each area is one undoable command.
+        w->document()->undoStack()->undo();
+        QVERIFY(!w->document()->scenario().uav.startArea);
+        w->document()->undoStack()->undo();
+        QVERIFY(!w->document()->scenario().goal.isArea);
+        w->document()->undoStack()->undo();
+        QVERIFY(w->document()->scenario().targets.prior.isRect());
+        // An obstacle may be non-convex too.
+        polygon(Tool::Polygon, ell);
+        QCOMPARE(w->document()->scenario().obstacles.size(), size_t(1));
+        w->document()->undoStack()->setClean();
     }
 
     void chartAxesHaveTitlesAndPlainTicks() {

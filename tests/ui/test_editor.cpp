@@ -172,19 +172,21 @@ private slots:
         QCOMPARE(QString::fromStdString(doc->problems()[0].path), QString("uav.start"));
         QVERIFY(!doc->routes().has_value());
         auto* list = w_->findChild<QListWidget*>("problems");
-        QVERIFY(list->item(0)->text().contains("uav.start: lies inside obstacles[0]"));
-        // An obstacle reaching out of the world, and a non-convex polygon.
+        // In the operator's words, the field path in the tooltip.
+        QVERIFY2(list->item(0)->text().contains("The UAV start: lies inside obstacle 1 (circle at 27.0, 10.0, radius 2.0)"), qPrintable(list->item(0)->text()));
+        QCOMPARE(list->item(0)->toolTip(), QString("uav.start"));
+        // An obstacle reaching out of the world, and a polygon that crosses itself.
         doc->undoStack()->undo();
         w_->scene()->addObstacle(CircleObstacle{Vec2(54, 30), 3}, "outside");
         QVERIFY(doc->problems()[0].message.find("outside the world") != std::string::npos);
         doc->undoStack()->undo();
         QVERIFY(doc->isValid());
         useTool(Tool::Polygon);
-        for (auto p : {QPointF(20, 20), QPointF(30, 20), QPointF(25, 22), QPointF(30, 30), QPointF(20, 30)})
+        for (auto p : {QPointF(20, 20), QPointF(30, 30), QPointF(30, 20), QPointF(20, 30)})
             QTest::mouseClick(viewport(), Qt::LeftButton, {}, at(p.x(), p.y()));
         QString err;
         QVERIFY(!w_->scene()->finishPolygon(err));
-        QVERIFY(err.contains("not convex"));
+        QVERIFY2(err.contains("crosses itself"), qPrintable(err));
         QCOMPARE(doc->scenario().obstacles.size(), size_t(0));
     }
 

@@ -10,6 +10,7 @@
 
 #include <cmath>
 
+#include "geometry/polygon.h"
 #include "geometry/shape.h"
 #include "json/json_reader.h"
 #include "scenario/scenario_io.h"
@@ -240,7 +241,7 @@ void MapScene::rebuild() {
         ->setZValue(5);
 
     // Polygon being drawn.
-    if (tool_ == Tool::Polygon && !polygon_.empty()) {
+    if (isPolygonTool(tool_) && !polygon_.empty()) {
         QPainterPath path;
         path.moveTo(polygon_[0]);
         for (size_t k = 1; k < polygon_.size(); ++k) path.lineTo(polygon_[k]);
@@ -349,12 +350,32 @@ bool MapScene::finishPolygon(QString& error) {
         error = "a polygon needs at least 3 points";
         return false;
     }
-    if (!isConvexPolygon(pts)) {
-        error = "the polygon is not convex: Seeker's obstacles are convex (split it into convex pieces)";
+    std::string why;
+    if (!isSimplePolygon(pts, &why)) {
+        error = "the polygon crosses itself (" + QString::fromStdString(why) + "): move or remove a point";
         return false;
     }
     polygon_.clear();
-    addObstacle(PolygonObstacle{pts}, "Add polygon");
+    Scenario s = doc_->scenario();
+    switch (tool_) {
+        case Tool::PriorPolygon:
+            s.targets.prior = Area::polygon(pts);
+            doc_->apply("Set the targets' prior area", s);
+            break;
+        case Tool::GoalPolygon:
+            s.goal.isArea = true;
+            s.goal.area = Area::polygon(pts);
+            s.goal.mean = s.goal.area.centroid();
+            doc_->apply("Set the goal area", s);
+            break;
+        case Tool::UavArea:
+            s.uav.startArea = Area::polygon(pts);
+            if (!s.uav.startArea->contains(s.uav.start)) s.uav.start = s.uav.startArea->centroid();
+            doc_->apply("Set the UAV start area", s);
+            break;
+        default: addObstacle(PolygonObstacle{pts}, "Add polygon"); break;
+    }
+    rebuild();
     return true;
 }
 
@@ -487,7 +508,10 @@ void MapScene::mousePressEvent(QGraphicsSceneMouseEvent* e) {
             e->accept();
             return;
         }
-        case Tool::Polygon: {
+        case Tool::Polygon:
+        case Tool::PriorPolygon:
+        case Tool::GoalPolygon:
+        case Tool::UavArea: {
             polygon_.push_back(snapped(p));
             rebuild();
             emit statusMessage(QString("Polygon: %1 points; double-click to close, Backspace removes the last, Esc cancels").arg(polygon_.size()));
@@ -593,10 +617,10 @@ void MapScene::mouseReleaseEvent(QGraphicsSceneMouseEvent* e) {
 }
 
 void MapScene::mouseDoubleClickEvent(QGraphicsSceneMouseEvent* e) {
-    if (tool_ == Tool::Polygon) {
+    if (isPolygonTool(tool_)) {
         QString err;
         if (!finishPolygon(err)) emit statusMessage(err);
-        else emit statusMessage("Polygon added");
+        else emit statusMessage(tool_ == Tool::Polygon ? "Polygon added" : "Area set");
         e->accept();
         return;
     }
@@ -630,7 +654,7 @@ void MapScene::keyPressEvent(QKeyEvent* e) {
             break;
         case Qt::Key_Return:
         case Qt::Key_Enter:
-            if (tool_ == Tool::Polygon) {
+            if (isPolygonTool(tool_)) {
                 QString err;
                 if (!finishPolygon(err)) emit statusMessage(err);
             }

@@ -15,7 +15,11 @@
 
 namespace seeker::ui {
 
-enum class Tool { Select, Circle, Rect, Polygon, StartZone, Goal, Uav };
+enum class Tool { Select, Circle, Rect, Polygon, StartZone, Goal, Uav, PriorPolygon, GoalPolygon, UavArea };
+
+// The tools drawn by clicking vertices (double-click or Enter closes): an obstacle, the targets'
+// prior area, the goal area, the UAV start area; any simple polygon, convex or not.
+inline bool isPolygonTool(Tool t) { return t == Tool::Polygon || t == Tool::PriorPolygon || t == Tool::GoalPolygon || t == Tool::UavArea; }
 
 // What can be selected: an obstacle (index >= 0) or one of the zones.
 enum class Part { Obstacle, StartZone, Goal, Uav };
