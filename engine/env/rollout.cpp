@@ -64,4 +64,20 @@ EpisodeOutcome runEpisode(Environment& env, Policy& policy, uint64_t seed, Episo
     return out;
 }
 
+BeliefFrames beliefFrames(const Scenario& s, uint64_t seed, const std::vector<Action>& actions) {
+    BeliefFrames out;
+    Environment env(s);
+    const BeliefModel* m = env.mission()->belief();
+    if (!m) return out;
+    out.nx = m->nx(), out.ny = m->ny(), out.cell = m->cell();
+    env.reset(seed);
+    out.frames.push_back(env.belief()->combined());
+    for (const Action& a : actions) {
+        if (env.done()) break;
+        env.step(a);
+        out.frames.push_back(env.belief()->combined());
+    }
+    return out;
+}
+
 }  // namespace seeker

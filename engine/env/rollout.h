@@ -90,4 +90,14 @@ struct EpisodeOutcome {
 
 EpisodeOutcome runEpisode(Environment& env, Policy& policy, uint64_t seed, EpisodeTrace* trace = nullptr);
 
+// The belief over the targets, step by step, of a recorded episode: the episode flown again
+// from its seed with its applied actions (the environment is deterministic), the combined map
+// kept after the reset and after each step. Empty frames when the mission has no belief.
+struct BeliefFrames {
+    int nx = 0, ny = 0;
+    double cell = 1.0;
+    std::vector<std::vector<float>> frames;  // [step][cell j * nx + i], cell centre ((i + 0.5) cell, (j + 0.5) cell)
+};
+BeliefFrames beliefFrames(const Scenario& s, uint64_t seed, const std::vector<Action>& actions);
+
 }  // namespace seeker

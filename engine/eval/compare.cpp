@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "eval/statistics.h"
 #include "scenario/scenario_io.h"
 
 namespace seeker {
@@ -50,6 +51,21 @@ std::optional<PaperRow> paperRowFor(const Scenario& s) {
     return row;
 }
 
+std::string seedNoiseClause(const EvalResult& a, const EvalResult& b) {
+    const size_t n = std::min(a.episodes.size(), b.episodes.size());
+    if (n < 2) return {};
+    // Paired by seed: the same target trajectories for both.
+    std::vector<double> d;
+    for (size_t k = 0; k < n; ++k) d.push_back(double(a.episodes[k].outcome.stepsToLastVisit - b.episodes[k].outcome.stepsToLastVisit));
+    const SeedStatistics st = seedStatistics(d);
+    char buf[256];
+    const bool beyond = st.meanCi.lo > 0 || st.meanCi.hi < 0;
+    std::snprintf(buf, sizeof buf, " Per seed, %s takes %+.1f steps to the last visit against %s (95 %% interval %+.1f to %+.1f over %zu seeds): %s.",
+                  a.planner.c_str(), st.mean, b.planner.c_str(), st.meanCi.lo, st.meanCi.hi, n,
+                  beyond ? "beyond seed noise" : "within seed noise, not a difference these seeds can tell");
+    return buf;
+}
+
 Comparison compareOnSameSeeds(const Scenario& s, Environment& env, Policy& first, Policy& second, const EvalConfig& cfg,
                               const CancelPredicate& cancel, const EvalProgress& progress) {
     Comparison c;
@@ -68,6 +84,7 @@ Comparison compareOnSameSeeds(const Scenario& s, Environment& env, Policy& first
     c.secondSummary = summarizePlanner(c.second);
     if (c.second.planner == "dijkstra") c.paper = paperRowFor(s);
     c.verdict = judge(c.firstSummary, c.secondSummary);
+    c.verdict.sentence += seedNoiseClause(c.first, c.second);
     return c;
 }
 

@@ -32,6 +32,11 @@ struct Comparison {
 Comparison compareOnSameSeeds(const Scenario& s, Environment& env, Policy& first, Policy& second, const EvalConfig& cfg,
                               const CancelPredicate& cancel = {}, const EvalProgress& progress = {});
 
+// " Per seed, A takes -1.2 steps ... (95 % interval -2.0 to -0.4 over 20 seeds): beyond seed
+// noise.": the paired difference in steps to the last visit with its bootstrap interval
+// (eval/statistics.h); empty with fewer than two seeds.
+std::string seedNoiseClause(const EvalResult& a, const EvalResult& b);
+
 // The paper's row for a scenario: only for the paper's own maps, unedited (same content hash).
 std::optional<PaperRow> paperRowFor(const Scenario& s);
 

@@ -366,3 +366,29 @@ TEST(MissionGenerator, ValidMissionsFromEverySeedSplitIntoTrainingAndEvaluation)
     EXPECT_EQ(missionSeedSet(999999), MissionSeedSet::Training);
     EXPECT_EQ(missionSeedSet(1000000), MissionSeedSet::Evaluation);
 }
+
+// The replay's belief overlay: a recorded episode flown again from its seed and applied actions
+// has, step by step, the belief the planner flew by.
+TEST(BeliefFrames, ReplayingARecordedEpisodeGivesTheBeliefItFlewBy) {
+    const Scenario s = loadShipped("search3.json");
+    Environment env(s);
+    RandomPolicy pilot(s.uav.maxStep);
+    env.reset(7);
+    pilot.beginEpisode(7);
+    std::vector<std::vector<float>> seen{env.belief()->combined()};
+    std::vector<Action> applied;
+    while (!env.done()) {
+        const StepResult r = env.step(pilot.act(env.observation()));
+        applied.push_back(r.info.applied);
+        seen.push_back(env.belief()->combined());
+    }
+    const BeliefFrames f = beliefFrames(s, 7, applied);
+    ASSERT_EQ(f.frames.size(), seen.size());
+    EXPECT_EQ(size_t(f.nx * f.ny), seen[0].size());
+    for (size_t t = 0; t < seen.size(); ++t) EXPECT_EQ(f.frames[t], seen[t]) << "step " << t;
+    // The mass falls where the UAV has looked: the last frame holds less than the first.
+    double first = 0, last = 0;
+    for (float v : f.frames.front()) first += v;
+    for (float v : f.frames.back()) last += v;
+    EXPECT_LE(last, first + 1e-6);
+}

@@ -464,7 +464,8 @@ private slots:
         QCOMPARE(v->episodeTable()->item(2, 0)->text(), QString("7"));
         // The verdict says who did better, as the engine's judge does.
         const Verdict verdict = judge(summarizePlanner(v->result()->ddpg), summarizePlanner(v->result()->bench));
-        QCOMPARE(v->verdictText(), QString::fromStdString(verdict.sentence));
+        QCOMPARE(v->verdictText(), QString::fromStdString(verdict.sentence + seedNoiseClause(v->result()->ddpg, v->result()->bench)));
+        QVERIFY(v->verdictText().contains("seed noise"));
         QVERIFY(v->verdictText().contains("did better") || v->verdictText().startsWith("Neither"));
         // Replaying an episode is deterministic, and its last step shows the outcome.
         v->showEpisode(1);

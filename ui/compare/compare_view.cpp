@@ -2,12 +2,14 @@
 
 #include "label_lines.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QGraphicsEllipseItem>
 #include <QGraphicsPathItem>
+#include <QGraphicsPixmapItem>
 #include <QGraphicsPolygonItem>
 #include <QGraphicsScene>
 #include <QGraphicsView>
@@ -108,6 +110,13 @@ void ReplayPane::setEpisode(const Scenario& s, const EvaluatedEpisode* e) {
     hits_.clear();
     const double X = s.world.width, Y = s.world.height;
     scene_->addRect(QRectF(0, 0, X, Y), QPen(QColor(50, 50, 50), 0), QBrush(QColor(251, 251, 248)));
+    // The belief frames of this episode (flown again from its seed and actions), drawn under
+    // the obstacles and paths.
+    belief_ = e ? beliefFrames(s, e->outcome.seed, e->trace.actions) : BeliefFrames{};
+    beliefItem_ = scene_->addPixmap(QPixmap());
+    beliefItem_->setTransform(QTransform::fromScale(belief_.cell, belief_.cell));
+    beliefItem_->setTransformationMode(Qt::FastTransformation);
+    beliefItem_->setZValue(-1);
     QColor zf(44, 160, 44);
     zf.setAlphaF(0.18f);
     {
@@ -146,6 +155,31 @@ void ReplayPane::setEpisode(const Scenario& s, const EvaluatedEpisode* e) {
     showStep(0);
 }
 
+void ReplayPane::setShowBelief(bool on) {
+    showBelief_ = on;
+    if (beliefItem_) beliefItem_->setVisible(on);
+}
+
+namespace {
+// The belief as a heat map: the palette's belief colour, opacity by the square root of the
+// cell's share of the frame's peak (faint mass stays visible).
+QImage beliefImage(const BeliefFrames& f, size_t t) {
+    QImage img(f.nx, f.ny, QImage::Format_ARGB32);
+    img.fill(Qt::transparent);
+    if (t >= f.frames.size()) return img;
+    const auto& v = f.frames[t];
+    float peak = 0;
+    for (float x : v) peak = std::max(peak, x);
+    if (peak <= 0) return img;
+    for (int j = 0; j < f.ny; ++j)
+        for (int i = 0; i < f.nx; ++i) {
+            const float x = v[size_t(j * f.nx + i)] / peak;
+            if (x > 0.002f) img.setPixelColor(i, j, QColor(148, 40, 189, int(200 * std::sqrt(x))));
+        }
+    return img;
+}
+}  // namespace
+
 void ReplayPane::showStep(int t) {
     if (!episode_ || episode_->trace.uav.empty()) {
         readout_->setText("No episode.");
@@ -153,6 +187,10 @@ void ReplayPane::showStep(int t) {
     }
     const auto& tr = episode_->trace;
     t = std::clamp(t, 0, int(tr.uav.size()) - 1);
+    if (beliefItem_ && !belief_.frames.empty()) {
+        beliefItem_->setPixmap(QPixmap::fromImage(beliefImage(belief_, std::min(size_t(t), belief_.frames.size() - 1))));
+        beliefItem_->setVisible(showBelief_);
+    }
     QPainterPath p;
     p.moveTo(qp(tr.uav[0]));
     double flown = 0;
@@ -254,6 +292,15 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
     player->addWidget(timeline_, 1);
     player->addWidget(frame_);
     player->addWidget(speed_);
+    auto* belief = new QCheckBox("Belief");
+    belief->setObjectName("replay.belief");
+    belief->setChecked(true);
+    belief->setToolTip("Show where the targets may be, as the UAV believed at each step (a heat map)");
+    connect(belief, &QCheckBox::toggled, this, [this](bool on) {
+        left_->setShowBelief(on);
+        right_->setShowBelief(on);
+    });
+    player->addWidget(belief);
     v->addLayout(player);
     verdict_ = new LinesLabel({}, 3);
     verdict_->setStyleSheet("font-weight: bold");

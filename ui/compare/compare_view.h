@@ -25,6 +25,7 @@ class QComboBox;
 class QTableWidget;
 class QGraphicsEllipseItem;
 class QGraphicsPathItem;
+class QGraphicsPixmapItem;
 class QGraphicsPolygonItem;
 
 namespace seeker::ui {
@@ -47,6 +48,9 @@ public:
     void setEpisode(const Scenario& s, const EvaluatedEpisode* e);
     void setTitle(const QString& title);
     void showStep(int t);
+    // The belief over the targets as a heat map under the paths (on by default).
+    void setShowBelief(bool on);
+    bool hasBelief() const { return !belief_.frames.empty(); }
     QString readout() const;
     int steps() const;
 
@@ -63,6 +67,9 @@ private:
     std::vector<QGraphicsPathItem*> trails_;
     std::vector<QGraphicsEllipseItem*> targets_;
     std::vector<QGraphicsPathItem*> hits_;
+    BeliefFrames belief_;
+    QGraphicsPixmapItem* beliefItem_ = nullptr;
+    bool showBelief_ = true;
 };
 
 class CompareView : public QWidget {
