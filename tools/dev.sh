@@ -19,7 +19,7 @@ PACKAGES=(
   libproj-dev proj-data libgdal-dev gdal-bin
   slurm-wlm munge
   librsvg2-bin sqlite3
-  xvfb xauth imagemagick
+  xvfb xauth imagemagick xdotool poppler-utils
 )
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }

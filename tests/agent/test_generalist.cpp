@@ -9,6 +9,9 @@
 
 #include "agent/generalist.h"
 #include "agent/session.h"
+#include "core/file_io.h"
+#include "core/hash.h"
+#include "core/install_paths.h"
 #include "engine/test_util.h"
 #include "eval/evaluate.h"
 #include "gen/mission_generator.h"
@@ -145,4 +148,37 @@ TEST(Generalist, AShortTrainingWritesAPolicyThatFliesAnyMapAndResumes) {
     Environment env(loadShipped("search1.json"));
     EXPECT_FALSE(makeTrainedPolicy(out, env, err));
     EXPECT_NE(err.find("not a sound Seeker generalist file"), std::string::npos) << err;
+}
+
+// The shipped policy (resources/policies/generalist.policy): its checksum is the one beside it,
+// it is a policy of this observation layout, and it finds the targets of the search scenarios
+// (docs/results.md: found-all of at least 90 % on search1..search4, 200 seeds each, no hit).
+TEST(Generalist, TheShippedPolicyLoadsChecksItsLayoutAndFindsTargets) {
+    const std::string path = shippedGeneralistPolicy();
+    ASSERT_TRUE(std::filesystem::exists(path)) << path;
+    std::string bytes, err;
+    ASSERT_TRUE(readFileLimited(path, size_t(32) << 20, bytes, err)) << err;
+    std::ifstream sum(path + ".sha256");
+    std::string expected;
+    sum >> expected;
+    EXPECT_EQ(sha256Hex(bytes), expected) << "the shipped policy differs from its recorded checksum";
+    GeneralistInfo info;
+    ASSERT_TRUE(readGeneralistInfo(path, info, err)) << err;
+    EXPECT_EQ(info.kind, "policy");
+    EXPECT_EQ(info.observation, SearchObservationLayout::layout().signature());
+    EXPECT_NE(info.command.find("train-generalist"), std::string::npos);
+    int found = 0, episodes = 0, hits = 0;
+    for (const char* name : {"search1.json", "search2.json", "search3.json", "search4.json"}) {
+        Environment env(loadShipped(name));
+        auto p = makeTrainedPolicy(path, env, err);
+        ASSERT_TRUE(p) << err;
+        for (uint64_t seed = 1; seed <= 5; ++seed) {
+            const EpisodeOutcome o = runEpisode(env, *p, seed);
+            found += o.success ? 1 : 0;
+            hits += o.obstacleHits;
+            ++episodes;
+        }
+    }
+    EXPECT_GE(found, episodes * 85 / 100) << found << " of " << episodes << " episodes found every target";
+    EXPECT_EQ(hits, 0);
 }

@@ -492,12 +492,30 @@ private slots:
         QVERIFY(text.contains("<td>" + t->item(0, 3)->text() + "</td>"));
         QVERIFY(text.contains("<td>" + t->item(1, 3)->text() + "</td>"));
         QVERIFY(text.contains("paper DDPG"));
+        QVERIFY(text.contains("<h2>Verdict</h2>"));  // the title page says who did better
+        QVERIFY(text.contains("did better") || text.contains("Neither"));
         QVERIFY2(writeReport(tmp_.filePath("seeker.db"), compareRun, tmp_.filePath("r.pdf"), err), qPrintable(err));
         QFile pdf(tmp_.filePath("r.pdf"));
         QVERIFY(pdf.open(QIODevice::ReadOnly));
         const QByteArray bytes = pdf.readAll();
         QVERIFY(bytes.startsWith("%PDF"));
         QVERIFY(bytes.count("/Type /Page\n") + bytes.count("/Type /Page\r") + bytes.count("/Type /Page ") >= 2);
+        // No page whose text is only a heading (each section starts a page; pdftotext reads them).
+        QProcess info;
+        info.start("pdfinfo", {tmp_.filePath("r.pdf")});
+        QVERIFY2(info.waitForFinished(30000) && info.exitCode() == 0, "pdfinfo (poppler-utils) is needed");
+        const int pages = QString::fromUtf8(info.readAllStandardOutput()).section("Pages:", 1).trimmed().section('\n', 0, 0).toInt();
+        QVERIFY(pages >= 2);
+        for (int page = 1; page <= pages; ++page) {
+            QProcess text;
+            text.start("pdftotext", {"-f", QString::number(page), "-l", QString::number(page), tmp_.filePath("r.pdf"), "-"});
+            QVERIFY(text.waitForFinished(30000));
+            QStringList lines;
+            for (const QString& l : QString::fromUtf8(text.readAllStandardOutput()).split('\n'))
+                if (!l.trimmed().isEmpty()) lines << l.trimmed();
+            QVERIFY2(lines.size() >= 3, qPrintable(QString("page %1 holds only: %2").arg(page).arg(lines.join(" / "))));
+        }
+        QVERIFY(QString::fromUtf8(bytes).size() > 0);
         // The disk fills during an export: a clear error naming the file, the older report intact.
         QVERIFY2(writeReport(tmp_.filePath("seeker.db"), compareRun, tmp_.filePath("r.csv"), err), qPrintable(err));
         for (const char* name : {"r.pdf", "r.html", "r.csv"}) {

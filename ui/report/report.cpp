@@ -12,7 +12,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
+#include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -25,6 +28,7 @@
 #include "scenario/scenario_io.h"
 #include "seeker_version.h"
 #include "eval/seed_table.h"
+#include "eval/statistics.h"
 #include "store/store.h"
 #include "world/world.h"
 
@@ -144,76 +148,199 @@ struct Table {
     std::vector<QStringList> rows;
 };
 
-}  // namespace
-
-bool writeReport(const QString& databasePath, qint64 runId, const QString& outPath, QString& error) {
-    std::string err;
-    auto store = Store::open(databasePath.toStdString(), Store::Mode::ReadOnly, err);
-    if (!store) return error = QString::fromStdString(err), false;
-    auto run = store->run(runId, &err);
-    if (!run) return error = err.empty() ? QString("no run %1 in %2").arg(runId).arg(databasePath) : QString::fromStdString(err), false;
+// What a report shows of a stored run.
+struct RunData {
+    std::unique_ptr<Store> store;
+    RunRecord run;
     Scenario scenario;
-    if (auto content = store->scenarioContent(run->scenarioId)) {
-        auto s = parseScenario(*content, "stored scenario");
-        if (s.ok()) scenario = *s.value;
-    }
-    // Per planner: the means of the stored episodes' metrics, and their first trajectory.
-    std::map<std::string, std::map<std::string, std::vector<double>>> cols;
+    std::vector<std::string> planners;                                    // in the order they were stored
+    std::map<std::string, std::map<std::string, std::vector<double>>> cols;  // planner -> metric -> per episode
     std::map<std::string, std::vector<Vec2>> firstPath;
-    std::vector<std::string> planners;
-    for (const auto& e : store->episodes(runId)) {
-        if (std::find(planners.begin(), planners.end(), e.planner) == planners.end()) planners.push_back(e.planner);
+    std::optional<PaperRow> paper;
+};
+
+double mean(const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x;
+    return v.empty() ? 0.0 : s / double(v.size());
+}
+
+std::vector<Vec2> pathOf(const std::string& trajectoryJson) {
+    const auto j = nlohmann::json::parse(trajectoryJson, nullptr, false);
+    std::vector<Vec2> pts;
+    if (j.is_object() && j.contains("uav") && j["uav"].is_array())
+        for (const auto& p : j["uav"])
+            if (p.is_array() && p.size() >= 2 && p[0].is_number() && p[1].is_number()) pts.emplace_back(p[0].get<double>(), p[1].get<double>());
+    return pts;
+}
+
+bool loadRun(const QString& databasePath, qint64 runId, RunData& d, QString& error) {
+    std::string err;
+    d.store = Store::open(databasePath.toStdString(), Store::Mode::ReadOnly, err);
+    if (!d.store) return error = QString::fromStdString(err), false;
+    auto run = d.store->run(runId, &err);
+    if (!run) return error = err.empty() ? QString("there is no run %1 in %2").arg(runId).arg(databasePath) : QString::fromStdString(err), false;
+    d.run = *run;
+    if (auto content = d.store->scenarioContent(run->scenarioId)) {
+        auto s = parseScenario(*content, "stored scenario");
+        if (s.ok()) d.scenario = *s.value;
+    }
+    for (const auto& e : d.store->episodes(runId)) {
+        if (std::find(d.planners.begin(), d.planners.end(), e.planner) == d.planners.end()) d.planners.push_back(e.planner);
         const auto m = nlohmann::json::parse(e.metrics, nullptr, false);
         for (auto it = m.begin(); m.is_object() && it != m.end(); ++it)
-            if (it->is_number()) cols[e.planner][it.key()].push_back(it->get<double>());
-        if (!firstPath.count(e.planner))
-            if (auto t = store->trajectory(e.id)) {
-                const auto j = nlohmann::json::parse(*t, nullptr, false);
-                std::vector<Vec2> pts;
-                if (j.is_object() && j.contains("uav"))
-                    for (const auto& p : j["uav"]) pts.emplace_back(p[0].get<double>(), p[1].get<double>());
-                firstPath[e.planner] = pts;
-            }
+            if (it->is_number()) d.cols[e.planner][it.key()].push_back(it->get<double>());
+        if (!d.firstPath.count(e.planner))
+            if (auto t = d.store->trajectory(e.id)) d.firstPath[e.planner] = pathOf(*t);
     }
+    d.paper = paperRowFor(d.scenario);
+    return true;
+}
+
+Table resultsTable(const RunData& d) {
     Table table;
     table.header = {"planner", "success %", "all found %", "path length", "steps", "hits / episode", "hit % steps", "episodes"};
-    auto mean = [](const std::vector<double>& v) {
-        double s = 0;
-        for (double x : v) s += x;
-        return v.empty() ? 0.0 : s / double(v.size());
-    };
-    for (const auto& p : planners) {
-        auto& c = cols[p];
-        table.rows.push_back({QString::fromStdString(p), QString::number(mean(c["success_rate"]), 'f', 1),
-                              QString::number(100 * mean(c["episode_success"]), 'f', 1), QString::number(mean(c["path_length"]), 'f', 2),
-                              QString::number(mean(c["steps"]), 'f', 1), QString::number(mean(c["obstacle_hits"]), 'f', 2),
-                              QString::number(mean(c["hit_percent_steps"]), 'f', 2), QString::number(c["steps"].size())});
+    for (const auto& p : d.planners) {
+        const auto& c = d.cols.at(p);
+        auto col = [&](const char* k) { return c.count(k) ? mean(c.at(k)) : 0.0; };
+        table.rows.push_back({QString::fromStdString(p), QString::number(col("success_rate"), 'f', 1), QString::number(100 * col("episode_success"), 'f', 1),
+                              QString::number(col("path_length"), 'f', 2), QString::number(col("steps"), 'f', 1),
+                              QString::number(col("obstacle_hits"), 'f', 2), QString::number(col("hit_percent_steps"), 'f', 2),
+                              QString::number(c.count("steps") ? c.at("steps").size() : 0)});
     }
-    const auto paper = paperRowFor(scenario);
-    if (paper && !planners.empty()) {
-        table.rows.push_back({"paper DDPG", QString::number(paper->successDdpg), "-", QString::number(paper->pathDdpg),
-                              QString::number(paper->stepsDdpg), QString::number(paper->hitsDdpg), "-", "20"});
-        table.rows.push_back({"paper benchmark", QString::number(paper->successBench), "-", QString::number(paper->pathBench),
-                              QString::number(paper->stepsBench), QString::number(paper->hitsBench), "-", "20"});
+    if (d.paper && !d.planners.empty()) {
+        const auto& p = *d.paper;
+        table.rows.push_back({"paper DDPG", QString::number(p.successDdpg), "-", QString::number(p.pathDdpg), QString::number(p.stepsDdpg),
+                              QString::number(p.hitsDdpg), "-", "20"});
+        table.rows.push_back({"paper benchmark", QString::number(p.successBench), "-", QString::number(p.pathBench), QString::number(p.stepsBench),
+                              QString::number(p.hitsBench), "-", "20"});
     }
-    const QString suffix = QFileInfo(outPath).suffix().toLower();
-    if (suffix == "csv") {
-        QString csv = table.header.join(',') + "\n";
-        for (const auto& r : table.rows) csv += r.join(',') + "\n";
-        if (!writeFileAtomic(outPath.toStdString(), csv.toStdString(), err)) return error = outPath + ": " + QString::fromStdString(err), false;
-        return true;
-    }
-    if (suffix != "pdf" && suffix != "html" && suffix != "htm") return error = outPath + ": the report's name must end in .pdf, .html or .csv", false;
+    return table;
+}
 
-    // Images, named for both HTML (inline data) and the PDF (document resources).
+// A planner's summary from its stored episodes, for the engine's judge (eval/compare.h).
+PlannerSummary storedSummary(const RunData& d, const std::string& planner) {
+    PlannerSummary s;
+    s.planner = planner;
+    const auto& c = d.cols.at(planner);
+    auto col = [&](const char* k) { return c.count(k) ? c.at(k) : std::vector<double>{}; };
+    const std::vector<double> steps = col("steps"), all = col("episode_success");
+    s.episodes = int(steps.size());
+    s.foundAllPercent = 100 * mean(all);
+    s.successPercent = mean(col("success_rate"));
+    s.medianSteps = median(steps);
+    std::vector<double> sorted = steps;
+    std::sort(sorted.begin(), sorted.end());
+    s.p90Steps = sorted.empty() ? 0 : sorted[std::min(sorted.size() - 1, size_t(0.9 * double(sorted.size())))];
+    s.meanPath = mean(col("path_length"));
+    s.hitsPerEpisode = mean(col("obstacle_hits"));
+    return s;
+}
+
+// The verdict in one paragraph: who did better on what, by how much (the engine's judge).
+QString verdictParagraph(const RunData& d) {
+    if (d.planners.size() < 2) {
+        if (d.planners.empty()) return "This run recorded no evaluation episodes.";
+        const PlannerSummary a = storedSummary(d, d.planners[0]);
+        return QString("%1 found every target in %2 % of %3 evaluation episodes, in a median of %4 steps, with %5 obstacle hits per episode.")
+            .arg(esc(a.planner)).arg(a.foundAllPercent, 0, 'f', 1).arg(a.episodes).arg(a.medianSteps, 0, 'f', 1).arg(a.hitsPerEpisode, 0, 'f', 2);
+    }
+    const Verdict v = judge(storedSummary(d, d.planners[0]), storedSummary(d, d.planners[1]));
+    return esc(v.sentence);
+}
+
+// The run's settings as words an operator reads ("training episodes", not "episodes").
+std::vector<std::pair<QString, QString>> settingsInWords(const RunData& d) {
+    static const std::map<std::string, const char*> words = {
+        {"episodes", "training episodes"}, {"seed", "training seed"}, {"algorithm", "algorithm"}, {"reward", "reward"},
+        {"hidden_units", "hidden units per layer"}, {"actor_lr", "actor learning rate"}, {"critic_lr", "critic learning rate"},
+        {"epsilon_start", "exploration at the start"}, {"epsilon_min", "exploration at the end"},
+        {"epsilon_decay_fraction", "share of training over which exploration falls"}, {"warmup_steps", "random warm-up steps"},
+        {"eval_every", "evaluation every (episodes)"}, {"batch_size", "batch size"}, {"buffer_size", "replay buffer (transitions)"},
+        {"gamma", "discount"}, {"tau", "target network update rate"}, {"planner", "planner"}, {"policy", "policy file"},
+        {"origin", "merged from"}, {"sweep", "sweep"}};
+    auto params = d.store->params(d.run.id);
+    if (params.empty()) {
+        const auto cfg = nlohmann::json::parse(d.run.config, nullptr, false);
+        for (auto it = cfg.begin(); cfg.is_object() && it != cfg.end(); ++it) params[it.key()] = it->is_string() ? it->get<std::string>() : it->dump();
+    }
+    std::vector<std::pair<QString, QString>> out;
+    const bool training = d.run.kind == "train";
+    for (const auto& [k, v] : params) {
+        auto w = words.find(k);
+        QString name = w != words.end() ? QString(w->second) : QString::fromStdString(k).replace('_', ' ');
+        if (!training && k == "episodes") name = "evaluation episodes";
+        if (!training && k == "seed") name = "first evaluation seed";
+        out.push_back({name, QString::fromStdString(v)});
+    }
+    return out;
+}
+
+// The cumulative found-all curve: per planner, the share of episodes with every target found by
+// each step (as seeker-cli benchmark --plot draws it).
+QImage foundAllCurve(const RunData& d, int w = 620, int h = 300) {
+    QImage img(w, h, QImage::Format_RGB32);
+    img.fill(Qt::white);
+    QPainter p(&img);
+    p.setRenderHint(QPainter::Antialiasing);
+    const QRectF area(70, 30, w - 200, h - 76);
+    int T = std::max(1, d.scenario.episode.maxSteps);
+    const AxisTicks xs = niceAxis(0, T, 6), ys = niceAxis(0, 100, 5);
+    auto map = [&](double x, double y) {
+        return QPointF(area.left() + (x - xs.min) / (xs.max - xs.min) * area.width(), area.bottom() - y / 100.0 * area.height());
+    };
+    p.drawText(QRect(0, 4, w, 18), Qt::AlignHCenter, "Episodes with every target found, by step");
+    QFont small = p.font();
+    small.setPointSizeF(small.pointSizeF() * 0.85);
+    p.setFont(small);
+    for (double v : ys.values) {
+        p.setPen(QColor(230, 230, 230));
+        p.drawLine(map(xs.min, v), map(xs.max, v));
+        p.setPen(Qt::black);
+        p.drawText(QRectF(0, map(0, v).y() - 7, area.left() - 6, 14), Qt::AlignRight | Qt::AlignVCenter, QString::fromStdString(tickLabel(v, ys.step)));
+    }
+    for (double v : xs.values)
+        p.drawText(QRectF(map(v, 0).x() - 30, area.bottom() + 3, 60, 14), Qt::AlignHCenter, QString::fromStdString(tickLabel(v, xs.step)));
+    p.drawText(QRectF(area.left(), area.bottom() + 18, area.width(), 16), Qt::AlignHCenter, "step");
+    p.save();
+    p.translate(14, area.center().y());
+    p.rotate(-90);
+    p.drawText(QRectF(-area.height() / 2, -8, area.height(), 16), Qt::AlignHCenter, "all found (%)");
+    p.restore();
+    const QColor colors[] = {QColor(214, 39, 40), QColor(31, 119, 180), QColor(44, 160, 44), QColor(255, 127, 14)};
+    int k = 0;
+    for (const auto& planner : d.planners) {
+        const auto& c = d.cols.at(planner);
+        if (!c.count("steps") || !c.count("episode_success")) continue;
+        const auto& steps = c.at("steps");
+        const auto& all = c.at("episode_success");
+        QPainterPath path;
+        for (int t = 0; t <= T; ++t) {
+            double n = 0;
+            for (size_t e = 0; e < steps.size() && e < all.size(); ++e) n += (all[e] > 0.5 && steps[e] <= t) ? 1 : 0;
+            const QPointF q = map(t, steps.empty() ? 0 : 100.0 * n / double(steps.size()));
+            if (t == 0) path.moveTo(q);
+            else path.lineTo(q);
+        }
+        const QColor col = colors[k % 4];
+        p.setPen(QPen(col, 2));
+        p.drawPath(path);
+        p.drawText(QRectF(area.right() + 10, area.top() + 18 * k, 120, 16), Qt::AlignLeft, QString::fromStdString(planner));
+        ++k;
+    }
+    return img;
+}
+
+std::vector<std::pair<QString, QImage>> reportImages(const RunData& d) {
     std::vector<std::pair<QString, QImage>> images;
-    images.push_back({"scenario", mapImage(scenario, {})});
+    images.push_back({"scenario", mapImage(d.scenario, {})});
     const QColor colors[] = {QColor(214, 39, 40), QColor(44, 160, 44), QColor(255, 127, 14)};
     std::vector<std::pair<std::vector<Vec2>, QColor>> flown;
     int ci = 0;
-    for (const auto& p : planners)
-        if (!firstPath[p].empty()) flown.push_back({firstPath[p], colors[ci++ % 3]});
-    if (!flown.empty()) images.push_back({"trajectories", mapImage(scenario, flown)});
+    for (const auto& p : d.planners)
+        if (d.firstPath.count(p) && !d.firstPath.at(p).empty()) flown.push_back({d.firstPath.at(p), colors[ci++ % 3]});
+    if (!flown.empty()) images.push_back({"trajectories", mapImage(d.scenario, flown)});
+    if (!d.planners.empty()) images.push_back({"found_all", foundAllCurve(d)});
     struct Chart {
         const char *key, *title, *yTitle;
         bool percent;
@@ -221,95 +348,106 @@ bool writeReport(const QString& databasePath, qint64 runId, const QString& outPa
     for (const Chart& c : {Chart{"episode_reward", "Reward per training episode", "reward", false},
                            Chart{"eval_success", "Evaluation: targets visited", "targets visited (%)", true},
                            Chart{"critic_loss", "Critic loss", "loss", false}, Chart{"epsilon", "Exploration", "epsilon", false}}) {
-        const auto series = store->metricSeries(runId, c.key);
+        const auto series = d.store->metricSeries(d.run.id, c.key);
         if (!series.empty()) images.push_back({c.key, plot(c.title, c.yTitle, series, c.percent)});
     }
-    const bool html = suffix != "pdf";
-    auto imgTag = [&](const QString& name, int width) {
-        for (const auto& [n, img] : images)
-            if (n == name)
-                return html ? QString("<img width=\"%1\" src=\"data:image/png;base64,%2\">").arg(width).arg(QString::fromLatin1(png(img).toBase64()))
-                            : QString("<img width=\"%1\" src=\"seeker://%2\">").arg(width).arg(name);
-        return QString();
-    };
-    QString h;
-    h += "<html><head><meta charset=\"utf-8\"><title>Seeker report, run " + QString::number(runId) + "</title>"
-         "<style>body{font-family:sans-serif} table{border-collapse:collapse} td,th{border:1px solid #999;padding:3px 8px}"
-         " th{background:#eee}</style></head><body>";
-    h += QString("<h1>Seeker report: run %1</h1>").arg(runId);
-    h += QString("<p>%1 run of scenario <b>%2</b>, status <b>%3</b>, seed %4; started %5, finished %6.</p>")
-             .arg(esc(run->kind), esc(scenario.name.empty() ? run->scenarioName : scenario.name), esc(run->status))
-             .arg(run->seed)
-             .arg(esc(run->startedAt), esc(run->finishedAt.empty() ? std::string("-") : run->finishedAt));
-    h += "<h2>Scenario</h2><p>" + imgTag("scenario", 360) + "</p>";
-    h += QString("<p>World %1 x %2, %3 obstacles, %4 targets, T = %5; scenario hash %6.</p>")
-             .arg(scenario.world.width)
-             .arg(scenario.world.height)
-             .arg(scenario.obstacles.size())
-             .arg(scenario.targets.count)
-             .arg(scenario.episode.maxSteps)
-             .arg(QString::fromStdString(scenarioHash(scenario)).left(16));
-    h += "<h2>Configuration</h2><table><tr><th>parameter</th><th>value</th></tr>";
-    auto params = store->params(runId);
-    if (params.empty()) {
-        const auto cfg = nlohmann::json::parse(run->config, nullptr, false);
-        for (auto it = cfg.begin(); cfg.is_object() && it != cfg.end(); ++it)
-            params[it.key()] = it->is_string() ? it->get<std::string>() : it->dump();
-    }
-    for (const auto& [k, v] : params) h += "<tr><td>" + esc(k) + "</td><td>" + esc(v) + "</td></tr>";
-    h += "</table>";
-    if (!table.rows.empty()) {
-        h += "<h2>Results (Table II layout)</h2><table><tr>";
-        for (const auto& c : table.header) h += "<th>" + esc(c) + "</th>";
+    return images;
+}
+
+QString kindInWords(const std::string& kind) {
+    if (kind == "train") return "Training";
+    if (kind == "eval") return "Evaluation";
+    if (kind == "compare") return "Comparison";
+    if (kind == "benchmark") return "Benchmark";
+    return QString::fromStdString(kind);
+}
+
+// Each section starts a page, so no heading is left at the foot of one.
+const char* kNewPage = " style=\"page-break-before: always\"";
+
+QString titlePage(const RunData& d, const std::function<QString(const QString&, int)>& img) {
+    const QString name = esc(d.scenario.name.empty() ? d.run.scenarioName : d.scenario.name);
+    QString h = QString("<h1>%1 of %2</h1>").arg(kindInWords(d.run.kind), name);
+    h += QString("<p>Seeker report of run %1, %2 (%3).</p>").arg(d.run.id).arg(esc(d.run.startedAt.substr(0, 16)).replace('T', ' '), esc(d.run.status));
+    h += "<p>" + img("scenario", 380) + "</p>";
+    h += QString("<p>The mission: a %1 x %2 world with %3 obstacles, %4 targets, episodes of at most %5 steps.</p>")
+             .arg(d.scenario.world.width).arg(d.scenario.world.height).arg(d.scenario.obstacles.size()).arg(d.scenario.targets.count)
+             .arg(d.scenario.episode.maxSteps);
+    h += "<h2>Verdict</h2><p>" + verdictParagraph(d) + "</p>";
+    return h;
+}
+
+QString resultsSection(const RunData& d, const Table& table, const std::function<QString(const QString&, int)>& img) {
+    if (table.rows.empty()) return {};
+    QString h = QString("<h2%1>Results</h2><table><tr>").arg(kNewPage);
+    for (const auto& c : table.header) h += "<th>" + esc(c) + "</th>";
+    h += "</tr>";
+    for (const auto& r : table.rows) {
+        h += "<tr>";
+        for (const auto& c : r) h += "<td>" + esc(c) + "</td>";
         h += "</tr>";
-        for (const auto& r : table.rows) {
-            h += "<tr>";
-            for (const auto& c : r) h += "<td>" + esc(c) + "</td>";
-            h += "</tr>";
-        }
-        h += "</table>";
-        if (paper) h += QString("<p>Paper rows: Table %1 (%2), measured on the paper's own maps.</p>").arg(paper->table, paper->label);
-        if (!flown.empty()) {
-            QString legend;
-            for (size_t i = 0; i < planners.size() && i < 3; ++i)
-                legend += (i ? ", " : "") + QString::fromStdString(planners[i]) + QString(" (%1)").arg(i == 0 ? "red" : i == 1 ? "green" : "orange");
-            h += "<h2>Trajectories (first episode)</h2><p>" + imgTag("trajectories", 360) + "</p><p>" + esc(legend) + "</p>";
-        }
     }
-    if (const auto seeds = seedTableForRun(*store, runId); seeds && seeds->seeds > 1) {
-        auto ci = [](const SeedStatistics& st, int d) {
-            return QString("%1 [%2, %3]<br><small>median %4, IQM %5</small>")
-                .arg(st.mean, 0, 'f', d).arg(st.meanCi.lo, 0, 'f', d).arg(st.meanCi.hi, 0, 'f', d).arg(st.median, 0, 'f', d).arg(st.iqm, 0, 'f', d);
-        };
-        h += QString("<h2>Across %1 training seeds</h2><p>The runs of sweep <b>%2</b> on this scenario with this run's training settings but "
-                     "other seeds: each seed's mean over its evaluation episodes, then the mean with its 95 % bootstrap interval over the seeds.</p>")
-                 .arg(seeds->seeds).arg(esc(seeds->sweep));
-        h += "<table><tr><th>planner</th><th>all found %</th><th>success %</th><th>steps</th><th>path length</th></tr>";
-        for (const auto& r : seeds->rows)
-            h += "<tr><td>" + esc(r.planner) + "</td><td>" + ci(r.foundAll, 1) + "</td><td>" + ci(r.success, 1) + "</td><td>" + ci(r.steps, 1) +
-                 "</td><td>" + ci(r.path, 2) + "</td></tr>";
-        h += "</table>";
+    h += "</table>";
+    if (d.paper) h += QString("<p>Paper rows: Table %1 (%2), measured on the paper's own maps.</p>").arg(d.paper->table, d.paper->label);
+    h += "<p>" + img("found_all", 520) + "</p>";
+    const QString traj = img("trajectories", 340);
+    if (!traj.isEmpty()) {
+        QString legend;
+        for (size_t i = 0; i < d.planners.size() && i < 3; ++i)
+            legend += (i ? ", " : "") + QString::fromStdString(d.planners[i]) + QString(" (%1)").arg(i == 0 ? "red" : i == 1 ? "green" : "orange");
+        h += "<p>" + traj + "</p><p>The first episode's flights: " + esc(legend) + ".</p>";
     }
-    bool curves = false;
+    return h;
+}
+
+QString seedsSection(const RunData& d) {
+    const auto seeds = seedTableForRun(*d.store, d.run.id);
+    if (!seeds || seeds->seeds <= 1) return {};
+    auto ci = [](const SeedStatistics& st, int dp) {
+        return QString("%1 [%2, %3]<br><small>median %4, IQM %5</small>")
+            .arg(st.mean, 0, 'f', dp).arg(st.meanCi.lo, 0, 'f', dp).arg(st.meanCi.hi, 0, 'f', dp).arg(st.median, 0, 'f', dp).arg(st.iqm, 0, 'f', dp);
+    };
+    QString h = QString("<h2>Across %1 training seeds</h2><p>The runs of sweep <b>%2</b> on this scenario with this run's training settings but "
+                        "other seeds: each seed's mean over its evaluation episodes, then the mean with its 95 % bootstrap interval over the seeds.</p>")
+                    .arg(seeds->seeds).arg(esc(seeds->sweep));
+    h += "<table><tr><th>planner</th><th>all found %</th><th>success %</th><th>steps</th><th>path length</th></tr>";
+    for (const auto& r : seeds->rows)
+        h += "<tr><td>" + esc(r.planner) + "</td><td>" + ci(r.foundAll, 1) + "</td><td>" + ci(r.success, 1) + "</td><td>" + ci(r.steps, 1) +
+             "</td><td>" + ci(r.path, 2) + "</td></tr>";
+    return h + "</table>";
+}
+
+QString settingsSection(const RunData& d) {
+    QString h = QString("<h2%1>Settings</h2><table><tr><th>setting</th><th>value</th></tr>").arg(kNewPage);
+    for (const auto& [k, v] : settingsInWords(d)) h += "<tr><td>" + esc(k) + "</td><td>" + esc(v) + "</td></tr>";
+    return h + "</table>";
+}
+
+QString curvesSection(const std::function<QString(const QString&, int)>& img) {
+    QString h;
     for (const char* key : {"episode_reward", "eval_success", "critic_loss", "epsilon"}) {
-        const QString tag = imgTag(key, 480);
+        const QString tag = img(key, 460);
         if (tag.isEmpty()) continue;
-        if (!curves) h += "<h2>Training curves</h2>";
-        curves = true;
+        if (h.isEmpty()) h += QString("<h2%1>Training curves</h2>").arg(kNewPage);
         h += "<p>" + tag + "</p>";
     }
-    h += QString("<h2>Provenance</h2><p>Seeker %1 (this run: %2), Qt %3, LibTorch %4, Box2D %5, SQLite %6. Report written %7 from %8.</p>")
-             .arg(SEEKER_VERSION, esc(run->programVersion), qVersion(), QString::fromStdString(torchVersion()),
-                  QString::fromStdString(box2dVersion()), QString::fromStdString(Store::sqliteVersion()),
-                  QDateTime::currentDateTimeUtc().toString(Qt::ISODate), esc(databasePath));
-    h += "</body></html>";
-    if (html) {
-        if (!writeFileAtomic(outPath.toStdString(), h.toStdString(), err)) return error = outPath + ": " + QString::fromStdString(err), false;
-        return true;
-    }
+    return h;
+}
+
+// Provenance closes the last section (no heading of its own to strand).
+QString provenance(const RunData& d, const QString& databasePath) {
+    return QString("<p><small>Provenance: Seeker %1 (this run: %2), Qt %3, LibTorch %4, Box2D %5, SQLite %6; scenario hash %7; "
+                   "seed %8; report written %9 from %10.</small></p>")
+        .arg(SEEKER_VERSION, esc(d.run.programVersion), qVersion(), QString::fromStdString(torchVersion()), QString::fromStdString(box2dVersion()),
+             QString::fromStdString(Store::sqliteVersion()), QString::fromStdString(scenarioHash(d.scenario)).left(16))
+        .arg(d.run.seed)
+        .arg(QDateTime::currentDateTimeUtc().toString(Qt::ISODate), esc(databasePath));
+}
+
+bool writePdf(const QString& html, const std::vector<std::pair<QString, QImage>>& images, qint64 runId, const QString& outPath, QString& error) {
     QTextDocument doc;
     for (const auto& [name, img] : images) doc.addResource(QTextDocument::ImageResource, QUrl("seeker://" + name), img);
-    doc.setHtml(h);
+    doc.setHtml(html);
     // Rendered in memory and written through writeFileAtomic: QPdfWriter reports no write
     // errors, so a full disk would otherwise replace an older report with a truncated one.
     QByteArray pdfBytes;
@@ -324,9 +462,47 @@ bool writeReport(const QString& databasePath, qint64 runId, const QString& outPa
         doc.setPageSize(QSizeF(pdf.width(), pdf.height()));
         doc.print(&pdf);
     }
+    std::string err;
     if (pdfBytes.isEmpty()) return error = outPath + ": the PDF could not be rendered", false;
     if (!writeFileAtomic(outPath.toStdString(), pdfBytes.toStdString(), err)) return error = outPath + ": " + QString::fromStdString(err), false;
     return true;
+}
+
+}  // namespace
+
+bool writeReport(const QString& databasePath, qint64 runId, const QString& outPath, QString& error) {
+    RunData d;
+    if (!loadRun(databasePath, runId, d, error)) return false;
+    const Table table = resultsTable(d);
+    const QString suffix = QFileInfo(outPath).suffix().toLower();
+    std::string err;
+    if (suffix == "csv") {
+        QString csv = table.header.join(',') + "\n";
+        for (const auto& r : table.rows) csv += r.join(',') + "\n";
+        if (!writeFileAtomic(outPath.toStdString(), csv.toStdString(), err)) return error = outPath + ": " + QString::fromStdString(err), false;
+        return true;
+    }
+    if (suffix != "pdf" && suffix != "html" && suffix != "htm") return error = outPath + ": the report's name must end in .pdf, .html or .csv", false;
+    const auto images = reportImages(d);
+    const bool html = suffix != "pdf";
+    // Images inline for HTML, as document resources for the PDF.
+    auto img = [&](const QString& name, int width) {
+        for (const auto& [n, im] : images)
+            if (n == name)
+                return html ? QString("<img width=\"%1\" src=\"data:image/png;base64,%2\">").arg(width).arg(QString::fromLatin1(png(im).toBase64()))
+                            : QString("<img width=\"%1\" src=\"seeker://%2\">").arg(width).arg(name);
+        return QString();
+    };
+    QString h = "<html><head><meta charset=\"utf-8\"><title>Seeker report, run " + QString::number(runId) + "</title>"
+                "<style>body{font-family:sans-serif} table{border-collapse:collapse} td,th{border:1px solid #999;padding:3px 8px}"
+                " th{background:#eee}</style></head><body>";
+    h += titlePage(d, img) + resultsSection(d, table, img) + settingsSection(d) + seedsSection(d) + curvesSection(img);
+    h += provenance(d, databasePath) + "</body></html>";
+    if (html) {
+        if (!writeFileAtomic(outPath.toStdString(), h.toStdString(), err)) return error = outPath + ": " + QString::fromStdString(err), false;
+        return true;
+    }
+    return writePdf(h, images, runId, outPath, error);
 }
 
 }  // namespace seeker::ui
