@@ -25,6 +25,7 @@ add_library(seeker_engine STATIC
     gen/generator.cpp
     gen/mission_generator.cpp
     render/svg.cpp
+    render/scene_draw.cpp
     render/curves.cpp
     render/axis.cpp
     bench/oracle.cpp

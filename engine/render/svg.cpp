@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "geometry/shape.h"
+#include "render/scene_draw.h"
 #include "targets/targets.h"
 #include "world/world.h"
 
@@ -46,29 +47,58 @@ std::string escapeXml(const std::string& s) {
     return o;
 }
 
-std::string polyline(const Canvas& cv, const std::vector<Vec2>& pts) {
+std::string pointList(const Canvas& cv, const std::vector<Vec2>& pts) {
     std::string s;
     for (const auto& p : pts) s += cv.pt(p) + " ";
     return s;
 }
 
-// The heat map's cells as rectangles, shaded by value relative to the largest (zeros left out).
-void heatMap(std::ostringstream& o, const Canvas& cv, const SvgOptions& opt) {
-    float top = 0;
-    for (float v : opt.heat) top = std::max(top, v);
-    if (top <= 0) return;
-    o << "<g shape-rendering=\"crispEdges\"><title>belief</title>\n";
-    for (int j = 0; j < opt.heatNy; ++j)
-        for (int i = 0; i < opt.heatNx; ++i) {
-            const float v = opt.heat[size_t(j) * size_t(opt.heatNx) + size_t(i)];
-            if (v <= 0) continue;
-            const double a = std::sqrt(double(v / top));  // square root: faint mass stays visible
-            o << "<rect x=\"" << cv.x(i * opt.heatCell) << "\" y=\"" << cv.y((j + 1) * opt.heatCell) << "\" width=\""
-              << cv.num(opt.heatCell) << "\" height=\"" << cv.num(opt.heatCell) << "\" fill=\"#e6550d\" fill-opacity=\""
-              << std::round(a * 0.85 * 1000) / 1000 << "\"/>\n";
-        }
-    o << "</g>\n";
+std::string color(const Rgba& c) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c.r, c.g, c.b);
+    return buf;
 }
+
+// The SVG back-end of the scene's painter interface (render/scene_draw.h).
+class SvgPainter : public ScenePainter {
+public:
+    SvgPainter(std::ostringstream& o, const Canvas& cv) : o_(o), cv_(cv) {}
+    void polygon(const std::vector<Vec2>& pts, const Pen& pen, const Brush& brush, const std::string& title) override {
+        o_ << "<polygon points=\"" << pointList(cv_, pts) << "\"" << paint(pen, brush) << ">";
+        if (!title.empty() && title != "obstacle" && title != "UAV") o_ << "<title>" << escapeXml(title) << "</title>";
+        o_ << "</polygon>\n";
+    }
+    void circle(const Vec2& c, double r, const Pen& pen, const Brush& brush) override {
+        o_ << "<circle cx=\"" << cv_.x(c.x()) << "\" cy=\"" << cv_.y(c.y()) << "\" r=\"" << cv_.num(r) << "\"" << paint(pen, brush) << "/>\n";
+    }
+    void polyline(const std::vector<Vec2>& pts, const Pen& pen) override {
+        o_ << "<polyline points=\"" << pointList(cv_, pts) << "\"" << paint(pen, Brush::empty()) << " stroke-linejoin=\"round\"/>\n";
+    }
+    void cell(const Vec2& ll, double side, const Rgba& c) override {
+        o_ << "<rect x=\"" << cv_.x(ll.x()) << "\" y=\"" << cv_.y(ll.y() + side) << "\" width=\"" << cv_.num(side) << "\" height=\"" << cv_.num(side)
+           << "\" fill=\"" << color(c) << "\" fill-opacity=\"" << std::round(c.a * 1000) / 1000 << "\" shape-rendering=\"crispEdges\"/>\n";
+    }
+
+    void beginLayer(const std::string& name) override { o_ << "<g><title>" << escapeXml(name) << "</title>\n"; }
+    void endLayer() override { o_ << "</g>\n"; }
+
+private:
+    std::string paint(const Pen& pen, const Brush& brush) const {
+        std::ostringstream a;
+        if (brush.none) a << " fill=\"none\"";
+        else {
+            a << " fill=\"" << color(brush.color) << "\"";
+            if (brush.color.a < 1) a << " fill-opacity=\"" << std::round(brush.color.a * 1000) / 1000 << "\"";
+        }
+        a << " stroke=\"" << color(pen.color) << "\"";
+        if (pen.color.a < 1) a << " stroke-opacity=\"" << pen.color.a << "\"";
+        if (pen.width > 0) a << " stroke-width=\"" << cv_.num(pen.width) << "\"";
+        if (pen.dashed) a << " stroke-dasharray=\"4 3\"";
+        return a.str();
+    }
+    std::ostringstream& o_;
+    const Canvas& cv_;
+};
 
 }  // namespace
 
@@ -80,36 +110,19 @@ std::string renderScenarioSvg(const Scenario& s, const SvgOptions& opt) {
     o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << cv.num(X) << "\" height=\"" << cv.x(Y) + legendH
       << "\" viewBox=\"0 0 " << cv.num(X) << " " << cv.x(Y) + legendH << "\">\n";
     o << "<title>" << escapeXml(s.name.empty() ? "scenario" : s.name) << "</title>\n";
-    o << "<rect x=\"0\" y=\"0\" width=\"" << cv.num(X) << "\" height=\"" << cv.num(Y)
-      << "\" fill=\"#fbfbf8\" stroke=\"#333\" stroke-width=\"2\"/>\n";
-    if (!opt.heat.empty()) heatMap(o, cv, opt);
-    // The targets' prior area, the goal (3 sigma, or its area) and the UAV's start area.
-    o << "<polygon points=\"" << polyline(cv, s.targets.prior.outline())
-      << "\" fill=\"#2ca02c\" fill-opacity=\"0.18\" stroke=\"#2ca02c\"><title>targets' prior area</title></polygon>\n";
-    if (s.goal.isArea)
-        o << "<polygon points=\"" << polyline(cv, s.goal.area.outline())
-          << "\" fill=\"#9467bd\" fill-opacity=\"0.08\" stroke=\"#9467bd\" stroke-dasharray=\"4 3\"><title>goal area</title></polygon>\n";
-    else
-        o << "<circle cx=\"" << cv.x(s.goal.mean.x()) << "\" cy=\"" << cv.y(s.goal.mean.y()) << "\" r=\""
-          << cv.num(std::max(3 * s.goal.sigma, 0.3)) << "\" fill=\"#9467bd\" fill-opacity=\"0.18\" stroke=\"#9467bd\" stroke-dasharray=\"4 3\"/>\n";
-    if (s.uav.startArea)
-        o << "<polygon points=\"" << polyline(cv, s.uav.startArea->outline())
-          << "\" fill=\"#ff7f0e\" fill-opacity=\"0.15\" stroke=\"#ff7f0e\"><title>UAV start area</title></polygon>\n";
-    for (const auto& ob : s.obstacles) {
-        if (auto c = std::get_if<CircleObstacle>(&ob)) {
-            o << "<circle cx=\"" << cv.x(c->center.x()) << "\" cy=\"" << cv.y(c->center.y()) << "\" r=\"" << cv.num(c->radius)
-              << "\" fill=\"#7f7f7f\" stroke=\"#444\"/>\n";
-        } else {
-            o << "<polygon points=\"" << polyline(cv, obstacleOutline(ob)) << "\" fill=\"#7f7f7f\" stroke=\"#444\"/>\n";
-        }
-    }
+    SvgPainter painter(o, cv);
+    SceneLayers layers;
+    layers.fieldOfObservation = false;  // drawn last, over the paths, below
+    if (!opt.heat.empty()) layers.heat = &opt.heat, layers.heatNx = opt.heatNx, layers.heatNy = opt.heatNy, layers.heatCell = opt.heatCell;
+    if (!opt.uavStarts.empty()) layers.uav = opt.uavStarts.front(), layers.uavGiven = true;
+    drawScene(s, painter, layers);
     if (opt.showRoutes) {
         World world(s);
         TargetPlanner planner(s, world);
         TargetPlan plan = planner.plan(opt.routeSeed);
         for (size_t i = 0; i < plan.routes.size(); ++i) {
             const char* color = i == 0 ? "#1f77b4" : "#17becf";
-            o << "<polyline points=\"" << polyline(cv, plan.routes[i].points()) << "\" fill=\"none\" stroke=\"" << color
+            o << "<polyline points=\"" << pointList(cv, plan.routes[i].points()) << "\" fill=\"none\" stroke=\"" << color
               << "\" stroke-width=\"1.5\" stroke-dasharray=\"5 3\"/>\n";
             o << "<circle cx=\"" << cv.x(plan.starts[i].x()) << "\" cy=\"" << cv.y(plan.starts[i].y()) << "\" r=\"3\" fill=\"" << color
               << "\"/>\n";
@@ -119,7 +132,7 @@ std::string renderScenarioSvg(const Scenario& s, const SvgOptions& opt) {
     }
     for (const auto& p : opt.paths) {
         if (p.points.empty()) continue;
-        o << "<polyline points=\"" << polyline(cv, p.points) << "\" fill=\"none\" stroke=\"" << p.color << "\" stroke-width=\""
+        o << "<polyline points=\"" << pointList(cv, p.points) << "\" fill=\"none\" stroke=\"" << p.color << "\" stroke-width=\""
           << cv.num(p.width) << "\" stroke-linejoin=\"round\"><title>" << escapeXml(p.label) << "</title></polyline>\n";
         if (p.markEnds)
             o << "<circle cx=\"" << cv.x(p.points.back().x()) << "\" cy=\"" << cv.y(p.points.back().y()) << "\" r=\"3.5\" fill=\""
@@ -132,8 +145,7 @@ std::string renderScenarioSvg(const Scenario& s, const SvgOptions& opt) {
     if (opt.showFieldOfObservation)
         o << "<circle cx=\"" << cv.x(u.x()) << "\" cy=\"" << cv.y(u.y()) << "\" r=\"" << cv.num(s.sensing.foRadius)
           << "\" fill=\"#ff7f0e\" fill-opacity=\"0.07\" stroke=\"#ff7f0e\" stroke-dasharray=\"2 3\"/>\n";
-    o << "<polygon points=\"" << cv.pt(u + Vec2(0, 0.9)) << " " << cv.pt(u + Vec2(-0.7, -0.6)) << " " << cv.pt(u + Vec2(0.7, -0.6))
-      << "\" fill=\"#ff7f0e\" stroke=\"#a04000\"/>\n";
+    drawUav(painter, u);  // on top of the paths
     if (opt.showLegend) {
         const double ly = cv.x(Y) + 18;
         o << "<g font-family=\"sans-serif\" font-size=\"12\" fill=\"#222\">";

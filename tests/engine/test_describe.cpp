@@ -1,10 +1,13 @@
-// Problems in the operator's words (scenario/describe.h), and the axis ticks of every chart
-// (render/axis.h).
+// Problems in the operator's words (scenario/describe.h), the axis ticks of every chart
+// (render/axis.h), and the scene's one drawing (render/scene_draw.h).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include <algorithm>
+
 #include "render/axis.h"
+#include "render/scene_draw.h"
 #include "scenario/describe.h"
 #include "scenario/validate.h"
 
@@ -47,4 +50,35 @@ TEST(Axis, TicksAreNiceStepsAndPlainNumbers) {
     EXPECT_LT(flat.min, flat.max);
     const AxisTicks bad = niceAxis(std::nan(""), 1, 5);
     EXPECT_EQ(bad.min, 0);
+}
+
+// One drawing of the scene (render/scene_draw.h): every front end gets the same primitives in
+// the same order; the SVG writer is one of them.
+namespace {
+struct Recorder : ScenePainter {
+    std::vector<std::string> calls;
+    void polygon(const std::vector<Vec2>&, const Pen&, const Brush&, const std::string& title) override { calls.push_back("polygon " + title); }
+    void circle(const Vec2&, double, const Pen&, const Brush&) override { calls.push_back("circle"); }
+    void polyline(const std::vector<Vec2>&, const Pen&) override { calls.push_back("polyline"); }
+    void cell(const Vec2&, double, const Rgba&) override { calls.push_back("cell"); }
+};
+}  // namespace
+
+TEST(SceneDraw, OneDrawingInAFixedOrderForEveryFrontEnd) {
+    Scenario s;
+    s.obstacles = {CircleObstacle{{20, 20}, 2}, RectObstacle{{30, 30}, {2, 1}, 0.3}, PolygonObstacle{{{40, 5}, {45, 5}, {42, 9}}}};
+    s.uav.startArea = Area::rect({20, 2}, {34, 8});
+    Recorder r;
+    drawScene(s, r);
+    const std::vector<std::string> expected = {"polygon world", "polygon targets' prior area", "circle", "polygon UAV start area", "circle",
+                                               "polygon obstacle", "polygon obstacle", "circle", "polygon UAV"};
+    EXPECT_EQ(r.calls, expected);
+    // A heat map is drawn first, over the world, one cell per non-zero value.
+    std::vector<float> heat = {0, 1, 0.5f, 0};
+    SceneLayers l;
+    l.heat = &heat, l.heatNx = 2, l.heatNy = 2, l.heatCell = 5;
+    Recorder h;
+    drawScene(s, h, l);
+    EXPECT_EQ(std::count(h.calls.begin(), h.calls.end(), "cell"), 2);
+    EXPECT_EQ(h.calls[1], "cell");
 }

@@ -28,6 +28,7 @@
 #include <cmath>
 
 #include "agent/session.h"
+#include "draw/qt_scene_painter.h"
 #include "core/install_paths.h"
 #include "editor/scenario_document.h"
 #include "eval/paper_results.h"
@@ -40,7 +41,7 @@ namespace seeker::ui {
 
 namespace {
 QPointF qp(const Vec2& v) { return {v.x(), v.y()}; }
-const QColor kTargetColors[] = {QColor(31, 119, 180), QColor(23, 190, 207)};
+const QColor kTargetColors[] = {qcolor(palette::route), qcolor(palette::route2)};
 
 // Both planners on the same seeds, in whatever thread calls it.
 // The planners a policy can be measured against, with what the operator reads.
@@ -109,35 +110,19 @@ void ReplayPane::setEpisode(const Scenario& s, const EvaluatedEpisode* e) {
     targets_.clear();
     hits_.clear();
     const double X = s.world.width, Y = s.world.height;
-    scene_->addRect(QRectF(0, 0, X, Y), QPen(QColor(50, 50, 50), 0), QBrush(QColor(251, 251, 248)));
-    // The belief frames of this episode (flown again from its seed and actions), drawn under
-    // the obstacles and paths.
+    // The scene's one drawing (render/scene_draw.h); the belief frames of this episode (flown
+    // again from its seed and actions) as its heat layer, under the areas and obstacles.
     belief_ = e ? beliefFrames(s, e->outcome.seed, e->trace.actions) : BeliefFrames{};
-    beliefItem_ = scene_->addPixmap(QPixmap());
-    beliefItem_->setTransform(QTransform::fromScale(belief_.cell, belief_.cell));
-    beliefItem_->setTransformationMode(Qt::FastTransformation);
-    beliefItem_->setZValue(-1);
-    QColor zf(44, 160, 44);
-    zf.setAlphaF(0.18f);
-    {
-        QPolygonF prior;
-        for (const auto& v : s.targets.prior.outline()) prior << qp(v);
-        scene_->addPolygon(prior, QPen(QColor(44, 160, 44), 0), QBrush(zf));
-    }
-    for (const auto& o : s.obstacles) {
-        if (auto c = std::get_if<CircleObstacle>(&o))
-            scene_->addEllipse(QRectF(c->center.x() - c->radius, c->center.y() - c->radius, 2 * c->radius, 2 * c->radius), QPen(Qt::darkGray, 0),
-                               QBrush(QColor(127, 127, 127)));
-        else {
-            QPolygonF poly;
-            for (const auto& p : obstacleOutline(o)) poly << qp(p);
-            scene_->addPolygon(poly, QPen(Qt::darkGray, 0), QBrush(QColor(127, 127, 127)));
-        }
-    }
+    SceneLayers layers;
+    layers.fieldOfObservation = false;  // the moving items below show the UAV and its FO
+    layers.uavMarker = false;
+    sceneItem_ = new SceneItem(s, layers);
+    sceneItem_->setZValue(-1);
+    scene_->addItem(sceneItem_);
     QColor fo(255, 127, 14);
     fo.setAlphaF(0.08f);
-    fo_ = scene_->addEllipse(QRectF(), QPen(QColor(255, 127, 14), 0, Qt::DotLine), QBrush(fo));
-    path_ = scene_->addPath(QPainterPath(), QPen(QColor(214, 39, 40), 0.3));
+    fo_ = scene_->addEllipse(QRectF(), QPen(qcolor(palette::uav), 0, Qt::DotLine), QBrush(fo));
+    path_ = scene_->addPath(QPainterPath(), QPen(qcolor(palette::path), 0.3));
     path_->setZValue(3);
     const size_t h = e && !e->trace.targets.empty() ? e->trace.targets[0].size() : 0;
     for (size_t i = 0; i < h; ++i) {
@@ -148,7 +133,7 @@ void ReplayPane::setEpisode(const Scenario& s, const EvaluatedEpisode* e) {
     }
     QPolygonF tri;
     tri << QPointF(0, 1.0) << QPointF(-0.8, -0.7) << QPointF(0.8, -0.7);
-    uav_ = scene_->addPolygon(tri, QPen(QColor(160, 64, 0), 0), QBrush(QColor(255, 127, 14)));
+    uav_ = scene_->addPolygon(tri, QPen(qcolor(palette::uavEdge), 0), QBrush(qcolor(palette::uav)));
     uav_->setZValue(5);
     scene_->setSceneRect(-1, -1, X + 2, Y + 2);
     view_->fitInView(scene_->sceneRect(), Qt::KeepAspectRatio);
@@ -157,28 +142,8 @@ void ReplayPane::setEpisode(const Scenario& s, const EvaluatedEpisode* e) {
 
 void ReplayPane::setShowBelief(bool on) {
     showBelief_ = on;
-    if (beliefItem_) beliefItem_->setVisible(on);
+    if (episode_) showStep(shownStep_);
 }
-
-namespace {
-// The belief as a heat map: the palette's belief colour, opacity by the square root of the
-// cell's share of the frame's peak (faint mass stays visible).
-QImage beliefImage(const BeliefFrames& f, size_t t) {
-    QImage img(f.nx, f.ny, QImage::Format_ARGB32);
-    img.fill(Qt::transparent);
-    if (t >= f.frames.size()) return img;
-    const auto& v = f.frames[t];
-    float peak = 0;
-    for (float x : v) peak = std::max(peak, x);
-    if (peak <= 0) return img;
-    for (int j = 0; j < f.ny; ++j)
-        for (int i = 0; i < f.nx; ++i) {
-            const float x = v[size_t(j * f.nx + i)] / peak;
-            if (x > 0.002f) img.setPixelColor(i, j, QColor(148, 40, 189, int(200 * std::sqrt(x))));
-        }
-    return img;
-}
-}  // namespace
 
 void ReplayPane::showStep(int t) {
     if (!episode_ || episode_->trace.uav.empty()) {
@@ -187,10 +152,12 @@ void ReplayPane::showStep(int t) {
     }
     const auto& tr = episode_->trace;
     t = std::clamp(t, 0, int(tr.uav.size()) - 1);
-    if (beliefItem_ && !belief_.frames.empty()) {
-        beliefItem_->setPixmap(QPixmap::fromImage(beliefImage(belief_, std::min(size_t(t), belief_.frames.size() - 1))));
-        beliefItem_->setVisible(showBelief_);
+    if (sceneItem_) {
+        if (showBelief_ && !belief_.frames.empty())
+            sceneItem_->setHeat(&belief_.frames[std::min(size_t(t), belief_.frames.size() - 1)], belief_.nx, belief_.ny, belief_.cell);
+        else sceneItem_->setHeat(nullptr, 0, 0, 1);
     }
+    shownStep_ = t;
     QPainterPath p;
     p.moveTo(qp(tr.uav[0]));
     double flown = 0;
@@ -235,7 +202,7 @@ void ReplayPane::showStep(int t) {
             x.lineTo(m.x() + 0.7, m.y() + 0.7);
             x.moveTo(m.x() - 0.7, m.y() + 0.7);
             x.lineTo(m.x() + 0.7, m.y() - 0.7);
-            hits_.push_back(scene_->addPath(x, QPen(QColor(214, 39, 40), 0.3)));
+            hits_.push_back(scene_->addPath(x, QPen(qcolor(palette::hit), 0.35)));  // not the path's red
             hits_.back()->setZValue(6);
         }
     readout_->setText(QString("step %1: flown %2, visited %3/%4, hits %5, best unvisited confidence %6")

@@ -68,8 +68,9 @@ private:
     std::vector<QGraphicsEllipseItem*> targets_;
     std::vector<QGraphicsPathItem*> hits_;
     BeliefFrames belief_;
-    QGraphicsPixmapItem* beliefItem_ = nullptr;
+    class SceneItem* sceneItem_ = nullptr;
     bool showBelief_ = true;
+    int shownStep_ = 0;
 };
 
 class CompareView : public QWidget {

@@ -10,6 +10,7 @@
 
 #include <cmath>
 
+#include "draw/qt_scene_painter.h"
 #include "geometry/polygon.h"
 #include "geometry/shape.h"
 #include "json/json_reader.h"
@@ -24,8 +25,9 @@ namespace {
 QPointF qp(const Vec2& v) { return {v.x(), v.y()}; }
 Vec2 vp(const QPointF& p) { return {p.x(), p.y()}; }
 
-const QColor kObstacle(120, 120, 120), kObstacleSelected(70, 110, 190), kInvalid(214, 39, 40);
-const QColor kStartZone(44, 160, 44), kGoal(148, 103, 189), kUav(255, 127, 14), kRoute(31, 119, 180);
+// The scene's palette (render/scene_draw.h), with the editor's own selection and problem colours.
+const QColor kObstacle = qcolor(palette::obstacle), kObstacleSelected(70, 110, 190), kInvalid(214, 39, 40);
+const QColor kStartZone = qcolor(palette::prior), kGoal = qcolor(palette::goal), kUav = qcolor(palette::uav), kRoute = qcolor(palette::route);
 constexpr double kHandle = 0.45;  // world units
 
 QPolygonF outline(const Obstacle& o) {

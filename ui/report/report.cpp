@@ -21,6 +21,7 @@
 
 #include "agent/session.h"
 #include "core/file_io.h"
+#include "draw/qt_scene_painter.h"
 #include "render/axis.h"
 #include "eval/evaluate.h"
 #include "eval/compare.h"
@@ -39,8 +40,9 @@ namespace {
 QString esc(const QString& s) { return s.toHtmlEscaped(); }
 QString esc(const std::string& s) { return QString::fromStdString(s).toHtmlEscaped(); }
 
-// The scenario (and flown paths) drawn into an image, y up.
-QImage mapImage(const Scenario& s, const std::vector<std::pair<std::vector<Vec2>, QColor>>& paths, int px = 520) {
+// The scenario (and flown paths) drawn into an image, y up: the scene's one drawing
+// (render/scene_draw.h) through the Qt painter.
+QImage mapImage(const Scenario& s, const std::vector<std::vector<Vec2>>& paths, int px = 520) {
     QImage img(px, px, QImage::Format_RGB32);
     img.fill(Qt::white);
     QPainter p(&img);
@@ -48,37 +50,11 @@ QImage mapImage(const Scenario& s, const std::vector<std::pair<std::vector<Vec2>
     const double k = (px - 20) / std::max(s.world.width, s.world.height);
     p.translate(10, px - 10);
     p.scale(k, -k);
-    p.fillRect(QRectF(0, 0, s.world.width, s.world.height), QColor(251, 251, 248));
-    p.setPen(QPen(QColor(50, 50, 50), 0));
-    p.drawRect(QRectF(0, 0, s.world.width, s.world.height));
-    p.setBrush(QColor(44, 160, 44, 50));
-    {
-        QPolygonF prior;
-        for (const auto& v : s.targets.prior.outline()) prior << QPointF(v.x(), v.y());
-        p.drawPolygon(prior);
-    }
-    p.setBrush(QColor(127, 127, 127));
-    for (const auto& o : s.obstacles) {
-        if (auto c = std::get_if<CircleObstacle>(&o)) {
-            p.drawEllipse(QPointF(c->center.x(), c->center.y()), c->radius, c->radius);
-        } else {
-            QPolygonF poly;
-            for (const auto& v : obstacleOutline(o)) poly << QPointF(v.x(), v.y());
-            p.drawPolygon(poly);
-        }
-    }
-    p.setBrush(Qt::NoBrush);
-    for (const auto& [pts, color] : paths) {
-        if (pts.size() < 2) continue;
-        QPainterPath path;
-        path.moveTo(pts[0].x(), pts[0].y());
-        for (size_t i = 1; i < pts.size(); ++i) path.lineTo(pts[i].x(), pts[i].y());
-        p.setPen(QPen(color, 0.35));
-        p.drawPath(path);
-    }
-    p.setBrush(QColor(255, 127, 14));
-    p.setPen(QPen(QColor(160, 64, 0), 0));
-    p.drawEllipse(QPointF(s.uav.start.x(), s.uav.start.y()), 0.8, 0.8);
+    QtScenePainter painter(p);
+    SceneLayers layers;
+    layers.fieldOfObservation = false;
+    drawScene(s, painter, layers);
+    for (size_t i = 0; i < paths.size(); ++i) drawPath(painter, paths[i], int(i), 0.35);
     return img;
 }
 
@@ -334,11 +310,9 @@ QImage foundAllCurve(const RunData& d, int w = 620, int h = 300) {
 std::vector<std::pair<QString, QImage>> reportImages(const RunData& d) {
     std::vector<std::pair<QString, QImage>> images;
     images.push_back({"scenario", mapImage(d.scenario, {})});
-    const QColor colors[] = {QColor(214, 39, 40), QColor(44, 160, 44), QColor(255, 127, 14)};
-    std::vector<std::pair<std::vector<Vec2>, QColor>> flown;
-    int ci = 0;
+    std::vector<std::vector<Vec2>> flown;
     for (const auto& p : d.planners)
-        if (d.firstPath.count(p) && !d.firstPath.at(p).empty()) flown.push_back({d.firstPath.at(p), colors[ci++ % 3]});
+        if (d.firstPath.count(p) && !d.firstPath.at(p).empty()) flown.push_back(d.firstPath.at(p));
     if (!flown.empty()) images.push_back({"trajectories", mapImage(d.scenario, flown)});
     if (!d.planners.empty()) images.push_back({"found_all", foundAllCurve(d)});
     struct Chart {
@@ -394,7 +368,7 @@ QString resultsSection(const RunData& d, const Table& table, const std::function
     if (!traj.isEmpty()) {
         QString legend;
         for (size_t i = 0; i < d.planners.size() && i < 3; ++i)
-            legend += (i ? ", " : "") + QString::fromStdString(d.planners[i]) + QString(" (%1)").arg(i == 0 ? "red" : i == 1 ? "green" : "orange");
+            legend += (i ? ", " : "") + QString::fromStdString(d.planners[i]) + QString(" (%1)").arg(i == 0 ? "red" : i == 1 ? "green" : "blue");
         h += "<p>" + traj + "</p><p>The first episode's flights: " + esc(legend) + ".</p>";
     }
     return h;

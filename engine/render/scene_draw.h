@@ -1,0 +1,77 @@
+#pragma once
+// One drawing of a mission, behind a small painter interface (Box2D's b2Draw is the model):
+// drawScene walks the scenario in a fixed order with one palette, and each front end implements
+// ScenePainter: the SVG writer (render/svg.cpp, `seeker-cli render`), Qt's QPainter
+// (ui/draw/qt_scene_painter.h: the replay, the reports' pictures, the editor's palette).
+// Coordinates are world units, y up; widths are world units, 0 a hairline.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/vec.h"
+#include "scenario/scenario.h"
+
+namespace seeker {
+
+struct Rgba {
+    uint8_t r = 0, g = 0, b = 0;
+    double a = 1.0;
+    Rgba withAlpha(double alpha) const { return {r, g, b, alpha}; }
+};
+
+struct Pen {
+    Rgba color;
+    double width = 0.0;  // world units; 0: a hairline
+    bool dashed = false;
+};
+
+struct Brush {
+    Rgba color;
+    bool none = false;
+    static Brush empty() { return {{}, true}; }
+};
+
+// The palette: every front end draws the mission in these.
+namespace palette {
+constexpr Rgba world{251, 251, 248}, frame{50, 50, 50};
+constexpr Rgba obstacle{127, 127, 127}, obstacleEdge{68, 68, 68};
+constexpr Rgba prior{44, 160, 44}, goal{148, 103, 189}, uav{255, 127, 14}, uavEdge{160, 64, 0};
+constexpr Rgba route{31, 119, 180}, route2{23, 190, 207};
+constexpr Rgba path{214, 39, 40}, hit{120, 0, 120}, belief{148, 40, 189};
+constexpr Rgba paths[] = {{214, 39, 40}, {44, 160, 44}, {31, 119, 180}, {255, 127, 14}};
+}  // namespace palette
+
+class ScenePainter {
+public:
+    virtual ~ScenePainter() = default;
+    virtual void polygon(const std::vector<Vec2>& points, const Pen& pen, const Brush& brush, const std::string& title) = 0;
+    virtual void circle(const Vec2& center, double radius, const Pen& pen, const Brush& brush) = 0;
+    virtual void polyline(const std::vector<Vec2>& points, const Pen& pen) = 0;
+    // A square cell of the heat map (the belief), lower-left corner and side.
+    virtual void cell(const Vec2& lowerLeft, double side, const Rgba& color) = 0;
+    // A named group of primitives (e.g. "belief"); front ends may ignore it.
+    virtual void beginLayer(const std::string& name) { (void)name; }
+    virtual void endLayer() {}
+};
+
+struct SceneLayers {
+    bool fieldOfObservation = true;
+    bool uavMarker = true;            // false: the caller draws a moving UAV itself
+    Vec2 uav{0, 0};
+    bool uavGiven = false;            // false: the scenario's start
+    const std::vector<float>* heat = nullptr;  // a heat map under the rest: row-major cells from (0, 0)
+    int heatNx = 0, heatNy = 0;
+    double heatCell = 1.0;
+};
+
+// The world, the heat map, the prior, goal and UAV start areas, the obstacles, the UAV and its
+// field of observation, in that order.
+void drawScene(const Scenario& s, ScenePainter& p, const SceneLayers& layers = {});
+
+// Flown paths over the scene, in the palette's path colours by index.
+void drawPath(ScenePainter& p, const std::vector<Vec2>& points, int index, double width = 0.3);
+
+// The UAV as a small triangle at position.
+void drawUav(ScenePainter& p, const Vec2& position);
+
+}  // namespace seeker

@@ -1,0 +1,45 @@
+#pragma once
+// The Qt back-end of the scene's painter interface (render/scene_draw.h): draws through a
+// QPainter in world units (the caller sets the transform, y up), and a QGraphicsItem that draws
+// a scenario's static scene with it, for views built on QGraphicsScene (the replay).
+#include <QColor>
+#include <QGraphicsItem>
+#include <QPainter>
+
+#include "render/scene_draw.h"
+
+namespace seeker::ui {
+
+inline QColor qcolor(const Rgba& c) { return QColor(c.r, c.g, c.b, int(std::lround(c.a * 255))); }
+
+class QtScenePainter : public ScenePainter {
+public:
+    explicit QtScenePainter(QPainter& p) : p_(p) {}
+    void polygon(const std::vector<Vec2>& points, const Pen& pen, const Brush& brush, const std::string& title) override;
+    void circle(const Vec2& center, double radius, const Pen& pen, const Brush& brush) override;
+    void polyline(const std::vector<Vec2>& points, const Pen& pen) override;
+    void cell(const Vec2& lowerLeft, double side, const Rgba& color) override;
+
+private:
+    void use(const Pen& pen, const Brush& brush);
+    QPainter& p_;
+};
+
+// A scenario's scene (drawScene) as one item of a QGraphicsScene in world coordinates.
+class SceneItem : public QGraphicsItem {
+public:
+    SceneItem(const Scenario& s, SceneLayers layers) : s_(s), layers_(layers) {}
+    QRectF boundingRect() const override { return QRectF(-1, -1, s_.world.width + 2, s_.world.height + 2); }
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) override;
+    // The heat map drawn under the areas and obstacles (nullptr: none); the frame must outlive it.
+    void setHeat(const std::vector<float>* frame, int nx, int ny, double cell) {
+        layers_.heat = frame, layers_.heatNx = nx, layers_.heatNy = ny, layers_.heatCell = cell;
+        update();
+    }
+
+private:
+    Scenario s_;
+    SceneLayers layers_;
+};
+
+}  // namespace seeker::ui
