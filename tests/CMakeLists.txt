@@ -78,6 +78,7 @@ set_tests_properties(ui.editor PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen
 add_executable(seeker_desktop_tests ui/test_desktop.cpp)
 target_link_libraries(seeker_desktop_tests PRIVATE seeker_ui Qt6::Test)
 target_include_directories(seeker_desktop_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(seeker_desktop_tests PRIVATE SEEKER_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 add_test(NAME ui.desktop COMMAND seeker_desktop_tests)
 set_tests_properties(ui.desktop PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 

@@ -14,6 +14,7 @@
 #include <QtCharts/QChartView>
 
 #include "compare/compare_view.h"
+#include "core/install_paths.h"
 #include "editor/map_scene.h"
 #include "editor/map_view.h"
 #include "editor/scenario_document.h"
@@ -209,6 +210,27 @@ private slots:
         polygon(Tool::Polygon, ell);
         QCOMPARE(w->document()->scenario().obstacles.size(), size_t(1));
         w->document()->undoStack()->setClean();
+    }
+
+    // The shipped generalist is the comparison's default and flies a search mission beside
+    // belief-greedy; the verdict names both and says whether the difference is beyond seed
+    // noise; the replay shows the belief. With SEEKER_SCREENSHOT_DIR set, the window is saved.
+    void theComparisonFliesTheShippedGeneralistWithAVerdict() {
+        auto w = window("compare.db", QSize(1280, 720));
+        QVERIFY(w);
+        QCOMPARE(w->comparison()->policyFile(), QString::fromStdString(shippedGeneralistPolicy()));
+        QVERIFY(w->openExample(QString(SEEKER_SCENARIO_DIR) + "/search3.json"));
+        w->comparison()->setPlanner("belief-greedy");
+        QString err;
+        QVERIFY2(w->comparison()->compare(w->comparison()->policyFile(), 1, 8, err, true), qPrintable(err));
+        const QString v = w->comparison()->verdictText();
+        QVERIFY2(v.contains("generalist") && v.contains("belief-greedy") && v.contains("seed noise"), qPrintable(v));
+        QVERIFY(w->comparison()->pane(0)->hasBelief());
+        w->findChild<QDockWidget*>("dock.comparison")->raise();
+        w->comparison()->setStep(6);
+        QTest::qWait(100);
+        if (const QByteArray dir = qgetenv("SEEKER_SCREENSHOT_DIR"); !dir.isEmpty())
+            QVERIFY(w->grab().save(QString::fromUtf8(dir) + "/comparison-search3-1280.png"));
     }
 
     void chartAxesHaveTitlesAndPlainTicks() {

@@ -273,7 +273,7 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
     verdict_->setStyleSheet("font-weight: bold");
     v->addWidget(verdict_);
     auto* maps = new QHBoxLayout;
-    left_ = new ReplayPane("DDPG");
+    left_ = new ReplayPane("Policy");
     right_ = new ReplayPane(QString(kPlanners[0].second));
     maps->addWidget(left_);
     maps->addWidget(right_);
@@ -283,8 +283,7 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
     summary_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     summary_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     episodes_ = new QTableWidget(0, 9);
-    episodes_->setHorizontalHeaderLabels({"seed", "DDPG success", "DDPG path", "DDPG steps", "DDPG hits", "bench success", "bench path", "bench steps",
-                                          "bench hits"});
+    episodes_->setHorizontalHeaderLabels({"seed", "policy: visited %", "path", "steps", "hits", "planner: visited %", "path", "steps", "hits"});
     episodes_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     episodes_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     episodes_->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -369,6 +368,7 @@ void CompareView::onFinished(ComparisonResult r) {
         return;
     }
     result_ = std::move(r);
+    left_->setTitle(QString::fromStdString(result_->ddpg.planner));  // "generalist", "ddpg", ...
     fillTables();
     QString stored;
     if (!databasePath_.isEmpty()) {

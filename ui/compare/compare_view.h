@@ -96,6 +96,7 @@ public:
     int stepCount() const;
     QString readout(int pane) const;
     QTableWidget* summaryTable() const { return summary_; }
+    ReplayPane* pane(int i) const { return i == 0 ? left_ : right_; }
     QTableWidget* episodeTable() const { return episodes_; }
 
 signals:
