@@ -69,6 +69,15 @@ int sacBench(double seconds) {
         el = std::chrono::duration<double>(clock_type::now() - t0).count();
     }
     const double ups = updates / el;
+    // The shipped method's update: imitation alone (the actor fitted to the teacher's labels).
+    int imitations = 0;
+    const auto t1 = clock_type::now();
+    double el1 = 0;
+    while (el1 < seconds) {
+        for (int k = 0; k < 5; ++k) agent.imitate(obs, act);
+        imitations += 5;
+        el1 = std::chrono::duration<double>(clock_type::now() - t1).count();
+    }
     std::string pyError;
     const nlohmann::json py = pythonUpdates("sac_update.py", seconds, pyError);
     const double one = trainingStepsPerSecond(1, 4 * seconds), two = trainingStepsPerSecond(2, 4 * seconds);
@@ -81,6 +90,7 @@ int sacBench(double seconds) {
     j["updates"] = updates;
     j["seconds"] = el;
     j["updates_per_second"] = ups;
+    j["imitation_updates_per_second"] = imitations / el1;
     if (py.is_object()) {
         j["python_updates_per_second"] = py["updates_per_second"];
         j["ratio_to_python"] = ups / py["updates_per_second"].get<double>();
