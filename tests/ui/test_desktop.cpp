@@ -151,7 +151,7 @@ private slots:
         QCOMPARE(charts.size(), 4);
         for (auto* c : charts) {
             why = outOfSight(c, w.get());
-            QVERIFY2(why.isEmpty(), qPrintable(c->chart()->title() + ": " + why));
+            QVERIFY2(why.isEmpty(), qPrintable(c->chart()->objectName() + ": " + why));
         }
         w->findChild<QDockWidget*>("dock.comparison")->raise();
         QTest::qWait(50);
@@ -195,6 +195,13 @@ private slots:
         polygon(Tool::UavArea, {{20, 2}, {34, 2}, {34, 8}, {20, 8}});
         QVERIFY(w->document()->scenario().uav.startArea);
         QVERIFY(w->document()->scenario().uav.startArea->contains(w->document()->scenario().uav.start));
+        if (const QByteArray dir = qgetenv("SEEKER_SCREENSHOT_DIR"); !dir.isEmpty()) {
+            w->scene()->setTool(Tool::Polygon);  // an obstacle half drawn, as an operator sees it
+            for (const auto& p : std::vector<QPointF>{{35, 15}, {45, 15}, {45, 25}, {40, 20}}) QTest::mouseClick(vp, Qt::LeftButton, {}, at(p.x(), p.y()));
+            QTest::qWait(50);
+            QVERIFY(w->grab().save(QString::fromUtf8(dir) + "/search-mission-drawn-1280.png"));
+            QTest::keyClick(vp, Qt::Key_Escape);
+        }
         // A polygon that crosses itself is refused, nothing changes.
         const Scenario before = w->document()->scenario();
         polygon(Tool::PriorPolygon, {{10, 10}, {20, 20}, {20, 10}, {10, 20}});
@@ -257,7 +264,7 @@ private slots:
         auto w = window("charts.db", QSize(1280, 720));
         QVERIFY(w);
         for (auto* view : w->training()->findChildren<QChartView*>())
-            for (auto* axis : view->chart()->axes()) QVERIFY2(!axis->titleText().isEmpty(), qPrintable(view->chart()->title()));
+            for (auto* axis : view->chart()->axes()) QVERIFY2(!axis->titleText().isEmpty(), qPrintable(view->chart()->objectName()));
         QCOMPARE(QString::fromStdString(tickLabel(2.5, 0.5)), QString("2.5"));
         QCOMPARE(QString::fromStdString(tickLabel(-1e-12, 0.2)), QString("0"));
         QCOMPARE(QString::fromStdString(tickLabel(1.2e6, 2e5)), QString("1.2M"));

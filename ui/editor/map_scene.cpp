@@ -194,7 +194,8 @@ void MapScene::rebuild() {
     gf.setAlphaF(0.18f);
     const double gr = std::max(3 * s.goal.sigma, 0.3);
     QPen goalPen(problemAt("goal") ? kInvalid : kGoal, selection_.count({Part::Goal, -1}) ? 0.25 : 0, Qt::DashLine);
-    addEllipse(QRectF(s.goal.mean.x() - gr, s.goal.mean.y() - gr, 2 * gr, 2 * gr), goalPen, QBrush(gf))->setZValue(-3);
+    if (!s.goal.isArea)  // a goal polygon is drawn above; the Gaussian's disc only when there is none
+        addEllipse(QRectF(s.goal.mean.x() - gr, s.goal.mean.y() - gr, 2 * gr, 2 * gr), goalPen, QBrush(gf))->setZValue(-3);
 
     // Obstacles.
     for (int i = 0; i < int(s.obstacles.size()); ++i) {

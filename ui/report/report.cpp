@@ -283,7 +283,6 @@ QImage foundAllCurve(const RunData& d, int w = 620, int h = 300) {
     p.rotate(-90);
     p.drawText(QRectF(-area.height() / 2, -8, area.height(), 16), Qt::AlignHCenter, "all found (%)");
     p.restore();
-    const QColor colors[] = {QColor(214, 39, 40), QColor(31, 119, 180), QColor(44, 160, 44), QColor(255, 127, 14)};
     int k = 0;
     for (const auto& planner : d.planners) {
         const auto& c = d.cols.at(planner);
@@ -298,7 +297,7 @@ QImage foundAllCurve(const RunData& d, int w = 620, int h = 300) {
             if (t == 0) path.moveTo(q);
             else path.lineTo(q);
         }
-        const QColor col = colors[k % 4];
+        const QColor col = qcolor(palette::paths[k % 4]);  // as the flights are drawn
         p.setPen(QPen(col, 2));
         p.drawPath(path);
         p.drawText(QRectF(area.right() + 10, area.top() + 18 * k, 120, 16), Qt::AlignLeft, QString::fromStdString(planner));

@@ -8,6 +8,7 @@
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFormLayout>
+#include <QGraphicsLayout>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -177,7 +178,7 @@ QGridLayout* TrainingPanel::buildCharts() {
     eps_s_->setName("epsilon");
     auto* grid = new QGridLayout;
     grid->addWidget(makeChart("Reward", "reward", {reward_s_, rewardAvg_s_}, false), 0, 0);
-    grid->addWidget(makeChart("Evaluation", "targets visited (%)", {eval_s_}, true), 0, 1);
+    grid->addWidget(makeChart("Evaluation", "visited (%)", {eval_s_}, true), 0, 1);
     grid->addWidget(makeChart("Losses", "loss", {critic_s_, actor_s_}, false), 1, 0);
     grid->addWidget(makeChart("Exploration", "epsilon", {eps_s_}, false), 1, 1);
     return grid;
@@ -208,7 +209,8 @@ TrainingPanel::~TrainingPanel() { shutdown(); }
 
 QWidget* TrainingPanel::makeChart(const QString& title, const QString& yTitle, std::vector<QLineSeries*> series, bool percent) {
     auto* chart = new QChart;
-    chart->setTitle(title);
+    // No title row: the y axis's title names the chart, and a short dock keeps the tick labels.
+    chart->setObjectName(title);
     frames_.push_back(std::make_unique<ChartFrame>(chart, "episode", yTitle, percent));
     for (auto* s : series) {
         chart->addSeries(s);
@@ -217,11 +219,9 @@ QWidget* TrainingPanel::makeChart(const QString& title, const QString& yTitle, s
     }
     // Compact: a short dock shows both rows of charts.
     chart->setMargins(QMargins(2, 2, 2, 2));
+    chart->layout()->setContentsMargins(0, 0, 0, 0);
     chart->setBackgroundRoundness(0);
-    QFont tf = chart->titleFont();
-    tf.setPointSizeF(tf.pointSizeF() * 0.9);
-    chart->setTitleFont(tf);
-    chart->legend()->setAlignment(Qt::AlignTop);
+    chart->legend()->setAlignment(Qt::AlignRight);  // beside the plot: a short chart keeps its axis labels
     chart->legend()->setVisible(series.size() > 1);
     QFont lf = chart->legend()->font();
     lf.setPointSizeF(lf.pointSizeF() * 0.8);
@@ -229,6 +229,7 @@ QWidget* TrainingPanel::makeChart(const QString& title, const QString& yTitle, s
     auto* view = new QChartView(chart);
     view->setRenderHint(QPainter::Antialiasing);
     view->setMinimumHeight(110);
+    view->setToolTip(title);
     view->setMinimumWidth(260);
     return view;
 }
