@@ -172,7 +172,7 @@ void ReplayPane::showStep(int t) {
     fo_->setRect(QRectF(u.x() - r, u.y() - r, 2 * r, 2 * r));
     const Detector det(scenario_.sensing);
     int visited = 0;
-    double best = 0;
+    double nearest = -1;  // the nearest unvisited target's distance
     for (size_t i = 0; i < targets_.size(); ++i) {
         QPainterPath trail;
         trail.moveTo(qp(tr.targets[0][i]));
@@ -185,7 +185,7 @@ void ReplayPane::showStep(int t) {
         visited += seen;
         // Visited targets turn hollow.
         targets_[i]->setBrush(seen ? QBrush(Qt::white) : QBrush(kTargetColors[i == 0 ? 0 : 1]));
-        if (!seen) best = std::max(best, det.confidence((at - u).norm()));
+        if (!seen && (nearest < 0 || (at - u).norm() < nearest)) nearest = (at - u).norm();
     }
     for (auto* h : hits_) {
         scene_->removeItem(h);
@@ -205,13 +205,17 @@ void ReplayPane::showStep(int t) {
             hits_.push_back(scene_->addPath(x, QPen(qcolor(palette::hit), 0.35)));  // not the path's red
             hits_.back()->setZValue(6);
         }
-    readout_->setText(QString("step %1: flown %2, visited %3/%4, hits %5, best unvisited confidence %6")
+    // In the operator's terms: how far the nearest target still to find is, and how close a
+    // visit needs to be (the detector's visit distance), not the model's raw confidence.
+    readout_->setText(QString("step %1: flown %2, visited %3/%4, hits %5%6")
                           .arg(t)
-                          .arg(flown, 0, 'f', 2)
+                          .arg(flown, 0, 'f', 1)
                           .arg(visited)
                           .arg(targets_.size())
                           .arg(hits)
-                          .arg(best, 0, 'f', 2));
+                          .arg(nearest < 0 ? QString() : QString(", nearest target to find %1 away (a visit within %2)")
+                                                                 .arg(nearest, 0, 'f', 1)
+                                                                 .arg(det.visitDistance(), 0, 'f', 1)));
 }
 
 QString ReplayPane::readout() const { return readout_->text(); }

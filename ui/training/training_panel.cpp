@@ -392,7 +392,8 @@ void TrainingPanel::onFinished(const TrainOutcome& o) {
                          .arg(duration(o.wallSeconds))
                          .arg(QString::fromStdString(o.message)));
     refreshRuns();
-    if (o.status == TrainStatus::Completed || o.status == TrainStatus::Cancelled) emit policyChosen(runningCheckpoint_);
+    // Only a finished training's policy goes to the comparison (a cancelled one stays in the runs).
+    if (o.status == TrainStatus::Completed) emit policyChosen(runningCheckpoint_);
     emit trainingFinished(o);
 }
 
