@@ -1,5 +1,10 @@
 // seeker-bench-gui: the GUI event loop's lateness (a 10 ms timer) while training runs in its
-// worker thread, offscreen, as JSON. Bar: 99th percentile under 50 ms.
+// worker thread, offscreen, as JSON. Two loads, each measured in this one run:
+//   map:        a policy for env4 trains (the per-map DDPG), its episodes in the live view;
+//   generalist: the generalist trains on random missions (its episodes flown again in the live
+//               view with the belief) while the comparison replays search3's episodes with the
+//               belief overlay at 25 steps/s, a new episode (its belief flown again) at each end.
+// Bars: p99 under 50 ms (map) and under 16 ms, one frame at 60 Hz (generalist).
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QTemporaryDir>
@@ -7,51 +12,127 @@
 
 #include <algorithm>
 #include <iostream>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
+#include "compare/compare_view.h"
+#include "core/install_paths.h"
 #include "editor/scenario_document.h"
 #include "main_window.h"
+#include "replay/replay_pane.h"
 #include "training/training_panel.h"
 
-int main(int argc, char** argv) {
-    qputenv("QT_QPA_PLATFORM", "offscreen");
-    QApplication app(argc, argv);
-    const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
-    QTemporaryDir tmp;
-    seeker::ui::MainWindowOptions opt;
-    opt.databasePath = tmp.filePath("seeker.db");
-    opt.offerRecovery = false;
-    seeker::ui::MainWindow w(opt);
-    w.show();
-    if (!w.openFile(QString(SEEKER_SCENARIO_DIR) + "/env4.json", false)) return 1;
-    seeker::TrainConfig cfg;
-    cfg.episodes = 1000000;
-    QString err;
-    if (!w.training()->start(cfg, tmp.filePath("p.ckpt"), err)) {
-        std::cerr << err.toStdString() << "\n";
-        return 1;
-    }
-    int episodes = 0;
-    QObject::connect(w.training(), &seeker::ui::TrainingPanel::progressed, [&](const seeker::TrainProgress& p) { episodes = p.episode; });
-    QTimer::singleShot(int(seconds * 1000), &app, &QApplication::quit);
-    app.exec();
-    std::vector<double> s = w.training()->latencySamplesMs();
-    w.training()->shutdown();
+namespace {
+
+using seeker::ui::MainWindow;
+
+nlohmann::ordered_json summary(std::vector<double> s, double seconds, double bar) {
     std::sort(s.begin(), s.end());
     auto pct = [&](double q) { return s.empty() ? 0.0 : s[std::min(s.size() - 1, size_t(q * double(s.size())))]; };
     nlohmann::ordered_json j;
-    j["benchmark"] = "gui_latency";
-    j["scenario"] = "env4";
     j["seconds"] = seconds;
-    j["training_episodes_during_measurement"] = episodes;
     j["timer_interval_ms"] = 10;
     j["samples"] = s.size();
     j["lateness_ms_p50"] = pct(0.5);
     j["lateness_ms_p99"] = pct(0.99);
     j["lateness_ms_max"] = s.empty() ? 0.0 : s.back();
-    j["requirement_p99_ms"] = 50;
-    j["ratio_requirement_to_p99"] = 50.0 / std::max(pct(0.99), 0.01);
+    j["requirement_p99_ms"] = bar;
+    j["ratio_requirement_to_p99"] = bar / std::max(pct(0.99), 0.01);
+    return j;
+}
+
+void runFor(QApplication& app, double seconds) {
+    QTimer::singleShot(int(seconds * 1000), &app, &QApplication::quit);
+    app.exec();
+}
+
+// A window on its own database with a shipped scenario open (nullptr when it cannot open).
+std::unique_ptr<MainWindow> window(const QString& database, const QString& scenario) {
+    seeker::ui::MainWindowOptions opt;
+    opt.databasePath = database;
+    opt.offerRecovery = false;
+    auto w = std::make_unique<MainWindow>(opt);
+    w->show();
+    if (!w->openFile(QString(SEEKER_SCENARIO_DIR) + "/" + scenario, false)) return nullptr;
+    return w;
+}
+
+bool mapLoad(QApplication& app, const QString& dir, double seconds, nlohmann::ordered_json& out) {
+    auto win = window(dir + "/map.db", "env4.json");
+    if (!win) return false;
+    MainWindow& w = *win;
+    seeker::TrainConfig cfg;
+    cfg.episodes = 1000000;
+    QString err;
+    if (!w.training()->start(cfg, dir + "/p.ckpt", err)) return std::cerr << err.toStdString() << "\n", false;
+    int episodes = 0;
+    QObject::connect(w.training(), &seeker::ui::TrainingPanel::progressed, [&](const seeker::TrainProgress& p) { episodes = p.episode; });
+    runFor(app, seconds);
+    out = summary(w.training()->latencySamplesMs(), seconds, 50);
+    out["scenario"] = "env4";
+    out["training_episodes_during_measurement"] = episodes;
+    w.training()->shutdown();
+    return true;
+}
+
+bool generalistLoad(QApplication& app, const QString& dir, double seconds, nlohmann::ordered_json& out) {
+    auto win = window(dir + "/generalist.db", "search3.json");
+    if (!win) return false;
+    MainWindow& w = *win;
+    // The comparison first (its batch runs before the measurement), then its replay during it.
+    auto* cmp = w.comparison();
+    cmp->setPlanner("belief-greedy");
+    QString err;
+    if (!cmp->compare(QString::fromStdString(seeker::shippedGeneralistPolicy()), 1, 10, err, true))
+        return std::cerr << err.toStdString() << "\n", false;
+    seeker::GeneralistConfig cfg;
+    cfg.steps = 100000000;
+    cfg.maxHours = 1;
+    if (!w.training()->startGeneralist(cfg, dir + "/g.policy", false, err, dir + "/g.gckpt")) return std::cerr << err.toStdString() << "\n", false;
+    int64_t steps = 0;
+    int liveEpisodes = 0, replayedEpisodes = 0, episode = 0;
+    QObject::connect(w.training(), &seeker::ui::TrainingPanel::generalistProgressed, [&](const seeker::GeneralistProgress& p) { steps = p.steps; });
+    QObject::connect(w.training()->liveView(), &seeker::ui::ReplayPane::episodeReady, [&] { ++liveEpisodes; });
+    QTimer replay;
+    QObject::connect(&replay, &QTimer::timeout, [&] {
+        if (cmp->step() < cmp->stepCount()) return cmp->setStep(cmp->step() + 1);
+        episode = (episode + 1) % 10;
+        cmp->showEpisode(episode);
+        ++replayedEpisodes;
+    });
+    replay.start(40);
+    runFor(app, seconds);
+    replay.stop();
+    out = summary(w.training()->latencySamplesMs(), seconds, 16);
+    out["scenario"] = "search3 (replay) and random missions (training)";
+    out["generalist_steps_during_measurement"] = steps;
+    out["live_training_episodes_shown"] = liveEpisodes;
+    out["replayed_episodes"] = replayedEpisodes;
+    out["replay_has_belief"] = cmp->pane(0)->hasBelief();
+    w.training()->shutdown();
+    return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication app(argc, argv);
+    const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
+    const std::string only = argc > 2 ? argv[2] : "";
+    QTemporaryDir tmp;
+    nlohmann::ordered_json j;
+    j["benchmark"] = "gui_latency";
+    nlohmann::ordered_json m, g;
+    if (only.empty() || only == "map") {
+        if (!mapLoad(app, tmp.path(), seconds, m)) return 1;
+        j["map_training"] = m;
+    }
+    if (only.empty() || only == "generalist") {
+        if (!generalistLoad(app, tmp.path(), seconds, g)) return 1;
+        j["generalist_training_and_belief_replay"] = g;
+    }
     std::cout << j.dump(2) << "\n";
     return 0;
 }

@@ -13,6 +13,7 @@ add_library(seeker_ui STATIC
     training/training_panel.cpp
     training/chart_frame.cpp
     draw/qt_scene_painter.cpp
+    replay/replay_pane.cpp
     compare/compare_view.cpp
     report/report.cpp
     report/png.cpp

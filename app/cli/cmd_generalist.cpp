@@ -44,13 +44,6 @@ The policy flies any scenario: seeker-cli evaluate|compare|benchmark ... --polic
 
 volatile std::sig_atomic_t interrupted = 0;
 
-std::string defaultCheckpoint(const std::string& out) {
-    const char* home = std::getenv("HOME");
-    const std::string dir = std::string(home && *home ? home : "/tmp") + "/.cache/seeker-train";
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    return dir + "/" + std::filesystem::path(out).stem().string() + ".gckpt";
-}
 
 bool parseRange(const std::string& s, int& lo, int& hi) {
     return std::sscanf(s.c_str(), "%d,%d", &lo, &hi) == 2 && lo >= 1 && hi >= lo && hi <= 16;
@@ -98,7 +91,7 @@ int cmdTrainGeneralist(const Argv& a) {
     cfg.threads = int(threads);
     cfg.maxLevel = int(level);
     const std::string out = *args.value("--output");
-    const std::string ckpt = args.value("--checkpoint").value_or(defaultCheckpoint(out));
+    const std::string ckpt = args.value("--checkpoint").value_or(defaultGeneralistCheckpoint(out));
     std::string command = "seeker-cli train-generalist";
     for (const auto& s : a) command += " " + s;
     std::signal(SIGINT, [](int) { interrupted = 1; });

@@ -189,6 +189,9 @@ struct GeneralistTrainer::Collector {
     int64_t lastSync = -1;
     std::unique_ptr<Policy> teacher;  // labels every state (and flies when teacherFlies)
     bool teacherFlies = false;
+    std::shared_ptr<const Scenario> mission;  // for the live view: the mission being flown
+    uint64_t episodeSeed = 0;
+    std::vector<Action> applied;              // this episode's moves as applied
 
     Collector(GeneralistTrainer& tr, uint64_t stream) : t(tr), actor(tr.cfg_.sac.hidden), rng(Rng::derived(tr.cfg_.seed, stream)) {}
 
@@ -204,7 +207,10 @@ struct GeneralistTrainer::Collector {
             m.seed = rng.below(kFirstEvaluationMissionSeed);  // training seeds only
             m.targets = t.cfg_.minTargets + int(rng.below(uint64_t(t.cfg_.maxTargets - t.cfg_.minTargets + 1)));
             m.worldSize = t.cfg_.worldSize;
-            if (auto s = generateMission(m)) env = std::make_unique<Environment>(*s);
+            if (auto s = generateMission(m)) {
+                env = std::make_unique<Environment>(*s);
+                if (t.liveEpisodes_) mission = std::make_shared<const Scenario>(*s);
+            }
         }
         episodesLeft = t.cfg_.episodesPerMission;
     }
@@ -217,6 +223,8 @@ struct GeneralistTrainer::Collector {
         --episodesLeft;
         const uint64_t seed = rng.next();
         env->reset(seed);
+        episodeSeed = seed;
+        applied.clear();
         obs = std::make_unique<SearchObservation>(UavKnowledge(*env));
         cur = obs->build();
         teacher.reset();
@@ -284,6 +292,23 @@ struct GeneralistTrainer::Collector {
             const Action a = shieldAction(env->world(), env->uav(), actionFromUnit(u[0], u[1], L), env->scenario().uav.bodyRadius);
             u = {float(a.length / L * std::cos(a.heading)), float(a.length / L * std::sin(a.heading))};
         }
+        // Imitation alone reads only the labels: no reward, no transition of the actor's own.
+        const bool rl = !t.imitating_;
+        const StepResult r = rl ? stepWithReward(u) : env->step(actionFromUnit(u[0], u[1], env->scenario().uav.maxStep));
+        const std::vector<float>& next = obs->build();
+        {
+            std::lock_guard<std::mutex> lock(t.bufferMutex_);
+            if (rl) t.buffer_->add(cur.data(), u.data(), float(lastReward), next.data(), r.terminated);
+            if (teacher) t.demos_->add(cur.data(), taught.data(), float(rl ? lastReward : 0.0), next.data(), r.terminated);
+        }
+        cur = next;
+        if (t.liveEpisodes_) applied.push_back(r.info.applied);
+        ++t.steps_;
+        if (env->done()) endEpisode();
+    }
+
+    // One step of the SAC reward (GeneralistReward): its value is left in lastReward.
+    StepResult stepWithReward(const std::array<float, 2>& u) {
         // The belief the observation was built from is the belief before this step.
         const std::vector<float> pre = obs->belief();
         const double preMass = obs->beliefMass();
@@ -294,19 +319,28 @@ struct GeneralistTrainer::Collector {
         const double before = (goal - env->uav()).norm(), L = env->scenario().uav.maxStep;
         const StepResult r = env->step(actionFromUnit(u[0], u[1], L));
         const GeneralistReward& w = t.cfg_.reward;
-        const double reward = -w.timePenalty + w.visitBonus * double(r.info.newlyVisited.size()) + w.gainWeight * gain(pre, preMass) +
-                              (peak >= 0 ? w.approachWeight * (before - (goal - env->uav()).norm()) / L : 0.0) -
-                              (r.info.obstacleHit ? w.hitPenalty : 0.0);
-        const std::vector<float>& next = obs->build();
-        {
-            std::lock_guard<std::mutex> lock(t.bufferMutex_);
-            t.buffer_->add(cur.data(), u.data(), float(reward), next.data(), r.terminated);
-            if (teacher) t.demos_->add(cur.data(), taught.data(), float(reward), next.data(), r.terminated);
-        }
-        cur = next;
-        ++t.steps_;
-        if (env->done()) ++t.episodes_;
+        lastReward = -w.timePenalty + w.visitBonus * double(r.info.newlyVisited.size()) + w.gainWeight * gain(pre, preMass) +
+                     (peak >= 0 ? w.approachWeight * (before - (goal - env->uav()).norm()) / L : 0.0) - (r.info.obstacleHit ? w.hitPenalty : 0.0);
+        return r;
     }
+
+    // The finished episode's figures (and, for a live view, the episode itself).
+    void endEpisode() {
+        ++t.episodes_;
+        const double found = env->targetCount() ? double(env->visitedCount()) / double(env->targetCount()) : 1.0;
+        t.foundShare_.store(0.98 * t.foundShare_.load() + 0.02 * found);
+        if (!t.liveEpisodes_ || !mission) return;
+        auto e = std::make_shared<GeneralistEpisode>();
+        e->mission = mission;
+        e->seed = episodeSeed;
+        e->actions = applied;
+        e->demonstrated = teacherFlies;
+        e->visited = int(env->visitedCount());
+        e->targets = int(env->targetCount());
+        std::lock_guard<std::mutex> lock(t.liveMutex_);
+        t.live_ = std::move(e);
+    }
+    double lastReward = 0;
 };
 
 GeneralistTrainer::GeneralistTrainer(const GeneralistConfig& cfg, std::string out, std::string checkpoint, std::string command)
@@ -314,8 +348,10 @@ GeneralistTrainer::GeneralistTrainer(const GeneralistConfig& cfg, std::string ou
     useSingleThreadedMath();
     torch::manual_seed(cfg.seed);
     agent_ = std::make_unique<SacAgent>(cfg.sac);
-    buffer_ = std::make_unique<ReplayBuffer>(cfg.buffer, SearchObservationLayout::kSize, 2);
     if (cfg.demoShare > 0 && cfg.bcWeight > 0 && cfg.demoBatch > 0) demos_ = std::make_unique<ReplayBuffer>(cfg.buffer, SearchObservationLayout::kSize, 2);
+    imitating_ = cfg.rlWeight <= 0 && demos_;
+    // The actor's own transitions feed SAC only: imitation alone keeps none (0.9 GB saved).
+    if (!imitating_) buffer_ = std::make_unique<ReplayBuffer>(cfg.buffer, SearchObservationLayout::kSize, 2);
     const int D = std::max(1, cfg.demoBatch);
     dObs_ = torch::empty({D, SearchObservationLayout::kSize});
     dAct_ = torch::empty({D, 2});
@@ -419,10 +455,12 @@ bool GeneralistTrainer::learnOnce(GeneralistProgress& p) {
     bool cloning = false;
     {
         std::lock_guard<std::mutex> lock(bufferMutex_);
-        if (buffer_->size() < std::max(cfg_.warmup, cfg_.batch)) return false;
-        buffer_->sampleIndices(samplerRng_, cfg_.batch, idx_);
-        buffer_->gather(idx_, bObs_.data_ptr<float>(), bAct_.data_ptr<float>(), bRew_.data_ptr<float>(), bNext_.data_ptr<float>(),
-                        bNotDone_.data_ptr<float>());
+        if (learnSource().size() < std::max(cfg_.warmup, cfg_.batch)) return true;  // not yet: nothing learnt, nothing wrong
+        if (!imitating_) {
+            buffer_->sampleIndices(samplerRng_, cfg_.batch, idx_);
+            buffer_->gather(idx_, bObs_.data_ptr<float>(), bAct_.data_ptr<float>(), bRew_.data_ptr<float>(), bNext_.data_ptr<float>(),
+                            bNotDone_.data_ptr<float>());
+        }
         cloning = demos_ && cfg_.demoBatch > 0 && demos_->size() >= cfg_.demoBatch;
         if (cloning) {
             demos_->sampleIndices(samplerRng_, cfg_.demoBatch, idx_);
@@ -433,7 +471,7 @@ bool GeneralistTrainer::learnOnce(GeneralistProgress& p) {
     SacLosses l;
     {
         std::lock_guard<std::mutex> lock(weightsMutex_);
-        if (cfg_.rlWeight <= 0) l.cloning = cloning ? agent_->imitate(dObs_, dAct_) : 0.0, l.alpha = agent_->alpha();
+        if (imitating_) l.cloning = cloning ? agent_->imitate(dObs_, dAct_) : 0.0, l.alpha = agent_->alpha();
         else l = cloning ? agent_->update(bObs_, bAct_, bRew_, bNext_, bNotDone_, dObs_, dAct_, cfg_.bcWeight, cfg_.rlWeight)
                     : agent_->update(bObs_, bAct_, bRew_, bNext_, bNotDone_);
     }
@@ -465,19 +503,49 @@ void GeneralistTrainer::maybeEvaluate(GeneralistProgress& p, int64_t& nextEval, 
     if (!writeFile(checkpoint_, true, err)) out.message = "cannot write the checkpoint " + checkpoint_ + ": " + err;
 }
 
+size_t GeneralistTrainer::learnableSize() {
+    std::lock_guard<std::mutex> lock(bufferMutex_);
+    return learnSource().size();
+}
+
+void GeneralistTrainer::fillProgress(GeneralistProgress& p, const Collector& c, double elapsed, int64_t startUpdates) {
+    p.steps = steps_.load();
+    p.updates = updates_.load();
+    p.episodes = episodes_.load();
+    p.elapsedSeconds = elapsed;
+    p.stepsPerSecond = elapsed > 0 ? double(p.steps - startSteps_) / elapsed : 0;
+    p.updatesPerSecond = elapsed > 0 ? double(p.updates - startUpdates) / elapsed : 0;
+    p.etaSeconds = p.stepsPerSecond > 0 ? double(cfg_.steps - p.steps) / p.stepsPerSecond : 0;
+    p.maxLevel = c.levelCap();
+    p.trainingFoundShare = 100.0 * foundShare_.load();
+    p.demoShare = demos_ ? 100.0 * c.demoShare() : 0.0;
+    std::lock_guard<std::mutex> lock(liveMutex_);
+    p.live = live_;
+}
+
 TrainOutcome GeneralistTrainer::run(const std::function<void(const GeneralistProgress&)>& progress, const std::function<bool()>& cancel) {
+    GeneralistHooks hooks;
+    hooks.progress = progress;
+    hooks.cancel = cancel;
+    return run(hooks);
+}
+
+TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
     TrainOutcome out;
     std::string err;
-    if (!checkOutputWritable(out_, err) || !checkOutputWritable(checkpoint_, err)) {
+    if (cfg_.rlWeight <= 0 && !demos_) err = "imitation alone (no reinforcement) needs demonstrations: give a demonstration share above 0";
+    if (!err.empty() || !checkOutputWritable(out_, err) || !checkOutputWritable(checkpoint_, err)) {
         out.status = TrainStatus::Failed;
         out.message = err;
         return out;
     }
+    liveEpisodes_ = hooks.liveEpisodes;
+    const auto cancelled = [&] { return hooks.cancel && hooks.cancel(); };
     const auto t0 = clock_type::now();
     startSteps_ = steps_.load();
     updates_ = agent_->updates();
     const int64_t startUpdates = updates_.load();
-    std::atomic<bool> stop{false};
+    std::atomic<bool> stop{false}, holding{false};
     Collector collector(*this, kStreamMissions + uint64_t(startSteps_) * 7919);
     std::thread worker;
     if (cfg_.threads >= 2)
@@ -485,35 +553,39 @@ TrainOutcome GeneralistTrainer::run(const std::function<void(const GeneralistPro
             useSingleThreadedMath();
             while (!stop.load()) {
                 // Not too far ahead of the learner: the buffer should hold what the current policy does.
-                if (updates_.load() - startUpdates + 2000 < int64_t((steps_.load() - startSteps_ - cfg_.warmup) * cfg_.updatesPerStep))
+                if (holding.load() ||
+                    updates_.load() - startUpdates + 2000 < int64_t((steps_.load() - startSteps_ - cfg_.warmup) * cfg_.updatesPerStep))
                     std::this_thread::sleep_for(std::chrono::microseconds(200));
                 else collector.step();
             }
         });
     GeneralistProgress p;
     p.totalSteps = cfg_.steps;
-    int64_t nextEval = (steps_.load() / cfg_.evalEvery + 1) * cfg_.evalEvery, nextReport = steps_.load() + 1000;
+    const int64_t every = std::max<int64_t>(1, hooks.reportEvery);
+    int64_t nextEval = (steps_.load() / cfg_.evalEvery + 1) * cfg_.evalEvery, nextReport = steps_.load() + every;
     bool diverged = false;
+    double pausedSeconds = 0;  // not counted in the elapsed time, the speed or the hour limit
     while (steps_.load() < cfg_.steps && !diverged) {
-        if (cancel && cancel()) break;
-        const double elapsed = std::chrono::duration<double>(clock_type::now() - t0).count();
+        if (cancelled()) break;
+        if (hooks.paused && hooks.paused()) {
+            holding = true;
+            const auto h0 = clock_type::now();
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            pausedSeconds += std::chrono::duration<double>(clock_type::now() - h0).count();
+            continue;
+        }
+        holding = false;
+        const double elapsed = std::chrono::duration<double>(clock_type::now() - t0).count() - pausedSeconds;
         if (elapsed > cfg_.maxHours * 3600.0) break;
         const int64_t owed = int64_t((steps_.load() - startSteps_ - cfg_.warmup) * cfg_.updatesPerStep) - (updates_.load() - startUpdates);
         if (cfg_.threads < 2 && owed <= 0) collector.step();
-        else if (owed > 0 && buffer_->size() >= cfg_.batch) diverged = !learnOnce(p);
+        else if (owed > 0 && learnableSize() >= size_t(cfg_.batch)) diverged = !learnOnce(p);
         else std::this_thread::sleep_for(std::chrono::microseconds(100));
         maybeEvaluate(p, nextEval, out);
         if (steps_.load() >= nextReport || p.evaluated) {
-            nextReport = steps_.load() + 1000;
-            p.steps = steps_.load();
-            p.updates = updates_.load();
-            p.episodes = episodes_.load();
-            p.elapsedSeconds = elapsed;
-            p.stepsPerSecond = elapsed > 0 ? double(p.steps - startSteps_) / elapsed : 0;
-            p.updatesPerSecond = elapsed > 0 ? double(p.updates - startUpdates) / elapsed : 0;
-            p.etaSeconds = p.stepsPerSecond > 0 ? double(cfg_.steps - p.steps) / p.stepsPerSecond : 0;
-            p.maxLevel = collector.levelCap();
-            if (progress) progress(p);
+            nextReport = steps_.load() + every;
+            fillProgress(p, collector, elapsed, startUpdates);
+            if (hooks.progress) hooks.progress(p);
         }
     }
     stop = true;
@@ -526,7 +598,7 @@ TrainOutcome GeneralistTrainer::run(const std::function<void(const GeneralistPro
     maybeEvaluate(p, nextEval, out);
     out.bestEvalSuccess = bestFoundAll_;
     if (diverged) out.status = TrainStatus::Diverged, out.message = "training diverged (a loss is not finite); lower the learning rates";
-    else if (cancel && cancel()) out.status = TrainStatus::Cancelled;
+    else if (cancelled()) out.status = TrainStatus::Cancelled;
     if (!out.message.empty() && out.status == TrainStatus::Completed) out.status = TrainStatus::Failed;
     return out;
 }

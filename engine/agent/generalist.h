@@ -58,19 +58,29 @@ public:
     ~GeneralistTrainer();
     bool resume(std::string& error);
     TrainOutcome run(const std::function<void(const GeneralistProgress&)>& progress = {}, const std::function<bool()>& cancel = {});
+    TrainOutcome run(const GeneralistHooks& hooks);
     // The actor on the validation missions: found-all %, median steps, hits per episode.
     GeneralistProgress validate();
 
 private:
     struct Collector;
     bool learnOnce(GeneralistProgress& p);
+    // What the learner samples: the demonstrations when imitating, else the actor's transitions.
+    ReplayBuffer& learnSource() { return imitating_ ? *demos_ : *buffer_; }
+    size_t learnableSize();
+    void fillProgress(GeneralistProgress& p, const Collector& c, double elapsed, int64_t startUpdates);
     bool writeFile(const std::string& path, bool full, std::string& error);
     void maybeEvaluate(GeneralistProgress& p, int64_t& nextEval, TrainOutcome& out);
 
     GeneralistConfig cfg_;
     std::string out_, checkpoint_, command_;
     std::unique_ptr<SacAgent> agent_;
-    std::unique_ptr<ReplayBuffer> buffer_, demos_;  // demos_: the demonstrated transitions again
+    std::unique_ptr<ReplayBuffer> buffer_, demos_;  // buffer_: SAC's (none when imitating); demos_: the labelled states
+    bool imitating_ = false;                          // rlWeight 0: the actor fitted to the labels alone
+    bool liveEpisodes_ = false;
+    std::mutex liveMutex_;
+    std::shared_ptr<const GeneralistEpisode> live_;   // the collector's last finished episode (liveEpisodes_)
+    std::atomic<double> foundShare_{0.0};             // moving average of the collector's found share
     std::mutex bufferMutex_, weightsMutex_;
     std::atomic<int64_t> steps_{0}, episodes_{0}, updates_{0};  // updates_: the learner's, readable by the collector
     int64_t startSteps_ = 0;

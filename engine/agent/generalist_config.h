@@ -2,7 +2,13 @@
 // The generalist's training settings and progress, without LibTorch (the CLI and the GUI see
 // these and agent/session.h only). docs/agent.md, "The generalist".
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <string>
+#include <vector>
+
+#include "env/environment.h"
+#include "scenario/scenario.h"
 
 namespace seeker {
 
@@ -61,13 +67,34 @@ struct GeneralistConfig {
 
 constexpr uint64_t kFirstValidationMissionSeed = 1'500'000;
 
+// One finished training episode of the collector's, for a live view: its mission, seed and
+// applied moves (flown again by replayEpisode, env/rollout.h, for the trace and the belief).
+struct GeneralistEpisode {
+    std::shared_ptr<const Scenario> mission;
+    uint64_t seed = 0;
+    std::vector<Action> actions;
+    bool demonstrated = false;  // flown by the belief-greedy teacher, not the actor
+    int visited = 0, targets = 0;
+};
+
 struct GeneralistProgress {
     int64_t steps = 0, updates = 0, episodes = 0, totalSteps = 0;
+    double trainingFoundShare = 0;  // the collector's episodes: moving average of the targets found (%)
+    double demoShare = 0;           // the share of episodes the teacher flies now (%)
+    std::shared_ptr<const GeneralistEpisode> live;  // the last finished episode (GeneralistHooks::liveEpisodes)
     double elapsedSeconds = 0, etaSeconds = 0, stepsPerSecond = 0, updatesPerSecond = 0;
     double criticLoss = 0, actorLoss = 0, alpha = 0, entropy = 0, cloningLoss = 0;
     int maxLevel = 1;
     bool evaluated = false;
     double evalFoundAll = -1, evalMedianSteps = 0, evalHits = 0, bestFoundAll = -1;
+};
+
+struct GeneralistHooks {
+    std::function<void(const GeneralistProgress&)> progress;  // every reportEvery steps and after each evaluation
+    std::function<bool()> cancel;                             // polled between steps; the checkpoint is written
+    std::function<bool()> paused;                             // while true both threads wait
+    bool liveEpisodes = false;                                // fill GeneralistProgress::live
+    int64_t reportEvery = 1000;                               // environment steps
 };
 
 }  // namespace seeker

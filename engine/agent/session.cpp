@@ -1,5 +1,8 @@
 #include "agent/session.h"
 
+#include <cstdlib>
+#include <filesystem>
+
 #include "agent/checkpoint.h"
 #include "agent/generalist.h"
 #include "agent/trainer.h"
@@ -21,6 +24,14 @@ std::string torchVersion() { return TORCH_VERSION; }
 TrainOutcome trainGeneralist(const GeneralistConfig& cfg, const std::string& out, const std::string& checkpoint, bool resume,
                              const std::string& command, const std::function<void(const GeneralistProgress&)>& progress,
                              const std::function<bool()>& cancel, std::string& error) {
+    GeneralistHooks hooks;
+    hooks.progress = progress;
+    hooks.cancel = cancel;
+    return trainGeneralist(cfg, out, checkpoint, resume, command, hooks, error);
+}
+
+TrainOutcome trainGeneralist(const GeneralistConfig& cfg, const std::string& out, const std::string& checkpoint, bool resume,
+                             const std::string& command, const GeneralistHooks& hooks, std::string& error) {
     GeneralistTrainer t(cfg, out, checkpoint, command);
     if (resume && !t.resume(error)) {
         TrainOutcome o;
@@ -28,7 +39,15 @@ TrainOutcome trainGeneralist(const GeneralistConfig& cfg, const std::string& out
         o.message = error;
         return o;
     }
-    return t.run(progress, cancel);
+    return t.run(hooks);
+}
+
+std::string defaultGeneralistCheckpoint(const std::string& policy) {
+    const char* home = std::getenv("HOME");
+    const std::string dir = std::string(home && *home ? home : "/tmp") + "/.cache/seeker-train";
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    return dir + "/" + std::filesystem::path(policy).stem().string() + ".gckpt";
 }
 
 bool readGeneralistInfo(const std::string& path, GeneralistInfo& info, std::string& error) {

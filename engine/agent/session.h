@@ -45,6 +45,11 @@ bool readPolicyInfo(const std::string& path, PolicyInfo& info, std::string& erro
 TrainOutcome trainGeneralist(const GeneralistConfig& cfg, const std::string& out, const std::string& checkpoint, bool resume,
                              const std::string& command, const std::function<void(const GeneralistProgress&)>& progress,
                              const std::function<bool()>& cancel, std::string& error);
+TrainOutcome trainGeneralist(const GeneralistConfig& cfg, const std::string& out, const std::string& checkpoint, bool resume,
+                             const std::string& command, const GeneralistHooks& hooks, std::string& error);
+// Where a generalist's checkpoint goes by default: ~/.cache/seeker-train/<policy's stem>.gckpt
+// (the folder made), outside any repository or shared folder.
+std::string defaultGeneralistCheckpoint(const std::string& policy);
 // What a generalist file says of itself; false when path is not one (or is damaged).
 struct GeneralistInfo {
     std::string kind, observation, programVersion, command;

@@ -32,13 +32,15 @@ struct TrainProgress {
     double etaSeconds = 0;
     double elapsedSeconds = 0;
     std::vector<Vec2> trajectory;     // this episode's UAV path (for live views)
+    uint64_t episodeSeed = 0;         // the episode's seed; with the applied actions it is flown
+    std::vector<Action> actions;      // again (replayEpisode, env/rollout.h), e.g. for its belief
 };
 
 struct TrainHooks {
     std::function<bool()> cancel;                       // polled every step
     std::function<bool()> paused;                       // polled every step; training waits while true
     std::function<void(const TrainProgress&)> progress; // after every episode
-    bool keepTrajectories = false;                      // fill TrainProgress::trajectory
+    bool keepTrajectories = false;                      // fill TrainProgress::trajectory and actions
 };
 
 enum class TrainStatus { Completed, Cancelled, Diverged, Failed };

@@ -181,6 +181,7 @@ TrainOutcome Trainer::run(const TrainHooks& hooks) {
         p.episodes = cfg_.episodes;
         p.epsilon = epsilonAt(episode_);
         p.targets = int(env_->targetCount());
+        p.episodeSeed = trainSeedBase_ + uint64_t(episode_);
         if (hooks.keepTrajectories) p.trajectory.push_back(env_->uav());
         double lossC = 0, lossA = 0;
         int nC = 0, nA = 0;
@@ -200,7 +201,7 @@ TrainOutcome Trainer::run(const TrainHooks& hooks) {
             ++totalSteps_;
             p.episodeReward += r.reward;
             p.rewardTerms += r.terms;
-            if (hooks.keepTrajectories) p.trajectory.push_back(env_->uav());
+            if (hooks.keepTrajectories) p.trajectory.push_back(env_->uav()), p.actions.push_back(r.info.applied);
             if (totalSteps_ >= cfg_.warmupSteps && buffer_->size() >= cfg_.batchSize) {
                 for (int k = 0; k < cfg_.updatesPerStep; ++k) {
                     const UpdateLosses l = agent_->update(*buffer_, samplerRng_);

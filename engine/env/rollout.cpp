@@ -80,4 +80,13 @@ BeliefFrames beliefFrames(const Scenario& s, uint64_t seed, const std::vector<Ac
     return out;
 }
 
+ReplayedEpisode replayEpisode(const Scenario& s, uint64_t seed, const std::vector<Action>& actions) {
+    ReplayedEpisode out;
+    Environment env(s);
+    ScriptedPolicy script(actions);
+    out.outcome = runEpisode(env, script, seed, &out.trace);
+    out.belief = beliefFrames(s, seed, actions);
+    return out;
+}
+
 }  // namespace seeker

@@ -100,4 +100,13 @@ struct BeliefFrames {
 };
 BeliefFrames beliefFrames(const Scenario& s, uint64_t seed, const std::vector<Action>& actions);
 
+// A recorded episode (its seed and the moves as applied) flown again: its trace and outcome, and
+// the belief at every step when the mission has one (a live view of training draws it).
+struct ReplayedEpisode {
+    EpisodeOutcome outcome;
+    EpisodeTrace trace;
+    BeliefFrames belief;
+};
+ReplayedEpisode replayEpisode(const Scenario& s, uint64_t seed, const std::vector<Action>& actions);
+
 }  // namespace seeker

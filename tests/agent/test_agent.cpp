@@ -192,6 +192,29 @@ TEST(Trainer, SameSeedSameTrainingCurve) {
     EXPECT_NE(curve(3), curve(4));
 }
 
+// What a live view draws: a training episode flown again from its seed and applied moves is
+// the episode that was trained on (the same path, visits and belief), on a search mission.
+TEST(Trainer, ATrainingEpisodeFlownAgainIsTheSameEpisode) {
+    const Scenario s = loadShipped("search1.json");
+    TrainConfig c = smallConfig(6);
+    TempDir d;
+    Trainer t(s, c, d.path + "/p.ckpt");
+    std::vector<TrainProgress> seen;
+    TrainHooks h;
+    h.keepTrajectories = true;
+    h.progress = [&](const TrainProgress& p) { seen.push_back(p); };
+    t.run(h);
+    ASSERT_EQ(seen.size(), 6u);
+    for (const TrainProgress& p : seen) {
+        ASSERT_EQ(p.actions.size() + 1, p.trajectory.size());
+        const ReplayedEpisode r = replayEpisode(s, p.episodeSeed, p.actions);
+        ASSERT_EQ(r.trace.uav.size(), p.trajectory.size());
+        for (size_t k = 0; k < p.trajectory.size(); ++k) EXPECT_LT((r.trace.uav[k] - p.trajectory[k]).norm(), 1e-9) << k;
+        EXPECT_EQ(r.outcome.visited, p.visited);
+        EXPECT_EQ(r.belief.frames.size(), p.trajectory.size());  // the belief after the reset and after each step
+    }
+}
+
 TEST(Checkpoint, RoundTripBitForBitAndResumeContinuesTheSameRun) {
     const Scenario s = loadShipped("env1.json");
     TempDir d;

@@ -153,6 +153,36 @@ TEST(Generalist, AShortTrainingWritesAPolicyThatFliesAnyMapAndResumes) {
 // The shipped policy (resources/policies/generalist.policy): its checksum is the one beside it,
 // it is a policy of this observation layout, and it finds the targets of the search scenarios
 // (docs/results.md: found-all of at least 90 % on search1..search4, 200 seeds each, no hit).
+// The live view's episodes: the collector's last finished one, with its mission, flown again
+// to the same visits; imitation alone keeps no transition of the actor's own.
+TEST(Generalist, ItsLiveEpisodesFlyAgainToTheSameVisits) {
+    const std::string out = tmpPath("live.policy"), ckpt = tmpPath("live.gckpt");
+    GeneralistHooks hooks;
+    hooks.liveEpisodes = true;
+    hooks.reportEvery = 100;
+    int checked = 0, demonstrated = 0;
+    hooks.progress = [&](const GeneralistProgress& p) {
+        if (!p.live) return;
+        ASSERT_TRUE(p.live->mission);
+        const ReplayedEpisode r = replayEpisode(*p.live->mission, p.live->seed, p.live->actions);
+        EXPECT_EQ(r.outcome.visited, p.live->visited);
+        EXPECT_EQ(r.outcome.targets, p.live->targets);
+        EXPECT_EQ(int(r.trace.actions.size()), int(p.live->actions.size()));
+        EXPECT_FALSE(r.belief.frames.empty());
+        EXPECT_GE(p.trainingFoundShare, 0.0);
+        EXPECT_LE(p.trainingFoundShare, 100.0);
+        demonstrated += p.live->demonstrated;
+        ++checked;
+    };
+    std::string err;
+    const TrainOutcome o = trainGeneralist(tinyFamily(1500), out, ckpt, false, "test", hooks, err);
+    EXPECT_EQ(int(o.status), int(TrainStatus::Completed)) << o.message;
+    EXPECT_GE(checked, 10);
+    EXPECT_GT(demonstrated, 0);  // during the warm-up the teacher flies
+    std::remove(out.c_str());
+    std::remove(ckpt.c_str());
+}
+
 TEST(Generalist, TheShippedPolicyLoadsChecksItsLayoutAndFindsTargets) {
     const std::string path = shippedGeneralistPolicy();
     ASSERT_TRUE(std::filesystem::exists(path)) << path;

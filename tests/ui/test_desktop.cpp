@@ -1,6 +1,10 @@
 // The desktop as an operator meets it (issue 15): the first start, the menus that bring things
 // back, a layout with everything in sight at 1280 x 720, and charts that read like figures.
 #include <QApplication>
+#include <QComboBox>
+#include <QFileInfo>
+
+#include <algorithm>
 #include <QDockWidget>
 #include <QMenu>
 #include <QPushButton>
@@ -15,11 +19,13 @@
 
 #include "compare/compare_view.h"
 #include "core/install_paths.h"
+#include "sensing/detection.h"
 #include "editor/map_scene.h"
 #include "editor/map_view.h"
 #include "editor/scenario_document.h"
 #include "library/library_panel.h"
 #include "main_window.h"
+#include "replay/replay_pane.h"
 #include "render/axis.h"
 #include "training/chart_frame.h"
 #include "training/training_panel.h"
@@ -232,10 +238,20 @@ private slots:
         QVERIFY2(w->comparison()->compare(w->comparison()->policyFile(), 1, 8, err, true), qPrintable(err));
         const QString v = w->comparison()->verdictText();
         QVERIFY2(v.contains("generalist") && v.contains("belief-greedy") && v.contains("seed noise"), qPrintable(v));
-        QVERIFY(w->comparison()->pane(0)->hasBelief());
+        // The belief frames are flown again off the GUI thread and arrive a moment later.
+        QTRY_VERIFY_WITH_TIMEOUT(w->comparison()->pane(0)->hasBelief(), 10000);
         w->findChild<QDockWidget*>("dock.comparison")->raise();
         w->comparison()->setStep(6);
         QTest::qWait(100);
+        // The readout in the operator's terms: the path flown, the visits, the nearest target
+        // still to find and the visit distance; never the detector's raw confidence.
+        const QString r = w->comparison()->readout(0);
+        QVERIFY2(r.startsWith("step 6: flown ") && r.contains("visited ") && !r.contains("confidence"), qPrintable(r));
+        const EvaluatedEpisode& e0 = w->comparison()->result()->ddpg.episodes[0];
+        const bool allFoundBy6 = std::all_of(e0.outcome.visitedStep.begin(), e0.outcome.visitedStep.end(), [](int s) { return s >= 0 && s <= 6; });
+        QVERIFY2(allFoundBy6 || (r.contains("nearest target to find") &&
+                                   r.contains(QString("(a visit within %1)").arg(Detector(w->comparison()->result()->scenario.sensing).visitDistance(), 0, 'f', 1))),
+             qPrintable(r));
         if (const QByteArray dir = qgetenv("SEEKER_SCREENSHOT_DIR"); !dir.isEmpty())
             QVERIFY(w->grab().save(QString::fromUtf8(dir) + "/comparison-search3-1280.png"));
     }
@@ -269,7 +285,46 @@ private slots:
         QCOMPARE(QString::fromStdString(tickLabel(-1e-12, 0.2)), QString("0"));
         QCOMPARE(QString::fromStdString(tickLabel(1.2e6, 2e5)), QString("1.2M"));
     }
+
+    void trainingTheGeneralistShowsItsEpisodesWithTheBelief() {
+        for (const QSize size : {QSize(1280, 720), QSize(1920, 1080)}) {
+            auto w = window(QString("generalist-%1.db").arg(size.width()), size);
+            QVERIFY(w);
+            QVERIFY(w->openExample(QString(SEEKER_SCENARIO_DIR) + "/search3.json"));
+            TrainingPanel* t = w->training();
+            GeneralistConfig cfg;
+            cfg.steps = 1000000;
+            cfg.threads = 1;
+            const QString policy = tmp_.filePath(QString("g-%1.policy").arg(size.width())), ckpt = policy + ".gckpt";
+            QString err;
+            QVERIFY2(!t->startGeneralist(cfg, policy, true, err, ckpt) && err.contains("no checkpoint"), qPrintable(err));
+            QVERIFY2(t->startGeneralist(cfg, policy, false, err, ckpt), qPrintable(err));
+            QCOMPARE(t->mode(), TrainMode::Generalist);
+            // Its training episodes (random missions) are flown again in the live view, the
+            // belief over the targets drawn as a heat map, and the charts say what they show.
+            QTRY_VERIFY_WITH_TIMEOUT(t->liveView()->hasEpisode() && t->liveView()->hasBelief(), 60000);
+            QTRY_VERIFY_WITH_TIMEOUT(t->liveView()->shownStep() >= 3, 10000);
+            QTRY_VERIFY_WITH_TIMEOUT(t->pointCount("teacher's share %") > 1, 20000);
+            QStringList yTitles;
+            for (auto* view : t->findChildren<QChartView*>())
+                for (auto* axis : view->chart()->axes(Qt::Vertical)) yTitles << axis->titleText();
+            for (const char* y : {"found (%)", "found all (%)", "imitation loss", "teacher (%)"})
+                QVERIFY2(yTitles.contains(y), qPrintable(yTitles.join(", ")));
+            QVERIFY2(t->liveView()->readout().startsWith("step "), qPrintable(t->liveView()->readout()));
+            QVERIFY(outOfSight(t->liveView(), w.get()).isEmpty());
+            QVERIFY2(outOfSight(t->findChild<QComboBox*>("training.mode"), w.get()).isEmpty(), "the mode");
+            if (const QByteArray dir = qgetenv("SEEKER_SCREENSHOT_DIR"); !dir.isEmpty())
+                QVERIFY(w->grab().save(QString::fromUtf8(dir) + QString("/training-generalist-%1.png").arg(size.width())));
+            // Cancelled: the checkpoint is written, and the same run continues from it.
+            t->cancel();
+            QTRY_VERIFY_WITH_TIMEOUT(!t->isRunning(), 60000);
+            QVERIFY(QFileInfo::exists(ckpt));
+            QVERIFY2(t->startGeneralist(cfg, policy, true, err, ckpt), qPrintable(err));
+            t->shutdown();
+        }
+    }
 };
+
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);

@@ -20,6 +20,7 @@
 #include "editor/scenario_document.h"
 #include "library/library_panel.h"
 #include "main_window.h"
+#include "replay/replay_pane.h"
 #include "training/training_panel.h"
 #include "compare/compare_view.h"
 #include "eval/compare.h"
@@ -364,6 +365,9 @@ private slots:
         QCOMPARE(t->pointCount("episode reward"), 12);
         QCOMPARE(t->pointCount("evaluation success %"), 2);
         QVERIFY(trail.count() > 0);
+        // Its episodes were flown again in the live view (env1 has no belief to draw).
+        QTRY_VERIFY_WITH_TIMEOUT(t->liveView()->hasEpisode(), 10000);
+        QVERIFY(t->liveView()->readout().startsWith("step "));
         QVERIFY(!t->isRunning());
         QVERIFY(QFile::exists(tmp_.filePath("panel.ckpt")));
         std::string serr;

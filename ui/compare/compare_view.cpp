@@ -40,8 +40,6 @@
 namespace seeker::ui {
 
 namespace {
-QPointF qp(const Vec2& v) { return {v.x(), v.y()}; }
-const QColor kTargetColors[] = {qcolor(palette::route), qcolor(palette::route2)};
 
 // Both planners on the same seeds, in whatever thread calls it.
 // The planners a policy can be measured against, with what the operator reads.
@@ -81,144 +79,6 @@ ComparisonResult runComparison(Scenario s, std::string policy, std::string plann
     return r;
 }
 }  // namespace
-
-ReplayPane::ReplayPane(const QString& title, QWidget* parent) : QWidget(parent) {
-    auto* v = new QVBoxLayout(this);
-    v->setContentsMargins(0, 0, 0, 0);
-    title_ = new QLabel("<b>" + title + "</b>");
-    v->addWidget(title_);
-    scene_ = new QGraphicsScene(this);
-    view_ = new QGraphicsView(scene_);
-    view_->setRenderHint(QPainter::Antialiasing);
-    view_->setTransform(QTransform::fromScale(6, -6));
-    view_->setInteractive(false);
-    view_->setMinimumSize(160, 110);
-    v->addWidget(view_, 1);
-    readout_ = new QLabel;
-    v->addWidget(readout_);
-}
-
-void ReplayPane::setTitle(const QString& title) { title_->setText("<b>" + title.toHtmlEscaped() + "</b>"); }
-
-int ReplayPane::steps() const { return episode_ ? int(episode_->trace.uav.size()) - 1 : 0; }
-
-void ReplayPane::setEpisode(const Scenario& s, const EvaluatedEpisode* e) {
-    scenario_ = s;
-    episode_ = e;
-    scene_->clear();
-    trails_.clear();
-    targets_.clear();
-    hits_.clear();
-    const double X = s.world.width, Y = s.world.height;
-    // The scene's one drawing (render/scene_draw.h); the belief frames of this episode (flown
-    // again from its seed and actions) as its heat layer, under the areas and obstacles.
-    belief_ = e ? beliefFrames(s, e->outcome.seed, e->trace.actions) : BeliefFrames{};
-    SceneLayers layers;
-    layers.fieldOfObservation = false;  // the moving items below show the UAV and its FO
-    layers.uavMarker = false;
-    sceneItem_ = new SceneItem(s, layers);
-    sceneItem_->setZValue(-1);
-    scene_->addItem(sceneItem_);
-    QColor fo(255, 127, 14);
-    fo.setAlphaF(0.08f);
-    fo_ = scene_->addEllipse(QRectF(), QPen(qcolor(palette::uav), 0, Qt::DotLine), QBrush(fo));
-    path_ = scene_->addPath(QPainterPath(), QPen(qcolor(palette::path), 0.3));
-    path_->setZValue(3);
-    const size_t h = e && !e->trace.targets.empty() ? e->trace.targets[0].size() : 0;
-    for (size_t i = 0; i < h; ++i) {
-        const QColor c = kTargetColors[i == 0 ? 0 : 1];
-        trails_.push_back(scene_->addPath(QPainterPath(), QPen(c, 0.15)));
-        targets_.push_back(scene_->addEllipse(QRectF(-0.5, -0.5, 1, 1), QPen(c.darker(), 0), QBrush(c)));
-        targets_.back()->setZValue(4);
-    }
-    QPolygonF tri;
-    tri << QPointF(0, 1.0) << QPointF(-0.8, -0.7) << QPointF(0.8, -0.7);
-    uav_ = scene_->addPolygon(tri, QPen(qcolor(palette::uavEdge), 0), QBrush(qcolor(palette::uav)));
-    uav_->setZValue(5);
-    scene_->setSceneRect(-1, -1, X + 2, Y + 2);
-    view_->fitInView(scene_->sceneRect(), Qt::KeepAspectRatio);
-    showStep(0);
-}
-
-void ReplayPane::setShowBelief(bool on) {
-    showBelief_ = on;
-    if (episode_) showStep(shownStep_);
-}
-
-void ReplayPane::showStep(int t) {
-    if (!episode_ || episode_->trace.uav.empty()) {
-        readout_->setText("No episode.");
-        return;
-    }
-    const auto& tr = episode_->trace;
-    t = std::clamp(t, 0, int(tr.uav.size()) - 1);
-    if (sceneItem_) {
-        if (showBelief_ && !belief_.frames.empty())
-            sceneItem_->setHeat(&belief_.frames[std::min(size_t(t), belief_.frames.size() - 1)], belief_.nx, belief_.ny, belief_.cell);
-        else sceneItem_->setHeat(nullptr, 0, 0, 1);
-    }
-    shownStep_ = t;
-    QPainterPath p;
-    p.moveTo(qp(tr.uav[0]));
-    double flown = 0;
-    for (int k = 1; k <= t; ++k) {
-        p.lineTo(qp(tr.uav[size_t(k)]));
-        flown += (tr.uav[size_t(k)] - tr.uav[size_t(k - 1)]).norm();
-    }
-    path_->setPath(p);
-    const Vec2 u = tr.uav[size_t(t)];
-    uav_->setPos(qp(u));
-    const double r = scenario_.sensing.foRadius;
-    fo_->setRect(QRectF(u.x() - r, u.y() - r, 2 * r, 2 * r));
-    const Detector det(scenario_.sensing);
-    int visited = 0;
-    double nearest = -1;  // the nearest unvisited target's distance
-    for (size_t i = 0; i < targets_.size(); ++i) {
-        QPainterPath trail;
-        trail.moveTo(qp(tr.targets[0][i]));
-        for (int k = 1; k <= t; ++k) trail.lineTo(qp(tr.targets[size_t(k)][i]));
-        trails_[i]->setPath(trail);
-        const Vec2 at = tr.targets[size_t(t)][i];
-        targets_[i]->setPos(qp(at));
-        const int vs = episode_->outcome.visitedStep[i];
-        const bool seen = vs >= 0 && vs <= t;
-        visited += seen;
-        // Visited targets turn hollow.
-        targets_[i]->setBrush(seen ? QBrush(Qt::white) : QBrush(kTargetColors[i == 0 ? 0 : 1]));
-        if (!seen && (nearest < 0 || (at - u).norm() < nearest)) nearest = (at - u).norm();
-    }
-    for (auto* h : hits_) {
-        scene_->removeItem(h);
-        delete h;
-    }
-    hits_.clear();
-    int hits = 0;
-    for (int hs : tr.hitSteps)
-        if (hs <= t) {
-            ++hits;
-            const Vec2 m = tr.uav[size_t(hs)];
-            QPainterPath x;
-            x.moveTo(m.x() - 0.7, m.y() - 0.7);
-            x.lineTo(m.x() + 0.7, m.y() + 0.7);
-            x.moveTo(m.x() - 0.7, m.y() + 0.7);
-            x.lineTo(m.x() + 0.7, m.y() - 0.7);
-            hits_.push_back(scene_->addPath(x, QPen(qcolor(palette::hit), 0.35)));  // not the path's red
-            hits_.back()->setZValue(6);
-        }
-    // In the operator's terms: how far the nearest target still to find is, and how close a
-    // visit needs to be (the detector's visit distance), not the model's raw confidence.
-    readout_->setText(QString("step %1: flown %2, visited %3/%4, hits %5%6")
-                          .arg(t)
-                          .arg(flown, 0, 'f', 1)
-                          .arg(visited)
-                          .arg(targets_.size())
-                          .arg(hits)
-                          .arg(nearest < 0 ? QString() : QString(", nearest target to find %1 away (a visit within %2)")
-                                                                 .arg(nearest, 0, 'f', 1)
-                                                                 .arg(det.visitDistance(), 0, 'f', 1)));
-}
-
-QString ReplayPane::readout() const { return readout_->text(); }
 
 CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* parent)
     : QWidget(parent), doc_(doc), databasePath_(std::move(databasePath)) {
@@ -431,8 +291,10 @@ void CompareView::fillTables() {
 void CompareView::showEpisode(int index) {
     if (!result_ || !result_->error.empty() || index < 0 || index >= int(result_->ddpg.episodes.size())) return;
     episode_ = index;
-    left_->setEpisode(result_->scenario, &result_->ddpg.episodes[size_t(index)]);
-    right_->setEpisode(result_->scenario, &result_->bench.episodes[size_t(index)]);
+    const EvaluatedEpisode& a = result_->ddpg.episodes[size_t(index)];
+    const EvaluatedEpisode& b = result_->bench.episodes[size_t(index)];
+    left_->setEpisode(result_->scenario, a.outcome, a.trace);
+    right_->setEpisode(result_->scenario, b.outcome, b.trace);
     timeline_->blockSignals(true);
     timeline_->setRange(0, stepCount());
     timeline_->setValue(0);

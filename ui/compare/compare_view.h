@@ -13,6 +13,7 @@
 
 #include "eval/compare.h"
 #include "eval/evaluate.h"
+#include "replay/replay_pane.h"
 
 class QGraphicsView;
 class QGraphicsScene;
@@ -38,39 +39,6 @@ struct ComparisonResult {
     std::optional<PaperRow> paper;   // the paper's row for its benchmark on its own map, unedited
     Verdict verdict;
     std::string error;
-};
-
-// One planner's episode drawn at a chosen step.
-class ReplayPane : public QWidget {
-    Q_OBJECT
-public:
-    explicit ReplayPane(const QString& title, QWidget* parent = nullptr);
-    void setEpisode(const Scenario& s, const EvaluatedEpisode* e);
-    void setTitle(const QString& title);
-    void showStep(int t);
-    // The belief over the targets as a heat map under the paths (on by default).
-    void setShowBelief(bool on);
-    bool hasBelief() const { return !belief_.frames.empty(); }
-    QString readout() const;
-    int steps() const;
-
-private:
-    QGraphicsScene* scene_;
-    QGraphicsView* view_;
-    QLabel* title_;
-    QLabel* readout_;
-    Scenario scenario_;
-    const EvaluatedEpisode* episode_ = nullptr;
-    QGraphicsPathItem* path_ = nullptr;
-    QGraphicsEllipseItem* fo_ = nullptr;
-    QGraphicsPolygonItem* uav_ = nullptr;
-    std::vector<QGraphicsPathItem*> trails_;
-    std::vector<QGraphicsEllipseItem*> targets_;
-    std::vector<QGraphicsPathItem*> hits_;
-    BeliefFrames belief_;
-    class SceneItem* sceneItem_ = nullptr;
-    bool showBelief_ = true;
-    int shownStep_ = 0;
 };
 
 class CompareView : public QWidget {

@@ -35,6 +35,13 @@ ChartFrame::ChartFrame(QChart* chart, const QString& xTitle, const QString& yTit
     reset();
 }
 
+void ChartFrame::setTitles(const QString& xTitle, const QString& yTitle, bool percent) {
+    x_->setTitleText(xTitle);
+    y_->setTitleText(yTitle);
+    percent_ = percent;
+    reset();
+}
+
 void ChartFrame::include(double x, double y) {
     if (!std::isfinite(x) || !std::isfinite(y)) return;
     if (!any_) x0_ = x1_ = x, y0_ = y1_ = y;

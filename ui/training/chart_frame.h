@@ -18,6 +18,8 @@ public:
     // Widens the range to include the point (finite values only); re-labels when the ticks change.
     void include(double x, double y);
     void reset();
+    // What the chart shows changes (the generalist's curves instead of a map's): new axis titles.
+    void setTitles(const QString& xTitle, const QString& yTitle, bool percent);
 
 private:
     void apply();

@@ -2,9 +2,11 @@
 
 #include "label_lines.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDir>
+#include <QFileInfo>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFormLayout>
@@ -19,6 +21,7 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSpinBox>
+#include <QStackedWidget>
 #include <QTabWidget>
 #include <QStandardPaths>
 #include <QVBoxLayout>
@@ -31,6 +34,7 @@
 #include <cmath>
 
 #include "editor/scenario_document.h"
+#include "replay/replay_pane.h"
 #include "store/store.h"
 #include "training/chart_frame.h"
 #include "training/training_worker.h"
@@ -62,8 +66,11 @@ TrainingPanel::TrainingPanel(ScenarioDocument* doc, QString databasePath, QWidge
     tabs->setObjectName("training.tabs");
     auto* settings = new QWidget;
     settings->setLayout(buildSettings());
+    settingsPages_ = new QStackedWidget;
+    settingsPages_->addWidget(settings);
+    settingsPages_->addWidget(buildGeneralistSettings());
     auto* scroll = new QScrollArea;
-    scroll->setWidget(settings);
+    scroll->setWidget(settingsPages_);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
     tabs->addTab(scroll, "Settings");
@@ -146,7 +153,61 @@ QFormLayout* TrainingPanel::buildSettings() {
     return form;
 }
 
+QWidget* TrainingPanel::buildGeneralistSettings() {
+    auto* w = new QWidget;
+    auto* form = new QFormLayout(w);
+    GeneralistConfig def;
+    genSteps_ = new QSpinBox;
+    genSteps_->setRange(1000, 100000000);
+    genSteps_->setSingleStep(10000);
+    genSteps_->setValue(int(def.steps));
+    genSteps_->setToolTip("Environment steps on random missions (the shipped policy: 320 000)");
+    genHours_ = new QDoubleSpinBox;
+    genHours_->setRange(0.01, 100);
+    genHours_->setDecimals(2);
+    genHours_->setValue(def.maxHours);
+    genHours_->setSuffix(" h");
+    genSeed_ = new QSpinBox;
+    genSeed_->setRange(0, 2000000000);
+    genSeed_->setValue(int(def.seed));
+    genThreads_ = new QSpinBox;
+    genThreads_->setRange(1, 2);
+    genThreads_->setValue(def.threads);
+    genThreads_->setToolTip("2: one thread flies the missions while the other learns");
+    genPolicy_ = new QLineEdit(QDir::home().filePath("seeker-generalist.policy"));
+    genCheckpoint_ = new LinesLabel("", 2);
+    genResume_ = new QCheckBox("Continue from the checkpoint");
+    genResume_->setToolTip("Resume a stopped run of the same seed from its checkpoint");
+    auto showCheckpoint = [this] {
+        genCheckpoint_->setText("checkpoint: " + QString::fromStdString(defaultGeneralistCheckpoint(genPolicy_->text().toStdString())));
+    };
+    connect(genPolicy_, &QLineEdit::textChanged, this, showCheckpoint);
+    showCheckpoint();
+    form->addRow("Steps", genSteps_);
+    form->addRow("At most", genHours_);
+    form->addRow("Training seed", genSeed_);
+    form->addRow("Threads", genThreads_);
+    form->addRow("Policy file", genPolicy_);
+    form->addRow("", genCheckpoint_);
+    form->addRow("", genResume_);
+    return w;
+}
+
+GeneralistConfig TrainingPanel::generalistConfigFromForm() const {
+    GeneralistConfig c;
+    c.steps = genSteps_->value();
+    c.maxHours = genHours_->value();
+    c.seed = uint64_t(genSeed_->value());
+    c.threads = genThreads_->value();
+    return c;
+}
+
 void TrainingPanel::buildControls(QVBoxLayout* v) {
+    mode_ = new QComboBox;
+    mode_->setObjectName("training.mode");
+    mode_->addItem("A policy for this map (DDPG / TD3)");
+    mode_->addItem("The generalist (flies any map; random missions)");
+    v->addWidget(mode_);
     auto* side = new QHBoxLayout;
     startButton_ = new QPushButton("Start");
     pauseButton_ = new QPushButton("Pause");
@@ -181,14 +242,21 @@ QGridLayout* TrainingPanel::buildCharts() {
     grid->addWidget(makeChart("Evaluation", "visited (%)", {eval_s_}, true), 0, 1);
     grid->addWidget(makeChart("Losses", "loss", {critic_s_, actor_s_}, false), 1, 0);
     grid->addWidget(makeChart("Exploration", "epsilon", {eps_s_}, false), 1, 1);
+    // The training episodes flown again, the belief over the targets as a heat map.
+    live_ = new ReplayPane("Training episode");
+    live_->setObjectName("training.live");
+    live_->setMinimumWidth(220);
+    grid->addWidget(live_, 0, 2, 2, 1);
+    grid->setColumnStretch(0, 3), grid->setColumnStretch(1, 3), grid->setColumnStretch(2, 2);
     return grid;
 }
 
 void TrainingPanel::connectSignals() {
-    connect(startButton_, &QPushButton::clicked, this, [this] {
-        QString err;
-        if (!start(configFromForm(), checkpoint_->text(), err)) QMessageBox::warning(this, "Training", err);
-    });
+    connect(startButton_, &QPushButton::clicked, this, &TrainingPanel::onStartClicked);
+    connect(mode_, &QComboBox::currentIndexChanged, this, [this] { applyMode(); });
+    liveTimer_.setInterval(70);
+    connect(&liveTimer_, &QTimer::timeout, this, &TrainingPanel::advanceLive);
+    connect(live_, &ReplayPane::episodeReady, this, [this] { liveHold_ = 0; });
     connect(pauseButton_, &QPushButton::clicked, this, [this] { setPaused(pauseButton_->text() == "Pause"); });
     connect(cancelButton_, &QPushButton::clicked, this, &TrainingPanel::cancel);
     connect(runs_, &QListWidget::itemClicked, this, [this](QListWidgetItem* it) { showRun(it->data(Qt::UserRole).toLongLong()); });
@@ -230,7 +298,7 @@ QWidget* TrainingPanel::makeChart(const QString& title, const QString& yTitle, s
     view->setRenderHint(QPainter::Antialiasing);
     view->setMinimumHeight(110);
     view->setToolTip(title);
-    view->setMinimumWidth(260);
+    view->setMinimumWidth(200);
     return view;
 }
 
@@ -277,20 +345,59 @@ bool TrainingPanel::start(const TrainConfig& cfg, const QString& checkpoint, QSt
     auto problems = validateTrainConfig(cfg);
     if (!problems.empty()) return error = QString::fromStdString(problems.front().str()), false;
     if (checkpoint.isEmpty()) return error = "choose a policy file", false;
+    setMode(TrainMode::ThisMap);
+    trainingScenario_ = doc_->scenario();
+    launch(new TrainingWorker(doc_->scenario(), cfg, checkpoint, databasePath_), cfg.episodes, checkpoint);
+    return true;
+}
+
+bool TrainingPanel::startGeneralist(const GeneralistConfig& cfg, const QString& policy, bool resume, QString& error, const QString& checkpoint) {
+    if (thread_) return error = "a training run is already going", false;
+    if (policy.trimmed().isEmpty()) return error = "choose a file for the generalist's policy", false;
+    if (!(cfg.steps >= 1000 && cfg.maxHours > 0 && cfg.threads >= 1 && cfg.threads <= 2))
+        return error = "the generalist needs at least 1 000 steps, a time limit above 0 and 1 or 2 threads", false;
+    const QString ckpt = !checkpoint.isEmpty() ? checkpoint : QString::fromStdString(defaultGeneralistCheckpoint(policy.toStdString()));
+    if (resume && !QFileInfo::exists(ckpt)) return error = "there is no checkpoint to continue at " + ckpt, false;
+    setMode(TrainMode::Generalist);
+    launch(new GeneralistWorker(cfg, policy, ckpt, resume), cfg.steps, policy);
+    return true;
+}
+
+void TrainingPanel::onStartClicked() {
+    QString err;
+    bool ok = false;
+    if (mode() == TrainMode::ThisMap) {
+        ok = start(configFromForm(), checkpoint_->text(), err);
+    } else {
+        const QString ckpt = QString::fromStdString(defaultGeneralistCheckpoint(genPolicy_->text().toStdString()));
+        bool resume = genResume_->isChecked();
+        if (!resume && QFileInfo::exists(ckpt)) {
+            // An earlier run's checkpoint: nothing is replaced without the operator's word.
+            const auto answer = QMessageBox::question(this, "Train the generalist",
+                                                      "A checkpoint of an earlier run is at\n" + ckpt +
+                                                          "\n\nContinue that run, or start afresh and replace it?",
+                                                      QMessageBox::Yes | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Yes);
+            if (answer == QMessageBox::Cancel) return;
+            resume = answer == QMessageBox::Yes;
+        }
+        ok = startGeneralist(generalistConfigFromForm(), genPolicy_->text(), resume, err);
+    }
+    if (!ok) QMessageBox::warning(this, "Training", err);
+}
+
+void TrainingPanel::launch(TrainingWorkerBase* worker, int64_t total, const QString& policy) {
     clearCharts();
     latency_.clear();
-    runningCheckpoint_ = checkpoint;
+    live_->clear();
+    liveIdle_ = true;
+    runningCheckpoint_ = policy;
     thread_ = new QThread(this);
-    worker_ = new TrainingWorker(doc_->scenario(), cfg, checkpoint, databasePath_);
+    worker_ = worker;
     worker_->moveToThread(thread_);
-    connect(thread_, &QThread::started, worker_, &TrainingWorker::run);
+    connect(thread_, &QThread::started, worker_, &TrainingWorkerBase::run);
     // The signals carry nothing: the snapshots wait in the worker's mailbox (see training_worker.h).
-    auto drain = [this] {
-        if (!worker_) return;
-        for (const TrainProgress& p : worker_->takeProgress()) onProgress(p);
-    };
-    connect(worker_, &TrainingWorker::progressPosted, this, drain, Qt::QueuedConnection);
-    connect(worker_, &TrainingWorker::finished, this, [this, drain] {
+    connect(worker_, &TrainingWorkerBase::progressPosted, this, &TrainingPanel::drain, Qt::QueuedConnection);
+    connect(worker_, &TrainingWorkerBase::finished, this, [this] {
         if (!worker_) return;
         drain();
         std::optional<TrainOutcome> o = worker_->takeOutcome();
@@ -302,11 +409,12 @@ bool TrainingPanel::start(const TrainConfig& cfg, const QString& checkpoint, QSt
         onFinished(*o);
     }, Qt::QueuedConnection);
     // quit() is thread-safe: called directly, so a GUI thread waiting for the worker cannot deadlock.
-    connect(worker_, &TrainingWorker::finished, thread_, &QThread::quit, Qt::DirectConnection);
+    connect(worker_, &TrainingWorkerBase::finished, thread_, &QThread::quit, Qt::DirectConnection);
     // The worker is deleted here, on the GUI thread, once its thread has ended (onFinished,
     // shutdown): worker_ never dangles while a click may still reach it.
-    progress_->setRange(0, cfg.episodes);
+    progress_->setRange(0, int(std::min<int64_t>(total, 2000000000)));
     progress_->setValue(0);
+    mode_->setEnabled(false);
     startButton_->setEnabled(false);
     pauseButton_->setEnabled(true);
     pauseButton_->setText("Pause");
@@ -314,8 +422,59 @@ bool TrainingPanel::start(const TrainConfig& cfg, const QString& checkpoint, QSt
     status_->setText("Starting...");
     tickClock_.start();
     ticker_.start();
+    liveTimer_.start();
     thread_->start();
-    return true;
+}
+
+void TrainingPanel::drain() {
+    if (auto* w = dynamic_cast<TrainingWorker*>(worker_))
+        for (const TrainProgress& p : w->takeProgress()) onProgress(p);
+    if (auto* g = dynamic_cast<GeneralistWorker*>(worker_))
+        for (const GeneralistProgress& p : g->takeProgress()) onGeneralistProgress(p);
+}
+
+TrainMode TrainingPanel::mode() const { return mode_->currentIndex() == 1 ? TrainMode::Generalist : TrainMode::ThisMap; }
+
+void TrainingPanel::setMode(TrainMode m) {
+    mode_->setCurrentIndex(m == TrainMode::Generalist ? 1 : 0);
+    applyMode();
+}
+
+void TrainingPanel::applyMode() {
+    const bool g = mode() == TrainMode::Generalist;
+    settingsPages_->setCurrentIndex(g ? 1 : 0);
+    // The same four charts, titled for what each kind of training shows.
+    frames_[0]->setTitles("episode", g ? "found (%)" : "reward", g);
+    frames_[1]->setTitles("episode", g ? "found all (%)" : "visited (%)", true);
+    frames_[2]->setTitles("episode", g ? "imitation loss" : "loss", false);
+    frames_[3]->setTitles("episode", g ? "teacher (%)" : "epsilon", g);
+    reward_s_->setName(g ? "training episodes: targets found %" : "episode reward");
+    rewardAvg_s_->setName("moving average (20)");
+    rewardAvg_s_->setVisible(!g);
+    eval_s_->setName(g ? "validation: found all %" : "evaluation success %");
+    critic_s_->setName("critic loss");
+    critic_s_->setVisible(!g);
+    actor_s_->setName(g ? "imitation loss" : "actor loss");
+    eps_s_->setName(g ? "teacher's share %" : "epsilon");
+    for (QChart* c : {reward_s_->chart(), critic_s_->chart()})
+        if (c) c->legend()->setVisible(!g);
+    if (!thread_) clearCharts();
+}
+
+void TrainingPanel::offerLive(const Scenario& s, uint64_t seed, const std::vector<Action>& actions, const QString& title) {
+    if (!liveIdle_ || live_->busy() || actions.empty()) return;
+    liveIdle_ = false;
+    live_->setTitle(title);
+    live_->setRecordedEpisode(s, seed, actions);
+}
+
+void TrainingPanel::advanceLive() {
+    if (liveIdle_ || live_->busy() || !live_->hasEpisode()) return;
+    if (live_->shownStep() < live_->steps()) {
+        live_->showStep(live_->shownStep() + 1);
+        return;
+    }
+    if (++liveHold_ >= 10) liveIdle_ = true;  // the end held for a moment, then the next episode
 }
 
 void TrainingPanel::setPaused(bool on) {
@@ -345,6 +504,8 @@ void TrainingPanel::shutdown() {
         worker_ = nullptr;
     }
     ticker_.stop();
+    liveTimer_.stop();
+    mode_->setEnabled(true);
 }
 
 void TrainingPanel::onProgress(const TrainProgress& p) {
@@ -369,10 +530,34 @@ void TrainingPanel::onProgress(const TrainProgress& p) {
                          .arg(p.targets)
                          .arg(p.bestEvalSuccess >= 0 ? QString::number(p.bestEvalSuccess, 'f', 1) + " %" : QString("-")));
     if (!p.trajectory.empty()) emit trailChanged(p.trajectory);
+    offerLive(trainingScenario_, p.episodeSeed, p.actions, QString("Training episode %1").arg(p.episode));
+}
+
+void TrainingPanel::onGeneralistProgress(const GeneralistProgress& p) {
+    emit generalistProgressed(p);
+    const double x = double(p.episodes);
+    append(reward_s_, x, p.trainingFoundShare);
+    if (p.evaluated) append(eval_s_, x, p.evalFoundAll);
+    append(actor_s_, x, p.cloningLoss);
+    append(eps_s_, x, p.demoShare);
+    progress_->setValue(int(std::min<int64_t>(p.steps, progress_->maximum())));
+    status_->setText(QString("step %1 / %2 (%3 episodes, clutter levels 1-%4), %5 steps/s, elapsed %6, ETA %7; best validation %8")
+                         .arg(p.steps)
+                         .arg(p.totalSteps)
+                         .arg(p.episodes)
+                         .arg(p.maxLevel)
+                         .arg(p.stepsPerSecond, 0, 'f', 0)
+                         .arg(duration(p.elapsedSeconds), duration(p.etaSeconds))
+                         .arg(p.bestFoundAll >= 0 ? QString::number(p.bestFoundAll, 'f', 1) + " % found all" : QString("-")));
+    if (p.live && p.live->mission)
+        offerLive(*p.live->mission, p.live->seed, p.live->actions,
+                  QString("Episode %1, a random mission (%2)").arg(p.episodes).arg(p.live->demonstrated ? "the teacher flies" : "the policy flies"));
 }
 
 void TrainingPanel::onFinished(const TrainOutcome& o) {
     ticker_.stop();
+    liveTimer_.stop();
+    mode_->setEnabled(true);
     // A developer's figure: to the log, not in front of the operator.
     if (!latency_.empty()) qInfo("training panel: event-loop lateness p99 %.1f ms", latencyP99Ms());
     if (thread_) {
@@ -386,10 +571,12 @@ void TrainingPanel::onFinished(const TrainOutcome& o) {
     startButton_->setEnabled(true);
     pauseButton_->setEnabled(false);
     cancelButton_->setEnabled(false);
-    status_->setText(QString("Training %1 after %2 episodes in %3. %4")
+    const bool g = mode() == TrainMode::Generalist;
+    status_->setText(QString("Training %1 after %2 episodes in %3%4. %5")
                          .arg(trainStatusName(o.status))
                          .arg(o.episodes)
                          .arg(duration(o.wallSeconds))
+                         .arg(g && o.bestEvalSuccess >= 0 ? QString("; best validation %1 % found all").arg(o.bestEvalSuccess, 0, 'f', 1) : QString())
                          .arg(QString::fromStdString(o.message)));
     refreshRuns();
     // Only a finished training's policy goes to the comparison (a cancelled one stays in the runs).

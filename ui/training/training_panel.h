@@ -1,8 +1,9 @@
 #pragma once
-// Live training: configure a run, start, pause, resume and cancel it while it trains in a worker
-// thread; watch its curves (reward and moving average, evaluation success, losses, epsilon), its
-// progress with steps per second and ETA, and the current episode's path on the map. Past runs
-// reopen from the database with their curves redrawn.
+// Live training: a policy for the open map (DDPG or TD3) or the generalist on random missions;
+// configure a run, start, pause, resume and cancel it while it trains in a worker thread; watch
+// its curves, its progress with steps per second and ETA, and its training episodes flown again
+// in a live view with the belief over the targets as a heat map (and, for the open map, the
+// path on the editor's map). Past runs reopen from the database with their curves redrawn.
 #include <QElapsedTimer>
 #include <QThread>
 #include <QTimer>
@@ -11,6 +12,7 @@
 #include <memory>
 #include <vector>
 
+#include "agent/generalist_config.h"
 #include "agent/train_config.h"
 #include "agent/train_types.h"
 #include "training/train_metatypes.h"
@@ -28,6 +30,8 @@ class QDoubleSpinBox;
 class QComboBox;
 class QLineEdit;
 class QListWidget;
+class QCheckBox;
+class QStackedWidget;
 
 namespace seeker {
 class Store;
@@ -38,6 +42,10 @@ namespace seeker::ui {
 class ScenarioDocument;
 class TrainingWorker;
 class ChartFrame;
+class ReplayPane;
+class TrainingWorkerBase;
+
+enum class TrainMode { ThisMap, Generalist };
 
 class TrainingPanel : public QWidget {
     Q_OBJECT
@@ -47,6 +55,13 @@ public:
 
     // Starts a run of the open scenario (false with a reason when it cannot start).
     bool start(const TrainConfig& cfg, const QString& checkpoint, QString& error);
+    // Starts the generalist (to policy, its checkpoint at checkpoint or, when empty, at
+    // defaultGeneralistCheckpoint(policy); resume continues that checkpoint).
+    bool startGeneralist(const GeneralistConfig& cfg, const QString& policy, bool resume, QString& error, const QString& checkpoint = {});
+    void setMode(TrainMode m);
+    TrainMode mode() const;
+    GeneralistConfig generalistConfigFromForm() const;
+    ReplayPane* liveView() const { return live_; }
     void setPaused(bool on);
     void cancel();
     // Cancels a running training and waits for its worker (it saves its checkpoint and run row).
@@ -71,9 +86,19 @@ signals:
     // A policy file chosen to fly elsewhere (a past run's, or the one just trained).
     void policyChosen(const QString& path);
     void progressed(const seeker::TrainProgress& p);
+    void generalistProgressed(const seeker::GeneralistProgress& p);
 
 private:
     void onProgress(const TrainProgress& p);
+    void onGeneralistProgress(const GeneralistProgress& p);
+    void launch(TrainingWorkerBase* worker, int64_t total, const QString& policy);
+    void drain();
+    void applyMode();
+    void onStartClicked();
+    // Shows a training episode in the live view when it is free (the last one played out).
+    void offerLive(const Scenario& s, uint64_t seed, const std::vector<Action>& actions, const QString& title);
+    void advanceLive();
+    QWidget* buildGeneralistSettings();
     void onFinished(const TrainOutcome& o);
     void clearCharts();
     void append(QLineSeries* s, double x, double y);
@@ -87,13 +112,25 @@ private:
     QString databasePath_;
     std::unique_ptr<Store> reader_;
     QThread* thread_ = nullptr;
-    TrainingWorker* worker_ = nullptr;
+    TrainingWorkerBase* worker_ = nullptr;
+    Scenario trainingScenario_;  // the open map as it was when its training started
 
     QSpinBox *episodes_, *seed_, *hidden_;
     QComboBox *algorithm_, *reward_;
     QDoubleSpinBox *actorLr_, *criticLr_, *epsStart_, *epsMin_, *epsDecay_;
     QSpinBox *warmup_, *evalEvery_;
     QLineEdit* checkpoint_;
+    QComboBox* mode_;
+    QStackedWidget* settingsPages_;
+    QSpinBox *genSteps_, *genSeed_, *genThreads_;
+    QDoubleSpinBox* genHours_;
+    QLineEdit* genPolicy_;
+    QLabel* genCheckpoint_;
+    QCheckBox* genResume_;
+    ReplayPane* live_ = nullptr;
+    QTimer liveTimer_;
+    bool liveIdle_ = true;
+    int liveHold_ = 0;
     QString runningCheckpoint_;  // the policy file of the run in progress
     QPushButton *startButton_, *pauseButton_, *cancelButton_;
     QProgressBar* progress_;

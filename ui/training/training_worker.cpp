@@ -4,37 +4,29 @@
 
 namespace seeker::ui {
 
-TrainingWorker::TrainingWorker(const Scenario& scenario, const TrainConfig& cfg, const QString& checkpoint, const QString& databasePath)
-    : scenario_(scenario), cfg_(cfg), checkpoint_(checkpoint), databasePath_(databasePath) {}
-
-std::vector<TrainProgress> TrainingWorker::takeProgress() {
-    std::lock_guard<std::mutex> lock(mailboxMutex_);
-    std::vector<TrainProgress> out;
-    out.swap(mailbox_);
-    return out;
-}
-
-std::optional<TrainOutcome> TrainingWorker::takeOutcome() {
-    std::lock_guard<std::mutex> lock(mailboxMutex_);
+std::optional<TrainOutcome> TrainingWorkerBase::takeOutcome() {
+    std::lock_guard<std::mutex> lock(outcomeMutex_);
     return std::exchange(outcome_, std::nullopt);
 }
 
-void TrainingWorker::post(TrainProgress p) {
+void TrainingWorkerBase::finish(TrainOutcome o) {
     {
-        std::lock_guard<std::mutex> lock(mailboxMutex_);
-        mailbox_.push_back(std::move(p));
-    }
-    emit progressPosted();
-}
-
-void TrainingWorker::finish(TrainOutcome o) {
-    {
-        std::lock_guard<std::mutex> lock(mailboxMutex_);
+        std::lock_guard<std::mutex> lock(outcomeMutex_);
         outcome_ = std::move(o);
     }
     emit finished();
     returned_.store(true, std::memory_order_release);
 }
+
+bool TrainingWorkerBase::trailDue() {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - lastTrail_ < std::chrono::milliseconds(50)) return false;
+    lastTrail_ = now;
+    return true;
+}
+
+TrainingWorker::TrainingWorker(const Scenario& scenario, const TrainConfig& cfg, const QString& checkpoint, const QString& databasePath)
+    : scenario_(scenario), cfg_(cfg), checkpoint_(checkpoint), databasePath_(databasePath) {}
 
 void TrainingWorker::run() {
     // The worker's own connection: SQLite connections stay on the thread that opened them.
@@ -56,18 +48,37 @@ void TrainingWorker::run() {
     hooks.paused = [this] { return paused_.load(); };
     hooks.keepTrajectories = true;
     hooks.progress = [this](const TrainProgress& p) {
-        // The trail is for drawing: at most ~20 per second cross the thread boundary.
-        const auto now = std::chrono::steady_clock::now();
-        if (now - lastTrail_ < std::chrono::milliseconds(50) && !p.evaluated && p.episode != p.episodes) {
+        if (p.evaluated || p.episode == p.episodes || trailDue()) mailbox_.put(p);
+        else {  // the figures only: the path and the moves are for drawing
             TrainProgress light = p;
             light.trajectory.clear();
-            post(std::move(light));
-            return;
+            light.actions.clear();
+            mailbox_.put(std::move(light));
         }
-        lastTrail_ = now;
-        post(p);
+        emit progressPosted();
     };
     finish(session.run(hooks));
+}
+
+GeneralistWorker::GeneralistWorker(const GeneralistConfig& cfg, const QString& policy, const QString& checkpoint, bool resume)
+    : cfg_(cfg), policy_(policy), checkpoint_(checkpoint), resume_(resume) {}
+
+void GeneralistWorker::run() {
+    GeneralistHooks hooks;
+    hooks.cancel = [this] { return cancel_.load(); };
+    hooks.paused = [this] { return paused_.load(); };
+    hooks.liveEpisodes = true;
+    hooks.reportEvery = 200;
+    hooks.progress = [this](const GeneralistProgress& p) {
+        GeneralistProgress q = p;
+        if (!p.evaluated && !trailDue()) q.live.reset();
+        mailbox_.put(std::move(q));
+        emit progressPosted();
+    };
+    std::string err;
+    const std::string command = "seeker (desktop): train the generalist, seed " + std::to_string(cfg_.seed) + ", " +
+                                std::to_string(cfg_.steps) + " steps";
+    finish(trainGeneralist(cfg_, policy_.toStdString(), checkpoint_.toStdString(), resume_, command, hooks, err));
 }
 
 }  // namespace seeker::ui

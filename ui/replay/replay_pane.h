@@ -1,0 +1,78 @@
+#pragma once
+// One flown episode drawn at a chosen step: the scene (render/scene_draw.h through the Qt
+// painter), the UAV with its field of observation, its path, the targets with their trails,
+// the hits, and the belief over the targets as a heat map under them. The belief (and, for a
+// recorded episode, the whole trace) is computed by flying the episode again from its seed and
+// applied moves, off the GUI thread; the pane redraws when it arrives. Used by the comparison
+// (two panes in lockstep) and by training's live view.
+#include <QFutureWatcher>
+#include <QWidget>
+
+#include <vector>
+
+#include "env/rollout.h"
+
+class QGraphicsView;
+class QGraphicsScene;
+class QLabel;
+class QGraphicsEllipseItem;
+class QGraphicsPathItem;
+class QGraphicsPolygonItem;
+
+namespace seeker::ui {
+
+class SceneItem;
+
+class ReplayPane : public QWidget {
+    Q_OBJECT
+public:
+    explicit ReplayPane(const QString& title, QWidget* parent = nullptr);
+    ~ReplayPane() override;
+    // An episode whose trace is known (the comparison's); its belief follows (beliefReady).
+    void setEpisode(const Scenario& s, const EpisodeOutcome& outcome, const EpisodeTrace& trace);
+    // An episode known by its seed and applied moves (a training episode): flown again in the
+    // background, shown when ready (episodeReady, then beliefReady).
+    void setRecordedEpisode(const Scenario& s, uint64_t seed, const std::vector<Action>& actions);
+    void clear();
+    void setTitle(const QString& title);
+    void showStep(int t);
+    // The belief over the targets as a heat map under the paths (on by default).
+    void setShowBelief(bool on);
+    bool hasBelief() const { return !belief_.frames.empty(); }
+    bool hasEpisode() const { return !trace_.uav.empty(); }
+    bool busy() const { return pending_ > 0; }
+    QString readout() const;
+    int steps() const;
+    int shownStep() const { return shownStep_; }
+
+signals:
+    void episodeReady();
+    void beliefReady();
+
+private:
+    void build();
+    void drawHits(int t);
+    void watch(QFuture<ReplayedEpisode> f, bool wholeEpisode);
+
+    QGraphicsScene* scene_;
+    QGraphicsView* view_;
+    QLabel* title_;
+    QLabel* readout_;
+    Scenario scenario_;
+    EpisodeOutcome outcome_;
+    EpisodeTrace trace_;
+    BeliefFrames belief_;
+    QGraphicsPathItem* path_ = nullptr;
+    QGraphicsEllipseItem* fo_ = nullptr;
+    QGraphicsPolygonItem* uav_ = nullptr;
+    std::vector<QGraphicsPathItem*> trails_;
+    std::vector<QGraphicsEllipseItem*> targets_;
+    std::vector<QGraphicsPathItem*> hits_;
+    SceneItem* sceneItem_ = nullptr;
+    bool showBelief_ = true;
+    int shownStep_ = 0;
+    int generation_ = 0;  // a newer episode makes older background results stale
+    int pending_ = 0;
+};
+
+}  // namespace seeker::ui
