@@ -25,31 +25,75 @@ void heat(ScenePainter& p, const SceneLayers& l) {
     p.endLayer();
 }
 
-void areas(const Scenario& s, ScenePainter& p) {
-    p.polygon(s.targets.prior.outline(), {palette::prior, 0}, {palette::prior.withAlpha(0.18)}, "targets' prior area");
-    if (s.goal.isArea) p.polygon(s.goal.area.outline(), {palette::goal, 0, true}, {palette::goal.withAlpha(0.08)}, "goal area");
-    else p.circle(s.goal.mean, std::max(3 * s.goal.sigma, 0.3), {palette::goal, 0, true}, {palette::goal.withAlpha(0.18)});
+void uavTriangle(ScenePainter& p, const Vec2& u, const Pen& pen, const Brush& brush) {
+    p.polygon({u + Vec2(0, 0.9), u + Vec2(-0.7, -0.6), u + Vec2(0.7, -0.6)}, pen, brush, "UAV");
+}
+
+bool has(const std::vector<int>& v, int i) { return std::find(v.begin(), v.end(), i) != v.end(); }
+
+// A part's outline: red when it has a problem, wider when selected.
+Pen outlinePen(const Rgba& normal, bool selected, bool invalid, bool dashed = false) {
+    return {invalid ? palette::invalid : normal, selected ? 0.25 : 0.0, dashed};
+}
+
+void areas(const Scenario& s, ScenePainter& p, const SceneMarks& m) {
+    p.polygon(s.targets.prior.outline(), outlinePen(palette::prior, m.priorSelected, m.priorInvalid), {palette::prior.withAlpha(0.18)},
+              "targets' prior area");
+    const Pen goal = outlinePen(palette::goal, m.goalSelected, m.goalInvalid, true);
+    if (s.goal.isArea) p.polygon(s.goal.area.outline(), goal, {palette::goal.withAlpha(0.08)}, "goal area");
+    else p.circle(s.goal.mean, std::max(3 * s.goal.sigma, 0.3), goal, {palette::goal.withAlpha(0.18)});
     if (s.uav.startArea) p.polygon(s.uav.startArea->outline(), {palette::uav, 0}, {palette::uav.withAlpha(0.15)}, "UAV start area");
+}
+
+void obstacles(const Scenario& s, ScenePainter& p, const SceneMarks& m) {
+    for (int i = 0; i < int(s.obstacles.size()); ++i) {
+        const Obstacle& ob = s.obstacles[size_t(i)];
+        const bool bad = has(m.invalidObstacles, i), sel = has(m.selectedObstacles, i);
+        const Pen pen{bad ? palette::invalid : palette::obstacleEdge, bad ? 0.25 : 0.0};
+        const Brush brush{sel ? palette::selected : bad ? palette::invalidFill : palette::obstacle};
+        if (auto c = std::get_if<CircleObstacle>(&ob)) p.circle(c->center, c->radius, pen, brush);
+        else p.polygon(obstacleOutline(ob), pen, brush, "obstacle");
+    }
 }
 
 }  // namespace
 
-void drawUav(ScenePainter& p, const Vec2& u) {
-    p.polygon({u + Vec2(0, 0.9), u + Vec2(-0.7, -0.6), u + Vec2(0.7, -0.6)}, {palette::uavEdge, 0}, {palette::uav}, "UAV");
+void drawUav(ScenePainter& p, const Vec2& u) { uavTriangle(p, u, {palette::uavEdge, 0}, {palette::uav}); }
+
+void drawRoutes(ScenePainter& p, const TargetPlan& plan) {
+    for (size_t i = 0; i < plan.routes.size(); ++i) {
+        const Rgba c = i == 0 ? palette::route : palette::route2;
+        const auto& pts = plan.routes[i].points();
+        if (pts.size() >= 2) p.polyline(pts, {c, 0, true});
+        if (i < plan.starts.size()) p.circle(plan.starts[i], 0.25, {c, 0}, {c});
+        if (i < plan.ends.size()) p.circle(plan.ends[i], 0.25, {c, 0}, Brush::empty());
+    }
+}
+
+void drawFieldOfObservation(ScenePainter& p, const Vec2& u, double r) {
+    p.circle(u, r, {palette::uav, 0, true}, {palette::uav.withAlpha(0.07)});
+}
+
+void drawHit(ScenePainter& p, const Vec2& m) {
+    const Pen pen{palette::hit, 0.35};
+    p.polyline({m + Vec2(-0.7, -0.7), m + Vec2(0.7, 0.7)}, pen);
+    p.polyline({m + Vec2(-0.7, 0.7), m + Vec2(0.7, -0.7)}, pen);
 }
 
 void drawScene(const Scenario& s, ScenePainter& p, const SceneLayers& l) {
+    static const SceneMarks none;
+    const SceneMarks& m = l.marks ? *l.marks : none;
     const double X = s.world.width, Y = s.world.height;
-    p.polygon({{0, 0}, {X, 0}, {X, Y}, {0, Y}}, {palette::frame, 0}, {palette::world}, "world");
+    p.polygon({{0, 0}, {X, 0}, {X, Y}, {0, Y}}, {palette::frame, 0}, l.worldFill ? Brush{palette::world} : Brush::empty(), "world");
     heat(p, l);
-    areas(s, p);
-    for (const auto& ob : s.obstacles) {
-        if (auto c = std::get_if<CircleObstacle>(&ob)) p.circle(c->center, c->radius, {palette::obstacleEdge, 0}, {palette::obstacle});
-        else p.polygon(obstacleOutline(ob), {palette::obstacleEdge, 0}, {palette::obstacle}, "obstacle");
-    }
+    areas(s, p, m);
+    obstacles(s, p, m);
+    if (l.routes) drawRoutes(p, *l.routes);
     const Vec2 u = l.uavGiven ? l.uav : s.uav.start;
-    if (l.fieldOfObservation) p.circle(u, s.sensing.foRadius, {palette::uav, 0, true}, {palette::uav.withAlpha(0.07)});
-    if (l.uavMarker) drawUav(p, u);
+    if (l.fieldOfObservation) drawFieldOfObservation(p, u, s.sensing.foRadius);
+    if (!l.uavMarker) return;
+    if (!l.marks) return drawUav(p, u);
+    uavTriangle(p, u, {m.uavInvalid ? palette::invalid : palette::uavEdge, m.uavSelected ? 0.2 : 0.0}, {m.uavInvalid ? palette::invalid : palette::uav});
 }
 
 void drawPath(ScenePainter& p, const std::vector<Vec2>& points, int index, double width) {

@@ -10,6 +10,7 @@
 
 #include "core/vec.h"
 #include "scenario/scenario.h"
+#include "targets/targets.h"
 
 namespace seeker {
 
@@ -39,6 +40,7 @@ constexpr Rgba prior{44, 160, 44}, goal{148, 103, 189}, uav{255, 127, 14}, uavEd
 constexpr Rgba route{31, 119, 180}, route2{23, 190, 207};
 constexpr Rgba path{214, 39, 40}, hit{120, 0, 120}, belief{148, 40, 189};
 constexpr Rgba paths[] = {{214, 39, 40}, {44, 160, 44}, {31, 119, 180}, {255, 127, 14}};
+constexpr Rgba selected{70, 110, 190}, invalid{214, 39, 40}, invalidFill{230, 140, 140};  // the editor's states
 }  // namespace palette
 
 class ScenePainter {
@@ -54,7 +56,16 @@ public:
     virtual void endLayer() {}
 };
 
+// What the editor marks on the scene: the selection and the parts with a validation problem.
+struct SceneMarks {
+    std::vector<int> selectedObstacles, invalidObstacles;
+    bool priorSelected = false, priorInvalid = false;
+    bool goalSelected = false, goalInvalid = false;
+    bool uavSelected = false, uavInvalid = false;
+};
+
 struct SceneLayers {
+    bool worldFill = true;            // false: the front end fills the world itself (under a grid, an image)
     bool fieldOfObservation = true;
     bool uavMarker = true;            // false: the caller draws a moving UAV itself
     Vec2 uav{0, 0};
@@ -62,10 +73,12 @@ struct SceneLayers {
     const std::vector<float>* heat = nullptr;  // a heat map under the rest: row-major cells from (0, 0)
     int heatNx = 0, heatNy = 0;
     double heatCell = 1.0;
+    const SceneMarks* marks = nullptr;     // the editor's selection and problems
+    const TargetPlan* routes = nullptr;    // the targets' routes of one episode, over the obstacles
 };
 
-// The world, the heat map, the prior, goal and UAV start areas, the obstacles, the UAV and its
-// field of observation, in that order.
+// The world, the heat map, the prior, goal and UAV start areas, the obstacles, the targets'
+// routes, the UAV's field of observation and the UAV, in that order.
 void drawScene(const Scenario& s, ScenePainter& p, const SceneLayers& layers = {});
 
 // Flown paths over the scene, in the palette's path colours by index.
@@ -73,5 +86,14 @@ void drawPath(ScenePainter& p, const std::vector<Vec2>& points, int index, doubl
 
 // The UAV as a small triangle at position.
 void drawUav(ScenePainter& p, const Vec2& position);
+
+// The targets' routes (dashed; the leader's in the route colour), their starts and ends.
+void drawRoutes(ScenePainter& p, const TargetPlan& plan);
+
+// The field of observation around the UAV.
+void drawFieldOfObservation(ScenePainter& p, const Vec2& uav, double radius);
+
+// A hit: a cross at the position, in the hit colour (not a path's).
+void drawHit(ScenePainter& p, const Vec2& at);
 
 }  // namespace seeker

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "geometry/shape.h"
@@ -112,24 +113,18 @@ std::string renderScenarioSvg(const Scenario& s, const SvgOptions& opt) {
     o << "<title>" << escapeXml(s.name.empty() ? "scenario" : s.name) << "</title>\n";
     SvgPainter painter(o, cv);
     SceneLayers layers;
-    layers.fieldOfObservation = false;  // drawn last, over the paths, below
+    layers.fieldOfObservation = false;  // the UAV and its field of observation drawn last, over the paths, below
+    layers.uavMarker = false;
     if (!opt.heat.empty()) layers.heat = &opt.heat, layers.heatNx = opt.heatNx, layers.heatNy = opt.heatNy, layers.heatCell = opt.heatCell;
     if (!opt.uavStarts.empty()) layers.uav = opt.uavStarts.front(), layers.uavGiven = true;
-    drawScene(s, painter, layers);
+    std::optional<TargetPlan> plan;
     if (opt.showRoutes) {
         World world(s);
         TargetPlanner planner(s, world);
-        TargetPlan plan = planner.plan(opt.routeSeed);
-        for (size_t i = 0; i < plan.routes.size(); ++i) {
-            const char* color = i == 0 ? "#1f77b4" : "#17becf";
-            o << "<polyline points=\"" << pointList(cv, plan.routes[i].points()) << "\" fill=\"none\" stroke=\"" << color
-              << "\" stroke-width=\"1.5\" stroke-dasharray=\"5 3\"/>\n";
-            o << "<circle cx=\"" << cv.x(plan.starts[i].x()) << "\" cy=\"" << cv.y(plan.starts[i].y()) << "\" r=\"3\" fill=\"" << color
-              << "\"/>\n";
-            o << "<circle cx=\"" << cv.x(plan.ends[i].x()) << "\" cy=\"" << cv.y(plan.ends[i].y())
-              << "\" r=\"3\" fill=\"none\" stroke=\"" << color << "\"/>\n";
-        }
+        plan = planner.plan(opt.routeSeed);
+        layers.routes = &*plan;
     }
+    drawScene(s, painter, layers);
     for (const auto& p : opt.paths) {
         if (p.points.empty()) continue;
         o << "<polyline points=\"" << pointList(cv, p.points) << "\" fill=\"none\" stroke=\"" << p.color << "\" stroke-width=\""
@@ -138,13 +133,10 @@ std::string renderScenarioSvg(const Scenario& s, const SvgOptions& opt) {
             o << "<circle cx=\"" << cv.x(p.points.back().x()) << "\" cy=\"" << cv.y(p.points.back().y()) << "\" r=\"3.5\" fill=\""
               << p.color << "\"/>\n";
     }
-    for (const auto& m : opt.marks)
-        o << "<path d=\"M " << cv.x(m.x()) - 5 << " " << cv.y(m.y()) - 5 << " l 10 10 m -10 0 l 10 -10\" stroke=\"#d62728\" stroke-width=\"2\"/>\n";
+    for (const auto& m : opt.marks) drawHit(painter, m);
     // UAV start and its field of observation.
     const Vec2& u = opt.uavStarts.empty() ? s.uav.start : opt.uavStarts.front();
-    if (opt.showFieldOfObservation)
-        o << "<circle cx=\"" << cv.x(u.x()) << "\" cy=\"" << cv.y(u.y()) << "\" r=\"" << cv.num(s.sensing.foRadius)
-          << "\" fill=\"#ff7f0e\" fill-opacity=\"0.07\" stroke=\"#ff7f0e\" stroke-dasharray=\"2 3\"/>\n";
+    if (opt.showFieldOfObservation) drawFieldOfObservation(painter, u, s.sensing.foRadius);
     drawUav(painter, u);  // on top of the paths
     if (opt.showLegend) {
         const double ly = cv.x(Y) + 18;

@@ -38,6 +38,15 @@ void QtScenePainter::cell(const Vec2& ll, double side, const Rgba& color) {
     p_.fillRect(QRectF(ll.x(), ll.y(), side, side), qcolor(color));
 }
 
+SceneItem::SceneItem(const Scenario& s, SceneLayers layers) : s_(s), layers_(layers) {
+    layers_.marks = nullptr, layers_.routes = nullptr;  // set through setMarks and setRoutes, kept here
+    bounds_ = QRectF(-1, -1, s.world.width + 2, s.world.height + 2);
+    // The field of observation may reach past the world's edge.
+    const Vec2 u = layers_.uavGiven ? layers_.uav : s.uav.start;
+    const double r = s.sensing.foRadius + 1;
+    if (layers_.fieldOfObservation) bounds_ = bounds_.united(QRectF(u.x() - r, u.y() - r, 2 * r, 2 * r));
+}
+
 void SceneItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
     painter->setRenderHint(QPainter::Antialiasing);
     QtScenePainter p(*painter);

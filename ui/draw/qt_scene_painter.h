@@ -6,6 +6,8 @@
 #include <QGraphicsItem>
 #include <QPainter>
 
+#include <optional>
+
 #include "render/scene_draw.h"
 
 namespace seeker::ui {
@@ -25,21 +27,35 @@ private:
     QPainter& p_;
 };
 
-// A scenario's scene (drawScene) as one item of a QGraphicsScene in world coordinates.
+// A scenario's scene (drawScene) as one item of a QGraphicsScene in world coordinates: the
+// replay's, the reports' and the editor's (with its selection and problems marked).
 class SceneItem : public QGraphicsItem {
 public:
-    SceneItem(const Scenario& s, SceneLayers layers) : s_(s), layers_(layers) {}
-    QRectF boundingRect() const override { return QRectF(-1, -1, s_.world.width + 2, s_.world.height + 2); }
+    SceneItem(const Scenario& s, SceneLayers layers);
+    QRectF boundingRect() const override { return bounds_; }
     void paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) override;
     // The heat map drawn under the areas and obstacles (nullptr: none); the frame must outlive it.
     void setHeat(const std::vector<float>* frame, int nx, int ny, double cell) {
         layers_.heat = frame, layers_.heatNx = nx, layers_.heatNy = ny, layers_.heatCell = cell;
         update();
     }
+    void setMarks(SceneMarks m) {
+        marks_ = std::move(m);
+        layers_.marks = &marks_;
+        update();
+    }
+    void setRoutes(const std::optional<TargetPlan>& plan) {
+        routes_ = plan;
+        layers_.routes = routes_ ? &*routes_ : nullptr;
+        update();
+    }
 
 private:
     Scenario s_;
     SceneLayers layers_;
+    SceneMarks marks_;
+    std::optional<TargetPlan> routes_;
+    QRectF bounds_;
 };
 
 }  // namespace seeker::ui

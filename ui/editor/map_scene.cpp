@@ -4,7 +4,9 @@
 #include <QGraphicsPathItem>
 #include <QGraphicsPixmapItem>
 #include <QGraphicsRectItem>
+#include <QGraphicsSceneHelpEvent>
 #include <QGraphicsSceneMouseEvent>
+#include <QToolTip>
 #include <QKeyEvent>
 #include <QPainter>
 
@@ -14,6 +16,7 @@
 #include "geometry/polygon.h"
 #include "geometry/shape.h"
 #include "json/json_reader.h"
+#include "scenario/describe.h"
 #include "scenario/scenario_io.h"
 #include "sensing/detection.h"
 #include "world/world.h"
@@ -26,15 +29,8 @@ QPointF qp(const Vec2& v) { return {v.x(), v.y()}; }
 Vec2 vp(const QPointF& p) { return {p.x(), p.y()}; }
 
 // The scene's palette (render/scene_draw.h), with the editor's own selection and problem colours.
-const QColor kObstacle = qcolor(palette::obstacle), kObstacleSelected(70, 110, 190), kInvalid(214, 39, 40);
-const QColor kStartZone = qcolor(palette::prior), kGoal = qcolor(palette::goal), kUav = qcolor(palette::uav), kRoute = qcolor(palette::route);
+const QColor kObstacleSelected = qcolor(palette::selected), kUav = qcolor(palette::uav), kGoal = qcolor(palette::goal);
 constexpr double kHandle = 0.45;  // world units
-
-QPolygonF outline(const Obstacle& o) {
-    QPolygonF poly;
-    for (const auto& v : obstacleOutline(o)) poly << qp(v);
-    return poly;
-}
 
 Obstacle moved(Obstacle o, double dx, double dy) {
     const Vec2 d(dx, dy);
@@ -133,126 +129,95 @@ void MapScene::rebuild() {
     trailItem_ = nullptr;
     clear();
     const Scenario& s = doc_->scenario();
-    const double X = s.world.width, Y = s.world.height;
-    setSceneRect(-0.1 * X, -0.1 * Y, 1.2 * X, 1.2 * Y);
-    // The world's fill and grid are the background; its edge is an item.
-    auto* world = addRect(QRectF(0, 0, X, Y), QPen(QColor(50, 50, 50), 0));
-    world->setZValue(-10);
-
-    if (showConfidence_) {
-        // Fig. 2: D around the UAV start, as the detector sees it (occlusion included).
-        const Detector det(s.sensing);
-        World w(s);
-        const double r = s.sensing.foRadius;
-        const int n = 160;
-        QImage img(n, n, QImage::Format_ARGB32);
-        img.fill(Qt::transparent);
-        const double dmax = det.dMax();
-        for (int j = 0; j < n; ++j)
-            for (int i = 0; i < n; ++i) {
-                const Vec2 p = s.uav.start + Vec2((i + 0.5) / n * 2 * r - r, r - (j + 0.5) / n * 2 * r);
-                if ((p - s.uav.start).norm() > r || !w.inside(p)) continue;
-                const double D = det.sense(w, s.uav.start, p);
-                // A log scale: D spans four decades inside the FO.
-                const double t = D > 0 ? std::clamp(std::log10(D / dmax) / 4.0 + 1.0, 0.0, 1.0) : 0.0;
-                QColor c = ramp(t);
-                c.setAlphaF(0.75f);
-                img.setPixelColor(i, n - 1 - j, c);
-            }
-        auto* pix = addPixmap(QPixmap::fromImage(img));
-        pix->setTransformationMode(Qt::SmoothTransformation);
-        pix->setScale(2 * r / n);
-        pix->setPos(s.uav.start.x() - r, s.uav.start.y() - r);
-        pix->setZValue(-5);
-        // The visit boundary D = D_min.
-        const double vd = det.visitDistance();
-        addEllipse(QRectF(s.uav.start.x() - vd, s.uav.start.y() - vd, 2 * vd, 2 * vd), QPen(Qt::white, 0, Qt::DashLine))->setZValue(-4);
-    }
-
-    // Start zone and goal area.
-    const bool zoneSel = selection_.count({Part::StartZone, -1}) > 0;
-    QPen zonePen(problemAt("start_zone") ? kInvalid : kStartZone, 0);
-    if (zoneSel) zonePen.setWidthF(0.25);
-    QColor zf = kStartZone;
-    zf.setAlphaF(0.18f);
-    {
-        QPolygonF prior;
-        for (const auto& v : s.targets.prior.outline()) prior << qp(v);
-        addPolygon(prior, zonePen, QBrush(zf))->setZValue(-3);
-    }
-    if (s.goal.isArea) {
-        QPolygonF goal;
-        for (const auto& v : s.goal.area.outline()) goal << qp(v);
-        addPolygon(goal, QPen(QColor(148, 103, 189), 0, Qt::DashLine), Qt::NoBrush)->setZValue(-3);
-    }
-    if (s.uav.startArea) {
-        QPolygonF start;
-        for (const auto& v : s.uav.startArea->outline()) start << qp(v);
-        addPolygon(start, QPen(QColor(255, 127, 14), 0), QBrush(QColor(255, 127, 14, 40)))->setZValue(-3);
-    }
-    QColor gf = kGoal;
-    gf.setAlphaF(0.18f);
-    const double gr = std::max(3 * s.goal.sigma, 0.3);
-    QPen goalPen(problemAt("goal") ? kInvalid : kGoal, selection_.count({Part::Goal, -1}) ? 0.25 : 0, Qt::DashLine);
-    if (!s.goal.isArea)  // a goal polygon is drawn above; the Gaussian's disc only when there is none
-        addEllipse(QRectF(s.goal.mean.x() - gr, s.goal.mean.y() - gr, 2 * gr, 2 * gr), goalPen, QBrush(gf))->setZValue(-3);
-
-    // Obstacles.
-    for (int i = 0; i < int(s.obstacles.size()); ++i) {
-        const Obstacle& o = s.obstacles[size_t(i)];
-        const bool sel = selection_.count({Part::Obstacle, i}) > 0;
-        const bool bad = problemAt(jsonPathIndex("obstacles", size_t(i)));
-        QPen pen(bad ? kInvalid : QColor(60, 60, 60), bad ? 0.25 : 0);
-        QBrush brush(sel ? kObstacleSelected : bad ? QColor(230, 140, 140) : kObstacle);
-        QGraphicsItem* item;
-        if (auto c = std::get_if<CircleObstacle>(&o))
-            item = addEllipse(QRectF(c->center.x() - c->radius, c->center.y() - c->radius, 2 * c->radius, 2 * c->radius), pen, brush);
-        else
-            item = addPolygon(outline(o), pen, brush);
-        item->setData(0, i);
-        item->setToolTip(QString("obstacles[%1] (%2)").arg(i).arg(obstacleTypeName(o)));
-    }
-
-    // Target routes of the preview episode.
-    if (showRoutes_ && doc_->routes()) {
-        const TargetPlan& plan = *doc_->routes();
-        for (size_t i = 0; i < plan.routes.size(); ++i) {
-            QPainterPath path;
-            const auto& pts = plan.routes[i].points();
-            if (pts.empty()) continue;
-            path.moveTo(qp(pts[0]));
-            for (size_t k = 1; k < pts.size(); ++k) path.lineTo(qp(pts[k]));
-            QPen pen(i == 0 ? kRoute : QColor(23, 190, 207), 0, Qt::DashLine);
-            addPath(path, pen)->setZValue(2);
-            addEllipse(QRectF(plan.starts[i].x() - 0.25, plan.starts[i].y() - 0.25, 0.5, 0.5), Qt::NoPen, QBrush(pen.color()))->setZValue(2);
-        }
-    }
-
-    // UAV start and its field of observation.
-    const Vec2& u = s.uav.start;
-    if (showFo_) {
-        const double r = s.sensing.foRadius;
-        QColor fo = kUav;
-        fo.setAlphaF(0.06f);
-        addEllipse(QRectF(u.x() - r, u.y() - r, 2 * r, 2 * r), QPen(kUav, 0, Qt::DotLine), QBrush(fo))->setZValue(-2);
-    }
-    QPolygonF tri;
-    tri << QPointF(u.x(), u.y() + 0.9) << QPointF(u.x() - 0.7, u.y() - 0.6) << QPointF(u.x() + 0.7, u.y() - 0.6);
-    const bool uavBad = problemAt("uav");
-    addPolygon(tri, QPen(uavBad ? kInvalid : QColor(160, 64, 0), selection_.count({Part::Uav, -1}) ? 0.2 : 0),
-               QBrush(uavBad ? kInvalid : kUav))
-        ->setZValue(5);
-
-    // Polygon being drawn.
-    if (isPolygonTool(tool_) && !polygon_.empty()) {
-        QPainterPath path;
-        path.moveTo(polygon_[0]);
-        for (size_t k = 1; k < polygon_.size(); ++k) path.lineTo(polygon_[k]);
-        addPath(path, QPen(kObstacleSelected, 0.1))->setZValue(6);
-        for (const auto& p : polygon_) addEllipse(QRectF(p.x() - 0.2, p.y() - 0.2, 0.4, 0.4), Qt::NoPen, QBrush(kObstacleSelected))->setZValue(6);
-    }
+    setSceneRect(-0.1 * s.world.width, -0.1 * s.world.height, 1.2 * s.world.width, 1.2 * s.world.height);
+    addSceneDrawing();
+    if (showConfidence_) addConfidenceMap();
+    addPolygonInProgress();
     addHandles();
     drawTrail();
+}
+
+SceneMarks MapScene::marks() const {
+    SceneMarks m;
+    for (int i = 0; i < int(doc_->scenario().obstacles.size()); ++i) {
+        if (selection_.count({Part::Obstacle, i})) m.selectedObstacles.push_back(i);
+        if (problemAt(jsonPathIndex("obstacles", size_t(i)))) m.invalidObstacles.push_back(i);
+    }
+    m.priorSelected = selection_.count({Part::StartZone, -1}) > 0;
+    m.priorInvalid = problemAt("start_zone") || problemAt("targets");
+    m.goalSelected = selection_.count({Part::Goal, -1}) > 0;
+    m.goalInvalid = problemAt("goal");
+    m.uavSelected = selection_.count({Part::Uav, -1}) > 0;
+    m.uavInvalid = problemAt("uav");
+    return m;
+}
+
+void MapScene::addSceneDrawing() {
+    // The scene's one drawing (render/scene_draw.h) with the selection and the problems marked;
+    // the world's fill, its grid and any background image are the scene's background.
+    seeker::SceneLayers layers;  // not QGraphicsScene's
+    layers.worldFill = false;
+    layers.fieldOfObservation = showFo_;
+    auto* item = new SceneItem(doc_->scenario(), layers);
+    item->setMarks(marks());
+    if (showRoutes_) item->setRoutes(doc_->routes());
+    addItem(item);
+}
+
+void MapScene::addConfidenceMap() {
+    // Fig. 2: D around the UAV start, as the detector sees it (occlusion included).
+    const Scenario& s = doc_->scenario();
+    const Detector det(s.sensing);
+    World w(s);
+    const double r = s.sensing.foRadius;
+    const int n = 160;
+    QImage img(n, n, QImage::Format_ARGB32);
+    img.fill(Qt::transparent);
+    const double dmax = det.dMax();
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const Vec2 p = s.uav.start + Vec2((i + 0.5) / n * 2 * r - r, r - (j + 0.5) / n * 2 * r);
+            if ((p - s.uav.start).norm() > r || !w.inside(p)) continue;
+            const double D = det.sense(w, s.uav.start, p);
+            // A log scale: D spans four decades inside the FO.
+            const double t = D > 0 ? std::clamp(std::log10(D / dmax) / 4.0 + 1.0, 0.0, 1.0) : 0.0;
+            QColor c = ramp(t);
+            c.setAlphaF(0.75f);
+            img.setPixelColor(i, n - 1 - j, c);
+        }
+    auto* pix = addPixmap(QPixmap::fromImage(img));
+    pix->setTransformationMode(Qt::SmoothTransformation);
+    pix->setScale(2 * r / n);
+    pix->setPos(s.uav.start.x() - r, s.uav.start.y() - r);
+    pix->setZValue(1);
+    // The visit boundary D = D_min.
+    const double vd = det.visitDistance();
+    addEllipse(QRectF(s.uav.start.x() - vd, s.uav.start.y() - vd, 2 * vd, 2 * vd), QPen(Qt::white, 0, Qt::DashLine))->setZValue(1);
+}
+
+void MapScene::addPolygonInProgress() {
+    if (!isPolygonTool(tool_) || polygon_.empty()) return;
+    QPainterPath path;
+    path.moveTo(polygon_[0]);
+    for (size_t k = 1; k < polygon_.size(); ++k) path.lineTo(polygon_[k]);
+    addPath(path, QPen(kObstacleSelected, 0.1))->setZValue(6);
+    for (const auto& p : polygon_) addEllipse(QRectF(p.x() - 0.2, p.y() - 0.2, 0.4, 0.4), Qt::NoPen, QBrush(kObstacleSelected))->setZValue(6);
+}
+
+void MapScene::helpEvent(QGraphicsSceneHelpEvent* e) {
+    // What is under the pointer, in words (scenario/describe.h), with its problem if it has one.
+    const int i = obstacleAt(e->scenePos(), 0.1);
+    QString text;
+    if (i >= 0) {
+        const std::string path = jsonPathIndex("obstacles", size_t(i));
+        text = QString::fromStdString(describeField(doc_->scenario(), path));
+        if (!text.isEmpty()) text[0] = text[0].toUpper();
+        for (const auto& d : doc_->problems())
+            if (d.path.rfind(path, 0) == 0) text += "\n" + QString::fromStdString(operatorMessage(doc_->scenario(), d));
+    }
+    if (text.isEmpty()) QToolTip::hideText();
+    else QToolTip::showText(e->screenPos(), text);
+    e->setAccepted(!text.isEmpty());
 }
 
 void MapScene::setTrail(const std::vector<Vec2>& points) {
@@ -270,7 +235,7 @@ void MapScene::drawTrail() {
     QPainterPath path;
     path.moveTo(qp(trail_[0]));
     for (size_t k = 1; k < trail_.size(); ++k) path.lineTo(qp(trail_[k]));
-    trailItem_ = addPath(path, QPen(QColor(214, 39, 40), 0.25, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    trailItem_ = addPath(path, QPen(qcolor(palette::path), 0.25, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
     trailItem_->setZValue(7);
 }
 
@@ -301,7 +266,7 @@ void MapScene::setBackgroundImage(const QImage& image, const QTransform& pixelsT
 void MapScene::drawBackground(QPainter* p, const QRectF& rect) {
     QGraphicsScene::drawBackground(p, rect);
     const Scenario& s = doc_->scenario();
-    p->fillRect(QRectF(0, 0, s.world.width, s.world.height), QColor(251, 251, 248));
+    p->fillRect(QRectF(0, 0, s.world.width, s.world.height), qcolor(palette::world));
     if (!background_.isNull()) {
         p->save();
         p->setTransform(backgroundTransform_ * p->transform());

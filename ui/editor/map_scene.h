@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "editor/scenario_document.h"
+#include "render/scene_draw.h"
 
 namespace seeker::ui {
 
@@ -88,10 +89,16 @@ protected:
     void mouseDoubleClickEvent(QGraphicsSceneMouseEvent* e) override;
     void keyPressEvent(QKeyEvent* e) override;
     void drawBackground(QPainter* p, const QRectF& rect) override;
+    void helpEvent(QGraphicsSceneHelpEvent* e) override;
 
 private:
     enum class Drag { None, Move, Radius, RectCorner, RectRotate, Create };
     void rebuild();
+    // rebuild's parts: the scene through drawScene, then the editor's own overlays.
+    SceneMarks marks() const;
+    void addSceneDrawing();
+    void addConfidenceMap();
+    void addPolygonInProgress();
     void addHandles();
     bool problemAt(const std::string& pathPrefix) const;
     Scenario translated(const Scenario& s, const std::set<Selected>& sel, double dx, double dy) const;

@@ -53,7 +53,12 @@ void ReplayPane::clear() {
     sceneItem_ = nullptr;
     path_ = nullptr, fo_ = nullptr, uav_ = nullptr;
     trails_.clear(), targets_.clear(), hits_.clear();
-    readout_->setText("No episode.");
+    readout_->setText(placeholder_);
+}
+
+void ReplayPane::setPlaceholder(const QString& text) {
+    placeholder_ = text;
+    if (!hasEpisode()) readout_->setText(text);
 }
 
 void ReplayPane::watch(QFuture<ReplayedEpisode> f, bool wholeEpisode) {
@@ -162,7 +167,7 @@ void ReplayPane::drawHits(int t) {
 
 void ReplayPane::showStep(int t) {
     if (!hasEpisode() || !path_) {
-        readout_->setText(pending_ ? "Flying the episode again..." : "No episode.");
+        readout_->setText(pending_ ? "Flying the episode again..." : placeholder_);
         return;
     }
     const auto& tr = trace_;

@@ -34,6 +34,8 @@ public:
     // background, shown when ready (episodeReady, then beliefReady).
     void setRecordedEpisode(const Scenario& s, uint64_t seed, const std::vector<Action>& actions);
     void clear();
+    // What the pane says while it has no episode.
+    void setPlaceholder(const QString& text);
     void setTitle(const QString& title);
     void showStep(int t);
     // The belief over the targets as a heat map under the paths (on by default).
@@ -73,6 +75,7 @@ private:
     int shownStep_ = 0;
     int generation_ = 0;  // a newer episode makes older background results stale
     int pending_ = 0;
+    QString placeholder_ = "No episode.";
 };
 
 }  // namespace seeker::ui

@@ -246,6 +246,7 @@ QGridLayout* TrainingPanel::buildCharts() {
     live_ = new ReplayPane("Training episode");
     live_->setObjectName("training.live");
     live_->setMinimumWidth(220);
+    live_->setPlaceholder("While training runs, its episodes are flown again here, with the belief over the targets.");
     grid->addWidget(live_, 0, 2, 2, 1);
     grid->setColumnStretch(0, 3), grid->setColumnStretch(1, 3), grid->setColumnStretch(2, 2);
     return grid;
