@@ -101,4 +101,25 @@ void drawPath(ScenePainter& p, const std::vector<Vec2>& points, int index, doubl
     p.polyline(points, {palette::paths[size_t(std::max(0, index)) % 4], width});
 }
 
+void drawEpisode(ScenePainter& p, const EpisodeTrace& tr, const std::vector<int>& visitedStep, int t, double foRadius, int pathIndex) {
+    if (tr.uav.empty()) return;
+    t = std::clamp(t, 0, int(tr.uav.size()) - 1);
+    const size_t n = size_t(t) + 1;
+    const size_t h = tr.targets.empty() ? 0 : tr.targets[0].size();
+    for (size_t i = 0; i < h; ++i) {
+        const Rgba c = i == 0 ? palette::route : palette::route2;
+        std::vector<Vec2> trail;
+        for (size_t k = 0; k < n && k < tr.targets.size(); ++k) trail.push_back(tr.targets[k][i]);
+        if (trail.size() >= 2) p.polyline(trail, {c, 0.15});
+        const int vs = i < visitedStep.size() ? visitedStep[i] : -1;
+        const bool visited = vs >= 0 && vs <= t;
+        p.circle(trail.back(), 0.5, {c, 0}, visited ? Brush{{255, 255, 255}} : Brush{c});  // hollow once visited
+    }
+    drawPath(p, std::vector<Vec2>(tr.uav.begin(), tr.uav.begin() + std::ptrdiff_t(n)), pathIndex, 0.3);
+    for (int hs : tr.hitSteps)
+        if (hs <= t && hs < int(tr.uav.size())) drawHit(p, tr.uav[size_t(hs)]);
+    drawFieldOfObservation(p, tr.uav[size_t(t)], foRadius);
+    drawUav(p, tr.uav[size_t(t)]);
+}
+
 }  // namespace seeker

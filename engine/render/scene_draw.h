@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/vec.h"
+#include "env/rollout.h"
 #include "scenario/scenario.h"
 #include "targets/targets.h"
 
@@ -95,5 +96,10 @@ void drawFieldOfObservation(ScenePainter& p, const Vec2& uav, double radius);
 
 // A hit: a cross at the position, in the hit colour (not a path's).
 void drawHit(ScenePainter& p, const Vec2& at);
+
+// A flown episode at step t, over its scene: the targets' trails and positions (hollow once
+// visited, by visitedStep), the UAV's path so far (in the path colour of pathIndex), the hits so
+// far, the field of observation of radius foRadius and the UAV.
+void drawEpisode(ScenePainter& p, const EpisodeTrace& trace, const std::vector<int>& visitedStep, int t, double foRadius, int pathIndex = 0);
 
 }  // namespace seeker

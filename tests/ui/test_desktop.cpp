@@ -159,6 +159,8 @@ private slots:
             why = outOfSight(c, w.get());
             QVERIFY2(why.isEmpty(), qPrintable(c->chart()->objectName() + ": " + why));
         }
+        if (const QByteArray dir = qgetenv("SEEKER_SCREENSHOT_DIR"); !dir.isEmpty())
+            QVERIFY(w->grab().save(QString::fromUtf8(dir) + QString("/first-start-%1.png").arg(size.width())));
         w->findChild<QDockWidget*>("dock.comparison")->raise();
         QTest::qWait(50);
         auto* timeline = w->comparison()->findChild<QSlider*>();
@@ -228,8 +230,15 @@ private slots:
     // The shipped generalist is the comparison's default and flies a search mission beside
     // belief-greedy; the verdict names both and says whether the difference is beyond seed
     // noise; the replay shows the belief. With SEEKER_SCREENSHOT_DIR set, the window is saved.
+    void theComparisonFliesTheShippedGeneralistWithAVerdict_data() {
+        QTest::addColumn<QSize>("size");
+        QTest::newRow("1280x720") << QSize(1280, 720);
+        QTest::newRow("1920x1080") << QSize(1920, 1080);
+    }
+
     void theComparisonFliesTheShippedGeneralistWithAVerdict() {
-        auto w = window("compare.db", QSize(1280, 720));
+        QFETCH(QSize, size);
+        auto w = window(QString("compare-%1.db").arg(size.width()), size);
         QVERIFY(w);
         QCOMPARE(w->comparison()->policyFile(), QString::fromStdString(shippedGeneralistPolicy()));
         QVERIFY(w->openExample(QString(SEEKER_SCENARIO_DIR) + "/search3.json"));
@@ -253,7 +262,7 @@ private slots:
                                    r.contains(QString("(a visit within %1)").arg(Detector(w->comparison()->result()->scenario.sensing).visitDistance(), 0, 'f', 1))),
              qPrintable(r));
         if (const QByteArray dir = qgetenv("SEEKER_SCREENSHOT_DIR"); !dir.isEmpty())
-            QVERIFY(w->grab().save(QString::fromUtf8(dir) + "/comparison-search3-1280.png"));
+            QVERIFY(w->grab().save(QString::fromUtf8(dir) + QString("/comparison-search3-%1.png").arg(size.width())));
     }
 
     void chartAxesHaveTitlesAndPlainTicks() {

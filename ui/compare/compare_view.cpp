@@ -20,6 +20,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSlider>
+#include <QSplitter>
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -136,12 +137,17 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
     verdict_ = new LinesLabel({}, 3);
     verdict_->setStyleSheet("font-weight: bold");
     v->addWidget(verdict_);
-    auto* maps = new QHBoxLayout;
+    // The two replays and the tables side by side, the shares the operator's to drag.
+    auto* maps = new QSplitter(Qt::Horizontal);
+    maps->setObjectName("compare.splitter");
+    maps->setChildrenCollapsible(false);
     left_ = new ReplayPane("Policy");
     right_ = new ReplayPane(QString(kPlanners[0].second));
     maps->addWidget(left_);
     maps->addWidget(right_);
-    auto* tables = new QVBoxLayout;
+    auto* tablesWidget = new QWidget;
+    auto* tables = new QVBoxLayout(tablesWidget);
+    tables->setContentsMargins(0, 0, 0, 0);
     summary_ = new QTableWidget(0, 7);
     summary_->setHorizontalHeaderLabels({"planner", "success %", "all found %", "path", "steps", "hits/ep", "hit % steps"});
     summary_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -153,8 +159,10 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
     episodes_->setSelectionBehavior(QAbstractItemView::SelectRows);
     tables->addWidget(summary_);
     tables->addWidget(episodes_, 1);
-    maps->addLayout(tables, 1);
-    v->addLayout(maps, 1);
+    maps->addWidget(tablesWidget);
+    maps->setStretchFactor(0, 2), maps->setStretchFactor(1, 2), maps->setStretchFactor(2, 3);
+    maps->setSizes({2000, 2000, 3000});  // scaled to the width it gets
+    v->addWidget(maps, 1);
     status_ = new LinesLabel("Choose a trained policy and press Compare.", 2);
     v->addWidget(status_);
     connect(planner_, qOverload<int>(&QComboBox::currentIndexChanged), this,

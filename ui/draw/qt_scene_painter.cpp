@@ -53,4 +53,16 @@ void SceneItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidge
     drawScene(s_, p, layers_);
 }
 
+EpisodeItem::EpisodeItem(const Scenario& s, const EpisodeTrace& trace, const std::vector<int>& visitedStep)
+    : trace_(trace), visitedStep_(visitedStep), foRadius_(s.sensing.foRadius) {
+    const double r = foRadius_ + 1;
+    bounds_ = QRectF(-r, -r, s.world.width + 2 * r, s.world.height + 2 * r);
+}
+
+void EpisodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
+    painter->setRenderHint(QPainter::Antialiasing);
+    QtScenePainter p(*painter);
+    drawEpisode(p, trace_, visitedStep_, t_, foRadius_);
+}
+
 }  // namespace seeker::ui

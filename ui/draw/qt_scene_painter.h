@@ -58,4 +58,23 @@ private:
     QRectF bounds_;
 };
 
+// A flown episode at one step (drawEpisode), drawn over its scene's item.
+class EpisodeItem : public QGraphicsItem {
+public:
+    EpisodeItem(const Scenario& s, const EpisodeTrace& trace, const std::vector<int>& visitedStep);
+    QRectF boundingRect() const override { return bounds_; }
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) override;
+    void setStep(int t) {
+        t_ = t;
+        update();
+    }
+
+private:
+    EpisodeTrace trace_;
+    std::vector<int> visitedStep_;
+    double foRadius_;
+    int t_ = 0;
+    QRectF bounds_;
+};
+
 }  // namespace seeker::ui

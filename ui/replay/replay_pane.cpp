@@ -1,8 +1,5 @@
 #include "replay/replay_pane.h"
 
-#include <QGraphicsEllipseItem>
-#include <QGraphicsPathItem>
-#include <QGraphicsPolygonItem>
 #include <QGraphicsScene>
 #include <QGraphicsView>
 #include <QLabel>
@@ -18,23 +15,34 @@
 namespace seeker::ui {
 
 namespace {
-QPointF qp(const Vec2& v) { return {v.x(), v.y()}; }
-const QColor kTargetColors[] = {qcolor(palette::route), qcolor(palette::route2)};
+// A view that keeps its whole scene in sight as it is resized (a dock dragged, a splitter moved).
+class FitView : public QGraphicsView {
+public:
+    using QGraphicsView::QGraphicsView;
+
+protected:
+    void resizeEvent(QResizeEvent* e) override {
+        QGraphicsView::resizeEvent(e);
+        if (scene() && !scene()->sceneRect().isEmpty()) fitInView(scene()->sceneRect(), Qt::KeepAspectRatio);
+    }
+};
 }  // namespace
 
-ReplayPane::ReplayPane(const QString& title, QWidget* parent) : QWidget(parent) {
+ReplayPane::ReplayPane(const QString& title, int readoutLines, QWidget* parent) : QWidget(parent) {
     auto* v = new QVBoxLayout(this);
     v->setContentsMargins(0, 0, 0, 0);
     title_ = new QLabel("<b>" + title.toHtmlEscaped() + "</b>");
     v->addWidget(title_);
     scene_ = new QGraphicsScene(this);
-    view_ = new QGraphicsView(scene_);
+    view_ = new FitView(scene_);
     view_->setRenderHint(QPainter::Antialiasing);
     view_->setTransform(QTransform::fromScale(6, -6));
+    view_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    view_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     view_->setInteractive(false);
     view_->setMinimumSize(160, 110);
     v->addWidget(view_, 1);
-    readout_ = new LinesLabel("No episode.", 2);
+    readout_ = new LinesLabel("No episode.", readoutLines);
     v->addWidget(readout_);
 }
 
@@ -51,8 +59,7 @@ void ReplayPane::clear() {
     belief_ = BeliefFrames{};
     scene_->clear();
     sceneItem_ = nullptr;
-    path_ = nullptr, fo_ = nullptr, uav_ = nullptr;
-    trails_.clear(), targets_.clear(), hits_.clear();
+    episodeItem_ = nullptr;
     readout_->setText(placeholder_);
 }
 
@@ -108,34 +115,16 @@ void ReplayPane::setRecordedEpisode(const Scenario& s, uint64_t seed, const std:
 
 void ReplayPane::build() {
     scene_->clear();
-    trails_.clear();
-    targets_.clear();
-    hits_.clear();
     const Scenario& s = scenario_;
-    // The scene's one drawing (render/scene_draw.h), the belief as its heat layer under the
-    // areas and obstacles; the moving items below show the UAV and its field of observation.
+    // The scene (its heat layer the belief), then the episode over it.
     SceneLayers layers;
     layers.fieldOfObservation = false;
     layers.uavMarker = false;
     sceneItem_ = new SceneItem(s, layers);
-    sceneItem_->setZValue(-1);
     scene_->addItem(sceneItem_);
-    QColor fo = qcolor(palette::uav);
-    fo.setAlphaF(0.08f);
-    fo_ = scene_->addEllipse(QRectF(), QPen(qcolor(palette::uav), 0, Qt::DotLine), QBrush(fo));
-    path_ = scene_->addPath(QPainterPath(), QPen(qcolor(palette::path), 0.3));
-    path_->setZValue(3);
-    const size_t h = trace_.targets.empty() ? 0 : trace_.targets[0].size();
-    for (size_t i = 0; i < h; ++i) {
-        const QColor c = kTargetColors[i == 0 ? 0 : 1];
-        trails_.push_back(scene_->addPath(QPainterPath(), QPen(c, 0.15)));
-        targets_.push_back(scene_->addEllipse(QRectF(-0.5, -0.5, 1, 1), QPen(c.darker(), 0), QBrush(c)));
-        targets_.back()->setZValue(4);
-    }
-    QPolygonF tri;
-    tri << QPointF(0, 1.0) << QPointF(-0.8, -0.7) << QPointF(0.8, -0.7);
-    uav_ = scene_->addPolygon(tri, QPen(qcolor(palette::uavEdge), 0), QBrush(qcolor(palette::uav)));
-    uav_->setZValue(5);
+    episodeItem_ = new EpisodeItem(s, trace_, outcome_.visitedStep);
+    episodeItem_->setZValue(1);
+    scene_->addItem(episodeItem_);
     scene_->setSceneRect(-1, -1, s.world.width + 2, s.world.height + 2);
     view_->fitInView(scene_->sceneRect(), Qt::KeepAspectRatio);
     showStep(0);
@@ -146,27 +135,8 @@ void ReplayPane::setShowBelief(bool on) {
     if (hasEpisode()) showStep(shownStep_);
 }
 
-void ReplayPane::drawHits(int t) {
-    for (auto* h : hits_) {
-        scene_->removeItem(h);
-        delete h;
-    }
-    hits_.clear();
-    for (int hs : trace_.hitSteps)
-        if (hs <= t) {
-            const Vec2 m = trace_.uav[size_t(hs)];
-            QPainterPath x;
-            x.moveTo(m.x() - 0.7, m.y() - 0.7);
-            x.lineTo(m.x() + 0.7, m.y() + 0.7);
-            x.moveTo(m.x() - 0.7, m.y() + 0.7);
-            x.lineTo(m.x() + 0.7, m.y() - 0.7);
-            hits_.push_back(scene_->addPath(x, QPen(qcolor(palette::hit), 0.35)));  // not the path's red
-            hits_.back()->setZValue(6);
-        }
-}
-
 void ReplayPane::showStep(int t) {
-    if (!hasEpisode() || !path_) {
+    if (!hasEpisode() || !episodeItem_) {
         readout_->setText(pending_ ? "Flying the episode again..." : placeholder_);
         return;
     }
@@ -176,35 +146,20 @@ void ReplayPane::showStep(int t) {
         sceneItem_->setHeat(&belief_.frames[std::min(size_t(t), belief_.frames.size() - 1)], belief_.nx, belief_.ny, belief_.cell);
     else sceneItem_->setHeat(nullptr, 0, 0, 1);
     shownStep_ = t;
-    QPainterPath p;
-    p.moveTo(qp(tr.uav[0]));
+    episodeItem_->setStep(t);
     double flown = 0;
-    for (int k = 1; k <= t; ++k) {
-        p.lineTo(qp(tr.uav[size_t(k)]));
-        flown += (tr.uav[size_t(k)] - tr.uav[size_t(k - 1)]).norm();
-    }
-    path_->setPath(p);
+    for (int k = 1; k <= t; ++k) flown += (tr.uav[size_t(k)] - tr.uav[size_t(k - 1)]).norm();
     const Vec2 u = tr.uav[size_t(t)];
-    uav_->setPos(qp(u));
-    const double r = scenario_.sensing.foRadius;
-    fo_->setRect(QRectF(u.x() - r, u.y() - r, 2 * r, 2 * r));
+    const size_t h = tr.targets.empty() ? 0 : tr.targets[0].size();
     int visited = 0;
     double nearest = -1;  // the nearest unvisited target's distance
-    for (size_t i = 0; i < targets_.size(); ++i) {
-        QPainterPath trail;
-        trail.moveTo(qp(tr.targets[0][i]));
-        for (int k = 1; k <= t; ++k) trail.lineTo(qp(tr.targets[size_t(k)][i]));
-        trails_[i]->setPath(trail);
-        const Vec2 at = tr.targets[size_t(t)][i];
-        targets_[i]->setPos(qp(at));
+    for (size_t i = 0; i < h; ++i) {
         const int vs = i < outcome_.visitedStep.size() ? outcome_.visitedStep[i] : -1;
         const bool seen = vs >= 0 && vs <= t;
         visited += seen;
-        // Visited targets turn hollow.
-        targets_[i]->setBrush(seen ? QBrush(Qt::white) : QBrush(kTargetColors[i == 0 ? 0 : 1]));
-        if (!seen && (nearest < 0 || (at - u).norm() < nearest)) nearest = (at - u).norm();
+        const double d = (tr.targets[size_t(t)][i] - u).norm();
+        if (!seen && (nearest < 0 || d < nearest)) nearest = d;
     }
-    drawHits(t);
     const int hits = int(std::count_if(tr.hitSteps.begin(), tr.hitSteps.end(), [t](int hs) { return hs <= t; }));
     // In the operator's terms: how far the nearest target still to find is, and how close a
     // visit needs to be (the detector's visit distance), not the model's raw confidence.
@@ -213,7 +168,7 @@ void ReplayPane::showStep(int t) {
                           .arg(t)
                           .arg(flown, 0, 'f', 1)
                           .arg(visited)
-                          .arg(targets_.size())
+                          .arg(h)
                           .arg(hits)
                           .arg(nearest < 0 ? QString() : QString(", nearest target to find %1 away (a visit within %2)")
                                                                  .arg(nearest, 0, 'f', 1)

@@ -1,7 +1,7 @@
 #pragma once
-// One flown episode drawn at a chosen step: the scene (render/scene_draw.h through the Qt
-// painter), the UAV with its field of observation, its path, the targets with their trails,
-// the hits, and the belief over the targets as a heat map under them. The belief (and, for a
+// One flown episode drawn at a chosen step, all through render/scene_draw.h and the Qt painter:
+// the scene with the belief over the targets as a heat map (drawScene), then the UAV with its
+// field of observation, its path, the targets with their trails and the hits (drawEpisode). The belief (and, for a
 // recorded episode, the whole trace) is computed by flying the episode again from its seed and
 // applied moves, off the GUI thread; the pane redraws when it arrives. Used by the comparison
 // (two panes in lockstep) and by training's live view.
@@ -15,18 +15,17 @@
 class QGraphicsView;
 class QGraphicsScene;
 class QLabel;
-class QGraphicsEllipseItem;
-class QGraphicsPathItem;
-class QGraphicsPolygonItem;
 
 namespace seeker::ui {
 
 class SceneItem;
+class EpisodeItem;
 
 class ReplayPane : public QWidget {
     Q_OBJECT
 public:
-    explicit ReplayPane(const QString& title, QWidget* parent = nullptr);
+    // readoutLines: the lines of text under the map (the step's figures).
+    explicit ReplayPane(const QString& title, int readoutLines = 2, QWidget* parent = nullptr);
     ~ReplayPane() override;
     // An episode whose trace is known (the comparison's); its belief follows (beliefReady).
     void setEpisode(const Scenario& s, const EpisodeOutcome& outcome, const EpisodeTrace& trace);
@@ -53,7 +52,6 @@ signals:
 
 private:
     void build();
-    void drawHits(int t);
     void watch(QFuture<ReplayedEpisode> f, bool wholeEpisode);
 
     QGraphicsScene* scene_;
@@ -64,13 +62,8 @@ private:
     EpisodeOutcome outcome_;
     EpisodeTrace trace_;
     BeliefFrames belief_;
-    QGraphicsPathItem* path_ = nullptr;
-    QGraphicsEllipseItem* fo_ = nullptr;
-    QGraphicsPolygonItem* uav_ = nullptr;
-    std::vector<QGraphicsPathItem*> trails_;
-    std::vector<QGraphicsEllipseItem*> targets_;
-    std::vector<QGraphicsPathItem*> hits_;
     SceneItem* sceneItem_ = nullptr;
+    EpisodeItem* episodeItem_ = nullptr;
     bool showBelief_ = true;
     int shownStep_ = 0;
     int generation_ = 0;  // a newer episode makes older background results stale

@@ -243,7 +243,7 @@ QGridLayout* TrainingPanel::buildCharts() {
     grid->addWidget(makeChart("Losses", "loss", {critic_s_, actor_s_}, false), 1, 0);
     grid->addWidget(makeChart("Exploration", "epsilon", {eps_s_}, false), 1, 1);
     // The training episodes flown again, the belief over the targets as a heat map.
-    live_ = new ReplayPane("Training episode");
+    live_ = new ReplayPane("Training episode", 3);
     live_->setObjectName("training.live");
     live_->setMinimumWidth(220);
     live_->setPlaceholder("While training runs, its episodes are flown again here, with the belief over the targets.");
@@ -462,11 +462,12 @@ void TrainingPanel::applyMode() {
     if (!thread_) clearCharts();
 }
 
-void TrainingPanel::offerLive(const Scenario& s, uint64_t seed, const std::vector<Action>& actions, const QString& title) {
-    if (!liveIdle_ || live_->busy() || actions.empty()) return;
+bool TrainingPanel::offerLive(const Scenario& s, uint64_t seed, const std::vector<Action>& actions, const QString& title) {
+    if (!liveIdle_ || live_->busy() || actions.empty()) return false;
     liveIdle_ = false;
     live_->setTitle(title);
     live_->setRecordedEpisode(s, seed, actions);
+    return true;
 }
 
 void TrainingPanel::advanceLive() {
@@ -529,9 +530,10 @@ void TrainingPanel::onProgress(const TrainProgress& p) {
                          .arg(duration(p.elapsedSeconds), duration(p.etaSeconds))
                          .arg(p.visited)
                          .arg(p.targets)
-                         .arg(p.bestEvalSuccess >= 0 ? QString::number(p.bestEvalSuccess, 'f', 1) + " %" : QString("-")));
+                         .arg(p.bestEvalSuccess >= 0 ? QString::number(p.bestEvalSuccess, 'f', 1) + " %" : QString("not yet")));
     if (!p.trajectory.empty()) emit trailChanged(p.trajectory);
-    offerLive(trainingScenario_, p.episodeSeed, p.actions, QString("Training episode %1").arg(p.episode));
+    if (offerLive(trainingScenario_, p.episodeSeed, p.actions, QString("Training episode %1").arg(p.episode)))
+        live_->setToolTip("An episode of this map's training, flown again");
 }
 
 void TrainingPanel::onGeneralistProgress(const GeneralistProgress& p) {
@@ -549,10 +551,11 @@ void TrainingPanel::onGeneralistProgress(const GeneralistProgress& p) {
                          .arg(p.maxLevel)
                          .arg(p.stepsPerSecond, 0, 'f', 0)
                          .arg(duration(p.elapsedSeconds), duration(p.etaSeconds))
-                         .arg(p.bestFoundAll >= 0 ? QString::number(p.bestFoundAll, 'f', 1) + " % found all" : QString("-")));
-    if (p.live && p.live->mission)
-        offerLive(*p.live->mission, p.live->seed, p.live->actions,
-                  QString("Episode %1, a random mission (%2)").arg(p.episodes).arg(p.live->demonstrated ? "the teacher flies" : "the policy flies"));
+                         .arg(p.bestFoundAll >= 0 ? QString::number(p.bestFoundAll, 'f', 1) + " % found all" : QString("not yet")));
+    if (p.live && p.live->mission && offerLive(*p.live->mission, p.live->seed, p.live->actions,
+                                               QString("Episode %1 (%2)").arg(p.episodes).arg(p.live->demonstrated ? "teacher" : "policy")))
+        live_->setToolTip(p.live->demonstrated ? "A random training mission, flown by the belief-greedy teacher the policy learns from"
+                                               : "A random training mission, flown by the policy being trained");
 }
 
 void TrainingPanel::onFinished(const TrainOutcome& o) {

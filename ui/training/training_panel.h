@@ -96,7 +96,7 @@ private:
     void applyMode();
     void onStartClicked();
     // Shows a training episode in the live view when it is free (the last one played out).
-    void offerLive(const Scenario& s, uint64_t seed, const std::vector<Action>& actions, const QString& title);
+    bool offerLive(const Scenario& s, uint64_t seed, const std::vector<Action>& actions, const QString& title);
     void advanceLive();
     QWidget* buildGeneralistSettings();
     void onFinished(const TrainOutcome& o);
