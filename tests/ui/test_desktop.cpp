@@ -13,6 +13,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolTip>
 #include <QtCharts/QCategoryAxis>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
@@ -263,6 +264,29 @@ private slots:
              qPrintable(r));
         if (const QByteArray dir = qgetenv("SEEKER_SCREENSHOT_DIR"); !dir.isEmpty())
             QVERIFY(w->grab().save(QString::fromUtf8(dir) + QString("/comparison-search3-%1.png").arg(size.width())));
+    }
+
+    // Hovering an obstacle names it in words, with its problem; the drawing marks the problem.
+    void obstaclesReadInWordsUnderThePointer() {
+        auto w = window("hover.db", QSize(1280, 720));
+        QVERIFY(w);
+        Scenario s;
+        s.obstacles.push_back(CircleObstacle{Vec2(30, 30), 2.0});
+        s.obstacles.push_back(CircleObstacle{Vec2(0.5, 30), 2.0});  // partly outside the world: a problem
+        w->document()->reset(s, {});
+        w->view()->fitWorld();
+        QApplication::processEvents();
+        QWidget* vp = w->view()->viewport();
+        auto hover = [&](const Vec2& at) {
+            const QPoint p = w->view()->mapFromScene(QPointF(at.x(), at.y()));
+            QHelpEvent e(QEvent::ToolTip, p, vp->mapToGlobal(p));
+            QApplication::sendEvent(vp, &e);
+            return QToolTip::text();
+        };
+        QTRY_COMPARE(hover(Vec2(30, 30)), QString("Obstacle 1 (circle at 30.0, 30.0, radius 2.0)"));
+        const QString bad = hover(Vec2(1.0, 30));
+        QVERIFY2(bad.startsWith("Obstacle 2 (circle at 0.5, 30.0") && bad.contains("\n") && bad.contains("outside the world"), qPrintable(bad));
+        QVERIFY2(!bad.contains("obstacles["), qPrintable(bad));
     }
 
     void chartAxesHaveTitlesAndPlainTicks() {
