@@ -177,8 +177,15 @@ private slots:
         QVERIFY2(w->view()->height() >= size.height() / 3, qPrintable(QString::number(w->view()->height())));
     }
 
+    void searchMissionAreasAreDrawnWithTheMouse_data() {
+        QTest::addColumn<QSize>("size");
+        QTest::newRow("1280x720") << QSize(1280, 720);
+        QTest::newRow("1920x1080") << QSize(1920, 1080);
+    }
+
     void searchMissionAreasAreDrawnWithTheMouse() {
-        auto w = window("areas.db", QSize(1280, 720));
+        QFETCH(QSize, size);
+        auto w = window(QString("areas-%1.db").arg(size.width()), size);
         QVERIFY(w);
         w->document()->reset(Scenario{}, {});
         w->view()->fitWorld();
@@ -208,7 +215,7 @@ private slots:
             w->scene()->setTool(Tool::Polygon);  // an obstacle half drawn, as an operator sees it
             for (const auto& p : std::vector<QPointF>{{35, 15}, {45, 15}, {45, 25}, {40, 20}}) QTest::mouseClick(vp, Qt::LeftButton, {}, at(p.x(), p.y()));
             QTest::qWait(50);
-            QVERIFY(w->grab().save(QString::fromUtf8(dir) + "/search-mission-drawn-1280.png"));
+            QVERIFY(w->grab().save(QString::fromUtf8(dir) + QString("/search-mission-drawn-%1.png").arg(size.width())));
             QTest::keyClick(vp, Qt::Key_Escape);
         }
         // A polygon that crosses itself is refused, nothing changes.

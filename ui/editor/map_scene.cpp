@@ -418,85 +418,74 @@ void MapScene::updatePreview(const QPointF& p) {
     if (preview_) preview_->setZValue(9);
 }
 
+MapScene::Drag MapScene::handleAt(const QPointF& p) const {
+    const auto sel = selectedObstacles();
+    if (sel.size() != 1) return Drag::None;
+    const Obstacle& o = doc_->scenario().obstacles[size_t(sel[0])];
+    if (auto c = std::get_if<CircleObstacle>(&o); c && QLineF(p, QPointF(c->center.x() + c->radius, c->center.y())).length() < kHandle)
+        return Drag::Radius;
+    if (auto r = std::get_if<RectObstacle>(&o)) {
+        const Vec2 up(-std::sin(r->angle), std::cos(r->angle));
+        if ((vp(p) - obstacleOutline(o)[2]).norm() < kHandle) return Drag::RectCorner;
+        if ((vp(p) - (r->center + (r->halfSize.y() + 1.2) * up)).norm() < kHandle) return Drag::RectRotate;
+    }
+    return Drag::None;
+}
+
+std::optional<Selected> MapScene::partAt(const QPointF& p) const {
+    const Scenario& s = doc_->scenario();
+    if ((vp(p) - s.uav.start).norm() < 0.9) return Selected{Part::Uav, -1};
+    if (int i = obstacleAt(p, 0.05); i >= 0) return Selected{Part::Obstacle, i};
+    if ((vp(p) - s.goal.mean).norm() < std::max(3 * s.goal.sigma, 0.5)) return Selected{Part::Goal, -1};
+    if (s.targets.prior.contains(vp(p))) return Selected{Part::StartZone, -1};
+    return std::nullopt;
+}
+
+void MapScene::pressSelect(QGraphicsSceneMouseEvent* e) {
+    const QPointF p = e->scenePos();
+    // Handles of a single selected obstacle first.
+    if (const Drag d = handleAt(p); d != Drag::None) {
+        drag_ = d;
+        e->accept();
+        return;
+    }
+    const std::optional<Selected> hit = partAt(p);
+    const bool shift = e->modifiers() & Qt::ShiftModifier;
+    if (!hit) {
+        if (!shift && !selection_.empty()) setSelection({});
+        e->ignore();  // empty space: the view draws a rubber band
+        return;
+    }
+    if (shift) {
+        auto sel2 = selection_;
+        if (sel2.count(*hit)) sel2.erase(*hit);
+        else sel2.insert(*hit);
+        setSelection(sel2);
+    } else if (!selection_.count(*hit)) {
+        setSelection({*hit});
+    }
+    if (selection_.count(*hit)) drag_ = Drag::Move;
+    e->accept();
+}
+
 void MapScene::mousePressEvent(QGraphicsSceneMouseEvent* e) {
     if (e->button() != Qt::LeftButton) return QGraphicsScene::mousePressEvent(e);
     const QPointF p = e->scenePos();
-    const Scenario& s = doc_->scenario();
     dragStart_ = snapped(p);
-    dragScenario_ = s;
+    dragScenario_ = doc_->scenario();
     mergeId_ = doc_->newMergeId();
-    switch (tool_) {
-        case Tool::Select: {
-            const double tol = 0.05;
-            // Handles of a single selected obstacle first.
-            const auto sel = selectedObstacles();
-            if (sel.size() == 1) {
-                const Obstacle& o = s.obstacles[size_t(sel[0])];
-                if (auto c = std::get_if<CircleObstacle>(&o); c && QLineF(p, QPointF(c->center.x() + c->radius, c->center.y())).length() < kHandle) {
-                    drag_ = Drag::Radius;
-                    e->accept();
-                    return;
-                }
-                if (auto r = std::get_if<RectObstacle>(&o)) {
-                    const Vec2 corner = obstacleOutline(o)[2];
-                    const Vec2 up(-std::sin(r->angle), std::cos(r->angle));
-                    const Vec2 rot = r->center + (r->halfSize.y() + 1.2) * up;
-                    if ((vp(p) - corner).norm() < kHandle) {
-                        drag_ = Drag::RectCorner;
-                        e->accept();
-                        return;
-                    }
-                    if ((vp(p) - rot).norm() < kHandle) {
-                        drag_ = Drag::RectRotate;
-                        e->accept();
-                        return;
-                    }
-                }
-            }
-            std::optional<Selected> hit;
-            if ((vp(p) - s.uav.start).norm() < 0.9) hit = Selected{Part::Uav, -1};
-            else if (int i = obstacleAt(p, tol); i >= 0) hit = Selected{Part::Obstacle, i};
-            else if ((vp(p) - s.goal.mean).norm() < std::max(3 * s.goal.sigma, 0.5)) hit = Selected{Part::Goal, -1};
-            else if (s.targets.prior.contains(vp(p))) hit = Selected{Part::StartZone, -1};
-            const bool shift = e->modifiers() & Qt::ShiftModifier;
-            if (!hit) {
-                if (!shift && !selection_.empty()) setSelection({});
-                e->ignore();  // empty space: the view draws a rubber band
-                return;
-            }
-            if (shift) {
-                auto sel2 = selection_;
-                if (sel2.count(*hit)) sel2.erase(*hit);
-                else sel2.insert(*hit);
-                setSelection(sel2);
-            } else if (!selection_.count(*hit)) {
-                setSelection({*hit});
-            }
-            if (selection_.count(*hit)) drag_ = Drag::Move;
-            e->accept();
-            return;
-        }
-        case Tool::Polygon:
-        case Tool::PriorPolygon:
-        case Tool::GoalPolygon:
-        case Tool::UavArea: {
-            polygon_.push_back(snapped(p));
-            rebuild();
-            emit statusMessage(QString("Polygon: %1 points; double-click to close, Backspace removes the last, Esc cancels").arg(polygon_.size()));
-            e->accept();
-            return;
-        }
-        case Tool::Uav: {
-            Scenario n = s;
-            n.uav.start = vp(snapped(p));
-            doc_->apply("Place UAV start", n);
-            e->accept();
-            return;
-        }
-        default:
-            drag_ = Drag::Create;
-            e->accept();
-            return;
+    if (tool_ == Tool::Select) return pressSelect(e);
+    e->accept();
+    if (isPolygonTool(tool_)) {
+        polygon_.push_back(snapped(p));
+        rebuild();
+        emit statusMessage(QString("Polygon: %1 points; double-click to close, Backspace removes the last, Esc cancels").arg(polygon_.size()));
+    } else if (tool_ == Tool::Uav) {
+        Scenario n = doc_->scenario();
+        n.uav.start = vp(snapped(p));
+        doc_->apply("Place UAV start", n);
+    } else {
+        drag_ = Drag::Create;
     }
 }
 

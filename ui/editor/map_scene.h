@@ -103,6 +103,10 @@ private:
     bool problemAt(const std::string& pathPrefix) const;
     Scenario translated(const Scenario& s, const std::set<Selected>& sel, double dx, double dy) const;
     void updatePreview(const QPointF& p);
+    // mousePressEvent's parts: which handle or part is under p, and a press of the Select tool.
+    Drag handleAt(const QPointF& p) const;
+    std::optional<Selected> partAt(const QPointF& p) const;
+    void pressSelect(QGraphicsSceneMouseEvent* e);
 
     ScenarioDocument* doc_;
     Tool tool_ = Tool::Select;

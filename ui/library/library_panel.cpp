@@ -62,6 +62,23 @@ LibraryPanel::LibraryPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
     list_->setMovement(QListView::Static);
     list_->setContextMenuPolicy(Qt::CustomContextMenu);
     v->addWidget(list_, 1);
+    v->addLayout(buildButtons());
+    status_ = new QLabel;
+    status_->setWordWrap(true);
+    v->addWidget(status_);
+    connect(search_, &QLineEdit::textChanged, this, &LibraryPanel::setFilter);
+    connect(list_, &QListWidget::itemDoubleClicked, this, [this](QListWidgetItem* it) {
+        QString err;
+        report(openEntry(it->data(Qt::UserRole).toLongLong(), err), err);
+    });
+    connect(list_, &QListWidget::customContextMenuRequested, this, &LibraryPanel::showEntryMenu);
+}
+
+void LibraryPanel::report(bool ok, const QString& err) {
+    if (!ok && !err.isEmpty()) QMessageBox::warning(this, "Scenario library", err);
+}
+
+QHBoxLayout* LibraryPanel::buildButtons() {
     auto* buttons = new QHBoxLayout;
     auto button = [&](const QString& text, const QString& tip, auto fn) {
         auto* b = new QToolButton;
@@ -70,17 +87,14 @@ LibraryPanel::LibraryPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
         connect(b, &QToolButton::clicked, this, fn);
         buttons->addWidget(b);
     };
-    auto report = [this](bool ok, const QString& err) {
-        if (!ok && !err.isEmpty()) QMessageBox::warning(this, "Scenario library", err);
-    };
-    button("Save", "Save the open scenario into the library", [this, report] {
+    button("Save", "Save the open scenario into the library", [this] {
         bool ok = false;
         const QString name = QInputDialog::getText(this, "Save into library", "Name:", QLineEdit::Normal,
                                                    QString::fromStdString(doc_->scenario().name), &ok);
         QString err;
         if (ok) report(saveCurrent(name, err), err);
     });
-    button("Open", "Open the selected scenario", [this, report] {
+    button("Open", "Open the selected scenario", [this] {
         QString err;
         if (currentId() > 0) report(openEntry(currentId(), err), err);
     });
@@ -91,48 +105,41 @@ LibraryPanel::LibraryPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
         if (!errors.isEmpty()) QMessageBox::warning(this, "Import", QString("Imported %1, refused %2:\n\n%3").arg(n).arg(errors.size()).arg(errors.join("\n")));
     });
     buttons->addStretch(1);
-    v->addLayout(buttons);
-    status_ = new QLabel;
-    status_->setWordWrap(true);
-    v->addWidget(status_);
-    connect(search_, &QLineEdit::textChanged, this, &LibraryPanel::setFilter);
-    connect(list_, &QListWidget::itemDoubleClicked, this, [this, report](QListWidgetItem* it) {
+    return buttons;
+}
+
+void LibraryPanel::showEntryMenu(const QPoint& pos) {
+    const qint64 id = currentId();
+    if (id <= 0) return;
+    QMenu m;
+    m.addAction("Open", [=] {
         QString err;
-        report(openEntry(it->data(Qt::UserRole).toLongLong(), err), err);
+        report(openEntry(id, err), err);
     });
-    connect(list_, &QListWidget::customContextMenuRequested, this, [this, report](const QPoint& pos) {
-        const qint64 id = currentId();
-        if (id <= 0) return;
-        QMenu m;
-        m.addAction("Open", [=] {
-            QString err;
-            report(openEntry(id, err), err);
-        });
-        m.addAction("Duplicate", [=] {
-            QString err;
-            report(duplicateEntry(id, entryName(id) + " copy", err), err);
-        });
-        m.addAction("Rename...", [=] {
-            bool ok = false;
-            const QString name = QInputDialog::getText(this, "Rename", "Name:", QLineEdit::Normal, entryName(id), &ok);
-            QString err;
-            if (ok) report(renameEntry(id, name, err), err);
-        });
-        m.addAction("Export...", [=] {
-            const QString path = QFileDialog::getSaveFileName(this, "Export scenario", entryName(id) + ".json", "Seeker scenarios (*.json)");
-            QString err;
-            if (!path.isEmpty()) report(exportEntry(id, path, err), err);
-        });
-        m.addSeparator();
-        m.addAction("Delete", [=] {
-            if (QMessageBox::question(this, "Delete", "Delete \"" + entryName(id) + "\" from the library? (Edit > Undo brings it back)") ==
-                QMessageBox::Yes) {
-                QString err;
-                report(deleteEntry(id, err), err);
-            }
-        });
-        m.exec(list_->viewport()->mapToGlobal(pos));
+    m.addAction("Duplicate", [=] {
+        QString err;
+        report(duplicateEntry(id, entryName(id) + " copy", err), err);
     });
+    m.addAction("Rename...", [=] {
+        bool ok = false;
+        const QString name = QInputDialog::getText(this, "Rename", "Name:", QLineEdit::Normal, entryName(id), &ok);
+        QString err;
+        if (ok) report(renameEntry(id, name, err), err);
+    });
+    m.addAction("Export...", [=] {
+        const QString path = QFileDialog::getSaveFileName(this, "Export scenario", entryName(id) + ".json", "Seeker scenarios (*.json)");
+        QString err;
+        if (!path.isEmpty()) report(exportEntry(id, path, err), err);
+    });
+    m.addSeparator();
+    m.addAction("Delete", [=] {
+        if (QMessageBox::question(this, "Delete", "Delete \"" + entryName(id) + "\" from the library? (Edit > Undo brings it back)") ==
+            QMessageBox::Yes) {
+            QString err;
+            report(deleteEntry(id, err), err);
+        }
+    });
+    m.exec(list_->viewport()->mapToGlobal(pos));
 }
 
 LibraryPanel::~LibraryPanel() = default;

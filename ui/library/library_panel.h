@@ -6,6 +6,7 @@
 
 #include <memory>
 
+class QHBoxLayout;
 class QListWidget;
 class QLineEdit;
 class QLabel;
@@ -51,6 +52,10 @@ public:
 
 private:
     qint64 currentId() const;
+    // The constructor's parts: the Save / Open / Import buttons and an entry's context menu.
+    QHBoxLayout* buildButtons();
+    void showEntryMenu(const QPoint& pos);
+    void report(bool ok, const QString& err);  // a failed action's reason, in a message box
     static QByteArray thumbnail(const Scenario& s);
 
     ScenarioDocument* doc_;
