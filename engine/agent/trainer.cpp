@@ -98,179 +98,206 @@ bool Trainer::resume(const std::string& checkpoint, std::string& error) {
     return true;
 }
 
-TrainOutcome Trainer::run(const TrainHooks& hooks) {
+// One run's bookkeeping: the outcome so far, the metrics waiting for the database, the timing.
+struct Trainer::RunState {
     TrainOutcome out;
-    const auto t0 = clock_type::now();
-    std::string err;
-    // A checkpoint that cannot be written fails the run before it starts, not after hours.
-    if (!checkOutputWritable(checkpointPath_, err)) {
-        out.status = TrainStatus::Failed;
-        out.message = "cannot write the checkpoint " + checkpointPath_ + ": " + err;
-        out.episodes = episode_;
-        return out;
-    }
-    if (store_) {
-        int64_t sid = 0;
-        Status st = store_->upsertScenario(scenario_.name, scenarioHash(scenario_), scenarioToText(scenario_), sid);
-        if (st) st = store_->beginRun("train", sid, int64_t(cfg_.seed), trainConfigToJson(cfg_).dump(), runId_);
-        if (st) {
-            std::map<std::string, std::string> params;
-            const auto cj = trainConfigToJson(cfg_);
-            for (auto it = cj.begin(); it != cj.end(); ++it) params[it.key()] = it->is_string() ? it->get<std::string>() : it->dump();
-            params["checkpoint"] = checkpointPath_;
-            params["observation"] = env_->layout().signature();
-            st = store_->setParams(runId_, params);
-        }
-        if (!st) {
-            out.status = TrainStatus::Failed;
-            out.message = st.error;
-            return out;
-        }
-        out.runId = runId_;
-    }
+    clock_type::time_point t0 = clock_type::now();
     std::map<std::string, std::vector<MetricPoint>> pending;
-    auto flushMetrics = [&]() -> bool {
-        if (!store_) return true;
-        for (auto& [k, pts] : pending) {
-            if (pts.empty()) continue;
-            Status st = store_->appendMetrics(runId_, k, pts);
-            if (!st) {
-                out.status = TrainStatus::Failed;
-                out.message = st.error;
-                return false;
-            }
-            pts.clear();
-        }
-        return true;
-    };
-    auto finish = [&](TrainStatus status, const std::string& message) {
-        out.status = status;
-        if (!message.empty()) out.message = message;
-        if (!saveCheckpoint(err)) {
-            // The last write failed: the run did not complete, whatever it was doing.
-            out.status = TrainStatus::Failed;
-            if (out.message.empty()) out.message = err;
-            out.message += lastGoodEpisode_ >= 0 ? "; the last good checkpoint, episode " + std::to_string(lastGoodEpisode_) + ", is " +
-                                                       checkpointPath_
-                                                 : "; no checkpoint was written";
-        }
-        if (status != TrainStatus::Failed || out.message.find("disk") == std::string::npos) flushMetrics();
-        if (store_ && runId_) {
-            store_->finishRun(runId_, trainStatusName(out.status), out.message);
-            if (out.status == TrainStatus::Completed || out.status == TrainStatus::Cancelled)
-                store_->addArtifact(runId_, "checkpoint", checkpointPath_, fileSha256(checkpointPath_));
-        }
-        out.episodes = episode_;
-        out.steps = totalSteps_;
-        out.bestEvalSuccess = bestEvalSuccess_;
-        out.bestEpisode = bestEpisode_;
-        out.wallSeconds = std::chrono::duration<double>(clock_type::now() - t0).count();
-        return out;
-    };
+    double evalSuccess = -1, evalEpisodeSuccess = -1, episodeSecondsAvg = 0;
+    int64_t startSteps = 0;
+    int startEpisode = 0;
+    std::vector<float> obs;
+};
 
-    const int obsSize = env_->layout().size();
-    std::vector<float> obs(static_cast<size_t>(obsSize));
-    double evalSuccess = -1, evalEpisodeSuccess = -1;
-    double episodeSecondsAvg = 0;
-    const int64_t startSteps = totalSteps_;
-    const int startEpisode = episode_;
+// run() is a short dispatcher of named phases (as MuJoCo's mj_step): begin, then per episode
+// fly-and-learn, evaluate, record; finish on completion, cancellation, divergence or failure.
+TrainOutcome Trainer::run(const TrainHooks& hooks) {
+    RunState st;
+    if (!beginRun(st)) return st.out;
     while (episode_ < cfg_.episodes) {
         const auto e0 = clock_type::now();
-        env_->reset(trainSeedBase_ + uint64_t(episode_));
         TrainProgress p;
-        p.episodes = cfg_.episodes;
-        p.epsilon = epsilonAt(episode_);
-        p.targets = int(env_->targetCount());
-        p.episodeSeed = trainSeedBase_ + uint64_t(episode_);
-        if (hooks.keepTrajectories) p.trajectory.push_back(env_->uav());
-        double lossC = 0, lossA = 0;
-        int nC = 0, nA = 0;
-        while (!env_->done()) {
-            if (hooks.cancel && hooks.cancel()) return finish(TrainStatus::Cancelled, "cancelled at episode " + std::to_string(episode_));
-            while (hooks.paused && hooks.paused()) {
-                if (hooks.cancel && hooks.cancel()) return finish(TrainStatus::Cancelled, "cancelled while paused");
-                std::this_thread::sleep_for(std::chrono::milliseconds(20));
-            }
-            std::memcpy(obs.data(), env_->observation().data(), sizeof(float) * obs.size());
-            std::array<float, 2> u;
-            const bool explore = totalSteps_ < cfg_.warmupSteps || exploreRng_.uniform() < p.epsilon;
-            if (explore) u = randomUnitAction(exploreRng_);
-            else u = agent_->act(obs.data());
-            const StepResult r = env_->step(actionFromUnit(u[0], u[1], scenario_.uav.maxStep));
-            buffer_->add(obs.data(), u.data(), float(r.reward * cfg_.rewardScale), env_->observation().data(), r.terminated);
-            ++totalSteps_;
-            p.episodeReward += r.reward;
-            p.rewardTerms += r.terms;
-            if (hooks.keepTrajectories) p.trajectory.push_back(env_->uav()), p.actions.push_back(r.info.applied);
-            if (totalSteps_ >= cfg_.warmupSteps && buffer_->size() >= cfg_.batchSize) {
-                for (int k = 0; k < cfg_.updatesPerStep; ++k) {
-                    const UpdateLosses l = agent_->update(*buffer_, samplerRng_);
-                    if (!std::isfinite(l.critic) || std::fabs(l.critic) > cfg_.maxLoss || !std::isfinite(l.actor) ||
-                        std::fabs(l.actor) > cfg_.maxLoss) {
-                        const char* which = !std::isfinite(l.critic) || std::fabs(l.critic) > cfg_.maxLoss ? "critic" : "actor";
-                        const double v = which[0] == 'c' ? l.critic : l.actor;
-                        return finish(TrainStatus::Diverged, std::string("training diverged at update ") + std::to_string(agent_->updates()) +
-                                                                 ": the " + which + " loss is " + std::to_string(v) +
-                                                                 " (lower the learning rates or the reward scale)");
-                    }
-                    lossC += l.critic;
-                    ++nC;
-                    if (l.actorUpdated) {
-                        lossA += l.actor;
-                        ++nA;
-                    }
-                }
-            }
-        }
-        ++episode_;
-        p.episode = episode_;
-        p.totalSteps = totalSteps_;
-        p.updates = agent_->updates();
-        p.steps = env_->t();
-        p.visited = env_->visitedCount();
-        p.criticLoss = nC ? lossC / nC : 0.0;
-        p.actorLoss = nA ? lossA / nA : 0.0;
-        if (episode_ % cfg_.evalEvery == 0 || episode_ == cfg_.episodes) {
-            const EvalResult ev = evaluatePolicy(cfg_.evalEpisodes, uint64_t(cfg_.evalSeed));
-            const auto s = ev.summary();
-            evalSuccess = s.successRate.mean;
-            evalEpisodeSuccess = s.episodeSuccessRate.mean;
-            const double steps = s.steps.mean;
-            p.evaluated = true;
-            if (evalSuccess > bestEvalSuccess_ || (evalSuccess == bestEvalSuccess_ && steps < bestEvalSteps_)) {
-                bestEvalSuccess_ = evalSuccess;
-                bestEvalSteps_ = steps;
-                bestEpisode_ = episode_;
-                bestActor_ = {agent_->actor().flat().clone()};
-            }
-            pending["eval_success"].push_back({episode_, evalSuccess});
-            pending["eval_episode_success"].push_back({episode_, evalEpisodeSuccess});
-            pending["eval_steps"].push_back({episode_, steps});
-            pending["eval_hits"].push_back({episode_, s.obstacleHits.mean});
-        }
-        p.evalSuccess = evalSuccess;
-        p.evalEpisodeSuccess = evalEpisodeSuccess;
-        p.bestEvalSuccess = bestEvalSuccess_;
-        const double elapsed = std::chrono::duration<double>(clock_type::now() - t0).count();
-        const double epSec = std::chrono::duration<double>(clock_type::now() - e0).count();
-        episodeSecondsAvg = episode_ - startEpisode == 1 ? epSec : 0.95 * episodeSecondsAvg + 0.05 * epSec;
-        p.elapsedSeconds = elapsed;
-        p.stepsPerSecond = elapsed > 0 ? double(totalSteps_ - startSteps) / elapsed : 0.0;
-        p.etaSeconds = episodeSecondsAvg * double(cfg_.episodes - episode_);
-        if (keptInSeries(episode_)) {
-            pending["episode_reward"].push_back({episode_, p.episodeReward});
-            pending["episode_steps"].push_back({episode_, double(p.steps)});
-            pending["episode_visited"].push_back({episode_, double(p.visited)});
-            pending["critic_loss"].push_back({episode_, p.criticLoss});
-            pending["actor_loss"].push_back({episode_, p.actorLoss});
-            pending["epsilon"].push_back({episode_, p.epsilon});
-            pending["steps_per_second"].push_back({episode_, p.stepsPerSecond});
-        }
+        if (auto stop = trainEpisode(hooks, st, p)) return finishRun(st, stop->first, stop->second);
+        evaluateAfterEpisode(st, p);
+        recordEpisode(st, p, e0);
         if (hooks.progress) hooks.progress(p);
-        if (episode_ % 10 == 0 && !flushMetrics()) return finish(TrainStatus::Failed, out.message);
-        if (episode_ % cfg_.checkpointEvery == 0 && !saveCheckpoint(err)) return finish(TrainStatus::Failed, err);
+        std::string err;
+        if (episode_ % 10 == 0 && !flushMetrics(st)) return finishRun(st, TrainStatus::Failed, st.out.message);
+        if (episode_ % cfg_.checkpointEvery == 0 && !saveCheckpoint(err)) return finishRun(st, TrainStatus::Failed, err);
     }
-    return finish(TrainStatus::Completed, "");
+    return finishRun(st, TrainStatus::Completed, "");
+}
+
+bool Trainer::beginRun(RunState& st) {
+    std::string err;
+    st.out.episodes = episode_;
+    st.startSteps = totalSteps_;
+    st.startEpisode = episode_;
+    st.obs.resize(size_t(env_->layout().size()));
+    // A checkpoint that cannot be written fails the run before it starts, not after hours.
+    if (!checkOutputWritable(checkpointPath_, err)) {
+        st.out.status = TrainStatus::Failed;
+        st.out.message = "cannot write the checkpoint " + checkpointPath_ + ": " + err;
+        return false;
+    }
+    if (!store_) return true;
+    int64_t sid = 0;
+    Status s = store_->upsertScenario(scenario_.name, scenarioHash(scenario_), scenarioToText(scenario_), sid);
+    if (s) s = store_->beginRun("train", sid, int64_t(cfg_.seed), trainConfigToJson(cfg_).dump(), runId_);
+    if (s) {
+        std::map<std::string, std::string> params;
+        const auto cj = trainConfigToJson(cfg_);
+        for (auto it = cj.begin(); it != cj.end(); ++it) params[it.key()] = it->is_string() ? it->get<std::string>() : it->dump();
+        params["checkpoint"] = checkpointPath_;
+        params["observation"] = env_->layout().signature();
+        s = store_->setParams(runId_, params);
+    }
+    if (!s) {
+        st.out.status = TrainStatus::Failed;
+        st.out.message = s.error;
+        return false;
+    }
+    st.out.runId = runId_;
+    return true;
+}
+
+std::optional<std::pair<TrainStatus, std::string>> Trainer::trainEpisode(const TrainHooks& hooks, RunState& st, TrainProgress& p) {
+    p.episodeSeed = trainSeedBase_ + uint64_t(episode_);
+    env_->reset(p.episodeSeed);
+    p.episodes = cfg_.episodes;
+    p.epsilon = epsilonAt(episode_);
+    p.targets = int(env_->targetCount());
+    if (hooks.keepTrajectories) p.trajectory.push_back(env_->uav());
+    Losses losses;
+    std::vector<float>& obs = st.obs;
+    while (!env_->done()) {
+        if (hooks.cancel && hooks.cancel()) return std::pair{TrainStatus::Cancelled, "cancelled at episode " + std::to_string(episode_)};
+        while (hooks.paused && hooks.paused()) {
+            if (hooks.cancel && hooks.cancel()) return std::pair{TrainStatus::Cancelled, std::string("cancelled while paused")};
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+        std::memcpy(obs.data(), env_->observation().data(), sizeof(float) * obs.size());
+        std::array<float, 2> u;
+        const bool explore = totalSteps_ < cfg_.warmupSteps || exploreRng_.uniform() < p.epsilon;
+        if (explore) u = randomUnitAction(exploreRng_);
+        else u = agent_->act(obs.data());
+        const StepResult r = env_->step(actionFromUnit(u[0], u[1], scenario_.uav.maxStep));
+        buffer_->add(obs.data(), u.data(), float(r.reward * cfg_.rewardScale), env_->observation().data(), r.terminated);
+        ++totalSteps_;
+        p.episodeReward += r.reward;
+        p.rewardTerms += r.terms;
+        if (hooks.keepTrajectories) p.trajectory.push_back(env_->uav()), p.actions.push_back(r.info.applied);
+        if (auto diverged = learn(losses)) return std::pair{TrainStatus::Diverged, *diverged};
+    }
+    ++episode_;
+    p.episode = episode_;
+    p.totalSteps = totalSteps_;
+    p.updates = agent_->updates();
+    p.steps = env_->t();
+    p.visited = env_->visitedCount();
+    p.criticLoss = losses.nCritic ? losses.critic / losses.nCritic : 0.0;
+    p.actorLoss = losses.nActor ? losses.actor / losses.nActor : 0.0;
+    return std::nullopt;
+}
+
+std::optional<std::string> Trainer::learn(Losses& losses) {
+    if (totalSteps_ < cfg_.warmupSteps || buffer_->size() < cfg_.batchSize) return std::nullopt;
+    for (int k = 0; k < cfg_.updatesPerStep; ++k) {
+        const UpdateLosses l = agent_->update(*buffer_, samplerRng_);
+        const bool criticBad = !std::isfinite(l.critic) || std::fabs(l.critic) > cfg_.maxLoss;
+        if (criticBad || !std::isfinite(l.actor) || std::fabs(l.actor) > cfg_.maxLoss)
+            return std::string("training diverged at update ") + std::to_string(agent_->updates()) + ": the " + (criticBad ? "critic" : "actor") +
+                   " loss is " + std::to_string(criticBad ? l.critic : l.actor) + " (lower the learning rates or the reward scale)";
+        losses.critic += l.critic;
+        ++losses.nCritic;
+        if (l.actorUpdated) {
+            losses.actor += l.actor;
+            ++losses.nActor;
+        }
+    }
+    return std::nullopt;
+}
+
+void Trainer::evaluateAfterEpisode(RunState& st, TrainProgress& p) {
+    if (episode_ % cfg_.evalEvery == 0 || episode_ == cfg_.episodes) {
+        const EvalResult ev = evaluatePolicy(cfg_.evalEpisodes, uint64_t(cfg_.evalSeed));
+        const auto s = ev.summary();
+        st.evalSuccess = s.successRate.mean;
+        st.evalEpisodeSuccess = s.episodeSuccessRate.mean;
+        const double steps = s.steps.mean;
+        p.evaluated = true;
+        if (st.evalSuccess > bestEvalSuccess_ || (st.evalSuccess == bestEvalSuccess_ && steps < bestEvalSteps_)) {
+            bestEvalSuccess_ = st.evalSuccess;
+            bestEvalSteps_ = steps;
+            bestEpisode_ = episode_;
+            bestActor_ = {agent_->actor().flat().clone()};
+        }
+        st.pending["eval_success"].push_back({episode_, st.evalSuccess});
+        st.pending["eval_episode_success"].push_back({episode_, st.evalEpisodeSuccess});
+        st.pending["eval_steps"].push_back({episode_, steps});
+        st.pending["eval_hits"].push_back({episode_, s.obstacleHits.mean});
+    }
+    p.evalSuccess = st.evalSuccess;
+    p.evalEpisodeSuccess = st.evalEpisodeSuccess;
+    p.bestEvalSuccess = bestEvalSuccess_;
+}
+
+void Trainer::recordEpisode(RunState& st, TrainProgress& p, std::chrono::steady_clock::time_point episodeStart) {
+    const double elapsed = std::chrono::duration<double>(clock_type::now() - st.t0).count();
+    const double epSec = std::chrono::duration<double>(clock_type::now() - episodeStart).count();
+    st.episodeSecondsAvg = episode_ - st.startEpisode == 1 ? epSec : 0.95 * st.episodeSecondsAvg + 0.05 * epSec;
+    p.elapsedSeconds = elapsed;
+    p.stepsPerSecond = elapsed > 0 ? double(totalSteps_ - st.startSteps) / elapsed : 0.0;
+    p.etaSeconds = st.episodeSecondsAvg * double(cfg_.episodes - episode_);
+    if (!keptInSeries(episode_)) return;
+    st.pending["episode_reward"].push_back({episode_, p.episodeReward});
+    st.pending["episode_steps"].push_back({episode_, double(p.steps)});
+    st.pending["episode_visited"].push_back({episode_, double(p.visited)});
+    st.pending["critic_loss"].push_back({episode_, p.criticLoss});
+    st.pending["actor_loss"].push_back({episode_, p.actorLoss});
+    st.pending["epsilon"].push_back({episode_, p.epsilon});
+    st.pending["steps_per_second"].push_back({episode_, p.stepsPerSecond});
+}
+
+bool Trainer::flushMetrics(RunState& st) {
+    if (!store_) return true;
+    for (auto& [k, pts] : st.pending) {
+        if (pts.empty()) continue;
+        Status s = store_->appendMetrics(runId_, k, pts);
+        if (!s) {
+            st.out.status = TrainStatus::Failed;
+            st.out.message = s.error;
+            return false;
+        }
+        pts.clear();
+    }
+    return true;
+}
+
+TrainOutcome Trainer::finishRun(RunState& st, TrainStatus status, const std::string& message) {
+    TrainOutcome& out = st.out;
+    std::string err;
+    out.status = status;
+    if (!message.empty()) out.message = message;
+    if (!saveCheckpoint(err)) {
+        // The last write failed: the run did not complete, whatever it was doing.
+        out.status = TrainStatus::Failed;
+        if (out.message.empty()) out.message = err;
+        out.message += lastGoodEpisode_ >= 0 ? "; the last good checkpoint, episode " + std::to_string(lastGoodEpisode_) + ", is " + checkpointPath_
+                                             : "; no checkpoint was written";
+    }
+    if (status != TrainStatus::Failed || out.message.find("disk") == std::string::npos) flushMetrics(st);
+    if (store_ && runId_) {
+        store_->finishRun(runId_, trainStatusName(out.status), out.message);
+        if (out.status == TrainStatus::Completed || out.status == TrainStatus::Cancelled)
+            store_->addArtifact(runId_, "checkpoint", checkpointPath_, fileSha256(checkpointPath_));
+    }
+    out.episodes = episode_;
+    out.steps = totalSteps_;
+    out.bestEvalSuccess = bestEvalSuccess_;
+    out.bestEpisode = bestEpisode_;
+    out.wallSeconds = std::chrono::duration<double>(clock_type::now() - st.t0).count();
+    return out;
 }
 
 }  // namespace seeker

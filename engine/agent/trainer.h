@@ -3,10 +3,12 @@
 // reporting progress through a callback. Periodic evaluation on fixed seeds keeps the best
 // policy; metric series and the run go to the store as training goes; checkpoints are written
 // atomically so a killed run can resume.
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "agent/ddpg.h"
@@ -49,6 +51,20 @@ public:
 private:
     friend struct CheckpointIo;
     double epsilonAt(int episode) const;
+    // run()'s phases (trainer.cpp).
+    struct RunState;
+    struct Losses {
+        double critic = 0, actor = 0;
+        int nCritic = 0, nActor = 0;
+    };
+    bool beginRun(RunState& st);
+    // Flies one episode, learning after each step; a reason to stop (cancelled, diverged) or none.
+    std::optional<std::pair<TrainStatus, std::string>> trainEpisode(const TrainHooks& hooks, RunState& st, TrainProgress& p);
+    std::optional<std::string> learn(Losses& losses);  // the updates owed after a step; why it diverged, if it did
+    void evaluateAfterEpisode(RunState& st, TrainProgress& p);
+    void recordEpisode(RunState& st, TrainProgress& p, std::chrono::steady_clock::time_point episodeStart);
+    bool flushMetrics(RunState& st);
+    TrainOutcome finishRun(RunState& st, TrainStatus status, const std::string& message);
 
     Scenario scenario_;
     TrainConfig cfg_;
