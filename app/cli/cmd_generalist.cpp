@@ -11,6 +11,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/file_io.h"
+#include "store/store.h"
 
 namespace seeker::cli {
 
@@ -20,6 +21,7 @@ const char* kHelp = R"(Usage: seeker-cli train-generalist -o POLICY [--steps N] 
                                  [--threads 1|2] [--checkpoint FILE] [--resume]
                                  [--targets MIN,MAX] [--max-level L] [--demonstrations SHARE]
                                  [--imitation W] [--rl W] [--updates-per-step U]
+                                 [--db PATH] [--no-store]
 
 Trains the generalist: one soft actor-critic policy on the search observation (seeker-obs/2),
 on a stream of random missions (training seeds below 1 000 000, clutter levels 1 to L unlocked
@@ -39,6 +41,8 @@ in turn, MIN to MAX targets), validated every 20 000 steps on 24 held-out missio
                    learner updates per environment step (default 1)
   --checkpoint F   the training state (default ~/.cache/seeker-train/POLICYNAME.gckpt), written at
                    each validation; --resume continues from it (same --seed)
+  --db PATH        the database the run is recorded in (default ~/.local/share/seeker/seeker.db;
+                   kind train-generalist: settings, curves, status, the files); --no-store: none
 The policy flies any scenario: seeker-cli evaluate|compare|benchmark ... --policy POLICY.
 )";
 
@@ -61,7 +65,8 @@ int cmdTrainGeneralist(const Argv& a) {
     if (!args.parse(a,
                     {{"--output", "-o", true}, {"--steps", "", true}, {"--hours", "", true}, {"--seed", "", true}, {"--threads", "", true},
                      {"--checkpoint", "", true}, {"--resume", "", false}, {"--targets", "", true}, {"--max-level", "", true}, {"--demonstrations", "", true},
-                     {"--imitation", "", true}, {"--rl", "", true}, {"--updates-per-step", "", true}},
+                     {"--imitation", "", true}, {"--rl", "", true}, {"--updates-per-step", "", true},
+                     {"--db", "", true}, {"--no-store", "", false}},
                     err))
         return usageError("train-generalist", err);
     if (!args.positional().empty()) return usageError("train-generalist", "unexpected argument '" + args.positional()[0] + "'");
@@ -107,7 +112,13 @@ int cmdTrainGeneralist(const Argv& a) {
                          p.bestFoundAll, p.evalMedianSteps, p.evalHits);
         std::fflush(stderr);
     };
-    const TrainOutcome o = trainGeneralist(cfg, out, ckpt, args.has("--resume"), command, progress, [] { return interrupted != 0; }, err);
+    std::unique_ptr<Store> store;
+    if (!openStoreUnlessNoStore(args, "train-generalist", store)) return kExitFailure;
+    GeneralistHooks hooks;
+    hooks.progress = progress;
+    hooks.cancel = [] { return interrupted != 0; };
+    hooks.store = store.get();
+    const TrainOutcome o = trainGeneralist(cfg, out, ckpt, args.has("--resume"), command, hooks, err);
     std::fprintf(stderr, "\n");
     if (o.status == TrainStatus::Failed || o.status == TrainStatus::Diverged) {
         std::cerr << "seeker-cli train-generalist: error: " << o.message << "\n";
@@ -115,6 +126,7 @@ int cmdTrainGeneralist(const Argv& a) {
     }
     std::cout << (o.status == TrainStatus::Cancelled ? "stopped" : "finished") << " after " << o.steps << " steps (" << int(o.wallSeconds) << " s); "
               << "best validation found-all " << o.bestEvalSuccess << " %\npolicy: " << out << "\ncheckpoint: " << ckpt << "\n";
+    if (o.runId) std::cout << "recorded as run " << o.runId << "\n";
     return o.status == TrainStatus::Cancelled ? kExitFailure : kExitOk;
 }
 

@@ -4,10 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
+#include "agent/checkpoint.h"
 #include "agent/torch_setup.h"
 #include "core/file_io.h"
 #include "core/hash.h"
@@ -16,6 +18,7 @@
 #include "planners/flight.h"
 #include "planners/search_planners.h"
 #include "seeker_version.h"
+#include "store/store.h"
 
 namespace seeker {
 
@@ -540,6 +543,11 @@ TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
         return out;
     }
     liveEpisodes_ = hooks.liveEpisodes;
+    if (!beginRecord(hooks.store, err)) {
+        out.status = TrainStatus::Failed;
+        out.message = err;
+        return out;
+    }
     const auto cancelled = [&] { return hooks.cancel && hooks.cancel(); };
     const auto t0 = clock_type::now();
     startSteps_ = steps_.load();
@@ -585,6 +593,7 @@ TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
         if (steps_.load() >= nextReport || p.evaluated) {
             nextReport = steps_.load() + every;
             fillProgress(p, collector, elapsed, startUpdates);
+            recordProgress(p);
             if (hooks.progress) hooks.progress(p);
         }
     }
@@ -596,11 +605,75 @@ TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
     // A last validation, then the checkpoint: the run resumes from here.
     nextEval = 0;
     maybeEvaluate(p, nextEval, out);
+    fillProgress(p, collector, out.wallSeconds - pausedSeconds, startUpdates);
+    recordProgress(p);
+    if (hooks.progress) hooks.progress(p);  // the closing validation's figures
     out.bestEvalSuccess = bestFoundAll_;
     if (diverged) out.status = TrainStatus::Diverged, out.message = "training diverged (a loss is not finite); lower the learning rates";
     else if (cancelled()) out.status = TrainStatus::Cancelled;
     if (!out.message.empty() && out.status == TrainStatus::Completed) out.status = TrainStatus::Failed;
+    endRecord(out);
     return out;
+}
+
+bool GeneralistTrainer::beginRecord(Store* store, std::string& error) {
+    store_ = store;
+    if (!store_) return true;
+    Status s = store_->beginRun("train-generalist", 0, int64_t(cfg_.seed), configJson(cfg_).dump(), runId_);
+    if (s)
+        s = store_->setParams(runId_, {{"policy", out_},
+                                       {"checkpoint", checkpoint_},
+                                       {"observation", SearchObservationLayout::layout().signature()},
+                                       {"command", command_},
+                                       {"steps", std::to_string(cfg_.steps)},
+                                       {"resumed_at_step", std::to_string(steps_.load())}});
+    if (!s) error = "cannot record the run: " + s.error;
+    return bool(s);
+}
+
+void GeneralistTrainer::recordProgress(const GeneralistProgress& p) {
+    if (!store_ || !runId_) return;
+    auto put = [&](const char* key, double v) {
+        if (std::isfinite(v)) pending_[key].push_back({p.episodes, v});
+    };
+    put("training_found_share", p.trainingFoundShare);
+    put("demo_share", p.demoShare);
+    put("imitation_loss", p.cloningLoss);
+    put("steps_per_second", p.stepsPerSecond);
+    if (p.evaluated) {
+        put("eval_found_all", p.evalFoundAll);
+        put("eval_median_steps", p.evalMedianSteps);
+        put("eval_hits", p.evalHits);
+    }
+    std::string err;
+    if (++reportsSinceFlush_ >= 20 || p.evaluated) flushRecord(err);  // a kill loses at most 20 reports' points
+}
+
+bool GeneralistTrainer::flushRecord(std::string& error) {
+    reportsSinceFlush_ = 0;
+    if (!store_ || !runId_) return true;
+    for (auto& [key, pts] : pending_) {
+        if (pts.empty()) continue;
+        std::vector<MetricPoint> mp;
+        for (const auto& [x, v] : pts) mp.push_back({x, v});
+        if (Status s = store_->appendMetrics(runId_, key, mp); !s) return error = s.error, false;
+        pts.clear();
+    }
+    return true;
+}
+
+void GeneralistTrainer::endRecord(TrainOutcome& out) {
+    if (!store_ || !runId_) return;
+    std::string err;
+    if (!flushRecord(err)) {
+        out.status = TrainStatus::Failed;  // the record would not tell the whole run
+        out.message += (out.message.empty() ? "" : "; ") + std::string("the run's series could not be recorded: ") + err;
+    }
+    std::error_code ec;
+    for (const auto& [kind, path] : {std::pair<std::string, std::string>{"policy", out_}, {"checkpoint", checkpoint_}})
+        if (std::filesystem::is_regular_file(path, ec)) store_->addArtifact(runId_, kind, path, fileSha256(path));
+    store_->finishRun(runId_, trainStatusName(out.status), out.message);
+    out.runId = runId_;
 }
 
 }  // namespace seeker

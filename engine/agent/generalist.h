@@ -5,6 +5,7 @@
 // buffer with a copy of the actor, refreshed every 1000 steps, while the learner updates.
 #include <atomic>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -71,6 +72,11 @@ private:
     void fillProgress(GeneralistProgress& p, const Collector& c, double elapsed, int64_t startUpdates);
     bool writeFile(const std::string& path, bool full, std::string& error);
     void maybeEvaluate(GeneralistProgress& p, int64_t& nextEval, TrainOutcome& out);
+    // The run in the database (GeneralistHooks::store): begun, its series as they come, ended.
+    bool beginRecord(Store* store, std::string& error);
+    void recordProgress(const GeneralistProgress& p);
+    bool flushRecord(std::string& error);
+    void endRecord(TrainOutcome& out);
 
     GeneralistConfig cfg_;
     std::string out_, checkpoint_, command_;
@@ -81,6 +87,10 @@ private:
     std::mutex liveMutex_;
     std::shared_ptr<const GeneralistEpisode> live_;   // the collector's last finished episode (liveEpisodes_)
     std::atomic<double> foundShare_{0.0};             // moving average of the collector's found share
+    Store* store_ = nullptr;
+    int64_t runId_ = 0;
+    int reportsSinceFlush_ = 0;
+    std::map<std::string, std::vector<std::pair<int64_t, double>>> pending_;  // series key -> (episode, value)
     std::mutex bufferMutex_, weightsMutex_;
     std::atomic<int64_t> steps_{0}, episodes_{0}, updates_{0};  // updates_: the learner's, readable by the collector
     int64_t startSteps_ = 0;

@@ -89,12 +89,17 @@ struct GeneralistProgress {
     double evalFoundAll = -1, evalMedianSteps = 0, evalHits = 0, bestFoundAll = -1;
 };
 
+class Store;
+
 struct GeneralistHooks {
     std::function<void(const GeneralistProgress&)> progress;  // every reportEvery steps and after each evaluation
     std::function<bool()> cancel;                             // polled between steps; the checkpoint is written
     std::function<bool()> paused;                             // while true both threads wait
     bool liveEpisodes = false;                                // fill GeneralistProgress::live
     int64_t reportEvery = 1000;                               // environment steps
+    // Where the run is recorded (kind "train-generalist": its settings, its series by episode,
+    // its status, the policy and checkpoint files), on the thread that calls run; nullptr: nowhere.
+    Store* store = nullptr;
 };
 
 }  // namespace seeker

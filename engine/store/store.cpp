@@ -100,10 +100,14 @@ CREATE TABLE library (
 // Version 4: benchmark runs. SQLite cannot change a CHECK constraint in place, so the runs
 // table is rebuilt (its documented procedure: foreign keys off around it, the new table filled,
 // the old dropped, the new renamed; the children keep referring to "runs").
-const char* kSchemaV4 = R"SQL(
-CREATE TABLE runs_v4 (
+// The runs table rebuilt with the run kinds given (SQLite cannot change a CHECK constraint in
+// place): versions 4 and 6.
+std::string rebuildRuns(const std::string& kinds) {
+    return R"SQL(
+CREATE TABLE runs_new (
   id INTEGER PRIMARY KEY,
-  kind TEXT NOT NULL CHECK (kind IN ('train', 'eval', 'compare', 'benchmark')),
+  kind TEXT NOT NULL CHECK (kind IN ()SQL" +
+           kinds + R"SQL()),
   status TEXT NOT NULL CHECK (status IN ('running', 'completed', 'failed', 'cancelled', 'interrupted')),
   scenario_id INTEGER REFERENCES scenarios(id),
   seed INTEGER,
@@ -116,11 +120,13 @@ CREATE TABLE runs_v4 (
   host TEXT,
   label TEXT
 );
-INSERT INTO runs_v4 (id, kind, status, scenario_id, seed, started_at, finished_at, program_version, config, message, pid, host, label)
+INSERT INTO runs_new (id, kind, status, scenario_id, seed, started_at, finished_at, program_version, config, message, pid, host, label)
   SELECT id, kind, status, scenario_id, seed, started_at, finished_at, program_version, config, message, pid, host, label FROM runs;
 DROP TABLE runs;
-ALTER TABLE runs_v4 RENAME TO runs;
+ALTER TABLE runs_new RENAME TO runs;
 )SQL";
+}
+const std::string kSchemaV4 = rebuildRuns("'train', 'eval', 'compare', 'benchmark'");
 
 // Version 5: facts about the database itself (e.g. that the shipped examples were added once).
 const char* kSchemaV5 = R"SQL(
@@ -129,6 +135,10 @@ CREATE TABLE meta (
   value TEXT NOT NULL
 );
 )SQL";
+
+// Version 6: the generalist's training runs (kind train-generalist), the runs table rebuilt
+// as in version 4.
+const std::string kSchemaV6 = rebuildRuns("'train', 'eval', 'compare', 'benchmark', 'train-generalist'");
 
 class Stmt {
 public:
@@ -263,7 +273,7 @@ std::string encodeNumberJson(double v) {
 }
 
 const std::vector<const char*>& Store::migrations() {
-    static const std::vector<const char*> m = {kSchemaV1, kSchemaV2, kSchemaV3, kSchemaV4, kSchemaV5};
+    static const std::vector<const char*> m = {kSchemaV1, kSchemaV2, kSchemaV3, kSchemaV4.c_str(), kSchemaV5, kSchemaV6.c_str()};
     return m;
 }
 

@@ -82,7 +82,7 @@ public:
     Store(const Store&) = delete;
     Store& operator=(const Store&) = delete;
 
-    static constexpr int kSchemaVersion = 5;
+    static constexpr int kSchemaVersion = 6;
     // SQL of each migration: entry k brings user_version k to k + 1.
     static const std::vector<const char*>& migrations();
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <set>
 #include <fstream>
 
 #include "agent/generalist.h"
@@ -16,6 +17,7 @@
 #include "eval/evaluate.h"
 #include "gen/mission_generator.h"
 #include "scenario/scenario_io.h"
+#include "store/store.h"
 
 using namespace seeker;
 using seeker::test::loadShipped;
@@ -175,10 +177,28 @@ TEST(Generalist, ItsLiveEpisodesFlyAgainToTheSameVisits) {
         ++checked;
     };
     std::string err;
+    const std::string db = tmpPath("live.db");
+    std::filesystem::remove(db);
+    auto store = Store::open(db, Store::Mode::ReadWrite, err);
+    ASSERT_TRUE(store) << err;
+    hooks.store = store.get();
     const TrainOutcome o = trainGeneralist(tinyFamily(1500), out, ckpt, false, "test", hooks, err);
     EXPECT_EQ(int(o.status), int(TrainStatus::Completed)) << o.message;
     EXPECT_GE(checked, 10);
     EXPECT_GT(demonstrated, 0);  // during the warm-up the teacher flies
+    // The run is recorded: its kind, status, curves and files.
+    ASSERT_GT(o.runId, 0);
+    const auto run = store->run(o.runId);
+    ASSERT_TRUE(run);
+    EXPECT_EQ(run->kind, "train-generalist");
+    EXPECT_EQ(run->status, "completed");
+    EXPECT_GE(store->metricSeries(o.runId, "training_found_share").size(), 10u);
+    EXPECT_EQ(store->metricSeries(o.runId, "eval_found_all").size(), 1u);  // the closing validation
+    std::set<std::string> files;
+    for (const auto& a : store->artifacts(o.runId)) files.insert(a.kind + " " + a.path);
+    EXPECT_TRUE(files.count("policy " + out) && files.count("checkpoint " + ckpt));
+    store.reset();
+    std::filesystem::remove(db);
     std::remove(out.c_str());
     std::remove(ckpt.c_str());
 }

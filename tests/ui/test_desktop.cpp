@@ -3,6 +3,8 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QFileInfo>
+#include <QListWidget>
+#include <QTabWidget>
 
 #include <algorithm>
 #include <QDockWidget>
@@ -359,6 +361,15 @@ private slots:
             t->cancel();
             QTRY_VERIFY_WITH_TIMEOUT(!t->isRunning(), 60000);
             QVERIFY(QFileInfo::exists(ckpt));
+            // The run is in the list of past runs, its curves come back, its policy flies.
+            auto* runs = t->findChild<QTabWidget*>("training.tabs")->widget(1)->findChild<QListWidget*>();
+            if (!runs) runs = qobject_cast<QListWidget*>(t->findChild<QTabWidget*>("training.tabs")->widget(1));
+            QVERIFY(runs && runs->count() >= 1);
+            QVERIFY2(runs->item(0)->text().contains("generalist") && runs->item(0)->text().contains("cancelled"), qPrintable(runs->item(0)->text()));
+            const qint64 id = runs->item(0)->data(Qt::UserRole).toLongLong();
+            QCOMPARE(t->policyOfRun(id), policy);
+            QVERIFY(t->showRun(id));
+            QVERIFY(t->pointCount("training episodes: targets found %") >= 1);
             QVERIFY2(t->startGeneralist(cfg, policy, true, err, ckpt), qPrintable(err));
             t->shutdown();
         }

@@ -360,7 +360,7 @@ bool TrainingPanel::startGeneralist(const GeneralistConfig& cfg, const QString& 
     const QString ckpt = !checkpoint.isEmpty() ? checkpoint : QString::fromStdString(defaultGeneralistCheckpoint(policy.toStdString()));
     if (resume && !QFileInfo::exists(ckpt)) return error = "there is no checkpoint to continue at " + ckpt, false;
     setMode(TrainMode::Generalist);
-    launch(new GeneralistWorker(cfg, policy, ckpt, resume), cfg.steps, policy);
+    launch(new GeneralistWorker(cfg, policy, ckpt, resume, databasePath_), cfg.steps, policy);
     return true;
 }
 
@@ -598,33 +598,41 @@ double TrainingPanel::latencyP99Ms() const {
 void TrainingPanel::refreshRuns() {
     runs_->clear();
     if (!reader_) return;
-    for (const auto& r : reader_->runs())
-        if (r.kind == "train") {
-            auto* it = new QListWidgetItem(QString("#%1 %2 %3 (%4)").arg(r.id).arg(QString::fromStdString(r.scenarioName),
-                                                                             QString::fromStdString(r.startedAt.substr(0, 16)),
-                                                                             QString::fromStdString(r.status)));
-            it->setData(Qt::UserRole, qint64(r.id));
-            runs_->insertItem(0, it);
-        }
+    for (const auto& r : reader_->runs()) {
+        if (r.kind != "train" && r.kind != "train-generalist") continue;
+        const QString what = r.kind == "train" ? QString::fromStdString(r.scenarioName) : QString("generalist");
+        auto* it = new QListWidgetItem(QString("#%1 %2 %3 (%4)").arg(r.id).arg(what, QString::fromStdString(r.startedAt.substr(0, 16)),
+                                                                         QString::fromStdString(r.status)));
+        it->setData(Qt::UserRole, qint64(r.id));
+        runs_->insertItem(0, it);
+    }
 }
 
 QString TrainingPanel::policyOfRun(qint64 runId) const {
     if (!reader_) return {};
+    const auto run = reader_->run(runId);
+    // A per-map run's checkpoint is its policy; the generalist writes its policy apart.
+    const std::string kind = run && run->kind == "train-generalist" ? "policy" : "checkpoint";
     for (const auto& a : reader_->artifacts(runId))
-        if (a.kind == "checkpoint") return QString::fromStdString(a.path);
+        if (a.kind == kind) return QString::fromStdString(a.path);
     return {};
 }
 
 bool TrainingPanel::showRun(qint64 runId) {
     if (!reader_ || thread_) return false;
-    if (!reader_->run(runId)) return false;
+    const auto run = reader_->run(runId);
+    if (!run) return false;
+    const bool generalist = run->kind == "train-generalist";
+    setMode(generalist ? TrainMode::Generalist : TrainMode::ThisMap);
     clearCharts();
-    const std::pair<const char*, QLineSeries*> map[] = {{"episode_reward", reward_s_}, {"eval_success", eval_s_}, {"critic_loss", critic_s_},
-                                                        {"actor_loss", actor_s_},      {"epsilon", eps_s_}};
+    using Series = std::vector<std::pair<const char*, QLineSeries*>>;
+    const Series map = generalist ? Series{{"training_found_share", reward_s_}, {"eval_found_all", eval_s_}, {"imitation_loss", actor_s_}, {"demo_share", eps_s_}}
+                                  : Series{{"episode_reward", reward_s_}, {"eval_success", eval_s_}, {"critic_loss", critic_s_},
+                                           {"actor_loss", actor_s_},      {"epsilon", eps_s_}};
     for (const auto& [key, series] : map)
         for (const auto& p : reader_->metricSeries(runId, key)) {
             append(series, double(p.step), p.value);
-            if (series == reward_s_) {
+            if (series == reward_s_ && !generalist) {
                 recentRewards_.push_back(p.value);
                 if (recentRewards_.size() > 20) recentRewards_.erase(recentRewards_.begin());
                 double avg = 0;

@@ -18,6 +18,19 @@ void TrainingWorkerBase::finish(TrainOutcome o) {
     returned_.store(true, std::memory_order_release);
 }
 
+bool TrainingWorkerBase::openStore(const QString& path, std::unique_ptr<Store>& store) {
+    // The worker's own connection: SQLite connections stay on the thread that opened them.
+    if (path.isEmpty()) return true;
+    std::string err;
+    store = Store::open(path.toStdString(), Store::Mode::ReadWrite, err);
+    if (store) return true;
+    TrainOutcome o;
+    o.status = TrainStatus::Failed;
+    o.message = err;
+    finish(o);
+    return false;
+}
+
 bool TrainingWorkerBase::trailDue() {
     const auto now = std::chrono::steady_clock::now();
     if (now - lastTrail_ < std::chrono::milliseconds(50)) return false;
@@ -29,19 +42,8 @@ TrainingWorker::TrainingWorker(const Scenario& scenario, const TrainConfig& cfg,
     : scenario_(scenario), cfg_(cfg), checkpoint_(checkpoint), databasePath_(databasePath) {}
 
 void TrainingWorker::run() {
-    // The worker's own connection: SQLite connections stay on the thread that opened them.
     std::unique_ptr<Store> store;
-    std::string err;
-    if (!databasePath_.isEmpty()) {
-        store = Store::open(databasePath_.toStdString(), Store::Mode::ReadWrite, err);
-        if (!store) {
-            TrainOutcome o;
-            o.status = TrainStatus::Failed;
-            o.message = err;
-            finish(o);
-            return;
-        }
-    }
+    if (!openStore(databasePath_, store)) return;
     TrainingSession session(scenario_, cfg_, checkpoint_.toStdString(), store.get());
     TrainHooks hooks;
     hooks.cancel = [this] { return cancel_.load(); };
@@ -60,11 +62,15 @@ void TrainingWorker::run() {
     finish(session.run(hooks));
 }
 
-GeneralistWorker::GeneralistWorker(const GeneralistConfig& cfg, const QString& policy, const QString& checkpoint, bool resume)
-    : cfg_(cfg), policy_(policy), checkpoint_(checkpoint), resume_(resume) {}
+GeneralistWorker::GeneralistWorker(const GeneralistConfig& cfg, const QString& policy, const QString& checkpoint, bool resume,
+                                   const QString& databasePath)
+    : cfg_(cfg), policy_(policy), checkpoint_(checkpoint), databasePath_(databasePath), resume_(resume) {}
 
 void GeneralistWorker::run() {
+    std::unique_ptr<Store> store;
+    if (!openStore(databasePath_, store)) return;
     GeneralistHooks hooks;
+    hooks.store = store.get();
     hooks.cancel = [this] { return cancel_.load(); };
     hooks.paused = [this] { return paused_.load(); };
     hooks.liveEpisodes = true;

@@ -10,12 +10,17 @@
 
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <vector>
 
 #include "agent/session.h"
 #include "agent/train_config.h"
+
+namespace seeker {
+class Store;
+}
 
 namespace seeker::ui {
 
@@ -62,6 +67,9 @@ protected:
     void finish(TrainOutcome o);
     // At most ~20 per second of the snapshots that carry an episode cross the thread boundary.
     bool trailDue();
+    // The run's database on this thread (none for an empty path); false when it cannot be
+    // opened, the run then finished as failed with the reason.
+    bool openStore(const QString& path, std::unique_ptr<Store>& store);
     std::atomic<bool> cancel_{false}, paused_{false}, returned_{false};
 
 private:
@@ -86,17 +94,17 @@ private:
 };
 
 // The generalist on random missions (docs/agent.md), its last training episode kept for the
-// live view; resumable from its checkpoint.
+// live view, the run recorded in the database; resumable from its checkpoint.
 class GeneralistWorker : public TrainingWorkerBase {
     Q_OBJECT
 public:
-    GeneralistWorker(const GeneralistConfig& cfg, const QString& policy, const QString& checkpoint, bool resume);
+    GeneralistWorker(const GeneralistConfig& cfg, const QString& policy, const QString& checkpoint, bool resume, const QString& databasePath);
     std::vector<GeneralistProgress> takeProgress() { return mailbox_.take(); }
     void run() override;
 
 private:
     GeneralistConfig cfg_;
-    QString policy_, checkpoint_;
+    QString policy_, checkpoint_, databasePath_;
     bool resume_;
     Mailbox<GeneralistProgress> mailbox_;
 };
