@@ -14,6 +14,7 @@
 #include <QSlider>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QSignalSpy>
 #include <QTest>
 #include <QToolTip>
 #include <QtCharts/QCategoryAxis>
@@ -31,6 +32,7 @@
 #include "replay/replay_pane.h"
 #include "render/axis.h"
 #include "training/chart_frame.h"
+#include "training/train_metatypes.h"
 #include "training/training_panel.h"
 
 using namespace seeker;
@@ -357,6 +359,17 @@ private slots:
             QVERIFY2(outOfSight(t->findChild<QComboBox*>("training.mode"), w.get()).isEmpty(), "the mode");
             if (const QByteArray dir = qgetenv("SEEKER_SCREENSHOT_DIR"); !dir.isEmpty())
                 QVERIFY(w->grab().save(QString::fromUtf8(dir) + QString("/training-generalist-%1.png").arg(size.width())));
+            // Paused: no step is taken until it resumes.
+            int64_t stepsSeen = 0;
+            auto conn = connect(t, &TrainingPanel::generalistProgressed, [&](const GeneralistProgress& p) { stepsSeen = p.steps; });
+            t->setPaused(true);
+            QTest::qWait(400);
+            const int64_t atPause = stepsSeen;
+            QTest::qWait(600);
+            QCOMPARE(stepsSeen, atPause);
+            t->setPaused(false);
+            QTRY_VERIFY_WITH_TIMEOUT(stepsSeen > atPause, 20000);
+            disconnect(conn);
             // Cancelled: the checkpoint is written, and the same run continues from it.
             t->cancel();
             QTRY_VERIFY_WITH_TIMEOUT(!t->isRunning(), 60000);
@@ -373,6 +386,17 @@ private slots:
             QVERIFY2(t->startGeneralist(cfg, policy, true, err, ckpt), qPrintable(err));
             t->shutdown();
         }
+        // A policy file that cannot be written: the run fails at once and says why.
+        auto w = window("generalist-bad.db", QSize(1280, 720));
+        QVERIFY(w);
+        QSignalSpy finished(w->training(), &TrainingPanel::trainingFinished);
+        QString err;
+        QVERIFY2(w->training()->startGeneralist(GeneralistConfig{}, "/proc/seeker-nowhere/g.policy", false, err, tmp_.filePath("bad.gckpt")),
+                 qPrintable(err));
+        QVERIFY(finished.wait(30000));
+        const auto o = finished.takeFirst().at(0).value<seeker::TrainOutcome>();
+        QCOMPARE(int(o.status), int(TrainStatus::Failed));
+        QVERIFY2(QString::fromStdString(o.message).contains("/proc/seeker-nowhere"), o.message.c_str());
     }
 };
 
