@@ -75,10 +75,10 @@ int list(const Argv& a) {
         std::cout << j.dump(2) << "\n";
         return kExitOk;
     }
-    std::cout << std::left << std::setw(6) << "id" << std::setw(9) << "kind" << std::setw(13) << "status" << std::setw(22) << "scenario"
+    std::cout << std::left << std::setw(6) << "id" << std::setw(18) << "kind" << std::setw(13) << "status" << std::setw(22) << "scenario"
               << std::setw(8) << "seed" << "started\n";
     for (const auto& r : runs)
-        std::cout << std::left << std::setw(6) << r.id << std::setw(9) << r.kind << std::setw(13) << r.status << std::setw(22)
+        std::cout << std::left << std::setw(6) << r.id << std::setw(18) << r.kind << std::setw(13) << r.status << std::setw(22)
                   << r.scenarioName << std::setw(8) << r.seed << r.startedAt << "\n";
     if (runs.empty()) std::cout << "(no runs in " << store->path() << ")\n";
     return kExitOk;

@@ -434,7 +434,7 @@ bool GeneralistTrainer::writeFile(const std::string& path, bool full, std::strin
 bool GeneralistTrainer::resume(std::string& error) {
     BlobFile f;
     std::string bytes;
-    if (!openFile(checkpoint_, f, bytes, error)) return false;
+    if (!openFile(checkpoint_, f, bytes, error)) return error = "the checkpoint " + checkpoint_ + ": " + error, false;
     const nlohmann::json& header = f.header();
     if (header.value("kind", "") != "checkpoint") return error = checkpoint_ + " is a policy, not a training checkpoint", false;
     GeneralistConfig saved;
