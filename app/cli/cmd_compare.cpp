@@ -204,6 +204,96 @@ int reproduceOverSeeds(const Args& args, const std::string& table, long long epi
     return ran && rep.cellsDone == rep.cellsTotal ? kExitOk : kExitFailure;
 }
 
+namespace {
+
+// One row of the reproduced table: a policy trained on the scenario with the reward, then flown
+// against the benchmark on the evaluation seeds (the comparison stored as a run). False (the
+// reason on stderr) when training or loading fails.
+bool reproduceRow(const Scenario& scenario, const std::string& name, RewardChoice rc, long long episodes, uint64_t seed, long long evalEpisodes,
+                  const std::string& dir, const std::string& table, Store* store, Row& row) {
+    std::string err;
+    row.scenario = name;
+    row.reward = rc == RewardChoice::Paper ? "paper" : "shaped";
+    TrainConfig cfg;
+    cfg.episodes = int(episodes);
+    cfg.seed = seed;
+    cfg.reward = rc;
+    const std::string policy = dir + "/" + name + "-" + row.reward + ".ckpt";
+    std::cerr << "== " << name << ", " << row.reward << " reward: training " << episodes << " episodes\n";
+    TrainingSession trainer(scenario, cfg, policy, store);
+    const TrainOutcome o = trainer.run();
+    if (o.status != TrainStatus::Completed) {
+        std::cerr << "seeker-cli reproduce: error: training on " << name << " " << trainStatusName(o.status) << ": " << o.message << "\n";
+        return false;
+    }
+    row.trainSeconds = o.wallSeconds;
+    row.trainEpisodes = o.episodes;
+    row.bestEval = o.bestEvalSuccess;
+    // Both planners are judged on the scenario as shipped (the paper's reward only shapes learning).
+    Environment env(scenario);
+    auto ddpg = makeTrainedPolicy(policy, env, err);
+    if (!ddpg) {
+        std::cerr << "seeker-cli reproduce: error: " << err << "\n";
+        return false;
+    }
+    auto bench = makePlanner("dijkstra", env);
+    EvalConfig ec;
+    ec.episodes = int(evalEpisodes);
+    ec.seed = 1;
+    ec.keepTraces = true;
+    Comparison c = compareOnSameSeeds(scenario, env, *ddpg, *bench, ec);
+    row.ddpg = std::move(c.first);
+    row.bench = std::move(c.second);
+    row.paper = c.paper;
+    if (store) {
+        int64_t runId = 0;
+        nlohmann::ordered_json config = {{"policy", policy}, {"episodes", evalEpisodes}, {"seed", 1}, {"reproduce", table}, {"reward", row.reward}};
+        if (!storeResults(*store, scenario, "compare", 1, config.dump(), {row.ddpg, row.bench}, runId, err))
+            std::cerr << "seeker-cli reproduce: warning: " << err << "\n";
+    }
+    const auto sd = row.ddpg.summary(), sb = row.bench.summary();
+    std::cerr << "   DDPG " << num(sd.successRate.mean, 1) << "% success, path " << num(sd.pathLength.mean, 2) << ", hits "
+              << num(sd.obstacleHits.mean, 2) << "; benchmark " << num(sb.successRate.mean, 1) << "%, path " << num(sb.pathLength.mean, 2)
+              << " (trained in " << num(o.wallSeconds, 0) << " s)\n";
+    return true;
+}
+
+// The reproduced table as Markdown (ours (paper) in each cell) and CSV.
+void reproduceTables(const std::vector<Row>& rows, const std::string& table, long long episodes, uint64_t seed, long long evalEpisodes,
+                     double wall, std::ostringstream& md, std::ostringstream& csv) {
+    md << "# Table " << (table == "table2" ? "II" : "III") << ", reproduced\n\n"
+       << "Command: `seeker-cli reproduce " << table << " --episodes " << episodes << " --seed " << seed << "` (Seeker " << SEEKER_VERSION
+       << "); training seed " << seed << ", evaluation seeds 1.." << evalEpisodes << " shared by both planners; wall time "
+       << num(wall / 60.0, 1) << " min on this machine.\n\n"
+       << "Each cell: ours (paper). Success: targets visited %; path: distance flown until the last visit; steps: until the last visit; "
+          "hits: obstacle hits per episode.\n\n"
+       << "| scenario | reward | success DDPG | success bench | path DDPG | path bench | path ratio | steps DDPG | steps bench | hits DDPG | hits bench | train |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    csv << "scenario,reward,success_ddpg,success_bench,path_ddpg,path_bench,steps_ddpg,steps_bench,hits_ddpg,hits_bench,"
+           "paper_success_ddpg,paper_success_bench,paper_path_ddpg,paper_path_bench,paper_steps_ddpg,paper_steps_bench,paper_hits_ddpg,"
+           "paper_hits_bench,train_episodes,train_seconds\n";
+    for (const auto& r : rows) {
+        const auto d = r.ddpg.summary(), b = r.bench.summary();
+        const PaperRow none{"", "", "", "", NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
+        const PaperRow* p = r.paper ? &*r.paper : &none;  // an edited map has no paper row: "(-)"
+        auto cellp = [&](double ours, double paper, int prec) { return num(ours, prec) + " (" + (std::isnan(paper) ? std::string("-") : num(paper, prec)) + ")"; };
+        md << "| " << r.scenario << " | " << r.reward << " | " << cellp(d.successRate.mean, p->successDdpg, 1) << " | "
+           << cellp(b.successRate.mean, p->successBench, 1) << " | " << cellp(d.pathLength.mean, p->pathDdpg, 2) << " | "
+           << cellp(b.pathLength.mean, p->pathBench, 2) << " | " << num(d.pathLength.mean / b.pathLength.mean, 2)
+           << " | " << cellp(d.steps.mean, p->stepsDdpg, 1) << " | " << cellp(b.steps.mean, p->stepsBench, 1) << " | "
+           << cellp(d.obstacleHits.mean, p->hitsDdpg, 2) << " | "
+           << cellp(b.obstacleHits.mean, p->hitsBench, 2) << " | " << r.trainEpisodes << " ep, " << num(r.trainSeconds, 0)
+           << " s |\n";
+        csv << r.scenario << "," << r.reward << "," << d.successRate.mean << "," << b.successRate.mean << ","
+            << d.pathLength.mean << "," << b.pathLength.mean << "," << d.steps.mean << "," << b.steps.mean << ","
+            << d.obstacleHits.mean << "," << b.obstacleHits.mean << "," << p->successDdpg << ","
+            << p->successBench << "," << p->pathDdpg << "," << p->pathBench << "," << p->stepsDdpg << "," << p->stepsBench << ","
+            << p->hitsDdpg << "," << p->hitsBench << "," << r.trainEpisodes << "," << r.trainSeconds << "\n";
+    }
+}
+
+}  // namespace
+
 int cmdReproduce(const Argv& a) {
     if (wantsHelp(a)) {
         std::cout << kReproduceHelp;
@@ -255,84 +345,13 @@ int cmdReproduce(const Argv& a) {
         }
         for (RewardChoice rc : rewards) {
             Row row;
-            row.scenario = name;
-            row.reward = rc == RewardChoice::Paper ? "paper" : "shaped";
-            TrainConfig cfg;
-            cfg.episodes = int(episodes);
-            cfg.seed = seed;
-            cfg.reward = rc;
-            const std::string policy = dir + "/" + name + "-" + row.reward + ".ckpt";
-            std::cerr << "== " << name << ", " << row.reward << " reward: training " << episodes << " episodes\n";
-            TrainingSession trainer(*loaded.value, cfg, policy, store.get());
-            const TrainOutcome o = trainer.run();
-            if (o.status != TrainStatus::Completed) {
-                std::cerr << "seeker-cli reproduce: error: training on " << name << " " << trainStatusName(o.status) << ": " << o.message << "\n";
-                return kExitFailure;
-            }
-            row.trainSeconds = o.wallSeconds;
-            row.trainEpisodes = o.episodes;
-            row.bestEval = o.bestEvalSuccess;
-            // Both planners are judged on the scenario as shipped (the paper's reward only shapes learning).
-            Environment env(*loaded.value);
-            auto ddpg = makeTrainedPolicy(policy, env, err);
-            if (!ddpg) {
-                std::cerr << "seeker-cli reproduce: error: " << err << "\n";
-                return kExitFailure;
-            }
-            auto bench = makePlanner("dijkstra", env);
-            EvalConfig ec;
-            ec.episodes = int(evalEpisodes);
-            ec.seed = 1;
-            ec.keepTraces = true;
-            Comparison c = compareOnSameSeeds(*loaded.value, env, *ddpg, *bench, ec);
-            row.ddpg = std::move(c.first);
-            row.bench = std::move(c.second);
-            row.paper = c.paper;
-            if (store) {
-                int64_t runId = 0;
-                nlohmann::ordered_json config = {{"policy", policy}, {"episodes", evalEpisodes}, {"seed", 1}, {"reproduce", table},
-                                                 {"reward", row.reward}};
-                if (!storeResults(*store, *loaded.value, "compare", 1, config.dump(), {row.ddpg, row.bench}, runId, err))
-                    std::cerr << "seeker-cli reproduce: warning: " << err << "\n";
-            }
-            const auto sd = row.ddpg.summary(), sb = row.bench.summary();
-            std::cerr << "   DDPG " << num(sd.successRate.mean, 1) << "% success, path " << num(sd.pathLength.mean, 2)
-                      << ", hits " << num(sd.obstacleHits.mean, 2) << "; benchmark " << num(sb.successRate.mean, 1)
-                      << "%, path " << num(sb.pathLength.mean, 2) << " (trained in " << num(o.wallSeconds, 0) << " s)\n";
+            if (!reproduceRow(*loaded.value, name, rc, episodes, seed, evalEpisodes, dir, table, store.get(), row)) return kExitFailure;
             rows.push_back(std::move(row));
         }
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::ostringstream md, csv;
-    md << "# Table " << (table == "table2" ? "II" : "III") << ", reproduced\n\n"
-       << "Command: `seeker-cli reproduce " << table << " --episodes " << episodes << " --seed " << seed << "` (Seeker " << SEEKER_VERSION
-       << "); training seed " << seed << ", evaluation seeds 1.." << evalEpisodes << " shared by both planners; wall time "
-       << num(wall / 60.0, 1) << " min on this machine.\n\n"
-       << "Each cell: ours (paper). Success: targets visited %; path: distance flown until the last visit; steps: until the last visit; "
-          "hits: obstacle hits per episode.\n\n"
-       << "| scenario | reward | success DDPG | success bench | path DDPG | path bench | path ratio | steps DDPG | steps bench | hits DDPG | hits bench | train |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    csv << "scenario,reward,success_ddpg,success_bench,path_ddpg,path_bench,steps_ddpg,steps_bench,hits_ddpg,hits_bench,"
-           "paper_success_ddpg,paper_success_bench,paper_path_ddpg,paper_path_bench,paper_steps_ddpg,paper_steps_bench,paper_hits_ddpg,"
-           "paper_hits_bench,train_episodes,train_seconds\n";
-    for (const auto& r : rows) {
-        const auto d = r.ddpg.summary(), b = r.bench.summary();
-        const PaperRow none{"", "", "", "", NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
-        const PaperRow* p = r.paper ? &*r.paper : &none;  // an edited map has no paper row: "(-)"
-        auto cellp = [&](double ours, double paper, int prec) { return num(ours, prec) + " (" + (std::isnan(paper) ? std::string("-") : num(paper, prec)) + ")"; };
-        md << "| " << r.scenario << " | " << r.reward << " | " << cellp(d.successRate.mean, p->successDdpg, 1) << " | "
-           << cellp(b.successRate.mean, p->successBench, 1) << " | " << cellp(d.pathLength.mean, p->pathDdpg, 2) << " | "
-           << cellp(b.pathLength.mean, p->pathBench, 2) << " | " << num(d.pathLength.mean / b.pathLength.mean, 2)
-           << " | " << cellp(d.steps.mean, p->stepsDdpg, 1) << " | " << cellp(b.steps.mean, p->stepsBench, 1) << " | "
-           << cellp(d.obstacleHits.mean, p->hitsDdpg, 2) << " | "
-           << cellp(b.obstacleHits.mean, p->hitsBench, 2) << " | " << r.trainEpisodes << " ep, " << num(r.trainSeconds, 0)
-           << " s |\n";
-        csv << r.scenario << "," << r.reward << "," << d.successRate.mean << "," << b.successRate.mean << ","
-            << d.pathLength.mean << "," << b.pathLength.mean << "," << d.steps.mean << "," << b.steps.mean << ","
-            << d.obstacleHits.mean << "," << b.obstacleHits.mean << "," << p->successDdpg << ","
-            << p->successBench << "," << p->pathDdpg << "," << p->pathBench << "," << p->stepsDdpg << "," << p->stepsBench << ","
-            << p->hitsDdpg << "," << p->hitsBench << "," << r.trainEpisodes << "," << r.trainSeconds << "\n";
-    }
+    reproduceTables(rows, table, episodes, seed, evalEpisodes, wall, md, csv);
     const std::string mdPath = dir + "/" + table + ".md", csvPath = dir + "/" + table + ".csv";
     if (!writeFileAtomic(mdPath, md.str(), err) || !writeFileAtomic(csvPath, csv.str(), err)) {
         std::cerr << "seeker-cli reproduce: error: " << err << "\n";
