@@ -96,6 +96,40 @@ std::string plotPath(const std::string& plot, const std::string& name, bool seve
 
 }  // namespace
 
+namespace {
+
+// The found-all curves of one scenario's table as FILE.svg or FILE.png; false (said on stderr) when not written.
+bool writePlot(const BenchmarkTable& t, const Scenario& s, const std::string& plot, bool png, bool several, long long episodes) {
+    std::string err;
+    std::vector<Curve> curves;
+    for (const auto& r : t.rows) curves.push_back({r.planner, foundAllCurve(r, t.maxSteps)});
+    const std::string out = plotPath(plot, s.name, several);
+    std::string drawing = foundAllCurvesSvg(curves, s.name + ": episodes with all targets found, " + std::to_string(episodes) + " seeds");
+    if ((png && !ui::svgToPng(std::string(drawing), 1200, drawing, err)) || !writeFileAtomic(out, drawing, err)) {
+        std::cerr << "seeker-cli benchmark: error: " << out << ": " << err << "\n";
+        return false;
+    }
+    return true;
+}
+
+nlohmann::ordered_json tableJson(const BenchmarkTable& t, const Scenario& s, uint64_t seed, long long episodes) {
+    nlohmann::ordered_json j = {{"scenario", s.name}, {"scenario_hash", scenarioHash(s)}, {"seed", seed}, {"episodes", episodes},
+                                {"max_steps", t.maxSteps}, {"wall_seconds", t.wallSeconds}, {"rows", nlohmann::ordered_json::array()}};
+    for (size_t k = 0; k < t.rows.size(); ++k) j["rows"].push_back(rowJson(t.rows[k], int(k) == t.best));
+    return j;
+}
+
+void printCsvRows(const BenchmarkTable& t, const Scenario& s) {
+    for (size_t k = 0; k < t.rows.size(); ++k) {
+        const auto j = rowJson(t.rows[k], int(k) == t.best);
+        std::cout << s.name;
+        for (auto it = j.begin(); it != j.end(); ++it) std::cout << "," << (it.value().is_string() ? it.value().get<std::string>() : it.value().dump());
+        std::cout << "\n";
+    }
+}
+
+}  // namespace
+
 int cmdBenchmark(const Argv& a) {
     if (wantsHelp(a)) {
         std::cout << kBenchmarkHelp;
@@ -181,35 +215,10 @@ int cmdBenchmark(const Argv& a) {
                 std::cout << "stored as run " << runId << "\n";
             }
         }
-        if (plot) {
-            std::vector<Curve> curves;
-            for (const auto& r : t.rows) curves.push_back({r.planner, foundAllCurve(r, t.maxSteps)});
-            const std::string out = plotPath(*plot, s.name, scenarios.size() > 1);
-            std::string drawing = foundAllCurvesSvg(curves, s.name + ": episodes with all targets found, " + std::to_string(episodes) + " seeds");
-            if (png && !ui::svgToPng(std::string(drawing), 1200, drawing, err)) {
-                std::cerr << "seeker-cli benchmark: error: " << out << ": " << err << "\n";
-                status = kExitFailure;
-            } else if (!writeFileAtomic(out, drawing, err)) {
-                std::cerr << "seeker-cli benchmark: error: " << out << ": " << err << "\n";
-                status = kExitFailure;
-            }
-        }
-        if (args.has("--json")) {
-            nlohmann::ordered_json j = {{"scenario", s.name}, {"scenario_hash", scenarioHash(s)}, {"seed", seed}, {"episodes", episodes},
-                                        {"max_steps", t.maxSteps}, {"wall_seconds", t.wallSeconds}, {"rows", nlohmann::ordered_json::array()}};
-            for (size_t k = 0; k < t.rows.size(); ++k) j["rows"].push_back(rowJson(t.rows[k], int(k) == t.best));
-            all.push_back(j);
-        } else if (args.has("--csv")) {
-            for (size_t k = 0; k < t.rows.size(); ++k) {
-                const auto j = rowJson(t.rows[k], int(k) == t.best);
-                std::cout << s.name;
-                for (auto it = j.begin(); it != j.end(); ++it) std::cout << "," << (it.value().is_string() ? it.value().get<std::string>() : it.value().dump());
-                std::cout << "\n";
-            }
-        } else {
-            printBenchmark(std::cout, t);
-            std::cout << "\n";
-        }
+        if (plot && !writePlot(t, s, *plot, png, scenarios.size() > 1, episodes)) status = kExitFailure;
+        if (args.has("--json")) all.push_back(tableJson(t, s, seed, episodes));
+        else if (args.has("--csv")) printCsvRows(t, s);
+        else printBenchmark(std::cout, t), std::cout << "\n";
     }
     if (args.has("--json")) std::cout << all.dump(2) << "\n";
     return status;

@@ -69,6 +69,67 @@ bool drawBeliefAt(const Scenario& s, uint64_t seed, int step, const std::string&
 }
 }  // namespace
 
+namespace {
+
+// --trajectories FILE [--episode K|all]: the flown paths of the episodes chosen, the targets'
+// trails and the hits into opt, read one episode at a time; -1 when drawn, else the exit status.
+int drawTrajectories(const Args& args, const std::string& tfile, const Scenario& scenario, const std::string& scenarioFile, SvgOptions& opt) {
+    std::string err;
+    const std::string which = args.value("--episode").value_or("0");
+    long long episode = which == "all" ? -1 : 0;
+    if (which != "all" && !args.integer("--episode", episode, 0, 1000000, err)) return usageError("render", err);
+    // Read episode by episode: only the episodes drawn are kept.
+    opt.showRoutes = false;
+    std::vector<std::string> planners;
+    std::map<std::string, int> seen;
+    bool drewTargets = false;
+    auto draw = [&](size_t, TrajectoryEpisode&& e) {
+        const int k = seen[e.planner]++;
+        if (episode >= 0 && k != episode) return true;
+        if (std::find(planners.begin(), planners.end(), e.planner) == planners.end()) planners.push_back(e.planner);
+        const size_t pi = size_t(std::find(planners.begin(), planners.end(), e.planner) - planners.begin());
+        if (!drewTargets || episode < 0) {
+            for (size_t i = 0; !e.targets.empty() && i < e.targets[0].size() && !drewTargets; ++i) {
+                SvgPath tp;
+                for (const auto& step : e.targets) tp.points.push_back(step[i]);
+                tp.color = i == 0 ? "#1f77b4" : "#17becf";
+                tp.width = 0.15;
+                tp.label = "target " + std::to_string(i);
+                opt.paths.push_back(tp);
+            }
+            drewTargets = episode >= 0;
+        }
+        SvgPath p;
+        p.points = std::move(e.uav);
+        p.color = kPlannerColors[pi % 5];
+        p.label = e.planner + " seed " + std::to_string(e.seed);
+        for (int h : e.hitSteps)
+            if (h >= 0 && size_t(h) < p.points.size()) opt.marks.push_back(p.points[size_t(h)]);
+        opt.paths.push_back(std::move(p));
+        return true;
+    };
+    auto sameScenario = [&](const Scenario& flown) {
+        if (scenarioHash(flown) != scenarioHash(scenario))
+            std::cerr << "seeker-cli render: warning: " << tfile << " was flown on a different scenario than " << scenarioFile
+                      << "\n";
+    };
+    auto t = streamTrajectoriesFile(tfile, sameScenario, draw);
+    if (!t.ok()) {
+        for (const auto& d : t.errors) std::cerr << d.str() << "\n";
+        return kExitFailure;
+    }
+    if (opt.paths.empty()) {
+        std::cerr << "seeker-cli render: error: " << tfile << " has no episode " << which << "\n";
+        return kExitFailure;
+    }
+    std::string legend;
+    for (size_t i = 0; i < planners.size(); ++i) legend += (i ? ", " : "") + planners[i] + " (" + kPlannerColorNames[i % 5] + ")";
+    opt.caption = "flown paths, " + (episode < 0 ? std::string("all episodes") : "episode " + std::to_string(episode)) + ": " + legend;
+    return -1;
+}
+
+}  // namespace
+
 int cmdRender(const Argv& a) {
     if (wantsHelp(a)) {
         std::cout << kRenderHelp;
@@ -109,58 +170,8 @@ int cmdRender(const Argv& a) {
         env.reset(seed);
         opt.uavStarts.push_back(env.uavStart());
     }
-    if (auto tfile = args.value("--trajectories")) {
-        const std::string which = args.value("--episode").value_or("0");
-        long long episode = which == "all" ? -1 : 0;
-        if (which != "all" && !args.integer("--episode", episode, 0, 1000000, err)) return usageError("render", err);
-        // Read episode by episode: only the episodes drawn are kept.
-        opt.showRoutes = false;
-        std::vector<std::string> planners;
-        std::map<std::string, int> seen;
-        bool drewTargets = false;
-        auto draw = [&](size_t, TrajectoryEpisode&& e) {
-            const int k = seen[e.planner]++;
-            if (episode >= 0 && k != episode) return true;
-            if (std::find(planners.begin(), planners.end(), e.planner) == planners.end()) planners.push_back(e.planner);
-            const size_t pi = size_t(std::find(planners.begin(), planners.end(), e.planner) - planners.begin());
-            if (!drewTargets || episode < 0) {
-                for (size_t i = 0; !e.targets.empty() && i < e.targets[0].size() && !drewTargets; ++i) {
-                    SvgPath tp;
-                    for (const auto& step : e.targets) tp.points.push_back(step[i]);
-                    tp.color = i == 0 ? "#1f77b4" : "#17becf";
-                    tp.width = 0.15;
-                    tp.label = "target " + std::to_string(i);
-                    opt.paths.push_back(tp);
-                }
-                drewTargets = episode >= 0;
-            }
-            SvgPath p;
-            p.points = std::move(e.uav);
-            p.color = kPlannerColors[pi % 5];
-            p.label = e.planner + " seed " + std::to_string(e.seed);
-            for (int h : e.hitSteps)
-                if (h >= 0 && size_t(h) < p.points.size()) opt.marks.push_back(p.points[size_t(h)]);
-            opt.paths.push_back(std::move(p));
-            return true;
-        };
-        auto sameScenario = [&](const Scenario& flown) {
-            if (scenarioHash(flown) != scenarioHash(*r.value))
-                std::cerr << "seeker-cli render: warning: " << *tfile << " was flown on a different scenario than " << args.positional()[0]
-                          << "\n";
-        };
-        auto t = streamTrajectoriesFile(*tfile, sameScenario, draw);
-        if (!t.ok()) {
-            for (const auto& d : t.errors) std::cerr << d.str() << "\n";
-            return kExitFailure;
-        }
-        if (opt.paths.empty()) {
-            std::cerr << "seeker-cli render: error: " << *tfile << " has no episode " << which << "\n";
-            return kExitFailure;
-        }
-        std::string legend;
-        for (size_t i = 0; i < planners.size(); ++i) legend += (i ? ", " : "") + planners[i] + " (" + kPlannerColorNames[i % 5] + ")";
-        opt.caption = "flown paths, " + (episode < 0 ? std::string("all episodes") : "episode " + std::to_string(episode)) + ": " + legend;
-    }
+    if (auto tfile = args.value("--trajectories"))
+        if (const int status = drawTrajectories(args, *tfile, *r.value, args.positional()[0], opt); status >= 0) return status;
     const std::string out = *args.value("--output");
     if (!writeFileAtomic(out, renderScenarioSvg(*r.value, opt), err)) {
         std::cerr << "seeker-cli render: error: " << out << ": " << err << "\n";

@@ -54,21 +54,12 @@ std::string duration(double s) {
 
 }  // namespace
 
-int cmdTrain(const Argv& a) {
-    if (wantsHelp(a)) {
-        std::cout << kTrainHelp;
-        return kExitOk;
-    }
-    Args args;
+namespace {
+
+// The run's settings from --config, --episodes, --seed, --algorithm, --reward and --resume's
+// checkpoint; -1 when they are sound, else the exit status (the reason already said).
+int trainConfigFromArgs(const Args& args, TrainConfig& cfg) {
     std::string err;
-    if (!args.parse(a, {{"--output", "-o", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--config", "", true},
-                        {"--resume", "", true}, {"--algorithm", "", true}, {"--reward", "", true}, {"--db", "", true},
-                        {"--no-store", "", false}, {"--quiet", "-q", false}, {"--more", "", true}},
-                    err))
-        return usageError("train", err);
-    if (args.positional().size() != 1) return usageError("train", "give exactly one SCENARIO file");
-    if (!args.has("--output")) return usageError("train", "-o POLICY is required");
-    TrainConfig cfg;
     if (auto cf = args.value("--config")) {
         auto c = loadTrainConfigFile(*cf);
         if (!c.ok()) {
@@ -105,6 +96,46 @@ int cmdTrain(const Argv& a) {
                                            "; a resumed run keeps its seed (drop --seed, or start a new run without --resume)");
         cfg.seed = info.config.seed;
     }
+    return -1;
+}
+
+// One line of progress on stderr: a bar redrawn in place on a terminal, else a line now and then.
+void printTrainProgress(const TrainProgress& p, bool tty) {
+    std::ostringstream line;
+    line << std::fixed << "episode " << p.episode << "/" << p.episodes << "  reward " << std::setprecision(0) << p.episodeReward
+         << "  visited " << p.visited << "/" << p.targets << "  eps " << std::setprecision(2) << p.epsilon;
+    if (p.evalSuccess >= 0) line << "  eval " << std::setprecision(1) << p.evalSuccess << "% (best " << p.bestEvalSuccess << "%)";
+    line << "  " << std::setprecision(0) << p.stepsPerSecond << " steps/s  elapsed " << duration(p.elapsedSeconds) << "  ETA "
+         << duration(p.etaSeconds);
+    if (tty) {
+        const int width = 24;
+        const int filled = int(double(width) * p.episode / std::max(1, p.episodes));
+        std::cerr << "\r\033[K[" << std::string(size_t(filled), '#') << std::string(size_t(width - filled), '.') << "] " << line.str()
+                  << std::flush;
+        if (p.evaluated) std::cerr << "\n";
+    } else if (p.evaluated || p.episode % 25 == 0 || p.episode == p.episodes) {
+        std::cerr << line.str() << "\n";
+    }
+}
+
+}  // namespace
+
+int cmdTrain(const Argv& a) {
+    if (wantsHelp(a)) {
+        std::cout << kTrainHelp;
+        return kExitOk;
+    }
+    Args args;
+    std::string err;
+    if (!args.parse(a, {{"--output", "-o", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--config", "", true},
+                        {"--resume", "", true}, {"--algorithm", "", true}, {"--reward", "", true}, {"--db", "", true},
+                        {"--no-store", "", false}, {"--quiet", "-q", false}, {"--more", "", true}},
+                    err))
+        return usageError("train", err);
+    if (args.positional().size() != 1) return usageError("train", "give exactly one SCENARIO file");
+    if (!args.has("--output")) return usageError("train", "-o POLICY is required");
+    TrainConfig cfg;
+    if (const int status = trainConfigFromArgs(args, cfg); status >= 0) return status;
     auto loaded = loadScenarioFile(args.positional()[0]);
     if (reportFailure(loaded)) return kExitFailure;
     std::unique_ptr<Store> store;
@@ -131,22 +162,7 @@ int cmdTrain(const Argv& a) {
     TrainHooks hooks;
     hooks.cancel = [] { return gInterrupted.load(); };
     hooks.progress = [&](const TrainProgress& p) {
-        if (quiet) return;
-        std::ostringstream line;
-        line << std::fixed << "episode " << p.episode << "/" << p.episodes << "  reward " << std::setprecision(0) << p.episodeReward
-             << "  visited " << p.visited << "/" << p.targets << "  eps " << std::setprecision(2) << p.epsilon;
-        if (p.evalSuccess >= 0) line << "  eval " << std::setprecision(1) << p.evalSuccess << "% (best " << p.bestEvalSuccess << "%)";
-        line << "  " << std::setprecision(0) << p.stepsPerSecond << " steps/s  elapsed " << duration(p.elapsedSeconds) << "  ETA "
-             << duration(p.etaSeconds);
-        if (tty) {
-            const int width = 24;
-            const int filled = int(double(width) * p.episode / std::max(1, p.episodes));
-            std::cerr << "\r\033[K[" << std::string(size_t(filled), '#') << std::string(size_t(width - filled), '.') << "] " << line.str()
-                      << std::flush;
-            if (p.evaluated) std::cerr << "\n";
-        } else if (p.evaluated || p.episode % 25 == 0 || p.episode == p.episodes) {
-            std::cerr << line.str() << "\n";
-        }
+        if (!quiet) printTrainProgress(p, tty);
     };
     const TrainOutcome o = trainer.run(hooks);
     std::signal(SIGINT, SIG_DFL);
