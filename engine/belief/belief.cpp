@@ -66,6 +66,19 @@ void maxFilter(const std::vector<float>& in, std::vector<float>& tmp, std::vecto
 BeliefModel::BeliefModel(const Scenario& s, const World& world) : cell_(beliefCell(s)) {
     nx_ = std::max(1, int(std::ceil(s.world.width / cell_)));
     ny_ = std::max(1, int(std::ceil(s.world.height / cell_)));
+    markFreeCells(world);
+    // How far a target may move in one step: max_speed, or (no cap) what the gains allow.
+    const double diag = std::hypot(s.world.width, s.world.height);
+    const auto& m = s.targets.motion;
+    const double v = std::isfinite(m.maxSpeed) ? m.maxSpeed : std::max(m.alpha, m.beta) * 2.0 * diag;
+    passes_ = std::clamp(int(std::ceil(v / cell_ - 1e-9)), 1, 64);
+    buildLineOfSight(s, world);
+    if (!s.goal.isArea) buildDrift(s);
+    buildPriors(s);
+}
+
+// The cells whose centre is free, as flags and as a 0/1 mask.
+void BeliefModel::markFreeCells(const World& world) {
     const size_t n = size_t(nx_) * size_t(ny_);
     free_.assign(n, 0);
     mask_.assign(n, 0.0f);
@@ -77,11 +90,10 @@ BeliefModel::BeliefModel(const Scenario& s, const World& world) : cell_(beliefCe
             ++freeCount_;
         }
     }
-    // How far a target may move in one step: max_speed, or (no cap) what the gains allow.
-    const double diag = std::hypot(s.world.width, s.world.height);
-    const auto& m = s.targets.motion;
-    const double v = std::isfinite(m.maxSpeed) ? m.maxSpeed : std::max(m.alpha, m.beta) * 2.0 * diag;
-    passes_ = std::clamp(int(std::ceil(v / cell_ - 1e-9)), 1, 64);
+}
+
+// The occupancy grid that lines of sight are traced through, when obstacles block the view.
+void BeliefModel::buildLineOfSight(const Scenario& s, const World& world) {
     occludes_ = s.sensing.occlusion == Occlusion::Block;
     if (occludes_) {
         lcell_ = std::max(0.25, std::max(s.world.width, s.world.height) / 2048.0);
@@ -91,54 +103,60 @@ BeliefModel::BeliefModel(const Scenario& s, const World& world) : cell_(beliefCe
         losBlocked_.resize(los.size());
         for (size_t k = 0; k < los.size(); ++k) losBlocked_[k] = los.blocked(int(k)) ? 1 : 0;
     }
-    // Drift toward a known Gaussian goal: down the geodesic distance field from its mean.
-    if (!s.goal.isArea) {
-        drift_ = 0.5;
-        std::vector<double> dist(n, std::numeric_limits<double>::infinity());
-        using Item = std::pair<double, int>;
-        std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
-        int src = cellOf(s.goal.mean);
-        if (!free_[size_t(src)]) {
-            double best = std::numeric_limits<double>::infinity();
-            for (int idx = 0; idx < int(n); ++idx)
-                if (free_[size_t(idx)] && (center(idx) - s.goal.mean).norm() < best) best = (center(idx) - s.goal.mean).norm(), src = idx;
-        }
-        dist[size_t(src)] = 0;
-        pq.push({0.0, src});
-        while (!pq.empty()) {
-            auto [d, c] = pq.top();
-            pq.pop();
-            if (d > dist[size_t(c)]) continue;
-            const int ci = c % nx_, cj = c / nx_;
-            for (int dj = -1; dj <= 1; ++dj)
-                for (int di = -1; di <= 1; ++di) {
-                    const int i = ci + di, j = cj + dj;
-                    if ((!di && !dj) || i < 0 || j < 0 || i >= nx_ || j >= ny_) continue;
-                    const int nb = j * nx_ + i;
-                    if (!free_[size_t(nb)]) continue;
-                    const double nd = d + cell_ * ((di && dj) ? std::sqrt(2.0) : 1.0);
-                    if (nd < dist[size_t(nb)]) {
-                        dist[size_t(nb)] = nd;
-                        pq.push({nd, nb});
-                    }
-                }
-        }
-        downhill_.resize(n);
-        for (int c = 0; c < int(n); ++c) {
-            int best = c;
-            const int ci = c % nx_, cj = c / nx_;
-            for (int dj = -1; dj <= 1; ++dj)
-                for (int di = -1; di <= 1; ++di) {
-                    const int i = ci + di, j = cj + dj;
-                    if (i < 0 || j < 0 || i >= nx_ || j >= ny_) continue;
-                    const int nb = j * nx_ + i;
-                    if (free_[size_t(nb)] && dist[size_t(nb)] < dist[size_t(best)]) best = nb;
-                }
-            downhill_[size_t(c)] = best;
-        }
+}
+
+// Drift toward a known Gaussian goal: down the geodesic distance field from its mean.
+void BeliefModel::buildDrift(const Scenario& s) {
+    const size_t n = free_.size();
+    drift_ = 0.5;
+    std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
+    int src = cellOf(s.goal.mean);
+    if (!free_[size_t(src)]) {
+        double best = std::numeric_limits<double>::infinity();
+        for (int idx = 0; idx < int(n); ++idx)
+            if (free_[size_t(idx)] && (center(idx) - s.goal.mean).norm() < best) best = (center(idx) - s.goal.mean).norm(), src = idx;
     }
-    // Priors: the leader anywhere in the prior area's free cells (a cell counts when its centre
-    // or a corner lies in the area); followers within the formation's start ring of it.
+    dist[size_t(src)] = 0;
+    pq.push({0.0, src});
+    while (!pq.empty()) {
+        auto [d, c] = pq.top();
+        pq.pop();
+        if (d > dist[size_t(c)]) continue;
+        const int ci = c % nx_, cj = c / nx_;
+        for (int dj = -1; dj <= 1; ++dj)
+            for (int di = -1; di <= 1; ++di) {
+                const int i = ci + di, j = cj + dj;
+                if ((!di && !dj) || i < 0 || j < 0 || i >= nx_ || j >= ny_) continue;
+                const int nb = j * nx_ + i;
+                if (!free_[size_t(nb)]) continue;
+                const double nd = d + cell_ * ((di && dj) ? std::sqrt(2.0) : 1.0);
+                if (nd < dist[size_t(nb)]) {
+                    dist[size_t(nb)] = nd;
+                    pq.push({nd, nb});
+                }
+            }
+    }
+    downhill_.resize(n);
+    for (int c = 0; c < int(n); ++c) {
+        int best = c;
+        const int ci = c % nx_, cj = c / nx_;
+        for (int dj = -1; dj <= 1; ++dj)
+            for (int di = -1; di <= 1; ++di) {
+                const int i = ci + di, j = cj + dj;
+                if (i < 0 || j < 0 || i >= nx_ || j >= ny_) continue;
+                const int nb = j * nx_ + i;
+                if (free_[size_t(nb)] && dist[size_t(nb)] < dist[size_t(best)]) best = nb;
+            }
+        downhill_[size_t(c)] = best;
+    }
+}
+
+// Priors: the leader anywhere in the prior area's free cells (a cell counts when its centre
+// or a corner lies in the area); followers within the formation's start ring of it.
+void BeliefModel::buildPriors(const Scenario& s) {
+    const size_t n = free_.size();
     std::vector<float> support(n, 0.0f);
     const Area& prior = s.targets.prior;
     for (int idx = 0; idx < int(n); ++idx) {

@@ -47,6 +47,12 @@ public:
     bool lineOfSight(const Vec2& a, const Vec2& b) const;
 
 private:
+    // The constructor's parts, in order.
+    void markFreeCells(const World& world);
+    void buildLineOfSight(const Scenario& s, const World& world);
+    void buildDrift(const Scenario& s);  // down the geodesic field from a Gaussian goal's mean
+    void buildPriors(const Scenario& s);
+
     int nx_, ny_;
     double cell_;
     std::vector<uint8_t> free_;
