@@ -21,6 +21,31 @@ using clock_type = std::chrono::steady_clock;
 
 namespace {
 
+// Calls f in rounds of `round` until `seconds` have passed: the calls made and the time taken.
+template <class F>
+std::pair<int, double> timed(double seconds, int round, F&& f) {
+    int calls = 0;
+    const auto t0 = clock_type::now();
+    double el = 0;
+    while (el < seconds) {
+        for (int k = 0; k < round; ++k) f();
+        calls += round;
+        el = std::chrono::duration<double>(clock_type::now() - t0).count();
+    }
+    return {calls, el};
+}
+
+// The Python twin's figures beside ours: the ratio, or the reason there is none.
+void putPython(nlohmann::ordered_json& j, const nlohmann::json& py, const std::string& pyError, double ups) {
+    if (py.is_object()) {
+        j["python_updates_per_second"] = py["updates_per_second"];
+        j["ratio_to_python"] = ups / py["updates_per_second"].get<double>();
+    } else {
+        j["python_updates_per_second"] = nullptr;
+        j["python_error"] = pyError;
+    }
+}
+
 // The PyTorch-from-Python twin of an update, timed in this run; null with a reason when absent.
 nlohmann::json pythonUpdates(const std::string& script, double seconds, std::string& error) {
     const std::string cmd = "OPENBLAS_NUM_THREADS=1 /usr/bin/python3 " + std::string(SEEKER_BENCH_DIR) + "/" + script + " " + std::to_string(seconds) + " 2>&1";
@@ -60,24 +85,10 @@ int sacBench(double seconds) {
     auto obs = torch::rand({B, D}), next = torch::rand({B, D}), act = torch::rand({B, 2}) * 2 - 1, rew = torch::rand({B, 1}) - 0.5,
          nd = torch::ones({B, 1});
     for (int k = 0; k < 10; ++k) agent.update(obs, act, rew, next, nd);
-    int updates = 0;
-    const auto t0 = clock_type::now();
-    double el = 0;
-    while (el < seconds) {
-        for (int k = 0; k < 5; ++k) agent.update(obs, act, rew, next, nd);
-        updates += 5;
-        el = std::chrono::duration<double>(clock_type::now() - t0).count();
-    }
+    const auto [updates, el] = timed(seconds, 5, [&] { agent.update(obs, act, rew, next, nd); });
     const double ups = updates / el;
     // The shipped method's update: imitation alone (the actor fitted to the teacher's labels).
-    int imitations = 0;
-    const auto t1 = clock_type::now();
-    double el1 = 0;
-    while (el1 < seconds) {
-        for (int k = 0; k < 5; ++k) agent.imitate(obs, act);
-        imitations += 5;
-        el1 = std::chrono::duration<double>(clock_type::now() - t1).count();
-    }
+    const auto [imitations, el1] = timed(seconds, 5, [&] { agent.imitate(obs, act); });
     std::string pyError;
     const nlohmann::json py = pythonUpdates("sac_update.py", seconds, pyError);
     const double one = trainingStepsPerSecond(1, 4 * seconds), two = trainingStepsPerSecond(2, 4 * seconds);
@@ -91,13 +102,7 @@ int sacBench(double seconds) {
     j["seconds"] = el;
     j["updates_per_second"] = ups;
     j["imitation_updates_per_second"] = imitations / el1;
-    if (py.is_object()) {
-        j["python_updates_per_second"] = py["updates_per_second"];
-        j["ratio_to_python"] = ups / py["updates_per_second"].get<double>();
-    } else {
-        j["python_updates_per_second"] = nullptr;
-        j["python_error"] = pyError;
-    }
+    putPython(j, py, pyError, ups);
     j["training_steps_per_second_one_thread"] = one;
     j["training_steps_per_second_two_threads"] = two;
     j["two_thread_speedup"] = one > 0 ? two / one : 0.0;
@@ -105,12 +110,8 @@ int sacBench(double seconds) {
     return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-    useSingleThreadedMath();
-    if (argc > 1 && std::string(argv[1]) == "sac") return sacBench(argc > 2 ? std::atof(argv[2]) : 3.0);
-    double seconds = argc > 1 ? std::atof(argv[1]) : 3.0;
+// The per-map DDPG update (batch 64, 2 x 256) and its share of the machine's GEMM throughput.
+int ddpgBench(double seconds) {
     const int obs = 46;
     TrainConfig cfg;
     torch::manual_seed(1);
@@ -125,25 +126,11 @@ int main(int argc, char** argv) {
         buf.add(o.data(), a.data(), float(rng.uniform(-3, 0)), n.data(), rng.uniform() < 0.01);
     }
     for (int k = 0; k < 50; ++k) agent.update(buf, rng);
-    int updates = 0;
-    const auto t0 = clock_type::now();
-    double el = 0;
-    while (el < seconds) {
-        for (int k = 0; k < 20; ++k) agent.update(buf, rng);
-        updates += 20;
-        el = std::chrono::duration<double>(clock_type::now() - t0).count();
-    }
+    const auto [updates, el] = timed(seconds, 20, [&] { agent.update(buf, rng); });
     const double ups = updates / el;
     // GEMM throughput at the update's own shapes.
     torch::Tensor A = torch::randn({64, 256}), B = torch::randn({256, 256});
-    int mm = 0;
-    const auto g0 = clock_type::now();
-    double gel = 0;
-    while (gel < 1.0) {
-        for (int k = 0; k < 100; ++k) torch::mm(A, B);
-        mm += 100;
-        gel = std::chrono::duration<double>(clock_type::now() - g0).count();
-    }
+    const auto [mm, gel] = timed(1.0, 100, [&] { torch::mm(A, B); });
     const double gflops = 2.0 * 64 * 256 * 256 * mm / gel / 1e9;
     // Multiply-adds of one update, counted layer by layer (forward, and backward at 2x).
     auto mlp = [&](int in, int out) {
@@ -157,22 +144,8 @@ int main(int argc, char** argv) {
     const double macs = cfg.batchSize * (actorM + criticM + 3 * criticM + actorM + criticM + criticM + 2 * actorM);
     const double updateGflops = 2.0 * macs * ups / 1e9;
     // The same update in PyTorch from Python (Debian's python3-torch), timed in this run.
-    nlohmann::json py = nullptr;
     std::string pyError;
-    {
-        const std::string cmd = "OPENBLAS_NUM_THREADS=1 /usr/bin/python3 " + std::string(SEEKER_BENCH_DIR) + "/ddpg_update.py " +
-                                std::to_string(seconds) + " 2>&1";
-        std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-        std::string text;
-        char buf[4096];
-        while (pipe && fgets(buf, sizeof buf, pipe.get())) text += buf;
-        const auto brace = text.rfind('{');
-        py = brace == std::string::npos ? nlohmann::json(nullptr) : nlohmann::json::parse(text.substr(brace), nullptr, false);
-        if (!py.is_object()) {
-            pyError = "python3-torch not available: " + text.substr(0, 200);
-            py = nullptr;
-        }
-    }
+    const nlohmann::json py = pythonUpdates("ddpg_update.py", seconds, pyError);
     nlohmann::ordered_json j;
     j["benchmark"] = "learner";
     j["algorithm"] = "ddpg";
@@ -187,13 +160,16 @@ int main(int argc, char** argv) {
     j["gemm_gflops_64x256x256"] = gflops;
     j["update_gflops"] = updateGflops;
     j["share_of_gemm_throughput"] = updateGflops / gflops;
-    if (py.is_object()) {
-        j["python_updates_per_second"] = py["updates_per_second"];
-        j["ratio_to_python"] = ups / py["updates_per_second"].get<double>();
-        j["requirement_ratio_to_python"] = 1.5;
-    } else {
-        j["python_updates_per_second"] = nullptr;
-        j["python_error"] = pyError;
-    }
+    putPython(j, py, pyError, ups);
+    if (py.is_object()) j["requirement_ratio_to_python"] = 1.5;
     std::cout << j.dump(2) << "\n";
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    useSingleThreadedMath();
+    if (argc > 1 && std::string(argv[1]) == "sac") return sacBench(argc > 2 ? std::atof(argv[2]) : 3.0);
+    return ddpgBench(argc > 1 ? std::atof(argv[1]) : 3.0);
 }
