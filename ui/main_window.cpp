@@ -277,6 +277,8 @@ void MainWindow::exportReport() {
     // The runs by name, scenario and date, the newest first.
     std::vector<RunRecord> runs;
     if (library_->store()) runs = library_->store()->runs();
+    // A generalist's training has no mission to report (the report refuses it, saying why).
+    runs.erase(std::remove_if(runs.begin(), runs.end(), [](const RunRecord& r) { return r.kind == "train-generalist"; }), runs.end());
     if (runs.empty()) {
         QMessageBox::information(this, "Export report", "There is no run in the database yet: train or compare first.");
         return;

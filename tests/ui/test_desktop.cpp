@@ -30,6 +30,7 @@
 #include "library/library_panel.h"
 #include "main_window.h"
 #include "replay/replay_pane.h"
+#include "report/report.h"
 #include "render/axis.h"
 #include "training/chart_frame.h"
 #include "training/train_metatypes.h"
@@ -383,6 +384,11 @@ private slots:
             QCOMPARE(t->policyOfRun(id), policy);
             QVERIFY(t->showRun(id));
             QVERIFY(t->pointCount("training episodes: targets found %") >= 1);
+            // It has no mission to report: the report says so rather than describe an empty map.
+            QString reportErr;
+            QVERIFY(!writeReport(tmp_.filePath(QString("generalist-%1.db").arg(size.width())), id, tmp_.filePath("g.pdf"), reportErr));
+            QVERIFY2(reportErr.contains("no mission to report"), qPrintable(reportErr));
+            QVERIFY(!QFileInfo::exists(tmp_.filePath("g.pdf")));
             QVERIFY2(t->startGeneralist(cfg, policy, true, err, ckpt), qPrintable(err));
             t->shutdown();
         }

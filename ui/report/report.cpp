@@ -156,6 +156,11 @@ bool loadRun(const QString& databasePath, qint64 runId, RunData& d, QString& err
     if (!d.store) return error = QString::fromStdString(err), false;
     auto run = d.store->run(runId, &err);
     if (!run) return error = err.empty() ? QString("there is no run %1 in %2").arg(runId).arg(databasePath) : QString::fromStdString(err), false;
+    if (run->kind == "train-generalist")
+        return error = QString("run %1 trained the generalist on random missions: it has no mission to report. Its curves are in the "
+                               "Training dock's past runs; fly its policy in a comparison (or seeker-cli compare --policy) and report that run")
+                           .arg(runId),
+               false;
     d.run = *run;
     if (auto content = d.store->scenarioContent(run->scenarioId)) {
         auto s = parseScenario(*content, "stored scenario");
