@@ -16,6 +16,8 @@ Writes a report of a stored run (see seeker-cli runs list): the scenario's pictu
 configuration, the results in Table II's layout with the paper's numbers where they apply,
 the first episode's trajectories, the training curves, versions, seeds and date. The format
 follows the file's extension; .csv writes the results table only. Needs no display.
+A generalist's training run (kind train-generalist) has no mission and is refused: report a
+comparison that flies its policy instead.
 )";
 }
 

@@ -297,12 +297,13 @@ struct GeneralistTrainer::Collector {
         }
         // Imitation alone reads only the labels: no reward, no transition of the actor's own.
         const bool rl = !t.imitating_;
-        const StepResult r = rl ? stepWithReward(u) : env->step(actionFromUnit(u[0], u[1], env->scenario().uav.maxStep));
+        double reward = 0;
+        const StepResult r = rl ? stepWithReward(u, reward) : env->step(actionFromUnit(u[0], u[1], env->scenario().uav.maxStep));
         const std::vector<float>& next = obs->build();
         {
             std::lock_guard<std::mutex> lock(t.bufferMutex_);
-            if (rl) t.buffer_->add(cur.data(), u.data(), float(lastReward), next.data(), r.terminated);
-            if (teacher) t.demos_->add(cur.data(), taught.data(), float(rl ? lastReward : 0.0), next.data(), r.terminated);
+            if (rl) t.buffer_->add(cur.data(), u.data(), float(reward), next.data(), r.terminated);
+            if (teacher) t.demos_->add(cur.data(), taught.data(), float(reward), next.data(), r.terminated);
         }
         cur = next;
         if (t.liveEpisodes_) applied.push_back(r.info.applied);
@@ -310,8 +311,8 @@ struct GeneralistTrainer::Collector {
         if (env->done()) endEpisode();
     }
 
-    // One step of the SAC reward (GeneralistReward): its value is left in lastReward.
-    StepResult stepWithReward(const std::array<float, 2>& u) {
+    // One step, and its SAC reward (GeneralistReward) in reward.
+    StepResult stepWithReward(const std::array<float, 2>& u, double& reward) {
         // The belief the observation was built from is the belief before this step.
         const std::vector<float> pre = obs->belief();
         const double preMass = obs->beliefMass();
@@ -322,7 +323,7 @@ struct GeneralistTrainer::Collector {
         const double before = (goal - env->uav()).norm(), L = env->scenario().uav.maxStep;
         const StepResult r = env->step(actionFromUnit(u[0], u[1], L));
         const GeneralistReward& w = t.cfg_.reward;
-        lastReward = -w.timePenalty + w.visitBonus * double(r.info.newlyVisited.size()) + w.gainWeight * gain(pre, preMass) +
+        reward = -w.timePenalty + w.visitBonus * double(r.info.newlyVisited.size()) + w.gainWeight * gain(pre, preMass) +
                      (peak >= 0 ? w.approachWeight * (before - (goal - env->uav()).norm()) / L : 0.0) - (r.info.obstacleHit ? w.hitPenalty : 0.0);
         return r;
     }
@@ -343,7 +344,6 @@ struct GeneralistTrainer::Collector {
         std::lock_guard<std::mutex> lock(t.liveMutex_);
         t.live_ = std::move(e);
     }
-    double lastReward = 0;
 };
 
 GeneralistTrainer::GeneralistTrainer(const GeneralistConfig& cfg, std::string out, std::string checkpoint, std::string command)
@@ -634,7 +634,7 @@ bool GeneralistTrainer::beginRecord(Store* store, std::string& error) {
 void GeneralistTrainer::recordProgress(const GeneralistProgress& p) {
     if (!store_ || !runId_) return;
     auto put = [&](const char* key, double v) {
-        if (std::isfinite(v)) pending_[key].push_back({p.episodes, v});
+        if (std::isfinite(v)) pending_[key].push_back({p.episodes, v});  // by episode
     };
     put("training_found_share", p.trainingFoundShare);
     put("demo_share", p.demoShare);
@@ -654,9 +654,7 @@ bool GeneralistTrainer::flushRecord(std::string& error) {
     if (!store_ || !runId_) return true;
     for (auto& [key, pts] : pending_) {
         if (pts.empty()) continue;
-        std::vector<MetricPoint> mp;
-        for (const auto& [x, v] : pts) mp.push_back({x, v});
-        if (Status s = store_->appendMetrics(runId_, key, mp); !s) return error = s.error, false;
+        if (Status s = store_->appendMetrics(runId_, key, pts); !s) return error = s.error, false;
         pts.clear();
     }
     return true;

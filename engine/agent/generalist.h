@@ -16,6 +16,7 @@
 #include "agent/train_types.h"
 #include "env/rollout.h"
 #include "env/search_observation.h"
+#include "store/store.h"
 
 namespace seeker {
 
@@ -90,7 +91,7 @@ private:
     Store* store_ = nullptr;
     int64_t runId_ = 0;
     int reportsSinceFlush_ = 0;
-    std::map<std::string, std::vector<std::pair<int64_t, double>>> pending_;  // series key -> (episode, value)
+    std::map<std::string, std::vector<MetricPoint>> pending_;  // series key -> points by episode, not yet stored
     std::mutex bufferMutex_, weightsMutex_;
     std::atomic<int64_t> steps_{0}, episodes_{0}, updates_{0};  // updates_: the learner's, readable by the collector
     int64_t startSteps_ = 0;

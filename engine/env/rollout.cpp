@@ -64,29 +64,35 @@ EpisodeOutcome runEpisode(Environment& env, Policy& policy, uint64_t seed, Episo
     return out;
 }
 
-BeliefFrames beliefFrames(const Scenario& s, uint64_t seed, const std::vector<Action>& actions) {
-    BeliefFrames out;
+namespace {
+// Plays the recorded moves and keeps the belief the environment holds before each of them.
+class BeliefRecorder : public ScriptedPolicy {
+public:
+    BeliefRecorder(const Environment& env, std::vector<Action> script, BeliefFrames& out) : ScriptedPolicy(std::move(script)), env_(env), out_(out) {}
+    Action act(const std::vector<float>& observation) override {
+        if (env_.belief()) out_.frames.push_back(env_.belief()->combined());
+        return ScriptedPolicy::act(observation);
+    }
+
+private:
+    const Environment& env_;
+    BeliefFrames& out_;
+};
+}  // namespace
+
+ReplayedEpisode replayEpisode(const Scenario& s, uint64_t seed, const std::vector<Action>& actions) {
+    // One flight: the trace and outcome from runEpisode, the belief before each move and after the last.
+    ReplayedEpisode out;
     Environment env(s);
-    const BeliefModel* m = env.mission()->belief();
-    if (!m) return out;
-    out.nx = m->nx(), out.ny = m->ny(), out.cell = m->cell();
-    env.reset(seed);
-    out.frames.push_back(env.belief()->combined());
-    for (const Action& a : actions) {
-        if (env.done()) break;
-        env.step(a);
-        out.frames.push_back(env.belief()->combined());
+    BeliefRecorder script(env, actions, out.belief);
+    out.outcome = runEpisode(env, script, seed, &out.trace);
+    if (const BeliefModel* m = env.mission()->belief()) {
+        out.belief.nx = m->nx(), out.belief.ny = m->ny(), out.belief.cell = m->cell();
+        out.belief.frames.push_back(env.belief()->combined());
     }
     return out;
 }
 
-ReplayedEpisode replayEpisode(const Scenario& s, uint64_t seed, const std::vector<Action>& actions) {
-    ReplayedEpisode out;
-    Environment env(s);
-    ScriptedPolicy script(actions);
-    out.outcome = runEpisode(env, script, seed, &out.trace);
-    out.belief = beliefFrames(s, seed, actions);
-    return out;
-}
+BeliefFrames beliefFrames(const Scenario& s, uint64_t seed, const std::vector<Action>& actions) { return replayEpisode(s, seed, actions).belief; }
 
 }  // namespace seeker

@@ -70,6 +70,13 @@ QString outOfSight(QWidget* w, QWidget* window) {
     return {};
 }
 
+// The data rows of a test run at the two screen sizes the layout is checked at.
+void bothScreenSizes() {
+    QTest::addColumn<QSize>("size");
+    QTest::newRow("1280x720") << QSize(1280, 720);
+    QTest::newRow("1920x1080") << QSize(1920, 1080);
+}
+
 bool readsAsPlainNumber(const QString& s) {
     return !s.contains('e') && !s.contains('E') && !s.isEmpty();
 }
@@ -141,11 +148,7 @@ private slots:
         }
     }
 
-    void theDefaultLayoutKeepsStartChartsAndReplayInSight_data() {
-        QTest::addColumn<QSize>("size");
-        QTest::newRow("1280x720") << QSize(1280, 720);
-        QTest::newRow("1920x1080") << QSize(1920, 1080);
-    }
+    void theDefaultLayoutKeepsStartChartsAndReplayInSight_data() { bothScreenSizes(); }
 
     void theDefaultLayoutKeepsStartChartsAndReplayInSight() {
         QFETCH(QSize, size);
@@ -182,11 +185,7 @@ private slots:
         QVERIFY2(w->view()->height() >= size.height() / 3, qPrintable(QString::number(w->view()->height())));
     }
 
-    void searchMissionAreasAreDrawnWithTheMouse_data() {
-        QTest::addColumn<QSize>("size");
-        QTest::newRow("1280x720") << QSize(1280, 720);
-        QTest::newRow("1920x1080") << QSize(1920, 1080);
-    }
+    void searchMissionAreasAreDrawnWithTheMouse_data() { bothScreenSizes(); }
 
     void searchMissionAreasAreDrawnWithTheMouse() {
         QFETCH(QSize, size);
@@ -243,11 +242,7 @@ private slots:
     // The shipped generalist is the comparison's default and flies a search mission beside
     // belief-greedy; the verdict names both and says whether the difference is beyond seed
     // noise; the replay shows the belief. With SEEKER_SCREENSHOT_DIR set, the window is saved.
-    void theComparisonFliesTheShippedGeneralistWithAVerdict_data() {
-        QTest::addColumn<QSize>("size");
-        QTest::newRow("1280x720") << QSize(1280, 720);
-        QTest::newRow("1920x1080") << QSize(1920, 1080);
-    }
+    void theComparisonFliesTheShippedGeneralistWithAVerdict_data() { bothScreenSizes(); }
 
     void theComparisonFliesTheShippedGeneralistWithAVerdict() {
         QFETCH(QSize, size);

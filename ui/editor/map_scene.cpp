@@ -118,9 +118,15 @@ void MapScene::selectInRect(const QRectF& r, bool add) {
     setSelection(s);
 }
 
+// The problem's field is the part named by prefix or one of its fields ("obstacles[1]" names
+// "obstacles[1].radius", not "obstacles[10]").
+static bool namesPart(const std::string& path, const std::string& prefix) {
+    return path.rfind(prefix, 0) == 0 && (path.size() == prefix.size() || path[prefix.size()] == '.' || path[prefix.size()] == '[');
+}
+
 bool MapScene::problemAt(const std::string& prefix) const {
     for (const auto& d : doc_->problems())
-        if (d.path.rfind(prefix, 0) == 0 && (d.path.size() == prefix.size() || d.path[prefix.size()] == '.' || d.path[prefix.size()] == '[')) return true;
+        if (namesPart(d.path, prefix)) return true;
     return false;
 }
 
@@ -144,7 +150,7 @@ SceneMarks MapScene::marks() const {
         if (problemAt(jsonPathIndex("obstacles", size_t(i)))) m.invalidObstacles.push_back(i);
     }
     m.priorSelected = selection_.count({Part::StartZone, -1}) > 0;
-    m.priorInvalid = problemAt("start_zone") || problemAt("targets");
+    m.priorInvalid = problemAt("start_zone") || problemAt("targets.prior");
     m.goalSelected = selection_.count({Part::Goal, -1}) > 0;
     m.goalInvalid = problemAt("goal");
     m.uavSelected = selection_.count({Part::Uav, -1}) > 0;
@@ -213,7 +219,7 @@ void MapScene::helpEvent(QGraphicsSceneHelpEvent* e) {
         text = QString::fromStdString(describeField(doc_->scenario(), path));
         if (!text.isEmpty()) text[0] = text[0].toUpper();
         for (const auto& d : doc_->problems())
-            if (d.path.rfind(path, 0) == 0) text += "\n" + QString::fromStdString(operatorMessage(doc_->scenario(), d));
+            if (namesPart(d.path, path)) text += "\n" + QString::fromStdString(operatorMessage(doc_->scenario(), d));
     }
     if (text.isEmpty()) QToolTip::hideText();
     else QToolTip::showText(e->screenPos(), text);

@@ -46,8 +46,6 @@ ReplayPane::ReplayPane(const QString& title, int readoutLines, QWidget* parent) 
     v->addWidget(readout_);
 }
 
-ReplayPane::~ReplayPane() { ++generation_; }
-
 void ReplayPane::setTitle(const QString& title) { title_->setText("<b>" + title.toHtmlEscaped() + "</b>"); }
 
 int ReplayPane::steps() const { return trace_.uav.empty() ? 0 : int(trace_.uav.size()) - 1; }
@@ -68,17 +66,18 @@ void ReplayPane::setPlaceholder(const QString& text) {
     if (!hasEpisode()) readout_->setText(text);
 }
 
-void ReplayPane::watch(QFuture<ReplayedEpisode> f, bool wholeEpisode) {
+void ReplayPane::watch(QFuture<ReplayedEpisode> f, std::optional<Scenario> episodeScenario) {
     const int gen = generation_;
     ++pending_;
     auto* w = new QFutureWatcher<ReplayedEpisode>(this);
-    connect(w, &QFutureWatcher<ReplayedEpisode>::finished, this, [this, w, gen, wholeEpisode] {
+    connect(w, &QFutureWatcher<ReplayedEpisode>::finished, this, [this, w, gen, episodeScenario] {
         --pending_;
         w->deleteLater();
         if (gen != generation_) return;  // a newer episode is shown
         ReplayedEpisode r = w->result();
         belief_ = std::move(r.belief);
-        if (wholeEpisode) {
+        if (episodeScenario) {
+            scenario_ = *episodeScenario;  // the shown episode's until then
             outcome_ = std::move(r.outcome);
             trace_ = std::move(r.trace);
             build();
@@ -99,18 +98,12 @@ void ReplayPane::setEpisode(const Scenario& s, const EpisodeOutcome& outcome, co
     belief_ = BeliefFrames{};
     build();
     // The belief frames: the episode flown again from its seed and moves, in the background.
-    watch(QtConcurrent::run([s, seed = outcome.seed, actions = trace.actions] {
-              ReplayedEpisode r;
-              r.belief = beliefFrames(s, seed, actions);
-              return r;
-          }),
-          false);
+    watch(QtConcurrent::run([s, seed = outcome.seed, actions = trace.actions] { return replayEpisode(s, seed, actions); }), std::nullopt);
 }
 
 void ReplayPane::setRecordedEpisode(const Scenario& s, uint64_t seed, const std::vector<Action>& actions) {
     ++generation_;
-    scenario_ = s;
-    watch(QtConcurrent::run([s, seed, actions] { return replayEpisode(s, seed, actions); }), true);
+    watch(QtConcurrent::run([s, seed, actions] { return replayEpisode(s, seed, actions); }), s);
 }
 
 void ReplayPane::build() {

@@ -8,6 +8,7 @@
 #include <QFutureWatcher>
 #include <QWidget>
 
+#include <optional>
 #include <vector>
 
 #include "env/rollout.h"
@@ -26,7 +27,6 @@ class ReplayPane : public QWidget {
 public:
     // readoutLines: the lines of text under the map (the step's figures).
     explicit ReplayPane(const QString& title, int readoutLines = 2, QWidget* parent = nullptr);
-    ~ReplayPane() override;
     // An episode whose trace is known (the comparison's); its belief follows (beliefReady).
     void setEpisode(const Scenario& s, const EpisodeOutcome& outcome, const EpisodeTrace& trace);
     // An episode known by its seed and applied moves (a training episode): flown again in the
@@ -52,7 +52,8 @@ signals:
 
 private:
     void build();
-    void watch(QFuture<ReplayedEpisode> f, bool wholeEpisode);
+    // The background result: the belief only, or (with its scenario) the whole episode.
+    void watch(QFuture<ReplayedEpisode> f, std::optional<Scenario> episodeScenario);
 
     QGraphicsScene* scene_;
     QGraphicsView* view_;

@@ -450,10 +450,8 @@ void TrainingPanel::applyMode() {
     frames_[2]->setTitles("episode", g ? "imitation loss" : "loss", false);
     frames_[3]->setTitles("episode", g ? "teacher (%)" : "epsilon", g);
     reward_s_->setName(g ? "training episodes: targets found %" : "episode reward");
-    rewardAvg_s_->setName("moving average (20)");
     rewardAvg_s_->setVisible(!g);
     eval_s_->setName(g ? "validation: found all %" : "evaluation success %");
-    critic_s_->setName("critic loss");
     critic_s_->setVisible(!g);
     actor_s_->setName(g ? "imitation loss" : "actor loss");
     eps_s_->setName(g ? "teacher's share %" : "epsilon");
