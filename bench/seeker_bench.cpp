@@ -4,6 +4,7 @@
 #include <cstring>
 #include <iostream>
 #include <string>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -13,6 +14,7 @@
 #include "bench/time_optimal.h"
 #include "bench/dijkstra_planner.h"
 #include "env/rollout.h"
+#include "env/vector_environment.h"
 #include "eval/evaluate.h"
 #include "scenario/scenario_io.h"
 
@@ -280,6 +282,9 @@ int benchOracle(const std::string& file, int episodes) {
 const char* kHelp = R"(Usage: seeker-bench BENCHMARK [options]
 
 Benchmarks (JSON on stdout):
+  vector [--scenario FILE] [--seconds S] [--episodes N]
+                                        the vector environment of N sub-environments (default 16,
+                                        search4) stepped on one thread and on every core
   env [--scenario FILE] [--seconds S] [--belief on|off]
                                         environment steps/s with a random policy on one core and
                                         the reset time (default: env4 without the belief, then
@@ -295,6 +300,57 @@ Benchmarks (JSON on stdout):
                                         env3-targets-12.json, 20 episodes) and the wall time of a
                                         20-episode evaluation on env4
 )";
+
+// The vector environment (env/vector_environment.h) on one thread and on every core: random unit
+// actions in batches of n, steps/s and the scaling per core used (the Python module's VectorEnv
+// steps the same engine, bench/python_env.py compares the two).
+int benchVector(const std::string& file, double seconds, int n) {
+    auto r = loadScenarioFile(file.empty() ? std::string(SEEKER_SCENARIO_DIR) + "/search4.json" : file);
+    if (!r.ok()) {
+        for (const auto& d : r.errors) std::cerr << d.str() << "\n";
+        return 1;
+    }
+    nlohmann::ordered_json out;
+    out["benchmark"] = "vector";
+    out["scenario"] = r.value->name;
+    out["envs"] = n;
+    out["runs"] = nlohmann::ordered_json::array();
+    double oneThread = 0;
+    const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+    for (int threads : {1, cores}) {
+        MissionSource src;
+        src.fixed = Mission::build(*r.value);
+        VectorEnvironment v(std::vector<MissionSource>(size_t(n), src), ObservationKind::Paper, ActionKind::Unit, threads);
+        std::vector<uint64_t> seeds;
+        for (int i = 0; i < n; ++i) seeds.push_back(uint64_t(1 + i));
+        std::string error;
+        if (!v.reset(seeds, error)) {
+            std::cerr << error << "\n";
+            return 1;
+        }
+        Rng rng(1);
+        std::vector<double> actions(size_t(2 * n * 64));
+        for (double& a : actions) a = rng.uniform(-1, 1);
+        long long calls = 0;
+        const auto t0 = clock_type::now();
+        double elapsed = 0;
+        while (elapsed < seconds) {
+            for (int k = 0; k < 50; ++k) v.step(actions.data() + size_t(2 * n) * size_t((calls + k) & 63), error);
+            calls += 50;
+            elapsed = std::chrono::duration<double>(clock_type::now() - t0).count();
+        }
+        const double rate = double(calls) * n / elapsed;
+        if (threads == 1) oneThread = rate;
+        nlohmann::ordered_json j;
+        j["threads"] = v.threads();
+        j["steps_per_second"] = rate;
+        j["per_thread_ratio_to_one_thread"] = rate / v.threads() / oneThread;
+        out["runs"].push_back(j);
+        if (cores == 1) break;
+    }
+    std::cout << out.dump(2) << "\n";
+    return 0;
+}
 
 }  // namespace
 
@@ -328,6 +384,7 @@ int main(int argc, char** argv) {
         }
     }
     if (which == "env") return benchEnv(scenario, seconds, belief);
+    if (which == "vector") return benchVector(scenario, seconds, episodesGiven ? episodes : 16);
     if (which == "oracle") return benchOracle(scenario, episodes);
     if (which == "dijkstra") return benchDijkstra(scenario, episodes);
     if (which == "belief") return benchBelief(episodesGiven ? episodes : 200);

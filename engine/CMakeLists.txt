@@ -22,12 +22,15 @@ add_library(seeker_engine STATIC
     env/environment.cpp
     env/rollout.cpp
     env/search_observation.cpp
+    env/agent_environment.cpp
+    env/vector_environment.cpp
     gen/generator.cpp
     gen/mission_generator.cpp
     render/svg.cpp
     render/scene_draw.cpp
     render/curves.cpp
     render/axis.cpp
+    render/raster.cpp
     bench/oracle.cpp
     bench/dijkstra_planner.cpp
     bench/time_optimal.cpp

@@ -26,6 +26,12 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # Depends: from the libraries the binaries link
 # LibTorch loads OpenBLAS at run time; without the OpenMP build it is about 8x slower.
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libopenblas0-openmp")
+# The Python module (import seeker) needs the Python it was built for (its ABI) and NumPy.
+if(SEEKER_BUILD_PYTHON)
+  math(EXPR SEEKER_PYTHON_NEXT_MINOR "${Python_VERSION_MINOR} + 1")
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "libopenblas0-openmp, python3 (>= ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}~), python3 (<< ${Python_VERSION_MAJOR}.${SEEKER_PYTHON_NEXT_MINOR}), python3-numpy")
+else()
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "libopenblas0-openmp")
+endif()
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 include(CPack)

@@ -21,6 +21,7 @@ add_executable(seeker_engine_tests
     engine/test_outputs.cpp
     engine/test_statistics.cpp
     engine/test_describe.cpp
+    engine/test_agent_environment.cpp
 )
 target_link_libraries(seeker_engine_tests PRIVATE seeker_engine SQLite::SQLite3 GTest::gtest_main Threads::Threads)
 target_compile_definitions(seeker_engine_tests PRIVATE
@@ -84,3 +85,12 @@ set_tests_properties(ui.desktop PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscree
 
 add_test(NAME packaging.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_package.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(packaging.deb PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+
+# The Python module (python/, docs/python.md): its API contract, the same flights as the CLI,
+# the vector environment, bad input and memory over 10^5 steps, with Debian's pytest.
+if(SEEKER_BUILD_PYTHON)
+  add_test(NAME python.pytest
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES TIMEOUT 900
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SEEKER_CLI=$<TARGET_FILE:seeker-cli>;PYTHONDONTWRITEBYTECODE=1;OPENBLAS_NUM_THREADS=1")
+endif()

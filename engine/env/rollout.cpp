@@ -4,63 +4,81 @@
 
 namespace seeker {
 
+void EpisodeRecorder::record(const Environment& env) {
+    if (!trace_) return;
+    trace_->uav.push_back(env.uav());
+    std::vector<Vec2> ts(env.targetCount());
+    for (size_t i = 0; i < ts.size(); ++i) ts[i] = env.target(i);
+    trace_->targets.push_back(std::move(ts));
+}
+
+void EpisodeRecorder::sighting(const Environment& env) {
+    if (out_.firstSightingStep >= 0) return;
+    for (size_t i = 0; i < env.targetCount(); ++i)
+        if (env.seen(i)) out_.firstSightingStep = env.t();
+}
+
+void EpisodeRecorder::begin(const Environment& env, uint64_t seed, EpisodeTrace* trace) {
+    out_ = EpisodeOutcome{};
+    out_.seed = seed;
+    out_.targets = int(env.targetCount());
+    trace_ = trace;
+    lastVisit_ = 0;
+    pathAtLastVisit_ = 0.0;
+    if (trace_) *trace_ = EpisodeTrace{};
+    record(env);
+    sighting(env);
+}
+
+void EpisodeRecorder::step(const Environment& env, const StepResult& r) {
+    out_.distance += r.info.distance;
+    out_.returnSum += r.reward;
+    out_.returnTerms += r.terms;
+    if (r.info.obstacleHit) ++out_.obstacleHits;
+    if (r.info.nearBoundary) ++out_.boundarySteps;
+    if (!r.info.newlyVisited.empty()) {
+        lastVisit_ = env.t();
+        pathAtLastVisit_ = out_.distance;
+    }
+    if (trace_) {
+        trace_->rewards.push_back(r.reward);
+        trace_->actions.push_back(r.info.applied);
+        if (r.info.obstacleHit) trace_->hitSteps.push_back(env.t());
+    }
+    record(env);
+    sighting(env);
+    out_.terminated = r.terminated;
+    out_.truncated = r.truncated;
+}
+
+const EpisodeOutcome& EpisodeRecorder::finish(const Environment& env, double planningSeconds) {
+    out_.steps = env.t();
+    out_.planningSeconds = planningSeconds;
+    out_.visited = env.visitedCount();
+    out_.success = out_.visited == out_.targets;
+    out_.visitedStep.clear();
+    for (size_t i = 0; i < env.targetCount(); ++i) out_.visitedStep.push_back(env.visitedStep(i));
+    // Until the last visit when all were visited; otherwise the whole episode (T).
+    out_.stepsToLastVisit = out_.success ? lastVisit_ : out_.steps;
+    out_.pathToLastVisit = out_.success ? pathAtLastVisit_ : out_.distance;
+    return out_;
+}
+
 EpisodeOutcome runEpisode(Environment& env, Policy& policy, uint64_t seed, EpisodeTrace* trace) {
     using clock = std::chrono::steady_clock;
-    EpisodeOutcome out;
-    out.seed = seed;
     env.reset(seed);
     policy.beginEpisode(seed);
-    const size_t h = env.targetCount();
-    out.targets = int(h);
-    auto record = [&] {
-        if (!trace) return;
-        trace->uav.push_back(env.uav());
-        std::vector<Vec2> ts(h);
-        for (size_t i = 0; i < h; ++i) ts[i] = env.target(i);
-        trace->targets.push_back(std::move(ts));
-    };
-    if (trace) *trace = EpisodeTrace{};
-    record();
-    auto sighting = [&] {
-        if (out.firstSightingStep >= 0) return;
-        for (size_t i = 0; i < h; ++i)
-            if (env.seen(i)) out.firstSightingStep = env.t();
-    };
-    sighting();
-    int lastVisit = 0;
-    double pathAtLastVisit = 0.0;
+    EpisodeRecorder rec;
+    rec.begin(env, seed, trace);
+    double decision = 0.0;
     while (!env.done()) {
         const auto t0 = clock::now();
         const Action a = policy.act(env.observation());
-        out.decisionSeconds += std::chrono::duration<double>(clock::now() - t0).count();
-        const StepResult r = env.step(a);
-        out.distance += r.info.distance;
-        out.returnSum += r.reward;
-        out.returnTerms += r.terms;
-        if (r.info.obstacleHit) ++out.obstacleHits;
-        if (r.info.nearBoundary) ++out.boundarySteps;
-        if (!r.info.newlyVisited.empty()) {
-            lastVisit = env.t();
-            pathAtLastVisit = out.distance;
-        }
-        if (trace) {
-            trace->rewards.push_back(r.reward);
-            trace->actions.push_back(r.info.applied);
-            if (r.info.obstacleHit) trace->hitSteps.push_back(env.t());
-        }
-        record();
-        sighting();
-        out.terminated = r.terminated;
-        out.truncated = r.truncated;
+        decision += std::chrono::duration<double>(clock::now() - t0).count();
+        rec.step(env, env.step(a));
     }
-    out.steps = env.t();
-    out.planningSeconds = policy.planningSeconds();
-    out.visited = env.visitedCount();
-    out.success = out.visited == out.targets;
-    for (size_t i = 0; i < h; ++i) out.visitedStep.push_back(env.visitedStep(i));
-    // Until the last visit when all were visited; otherwise the whole episode (T).
-    out.stepsToLastVisit = out.success ? lastVisit : out.steps;
-    out.pathToLastVisit = out.success ? pathAtLastVisit : out.distance;
+    EpisodeOutcome out = rec.finish(env, policy.planningSeconds());
+    out.decisionSeconds = decision;
     return out;
 }
 

@@ -88,6 +88,25 @@ struct EpisodeOutcome {
     double planningSeconds = 0.0;  // as the policy reports it
 };
 
+// The bookkeeping of one episode's outcome as it is flown: runEpisode's, and that of any loop
+// that steps an environment itself (the Python module's environments). begin after the reset,
+// step after each env.step, finish once the episode is done (or to read it so far).
+class EpisodeRecorder {
+public:
+    void begin(const Environment& env, uint64_t seed, EpisodeTrace* trace = nullptr);
+    void step(const Environment& env, const StepResult& r);
+    // The outcome (decisionSeconds left to the caller, who times the decisions).
+    const EpisodeOutcome& finish(const Environment& env, double planningSeconds = 0.0);
+
+private:
+    void record(const Environment& env);
+    void sighting(const Environment& env);
+    EpisodeOutcome out_;
+    EpisodeTrace* trace_ = nullptr;
+    int lastVisit_ = 0;
+    double pathAtLastVisit_ = 0.0;
+};
+
 EpisodeOutcome runEpisode(Environment& env, Policy& policy, uint64_t seed, EpisodeTrace* trace = nullptr);
 
 // The belief over the targets, step by step, of a recorded episode: the episode flown again

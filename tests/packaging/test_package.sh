@@ -25,4 +25,15 @@ out=$("$stage/usr/bin/seeker-cli" evaluate "$stage/usr/share/seeker/scenarios/en
 grep -q '"success_rate": 100.0' <<<"$out"
 grep -q "visited 3/3" <<<"$(env -u SEEKER_SCENARIO_DIR "$stage/usr/bin/seeker-cli" demo -o "$stage/demo.svg")"
 grep -q "seeker" <<<"$(QT_QPA_PLATFORM=offscreen "$stage/usr/bin/seeker" --version)"
+# The Python module in Debian's dist-packages: imported from there, it flies an installed scenario.
+ls "$stage"/usr/lib/python3/dist-packages/seeker/_seeker*.so >/dev/null || { echo "FAIL: the Python module is not in the package"; exit 1; }
+for dep in python3 python3-numpy; do
+  grep -q "Depends:.*$dep" <<<"$info" || { echo "FAIL: the package does not depend on $dep"; exit 1; }
+done
+py=$(cd "$stage" && PYTHONPATH="$stage/usr/lib/python3/dist-packages" /usr/bin/python3 -c "
+import seeker
+env = seeker.SearchEnv('$stage/usr/share/seeker/scenarios/search1.json', seed=1)
+obs, info = env.reset()
+print(seeker.__file__, obs.shape, env.step(env.action_space.sample())[4]['t'])")
+grep -q "^$stage/usr/lib/python3/dist-packages/seeker/__init__.py (578,) 1$" <<<"$py" || { echo "FAIL: import seeker from the package: $py"; exit 1; }
 echo "1 passed, 0 failed"

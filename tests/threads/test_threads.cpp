@@ -15,6 +15,7 @@
 #include "agent/small_config.h"
 #include "agent/torch_setup.h"
 #include "engine/test_util.h"
+#include "env/vector_environment.h"
 #include "store/store.h"
 #include "training/training_worker.h"
 
@@ -139,4 +140,22 @@ int main(int argc, char** argv) {
     QCoreApplication app(argc, argv);
     ::testing::InitGoogleTest(&argc, argv);
     return RUN_ALL_TESTS();
+}
+
+// The vector environment's pool (env/vector_environment.h): batches stepped and reset across two
+// threads, the workers spinning and sleeping between them, then destroyed while idle.
+TEST(Threads, VectorEnvironmentStepsAcrossThreads) {
+    MissionSource src;
+    src.fixed = Mission::build(loadShipped("search1.json"));
+    VectorEnvironment v(std::vector<MissionSource>(4, src), ObservationKind::Search, ActionKind::Unit, 2);
+    ASSERT_EQ(v.threads(), 2);
+    std::string error;
+    ASSERT_TRUE(v.reset({1, 2, 3, 4}, error)) << error;
+    std::vector<double> a(8, 0.3);
+    for (int k = 0; k < 150; ++k) {
+        ASSERT_TRUE(v.step(a.data(), error)) << error;
+        if (k % 50 == 49) std::this_thread::sleep_for(std::chrono::milliseconds(2));  // the workers fall asleep
+    }
+    ASSERT_TRUE(v.reset({5, 6, 7, 8}, error)) << error;
+    EXPECT_EQ(v.at(3).seed(), 8u);
 }

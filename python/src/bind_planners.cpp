@@ -1,0 +1,221 @@
+// Planners and trained policies from Python: objects with act() bound to an environment, and
+// whole evaluations and benchmarks flown in the engine, returned as dicts and arrays.
+#include <cstring>
+#include <functional>
+#include <map>
+#include <set>
+
+#include "agent/session.h"
+#include "common.h"
+#include "env/agent_environment.h"
+#include "eval/benchmark.h"
+#include "eval/evaluate.h"
+
+namespace seeker::py {
+
+namespace {
+
+std::unique_ptr<Policy> plannerOrThrow(const std::string& name, const Environment& env);
+std::unique_ptr<Policy> policyOrThrow(const std::string& path, const Environment& env);
+
+// A policy flying one environment: it starts each episode when the environment has a new one,
+// is made again for each new mission (random missions: every episode), and answers in the
+// environment's action form.
+class BoundPolicy {
+public:
+    using Factory = std::function<std::unique_ptr<Policy>(const Environment&)>;
+    BoundPolicy(pyb::object core, AgentEnvironment& agent, Factory make)
+        : core_(std::move(core)), agent_(agent), make_(std::move(make)), policy_(make_(agent_.environment())), mission_(agent_.missions()) {}
+
+    pyb::array act(const pyb::object&) {
+        if (agent_.episodes() == 0 || agent_.done()) throw pyb::value_error("act() needs a running episode: call the environment's reset() first");
+        if (agent_.missions() != mission_) {
+            policy_ = make_(agent_.environment());
+            mission_ = agent_.missions();
+            episode_ = 0;
+        }
+        if (agent_.episodes() != episode_) {
+            episode_ = agent_.episodes();
+            policy_->beginEpisode(agent_.seed());
+        }
+        const Action a = policy_->act(agent_.environment().observation());
+        const auto v = agent_.toActionForm(a);
+        if (agent_.actionKind() == ActionKind::Unit) {
+            pyb::array_t<float> out(2);
+            out.mutable_data()[0] = float(v[0]), out.mutable_data()[1] = float(v[1]);
+            return std::move(out);
+        }
+        pyb::array_t<double> out(2);
+        out.mutable_data()[0] = v[0], out.mutable_data()[1] = v[1];
+        return std::move(out);
+    }
+
+    std::string name() const { return policy_->name(); }
+    std::string notice() const { return policy_->notice(); }
+
+private:
+    pyb::object core_;  // keeps the environment alive as long as the policy
+    AgentEnvironment& agent_;
+    Factory make_;
+    std::unique_ptr<Policy> policy_;
+    int mission_ = 0;
+    int episode_ = 0;
+};
+
+std::unique_ptr<Policy> plannerOrThrow(const std::string& name, const Environment& env) {
+    auto p = makePlanner(name, env);
+    if (!p) throw pyb::value_error("unknown planner '" + name + "': one of " + plannerNameList());
+    return p;
+}
+
+std::unique_ptr<Policy> policyOrThrow(const std::string& path, const Environment& env) {
+    std::string error;
+    auto p = makeTrainedPolicy(path, env, error);
+    if (!p) throw EngineError{error};
+    return p;
+}
+
+// A planner name or a trained policy's path (anything with a '/' or ending in .policy / .ckpt).
+bool looksLikePath(const std::string& s) {
+    auto ends = [&](const char* e) { return s.size() > std::strlen(e) && s.compare(s.size() - std::strlen(e), std::string::npos, e) == 0; };
+    return s.find('/') != std::string::npos || ends(".policy") || ends(".ckpt");
+}
+
+std::unique_ptr<Policy> anyPolicy(const pyb::handle& h, const Environment& env) {
+    const std::string s = pyb::module_::import("os").attr("fspath")(h).cast<std::string>();
+    return looksLikePath(s) ? policyOrThrow(s, env) : plannerOrThrow(s, env);
+}
+
+pyb::dict statDict(const Stat& s) {
+    pyb::dict d;
+    d["mean"] = s.mean, d["std"] = s.stddev, d["min"] = s.min, d["max"] = s.max, d["n"] = s.n;
+    return d;
+}
+
+pyb::dict evalDict(const EvalResult& r) {
+    pyb::dict d;
+    d["planner"] = r.planner;
+    d["seed"] = r.seed;
+    d["episodes"] = r.episodes.size();
+    d["wall_seconds"] = r.wallSeconds;
+    pyb::dict summary;
+    r.summary().forEach([&](const char* k, const Stat& s) { summary[k] = statDict(s); });
+    d["summary"] = summary;
+    // Each episode's metrics as arrays, in episode order (episode k flew seed + k).
+    std::vector<uint64_t> seeds;
+    std::vector<uint8_t> found;
+    std::map<std::string, std::vector<double>> cols;
+    for (const EvaluatedEpisode& e : r.episodes) {
+        seeds.push_back(e.outcome.seed);
+        found.push_back(e.outcome.success);
+        const nlohmann::ordered_json m = e.metrics.json();  // items() must not outlive it
+        for (auto it = m.begin(); it != m.end(); ++it) cols[it.key()].push_back(it->get<double>());
+    }
+    pyb::dict per;
+    per["seed"] = arrayOf(seeds);
+    pyb::array_t<bool> f(pyb::ssize_t(found.size()));
+    for (size_t k = 0; k < found.size(); ++k) f.mutable_data()[k] = found[k] != 0;
+    per["found_all"] = f;
+    for (const auto& [k, v] : cols) per[pyb::str(k)] = arrayOf(v);
+    d["per_episode"] = per;
+    return d;
+}
+
+// Episodes seed, seed + 1, ..., as the CLI numbers them.
+EvalConfig evalConfig(int episodes, uint64_t seed) {
+    if (episodes < 1 || episodes > 1000000) throw pyb::value_error("episodes must be 1..1000000");
+    EvalConfig cfg;
+    cfg.episodes = episodes;
+    cfg.seed = seed;
+    return cfg;
+}
+
+pyb::dict evaluatePy(const pyb::handle& scenario, const pyb::object& planner, int episodes, uint64_t seed, bool belief) {
+    const EvalConfig cfg = evalConfig(episodes, seed);
+    Environment env(scenarioFrom(scenario), MissionOptions{belief});
+    auto p = anyPolicy(planner, env);
+    EvalResult r;
+    {
+        pyb::gil_scoped_release release;
+        r = evaluate(env, *p, cfg);
+    }
+    return evalDict(r);
+}
+
+pyb::dict summaryDict(const PlannerSummary& s, int maxSteps) {
+    pyb::dict d;
+    d["planner"] = s.planner;
+    d["episodes"] = s.episodes;
+    d["found_all_percent"] = s.foundAllPercent;
+    d["success_percent"] = s.successPercent;
+    d["median_steps"] = s.medianSteps;
+    d["p90_steps"] = s.p90Steps;
+    d["mean_path"] = s.meanPath;
+    d["hits_per_episode"] = s.hitsPerEpisode;
+    d["first_sighting_median"] = s.firstSightingMedian;
+    d["median_ratio_to_oracle"] = s.medianRatioToOracle;
+    d["decision_ms_per_step"] = s.decisionMsPerStep;
+    d["steps_to_all"] = arrayOf(s.stepsToAll);
+    d["found_all_curve"] = arrayOf(foundAllCurve(s, maxSteps));
+    return d;
+}
+
+pyb::dict benchmarkPy(const pyb::handle& scenario, const std::vector<pyb::object>& planners, int episodes, uint64_t seed, bool belief) {
+    if (planners.empty()) throw pyb::value_error("a benchmark needs at least one planner");
+    const EvalConfig cfg = evalConfig(episodes, seed);
+    const Scenario s = scenarioFrom(scenario);
+    Environment env(s, MissionOptions{belief});
+    std::vector<std::unique_ptr<Policy>> owned;
+    std::vector<Policy*> ps;
+    std::set<std::string> names;
+    for (const pyb::object& o : planners) {
+        owned.push_back(anyPolicy(o, env));
+        const std::string n = pyb::module_::import("os").attr("fspath")(o).cast<std::string>();
+        if (!names.insert(n).second) throw pyb::value_error("'" + n + "' is listed twice: each planner flies once");
+        ps.push_back(owned.back().get());
+    }
+    BenchmarkTable t;
+    {
+        pyb::gil_scoped_release release;
+        t = runBenchmark(s, env, ps, cfg);
+    }
+    pyb::dict d;
+    d["scenario"] = t.scenario;
+    d["seed"] = t.seed;
+    d["episodes"] = t.episodes;
+    d["max_steps"] = t.maxSteps;
+    d["wall_seconds"] = t.wallSeconds;
+    pyb::list rows;
+    for (const PlannerSummary& r : t.rows) rows.append(summaryDict(r, t.maxSteps));
+    d["rows"] = rows;
+    d["best"] = t.best >= 0 ? pyb::object(pyb::str(t.rows[size_t(t.best)].planner)) : pyb::none();
+    return d;
+}
+
+}  // namespace
+
+void bindPlanners(pyb::module_& m) {
+    pyb::class_<BoundPolicy>(m, "_BoundPolicy")
+        .def("act", &BoundPolicy::act, pyb::arg("observation") = pyb::none())
+        .def_property_readonly("name", &BoundPolicy::name)
+        .def_property_readonly("notice", &BoundPolicy::notice);
+    // core: a SearchEnv's, or a VectorEnv's with the sub-environment's index.
+    m.def("_planner", [](pyb::object core, const std::string& name, int index) {
+        AgentEnvironment& a = agentOf(core, index);
+        return BoundPolicy(core, a, [name](const Environment& env) { return plannerOrThrow(name, env); });
+    }, pyb::arg("core"), pyb::arg("name"), pyb::arg("index") = -1);
+    m.def("_policy", [](pyb::object core, const pyb::object& path, int index) {
+        const std::string p = pyb::module_::import("os").attr("fspath")(path).cast<std::string>();
+        AgentEnvironment& a = agentOf(core, index);
+        return BoundPolicy(core, a, [p](const Environment& env) { return policyOrThrow(p, env); });
+    }, pyb::arg("core"), pyb::arg("path"), pyb::arg("index") = -1);
+    m.def("planner_names", &plannerNames, "Every planner the engine knows by name.");
+    m.def("evaluate", &evaluatePy, pyb::arg("scenario"), pyb::arg("planner"), pyb::kw_only(), pyb::arg("episodes") = 20,
+          pyb::arg("seed") = 1, pyb::arg("belief") = true,
+          "Flies a planner (by name) or a trained policy (by path) on episodes seeds seed, seed + 1, ... as `seeker-cli evaluate` does.");
+    m.def("benchmark", &benchmarkPy, pyb::arg("scenario"), pyb::arg("planners"), pyb::kw_only(), pyb::arg("episodes") = 20,
+          pyb::arg("seed") = 1, pyb::arg("belief") = true,
+          "Every planner on the same seeds, one row each, the best that does not know everything named (as `seeker-cli benchmark`).");
+}
+
+}  // namespace seeker::py
