@@ -76,8 +76,8 @@ def fly_student(student, scenario, episodes, seed):
             obs, _, terminated, truncated, info = env.step(a)
             if terminated or truncated:
                 break
-        found.append(info["episode"]["found_all"])
-        steps.append(info["episode"]["steps"])
+        found.append(info["metrics"]["found_all"])
+        steps.append(info["metrics"]["steps"])
     return 100.0 * np.mean(found), float(np.median(steps))
 
 

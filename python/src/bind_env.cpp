@@ -105,7 +105,7 @@ public:
         struct Keys {
             pyb::str t{"t"}, seed{"seed"}, targets{"targets"}, visited{"visited"}, hits{"hits"}, uav{"uav"};
             pyb::str hit{"obstacle_hit"}, distance{"distance"}, newly{"newly_visited"}, applied{"applied_action"};
-            pyb::str belief{"belief"}, episode{"episode"};
+            pyb::str belief{"belief"}, metrics{"metrics"};
         };
         static Keys* const k = new Keys;  // kept to the end: no Python object is released at exit
         const Environment& e = env_.environment();
@@ -123,7 +123,7 @@ public:
             d[k->applied] = pyb::make_tuple(r->info.applied.length, r->info.applied.heading);
         }
         if (infoBelief_ && e.belief() && e.mission()->belief()) d[k->belief] = beliefArray(env_);
-        if (r && (r->terminated || r->truncated)) d[k->episode] = metricsDict(env_.outcome());
+        if (r && (r->terminated || r->truncated)) d[k->metrics] = metricsDict(env_.outcome());
         return d;
     }
 
@@ -282,9 +282,9 @@ public:
         return view;
     }
 
-    // Gymnasium's vector info: a batched array per key with its `_key` mask; "episode" (with
-    // "r" and "l", as RecordEpisodeStatistics writes them, and the mission's metrics) for the
-    // sub-environments whose episode ended at this step.
+    // Gymnasium's vector info: a batched array per key with its `_key` mask; "metrics" for the
+    // sub-environments whose episode ended at this step ("episode" is left to Gymnasium's
+    // RecordEpisodeStatistics, which refuses an info that has it).
     pyb::dict info(bool stepped) {
         const size_t n = size_t(vec_->size());
         const pyb::ssize_t N = vec_->size();
@@ -319,11 +319,11 @@ public:
         d["seed"] = seed, d["_seed"] = all, d["reset"] = reset, d["_reset"] = all;
         if (anyEnded) {
             pyb::dict ep;
-            ep["r"] = r, ep["_r"] = ended, ep["l"] = l, ep["_l"] = ended;
+            ep["return"] = r, ep["_return"] = ended, ep["steps_total"] = l, ep["_steps_total"] = ended;
             ep["found_all"] = found, ep["_found_all"] = ended, ep["success_rate"] = sr, ep["_success_rate"] = ended;
             ep["steps"] = steps, ep["_steps"] = ended, ep["path_length"] = path, ep["_path_length"] = ended;
-            d["episode"] = ep;
-            d["_episode"] = ended;
+            d["metrics"] = ep;
+            d["_metrics"] = ended;
         }
         return d;
     }

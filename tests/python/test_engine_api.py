@@ -58,7 +58,7 @@ def test_the_shipped_generalist_flies_from_python(scenarios):
         obs, r, terminated, truncated, info = env.step(a)
         if terminated or truncated:
             break
-    assert info["episode"]["success_rate"] > 0
+    assert info["metrics"]["success_rate"] > 0
 
 
 def test_the_store_as_rows(cli, scenarios, tmp_path):

@@ -105,7 +105,7 @@ def test_truncated_at_T_and_never_terminated_by_staying(scenarios):
         assert info["visited"] == info["targets"] and steps <= T
     else:
         assert steps == T and info["t"] == T and truncated and not terminated
-    assert info["episode"]["steps_total"] == steps
+    assert info["metrics"]["steps_total"] == steps
     with pytest.raises(ValueError, match="call reset"):
         env.step(still)
 
@@ -120,7 +120,7 @@ def test_terminated_when_every_target_is_visited(scenarios):
             break
     assert terminated and not truncated
     assert info["visited"] == info["targets"]
-    assert info["episode"]["found_all"] is True
+    assert info["metrics"]["found_all"] is True
     assert info["t"] < env.scenario.max_steps
 
 
@@ -186,5 +186,5 @@ def test_a_planner_follows_random_missions_from_episode_to_episode():
             obs, r, terminated, truncated, info = env.step(planner.act(obs))
             if terminated or truncated:
                 break
-        found.append(info["episode"]["found_all"])
+        found.append(info["metrics"]["found_all"])
     assert sum(found) >= 2  # a planner for each new mission, not the first one's

@@ -49,7 +49,7 @@ def test_same_flight_as_the_cli(cli, scenarios, tmp_path, planner, scenario, see
     assert np.array_equal(np.array(uav), np.array(ref["uav"]))  # to the bit
     assert np.array_equal(np.array(actions), np.array(ref["actions"]))
     assert hits == ref["hit_steps"]
-    visited = [None if s < 0 else s for s in info["episode"]["visited_step"]]
+    visited = [None if s < 0 else s for s in info["metrics"]["visited_step"]]
     assert visited == ref["visited_step"]
-    assert info["episode"]["steps"] == ref["metrics"]["steps"]
-    assert info["episode"]["path_length"] == pytest.approx(ref["metrics"]["path_length"], abs=1e-9)
+    assert info["metrics"]["steps"] == ref["metrics"]["steps"]
+    assert info["metrics"]["path_length"] == pytest.approx(ref["metrics"]["path_length"], abs=1e-9)

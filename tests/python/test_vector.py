@@ -58,8 +58,8 @@ def test_next_step_autoreset(scenarios):
         done = term | trunc
         if done.any():
             ended_at = k
-            assert info["_episode"][done].all() and not info["_episode"][~done].any()
-            assert (info["episode"]["l"][done] == info["t"][done]).all()
+            assert info["_metrics"][done].all() and not info["_metrics"][~done].any()
+            assert (info["metrics"]["steps_total"][done] == info["t"][done]).all()
             break
     assert ended_at is not None
     i = int(np.flatnonzero(done)[0])
