@@ -107,6 +107,22 @@ bool writableByMode(const struct stat& st) {
 
 }  // namespace
 
+std::string outputFolderProblem(const std::string& path) {
+    const size_t slash = path.rfind('/');
+    const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+    struct stat st {};
+    if (::stat(dir.c_str(), &st) != 0) return "its folder " + dir + " cannot be used (" + std::strerror(errno) + ")";
+    if (!S_ISDIR(st.st_mode)) return "its folder " + dir + " is not a folder";
+    if (::faccessat(AT_FDCWD, dir.c_str(), W_OK | X_OK, AT_EACCESS) != 0)
+        return "its folder " + dir + " does not let you create files (" + std::strerror(errno) + ")";
+    if (!writableByMode(st)) {
+        char mode[8];
+        std::snprintf(mode, sizeof mode, "%04o", unsigned(st.st_mode & 07777));
+        return "its folder " + dir + " is read-only (mode " + mode + "): not written, even with root's rights";
+    }
+    return {};
+}
+
 bool resolveOutputPath(const std::string& path, std::string& target, unsigned& mode, std::string& error) {
     target = path;
     mode = 0644;
@@ -138,22 +154,8 @@ bool checkOutputWritable(const std::string& path, std::string& error) {
     std::string target;
     unsigned mode = 0644;
     if (!resolveOutputPath(path, target, mode, error)) return false;
-    const size_t slash = target.rfind('/');
-    const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : target.substr(0, slash);
-    struct stat st {};
-    if (::stat(dir.c_str(), &st) != 0) {
-        error = "its folder " + dir + " cannot be used (" + std::strerror(errno) + ")";
-        return false;
-    }
-    if (!S_ISDIR(st.st_mode)) {
-        error = "its folder " + dir + " is not a folder";
-        return false;
-    }
-    if (::faccessat(AT_FDCWD, dir.c_str(), W_OK | X_OK, AT_EACCESS) != 0) {
-        error = "its folder " + dir + " does not let you create files (" + std::strerror(errno) + ")";
-        return false;
-    }
-    return true;
+    error = outputFolderProblem(target);
+    return error.empty();
 }
 
 AtomicFile::~AtomicFile() { discard(); }
@@ -171,6 +173,7 @@ bool AtomicFile::open(const std::string& path, std::string& error) {
     stdout_ = path == "-";
     if (stdout_) return true;
     if (!resolveOutputPath(path, target_, mode_, error)) return false;
+    if (error = outputFolderProblem(target_); !error.empty()) return false;
     tmp_ = target_ + ".tmp-" + std::to_string(::getpid());
     fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0600);
     if (fd_ < 0 && errno == EEXIST) {

@@ -48,5 +48,9 @@ bool resolveOutputPath(const std::string& path, std::string& target, unsigned& m
 // Whether writeFileAtomic could write path now: what resolveOutputPath checks, and that the
 // folder it goes into exists and lets this user create files. For long jobs, before they start.
 bool checkOutputWritable(const std::string& path, std::string& error);
+// Empty when a file may be created in path's folder, else the sentence: a folder that is missing,
+// not a folder, or not writable by its permissions, root included (Seeker does not use root's
+// override to write where the owner made a folder read-only).
+std::string outputFolderProblem(const std::string& path);
 
 }  // namespace seeker

@@ -1,5 +1,7 @@
 #include "store/store.h"
 
+#include "core/file_io.h"
+
 #include <algorithm>
 #include <cctype>
 
@@ -296,7 +298,12 @@ std::unique_ptr<Store> Store::open(const std::string& path, Mode mode, std::stri
     const bool exists = ::stat(path.c_str(), &st) == 0;
     if (mode == Mode::ReadOnly && !exists) return failWith(nullptr, "no database here");
     if (exists && S_ISDIR(st.st_mode)) return failWith(nullptr, "is a directory, not a database file");
+    // A FIFO, device or socket is refused before SQLite opens it (opening a FIFO waits for a writer).
+    if (std::string why; exists && !S_ISREG(st.st_mode) && !checkRegularFile(path, size_t(-1), why)) return failWith(nullptr, why);
     if (mode == Mode::ReadWrite && !makeParentDirs(path)) return failWith(nullptr, "cannot create its directory");
+    // Recording needs the folder (the journal lives beside the file): a read-only one is refused, root included.
+    if (std::string why = mode == Mode::ReadWrite ? outputFolderProblem(path) : std::string(); !why.empty())
+        return failWith(nullptr, "the database is read-only here: " + why + "; cannot record runs");
     sqlite3* db = nullptr;
     int flags = (mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) | SQLITE_OPEN_NOMUTEX;
     // Reading in a folder this user may not write: SQLite could not create the journal's shared

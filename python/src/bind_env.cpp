@@ -36,6 +36,8 @@ ActionKind actionFrom(const std::string& name) {
 
 // The action as two doubles: shape (2,), finite.
 std::array<double, 2> actionFrom(const pyb::handle& a) {
+    if (pyb::isinstance<pyb::array>(a) && pyb::reinterpret_borrow<pyb::array>(a).dtype().kind() == 'c')
+        throw pyb::value_error("an action must be real numbers, not complex ones");
     auto arr = pyb::array_t<double, pyb::array::forcecast>::ensure(a);
     if (!arr) throw pyb::value_error("an action must be an array of two numbers (length and heading, or a unit vector)");
     if (arr.ndim() != 1 || arr.shape(0) != 2) {

@@ -13,6 +13,7 @@
 #include <tuple>
 
 #include "core/file_io.h"
+#include "store/store.h"
 #include "scenario/scenario_io.h"
 #include "test_util.h"
 
@@ -162,4 +163,24 @@ TEST(Dijkstra, ExactOrderSaysWhenItFallsBackToGreedy) {
     EXPECT_EQ(DijkstraPlanner(three, c).name(), "dijkstra-exact");
     EXPECT_EQ(DijkstraPlanner(twelve, c).name(), "dijkstra-exact (greedy above 8 targets)");
     EXPECT_EQ(DijkstraPlanner(three).name(), "dijkstra");
+}
+
+// A read-only folder is refused for every output, root included (docs/quality.md): root's
+// override of permissions is not used to write where the owner protected a folder.
+TEST(Outputs, AReadOnlyFolderIsRefusedEvenForRoot) {
+    TempDir dir;
+    const std::string ro = dir.path + "/ro";
+    ASSERT_EQ(::mkdir(ro.c_str(), 0555), 0);
+    std::string err;
+    EXPECT_FALSE(writeFileAtomic(ro + "/out.json", "{}", err));
+    EXPECT_NE(err.find("ro"), std::string::npos) << err;
+    EXPECT_FALSE(checkOutputWritable(ro + "/out.json", err));
+    EXPECT_NE(outputFolderProblem(ro + "/x"), "");
+    struct stat st {};
+    EXPECT_NE(::stat((ro + "/out.json").c_str(), &st), 0);  // nothing written
+    EXPECT_EQ(outputFolderProblem(dir.path + "/x"), "");
+    auto store = Store::open(ro + "/seeker.db", Store::Mode::ReadWrite, err);
+    EXPECT_EQ(store, nullptr);
+    EXPECT_NE(err.find("read-only"), std::string::npos) << err;
+    ::chmod(ro.c_str(), 0755);
 }

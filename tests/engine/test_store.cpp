@@ -148,6 +148,19 @@ TEST(Store, RefusesADatabaseFromANewerSeekerAndLeavesItUntouched) {
     EXPECT_EQ(fileBytes(p), before);
 }
 
+TEST(Store, AFifoOrADeviceIsRefusedAtOnceInEitherMode) {
+    TempDir dir;
+    const std::string fifo = dir.path + "/runs.db";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+    for (Store::Mode mode : {Store::Mode::ReadOnly, Store::Mode::ReadWrite}) {
+        std::string error;
+        EXPECT_EQ(Store::open(fifo, mode, error), nullptr);  // before: waited for a writer for ever
+        EXPECT_EQ(error, fifo + ": is a FIFO (named pipe), not a regular file");
+        EXPECT_EQ(Store::open("/dev/null", mode, error), nullptr);
+        EXPECT_EQ(error, "/dev/null: is a device, not a regular file");
+    }
+}
+
 TEST(Store, AnotherProgramsDatabaseIsRefusedUntouched) {
     TempDir d;
     for (const char* sql : {"CREATE TABLE inventory (item TEXT, count INTEGER); INSERT INTO inventory VALUES ('bolt', 3);",

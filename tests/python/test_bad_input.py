@@ -17,6 +17,8 @@ def test_wrong_action_shapes(scenarios):
         env.step(np.zeros((1, 2)))
     with pytest.raises(ValueError, match="two numbers"):
         env.step("north")
+    with pytest.raises(ValueError, match="not complex"):
+        env.step(np.array([1 + 2j, 0]))
     env.step([0.1, 0.2])  # a list of two numbers is an action
 
 
