@@ -1,5 +1,7 @@
 #include "cli/args.h"
 
+#include <cctype>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -60,6 +62,15 @@ std::optional<std::string> Args::value(const std::string& name) const {
     auto it = values_.find(name);
     if (it == values_.end()) return std::nullopt;
     return it->second;
+}
+
+bool parseRunId(const std::string& s, int64_t& id) {
+    errno = 0;
+    char* end = nullptr;
+    const long long v = std::strtoll(s.c_str(), &end, 10);
+    if (s.empty() || *end || errno == ERANGE || v <= 0 || !std::isdigit(static_cast<unsigned char>(s[0]))) return false;
+    id = v;
+    return true;
 }
 
 bool Args::integer(const std::string& name, long long& out, long long lo, long long hi, std::string& error) const {

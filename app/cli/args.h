@@ -1,6 +1,7 @@
 #pragma once
 // A small, strict argument parser: every command declares its options, anything else
 // is a usage error (exit 2) that says what was wrong.
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <set>
@@ -37,5 +38,8 @@ private:
     std::map<std::string, std::string> values_;
     std::set<std::string> flags_;
 };
+
+// A run id as the user typed it: 1 .. 2^63 - 1, digits only (no overflow to the largest id).
+bool parseRunId(const std::string& s, int64_t& id);
 
 }  // namespace seeker::cli

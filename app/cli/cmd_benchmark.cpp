@@ -1,5 +1,6 @@
 // seeker-cli benchmark: every planner on the same seeds of one or more scenarios, one table.
 #include <cmath>
+#include <algorithm>
 #include <iomanip>
 #include <QGuiApplication>
 
@@ -57,17 +58,34 @@ std::string num(double v, int digits) {
     return os.str();
 }
 
+// One column of the table: right-aligned in width, always after a space (a value wider than its
+// column widens the row instead of running into its neighbour).
+struct Column {
+    const char* title;
+    int width;
+};
+constexpr Column kColumns[] = {{"found-all", 10}, {"success", 9}, {"median", 8}, {"p90", 8},     {"path", 8},
+                               {"hits", 8},       {"1st seen", 10}, {"/oracle", 9}, {"ms/step", 9}};
+
+void cellOut(std::ostream& os, const std::string& text, int width) { os << ' ' << std::right << std::setw(width - 1) << text; }
+
 void printBenchmark(std::ostream& os, const BenchmarkTable& t) {
     os << "scenario " << t.scenario << ", " << t.episodes << " seeds from " << t.seed << ", T = " << t.maxSteps << "\n";
-    os << "  planner                found-all  success  median  p90   path    hits  1st seen  /oracle  ms/step\n";
+    os << "  " << std::left << std::setw(23) << "planner";
+    for (const Column& c : kColumns) cellOut(os, c.title, c.width);
+    os << "\n";
     for (size_t k = 0; k < t.rows.size(); ++k) {
         const PlannerSummary& r = t.rows[k];
         std::string name = r.planner + (int(k) == t.best ? " *" : "") + (isPerfectKnowledge(r.planner) ? " (knows all)" : "");
-        os << "  " << std::left << std::setw(23) << name << std::right << std::setw(9) << num(r.foundAllPercent, 1) << std::setw(9)
-           << num(r.successPercent, 1) << std::setw(8) << num(r.medianSteps, 1) << std::setw(6) << num(r.p90Steps, 1) << std::setw(7)
-           << num(r.meanPath, 1) << std::setw(8) << num(r.hitsPerEpisode, 2) << std::setw(10) << num(r.firstSightingMedian, 1)
-           << std::setw(9) << num(r.medianRatioToOracle, 2) << std::setw(9) << num(r.decisionMsPerStep, 3) << "\n";
+        os << "  " << std::left << std::setw(23) << name;
+        const std::string cells[] = {num(r.foundAllPercent, 1), num(r.successPercent, 1),       num(r.medianSteps, 1),
+                                     num(r.p90Steps, 1),        num(r.meanPath, 1),             num(r.hitsPerEpisode, 2),
+                                     num(r.firstSightingMedian, 1), num(r.medianRatioToOracle, 2), num(r.decisionMsPerStep, 3)};
+        for (size_t c = 0; c < std::size(kColumns); ++c) cellOut(os, cells[c], kColumns[c].width);
+        os << "\n";
     }
+    if (t.best < 0)
+        os << "  (no planner that does not know everything found every target on any seed: none is the best)\n";
     os << "  (* the best planner that does not know everything; wall time " << num(t.wallSeconds, 1) << " s)\n";
 }
 
@@ -160,6 +178,10 @@ int cmdBenchmark(const Argv& a) {
     }
     const std::vector<std::string> names = splitList(args.value("--planners").value_or("oracle,dijkstra,lawnmower,expanding-square,belief-greedy,random"));
     if (names.empty()) return usageError("benchmark", "--planners is empty");
+    // Before anything runs: a planner listed twice would fly twice and then fail to be stored.
+    for (size_t i = 0; i < names.size(); ++i)
+        if (std::find(names.begin(), names.begin() + std::ptrdiff_t(i), names[i]) != names.begin() + std::ptrdiff_t(i))
+            return usageError("benchmark", "planner '" + names[i] + "' is listed twice in --planners: each flies once");
     // Every scenario loads, and every planner exists, before anything runs.
     std::vector<Scenario> scenarios;
     for (const auto& f : args.positional()) {

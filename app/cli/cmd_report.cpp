@@ -30,9 +30,9 @@ int cmdReport(const Argv& a) {
     std::string err;
     if (!args.parse(a, {{"--output", "-o", true}, {"--db", "", true}}, err)) return usageError("report", err);
     if (args.positional().size() != 1) return usageError("report", "give one RUN id");
-    char* end = nullptr;
-    const long long id = std::strtoll(args.positional()[0].c_str(), &end, 10);
-    if (*end || id <= 0) return usageError("report", "RUN must be a run id, got '" + args.positional()[0] + "'");
+    int64_t id = 0;
+    if (!parseRunId(args.positional()[0], id))
+        return usageError("report", "RUN must be a run id (1 to 9223372036854775807), got '" + args.positional()[0] + "'");
     if (!args.has("--output")) return usageError("report", "-o REPORT is required");
     qputenv("QT_QPA_PLATFORM", "offscreen");
     int argc = 1;

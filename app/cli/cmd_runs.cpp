@@ -30,14 +30,6 @@ std::unique_ptr<Store> openForReading(const Args& args, std::string& err) {
     return Store::open(args.value("--db").value_or(Store::defaultPath()), Store::Mode::ReadOnly, err);
 }
 
-bool parseRunId(const std::string& s, int64_t& id) {
-    char* end = nullptr;
-    const long long v = std::strtoll(s.c_str(), &end, 10);
-    if (s.empty() || *end || v <= 0) return false;
-    id = v;
-    return true;
-}
-
 // Per planner: mean of every numeric metric over the run's episodes.
 std::map<std::string, std::map<std::string, Stat>> summarizeEpisodes(const std::vector<EpisodeRecord>& eps) {
     std::map<std::string, std::map<std::string, std::vector<double>>> cols;

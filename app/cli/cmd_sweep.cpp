@@ -34,7 +34,7 @@ checkpoint, done.json) under the sweep's results folder; finished cells are neve
                                 (squeue, and sacct where accounting is on)
   collect SWEEP [--db PATH]     merge the finished cells' runs into the main database, skipping
                                 cells merged before
-  stats SWEEP [--json] [-o FILE.md]
+  stats SWEEP [--json] [-o FILE]
                                 mean, median, IQM and 95 % bootstrap intervals over training
                                 seeds; probability of improvement of the policy over each planner
   cell SWEEP --index I          run one cell (what the executors run)
@@ -112,7 +112,7 @@ int stats(const Args& args) {
         std::cerr << "seeker-cli sweep stats: error: no cell of " << spec.name << " has finished yet (seeker-cli sweep status)\n";
         return kExitFailure;
     }
-    const std::string md = sweepReportMarkdown(r);
+    const std::string md = args.has("--json") ? sweepReportJson(r).dump(2) + "\n" : sweepReportMarkdown(r);
     if (auto out = args.value("--output")) {
         std::string err;
         if (!writeFileAtomic(*out, md, err)) {

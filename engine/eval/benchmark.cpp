@@ -70,6 +70,8 @@ void summarizeTable(BenchmarkTable& t) {
     for (const EvalResult& r : t.results) t.rows.push_back(summarizePlanner(r, oracle ? &*oracle : nullptr));
     for (size_t k = 0; k < t.rows.size(); ++k)
         if (!isPerfectKnowledge(t.rows[k].planner) && (t.best < 0 || betterPlanner(t.rows[k], t.rows[size_t(t.best)]))) t.best = int(k);
+    // Where no searcher found every target on any seed they all tie at 0 %: none is the best.
+    if (t.best >= 0 && !(t.rows[size_t(t.best)].foundAllPercent > 0)) t.best = -1;
 }
 
 BenchmarkTable runBenchmark(const Scenario& s, Environment& env, const std::vector<Policy*>& policies, const EvalConfig& cfg,

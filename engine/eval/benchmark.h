@@ -37,7 +37,7 @@ struct BenchmarkTable {
     int maxSteps = 0;
     std::vector<PlannerSummary> rows;
     std::vector<EvalResult> results;  // the episodes behind the rows (for the store and trajectories)
-    int best = -1;                    // the best row that is not a perfect-knowledge planner
+    int best = -1;                    // the best row that is not a perfect-knowledge planner; -1 when none found all on any seed
     double wallSeconds = 0;
 };
 

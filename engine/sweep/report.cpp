@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <sstream>
@@ -105,6 +106,38 @@ std::string sweepReportMarkdown(const SweepReport& r) {
               << fmt(i.steps.probability, 2) << " [" << fmt(i.steps.ci.lo, 2) << ", " << fmt(i.steps.ci.hi, 2) << "] |\n";
     }
     return o.str();
+}
+
+namespace {
+nlohmann::ordered_json finite(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
+nlohmann::ordered_json intervalJson(const Interval& i) { return nlohmann::ordered_json::array({finite(i.lo), finite(i.hi)}); }
+nlohmann::ordered_json statJson(const SeedStatistics& s) {
+    return {{"seeds", s.n}, {"mean", finite(s.mean)}, {"mean_ci95", intervalJson(s.meanCi)}, {"median", finite(s.median)},
+            {"iqm", finite(s.iqm)}, {"iqm_ci95", intervalJson(s.iqmCi)}};
+}
+}  // namespace
+
+nlohmann::ordered_json sweepReportJson(const SweepReport& r) {
+    nlohmann::ordered_json j;
+    j["sweep"] = r.name;
+    j["cells_done"] = r.cellsDone;
+    j["cells_total"] = r.cellsTotal;
+    j["cell_seconds_mean"] = finite(r.cellSecondsMean);
+    j["train_seconds_mean"] = finite(r.trainSecondsMean);
+    j["bootstrap"] = {{"resamples", kBootstrapResamples}, {"seed", kBootstrapSeed}};
+    j["rows"] = nlohmann::ordered_json::array();
+    for (const SweepRow& row : r.rows)
+        j["rows"].push_back({{"scenario", row.scenario}, {"configuration", row.overrides.empty() ? "base" : row.overrides},
+                             {"planner", row.planner}, {"found_all_percent", statJson(row.foundAll)},
+                             {"success_percent", statJson(row.success)}, {"steps", statJson(row.steps)},
+                             {"path", statJson(row.path)}, {"hits", statJson(row.hits)}});
+    j["improvements"] = nlohmann::ordered_json::array();
+    for (const SweepImprovement& i : r.improvements)
+        j["improvements"].push_back({{"scenario", i.scenario}, {"configuration", i.overrides.empty() ? "base" : i.overrides},
+                                     {"policy", i.policy}, {"over", i.over},
+                                     {"found_all", {{"probability", finite(i.foundAll.probability)}, {"ci95", intervalJson(i.foundAll.ci)}}},
+                                     {"steps", {{"probability", finite(i.steps.probability)}, {"ci95", intervalJson(i.steps.ci)}}}});
+    return j;
 }
 
 }  // namespace seeker

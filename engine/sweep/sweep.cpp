@@ -77,6 +77,14 @@ void readScenarios(Reader& r, const json& root, const std::string& dir, SweepSpe
             r.fail(path, "cannot use " + file + ": " + (loaded.errors.empty() ? std::string("unknown problem") : loaded.errors[0].message));
             continue;
         }
+        const std::string hash = scenarioHash(*loaded.value);
+        bool twice = false;
+        for (size_t k = 0; k < s.scenarios.size() && !twice; ++k)
+            if (scenarioHash(s.scenarios[k]) == hash) {
+                r.fail(path, "the same scenario as scenarios[" + std::to_string(k) + "] (" + s.scenarioFiles[k] + "): each cell runs once");
+                twice = true;
+            }
+        if (twice) continue;
         s.scenarioFiles.push_back(file);
         s.scenarios.push_back(*loaded.value);
     }
@@ -96,8 +104,17 @@ void readSeeds(Reader& r, const json& root, SweepSpec& s) {
     if (!it->is_array() || it->empty()) return r.fail("training_seeds", "must be a non-empty list of seeds or {\"first\", \"count\"}");
     if (it->size() > 100000) return r.fail("training_seeds", "has more than 100000 seeds");
     for (size_t i = 0; i < it->size(); ++i) {
-        if (!isSeed((*it)[i])) r.fail("training_seeds[" + std::to_string(i) + "]", "must be a non-negative integer");
-        else s.trainingSeeds.push_back(uint64_t((*it)[i].get<long long>()));
+        const std::string path = "training_seeds[" + std::to_string(i) + "]";
+        if (!isSeed((*it)[i])) {
+            r.fail(path, "must be a non-negative integer");
+            continue;
+        }
+        const uint64_t seed = uint64_t((*it)[i].get<long long>());
+        const auto was = std::find(s.trainingSeeds.begin(), s.trainingSeeds.end(), seed);
+        if (was != s.trainingSeeds.end())
+            r.fail(path, "seed " + std::to_string(seed) + " is listed twice (also training_seeds[" + std::to_string(was - s.trainingSeeds.begin()) +
+                             "]): each cell runs once");
+        else s.trainingSeeds.push_back(seed);
     }
 }
 
@@ -163,7 +180,10 @@ void readEvaluation(Reader& r, const json& root, SweepSpec& s) {
             const std::string name = (*e)[i].is_string() ? (*e)[i].get<std::string>() : "";
             bool known = false;
             for (const auto& n : plannerNames()) known = known || n == name;
-            if (!known) r.fail("evaluation.planners[" + std::to_string(i) + "]", "unknown planner (available: " + plannerNameList() + ")");
+            const std::string path = "evaluation.planners[" + std::to_string(i) + "]";
+            if (!known) r.fail(path, "unknown planner (available: " + plannerNameList() + ")");
+            else if (std::find(s.evaluation.planners.begin(), s.evaluation.planners.end(), name) != s.evaluation.planners.end())
+                r.fail(path, "'" + name + "' is listed twice: each planner flies once");
             else s.evaluation.planners.push_back(name);
         }
     }
@@ -182,7 +202,17 @@ std::vector<TrainConfig> parseConfigs(Reader& r, const SweepSpec& s, bool fromGr
             r.fail((overridden ? (fromGrid ? "grid." : "configs[" + std::to_string(i) + "].") : std::string("train.")) + d.path,
                    d.message + (overridden && fromGrid ? " (in the combination " + s.configs[i].dump() + ")" : ""));
         }
-        if (c.ok()) out.push_back(*c.value);
+        if (!c.ok()) continue;
+        // Two configurations that train alike would be one cell twice (and race for its folder).
+        const std::string same = trainConfigToJson(*c.value).dump();
+        for (size_t k = 0; k < out.size(); ++k)
+            if (trainConfigToJson(out[k]).dump() == same) {
+                r.fail(fromGrid ? std::string("grid") : "configs[" + std::to_string(i) + "]",
+                       "trains as " + (fromGrid ? "another combination" : "configs[" + std::to_string(k) + "]") + " does (" +
+                           s.configs[i].dump() + "): each cell runs once");
+                break;
+            }
+        out.push_back(*c.value);
     }
     return out;
 }
@@ -226,8 +256,16 @@ Loaded<SweepSpec> loadSweepFile(const std::string& path) {
         readConfigs(r, root, s, std::max<size_t>(1, s.scenarios.size() * s.trainingSeeds.size()));
         readEvaluation(r, root, s);
         const auto res = root.find("results");
-        s.resultsDir = res != root.end() && res->is_string() ? resolve(dir, res->get<std::string>())
-                                                             : (fs::path(path).parent_path() / (fs::path(path).stem().string() + ".results")).string();
+        s.resultsDir = (fs::path(path).parent_path() / (fs::path(path).stem().string() + ".results")).string();
+        if (res != root.end()) {
+            // Cells and logs go under it: never the filesystem's root (an empty name resolved there).
+            const std::string given = res->is_string() ? res->get<std::string>() : std::string();
+            std::error_code ec;
+            const fs::path resolved = given.empty() ? fs::path() : fs::absolute(resolve(dir.empty() ? "." : dir, given), ec).lexically_normal();
+            if (given.empty()) r.fail("results", "must be a folder name (relative to the sweep file), not empty");
+            else if (ec || resolved == resolved.root_path()) r.fail("results", "must not be the filesystem's root: give a folder of its own");
+            else s.resultsDir = resolve(dir, given);
+        }
         if (out.errors.empty()) s.trainConfigs = parseConfigs(r, s, root.contains("grid"));
     }
     placeDiagnostics(out.errors, doc, path);

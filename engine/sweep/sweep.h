@@ -106,5 +106,8 @@ struct SweepReport {
 SweepReport sweepReport(const SweepSpec& spec, const std::vector<SweepCell>& cells);
 // The report as Markdown tables (mean [95 % CI], median, IQM per metric), with how it was made.
 std::string sweepReportMarkdown(const SweepReport& r);
+// The same report as JSON (`sweep stats --json`): every statistic as a number, the intervals as
+// [lo, hi]; non-finite numbers as null.
+nlohmann::ordered_json sweepReportJson(const SweepReport& r);
 
 }  // namespace seeker

@@ -208,6 +208,17 @@ check "benchmark csv" 0 "$cli" benchmark "$root/scenarios/search1.json" --episod
 contains "benchmark csv header" "$tmp/out" "scenario,planner,perfect_knowledge"
 check "benchmark unknown planner" 2 "$cli" benchmark "$root/scenarios/search1.json" --planners lawnmower,psychic --no-store
 contains "benchmark names the unknown planner" "$tmp/err" "unknown planner 'psychic'"
+check "benchmark duplicate planner" 2 "$cli" benchmark "$root/scenarios/search1.json" --planners oracle,lawnmower,oracle --db "$tmp/dup.db"
+contains "benchmark names the duplicate" "$tmp/err" "planner 'oracle' is listed twice"
+[ ! -e "$tmp/dup.db" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL benchmark duplicate: a database was made"; }
+# Every column keeps a space before it, whatever its figure (p90 of 1000.0 ran into the median).
+sed 's/"max_steps": [0-9]*/"max_steps": 1500/' "$root/scenarios/search1.json" > "$tmp/long.json"
+check "benchmark long episodes" 0 "$cli" benchmark "$tmp/long.json" --episodes 2 --planners random --no-store
+if grep -E '^  random' "$tmp/out" | grep -qE '[0-9][0-9]*\.[0-9]+[0-9]+\.[0-9]'; then fail=$((fail + 1)); echo "FAIL benchmark columns run together"; sed 's/^/  | /' "$tmp/out"; else pass=$((pass + 1)); fi
+# A run id past 2^63 - 1 is not taken as the largest id.
+check "report of a too large id" 2 "$cli" report 18446744073709551616 -o "$tmp/never.pdf"
+contains "report names the id it refuses" "$tmp/err" "RUN must be a run id (1 to 9223372036854775807), got '18446744073709551616'"
+check "runs show of a too large id" 2 "$cli" runs show 9223372036854775808
 check "benchmark png" 0 "$cli" benchmark "$root/scenarios/search1.json" --episodes 2 --planners oracle,lawnmower --plot "$tmp/c.png" --no-store
 contains "benchmark png is a PNG" "$tmp/c.png" "PNG"
 contains "benchmark oracle row" "$tmp/out" "oracle"

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "bench/dijkstra_planner.h"
+#include "eval/benchmark.h"
 #include "eval/evaluate.h"
 #include "eval/trajectories.h"
 #include "test_util.h"
@@ -337,4 +338,26 @@ TEST(Trajectories, StreamedEpisodeByEpisode) {
     auto cut = streamTrajectoriesFile(d.path + "/cut.json", [](const Scenario&) {}, [](size_t, TrajectoryEpisode&&) { return true; });
     ASSERT_FALSE(cut.ok());
     EXPECT_NE(cut.errors.front().message.find("cut short"), std::string::npos) << cut.errors.front().str();
+}
+
+// The best planner is the best searcher by found-all, then steps; where no searcher found every
+// target on any seed they all tie at 0 % and none is marked (the table once starred random).
+TEST(Benchmark, NoBestWhereEverySearcherTiesAtZero) {
+    Scenario s = test::loadShipped("search1.json");
+    s.episode.maxSteps = 1;  // too short for anyone to find all three
+    Environment env(s);
+    auto random = makePlanner("random", env), lawn = makePlanner("lawnmower", env);
+    EvalConfig cfg;
+    cfg.episodes = 3;
+    BenchmarkTable t = runBenchmark(s, env, {random.get(), lawn.get()}, cfg);
+    ASSERT_EQ(t.rows.size(), 2u);
+    EXPECT_EQ(t.rows[0].foundAllPercent, 0.0);
+    EXPECT_EQ(t.rows[1].foundAllPercent, 0.0);
+    EXPECT_EQ(t.best, -1);
+    Scenario full = test::loadShipped("search1.json");
+    Environment env2(full);
+    auto greedy = makePlanner("belief-greedy", env2), random2 = makePlanner("random", env2);
+    BenchmarkTable u = runBenchmark(full, env2, {random2.get(), greedy.get()}, cfg);
+    ASSERT_GT(u.rows[1].foundAllPercent, 0.0);
+    EXPECT_EQ(u.best, 1);
 }

@@ -52,7 +52,18 @@ TEST(SweepFile, RefusedBeforeAnythingRunsWithTheFieldNamed) {
         {kScenario + R"(, "training_seeds": [1], "grid": {"gamma": [0.5]}, "configs": [{}])", "configs: give either grid or configs"},
         {kScenario + R"(, "training_seeds": [1], "evaluation": {"planners": ["dijkstra", "psychic"]})", "evaluation.planners[1]: unknown planner"},
         {kScenario + R"(, "training_seeds": [])", "training_seeds: must be a non-empty list"},
-        {kScenario + R"(, "training_seeds": [1], "colour": "blue")", "colour: unknown field"}};
+        {kScenario + R"(, "training_seeds": [1], "colour": "blue")", "colour: unknown field"},
+        // Cells that would run twice and race for one folder, refused before anything runs.
+        {kScenario + R"(, "training_seeds": [1, 1])", "training_seeds[1]: seed 1 is listed twice (also training_seeds[0])"},
+        {std::string("\"scenarios\": [\"") + SEEKER_SCENARIO_DIR + "/env1.json\", \"" + SEEKER_SCENARIO_DIR + "/env1.json\"], \"training_seeds\": [1]",
+         "scenarios[1]: the same scenario as scenarios[0]"},
+        {kScenario + R"(, "training_seeds": [1], "configs": [{}, {}])", "configs[1]: trains as configs[0] does"},
+        {kScenario + R"(, "training_seeds": [1], "grid": {"algorithm": ["ddpg", "ddpg"]})", "grid: trains as another combination does"},
+        {kScenario + R"(, "training_seeds": [1], "evaluation": {"planners": ["dijkstra", "dijkstra"]})", "evaluation.planners[1]: 'dijkstra' is listed twice"},
+        // Never the filesystem's root: an empty results name wrote /cells and /logs.
+        {kScenario + R"(, "training_seeds": [1], "results": "")", "results: must be a folder name"},
+        {kScenario + R"(, "training_seeds": [1], "results": "/")", "results: must not be the filesystem's root"},
+        {kScenario + R"(, "training_seeds": [1], "results": 7)", "results: must be a folder name"}};
     for (const auto& [body, says] : cases) {
         const auto l = loadSweepFile(write(d, body));
         EXPECT_FALSE(l.ok()) << body;
@@ -141,4 +152,13 @@ TEST(SweepCell, RunsOnceWritesItsFolderAndMerges) {
     ASSERT_EQ(rep.rows.size(), 2u);
     EXPECT_EQ(rep.rows[1].planner, "dijkstra");
     EXPECT_EQ(rep.rows[1].foundAll.n, 2);
+    // The same report as JSON (sweep stats --json printed the Markdown).
+    const nlohmann::ordered_json j = sweepReportJson(rep);
+    EXPECT_EQ(j["cells_done"], 2);
+    ASSERT_EQ(j["rows"].size(), 2u);
+    EXPECT_EQ(j["rows"][1]["planner"], "dijkstra");
+    EXPECT_EQ(j["rows"][1]["found_all_percent"]["seeds"], 2);
+    EXPECT_DOUBLE_EQ(j["rows"][1]["found_all_percent"]["mean"].get<double>(), 100.0);
+    EXPECT_EQ(j["rows"][1]["found_all_percent"]["mean_ci95"].size(), 2u);
+    EXPECT_EQ(nlohmann::json::parse(j.dump())["sweep"], spec.name);
 }
