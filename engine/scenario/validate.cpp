@@ -73,8 +73,28 @@ std::vector<Diagnostic> validateObstacleShapes(const std::vector<Obstacle>& obst
     return errs;
 }
 
+namespace {
+// A text field that reaches terminals, SVG, reports and plans: no control characters (a NUL made
+// invalid SVG and a report with a NUL byte; escape sequences reached the terminal raw), and in a
+// description only line breaks and tabs.
+void checkText(const std::string& text, const char* path, bool multiline, std::vector<Diagnostic>& errs) {
+    for (size_t i = 0; i < text.size(); ++i) {
+        const unsigned char c = static_cast<unsigned char>(text[i]);
+        if ((c < 0x20 || c == 0x7f) && !(multiline && (c == '\n' || c == '\t'))) {
+            char code[8];
+            std::snprintf(code, sizeof code, "U+%04X", unsigned(c));
+            add(errs, path, std::string("holds the control character ") + code + " at byte " + std::to_string(i) +
+                                (multiline ? ": only line breaks and tabs may stand in it" : ": a name is one line of printable text"));
+            return;
+        }
+    }
+}
+}  // namespace
+
 std::vector<Diagnostic> validateDraft(const Scenario& s) {
     std::vector<Diagnostic> errs = validateFieldRanges(s);
+    checkText(s.name, "name", false, errs);
+    checkText(s.description, "description", true, errs);
     if (s.obstacles.size() > ScenarioLimits::maxObstacles)
         add(errs, "obstacles", "more than " + std::to_string(ScenarioLimits::maxObstacles) + " obstacles");
     for (size_t i = 0; i < s.obstacles.size() && i < ScenarioLimits::maxObstacles; ++i) checkObstacle(s.obstacles[i], i, errs);

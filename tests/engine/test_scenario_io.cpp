@@ -284,3 +284,22 @@ TEST(Validate, PolygonEdgeCasesAndObstacleOutsideTheWorld) {
     ASSERT_EQ(e.size(), 1u);
     EXPECT_EQ(e[0].path, "uav.max_step");
 }
+
+// Names and descriptions reach terminals, SVG, reports and flight plans: control characters are
+// refused where they stand (a NUL passed and made invalid SVG; an escape sequence reached the
+// terminal raw), while a description keeps its line breaks.
+TEST(ScenarioIo, ControlCharactersInTextsAreRefused) {
+    auto nul = parseScenario(R"({"format": "seeker-scenario", "version": 2, "name": "bad\u0000name"})", "nul.json");
+    ASSERT_FALSE(nul.ok());
+    EXPECT_EQ(nul.errors[0].path, "name");
+    EXPECT_NE(nul.errors[0].message.find("U+0000 at byte 3"), std::string::npos) << nul.errors[0].message;
+    EXPECT_GT(nul.errors[0].line, 0);
+    auto esc = parseScenario(R"({"format": "seeker-scenario", "version": 1, "name": "\u001b[31mred"})", "esc.json");
+    ASSERT_FALSE(esc.ok());
+    EXPECT_NE(esc.errors[0].str().find("name: holds the control character U+001B"), std::string::npos) << esc.errors[0].str();
+    auto desc = parseScenario(R"({"format": "seeker-scenario", "version": 2, "description": "two\nlines\tand a tab"})", "d.json");
+    EXPECT_TRUE(desc.ok()) << (desc.errors.empty() ? "" : desc.errors[0].str());
+    auto bell = parseScenario(R"({"format": "seeker-scenario", "version": 2, "description": "ring\u0007"})", "b.json");
+    ASSERT_FALSE(bell.ok());
+    EXPECT_EQ(bell.errors[0].path, "description");
+}
