@@ -1,4 +1,5 @@
 // seeker-cli train-generalist: one policy for any map (docs/agent.md, "The generalist").
+#include <algorithm>
 #include <unistd.h>
 
 #include <csignal>
@@ -97,6 +98,12 @@ int cmdTrainGeneralist(const Argv& a) {
     cfg.maxLevel = int(level);
     const std::string out = *args.value("--output");
     const std::string ckpt = args.value("--checkpoint").value_or(defaultGeneralistCheckpoint(out));
+    // Both files are checked before the trainer's set-up (seconds and a gigabyte), each named.
+    for (const std::string& f : {out, ckpt})
+        if (!checkOutputWritable(f, err)) {
+            std::cerr << "seeker-cli train-generalist: error: " << f << ": " << err << "\n";
+            return kExitFailure;
+        }
     std::string command = "seeker-cli train-generalist";
     for (const auto& s : a) command += " " + s;
     std::signal(SIGINT, [](int) { interrupted = 1; });
@@ -106,7 +113,7 @@ int cmdTrainGeneralist(const Argv& a) {
         if (!tty && !p.evaluated) return;
         std::fprintf(stderr, "%s%lld/%lld steps, %lld episodes, %.0f steps/s, %.0f updates/s, levels 1-%d, alpha %.3f, imitation %.3f, ETA %.0f min",
                      tty ? "\r" : "", (long long)p.steps, (long long)p.totalSteps, (long long)p.episodes, p.stepsPerSecond, p.updatesPerSecond,
-                     p.maxLevel, p.alpha, p.cloningLoss, p.etaSeconds / 60);
+                     p.maxLevel, p.alpha, p.cloningLoss, std::max(0.0, p.etaSeconds) / 60);
         if (p.evaluated)
             std::fprintf(stderr, "\n  validation: found all %.1f %% (best %.1f), median steps %.0f, hits %.2f / episode\n", p.evalFoundAll,
                          p.bestFoundAll, p.evalMedianSteps, p.evalHits);

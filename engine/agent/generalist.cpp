@@ -537,7 +537,9 @@ TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
     TrainOutcome out;
     std::string err;
     if (cfg_.rlWeight <= 0 && !demos_) err = "imitation alone (no reinforcement) needs demonstrations: give a demonstration share above 0";
-    if (!err.empty() || !checkOutputWritable(out_, err) || !checkOutputWritable(checkpoint_, err)) {
+    for (const std::string* f : {&out_, &checkpoint_})
+        if (err.empty() && !checkOutputWritable(*f, err)) err = *f + ": " + err;
+    if (!err.empty()) {
         out.status = TrainStatus::Failed;
         out.message = err;
         return out;

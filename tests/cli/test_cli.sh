@@ -215,6 +215,9 @@ contains "benchmark names the duplicate" "$tmp/err" "planner 'oracle' is listed 
 sed 's/"max_steps": [0-9]*/"max_steps": 1500/' "$root/scenarios/search1.json" > "$tmp/long.json"
 check "benchmark long episodes" 0 "$cli" benchmark "$tmp/long.json" --episodes 2 --planners random --no-store
 if grep -E '^  random' "$tmp/out" | grep -qE '[0-9][0-9]*\.[0-9]+[0-9]+\.[0-9]'; then fail=$((fail + 1)); echo "FAIL benchmark columns run together"; sed 's/^/  | /' "$tmp/out"; else pass=$((pass + 1)); fi
+# An output that cannot be written is named, and refused before the trainer is set up.
+check "train-generalist to a device" 1 "$cli" train-generalist -o /dev/full --steps 1000 --no-store
+contains "train-generalist names the device" "$tmp/err" "/dev/full: is a device"
 # A run id past 2^63 - 1 is not taken as the largest id.
 check "report of a too large id" 2 "$cli" report 18446744073709551616 -o "$tmp/never.pdf"
 contains "report names the id it refuses" "$tmp/err" "RUN must be a run id (1 to 9223372036854775807), got '18446744073709551616'"
