@@ -89,23 +89,6 @@ void printBenchmark(std::ostream& os, const BenchmarkTable& t) {
     os << "  (* the best planner that does not know everything; wall time " << num(t.wallSeconds, 1) << " s)\n";
 }
 
-nlohmann::ordered_json rowJson(const PlannerSummary& r, bool best) {
-    auto n = [](double v) { return std::isnan(v) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v); };
-    return {{"planner", r.planner},
-            {"perfect_knowledge", isPerfectKnowledge(r.planner)},
-            {"best", best},
-            {"episodes", r.episodes},
-            {"found_all_percent", r.foundAllPercent},
-            {"success_percent", r.successPercent},
-            {"median_steps", r.medianSteps},
-            {"p90_steps", r.p90Steps},
-            {"mean_path", r.meanPath},
-            {"hits_per_episode", r.hitsPerEpisode},
-            {"first_sighting_median", n(r.firstSightingMedian)},
-            {"median_ratio_to_oracle", n(r.medianRatioToOracle)},
-            {"decision_ms_per_step", r.decisionMsPerStep}};
-}
-
 std::string plotPath(const std::string& plot, const std::string& name, bool several) {
     if (!several) return plot;
     const size_t dot = plot.rfind('.');
@@ -133,13 +116,13 @@ bool writePlot(const BenchmarkTable& t, const Scenario& s, const std::string& pl
 nlohmann::ordered_json tableJson(const BenchmarkTable& t, const Scenario& s, uint64_t seed, long long episodes) {
     nlohmann::ordered_json j = {{"scenario", s.name}, {"scenario_hash", scenarioHash(s)}, {"seed", seed}, {"episodes", episodes},
                                 {"max_steps", t.maxSteps}, {"wall_seconds", t.wallSeconds}, {"rows", nlohmann::ordered_json::array()}};
-    for (size_t k = 0; k < t.rows.size(); ++k) j["rows"].push_back(rowJson(t.rows[k], int(k) == t.best));
+    for (size_t k = 0; k < t.rows.size(); ++k) j["rows"].push_back(plannerSummaryJson(t.rows[k], int(k) == t.best));
     return j;
 }
 
 void printCsvRows(const BenchmarkTable& t, const Scenario& s) {
     for (size_t k = 0; k < t.rows.size(); ++k) {
-        const auto j = rowJson(t.rows[k], int(k) == t.best);
+        const auto j = plannerSummaryJson(t.rows[k], int(k) == t.best);
         std::cout << s.name;
         for (auto it = j.begin(); it != j.end(); ++it) std::cout << "," << (it.value().is_string() ? it.value().get<std::string>() : it.value().dump());
         std::cout << "\n";

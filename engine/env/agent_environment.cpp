@@ -39,15 +39,11 @@ std::string RandomMissionFamily::problem() const {
 
 namespace {
 // A random mission for an episode seed: a few tries on derived seeds when the generator finds none.
-std::shared_ptr<const Mission> randomMission(const RandomMissionFamily& f, const MissionOptions& o, uint64_t seed, uint64_t& missionSeed,
-                                             std::string& error) {
+std::shared_ptr<const Mission> randomMission(const RandomMissionFamily& f, const MissionOptions& o, uint64_t seed, std::string& error) {
     for (uint64_t attempt = 0; attempt < 16; ++attempt) {
         const MissionConfig c = f.configFor(seed + attempt * 0x9E3779B97F4A7C15ull);
         std::string why;
-        if (auto s = generateMission(c, &why)) {
-            missionSeed = c.seed;
-            return Mission::build(std::move(*s), o);
-        }
+        if (auto s = generateMission(c, &why)) return Mission::build(std::move(*s), o);
         error = why;
     }
     error = "no random mission could be made for episode seed " + std::to_string(seed) + ": " + error;
@@ -60,7 +56,7 @@ AgentEnvironment::AgentEnvironment(MissionSource source, ObservationKind obs, Ac
     std::shared_ptr<const Mission> first = source_.fixed;
     if (!first && source_.random) {
         std::string error;
-        first = randomMission(*source_.random, source_.options, 0, lastMissionSeed_, error);
+        first = randomMission(*source_.random, source_.options, 0, error);
         if (!first) throw std::runtime_error(error);
     }
     if (!first) throw std::invalid_argument("an agent environment needs a mission or a random mission family");
@@ -116,11 +112,9 @@ std::string AgentEnvironment::observationSignature() const {
 bool AgentEnvironment::reset(uint64_t seed, std::string& error) {
     ready_ = false;
     if (source_.random) {
-        uint64_t missionSeed = 0;
-        auto m = randomMission(*source_.random, source_.options, seed, missionSeed, error);
+        auto m = randomMission(*source_.random, source_.options, seed, error);
         if (!m) return false;
         bind(std::move(m));
-        lastMissionSeed_ = missionSeed;
     }
     env_->reset(seed);
     buildObservation();

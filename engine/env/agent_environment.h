@@ -114,7 +114,6 @@ private:
     bool ready_ = false;
     int episodes_ = 0;
     int missions_ = 0;
-    uint64_t lastMissionSeed_ = 0;
     EpisodeRecorder recorder_;
     bool keepTrace_ = false;
     EpisodeTrace trace_;

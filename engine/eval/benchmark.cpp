@@ -61,6 +61,23 @@ PlannerSummary summarizePlanner(const EvalResult& r, const PlannerSummary* oracl
     return s;
 }
 
+nlohmann::ordered_json plannerSummaryJson(const PlannerSummary& r, bool best) {
+    auto n = [](double v) { return std::isnan(v) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v); };
+    return {{"planner", r.planner},
+            {"perfect_knowledge", isPerfectKnowledge(r.planner)},
+            {"best", best},
+            {"episodes", r.episodes},
+            {"found_all_percent", r.foundAllPercent},
+            {"success_percent", r.successPercent},
+            {"median_steps", r.medianSteps},
+            {"p90_steps", r.p90Steps},
+            {"mean_path", r.meanPath},
+            {"hits_per_episode", r.hitsPerEpisode},
+            {"first_sighting_median", n(r.firstSightingMedian)},
+            {"median_ratio_to_oracle", n(r.medianRatioToOracle)},
+            {"decision_ms_per_step", r.decisionMsPerStep}};
+}
+
 void summarizeTable(BenchmarkTable& t) {
     t.rows.clear();
     t.best = -1;

@@ -53,6 +53,10 @@ BenchmarkTable runBenchmark(const Scenario& s, Environment& env, const std::vect
 // Rows and the best row from t.results (runBenchmark calls it; exposed for stored results).
 void summarizeTable(BenchmarkTable& t);
 
+// One row as JSON, named as `benchmark --json` and `--csv` print it (NaN as null); best marks
+// the table's best row.
+nlohmann::ordered_json plannerSummaryJson(const PlannerSummary& s, bool best);
+
 // Share of episodes with all targets found by each step 0..T (the cumulative curve).
 std::vector<double> foundAllCurve(const PlannerSummary& s, int maxSteps);
 

@@ -60,17 +60,14 @@ pyb::array_t<float> beliefArray(const AgentEnvironment& agent) {
     return out;
 }
 
+// An episode's metrics as the CLI names them (EpisodeMetrics), less the decision and planning
+// times (not timed here), with found_all, the first sighting and each target's visit step.
 pyb::dict metricsDict(const EpisodeOutcome& o) {
-    pyb::dict d;
-    const EpisodeMetrics em = EpisodeMetrics::from(o);
+    nlohmann::ordered_json j = EpisodeMetrics::from(o).json();
+    j.erase("decision_ms_per_step");
+    j.erase("planning_ms");
+    pyb::dict d = toPython(j).cast<pyb::dict>();
     d["found_all"] = o.success;
-    d["success_rate"] = em.successRate;
-    d["steps"] = em.steps;
-    d["path_length"] = em.pathLength;
-    d["obstacle_hits"] = o.obstacleHits;
-    d["distance_total"] = em.distanceTotal;
-    d["steps_total"] = em.stepsTotal;
-    d["return"] = em.returnSum;
     d["first_sighting_step"] = o.firstSightingStep;
     d["visited_step"] = pyb::cast(o.visitedStep);
     return d;
@@ -211,11 +208,9 @@ private:
     bool infoBelief_;
 };
 
-pyb::array_t<float> boundsArray(const std::vector<float>& v) { return arrayOf(v); }
-
 void bindSpacesOf(pyb::class_<EnvCore>& c) {
-    c.def_property_readonly("observation_low", [](EnvCore& e) { return boundsArray(e.core().observationBounds().low); })
-        .def_property_readonly("observation_high", [](EnvCore& e) { return boundsArray(e.core().observationBounds().high); })
+    c.def_property_readonly("observation_low", [](EnvCore& e) { return arrayOf(e.core().observationBounds().low); })
+        .def_property_readonly("observation_high", [](EnvCore& e) { return arrayOf(e.core().observationBounds().high); })
         .def_property_readonly("action_low", [](EnvCore& e) { return e.core().actionLow(); })
         .def_property_readonly("action_high", [](EnvCore& e) { return e.core().actionHigh(); })
         .def_property_readonly("observation_size", [](EnvCore& e) { return e.core().observationSize(); })
@@ -307,13 +302,13 @@ public:
             const bool end = stepped && (vec_->terminations()[i] || vec_->truncations()[i]);
             ended.mutable_data()[i] = end;
             anyEnded |= end;
-            const EpisodeOutcome* o = end ? &a.outcome() : nullptr;
-            r.mutable_data()[i] = o ? o->returnSum : 0.0;
-            l.mutable_data()[i] = o ? o->steps : 0;
-            found.mutable_data()[i] = o ? o->success : false;
-            sr.mutable_data()[i] = o && o->targets ? 100.0 * o->visited / o->targets : 0.0;
-            steps.mutable_data()[i] = o ? o->stepsToLastVisit : 0;
-            path.mutable_data()[i] = o ? o->pathToLastVisit : 0.0;
+            const EpisodeMetrics m = end ? EpisodeMetrics::from(a.outcome()) : EpisodeMetrics{};
+            r.mutable_data()[i] = m.returnSum;
+            l.mutable_data()[i] = int64_t(m.stepsTotal);
+            found.mutable_data()[i] = m.episodeSuccess > 0;
+            sr.mutable_data()[i] = m.successRate;
+            steps.mutable_data()[i] = int64_t(m.steps);
+            path.mutable_data()[i] = m.pathLength;
         }
         pyb::dict d;
         d["t"] = t, d["_t"] = all, d["visited"] = visited, d["_visited"] = all;

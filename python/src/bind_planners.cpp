@@ -142,19 +142,9 @@ pyb::dict evaluatePy(const pyb::handle& scenario, const pyb::object& planner, in
     return evalDict(r);
 }
 
-pyb::dict summaryDict(const PlannerSummary& s, int maxSteps) {
-    pyb::dict d;
-    d["planner"] = s.planner;
-    d["episodes"] = s.episodes;
-    d["found_all_percent"] = s.foundAllPercent;
-    d["success_percent"] = s.successPercent;
-    d["median_steps"] = s.medianSteps;
-    d["p90_steps"] = s.p90Steps;
-    d["mean_path"] = s.meanPath;
-    d["hits_per_episode"] = s.hitsPerEpisode;
-    d["first_sighting_median"] = s.firstSightingMedian;
-    d["median_ratio_to_oracle"] = s.medianRatioToOracle;
-    d["decision_ms_per_step"] = s.decisionMsPerStep;
+// A row as `benchmark --json` names it, with the per-seed steps and the found-all curve as arrays.
+pyb::dict summaryDict(const PlannerSummary& s, bool best, int maxSteps) {
+    pyb::dict d = toPython(plannerSummaryJson(s, best)).cast<pyb::dict>();
     d["steps_to_all"] = arrayOf(s.stepsToAll);
     d["found_all_curve"] = arrayOf(foundAllCurve(s, maxSteps));
     return d;
@@ -186,7 +176,7 @@ pyb::dict benchmarkPy(const pyb::handle& scenario, const std::vector<pyb::object
     d["max_steps"] = t.maxSteps;
     d["wall_seconds"] = t.wallSeconds;
     pyb::list rows;
-    for (const PlannerSummary& r : t.rows) rows.append(summaryDict(r, t.maxSteps));
+    for (size_t k = 0; k < t.rows.size(); ++k) rows.append(summaryDict(t.rows[k], int(k) == t.best, t.maxSteps));
     d["rows"] = rows;
     d["best"] = t.best >= 0 ? pyb::object(pyb::str(t.rows[size_t(t.best)].planner)) : pyb::none();
     return d;
