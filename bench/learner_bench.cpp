@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "agent/ddpg.h"
-#include "agent/generalist.h"
+#include "agent/generalist_trainer.h"
 #include "agent/session.h"
 #include "agent/torch_setup.h"
 

@@ -10,13 +10,13 @@
 
 #include <algorithm>
 
-#include "belief/consistency.h"
-#include "bench/time_optimal.h"
-#include "bench/dijkstra_planner.h"
+#include "eval/consistency.h"
+#include "oracle/time_optimal.h"
+#include "oracle/dijkstra_planner.h"
 #include "env/rollout.h"
 #include "env/vector_environment.h"
 #include "eval/evaluate.h"
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 
 using namespace seeker;
 using clock_type = std::chrono::steady_clock;

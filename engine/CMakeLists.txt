@@ -5,19 +5,20 @@ add_library(seeker_engine STATIC
     core/blob_file.cpp
     core/install_paths.cpp
     json/json_reader.cpp
-    scenario/scenario_io.cpp
-    scenario/validate.cpp
     scenario/describe.cpp
     scenario/area.cpp
+    scenario/obstacle.cpp
     geometry/shape.cpp
     geometry/polygon.cpp
     world/world.cpp
-    planning/grid.cpp
+    grid/grid.cpp
+    scenario_io/area_io.cpp
+    scenario_io/scenario_io.cpp
+    scenario_io/validate.cpp
     targets/route.cpp
     targets/targets.cpp
     sensing/detection.cpp
     belief/belief.cpp
-    belief/consistency.cpp
     mission/mission.cpp
     env/environment.cpp
     env/rollout.cpp
@@ -31,9 +32,9 @@ add_library(seeker_engine STATIC
     render/curves.cpp
     render/axis.cpp
     render/raster.cpp
-    bench/oracle.cpp
-    bench/dijkstra_planner.cpp
-    bench/time_optimal.cpp
+    oracle/oracle.cpp
+    oracle/dijkstra_planner.cpp
+    oracle/time_optimal.cpp
     planners/flight.cpp
     planners/pursuit.cpp
     planners/search_planners.cpp
@@ -45,6 +46,7 @@ add_library(seeker_engine STATIC
     eval/record.cpp
     eval/statistics.cpp
     eval/seed_table.cpp
+    eval/consistency.cpp
     store/store.cpp
 )
 target_include_directories(seeker_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${SEEKER_GENERATED_DIR})

@@ -2,6 +2,13 @@ find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 include(GoogleTest)
 
+# The engine's folders include each other only downwards (engine/layers.txt), with no cycle.
+if(NOT Python_EXECUTABLE)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter)
+endif()
+add_test(NAME engine.layers COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py ${PROJECT_SOURCE_DIR})
+add_test(NAME tools.check_layers COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_check_layers.py)
+
 add_executable(seeker_engine_tests
     engine/test_util.cpp
     engine/test_json_reader.cpp

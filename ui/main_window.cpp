@@ -44,7 +44,7 @@
 #include "compare/compare_view.h"
 #include "report/report.h"
 #include "scenario/describe.h"
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 #include "seeker_version.h"
 #include "store/store.h"
 #include "world/world.h"

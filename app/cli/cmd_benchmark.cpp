@@ -14,7 +14,7 @@
 #include "core/file_io.h"
 #include "eval/benchmark.h"
 #include "render/curves.h"
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 #include "store/store.h"
 
 namespace seeker::cli {

@@ -14,7 +14,7 @@
 #include "eval/compare.h"
 #include "eval/record.h"
 #include "eval/trajectories.h"
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 #include "seeker_version.h"
 #include "store/store.h"
 #include "cli/sweep_exec.h"

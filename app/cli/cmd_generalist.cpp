@@ -2,12 +2,16 @@
 #include <algorithm>
 #include <unistd.h>
 
+#include <climits>
 #include <csignal>
+#include <cstring>
+#include <limits>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
+#include "agent/generalist_config.h"
 #include "agent/session.h"
 #include "cli/args.h"
 #include "cli/commands.h"
@@ -51,7 +55,29 @@ volatile std::sig_atomic_t interrupted = 0;
 
 
 bool parseRange(const std::string& s, int& lo, int& hi) {
-    return std::sscanf(s.c_str(), "%d,%d", &lo, &hi) == 2 && lo >= 1 && hi >= lo && hi <= 16;
+    int used = 0;
+    return std::sscanf(s.c_str(), "%d,%d%n", &lo, &hi, &used) == 2 && size_t(used) == s.size();
+}
+
+// A settings problem in the words of the flag that set it ("--rl must be between 0 and 100").
+std::string settingProblem(const Diagnostic& d) {
+    static const std::pair<const char*, const char*> kFlags[] = {
+        {"steps", "--steps"}, {"max_hours", "--hours"}, {"seed", "--seed"}, {"threads", "--threads"},
+        {"targets", "--targets"}, {"max_level", "--max-level"}, {"updates_per_step", "--updates-per-step"},
+        {"demonstrations.share", "--demonstrations"}, {"demonstrations.bc_weight", "--imitation"}, {"demonstrations.rl_weight", "--rl"}};
+    for (const auto& [path, flag] : kFlags)
+        if (d.path == path) {
+            std::string m = d.message;
+            for (const auto& [p2, f2] : kFlags) {
+                const std::string key = std::string(p2);
+                for (size_t at = m.find(key); at != std::string::npos; at = m.find(key, at + 1)) {
+                    m.replace(at, key.size(), f2);
+                    at += std::strlen(f2) - 1;
+                }
+            }
+            return std::string(flag) + " " + m;
+        }
+    return d.path + " " + d.message;
 }
 
 }  // namespace
@@ -75,27 +101,26 @@ int cmdTrainGeneralist(const Argv& a) {
     GeneralistConfig cfg;
     long long steps = cfg.steps, threads = cfg.threads, level = cfg.maxLevel;
     unsigned long long seed = cfg.seed;
-    if (!args.integer("--steps", steps, 1000, 100000000, err) || !args.number("--hours", cfg.maxHours, err) ||
-        !args.unsignedInt("--seed", seed, err) || !args.integer("--threads", threads, 1, 2, err) || !args.integer("--max-level", level, 1, 4, err))
+    // Types here; ranges and rules are the settings' own (validateGeneralistConfig), named by flag.
+    const long long wide = std::numeric_limits<long long>::max();
+    if (!args.integer("--steps", steps, 0, wide, err) || !args.number("--hours", cfg.maxHours, err) || !args.unsignedInt("--seed", seed, err) ||
+        !args.integer("--threads", threads, -wide, wide, err) || !args.integer("--max-level", level, -wide, wide, err))
         return usageError("train-generalist", err);
     if (auto t = args.value("--targets"); t && !parseRange(*t, cfg.minTargets, cfg.maxTargets))
-        return usageError("train-generalist", "--targets must be MIN,MAX with 1 <= MIN <= MAX <= 16");
+        return usageError("train-generalist", "--targets must be MIN,MAX (two integers)");
     if (!args.number("--demonstrations", cfg.demoShare, err) || !args.number("--imitation", cfg.bcWeight, err) ||
         !args.number("--rl", cfg.rlWeight, err) || !args.number("--updates-per-step", cfg.updatesPerStep, err))
         return usageError("train-generalist", err);
-    if (!(cfg.bcWeight >= 0 && cfg.bcWeight <= 100) || !(cfg.rlWeight >= 0 && cfg.rlWeight <= 100))
-        return usageError("train-generalist", "--imitation and --rl must be weights in [0, 100]");
-    if (!(cfg.updatesPerStep > 0 && cfg.updatesPerStep <= 16)) return usageError("train-generalist", "--updates-per-step must be in (0, 16]");
-    if (cfg.rlWeight == 0 && (cfg.demoShare == 0 || cfg.bcWeight == 0))
-        return usageError("train-generalist", "with --rl 0 the actor learns by imitation only: give --demonstrations and --imitation above 0");
-    if (!(cfg.demoShare >= 0 && cfg.demoShare <= 1)) return usageError("train-generalist", "--demonstrations must be a share in [0, 1]");
-    cfg.demoFinal = cfg.demoShare / 5;
-    if (cfg.rlWeight > 0) cfg.demoBatch = cfg.batch / 2;  // beside SAC's batch, half as many labels
-    if (!(cfg.maxHours > 0)) return usageError("train-generalist", "--hours must be > 0");
+    if (steps > std::numeric_limits<int64_t>::max() || threads < INT_MIN || threads > INT_MAX || level < INT_MIN || level > INT_MAX)
+        return usageError("train-generalist", "--steps, --threads and --max-level must be integers in range");
     cfg.steps = steps;
     cfg.seed = seed;
     cfg.threads = int(threads);
     cfg.maxLevel = int(level);
+    cfg.demoFinal = cfg.demoShare / 5;
+    if (cfg.rlWeight > 0) cfg.demoBatch = cfg.batch / 2;  // beside SAC's batch, half as many labels
+    if (const auto problems = validateGeneralistConfig(cfg); !problems.empty())
+        return usageError("train-generalist", settingProblem(problems.front()));
     const std::string out = *args.value("--output");
     const std::string ckpt = args.value("--checkpoint").value_or(defaultGeneralistCheckpoint(out));
     // Both files are checked before the trainer's set-up (seconds and a gigabyte), each named.

@@ -9,7 +9,7 @@
 #include "env/rollout.h"
 #include "geo/flight_export.h"
 #include "geo/gis_import.h"
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 
 namespace seeker::cli {
 

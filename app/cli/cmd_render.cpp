@@ -9,7 +9,7 @@
 #include "eval/evaluate.h"
 #include "render/svg.h"
 #include "eval/trajectories.h"
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 
 namespace seeker::cli {
 

@@ -9,9 +9,9 @@
 #include "gen/generator.h"
 #include "gen/mission_generator.h"
 #include "eval/needs_search.h"
-#include "json/field_io.h"
+#include "scenario_io/field_io.h"
 #include "geo/geo_transform.h"
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 #include "sensing/detection.h"
 
 namespace seeker::cli {

@@ -12,7 +12,7 @@
 #include "env/rollout.h"
 #include "eval/evaluate.h"
 #include "render/svg.h"
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 
 namespace seeker::cli {
 

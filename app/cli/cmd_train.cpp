@@ -9,7 +9,7 @@
 #include "agent/session.h"
 #include "cli/args.h"
 #include "cli/commands.h"
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 #include "store/store.h"
 
 namespace seeker::cli {

@@ -8,9 +8,13 @@ add_library(seeker_agent STATIC
     ddpg.cpp
     checkpoint.cpp
     trainer.cpp
+    trainer_checkpoint.cpp
     session.cpp
     sac.cpp
-    generalist.cpp
+    generalist_config.cpp
+    generalist_file.cpp
+    generalist_trainer.cpp
+    policy_file.cpp
 )
 target_link_libraries(seeker_agent PUBLIC seeker_engine ${TORCH_LIBRARIES})
 # Consumers that include torch themselves (tests, the learner benchmark) compile it with:

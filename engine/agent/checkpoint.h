@@ -11,20 +11,32 @@
 #include <nlohmann/json.hpp>
 
 #include "agent/mlp.h"
+#include "core/blob_file.h"
+#include "core/rng.h"
 #include "agent/train_config.h"
 #include "env/environment.h"
 
 namespace seeker {
 
-class Trainer;
-
 constexpr const char* kCheckpointFormat = "seeker-checkpoint";
+constexpr const char* kCheckpointMagic = "SEEKCKPT";
 // Version 1, a LibTorch archive, was never released: its loader (LibTorch's) compiles code
 // from the file and crashed under fuzzing, so such files are refused unread.
 constexpr int kCheckpointVersion = 2;
+// A checkpoint holds the replay buffer, so it may be large; larger files are refused unread.
+constexpr size_t kMaxCheckpointBytes = size_t(1) << 30;
 
-bool writeCheckpoint(Trainer& t, const std::string& path, std::string& error);
-bool readCheckpointInto(Trainer& t, const std::string& path, std::string& error);
+// The container read and checked: its magic, checksums, format and version (a LibTorch archive
+// is refused unread). openCheckpoint reads the file first (within kMaxCheckpointBytes).
+bool openCheckpointBytes(const std::string& bytes, const std::string& path, BlobFile& file, nlohmann::json& meta, std::string& error);
+bool openCheckpoint(const std::string& path, BlobFile& file, std::string& bytes, nlohmann::json& meta, std::string& error);
+// A header field of the wrong type (a crafted file) makes nlohmann::json throw; the caller
+// hears "PATH: damaged checkpoint: ..." instead. Always false.
+bool malformedHeader(const std::string& path, const nlohmann::json::exception& e, std::string& error);
+// The header's training configuration, checked as a config file is.
+bool configFromMeta(const nlohmann::json& meta, TrainConfig& cfg, std::string& why);
+nlohmann::json rngJson(const Rng& r);
+bool rngFromJson(const nlohmann::json& j, Rng& r);
 
 // A policy for inference: the best actor the training kept (or its last one).
 struct LoadedPolicy {
@@ -40,8 +52,8 @@ struct LoadedPolicy {
     nlohmann::json meta;
 };
 
-std::optional<LoadedPolicy> loadPolicyFile(const std::string& path, std::string& error);
-// The same from bytes already read; `path` only names them in messages (the fuzzer's entry).
+// The policy of a checkpoint's bytes (agent/policy_file.h reads them); `path` only names them in
+// messages. The fuzzer's entry.
 std::optional<LoadedPolicy> loadPolicyBytes(const std::string& bytes, const std::string& path, std::string& error);
 // False, with a sentence saying why, when the policy cannot fly this environment.
 bool policyFits(const LoadedPolicy& p, const Environment& env, std::string& error);

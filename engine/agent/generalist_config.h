@@ -3,10 +3,14 @@
 // these and agent/session.h only). docs/agent.md, "The generalist".
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "core/diagnostic.h"
 #include "env/environment.h"
 #include "scenario/scenario.h"
 
@@ -19,6 +23,16 @@ struct SacConfig {
     double tau = 0.005;
     double initialAlpha = 0.2;
     double targetEntropy = -2.0;  // - action dimensions
+    template <class V> void fields(V& v) {
+        v.integer("hidden", hidden, 1, 4096, "units per hidden layer of the actor and the critics");
+        v.num("actor_lr", actorLr, Range::positive(1.0), "actor learning rate (Adam)");
+        v.num("critic_lr", criticLr, Range::positive(1.0), "critics' learning rate (Adam)");
+        v.num("alpha_lr", alphaLr, Range::positive(1.0), "temperature learning rate (Adam)");
+        v.num("gamma", gamma, Range::closed(0.0, 1.0), "discount factor");
+        v.num("tau", tau, Range{0.0, 1.0, true}, "soft target update rate");
+        v.num("initial_alpha", initialAlpha, Range::positive(100), "initial temperature");
+        v.num("target_entropy", targetEntropy, Range::closed(-100, 100), "entropy the temperature aims at");
+    }
 };
 
 // The generalist's own reward (the scenarios' rewards are the paper's, for one map): per step
@@ -32,7 +46,15 @@ struct GeneralistReward {
     double visitBonus = 1.0;
     double gainWeight = 2.0;
     double hitPenalty = 1.0;
+    template <class V> void fields(V& v) {
+        v.num("approach", approachWeight, Range::nonNegative(1000), "weight of the distance closed toward the belief's peak");
+        v.num("time", timePenalty, Range::nonNegative(1000), "penalty per step");
+        v.num("visit", visitBonus, Range::nonNegative(1000), "bonus per target visited");
+        v.num("gain", gainWeight, Range::nonNegative(1000), "weight of the belief's mass in view");
+        v.num("hit", hitPenalty, Range::nonNegative(1000), "penalty per obstacle hit");
+    }
 };
+
 
 struct GeneralistConfig {
     uint64_t seed = 1;
@@ -63,6 +85,61 @@ struct GeneralistConfig {
     double worldSize = 55.0;
     GeneralistReward reward;
     SacConfig sac;
+
+    // Every setting once: the file header's reader and writer (agent/generalist_file.h) and the
+    // range checks of validateGeneralistConfig walk this list.
+    template <class V> void fields(V& v) {
+        v.count("seed", seed, uint64_t(0), std::numeric_limits<uint64_t>::max(), "training seed");
+        v.count("steps", steps, int64_t(1000), int64_t(100000000), "environment steps to train for");
+        v.num("max_hours", maxHours, Range::positive(10000), "wall-time cap (hours)");
+        v.integer("threads", threads, 1, 2, "2: collector and learner threads; 1: both in turn");
+        v.integer("batch", batch, 1, 65536, "SAC's minibatch");
+        v.integer("buffer", buffer, 1, 10000000, "replay buffer capacity (transitions)");
+        v.integer("warmup", warmup, 0, 100000000, "uniform random actions first");
+        v.num("updates_per_step", updatesPerStep, Range::positive(16), "learner updates per environment step");
+        v.count("eval_every", evalEvery, int64_t(1), int64_t(1) << 50, "environment steps between evaluations");
+        v.integer("eval_missions", evalMissions, 1, 100000, "held-out missions per evaluation");
+        v.count("checkpoint_every", checkpointEvery, int64_t(1), int64_t(1) << 50, "environment steps between checkpoints");
+        GeneralistDemonstrationFields d{*this};
+        v.group("demonstrations", d);
+        v.integer("episodes_per_mission", episodesPerMission, 1, 100000, "episodes flown on each training mission");
+        v.intRange("targets", minTargets, maxTargets, 1, 16, "targets per training mission [min, max]");
+        v.integer("max_level", maxLevel, 1, 4, "clutter levels 1..max unlocked in turn");
+        v.num("world_size", worldSize, Range::closed(10, 100000), "side of the training missions' worlds");
+        v.group("reward", reward);
+        v.group("sac", sac);
+    }
+
+private:
+    struct GeneralistDemonstrationFields {
+        GeneralistConfig& c;
+        template <class V> void fields(V& v) {
+            v.num("share", c.demoShare, Range::closed(0, 1), "share of early episodes the teacher flies");
+            v.num("final", c.demoFinal, Range::closed(0, 1), "the teacher's share at the end of the fall");
+            v.num("until", c.demoUntil, Range::closed(0, 1), "share of the run over which the teacher's share falls");
+            v.num("bc_weight", c.bcWeight, Range::closed(0, 100), "weight of imitating the teacher's labels");
+            v.num("rl_weight", c.rlWeight, Range::closed(0, 100), "weight of SAC's own objective (0: imitation alone)");
+            v.integer("batch", c.demoBatch, 1, 65536, "labelled states per update");
+        }
+    };
+};
+
+// Problems with a configuration: each field's range, and that imitation alone (rl_weight 0)
+// has a teacher and a weight to imitate it by. Paths as the file writes them ("sac.hidden").
+std::vector<Diagnostic> validateGeneralistConfig(const GeneralistConfig& c);
+// The settings as JSON, in fields() order (a file's "config", a stored run's parameters).
+nlohmann::ordered_json generalistConfigJson(const GeneralistConfig& c);
+
+// What a generalist file says of itself (agent/generalist_file.h reads and writes it).
+enum class GeneralistFileKind { Policy, Checkpoint };
+
+struct GeneralistFileHeader {
+    GeneralistFileKind kind = GeneralistFileKind::Policy;
+    std::string observation, programVersion, command;
+    int64_t steps = 0, updates = 0, episodes = 0;
+    double validationFoundAll = -1, validationMedianSteps = 0;
+    nlohmann::json adamSteps = nlohmann::json::object();  // checkpoints: the optimizers' step counts
+    GeneralistConfig config;
 };
 
 constexpr uint64_t kFirstValidationMissionSeed = 1'500'000;

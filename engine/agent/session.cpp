@@ -3,8 +3,8 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "agent/checkpoint.h"
-#include "agent/generalist.h"
+#include "agent/generalist_trainer.h"
+#include "agent/policy_file.h"
 #include "agent/trainer.h"
 
 #include <torch/version.h>
@@ -50,33 +50,32 @@ std::string defaultGeneralistCheckpoint(const std::string& policy) {
     return dir + "/" + std::filesystem::path(policy).stem().string() + ".gckpt";
 }
 
-bool readGeneralistInfo(const std::string& path, GeneralistInfo& info, std::string& error) {
-    GeneralistFileHeader h;
-    if (!readGeneralistHeader(path, h, error)) return false;
-    info.kind = h.kind;
-    info.observation = h.observation;
-    info.programVersion = h.programVersion;
-    info.command = h.command;
-    info.steps = h.steps;
-    info.updates = h.updates;
-    info.episodes = h.episodes;
-    info.validationFoundAll = h.validationFoundAll;
-    info.validationMedianSteps = h.validationMedianSteps;
-    info.config = h.config;
+bool readGeneralistInfo(const std::string& path, GeneralistFileHeader& info, std::string& error) {
+    auto f = readPolicyFile(path, error);
+    if (!f) return false;
+    if (f->kind != PolicyFileKind::Generalist) return error = path + ": a per-map policy, not a generalist file", false;
+    info = f->generalist->header();
     return true;
 }
 
 bool readPolicyInfo(const std::string& path, PolicyInfo& info, std::string& error) {
-    auto p = loadPolicyFile(path, error);
-    if (!p) return false;
-    info.scenarioName = p->scenarioName;
-    info.scenarioHash = p->scenarioHash;
-    info.observationSignature = p->observationSignature;
-    info.programVersion = p->programVersion;
-    info.episodes = p->episodes;
-    info.bestEvalSuccess = p->bestEvalSuccess;
-    info.config = p->config;
+    auto f = readPolicyFile(path, error);
+    if (!f) return false;
+    if (f->kind != PolicyFileKind::PerMap) return error = path + ": the generalist, not a per-map policy", false;
+    const LoadedPolicy& p = *f->perMap;
+    info.scenarioName = p.scenarioName;
+    info.scenarioHash = p.scenarioHash;
+    info.observationSignature = p.observationSignature;
+    info.programVersion = p.programVersion;
+    info.episodes = p.episodes;
+    info.bestEvalSuccess = p.bestEvalSuccess;
+    info.config = p.config;
     return true;
+}
+
+std::unique_ptr<Policy> makeTrainedPolicy(const std::string& path, const Environment& env, std::string& error) {
+    auto f = readPolicyFile(path, error);
+    return f ? makePolicy(*f, path, env, error) : nullptr;
 }
 
 }  // namespace seeker

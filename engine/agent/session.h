@@ -50,14 +50,8 @@ TrainOutcome trainGeneralist(const GeneralistConfig& cfg, const std::string& out
 // Where a generalist's checkpoint goes by default: ~/.cache/seeker-train/<policy's stem>.gckpt
 // (the folder made), outside any repository or shared folder.
 std::string defaultGeneralistCheckpoint(const std::string& policy);
-// What a generalist file says of itself; false when path is not one (or is damaged).
-struct GeneralistInfo {
-    std::string kind, observation, programVersion, command;
-    int64_t steps = 0, updates = 0, episodes = 0;
-    double validationFoundAll = -1, validationMedianSteps = 0;
-    GeneralistConfig config;
-};
-bool readGeneralistInfo(const std::string& path, GeneralistInfo& info, std::string& error);
+// What a generalist file says of itself (its header); false when path is not one (or is damaged).
+bool readGeneralistInfo(const std::string& path, GeneralistFileHeader& info, std::string& error);
 
 // "1.13.1": the LibTorch this build links.
 std::string torchVersion();

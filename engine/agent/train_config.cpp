@@ -1,7 +1,7 @@
 #include "agent/train_config.h"
 
 #include "core/file_io.h"
-#include "json/field_io.h"
+#include "scenario_io/field_io.h"
 
 namespace seeker {
 

@@ -8,7 +8,7 @@
 #include "agent/checkpoint.h"
 #include "core/file_io.h"
 #include "agent/torch_setup.h"
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 #include "store/store.h"
 
 namespace seeker {

@@ -102,4 +102,9 @@ private:
     std::string label_;
 };
 
+// The trainer's whole state to a checkpoint file (atomically) and back (agent/checkpoint.h's
+// format; trainer_checkpoint.cpp). A damaged or foreign file is refused with a reason.
+bool writeCheckpoint(Trainer& t, const std::string& path, std::string& error);
+bool readCheckpointInto(Trainer& t, const std::string& path, std::string& error);
+
 }  // namespace seeker

@@ -5,7 +5,7 @@
 #include <limits>
 #include <queue>
 
-#include "planning/grid.h"
+#include "grid/grid.h"
 
 namespace seeker {
 

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "env/environment.h"
-#include "planners/knowledge.h"
+#include "env/knowledge.h"
 
 namespace seeker {
 

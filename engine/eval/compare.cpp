@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "eval/statistics.h"
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 
 namespace seeker {
 

@@ -6,8 +6,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "bench/dijkstra_planner.h"
-#include "bench/time_optimal.h"
+#include "oracle/dijkstra_planner.h"
+#include "oracle/time_optimal.h"
 
 namespace seeker {
 

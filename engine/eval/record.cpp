@@ -1,7 +1,7 @@
 #include "eval/record.h"
 
 #include "eval/trajectories.h"
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 #include "store/store.h"
 
 namespace seeker {

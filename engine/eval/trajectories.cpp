@@ -6,7 +6,7 @@
 
 #include "core/file_io.h"
 #include "json/json_reader.h"
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 
 namespace seeker {
 

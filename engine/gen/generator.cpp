@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "core/rng.h"
-#include "geometry/shape.h"
-#include "scenario/validate.h"
+#include "scenario/obstacle.h"
+#include "scenario_io/validate.h"
 
 namespace seeker {
 

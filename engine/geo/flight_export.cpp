@@ -6,8 +6,9 @@
 #include <cstdio>
 #include <sstream>
 
-#include "json/field_io.h"
-#include "scenario/scenario_io.h"
+#include "scenario_io/field_io.h"
+#include "scenario_io/scenario_io.h"
+#include "scenario/obstacle.h"
 
 namespace seeker {
 

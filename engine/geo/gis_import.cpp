@@ -14,9 +14,9 @@
 
 #include "core/file_io.h"
 #include "gen/mission_generator.h"
-#include "json/field_io.h"
+#include "scenario_io/field_io.h"
 #include "geometry/polygon.h"
-#include "scenario/validate.h"
+#include "scenario_io/validate.h"
 
 namespace seeker {
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "geometry/shape.h"
 
 namespace seeker {
 
@@ -125,6 +124,39 @@ std::vector<int> mergeAcross(const std::vector<int>& A, const std::vector<int>& 
 }
 
 }  // namespace
+
+double polygonSignedArea(const std::vector<Vec2>& pts) {
+    double a = 0;
+    for (size_t i = 0; i < pts.size(); ++i) a += cross(pts[i], pts[(i + 1) % pts.size()]);
+    return 0.5 * a;
+}
+
+bool isConvexPolygon(const std::vector<Vec2>& pts, bool* ccw) {
+    const size_t n = pts.size();
+    if (n < 3) return false;
+    int sign = 0;
+    for (size_t i = 0; i < n; ++i) {
+        const Vec2& a = pts[i];
+        const Vec2& b = pts[(i + 1) % n];
+        const Vec2& c = pts[(i + 2) % n];
+        double z = cross(b - a, c - b);
+        double scale = (b - a).norm() * (c - b).norm();
+        if (scale <= 0 || std::fabs(z) <= 1e-12 * scale) return false;  // repeated or collinear
+        int s = z > 0 ? 1 : -1;
+        if (sign == 0) sign = s;
+        else if (s != sign) return false;
+    }
+    // A star polygon turns the same way at every vertex but winds more than once.
+    double turning = 0;
+    for (size_t i = 0; i < n; ++i) {
+        Vec2 e1 = pts[(i + 1) % n] - pts[i];
+        Vec2 e2 = pts[(i + 2) % n] - pts[(i + 1) % n];
+        turning += std::atan2(cross(e1, e2), e1.dot(e2));
+    }
+    if (std::fabs(std::fabs(turning) - 2 * kPi) > 1e-6) return false;
+    if (ccw) *ccw = sign > 0;
+    return true;
+}
 
 bool isSimplePolygon(const std::vector<Vec2>& pts, std::string* why, size_t* where) {
     auto fail = [&](const std::string& w, size_t at) {

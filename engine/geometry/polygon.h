@@ -14,6 +14,10 @@ namespace seeker {
 // first vertex involved.
 bool isSimplePolygon(const std::vector<Vec2>& pts, std::string* why = nullptr, size_t* where = nullptr);
 
+// Convexity of a closed polygon; ccw is set to its winding. Collinear runs are rejected.
+bool isConvexPolygon(const std::vector<Vec2>& pts, bool* ccw = nullptr);
+double polygonSignedArea(const std::vector<Vec2>& pts);
+
 // Even-odd membership (points on the boundary may go either way).
 bool pointInPolygon(const Vec2& p, const std::vector<Vec2>& pts);
 

@@ -1,7 +1,5 @@
 #include "geometry/shape.h"
 
-#include "geometry/polygon.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -31,88 +29,6 @@ Shape Shape::polygon(std::vector<Vec2> ccwVerts) {
     s.center = sum / double(s.verts.size());
     s.box = {lo, hi};
     return s;
-}
-
-double polygonSignedArea(const std::vector<Vec2>& pts) {
-    double a = 0;
-    for (size_t i = 0; i < pts.size(); ++i) a += cross(pts[i], pts[(i + 1) % pts.size()]);
-    return 0.5 * a;
-}
-
-bool isConvexPolygon(const std::vector<Vec2>& pts, bool* ccw) {
-    const size_t n = pts.size();
-    if (n < 3) return false;
-    int sign = 0;
-    for (size_t i = 0; i < n; ++i) {
-        const Vec2& a = pts[i];
-        const Vec2& b = pts[(i + 1) % n];
-        const Vec2& c = pts[(i + 2) % n];
-        double z = cross(b - a, c - b);
-        double scale = (b - a).norm() * (c - b).norm();
-        if (scale <= 0 || std::fabs(z) <= 1e-12 * scale) return false;  // repeated or collinear
-        int s = z > 0 ? 1 : -1;
-        if (sign == 0) sign = s;
-        else if (s != sign) return false;
-    }
-    // A star polygon turns the same way at every vertex but winds more than once.
-    double turning = 0;
-    for (size_t i = 0; i < n; ++i) {
-        Vec2 e1 = pts[(i + 1) % n] - pts[i];
-        Vec2 e2 = pts[(i + 2) % n] - pts[(i + 1) % n];
-        turning += std::atan2(cross(e1, e2), e1.dot(e2));
-    }
-    if (std::fabs(std::fabs(turning) - 2 * kPi) > 1e-6) return false;
-    if (ccw) *ccw = sign > 0;
-    return true;
-}
-
-std::vector<Vec2> obstacleOutline(const Obstacle& o) {
-    if (auto r = std::get_if<RectObstacle>(&o)) {
-        const double c = std::cos(r->angle), s = std::sin(r->angle);
-        const Vec2 ax(c, s), ay(-s, c);
-        const double hx = r->halfSize.x(), hy = r->halfSize.y();
-        return {r->center - hx * ax - hy * ay, r->center + hx * ax - hy * ay, r->center + hx * ax + hy * ay,
-                r->center - hx * ax + hy * ay};
-    }
-    if (auto p = std::get_if<PolygonObstacle>(&o)) {
-        std::vector<Vec2> pts = p->points;
-        if (polygonSignedArea(pts) < 0) std::reverse(pts.begin(), pts.end());
-        return pts;
-    }
-    return {};
-}
-
-const char* obstacleTypeName(const Obstacle& o) {
-    switch (o.index()) {
-        case 0: return "circle";
-        case 1: return "rect";
-        default: return "polygon";
-    }
-}
-
-Shape makeShape(const Obstacle& o) {
-    if (auto c = std::get_if<CircleObstacle>(&o)) return Shape::circle(c->center, c->radius);
-    return Shape::polygon(obstacleOutline(o));
-}
-
-std::vector<Shape> makeShapes(const Obstacle& o) {
-    const auto* pg = std::get_if<PolygonObstacle>(&o);
-    if (!pg || isConvexPolygon(pg->points)) return {makeShape(o)};
-    std::vector<Shape> out;
-    for (auto& piece : convexPieces(pg->points, 8)) out.push_back(Shape::polygon(std::move(piece)));
-    if (out.empty()) out.push_back(makeShape(o));
-    return out;
-}
-
-Aabb obstacleBounds(const Obstacle& o) {
-    if (std::get_if<CircleObstacle>(&o)) return makeShape(o).box;
-    const auto pts = obstacleOutline(o);
-    Aabb b{pts.front(), pts.front()};
-    for (const auto& q : pts) {
-        b.lo = b.lo.cwiseMin(q);
-        b.hi = b.hi.cwiseMax(q);
-    }
-    return b;
 }
 
 double signedDistance(const std::vector<Shape>& pieces, const Vec2& p) {

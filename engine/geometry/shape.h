@@ -4,7 +4,6 @@
 #include <vector>
 
 #include "core/vec.h"
-#include "scenario/scenario.h"
 
 namespace seeker {
 
@@ -19,13 +18,6 @@ struct Shape {
     static Shape polygon(std::vector<Vec2> ccwVerts);
 };
 
-// The convex shape of a circle, a rect or a convex polygon (for a non-convex polygon: its
-// convex hull's outline as given, which is wrong; use makeShapes).
-Shape makeShape(const Obstacle& o);
-// An obstacle as convex pieces whose union it is (one piece unless it is a non-convex polygon);
-// polygons with more than 8 vertices stay one exact piece when convex.
-std::vector<Shape> makeShapes(const Obstacle& o);
-Aabb obstacleBounds(const Obstacle& o);
 // Signed distance to the union of pieces (exact outside; inside, at least as negative as the deepest piece).
 double signedDistance(const std::vector<Shape>& pieces, const Vec2& p);
 
@@ -41,10 +33,6 @@ std::optional<double> rayEnter(const Shape& s, const Vec2& origin, const Vec2& d
 
 // True when the two shapes come closer than gap (or intersect).
 bool shapesCloserThan(const Shape& a, const Shape& b, double gap);
-
-// Convexity of a closed polygon; ccw is set to its winding. Collinear runs are rejected.
-bool isConvexPolygon(const std::vector<Vec2>& pts, bool* ccw = nullptr);
-double polygonSignedArea(const std::vector<Vec2>& pts);
 
 double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b);
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "belief/belief.h"
-#include "planning/grid.h"
+#include "grid/grid.h"
 #include "scenario/scenario.h"
 #include "sensing/detection.h"
 #include "world/world.h"

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "env/environment.h"
-#include "planning/grid.h"
+#include "grid/grid.h"
 
 namespace seeker {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "planners/flight.h"
-#include "planners/knowledge.h"
+#include "env/knowledge.h"
 
 namespace seeker {
 

@@ -12,7 +12,7 @@
 
 #include "env/rollout.h"
 #include "planners/flight.h"
-#include "planners/knowledge.h"
+#include "env/knowledge.h"
 #include "planners/pursuit.h"
 
 namespace seeker {

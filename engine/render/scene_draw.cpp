@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "geometry/shape.h"
+#include "scenario/obstacle.h"
 
 namespace seeker {
 

@@ -305,8 +305,4 @@ struct FieldVisitorDefaults {
 bool operator==(const Scenario& a, const Scenario& b);
 inline bool operator!=(const Scenario& a, const Scenario& b) { return !(a == b); }
 
-// Obstacle outlines for geometry: a circle, or a convex polygon in counter-clockwise order.
-std::vector<Vec2> obstacleOutline(const Obstacle& o);  // empty for circles
-const char* obstacleTypeName(const Obstacle& o);
-
 }  // namespace seeker

@@ -8,9 +8,9 @@
 #include "core/file_io.h"
 #include "core/hash.h"
 #include "eval/evaluate.h"
-#include "json/field_io.h"
+#include "scenario_io/field_io.h"
 #include "json/json_reader.h"
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 
 namespace seeker {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/rng.h"
-#include "planning/grid.h"
+#include "grid/grid.h"
 #include "scenario/scenario.h"
 #include "targets/route.h"
 #include "world/world.h"

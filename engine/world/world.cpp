@@ -1,4 +1,5 @@
 #include "world/world.h"
+#include "scenario/obstacle.h"
 
 #include <box2d/box2d.h>
 

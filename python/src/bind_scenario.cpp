@@ -4,8 +4,8 @@
 
 #include "common.h"
 #include "gen/mission_generator.h"
-#include "scenario/scenario_io.h"
-#include "scenario/validate.h"
+#include "scenario_io/scenario_io.h"
+#include "scenario_io/validate.h"
 
 namespace seeker::py {
 

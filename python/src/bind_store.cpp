@@ -1,7 +1,7 @@
 // The results store from Python, read-only: runs, their parameters, series and episodes as rows
 // (dicts and NumPy arrays; pandas takes them as they are, and is never required).
 #include "common.h"
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 #include "store/store.h"
 
 namespace seeker::py {

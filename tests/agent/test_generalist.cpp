@@ -8,7 +8,7 @@
 #include <set>
 #include <fstream>
 
-#include "agent/generalist.h"
+#include "agent/generalist_trainer.h"
 #include "agent/session.h"
 #include "core/file_io.h"
 #include "core/hash.h"
@@ -16,7 +16,7 @@
 #include "engine/test_util.h"
 #include "eval/evaluate.h"
 #include "gen/mission_generator.h"
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 #include "store/store.h"
 
 using namespace seeker;
@@ -118,9 +118,9 @@ TEST(Generalist, AShortTrainingWritesAPolicyThatFliesAnyMapAndResumes) {
     const TrainOutcome o = trainGeneralist(tinyFamily(3000), out, ckpt, false, "test", {}, {}, err);
     ASSERT_EQ(o.status, TrainStatus::Completed) << o.message;
     ASSERT_TRUE(std::filesystem::exists(out));
-    GeneralistInfo info;
+    GeneralistFileHeader info;
     ASSERT_TRUE(readGeneralistInfo(out, info, err)) << err;
-    EXPECT_EQ(info.kind, "policy");
+    EXPECT_EQ(info.kind, GeneralistFileKind::Policy);
     EXPECT_EQ(info.observation, SearchObservationLayout::layout().signature());
     EXPECT_EQ(info.steps, 3000);
     EXPECT_GT(info.updates, 1500);
@@ -212,9 +212,9 @@ TEST(Generalist, TheShippedPolicyLoadsChecksItsLayoutAndFindsTargets) {
     std::string expected;
     sum >> expected;
     EXPECT_EQ(sha256Hex(bytes), expected) << "the shipped policy differs from its recorded checksum";
-    GeneralistInfo info;
+    GeneralistFileHeader info;
     ASSERT_TRUE(readGeneralistInfo(path, info, err)) << err;
-    EXPECT_EQ(info.kind, "policy");
+    EXPECT_EQ(info.kind, GeneralistFileKind::Policy);
     EXPECT_EQ(info.observation, SearchObservationLayout::layout().signature());
     EXPECT_NE(info.command.find("train-generalist"), std::string::npos);
     int found = 0, episodes = 0, hits = 0;

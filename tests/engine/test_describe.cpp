@@ -9,7 +9,7 @@
 #include "render/axis.h"
 #include "render/scene_draw.h"
 #include "scenario/describe.h"
-#include "scenario/validate.h"
+#include "scenario_io/validate.h"
 
 using namespace seeker;
 

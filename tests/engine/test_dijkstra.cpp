@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "bench/dijkstra_planner.h"
+#include "oracle/dijkstra_planner.h"
 #include "eval/evaluate.h"
 #include "gen/generator.h"
 #include "test_util.h"

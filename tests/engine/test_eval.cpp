@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "bench/dijkstra_planner.h"
+#include "oracle/dijkstra_planner.h"
 #include "eval/benchmark.h"
 #include "eval/evaluate.h"
 #include "eval/trajectories.h"

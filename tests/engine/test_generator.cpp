@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
 #include "gen/generator.h"
-#include "geometry/shape.h"
-#include "scenario/scenario_io.h"
-#include "scenario/validate.h"
+#include "scenario/obstacle.h"
+#include "scenario_io/scenario_io.h"
+#include "scenario_io/validate.h"
 
 using namespace seeker;
 

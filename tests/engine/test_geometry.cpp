@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "geometry/polygon.h"
 #include "geometry/shape.h"
 #include "world/world.h"
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "bench/time_optimal.h"
+#include "oracle/time_optimal.h"
 #include "eval/evaluate.h"
 #include "eval/needs_search.h"
 #include "gen/mission_generator.h"

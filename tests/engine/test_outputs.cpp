@@ -14,7 +14,7 @@
 
 #include "core/file_io.h"
 #include "store/store.h"
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 #include "test_util.h"
 
 using namespace seeker;
@@ -116,7 +116,7 @@ TEST(Inputs, AFifoIsRefusedWithoutWaitingForAWriter) {
     EXPECT_NE(err.find("device"), std::string::npos) << err;
 }
 
-#include "bench/dijkstra_planner.h"
+#include "oracle/dijkstra_planner.h"
 #include "eval/trajectories.h"
 
 namespace {

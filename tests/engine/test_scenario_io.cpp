@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "core/file_io.h"
-#include "scenario/scenario_io.h"
-#include "scenario/validate.h"
+#include "scenario_io/scenario_io.h"
+#include "scenario_io/validate.h"
 #include "fs_faults.h"
 #include "test_util.h"
 

@@ -6,14 +6,14 @@
 #include <limits>
 #include <set>
 
-#include "belief/consistency.h"
+#include "eval/consistency.h"
 #include "core/rng.h"
 #include "gen/generator.h"
 #include "gen/mission_generator.h"
 #include "geometry/polygon.h"
 #include "geometry/shape.h"
-#include "scenario/scenario_io.h"
-#include "scenario/validate.h"
+#include "scenario_io/scenario_io.h"
+#include "scenario_io/validate.h"
 #include "test_util.h"
 
 using namespace seeker;

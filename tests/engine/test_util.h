@@ -2,7 +2,7 @@
 #include <string>
 
 #include "scenario/scenario.h"
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 
 namespace seeker::test {
 

@@ -3,11 +3,11 @@
 #include <sstream>
 
 #include "agent/train_config.h"
-#include "bench/time_optimal.h"
+#include "oracle/time_optimal.h"
 #include "env/environment.h"
 #include "eval/trajectories.h"
-#include "scenario/scenario_io.h"
-#include "scenario/validate.h"
+#include "scenario_io/scenario_io.h"
+#include "scenario_io/validate.h"
 
 namespace seeker::fuzz {
 

@@ -17,8 +17,9 @@
 #include "geo/flight_export.h"
 #include "geo/geo_image.h"
 #include "geo/gis_import.h"
-#include "scenario/scenario_io.h"
-#include "scenario/validate.h"
+#include "scenario_io/scenario_io.h"
+#include "scenario_io/validate.h"
+#include "scenario/obstacle.h"
 
 using namespace seeker;
 

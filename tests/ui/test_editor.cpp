@@ -27,7 +27,7 @@
 #include "report/report.h"
 #include "agent/session.h"
 #include <QTableWidget>
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 #include "store/store.h"
 #include "engine/fs_faults.h"
 #include "agent/train_config.h"

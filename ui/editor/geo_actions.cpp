@@ -25,7 +25,7 @@
 #include "geo/flight_export.h"
 #include "geo/geo_image.h"
 #include "geo/gis_import.h"
-#include "scenario/validate.h"
+#include "scenario_io/validate.h"
 
 namespace seeker::ui {
 

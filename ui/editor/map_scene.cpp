@@ -14,10 +14,10 @@
 
 #include "draw/qt_scene_painter.h"
 #include "geometry/polygon.h"
-#include "geometry/shape.h"
+#include "scenario/obstacle.h"
 #include "json/json_reader.h"
 #include "scenario/describe.h"
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 #include "sensing/detection.h"
 #include "world/world.h"
 

@@ -18,6 +18,7 @@
 
 #include "editor/map_scene.h"
 #include "json/json_reader.h"
+#include "scenario/obstacle.h"
 
 namespace seeker::ui {
 

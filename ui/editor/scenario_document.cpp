@@ -2,8 +2,8 @@
 
 #include <QFileInfo>
 
-#include "scenario/scenario_io.h"
-#include "scenario/validate.h"
+#include "scenario_io/scenario_io.h"
+#include "scenario_io/validate.h"
 #include "world/world.h"
 
 namespace seeker::ui {

@@ -19,7 +19,7 @@
 #include "core/install_paths.h"
 #include "editor/map_scene.h"
 #include "editor/scenario_document.h"
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 #include "store/store.h"
 
 namespace seeker::ui {

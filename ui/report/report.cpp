@@ -26,7 +26,7 @@
 #include "eval/evaluate.h"
 #include "eval/compare.h"
 #include "geometry/shape.h"
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 #include "seeker_version.h"
 #include "eval/seed_table.h"
 #include "eval/statistics.h"

@@ -9,9 +9,9 @@
 #include <optional>
 #include <vector>
 
-#include "bench/oracle.h"
+#include "oracle/oracle.h"
 #include "env/rollout.h"
-#include "planning/grid.h"
+#include "grid/grid.h"
 
 namespace seeker {
 

@@ -1,6 +1,7 @@
 #pragma once
-// The generalist: one SAC policy on the search observation, trained on a stream of random
-// missions (training seeds only), validated on held-out ones, flying any map (docs/agent.md).
+// The generalist's trainer: one SAC policy on the search observation, trained on a stream of
+// random missions (training seeds only), validated on held-out ones (docs/agent.md); its files
+// and the policy that flies them are agent/generalist_file.h's.
 // Training overlaps environment stepping and learning: a collector thread fills the replay
 // buffer with a copy of the actor, refreshed every 1000 steps, while the learner updates.
 #include <atomic>
@@ -11,6 +12,7 @@
 #include <string>
 
 #include "agent/generalist_config.h"
+#include "agent/generalist_file.h"
 #include "agent/replay_buffer.h"
 #include "agent/sac.h"
 #include "agent/train_types.h"
@@ -19,39 +21,6 @@
 #include "store/store.h"
 
 namespace seeker {
-
-constexpr const char* kGeneralistMagic = "SEEKGENL";  // 8 bytes: Seeker's blob container (core/blob_file.h)
-
-// A file of the generalist's, in Seeker's checksummed container: the header (format, kind
-// "policy" or "checkpoint", observation signature, settings, progress, the command) and the
-// networks' parameters (and for a checkpoint the critics, targets, Adam's moments, temperature)
-// as named float arrays. No LibTorch archive is read, so a hostile file meets only fuzzed code.
-struct GeneralistFileHeader {
-    std::string kind, observation, programVersion, command;
-    int64_t steps = 0, updates = 0, episodes = 0;
-    double validationFoundAll = -1, validationMedianSteps = 0;
-    GeneralistConfig config;
-};
-bool isGeneralistFile(const std::string& path);
-bool readGeneralistHeader(const std::string& path, GeneralistFileHeader& h, std::string& error);
-
-class GeneralistPolicy : public Policy {
-public:
-    // shield: the actor's moves pass through shieldAction (planners/flight.h), as flown in the
-    // product; false flies the bare actor (its figures are reported beside).
-    GeneralistPolicy(SacActor actor, const Environment& env, bool shield = true);
-    std::string name() const override { return "generalist"; }
-    Action act(const std::vector<float>& observation) override;
-
-private:
-    SacActor actor_;
-    SearchObservation obs_;
-    const Environment& env_;
-    bool shield_;
-    double maxStep_;
-    torch::Tensor in_;
-};
-std::unique_ptr<Policy> makeGeneralistPolicy(const std::string& path, const Environment& env, std::string& error);
 
 class GeneralistTrainer {
 public:

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <set>
@@ -13,6 +14,7 @@
 
 #include "core/diagnostic.h"
 #include "core/vec.h"
+#include "core/format.h"
 #include "json/json_reader.h"
 #include "scenario/scenario.h"
 
@@ -99,6 +101,23 @@ public:
             return error(key, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
         out = int(d);
     }
+    // A 64-bit count or seed: an integer (a whole-valued number below 2^53 too) that T holds.
+    template <class T>
+    void count(const char* key, T& out, T lo, T hi, const char*) {
+        const nlohmann::json* v = find(key);
+        if (!v) return;
+        if (!readCount(*v, out)) error(key, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", found " +
+                                                 (v->is_number() ? v->dump() : typeName(*v)));
+    }
+    // [lo, hi]: two integers (the range is the checker's).
+    void intRange(const char* key, int& lo, int& hi, int, int, const char*) {
+        const nlohmann::json* v = find(key);
+        if (!v) return;
+        int a = 0, b = 0;
+        if (!v->is_array() || v->size() != 2 || !readCount((*v)[0], a) || !readCount((*v)[1], b))
+            return typeError(key, "an array of two integers [min, max]", *v);
+        lo = a, hi = b;
+    }
     void vec(const char* key, Vec2& out, const char*) {
         const nlohmann::json* v = find(key);
         if (!v) return;
@@ -149,6 +168,25 @@ public:
         d.path = jsonPathJoin(path_, key);
         d.message = msg;
         errs_.push_back(std::move(d));
+    }
+    template <class T>
+    static bool readCount(const nlohmann::json& v, T& out) {
+        if (v.is_number_unsigned()) {
+            const uint64_t u = v.get<uint64_t>();
+            if (u > uint64_t(std::numeric_limits<T>::max())) return false;
+            return out = T(u), true;
+        }
+        if (v.is_number_integer()) {
+            const int64_t i = v.get<int64_t>();
+            if (i < 0 && !std::numeric_limits<T>::is_signed) return false;
+            if (i < int64_t(std::numeric_limits<T>::min()) || (i > 0 && uint64_t(i) > uint64_t(std::numeric_limits<T>::max()))) return false;
+            return out = T(i), true;
+        }
+        if (!v.is_number_float()) return false;
+        const double d = v.get<double>();
+        if (!(d == std::floor(d)) || std::fabs(d) > 9007199254740992.0) return false;
+        if (d < double(std::numeric_limits<T>::min()) || d > double(std::numeric_limits<T>::max())) return false;
+        return out = T(d), true;
     }
     static bool readVec(const nlohmann::json& v, Vec2& out) {
         if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) return false;
@@ -236,6 +274,9 @@ public:
         else out_[key] = v;
     }
     void integer(const char* key, int& v, int, int, const char*) { out_[key] = v; }
+    template <class T>
+    void count(const char* key, T& v, T, T, const char*) { out_[key] = v; }
+    void intRange(const char* key, int& lo, int& hi, int, int, const char*) { out_[key] = nlohmann::ordered_json::array({lo, hi}); }
     void vec(const char* key, Vec2& v, const char*) { out_[key] = nlohmann::ordered_json::array({v.x(), v.y()}); }
     template <class E>
     void choice(const char* key, E& v, std::initializer_list<std::pair<const char*, E>> options, const char*) {
@@ -253,12 +294,6 @@ public:
 private:
     nlohmann::ordered_json& out_;
 };
-
-inline std::string fmtNumber(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
 
 inline std::string rangeText(const Range& r) {
     const bool lo = std::isfinite(r.lo), hi = std::isfinite(r.hi);
@@ -299,6 +334,16 @@ public:
         if (v < lo || v > hi)
             add(key, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", found " +
                          std::to_string(v));
+    }
+    template <class T>
+    void count(const char* key, T& v, T lo, T hi, const char*) {
+        if (v < lo || v > hi)
+            add(key, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", found " + std::to_string(v));
+    }
+    void intRange(const char* key, int& lo, int& hi, int min, int max, const char*) {
+        if (lo < min || hi > max || lo > hi)
+            add(key, "must be [MIN, MAX] with " + std::to_string(min) + " <= MIN <= MAX <= " + std::to_string(max) + ", found [" +
+                         std::to_string(lo) + ", " + std::to_string(hi) + "]");
     }
     void vec(const char* key, Vec2& v, const char*) {
         if (!isFinite(v)) add(key, "must hold finite numbers");

@@ -1,4 +1,4 @@
-#include "scenario/validate.h"
+#include "scenario_io/validate.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,10 +6,10 @@
 #include <set>
 
 #include "geometry/polygon.h"
-#include "geometry/shape.h"
-#include "json/field_io.h"
+#include "scenario/obstacle.h"
+#include "scenario_io/field_io.h"
 #include "json/json_reader.h"
-#include "planning/grid.h"
+#include "grid/grid.h"
 #include "world/world.h"
 
 namespace seeker {

@@ -1,4 +1,4 @@
-#include "bench/oracle.h"
+#include "oracle/oracle.h"
 
 #include <algorithm>
 

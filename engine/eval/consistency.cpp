@@ -1,4 +1,4 @@
-#include "belief/consistency.h"
+#include "eval/consistency.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "planning/grid.h"
+#include "grid/grid.h"
 
 #include <algorithm>
 #include <cmath>

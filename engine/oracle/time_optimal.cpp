@@ -1,4 +1,4 @@
-#include "bench/time_optimal.h"
+#include "oracle/time_optimal.h"
 
 #include <algorithm>
 #include <chrono>

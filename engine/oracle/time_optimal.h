@@ -27,7 +27,7 @@
 #include <memory>
 #include <vector>
 
-#include "bench/oracle.h"
+#include "oracle/oracle.h"
 #include "env/rollout.h"
 
 namespace seeker {

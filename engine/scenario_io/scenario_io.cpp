@@ -1,13 +1,14 @@
-#include "scenario/scenario_io.h"
+#include "scenario_io/scenario_io.h"
 
 #include <cmath>
 #include <set>
 
 #include "core/file_io.h"
 #include "core/hash.h"
-#include "json/field_io.h"
+#include "scenario_io/field_io.h"
 #include "json/json_reader.h"
-#include "scenario/validate.h"
+#include "scenario_io/validate.h"
+#include "scenario/obstacle.h"
 
 namespace seeker {
 

@@ -1,4 +1,4 @@
-#include "bench/dijkstra_planner.h"
+#include "oracle/dijkstra_planner.h"
 
 #include <algorithm>
 #include <chrono>

@@ -1,4 +1,4 @@
-#include "agent/generalist.h"
+#include "agent/generalist_trainer.h"
 
 #include <algorithm>
 #include <chrono>
@@ -28,84 +28,6 @@ using clock_type = std::chrono::steady_clock;
 namespace {
 
 constexpr uint64_t kStreamMissions = 21, kStreamSampler = 22;
-constexpr size_t kMaxGeneralistFileBytes = size_t(256) << 20;
-
-ojson configJson(const GeneralistConfig& c) {
-    return {{"seed", c.seed},
-            {"steps", c.steps},
-            {"max_hours", c.maxHours},
-            {"threads", c.threads},
-            {"batch", c.batch},
-            {"buffer", c.buffer},
-            {"warmup", c.warmup},
-            {"updates_per_step", c.updatesPerStep},
-            {"eval_every", c.evalEvery},
-            {"eval_missions", c.evalMissions},
-            {"demonstrations", {{"share", c.demoShare}, {"final", c.demoFinal}, {"until", c.demoUntil}, {"bc_weight", c.bcWeight}, {"rl_weight", c.rlWeight}, {"batch", c.demoBatch}}},
-            {"episodes_per_mission", c.episodesPerMission},
-            {"targets", {c.minTargets, c.maxTargets}},
-            {"max_level", c.maxLevel},
-            {"world_size", c.worldSize},
-            {"reward", {{"approach", c.reward.approachWeight}, {"time", c.reward.timePenalty}, {"visit", c.reward.visitBonus}, {"gain", c.reward.gainWeight}, {"hit", c.reward.hitPenalty}}},
-            {"sac", {{"hidden", c.sac.hidden}, {"actor_lr", c.sac.actorLr}, {"critic_lr", c.sac.criticLr}, {"gamma", c.sac.gamma}, {"tau", c.sac.tau}}}};
-}
-
-void readConfigFields(const nlohmann::json& j, GeneralistConfig& c) {
-    c.seed = j.value("seed", c.seed);
-    c.steps = j.value("steps", c.steps);
-    c.maxHours = j.value("max_hours", c.maxHours);
-    c.threads = j.value("threads", c.threads);
-    c.batch = j.value("batch", c.batch);
-    c.buffer = j.value("buffer", c.buffer);
-    c.warmup = j.value("warmup", c.warmup);
-    c.updatesPerStep = j.value("updates_per_step", c.updatesPerStep);
-    c.evalEvery = j.value("eval_every", c.evalEvery);
-    c.evalMissions = j.value("eval_missions", c.evalMissions);
-    c.episodesPerMission = j.value("episodes_per_mission", c.episodesPerMission);
-    if (j.contains("demonstrations")) {
-        const auto& d = j["demonstrations"];
-        c.demoShare = d.value("share", c.demoShare), c.demoFinal = d.value("final", c.demoFinal), c.demoUntil = d.value("until", c.demoUntil);
-        c.bcWeight = d.value("bc_weight", c.bcWeight), c.rlWeight = d.value("rl_weight", c.rlWeight), c.demoBatch = d.value("batch", c.demoBatch);
-    }
-    if (j.contains("targets") && j["targets"].is_array() && j["targets"].size() == 2) c.minTargets = j["targets"][0], c.maxTargets = j["targets"][1];
-    c.maxLevel = j.value("max_level", c.maxLevel);
-    c.worldSize = j.value("world_size", c.worldSize);
-    if (j.contains("sac")) c.sac.hidden = j["sac"].value("hidden", c.sac.hidden), c.sac.gamma = j["sac"].value("gamma", c.sac.gamma);
-}
-
-// A header's settings: false when a field has the wrong type (a damaged or crafted file).
-bool readConfig(const nlohmann::json& j, GeneralistConfig& c) {
-    try {
-        readConfigFields(j, c);
-        return c.minTargets >= 1 && c.maxTargets >= c.minTargets && c.maxTargets <= 64 && c.maxLevel >= 1 && c.maxLevel <= 4;
-    } catch (const nlohmann::json::exception&) {
-        return false;
-    }
-}
-
-// The file, checked: the container's checksums, the format, this observation layout.
-bool openFile(const std::string& path, BlobFile& f, std::string& bytes, std::string& error) {
-    if (!readFileLimited(path, kMaxGeneralistFileBytes, bytes, error)) return false;
-    std::string why;
-    if (!f.parse(bytes, kGeneralistMagic, why)) return error = "not a sound Seeker generalist file: " + why, false;
-    const nlohmann::json& h = f.header();
-    if (!h.is_object() || h.value("format", "") != "seeker-generalist" || h.value("version", 0) != 1)
-        return error = "not a Seeker generalist file of version 1", false;
-    if (h.value("observation", "") != SearchObservationLayout::layout().signature())
-        return error = "the generalist was trained on observation layout " + h.value("observation", std::string("?")) + ", this Seeker builds " +
-                       SearchObservationLayout::layout().signature(),
-               false;
-    GeneralistConfig c;
-    if (!h.contains("config") || !h["config"].is_object() || !readConfig(h["config"], c)) return error = "the generalist file's settings are damaged", false;
-    try {
-        (void)h.value("steps", int64_t(0)), (void)h.value("updates", int64_t(0)), (void)h.value("episodes", int64_t(0));
-        (void)h.value("validation_found_all", 0.0), (void)h.value("validation_median_steps", 0.0), (void)h.value("kind", std::string());
-        (void)h.value("command", std::string()), (void)h.value("program_version", std::string());
-    } catch (const nlohmann::json::exception&) {
-        return error = "the generalist file's header is damaged", false;
-    }
-    return true;
-}
 
 // Uniform in the disk of unit actions (as the DDPG trainer's warm-up draws).
 std::array<float, 2> randomUnit(Rng& rng) {
@@ -115,69 +37,6 @@ std::array<float, 2> randomUnit(Rng& rng) {
 
 }  // namespace
 
-bool isGeneralistFile(const std::string& path) {
-    std::string text, err;
-    if (!checkRegularFile(path, kMaxGeneralistFileBytes, err)) return false;
-    FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) return false;
-    char buf[32] = {0};
-    const size_t n = std::fread(buf, 1, 8, f);
-    std::fclose(f);
-    return n == 8 && std::memcmp(buf, kGeneralistMagic, 8) == 0;
-}
-
-bool readGeneralistHeader(const std::string& path, GeneralistFileHeader& h, std::string& error) {
-    BlobFile f;
-    std::string bytes;
-    if (!openFile(path, f, bytes, error)) return false;
-    const nlohmann::json& j = f.header();
-    h.kind = j.value("kind", "");
-    h.observation = j.value("observation", "");
-    h.programVersion = j.value("program_version", "");
-    h.command = j.value("command", "");
-    h.steps = j.value("steps", int64_t(0));
-    h.updates = j.value("updates", int64_t(0));
-    h.episodes = j.value("episodes", int64_t(0));
-    h.validationFoundAll = j.value("validation_found_all", -1.0);
-    h.validationMedianSteps = j.value("validation_median_steps", 0.0);
-    if (j.contains("config")) readConfig(j["config"], h.config);
-    return true;
-}
-
-GeneralistPolicy::GeneralistPolicy(SacActor actor, const Environment& env, bool shield)
-    : actor_(std::move(actor)), obs_(UavKnowledge(env)), env_(env), shield_(shield), maxStep_(env.scenario().uav.maxStep) {
-    in_ = torch::empty({1, SearchObservationLayout::kSize});
-}
-
-Action GeneralistPolicy::act(const std::vector<float>&) {
-    torch::NoGradGuard ng;
-    const auto& o = obs_.build();
-    std::memcpy(in_.data_ptr<float>(), o.data(), sizeof(float) * o.size());
-    const torch::Tensor u = torch::tanh(actor_->forward(in_).first);
-    const float* p = u.data_ptr<float>();
-    const Action a = actionFromUnit(p[0], p[1], maxStep_);
-    return shield_ ? shieldAction(env_.world(), env_.uav(), a, env_.scenario().uav.bodyRadius) : a;
-}
-
-std::unique_ptr<Policy> makeGeneralistPolicy(const std::string& path, const Environment& env, std::string& error) {
-    BlobFile f;
-    std::string bytes;
-    if (!openFile(path, f, bytes, error)) return nullptr;
-    if (!env.mission()->belief()) return error = "the generalist needs the belief, and this mission was built without it", nullptr;
-    GeneralistConfig cfg;
-    readConfig(f.header()["config"], cfg);
-    if (cfg.sac.hidden < 1 || cfg.sac.hidden > 4096) return error = "the generalist file's network size is out of range", nullptr;
-    SacActor actor(cfg.sac.hidden);
-    std::string why;
-    if (!SacAgent::readModule(f, "actor", *actor, why)) return error = "the generalist's actor cannot be read: " + why, nullptr;
-    actor->eval();
-    useSingleThreadedMath();
-    return std::make_unique<GeneralistPolicy>(actor, env);
-}
-
-}  // namespace seeker
-
-namespace seeker {
 
 // The collector: its own copy of the actor, a stream of training missions, one episode at a time.
 struct GeneralistTrainer::Collector {
@@ -408,49 +267,38 @@ GeneralistProgress GeneralistTrainer::validate() {
 
 bool GeneralistTrainer::writeFile(const std::string& path, bool full, std::string& error) {
     BlobFileWriter w;
-    int64_t updates = 0;
-    nlohmann::json adam = nlohmann::json::object();
+    GeneralistFileHeader h;
     {
         std::lock_guard<std::mutex> lock(weightsMutex_);
-        if (full) agent_->writeBlobs(w, updates, adam);
-        else SacAgent::writeModule(w, "actor", *agent_->actor()), updates = agent_->updates();
+        if (full) agent_->writeBlobs(w, h.updates, h.adamSteps);
+        else SacAgent::writeModule(w, "actor", *agent_->actor()), h.updates = agent_->updates();
     }
-    const nlohmann::json header = {{"format", "seeker-generalist"},
-                                   {"version", 1},
-                                   {"kind", full ? "checkpoint" : "policy"},
-                                   {"observation", SearchObservationLayout::layout().signature()},
-                                   {"program_version", SEEKER_VERSION},
-                                   {"command", command_},
-                                   {"steps", steps_.load()},
-                                   {"updates", updates},
-                                   {"episodes", episodes_.load()},
-                                   {"validation_found_all", bestFoundAll_},
-                                   {"validation_median_steps", bestSteps_ < 1e299 ? bestSteps_ : 0.0},
-                                   {"adam_steps", adam},
-                                   {"config", nlohmann::json::parse(configJson(cfg_).dump())}};
-    return writeFileAtomic(path, w.finish(kGeneralistMagic, header), error);
+    h.kind = full ? GeneralistFileKind::Checkpoint : GeneralistFileKind::Policy;
+    h.programVersion = SEEKER_VERSION;
+    h.command = command_;
+    h.steps = steps_.load();
+    h.episodes = episodes_.load();
+    h.validationFoundAll = bestFoundAll_;
+    h.validationMedianSteps = bestSteps_ < 1e299 ? bestSteps_ : 0.0;
+    h.config = cfg_;
+    return writeFileAtomic(path, w.finish(kGeneralistMagic, generalistHeaderJson(h)), error);
 }
 
 bool GeneralistTrainer::resume(std::string& error) {
-    BlobFile f;
-    std::string bytes;
-    if (!openFile(checkpoint_, f, bytes, error)) return error = "the checkpoint " + checkpoint_ + ": " + error, false;
-    const nlohmann::json& header = f.header();
-    if (header.value("kind", "") != "checkpoint") return error = checkpoint_ + " is a policy, not a training checkpoint", false;
-    GeneralistConfig saved;
-    readConfig(header["config"], saved);  // checked by openFile
-    if (saved.seed != cfg_.seed || saved.sac.hidden != cfg_.sac.hidden)
-        return error = "the checkpoint was made with seed " + std::to_string(saved.seed) + " and " + std::to_string(saved.sac.hidden) +
+    auto f = GeneralistFile::read(checkpoint_, error);
+    if (!f) return error = "the checkpoint " + checkpoint_ + ": " + error, false;
+    const GeneralistFileHeader& h = f->header();
+    if (h.kind != GeneralistFileKind::Checkpoint) return error = checkpoint_ + " is a policy, not a training checkpoint", false;
+    if (h.config.seed != cfg_.seed || h.config.sac.hidden != cfg_.sac.hidden)
+        return error = "the checkpoint was made with seed " + std::to_string(h.config.seed) + " and " + std::to_string(h.config.sac.hidden) +
                        " hidden units; give the same to resume",
                false;
     std::string why;
-    const nlohmann::json adam = header.contains("adam_steps") ? header["adam_steps"] : nlohmann::json::object();
-    if (!agent_->readBlobs(f, header.value("updates", int64_t(0)), adam, why)) return error = "the checkpoint cannot be read: " + why, false;
-    steps_ = header.value("steps", int64_t(0));
-    episodes_ = header.value("episodes", int64_t(0));
-    bestFoundAll_ = header.value("validation_found_all", -1.0);
-    const double s = header.value("validation_median_steps", 0.0);
-    bestSteps_ = bestFoundAll_ >= 0 ? s : 1e300;
+    if (!agent_->readBlobs(f->blobs(), h.updates, h.adamSteps, why)) return error = "the checkpoint cannot be read: " + why, false;
+    steps_ = h.steps;
+    episodes_ = h.episodes;
+    bestFoundAll_ = h.validationFoundAll;
+    bestSteps_ = bestFoundAll_ >= 0 ? h.validationMedianSteps : 1e300;
     return true;
 }
 
@@ -621,7 +469,7 @@ TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
 bool GeneralistTrainer::beginRecord(Store* store, std::string& error) {
     store_ = store;
     if (!store_) return true;
-    Status s = store_->beginRun("train-generalist", 0, int64_t(cfg_.seed), configJson(cfg_).dump(), runId_);
+    Status s = store_->beginRun("train-generalist", 0, int64_t(cfg_.seed), generalistConfigJson(cfg_).dump(), runId_);
     if (s)
         s = store_->setParams(runId_, {{"policy", out_},
                                        {"checkpoint", checkpoint_},

@@ -1,0 +1,115 @@
+#include "agent/generalist_file.h"
+
+#include <cstring>
+
+#include "agent/torch_setup.h"
+#include "core/file_io.h"
+#include "planners/flight.h"
+#include "scenario_io/field_io.h"
+
+namespace seeker {
+
+namespace {
+
+constexpr const char* kFormat = "seeker-generalist";
+constexpr int kVersion = 1;
+
+const char* kindName(GeneralistFileKind k) { return k == GeneralistFileKind::Checkpoint ? "checkpoint" : "policy"; }
+
+// The header's fields by type; false with the reason on the first wrong one.
+bool readHeader(const nlohmann::json& h, GeneralistFileHeader& out, std::string& error) {
+    try {
+        const std::string kind = h.value("kind", std::string());
+        if (kind != "policy" && kind != "checkpoint") return error = "the generalist file's kind is neither policy nor checkpoint", false;
+        out.kind = kind == "checkpoint" ? GeneralistFileKind::Checkpoint : GeneralistFileKind::Policy;
+        out.observation = h.value("observation", std::string());
+        out.programVersion = h.value("program_version", std::string());
+        out.command = h.value("command", std::string());
+        out.steps = h.value("steps", int64_t(0));
+        out.updates = h.value("updates", int64_t(0));
+        out.episodes = h.value("episodes", int64_t(0));
+        out.validationFoundAll = h.value("validation_found_all", -1.0);
+        out.validationMedianSteps = h.value("validation_median_steps", 0.0);
+        if (h.contains("adam_steps")) out.adamSteps = h["adam_steps"];
+    } catch (const nlohmann::json::exception&) {
+        return error = "the generalist file's header is damaged", false;
+    }
+    if (!h.contains("config") || !h["config"].is_object()) return error = "the generalist file's settings are missing", false;
+    std::vector<Diagnostic> errs;
+    FieldReader r(h["config"], "config", errs);
+    out.config.fields(r);
+    r.finish();
+    for (auto& d : validateGeneralistConfig(out.config)) errs.push_back(std::move(d));
+    if (!errs.empty()) return error = "the generalist file's settings are damaged: " + errs.front().path + " " + errs.front().message, false;
+    return true;
+}
+
+}  // namespace
+
+nlohmann::json generalistHeaderJson(const GeneralistFileHeader& h) {
+    const nlohmann::ordered_json config = generalistConfigJson(h.config);
+    return {{"format", kFormat},
+            {"version", kVersion},
+            {"kind", kindName(h.kind)},
+            {"observation", SearchObservationLayout::layout().signature()},
+            {"program_version", h.programVersion},
+            {"command", h.command},
+            {"steps", h.steps},
+            {"updates", h.updates},
+            {"episodes", h.episodes},
+            {"validation_found_all", h.validationFoundAll},
+            {"validation_median_steps", h.validationMedianSteps},
+            {"adam_steps", h.adamSteps},
+            {"config", nlohmann::json::parse(config.dump())}};
+}
+
+bool hasGeneralistMagic(std::string_view bytes) { return bytes.size() >= 8 && std::memcmp(bytes.data(), kGeneralistMagic, 8) == 0; }
+
+std::unique_ptr<GeneralistFile> GeneralistFile::parse(std::string bytes, std::string& error) {
+    std::unique_ptr<GeneralistFile> f(new GeneralistFile);
+    f->bytes_ = std::move(bytes);
+    std::string why;
+    if (!f->blobs_.parse(f->bytes_, kGeneralistMagic, why)) return error = "not a sound Seeker generalist file: " + why, nullptr;
+    const nlohmann::json& h = f->blobs_.header();
+    if (!h.is_object() || h.value("format", "") != kFormat || h.value("version", 0) != kVersion)
+        return error = "not a Seeker generalist file of version 1", nullptr;
+    if (h.value("observation", "") != SearchObservationLayout::layout().signature())
+        return error = "the generalist was trained on observation layout " + h.value("observation", std::string("?")) + ", this Seeker builds " +
+                       SearchObservationLayout::layout().signature(),
+               nullptr;
+    if (!readHeader(h, f->header_, error)) return nullptr;
+    return f;
+}
+
+std::unique_ptr<GeneralistFile> GeneralistFile::read(const std::string& path, std::string& error) {
+    std::string bytes;
+    if (!readFileLimited(path, kMaxGeneralistFileBytes, bytes, error)) return nullptr;
+    return parse(std::move(bytes), error);
+}
+
+GeneralistPolicy::GeneralistPolicy(SacActor actor, const Environment& env, bool shield)
+    : actor_(std::move(actor)), obs_(UavKnowledge(env)), env_(env), shield_(shield), maxStep_(env.scenario().uav.maxStep) {
+    in_ = torch::empty({1, SearchObservationLayout::kSize});
+}
+
+Action GeneralistPolicy::act(const std::vector<float>&) {
+    torch::NoGradGuard ng;
+    const auto& o = obs_.build();
+    std::memcpy(in_.data_ptr<float>(), o.data(), sizeof(float) * o.size());
+    const torch::Tensor u = torch::tanh(actor_->forward(in_).first);
+    const float* p = u.data_ptr<float>();
+    const Action a = actionFromUnit(p[0], p[1], maxStep_);
+    return shield_ ? shieldAction(env_.world(), env_.uav(), a, env_.scenario().uav.bodyRadius) : a;
+}
+
+std::unique_ptr<Policy> makeGeneralistPolicy(const GeneralistFile& f, const Environment& env, std::string& error) {
+    if (!env.mission()->belief()) return error = "the generalist needs the belief, and this mission was built without it", nullptr;
+    SacActor actor(f.header().config.sac.hidden);  // in range: the file was checked
+    std::string why;
+    if (!SacAgent::readModule(f.blobs(), "actor", *actor, why)) return error = "the generalist's actor cannot be read: " + why, nullptr;
+    actor->eval();
+    useSingleThreadedMath();
+    return std::make_unique<GeneralistPolicy>(actor, env);
+}
+
+}  // namespace seeker

@@ -1,0 +1,68 @@
+#pragma once
+// The generalist's files (docs/agent.md, "The generalist"), in Seeker's checksummed container
+// (core/blob_file.h) with magic "SEEKGENL": a JSON header (format, kind "policy" or
+// "checkpoint", observation signature, settings, progress, the command) and the networks'
+// parameters (for a checkpoint also the critics, targets, Adam's moments, temperature) as named
+// float arrays. No LibTorch archive is read, so a hostile file meets only fuzzed code.
+// GeneralistPolicy flies a file's actor.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "agent/generalist_config.h"
+#include "agent/sac.h"
+#include "core/blob_file.h"
+#include "env/rollout.h"
+#include "env/search_observation.h"
+
+namespace seeker {
+
+constexpr const char* kGeneralistMagic = "SEEKGENL";  // 8 bytes
+constexpr size_t kMaxGeneralistFileBytes = size_t(256) << 20;
+
+// The header as written (format "seeker-generalist" version 1, this build's observation layout).
+nlohmann::json generalistHeaderJson(const GeneralistFileHeader& h);
+
+// A file read and checked once: its bytes, the container over them, the header.
+class GeneralistFile {
+public:
+    GeneralistFile(const GeneralistFile&) = delete;
+    GeneralistFile& operator=(const GeneralistFile&) = delete;
+    // Null with a sentence when the bytes are not a sound generalist file of this build's
+    // observation layout with settings in range; path only names them.
+    static std::unique_ptr<GeneralistFile> parse(std::string bytes, std::string& error);
+    static std::unique_ptr<GeneralistFile> read(const std::string& path, std::string& error);
+    const GeneralistFileHeader& header() const { return header_; }
+    const BlobFile& blobs() const { return blobs_; }
+
+private:
+    GeneralistFile() = default;
+    std::string bytes_;  // blobs_ views into these
+    BlobFile blobs_;
+    GeneralistFileHeader header_;
+};
+
+// True when the bytes begin with the generalist's magic.
+bool hasGeneralistMagic(std::string_view bytes);
+
+class GeneralistPolicy : public Policy {
+public:
+    // shield: the actor's moves pass through shieldAction (planners/flight.h), as flown in the
+    // product; false flies the bare actor (its figures are reported beside).
+    GeneralistPolicy(SacActor actor, const Environment& env, bool shield = true);
+    std::string name() const override { return "generalist"; }
+    Action act(const std::vector<float>& observation) override;
+
+private:
+    SacActor actor_;
+    SearchObservation obs_;
+    const Environment& env_;
+    bool shield_;
+    double maxStep_;
+    torch::Tensor in_;
+};
+std::unique_ptr<Policy> makeGeneralistPolicy(const GeneralistFile& f, const Environment& env, std::string& error);
+
+}  // namespace seeker

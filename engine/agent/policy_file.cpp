@@ -1,0 +1,38 @@
+#include "agent/policy_file.h"
+
+#include <algorithm>
+
+#include "agent/trainer.h"
+#include "core/file_io.h"
+
+namespace seeker {
+
+std::unique_ptr<PolicyFile> readPolicyFile(const std::string& path, std::string& error) {
+    std::string bytes, why;
+    if (!readFileLimited(path, std::max(kMaxCheckpointBytes, kMaxGeneralistFileBytes), bytes, why)) return error = path + ": " + why, nullptr;
+    auto out = std::make_unique<PolicyFile>();
+    if (hasGeneralistMagic(bytes)) {
+        if (bytes.size() > kMaxGeneralistFileBytes)
+            return error = path + ": larger than a generalist file can be (" + std::to_string(kMaxGeneralistFileBytes >> 20) + " MiB)", nullptr;
+        out->kind = PolicyFileKind::Generalist;
+        out->generalist = GeneralistFile::parse(std::move(bytes), why);
+        if (!out->generalist) return error = path + ": " + why, nullptr;
+        return out;
+    }
+    out->perMap = loadPolicyBytes(bytes, path, error);  // its messages name the path
+    if (!out->perMap) return nullptr;
+    return out;
+}
+
+std::unique_ptr<Policy> makePolicy(const PolicyFile& file, const std::string& path, const Environment& env, std::string& error) {
+    if (file.kind == PolicyFileKind::Generalist) {
+        auto g = makeGeneralistPolicy(*file.generalist, env, error);
+        if (!g) error = path + ": " + error;
+        return g;
+    }
+    const LoadedPolicy& p = *file.perMap;
+    if (!policyFits(p, env, error)) return error = path + ": " + error, nullptr;
+    return std::make_unique<ActorPolicy>(p.actor, env.scenario().uav.maxStep, p.config.algorithm == Algorithm::Td3 ? "td3" : "ddpg");
+}
+
+}  // namespace seeker

@@ -1,0 +1,29 @@
+#pragma once
+// The one way a trained policy's file is opened: read once (within the larger of the two
+// formats' limits), told apart by its magic, checked once, then flown or described.
+//   "SEEKGENL"  the generalist (agent/generalist_file.h): flies any map
+//   "SEEKCKPT"  a per-map checkpoint (agent/checkpoint.h): flies the layout it was trained on
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "agent/checkpoint.h"
+#include "agent/generalist_file.h"
+
+namespace seeker {
+
+enum class PolicyFileKind { PerMap, Generalist };
+
+struct PolicyFile {
+    PolicyFileKind kind = PolicyFileKind::PerMap;
+    std::optional<LoadedPolicy> perMap;           // kind PerMap
+    std::unique_ptr<GeneralistFile> generalist;   // kind Generalist
+};
+
+// Null with "PATH: what is wrong" when the file cannot be read or is neither kind, sound.
+std::unique_ptr<PolicyFile> readPolicyFile(const std::string& path, std::string& error);
+
+// A Policy flying the file's actor on env; null with "PATH: why" when it cannot fly it.
+std::unique_ptr<Policy> makePolicy(const PolicyFile& file, const std::string& path, const Environment& env, std::string& error);
+
+}  // namespace seeker
