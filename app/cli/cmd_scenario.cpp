@@ -69,14 +69,6 @@ std::string fmtNum(double v) {
     return os.str();
 }
 
-const char* occlusionName(Occlusion o) {
-    switch (o) {
-        case Occlusion::Block: return "block";
-        case Occlusion::Attenuate: return "attenuate";
-        default: return "none";
-    }
-}
-
 int info(const Argv& a) {
     Args args;
     std::string err;
@@ -106,9 +98,10 @@ int info(const Argv& a) {
             j["uav_start"] = {{"area", areaJson(*s.uav.startArea)}, {"free_area", freeArea(world, *s.uav.startArea, s.uav.bodyRadius)}};
         else j["uav_start"] = {{"point", {s.uav.start.x(), s.uav.start.y()}}};
         j["motion_mode"] = s.targets.motion.mode == MotionMode::Roam ? "roam" : "goal";
-        j["occlusion"] = occlusionName(s.sensing.occlusion);
-        j["detection"] = s.sensing.detection == Detection::Probabilistic ? "probabilistic" : "deterministic";
+        j["occlusion"] = det.occlusionName();
+        j["detection"] = det.detectionName();
         j["visit_distance"] = det.visitDistance();
+        j["sweep_width"] = det.sweepWidth(s.uav.maxStep);
         j["d_max"] = det.dMax();
         j["observation_size"] = env.layout().size();
         j["observation_signature"] = env.layout().signature();
@@ -139,15 +132,13 @@ int info(const Argv& a) {
               << (s.uav.startArea ? describeArea(*s.uav.startArea) + " (free area " + fmtNum(freeArea(world, *s.uav.startArea, s.uav.bodyRadius)) + " unit^2)"
                                   : "(" + fmtNum(s.uav.start.x()) + ", " + fmtNum(s.uav.start.y()) + ")")
               << ", L = " << s.uav.maxStep << ", body radius " << s.uav.bodyRadius << "\n"
-              << "detection:    occlusion " << occlusionName(s.sensing.occlusion) << ", "
-              << (s.sensing.detection == Detection::Probabilistic ? "probabilistic (d_ref " + fmtNum(s.sensing.dRef) + ")" : std::string("deterministic"))
-              << "\n"
+              << "detection:    occlusion " << det.occlusionText() << ", " << det.detectionText() << "\n"
               << "targets:      " << s.targets.count << " (alpha " << s.targets.motion.alpha << ", beta " << s.targets.motion.beta
               << ", speed cap " << (std::isinf(s.targets.motion.maxSpeed) ? std::string("none") : fmtNum(s.targets.motion.maxSpeed))
               << ")\n"
-              << "sensing:      D = " << s.sensing.k << " / max(d, " << s.sensing.d0 << ")^4 within r = " << s.sensing.foRadius
-              << "; visit at D >= " << s.sensing.dMin << " (d <= " << std::setprecision(4) << det.visitDistance() << ")\n"
-              << std::setprecision(6) << "episode:      T = " << s.episode.maxSteps << " steps\n"
+              << "sensing:      " << det.confidenceText() << "; sweep width W = " << fmtNum(std::round(det.sweepWidth(s.uav.maxStep) * 100) / 100)
+              << " per pass of step L\n"
+              << "episode:      T = " << s.episode.maxSteps << " steps\n"
               << "observation:  " << env.layout().size() << " values: " << env.layout().signature() << "\n";
     if (s.geo)
         std::cout << "geo:          (0, 0) at " << formatLatLon({s.geo->latitude, s.geo->longitude}) << ", x axis bearing "

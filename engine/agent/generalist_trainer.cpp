@@ -138,7 +138,7 @@ struct GeneralistTrainer::Collector {
     double gain(const std::vector<float>& pre, double preMass) {
         const BeliefModel* m = env->mission()->belief();
         if (!m || preMass <= 0) return 0.0;
-        m->visibleCells(env->uav(), env->scenario().sensing.foRadius, [&](int i) { return pre[size_t(i)] > 0; }, visible);
+        m->visibleCells(env->uav(), env->detector().radius(), [&](int i) { return pre[size_t(i)] > 0; }, visible);
         double g = 0;
         for (const auto& [c, d] : visible) g += pre[size_t(c)];
         return g / preMass;

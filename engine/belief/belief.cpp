@@ -94,7 +94,7 @@ void BeliefModel::markFreeCells(const World& world) {
 
 // The occupancy grid that lines of sight are traced through, when obstacles block the view.
 void BeliefModel::buildLineOfSight(const Scenario& s, const World& world) {
-    occludes_ = s.sensing.occlusion == Occlusion::Block;
+    occludes_ = Detector(s.sensing).blockedByObstacles();
     if (occludes_) {
         lcell_ = std::max(0.25, std::max(s.world.width, s.world.height) / 2048.0);
         OccupancyGrid los(world, lcell_, lcell_ * std::sqrt(0.5) + 1e-9);
@@ -331,14 +331,13 @@ void Belief::observe(const BeliefModel& m, const Detector& det, const Vec2& uav,
             if (active_[i] && !sighted[i] && grids_[i][size_t(idx)] > 0) return true;
         return false;
     };
-    const SensingConfig& sc = det.config();
-    m.visibleCells(uav, sc.foRadius, interest, visible_);
-    const bool deterministic = sc.detection == Detection::Deterministic;
+    m.visibleCells(uav, det.radius(), interest, visible_);
+    const bool deterministic = !det.probabilistic();
     for (size_t i = 0; i < grids_.size(); ++i) {
         if (!active_[i] || sighted[i]) continue;
         std::vector<float>& g = grids_[i];
         for (const auto& [idx, d] : visible_) {
-            const float keep = deterministic ? 0.0f : float(std::exp(-det.confidence(d) / sc.dRef));
+            const float keep = deterministic ? 0.0f : float(det.missProbability(det.confidence(d)));
             g[size_t(idx)] *= keep;
         }
         const Box& bx = boxes_[i];

@@ -89,7 +89,7 @@ void Environment::buildLayout() {
         {"targets", h * ObservationLayout::kPerTarget,
          "per target: seen now, D/D_max, dx/r, dy/r (seen now, else 0), visited, ever seen, "
          "last-seen dx, dy divided by the world's larger side, steps since seen / T"},
-        {"rays", s.sensing.rays, "distance to the nearest obstacle or edge along evenly spaced rays, divided by r"},
+        {"rays", Detector(s.sensing).rays(), "distance to the nearest obstacle or edge along evenly spaced rays, divided by r"},
     };
     obs_.assign(size_t(layout_.size()), 0.0f);
 }
@@ -134,15 +134,14 @@ void Environment::reset(uint64_t seed) {
 // probabilistic detection sees each with p = 1 - exp(-D / d_ref), one uniform draw per target
 // and step from the episode seed whether or not it is in sight (so planners share the draws).
 double Environment::sensedConfidence(const Mission& m, const Vec2& uav, const Vec2& p, double draw) {
-    const SensingConfig& sc = m.scenario().sensing;
-    double D = m.detector().sense(m.world(), uav, p);
-    if (sc.detection == Detection::Probabilistic && D > 0 && draw >= 1.0 - std::exp(-D / sc.dRef)) D = 0.0;
-    return D;
+    const Detector& det = m.detector();
+    const double D = det.sense(m.world(), uav, p);
+    return det.detects(D, draw) ? D : 0.0;
 }
 
 std::vector<double> Environment::detectionDrawsForOracle() const {
     std::vector<double> draws;
-    if (scenario().sensing.detection != Detection::Probabilistic) return draws;
+    if (!detector().probabilistic()) return draws;
     Rng rng = Rng::derived(seed_, kStreamDetection);
     draws.resize(size_t(scenario().episode.maxSteps + 1) * conf_.size());
     for (double& u : draws) u = rng.uniform();
@@ -150,7 +149,7 @@ std::vector<double> Environment::detectionDrawsForOracle() const {
 }
 
 void Environment::sense() {
-    const bool probabilistic = scenario().sensing.detection == Detection::Probabilistic;
+    const bool probabilistic = detector().probabilistic();
     sightings_.clear();
     for (size_t i = 0; i < conf_.size(); ++i) {
         const Vec2 p = motion_.position(i);
@@ -258,7 +257,7 @@ void Environment::buildObservation() {
     const Scenario& s = scenario();
     float* o = obs_.data();
     const double X = s.world.width, Y = s.world.height;
-    const double r = s.sensing.foRadius;
+    const double r = detector().radius();
     const double T = s.episode.maxSteps;
     const double side = std::max(X, Y);
     *o++ = float(uav_.x() / X);

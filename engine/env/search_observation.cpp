@@ -37,7 +37,7 @@ void SearchObservation::crop(float* out) {
     const Scenario& s = k_.scenario();
     const World& w = k_.world();
     const BeliefModel* m = k_.mission().belief();
-    const double c = s.sensing.foRadius / 3.0, half = 0.5 * L::kCrop;
+    const double c = k_.detector().radius() / 3.0, half = 0.5 * L::kCrop;
     const Vec2 u = k_.uav();
     // Belief cells are binned by their centre into crop cells.
     if (m && mass_ > 0) {
@@ -75,7 +75,7 @@ void SearchObservation::coarse(float* out) {
 void SearchObservation::vector(float* o) {
     const Scenario& s = k_.scenario();
     const Vec2 u = k_.uav();
-    const double r = s.sensing.foRadius, Lm = s.uav.maxStep, T = s.episode.maxSteps;
+    const double r = k_.detector().radius(), Lm = s.uav.maxStep, T = s.episode.maxSteps;
     *o++ = float(u.x() / s.world.width);
     *o++ = float(u.y() / s.world.height);
     *o++ = float(k_.t() / T);

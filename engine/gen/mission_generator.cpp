@@ -5,6 +5,7 @@
 
 #include "core/rng.h"
 #include "gen/generator.h"
+#include "sensing/detection.h"
 
 namespace seeker {
 
@@ -53,7 +54,7 @@ Area startAwayFrom(Rng& rng, const Area& prior, double W) {
 }  // namespace
 
 int missionStepsRuleOfThumb(const Scenario& s) {
-    const double L = s.uav.maxStep, r = s.sensing.foRadius;
+    const double L = s.uav.maxStep, r = Detector(s.sensing).radius();
     const Vec2 start = s.uav.startArea ? s.uav.startArea->centroid() : s.uav.start;
     const double transit = (s.targets.prior.centroid() - start).norm() / L;
     // A sweep with tracks 2r apart covers 2 r L per step; occlusion and pursuit roughly double it.

@@ -11,7 +11,7 @@ Pursuit::Pursuit(const Scenario& s, Config c)
       speedCap_(std::isfinite(s.targets.motion.maxSpeed) ? s.targets.motion.maxSpeed : s.uav.maxStep),
       visit_(Detector(s.sensing).visitDistance()) {
     // A sensor that misses targets in sight loses them more often: keep them longer.
-    if (s.sensing.detection == Detection::Probabilistic) c_.memory = std::max(c_.memory, 40);
+    if (Detector(s.sensing).probabilistic()) c_.memory = std::max(c_.memory, 40);
 }
 
 void Pursuit::beginEpisode() { tracks_.clear(); }

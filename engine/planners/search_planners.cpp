@@ -8,12 +8,9 @@ namespace seeker {
 
 double trackSpacing(const Scenario& s) {
     // The sensor's reach: r, or (probabilistic detection) where a target is seen with p = 1/2.
-    double r = s.sensing.foRadius;
-    if (s.sensing.detection == Detection::Probabilistic) {
-        const double D = s.sensing.dRef * std::log(2.0);
-        r = std::min(r, std::pow(s.sensing.k / D, 0.25));
-    }
-    return s.sensing.occlusion == Occlusion::Block ? r : 1.8 * r;
+    const Detector det(s.sensing);
+    const double r = det.rangeAtProbability(0.5);
+    return det.blockedByObstacles() ? r : 1.8 * r;
 }
 
 namespace {
@@ -176,11 +173,8 @@ std::vector<Waypoint> ExpandingSquarePlanner::pattern() {
 
 BeliefGreedyPlanner::BeliefGreedyPlanner(UavKnowledge k, Config c) : k_(k), c_(c), flight_(k.scenario(), k.world()), pursuit_(k.scenario()) {
     // Expected share of a target in a cell that is seen: 1, or p = 1 - exp(-D / d_ref).
-    const SensingConfig& sc = k.scenario().sensing;
-    for (int k10 = 0; k10 <= int(std::ceil(sc.foRadius * 10)) + 1; ++k10) {
-        const double D = k.detector().confidence(k10 / 10.0);
-        pSeen_.push_back(sc.detection == Detection::Probabilistic ? float(1.0 - std::exp(-D / sc.dRef)) : (D > 0 ? 1.0f : 0.0f));
-    }
+    const Detector& det = k.detector();
+    for (int k10 = 0; k10 <= int(std::ceil(det.radius() * 10)) + 1; ++k10) pSeen_.push_back(float(det.detectionProbability(det.confidence(k10 / 10.0))));
 }
 
 void BeliefGreedyPlanner::beginEpisode(uint64_t) { pursuit_.beginEpisode(); }
@@ -193,7 +187,7 @@ double BeliefGreedyPlanner::seenMass(const std::vector<Vec2>& points) {
         std::fill(counted_.begin(), counted_.end(), 0);
         stamp_ = 1;
     }
-    const double r = k_.scenario().sensing.foRadius;
+    const double r = k_.detector().radius();
     double mass = 0;
     for (const Vec2& p : points) {
         m.visibleCells(p, r, [&](int idx) { return map_[size_t(idx)] > 0 && counted_[size_t(idx)] != stamp_; }, cells_);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "scenario/obstacle.h"
+#include "sensing/detection.h"
 
 namespace seeker {
 
@@ -90,7 +91,7 @@ void drawScene(const Scenario& s, ScenePainter& p, const SceneLayers& l) {
     obstacles(s, p, m);
     if (l.routes) drawRoutes(p, *l.routes);
     const Vec2 u = l.uavGiven ? l.uav : s.uav.start;
-    if (l.fieldOfObservation) drawFieldOfObservation(p, u, s.sensing.foRadius);
+    if (l.fieldOfObservation) drawFieldOfObservation(p, u, Detector(s.sensing).radius());
     if (!l.uavMarker) return;
     if (!l.marks) return drawUav(p, u);
     uavTriangle(p, u, {m.uavInvalid ? palette::invalid : palette::uavEdge, m.uavSelected ? 0.2 : 0.0}, {m.uavInvalid ? palette::invalid : palette::uav});

@@ -7,6 +7,7 @@
 
 #include "geometry/shape.h"
 #include "render/scene_draw.h"
+#include "sensing/detection.h"
 #include "targets/targets.h"
 #include "world/world.h"
 
@@ -136,7 +137,7 @@ std::string renderScenarioSvg(const Scenario& s, const SvgOptions& opt) {
     for (const auto& m : opt.marks) drawHit(painter, m);
     // UAV start and its field of observation.
     const Vec2& u = opt.uavStarts.empty() ? s.uav.start : opt.uavStarts.front();
-    if (opt.showFieldOfObservation) drawFieldOfObservation(painter, u, s.sensing.foRadius);
+    if (opt.showFieldOfObservation) drawFieldOfObservation(painter, u, Detector(s.sensing).radius());
     drawUav(painter, u);  // on top of the paths
     if (opt.showLegend) {
         const double ly = cv.x(Y) + 18;
@@ -148,7 +149,7 @@ std::string renderScenarioSvg(const Scenario& s, const SvgOptions& opt) {
         o << "<line x1=\"210\" y1=\"" << ly - 4 << "\" x2=\"232\" y2=\"" << ly - 4
           << "\" stroke=\"#1f77b4\" stroke-width=\"1.5\" stroke-dasharray=\"5 3\"/><text x=\"236\" y=\"" << ly << "\">target routes</text>";
         o << "<polygon points=\"330," << ly - 10 << " 324," << ly + 1 << " 336," << ly + 1
-          << "\" fill=\"#ff7f0e\"/><text x=\"342\" y=\"" << ly << "\">UAV start, FO r=" << s.sensing.foRadius << "</text>";
+          << "\" fill=\"#ff7f0e\"/><text x=\"342\" y=\"" << ly << "\">UAV start, FO r=" << Detector(s.sensing).radius() << "</text>";
         o << "</g>\n";
     }
     if (!opt.caption.empty())

@@ -144,7 +144,7 @@ public:
         }
         drawScene(s, p, layers);
         const EpisodeTrace& t = env_.trace();
-        if (!t.uav.empty()) drawEpisode(p, t, e.visitedSteps(), int(t.uav.size()) - 1, e.detector().config().foRadius);
+        if (!t.uav.empty()) drawEpisode(p, t, e.visitedSteps(), int(t.uav.size()) - 1, e.detector().radius());
         pyb::array_t<uint8_t> img({pyb::ssize_t(h), pyb::ssize_t(w), pyb::ssize_t(3)});
         std::copy(p.pixels().begin(), p.pixels().end(), img.mutable_data());
         return img;

@@ -1,5 +1,7 @@
 #include "draw/qt_scene_painter.h"
 
+#include "sensing/detection.h"
+
 #include <QPainterPath>
 #include <QPolygonF>
 
@@ -43,7 +45,7 @@ SceneItem::SceneItem(const Scenario& s, SceneLayers layers) : s_(s), layers_(lay
     bounds_ = QRectF(-1, -1, s.world.width + 2, s.world.height + 2);
     // The field of observation may reach past the world's edge.
     const Vec2 u = layers_.uavGiven ? layers_.uav : s.uav.start;
-    const double r = s.sensing.foRadius + 1;
+    const double r = Detector(s.sensing).radius() + 1;
     if (layers_.fieldOfObservation) bounds_ = bounds_.united(QRectF(u.x() - r, u.y() - r, 2 * r, 2 * r));
 }
 
@@ -54,7 +56,7 @@ void SceneItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidge
 }
 
 EpisodeItem::EpisodeItem(const Scenario& s, const EpisodeTrace& trace, const std::vector<int>& visitedStep)
-    : trace_(trace), visitedStep_(visitedStep), foRadius_(s.sensing.foRadius) {
+    : trace_(trace), visitedStep_(visitedStep), foRadius_(Detector(s.sensing).radius()) {
     const double r = foRadius_ + 1;
     bounds_ = QRectF(-r, -r, s.world.width + 2 * r, s.world.height + 2 * r);
 }

@@ -175,7 +175,7 @@ void MapScene::addConfidenceMap() {
     const Scenario& s = doc_->scenario();
     const Detector det(s.sensing);
     World w(s);
-    const double r = s.sensing.foRadius;
+    const double r = det.radius();
     const int n = 160;
     QImage img(n, n, QImage::Format_ARGB32);
     img.fill(Qt::transparent);
