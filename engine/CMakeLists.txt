@@ -47,7 +47,9 @@ add_library(seeker_engine STATIC
     eval/statistics.cpp
     eval/seed_table.cpp
     eval/consistency.cpp
+    eval/stored_run.cpp
     store/store.cpp
+    store/records.cpp
 )
 target_include_directories(seeker_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${SEEKER_GENERATED_DIR})
 target_link_libraries(seeker_engine PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE box2d::box2d SQLite::SQLite3)

@@ -200,10 +200,7 @@ bool MainWindow::openExample(const QString& path) {
 }
 
 QString MainWindow::runLabel(const RunRecord& r) {
-    QString kind = QString::fromStdString(r.kind);
-    if (kind == "train") kind = "training";
-    else if (kind == "eval") kind = "evaluation";
-    else if (kind == "compare") kind = "comparison";
+    const QString kind = QString::fromStdString(runKindInWords(r.kind));
     const QString when = QString::fromStdString(r.startedAt).left(16).replace('T', ' ');
     const QString name = r.label.empty() ? kind : QString::fromStdString(r.label);
     return QString("%1 of %2, %3 (%4, run %5)").arg(name, QString::fromStdString(r.scenarioName), when, QString::fromStdString(r.status)).arg(r.id);
@@ -278,7 +275,7 @@ void MainWindow::exportReport() {
     std::vector<RunRecord> runs;
     if (library_->store()) runs = library_->store()->runs();
     // A generalist's training has no mission to report (the report refuses it, saying why).
-    runs.erase(std::remove_if(runs.begin(), runs.end(), [](const RunRecord& r) { return r.kind == "train-generalist"; }), runs.end());
+    runs.erase(std::remove_if(runs.begin(), runs.end(), [](const RunRecord& r) { return r.is(RunKind::TrainGeneralist); }), runs.end());
     if (runs.empty()) {
         QMessageBox::information(this, "Export report", "There is no run in the database yet: train or compare first.");
         return;

@@ -213,7 +213,7 @@ int cmdBenchmark(const Argv& a) {
         if (store) {
             int64_t runId = 0;
             nlohmann::ordered_json config = {{"planners", names}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[si]}};
-            if (!storeResults(*store, s, "benchmark", seed, config.dump(), t.results, runId, err)) {
+            if (!storeResults(*store, s, RunKind::Benchmark, seed, config.dump(), t.results, runId, err)) {
                 std::cerr << "seeker-cli benchmark: error: results not fully stored: " << err << "\n";
                 status = kExitFailure;
             } else if (!args.has("--json") && !args.has("--csv")) {

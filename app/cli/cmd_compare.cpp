@@ -127,7 +127,7 @@ int cmdCompare(const Argv& a) {
     if (store) {
         nlohmann::ordered_json config = {{"policy", *args.value("--policy")}, {"planner", plannerName}, {"episodes", episodes},
                                          {"seed", seed}, {"scenario_file", args.positional()[0]}};
-        if (!storeResults(*store, s, "compare", seed, config.dump(), results, runId, err, trajectories.failure())) {
+        if (!storeResults(*store, s, RunKind::Compare, seed, config.dump(), results, runId, err, trajectories.failure())) {
             std::cerr << "seeker-cli compare: error: results not fully stored: " << err << "\n";
             status = kExitFailure;
         }
@@ -248,7 +248,7 @@ bool reproduceRow(const Scenario& scenario, const std::string& name, RewardChoic
     if (store) {
         int64_t runId = 0;
         nlohmann::ordered_json config = {{"policy", policy}, {"episodes", evalEpisodes}, {"seed", 1}, {"reproduce", table}, {"reward", row.reward}};
-        if (!storeResults(*store, scenario, "compare", 1, config.dump(), {row.ddpg, row.bench}, runId, err))
+        if (!storeResults(*store, scenario, RunKind::Compare, 1, config.dump(), {row.ddpg, row.bench}, runId, err))
             std::cerr << "seeker-cli reproduce: warning: " << err << "\n";
     }
     const auto sd = row.ddpg.summary(), sb = row.bench.summary();

@@ -74,7 +74,7 @@ void printTable(std::ostream& os, const std::vector<EvalResult>& results) {
     }
 }
 
-bool storeResults(Store& store, const Scenario& s, const std::string& kind, uint64_t seed, const std::string& configJson,
+bool storeResults(Store& store, const Scenario& s, RunKind kind, uint64_t seed, const std::string& configJson,
                   const std::vector<EvalResult>& results, int64_t& runId, std::string& error, const std::string& failure) {
     return recordEvaluation(store, s, kind, seed, configJson, results, runId, error, failure);
 }
@@ -179,7 +179,7 @@ int cmdEvaluate(const Argv& a) {
     if (store) {
         nlohmann::ordered_json config = {{"planner", planner->name()}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[0]}};
         if (!policyFile.empty()) config["policy"] = policyFile;
-        if (!storeResults(*store, s, "eval", seed, config.dump(), {r}, runId, err, trajectories.failure())) {
+        if (!storeResults(*store, s, RunKind::Evaluate, seed, config.dump(), {r}, runId, err, trajectories.failure())) {
             std::cerr << "seeker-cli evaluate: error: results not fully stored: " << err << "\n";
             status = kExitFailure;
         }

@@ -8,6 +8,7 @@
 #include "core/diagnostic.h"
 #include "eval/evaluate.h"
 #include "eval/trajectories.h"
+#include "store/records.h"
 
 namespace seeker {
 class Store;
@@ -36,7 +37,7 @@ int scenarioImport(const Argv& args);
 // Table II's layout, one row per result.
 void printTable(std::ostream& os, const std::vector<EvalResult>& results);
 // Records finished evaluations (one run, every planner's episodes and trajectories).
-bool storeResults(Store& store, const Scenario& s, const std::string& kind, uint64_t seed, const std::string& configJson,
+bool storeResults(Store& store, const Scenario& s, RunKind kind, uint64_t seed, const std::string& configJson,
                   const std::vector<EvalResult>& results, int64_t& runId, std::string& error, const std::string& failure = {});
 // "dijkstra", "dijkstra-exact", "random", or a trained policy from a checkpoint file.
 std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& policyFile, const Environment& env, std::string& error);

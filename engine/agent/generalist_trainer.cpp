@@ -469,7 +469,7 @@ TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
 bool GeneralistTrainer::beginRecord(Store* store, std::string& error) {
     store_ = store;
     if (!store_) return true;
-    Status s = store_->beginRun("train-generalist", 0, int64_t(cfg_.seed), generalistConfigJson(cfg_).dump(), runId_);
+    Status s = store_->beginRun(RunKind::TrainGeneralist, 0, int64_t(cfg_.seed), generalistConfigJson(cfg_).dump(), runId_);
     if (s)
         s = store_->setParams(runId_, {{"policy", out_},
                                        {"checkpoint", checkpoint_},
@@ -483,17 +483,17 @@ bool GeneralistTrainer::beginRecord(Store* store, std::string& error) {
 
 void GeneralistTrainer::recordProgress(const GeneralistProgress& p) {
     if (!store_ || !runId_) return;
-    auto put = [&](const char* key, double v) {
+    auto put = [&](Series key, double v) {
         if (std::isfinite(v)) pending_[key].push_back({p.episodes, v});  // by episode
     };
-    put("training_found_share", p.trainingFoundShare);
-    put("demo_share", p.demoShare);
-    put("imitation_loss", p.cloningLoss);
-    put("steps_per_second", p.stepsPerSecond);
+    put(Series::TrainingFoundShare, p.trainingFoundShare);
+    put(Series::DemoShare, p.demoShare);
+    put(Series::ImitationLoss, p.cloningLoss);
+    put(Series::StepsPerSecond, p.stepsPerSecond);
     if (p.evaluated) {
-        put("eval_found_all", p.evalFoundAll);
-        put("eval_median_steps", p.evalMedianSteps);
-        put("eval_hits", p.evalHits);
+        put(Series::EvalFoundAll, p.evalFoundAll);
+        put(Series::EvalMedianSteps, p.evalMedianSteps);
+        put(Series::EvalHits, p.evalHits);
     }
     std::string err;
     if (++reportsSinceFlush_ >= 20 || p.evaluated) flushRecord(err);  // a kill loses at most 20 reports' points
@@ -520,7 +520,7 @@ void GeneralistTrainer::endRecord(TrainOutcome& out) {
     std::error_code ec;
     for (const auto& [kind, path] : {std::pair<std::string, std::string>{"policy", out_}, {"checkpoint", checkpoint_}})
         if (std::filesystem::is_regular_file(path, ec)) store_->addArtifact(runId_, kind, path, fileSha256(path));
-    store_->finishRun(runId_, trainStatusName(out.status), out.message);
+    store_->finishRun(runId_, trainRunStatus(out.status), out.message);
     out.runId = runId_;
 }
 

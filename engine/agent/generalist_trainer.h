@@ -60,7 +60,7 @@ private:
     Store* store_ = nullptr;
     int64_t runId_ = 0;
     int reportsSinceFlush_ = 0;
-    std::map<std::string, std::vector<MetricPoint>> pending_;  // series key -> points by episode, not yet stored
+    std::map<Series, std::vector<MetricPoint>> pending_;  // series key -> points by episode, not yet stored
     std::mutex bufferMutex_, weightsMutex_;
     std::atomic<int64_t> steps_{0}, episodes_{0}, updates_{0};  // updates_: the learner's, readable by the collector
     int64_t startSteps_ = 0;

@@ -8,6 +8,7 @@
 
 #include "core/vec.h"
 #include "env/environment.h"
+#include "store/records.h"
 
 namespace seeker {
 
@@ -44,7 +45,9 @@ struct TrainHooks {
 };
 
 enum class TrainStatus { Completed, Cancelled, Diverged, Failed };
-const char* trainStatusName(TrainStatus s);
+// The stored status of a training that ended so (a diverged one failed).
+RunStatus trainRunStatus(TrainStatus s);
+inline const char* trainStatusName(TrainStatus s) { return runStatusName(trainRunStatus(s)); }
 
 struct TrainOutcome {
     TrainStatus status = TrainStatus::Completed;

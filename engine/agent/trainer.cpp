@@ -30,12 +30,11 @@ std::array<float, 2> randomUnitAction(Rng& rng) {
 }
 }  // namespace
 
-const char* trainStatusName(TrainStatus s) {
+RunStatus trainRunStatus(TrainStatus s) {
     switch (s) {
-        case TrainStatus::Completed: return "completed";
-        case TrainStatus::Cancelled: return "cancelled";
-        case TrainStatus::Diverged: return "failed";
-        default: return "failed";
+        case TrainStatus::Completed: return RunStatus::Completed;
+        case TrainStatus::Cancelled: return RunStatus::Cancelled;
+        default: return RunStatus::Failed;  // diverged or failed
     }
 }
 
@@ -102,7 +101,7 @@ bool Trainer::resume(const std::string& checkpoint, std::string& error) {
 struct Trainer::RunState {
     TrainOutcome out;
     clock_type::time_point t0 = clock_type::now();
-    std::map<std::string, std::vector<MetricPoint>> pending;
+    std::map<Series, std::vector<MetricPoint>> pending;
     double evalSuccess = -1, evalEpisodeSuccess = -1, episodeSecondsAvg = 0;
     int64_t startSteps = 0;
     int startEpisode = 0;
@@ -143,7 +142,7 @@ bool Trainer::beginRun(RunState& st) {
     if (!store_) return true;
     int64_t sid = 0;
     Status s = store_->upsertScenario(scenario_.name, scenarioHash(scenario_), scenarioToText(scenario_), sid);
-    if (s) s = store_->beginRun("train", sid, int64_t(cfg_.seed), trainConfigToJson(cfg_).dump(), runId_);
+    if (s) s = store_->beginRun(RunKind::Train, sid, int64_t(cfg_.seed), trainConfigToJson(cfg_).dump(), runId_);
     if (s) {
         std::map<std::string, std::string> params;
         const auto cj = trainConfigToJson(cfg_);
@@ -232,10 +231,10 @@ void Trainer::evaluateAfterEpisode(RunState& st, TrainProgress& p) {
             bestEpisode_ = episode_;
             bestActor_ = {agent_->actor().flat().clone()};
         }
-        st.pending["eval_success"].push_back({episode_, st.evalSuccess});
-        st.pending["eval_episode_success"].push_back({episode_, st.evalEpisodeSuccess});
-        st.pending["eval_steps"].push_back({episode_, steps});
-        st.pending["eval_hits"].push_back({episode_, s.obstacleHits.mean});
+        st.pending[Series::EvalSuccess].push_back({episode_, st.evalSuccess});
+        st.pending[Series::EvalEpisodeSuccess].push_back({episode_, st.evalEpisodeSuccess});
+        st.pending[Series::EvalSteps].push_back({episode_, steps});
+        st.pending[Series::EvalHits].push_back({episode_, s.obstacleHits.mean});
     }
     p.evalSuccess = st.evalSuccess;
     p.evalEpisodeSuccess = st.evalEpisodeSuccess;
@@ -250,13 +249,13 @@ void Trainer::recordEpisode(RunState& st, TrainProgress& p, std::chrono::steady_
     p.stepsPerSecond = elapsed > 0 ? double(totalSteps_ - st.startSteps) / elapsed : 0.0;
     p.etaSeconds = st.episodeSecondsAvg * double(cfg_.episodes - episode_);
     if (!keptInSeries(episode_)) return;
-    st.pending["episode_reward"].push_back({episode_, p.episodeReward});
-    st.pending["episode_steps"].push_back({episode_, double(p.steps)});
-    st.pending["episode_visited"].push_back({episode_, double(p.visited)});
-    st.pending["critic_loss"].push_back({episode_, p.criticLoss});
-    st.pending["actor_loss"].push_back({episode_, p.actorLoss});
-    st.pending["epsilon"].push_back({episode_, p.epsilon});
-    st.pending["steps_per_second"].push_back({episode_, p.stepsPerSecond});
+    st.pending[Series::EpisodeReward].push_back({episode_, p.episodeReward});
+    st.pending[Series::EpisodeSteps].push_back({episode_, double(p.steps)});
+    st.pending[Series::EpisodeVisited].push_back({episode_, double(p.visited)});
+    st.pending[Series::CriticLoss].push_back({episode_, p.criticLoss});
+    st.pending[Series::ActorLoss].push_back({episode_, p.actorLoss});
+    st.pending[Series::Epsilon].push_back({episode_, p.epsilon});
+    st.pending[Series::StepsPerSecond].push_back({episode_, p.stepsPerSecond});
 }
 
 bool Trainer::flushMetrics(RunState& st) {
@@ -288,7 +287,7 @@ TrainOutcome Trainer::finishRun(RunState& st, TrainStatus status, const std::str
     }
     if (status != TrainStatus::Failed || out.message.find("disk") == std::string::npos) flushMetrics(st);
     if (store_ && runId_) {
-        store_->finishRun(runId_, trainStatusName(out.status), out.message);
+        store_->finishRun(runId_, trainRunStatus(out.status), out.message);
         if (out.status == TrainStatus::Completed || out.status == TrainStatus::Cancelled)
             store_->addArtifact(runId_, "checkpoint", checkpointPath_, fileSha256(checkpointPath_));
     }

@@ -26,39 +26,62 @@ bool betterPlanner(const PlannerSummary& a, const PlannerSummary& b) {
     return a.meanPath < b.meanPath;
 }
 
-PlannerSummary summarizePlanner(const EvalResult& r, const PlannerSummary* oracle) {
+PlannerSummary summarizePlanner(const std::string& planner, const std::vector<EpisodeMetrics>& episodes, const PlannerSummary* oracle) {
     PlannerSummary s;
-    s.planner = r.planner;
-    s.episodes = int(r.episodes.size());
-    if (r.episodes.empty()) return s;
+    s.planner = planner;
+    s.episodes = int(episodes.size());
+    if (episodes.empty()) return s;
     std::vector<double> steps, sightings, ratios;
-    double found = 0, success = 0, path = 0, hits = 0, decision = 0;
-    long long decisions = 0;
-    for (size_t k = 0; k < r.episodes.size(); ++k) {
-        const EpisodeOutcome& o = r.episodes[k].outcome;
-        found += o.success;
-        success += o.targets ? double(o.visited) / o.targets : 0;
-        path += o.pathToLastVisit;
-        hits += o.obstacleHits;
-        decision += o.decisionSeconds;
-        decisions += o.steps;
-        steps.push_back(o.stepsToLastVisit);
-        s.stepsToAll.push_back(o.success ? o.stepsToLastVisit : -1);
-        if (o.firstSightingStep >= 0) sightings.push_back(o.firstSightingStep);
-        if (oracle && k < oracle->stepsToAll.size() && oracle->stepsToAll[k] > 0)
-            ratios.push_back(double(o.stepsToLastVisit) / double(oracle->stepsToAll[k]));
+    double found = 0, success = 0, path = 0, hits = 0, decisionMs = 0, decisions = 0;
+    for (size_t k = 0; k < episodes.size(); ++k) {
+        const EpisodeMetrics& m = episodes[k];
+        const bool all = m.episodeSuccess > 0.5;
+        found += all ? 1 : 0;
+        success += m.successRate;
+        path += m.pathLength;
+        hits += m.obstacleHits;
+        decisionMs += m.decisionMsPerStep * m.stepsTotal;
+        decisions += m.stepsTotal;
+        steps.push_back(m.steps);
+        s.stepsToAll.push_back(all ? int(m.steps) : -1);
+        if (m.firstSightingStep >= 0) sightings.push_back(m.firstSightingStep);
+        if (oracle && k < oracle->stepsToAll.size() && oracle->stepsToAll[k] > 0) ratios.push_back(m.steps / double(oracle->stepsToAll[k]));
     }
-    const double n = double(r.episodes.size());
+    const double n = double(episodes.size());
     s.foundAllPercent = 100.0 * found / n;
-    s.successPercent = 100.0 * success / n;
+    s.successPercent = success / n;
     s.medianSteps = quantile(steps, 0.5);
     s.p90Steps = quantile(steps, 0.9);
     s.meanPath = path / n;
     s.hitsPerEpisode = hits / n;
     s.firstSightingMedian = quantile(sightings, 0.5);
     if (!ratios.empty()) s.medianRatioToOracle = quantile(ratios, 0.5);
-    s.decisionMsPerStep = decisions ? 1e3 * decision / double(decisions) : 0;
+    s.decisionMsPerStep = decisions > 0 ? decisionMs / decisions : 0;
     return s;
+}
+
+namespace {
+std::vector<EpisodeMetrics> metricsOf(const EvalResult& r) {
+    std::vector<EpisodeMetrics> m;
+    m.reserve(r.episodes.size());
+    for (const auto& e : r.episodes) m.push_back(e.metrics);
+    return m;
+}
+}  // namespace
+
+PlannerSummary summarizePlanner(const EvalResult& r, const PlannerSummary* oracle) { return summarizePlanner(r.planner, metricsOf(r), oracle); }
+
+void summarizeRows(const std::vector<std::pair<std::string, std::vector<EpisodeMetrics>>>& planners, std::vector<PlannerSummary>& rows, int& best) {
+    rows.clear();
+    best = -1;
+    std::optional<PlannerSummary> oracle;
+    for (const auto& [name, eps] : planners)
+        if (name == "oracle") oracle = summarizePlanner(name, eps);
+    for (const auto& [name, eps] : planners) rows.push_back(summarizePlanner(name, eps, oracle ? &*oracle : nullptr));
+    for (size_t k = 0; k < rows.size(); ++k)
+        if (!isPerfectKnowledge(rows[k].planner) && (best < 0 || betterPlanner(rows[k], rows[size_t(best)]))) best = int(k);
+    // Where no searcher found every target on any seed they all tie at 0 %: none is the best.
+    if (best >= 0 && !(rows[size_t(best)].foundAllPercent > 0)) best = -1;
 }
 
 nlohmann::ordered_json plannerSummaryJson(const PlannerSummary& r, bool best) {
@@ -79,16 +102,9 @@ nlohmann::ordered_json plannerSummaryJson(const PlannerSummary& r, bool best) {
 }
 
 void summarizeTable(BenchmarkTable& t) {
-    t.rows.clear();
-    t.best = -1;
-    std::optional<PlannerSummary> oracle;
-    for (const EvalResult& r : t.results)
-        if (r.planner == "oracle") oracle = summarizePlanner(r);
-    for (const EvalResult& r : t.results) t.rows.push_back(summarizePlanner(r, oracle ? &*oracle : nullptr));
-    for (size_t k = 0; k < t.rows.size(); ++k)
-        if (!isPerfectKnowledge(t.rows[k].planner) && (t.best < 0 || betterPlanner(t.rows[k], t.rows[size_t(t.best)]))) t.best = int(k);
-    // Where no searcher found every target on any seed they all tie at 0 %: none is the best.
-    if (t.best >= 0 && !(t.rows[size_t(t.best)].foundAllPercent > 0)) t.best = -1;
+    std::vector<std::pair<std::string, std::vector<EpisodeMetrics>>> planners;
+    for (const EvalResult& r : t.results) planners.emplace_back(r.planner, metricsOf(r));
+    summarizeRows(planners, t.rows, t.best);
 }
 
 BenchmarkTable runBenchmark(const Scenario& s, Environment& env, const std::vector<Policy*>& policies, const EvalConfig& cfg,

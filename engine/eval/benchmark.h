@@ -41,7 +41,14 @@ struct BenchmarkTable {
     double wallSeconds = 0;
 };
 
+// One planner's row from its episodes' metrics, in seed order (the live benchmark and a stored
+// run's report both summarise here): medians and the 90th percentile interpolated between
+// order statistics; the per-seed ratio to the oracle's steps when oracle is given.
+PlannerSummary summarizePlanner(const std::string& planner, const std::vector<EpisodeMetrics>& episodes, const PlannerSummary* oracle = nullptr);
 PlannerSummary summarizePlanner(const EvalResult& r, const PlannerSummary* oracle = nullptr);
+// Every planner's row (with the ratio to "oracle" when it is among them) and the best row that
+// is not a perfect-knowledge planner (-1 when none found all on any seed).
+void summarizeRows(const std::vector<std::pair<std::string, std::vector<EpisodeMetrics>>>& planners, std::vector<PlannerSummary>& rows, int& best);
 bool isPerfectKnowledge(const std::string& planner);  // "oracle", "dijkstra", "dijkstra-exact"
 
 // Every policy on the same seeds cfg.seed, cfg.seed + 1, ...: one row each (with the per-seed

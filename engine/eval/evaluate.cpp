@@ -26,6 +26,29 @@ Stat summarize(const std::vector<double>& v) {
     return s;
 }
 
+const char* const kMetricNames[kMetricCount] = {"success_rate", "episode_success", "path_length", "steps",
+                                                 "obstacle_hits", "hit_percent_steps", "decision_ms_per_step", "planning_ms",
+                                                 "distance_total", "steps_total", "return", "first_sighting_step"};
+
+const char* metricName(Metric m) { return kMetricNames[int(m)]; }
+
+double& EpisodeMetrics::operator[](Metric m) {
+    switch (m) {
+        case Metric::SuccessRate: return successRate;
+        case Metric::EpisodeSuccess: return episodeSuccess;
+        case Metric::PathLength: return pathLength;
+        case Metric::Steps: return steps;
+        case Metric::ObstacleHits: return obstacleHits;
+        case Metric::HitPercentSteps: return hitPercentSteps;
+        case Metric::DecisionMsPerStep: return decisionMsPerStep;
+        case Metric::PlanningMs: return planningMs;
+        case Metric::DistanceTotal: return distanceTotal;
+        case Metric::StepsTotal: return stepsTotal;
+        case Metric::Return: return returnSum;
+        default: return firstSightingStep;
+    }
+}
+
 EpisodeMetrics EpisodeMetrics::from(const EpisodeOutcome& o) {
     EpisodeMetrics m;
     m.successRate = o.targets > 0 ? 100.0 * o.visited / o.targets : 0.0;
@@ -39,16 +62,34 @@ EpisodeMetrics EpisodeMetrics::from(const EpisodeOutcome& o) {
     m.distanceTotal = o.distance;
     m.stepsTotal = o.steps;
     m.returnSum = o.returnSum;
+    m.firstSightingStep = o.firstSightingStep;
     return m;
 }
 
 nlohmann::ordered_json EpisodeMetrics::json() const {
-    return {{"success_rate", successRate},       {"episode_success", episodeSuccess},
-            {"path_length", pathLength},         {"steps", steps},
-            {"obstacle_hits", obstacleHits},     {"hit_percent_steps", hitPercentSteps},
-            {"decision_ms_per_step", decisionMsPerStep}, {"planning_ms", planningMs},
-            {"distance_total", distanceTotal},   {"steps_total", stepsTotal},
-            {"return", returnSum}};
+    nlohmann::ordered_json j = nlohmann::ordered_json::object();
+    for (int k = 0; k < kMetricCount; ++k) j[kMetricNames[k]] = (*this)[Metric(k)];
+    return j;
+}
+
+bool EpisodeMetrics::fromJson(const nlohmann::json& j, EpisodeMetrics& out, std::string& why) {
+    if (!j.is_object()) return why = "the metrics are not a JSON object", false;
+    EpisodeMetrics m;
+    for (int k = 0; k < kMetricCount; ++k) {
+        const Metric metric = Metric(k);
+        const bool needed = k <= int(Metric::ObstacleHits);
+        const auto it = j.find(kMetricNames[k]);
+        if (it == j.end()) {
+            if (needed) return why = std::string("the metric ") + kMetricNames[k] + " is missing", false;
+            continue;
+        }
+        if (it->is_number()) m[metric] = it->get<double>();
+        else if (it->is_string() && (*it == "nan" || *it == "inf" || *it == "-inf"))
+            m[metric] = *it == "nan" ? std::nan("") : *it == "inf" ? HUGE_VAL : -HUGE_VAL;
+        else return why = std::string("the metric ") + kMetricNames[k] + " is not a number", false;
+    }
+    out = m;
+    return true;
 }
 
 EvalSummary EvalResult::summary() const {

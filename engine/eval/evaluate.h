@@ -19,21 +19,49 @@ struct Stat {
 };
 Stat summarize(const std::vector<double>& values);
 
-// Per-episode metrics, named as in the JSON and the database.
+// Per-episode metrics: one enum value each with its name in the JSON and the database
+// (kMetricNames, as MuJoCo's mjtTimer / mjTIMERSTRING), one typed field each.
+enum class Metric : int {
+    SuccessRate,        // % of targets visited
+    EpisodeSuccess,     // 1 if all were visited
+    PathLength,         // flown until the last visit (or T)
+    Steps,              // until the last visit (or T)
+    ObstacleHits,
+    HitPercentSteps,    // % of steps with a hit
+    DecisionMsPerStep,
+    PlanningMs,
+    DistanceTotal,
+    StepsTotal,
+    Return,
+    FirstSightingStep,  // the first step any target was sensed; -1 when none was
+    Count
+};
+constexpr int kMetricCount = int(Metric::Count);
+extern const char* const kMetricNames[kMetricCount];
+const char* metricName(Metric m);
+
 struct EpisodeMetrics {
-    double successRate = 0;       // % of targets visited
-    double episodeSuccess = 0;    // 1 if all were visited
-    double pathLength = 0;        // flown until the last visit (or T)
-    double steps = 0;             // until the last visit (or T)
+    double successRate = 0;
+    double episodeSuccess = 0;
+    double pathLength = 0;
+    double steps = 0;
     double obstacleHits = 0;
-    double hitPercentSteps = 0;   // % of steps with a hit
+    double hitPercentSteps = 0;
     double decisionMsPerStep = 0;
     double planningMs = 0;
     double distanceTotal = 0;
     double stepsTotal = 0;
     double returnSum = 0;
+    double firstSightingStep = -1;
+    double& operator[](Metric m);
+    double operator[](Metric m) const { return const_cast<EpisodeMetrics&>(*this)[m]; }
     static EpisodeMetrics from(const EpisodeOutcome& o);
     nlohmann::ordered_json json() const;
+    // A stored row's metrics (numbers, or "nan", "inf", "-inf" as the store writes non-finite
+    // ones): false with the first problem when one of the five the summaries need (success_rate,
+    // episode_success, path_length, steps, obstacle_hits) is missing or not a number; the others
+    // keep their defaults when absent (rows written before they existed).
+    static bool fromJson(const nlohmann::json& j, EpisodeMetrics& out, std::string& why);
 };
 
 // The aggregates over an evaluation's episodes: one typed field per metric.

@@ -6,7 +6,7 @@
 
 namespace seeker {
 
-bool recordEvaluation(Store& store, const Scenario& s, const std::string& kind, uint64_t seed, const std::string& configJson,
+bool recordEvaluation(Store& store, const Scenario& s, RunKind kind, uint64_t seed, const std::string& configJson,
                   const std::vector<EvalResult>& results, int64_t& runId, std::string& error, const std::string& failure) {
     int64_t scenarioId = 0;
     Status st = store.upsertScenario(s.name, scenarioHash(s), scenarioToText(s), scenarioId);
@@ -27,12 +27,12 @@ bool recordEvaluation(Store& store, const Scenario& s, const std::string& kind, 
     }
     if (!st) {
         error = st.error;
-        store.finishRun(runId, "failed", st.error);
+        store.finishRun(runId, RunStatus::Failed, st.error);
         return false;
     }
     bool cancelled = false;
     for (const auto& r : results) cancelled = cancelled || r.cancelled;
-    st = !failure.empty() ? store.finishRun(runId, "failed", failure) : store.finishRun(runId, cancelled ? "cancelled" : "completed");
+    st = !failure.empty() ? store.finishRun(runId, RunStatus::Failed, failure) : store.finishRun(runId, cancelled ? RunStatus::Cancelled : RunStatus::Completed);
     if (!st) error = st.error;
     return bool(st);
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "eval/evaluate.h"
+#include "store/records.h"
 
 namespace seeker {
 
@@ -18,7 +19,7 @@ constexpr size_t kMaxStoredTrajectorySteps = 20000;
 
 // failure: why the evaluation did not finish (e.g. its trajectory file could not be written);
 // the run is then stored as failed with it.
-bool recordEvaluation(Store& store, const Scenario& s, const std::string& kind, uint64_t seed, const std::string& configJson,
+bool recordEvaluation(Store& store, const Scenario& s, RunKind kind, uint64_t seed, const std::string& configJson,
                       const std::vector<EvalResult>& results, int64_t& runId, std::string& error, const std::string& failure = {});
 
 }  // namespace seeker

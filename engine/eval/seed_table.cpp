@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "eval/stored_run.h"
 #include "store/store.h"
 
 namespace seeker {
@@ -21,7 +22,7 @@ std::string sweepOf(const std::string& origin) {
 // The training configuration of a cell, its seed left out: cells that differ only by seed match.
 std::string configOf(const Store& store, const std::vector<RunRecord>& runs, const std::string& origin) {
     for (const auto& r : runs) {
-        if (r.kind != "train") continue;
+        if (!r.is(RunKind::Train)) continue;
         const auto p = store.params(r.id);
         const auto it = p.find("origin");
         if (it == p.end() || it->second != origin) continue;
@@ -54,23 +55,21 @@ std::optional<StoredSeedTable> seedTableForRun(const Store& store, int64_t runId
         const auto o = p.find("origin");
         if (o == p.end() || sweepOf(o->second) != sweep || configOf(store, runs, o->second) != config) continue;
         ++t.seeds;
-        std::map<std::string, std::vector<double>> sums;
-        std::map<std::string, int> counts;
-        for (const auto& e : store.episodes(r.id)) {
-            const auto m = nlohmann::json::parse(e.metrics, nullptr, false);
-            if (!m.is_object()) continue;
-            auto& s = sums[e.planner];
-            s.resize(4, 0.0);
-            s[0] += 100.0 * m.value("episode_success", 0.0);
-            s[1] += m.value("success_rate", 0.0);
-            s[2] += m.value("steps", 0.0);
-            s[3] += m.value("path_length", 0.0);
-            ++counts[e.planner];
-        }
-        for (auto& [planner, s] : sums) {
-            if (!byPlanner.count(planner)) order.push_back(planner);
-            for (double& v : s) v /= counts[planner];
-            byPlanner[planner].push_back(s);
+        std::string err;
+        const auto stored = loadStoredEvaluation(store, r.id, err);
+        if (!stored) continue;
+        for (const StoredPlanner& sp : stored->planners) {
+            if (sp.episodes.empty()) continue;
+            std::vector<double> m(4, 0.0);
+            for (const EpisodeMetrics& e : sp.episodes) {
+                m[0] += 100.0 * e.episodeSuccess;
+                m[1] += e.successRate;
+                m[2] += e.steps;
+                m[3] += e.pathLength;
+            }
+            for (double& v : m) v /= double(sp.episodes.size());
+            if (!byPlanner.count(sp.planner)) order.push_back(sp.planner);
+            byPlanner[sp.planner].push_back(m);
         }
     }
     for (const auto& planner : order) {

@@ -386,7 +386,7 @@ std::unique_ptr<Store> Store::open(const std::string& path, Mode mode, std::stri
         while (q.step() == SQLITE_ROW)
             if (!processAlive(q.i64(1))) dead.push_back(q.i64(0));
     }
-    for (int64_t id : dead) s->finishRun(id, "interrupted", "the process recording this run ended before it finished");
+    for (int64_t id : dead) s->finishRun(id, RunStatus::Interrupted, "the process recording this run ended before it finished");
     return s;
 }
 
@@ -432,12 +432,12 @@ Status Store::upsertScenario(const std::string& name, const std::string& hash, c
     });
 }
 
-Status Store::beginRun(const std::string& kind, int64_t scenarioId, int64_t seed, const std::string& configJson, int64_t& runId) {
+Status Store::beginRun(RunKind kind, int64_t scenarioId, int64_t seed, const std::string& configJson, int64_t& runId) {
     return inTransaction([&]() -> Status {
         Stmt ins(db_,
                  "INSERT INTO runs (kind, status, scenario_id, seed, program_version, config, pid, host) "
                  "VALUES (?1, 'running', ?2, ?3, ?4, ?5, ?6, ?7)");
-        ins.bind(1, kind);
+        ins.bind(1, std::string(runKindName(kind)));
         if (scenarioId > 0) ins.bind(2, scenarioId);
         else ins.bindNull(2);
         ins.bind(3, seed).bind(4, std::string(SEEKER_VERSION)).bind(5, configJson).bind(6, int64_t(::getpid())).bind(7, hostName());
@@ -447,11 +447,11 @@ Status Store::beginRun(const std::string& kind, int64_t scenarioId, int64_t seed
     });
 }
 
-Status Store::finishRun(int64_t runId, const std::string& status, const std::string& message) {
+Status Store::finishRun(int64_t runId, RunStatus status, const std::string& message) {
     return inTransaction([&]() -> Status {
         Stmt up(db_,
                 "UPDATE runs SET status = ?1, message = ?2, finished_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ?3");
-        up.bind(1, status);
+        up.bind(1, std::string(runStatusName(status)));
         if (message.empty()) up.bindNull(2);
         else up.bind(2, message);
         up.bind(3, runId);
@@ -537,8 +537,8 @@ RunRecord readRun(const Stmt& q) {
     r.label = q.text(11);
     // A run still marked running whose process on this machine is gone was interrupted, even
     // where this connection may not write that down (a read-only open).
-    if (r.status == "running" && q.text(13) == hostName() && !processAlive(q.i64(12))) {
-        r.status = "interrupted";
+    if (r.is(RunStatus::Running) && q.text(13) == hostName() && !processAlive(q.i64(12))) {
+        r.status = runStatusName(RunStatus::Interrupted);
         r.message = "the process recording this run ended before it finished";
     }
     return r;

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "store/records.h"
+
 struct sqlite3;
 struct sqlite3_stmt;
 
@@ -26,7 +28,7 @@ struct Status {
 
 struct RunRecord {
     int64_t id = 0;
-    std::string kind;    // train, eval, compare
+    std::string kind;    // kRunKindNames (store/records.h): as stored, a later Seeker's kind included
     std::string status;  // running, completed, failed, cancelled, interrupted
     int64_t scenarioId = 0;
     std::string scenarioName;
@@ -36,6 +38,8 @@ struct RunRecord {
     std::string config;  // JSON
     std::string message;
     std::string label;
+    bool is(RunKind k) const { return kind == runKindName(k); }
+    bool is(RunStatus s) const { return status == runStatusName(s); }
 };
 
 struct EpisodeRecord {
@@ -91,11 +95,12 @@ public:
 
     // Writes. Each is one transaction: it happens whole or not at all.
     Status upsertScenario(const std::string& name, const std::string& hash, const std::string& content, int64_t& id);
-    Status beginRun(const std::string& kind, int64_t scenarioId, int64_t seed, const std::string& configJson, int64_t& runId);
-    Status finishRun(int64_t runId, const std::string& status, const std::string& message = {});
+    Status beginRun(RunKind kind, int64_t scenarioId, int64_t seed, const std::string& configJson, int64_t& runId);
+    Status finishRun(int64_t runId, RunStatus status, const std::string& message = {});
     Status setParams(int64_t runId, const std::map<std::string, std::string>& params);
     // A batch of points of one series (one transaction for the batch).
     Status appendMetrics(int64_t runId, const std::string& key, const std::vector<MetricPoint>& points);
+    Status appendMetrics(int64_t runId, Series key, const std::vector<MetricPoint>& points) { return appendMetrics(runId, seriesName(key), points); }
     Status addEpisode(int64_t runId, const std::string& planner, int index, int64_t seed, const std::string& metricsJson,
                       const std::string& trajectoryJson, int64_t& episodeId);
     Status addArtifact(int64_t runId, const std::string& kind, const std::string& path, const std::string& sha256);
@@ -112,6 +117,7 @@ public:
     std::vector<EpisodeRecord> episodes(int64_t runId) const;
     std::optional<std::string> trajectory(int64_t episodeId) const;
     std::vector<MetricPoint> metricSeries(int64_t runId, const std::string& key) const;
+    std::vector<MetricPoint> metricSeries(int64_t runId, Series key) const { return metricSeries(runId, seriesName(key)); }
     std::vector<std::string> metricKeys(int64_t runId) const;
     std::map<std::string, std::string> params(int64_t runId) const;
     std::optional<std::string> scenarioContent(int64_t scenarioId) const;

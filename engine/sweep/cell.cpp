@@ -78,7 +78,7 @@ bool compareCell(const SweepSpec& spec, const SweepCell& cell, const std::string
     for (const auto& r : results) planners.push_back(metricsJson(r));
     const ojson config = {{"sweep", spec.name}, {"cell", cell.key}, {"episodes", ec.episodes}, {"seed", ec.seed}};
     int64_t runId = 0;
-    return recordEvaluation(store, s, "compare", ec.seed, config.dump(), results, runId, error);
+    return recordEvaluation(store, s, RunKind::Compare, ec.seed, config.dump(), results, runId, error);
 }
 
 // The database's record of where the checkpoint is follows the folder to its final name.

@@ -451,8 +451,8 @@ TEST(Trainer, RecordsTheRunAndItsSeriesInTheStore) {
     ASSERT_TRUE(run);
     EXPECT_EQ(run->kind, "train");
     EXPECT_EQ(run->status, "completed");
-    EXPECT_EQ(store->metricSeries(o.runId, "episode_reward").size(), 12u);
-    EXPECT_EQ(store->metricSeries(o.runId, "eval_success").size(), 2u);  // episodes 10 and 12
+    EXPECT_EQ(store->metricSeries(o.runId, Series::EpisodeReward).size(), 12u);
+    EXPECT_EQ(store->metricSeries(o.runId, Series::EvalSuccess).size(), 2u);  // episodes 10 and 12
     EXPECT_EQ(store->params(o.runId).at("actor_lr"), "0.0001");
 }
 

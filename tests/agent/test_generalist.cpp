@@ -192,8 +192,8 @@ TEST(Generalist, ItsLiveEpisodesFlyAgainToTheSameVisits) {
     ASSERT_TRUE(run);
     EXPECT_EQ(run->kind, "train-generalist");
     EXPECT_EQ(run->status, "completed");
-    EXPECT_GE(store->metricSeries(o.runId, "training_found_share").size(), 10u);
-    EXPECT_EQ(store->metricSeries(o.runId, "eval_found_all").size(), 1u);  // the closing validation
+    EXPECT_GE(store->metricSeries(o.runId, Series::TrainingFoundShare).size(), 10u);
+    EXPECT_EQ(store->metricSeries(o.runId, Series::EvalFoundAll).size(), 1u);  // the closing validation
     std::set<std::string> files;
     for (const auto& a : store->artifacts(o.runId)) files.insert(a.kind + " " + a.path);
     EXPECT_TRUE(files.count("policy " + out) && files.count("checkpoint " + ckpt));

@@ -1,12 +1,17 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "oracle/dijkstra_planner.h"
 #include "eval/benchmark.h"
+#include "eval/compare.h"
 #include "eval/evaluate.h"
+#include "eval/record.h"
+#include "eval/stored_run.h"
+#include "store/store.h"
 #include "eval/trajectories.h"
 #include "test_util.h"
 
@@ -360,4 +365,85 @@ TEST(Benchmark, NoBestWhereEverySearcherTiesAtZero) {
     BenchmarkTable u = runBenchmark(full, env2, {random2.get(), greedy.get()}, cfg);
     ASSERT_GT(u.rows[1].foundAllPercent, 0.0);
     EXPECT_EQ(u.best, 1);
+}
+
+namespace {
+void expectSameRow(const PlannerSummary& a, const PlannerSummary& b) {
+    SCOPED_TRACE(a.planner);
+    EXPECT_EQ(a.planner, b.planner);
+    EXPECT_EQ(a.episodes, b.episodes);
+    EXPECT_EQ(a.foundAllPercent, b.foundAllPercent);
+    EXPECT_EQ(a.successPercent, b.successPercent);
+    EXPECT_EQ(a.medianSteps, b.medianSteps);
+    EXPECT_EQ(a.p90Steps, b.p90Steps);
+    EXPECT_EQ(a.meanPath, b.meanPath);
+    EXPECT_EQ(a.hitsPerEpisode, b.hitsPerEpisode);
+    EXPECT_TRUE(a.firstSightingMedian == b.firstSightingMedian || (std::isnan(a.firstSightingMedian) && std::isnan(b.firstSightingMedian)));
+    EXPECT_TRUE(a.medianRatioToOracle == b.medianRatioToOracle || (std::isnan(a.medianRatioToOracle) && std::isnan(b.medianRatioToOracle)));
+    EXPECT_DOUBLE_EQ(a.decisionMsPerStep, b.decisionMsPerStep);
+    EXPECT_EQ(a.stepsToAll, b.stepsToAll);
+}
+}  // namespace
+
+// The live benchmark's rows and verdict, and those of the same run read back from the store
+// (what the report shows), are the same figures: one summary for both (eval/stored_run.h).
+TEST(Benchmark, StoredRunGivesTheLiveRowsAndVerdict) {
+    Scenario s = test::loadShipped("search2.json");
+    Environment env(s);
+    auto lawn = makePlanner("lawnmower", env), greedy = makePlanner("belief-greedy", env), oracle = makePlanner("oracle", env),
+         square = makePlanner("expanding-square", env);
+    EvalConfig cfg;
+    cfg.episodes = 12;  // the median and the 90th percentile both between order statistics (5.5, 9.9)
+    cfg.seed = 7;
+    const BenchmarkTable live = runBenchmark(s, env, {greedy.get(), lawn.get(), oracle.get(), square.get()}, cfg);
+    TempDir d;
+    std::string err;
+    auto store = Store::open(d.path + "/s.db", Store::Mode::ReadWrite, err);
+    ASSERT_TRUE(store) << err;
+    int64_t runId = 0;
+    ASSERT_TRUE(recordEvaluation(*store, s, RunKind::Benchmark, cfg.seed, "{}", live.results, runId, err)) << err;
+    const auto stored = loadStoredEvaluation(*store, runId, err);
+    ASSERT_TRUE(stored) << err;
+    EXPECT_EQ(stored->unreadable, 0);
+    const BenchmarkTable back = stored->table();
+    ASSERT_EQ(back.rows.size(), live.rows.size());
+    for (size_t k = 0; k < live.rows.size(); ++k) expectSameRow(live.rows[k], back.rows[k]);
+    EXPECT_EQ(back.best, live.best);
+    ASSERT_GE(live.best, 0);
+    EXPECT_EQ(judge(live.rows[0], live.rows[1]).sentence, judge(back.rows[0], back.rows[1]).sentence);
+    EXPECT_FALSE(std::isnan(back.rows[0].medianRatioToOracle));  // the oracle's per-seed steps came back too
+    // The medians interpolate between order statistics, as the live table always did.
+    std::vector<double> steps;
+    for (const auto& e : live.results[0].episodes) steps.push_back(e.metrics.steps);
+    std::sort(steps.begin(), steps.end());
+    EXPECT_DOUBLE_EQ(back.rows[0].p90Steps, steps[9] + 0.9 * (steps[10] - steps[9]));
+    EXPECT_DOUBLE_EQ(back.rows[0].medianSteps, 0.5 * (steps[5] + steps[6]));
+}
+
+TEST(Metrics, StoredJsonReadsBackAndNamesWhatIsWrong) {
+    EpisodeMetrics m;
+    m.successRate = 50;
+    m.steps = 12;
+    m.firstSightingStep = 3;
+    m.returnSum = std::nan("");
+    EpisodeMetrics back;
+    std::string why;
+    auto j = nlohmann::json::parse(m.json().dump());
+    j["return"] = "nan";  // as the store writes a non-finite value
+    ASSERT_TRUE(EpisodeMetrics::fromJson(j, back, why)) << why;
+    EXPECT_EQ(back.successRate, 50);
+    EXPECT_EQ(back.steps, 12);
+    EXPECT_EQ(back.firstSightingStep, 3);
+    EXPECT_TRUE(std::isnan(back.returnSum));
+    for (int k = 0; k < kMetricCount; ++k) EXPECT_TRUE(j.contains(kMetricNames[k])) << k;
+    j.erase("first_sighting_step");  // a row written before it existed
+    ASSERT_TRUE(EpisodeMetrics::fromJson(j, back, why));
+    EXPECT_EQ(back.firstSightingStep, -1);
+    j.erase("steps");
+    EXPECT_FALSE(EpisodeMetrics::fromJson(j, back, why));
+    EXPECT_EQ(why, "the metric steps is missing");
+    j["steps"] = "twelve";
+    EXPECT_FALSE(EpisodeMetrics::fromJson(j, back, why));
+    EXPECT_EQ(why, "the metric steps is not a number");
+    EXPECT_FALSE(EpisodeMetrics::fromJson(nlohmann::json::array(), back, why));
 }

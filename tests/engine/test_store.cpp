@@ -59,7 +59,7 @@ TEST(Store, CreatesTheSchemaFromAnEmptyFile) {
     int64_t again = 0;
     ASSERT_TRUE(s->upsertScenario("env1", "abc", "{}", again));
     EXPECT_EQ(sc, again);  // content-addressed: stored once
-    ASSERT_TRUE(s->beginRun("eval", sc, 7, R"({"planner":"dijkstra"})", run));
+    ASSERT_TRUE(s->beginRun(RunKind::Evaluate, sc, 7, R"({"planner":"dijkstra"})", run));
     ASSERT_TRUE(s->setParams(run, {{"lr", "0.001"}, {"batch", "64"}}));
     ASSERT_TRUE(s->appendMetrics(run, "reward", {{0, 1.5}, {1, NAN}, {2, INFINITY}, {3, -INFINITY}}));
     int64_t ep = 0;
@@ -67,7 +67,7 @@ TEST(Store, CreatesTheSchemaFromAnEmptyFile) {
     ASSERT_TRUE(s->addArtifact(run, "report", "/tmp/r.pdf", sha256Hex("x")));
     ASSERT_EQ(s->artifacts(run).size(), 1u);
     EXPECT_EQ(s->artifacts(run)[0].path, "/tmp/r.pdf");
-    ASSERT_TRUE(s->finishRun(run, "completed"));
+    ASSERT_TRUE(s->finishRun(run, RunStatus::Completed));
     auto r = s->run(run);
     ASSERT_TRUE(r);
     EXPECT_EQ(r->status, "completed");
@@ -85,7 +85,8 @@ TEST(Store, CreatesTheSchemaFromAnEmptyFile) {
     // Foreign keys are enforced.
     int64_t bad = 0;
     EXPECT_FALSE(s->addEpisode(999, "x", 0, 0, "{}", "", bad));
-    EXPECT_FALSE(s->finishRun(run, "bogus-status"));
+    // Every status and kind of the enum tables is one the schema's CHECK constraints accept.
+    for (int k = 0; k < int(RunStatus::Count); ++k) EXPECT_TRUE(s->finishRun(run, RunStatus(k))) << kRunStatusNames[k];
 }
 
 TEST(Store, MigratesAVersionOneDatabaseAndKeepsItsRows) {
@@ -120,8 +121,7 @@ TEST(Store, MigratesAVersionThreeDatabaseKeepingEpisodesAndTakesBenchmarkRuns) {
     EXPECT_EQ(runs[0].label, "kept");
     EXPECT_EQ(s->episodes(1).size(), 1u);  // the rebuilt runs table cascaded nothing
     int64_t id = 0;
-    ASSERT_TRUE(s->beginRun("benchmark", 1, 1, "{}", id));
-    EXPECT_FALSE(s->beginRun("bogus", 1, 1, "{}", id));
+    for (int k = 0; k < int(RunKind::Count); ++k) EXPECT_TRUE(s->beginRun(RunKind(k), 1, 1, "{}", id)) << kRunKindNames[k];
     s.reset();
     sqlite3* db = nullptr;
     ASSERT_EQ(sqlite3_open(p.c_str(), &db), SQLITE_OK);
@@ -190,8 +190,8 @@ TEST(Store, ReadsInAReadOnlyFolder) {
     {
         auto s = openRw(p);
         int64_t run = 0;
-        ASSERT_TRUE(s->beginRun("eval", 0, 1, "{}", run));
-        ASSERT_TRUE(s->finishRun(run, "completed", ""));
+        ASSERT_TRUE(s->beginRun(RunKind::Evaluate, 0, 1, "{}", run));
+        ASSERT_TRUE(s->finishRun(run, RunStatus::Completed, ""));
     }
     // As an unprivileged user: the folder 0555 and this thread without root's overrides.
     seeker::test::ReadOnlyDir ro(dir);
@@ -221,7 +221,7 @@ TEST(Store, NotADatabaseAndDamagedDatabase) {
     {
         auto s = openRw(p);
         int64_t run = 0;
-        ASSERT_TRUE(s->beginRun("eval", 0, 1, "{}", run));
+        ASSERT_TRUE(s->beginRun(RunKind::Evaluate, 0, 1, "{}", run));
         std::vector<MetricPoint> pts;
         for (int k = 0; k < 20000; ++k) pts.push_back({k, double(k)});
         ASSERT_TRUE(s->appendMetrics(run, "m", pts));
@@ -246,7 +246,7 @@ TEST(Store, ReadOnlyDatabase) {
     auto ro = Store::open(p, Store::Mode::ReadOnly, err);
     ASSERT_TRUE(ro) << err;
     int64_t run = 0;
-    Status st = ro->beginRun("eval", 0, 1, "{}", run);
+    Status st = ro->beginRun(RunKind::Evaluate, 0, 1, "{}", run);
     EXPECT_FALSE(st);
     EXPECT_NE(st.error.find("read-only"), std::string::npos) << st.error;
     EXPECT_FALSE(Store::open(d.path + "/missing.db", Store::Mode::ReadOnly, err));
@@ -282,12 +282,12 @@ TEST(Store, LockedDatabaseGivesAClearError) {
     ASSERT_EQ(sqlite3_exec(other, "BEGIN EXCLUSIVE", nullptr, nullptr, nullptr), SQLITE_OK);
     sqlite3_busy_timeout(s->handle(), 200);  // no need to wait the full 5 s here
     int64_t run = 0;
-    Status st = s->beginRun("eval", 0, 1, "{}", run);
+    Status st = s->beginRun(RunKind::Evaluate, 0, 1, "{}", run);
     EXPECT_FALSE(st);
     EXPECT_NE(st.error.find("locked"), std::string::npos) << st.error;
     sqlite3_exec(other, "ROLLBACK", nullptr, nullptr, nullptr);
     sqlite3_close(other);
-    EXPECT_TRUE(s->beginRun("eval", 0, 1, "{}", run));
+    EXPECT_TRUE(s->beginRun(RunKind::Evaluate, 0, 1, "{}", run));
 }
 
 TEST(Store, DiskFullFailsTheWriteAndKeepsEarlierRows) {
@@ -295,7 +295,7 @@ TEST(Store, DiskFullFailsTheWriteAndKeepsEarlierRows) {
     const std::string p = d.path + "/full.db";
     auto s = openRw(p);
     int64_t run = 0;
-    ASSERT_TRUE(s->beginRun("train", 0, 1, "{}", run));
+    ASSERT_TRUE(s->beginRun(RunKind::Train, 0, 1, "{}", run));
     ASSERT_TRUE(s->appendMetrics(run, "early", {{0, 1.0}, {1, 2.0}}));
     // Cap the file at its current size: the next growth is a "disk full".
     sqlite3_exec(s->handle(), "PRAGMA wal_checkpoint(TRUNCATE)", nullptr, nullptr, nullptr);
@@ -310,7 +310,7 @@ TEST(Store, DiskFullFailsTheWriteAndKeepsEarlierRows) {
     Status st = s->appendMetrics(run, "late", many);
     ASSERT_FALSE(st);
     EXPECT_NE(st.error.find("disk is full"), std::string::npos) << st.error;
-    EXPECT_TRUE(s->finishRun(run, "failed", st.error));  // marking fits in the existing pages
+    EXPECT_TRUE(s->finishRun(run, RunStatus::Failed, st.error));  // marking fits in the existing pages
     EXPECT_EQ(s->metricSeries(run, "early").size(), 2u);
     EXPECT_TRUE(s->metricSeries(run, "late").empty());  // the failed batch left nothing half-written
     EXPECT_EQ(s->run(run)->status, "failed");
@@ -322,7 +322,7 @@ TEST(Store, ConcurrentReaderWhileOneThreadWrites) {
     const std::string p = d.path + "/conc.db";
     auto w = openRw(p);
     int64_t run = 0;
-    ASSERT_TRUE(w->beginRun("train", 0, 1, "{}", run));
+    ASSERT_TRUE(w->beginRun(RunKind::Train, 0, 1, "{}", run));
     std::atomic<bool> done{false};
     std::atomic<int> readerErrors{0}, reads{0};
     std::thread reader([&] {
@@ -362,7 +362,7 @@ TEST(Store, ARunKilledMidWriteLeavesAConsistentDatabase) {
         std::string err;
         auto s = Store::open(p, Store::Mode::ReadWrite, err);
         int64_t run = 0;
-        if (!s || !s->beginRun("train", 0, 1, "{}", run)) _exit(3);
+        if (!s || !s->beginRun(RunKind::Train, 0, 1, "{}", run)) _exit(3);
         for (int batch = 0;; ++batch) {
             std::vector<MetricPoint> pts;
             for (int k = 0; k < 100; ++k) pts.push_back({batch * 100 + k, double(k)});

@@ -376,7 +376,7 @@ private slots:
         auto run = store->run(o.runId);
         QVERIFY(run.has_value());
         QCOMPARE(QString::fromStdString(run->status), QString("completed"));
-        QCOMPARE(store->metricSeries(o.runId, "episode_reward").size(), size_t(12));
+        QCOMPARE(store->metricSeries(o.runId, Series::EpisodeReward).size(), size_t(12));
         // A past run's curves come back from the database, and its policy can be flown.
         QVERIFY(t->showRun(o.runId));
         QCOMPARE(t->pointCount("episode reward"), 12);

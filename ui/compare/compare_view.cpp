@@ -248,7 +248,7 @@ void CompareView::onFinished(ComparisonResult r) {
         auto store = Store::open(databasePath_.toStdString(), Store::Mode::ReadWrite, err);
         int64_t runId = 0;
         const std::string cfg = "{\"policy\": \"" + policy_->text().toStdString() + "\", \"source\": \"gui\"}";
-        if (store && recordEvaluation(*store, result_->scenario, "compare", result_->ddpg.seed, cfg, {result_->ddpg, result_->bench}, runId, err))
+        if (store && recordEvaluation(*store, result_->scenario, RunKind::Compare, result_->ddpg.seed, cfg, {result_->ddpg, result_->bench}, runId, err))
             stored = QString(", stored as run %1").arg(runId);
         else
             stored = ", not stored: " + QString::fromStdString(err);

@@ -29,6 +29,7 @@
 #include "scenario_io/scenario_io.h"
 #include "seeker_version.h"
 #include "eval/seed_table.h"
+#include "eval/stored_run.h"
 #include "eval/statistics.h"
 #include "store/store.h"
 #include "world/world.h"
@@ -129,17 +130,12 @@ struct RunData {
     std::unique_ptr<Store> store;
     RunRecord run;
     Scenario scenario;
-    std::vector<std::string> planners;                                    // in the order they were stored
-    std::map<std::string, std::map<std::string, std::vector<double>>> cols;  // planner -> metric -> per episode
+    StoredEvaluation stored;                                              // each planner's episodes, typed
+    BenchmarkTable table;                                                 // their rows, as the live run summarised them
+    std::vector<std::string> planners;                                    // in the order they were recorded
     std::map<std::string, std::vector<Vec2>> firstPath;
     std::optional<PaperRow> paper;
 };
-
-double mean(const std::vector<double>& v) {
-    double s = 0;
-    for (double x : v) s += x;
-    return v.empty() ? 0.0 : s / double(v.size());
-}
 
 std::vector<Vec2> pathOf(const std::string& trajectoryJson) {
     const auto j = nlohmann::json::parse(trajectoryJson, nullptr, false);
@@ -156,7 +152,7 @@ bool loadRun(const QString& databasePath, qint64 runId, RunData& d, QString& err
     if (!d.store) return error = QString::fromStdString(err), false;
     auto run = d.store->run(runId, &err);
     if (!run) return error = err.empty() ? QString("there is no run %1 in %2").arg(runId).arg(databasePath) : QString::fromStdString(err), false;
-    if (run->kind == "train-generalist")
+    if (run->is(RunKind::TrainGeneralist))
         return error = QString("run %1 trained the generalist on random missions: it has no mission to report. Its curves are in the "
                                "Training dock's past runs; fly its policy in a comparison (or seeker-cli compare --policy) and report that run")
                            .arg(runId),
@@ -166,13 +162,19 @@ bool loadRun(const QString& databasePath, qint64 runId, RunData& d, QString& err
         auto s = parseScenario(*content, "stored scenario");
         if (s.ok()) d.scenario = *s.value;
     }
-    for (const auto& e : d.store->episodes(runId)) {
-        if (std::find(d.planners.begin(), d.planners.end(), e.planner) == d.planners.end()) d.planners.push_back(e.planner);
-        const auto m = nlohmann::json::parse(e.metrics, nullptr, false);
-        for (auto it = m.begin(); m.is_object() && it != m.end(); ++it)
-            if (it->is_number()) d.cols[e.planner][it.key()].push_back(it->get<double>());
-        if (!d.firstPath.count(e.planner))
-            if (auto t = d.store->trajectory(e.id)) d.firstPath[e.planner] = pathOf(*t);
+    auto stored = loadStoredEvaluation(*d.store, runId, err);
+    if (!stored) return error = QString::fromStdString(err), false;
+    d.stored = std::move(*stored);
+    d.table = d.stored.table();
+    for (const auto& sp : d.stored.planners) {
+        if (sp.episodes.empty()) continue;
+        d.planners.push_back(sp.planner);
+        for (const auto& e : d.store->episodes(runId))
+            if (e.planner == sp.planner)
+                if (auto t = d.store->trajectory(e.id)) {
+                    d.firstPath[sp.planner] = pathOf(*t);
+                    break;
+                }
     }
     d.paper = paperRowFor(d.scenario);
     return true;
@@ -182,12 +184,16 @@ Table resultsTable(const RunData& d) {
     Table table;
     table.header = {"planner", "success %", "all found %", "path length", "steps", "hits / episode", "hit % steps", "episodes"};
     for (const auto& p : d.planners) {
-        const auto& c = d.cols.at(p);
-        auto col = [&](const char* k) { return c.count(k) ? mean(c.at(k)) : 0.0; };
-        table.rows.push_back({QString::fromStdString(p), QString::number(col("success_rate"), 'f', 1), QString::number(100 * col("episode_success"), 'f', 1),
-                              QString::number(col("path_length"), 'f', 2), QString::number(col("steps"), 'f', 1),
-                              QString::number(col("obstacle_hits"), 'f', 2), QString::number(col("hit_percent_steps"), 'f', 2),
-                              QString::number(c.count("steps") ? c.at("steps").size() : 0)});
+        const auto& eps = d.stored.find(p)->episodes;
+        auto col = [&](Metric m) {
+            double sum = 0;
+            for (const auto& e : eps) sum += e[m];
+            return eps.empty() ? 0.0 : sum / double(eps.size());
+        };
+        table.rows.push_back({QString::fromStdString(p), QString::number(col(Metric::SuccessRate), 'f', 1),
+                              QString::number(100 * col(Metric::EpisodeSuccess), 'f', 1), QString::number(col(Metric::PathLength), 'f', 2),
+                              QString::number(col(Metric::Steps), 'f', 1), QString::number(col(Metric::ObstacleHits), 'f', 2),
+                              QString::number(col(Metric::HitPercentSteps), 'f', 2), QString::number(eps.size())});
     }
     if (d.paper && !d.planners.empty()) {
         const auto& p = *d.paper;
@@ -199,30 +205,19 @@ Table resultsTable(const RunData& d) {
     return table;
 }
 
-// A planner's summary from its stored episodes, for the engine's judge (eval/compare.h).
-PlannerSummary storedSummary(const RunData& d, const std::string& planner) {
-    PlannerSummary s;
-    s.planner = planner;
-    const auto& c = d.cols.at(planner);
-    auto col = [&](const char* k) { return c.count(k) ? c.at(k) : std::vector<double>{}; };
-    const std::vector<double> steps = col("steps"), all = col("episode_success");
-    s.episodes = int(steps.size());
-    s.foundAllPercent = 100 * mean(all);
-    s.successPercent = mean(col("success_rate"));
-    s.medianSteps = median(steps);
-    std::vector<double> sorted = steps;
-    std::sort(sorted.begin(), sorted.end());
-    s.p90Steps = sorted.empty() ? 0 : sorted[std::min(sorted.size() - 1, size_t(0.9 * double(sorted.size())))];
-    s.meanPath = mean(col("path_length"));
-    s.hitsPerEpisode = mean(col("obstacle_hits"));
-    return s;
+// A planner's row of the stored run, as the live benchmark summarised it (eval/stored_run.h).
+const PlannerSummary& storedSummary(const RunData& d, const std::string& planner) {
+    for (const auto& r : d.table.rows)
+        if (r.planner == planner) return r;
+    static const PlannerSummary none;
+    return none;
 }
 
 // The verdict in one paragraph: who did better on what, by how much (the engine's judge).
 QString verdictParagraph(const RunData& d) {
     if (d.planners.size() < 2) {
         if (d.planners.empty()) return "This run recorded no evaluation episodes.";
-        const PlannerSummary a = storedSummary(d, d.planners[0]);
+        const PlannerSummary& a = storedSummary(d, d.planners[0]);
         return QString("%1 found every target in %2 % of %3 evaluation episodes, in a median of %4 steps, with %5 obstacle hits per episode.")
             .arg(esc(a.planner)).arg(a.foundAllPercent, 0, 'f', 1).arg(a.episodes).arg(a.medianSteps, 0, 'f', 1).arg(a.hitsPerEpisode, 0, 'f', 2);
     }
@@ -246,7 +241,7 @@ std::vector<std::pair<QString, QString>> settingsInWords(const RunData& d) {
         for (auto it = cfg.begin(); cfg.is_object() && it != cfg.end(); ++it) params[it.key()] = it->is_string() ? it->get<std::string>() : it->dump();
     }
     std::vector<std::pair<QString, QString>> out;
-    const bool training = d.run.kind == "train";
+    const bool training = d.run.is(RunKind::Train);
     for (const auto& [k, v] : params) {
         auto w = words.find(k);
         QString name = w != words.end() ? QString(w->second) : QString::fromStdString(k).replace('_', ' ');
@@ -290,15 +285,10 @@ QImage foundAllCurve(const RunData& d, int w = 620, int h = 300) {
     p.restore();
     int k = 0;
     for (const auto& planner : d.planners) {
-        const auto& c = d.cols.at(planner);
-        if (!c.count("steps") || !c.count("episode_success")) continue;
-        const auto& steps = c.at("steps");
-        const auto& all = c.at("episode_success");
+        const std::vector<double> curve = seeker::foundAllCurve(storedSummary(d, planner), T);
         QPainterPath path;
         for (int t = 0; t <= T; ++t) {
-            double n = 0;
-            for (size_t e = 0; e < steps.size() && e < all.size(); ++e) n += (all[e] > 0.5 && steps[e] <= t) ? 1 : 0;
-            const QPointF q = map(t, steps.empty() ? 0 : 100.0 * n / double(steps.size()));
+            const QPointF q = map(t, curve[size_t(t)]);
             if (t == 0) path.moveTo(q);
             else path.lineTo(q);
         }
@@ -333,11 +323,9 @@ std::vector<std::pair<QString, QImage>> reportImages(const RunData& d) {
 }
 
 QString kindInWords(const std::string& kind) {
-    if (kind == "train") return "Training";
-    if (kind == "eval") return "Evaluation";
-    if (kind == "compare") return "Comparison";
-    if (kind == "benchmark") return "Benchmark";
-    return QString::fromStdString(kind);
+    QString w = QString::fromStdString(runKindInWords(kind));
+    if (!w.isEmpty()) w[0] = w[0].toUpper();
+    return w;
 }
 
 // Each section starts a page, so no heading is left at the foot of one.

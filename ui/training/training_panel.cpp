@@ -597,8 +597,8 @@ void TrainingPanel::refreshRuns() {
     runs_->clear();
     if (!reader_) return;
     for (const auto& r : reader_->runs()) {
-        if (r.kind != "train" && r.kind != "train-generalist") continue;
-        const QString what = r.kind == "train" ? QString::fromStdString(r.scenarioName) : QString("generalist");
+        if (!r.is(RunKind::Train) && !r.is(RunKind::TrainGeneralist)) continue;
+        const QString what = r.is(RunKind::Train) ? QString::fromStdString(r.scenarioName) : QString("generalist");
         auto* it = new QListWidgetItem(QString("#%1 %2 %3 (%4)").arg(r.id).arg(what, QString::fromStdString(r.startedAt.substr(0, 16)),
                                                                          QString::fromStdString(r.status)));
         it->setData(Qt::UserRole, qint64(r.id));
@@ -610,7 +610,7 @@ QString TrainingPanel::policyOfRun(qint64 runId) const {
     if (!reader_) return {};
     const auto run = reader_->run(runId);
     // A per-map run's checkpoint is its policy; the generalist writes its policy apart.
-    const std::string kind = run && run->kind == "train-generalist" ? "policy" : "checkpoint";
+    const std::string kind = run && run->is(RunKind::TrainGeneralist) ? "policy" : "checkpoint";
     for (const auto& a : reader_->artifacts(runId))
         if (a.kind == kind) return QString::fromStdString(a.path);
     return {};
@@ -620,13 +620,13 @@ bool TrainingPanel::showRun(qint64 runId) {
     if (!reader_ || thread_) return false;
     const auto run = reader_->run(runId);
     if (!run) return false;
-    const bool generalist = run->kind == "train-generalist";
+    const bool generalist = run->is(RunKind::TrainGeneralist);
     setMode(generalist ? TrainMode::Generalist : TrainMode::ThisMap);
     clearCharts();
-    using Series = std::vector<std::pair<const char*, QLineSeries*>>;
-    const Series map = generalist ? Series{{"training_found_share", reward_s_}, {"eval_found_all", eval_s_}, {"imitation_loss", actor_s_}, {"demo_share", eps_s_}}
-                                  : Series{{"episode_reward", reward_s_}, {"eval_success", eval_s_}, {"critic_loss", critic_s_},
-                                           {"actor_loss", actor_s_},      {"epsilon", eps_s_}};
+    using SeriesMap = std::vector<std::pair<Series, QLineSeries*>>;
+    const SeriesMap map = generalist ? SeriesMap{{Series::TrainingFoundShare, reward_s_}, {Series::EvalFoundAll, eval_s_}, {Series::ImitationLoss, actor_s_}, {Series::DemoShare, eps_s_}}
+                                  : SeriesMap{{Series::EpisodeReward, reward_s_}, {Series::EvalSuccess, eval_s_}, {Series::CriticLoss, critic_s_},
+                                           {Series::ActorLoss, actor_s_},      {Series::Epsilon, eps_s_}};
     for (const auto& [key, series] : map)
         for (const auto& p : reader_->metricSeries(runId, key)) {
             append(series, double(p.step), p.value);
