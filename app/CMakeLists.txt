@@ -15,7 +15,7 @@ add_executable(seeker-cli
     cli/sweep_exec.cpp
     cli/cmd_generalist.cpp
 )
-target_link_libraries(seeker-cli PRIVATE seeker_agent seeker_ui seeker_geo seeker_sweep)
+target_link_libraries(seeker-cli PRIVATE seeker_agent seeker_report seeker_geo seeker_sweep)
 target_compile_options(seeker-cli PRIVATE ${SEEKER_WARNINGS})
 target_include_directories(seeker-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -55,6 +55,8 @@ gtest_discover_tests(seeker_geo_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME sweep.slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/test_slurm.sh $<TARGET_FILE:seeker-cli> ${PROJECT_SOURCE_DIR})
 set_tests_properties(sweep.slurm PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 
+# The headless CLI links neither Qt Widgets nor Qt Charts (a cluster node needs no desktop).
+add_test(NAME cli.headless COMMAND sh -c "! ldd \"$1\" | grep -E 'libQt6(Widgets|Charts)' && ldd \"$1\" | grep -q libQt6Gui" headless $<TARGET_FILE:seeker-cli>)
 add_test(NAME cli.seeker_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:seeker-cli> ${PROJECT_SOURCE_DIR})
 
 add_executable(seeker_agent_tests

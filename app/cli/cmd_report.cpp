@@ -1,4 +1,4 @@
-#include <QApplication>
+#include <QGuiApplication>
 
 #include <iostream>
 
@@ -38,7 +38,7 @@ int cmdReport(const Argv& a) {
     int argc = 1;
     char name[] = "seeker-cli";
     char* argv[] = {name, nullptr};
-    QApplication app(argc, argv);
+    QGuiApplication app(argc, argv);
     QString error;
     const QString out = QString::fromStdString(*args.value("--output"));
     if (!seeker::ui::writeReport(QString::fromStdString(args.value("--db").value_or(Store::defaultPath())), id, out, error)) {

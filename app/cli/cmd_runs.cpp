@@ -10,6 +10,7 @@
 #include "cli/commands.h"
 #include "core/file_io.h"
 #include "eval/evaluate.h"
+#include "eval/stored_run.h"
 #include "store/store.h"
 
 namespace seeker::cli {
@@ -28,21 +29,6 @@ The database defaults to $XDG_DATA_HOME/seeker/seeker.db (~/.local/share/seeker/
 
 std::unique_ptr<Store> openForReading(const Args& args, std::string& err) {
     return Store::open(args.value("--db").value_or(Store::defaultPath()), Store::Mode::ReadOnly, err);
-}
-
-// Per planner: mean of every numeric metric over the run's episodes.
-std::map<std::string, std::map<std::string, Stat>> summarizeEpisodes(const std::vector<EpisodeRecord>& eps) {
-    std::map<std::string, std::map<std::string, std::vector<double>>> cols;
-    for (const auto& e : eps) {
-        const auto m = nlohmann::json::parse(e.metrics, nullptr, false);
-        if (!m.is_object()) continue;
-        for (auto it = m.begin(); it != m.end(); ++it)
-            if (it->is_number()) cols[e.planner][it.key()].push_back(it->get<double>());
-    }
-    std::map<std::string, std::map<std::string, Stat>> out;
-    for (auto& [p, c] : cols)
-        for (auto& [k, v] : c) out[p][k] = summarize(v);
-    return out;
 }
 
 int list(const Argv& a) {
@@ -101,15 +87,26 @@ int show(const Argv& a) {
               << "config:    " << r->config << "\n";
     if (!r->message.empty()) std::cout << "message:   " << r->message << "\n";
     for (const auto& [k, v] : store->params(id)) std::cout << "param " << k << " = " << v << "\n";
-    const auto eps = store->episodes(id);
-    std::cout << "episodes:  " << eps.size() << "\n";
-    for (const auto& [planner, stats] : summarizeEpisodes(eps)) {
-        std::cout << "\n" << planner << ":\n";
-        for (const char* k : {"success_rate", "episode_success", "path_length", "steps", "obstacle_hits", "hit_percent_steps",
-                              "decision_ms_per_step", "planning_ms"})
-            if (stats.count(k))
-                std::cout << "  " << std::left << std::setw(22) << k << std::fixed << std::setprecision(4) << stats.at(k).mean << "  ±"
-                          << stats.at(k).stddev << std::defaultfloat << "\n";
+    const auto stored = loadStoredEvaluation(*store, id, err);
+    if (!stored) {
+        std::cerr << "seeker-cli runs show: error: " << err << "\n";
+        return kExitFailure;
+    }
+    size_t episodes = 0;
+    for (const auto& p : stored->planners) episodes += p.episodes.size();
+    std::cout << "episodes:  " << episodes << "\n";
+    if (stored->unreadable)
+        std::cout << "unreadable: " << stored->unreadable << " episodes' metrics (skipped; the first: " << stored->firstProblem << ")\n";
+    for (const auto& p : stored->planners) {
+        std::cout << "\n" << p.planner << ":\n";
+        for (Metric m : {Metric::SuccessRate, Metric::EpisodeSuccess, Metric::PathLength, Metric::Steps, Metric::ObstacleHits,
+                         Metric::HitPercentSteps, Metric::DecisionMsPerStep, Metric::PlanningMs}) {
+            std::vector<double> v;
+            for (const auto& e : p.episodes) v.push_back(e[m]);
+            const Stat st = summarize(v);
+            std::cout << "  " << std::left << std::setw(22) << metricName(m) << std::fixed << std::setprecision(4) << st.mean << "  ±" << st.stddev
+                      << std::defaultfloat << "\n";
+        }
     }
     const auto keys = store->metricKeys(id);
     if (!keys.empty()) {

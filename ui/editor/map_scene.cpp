@@ -12,7 +12,7 @@
 
 #include <cmath>
 
-#include "draw/qt_scene_painter.h"
+#include "draw/scene_items.h"
 #include "geometry/polygon.h"
 #include "scenario/obstacle.h"
 #include "json/json_reader.h"

@@ -8,7 +8,7 @@
 
 #include <algorithm>
 
-#include "draw/qt_scene_painter.h"
+#include "draw/scene_items.h"
 #include "label_lines.h"
 #include "sensing/detection.h"
 
