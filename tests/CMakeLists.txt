@@ -7,6 +7,8 @@ if(NOT Python_EXECUTABLE)
   find_package(Python 3.9 REQUIRED COMPONENTS Interpreter)
 endif()
 add_test(NAME engine.layers COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py ${PROJECT_SOURCE_DIR})
+# Every C++ file in the style of .clang-format (docs/style.md).
+add_test(NAME style.clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_format.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME tools.check_layers COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_check_layers.py)
 
 add_executable(seeker_engine_tests

@@ -21,6 +21,7 @@ PACKAGES=(
   librsvg2-bin sqlite3
   xvfb xauth imagemagick xdotool poppler-utils
   pybind11-dev python3-dev python3-numpy python3-pytest python3-torch
+  clang-format
 )
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }

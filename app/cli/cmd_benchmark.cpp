@@ -132,16 +132,9 @@ void printCsvRows(const BenchmarkTable& t, const Scenario& s) {
 }  // namespace
 
 int cmdBenchmark(const Argv& a) {
-    if (wantsHelp(a)) {
-        std::cout << kBenchmarkHelp;
-        return kExitOk;
-    }
     Args args;
     std::string err;
-    if (!args.parse(a, {{"--planners", "", true}, {"--policy", "", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--json", "", false},
-                        {"--csv", "", false}, {"--plot", "", true}, {"--db", "", true}, {"--no-store", "", false}},
-                    err))
-        return usageError("benchmark", err);
+    if (auto done = openCommand(a, "benchmark", kBenchmarkHelp, {{"--planners", "", true}, {"--policy", "", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--json", "", false}, {"--csv", "", false}, {"--plot", "", true}, {"--db", "", true}, {"--no-store", "", false}}, args)) return *done;
     if (args.positional().empty()) return usageError("benchmark", "give one or more SCENARIO files");
     if (args.has("--json") && args.has("--csv")) return usageError("benchmark", "give --json or --csv, not both");
     long long episodes = 200;
@@ -197,8 +190,7 @@ int cmdBenchmark(const Argv& a) {
         if (auto pf = args.value("--policy")) {
             auto p = plannerFor("", *pf, env, err);
             if (!p) {
-                std::cerr << "seeker-cli benchmark: error: " << err << "\n";
-                return kExitFailure;
+                return fail("benchmark", err);
             }
             policies.push_back(std::move(p));
         }

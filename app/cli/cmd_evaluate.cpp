@@ -39,107 +39,12 @@ spread of every metric and per-episode rows.
   --no-store            do not record the run in the database
 )";
 
-std::string cell(const Stat& s, int precision) {
-    std::ostringstream os;
-    os << std::fixed << std::setprecision(precision) << s.mean;
-    if (s.n > 1) os << " ±" << std::setprecision(precision) << s.stddev;
-    return os.str();
-}
-
 }  // namespace
-
-namespace {
-// Pads to a width counted in characters, not bytes ("±" is two bytes).
-std::string pad(const std::string& s, size_t width) {
-    size_t chars = 0;
-    for (unsigned char c : s) chars += (c & 0xC0) != 0x80;
-    return s + std::string(chars < width ? width - chars : 1, ' ');
-}
-std::string fixed(double v, int precision) {
-    std::ostringstream os;
-    os << std::fixed << std::setprecision(precision) << v;
-    return os.str();
-}
-}  // namespace
-
-void printTable(std::ostream& os, const std::vector<EvalResult>& results) {
-    os << pad("planner", 16) << pad("success %", 13) << pad("all found %", 13) << pad("path length", 16) << pad("steps", 13)
-       << pad("hits/ep", 13) << pad("hit % steps", 13) << pad("decide ms/st", 14) << "plan ms/ep\n";
-    for (const auto& r : results) {
-        const auto s = r.summary();
-        os << pad(r.planner, 16) << pad(cell(s.successRate, 1), 13) << pad(cell(s.episodeSuccessRate, 1), 13)
-           << pad(cell(s.pathLength, 2), 16) << pad(cell(s.steps, 1), 13)
-           << pad(cell(s.obstacleHits, 2), 13) << pad(cell(s.hitPercentSteps, 2), 13)
-           << pad(fixed(s.decisionMsPerStep.mean, 4), 14) << fixed(s.planningMs.mean, 2) << "\n";
-    }
-}
-
-bool storeResults(Store& store, const Scenario& s, RunKind kind, uint64_t seed, const std::string& configJson,
-                  const std::vector<EvalResult>& results, int64_t& runId, std::string& error, const std::string& failure) {
-    return recordEvaluation(store, s, kind, seed, configJson, results, runId, error, failure);
-}
-
-std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& policyFile, const Environment& env, std::string& error) {
-    if (!policyFile.empty()) return makeTrainedPolicy(policyFile, env, error);
-    auto p = makePlanner(name, env);
-    if (!p) error = "unknown planner '" + name + "' (available: " + plannerNameList() + ", or --policy FILE)";
-    return p;
-}
-
-bool openStoreUnlessNoStore(const Args& args, const std::string& command, std::unique_ptr<Store>& store) {
-    if (args.has("--no-store")) return true;
-    std::string err;
-    store = Store::open(args.value("--db").value_or(Store::defaultPath()), Store::Mode::ReadWrite, err);
-    if (store) return true;
-    std::cerr << "seeker-cli " << command << ": error: " << err << "\n(use --no-store to run without recording)\n";
-    return false;
-}
-
-bool TrajectoryOutput::open(const std::optional<std::string>& path, const Scenario& s) {
-    if (!path) return true;
-    path_ = *path;
-    std::string err;
-    if (!writer_.open(path_, s, err)) {
-        std::cerr << "seeker-cli " << command_ << ": error: " << path_ << ": " << err << "\n";
-        return false;
-    }
-    active_ = true;
-    return true;
-}
-
-void TrajectoryOutput::attach(EvalConfig& cfg) {
-    if (!active_) return;
-    cfg.onEpisode = [this](const std::string& planner, const EvaluatedEpisode& e) {
-        std::string err;
-        if (writer_.add(trajectoryFromEpisode(planner, e), err)) return true;
-        std::cerr << "seeker-cli " << command_ << ": error: " << path_ << ": " << err << "\n";
-        failed_ = true;
-        failure_ = "the trajectory file " + path_ + " could not be written (" + err + "): the evaluation stopped";
-        return false;  // stop: the file cannot hold the rest
-    };
-}
-
-bool TrajectoryOutput::finish() {
-    if (!active_) return true;
-    if (failed_) return false;
-    std::string err;
-    if (writer_.commit(err)) return true;
-    std::cerr << "seeker-cli " << command_ << ": error: " << path_ << ": " << err << "\n";
-    failure_ = "the trajectory file " + path_ + " could not be written (" + err + ")";
-    return false;
-}
 
 int cmdEvaluate(const Argv& a) {
-    if (wantsHelp(a)) {
-        std::cout << kEvaluateHelp;
-        return kExitOk;
-    }
     Args args;
     std::string err;
-    if (!args.parse(a, {{"--planner", "", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--json", "", false},
-                        {"--trajectories", "", true}, {"--db", "", true}, {"--no-store", "", false}, {"--policy", "", true}},
-                    err))
-        return usageError("evaluate", err);
+    if (auto done = openCommand(a, "evaluate", kEvaluateHelp, {{"--planner", "", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--json", "", false}, {"--trajectories", "", true}, {"--db", "", true}, {"--no-store", "", false}, {"--policy", "", true}}, args)) return *done;
     if (args.has("--policy") && args.has("--planner")) return usageError("evaluate", "give --planner or --policy, not both");
     if (args.positional().size() != 1) return usageError("evaluate", "give exactly one SCENARIO file");
     long long episodes = 20;
@@ -154,8 +59,7 @@ int cmdEvaluate(const Argv& a) {
     auto planner = plannerFor(plannerName, policyFile, env, err);
     if (!planner && policyFile.empty()) return usageError("evaluate", err);
     if (!planner) {
-        std::cerr << "seeker-cli evaluate: error: " << err << "\n";
-        return kExitFailure;
+        return fail("evaluate", err);
     }
     std::unique_ptr<Store> store;
     if (!openStoreUnlessNoStore(args, "evaluate", store)) return kExitFailure;

@@ -83,19 +83,9 @@ std::string settingProblem(const Diagnostic& d) {
 }  // namespace
 
 int cmdTrainGeneralist(const Argv& a) {
-    if (wantsHelp(a)) {
-        std::cout << kHelp;
-        return kExitOk;
-    }
     Args args;
     std::string err;
-    if (!args.parse(a,
-                    {{"--output", "-o", true}, {"--steps", "", true}, {"--hours", "", true}, {"--seed", "", true}, {"--threads", "", true},
-                     {"--checkpoint", "", true}, {"--resume", "", false}, {"--targets", "", true}, {"--max-level", "", true}, {"--demonstrations", "", true},
-                     {"--imitation", "", true}, {"--rl", "", true}, {"--updates-per-step", "", true},
-                     {"--db", "", true}, {"--no-store", "", false}},
-                    err))
-        return usageError("train-generalist", err);
+    if (auto done = openCommand(a, "train-generalist", kHelp, {{"--output", "-o", true}, {"--steps", "", true}, {"--hours", "", true}, {"--seed", "", true}, {"--threads", "", true}, {"--checkpoint", "", true}, {"--resume", "", false}, {"--targets", "", true}, {"--max-level", "", true}, {"--demonstrations", "", true}, {"--imitation", "", true}, {"--rl", "", true}, {"--updates-per-step", "", true}, {"--db", "", true}, {"--no-store", "", false}}, args)) return *done;
     if (!args.positional().empty()) return usageError("train-generalist", "unexpected argument '" + args.positional()[0] + "'");
     if (!args.has("--output")) return usageError("train-generalist", "-o POLICY is required");
     GeneralistConfig cfg;
@@ -126,8 +116,7 @@ int cmdTrainGeneralist(const Argv& a) {
     // Both files are checked before the trainer's set-up (seconds and a gigabyte), each named.
     for (const std::string& f : {out, ckpt})
         if (!checkOutputWritable(f, err)) {
-            std::cerr << "seeker-cli train-generalist: error: " << f << ": " << err << "\n";
-            return kExitFailure;
+            return fail("train-generalist", f, ": ", err);
         }
     std::string command = "seeker-cli train-generalist";
     for (const auto& s : a) command += " " + s;
@@ -153,8 +142,7 @@ int cmdTrainGeneralist(const Argv& a) {
     const TrainOutcome o = trainGeneralist(cfg, out, ckpt, args.has("--resume"), command, hooks, err);
     std::fprintf(stderr, "\n");
     if (o.status == TrainStatus::Failed || o.status == TrainStatus::Diverged) {
-        std::cerr << "seeker-cli train-generalist: error: " << o.message << "\n";
-        return kExitFailure;
+        return fail("train-generalist", o.message);
     }
     std::cout << (o.status == TrainStatus::Cancelled ? "stopped" : "finished") << " after " << o.steps << " steps (" << int(o.wallSeconds) << " s); "
               << "best validation found-all " << o.bestEvalSuccess << " %\npolicy: " << out << "\ncheckpoint: " << ckpt << "\n";

@@ -119,8 +119,7 @@ int drawTrajectories(const Args& args, const std::string& tfile, const Scenario&
         return kExitFailure;
     }
     if (opt.paths.empty()) {
-        std::cerr << "seeker-cli render: error: " << tfile << " has no episode " << which << "\n";
-        return kExitFailure;
+        return fail("render", tfile, " has no episode ", which);
     }
     std::string legend;
     for (size_t i = 0; i < planners.size(); ++i) legend += (i ? ", " : "") + planners[i] + " (" + kPlannerColorNames[i % 5] + ")";
@@ -131,22 +130,9 @@ int drawTrajectories(const Args& args, const std::string& tfile, const Scenario&
 }  // namespace
 
 int cmdRender(const Argv& a) {
-    if (wantsHelp(a)) {
-        std::cout << kRenderHelp;
-        return kExitOk;
-    }
     Args args;
     std::string err;
-    if (!args.parse(a,
-                    {{"--output", "-o", true},
-                     {"--seed", "", true},
-                     {"--no-routes", "", false},
-                     {"--trajectories", "", true},
-                     {"--episode", "", true},
-                     {"--belief", "", true},
-                     {"--policy", "", true}},
-                    err))
-        return usageError("render", err);
+    if (auto done = openCommand(a, "render", kRenderHelp, {{"--output", "-o", true}, {"--seed", "", true}, {"--no-routes", "", false}, {"--trajectories", "", true}, {"--episode", "", true}, {"--belief", "", true}, {"--policy", "", true}}, args)) return *done;
     if (args.has("--belief") && args.has("--trajectories")) return usageError("render", "give --belief or --trajectories, not both");
     if (args.has("--policy") && !args.has("--belief")) return usageError("render", "--policy goes with --belief STEP");
     if (args.positional().size() != 1) return usageError("render", "give exactly one scenario FILE");
@@ -162,8 +148,7 @@ int cmdRender(const Argv& a) {
         long long step = 0;
         if (!args.integer("--belief", step, 0, r.value->episode.maxSteps, err)) return usageError("render", err);
         if (!drawBeliefAt(*r.value, seed, int(step), args.value("--policy").value_or("random"), opt, err)) {
-            std::cerr << "seeker-cli render: error: " << err << "\n";
-            return kExitFailure;
+            return fail("render", err);
         }
     } else {
         Environment env(*r.value, MissionOptions{false});
@@ -174,8 +159,7 @@ int cmdRender(const Argv& a) {
         if (const int status = drawTrajectories(args, *tfile, *r.value, args.positional()[0], opt); status >= 0) return status;
     const std::string out = *args.value("--output");
     if (!writeFileAtomic(out, renderScenarioSvg(*r.value, opt), err)) {
-        std::cerr << "seeker-cli render: error: " << out << ": " << err << "\n";
-        return kExitFailure;
+        return fail("render", out, ": ", err);
     }
     if (out != "-") std::cout << "wrote " << out << "\n";
     return kExitOk;

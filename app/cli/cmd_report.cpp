@@ -22,13 +22,9 @@ comparison that flies its policy instead.
 }
 
 int cmdReport(const Argv& a) {
-    if (wantsHelp(a)) {
-        std::cout << kReportHelp;
-        return kExitOk;
-    }
     Args args;
     std::string err;
-    if (!args.parse(a, {{"--output", "-o", true}, {"--db", "", true}}, err)) return usageError("report", err);
+    if (auto done = openCommand(a, "report", kReportHelp, {{"--output", "-o", true}, {"--db", "", true}}, args)) return *done;
     if (args.positional().size() != 1) return usageError("report", "give one RUN id");
     int64_t id = 0;
     if (!parseRunId(args.positional()[0], id))
@@ -42,8 +38,7 @@ int cmdReport(const Argv& a) {
     QString error;
     const QString out = QString::fromStdString(*args.value("--output"));
     if (!seeker::ui::writeReport(QString::fromStdString(args.value("--db").value_or(Store::defaultPath())), id, out, error)) {
-        std::cerr << "seeker-cli report: error: " << error.toStdString() << "\n";
-        return kExitFailure;
+        return fail("report", error.toStdString());
     }
     std::cout << "wrote " << out.toStdString() << "\n";
     return kExitOk;

@@ -37,13 +37,11 @@ int list(const Argv& a) {
     if (!args.parse(a, {{"--db", "", true}, {"--json", "", false}}, err)) return usageError("runs list", err);
     auto store = openForReading(args, err);
     if (!store) {
-        std::cerr << "seeker-cli runs list: error: " << err << "\n";
-        return kExitFailure;
+        return fail("runs list", err);
     }
     const auto runs = store->runs(&err);
     if (!err.empty()) {
-        std::cerr << "seeker-cli runs list: error: " << err << "\n";
-        return kExitFailure;
+        return fail("runs list", err);
     }
     if (args.has("--json")) {
         nlohmann::ordered_json j = nlohmann::ordered_json::array();
@@ -70,13 +68,11 @@ int show(const Argv& a) {
     if (args.positional().size() != 1 || !parseRunId(args.positional()[0], id)) return usageError("runs show", "give one RUN id");
     auto store = openForReading(args, err);
     if (!store) {
-        std::cerr << "seeker-cli runs show: error: " << err << "\n";
-        return kExitFailure;
+        return fail("runs show", err);
     }
     auto r = store->run(id, &err);
     if (!r) {
-        std::cerr << "seeker-cli runs show: error: " << (err.empty() ? "no run " + std::to_string(id) + " in " + store->path() : err) << "\n";
-        return kExitFailure;
+        return fail("runs show", (err.empty() ? "no run " + std::to_string(id) + " in " + store->path() : err));
     }
     std::cout << "run " << r->id << " (" << r->kind << ", " << r->status << ")\n"
               << "scenario:  " << r->scenarioName << "\n"
@@ -89,8 +85,7 @@ int show(const Argv& a) {
     for (const auto& [k, v] : store->params(id)) std::cout << "param " << k << " = " << v << "\n";
     const auto stored = loadStoredEvaluation(*store, id, err);
     if (!stored) {
-        std::cerr << "seeker-cli runs show: error: " << err << "\n";
-        return kExitFailure;
+        return fail("runs show", err);
     }
     size_t episodes = 0;
     for (const auto& p : stored->planners) episodes += p.episodes.size();
@@ -134,13 +129,11 @@ int exportRun(const Argv& a) {
     if (args.has("--csv") == args.has("--json")) return usageError("runs export", "choose one of --csv and --json");
     auto store = openForReading(args, err);
     if (!store) {
-        std::cerr << "seeker-cli runs export: error: " << err << "\n";
-        return kExitFailure;
+        return fail("runs export", err);
     }
     auto r = store->run(id, &err);
     if (!r) {
-        std::cerr << "seeker-cli runs export: error: " << (err.empty() ? "no run " + std::to_string(id) : err) << "\n";
-        return kExitFailure;
+        return fail("runs export", (err.empty() ? "no run " + std::to_string(id) : err));
     }
     const auto eps = store->episodes(id);
     std::ostringstream out;
@@ -188,8 +181,7 @@ int exportRun(const Argv& a) {
     }
     if (auto file = args.value("--output")) {
         if (!writeFileAtomic(*file, out.str(), err)) {
-            std::cerr << "seeker-cli runs export: error: " << *file << ": " << err << "\n";
-            return kExitFailure;
+            return fail("runs export", *file, ": ", err);
         }
         std::cerr << "wrote " << *file << "\n";
     } else {

@@ -201,16 +201,14 @@ int generate(const Argv& a) {
         s = generateScenario(g, base, &err);
     }
     if (!s) {
-        std::cerr << "seeker-cli scenario generate: error: " << err << "\n";
-        return kExitFailure;
+        return fail("scenario generate", err);
     }
     if (detection) s->sensing.detection = *detection == "probabilistic" ? Detection::Probabilistic : Detection::Deterministic;
     if (args.has("--steps")) s->episode.maxSteps = int(steps);
     if (auto n = args.value("--name")) s->name = *n;
     const std::string out = *args.value("--output");
     if (!saveScenarioFile(out, *s, err)) {
-        std::cerr << "seeker-cli scenario generate: error: " << err << "\n";
-        return kExitFailure;
+        return fail("scenario generate", err);
     }
     std::cout << "wrote " << out << " (" << s->obstacles.size() << " obstacles, level " << level << ", seed " << seed;
     if (args.has("--mission")) std::cout << ", " << missionSeedSetName(missionSeedSet(seed)) << " seed, T = " << s->episode.maxSteps;

@@ -97,8 +97,7 @@ int collect(const Args& args) {
     std::string err;
     auto store = Store::open(args.value("--db").value_or(Store::defaultPath()), Store::Mode::ReadWrite, err);
     if (!store) {
-        std::cerr << "seeker-cli sweep collect: error: " << err << "\n";
-        return kExitFailure;
+        return fail("sweep collect", err);
     }
     return collectCells(spec, cells, *store) ? kExitOk : kExitFailure;
 }
@@ -109,15 +108,13 @@ int stats(const Args& args) {
     if (!loadSpec("stats", args, spec, cells)) return kExitFailure;
     const SweepReport r = sweepReport(spec, cells);
     if (r.cellsDone == 0) {
-        std::cerr << "seeker-cli sweep stats: error: no cell of " << spec.name << " has finished yet (seeker-cli sweep status)\n";
-        return kExitFailure;
+        return fail("sweep stats", "no cell of ", spec.name, " has finished yet (seeker-cli sweep status)");
     }
     const std::string md = args.has("--json") ? sweepReportJson(r).dump(2) + "\n" : sweepReportMarkdown(r);
     if (auto out = args.value("--output")) {
         std::string err;
         if (!writeFileAtomic(*out, md, err)) {
-            std::cerr << "seeker-cli sweep stats: error: " << *out << ": " << err << "\n";
-            return kExitFailure;
+            return fail("sweep stats", *out, ": ", err);
         }
     }
     std::cout << md;

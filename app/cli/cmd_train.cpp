@@ -88,8 +88,7 @@ int trainConfigFromArgs(const Args& args, TrainConfig& cfg) {
         // A resumed run keeps its seed: an uninterrupted run and a resumed one are the same run.
         PolicyInfo info;
         if (!readPolicyInfo(*r, info, err)) {
-            std::cerr << "seeker-cli train: error: " << err << "\n";
-            return kExitFailure;
+            return fail("train", err);
         }
         if (args.has("--seed") && seed != info.config.seed)
             return usageError("train", *r + " was trained with seed " + std::to_string(info.config.seed) +
@@ -121,17 +120,9 @@ void printTrainProgress(const TrainProgress& p, bool tty) {
 }  // namespace
 
 int cmdTrain(const Argv& a) {
-    if (wantsHelp(a)) {
-        std::cout << kTrainHelp;
-        return kExitOk;
-    }
     Args args;
     std::string err;
-    if (!args.parse(a, {{"--output", "-o", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--config", "", true},
-                        {"--resume", "", true}, {"--algorithm", "", true}, {"--reward", "", true}, {"--db", "", true},
-                        {"--no-store", "", false}, {"--quiet", "-q", false}, {"--more", "", true}},
-                    err))
-        return usageError("train", err);
+    if (auto done = openCommand(a, "train", kTrainHelp, {{"--output", "-o", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--config", "", true}, {"--resume", "", true}, {"--algorithm", "", true}, {"--reward", "", true}, {"--db", "", true}, {"--no-store", "", false}, {"--quiet", "-q", false}, {"--more", "", true}}, args)) return *done;
     if (args.positional().size() != 1) return usageError("train", "give exactly one SCENARIO file");
     if (!args.has("--output")) return usageError("train", "-o POLICY is required");
     TrainConfig cfg;
@@ -144,8 +135,7 @@ int cmdTrain(const Argv& a) {
     TrainingSession trainer(*loaded.value, cfg, out, store.get());
     if (auto r = args.value("--resume")) {
         if (!trainer.resume(*r, err)) {
-            std::cerr << "seeker-cli train: error: " << err << "\n";
-            return kExitFailure;
+            return fail("train", err);
         }
         long long more = 0;
         if (!args.integer("--more", more, 1, 10000000, err)) return usageError("train", err);

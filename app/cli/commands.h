@@ -1,6 +1,10 @@
 #pragma once
+// The CLI's commands (one file each, cmd_*.cpp, listed in main.cpp's table) and what they share
+// (common.cpp): the opening, error lines, the results table, the store and trajectory outputs.
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -8,6 +12,7 @@
 #include "core/diagnostic.h"
 #include "eval/evaluate.h"
 #include "eval/trajectories.h"
+#include "render/svg.h"
 #include "store/records.h"
 
 namespace seeker {
@@ -71,9 +76,23 @@ private:
 // The shipped scenarios: $SEEKER_SCENARIO_DIR, else <prefix>/share/seeker/scenarios beside an
 // installed executable, else the source tree this was built from.
 std::string scenarioDirectory();
+// A flown episode's paths (the targets', the UAV's) and hits for an SVG of its scene.
+SvgOptions traceSvg(const EpisodeTrace& tr);
 
 // Prints "seeker-cli CMD: error: MSG" and the hint to use --help; returns kExitUsage.
 int usageError(const std::string& command, const std::string& message);
 bool wantsHelp(const Argv& args);
+// The opening every command shares: with --help or -h its help goes to stdout (exit 0);
+// otherwise the options are parsed into args, a problem a usage error (exit 2). The exit status
+// to return at once, or nullopt to go on.
+std::optional<int> openCommand(const Argv& argv, const char* command, const char* help, const std::vector<OptionSpec>& options, Args& args);
+// Prints "seeker-cli CMD: error: " and the parts, streamed, on stderr; returns kExitFailure.
+int failWith(const std::string& command, const std::string& message);
+template <class... Parts>
+int fail(const std::string& command, const Parts&... parts) {
+    std::ostringstream os;
+    (os << ... << parts);
+    return failWith(command, os.str());
+}
 
 }  // namespace seeker::cli

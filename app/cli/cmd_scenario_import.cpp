@@ -45,22 +45,6 @@ Options:
 Refusals name the file, the layer and the feature; nothing is written unless all is well.
 )";
 
-const char* kExportHelp = R"(Usage: seeker-cli export SCENARIO (--planner NAME | --policy FILE) [--seed S]
-                          --format plan|wpl|kml|geojson -o FILE
-
-Flies one simulated episode of a geo-referenced scenario (seed S, default 1) and writes it as:
-  plan     a QGroundControl plan (JSON, version 1): a take-off item, one waypoint per step of the
-           flight, return to launch; obstacles as exclusion fences (polygons and circles), the
-           prior area as an inclusion fence
-  wpl      QGC WPL 110 plain text (MAVLink's mission file format), the same items
-  kml      the map (obstacles, areas) and the flown path, for Google Earth or any GIS
-  geojson  the same as GeoJSON (RFC 7946, longitude first)
-The plan is the open-loop replay of that one simulated episode, not the closed-loop policy: the
-real targets will move differently. The files say so in their description.
-Planners: the benchmark's (oracle, dijkstra, lawnmower, expanding-square, belief-greedy, random),
-or a trained policy with --policy.
-)";
-
 bool parsePair(const std::string& text, double& a, double& b) {
     const size_t comma = text.find(',');
     if (comma == std::string::npos) return false;
@@ -114,10 +98,6 @@ bool readImportNumbers(const Args& args, GisImportOptions& o, std::string& err) 
 }  // namespace
 
 int scenarioImport(const Argv& a) {
-    if (wantsHelp(a)) {
-        std::cout << kImportHelp;
-        return kExitOk;
-    }
     Args args;
     std::string err;
     const std::vector<OptionSpec> spec = {
@@ -125,7 +105,7 @@ int scenarioImport(const Argv& a) {
         {"--goal", "", true},     {"--uav-start", "", true}, {"--role-field", "", true}, {"--radius-field", "", true}, {"--origin", "", true},
         {"--metres-per-unit", "", true}, {"--bearing", "", true}, {"--altitude", "", true}, {"--margin", "", true}, {"--world", "", true},
         {"--simplify", "", true}, {"--targets", "", true},   {"--steps", "", true},     {"--base", "", true},      {"--name", "", true}};
-    if (!args.parse(a, spec, err)) return usageError("scenario import", err);
+    if (auto done = openCommand(a, "scenario import", kImportHelp, spec, args)) return *done;
     if (args.positional().size() != 1) return usageError("scenario import", "give one GIS FILE");
     const std::string file = args.positional()[0];
     if (args.has("--list")) return listLayers(file);
@@ -149,72 +129,18 @@ int scenarioImport(const Argv& a) {
     }
     const std::string out = *args.value("--output");
     if (!checkOutputWritable(out, err)) {
-        std::cerr << "seeker-cli scenario import: error: " << out << ": " << err << "\n";
-        return kExitFailure;
+        return fail("scenario import", out, ": ", err);
     }
     const GisImport r = importGis(file, o);
     for (const auto& d : r.errors) std::cerr << d.str() << "\n";
     if (!r.ok()) return kExitFailure;
     for (const auto& n : r.notes) std::cerr << "note: " << n << "\n";
     if (!saveScenarioFile(out, *r.scenario, err)) {
-        std::cerr << "seeker-cli scenario import: error: " << err << "\n";
-        return kExitFailure;
+        return fail("scenario import", err);
     }
     const GeoReference& g = *r.scenario->geo;
     std::cout << "wrote " << out << ": " << r.scenario->obstacles.size() << " obstacles, world " << r.scenario->world.width << " x "
               << r.scenario->world.height << " units of " << g.metresPerUnit << " m, (0, 0) at " << formatLatLon({g.latitude, g.longitude}) << "\n";
-    return kExitOk;
-}
-
-int cmdExport(const Argv& a) {
-    if (wantsHelp(a)) {
-        std::cout << kExportHelp;
-        return kExitOk;
-    }
-    Args args;
-    std::string err;
-    if (!args.parse(a, {{"--planner", "", true}, {"--policy", "", true}, {"--seed", "", true}, {"--format", "", true}, {"--output", "-o", true}},
-                    err))
-        return usageError("export", err);
-    if (args.positional().size() != 1) return usageError("export", "give one SCENARIO file");
-    if (args.has("--planner") == args.has("--policy")) return usageError("export", "give --planner NAME or --policy FILE (one of them)");
-    if (!args.has("--output")) return usageError("export", "-o FILE is required");
-    const auto format = flightFormatNamed(args.value("--format").value_or(""));
-    if (!format) return usageError("export", std::string("--format must be one of ") + flightFormatNames());
-    unsigned long long seed = 1;
-    if (!args.unsignedInt("--seed", seed, err)) return usageError("export", err);
-    auto loaded = loadScenarioFile(args.positional()[0]);
-    if (reportFailure(loaded)) return kExitFailure;
-    const Scenario& s = *loaded.value;
-    if (!s.geo) {
-        std::cerr << "seeker-cli export: error: " << args.positional()[0]
-                  << " has no geo-reference (\"geo\": latitude, longitude, metres per unit); add one, or import the map with "
-                     "'seeker-cli scenario import'\n";
-        return kExitFailure;
-    }
-    const std::string out = *args.value("--output");
-    if (!checkOutputWritable(out, err)) {
-        std::cerr << "seeker-cli export: error: " << out << ": " << err << "\n";
-        return kExitFailure;
-    }
-    auto transform = GeoTransform::make(*s.geo, err);
-    if (!transform) {
-        std::cerr << "seeker-cli export: error: " << err << "\n";
-        return kExitFailure;
-    }
-    Environment env(s);
-    auto planner = plannerFor(args.value("--planner").value_or(""), args.value("--policy").value_or(""), env, err);
-    if (!planner) {
-        std::cerr << "seeker-cli export: error: " << err << "\n";
-        return args.has("--planner") ? kExitUsage : kExitFailure;
-    }
-    const FlownEpisode e = flyEpisode(env, *planner, seed);
-    if (!writeFileAtomic(out, exportFlight(s, *transform, e, *format), err)) {
-        std::cerr << "seeker-cli export: error: " << out << ": " << err << "\n";
-        return kExitFailure;
-    }
-    std::cout << "wrote " << out << ": " << flightFormatName(*format) << ", " << e.path.size() - 1 << " steps, " << e.visited << " of " << e.targets
-              << " targets found in simulation (seed " << seed << ", " << planner->name() << ")\n";
     return kExitOk;
 }
 

@@ -1,0 +1,155 @@
+// What the commands share: the opening (help, options, usage errors), error lines, the results
+// table, the store and trajectory outputs, the shipped scenarios' folder.
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "agent/session.h"
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "core/install_paths.h"
+#include "eval/record.h"
+#include "render/svg.h"
+#include "store/store.h"
+
+namespace seeker::cli {
+
+int usageError(const std::string& command, const std::string& message) {
+    std::cerr << "seeker-cli " << command << ": error: " << message << "\n"
+              << "Try 'seeker-cli " << command << " --help'.\n";
+    return kExitUsage;
+}
+
+bool wantsHelp(const Argv& args) {
+    for (const auto& a : args)
+        if (a == "--help" || a == "-h") return true;
+    return false;
+}
+
+std::optional<int> openCommand(const Argv& argv, const char* command, const char* help, const std::vector<OptionSpec>& options, Args& args) {
+    if (wantsHelp(argv)) {
+        std::cout << help;
+        return kExitOk;
+    }
+    std::string err;
+    if (!args.parse(argv, options, err)) return usageError(command, err);
+    return std::nullopt;
+}
+
+int failWith(const std::string& command, const std::string& message) {
+    std::cerr << "seeker-cli " << command << ": error: " << message << "\n";
+    return kExitFailure;
+}
+
+SvgOptions traceSvg(const EpisodeTrace& tr) {
+    SvgOptions opt;
+    opt.showRoutes = false;
+    for (size_t i = 0; !tr.targets.empty() && i < tr.targets[0].size(); ++i) {
+        SvgPath p;
+        for (const auto& step : tr.targets) p.points.push_back(step[i]);
+        p.color = i == 0 ? "#1f77b4" : "#17becf";
+        p.width = 0.18;
+        p.label = "target " + std::to_string(i) + (i == 0 ? " (leader)" : "");
+        opt.paths.push_back(p);
+    }
+    SvgPath u;
+    u.points = tr.uav;
+    u.color = "#d62728";
+    u.label = "UAV";
+    opt.paths.push_back(u);
+    for (int s : tr.hitSteps) opt.marks.push_back(tr.uav[size_t(s)]);
+    return opt;
+}
+
+std::string scenarioDirectory() { return shippedDirectory(ShippedData::Scenarios); }
+
+namespace {
+
+std::string cell(const Stat& s, int precision) {
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(precision) << s.mean;
+    if (s.n > 1) os << " ±" << std::setprecision(precision) << s.stddev;
+    return os.str();
+}
+
+// Pads to a width counted in characters, not bytes ("±" is two bytes).
+std::string pad(const std::string& s, size_t width) {
+    size_t chars = 0;
+    for (unsigned char c : s) chars += (c & 0xC0) != 0x80;
+    return s + std::string(chars < width ? width - chars : 1, ' ');
+}
+std::string fixed(double v, int precision) {
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(precision) << v;
+    return os.str();
+}
+}  // namespace
+
+void printTable(std::ostream& os, const std::vector<EvalResult>& results) {
+    os << pad("planner", 16) << pad("success %", 13) << pad("all found %", 13) << pad("path length", 16) << pad("steps", 13)
+       << pad("hits/ep", 13) << pad("hit % steps", 13) << pad("decide ms/st", 14) << "plan ms/ep\n";
+    for (const auto& r : results) {
+        const auto s = r.summary();
+        os << pad(r.planner, 16) << pad(cell(s.successRate, 1), 13) << pad(cell(s.episodeSuccessRate, 1), 13)
+           << pad(cell(s.pathLength, 2), 16) << pad(cell(s.steps, 1), 13)
+           << pad(cell(s.obstacleHits, 2), 13) << pad(cell(s.hitPercentSteps, 2), 13)
+           << pad(fixed(s.decisionMsPerStep.mean, 4), 14) << fixed(s.planningMs.mean, 2) << "\n";
+    }
+}
+
+bool storeResults(Store& store, const Scenario& s, RunKind kind, uint64_t seed, const std::string& configJson,
+                  const std::vector<EvalResult>& results, int64_t& runId, std::string& error, const std::string& failure) {
+    return recordEvaluation(store, s, kind, seed, configJson, results, runId, error, failure);
+}
+
+std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& policyFile, const Environment& env, std::string& error) {
+    if (!policyFile.empty()) return makeTrainedPolicy(policyFile, env, error);
+    auto p = makePlanner(name, env);
+    if (!p) error = "unknown planner '" + name + "' (available: " + plannerNameList() + ", or --policy FILE)";
+    return p;
+}
+
+bool openStoreUnlessNoStore(const Args& args, const std::string& command, std::unique_ptr<Store>& store) {
+    if (args.has("--no-store")) return true;
+    std::string err;
+    store = Store::open(args.value("--db").value_or(Store::defaultPath()), Store::Mode::ReadWrite, err);
+    if (store) return true;
+    std::cerr << "seeker-cli " << command << ": error: " << err << "\n(use --no-store to run without recording)\n";
+    return false;
+}
+
+bool TrajectoryOutput::open(const std::optional<std::string>& path, const Scenario& s) {
+    if (!path) return true;
+    path_ = *path;
+    std::string err;
+    if (!writer_.open(path_, s, err)) {
+        std::cerr << "seeker-cli " << command_ << ": error: " << path_ << ": " << err << "\n";
+        return false;
+    }
+    active_ = true;
+    return true;
+}
+
+void TrajectoryOutput::attach(EvalConfig& cfg) {
+    if (!active_) return;
+    cfg.onEpisode = [this](const std::string& planner, const EvaluatedEpisode& e) {
+        std::string err;
+        if (writer_.add(trajectoryFromEpisode(planner, e), err)) return true;
+        std::cerr << "seeker-cli " << command_ << ": error: " << path_ << ": " << err << "\n";
+        failed_ = true;
+        failure_ = "the trajectory file " + path_ + " could not be written (" + err + "): the evaluation stopped";
+        return false;  // stop: the file cannot hold the rest
+    };
+}
+
+bool TrajectoryOutput::finish() {
+    if (!active_) return true;
+    if (failed_) return false;
+    std::string err;
+    if (writer_.commit(err)) return true;
+    std::cerr << "seeker-cli " << command_ << ": error: " << path_ << ": " << err << "\n";
+    failure_ = "the trajectory file " + path_ + " could not be written (" + err + ")";
+    return false;
+}
+
+}  // namespace seeker::cli
