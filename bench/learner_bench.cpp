@@ -22,8 +22,7 @@ using clock_type = std::chrono::steady_clock;
 namespace {
 
 // Calls f in rounds of `round` until `seconds` have passed: the calls made and the time taken.
-template <class F>
-std::pair<int, double> timed(double seconds, int round, F&& f) {
+template <class F> std::pair<int, double> timed(double seconds, int round, F&& f) {
     int calls = 0;
     const auto t0 = clock_type::now();
     double el = 0;
@@ -48,7 +47,8 @@ void putPython(nlohmann::ordered_json& j, const nlohmann::json& py, const std::s
 
 // The PyTorch-from-Python twin of an update, timed in this run; null with a reason when absent.
 nlohmann::json pythonUpdates(const std::string& script, double seconds, std::string& error) {
-    const std::string cmd = "OPENBLAS_NUM_THREADS=1 /usr/bin/python3 " + std::string(SEEKER_BENCH_DIR) + "/" + script + " " + std::to_string(seconds) + " 2>&1";
+    const std::string cmd =
+        "OPENBLAS_NUM_THREADS=1 /usr/bin/python3 " + std::string(SEEKER_BENCH_DIR) + "/" + script + " " + std::to_string(seconds) + " 2>&1";
     std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
     std::string text;
     char buf[4096];

@@ -85,8 +85,10 @@ int benchEnv(const std::string& file, double seconds, int belief) {
         double required;
     };
     std::vector<Case> cases;
-    if (file.empty()) cases = {{dir + "/env4.json", belief == 1, 100000}, {dir + "/search4.json", belief != 0, 20000}};
-    else cases = {{file, belief != 0, belief != 0 ? 20000.0 : 100000.0}};
+    if (file.empty())
+        cases = {{dir + "/env4.json", belief == 1, 100000}, {dir + "/search4.json", belief != 0, 20000}};
+    else
+        cases = {{file, belief != 0, belief != 0 ? 20000.0 : 100000.0}};
     for (const auto& c : cases) {
         nlohmann::ordered_json j;
         if (!benchEnvOne(c.file, seconds, c.belief, c.required, j)) return 1;
@@ -156,8 +158,8 @@ int benchBelief(int episodes) {
     out["episodes_per_scenario"] = episodes;
     out["policy"] = "belief-peak";
     out["scenarios"] = nlohmann::ordered_json::array();
-    for (const char* name : {"search1", "search2", "search3", "search4", "search3-targets-5", "search3-targets-8", "search3-targets-12",
-                             "search3-noisy"}) {
+    for (const char* name :
+         {"search1", "search2", "search3", "search4", "search3-targets-5", "search3-targets-8", "search3-targets-12", "search3-noisy"}) {
         auto r = loadScenarioFile(dir + "/" + name + ".json");
         if (!r.ok()) {
             for (const auto& d : r.errors) std::cerr << d.str() << "\n";
@@ -367,9 +369,12 @@ int main(int argc, char** argv) {
     bool episodesGiven = false;
     for (int i = 2; i < argc; ++i) {
         std::string a = argv[i];
-        if (a == "--scenario" && i + 1 < argc) scenario = argv[++i];
-        else if (a == "--seconds" && i + 1 < argc) seconds = std::atof(argv[++i]);
-        else if (a == "--episodes" && i + 1 < argc) episodes = std::max(1, std::atoi(argv[++i])), episodesGiven = true;
+        if (a == "--scenario" && i + 1 < argc)
+            scenario = argv[++i];
+        else if (a == "--seconds" && i + 1 < argc)
+            seconds = std::atof(argv[++i]);
+        else if (a == "--episodes" && i + 1 < argc)
+            episodes = std::max(1, std::atoi(argv[++i])), episodesGiven = true;
         else if (a == "--belief" && i + 1 < argc) {
             const std::string v = argv[++i];
             if (v != "on" && v != "off") {
@@ -377,8 +382,7 @@ int main(int argc, char** argv) {
                 return 2;
             }
             belief = v == "on" ? 1 : 0;
-        }
-        else {
+        } else {
             std::cerr << "seeker-bench: error: unknown argument " << a << "\n";
             return 2;
         }

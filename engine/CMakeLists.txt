@@ -1,6 +1,7 @@
 # The engine: everything headless users and tests need. No Qt here.
 add_library(seeker_engine STATIC
     core/file_io.cpp
+    core/error.cpp
     core/hash.cpp
     core/blob_file.cpp
     core/install_paths.cpp

@@ -76,8 +76,7 @@ MainWindow::MainWindow(const MainWindowOptions& opt, QWidget* parent) : QMainWin
     validityLabel_ = new QLabel;
     statusBar()->addPermanentWidget(validityLabel_);
     statusBar()->addPermanentWidget(cursorLabel_);
-    connect(view_, &MapView::cursorMoved, this,
-            [this](const QPointF& p) { cursorLabel_->setText(geo_->cursorText(p)); });
+    connect(view_, &MapView::cursorMoved, this, [this](const QPointF& p) { cursorLabel_->setText(geo_->cursorText(p)); });
     connect(view_, &MapView::fileDropped, this, [this](const QString& path) {
         if (maybeSave()) openFile(path);
     });
@@ -98,8 +97,10 @@ MainWindow::MainWindow(const MainWindowOptions& opt, QWidget* parent) : QMainWin
         // window is laid out; before that, resizeDocks can leave the map a sliver.
         // a laptop's screen is used whole, a large one up to 1600 x 1000
         const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1500, 950);
-        if (avail.width() <= 1440) resize(avail.size());
-        else resize(std::min(1600, avail.width() * 9 / 10), std::min(1000, avail.height() * 9 / 10));
+        if (avail.width() <= 1440)
+            resize(avail.size());
+        else
+            resize(std::min(1600, avail.width() * 9 / 10), std::min(1000, avail.height() * 9 / 10));
         QTimer::singleShot(0, this, &MainWindow::applyDefaultLayout);
     }
     updateTitle();
@@ -155,17 +156,20 @@ void MainWindow::buildDocks() {
     connect(problems_, &QListWidget::itemActivated, this, [this](QListWidgetItem* it) {
         // Select what the problem is about.
         const std::string path = it->data(Qt::UserRole).toString().toStdString();
-        if (path.rfind("obstacles[", 0) == 0) scene_->setSelection({{Part::Obstacle, std::atoi(path.c_str() + 10)}});
-        else if (path.rfind("start_zone", 0) == 0) scene_->setSelection({{Part::StartZone, -1}});
-        else if (path.rfind("uav", 0) == 0) scene_->setSelection({{Part::Uav, -1}});
-        else if (path.rfind("goal", 0) == 0) scene_->setSelection({{Part::Goal, -1}});
+        if (path.rfind("obstacles[", 0) == 0)
+            scene_->setSelection({{Part::Obstacle, std::atoi(path.c_str() + 10)}});
+        else if (path.rfind("start_zone", 0) == 0)
+            scene_->setSelection({{Part::StartZone, -1}});
+        else if (path.rfind("uav", 0) == 0)
+            scene_->setSelection({{Part::Uav, -1}});
+        else if (path.rfind("goal", 0) == 0)
+            scene_->setSelection({{Part::Goal, -1}});
     });
 }
 
 namespace {
 // A menu entry with a shortcut, connected to fn.
-template <class Fn>
-QAction* addEntry(QMenu* m, QObject* owner, const QString& text, const QKeySequence& key, Fn fn) {
+template <class Fn> QAction* addEntry(QMenu* m, QObject* owner, const QString& text, const QKeySequence& key, Fn fn) {
     QAction* a = m->addAction(text);
     a->setShortcut(key);
     QObject::connect(a, &QAction::triggered, owner, fn);
@@ -194,7 +198,8 @@ bool MainWindow::openExample(const QString& path) {
         return false;
     }
     doc_->reset(*r.value, {});
-    statusBar()->showMessage("Opened the example " + QFileInfo(path).completeBaseName() + "; Save as keeps your changes in a file of your own.", 8000);
+    statusBar()->showMessage("Opened the example " + QFileInfo(path).completeBaseName() + "; Save as keeps your changes in a file of your own.",
+                             8000);
     QTimer::singleShot(0, view_, &MapView::fitWorld);
     return true;
 }
@@ -214,7 +219,7 @@ void MainWindow::applyDefaultLayout() {
                 {std::clamp(width() * 3 / 10, 380, 460), std::clamp(width() / 8, 150, 240)}, Qt::Horizontal);
     resizeDocks({findChild<QDockWidget*>("dock.training")}, {std::max(290, height() * 40 / 100)}, Qt::Vertical);
     findChild<QDockWidget*>("dock.training")->raise();  // the problems count stays in the status bar
-    QTimer::singleShot(0, view_, &MapView::fitWorld);  // the map's final size is known now
+    QTimer::singleShot(0, view_, &MapView::fitWorld);   // the map's final size is known now
 }
 
 void MainWindow::showUserGuide() {
@@ -286,8 +291,9 @@ void MainWindow::exportReport() {
     const QString chosen = QInputDialog::getItem(this, "Export report", "Run to report:", items, 0, false, &ok);
     if (!ok) return;
     const RunRecord& run = runs[size_t(runs.size() - 1 - size_t(items.indexOf(chosen)))];
-    const QString path = QFileDialog::getSaveFileName(this, "Export report", QString("seeker-%1-run-%2.pdf").arg(QString::fromStdString(run.scenarioName)).arg(run.id),
-                                                      "PDF (*.pdf);;HTML (*.html);;CSV of the tables (*.csv)");
+    const QString path =
+        QFileDialog::getSaveFileName(this, "Export report", QString("seeker-%1-run-%2.pdf").arg(QString::fromStdString(run.scenarioName)).arg(run.id),
+                                     "PDF (*.pdf);;HTML (*.html);;CSV of the tables (*.csv)");
     if (path.isEmpty()) return;
     QString err;
     if (!writeReport(QString::fromStdString(library_->store()->path()), run.id, path, err))
@@ -378,16 +384,17 @@ void MainWindow::buildToolsMenu(QAction* snap) {
         Tool tool;
         const char* tip;
     };
-    const ToolDef defs[] = {{"Select", "V", Tool::Select, "Select, move (drag, arrow keys), resize and rotate (handles)"},
-                            {"Circle", "C", Tool::Circle, "Drag from the centre out to the radius"},
-                            {"Rectangle", "R", Tool::Rect, "Drag from corner to corner"},
-                            {"Polygon", "P", Tool::Polygon, "Click the corners, double-click to close (any shape that does not cross itself)"},
-                            {"Start zone", "Z", Tool::StartZone, "Drag the box where the targets may start (the prior area as a rectangle)"},
-                            {"Prior area", "A", Tool::PriorPolygon, "Click the corners of the area where the targets may start, double-click to close"},
-                            {"Goal area", "O", Tool::Goal, "Click the centre of the targets' end points, drag out to 3 sigma"},
-                            {"Goal polygon", "Shift+O", Tool::GoalPolygon, "Click the corners of the area the targets head for, double-click to close"},
-                            {"UAV start", "U", Tool::Uav, "Click where the UAV starts"},
-                            {"UAV start area", "Shift+U", Tool::UavArea, "Click the corners of the area the UAV starts anywhere in, double-click to close"}};
+    const ToolDef defs[] = {
+        {"Select", "V", Tool::Select, "Select, move (drag, arrow keys), resize and rotate (handles)"},
+        {"Circle", "C", Tool::Circle, "Drag from the centre out to the radius"},
+        {"Rectangle", "R", Tool::Rect, "Drag from corner to corner"},
+        {"Polygon", "P", Tool::Polygon, "Click the corners, double-click to close (any shape that does not cross itself)"},
+        {"Start zone", "Z", Tool::StartZone, "Drag the box where the targets may start (the prior area as a rectangle)"},
+        {"Prior area", "A", Tool::PriorPolygon, "Click the corners of the area where the targets may start, double-click to close"},
+        {"Goal area", "O", Tool::Goal, "Click the centre of the targets' end points, drag out to 3 sigma"},
+        {"Goal polygon", "Shift+O", Tool::GoalPolygon, "Click the corners of the area the targets head for, double-click to close"},
+        {"UAV start", "U", Tool::Uav, "Click where the UAV starts"},
+        {"UAV start area", "Shift+U", Tool::UavArea, "Click the corners of the area the UAV starts anywhere in, double-click to close"}};
     for (const auto& d : defs) {
         QAction* a = toolsMenu->addAction(d.text);
         a->setCheckable(true);
@@ -418,7 +425,6 @@ void MainWindow::buildToolsMenu(QAction* snap) {
         }
     });
     bar->addAction(gen);
-
 }
 
 void MainWindow::buildHelpMenu() {
@@ -429,8 +435,8 @@ void MainWindow::buildHelpMenu() {
         QMessageBox::about(this, "About Seeker",
                            QString("<h3>Seeker %1</h3><p>UAV multi-target search planner: DDPG against a Dijkstra benchmark with "
                                    "perfect knowledge.</p><p>Qt %2<br>LibTorch %3<br>Box2D %4<br>SQLite %5</p>")
-                               .arg(SEEKER_VERSION, qVersion(), QString::fromStdString(torchVersion()),
-                                    QString::fromStdString(box2dVersion()), QString::fromStdString(Store::sqliteVersion())));
+                               .arg(SEEKER_VERSION, qVersion(), QString::fromStdString(torchVersion()), QString::fromStdString(box2dVersion()),
+                                    QString::fromStdString(Store::sqliteVersion())));
     });
 }
 
@@ -484,8 +490,8 @@ bool MainWindow::save() {
 }
 
 bool MainWindow::saveAs() {
-    const QString p = QFileDialog::getSaveFileName(this, "Save scenario", doc_->filePath().isEmpty() ? doc_->displayName() + ".json" : doc_->filePath(),
-                                                   "Seeker scenarios (*.json)");
+    const QString p = QFileDialog::getSaveFileName(
+        this, "Save scenario", doc_->filePath().isEmpty() ? doc_->displayName() + ".json" : doc_->filePath(), "Seeker scenarios (*.json)");
     if (p.isEmpty()) return false;
     QString err;
     if (!doc_->saveAs(p, err)) {
@@ -539,9 +545,7 @@ void MainWindow::rebuildRecentMenu() {
     recentMenu_->setEnabled(!r.isEmpty());
 }
 
-QString MainWindow::autosaveDirectory() {
-    return QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) + "/autosave";
-}
+QString MainWindow::autosaveDirectory() { return QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) + "/autosave"; }
 
 QString MainWindow::autosavePath() const { return autosaveDirectory() + QString("/autosave-%1.json").arg(::getpid()); }
 

@@ -27,8 +27,8 @@ class CompareView;
 class GeoActions;
 
 struct MainWindowOptions {
-    QString databasePath;         // empty: the default database
-    bool offerRecovery = true;    // ask about autosaves left by a crash
+    QString databasePath;       // empty: the default database
+    bool offerRecovery = true;  // ask about autosaves left by a crash
     int autosaveSeconds = 60;
 };
 

@@ -15,8 +15,8 @@ constexpr int kExitFailure = 1;
 constexpr int kExitUsage = 2;
 
 struct OptionSpec {
-    std::string name;      // "--episodes"
-    std::string shortName; // "-o" or empty
+    std::string name;       // "--episodes"
+    std::string shortName;  // "-o" or empty
     bool takesValue = true;
 };
 

@@ -64,7 +64,7 @@ struct Column {
     const char* title;
     int width;
 };
-constexpr Column kColumns[] = {{"found-all", 10}, {"success", 9}, {"median", 8}, {"p90", 8},     {"path", 8},
+constexpr Column kColumns[] = {{"found-all", 10}, {"success", 9},   {"median", 8},  {"p90", 8},    {"path", 8},
                                {"hits", 8},       {"1st seen", 10}, {"/oracle", 9}, {"ms/step", 9}};
 
 void cellOut(std::ostream& os, const std::string& text, int width) { os << ' ' << std::right << std::setw(width - 1) << text; }
@@ -78,14 +78,13 @@ void printBenchmark(std::ostream& os, const BenchmarkTable& t) {
         const PlannerSummary& r = t.rows[k];
         std::string name = r.planner + (int(k) == t.best ? " *" : "") + (isPerfectKnowledge(r.planner) ? " (knows all)" : "");
         os << "  " << std::left << std::setw(23) << name;
-        const std::string cells[] = {num(r.foundAllPercent, 1), num(r.successPercent, 1),       num(r.medianSteps, 1),
-                                     num(r.p90Steps, 1),        num(r.meanPath, 1),             num(r.hitsPerEpisode, 2),
-                                     num(r.firstSightingMedian, 1), num(r.medianRatioToOracle, 2), num(r.decisionMsPerStep, 3)};
+        const std::string cells[] = {
+            num(r.foundAllPercent, 1), num(r.successPercent, 1),      num(r.medianSteps, 1),         num(r.p90Steps, 1),         num(r.meanPath, 1),
+            num(r.hitsPerEpisode, 2),  num(r.firstSightingMedian, 1), num(r.medianRatioToOracle, 2), num(r.decisionMsPerStep, 3)};
         for (size_t c = 0; c < std::size(kColumns); ++c) cellOut(os, cells[c], kColumns[c].width);
         os << "\n";
     }
-    if (t.best < 0)
-        os << "  (no planner that does not know everything found every target on any seed: none is the best)\n";
+    if (t.best < 0) os << "  (no planner that does not know everything found every target on any seed: none is the best)\n";
     os << "  (* the best planner that does not know everything; wall time " << num(t.wallSeconds, 1) << " s)\n";
 }
 
@@ -114,8 +113,13 @@ bool writePlot(const BenchmarkTable& t, const Scenario& s, const std::string& pl
 }
 
 nlohmann::ordered_json tableJson(const BenchmarkTable& t, const Scenario& s, uint64_t seed, long long episodes) {
-    nlohmann::ordered_json j = {{"scenario", s.name}, {"scenario_hash", scenarioHash(s)}, {"seed", seed}, {"episodes", episodes},
-                                {"max_steps", t.maxSteps}, {"wall_seconds", t.wallSeconds}, {"rows", nlohmann::ordered_json::array()}};
+    nlohmann::ordered_json j = {{"scenario", s.name},
+                                {"scenario_hash", scenarioHash(s)},
+                                {"seed", seed},
+                                {"episodes", episodes},
+                                {"max_steps", t.maxSteps},
+                                {"wall_seconds", t.wallSeconds},
+                                {"rows", nlohmann::ordered_json::array()}};
     for (size_t k = 0; k < t.rows.size(); ++k) j["rows"].push_back(plannerSummaryJson(t.rows[k], int(k) == t.best));
     return j;
 }
@@ -124,7 +128,8 @@ void printCsvRows(const BenchmarkTable& t, const Scenario& s) {
     for (size_t k = 0; k < t.rows.size(); ++k) {
         const auto j = plannerSummaryJson(t.rows[k], int(k) == t.best);
         std::cout << s.name;
-        for (auto it = j.begin(); it != j.end(); ++it) std::cout << "," << (it.value().is_string() ? it.value().get<std::string>() : it.value().dump());
+        for (auto it = j.begin(); it != j.end(); ++it)
+            std::cout << "," << (it.value().is_string() ? it.value().get<std::string>() : it.value().dump());
         std::cout << "\n";
     }
 }
@@ -134,7 +139,18 @@ void printCsvRows(const BenchmarkTable& t, const Scenario& s) {
 int cmdBenchmark(const Argv& a) {
     Args args;
     std::string err;
-    if (auto done = openCommand(a, "benchmark", kBenchmarkHelp, {{"--planners", "", true}, {"--policy", "", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--json", "", false}, {"--csv", "", false}, {"--plot", "", true}, {"--db", "", true}, {"--no-store", "", false}}, args)) return *done;
+    if (auto done = openCommand(a, "benchmark", kBenchmarkHelp,
+                                {{"--planners", "", true},
+                                 {"--policy", "", true},
+                                 {"--episodes", "-n", true},
+                                 {"--seed", "", true},
+                                 {"--json", "", false},
+                                 {"--csv", "", false},
+                                 {"--plot", "", true},
+                                 {"--db", "", true},
+                                 {"--no-store", "", false}},
+                                args))
+        return *done;
     if (args.positional().empty()) return usageError("benchmark", "give one or more SCENARIO files");
     if (args.has("--json") && args.has("--csv")) return usageError("benchmark", "give --json or --csv, not both");
     long long episodes = 200;
@@ -152,7 +168,8 @@ int cmdBenchmark(const Argv& a) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
         gui = std::make_unique<QGuiApplication>(qargc, qargv);
     }
-    const std::vector<std::string> names = splitList(args.value("--planners").value_or("oracle,dijkstra,lawnmower,expanding-square,belief-greedy,random"));
+    const std::vector<std::string> names =
+        splitList(args.value("--planners").value_or("oracle,dijkstra,lawnmower,expanding-square,belief-greedy,random"));
     if (names.empty()) return usageError("benchmark", "--planners is empty");
     // Before anything runs: a planner listed twice would fly twice and then fail to be stored.
     for (size_t i = 0; i < names.size(); ++i)
@@ -169,7 +186,8 @@ int cmdBenchmark(const Argv& a) {
         Environment probe(scenarios.front());
         for (const auto& n : names)
             if (!makePlanner(n, probe))
-                return usageError("benchmark", "unknown planner '" + n + "' (available: " + plannerNameList() + "; trained policies with --policy FILE)");
+                return usageError("benchmark",
+                                  "unknown planner '" + n + "' (available: " + plannerNameList() + "; trained policies with --policy FILE)");
     }
     std::unique_ptr<Store> store;
     if (!openStoreUnlessNoStore(args, "benchmark", store)) return kExitFailure;
@@ -213,9 +231,12 @@ int cmdBenchmark(const Argv& a) {
             }
         }
         if (plot && !writePlot(t, s, *plot, png, scenarios.size() > 1, episodes)) status = kExitFailure;
-        if (args.has("--json")) all.push_back(tableJson(t, s, seed, episodes));
-        else if (args.has("--csv")) printCsvRows(t, s);
-        else printBenchmark(std::cout, t), std::cout << "\n";
+        if (args.has("--json"))
+            all.push_back(tableJson(t, s, seed, episodes));
+        else if (args.has("--csv"))
+            printCsvRows(t, s);
+        else
+            printBenchmark(std::cout, t), std::cout << "\n";
     }
     if (args.has("--json")) std::cout << all.dump(2) << "\n";
     return status;

@@ -39,8 +39,8 @@ stored as one run. Every planner at once: seeker-cli benchmark.
 void printPaper(std::ostream& os, const std::optional<PaperRow>& p) {
     if (!p) return;
     os << "\npaper (Table " << p->table << ", " << p->label << "): success " << p->successDdpg << " / " << p->successBench << " %, path "
-       << p->pathDdpg << " / " << p->pathBench << ", steps " << p->stepsDdpg << " / " << p->stepsBench << ", hits " << p->hitsDdpg
-       << " / " << p->hitsBench << "  (DDPG / benchmark)\n";
+       << p->pathDdpg << " / " << p->pathBench << ", steps " << p->stepsDdpg << " / " << p->stepsBench << ", hits " << p->hitsDdpg << " / "
+       << p->hitsBench << "  (DDPG / benchmark)\n";
 }
 
 }  // namespace
@@ -48,7 +48,17 @@ void printPaper(std::ostream& os, const std::optional<PaperRow>& p) {
 int cmdCompare(const Argv& a) {
     Args args;
     std::string err;
-    if (auto done = openCommand(a, "compare", kCompareHelp, {{"--policy", "", true}, {"--planner", "", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--json", "", false}, {"--trajectories", "", true}, {"--db", "", true}, {"--no-store", "", false}}, args)) return *done;
+    if (auto done = openCommand(a, "compare", kCompareHelp,
+                                {{"--policy", "", true},
+                                 {"--planner", "", true},
+                                 {"--episodes", "-n", true},
+                                 {"--seed", "", true},
+                                 {"--json", "", false},
+                                 {"--trajectories", "", true},
+                                 {"--db", "", true},
+                                 {"--no-store", "", false}},
+                                args))
+        return *done;
     if (args.positional().size() != 1) return usageError("compare", "give exactly one SCENARIO file");
     if (!args.has("--policy")) return usageError("compare", "--policy POLICY is required");
     long long episodes = 20;
@@ -60,9 +70,7 @@ int cmdCompare(const Argv& a) {
     Environment env(s);
     const std::string plannerName = args.value("--planner").value_or("dijkstra");
     auto bench = makePlanner(plannerName, env);
-    if (!bench)
-        return usageError("compare", "unknown planner '" + plannerName +
-                                         "' (available: " + plannerNameList() + ")");
+    if (!bench) return usageError("compare", "unknown planner '" + plannerName + "' (available: " + plannerNameList() + ")");
     auto ddpg = makeTrainedPolicy(*args.value("--policy"), env, err);
     if (!ddpg) {
         return fail("compare", err);
@@ -84,8 +92,11 @@ int cmdCompare(const Argv& a) {
     if (!trajectories.finish()) status = kExitFailure;
     int64_t runId = 0;
     if (store) {
-        nlohmann::ordered_json config = {{"policy", *args.value("--policy")}, {"planner", plannerName}, {"episodes", episodes},
-                                         {"seed", seed}, {"scenario_file", args.positional()[0]}};
+        nlohmann::ordered_json config = {{"policy", *args.value("--policy")},
+                                         {"planner", plannerName},
+                                         {"episodes", episodes},
+                                         {"seed", seed},
+                                         {"scenario_file", args.positional()[0]}};
         if (!storeResults(*store, s, RunKind::Compare, seed, config.dump(), results, runId, err, trajectories.failure())) {
             std::cerr << "seeker-cli compare: error: results not fully stored: " << err << "\n";
             status = kExitFailure;
@@ -98,11 +109,16 @@ int cmdCompare(const Argv& a) {
         j["seed"] = seed;
         j["ddpg"] = c.first.json();
         j["benchmark"] = c.second.json();
-        j["verdict"] = {{"better", c.verdict.better < 0 ? "neither" : c.verdict.better == 0 ? "policy" : "planner"},
+        j["verdict"] = {{"better", c.verdict.better < 0    ? "neither"
+                                   : c.verdict.better == 0 ? "policy"
+                                                           : "planner"},
                         {"sentence", c.verdict.sentence}};
         if (const auto& p = c.paper)
-            j["paper"] = {{"table", p->table}, {"success", {p->successDdpg, p->successBench}}, {"path_length", {p->pathDdpg, p->pathBench}},
-                          {"steps", {p->stepsDdpg, p->stepsBench}}, {"obstacle_hits_per_episode", {p->hitsDdpg, p->hitsBench}}};
+            j["paper"] = {{"table", p->table},
+                          {"success", {p->successDdpg, p->successBench}},
+                          {"path_length", {p->pathDdpg, p->pathBench}},
+                          {"steps", {p->stepsDdpg, p->stepsBench}},
+                          {"obstacle_hits_per_episode", {p->hitsDdpg, p->hitsBench}}};
         if (runId) j["run_id"] = runId;
         std::cout << j.dump(2) << "\n";
         return status;

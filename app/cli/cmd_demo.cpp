@@ -31,7 +31,9 @@ UAV's path and the targets' trails.
 int cmdDemo(const Argv& a) {
     Args args;
     std::string err;
-    if (auto done = openCommand(a, "demo", kDemoHelp, {{"--scenario", "", true}, {"--output", "-o", true}, {"--seed", "", true}, {"--policy", "", true}}, args)) return *done;
+    if (auto done = openCommand(a, "demo", kDemoHelp,
+                                {{"--scenario", "", true}, {"--output", "-o", true}, {"--seed", "", true}, {"--policy", "", true}}, args))
+        return *done;
     const std::string policyName = args.value("--policy").value_or("dijkstra");
     if (policyName != "random" && policyName != "dijkstra")
         return usageError("demo", "unknown policy '" + policyName + "' (available: dijkstra, random)");
@@ -46,10 +48,10 @@ int cmdDemo(const Argv& a) {
     Policy& policy = *policyPtr;
     EpisodeTrace trace;
     const EpisodeOutcome o = runEpisode(env, policy, seed, &trace);
-    std::cout << "Seeker demo: " << r.value->name << " (" << r.value->obstacles.size() << " obstacles, " << o.targets
-              << " targets), policy " << policy.name() << ", seed " << seed << "\n"
-              << "  visited " << o.visited << "/" << o.targets << " targets in " << o.steps << " steps, flew " << std::fixed
-              << std::setprecision(2) << o.distance << " units, " << o.obstacleHits << " obstacle hits\n";
+    std::cout << "Seeker demo: " << r.value->name << " (" << r.value->obstacles.size() << " obstacles, " << o.targets << " targets), policy "
+              << policy.name() << ", seed " << seed << "\n"
+              << "  visited " << o.visited << "/" << o.targets << " targets in " << o.steps << " steps, flew " << std::fixed << std::setprecision(2)
+              << o.distance << " units, " << o.obstacleHits << " obstacle hits\n";
     const auto slash = out.rfind('/');
     if (slash != std::string::npos) {
         std::string dir = out.substr(0, slash);

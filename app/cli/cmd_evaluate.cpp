@@ -44,7 +44,17 @@ spread of every metric and per-episode rows.
 int cmdEvaluate(const Argv& a) {
     Args args;
     std::string err;
-    if (auto done = openCommand(a, "evaluate", kEvaluateHelp, {{"--planner", "", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--json", "", false}, {"--trajectories", "", true}, {"--db", "", true}, {"--no-store", "", false}, {"--policy", "", true}}, args)) return *done;
+    if (auto done = openCommand(a, "evaluate", kEvaluateHelp,
+                                {{"--planner", "", true},
+                                 {"--episodes", "-n", true},
+                                 {"--seed", "", true},
+                                 {"--json", "", false},
+                                 {"--trajectories", "", true},
+                                 {"--db", "", true},
+                                 {"--no-store", "", false},
+                                 {"--policy", "", true}},
+                                args))
+        return *done;
     if (args.has("--policy") && args.has("--planner")) return usageError("evaluate", "give --planner or --policy, not both");
     if (args.positional().size() != 1) return usageError("evaluate", "give exactly one SCENARIO file");
     long long episodes = 20;
@@ -81,7 +91,8 @@ int cmdEvaluate(const Argv& a) {
     if (!trajectories.finish()) status = kExitFailure;
     int64_t runId = 0;
     if (store) {
-        nlohmann::ordered_json config = {{"planner", planner->name()}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[0]}};
+        nlohmann::ordered_json config = {
+            {"planner", planner->name()}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[0]}};
         if (!policyFile.empty()) config["policy"] = policyFile;
         if (!storeResults(*store, s, RunKind::Evaluate, seed, config.dump(), {r}, runId, err, trajectories.failure())) {
             std::cerr << "seeker-cli evaluate: error: results not fully stored: " << err << "\n";
@@ -95,8 +106,8 @@ int cmdEvaluate(const Argv& a) {
         if (runId) j["run_id"] = runId;
         std::cout << j.dump(2) << "\n";
     } else {
-        std::cout << "scenario " << s.name << " (" << args.positional()[0] << "), " << r.episodes.size() << " episodes, seeds " << seed
-                  << ".." << seed + r.episodes.size() - 1 << "\n\n";
+        std::cout << "scenario " << s.name << " (" << args.positional()[0] << "), " << r.episodes.size() << " episodes, seeds " << seed << ".."
+                  << seed + r.episodes.size() - 1 << "\n\n";
         printTable(std::cout, {r});
         std::cout << "\n(mean ±sample standard deviation; path length and steps until the last visit, or T)\n";
         if (runId) std::cout << "stored as run " << runId << " in " << store->path() << "\n";

@@ -37,7 +37,10 @@ or a trained policy with --policy.
 int cmdExport(const Argv& a) {
     Args args;
     std::string err;
-    if (auto done = openCommand(a, "export", kExportHelp, {{"--planner", "", true}, {"--policy", "", true}, {"--seed", "", true}, {"--format", "", true}, {"--output", "-o", true}}, args)) return *done;
+    if (auto done = openCommand(
+            a, "export", kExportHelp,
+            {{"--planner", "", true}, {"--policy", "", true}, {"--seed", "", true}, {"--format", "", true}, {"--output", "-o", true}}, args))
+        return *done;
     if (args.positional().size() != 1) return usageError("export", "give one SCENARIO file");
     if (args.has("--planner") == args.has("--policy")) return usageError("export", "give --planner NAME or --policy FILE (one of them)");
     if (!args.has("--output")) return usageError("export", "-o FILE is required");

@@ -53,7 +53,6 @@ The policy flies any scenario: seeker-cli evaluate|compare|benchmark ... --polic
 
 volatile std::sig_atomic_t interrupted = 0;
 
-
 bool parseRange(const std::string& s, int& lo, int& hi) {
     int used = 0;
     return std::sscanf(s.c_str(), "%d,%d%n", &lo, &hi, &used) == 2 && size_t(used) == s.size();
@@ -61,10 +60,16 @@ bool parseRange(const std::string& s, int& lo, int& hi) {
 
 // A settings problem in the words of the flag that set it ("--rl must be between 0 and 100").
 std::string settingProblem(const Diagnostic& d) {
-    static const std::pair<const char*, const char*> kFlags[] = {
-        {"steps", "--steps"}, {"max_hours", "--hours"}, {"seed", "--seed"}, {"threads", "--threads"},
-        {"targets", "--targets"}, {"max_level", "--max-level"}, {"updates_per_step", "--updates-per-step"},
-        {"demonstrations.share", "--demonstrations"}, {"demonstrations.bc_weight", "--imitation"}, {"demonstrations.rl_weight", "--rl"}};
+    static const std::pair<const char*, const char*> kFlags[] = {{"steps", "--steps"},
+                                                                 {"max_hours", "--hours"},
+                                                                 {"seed", "--seed"},
+                                                                 {"threads", "--threads"},
+                                                                 {"targets", "--targets"},
+                                                                 {"max_level", "--max-level"},
+                                                                 {"updates_per_step", "--updates-per-step"},
+                                                                 {"demonstrations.share", "--demonstrations"},
+                                                                 {"demonstrations.bc_weight", "--imitation"},
+                                                                 {"demonstrations.rl_weight", "--rl"}};
     for (const auto& [path, flag] : kFlags)
         if (d.path == path) {
             std::string m = d.message;
@@ -85,7 +90,24 @@ std::string settingProblem(const Diagnostic& d) {
 int cmdTrainGeneralist(const Argv& a) {
     Args args;
     std::string err;
-    if (auto done = openCommand(a, "train-generalist", kHelp, {{"--output", "-o", true}, {"--steps", "", true}, {"--hours", "", true}, {"--seed", "", true}, {"--threads", "", true}, {"--checkpoint", "", true}, {"--resume", "", false}, {"--targets", "", true}, {"--max-level", "", true}, {"--demonstrations", "", true}, {"--imitation", "", true}, {"--rl", "", true}, {"--updates-per-step", "", true}, {"--db", "", true}, {"--no-store", "", false}}, args)) return *done;
+    if (auto done = openCommand(a, "train-generalist", kHelp,
+                                {{"--output", "-o", true},
+                                 {"--steps", "", true},
+                                 {"--hours", "", true},
+                                 {"--seed", "", true},
+                                 {"--threads", "", true},
+                                 {"--checkpoint", "", true},
+                                 {"--resume", "", false},
+                                 {"--targets", "", true},
+                                 {"--max-level", "", true},
+                                 {"--demonstrations", "", true},
+                                 {"--imitation", "", true},
+                                 {"--rl", "", true},
+                                 {"--updates-per-step", "", true},
+                                 {"--db", "", true},
+                                 {"--no-store", "", false}},
+                                args))
+        return *done;
     if (!args.positional().empty()) return usageError("train-generalist", "unexpected argument '" + args.positional()[0] + "'");
     if (!args.has("--output")) return usageError("train-generalist", "-o POLICY is required");
     GeneralistConfig cfg;

@@ -110,8 +110,7 @@ int drawTrajectories(const Args& args, const std::string& tfile, const Scenario&
     };
     auto sameScenario = [&](const Scenario& flown) {
         if (scenarioHash(flown) != scenarioHash(scenario))
-            std::cerr << "seeker-cli render: warning: " << tfile << " was flown on a different scenario than " << scenarioFile
-                      << "\n";
+            std::cerr << "seeker-cli render: warning: " << tfile << " was flown on a different scenario than " << scenarioFile << "\n";
     };
     auto t = streamTrajectoriesFile(tfile, sameScenario, draw);
     if (!t.ok()) {
@@ -132,7 +131,16 @@ int drawTrajectories(const Args& args, const std::string& tfile, const Scenario&
 int cmdRender(const Argv& a) {
     Args args;
     std::string err;
-    if (auto done = openCommand(a, "render", kRenderHelp, {{"--output", "-o", true}, {"--seed", "", true}, {"--no-routes", "", false}, {"--trajectories", "", true}, {"--episode", "", true}, {"--belief", "", true}, {"--policy", "", true}}, args)) return *done;
+    if (auto done = openCommand(a, "render", kRenderHelp,
+                                {{"--output", "-o", true},
+                                 {"--seed", "", true},
+                                 {"--no-routes", "", false},
+                                 {"--trajectories", "", true},
+                                 {"--episode", "", true},
+                                 {"--belief", "", true},
+                                 {"--policy", "", true}},
+                                args))
+        return *done;
     if (args.has("--belief") && args.has("--trajectories")) return usageError("render", "give --belief or --trajectories, not both");
     if (args.has("--policy") && !args.has("--belief")) return usageError("render", "--policy goes with --belief STEP");
     if (args.positional().size() != 1) return usageError("render", "give exactly one scenario FILE");

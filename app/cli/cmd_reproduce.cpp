@@ -115,15 +115,16 @@ bool reproduceRow(const Scenario& scenario, const std::string& name, RewardChoic
 }
 
 // The reproduced table as Markdown (ours (paper) in each cell) and CSV.
-void reproduceTables(const std::vector<Row>& rows, const std::string& table, long long episodes, uint64_t seed, long long evalEpisodes,
-                     double wall, std::ostringstream& md, std::ostringstream& csv) {
+void reproduceTables(const std::vector<Row>& rows, const std::string& table, long long episodes, uint64_t seed, long long evalEpisodes, double wall,
+                     std::ostringstream& md, std::ostringstream& csv) {
     md << "# Table " << (table == "table2" ? "II" : "III") << ", reproduced\n\n"
        << "Command: `seeker-cli reproduce " << table << " --episodes " << episodes << " --seed " << seed << "` (Seeker " << SEEKER_VERSION
-       << "); training seed " << seed << ", evaluation seeds 1.." << evalEpisodes << " shared by both planners; wall time "
-       << num(wall / 60.0, 1) << " min on this machine.\n\n"
+       << "); training seed " << seed << ", evaluation seeds 1.." << evalEpisodes << " shared by both planners; wall time " << num(wall / 60.0, 1)
+       << " min on this machine.\n\n"
        << "Each cell: ours (paper). Success: targets visited %; path: distance flown until the last visit; steps: until the last visit; "
           "hits: obstacle hits per episode.\n\n"
-       << "| scenario | reward | success DDPG | success bench | path DDPG | path bench | path ratio | steps DDPG | steps bench | hits DDPG | hits bench | train |\n"
+       << "| scenario | reward | success DDPG | success bench | path DDPG | path bench | path ratio | steps DDPG | steps bench | hits DDPG | hits "
+          "bench | train |\n"
        << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     csv << "scenario,reward,success_ddpg,success_bench,path_ddpg,path_bench,steps_ddpg,steps_bench,hits_ddpg,hits_bench,"
            "paper_success_ddpg,paper_success_bench,paper_path_ddpg,paper_path_bench,paper_steps_ddpg,paper_steps_bench,paper_hits_ddpg,"
@@ -132,19 +133,19 @@ void reproduceTables(const std::vector<Row>& rows, const std::string& table, lon
         const auto d = r.ddpg.summary(), b = r.bench.summary();
         const PaperRow none{"", "", "", "", NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};
         const PaperRow* p = r.paper ? &*r.paper : &none;  // an edited map has no paper row: "(-)"
-        auto cellp = [&](double ours, double paper, int prec) { return num(ours, prec) + " (" + (std::isnan(paper) ? std::string("-") : num(paper, prec)) + ")"; };
+        auto cellp = [&](double ours, double paper, int prec) {
+            return num(ours, prec) + " (" + (std::isnan(paper) ? std::string("-") : num(paper, prec)) + ")";
+        };
         md << "| " << r.scenario << " | " << r.reward << " | " << cellp(d.successRate.mean, p->successDdpg, 1) << " | "
            << cellp(b.successRate.mean, p->successBench, 1) << " | " << cellp(d.pathLength.mean, p->pathDdpg, 2) << " | "
-           << cellp(b.pathLength.mean, p->pathBench, 2) << " | " << num(d.pathLength.mean / b.pathLength.mean, 2)
-           << " | " << cellp(d.steps.mean, p->stepsDdpg, 1) << " | " << cellp(b.steps.mean, p->stepsBench, 1) << " | "
-           << cellp(d.obstacleHits.mean, p->hitsDdpg, 2) << " | "
-           << cellp(b.obstacleHits.mean, p->hitsBench, 2) << " | " << r.trainEpisodes << " ep, " << num(r.trainSeconds, 0)
-           << " s |\n";
-        csv << r.scenario << "," << r.reward << "," << d.successRate.mean << "," << b.successRate.mean << ","
-            << d.pathLength.mean << "," << b.pathLength.mean << "," << d.steps.mean << "," << b.steps.mean << ","
-            << d.obstacleHits.mean << "," << b.obstacleHits.mean << "," << p->successDdpg << ","
-            << p->successBench << "," << p->pathDdpg << "," << p->pathBench << "," << p->stepsDdpg << "," << p->stepsBench << ","
-            << p->hitsDdpg << "," << p->hitsBench << "," << r.trainEpisodes << "," << r.trainSeconds << "\n";
+           << cellp(b.pathLength.mean, p->pathBench, 2) << " | " << num(d.pathLength.mean / b.pathLength.mean, 2) << " | "
+           << cellp(d.steps.mean, p->stepsDdpg, 1) << " | " << cellp(b.steps.mean, p->stepsBench, 1) << " | "
+           << cellp(d.obstacleHits.mean, p->hitsDdpg, 2) << " | " << cellp(b.obstacleHits.mean, p->hitsBench, 2) << " | " << r.trainEpisodes
+           << " ep, " << num(r.trainSeconds, 0) << " s |\n";
+        csv << r.scenario << "," << r.reward << "," << d.successRate.mean << "," << b.successRate.mean << "," << d.pathLength.mean << ","
+            << b.pathLength.mean << "," << d.steps.mean << "," << b.steps.mean << "," << d.obstacleHits.mean << "," << b.obstacleHits.mean << ","
+            << p->successDdpg << "," << p->successBench << "," << p->pathDdpg << "," << p->pathBench << "," << p->stepsDdpg << "," << p->stepsBench
+            << "," << p->hitsDdpg << "," << p->hitsBench << "," << r.trainEpisodes << "," << r.trainSeconds << "\n";
     }
 }
 
@@ -152,8 +153,9 @@ void reproduceTables(const std::vector<Row>& rows, const std::string& table, lon
 // collected, and reported with intervals.
 int reproduceOverSeeds(const Args& args, const std::string& table, long long episodes, unsigned long long seed, long long evalEpisodes,
                        long long seeds, const std::string& dir, const std::string& scenDir, Store* store) {
-    const std::vector<std::string> names = table == "table2" ? std::vector<std::string>{"env1", "env2", "env3", "env4"}
-                                                             : std::vector<std::string>{"env3-targets-3", "env3-targets-5", "env3-targets-8", "env3-targets-12"};
+    const std::vector<std::string> names = table == "table2"
+                                               ? std::vector<std::string>{"env1", "env2", "env3", "env4"}
+                                               : std::vector<std::string>{"env3-targets-3", "env3-targets-5", "env3-targets-8", "env3-targets-12"};
     nlohmann::ordered_json j = {{"format", kSweepFormat}, {"version", 1}, {"name", table + "-seeds"}};
     j["scenarios"] = nlohmann::ordered_json::array();
     for (const auto& n : names) j["scenarios"].push_back(std::filesystem::absolute(scenDir + "/" + n + ".json").lexically_normal().string());
@@ -200,7 +202,23 @@ int reproduceOverSeeds(const Args& args, const std::string& table, long long epi
 int cmdReproduce(const Argv& a) {
     Args args;
     std::string err;
-    if (auto done = openCommand(a, "reproduce", kReproduceHelp, {{"--out", "", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--eval-episodes", "", true}, {"--no-shaped", "", false}, {"--db", "", true}, {"--no-store", "", false}, {"--scenarios", "", true}, {"--seeds", "", true}, {"--jobs", "-j", true}, {"--slurm", "", false}, {"--partition", "", true}, {"--time", "", true}, {"--mem", "", true}}, args)) return *done;
+    if (auto done = openCommand(a, "reproduce", kReproduceHelp,
+                                {{"--out", "", true},
+                                 {"--episodes", "-n", true},
+                                 {"--seed", "", true},
+                                 {"--eval-episodes", "", true},
+                                 {"--no-shaped", "", false},
+                                 {"--db", "", true},
+                                 {"--no-store", "", false},
+                                 {"--scenarios", "", true},
+                                 {"--seeds", "", true},
+                                 {"--jobs", "-j", true},
+                                 {"--slurm", "", false},
+                                 {"--partition", "", true},
+                                 {"--time", "", true},
+                                 {"--mem", "", true}},
+                                args))
+        return *done;
     if (args.positional().size() != 1 || (args.positional()[0] != "table2" && args.positional()[0] != "table3"))
         return usageError("reproduce", "say which table: table2 or table3");
     const std::string table = args.positional()[0];
@@ -224,8 +242,9 @@ int cmdReproduce(const Argv& a) {
         return reproduceOverSeeds(args, table, episodes, seed, evalEpisodes, seeds, dir, scenDir, store.get());
     }
     if (args.has("--slurm") || args.has("--jobs")) return usageError("reproduce", "--jobs and --slurm go with --seeds N");
-    const std::vector<std::string> names = table == "table2" ? std::vector<std::string>{"env1", "env2", "env3", "env4"}
-                                                             : std::vector<std::string>{"env3-targets-3", "env3-targets-5", "env3-targets-8", "env3-targets-12"};
+    const std::vector<std::string> names = table == "table2"
+                                               ? std::vector<std::string>{"env1", "env2", "env3", "env4"}
+                                               : std::vector<std::string>{"env3-targets-3", "env3-targets-5", "env3-targets-8", "env3-targets-12"};
     std::vector<RewardChoice> rewards = {RewardChoice::Paper};
     if (!args.has("--no-shaped")) rewards.push_back(RewardChoice::Shaped);
     const auto t0 = std::chrono::steady_clock::now();

@@ -46,16 +46,22 @@ int list(const Argv& a) {
     if (args.has("--json")) {
         nlohmann::ordered_json j = nlohmann::ordered_json::array();
         for (const auto& r : runs)
-            j.push_back({{"id", r.id}, {"kind", r.kind}, {"status", r.status}, {"scenario", r.scenarioName}, {"seed", r.seed},
-                         {"started_at", r.startedAt}, {"finished_at", r.finishedAt}});
+            j.push_back({{"id", r.id},
+                         {"kind", r.kind},
+                         {"status", r.status},
+                         {"scenario", r.scenarioName},
+                         {"seed", r.seed},
+                         {"started_at", r.startedAt},
+                         {"finished_at", r.finishedAt}});
         std::cout << j.dump(2) << "\n";
         return kExitOk;
     }
     std::cout << std::left << std::setw(6) << "id" << std::setw(18) << "kind" << std::setw(13) << "status" << std::setw(22) << "scenario"
-              << std::setw(8) << "seed" << "started\n";
+              << std::setw(8) << "seed"
+              << "started\n";
     for (const auto& r : runs)
-        std::cout << std::left << std::setw(6) << r.id << std::setw(18) << r.kind << std::setw(13) << r.status << std::setw(22)
-                  << r.scenarioName << std::setw(8) << r.seed << r.startedAt << "\n";
+        std::cout << std::left << std::setw(6) << r.id << std::setw(18) << r.kind << std::setw(13) << r.status << std::setw(22) << r.scenarioName
+                  << std::setw(8) << r.seed << r.startedAt << "\n";
     if (runs.empty()) std::cout << "(no runs in " << store->path() << ")\n";
     return kExitOk;
 }
@@ -160,20 +166,30 @@ int exportRun(const Argv& a) {
         nlohmann::ordered_json j;
         j["format"] = "seeker-run";
         j["version"] = 1;
-        j["run"] = {{"id", r->id}, {"kind", r->kind}, {"status", r->status}, {"scenario", r->scenarioName}, {"seed", r->seed},
-                    {"started_at", r->startedAt}, {"finished_at", r->finishedAt}, {"program_version", r->programVersion},
-                    {"config", nlohmann::json::parse(r->config, nullptr, false)}, {"message", r->message}};
+        j["run"] = {{"id", r->id},
+                    {"kind", r->kind},
+                    {"status", r->status},
+                    {"scenario", r->scenarioName},
+                    {"seed", r->seed},
+                    {"started_at", r->startedAt},
+                    {"finished_at", r->finishedAt},
+                    {"program_version", r->programVersion},
+                    {"config", nlohmann::json::parse(r->config, nullptr, false)},
+                    {"message", r->message}};
         j["params"] = store->params(id);
         nlohmann::ordered_json e = nlohmann::ordered_json::array();
         for (const auto& ep : eps)
-            e.push_back({{"planner", ep.planner}, {"episode", ep.index}, {"seed", ep.seed}, {"metrics", nlohmann::json::parse(ep.metrics, nullptr, false)}});
+            e.push_back(
+                {{"planner", ep.planner}, {"episode", ep.index}, {"seed", ep.seed}, {"metrics", nlohmann::json::parse(ep.metrics, nullptr, false)}});
         j["episodes"] = e;
         nlohmann::ordered_json series = nlohmann::ordered_json::object();
         for (const auto& k : store->metricKeys(id)) {
             nlohmann::ordered_json pts = nlohmann::ordered_json::array();
             for (const auto& p : store->metricSeries(id, k))
                 pts.push_back({p.step, std::isfinite(p.value) ? nlohmann::ordered_json(p.value)
-                                                              : nlohmann::ordered_json(std::isnan(p.value) ? "nan" : p.value > 0 ? "inf" : "-inf")});
+                                                              : nlohmann::ordered_json(std::isnan(p.value) ? "nan"
+                                                                                       : p.value > 0       ? "inf"
+                                                                                                           : "-inf")});
             series[k] = pts;
         }
         j["metric_series"] = series;

@@ -92,11 +92,14 @@ int info(const Argv& a) {
         j["obstacles"] = {{"circle", circles}, {"rect", rects}, {"polygon", polys}};
         j["targets"] = s.targets.count;
         j["prior"] = {{"area", areaJson(s.targets.prior)}, {"free_area", freeArea(world, s.targets.prior, s.targets.route.clearance)}};
-        if (s.goal.isArea) j["goal"] = {{"area", areaJson(s.goal.area)}, {"free_area", freeArea(world, s.goal.area, s.targets.route.clearance)}};
-        else j["goal"] = {{"mean", {s.goal.mean.x(), s.goal.mean.y()}}, {"sigma", s.goal.sigma}};
+        if (s.goal.isArea)
+            j["goal"] = {{"area", areaJson(s.goal.area)}, {"free_area", freeArea(world, s.goal.area, s.targets.route.clearance)}};
+        else
+            j["goal"] = {{"mean", {s.goal.mean.x(), s.goal.mean.y()}}, {"sigma", s.goal.sigma}};
         if (s.uav.startArea)
             j["uav_start"] = {{"area", areaJson(*s.uav.startArea)}, {"free_area", freeArea(world, *s.uav.startArea, s.uav.bodyRadius)}};
-        else j["uav_start"] = {{"point", {s.uav.start.x(), s.uav.start.y()}}};
+        else
+            j["uav_start"] = {{"point", {s.uav.start.x(), s.uav.start.y()}}};
         j["motion_mode"] = s.targets.motion.mode == MotionMode::Roam ? "roam" : "goal";
         j["occlusion"] = det.occlusionName();
         j["detection"] = det.detectionName();
@@ -106,8 +109,9 @@ int info(const Argv& a) {
         j["observation_size"] = env.layout().size();
         j["observation_signature"] = env.layout().signature();
         if (s.geo)
-            j["geo"] = {{"latitude", s.geo->latitude}, {"longitude", s.geo->longitude}, {"x_axis_bearing", s.geo->xAxisBearing},
-                        {"metres_per_unit", s.geo->metresPerUnit}, {"altitude", s.geo->altitude}, {"projection", localProjString(*s.geo)}};
+            j["geo"] = {{"latitude", s.geo->latitude},           {"longitude", s.geo->longitude},
+                        {"x_axis_bearing", s.geo->xAxisBearing}, {"metres_per_unit", s.geo->metresPerUnit},
+                        {"altitude", s.geo->altitude},           {"projection", localProjString(*s.geo)}};
         std::cout << j.dump(2) << "\n";
         return kExitOk;
     }
@@ -116,26 +120,26 @@ int info(const Argv& a) {
     if (!s.description.empty()) std::cout << "description:  " << s.description << "\n";
     std::cout << "hash:         " << scenarioHash(s) << "\n"
               << "world:        " << s.world.width << " x " << s.world.height << "\n"
-              << "obstacles:    " << s.obstacles.size() << " (" << circles << " circles, " << rects << " rectangles, " << polys
-              << " polygons)\n"
-              << "prior:        " << describeArea(s.targets.prior) << ", free area " << fmtNum(freeArea(world, s.targets.prior, s.targets.route.clearance))
-              << " unit^2\n"
+              << "obstacles:    " << s.obstacles.size() << " (" << circles << " circles, " << rects << " rectangles, " << polys << " polygons)\n"
+              << "prior:        " << describeArea(s.targets.prior) << ", free area "
+              << fmtNum(freeArea(world, s.targets.prior, s.targets.route.clearance)) << " unit^2\n"
               << "formation:    "
               << (std::isfinite(s.targets.formation.startRadius) ? "followers start on a ring of radius " + fmtNum(s.targets.formation.startRadius)
-                                                                  : std::string("every target drawn on its own in the prior"))
+                                                                 : std::string("every target drawn on its own in the prior"))
               << "\n"
               << "goal:         "
-              << (s.goal.isArea ? describeArea(s.goal.area) + ", free area " + fmtNum(freeArea(world, s.goal.area, s.targets.route.clearance)) + " unit^2"
-                                : "N((" + fmtNum(s.goal.mean.x()) + ", " + fmtNum(s.goal.mean.y()) + "), " + fmtNum(s.goal.sigma) + "^2)")
+              << (s.goal.isArea
+                      ? describeArea(s.goal.area) + ", free area " + fmtNum(freeArea(world, s.goal.area, s.targets.route.clearance)) + " unit^2"
+                      : "N((" + fmtNum(s.goal.mean.x()) + ", " + fmtNum(s.goal.mean.y()) + "), " + fmtNum(s.goal.sigma) + "^2)")
               << ", motion " << (s.targets.motion.mode == MotionMode::Roam ? "roam" : "goal") << "\n"
               << "UAV:          start "
-              << (s.uav.startArea ? describeArea(*s.uav.startArea) + " (free area " + fmtNum(freeArea(world, *s.uav.startArea, s.uav.bodyRadius)) + " unit^2)"
-                                  : "(" + fmtNum(s.uav.start.x()) + ", " + fmtNum(s.uav.start.y()) + ")")
+              << (s.uav.startArea
+                      ? describeArea(*s.uav.startArea) + " (free area " + fmtNum(freeArea(world, *s.uav.startArea, s.uav.bodyRadius)) + " unit^2)"
+                      : "(" + fmtNum(s.uav.start.x()) + ", " + fmtNum(s.uav.start.y()) + ")")
               << ", L = " << s.uav.maxStep << ", body radius " << s.uav.bodyRadius << "\n"
               << "detection:    occlusion " << det.occlusionText() << ", " << det.detectionText() << "\n"
-              << "targets:      " << s.targets.count << " (alpha " << s.targets.motion.alpha << ", beta " << s.targets.motion.beta
-              << ", speed cap " << (std::isinf(s.targets.motion.maxSpeed) ? std::string("none") : fmtNum(s.targets.motion.maxSpeed))
-              << ")\n"
+              << "targets:      " << s.targets.count << " (alpha " << s.targets.motion.alpha << ", beta " << s.targets.motion.beta << ", speed cap "
+              << (std::isinf(s.targets.motion.maxSpeed) ? std::string("none") : fmtNum(s.targets.motion.maxSpeed)) << ")\n"
               << "sensing:      " << det.confidenceText() << "; sweep width W = " << fmtNum(std::round(det.sweepWidth(s.uav.maxStep) * 100) / 100)
               << " per pass of step L\n"
               << "episode:      T = " << s.episode.maxSteps << " steps\n"
@@ -143,8 +147,8 @@ int info(const Argv& a) {
     if (s.geo)
         std::cout << "geo:          (0, 0) at " << formatLatLon({s.geo->latitude, s.geo->longitude}) << ", x axis bearing "
                   << fmtNum(s.geo->xAxisBearing) << " deg, " << fmtNum(s.geo->metresPerUnit) << " m per unit (world "
-                  << fmtNum(s.world.width * s.geo->metresPerUnit) << " x " << fmtNum(s.world.height * s.geo->metresPerUnit)
-                  << " m), altitude " << fmtNum(s.geo->altitude) << " m\n";
+                  << fmtNum(s.world.width * s.geo->metresPerUnit) << " x " << fmtNum(s.world.height * s.geo->metresPerUnit) << " m), altitude "
+                  << fmtNum(s.geo->altitude) << " m\n";
     return kExitOk;
 }
 
@@ -238,9 +242,8 @@ int needsSearchCmd(const Argv& a) {
     c.horizon = int(horizon);
     auto r = loadScenarioFile(args.positional()[0]);
     if (reportFailure(r)) return kExitFailure;
-    const NeedsSearchReport rep = needsSearch(*r.value, c, [](int done, int total) {
-        std::cerr << "\r" << done << " / " << total << " policies flown" << std::flush;
-    });
+    const NeedsSearchReport rep =
+        needsSearch(*r.value, c, [](int done, int total) { std::cerr << "\r" << done << " / " << total << " policies flown" << std::flush; });
     std::cerr << "\n";
     if (args.has("--json")) {
         nlohmann::ordered_json j;
@@ -252,8 +255,13 @@ int needsSearchCmd(const Argv& a) {
         j["seconds"] = rep.seconds;
         j["rows"] = nlohmann::ordered_json::array();
         for (const auto& row : rep.rows)
-            j["rows"].push_back({{"T", row.T}, {"blind_path", row.blindLabel}, {"blind_train", row.blindTrain}, {"blind_test", row.blindTest},
-                                 {"lawnmower", row.lawnmower}, {"belief_greedy", row.beliefGreedy}, {"in_window", row.inWindow()}});
+            j["rows"].push_back({{"T", row.T},
+                                 {"blind_path", row.blindLabel},
+                                 {"blind_train", row.blindTrain},
+                                 {"blind_test", row.blindTest},
+                                 {"lawnmower", row.lawnmower},
+                                 {"belief_greedy", row.beliefGreedy},
+                                 {"in_window", row.inWindow()}});
         std::cout << j.dump(2) << "\n";
         return kExitOk;
     }

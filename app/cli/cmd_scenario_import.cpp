@@ -80,8 +80,10 @@ bool readImportNumbers(const Args& args, GisImportOptions& o, std::string& err) 
         if (!parsePair(*v, a, b) || a <= 0 || b <= 0) return err = "--world must be WIDTH,HEIGHT in map units", false;
         o.world = Vec2(a, b);
     }
-    const std::pair<const char*, double*> nums[] = {{"--metres-per-unit", &o.metresPerUnit}, {"--bearing", &o.xAxisBearing},
-                                                    {"--altitude", &o.altitude},             {"--margin", &o.margin},
+    const std::pair<const char*, double*> nums[] = {{"--metres-per-unit", &o.metresPerUnit},
+                                                    {"--bearing", &o.xAxisBearing},
+                                                    {"--altitude", &o.altitude},
+                                                    {"--margin", &o.margin},
                                                     {"--simplify", &o.simplifyMetres}};
     for (const auto& [name, out] : nums)
         if (!args.number(name, *out, err)) return false;
@@ -100,11 +102,26 @@ bool readImportNumbers(const Args& args, GisImportOptions& o, std::string& err) 
 int scenarioImport(const Argv& a) {
     Args args;
     std::string err;
-    const std::vector<OptionSpec> spec = {
-        {"--output", "-o", true}, {"--list", "", false},     {"--layer", "", true},     {"--obstacles", "", true}, {"--prior", "", true},
-        {"--goal", "", true},     {"--uav-start", "", true}, {"--role-field", "", true}, {"--radius-field", "", true}, {"--origin", "", true},
-        {"--metres-per-unit", "", true}, {"--bearing", "", true}, {"--altitude", "", true}, {"--margin", "", true}, {"--world", "", true},
-        {"--simplify", "", true}, {"--targets", "", true},   {"--steps", "", true},     {"--base", "", true},      {"--name", "", true}};
+    const std::vector<OptionSpec> spec = {{"--output", "-o", true},
+                                          {"--list", "", false},
+                                          {"--layer", "", true},
+                                          {"--obstacles", "", true},
+                                          {"--prior", "", true},
+                                          {"--goal", "", true},
+                                          {"--uav-start", "", true},
+                                          {"--role-field", "", true},
+                                          {"--radius-field", "", true},
+                                          {"--origin", "", true},
+                                          {"--metres-per-unit", "", true},
+                                          {"--bearing", "", true},
+                                          {"--altitude", "", true},
+                                          {"--margin", "", true},
+                                          {"--world", "", true},
+                                          {"--simplify", "", true},
+                                          {"--targets", "", true},
+                                          {"--steps", "", true},
+                                          {"--base", "", true},
+                                          {"--name", "", true}};
     if (auto done = openCommand(a, "scenario import", kImportHelp, spec, args)) return *done;
     if (args.positional().size() != 1) return usageError("scenario import", "give one GIS FILE");
     const std::string file = args.positional()[0];

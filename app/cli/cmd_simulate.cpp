@@ -55,16 +55,17 @@ nlohmann::ordered_json outcomeJson(const EpisodeOutcome& o) {
 
 }  // namespace
 
-
 int cmdSimulate(const Argv& a) {
     Args args;
     std::string err;
-    if (auto done = openCommand(a, "simulate", kSimulateHelp, {{"--policy", "", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--json", "", false}, {"--svg", "", true}}, args)) return *done;
+    if (auto done =
+            openCommand(a, "simulate", kSimulateHelp,
+                        {{"--policy", "", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--json", "", false}, {"--svg", "", true}}, args))
+        return *done;
     if (args.positional().size() != 1) return usageError("simulate", "give exactly one scenario FILE");
     long long episodes = 1;
     unsigned long long seed = 1;
-    if (!args.integer("--episodes", episodes, 1, 1000000, err) || !args.unsignedInt("--seed", seed, err))
-        return usageError("simulate", err);
+    if (!args.integer("--episodes", episodes, 1, 1000000, err) || !args.unsignedInt("--seed", seed, err)) return usageError("simulate", err);
     const std::string policyName = args.value("--policy").value_or("random");
     if (policyName != "random" && policyName != "dijkstra")
         return usageError("simulate", "unknown policy '" + policyName + "' (available: random, dijkstra)");
@@ -82,8 +83,8 @@ int cmdSimulate(const Argv& a) {
             all.push_back(outcomeJson(o));
         } else {
             std::cout << "episode " << k << " seed " << o.seed << ": visited " << o.visited << "/" << o.targets << " in " << o.steps
-                      << " steps, path " << std::fixed << std::setprecision(2) << o.distance << ", hits " << o.obstacleHits
-                      << ", return " << std::setprecision(1) << o.returnSum << std::defaultfloat << "\n";
+                      << " steps, path " << std::fixed << std::setprecision(2) << o.distance << ", hits " << o.obstacleHits << ", return "
+                      << std::setprecision(1) << o.returnSum << std::defaultfloat << "\n";
         }
     }
     if (json) {

@@ -64,9 +64,8 @@ int plan(const Args& args) {
     SweepSpec spec;
     std::vector<SweepCell> cells;
     if (!loadSpec("plan", args, spec, cells)) return kExitFailure;
-    std::cout << "sweep " << spec.name << ": " << cells.size() << " cells (" << spec.scenarios.size() << " scenarios x "
-              << spec.trainingSeeds.size() << " training seeds x " << spec.configs.size() << " configurations), results in "
-              << spec.resultsDir << "\n";
+    std::cout << "sweep " << spec.name << ": " << cells.size() << " cells (" << spec.scenarios.size() << " scenarios x " << spec.trainingSeeds.size()
+              << " training seeds x " << spec.configs.size() << " configurations), results in " << spec.resultsDir << "\n";
     for (const auto& c : cells)
         std::cout << c.index << "\t" << c.key << "\t" << spec.scenarios[c.scenario].name << "\t" << c.label() << "\t" << cellState(spec, c) << "\n";
     return kExitOk;
@@ -82,8 +81,8 @@ int cell(const Args& args) {
         return usageError("sweep cell", err.empty() ? "--index I is required" : err);
     const SweepCell& c = cells[size_t(index)];
     if (!runSweepCell(spec, c, err)) {
-        std::cerr << "seeker-cli sweep cell: error: cell " << c.index << " (" << spec.scenarios[c.scenario].name << ", " << c.label()
-                  << "): " << err << "\n";
+        std::cerr << "seeker-cli sweep cell: error: cell " << c.index << " (" << spec.scenarios[c.scenario].name << ", " << c.label() << "): " << err
+                  << "\n";
         return kExitFailure;
     }
     std::cout << "cell " << c.index << " " << c.key << " finished\n";
@@ -132,9 +131,9 @@ int cmdSweep(const Argv& a) {
     Argv rest(a.begin() + 1, a.end());
     Args args;
     std::string err;
-    const std::vector<OptionSpec> spec = {{"--jobs", "-j", true}, {"--slurm", "", false}, {"--partition", "", true}, {"--time", "", true},
-                                          {"--mem", "", true},    {"--db", "", true},     {"--index", "", true},     {"--json", "", false},
-                                          {"--output", "-o", true}};
+    const std::vector<OptionSpec> spec = {{"--jobs", "-j", true}, {"--slurm", "", false}, {"--partition", "", true},
+                                          {"--time", "", true},   {"--mem", "", true},    {"--db", "", true},
+                                          {"--index", "", true},  {"--json", "", false},  {"--output", "-o", true}};
     if (!args.parse(rest, spec, err)) return usageError("sweep " + sub, err);
     if (sub == "plan") return plan(args);
     if (sub == "cell") return cell(args);
@@ -153,7 +152,9 @@ int cmdSweep(const Argv& a) {
             if (!args.has("--slurm")) return usageError("sweep submit", "say where: --slurm (the one scheduler Seeker submits to)");
             SlurmOptions o{args.value("--partition").value_or(""), args.value("--time").value_or(""), args.value("--mem").value_or("")};
             std::vector<std::string> jobIds;
-            return submitToSlurm(s, cells, o, selfExecutable(), jobIds, err) ? kExitOk : (std::cerr << "seeker-cli sweep submit: error: " << err << "\n", kExitFailure);
+            return submitToSlurm(s, cells, o, selfExecutable(), jobIds, err)
+                       ? kExitOk
+                       : (std::cerr << "seeker-cli sweep submit: error: " << err << "\n", kExitFailure);
         }
         return printStatus(s, cells) ? kExitOk : kExitFailure;
     }

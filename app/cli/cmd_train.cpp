@@ -46,9 +46,12 @@ std::string duration(double s) {
     if (!(s >= 0) || s > 1e7) return "?";
     std::ostringstream os;
     const long t = long(s + 0.5);
-    if (t >= 3600) os << t / 3600 << "h" << std::setw(2) << std::setfill('0') << (t % 3600) / 60 << "m";
-    else if (t >= 60) os << t / 60 << "m" << std::setw(2) << std::setfill('0') << t % 60 << "s";
-    else os << t << "s";
+    if (t >= 3600)
+        os << t / 3600 << "h" << std::setw(2) << std::setfill('0') << (t % 3600) / 60 << "m";
+    else if (t >= 60)
+        os << t / 60 << "m" << std::setw(2) << std::setfill('0') << t % 60 << "s";
+    else
+        os << t << "s";
     return os.str();
 }
 
@@ -74,15 +77,22 @@ int trainConfigFromArgs(const Args& args, TrainConfig& cfg) {
     cfg.episodes = int(episodes);
     cfg.seed = seed;
     if (auto alg = args.value("--algorithm")) {
-        if (*alg == "ddpg") cfg.algorithm = Algorithm::Ddpg;
-        else if (*alg == "td3") cfg.algorithm = Algorithm::Td3;
-        else return usageError("train", "--algorithm must be ddpg or td3");
+        if (*alg == "ddpg")
+            cfg.algorithm = Algorithm::Ddpg;
+        else if (*alg == "td3")
+            cfg.algorithm = Algorithm::Td3;
+        else
+            return usageError("train", "--algorithm must be ddpg or td3");
     }
     if (auto rw = args.value("--reward")) {
-        if (*rw == "scenario") cfg.reward = RewardChoice::Scenario;
-        else if (*rw == "paper") cfg.reward = RewardChoice::Paper;
-        else if (*rw == "shaped") cfg.reward = RewardChoice::Shaped;
-        else return usageError("train", "--reward must be scenario, paper or shaped");
+        if (*rw == "scenario")
+            cfg.reward = RewardChoice::Scenario;
+        else if (*rw == "paper")
+            cfg.reward = RewardChoice::Paper;
+        else if (*rw == "shaped")
+            cfg.reward = RewardChoice::Shaped;
+        else
+            return usageError("train", "--reward must be scenario, paper or shaped");
     }
     if (auto r = args.value("--resume")) {
         // A resumed run keeps its seed: an uninterrupted run and a resumed one are the same run.
@@ -101,16 +111,15 @@ int trainConfigFromArgs(const Args& args, TrainConfig& cfg) {
 // One line of progress on stderr: a bar redrawn in place on a terminal, else a line now and then.
 void printTrainProgress(const TrainProgress& p, bool tty) {
     std::ostringstream line;
-    line << std::fixed << "episode " << p.episode << "/" << p.episodes << "  reward " << std::setprecision(0) << p.episodeReward
-         << "  visited " << p.visited << "/" << p.targets << "  eps " << std::setprecision(2) << p.epsilon;
+    line << std::fixed << "episode " << p.episode << "/" << p.episodes << "  reward " << std::setprecision(0) << p.episodeReward << "  visited "
+         << p.visited << "/" << p.targets << "  eps " << std::setprecision(2) << p.epsilon;
     if (p.evalSuccess >= 0) line << "  eval " << std::setprecision(1) << p.evalSuccess << "% (best " << p.bestEvalSuccess << "%)";
     line << "  " << std::setprecision(0) << p.stepsPerSecond << " steps/s  elapsed " << duration(p.elapsedSeconds) << "  ETA "
          << duration(p.etaSeconds);
     if (tty) {
         const int width = 24;
         const int filled = int(double(width) * p.episode / std::max(1, p.episodes));
-        std::cerr << "\r\033[K[" << std::string(size_t(filled), '#') << std::string(size_t(width - filled), '.') << "] " << line.str()
-                  << std::flush;
+        std::cerr << "\r\033[K[" << std::string(size_t(filled), '#') << std::string(size_t(width - filled), '.') << "] " << line.str() << std::flush;
         if (p.evaluated) std::cerr << "\n";
     } else if (p.evaluated || p.episode % 25 == 0 || p.episode == p.episodes) {
         std::cerr << line.str() << "\n";
@@ -122,7 +131,20 @@ void printTrainProgress(const TrainProgress& p, bool tty) {
 int cmdTrain(const Argv& a) {
     Args args;
     std::string err;
-    if (auto done = openCommand(a, "train", kTrainHelp, {{"--output", "-o", true}, {"--episodes", "-n", true}, {"--seed", "", true}, {"--config", "", true}, {"--resume", "", true}, {"--algorithm", "", true}, {"--reward", "", true}, {"--db", "", true}, {"--no-store", "", false}, {"--quiet", "-q", false}, {"--more", "", true}}, args)) return *done;
+    if (auto done = openCommand(a, "train", kTrainHelp,
+                                {{"--output", "-o", true},
+                                 {"--episodes", "-n", true},
+                                 {"--seed", "", true},
+                                 {"--config", "", true},
+                                 {"--resume", "", true},
+                                 {"--algorithm", "", true},
+                                 {"--reward", "", true},
+                                 {"--db", "", true},
+                                 {"--no-store", "", false},
+                                 {"--quiet", "-q", false},
+                                 {"--more", "", true}},
+                                args))
+        return *done;
     if (args.positional().size() != 1) return usageError("train", "give exactly one SCENARIO file");
     if (!args.has("--output")) return usageError("train", "-o POLICY is required");
     TrainConfig cfg;

@@ -42,14 +42,13 @@ int scenarioImport(const Argv& args);
 // Table II's layout, one row per result.
 void printTable(std::ostream& os, const std::vector<EvalResult>& results);
 // Records finished evaluations (one run, every planner's episodes and trajectories).
-bool storeResults(Store& store, const Scenario& s, RunKind kind, uint64_t seed, const std::string& configJson,
-                  const std::vector<EvalResult>& results, int64_t& runId, std::string& error, const std::string& failure = {});
+bool storeResults(Store& store, const Scenario& s, RunKind kind, uint64_t seed, const std::string& configJson, const std::vector<EvalResult>& results,
+                  int64_t& runId, std::string& error, const std::string& failure = {});
 // "dijkstra", "dijkstra-exact", "random", or a trained policy from a checkpoint file.
 std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& policyFile, const Environment& env, std::string& error);
 
 // Prints every diagnostic of a failed load on stderr; true when the load failed.
-template <class T>
-bool reportFailure(const Loaded<T>& loaded) {
+template <class T> bool reportFailure(const Loaded<T>& loaded) {
     for (const auto& d : loaded.errors) std::cerr << d.str() << "\n";
     return !loaded.ok();
 }
@@ -64,7 +63,7 @@ public:
     // No path: does nothing. False (reported) when the output cannot be written.
     bool open(const std::optional<std::string>& path, const Scenario& s);
     void attach(EvalConfig& cfg);
-    bool finish();  // true when nothing was asked or the file was written whole
+    bool finish();                                           // true when nothing was asked or the file was written whole
     const std::string& failure() const { return failure_; }  // why it was not, for the stored run
 
 private:
@@ -88,8 +87,7 @@ bool wantsHelp(const Argv& args);
 std::optional<int> openCommand(const Argv& argv, const char* command, const char* help, const std::vector<OptionSpec>& options, Args& args);
 // Prints "seeker-cli CMD: error: " and the parts, streamed, on stderr; returns kExitFailure.
 int failWith(const std::string& command, const std::string& message);
-template <class... Parts>
-int fail(const std::string& command, const Parts&... parts) {
+template <class... Parts> int fail(const std::string& command, const Parts&... parts) {
     std::ostringstream os;
     (os << ... << parts);
     return failWith(command, os.str());

@@ -86,19 +86,18 @@ std::string fixed(double v, int precision) {
 }  // namespace
 
 void printTable(std::ostream& os, const std::vector<EvalResult>& results) {
-    os << pad("planner", 16) << pad("success %", 13) << pad("all found %", 13) << pad("path length", 16) << pad("steps", 13)
-       << pad("hits/ep", 13) << pad("hit % steps", 13) << pad("decide ms/st", 14) << "plan ms/ep\n";
+    os << pad("planner", 16) << pad("success %", 13) << pad("all found %", 13) << pad("path length", 16) << pad("steps", 13) << pad("hits/ep", 13)
+       << pad("hit % steps", 13) << pad("decide ms/st", 14) << "plan ms/ep\n";
     for (const auto& r : results) {
         const auto s = r.summary();
-        os << pad(r.planner, 16) << pad(cell(s.successRate, 1), 13) << pad(cell(s.episodeSuccessRate, 1), 13)
-           << pad(cell(s.pathLength, 2), 16) << pad(cell(s.steps, 1), 13)
-           << pad(cell(s.obstacleHits, 2), 13) << pad(cell(s.hitPercentSteps, 2), 13)
+        os << pad(r.planner, 16) << pad(cell(s.successRate, 1), 13) << pad(cell(s.episodeSuccessRate, 1), 13) << pad(cell(s.pathLength, 2), 16)
+           << pad(cell(s.steps, 1), 13) << pad(cell(s.obstacleHits, 2), 13) << pad(cell(s.hitPercentSteps, 2), 13)
            << pad(fixed(s.decisionMsPerStep.mean, 4), 14) << fixed(s.planningMs.mean, 2) << "\n";
     }
 }
 
-bool storeResults(Store& store, const Scenario& s, RunKind kind, uint64_t seed, const std::string& configJson,
-                  const std::vector<EvalResult>& results, int64_t& runId, std::string& error, const std::string& failure) {
+bool storeResults(Store& store, const Scenario& s, RunKind kind, uint64_t seed, const std::string& configJson, const std::vector<EvalResult>& results,
+                  int64_t& runId, std::string& error, const std::string& failure) {
     return recordEvaluation(store, s, kind, seed, configJson, results, runId, error, failure);
 }
 

@@ -9,7 +9,6 @@
 #include "cli/commands.h"
 #include "seeker_version.h"
 
-
 namespace {
 
 using namespace seeker::cli;
@@ -22,33 +21,31 @@ struct Command {
 };
 const Command kCommands[] = {
     {"scenario", cmdScenario,
-     "  scenario validate FILE...   check scenario files; one error line per problem\n  scenario info FILE          describe a scenario\n  scenario generate           make a cluttered map (--level 1-4 --seed S -o FILE), or a whole\n                              random search mission (--mission)\n  scenario needs-search FILE  the best blind path against planners that look, for every T\n  scenario import GIS -o FILE a geo-referenced search mission from GeoJSON, KML, Shapefile or\n                              GeoPackage obstacles and areas (GDAL)\n"},
+     "  scenario validate FILE...   check scenario files; one error line per problem\n  scenario info FILE          describe a scenario\n  scenario "
+     "generate           make a cluttered map (--level 1-4 --seed S -o FILE), or a whole\n                              random search mission "
+     "(--mission)\n  scenario needs-search FILE  the best blind path against planners that look, for every T\n  scenario import GIS -o FILE a "
+     "geo-referenced search mission from GeoJSON, KML, Shapefile or\n                              GeoPackage obstacles and areas (GDAL)\n"},
     {"render", cmdRender,
-     "  render FILE -o OUT.svg      draw a scenario (obstacles, zones, UAV start, target routes),\n                              or flown paths with --trajectories T.json\n"},
-    {"simulate", cmdSimulate,
-     "  simulate FILE               run episodes of a policy and print their outcomes\n"},
-    {"evaluate", cmdEvaluate,
-     "  evaluate SCENARIO           the paper's metrics of a planner over N shared seeds, stored\n"},
-    {"benchmark", cmdBenchmark,
-     "  benchmark SCENARIO...       every planner on the same seeds: found-all, steps, curves\n"},
-    {"runs", cmdRuns,
-     "  runs list|show|export       the runs in the results database\n"},
-    {"train", cmdTrain,
-     "  train SCENARIO -o POLICY    train a DDPG policy (progress, checkpoints, resume)\n"},
-    {"train-generalist", cmdTrainGeneralist,
-     "  train-generalist -o POLICY  one policy for any map, trained on random search missions\n"},
-    {"compare", cmdCompare,
-     "  compare SCENARIO --policy P DDPG beside the Dijkstra benchmark on the same seeds\n"},
+     "  render FILE -o OUT.svg      draw a scenario (obstacles, zones, UAV start, target routes),\n                              or flown paths with "
+     "--trajectories T.json\n"},
+    {"simulate", cmdSimulate, "  simulate FILE               run episodes of a policy and print their outcomes\n"},
+    {"evaluate", cmdEvaluate, "  evaluate SCENARIO           the paper's metrics of a planner over N shared seeds, stored\n"},
+    {"benchmark", cmdBenchmark, "  benchmark SCENARIO...       every planner on the same seeds: found-all, steps, curves\n"},
+    {"runs", cmdRuns, "  runs list|show|export       the runs in the results database\n"},
+    {"train", cmdTrain, "  train SCENARIO -o POLICY    train a DDPG policy (progress, checkpoints, resume)\n"},
+    {"train-generalist", cmdTrainGeneralist, "  train-generalist -o POLICY  one policy for any map, trained on random search missions\n"},
+    {"compare", cmdCompare, "  compare SCENARIO --policy P DDPG beside the Dijkstra benchmark on the same seeds\n"},
     {"reproduce", cmdReproduce,
-     "  reproduce table2|table3     train, compare and write the paper's tables with ours (--seeds N:\n                              over N training seeds through a sweep, with 95 % intervals)\n"},
+     "  reproduce table2|table3     train, compare and write the paper's tables with ours (--seeds N:\n                              over N training "
+     "seeds through a sweep, with 95 % intervals)\n"},
     {"sweep", cmdSweep,
-     "  sweep plan|run|submit|status|collect|stats SWEEP\n                              sweeps over scenarios x seeds x settings, on this machine or as a\n                              Slurm job array; merged results and statistics\n"},
+     "  sweep plan|run|submit|status|collect|stats SWEEP\n                              sweeps over scenarios x seeds x settings, on this machine or "
+     "as a\n                              Slurm job array; merged results and statistics\n"},
     {"export", cmdExport,
-     "  export SCENARIO -o FILE     one simulated flight as a QGroundControl .plan, QGC WPL, KML or\n                              GeoJSON (--format, --planner or --policy, --seed)\n"},
-    {"report", cmdReport,
-     "  report RUN -o FILE          a stored run as PDF, HTML or CSV\n"},
-    {"demo", cmdDemo,
-     "  demo                        simulate the shipped env1 and write its picture\n"},
+     "  export SCENARIO -o FILE     one simulated flight as a QGroundControl .plan, QGC WPL, KML or\n                              GeoJSON "
+     "(--format, --planner or --policy, --seed)\n"},
+    {"report", cmdReport, "  report RUN -o FILE          a stored run as PDF, HTML or CSV\n"},
+    {"demo", cmdDemo, "  demo                        simulate the shipped env1 and write its picture\n"},
 };
 
 const char* kHelpHead = R"(seeker-cli - Seeker's headless mission planner

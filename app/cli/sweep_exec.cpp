@@ -128,8 +128,8 @@ bool runLocally(const SweepSpec& spec, const std::vector<SweepCell>& cells, int 
         failed += !ok;
         const double eta = busySeconds / double(done) * double(todo.size() - done) / double(std::max(1, jobs));
         std::cerr << "[" << done << "/" << todo.size() << "] cell " << c->index << " (" << spec.scenarios[c->scenario].name << ", " << c->label()
-                  << ") " << (ok ? "finished" : "FAILED: " + lastLine(spec.resultsDir + "/logs/" + c->key + ".log")) << " in "
-                  << int(secs) << " s; ETA " << int(eta / 60) << " min " << int(eta) % 60 << " s\n";
+                  << ") " << (ok ? "finished" : "FAILED: " + lastLine(spec.resultsDir + "/logs/" + c->key + ".log")) << " in " << int(secs)
+                  << " s; ETA " << int(eta / 60) << " min " << int(eta) % 60 << " s\n";
     }
     const double wall = std::chrono::duration<double>(clock_type::now() - t0).count();
     std::cerr << "sweep " << spec.name << ": " << (todo.size() - size_t(failed)) << " cells finished, " << failed << " failed, wall time "
@@ -151,14 +151,16 @@ bool submitToSlurm(const SweepSpec& spec, const std::vector<SweepCell>& cells, c
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) return error = dir + ": " + ec.message(), false;
-    const auto stamp = std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+    const auto stamp =
+        std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
     for (size_t first = 0, part = 0; first < todo.size(); first += 1000, ++part) {
         const size_t n = std::min<size_t>(1000, todo.size() - first);
         const std::string base = dir + "/" + stamp + "-" + std::to_string(part);
         std::string list;
         for (size_t k = 0; k < n; ++k) list += std::to_string(todo[first + k]) + "\n";
         std::ostringstream sh;
-        sh << "#!/bin/bash\n#SBATCH --job-name=seeker-" << spec.name << "\n#SBATCH --array=0-" << n - 1 << "\n#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=1\n"
+        sh << "#!/bin/bash\n#SBATCH --job-name=seeker-" << spec.name << "\n#SBATCH --array=0-" << n - 1
+           << "\n#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=1\n"
            << "#SBATCH --output=" << dir << "/%A_%a.out\n";
         if (!o.partition.empty()) sh << "#SBATCH --partition=" << o.partition << "\n";
         if (!o.time.empty()) sh << "#SBATCH --time=" << o.time << "\n";
@@ -189,7 +191,8 @@ bool waitForSlurm(const std::vector<std::string>& jobIds, double timeoutSeconds,
         if (runProgram("squeue -h -j " + ids + " -o %i", out) != 0 && out.find("Invalid job id") == std::string::npos)
             return error = "squeue failed: " + out, false;
         if (out.find_first_not_of(" \n") == std::string::npos || out.find("Invalid job id") != std::string::npos) return true;
-        if (std::chrono::duration<double>(clock_type::now() - t0).count() > timeoutSeconds) return error = "the jobs are still queued or running", false;
+        if (std::chrono::duration<double>(clock_type::now() - t0).count() > timeoutSeconds)
+            return error = "the jobs are still queued or running", false;
         std::this_thread::sleep_for(std::chrono::seconds(2));
     }
 }
@@ -219,8 +222,10 @@ bool collectCells(const SweepSpec& spec, const std::vector<SweepCell>& cells, St
 bool printStatus(const SweepSpec& spec, const std::vector<SweepCell>& cells) {
     int finished = 0, attempted = 0;
     for (const auto& c : cells) {
-        if (cellFinished(spec, c)) ++finished;
-        else if (fs::exists(cellAttemptsFile(spec, c))) ++attempted;
+        if (cellFinished(spec, c))
+            ++finished;
+        else if (fs::exists(cellAttemptsFile(spec, c)))
+            ++attempted;
     }
     std::cout << "sweep " << spec.name << ": " << finished << " finished, " << attempted << " started but not finished, "
               << (int(cells.size()) - finished - attempted) << " not started (" << cells.size() << " cells)\n";
@@ -233,8 +238,10 @@ bool printStatus(const SweepSpec& spec, const std::vector<SweepCell>& cells) {
         std::cout << "queued or running tasks (squeue):\n" << (out.empty() ? "  none\n" : out);
     if (onPath("sacct")) {
         const int rc = runProgram("sacct -n -P -X -j " + ids + " -o JobID,State,Elapsed,ExitCode", out);
-        if (rc == 0 && !out.empty()) std::cout << "accounting (sacct):\n" << out;
-        else std::cout << "sacct: no accounting on this cluster; finished cells are read from the results folder\n";
+        if (rc == 0 && !out.empty())
+            std::cout << "accounting (sacct):\n" << out;
+        else
+            std::cout << "sacct: no accounting on this cluster; finished cells are read from the results folder\n";
     }
     return true;
 }

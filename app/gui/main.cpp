@@ -33,7 +33,8 @@ int main(int argc, char** argv) {
     if (!p.positionalArguments().isEmpty()) w.openFile(p.positionalArguments().front());
     if (p.isSet(background)) {
         QString err;
-        if (!w.geo()->loadBackground(p.value(background), err)) std::cerr << "seeker: " << p.value(background).toStdString() << ": " << err.toStdString() << "\n";
+        if (!w.geo()->loadBackground(p.value(background), err))
+            std::cerr << "seeker: " << p.value(background).toStdString() << ": " << err.toStdString() << "\n";
     }
     return app.exec();
 }

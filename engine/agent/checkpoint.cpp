@@ -63,8 +63,8 @@ bool openCheckpointBytes(const std::string& bytes, const std::string& path, Blob
     }
     const int64_t v = version->get<int64_t>();
     if (v > kCheckpointVersion) {
-        error = path + ": checkpoint version " + std::to_string(v) + " is newer than this Seeker reads (up to " +
-                std::to_string(kCheckpointVersion) + ")";
+        error = path + ": checkpoint version " + std::to_string(v) + " is newer than this Seeker reads (up to " + std::to_string(kCheckpointVersion) +
+                ")";
         return false;
     }
     if (v != kCheckpointVersion) {
@@ -175,8 +175,8 @@ std::optional<LoadedPolicy> loadPolicyBytes(const std::string& bytes, const std:
 
 bool policyFits(const LoadedPolicy& p, const Environment& env, std::string& error) {
     if (p.observationSignature != env.layout().signature()) {
-        error = "the policy was trained with observation layout '" + p.observationSignature + "' but scenario '" + env.scenario().name +
-                "' has '" + env.layout().signature() + "': a policy only flies scenarios with the same number of targets and rays";
+        error = "the policy was trained with observation layout '" + p.observationSignature + "' but scenario '" + env.scenario().name + "' has '" +
+                env.layout().signature() + "': a policy only flies scenarios with the same number of targets and rays";
         return false;
     }
     return true;

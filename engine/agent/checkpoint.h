@@ -61,4 +61,3 @@ bool policyFits(const LoadedPolicy& p, const Environment& env, std::string& erro
 std::string fileSha256(const std::string& path);
 
 }  // namespace seeker
-

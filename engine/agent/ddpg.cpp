@@ -45,9 +45,7 @@ std::array<float, 2> DdpgAgent::act(const float* obs) {
     return {p[0], p[1]};
 }
 
-void DdpgAgent::softUpdate(torch::Tensor& target, const torch::Tensor& source, double tau) {
-    target.mul_(1.0 - tau).add_(source, tau);
-}
+void DdpgAgent::softUpdate(torch::Tensor& target, const torch::Tensor& source, double tau) { target.mul_(1.0 - tau).add_(source, tau); }
 
 UpdateLosses DdpgAgent::update(const ReplayBuffer& buffer, Rng& rng) {
     buffer.sampleIndices(rng, cfg_.batchSize, idx_);
@@ -73,8 +71,10 @@ UpdateLosses DdpgAgent::updateOn(const torch::Tensor& obs, const torch::Tensor& 
         nextAct.add_(noise).clamp_(-1.0, 1.0);
     }
     const torch::Tensor& qNext = criticTarget_.forward(nextIn_, cCriticT_);
-    if (td3) at::minimum_out(y_, qNext, critic2Target_.forward(nextIn_, cCritic2T_));
-    else y_.copy_(qNext);
+    if (td3)
+        at::minimum_out(y_, qNext, critic2Target_.forward(nextIn_, cCritic2T_));
+    else
+        y_.copy_(qNext);
     y_.mul_(notDone).mul_(cfg_.gamma).add_(rew);
 
     // Critic: mean squared TD error.

@@ -55,17 +55,16 @@ struct GeneralistReward {
     }
 };
 
-
 struct GeneralistConfig {
     uint64_t seed = 1;
-    int64_t steps = 400000;        // environment steps to train for
-    double maxHours = 3.0;         // and at most this wall time
-    int threads = 2;               // 2: a collector and a learner thread; 1: both in turn on one
+    int64_t steps = 400000;  // environment steps to train for
+    double maxHours = 3.0;   // and at most this wall time
+    int threads = 2;         // 2: a collector and a learner thread; 1: both in turn on one
     int batch = 128;
     int buffer = 200000;
-    int warmup = 5000;             // uniform random actions first
-    double updatesPerStep = 1.0;   // learner updates per environment step (both modes)
-    int64_t evalEvery = 20000;     // environment steps between evaluations
+    int warmup = 5000;            // uniform random actions first
+    double updatesPerStep = 1.0;  // learner updates per environment step (both modes)
+    int64_t evalEvery = 20000;    // environment steps between evaluations
     int evalMissions = 24;
     // Demonstrations (DAgger): the belief-greedy planner labels every state the collector meets
     // with its own action, kept in a demonstration buffer; it also flies a share of the episodes
@@ -77,11 +76,11 @@ struct GeneralistConfig {
     // The default is imitation alone (docs/agent.md, "The generalist": measured against SAC with
     // and without the imitation term).
     double bcWeight = 1.0, rlWeight = 0.0;
-    int demoBatch = 128;         // validation missions (seeds 1 500 000 + k; the final test uses 1 000 000 + k)
+    int demoBatch = 128;  // validation missions (seeds 1 500 000 + k; the final test uses 1 000 000 + k)
     int64_t checkpointEvery = 20000;
     int episodesPerMission = 4;
     int minTargets = 1, maxTargets = 5;
-    int maxLevel = 4;              // clutter levels 1..maxLevel, the top level unlocked in turn (curriculum)
+    int maxLevel = 4;  // clutter levels 1..maxLevel, the top level unlocked in turn (curriculum)
     double worldSize = 55.0;
     GeneralistReward reward;
     SacConfig sac;
@@ -156,8 +155,8 @@ struct GeneralistEpisode {
 
 struct GeneralistProgress {
     int64_t steps = 0, updates = 0, episodes = 0, totalSteps = 0;
-    double trainingFoundShare = 0;  // the collector's episodes: moving average of the targets found (%)
-    double demoShare = 0;           // the share of episodes the teacher flies now (%)
+    double trainingFoundShare = 0;                  // the collector's episodes: moving average of the targets found (%)
+    double demoShare = 0;                           // the share of episodes the teacher flies now (%)
     std::shared_ptr<const GeneralistEpisode> live;  // the last finished episode (GeneralistHooks::liveEpisodes)
     double elapsedSeconds = 0, etaSeconds = 0, stepsPerSecond = 0, updatesPerSecond = 0;
     double criticLoss = 0, actorLoss = 0, alpha = 0, entropy = 0, cloningLoss = 0;

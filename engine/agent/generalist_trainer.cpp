@@ -37,7 +37,6 @@ std::array<float, 2> randomUnit(Rng& rng) {
 
 }  // namespace
 
-
 // The collector: its own copy of the actor, a stream of training missions, one episode at a time.
 struct GeneralistTrainer::Collector {
     GeneralistTrainer& t;
@@ -53,7 +52,7 @@ struct GeneralistTrainer::Collector {
     bool teacherFlies = false;
     std::shared_ptr<const Scenario> mission;  // for the live view: the mission being flown
     uint64_t episodeSeed = 0;
-    std::vector<Action> applied;              // this episode's moves as applied
+    std::vector<Action> applied;  // this episode's moves as applied
 
     Collector(GeneralistTrainer& tr, uint64_t stream) : t(tr), actor(tr.cfg_.sac.hidden), rng(Rng::derived(tr.cfg_.seed, stream)) {}
 
@@ -121,8 +120,10 @@ struct GeneralistTrainer::Collector {
         auto in = torch::from_blob(cur.data(), {1, SearchObservationLayout::kSize}).clone();
         auto [mean, logStd] = actor->forward(in);
         torch::Tensor x;
-        if (t.cfg_.rlWeight > 0) x = torch::tanh(mean + logStd.exp() * torch::randn_like(mean));
-        else x = torch::clamp(torch::tanh(mean) + 0.1 * torch::randn_like(mean), -1.0, 1.0);
+        if (t.cfg_.rlWeight > 0)
+            x = torch::tanh(mean + logStd.exp() * torch::randn_like(mean));
+        else
+            x = torch::clamp(torch::tanh(mean) + 0.1 * torch::randn_like(mean), -1.0, 1.0);
         return {x[0][0].item<float>(), x[0][1].item<float>()};
     }
 
@@ -138,7 +139,8 @@ struct GeneralistTrainer::Collector {
     double gain(const std::vector<float>& pre, double preMass) {
         const BeliefModel* m = env->mission()->belief();
         if (!m || preMass <= 0) return 0.0;
-        m->visibleCells(env->uav(), env->detector().radius(), [&](int i) { return pre[size_t(i)] > 0; }, visible);
+        m->visibleCells(
+            env->uav(), env->detector().radius(), [&](int i) { return pre[size_t(i)] > 0; }, visible);
         double g = 0;
         for (const auto& [c, d] : visible) g += pre[size_t(c)];
         return g / preMass;
@@ -183,7 +185,7 @@ struct GeneralistTrainer::Collector {
         const StepResult r = env->step(actionFromUnit(u[0], u[1], L));
         const GeneralistReward& w = t.cfg_.reward;
         reward = -w.timePenalty + w.visitBonus * double(r.info.newlyVisited.size()) + w.gainWeight * gain(pre, preMass) +
-                     (peak >= 0 ? w.approachWeight * (before - (goal - env->uav()).norm()) / L : 0.0) - (r.info.obstacleHit ? w.hitPenalty : 0.0);
+                 (peak >= 0 ? w.approachWeight * (before - (goal - env->uav()).norm()) / L : 0.0) - (r.info.obstacleHit ? w.hitPenalty : 0.0);
         return r;
     }
 
@@ -206,11 +208,16 @@ struct GeneralistTrainer::Collector {
 };
 
 GeneralistTrainer::GeneralistTrainer(const GeneralistConfig& cfg, std::string out, std::string checkpoint, std::string command)
-    : cfg_(cfg), out_(std::move(out)), checkpoint_(std::move(checkpoint)), command_(std::move(command)), samplerRng_(Rng::derived(cfg.seed, kStreamSampler)) {
+    : cfg_(cfg),
+      out_(std::move(out)),
+      checkpoint_(std::move(checkpoint)),
+      command_(std::move(command)),
+      samplerRng_(Rng::derived(cfg.seed, kStreamSampler)) {
     useSingleThreadedMath();
     torch::manual_seed(cfg.seed);
     agent_ = std::make_unique<SacAgent>(cfg.sac);
-    if (cfg.demoShare > 0 && cfg.bcWeight > 0 && cfg.demoBatch > 0) demos_ = std::make_unique<ReplayBuffer>(cfg.buffer, SearchObservationLayout::kSize, 2);
+    if (cfg.demoShare > 0 && cfg.bcWeight > 0 && cfg.demoBatch > 0)
+        demos_ = std::make_unique<ReplayBuffer>(cfg.buffer, SearchObservationLayout::kSize, 2);
     imitating_ = cfg.rlWeight <= 0 && demos_;
     // The actor's own transitions feed SAC only: imitation alone keeps none (0.9 GB saved).
     if (!imitating_) buffer_ = std::make_unique<ReplayBuffer>(cfg.buffer, SearchObservationLayout::kSize, 2);
@@ -270,8 +277,10 @@ bool GeneralistTrainer::writeFile(const std::string& path, bool full, std::strin
     GeneralistFileHeader h;
     {
         std::lock_guard<std::mutex> lock(weightsMutex_);
-        if (full) agent_->writeBlobs(w, h.updates, h.adamSteps);
-        else SacAgent::writeModule(w, "actor", *agent_->actor()), h.updates = agent_->updates();
+        if (full)
+            agent_->writeBlobs(w, h.updates, h.adamSteps);
+        else
+            SacAgent::writeModule(w, "actor", *agent_->actor()), h.updates = agent_->updates();
     }
     h.kind = full ? GeneralistFileKind::Checkpoint : GeneralistFileKind::Policy;
     h.programVersion = SEEKER_VERSION;
@@ -322,9 +331,11 @@ bool GeneralistTrainer::learnOnce(GeneralistProgress& p) {
     SacLosses l;
     {
         std::lock_guard<std::mutex> lock(weightsMutex_);
-        if (imitating_) l.cloning = cloning ? agent_->imitate(dObs_, dAct_) : 0.0, l.alpha = agent_->alpha();
-        else l = cloning ? agent_->update(bObs_, bAct_, bRew_, bNext_, bNotDone_, dObs_, dAct_, cfg_.bcWeight, cfg_.rlWeight)
-                    : agent_->update(bObs_, bAct_, bRew_, bNext_, bNotDone_);
+        if (imitating_)
+            l.cloning = cloning ? agent_->imitate(dObs_, dAct_) : 0.0, l.alpha = agent_->alpha();
+        else
+            l = cloning ? agent_->update(bObs_, bAct_, bRew_, bNext_, bNotDone_, dObs_, dAct_, cfg_.bcWeight, cfg_.rlWeight)
+                        : agent_->update(bObs_, bAct_, bRew_, bNext_, bNotDone_);
     }
     p.cloningLoss = 0.99 * p.cloningLoss + 0.01 * l.cloning;
     ++updates_;
@@ -414,7 +425,8 @@ TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
                 if (holding.load() ||
                     updates_.load() - startUpdates + 2000 < int64_t((steps_.load() - startSteps_ - cfg_.warmup) * cfg_.updatesPerStep))
                     std::this_thread::sleep_for(std::chrono::microseconds(200));
-                else collector.step();
+                else
+                    collector.step();
             }
         });
     GeneralistProgress p;
@@ -436,9 +448,12 @@ TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
         const double elapsed = std::chrono::duration<double>(clock_type::now() - t0).count() - pausedSeconds;
         if (elapsed > cfg_.maxHours * 3600.0) break;
         const int64_t owed = int64_t((steps_.load() - startSteps_ - cfg_.warmup) * cfg_.updatesPerStep) - (updates_.load() - startUpdates);
-        if (cfg_.threads < 2 && owed <= 0) collector.step();
-        else if (owed > 0 && learnableSize() >= size_t(cfg_.batch)) diverged = !learnOnce(p);
-        else std::this_thread::sleep_for(std::chrono::microseconds(100));
+        if (cfg_.threads < 2 && owed <= 0)
+            collector.step();
+        else if (owed > 0 && learnableSize() >= size_t(cfg_.batch))
+            diverged = !learnOnce(p);
+        else
+            std::this_thread::sleep_for(std::chrono::microseconds(100));
         maybeEvaluate(p, nextEval, out);
         if (steps_.load() >= nextReport || p.evaluated) {
             nextReport = steps_.load() + every;
@@ -459,8 +474,10 @@ TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
     recordProgress(p);
     if (hooks.progress) hooks.progress(p);  // the closing validation's figures
     out.bestEvalSuccess = bestFoundAll_;
-    if (diverged) out.status = TrainStatus::Diverged, out.message = "training diverged (a loss is not finite); lower the learning rates";
-    else if (cancelled()) out.status = TrainStatus::Cancelled;
+    if (diverged)
+        out.status = TrainStatus::Diverged, out.message = "training diverged (a loss is not finite); lower the learning rates";
+    else if (cancelled())
+        out.status = TrainStatus::Cancelled;
     if (!out.message.empty() && out.status == TrainStatus::Completed) out.status = TrainStatus::Failed;
     endRecord(out);
     return out;

@@ -52,11 +52,11 @@ private:
     std::string out_, checkpoint_, command_;
     std::unique_ptr<SacAgent> agent_;
     std::unique_ptr<ReplayBuffer> buffer_, demos_;  // buffer_: SAC's (none when imitating); demos_: the labelled states
-    bool imitating_ = false;                          // rlWeight 0: the actor fitted to the labels alone
+    bool imitating_ = false;                        // rlWeight 0: the actor fitted to the labels alone
     bool liveEpisodes_ = false;
     std::mutex liveMutex_;
-    std::shared_ptr<const GeneralistEpisode> live_;   // the collector's last finished episode (liveEpisodes_)
-    std::atomic<double> foundShare_{0.0};             // moving average of the collector's found share
+    std::shared_ptr<const GeneralistEpisode> live_;  // the collector's last finished episode (liveEpisodes_)
+    std::atomic<double> foundShare_{0.0};            // moving average of the collector's found share
     Store* store_ = nullptr;
     int64_t runId_ = 0;
     int reportsSinceFlush_ = 0;

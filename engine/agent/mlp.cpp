@@ -43,7 +43,8 @@ Mlp::Grad Mlp::makeGrad() const {
 
 std::vector<torch::Tensor> Mlp::weightViews(torch::Tensor& flat) const {
     std::vector<torch::Tensor> w;
-    for (size_t l = 0; l < wOff_.size(); ++l) w.push_back(flat.narrow(0, wOff_[l], int64_t(widths_[l + 1]) * widths_[l]).view({widths_[l + 1], widths_[l]}));
+    for (size_t l = 0; l < wOff_.size(); ++l)
+        w.push_back(flat.narrow(0, wOff_[l], int64_t(widths_[l + 1]) * widths_[l]).view({widths_[l + 1], widths_[l]}));
     return w;
 }
 
@@ -79,8 +80,10 @@ const torch::Tensor& Mlp::forward(const torch::Tensor& x, Cache& c) const {
 void Mlp::backward(Cache& c, const torch::Tensor& gradOut, Grad* grad, int inputFrom, int inputCols) const {
     const size_t n = W_.size();
     torch::Tensor& gTop = c.g[n];
-    if (tanhOut_) at::tanh_backward_out(gTop, gradOut, c.h[n]);
-    else gTop.copy_(gradOut);
+    if (tanhOut_)
+        at::tanh_backward_out(gTop, gradOut, c.h[n]);
+    else
+        gTop.copy_(gradOut);
     for (size_t l = n; l-- > 0;) {
         const torch::Tensor& g = c.g[l + 1];
         if (grad) {

@@ -16,8 +16,8 @@ enum class PolicyFileKind { PerMap, Generalist };
 
 struct PolicyFile {
     PolicyFileKind kind = PolicyFileKind::PerMap;
-    std::optional<LoadedPolicy> perMap;           // kind PerMap
-    std::unique_ptr<GeneralistFile> generalist;   // kind Generalist
+    std::optional<LoadedPolicy> perMap;          // kind PerMap
+    std::unique_ptr<GeneralistFile> generalist;  // kind Generalist
 };
 
 // Null with "PATH: what is wrong" when the file cannot be read or is neither kind, sound.

@@ -66,8 +66,7 @@ torch::Tensor SacCriticImpl::forward(const torch::Tensor& obs, const torch::Tens
     return out(torch::relu(l2(h)));
 }
 
-SacAgent::SacAgent(const SacConfig& c)
-    : cfg_(c), actor_(c.hidden), q1_(c.hidden), q2_(c.hidden), q1t_(c.hidden), q2t_(c.hidden) {
+SacAgent::SacAgent(const SacConfig& c) : cfg_(c), actor_(c.hidden), q1_(c.hidden), q2_(c.hidden), q1t_(c.hidden), q2t_(c.hidden) {
     copyParams(*q1t_, *q1_);
     copyParams(*q2t_, *q2_);
     logAlpha_ = torch::full({1}, std::log(c.initialAlpha), torch::requires_grad());
@@ -94,8 +93,10 @@ std::array<float, 2> SacAgent::act(const float* obs, bool deterministic) {
     torch::NoGradGuard ng;
     std::memcpy(in1_.data_ptr<float>(), obs, sizeof(float) * L::kSize);
     torch::Tensor u;
-    if (deterministic) u = torch::tanh(actor_->forward(in1_).first);
-    else u = sample(actor_, in1_).first;
+    if (deterministic)
+        u = torch::tanh(actor_->forward(in1_).first);
+    else
+        u = sample(actor_, in1_).first;
     const float* p = u.data_ptr<float>();
     return {p[0], p[1]};
 }
@@ -201,7 +202,8 @@ bool readAdam(const BlobFile& f, const std::string& prefix, torch::optim::Adam& 
         if (step == 0) continue;
         std::string_view m, v;
         const size_t n = size_t(params[k].numel());
-        if (!f.get(prefix + "/" + std::to_string(k) + "/m", BlobType::F32, n, m, why) || !f.get(prefix + "/" + std::to_string(k) + "/v", BlobType::F32, n, v, why))
+        if (!f.get(prefix + "/" + std::to_string(k) + "/m", BlobType::F32, n, m, why) ||
+            !f.get(prefix + "/" + std::to_string(k) + "/v", BlobType::F32, n, v, why))
             return false;
         auto st = std::make_unique<torch::optim::AdamParamState>();
         st->step(step);

@@ -26,18 +26,18 @@ struct TrainConfig {
     double tau = 0.005;
     int bufferSize = 20000;
     int batchSize = 64;
-    int warmupSteps = 1000;          // uniform random actions fill the buffer first
+    int warmupSteps = 1000;  // uniform random actions fill the buffer first
     double epsilonStart = 1.0;
     double epsilonMin = 0.05;
     double epsilonDecayFraction = 0.6;  // epsilon reaches its minimum at this share of the episodes
     double rewardScale = 0.01;
     RewardChoice reward = RewardChoice::Scenario;
     int updatesPerStep = 1;
-    int evalEvery = 50;        // episodes between evaluations
+    int evalEvery = 50;  // episodes between evaluations
     int evalEpisodes = 20;
-    int evalSeed = 1000000;    // evaluation seeds are disjoint from training seeds
-    int checkpointEvery = 100; // episodes between checkpoints
-    double maxLoss = 1e8;      // a loss above this (or not finite) is divergence
+    int evalSeed = 1000000;     // evaluation seeds are disjoint from training seeds
+    int checkpointEvery = 100;  // episodes between checkpoints
+    double maxLoss = 1e8;       // a loss above this (or not finite) is divergence
     // TD3 only
     int policyDelay = 2;
     double targetNoise = 0.2;

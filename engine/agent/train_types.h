@@ -25,23 +25,23 @@ struct TrainProgress {
     int steps = 0;
     double criticLoss = 0, actorLoss = 0;
     double epsilon = 1;
-    bool evaluated = false;           // an evaluation ran after this episode
-    double evalSuccess = -1;          // last evaluation's success rate (%), -1 before the first
-    double evalEpisodeSuccess = -1;   // last evaluation's share of episodes with every target (%)
+    bool evaluated = false;          // an evaluation ran after this episode
+    double evalSuccess = -1;         // last evaluation's success rate (%), -1 before the first
+    double evalEpisodeSuccess = -1;  // last evaluation's share of episodes with every target (%)
     double bestEvalSuccess = -1;
     double stepsPerSecond = 0;
     double etaSeconds = 0;
     double elapsedSeconds = 0;
-    std::vector<Vec2> trajectory;     // this episode's UAV path (for live views)
-    uint64_t episodeSeed = 0;         // the episode's seed; with the applied actions it is flown
-    std::vector<Action> actions;      // again (replayEpisode, env/rollout.h), e.g. for its belief
+    std::vector<Vec2> trajectory;  // this episode's UAV path (for live views)
+    uint64_t episodeSeed = 0;      // the episode's seed; with the applied actions it is flown
+    std::vector<Action> actions;   // again (replayEpisode, env/rollout.h), e.g. for its belief
 };
 
 struct TrainHooks {
-    std::function<bool()> cancel;                       // polled every step
-    std::function<bool()> paused;                       // polled every step; training waits while true
-    std::function<void(const TrainProgress&)> progress; // after every episode
-    bool keepTrajectories = false;                      // fill TrainProgress::trajectory and actions
+    std::function<bool()> cancel;                        // polled every step
+    std::function<bool()> paused;                        // polled every step; training waits while true
+    std::function<void(const TrainProgress&)> progress;  // after every episode
+    bool keepTrajectories = false;                       // fill TrainProgress::trajectory and actions
 };
 
 enum class TrainStatus { Completed, Cancelled, Diverged, Failed };

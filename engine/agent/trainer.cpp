@@ -178,8 +178,10 @@ std::optional<std::pair<TrainStatus, std::string>> Trainer::trainEpisode(const T
         std::memcpy(obs.data(), env_->observation().data(), sizeof(float) * obs.size());
         std::array<float, 2> u;
         const bool explore = totalSteps_ < cfg_.warmupSteps || exploreRng_.uniform() < p.epsilon;
-        if (explore) u = randomUnitAction(exploreRng_);
-        else u = agent_->act(obs.data());
+        if (explore)
+            u = randomUnitAction(exploreRng_);
+        else
+            u = agent_->act(obs.data());
         const StepResult r = env_->step(actionFromUnit(u[0], u[1], scenario_.uav.maxStep));
         buffer_->add(obs.data(), u.data(), float(r.reward * cfg_.rewardScale), env_->observation().data(), r.terminated);
         ++totalSteps_;

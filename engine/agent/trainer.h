@@ -80,7 +80,7 @@ private:
     double bestEvalSuccess_ = -1;
     double bestEvalSteps_ = 1e300;
     int bestEpisode_ = -1;
-    int lastGoodEpisode_ = -1;  // episode of the last checkpoint written (-1: none yet)
+    int lastGoodEpisode_ = -1;              // episode of the last checkpoint written (-1: none yet)
     std::vector<torch::Tensor> bestActor_;  // flat actor weights of the best evaluation
     int64_t runId_ = 0;
 };

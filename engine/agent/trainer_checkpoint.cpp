@@ -24,15 +24,18 @@ struct CheckpointIo {
         DdpgAgent& a = *t.agent_;
         auto tensor = [](const char* name, torch::Tensor& x) { return FloatArray{name, x.data_ptr<float>(), size_t(x.numel())}; };
         auto vector = [](const char* name, std::vector<float>& v) { return FloatArray{name, v.data(), v.size()}; };
-        std::vector<FloatArray> out = {
-            tensor("actor", a.actor().flat()), tensor("actor_target", a.actorTarget().flat()), tensor("critic", a.critic().flat()),
-            tensor("critic_target", a.criticTarget().flat()), tensor("adam.actor.m", a.actorOptimizer().expAvg()),
-            tensor("adam.actor.v", a.actorOptimizer().expAvgSq()), tensor("adam.critic.m", a.criticOptimizer().expAvg()),
-            tensor("adam.critic.v", a.criticOptimizer().expAvgSq())};
+        std::vector<FloatArray> out = {tensor("actor", a.actor().flat()),
+                                       tensor("actor_target", a.actorTarget().flat()),
+                                       tensor("critic", a.critic().flat()),
+                                       tensor("critic_target", a.criticTarget().flat()),
+                                       tensor("adam.actor.m", a.actorOptimizer().expAvg()),
+                                       tensor("adam.actor.v", a.actorOptimizer().expAvgSq()),
+                                       tensor("adam.critic.m", a.criticOptimizer().expAvg()),
+                                       tensor("adam.critic.v", a.criticOptimizer().expAvgSq())};
         if (a.twin())
-            out.insert(out.end(), {tensor("critic2", a.critic2().flat()), tensor("critic2_target", a.critic2Target().flat()),
-                                   tensor("adam.critic2.m", a.critic2Optimizer().expAvg()),
-                                   tensor("adam.critic2.v", a.critic2Optimizer().expAvgSq())});
+            out.insert(out.end(),
+                       {tensor("critic2", a.critic2().flat()), tensor("critic2_target", a.critic2Target().flat()),
+                        tensor("adam.critic2.m", a.critic2Optimizer().expAvg()), tensor("adam.critic2.v", a.critic2Optimizer().expAvgSq())});
         out.insert(out.end(), {tensor("policy", policy), vector("buffer.obs", t.buffer_->obs()), vector("buffer.act", t.buffer_->act()),
                                vector("buffer.rew", t.buffer_->rew()), vector("buffer.next", t.buffer_->next()),
                                vector("buffer.not_done", t.buffer_->notDone())});

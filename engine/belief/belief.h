@@ -41,8 +41,7 @@ public:
 
     // Cells whose centre lies within radius of p and in line of sight of p (always, without
     // occlusion), with their centre distance; only cells where interest(idx) is true are tested.
-    template <class Interest>
-    void visibleCells(const Vec2& p, double radius, Interest&& interest, std::vector<std::pair<int, float>>& out) const;
+    template <class Interest> void visibleCells(const Vec2& p, double radius, Interest&& interest, std::vector<std::pair<int, float>>& out) const;
     // Line of sight from a to b on the conservative grid: true only when truly clear.
     bool lineOfSight(const Vec2& a, const Vec2& b) const;
 
@@ -84,8 +83,7 @@ public:
     void reset(const BeliefModel& m, size_t targets);
     void predict(const BeliefModel& m);
     // The UAV at uav sensed this step: who was seen where, and which targets are done.
-    void observe(const BeliefModel& m, const Detector& det, const Vec2& uav, const std::vector<Sighting>& seen,
-                 const std::vector<int>& visitedStep);
+    void observe(const BeliefModel& m, const Detector& det, const Vec2& uav, const std::vector<Sighting>& seen, const std::vector<int>& visitedStep);
 
     size_t targets() const { return grids_.size(); }
     bool active(size_t i) const { return active_[i] != 0; }

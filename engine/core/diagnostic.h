@@ -8,10 +8,10 @@ namespace seeker {
 // One problem found in an input, located as precisely as the input allows:
 // "env9.json:14:7: error: obstacles[3].radius: must be > 0".
 struct Diagnostic {
-    std::string file;     // as the user named it; empty for in-memory input
-    int line = 0;         // 1-based; 0 when unknown
-    int column = 0;       // 1-based; 0 when unknown
-    std::string path;     // field path such as "obstacles[3].radius"; empty for syntax errors
+    std::string file;  // as the user named it; empty for in-memory input
+    int line = 0;      // 1-based; 0 when unknown
+    int column = 0;    // 1-based; 0 when unknown
+    std::string path;  // field path such as "obstacles[3].radius"; empty for syntax errors
     std::string message;
     // Where to point when path itself is not written in the file (a default value):
     // e.g. "uav.start: lies inside obstacles[3]" points at obstacles[3].
@@ -27,16 +27,14 @@ struct Diagnostic {
 };
 
 // An expected outcome (bad input) is a value, not an exception: OMPL's status style.
-template <class T>
-struct Loaded {
+template <class T> struct Loaded {
     std::optional<T> value;
     std::vector<Diagnostic> errors;
     bool ok() const { return value.has_value() && errors.empty(); }
 };
 
 // A load that failed before parsing (the file could not be read): one diagnostic naming it.
-template <class T>
-Loaded<T> loadFailure(const std::string& file, const std::string& message) {
+template <class T> Loaded<T> loadFailure(const std::string& file, const std::string& message) {
     Loaded<T> out;
     Diagnostic d;
     d.file = file;

@@ -33,17 +33,16 @@ int openRegular(const std::string& path, size_t maxBytes, struct stat& st, std::
     }
     if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
         ::close(fd);
-        error = S_ISDIR(st.st_mode)    ? "is a directory, not a file"
-                : S_ISFIFO(st.st_mode) ? "is a FIFO (named pipe), not a regular file"
+        error = S_ISDIR(st.st_mode)                          ? "is a directory, not a file"
+                : S_ISFIFO(st.st_mode)                       ? "is a FIFO (named pipe), not a regular file"
                 : S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) ? "is a device, not a regular file"
-                : S_ISSOCK(st.st_mode) ? "is a socket, not a regular file"
-                                       : "not a regular file";
+                : S_ISSOCK(st.st_mode)                       ? "is a socket, not a regular file"
+                                                             : "not a regular file";
         return -1;
     }
     if (size_t(st.st_size) > maxBytes) {
         ::close(fd);
-        error = "file is " + sizeText(double(st.st_size)) + ", over the " + sizeText(double(maxBytes)) +
-                " limit for this kind of file";
+        error = "file is " + sizeText(double(st.st_size)) + ", over the " + sizeText(double(maxBytes)) + " limit for this kind of file";
         return -1;
     }
     return fd;
@@ -138,12 +137,18 @@ bool resolveOutputPath(const std::string& path, std::string& target, unsigned& m
         std::free(real);
         if (::stat(target.c_str(), &st) != 0) return true;
     }
-    if (S_ISDIR(st.st_mode)) error = "is a directory: give a file name";
-    else if (S_ISFIFO(st.st_mode)) error = "is a FIFO (named pipe): Seeker writes regular files (or - for standard output)";
-    else if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) error = "is a device: Seeker writes regular files (or - for standard output)";
-    else if (S_ISSOCK(st.st_mode)) error = "is a socket: Seeker writes regular files";
-    else if (!S_ISREG(st.st_mode)) error = "is not a regular file";
-    else if (!writableByMode(st)) error = "is not writable by you (its permissions protect it): not replaced";
+    if (S_ISDIR(st.st_mode))
+        error = "is a directory: give a file name";
+    else if (S_ISFIFO(st.st_mode))
+        error = "is a FIFO (named pipe): Seeker writes regular files (or - for standard output)";
+    else if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode))
+        error = "is a device: Seeker writes regular files (or - for standard output)";
+    else if (S_ISSOCK(st.st_mode))
+        error = "is a socket: Seeker writes regular files";
+    else if (!S_ISREG(st.st_mode))
+        error = "is not a regular file";
+    else if (!writableByMode(st))
+        error = "is not writable by you (its permissions protect it): not replaced";
     if (!error.empty()) return false;
     mode = st.st_mode & 07777;
     return true;

@@ -15,12 +15,8 @@ inline bool isFinite(const Vec2& v) { return std::isfinite(v.x()) && std::isfini
 struct Aabb {
     Vec2 lo{0, 0};
     Vec2 hi{0, 0};
-    bool contains(const Vec2& p) const {
-        return p.x() >= lo.x() && p.x() <= hi.x() && p.y() >= lo.y() && p.y() <= hi.y();
-    }
-    bool overlaps(const Aabb& o) const {
-        return lo.x() <= o.hi.x() && o.lo.x() <= hi.x() && lo.y() <= o.hi.y() && o.lo.y() <= hi.y();
-    }
+    bool contains(const Vec2& p) const { return p.x() >= lo.x() && p.x() <= hi.x() && p.y() >= lo.y() && p.y() <= hi.y(); }
+    bool overlaps(const Aabb& o) const { return lo.x() <= o.hi.x() && o.lo.x() <= hi.x() && lo.y() <= o.hi.y() && o.lo.y() <= hi.y(); }
     Aabb inflated(double r) const { return {lo - Vec2(r, r), hi + Vec2(r, r)}; }
 };
 

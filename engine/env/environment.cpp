@@ -50,9 +50,7 @@ constexpr uint64_t kStreamDetection = 3;
 }  // namespace
 
 Environment::Environment(std::shared_ptr<const Mission> mission)
-    : mission_(std::move(mission)),
-      planner_(mission_->scenario(), mission_->world(), mission_->routeGrid()),
-      dMax_(mission_->detector().dMax()) {
+    : mission_(std::move(mission)), planner_(mission_->scenario(), mission_->world(), mission_->routeGrid()), dMax_(mission_->detector().dMax()) {
     buildLayout();
 }
 
@@ -219,11 +217,9 @@ RewardTerms Environment::reward(const StepInfo& info) {
                 nearestDist = d;
             }
         }
-        if (nearest >= 0 && prevSeenDist_[size_t(nearest)] >= 0)
-            terms.progress = rc.progressWeight * (prevSeenDist_[size_t(nearest)] - nearestDist);
+        if (nearest >= 0 && prevSeenDist_[size_t(nearest)] >= 0) terms.progress = rc.progressWeight * (prevSeenDist_[size_t(nearest)] - nearestDist);
     }
-    for (size_t i = 0; i < conf_.size(); ++i)
-        prevSeenDist_[i] = (visitedStep_[i] < 0 && conf_[i] > 0) ? (motion_.position(i) - uav_).norm() : -1.0;
+    for (size_t i = 0; i < conf_.size(); ++i) prevSeenDist_[i] = (visitedStep_[i] < 0 && conf_[i] > 0) ? (motion_.position(i) - uav_).norm() : -1.0;
     for (size_t i = 0; i < conf_.size(); ++i)
         if (visitedStep_[i] < 0) terms.target -= dMax_ - conf_[i];
     if (info.obstacleHit) terms.obstacle = -rc.chi;

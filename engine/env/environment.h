@@ -35,7 +35,7 @@ struct ObservationBlock {
 };
 struct ObservationLayout {
     std::vector<ObservationBlock> blocks;
-    int version = 1;       // 1: the paper's (Environment::observation); 2: search (env/search_observation.h)
+    int version = 1;  // 1: the paper's (Environment::observation); 2: search (env/search_observation.h)
     int perTarget = kPerTarget;
     int size() const;
     int offset(const std::string& name) const;  // -1 if absent

@@ -69,10 +69,10 @@ struct EpisodeTrace {
 
 struct EpisodeOutcome {
     uint64_t seed = 0;
-    int steps = 0;             // steps taken
+    int steps = 0;  // steps taken
     int targets = 0;
     int visited = 0;
-    bool success = false;      // every target visited
+    bool success = false;  // every target visited
     bool terminated = false;
     bool truncated = false;
     int obstacleHits = 0;

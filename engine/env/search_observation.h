@@ -22,8 +22,8 @@
 namespace seeker {
 
 struct SearchObservationLayout {
-    static constexpr int kCrop = 15;      // egocentric cells per side
-    static constexpr int kCoarse = 8;     // whole-map belief cells per side
+    static constexpr int kCrop = 15;   // egocentric cells per side
+    static constexpr int kCoarse = 8;  // whole-map belief cells per side
     static constexpr int kRays = 16;
     static constexpr int kTargetSlots = 8;
     static constexpr int kPerTarget = 5;

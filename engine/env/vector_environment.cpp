@@ -64,8 +64,7 @@ inline void relax() {
 }
 
 // Spins until ready() or kSpin has passed; true when ready.
-template <class F>
-bool spinUntil(F&& ready) {
+template <class F> bool spinUntil(F&& ready) {
     const auto until = std::chrono::steady_clock::now() + kSpin;
     for (int k = 0;; ++k) {
         if (ready()) return true;

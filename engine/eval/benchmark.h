@@ -14,16 +14,16 @@ namespace seeker {
 struct PlannerSummary {
     std::string planner;
     int episodes = 0;
-    double foundAllPercent = 0;      // episodes with every target visited
-    double successPercent = 0;       // targets visited / targets
-    double medianSteps = 0;          // steps to the last visit (T when not all), median over seeds
+    double foundAllPercent = 0;  // episodes with every target visited
+    double successPercent = 0;   // targets visited / targets
+    double medianSteps = 0;      // steps to the last visit (T when not all), median over seeds
     double p90Steps = 0;
-    double meanPath = 0;             // path to the last visit (or T)
+    double meanPath = 0;  // path to the last visit (or T)
     double hitsPerEpisode = 0;
     double firstSightingMedian = std::numeric_limits<double>::quiet_NaN();  // over episodes with a sighting
     double medianRatioToOracle = std::numeric_limits<double>::quiet_NaN();  // when an oracle ran
     double decisionMsPerStep = 0;
-    std::vector<int> stepsToAll;     // per seed: step of the last visit, -1 when not all within T
+    std::vector<int> stepsToAll;  // per seed: step of the last visit, -1 when not all within T
 };
 
 // A is better than B: found-all higher, or as high with median steps lower (SEARCH.md); equal on

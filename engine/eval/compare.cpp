@@ -31,11 +31,11 @@ Verdict judge(const PlannerSummary& a, const PlannerSummary& b) {
     if (w.foundAllPercent != l.foundAllPercent)
         why = "it found all targets in " + fmt(w.foundAllPercent, 0) + " % of episodes against " + fmt(l.foundAllPercent, 0) + " %";
     else if (w.medianSteps != l.medianSteps)
-        why = "as often (" + fmt(w.foundAllPercent, 0) + " % of episodes) and faster: median " + fmt(w.medianSteps, 1) +
-              " steps against " + fmt(l.medianSteps, 1);
+        why = "as often (" + fmt(w.foundAllPercent, 0) + " % of episodes) and faster: median " + fmt(w.medianSteps, 1) + " steps against " +
+              fmt(l.medianSteps, 1);
     else if (w.p90Steps != l.p90Steps)
-        why = "the same found-all rate and median steps, and fewer slow episodes: 90th percentile " + fmt(w.p90Steps, 1) +
-              " steps against " + fmt(l.p90Steps, 1);
+        why = "the same found-all rate and median steps, and fewer slow episodes: 90th percentile " + fmt(w.p90Steps, 1) + " steps against " +
+              fmt(l.p90Steps, 1);
     else if (w.hitsPerEpisode != l.hitsPerEpisode)
         why = "equal on found-all and steps, with fewer obstacle hits: " + fmt(w.hitsPerEpisode, 2) + " per episode against " +
               fmt(l.hitsPerEpisode, 2);

@@ -21,9 +21,9 @@ Verdict judge(const PlannerSummary& a, const PlannerSummary& b);
 
 struct Comparison {
     std::string scenario;
-    EvalResult first, second;                // e.g. the trained policy, then the planner
+    EvalResult first, second;  // e.g. the trained policy, then the planner
     PlannerSummary firstSummary, secondSummary;
-    std::optional<PaperRow> paper;           // when the second is the paper's benchmark on its map
+    std::optional<PaperRow> paper;  // when the second is the paper's benchmark on its map
     Verdict verdict;
 };
 

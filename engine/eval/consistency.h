@@ -11,12 +11,12 @@
 namespace seeker {
 
 struct BeliefConsistency {
-    long long samples = 0;      // (step, unvisited target) pairs
-    long long inSupport = 0;    // truth's cell or a neighbour has mass
-    long long inCell = 0;       // truth's own cell has mass
-    double logLikelihood = 0;   // sum over samples of log(mean mass of the 3 x 3 cells around the truth)
-    double logUniform = 0;      // the same for a uniform map over the free cells
-    long long resets = 0;       // grids that lost all mass and were re-spread
+    long long samples = 0;     // (step, unvisited target) pairs
+    long long inSupport = 0;   // truth's cell or a neighbour has mass
+    long long inCell = 0;      // truth's own cell has mass
+    double logLikelihood = 0;  // sum over samples of log(mean mass of the 3 x 3 cells around the truth)
+    double logUniform = 0;     // the same for a uniform map over the free cells
+    long long resets = 0;      // grids that lost all mass and were re-spread
     double supportShare() const { return samples ? double(inSupport) / double(samples) : 1.0; }
     double cellShare() const { return samples ? double(inCell) / double(samples) : 1.0; }
     double meanLogLikelihood() const { return samples ? logLikelihood / double(samples) : 0.0; }

@@ -26,9 +26,9 @@ Stat summarize(const std::vector<double>& v) {
     return s;
 }
 
-const char* const kMetricNames[kMetricCount] = {"success_rate", "episode_success", "path_length", "steps",
-                                                 "obstacle_hits", "hit_percent_steps", "decision_ms_per_step", "planning_ms",
-                                                 "distance_total", "steps_total", "return", "first_sighting_step"};
+const char* const kMetricNames[kMetricCount] = {
+    "success_rate",         "episode_success", "path_length",    "steps",       "obstacle_hits", "hit_percent_steps",
+    "decision_ms_per_step", "planning_ms",     "distance_total", "steps_total", "return",        "first_sighting_step"};
 
 const char* metricName(Metric m) { return kMetricNames[int(m)]; }
 
@@ -83,10 +83,12 @@ bool EpisodeMetrics::fromJson(const nlohmann::json& j, EpisodeMetrics& out, std:
             if (needed) return why = std::string("the metric ") + kMetricNames[k] + " is missing", false;
             continue;
         }
-        if (it->is_number()) m[metric] = it->get<double>();
+        if (it->is_number())
+            m[metric] = it->get<double>();
         else if (it->is_string() && (*it == "nan" || *it == "inf" || *it == "-inf"))
             m[metric] = *it == "nan" ? std::nan("") : *it == "inf" ? HUGE_VAL : -HUGE_VAL;
-        else return why = std::string("the metric ") + kMetricNames[k] + " is not a number", false;
+        else
+            return why = std::string("the metric ") + kMetricNames[k] + " is not a number", false;
     }
     out = m;
     return true;
@@ -124,9 +126,7 @@ nlohmann::ordered_json EvalResult::json() const {
     j["steps"] = s.steps.mean;
     j["obstacle_hits_per_episode"] = s.obstacleHits.mean;
     nlohmann::ordered_json spread;
-    s.forEach([&](const char* k, const Stat& st) {
-        spread[k] = {{"mean", st.mean}, {"std", st.stddev}, {"min", st.min}, {"max", st.max}};
-    });
+    s.forEach([&](const char* k, const Stat& st) { spread[k] = {{"mean", st.mean}, {"std", st.stddev}, {"min", st.min}, {"max", st.max}}; });
     j["summary"] = spread;
     j["wall_seconds"] = wallSeconds;
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
@@ -144,8 +144,7 @@ nlohmann::ordered_json EvalResult::json() const {
     return j;
 }
 
-EvalResult evaluate(Environment& env, Policy& policy, const EvalConfig& cfg, const CancelPredicate& cancel,
-                    const EvalProgress& progress) {
+EvalResult evaluate(Environment& env, Policy& policy, const EvalConfig& cfg, const CancelPredicate& cancel, const EvalProgress& progress) {
     const auto t0 = std::chrono::steady_clock::now();
     EvalResult r;
     r.planner = policy.name();
@@ -173,8 +172,7 @@ EvalResult evaluate(Environment& env, Policy& policy, const EvalConfig& cfg, con
 }
 
 const std::vector<std::string>& plannerNames() {
-    static const std::vector<std::string> names{"oracle",           "dijkstra",      "dijkstra-exact", "lawnmower",
-                                                "expanding-square", "belief-greedy", "random"};
+    static const std::vector<std::string> names{"oracle", "dijkstra", "dijkstra-exact", "lawnmower", "expanding-square", "belief-greedy", "random"};
     return names;
 }
 

@@ -22,12 +22,12 @@ Stat summarize(const std::vector<double>& values);
 // Per-episode metrics: one enum value each with its name in the JSON and the database
 // (kMetricNames, as MuJoCo's mjtTimer / mjTIMERSTRING), one typed field each.
 enum class Metric : int {
-    SuccessRate,        // % of targets visited
-    EpisodeSuccess,     // 1 if all were visited
-    PathLength,         // flown until the last visit (or T)
-    Steps,              // until the last visit (or T)
+    SuccessRate,     // % of targets visited
+    EpisodeSuccess,  // 1 if all were visited
+    PathLength,      // flown until the last visit (or T)
+    Steps,           // until the last visit (or T)
     ObstacleHits,
-    HitPercentSteps,    // % of steps with a hit
+    HitPercentSteps,  // % of steps with a hit
     DecisionMsPerStep,
     PlanningMs,
     DistanceTotal,
@@ -73,10 +73,9 @@ struct EvalSummary {
     Stat obstacleHits;        // per episode
     Stat hitPercentSteps;     // % of steps with a hit
     Stat decisionMsPerStep;
-    Stat planningMs;          // per episode
+    Stat planningMs;  // per episode
     // Each metric with the name it has in JSON and the database.
-    template <class F>
-    void forEach(F&& f) const {
+    template <class F> void forEach(F&& f) const {
         f("success_rate", successRate);
         f("episode_success_rate", episodeSuccessRate);
         f("path_length", pathLength);
@@ -96,10 +95,10 @@ using EpisodeSink = std::function<bool(const std::string& planner, const Evaluat
 struct EvalConfig {
     int episodes = 20;
     uint64_t seed = 1;
-    bool keepTraces = false;  // keep every episode's trace in the result (memory grows with them)
-    int tracesKept = 0;       // without keepTraces: the traces of the first this many episodes,
+    bool keepTraces = false;                 // keep every episode's trace in the result (memory grows with them)
+    int tracesKept = 0;                      // without keepTraces: the traces of the first this many episodes,
     size_t tracesKeptMaxSteps = size_t(-1);  // of at most this many steps
-    EpisodeSink onEpisode;    // traces go here one episode at a time, whether kept or not
+    EpisodeSink onEpisode;                   // traces go here one episode at a time, whether kept or not
 };
 
 struct EvaluatedEpisode {
@@ -122,8 +121,7 @@ struct EvalResult {
 using CancelPredicate = std::function<bool()>;
 using EvalProgress = std::function<void(int done, int total)>;
 
-EvalResult evaluate(Environment& env, Policy& policy, const EvalConfig& cfg, const CancelPredicate& cancel = {},
-                    const EvalProgress& progress = {});
+EvalResult evaluate(Environment& env, Policy& policy, const EvalConfig& cfg, const CancelPredicate& cancel = {}, const EvalProgress& progress = {});
 
 // The planners available by name (plannerNames()); nullptr for an unknown name.
 std::unique_ptr<Policy> makePlanner(const std::string& name, const Environment& env);

@@ -41,9 +41,9 @@ std::vector<BlindPath> blindPathFamily(const Scenario& s, const BlindFamilyConfi
             }
     for (double sp : c.spacings)
         for (int d : c.delays)
-            out.push_back({"expanding square spacing " + std::to_string(int(sp)) + " delay " + std::to_string(d),
-                           toPath(expandingSquareWaypoints(s.targets.prior.centroid(), sp, Aabb{{0, 0}, {s.world.width, s.world.height}}), d,
-                                  start)});
+            out.push_back(
+                {"expanding square spacing " + std::to_string(int(sp)) + " delay " + std::to_string(d),
+                 toPath(expandingSquareWaypoints(s.targets.prior.centroid(), sp, Aabb{{0, 0}, {s.world.width, s.world.height}}), d, start)});
     for (double y = 0.5 * c.parkingStep; y < s.world.height; y += c.parkingStep)
         for (double x = 0.5 * c.parkingStep; x < s.world.width; x += c.parkingStep)
             out.push_back({"park at (" + std::to_string(int(x)) + ", " + std::to_string(int(y)) + ")", {{Vec2(x, y), 1 << 20}}});
@@ -73,15 +73,15 @@ NeedsSearchReport needsSearch(const Scenario& s, const NeedsSearchConfig& c, con
     for (size_t f = 0; f < family.size(); ++f) {
         const BlindPath& bp = family[f];
         train.push_back(stepsToFindAll(
-            s, [&](const Environment& e) { return std::make_unique<FixedPathPolicy>(UavKnowledge(e), bp.label, bp.path); }, c.trainSeed,
-            c.trainSeeds, c.horizon, false));
+            s, [&](const Environment& e) { return std::make_unique<FixedPathPolicy>(UavKnowledge(e), bp.label, bp.path); }, c.trainSeed, c.trainSeeds,
+            c.horizon, false));
         if (progress) progress(int(f) + 1, total);
     }
-    const auto lawn = stepsToFindAll(s, [](const Environment& e) { return makeSearchPlanner("lawnmower", e); }, c.testSeed, c.testSeeds,
-                                     c.horizon, false);
+    const auto lawn = stepsToFindAll(
+        s, [](const Environment& e) { return makeSearchPlanner("lawnmower", e); }, c.testSeed, c.testSeeds, c.horizon, false);
     if (progress) progress(total - 1, total);
-    const auto greedy = stepsToFindAll(s, [](const Environment& e) { return makeSearchPlanner("belief-greedy", e); }, c.testSeed,
-                                       c.testSeeds, c.horizon, true);
+    const auto greedy = stepsToFindAll(
+        s, [](const Environment& e) { return makeSearchPlanner("belief-greedy", e); }, c.testSeed, c.testSeeds, c.horizon, true);
     if (progress) progress(total, total);
     std::vector<std::vector<int>> test(family.size());
     for (int T = c.minT; T <= c.horizon; ++T) {

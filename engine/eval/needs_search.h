@@ -35,16 +35,16 @@ std::vector<int> stepsToFindAll(const Scenario& s, const PolicyMaker& make, uint
 
 struct NeedsSearchRow {
     int T = 0;
-    std::string blindLabel;   // best blind path on the training seeds at this T
-    double blindTrain = 0;    // its found-all share on the training seeds
-    double blindTest = 0;     // and on the test seeds
-    double lawnmower = 0;     // found-all share on the test seeds
+    std::string blindLabel;  // best blind path on the training seeds at this T
+    double blindTrain = 0;   // its found-all share on the training seeds
+    double blindTest = 0;    // and on the test seeds
+    double lawnmower = 0;    // found-all share on the test seeds
     double beliefGreedy = 0;
     bool inWindow() const { return blindTest <= 0.60 && std::max(lawnmower, beliefGreedy) >= 0.95; }
 };
 
 struct NeedsSearchConfig {
-    uint64_t trainSeed = 1;     // training seeds first .. first + trainSeeds - 1
+    uint64_t trainSeed = 1;  // training seeds first .. first + trainSeeds - 1
     int trainSeeds = 100;
     uint64_t testSeed = 10001;  // other seeds for the verdict
     int testSeeds = 200;

@@ -24,7 +24,8 @@ inline const PaperRow kPaperRows[] = {
     {"III", "env3-targets-3", "3 targets", "a4439276f3fb36e5aee8885a4aa08f1cd99f288e31468aee6913593ee007d010", 95, 100, 30.6, 23.56, 19, 19, 0.1, 0},
     {"III", "env3-targets-5", "5 targets", "fdee7f1881dae19621aa13cbb9618a26001527d62b9a90d7fa5d3d0d6faf76aa", 90, 100, 42.2, 24.6, 20, 20, 0.2, 0},
     {"III", "env3-targets-8", "8 targets", "84c52882a95cd5cdcc862589dcc2234b2aa7f7310e056a9e11c58ae787be1f8a", 90, 100, 44.72, 27.38, 24, 25, 0.3, 0},
-    {"III", "env3-targets-12", "12 targets", "328a8679abab331a3c9abeb0e87e8195c3389a70bef1c11bf1d56825d1b3fb21", 86.7, 100, 45.89, 29.38, 29, 27, 0.37, 0},
+    {"III", "env3-targets-12", "12 targets", "328a8679abab331a3c9abeb0e87e8195c3389a70bef1c11bf1d56825d1b3fb21", 86.7, 100, 45.89, 29.38, 29, 27,
+     0.37, 0},
 };
 
 // The row named for a scenario, whatever its content (compare.h's paperRowFor checks the content).

@@ -7,7 +7,7 @@
 namespace seeker {
 
 bool recordEvaluation(Store& store, const Scenario& s, RunKind kind, uint64_t seed, const std::string& configJson,
-                  const std::vector<EvalResult>& results, int64_t& runId, std::string& error, const std::string& failure) {
+                      const std::vector<EvalResult>& results, int64_t& runId, std::string& error, const std::string& failure) {
     int64_t scenarioId = 0;
     Status st = store.upsertScenario(s.name, scenarioHash(s), scenarioToText(s), scenarioId);
     if (st) st = store.beginRun(kind, scenarioId, int64_t(seed), configJson, runId);
@@ -21,8 +21,7 @@ bool recordEvaluation(Store& store, const Scenario& s, RunKind kind, uint64_t se
             const EpisodeTrace& tr = r.episodes[k].trace;
             const bool keep = !tr.uav.empty() && tr.uav.size() <= kMaxStoredTrajectorySteps + 1;
             const std::string traj = keep ? trajectoryEpisodeJson(trajectoryFromEpisode(r.planner, r.episodes[k])).dump() : std::string();
-            st = store.addEpisode(runId, r.planner, int(k), int64_t(r.episodes[k].outcome.seed), r.episodes[k].metrics.json().dump(),
-                                  traj, eid);
+            st = store.addEpisode(runId, r.planner, int(k), int64_t(r.episodes[k].outcome.seed), r.episodes[k].metrics.json().dump(), traj, eid);
         }
     }
     if (!st) {
@@ -32,7 +31,8 @@ bool recordEvaluation(Store& store, const Scenario& s, RunKind kind, uint64_t se
     }
     bool cancelled = false;
     for (const auto& r : results) cancelled = cancelled || r.cancelled;
-    st = !failure.empty() ? store.finishRun(runId, RunStatus::Failed, failure) : store.finishRun(runId, cancelled ? RunStatus::Cancelled : RunStatus::Completed);
+    st = !failure.empty() ? store.finishRun(runId, RunStatus::Failed, failure)
+                          : store.finishRun(runId, cancelled ? RunStatus::Cancelled : RunStatus::Completed);
     if (!st) error = st.error;
     return bool(st);
 }

@@ -14,7 +14,7 @@ namespace seeker {
 
 class Store;
 
-constexpr int kStoredTrajectoriesPerPlanner = 20;   // the first episodes of each planner
+constexpr int kStoredTrajectoriesPerPlanner = 20;  // the first episodes of each planner
 constexpr size_t kMaxStoredTrajectorySteps = 20000;
 
 // failure: why the evaluation did not finish (e.g. its trajectory file could not be written);

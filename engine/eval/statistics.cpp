@@ -81,8 +81,7 @@ SeedStatistics seedStatistics(const std::vector<double>& values, uint64_t seed, 
     return s;
 }
 
-Improvement probabilityOfImprovement(const std::vector<double>& x, const std::vector<double>& y, bool higherIsBetter, uint64_t seed,
-                                     int resamples) {
+Improvement probabilityOfImprovement(const std::vector<double>& x, const std::vector<double>& y, bool higherIsBetter, uint64_t seed, int resamples) {
     Improvement out;
     if (x.empty() || y.empty()) return out;
     out.probability = improvement(x, y, higherIsBetter);

@@ -35,7 +35,7 @@ struct Improvement {
     double probability = 0.5;
     Interval ci;
 };
-Improvement probabilityOfImprovement(const std::vector<double>& x, const std::vector<double>& y, bool higherIsBetter,
-                                     uint64_t seed = kBootstrapSeed, int resamples = kBootstrapResamples);
+Improvement probabilityOfImprovement(const std::vector<double>& x, const std::vector<double>& y, bool higherIsBetter, uint64_t seed = kBootstrapSeed,
+                                     int resamples = kBootstrapResamples);
 
 }  // namespace seeker

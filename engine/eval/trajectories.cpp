@@ -29,7 +29,7 @@ TrajectoryEpisode trajectoryFromEpisode(const std::string& planner, const Evalua
 
 namespace {
 ojson point(const Vec2& p) { return ojson::array({p.x(), p.y()}); }
-}
+}  // namespace
 
 ojson trajectoryEpisodeJson(const TrajectoryEpisode& e) {
     ojson j;
@@ -90,7 +90,9 @@ bool TrajectoryWriter::add(const TrajectoryEpisode& e, std::string& error) {
     return true;
 }
 
-bool TrajectoryWriter::commit(std::string& error) { return file_.write(count_ ? "\n" : "", error) && file_.write(kFooter, error) && file_.commit(error); }
+bool TrajectoryWriter::commit(std::string& error) {
+    return file_.write(count_ ? "\n" : "", error) && file_.write(kFooter, error) && file_.commit(error);
+}
 
 namespace {
 
@@ -224,11 +226,14 @@ std::optional<TrajectoryEpisode> readEpisode(const json& e, const std::string& p
         r.fail(p, "must be an object");
         return std::nullopt;
     }
-    if (!e.contains("planner") || !e["planner"].is_string()) r.fail(jsonPathJoin(p, "planner"), "must be a string");
-    else t.planner = e["planner"].get<std::string>();
+    if (!e.contains("planner") || !e["planner"].is_string())
+        r.fail(jsonPathJoin(p, "planner"), "must be a string");
+    else
+        t.planner = e["planner"].get<std::string>();
     if (!e.contains("seed") || !e["seed"].is_number_integer() || e["seed"].get<long long>() < 0)
         r.fail(jsonPathJoin(p, "seed"), "must be a non-negative integer");
-    else t.seed = uint64_t(e["seed"].get<long long>());
+    else
+        t.seed = uint64_t(e["seed"].get<long long>());
     if (!readPaths(e, p, h, t, r) || !readEvents(e, p, h, t, r)) return std::nullopt;
     if (e.contains("metrics")) t.metrics = e["metrics"];
     if (r.errs.size() != before) return std::nullopt;
@@ -304,8 +309,10 @@ bool checkFormat(const json& root, Reader& r) {
         return false;
     }
     const long long v = root["version"].get<long long>();
-    if (v > kTrajectoriesVersion) r.fail("version", "version " + std::to_string(v) + " is newer than this Seeker reads (up to 1)");
-    else if (v != 1) r.fail("version", "unknown version " + std::to_string(v));
+    if (v > kTrajectoriesVersion)
+        r.fail("version", "version " + std::to_string(v) + " is newer than this Seeker reads (up to 1)");
+    else if (v != 1)
+        r.fail("version", "unknown version " + std::to_string(v));
     return r.errs.empty();
 }
 
@@ -319,8 +326,7 @@ bool parseLine(const std::string& text, int lineNo, const std::string& label, Js
     return false;
 }
 
-void placeAt(std::vector<Diagnostic>& errs, size_t from, const JsonDocument& doc, const std::string& label, int lineNo,
-             const std::string& prefix) {
+void placeAt(std::vector<Diagnostic>& errs, size_t from, const JsonDocument& doc, const std::string& label, int lineNo, const std::string& prefix) {
     std::vector<Diagnostic> mine(errs.begin() + long(from), errs.end());
     placeDiagnostics(mine, doc, label);
     for (Diagnostic& d : mine) {
@@ -360,8 +366,8 @@ bool readLine(std::istream& in, std::string& line, size_t maxBytes, bool& tooLon
 }
 
 // A file in Seeker's own layout, line by line; false (nothing consumed) when it is not in it.
-bool streamLines(std::istream& in, const std::string& label, const TrajectoryScenarioSink& onScenario,
-                 const TrajectoryEpisodeSink& onEpisode, std::vector<Diagnostic>& errs) {
+bool streamLines(std::istream& in, const std::string& label, const TrajectoryScenarioSink& onScenario, const TrajectoryEpisodeSink& onEpisode,
+                 std::vector<Diagnostic>& errs) {
     std::string line;
     bool tooLong = false;
     if (!readLine(in, line, kMaxTrajectoryFileBytes, tooLong)) return false;
@@ -397,9 +403,9 @@ bool streamLines(std::istream& in, const std::string& label, const TrajectorySce
         }
         if (!onEpisode(k++, std::move(*t))) return true;
     }
-    r.fail("episodes", tooLong ? "episode " + std::to_string(k) + " is longer than the " + std::to_string(kMaxTrajectoryFileBytes >> 20) +
-                                     " MB a line may hold"
-                               : std::string("the file ends before the episodes' closing \"]}\" (cut short?)"));
+    r.fail("episodes",
+           tooLong ? "episode " + std::to_string(k) + " is longer than the " + std::to_string(kMaxTrajectoryFileBytes >> 20) + " MB a line may hold"
+                   : std::string("the file ends before the episodes' closing \"]}\" (cut short?)"));
     errs.back().file = label;
     return true;
 }
@@ -415,8 +421,7 @@ Loaded<bool> streamTrajectories(std::istream& in, const std::string& label, cons
     return out;
 }
 
-Loaded<bool> streamTrajectoriesFile(const std::string& path, const TrajectoryScenarioSink& onScenario,
-                                    const TrajectoryEpisodeSink& onEpisode) {
+Loaded<bool> streamTrajectoriesFile(const std::string& path, const TrajectoryScenarioSink& onScenario, const TrajectoryEpisodeSink& onEpisode) {
     Loaded<bool> out;
     std::string err;
     if (!checkRegularFile(path, kMaxStreamedTrajectoryBytes, err)) return loadFailure<bool>(path, err);

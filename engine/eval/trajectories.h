@@ -18,7 +18,7 @@ namespace seeker {
 
 constexpr const char* kTrajectoriesFormat = "seeker-trajectories";
 constexpr int kTrajectoriesVersion = 1;
-constexpr size_t kMaxTrajectoryFileBytes = 512u << 20;             // read whole; and one episode's line
+constexpr size_t kMaxTrajectoryFileBytes = 512u << 20;            // read whole; and one episode's line
 constexpr size_t kMaxStreamedTrajectoryBytes = size_t(64) << 30;  // read episode by episode
 
 struct TrajectoryEpisode {
@@ -64,8 +64,7 @@ Loaded<TrajectoryFile> loadTrajectoriesFile(const std::string& path);
 // Memory: one episode's line, for the files Seeker writes.
 using TrajectoryScenarioSink = std::function<void(const Scenario&)>;
 using TrajectoryEpisodeSink = std::function<bool(size_t index, TrajectoryEpisode&& e)>;
-Loaded<bool> streamTrajectoriesFile(const std::string& path, const TrajectoryScenarioSink& onScenario,
-                                    const TrajectoryEpisodeSink& onEpisode);
+Loaded<bool> streamTrajectoriesFile(const std::string& path, const TrajectoryScenarioSink& onScenario, const TrajectoryEpisodeSink& onEpisode);
 // The same over any stream, for text in Seeker's own layout only (false value and an error otherwise).
 Loaded<bool> streamTrajectories(std::istream& in, const std::string& label, const TrajectoryScenarioSink& onScenario,
                                 const TrajectoryEpisodeSink& onEpisode);

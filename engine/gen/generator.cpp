@@ -28,8 +28,7 @@ std::optional<Scenario> generateScenario(const GeneratorConfig& cfg, const Scena
     std::vector<Shape> keepFree;
     if (cfg.keepPriorFree) {
         const Aabb z = base.targets.prior.bounds();
-        keepFree.push_back(
-            Shape::polygon({z.lo - Vec2(m, m), {z.hi.x() + m, z.lo.y() - m}, z.hi + Vec2(m, m), {z.lo.x() - m, z.hi.y() + m}}));
+        keepFree.push_back(Shape::polygon({z.lo - Vec2(m, m), {z.hi.x() + m, z.lo.y() - m}, z.hi + Vec2(m, m), {z.lo.x() - m, z.hi.y() + m}}));
     }
     if (!base.goal.isArea)
         keepFree.push_back(Shape::circle(base.goal.mean, std::max(3.0 * base.goal.sigma, base.targets.formation.radius) + m + 1.0));
@@ -72,8 +71,7 @@ std::optional<Scenario> generateScenario(const GeneratorConfig& cfg, const Scena
                     o);
                 Shape sh = makeShape(o);
                 const Aabb& b = sh.box;
-                if (b.lo.x() < cfg.edgeMargin || b.lo.y() < cfg.edgeMargin || b.hi.x() > X - cfg.edgeMargin ||
-                    b.hi.y() > Y - cfg.edgeMargin)
+                if (b.lo.x() < cfg.edgeMargin || b.lo.y() < cfg.edgeMargin || b.hi.x() > X - cfg.edgeMargin || b.hi.y() > Y - cfg.edgeMargin)
                     continue;
                 bool ok = true;
                 for (const auto& f : keepFree) ok = ok && !shapesCloserThan(sh, f, 0.0);
@@ -91,8 +89,8 @@ std::optional<Scenario> generateScenario(const GeneratorConfig& cfg, const Scena
         auto problems = validateScenario(s);
         if (problems.empty()) {
             s.name = "generated-level" + std::to_string(cfg.level) + "-seed" + std::to_string(cfg.seed);
-            s.description = "Clutter level " + std::to_string(cfg.level) + " generated with seed " + std::to_string(cfg.seed) +
-                            " (attempt " + std::to_string(attempt + 1) + ")";
+            s.description = "Clutter level " + std::to_string(cfg.level) + " generated with seed " + std::to_string(cfg.seed) + " (attempt " +
+                            std::to_string(attempt + 1) + ")";
             return s;
         }
         lastProblem = problems.front().path + ": " + problems.front().message;

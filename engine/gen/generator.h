@@ -12,11 +12,11 @@ namespace seeker {
 struct GeneratorConfig {
     int level = 1;
     uint64_t seed = 1;
-    double gap = 1.0;            // least distance between two obstacles
-    double edgeMargin = 0.5;     // obstacles keep this far from the world's edges
-    double keepFreeMargin = 2.0; // around S0, the goal area and the UAV start
-    int maxAttempts = 50;        // whole maps tried before giving up
-    bool keepPriorFree = true;   // keep the targets' prior area clear (version 1 maps); search missions do not
+    double gap = 1.0;             // least distance between two obstacles
+    double edgeMargin = 0.5;      // obstacles keep this far from the world's edges
+    double keepFreeMargin = 2.0;  // around S0, the goal area and the UAV start
+    int maxAttempts = 50;         // whole maps tried before giving up
+    bool keepPriorFree = true;    // keep the targets' prior area clear (version 1 maps); search missions do not
 };
 
 int obstacleCountForLevel(int level);

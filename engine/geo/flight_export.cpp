@@ -64,8 +64,8 @@ std::vector<Vec2> outlineOf(const Obstacle& o) {
 
 struct GeoFeature {
     std::string role, name;
-    std::vector<LatLon> ring;   // polygon: closed on writing
-    std::vector<LatLon> line;   // the flown path
+    std::vector<LatLon> ring;  // polygon: closed on writing
+    std::vector<LatLon> line;  // the flown path
     std::optional<LatLon> point;
     double radiusMetres = 0.0;  // circles
 };
@@ -88,8 +88,10 @@ std::vector<GeoFeature> mapFeatures(const Scenario& s, const GeoTransform& t, co
         fs.push_back(std::move(f));
     }
     fs.push_back({"prior", "prior area (where the targets may start)", toWgs(t, s.targets.prior.outline()), {}, {}, 0});
-    if (s.goal.isArea) fs.push_back({"goal", "goal area (where the targets head)", toWgs(t, s.goal.area.outline()), {}, {}, 0});
-    else fs.push_back({"goal", "goal (the leader's mean end point)", {}, {}, t.toWgs84(s.goal.mean), 0});
+    if (s.goal.isArea)
+        fs.push_back({"goal", "goal area (where the targets head)", toWgs(t, s.goal.area.outline()), {}, {}, 0});
+    else
+        fs.push_back({"goal", "goal (the leader's mean end point)", {}, {}, t.toWgs84(s.goal.mean), 0});
     if (s.uav.startArea) fs.push_back({"uav_start", "UAV start area", toWgs(t, s.uav.startArea->outline()), {}, {}, 0});
     if (!e.path.empty()) {
         fs.push_back({"take_off", "take-off (this episode's UAV start)", {}, {}, t.toWgs84(e.path.front()), 0});
@@ -138,11 +140,16 @@ std::string geoJson(const Scenario& s, const GeoTransform& t, const FlownEpisode
 std::string xmlEscape(const std::string& s) {
     std::string o;
     for (char c : s) {
-        if (c == '&') o += "&amp;";
-        else if (c == '<') o += "&lt;";
-        else if (c == '>') o += "&gt;";
-        else if (c == '"') o += "&quot;";
-        else o += c;
+        if (c == '&')
+            o += "&amp;";
+        else if (c == '<')
+            o += "&lt;";
+        else if (c == '>')
+            o += "&gt;";
+        else if (c == '"')
+            o += "&quot;";
+        else
+            o += c;
     }
     return o;
 }
@@ -162,8 +169,8 @@ std::string kml(const Scenario& s, const GeoTransform& t, const FlownEpisode& e)
     std::ostringstream o;
     o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n"
       << "<name>" << xmlEscape(s.name) << "</name>\n<description>" << xmlEscape(flightDescription(s, e)) << "</description>\n";
-    const std::pair<const char*, const char*> styles[] = {{"obstacle", "b0404040"}, {"prior", "5000a5ff"}, {"goal", "5000c000"},
-                                                         {"uav_start", "50ff8000"}, {"take_off", "ffff8000"}, {"flown_path", "ff0000e0"}};
+    const std::pair<const char*, const char*> styles[] = {{"obstacle", "b0404040"},  {"prior", "5000a5ff"},    {"goal", "5000c000"},
+                                                          {"uav_start", "50ff8000"}, {"take_off", "ffff8000"}, {"flown_path", "ff0000e0"}};
     for (const auto& [id, colour] : styles)
         o << "<Style id=\"" << id << "\"><LineStyle><color>" << colour << "</color><width>2</width></LineStyle><PolyStyle><color>" << colour
           << "</color></PolyStyle></Style>\n";
@@ -212,9 +219,8 @@ ojson planFence(const Scenario& s, const GeoTransform& t) {
     for (const auto& o : s.obstacles) {
         if (const auto* c = std::get_if<CircleObstacle>(&o)) {
             const LatLon ll = t.toWgs84(c->center);
-            circles.push_back({{"circle", {{"center", {ll.lat, ll.lon}}, {"radius", c->radius * s.geo->metresPerUnit}}},
-                               {"inclusion", false},
-                               {"version", 1}});
+            circles.push_back(
+                {{"circle", {{"center", {ll.lat, ll.lon}}, {"radius", c->radius * s.geo->metresPerUnit}}}, {"inclusion", false}, {"version", 1}});
         } else {
             polygon(obstacleOutline(o), false);
         }

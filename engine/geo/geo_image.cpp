@@ -37,7 +37,9 @@ bool placeCorners(GDALDatasetH ds, const double* gt, const GeoTransform* t, GeoI
         out.crs = "map units";
     } else {
         if (!t) {
-            error = "the image is geo-referenced, but the map is not: give the scenario a geo-reference first (File > Import GIS, or \"geo\" in the file)";
+            error =
+                "the image is geo-referenced, but the map is not: give the scenario a geo-reference first (File > Import GIS, or \"geo\" in the "
+                "file)";
             return false;
         }
         const char* name = OSRGetName(srs);
@@ -88,8 +90,8 @@ bool readPixels(GDALDatasetH ds, GeoImage& out, std::string& error) {
         int src = bands >= 3 ? b + 1 : 1;
         if (b == 3) src = bands == 4 ? 4 : bands == 2 ? 2 : 0;
         if (src == 0) continue;
-        if (GDALRasterIO(GDALGetRasterBand(ds, src), GF_Read, 0, 0, W, H, out.rgba.data() + b, out.width, out.height, GDT_Byte, 4,
-                         out.width * 4) != CE_None) {
+        if (GDALRasterIO(GDALGetRasterBand(ds, src), GF_Read, 0, 0, W, H, out.rgba.data() + b, out.width, out.height, GDT_Byte, 4, out.width * 4) !=
+            CE_None) {
             error = "cannot read the image's pixels: " + lastError();
             return false;
         }

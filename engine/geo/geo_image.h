@@ -12,10 +12,10 @@
 namespace seeker {
 
 struct GeoImage {
-    int width = 0, height = 0;      // pixels of rgba (possibly reduced from the file's)
-    std::vector<uint8_t> rgba;      // row by row, 4 bytes a pixel
+    int width = 0, height = 0;           // pixels of rgba (possibly reduced from the file's)
+    std::vector<uint8_t> rgba;           // row by row, 4 bytes a pixel
     Vec2 topLeft, topRight, bottomLeft;  // the corners of the image on the map (map units)
-    std::string crs;                // the image's coordinate reference system, or "map units"
+    std::string crs;                     // the image's coordinate reference system, or "map units"
 };
 
 // The most pixels read along each side; larger images are read reduced.

@@ -23,8 +23,8 @@ Vec2 mapFromProjected(const GeoReference& g, const Vec2& en) {
 
 std::string localProjString(const GeoReference& g) {
     char buf[200];
-    std::snprintf(buf, sizeof buf, "+proj=tmerc +lat_0=%.12g +lon_0=%.12g +k=1 +x_0=0 +y_0=0 +datum=WGS84 +units=m +no_defs +type=crs",
-                  g.latitude, g.longitude);
+    std::snprintf(buf, sizeof buf, "+proj=tmerc +lat_0=%.12g +lon_0=%.12g +k=1 +x_0=0 +y_0=0 +datum=WGS84 +units=m +no_defs +type=crs", g.latitude,
+                  g.longitude);
     return buf;
 }
 
@@ -55,7 +55,8 @@ std::unique_ptr<GeoTransform> GeoTransform::make(const GeoReference& g, std::str
     const std::string local = localProjString(g);
     PJ* raw = proj_create_crs_to_crs(t->proj_->ctx, "EPSG:4326", local.c_str(), nullptr);
     if (!raw) {
-        error = std::string("PROJ cannot transform WGS 84 to ") + local + ": " + proj_context_errno_string(t->proj_->ctx, proj_context_errno(t->proj_->ctx));
+        error = std::string("PROJ cannot transform WGS 84 to ") + local + ": " +
+                proj_context_errno_string(t->proj_->ctx, proj_context_errno(t->proj_->ctx));
         return nullptr;
     }
     // Longitude first, latitude second, whatever EPSG:4326's axis order.

@@ -185,8 +185,7 @@ bool collectParts(OGRGeometryH g, std::vector<Part>& parts, std::string& why) {
     return false;
 }
 
-std::optional<FeatureRole> roleOf(Context& c, OGRFeatureH f, const std::optional<FeatureRole>& layerRole, const std::string& where,
-                                  bool& bad) {
+std::optional<FeatureRole> roleOf(Context& c, OGRFeatureH f, const std::optional<FeatureRole>& layerRole, const std::string& where, bool& bad) {
     if (layerRole) return layerRole;
     int i = OGR_FD_GetFieldIndex(OGR_F_GetDefnRef(f), c.opt.roleField.c_str());
     // A Shapefile cuts field names to 10 characters: seeker_role is seeker_rol there.
@@ -269,8 +268,7 @@ void readLayer(Context& c, OGRLayerH layer, const std::optional<FeatureRole>& ro
         readFeature(c, layer, f.h, role, ct.h, out);
         if (c.errors.size() >= 50) return;  // enough to act on
     }
-    if (out.size() == before && c.errors.empty())
-        c.fail(std::string("layer '") + OGR_L_GetName(layer) + "'", "holds no features");
+    if (out.size() == before && c.errors.empty()) c.fail(std::string("layer '") + OGR_L_GetName(layer) + "'", "holds no features");
 }
 
 // The layers to read and the role each gives its features (none: by attribute).
@@ -293,9 +291,9 @@ bool pickLayers(Context& c, GDALDatasetH ds, std::vector<std::pair<OGRLayerH, st
     };
     const GisImportOptions& o = c.opt;
     const std::pair<const std::string*, FeatureRole> byRole[] = {{&o.obstaclesLayer, FeatureRole::Obstacle},
-                                                                  {&o.priorLayer, FeatureRole::Prior},
-                                                                  {&o.goalLayer, FeatureRole::Goal},
-                                                                  {&o.uavStartLayer, FeatureRole::UavStart}};
+                                                                 {&o.priorLayer, FeatureRole::Prior},
+                                                                 {&o.goalLayer, FeatureRole::Goal},
+                                                                 {&o.uavStartLayer, FeatureRole::UavStart}};
     bool any = false, ok = true;
     for (const auto& [name, role] : byRole)
         if (!name->empty()) any = true, ok = byName(*name, role) && ok;
@@ -426,7 +424,8 @@ bool mapRing(Context& c, const GeoTransform& t, const RawFeature& f, const Part&
                             (c.opt.simplifyMetres > 0 ? " and a larger tolerance" : ""));
         return false;
     }
-    if (ring.size() < raw) c.notes.push_back(f.where + ": simplified from " + std::to_string(raw) + " to " + std::to_string(ring.size()) + " vertices");
+    if (ring.size() < raw)
+        c.notes.push_back(f.where + ": simplified from " + std::to_string(raw) + " to " + std::to_string(ring.size()) + " vertices");
     return true;
 }
 
@@ -447,12 +446,13 @@ std::vector<MapFeature> toMap(Context& c, const GeoTransform& t, const std::vect
             if (mapRing(c, t, f, p, ring)) m.rings.push_back(std::move(ring));
         }
         if (area && (m.rings.size() + m.points.size()) > 1)
-            c.fail(f.where, std::string("has ") + std::to_string(f.parts.size()) + " parts; the " + featureRoleName(f.role) +
-                                " must be one polygon" + (f.role == FeatureRole::UavStart ? " or one point" : ""));
+            c.fail(f.where, std::string("has ") + std::to_string(f.parts.size()) + " parts; the " + featureRoleName(f.role) + " must be one polygon" +
+                                (f.role == FeatureRole::UavStart ? " or one point" : ""));
         else if (area && holes > 0)
             c.fail(f.where, std::string("has a hole; the ") + featureRoleName(f.role) + " must be a polygon without holes");
         else if (holes > 0)
-            c.notes.push_back(f.where + ": " + std::to_string(holes) + " hole(s) filled: the obstacle is its outline (a courtyard is not flown into)");
+            c.notes.push_back(f.where + ": " + std::to_string(holes) +
+                              " hole(s) filled: the obstacle is its outline (a courtyard is not flown into)");
         out.push_back(std::move(m));
     }
     return out;
@@ -515,9 +515,12 @@ std::optional<Scenario> assemble(Context& c, const std::vector<MapFeature>& fs, 
             s.obstacles.emplace_back(CircleObstacle{p, f.raw->radiusMetres / g.metresPerUnit}), obstacleWhere.push_back(f.raw->where);
     }
     const MapFeature* prior =
-        single(c, fs, FeatureRole::Prior, true, "mark the area where the targets may be with " + c.opt.roleField + " = prior, or name its layer with --prior LAYER");
+        single(c, fs, FeatureRole::Prior, true,
+               "mark the area where the targets may be with " + c.opt.roleField + " = prior, or name its layer with --prior LAYER");
     const MapFeature* goal = single(c, fs, FeatureRole::Goal, false, "");
-    const MapFeature* start = single(c, fs, FeatureRole::UavStart, true, "mark the take-off point or area with " + c.opt.roleField + " = uav_start, or name its layer with --uav-start LAYER");
+    const MapFeature* start =
+        single(c, fs, FeatureRole::UavStart, true,
+               "mark the take-off point or area with " + c.opt.roleField + " = uav_start, or name its layer with --uav-start LAYER");
     if (!c.errors.empty()) return std::nullopt;
     s.targets.prior = Area::polygon(prior->rings[0]);
     s.targets.count = c.opt.targets;
@@ -553,9 +556,12 @@ void relabel(Context& c, std::vector<Diagnostic> errs, const std::vector<MapFeat
     };
     for (auto& d : errs) {
         std::string where = d.path;
-        if (where.rfind("targets.prior", 0) == 0) where = whereOf(FeatureRole::Prior) + " (prior)";
-        else if (where.rfind("goal", 0) == 0 && !whereOf(FeatureRole::Goal).empty()) where = whereOf(FeatureRole::Goal) + " (goal)";
-        else if (where.rfind("uav.start", 0) == 0) where = whereOf(FeatureRole::UavStart) + " (UAV start)";
+        if (where.rfind("targets.prior", 0) == 0)
+            where = whereOf(FeatureRole::Prior) + " (prior)";
+        else if (where.rfind("goal", 0) == 0 && !whereOf(FeatureRole::Goal).empty())
+            where = whereOf(FeatureRole::Goal) + " (goal)";
+        else if (where.rfind("uav.start", 0) == 0)
+            where = whereOf(FeatureRole::UavStart) + " (UAV start)";
         c.fail(rename(where), rename(d.message));
     }
 }

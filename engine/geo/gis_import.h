@@ -30,13 +30,13 @@ struct GisImportOptions {
     double metresPerUnit = 10.0;
     double xAxisBearing = 90.0;
     double altitude = 50.0;
-    double margin = 5.0;                   // map units of free world around the data (when the world is fitted)
-    std::optional<Vec2> world;             // width, height in map units; default: fitted to the data
-    double simplifyMetres = 0.0;           // > 0: polygons simplified (topology kept) with this tolerance
+    double margin = 5.0;          // map units of free world around the data (when the world is fitted)
+    std::optional<Vec2> world;    // width, height in map units; default: fitted to the data
+    double simplifyMetres = 0.0;  // > 0: polygons simplified (topology kept) with this tolerance
     int targets = 3;
-    std::optional<int> maxSteps;           // default: the random missions' rule of thumb
-    std::string name;                      // default: the file's base name
-    const Scenario* base = nullptr;        // sensing, motion, reward, UAV from here (default: a search mission's)
+    std::optional<int> maxSteps;     // default: the random missions' rule of thumb
+    std::string name;                // default: the file's base name
+    const Scenario* base = nullptr;  // sensing, motion, reward, UAV from here (default: a search mission's)
 };
 
 struct GisImport {

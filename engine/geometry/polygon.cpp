@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 namespace seeker {
 
 namespace {
@@ -16,8 +15,8 @@ int orient(const Vec2& a, const Vec2& b, const Vec2& c, double eps) {
 }
 
 bool onSegment(const Vec2& a, const Vec2& b, const Vec2& p) {
-    return std::min(a.x(), b.x()) - 1e-12 <= p.x() && p.x() <= std::max(a.x(), b.x()) + 1e-12 &&
-           std::min(a.y(), b.y()) - 1e-12 <= p.y() && p.y() <= std::max(a.y(), b.y()) + 1e-12;
+    return std::min(a.x(), b.x()) - 1e-12 <= p.x() && p.x() <= std::max(a.x(), b.x()) + 1e-12 && std::min(a.y(), b.y()) - 1e-12 <= p.y() &&
+           p.y() <= std::max(a.y(), b.y()) + 1e-12;
 }
 
 // Closed segments a-b and c-d share a point.
@@ -143,8 +142,10 @@ bool isConvexPolygon(const std::vector<Vec2>& pts, bool* ccw) {
         double scale = (b - a).norm() * (c - b).norm();
         if (scale <= 0 || std::fabs(z) <= 1e-12 * scale) return false;  // repeated or collinear
         int s = z > 0 ? 1 : -1;
-        if (sign == 0) sign = s;
-        else if (s != sign) return false;
+        if (sign == 0)
+            sign = s;
+        else if (s != sign)
+            return false;
     }
     // A star polygon turns the same way at every vertex but winds more than once.
     double turning = 0;
@@ -177,9 +178,7 @@ bool isSimplePolygon(const std::vector<Vec2>& pts, std::string* why, size_t* whe
         for (size_t j = i + 1; j < n; ++j) {
             if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // adjacent edges share a vertex
             if (segmentsTouch(pts[i], pts[(i + 1) % n], pts[j], pts[(j + 1) % n]))
-                return fail("crosses itself (edge from point " + std::to_string(i) + " meets edge from point " +
-                                std::to_string(j) + ")",
-                            i);
+                return fail("crosses itself (edge from point " + std::to_string(i) + " meets edge from point " + std::to_string(j) + ")", i);
         }
     }
     if (std::fabs(polygonSignedArea(pts)) <= 1e-12) return fail("has no area", 0);

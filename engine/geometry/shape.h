@@ -10,8 +10,8 @@ namespace seeker {
 struct Shape {
     bool isCircle = false;
     Vec2 center{0, 0};
-    double radius = 0.0;       // circles
-    std::vector<Vec2> verts;   // polygons, counter-clockwise
+    double radius = 0.0;      // circles
+    std::vector<Vec2> verts;  // polygons, counter-clockwise
     Aabb box;
 
     static Shape circle(const Vec2& c, double r);

@@ -8,9 +8,7 @@
 
 namespace seeker {
 
-double budgetedCell(double width, double height, double base, double maxCells) {
-    return std::max(base, std::sqrt(width * height / maxCells));
-}
+double budgetedCell(double width, double height, double base, double maxCells) { return std::max(base, std::sqrt(width * height / maxCells)); }
 
 OccupancyGrid::OccupancyGrid(const World& world, double cell, double inflate)
     : nx_(std::max(1, int(std::ceil(world.width() / cell)))),

@@ -7,13 +7,9 @@
 
 namespace seeker {
 
-std::string jsonPathJoin(const std::string& parent, const std::string& key) {
-    return parent.empty() ? key : parent + "." + key;
-}
+std::string jsonPathJoin(const std::string& parent, const std::string& key) { return parent.empty() ? key : parent + "." + key; }
 
-std::string jsonPathIndex(const std::string& parent, size_t index) {
-    return parent + "[" + std::to_string(index) + "]";
-}
+std::string jsonPathIndex(const std::string& parent, size_t index) { return parent + "[" + std::to_string(index) + "]"; }
 
 void placeDiagnostics(std::vector<Diagnostic>& ds, const JsonDocument& doc, const std::string& label) {
     for (auto& d : ds) {
@@ -45,8 +41,7 @@ struct ParseFailure {
 
 class Parser {
 public:
-    Parser(std::string_view text, JsonDocument& doc, const JsonLimits& limits)
-        : s_(text), doc_(doc), limits_(limits) {}
+    Parser(std::string_view text, JsonDocument& doc, const JsonLimits& limits) : s_(text), doc_(doc), limits_(limits) {}
 
     void run() {
         skipWs();

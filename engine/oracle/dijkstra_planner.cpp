@@ -11,8 +11,9 @@ namespace seeker {
 
 std::string DijkstraPlanner::name() const {
     if (!cfg_.exactOrder) return "dijkstra";
-    return env_.scenario().targets.count <= cfg_.maxExactTargets ? "dijkstra-exact" : "dijkstra-exact (greedy above " +
-                                                                                      std::to_string(cfg_.maxExactTargets) + " targets)";
+    return env_.scenario().targets.count <= cfg_.maxExactTargets
+               ? "dijkstra-exact"
+               : "dijkstra-exact (greedy above " + std::to_string(cfg_.maxExactTargets) + " targets)";
 }
 
 namespace {
@@ -39,8 +40,8 @@ DijkstraPlanner::DijkstraPlanner(const Environment& env, DijkstraConfig cfg)
 std::string DijkstraPlanner::notice() const {
     if (cfg_.gridCell <= DijkstraConfig{}.gridCell) return {};
     char buf[200];
-    std::snprintf(buf, sizeof buf, "%s plans on %.2f-unit cells on this %.0f x %.0f world (its budget is %.0f million cells)",
-                  name().c_str(), cfg_.gridCell, env_.world().width(), env_.world().height(), DijkstraConfig::kMaxCells / 1e6);
+    std::snprintf(buf, sizeof buf, "%s plans on %.2f-unit cells on this %.0f x %.0f world (its budget is %.0f million cells)", name().c_str(),
+                  cfg_.gridCell, env_.world().width(), env_.world().height(), DijkstraConfig::kMaxCells / 1e6);
     return buf;
 }
 
@@ -194,8 +195,7 @@ void DijkstraPlanner::plan() {
             for (size_t i = 0; i < env_.targetCount(); ++i) {
                 if (env_.visited(i)) continue;
                 const Intercept ic = earliestIntercept(*oracle_, i, env_.t(), p, field_);
-                if (ic.step >= 0 && (target < 0 || ic.step < chosen.step ||
-                                     (ic.step == chosen.step && ic.pathLength < chosen.pathLength))) {
+                if (ic.step >= 0 && (target < 0 || ic.step < chosen.step || (ic.step == chosen.step && ic.pathLength < chosen.pathLength))) {
                     chosen = ic;
                     target = int(i);
                 }

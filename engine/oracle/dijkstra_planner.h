@@ -17,9 +17,9 @@ namespace seeker {
 
 struct DijkstraConfig {
     double gridCell = 0.5;
-    double safetyMargin = 0.4;   // added to the body radius; > half a cell diagonal keeps grid legs clear
-    double rangeSlack = 0.05;    // aim this much inside the visit distance
-    bool exactOrder = false;     // dynamic programming over visit orders (H <= maxExactTargets)
+    double safetyMargin = 0.4;  // added to the body radius; > half a cell diagonal keeps grid legs clear
+    double rangeSlack = 0.05;   // aim this much inside the visit distance
+    bool exactOrder = false;    // dynamic programming over visit orders (H <= maxExactTargets)
     int maxExactTargets = 8;
     // The grid's budget: on worlds where gridCell would give more cells, the cell grows to fit
     // (and the margin with it); 4 million cells of 0.5 units cover 1 000 x 1 000.
@@ -28,7 +28,7 @@ struct DijkstraConfig {
 
 // Earliest intercept of one target from a start: step and the cell to be at.
 struct Intercept {
-    int step = -1;   // absolute episode step; -1 when none within T
+    int step = -1;  // absolute episode step; -1 when none within T
     int cell = -1;
     double pathLength = 0;  // grid path length from the start
 };
@@ -49,8 +49,7 @@ public:
 
     // Earliest step >= fromStep + 1 at which a UAV at `from` (at step fromStep) can be within
     // range of target i, given distances from `from` (Dijkstra field). Exposed for tests.
-    Intercept earliestIntercept(const TargetOracle& o, size_t i, int fromStep, const Vec2& from,
-                                const std::vector<double>& field) const;
+    Intercept earliestIntercept(const TargetOracle& o, size_t i, int fromStep, const Vec2& from, const std::vector<double>& field) const;
     int sourceCell(const Vec2& p) const;
 
 private:
@@ -67,10 +66,10 @@ private:
 
     std::vector<double> field_;
     std::vector<int> cells_;
-    std::vector<Vec2> leg_;    // polyline being flown
-    size_t legIndex_ = 0;      // next vertex of leg_
+    std::vector<Vec2> leg_;  // polyline being flown
+    size_t legIndex_ = 0;    // next vertex of leg_
     int legTarget_ = -1;
-    int legDeadline_ = -1;     // step by which the target should be in range
+    int legDeadline_ = -1;  // step by which the target should be in range
     int visitedAtPlan_ = -1;
     std::vector<size_t> order_;  // remaining planned order (exact mode)
     double planningSeconds_ = 0;

@@ -18,8 +18,6 @@ TargetOracle::TargetOracle(const Environment& env) : horizon_(env.scenario().epi
     }
 }
 
-const Vec2& TargetOracle::position(size_t i, int t) const {
-    return positions_[size_t(std::clamp(t, 0, horizon_))][i];
-}
+const Vec2& TargetOracle::position(size_t i, int t) const { return positions_[size_t(std::clamp(t, 0, horizon_))][i]; }
 
 }  // namespace seeker

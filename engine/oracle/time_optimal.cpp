@@ -66,8 +66,7 @@ class DiskDilation {
 public:
     explicit DiskDilation(double radiusCells) {
         const int R = int(std::floor(radiusCells + 1e-9));
-        for (int dy = 0; dy <= R; ++dy)
-            half_.push_back(int(std::floor(std::sqrt(std::max(0.0, radiusCells * radiusCells - dy * dy)) + 1e-9)));
+        for (int dy = 0; dy <= R; ++dy) half_.push_back(int(std::floor(std::sqrt(std::max(0.0, radiusCells * radiusCells - dy * dy)) + 1e-9)));
     }
     int reach() const { return int(half_.size()) - 1; }
     int halfWidth(int dy) const { return half_[size_t(std::abs(dy))]; }
@@ -317,8 +316,7 @@ void TimeOptimalPlanner::Impl::applyCovers(Layer& layer, int t) {
         into(v.mask).orWith(v.cells);
     }
     for (int c : touched) coverScratch[size_t(c)] = 0;
-    merged.erase(std::remove_if(merged.begin(), merged.end(), [](const VisitSet& v) { return v.cells.count() == 0; }),
-                 merged.end());
+    merged.erase(std::remove_if(merged.begin(), merged.end(), [](const VisitSet& v) { return v.cells.count() == 0; }), merged.end());
     layer = std::move(merged);
     keepBest(layer);
 }
@@ -563,8 +561,7 @@ std::vector<TimeOptimalPlanner::Impl::Candidate> TimeOptimalPlanner::Impl::befor
     return out;
 }
 
-TimeOptimalPlanner::TimeOptimalPlanner(const Environment& env, OracleConfig cfg)
-    : env_(env), cfg_(cfg), impl_(std::make_unique<Impl>(env, cfg)) {}
+TimeOptimalPlanner::TimeOptimalPlanner(const Environment& env, OracleConfig cfg) : env_(env), cfg_(cfg), impl_(std::make_unique<Impl>(env, cfg)) {}
 
 TimeOptimalPlanner::~TimeOptimalPlanner() = default;
 
@@ -614,7 +611,8 @@ bool TimeOptimalPlanner::onPlan() const {
 std::string TimeOptimalPlanner::notice() const {
     if (!first_.withinBudget)
         return "oracle: this mission is beyond its grid's budget (a move spans under two cells, or the reachable sets exceed " +
-               std::to_string(cfg_.memoryBudget >> 20) + " MB); it flies straight at the nearest unvisited target instead, "
+               std::to_string(cfg_.memoryBudget >> 20) +
+               " MB); it flies straight at the nearest unvisited target instead, "
                "so it is no lower bound here";
     if (impl_->cell > cfg_.cell * 1.0001) {
         char buf[160];

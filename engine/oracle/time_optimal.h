@@ -33,24 +33,24 @@
 namespace seeker {
 
 struct OracleConfig {
-    double cell = 0.125;            // grid cell; coarsened so the grid holds at most maxCells
+    double cell = 0.125;  // grid cell; coarsened so the grid holds at most maxCells
     long maxCells = 1L << 20;
-    int exactTargets = 8;           // every visit set is kept up to this many targets
-    int beamSets = 64;              // beyond: visit sets kept per step
+    int exactTargets = 8;                     // every visit set is kept up to this many targets
+    int beamSets = 64;                        // beyond: visit sets kept per step
     size_t memoryBudget = size_t(768) << 20;  // bytes of reachable sets kept for reading the plan back
 };
 
 struct OraclePlan {
     int startStep = 0;
-    int steps = -1;                 // step at which every target is visited; -1 when not within T
-    int bound = -1;                 // the first step with every target visited in the reachable sets:
-                                    // no flight does better (steps may exceed it where straight
-                                    // moves cannot follow the sets round obstacles)
-    uint64_t visited = 0;           // targets visited when the plan ends
-    std::vector<Vec2> waypoints;    // UAV position after steps startStep + 1, startStep + 2, ...
-    std::vector<uint64_t> masks;    // targets visited after each of those steps
-    bool exact = true;              // every visit set was kept (no beam)
-    bool withinBudget = true;       // false: the grid or the memory budget was too small
+    int steps = -1;               // step at which every target is visited; -1 when not within T
+    int bound = -1;               // the first step with every target visited in the reachable sets:
+                                  // no flight does better (steps may exceed it where straight
+                                  // moves cannot follow the sets round obstacles)
+    uint64_t visited = 0;         // targets visited when the plan ends
+    std::vector<Vec2> waypoints;  // UAV position after steps startStep + 1, startStep + 2, ...
+    std::vector<uint64_t> masks;  // targets visited after each of those steps
+    bool exact = true;            // every visit set was kept (no beam)
+    bool withinBudget = true;     // false: the grid or the memory budget was too small
 };
 
 class TimeOptimalPlanner : public Policy {

@@ -13,8 +13,8 @@ namespace seeker {
 class Pursuit {
 public:
     struct Config {
-        int memory = 12;      // steps after the last sighting before a target is given up
-        int lookahead = 40;   // steps of the intercept search
+        int memory = 12;     // steps after the last sighting before a target is given up
+        int lookahead = 40;  // steps of the intercept search
     };
     Pursuit(const Scenario& s, Config c);
     Pursuit(const Scenario& s) : Pursuit(s, Config{}) {}

@@ -157,10 +157,12 @@ std::vector<Waypoint> LawnmowerPlanner::pattern() { return noWaits(lawnmowerPatt
 
 std::vector<Vec2> lawnmowerPattern(const Scenario& s, double spacing, const Vec2& from) {
     std::vector<Vec2> pts = lawnmowerWaypoints(s.targets.prior, spacing, from);
-    const Area goal = s.goal.isArea ? s.goal.area
-                                    : Area::rect((s.goal.mean - Vec2::Constant(3 * s.goal.sigma + s.targets.formation.radius + 1)).cwiseMax(Vec2(0, 0)),
-                                                 (s.goal.mean + Vec2::Constant(3 * s.goal.sigma + s.targets.formation.radius + 1))
-                                                     .cwiseMin(Vec2(s.world.width, s.world.height)));
+    const Area goal =
+        s.goal.isArea
+            ? s.goal.area
+            : Area::rect(
+                  (s.goal.mean - Vec2::Constant(3 * s.goal.sigma + s.targets.formation.radius + 1)).cwiseMax(Vec2(0, 0)),
+                  (s.goal.mean + Vec2::Constant(3 * s.goal.sigma + s.targets.formation.radius + 1)).cwiseMin(Vec2(s.world.width, s.world.height)));
     const std::vector<Vec2> g = lawnmowerWaypoints(goal, spacing, pts.empty() ? from : pts.back());
     pts.insert(pts.end(), g.begin(), g.end());
     return pts;
@@ -174,7 +176,8 @@ std::vector<Waypoint> ExpandingSquarePlanner::pattern() {
 BeliefGreedyPlanner::BeliefGreedyPlanner(UavKnowledge k, Config c) : k_(k), c_(c), flight_(k.scenario(), k.world()), pursuit_(k.scenario()) {
     // Expected share of a target in a cell that is seen: 1, or p = 1 - exp(-D / d_ref).
     const Detector& det = k.detector();
-    for (int k10 = 0; k10 <= int(std::ceil(det.radius() * 10)) + 1; ++k10) pSeen_.push_back(float(det.detectionProbability(det.confidence(k10 / 10.0))));
+    for (int k10 = 0; k10 <= int(std::ceil(det.radius() * 10)) + 1; ++k10)
+        pSeen_.push_back(float(det.detectionProbability(det.confidence(k10 / 10.0))));
 }
 
 void BeliefGreedyPlanner::beginEpisode(uint64_t) { pursuit_.beginEpisode(); }
@@ -190,7 +193,8 @@ double BeliefGreedyPlanner::seenMass(const std::vector<Vec2>& points) {
     const double r = k_.detector().radius();
     double mass = 0;
     for (const Vec2& p : points) {
-        m.visibleCells(p, r, [&](int idx) { return map_[size_t(idx)] > 0 && counted_[size_t(idx)] != stamp_; }, cells_);
+        m.visibleCells(
+            p, r, [&](int idx) { return map_[size_t(idx)] > 0 && counted_[size_t(idx)] != stamp_; }, cells_);
         for (const auto& [idx, d] : cells_) {
             counted_[size_t(idx)] = stamp_;
             mass += map_[size_t(idx)] * pSeen_[std::min(pSeen_.size() - 1, size_t(d * 10.0f))];

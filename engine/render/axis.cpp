@@ -32,8 +32,10 @@ std::string tickLabel(double value, double step) {
     double scale = 1;
     const char* suffix = "";
     const double big = std::max(std::fabs(value), std::fabs(step));
-    if (big >= 1e6) scale = 1e6, suffix = "M";
-    else if (big >= 1e4) scale = 1e3, suffix = "k";
+    if (big >= 1e6)
+        scale = 1e6, suffix = "M";
+    else if (big >= 1e4)
+        scale = 1e3, suffix = "k";
     const double s = std::fabs(step) / scale;
     // As many decimals as the step needs (a step of 0.25 needs two, of 5 none), at most six.
     int decimals = 0;

@@ -41,8 +41,10 @@ void areas(const Scenario& s, ScenePainter& p, const SceneMarks& m) {
     p.polygon(s.targets.prior.outline(), outlinePen(palette::prior, m.priorSelected, m.priorInvalid), {palette::prior.withAlpha(0.18)},
               "targets' prior area");
     const Pen goal = outlinePen(palette::goal, m.goalSelected, m.goalInvalid, true);
-    if (s.goal.isArea) p.polygon(s.goal.area.outline(), goal, {palette::goal.withAlpha(0.08)}, "goal area");
-    else p.circle(s.goal.mean, std::max(3 * s.goal.sigma, 0.3), goal, {palette::goal.withAlpha(0.18)});
+    if (s.goal.isArea)
+        p.polygon(s.goal.area.outline(), goal, {palette::goal.withAlpha(0.08)}, "goal area");
+    else
+        p.circle(s.goal.mean, std::max(3 * s.goal.sigma, 0.3), goal, {palette::goal.withAlpha(0.18)});
     if (s.uav.startArea) p.polygon(s.uav.startArea->outline(), {palette::uav, 0}, {palette::uav.withAlpha(0.15)}, "UAV start area");
 }
 
@@ -52,8 +54,10 @@ void obstacles(const Scenario& s, ScenePainter& p, const SceneMarks& m) {
         const bool bad = has(m.invalidObstacles, i), sel = has(m.selectedObstacles, i);
         const Pen pen{bad ? palette::invalid : palette::obstacleEdge, bad ? 0.25 : 0.0};
         const Brush brush{sel ? palette::selected : bad ? palette::invalidFill : palette::obstacle};
-        if (auto c = std::get_if<CircleObstacle>(&ob)) p.circle(c->center, c->radius, pen, brush);
-        else p.polygon(obstacleOutline(ob), pen, brush, "obstacle");
+        if (auto c = std::get_if<CircleObstacle>(&ob))
+            p.circle(c->center, c->radius, pen, brush);
+        else
+            p.polygon(obstacleOutline(ob), pen, brush, "obstacle");
     }
 }
 
@@ -71,9 +75,7 @@ void drawRoutes(ScenePainter& p, const TargetPlan& plan) {
     }
 }
 
-void drawFieldOfObservation(ScenePainter& p, const Vec2& u, double r) {
-    p.circle(u, r, {palette::uav, 0, true}, {palette::uav.withAlpha(0.07)});
-}
+void drawFieldOfObservation(ScenePainter& p, const Vec2& u, double r) { p.circle(u, r, {palette::uav, 0, true}, {palette::uav.withAlpha(0.07)}); }
 
 void drawHit(ScenePainter& p, const Vec2& m) {
     const Pen pen{palette::hit, 0.35};
@@ -94,7 +96,8 @@ void drawScene(const Scenario& s, ScenePainter& p, const SceneLayers& l) {
     if (l.fieldOfObservation) drawFieldOfObservation(p, u, Detector(s.sensing).radius());
     if (!l.uavMarker) return;
     if (!l.marks) return drawUav(p, u);
-    uavTriangle(p, u, {m.uavInvalid ? palette::invalid : palette::uavEdge, m.uavSelected ? 0.2 : 0.0}, {m.uavInvalid ? palette::invalid : palette::uav});
+    uavTriangle(p, u, {m.uavInvalid ? palette::invalid : palette::uavEdge, m.uavSelected ? 0.2 : 0.0},
+                {m.uavInvalid ? palette::invalid : palette::uav});
 }
 
 void drawPath(ScenePainter& p, const std::vector<Vec2>& points, int index, double width) {

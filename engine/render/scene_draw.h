@@ -66,16 +66,16 @@ struct SceneMarks {
 };
 
 struct SceneLayers {
-    bool worldFill = true;            // false: the front end fills the world itself (under a grid, an image)
+    bool worldFill = true;  // false: the front end fills the world itself (under a grid, an image)
     bool fieldOfObservation = true;
-    bool uavMarker = true;            // false: the caller draws a moving UAV itself
+    bool uavMarker = true;  // false: the caller draws a moving UAV itself
     Vec2 uav{0, 0};
-    bool uavGiven = false;            // false: the scenario's start
+    bool uavGiven = false;                     // false: the scenario's start
     const std::vector<float>* heat = nullptr;  // a heat map under the rest: row-major cells from (0, 0)
     int heatNx = 0, heatNy = 0;
     double heatCell = 1.0;
-    const SceneMarks* marks = nullptr;     // the editor's selection and problems
-    const TargetPlan* routes = nullptr;    // the targets' routes of one episode, over the obstacles
+    const SceneMarks* marks = nullptr;   // the editor's selection and problems
+    const TargetPlan* routes = nullptr;  // the targets' routes of one episode, over the obstacles
 };
 
 // The world, the heat map, the prior, goal and UAV start areas, the obstacles, the targets'

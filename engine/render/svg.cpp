@@ -87,7 +87,8 @@ public:
 private:
     std::string paint(const Pen& pen, const Brush& brush) const {
         std::ostringstream a;
-        if (brush.none) a << " fill=\"none\"";
+        if (brush.none)
+            a << " fill=\"none\"";
         else {
             a << " fill=\"" << color(brush.color) << "\"";
             if (brush.color.a < 1) a << " fill-opacity=\"" << std::round(brush.color.a * 1000) / 1000 << "\"";
@@ -109,8 +110,8 @@ std::string renderScenarioSvg(const Scenario& s, const SvgOptions& opt) {
     const Canvas cv(X, Y, opt.pixelsPerUnit);
     const double legendH = (opt.showLegend ? 28.0 : 0.0) + (opt.caption.empty() ? 0.0 : 18.0);
     std::ostringstream o;
-    o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << cv.num(X) << "\" height=\"" << cv.x(Y) + legendH
-      << "\" viewBox=\"0 0 " << cv.num(X) << " " << cv.x(Y) + legendH << "\">\n";
+    o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << cv.num(X) << "\" height=\"" << cv.x(Y) + legendH << "\" viewBox=\"0 0 " << cv.num(X)
+      << " " << cv.x(Y) + legendH << "\">\n";
     o << "<title>" << escapeXml(s.name.empty() ? "scenario" : s.name) << "</title>\n";
     SvgPainter painter(o, cv);
     SceneLayers layers;
@@ -128,11 +129,11 @@ std::string renderScenarioSvg(const Scenario& s, const SvgOptions& opt) {
     drawScene(s, painter, layers);
     for (const auto& p : opt.paths) {
         if (p.points.empty()) continue;
-        o << "<polyline points=\"" << pointList(cv, p.points) << "\" fill=\"none\" stroke=\"" << p.color << "\" stroke-width=\""
-          << cv.num(p.width) << "\" stroke-linejoin=\"round\"><title>" << escapeXml(p.label) << "</title></polyline>\n";
+        o << "<polyline points=\"" << pointList(cv, p.points) << "\" fill=\"none\" stroke=\"" << p.color << "\" stroke-width=\"" << cv.num(p.width)
+          << "\" stroke-linejoin=\"round\"><title>" << escapeXml(p.label) << "</title></polyline>\n";
         if (p.markEnds)
-            o << "<circle cx=\"" << cv.x(p.points.back().x()) << "\" cy=\"" << cv.y(p.points.back().y()) << "\" r=\"3.5\" fill=\""
-              << p.color << "\"/>\n";
+            o << "<circle cx=\"" << cv.x(p.points.back().x()) << "\" cy=\"" << cv.y(p.points.back().y()) << "\" r=\"3.5\" fill=\"" << p.color
+              << "\"/>\n";
     }
     for (const auto& m : opt.marks) drawHit(painter, m);
     // UAV start and its field of observation.
@@ -142,14 +143,14 @@ std::string renderScenarioSvg(const Scenario& s, const SvgOptions& opt) {
     if (opt.showLegend) {
         const double ly = cv.x(Y) + 18;
         o << "<g font-family=\"sans-serif\" font-size=\"12\" fill=\"#222\">";
-        o << "<rect x=\"6\" y=\"" << ly - 10 << "\" width=\"12\" height=\"12\" fill=\"#2ca02c\" fill-opacity=\"0.3\"/><text x=\"22\" y=\""
-          << ly << "\">targets' prior</text>";
+        o << "<rect x=\"6\" y=\"" << ly - 10 << "\" width=\"12\" height=\"12\" fill=\"#2ca02c\" fill-opacity=\"0.3\"/><text x=\"22\" y=\"" << ly
+          << "\">targets' prior</text>";
         o << "<circle cx=\"124\" cy=\"" << ly - 4 << "\" r=\"6\" fill=\"#9467bd\" fill-opacity=\"0.3\"/><text x=\"134\" y=\"" << ly
           << "\">goal area</text>";
         o << "<line x1=\"210\" y1=\"" << ly - 4 << "\" x2=\"232\" y2=\"" << ly - 4
           << "\" stroke=\"#1f77b4\" stroke-width=\"1.5\" stroke-dasharray=\"5 3\"/><text x=\"236\" y=\"" << ly << "\">target routes</text>";
-        o << "<polygon points=\"330," << ly - 10 << " 324," << ly + 1 << " 336," << ly + 1
-          << "\" fill=\"#ff7f0e\"/><text x=\"342\" y=\"" << ly << "\">UAV start, FO r=" << Detector(s.sensing).radius() << "</text>";
+        o << "<polygon points=\"330," << ly - 10 << " 324," << ly + 1 << " 336," << ly + 1 << "\" fill=\"#ff7f0e\"/><text x=\"342\" y=\"" << ly
+          << "\">UAV start, FO r=" << Detector(s.sensing).radius() << "</text>";
         o << "</g>\n";
     }
     if (!opt.caption.empty())

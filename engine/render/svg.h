@@ -18,18 +18,18 @@ struct SvgPath {
 
 struct SvgOptions {
     double pixelsPerUnit = 12.0;
-    bool showRoutes = true;         // the targets' routes for routeSeed
+    bool showRoutes = true;  // the targets' routes for routeSeed
     uint64_t routeSeed = 0;
     bool showFieldOfObservation = true;
     bool showLegend = true;
-    std::vector<SvgPath> paths;     // flown trajectories, target trails, ...
-    std::vector<Vec2> marks;        // e.g. obstacle hits
-    std::string caption;            // one line under the legend
+    std::vector<SvgPath> paths;  // flown trajectories, target trails, ...
+    std::vector<Vec2> marks;     // e.g. obstacle hits
+    std::string caption;         // one line under the legend
     // A heat map under everything else (e.g. the belief): values per cell, row-major from (0, 0).
     std::vector<float> heat;
     int heatNx = 0, heatNy = 0;
     double heatCell = 1.0;
-    std::vector<Vec2> uavStarts;    // where this episode's UAV started, when drawn from an area
+    std::vector<Vec2> uavStarts;  // where this episode's UAV started, when drawn from an area
 };
 
 std::string renderScenarioSvg(const Scenario& s, const SvgOptions& opt = {});

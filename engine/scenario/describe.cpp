@@ -43,11 +43,19 @@ std::string describeField(const Scenario& s, const std::string& path) {
         const char* prefix;
         const char* words;
     };
-    static const Name names[] = {{"uav.start_area", "the UAV start area"}, {"uav.start", "the UAV start"}, {"uav", "the UAV"},
-                                 {"targets.prior", "the targets' prior area"}, {"start_zone", "the targets' start zone"},
-                                 {"targets.route", "the targets' routes"}, {"targets", "the targets"}, {"goal", "the goal area"},
-                                 {"world", "the world"}, {"episode", "the episode settings"}, {"sensing", "the sensing settings"},
-                                 {"geo", "the geo-reference"}, {"obstacles", "the obstacles"}};
+    static const Name names[] = {{"uav.start_area", "the UAV start area"},
+                                 {"uav.start", "the UAV start"},
+                                 {"uav", "the UAV"},
+                                 {"targets.prior", "the targets' prior area"},
+                                 {"start_zone", "the targets' start zone"},
+                                 {"targets.route", "the targets' routes"},
+                                 {"targets", "the targets"},
+                                 {"goal", "the goal area"},
+                                 {"world", "the world"},
+                                 {"episode", "the episode settings"},
+                                 {"sensing", "the sensing settings"},
+                                 {"geo", "the geo-reference"},
+                                 {"obstacles", "the obstacles"}};
     for (const auto& n : names)
         if (startsWith(path, n.prefix)) return n.words;
     std::string out = path;

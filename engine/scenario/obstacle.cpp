@@ -12,8 +12,7 @@ std::vector<Vec2> obstacleOutline(const Obstacle& o) {
         const double c = std::cos(r->angle), s = std::sin(r->angle);
         const Vec2 ax(c, s), ay(-s, c);
         const double hx = r->halfSize.x(), hy = r->halfSize.y();
-        return {r->center - hx * ax - hy * ay, r->center + hx * ax - hy * ay, r->center + hx * ax + hy * ay,
-                r->center - hx * ax + hy * ay};
+        return {r->center - hx * ax - hy * ay, r->center + hx * ax - hy * ay, r->center + hx * ax + hy * ay, r->center - hx * ax + hy * ay};
     }
     if (auto p = std::get_if<PolygonObstacle>(&o)) {
         std::vector<Vec2> pts = p->points;

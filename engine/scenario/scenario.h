@@ -42,8 +42,8 @@ using Obstacle = std::variant<CircleObstacle, RectObstacle, PolygonObstacle>;
 struct ScenarioLimits {
     static constexpr double maxWorldSize = 10000.0;
     static constexpr size_t maxObstacles = 5000;
-    static constexpr size_t maxPolygonPoints = 64;      // obstacles of version 1 files
-    static constexpr size_t maxPolygonPointsV2 = 256;   // any polygon of a version 2 file
+    static constexpr size_t maxPolygonPoints = 64;     // obstacles of version 1 files
+    static constexpr size_t maxPolygonPointsV2 = 256;  // any polygon of a version 2 file
     static constexpr int maxTargets = 64;
     static constexpr int maxSteps = 100000;
     static constexpr int maxRays = 360;
@@ -113,8 +113,8 @@ struct GoalArea {
 };
 
 struct UavConfig {
-    Vec2 start{27, 10};              // the start point, or (startArea) the area's reference point
-    std::optional<Area> startArea;   // version 2: a free point of this area drawn per episode
+    Vec2 start{27, 10};             // the start point, or (startArea) the area's reference point
+    std::optional<Area> startArea;  // version 2: a free point of this area drawn per episode
     double bodyRadius = 0.3;
     double maxStep = 5.0;         // L
     double boundaryMargin = 1.0;  // ending a step this close to an edge is penalised
@@ -127,8 +127,8 @@ struct UavConfig {
 };
 
 struct FormationConfig {
-    double radius = 1.5;             // followers' end points on a ring around the leader's
-    double startSeparation = 1.0;    // targets start at least this far apart
+    double radius = 1.5;           // followers' end points on a ring around the leader's
+    double startSeparation = 1.0;  // targets start at least this far apart
     // Followers start evenly on a ring of this radius around the leader's start; infinity
     // (null in the file, what version 1 files load as) draws every target on its own in the prior.
     double startRadius = 1.5;
@@ -144,8 +144,8 @@ struct FormationConfig {
 enum class MotionMode { Goal, Roam };
 
 struct MotionConfig {
-    double alpha = 0.2;  // leader's gain
-    double beta = 0.2;   // followers' gain
+    double alpha = 0.2;     // leader's gain
+    double beta = 0.2;      // followers' gain
     double maxSpeed = 1.0;  // arc length per step of every target; infinity = no cap (the paper's preset)
     MotionMode mode = MotionMode::Goal;
     template <class V> void fields(V& v) {
@@ -235,20 +235,18 @@ struct RewardConfig {
 
 struct EpisodeConfig {
     int maxSteps = 200;  // T
-    template <class V> void fields(V& v) {
-        v.integer("max_steps", maxSteps, 1, ScenarioLimits::maxSteps, "episode length T in steps");
-    }
+    template <class V> void fields(V& v) { v.integer("max_steps", maxSteps, 1, ScenarioLimits::maxSteps, "episode length T in steps"); }
 };
 
 // Where the map lies on Earth (version 2, optional): the map's point (0, 0) at a WGS 84
 // latitude/longitude, its +x axis on a compass bearing, a scale, and the altitude flown. The
 // projection is a transverse Mercator centred on the origin (engine/geo/geo_transform.h).
 struct GeoReference {
-    double latitude = 0.0;        // degrees north, of the map's (0, 0)
-    double longitude = 0.0;       // degrees east
-    double xAxisBearing = 90.0;   // degrees clockwise from true north of the map's +x axis (90: x east, y north)
-    double metresPerUnit = 1.0;   // ground metres per map unit
-    double altitude = 50.0;       // cruise altitude above the take-off point, metres
+    double latitude = 0.0;       // degrees north, of the map's (0, 0)
+    double longitude = 0.0;      // degrees east
+    double xAxisBearing = 90.0;  // degrees clockwise from true north of the map's +x axis (90: x east, y north)
+    double metresPerUnit = 1.0;  // ground metres per map unit
+    double altitude = 50.0;      // cruise altitude above the take-off point, metres
     template <class V> void fields(V& v) {
         v.num("latitude", latitude, Range::closed(-85.0, 85.0), "latitude of the map's (0, 0), degrees (WGS 84)");
         v.num("longitude", longitude, Range::closed(-180.0, 180.0), "longitude of the map's (0, 0), degrees (WGS 84)");
@@ -292,13 +290,10 @@ std::string describeArea(const Area& a);
 
 // What a fields() visitor that has no use for version tags, areas or goal shapes inherits:
 // every field exists, an area is skipped, a place is its point, a goal its Gaussian.
-template <class Derived>
-struct FieldVisitorDefaults {
+template <class Derived> struct FieldVisitorDefaults {
     bool since(int) const { return true; }
     void area(const char*, Area&, const char*) {}
-    void place(const char* key, Vec2& point, std::optional<Area>&, const char* help) {
-        static_cast<Derived*>(this)->vec(key, point, help);
-    }
+    void place(const char* key, Vec2& point, std::optional<Area>&, const char* help) { static_cast<Derived*>(this)->vec(key, point, help); }
     void goal(const char* key, GoalArea& g) { static_cast<Derived*>(this)->group(key, g); }
 };
 

@@ -28,9 +28,12 @@ std::vector<Diagnostic> checkArea(const Area& a, const std::string& path) {
         errs.push_back(std::move(d));
     };
     if (a.isRect()) {
-        if (!isFinite(a.min)) add(jsonPathJoin(path, "min"), "must hold finite numbers");
-        else if (!isFinite(a.max)) add(jsonPathJoin(path, "max"), "must hold finite numbers");
-        else if (!(a.min.x() < a.max.x() && a.min.y() < a.max.y())) add(path, "min must lie below and left of max");
+        if (!isFinite(a.min))
+            add(jsonPathJoin(path, "min"), "must hold finite numbers");
+        else if (!isFinite(a.max))
+            add(jsonPathJoin(path, "max"), "must hold finite numbers");
+        else if (!(a.min.x() < a.max.x() && a.min.y() < a.max.y()))
+            add(path, "min must lie below and left of max");
         return errs;
     }
     const std::string pp = jsonPathJoin(path, "points");

@@ -57,9 +57,10 @@ public:
             return;
         }
         if (!readVec(*v, point))
-            typeError(key, since(2) ? "an array of two numbers [x, y] or an area {\"type\": \"rect\" | \"polygon\", ...}"
-                                    : "an array of two numbers [x, y]",
-                      *v);
+            typeError(
+                key,
+                since(2) ? "an array of two numbers [x, y] or an area {\"type\": \"rect\" | \"polygon\", ...}" : "an array of two numbers [x, y]",
+                *v);
         area.reset();
     }
     // The Gaussian {"mean", "sigma"}, or (version 2) an area.
@@ -95,19 +96,18 @@ public:
         if (!v) return;
         const double d = v->is_number() ? v->get<double>() : 0.0;
         if (!v->is_number() || d != std::floor(d))
-            return error(key, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) +
-                                  ", found " + (v->is_number() ? v->dump() : typeName(*v)));
-        if (d < -2e9 || d > 2e9)
-            return error(key, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
+            return error(key, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", found " +
+                                  (v->is_number() ? v->dump() : typeName(*v)));
+        if (d < -2e9 || d > 2e9) return error(key, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
         out = int(d);
     }
     // A 64-bit count or seed: an integer (a whole-valued number below 2^53 too) that T holds.
-    template <class T>
-    void count(const char* key, T& out, T lo, T hi, const char*) {
+    template <class T> void count(const char* key, T& out, T lo, T hi, const char*) {
         const nlohmann::json* v = find(key);
         if (!v) return;
-        if (!readCount(*v, out)) error(key, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", found " +
-                                                 (v->is_number() ? v->dump() : typeName(*v)));
+        if (!readCount(*v, out))
+            error(key, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", found " +
+                           (v->is_number() ? v->dump() : typeName(*v)));
     }
     // [lo, hi]: two integers (the range is the checker's).
     void intRange(const char* key, int& lo, int& hi, int, int, const char*) {
@@ -129,8 +129,7 @@ public:
         if (!v->is_string()) return typeError(key, "a string", *v);
         out = v->get<std::string>();
     }
-    template <class E>
-    void choice(const char* key, E& out, std::initializer_list<std::pair<const char*, E>> options, const char*) {
+    template <class E> void choice(const char* key, E& out, std::initializer_list<std::pair<const char*, E>> options, const char*) {
         const nlohmann::json* v = find(key);
         if (!v) return;
         std::string names;
@@ -143,8 +142,7 @@ public:
                 }
         error(key, "must be one of " + names + ", found " + (v->is_string() ? v->dump() : typeName(*v)));
     }
-    template <class G>
-    void group(const char* key, G& g) {
+    template <class G> void group(const char* key, G& g) {
         const nlohmann::json* v = find(key);
         if (!v) return;
         if (!v->is_object()) return typeError(key, "an object", *v);
@@ -169,8 +167,7 @@ public:
         d.message = msg;
         errs_.push_back(std::move(d));
     }
-    template <class T>
-    static bool readCount(const nlohmann::json& v, T& out) {
+    template <class T> static bool readCount(const nlohmann::json& v, T& out) {
         if (v.is_number_unsigned()) {
             const uint64_t u = v.get<uint64_t>();
             if (u > uint64_t(std::numeric_limits<T>::max())) return false;
@@ -224,8 +221,8 @@ public:
             } else if (!pts->is_array()) {
                 fail(pp, "must be an array of [x, y] points, found " + typeName(*pts));
             } else if (pts->size() > ScenarioLimits::maxPolygonPointsV2) {
-                fail(pp, "has " + std::to_string(pts->size()) + " points, more than the limit of " +
-                             std::to_string(ScenarioLimits::maxPolygonPointsV2));
+                fail(pp,
+                     "has " + std::to_string(pts->size()) + " points, more than the limit of " + std::to_string(ScenarioLimits::maxPolygonPointsV2));
             } else {
                 for (size_t i = 0; i < pts->size(); ++i) {
                     Vec2 q;
@@ -261,30 +258,33 @@ public:
     bool since(int) const { return true; }
     void area(const char* key, Area& a, const char*) { out_[key] = areaJson(a); }
     void place(const char* key, Vec2& point, std::optional<Area>& area, const char*) {
-        if (area) out_[key] = areaJson(*area);
-        else out_[key] = nlohmann::ordered_json::array({point.x(), point.y()});
+        if (area)
+            out_[key] = areaJson(*area);
+        else
+            out_[key] = nlohmann::ordered_json::array({point.x(), point.y()});
     }
     void goal(const char* key, GoalArea& g) {
-        if (g.isArea) out_[key] = areaJson(g.area);
-        else group(key, g);
+        if (g.isArea)
+            out_[key] = areaJson(g.area);
+        else
+            group(key, g);
     }
     void num(const char* key, double& v, Range, const char*) { out_[key] = v; }
     void numOrNone(const char* key, double& v, Range, const char*) {
-        if (std::isinf(v)) out_[key] = nullptr;
-        else out_[key] = v;
+        if (std::isinf(v))
+            out_[key] = nullptr;
+        else
+            out_[key] = v;
     }
     void integer(const char* key, int& v, int, int, const char*) { out_[key] = v; }
-    template <class T>
-    void count(const char* key, T& v, T, T, const char*) { out_[key] = v; }
+    template <class T> void count(const char* key, T& v, T, T, const char*) { out_[key] = v; }
     void intRange(const char* key, int& lo, int& hi, int, int, const char*) { out_[key] = nlohmann::ordered_json::array({lo, hi}); }
     void vec(const char* key, Vec2& v, const char*) { out_[key] = nlohmann::ordered_json::array({v.x(), v.y()}); }
-    template <class E>
-    void choice(const char* key, E& v, std::initializer_list<std::pair<const char*, E>> options, const char*) {
+    template <class E> void choice(const char* key, E& v, std::initializer_list<std::pair<const char*, E>> options, const char*) {
         for (const auto& o : options)
             if (o.second == v) out_[key] = o.first;
     }
-    template <class G>
-    void group(const char* key, G& g) {
+    template <class G> void group(const char* key, G& g) {
         nlohmann::ordered_json sub = nlohmann::ordered_json::object();
         FieldWriter w(sub);
         g.fields(w);
@@ -315,12 +315,16 @@ public:
         for (auto& d : checkArea(a, jsonPathJoin(path_, key))) errs_.push_back(std::move(d));
     }
     void place(const char* key, Vec2& point, std::optional<Area>& area, const char* help) {
-        if (area) this->area(key, *area, help);
-        else vec(key, point, help);
+        if (area)
+            this->area(key, *area, help);
+        else
+            vec(key, point, help);
     }
     void goal(const char* key, GoalArea& g) {
-        if (g.isArea) area(key, g.area, "");
-        else group(key, g);
+        if (g.isArea)
+            area(key, g.area, "");
+        else
+            group(key, g);
     }
     void num(const char* key, double& v, Range r, const char*) {
         if (!std::isfinite(v)) return add(key, "must be a finite number");
@@ -332,11 +336,9 @@ public:
     }
     void integer(const char* key, int& v, int lo, int hi, const char*) {
         if (v < lo || v > hi)
-            add(key, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", found " +
-                         std::to_string(v));
+            add(key, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", found " + std::to_string(v));
     }
-    template <class T>
-    void count(const char* key, T& v, T lo, T hi, const char*) {
+    template <class T> void count(const char* key, T& v, T lo, T hi, const char*) {
         if (v < lo || v > hi)
             add(key, "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", found " + std::to_string(v));
     }
@@ -348,10 +350,8 @@ public:
     void vec(const char* key, Vec2& v, const char*) {
         if (!isFinite(v)) add(key, "must hold finite numbers");
     }
-    template <class E>
-    void choice(const char*, E&, std::initializer_list<std::pair<const char*, E>>, const char*) {}
-    template <class G>
-    void group(const char* key, G& g) {
+    template <class E> void choice(const char*, E&, std::initializer_list<std::pair<const char*, E>>, const char*) {}
+    template <class G> void group(const char* key, G& g) {
         RangeChecker sub(jsonPathJoin(path_, key), errs_);
         g.fields(sub);
     }
@@ -366,6 +366,5 @@ private:
     std::string path_;
     std::vector<Diagnostic>& errs_;
 };
-
 
 }  // namespace seeker

@@ -19,8 +19,7 @@ namespace {
 
 ojson vecJson(const Vec2& v) { return ojson::array({v.x(), v.y()}); }
 
-void readObstacle(const json& v, const std::string& path, std::vector<Diagnostic>& errs, std::vector<Obstacle>& out,
-                  int version) {
+void readObstacle(const json& v, const std::string& path, std::vector<Diagnostic>& errs, std::vector<Obstacle>& out, int version) {
     auto fail = [&](const std::string& p, const std::string& m) {
         Diagnostic d;
         d.path = p;
@@ -62,8 +61,7 @@ void readObstacle(const json& v, const std::string& path, std::vector<Diagnostic
         const std::string pp = jsonPathJoin(path, "points");
         if (!pts->is_array()) return fail(pp, "must be an array of [x, y] points, found " + typeName(*pts));
         const size_t limit = version >= 2 ? ScenarioLimits::maxPolygonPointsV2 : ScenarioLimits::maxPolygonPoints;
-        if (pts->size() > limit)
-            return fail(pp, "has " + std::to_string(pts->size()) + " points, more than the limit of " + std::to_string(limit));
+        if (pts->size() > limit) return fail(pp, "has " + std::to_string(pts->size()) + " points, more than the limit of " + std::to_string(limit));
         for (size_t i = 0; i < pts->size(); ++i) {
             Vec2 q;
             if (!FieldReader::readVec((*pts)[i], q)) fail(jsonPathIndex(pp, i), "must be an array of two numbers [x, y]");
@@ -81,8 +79,8 @@ void readObstacles(FieldReader& r, std::vector<Diagnostic>& errs, std::vector<Ob
     if (!obs->is_array()) {
         r.error("obstacles", "must be an array of obstacles, found " + typeName(*obs));
     } else if (obs->size() > ScenarioLimits::maxObstacles) {
-        r.error("obstacles", "has " + std::to_string(obs->size()) + " obstacles, more than the limit of " +
-                                 std::to_string(ScenarioLimits::maxObstacles));
+        r.error("obstacles",
+                "has " + std::to_string(obs->size()) + " obstacles, more than the limit of " + std::to_string(ScenarioLimits::maxObstacles));
     } else {
         for (size_t i = 0; i < obs->size(); ++i) readObstacle((*obs)[i], jsonPathIndex("obstacles", i), errs, out, version);
     }
@@ -174,8 +172,7 @@ Loaded<Scenario> parseScenario(std::string_view text, const std::string& label, 
     const json& root = doc.root;
     if (!root.is_object()) return fail("", "not a Seeker scenario: expected a JSON object at the top level, found " + typeName(root));
     auto f = root.find("format");
-    if (f == root.end())
-        return fail("", std::string("not a Seeker scenario: missing \"format\": \"") + kScenarioFormat + "\"");
+    if (f == root.end()) return fail("", std::string("not a Seeker scenario: missing \"format\": \"") + kScenarioFormat + "\"");
     if (!f->is_string() || f->get<std::string>() != kScenarioFormat)
         return fail("format", std::string("is ") + f->dump() + ", expected \"" + kScenarioFormat + "\"");
     auto v = root.find("version");
@@ -183,8 +180,8 @@ Loaded<Scenario> parseScenario(std::string_view text, const std::string& label, 
     if (!v->is_number_integer()) return fail("version", "must be an integer, found " + v->dump());
     const long long ver = v->get<long long>();
     if (ver > kScenarioVersion)
-        return fail("version", "version " + std::to_string(ver) + " is newer than this Seeker reads (up to " +
-                                   std::to_string(kScenarioVersion) + "); update Seeker to open it");
+        return fail("version", "version " + std::to_string(ver) + " is newer than this Seeker reads (up to " + std::to_string(kScenarioVersion) +
+                                   "); update Seeker to open it");
     std::optional<Scenario> s;
     switch (ver) {
         case 1: s = loadV1(root, out.errors); break;
@@ -301,9 +298,12 @@ std::string prettyJson(const ojson& j) {
     for (size_t i = 0; i < out.size(); ++i) {
         const char c = out[i];
         if (inString) {
-            if (escaped) escaped = false;
-            else if (c == '\\') escaped = true;
-            else if (c == '"') inString = false;
+            if (escaped)
+                escaped = false;
+            else if (c == '\\')
+                escaped = true;
+            else if (c == '"')
+                inString = false;
         } else if (c == '"') {
             inString = true;
         }

@@ -36,8 +36,7 @@ void checkObstacle(const Obstacle& o, size_t i, std::vector<Diagnostic>& errs) {
         if (!std::isfinite(c->radius) || c->radius <= 0) add(errs, p + ".radius", "must be > 0, found " + fmtNumber(c->radius));
     } else if (auto r = std::get_if<RectObstacle>(&o)) {
         if (!isFinite(r->center)) add(errs, p + ".center", "must hold finite numbers");
-        if (!isFinite(r->halfSize) || r->halfSize.x() <= 0 || r->halfSize.y() <= 0)
-            add(errs, p + ".half_size", "must be > 0 in both directions");
+        if (!isFinite(r->halfSize) || r->halfSize.x() <= 0 || r->halfSize.y() <= 0) add(errs, p + ".half_size", "must be > 0 in both directions");
         if (!std::isfinite(r->angle)) add(errs, p + ".angle", "must be a finite number");
     } else {
         const auto& pts = std::get<PolygonObstacle>(o).points;
@@ -83,8 +82,9 @@ void checkText(const std::string& text, const char* path, bool multiline, std::v
         if ((c < 0x20 || c == 0x7f) && !(multiline && (c == '\n' || c == '\t'))) {
             char code[8];
             std::snprintf(code, sizeof code, "U+%04X", unsigned(c));
-            add(errs, path, std::string("holds the control character ") + code + " at byte " + std::to_string(i) +
-                                (multiline ? ": only line breaks and tabs may stand in it" : ": a name is one line of printable text"));
+            add(errs, path,
+                std::string("holds the control character ") + code + " at byte " + std::to_string(i) +
+                    (multiline ? ": only line breaks and tabs may stand in it" : ": a name is one line of printable text"));
             return;
         }
     }
@@ -124,8 +124,9 @@ bool checkAreaPlace(Checked& c, const World& world, const Area& a, const std::st
     if (c.rules < 2) return true;  // version 1: the start zone must be clear of obstacles instead
     const double free = freeArea(world, a, margin);
     if (free < kMinFreeArea) {
-        add(c.errs, path, "has " + fmtNumber(free) + " unit^2 free of obstacles (kept " + fmtNumber(margin) + " away, " + marginName +
-                              "), less than the " + fmtNumber(kMinFreeArea) + " unit^2 needed",
+        add(c.errs, path,
+            "has " + fmtNumber(free) + " unit^2 free of obstacles (kept " + fmtNumber(margin) + " away, " + marginName + "), less than the " +
+                fmtNumber(kMinFreeArea) + " unit^2 needed",
             "obstacles");
         return false;
     }
@@ -193,9 +194,9 @@ void checkRoutes(Checked& c, const World& world) {
         }
     }
     if (!connected)
-        add(c.errs, "goal", std::string("no obstacle-free route from ") + (c.rules < 2 ? "start_zone" : "the prior area") +
-                                " to the goal area (obstacles inflated by targets.route.clearance = " +
-                                fmtNumber(s.targets.route.clearance) + ")",
+        add(c.errs, "goal",
+            std::string("no obstacle-free route from ") + (c.rules < 2 ? "start_zone" : "the prior area") +
+                " to the goal area (obstacles inflated by targets.route.clearance = " + fmtNumber(s.targets.route.clearance) + ")",
             "obstacles");
 }
 
@@ -211,8 +212,8 @@ std::vector<Diagnostic> validateScenario(const Scenario& s, int rules) {
         if (!insideWorld(obstacleBounds(s.obstacles[i]), s)) add(errs, obstaclePath(i), "lies (partly) outside the world " + c.worldText);
     const double cell = s.targets.route.gridCell;
     if (std::ceil(X / cell) * std::ceil(Y / cell) > double(ScenarioLimits::maxRouteGridCells))
-        add(errs, "targets.route.grid_cell", "too fine for this world: over " +
-                                                 std::to_string(ScenarioLimits::maxRouteGridCells) + " cells; use a larger cell");
+        add(errs, "targets.route.grid_cell",
+            "too fine for this world: over " + std::to_string(ScenarioLimits::maxRouteGridCells) + " cells; use a larger cell");
     if (!errs.empty()) return errs;
 
     World world(s);
@@ -245,7 +246,8 @@ std::vector<Diagnostic> validateVersion1Rules(const Scenario& s, bool placement)
     for (size_t i = 0; i < s.obstacles.size(); ++i) {
         const auto* pg = std::get_if<PolygonObstacle>(&s.obstacles[i]);
         if (pg && pg->points.size() >= 3 && !isConvexPolygon(pg->points))
-            add(errs, obstaclePath(i) + ".points", "the polygon must be convex, without repeated or collinear points (version 1 files; version 2 allows any simple polygon)");
+            add(errs, obstaclePath(i) + ".points",
+                "the polygon must be convex, without repeated or collinear points (version 1 files; version 2 allows any simple polygon)");
     }
     if (!placement || !errs.empty()) return errs;
     const Area& z = s.targets.prior;

@@ -96,8 +96,8 @@ std::string Detector::occlusionText() const {
 std::string Detector::confidenceText() const {
     char visit[32];
     std::snprintf(visit, sizeof visit, "%.4g", visitDistance());
-    return "D = " + fmtNumber(c_.k) + " / max(d, " + fmtNumber(c_.d0) + ")^4 within r = " + fmtNumber(c_.foRadius) + "; visit at D >= " +
-           fmtNumber(c_.dMin) + " (d <= " + visit + ")";
+    return "D = " + fmtNumber(c_.k) + " / max(d, " + fmtNumber(c_.d0) + ")^4 within r = " + fmtNumber(c_.foRadius) +
+           "; visit at D >= " + fmtNumber(c_.dMin) + " (d <= " + visit + ")";
 }
 
 }  // namespace seeker

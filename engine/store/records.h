@@ -29,14 +29,14 @@ enum class Series : int {
     ActorLoss,
     Epsilon,
     StepsPerSecond,
-    EvalSuccess,          // % of targets visited in an evaluation
-    EvalEpisodeSuccess,   // % of evaluation episodes with every target visited
+    EvalSuccess,         // % of targets visited in an evaluation
+    EvalEpisodeSuccess,  // % of evaluation episodes with every target visited
     EvalSteps,
     EvalHits,
-    TrainingFoundShare,   // the generalist's collector: moving average of targets found (%)
-    DemoShare,            // the share of episodes its teacher flies (%)
+    TrainingFoundShare,  // the generalist's collector: moving average of targets found (%)
+    DemoShare,           // the share of episodes its teacher flies (%)
     ImitationLoss,
-    EvalFoundAll,         // the generalist's validation: found-all %
+    EvalFoundAll,  // the generalist's validation: found-all %
     EvalMedianSteps,
     Count
 };

@@ -147,11 +147,26 @@ public:
     Stmt(sqlite3* db, const char* sql) { rc_ = sqlite3_prepare_v2(db, sql, -1, &s_, nullptr); }
     ~Stmt() { sqlite3_finalize(s_); }
     bool ok() const { return rc_ == SQLITE_OK; }
-    Stmt& bind(int i, int64_t v) { sqlite3_bind_int64(s_, i, v); return *this; }
-    Stmt& bind(int i, double v) { sqlite3_bind_double(s_, i, v); return *this; }
-    Stmt& bind(int i, const std::string& v) { sqlite3_bind_text(s_, i, v.data(), int(v.size()), SQLITE_TRANSIENT); return *this; }
-    Stmt& bindNull(int i) { sqlite3_bind_null(s_, i); return *this; }
-    Stmt& bindBlob(int i, const std::string& v) { sqlite3_bind_blob(s_, i, v.data(), int(v.size()), SQLITE_TRANSIENT); return *this; }
+    Stmt& bind(int i, int64_t v) {
+        sqlite3_bind_int64(s_, i, v);
+        return *this;
+    }
+    Stmt& bind(int i, double v) {
+        sqlite3_bind_double(s_, i, v);
+        return *this;
+    }
+    Stmt& bind(int i, const std::string& v) {
+        sqlite3_bind_text(s_, i, v.data(), int(v.size()), SQLITE_TRANSIENT);
+        return *this;
+    }
+    Stmt& bindNull(int i) {
+        sqlite3_bind_null(s_, i);
+        return *this;
+    }
+    Stmt& bindBlob(int i, const std::string& v) {
+        sqlite3_bind_blob(s_, i, v.data(), int(v.size()), SQLITE_TRANSIENT);
+        return *this;
+    }
     std::string blob(int c) const {
         const void* b = sqlite3_column_blob(s_, c);
         return b ? std::string(static_cast<const char*>(b), size_t(sqlite3_column_bytes(s_, c))) : std::string();
@@ -188,6 +203,25 @@ std::string explain(sqlite3* db, int rc) {
         case SQLITE_CANTOPEN: return "cannot open the file (" + detail + ")";
         case SQLITE_IOERR: return "input/output error (" + detail + ")";
         default: return detail;
+    }
+}
+
+// What kind of failure a SQLite result code is.
+ErrorKind errorKindOf(int rc) {
+    switch (rc & 0xff) {
+        case SQLITE_FULL: return ErrorKind::NoSpace;
+        case SQLITE_READONLY: return ErrorKind::ReadOnly;
+        case SQLITE_BUSY:
+        case SQLITE_LOCKED: return ErrorKind::Busy;
+        case SQLITE_NOTADB:
+        case SQLITE_CORRUPT: return ErrorKind::Damaged;
+        case SQLITE_CANTOPEN:
+        case SQLITE_IOERR: return ErrorKind::Io;
+        case SQLITE_CONSTRAINT:
+        case SQLITE_MISMATCH:
+        case SQLITE_TOOBIG: return ErrorKind::BadInput;
+        case SQLITE_INTERRUPT: return ErrorKind::Cancelled;
+        default: return ErrorKind::Internal;
     }
 }
 
@@ -230,7 +264,8 @@ std::string uriPath(const std::string& path) {
     }
     std::string out;
     for (unsigned char c : abs) {
-        if (std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') out += char(c);
+        if (std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~')
+            out += char(c);
         else {
             char buf[4];
             std::snprintf(buf, sizeof buf, "%%%02X", c);
@@ -343,8 +378,8 @@ std::unique_ptr<Store> Store::open(const std::string& path, Mode mode, std::stri
     }
     if (mode == Mode::ReadOnly) {
         if (version < kSchemaVersion) {
-            error = path + ": schema version " + std::to_string(version) + " is older than this Seeker's (" +
-                    std::to_string(kSchemaVersion) + "); open it once for writing to upgrade it";
+            error = path + ": schema version " + std::to_string(version) + " is older than this Seeker's (" + std::to_string(kSchemaVersion) +
+                    "); open it once for writing to upgrade it";
             return nullptr;
         }
         return s;
@@ -365,7 +400,7 @@ std::unique_ptr<Store> Store::open(const std::string& path, Mode mode, std::stri
             if (Status e = s->exec(migrations()[size_t(v)]); !e) return e;
             {
                 Stmt fk(s->db_, "PRAGMA foreign_key_check");
-                if (fk.step() == SQLITE_ROW) return Status::failure("the upgrade would break a reference between tables");
+                if (fk.step() == SQLITE_ROW) return Status::failure("the upgrade would break a reference between tables", ErrorKind::Damaged);
             }
             return s->exec(("PRAGMA user_version = " + std::to_string(v + 1)).c_str());
         });
@@ -400,14 +435,15 @@ int Store::schemaVersion() const {
 }
 
 Status Store::fail(const char* what) const {
-    return Status::failure(path_ + ": " + what + ": " + explain(db_, sqlite3_extended_errcode(db_)));
+    const int rc = sqlite3_extended_errcode(db_);
+    return Status::failure(path_ + ": " + what + ": " + explain(db_, rc), errorKindOf(rc));
 }
 
 Status Store::exec(const char* sql) {
     char* msg = nullptr;
     const int rc = sqlite3_exec(db_, sql, nullptr, nullptr, &msg);
     sqlite3_free(msg);
-    if (rc != SQLITE_OK) return Status::failure(path_ + ": " + explain(db_, rc));
+    if (rc != SQLITE_OK) return Status::failure(path_ + ": " + explain(db_, rc), errorKindOf(rc));
     return {};
 }
 
@@ -438,8 +474,10 @@ Status Store::beginRun(RunKind kind, int64_t scenarioId, int64_t seed, const std
                  "INSERT INTO runs (kind, status, scenario_id, seed, program_version, config, pid, host) "
                  "VALUES (?1, 'running', ?2, ?3, ?4, ?5, ?6, ?7)");
         ins.bind(1, std::string(runKindName(kind)));
-        if (scenarioId > 0) ins.bind(2, scenarioId);
-        else ins.bindNull(2);
+        if (scenarioId > 0)
+            ins.bind(2, scenarioId);
+        else
+            ins.bindNull(2);
         ins.bind(3, seed).bind(4, std::string(SEEKER_VERSION)).bind(5, configJson).bind(6, int64_t(::getpid())).bind(7, hostName());
         if (ins.step() != SQLITE_DONE) return fail("recording the run");
         runId = sqlite3_last_insert_rowid(db_);
@@ -449,11 +487,12 @@ Status Store::beginRun(RunKind kind, int64_t scenarioId, int64_t seed, const std
 
 Status Store::finishRun(int64_t runId, RunStatus status, const std::string& message) {
     return inTransaction([&]() -> Status {
-        Stmt up(db_,
-                "UPDATE runs SET status = ?1, message = ?2, finished_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ?3");
+        Stmt up(db_, "UPDATE runs SET status = ?1, message = ?2, finished_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ?3");
         up.bind(1, std::string(runStatusName(status)));
-        if (message.empty()) up.bindNull(2);
-        else up.bind(2, message);
+        if (message.empty())
+            up.bindNull(2);
+        else
+            up.bind(2, message);
         up.bind(3, runId);
         if (up.step() != SQLITE_DONE) return fail("finishing the run");
         return {};
@@ -545,26 +584,30 @@ RunRecord readRun(const Stmt& q) {
 }
 }  // namespace
 
-
 namespace {
 
 // One run of the attached database "other" copied into main, with its children; newId set.
 Status copyRun(sqlite3* db, int64_t oldId, const std::string& tag, int64_t& newId) {
-    auto failed = [&](const char* what) { return Status::failure(std::string("merging ") + what + ": " + sqlite3_errmsg(db)); };
-    Stmt run(db, "INSERT INTO main.runs (kind, status, scenario_id, seed, started_at, finished_at, program_version, config, message, pid, host, label) "
-                 "SELECT r.kind, r.status, (SELECT m.id FROM main.scenarios m JOIN other.scenarios o ON o.hash = m.hash WHERE o.id = r.scenario_id), "
-                 "r.seed, r.started_at, r.finished_at, r.program_version, r.config, r.message, NULL, r.host, r.label FROM other.runs r WHERE r.id = ?1");
+    auto failed = [&](const char* what) {
+        return Status::failure(std::string("merging ") + what + ": " + sqlite3_errmsg(db), errorKindOf(sqlite3_extended_errcode(db)));
+    };
+    Stmt run(db,
+             "INSERT INTO main.runs (kind, status, scenario_id, seed, started_at, finished_at, program_version, config, message, pid, host, label) "
+             "SELECT r.kind, r.status, (SELECT m.id FROM main.scenarios m JOIN other.scenarios o ON o.hash = m.hash WHERE o.id = r.scenario_id), "
+             "r.seed, r.started_at, r.finished_at, r.program_version, r.config, r.message, NULL, r.host, r.label FROM other.runs r WHERE r.id = ?1");
     run.bind(1, oldId);
     if (run.step() != SQLITE_DONE) return failed("a run");
     newId = sqlite3_last_insert_rowid(db);
     const char* children[] = {
         "INSERT INTO main.params (run_id, key, value) SELECT ?2, key, value FROM other.params WHERE run_id = ?1",
-        "INSERT INTO main.metric_series (run_id, key, step, value, special) SELECT ?2, key, step, value, special FROM other.metric_series WHERE run_id = ?1",
+        "INSERT INTO main.metric_series (run_id, key, step, value, special) SELECT ?2, key, step, value, special FROM other.metric_series WHERE "
+        "run_id = ?1",
         "INSERT INTO main.episodes (run_id, planner, episode_index, seed, metrics) SELECT ?2, planner, episode_index, seed, metrics "
         "FROM other.episodes WHERE run_id = ?1 ORDER BY id",
         "INSERT INTO main.trajectories (episode_id, data) SELECT n.id, t.data FROM other.trajectories t JOIN other.episodes o ON o.id = t.episode_id "
         "JOIN main.episodes n ON n.run_id = ?2 AND n.planner = o.planner AND n.episode_index = o.episode_index WHERE o.run_id = ?1",
-        "INSERT INTO main.artifacts (run_id, kind, path, sha256, created_at) SELECT ?2, kind, path, sha256, created_at FROM other.artifacts WHERE run_id = ?1"};
+        "INSERT INTO main.artifacts (run_id, kind, path, sha256, created_at) SELECT ?2, kind, path, sha256, created_at FROM other.artifacts WHERE "
+        "run_id = ?1"};
     for (const char* sql : children) {
         Stmt c(db, sql);
         c.bind(1, oldId).bind(2, newId);
@@ -581,15 +624,16 @@ Status copyRun(sqlite3* db, int64_t oldId, const std::string& tag, int64_t& newI
 Status Store::mergeRunsFrom(const std::string& otherPath, const std::string& tag, int& runsMerged, bool& alreadyMerged) {
     runsMerged = 0;
     alreadyMerged = false;
-    if (mode_ != Mode::ReadWrite) return Status::failure(path_ + " is open read-only");
+    if (mode_ != Mode::ReadWrite) return Status::failure(path_ + " is open read-only", ErrorKind::ReadOnly);
     std::string err;
     {
         // The other database checked as any database is: readable, intact, this schema.
         auto other = Store::open(otherPath, Mode::ReadOnly, err);
-        if (!other) return Status::failure(err);
+        if (!other) return Status::failure(err, ErrorKind::BadInput);
         if (other->schemaVersion() != kSchemaVersion)
             return Status::failure(otherPath + " has schema version " + std::to_string(other->schemaVersion()) + ", this Seeker " +
-                                   std::to_string(kSchemaVersion) + ": open it with this Seeker first");
+                                       std::to_string(kSchemaVersion) + ": open it with this Seeker first",
+                                   ErrorKind::Unsupported);
     }
     {
         Stmt seen(db_, "SELECT 1 FROM params WHERE key = 'origin' AND value = ?1 LIMIT 1");
@@ -603,8 +647,9 @@ Status Store::mergeRunsFrom(const std::string& otherPath, const std::string& tag
     attach.bind(1, otherPath);
     if (attach.step() != SQLITE_DONE) return fail("attaching the database to merge");
     Status st = inTransaction([&]() -> Status {
-        if (Status s = exec("INSERT INTO main.scenarios (hash, name, content, created_at) SELECT hash, name, content, created_at FROM other.scenarios "
-                            "WHERE true ON CONFLICT (hash) DO NOTHING");
+        if (Status s =
+                exec("INSERT INTO main.scenarios (hash, name, content, created_at) SELECT hash, name, content, created_at FROM other.scenarios "
+                     "WHERE true ON CONFLICT (hash) DO NOTHING");
             !s)
             return s;
         std::vector<int64_t> ids;
@@ -702,9 +747,8 @@ std::optional<std::string> Store::scenarioContent(int64_t scenarioId) const {
     return std::nullopt;
 }
 
-Status Store::saveToLibrary(const std::string& name, const std::string& hash, const std::string& content, const std::string& thumbnail,
-                            int64_t& id) {
-    if (name.empty()) return Status::failure(path_ + ": a library entry needs a name");
+Status Store::saveToLibrary(const std::string& name, const std::string& hash, const std::string& content, const std::string& thumbnail, int64_t& id) {
+    if (name.empty()) return Status::failure(path_ + ": a library entry needs a name", ErrorKind::BadInput);
     return inTransaction([&]() -> Status {
         Stmt ins(db_, "INSERT INTO scenarios (hash, name, content) VALUES (?1, ?2, ?3) ON CONFLICT (hash) DO NOTHING");
         ins.bind(1, hash).bind(2, name).bind(3, content);
@@ -757,16 +801,16 @@ std::optional<std::string> Store::libraryContent(int64_t entryId) const {
 }
 
 Status Store::renameLibraryEntry(int64_t entryId, const std::string& name) {
-    if (name.empty()) return Status::failure(path_ + ": a library entry needs a name");
+    if (name.empty()) return Status::failure(path_ + ": a library entry needs a name", ErrorKind::BadInput);
     return inTransaction([&]() -> Status {
         Stmt up(db_, "UPDATE library SET name = ?1, modified_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ?2");
         up.bind(1, name).bind(2, entryId);
         if (up.step() != SQLITE_DONE) {
             if ((sqlite3_extended_errcode(db_) & 0xff) == SQLITE_CONSTRAINT)
-                return Status::failure("a scenario named \"" + name + "\" is already in the library");
+                return Status::failure("a scenario named \"" + name + "\" is already in the library", ErrorKind::BadInput);
             return fail("renaming");
         }
-        if (sqlite3_changes(db_) == 0) return Status::failure("no library entry " + std::to_string(entryId));
+        if (sqlite3_changes(db_) == 0) return Status::failure("no library entry " + std::to_string(entryId), ErrorKind::NotFound);
         return {};
     });
 }
@@ -777,10 +821,10 @@ Status Store::duplicateLibraryEntry(int64_t entryId, const std::string& name, in
         ins.bind(1, name).bind(2, entryId);
         if (ins.step() != SQLITE_DONE) {
             if ((sqlite3_extended_errcode(db_) & 0xff) == SQLITE_CONSTRAINT)
-                return Status::failure("a scenario named \"" + name + "\" is already in the library");
+                return Status::failure("a scenario named \"" + name + "\" is already in the library", ErrorKind::BadInput);
             return fail("duplicating");
         }
-        if (sqlite3_changes(db_) == 0) return Status::failure("no library entry " + std::to_string(entryId));
+        if (sqlite3_changes(db_) == 0) return Status::failure("no library entry " + std::to_string(entryId), ErrorKind::NotFound);
         newId = sqlite3_last_insert_rowid(db_);
         return {};
     });

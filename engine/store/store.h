@@ -12,19 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "store/records.h"
 
 struct sqlite3;
 struct sqlite3_stmt;
 
 namespace seeker {
-
-struct Status {
-    bool ok = true;
-    std::string error;
-    static Status failure(std::string e) { return {false, std::move(e)}; }
-    explicit operator bool() const { return ok; }
-};
 
 struct RunRecord {
     int64_t id = 0;

@@ -50,12 +50,9 @@ void removeStaleWork(const SweepSpec& spec, const SweepCell& cell) {
 
 ojson metricsJson(const EvalResult& r) {
     const EvalSummary s = r.summary();
-    return {{"planner", r.planner},
-            {"found_all", s.episodeSuccessRate.mean},
-            {"success", s.successRate.mean},
-            {"steps", s.steps.mean},
-            {"path", s.pathLength.mean},
-            {"hits", s.obstacleHits.mean}};
+    return {{"planner", r.planner},          {"found_all", s.episodeSuccessRate.mean},
+            {"success", s.successRate.mean}, {"steps", s.steps.mean},
+            {"path", s.pathLength.mean},     {"hits", s.obstacleHits.mean}};
 }
 
 // The trained policy and the sweep's planners on the same evaluation seeds, recorded as one run.
@@ -86,7 +83,8 @@ void retargetPaths(const std::string& db, const std::string& from, const std::st
     sqlite3* h = nullptr;
     if (sqlite3_open(db.c_str(), &h) == SQLITE_OK) {
         sqlite3_stmt* st = nullptr;
-        for (const char* sql : {"UPDATE params SET value = replace(value, ?1, ?2) WHERE key = 'checkpoint'", "UPDATE artifacts SET path = replace(path, ?1, ?2)"}) {
+        for (const char* sql :
+             {"UPDATE params SET value = replace(value, ?1, ?2) WHERE key = 'checkpoint'", "UPDATE artifacts SET path = replace(path, ?1, ?2)"}) {
             if (sqlite3_prepare_v2(h, sql, -1, &st, nullptr) != SQLITE_OK) continue;
             sqlite3_bind_text(st, 1, from.c_str(), -1, SQLITE_TRANSIENT);
             sqlite3_bind_text(st, 2, to.c_str(), -1, SQLITE_TRANSIENT);
@@ -126,10 +124,16 @@ bool runSweepCell(const SweepSpec& spec, const SweepCell& cell, std::string& err
     const double evalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - trainSeconds;
     const std::string dir = cellDirectory(spec, cell);
     retargetPaths(work + "/cell.db", work, dir);
-    const ojson done = {{"format", "seeker-sweep-cell"}, {"version", 1},          {"key", cell.key},
-                        {"sweep", spec.name},            {"scenario", spec.scenarios[cell.scenario].name},
-                        {"seed", cell.seed},             {"overrides", spec.configs[cell.config]},
-                        {"train_seconds", trainSeconds}, {"eval_seconds", evalSeconds}, {"planners", planners}};
+    const ojson done = {{"format", "seeker-sweep-cell"},
+                        {"version", 1},
+                        {"key", cell.key},
+                        {"sweep", spec.name},
+                        {"scenario", spec.scenarios[cell.scenario].name},
+                        {"seed", cell.seed},
+                        {"overrides", spec.configs[cell.config]},
+                        {"train_seconds", trainSeconds},
+                        {"eval_seconds", evalSeconds},
+                        {"planners", planners}};
     if (!writeFileAtomic(work + "/done.json", done.dump(1) + "\n", error)) return false;
     // The cell appears whole or not at all; a cell finished meanwhile by another attempt stays.
     fs::rename(work, dir, ec);

@@ -15,8 +15,7 @@ struct Group {
     std::vector<std::string> order;                             // planners in cell order
 };
 
-template <class F>
-std::vector<double> column(const std::vector<CellMetrics>& ms, F f) {
+template <class F> std::vector<double> column(const std::vector<CellMetrics>& ms, F f) {
     std::vector<double> v;
     for (const auto& m : ms) v.push_back(f(m));
     return v;
@@ -74,12 +73,11 @@ SweepReport sweepReport(const SweepSpec& spec, const std::vector<SweepCell>& cel
         const auto& pol = g.byPlanner.at(g.order[0]);
         for (size_t i = 1; i < g.order.size(); ++i) {
             const auto& other = g.byPlanner.at(g.order[i]);
-            rep.improvements.push_back(
-                {g.scenario, g.overrides, g.order[0], g.order[i],
-                 probabilityOfImprovement(column(pol, [](const CellMetrics& m) { return m.foundAll; }),
-                                          column(other, [](const CellMetrics& m) { return m.foundAll; }), true),
-                 probabilityOfImprovement(column(pol, [](const CellMetrics& m) { return m.steps; }),
-                                          column(other, [](const CellMetrics& m) { return m.steps; }), false)});
+            rep.improvements.push_back({g.scenario, g.overrides, g.order[0], g.order[i],
+                                        probabilityOfImprovement(column(pol, [](const CellMetrics& m) { return m.foundAll; }),
+                                                                 column(other, [](const CellMetrics& m) { return m.foundAll; }), true),
+                                        probabilityOfImprovement(column(pol, [](const CellMetrics& m) { return m.steps; }),
+                                                                 column(other, [](const CellMetrics& m) { return m.steps; }), false)});
         }
     }
     return rep;
@@ -94,8 +92,8 @@ std::string sweepReportMarkdown(const SweepReport& r) {
       << kBootstrapResamples << " resamples, seed " << kBootstrapSeed << ").\n\n"
       << "| scenario | configuration | planner | seeds | found-all % | success % | steps | path | hits |\n|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& row : r.rows)
-        o << "| " << row.scenario << " | " << (row.overrides.empty() ? "base" : row.overrides) << " | " << row.planner << " | " << row.foundAll.n << " | "
-          << cell(row.foundAll, 1) << " | " << cell(row.success, 1) << " | " << cell(row.steps, 2) << " | " << cell(row.path, 2) << " | "
+        o << "| " << row.scenario << " | " << (row.overrides.empty() ? "base" : row.overrides) << " | " << row.planner << " | " << row.foundAll.n
+          << " | " << cell(row.foundAll, 1) << " | " << cell(row.success, 1) << " | " << cell(row.steps, 2) << " | " << cell(row.path, 2) << " | "
           << cell(row.hits, 2) << " |\n";
     if (!r.improvements.empty()) {
         o << "\nProbability of improvement P(policy beats planner) over pairs of training seeds (ties one half), with its 95 % bootstrap CI:\n\n"
@@ -112,7 +110,7 @@ namespace {
 nlohmann::ordered_json finite(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
 nlohmann::ordered_json intervalJson(const Interval& i) { return nlohmann::ordered_json::array({finite(i.lo), finite(i.hi)}); }
 nlohmann::ordered_json statJson(const SeedStatistics& s) {
-    return {{"seeds", s.n}, {"mean", finite(s.mean)}, {"mean_ci95", intervalJson(s.meanCi)}, {"median", finite(s.median)},
+    return {{"seeds", s.n},         {"mean", finite(s.mean)},           {"mean_ci95", intervalJson(s.meanCi)}, {"median", finite(s.median)},
             {"iqm", finite(s.iqm)}, {"iqm_ci95", intervalJson(s.iqmCi)}};
 }
 }  // namespace
@@ -127,14 +125,20 @@ nlohmann::ordered_json sweepReportJson(const SweepReport& r) {
     j["bootstrap"] = {{"resamples", kBootstrapResamples}, {"seed", kBootstrapSeed}};
     j["rows"] = nlohmann::ordered_json::array();
     for (const SweepRow& row : r.rows)
-        j["rows"].push_back({{"scenario", row.scenario}, {"configuration", row.overrides.empty() ? "base" : row.overrides},
-                             {"planner", row.planner}, {"found_all_percent", statJson(row.foundAll)},
-                             {"success_percent", statJson(row.success)}, {"steps", statJson(row.steps)},
-                             {"path", statJson(row.path)}, {"hits", statJson(row.hits)}});
+        j["rows"].push_back({{"scenario", row.scenario},
+                             {"configuration", row.overrides.empty() ? "base" : row.overrides},
+                             {"planner", row.planner},
+                             {"found_all_percent", statJson(row.foundAll)},
+                             {"success_percent", statJson(row.success)},
+                             {"steps", statJson(row.steps)},
+                             {"path", statJson(row.path)},
+                             {"hits", statJson(row.hits)}});
     j["improvements"] = nlohmann::ordered_json::array();
     for (const SweepImprovement& i : r.improvements)
-        j["improvements"].push_back({{"scenario", i.scenario}, {"configuration", i.overrides.empty() ? "base" : i.overrides},
-                                     {"policy", i.policy}, {"over", i.over},
+        j["improvements"].push_back({{"scenario", i.scenario},
+                                     {"configuration", i.overrides.empty() ? "base" : i.overrides},
+                                     {"policy", i.policy},
+                                     {"over", i.over},
                                      {"found_all", {{"probability", finite(i.foundAll.probability)}, {"ci95", intervalJson(i.foundAll.ci)}}},
                                      {"steps", {{"probability", finite(i.steps.probability)}, {"ci95", intervalJson(i.steps.ci)}}}});
     return j;

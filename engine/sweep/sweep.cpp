@@ -95,8 +95,8 @@ void readSeeds(Reader& r, const json& root, SweepSpec& s) {
     if (it == root.end()) return r.fail("training_seeds", "is missing: a list of seeds [1, 2, 3] or {\"first\": 1, \"count\": 10}");
     if (it->is_object()) {
         const auto first = it->find("first"), count = it->find("count");
-        if (first == it->end() || !isSeed(*first) || count == it->end() || !count->is_number_integer() ||
-            count->get<long long>() < 1 || count->get<long long>() > 100000)
+        if (first == it->end() || !isSeed(*first) || count == it->end() || !count->is_number_integer() || count->get<long long>() < 1 ||
+            count->get<long long>() > 100000)
             return r.fail("training_seeds", "must be {\"first\": SEED, \"count\": 1 to 100000}");
         for (long long k = 0; k < count->get<long long>(); ++k) s.trainingSeeds.push_back(uint64_t(first->get<long long>()) + uint64_t(k));
         return;
@@ -114,7 +114,8 @@ void readSeeds(Reader& r, const json& root, SweepSpec& s) {
         if (was != s.trainingSeeds.end())
             r.fail(path, "seed " + std::to_string(seed) + " is listed twice (also training_seeds[" + std::to_string(was - s.trainingSeeds.begin()) +
                              "]): each cell runs once");
-        else s.trainingSeeds.push_back(seed);
+        else
+            s.trainingSeeds.push_back(seed);
     }
 }
 
@@ -164,14 +165,19 @@ void readEvaluation(Reader& r, const json& root, SweepSpec& s) {
     if (it == root.end()) return;
     if (!it->is_object()) return r.fail("evaluation", "must be an object {\"episodes\", \"seed\", \"planners\"}");
     for (auto k = it->begin(); k != it->end(); ++k)
-        if (k.key() != "episodes" && k.key() != "seed" && k.key() != "planners") r.fail("evaluation." + k.key(), "unknown field (episodes, seed, planners)");
+        if (k.key() != "episodes" && k.key() != "seed" && k.key() != "planners")
+            r.fail("evaluation." + k.key(), "unknown field (episodes, seed, planners)");
     if (const auto e = it->find("episodes"); e != it->end()) {
-        if (!e->is_number_integer() || e->get<long long>() < 1 || e->get<long long>() > 100000) r.fail("evaluation.episodes", "must be 1 to 100000");
-        else s.evaluation.episodes = e->get<int>();
+        if (!e->is_number_integer() || e->get<long long>() < 1 || e->get<long long>() > 100000)
+            r.fail("evaluation.episodes", "must be 1 to 100000");
+        else
+            s.evaluation.episodes = e->get<int>();
     }
     if (const auto e = it->find("seed"); e != it->end()) {
-        if (!isSeed(*e)) r.fail("evaluation.seed", "must be a non-negative integer");
-        else s.evaluation.seed = uint64_t(e->get<long long>());
+        if (!isSeed(*e))
+            r.fail("evaluation.seed", "must be a non-negative integer");
+        else
+            s.evaluation.seed = uint64_t(e->get<long long>());
     }
     if (const auto e = it->find("planners"); e != it->end()) {
         if (!e->is_array()) return r.fail("evaluation.planners", "must be a list of planner names");
@@ -181,10 +187,12 @@ void readEvaluation(Reader& r, const json& root, SweepSpec& s) {
             bool known = false;
             for (const auto& n : plannerNames()) known = known || n == name;
             const std::string path = "evaluation.planners[" + std::to_string(i) + "]";
-            if (!known) r.fail(path, "unknown planner (available: " + plannerNameList() + ")");
+            if (!known)
+                r.fail(path, "unknown planner (available: " + plannerNameList() + ")");
             else if (std::find(s.evaluation.planners.begin(), s.evaluation.planners.end(), name) != s.evaluation.planners.end())
                 r.fail(path, "'" + name + "' is listed twice: each planner flies once");
-            else s.evaluation.planners.push_back(name);
+            else
+                s.evaluation.planners.push_back(name);
         }
     }
 }
@@ -208,8 +216,8 @@ std::vector<TrainConfig> parseConfigs(Reader& r, const SweepSpec& s, bool fromGr
         for (size_t k = 0; k < out.size(); ++k)
             if (trainConfigToJson(out[k]).dump() == same) {
                 r.fail(fromGrid ? std::string("grid") : "configs[" + std::to_string(i) + "]",
-                       "trains as " + (fromGrid ? "another combination" : "configs[" + std::to_string(k) + "]") + " does (" +
-                           s.configs[i].dump() + "): each cell runs once");
+                       "trains as " + (fromGrid ? "another combination" : "configs[" + std::to_string(k) + "]") + " does (" + s.configs[i].dump() +
+                           "): each cell runs once");
                 break;
             }
         out.push_back(*c.value);
@@ -239,7 +247,8 @@ Loaded<SweepSpec> loadSweepFile(const std::string& path) {
     } else if (!root.contains("version") || root["version"] != 1) {
         r.fail("version", "must be 1 (this Seeker reads sweep files of version 1)");
     } else {
-        static const char* known[] = {"format", "version", "name", "scenarios", "training_seeds", "train", "grid", "configs", "evaluation", "results"};
+        static const char* known[] = {"format", "version", "name",    "scenarios",  "training_seeds",
+                                      "train",  "grid",    "configs", "evaluation", "results"};
         for (auto it = root.begin(); it != root.end(); ++it)
             if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return it.key() == k; }) == std::end(known))
                 r.fail(it.key(), "unknown field");
@@ -248,7 +257,8 @@ Loaded<SweepSpec> loadSweepFile(const std::string& path) {
         readScenarios(r, root, dir, s);
         readSeeds(r, root, s);
         if (const auto t = root.find("train"); t != root.end()) {
-            if (!t->is_object()) r.fail("train", "must be an object of setting: value");
+            if (!t->is_object())
+                r.fail("train", "must be an object of setting: value");
             else
                 for (auto it = t->begin(); it != t->end(); ++it)
                     if (r.knownKey("train." + it.key(), it.key())) s.train[it.key()] = *it;
@@ -262,9 +272,12 @@ Loaded<SweepSpec> loadSweepFile(const std::string& path) {
             const std::string given = res->is_string() ? res->get<std::string>() : std::string();
             std::error_code ec;
             const fs::path resolved = given.empty() ? fs::path() : fs::absolute(resolve(dir.empty() ? "." : dir, given), ec).lexically_normal();
-            if (given.empty()) r.fail("results", "must be a folder name (relative to the sweep file), not empty");
-            else if (ec || resolved == resolved.root_path()) r.fail("results", "must not be the filesystem's root: give a folder of its own");
-            else s.resultsDir = resolve(dir, given);
+            if (given.empty())
+                r.fail("results", "must be a folder name (relative to the sweep file), not empty");
+            else if (ec || resolved == resolved.root_path())
+                r.fail("results", "must not be the filesystem's root: give a folder of its own");
+            else
+                s.resultsDir = resolve(dir, given);
         }
         if (out.errors.empty()) s.trainConfigs = parseConfigs(r, s, root.contains("grid"));
     }
@@ -290,10 +303,11 @@ std::vector<SweepCell> planSweep(const SweepSpec& spec) {
                 cell.train.seed = seed;
                 for (auto it = spec.configs[c].begin(); it != spec.configs[c].end(); ++it)
                     cell.overrides += (cell.overrides.empty() ? "" : ", ") + it.key() + "=" + (it->is_string() ? it->get<std::string>() : it->dump());
-                const ojson what = {{"cell", "seeker-sweep-cell/1"},
-                                    {"scenario", hash},
-                                    {"train", trainConfigToJson(cell.train)},
-                                    {"evaluation", {{"episodes", spec.evaluation.episodes}, {"seed", spec.evaluation.seed}, {"planners", spec.evaluation.planners}}}};
+                const ojson what = {
+                    {"cell", "seeker-sweep-cell/1"},
+                    {"scenario", hash},
+                    {"train", trainConfigToJson(cell.train)},
+                    {"evaluation", {{"episodes", spec.evaluation.episodes}, {"seed", spec.evaluation.seed}, {"planners", spec.evaluation.planners}}}};
                 cell.key = sha256Hex(what.dump()).substr(0, 16);
                 cells.push_back(std::move(cell));
             }

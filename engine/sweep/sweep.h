@@ -28,21 +28,21 @@ struct SweepEvaluation {
 };
 
 struct SweepSpec {
-    std::string file;         // the sweep file as given
+    std::string file;  // the sweep file as given
     std::string name;
     std::vector<std::string> scenarioFiles;  // resolved against the sweep file's folder
     std::vector<Scenario> scenarios;
     std::vector<uint64_t> trainingSeeds;
     nlohmann::ordered_json train = nlohmann::ordered_json::object();  // overrides for every cell
-    std::vector<nlohmann::ordered_json> configs;  // one override set per configuration (grid expanded)
-    std::vector<TrainConfig> trainConfigs;        // the same, read as the training reads them
+    std::vector<nlohmann::ordered_json> configs;                      // one override set per configuration (grid expanded)
+    std::vector<TrainConfig> trainConfigs;                            // the same, read as the training reads them
     SweepEvaluation evaluation;
-    std::string resultsDir;   // absolute or relative to the working directory
+    std::string resultsDir;  // absolute or relative to the working directory
 };
 
 struct SweepCell {
-    int index = 0;            // position in the plan
-    std::string key;          // 16 hex digits: what the cell computes
+    int index = 0;    // position in the plan
+    std::string key;  // 16 hex digits: what the cell computes
     size_t scenario = 0, config = 0;
     uint64_t seed = 0;
     TrainConfig train;
@@ -57,9 +57,9 @@ std::vector<SweepCell> planSweep(const SweepSpec& spec);
 
 // Where a cell's results go, and the files in it.
 std::string cellDirectory(const SweepSpec& spec, const SweepCell& cell);
-std::string cellDoneFile(const SweepSpec& spec, const SweepCell& cell);       // <dir>/done.json
-std::string cellDatabase(const SweepSpec& spec, const SweepCell& cell);       // <dir>/cell.db
-std::string cellAttemptsFile(const SweepSpec& spec, const SweepCell& cell);   // beside the folder: one line per attempt
+std::string cellDoneFile(const SweepSpec& spec, const SweepCell& cell);      // <dir>/done.json
+std::string cellDatabase(const SweepSpec& spec, const SweepCell& cell);      // <dir>/cell.db
+std::string cellAttemptsFile(const SweepSpec& spec, const SweepCell& cell);  // beside the folder: one line per attempt
 bool cellFinished(const SweepSpec& spec, const SweepCell& cell);
 
 // One cell run to its end: the training (its checkpoint and database in a temporary folder),

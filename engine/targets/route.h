@@ -16,12 +16,11 @@ public:
     // A route through the given waypoints; corners rounded over up to `smoothing` length,
     // each curve kept at least `margin` away from obstacles. fallbacks counts the corners
     // that had to be rounded tighter than asked.
-    static Route smoothed(const World& world, const std::vector<Vec2>& waypoints, double smoothing, double margin,
-                          int* fallbacks = nullptr);
+    static Route smoothed(const World& world, const std::vector<Vec2>& waypoints, double smoothing, double margin, int* fallbacks = nullptr);
     static Route polyline(std::vector<Vec2> points);
 
     double length() const { return cum_.empty() ? 0.0 : cum_.back(); }
-    Vec2 at(double s) const;  // by arc length, clamped to [0, length]
+    Vec2 at(double s) const;                                  // by arc length, clamped to [0, length]
     const std::vector<Vec2>& points() const { return pts_; }  // the dense polyline actually followed
     const std::vector<Vec2>& waypoints() const { return waypoints_; }
 

@@ -44,8 +44,7 @@ Vec2 TargetPlanner::sampleStart(Rng& rng, const std::vector<Vec2>& taken) {
 Vec2 TargetPlanner::snapFree(const Vec2& p, int component) const {
     Vec2 q(std::clamp(p.x(), 0.0, world_.width()), std::clamp(p.y(), 0.0, world_.height()));
     const int c = grid_->cellOf(q);
-    if (!grid_->blocked(c) && (component < 0 || grid_->component(c) == component) && world_.isFree(q, s_.targets.route.clearance))
-        return q;
+    if (!grid_->blocked(c) && (component < 0 || grid_->component(c) == component) && world_.isFree(q, s_.targets.route.clearance)) return q;
     const int f = grid_->nearestFree(q, component);
     return f >= 0 ? grid_->center(f) : q;
 }

@@ -191,8 +191,7 @@ int World::obstaclesCrossed(const Vec2& a, const Vec2& b) const {
     const bool shortRay = (b - a).norm() < kShortestBox2dRay;
     for (int idx : scratch_) {
         const Shape& s = shapes_[size_t(idx)];
-        if (signedDistance(s, a) <= 0 || signedDistance(s, b) <= 0 || (shortRay && sweepDisk(s, a, b - a, 0.0)))
-            cb.hits.push_back(idx);
+        if (signedDistance(s, a) <= 0 || signedDistance(s, b) <= 0 || (shortRay && sweepDisk(s, a, b - a, 0.0))) cb.hits.push_back(idx);
     }
     for (int& h : cb.hits) h = owner_[size_t(h)];  // pieces of one obstacle count once
     std::sort(cb.hits.begin(), cb.hits.end());
@@ -232,8 +231,7 @@ double latticeStep(const Aabb& b) {
     const double extent = std::max(1e-9, (b.hi.x() - b.lo.x()) * (b.hi.y() - b.lo.y()));
     return std::clamp(std::sqrt(extent / 40000.0), 0.05, 1e9);
 }
-template <class F>
-void forLattice(const Aabb& b, double h, F&& f) {
+template <class F> void forLattice(const Aabb& b, double h, F&& f) {
     for (double y = b.lo.y() + 0.5 * h; y < b.hi.y(); y += h)
         for (double x = b.lo.x() + 0.5 * h; x < b.hi.x(); x += h) f(Vec2(x, y));
 }

@@ -76,8 +76,7 @@ pyb::dict metricsDict(const EpisodeOutcome& o) {
 // The single environment's core: reset and step return what SearchEnv returns.
 class EnvCore {
 public:
-    EnvCore(const pyb::handle& source, const std::string& observation, const std::string& action, bool belief, bool infoBelief,
-            bool keepTrace)
+    EnvCore(const pyb::handle& source, const std::string& observation, const std::string& action, bool belief, bool infoBelief, bool keepTrace)
         : env_(sourceFrom(source, belief), observationFrom(observation), actionFrom(action)), infoBelief_(infoBelief) {
         env_.setKeepTrace(keepTrace);
     }
@@ -167,9 +166,8 @@ public:
         };
         for (size_t i = 0; i < e.targetCount(); ++i) mark(e.target(i), e.visited(i) ? 'v' : 'T');
         mark(e.uav(), 'U');
-        std::string out = "t=" + std::to_string(e.t()) + "/" + std::to_string(s.episode.maxSteps) + " visited " +
-                          std::to_string(e.visitedCount()) + "/" + std::to_string(e.targetCount()) + " hits " +
-                          std::to_string(e.obstacleHits()) + "\n";
+        std::string out = "t=" + std::to_string(e.t()) + "/" + std::to_string(s.episode.maxSteps) + " visited " + std::to_string(e.visitedCount()) +
+                          "/" + std::to_string(e.targetCount()) + " hits " + std::to_string(e.obstacleHits()) + "\n";
         out += "+" + std::string(size_t(columns), '-') + "+\n";
         for (const std::string& row : grid) out += "|" + row + "|\n";
         out += "+" + std::string(size_t(columns), '-') + "+\n";
@@ -367,26 +365,30 @@ void bindEnvironments(pyb::module_& m) {
         .def_property_readonly("levels", [](const RandomMissionFamily& f) { return std::make_pair(f.levelMin, f.levelMax); })
         .def_property_readonly("targets", [](const RandomMissionFamily& f) { return std::make_pair(f.targetsMin, f.targetsMax); })
         .def_property_readonly("world_size", [](const RandomMissionFamily& f) { return std::make_pair(f.worldMin, f.worldMax); })
-        .def("mission", [](const RandomMissionFamily& f, uint64_t episodeSeed) {
-            std::string error;
-            if (auto s = generateMission(f.configFor(episodeSeed), &error)) return std::move(*s);
-            throw EngineError{error};
-        }, pyb::arg("episode_seed"), "The mission an episode of this seed flies (its first try).")
+        .def(
+            "mission",
+            [](const RandomMissionFamily& f, uint64_t episodeSeed) {
+                std::string error;
+                if (auto s = generateMission(f.configFor(episodeSeed), &error)) return std::move(*s);
+                throw EngineError{error};
+            },
+            pyb::arg("episode_seed"), "The mission an episode of this seed flies (its first try).")
         .def("__repr__", [](const RandomMissionFamily& f) {
             return "<seeker.RandomMissions levels " + std::to_string(f.levelMin) + ".." + std::to_string(f.levelMax) + ", targets " +
                    std::to_string(f.targetsMin) + ".." + std::to_string(f.targetsMax) + ">";
         });
 
     pyb::class_<EnvCore> env(m, "_EnvCore");
-    env.def(pyb::init<const pyb::handle&, const std::string&, const std::string&, bool, bool, bool>(), pyb::arg("source"),
-            pyb::arg("observation"), pyb::arg("action"), pyb::arg("belief"), pyb::arg("info_belief"), pyb::arg("keep_trace"))
+    env.def(pyb::init<const pyb::handle&, const std::string&, const std::string&, bool, bool, bool>(), pyb::arg("source"), pyb::arg("observation"),
+            pyb::arg("action"), pyb::arg("belief"), pyb::arg("info_belief"), pyb::arg("keep_trace"))
         .def("reset", &EnvCore::reset, pyb::arg("seed"))
         .def("step", &EnvCore::step, pyb::arg("action"))
         .def("observation", &EnvCore::observation)
-        .def("belief", [](EnvCore& e) -> pyb::object {
-            if (!e.core().environment().belief()) return pyb::none();
-            return beliefArray(e.core());
-        })
+        .def("belief",
+             [](EnvCore& e) -> pyb::object {
+                 if (!e.core().environment().belief()) return pyb::none();
+                 return beliefArray(e.core());
+             })
         .def("_native_steps_per_second", &EnvCore::nativeStepsPerSecond, pyb::arg("seconds"), pyb::arg("seed"), pyb::arg("actions"))
         .def("render_rgb", &EnvCore::renderRgb, pyb::arg("max_side") = 480)
         .def("render_ansi", &EnvCore::renderAnsi, pyb::arg("columns") = 60)
@@ -412,15 +414,21 @@ void bindEnvironments(pyb::module_& m) {
         .def_property_readonly("observation_high", [](VectorCore& v) { return arrayOf(v.vec().at(0).observationBounds().high); })
         .def_property_readonly("action_low", [](VectorCore& v) { return v.vec().at(0).actionLow(); })
         .def_property_readonly("action_high", [](VectorCore& v) { return v.vec().at(0).actionHigh(); })
-        .def("reset", [](pyb::object self, const std::vector<uint64_t>& seeds, bool copy) { return self.cast<VectorCore&>().reset(seeds, copy, self); },
-             pyb::arg("seeds"), pyb::arg("copy"))
-        .def("step", [](pyb::object self, const pyb::handle& actions, bool copy) { return self.cast<VectorCore&>().step(actions, copy, self); },
-             pyb::arg("actions"), pyb::arg("copy"))
+        .def(
+            "reset",
+            [](pyb::object self, const std::vector<uint64_t>& seeds, bool copy) { return self.cast<VectorCore&>().reset(seeds, copy, self); },
+            pyb::arg("seeds"), pyb::arg("copy"))
+        .def(
+            "step", [](pyb::object self, const pyb::handle& actions, bool copy) { return self.cast<VectorCore&>().step(actions, copy, self); },
+            pyb::arg("actions"), pyb::arg("copy"))
         .def("belief", &VectorCore::beliefOf, pyb::arg("index"))
-        .def("scenario", [](VectorCore& v, int i) {
-            if (i < 0 || i >= v.size()) throw pyb::index_error("no sub-environment " + std::to_string(i));
-            return v.vec().at(i).scenario();
-        }, pyb::arg("index"));
+        .def(
+            "scenario",
+            [](VectorCore& v, int i) {
+                if (i < 0 || i >= v.size()) throw pyb::index_error("no sub-environment " + std::to_string(i));
+                return v.vec().at(i).scenario();
+            },
+            pyb::arg("index"));
 }
 
 }  // namespace seeker::py

@@ -190,21 +190,27 @@ void bindPlanners(pyb::module_& m) {
         .def_property_readonly("name", &BoundPolicy::name)
         .def_property_readonly("notice", &BoundPolicy::notice);
     // core: a SearchEnv's, or a VectorEnv's with the sub-environment's index.
-    m.def("_planner", [](pyb::object core, const std::string& name, int index) {
-        AgentEnvironment& a = agentOf(core, index);
-        return BoundPolicy(core, a, [name](const Environment& env) { return plannerOrThrow(name, env); });
-    }, pyb::arg("core"), pyb::arg("name"), pyb::arg("index") = -1);
-    m.def("_policy", [](pyb::object core, const pyb::object& path, int index) {
-        const std::string p = pyb::module_::import("os").attr("fspath")(path).cast<std::string>();
-        AgentEnvironment& a = agentOf(core, index);
-        return BoundPolicy(core, a, [p](const Environment& env) { return policyOrThrow(p, env); });
-    }, pyb::arg("core"), pyb::arg("path"), pyb::arg("index") = -1);
+    m.def(
+        "_planner",
+        [](pyb::object core, const std::string& name, int index) {
+            AgentEnvironment& a = agentOf(core, index);
+            return BoundPolicy(core, a, [name](const Environment& env) { return plannerOrThrow(name, env); });
+        },
+        pyb::arg("core"), pyb::arg("name"), pyb::arg("index") = -1);
+    m.def(
+        "_policy",
+        [](pyb::object core, const pyb::object& path, int index) {
+            const std::string p = pyb::module_::import("os").attr("fspath")(path).cast<std::string>();
+            AgentEnvironment& a = agentOf(core, index);
+            return BoundPolicy(core, a, [p](const Environment& env) { return policyOrThrow(p, env); });
+        },
+        pyb::arg("core"), pyb::arg("path"), pyb::arg("index") = -1);
     m.def("planner_names", &plannerNames, "Every planner the engine knows by name.");
-    m.def("evaluate", &evaluatePy, pyb::arg("scenario"), pyb::arg("planner"), pyb::kw_only(), pyb::arg("episodes") = 20,
-          pyb::arg("seed") = 1, pyb::arg("belief") = true,
+    m.def("evaluate", &evaluatePy, pyb::arg("scenario"), pyb::arg("planner"), pyb::kw_only(), pyb::arg("episodes") = 20, pyb::arg("seed") = 1,
+          pyb::arg("belief") = true,
           "Flies a planner (by name) or a trained policy (by path) on episodes seeds seed, seed + 1, ... as `seeker-cli evaluate` does.");
-    m.def("benchmark", &benchmarkPy, pyb::arg("scenario"), pyb::arg("planners"), pyb::kw_only(), pyb::arg("episodes") = 20,
-          pyb::arg("seed") = 1, pyb::arg("belief") = true,
+    m.def("benchmark", &benchmarkPy, pyb::arg("scenario"), pyb::arg("planners"), pyb::kw_only(), pyb::arg("episodes") = 20, pyb::arg("seed") = 1,
+          pyb::arg("belief") = true,
           "Every planner on the same seeds, one row each, the best that does not know everything named (as `seeker-cli benchmark`).");
 }
 

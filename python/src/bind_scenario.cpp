@@ -31,8 +31,8 @@ void registerErrors(pyb::module_& m) {
     gSeekerError = PyErr_NewExceptionWithDoc("seeker.SeekerError", "An engine operation failed; the message is the engine's sentence.",
                                              PyExc_RuntimeError, nullptr);
     PyObject* bases = PyTuple_Pack(2, gSeekerError, PyExc_ValueError);
-    gScenarioError = PyErr_NewExceptionWithDoc(
-        "seeker.ScenarioError", "A scenario is not valid; `diagnostics` lists the engine's FILE:LINE:COL lines.", bases, nullptr);
+    gScenarioError = PyErr_NewExceptionWithDoc("seeker.ScenarioError",
+                                               "A scenario is not valid; `diagnostics` lists the engine's FILE:LINE:COL lines.", bases, nullptr);
     Py_DECREF(bases);
     m.add_object("SeekerError", pyb::handle(gSeekerError));
     m.add_object("ScenarioError", pyb::handle(gScenarioError));
@@ -50,33 +50,32 @@ void registerErrors(pyb::module_& m) {
 namespace {
 pyb::object number(double v) { return pyb::float_(v); }
 
-template <class J>
-pyb::object convert(const J& j) {
+template <class J> pyb::object convert(const J& j) {
     switch (j.type()) {
-    case nlohmann::json::value_t::null: return pyb::none();
-    case nlohmann::json::value_t::boolean: return pyb::bool_(j.template get<bool>());
-    case nlohmann::json::value_t::number_integer: return pyb::int_(j.template get<int64_t>());
-    case nlohmann::json::value_t::number_unsigned: return pyb::int_(j.template get<uint64_t>());
-    case nlohmann::json::value_t::number_float: return number(j.template get<double>());
-    case nlohmann::json::value_t::string: {
-        // The store writes non-finite numbers as these strings (store/store.h).
-        const std::string s = j.template get<std::string>();
-        if (s == "nan") return number(std::numeric_limits<double>::quiet_NaN());
-        if (s == "inf") return number(std::numeric_limits<double>::infinity());
-        if (s == "-inf") return number(-std::numeric_limits<double>::infinity());
-        return pyb::str(s);
-    }
-    case nlohmann::json::value_t::array: {
-        pyb::list l;
-        for (const auto& v : j) l.append(convert(v));
-        return std::move(l);
-    }
-    case nlohmann::json::value_t::object: {
-        pyb::dict d;
-        for (auto it = j.begin(); it != j.end(); ++it) d[pyb::str(it.key())] = convert(it.value());
-        return std::move(d);
-    }
-    default: return pyb::none();
+        case nlohmann::json::value_t::null: return pyb::none();
+        case nlohmann::json::value_t::boolean: return pyb::bool_(j.template get<bool>());
+        case nlohmann::json::value_t::number_integer: return pyb::int_(j.template get<int64_t>());
+        case nlohmann::json::value_t::number_unsigned: return pyb::int_(j.template get<uint64_t>());
+        case nlohmann::json::value_t::number_float: return number(j.template get<double>());
+        case nlohmann::json::value_t::string: {
+            // The store writes non-finite numbers as these strings (store/store.h).
+            const std::string s = j.template get<std::string>();
+            if (s == "nan") return number(std::numeric_limits<double>::quiet_NaN());
+            if (s == "inf") return number(std::numeric_limits<double>::infinity());
+            if (s == "-inf") return number(-std::numeric_limits<double>::infinity());
+            return pyb::str(s);
+        }
+        case nlohmann::json::value_t::array: {
+            pyb::list l;
+            for (const auto& v : j) l.append(convert(v));
+            return std::move(l);
+        }
+        case nlohmann::json::value_t::object: {
+            pyb::dict d;
+            for (auto it = j.begin(); it != j.end(); ++it) d[pyb::str(it.key())] = convert(it.value());
+            return std::move(d);
+        }
+        default: return pyb::none();
     }
 }
 }  // namespace
@@ -152,8 +151,10 @@ void bindScenario(pyb::module_& m) {
         .def_readonly("description", &Scenario::description)
         .def_property_readonly("width", [](const Scenario& s) { return s.world.width; })
         .def_property_readonly("height", [](const Scenario& s) { return s.world.height; })
-        .def_property_readonly("max_steps", [](const Scenario& s) { return s.episode.maxSteps; }, "T, the episode's step limit")
-        .def_property_readonly("max_step_length", [](const Scenario& s) { return s.uav.maxStep; }, "L, the longest step")
+        .def_property_readonly(
+            "max_steps", [](const Scenario& s) { return s.episode.maxSteps; }, "T, the episode's step limit")
+        .def_property_readonly(
+            "max_step_length", [](const Scenario& s) { return s.uav.maxStep; }, "L, the longest step")
         .def_property_readonly("targets", [](const Scenario& s) { return s.targets.count; })
         .def_property_readonly("obstacles", [](const Scenario& s) { return s.obstacles.size(); })
         .def_property_readonly("hash", &scenarioHash, "SHA-256 of the canonical JSON (the store's key)")
@@ -167,16 +168,16 @@ void bindScenario(pyb::module_& m) {
             },
             pyb::arg("path"), "Writes the scenario file (atomically; the folder must exist).")
         .def("__repr__", [](const Scenario& s) {
-            return "<seeker.Scenario '" + s.name + "' " + std::to_string(int(s.world.width)) + " x " + std::to_string(int(s.world.height)) +
-                   ", " + std::to_string(s.targets.count) + " targets, T=" + std::to_string(s.episode.maxSteps) + ">";
+            return "<seeker.Scenario '" + s.name + "' " + std::to_string(int(s.world.width)) + " x " + std::to_string(int(s.world.height)) + ", " +
+                   std::to_string(s.targets.count) + " targets, T=" + std::to_string(s.episode.maxSteps) + ">";
         });
-    m.def("load", [](const pyb::object& path) { return scenarioFrom(path); }, pyb::arg("path"),
-          "Reads a scenario file; raises ScenarioError (with .diagnostics) or FileNotFoundError.");
+    m.def(
+        "load", [](const pyb::object& path) { return scenarioFrom(path); }, pyb::arg("path"),
+        "Reads a scenario file; raises ScenarioError (with .diagnostics) or FileNotFoundError.");
     m.def("loads", &parseOrThrow, pyb::arg("text"), pyb::arg("label") = "<string>", "Parses a scenario from its JSON text.");
     m.def("validate", &validateArgument, pyb::arg("scenario"),
           "The problems of a scenario file (or object) as the CLI prints them: FILE:LINE:COL: error: FIELD: MESSAGE. Empty when valid.");
-    m.def("generate_mission", &generateOrThrow, pyb::arg("level") = 1, pyb::arg("seed") = 1, pyb::arg("targets") = 3,
-          pyb::arg("world_size") = 55.0,
+    m.def("generate_mission", &generateOrThrow, pyb::arg("level") = 1, pyb::arg("seed") = 1, pyb::arg("targets") = 3, pyb::arg("world_size") = 55.0,
           "A random search mission (SEARCH.md): seeds below 1 000 000 are training missions, from it up evaluation ones.");
     m.attr("FIRST_EVALUATION_MISSION_SEED") = kFirstEvaluationMissionSeed;
 }

@@ -103,9 +103,22 @@ void bindStore(pyb::module_& m) {
         .def_property_readonly("path", [](StoreHandle& h) { return h.s().path(); })
         .def_property_readonly("schema_version", [](StoreHandle& h) { return h.s().schemaVersion(); })
         .def("runs", &StoreHandle::runs, "Every run, newest last, as dicts.")
-        .def("run", [](StoreHandle& h, int64_t id) { return runDict(h.runOrThrow(id)); }, pyb::arg("run_id"))
-        .def("params", [](StoreHandle& h, int64_t id) { h.runOrThrow(id); return h.s().params(id); }, pyb::arg("run_id"))
-        .def("series_keys", [](StoreHandle& h, int64_t id) { h.runOrThrow(id); return h.s().metricKeys(id); }, pyb::arg("run_id"))
+        .def(
+            "run", [](StoreHandle& h, int64_t id) { return runDict(h.runOrThrow(id)); }, pyb::arg("run_id"))
+        .def(
+            "params",
+            [](StoreHandle& h, int64_t id) {
+                h.runOrThrow(id);
+                return h.s().params(id);
+            },
+            pyb::arg("run_id"))
+        .def(
+            "series_keys",
+            [](StoreHandle& h, int64_t id) {
+                h.runOrThrow(id);
+                return h.s().metricKeys(id);
+            },
+            pyb::arg("run_id"))
         .def("series", &StoreHandle::series, pyb::arg("run_id"), pyb::arg("key"), "A run's series: {'step': int64 array, 'value': float64 array}.")
         .def("episodes", &StoreHandle::episodes, pyb::arg("run_id"), "A run's episodes: one dict each, its metrics as keys.")
         .def("scenario", &StoreHandle::scenario, pyb::arg("run_id"), "The scenario a run flew.")

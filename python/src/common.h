@@ -44,8 +44,7 @@ Scenario scenarioFrom(const pyb::handle& h);
 Scenario loadScenarioOrThrow(const std::string& path);
 
 // A 1-D float array copied from a vector.
-template <class T>
-pyb::array_t<T> arrayOf(const std::vector<T>& v) {
+template <class T> pyb::array_t<T> arrayOf(const std::vector<T>& v) {
     pyb::array_t<T> a(pyb::ssize_t(v.size()));
     std::copy(v.begin(), v.end(), a.mutable_data());
     return a;

@@ -324,7 +324,8 @@ TEST(Checkpoint, DiskFullFailsTheRunAndKeepsTheLastGoodCheckpoint) {
     ASSERT_TRUE(again.resume(path, err)) << err;
     EXPECT_EQ(again.episodesDone(), 5);
     int files = 0;
-    for (const auto& e : std::filesystem::directory_iterator(d.path)) files += e.path().filename().string().find(".tmp") == std::string::npos ? 1 : 100;
+    for (const auto& e : std::filesystem::directory_iterator(d.path))
+        files += e.path().filename().string().find(".tmp") == std::string::npos ? 1 : 100;
     EXPECT_EQ(files, 1) << "a temporary file was left behind";
 }
 
@@ -429,7 +430,7 @@ TEST(Trainer, CancelIsPromptAndPauseWaits) {
     h.cancel = [&] { return ++polls > 300; };
     const TrainOutcome o = t.run(h);
     EXPECT_EQ(o.status, TrainStatus::Cancelled);
-    EXPECT_LE(o.steps, 300);  // stopped at the step it was asked to
+    EXPECT_LE(o.steps, 300);                                   // stopped at the step it was asked to
     EXPECT_TRUE(std::filesystem::exists(d.path + "/c.ckpt"));  // and saved its state
     Trainer p(loadShipped("env1.json"), smallConfig(2), d.path + "/p.ckpt");
     int pausedPolls = 0;

@@ -104,7 +104,8 @@ TEST(Generalist, AShortTrainingLearnsToFindTargetsOnHeldOutMissions) {
             return p;
         },
         missions);
-    const double random = foundAllOnHeldOut([](const Environment& env) -> std::unique_ptr<Policy> { return std::make_unique<RandomPolicy>(env.scenario().uav.maxStep); }, missions);
+    const double random = foundAllOnHeldOut(
+        [](const Environment& env) -> std::unique_ptr<Policy> { return std::make_unique<RandomPolicy>(env.scenario().uav.maxStep); }, missions);
     std::printf("found all on %d held-out missions: learned %.1f %%, random %.1f %%\n", missions, learned, random);
     EXPECT_GE(learned, random + 30.0) << "learned " << learned << " %, random " << random << " %";
 }

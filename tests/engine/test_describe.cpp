@@ -70,8 +70,11 @@ TEST(SceneDraw, OneDrawingInAFixedOrderForEveryFrontEnd) {
     s.uav.startArea = Area::rect({20, 2}, {34, 8});
     Recorder r;
     drawScene(s, r);
-    const std::vector<std::string> expected = {"polygon world", "polygon targets' prior area", "circle", "polygon UAV start area", "circle",
-                                               "polygon obstacle", "polygon obstacle", "circle", "polygon UAV"};
+    const std::vector<std::string> expected = {"polygon world",    "polygon targets' prior area",
+                                               "circle",           "polygon UAV start area",
+                                               "circle",           "polygon obstacle",
+                                               "polygon obstacle", "circle",
+                                               "polygon UAV"};
     EXPECT_EQ(r.calls, expected);
     // A heat map is drawn first, over the world, one cell per non-zero value.
     std::vector<float> heat = {0, 1, 0.5f, 0};

@@ -111,7 +111,8 @@ TEST(Detection, SweepWidthIsTheLateralRangeCurvesIntegral) {
         double hit = 0;
         for (int ph = 0; ph < phases; ++ph) {
             double miss = 1;
-            for (double y = -30.0 + (ph + 0.5) / phases * 4.0; y <= 30.0; y += 4.0) miss *= 1 - det.detectionProbability(det.confidence(std::hypot(x, y)));
+            for (double y = -30.0 + (ph + 0.5) / phases * 4.0; y <= 30.0; y += 4.0)
+                miss *= 1 - det.detectionProbability(det.confidence(std::hypot(x, y)));
             hit += 1 - miss;
         }
         brute += hit / phases * 20.0 / n;

@@ -38,7 +38,8 @@ TEST_P(DijkstraGenerated, HundredsOfMapsAndSeeds) {
         Environment env(*s);
         DijkstraPlanner p(env);
         for (uint64_t ep = 0; ep < 2; ++ep)
-            expectPerfect(env, p, seed * 10 + ep, "level " + std::to_string(g.level) + " map " + std::to_string(g.seed) + " episode " + std::to_string(ep));
+            expectPerfect(env, p, seed * 10 + ep,
+                          "level " + std::to_string(g.level) + " map " + std::to_string(g.seed) + " episode " + std::to_string(ep));
     }
 }
 

@@ -59,7 +59,7 @@ TEST(Metrics, HitsAndFailureUseTheWholeEpisode) {
     EXPECT_EQ(o.obstacleHits, 4);
     EXPECT_DOUBLE_EQ(m.hitPercentSteps, 100.0);
     EXPECT_DOUBLE_EQ(m.successRate, 0.0);
-    EXPECT_DOUBLE_EQ(m.steps, 4.0);                    // T, since not every target was visited
+    EXPECT_DOUBLE_EQ(m.steps, 4.0);                      // T, since not every target was visited
     EXPECT_NEAR(m.pathLength, 31 - 1 - 0.3 - 27, 1e-5);  // the flown distance, all of it
 }
 
@@ -292,10 +292,12 @@ TEST(Trajectories, StreamedEpisodeByEpisode) {
     // Read back one episode at a time: the same episodes as a whole read, and a stop stops.
     std::vector<TrajectoryEpisode> back;
     Scenario flown;
-    auto st = streamTrajectoriesFile(path, [&](const Scenario& sc) { flown = sc; }, [&](size_t, TrajectoryEpisode&& e) {
-        back.push_back(std::move(e));
-        return true;
-    });
+    auto st = streamTrajectoriesFile(
+        path, [&](const Scenario& sc) { flown = sc; },
+        [&](size_t, TrajectoryEpisode&& e) {
+            back.push_back(std::move(e));
+            return true;
+        });
     ASSERT_TRUE(st.ok()) << st.errors.front().str();
     EXPECT_EQ(flown, s);
     ASSERT_EQ(back.size(), written.size());
@@ -304,7 +306,8 @@ TEST(Trajectories, StreamedEpisodeByEpisode) {
     ASSERT_TRUE(whole.ok());
     EXPECT_EQ(whole.value->episodes.size(), 5u);
     size_t calls = 0;
-    streamTrajectoriesFile(path, [](const Scenario&) {}, [&](size_t, TrajectoryEpisode&&) { return ++calls < 2; });
+    streamTrajectoriesFile(
+        path, [](const Scenario&) {}, [&](size_t, TrajectoryEpisode&&) { return ++calls < 2; });
     EXPECT_EQ(calls, 2u);
     // A damaged episode is named with the file's own line (the header is line 1, episode k line k + 2).
     std::string text;
@@ -322,7 +325,8 @@ TEST(Trajectories, StreamedEpisodeByEpisode) {
         std::ofstream out(d.path + "/bad.json");
         out << text;
     }
-    auto bad = streamTrajectoriesFile(d.path + "/bad.json", [](const Scenario&) {}, [](size_t, TrajectoryEpisode&&) { return true; });
+    auto bad = streamTrajectoriesFile(
+        d.path + "/bad.json", [](const Scenario&) {}, [](size_t, TrajectoryEpisode&&) { return true; });
     ASSERT_FALSE(bad.ok());
     EXPECT_EQ(bad.errors.front().line, 4) << bad.errors.front().str();
     EXPECT_NE(bad.errors.front().path.find("episodes[2].visited_step"), std::string::npos) << bad.errors.front().str();
@@ -332,7 +336,8 @@ TEST(Trajectories, StreamedEpisodeByEpisode) {
         out << nlohmann::json::parse(trajectoriesToText(s, written)).dump(2);
     }
     size_t pretty = 0;
-    auto pr = streamTrajectoriesFile(d.path + "/pretty.json", [](const Scenario&) {}, [&](size_t, TrajectoryEpisode&&) { return ++pretty > 0; });
+    auto pr = streamTrajectoriesFile(
+        d.path + "/pretty.json", [](const Scenario&) {}, [&](size_t, TrajectoryEpisode&&) { return ++pretty > 0; });
     ASSERT_TRUE(pr.ok()) << pr.errors.front().str();
     EXPECT_EQ(pretty, 5u);
     // Cut short: said so.
@@ -340,7 +345,8 @@ TEST(Trajectories, StreamedEpisodeByEpisode) {
         std::ofstream out(d.path + "/cut.json");
         out << text.substr(0, line3);
     }
-    auto cut = streamTrajectoriesFile(d.path + "/cut.json", [](const Scenario&) {}, [](size_t, TrajectoryEpisode&&) { return true; });
+    auto cut = streamTrajectoriesFile(
+        d.path + "/cut.json", [](const Scenario&) {}, [](size_t, TrajectoryEpisode&&) { return true; });
     ASSERT_FALSE(cut.ok());
     EXPECT_NE(cut.errors.front().message.find("cut short"), std::string::npos) << cut.errors.front().str();
 }

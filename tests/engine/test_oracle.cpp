@@ -82,8 +82,7 @@ TEST(Oracle, NoPlannerVisitsAllTargetsInFewerSteps) {
         bc.delays = {0};
         bc.grow = {0};
         bc.parkingStep = 11;
-        for (const BlindPath& b : blindPathFamily(s, bc))
-            others.push_back(std::make_unique<FixedPathPolicy>(UavKnowledge(env), b.label, b.path));
+        for (const BlindPath& b : blindPathFamily(s, bc)) others.push_back(std::make_unique<FixedPathPolicy>(UavKnowledge(env), b.label, b.path));
         const uint64_t seeds = std::getenv("SEEKER_ORACLE_SEEDS") ? std::strtoull(std::getenv("SEEKER_ORACLE_SEEDS"), nullptr, 10) : 12;
         for (uint64_t seed = 1; seed <= seeds; ++seed) {
             const Flight best = fly(env, oracle, seed);
@@ -118,8 +117,7 @@ TEST(Oracle, IsALowerBoundOnRandomEvaluationMissions) {
         TimeOptimalPlanner oracle(env);
         std::vector<std::unique_ptr<Policy>> others;
         for (const char* p : {"dijkstra", "lawnmower", "expanding-square", "belief-greedy"}) others.push_back(makePlanner(p, env));
-        for (const BlindPath& b : blindPathFamily(*s, bc))
-            others.push_back(std::make_unique<FixedPathPolicy>(UavKnowledge(env), b.label, b.path));
+        for (const BlindPath& b : blindPathFamily(*s, bc)) others.push_back(std::make_unique<FixedPathPolicy>(UavKnowledge(env), b.label, b.path));
         for (uint64_t seed = 1; seed <= 3; ++seed) {
             const Flight best = fly(env, oracle, seed);
             ASSERT_GE(best.steps, 0) << s->name << " seed " << seed;

@@ -15,8 +15,7 @@ namespace {
 void expectCollisionFree(const World& w, const Route& r, const std::string& what) {
     const auto& p = r.points();
     ASSERT_FALSE(p.empty()) << what;
-    for (size_t k = 0; k + 1 < p.size(); ++k)
-        ASSERT_TRUE(w.segmentClear(p[k], p[k + 1], 0.0)) << what << ": piece " << k << " touches an obstacle";
+    for (size_t k = 0; k + 1 < p.size(); ++k) ASSERT_TRUE(w.segmentClear(p[k], p[k + 1], 0.0)) << what << ": piece " << k << " touches an obstacle";
 }
 
 // The leader, moved for the whole episode, ends in the goal area.
@@ -54,8 +53,10 @@ TEST(Routes, ShippedScenariosAreCollisionFreeAndReachTheGoal) {
                 EXPECT_EQ(plan.routes[i].points().front(), plan.starts[i]);
                 EXPECT_EQ(plan.routes[i].points().back(), plan.ends[i]);
                 // Starts lie in the prior (followers of a ring formation: on the ring around the leader).
-                if (i == 0 || !std::isfinite(s.targets.formation.startRadius)) EXPECT_TRUE(s.targets.prior.contains(plan.starts[i])) << what;
-                else EXPECT_LE((plan.starts[i] - plan.starts[0]).norm(), s.targets.formation.startRadius + 1.0) << what;
+                if (i == 0 || !std::isfinite(s.targets.formation.startRadius))
+                    EXPECT_TRUE(s.targets.prior.contains(plan.starts[i])) << what;
+                else
+                    EXPECT_LE((plan.starts[i] - plan.starts[0]).norm(), s.targets.formation.startRadius + 1.0) << what;
             }
             expectLeaderReachesGoal(s, plan, std::string(name) + " seed " + std::to_string(seed));
         }
@@ -118,7 +119,7 @@ TEST(TargetMotion, LeaderFollowsAlphaAndCapFollowersTrackWithBeta) {
     TargetMotion tm;
     tm.reset(plan, m);
     tm.step();
-    EXPECT_DOUBLE_EQ(tm.arc(0), 1.0);                   // min(0.2 * 100, 1)
+    EXPECT_DOUBLE_EQ(tm.arc(0), 1.0);                    // min(0.2 * 100, 1)
     EXPECT_DOUBLE_EQ(tm.arc(1), 0.2 * (50 * 0.01 - 0));  // beta (S_i s_L / S_L - s_i)
     m.maxSpeed = std::numeric_limits<double>::infinity();
     tm.reset(plan, m);

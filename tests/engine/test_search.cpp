@@ -56,9 +56,9 @@ TEST(Polygon, SimpleOrNot) {
     size_t where = 99;
     EXPECT_FALSE(isSimplePolygon({{0, 0}, {10, 10}, {10, 0}, {0, 10}}, &why, &where));  // a bow tie
     EXPECT_NE(why.find("crosses itself"), std::string::npos);
-    EXPECT_FALSE(isSimplePolygon({{0, 0}, {10, 0}, {10, 0}, {0, 10}}));                   // repeated point
-    EXPECT_FALSE(isSimplePolygon({{0, 0}, {10, 0}, {5, 0}, {5, 5}}));                     // folds back
-    EXPECT_FALSE(isSimplePolygon({{0, 0}, {10, 0}, {10, 10}, {5, 0}, {0, 10}}));          // touches an edge
+    EXPECT_FALSE(isSimplePolygon({{0, 0}, {10, 0}, {10, 0}, {0, 10}}));           // repeated point
+    EXPECT_FALSE(isSimplePolygon({{0, 0}, {10, 0}, {5, 0}, {5, 5}}));             // folds back
+    EXPECT_FALSE(isSimplePolygon({{0, 0}, {10, 0}, {10, 10}, {5, 0}, {0, 10}}));  // touches an edge
 }
 
 TEST(Polygon, ConvexPiecesCoverThePolygonExactly) {
@@ -131,11 +131,12 @@ TEST(ScenarioV2, VersionOneKeepsItsRules) {
     ASSERT_FALSE(mode.ok());
     EXPECT_NE(mode.errors.front().str().find("targets.motion.mode: unknown field"), std::string::npos);
     // A version 1 start zone over an obstacle is an error; a version 2 prior over one is not.
-    auto zone = parseScenario(R"({"format": "seeker-scenario", "version": 1, "obstacles": [{"type": "circle", "center": [3, 3], "radius": 1}]})", "d.json");
+    auto zone =
+        parseScenario(R"({"format": "seeker-scenario", "version": 1, "obstacles": [{"type": "circle", "center": [3, 3], "radius": 1}]})", "d.json");
     ASSERT_FALSE(zone.ok());
     EXPECT_NE(zone.errors.front().str().find("start_zone: overlaps obstacles[0]"), std::string::npos);
-    auto prior = parseScenario(
-        R"({"format": "seeker-scenario", "version": 2, "obstacles": [{"type": "circle", "center": [3, 3], "radius": 1}]})", "e.json");
+    auto prior =
+        parseScenario(R"({"format": "seeker-scenario", "version": 2, "obstacles": [{"type": "circle", "center": [3, 3], "radius": 1}]})", "e.json");
     EXPECT_TRUE(prior.ok()) << (prior.errors.empty() ? "" : prior.errors.front().str());
 }
 
@@ -200,8 +201,7 @@ TEST(Episode, FormationStartsOnItsRingRoamsAndNoTargetOutrunsTheCap) {
         env.reset(seed);
         const TargetPlan& plan = env.targetPlanForOracle();
         EXPECT_TRUE(env.world().isFree(plan.starts[0], s.targets.route.clearance - 1e-9));
-        for (size_t i = 1; i < plan.starts.size(); ++i)
-            EXPECT_LE((plan.starts[i] - plan.starts[0]).norm(), s.targets.formation.startRadius + 1.0);
+        for (size_t i = 1; i < plan.starts.size(); ++i) EXPECT_LE((plan.starts[i] - plan.starts[0]).norm(), s.targets.formation.startRadius + 1.0);
         // Roam for a long time, far beyond T, without the UAV finding anyone.
         TargetMotion m = env.targetMotionForOracle();
         std::vector<Vec2> prev;
@@ -302,8 +302,7 @@ TEST(Belief, StaysAProbabilityOverFreeUnseenCells) {
                     const Vec2 u = env.uav();
                     for (int c = 0; c < int(m.size()); ++c) {
                         const Vec2 p = m.center(c);
-                        if (m.free(c) && (p - u).norm() < s.sensing.foRadius - 1.0 && env.world().obstaclesCrossed(u, p) == 0 &&
-                            m.lineOfSight(u, p))
+                        if (m.free(c) && (p - u).norm() < s.sensing.foRadius - 1.0 && env.world().obstaclesCrossed(u, p) == 0 && m.lineOfSight(u, p))
                             EXPECT_EQ(b.at(i, c), 0.0f);
                     }
                 }

@@ -249,6 +249,7 @@ TEST(Store, ReadOnlyDatabase) {
     Status st = ro->beginRun(RunKind::Evaluate, 0, 1, "{}", run);
     EXPECT_FALSE(st);
     EXPECT_NE(st.error.find("read-only"), std::string::npos) << st.error;
+    EXPECT_EQ(st.kind, ErrorKind::ReadOnly) << errorKindName(st.kind);
     EXPECT_FALSE(Store::open(d.path + "/missing.db", Store::Mode::ReadOnly, err));
     EXPECT_NE(err.find("no database here"), std::string::npos);
     ::chmod(p.c_str(), 0444);
@@ -285,6 +286,7 @@ TEST(Store, LockedDatabaseGivesAClearError) {
     Status st = s->beginRun(RunKind::Evaluate, 0, 1, "{}", run);
     EXPECT_FALSE(st);
     EXPECT_NE(st.error.find("locked"), std::string::npos) << st.error;
+    EXPECT_EQ(st.kind, ErrorKind::Busy) << errorKindName(st.kind);  // worth trying again
     sqlite3_exec(other, "ROLLBACK", nullptr, nullptr, nullptr);
     sqlite3_close(other);
     EXPECT_TRUE(s->beginRun(RunKind::Evaluate, 0, 1, "{}", run));
@@ -310,6 +312,7 @@ TEST(Store, DiskFullFailsTheWriteAndKeepsEarlierRows) {
     Status st = s->appendMetrics(run, "late", many);
     ASSERT_FALSE(st);
     EXPECT_NE(st.error.find("disk is full"), std::string::npos) << st.error;
+    EXPECT_EQ(st.kind, ErrorKind::NoSpace) << errorKindName(st.kind);
     EXPECT_TRUE(s->finishRun(run, RunStatus::Failed, st.error));  // marking fits in the existing pages
     EXPECT_EQ(s->metricSeries(run, "early").size(), 2u);
     EXPECT_TRUE(s->metricSeries(run, "late").empty());  // the failed batch left nothing half-written

@@ -15,12 +15,30 @@ inline Scenario loadShipped(const std::string& name) {
     return *r.value;
 }
 
-inline const char* kShipped[] = {"env1.json", "env2.json", "env3.json", "env4.json",
-                                 "env3-targets-3.json", "env3-targets-5.json", "env3-targets-8.json", "env3-targets-12.json",
-                                 "search1.json", "search2.json", "search3.json", "search4.json",
-                                 "search3-targets-5.json", "search3-targets-8.json", "search3-targets-12.json", "search3-noisy.json"};
-inline const char* kShippedSearch[] = {"search1.json", "search2.json", "search3.json", "search4.json",
-                                       "search3-targets-5.json", "search3-targets-8.json", "search3-targets-12.json", "search3-noisy.json"};
+inline const char* kShipped[] = {"env1.json",
+                                 "env2.json",
+                                 "env3.json",
+                                 "env4.json",
+                                 "env3-targets-3.json",
+                                 "env3-targets-5.json",
+                                 "env3-targets-8.json",
+                                 "env3-targets-12.json",
+                                 "search1.json",
+                                 "search2.json",
+                                 "search3.json",
+                                 "search4.json",
+                                 "search3-targets-5.json",
+                                 "search3-targets-8.json",
+                                 "search3-targets-12.json",
+                                 "search3-noisy.json"};
+inline const char* kShippedSearch[] = {"search1.json",
+                                       "search2.json",
+                                       "search3.json",
+                                       "search4.json",
+                                       "search3-targets-5.json",
+                                       "search3-targets-8.json",
+                                       "search3-targets-12.json",
+                                       "search3-noisy.json"};
 
 // A temporary directory removed at the end of the test.
 struct TempDir {

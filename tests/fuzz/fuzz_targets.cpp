@@ -44,7 +44,8 @@ void trajectories(std::string_view bytes) {
     // Read as a stream too: what it accepts, a whole read accepts with the same episodes.
     std::istringstream in{std::string(bytes)};
     size_t streamed = 0;
-    auto st = streamTrajectories(in, "fuzz.json", [](const Scenario&) {}, [&](size_t, TrajectoryEpisode&&) { return ++streamed > 0; });
+    auto st = streamTrajectories(
+        in, "fuzz.json", [](const Scenario&) {}, [&](size_t, TrajectoryEpisode&&) { return ++streamed > 0; });
     if (st.ok() && (!whole.ok() || whole.value->episodes.size() != streamed)) __builtin_trap();
 }
 

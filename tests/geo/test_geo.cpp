@@ -86,7 +86,8 @@ std::vector<std::vector<LatLon>> ogrinfoGeometries(const std::string& path) {
         std::vector<LatLon> ring;
         while (std::getline(pts, vertex, ',')) {
             std::vector<double> v;
-            for (auto n = std::sregex_iterator(vertex.begin(), vertex.end(), number); n != std::sregex_iterator(); ++n) v.push_back(std::stod(n->str()));
+            for (auto n = std::sregex_iterator(vertex.begin(), vertex.end(), number); n != std::sregex_iterator(); ++n)
+                v.push_back(std::stod(n->str()));
             if (v.size() >= 2) ring.push_back({v[1], v[0]});
         }
         if ((*it)[1] == "POLYGON") ring.pop_back();
@@ -295,8 +296,7 @@ TEST(GisImport, BadInputRefusedQuicklyWithASentence) {
     run("mkdir '" + d / "nodbf" + "' && ogr2ogr -f 'ESRI Shapefile' '" + d / "nodbf/a.shp" + "' '" + kGis +
         "' -nlt MULTIPOLYGON -skipfailures; rm '" + d / "nodbf/a.dbf" + "'");
     run("mkdir '" + d / "noproj" + "' && ogr2ogr -f 'ESRI Shapefile' '" + d / "noproj/a.shp" + "' '" + kGis +
-        "' -nlt MULTIPOLYGON -skipfailures; echo 'LOCAL_CS[\"site\",LOCAL_DATUM[\"x\",0],UNIT[\"metre\",1]]' > '" +
-        d / "noproj/a.prj" + "'");
+        "' -nlt MULTIPOLYGON -skipfailures; echo 'LOCAL_CS[\"site\",LOCAL_DATUM[\"x\",0],UNIT[\"metre\",1]]' > '" + d / "noproj/a.prj" + "'");
     {
         std::ofstream big(d / "huge.geojson");
         big << R"({"type":"FeatureCollection","features":[{"type":"Feature","properties":{"name":"coastline"},"geometry":{"type":"Polygon","coordinates":[[)";
@@ -307,11 +307,13 @@ TEST(GisImport, BadInputRefusedQuicklyWithASentence) {
         }
         big << "]]}}]}";
     }
-    std::ofstream(d / "empty.geojson") << R"({"type":"FeatureCollection","features":[{"type":"Feature","properties":{"name":"ghost"},"geometry":{"type":"Polygon","coordinates":[]}}]})";
+    std::ofstream(d / "empty.geojson")
+        << R"({"type":"FeatureCollection","features":[{"type":"Feature","properties":{"name":"ghost"},"geometry":{"type":"Polygon","coordinates":[]}}]})";
     mkfifo((d / "fifo.geojson").c_str(), 0600);
     const std::pair<std::string, std::string> cases[] = {
-        {"broken.geojson", "GDAL cannot read it"}, {"points.kml", "holds no polygons"},    {"nodbf/a.shp", "a.dbf is missing"},
-        {"noproj/a.shp", "cannot be transformed to WGS 84"}, {"huge.geojson", "100001 vertices"}, {"empty.geojson", "'ghost'"},
+        {"broken.geojson", "GDAL cannot read it"}, {"points.kml", "holds no polygons"},
+        {"nodbf/a.shp", "a.dbf is missing"},       {"noproj/a.shp", "cannot be transformed to WGS 84"},
+        {"huge.geojson", "100001 vertices"},       {"empty.geojson", "'ghost'"},
         {"fifo.geojson", "not a regular file"}};
     for (const auto& [file, says] : cases) {
         const auto t0 = std::chrono::steady_clock::now();
@@ -393,8 +395,10 @@ TEST(FlightExport, PlanFollowsQgcSchema) {
         EXPECT_EQ(p["version"], 1);
         std::vector<std::pair<double, double>> poly;
         for (const auto& v : p["polygon"]) poly.push_back({v[1].get<double>(), v[0].get<double>()});
-        if (p["inclusion"].get<bool>()) ++inclusions;
-        else exclusions.push_back(poly);
+        if (p["inclusion"].get<bool>())
+            ++inclusions;
+        else
+            exclusions.push_back(poly);
     }
     EXPECT_EQ(inclusions, 1);
     EXPECT_EQ(exclusions.size(), 6u);
@@ -408,9 +412,12 @@ TEST(FlightExport, PlanFollowsQgcSchema) {
         ASSERT_TRUE(it["params"].is_array());
         ASSERT_EQ(it["params"].size(), 7u);
         const int cmd = it["command"];
-        if (k == 0) EXPECT_EQ(cmd, MavCommand::Takeoff);
-        else if (k + 1 == items.size()) EXPECT_EQ(cmd, MavCommand::ReturnToLaunch);
-        else EXPECT_EQ(cmd, MavCommand::Waypoint);
+        if (k == 0)
+            EXPECT_EQ(cmd, MavCommand::Takeoff);
+        else if (k + 1 == items.size())
+            EXPECT_EQ(cmd, MavCommand::ReturnToLaunch);
+        else
+            EXPECT_EQ(cmd, MavCommand::Waypoint);
         if (cmd == MavCommand::ReturnToLaunch) {
             EXPECT_EQ(it["frame"], MavFrame::Mission);
             continue;

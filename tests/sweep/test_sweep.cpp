@@ -29,7 +29,8 @@ std::string write(const TempDir& d, const std::string& body) {
 }
 
 const std::string kScenario = std::string("\"scenarios\": [\"") + SEEKER_SCENARIO_DIR + "/env1.json\"]";
-const std::string kTiny = R"("train": {"episodes": 4, "hidden_units": 16, "batch_size": 8, "warmup_steps": 20, "buffer_size": 500, "eval_every": 4, "eval_episodes": 2, "checkpoint_every": 2})";
+const std::string kTiny =
+    R"("train": {"episodes": 4, "hidden_units": 16, "batch_size": 8, "warmup_steps": 20, "buffer_size": 500, "eval_every": 4, "eval_episodes": 2, "checkpoint_every": 2})";
 
 std::string problems(const Loaded<SweepSpec>& l) {
     std::string all;
@@ -44,7 +45,8 @@ TEST(SweepFile, RefusedBeforeAnythingRunsWithTheFieldNamed) {
     const std::pair<std::string, std::string> cases[] = {
         {R"("scenarios": ["nowhere.json"], "training_seeds": [1])", "scenarios[0]: cannot use"},
         {kScenario + R"(, "training_seeds": [1], "grid": {"actor_lr": []})", "grid.actor_lr: is empty"},
-        {kScenario + R"(, "training_seeds": {"first": 1, "count": 100000}, "grid": {"actor_lr": [1,2,3,4,5,6,7,8,9,10], "gamma": [0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9,0.95]})",
+        {kScenario +
+             R"(, "training_seeds": {"first": 1, "count": 100000}, "grid": {"actor_lr": [1,2,3,4,5,6,7,8,9,10], "gamma": [0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9,0.95]})",
          "grid: makes more than 100000 cells"},
         {kScenario + R"(, "training_seeds": [1], "grid": {"learning_rate": [0.1]})", "grid.learning_rate: unknown training setting"},
         {kScenario + R"(, "training_seeds": [1], "train": {"seed": 3})", "train.seed: the training seed comes from training_seeds"},
@@ -55,11 +57,13 @@ TEST(SweepFile, RefusedBeforeAnythingRunsWithTheFieldNamed) {
         {kScenario + R"(, "training_seeds": [1], "colour": "blue")", "colour: unknown field"},
         // Cells that would run twice and race for one folder, refused before anything runs.
         {kScenario + R"(, "training_seeds": [1, 1])", "training_seeds[1]: seed 1 is listed twice (also training_seeds[0])"},
-        {std::string("\"scenarios\": [\"") + SEEKER_SCENARIO_DIR + "/env1.json\", \"" + SEEKER_SCENARIO_DIR + "/env1.json\"], \"training_seeds\": [1]",
+        {std::string("\"scenarios\": [\"") + SEEKER_SCENARIO_DIR + "/env1.json\", \"" + SEEKER_SCENARIO_DIR +
+             "/env1.json\"], \"training_seeds\": [1]",
          "scenarios[1]: the same scenario as scenarios[0]"},
         {kScenario + R"(, "training_seeds": [1], "configs": [{}, {}])", "configs[1]: trains as configs[0] does"},
         {kScenario + R"(, "training_seeds": [1], "grid": {"algorithm": ["ddpg", "ddpg"]})", "grid: trains as another combination does"},
-        {kScenario + R"(, "training_seeds": [1], "evaluation": {"planners": ["dijkstra", "dijkstra"]})", "evaluation.planners[1]: 'dijkstra' is listed twice"},
+        {kScenario + R"(, "training_seeds": [1], "evaluation": {"planners": ["dijkstra", "dijkstra"]})",
+         "evaluation.planners[1]: 'dijkstra' is listed twice"},
         // Never the filesystem's root: an empty results name wrote /cells and /logs.
         {kScenario + R"(, "training_seeds": [1], "results": "")", "results: must be a folder name"},
         {kScenario + R"(, "training_seeds": [1], "results": "/")", "results: must not be the filesystem's root"},
@@ -74,7 +78,8 @@ TEST(SweepFile, RefusedBeforeAnythingRunsWithTheFieldNamed) {
 
 TEST(SweepFile, PlanIsTheProductWithStableKeys) {
     TempDir d;
-    const auto l = loadSweepFile(write(d, kScenario + R"(, "training_seeds": {"first": 5, "count": 3}, "grid": {"algorithm": ["ddpg", "td3"], "gamma": [0.9, 0.99]})"));
+    const auto l = loadSweepFile(
+        write(d, kScenario + R"(, "training_seeds": {"first": 5, "count": 3}, "grid": {"algorithm": ["ddpg", "td3"], "gamma": [0.9, 0.99]})"));
     ASSERT_TRUE(l.ok()) << problems(l);
     const auto cells = planSweep(*l.value);
     ASSERT_EQ(cells.size(), 12u);
@@ -87,7 +92,8 @@ TEST(SweepFile, PlanIsTheProductWithStableKeys) {
     for (const auto& c : cells) keys.insert(c.key);
     EXPECT_EQ(keys.size(), cells.size());
     // The same cells from a reordered file keep their keys (a cell is what it computes).
-    const auto l2 = loadSweepFile(write(d, kScenario + R"(, "training_seeds": [7, 5, 6], "grid": {"gamma": [0.99, 0.9], "algorithm": ["td3", "ddpg"]})"));
+    const auto l2 =
+        loadSweepFile(write(d, kScenario + R"(, "training_seeds": [7, 5, 6], "grid": {"gamma": [0.99, 0.9], "algorithm": ["td3", "ddpg"]})"));
     ASSERT_TRUE(l2.ok());
     std::set<std::string> keys2;
     for (const auto& c : planSweep(*l2.value)) keys2.insert(c.key);
@@ -96,7 +102,8 @@ TEST(SweepFile, PlanIsTheProductWithStableKeys) {
 
 TEST(SweepCell, RunsOnceWritesItsFolderAndMerges) {
     TempDir d;
-    const auto l = loadSweepFile(write(d, kScenario + ", \"training_seeds\": [1, 2], " + kTiny + R"(, "evaluation": {"episodes": 3, "planners": ["dijkstra"]})"));
+    const auto l = loadSweepFile(
+        write(d, kScenario + ", \"training_seeds\": [1, 2], " + kTiny + R"(, "evaluation": {"episodes": 3, "planners": ["dijkstra"]})"));
     ASSERT_TRUE(l.ok()) << problems(l);
     const SweepSpec& spec = *l.value;
     const auto cells = planSweep(spec);
@@ -115,7 +122,8 @@ TEST(SweepCell, RunsOnceWritesItsFolderAndMerges) {
     EXPECT_EQ(r.planners[1].planner, "dijkstra");
     EXPECT_DOUBLE_EQ(r.planners[1].foundAll, 100.0);
     // Nothing half-made is left in the results folder.
-    for (const auto& e : fs::directory_iterator(spec.resultsDir + "/cells")) EXPECT_EQ(e.path().filename().string().rfind(".tmp-", 0), std::string::npos);
+    for (const auto& e : fs::directory_iterator(spec.resultsDir + "/cells"))
+        EXPECT_EQ(e.path().filename().string().rfind(".tmp-", 0), std::string::npos);
     // Merged once into a main database; the second time it is recognised.
     auto store = Store::open((d.path / "main.db").string(), Store::Mode::ReadWrite, err);
     ASSERT_TRUE(store) << err;

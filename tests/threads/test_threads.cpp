@@ -33,8 +33,7 @@ TrainConfig quickConfig(int episodes) {
 }
 
 // Spins the Qt event loop until done() or the deadline.
-template <class F>
-bool pumpUntil(F done, int ms) {
+template <class F> bool pumpUntil(F done, int ms) {
     QElapsedTimer t;
     t.start();
     while (!done() && t.elapsed() < ms) {

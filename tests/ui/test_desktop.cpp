@@ -77,9 +77,7 @@ void bothScreenSizes() {
     QTest::newRow("1920x1080") << QSize(1920, 1080);
 }
 
-bool readsAsPlainNumber(const QString& s) {
-    return !s.contains('e') && !s.contains('E') && !s.isEmpty();
-}
+bool readsAsPlainNumber(const QString& s) { return !s.contains('e') && !s.contains('E') && !s.isEmpty(); }
 
 }  // namespace
 
@@ -217,7 +215,8 @@ private slots:
         QVERIFY(w->document()->scenario().uav.startArea->contains(w->document()->scenario().uav.start));
         if (const QByteArray dir = qgetenv("SEEKER_SCREENSHOT_DIR"); !dir.isEmpty()) {
             w->scene()->setTool(Tool::Polygon);  // an obstacle half drawn, as an operator sees it
-            for (const auto& p : std::vector<QPointF>{{35, 15}, {45, 15}, {45, 25}, {40, 20}}) QTest::mouseClick(vp, Qt::LeftButton, {}, at(p.x(), p.y()));
+            for (const auto& p : std::vector<QPointF>{{35, 15}, {45, 15}, {45, 25}, {40, 20}})
+                QTest::mouseClick(vp, Qt::LeftButton, {}, at(p.x(), p.y()));
             QTest::qWait(50);
             QVERIFY(w->grab().save(QString::fromUtf8(dir) + QString("/search-mission-drawn-%1.png").arg(size.width())));
             QTest::keyClick(vp, Qt::Key_Escape);
@@ -266,9 +265,11 @@ private slots:
         QVERIFY2(r.startsWith("step 6: flown ") && r.contains("visited ") && !r.contains("confidence"), qPrintable(r));
         const EvaluatedEpisode& e0 = w->comparison()->result()->ddpg.episodes[0];
         const bool allFoundBy6 = std::all_of(e0.outcome.visitedStep.begin(), e0.outcome.visitedStep.end(), [](int s) { return s >= 0 && s <= 6; });
-        QVERIFY2(allFoundBy6 || (r.contains("nearest target to find") &&
-                                   r.contains(QString("(a visit within %1)").arg(Detector(w->comparison()->result()->scenario.sensing).visitDistance(), 0, 'f', 1))),
-             qPrintable(r));
+        QVERIFY2(
+            allFoundBy6 ||
+                (r.contains("nearest target to find") &&
+                 r.contains(QString("(a visit within %1)").arg(Detector(w->comparison()->result()->scenario.sensing).visitDistance(), 0, 'f', 1))),
+            qPrintable(r));
         if (const QByteArray dir = qgetenv("SEEKER_SCREENSHOT_DIR"); !dir.isEmpty())
             QVERIFY(w->grab().save(QString::fromUtf8(dir) + QString("/comparison-search3-%1.png").arg(size.width())));
     }
@@ -400,7 +401,6 @@ private slots:
         QVERIFY2(QString::fromStdString(o.message).contains("/proc/seeker-nowhere"), o.message.c_str());
     }
 };
-
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);

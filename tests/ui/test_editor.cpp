@@ -174,7 +174,8 @@ private slots:
         QVERIFY(!doc->routes().has_value());
         auto* list = w_->findChild<QListWidget*>("problems");
         // In the operator's words, the field path in the tooltip.
-        QVERIFY2(list->item(0)->text().contains("The UAV start: lies inside obstacle 1 (circle at 27.0, 10.0, radius 2.0)"), qPrintable(list->item(0)->text()));
+        QVERIFY2(list->item(0)->text().contains("The UAV start: lies inside obstacle 1 (circle at 27.0, 10.0, radius 2.0)"),
+                 qPrintable(list->item(0)->text()));
         QCOMPARE(list->item(0)->toolTip(), QString("uav.start"));
         // An obstacle reaching out of the world, and a polygon that crosses itself.
         doc->undoStack()->undo();

@@ -165,8 +165,7 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
     v->addWidget(maps, 1);
     status_ = new LinesLabel("Choose a trained policy and press Compare.", 2);
     v->addWidget(status_);
-    connect(planner_, qOverload<int>(&QComboBox::currentIndexChanged), this,
-            [this](int) { right_->setTitle(planner_->currentText()); });
+    connect(planner_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int) { right_->setTitle(planner_->currentText()); });
 
     connect(browse, &QPushButton::clicked, this, [this] {
         const QString f = QFileDialog::getOpenFileName(this, "Trained policy", {}, "Seeker checkpoints (*.ckpt);;All files (*)");
@@ -248,7 +247,8 @@ void CompareView::onFinished(ComparisonResult r) {
         auto store = Store::open(databasePath_.toStdString(), Store::Mode::ReadWrite, err);
         int64_t runId = 0;
         const std::string cfg = "{\"policy\": \"" + policy_->text().toStdString() + "\", \"source\": \"gui\"}";
-        if (store && recordEvaluation(*store, result_->scenario, RunKind::Compare, result_->ddpg.seed, cfg, {result_->ddpg, result_->bench}, runId, err))
+        if (store &&
+            recordEvaluation(*store, result_->scenario, RunKind::Compare, result_->ddpg.seed, cfg, {result_->ddpg, result_->bench}, runId, err))
             stored = QString(", stored as run %1").arg(runId);
         else
             stored = ", not stored: " + QString::fromStdString(err);
@@ -275,8 +275,8 @@ void CompareView::fillTables() {
     };
     for (const EvalResult* e : {&r.ddpg, &r.bench}) {
         const auto s = e->summary();
-        addRow(QString::fromStdString(e->planner), s.successRate.mean, s.episodeSuccessRate.mean, s.pathLength.mean,
-               s.steps.mean, s.obstacleHits.mean, s.hitPercentSteps.mean);
+        addRow(QString::fromStdString(e->planner), s.successRate.mean, s.episodeSuccessRate.mean, s.pathLength.mean, s.steps.mean,
+               s.obstacleHits.mean, s.hitPercentSteps.mean);
     }
     verdict_->setText(QString::fromStdString(r.verdict.sentence));
     if (const auto& p = r.paper) {
@@ -287,10 +287,14 @@ void CompareView::fillTables() {
     for (size_t k = 0; k < r.ddpg.episodes.size(); ++k) {
         const auto& a = r.ddpg.episodes[k].metrics;
         const auto& b = r.bench.episodes[k].metrics;
-        const QStringList cells = {QString::number(r.ddpg.episodes[k].outcome.seed), QString::number(a.successRate, 'f', 1),
-                                   QString::number(a.pathLength, 'f', 2),               QString::number(a.steps, 'f', 0),
-                                   QString::number(a.obstacleHits, 'f', 0),             QString::number(b.successRate, 'f', 1),
-                                   QString::number(b.pathLength, 'f', 2),               QString::number(b.steps, 'f', 0),
+        const QStringList cells = {QString::number(r.ddpg.episodes[k].outcome.seed),
+                                   QString::number(a.successRate, 'f', 1),
+                                   QString::number(a.pathLength, 'f', 2),
+                                   QString::number(a.steps, 'f', 0),
+                                   QString::number(a.obstacleHits, 'f', 0),
+                                   QString::number(b.successRate, 'f', 1),
+                                   QString::number(b.pathLength, 'f', 2),
+                                   QString::number(b.steps, 'f', 0),
                                    QString::number(b.obstacleHits, 'f', 0)};
         for (int c = 0; c < cells.size(); ++c) episodes_->setItem(int(k), c, new QTableWidgetItem(cells[c]));
     }

@@ -35,8 +35,8 @@ class ScenarioDocument;
 
 struct ComparisonResult {
     Scenario scenario;
-    EvalResult ddpg, bench;          // the policy, then the planner it is measured against
-    std::optional<PaperRow> paper;   // the paper's row for its benchmark on its own map, unedited
+    EvalResult ddpg, bench;         // the policy, then the planner it is measured against
+    std::optional<PaperRow> paper;  // the paper's row for its benchmark on its own map, unedited
     Verdict verdict;
     std::string error;
 };

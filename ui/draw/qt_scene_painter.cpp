@@ -34,8 +34,6 @@ void QtScenePainter::polyline(const std::vector<Vec2>& points, const Pen& pen) {
     p_.drawPath(path);
 }
 
-void QtScenePainter::cell(const Vec2& ll, double side, const Rgba& color) {
-    p_.fillRect(QRectF(ll.x(), ll.y(), side, side), qcolor(color));
-}
+void QtScenePainter::cell(const Vec2& ll, double side, const Rgba& color) { p_.fillRect(QRectF(ll.x(), ll.y(), side, side), qcolor(color)); }
 
 }  // namespace seeker::ui

@@ -68,8 +68,8 @@ void GeneratorDialog::regenerate() {
     result_->name = base_.name;
     previewDoc_->reset(*result_, {});
     previewView_->fitWorld();
-    info_->setText(QString("%1 obstacles; S0, the goal area and the UAV start kept free; a route for the targets exists.")
-                       .arg(result_->obstacles.size()));
+    info_->setText(
+        QString("%1 obstacles; S0, the goal area and the UAV start kept free; a route for the targets exists.").arg(result_->obstacles.size()));
 }
 
 }  // namespace seeker::ui

@@ -9,7 +9,9 @@
 
 class QSpinBox;
 class QLabel;
-namespace seeker::ui { class MapView; }
+namespace seeker::ui {
+class MapView;
+}
 
 namespace seeker::ui {
 

@@ -138,8 +138,8 @@ bool GeoActions::importGis(const QString& path, double metresPerUnit, int target
 }
 
 void GeoActions::importDialog() {
-    const QString path = QFileDialog::getOpenFileName(window_, "Import GIS", {},
-                                                      "GIS files (*.geojson *.json *.kml *.kmz *.shp *.gpkg *.gml);;All files (*)");
+    const QString path =
+        QFileDialog::getOpenFileName(window_, "Import GIS", {}, "GIS files (*.geojson *.json *.kml *.kmz *.shp *.gpkg *.gml);;All files (*)");
     if (path.isEmpty()) return;
     QDialog dlg(window_);
     dlg.setWindowTitle("Import " + QFileInfo(path).fileName());
@@ -152,8 +152,9 @@ void GeoActions::importDialog() {
     form->addRow("Scale:", mpu);
     form->addRow("Targets:", targets);
     form->addRow("Simplify outlines by:", simplify);
-    form->addRow(new QLabel("Features take their role from seeker_role (obstacle, prior, goal, uav_start);\n"
-                            "polygons without one are obstacles. See the user guide."));
+    form->addRow(
+        new QLabel("Features take their role from seeker_role (obstacle, prior, goal, uav_start);\n"
+                   "polygons without one are obstacles. See the user guide."));
     addOkCancel(form, dlg);
     if (dlg.exec() != QDialog::Accepted) return;
     QString err, notes;
@@ -166,7 +167,8 @@ void GeoActions::importDialog() {
 
 bool GeoActions::exportFlight(const QString& path, const QString& planner, quint64 seed, const QString& format, QString& error) {
     const Scenario& s = doc_->scenario();
-    if (!s.geo) return error = "The map has no geo-reference: import it from a GIS file (File > Import GIS) or set one (File > Geo-reference).", false;
+    if (!s.geo)
+        return error = "The map has no geo-reference: import it from a GIS file (File > Import GIS) or set one (File > Geo-reference).", false;
     if (!doc_->isValid()) return error = "The map has problems (see the Validation panel): fix them before exporting a flight.", false;
     error = writeFlight(s, path, planner, seed, format);
     return error.isEmpty();
@@ -196,8 +198,9 @@ void GeoActions::exportDialog() {
     form->addRow("Planner:", planner);
     form->addRow("Episode seed:", seed);
     form->addRow("Format:", format);
-    form->addRow(new QLabel("The plan replays one simulated episode, open loop: where the UAV flew\n"
-                            "against simulated targets, not the closed-loop planner."));
+    form->addRow(
+        new QLabel("The plan replays one simulated episode, open loop: where the UAV flew\n"
+                   "against simulated targets, not the closed-loop planner."));
     addOkCancel(form, dlg);
     if (dlg.exec() != QDialog::Accepted) return;
     const QString fmt = format->currentData().toString();
@@ -209,8 +212,10 @@ void GeoActions::exportDialog() {
     connect(watcher, &QFutureWatcher<QString>::finished, this, [this, watcher, path] {
         const QString e = watcher->result();
         watcher->deleteLater();
-        if (e.isEmpty()) emit status("Wrote " + path);
-        else QMessageBox::critical(window_, "Flight plan not written", e);
+        if (e.isEmpty())
+            emit status("Wrote " + path);
+        else
+            QMessageBox::critical(window_, "Flight plan not written", e);
     });
     watcher->setFuture(QtConcurrent::run(writeFlight, doc_->scenario(), path, planner->currentText(), quint64(seed->value()), fmt));
 }
@@ -227,12 +232,14 @@ bool GeoActions::loadBackground(const QString& path, QString& error) {
 }
 
 void GeoActions::backgroundDialog() {
-    const QString path = QFileDialog::getOpenFileName(window_, "Background image", {},
-                                                      "Geo-referenced images (*.tif *.tiff *.png *.jpg *.jpeg);;All files (*)");
+    const QString path =
+        QFileDialog::getOpenFileName(window_, "Background image", {}, "Geo-referenced images (*.tif *.tiff *.png *.jpg *.jpeg);;All files (*)");
     if (path.isEmpty()) return;
     QString err;
-    if (!loadBackground(path, err)) QMessageBox::warning(window_, "No background image", QFileInfo(path).fileName() + ": " + err);
-    else emit status("Background: " + QFileInfo(path).fileName());
+    if (!loadBackground(path, err))
+        QMessageBox::warning(window_, "No background image", QFileInfo(path).fileName() + ": " + err);
+    else
+        emit status("Background: " + QFileInfo(path).fileName());
 }
 
 void GeoActions::georeferenceDialog() {

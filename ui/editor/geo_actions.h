@@ -12,13 +12,12 @@
 class QMenu;
 class QWidget;
 class QAction;
-template <typename T>
-class QFutureWatcher;
+template <typename T> class QFutureWatcher;
 
 namespace seeker {
 class GeoTransform;
 struct GeoReference;
-}
+}  // namespace seeker
 
 namespace seeker::ui {
 

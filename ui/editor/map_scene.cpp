@@ -221,8 +221,10 @@ void MapScene::helpEvent(QGraphicsSceneHelpEvent* e) {
         for (const auto& d : doc_->problems())
             if (namesPart(d.path, path)) text += "\n" + QString::fromStdString(operatorMessage(doc_->scenario(), d));
     }
-    if (text.isEmpty()) QToolTip::hideText();
-    else QToolTip::showText(e->screenPos(), text);
+    if (text.isEmpty())
+        QToolTip::hideText();
+    else
+        QToolTip::showText(e->screenPos(), text);
     e->setAccepted(!text.isEmpty());
 }
 
@@ -298,9 +300,7 @@ Scenario MapScene::translated(const Scenario& s0, const std::set<Selected>& sel,
             case Part::Obstacle:
                 if (e.index < int(s.obstacles.size())) s.obstacles[size_t(e.index)] = moved(s.obstacles[size_t(e.index)], dx, dy);
                 break;
-            case Part::StartZone:
-                s.targets.prior.translate(Vec2(dx, dy));
-                break;
+            case Part::StartZone: s.targets.prior.translate(Vec2(dx, dy)); break;
             case Part::Goal: s.goal.mean += Vec2(dx, dy); break;
             case Part::Uav: s.uav.start += Vec2(dx, dy); break;
         }
@@ -464,8 +464,10 @@ void MapScene::pressSelect(QGraphicsSceneMouseEvent* e) {
     }
     if (shift) {
         auto sel2 = selection_;
-        if (sel2.count(*hit)) sel2.erase(*hit);
-        else sel2.insert(*hit);
+        if (sel2.count(*hit))
+            sel2.erase(*hit);
+        else
+            sel2.insert(*hit);
         setSelection(sel2);
     } else if (!selection_.count(*hit)) {
         setSelection({*hit});
@@ -582,8 +584,10 @@ void MapScene::mouseReleaseEvent(QGraphicsSceneMouseEvent* e) {
 void MapScene::mouseDoubleClickEvent(QGraphicsSceneMouseEvent* e) {
     if (isPolygonTool(tool_)) {
         QString err;
-        if (!finishPolygon(err)) emit statusMessage(err);
-        else emit statusMessage(tool_ == Tool::Polygon ? "Polygon added" : "Area set");
+        if (!finishPolygon(err))
+            emit statusMessage(err);
+        else
+            emit statusMessage(tool_ == Tool::Polygon ? "Polygon added" : "Area set");
         e->accept();
         return;
     }

@@ -40,11 +40,23 @@ public:
     Tool tool() const { return tool_; }
     void setSnap(bool on) { snap_ = on; }
     bool snap() const { return snap_; }
-    void setGridSize(double g) { grid_ = g > 0 ? g : 1.0; update(); }
+    void setGridSize(double g) {
+        grid_ = g > 0 ? g : 1.0;
+        update();
+    }
     double gridSize() const { return grid_; }
-    void setShowFieldOfObservation(bool on) { showFo_ = on; rebuild(); }
-    void setShowConfidenceMap(bool on) { showConfidence_ = on; rebuild(); }
-    void setShowRoutes(bool on) { showRoutes_ = on; rebuild(); }
+    void setShowFieldOfObservation(bool on) {
+        showFo_ = on;
+        rebuild();
+    }
+    void setShowConfidenceMap(bool on) {
+        showConfidence_ = on;
+        rebuild();
+    }
+    void setShowRoutes(bool on) {
+        showRoutes_ = on;
+        rebuild();
+    }
     bool showFieldOfObservation() const { return showFo_; }
     bool showConfidenceMap() const { return showConfidence_; }
 

@@ -57,8 +57,7 @@ struct FieldAccess : FieldVisitorDefaults<FieldAccess> {
         if (setVec) v = *setVec;
         gotVec = v;
     }
-    template <class E>
-    void choice(const char* key, E& v, std::initializer_list<std::pair<const char*, E>> opts, const char*) {
+    template <class E> void choice(const char* key, E& v, std::initializer_list<std::pair<const char*, E>> opts, const char*) {
         if (!here(key)) return;
         found = true;
         for (const auto& o : opts)
@@ -66,8 +65,7 @@ struct FieldAccess : FieldVisitorDefaults<FieldAccess> {
         for (const auto& o : opts)
             if (o.second == v) gotChoice = o.first;
     }
-    template <class G>
-    void group(const char* key, G& g) {
+    template <class G> void group(const char* key, G& g) {
         const std::string saved = prefix;
         prefix = jsonPathJoin(prefix, key);
         g.fields(*this);
@@ -211,8 +209,7 @@ struct FormBuilder : FieldVisitorDefaults<FormBuilder> {
                          d->apply("Reset " + QString::fromStdString(path), s, -1);
                      }));
     }
-    template <class E>
-    void choice(const char* key, E&, std::initializer_list<std::pair<const char*, E>> opts, const char* help) {
+    template <class E> void choice(const char* key, E&, std::initializer_list<std::pair<const char*, E>> opts, const char* help) {
         const std::string path = jsonPathJoin(prefix, key);
         auto* cb = new QComboBox;
         for (const auto& o : opts) cb->addItem(o.first);
@@ -246,8 +243,7 @@ struct FormBuilder : FieldVisitorDefaults<FormBuilder> {
                          d->apply("Reset " + QString::fromStdString(path), s, -1);
                      }));
     }
-    template <class G>
-    void group(const char* key, G& g) {
+    template <class G> void group(const char* key, G& g) {
         const std::string saved = prefix;
         prefix = jsonPathJoin(prefix, key);
         if (saved.empty()) {

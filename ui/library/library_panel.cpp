@@ -30,7 +30,10 @@ class DeleteEntryCommand : public QUndoCommand {
 public:
     DeleteEntryCommand(LibraryPanel* panel, Store* store, LibraryEntry entry, std::string content)
         : QUndoCommand("Delete \"" + QString::fromStdString(entry.name) + "\" from the library"),
-          panel_(panel), store_(store), entry_(std::move(entry)), content_(std::move(content)) {}
+          panel_(panel),
+          store_(store),
+          entry_(std::move(entry)),
+          content_(std::move(content)) {}
     void redo() override {
         store_->deleteLibraryEntry(entry_.id);
         panel_->refresh();
@@ -89,8 +92,8 @@ QHBoxLayout* LibraryPanel::buildButtons() {
     };
     button("Save", "Save the open scenario into the library", [this] {
         bool ok = false;
-        const QString name = QInputDialog::getText(this, "Save into library", "Name:", QLineEdit::Normal,
-                                                   QString::fromStdString(doc_->scenario().name), &ok);
+        const QString name =
+            QInputDialog::getText(this, "Save into library", "Name:", QLineEdit::Normal, QString::fromStdString(doc_->scenario().name), &ok);
         QString err;
         if (ok) report(saveCurrent(name, err), err);
     });
@@ -102,7 +105,8 @@ QHBoxLayout* LibraryPanel::buildButtons() {
         const QStringList files = QFileDialog::getOpenFileNames(this, "Import scenarios", {}, "Seeker scenarios (*.json);;All files (*)");
         QStringList errors;
         const int n = importFiles(files, errors);
-        if (!errors.isEmpty()) QMessageBox::warning(this, "Import", QString("Imported %1, refused %2:\n\n%3").arg(n).arg(errors.size()).arg(errors.join("\n")));
+        if (!errors.isEmpty())
+            QMessageBox::warning(this, "Import", QString("Imported %1, refused %2:\n\n%3").arg(n).arg(errors.size()).arg(errors.join("\n")));
     });
     buttons->addStretch(1);
     return buttons;
@@ -299,8 +303,10 @@ int LibraryPanel::importFiles(const QStringList& paths, QStringList& errors) {
         if (s.name.empty()) s.name = QFileInfo(p).completeBaseName().toStdString();
         int64_t id = 0;
         Status st = store_->saveToLibrary(s.name, scenarioHash(s), scenarioToText(s), thumbnail(s).toStdString(), id);
-        if (!st) errors << QString::fromStdString(st.error);
-        else ++n;
+        if (!st)
+            errors << QString::fromStdString(st.error);
+        else
+            ++n;
     }
     refresh();
     return n;

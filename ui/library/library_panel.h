@@ -15,7 +15,7 @@ class QUndoStack;
 namespace seeker {
 class Store;
 struct Scenario;
-}
+}  // namespace seeker
 
 namespace seeker::ui {
 

@@ -137,7 +137,8 @@ void ReplayPane::showStep(int t) {
     t = std::clamp(t, 0, int(tr.uav.size()) - 1);
     if (showBelief_ && !belief_.frames.empty())
         sceneItem_->setHeat(&belief_.frames[std::min(size_t(t), belief_.frames.size() - 1)], belief_.nx, belief_.ny, belief_.cell);
-    else sceneItem_->setHeat(nullptr, 0, 0, 1);
+    else
+        sceneItem_->setHeat(nullptr, 0, 0, 1);
     shownStep_ = t;
     episodeItem_->setStep(t);
     double flown = 0;
@@ -157,15 +158,16 @@ void ReplayPane::showStep(int t) {
     // In the operator's terms: how far the nearest target still to find is, and how close a
     // visit needs to be (the detector's visit distance), not the model's raw confidence.
     const Detector det(scenario_.sensing);
-    readout_->setText(QString("step %1: flown %2, visited %3/%4, hits %5%6")
-                          .arg(t)
-                          .arg(flown, 0, 'f', 1)
-                          .arg(visited)
-                          .arg(h)
-                          .arg(hits)
-                          .arg(nearest < 0 ? QString() : QString(", nearest target to find %1 away (a visit within %2)")
-                                                                 .arg(nearest, 0, 'f', 1)
-                                                                 .arg(det.visitDistance(), 0, 'f', 1)));
+    readout_->setText(
+        QString("step %1: flown %2, visited %3/%4, hits %5%6")
+            .arg(t)
+            .arg(flown, 0, 'f', 1)
+            .arg(visited)
+            .arg(h)
+            .arg(hits)
+            .arg(nearest < 0
+                     ? QString()
+                     : QString(", nearest target to find %1 away (a visit within %2)").arg(nearest, 0, 'f', 1).arg(det.visitDistance(), 0, 'f', 1)));
 }
 
 QString ReplayPane::readout() const { return readout_->text(); }

@@ -82,7 +82,8 @@ QImage plot(const QString& title, const QString& yTitle, const std::vector<Metri
     const AxisTicks xs = niceAxis(double(f.front().step), double(f.back().step), 6);
     const AxisTicks ys = percent ? niceAxis(0, 100, 5) : niceAxis(y0, y1, 5);
     auto map = [&](double x, double y) {
-        return QPointF(area.left() + (x - xs.min) / (xs.max - xs.min) * area.width(), area.bottom() - (y - ys.min) / (ys.max - ys.min) * area.height());
+        return QPointF(area.left() + (x - xs.min) / (xs.max - xs.min) * area.width(),
+                       area.bottom() - (y - ys.min) / (ys.max - ys.min) * area.height());
     };
     QFont small = p.font();
     small.setPointSizeF(small.pointSizeF() * 0.85);
@@ -130,9 +131,9 @@ struct RunData {
     std::unique_ptr<Store> store;
     RunRecord run;
     Scenario scenario;
-    StoredEvaluation stored;                                              // each planner's episodes, typed
-    BenchmarkTable table;                                                 // their rows, as the live run summarised them
-    std::vector<std::string> planners;                                    // in the order they were recorded
+    StoredEvaluation stored;            // each planner's episodes, typed
+    BenchmarkTable table;               // their rows, as the live run summarised them
+    std::vector<std::string> planners;  // in the order they were recorded
     std::map<std::string, std::vector<Vec2>> firstPath;
     std::optional<PaperRow> paper;
 };
@@ -153,8 +154,9 @@ bool loadRun(const QString& databasePath, qint64 runId, RunData& d, QString& err
     auto run = d.store->run(runId, &err);
     if (!run) return error = err.empty() ? QString("there is no run %1 in %2").arg(runId).arg(databasePath) : QString::fromStdString(err), false;
     if (run->is(RunKind::TrainGeneralist))
-        return error = QString("run %1 trained the generalist on random missions: it has no mission to report. Its curves are in the "
-                               "Training dock's past runs; fly its policy in a comparison (or seeker-cli compare --policy) and report that run")
+        return error = QString(
+                           "run %1 trained the generalist on random missions: it has no mission to report. Its curves are in the "
+                           "Training dock's past runs; fly its policy in a comparison (or seeker-cli compare --policy) and report that run")
                            .arg(runId),
                false;
     d.run = *run;
@@ -219,7 +221,11 @@ QString verdictParagraph(const RunData& d) {
         if (d.planners.empty()) return "This run recorded no evaluation episodes.";
         const PlannerSummary& a = storedSummary(d, d.planners[0]);
         return QString("%1 found every target in %2 % of %3 evaluation episodes, in a median of %4 steps, with %5 obstacle hits per episode.")
-            .arg(esc(a.planner)).arg(a.foundAllPercent, 0, 'f', 1).arg(a.episodes).arg(a.medianSteps, 0, 'f', 1).arg(a.hitsPerEpisode, 0, 'f', 2);
+            .arg(esc(a.planner))
+            .arg(a.foundAllPercent, 0, 'f', 1)
+            .arg(a.episodes)
+            .arg(a.medianSteps, 0, 'f', 1)
+            .arg(a.hitsPerEpisode, 0, 'f', 2);
     }
     const Verdict v = judge(storedSummary(d, d.planners[0]), storedSummary(d, d.planners[1]));
     return esc(v.sentence);
@@ -227,18 +233,31 @@ QString verdictParagraph(const RunData& d) {
 
 // The run's settings as words an operator reads ("training episodes", not "episodes").
 std::vector<std::pair<QString, QString>> settingsInWords(const RunData& d) {
-    static const std::map<std::string, const char*> words = {
-        {"episodes", "training episodes"}, {"seed", "training seed"}, {"algorithm", "algorithm"}, {"reward", "reward"},
-        {"hidden_units", "hidden units per layer"}, {"actor_lr", "actor learning rate"}, {"critic_lr", "critic learning rate"},
-        {"epsilon_start", "exploration at the start"}, {"epsilon_min", "exploration at the end"},
-        {"epsilon_decay_fraction", "share of training over which exploration falls"}, {"warmup_steps", "random warm-up steps"},
-        {"eval_every", "evaluation every (episodes)"}, {"batch_size", "batch size"}, {"buffer_size", "replay buffer (transitions)"},
-        {"gamma", "discount"}, {"tau", "target network update rate"}, {"planner", "planner"}, {"policy", "policy file"},
-        {"origin", "merged from"}, {"sweep", "sweep"}};
+    static const std::map<std::string, const char*> words = {{"episodes", "training episodes"},
+                                                             {"seed", "training seed"},
+                                                             {"algorithm", "algorithm"},
+                                                             {"reward", "reward"},
+                                                             {"hidden_units", "hidden units per layer"},
+                                                             {"actor_lr", "actor learning rate"},
+                                                             {"critic_lr", "critic learning rate"},
+                                                             {"epsilon_start", "exploration at the start"},
+                                                             {"epsilon_min", "exploration at the end"},
+                                                             {"epsilon_decay_fraction", "share of training over which exploration falls"},
+                                                             {"warmup_steps", "random warm-up steps"},
+                                                             {"eval_every", "evaluation every (episodes)"},
+                                                             {"batch_size", "batch size"},
+                                                             {"buffer_size", "replay buffer (transitions)"},
+                                                             {"gamma", "discount"},
+                                                             {"tau", "target network update rate"},
+                                                             {"planner", "planner"},
+                                                             {"policy", "policy file"},
+                                                             {"origin", "merged from"},
+                                                             {"sweep", "sweep"}};
     auto params = d.store->params(d.run.id);
     if (params.empty()) {
         const auto cfg = nlohmann::json::parse(d.run.config, nullptr, false);
-        for (auto it = cfg.begin(); cfg.is_object() && it != cfg.end(); ++it) params[it.key()] = it->is_string() ? it->get<std::string>() : it->dump();
+        for (auto it = cfg.begin(); cfg.is_object() && it != cfg.end(); ++it)
+            params[it.key()] = it->is_string() ? it->get<std::string>() : it->dump();
     }
     std::vector<std::pair<QString, QString>> out;
     const bool training = d.run.is(RunKind::Train);
@@ -273,7 +292,8 @@ QImage foundAllCurve(const RunData& d, int w = 620, int h = 300) {
         p.setPen(QColor(230, 230, 230));
         p.drawLine(map(xs.min, v), map(xs.max, v));
         p.setPen(Qt::black);
-        p.drawText(QRectF(0, map(0, v).y() - 7, area.left() - 6, 14), Qt::AlignRight | Qt::AlignVCenter, QString::fromStdString(tickLabel(v, ys.step)));
+        p.drawText(QRectF(0, map(0, v).y() - 7, area.left() - 6, 14), Qt::AlignRight | Qt::AlignVCenter,
+                   QString::fromStdString(tickLabel(v, ys.step)));
     }
     for (double v : xs.values)
         p.drawText(QRectF(map(v, 0).x() - 30, area.bottom() + 3, 60, 14), Qt::AlignHCenter, QString::fromStdString(tickLabel(v, xs.step)));
@@ -289,8 +309,10 @@ QImage foundAllCurve(const RunData& d, int w = 620, int h = 300) {
         QPainterPath path;
         for (int t = 0; t <= T; ++t) {
             const QPointF q = map(t, curve[size_t(t)]);
-            if (t == 0) path.moveTo(q);
-            else path.lineTo(q);
+            if (t == 0)
+                path.moveTo(q);
+            else
+                path.lineTo(q);
         }
         const QColor col = qcolor(palette::paths[k % 4]);  // as the flights are drawn
         p.setPen(QPen(col, 2));
@@ -334,10 +356,15 @@ const char* kNewPage = " style=\"page-break-before: always\"";
 QString titlePage(const RunData& d, const std::function<QString(const QString&, int)>& img) {
     const QString name = esc(d.scenario.name.empty() ? d.run.scenarioName : d.scenario.name);
     QString h = QString("<h1>%1 of %2</h1>").arg(kindInWords(d.run.kind), name);
-    h += QString("<p>Seeker report of run %1, %2 (%3).</p>").arg(d.run.id).arg(esc(d.run.startedAt.substr(0, 16)).replace('T', ' '), esc(d.run.status));
+    h += QString("<p>Seeker report of run %1, %2 (%3).</p>")
+             .arg(d.run.id)
+             .arg(esc(d.run.startedAt.substr(0, 16)).replace('T', ' '), esc(d.run.status));
     h += "<p>" + img("scenario", 380) + "</p>";
     h += QString("<p>The mission: a %1 x %2 world with %3 obstacles, %4 targets, episodes of at most %5 steps.</p>")
-             .arg(d.scenario.world.width).arg(d.scenario.world.height).arg(d.scenario.obstacles.size()).arg(d.scenario.targets.count)
+             .arg(d.scenario.world.width)
+             .arg(d.scenario.world.height)
+             .arg(d.scenario.obstacles.size())
+             .arg(d.scenario.targets.count)
              .arg(d.scenario.episode.maxSteps);
     h += "<h2>Verdict</h2><p>" + verdictParagraph(d) + "</p>";
     return h;
@@ -371,11 +398,17 @@ QString seedsSection(const RunData& d) {
     if (!seeds || seeds->seeds <= 1) return {};
     auto ci = [](const SeedStatistics& st, int dp) {
         return QString("%1 [%2, %3]<br><small>median %4, IQM %5</small>")
-            .arg(st.mean, 0, 'f', dp).arg(st.meanCi.lo, 0, 'f', dp).arg(st.meanCi.hi, 0, 'f', dp).arg(st.median, 0, 'f', dp).arg(st.iqm, 0, 'f', dp);
+            .arg(st.mean, 0, 'f', dp)
+            .arg(st.meanCi.lo, 0, 'f', dp)
+            .arg(st.meanCi.hi, 0, 'f', dp)
+            .arg(st.median, 0, 'f', dp)
+            .arg(st.iqm, 0, 'f', dp);
     };
-    QString h = QString("<h2>Across %1 training seeds</h2><p>The runs of sweep <b>%2</b> on this scenario with this run's training settings but "
-                        "other seeds: each seed's mean over its evaluation episodes, then the mean with its 95 % bootstrap interval over the seeds.</p>")
-                    .arg(seeds->seeds).arg(esc(seeds->sweep));
+    QString h = QString(
+                    "<h2>Across %1 training seeds</h2><p>The runs of sweep <b>%2</b> on this scenario with this run's training settings but "
+                    "other seeds: each seed's mean over its evaluation episodes, then the mean with its 95 % bootstrap interval over the seeds.</p>")
+                    .arg(seeds->seeds)
+                    .arg(esc(seeds->sweep));
     h += "<table><tr><th>planner</th><th>all found %</th><th>success %</th><th>steps</th><th>path length</th></tr>";
     for (const auto& r : seeds->rows)
         h += "<tr><td>" + esc(r.planner) + "</td><td>" + ci(r.foundAll, 1) + "</td><td>" + ci(r.success, 1) + "</td><td>" + ci(r.steps, 1) +
@@ -402,8 +435,9 @@ QString curvesSection(const std::function<QString(const QString&, int)>& img) {
 
 // Provenance closes the last section (no heading of its own to strand).
 QString provenance(const RunData& d, const QString& databasePath) {
-    return QString("<p><small>Provenance: Seeker %1 (this run: %2), Qt %3, LibTorch %4, Box2D %5, SQLite %6; scenario hash %7; "
-                   "seed %8; report written %9 from %10.</small></p>")
+    return QString(
+               "<p><small>Provenance: Seeker %1 (this run: %2), Qt %3, LibTorch %4, Box2D %5, SQLite %6; scenario hash %7; "
+               "seed %8; report written %9 from %10.</small></p>")
         .arg(SEEKER_VERSION, esc(d.run.programVersion), qVersion(), QString::fromStdString(torchVersion()), QString::fromStdString(box2dVersion()),
              QString::fromStdString(Store::sqliteVersion()), QString::fromStdString(scenarioHash(d.scenario)).left(16))
         .arg(d.run.seed)
@@ -459,7 +493,8 @@ bool writeReport(const QString& databasePath, qint64 runId, const QString& outPa
                             : QString("<img width=\"%1\" src=\"seeker://%2\">").arg(width).arg(name);
         return QString();
     };
-    QString h = "<html><head><meta charset=\"utf-8\"><title>Seeker report, run " + QString::number(runId) + "</title>"
+    QString h = "<html><head><meta charset=\"utf-8\"><title>Seeker report, run " + QString::number(runId) +
+                "</title>"
                 "<style>body{font-family:sans-serif} table{border-collapse:collapse} td,th{border:1px solid #999;padding:3px 8px}"
                 " th{background:#eee}</style></head><body>";
     h += titlePage(d, img) + resultsSection(d, table, img) + settingsSection(d) + seedsSection(d) + curvesSection(img);

@@ -55,8 +55,10 @@ void ChartFrame::reset() {
     any_ = false;
     shownX_ = -1, shownY0_ = 1, shownY1_ = -1;
     setNiceTicks(x_, 0, 10, 5);
-    if (percent_) setNiceTicks(y_, 0, 100, 3);
-    else setNiceTicks(y_, 0, 1, 4);
+    if (percent_)
+        setNiceTicks(y_, 0, 100, 3);
+    else
+        setNiceTicks(y_, 0, 1, 4);
 }
 
 void ChartFrame::apply() {

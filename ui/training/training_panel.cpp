@@ -263,8 +263,10 @@ void TrainingPanel::connectSignals() {
     connect(runs_, &QListWidget::itemClicked, this, [this](QListWidgetItem* it) { showRun(it->data(Qt::UserRole).toLongLong()); });
     connect(runs_, &QListWidget::itemDoubleClicked, this, [this](QListWidgetItem* it) {
         const QString p = policyOfRun(it->data(Qt::UserRole).toLongLong());
-        if (p.isEmpty()) status_->setText("That run recorded no policy file.");
-        else emit policyChosen(p);
+        if (p.isEmpty())
+            status_->setText("That run recorded no policy file.");
+        else
+            emit policyChosen(p);
     });
     ticker_.setInterval(10);
     connect(&ticker_, &QTimer::timeout, this, [this] {
@@ -328,7 +330,9 @@ TrainConfig TrainingPanel::configFromForm() const {
     c.episodes = episodes_->value();
     c.seed = uint64_t(seed_->value());
     c.algorithm = algorithm_->currentText() == "td3" ? Algorithm::Td3 : Algorithm::Ddpg;
-    c.reward = reward_->currentText() == "paper" ? RewardChoice::Paper : reward_->currentText() == "shaped" ? RewardChoice::Shaped : RewardChoice::Scenario;
+    c.reward = reward_->currentText() == "paper"    ? RewardChoice::Paper
+               : reward_->currentText() == "shaped" ? RewardChoice::Shaped
+                                                    : RewardChoice::Scenario;
     c.hiddenUnits = hidden_->value();
     c.actorLr = actorLr_->value();
     c.criticLr = criticLr_->value();
@@ -374,10 +378,10 @@ void TrainingPanel::onStartClicked() {
         bool resume = genResume_->isChecked();
         if (!resume && QFileInfo::exists(ckpt)) {
             // An earlier run's checkpoint: nothing is replaced without the operator's word.
-            const auto answer = QMessageBox::question(this, "Train the generalist",
-                                                      "A checkpoint of an earlier run is at\n" + ckpt +
-                                                          "\n\nContinue that run, or start afresh and replace it?",
-                                                      QMessageBox::Yes | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Yes);
+            const auto answer =
+                QMessageBox::question(this, "Train the generalist",
+                                      "A checkpoint of an earlier run is at\n" + ckpt + "\n\nContinue that run, or start afresh and replace it?",
+                                      QMessageBox::Yes | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Yes);
             if (answer == QMessageBox::Cancel) return;
             resume = answer == QMessageBox::Yes;
         }
@@ -398,17 +402,20 @@ void TrainingPanel::launch(TrainingWorkerBase* worker, int64_t total, const QStr
     connect(thread_, &QThread::started, worker_, &TrainingWorkerBase::run);
     // The signals carry nothing: the snapshots wait in the worker's mailbox (see training_worker.h).
     connect(worker_, &TrainingWorkerBase::progressPosted, this, &TrainingPanel::drain, Qt::QueuedConnection);
-    connect(worker_, &TrainingWorkerBase::finished, this, [this] {
-        if (!worker_) return;
-        drain();
-        std::optional<TrainOutcome> o = worker_->takeOutcome();
-        if (!o) {
-            o = TrainOutcome{};
-            o->status = TrainStatus::Failed;
-            o->message = "the training thread ended without an outcome";
-        }
-        onFinished(*o);
-    }, Qt::QueuedConnection);
+    connect(
+        worker_, &TrainingWorkerBase::finished, this,
+        [this] {
+            if (!worker_) return;
+            drain();
+            std::optional<TrainOutcome> o = worker_->takeOutcome();
+            if (!o) {
+                o = TrainOutcome{};
+                o->status = TrainStatus::Failed;
+                o->message = "the training thread ended without an outcome";
+            }
+            onFinished(*o);
+        },
+        Qt::QueuedConnection);
     // quit() is thread-safe: called directly, so a GUI thread waiting for the worker cannot deadlock.
     connect(worker_, &TrainingWorkerBase::finished, thread_, &QThread::quit, Qt::DirectConnection);
     // The worker is deleted here, on the GUI thread, once its thread has ended (onFinished,
@@ -550,8 +557,9 @@ void TrainingPanel::onGeneralistProgress(const GeneralistProgress& p) {
                          .arg(p.stepsPerSecond, 0, 'f', 0)
                          .arg(duration(p.elapsedSeconds), duration(p.etaSeconds))
                          .arg(p.bestFoundAll >= 0 ? QString::number(p.bestFoundAll, 'f', 1) + " % found all" : QString("not yet")));
-    if (p.live && p.live->mission && offerLive(*p.live->mission, p.live->seed, p.live->actions,
-                                               QString("Episode %1 (%2)").arg(p.episodes).arg(p.live->demonstrated ? "teacher" : "policy")))
+    if (p.live && p.live->mission &&
+        offerLive(*p.live->mission, p.live->seed, p.live->actions,
+                  QString("Episode %1 (%2)").arg(p.episodes).arg(p.live->demonstrated ? "teacher" : "policy")))
         live_->setToolTip(p.live->demonstrated ? "A random training mission, flown by the belief-greedy teacher the policy learns from"
                                                : "A random training mission, flown by the policy being trained");
 }
@@ -599,8 +607,8 @@ void TrainingPanel::refreshRuns() {
     for (const auto& r : reader_->runs()) {
         if (!r.is(RunKind::Train) && !r.is(RunKind::TrainGeneralist)) continue;
         const QString what = r.is(RunKind::Train) ? QString::fromStdString(r.scenarioName) : QString("generalist");
-        auto* it = new QListWidgetItem(QString("#%1 %2 %3 (%4)").arg(r.id).arg(what, QString::fromStdString(r.startedAt.substr(0, 16)),
-                                                                         QString::fromStdString(r.status)));
+        auto* it = new QListWidgetItem(
+            QString("#%1 %2 %3 (%4)").arg(r.id).arg(what, QString::fromStdString(r.startedAt.substr(0, 16)), QString::fromStdString(r.status)));
         it->setData(Qt::UserRole, qint64(r.id));
         runs_->insertItem(0, it);
     }
@@ -624,9 +632,15 @@ bool TrainingPanel::showRun(qint64 runId) {
     setMode(generalist ? TrainMode::Generalist : TrainMode::ThisMap);
     clearCharts();
     using SeriesMap = std::vector<std::pair<Series, QLineSeries*>>;
-    const SeriesMap map = generalist ? SeriesMap{{Series::TrainingFoundShare, reward_s_}, {Series::EvalFoundAll, eval_s_}, {Series::ImitationLoss, actor_s_}, {Series::DemoShare, eps_s_}}
-                                  : SeriesMap{{Series::EpisodeReward, reward_s_}, {Series::EvalSuccess, eval_s_}, {Series::CriticLoss, critic_s_},
-                                           {Series::ActorLoss, actor_s_},      {Series::Epsilon, eps_s_}};
+    const SeriesMap map = generalist ? SeriesMap{{Series::TrainingFoundShare, reward_s_},
+                                                 {Series::EvalFoundAll, eval_s_},
+                                                 {Series::ImitationLoss, actor_s_},
+                                                 {Series::DemoShare, eps_s_}}
+                                     : SeriesMap{{Series::EpisodeReward, reward_s_},
+                                                 {Series::EvalSuccess, eval_s_},
+                                                 {Series::CriticLoss, critic_s_},
+                                                 {Series::ActorLoss, actor_s_},
+                                                 {Series::Epsilon, eps_s_}};
     for (const auto& [key, series] : map)
         for (const auto& p : reader_->metricSeries(runId, key)) {
             append(series, double(p.step), p.value);

@@ -76,7 +76,7 @@ public:
     int pointCount(const QString& series) const;
     double latencyP99Ms() const;
     const std::vector<double>& latencySamplesMs() const { return latency_; }
-    bool showRun(qint64 runId);  // redraw a past run's curves from the database
+    bool showRun(qint64 runId);               // redraw a past run's curves from the database
     QString policyOfRun(qint64 runId) const;  // its checkpoint, empty when none was recorded
     void refreshRuns();
 

@@ -50,7 +50,8 @@ void TrainingWorker::run() {
     hooks.paused = [this] { return paused_.load(); };
     hooks.keepTrajectories = true;
     hooks.progress = [this](const TrainProgress& p) {
-        if (p.evaluated || p.episode == p.episodes || trailDue()) mailbox_.put(p);
+        if (p.evaluated || p.episode == p.episodes || trailDue())
+            mailbox_.put(p);
         else {  // the figures only: the path and the moves are for drawing
             TrainProgress light = p;
             light.trajectory.clear();
@@ -82,8 +83,8 @@ void GeneralistWorker::run() {
         emit progressPosted();
     };
     std::string err;
-    const std::string command = "seeker (desktop): train the generalist, seed " + std::to_string(cfg_.seed) + ", " +
-                                std::to_string(cfg_.steps) + " steps";
+    const std::string command =
+        "seeker (desktop): train the generalist, seed " + std::to_string(cfg_.seed) + ", " + std::to_string(cfg_.steps) + " steps";
     finish(trainGeneralist(cfg_, policy_.toStdString(), checkpoint_.toStdString(), resume_, command, hooks, err));
 }
 

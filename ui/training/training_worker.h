@@ -25,8 +25,7 @@ class Store;
 namespace seeker::ui {
 
 // Snapshots posted by one thread, taken by another, oldest first.
-template <class T>
-class Mailbox {
+template <class T> class Mailbox {
 public:
     void put(T v) {
         std::lock_guard<std::mutex> lock(m_);
