@@ -44,6 +44,10 @@ public:
     Parser(std::string_view text, JsonDocument& doc, const JsonLimits& limits) : s_(text), doc_(doc), limits_(limits) {}
 
     void run() {
+        // A UTF-8 byte order mark, as some editors write, is skipped (RFC 8259 8.1 allows it);
+        // columns on the first line count from after it, as editors show them.
+        if (s_.substr(0, 3) == "\xEF\xBB\xBF") i_ = lineStart_ = 3;
+        if (s_.substr(0, 2) == "\xFF\xFE" || s_.substr(0, 2) == "\xFE\xFF") fail("the file is UTF-16: save it as UTF-8");
         skipWs();
         if (i_ >= s_.size()) fail("empty input: expected a JSON document");
         doc_.root = value("", 0);

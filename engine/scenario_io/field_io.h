@@ -241,7 +241,23 @@ public:
 
 private:
     void typeError(const char* key, const char* expected, const nlohmann::json& found) {
-        error(key, std::string("must be ") + expected + ", found " + typeName(found));
+        error(key, std::string("must be ") + expected + ", found " + foundText(found));
+    }
+    // What was found, in words: an array says its length and its first item that is not a
+    // number ("an array of 2 items, item 0 the string \"NaN\" (JSON numbers are finite)").
+    static std::string foundText(const nlohmann::json& v) {
+        if (!v.is_array()) return typeName(v);
+        std::string s = "an array of " + std::to_string(v.size()) + (v.size() == 1 ? " item" : " items");
+        for (size_t k = 0; k < v.size(); ++k) {
+            if (v[k].is_number()) continue;
+            s += ", item " + std::to_string(k) + " ";
+            if (!v[k].is_string()) return s + typeName(v[k]);
+            const std::string t = v[k].get<std::string>();
+            s += "the string " + nlohmann::json(t.size() > 20 ? t.substr(0, 20) + "..." : t).dump(-1, ' ', true);
+            if (t == "NaN" || t == "nan" || t == "Infinity" || t == "inf" || t == "-Infinity" || t == "-inf") s += " (JSON numbers are finite)";
+            return s;
+        }
+        return s;
     }
     const nlohmann::json& obj_;
     std::string path_;

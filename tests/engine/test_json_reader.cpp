@@ -83,3 +83,18 @@ TEST(BlobFile, RoundTripAndEveryDamageRefused) {
         EXPECT_FALSE(f.parse(flipped, "SEEKTEST", why)) << at;
     }
 }
+
+TEST(JsonReader, AByteOrderMarkIsSkippedAndUtf16Named) {
+    JsonDocument doc;
+    Diagnostic err;
+    ASSERT_TRUE(parseJson("\xEF\xBB\xBF{\"a\": 1,\n \"b\": 2}", doc, err)) << err.message;
+    EXPECT_EQ(doc.root["b"], 2);
+    EXPECT_EQ(doc.locate("a").column, 7);  // counted as an editor shows it, after the mark
+    EXPECT_FALSE(parseJson("{\"a\": tru}", doc, err));
+    const int plain = err.column;
+    EXPECT_FALSE(parseJson("\xEF\xBB\xBF{\"a\": tru}", doc, err));
+    EXPECT_EQ(err.column, plain);
+    EXPECT_FALSE(parseJson(std::string("\xFF\xFE{\0\"\0", 6), doc, err));
+    EXPECT_EQ(err.message, "the file is UTF-16: save it as UTF-8");
+    EXPECT_FALSE(parseJson("{\"a\": 1}\xEF\xBB\xBF", doc, err));  // only at the start
+}

@@ -303,3 +303,28 @@ TEST(ScenarioIo, ControlCharactersInTextsAreRefused) {
     ASSERT_FALSE(bell.ok());
     EXPECT_EQ(bell.errors[0].path, "description");
 }
+
+TEST(ScenarioIo, MessagesSayWhatWasFoundExactly) {
+    // An array with a non-number says which item and what it is.
+    auto nan = parseScenario(R"({"format": "seeker-scenario", "version": 1, "uav": {"start": ["NaN", 0]}})", "nan.json");
+    ASSERT_FALSE(nan.ok());
+    EXPECT_EQ(nan.errors[0].path, "uav.start");
+    EXPECT_NE(nan.errors[0].message.find("found an array of 2 items, item 0 the string \"NaN\" (JSON numbers are finite)"), std::string::npos)
+        << nan.errors[0].message;
+    auto three = parseScenario(R"({"format": "seeker-scenario", "version": 1, "uav": {"start": [1, 2, 3]}})", "three.json");
+    ASSERT_FALSE(three.ok());
+    EXPECT_NE(three.errors[0].message.find("found an array of 3 items"), std::string::npos) << three.errors[0].message;
+    // A value just outside its range is printed as written, not rounded into the range.
+    std::string text = readText(scenarioPath("geo-tempelhof.json"));
+    const size_t at = text.find("\"longitude\"");
+    ASSERT_NE(at, std::string::npos);
+    const size_t colon = text.find(':', at), end = text.find_first_of(",\n}", colon);
+    text.replace(colon + 1, end - colon - 1, " 180.0001");
+    auto lon = parseScenario(text, "lon.json");
+    ASSERT_FALSE(lon.ok());
+    EXPECT_EQ(lon.errors[0].path, "geo.longitude");
+    EXPECT_NE(lon.errors[0].message.find("found 180.0001"), std::string::npos) << lon.errors[0].message;
+    // A byte order mark before the document is no error.
+    auto bom = parseScenario("\xEF\xBB\xBF" + readText(scenarioPath("env1.json")), "bom.json");
+    EXPECT_TRUE(bom.ok()) << (bom.errors.empty() ? "" : bom.errors[0].str());
+}
