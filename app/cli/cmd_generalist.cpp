@@ -70,19 +70,15 @@ std::string settingProblem(const Diagnostic& d) {
                                                                  {"demonstrations.share", "--demonstrations"},
                                                                  {"demonstrations.bc_weight", "--imitation"},
                                                                  {"demonstrations.rl_weight", "--rl"}};
-    for (const auto& [path, flag] : kFlags)
-        if (d.path == path) {
-            std::string m = d.message;
-            for (const auto& [p2, f2] : kFlags) {
-                const std::string key = std::string(p2);
-                for (size_t at = m.find(key); at != std::string::npos; at = m.find(key, at + 1)) {
-                    m.replace(at, key.size(), f2);
-                    at += std::strlen(f2) - 1;
-                }
-            }
-            return std::string(flag) + " " + m;
-        }
-    return d.path + " " + d.message;
+    const char* flag = nullptr;
+    for (const auto& [p, f] : kFlags)
+        if (d.path == p) flag = f;
+    if (!flag) return d.path + " " + d.message;
+    // A rule across settings names the other one by its path ("when demonstrations.rl_weight is 0").
+    std::string m = d.message;
+    for (const auto& [p, f] : kFlags)
+        if (const size_t at = m.find(p); at != std::string::npos && std::strchr(p, '.')) m.replace(at, std::strlen(p), f);
+    return std::string(flag) + " " + m;
 }
 
 }  // namespace

@@ -34,7 +34,6 @@ const std::vector<float>& SearchObservation::build() {
 }
 
 void SearchObservation::crop(float* out) {
-    const Scenario& s = k_.scenario();
     const World& w = k_.world();
     const BeliefModel* m = k_.mission().belief();
     const double c = k_.detector().radius() / 3.0, half = 0.5 * L::kCrop;

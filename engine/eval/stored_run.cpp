@@ -57,7 +57,7 @@ std::optional<StoredEvaluation> loadStoredEvaluation(const Store& store, int64_t
         }
         StoredPlanner& p = out.planners[slot[e.planner]];
         p.episodes.push_back(m);
-        p.seeds.push_back(e.seed);
+        p.episodeIds.push_back(e.id);
     }
     return out;
 }

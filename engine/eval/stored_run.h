@@ -16,7 +16,7 @@ namespace seeker {
 struct StoredPlanner {
     std::string planner;
     std::vector<EpisodeMetrics> episodes;  // by episode index
-    std::vector<int64_t> seeds;
+    std::vector<int64_t> episodeIds;       // the store's ids of those episodes (their trajectories)
 };
 
 struct StoredEvaluation {

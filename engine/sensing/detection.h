@@ -45,7 +45,6 @@ public:
     // with steps no longer than the field's chord; less when looks miss.
     double sweepWidth(double stepLength) const;
 
-    bool occludedByObstacles() const { return c_.occlusion != Occlusion::None; }
     bool blockedByObstacles() const { return c_.occlusion == Occlusion::Block; }
     // Obstacle-distance rays in the observation (the range finder beside the detector).
     int rays() const { return c_.rays; }

@@ -24,6 +24,5 @@ std::string runKindInWords(const std::string& storedName) {
     RunKind k;
     return runKindFromName(storedName, k) ? words[int(k)] : storedName;
 }
-bool runStatusFromName(const std::string& name, RunStatus& out) { return fromName(kRunStatusNames, name, out); }
 
 }  // namespace seeker

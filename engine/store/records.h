@@ -18,7 +18,6 @@ std::string runKindInWords(const std::string& storedName);
 enum class RunStatus : int { Running, Completed, Failed, Cancelled, Interrupted, Count };
 extern const char* const kRunStatusNames[int(RunStatus::Count)];
 inline const char* runStatusName(RunStatus s) { return kRunStatusNames[int(s)]; }
-bool runStatusFromName(const std::string& name, RunStatus& out);
 
 // A training's series, by episode (per-map training) or by episode of the stream (the generalist).
 enum class Series : int {

@@ -68,7 +68,7 @@ pyb::dict metricsDict(const EpisodeOutcome& o) {
     j.erase("planning_ms");
     pyb::dict d = toPython(j).cast<pyb::dict>();
     d["found_all"] = o.success;
-    d["first_sighting_step"] = o.firstSightingStep;
+    d["first_sighting_step"] = o.firstSightingStep;  // an int, where the metrics' JSON holds a double
     d["visited_step"] = pyb::cast(o.visitedStep);
     return d;
 }

@@ -52,6 +52,7 @@ check "info" 0 "$cli" scenario info "$root/scenarios/env4.json"
 contains "info obstacles" "$tmp/out" "obstacles:    24"
 check "info json" 0 "$cli" scenario info "$root/scenarios/env1.json" --json
 contains "info json signature" "$tmp/out" '"observation_signature": "seeker-obs/1 uav_position:2 time:1 targets:3x9 rays:16"'
+contains "info json sweep width" "$tmp/out" '"sweep_width": 19.789'
 
 check "generate" 0 "$cli" scenario generate --level 2 --seed 7 -o "$tmp/g.json"
 check "generated validates" 0 "$cli" scenario validate "$tmp/g.json"
@@ -189,6 +190,7 @@ check "mission with a base is usage" 2 "$cli" scenario generate --mission --base
 check "info of a search mission" 0 "$cli" scenario info "$root/scenarios/search3-noisy.json"
 contains "info prints the prior's free area" "$tmp/out" "prior:        rect [0, 32] x [0, 32], free area"
 contains "info prints detection" "$tmp/out" "occlusion block, probabilistic (d_ref 2)"
+contains "info prints the sweep width" "$tmp/out" "sweep width W = 10.46 per pass of step L"
 check "render belief" 0 "$cli" render "$root/scenarios/search3.json" --belief 6 --seed 2 --policy belief-greedy -o "$tmp/belief.svg"
 contains "render belief draws the heat map" "$tmp/belief.svg" "<title>belief</title>"
 check "render belief step beyond T" 2 "$cli" render "$root/scenarios/search3.json" --belief 999 -o "$tmp/b2.svg"

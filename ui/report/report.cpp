@@ -171,12 +171,11 @@ bool loadRun(const QString& databasePath, qint64 runId, RunData& d, QString& err
     for (const auto& sp : d.stored.planners) {
         if (sp.episodes.empty()) continue;
         d.planners.push_back(sp.planner);
-        for (const auto& e : d.store->episodes(runId))
-            if (e.planner == sp.planner)
-                if (auto t = d.store->trajectory(e.id)) {
-                    d.firstPath[sp.planner] = pathOf(*t);
-                    break;
-                }
+        for (int64_t id : sp.episodeIds)
+            if (auto t = d.store->trajectory(id)) {
+                d.firstPath[sp.planner] = pathOf(*t);
+                break;
+            }
     }
     d.paper = paperRowFor(d.scenario);
     return true;
