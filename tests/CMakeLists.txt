@@ -26,6 +26,7 @@ add_executable(seeker_engine_tests
     engine/test_eval.cpp
     engine/test_search.cpp
     engine/test_planners.cpp
+    engine/test_scale.cpp
     engine/test_oracle.cpp
     engine/test_outputs.cpp
     engine/test_statistics.cpp

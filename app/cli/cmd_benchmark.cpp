@@ -29,15 +29,18 @@ Flies every planner on the same seeds (episode k uses seed S + k) of each scenar
 one table per scenario: found-all % (episodes with every target visited), success % (targets
 visited), median and p90 steps to the last visit (T when not all), mean path, obstacle hits per
 episode, the median first sighting, the median ratio to the oracle's steps (when an oracle is in
-the list), and the decision time per step. The best planner that does not know everything is
-marked with *: found-all at least as high and median steps lower than every other.
+the list), the decision time per step, the time-discounted score (the mean over targets of
+1 - t_found / T, 0 when not found) and the % of episodes lost (a required return to launch not
+made). The best planner that does not know everything is marked with *: found-all at least as
+high and median steps lower than every other. --json adds each row's curves: found_all_curve
+(P(all found by t), % per step 0..T) and pos_curve (POS(t): the mean % of targets found by t).
 
   --planners LIST   comma-separated (default oracle,dijkstra,lawnmower,expanding-square,belief-greedy,
-                    random); oracle knows everything and takes the fewest steps (a lower bound),
+                    random; belief-lookahead plans tours over the belief); oracle knows everything and takes the fewest steps (a lower bound),
                     dijkstra is the paper's perfect-knowledge benchmark
   --policy FILE     adds a trained policy (a checkpoint) as a row
   --episodes N      seeds per scenario (default 200)
-  --plot FILE       the cumulative found-all curve per planner, as SVG or PNG by the name's ending
+  --plot FILE       per planner, P(all found by t) (solid) and POS(t) (dashed), as SVG or PNG by the name's ending
                     (one file per scenario: with several scenarios, FILE-NAME.svg or .png)
   --db, --no-store  where the runs are recorded (one run per scenario, kind "benchmark")
 )";
@@ -64,8 +67,8 @@ struct Column {
     const char* title;
     int width;
 };
-constexpr Column kColumns[] = {{"found-all", 10}, {"success", 9},   {"median", 8},  {"p90", 8},    {"path", 8},
-                               {"hits", 8},       {"1st seen", 10}, {"/oracle", 9}, {"ms/step", 9}};
+constexpr Column kColumns[] = {{"found-all", 10}, {"success", 9}, {"median", 8},  {"p90", 8},   {"path", 8}, {"hits", 8},
+                               {"1st seen", 10},  {"/oracle", 9}, {"ms/step", 9}, {"score", 7}, {"lost", 6}};
 
 void cellOut(std::ostream& os, const std::string& text, int width) { os << ' ' << std::right << std::setw(width - 1) << text; }
 
@@ -79,8 +82,9 @@ void printBenchmark(std::ostream& os, const BenchmarkTable& t) {
         std::string name = r.planner + (int(k) == t.best ? " *" : "") + (isPerfectKnowledge(r.planner) ? " (knows all)" : "");
         os << "  " << std::left << std::setw(23) << name;
         const std::string cells[] = {
-            num(r.foundAllPercent, 1), num(r.successPercent, 1),      num(r.medianSteps, 1),         num(r.p90Steps, 1),         num(r.meanPath, 1),
-            num(r.hitsPerEpisode, 2),  num(r.firstSightingMedian, 1), num(r.medianRatioToOracle, 2), num(r.decisionMsPerStep, 3)};
+            num(r.foundAllPercent, 1),   num(r.successPercent, 1),  num(r.medianSteps, 1),         num(r.p90Steps, 1),
+            num(r.meanPath, 1),          num(r.hitsPerEpisode, 2),  num(r.firstSightingMedian, 1), num(r.medianRatioToOracle, 2),
+            num(r.decisionMsPerStep, 3), num(r.discountedScore, 3), num(r.lostPercent, 1)};
         for (size_t c = 0; c < std::size(kColumns); ++c) cellOut(os, cells[c], kColumns[c].width);
         os << "\n";
     }
@@ -102,9 +106,13 @@ namespace {
 bool writePlot(const BenchmarkTable& t, const Scenario& s, const std::string& plot, bool png, bool several, long long episodes) {
     std::string err;
     std::vector<Curve> curves;
-    for (const auto& r : t.rows) curves.push_back({r.planner, foundAllCurve(r, t.maxSteps)});
+    for (const auto& r : t.rows) {
+        curves.push_back({r.planner, foundAllCurve(r, t.maxSteps)});
+        if (auto pos = posCurve(r, t.maxSteps); !pos.empty()) curves.push_back({r.planner + " POS", pos, true});
+    }
     const std::string out = plotPath(plot, s.name, several);
-    std::string drawing = foundAllCurvesSvg(curves, s.name + ": episodes with all targets found, " + std::to_string(episodes) + " seeds");
+    std::string drawing = foundAllCurvesSvg(curves, s.name + ": P(all found by t) solid, POS(t) dashed, " + std::to_string(episodes) + " seeds",
+                                            "share found by step t (%)");
     if ((png && !ui::svgToPng(std::string(drawing), 1200, drawing, err)) || !writeFileAtomic(out, drawing, err)) {
         std::cerr << "seeker-cli benchmark: error: " << out << ": " << err << "\n";
         return false;
@@ -120,7 +128,12 @@ nlohmann::ordered_json tableJson(const BenchmarkTable& t, const Scenario& s, uin
                                 {"max_steps", t.maxSteps},
                                 {"wall_seconds", t.wallSeconds},
                                 {"rows", nlohmann::ordered_json::array()}};
-    for (size_t k = 0; k < t.rows.size(); ++k) j["rows"].push_back(plannerSummaryJson(t.rows[k], int(k) == t.best));
+    for (size_t k = 0; k < t.rows.size(); ++k) {
+        nlohmann::ordered_json row = plannerSummaryJson(t.rows[k], int(k) == t.best);
+        row["found_all_curve"] = foundAllCurve(t.rows[k], t.maxSteps);
+        row["pos_curve"] = posCurve(t.rows[k], t.maxSteps);
+        j["rows"].push_back(std::move(row));
+    }
     return j;
 }
 

@@ -31,8 +31,8 @@ spread of every metric and per-episode rows.
   --planner NAME        dijkstra (the paper's benchmark, greedy earliest intercept; default),
                         dijkstra-exact (best visit order by dynamic programming, H <= 8),
                         oracle (perfect knowledge, the fewest steps: a lower bound),
-                        lawnmower, expanding-square, belief-greedy (search planners that
-                        see only what the UAV may know), random
+                        lawnmower, expanding-square, belief-greedy, belief-lookahead
+                        (search planners that see only what the UAV may know), random
   --policy POLICY       a trained policy (checkpoint from seeker-cli train)
   --trajectories FILE   write every episode's trajectory as it ends (format: docs/trajectories.md)
   --db PATH             results database (default $XDG_DATA_HOME/seeker/seeker.db)

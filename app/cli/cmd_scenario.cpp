@@ -27,19 +27,23 @@ const char* kScenarioHelp = R"(Usage: seeker-cli scenario SUBCOMMAND ...
                                    UAV start areas with their free area, occlusion, detection,
                                    observation layout, content hash)
   generate --level N --seed S -o FILE [--targets H] [--name NAME] [--detection MODE]
-           [--steps T] [--base FILE] [--clutter-prior]
+           [--steps T] [--base FILE] [--clutter-prior] [--clutter-per-area]
                                    make a map of clutter level N (1-4) and save it: the model's
                                    defaults for everything else, or those of the --base scenario
                                    (its obstacles replaced); --clutter-prior lets obstacles fall
-                                   in the targets' prior area (draws are made in its free space)
+                                   in the targets' prior area (draws are made in its free space);
+                                   --clutter-per-area keeps the level's density on a larger world
+                                   (its obstacle count is for 55 x 55)
   needs-search FILE [--train-seeds N] [--test-seeds N] [--horizon H] [--json]
                                    does the mission need search? The best of a family of blind
                                    paths (chosen on training seeds) against lawnmower and
                                    belief-greedy on other seeds, found-all within each T
-  generate --mission --level N --seed S -o FILE [--targets H]
+  generate --mission --level N --seed S -o FILE [--targets H] [--family classic|field]
                                    a whole random search mission (SEARCH.md): map, prior area,
                                    roaming targets, UAV start area, occlusion and T from the seed;
-                                   seeds below 1000000 are training missions, the rest evaluation
+                                   seeds below 1000000 are training missions, the rest evaluation;
+                                   --family field draws a real-scale mission (SCALE.md: 150 to 400
+                                   units a side, some with probabilistic detection or endurance)
   import GIS -o FILE [options]     a geo-referenced search mission from a GIS file (GeoJSON, KML,
                                    Shapefile, GeoPackage): obstacles, prior, goal, UAV start by
                                    attribute or layer; see 'seeker-cli scenario import --help'
@@ -164,6 +168,8 @@ int generate(const Argv& a) {
                      {"--mission", "", false},
                      {"--base", "", true},
                      {"--clutter-prior", "", false},
+                     {"--clutter-per-area", "", false},
+                     {"--family", "", true},
                      {"--detection", "", true},
                      {"--steps", "", true}},
                     err))
@@ -188,6 +194,10 @@ int generate(const Argv& a) {
         m.level = int(level);
         m.seed = seed;
         m.targets = int(targets);
+        if (auto f = args.value("--family")) {
+            if (*f != "classic" && *f != "field") return usageError("scenario generate", "--family must be classic or field, found '" + *f + "'");
+            m.family = *f == "field" ? MissionFamily::Field : MissionFamily::Classic;
+        }
         s = generateMission(m, &err);
     } else {
         Scenario base;
@@ -202,6 +212,7 @@ int generate(const Argv& a) {
         g.level = int(level);
         g.seed = seed;
         g.keepPriorFree = !args.has("--clutter-prior");
+        g.perArea = args.has("--clutter-per-area");
         s = generateScenario(g, base, &err);
     }
     if (!s) {

@@ -4,6 +4,7 @@
 
 #include "agent/trainer.h"
 #include "core/file_io.h"
+#include "planners/endurance_guard.h"
 
 namespace seeker {
 
@@ -28,11 +29,12 @@ std::unique_ptr<Policy> makePolicy(const PolicyFile& file, const std::string& pa
     if (file.kind == PolicyFileKind::Generalist) {
         auto g = makeGeneralistPolicy(*file.generalist, env, error);
         if (!g) error = path + ": " + error;
-        return g;
+        return withEndurance(std::move(g), env);
     }
     const LoadedPolicy& p = *file.perMap;
     if (!policyFits(p, env, error)) return error = path + ": " + error, nullptr;
-    return std::make_unique<ActorPolicy>(p.actor, env.scenario().uav.maxStep, p.config.algorithm == Algorithm::Td3 ? "td3" : "ddpg");
+    return withEndurance(std::make_unique<ActorPolicy>(p.actor, env.scenario().uav.maxStep, p.config.algorithm == Algorithm::Td3 ? "td3" : "ddpg"),
+                         env);
 }
 
 }  // namespace seeker

@@ -71,6 +71,7 @@ Environment::Environment(const Environment& o)
       t_(o.t_),
       done_(o.done_),
       hits_(o.hits_),
+      path_(o.path_),
       conf_(o.conf_),
       visitedStep_(o.visitedStep_),
       lastSeenStep_(o.lastSeenStep_),
@@ -110,6 +111,7 @@ void Environment::reset(uint64_t seed) {
     uav_ = uavStart_;
     t_ = 0;
     hits_ = 0;
+    path_ = 0.0;
     done_ = false;
     const size_t h = plan_.routes.size();
     conf_.assign(h, 0.0);
@@ -120,7 +122,7 @@ void Environment::reset(uint64_t seed) {
     sense();
     for (size_t i = 0; i < h; ++i)
         if (detector().visits(conf_[i])) visitedStep_[i] = 0;
-    done_ = visitedCount() == int(h);
+    done_ = visitedCount() == int(h) && (!s.uav.mustReturn() || home());
     for (size_t i = 0; i < h; ++i)
         if (visitedStep_[i] < 0 && conf_[i] > 0) prevSeenDist_[i] = (motion_.position(i) - uav_).norm();
     if (const BeliefModel* bm = mission_->belief()) belief_.reset(*bm, h);
@@ -165,7 +167,8 @@ void Environment::sense() {
 StepInfo Environment::moveUav(const Action& a) {
     const UavConfig& u = scenario().uav;
     StepInfo info;
-    const double l = std::clamp(std::isfinite(a.length) ? a.length : 0.0, 0.0, u.maxStep);
+    // A move never takes the path past the endurance (the battery ends there).
+    const double l = std::clamp(std::isfinite(a.length) ? a.length : 0.0, 0.0, std::min(u.maxStep, std::max(0.0, u.endurance - path_)));
     const double th = std::isfinite(a.heading) ? a.heading : 0.0;
     info.applied = Action{l, th};
     const Vec2 wanted = uav_ + l * Vec2(std::cos(th), std::sin(th));
@@ -175,6 +178,7 @@ StepInfo Environment::moveUav(const Action& a) {
     info.obstacle = mv.obstacle;
     info.clampedAtEdge = mv.clamped;
     uav_ = mv.end;
+    path_ += info.distance;
     ++t_;
     if (mv.hit) ++hits_;
     const double m = u.boundaryMargin;
@@ -231,7 +235,7 @@ RewardTerms Environment::reward(const StepInfo& info) {
 StepResult Environment::step(const Action& a) {
     StepResult r;
     if (done_) {
-        r.terminated = visitedCount() == int(conf_.size());
+        r.terminated = visitedCount() == int(conf_.size()) && (!scenario().uav.mustReturn() || home());
         r.truncated = !r.terminated;
         return r;
     }
@@ -242,8 +246,9 @@ StepResult Environment::step(const Action& a) {
     updateBelief(true);
     r.terms = reward(r.info);
     r.reward = r.terms.total();
-    r.terminated = visitedCount() == int(conf_.size());
-    r.truncated = !r.terminated && t_ >= scenario().episode.maxSteps;
+    const UavConfig& u = scenario().uav;
+    r.terminated = visitedCount() == int(conf_.size()) && (!u.mustReturn() || home());
+    r.truncated = !r.terminated && (t_ >= scenario().episode.maxSteps || enduranceLeft() <= 1e-9);
     done_ = r.terminated || r.truncated;
     buildObservation();
     return r;

@@ -73,8 +73,8 @@ struct StepInfo {
 struct StepResult {
     double reward = 0.0;
     RewardTerms terms;
-    bool terminated = false;  // every target visited
-    bool truncated = false;   // time limit T reached
+    bool terminated = false;  // every target visited (and, with uav.return, the UAV home)
+    bool truncated = false;   // time limit T reached, or the endurance flown
     StepInfo info;
 };
 
@@ -115,6 +115,13 @@ public:
     const Vec2& lastSeenPosition(size_t i) const { return lastSeenPos_[i]; }
     bool done() const { return done_; }
     int obstacleHits() const { return hits_; }
+    // Endurance and return to launch (SCALE.md): the path flown so far, what is left of the
+    // endurance (infinity without one), whether the UAV is within the return radius of its
+    // take-off point, and whether the episode ended with a return required and the UAV not home.
+    double pathFlown() const { return path_; }
+    double enduranceLeft() const { return scenario().uav.endurance - path_; }
+    bool home() const { return (uav_ - uavStart_).norm() <= scenario().uav.homeRadius(); }
+    bool lost() const { return done_ && scenario().uav.mustReturn() && !home(); }
     // The belief over the unvisited targets (null when the mission was built without it).
     const Belief* belief() const { return mission_->belief() ? &belief_ : nullptr; }
 
@@ -156,6 +163,7 @@ private:
     int t_ = 0;
     bool done_ = true;
     int hits_ = 0;
+    double path_ = 0.0;
     std::vector<double> conf_;
     std::vector<int> visitedStep_;
     std::vector<int> lastSeenStep_;

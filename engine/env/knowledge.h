@@ -18,6 +18,10 @@ public:
 
     int t() const { return env_.t(); }
     const Vec2& uav() const { return env_.uav(); }
+    const Vec2& launch() const { return env_.uavStart(); }  // where it took off
+    double pathFlown() const { return env_.pathFlown(); }
+    double enduranceLeft() const { return env_.enduranceLeft(); }
+    bool allVisited() const { return env_.visitedCount() == int(targetCount()); }
     size_t targetCount() const { return size_t(env_.scenario().targets.count); }
     bool visited(size_t i) const { return env_.visited(i); }
     bool seenNow(size_t i) const { return env_.seen(i); }

@@ -56,6 +56,9 @@ const EpisodeOutcome& EpisodeRecorder::finish(const Environment& env, double pla
     out_.planningSeconds = planningSeconds;
     out_.visited = env.visitedCount();
     out_.success = out_.visited == out_.targets;
+    out_.horizon = env.scenario().episode.maxSteps;
+    out_.lost = env.lost();
+    out_.enduranceMargin = env.enduranceLeft();
     out_.visitedStep.clear();
     for (size_t i = 0; i < env.targetCount(); ++i) out_.visitedStep.push_back(env.visitedStep(i));
     // Until the last visit when all were visited; otherwise the whole episode (T).

@@ -2,6 +2,7 @@
 // Anything that flies (random, scripted, the benchmark, a trained policy) behind one interface,
 // and the loop that runs one episode of it.
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -82,10 +83,13 @@ struct EpisodeOutcome {
     double pathToLastVisit = 0.0;
     double returnSum = 0.0;
     RewardTerms returnTerms;
-    std::vector<int> visitedStep;  // -1 where never visited
-    int firstSightingStep = -1;    // first step at which any target was sensed; -1 if none was
-    double decisionSeconds = 0.0;  // total time inside Policy::act
-    double planningSeconds = 0.0;  // as the policy reports it
+    std::vector<int> visitedStep;                                      // -1 where never visited
+    int horizon = 0;                                                   // T, the episode's step limit
+    bool lost = false;                                                 // a return to launch was required and the UAV did not make it
+    double enduranceMargin = std::numeric_limits<double>::infinity();  // endurance left at the end (infinity: none)
+    int firstSightingStep = -1;                                        // first step at which any target was sensed; -1 if none was
+    double decisionSeconds = 0.0;                                      // total time inside Policy::act
+    double planningSeconds = 0.0;                                      // as the policy reports it
 };
 
 // The bookkeeping of one episode's outcome as it is flown: runEpisode's, and that of any loop

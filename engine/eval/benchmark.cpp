@@ -32,7 +32,7 @@ PlannerSummary summarizePlanner(const std::string& planner, const std::vector<Ep
     s.episodes = int(episodes.size());
     if (episodes.empty()) return s;
     std::vector<double> steps, sightings, ratios;
-    double found = 0, success = 0, path = 0, hits = 0, decisionMs = 0, decisions = 0;
+    double found = 0, success = 0, path = 0, hits = 0, decisionMs = 0, decisions = 0, score = 0, lost = 0;
     for (size_t k = 0; k < episodes.size(); ++k) {
         const EpisodeMetrics& m = episodes[k];
         const bool all = m.episodeSuccess > 0.5;
@@ -42,8 +42,11 @@ PlannerSummary summarizePlanner(const std::string& planner, const std::vector<Ep
         hits += m.obstacleHits;
         decisionMs += m.decisionMsPerStep * m.stepsTotal;
         decisions += m.stepsTotal;
+        score += m.discountedScore;
+        lost += m.lost > 0.5 ? 1 : 0;
         steps.push_back(m.steps);
         s.stepsToAll.push_back(all ? int(m.steps) : -1);
+        if (!m.visitSteps.empty()) s.visitSteps.push_back(m.visitSteps);
         if (m.firstSightingStep >= 0) sightings.push_back(m.firstSightingStep);
         if (oracle && k < oracle->stepsToAll.size() && oracle->stepsToAll[k] > 0) ratios.push_back(m.steps / double(oracle->stepsToAll[k]));
     }
@@ -57,6 +60,8 @@ PlannerSummary summarizePlanner(const std::string& planner, const std::vector<Ep
     s.firstSightingMedian = quantile(sightings, 0.5);
     if (!ratios.empty()) s.medianRatioToOracle = quantile(ratios, 0.5);
     s.decisionMsPerStep = decisions > 0 ? decisionMs / decisions : 0;
+    s.discountedScore = score / n;
+    s.lostPercent = 100.0 * lost / n;
     return s;
 }
 
@@ -98,7 +103,9 @@ nlohmann::ordered_json plannerSummaryJson(const PlannerSummary& r, bool best) {
             {"hits_per_episode", r.hitsPerEpisode},
             {"first_sighting_median", n(r.firstSightingMedian)},
             {"median_ratio_to_oracle", n(r.medianRatioToOracle)},
-            {"decision_ms_per_step", r.decisionMsPerStep}};
+            {"decision_ms_per_step", r.decisionMsPerStep},
+            {"discounted_score", r.discountedScore},
+            {"lost_percent", r.lostPercent}};
 }
 
 void summarizeTable(BenchmarkTable& t) {
@@ -133,6 +140,23 @@ std::vector<double> foundAllCurve(const PlannerSummary& s, int maxSteps) {
         if (k >= 0)
             for (int t = k; t <= maxSteps; ++t) curve[size_t(t)] += 1.0;
     for (double& v : curve) v = 100.0 * v / double(s.stepsToAll.size());
+    return curve;
+}
+
+std::vector<double> posCurve(const PlannerSummary& s, int maxSteps) {
+    if (s.visitSteps.empty()) return {};
+    std::vector<double> curve(size_t(maxSteps) + 1, 0.0);
+    for (const auto& episode : s.visitSteps) {
+        if (episode.empty()) continue;
+        const double share = 1.0 / double(episode.size());
+        for (int k : episode)
+            if (k >= 0 && k <= maxSteps) curve[size_t(k)] += share;
+    }
+    double sum = 0;
+    for (double& v : curve) {
+        sum += v;
+        v = 100.0 * sum / double(s.visitSteps.size());
+    }
     return curve;
 }
 

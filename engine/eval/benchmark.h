@@ -23,7 +23,10 @@ struct PlannerSummary {
     double firstSightingMedian = std::numeric_limits<double>::quiet_NaN();  // over episodes with a sighting
     double medianRatioToOracle = std::numeric_limits<double>::quiet_NaN();  // when an oracle ran
     double decisionMsPerStep = 0;
-    std::vector<int> stepsToAll;  // per seed: step of the last visit, -1 when not all within T
+    double discountedScore = 0;                // mean over seeds of SCALE.md's time-discounted score (0..1)
+    double lostPercent = 0;                    // episodes where a required return to launch failed
+    std::vector<int> stepsToAll;               // per seed: step of the last visit, -1 when not all within T
+    std::vector<std::vector<int>> visitSteps;  // per seed (when stored): each target's visit step, -1 never
 };
 
 // A is better than B: found-all higher, or as high with median steps lower (SEARCH.md); equal on
@@ -64,7 +67,11 @@ void summarizeTable(BenchmarkTable& t);
 // the table's best row.
 nlohmann::ordered_json plannerSummaryJson(const PlannerSummary& s, bool best);
 
-// Share of episodes with all targets found by each step 0..T (the cumulative curve).
+// Share of episodes with all targets found by each step 0..T (the cumulative curve): P(all
+// found by t), in percent.
 std::vector<double> foundAllCurve(const PlannerSummary& s, int maxSteps);
+// SCALE.md's POS(t): the mean share of targets found by each step 0..T, in percent, over the
+// episodes that recorded their visit steps (empty when none did).
+std::vector<double> posCurve(const PlannerSummary& s, int maxSteps);
 
 }  // namespace seeker

@@ -8,6 +8,7 @@
 
 #include "oracle/dijkstra_planner.h"
 #include "oracle/time_optimal.h"
+#include "planners/endurance_guard.h"
 
 namespace seeker {
 
@@ -27,10 +28,19 @@ Stat summarize(const std::vector<double>& v) {
 }
 
 const char* const kMetricNames[kMetricCount] = {
-    "success_rate",         "episode_success", "path_length",    "steps",       "obstacle_hits", "hit_percent_steps",
-    "decision_ms_per_step", "planning_ms",     "distance_total", "steps_total", "return",        "first_sighting_step"};
+    "success_rate",    "episode_success", "path_length", "steps",  "obstacle_hits",       "hit_percent_steps", "decision_ms_per_step",
+    "planning_ms",     "distance_total",  "steps_total", "return", "first_sighting_step", "discounted_score",  "lost",
+    "endurance_margin"};
 
 const char* metricName(Metric m) { return kMetricNames[int(m)]; }
+
+double discountedScore(const std::vector<int>& visitSteps, int horizon) {
+    if (visitSteps.empty() || horizon <= 0) return 0.0;
+    double sum = 0;
+    for (int t : visitSteps)
+        if (t >= 0) sum += std::max(0.0, 1.0 - double(t) / horizon);
+    return sum / double(visitSteps.size());
+}
 
 double& EpisodeMetrics::operator[](Metric m) {
     switch (m) {
@@ -45,7 +55,10 @@ double& EpisodeMetrics::operator[](Metric m) {
         case Metric::DistanceTotal: return distanceTotal;
         case Metric::StepsTotal: return stepsTotal;
         case Metric::Return: return returnSum;
-        default: return firstSightingStep;
+        case Metric::FirstSightingStep: return firstSightingStep;
+        case Metric::DiscountedScore: return discountedScore;
+        case Metric::Lost: return lost;
+        default: return enduranceMargin;
     }
 }
 
@@ -63,12 +76,24 @@ EpisodeMetrics EpisodeMetrics::from(const EpisodeOutcome& o) {
     m.stepsTotal = o.steps;
     m.returnSum = o.returnSum;
     m.firstSightingStep = o.firstSightingStep;
+    m.visitSteps = o.visitedStep;
+    m.discountedScore = seeker::discountedScore(o.visitedStep, o.horizon);
+    m.lost = o.lost ? 1.0 : 0.0;
+    m.enduranceMargin = o.enduranceMargin;
     return m;
 }
 
 nlohmann::ordered_json EpisodeMetrics::json() const {
     nlohmann::ordered_json j = nlohmann::ordered_json::object();
-    for (int k = 0; k < kMetricCount; ++k) j[kMetricNames[k]] = (*this)[Metric(k)];
+    // Non-finite values as the strings fromJson reads ("inf": no endurance), never JSON's null.
+    for (int k = 0; k < kMetricCount; ++k) {
+        const double v = (*this)[Metric(k)];
+        if (std::isfinite(v))
+            j[kMetricNames[k]] = v;
+        else
+            j[kMetricNames[k]] = std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf";
+    }
+    j["visit_steps"] = visitSteps;
     return j;
 }
 
@@ -89,6 +114,14 @@ bool EpisodeMetrics::fromJson(const nlohmann::json& j, EpisodeMetrics& out, std:
             m[metric] = *it == "nan" ? std::nan("") : *it == "inf" ? HUGE_VAL : -HUGE_VAL;
         else
             return why = std::string("the metric ") + kMetricNames[k] + " is not a number", false;
+    }
+    if (const auto it = j.find("visit_steps"); it != j.end()) {
+        if (!it->is_array()) return why = "the visit steps are not an array", false;
+        for (const auto& v : *it) {
+            if (!v.is_number_integer() || v.get<int64_t>() < -1 || v.get<int64_t>() > ScenarioLimits::maxSteps)
+                return why = "a visit step is not an integer from -1 to " + std::to_string(ScenarioLimits::maxSteps), false;
+            m.visitSteps.push_back(v.get<int>());
+        }
     }
     out = m;
     return true;
@@ -172,7 +205,8 @@ EvalResult evaluate(Environment& env, Policy& policy, const EvalConfig& cfg, con
 }
 
 const std::vector<std::string>& plannerNames() {
-    static const std::vector<std::string> names{"oracle", "dijkstra", "dijkstra-exact", "lawnmower", "expanding-square", "belief-greedy", "random"};
+    static const std::vector<std::string> names{"oracle",           "dijkstra",      "dijkstra-exact",   "lawnmower",
+                                                "expanding-square", "belief-greedy", "belief-lookahead", "random"};
     return names;
 }
 
@@ -182,7 +216,8 @@ std::string plannerNameList() {
     return out;
 }
 
-std::unique_ptr<Policy> makePlanner(const std::string& name, const Environment& env) {
+namespace {
+std::unique_ptr<Policy> makeNamedPlanner(const std::string& name, const Environment& env) {
     if (name == "oracle") return std::make_unique<TimeOptimalPlanner>(env);
     if (name == "dijkstra") return std::make_unique<DijkstraPlanner>(env);
     if (name == "dijkstra-exact") {
@@ -193,5 +228,9 @@ std::unique_ptr<Policy> makePlanner(const std::string& name, const Environment& 
     if (name == "random") return std::make_unique<RandomPolicy>(env.scenario().uav.maxStep);
     return makeSearchPlanner(name, env);
 }
+}  // namespace
+
+// Every planner respects the endurance and the return to launch (SCALE.md).
+std::unique_ptr<Policy> makePlanner(const std::string& name, const Environment& env) { return withEndurance(makeNamedPlanner(name, env), env); }
 
 }  // namespace seeker

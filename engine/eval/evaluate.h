@@ -2,6 +2,7 @@
 // Evaluation over N episodes with shared seeds (episode k uses seed + k), so every planner
 // faces the same target trajectories; the paper's metrics per episode and aggregated.
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -34,11 +35,16 @@ enum class Metric : int {
     StepsTotal,
     Return,
     FirstSightingStep,  // the first step any target was sensed; -1 when none was
+    DiscountedScore,    // the mean over targets of 1 - t_found / T (0 when not found), SCALE.md
+    Lost,               // 1 when a return to launch was required and the UAV did not make it
+    EnduranceMargin,    // endurance left at the end (infinity without one)
     Count
 };
 constexpr int kMetricCount = int(Metric::Count);
 extern const char* const kMetricNames[kMetricCount];
 const char* metricName(Metric m);
+// SCALE.md's time-discounted score of one episode: the mean over targets of 1 - t_found / T.
+double discountedScore(const std::vector<int>& visitSteps, int horizon);
 
 struct EpisodeMetrics {
     double successRate = 0;
@@ -53,6 +59,12 @@ struct EpisodeMetrics {
     double stepsTotal = 0;
     double returnSum = 0;
     double firstSightingStep = -1;
+    double discountedScore = 0;
+    double lost = 0;
+    double enduranceMargin = std::numeric_limits<double>::infinity();
+    // Not a number: the step each target was visited at (-1: never), for POS(t) curves; empty in
+    // rows stored before it existed. Stored as "visit_steps".
+    std::vector<int> visitSteps;
     double& operator[](Metric m);
     double operator[](Metric m) const { return const_cast<EpisodeMetrics&>(*this)[m]; }
     static EpisodeMetrics from(const EpisodeOutcome& o);

@@ -14,13 +14,18 @@ int obstacleCountForLevel(int level) {
     return counts[std::clamp(level, 1, 4)];
 }
 
+int obstacleCountForLevel(int level, double area) {
+    const double n = std::round(obstacleCountForLevel(level) * area / (55.0 * 55.0));
+    return int(std::clamp(n, 1.0, double(ScenarioLimits::maxObstacles)));
+}
+
 std::optional<Scenario> generateScenario(const GeneratorConfig& cfg, const Scenario& base, std::string* error) {
     if (cfg.level < 1 || cfg.level > 4) {
         if (error) *error = "level must be 1 to 4";
         return std::nullopt;
     }
     const double X = base.world.width, Y = base.world.height;
-    const int wanted = obstacleCountForLevel(cfg.level);
+    const int wanted = cfg.perArea ? obstacleCountForLevel(cfg.level, X * Y) : obstacleCountForLevel(cfg.level);
     // Regions that stay free, as shapes, each with its margin already added.
     // Areas (a search mission's prior, goal and start areas) may hold obstacles: draws are made
     // in their free space. Version 1's box, Gaussian goal and start point stay clear.

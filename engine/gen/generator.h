@@ -17,9 +17,14 @@ struct GeneratorConfig {
     double keepFreeMargin = 2.0;  // around S0, the goal area and the UAV start
     int maxAttempts = 50;         // whole maps tried before giving up
     bool keepPriorFree = true;    // keep the targets' prior area clear (version 1 maps); search missions do not
+    // The level's obstacle count is for a 55 x 55 world; true scales it with the world's area
+    // (real-scale fields keep the same density: level 4 on 165 x 165 is 9 x 24 obstacles).
+    bool perArea = false;
 };
 
 int obstacleCountForLevel(int level);
+// The count for a world of the given area (perArea), capped at the scenario limit.
+int obstacleCountForLevel(int level, double area);
 
 // Places obstacles into a copy of base (its world, zones and parameters are kept).
 // nullopt, with a reason, when no valid map was found within maxAttempts.

@@ -53,7 +53,7 @@ Area startAwayFrom(Rng& rng, const Area& prior, double W) {
 
 }  // namespace
 
-int missionStepsRuleOfThumb(const Scenario& s) {
+int missionStepsRuleOfThumb(const Scenario& s, int most) {
     const double L = s.uav.maxStep, r = Detector(s.sensing).radius();
     const Vec2 start = s.uav.startArea ? s.uav.startArea->centroid() : s.uav.start;
     const double transit = (s.targets.prior.centroid() - start).norm() / L;
@@ -61,14 +61,66 @@ int missionStepsRuleOfThumb(const Scenario& s) {
     const double sweep = 2.0 * s.targets.prior.area() / (2.0 * r * L);
     // Clutter slows both: one step more per obstacle per 250 unit^2 (about 3 per level on 55 x 55).
     const double clutter = double(s.obstacles.size()) * 250.0 / (s.world.width * s.world.height);
-    return std::clamp(int(std::ceil(30.0 + transit + sweep + 1.5 * clutter)), 30, 400);
+    return std::clamp(int(std::ceil(30.0 + transit + sweep + 1.5 * clutter)), 30, most);
 }
+
+namespace {
+
+// A real-scale mission (MissionFamily::Field): everything drawn from its own stream, so the
+// classic family's draws are untouched.
+std::optional<Scenario> generateFieldMission(const MissionConfig& cfg, std::string* error) {
+    constexpr uint64_t kStreamField = 29;
+    std::string last;
+    for (int attempt = 0; attempt < 20; ++attempt) {
+        Rng rng = Rng::derived(cfg.seed, kStreamField + 100 * uint64_t(attempt));
+        const double W = std::round(rng.uniform(150.0, 400.0));
+        Scenario base;
+        base.world.width = base.world.height = W;
+        base.targets.count = cfg.targets;
+        // A rectangle covering 5 to 25 % of the world, sides within 1:2.
+        const double share = rng.uniform(0.05, 0.25), aspect = rng.uniform(0.5, 2.0);
+        const double pw = round2(std::min(W, W * std::sqrt(share * aspect))), ph = round2(std::min(W, W * W * share / pw));
+        const double px = round2(rng.uniform(0.0, W - pw)), py = round2(rng.uniform(0.0, W - ph));
+        base.targets.prior = Area::rect(Vec2(px, py), Vec2(px + pw, py + ph));
+        base.targets.motion.mode = MotionMode::Roam;
+        base.goal.isArea = true;
+        base.goal.area = Area::rect(Vec2(0, 0), Vec2(W, W));
+        base.uav.startArea = startAwayFrom(rng, base.targets.prior, W);
+        base.uav.start = base.uav.startArea->centroid();
+        base.sensing.occlusion = Occlusion::Block;
+        const bool noisy = rng.uniform() < 1.0 / 3.0, endurance = rng.uniform() < 1.0 / 3.0;
+        if (noisy) base.sensing.detection = Detection::Probabilistic;
+        GeneratorConfig g;
+        g.level = cfg.level;
+        g.seed = rng.next();
+        g.keepPriorFree = false;
+        g.perArea = true;
+        auto s = generateScenario(g, base, &last);
+        if (!s) continue;
+        s->episode.maxSteps = std::min(ScenarioLimits::maxSteps, missionStepsRuleOfThumb(*s, 2000) * (noisy ? 2 : 1));
+        if (endurance) {
+            // Enough for 80 % of the episode at full speed, and a return to launch.
+            s->uav.endurance = std::round(0.8 * s->episode.maxSteps * s->uav.maxStep);
+            s->uav.returnTo = ReturnMode::Launch;
+        }
+        s->name = "field-mission-level" + std::to_string(cfg.level) + "-seed" + std::to_string(cfg.seed);
+        s->description = "Random real-scale search mission, " + std::to_string(int(W)) + " x " + std::to_string(int(W)) + ", clutter level " +
+                         std::to_string(cfg.level) + ", seed " + std::to_string(cfg.seed) + " (" + missionSeedSetName(missionSeedSet(cfg.seed)) +
+                         " set)";
+        return s;
+    }
+    if (error) *error = "no valid real-scale mission in 20 attempts; last problem: " + last;
+    return std::nullopt;
+}
+
+}  // namespace
 
 std::optional<Scenario> generateMission(const MissionConfig& cfg, std::string* error) {
     if (cfg.level < 1 || cfg.level > 4) {
         if (error) *error = "level must be 1 to 4";
         return std::nullopt;
     }
+    if (cfg.family == MissionFamily::Field) return generateFieldMission(cfg, error);
     const double W = cfg.worldSize;
     std::string last;
     for (int attempt = 0; attempt < 20; ++attempt) {

@@ -20,16 +20,26 @@ inline MissionSeedSet missionSeedSet(uint64_t seed) {
 }
 inline const char* missionSeedSetName(MissionSeedSet s) { return s == MissionSeedSet::Training ? "training" : "evaluation"; }
 
+// Which family a mission is drawn from. Classic: SEARCH.md's 55 x 55 missions, seed for seed as
+// they always were. Field: SCALE.md's real-scale missions: a world side drawn from 150 to 400,
+// clutter at the classic density (obstacles scale with the area), a prior covering 5 to 25 % of
+// the world, probabilistic detection on a third of them, endurance with a return to launch on
+// a third, and T from the same rule of thumb.
+enum class MissionFamily { Classic, Field };
+inline const char* missionFamilyName(MissionFamily f) { return f == MissionFamily::Classic ? "classic" : "field"; }
+
 struct MissionConfig {
     int level = 1;      // clutter level 1..4
     uint64_t seed = 1;  // the whole mission follows from it
     int targets = 3;
-    double worldSize = 55.0;
+    double worldSize = 55.0;  // classic family
+    MissionFamily family = MissionFamily::Classic;
 };
 
 // The episode length for a mission: time to reach the prior, to sweep it with the field of
 // observation, and slack for the formation that leaves it (documented in docs/scenario-format.md).
-int missionStepsRuleOfThumb(const Scenario& s);
+// At most `most` steps (400 for the classic family, 2000 for real-scale fields).
+int missionStepsRuleOfThumb(const Scenario& s, int most = 400);
 
 // nullopt with a reason when no valid mission was found.
 std::optional<Scenario> generateMission(const MissionConfig& cfg, std::string* error = nullptr);

@@ -83,6 +83,27 @@ Action FlightPlanner::toward(const Vec2& from, const Vec2& goal, bool* reachable
     return stepToward(from, best, maxStep_);
 }
 
+void FlightPlanner::buildField(const Vec2& source) {
+    fieldSource_ = source;
+    const int c = grid_.nearestFree(source);
+    if (c < 0) {
+        field_.assign(grid_.size(), std::numeric_limits<double>::infinity());
+        return;
+    }
+    search_.distances(grid_, c, field_);
+    // From the source to its cell's centre.
+    const double lead = (grid_.center(c) - source).norm();
+    for (double& d : field_) d += lead;
+}
+
+double FlightPlanner::fieldDistance(const Vec2& p) const {
+    if (field_.empty()) return std::numeric_limits<double>::infinity();
+    if (world_.segmentClear(p, fieldSource_, inflate_)) return (p - fieldSource_).norm();
+    const int c = grid_.nearestFree(p);
+    if (c < 0) return std::numeric_limits<double>::infinity();
+    return field_[size_t(c)] + (grid_.center(c) - p).norm();
+}
+
 double FlightPlanner::pathLength(const Vec2& from, const Vec2& goal) {
     if (!plan(from, goal)) return std::numeric_limits<double>::infinity();
     double len = 0;

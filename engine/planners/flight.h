@@ -20,6 +20,11 @@ public:
     double pathLength(const Vec2& from, const Vec2& goal);
     // The free point nearest p (for waypoints that fall in obstacles).
     Vec2 nearestFree(const Vec2& p) const;
+    // A distance field from `source` over the grid (one Dijkstra), then the length of the grid's
+    // shortest path from any point to it: never shorter than the path toward() flies (the
+    // string-pulled path is no longer than the grid's), infinity when not connected.
+    void buildField(const Vec2& source);
+    double fieldDistance(const Vec2& p) const;
 
     const OccupancyGrid& grid() const { return grid_; }
 
@@ -32,6 +37,8 @@ private:
     GridSearch search_;
     std::vector<int> cells_;
     std::vector<Vec2> path_;
+    std::vector<double> field_;
+    Vec2 fieldSource_{0, 0};
 };
 
 // Action moving from `from` toward `to` by at most maxStep.

@@ -1,5 +1,7 @@
 #include "planners/search_planners.h"
 
+#include "planners/belief_lookahead.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -246,6 +248,7 @@ std::unique_ptr<Policy> makeSearchPlanner(const std::string& name, const Environ
     if (name == "lawnmower") return std::make_unique<LawnmowerPlanner>(UavKnowledge(env));
     if (name == "expanding-square") return std::make_unique<ExpandingSquarePlanner>(UavKnowledge(env));
     if (name == "belief-greedy" && env.belief()) return std::make_unique<BeliefGreedyPlanner>(UavKnowledge(env));
+    if (name == "belief-lookahead" && env.belief()) return std::make_unique<BeliefLookaheadPlanner>(UavKnowledge(env));
     return nullptr;
 }
 

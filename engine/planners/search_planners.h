@@ -119,7 +119,7 @@ private:
     std::vector<float> pSeen_;  // detection probability by distance, in tenths of a unit
 };
 
-// "lawnmower", "expanding-square", "belief-greedy"; nullptr for another name.
+// "lawnmower", "expanding-square", "belief-greedy", "belief-lookahead"; nullptr for another name.
 std::unique_ptr<Policy> makeSearchPlanner(const std::string& name, const Environment& env);
 
 }  // namespace seeker

@@ -28,7 +28,7 @@ std::string esc(const std::string& s) {
 
 }  // namespace
 
-std::string foundAllCurvesSvg(const std::vector<Curve>& curves, const std::string& title) {
+std::string foundAllCurvesSvg(const std::vector<Curve>& curves, const std::string& title, const std::string& yLabel) {
     const double W = 720, H = 420, left = 64, right = 170, top = 40, bottom = 56;
     const double pw = W - left - right, ph = H - top - bottom;
     size_t steps = 1;
@@ -51,18 +51,22 @@ std::string foundAllCurvesSvg(const std::vector<Curve>& curves, const std::strin
     }
     o << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << pw << "\" height=\"" << ph << "\" fill=\"none\" stroke=\"#333\"/>\n";
     o << "<text x=\"" << left + pw / 2 << "\" y=\"" << H - 14 << "\" text-anchor=\"middle\">step</text>\n";
-    o << "<text transform=\"translate(18 " << top + ph / 2 << ") rotate(-90)\" text-anchor=\"middle\">episodes with all targets found (%)</text>\n";
+    o << "<text transform=\"translate(18 " << top + ph / 2 << ") rotate(-90)\" text-anchor=\"middle\">" << esc(yLabel) << "</text>\n";
+    size_t colour = 0;
     for (size_t k = 0; k < curves.size(); ++k) {
         const auto& c = curves[k];
-        const char* col = kColors[k % 8];
-        o << "<polyline fill=\"none\" stroke=\"" << col << "\" stroke-width=\"2\" points=\"";
+        if (k > 0 && !c.dashed) ++colour;
+        const char* col = kColors[colour % 8];
+        const char* dash = c.dashed ? "\" stroke-dasharray=\"6 4" : "";
+        o << "<polyline fill=\"none\" stroke=\"" << col << dash << "\" stroke-width=\"2\" points=\"";
         // A step function: the share holds until the next step.
         for (size_t t = 0; t < c.percent.size(); ++t) {
             if (t > 0) o << X(double(t)) << "," << Y(c.percent[t - 1]) << " ";
             o << X(double(t)) << "," << Y(c.percent[t]) << " ";
         }
         o << "\"><title>" << esc(c.label) << "</title></polyline>\n";
-        const double ly = top + 14 + 18 * double(k);
+        if (c.dashed) continue;  // the planner's legend entry is its solid curve's
+        const double ly = top + 14 + 18 * double(colour);
         o << "<line x1=\"" << left + pw + 12 << "\" y1=\"" << ly << "\" x2=\"" << left + pw + 32 << "\" y2=\"" << ly << "\" stroke=\"" << col
           << "\" stroke-width=\"2\"/><text x=\"" << left + pw + 38 << "\" y=\"" << ly + 4 << "\">" << esc(c.label) << "</text>\n";
     }

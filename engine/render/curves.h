@@ -10,8 +10,11 @@ namespace seeker {
 struct Curve {
     std::string label;
     std::vector<double> percent;  // index = step
+    bool dashed = false;          // a second measure of the same planner (same colour as the one before)
 };
 
-std::string foundAllCurvesSvg(const std::vector<Curve>& curves, const std::string& title);
+// Solid curves take the next colour; a dashed one shares the colour of the curve before it.
+std::string foundAllCurvesSvg(const std::vector<Curve>& curves, const std::string& title,
+                              const std::string& yLabel = "episodes with all targets found (%)");
 
 }  // namespace seeker

@@ -2,6 +2,7 @@
 // The whole problem of one mission, with MODEL.md's defaults in class. Each config struct
 // lists its fields once, in fields(); the file reader, the writer, the validator's range
 // checks and the editor's property panel all walk that list.
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <string>
@@ -112,18 +113,35 @@ struct GoalArea {
     }
 };
 
+// Where the UAV must be when the episode ends (SCALE.md, "Endurance and return to launch").
+enum class ReturnMode { None, Launch };
+
 struct UavConfig {
     Vec2 start{27, 10};             // the start point, or (startArea) the area's reference point
     std::optional<Area> startArea;  // version 2: a free point of this area drawn per episode
     double bodyRadius = 0.3;
     double maxStep = 5.0;         // L
     double boundaryMargin = 1.0;  // ending a step this close to an edge is penalised
+    // Version 2, optional (absent from files that do not set them, so their hashes stay):
+    double endurance = std::numeric_limits<double>::infinity();  // the longest path flown, world units
+    ReturnMode returnTo = ReturnMode::None;
+    double returnRadius = std::numeric_limits<double>::infinity();  // infinity: 2 L
     template <class V> void fields(V& v) {
         v.place("start", start, startArea, "UAV start position p0, or an area to draw it from");
         v.num("body_radius", bodyRadius, Range::nonNegative(100), "radius swept by the UAV's body");
         v.num("max_step", maxStep, Range::positive(1000), "longest move per step (L)");
         v.num("boundary_margin", boundaryMargin, Range::nonNegative(1000), "distance to an edge that is penalised");
+        if (v.since(2) && v.present(limited())) {
+            v.numOrNone("endurance", endurance, Range::positive(1e7), "the longest path the UAV may fly, world units (null: no limit)");
+            v.choice("return", returnTo, {{"none", ReturnMode::None}, {"launch", ReturnMode::Launch}},
+                     "none: the UAV may end anywhere; launch: it must end near where it took off, or it is lost");
+            v.numOrNone("return_radius", returnRadius, Range::positive(1000), "how near its take-off point it must end (null: 2 L)");
+        }
     }
+    // Endurance or a return set: the fields written to a file.
+    bool limited() const { return std::isfinite(endurance) || returnTo != ReturnMode::None || std::isfinite(returnRadius); }
+    bool mustReturn() const { return returnTo == ReturnMode::Launch; }
+    double homeRadius() const { return std::isfinite(returnRadius) ? returnRadius : 2.0 * maxStep; }
 };
 
 struct FormationConfig {
@@ -292,6 +310,9 @@ std::string describeArea(const Area& a);
 // every field exists, an area is skipped, a place is its point, a goal its Gaussian.
 template <class Derived> struct FieldVisitorDefaults {
     bool since(int) const { return true; }
+    // Optional fields are walked when present(is set) is true: always, except for the writer,
+    // which leaves unset ones out of the file.
+    bool present(bool) const { return true; }
     void area(const char*, Area&, const char*) {}
     void place(const char* key, Vec2& point, std::optional<Area>&, const char* help) { static_cast<Derived*>(this)->vec(key, point, help); }
     void goal(const char* key, GoalArea& g) { static_cast<Derived*>(this)->group(key, g); }

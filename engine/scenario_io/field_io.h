@@ -38,6 +38,7 @@ public:
         : obj_(obj), path_(std::move(path)), errs_(errs), version_(version) {}
 
     bool since(int v) const { return version_ >= v; }
+    bool present(bool) const { return true; }
     // {"type": "rect", "min", "max"} or {"type": "polygon", "points"}.
     void area(const char* key, Area& out, const char*) {
         const nlohmann::json* v = find(key);
@@ -272,6 +273,7 @@ class FieldWriter {
 public:
     explicit FieldWriter(nlohmann::ordered_json& out) : out_(out) {}
     bool since(int) const { return true; }
+    bool present(bool set) const { return set; }
     void area(const char* key, Area& a, const char*) { out_[key] = areaJson(a); }
     void place(const char* key, Vec2& point, std::optional<Area>& area, const char*) {
         if (area)
@@ -327,6 +329,7 @@ class RangeChecker {
 public:
     RangeChecker(std::string path, std::vector<Diagnostic>& errs) : path_(std::move(path)), errs_(errs) {}
     bool since(int) const { return true; }
+    bool present(bool) const { return true; }
     void area(const char* key, Area& a, const char*) {
         for (auto& d : checkArea(a, jsonPathJoin(path_, key))) errs_.push_back(std::move(d));
     }

@@ -63,10 +63,10 @@ pyb::array_t<float> beliefArray(const AgentEnvironment& agent) {
 // An episode's metrics as the CLI names them (EpisodeMetrics), less the decision and planning
 // times (not timed here), with found_all, the first sighting and each target's visit step.
 pyb::dict metricsDict(const EpisodeOutcome& o) {
-    nlohmann::ordered_json j = EpisodeMetrics::from(o).json();
-    j.erase("decision_ms_per_step");
-    j.erase("planning_ms");
-    pyb::dict d = toPython(j).cast<pyb::dict>();
+    const EpisodeMetrics m = EpisodeMetrics::from(o);
+    pyb::dict d;
+    for (int k = 0; k < kMetricCount; ++k)
+        if (Metric(k) != Metric::DecisionMsPerStep && Metric(k) != Metric::PlanningMs) d[kMetricNames[k]] = m[Metric(k)];
     d["found_all"] = o.success;
     d["first_sighting_step"] = o.firstSightingStep;  // an int, where the metrics' JSON holds a double
     d["visited_step"] = pyb::cast(o.visitedStep);

@@ -108,8 +108,7 @@ pyb::dict evalDict(const EvalResult& r) {
     for (const EvaluatedEpisode& e : r.episodes) {
         seeds.push_back(e.outcome.seed);
         found.push_back(e.outcome.success);
-        const nlohmann::ordered_json m = e.metrics.json();  // items() must not outlive it
-        for (auto it = m.begin(); it != m.end(); ++it) cols[it.key()].push_back(it->get<double>());
+        for (int k = 0; k < kMetricCount; ++k) cols[kMetricNames[k]].push_back(e.metrics[Metric(k)]);
     }
     pyb::dict per;
     per["seed"] = arrayOf(seeds);

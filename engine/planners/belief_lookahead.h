@@ -1,0 +1,93 @@
+#pragma once
+// belief-lookahead (SCALE.md, issue 24): a receding-horizon tour over macro-actions. The UAV
+// may fly to any viewpoint of a coarse free-space graph (one per cell of about the sensor's
+// reach, shortest paths between them on the graph); a tour is a sequence of `depth` viewpoints,
+// scored by the belief mass it is expected to see, each viewpoint's gain discounted by
+// discount^(steps to reach it). Within a tour a cell already looked at counts again only with
+// the share a miss leaves (1 - p_detect: nothing under deterministic detection), so under
+// probabilistic detection the plan revisits where misses are likely. Each step: pursue what is
+// in sight (the shared pursuit), else search the tours (branching `branching` by discounted
+// gain, depth `depth`) and fly toward the best tour's first viewpoint, keeping the current
+// one unless another tour is `hysteresis` better. It sees only what the UAV may know.
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "env/knowledge.h"
+#include "env/rollout.h"
+#include "planners/flight.h"
+#include "planners/pursuit.h"
+#include "planners/target_particles.h"
+
+namespace seeker {
+
+class BeliefLookaheadPlanner : public Policy {
+public:
+    struct Config {
+        int depth = 3;
+        int branching = 6;
+        double discount = 0.93;    // per step (0.93 to 0.99 tried on geo-tempelhof: 0.93 best)
+        double spacing = 0.0;      // between viewpoints; 0: from the sensor (0.85 min(W, r sqrt 2))
+        double hysteresis = 0.15;  // a new first viewpoint must score this much better
+        int maxViewpoints = 4000;
+        // What a tour is scored on: the motion law's particles (TargetParticles, this many),
+        // predicted to each viewpoint's arrival step; 0: the belief grid as it is now.
+        int particles = 600;
+        int horizon = 120;  // steps the particles are predicted ahead
+    };
+    BeliefLookaheadPlanner(UavKnowledge k, Config c);
+    explicit BeliefLookaheadPlanner(UavKnowledge k) : BeliefLookaheadPlanner(k, Config{}) {}
+    std::string name() const override { return "belief-lookahead"; }
+    void beginEpisode(uint64_t seed) override;
+    Action act(const std::vector<float>& observation) override;
+    double planningSeconds() const override { return setupSeconds_; }
+    static constexpr int kSliceSteps = 4;  // particle values are kept per slice of this many steps
+
+    size_t viewpoints() const { return nodes_.size(); }
+    double spacing() const { return spacing_; }
+
+private:
+    struct Node {
+        Vec2 at{0, 0};
+        std::vector<std::pair<int, float>> cells;  // belief cells in sight, with p_detect there
+        std::vector<std::pair<int, float>> edges;  // neighbour, path length
+    };
+    void build();
+    void linkNeighbours(int n, int i, int j);
+    const std::vector<float>& distancesFrom(int node);
+    void distancesFromUav();
+    // What the tour expects to see at viewpoint n, `steps` from now, given what it has seen
+    // before; look() marks it seen (undo restores).
+    double gain(int n, double steps) const;
+    void look(int n, double steps, std::vector<std::pair<int, float>>& undo);
+    void scoreViewpoints();  // value_ per time slice: what each viewpoint would see, alone
+    int sliceOf(double steps) const;
+    int stepOf(double steps) const;
+    float pSeen(double d) const;
+    // The best tour's score from `from` (a node, or -1 for the UAV) after `steps`, `depth` legs left.
+    double search(int from, double steps, int depth, int* first);
+    std::vector<int> candidates(const std::vector<float>& dist, double steps);
+
+    UavKnowledge k_;
+    Config c_;
+    FlightPlanner flight_;
+    Pursuit pursuit_;
+    double spacing_ = 0.0, setupSeconds_ = 0.0;
+    bool built_ = false;
+    std::vector<Node> nodes_;
+    std::unordered_map<int, std::vector<float>> dist_;  // graph distances from a node, cached
+    std::vector<float> fromUav_;
+    std::vector<float> map_, rem_;
+    std::vector<std::vector<float>> value_;  // [slice][node]
+    std::vector<int> nodeAt_;                // node of each coarse cell, -1 for none
+    int gx_ = 0, gy_ = 0;
+    std::vector<float> pSeen_;  // detection probability by distance, in tenths of a unit
+    TargetParticles particles_;
+    std::vector<Vec2> future_;  // [step * particles + i]
+    std::vector<float> prem_;   // the share of each particle's weight the tour has not looked at
+    int horizon_ = 0;
+    int target_ = -1;
+    std::vector<std::pair<double, int>> scratch_;
+};
+
+}  // namespace seeker

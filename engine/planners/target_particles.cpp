@@ -1,0 +1,150 @@
+#include "planners/target_particles.h"
+
+#include <cmath>
+
+namespace seeker {
+
+namespace {
+constexpr uint64_t kStreamParticles = 0x5EC0;  // the planner's own draws, independent of the targets'
+constexpr double kArrival = 1.0;               // as TargetMotion's roam
+}  // namespace
+
+TargetParticles::TargetParticles(const UavKnowledge& k, int count)
+    : s_(k.scenario()), world_(k.world()), p_(size_t(std::max(1, count))), goal_(p_.size()), w_(p_.size(), 1.0f / float(p_.size())) {}
+
+Vec2 TargetParticles::drawGoal() {
+    const GoalArea& g = s_.goal;
+    if (g.isArea) {
+        if (auto q = sampleFreeIn(world_, g.area, s_.targets.route.clearance, rng_)) return *q;
+        return g.area.centroid();
+    }
+    return g.mean + g.sigma * Vec2(rng_.normal(), rng_.normal());
+}
+
+// A fresh particle: from the prior (or near a point), with an end point from the goal.
+void TargetParticles::draw(size_t i, const Vec2* near) {
+    if (near) {
+        p_[i] = *near + Vec2(rng_.normal(), rng_.normal());
+    } else if (auto q = sampleFreeIn(world_, s_.targets.prior, s_.targets.route.clearance, rng_)) {
+        p_[i] = *q;
+    } else {
+        p_[i] = s_.targets.prior.centroid();
+    }
+    goal_[i] = drawGoal();
+}
+
+void TargetParticles::reset(uint64_t seed) {
+    rng_ = Rng::derived(seed, kStreamParticles);
+    t_ = 0;
+    lastSighting_ = -1;
+    for (size_t i = 0; i < p_.size(); ++i) draw(i, nullptr);
+    std::fill(w_.begin(), w_.end(), 1.0f / float(p_.size()));
+}
+
+void TargetParticles::advance(Vec2& p, const Vec2& goal) const {
+    const MotionConfig& m = s_.targets.motion;
+    const Vec2 d = goal - p;
+    const double left = d.norm();
+    const double cap = std::isfinite(m.maxSpeed) ? m.maxSpeed : left;
+    const double step = std::min(m.alpha * left, cap);
+    if (left > 1e-9) p += d * (step / left);
+}
+
+void TargetParticles::move(size_t i) {
+    advance(p_[i], goal_[i]);
+    if (s_.targets.motion.mode == MotionMode::Roam && (goal_[i] - p_[i]).norm() < kArrival) goal_[i] = drawGoal();
+}
+
+void TargetParticles::observe(const UavKnowledge& k) {
+    const Detector& det = k.detector();
+    const BeliefModel* m = k.mission().belief();
+    const double r = det.radius();
+    double sum = 0;
+    for (size_t i = 0; i < p_.size(); ++i) {
+        const double d = (p_[i] - k.uav()).norm();
+        if (d <= r && (!det.blockedByObstacles() || !m || m->lineOfSight(k.uav(), p_[i])))
+            w_[i] *= float(1.0 - det.detectionProbability(det.confidence(d)));
+        sum += w_[i];
+    }
+    if (sum <= 1e-12) return fromBelief(k);
+    double sq = 0;
+    for (float& w : w_) {
+        w = float(w / sum);
+        sq += double(w) * w;
+    }
+    if (1.0 / sq < 0.3 * double(p_.size())) resample();
+}
+
+// Systematic resampling, each copy jittered by a unit normal and one in ten given a new end point.
+void TargetParticles::resample() {
+    const size_t n = p_.size();
+    std::vector<Vec2> p(n), g(n);
+    const double stepW = 1.0 / double(n);
+    double u = rng_.uniform() * stepW, c = w_[0];
+    size_t j = 0;
+    for (size_t i = 0; i < n; ++i) {
+        while (u > c && j + 1 < n) c += w_[++j];
+        p[i] = p_[j] + 0.5 * Vec2(rng_.normal(), rng_.normal());
+        g[i] = rng_.uniform() < 0.1 ? drawGoal() : goal_[j];
+        u += stepW;
+    }
+    p_ = std::move(p);
+    goal_ = std::move(g);
+    std::fill(w_.begin(), w_.end(), float(stepW));
+}
+
+// No particle is left where the targets may be (the straight-line law missed an obstacle's
+// detour): redraw them from the grid belief, with fresh end points.
+void TargetParticles::fromBelief(const UavKnowledge& k) {
+    const Belief* b = k.belief();
+    const BeliefModel* m = k.mission().belief();
+    std::vector<float> map = b ? b->combined() : std::vector<float>{};
+    double total = 0;
+    for (float v : map) total += v;
+    for (size_t i = 0; i < p_.size(); ++i) {
+        if (!m || total <= 0) {
+            draw(i, nullptr);
+            continue;
+        }
+        double u = rng_.uniform() * total;
+        size_t c = 0;
+        while (c + 1 < map.size() && (u -= map[c]) > 0) ++c;
+        p_[i] = m->center(int(c)) + (rng_.uniform() - 0.5) * m->cell() * Vec2(1, 0) + (rng_.uniform() - 0.5) * m->cell() * Vec2(0, 1);
+        goal_[i] = drawGoal();
+    }
+    std::fill(w_.begin(), w_.end(), 1.0f / float(p_.size()));
+}
+
+void TargetParticles::update(const UavKnowledge& k) {
+    for (; t_ < k.t(); ++t_)
+        for (size_t i = 0; i < p_.size(); ++i) move(i);
+    // A sighting re-seeds them around the freshest one.
+    int latest = -1;
+    Vec2 at(0, 0);
+    for (size_t i = 0; i < k.targetCount(); ++i)
+        if (!k.visited(i) && k.lastSeenStep(i) > latest) latest = k.lastSeenStep(i), at = k.lastSeenPosition(i);
+    if (latest > lastSighting_) {
+        lastSighting_ = latest;
+        for (size_t i = 0; i < p_.size(); ++i) draw(i, &at);
+        std::fill(w_.begin(), w_.end(), 1.0f / float(p_.size()));
+        for (int t = latest; t < k.t(); ++t)
+            for (size_t i = 0; i < p_.size(); ++i) move(i);
+        if (k.t() == latest) return;  // seen now: nothing to scale
+    }
+    observe(k);
+}
+
+void TargetParticles::predict(int horizon, std::vector<Vec2>& out) const {
+    const size_t n = p_.size();
+    out.resize(size_t(horizon + 1) * n);
+    for (size_t i = 0; i < n; ++i) {
+        Vec2 p = p_[i];
+        out[i] = p;
+        for (int t = 1; t <= horizon; ++t) {
+            advance(p, goal_[i]);  // no draws: a particle stays at its end point
+            out[size_t(t) * n + i] = p;
+        }
+    }
+}
+
+}  // namespace seeker

@@ -1,0 +1,51 @@
+#pragma once
+// Where the formation may be, as particles that move by the motion law (SEARCH.md, "What the UAV
+// may know": the prior, the goal area, the law and its parameters, the sensor). Each particle is
+// a leader: a start drawn from the prior's free space and an end point from the goal, moving
+// toward it in a straight line at min(alpha x distance left, max_speed) per step, drawing a new
+// end point on arrival when the formation roams. A step where the UAV looks and sees nothing
+// scales the weight of each particle in sight by 1 - p_detect; resampled (with jitter) when the
+// weights have collapsed onto few, redrawn from the grid belief when none is left, and re-seeded
+// around a sighting. The belief grid says where a target may be; the particles add where it is
+// heading, which a planner that looks ahead needs on a large field.
+#include <cstdint>
+#include <vector>
+
+#include "belief/belief.h"
+#include "core/rng.h"
+#include "env/knowledge.h"
+
+namespace seeker {
+
+class TargetParticles {
+public:
+    TargetParticles(const UavKnowledge& k, int count);
+
+    void reset(uint64_t seed);
+    // Brings the particles to the UAV's present step and applies what it sensed.
+    void update(const UavKnowledge& k);
+    // Each particle's position 0..horizon steps from now ([t * size() + i]), its weight fixed.
+    void predict(int horizon, std::vector<Vec2>& out) const;
+
+    size_t size() const { return p_.size(); }
+    const std::vector<float>& weights() const { return w_; }  // summing to 1
+
+private:
+    void draw(size_t i, const Vec2* near);
+    Vec2 drawGoal();
+    void advance(Vec2& p, const Vec2& goal) const;  // one step of the motion law
+    void move(size_t i);                            // advance, and a new end point on arrival (roam)
+    void observe(const UavKnowledge& k);
+    void resample();
+    void fromBelief(const UavKnowledge& k);
+
+    const Scenario& s_;
+    const World& world_;
+    Rng rng_;
+    int t_ = 0;
+    int lastSighting_ = -1;
+    std::vector<Vec2> p_, goal_;
+    std::vector<float> w_;
+};
+
+}  // namespace seeker

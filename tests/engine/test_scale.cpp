@@ -1,0 +1,170 @@
+// Search at real scale (SCALE.md): endurance and return to launch in the model, the
+// environment, every planner (EnduranceGuard) and the metrics; the time-discounted score;
+// belief-lookahead; the real-scale mission family and clutter per area.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "eval/evaluate.h"
+#include "gen/generator.h"
+#include "gen/mission_generator.h"
+#include "planners/belief_lookahead.h"
+#include "planners/endurance_guard.h"
+#include "scenario_io/scenario_io.h"
+#include "scenario_io/validate.h"
+#include "test_util.h"
+
+using namespace seeker;
+using namespace seeker::test;
+
+namespace {
+
+Scenario withReturn(Scenario s, double endurance) {
+    s.uav.endurance = endurance;
+    s.uav.returnTo = ReturnMode::Launch;
+    return s;
+}
+
+}  // namespace
+
+TEST(Endurance, FilesWithoutItKeepTheirTextAndOnesWithItReadBack) {
+    const Scenario s = loadShipped("search1.json");
+    const std::string text = scenarioToText(s);
+    EXPECT_EQ(text.find("endurance"), std::string::npos);
+    EXPECT_EQ(text.find("return"), std::string::npos);
+    const Scenario e = withReturn(s, 120.0);
+    const std::string etext = scenarioToText(e);
+    EXPECT_NE(etext.find("\"endurance\": 120.0"), std::string::npos) << etext;
+    EXPECT_NE(etext.find("\"return\": \"launch\""), std::string::npos);
+    auto back = parseScenario(etext, "e.json");
+    ASSERT_TRUE(back.ok()) << back.errors.front().str();
+    EXPECT_EQ(back.value->uav.endurance, 120.0);
+    EXPECT_TRUE(back.value->uav.mustReturn());
+    EXPECT_DOUBLE_EQ(back.value->uav.homeRadius(), 2.0 * s.uav.maxStep);  // null: 2 L
+    EXPECT_NE(scenarioHash(e), scenarioHash(s));
+}
+
+TEST(Endurance, TheValidatorRefusesWhatCannotBeFlown) {
+    const std::string base = scenarioToText(loadShipped("search1.json"));
+    auto with = [&](const std::string& uavFields) {
+        std::string t = base;
+        const size_t at = t.find("\"body_radius\"");
+        t.insert(at, uavFields);
+        return parseScenario(t, "x.json");
+    };
+    auto bad = with("\"endurance\": -5, ");
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.errors.front().str().find("uav.endurance"), std::string::npos) << bad.errors.front().str();
+    auto word = with("\"return\": \"home\", ");
+    ASSERT_FALSE(word.ok());
+    EXPECT_NE(word.errors.front().str().find("\"launch\""), std::string::npos) << word.errors.front().str();
+    EXPECT_TRUE(with("\"endurance\": null, \"return\": \"launch\", \"return_radius\": 3, ").ok());
+}
+
+TEST(Endurance, TheEnvironmentNeverFliesPastItAndCountsTheLost) {
+    // search1's UAV takes off in the north-east corner; flying west at full speed, its battery
+    // ends after 23 units, farther from home than the return radius (2 L = 10).
+    Scenario open = withReturn(loadShipped("search1.json"), 23.0);
+    open.obstacles.clear();
+    Environment env(open);
+    ScriptedPolicy west(std::vector<Action>(40, {5.0, kPi}));
+    const EpisodeOutcome o = runEpisode(env, west, 4);
+    EXPECT_NEAR(env.pathFlown(), 23.0, 1e-9);
+    EXPECT_LT(o.steps, 40);  // ended by the endurance, not by T
+    EXPECT_TRUE(o.lost);
+    const EpisodeMetrics m = EpisodeMetrics::from(o);
+    EXPECT_EQ(m.lost, 1.0);
+    EXPECT_NEAR(m.enduranceMargin, 0.0, 1e-9);
+    // Out and back: home in time, not lost.
+    std::vector<Action> outAndBack(2, {5.0, kPi});
+    outAndBack.insert(outAndBack.end(), 2, {5.0, 0.0});
+    ScriptedPolicy back(outAndBack);
+    const EpisodeOutcome h = runEpisode(env, back, 4);
+    EXPECT_FALSE(h.lost);
+    EXPECT_NEAR(h.distance, 20.0, 1e-9);
+}
+
+TEST(Endurance, EveryPlannerComesHomeInTime) {
+    // An endurance that allows about a third of T at full speed: every planner must turn back.
+    const Scenario s = withReturn(loadShipped("search3.json"), 70.0);
+    Environment env(s);
+    for (const std::string name : {"lawnmower", "expanding-square", "belief-greedy", "belief-lookahead", "random", "oracle"}) {
+        auto p = makePlanner(name, env);
+        ASSERT_TRUE(p) << name;
+        EXPECT_NE(dynamic_cast<EnduranceGuard*>(p.get()), nullptr) << name;
+        EvalConfig c;
+        c.episodes = 8;
+        c.seed = 1000;
+        const EvalResult r = evaluate(env, *p, c);
+        for (const auto& e : r.episodes) {
+            EXPECT_EQ(e.metrics.lost, 0.0) << name << " seed " << e.outcome.seed;
+            EXPECT_LE(e.outcome.distance, 70.0 + 1e-6) << name;
+        }
+    }
+    // Without endurance or return the planners are not wrapped.
+    Environment plain(loadShipped("search3.json"));
+    EXPECT_EQ(dynamic_cast<EnduranceGuard*>(makePlanner("lawnmower", plain).get()), nullptr);
+}
+
+TEST(Metrics, TheDiscountedScoreIsTheMeanOfOneMinusTheFoundTimeOverT) {
+    EXPECT_DOUBLE_EQ(discountedScore({10, 20, -1}, 40), (0.75 + 0.5 + 0.0) / 3.0);
+    EXPECT_DOUBLE_EQ(discountedScore({0}, 40), 1.0);
+    EXPECT_DOUBLE_EQ(discountedScore({}, 40), 0.0);
+    EpisodeMetrics m;
+    m.visitSteps = {3, -1};
+    m.enduranceMargin = std::numeric_limits<double>::infinity();
+    EpisodeMetrics back;
+    std::string why;
+    ASSERT_TRUE(EpisodeMetrics::fromJson(nlohmann::json::parse(m.json().dump()), back, why)) << why;
+    EXPECT_EQ(back.visitSteps, m.visitSteps);
+    EXPECT_TRUE(std::isinf(back.enduranceMargin));
+}
+
+TEST(BeliefLookahead, FindsTheTargetsOfASearchMissionAndCoversAField) {
+    Environment env(loadShipped("search1.json"));
+    auto p = makePlanner("belief-lookahead", env);
+    ASSERT_TRUE(p);
+    EvalConfig c;
+    c.episodes = 20;
+    c.seed = 1000000;
+    const EvalSummary s = evaluate(env, *p, c).summary();
+    EXPECT_GE(s.episodeSuccessRate.mean, 90.0);
+    // Its viewpoints follow the sensor: about 0.85 r sqrt 2 apart for r = 10 (W = 19.8).
+    BeliefLookaheadPlanner la{UavKnowledge(env)};
+    env.reset(1);
+    la.beginEpisode(1);
+    la.act(env.observation());
+    EXPECT_NEAR(la.spacing(), 0.85 * 10.0 * std::sqrt(2.0), 1e-9);
+    EXPECT_GT(la.viewpoints(), 16u);
+}
+
+TEST(Generator, ClutterPerAreaKeepsTheDensityAndTheClassicFamilyIsUnchanged) {
+    EXPECT_EQ(obstacleCountForLevel(4, 55.0 * 55.0), 24);
+    EXPECT_EQ(obstacleCountForLevel(4, 165.0 * 165.0), 216);
+    EXPECT_EQ(obstacleCountForLevel(1, 1e12), int(ScenarioLimits::maxObstacles));
+    MissionConfig classic;
+    classic.seed = 1000001;
+    classic.level = 2;
+    const auto a = generateMission(classic);
+    ASSERT_TRUE(a);
+    EXPECT_EQ(a->world.width, 55.0);
+    MissionConfig field = classic;
+    field.family = MissionFamily::Field;
+    int noisy = 0, limited = 0;
+    for (uint64_t seed = 1000000; seed < 1000012; ++seed) {
+        field.seed = seed;
+        std::string why;
+        const auto f = generateMission(field, &why);
+        ASSERT_TRUE(f) << why;
+        EXPECT_TRUE(validateScenario(*f).empty());
+        EXPECT_GE(f->world.width, 150.0);
+        EXPECT_LE(f->world.width, 400.0);
+        const double share = f->targets.prior.area() / (f->world.width * f->world.height);
+        EXPECT_GE(share, 0.049);
+        EXPECT_LE(share, 0.251);
+        noisy += f->sensing.detection == Detection::Probabilistic;
+        limited += f->uav.mustReturn();
+    }
+    EXPECT_GT(noisy, 0);
+    EXPECT_GT(limited, 0);
+}
