@@ -28,16 +28,19 @@ const char* kScenarioHelp = R"(Usage: seeker-cli scenario SUBCOMMAND ...
                                    observation layout, content hash)
   generate --level N --seed S -o FILE [--targets H] [--name NAME] [--detection MODE]
            [--steps T] [--base FILE] [--clutter-prior] [--clutter-per-area]
+           [--endurance E] [--return none|launch]
                                    make a map of clutter level N (1-4) and save it: the model's
                                    defaults for everything else, or those of the --base scenario
                                    (its obstacles replaced); --clutter-prior lets obstacles fall
                                    in the targets' prior area (draws are made in its free space);
                                    --clutter-per-area keeps the level's density on a larger world
-                                   (its obstacle count is for 55 x 55)
+                                   (its obstacle count is for 55 x 55); --endurance and --return
+                                   set uav.endurance (world units) and uav.return (SCALE.md)
   needs-search FILE [--train-seeds N] [--test-seeds N] [--horizon H] [--json]
                                    does the mission need search? The best of a family of blind
-                                   paths (chosen on training seeds) against lawnmower and
-                                   belief-greedy on other seeds, found-all within each T
+                                   paths (chosen on training seeds) against lawnmower,
+                                   belief-greedy and belief-lookahead on other seeds, found-all
+                                   within each T
   generate --mission --level N --seed S -o FILE [--targets H] [--family classic|field]
                                    a whole random search mission (SEARCH.md): map, prior area,
                                    roaming targets, UAV start area, occlusion and T from the seed;
@@ -169,6 +172,8 @@ int generate(const Argv& a) {
                      {"--base", "", true},
                      {"--clutter-prior", "", false},
                      {"--clutter-per-area", "", false},
+                     {"--endurance", "", true},
+                     {"--return", "", true},
                      {"--family", "", true},
                      {"--detection", "", true},
                      {"--steps", "", true}},
@@ -185,6 +190,12 @@ int generate(const Argv& a) {
         return usageError("scenario generate", err);
     long long steps = 0;
     if (!args.integer("--steps", steps, 1, ScenarioLimits::maxSteps, err)) return usageError("scenario generate", err);
+    double endurance = 0;
+    if (!args.number("--endurance", endurance, err)) return usageError("scenario generate", err);
+    if (args.has("--endurance") && !(endurance > 0 && endurance <= 1e7))
+        return usageError("scenario generate", "--endurance must be > 0 and <= 10000000 (world units)");
+    const auto returnTo = args.value("--return");
+    if (returnTo && *returnTo != "none" && *returnTo != "launch") return usageError("scenario generate", "--return must be none or launch");
     const auto detection = args.value("--detection");
     if (detection && *detection != "deterministic" && *detection != "probabilistic")
         return usageError("scenario generate", "--detection must be deterministic or probabilistic");
@@ -220,6 +231,8 @@ int generate(const Argv& a) {
     }
     if (detection) s->sensing.detection = *detection == "probabilistic" ? Detection::Probabilistic : Detection::Deterministic;
     if (args.has("--steps")) s->episode.maxSteps = int(steps);
+    if (args.has("--endurance")) s->uav.endurance = endurance;
+    if (returnTo) s->uav.returnTo = *returnTo == "launch" ? ReturnMode::Launch : ReturnMode::None;
     if (auto n = args.value("--name")) s->name = *n;
     const std::string out = *args.value("--output");
     if (!saveScenarioFile(out, *s, err)) {
@@ -272,17 +285,19 @@ int needsSearchCmd(const Argv& a) {
                                  {"blind_test", row.blindTest},
                                  {"lawnmower", row.lawnmower},
                                  {"belief_greedy", row.beliefGreedy},
+                                 {"belief_lookahead", row.beliefLookahead},
                                  {"in_window", row.inWindow()}});
         std::cout << j.dump(2) << "\n";
         return kExitOk;
     }
     std::cout << "found-all within T on " << c.testSeeds << " test seeds (blind path chosen on " << c.trainSeeds << " training seeds from "
               << rep.candidates << " candidates):\n"
-              << "    T  blind  lawnmower  belief-greedy  best blind path\n";
+              << "    T  blind  lawnmower  belief-greedy  belief-lookahead  best blind path\n";
     for (const auto& row : rep.rows)
         if (row.T % 5 == 0 || row.T == rep.windowLo || row.T == rep.windowHi)
             std::cout << std::setw(5) << row.T << std::setw(7) << pct(row.blindTest) << std::setw(11) << pct(row.lawnmower) << std::setw(15)
-                      << pct(row.beliefGreedy) << "  " << row.blindLabel << (row.inWindow() ? "  (needs search)" : "") << "\n";
+                      << pct(row.beliefGreedy) << std::setw(18) << pct(row.beliefLookahead) << "  " << row.blindLabel
+                      << (row.inWindow() ? "  (needs search)" : "") << "\n";
     if (rep.windowLo < 0)
         std::cout << "no T where the best blind path finds all on at most 60 % and a planner that looks on at least 95 %\n";
     else

@@ -30,8 +30,16 @@ double share(const std::vector<int>& steps, int T) {
 std::vector<BlindPath> blindPathFamily(const Scenario& s, const BlindFamilyConfig& c) {
     std::vector<BlindPath> out;
     const Vec2 start = s.uav.startArea ? s.uav.startArea->centroid() : s.uav.start;
+    const double side = std::max(s.world.width, s.world.height);
+    std::vector<double> grow = c.grow;
+    double parking = c.parkingStep;
+    if (side > 55.0) {
+        grow.push_back(std::round(0.15 * side));
+        grow.push_back(std::round(0.30 * side));
+        parking = std::max(parking, side / 24.0);
+    }
     for (double sp : c.spacings)
-        for (double g : c.grow)
+        for (double g : grow)
             for (int d : c.delays) {
                 // Sweep the (grown) prior, then the goal area.
                 Scenario t = s;
@@ -44,8 +52,8 @@ std::vector<BlindPath> blindPathFamily(const Scenario& s, const BlindFamilyConfi
             out.push_back(
                 {"expanding square spacing " + std::to_string(int(sp)) + " delay " + std::to_string(d),
                  toPath(expandingSquareWaypoints(s.targets.prior.centroid(), sp, Aabb{{0, 0}, {s.world.width, s.world.height}}), d, start)});
-    for (double y = 0.5 * c.parkingStep; y < s.world.height; y += c.parkingStep)
-        for (double x = 0.5 * c.parkingStep; x < s.world.width; x += c.parkingStep)
+    for (double y = 0.5 * parking; y < s.world.height; y += parking)
+        for (double x = 0.5 * parking; x < s.world.width; x += parking)
             out.push_back({"park at (" + std::to_string(int(x)) + ", " + std::to_string(int(y)) + ")", {{Vec2(x, y), 1 << 20}}});
     return out;
 }
@@ -68,7 +76,7 @@ NeedsSearchReport needsSearch(const Scenario& s, const NeedsSearchConfig& c, con
     NeedsSearchReport rep;
     const std::vector<BlindPath> family = blindPathFamily(s, c.family);
     rep.candidates = int(family.size());
-    const int total = int(family.size()) + 2;
+    const int total = int(family.size()) + 3;
     std::vector<std::vector<int>> train;
     for (size_t f = 0; f < family.size(); ++f) {
         const BlindPath& bp = family[f];
@@ -79,9 +87,12 @@ NeedsSearchReport needsSearch(const Scenario& s, const NeedsSearchConfig& c, con
     }
     const auto lawn = stepsToFindAll(
         s, [](const Environment& e) { return makeSearchPlanner("lawnmower", e); }, c.testSeed, c.testSeeds, c.horizon, false);
-    if (progress) progress(total - 1, total);
+    if (progress) progress(total - 2, total);
     const auto greedy = stepsToFindAll(
         s, [](const Environment& e) { return makeSearchPlanner("belief-greedy", e); }, c.testSeed, c.testSeeds, c.horizon, true);
+    if (progress) progress(total - 1, total);
+    const auto lookahead = stepsToFindAll(
+        s, [](const Environment& e) { return makeSearchPlanner("belief-lookahead", e); }, c.testSeed, c.testSeeds, c.horizon, true);
     if (progress) progress(total, total);
     std::vector<std::vector<int>> test(family.size());
     for (int T = c.minT; T <= c.horizon; ++T) {
@@ -101,6 +112,7 @@ NeedsSearchReport needsSearch(const Scenario& s, const NeedsSearchConfig& c, con
         row.blindTest = share(test[best], T);
         row.lawnmower = share(lawn, T);
         row.beliefGreedy = share(greedy, T);
+        row.beliefLookahead = share(lookahead, T);
         if (row.inWindow()) {
             if (rep.windowLo < 0) rep.windowLo = T;
             rep.windowHi = T;

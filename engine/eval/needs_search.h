@@ -3,8 +3,9 @@
 // blind, chosen on training seeds from a family of waypoint sequences with waits (sweeps of the
 // prior and of the goal area at several spacings, delayed sweeps, sweeps of the prior grown by
 // how far the targets may have gone, expanding squares, parking at a point), against planners
-// that look (lawnmower and belief-greedy with pursuit), on other seeds. Every policy here ignores
+// that look (lawnmower, belief-greedy and belief-lookahead, with pursuit), on other seeds. Every policy here ignores
 // T, so each seed is flown once up to a horizon and found-all within T is read off for every T.
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -24,6 +25,9 @@ struct BlindFamilyConfig {
     std::vector<int> delays{0, 5, 10};
     std::vector<double> grow{0, 5, 10};  // the prior swept grown by this much
     double parkingStep = 5.0;            // lattice of parking points
+    // On worlds larger than the classic 55 x 55 (real-scale fields): the parking lattice is
+    // coarsened to about 24 points a side, and the prior is also swept grown by 15 % and 30 % of
+    // the world's larger side (the targets have left it by the time the UAV arrives).
 };
 
 // The candidate blind paths for a scenario (the UAV's start area's centre as the nominal start).
@@ -40,7 +44,8 @@ struct NeedsSearchRow {
     double blindTest = 0;    // and on the test seeds
     double lawnmower = 0;    // found-all share on the test seeds
     double beliefGreedy = 0;
-    bool inWindow() const { return blindTest <= 0.60 && std::max(lawnmower, beliefGreedy) >= 0.95; }
+    double beliefLookahead = 0;
+    bool inWindow() const { return blindTest <= 0.60 && std::max({lawnmower, beliefGreedy, beliefLookahead}) >= 0.95; }
 };
 
 struct NeedsSearchConfig {

@@ -51,6 +51,22 @@ Area startAwayFrom(Rng& rng, const Area& prior, double W) {
     return Area::rect(best, best + Vec2(kStartSide, kStartSide));
 }
 
+// A search mission's layout around its prior: the formation roaming the whole W x W world, a start
+// area away from the prior (drawn next from rng), occlusion.
+Scenario roamingBase(Rng& rng, double W, int targets, const Area& prior) {
+    Scenario base;
+    base.world.width = base.world.height = W;
+    base.targets.count = targets;
+    base.targets.prior = prior;
+    base.targets.motion.mode = MotionMode::Roam;
+    base.goal.isArea = true;
+    base.goal.area = Area::rect(Vec2(0, 0), Vec2(W, W));
+    base.uav.startArea = startAwayFrom(rng, base.targets.prior, W);
+    base.uav.start = base.uav.startArea->centroid();
+    base.sensing.occlusion = Occlusion::Block;
+    return base;
+}
+
 }  // namespace
 
 int missionStepsRuleOfThumb(const Scenario& s, int most) {
@@ -74,20 +90,11 @@ std::optional<Scenario> generateFieldMission(const MissionConfig& cfg, std::stri
     for (int attempt = 0; attempt < 20; ++attempt) {
         Rng rng = Rng::derived(cfg.seed, kStreamField + 100 * uint64_t(attempt));
         const double W = std::round(rng.uniform(150.0, 400.0));
-        Scenario base;
-        base.world.width = base.world.height = W;
-        base.targets.count = cfg.targets;
         // A rectangle covering 5 to 25 % of the world, sides within 1:2.
         const double share = rng.uniform(0.05, 0.25), aspect = rng.uniform(0.5, 2.0);
         const double pw = round2(std::min(W, W * std::sqrt(share * aspect))), ph = round2(std::min(W, W * W * share / pw));
         const double px = round2(rng.uniform(0.0, W - pw)), py = round2(rng.uniform(0.0, W - ph));
-        base.targets.prior = Area::rect(Vec2(px, py), Vec2(px + pw, py + ph));
-        base.targets.motion.mode = MotionMode::Roam;
-        base.goal.isArea = true;
-        base.goal.area = Area::rect(Vec2(0, 0), Vec2(W, W));
-        base.uav.startArea = startAwayFrom(rng, base.targets.prior, W);
-        base.uav.start = base.uav.startArea->centroid();
-        base.sensing.occlusion = Occlusion::Block;
+        Scenario base = roamingBase(rng, W, cfg.targets, Area::rect(Vec2(px, py), Vec2(px + pw, py + ph)));
         const bool noisy = rng.uniform() < 1.0 / 3.0, endurance = rng.uniform() < 1.0 / 3.0;
         if (noisy) base.sensing.detection = Detection::Probabilistic;
         GeneratorConfig g;
@@ -125,16 +132,8 @@ std::optional<Scenario> generateMission(const MissionConfig& cfg, std::string* e
     std::string last;
     for (int attempt = 0; attempt < 20; ++attempt) {
         Rng rng = Rng::derived(cfg.seed, kStreamLayout + 100 * uint64_t(attempt));
-        Scenario base;
-        base.world.width = base.world.height = W;
-        base.targets.count = cfg.targets;
-        base.targets.prior = randomPrior(rng, W);
-        base.targets.motion.mode = MotionMode::Roam;
-        base.goal.isArea = true;
-        base.goal.area = Area::rect(Vec2(0, 0), Vec2(W, W));
-        base.uav.startArea = startAwayFrom(rng, base.targets.prior, W);
-        base.uav.start = base.uav.startArea->centroid();
-        base.sensing.occlusion = Occlusion::Block;
+        const Area prior = randomPrior(rng, W);
+        Scenario base = roamingBase(rng, W, cfg.targets, prior);
         GeneratorConfig g;
         g.level = cfg.level;
         g.seed = rng.next();

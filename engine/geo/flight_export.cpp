@@ -34,8 +34,28 @@ const char* flightFormatNames() { return "plan, wpl, kml, geojson"; }
 FlownEpisode flyEpisode(Environment& env, Policy& policy, uint64_t seed) {
     EpisodeTrace trace;
     const EpisodeOutcome o = runEpisode(env, policy, seed, &trace);
-    return {policy.name(), seed, std::move(trace.uav), o.targets, o.visited, o.obstacleHits};
+    return {policy.name(), seed, std::move(trace.uav), o.targets, o.visited, o.obstacleHits, o.distance, o.lost};
 }
+
+namespace {
+// The endurance sentence (empty when the mission sets neither endurance nor a return).
+std::string enduranceText(const Scenario& s, const FlownEpisode& e) {
+    const UavConfig& u = s.uav;
+    if (!u.limited()) return {};
+    const double m = s.geo ? s.geo->metresPerUnit : 1.0;
+    const std::string unit = s.geo ? " m" : " units";
+    std::string out = " Path flown " + fmtNumber(std::round(e.flown * m)) + unit;
+    if (std::isfinite(u.endurance))
+        out += " of an endurance of " + fmtNumber(std::round(u.endurance * m)) + unit + ", margin " +
+               fmtNumber(std::round((u.endurance - e.flown) * m)) + unit + " (" +
+               fmtNumber(std::round(100.0 * (u.endurance - e.flown) / u.endurance)) + " %)";
+    if (u.mustReturn())
+        out += e.lost ? "; in simulation the UAV did NOT get back within " + fmtNumber(u.homeRadius() * m) + unit +
+                            " of the take-off point (lost): do not fly this plan as it is"
+                      : "; the last waypoints are the return leg, ending within " + fmtNumber(u.homeRadius() * m) + unit + " of the take-off point";
+    return out + ".";
+}
+}  // namespace
 
 std::string flightDescription(const Scenario& s, const FlownEpisode& e) {
     const int steps = e.path.empty() ? 0 : int(e.path.size()) - 1;
@@ -44,7 +64,7 @@ std::string flightDescription(const Scenario& s, const FlownEpisode& e) {
            " simulated targets found" + (e.obstacleHits ? ", " + std::to_string(e.obstacleHits) + " obstacle hits" : std::string()) +
            "). The waypoints are where the UAV flew in simulation against simulated targets; this is not the closed-loop policy, "
            "which reacts to what it sees, and real targets will move differently. Altitude " +
-           fmtNumber(s.geo ? s.geo->altitude : 0.0) + " m above the take-off point.";
+           fmtNumber(s.geo ? s.geo->altitude : 0.0) + " m above the take-off point." + enduranceText(s, e);
 }
 
 namespace {

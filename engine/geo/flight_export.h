@@ -26,12 +26,15 @@ struct FlownEpisode {
     uint64_t seed = 0;
     std::vector<Vec2> path;
     int targets = 0, visited = 0, obstacleHits = 0;
+    double flown = 0.0;  // path length, world units
+    bool lost = false;   // a return to launch was required and not made
 };
 
 // One episode of policy on env from seed, as the exporters take it (the CLI's export, the GUI's).
 FlownEpisode flyEpisode(Environment& env, Policy& policy, uint64_t seed);
 
-// The sentence every exported file carries about what it is.
+// The sentence every exported file carries about what it is; with uav.endurance or uav.return,
+// also the endurance, the path flown, the margin left and whether the last leg is the return.
 std::string flightDescription(const Scenario& s, const FlownEpisode& e);
 
 // The QGroundControl mission commands and frames used (MAVLink's MAV_CMD and MAV_FRAME).

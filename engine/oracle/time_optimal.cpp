@@ -4,9 +4,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 
+#include "oracle/dijkstra_planner.h"
+#include "planners/endurance_guard.h"
 #include "planners/flight.h"
+#include "planners/search_planners.h"
 
 namespace seeker {
 
@@ -137,6 +141,8 @@ struct TimeOptimalPlanner::Impl {
     int start = 0;              // the step the plan starts from
     std::vector<Layer> layers;  // layers[k]: step start + 1 + k
     size_t bytes = 0;
+    clock_type::time_point deadline = clock_type::time_point::max();
+    bool late() const { return clock_type::now() > deadline; }
 
     explicit Impl(const Environment& e, OracleConfig c)
         : env(e),
@@ -347,6 +353,7 @@ OraclePlan TimeOptimalPlanner::Impl::search(const Vec2& from, int t0, Mask visit
         plan.withinBudget = false;
         return plan;
     }
+    plan.coarse = cell > std::min(cfg.cell, L / 4.0) * 1.0001;
     int bestT = -1;
     Mask best = visited;
     for (int t = t0 + 1; t <= T; ++t) {
@@ -359,8 +366,9 @@ OraclePlan TimeOptimalPlanner::Impl::search(const Vec2& from, int t0, Mask visit
             }
         }
         if (best == full || layers.back().empty()) break;
-        if (bytes > cfg.memoryBudget) {
+        if (bytes > cfg.memoryBudget || late()) {
             plan.withinBudget = false;
+            plan.timedOut = late();
             break;
         }
     }
@@ -371,9 +379,9 @@ OraclePlan TimeOptimalPlanner::Impl::search(const Vec2& from, int t0, Mask visit
             return straight;
         }
     if (bestT < 0) return plan;
-    plan.bound = best == full ? bestT : -1;
+    plan.bound = best == full && plan.withinBudget ? bestT : -1;
     // The first step whose set can be flown back to the start with straight moves.
-    for (int tEnd = bestT; tEnd <= T && plan.withinBudget; ++tEnd) {
+    for (int tEnd = bestT; tEnd <= T && plan.withinBudget && !late(); ++tEnd) {
         if (size_t(tEnd - t0) > layers.size()) {
             layers.push_back(propagate(layers.back(), tEnd));
             for (const VisitSet& v : layers.back()) bytes += v.cells.bytes();
@@ -499,7 +507,7 @@ bool TimeOptimalPlanner::Impl::readBack(const Vec2& from, int tEnd, Mask end, Or
                 writePlan(stack, plan);
                 return true;
             }
-            if (top.next >= top.before.size() || clearChecks > kMaxClearChecks) {
+            if (top.next >= top.before.size() || clearChecks > kMaxClearChecks || ((clearChecks & 1023) == 0 && late())) {
                 deadSet(top.t, top.m).set(top.i, top.j);
                 stack.pop_back();
                 continue;
@@ -511,7 +519,7 @@ bool TimeOptimalPlanner::Impl::readBack(const Vec2& from, int tEnd, Mask end, Or
             const int t = top.t - 1;
             stack.push_back({t, c.i, c.j, c.m, before(t, c.i, c.j, c.m)});
         }
-        if (clearChecks > kMaxClearChecks) break;
+        if (clearChecks > kMaxClearChecks || late()) break;
     }
     return false;
 }
@@ -565,8 +573,12 @@ TimeOptimalPlanner::TimeOptimalPlanner(const Environment& env, OracleConfig cfg)
 
 TimeOptimalPlanner::~TimeOptimalPlanner() = default;
 
-void TimeOptimalPlanner::beginEpisode(uint64_t) {
+void TimeOptimalPlanner::beginEpisode(uint64_t seed) {
     const auto t0 = clock_type::now();
+    backup_ = std::make_unique<DijkstraPlanner>(env_);
+    backup_->beginEpisode(seed);
+    script_.clear();
+    flying_ = "plan";
     impl_->oracle = std::make_unique<TargetOracle>(env_);
     impl_->draws = env_.detectionDrawsForOracle();
     planningSeconds_ = 0;
@@ -575,11 +587,52 @@ void TimeOptimalPlanner::beginEpisode(uint64_t) {
     planningSeconds_ += std::chrono::duration<double>(clock_type::now() - t0).count();
     replan();
     first_ = plan_;
+    if (cfg_.portfolio && (!first_.isLowerBound() || first_.steps < 0)) choosePortfolio(seed);
+}
+
+namespace {
+// A flight's worth: every target visited, then fewer steps to the last visit; else more visited.
+struct Flight {
+    bool all = false;
+    int steps = std::numeric_limits<int>::max();
+    int visited = 0;
+    bool betterThan(const Flight& o) const { return all != o.all ? all : all ? steps < o.steps : visited > o.visited; }
+};
+}  // namespace
+
+// The portfolio: every other planner flown on a copy of the episode (the oracle knows its whole
+// future); the best flight is kept as a script when it beats the plan.
+void TimeOptimalPlanner::choosePortfolio(uint64_t seed) {
+    const auto t0 = clock_type::now();
+    Flight best;
+    if (first_.withinBudget && first_.steps >= 0) best = {true, first_.steps, int(env_.targetCount())};
+    for (const char* name : {"dijkstra", "lawnmower", "expanding-square", "belief-greedy", "belief-lookahead"}) {
+        Environment sim(env_);
+        std::unique_ptr<Policy> p =
+            std::string(name) == "dijkstra" ? std::unique_ptr<Policy>(std::make_unique<DijkstraPlanner>(sim)) : makeSearchPlanner(name, sim);
+        p = withEndurance(std::move(p), sim);
+        if (!p) continue;
+        p->beginEpisode(seed);
+        std::vector<Action> actions;
+        while (!sim.done()) actions.push_back(sim.step(p->act(sim.observation())).info.applied);
+        Flight f;
+        f.visited = sim.visitedCount();
+        f.all = f.visited == int(sim.targetCount()) && !sim.lost();
+        if (f.all) f.steps = *std::max_element(sim.visitedSteps().begin(), sim.visitedSteps().end());
+        if (f.betterThan(best)) {
+            best = f;
+            script_ = std::move(actions);
+            flying_ = name;
+        }
+    }
+    planningSeconds_ += std::chrono::duration<double>(clock_type::now() - t0).count();
 }
 
 OraclePlan TimeOptimalPlanner::plan(const Vec2& from, int t0, uint64_t visited) {
     impl_->start = t0;
+    impl_->deadline = clock_type::now() + std::chrono::duration_cast<clock_type::duration>(std::chrono::duration<double>(cfg_.planSeconds));
     OraclePlan p = impl_->search(from, t0, visited);
+    if (impl_->late()) p.timedOut = true, p.withinBudget = false, p.bound = -1;
     impl_->layers.clear();
     impl_->layers.shrink_to_fit();
     return p;
@@ -623,28 +676,22 @@ std::string TimeOptimalPlanner::notice() const {
     return {};
 }
 
-// Beyond the grid's budget (a move would not span two cells): straight at the nearest unvisited
-// target's true position, the simplest use of perfect knowledge.
-Action TimeOptimalPlanner::fallback() const {
-    int nearest = -1;
-    double best = 0;
-    for (size_t i = 0; i < env_.targetCount(); ++i) {
-        const double d = (env_.target(i) - env_.uav()).norm();
-        if (!env_.visited(i) && (nearest < 0 || d < best)) {
-            nearest = int(i);
-            best = d;
-        }
-    }
-    if (nearest < 0) return {0.0, 0.0};
-    return stepToward(env_.uav(), env_.target(size_t(nearest)), env_.scenario().uav.maxStep);
+// Beyond the grid's budget, or with no plan left: the Dijkstra benchmark's intercepts from where
+// the UAV is (perfect knowledge, any scale), never a standstill.
+Action TimeOptimalPlanner::fallback() {
+    flying_ = flying_ == "plan" ? "plan, then dijkstra" : flying_;
+    return backup_->act(env_.observation());
 }
 
 Action TimeOptimalPlanner::act(const std::vector<float>&) {
-    if (!first_.withinBudget) return fallback();
+    if (!script_.empty()) {
+        const size_t k = size_t(env_.t());
+        return k < script_.size() ? script_[k] : Action{0.0, 0.0};
+    }
+    if (!first_.withinBudget || exhausted_) return fallback();
     if (!onPlan()) {
-        if (exhausted_ && env_.t() >= plan_.startStep) return {0.0, 0.0};
         replan();
-        if (exhausted_) return {0.0, 0.0};
+        if (exhausted_) return fallback();
     }
     const size_t k = size_t(env_.t() - plan_.startStep);
     return stepToward(env_.uav(), plan_.waypoints[k], env_.scenario().uav.maxStep);

@@ -20,9 +20,14 @@
 // where a full-speed dash just reaches them all).
 // The UAV flies the plan and plans again from where it is whenever the flight leaves the plan.
 // Budgets: the grid covers the whole world when it fits maxCells at the base cell, else the box
-// around the start and every target position, coarsened to fit; when a move would then span
-// fewer than two cells, or the reachable sets kept exceed memoryBudget, the oracle says so
-// (withinBudget false) and flies straight at the nearest unvisited target instead.
+// around the start and every target position, coarsened to fit; a plan stops when a move would
+// span fewer than two cells, the reachable sets kept exceed memoryBudget, or it has taken
+// planSeconds (withinBudget false). Only an exact plan on the fine grid is a lower bound
+// (isLowerBound). Where the first plan is not one, or does not visit every target, the oracle
+// flies every planner of its portfolio (dijkstra, lawnmower, expanding-square, belief-greedy,
+// belief-lookahead) on a copy of the episode and flies the best flight found (its plan's too,
+// when complete): so it is never worse than a planner that does not know everything. When a
+// replan finds nothing, it flies on with dijkstra rather than stop.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -38,6 +43,8 @@ struct OracleConfig {
     int exactTargets = 8;                     // every visit set is kept up to this many targets
     int beamSets = 64;                        // beyond: visit sets kept per step
     size_t memoryBudget = size_t(768) << 20;  // bytes of reachable sets kept for reading the plan back
+    double planSeconds = 2.0;                 // a plan taking longer is abandoned (the termination predicate)
+    bool portfolio = true;                    // fly the best of the other planners where the plan is not to be trusted
 };
 
 struct OraclePlan {
@@ -50,7 +57,11 @@ struct OraclePlan {
     std::vector<Vec2> waypoints;  // UAV position after steps startStep + 1, startStep + 2, ...
     std::vector<uint64_t> masks;  // targets visited after each of those steps
     bool exact = true;            // every visit set was kept (no beam)
-    bool withinBudget = true;     // false: the grid or the memory budget was too small
+    bool withinBudget = true;     // false: the grid or the memory budget was too small, or the time ran out
+    bool coarse = false;          // planned on cells coarser than OracleConfig::cell (a large world)
+    bool timedOut = false;        // abandoned after OracleConfig::planSeconds
+    // The plan's steps bound every planner from below: exact, fine, within budget, complete.
+    bool isLowerBound() const { return exact && !coarse && withinBudget && bound >= 0; }
 };
 
 class TimeOptimalPlanner : public Policy {
@@ -69,12 +80,16 @@ public:
     // The first plan of the episode: its steps are the episode's lower bound.
     const OraclePlan& firstPlan() const { return first_; }
     int replans() const { return replans_; }
+    // Which flight the oracle flies this episode: its own plan, or (where the plan is not a
+    // lower bound or does not visit every target) the best of the portfolio's simulated flights.
+    const std::string& flying() const { return flying_; }
 
 private:
     struct Impl;
     bool onPlan() const;
-    Action fallback() const;
+    Action fallback();
     void replan();
+    void choosePortfolio(uint64_t seed);
 
     const Environment& env_;
     OracleConfig cfg_;
@@ -84,6 +99,9 @@ private:
     bool exhausted_ = false;
     int replans_ = 0;
     double planningSeconds_ = 0;
+    std::unique_ptr<Policy> backup_;  // dijkstra: flies from anywhere when no plan is left
+    std::vector<Action> script_;      // the chosen portfolio flight, from step 0
+    std::string flying_ = "plan";
 };
 
 }  // namespace seeker

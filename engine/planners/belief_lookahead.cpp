@@ -7,7 +7,6 @@
 #include <queue>
 
 namespace seeker {
-
 namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr double kTiny = 1e-7;
@@ -60,9 +59,14 @@ void BeliefLookaheadPlanner::build() {
             n.at = p;
             m->visibleCells(
                 p, r, [](int) { return true; }, cells);
+            n.i0 = int(std::floor((p.x() - r) / m->cell())), n.j0 = int(std::floor((p.y() - r) / m->cell()));
+            n.span = int(std::ceil(2.0 * r / m->cell())) + 2;
+            n.sees.assign(size_t(n.span) * size_t(n.span), 0);
             for (const auto& [idx, d] : cells) {
                 const float pd = float(det.detectionProbability(det.confidence(d)));
                 if (pd > 0) n.cells.emplace_back(idx, pd);
+                const int di = idx % m->nx() - n.i0, dj = idx / m->nx() - n.j0;
+                if (di >= 0 && dj >= 0 && di < n.span && dj < n.span) n.sees[size_t(dj) * size_t(n.span) + size_t(di)] = 1;
             }
             nodeAt[size_t(j) * size_t(gx) + size_t(i)] = int(nodes_.size());
             nodes_.push_back(std::move(n));
@@ -145,6 +149,12 @@ void BeliefLookaheadPlanner::distancesFromUav() {
     graphDistances(nodes_, sources, fromUav_);
 }
 
+bool BeliefLookaheadPlanner::sees(const Node& n, const Vec2& p) const {
+    const double cell = k_.mission().belief()->cell();
+    const int di = int(std::floor(p.x() / cell)) - n.i0, dj = int(std::floor(p.y() / cell)) - n.j0;
+    return di >= 0 && dj >= 0 && di < n.span && dj < n.span && n.sees[size_t(dj) * size_t(n.span) + size_t(di)];
+}
+
 double BeliefLookaheadPlanner::gain(int node, double steps) const {
     const Node& n = nodes_[size_t(node)];
     double g = 0;
@@ -158,7 +168,7 @@ double BeliefLookaheadPlanner::gain(int node, double steps) const {
     const std::vector<float>& w = particles_.weights();
     for (size_t i = 0; i < np; ++i) {
         const double d2 = (at[i] - n.at).squaredNorm();
-        if (d2 <= r2 && prem_[i] > 0) g += double(w[i]) * double(prem_[i]) * double(pSeen(std::sqrt(d2)));
+        if (d2 <= r2 && prem_[i] > 0 && sees(n, at[i])) g += double(w[i]) * double(prem_[i]) * double(pSeen(std::sqrt(d2)));
     }
     return g * double(k_.targetCount());  // in targets, as the grid's mass
 }
@@ -179,7 +189,7 @@ void BeliefLookaheadPlanner::look(int node, double steps, std::vector<std::pair<
     const Vec2* at = &future_[size_t(stepOf(steps)) * np];
     for (size_t i = 0; i < np; ++i) {
         const double d2 = (at[i] - n.at).squaredNorm();
-        if (d2 > r2 || prem_[i] <= 0) continue;
+        if (d2 > r2 || prem_[i] <= 0 || !sees(n, at[i])) continue;
         undo.emplace_back(int(i), prem_[i]);
         prem_[i] *= 1.0f - pSeen(std::sqrt(d2));
     }
@@ -210,7 +220,7 @@ void BeliefLookaheadPlanner::scoreViewpoints() {
                     const int n = nodeAt_[size_t(j) * size_t(gx_) + size_t(ci)];
                     if (n < 0) continue;
                     const double d = (nodes_[size_t(n)].at - at[i]).norm();
-                    if (d <= r) v[size_t(n)] += w[i] * pSeen(d) * float(k_.targetCount());
+                    if (d <= r && sees(nodes_[size_t(n)], at[i])) v[size_t(n)] += w[i] * pSeen(d) * float(k_.targetCount());
                 }
         }
     }

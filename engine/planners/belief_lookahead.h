@@ -51,7 +51,12 @@ private:
         Vec2 at{0, 0};
         std::vector<std::pair<int, float>> cells;  // belief cells in sight, with p_detect there
         std::vector<std::pair<int, float>> edges;  // neighbour, path length
+        // Which belief cells of the box around it are in sight (the same rule as the belief's
+        // update): [(j - j0) * span + (i - i0)].
+        int i0 = 0, j0 = 0, span = 0;
+        std::vector<uint8_t> sees;
     };
+    bool sees(const Node& n, const Vec2& p) const;
     void build();
     void linkNeighbours(int n, int i, int j);
     const std::vector<float>& distancesFrom(int node);

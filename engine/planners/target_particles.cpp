@@ -47,7 +47,8 @@ void TargetParticles::advance(Vec2& p, const Vec2& goal) const {
     const double left = d.norm();
     const double cap = std::isfinite(m.maxSpeed) ? m.maxSpeed : left;
     const double step = std::min(m.alpha * left, cap);
-    if (left > 1e-9) p += d * (step / left);
+    if (left <= 1e-9) return;
+    p += d * (step / left);
 }
 
 void TargetParticles::move(size_t i) {

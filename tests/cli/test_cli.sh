@@ -201,7 +201,16 @@ check "benchmark" 0 "$cli" benchmark "$root/scenarios/search1.json" "$root/scena
   --plot "$tmp/curve.svg"
 contains "benchmark marks the best" "$tmp/out" " *"
 contains "benchmark labels the paper's benchmark" "$tmp/out" "dijkstra (knows all)"
-contains "benchmark curve per scenario" "$tmp/curve-search1.svg" "episodes with all targets found"
+contains "benchmark curve per scenario" "$tmp/curve-search1.svg" "P(all found by t) solid, POS(t) dashed"
+contains "benchmark plots POS dashed" "$tmp/curve-search1.svg" "stroke-dasharray"
+check "benchmark with the look-ahead planner (JSON curves)" 0 "$cli" benchmark "$root/scenarios/search1.json" --episodes 3 --no-store \
+  --planners oracle,belief-lookahead --json
+contains "benchmark JSON has POS curves" "$tmp/out" '"pos_curve"'
+contains "benchmark JSON has the discounted score" "$tmp/out" '"discounted_score"'
+check "a real-scale random mission" 0 "$cli" scenario generate --mission --family field --level 2 --seed 1000003 -o "$tmp/field.json"
+check "the real-scale mission is valid" 0 "$cli" scenario validate "$tmp/field.json"
+check "an unknown mission family" 2 "$cli" scenario generate --mission --family huge --level 2 --seed 1 -o "$tmp/nope.json"
+contains "the family error names the choices" "$tmp/err" "classic or field"
 check "benchmark stored runs" 0 "$cli" runs list --db "$tmp/bench.db"
 contains "benchmark run kind" "$tmp/out" "benchmark"
 check "benchmark json" 0 "$cli" benchmark "$root/scenarios/search1.json" --episodes 2 --planners lawnmower,random --json --no-store

@@ -11,6 +11,7 @@
 #include "eval/evaluate.h"
 #include "eval/needs_search.h"
 #include "gen/mission_generator.h"
+#include "scenario_io/validate.h"
 #include "test_util.h"
 
 using namespace seeker;
@@ -159,4 +160,92 @@ TEST(Oracle, LargeWorldsStayWithinTheGridBudget) {
     EXPECT_TRUE(oracle.firstPlan().withinBudget);
     EXPECT_TRUE(o.success);
     EXPECT_EQ(o.steps, oracle.firstPlan().steps);
+}
+
+namespace {
+// A serpentine maze: walls across the world with the gap at alternate ends, the prior at the far
+// end of the corridor, the UAV taking off at the near one.
+Scenario maze() {
+    Scenario s;
+    s.name = "maze";
+    s.world.width = s.world.height = 80;
+    for (int k = 1; k <= 4; ++k) {
+        RectObstacle w;
+        w.center = Vec2(k % 2 ? 35.0 : 45.0, 16.0 * k);
+        w.halfSize = Vec2(35.0, 0.75);
+        s.obstacles.push_back(w);
+    }
+    s.targets.prior = Area::rect({5, 68}, {75, 78});
+    s.targets.motion.mode = MotionMode::Roam;
+    s.goal.isArea = true;
+    s.goal.area = Area::rect({0, 0}, {80, 80});
+    s.uav.startArea = Area::rect({1, 1}, {10, 10});
+    s.uav.start = s.uav.startArea->centroid();
+    s.sensing.occlusion = Occlusion::Block;
+    s.episode.maxSteps = 150;
+    return s;
+}
+
+// On every seed: the oracle finds all whenever another planner does, in no more steps, and it
+// never stands still with targets left (a plan that finds nothing hands over to dijkstra).
+void expectNeverBeaten(const Scenario& s, const std::vector<uint64_t>& seeds) {
+    Environment env(s);
+    auto oracle = makePlanner("oracle", env);
+    std::vector<std::unique_ptr<Policy>> others;
+    for (const char* p : {"dijkstra", "lawnmower", "expanding-square", "belief-greedy", "belief-lookahead"}) others.push_back(makePlanner(p, env));
+    for (uint64_t seed : seeds) {
+        const EpisodeOutcome best = runEpisode(env, *oracle, seed);
+        for (auto& p : others) {
+            const EpisodeOutcome o = runEpisode(env, *p, seed);
+            if (!o.success) continue;
+            EXPECT_TRUE(best.success) << p->name() << " found all and the oracle did not, " << s.name << " seed " << seed;
+            if (best.success)
+                EXPECT_LE(best.stepsToLastVisit, o.stepsToLastVisit) << p->name() << " beat the oracle on " << s.name << " seed " << seed;
+        }
+    }
+}
+}  // namespace
+
+TEST(Oracle, IsNeverBeatenOnAMaze) {
+    const Scenario s = maze();
+    ASSERT_TRUE(validateScenario(s).empty()) << validateScenario(s).front().str();
+    expectNeverBeaten(s, {1000000, 1000001, 1000002, 1000003});
+}
+
+TEST(Oracle, IsNeverBeatenOnTheLargestField) {
+    // Coarse cells over 330 x 330 units: the plan is no lower bound there, so the oracle flies
+    // the best of its portfolio when that beats its plan.
+    const Scenario s = loadShipped("field-large.json");
+    Environment env(s);
+    TimeOptimalPlanner oracle(env);
+    env.reset(1000000);
+    oracle.beginEpisode(1000000);
+    EXPECT_TRUE(oracle.firstPlan().coarse);
+    EXPECT_FALSE(oracle.firstPlan().isLowerBound());
+    expectNeverBeaten(s, {1000000, 1000001});
+}
+
+TEST(Oracle, IsNeverBeatenOnARandomRealScaleMission) {
+    MissionConfig mc;
+    mc.family = MissionFamily::Field;
+    mc.level = 3;
+    mc.seed = kFirstEvaluationMissionSeed + 7;
+    std::string why;
+    const auto s = generateMission(mc, &why);
+    ASSERT_TRUE(s) << why;
+    expectNeverBeaten(*s, {1000000, 1000001});
+}
+
+TEST(Oracle, AbandonsAPlanThatTakesTooLongAndStillFlies) {
+    // A plan budget no search can meet: the first plan is abandoned, and the flight still finds
+    // every target (the portfolio's best).
+    const Scenario s = loadShipped("search3.json");
+    Environment env(s);
+    OracleConfig c;
+    c.planSeconds = 0.0;
+    TimeOptimalPlanner oracle(env, c);
+    const EpisodeOutcome o = runEpisode(env, oracle, 5);
+    EXPECT_TRUE(oracle.firstPlan().timedOut);
+    EXPECT_NE(oracle.flying(), "plan");
+    EXPECT_TRUE(o.success);
 }

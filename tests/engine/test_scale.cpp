@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "eval/evaluate.h"
 #include "gen/generator.h"
@@ -167,4 +168,31 @@ TEST(Generator, ClutterPerAreaKeepsTheDensityAndTheClassicFamilyIsUnchanged) {
     }
     EXPECT_GT(noisy, 0);
     EXPECT_GT(limited, 0);
+}
+
+TEST(Fields, TheShippedRealScaleMissionsAreWhatSCALEmdAsks) {
+    int noisy = 0, twelve = 0, endurance = 0, large = 0;
+    std::set<int> levels;
+    for (const char* name : kShippedField) {
+        const Scenario s = loadShipped(name);
+        EXPECT_TRUE(validateScenario(s).empty()) << name;
+        EXPECT_GE(s.world.width, 150.0) << name;
+        EXPECT_LE(s.world.width, 400.0) << name;
+        const double share = s.targets.prior.area() / (s.world.width * s.world.height);
+        EXPECT_GE(share, 0.05) << name;
+        EXPECT_LE(share, 0.25) << name;
+        EXPECT_EQ(s.sensing.occlusion, Occlusion::Block) << name;
+        EXPECT_EQ(s.targets.motion.mode, MotionMode::Roam) << name;
+        noisy += s.sensing.detection == Detection::Probabilistic;
+        twelve += s.targets.count == 12;
+        endurance += std::isfinite(s.uav.endurance) && s.uav.mustReturn();
+        large += s.world.width >= 330.0;
+        if (std::abs(s.world.width - 165.0) < 1e-9) levels.insert(int(std::lround(s.obstacles.size() / (165.0 * 165.0 / (55.0 * 55.0)))));
+    }
+    EXPECT_GE(noisy, 1);
+    EXPECT_GE(twelve, 1);
+    EXPECT_GE(endurance, 1);
+    EXPECT_GE(large, 1);
+    // One per clutter level at 165 x 165: 5, 10, 16 and 24 obstacles per 55 x 55.
+    for (int perClassic : {5, 10, 16, 24}) EXPECT_TRUE(levels.count(perClassic)) << perClassic;
 }

@@ -39,6 +39,10 @@ inline const char* kShippedSearch[] = {"search1.json",
                                        "search3-targets-8.json",
                                        "search3-targets-12.json",
                                        "search3-noisy.json"};
+// The real-scale missions (SCALE.md, tools/make-field-scenarios.sh).
+inline const char* kShippedField[] = {
+    "field1.json",          "field2.json", "field3.json", "field4.json", "field-large.json", "field3-noisy.json", "field3-targets-12.json",
+    "field2-endurance.json"};
 
 // A temporary directory removed at the end of the test.
 struct TempDir {

@@ -514,3 +514,20 @@ TEST(GeoImage, PlacedThroughItsCrsOrRefusedWithASentence) {
     EXPECT_FALSE(readGeoImage(d / "fifo.tif", t.get(), img, err));
     EXPECT_NE(err.find("not a regular file"), std::string::npos) << err;
 }
+
+TEST(FlightExport, EndsWithTheReturnLegAndStatesTheEnduranceMargin) {
+    // The imported Tempelhof mission with a 1 200-unit (12 km) endurance and a return to launch.
+    Scenario s = imported(kGis);
+    s.uav.endurance = 1200.0;
+    s.uav.returnTo = ReturnMode::Launch;
+    const FlownEpisode e = fly(s, "belief-lookahead", 3);
+    ASSERT_GT(e.path.size(), 2u);
+    EXPECT_FALSE(e.lost);
+    EXPECT_LE(e.flown, 1200.0 + 1e-6);
+    EXPECT_LE((e.path.back() - e.path.front()).norm(), s.uav.homeRadius() + 1e-6);
+    const std::string text = flightDescription(s, e);
+    EXPECT_NE(text.find("of an endurance of 12000 m, margin "), std::string::npos) << text;
+    EXPECT_NE(text.find("the last waypoints are the return leg"), std::string::npos) << text;
+    // Without endurance nothing is said about it.
+    EXPECT_EQ(flightDescription(imported(kGis), e).find("endurance"), std::string::npos);
+}

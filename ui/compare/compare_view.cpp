@@ -50,6 +50,7 @@ const std::pair<const char*, const char*> kPlanners[] = {
     {"lawnmower", "Lawnmower sweep"},
     {"expanding-square", "Expanding square"},
     {"belief-greedy", "Belief-greedy"},
+    {"belief-lookahead", "Belief look-ahead (tours across the field)"},
     {"random", "Random flight"},
 };
 

@@ -186,7 +186,7 @@ void GeoActions::exportDialog() {
     auto* form = new QFormLayout(&dlg);
     auto* planner = new QComboBox;
     for (const auto& n : plannerNames()) planner->addItem(QString::fromStdString(n));
-    planner->setCurrentText("belief-greedy");
+    planner->setCurrentText("belief-lookahead");
     auto* seed = new QSpinBox;
     seed->setRange(0, 2000000000);
     seed->setValue(1);
