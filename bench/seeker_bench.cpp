@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <map>
 
 #include "eval/consistency.h"
 #include "oracle/time_optimal.h"
@@ -184,22 +185,24 @@ int benchBelief(int episodes) {
     return 0;
 }
 
-// Decision time per step of every search planner on search4 (median, p99), episodes 1..N.
-int benchPlanners(int episodes) {
-    const std::string file = std::string(SEEKER_SCENARIO_DIR) + "/search4.json";
+// Decision time per step of every planner on one scenario (median, p99), episodes 1..N, and the
+// bar a planner has there (belief-greedy 1 ms on search4; belief-lookahead 50 ms on the largest
+// field, issue 24).
+nlohmann::ordered_json benchPlannersOn(const std::string& name, int episodes, const std::vector<std::string>& planners,
+                                       const std::map<std::string, double>& bars) {
+    const std::string file = std::string(SEEKER_SCENARIO_DIR) + "/" + name;
     auto r = loadScenarioFile(file);
     if (!r.ok()) {
         for (const auto& d : r.errors) std::cerr << d.str() << "\n";
-        return 1;
+        return {};
     }
     Environment env(*r.value);
     nlohmann::ordered_json out;
-    out["benchmark"] = "planners";
     out["scenario"] = file;
     out["episodes"] = episodes;
     out["planners"] = nlohmann::ordered_json::array();
-    for (const char* name : {"oracle", "dijkstra", "lawnmower", "expanding-square", "belief-greedy", "random"}) {
-        auto p = makePlanner(name, env);
+    for (const std::string& planner : planners) {
+        auto p = makePlanner(planner, env);
         std::vector<double> ms;
         double planning = 0;
         for (int k = 0; k < episodes; ++k) {
@@ -216,17 +219,30 @@ int benchPlanners(int episodes) {
         }
         std::sort(ms.begin(), ms.end());
         nlohmann::ordered_json j;
-        j["planner"] = name;
+        j["planner"] = planner;
         j["decisions"] = ms.size();
         j["median_ms"] = ms.empty() ? 0.0 : ms[ms.size() / 2];
         j["p99_ms"] = ms.empty() ? 0.0 : ms[std::min(ms.size() - 1, size_t(double(ms.size()) * 0.99))];
         j["planning_ms_per_episode"] = planning / episodes;  // planners that plan ahead (oracle, dijkstra)
-        if (std::string(name) == "belief-greedy") {
-            j["requirement_median_ms"] = 1.0;
-            j["ratio_to_requirement"] = j["median_ms"].get<double>() / 1.0;
+        if (auto bar = bars.find(planner); bar != bars.end()) {
+            j["requirement_median_ms"] = bar->second;
+            j["ratio_to_requirement"] = j["median_ms"].get<double>() / bar->second;
         }
         out["planners"].push_back(j);
     }
+    return out;
+}
+
+int benchPlanners(int episodes) {
+    nlohmann::ordered_json out;
+    out["benchmark"] = "planners";
+    const auto search = benchPlannersOn("search4.json", episodes,
+                                        {"oracle", "dijkstra", "lawnmower", "expanding-square", "belief-greedy", "belief-lookahead", "random"},
+                                        {{"belief-greedy", 1.0}});
+    const auto field = benchPlannersOn("field-large.json", std::max(1, episodes / 10), {"lawnmower", "belief-greedy", "belief-lookahead"},
+                                       {{"belief-lookahead", 50.0}});
+    if (search.is_null() || field.is_null()) return 1;
+    out["scenarios"] = {search, field};
     std::cout << out.dump(2) << "\n";
     return 0;
 }
@@ -291,7 +307,8 @@ Benchmarks (JSON on stdout):
                                         environment steps/s with a random policy on one core and
                                         the reset time (default: env4 without the belief, then
                                         search4 with it, 3 s each)
-  planners [--episodes N]               decision time per step of each planner on search4
+  planners [--episodes N]               decision time per step of each planner on search4, and
+                                        of the searchers on field-large (N / 10 episodes)
                                         (median and p99, default 50 episodes)
   belief [--episodes N]                 the belief's consistency on every search scenario
                                         (default 200 seeds each)

@@ -668,8 +668,10 @@ std::string TimeOptimalPlanner::notice() const {
                " MB); it flies straight at the nearest unvisited target instead, "
                "so it is no lower bound here";
     if (impl_->cell > cfg_.cell * 1.0001) {
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "oracle: plans on %.2f-unit cells on this world (its budget is %ld cells); exact at that resolution",
+        char buf[256];
+        std::snprintf(buf, sizeof buf,
+                      "oracle: plans on %.2f-unit cells on this world (its budget is %ld cells), so its plan is no lower bound; it flies the "
+                      "best of that plan and of its portfolio's flights",
                       impl_->cell, cfg_.maxCells);
         return buf;
     }

@@ -8,12 +8,18 @@
 
 namespace seeker {
 namespace {
+// The configured count on a prior of up to 3 600 unit^2 (a 60 x 60 box), more on larger ones
+// (the same density), at most 4 000.
+int particleCount(const Scenario& s, int base) {
+    if (base <= 0) return 1;
+    return int(std::clamp(std::round(base * s.targets.prior.area() / 3600.0), double(base), 4000.0));
+}
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr double kTiny = 1e-7;
 }  // namespace
 
 BeliefLookaheadPlanner::BeliefLookaheadPlanner(UavKnowledge k, Config c)
-    : k_(k), c_(c), flight_(k.scenario(), k.world()), pursuit_(k.scenario()), particles_(k, std::max(1, c.particles)) {
+    : k_(k), c_(c), flight_(k.scenario(), k.world()), pursuit_(k.scenario()), particles_(k, particleCount(k.scenario(), c.particles)) {
     const Detector& det = k.detector();
     for (int k10 = 0; k10 <= int(std::ceil(det.radius() * 10)) + 1; ++k10)
         pSeen_.push_back(float(det.detectionProbability(det.confidence(k10 / 10.0))));

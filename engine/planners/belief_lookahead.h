@@ -30,8 +30,9 @@ public:
         double spacing = 0.0;      // between viewpoints; 0: from the sensor (0.85 min(W, r sqrt 2))
         double hysteresis = 0.15;  // a new first viewpoint must score this much better
         int maxViewpoints = 4000;
-        // What a tour is scored on: the motion law's particles (TargetParticles, this many),
-        // predicted to each viewpoint's arrival step; 0: the belief grid as it is now.
+        // What a tour is scored on: the motion law's particles (TargetParticles, this many on a
+        // prior of up to 3 600 unit^2, as many more as keep their density on a larger one, at most
+        // 4 000), predicted to each viewpoint's arrival step; 0: the belief grid as it is now.
         int particles = 600;
         int horizon = 120;  // steps the particles are predicted ahead
     };

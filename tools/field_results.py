@@ -1,0 +1,95 @@
+#!/usr/bin/env python3
+"""docs/results.md's real-scale tables from `seeker-cli benchmark --json` output (issue 24).
+
+Usage: tools/field_results.py TABLE.json... [--missions MISSIONS.jsonl]
+Prints one markdown table per scenario (found-all %, median and p90 steps, ratio to the
+oracle, time-discounted score, lost %, POS at T/4 and T/2) and the pooled figures the issue's
+bars are about: found-all and median steps of every planner over all episodes of all files,
+and belief-lookahead's median against the best of lawnmower, expanding-square and
+belief-greedy. Each planner's steps per episode are read back from its found_all_curve (the
+share of episodes with every target found by each step; T where not all were found).
+"""
+import json
+import sys
+
+HEURISTICS = ("lawnmower", "expanding-square", "belief-greedy")
+
+
+def steps_of(row, T):
+    """Every episode's steps to the last visit (T when not all found), from the curve."""
+    n, curve, out, before = row["episodes"], row["found_all_curve"], [], 0.0
+    for t, share in enumerate(curve):
+        k = round((share - before) * n / 100.0)
+        out += [t] * k
+        before = share
+    return out + [T] * (n - len(out))
+
+
+def median(v):
+    v = sorted(v)
+    m = len(v) // 2
+    return (v[m] if len(v) % 2 else 0.5 * (v[m - 1] + v[m])) if v else float("nan")
+
+
+def table(t):
+    T = t["max_steps"]
+    print(f"\n**{t['scenario']}** ({t['episodes']} seeds from {t['seed']}, T = {T})\n")
+    print("| planner | found-all % | median | p90 | /oracle | score | lost % | POS(T/4) | POS(T/2) |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for r in t["rows"]:
+        pos = r.get("pos_curve") or []
+        q = lambda f: f"{pos[int(T * f)]:.0f}" if pos else "-"
+        ratio = r["median_ratio_to_oracle"]
+        name = r["planner"] + (" *" if r["best"] else "")
+        print(f"| {name} | {r['found_all_percent']:.1f} | {r['median_steps']:.1f} | {r['p90_steps']:.1f} | "
+              f"{'-' if ratio is None else f'{ratio:.2f}'} | {r['discounted_score']:.3f} | {r['lost_percent']:.1f} | {q(0.25)} | {q(0.5)} |")
+
+
+def pooled(tables, label):
+    steps, found, n = {}, {}, {}
+    for t in tables:
+        for r in t["rows"]:
+            p = r["planner"]
+            steps.setdefault(p, []).extend(steps_of(r, t["max_steps"]))
+            found[p] = found.get(p, 0.0) + r["found_all_percent"] * r["episodes"] / 100.0
+            n[p] = n.get(p, 0) + r["episodes"]
+    print(f"\n**Pooled: {label}** ({len(tables)} scenarios)\n")
+    print("| planner | episodes | found-all % | median steps |")
+    print("|---|---|---|---|")
+    for p in steps:
+        print(f"| {p} | {n[p]} | {100.0 * found[p] / n[p]:.1f} | {median(steps[p]):.1f} |")
+    if "belief-lookahead" in steps:
+        best = min((median(steps[h]), h) for h in HEURISTICS if h in steps)
+        la = median(steps["belief-lookahead"])
+        line = f"\nbelief-lookahead's pooled median {la:.1f} is {la / best[0]:.2f}x the best heuristic's ({best[1]}, {best[0]:.1f})"
+        if "oracle" in steps:
+            line += f" and {la / median(steps['oracle']):.2f}x the oracle's ({median(steps['oracle']):.1f})"
+        print(line + ".")
+
+
+def main(argv):
+    files, missions = [], None
+    i = 0
+    while i < len(argv):
+        if argv[i] == "--missions":
+            missions, i = argv[i + 1], i + 2
+        else:
+            files.append(argv[i])
+            i += 1
+    tables = []
+    for f in files:
+        with open(f) as fh:
+            tables += json.load(fh)
+    for t in tables:
+        table(t)
+    if tables:
+        pooled(tables, "the shipped real-scale maps")
+    if missions:
+        with open(missions) as fh:
+            ms = [json.loads(line)[0] for line in fh if line.strip()]
+        pooled(ms, f"{len(ms)} random real-scale evaluation missions")
+        pooled(tables + ms, "maps and missions together")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
