@@ -8,6 +8,8 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <cmath>
 #include <QProcess>
 #include <QTimer>
 #include <csignal>
@@ -203,6 +205,11 @@ private slots:
         doc->undoStack()->undo();
         QCOMPARE(doc->scenario().sensing.foRadius, 8.0);
         QVERIFY(!w_->properties()->setParameter("no.such.field", 1));
+        // Endurance (SCALE.md) is in the panel too, undoable like the rest.
+        QVERIFY(w_->properties()->setParameter("uav.endurance", 400));
+        QCOMPARE(doc->scenario().uav.endurance, 400.0);
+        doc->undoStack()->undo();
+        QVERIFY(std::isinf(doc->scenario().uav.endurance));
     }
 
     void saveReloadAndBadFiles() {
