@@ -36,7 +36,8 @@ high and median steps lower than every other. --json adds each row's curves: fou
 (P(all found by t), % per step 0..T) and pos_curve (POS(t): the mean % of targets found by t).
 
   --planners LIST   comma-separated (default oracle,dijkstra,lawnmower,expanding-square,belief-greedy,
-                    random; belief-lookahead plans tours over the belief); oracle knows everything and takes the fewest steps (a lower bound),
+                    random; belief-lookahead, tours over the belief, is there to add); oracle knows
+                    everything and takes the fewest steps (a lower bound where its plan is exact),
                     dijkstra is the paper's perfect-knowledge benchmark
   --policy FILE     adds a trained policy (a checkpoint) as a row
   --episodes N      seeds per scenario (default 200)

@@ -206,8 +206,9 @@ int generate(const Argv& a) {
         m.seed = seed;
         m.targets = int(targets);
         if (auto f = args.value("--family")) {
-            if (*f != "classic" && *f != "field") return usageError("scenario generate", "--family must be classic or field, found '" + *f + "'");
-            m.family = *f == "field" ? MissionFamily::Field : MissionFamily::Classic;
+            const auto family = missionFamilyNamed(*f);
+            if (!family) return usageError("scenario generate", "--family must be classic or field, found '" + *f + "'");
+            m.family = *family;
         }
         s = generateMission(m, &err);
     } else {

@@ -122,7 +122,7 @@ void Environment::reset(uint64_t seed) {
     sense();
     for (size_t i = 0; i < h; ++i)
         if (detector().visits(conf_[i])) visitedStep_[i] = 0;
-    done_ = visitedCount() == int(h) && (!s.uav.mustReturn() || home());
+    done_ = finished();
     for (size_t i = 0; i < h; ++i)
         if (visitedStep_[i] < 0 && conf_[i] > 0) prevSeenDist_[i] = (motion_.position(i) - uav_).norm();
     if (const BeliefModel* bm = mission_->belief()) belief_.reset(*bm, h);
@@ -232,10 +232,12 @@ RewardTerms Environment::reward(const StepInfo& info) {
     return terms;
 }
 
+bool Environment::finished() const { return visitedCount() == int(conf_.size()) && (!scenario().uav.mustReturn() || home()); }
+
 StepResult Environment::step(const Action& a) {
     StepResult r;
     if (done_) {
-        r.terminated = visitedCount() == int(conf_.size()) && (!scenario().uav.mustReturn() || home());
+        r.terminated = finished();
         r.truncated = !r.terminated;
         return r;
     }
@@ -246,8 +248,7 @@ StepResult Environment::step(const Action& a) {
     updateBelief(true);
     r.terms = reward(r.info);
     r.reward = r.terms.total();
-    const UavConfig& u = scenario().uav;
-    r.terminated = visitedCount() == int(conf_.size()) && (!u.mustReturn() || home());
+    r.terminated = finished();
     r.truncated = !r.terminated && (t_ >= scenario().episode.maxSteps || enduranceLeft() <= 1e-9);
     done_ = r.terminated || r.truncated;
     buildObservation();

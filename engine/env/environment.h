@@ -147,6 +147,8 @@ private:
     void updateBelief(bool predict);
     RewardTerms reward(const StepInfo& info);
     void buildObservation();
+    // Every target visited and, with a return required, the UAV home: the episode's success end.
+    bool finished() const;
 
     std::shared_ptr<const Mission> mission_;
     TargetPlanner planner_;

@@ -27,6 +27,12 @@ inline const char* missionSeedSetName(MissionSeedSet s) { return s == MissionSee
 // a third, and T from the same rule of thumb.
 enum class MissionFamily { Classic, Field };
 inline const char* missionFamilyName(MissionFamily f) { return f == MissionFamily::Classic ? "classic" : "field"; }
+// The family of that name ("classic", "field"); nullopt for another.
+inline std::optional<MissionFamily> missionFamilyNamed(const std::string& name) {
+    for (MissionFamily f : {MissionFamily::Classic, MissionFamily::Field})
+        if (name == missionFamilyName(f)) return f;
+    return std::nullopt;
+}
 
 struct MissionConfig {
     int level = 1;      // clutter level 1..4

@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 
+#include "core/format.h"
 #include "oracle/dijkstra_planner.h"
 #include "planners/endurance_guard.h"
 #include "planners/flight.h"
@@ -663,10 +664,9 @@ bool TimeOptimalPlanner::onPlan() const {
 
 std::string TimeOptimalPlanner::notice() const {
     if (!first_.withinBudget)
-        return "oracle: this mission is beyond its grid's budget (a move spans under two cells, or the reachable sets exceed " +
-               std::to_string(cfg_.memoryBudget >> 20) +
-               " MB); it flies straight at the nearest unvisited target instead, "
-               "so it is no lower bound here";
+        return "oracle: this mission is beyond its plan's budget (a move spans under two cells, the reachable sets exceed " +
+               std::to_string(cfg_.memoryBudget >> 20) + " MB, or the plan took over " + fmtNumber(cfg_.planSeconds) +
+               " s); it flies the best of its portfolio's flights (dijkstra and the search planners) instead, so it is no lower bound here";
     if (impl_->cell > cfg_.cell * 1.0001) {
         char buf[256];
         std::snprintf(buf, sizeof buf,

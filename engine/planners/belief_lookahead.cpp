@@ -19,11 +19,12 @@ constexpr double kTiny = 1e-7;
 }  // namespace
 
 BeliefLookaheadPlanner::BeliefLookaheadPlanner(UavKnowledge k, Config c)
-    : k_(k), c_(c), flight_(k.scenario(), k.world()), pursuit_(k.scenario()), particles_(k, particleCount(k.scenario(), c.particles)) {
-    const Detector& det = k.detector();
-    for (int k10 = 0; k10 <= int(std::ceil(det.radius() * 10)) + 1; ++k10)
-        pSeen_.push_back(float(det.detectionProbability(det.confidence(k10 / 10.0))));
-}
+    : k_(k),
+      c_(c),
+      flight_(k.scenario(), k.world()),
+      pursuit_(k.scenario()),
+      pSeen_(k.detector().probabilityByTenths()),
+      particles_(k, particleCount(k.scenario(), c.particles)) {}
 
 void BeliefLookaheadPlanner::beginEpisode(uint64_t seed) {
     pursuit_.beginEpisode();
@@ -91,7 +92,7 @@ void BeliefLookaheadPlanner::linkNeighbours(int n, int i, int j) {
     const int gx = gx_, gy = gy_;
     static const int kSteps[16][2] = {{1, 0}, {-1, 0}, {0, 1},  {0, -1},  {1, 1}, {1, -1}, {-1, 1}, {-1, -1},
                                       {2, 1}, {2, -1}, {-2, 1}, {-2, -1}, {1, 2}, {1, -2}, {-1, 2}, {-1, -2}};
-    const double clearance = k_.scenario().uav.bodyRadius + 0.05;
+    const double clearance = flight_.clearance();
     for (const auto& d : kSteps) {
         const int ni = i + d[0], nj = j + d[1];
         if (ni < 0 || nj < 0 || ni >= gx || nj >= gy) continue;
@@ -129,8 +130,7 @@ template <class Nodes> void graphDistances(const Nodes& nodes, std::vector<std::
 const std::vector<float>& BeliefLookaheadPlanner::distancesFrom(int node) {
     auto it = dist_.find(node);
     if (it != dist_.end()) return it->second;
-    if (dist_.size() > 4096) dist_.clear();  // a bound on the cache (distances are cheap to redo)
-    std::vector<float>& d = dist_[node];
+    std::vector<float>& d = dist_[node];  // references stay valid as the map grows
     graphDistances(nodes_, {{node, 0.0f}}, d);
     return d;
 }
@@ -139,7 +139,7 @@ const std::vector<float>& BeliefLookaheadPlanner::distancesFrom(int node) {
 // flight grid's path to the nearest one; then along the graph.
 void BeliefLookaheadPlanner::distancesFromUav() {
     const Vec2& u = k_.uav();
-    const double clearance = k_.scenario().uav.bodyRadius + 0.05;
+    const double clearance = flight_.clearance();
     std::vector<std::pair<int, float>> sources;
     int nearest = -1;
     double nearestD = std::numeric_limits<double>::infinity();
@@ -253,8 +253,7 @@ std::vector<int> BeliefLookaheadPlanner::candidates(const std::vector<float>& di
 double BeliefLookaheadPlanner::search(int from, double steps, int depth, int* first) {
     if (depth <= 0) return 0.0;
     const double L = k_.scenario().uav.maxStep;
-    // Copied: the cache may be cleared by the searches below.
-    const std::vector<float> dist = from < 0 ? fromUav_ : distancesFrom(from);
+    const std::vector<float>& dist = from < 0 ? fromUav_ : distancesFrom(from);
     std::vector<int> cands = candidates(dist, steps);
     if (first && target_ >= 0 && std::find(cands.begin(), cands.end(), target_) == cands.end() && std::isfinite(dist[size_t(target_)]))
         cands.push_back(target_);
@@ -283,7 +282,8 @@ Action BeliefLookaheadPlanner::act(const std::vector<float>&) {
     const Belief* b = k_.belief();
     const BeliefModel* m = k_.mission().belief();
     if (!b || !m || nodes_.empty()) return {};
-    map_ = b->combined();
+    if (dist_.size() > 4096) dist_.clear();       // a bound on the cache, between decisions (distances are cheap to redo)
+    if (c_.particles <= 0) map_ = b->combined();  // the grid scores tours; particles need no map
     if (c_.particles > 0) {
         particles_.update(k_);
         horizon_ = std::clamp(std::min(c_.horizon, k_.scenario().episode.maxSteps - k_.t()), 1, std::max(1, c_.horizon));
@@ -302,6 +302,7 @@ Action BeliefLookaheadPlanner::act(const std::vector<float>&) {
     if (first < 0 || best <= kTiny) {
         // Nothing the graph reaches holds mass: head for the belief's peak.
         target_ = -1;
+        map_ = b->combined();
         const int peak = beliefPeak(*m, map_, k_.uav(), 0.05);
         if (peak < 0) return {};
         return flight_.toward(k_.uav(), flight_.nearestFree(m->center(peak)));

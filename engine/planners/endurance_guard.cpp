@@ -9,8 +9,7 @@ EnduranceGuard::EnduranceGuard(std::unique_ptr<Policy> inner, UavKnowledge k) : 
 void EnduranceGuard::beginEpisode(uint64_t seed) {
     inner_->beginEpisode(seed);
     returning_ = false;
-    wandering_ = !k_.scenario().uav.mustReturn();
-    if (!wandering_) flight_.buildField(k_.launch());
+    flight_.buildField(k_.launch());
 }
 
 // True when one more step of the planner's own could leave too little to get home: in path
@@ -27,14 +26,13 @@ bool EnduranceGuard::timeToReturn() const {
 }
 
 Action EnduranceGuard::act(const std::vector<float>& observation) {
-    if (wandering_) return inner_->act(observation);
     if (!returning_ && (k_.allVisited() || timeToReturn())) returning_ = true;
     if (!returning_) return inner_->act(observation);
     return flight_.toward(k_.uav(), k_.launch());
 }
 
 std::unique_ptr<Policy> withEndurance(std::unique_ptr<Policy> policy, const Environment& env) {
-    if (!policy || !env.scenario().uav.limited()) return policy;
+    if (!policy || !env.scenario().uav.mustReturn()) return policy;
     return std::make_unique<EnduranceGuard>(std::move(policy), UavKnowledge(env));
 }
 

@@ -3,7 +3,8 @@
 // what is left of the endurance (or of the episode's steps, when a return is required) is only
 // just enough for the shortest free path home; from then on, and once every target is visited
 // with a return required, the UAV flies home along that path. Wraps every named planner and
-// every trained policy (makePlanner, makePolicy) on missions that set uav.endurance or uav.return.
+// every trained policy (makePlanner, makePolicy) on missions that require a return to launch
+// (uav.return); an endurance alone needs no guard: the environment ends the flight where it ends.
 #include <memory>
 
 #include "env/knowledge.h"
@@ -31,10 +32,9 @@ private:
     UavKnowledge k_;
     FlightPlanner flight_;
     bool returning_ = false;
-    bool wandering_ = false;  // no return required: endurance alone, the inner planner flies until it ends
 };
 
-// The policy itself when the mission sets no endurance and no return; else the policy guarded.
+// The policy itself when the mission requires no return to launch; else the policy guarded.
 std::unique_ptr<Policy> withEndurance(std::unique_ptr<Policy> policy, const Environment& env);
 
 }  // namespace seeker

@@ -27,6 +27,7 @@ public:
     double fieldDistance(const Vec2& p) const;
 
     const OccupancyGrid& grid() const { return grid_; }
+    double clearance() const { return inflate_; }  // kept from obstacles by straight moves: body radius + 0.05
 
 private:
     bool plan(const Vec2& from, const Vec2& goal);

@@ -175,12 +175,9 @@ std::vector<Waypoint> ExpandingSquarePlanner::pattern() {
     return noWaits(expandingSquareWaypoints(s.targets.prior.centroid(), trackSpacing(s), Aabb{{0, 0}, {s.world.width, s.world.height}}));
 }
 
-BeliefGreedyPlanner::BeliefGreedyPlanner(UavKnowledge k, Config c) : k_(k), c_(c), flight_(k.scenario(), k.world()), pursuit_(k.scenario()) {
-    // Expected share of a target in a cell that is seen: 1, or p = 1 - exp(-D / d_ref).
-    const Detector& det = k.detector();
-    for (int k10 = 0; k10 <= int(std::ceil(det.radius() * 10)) + 1; ++k10)
-        pSeen_.push_back(float(det.detectionProbability(det.confidence(k10 / 10.0))));
-}
+// Expected share of a target in a cell that is seen: 1, or p = 1 - exp(-D / d_ref).
+BeliefGreedyPlanner::BeliefGreedyPlanner(UavKnowledge k, Config c)
+    : k_(k), c_(c), flight_(k.scenario(), k.world()), pursuit_(k.scenario()), pSeen_(k.detector().probabilityByTenths()) {}
 
 void BeliefGreedyPlanner::beginEpisode(uint64_t) { pursuit_.beginEpisode(); }
 

@@ -2,11 +2,12 @@
 
 #include <cmath>
 
+#include "targets/targets.h"
+
 namespace seeker {
 
 namespace {
 constexpr uint64_t kStreamParticles = 0x5EC0;  // the planner's own draws, independent of the targets'
-constexpr double kArrival = 1.0;               // as TargetMotion's roam
 }  // namespace
 
 TargetParticles::TargetParticles(const UavKnowledge& k, int count)
@@ -53,7 +54,7 @@ void TargetParticles::advance(Vec2& p, const Vec2& goal) const {
 
 void TargetParticles::move(size_t i) {
     advance(p_[i], goal_[i]);
-    if (s_.targets.motion.mode == MotionMode::Roam && (goal_[i] - p_[i]).norm() < kArrival) goal_[i] = drawGoal();
+    if (s_.targets.motion.mode == MotionMode::Roam && (goal_[i] - p_[i]).norm() < TargetMotion::kRoamArrival) goal_[i] = drawGoal();
 }
 
 void TargetParticles::observe(const UavKnowledge& k) {

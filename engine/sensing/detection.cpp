@@ -100,4 +100,10 @@ std::string Detector::confidenceText() const {
            "; visit at D >= " + fmtNumber(c_.dMin) + " (d <= " + visit + ")";
 }
 
+std::vector<float> Detector::probabilityByTenths() const {
+    std::vector<float> out;
+    for (int k10 = 0; k10 <= int(std::ceil(radius() * 10)) + 1; ++k10) out.push_back(float(detectionProbability(confidence(k10 / 10.0))));
+    return out;
+}
+
 }  // namespace seeker

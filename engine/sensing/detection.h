@@ -7,6 +7,8 @@
 #include <string>
 
 #include "core/vec.h"
+#include <vector>
+
 #include "scenario/scenario.h"
 #include "world/world.h"
 
@@ -44,6 +46,9 @@ public:
     // where the looks fall along the track), occlusion ignored. 2r for deterministic detection
     // with steps no longer than the field's chord; less when looks miss.
     double sweepWidth(double stepLength) const;
+    // The detection probability of one look at a target in view at each distance 0, 0.1, 0.2, ...
+    // up to just past r (the planners' look-up table; [min(size - 1, d * 10)]).
+    std::vector<float> probabilityByTenths() const;
 
     bool blockedByObstacles() const { return c_.occlusion == Occlusion::Block; }
     // Obstacle-distance rays in the observation (the range finder beside the detector).

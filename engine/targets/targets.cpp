@@ -9,7 +9,6 @@ namespace {
 // Random streams of one episode seed, each for one purpose.
 constexpr uint64_t kStreamTargets = 1;
 constexpr uint64_t kStreamRoam = 4;
-constexpr double kRoamArrival = 1.0;  // the leader re-plans once this close to its end point
 }  // namespace
 
 TargetPlanner::TargetPlanner(const Scenario& s, const World& world)

@@ -56,6 +56,7 @@ private:
 // of its end point. The state is a value: copy it to replay the future (the oracle does).
 class TargetMotion {
 public:
+    static constexpr double kRoamArrival = 1.0;  // the leader re-plans once this close to its end point
     void reset(const TargetPlan& plan, const MotionConfig& m);
     // planner: needed for roaming (new routes); may be null when the mode is goal.
     void step(TargetPlanner* planner = nullptr);

@@ -196,6 +196,7 @@ contains "render belief draws the heat map" "$tmp/belief.svg" "<title>belief</ti
 check "render belief step beyond T" 2 "$cli" render "$root/scenarios/search3.json" --belief 999 -o "$tmp/b2.svg"
 check "needs-search" 0 "$cli" scenario needs-search "$root/scenarios/search1.json" --train-seeds 5 --test-seeds 10 --horizon 20
 contains "needs-search prints a verdict" "$tmp/out" "blind path"
+contains "needs-search counts belief-lookahead" "$tmp/out" "belief-lookahead"
 check "help of benchmark" 0 "$cli" benchmark --help
 check "benchmark" 0 "$cli" benchmark "$root/scenarios/search1.json" "$root/scenarios/env1.json" --episodes 4 --db "$tmp/bench.db" \
   --plot "$tmp/curve.svg"
@@ -211,6 +212,18 @@ check "a real-scale random mission" 0 "$cli" scenario generate --mission --famil
 check "the real-scale mission is valid" 0 "$cli" scenario validate "$tmp/field.json"
 check "an unknown mission family" 2 "$cli" scenario generate --mission --family huge --level 2 --seed 1 -o "$tmp/nope.json"
 contains "the family error names the choices" "$tmp/err" "classic or field"
+check "generate with clutter per area" 0 "$cli" scenario generate --base "$root/tools/field-base.json" --level 1 --seed 1001 \
+  --clutter-prior --clutter-per-area -o "$tmp/f1.json"
+contains "clutter per area keeps the density (9 x 5 on 165 x 165)" "$tmp/out" "45 obstacles"
+check "generate with endurance and return" 0 "$cli" scenario generate --level 1 --seed 1 --base "$root/scenarios/search1.json" \
+  --endurance 120 --return launch -o "$tmp/e.json"
+contains "the endurance is written" "$tmp/e.json" '"endurance": 120.0'
+contains "the return is written" "$tmp/e.json" '"return": "launch"'
+check "a file without endurance writes none" 0 "$cli" scenario generate --level 1 --seed 1 --base "$root/scenarios/search1.json" -o "$tmp/ne.json"
+check "no endurance field" 1 grep -q endurance "$tmp/ne.json"
+check "a bad return" 2 "$cli" scenario generate --level 1 --seed 1 --return home -o "$tmp/nope.json"
+contains "the return error names the choices" "$tmp/err" "none or launch"
+check "a bad endurance" 2 "$cli" scenario generate --level 1 --seed 1 --endurance -3 -o "$tmp/nope.json"
 check "benchmark stored runs" 0 "$cli" runs list --db "$tmp/bench.db"
 contains "benchmark run kind" "$tmp/out" "benchmark"
 check "benchmark json" 0 "$cli" benchmark "$root/scenarios/search1.json" --episodes 2 --planners lawnmower,random --json --no-store
