@@ -70,8 +70,7 @@ double trainingStepsPerSecond(int threads, double seconds) {
     c.evalEvery = 1000000000;
     c.evalMissions = 1;
     const std::string dir = "/tmp/seeker-bench-generalist-" + std::to_string(threads);
-    std::string err;
-    const TrainOutcome o = trainGeneralist(c, dir + ".policy", dir + ".gckpt", false, "bench", {}, {}, err);
+    const TrainOutcome o = trainGeneralist(c, dir + ".policy", dir + ".gckpt", false, "bench", {}, {});
     std::remove((dir + ".policy").c_str());
     std::remove((dir + ".gckpt").c_str());
     return o.wallSeconds > 0 ? double(o.steps) / o.wallSeconds : 0.0;

@@ -342,9 +342,8 @@ int benchVector(const std::string& file, double seconds, int n) {
         VectorEnvironment v(std::vector<MissionSource>(size_t(n), src), ObservationKind::Paper, ActionKind::Unit, threads);
         std::vector<uint64_t> seeds;
         for (int i = 0; i < n; ++i) seeds.push_back(uint64_t(1 + i));
-        std::string error;
-        if (!v.reset(seeds, error)) {
-            std::cerr << error << "\n";
+        if (Status st = v.reset(seeds); !st) {
+            std::cerr << st.error << "\n";
             return 1;
         }
         Rng rng(1);
@@ -354,7 +353,7 @@ int benchVector(const std::string& file, double seconds, int n) {
         const auto t0 = clock_type::now();
         double elapsed = 0;
         while (elapsed < seconds) {
-            for (int k = 0; k < 50; ++k) v.step(actions.data() + size_t(2 * n) * size_t((calls + k) & 63), error);
+            for (int k = 0; k < 50; ++k) v.step(actions.data() + size_t(2 * n) * size_t((calls + k) & 63));
             calls += 50;
             elapsed = std::chrono::duration<double>(clock_type::now() - t0).count();
         }

@@ -552,13 +552,15 @@ QString MainWindow::autosavePath() const { return autosaveDirectory() + QString(
 bool MainWindow::autosaveNow() {
     if (!doc_->isModified()) return true;
     QDir().mkpath(autosaveDirectory());
-    std::string err;
     // The side file holds the scenario; the .origin beside it names the file it came from.
-    if (!writeFileAtomic(autosavePath().toStdString(), scenarioToText(doc_->scenario()), err)) {
-        statusBar()->showMessage("Autosave failed: " + QString::fromStdString(err), 8000);
+    if (Status st = writeFileAtomic(autosavePath().toStdString(), scenarioToText(doc_->scenario())); !st) {
+        statusBar()->showMessage("Autosave failed: " + QString::fromStdString(st.error), 8000);
         return false;
     }
-    writeFileAtomic((autosavePath() + ".origin").toStdString(), doc_->filePath().toStdString(), err);
+    if (Status st = writeFileAtomic((autosavePath() + ".origin").toStdString(), doc_->filePath().toStdString()); !st) {
+        statusBar()->showMessage("Autosave failed: " + QString::fromStdString(st.error), 8000);
+        return false;
+    }
     return true;
 }
 

@@ -13,6 +13,7 @@
 #include "cli/commands.h"
 #include "core/file_io.h"
 #include "eval/benchmark.h"
+#include "eval/record.h"
 #include "render/curves.h"
 #include "scenario_io/scenario_io.h"
 #include "store/store.h"
@@ -114,8 +115,8 @@ bool writePlot(const BenchmarkTable& t, const Scenario& s, const std::string& pl
     const std::string out = plotPath(plot, s.name, several);
     std::string drawing = foundAllCurvesSvg(curves, s.name + ": P(all found by t) solid, POS(t) dashed, " + std::to_string(episodes) + " seeds",
                                             "share found by step t (%)");
-    if ((png && !ui::svgToPng(std::string(drawing), 1200, drawing, err)) || !writeFileAtomic(out, drawing, err)) {
-        std::cerr << "seeker-cli benchmark: error: " << out << ": " << err << "\n";
+    if (Status st = !png || ui::svgToPng(std::string(drawing), 1200, drawing, err) ? writeFileAtomic(out, drawing) : Status::failure(err); !st) {
+        std::cerr << "seeker-cli benchmark: error: " << out << ": " << st.error << "\n";
         return false;
     }
     return true;
@@ -220,9 +221,10 @@ int cmdBenchmark(const Argv& a) {
         std::vector<std::unique_ptr<Policy>> policies;
         for (const auto& n : names) policies.push_back(makePlanner(n, env));
         if (auto pf = args.value("--policy")) {
-            auto p = plannerFor("", *pf, env, err);
+            Status opened;
+            auto p = plannerFor("", *pf, env, opened);
             if (!p) {
-                return fail("benchmark", err);
+                return fail("benchmark", opened.error);
             }
             policies.push_back(std::move(p));
         }
@@ -237,8 +239,8 @@ int cmdBenchmark(const Argv& a) {
         if (store) {
             int64_t runId = 0;
             nlohmann::ordered_json config = {{"planners", names}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[si]}};
-            if (!storeResults(*store, s, RunKind::Benchmark, seed, config.dump(), t.results, runId, err)) {
-                std::cerr << "seeker-cli benchmark: error: results not fully stored: " << err << "\n";
+            if (Status st = recordEvaluation(*store, s, RunKind::Benchmark, seed, config.dump(), t.results, runId); !st) {
+                std::cerr << "seeker-cli benchmark: error: results not fully stored: " << st.error << "\n";
                 status = kExitFailure;
             } else if (!args.has("--json") && !args.has("--csv")) {
                 std::cout << "stored as run " << runId << "\n";

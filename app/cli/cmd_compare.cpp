@@ -71,9 +71,10 @@ int cmdCompare(const Argv& a) {
     const std::string plannerName = args.value("--planner").value_or("dijkstra");
     auto bench = makePlanner(plannerName, env);
     if (!bench) return usageError("compare", "unknown planner '" + plannerName + "' (available: " + plannerNameList() + ")");
-    auto ddpg = makeTrainedPolicy(*args.value("--policy"), env, err);
+    Status opened;
+    auto ddpg = makeTrainedPolicy(*args.value("--policy"), env, opened);
     if (!ddpg) {
-        return fail("compare", err);
+        return fail("compare", opened.error);
     }
     std::unique_ptr<Store> store;
     if (!openStoreUnlessNoStore(args, "compare", store)) return kExitFailure;
@@ -97,8 +98,8 @@ int cmdCompare(const Argv& a) {
                                          {"episodes", episodes},
                                          {"seed", seed},
                                          {"scenario_file", args.positional()[0]}};
-        if (!storeResults(*store, s, RunKind::Compare, seed, config.dump(), results, runId, err, trajectories.failure())) {
-            std::cerr << "seeker-cli compare: error: results not fully stored: " << err << "\n";
+        if (Status st = recordEvaluation(*store, s, RunKind::Compare, seed, config.dump(), results, runId, trajectories.failure()); !st) {
+            std::cerr << "seeker-cli compare: error: results not fully stored: " << st.error << "\n";
             status = kExitFailure;
         }
     }

@@ -62,8 +62,8 @@ int cmdDemo(const Argv& a) {
                 if (!part.empty()) ::mkdir(part.c_str(), 0755);
             }
     }
-    if (!writeFileAtomic(out, renderScenarioSvg(*r.value, traceSvg(trace)), err)) {
-        return fail("demo", out, ": ", err);
+    if (Status st = writeFileAtomic(out, renderScenarioSvg(*r.value, traceSvg(trace))); !st) {
+        return fail("demo", out, ": ", st.error);
     }
     std::cout << "  picture: " << out << "\n";
     return kExitOk;

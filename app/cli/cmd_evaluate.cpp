@@ -66,10 +66,11 @@ int cmdEvaluate(const Argv& a) {
     const Scenario& s = *loaded.value;
     Environment env(s);
     const std::string policyFile = args.value("--policy").value_or("");
-    auto planner = plannerFor(plannerName, policyFile, env, err);
-    if (!planner && policyFile.empty()) return usageError("evaluate", err);
+    Status opened;
+    auto planner = plannerFor(plannerName, policyFile, env, opened);
+    if (!planner && policyFile.empty()) return usageError("evaluate", opened.error);
     if (!planner) {
-        return fail("evaluate", err);
+        return fail("evaluate", opened.error);
     }
     std::unique_ptr<Store> store;
     if (!openStoreUnlessNoStore(args, "evaluate", store)) return kExitFailure;
@@ -94,8 +95,8 @@ int cmdEvaluate(const Argv& a) {
         nlohmann::ordered_json config = {
             {"planner", planner->name()}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[0]}};
         if (!policyFile.empty()) config["policy"] = policyFile;
-        if (!storeResults(*store, s, RunKind::Evaluate, seed, config.dump(), {r}, runId, err, trajectories.failure())) {
-            std::cerr << "seeker-cli evaluate: error: results not fully stored: " << err << "\n";
+        if (Status st = recordEvaluation(*store, s, RunKind::Evaluate, seed, config.dump(), {r}, runId, trajectories.failure()); !st) {
+            std::cerr << "seeker-cli evaluate: error: results not fully stored: " << st.error << "\n";
             status = kExitFailure;
         }
     }

@@ -58,22 +58,24 @@ int cmdExport(const Argv& a) {
         return kExitFailure;
     }
     const std::string out = *args.value("--output");
-    if (!checkOutputWritable(out, err)) {
-        return fail("export", out, ": ", err);
+    if (Status st = checkOutputWritable(out); !st) {
+        return fail("export", out, ": ", st.error);
     }
-    auto transform = GeoTransform::make(*s.geo, err);
+    Status placed;
+    auto transform = GeoTransform::make(*s.geo, placed);
     if (!transform) {
-        return fail("export", err);
+        return fail("export", placed.error);
     }
     Environment env(s);
-    auto planner = plannerFor(args.value("--planner").value_or(""), args.value("--policy").value_or(""), env, err);
+    Status opened;
+    auto planner = plannerFor(args.value("--planner").value_or(""), args.value("--policy").value_or(""), env, opened);
     if (!planner) {
-        std::cerr << "seeker-cli export: error: " << err << "\n";
+        std::cerr << "seeker-cli export: error: " << opened.error << "\n";
         return args.has("--planner") ? kExitUsage : kExitFailure;
     }
     const FlownEpisode e = flyEpisode(env, *planner, seed);
-    if (!writeFileAtomic(out, exportFlight(s, *transform, e, *format), err)) {
-        return fail("export", out, ": ", err);
+    if (Status st = writeFileAtomic(out, exportFlight(s, *transform, e, *format)); !st) {
+        return fail("export", out, ": ", st.error);
     }
     std::cout << "wrote " << out << ": " << flightFormatName(*format) << ", " << e.path.size() - 1 << " steps, " << e.visited << " of " << e.targets
               << " targets found in simulation (seed " << seed << ", " << planner->name() << ")\n";

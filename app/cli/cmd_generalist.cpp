@@ -133,8 +133,8 @@ int cmdTrainGeneralist(const Argv& a) {
     const std::string ckpt = args.value("--checkpoint").value_or(defaultGeneralistCheckpoint(out));
     // Both files are checked before the trainer's set-up (seconds and a gigabyte), each named.
     for (const std::string& f : {out, ckpt})
-        if (!checkOutputWritable(f, err)) {
-            return fail("train-generalist", f, ": ", err);
+        if (Status st = checkOutputWritable(f); !st) {
+            return fail("train-generalist", f, ": ", st.error);
         }
     std::string command = "seeker-cli train-generalist";
     for (const auto& s : a) command += " " + s;
@@ -157,7 +157,7 @@ int cmdTrainGeneralist(const Argv& a) {
     hooks.progress = progress;
     hooks.cancel = [] { return interrupted != 0; };
     hooks.store = store.get();
-    const TrainOutcome o = trainGeneralist(cfg, out, ckpt, args.has("--resume"), command, hooks, err);
+    const TrainOutcome o = trainGeneralist(cfg, out, ckpt, args.has("--resume"), command, hooks);
     std::fprintf(stderr, "\n");
     if (o.status == TrainStatus::Failed || o.status == TrainStatus::Diverged) {
         return fail("train-generalist", o.message);

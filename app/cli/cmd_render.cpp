@@ -36,7 +36,9 @@ const char* kPlannerColorNames[] = {"red", "green", "orange", "brown", "pink"};
 bool drawBeliefAt(const Scenario& s, uint64_t seed, int step, const std::string& policyName, SvgOptions& opt, std::string& err) {
     Environment env(s);
     const bool known = policyName == "random" || makePlanner(policyName, env) != nullptr;
-    auto policy = plannerFor(policyName, known ? std::string() : policyName, env, err);
+    Status opened;
+    auto policy = plannerFor(policyName, known ? std::string() : policyName, env, opened);
+    err = opened.error;
     if (!policy) return false;
     env.reset(seed);
     policy->beginEpisode(seed);
@@ -166,8 +168,8 @@ int cmdRender(const Argv& a) {
     if (auto tfile = args.value("--trajectories"))
         if (const int status = drawTrajectories(args, *tfile, *r.value, args.positional()[0], opt); status >= 0) return status;
     const std::string out = *args.value("--output");
-    if (!writeFileAtomic(out, renderScenarioSvg(*r.value, opt), err)) {
-        return fail("render", out, ": ", err);
+    if (Status st = writeFileAtomic(out, renderScenarioSvg(*r.value, opt)); !st) {
+        return fail("render", out, ": ", st.error);
     }
     if (out != "-") std::cout << "wrote " << out << "\n";
     return kExitOk;

@@ -87,9 +87,10 @@ bool reproduceRow(const Scenario& scenario, const std::string& name, RewardChoic
     row.bestEval = o.bestEvalSuccess;
     // Both planners are judged on the scenario as shipped (the paper's reward only shapes learning).
     Environment env(scenario);
-    auto ddpg = makeTrainedPolicy(policy, env, err);
+    Status opened;
+    auto ddpg = makeTrainedPolicy(policy, env, opened);
     if (!ddpg) {
-        std::cerr << "seeker-cli reproduce: error: " << err << "\n";
+        std::cerr << "seeker-cli reproduce: error: " << opened.error << "\n";
         return false;
     }
     auto bench = makePlanner("dijkstra", env);
@@ -104,8 +105,8 @@ bool reproduceRow(const Scenario& scenario, const std::string& name, RewardChoic
     if (store) {
         int64_t runId = 0;
         nlohmann::ordered_json config = {{"policy", policy}, {"episodes", evalEpisodes}, {"seed", 1}, {"reproduce", table}, {"reward", row.reward}};
-        if (!storeResults(*store, scenario, RunKind::Compare, 1, config.dump(), {row.ddpg, row.bench}, runId, err))
-            std::cerr << "seeker-cli reproduce: warning: " << err << "\n";
+        if (Status st = recordEvaluation(*store, scenario, RunKind::Compare, 1, config.dump(), {row.ddpg, row.bench}, runId); !st)
+            std::cerr << "seeker-cli reproduce: warning: " << st.error << "\n";
     }
     const auto sd = row.ddpg.summary(), sb = row.bench.summary();
     std::cerr << "   DDPG " << num(sd.successRate.mean, 1) << "% success, path " << num(sd.pathLength.mean, 2) << ", hits "
@@ -166,8 +167,8 @@ int reproduceOverSeeds(const Args& args, const std::string& table, long long epi
     j["results"] = table + "-seeds.results";
     const std::string file = dir + "/" + table + "-seeds.json";
     std::string err;
-    if (!writeFileAtomic(file, j.dump(2) + "\n", err)) {
-        return fail("reproduce", file, ": ", err);
+    if (Status st = writeFileAtomic(file, j.dump(2) + "\n"); !st) {
+        return fail("reproduce", file, ": ", st.error);
     }
     auto loaded = loadSweepFile(file);
     if (reportFailure(loaded)) return kExitFailure;
@@ -192,7 +193,7 @@ int reproduceOverSeeds(const Args& args, const std::string& table, long long epi
                            std::to_string(episodes) + " --seed " + std::to_string(seed) + "` (Seeker " + SEEKER_VERSION + ").\n\n" +
                            sweepReportMarkdown(rep);
     const std::string out = dir + "/" + table + "-seeds.md";
-    if (!writeFileAtomic(out, md, err)) std::cerr << "seeker-cli reproduce: error: " << out << ": " << err << "\n";
+    if (Status st = writeFileAtomic(out, md); !st) std::cerr << "seeker-cli reproduce: error: " << out << ": " << st.error << "\n";
     std::cout << md;
     return ran && rep.cellsDone == rep.cellsTotal ? kExitOk : kExitFailure;
 }
@@ -265,8 +266,10 @@ int cmdReproduce(const Argv& a) {
     std::ostringstream md, csv;
     reproduceTables(rows, table, episodes, seed, evalEpisodes, wall, md, csv);
     const std::string mdPath = dir + "/" + table + ".md", csvPath = dir + "/" + table + ".csv";
-    if (!writeFileAtomic(mdPath, md.str(), err) || !writeFileAtomic(csvPath, csv.str(), err)) {
-        return fail("reproduce", err);
+    Status st = writeFileAtomic(mdPath, md.str()).at(mdPath);
+    if (st) st = writeFileAtomic(csvPath, csv.str()).at(csvPath);
+    if (!st) {
+        return fail("reproduce", st.error);
     }
     std::cout << md.str() << "\nwrote " << mdPath << " and " << csvPath << "\n";
     return kExitOk;

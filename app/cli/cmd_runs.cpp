@@ -28,7 +28,10 @@ The database defaults to $XDG_DATA_HOME/seeker/seeker.db (~/.local/share/seeker/
 )";
 
 std::unique_ptr<Store> openForReading(const Args& args, std::string& err) {
-    return Store::open(args.value("--db").value_or(Store::defaultPath()), Store::Mode::ReadOnly, err);
+    Status st;
+    auto store = Store::open(args.value("--db").value_or(Store::defaultPath()), Store::Mode::ReadOnly, st);
+    err = st.error;
+    return store;
 }
 
 int list(const Argv& a) {
@@ -89,9 +92,10 @@ int show(const Argv& a) {
               << "config:    " << r->config << "\n";
     if (!r->message.empty()) std::cout << "message:   " << r->message << "\n";
     for (const auto& [k, v] : store->params(id)) std::cout << "param " << k << " = " << v << "\n";
-    const auto stored = loadStoredEvaluation(*store, id, err);
+    Status readable;
+    const auto stored = loadStoredEvaluation(*store, id, readable);
     if (!stored) {
-        return fail("runs show", err);
+        return fail("runs show", readable.error);
     }
     size_t episodes = 0;
     for (const auto& p : stored->planners) episodes += p.episodes.size();
@@ -196,8 +200,8 @@ int exportRun(const Argv& a) {
         out << j.dump(2) << "\n";
     }
     if (auto file = args.value("--output")) {
-        if (!writeFileAtomic(*file, out.str(), err)) {
-            return fail("runs export", *file, ": ", err);
+        if (Status st = writeFileAtomic(*file, out.str()); !st) {
+            return fail("runs export", *file, ": ", st.error);
         }
         std::cerr << "wrote " << *file << "\n";
     } else {

@@ -236,8 +236,8 @@ int generate(const Argv& a) {
     if (returnTo) s->uav.returnTo = *returnTo == "launch" ? ReturnMode::Launch : ReturnMode::None;
     if (auto n = args.value("--name")) s->name = *n;
     const std::string out = *args.value("--output");
-    if (!saveScenarioFile(out, *s, err)) {
-        return fail("scenario generate", err);
+    if (Status st = saveScenarioFile(out, *s); !st) {
+        return fail("scenario generate", st.error);
     }
     std::cout << "wrote " << out << " (" << s->obstacles.size() << " obstacles, level " << level << ", seed " << seed;
     if (args.has("--mission")) std::cout << ", " << missionSeedSetName(missionSeedSet(seed)) << " seed, T = " << s->episode.maxSteps;

@@ -60,9 +60,8 @@ bool parsePair(const std::string& text, double& a, double& b) {
 
 int listLayers(const std::string& file) {
     std::vector<GisLayerInfo> layers;
-    std::string err;
-    if (!listGisLayers(file, layers, err)) {
-        std::cerr << file << ": error: " << err << "\n";
+    if (Status st = listGisLayers(file, layers); !st) {
+        std::cerr << file << ": error: " << st.error << "\n";
         return kExitFailure;
     }
     for (const auto& l : layers) std::cout << l.name << "\t" << l.geometry << "\t" << l.features << " features\t" << l.crs << "\n";
@@ -145,15 +144,15 @@ int scenarioImport(const Argv& a) {
         o.base = &base;
     }
     const std::string out = *args.value("--output");
-    if (!checkOutputWritable(out, err)) {
-        return fail("scenario import", out, ": ", err);
+    if (Status st = checkOutputWritable(out); !st) {
+        return fail("scenario import", out, ": ", st.error);
     }
     const GisImport r = importGis(file, o);
     for (const auto& d : r.errors) std::cerr << d.str() << "\n";
     if (!r.ok()) return kExitFailure;
     for (const auto& n : r.notes) std::cerr << "note: " << n << "\n";
-    if (!saveScenarioFile(out, *r.scenario, err)) {
-        return fail("scenario import", err);
+    if (Status st = saveScenarioFile(out, *r.scenario); !st) {
+        return fail("scenario import", st.error);
     }
     const GeoReference& g = *r.scenario->geo;
     std::cout << "wrote " << out << ": " << r.scenario->obstacles.size() << " obstacles, world " << r.scenario->world.width << " x "

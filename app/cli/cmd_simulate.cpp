@@ -96,8 +96,8 @@ int cmdSimulate(const Argv& a) {
         std::cout << j.dump(2) << "\n";
     }
     if (auto svg = args.value("--svg")) {
-        if (!writeFileAtomic(*svg, renderScenarioSvg(*r.value, traceSvg(first)), err)) {
-            return fail("simulate", *svg, ": ", err);
+        if (Status st = writeFileAtomic(*svg, renderScenarioSvg(*r.value, traceSvg(first))); !st) {
+            return fail("simulate", *svg, ": ", st.error);
         }
     }
     return kExitOk;

@@ -53,7 +53,10 @@ bool loadSpec(const std::string& command, const Args& args, SweepSpec& spec, std
 }
 
 std::string cellState(const SweepSpec& spec, const SweepCell& c) {
-    if (cellFinished(spec, c)) return "finished";
+    CellResult r;
+    const Status st = readCellResult(spec, c, r);
+    if (st) return "finished";
+    if (st.kind == ErrorKind::Damaged) return "damaged (" + st.error + ")";
     std::ifstream a(cellAttemptsFile(spec, c));
     int n = 0;
     for (std::string line; std::getline(a, line);) ++n;
@@ -80,9 +83,9 @@ int cell(const Args& args) {
     if (!args.has("--index") || !args.integer("--index", index, 0, (long long)cells.size() - 1, err))
         return usageError("sweep cell", err.empty() ? "--index I is required" : err);
     const SweepCell& c = cells[size_t(index)];
-    if (!runSweepCell(spec, c, err)) {
-        std::cerr << "seeker-cli sweep cell: error: cell " << c.index << " (" << spec.scenarios[c.scenario].name << ", " << c.label() << "): " << err
-                  << "\n";
+    if (Status st = runSweepCell(spec, c); !st) {
+        std::cerr << "seeker-cli sweep cell: error: cell " << c.index << " (" << spec.scenarios[c.scenario].name << ", " << c.label()
+                  << "): " << st.error << "\n";
         return kExitFailure;
     }
     std::cout << "cell " << c.index << " " << c.key << " finished\n";
@@ -93,10 +96,10 @@ int collect(const Args& args) {
     SweepSpec spec;
     std::vector<SweepCell> cells;
     if (!loadSpec("collect", args, spec, cells)) return kExitFailure;
-    std::string err;
+    Status err;
     auto store = Store::open(args.value("--db").value_or(Store::defaultPath()), Store::Mode::ReadWrite, err);
     if (!store) {
-        return fail("sweep collect", err);
+        return fail("sweep collect", err.error);
     }
     return collectCells(spec, cells, *store) ? kExitOk : kExitFailure;
 }
@@ -107,13 +110,13 @@ int stats(const Args& args) {
     if (!loadSpec("stats", args, spec, cells)) return kExitFailure;
     const SweepReport r = sweepReport(spec, cells);
     if (r.cellsDone == 0) {
-        return fail("sweep stats", "no cell of ", spec.name, " has finished yet (seeker-cli sweep status)");
+        return fail("sweep stats", "no cell of ", spec.name, " has finished yet (seeker-cli sweep status)",
+                    r.damaged.empty() ? "" : "; damaged: " + r.damaged.front());
     }
     const std::string md = args.has("--json") ? sweepReportJson(r).dump(2) + "\n" : sweepReportMarkdown(r);
     if (auto out = args.value("--output")) {
-        std::string err;
-        if (!writeFileAtomic(*out, md, err)) {
-            return fail("sweep stats", *out, ": ", err);
+        if (Status st = writeFileAtomic(*out, md); !st) {
+            return fail("sweep stats", *out, ": ", st.error);
         }
     }
     std::cout << md;

@@ -97,8 +97,8 @@ int trainConfigFromArgs(const Args& args, TrainConfig& cfg) {
     if (auto r = args.value("--resume")) {
         // A resumed run keeps its seed: an uninterrupted run and a resumed one are the same run.
         PolicyInfo info;
-        if (!readPolicyInfo(*r, info, err)) {
-            return fail("train", err);
+        if (Status st = readPolicyInfo(*r, info); !st) {
+            return fail("train", st.error);
         }
         if (args.has("--seed") && seed != info.config.seed)
             return usageError("train", *r + " was trained with seed " + std::to_string(info.config.seed) +
@@ -156,8 +156,8 @@ int cmdTrain(const Argv& a) {
     const std::string out = *args.value("--output");
     TrainingSession trainer(*loaded.value, cfg, out, store.get());
     if (auto r = args.value("--resume")) {
-        if (!trainer.resume(*r, err)) {
-            return fail("train", err);
+        if (Status st = trainer.resume(*r); !st) {
+            return fail("train", st.error);
         }
         long long more = 0;
         if (!args.integer("--more", more, 1, 10000000, err)) return usageError("train", err);
@@ -185,8 +185,12 @@ int cmdTrain(const Argv& a) {
     if (o.bestEpisode >= 0)
         std::cout << "; best evaluation " << std::fixed << std::setprecision(1) << o.bestEvalSuccess << "% success at episode " << o.bestEpisode;
     std::cout << "\n";
-    // The policy line only names a file this run wrote (a failed run's message says what is left).
-    if (o.status != TrainStatus::Failed) std::cout << "policy: " << out << "\n";
+    // The policy line only names a file this run wrote with an actor worth flying (a failed run's
+    // message says what is left; a run that diverged before any evaluation kept no good actor).
+    if (o.status == TrainStatus::Diverged && o.bestEpisode < 0)
+        std::cout << "no policy: the training diverged before its first evaluation (" << out << " keeps its state for inspection)\n";
+    else if (o.status != TrainStatus::Failed)
+        std::cout << "policy: " << out << "\n";
     if (o.runId) std::cout << "stored as run " << o.runId << "\n";
     if (!o.message.empty() && o.status != TrainStatus::Completed) std::cerr << "seeker-cli train: " << o.message << "\n";
     if (o.status == TrainStatus::Cancelled) return 130;

@@ -96,33 +96,27 @@ void printTable(std::ostream& os, const std::vector<EvalResult>& results) {
     }
 }
 
-bool storeResults(Store& store, const Scenario& s, RunKind kind, uint64_t seed, const std::string& configJson, const std::vector<EvalResult>& results,
-                  int64_t& runId, std::string& error, const std::string& failure) {
-    return recordEvaluation(store, s, kind, seed, configJson, results, runId, error, failure);
-}
-
-std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& policyFile, const Environment& env, std::string& error) {
+std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& policyFile, const Environment& env, Status& error) {
     if (!policyFile.empty()) return makeTrainedPolicy(policyFile, env, error);
     auto p = makePlanner(name, env);
-    if (!p) error = "unknown planner '" + name + "' (available: " + plannerNameList() + ", or --policy FILE)";
+    if (!p) error = Status::failure("unknown planner '" + name + "' (available: " + plannerNameList() + ", or --policy FILE)", ErrorKind::BadInput);
     return p;
 }
 
 bool openStoreUnlessNoStore(const Args& args, const std::string& command, std::unique_ptr<Store>& store) {
     if (args.has("--no-store")) return true;
-    std::string err;
+    Status err;
     store = Store::open(args.value("--db").value_or(Store::defaultPath()), Store::Mode::ReadWrite, err);
     if (store) return true;
-    std::cerr << "seeker-cli " << command << ": error: " << err << "\n(use --no-store to run without recording)\n";
+    std::cerr << "seeker-cli " << command << ": error: " << err.error << "\n(use --no-store to run without recording)\n";
     return false;
 }
 
 bool TrajectoryOutput::open(const std::optional<std::string>& path, const Scenario& s) {
     if (!path) return true;
     path_ = *path;
-    std::string err;
-    if (!writer_.open(path_, s, err)) {
-        std::cerr << "seeker-cli " << command_ << ": error: " << path_ << ": " << err << "\n";
+    if (Status err = writer_.open(path_, s); !err) {
+        std::cerr << "seeker-cli " << command_ << ": error: " << path_ << ": " << err.error << "\n";
         return false;
     }
     active_ = true;
@@ -132,11 +126,11 @@ bool TrajectoryOutput::open(const std::optional<std::string>& path, const Scenar
 void TrajectoryOutput::attach(EvalConfig& cfg) {
     if (!active_) return;
     cfg.onEpisode = [this](const std::string& planner, const EvaluatedEpisode& e) {
-        std::string err;
-        if (writer_.add(trajectoryFromEpisode(planner, e), err)) return true;
-        std::cerr << "seeker-cli " << command_ << ": error: " << path_ << ": " << err << "\n";
+        const Status err = writer_.add(trajectoryFromEpisode(planner, e));
+        if (err) return true;
+        std::cerr << "seeker-cli " << command_ << ": error: " << path_ << ": " << err.error << "\n";
         failed_ = true;
-        failure_ = "the trajectory file " + path_ + " could not be written (" + err + "): the evaluation stopped";
+        failure_ = "the trajectory file " + path_ + " could not be written (" + err.error + "): the evaluation stopped";
         return false;  // stop: the file cannot hold the rest
     };
 }
@@ -144,10 +138,10 @@ void TrajectoryOutput::attach(EvalConfig& cfg) {
 bool TrajectoryOutput::finish() {
     if (!active_) return true;
     if (failed_) return false;
-    std::string err;
-    if (writer_.commit(err)) return true;
-    std::cerr << "seeker-cli " << command_ << ": error: " << path_ << ": " << err << "\n";
-    failure_ = "the trajectory file " + path_ + " could not be written (" + err + ")";
+    const Status err = writer_.commit();
+    if (err) return true;
+    std::cerr << "seeker-cli " << command_ << ": error: " << path_ << ": " << err.error << "\n";
+    failure_ = "the trajectory file " + path_ + " could not be written (" + err.error + ")";
     return false;
 }
 

@@ -87,6 +87,11 @@ std::string selfExecutable() {
 }
 
 bool runLocally(const SweepSpec& spec, const std::vector<SweepCell>& cells, int jobs, const std::string& self) {
+    FileLock lock;
+    if (Status st = lockSweepResults(spec, lock); !st) {
+        std::cerr << "seeker-cli sweep run: error: " << st.error << (st.kind == ErrorKind::Busy ? ": wait for it to end (sweep status)" : "") << "\n";
+        return false;
+    }
     std::vector<const SweepCell*> todo;
     for (const auto& c : cells)
         if (!cellFinished(spec, c)) todo.push_back(&c);
@@ -169,7 +174,9 @@ bool submitToSlurm(const SweepSpec& spec, const std::vector<SweepCell>& cells, c
            << "export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1\n"
            << "index=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" " << quoted(base + ".cells") << ")\n"
            << "exec " << quoted(self) << " sweep cell " << quoted(absolute(spec.file)) << " --index \"$index\"\n";
-        if (!writeFileAtomic(base + ".cells", list, error) || !writeFileAtomic(base + ".sbatch", sh.str(), error)) return false;
+        Status st = writeFileAtomic(base + ".cells", list).at(base + ".cells");
+        if (st) st = writeFileAtomic(base + ".sbatch", sh.str()).at(base + ".sbatch");
+        if (!st) return error = st.error, false;
         std::string out;
         const int rc = runProgram("sbatch --parsable " + quoted(base + ".sbatch"), out);
         while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
@@ -198,9 +205,16 @@ bool waitForSlurm(const std::vector<std::string>& jobIds, double timeoutSeconds,
 }
 
 bool collectCells(const SweepSpec& spec, const std::vector<SweepCell>& cells, Store& store) {
-    int merged = 0, skipped = 0, runs = 0, failed = 0;
+    int merged = 0, skipped = 0, runs = 0, failed = 0, damaged = 0;
     for (const auto& c : cells) {
-        if (!cellFinished(spec, c)) continue;
+        CellResult r;
+        if (Status st = readCellResult(spec, c, r); !st) {
+            if (st.kind == ErrorKind::Damaged) {
+                std::cerr << "seeker-cli sweep collect: warning: cell " << c.index << " skipped: " << st.error << "\n";
+                ++damaged;
+            }
+            continue;
+        }
         int n = 0;
         bool already = false;
         Status st = store.mergeRunsFrom(cellDatabase(spec, c), "sweep " + spec.name + " cell " + c.key, n, already);
@@ -214,21 +228,27 @@ bool collectCells(const SweepSpec& spec, const std::vector<SweepCell>& cells, St
             runs += n;
         }
     }
-    std::cout << "merged " << merged << " cells (" << runs << " runs) into " << store.path() << "; " << skipped << " merged before; "
-              << (int(cells.size()) - merged - skipped - failed) << " not finished\n";
+    std::cout << "merged " << merged << " cells (" << runs << " runs) into " << store.path() << "; " << skipped << " merged before; " << damaged
+              << " damaged; " << (int(cells.size()) - merged - skipped - failed - damaged) << " not finished\n";
     return failed == 0;
 }
 
 bool printStatus(const SweepSpec& spec, const std::vector<SweepCell>& cells) {
     int finished = 0, attempted = 0;
+    std::vector<std::string> damaged;
     for (const auto& c : cells) {
-        if (cellFinished(spec, c))
+        CellResult r;
+        const Status st = readCellResult(spec, c, r);
+        if (st)
             ++finished;
+        else if (st.kind == ErrorKind::Damaged)
+            damaged.push_back(st.error);
         else if (fs::exists(cellAttemptsFile(spec, c)))
             ++attempted;
     }
-    std::cout << "sweep " << spec.name << ": " << finished << " finished, " << attempted << " started but not finished, "
-              << (int(cells.size()) - finished - attempted) << " not started (" << cells.size() << " cells)\n";
+    std::cout << "sweep " << spec.name << ": " << finished << " finished, " << attempted << " started but not finished, " << damaged.size()
+              << " damaged, " << (int(cells.size()) - finished - attempted - int(damaged.size())) << " not started (" << cells.size() << " cells)\n";
+    for (const auto& d : damaged) std::cout << "damaged: " << d << " (sweep run moves it aside and runs the cell again)\n";
     std::ifstream jobs(spec.resultsDir + "/slurm/jobs.txt");
     std::string ids;
     for (std::string line; std::getline(jobs, line);) ids += (ids.empty() ? "" : ",") + line.substr(0, line.find('\t'));

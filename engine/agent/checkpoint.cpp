@@ -34,62 +34,54 @@ bool rngFromJson(const nlohmann::json& j, Rng& r) {
 }
 
 // Reads and checks the container and its header's format and version.
-bool openCheckpointBytes(const std::string& bytes, const std::string& path, BlobFile& file, nlohmann::json& meta, std::string& error) {
+Status openCheckpointBytes(const std::string& bytes, const std::string& path, BlobFile& file, nlohmann::json& meta) {
     if (bytes.compare(0, 4, "PK\x03\x04") == 0) {
         // LibTorch/PyTorch archives, including an early development build's checkpoints, are
         // refused unread: their loader compiles code from the file and crashes on bad input.
-        error = path + ": not a Seeker checkpoint (a LibTorch/PyTorch archive; Seeker reads only its own checkpoint format)";
-        return false;
+        return Status::failure(path + ": not a Seeker checkpoint (a LibTorch/PyTorch archive; Seeker reads only its own checkpoint format)",
+                               ErrorKind::BadInput);
     }
     std::string why;
     if (bytes.compare(0, 8, kCheckpointMagic) != 0) {
-        error = path + ": not a Seeker checkpoint";
-        return false;
+        return Status::failure(path + ": not a Seeker checkpoint", ErrorKind::BadInput);
     }
     if (!file.parse(bytes, kCheckpointMagic, why)) {
-        error = path + ": damaged checkpoint: " + why;
-        return false;
+        return Status::failure(path + ": damaged checkpoint: " + why, ErrorKind::Damaged);
     }
     meta = file.header();
     const auto format = meta.find("format");
     if (format == meta.end() || !format->is_string() || *format != kCheckpointFormat) {
-        error = path + ": not a Seeker checkpoint (the header does not say \"" + std::string(kCheckpointFormat) + "\")";
-        return false;
+        return Status::failure(path + ": not a Seeker checkpoint (the header does not say \"" + std::string(kCheckpointFormat) + "\")",
+                               ErrorKind::BadInput);
     }
     const auto version = meta.find("version");
     if (version == meta.end() || !version->is_number_integer()) {
-        error = path + ": damaged checkpoint: its header has no version";
-        return false;
+        return Status::failure(path + ": damaged checkpoint: its header has no version", ErrorKind::Damaged);
     }
     const int64_t v = version->get<int64_t>();
     if (v > kCheckpointVersion) {
-        error = path + ": checkpoint version " + std::to_string(v) + " is newer than this Seeker reads (up to " + std::to_string(kCheckpointVersion) +
-                ")";
-        return false;
+        return Status::failure(path + ": checkpoint version " + std::to_string(v) + " is newer than this Seeker reads (up to " +
+                                   std::to_string(kCheckpointVersion) + ")",
+                               ErrorKind::Unsupported);
     }
     if (v != kCheckpointVersion) {
-        error = path + ": checkpoint version " + std::to_string(v) + " is not read by this Seeker (it reads version " +
-                std::to_string(kCheckpointVersion) + ")";
-        return false;
+        return Status::failure(path + ": checkpoint version " + std::to_string(v) + " is not read by this Seeker (it reads version " +
+                                   std::to_string(kCheckpointVersion) + ")",
+                               ErrorKind::Unsupported);
     }
-    return true;
+    return {};
 }
 
-bool openCheckpoint(const std::string& path, BlobFile& file, std::string& bytes, nlohmann::json& meta, std::string& error) {
-    std::string err;
-    if (!readFileLimited(path, kMaxCheckpointBytes, bytes, err)) {
-        error = path + ": " + err;
-        return false;
-    }
-    return openCheckpointBytes(bytes, path, file, meta, error);
+Status openCheckpoint(const std::string& path, BlobFile& file, std::string& bytes, nlohmann::json& meta) {
+    if (Status st = readFileLimited(path, kMaxCheckpointBytes, bytes); !st) return st.at(path);
+    return openCheckpointBytes(bytes, path, file, meta);
 }
 
 // A header field of the wrong type (a crafted file) makes nlohmann::json throw; the caller
 // hears a sentence instead.
-bool malformedHeader(const std::string& path, const nlohmann::json::exception& e, std::string& error) {
+Status malformedHeader(const std::string& path, const nlohmann::json::exception& e) {
     std::string what = e.what();
-    error = path + ": damaged checkpoint: its header is malformed (" + what.substr(0, 120) + ")";
-    return false;
+    return Status::failure(path + ": damaged checkpoint: its header is malformed (" + what.substr(0, 120) + ")", ErrorKind::Damaged);
 }
 
 bool configFromMeta(const nlohmann::json& meta, TrainConfig& cfg, std::string& why) {
@@ -107,20 +99,20 @@ bool configFromMeta(const nlohmann::json& meta, TrainConfig& cfg, std::string& w
 }
 
 std::string fileSha256(const std::string& path) {
-    std::string bytes, err;
-    if (!readFileLimited(path, kMaxCheckpointBytes, bytes, err)) return "";
+    std::string bytes;
+    if (!readFileLimited(path, kMaxCheckpointBytes, bytes)) return "";
     return sha256Hex(bytes);
 }
 
 namespace {
-std::optional<LoadedPolicy> loadPolicyChecked(const std::string& bytes, const std::string& path, std::string& error) {
+std::optional<LoadedPolicy> loadPolicyChecked(const std::string& bytes, const std::string& path, Status& error) {
     BlobFile file;
     nlohmann::json meta;
-    if (!openCheckpointBytes(bytes, path, file, meta, error)) return std::nullopt;
+    if (error = openCheckpointBytes(bytes, path, file, meta); !error) return std::nullopt;
     LoadedPolicy p;
     std::string why;
     if (!configFromMeta(meta, p.config, why)) {
-        error = path + ": " + why;
+        error = Status::failure(path + ": " + why, ErrorKind::Damaged);
         return std::nullopt;
     }
     p.observationSize = meta.value("observation_size", 0);
@@ -132,7 +124,7 @@ std::optional<LoadedPolicy> loadPolicyChecked(const std::string& bytes, const st
     p.bestEvalSuccess = meta.value("best_eval_success", -1.0);
     p.meta = meta;
     if (p.observationSize <= 0 || p.observationSize > 100000) {
-        error = path + ": damaged checkpoint: observation size " + std::to_string(p.observationSize);
+        error = Status::failure(path + ": damaged checkpoint: observation size " + std::to_string(p.observationSize), ErrorKind::Damaged);
         return std::nullopt;
     }
     // The policy's size follows from the header; it must match the array before anything is
@@ -145,41 +137,43 @@ std::optional<LoadedPolicy> loadPolicyChecked(const std::string& bytes, const st
     }
     std::string_view weights;
     if (!file.get("policy", BlobType::F32, size_t(params), weights, why)) {
-        error = path + ": damaged checkpoint: " + why;
+        error = Status::failure(path + ": damaged checkpoint: " + why, ErrorKind::Damaged);
         return std::nullopt;
     }
     p.actor = Mlp(p.observationSize, 2, p.config.hiddenLayers, p.config.hiddenUnits, true);
     std::memcpy(p.actor.flat().data_ptr<float>(), weights.data(), weights.size());
     if (!torch::isfinite(p.actor.flat()).all().item<bool>()) {
-        error = path + ": damaged checkpoint: the policy's weights are not finite";
+        error = Status::failure(path + ": damaged checkpoint: the policy's weights are not finite", ErrorKind::Damaged);
         return std::nullopt;
     }
     // Trained weights stay far below this; larger ones mean a damaged or crafted file.
     if (const float biggest = p.actor.flat().abs().max().item<float>(); biggest > kMaxPolicyWeight) {
-        error = path + ": damaged checkpoint: a policy weight of magnitude " + std::to_string(biggest) + " (over " +
-                std::to_string(int(kMaxPolicyWeight)) + ")";
+        error = Status::failure(path + ": damaged checkpoint: a policy weight of magnitude " + std::to_string(biggest) + " (over " +
+                                    std::to_string(int(kMaxPolicyWeight)) + ")",
+                                ErrorKind::Damaged);
         return std::nullopt;
     }
     return p;
 }
 }  // namespace
 
-std::optional<LoadedPolicy> loadPolicyBytes(const std::string& bytes, const std::string& path, std::string& error) {
+std::optional<LoadedPolicy> loadPolicyBytes(const std::string& bytes, const std::string& path, Status& error) {
     try {
         return loadPolicyChecked(bytes, path, error);
     } catch (const nlohmann::json::exception& e) {
-        malformedHeader(path, e, error);
+        error = malformedHeader(path, e);
         return std::nullopt;
     }
 }
 
-bool policyFits(const LoadedPolicy& p, const Environment& env, std::string& error) {
+Status policyFits(const LoadedPolicy& p, const Environment& env) {
     if (p.observationSignature != env.layout().signature()) {
-        error = "the policy was trained with observation layout '" + p.observationSignature + "' but scenario '" + env.scenario().name + "' has '" +
-                env.layout().signature() + "': a policy only flies scenarios with the same number of targets and rays";
-        return false;
+        return Status::failure("the policy was trained with observation layout '" + p.observationSignature + "' but scenario '" +
+                                   env.scenario().name + "' has '" + env.layout().signature() +
+                                   "': a policy only flies scenarios with the same number of targets and rays",
+                               ErrorKind::BadInput);
     }
-    return true;
+    return {};
 }
 
 }  // namespace seeker

@@ -12,6 +12,7 @@
 
 #include "agent/mlp.h"
 #include "core/blob_file.h"
+#include "core/error.h"
 #include "core/rng.h"
 #include "agent/train_config.h"
 #include "env/environment.h"
@@ -28,11 +29,11 @@ constexpr size_t kMaxCheckpointBytes = size_t(1) << 30;
 
 // The container read and checked: its magic, checksums, format and version (a LibTorch archive
 // is refused unread). openCheckpoint reads the file first (within kMaxCheckpointBytes).
-bool openCheckpointBytes(const std::string& bytes, const std::string& path, BlobFile& file, nlohmann::json& meta, std::string& error);
-bool openCheckpoint(const std::string& path, BlobFile& file, std::string& bytes, nlohmann::json& meta, std::string& error);
+Status openCheckpointBytes(const std::string& bytes, const std::string& path, BlobFile& file, nlohmann::json& meta);
+Status openCheckpoint(const std::string& path, BlobFile& file, std::string& bytes, nlohmann::json& meta);
 // A header field of the wrong type (a crafted file) makes nlohmann::json throw; the caller
-// hears "PATH: damaged checkpoint: ..." instead. Always false.
-bool malformedHeader(const std::string& path, const nlohmann::json::exception& e, std::string& error);
+// hears "PATH: damaged checkpoint: ..." (kind damaged) instead.
+Status malformedHeader(const std::string& path, const nlohmann::json::exception& e);
 // The header's training configuration, checked as a config file is.
 bool configFromMeta(const nlohmann::json& meta, TrainConfig& cfg, std::string& why);
 nlohmann::json rngJson(const Rng& r);
@@ -54,9 +55,9 @@ struct LoadedPolicy {
 
 // The policy of a checkpoint's bytes (agent/policy_file.h reads them); `path` only names them in
 // messages. The fuzzer's entry.
-std::optional<LoadedPolicy> loadPolicyBytes(const std::string& bytes, const std::string& path, std::string& error);
-// False, with a sentence saying why, when the policy cannot fly this environment.
-bool policyFits(const LoadedPolicy& p, const Environment& env, std::string& error);
+std::optional<LoadedPolicy> loadPolicyBytes(const std::string& bytes, const std::string& path, Status& error);
+// A failure (bad-input) saying why when the policy cannot fly this environment.
+Status policyFits(const LoadedPolicy& p, const Environment& env);
 
 std::string fileSha256(const std::string& path);
 

@@ -65,25 +65,27 @@ nlohmann::json generalistHeaderJson(const GeneralistFileHeader& h) {
 
 bool hasGeneralistMagic(std::string_view bytes) { return bytes.size() >= 8 && std::memcmp(bytes.data(), kGeneralistMagic, 8) == 0; }
 
-std::unique_ptr<GeneralistFile> GeneralistFile::parse(std::string bytes, std::string& error) {
+std::unique_ptr<GeneralistFile> GeneralistFile::parse(std::string bytes, Status& error) {
     std::unique_ptr<GeneralistFile> f(new GeneralistFile);
     f->bytes_ = std::move(bytes);
     std::string why;
-    if (!f->blobs_.parse(f->bytes_, kGeneralistMagic, why)) return error = "not a sound Seeker generalist file: " + why, nullptr;
+    if (!f->blobs_.parse(f->bytes_, kGeneralistMagic, why))
+        return error = Status::failure("not a sound Seeker generalist file: " + why, ErrorKind::Damaged), nullptr;
     const nlohmann::json& h = f->blobs_.header();
     if (!h.is_object() || h.value("format", "") != kFormat || h.value("version", 0) != kVersion)
-        return error = "not a Seeker generalist file of version 1", nullptr;
+        return error = Status::failure("not a Seeker generalist file of version 1", ErrorKind::Unsupported), nullptr;
     if (h.value("observation", "") != SearchObservationLayout::layout().signature())
-        return error = "the generalist was trained on observation layout " + h.value("observation", std::string("?")) + ", this Seeker builds " +
-                       SearchObservationLayout::layout().signature(),
+        return error = Status::failure("the generalist was trained on observation layout " + h.value("observation", std::string("?")) +
+                                           ", this Seeker builds " + SearchObservationLayout::layout().signature(),
+                                       ErrorKind::Unsupported),
                nullptr;
-    if (!readHeader(h, f->header_, error)) return nullptr;
+    if (!readHeader(h, f->header_, why)) return error = Status::failure(why, ErrorKind::Damaged), nullptr;
     return f;
 }
 
-std::unique_ptr<GeneralistFile> GeneralistFile::read(const std::string& path, std::string& error) {
+std::unique_ptr<GeneralistFile> GeneralistFile::read(const std::string& path, Status& error) {
     std::string bytes;
-    if (!readFileLimited(path, kMaxGeneralistFileBytes, bytes, error)) return nullptr;
+    if (error = readFileLimited(path, kMaxGeneralistFileBytes, bytes); !error) return nullptr;
     return parse(std::move(bytes), error);
 }
 
@@ -102,11 +104,13 @@ Action GeneralistPolicy::act(const std::vector<float>&) {
     return shield_ ? shieldAction(env_.world(), env_.uav(), a, env_.scenario().uav.bodyRadius) : a;
 }
 
-std::unique_ptr<Policy> makeGeneralistPolicy(const GeneralistFile& f, const Environment& env, std::string& error) {
-    if (!env.mission()->belief()) return error = "the generalist needs the belief, and this mission was built without it", nullptr;
+std::unique_ptr<Policy> makeGeneralistPolicy(const GeneralistFile& f, const Environment& env, Status& error) {
+    if (!env.mission()->belief())
+        return error = Status::failure("the generalist needs the belief, and this mission was built without it", ErrorKind::BadInput), nullptr;
     SacActor actor(f.header().config.sac.hidden);  // in range: the file was checked
     std::string why;
-    if (!SacAgent::readModule(f.blobs(), "actor", *actor, why)) return error = "the generalist's actor cannot be read: " + why, nullptr;
+    if (!SacAgent::readModule(f.blobs(), "actor", *actor, why))
+        return error = Status::failure("the generalist's actor cannot be read: " + why, ErrorKind::Damaged), nullptr;
     actor->eval();
     useSingleThreadedMath();
     return std::make_unique<GeneralistPolicy>(actor, env);

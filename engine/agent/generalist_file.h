@@ -14,6 +14,7 @@
 #include "agent/generalist_config.h"
 #include "agent/sac.h"
 #include "core/blob_file.h"
+#include "core/error.h"
 #include "env/rollout.h"
 #include "env/search_observation.h"
 
@@ -32,8 +33,8 @@ public:
     GeneralistFile& operator=(const GeneralistFile&) = delete;
     // Null with a sentence when the bytes are not a sound generalist file of this build's
     // observation layout with settings in range; path only names them.
-    static std::unique_ptr<GeneralistFile> parse(std::string bytes, std::string& error);
-    static std::unique_ptr<GeneralistFile> read(const std::string& path, std::string& error);
+    static std::unique_ptr<GeneralistFile> parse(std::string bytes, Status& error);
+    static std::unique_ptr<GeneralistFile> read(const std::string& path, Status& error);
     const GeneralistFileHeader& header() const { return header_; }
     const BlobFile& blobs() const { return blobs_; }
 
@@ -63,6 +64,6 @@ private:
     double maxStep_;
     torch::Tensor in_;
 };
-std::unique_ptr<Policy> makeGeneralistPolicy(const GeneralistFile& f, const Environment& env, std::string& error);
+std::unique_ptr<Policy> makeGeneralistPolicy(const GeneralistFile& f, const Environment& env, Status& error);
 
 }  // namespace seeker

@@ -272,7 +272,7 @@ GeneralistProgress GeneralistTrainer::validate() {
     return p;
 }
 
-bool GeneralistTrainer::writeFile(const std::string& path, bool full, std::string& error) {
+Status GeneralistTrainer::writeFile(const std::string& path, bool full) {
     BlobFileWriter w;
     GeneralistFileHeader h;
     {
@@ -290,25 +290,28 @@ bool GeneralistTrainer::writeFile(const std::string& path, bool full, std::strin
     h.validationFoundAll = bestFoundAll_;
     h.validationMedianSteps = bestSteps_ < 1e299 ? bestSteps_ : 0.0;
     h.config = cfg_;
-    return writeFileAtomic(path, w.finish(kGeneralistMagic, generalistHeaderJson(h)), error);
+    return writeFileAtomic(path, w.finish(kGeneralistMagic, generalistHeaderJson(h)));
 }
 
-bool GeneralistTrainer::resume(std::string& error) {
-    auto f = GeneralistFile::read(checkpoint_, error);
-    if (!f) return error = "the checkpoint " + checkpoint_ + ": " + error, false;
+Status GeneralistTrainer::resume() {
+    Status st;
+    auto f = GeneralistFile::read(checkpoint_, st);
+    if (!f) return st.at("the checkpoint " + checkpoint_);
     const GeneralistFileHeader& h = f->header();
-    if (h.kind != GeneralistFileKind::Checkpoint) return error = checkpoint_ + " is a policy, not a training checkpoint", false;
+    if (h.kind != GeneralistFileKind::Checkpoint)
+        return Status::failure(checkpoint_ + " is a policy, not a training checkpoint", ErrorKind::BadInput);
     if (h.config.seed != cfg_.seed || h.config.sac.hidden != cfg_.sac.hidden)
-        return error = "the checkpoint was made with seed " + std::to_string(h.config.seed) + " and " + std::to_string(h.config.sac.hidden) +
-                       " hidden units; give the same to resume",
-               false;
+        return Status::failure("the checkpoint was made with seed " + std::to_string(h.config.seed) + " and " + std::to_string(h.config.sac.hidden) +
+                                   " hidden units; give the same to resume",
+                               ErrorKind::BadInput);
     std::string why;
-    if (!agent_->readBlobs(f->blobs(), h.updates, h.adamSteps, why)) return error = "the checkpoint cannot be read: " + why, false;
+    if (!agent_->readBlobs(f->blobs(), h.updates, h.adamSteps, why))
+        return Status::failure("the checkpoint cannot be read: " + why, ErrorKind::Damaged);
     steps_ = h.steps;
     episodes_ = h.episodes;
     bestFoundAll_ = h.validationFoundAll;
     bestSteps_ = bestFoundAll_ >= 0 ? h.validationMedianSteps : 1e300;
-    return true;
+    return {};
 }
 
 bool GeneralistTrainer::learnOnce(GeneralistProgress& p) {
@@ -355,14 +358,13 @@ void GeneralistTrainer::maybeEvaluate(GeneralistProgress& p, int64_t& nextEval, 
     p.evalFoundAll = v.evalFoundAll;
     p.evalMedianSteps = v.evalMedianSteps;
     p.evalHits = v.evalHits;
-    std::string err;
     if (v.evalFoundAll > bestFoundAll_ || (v.evalFoundAll == bestFoundAll_ && v.evalMedianSteps < bestSteps_)) {
         bestFoundAll_ = v.evalFoundAll;
         bestSteps_ = v.evalMedianSteps;
-        if (!writeFile(out_, false, err)) out.message = "cannot write " + out_ + ": " + err;
+        if (Status st = writeFile(out_, false); !st) out.message = "cannot write " + out_ + ": " + st.error;
     }
     p.bestFoundAll = bestFoundAll_;
-    if (!writeFile(checkpoint_, true, err)) out.message = "cannot write the checkpoint " + checkpoint_ + ": " + err;
+    if (Status st = writeFile(checkpoint_, true); !st) out.message = "cannot write the checkpoint " + checkpoint_ + ": " + st.error;
 }
 
 size_t GeneralistTrainer::learnableSize() {
@@ -397,16 +399,16 @@ TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
     std::string err;
     if (cfg_.rlWeight <= 0 && !demos_) err = "imitation alone (no reinforcement) needs demonstrations: give a demonstration share above 0";
     for (const std::string* f : {&out_, &checkpoint_})
-        if (err.empty() && !checkOutputWritable(*f, err)) err = *f + ": " + err;
+        if (Status st = checkOutputWritable(*f); err.empty() && !st) err = st.at(*f).error;
     if (!err.empty()) {
         out.status = TrainStatus::Failed;
         out.message = err;
         return out;
     }
     liveEpisodes_ = hooks.liveEpisodes;
-    if (!beginRecord(hooks.store, err)) {
+    if (Status st = beginRecord(hooks.store); !st) {
         out.status = TrainStatus::Failed;
-        out.message = err;
+        out.message = st.error;
         return out;
     }
     const auto cancelled = [&] { return hooks.cancel && hooks.cancel(); };
@@ -483,9 +485,9 @@ TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
     return out;
 }
 
-bool GeneralistTrainer::beginRecord(Store* store, std::string& error) {
+Status GeneralistTrainer::beginRecord(Store* store) {
     store_ = store;
-    if (!store_) return true;
+    if (!store_) return {};
     Status s = store_->beginRun(RunKind::TrainGeneralist, 0, int64_t(cfg_.seed), generalistConfigJson(cfg_).dump(), runId_);
     if (s)
         s = store_->setParams(runId_, {{"policy", out_},
@@ -494,8 +496,7 @@ bool GeneralistTrainer::beginRecord(Store* store, std::string& error) {
                                        {"command", command_},
                                        {"steps", std::to_string(cfg_.steps)},
                                        {"resumed_at_step", std::to_string(steps_.load())}});
-    if (!s) error = "cannot record the run: " + s.error;
-    return bool(s);
+    return s.at("cannot record the run");
 }
 
 void GeneralistTrainer::recordProgress(const GeneralistProgress& p) {
@@ -512,27 +513,26 @@ void GeneralistTrainer::recordProgress(const GeneralistProgress& p) {
         put(Series::EvalMedianSteps, p.evalMedianSteps);
         put(Series::EvalHits, p.evalHits);
     }
-    std::string err;
-    if (++reportsSinceFlush_ >= 20 || p.evaluated) flushRecord(err);  // a kill loses at most 20 reports' points
+    // A kill loses at most 20 reports' points; a failed write is told at the run's end (endRecord).
+    if (++reportsSinceFlush_ >= 20 || p.evaluated) flushRecord();
 }
 
-bool GeneralistTrainer::flushRecord(std::string& error) {
+Status GeneralistTrainer::flushRecord() {
     reportsSinceFlush_ = 0;
-    if (!store_ || !runId_) return true;
+    if (!store_ || !runId_) return {};
     for (auto& [key, pts] : pending_) {
         if (pts.empty()) continue;
-        if (Status s = store_->appendMetrics(runId_, key, pts); !s) return error = s.error, false;
+        if (Status s = store_->appendMetrics(runId_, key, pts); !s) return s;
         pts.clear();
     }
-    return true;
+    return {};
 }
 
 void GeneralistTrainer::endRecord(TrainOutcome& out) {
     if (!store_ || !runId_) return;
-    std::string err;
-    if (!flushRecord(err)) {
+    if (Status st = flushRecord(); !st) {
         out.status = TrainStatus::Failed;  // the record would not tell the whole run
-        out.message += (out.message.empty() ? "" : "; ") + std::string("the run's series could not be recorded: ") + err;
+        out.message += (out.message.empty() ? "" : "; ") + std::string("the run's series could not be recorded: ") + st.error;
     }
     std::error_code ec;
     for (const auto& [kind, path] : {std::pair<std::string, std::string>{"policy", out_}, {"checkpoint", checkpoint_}})

@@ -27,7 +27,7 @@ public:
     // out: the best validated policy; checkpoint: everything to resume (the replay buffer aside).
     GeneralistTrainer(const GeneralistConfig& cfg, std::string out, std::string checkpoint, std::string command = {});
     ~GeneralistTrainer();
-    bool resume(std::string& error);
+    Status resume();
     TrainOutcome run(const std::function<void(const GeneralistProgress&)>& progress = {}, const std::function<bool()>& cancel = {});
     TrainOutcome run(const GeneralistHooks& hooks);
     // The actor on the validation missions: found-all %, median steps, hits per episode.
@@ -40,12 +40,12 @@ private:
     ReplayBuffer& learnSource() { return imitating_ ? *demos_ : *buffer_; }
     size_t learnableSize();
     void fillProgress(GeneralistProgress& p, const Collector& c, double elapsed, int64_t startUpdates);
-    bool writeFile(const std::string& path, bool full, std::string& error);
+    Status writeFile(const std::string& path, bool full);
     void maybeEvaluate(GeneralistProgress& p, int64_t& nextEval, TrainOutcome& out);
     // The run in the database (GeneralistHooks::store): begun, its series as they come, ended.
-    bool beginRecord(Store* store, std::string& error);
+    Status beginRecord(Store* store);
     void recordProgress(const GeneralistProgress& p);
-    bool flushRecord(std::string& error);
+    Status flushRecord();
     void endRecord(TrainOutcome& out);
 
     GeneralistConfig cfg_;

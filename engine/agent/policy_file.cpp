@@ -8,16 +8,19 @@
 
 namespace seeker {
 
-std::unique_ptr<PolicyFile> readPolicyFile(const std::string& path, std::string& error) {
-    std::string bytes, why;
-    if (!readFileLimited(path, std::max(kMaxCheckpointBytes, kMaxGeneralistFileBytes), bytes, why)) return error = path + ": " + why, nullptr;
+std::unique_ptr<PolicyFile> readPolicyFile(const std::string& path, Status& error) {
+    std::string bytes;
+    if (error = readFileLimited(path, std::max(kMaxCheckpointBytes, kMaxGeneralistFileBytes), bytes).at(path); !error) return nullptr;
     auto out = std::make_unique<PolicyFile>();
     if (hasGeneralistMagic(bytes)) {
         if (bytes.size() > kMaxGeneralistFileBytes)
-            return error = path + ": larger than a generalist file can be (" + std::to_string(kMaxGeneralistFileBytes >> 20) + " MiB)", nullptr;
+            return error =
+                       Status::failure(path + ": larger than a generalist file can be (" + std::to_string(kMaxGeneralistFileBytes >> 20) + " MiB)",
+                                       ErrorKind::BadInput),
+                   nullptr;
         out->kind = PolicyFileKind::Generalist;
-        out->generalist = GeneralistFile::parse(std::move(bytes), why);
-        if (!out->generalist) return error = path + ": " + why, nullptr;
+        out->generalist = GeneralistFile::parse(std::move(bytes), error);
+        if (!out->generalist) return error = error.at(path), nullptr;
         return out;
     }
     out->perMap = loadPolicyBytes(bytes, path, error);  // its messages name the path
@@ -25,14 +28,14 @@ std::unique_ptr<PolicyFile> readPolicyFile(const std::string& path, std::string&
     return out;
 }
 
-std::unique_ptr<Policy> makePolicy(const PolicyFile& file, const std::string& path, const Environment& env, std::string& error) {
+std::unique_ptr<Policy> makePolicy(const PolicyFile& file, const std::string& path, const Environment& env, Status& error) {
     if (file.kind == PolicyFileKind::Generalist) {
         auto g = makeGeneralistPolicy(*file.generalist, env, error);
-        if (!g) error = path + ": " + error;
+        if (!g) error = error.at(path);
         return withEndurance(std::move(g), env);
     }
     const LoadedPolicy& p = *file.perMap;
-    if (!policyFits(p, env, error)) return error = path + ": " + error, nullptr;
+    if (error = policyFits(p, env).at(path); !error) return nullptr;
     return withEndurance(std::make_unique<ActorPolicy>(p.actor, env.scenario().uav.maxStep, p.config.algorithm == Algorithm::Td3 ? "td3" : "ddpg"),
                          env);
 }

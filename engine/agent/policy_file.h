@@ -20,10 +20,12 @@ struct PolicyFile {
     std::unique_ptr<GeneralistFile> generalist;  // kind Generalist
 };
 
-// Null with "PATH: what is wrong" when the file cannot be read or is neither kind, sound.
-std::unique_ptr<PolicyFile> readPolicyFile(const std::string& path, std::string& error);
+// Null with "PATH: what is wrong" when the file cannot be read or is neither kind, sound; the
+// kind says which: the file's own (not-found, denied, ...), damaged, unsupported (another
+// version or observation layout) or bad-input (another kind of file).
+std::unique_ptr<PolicyFile> readPolicyFile(const std::string& path, Status& error);
 
-// A Policy flying the file's actor on env; null with "PATH: why" when it cannot fly it.
-std::unique_ptr<Policy> makePolicy(const PolicyFile& file, const std::string& path, const Environment& env, std::string& error);
+// A Policy flying the file's actor on env; null with "PATH: why" (bad-input) when it cannot fly it.
+std::unique_ptr<Policy> makePolicy(const PolicyFile& file, const std::string& path, const Environment& env, Status& error);
 
 }  // namespace seeker

@@ -14,7 +14,7 @@ namespace seeker {
 TrainingSession::TrainingSession(const Scenario& scenario, const TrainConfig& cfg, const std::string& checkpointPath, Store* store)
     : trainer_(std::make_unique<Trainer>(scenario, cfg, checkpointPath, store)) {}
 TrainingSession::~TrainingSession() = default;
-bool TrainingSession::resume(const std::string& checkpoint, std::string& error) { return trainer_->resume(checkpoint, error); }
+Status TrainingSession::resume(const std::string& checkpoint) { return trainer_->resume(checkpoint); }
 TrainOutcome TrainingSession::run(const TrainHooks& hooks) { return trainer_->run(hooks); }
 int TrainingSession::episodesDone() const { return trainer_->episodesDone(); }
 void TrainingSession::setEpisodes(int episodes) { trainer_->setEpisodes(episodes); }
@@ -23,20 +23,20 @@ std::string torchVersion() { return TORCH_VERSION; }
 
 TrainOutcome trainGeneralist(const GeneralistConfig& cfg, const std::string& out, const std::string& checkpoint, bool resume,
                              const std::string& command, const std::function<void(const GeneralistProgress&)>& progress,
-                             const std::function<bool()>& cancel, std::string& error) {
+                             const std::function<bool()>& cancel) {
     GeneralistHooks hooks;
     hooks.progress = progress;
     hooks.cancel = cancel;
-    return trainGeneralist(cfg, out, checkpoint, resume, command, hooks, error);
+    return trainGeneralist(cfg, out, checkpoint, resume, command, hooks);
 }
 
 TrainOutcome trainGeneralist(const GeneralistConfig& cfg, const std::string& out, const std::string& checkpoint, bool resume,
-                             const std::string& command, const GeneralistHooks& hooks, std::string& error) {
+                             const std::string& command, const GeneralistHooks& hooks) {
     GeneralistTrainer t(cfg, out, checkpoint, command);
-    if (resume && !t.resume(error)) {
+    if (Status st = resume ? t.resume() : Status{}; !st) {
         TrainOutcome o;
         o.status = TrainStatus::Failed;
-        o.message = error;
+        o.message = st.error;
         return o;
     }
     return t.run(hooks);
@@ -50,18 +50,20 @@ std::string defaultGeneralistCheckpoint(const std::string& policy) {
     return dir + "/" + std::filesystem::path(policy).stem().string() + ".gckpt";
 }
 
-bool readGeneralistInfo(const std::string& path, GeneralistFileHeader& info, std::string& error) {
+Status readGeneralistInfo(const std::string& path, GeneralistFileHeader& info) {
+    Status error;
     auto f = readPolicyFile(path, error);
-    if (!f) return false;
-    if (f->kind != PolicyFileKind::Generalist) return error = path + ": a per-map policy, not a generalist file", false;
+    if (!f) return error;
+    if (f->kind != PolicyFileKind::Generalist) return Status::failure(path + ": a per-map policy, not a generalist file", ErrorKind::BadInput);
     info = f->generalist->header();
-    return true;
+    return {};
 }
 
-bool readPolicyInfo(const std::string& path, PolicyInfo& info, std::string& error) {
+Status readPolicyInfo(const std::string& path, PolicyInfo& info) {
+    Status error;
     auto f = readPolicyFile(path, error);
-    if (!f) return false;
-    if (f->kind != PolicyFileKind::PerMap) return error = path + ": the generalist, not a per-map policy", false;
+    if (!f) return error;
+    if (f->kind != PolicyFileKind::PerMap) return Status::failure(path + ": the generalist, not a per-map policy", ErrorKind::BadInput);
     const LoadedPolicy& p = *f->perMap;
     info.scenarioName = p.scenarioName;
     info.scenarioHash = p.scenarioHash;
@@ -70,10 +72,10 @@ bool readPolicyInfo(const std::string& path, PolicyInfo& info, std::string& erro
     info.episodes = p.episodes;
     info.bestEvalSuccess = p.bestEvalSuccess;
     info.config = p.config;
-    return true;
+    return {};
 }
 
-std::unique_ptr<Policy> makeTrainedPolicy(const std::string& path, const Environment& env, std::string& error) {
+std::unique_ptr<Policy> makeTrainedPolicy(const std::string& path, const Environment& env, Status& error) {
     auto f = readPolicyFile(path, error);
     return f ? makePolicy(*f, path, env, error) : nullptr;
 }

@@ -8,6 +8,7 @@
 #include "agent/generalist_config.h"
 #include "agent/train_config.h"
 #include "agent/train_types.h"
+#include "core/error.h"
 #include "env/rollout.h"
 
 namespace seeker {
@@ -22,7 +23,9 @@ public:
     TrainingSession(const TrainingSession&) = delete;
     TrainingSession& operator=(const TrainingSession&) = delete;
 
-    bool resume(const std::string& checkpoint, std::string& error);
+    // The failure's kind: the file's (not-found, ...), damaged, unsupported, or bad-input when the
+    // checkpoint is of another layout, seed or network.
+    Status resume(const std::string& checkpoint);
     TrainOutcome run(const TrainHooks& hooks = {});
     int episodesDone() const;
     void setEpisodes(int episodes);
@@ -38,25 +41,28 @@ struct PolicyInfo {
     double bestEvalSuccess = -1;
     TrainConfig config;
 };
-bool readPolicyInfo(const std::string& path, PolicyInfo& info, std::string& error);
+Status readPolicyInfo(const std::string& path, PolicyInfo& info);
 
 // The generalist (docs/agent.md): trains to out (the best validated policy) with its checkpoint
 // beside; resume continues from the checkpoint. progress after every 1000 steps and evaluation.
+// Every failure (a checkpoint that cannot be resumed included) is the outcome's Failed status
+// with its message.
 TrainOutcome trainGeneralist(const GeneralistConfig& cfg, const std::string& out, const std::string& checkpoint, bool resume,
                              const std::string& command, const std::function<void(const GeneralistProgress&)>& progress,
-                             const std::function<bool()>& cancel, std::string& error);
+                             const std::function<bool()>& cancel);
 TrainOutcome trainGeneralist(const GeneralistConfig& cfg, const std::string& out, const std::string& checkpoint, bool resume,
-                             const std::string& command, const GeneralistHooks& hooks, std::string& error);
+                             const std::string& command, const GeneralistHooks& hooks);
 // Where a generalist's checkpoint goes by default: ~/.cache/seeker-train/<policy's stem>.gckpt
 // (the folder made), outside any repository or shared folder.
 std::string defaultGeneralistCheckpoint(const std::string& policy);
-// What a generalist file says of itself (its header); false when path is not one (or is damaged).
-bool readGeneralistInfo(const std::string& path, GeneralistFileHeader& info, std::string& error);
+// What a generalist file says of itself (its header); a failure when path is not one (or is damaged).
+Status readGeneralistInfo(const std::string& path, GeneralistFileHeader& info);
 
 // "1.13.1": the LibTorch this build links.
 std::string torchVersion();
 
-// A Policy flying the trained actor of a checkpoint, refused when its layout does not fit env.
-std::unique_ptr<Policy> makeTrainedPolicy(const std::string& path, const Environment& env, std::string& error);
+// A Policy flying the trained actor of a checkpoint or generalist file; null, with the failure
+// (agent/policy_file.h's kinds) in error, when it cannot be read or its layout does not fit env.
+std::unique_ptr<Policy> makeTrainedPolicy(const std::string& path, const Environment& env, Status& error);
 
 }  // namespace seeker

@@ -86,8 +86,8 @@ Loaded<TrainConfig> parseTrainConfig(std::string_view text, const std::string& l
 }
 
 Loaded<TrainConfig> loadTrainConfigFile(const std::string& path) {
-    std::string text, err;
-    if (!readFileLimited(path, 1u << 20, text, err)) return loadFailure<TrainConfig>(path, err);
+    std::string text;
+    if (Status st = readFileLimited(path, 1u << 20, text); !st) return loadFailure<TrainConfig>(path, st);
     return parseTrainConfig(text, path);
 }
 

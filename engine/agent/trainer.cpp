@@ -85,16 +85,16 @@ EvalResult Trainer::evaluatePolicy(int episodes, uint64_t seed) {
     return evaluate(*evalEnv_, p, ec);
 }
 
-bool Trainer::saveCheckpoint(std::string& error) {
-    if (!writeCheckpoint(*this, checkpointPath_, error)) return false;
+Status Trainer::saveCheckpoint() {
+    if (Status st = writeCheckpoint(*this, checkpointPath_); !st) return st;
     lastGoodEpisode_ = episode_;
-    return true;
+    return {};
 }
 
-bool Trainer::resume(const std::string& checkpoint, std::string& error) {
-    if (!readCheckpointInto(*this, checkpoint, error)) return false;
+Status Trainer::resume(const std::string& checkpoint) {
+    if (Status st = readCheckpointInto(*this, checkpoint); !st) return st;
     if (checkpoint == checkpointPath_) lastGoodEpisode_ = episode_;  // the file being continued is good
-    return true;
+    return {};
 }
 
 // One run's bookkeeping: the outcome so far, the metrics waiting for the database, the timing.
@@ -120,23 +120,22 @@ TrainOutcome Trainer::run(const TrainHooks& hooks) {
         evaluateAfterEpisode(st, p);
         recordEpisode(st, p, e0);
         if (hooks.progress) hooks.progress(p);
-        std::string err;
         if (episode_ % 10 == 0 && !flushMetrics(st)) return finishRun(st, TrainStatus::Failed, st.out.message);
-        if (episode_ % cfg_.checkpointEvery == 0 && !saveCheckpoint(err)) return finishRun(st, TrainStatus::Failed, err);
+        if (episode_ % cfg_.checkpointEvery == 0)
+            if (Status saved = saveCheckpoint(); !saved) return finishRun(st, TrainStatus::Failed, saved.error);
     }
     return finishRun(st, TrainStatus::Completed, "");
 }
 
 bool Trainer::beginRun(RunState& st) {
-    std::string err;
     st.out.episodes = episode_;
     st.startSteps = totalSteps_;
     st.startEpisode = episode_;
     st.obs.resize(size_t(env_->layout().size()));
     // A checkpoint that cannot be written fails the run before it starts, not after hours.
-    if (!checkOutputWritable(checkpointPath_, err)) {
+    if (Status w = checkOutputWritable(checkpointPath_); !w) {
         st.out.status = TrainStatus::Failed;
-        st.out.message = "cannot write the checkpoint " + checkpointPath_ + ": " + err;
+        st.out.message = "cannot write the checkpoint " + checkpointPath_ + ": " + w.error;
         return false;
     }
     if (!store_) return true;
@@ -277,13 +276,12 @@ bool Trainer::flushMetrics(RunState& st) {
 
 TrainOutcome Trainer::finishRun(RunState& st, TrainStatus status, const std::string& message) {
     TrainOutcome& out = st.out;
-    std::string err;
     out.status = status;
     if (!message.empty()) out.message = message;
-    if (!saveCheckpoint(err)) {
+    if (Status saved = saveCheckpoint(); !saved) {
         // The last write failed: the run did not complete, whatever it was doing.
         out.status = TrainStatus::Failed;
-        if (out.message.empty()) out.message = err;
+        if (out.message.empty()) out.message = saved.error;
         out.message += lastGoodEpisode_ >= 0 ? "; the last good checkpoint, episode " + std::to_string(lastGoodEpisode_) + ", is " + checkpointPath_
                                              : "; no checkpoint was written";
     }

@@ -14,6 +14,7 @@
 #include "agent/ddpg.h"
 #include "agent/replay_buffer.h"
 #include "agent/train_config.h"
+#include "core/error.h"
 #include "agent/train_types.h"
 #include "env/environment.h"
 #include "eval/evaluate.h"
@@ -32,7 +33,7 @@ public:
     ~Trainer();
 
     // Continues a run from a checkpoint (same scenario layout). False with a reason otherwise.
-    bool resume(const std::string& checkpoint, std::string& error);
+    Status resume(const std::string& checkpoint);
 
     TrainOutcome run(const TrainHooks& hooks = {});
     // Changes the episode total (after resume: train on to it); epsilon's schedule stretches with it.
@@ -46,7 +47,7 @@ public:
     // Greedy evaluation of the current actor: success % and the full result.
     EvalResult evaluatePolicy(int episodes, uint64_t seed);
     // Writes the checkpoint now (also done periodically and at the end).
-    bool saveCheckpoint(std::string& error);
+    Status saveCheckpoint();
 
 private:
     friend struct CheckpointIo;
@@ -104,7 +105,7 @@ private:
 
 // The trainer's whole state to a checkpoint file (atomically) and back (agent/checkpoint.h's
 // format; trainer_checkpoint.cpp). A damaged or foreign file is refused with a reason.
-bool writeCheckpoint(Trainer& t, const std::string& path, std::string& error);
-bool readCheckpointInto(Trainer& t, const std::string& path, std::string& error);
+Status writeCheckpoint(Trainer& t, const std::string& path);
+Status readCheckpointInto(Trainer& t, const std::string& path);
 
 }  // namespace seeker

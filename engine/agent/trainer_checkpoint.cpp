@@ -42,7 +42,7 @@ struct CheckpointIo {
         return out;
     }
 
-    static bool write(Trainer& t, const std::string& path, std::string& error) {
+    static Status write(Trainer& t, const std::string& path) {
         DdpgAgent& a = *t.agent_;
         nlohmann::json meta;
         meta["format"] = kCheckpointFormat;
@@ -74,38 +74,33 @@ struct CheckpointIo {
             w.addU8("torch_rng", state.data_ptr<uint8_t>(), size_t(state.numel()));
         }
         const std::string bytes = w.finish(kCheckpointMagic, meta);
-        if (!writeFileAtomic(path, bytes, error)) {
-            error = path + ": " + error;
-            return false;
-        }
-        return true;
+        return writeFileAtomic(path, bytes).at(path);
     }
 
-    static bool read(Trainer& t, const std::string& path, std::string& error) {
+    static Status read(Trainer& t, const std::string& path) {
         BlobFile file;
         std::string bytes;
         nlohmann::json meta;
-        if (!openCheckpoint(path, file, bytes, meta, error)) return false;
+        if (Status st = openCheckpoint(path, file, bytes, meta); !st) return st;
         std::string why;
         TrainConfig cfg;
-        if (!configFromMeta(meta, cfg, why)) {
-            error = path + ": " + why;
-            return false;
-        }
+        if (!configFromMeta(meta, cfg, why)) return Status::failure(path + ": " + why, ErrorKind::Damaged);
         const std::string sig = meta.value("observation_signature", "");
         if (sig != t.env_->layout().signature()) {
-            error = path + ": trained with observation layout '" + sig + "', but this scenario's is '" + t.env_->layout().signature() + "'";
-            return false;
+            return Status::failure(
+                path + ": trained with observation layout '" + sig + "', but this scenario's is '" + t.env_->layout().signature() + "'",
+                ErrorKind::BadInput);
         }
         if (cfg.seed != t.cfg_.seed) {
-            error = path + ": trained with seed " + std::to_string(cfg.seed) + ", and a resumed run keeps its seed (this one was given " +
-                    std::to_string(t.cfg_.seed) + ")";
-            return false;
+            return Status::failure(path + ": trained with seed " + std::to_string(cfg.seed) +
+                                       ", and a resumed run keeps its seed (this one was given " + std::to_string(t.cfg_.seed) + ")",
+                                   ErrorKind::BadInput);
         }
         if (cfg.algorithm != t.cfg_.algorithm || cfg.hiddenLayers != t.cfg_.hiddenLayers || cfg.hiddenUnits != t.cfg_.hiddenUnits ||
             cfg.bufferSize != t.cfg_.bufferSize) {
-            error = path + ": its networks or buffer (algorithm, hidden layers and units, buffer size) differ from this configuration's";
-            return false;
+            return Status::failure(
+                path + ": its networks or buffer (algorithm, hidden layers and units, buffer size) differ from this configuration's",
+                ErrorKind::BadInput);
         }
         // Everything is checked before anything is copied: a refused file leaves the trainer as it was.
         DdpgAgent& a = *t.agent_;
@@ -122,8 +117,7 @@ struct CheckpointIo {
         }
         ok = ok && file.get("torch_rng", BlobType::U8, size_t(rngState.numel()), view, why);
         if (!ok) {
-            error = path + ": damaged checkpoint: " + why;
-            return false;
+            return Status::failure(path + ": damaged checkpoint: " + why, ErrorKind::Damaged);
         }
         std::memcpy(rngState.data_ptr<uint8_t>(), view.data(), view.size());
         const auto& b = meta["buffer"];
@@ -131,8 +125,7 @@ struct CheckpointIo {
         Rng sampler, explore;
         if (size < 0 || size > t.buffer_->capacity() || head < 0 || head >= t.buffer_->capacity() || !rngFromJson(meta["sampler_rng"], sampler) ||
             !rngFromJson(meta["explore_rng"], explore)) {
-            error = path + ": damaged checkpoint: its counters are out of range";
-            return false;
+            return Status::failure(path + ": damaged checkpoint: its counters are out of range", ErrorKind::Damaged);
         }
         // Every header field read (a wrong type throws here, before anything changed).
         const int64_t added = b.value("added", int64_t(size)), updates = meta.value("updates", int64_t(0));
@@ -144,8 +137,7 @@ struct CheckpointIo {
             std::lock_guard<std::mutex> lock(gen.mutex());
             gen.set_state(rngState);
         } catch (const std::exception&) {
-            error = path + ": damaged checkpoint: its random generator state cannot be restored";
-            return false;
+            return Status::failure(path + ": damaged checkpoint: its random generator state cannot be restored", ErrorKind::Damaged);
         }
         for (const FloatArray& f : arrays) {
             file.get(f.name, BlobType::F32, f.count, view, why);
@@ -165,16 +157,16 @@ struct CheckpointIo {
         t.bestEpisode_ = bestEpisode;
         t.bestActor_ = {policy};
         // The run goes on to this configuration's episode count (it may extend the old one).
-        return true;
+        return {};
     }
 };
 
-bool writeCheckpoint(Trainer& t, const std::string& path, std::string& error) { return CheckpointIo::write(t, path, error); }
-bool readCheckpointInto(Trainer& t, const std::string& path, std::string& error) {
+Status writeCheckpoint(Trainer& t, const std::string& path) { return CheckpointIo::write(t, path); }
+Status readCheckpointInto(Trainer& t, const std::string& path) {
     try {
-        return CheckpointIo::read(t, path, error);
+        return CheckpointIo::read(t, path);
     } catch (const nlohmann::json::exception& e) {
-        return malformedHeader(path, e, error);
+        return malformedHeader(path, e);
     }
 }
 

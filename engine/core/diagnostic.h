@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
+
 namespace seeker {
 
 // One problem found in an input, located as precisely as the input allows:
@@ -26,20 +28,32 @@ struct Diagnostic {
     }
 };
 
-// An expected outcome (bad input) is a value, not an exception: OMPL's status style.
+// An expected outcome (bad input) is a value, not an exception: OMPL's status style. kind says
+// what sort of failure it is: bad-input when the content breaks a rule (the diagnostics point at
+// it), the file's own kind (not-found, denied, ...) when it could not be read.
 template <class T> struct Loaded {
     std::optional<T> value;
     std::vector<Diagnostic> errors;
+    ErrorKind kind = ErrorKind::BadInput;  // when !ok()
     bool ok() const { return value.has_value() && errors.empty(); }
+    // The failure as the engine's one error value: every diagnostic's line, and the kind.
+    Status status() const {
+        if (ok()) return {};
+        std::string text;
+        for (const Diagnostic& d : errors) text += (text.empty() ? "" : "\n") + d.str();
+        return Status::failure(text.empty() ? "could not be loaded" : text, kind);
+    }
 };
 
-// A load that failed before parsing (the file could not be read): one diagnostic naming it.
-template <class T> Loaded<T> loadFailure(const std::string& file, const std::string& message) {
+// A load that failed before parsing (the file could not be read): one diagnostic naming it, and
+// the read's kind.
+template <class T> Loaded<T> loadFailure(const std::string& file, const Status& why) {
     Loaded<T> out;
     Diagnostic d;
     d.file = file;
-    d.message = message;
+    d.message = why.error;
     out.errors.push_back(std::move(d));
+    out.kind = why.kind;
     return out;
 }
 

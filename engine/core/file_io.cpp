@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -24,43 +25,47 @@ std::string sizeText(double bytes) {
 namespace {
 // Opens path for reading without blocking and checks it is a regular file within maxBytes; -1
 // with a sentence otherwise.
-int openRegular(const std::string& path, size_t maxBytes, struct stat& st, std::string& error) {
+int openRegular(const std::string& path, size_t maxBytes, struct stat& st, Status& status) {
     // Non-blocking, so a FIFO (or a device) given as input is refused instead of waiting for a writer.
     int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
     if (fd < 0) {
-        error = std::string("cannot open: ") + std::strerror(errno);
+        status = Status::fromErrno("cannot open: ", errno);
         return -1;
     }
     if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
         ::close(fd);
-        error = S_ISDIR(st.st_mode)                          ? "is a directory, not a file"
-                : S_ISFIFO(st.st_mode)                       ? "is a FIFO (named pipe), not a regular file"
-                : S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) ? "is a device, not a regular file"
-                : S_ISSOCK(st.st_mode)                       ? "is a socket, not a regular file"
-                                                             : "not a regular file";
+        status = Status::failure(S_ISDIR(st.st_mode)                          ? "is a directory, not a file"
+                                 : S_ISFIFO(st.st_mode)                       ? "is a FIFO (named pipe), not a regular file"
+                                 : S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) ? "is a device, not a regular file"
+                                 : S_ISSOCK(st.st_mode)                       ? "is a socket, not a regular file"
+                                                                              : "not a regular file",
+                                 ErrorKind::BadInput);
         return -1;
     }
     if (size_t(st.st_size) > maxBytes) {
         ::close(fd);
-        error = "file is " + sizeText(double(st.st_size)) + ", over the " + sizeText(double(maxBytes)) + " limit for this kind of file";
+        status =
+            Status::failure("file is " + sizeText(double(st.st_size)) + ", over the " + sizeText(double(maxBytes)) + " limit for this kind of file",
+                            ErrorKind::BadInput);
         return -1;
     }
     return fd;
 }
 }  // namespace
 
-bool checkRegularFile(const std::string& path, size_t maxBytes, std::string& error) {
+Status checkRegularFile(const std::string& path, size_t maxBytes) {
     struct stat st {};
-    const int fd = openRegular(path, maxBytes, st, error);
-    if (fd < 0) return false;
-    ::close(fd);
-    return true;
+    Status status;
+    const int fd = openRegular(path, maxBytes, st, status);
+    if (fd >= 0) ::close(fd);
+    return status;
 }
 
-bool readFileLimited(const std::string& path, size_t maxBytes, std::string& out, std::string& error) {
+Status readFileLimited(const std::string& path, size_t maxBytes, std::string& out) {
     struct stat st {};
-    const int fd = openRegular(path, maxBytes, st, error);
-    if (fd < 0) return false;
+    Status status;
+    const int fd = openRegular(path, maxBytes, st, status);
+    if (fd < 0) return status;
     out.clear();
     out.resize(size_t(st.st_size));
     size_t got = 0;
@@ -68,32 +73,29 @@ bool readFileLimited(const std::string& path, size_t maxBytes, std::string& out,
         ssize_t n = ::read(fd, &out[got], out.size() - got);
         if (n < 0 && errno == EINTR) continue;
         if (n < 0) {
-            error = std::string("read failed: ") + std::strerror(errno);
+            status = Status::fromErrno("read failed: ", errno);
             ::close(fd);
-            return false;
+            return status;
         }
         if (n == 0) break;
         got += size_t(n);
     }
     out.resize(got);
     ::close(fd);
-    return true;
+    return status;
 }
 
 namespace {
 
-bool writeAll(int fd, const std::string& content, std::string& error) {
+Status writeAll(int fd, const std::string& content) {
     size_t done = 0;
     while (done < content.size()) {
         ssize_t n = ::write(fd, content.data() + done, content.size() - done);
         if (n < 0 && errno == EINTR) continue;
-        if (n < 0) {
-            error = std::string("write failed: ") + std::strerror(errno);
-            return false;
-        }
+        if (n < 0) return Status::fromErrno("write failed: ", errno);
         done += size_t(n);
     }
-    return true;
+    return {};
 }
 
 // Whether the file's mode lets this user write it, without the override root has: Seeker never
@@ -106,61 +108,81 @@ bool writableByMode(const struct stat& st) {
 
 }  // namespace
 
-std::string outputFolderProblem(const std::string& path) {
+Status checkOutputFolder(const std::string& path) {
     const size_t slash = path.rfind('/');
     const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
     struct stat st {};
-    if (::stat(dir.c_str(), &st) != 0) return "its folder " + dir + " cannot be used (" + std::strerror(errno) + ")";
-    if (!S_ISDIR(st.st_mode)) return "its folder " + dir + " is not a folder";
-    if (::faccessat(AT_FDCWD, dir.c_str(), W_OK | X_OK, AT_EACCESS) != 0)
-        return "its folder " + dir + " does not let you create files (" + std::strerror(errno) + ")";
+    if (::stat(dir.c_str(), &st) != 0) {
+        const int err = errno;
+        return Status::failure("its folder " + dir + " cannot be used (" + std::strerror(err) + ")", errnoKind(err));
+    }
+    if (!S_ISDIR(st.st_mode)) return Status::failure("its folder " + dir + " is not a folder", ErrorKind::NotFound);
+    if (::faccessat(AT_FDCWD, dir.c_str(), W_OK | X_OK, AT_EACCESS) != 0) {
+        const int err = errno;
+        return Status::failure("its folder " + dir + " does not let you create files (" + std::strerror(err) + ")", errnoKind(err));
+    }
     if (!writableByMode(st)) {
         char mode[8];
         std::snprintf(mode, sizeof mode, "%04o", unsigned(st.st_mode & 07777));
-        return "its folder " + dir + " is read-only (mode " + mode + "): not written, even with root's rights";
+        return Status::failure("its folder " + dir + " is read-only (mode " + mode + "): not written, even with root's rights", ErrorKind::Denied);
     }
     return {};
 }
 
-bool resolveOutputPath(const std::string& path, std::string& target, unsigned& mode, std::string& error) {
+Status resolveOutputPath(const std::string& path, std::string& target, unsigned& mode) {
     target = path;
     mode = 0644;
     struct stat st {};
-    if (::lstat(path.c_str(), &st) != 0) return true;  // a new file
+    if (::lstat(path.c_str(), &st) != 0) return {};  // a new file
     if (S_ISLNK(st.st_mode)) {
         char* real = ::realpath(path.c_str(), nullptr);
         if (!real) {
-            error = "is a symbolic link to a missing file (" + std::string(std::strerror(errno)) + "): not written";
-            return false;
+            const int err = errno;
+            return Status::failure("is a symbolic link to a missing file (" + std::string(std::strerror(err)) + "): not written", errnoKind(err));
         }
         target = real;
         std::free(real);
-        if (::stat(target.c_str(), &st) != 0) return true;
+        if (::stat(target.c_str(), &st) != 0) return {};
     }
-    if (S_ISDIR(st.st_mode))
-        error = "is a directory: give a file name";
-    else if (S_ISFIFO(st.st_mode))
-        error = "is a FIFO (named pipe): Seeker writes regular files (or - for standard output)";
-    else if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode))
-        error = "is a device: Seeker writes regular files (or - for standard output)";
-    else if (S_ISSOCK(st.st_mode))
-        error = "is a socket: Seeker writes regular files";
-    else if (!S_ISREG(st.st_mode))
-        error = "is not a regular file";
-    else if (!writableByMode(st))
-        error = "is not writable by you (its permissions protect it): not replaced";
-    if (!error.empty()) return false;
+    const char* refusal = S_ISDIR(st.st_mode)    ? "is a directory: give a file name"
+                          : S_ISFIFO(st.st_mode) ? "is a FIFO (named pipe): Seeker writes regular files (or - for standard output)"
+                          : S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) ? "is a device: Seeker writes regular files (or - for standard output)"
+                          : S_ISSOCK(st.st_mode)                       ? "is a socket: Seeker writes regular files"
+                          : !S_ISREG(st.st_mode)                       ? "is not a regular file"
+                                                                       : nullptr;
+    if (refusal) return Status::failure(refusal, ErrorKind::BadInput);
+    if (!writableByMode(st)) return Status::failure("is not writable by you (its permissions protect it): not replaced", ErrorKind::Denied);
     mode = st.st_mode & 07777;
-    return true;
+    return {};
 }
 
-bool checkOutputWritable(const std::string& path, std::string& error) {
-    if (path == "-") return true;
+Status checkOutputWritable(const std::string& path) {
+    if (path == "-") return {};
     std::string target;
     unsigned mode = 0644;
-    if (!resolveOutputPath(path, target, mode, error)) return false;
-    error = outputFolderProblem(target);
-    return error.empty();
+    if (Status st = resolveOutputPath(path, target, mode); !st) return st;
+    return checkOutputFolder(target);
+}
+
+FileLock::~FileLock() { release(); }
+
+void FileLock::release() {
+    if (fd_ >= 0) ::close(fd_);  // closing the descriptor drops the lock
+    fd_ = -1;
+}
+
+Status FileLock::acquire(const std::string& path, const std::string& what) {
+    release();
+    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+    if (fd < 0) return Status::fromErrno(path + ": cannot open the lock file: ", errno);
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+        const int err = errno;
+        ::close(fd);
+        if (err == EWOULDBLOCK) return Status::failure(what + " is in use by another process (" + path + " is locked)", ErrorKind::Busy);
+        return Status::fromErrno(path + ": cannot lock: ", err);
+    }
+    fd_ = fd;
+    return {};
 }
 
 AtomicFile::~AtomicFile() { discard(); }
@@ -173,59 +195,50 @@ void AtomicFile::discard() {
     fd_ = -1;
 }
 
-bool AtomicFile::open(const std::string& path, std::string& error) {
+Status AtomicFile::open(const std::string& path) {
     discard();
     stdout_ = path == "-";
-    if (stdout_) return true;
-    if (!resolveOutputPath(path, target_, mode_, error)) return false;
-    if (error = outputFolderProblem(target_); !error.empty()) return false;
+    if (stdout_) return {};
+    if (Status st = resolveOutputPath(path, target_, mode_); !st) return st;
+    if (Status st = checkOutputFolder(target_); !st) return st;
     tmp_ = target_ + ".tmp-" + std::to_string(::getpid());
     fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0600);
     if (fd_ < 0 && errno == EEXIST) {
         ::unlink(tmp_.c_str());  // left by an earlier process of the same id that died
         fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0600);
     }
-    if (fd_ < 0) {
-        error = "cannot create " + tmp_ + ": " + std::strerror(errno);
-        return false;
-    }
-    return true;
+    if (fd_ < 0) return Status::fromErrno("cannot create " + tmp_ + ": ", errno);
+    return {};
 }
 
-bool AtomicFile::write(const std::string& data, std::string& error) {
-    if (stdout_) return writeAll(STDOUT_FILENO, data, error);
-    if (fd_ < 0) {
-        error = "not open";
-        return false;
-    }
-    if (writeAll(fd_, data, error)) return true;
-    discard();
-    return false;
+Status AtomicFile::write(const std::string& data) {
+    if (stdout_) return writeAll(STDOUT_FILENO, data);
+    if (fd_ < 0) return Status::failure("not open");
+    Status st = writeAll(fd_, data);
+    if (!st) discard();
+    return st;
 }
 
-bool AtomicFile::commit(std::string& error) {
-    if (stdout_) return true;
-    if (fd_ < 0) {
-        error = "not open";
-        return false;
-    }
+Status AtomicFile::commit() {
+    if (stdout_) return {};
+    if (fd_ < 0) return Status::failure("not open");
     ::fchmod(fd_, mode_t(mode_));  // the replaced file's permissions (0644 for a new one)
     if (::fsync(fd_) != 0) {
-        error = std::string("flush to disk failed: ") + std::strerror(errno);
+        Status st = Status::fromErrno("flush to disk failed: ", errno);
         discard();
-        return false;
+        return st;
     }
     const int fd = fd_;
     fd_ = -1;
     if (::close(fd) != 0) {
-        error = std::string("close failed: ") + std::strerror(errno);
+        Status st = Status::fromErrno("close failed: ", errno);
         ::unlink(tmp_.c_str());
-        return false;
+        return st;
     }
     if (::rename(tmp_.c_str(), target_.c_str()) != 0) {
-        error = std::string("cannot replace the file: ") + std::strerror(errno);
+        Status st = Status::fromErrno("cannot replace the file: ", errno);
         ::unlink(tmp_.c_str());
-        return false;
+        return st;
     }
     // Make the rename itself durable.
     std::string dir = target_.find('/') == std::string::npos ? "." : target_.substr(0, target_.rfind('/'));
@@ -235,12 +248,15 @@ bool AtomicFile::commit(std::string& error) {
         ::fsync(dfd);
         ::close(dfd);
     }
-    return true;
+    return {};
 }
 
-bool writeFileAtomic(const std::string& path, const std::string& content, std::string& error) {
+Status writeFileAtomic(const std::string& path, const std::string& content) {
     AtomicFile f;
-    return f.open(path, error) && f.write(content, error) && f.commit(error);
+    Status st = f.open(path);
+    if (st) st = f.write(content);
+    if (st) st = f.commit();
+    return st;
 }
 
 }  // namespace seeker

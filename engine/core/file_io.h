@@ -1,23 +1,27 @@
 #pragma once
+// Reading inputs and writing outputs safely. Every function returns a Status: its sentence says
+// what went wrong without the file's name (callers add it with Status::at), its kind what sort of
+// failure it is (not-found, denied, no-space, read-only, bad-input for a file of the wrong type
+// or size, io).
 #include <string>
+
+#include "core/error.h"
 
 namespace seeker {
 
 // Reads a whole file, refusing anything over maxBytes before reading it.
-// On failure returns false and puts a sentence (without the file name) into error.
-bool readFileLimited(const std::string& path, size_t maxBytes, std::string& out, std::string& error);
+Status readFileLimited(const std::string& path, size_t maxBytes, std::string& out);
 
 // Whether path is a regular file of at most maxBytes, checked without opening it for reading in a
 // way that could block (for inputs read by a stream rather than readFileLimited).
-bool checkRegularFile(const std::string& path, size_t maxBytes, std::string& error);
+Status checkRegularFile(const std::string& path, size_t maxBytes);
 
 // The one writer of every output. "-" is standard output. Otherwise: a symbolic link is followed
 // and its target replaced; a directory, FIFO, device or socket is refused, and so is a file whose
 // permissions do not let this user write it (root's override is not used); the content goes to a
 // temporary file beside the target, flushed to disk, then renamed over it with the replaced
 // file's permissions, so a crash or a full disk mid-write leaves the previous file intact.
-// On failure: false, and a sentence (without the file name) in error.
-bool writeFileAtomic(const std::string& path, const std::string& content, std::string& error);
+Status writeFileAtomic(const std::string& path, const std::string& content);
 
 // writeFileAtomic in pieces, for outputs written as they are produced: open() checks and creates
 // the temporary file, write() appends, commit() flushes and renames it over the target. An
@@ -29,9 +33,9 @@ public:
     ~AtomicFile();
     AtomicFile(const AtomicFile&) = delete;
     AtomicFile& operator=(const AtomicFile&) = delete;
-    bool open(const std::string& path, std::string& error);
-    bool write(const std::string& data, std::string& error);
-    bool commit(std::string& error);
+    Status open(const std::string& path);
+    Status write(const std::string& data);
+    Status commit();
 
 private:
     void discard();
@@ -42,15 +46,33 @@ private:
 };
 
 // Where writeFileAtomic would write path (a symbolic link resolved) and with which permissions;
-// false with a sentence when it would refuse.
-bool resolveOutputPath(const std::string& path, std::string& target, unsigned& mode, std::string& error);
+// a failure when it would refuse.
+Status resolveOutputPath(const std::string& path, std::string& target, unsigned& mode);
 
 // Whether writeFileAtomic could write path now: what resolveOutputPath checks, and that the
 // folder it goes into exists and lets this user create files. For long jobs, before they start.
-bool checkOutputWritable(const std::string& path, std::string& error);
-// Empty when a file may be created in path's folder, else the sentence: a folder that is missing,
+Status checkOutputWritable(const std::string& path);
+// An exclusive advisory lock (flock) on a lock file, held while the object lives. The kernel
+// drops it when the process ends, however it ends, so a killed program never leaves it held.
+// acquire fails with kind busy when another process (or another FileLock) holds it, and names
+// what is locked with `what` ("the sweep's results folder ...").
+class FileLock {
+public:
+    FileLock() = default;
+    ~FileLock();
+    FileLock(const FileLock&) = delete;
+    FileLock& operator=(const FileLock&) = delete;
+    Status acquire(const std::string& path, const std::string& what);
+    bool held() const { return fd_ >= 0; }
+    void release();
+
+private:
+    int fd_ = -1;
+};
+
+// Success when a file may be created in path's folder, else why not: a folder that is missing,
 // not a folder, or not writable by its permissions, root included (Seeker does not use root's
 // override to write where the owner made a folder read-only).
-std::string outputFolderProblem(const std::string& path);
+Status checkOutputFolder(const std::string& path);
 
 }  // namespace seeker

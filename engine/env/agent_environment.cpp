@@ -109,26 +109,27 @@ std::string AgentEnvironment::observationSignature() const {
     return obsKind_ == ObservationKind::Search ? SearchObservationLayout::layout().signature() : env_->layout().signature();
 }
 
-bool AgentEnvironment::reset(uint64_t seed, std::string& error) {
+Status AgentEnvironment::reset(uint64_t seed) {
     ready_ = false;
     if (source_.random) {
+        std::string error;
         auto m = randomMission(*source_.random, source_.options, seed, error);
-        if (!m) return false;
+        if (!m) return Status::failure(error, ErrorKind::BadInput);
         bind(std::move(m));
     }
     env_->reset(seed);
     buildObservation();
     ready_ = int(obs_->size()) == obsSize_;
-    if (!ready_) {
-        error = "episode seed " + std::to_string(seed) + "'s mission has an observation of " + std::to_string(obs_->size()) +
-                " values where the first had " + std::to_string(obsSize_) +
-                " (the paper's observation grows with the targets: use seeker-obs/2 with random missions of several target counts)";
-        return false;
-    }
+    if (!ready_)
+        return Status::failure("episode seed " + std::to_string(seed) + "'s mission has an observation of " + std::to_string(obs_->size()) +
+                                   " values where the first had " + std::to_string(obsSize_) +
+                                   " (the paper's observation grows with the targets: use seeker-obs/2 with random missions of several target "
+                                   "counts)",
+                               ErrorKind::BadInput);
     ++episodes_;
     trace_ = EpisodeTrace{};
     recorder_.begin(*env_, seed, keepTrace_ ? &trace_ : nullptr);
-    return true;
+    return {};
 }
 
 void AgentEnvironment::buildObservation() { obs_ = search_ ? &search_->build() : &env_->observation(); }

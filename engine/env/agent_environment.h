@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "env/rollout.h"
 #include "env/search_observation.h"
 #include "gen/mission_generator.h"
@@ -70,9 +71,9 @@ public:
     std::array<double, 2> actionHigh() const;
     std::string observationSignature() const;
 
-    // A new episode; for a random source first a new mission from the seed. False with the
-    // reason when no mission could be made or its observation is not of this size.
-    bool reset(uint64_t seed, std::string& error);
+    // A new episode; for a random source first a new mission from the seed. A bad-input failure
+    // with the reason when no mission could be made or its observation is not of this size.
+    Status reset(uint64_t seed);
     // One step with the action in this environment's form; both values must be finite (the
     // caller checks: see actionProblem). Only while an episode runs (!done()).
     const StepResult& step(double a0, double a1);

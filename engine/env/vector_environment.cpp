@@ -128,8 +128,8 @@ void VectorEnvironment::copyOut(int i) {
 
 void VectorEnvironment::resetOne(int i, uint64_t seed) {
     const size_t k = size_t(i);
-    errors_[k].clear();
-    if (!envs_[k]->reset(seed, errors_[k])) {
+    errors_[k] = envs_[k]->reset(seed);
+    if (!errors_[k]) {
         ended_[k] = 1;  // tried again at the next step
         return;
     }
@@ -157,33 +157,29 @@ void VectorEnvironment::stepOne(int i) {
 }
 
 namespace {
-bool firstError(const std::vector<std::string>& errors, std::string& error) {
+Status firstError(const std::vector<Status>& errors) {
     for (size_t k = 0; k < errors.size(); ++k)
-        if (!errors[k].empty()) {
-            error = "sub-environment " + std::to_string(k) + ": " + errors[k];
-            return false;
-        }
-    return true;
+        if (!errors[k]) return errors[k].at("sub-environment " + std::to_string(k));
+    return {};
 }
 }  // namespace
 
-bool VectorEnvironment::reset(const std::vector<uint64_t>& seeds, std::string& error) {
-    if (seeds.size() != envs_.size()) {
-        error = "reset needs one seed per sub-environment (" + std::to_string(envs_.size()) + "), not " + std::to_string(seeds.size());
-        return false;
-    }
+Status VectorEnvironment::reset(const std::vector<uint64_t>& seeds) {
+    if (seeds.size() != envs_.size())
+        return Status::failure("reset needs one seed per sub-environment (" + std::to_string(envs_.size()) + "), not " + std::to_string(seeds.size()),
+                               ErrorKind::BadInput);
     std::fill(wasReset_.begin(), wasReset_.end(), 1);
     const std::function<void(int)> job = [&](int i) { resetOne(i, seeds[size_t(i)]); };
     runParts(job);
-    return firstError(errors_, error);
+    return firstError(errors_);
 }
 
-bool VectorEnvironment::step(const double* actions, std::string& error) {
+Status VectorEnvironment::step(const double* actions) {
     actions_ = actions;
     const std::function<void(int)> job = [this](int i) { stepOne(i); };
     runParts(job);
     actions_ = nullptr;
-    return firstError(errors_, error);
+    return firstError(errors_);
 }
 
 }  // namespace seeker

@@ -35,11 +35,12 @@ public:
     AgentEnvironment& at(int i) { return *envs_[size_t(i)]; }
     const AgentEnvironment& at(int i) const { return *envs_[size_t(i)]; }
 
-    // Every sub-environment to a new episode, i with seeds[i]. False with the first reason.
-    bool reset(const std::vector<uint64_t>& seeds, std::string& error);
+    // Every sub-environment to a new episode, i with seeds[i]. The first failure, naming its
+    // sub-environment.
+    Status reset(const std::vector<uint64_t>& seeds);
     // actions: N x 2 row-major in the sub-environments' action form, every value finite
-    // (actionProblem). False with the first reason when a new mission could not be made.
-    bool step(const double* actions, std::string& error);
+    // (actionProblem). The first failure when a new mission could not be made.
+    Status step(const double* actions);
 
     const std::vector<float>& observations() const { return obs_; }
     const std::vector<double>& rewards() const { return rewards_; }
@@ -62,7 +63,7 @@ private:
     std::vector<double> rewards_;
     std::vector<uint8_t> terminated_, truncated_, wasReset_, ended_;
     std::vector<uint64_t> nextSeed_;
-    std::vector<std::string> errors_;
+    std::vector<Status> errors_;
     const double* actions_ = nullptr;
 
     // The pool: a generation counter starts the workers on job_, a count of the parts left ends

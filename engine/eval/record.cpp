@@ -6,15 +6,12 @@
 
 namespace seeker {
 
-bool recordEvaluation(Store& store, const Scenario& s, RunKind kind, uint64_t seed, const std::string& configJson,
-                      const std::vector<EvalResult>& results, int64_t& runId, std::string& error, const std::string& failure) {
+Status recordEvaluation(Store& store, const Scenario& s, RunKind kind, uint64_t seed, const std::string& configJson,
+                        const std::vector<EvalResult>& results, int64_t& runId, const std::string& failure) {
     int64_t scenarioId = 0;
     Status st = store.upsertScenario(s.name, scenarioHash(s), scenarioToText(s), scenarioId);
     if (st) st = store.beginRun(kind, scenarioId, int64_t(seed), configJson, runId);
-    if (!st) {
-        error = st.error;
-        return false;
-    }
+    if (!st) return st;
     for (const auto& r : results) {
         for (size_t k = 0; k < r.episodes.size() && st; ++k) {
             int64_t eid = 0;
@@ -25,16 +22,13 @@ bool recordEvaluation(Store& store, const Scenario& s, RunKind kind, uint64_t se
         }
     }
     if (!st) {
-        error = st.error;
         store.finishRun(runId, RunStatus::Failed, st.error);
-        return false;
+        return st;
     }
     bool cancelled = false;
     for (const auto& r : results) cancelled = cancelled || r.cancelled;
-    st = !failure.empty() ? store.finishRun(runId, RunStatus::Failed, failure)
-                          : store.finishRun(runId, cancelled ? RunStatus::Cancelled : RunStatus::Completed);
-    if (!st) error = st.error;
-    return bool(st);
+    return !failure.empty() ? store.finishRun(runId, RunStatus::Failed, failure)
+                            : store.finishRun(runId, cancelled ? RunStatus::Cancelled : RunStatus::Completed);
 }
 
 }  // namespace seeker

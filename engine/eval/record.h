@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "eval/evaluate.h"
 #include "store/records.h"
 
@@ -18,8 +19,8 @@ constexpr int kStoredTrajectoriesPerPlanner = 20;  // the first episodes of each
 constexpr size_t kMaxStoredTrajectorySteps = 20000;
 
 // failure: why the evaluation did not finish (e.g. its trajectory file could not be written);
-// the run is then stored as failed with it.
-bool recordEvaluation(Store& store, const Scenario& s, RunKind kind, uint64_t seed, const std::string& configJson,
-                      const std::vector<EvalResult>& results, int64_t& runId, std::string& error, const std::string& failure = {});
+// the run is then stored as failed with it. The store's failure when a write fails.
+Status recordEvaluation(Store& store, const Scenario& s, RunKind kind, uint64_t seed, const std::string& configJson,
+                        const std::vector<EvalResult>& results, int64_t& runId, const std::string& failure = {});
 
 }  // namespace seeker

@@ -55,7 +55,7 @@ std::optional<StoredSeedTable> seedTableForRun(const Store& store, int64_t runId
         const auto o = p.find("origin");
         if (o == p.end() || sweepOf(o->second) != sweep || configOf(store, runs, o->second) != config) continue;
         ++t.seeds;
-        std::string err;
+        Status err;
         const auto stored = loadStoredEvaluation(store, r.id, err);
         if (!stored) continue;
         for (const StoredPlanner& sp : stored->planners) {

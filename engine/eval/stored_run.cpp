@@ -26,10 +26,13 @@ BenchmarkTable StoredEvaluation::table() const {
     return t;
 }
 
-std::optional<StoredEvaluation> loadStoredEvaluation(const Store& store, int64_t runId, std::string& error) {
+std::optional<StoredEvaluation> loadStoredEvaluation(const Store& store, int64_t runId, Status& error) {
     std::string err;
     auto run = store.run(runId, &err);
-    if (!run) return error = err.empty() ? "there is no run " + std::to_string(runId) : err, std::nullopt;
+    if (!run)
+        return error = err.empty() ? Status::failure("there is no run " + std::to_string(runId), ErrorKind::NotFound)
+                                   : Status::failure(err, ErrorKind::Io),
+               std::nullopt;
     StoredEvaluation out;
     out.run = *run;
     // The store lists episodes by planner and index; the planners' recorded order is that of

@@ -30,7 +30,7 @@ struct StoredEvaluation {
     BenchmarkTable table() const;
 };
 
-// nullopt with a sentence when there is no such run or the store cannot be read.
-std::optional<StoredEvaluation> loadStoredEvaluation(const Store& store, int64_t runId, std::string& error);
+// nullopt with the failure (not-found: no such run; io: the store cannot be read).
+std::optional<StoredEvaluation> loadStoredEvaluation(const Store& store, int64_t runId, Status& error);
 
 }  // namespace seeker

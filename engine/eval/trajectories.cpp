@@ -78,20 +78,22 @@ std::string trajectoriesToText(const Scenario& s, const std::vector<TrajectoryEp
     return text + kFooter;
 }
 
-bool TrajectoryWriter::open(const std::string& path, const Scenario& s, std::string& error) {
+Status TrajectoryWriter::open(const std::string& path, const Scenario& s) {
     count_ = 0;
-    return file_.open(path, error) && file_.write(headerLine(s), error);
+    Status st = file_.open(path);
+    return st ? file_.write(headerLine(s)) : st;
 }
 
-bool TrajectoryWriter::add(const TrajectoryEpisode& e, std::string& error) {
+Status TrajectoryWriter::add(const TrajectoryEpisode& e) {
     const std::string line = (count_ ? ",\n" : "") + trajectoryEpisodeJson(e).dump();
-    if (!file_.write(line, error)) return false;
-    ++count_;
-    return true;
+    Status st = file_.write(line);
+    if (st) ++count_;
+    return st;
 }
 
-bool TrajectoryWriter::commit(std::string& error) {
-    return file_.write(count_ ? "\n" : "", error) && file_.write(kFooter, error) && file_.commit(error);
+Status TrajectoryWriter::commit() {
+    Status st = file_.write(std::string(count_ ? "\n" : "") + kFooter);
+    return st ? file_.commit() : st;
 }
 
 namespace {
@@ -416,18 +418,18 @@ Loaded<bool> streamTrajectories(std::istream& in, const std::string& label, cons
                                 const TrajectoryEpisodeSink& onEpisode) {
     Loaded<bool> out;
     if (!streamLines(in, label, onScenario, onEpisode, out.errors))
-        return loadFailure<bool>(label, "not in Seeker's line layout (the header line must end with \"episodes\":[)");
+        return loadFailure<bool>(label,
+                                 Status::failure("not in Seeker's line layout (the header line must end with \"episodes\":[)", ErrorKind::BadInput));
     if (out.errors.empty()) out.value = true;
     return out;
 }
 
 Loaded<bool> streamTrajectoriesFile(const std::string& path, const TrajectoryScenarioSink& onScenario, const TrajectoryEpisodeSink& onEpisode) {
     Loaded<bool> out;
-    std::string err;
-    if (!checkRegularFile(path, kMaxStreamedTrajectoryBytes, err)) return loadFailure<bool>(path, err);
+    if (Status st = checkRegularFile(path, kMaxStreamedTrajectoryBytes); !st) return loadFailure<bool>(path, st);
     {
         std::ifstream in(path, std::ios::binary);
-        if (!in) return loadFailure<bool>(path, "cannot open");
+        if (!in) return loadFailure<bool>(path, Status::failure("cannot open", ErrorKind::Io));
         if (streamLines(in, path, onScenario, onEpisode, out.errors)) {
             if (out.errors.empty()) out.value = true;
             return out;
@@ -447,8 +449,8 @@ Loaded<bool> streamTrajectoriesFile(const std::string& path, const TrajectorySce
 }
 
 Loaded<TrajectoryFile> loadTrajectoriesFile(const std::string& path) {
-    std::string text, err;
-    if (!readFileLimited(path, kMaxTrajectoryFileBytes, text, err)) return loadFailure<TrajectoryFile>(path, err);
+    std::string text;
+    if (Status st = readFileLimited(path, kMaxTrajectoryFileBytes, text); !st) return loadFailure<TrajectoryFile>(path, st);
     return parseTrajectories(text, path);
 }
 

@@ -47,9 +47,9 @@ std::string trajectoriesToText(const Scenario& s, const std::vector<TrajectoryEp
 class TrajectoryWriter {
 public:
     // Checks the output (core/file_io.h) and writes the header; nothing replaces path before commit.
-    bool open(const std::string& path, const Scenario& s, std::string& error);
-    bool add(const TrajectoryEpisode& e, std::string& error);
-    bool commit(std::string& error);
+    Status open(const std::string& path, const Scenario& s);
+    Status add(const TrajectoryEpisode& e);
+    Status commit();
     size_t episodes() const { return count_; }
 
 private:

@@ -101,19 +101,19 @@ bool readPixels(GDALDatasetH ds, GeoImage& out, std::string& error) {
 
 }  // namespace
 
-bool readGeoImage(const std::string& path, const GeoTransform* t, GeoImage& out, std::string& error) {
-    if (!checkRegularFile(path, kMaxImageFileBytes, error)) return false;
+Status readGeoImage(const std::string& path, const GeoTransform* t, GeoImage& out) {
+    if (Status st = checkRegularFile(path, kMaxImageFileBytes); !st) return st;
     gdal::registerDrivers();
     gdal::QuietErrors quiet;
     Raster ds{GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr)};
-    bool ok = ds.h != nullptr;
-    if (!ok) error = "GDAL cannot read it as an image: " + lastError();
+    if (!ds.h) return Status::failure("GDAL cannot read it as an image: " + lastError(), ErrorKind::BadInput);
     double gt[6];
-    if (ok && GDALGetGeoTransform(ds.h, gt) != CE_None) {
-        error = "the image has no georeferencing: give a GeoTIFF, or a PNG/JPEG with its world file (.pgw, .jgw or .wld) beside it";
-        ok = false;
-    }
-    return ok && placeCorners(ds.h, gt, t, out, error) && readPixels(ds.h, out, error);
+    if (GDALGetGeoTransform(ds.h, gt) != CE_None)
+        return Status::failure("the image has no georeferencing: give a GeoTIFF, or a PNG/JPEG with its world file (.pgw, .jgw or .wld) beside it",
+                               ErrorKind::BadInput);
+    std::string error;
+    if (!placeCorners(ds.h, gt, t, out, error) || !readPixels(ds.h, out, error)) return Status::failure(error, ErrorKind::BadInput);
+    return {};
 }
 
 }  // namespace seeker

@@ -24,6 +24,6 @@ constexpr int kMaxGeoImageSide = 4096;
 // Reads path. With a CRS the image is placed through WGS 84 and t (required then: a map without a
 // geo-reference cannot place it); without one, its world-file coordinates are taken as map units.
 // False with a sentence when the file cannot be read or placed.
-bool readGeoImage(const std::string& path, const GeoTransform* t, GeoImage& out, std::string& error);
+Status readGeoImage(const std::string& path, const GeoTransform* t, GeoImage& out);
 
 }  // namespace seeker

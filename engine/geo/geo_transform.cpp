@@ -37,10 +37,11 @@ struct GeoTransform::Proj {
     }
 };
 
-std::unique_ptr<GeoTransform> GeoTransform::make(const GeoReference& g, std::string& error) {
+std::unique_ptr<GeoTransform> GeoTransform::make(const GeoReference& g, Status& error) {
     if (!(std::isfinite(g.latitude) && std::fabs(g.latitude) <= 85.0 && std::isfinite(g.longitude) && std::fabs(g.longitude) <= 180.0 &&
           std::isfinite(g.metresPerUnit) && g.metresPerUnit > 0 && std::isfinite(g.xAxisBearing))) {
-        error = "the geo-reference is out of range (latitude within +-85, longitude within +-180, metres per unit > 0)";
+        error = Status::failure("the geo-reference is out of range (latitude within +-85, longitude within +-180, metres per unit > 0)",
+                                ErrorKind::BadInput);
         return nullptr;
     }
     std::unique_ptr<GeoTransform> t(new GeoTransform);
@@ -48,22 +49,23 @@ std::unique_ptr<GeoTransform> GeoTransform::make(const GeoReference& g, std::str
     t->proj_ = std::make_unique<Proj>();
     t->proj_->ctx = proj_context_create();
     if (!t->proj_->ctx) {
-        error = "PROJ could not start";
+        error = Status::failure("PROJ could not start", ErrorKind::Internal);
         return nullptr;
     }
     proj_log_level(t->proj_->ctx, PJ_LOG_NONE);
     const std::string local = localProjString(g);
     PJ* raw = proj_create_crs_to_crs(t->proj_->ctx, "EPSG:4326", local.c_str(), nullptr);
     if (!raw) {
-        error = std::string("PROJ cannot transform WGS 84 to ") + local + ": " +
-                proj_context_errno_string(t->proj_->ctx, proj_context_errno(t->proj_->ctx));
+        error = Status::failure(std::string("PROJ cannot transform WGS 84 to ") + local + ": " +
+                                    proj_context_errno_string(t->proj_->ctx, proj_context_errno(t->proj_->ctx)),
+                                ErrorKind::Unsupported);
         return nullptr;
     }
     // Longitude first, latitude second, whatever EPSG:4326's axis order.
     t->proj_->pj = proj_normalize_for_visualization(t->proj_->ctx, raw);
     proj_destroy(raw);
     if (!t->proj_->pj) {
-        error = "PROJ cannot normalise the axis order of WGS 84";
+        error = Status::failure("PROJ cannot normalise the axis order of WGS 84", ErrorKind::Internal);
         return nullptr;
     }
     return t;

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "core/error.h"
 #include "core/vec.h"
 #include "scenario/scenario.h"
 
@@ -29,7 +30,7 @@ std::string localProjString(const GeoReference& g);
 class GeoTransform {
 public:
     // Fails (with the reason) when PROJ cannot build the transformation.
-    static std::unique_ptr<GeoTransform> make(const GeoReference& g, std::string& error);
+    static std::unique_ptr<GeoTransform> make(const GeoReference& g, Status& error);
     ~GeoTransform();
     GeoTransform(const GeoTransform&) = delete;
     GeoTransform& operator=(const GeoTransform&) = delete;

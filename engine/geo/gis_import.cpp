@@ -304,9 +304,8 @@ bool pickLayers(Context& c, GDALDatasetH ds, std::vector<std::pair<OGRLayerH, st
 }
 
 bool readFeatures(Context& c, std::vector<RawFeature>& out) {
-    std::string err;
-    if (!checkRegularFile(c.file, kMaxGisFileBytes, err)) {
-        c.fail("", err);
+    if (Status st = checkRegularFile(c.file, kMaxGisFileBytes); !st) {
+        c.fail("", st.error);
         return false;
     }
     if (!checkShapefileParts(c)) return false;
@@ -354,10 +353,10 @@ std::optional<GeoReference> chooseReference(Context& c, const std::vector<RawFea
         }
     g.latitude = minLat;
     g.longitude = minLon;
-    std::string err;
+    Status err;
     auto t = GeoTransform::make(g, err);
     if (!t) {
-        c.fail("", "the data lies where Seeker cannot place a map (" + err + ")");
+        c.fail("", "the data lies where Seeker cannot place a map (" + err.error + ")");
         return std::nullopt;
     }
     Vec2 lo(1e300, 1e300);
@@ -575,10 +574,10 @@ GisImport importGis(const std::string& path, const GisImportOptions& options) {
     if (!readFeatures(c, raw)) return out;
     const auto ref = chooseReference(c, raw);
     if (!ref) return out;
-    std::string err;
+    Status err;
     const auto t = GeoTransform::make(*ref, err);
     if (!t) {
-        c.fail("", err);
+        c.fail("", err.error);
         return out;
     }
     const auto fs = toMap(c, *t, raw);
@@ -600,15 +599,12 @@ GisImport importGis(const std::string& path, const GisImportOptions& options) {
     return out;
 }
 
-bool listGisLayers(const std::string& path, std::vector<GisLayerInfo>& layers, std::string& error) {
-    if (!checkRegularFile(path, kMaxGisFileBytes, error)) return false;
+Status listGisLayers(const std::string& path, std::vector<GisLayerInfo>& layers) {
+    if (Status st = checkRegularFile(path, kMaxGisFileBytes); !st) return st;
     gdal::registerDrivers();
     gdal::QuietErrors quiet;
     DatasetHandle ds{GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr)};
-    if (!ds.h) {
-        error = "GDAL cannot read it as GIS data: " + gdalReason();
-        return false;
-    }
+    if (!ds.h) return Status::failure("GDAL cannot read it as GIS data: " + gdalReason(), ErrorKind::BadInput);
     for (int i = 0; i < GDALDatasetGetLayerCount(ds.h); ++i) {
         OGRLayerH l = GDALDatasetGetLayer(ds.h, i);
         GisLayerInfo info;
@@ -620,7 +616,7 @@ bool listGisLayers(const std::string& path, std::vector<GisLayerInfo>& layers, s
         info.crs = n ? n : "none";
         layers.push_back(info);
     }
-    return true;
+    return {};
 }
 
 }  // namespace seeker

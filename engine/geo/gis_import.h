@@ -57,6 +57,6 @@ struct GisLayerInfo {
     std::string name, geometry, crs;
     int64_t features = 0;
 };
-bool listGisLayers(const std::string& path, std::vector<GisLayerInfo>& layers, std::string& error);
+Status listGisLayers(const std::string& path, std::vector<GisLayerInfo>& layers);
 
 }  // namespace seeker

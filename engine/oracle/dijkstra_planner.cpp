@@ -35,7 +35,12 @@ DijkstraPlanner::DijkstraPlanner(const Environment& env, DijkstraConfig cfg)
     : env_(env),
       cfg_(budgeted(env.scenario(), cfg)),
       grid_(env.world(), cfg_.gridCell, env.scenario().uav.bodyRadius + cfg_.safetyMargin),
-      range_(std::max(0.0, env.detector().visitDistance() - cfg.rangeSlack)) {}
+      range_(std::max(0.0, env.detector().visitDistance() - cfg.rangeSlack)) {
+    const double cells = double(grid_.nx()) * double(grid_.ny());
+    while (cfg_.exactOrder && cfg_.maxExactTargets > 1 &&
+           double(cfg_.maxExactTargets) * std::ldexp(1.0, cfg_.maxExactTargets) * cells > DijkstraConfig::kMaxExactWork)
+        --cfg_.maxExactTargets;
+}
 
 std::string DijkstraPlanner::notice() const {
     if (cfg_.gridCell <= DijkstraConfig{}.gridCell) return {};

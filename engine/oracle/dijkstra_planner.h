@@ -24,6 +24,10 @@ struct DijkstraConfig {
     // The grid's budget: on worlds where gridCell would give more cells, the cell grows to fit
     // (and the margin with it); 4 million cells of 0.5 units cover 1 000 x 1 000.
     static constexpr double kMaxCells = 4.0e6;
+    // The exact order's budget: its dynamic programme runs up to H 2^H grid searches, so H is
+    // lowered until H 2^H x cells fits (on 0.5-unit cells: 8 targets up to 120 x 120 units, 7 on
+    // a 165 x 165 field, 4 on 500 x 500); beyond, the order is greedy and the name says so.
+    static constexpr double kMaxExactWork = 1.25e8;
 };
 
 // Earliest intercept of one target from a start: step and the cell to be at.

@@ -36,10 +36,12 @@ std::vector<std::pair<double, double>> spans(const Area& a, double y) {
 
 }  // namespace
 
-std::vector<Vec2> lawnmowerWaypoints(const Area& area, double spacing, const Vec2& from) {
+std::vector<Vec2> lawnmowerWaypoints(const Area& area, double spacing, const Vec2& from, int maxLanes) {
     const Aabb b = area.bounds();
     const double h = b.hi.y() - b.lo.y();
-    const int lanes = std::max(1, int(std::ceil(h / spacing)));
+    // In doubles first: h / spacing can exceed any int for a tiny sensor.
+    const double wanted = spacing > 0 ? std::ceil(h / spacing) : double(maxLanes);
+    const int lanes = int(std::clamp(wanted, 1.0, double(std::max(1, std::min(maxLanes, kMaxLawnmowerLanes)))));
     const double step = h / lanes;
     std::vector<std::vector<Vec2>> rows;
     for (int l = 0; l < lanes; ++l) {
@@ -157,15 +159,24 @@ std::vector<Waypoint> noWaits(const std::vector<Vec2>& pts) {
 
 std::vector<Waypoint> LawnmowerPlanner::pattern() { return noWaits(lawnmowerPattern(k_.scenario(), trackSpacing(k_.scenario()), k_.uav())); }
 
+namespace {
+// How many lanes the UAV can reach within its episode: going from one lane to the next costs at
+// least the spacing, so lanes past budget / spacing are never flown. More than that spread wider.
+int reachableLanes(const Scenario& s, double spacing) {
+    const double budget = std::min(double(s.episode.maxSteps) * s.uav.maxStep, s.uav.endurance);  // endurance: infinite when unlimited
+    return int(std::min(double(kMaxLawnmowerLanes), std::floor(budget / std::max(spacing, 1e-12)) + 2.0));
+}
+}  // namespace
+
 std::vector<Vec2> lawnmowerPattern(const Scenario& s, double spacing, const Vec2& from) {
-    std::vector<Vec2> pts = lawnmowerWaypoints(s.targets.prior, spacing, from);
+    std::vector<Vec2> pts = lawnmowerWaypoints(s.targets.prior, spacing, from, reachableLanes(s, spacing));
     const Area goal =
         s.goal.isArea
             ? s.goal.area
             : Area::rect(
                   (s.goal.mean - Vec2::Constant(3 * s.goal.sigma + s.targets.formation.radius + 1)).cwiseMax(Vec2(0, 0)),
                   (s.goal.mean + Vec2::Constant(3 * s.goal.sigma + s.targets.formation.radius + 1)).cwiseMin(Vec2(s.world.width, s.world.height)));
-    const std::vector<Vec2> g = lawnmowerWaypoints(goal, spacing, pts.empty() ? from : pts.back());
+    const std::vector<Vec2> g = lawnmowerWaypoints(goal, spacing, pts.empty() ? from : pts.back(), reachableLanes(s, spacing));
     pts.insert(pts.end(), g.begin(), g.end());
     return pts;
 }

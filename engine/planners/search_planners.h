@@ -26,8 +26,10 @@ struct Waypoint {
 };
 
 // Boustrophedon lanes over an area (horizontal, `spacing` apart, inset by half of it), the
-// order starting at the corner nearest `from`.
-std::vector<Vec2> lawnmowerWaypoints(const Area& area, double spacing, const Vec2& from);
+// order starting at the corner nearest `from`. At most maxLanes lanes: a sensor too small for
+// the area spreads them wider (memory and time stay bounded for any sensor the validator takes).
+constexpr int kMaxLawnmowerLanes = 100000;
+std::vector<Vec2> lawnmowerWaypoints(const Area& area, double spacing, const Vec2& from, int maxLanes = kMaxLawnmowerLanes);
 // The expanding square from `centre` (legs s, s, 2s, 2s, ...) until it encloses `bounds`.
 std::vector<Vec2> expandingSquareWaypoints(const Vec2& centre, double spacing, const Aabb& bounds);
 
@@ -91,7 +93,9 @@ protected:
 };
 
 // The lawnmower's pattern: the prior's lanes, then the goal area's (for a Gaussian goal, the
-// box of its 3-sigma disc and the formation ring).
+// box of its 3-sigma disc and the formation ring). No more lanes than the UAV can reach within
+// its episode (T steps of its longest move, or its endurance, over the spacing): a sensor too
+// small for the area gets fewer, wider lanes instead of millions it could never fly.
 std::vector<Vec2> lawnmowerPattern(const Scenario& s, double spacing, const Vec2& from);
 
 class BeliefGreedyPlanner : public Policy {

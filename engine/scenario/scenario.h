@@ -49,6 +49,11 @@ struct ScenarioLimits {
     static constexpr int maxSteps = 100000;
     static constexpr int maxRays = 360;
     static constexpr size_t maxRouteGridCells = 4'000'000;
+    // A geo-referenced map's ground extent (width or height x metres_per_unit): a transverse
+    // Mercator about the map's origin places it within centimetres up to here, and far beyond
+    // it PROJ gives no finite position at all.
+    static constexpr double maxGeoExtentMetres = 500000.0;
+    static constexpr double maxGeoLatitudeReach = 89.0;  // no corner of the map within 1 degree of a pole
 };
 
 struct WorldConfig {
@@ -217,7 +222,8 @@ struct SensingConfig {
     double dRef = 2.0;  // probabilistic: p = 1 - exp(-D / d_ref)
     template <class V> void fields(V& v) {
         v.num("k", k, Range::positive(1e6), "confidence scale: D = k / max(d, d0)^4");
-        v.num("d0", d0, Range::positive(1000), "distance below which D saturates");
+        // D(0) = k / d0^4 stays below 1e18 (k up to 1e6): rewards that sum D cannot overflow.
+        v.num("d0", d0, Range::closed(1e-3, 1000), "distance below which D saturates");
         v.num("fo_radius", foRadius, Range::positive(10000), "field of observation radius r");
         v.num("d_min", dMin, Range::positive(), "confidence at which a target counts as visited");
         v.choice("occlusion", occlusion, {{"none", Occlusion::None}, {"block", Occlusion::Block}, {"attenuate", Occlusion::Attenuate}},
@@ -244,10 +250,12 @@ struct RewardConfig {
     template <class V> void fields(V& v) {
         v.choice("variant", variant, {{"paper", RewardVariant::Paper}, {"shaped", RewardVariant::Shaped}},
                  "paper: eq. 11-12 only; shaped: adds progress and visit terms");
-        v.num("chi", chi, Range::nonNegative(), "penalty for an obstacle hit (chi)");
-        v.num("boundary_factor", boundaryFactor, Range::nonNegative(), "boundary penalty as a multiple of chi");
-        v.num("progress_weight", progressWeight, Range::nonNegative(), "shaped: reward per unit of progress");
-        v.num("visit_bonus", visitBonus, Range::nonNegative(), "shaped: reward per target visited");
+        // Bounded so that no step's reward, nor T = 100 000 steps of them, overflows (a penalty
+        // of 1e308 made every reward -inf and the training "diverged at update 1").
+        v.num("chi", chi, Range::nonNegative(1e6), "penalty for an obstacle hit (chi)");
+        v.num("boundary_factor", boundaryFactor, Range::nonNegative(1e3), "boundary penalty as a multiple of chi");
+        v.num("progress_weight", progressWeight, Range::nonNegative(1e6), "shaped: reward per unit of progress");
+        v.num("visit_bonus", visitBonus, Range::nonNegative(1e6), "shaped: reward per target visited");
     }
 };
 

@@ -206,8 +206,8 @@ Loaded<Scenario> parseScenario(std::string_view text, const std::string& label, 
 }
 
 Loaded<Scenario> loadScenarioFile(const std::string& path, ScenarioChecks checks) {
-    std::string text, err;
-    if (!readFileLimited(path, kMaxScenarioFileBytes, text, err)) return loadFailure<Scenario>(path, err);
+    std::string text;
+    if (Status st = readFileLimited(path, kMaxScenarioFileBytes, text); !st) return loadFailure<Scenario>(path, st);
     return parseScenario(text, path, checks);
 }
 
@@ -315,13 +315,7 @@ std::string prettyJson(const ojson& j) {
 
 std::string scenarioToText(const Scenario& s) { return prettyJson(scenarioToJson(s)); }
 
-bool saveScenarioFile(const std::string& path, const Scenario& s, std::string& error) {
-    if (!writeFileAtomic(path, scenarioToText(s), error)) {
-        error = path + ": " + error;
-        return false;
-    }
-    return true;
-}
+Status saveScenarioFile(const std::string& path, const Scenario& s) { return writeFileAtomic(path, scenarioToText(s)).at(path); }
 
 std::string obstaclesToText(const std::vector<Obstacle>& obstacles) {
     Scenario s;

@@ -31,7 +31,8 @@ nlohmann::ordered_json scenarioToJson(const Scenario& s);
 // Pretty text: objects indented, arrays without objects on one line.
 std::string scenarioToText(const Scenario& s);
 std::string prettyJson(const nlohmann::ordered_json& j);
-bool saveScenarioFile(const std::string& path, const Scenario& s, std::string& error);
+// Writes s to path (core/file_io.h's writer); the failure's sentence names path.
+Status saveScenarioFile(const std::string& path, const Scenario& s);
 
 // A list of obstacles on its own ("format": "seeker-obstacles"), for the clipboard and for
 // import: each obstacle read and checked as in a scenario file.

@@ -91,6 +91,29 @@ void checkText(const std::string& text, const char* path, bool multiline, std::v
 }
 }  // namespace
 
+namespace {
+// A geo-referenced map must lie where its flight plans can be written: within the extent a
+// local projection places (every exported coordinate finite) and clear of the poles.
+void checkGeoExtent(const Scenario& s, std::vector<Diagnostic>& errs) {
+    if (!s.geo || !(s.geo->metresPerUnit > 0) || !(s.world.width > 0) || !(s.world.height > 0)) return;
+    const double w = s.world.width * s.geo->metresPerUnit, h = s.world.height * s.geo->metresPerUnit;
+    if (std::max(w, h) > ScenarioLimits::maxGeoExtentMetres) {
+        char km[96];
+        std::snprintf(km, sizeof km, "%.1f x %.1f km", w / 1000.0, h / 1000.0);
+        add(errs, "geo.metres_per_unit",
+            "the map spans " + std::string(km) + " on the ground (world x metres_per_unit); Seeker places maps of up to " +
+                fmtNumber(ScenarioLimits::maxGeoExtentMetres / 1000.0) + " km a side",
+            "world");
+        return;
+    }
+    const double reach = std::hypot(w, h) / 111320.0;  // degrees of latitude the map can reach from its origin
+    if (std::fabs(s.geo->latitude) + reach > ScenarioLimits::maxGeoLatitudeReach)
+        add(errs, "geo.latitude",
+            "the map reaches within a degree of a pole (latitude " + fmtNumber(s.geo->latitude) + " and up to " +
+                fmtNumber(std::round(reach * 10.0) / 10.0) + " degrees of map): its flight plans cannot be placed there");
+}
+}  // namespace
+
 std::vector<Diagnostic> validateDraft(const Scenario& s) {
     std::vector<Diagnostic> errs = validateFieldRanges(s);
     checkText(s.name, "name", false, errs);
@@ -98,6 +121,7 @@ std::vector<Diagnostic> validateDraft(const Scenario& s) {
     if (s.obstacles.size() > ScenarioLimits::maxObstacles)
         add(errs, "obstacles", "more than " + std::to_string(ScenarioLimits::maxObstacles) + " obstacles");
     for (size_t i = 0; i < s.obstacles.size() && i < ScenarioLimits::maxObstacles; ++i) checkObstacle(s.obstacles[i], i, errs);
+    checkGeoExtent(s, errs);
     return errs;
 }
 

@@ -323,22 +323,23 @@ std::string Store::defaultPath() {
     return std::string(home && *home ? home : ".") + "/.local/share/seeker/seeker.db";
 }
 
-std::unique_ptr<Store> Store::open(const std::string& path, Mode mode, std::string& error) {
-    auto failWith = [&](sqlite3* db, const std::string& why) -> std::unique_ptr<Store> {
-        error = path + ": " + why;
+std::unique_ptr<Store> Store::open(const std::string& path, Mode mode, Status& error) {
+    auto failWith = [&](sqlite3* db, const std::string& why, ErrorKind kind) -> std::unique_ptr<Store> {
+        error = Status::failure(path + ": " + why, kind);
         if (db) sqlite3_close_v2(db);  // _v2: a statement still open in this scope is finalised after
         return nullptr;
     };
     struct stat st {};
     const bool exists = ::stat(path.c_str(), &st) == 0;
-    if (mode == Mode::ReadOnly && !exists) return failWith(nullptr, "no database here");
-    if (exists && S_ISDIR(st.st_mode)) return failWith(nullptr, "is a directory, not a database file");
+    if (mode == Mode::ReadOnly && !exists) return failWith(nullptr, "no database here", ErrorKind::NotFound);
+    if (exists && S_ISDIR(st.st_mode)) return failWith(nullptr, "is a directory, not a database file", ErrorKind::BadInput);
     // A FIFO, device or socket is refused before SQLite opens it (opening a FIFO waits for a writer).
-    if (std::string why; exists && !S_ISREG(st.st_mode) && !checkRegularFile(path, size_t(-1), why)) return failWith(nullptr, why);
-    if (mode == Mode::ReadWrite && !makeParentDirs(path)) return failWith(nullptr, "cannot create its directory");
+    if (Status why = exists && !S_ISREG(st.st_mode) ? checkRegularFile(path, size_t(-1)) : Status{}; !why)
+        return failWith(nullptr, why.error, why.kind);
+    if (mode == Mode::ReadWrite && !makeParentDirs(path)) return failWith(nullptr, "cannot create its directory", ErrorKind::Denied);
     // Recording needs the folder (the journal lives beside the file): a read-only one is refused, root included.
-    if (std::string why = mode == Mode::ReadWrite ? outputFolderProblem(path) : std::string(); !why.empty())
-        return failWith(nullptr, "the database is read-only here: " + why + "; cannot record runs");
+    if (Status why = mode == Mode::ReadWrite ? checkOutputFolder(path) : Status{}; !why)
+        return failWith(nullptr, "the database is read-only here: " + why.error + "; cannot record runs", ErrorKind::ReadOnly);
     sqlite3* db = nullptr;
     int flags = (mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) | SQLITE_OPEN_NOMUTEX;
     // Reading in a folder this user may not write: SQLite could not create the journal's shared
@@ -350,36 +351,38 @@ std::unique_ptr<Store> Store::open(const std::string& path, Mode mode, std::stri
         flags |= SQLITE_OPEN_URI;
     }
     int rc = sqlite3_open_v2(name.c_str(), &db, flags, nullptr);
-    if (rc != SQLITE_OK) return failWith(db, explain(db, rc));
+    if (rc != SQLITE_OK) return failWith(db, explain(db, rc), errorKindOf(rc));
     sqlite3_extended_result_codes(db, 1);
     sqlite3_busy_timeout(db, 5000);
     if (mode == Mode::ReadWrite && sqlite3_db_readonly(db, "main") == 1)
-        return failWith(db, "the database is read-only (no permission to write it or its folder): cannot record runs");
+        return failWith(db, "the database is read-only (no permission to write it or its folder): cannot record runs", ErrorKind::ReadOnly);
     {
         Stmt q(db, "PRAGMA quick_check");
-        if (!q.ok()) return failWith(db, explain(db, sqlite3_errcode(db)));
+        if (!q.ok()) return failWith(db, explain(db, sqlite3_errcode(db)), errorKindOf(sqlite3_errcode(db)));
         rc = q.step();
-        if (rc != SQLITE_ROW) return failWith(db, explain(db, rc));
+        if (rc != SQLITE_ROW) return failWith(db, explain(db, rc), errorKindOf(rc));
         const std::string verdict = q.text(0);
-        if (verdict != "ok") return failWith(db, "the database is damaged (quick_check: " + verdict + ")");
+        if (verdict != "ok") return failWith(db, "the database is damaged (quick_check: " + verdict + ")", ErrorKind::Damaged);
     }
     // Another program's database is refused before anything in it changes.
-    if (std::string why = foreignDatabase(db); !why.empty()) return failWith(db, why + ": not opened, not changed");
+    if (std::string why = foreignDatabase(db); !why.empty()) return failWith(db, why + ": not opened, not changed", ErrorKind::BadInput);
     std::unique_ptr<Store> s(new Store(db, path, mode));
     if (Status fk = s->exec("PRAGMA foreign_keys = ON"); !fk) {
-        error = fk.error;
+        error = fk;
         return nullptr;
     }
     const int version = s->schemaVersion();
     if (version > kSchemaVersion) {
-        error = path + ": made by a newer Seeker (schema version " + std::to_string(version) + "; this Seeker knows up to " +
-                std::to_string(kSchemaVersion) + "): not opened, not changed";
+        error = Status::failure(path + ": made by a newer Seeker (schema version " + std::to_string(version) + "; this Seeker knows up to " +
+                                    std::to_string(kSchemaVersion) + "): not opened, not changed",
+                                ErrorKind::Unsupported);
         return nullptr;
     }
     if (mode == Mode::ReadOnly) {
         if (version < kSchemaVersion) {
-            error = path + ": schema version " + std::to_string(version) + " is older than this Seeker's (" + std::to_string(kSchemaVersion) +
-                    "); open it once for writing to upgrade it";
+            error = Status::failure(path + ": schema version " + std::to_string(version) + " is older than this Seeker's (" +
+                                        std::to_string(kSchemaVersion) + "); open it once for writing to upgrade it",
+                                    ErrorKind::Unsupported);
             return nullptr;
         }
         return s;
@@ -387,7 +390,7 @@ std::unique_ptr<Store> Store::open(const std::string& path, Mode mode, std::stri
     {
         Stmt wal(db, "PRAGMA journal_mode = WAL");
         if (wal.step() != SQLITE_ROW) {
-            error = path + ": cannot switch to WAL journaling: " + explain(db, wal.rc());
+            error = Status::failure(path + ": cannot switch to WAL journaling: " + explain(db, wal.rc()), errorKindOf(wal.rc()));
             return nullptr;
         }
     }
@@ -405,12 +408,12 @@ std::unique_ptr<Store> Store::open(const std::string& path, Mode mode, std::stri
             return s->exec(("PRAGMA user_version = " + std::to_string(v + 1)).c_str());
         });
         if (!m) {
-            error = path + ": cannot upgrade the schema to version " + std::to_string(v + 1) + ": " + m.error;
+            error = Status::failure(path + ": cannot upgrade the schema to version " + std::to_string(v + 1) + ": " + m.error, m.kind);
             return nullptr;
         }
     }
     if (Status fk = s->exec("PRAGMA foreign_keys = ON"); !fk) {
-        error = path + ": " + fk.error;
+        error = fk.at(path);
         return nullptr;
     }
     // Runs left "running" by a process on this machine that no longer exists were interrupted.
@@ -625,11 +628,11 @@ Status Store::mergeRunsFrom(const std::string& otherPath, const std::string& tag
     runsMerged = 0;
     alreadyMerged = false;
     if (mode_ != Mode::ReadWrite) return Status::failure(path_ + " is open read-only", ErrorKind::ReadOnly);
-    std::string err;
     {
         // The other database checked as any database is: readable, intact, this schema.
+        Status err;
         auto other = Store::open(otherPath, Mode::ReadOnly, err);
-        if (!other) return Status::failure(err, ErrorKind::BadInput);
+        if (!other) return err;
         if (other->schemaVersion() != kSchemaVersion)
             return Status::failure(otherPath + " has schema version " + std::to_string(other->schemaVersion()) + ", this Seeker " +
                                        std::to_string(kSchemaVersion) + ": open it with this Seeker first",

@@ -73,8 +73,8 @@ public:
 
     // Opens (creating it and its directory in ReadWrite mode), checks it (quick_check),
     // migrates it, and marks runs whose process died as interrupted. nullptr with a message
-    // naming the file when it cannot.
-    static std::unique_ptr<Store> open(const std::string& path, Mode mode, std::string& error);
+    // naming the file, and its kind, when it cannot.
+    static std::unique_ptr<Store> open(const std::string& path, Mode mode, Status& error);
 
     ~Store();
     Store(const Store&) = delete;

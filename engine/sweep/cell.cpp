@@ -40,7 +40,8 @@ void noteAttempt(const SweepSpec& spec, const SweepCell& cell) {
         << isoNow() << " pid " << getpid() << " host " << host << (job ? std::string(" slurm ") + job + "_" + (task ? task : "") : "") << "\n";
 }
 
-// Earlier attempts' temporary folders of this cell (killed tasks) are removed.
+// Earlier attempts' temporary folders of this cell are removed. Called with the cell's lock
+// held: their owners held it too, so they are gone (killed tasks).
 void removeStaleWork(const SweepSpec& spec, const SweepCell& cell) {
     std::error_code ec;
     const std::string prefix = ".tmp-" + cell.key + "-";
@@ -56,11 +57,12 @@ ojson metricsJson(const EvalResult& r) {
 }
 
 // The trained policy and the sweep's planners on the same evaluation seeds, recorded as one run.
-bool compareCell(const SweepSpec& spec, const SweepCell& cell, const std::string& work, Store& store, ojson& planners, std::string& error) {
+Status compareCell(const SweepSpec& spec, const SweepCell& cell, const std::string& work, Store& store, ojson& planners) {
     const Scenario& s = spec.scenarios[cell.scenario];
     Environment env(s);
-    auto policy = makeTrainedPolicy(work + "/policy.ckpt", env, error);
-    if (!policy) return false;
+    Status st;
+    auto policy = makeTrainedPolicy(work + "/policy.ckpt", env, st);
+    if (!policy) return st;
     EvalConfig ec;
     ec.episodes = spec.evaluation.episodes;
     ec.seed = spec.evaluation.seed;
@@ -75,7 +77,26 @@ bool compareCell(const SweepSpec& spec, const SweepCell& cell, const std::string
     for (const auto& r : results) planners.push_back(metricsJson(r));
     const ojson config = {{"sweep", spec.name}, {"cell", cell.key}, {"episodes", ec.episodes}, {"seed", ec.seed}};
     int64_t runId = 0;
-    return recordEvaluation(store, s, RunKind::Compare, ec.seed, config.dump(), results, runId, error);
+    return recordEvaluation(store, s, RunKind::Compare, ec.seed, config.dump(), results, runId);
+}
+
+// A cell folder whose done.json cannot be read (a disk that filled, a hand edit) is moved aside
+// so the cell can run again; what it held stays for inspection.
+Status setAsideDamaged(const SweepSpec& spec, const SweepCell& cell) {
+    CellResult r;
+    const Status st = readCellResult(spec, cell, r);
+    if (st.kind != ErrorKind::Damaged) return {};
+    const std::string dir = cellDirectory(spec, cell);
+    std::error_code ec;
+    for (int n = 1; n < 1000; ++n) {
+        const std::string aside = dir + ".damaged-" + std::to_string(n);
+        if (fs::exists(aside, ec)) continue;
+        fs::rename(dir, aside, ec);
+        if (ec) return Status::failure(dir + ": cannot move the damaged cell aside: " + ec.message(), errnoKind(ec.value()));
+        std::ofstream(cellAttemptsFile(spec, cell), std::ios::app) << isoNow() << " moved aside to " << aside << ": " << st.error << "\n";
+        return {};
+    }
+    return Status::failure(dir + ": 999 damaged copies are already set aside", ErrorKind::NoSpace);
 }
 
 // The database's record of where the checkpoint is follows the folder to its final name.
@@ -97,29 +118,38 @@ void retargetPaths(const std::string& db, const std::string& from, const std::st
 
 }  // namespace
 
-bool runSweepCell(const SweepSpec& spec, const SweepCell& cell, std::string& error, const std::function<bool()>& cancel) {
-    if (cellFinished(spec, cell)) return true;
+Status runSweepCell(const SweepSpec& spec, const SweepCell& cell, const std::function<bool()>& cancel) {
+    if (cellFinished(spec, cell)) return {};
     std::error_code ec;
     fs::create_directories(spec.resultsDir + "/cells", ec);
-    if (ec) return error = spec.resultsDir + "/cells: " + ec.message(), false;
+    if (ec) return Status::failure(spec.resultsDir + "/cells: " + ec.message(), errnoKind(ec.value()));
+    FileLock lock;
+    if (Status st = lock.acquire(cellLockFile(spec, cell), "cell " + cell.key); !st) return st;
+    if (cellFinished(spec, cell)) return {};  // finished by the process that held the lock
+    if (Status st = setAsideDamaged(spec, cell); !st) return st;
     noteAttempt(spec, cell);
     removeStaleWork(spec, cell);
     const std::string work = spec.resultsDir + "/cells/.tmp-" + cell.key + "-" + std::to_string(getpid());
     fs::create_directories(work, ec);
-    if (ec) return error = work + ": " + ec.message(), false;
+    if (ec) return Status::failure(work + ": " + ec.message(), errnoKind(ec.value()));
     const auto t0 = std::chrono::steady_clock::now();
     ojson planners;
     double trainSeconds = 0;
     {
-        auto store = Store::open(work + "/cell.db", Store::Mode::ReadWrite, error);
-        if (!store) return false;
+        Status opened;
+        auto store = Store::open(work + "/cell.db", Store::Mode::ReadWrite, opened);
+        if (!store) return opened;
         TrainingSession trainer(spec.scenarios[cell.scenario], cell.train, work + "/policy.ckpt", store.get());
         TrainHooks hooks;
         hooks.cancel = cancel;
         const TrainOutcome o = trainer.run(hooks);
-        if (o.status != TrainStatus::Completed) return error = std::string("training ") + trainStatusName(o.status) + ": " + o.message, false;
+        if (o.status != TrainStatus::Completed)
+            return Status::failure(std::string("training ") + trainStatusName(o.status) + ": " + o.message,
+                                   o.status == TrainStatus::Cancelled  ? ErrorKind::Cancelled
+                                   : o.status == TrainStatus::Diverged ? ErrorKind::BadInput  // the configuration diverges
+                                                                       : ErrorKind::Io);      // its checkpoint or database
         trainSeconds = o.wallSeconds;
-        if (!compareCell(spec, cell, work, *store, planners, error)) return false;
+        if (Status st = compareCell(spec, cell, work, *store, planners); !st) return st;
     }
     const double evalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - trainSeconds;
     const std::string dir = cellDirectory(spec, cell);
@@ -134,15 +164,14 @@ bool runSweepCell(const SweepSpec& spec, const SweepCell& cell, std::string& err
                         {"train_seconds", trainSeconds},
                         {"eval_seconds", evalSeconds},
                         {"planners", planners}};
-    if (!writeFileAtomic(work + "/done.json", done.dump(1) + "\n", error)) return false;
-    // The cell appears whole or not at all; a cell finished meanwhile by another attempt stays.
+    if (Status st = writeFileAtomic(work + "/done.json", done.dump(1) + "\n"); !st) return st.at(work + "/done.json");
+    // The cell appears whole or not at all.
     fs::rename(work, dir, ec);
     if (ec) {
         fs::remove_all(work);
-        if (cellFinished(spec, cell)) return true;
-        return error = dir + ": " + ec.message(), false;
+        return Status::failure(dir + ": " + ec.message(), errnoKind(ec.value()));
     }
-    return true;
+    return {};
 }
 
 }  // namespace seeker

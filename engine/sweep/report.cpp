@@ -42,8 +42,10 @@ SweepReport sweepReport(const SweepSpec& spec, const std::vector<SweepCell>& cel
     double train = 0, total = 0;
     for (const auto& c : cells) {
         CellResult r;
-        std::string err;
-        if (!readCellResult(spec, c, r, err)) continue;
+        if (Status st = readCellResult(spec, c, r); !st) {
+            if (st.kind == ErrorKind::Damaged) rep.damaged.push_back(st.error);
+            continue;
+        }
         ++rep.cellsDone;
         train += r.trainSeconds;
         total += r.trainSeconds + r.evalSeconds;
@@ -89,8 +91,14 @@ std::string sweepReportMarkdown(const SweepReport& r) {
       << fmt(r.cellSecondsMean, 0) << " s on average (training " << fmt(r.trainSecondsMean, 0) << " s).\n\n"
       << "Over training seeds, each a cell's mean over its evaluation episodes: mean [95 % bootstrap CI of the mean] / median / IQM "
          "(percentile bootstrap, "
-      << kBootstrapResamples << " resamples, seed " << kBootstrapSeed << ").\n\n"
-      << "| scenario | configuration | planner | seeds | found-all % | success % | steps | path | hits |\n|---|---|---|---|---|---|---|---|---|\n";
+      << kBootstrapResamples << " resamples, seed " << kBootstrapSeed << ").\n\n";
+    if (!r.damaged.empty()) {
+        o << r.damaged.size() << " damaged cell" << (r.damaged.size() > 1 ? "s are" : " is")
+          << " left out (`sweep run` moves a damaged cell aside and runs it again):\n\n";
+        for (const auto& d : r.damaged) o << "- " << d << "\n";
+        o << "\n";
+    }
+    o << "| scenario | configuration | planner | seeds | found-all % | success % | steps | path | hits |\n|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& row : r.rows)
         o << "| " << row.scenario << " | " << (row.overrides.empty() ? "base" : row.overrides) << " | " << row.planner << " | " << row.foundAll.n
           << " | " << cell(row.foundAll, 1) << " | " << cell(row.success, 1) << " | " << cell(row.steps, 2) << " | " << cell(row.path, 2) << " | "
@@ -120,6 +128,7 @@ nlohmann::ordered_json sweepReportJson(const SweepReport& r) {
     j["sweep"] = r.name;
     j["cells_done"] = r.cellsDone;
     j["cells_total"] = r.cellsTotal;
+    j["cells_damaged"] = r.damaged;
     j["cell_seconds_mean"] = finite(r.cellSecondsMean);
     j["train_seconds_mean"] = finite(r.trainSecondsMean);
     j["bootstrap"] = {{"resamples", kBootstrapResamples}, {"seed", kBootstrapSeed}};

@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "core/file_io.h"
@@ -229,8 +230,8 @@ std::vector<TrainConfig> parseConfigs(Reader& r, const SweepSpec& s, bool fromGr
 
 Loaded<SweepSpec> loadSweepFile(const std::string& path) {
     Loaded<SweepSpec> out;
-    std::string text, err;
-    if (!readFileLimited(path, 1u << 20, text, err)) return loadFailure<SweepSpec>(path, err);
+    std::string text;
+    if (Status st = readFileLimited(path, 1u << 20, text); !st) return loadFailure<SweepSpec>(path, st);
     JsonDocument doc;
     Diagnostic syntax;
     if (!parseJson(text, doc, syntax)) {
@@ -320,35 +321,65 @@ std::string cellDoneFile(const SweepSpec& spec, const SweepCell& cell) { return 
 std::string cellDatabase(const SweepSpec& spec, const SweepCell& cell) { return cellDirectory(spec, cell) + "/cell.db"; }
 std::string cellAttemptsFile(const SweepSpec& spec, const SweepCell& cell) { return spec.resultsDir + "/cells/" + cell.key + ".attempts"; }
 
+std::string cellLockFile(const SweepSpec& spec, const SweepCell& cell) { return spec.resultsDir + "/cells/" + cell.key + ".lock"; }
+
 bool cellFinished(const SweepSpec& spec, const SweepCell& cell) {
     CellResult r;
-    std::string err;
-    return readCellResult(spec, cell, r, err);
+    return bool(readCellResult(spec, cell, r));
 }
 
-bool readCellResult(const SweepSpec& spec, const SweepCell& cell, CellResult& out, std::string& error) {
-    std::string text;
-    if (!readFileLimited(cellDoneFile(spec, cell), 1u << 20, text, error)) return false;
-    const json j = json::parse(text, nullptr, false);
-    if (j.is_discarded() || !j.is_object() || j.value("key", "") != cell.key || !j.contains("planners") || !j["planners"].is_array()) {
-        error = cellDoneFile(spec, cell) + " is not this cell's result";
-        return false;
-    }
-    out.key = cell.key;
-    out.trainSeconds = j.value("train_seconds", 0.0);
-    out.evalSeconds = j.value("eval_seconds", 0.0);
-    out.planners.clear();
-    for (const auto& p : j["planners"]) {
-        CellMetrics m;
-        m.planner = p.value("planner", "");
-        m.foundAll = p.value("found_all", 0.0);
-        m.success = p.value("success", 0.0);
-        m.steps = p.value("steps", 0.0);
-        m.path = p.value("path", 0.0);
-        m.hits = p.value("hits", 0.0);
-        out.planners.push_back(m);
-    }
+namespace {
+// A metric of done.json: a finite number (optional ones default to 0); false otherwise.
+bool finiteField(const json& j, const char* key, double& out, bool required) {
+    const auto it = j.find(key);
+    if (it == j.end()) return out = 0.0, !required;
+    if (!it->is_number() || !std::isfinite(it->get<double>())) return false;
+    out = it->get<double>();
     return true;
+}
+}  // namespace
+
+Status readCellResult(const SweepSpec& spec, const SweepCell& cell, CellResult& out) {
+    const std::string file = cellDoneFile(spec, cell);
+    std::error_code ec;
+    if (!fs::exists(cellDirectory(spec, cell), ec)) return Status::failure("cell " + cell.key + " has not finished", ErrorKind::NotFound);
+    std::string text;
+    if (Status st = readFileLimited(file, 1u << 20, text); !st)
+        return Status::failure(file + ": " + st.error + " (the cell's folder is there, its result is not)", ErrorKind::Damaged);
+    const json j = json::parse(text, nullptr, false);
+    auto damaged = [&](const std::string& why) { return Status::failure(file + ": " + why, ErrorKind::Damaged); };
+    if (j.is_discarded() || !j.is_object()) return damaged("not JSON (cut short or overwritten?)");
+    const auto key = j.find("key");
+    if (key == j.end() || !key->is_string() || *key != cell.key) return damaged("not this cell's result (its key is not " + cell.key + ")");
+    const auto planners = j.find("planners");
+    if (planners == j.end() || !planners->is_array() || planners->empty()) return damaged("it lists no planner's metrics");
+    CellResult r;
+    r.key = cell.key;
+    if (!finiteField(j, "train_seconds", r.trainSeconds, false) || !finiteField(j, "eval_seconds", r.evalSeconds, false))
+        return damaged("train_seconds and eval_seconds must be finite numbers");
+    for (size_t k = 0; k < planners->size(); ++k) {
+        const json& p = (*planners)[k];
+        const std::string where = "planners[" + std::to_string(k) + "]";
+        if (!p.is_object() || !p.contains("planner") || !p["planner"].is_string()) return damaged(where + " names no planner");
+        CellMetrics m;
+        m.planner = p["planner"].get<std::string>();
+        for (auto [name, field] : {std::pair<const char*, double*>{"found_all", &m.foundAll},
+                                   {"success", &m.success},
+                                   {"steps", &m.steps},
+                                   {"path", &m.path},
+                                   {"hits", &m.hits}})
+            if (!finiteField(p, name, *field, true)) return damaged(where + "." + name + " must be a finite number");
+        r.planners.push_back(m);
+    }
+    out = std::move(r);
+    return {};
+}
+
+Status lockSweepResults(const SweepSpec& spec, FileLock& lock) {
+    std::error_code ec;
+    fs::create_directories(spec.resultsDir, ec);
+    if (ec) return Status::failure(spec.resultsDir + ": " + ec.message(), errnoKind(ec.value()));
+    return lock.acquire(spec.resultsDir + "/.sweep-run.lock", "the sweep's results folder " + spec.resultsDir);
 }
 
 }  // namespace seeker

@@ -14,6 +14,7 @@
 
 #include "agent/train_config.h"
 #include "core/diagnostic.h"
+#include "core/file_io.h"
 #include "scenario/scenario.h"
 
 namespace seeker {
@@ -60,12 +61,20 @@ std::string cellDirectory(const SweepSpec& spec, const SweepCell& cell);
 std::string cellDoneFile(const SweepSpec& spec, const SweepCell& cell);      // <dir>/done.json
 std::string cellDatabase(const SweepSpec& spec, const SweepCell& cell);      // <dir>/cell.db
 std::string cellAttemptsFile(const SweepSpec& spec, const SweepCell& cell);  // beside the folder: one line per attempt
+std::string cellLockFile(const SweepSpec& spec, const SweepCell& cell);      // beside the folder: held while a process runs it
 bool cellFinished(const SweepSpec& spec, const SweepCell& cell);
 
 // One cell run to its end: the training (its checkpoint and database in a temporary folder),
 // the comparison on the evaluation seeds, done.json, then the folder renamed into place.
-// False with the reason (the cell's folder is then not there: the cell is pending again).
-bool runSweepCell(const SweepSpec& spec, const SweepCell& cell, std::string& error, const std::function<bool()>& cancel = {});
+// The cell's lock is held throughout, so no two processes run one cell and an earlier attempt's
+// temporary folder is removed only when its owner is gone; a cell another process is running
+// now is refused with kind busy. A folder left damaged (its done.json unreadable) is moved aside
+// to KEY.damaged-N, kept for inspection, and the cell runs again. On failure the reason, and
+// the cell's folder is not there: the cell is pending again.
+Status runSweepCell(const SweepSpec& spec, const SweepCell& cell, const std::function<bool()>& cancel = {});
+// The results folder's lock (RESULTS/.sweep-run.lock) for one local runner at a time: busy
+// when another `sweep run` uses the folder (a cluster's array tasks take only their cells' locks).
+Status lockSweepResults(const SweepSpec& spec, FileLock& lock);
 
 // The metrics a finished cell reports per planner ("ddpg" for the trained policy).
 struct CellMetrics {
@@ -77,7 +86,9 @@ struct CellResult {
     double trainSeconds = 0, evalSeconds = 0;
     std::vector<CellMetrics> planners;
 };
-bool readCellResult(const SweepSpec& spec, const SweepCell& cell, CellResult& out, std::string& error);
+// The finished cell's result: not-found while it has not finished; damaged, naming its done.json
+// and what is wrong (not JSON, another cell's, a metric that is not a finite number).
+Status readCellResult(const SweepSpec& spec, const SweepCell& cell, CellResult& out);
 
 }  // namespace seeker
 
@@ -102,6 +113,7 @@ struct SweepReport {
     double trainSecondsMean = 0, cellSecondsMean = 0;
     std::vector<SweepRow> rows;
     std::vector<SweepImprovement> improvements;
+    std::vector<std::string> damaged;  // "FILE: what is wrong", one per damaged cell (skipped)
 };
 SweepReport sweepReport(const SweepSpec& spec, const std::vector<SweepCell>& cells);
 // The report as Markdown tables (mean [95 % CI], median, IQM per metric), with how it was made.

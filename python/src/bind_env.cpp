@@ -82,8 +82,7 @@ public:
     }
 
     pyb::tuple reset(uint64_t seed) {
-        std::string error;
-        if (!env_.reset(seed, error)) throw EngineError{error};
+        if (Status st = env_.reset(seed); !st) throw EngineError{st};
         return pyb::make_tuple(observation(), info(nullptr));
     }
 
@@ -184,8 +183,7 @@ public:
         const double* a = table.data();
         const long long rows = table.shape(0);
         pyb::gil_scoped_release release;
-        std::string error;
-        if (!env_.reset(seed, error)) throw EngineError{error};
+        if (Status st = env_.reset(seed); !st) throw EngineError{st};
         long long steps = 0;
         const auto t0 = std::chrono::steady_clock::now();
         double elapsed = 0;
@@ -193,7 +191,8 @@ public:
             for (int k = 0; k < 1000; ++k) {
                 const long long row = (steps + k) % rows;
                 const StepResult& r = env_.step(a[2 * row], a[2 * row + 1]);
-                if ((r.terminated || r.truncated) && !env_.reset(++seed, error)) throw EngineError{error};
+                if (r.terminated || r.truncated)
+                    if (Status st = env_.reset(++seed); !st) throw EngineError{st};
             }
             steps += 1000;
             elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -228,13 +227,12 @@ public:
     int size() const { return vec_->size(); }
 
     pyb::tuple reset(const std::vector<uint64_t>& seeds, bool copy, pyb::object self) {
-        std::string error;
-        bool ok;
+        Status st;
         {
             pyb::gil_scoped_release release;
-            ok = vec_->reset(seeds, error);
+            st = vec_->reset(seeds);
         }
-        if (!ok) throw EngineError{error};
+        if (!st) throw EngineError{st};
         return pyb::make_tuple(observations(copy, self), info(false));
     }
 
@@ -249,13 +247,12 @@ public:
             if (!why.empty()) throw pyb::value_error("sub-environment " + std::to_string(i) + ": " + why);
         }
         std::copy(a, a + 2 * n, actions_.begin());
-        std::string error;
-        bool ok;
+        Status st;
         {
             pyb::gil_scoped_release release;
-            ok = vec_->step(actions_.data(), error);
+            st = vec_->step(actions_.data());
         }
-        if (!ok) throw EngineError{error};
+        if (!st) throw EngineError{st};
         pyb::array_t<bool> term(n), trunc(n);
         for (pyb::ssize_t i = 0; i < n; ++i) {
             term.mutable_data()[i] = vec_->terminations()[size_t(i)] != 0;
@@ -370,7 +367,7 @@ void bindEnvironments(pyb::module_& m) {
             [](const RandomMissionFamily& f, uint64_t episodeSeed) {
                 std::string error;
                 if (auto s = generateMission(f.configFor(episodeSeed), &error)) return std::move(*s);
-                throw EngineError{error};
+                throw EngineError{error, ErrorKind::BadInput};
             },
             pyb::arg("episode_seed"), "The mission an episode of this seed flies (its first try).")
         .def("__repr__", [](const RandomMissionFamily& f) {

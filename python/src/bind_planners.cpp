@@ -69,7 +69,7 @@ std::unique_ptr<Policy> plannerOrThrow(const std::string& name, const Environmen
 }
 
 std::unique_ptr<Policy> policyOrThrow(const std::string& path, const Environment& env) {
-    std::string error;
+    Status error;
     auto p = makeTrainedPolicy(path, env, error);
     if (!p) throw EngineError{error};
     return p;

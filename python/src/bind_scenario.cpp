@@ -22,6 +22,7 @@ void raiseScenarioFailure(const ScenarioFailure& f) {
     }
     pyb::object e = pyb::reinterpret_borrow<pyb::object>(gScenarioError)(f.message);
     e.attr("diagnostics") = pyb::cast(f.diagnostics);
+    e.attr("kind") = errorKindName(f.kind);
     e.attr("file") = f.file.empty() ? pyb::none() : pyb::object(pyb::str(f.file));
     PyErr_SetObject(gScenarioError, e.ptr());
 }
@@ -42,7 +43,9 @@ void registerErrors(pyb::module_& m) {
         } catch (const ScenarioFailure& f) {
             raiseScenarioFailure(f);
         } catch (const EngineError& e) {
-            PyErr_SetString(gSeekerError, e.message.c_str());
+            pyb::object x = pyb::reinterpret_borrow<pyb::object>(gSeekerError)(e.message);
+            x.attr("kind") = errorKindName(e.kind);
+            PyErr_SetObject(gSeekerError, x.ptr());
         }
     });
 }
@@ -88,6 +91,7 @@ Scenario loadScenarioOrThrow(const std::string& path) {
     if (r.ok()) return std::move(*r.value);
     ScenarioFailure f;
     f.file = path;
+    f.kind = r.kind;
     struct stat st {};
     f.missing = ::stat(path.c_str(), &st) != 0 && errno == ENOENT;
     for (const Diagnostic& d : r.errors) f.diagnostics.push_back(d.str());
@@ -140,7 +144,7 @@ Scenario generateOrThrow(int level, uint64_t seed, int targets, double worldSize
     c.worldSize = worldSize;
     std::string error;
     std::optional<Scenario> s = generateMission(c, &error);
-    if (!s) throw EngineError{"no mission for seed " + std::to_string(seed) + ": " + error};
+    if (!s) throw EngineError{"no mission for seed " + std::to_string(seed) + ": " + error, ErrorKind::BadInput};
     return std::move(*s);
 }
 }  // namespace
@@ -163,8 +167,7 @@ void bindScenario(pyb::module_& m) {
             "save",
             [](const Scenario& s, const pyb::object& path) {
                 const std::string p = pyb::module_::import("os").attr("fspath")(path).cast<std::string>();
-                std::string error;
-                if (!saveScenarioFile(p, s, error)) throw EngineError{error};
+                if (Status st = saveScenarioFile(p, s); !st) throw EngineError{st};
             },
             pyb::arg("path"), "Writes the scenario file (atomically; the folder must exist).")
         .def("__repr__", [](const Scenario& s) {

@@ -22,20 +22,20 @@ class StoreHandle {
 public:
     explicit StoreHandle(const std::optional<std::string>& path) {
         const std::string p = path ? *path : Store::defaultPath();
-        std::string error;
+        Status error;
         store_ = Store::open(p, Store::Mode::ReadOnly, error);
         if (!store_) throw EngineError{error};
     }
 
     Store& s() {
-        if (!store_) throw EngineError{"the store is closed"};
+        if (!store_) throw EngineError{"the store is closed", ErrorKind::BadInput};
         return *store_;
     }
 
     pyb::list runs() {
         std::string error;
         const auto rs = s().runs(&error);
-        if (!error.empty()) throw EngineError{error};
+        if (!error.empty()) throw EngineError{error, ErrorKind::Io};
         pyb::list out;
         for (const RunRecord& r : rs) out.append(runDict(r));
         return out;
@@ -44,7 +44,7 @@ public:
     RunRecord runOrThrow(int64_t id) {
         std::string error;
         auto r = s().run(id, &error);
-        if (!error.empty()) throw EngineError{error};
+        if (!error.empty()) throw EngineError{error, ErrorKind::Io};
         if (!r) throw pyb::key_error("there is no run " + std::to_string(id) + " in " + s().path());
         return *r;
     }
@@ -78,9 +78,9 @@ public:
     Scenario scenario(int64_t runId) {
         const RunRecord r = runOrThrow(runId);
         auto text = s().scenarioContent(r.scenarioId);
-        if (!text) throw EngineError{"run " + std::to_string(runId) + " has no stored scenario"};
+        if (!text) throw EngineError{"run " + std::to_string(runId) + " has no stored scenario", ErrorKind::NotFound};
         Loaded<Scenario> l = parseScenario(*text, "run " + std::to_string(runId));
-        if (!l.ok()) throw EngineError{l.errors.empty() ? "the stored scenario is not valid" : l.errors.front().str()};
+        if (!l.ok()) throw EngineError{l.errors.empty() ? "the stored scenario is not valid" : l.errors.front().str(), ErrorKind::Damaged};
         return *l.value;
     }
 

@@ -9,6 +9,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "core/error.h"
 #include "scenario/scenario.h"
 
 namespace seeker {
@@ -20,18 +21,23 @@ namespace seeker::py {
 namespace pyb = pybind11;
 
 // seeker.SeekerError (a RuntimeError) and seeker.ScenarioError (a SeekerError and a ValueError,
-// its `diagnostics` the engine's FILE:LINE:COL lines), made once by registerErrors.
+// its `diagnostics` the engine's FILE:LINE:COL lines), made once by registerErrors. Both carry
+// `kind`, the engine's ErrorKind name ("not-found", "damaged", "busy", ...: core/error.h).
 void registerErrors(pyb::module_& m);
 
-// Raised as seeker.SeekerError with the engine's sentence.
+// Raised as seeker.SeekerError with the engine's sentence and kind.
 struct EngineError {
     std::string message;
+    ErrorKind kind = ErrorKind::Internal;
+    EngineError(std::string m, ErrorKind k) : message(std::move(m)), kind(k) {}
+    explicit EngineError(const Status& s) : message(s.error), kind(s.kind) {}
 };
 // Raised as seeker.ScenarioError (or FileNotFoundError when the file does not exist).
 struct ScenarioFailure {
     std::string message;
     std::vector<std::string> diagnostics;
     std::string file;
+    ErrorKind kind = ErrorKind::BadInput;
     bool missing = false;
 };
 

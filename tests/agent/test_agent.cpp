@@ -230,8 +230,8 @@ TEST(Checkpoint, RoundTripBitForBitAndResumeContinuesTheSameRun) {
     h.cancel = [&] { return stop; };
     EXPECT_EQ(first.run(h).status, TrainStatus::Cancelled);
     Trainer resumed(s, full, d.path + "/resumed.ckpt");
-    std::string err;
-    ASSERT_TRUE(resumed.resume(d.path + "/half.ckpt", err)) << err;
+    const Status resumedOk = resumed.resume(d.path + "/half.ckpt");
+    ASSERT_TRUE(resumedOk) << resumedOk;
     EXPECT_EQ(resumed.episodesDone(), 10);
     EXPECT_TRUE(torch::equal(resumed.agent().actor().flat(), first.agent().actor().flat()));
     EXPECT_TRUE(torch::equal(resumed.agent().critic().flat(), first.agent().critic().flat()));
@@ -249,16 +249,21 @@ TEST(Checkpoint, PolicyLoadsAndRefusesAMismatchedLayout) {
     TempDir d;
     Trainer t(loadShipped("env1.json"), smallConfig(10), d.path + "/p.ckpt");
     t.run();
-    std::string err;
+    Status err;
     Environment same(loadShipped("env2.json"));  // 3 targets, 16 rays: same layout, another map
     EXPECT_TRUE(makeTrainedPolicy(d.path + "/p.ckpt", same, err)) << err;
     Environment other(loadShipped("env3-targets-5.json"));
     EXPECT_FALSE(makeTrainedPolicy(d.path + "/p.ckpt", other, err));
-    EXPECT_NE(err.find("targets:3x9"), std::string::npos) << err;
-    EXPECT_NE(err.find("targets:5x9"), std::string::npos) << err;
+    EXPECT_NE(err.error.find("targets:3x9"), std::string::npos) << err;
+    EXPECT_NE(err.error.find("targets:5x9"), std::string::npos) << err;
+    EXPECT_EQ(err.kind, ErrorKind::BadInput) << err;
+    EXPECT_FALSE(makeTrainedPolicy(d.path + "/missing.ckpt", same, err));
+    EXPECT_EQ(err.kind, ErrorKind::NotFound) << err;
     Trainer wrong(loadShipped("env3-targets-5.json"), smallConfig(10), d.path + "/w.ckpt");
-    EXPECT_FALSE(wrong.resume(d.path + "/p.ckpt", err));
-    EXPECT_NE(err.find("observation layout"), std::string::npos);
+    err = wrong.resume(d.path + "/p.ckpt");
+    EXPECT_FALSE(err);
+    EXPECT_NE(err.error.find("observation layout"), std::string::npos);
+    EXPECT_EQ(err.kind, ErrorKind::BadInput) << err;
 }
 
 TEST(Checkpoint, DamagedAndForeignFilesAreRefused) {
@@ -273,26 +278,29 @@ TEST(Checkpoint, DamagedAndForeignFilesAreRefused) {
         return d.path + "/" + name;
     };
     Environment env(loadShipped("env1.json"));
-    std::string err;
+    Status err;
     for (size_t cut : {size_t(0), size_t(10), good.size() / 3, good.size() / 2, good.size() - 100}) {
         EXPECT_FALSE(makeTrainedPolicy(write("cut.ckpt", good.substr(0, cut)), env, err)) << cut;
-        EXPECT_NE(err.find("cut.ckpt"), std::string::npos);
+        EXPECT_NE(err.error.find("cut.ckpt"), std::string::npos);
+        EXPECT_EQ(err.kind, cut < 8 ? ErrorKind::BadInput : ErrorKind::Damaged) << err;
     }
     EXPECT_FALSE(makeTrainedPolicy(write("scenario.ckpt", "{\"format\": \"seeker-scenario\"}"), env, err));
-    EXPECT_NE(err.find("not a Seeker checkpoint"), std::string::npos);
+    EXPECT_NE(err.error.find("not a Seeker checkpoint"), std::string::npos);
+    EXPECT_EQ(err.kind, ErrorKind::BadInput) << err;
     std::string flipped = good;
     for (size_t k = 200; k < flipped.size(); k += 997) flipped[k] = char(flipped[k] ^ 0x5A);
     EXPECT_FALSE(makeTrainedPolicy(write("flipped.ckpt", flipped), env, err));
-    EXPECT_NE(err.find("fails its checksum"), std::string::npos) << err;
+    EXPECT_NE(err.error.find("fails its checksum"), std::string::npos) << err;
+    EXPECT_EQ(err.kind, ErrorKind::Damaged) << err;
     // A LibTorch archive (what PyTorch and LibTorch save) is refused unread.
     torch::serialize::OutputArchive ar;
     ar.write("weights", torch::ones({3}));
     ar.save_to(d.path + "/foreign.ckpt");
     EXPECT_FALSE(makeTrainedPolicy(d.path + "/foreign.ckpt", env, err));
-    EXPECT_NE(err.find("not a Seeker checkpoint (a LibTorch/PyTorch archive"), std::string::npos) << err;
+    EXPECT_NE(err.error.find("not a Seeker checkpoint (a LibTorch/PyTorch archive"), std::string::npos) << err;
     // Bytes added at the end, or an array cut short, are found.
     EXPECT_FALSE(makeTrainedPolicy(write("longer.ckpt", good + "x"), env, err));
-    EXPECT_NE(err.find("beyond its last array"), std::string::npos) << err;
+    EXPECT_NE(err.error.find("beyond its last array"), std::string::npos) << err;
 }
 
 // Trains with the disk full (no file may grow past 4 KB) from the given episode on.
@@ -317,11 +325,11 @@ TEST(Checkpoint, DiskFullFailsTheRunAndKeepsTheLastGoodCheckpoint) {
     EXPECT_NE(o.message.find("write failed"), std::string::npos) << o.message;
     EXPECT_NE(o.message.find("the last good checkpoint, episode 5"), std::string::npos) << o.message;
     // The checkpoint of episode 5 is whole: it loads and a new run resumes from it.
-    std::string err;
+    Status err;
     Environment env(loadShipped("env1.json"));
     EXPECT_TRUE(makeTrainedPolicy(path, env, err)) << err;
     Trainer again(loadShipped("env1.json"), smallConfig(20), d.path + "/again.ckpt");
-    ASSERT_TRUE(again.resume(path, err)) << err;
+    ASSERT_TRUE((err = again.resume(path))) << err;
     EXPECT_EQ(again.episodesDone(), 5);
     int files = 0;
     for (const auto& e : std::filesystem::directory_iterator(d.path))
@@ -363,8 +371,8 @@ TEST(Checkpoint, AFailedFinalCheckpointFailsTheRunAndNamesTheLastGoodOne) {
     EXPECT_NE(o.message.find("write failed"), std::string::npos) << o.message;
     EXPECT_NE(o.message.find("the last good checkpoint, episode 5, is " + path), std::string::npos) << o.message;
     Trainer again(loadShipped("env1.json"), smallConfig(7), d.path + "/again.ckpt");
-    std::string err;
-    ASSERT_TRUE(again.resume(path, err)) << err;
+    const Status err = again.resume(path);
+    ASSERT_TRUE(err) << err;
     EXPECT_EQ(again.episodesDone(), 5);
 }
 
@@ -377,18 +385,18 @@ TEST(Checkpoint, ResumeKeepsTheRunsSeed) {
     TrainConfig other = c;
     other.seed = 4;
     Trainer wrong(loadShipped("env1.json"), other, d.path + "/w.ckpt");
-    std::string err;
-    EXPECT_FALSE(wrong.resume(d.path + "/s.ckpt", err));
-    EXPECT_NE(err.find("trained with seed 3"), std::string::npos) << err;
+    Status err = wrong.resume(d.path + "/s.ckpt");
+    EXPECT_FALSE(err);
+    EXPECT_NE(err.error.find("trained with seed 3"), std::string::npos) << err;
     PolicyInfo info;
-    ASSERT_TRUE(readPolicyInfo(d.path + "/s.ckpt", info, err)) << err;
+    ASSERT_TRUE((err = readPolicyInfo(d.path + "/s.ckpt", info))) << err;
     EXPECT_EQ(info.config.seed, 3u);
 }
 
 TEST(Checkpoint, ACraftedHeaderIsRefusedNotThrown) {
     TempDir d;
     Environment env(loadShipped("env1.json"));
-    std::string err;
+    Status err;
     // Sound containers whose header has fields of the wrong type or asks for a huge network.
     const float weights[4] = {1, 2, 3, 4};
     for (const std::string header :
@@ -402,9 +410,9 @@ TEST(Checkpoint, ACraftedHeaderIsRefusedNotThrown) {
         const std::string bytes = w.finish("SEEKCKPT", nlohmann::json::parse(header));
         std::ofstream(d.path + "/crafted.ckpt", std::ios::binary) << bytes;
         EXPECT_FALSE(makeTrainedPolicy(d.path + "/crafted.ckpt", env, err)) << header;
-        EXPECT_NE(err.find("crafted.ckpt: "), std::string::npos) << err;
+        EXPECT_NE(err.error.find("crafted.ckpt: "), std::string::npos) << err;
         Trainer t(loadShipped("env1.json"), smallConfig(5), d.path + "/t.ckpt");
-        EXPECT_FALSE(t.resume(d.path + "/crafted.ckpt", err)) << header;
+        EXPECT_FALSE(t.resume(d.path + "/crafted.ckpt")) << header;
         EXPECT_EQ(t.episodesDone(), 0);
     }
 }
@@ -442,7 +450,7 @@ TEST(Trainer, CancelIsPromptAndPauseWaits) {
 
 TEST(Trainer, RecordsTheRunAndItsSeriesInTheStore) {
     TempDir d;
-    std::string err;
+    Status err;
     auto store = Store::open(d.path + "/s.db", Store::Mode::ReadWrite, err);
     ASSERT_TRUE(store) << err;
     Trainer t(loadShipped("env1.json"), smallConfig(12), d.path + "/p.ckpt", store.get());
@@ -487,7 +495,7 @@ TEST(Learning, TinyScenarioIsLearnedToNinetyPercent) {
     Trainer t(s, c, d.path + "/tiny.ckpt");
     const TrainOutcome o = t.run();
     ASSERT_EQ(o.status, TrainStatus::Completed);
-    std::string err;
+    Status err;
     Environment env(s);
     auto p = makeTrainedPolicy(d.path + "/tiny.ckpt", env, err);
     ASSERT_TRUE(p) << err;

@@ -91,10 +91,10 @@ TEST(Generalist, AShortTrainingLearnsToFindTargetsOnHeldOutMissions) {
     const std::string out = tmpPath("learn.gen"), ckpt = tmpPath("learn.gckpt");
     std::filesystem::remove(out);
     std::filesystem::remove(ckpt);
-    std::string err;
+    Status err;
     GeneralistConfig c = tinyFamily(6000);
     ASSERT_EQ(c.rlWeight, 0.0);  // the default is what ships
-    const TrainOutcome o = trainGeneralist(c, out, ckpt, false, "test", {}, {}, err);
+    const TrainOutcome o = trainGeneralist(c, out, ckpt, false, "test", {}, {});
     ASSERT_EQ(o.status, TrainStatus::Completed) << o.message;
     const int missions = 16;
     const double learned = foundAllOnHeldOut(
@@ -115,12 +115,12 @@ TEST(Generalist, AShortTrainingWritesAPolicyThatFliesAnyMapAndResumes) {
     const std::string out = tmpPath("policy.gen"), ckpt = tmpPath("train.gckpt");
     std::filesystem::remove(out);
     std::filesystem::remove(ckpt);
-    std::string err;
-    const TrainOutcome o = trainGeneralist(tinyFamily(3000), out, ckpt, false, "test", {}, {}, err);
+    Status err;
+    const TrainOutcome o = trainGeneralist(tinyFamily(3000), out, ckpt, false, "test", {}, {});
     ASSERT_EQ(o.status, TrainStatus::Completed) << o.message;
     ASSERT_TRUE(std::filesystem::exists(out));
     GeneralistFileHeader info;
-    ASSERT_TRUE(readGeneralistInfo(out, info, err)) << err;
+    ASSERT_TRUE((err = readGeneralistInfo(out, info))) << err;
     EXPECT_EQ(info.kind, GeneralistFileKind::Policy);
     EXPECT_EQ(info.observation, SearchObservationLayout::layout().signature());
     EXPECT_EQ(info.steps, 3000);
@@ -135,11 +135,11 @@ TEST(Generalist, AShortTrainingWritesAPolicyThatFliesAnyMapAndResumes) {
     }
     // Resume continues from the checkpoint; a different seed is refused.
     GeneralistConfig more = tinyFamily(3500);
-    const TrainOutcome resumed = trainGeneralist(more, out, ckpt, true, "test", {}, {}, err);
+    const TrainOutcome resumed = trainGeneralist(more, out, ckpt, true, "test", {}, {});
     EXPECT_EQ(resumed.status, TrainStatus::Completed) << resumed.message;
     EXPECT_EQ(resumed.steps, 3500);  // from 3 000 on, not from the start
     more.seed = 2;
-    const TrainOutcome refused = trainGeneralist(more, out, ckpt, true, "test", {}, {}, err);
+    const TrainOutcome refused = trainGeneralist(more, out, ckpt, true, "test", {}, {});
     EXPECT_EQ(refused.status, TrainStatus::Failed);
     EXPECT_NE(refused.message.find("seed"), std::string::npos) << refused.message;
     // A damaged file is refused with a sentence, not flown.
@@ -150,7 +150,7 @@ TEST(Generalist, AShortTrainingWritesAPolicyThatFliesAnyMapAndResumes) {
     }
     Environment env(loadShipped("search1.json"));
     EXPECT_FALSE(makeTrainedPolicy(out, env, err));
-    EXPECT_NE(err.find("not a sound Seeker generalist file"), std::string::npos) << err;
+    EXPECT_NE(err.error.find("not a sound Seeker generalist file"), std::string::npos) << err;
 }
 
 // The shipped policy (resources/policies/generalist.policy): its checksum is the one beside it,
@@ -177,13 +177,13 @@ TEST(Generalist, ItsLiveEpisodesFlyAgainToTheSameVisits) {
         demonstrated += p.live->demonstrated;
         ++checked;
     };
-    std::string err;
+    Status err;
     const std::string db = tmpPath("live.db");
     std::filesystem::remove(db);
     auto store = Store::open(db, Store::Mode::ReadWrite, err);
     ASSERT_TRUE(store) << err;
     hooks.store = store.get();
-    const TrainOutcome o = trainGeneralist(tinyFamily(1500), out, ckpt, false, "test", hooks, err);
+    const TrainOutcome o = trainGeneralist(tinyFamily(1500), out, ckpt, false, "test", hooks);
     EXPECT_EQ(int(o.status), int(TrainStatus::Completed)) << o.message;
     EXPECT_GE(checked, 10);
     EXPECT_GT(demonstrated, 0);  // during the warm-up the teacher flies
@@ -207,14 +207,15 @@ TEST(Generalist, ItsLiveEpisodesFlyAgainToTheSameVisits) {
 TEST(Generalist, TheShippedPolicyLoadsChecksItsLayoutAndFindsTargets) {
     const std::string path = shippedGeneralistPolicy();
     ASSERT_TRUE(std::filesystem::exists(path)) << path;
-    std::string bytes, err;
-    ASSERT_TRUE(readFileLimited(path, size_t(32) << 20, bytes, err)) << err;
+    std::string bytes;
+    Status err;
+    ASSERT_TRUE((err = readFileLimited(path, size_t(32) << 20, bytes))) << err;
     std::ifstream sum(path + ".sha256");
     std::string expected;
     sum >> expected;
     EXPECT_EQ(sha256Hex(bytes), expected) << "the shipped policy differs from its recorded checksum";
     GeneralistFileHeader info;
-    ASSERT_TRUE(readGeneralistInfo(path, info, err)) << err;
+    ASSERT_TRUE((err = readGeneralistInfo(path, info))) << err;
     EXPECT_EQ(info.kind, GeneralistFileKind::Policy);
     EXPECT_EQ(info.observation, SearchObservationLayout::layout().signature());
     EXPECT_NE(info.command.find("train-generalist"), std::string::npos);

@@ -25,8 +25,8 @@ MissionSource fixedSource(const std::string& name) {
 TEST(AgentEnvironment, UnitActionsFlyAsTheEnvironmentDoes) {
     AgentEnvironment a(fixedSource("search4.json"), ObservationKind::Paper, ActionKind::Unit);
     Environment e(loadShipped("search4.json"));
-    std::string error;
-    ASSERT_TRUE(a.reset(9, error)) << error;
+    Status error;
+    ASSERT_TRUE((error = a.reset(9))) << error;
     e.reset(9);
     Rng rng(4);
     while (!e.done()) {
@@ -45,8 +45,8 @@ TEST(AgentEnvironment, UnitActionsFlyAsTheEnvironmentDoes) {
 
 TEST(AgentEnvironment, PaperActionsRoundTripAPlannersMoveToTheBit) {
     AgentEnvironment a(fixedSource("search3.json"), ObservationKind::Search, ActionKind::Paper);
-    std::string error;
-    ASSERT_TRUE(a.reset(5, error)) << error;
+    Status error;
+    ASSERT_TRUE((error = a.reset(5))) << error;
     auto planner = makePlanner("belief-greedy", a.environment());
     planner->beginEpisode(5);
     Environment e(loadShipped("search3.json"));
@@ -65,10 +65,10 @@ TEST(AgentEnvironment, SearchObservationIsWithinItsBounds) {
     AgentEnvironment a(fixedSource("search2.json"), ObservationKind::Search, ActionKind::Unit);
     const ObservationBounds b = a.observationBounds();
     ASSERT_EQ(int(b.low.size()), a.observationSize());
-    std::string error;
+    Status error;
     Rng rng(2);
     for (uint64_t seed = 1; seed <= 3; ++seed) {
-        ASSERT_TRUE(a.reset(seed, error));
+        ASSERT_TRUE((error = a.reset(seed)));
         while (!a.done()) {
             a.step(rng.uniform(-1, 1), rng.uniform(-1, 1));
             for (size_t k = 0; k < b.low.size(); ++k) {
@@ -82,8 +82,8 @@ TEST(AgentEnvironment, SearchObservationIsWithinItsBounds) {
 TEST(AgentEnvironment, TheBeliefIsTheEpisodesWhicheverTheObservation) {
     for (ObservationKind k : {ObservationKind::Paper, ObservationKind::Search}) {
         AgentEnvironment a(fixedSource("search3.json"), k, ActionKind::Unit);
-        std::string error;
-        ASSERT_TRUE(a.reset(4, error));
+        Status error;
+        ASSERT_TRUE((error = a.reset(4)));
         for (int t = 0; t < 20 && !a.done(); ++t) {
             a.step(0.7, -0.2);
             ASSERT_EQ(a.combinedBelief(), a.environment().belief()->combined()) << kObservationKindNames[size_t(k)];
@@ -102,13 +102,13 @@ TEST(AgentEnvironment, RandomMissionsAreTrainingMissionsAndFollowTheSeed) {
     s.random = RandomMissionFamily{1, 3, 1, 4, 55.0, 80.0};
     EXPECT_EQ(s.random->problem(), "");
     AgentEnvironment a(s, ObservationKind::Search, ActionKind::Unit), b(s, ObservationKind::Search, ActionKind::Unit);
-    std::string error;
+    Status error;
     std::set<std::string> names;
     for (uint64_t seed = 0; seed < 6; ++seed) {
         const MissionConfig c = s.random->configFor(seed);
         EXPECT_EQ(missionSeedSet(c.seed), MissionSeedSet::Training);
-        ASSERT_TRUE(a.reset(seed, error)) << error;
-        ASSERT_TRUE(b.reset(seed, error)) << error;
+        ASSERT_TRUE((error = a.reset(seed))) << error;
+        ASSERT_TRUE((error = b.reset(seed))) << error;
         EXPECT_EQ(a.scenario().name, b.scenario().name);
         EXPECT_EQ(a.observation(), b.observation());
         names.insert(a.scenario().name);
@@ -122,17 +122,17 @@ TEST(AgentEnvironment, RandomMissionsAreTrainingMissionsAndFollowTheSeed) {
 TEST(VectorEnvironment, NextStepAutoresetAndTheSeedsThatFollow) {
     const int n = 3;
     VectorEnvironment v(std::vector<MissionSource>(n, fixedSource("search1.json")), ObservationKind::Search, ActionKind::Unit, 2);
-    std::string error;
-    ASSERT_TRUE(v.reset({10, 11, 12}, error)) << error;
+    Status error;
+    ASSERT_TRUE((error = v.reset({10, 11, 12}))) << error;
     std::vector<double> still(2 * n, 0.0);
     int ended = -1;
     for (int k = 0; k < 10000 && ended < 0; ++k) {
-        ASSERT_TRUE(v.step(still.data(), error)) << error;
+        ASSERT_TRUE((error = v.step(still.data()))) << error;
         for (int i = 0; i < n; ++i)
             if (v.terminations()[size_t(i)] || v.truncations()[size_t(i)]) ended = i;
     }
     ASSERT_GE(ended, 0);
-    ASSERT_TRUE(v.step(still.data(), error));
+    ASSERT_TRUE((error = v.step(still.data())));
     EXPECT_TRUE(v.wasReset()[size_t(ended)]);
     EXPECT_EQ(v.rewards()[size_t(ended)], 0.0);
     EXPECT_FALSE(v.terminations()[size_t(ended)] || v.truncations()[size_t(ended)]);
@@ -146,16 +146,16 @@ TEST(VectorEnvironment, OneThreadOrTwoGiveTheSameBatches) {
     VectorEnvironment one(src, ObservationKind::Search, ActionKind::Unit, 1), two(src, ObservationKind::Search, ActionKind::Unit, 2);
     EXPECT_EQ(one.threads(), 1);
     EXPECT_EQ(two.threads(), 2);
-    std::string error;
+    Status error;
     std::vector<uint64_t> seeds{3, 4, 5, 6, 7};
-    ASSERT_TRUE(one.reset(seeds, error));
-    ASSERT_TRUE(two.reset(seeds, error));
+    ASSERT_TRUE((error = one.reset(seeds)));
+    ASSERT_TRUE((error = two.reset(seeds)));
     Rng rng(8);
     std::vector<double> a(2 * n);
     for (int k = 0; k < 300; ++k) {
         for (double& x : a) x = rng.uniform(-1, 1);
-        ASSERT_TRUE(one.step(a.data(), error));
-        ASSERT_TRUE(two.step(a.data(), error));
+        ASSERT_TRUE((error = one.step(a.data())));
+        ASSERT_TRUE((error = two.step(a.data())));
         ASSERT_EQ(one.observations(), two.observations());
         ASSERT_EQ(one.rewards(), two.rewards());
         ASSERT_EQ(one.terminations(), two.terminations());
@@ -166,7 +166,8 @@ TEST(VectorEnvironment, RefusesMixedObservationSizesAndWrongSeedCounts) {
     std::vector<MissionSource> src{fixedSource("env1.json"), fixedSource("env3-targets-5.json")};
     EXPECT_THROW(VectorEnvironment(src, ObservationKind::Paper, ActionKind::Unit), std::invalid_argument);
     VectorEnvironment ok(src, ObservationKind::Search, ActionKind::Unit, 1);
-    std::string error;
-    EXPECT_FALSE(ok.reset({1}, error));
-    EXPECT_NE(error.find("one seed per sub-environment (2)"), std::string::npos) << error;
+    Status error;
+    EXPECT_FALSE((error = ok.reset({1})));
+    EXPECT_NE(error.error.find("one seed per sub-environment (2)"), std::string::npos) << error;
+    EXPECT_EQ(error.kind, ErrorKind::BadInput);
 }

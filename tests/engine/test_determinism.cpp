@@ -57,8 +57,8 @@ TEST(Determinism, ShippedScenariosMatchStoredHashes) {
     nlohmann::ordered_json now;
     for (const char* name : kShipped) now[name] = hashRun(loadShipped(name), 1, 1000);
     if (const char* u = std::getenv("SEEKER_UPDATE_GOLDEN"); u && std::string(u) == "1") {
-        std::string err;
-        ASSERT_TRUE(writeFileAtomic(golden, now.dump(2) + "\n", err)) << err;
+        Status err;
+        ASSERT_TRUE((err = writeFileAtomic(golden, now.dump(2) + "\n"))) << err;
         GTEST_SKIP() << "rewrote " << golden;
     }
     std::ifstream f(golden);

@@ -276,17 +276,17 @@ TEST(Trajectories, StreamedEpisodeByEpisode) {
     TempDir d;
     const std::string path = d.path + "/t.json";
     TrajectoryWriter w;
-    std::string err;
-    ASSERT_TRUE(w.open(path, s, err)) << err;
+    Status err;
+    ASSERT_TRUE((err = w.open(path, s))) << err;
     EvalConfig cfg;
     cfg.episodes = 5;
     std::vector<TrajectoryEpisode> written;
     cfg.onEpisode = [&](const std::string& planner, const EvaluatedEpisode& e) {
         written.push_back(trajectoryFromEpisode(planner, e));
-        return w.add(written.back(), err);
+        return bool(err = w.add(written.back()));
     };
     const EvalResult r = evaluate(env, *p, cfg);
-    ASSERT_TRUE(w.commit(err)) << err;
+    ASSERT_TRUE((err = w.commit())) << err;
     ASSERT_EQ(r.episodes.size(), 5u);
     for (const auto& e : r.episodes) EXPECT_TRUE(e.trace.uav.empty()) << "a streamed trace stayed in memory";
     // Read back one episode at a time: the same episodes as a whole read, and a stop stops.
@@ -403,11 +403,11 @@ TEST(Benchmark, StoredRunGivesTheLiveRowsAndVerdict) {
     cfg.seed = 7;
     const BenchmarkTable live = runBenchmark(s, env, {greedy.get(), lawn.get(), oracle.get(), square.get()}, cfg);
     TempDir d;
-    std::string err;
+    Status err;
     auto store = Store::open(d.path + "/s.db", Store::Mode::ReadWrite, err);
     ASSERT_TRUE(store) << err;
     int64_t runId = 0;
-    ASSERT_TRUE(recordEvaluation(*store, s, RunKind::Benchmark, cfg.seed, "{}", live.results, runId, err)) << err;
+    ASSERT_TRUE((err = recordEvaluation(*store, s, RunKind::Benchmark, cfg.seed, "{}", live.results, runId))) << err;
     const auto stored = loadStoredEvaluation(*store, runId, err);
     ASSERT_TRUE(stored) << err;
     EXPECT_EQ(stored->unreadable, 0);

@@ -7,14 +7,20 @@
 #include <sys/sysmacros.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <tuple>
 
 #include "core/file_io.h"
+#include "fs_faults.h"
 #include "store/store.h"
+#include "env/environment.h"
 #include "scenario_io/scenario_io.h"
+#include "scenario_io/validate.h"
 #include "test_util.h"
 
 using namespace seeker;
@@ -36,10 +42,10 @@ bool isRegular(const std::string& p) {
 TEST(Outputs, ARegularFileIsReplacedKeepingItsPermissions) {
     TempDir d;
     const std::string p = d.path + "/out.txt";
-    std::string err;
-    ASSERT_TRUE(writeFileAtomic(p, "one", err)) << err;
+    Status err;
+    ASSERT_TRUE(err = writeFileAtomic(p, "one")) << err;
     ::chmod(p.c_str(), 0600);
-    ASSERT_TRUE(writeFileAtomic(p, "two", err)) << err;
+    ASSERT_TRUE(err = writeFileAtomic(p, "two")) << err;
     EXPECT_EQ(slurp(p), "two");
     struct stat st {};
     ::stat(p.c_str(), &st);
@@ -49,10 +55,10 @@ TEST(Outputs, ARegularFileIsReplacedKeepingItsPermissions) {
 TEST(Outputs, ASymlinkIsFollowedAndItsTargetReplaced) {
     TempDir d;
     const std::string target = d.path + "/real.svg", link = d.path + "/link.svg";
-    std::string err;
-    ASSERT_TRUE(writeFileAtomic(target, "old", err));
+    Status err;
+    ASSERT_TRUE(err = writeFileAtomic(target, "old"));
     ASSERT_EQ(::symlink(target.c_str(), link.c_str()), 0);
-    ASSERT_TRUE(writeFileAtomic(link, "new", err)) << err;
+    ASSERT_TRUE(err = writeFileAtomic(link, "new")) << err;
     struct stat st {};
     ASSERT_EQ(::lstat(link.c_str(), &st), 0);
     EXPECT_TRUE(S_ISLNK(st.st_mode)) << "the link itself was replaced";
@@ -60,30 +66,32 @@ TEST(Outputs, ASymlinkIsFollowedAndItsTargetReplaced) {
     // A link to nowhere is refused, nothing created.
     const std::string dangling = d.path + "/dangling.svg";
     ASSERT_EQ(::symlink((d.path + "/missing/x.svg").c_str(), dangling.c_str()), 0);
-    EXPECT_FALSE(writeFileAtomic(dangling, "x", err));
-    EXPECT_NE(err.find("symbolic link to a missing file"), std::string::npos) << err;
+    EXPECT_FALSE(err = writeFileAtomic(dangling, "x"));
+    EXPECT_NE(err.error.find("symbolic link to a missing file"), std::string::npos) << err;
+    EXPECT_EQ(err.kind, ErrorKind::NotFound) << err;
 }
 
 TEST(Outputs, SpecialFilesAreRefusedAndLeftAsTheyAre) {
     TempDir d;
-    std::string err;
+    Status err;
     const std::string fifo = d.path + "/fifo";
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
-    EXPECT_FALSE(writeFileAtomic(fifo, "x", err));
-    EXPECT_NE(err.find("FIFO"), std::string::npos) << err;
+    EXPECT_FALSE(err = writeFileAtomic(fifo, "x"));
+    EXPECT_NE(err.error.find("FIFO"), std::string::npos) << err;
+    EXPECT_EQ(err.kind, ErrorKind::BadInput) << err;
     struct stat st {};
     ::lstat(fifo.c_str(), &st);
     EXPECT_TRUE(S_ISFIFO(st.st_mode));
-    EXPECT_FALSE(writeFileAtomic(d.path, "x", err));
-    EXPECT_NE(err.find("directory"), std::string::npos) << err;
-    EXPECT_FALSE(writeFileAtomic("/dev/null", "x", err));
-    EXPECT_NE(err.find("device"), std::string::npos) << err;
+    EXPECT_FALSE(err = writeFileAtomic(d.path, "x"));
+    EXPECT_NE(err.error.find("directory"), std::string::npos) << err;
+    EXPECT_FALSE(err = writeFileAtomic("/dev/null", "x"));
+    EXPECT_NE(err.error.find("device"), std::string::npos) << err;
     ::lstat("/dev/null", &st);
     EXPECT_TRUE(S_ISCHR(st.st_mode));
     if (::geteuid() == 0) {  // mknod needs root (CI runs as root)
         const std::string dev = d.path + "/null";
         ASSERT_EQ(::mknod(dev.c_str(), S_IFCHR | 0666, makedev(1, 3)), 0);
-        EXPECT_FALSE(writeFileAtomic(dev, "x", err));
+        EXPECT_FALSE(err = writeFileAtomic(dev, "x"));
         ::lstat(dev.c_str(), &st);
         EXPECT_TRUE(S_ISCHR(st.st_mode)) << "the device was replaced by a file";
     }
@@ -94,11 +102,12 @@ TEST(Outputs, SpecialFilesAreRefusedAndLeftAsTheyAre) {
 TEST(Outputs, AProtectedFileIsNotReplacedEvenByRoot) {
     TempDir d;
     const std::string p = d.path + "/protected.json";
-    std::string err;
-    ASSERT_TRUE(writeFileAtomic(p, "keep", err));
+    Status err;
+    ASSERT_TRUE(err = writeFileAtomic(p, "keep"));
     ::chmod(p.c_str(), 0444);
-    EXPECT_FALSE(writeFileAtomic(p, "lost", err));
-    EXPECT_NE(err.find("not writable by you"), std::string::npos) << err;
+    EXPECT_FALSE(err = writeFileAtomic(p, "lost"));
+    EXPECT_NE(err.error.find("not writable by you"), std::string::npos) << err;
+    EXPECT_EQ(err.kind, ErrorKind::Denied) << err;
     EXPECT_EQ(slurp(p), "keep");
 }
 
@@ -111,9 +120,15 @@ TEST(Inputs, AFifoIsRefusedWithoutWaitingForAWriter) {
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
     ASSERT_FALSE(r.ok());
     EXPECT_NE(r.errors.front().str().find("FIFO"), std::string::npos) << r.errors.front().str();
-    std::string out, err;
-    EXPECT_FALSE(readFileLimited("/dev/zero", 1 << 20, out, err));
-    EXPECT_NE(err.find("device"), std::string::npos) << err;
+    std::string out;
+    Status err;
+    EXPECT_FALSE(err = readFileLimited("/dev/zero", 1 << 20, out));
+    EXPECT_NE(err.error.find("device"), std::string::npos) << err;
+    EXPECT_EQ(err.kind, ErrorKind::BadInput) << err;
+    err = readFileLimited(d.path + "/missing.json", 1 << 20, out);
+    EXPECT_EQ(err.kind, ErrorKind::NotFound) << err;
+    EXPECT_EQ(loadScenarioFile(d.path + "/missing.json").kind, ErrorKind::NotFound);
+    EXPECT_EQ(loadScenarioFile(fifo).kind, ErrorKind::BadInput);
 }
 
 #include "oracle/dijkstra_planner.h"
@@ -156,6 +171,29 @@ TEST(Scenario, AbsurdSensorScalesAreRefused) {
     EXPECT_NE(r.errors.front().str().find("sensing.k: must be > 0 and <= 1e+06"), std::string::npos) << r.errors.front().str();
 }
 
+// Numbers that overflowed training's rewards to -inf ("diverged at update 1") are refused by range.
+TEST(Scenario, RewardsThatWouldOverflowAreRefused) {
+    for (const auto& [field, path] :
+         std::vector<std::pair<std::string, std::string>>{{R"("sensing": {"d0": 1e-300})", "sensing.d0"},
+                                                          {R"("reward": {"chi": 1e308})", "reward.chi"},
+                                                          {R"("reward": {"boundary_factor": 1e308})", "reward.boundary_factor"},
+                                                          {R"("reward": {"visit_bonus": 1e300})", "reward.visit_bonus"}}) {
+        auto r = parseScenario(R"({"format": "seeker-scenario", "version": 2, )" + field + "}", "r.json");
+        ASSERT_FALSE(r.ok()) << field;
+        EXPECT_EQ(r.errors.front().path, path) << r.errors.front().str();
+    }
+    // The largest accepted values give finite rewards at every distance.
+    Scenario s = loadShipped("env1.json");
+    s.sensing.d0 = 1e-3;
+    s.sensing.k = 1e6;
+    s.reward.chi = 1e6;
+    s.reward.boundaryFactor = 1e3;
+    ASSERT_TRUE(validateScenario(s, 2).empty());
+    Environment env(s);
+    env.reset(1);
+    for (int k = 0; k < 50 && !env.done(); ++k) EXPECT_TRUE(std::isfinite(env.step(Action{1.0, 0.3 * k}).reward)) << k;
+}
+
 TEST(Dijkstra, ExactOrderSaysWhenItFallsBackToGreedy) {
     DijkstraConfig c;
     c.exactOrder = true;
@@ -163,6 +201,17 @@ TEST(Dijkstra, ExactOrderSaysWhenItFallsBackToGreedy) {
     EXPECT_EQ(DijkstraPlanner(three, c).name(), "dijkstra-exact");
     EXPECT_EQ(DijkstraPlanner(twelve, c).name(), "dijkstra-exact (greedy above 8 targets)");
     EXPECT_EQ(DijkstraPlanner(three).name(), "dijkstra");
+    // On a large world the exact order keeps within its work budget (before: 121 s per episode on
+    // 500 x 500 with 8 targets, and still silent after 420 s on 2 000 x 2 000).
+    Scenario wide = loadShipped("env3-targets-8.json");
+    wide.world.width = wide.world.height = 500;
+    Environment big(wide);
+    DijkstraPlanner p(big, c);
+    EXPECT_EQ(p.name(), "dijkstra-exact (greedy above 4 targets)");
+    big.reset(1);
+    p.beginEpisode(1);
+    wide.world.width = wide.world.height = 120;
+    EXPECT_EQ(DijkstraPlanner(Environment(wide), c).name(), "dijkstra-exact");
 }
 
 // A read-only folder is refused for every output, root included (docs/quality.md): root's
@@ -171,16 +220,69 @@ TEST(Outputs, AReadOnlyFolderIsRefusedEvenForRoot) {
     TempDir dir;
     const std::string ro = dir.path + "/ro";
     ASSERT_EQ(::mkdir(ro.c_str(), 0555), 0);
-    std::string err;
-    EXPECT_FALSE(writeFileAtomic(ro + "/out.json", "{}", err));
-    EXPECT_NE(err.find("ro"), std::string::npos) << err;
-    EXPECT_FALSE(checkOutputWritable(ro + "/out.json", err));
-    EXPECT_NE(outputFolderProblem(ro + "/x"), "");
+    Status err = writeFileAtomic(ro + "/out.json", "{}");
+    EXPECT_FALSE(err);
+    EXPECT_NE(err.error.find("ro"), std::string::npos) << err;
+    EXPECT_EQ(err.kind, ErrorKind::Denied) << err;
+    EXPECT_FALSE(checkOutputWritable(ro + "/out.json"));
+    EXPECT_FALSE(checkOutputFolder(ro + "/x"));
     struct stat st {};
     EXPECT_NE(::stat((ro + "/out.json").c_str(), &st), 0);  // nothing written
-    EXPECT_EQ(outputFolderProblem(dir.path + "/x"), "");
+    EXPECT_TRUE(checkOutputFolder(dir.path + "/x"));
+    EXPECT_EQ(checkOutputFolder(dir.path + "/missing/x").kind, ErrorKind::NotFound);
     auto store = Store::open(ro + "/seeker.db", Store::Mode::ReadWrite, err);
     EXPECT_EQ(store, nullptr);
-    EXPECT_NE(err.find("read-only"), std::string::npos) << err;
+    EXPECT_NE(err.error.find("read-only"), std::string::npos) << err;
+    EXPECT_EQ(err.kind, ErrorKind::ReadOnly) << err;
     ::chmod(ro.c_str(), 0755);
+}
+
+// The engine's one error value: each kind has its name (the Python module's SeekerError.kind),
+// and an operating system's error number says which kind a failed read or write is.
+TEST(Errors, EveryKindHasANameAndEveryErrnoAKind) {
+    std::set<std::string> names;
+    for (int k = 0; k < int(ErrorKind::Count); ++k) {
+        const std::string n = errorKindName(ErrorKind(k));
+        EXPECT_FALSE(n.empty());
+        EXPECT_TRUE(names.insert(n).second) << n << " twice";
+    }
+    EXPECT_EQ(errnoKind(ENOENT), ErrorKind::NotFound);
+    EXPECT_EQ(errnoKind(ENOSPC), ErrorKind::NoSpace);
+    EXPECT_EQ(errnoKind(EFBIG), ErrorKind::NoSpace);
+    EXPECT_EQ(errnoKind(EROFS), ErrorKind::ReadOnly);
+    EXPECT_EQ(errnoKind(EACCES), ErrorKind::Denied);
+    EXPECT_EQ(errnoKind(EAGAIN), ErrorKind::Busy);
+    EXPECT_EQ(errnoKind(EIO), ErrorKind::Io);
+    const Status s = Status::fromErrno("write failed: ", ENOSPC);
+    EXPECT_FALSE(s);
+    EXPECT_EQ(s.kind, ErrorKind::NoSpace);
+    EXPECT_EQ(s.error, std::string("write failed: ") + std::strerror(ENOSPC));
+    EXPECT_EQ(s.at("out.json").error, "out.json: " + s.error);
+    EXPECT_EQ(s.at("out.json").kind, ErrorKind::NoSpace);
+    EXPECT_TRUE(Status{}.at("out.json"));
+    EXPECT_EQ(Status{}.at("out.json").error, "");
+    std::ostringstream o;
+    o << s;
+    EXPECT_EQ(o.str(), s.error + " [no-space]");
+}
+
+TEST(Errors, AFullDiskIsReportedAsNoSpaceAndTheOldFileKept) {
+    TempDir d;
+    const std::string p = d.path + "/big.json";
+    ASSERT_TRUE(writeFileAtomic(p, "old"));
+    Status st;
+    {
+        test::FileSizeCap cap(1024);
+        st = writeFileAtomic(p, std::string(1 << 16, 'x'));
+    }
+    ASSERT_FALSE(st);
+    EXPECT_EQ(st.kind, ErrorKind::NoSpace) << st;
+    EXPECT_EQ(slurp(p), "old");
+    // The writer of scenarios names the file and keeps the kind.
+    {
+        test::FileSizeCap cap(64);
+        st = saveScenarioFile(p, loadShipped("env1.json"));
+    }
+    EXPECT_EQ(st.kind, ErrorKind::NoSpace) << st;
+    EXPECT_EQ(st.error.rfind(p + ": ", 0), 0u) << st;
 }

@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 #include "eval/evaluate.h"
 #include "eval/needs_search.h"
 #include "planners/search_planners.h"
+#include "scenario_io/validate.h"
 #include "test_util.h"
 
 using namespace seeker;
@@ -150,5 +152,30 @@ TEST(NeedsSearch, ShippedSearchMissionsNeedSearchAtTheirT) {
         const NeedsSearchRow& row = r.rows[0];
         EXPECT_LE(row.blindTest, 0.65) << name << ": " << row.blindLabel;
         EXPECT_GE(std::max(row.lawnmower, row.beliefGreedy), 0.95) << name;
+    }
+}
+
+// A sensor the validator accepts but far too small for the area (before: fo_radius 1e-6 took
+// 61 s and 5.9 GB, then bad_alloc; below 1e-8 the lane count overflowed to one lane): the
+// lawnmower plans no more lanes than the UAV can reach, and flies.
+TEST(SearchPatterns, ATinySensorGivesABoundedLawnmower) {
+    for (const auto& [radius, k, probabilistic] :
+         std::vector<std::tuple<double, double, bool>>{{1e-6, 512.0, false}, {1e-12, 512.0, false}, {10.0, 1e-22, true}}) {
+        Scenario s = loadShipped("search1.json");
+        s.sensing.foRadius = radius;
+        s.sensing.k = k;
+        if (probabilistic) s.sensing.detection = Detection::Probabilistic;
+        ASSERT_TRUE(validateScenario(s, 2).empty()) << radius;
+        const double spacing = trackSpacing(s);
+        const auto pts = lawnmowerPattern(s, spacing, s.uav.start);
+        const double reach = double(s.episode.maxSteps) * s.uav.maxStep / std::max(spacing, 1e-12) + 2;
+        EXPECT_GE(pts.size(), 4u) << radius;  // lanes, not a single one
+        EXPECT_LE(pts.size(), size_t(4 * std::min(reach, double(kMaxLawnmowerLanes))) + 8) << radius;
+        Environment env(s);
+        auto p = makePlanner("lawnmower", env);
+        EvalConfig c;
+        c.episodes = 1;
+        const EvalResult r = evaluate(env, *p, c);
+        EXPECT_EQ(r.episodes.size(), 1u);
     }
 }

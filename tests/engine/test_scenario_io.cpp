@@ -86,8 +86,8 @@ TEST(ScenarioIo, EveryShippedScenarioRoundTrips) {
     for (const char* name : kShipped) {
         Scenario s = loadShipped(name);
         const std::string out = dir.path + "/" + name;
-        std::string err;
-        ASSERT_TRUE(saveScenarioFile(out, s, err)) << err;
+        Status err;
+        ASSERT_TRUE((err = saveScenarioFile(out, s))) << err;
         auto back = loadScenarioFile(out);
         ASSERT_TRUE(back.ok()) << name;
         EXPECT_EQ(*back.value, s) << name;
@@ -203,41 +203,43 @@ TEST(ScenarioIo, EveryTruncationOfAValidFileFailsCleanly) {
 TEST(ScenarioIo, AtomicSaveLeavesTheOldFileWhenItCannotWrite) {
     TempDir dir;
     const std::string p = dir.path + "/keep.json";
-    std::string err;
+    Status err;
     Scenario a;
     a.name = "first";
-    ASSERT_TRUE(saveScenarioFile(p, a, err));
+    ASSERT_TRUE((err = saveScenarioFile(p, a)));
     Scenario b;
     b.name = "second";
     {
         ReadOnlyDir ro(dir.path);
-        EXPECT_FALSE(saveScenarioFile(p, b, err));
+        EXPECT_FALSE((err = saveScenarioFile(p, b)));
     }
-    EXPECT_NE(err.find(p), std::string::npos) << err;
-    EXPECT_NE(err.find("Permission denied"), std::string::npos) << err;
+    EXPECT_NE(err.error.find(p), std::string::npos) << err;
+    EXPECT_NE(err.error.find("Permission denied"), std::string::npos) << err;
+    EXPECT_EQ(err.kind, ErrorKind::Denied) << err;
     auto back = loadScenarioFile(p);
     ASSERT_TRUE(back.ok());
     EXPECT_EQ(back.value->name, "first");
-    std::string err2;
-    EXPECT_FALSE(saveScenarioFile("/nonexistent-dir/x.json", Scenario{}, err2));
-    EXPECT_NE(err2.find("/nonexistent-dir/x.json"), std::string::npos);
+    Status err2;
+    EXPECT_FALSE((err2 = saveScenarioFile("/nonexistent-dir/x.json", Scenario{})));
+    EXPECT_NE(err2.error.find("/nonexistent-dir/x.json"), std::string::npos);
 }
 
 TEST(ScenarioIo, DiskFullDuringSaveKeepsTheOldFileAndSaysWhy) {
     TempDir dir;
     const std::string p = dir.path + "/full.json";
-    std::string err;
+    Status err;
     Scenario a = loadShipped("env4.json");
     a.name = "before";
-    ASSERT_TRUE(saveScenarioFile(p, a, err)) << err;
+    ASSERT_TRUE((err = saveScenarioFile(p, a))) << err;
     Scenario b = a;
     b.name = "after";
     {
         FileSizeCap disk(512);  // env4's text is several KiB
-        EXPECT_FALSE(saveScenarioFile(p, b, err));
+        EXPECT_FALSE((err = saveScenarioFile(p, b)));
     }
-    EXPECT_NE(err.find(p), std::string::npos) << err;
-    EXPECT_NE(err.find("write failed"), std::string::npos) << err;
+    EXPECT_NE(err.error.find(p), std::string::npos) << err;
+    EXPECT_NE(err.error.find("write failed"), std::string::npos) << err;
+    EXPECT_EQ(err.kind, ErrorKind::NoSpace) << err;
     auto back = loadScenarioFile(p);
     ASSERT_TRUE(back.ok());
     EXPECT_EQ(back.value->name, "before");
@@ -248,11 +250,11 @@ TEST(ScenarioIo, DiskFullDuringSaveKeepsTheOldFileAndSaysWhy) {
 TEST(ScenarioIo, SaveReplacesAtomicallyAndLeavesNoTemporaryFiles) {
     TempDir dir;
     const std::string p = dir.path + "/s.json";
-    std::string err;
+    Status err;
     for (int k = 0; k < 5; ++k) {
         Scenario s;
         s.name = "v" + std::to_string(k);
-        ASSERT_TRUE(saveScenarioFile(p, s, err)) << err;
+        ASSERT_TRUE((err = saveScenarioFile(p, s))) << err;
     }
     int files = 0;
     for (const auto& e : std::filesystem::directory_iterator(dir.path)) {

@@ -23,7 +23,7 @@ using namespace seeker::test;
 namespace {
 
 std::unique_ptr<Store> openRw(const std::string& p) {
-    std::string err;
+    Status err;
     auto s = Store::open(p, Store::Mode::ReadWrite, err);
     EXPECT_TRUE(s) << err;
     return s;
@@ -141,10 +141,11 @@ TEST(Store, RefusesADatabaseFromANewerSeekerAndLeavesItUntouched) {
     const std::string p = d.path + "/future.db";
     rawExec(p, "CREATE TABLE runs (a); CREATE TABLE scenarios (b); PRAGMA user_version = 99;");
     const std::string before = fileBytes(p);
-    std::string err;
+    Status err;
     EXPECT_FALSE(Store::open(p, Store::Mode::ReadWrite, err));
-    EXPECT_NE(err.find("made by a newer Seeker (schema version 99"), std::string::npos) << err;
-    EXPECT_NE(err.find(p), std::string::npos);
+    EXPECT_NE(err.error.find("made by a newer Seeker (schema version 99"), std::string::npos) << err;
+    EXPECT_NE(err.error.find(p), std::string::npos);
+    EXPECT_EQ(err.kind, ErrorKind::Unsupported) << err;
     EXPECT_EQ(fileBytes(p), before);
 }
 
@@ -153,11 +154,12 @@ TEST(Store, AFifoOrADeviceIsRefusedAtOnceInEitherMode) {
     const std::string fifo = dir.path + "/runs.db";
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
     for (Store::Mode mode : {Store::Mode::ReadOnly, Store::Mode::ReadWrite}) {
-        std::string error;
+        Status error;
         EXPECT_EQ(Store::open(fifo, mode, error), nullptr);  // before: waited for a writer for ever
-        EXPECT_EQ(error, fifo + ": is a FIFO (named pipe), not a regular file");
+        EXPECT_EQ(error.error, fifo + ": is a FIFO (named pipe), not a regular file");
+        EXPECT_EQ(error.kind, ErrorKind::BadInput);
         EXPECT_EQ(Store::open("/dev/null", mode, error), nullptr);
-        EXPECT_EQ(error, "/dev/null: is a device, not a regular file");
+        EXPECT_EQ(error.error, "/dev/null: is a device, not a regular file");
     }
 }
 
@@ -171,10 +173,10 @@ TEST(Store, AnotherProgramsDatabaseIsRefusedUntouched) {
         rawExec(p, sql);
         const std::string before = fileBytes(p);
         for (Store::Mode mode : {Store::Mode::ReadWrite, Store::Mode::ReadOnly}) {
-            std::string err;
+            Status err;
             EXPECT_FALSE(Store::open(p, mode, err)) << sql;
-            EXPECT_NE(err.find("not a Seeker database"), std::string::npos) << err;
-            EXPECT_NE(err.find("not changed"), std::string::npos) << err;
+            EXPECT_NE(err.error.find("not a Seeker database"), std::string::npos) << err;
+            EXPECT_NE(err.error.find("not changed"), std::string::npos) << err;
         }
         EXPECT_EQ(fileBytes(p), before) << sql;  // journal mode and tables as they were
         std::ifstream wal(p + "-wal");
@@ -195,7 +197,7 @@ TEST(Store, ReadsInAReadOnlyFolder) {
     }
     // As an unprivileged user: the folder 0555 and this thread without root's overrides.
     seeker::test::ReadOnlyDir ro(dir);
-    std::string err;
+    Status err;
     auto r = Store::open(p, Store::Mode::ReadOnly, err);
     ASSERT_TRUE(r) << "error: " << err;
     std::string rerr;
@@ -213,9 +215,10 @@ TEST(Store, NotADatabaseAndDamagedDatabase) {
         std::ofstream f(junk, std::ios::binary);
         for (int k = 0; k < 5000; ++k) f << "this is not sqlite ";
     }
-    std::string err;
+    Status err;
     EXPECT_FALSE(Store::open(junk, Store::Mode::ReadWrite, err));
-    EXPECT_NE(err.find("not a SQLite database"), std::string::npos) << err;
+    EXPECT_NE(err.error.find("not a SQLite database"), std::string::npos) << err;
+    EXPECT_EQ(err.kind, ErrorKind::Damaged) << err;
     // A real database with pages overwritten in the middle.
     const std::string p = d.path + "/damaged.db";
     {
@@ -234,14 +237,14 @@ TEST(Store, NotADatabaseAndDamagedDatabase) {
         f.write(garbage.data(), std::streamsize(garbage.size()));
     }
     EXPECT_FALSE(Store::open(p, Store::Mode::ReadWrite, err));
-    EXPECT_NE(err.find("damaged"), std::string::npos) << err;
+    EXPECT_NE(err.error.find("damaged"), std::string::npos) << err;
 }
 
 TEST(Store, ReadOnlyDatabase) {
     TempDir d;
     const std::string p = d.path + "/ro.db";
     { openRw(p); }
-    std::string err;
+    Status err;
     // Read-only mode reads but never writes.
     auto ro = Store::open(p, Store::Mode::ReadOnly, err);
     ASSERT_TRUE(ro) << err;
@@ -251,11 +254,12 @@ TEST(Store, ReadOnlyDatabase) {
     EXPECT_NE(st.error.find("read-only"), std::string::npos) << st.error;
     EXPECT_EQ(st.kind, ErrorKind::ReadOnly) << errorKindName(st.kind);
     EXPECT_FALSE(Store::open(d.path + "/missing.db", Store::Mode::ReadOnly, err));
-    EXPECT_NE(err.find("no database here"), std::string::npos);
+    EXPECT_NE(err.error.find("no database here"), std::string::npos);
+    EXPECT_EQ(err.kind, ErrorKind::NotFound) << err;
     ::chmod(p.c_str(), 0444);
     if (::geteuid() != 0) {
         EXPECT_FALSE(Store::open(p, Store::Mode::ReadWrite, err));
-        EXPECT_NE(err.find("read-only"), std::string::npos) << err;
+        EXPECT_NE(err.error.find("read-only"), std::string::npos) << err;
         return;
     }
     // Root writes through permissions: try as "nobody" in a child process.
@@ -264,9 +268,9 @@ TEST(Store, ReadOnlyDatabase) {
     ASSERT_GE(child, 0);
     if (child == 0) {
         if (setgid(65534) != 0 || setuid(65534) != 0) _exit(10);
-        std::string e;
+        Status e;
         auto s = Store::open(p, Store::Mode::ReadWrite, e);
-        _exit(s ? 11 : e.find("read-only") != std::string::npos ? 0 : 12);
+        _exit(s ? 11 : e.error.find("read-only") != std::string::npos ? 0 : 12);
     }
     int status = 0;
     waitpid(child, &status, 0);
@@ -329,7 +333,7 @@ TEST(Store, ConcurrentReaderWhileOneThreadWrites) {
     std::atomic<bool> done{false};
     std::atomic<int> readerErrors{0}, reads{0};
     std::thread reader([&] {
-        std::string err;
+        Status err;
         auto r = Store::open(p, Store::Mode::ReadOnly, err);
         if (!r) {
             ++readerErrors;
@@ -362,7 +366,7 @@ TEST(Store, ARunKilledMidWriteLeavesAConsistentDatabase) {
     const pid_t child = fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
-        std::string err;
+        Status err;
         auto s = Store::open(p, Store::Mode::ReadWrite, err);
         int64_t run = 0;
         if (!s || !s->beginRun(RunKind::Train, 0, 1, "{}", run)) _exit(3);
@@ -375,7 +379,7 @@ TEST(Store, ARunKilledMidWriteLeavesAConsistentDatabase) {
     // Let it write for a while, then kill it without warning.
     for (int k = 0; k < 200; ++k) {
         usleep(10000);
-        std::string err;
+        Status err;
         auto r = Store::open(p, Store::Mode::ReadOnly, err);
         if (r && !r->runs().empty() && r->metricSeries(r->runs()[0].id, "reward").size() >= 1000) break;
     }
@@ -384,7 +388,7 @@ TEST(Store, ARunKilledMidWriteLeavesAConsistentDatabase) {
     waitpid(child, &status, 0);
     {
         // Read-only commands, which may not write it down, see the run as interrupted too.
-        std::string err;
+        Status err;
         auto r = Store::open(p, Store::Mode::ReadOnly, err);
         ASSERT_TRUE(r) << err;
         ASSERT_EQ(r->runs().size(), 1u);

@@ -10,10 +10,10 @@
 namespace seeker::fuzz {
 
 void checkpoint(std::string_view bytes) {
-    std::string error;
+    Status error;
     auto p = loadPolicyBytes(std::string(bytes), "fuzz.ckpt", error);
     if (!p) {
-        if (error.rfind("fuzz.ckpt: ", 0) != 0) __builtin_trap();  // every refusal names the file
+        if (error.error.rfind("fuzz.ckpt: ", 0) != 0) __builtin_trap();  // every refusal names the file
         return;
     }
     // A policy the loader accepts must fly: one forward pass of the right shape, every action in

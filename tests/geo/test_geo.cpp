@@ -127,7 +127,7 @@ TEST(GeoTransform, RoundTripsAndAgreesWithGdaltransform) {
     g.longitude = 13.40;
     g.xAxisBearing = 60;
     g.metresPerUnit = 7.5;
-    std::string err;
+    Status err;
     auto t = GeoTransform::make(g, err);
     ASSERT_TRUE(t) << err;
     const Vec2 p(123.4, -56.7);
@@ -153,9 +153,10 @@ TEST(GeoTransform, RoundTripsAndAgreesWithGdaltransform) {
 TEST(GeoTransform, RefusesAnImpossibleReference) {
     GeoReference g;
     g.latitude = 89.5;
-    std::string err;
+    Status err;
     EXPECT_FALSE(GeoTransform::make(g, err));
-    EXPECT_NE(err.find("latitude"), std::string::npos);
+    EXPECT_NE(err.error.find("latitude"), std::string::npos);
+    EXPECT_EQ(err.kind, ErrorKind::BadInput);
 }
 
 TEST(GisImport, ShippedGeoJsonKeepsEveryVertex) {
@@ -165,7 +166,7 @@ TEST(GisImport, ShippedGeoJsonKeepsEveryVertex) {
     EXPECT_EQ(s.targets.prior.kind, Area::Kind::Polygon);
     EXPECT_FALSE(s.uav.startArea);
     EXPECT_TRUE(validateScenario(s, 2).empty());
-    std::string err;
+    Status err;
     auto t = GeoTransform::make(*s.geo, err);
     const auto rings = geojsonRings(kGis);
     ASSERT_EQ(rings.size(), 7u);  // six obstacles and the prior (the seventh obstacle is a point)
@@ -335,7 +336,7 @@ TEST(GisImport, BadInputRefusedQuicklyWithASentence) {
 TEST(FlightExport, GeoJsonAndKmlReadBackByOgrinfo) {
     TempDir d;
     const Scenario s = imported(kGis);
-    std::string err;
+    Status err;
     auto t = GeoTransform::make(*s.geo, err);
     const FlownEpisode e = fly(s, "belief-greedy", 3);
     ASSERT_GT(e.path.size(), 2u);
@@ -372,7 +373,7 @@ TEST(FlightExport, GeoJsonAndKmlReadBackByOgrinfo) {
 
 TEST(FlightExport, PlanFollowsQgcSchema) {
     const Scenario s = imported(kGis);
-    std::string err;
+    Status err;
     auto t = GeoTransform::make(*s.geo, err);
     const FlownEpisode e = fly(s, "lawnmower", 5);
     const auto j = nlohmann::json::parse(exportFlight(s, *t, e, FlightFormat::Plan));
@@ -437,7 +438,7 @@ TEST(FlightExport, PlanFollowsQgcSchema) {
 
 TEST(FlightExport, WplIsTabSeparatedMavlinkText) {
     const Scenario s = imported(kGis);
-    std::string err;
+    Status err;
     auto t = GeoTransform::make(*s.geo, err);
     const FlownEpisode e = fly(s, "expanding-square", 2);
     std::stringstream in(exportFlight(s, *t, e, FlightFormat::Wpl));
@@ -480,10 +481,10 @@ TEST(ScenarioGeo, WrittenReadAndRangeChecked) {
 
 TEST(GeoImage, PlacedThroughItsCrsOrRefusedWithASentence) {
     const Scenario s = imported(kGis);
-    std::string err;
+    Status err;
     auto t = GeoTransform::make(*s.geo, err);
     GeoImage img;
-    ASSERT_TRUE(readGeoImage(std::string(SEEKER_TEST_DATA_DIR) + "/gis/tempelhof-basemap.tif", t.get(), img, err)) << err;
+    ASSERT_TRUE((err = readGeoImage(std::string(SEEKER_TEST_DATA_DIR) + "/gis/tempelhof-basemap.tif", t.get(), img))) << err;
     EXPECT_NE(img.crs.find("UTM zone 33N"), std::string::npos);
     EXPECT_EQ(img.rgba.size(), size_t(img.width) * size_t(img.height) * 4);
     // Drawn in the map's own projection over [0, 1744] x [0, 1160] m and warped to UTM: its corners
@@ -493,26 +494,27 @@ TEST(GeoImage, PlacedThroughItsCrsOrRefusedWithASentence) {
     EXPECT_NEAR(img.topRight.x(), 174.4, 6.0);
     EXPECT_NEAR(img.topLeft.y(), 116.0, 6.0);
     // Without a geo-reference on the map there is nowhere to put it.
-    EXPECT_FALSE(readGeoImage(std::string(SEEKER_TEST_DATA_DIR) + "/gis/tempelhof-basemap.tif", nullptr, img, err));
-    EXPECT_NE(err.find("the map is not"), std::string::npos) << err;
+    EXPECT_FALSE((err = readGeoImage(std::string(SEEKER_TEST_DATA_DIR) + "/gis/tempelhof-basemap.tif", nullptr, img)));
+    EXPECT_NE(err.error.find("the map is not"), std::string::npos) << err;
     // A PNG with a world file and no CRS: world-file coordinates are map units.
     TempDir d;
     run("gdal_translate -q -of PNG -outsize 40 30 '" + std::string(SEEKER_TEST_DATA_DIR) + "/gis/tempelhof-basemap.tif' '" + d / "a.png" + "'");
     run("rm -f '" + d / "a.png.aux.xml" + "'");
     std::ofstream(d / "a.pgw") << "0.5\n0\n0\n-0.5\n10.25\n29.75\n";  // pixel centres; 20 x 15 units from (10, 15)
-    ASSERT_TRUE(readGeoImage(d / "a.png", nullptr, img, err)) << err;
+    ASSERT_TRUE((err = readGeoImage(d / "a.png", nullptr, img))) << err;
     EXPECT_EQ(img.crs, "map units");
     EXPECT_NEAR(img.topLeft.x(), 10.0, 1e-9);
     EXPECT_NEAR(img.topLeft.y(), 30.0, 1e-9);
     EXPECT_NEAR(img.bottomLeft.y(), 15.0, 1e-9);
     EXPECT_NEAR(img.topRight.x(), 30.0, 1e-9);
     run("rm '" + d / "a.pgw" + "'");
-    EXPECT_FALSE(readGeoImage(d / "a.png", nullptr, img, err));
-    EXPECT_NE(err.find("no georeferencing"), std::string::npos) << err;
-    EXPECT_FALSE(readGeoImage(kGis, t.get(), img, err));  // vector data
+    EXPECT_FALSE((err = readGeoImage(d / "a.png", nullptr, img)));
+    EXPECT_NE(err.error.find("no georeferencing"), std::string::npos) << err;
+    EXPECT_FALSE((err = readGeoImage(kGis, t.get(), img)));  // vector data
     mkfifo((d / "fifo.tif").c_str(), 0600);
-    EXPECT_FALSE(readGeoImage(d / "fifo.tif", t.get(), img, err));
-    EXPECT_NE(err.find("not a regular file"), std::string::npos) << err;
+    EXPECT_FALSE((err = readGeoImage(d / "fifo.tif", t.get(), img)));
+    EXPECT_NE(err.error.find("not a regular file"), std::string::npos) << err;
+    EXPECT_EQ(err.kind, ErrorKind::BadInput) << err;
 }
 
 TEST(FlightExport, EndsWithTheReturnLegAndStatesTheEnduranceMargin) {
@@ -530,4 +532,72 @@ TEST(FlightExport, EndsWithTheReturnLegAndStatesTheEnduranceMargin) {
     EXPECT_NE(text.find("the last waypoints are the return leg"), std::string::npos) << text;
     // Without endurance nothing is said about it.
     EXPECT_EQ(flightDescription(imported(kGis), e).find("endurance"), std::string::npos);
+}
+
+namespace {
+// Every coordinate finite: JSON writes a non-finite number as null.
+bool finiteCoordinates(const nlohmann::json& j) {
+    if (j.is_number()) return std::isfinite(j.get<double>());
+    if (!j.is_array() || j.empty()) return false;
+    for (const auto& v : j)
+        if (!finiteCoordinates(v)) return false;
+    return true;
+}
+
+// The positions a plan carries: home, each waypoint's latitude and longitude, the fences.
+bool planPlaced(const nlohmann::json& plan) {
+    if (!finiteCoordinates(plan["mission"]["plannedHomePosition"])) return false;
+    for (const auto& it : plan["mission"]["items"])
+        if (it["command"] != 20 && !(finiteCoordinates(it["params"][4]) && finiteCoordinates(it["params"][5]))) return false;
+    for (const auto& c : plan["geoFence"]["circles"])
+        if (!finiteCoordinates(c["circle"]["center"])) return false;
+    for (const auto& p : plan["geoFence"]["polygons"])
+        if (!finiteCoordinates(p["polygon"])) return false;
+    return true;
+}
+
+bool geoJsonPlaced(const nlohmann::json& fc) {
+    for (const auto& f : fc["features"])
+        if (!finiteCoordinates(f["geometry"]["coordinates"])) return false;
+    return !fc["features"].empty();
+}
+}  // namespace
+
+// A geo-referenced map too large to place, or reaching a pole, is refused where the
+// geo-reference is checked (before: a 10 000-unit world at 10 000 m per unit exported null
+// waypoints and inf); every map the validator accepts exports finite numbers, at its limits too.
+TEST(FlightExport, EveryAcceptedMapExportsFiniteNumbersAndTooLargeOnesAreRefused) {
+    Scenario s = imported(kGis);
+    ASSERT_TRUE(s.geo);
+    Scenario huge = s;
+    huge.geo->metresPerUnit = 10000;  // 1744 x 1160 km
+    auto errs = validateScenario(huge, 2);
+    ASSERT_FALSE(errs.empty());
+    EXPECT_EQ(errs.front().path, "geo.metres_per_unit");
+    EXPECT_NE(errs.front().message.find("up to 500 km a side"), std::string::npos) << errs.front().str();
+    Scenario polar = s;
+    polar.geo->latitude = 86.0;
+    polar.geo->metresPerUnit = 2000;  // 349 x 232 km: reaches 89.8 degrees
+    errs = validateScenario(polar, 2);
+    ASSERT_FALSE(errs.empty());
+    EXPECT_EQ(errs.front().path, "geo.latitude");
+    // At the limits: 500 km wide, as far north and south as allowed, across the antimeridian's longitudes.
+    for (const auto& [lat, lon] : std::vector<std::pair<double, double>>{{83.5, 179.9999}, {-83.5, -180.0}, {0.0, 180.0}}) {
+        Scenario edge = s;
+        edge.geo->metresPerUnit = ScenarioLimits::maxGeoExtentMetres / s.world.width;
+        edge.geo->latitude = lat;
+        edge.geo->longitude = lon;
+        const auto problems = validateScenario(edge, 2);
+        ASSERT_TRUE(problems.empty()) << problems.front().str();
+        Status err;
+        auto t = GeoTransform::make(*edge.geo, err);
+        ASSERT_TRUE(t) << err;
+        const FlownEpisode e = fly(edge, "lawnmower", 1);
+        EXPECT_TRUE(planPlaced(nlohmann::json::parse(exportFlight(edge, *t, e, FlightFormat::Plan)))) << lat << ", " << lon;
+        EXPECT_TRUE(geoJsonPlaced(nlohmann::json::parse(exportFlight(edge, *t, e, FlightFormat::GeoJson)))) << lat << ", " << lon;
+        for (FlightFormat f : {FlightFormat::Kml, FlightFormat::Wpl}) {
+            const std::string text = exportFlight(edge, *t, e, f);
+            EXPECT_FALSE(std::regex_search(text, std::regex("\\b-?(inf|nan)\\b", std::regex::icase))) << flightFormatName(f) << " at " << lat;
+        }
+    }
 }

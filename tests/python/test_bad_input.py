@@ -55,6 +55,7 @@ def test_an_invalid_file_names_line_and_field(tmp_path, scenarios, cli):
     with pytest.raises(seeker.ScenarioError) as e:
         seeker.load(bad)
     assert isinstance(e.value, ValueError) and isinstance(e.value, seeker.SeekerError)
+    assert e.value.kind == "bad-input"
     assert e.value.diagnostics and all(d.startswith(str(bad) + ":") for d in e.value.diagnostics)
     assert "max_steps" in str(e.value)
     # The same diagnostics as the CLI prints.
@@ -86,8 +87,13 @@ def test_a_policy_that_is_not_one(tmp_path, scenarios):
     fake = tmp_path / "fake.policy"
     fake.write_bytes(b"not a policy at all" * 10)
     env = seeker.SearchEnv(scenarios / "search1.json")
-    with pytest.raises(seeker.SeekerError, match=str(fake)):
+    with pytest.raises(seeker.SeekerError, match=str(fake)) as e:
         seeker.load_policy(fake, env)
+    assert e.value.kind == "bad-input"  # another kind of file, not a damaged policy
+    with pytest.raises(seeker.SeekerError) as e:
+        seeker.load_policy(tmp_path / "absent.policy", env)
+    assert e.value.kind == "not-found"
+    assert str(tmp_path / "absent.policy") in str(e.value)
 
 
 def test_sizes_out_of_range(scenarios):

@@ -78,5 +78,12 @@ def test_the_store_as_rows(cli, scenarios, tmp_path):
             assert s["step"].dtype == np.int64 and s["value"].dtype == np.float64
         with pytest.raises(KeyError, match="no run 99"):
             store.episodes(99)
-    with pytest.raises(seeker.SeekerError):
+    with pytest.raises(seeker.SeekerError) as e:
         seeker.Store(tmp_path / "absent" / "x.db")
+    assert e.value.kind == "not-found"
+    # A file that is not a database: damaged, and the store's sentence names it.
+    junk = tmp_path / "junk.db"
+    junk.write_bytes(b"not a database" * 100)
+    with pytest.raises(seeker.SeekerError, match="junk.db") as e:
+        seeker.Store(junk)
+    assert e.value.kind == "damaged"

@@ -107,17 +107,18 @@ TEST(SweepCell, RunsOnceWritesItsFolderAndMerges) {
     ASSERT_TRUE(l.ok()) << problems(l);
     const SweepSpec& spec = *l.value;
     const auto cells = planSweep(spec);
-    std::string err;
-    ASSERT_TRUE(runSweepCell(spec, cells[0], err)) << err;
+    Status err = runSweepCell(spec, cells[0]);
+    ASSERT_TRUE(err) << err;
     EXPECT_TRUE(cellFinished(spec, cells[0]));
     EXPECT_FALSE(cellFinished(spec, cells[1]));
-    ASSERT_TRUE(runSweepCell(spec, cells[0], err));  // finished: not run again
+    ASSERT_TRUE(runSweepCell(spec, cells[0]));  // finished: not run again
     std::ifstream attempts(cellAttemptsFile(spec, cells[0]));
     int n = 0;
     for (std::string line; std::getline(attempts, line);) ++n;
     EXPECT_EQ(n, 1);
     CellResult r;
-    ASSERT_TRUE(readCellResult(spec, cells[0], r, err)) << err;
+    ASSERT_TRUE((err = readCellResult(spec, cells[0], r))) << err;
+    EXPECT_EQ(readCellResult(spec, cells[1], r).kind, ErrorKind::NotFound);
     ASSERT_EQ(r.planners.size(), 2u);
     EXPECT_EQ(r.planners[1].planner, "dijkstra");
     EXPECT_DOUBLE_EQ(r.planners[1].foundAll, 100.0);
@@ -125,8 +126,9 @@ TEST(SweepCell, RunsOnceWritesItsFolderAndMerges) {
     for (const auto& e : fs::directory_iterator(spec.resultsDir + "/cells"))
         EXPECT_EQ(e.path().filename().string().rfind(".tmp-", 0), std::string::npos);
     // Merged once into a main database; the second time it is recognised.
-    auto store = Store::open((d.path / "main.db").string(), Store::Mode::ReadWrite, err);
-    ASSERT_TRUE(store) << err;
+    Status opened;
+    auto store = Store::open((d.path / "main.db").string(), Store::Mode::ReadWrite, opened);
+    ASSERT_TRUE(store) << opened;
     int runs = 0;
     bool already = false;
     ASSERT_TRUE(store->mergeRunsFrom(cellDatabase(spec, cells[0]), "cell " + cells[0].key, runs, already));
@@ -141,7 +143,7 @@ TEST(SweepCell, RunsOnceWritesItsFolderAndMerges) {
     EXPECT_EQ(store->params(all[0].id).at("checkpoint"), cellDirectory(spec, cells[0]) + "/policy.ckpt");
     EXPECT_FALSE(seedTableForRun(*store, all[1].id));  // tagged "cell KEY": from no sweep
     // A second seed merged: the report's table across seeds holds both.
-    ASSERT_TRUE(runSweepCell(spec, cells[1], err)) << err;
+    ASSERT_TRUE((err = runSweepCell(spec, cells[1]))) << err;
     ASSERT_TRUE(store->mergeRunsFrom(cellDatabase(spec, cells[1]), "sweep " + spec.name + " cell " + cells[1].key, runs, already));
     ASSERT_TRUE(store->mergeRunsFrom(cellDatabase(spec, cells[0]), "sweep " + spec.name + " cell " + cells[0].key, runs, already));
     int64_t compareRun = 0;
@@ -169,4 +171,81 @@ TEST(SweepCell, RunsOnceWritesItsFolderAndMerges) {
     EXPECT_DOUBLE_EQ(j["rows"][1]["found_all_percent"]["mean"].get<double>(), 100.0);
     EXPECT_EQ(j["rows"][1]["found_all_percent"]["mean_ci95"].size(), 2u);
     EXPECT_EQ(nlohmann::json::parse(j.dump())["sweep"], spec.name);
+}
+
+namespace {
+// A one-cell sweep (env1, seed 1, the tiny training) in d.
+SweepSpec oneCellSweep(const TempDir& d) {
+    const auto l =
+        loadSweepFile(write(d, kScenario + ", \"training_seeds\": [1], " + kTiny + R"(, "evaluation": {"episodes": 2, "planners": ["dijkstra"]})"));
+    EXPECT_TRUE(l.ok()) << problems(l);
+    return *l.value;
+}
+}  // namespace
+
+// A done.json that is cut, empty or holds a metric that is not a number is named, skipped by
+// the statistics (not an internal error), and the next run moves the folder aside and runs again.
+TEST(SweepCell, ADamagedResultIsNamedSkippedAndRunAgain) {
+    TempDir d;
+    const SweepSpec spec = oneCellSweep(d);
+    const auto cells = planSweep(spec);
+    ASSERT_TRUE(runSweepCell(spec, cells[0]));
+    const std::string done = cellDoneFile(spec, cells[0]);
+    std::ifstream in(done);
+    const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    nlohmann::json nanSteps = nlohmann::json::parse(good);
+    nanSteps["planners"][1]["steps"] = "nan";  // as a hand edit or another program writes it
+    for (const auto& [text, why] :
+         std::vector<std::pair<std::string, std::string>>{{"", "not JSON"},
+                                                          {good.substr(0, good.size() / 2), "not JSON"},
+                                                          {nanSteps.dump(), "planners[1].steps must be a finite number"},
+                                                          {R"({"key": "another", "planners": []})", "not this cell's result"}}) {
+        std::ofstream(done, std::ios::trunc) << text;
+        CellResult r;
+        const Status st = readCellResult(spec, cells[0], r);
+        EXPECT_EQ(st.kind, ErrorKind::Damaged) << st;
+        EXPECT_NE(st.error.find(done), std::string::npos) << st;
+        EXPECT_NE(st.error.find(why), std::string::npos) << st;
+        EXPECT_FALSE(cellFinished(spec, cells[0]));
+        const SweepReport rep = sweepReport(spec, cells);
+        EXPECT_EQ(rep.cellsDone, 0);
+        ASSERT_EQ(rep.damaged.size(), 1u);
+        EXPECT_NE(sweepReportMarkdown(rep).find(done), std::string::npos);
+    }
+    // Run again: the damaged folder is kept aside, the cell is finished anew.
+    const Status st = runSweepCell(spec, cells[0]);
+    ASSERT_TRUE(st) << st;
+    EXPECT_TRUE(cellFinished(spec, cells[0]));
+    EXPECT_TRUE(fs::exists(cellDirectory(spec, cells[0]) + ".damaged-1/done.json"));
+}
+
+// One process runs a cell at a time: a second one is refused (busy) instead of deleting the
+// first's temporary folder; one `sweep run` per results folder.
+TEST(SweepCell, ACellBeingRunIsNotTouchedByAnotherProcess) {
+    TempDir d;
+    const SweepSpec spec = oneCellSweep(d);
+    const auto cells = planSweep(spec);
+    fs::create_directories(spec.resultsDir + "/cells");
+    const std::string live = spec.resultsDir + "/cells/.tmp-" + cells[0].key + "-999999";
+    fs::create_directories(live);
+    {
+        FileLock other;  // what the process running the cell holds
+        ASSERT_TRUE(other.acquire(cellLockFile(spec, cells[0]), "cell " + cells[0].key));
+        const Status st = runSweepCell(spec, cells[0]);
+        EXPECT_EQ(st.kind, ErrorKind::Busy) << st;
+        EXPECT_NE(st.error.find("cell " + cells[0].key), std::string::npos) << st;
+        EXPECT_TRUE(fs::exists(live)) << "a running attempt's folder was removed";
+        EXPECT_FALSE(cellFinished(spec, cells[0]));
+    }
+    // Its owner gone (the lock free), the folder is a dead attempt's: removed, the cell runs.
+    ASSERT_TRUE(runSweepCell(spec, cells[0]));
+    EXPECT_FALSE(fs::exists(live));
+    EXPECT_TRUE(cellFinished(spec, cells[0]));
+    FileLock first, second;
+    ASSERT_TRUE(lockSweepResults(spec, first));
+    const Status st = lockSweepResults(spec, second);
+    EXPECT_EQ(st.kind, ErrorKind::Busy) << st;
+    EXPECT_NE(st.error.find(spec.resultsDir), std::string::npos) << st;
+    first.release();
+    EXPECT_TRUE(lockSweepResults(spec, second));
 }

@@ -47,7 +47,7 @@ template <class F> bool pumpUntil(F done, int ms) {
 
 TEST(Threads, TrainingSteeredFromAnotherThread) {
     TempDir d;
-    std::string err;
+    Status err;
     auto store = Store::open(d.path + "/t.db", Store::Mode::ReadWrite, err);
     ASSERT_TRUE(store) << err;
     std::atomic<bool> cancel{false}, paused{false};
@@ -87,7 +87,7 @@ TEST(Threads, TrainingSteeredFromAnotherThread) {
 TEST(Threads, TrainingWorkerOnAQThreadAsTheGuiDrivesIt) {
     TempDir d;
     {
-        std::string err;
+        Status err;
         ASSERT_TRUE(Store::open(d.path + "/w.db", Store::Mode::ReadWrite, err)) << err;
     }
     auto* worker = new ui::TrainingWorker(loadShipped("env1.json"), quickConfig(500), QString::fromStdString(d.path + "/w.ckpt"),
@@ -126,7 +126,7 @@ TEST(Threads, TrainingWorkerOnAQThreadAsTheGuiDrivesIt) {
     delete worker;  // as the panel does: on this thread, once the worker's has ended
     EXPECT_EQ(outcome.status, TrainStatus::Cancelled);
     EXPECT_GE(progressSeen, 5);
-    std::string err;
+    Status err;
     auto store = Store::open(d.path + "/w.db", Store::Mode::ReadOnly, err);
     ASSERT_TRUE(store) << err;
     auto run = store->run(outcome.runId, &err);

@@ -378,7 +378,7 @@ private slots:
         QVERIFY(t->liveView()->readout().startsWith("step "));
         QVERIFY(!t->isRunning());
         QVERIFY(QFile::exists(tmp_.filePath("panel.ckpt")));
-        std::string serr;
+        Status serr;
         auto store = Store::open(tmp_.filePath("seeker.db").toStdString(), Store::Mode::ReadOnly, serr);
         QVERIFY(store);
         auto run = store->run(o.runId);
@@ -429,7 +429,7 @@ private slots:
         while (progressed.count() < 15) QVERIFY(progressed.wait(60000));
         w_->close();  // the document is unmodified: no question asked
         QVERIFY(!t->isRunning());
-        std::string serr;
+        Status serr;
         auto store = Store::open(tmp_.filePath("seeker.db").toStdString(), Store::Mode::ReadWrite, serr);
         QVERIFY(store);
         QCOMPARE(QString::fromStdString(store->integrityCheck()), QString("ok"));
@@ -457,7 +457,7 @@ private slots:
         QVERIFY(v->result().has_value());
         // The same numbers as the engine's evaluation (what seeker-cli compare prints) on seeds 5..8.
         Environment env(w_->document()->scenario());
-        std::string serr;
+        Status serr;
         auto ddpg = makeTrainedPolicy(policy.toStdString(), env, serr);
         QVERIFY(ddpg);
         auto bench = makePlanner("dijkstra", env);

@@ -28,6 +28,8 @@
 
 #include <cmath>
 
+#include <nlohmann/json.hpp>
+
 #include "agent/session.h"
 #include "draw/qt_scene_painter.h"
 #include "core/install_paths.h"
@@ -58,10 +60,10 @@ ComparisonResult runComparison(Scenario s, std::string policy, std::string plann
     ComparisonResult r;
     r.scenario = s;
     Environment env(s);
-    std::string err;
+    Status err;
     auto ddpg = makeTrainedPolicy(policy, env, err);
     if (!ddpg) {
-        r.error = err;
+        r.error = err.error;
         return r;
     }
     auto bench = makePlanner(planner, env);
@@ -244,15 +246,16 @@ void CompareView::onFinished(ComparisonResult r) {
     fillTables();
     QString stored;
     if (!databasePath_.isEmpty()) {
-        std::string err;
+        Status err;
         auto store = Store::open(databasePath_.toStdString(), Store::Mode::ReadWrite, err);
         int64_t runId = 0;
-        const std::string cfg = "{\"policy\": \"" + policy_->text().toStdString() + "\", \"source\": \"gui\"}";
-        if (store &&
-            recordEvaluation(*store, result_->scenario, RunKind::Compare, result_->ddpg.seed, cfg, {result_->ddpg, result_->bench}, runId, err))
+        const std::string cfg = nlohmann::json{{"policy", policy_->text().toStdString()}, {"source", "gui"}}.dump();
+        if (store)
+            err = recordEvaluation(*store, result_->scenario, RunKind::Compare, result_->ddpg.seed, cfg, {result_->ddpg, result_->bench}, runId);
+        if (err)
             stored = QString(", stored as run %1").arg(runId);
         else
-            stored = ", not stored: " + QString::fromStdString(err);
+            stored = ", not stored: " + QString::fromStdString(err.error);
     }
     status_->setText(QString("%1 episodes compared%2. Click an episode to replay it.").arg(result_->ddpg.episodes.size()).arg(stored));
     showEpisode(0);

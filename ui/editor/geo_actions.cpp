@@ -33,15 +33,15 @@ namespace {
 
 // One simulated flight written as a flight plan: thread-safe (everything is its own).
 QString writeFlight(Scenario s, QString path, QString planner, quint64 seed, QString format) {
-    std::string err;
+    Status err;
     auto t = GeoTransform::make(*s.geo, err);
-    if (!t) return QString::fromStdString(err);
+    if (!t) return QString::fromStdString(err.error);
     Environment env(s);
     auto p = makePlanner(planner.toStdString(), env);
     if (!p) return "unknown planner " + planner;
     const FlownEpisode e = flyEpisode(env, *p, seed);
     const auto f = flightFormatNamed(format.toStdString());
-    if (!writeFileAtomic(path.toStdString(), exportFlight(s, *t, e, *f), err)) return path + ": " + QString::fromStdString(err);
+    if (Status st = writeFileAtomic(path.toStdString(), exportFlight(s, *t, e, *f)); !st) return path + ": " + QString::fromStdString(st.error);
     return {};
 }
 
@@ -79,7 +79,7 @@ void GeoActions::syncGeo() {
     transform_.reset();
     ref_.reset();
     if (g) {
-        std::string err;
+        Status err;  // an unplaceable reference leaves no transform: the cursor shows map units only
         transform_ = GeoTransform::make(*g, err);
         ref_ = std::make_unique<GeoReference>(*g);
     }
@@ -222,8 +222,7 @@ void GeoActions::exportDialog() {
 
 bool GeoActions::loadBackground(const QString& path, QString& error) {
     GeoImage img;
-    std::string err;
-    if (!readGeoImage(path.toStdString(), transform_.get(), img, err)) return error = QString::fromStdString(err), false;
+    if (Status st = readGeoImage(path.toStdString(), transform_.get(), img); !st) return error = QString::fromStdString(st.error), false;
     QImage q(img.rgba.data(), img.width, img.height, img.width * 4, QImage::Format_RGBA8888);
     // Pixel (i, j) -> topLeft + i/w (topRight - topLeft) + j/h (bottomLeft - topLeft).
     const Vec2 ex = (img.topRight - img.topLeft) / img.width, ey = (img.bottomLeft - img.topLeft) / img.height;

@@ -76,9 +76,8 @@ bool ScenarioDocument::saveAs(const QString& path, QString& error) {
         error = "no file name given";
         return false;
     }
-    std::string err;
-    if (!saveScenarioFile(path.toStdString(), scenario_, err)) {
-        error = QString::fromStdString(err);
+    if (Status st = saveScenarioFile(path.toStdString(), scenario_); !st) {
+        error = QString::fromStdString(st.error);
         return false;
     }
     filePath_ = path;

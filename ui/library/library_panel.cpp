@@ -149,10 +149,10 @@ void LibraryPanel::showEntryMenu(const QPoint& pos) {
 LibraryPanel::~LibraryPanel() = default;
 
 bool LibraryPanel::openDatabase(const QString& path, QString& error) {
-    std::string err;
+    Status err;
     auto s = Store::open(path.toStdString(), Store::Mode::ReadWrite, err);
     if (!s) {
-        error = QString::fromStdString(err);
+        error = QString::fromStdString(err.error);
         status_->setText("No library: " + error);
         return false;
     }
@@ -318,8 +318,7 @@ bool LibraryPanel::exportEntry(qint64 id, const QString& path, QString& error) {
     if (!content) return error = "that entry is no longer in the library", false;
     auto r = parseScenario(*content, "library");
     if (!r.ok()) return error = QString::fromStdString(r.errors.front().str()), false;
-    std::string err;
-    if (!saveScenarioFile(path.toStdString(), *r.value, err)) return error = QString::fromStdString(err), false;
+    if (Status st = saveScenarioFile(path.toStdString(), *r.value); !st) return error = QString::fromStdString(st.error), false;
     return true;
 }
 

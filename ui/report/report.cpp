@@ -148,9 +148,10 @@ std::vector<Vec2> pathOf(const std::string& trajectoryJson) {
 }
 
 bool loadRun(const QString& databasePath, qint64 runId, RunData& d, QString& error) {
+    Status opened;
+    d.store = Store::open(databasePath.toStdString(), Store::Mode::ReadOnly, opened);
+    if (!d.store) return error = QString::fromStdString(opened.error), false;
     std::string err;
-    d.store = Store::open(databasePath.toStdString(), Store::Mode::ReadOnly, err);
-    if (!d.store) return error = QString::fromStdString(err), false;
     auto run = d.store->run(runId, &err);
     if (!run) return error = err.empty() ? QString("there is no run %1 in %2").arg(runId).arg(databasePath) : QString::fromStdString(err), false;
     if (run->is(RunKind::TrainGeneralist))
@@ -164,8 +165,8 @@ bool loadRun(const QString& databasePath, qint64 runId, RunData& d, QString& err
         auto s = parseScenario(*content, "stored scenario");
         if (s.ok()) d.scenario = *s.value;
     }
-    auto stored = loadStoredEvaluation(*d.store, runId, err);
-    if (!stored) return error = QString::fromStdString(err), false;
+    auto stored = loadStoredEvaluation(*d.store, runId, opened);
+    if (!stored) return error = QString::fromStdString(opened.error), false;
     d.stored = std::move(*stored);
     d.table = d.stored.table();
     for (const auto& sp : d.stored.planners) {
@@ -461,9 +462,9 @@ bool writePdf(const QString& html, const std::vector<std::pair<QString, QImage>>
         doc.setPageSize(QSizeF(pdf.width(), pdf.height()));
         doc.print(&pdf);
     }
-    std::string err;
     if (pdfBytes.isEmpty()) return error = outPath + ": the PDF could not be rendered", false;
-    if (!writeFileAtomic(outPath.toStdString(), pdfBytes.toStdString(), err)) return error = outPath + ": " + QString::fromStdString(err), false;
+    if (Status st = writeFileAtomic(outPath.toStdString(), pdfBytes.toStdString()); !st)
+        return error = outPath + ": " + QString::fromStdString(st.error), false;
     return true;
 }
 
@@ -474,11 +475,11 @@ bool writeReport(const QString& databasePath, qint64 runId, const QString& outPa
     if (!loadRun(databasePath, runId, d, error)) return false;
     const Table table = resultsTable(d);
     const QString suffix = QFileInfo(outPath).suffix().toLower();
-    std::string err;
     if (suffix == "csv") {
         QString csv = table.header.join(',') + "\n";
         for (const auto& r : table.rows) csv += r.join(',') + "\n";
-        if (!writeFileAtomic(outPath.toStdString(), csv.toStdString(), err)) return error = outPath + ": " + QString::fromStdString(err), false;
+        if (Status st = writeFileAtomic(outPath.toStdString(), csv.toStdString()); !st)
+            return error = outPath + ": " + QString::fromStdString(st.error), false;
         return true;
     }
     if (suffix != "pdf" && suffix != "html" && suffix != "htm") return error = outPath + ": the report's name must end in .pdf, .html or .csv", false;
@@ -499,7 +500,8 @@ bool writeReport(const QString& databasePath, qint64 runId, const QString& outPa
     h += titlePage(d, img) + resultsSection(d, table, img) + settingsSection(d) + seedsSection(d) + curvesSection(img);
     h += provenance(d, databasePath) + "</body></html>";
     if (html) {
-        if (!writeFileAtomic(outPath.toStdString(), h.toStdString(), err)) return error = outPath + ": " + QString::fromStdString(err), false;
+        if (Status st = writeFileAtomic(outPath.toStdString(), h.toStdString()); !st)
+            return error = outPath + ": " + QString::fromStdString(st.error), false;
         return true;
     }
     return writePdf(h, images, runId, outPath, error);

@@ -81,7 +81,7 @@ TrainingPanel::TrainingPanel(ScenarioDocument* doc, QString databasePath, QWidge
     outer->addWidget(leftWidget);
     outer->addLayout(buildCharts(), 1);
     connectSignals();
-    std::string err;
+    Status err;
     if (!databasePath_.isEmpty()) reader_ = Store::open(databasePath_.toStdString(), Store::Mode::ReadWrite, err);
     refreshRuns();
 }

@@ -21,12 +21,12 @@ void TrainingWorkerBase::finish(TrainOutcome o) {
 bool TrainingWorkerBase::openStore(const QString& path, std::unique_ptr<Store>& store) {
     // The worker's own connection: SQLite connections stay on the thread that opened them.
     if (path.isEmpty()) return true;
-    std::string err;
+    Status err;
     store = Store::open(path.toStdString(), Store::Mode::ReadWrite, err);
     if (store) return true;
     TrainOutcome o;
     o.status = TrainStatus::Failed;
-    o.message = err;
+    o.message = err.error;
     finish(o);
     return false;
 }
@@ -82,10 +82,9 @@ void GeneralistWorker::run() {
         mailbox_.put(std::move(q));
         emit progressPosted();
     };
-    std::string err;
     const std::string command =
         "seeker (desktop): train the generalist, seed " + std::to_string(cfg_.seed) + ", " + std::to_string(cfg_.steps) + " steps";
-    finish(trainGeneralist(cfg_, policy_.toStdString(), checkpoint_.toStdString(), resume_, command, hooks, err));
+    finish(trainGeneralist(cfg_, policy_.toStdString(), checkpoint_.toStdString(), resume_, command, hooks));
 }
 
 }  // namespace seeker::ui
