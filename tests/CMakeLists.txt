@@ -68,9 +68,10 @@ add_executable(seeker_agent_tests
     agent/test_generalist.cpp
     fuzz/fuzz_targets.cpp
     fuzz/fuzz_target_checkpoint.cpp
+    fuzz/fuzz_target_sweep.cpp
     fuzz/test_corpus_replay.cpp
 )
-target_link_libraries(seeker_agent_tests PRIVATE seeker_agent GTest::gtest_main)
+target_link_libraries(seeker_agent_tests PRIVATE seeker_agent seeker_sweep seeker_geo GTest::gtest_main)
 target_include_directories(seeker_agent_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_precompile_headers(seeker_agent_tests PRIVATE <torch/torch.h>)
 target_compile_definitions(seeker_agent_tests PRIVATE

@@ -126,6 +126,104 @@ ojson lonLat(const LatLon& p, double alt = std::nan("")) {
     return a;
 }
 
+// GeoJSON's antimeridian rule (RFC 7946, 3.1.9): a geometry that crosses it is cut in two so that
+// neither part does. The map is small (500 km at most), so a geometry crosses it at most once.
+// Longitudes are first made continuous along the geometry (x), then cut at the boundary B.
+struct Unwrapped {
+    std::vector<double> x, y;  // longitude (continuous), latitude
+};
+Unwrapped unwrap(const std::vector<LatLon>& pts) {
+    Unwrapped u;
+    for (const auto& p : pts) {
+        double lon = p.lon;
+        if (!u.x.empty()) lon = u.x.back() + std::remainder(lon - u.x.back(), 360.0);
+        u.x.push_back(lon);
+        u.y.push_back(p.lat);
+    }
+    if (!u.x.empty() && (u.x.front() > 180.0 || u.x.front() < -180.0)) {
+        const double shift = std::round(u.x.front() / 360.0) * 360.0;
+        for (double& x : u.x) x -= shift;
+    }
+    return u;
+}
+// The boundary the geometry crosses (180 or -180), or 0 when it stays within [-180, 180].
+double crossedBoundary(const Unwrapped& u) {
+    for (double x : u.x) {
+        if (x > 180.0) return 180.0;
+        if (x < -180.0) return -180.0;
+    }
+    return 0.0;
+}
+// The part of a closed ring on one side of x = b (Sutherland-Hodgman for one half-plane), its
+// longitudes shifted back into [-180, 180].
+ojson clippedRing(const Unwrapped& u, double b, bool below) {
+    auto inside = [&](double x) { return below ? x <= b : x >= b; };
+    const double shift = b > 0 ? (below ? 0.0 : -360.0) : (below ? 360.0 : 0.0);  // the part beyond b comes back
+    ojson ring = ojson::array();
+    const size_t n = u.x.size();
+    for (size_t i = 0; i < n; ++i) {
+        const size_t j = (i + 1) % n;
+        const bool in1 = inside(u.x[i]), in2 = inside(u.x[j]);
+        if (in1) ring.push_back(ojson::array({u.x[i] + shift, u.y[i]}));
+        if (in1 != in2) {
+            const double f = (b - u.x[i]) / (u.x[j] - u.x[i]);
+            ring.push_back(ojson::array({b + shift, u.y[i] + f * (u.y[j] - u.y[i])}));
+        }
+    }
+    if (!ring.empty()) ring.push_back(ring.front());
+    return ring;
+}
+ojson polygonGeometry(const std::vector<LatLon>& pts) {
+    const Unwrapped u = unwrap(pts);
+    const double b = crossedBoundary(u);
+    ojson g = ojson::object();
+    if (b == 0.0) {
+        ojson ring = ojson::array();
+        for (size_t i = 0; i < u.x.size(); ++i) ring.push_back(ojson::array({u.x[i], u.y[i]}));
+        ring.push_back(ring.front());
+        g["type"] = "Polygon";
+        g["coordinates"] = ojson::array({ring});
+        return g;
+    }
+    ojson parts = ojson::array();
+    for (bool below : {true, false})
+        if (ojson r = clippedRing(u, b, below); r.size() >= 4) parts.push_back(ojson::array({r}));
+    g["type"] = "MultiPolygon";
+    g["coordinates"] = parts;
+    return g;
+}
+ojson lineGeometry(const std::vector<LatLon>& pts, double alt) {
+    const Unwrapped u = unwrap(pts);
+    const double b = crossedBoundary(u);
+    auto at = [&](double x, double y) { return ojson::array({x, y, alt}); };
+    ojson g = ojson::object();
+    if (b == 0.0) {
+        ojson line = ojson::array();
+        for (size_t i = 0; i < u.x.size(); ++i) line.push_back(at(u.x[i], u.y[i]));
+        g["type"] = "LineString";
+        g["coordinates"] = line;
+        return g;
+    }
+    // Each piece on one side of the boundary, the far side's longitudes shifted by 360 degrees.
+    ojson pieces = ojson::array(), piece = ojson::array();
+    auto beyond = [&](double x) { return b > 0 ? x > b : x < b; };
+    auto shifted = [&](double x) { return beyond(x) ? x - std::copysign(360.0, b) : x; };
+    for (size_t i = 0; i < u.x.size(); ++i) {
+        if (i > 0 && beyond(u.x[i]) != beyond(u.x[i - 1])) {
+            const double f = (b - u.x[i - 1]) / (u.x[i] - u.x[i - 1]);
+            const double y = u.y[i - 1] + f * (u.y[i] - u.y[i - 1]);
+            piece.push_back(at(beyond(u.x[i - 1]) ? -b : b, y));
+            if (piece.size() >= 2) pieces.push_back(piece);
+            piece = ojson::array({at(beyond(u.x[i]) ? -b : b, y)});
+        }
+        piece.push_back(at(shifted(u.x[i]), u.y[i]));
+    }
+    if (piece.size() >= 2) pieces.push_back(piece);
+    g["type"] = "MultiLineString";
+    g["coordinates"] = pieces;
+    return g;
+}
+
 std::string geoJson(const Scenario& s, const GeoTransform& t, const FlownEpisode& e) {
     ojson fc = ojson::object();
     fc["type"] = "FeatureCollection";
@@ -135,19 +233,12 @@ std::string geoJson(const Scenario& s, const GeoTransform& t, const FlownEpisode
     for (const auto& f : mapFeatures(s, t, e)) {
         ojson g = ojson::object();
         if (!f.ring.empty()) {
-            ojson ring = ojson::array();
-            for (const auto& p : f.ring) ring.push_back(lonLat(p));
-            ring.push_back(lonLat(f.ring.front()));
-            g["type"] = "Polygon";
-            g["coordinates"] = ojson::array({ring});
+            g = polygonGeometry(f.ring);
         } else if (!f.line.empty()) {
-            ojson line = ojson::array();
-            for (const auto& p : f.line) line.push_back(lonLat(p, s.geo->altitude));
-            g["type"] = "LineString";
-            g["coordinates"] = line;
+            g = lineGeometry(f.line, s.geo->altitude);
         } else {
             g["type"] = "Point";
-            g["coordinates"] = lonLat(*f.point);
+            g["coordinates"] = lonLat({f.point->lat, std::remainder(f.point->lon, 360.0)});
         }
         ojson props = {{"role", f.role}, {"name", f.name}};
         if (f.radiusMetres > 0) props["radius_m"] = f.radiusMetres;

@@ -229,9 +229,13 @@ std::vector<TrainConfig> parseConfigs(Reader& r, const SweepSpec& s, bool fromGr
 }  // namespace
 
 Loaded<SweepSpec> loadSweepFile(const std::string& path) {
-    Loaded<SweepSpec> out;
     std::string text;
     if (Status st = readFileLimited(path, 1u << 20, text); !st) return loadFailure<SweepSpec>(path, st);
+    return parseSweep(text, path);
+}
+
+Loaded<SweepSpec> parseSweep(std::string_view text, const std::string& path) {
+    Loaded<SweepSpec> out;
     JsonDocument doc;
     Diagnostic syntax;
     if (!parseJson(text, doc, syntax)) {
@@ -346,15 +350,19 @@ Status readCellResult(const SweepSpec& spec, const SweepCell& cell, CellResult& 
     std::string text;
     if (Status st = readFileLimited(file, 1u << 20, text); !st)
         return Status::failure(file + ": " + st.error + " (the cell's folder is there, its result is not)", ErrorKind::Damaged);
-    const json j = json::parse(text, nullptr, false);
+    return parseCellResult(text, file, cell.key, out);
+}
+
+Status parseCellResult(std::string_view text, const std::string& file, const std::string& cellKey, CellResult& out) {
+    const json j = json::parse(text.begin(), text.end(), nullptr, false);
     auto damaged = [&](const std::string& why) { return Status::failure(file + ": " + why, ErrorKind::Damaged); };
     if (j.is_discarded() || !j.is_object()) return damaged("not JSON (cut short or overwritten?)");
     const auto key = j.find("key");
-    if (key == j.end() || !key->is_string() || *key != cell.key) return damaged("not this cell's result (its key is not " + cell.key + ")");
+    if (key == j.end() || !key->is_string() || *key != cellKey) return damaged("not this cell's result (its key is not " + cellKey + ")");
     const auto planners = j.find("planners");
     if (planners == j.end() || !planners->is_array() || planners->empty()) return damaged("it lists no planner's metrics");
     CellResult r;
-    r.key = cell.key;
+    r.key = cellKey;
     if (!finiteField(j, "train_seconds", r.trainSeconds, false) || !finiteField(j, "eval_seconds", r.evalSeconds, false))
         return damaged("train_seconds and eval_seconds must be finite numbers");
     for (size_t k = 0; k < planners->size(); ++k) {

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -54,6 +55,9 @@ struct SweepCell {
 // Reads and checks a sweep file: every scenario loads, every override is a known training
 // setting with a valid value, the grid has no empty list, the cells are at most kMaxSweepCells.
 Loaded<SweepSpec> loadSweepFile(const std::string& path);
+// The same from a file's text; path names it in messages and is where relative scenario paths
+// and the results folder are resolved from.
+Loaded<SweepSpec> parseSweep(std::string_view text, const std::string& path);
 std::vector<SweepCell> planSweep(const SweepSpec& spec);
 
 // Where a cell's results go, and the files in it.
@@ -89,6 +93,8 @@ struct CellResult {
 // The finished cell's result: not-found while it has not finished; damaged, naming its done.json
 // and what is wrong (not JSON, another cell's, a metric that is not a finite number).
 Status readCellResult(const SweepSpec& spec, const SweepCell& cell, CellResult& out);
+// done.json's text checked as readCellResult checks it (file names it in the sentence).
+Status parseCellResult(std::string_view text, const std::string& file, const std::string& cellKey, CellResult& out);
 
 }  // namespace seeker
 

@@ -12,5 +12,10 @@ void trajectories(std::string_view bytes);
 void trainConfig(std::string_view bytes);
 // In fuzz_target_checkpoint.cpp (needs LibTorch).
 void checkpoint(std::string_view bytes);
+// In fuzz_target_sweep.cpp (needs the sweep and geo libraries): a sweep file, a cell's
+// done.json, and a scenario's flight plans in every format.
+void sweepFile(std::string_view bytes);
+void cellResult(std::string_view bytes);
+void flightExport(std::string_view bytes);
 
 }  // namespace seeker::fuzz

@@ -26,3 +26,7 @@ TEST(FuzzCorpus, Scenario) { EXPECT_GT(replay("scenario", seeker::fuzz::scenario
 TEST(FuzzCorpus, Trajectories) { EXPECT_GT(replay("trajectories", seeker::fuzz::trajectories), 2); }
 TEST(FuzzCorpus, TrainConfig) { EXPECT_GT(replay("train_config", seeker::fuzz::trainConfig), 2); }
 TEST(FuzzCorpus, Checkpoint) { EXPECT_GT(replay("checkpoint", seeker::fuzz::checkpoint), 2); }
+TEST(FuzzCorpus, SweepFile) { EXPECT_GT(replay("sweep", seeker::fuzz::sweepFile), 4); }
+TEST(FuzzCorpus, CellResult) { EXPECT_GT(replay("cell_result", seeker::fuzz::cellResult), 4); }
+// The scenario corpus again, through the flight-plan export (the geo-referenced ones export).
+TEST(FuzzCorpus, FlightExport) { EXPECT_GT(replay("scenario", seeker::fuzz::flightExport), 10); }

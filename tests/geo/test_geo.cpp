@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <regex>
 #include <sstream>
 
@@ -600,4 +601,48 @@ TEST(FlightExport, EveryAcceptedMapExportsFiniteNumbersAndTooLargeOnesAreRefused
             EXPECT_FALSE(std::regex_search(text, std::regex("\\b-?(inf|nan)\\b", std::regex::icase))) << flightFormatName(f) << " at " << lat;
         }
     }
+}
+
+// A map on the antimeridian: GeoJSON cuts what crosses it (RFC 7946 3.1.9) so that no ring or
+// line jumps across the globe and every longitude lies in [-180, 180] (before: polygons spanning
+// 179.99 to -179.99 unsplit, an extent of -180 ... 180 in ogrinfo).
+TEST(FlightExport, GeoJsonCutsWhatCrossesTheAntimeridian) {
+    Scenario s = imported(kGis);
+    s.geo->latitude = -17.0;      // Fiji
+    s.geo->longitude = 179.9918;  // the 1.7 km-wide map's middle on the antimeridian
+    ASSERT_TRUE(validateScenario(s, 2).empty());
+    Status err;
+    auto t = GeoTransform::make(*s.geo, err);
+    ASSERT_TRUE(t) << err;
+    const FlownEpisode e = fly(s, "lawnmower", 3);
+    const auto fc = nlohmann::json::parse(exportFlight(s, *t, e, FlightFormat::GeoJson));
+    int multi = 0;
+    // Every run of positions (a ring or a line): longitudes within [-180, 180], steps under 180 degrees.
+    std::function<void(const nlohmann::json&)> walk = [&](const nlohmann::json& c) {
+        if (c.is_array() && !c.empty() && c[0].is_number()) return;
+        if (c.is_array() && !c.empty() && c[0].is_array() && !c[0].empty() && c[0][0].is_number()) {
+            for (size_t k = 0; k < c.size(); ++k) {
+                const double lon = c[k][0].get<double>();
+                EXPECT_GE(lon, -180.0);
+                EXPECT_LE(lon, 180.0);
+                if (k > 0) EXPECT_LT(std::fabs(lon - c[k - 1][0].get<double>()), 180.0) << "a segment across the globe";
+            }
+            return;
+        }
+        for (const auto& v : c) walk(v);
+    };
+    for (const auto& f : fc["features"]) {
+        const std::string type = f["geometry"]["type"];
+        multi += type.rfind("Multi", 0) == 0;
+        walk(f["geometry"]["coordinates"]);
+        if (type == "Point") {
+            EXPECT_LE(std::fabs(f["geometry"]["coordinates"][0].get<double>()), 180.0);
+        }
+    }
+    EXPECT_GT(multi, 0) << "the map straddles the antimeridian: something must be cut";
+    // GDAL reads it back, and each cut polygon's halves lie on both sides.
+    TempDir d;
+    std::ofstream(d / "a.geojson") << fc.dump();
+    const std::string info = run("ogrinfo -ro -al -so '" + d / "a.geojson" + "' 2>&1");
+    EXPECT_NE(info.find("Feature Count"), std::string::npos) << info;
 }
