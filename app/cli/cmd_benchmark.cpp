@@ -1,10 +1,12 @@
 // seeker-cli benchmark: every planner on the same seeds of one or more scenarios, one table.
+#include <cctype>
 #include <cmath>
 #include <algorithm>
 #include <iomanip>
 #include <QGuiApplication>
 
 #include <iostream>
+#include <set>
 #include <sstream>
 #include <unistd.h>
 
@@ -94,10 +96,18 @@ void printBenchmark(std::ostream& os, const BenchmarkTable& t) {
     os << "  (* the best planner that does not know everything; wall time " << num(t.wallSeconds, 1) << " s)\n";
 }
 
-std::string plotPath(const std::string& plot, const std::string& name, bool several) {
+// With several scenarios, FILE-NAME.svg: the name in characters a file name takes (a '/' in a
+// scenario's name must not choose the folder), and a second scenario of the same name -2, -3, ...
+// so that no plot overwrites another.
+std::string plotPath(const std::string& plot, const std::string& name, bool several, std::set<std::string>& used) {
     if (!several) return plot;
+    std::string label;
+    for (unsigned char c : name) label += std::isalnum(c) || c == '-' || c == '_' || c == '.' ? char(c) : '_';
+    if (label.empty() || label == "." || label == "..") label = "scenario";
+    const std::string base = label;
+    for (int n = 2; !used.insert(label).second; ++n) label = base + "-" + std::to_string(n);
     const size_t dot = plot.rfind('.');
-    return plot.substr(0, dot) + "-" + name + plot.substr(dot);
+    return plot.substr(0, dot) + "-" + label + plot.substr(dot);
 }
 
 }  // namespace
@@ -105,14 +115,13 @@ std::string plotPath(const std::string& plot, const std::string& name, bool seve
 namespace {
 
 // The found-all curves of one scenario's table as FILE.svg or FILE.png; false (said on stderr) when not written.
-bool writePlot(const BenchmarkTable& t, const Scenario& s, const std::string& plot, bool png, bool several, long long episodes) {
+bool writePlot(const BenchmarkTable& t, const Scenario& s, const std::string& out, bool png, long long episodes) {
     std::string err;
     std::vector<Curve> curves;
     for (const auto& r : t.rows) {
         curves.push_back({r.planner, foundAllCurve(r, t.maxSteps)});
         if (auto pos = posCurve(r, t.maxSteps); !pos.empty()) curves.push_back({r.planner + " POS", pos, true});
     }
-    const std::string out = plotPath(plot, s.name, several);
     std::string drawing = foundAllCurvesSvg(curves, s.name + ": P(all found by t) solid, POS(t) dashed, " + std::to_string(episodes) + " seeds",
                                             "share found by step t (%)");
     if (Status st = !png || ui::svgToPng(std::string(drawing), 1200, drawing, err) ? writeFileAtomic(out, drawing) : Status::failure(err); !st) {
@@ -212,6 +221,7 @@ int cmdBenchmark(const Argv& a) {
     if (args.has("--csv"))
         std::cout << "scenario,planner,perfect_knowledge,best,episodes,found_all_percent,success_percent,median_steps,p90_steps,mean_path,"
                      "hits_per_episode,first_sighting_median,median_ratio_to_oracle,decision_ms_per_step\n";
+    std::set<std::string> plotLabels;
     for (size_t si = 0; si < scenarios.size(); ++si) {
         const Scenario& s = scenarios[si];
         Environment env(s);
@@ -246,7 +256,7 @@ int cmdBenchmark(const Argv& a) {
                 std::cout << "stored as run " << runId << "\n";
             }
         }
-        if (plot && !writePlot(t, s, *plot, png, scenarios.size() > 1, episodes)) status = kExitFailure;
+        if (plot && !writePlot(t, s, plotPath(*plot, s.name, scenarios.size() > 1, plotLabels), png, episodes)) status = kExitFailure;
         if (args.has("--json"))
             all.push_back(tableJson(t, s, seed, episodes));
         else if (args.has("--csv"))

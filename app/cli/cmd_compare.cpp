@@ -99,8 +99,10 @@ int cmdCompare(const Argv& a) {
                                          {"seed", seed},
                                          {"scenario_file", args.positional()[0]}};
         if (Status st = recordEvaluation(*store, s, RunKind::Compare, seed, config.dump(), results, runId, trajectories.failure()); !st) {
-            std::cerr << "seeker-cli compare: error: results not fully stored: " << st.error << "\n";
+            std::cerr << "seeker-cli compare: error: results not fully stored: " << st.error
+                      << (runId ? "; run " + std::to_string(runId) + " is marked failed" : std::string()) << "\n";
             status = kExitFailure;
+            runId = 0;  // nothing to point at as stored
         }
     }
     if (args.has("--json")) {

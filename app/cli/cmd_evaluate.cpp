@@ -96,8 +96,10 @@ int cmdEvaluate(const Argv& a) {
             {"planner", planner->name()}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[0]}};
         if (!policyFile.empty()) config["policy"] = policyFile;
         if (Status st = recordEvaluation(*store, s, RunKind::Evaluate, seed, config.dump(), {r}, runId, trajectories.failure()); !st) {
-            std::cerr << "seeker-cli evaluate: error: results not fully stored: " << st.error << "\n";
+            std::cerr << "seeker-cli evaluate: error: results not fully stored: " << st.error
+                      << (runId ? "; run " + std::to_string(runId) + " is marked failed" : std::string()) << "\n";
             status = kExitFailure;
+            runId = 0;  // nothing to point at as stored
         }
     }
     if (args.has("--json")) {

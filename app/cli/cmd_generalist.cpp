@@ -144,8 +144,8 @@ int cmdTrainGeneralist(const Argv& a) {
     auto progress = [&](const GeneralistProgress& p) {
         if (!tty && !p.evaluated) return;
         std::fprintf(stderr, "%s%lld/%lld steps, %lld episodes, %.0f steps/s, %.0f updates/s, levels 1-%d, alpha %.3f, imitation %.3f, ETA %.0f min",
-                     tty ? "\r" : "", (long long)p.steps, (long long)p.totalSteps, (long long)p.episodes, p.stepsPerSecond, p.updatesPerSecond,
-                     p.maxLevel, p.alpha, p.cloningLoss, std::max(0.0, p.etaSeconds) / 60);
+                     tty ? "\r" : "", (long long)std::min(p.steps, p.totalSteps), (long long)p.totalSteps, (long long)p.episodes, p.stepsPerSecond,
+                     p.updatesPerSecond, p.maxLevel, p.alpha, p.cloningLoss, std::max(0.0, p.etaSeconds) / 60);
         if (p.evaluated)
             std::fprintf(stderr, "\n  validation: found all %.1f %% (best %.1f), median steps %.0f, hits %.2f / episode\n", p.evalFoundAll,
                          p.bestFoundAll, p.evalMedianSteps, p.evalHits);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <thread>
@@ -303,6 +304,17 @@ Status GeneralistTrainer::resume() {
     if (h.config.seed != cfg_.seed || h.config.sac.hidden != cfg_.sac.hidden)
         return Status::failure("the checkpoint was made with seed " + std::to_string(h.config.seed) + " and " + std::to_string(h.config.sac.hidden) +
                                    " hidden units; give the same to resume",
+                               ErrorKind::BadInput);
+    // The missions it learnt from: resuming on another family would mix two trainings unsaid.
+    auto family = [](const GeneralistConfig& c) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "targets %d-%d, clutter levels 1-%d, worlds of %g, %d episodes per mission", c.minTargets, c.maxTargets,
+                      c.maxLevel, c.worldSize, c.episodesPerMission);
+        return std::string(buf);
+    };
+    if (family(h.config) != family(cfg_))
+        return Status::failure("the checkpoint trained on " + family(h.config) + "; this run asks for " + family(cfg_) +
+                                   ": give the same missions to resume, or train anew",
                                ErrorKind::BadInput);
     std::string why;
     if (!agent_->readBlobs(f->blobs(), h.updates, h.adamSteps, why))

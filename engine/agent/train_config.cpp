@@ -65,10 +65,7 @@ Loaded<TrainConfig> parseTrainConfig(std::string_view text, const std::string& l
         r.skip("format");
         r.skip("version");
         if (const nlohmann::json* s = r.find("seed")) {
-            if (!s->is_number_integer() || s->get<long long>() < 0)
-                fail("seed", "must be a non-negative integer");
-            else
-                c.seed = uint64_t(s->get<long long>());
+            if (!jsonSeed(*s, c.seed)) fail("seed", "must be an integer from 0 to 2^63 - 1");
         }
         c.fields(r);
         r.finish();

@@ -91,6 +91,11 @@ struct CheckpointIo {
                 path + ": trained with observation layout '" + sig + "', but this scenario's is '" + t.env_->layout().signature() + "'",
                 ErrorKind::BadInput);
         }
+        if (meta.value("scenario_hash", "") != scenarioHash(t.scenario_))
+            return Status::failure(path + ": trained on scenario '" + meta.value("scenario_name", std::string("?")) +
+                                       "', and a resumed run continues on its own map (this one is '" + t.scenario_.name +
+                                       "', or an edited copy): train anew on it",
+                                   ErrorKind::BadInput);
         if (cfg.seed != t.cfg_.seed) {
             return Status::failure(path + ": trained with seed " + std::to_string(cfg.seed) +
                                        ", and a resumed run keeps its seed (this one was given " + std::to_string(t.cfg_.seed) + ")",

@@ -12,8 +12,16 @@ void registerDrivers() {
     std::call_once(once, [] { GDALAllRegister(); });
 }
 
+namespace {
+void keepFailures(CPLErr kind, CPLErrorNum, const char* message) {
+    if (kind < CE_Failure) return;
+    auto* kept = static_cast<std::vector<std::string>*>(CPLGetErrorHandlerUserData());
+    if (kept && kept->size() < 100) kept->push_back(message ? message : "");
+}
+}  // namespace
+
 QuietErrors::QuietErrors() {
-    CPLPushErrorHandler(CPLQuietErrorHandler);
+    CPLPushErrorHandlerEx(keepFailures, &failures_);
     CPLErrorReset();
 }
 

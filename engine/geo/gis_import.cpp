@@ -316,6 +316,14 @@ bool readFeatures(Context& c, std::vector<RawFeature>& out) {
         c.fail("", "GDAL cannot read it as GIS data (GeoJSON, KML, Shapefile, GeoPackage): " + gdalReason());
         return false;
     }
+    // A coordinate reference system GDAL does not know is a failure GDAL reports and then reads
+    // past (GeoJSON falls back to WGS 84): the map would land in the wrong place, so it is refused.
+    for (const std::string& msg : quiet.failures())
+        if (msg.find("crs") != std::string::npos || msg.find("PROJ") != std::string::npos) {
+            c.fail("", "names a coordinate reference system GDAL does not know (" + msg +
+                           "); Seeker does not guess WGS 84: give an EPSG code GDAL knows");
+            return false;
+        }
     std::vector<std::pair<OGRLayerH, std::optional<FeatureRole>>> layers;
     if (!pickLayers(c, ds.h, layers)) return false;
     for (const auto& [layer, role] : layers) readLayer(c, layer, role, out);

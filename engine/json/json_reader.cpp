@@ -1,11 +1,18 @@
 #include "json/json_reader.h"
 
 #include <cerrno>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
 namespace seeker {
+
+bool jsonSeed(const nlohmann::json& v, uint64_t& out) {
+    if (v.is_number_unsigned()) return v.get<uint64_t>() <= uint64_t(INT64_MAX) && (out = v.get<uint64_t>(), true);
+    if (v.is_number_integer() && v.get<int64_t>() >= 0) return out = uint64_t(v.get<int64_t>()), true;
+    return false;
+}
 
 std::string jsonPathJoin(const std::string& parent, const std::string& key) { return parent.empty() ? key : parent + "." + key; }
 
@@ -302,6 +309,12 @@ private:
         std::string text(s_.substr(b, i_ - b));
         if (isInt && text.size() < 19) return nlohmann::json(std::strtoll(text.c_str(), nullptr, 10));
         errno = 0;
+        if (isInt && text[0] != '-') {
+            // Up to 2^64 - 1 stays an exact integer (a seed of 2^60 was read as a double and refused).
+            const unsigned long long u = std::strtoull(text.c_str(), nullptr, 10);
+            if (errno != ERANGE) return nlohmann::json(uint64_t(u));
+            errno = 0;
+        }
         double v = std::strtod(text.c_str(), nullptr);
         if (!std::isfinite(v) || errno == ERANGE) {
             if (std::isfinite(v) && std::fabs(v) < 1.0) return nlohmann::json(0.0);  // underflow: harmless

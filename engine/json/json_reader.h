@@ -41,6 +41,9 @@ void placeDiagnostics(std::vector<Diagnostic>& ds, const JsonDocument& doc, cons
 
 // "a.b" + "c" -> "a.b.c"; "" + "c" -> "c"; "a" + 3 -> "a[3]".
 std::string jsonPathJoin(const std::string& parent, const std::string& key);
+// A seed: an integer from 0 to 2^63 - 1, what the results database stores (signed or unsigned in
+// the document); false otherwise.
+bool jsonSeed(const nlohmann::json& v, uint64_t& out);
 std::string jsonPathIndex(const std::string& parent, size_t index);
 
 }  // namespace seeker

@@ -50,10 +50,20 @@ std::vector<Diagnostic> checkArea(const Area& a, const std::string& path) {
             add(jsonPathIndex(pp, k), "must hold finite numbers");
             return errs;
         }
+    if (const size_t k = shortPolygonEdge(a.points); k < a.points.size()) {
+        add(jsonPathIndex(pp, k), "edge to the next point is shorter than " + fmtNumber(kMinPolygonEdge));
+        return errs;
+    }
     std::string why;
     size_t where = 0;
     if (!isSimplePolygon(a.points, &why, &where)) add(jsonPathIndex(pp, where), "the polygon " + why);
     return errs;
+}
+
+size_t shortPolygonEdge(const std::vector<Vec2>& pts) {
+    for (size_t k = 0; k < pts.size(); ++k)
+        if ((pts[k] - pts[(k + 1) % pts.size()]).norm() < kMinPolygonEdge) return k;
+    return pts.size();
 }
 
 }  // namespace seeker

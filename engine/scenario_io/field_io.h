@@ -324,6 +324,12 @@ inline std::string rangeText(const Range& r) {
 
 // Walks the same fields() lists as the file reader and checks each value's range.
 std::vector<Diagnostic> checkArea(const Area& a, const std::string& path);
+// Every polygon's shortest edge, obstacles and areas alike: Box2D welds vertices closer than half
+// its linear slop (0.0025), and closer points are a slip of the mouse or a crafted file (a 1e-12
+// edge passed as a prior's).
+constexpr double kMinPolygonEdge = 0.01;
+// The first point whose edge to the next is shorter than kMinPolygonEdge, or pts.size().
+size_t shortPolygonEdge(const std::vector<Vec2>& pts);
 
 class RangeChecker {
 public:

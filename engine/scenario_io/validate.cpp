@@ -16,9 +16,6 @@ namespace seeker {
 
 namespace {
 
-// Box2D welds vertices closer than half its linear slop (0.0025): keep well clear of that.
-constexpr double kMinPolygonEdge = 0.01;
-
 void add(std::vector<Diagnostic>& errs, const std::string& path, const std::string& msg, const std::string& related = {}) {
     Diagnostic d;
     d.path = path;
@@ -45,12 +42,11 @@ void checkObstacle(const Obstacle& o, size_t i, std::vector<Diagnostic>& errs) {
             return add(errs, p + ".points", "more than " + std::to_string(ScenarioLimits::maxPolygonPointsV2) + " points");
         for (size_t k = 0; k < pts.size(); ++k)
             if (!isFinite(pts[k])) return add(errs, jsonPathIndex(p + ".points", k), "must hold finite numbers");
+        if (const size_t k = shortPolygonEdge(pts); k < pts.size())
+            return add(errs, jsonPathIndex(p + ".points", k), "edge to the next point is shorter than " + fmtNumber(kMinPolygonEdge));
         std::string why;
         size_t where = 0;
         if (!isSimplePolygon(pts, &why, &where)) return add(errs, jsonPathIndex(p + ".points", where), "the polygon " + why);
-        for (size_t k = 0; k < pts.size(); ++k)
-            if ((pts[k] - pts[(k + 1) % pts.size()]).norm() < kMinPolygonEdge)
-                return add(errs, jsonPathIndex(p + ".points", k), "edge to the next point is shorter than " + fmtNumber(kMinPolygonEdge));
         if (std::fabs(polygonSignedArea(pts)) < 1e-4) add(errs, p + ".points", "the polygon has no area");
     }
 }

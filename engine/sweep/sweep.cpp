@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 
 #include "core/file_io.h"
@@ -59,8 +60,6 @@ struct Reader {
     }
 };
 
-bool isSeed(const json& v) { return v.is_number_integer() && v.get<long long>() >= 0; }
-
 std::string resolve(const std::string& base, const std::string& p) { return p.empty() || p[0] == '/' ? p : (fs::path(base) / p).string(); }
 
 void readScenarios(Reader& r, const json& root, const std::string& dir, SweepSpec& s) {
@@ -96,21 +95,22 @@ void readSeeds(Reader& r, const json& root, SweepSpec& s) {
     if (it == root.end()) return r.fail("training_seeds", "is missing: a list of seeds [1, 2, 3] or {\"first\": 1, \"count\": 10}");
     if (it->is_object()) {
         const auto first = it->find("first"), count = it->find("count");
-        if (first == it->end() || !isSeed(*first) || count == it->end() || !count->is_number_integer() || count->get<long long>() < 1 ||
-            count->get<long long>() > 100000)
-            return r.fail("training_seeds", "must be {\"first\": SEED, \"count\": 1 to 100000}");
-        for (long long k = 0; k < count->get<long long>(); ++k) s.trainingSeeds.push_back(uint64_t(first->get<long long>()) + uint64_t(k));
+        uint64_t from = 0;
+        if (first == it->end() || !jsonSeed(*first, from) || count == it->end() || !count->is_number_integer() || count->get<long long>() < 1 ||
+            count->get<long long>() > 100000 || from > uint64_t(INT64_MAX) - uint64_t(count->get<long long>()))
+            return r.fail("training_seeds", "must be {\"first\": SEED, \"count\": 1 to 100000}, the seeds within 0 to 2^63 - 1");
+        for (long long k = 0; k < count->get<long long>(); ++k) s.trainingSeeds.push_back(from + uint64_t(k));
         return;
     }
     if (!it->is_array() || it->empty()) return r.fail("training_seeds", "must be a non-empty list of seeds or {\"first\", \"count\"}");
     if (it->size() > 100000) return r.fail("training_seeds", "has more than 100000 seeds");
     for (size_t i = 0; i < it->size(); ++i) {
         const std::string path = "training_seeds[" + std::to_string(i) + "]";
-        if (!isSeed((*it)[i])) {
-            r.fail(path, "must be a non-negative integer");
+        uint64_t seed = 0;
+        if (!jsonSeed((*it)[i], seed)) {
+            r.fail(path, "must be an integer from 0 to 2^63 - 1");
             continue;
         }
-        const uint64_t seed = uint64_t((*it)[i].get<long long>());
         const auto was = std::find(s.trainingSeeds.begin(), s.trainingSeeds.end(), seed);
         if (was != s.trainingSeeds.end())
             r.fail(path, "seed " + std::to_string(seed) + " is listed twice (also training_seeds[" + std::to_string(was - s.trainingSeeds.begin()) +
@@ -175,10 +175,7 @@ void readEvaluation(Reader& r, const json& root, SweepSpec& s) {
             s.evaluation.episodes = e->get<int>();
     }
     if (const auto e = it->find("seed"); e != it->end()) {
-        if (!isSeed(*e))
-            r.fail("evaluation.seed", "must be a non-negative integer");
-        else
-            s.evaluation.seed = uint64_t(e->get<long long>());
+        if (!jsonSeed(*e, s.evaluation.seed)) r.fail("evaluation.seed", "must be an integer from 0 to 2^63 - 1");
     }
     if (const auto e = it->find("planners"); e != it->end()) {
         if (!e->is_array()) return r.fail("evaluation.planners", "must be a list of planner names");

@@ -264,6 +264,11 @@ TEST(Checkpoint, PolicyLoadsAndRefusesAMismatchedLayout) {
     EXPECT_FALSE(err);
     EXPECT_NE(err.error.find("observation layout"), std::string::npos);
     EXPECT_EQ(err.kind, ErrorKind::BadInput) << err;
+    // Another map of the same layout flies the policy, but a run is resumed only on its own map.
+    Trainer elsewhere(loadShipped("env2.json"), smallConfig(10), d.path + "/e.ckpt");
+    err = elsewhere.resume(d.path + "/p.ckpt");
+    EXPECT_NE(err.error.find("a resumed run continues on its own map"), std::string::npos) << err;
+    EXPECT_EQ(elsewhere.episodesDone(), 0);
 }
 
 TEST(Checkpoint, DamagedAndForeignFilesAreRefused) {

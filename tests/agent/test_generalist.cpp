@@ -142,6 +142,12 @@ TEST(Generalist, AShortTrainingWritesAPolicyThatFliesAnyMapAndResumes) {
     const TrainOutcome refused = trainGeneralist(more, out, ckpt, true, "test", {}, {});
     EXPECT_EQ(refused.status, TrainStatus::Failed);
     EXPECT_NE(refused.message.find("seed"), std::string::npos) << refused.message;
+    // Other missions than it trained on are refused too (before: --targets 3,3 was taken silently).
+    GeneralistConfig others = tinyFamily(3500);
+    others.minTargets = others.maxTargets = 3;
+    const TrainOutcome otherFamily = trainGeneralist(others, out, ckpt, true, "test", {}, {});
+    EXPECT_EQ(otherFamily.status, TrainStatus::Failed);
+    EXPECT_NE(otherFamily.message.find("give the same missions to resume"), std::string::npos) << otherFamily.message;
     // A damaged file is refused with a sentence, not flown.
     {
         std::fstream f(out, std::ios::in | std::ios::out | std::ios::binary);

@@ -204,6 +204,11 @@ contains "benchmark marks the best" "$tmp/out" " *"
 contains "benchmark labels the paper's benchmark" "$tmp/out" "dijkstra (knows all)"
 contains "benchmark curve per scenario" "$tmp/curve-search1.svg" "P(all found by t) solid, POS(t) dashed"
 contains "benchmark plots POS dashed" "$tmp/curve-search1.svg" "stroke-dasharray"
+# Two scenarios of one name (and a '/' in it): one plot each, none written outside the folder.
+python3 -c "import json,sys; s=json.load(open(sys.argv[1])); s['name']='a/b'; json.dump(s, open(sys.argv[2],'w'))" "$root/scenarios/search1.json" "$tmp/same-name.json"
+check "benchmark of two scenarios of one name" 0 "$cli" benchmark "$tmp/same-name.json" "$tmp/same-name.json" --episodes 2 --planners lawnmower --no-store \
+  --plot "$tmp/twice.svg"
+[ -f "$tmp/twice-a_b.svg" ] && [ -f "$tmp/twice-a_b-2.svg" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL two scenarios of one name: plots"; ls "$tmp" | grep twice; }
 check "benchmark with the look-ahead planner (JSON curves)" 0 "$cli" benchmark "$root/scenarios/search1.json" --episodes 3 --no-store \
   --planners oracle,belief-lookahead --json
 contains "benchmark JSON has POS curves" "$tmp/out" '"pos_curve"'
@@ -278,6 +283,15 @@ check "runs after resume" 0 "$cli" runs list --db "$tmp/seed.db"
 [ "$(cat "$tmp/rc")" = 1 ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL a full disk under the trajectories: exit $(cat "$tmp/rc")"; }
 contains "full disk names the trajectory file" "$tmp/err" "full-t.json"
 [ ! -e "$tmp/full-t.json" ] && ! ls "$tmp"/full-t.json.tmp-* >/dev/null 2>&1 && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL a half-written trajectory file was left"; }
+# The database fills the disk mid-run: exit 1, the run marked failed, and no "stored as run" line.
+"$cli" evaluate "$root/scenarios/env2.json" --planner random --episodes 1 --db "$tmp/full.db" >/dev/null 2>&1
+dbk=$(du -k "$tmp/full.db" | cut -f1)
+(ulimit -f $((dbk + 16)); "$cli" evaluate "$root/scenarios/env2.json" --planner random --episodes 60 --db "$tmp/full.db" >"$tmp/out" 2>"$tmp/err"; echo $? >"$tmp/rc")
+[ "$(cat "$tmp/rc")" = 1 ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL a full disk under the database: exit $(cat "$tmp/rc")"; }
+contains "a full database says the run is marked failed" "$tmp/err" "is marked failed"
+if grep -q "stored as run" "$tmp/out"; then fail=$((fail + 1)); echo "FAIL a run that could not be stored is called stored"; else pass=$((pass + 1)); fi
+check "the unstored run is listed" 0 "$cli" runs list --db "$tmp/full.db"
+contains "the unstored run is listed as failed" "$tmp/out" "failed"
 # Another program's database: refused, not changed (no WAL switch, no tables).
 python3 -c "import sqlite3; c=sqlite3.connect('$tmp/foreign.db'); c.execute('create table inventory (item)'); c.commit()"
 before=$(sha256sum "$tmp/foreign.db")

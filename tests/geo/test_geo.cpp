@@ -646,3 +646,20 @@ TEST(FlightExport, GeoJsonCutsWhatCrossesTheAntimeridian) {
     const std::string info = run("ogrinfo -ro -al -so '" + d / "a.geojson" + "' 2>&1");
     EXPECT_NE(info.find("Feature Count"), std::string::npos) << info;
 }
+
+// An unknown CRS is refused, not read as WGS 84 (GDAL reports it, then falls back).
+TEST(GisImport, AnUnknownCrsIsRefusedNotGuessed) {
+    TempDir d;
+    std::ifstream in(kGis);
+    nlohmann::json g = nlohmann::json::parse(in);
+    g["crs"] = {{"type", "name"}, {"properties", {{"name", "urn:ogc:def:crs:EPSG::99999"}}}};
+    std::ofstream(d / "unknown-crs.geojson") << g.dump();
+    const GisImport r = importGis(d / "unknown-crs.geojson", {});
+    ASSERT_FALSE(r.ok());
+    ASSERT_FALSE(r.errors.empty());
+    EXPECT_NE(r.errors.front().str().find("coordinate reference system GDAL does not know"), std::string::npos) << r.errors.front().str();
+    // The same file with a CRS GDAL knows (WGS 84 named explicitly) imports.
+    g["crs"]["properties"]["name"] = "urn:ogc:def:crs:OGC:1.3:CRS84";
+    std::ofstream(d / "known-crs.geojson") << g.dump();
+    EXPECT_TRUE(importGis(d / "known-crs.geojson", {}).ok());
+}

@@ -76,6 +76,25 @@ TEST(SweepFile, RefusedBeforeAnythingRunsWithTheFieldNamed) {
     }
 }
 
+// Seeds span what the database stores, 0 to 2^63 - 1, as `train --seed` takes them (2^60 was
+// refused: a 19-digit integer was read as a double).
+TEST(SweepFile, SeedsSpanWhatTheDatabaseStores) {
+    TempDir d;
+    const auto l = loadSweepFile(
+        write(d, kScenario + R"(, "training_seeds": [1152921504606846976, 9223372036854775807], "evaluation": {"seed": 4611686018427387904})"));
+    ASSERT_TRUE(l.ok()) << problems(l);
+    ASSERT_EQ(l.value->trainingSeeds.size(), 2u);
+    EXPECT_EQ(l.value->trainingSeeds[0], uint64_t(1) << 60);
+    EXPECT_EQ(l.value->trainingSeeds[1], uint64_t(INT64_MAX));
+    EXPECT_EQ(l.value->evaluation.seed, uint64_t(1) << 62);
+    EXPECT_EQ(planSweep(*l.value)[1].seed, uint64_t(INT64_MAX));
+    for (const char* seed : {"9223372036854775808", "18446744073709551616"}) {
+        const auto over = loadSweepFile(write(d, kScenario + ", \"training_seeds\": [" + seed + "]"));
+        ASSERT_FALSE(over.ok()) << seed;
+        EXPECT_NE(problems(over).find("training_seeds[0]: must be an integer from 0 to 2^63 - 1"), std::string::npos) << problems(over);
+    }
+}
+
 TEST(SweepFile, PlanIsTheProductWithStableKeys) {
     TempDir d;
     const auto l = loadSweepFile(
