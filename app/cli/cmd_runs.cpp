@@ -42,9 +42,10 @@ int list(const Argv& a) {
     if (!store) {
         return fail("runs list", err);
     }
-    const auto runs = store->runs(&err);
-    if (!err.empty()) {
-        return fail("runs list", err);
+    Status read;
+    const auto runs = store->runs(&read);
+    if (!read) {
+        return fail("runs list", read.error);
     }
     if (args.has("--json")) {
         nlohmann::ordered_json j = nlohmann::ordered_json::array();
@@ -79,9 +80,10 @@ int show(const Argv& a) {
     if (!store) {
         return fail("runs show", err);
     }
-    auto r = store->run(id, &err);
+    Status read;
+    auto r = store->run(id, &read);
     if (!r) {
-        return fail("runs show", (err.empty() ? "no run " + std::to_string(id) + " in " + store->path() : err));
+        return fail("runs show", (read ? "no run " + std::to_string(id) + " in " + store->path() : read.error));
     }
     std::cout << "run " << r->id << " (" << r->kind << ", " << r->status << ")\n"
               << "scenario:  " << r->scenarioName << "\n"
@@ -141,9 +143,10 @@ int exportRun(const Argv& a) {
     if (!store) {
         return fail("runs export", err);
     }
-    auto r = store->run(id, &err);
+    Status read;
+    auto r = store->run(id, &read);
     if (!r) {
-        return fail("runs export", (err.empty() ? "no run " + std::to_string(id) : err));
+        return fail("runs export", (read ? "no run " + std::to_string(id) : read.error));
     }
     const auto eps = store->episodes(id);
     std::ostringstream out;

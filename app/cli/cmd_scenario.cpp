@@ -200,6 +200,7 @@ int generate(const Argv& a) {
     if (detection && *detection != "deterministic" && *detection != "probabilistic")
         return usageError("scenario generate", "--detection must be deterministic or probabilistic");
     std::optional<Scenario> s;
+    Status made;
     if (args.has("--mission")) {
         MissionConfig m;
         m.level = int(level);
@@ -210,7 +211,7 @@ int generate(const Argv& a) {
             if (!family) return usageError("scenario generate", "--family must be classic or field, found '" + *f + "'");
             m.family = *family;
         }
-        s = generateMission(m, &err);
+        s = generateMission(m, &made);
     } else {
         Scenario base;
         if (auto b = args.value("--base")) {
@@ -225,10 +226,10 @@ int generate(const Argv& a) {
         g.seed = seed;
         g.keepPriorFree = !args.has("--clutter-prior");
         g.perArea = args.has("--clutter-per-area");
-        s = generateScenario(g, base, &err);
+        s = generateScenario(g, base, &made);
     }
     if (!s) {
-        return fail("scenario generate", err);
+        return fail("scenario generate", made.error);
     }
     if (detection) s->sensing.detection = *detection == "probabilistic" ? Detection::Probabilistic : Detection::Deterministic;
     if (args.has("--steps")) s->episode.maxSteps = int(steps);

@@ -42,9 +42,9 @@ namespace {
 std::shared_ptr<const Mission> randomMission(const RandomMissionFamily& f, const MissionOptions& o, uint64_t seed, std::string& error) {
     for (uint64_t attempt = 0; attempt < 16; ++attempt) {
         const MissionConfig c = f.configFor(seed + attempt * 0x9E3779B97F4A7C15ull);
-        std::string why;
+        Status why;
         if (auto s = generateMission(c, &why)) return Mission::build(std::move(*s), o);
-        error = why;
+        error = why.error;
     }
     error = "no random mission could be made for episode seed " + std::to_string(seed) + ": " + error;
     return nullptr;

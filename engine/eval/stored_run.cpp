@@ -27,12 +27,12 @@ BenchmarkTable StoredEvaluation::table() const {
 }
 
 std::optional<StoredEvaluation> loadStoredEvaluation(const Store& store, int64_t runId, Status& error) {
-    std::string err;
-    auto run = store.run(runId, &err);
-    if (!run)
-        return error = err.empty() ? Status::failure("there is no run " + std::to_string(runId), ErrorKind::NotFound)
-                                   : Status::failure(err, ErrorKind::Io),
-               std::nullopt;
+    error = {};
+    auto run = store.run(runId, &error);
+    if (!run) {
+        if (error) error = Status::failure("there is no run " + std::to_string(runId), ErrorKind::NotFound);
+        return std::nullopt;
+    }
     StoredEvaluation out;
     out.run = *run;
     // The store lists episodes by planner and index; the planners' recorded order is that of

@@ -19,9 +19,9 @@ int obstacleCountForLevel(int level, double area) {
     return int(std::clamp(n, 1.0, double(ScenarioLimits::maxObstacles)));
 }
 
-std::optional<Scenario> generateScenario(const GeneratorConfig& cfg, const Scenario& base, std::string* error) {
+std::optional<Scenario> generateScenario(const GeneratorConfig& cfg, const Scenario& base, Status* error) {
     if (cfg.level < 1 || cfg.level > 4) {
-        if (error) *error = "level must be 1 to 4";
+        if (error) *error = Status::failure("level must be 1 to 4", ErrorKind::BadInput);
         return std::nullopt;
     }
     const double X = base.world.width, Y = base.world.height;
@@ -100,7 +100,9 @@ std::optional<Scenario> generateScenario(const GeneratorConfig& cfg, const Scena
         }
         lastProblem = problems.front().path + ": " + problems.front().message;
     }
-    if (error) *error = "no valid map in " + std::to_string(cfg.maxAttempts) + " attempts; last problem: " + lastProblem;
+    if (error)
+        *error =
+            Status::failure("no valid map in " + std::to_string(cfg.maxAttempts) + " attempts; last problem: " + lastProblem, ErrorKind::BadInput);
     return std::nullopt;
 }
 

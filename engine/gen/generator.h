@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "core/error.h"
 #include "scenario/scenario.h"
 
 namespace seeker {
@@ -27,7 +28,7 @@ int obstacleCountForLevel(int level);
 int obstacleCountForLevel(int level, double area);
 
 // Places obstacles into a copy of base (its world, zones and parameters are kept).
-// nullopt, with a reason, when no valid map was found within maxAttempts.
-std::optional<Scenario> generateScenario(const GeneratorConfig& cfg, const Scenario& base, std::string* error = nullptr);
+// nullopt, with the reason (bad-input), when no valid map was found within maxAttempts.
+std::optional<Scenario> generateScenario(const GeneratorConfig& cfg, const Scenario& base, Status* error = nullptr);
 
 }  // namespace seeker

@@ -84,9 +84,9 @@ namespace {
 
 // A real-scale mission (MissionFamily::Field): everything drawn from its own stream, so the
 // classic family's draws are untouched.
-std::optional<Scenario> generateFieldMission(const MissionConfig& cfg, std::string* error) {
+std::optional<Scenario> generateFieldMission(const MissionConfig& cfg, Status* error) {
     constexpr uint64_t kStreamField = 29;
-    std::string last;
+    Status last;
     for (int attempt = 0; attempt < 20; ++attempt) {
         Rng rng = Rng::derived(cfg.seed, kStreamField + 100 * uint64_t(attempt));
         const double W = std::round(rng.uniform(150.0, 400.0));
@@ -116,20 +116,20 @@ std::optional<Scenario> generateFieldMission(const MissionConfig& cfg, std::stri
                          " set)";
         return s;
     }
-    if (error) *error = "no valid real-scale mission in 20 attempts; last problem: " + last;
+    if (error) *error = Status::failure("no valid real-scale mission in 20 attempts; last problem: " + last.error, ErrorKind::BadInput);
     return std::nullopt;
 }
 
 }  // namespace
 
-std::optional<Scenario> generateMission(const MissionConfig& cfg, std::string* error) {
+std::optional<Scenario> generateMission(const MissionConfig& cfg, Status* error) {
     if (cfg.level < 1 || cfg.level > 4) {
-        if (error) *error = "level must be 1 to 4";
+        if (error) *error = Status::failure("level must be 1 to 4", ErrorKind::BadInput);
         return std::nullopt;
     }
     if (cfg.family == MissionFamily::Field) return generateFieldMission(cfg, error);
     const double W = cfg.worldSize;
-    std::string last;
+    Status last;
     for (int attempt = 0; attempt < 20; ++attempt) {
         Rng rng = Rng::derived(cfg.seed, kStreamLayout + 100 * uint64_t(attempt));
         const Area prior = randomPrior(rng, W);
@@ -146,7 +146,7 @@ std::optional<Scenario> generateMission(const MissionConfig& cfg, std::string* e
                          missionSeedSetName(missionSeedSet(cfg.seed)) + " set)";
         return s;
     }
-    if (error) *error = "no valid mission in 20 attempts; last problem: " + last;
+    if (error) *error = Status::failure("no valid mission in 20 attempts; last problem: " + last.error, ErrorKind::BadInput);
     return std::nullopt;
 }
 

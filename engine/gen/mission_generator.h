@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "core/error.h"
 #include "scenario/scenario.h"
 
 namespace seeker {
@@ -47,7 +48,7 @@ struct MissionConfig {
 // At most `most` steps (400 for the classic family, 2000 for real-scale fields).
 int missionStepsRuleOfThumb(const Scenario& s, int most = 400);
 
-// nullopt with a reason when no valid mission was found.
-std::optional<Scenario> generateMission(const MissionConfig& cfg, std::string* error = nullptr);
+// nullopt with the reason (bad-input) when no valid mission was found.
+std::optional<Scenario> generateMission(const MissionConfig& cfg, Status* error = nullptr);
 
 }  // namespace seeker

@@ -670,21 +670,21 @@ Status Store::mergeRunsFrom(const std::string& otherPath, const std::string& tag
     return st;
 }
 
-std::vector<RunRecord> Store::runs(std::string* error) const {
+std::vector<RunRecord> Store::runs(Status* error) const {
     std::vector<RunRecord> out;
     Stmt q(db_, (std::string(kRunColumns) + "ORDER BY r.id").c_str());
     int rc;
     while ((rc = q.step()) == SQLITE_ROW) out.push_back(readRun(q));
-    if (rc != SQLITE_DONE && error) *error = path_ + ": reading runs: " + explain(db_, rc);
+    if (rc != SQLITE_DONE && error) *error = Status::failure(path_ + ": reading runs: " + explain(db_, rc), errorKindOf(rc));
     return out;
 }
 
-std::optional<RunRecord> Store::run(int64_t id, std::string* error) const {
+std::optional<RunRecord> Store::run(int64_t id, Status* error) const {
     Stmt q(db_, (std::string(kRunColumns) + "WHERE r.id = ?1").c_str());
     q.bind(1, id);
     const int rc = q.step();
     if (rc == SQLITE_ROW) return readRun(q);
-    if (rc != SQLITE_DONE && error) *error = path_ + ": reading run: " + explain(db_, rc);
+    if (rc != SQLITE_DONE && error) *error = Status::failure(path_ + ": reading run: " + explain(db_, rc), errorKindOf(rc));
     return std::nullopt;
 }
 

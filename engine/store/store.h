@@ -106,8 +106,10 @@ public:
     Status mergeRunsFrom(const std::string& otherPath, const std::string& tag, int& runsMerged, bool& alreadyMerged);
 
     // Reads.
-    std::vector<RunRecord> runs(std::string* error = nullptr) const;
-    std::optional<RunRecord> run(int64_t id, std::string* error = nullptr) const;
+    // A read that fails sets *error (the store's kind); a run that is not there is nullopt with
+    // error untouched.
+    std::vector<RunRecord> runs(Status* error = nullptr) const;
+    std::optional<RunRecord> run(int64_t id, Status* error = nullptr) const;
     std::vector<EpisodeRecord> episodes(int64_t runId) const;
     std::optional<std::string> trajectory(int64_t episodeId) const;
     std::vector<MetricPoint> metricSeries(int64_t runId, const std::string& key) const;

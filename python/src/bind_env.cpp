@@ -365,9 +365,9 @@ void bindEnvironments(pyb::module_& m) {
         .def(
             "mission",
             [](const RandomMissionFamily& f, uint64_t episodeSeed) {
-                std::string error;
+                Status error;
                 if (auto s = generateMission(f.configFor(episodeSeed), &error)) return std::move(*s);
-                throw EngineError{error, ErrorKind::BadInput};
+                throw EngineError{error};
             },
             pyb::arg("episode_seed"), "The mission an episode of this seed flies (its first try).")
         .def("__repr__", [](const RandomMissionFamily& f) {

@@ -142,9 +142,9 @@ Scenario generateOrThrow(int level, uint64_t seed, int targets, double worldSize
     c.seed = seed;
     c.targets = targets;
     c.worldSize = worldSize;
-    std::string error;
+    Status error;
     std::optional<Scenario> s = generateMission(c, &error);
-    if (!s) throw EngineError{"no mission for seed " + std::to_string(seed) + ": " + error, ErrorKind::BadInput};
+    if (!s) throw EngineError{error.at("no mission for seed " + std::to_string(seed))};
     return std::move(*s);
 }
 }  // namespace

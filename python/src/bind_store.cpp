@@ -33,18 +33,18 @@ public:
     }
 
     pyb::list runs() {
-        std::string error;
+        Status error;
         const auto rs = s().runs(&error);
-        if (!error.empty()) throw EngineError{error, ErrorKind::Io};
+        if (!error) throw EngineError{error};
         pyb::list out;
         for (const RunRecord& r : rs) out.append(runDict(r));
         return out;
     }
 
     RunRecord runOrThrow(int64_t id) {
-        std::string error;
+        Status error;
         auto r = s().run(id, &error);
-        if (!error.empty()) throw EngineError{error, ErrorKind::Io};
+        if (!error) throw EngineError{error};
         if (!r) throw pyb::key_error("there is no run " + std::to_string(id) + " in " + s().path());
         return *r;
     }

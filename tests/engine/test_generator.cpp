@@ -46,7 +46,8 @@ TEST(Generator, SameSeedSameMap) {
 TEST(Generator, RefusesBadLevel) {
     GeneratorConfig g;
     g.level = 5;
-    std::string err;
+    Status err;
     EXPECT_FALSE(generateScenario(g, Scenario{}, &err));
-    EXPECT_FALSE(err.empty());
+    EXPECT_FALSE(err.ok);
+    EXPECT_EQ(err.kind, ErrorKind::BadInput);
 }

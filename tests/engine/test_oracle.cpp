@@ -111,7 +111,7 @@ TEST(Oracle, IsALowerBoundOnRandomEvaluationMissions) {
         mc.level = 1 + m % 4;
         mc.seed = kFirstEvaluationMissionSeed + uint64_t(m);
         mc.targets = m % 3 == 2 ? 5 : 3;
-        std::string why;
+        Status why;
         const auto s = generateMission(mc, &why);
         ASSERT_TRUE(s) << why;
         Environment env(*s);
@@ -230,7 +230,7 @@ TEST(Oracle, IsNeverBeatenOnARandomRealScaleMission) {
     mc.family = MissionFamily::Field;
     mc.level = 3;
     mc.seed = kFirstEvaluationMissionSeed + 7;
-    std::string why;
+    Status why;
     const auto s = generateMission(mc, &why);
     ASSERT_TRUE(s) << why;
     expectNeverBeaten(*s, {1000000, 1000001});

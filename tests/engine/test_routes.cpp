@@ -72,7 +72,7 @@ TEST_P(GeneratedRoutes, ThousandMapsPerLevel) {
         GeneratorConfig g;
         g.level = level;
         g.seed = seed;
-        std::string err;
+        Status err;
         auto s = generateScenario(g, base, &err);
         ASSERT_TRUE(s) << "level " << level << " seed " << seed << ": " << err;
         World w(*s);

@@ -154,7 +154,7 @@ TEST(Generator, ClutterPerAreaKeepsTheDensityAndTheClassicFamilyIsUnchanged) {
     int noisy = 0, limited = 0;
     for (uint64_t seed = 1000000; seed < 1000012; ++seed) {
         field.seed = seed;
-        std::string why;
+        Status why;
         const auto f = generateMission(field, &why);
         ASSERT_TRUE(f) << why;
         EXPECT_TRUE(validateScenario(*f).empty());

@@ -350,7 +350,7 @@ TEST(MissionGenerator, ValidMissionsFromEverySeedSplitIntoTrainingAndEvaluation)
             MissionConfig c;
             c.level = level;
             c.seed = seed;
-            std::string err;
+            Status err;
             auto s = generateMission(c, &err);
             ASSERT_TRUE(s) << err;
             EXPECT_TRUE(validateScenario(*s).empty()) << "level " << level << " seed " << seed;

@@ -200,9 +200,9 @@ TEST(Store, ReadsInAReadOnlyFolder) {
     Status err;
     auto r = Store::open(p, Store::Mode::ReadOnly, err);
     ASSERT_TRUE(r) << "error: " << err;
-    std::string rerr;
+    Status rerr;
     const auto runs = r->runs(&rerr);
-    EXPECT_TRUE(rerr.empty()) << rerr;
+    EXPECT_TRUE(rerr) << rerr;
     ASSERT_EQ(runs.size(), 1u);
     EXPECT_EQ(runs[0].status, "completed");
     EXPECT_FALSE(Store::open(p, Store::Mode::ReadWrite, err));

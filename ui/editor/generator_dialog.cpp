@@ -59,10 +59,10 @@ void GeneratorDialog::regenerate() {
     GeneratorConfig g;
     g.level = level_->value();
     g.seed = uint64_t(seed_->value());
-    std::string err;
+    Status err;
     result_ = generateScenario(g, base_, &err);
     if (!result_) {
-        info_->setText("No map: " + QString::fromStdString(err));
+        info_->setText("No map: " + QString::fromStdString(err.error));
         return;
     }
     result_->name = base_.name;

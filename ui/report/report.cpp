@@ -151,9 +151,8 @@ bool loadRun(const QString& databasePath, qint64 runId, RunData& d, QString& err
     Status opened;
     d.store = Store::open(databasePath.toStdString(), Store::Mode::ReadOnly, opened);
     if (!d.store) return error = QString::fromStdString(opened.error), false;
-    std::string err;
-    auto run = d.store->run(runId, &err);
-    if (!run) return error = err.empty() ? QString("there is no run %1 in %2").arg(runId).arg(databasePath) : QString::fromStdString(err), false;
+    auto run = d.store->run(runId, &opened);
+    if (!run) return error = opened ? QString("there is no run %1 in %2").arg(runId).arg(databasePath) : QString::fromStdString(opened.error), false;
     if (run->is(RunKind::TrainGeneralist))
         return error = QString(
                            "run %1 trained the generalist on random missions: it has no mission to report. Its curves are in the "
