@@ -148,13 +148,13 @@ TEST(Threads, VectorEnvironmentStepsAcrossThreads) {
     src.fixed = Mission::build(loadShipped("search1.json"));
     VectorEnvironment v(std::vector<MissionSource>(4, src), ObservationKind::Search, ActionKind::Unit, 2);
     ASSERT_EQ(v.threads(), 2);
-    std::string error;
-    ASSERT_TRUE(v.reset({1, 2, 3, 4}, error)) << error;
+    Status error;
+    ASSERT_TRUE((error = v.reset({1, 2, 3, 4}))) << error;
     std::vector<double> a(8, 0.3);
     for (int k = 0; k < 150; ++k) {
-        ASSERT_TRUE(v.step(a.data(), error)) << error;
+        ASSERT_TRUE((error = v.step(a.data()))) << error;
         if (k % 50 == 49) std::this_thread::sleep_for(std::chrono::milliseconds(2));  // the workers fall asleep
     }
-    ASSERT_TRUE(v.reset({5, 6, 7, 8}, error)) << error;
+    ASSERT_TRUE((error = v.reset({5, 6, 7, 8}))) << error;
     EXPECT_EQ(v.at(3).seed(), 8u);
 }
