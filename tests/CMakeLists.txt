@@ -45,8 +45,9 @@ target_precompile_headers(seeker_sweep_tests PRIVATE <torch/torch.h>)
 target_compile_definitions(seeker_sweep_tests PRIVATE SEEKER_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 gtest_discover_tests(seeker_sweep_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(seeker_geo_tests geo/test_geo.cpp)
+add_executable(seeker_geo_tests geo/test_geo.cpp geo/test_preflight.cpp)
 target_link_libraries(seeker_geo_tests PRIVATE seeker_geo GTest::gtest_main)
+target_include_directories(seeker_geo_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(seeker_geo_tests PRIVATE
     SEEKER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     SEEKER_CLI="$<TARGET_FILE:seeker-cli>")

@@ -10,6 +10,7 @@
 #include "env/rollout.h"
 #include "geo/flight_export.h"
 #include "geo/gis_import.h"
+#include "geo/preflight.h"
 #include "scenario_io/scenario_io.h"
 
 namespace seeker::cli {
@@ -18,28 +19,47 @@ namespace {
 
 const char* kExportHelp = R"(Usage: seeker-cli export SCENARIO (--planner NAME | --policy FILE) [--seed S]
                           --format plan|wpl|kml|geojson -o FILE
+                          [--cruise-speed M/S] [--max-altitude M] [--force]
 
 Flies one simulated episode of a geo-referenced scenario (seed S, default 1) and writes it as:
   plan     a QGroundControl plan (JSON, version 1): a take-off item, one waypoint per step of the
            flight, return to launch; obstacles as exclusion fences (polygons and circles), the
-           prior area as an inclusion fence
+           map's outline as the inclusion fence
   wpl      QGC WPL 110 plain text (MAVLink's mission file format), the same items
   kml      the map (obstacles, areas) and the flown path, for Google Earth or any GIS
   geojson  the same as GeoJSON (RFC 7946, longitude first)
 The plan is the open-loop replay of that one simulated episode, not the closed-loop policy: the
 real targets will move differently. The files say so in their description.
+
+Pre-flight checks, printed and written into every file's description: the distance (waypoints and
+the straight return to launch), the flight time at --cruise-speed (default 15 m/s, also the
+plan's cruise speed), the endurance margin (uav.endurance), every waypoint inside the inclusion
+fence, every leg clear of the obstacles (and no contact in simulation), the return to launch
+clear of obstacles, and the altitude at most --max-altitude (default 120 m). A plan that fails
+one is not written (exit 1, each failure named with its waypoint) unless --force is given.
 Planners: the benchmark's (oracle, dijkstra, lawnmower, expanding-square, belief-greedy, random),
 or a trained policy with --policy.
 )";
+
+void printChecks(std::ostream& o, const Preflight& checks) {
+    for (const auto& i : checks.items) o << "  " << (i.passed ? "ok    " : "FAILED") << "  " << i.text << "\n";
+}
 
 }  // namespace
 
 int cmdExport(const Argv& a) {
     Args args;
     std::string err;
-    if (auto done = openCommand(
-            a, "export", kExportHelp,
-            {{"--planner", "", true}, {"--policy", "", true}, {"--seed", "", true}, {"--format", "", true}, {"--output", "-o", true}}, args))
+    if (auto done = openCommand(a, "export", kExportHelp,
+                                {{"--planner", "", true},
+                                 {"--policy", "", true},
+                                 {"--seed", "", true},
+                                 {"--format", "", true},
+                                 {"--output", "-o", true},
+                                 {"--cruise-speed", "", true},
+                                 {"--max-altitude", "", true},
+                                 {"--force", "", false}},
+                                args))
         return *done;
     if (args.positional().size() != 1) return usageError("export", "give one SCENARIO file");
     if (args.has("--planner") == args.has("--policy")) return usageError("export", "give --planner NAME or --policy FILE (one of them)");
@@ -48,6 +68,13 @@ int cmdExport(const Argv& a) {
     if (!format) return usageError("export", std::string("--format must be one of ") + flightFormatNames());
     unsigned long long seed = 1;
     if (!args.unsignedInt("--seed", seed, err)) return usageError("export", err);
+    FlightOptions options;
+    if (!args.number("--cruise-speed", options.cruiseSpeed, err)) return usageError("export", err);
+    if (!args.number("--max-altitude", options.maxAltitude, err)) return usageError("export", err);
+    if (!(options.cruiseSpeed > 0 && options.cruiseSpeed <= 200))
+        return usageError("export", "--cruise-speed must be more than 0 and at most 200 m/s");
+    if (!(options.maxAltitude > 0 && options.maxAltitude <= 10000))
+        return usageError("export", "--max-altitude must be more than 0 and at most 10000 m");
     auto loaded = loadScenarioFile(args.positional()[0]);
     if (reportFailure(loaded)) return kExitFailure;
     const Scenario& s = *loaded.value;
@@ -74,11 +101,21 @@ int cmdExport(const Argv& a) {
         return args.has("--planner") ? kExitUsage : kExitFailure;
     }
     const FlownEpisode e = flyEpisode(env, *planner, seed);
-    if (Status st = writeFileAtomic(out, exportFlight(s, *transform, e, *format)); !st) {
+    const Preflight checks = preflightChecks(s, *transform, e, options);
+    if (!checks.passed() && !args.has("--force")) {
+        std::cerr << "seeker-cli export: error: " << checks.failures() << " pre-flight check" << (checks.failures() > 1 ? "s" : "")
+                  << " failed; nothing written to " << out << ":\n";
+        printChecks(std::cerr, checks);
+        std::cerr << "(another planner or --seed may pass them; --force writes the plan anyway, its description saying what failed)\n";
+        return kExitFailure;
+    }
+    if (Status st = writeFileAtomic(out, exportFlight(s, *transform, e, *format, options)); !st) {
         return fail("export", out, ": ", st.error);
     }
     std::cout << "wrote " << out << ": " << flightFormatName(*format) << ", " << e.path.size() - 1 << " steps, " << e.visited << " of " << e.targets
-              << " targets found in simulation (seed " << seed << ", " << planner->name() << ")\n";
+              << " targets found in simulation (seed " << seed << ", " << planner->name() << ")\n"
+              << "pre-flight checks " << (checks.passed() ? "passed" : "FAILED (written with --force)") << ":\n";
+    printChecks(std::cout, checks);
     return kExitOk;
 }
 

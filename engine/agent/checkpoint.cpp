@@ -33,21 +33,21 @@ bool rngFromJson(const nlohmann::json& j, Rng& r) {
     return true;
 }
 
-// Reads and checks the container and its header's format and version.
-Status openCheckpointBytes(const std::string& bytes, const std::string& path, BlobFile& file, nlohmann::json& meta) {
-    if (bytes.compare(0, 4, "PK\x03\x04") == 0) {
+namespace {
+// A LibTorch archive or a file of another kind, told by its first bytes.
+Status checkLeadingBytes(std::string_view first, const std::string& path) {
+    if (first.substr(0, 4) == "PK\x03\x04") {
         // LibTorch/PyTorch archives, including an early development build's checkpoints, are
         // refused unread: their loader compiles code from the file and crashes on bad input.
         return Status::failure(path + ": not a Seeker checkpoint (a LibTorch/PyTorch archive; Seeker reads only its own checkpoint format)",
                                ErrorKind::BadInput);
     }
-    std::string why;
-    if (bytes.compare(0, 8, kCheckpointMagic) != 0) {
-        return Status::failure(path + ": not a Seeker checkpoint", ErrorKind::BadInput);
-    }
-    if (!file.parse(bytes, kCheckpointMagic, why)) {
-        return Status::failure(path + ": damaged checkpoint: " + why, ErrorKind::Damaged);
-    }
+    if (first.substr(0, 8) != kCheckpointMagic) return Status::failure(path + ": not a Seeker checkpoint", ErrorKind::BadInput);
+    return {};
+}
+
+// The header's format and version.
+Status checkHeaderFields(const std::string& path, const BlobFile& file, nlohmann::json& meta) {
     meta = file.header();
     const auto format = meta.find("format");
     if (format == meta.end() || !format->is_string() || *format != kCheckpointFormat) {
@@ -70,6 +70,25 @@ Status openCheckpointBytes(const std::string& bytes, const std::string& path, Bl
                                ErrorKind::Unsupported);
     }
     return {};
+}
+
+}  // namespace
+
+// Reads and checks the container and its header's format and version.
+Status openCheckpointBytes(const std::string& bytes, const std::string& path, BlobFile& file, nlohmann::json& meta) {
+    if (Status st = checkLeadingBytes(bytes, path); !st) return st;
+    std::string why;
+    if (!file.parse(bytes, kCheckpointMagic, why)) return Status::failure(path + ": damaged checkpoint: " + why, ErrorKind::Damaged);
+    return checkHeaderFields(path, file, meta);
+}
+
+Status openCheckpointHeader(const InputFile& in, const std::string& path, BlobFile& file, nlohmann::json& meta) {
+    std::string first;
+    if (Status st = in.readAt(0, 8, first); !st) return st.at(path);
+    if (Status st = checkLeadingBytes(first, path); !st) return st;
+    std::string why;
+    if (!file.parseHeaderOf(in, kCheckpointMagic, why)) return Status::failure(path + ": damaged checkpoint: " + why, ErrorKind::Damaged);
+    return checkHeaderFields(path, file, meta);
 }
 
 Status openCheckpoint(const std::string& path, BlobFile& file, std::string& bytes, nlohmann::json& meta) {
@@ -105,10 +124,8 @@ std::string fileSha256(const std::string& path) {
 }
 
 namespace {
-std::optional<LoadedPolicy> loadPolicyChecked(const std::string& bytes, const std::string& path, Status& error) {
-    BlobFile file;
-    nlohmann::json meta;
-    if (error = openCheckpointBytes(bytes, path, file, meta); !error) return std::nullopt;
+// The policy of an opened checkpoint: its configuration, observation and actor.
+std::optional<LoadedPolicy> loadPolicyChecked(const BlobFile& file, const nlohmann::json& meta, const std::string& path, Status& error) {
     LoadedPolicy p;
     std::string why;
     if (!configFromMeta(meta, p.config, why)) {
@@ -155,15 +172,28 @@ std::optional<LoadedPolicy> loadPolicyChecked(const std::string& bytes, const st
     }
     return p;
 }
-}  // namespace
 
-std::optional<LoadedPolicy> loadPolicyBytes(const std::string& bytes, const std::string& path, Status& error) {
+// The policy of a checkpoint opened by `open` (its bytes in memory, or its header from a file);
+// a header field of the wrong type is refused with a sentence, not thrown.
+template <class Open> std::optional<LoadedPolicy> loadPolicyWith(const std::string& path, Status& error, Open open) {
     try {
-        return loadPolicyChecked(bytes, path, error);
+        BlobFile file;
+        nlohmann::json meta;
+        if (error = open(file, meta); !error) return std::nullopt;
+        return loadPolicyChecked(file, meta, path, error);
     } catch (const nlohmann::json::exception& e) {
         error = malformedHeader(path, e);
         return std::nullopt;
     }
+}
+}  // namespace
+
+std::optional<LoadedPolicy> loadPolicyBytes(const std::string& bytes, const std::string& path, Status& error) {
+    return loadPolicyWith(path, error, [&](BlobFile& f, nlohmann::json& meta) { return openCheckpointBytes(bytes, path, f, meta); });
+}
+
+std::optional<LoadedPolicy> loadPolicyFile(const InputFile& in, const std::string& path, Status& error) {
+    return loadPolicyWith(path, error, [&](BlobFile& f, nlohmann::json& meta) { return openCheckpointHeader(in, path, f, meta); });
 }
 
 Status policyFits(const LoadedPolicy& p, const Environment& env) {

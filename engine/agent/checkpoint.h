@@ -31,6 +31,8 @@ constexpr size_t kMaxCheckpointBytes = size_t(1) << 30;
 // is refused unread). openCheckpoint reads the file first (within kMaxCheckpointBytes).
 Status openCheckpointBytes(const std::string& bytes, const std::string& path, BlobFile& file, nlohmann::json& meta);
 Status openCheckpoint(const std::string& path, BlobFile& file, std::string& bytes, nlohmann::json& meta);
+// The same checks of an open file's header, its arrays left on disk until BlobFile::get reads them.
+Status openCheckpointHeader(const InputFile& in, const std::string& path, BlobFile& file, nlohmann::json& meta);
 // A header field of the wrong type (a crafted file) makes nlohmann::json throw; the caller
 // hears "PATH: damaged checkpoint: ..." (kind damaged) instead.
 Status malformedHeader(const std::string& path, const nlohmann::json::exception& e);
@@ -56,6 +58,9 @@ struct LoadedPolicy {
 // The policy of a checkpoint's bytes (agent/policy_file.h reads them); `path` only names them in
 // messages. The fuzzer's entry.
 std::optional<LoadedPolicy> loadPolicyBytes(const std::string& bytes, const std::string& path, Status& error);
+// The same from an open file, reading only its header and the policy's array (a checkpoint
+// also holds the critic, optimizers and replay buffer, up to kMaxCheckpointBytes).
+std::optional<LoadedPolicy> loadPolicyFile(const InputFile& in, const std::string& path, Status& error);
 // A failure (bad-input) saying why when the policy cannot fly this environment.
 Status policyFits(const LoadedPolicy& p, const Environment& env);
 

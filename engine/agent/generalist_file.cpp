@@ -4,6 +4,7 @@
 
 #include "agent/torch_setup.h"
 #include "core/file_io.h"
+#include "json/json_reader.h"
 #include "planners/flight.h"
 #include "scenario_io/field_io.h"
 
@@ -72,10 +73,11 @@ std::unique_ptr<GeneralistFile> GeneralistFile::parse(std::string bytes, Status&
     if (!f->blobs_.parse(f->bytes_, kGeneralistMagic, why))
         return error = Status::failure("not a sound Seeker generalist file: " + why, ErrorKind::Damaged), nullptr;
     const nlohmann::json& h = f->blobs_.header();
-    if (!h.is_object() || h.value("format", "") != kFormat || h.value("version", 0) != kVersion)
+    const auto version = h.is_object() ? h.find("version") : h.end();
+    if (jsonStringField(h, "format") != kFormat || version == h.end() || !version->is_number_integer() || *version != kVersion)
         return error = Status::failure("not a Seeker generalist file of version 1", ErrorKind::Unsupported), nullptr;
-    if (h.value("observation", "") != SearchObservationLayout::layout().signature())
-        return error = Status::failure("the generalist was trained on observation layout " + h.value("observation", std::string("?")) +
+    if (jsonStringField(h, "observation") != SearchObservationLayout::layout().signature())
+        return error = Status::failure("the generalist was trained on observation layout " + jsonStringField(h, "observation", "?") +
                                            ", this Seeker builds " + SearchObservationLayout::layout().signature(),
                                        ErrorKind::Unsupported),
                nullptr;

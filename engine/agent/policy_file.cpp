@@ -9,21 +9,25 @@
 namespace seeker {
 
 std::unique_ptr<PolicyFile> readPolicyFile(const std::string& path, Status& error) {
+    InputFile in;
+    if (error = in.open(path, std::max(kMaxCheckpointBytes, kMaxGeneralistFileBytes)).at(path); !error) return nullptr;
     std::string bytes;
-    if (error = readFileLimited(path, std::max(kMaxCheckpointBytes, kMaxGeneralistFileBytes), bytes).at(path); !error) return nullptr;
+    if (error = in.readAt(0, 8, bytes).at(path); !error) return nullptr;
     auto out = std::make_unique<PolicyFile>();
     if (hasGeneralistMagic(bytes)) {
-        if (bytes.size() > kMaxGeneralistFileBytes)
+        if (in.size() > kMaxGeneralistFileBytes)
             return error =
                        Status::failure(path + ": larger than a generalist file can be (" + std::to_string(kMaxGeneralistFileBytes >> 20) + " MiB)",
                                        ErrorKind::BadInput),
                    nullptr;
+        if (error = in.readAt(0, size_t(in.size()), bytes).at(path); !error) return nullptr;
         out->kind = PolicyFileKind::Generalist;
         out->generalist = GeneralistFile::parse(std::move(bytes), error);
         if (!out->generalist) return error = error.at(path), nullptr;
         return out;
     }
-    out->perMap = loadPolicyBytes(bytes, path, error);  // its messages name the path
+    // A per-map checkpoint: only its header and the policy are read (not the replay buffer).
+    out->perMap = loadPolicyFile(in, path, error);  // its messages name the path
     if (!out->perMap) return nullptr;
     return out;
 }

@@ -1,6 +1,7 @@
 #pragma once
-// The one way a trained policy's file is opened: read once (within the larger of the two
-// formats' limits), told apart by its magic, checked once, then flown or described.
+// The one way a trained policy's file is opened: told apart by its magic (within the larger of
+// the two formats' limits), read (a generalist whole, a per-map checkpoint's header and policy
+// only), checked once, then flown or described.
 //   "SEEKGENL"  the generalist (agent/generalist_file.h): flies any map
 //   "SEEKCKPT"  a per-map checkpoint (agent/checkpoint.h): flies the layout it was trained on
 #include <memory>

@@ -78,19 +78,22 @@ std::string BlobFileWriter::finish(std::string_view magic, nlohmann::json header
     return out;
 }
 
-bool BlobFile::parse(std::string_view b, std::string_view magic, std::string& why) {
+bool BlobFile::parseHead(std::string_view b, uint64_t fileSize, std::string_view magic, std::string& why) {
     header_ = nlohmann::json();
-    blobs_.clear();
+    entries_.clear();
+    read_.clear();
     if (b.size() < kMagicSize + 12 || b.substr(0, magic.size()) != magic) return why = "it does not begin as this kind of file", false;
     const uint64_t headerBytes = readLe(b, kMagicSize, 8);
-    if (headerBytes > kMaxHeaderBytes || headerBytes > b.size() - kMagicSize - 12) return why = "its header is cut short", false;
+    if (headerBytes > kMaxHeaderBytes || headerBytes > fileSize - kMagicSize - 12 || headerBytes > b.size() - kMagicSize - 12)
+        return why = "its header is cut short", false;
     const std::string_view text = b.substr(kMagicSize + 8, size_t(headerBytes));
     if (kVerifyChecksums && readLe(b, kMagicSize + 8 + size_t(headerBytes), 4) != crc32(text)) return why = "its header fails its checksum", false;
     nlohmann::json h = nlohmann::json::parse(text, nullptr, false);
     if (!h.is_object()) return why = "its header is not a JSON object", false;
     const auto table = h.find("blobs");
     if (table == h.end() || !table->is_array()) return why = "its header has no table of contents", false;
-    const std::string_view data = b.substr(kMagicSize + 12 + size_t(headerBytes));
+    dataStart_ = kMagicSize + 12 + headerBytes;
+    const uint64_t dataSize = fileSize - dataStart_;
     uint64_t end = 0;
     for (const auto& e : *table) {
         const auto name = e.is_object() ? e.find("name") : e.end();
@@ -109,27 +112,68 @@ bool BlobFile::parse(std::string_view b, std::string_view magic, std::string& wh
         const BlobType t = type->get<std::string>() == "f32" ? BlobType::F32 : BlobType::U8;
         if (type->get<std::string>() != typeName(t)) return why = "'" + n + "' has an unknown type", false;
         if (bytes % typeSize(t) != 0) return why = "'" + n + "' holds a partial element", false;
-        if (offset > data.size() || bytes > data.size() - offset) return why = "'" + n + "' lies past the end of the file (cut short?)", false;
-        const std::string_view content = data.substr(size_t(offset), size_t(bytes));
-        if (kVerifyChecksums && crc32(content) != crc) return why = "'" + n + "' fails its checksum", false;
-        if (!blobs_.emplace(n, std::make_pair(t, content)).second) return why = "'" + n + "' appears twice", false;
+        if (offset > dataSize || bytes > dataSize - offset) return why = "'" + n + "' lies past the end of the file (cut short?)", false;
+        if (!entries_.emplace(n, Entry{t, offset, bytes, uint32_t(crc)}).second) return why = "'" + n + "' appears twice", false;
         end = std::max(end, offset + bytes);
     }
-    if (end != data.size()) return why = "it has " + std::to_string(data.size() - end) + " bytes beyond its last array", false;
+    if (end != dataSize) return why = "it has " + std::to_string(dataSize - end) + " bytes beyond its last array", false;
     h.erase("blobs");
     header_ = std::move(h);
     return true;
 }
 
+bool BlobFile::parse(std::string_view b, std::string_view magic, std::string& why) {
+    file_ = nullptr;
+    bytes_ = {};
+    if (!parseHead(b, b.size(), magic, why)) return false;
+    for (const auto& [name, e] : entries_) {
+        if (kVerifyChecksums && crc32(b.substr(size_t(dataStart_ + e.offset), size_t(e.bytes))) != e.crc) {
+            header_ = nlohmann::json();
+            entries_.clear();
+            return why = "'" + name + "' fails its checksum", false;
+        }
+    }
+    bytes_ = b;
+    return true;
+}
+
+bool BlobFile::parseHeaderOf(const InputFile& file, std::string_view magic, std::string& why) {
+    file_ = nullptr;
+    bytes_ = {};
+    std::string head;
+    if (Status st = file.readAt(0, kMagicSize + 8, head); !st) return why = st.error, false;
+    // The header as long as it says it is, when that is not more than a header may be (parseHead
+    // then says so).
+    const uint64_t headerBytes = head.size() == kMagicSize + 8 ? readLe(head, kMagicSize, 8) : 0;
+    const uint64_t headBytes = kMagicSize + 12 + (headerBytes <= kMaxHeaderBytes ? headerBytes : 0);
+    if (Status st = file.readAt(0, size_t(headBytes), head); !st) return why = st.error, false;
+    if (!parseHead(head, file.size(), magic, why)) return false;
+    file_ = &file;
+    return true;
+}
+
 bool BlobFile::get(const std::string& name, BlobType type, size_t count, std::string_view& out, std::string& why) const {
-    const auto it = blobs_.find(name);
-    if (it == blobs_.end()) return why = "it has no \"" + name + "\"", false;
-    const size_t have = it->second.second.size() / typeSize(it->second.first);
-    if (it->second.first != type || have != count)
-        return why = "its \"" + name + "\" has " + std::to_string(have) + " " + typeName(it->second.first) + " values where " +
-                     std::to_string(count) + " " + typeName(type) + " belong",
+    const auto it = entries_.find(name);
+    if (it == entries_.end()) return why = "it has no \"" + name + "\"", false;
+    const Entry& e = it->second;
+    const size_t have = size_t(e.bytes / typeSize(e.type));
+    if (e.type != type || have != count)
+        return why = "its \"" + name + "\" has " + std::to_string(have) + " " + typeName(e.type) + " values where " + std::to_string(count) + " " +
+                     typeName(type) + " belong",
                false;
-    out = it->second.second;
+    if (!file_) {
+        out = bytes_.substr(size_t(dataStart_ + e.offset), size_t(e.bytes));
+        return true;
+    }
+    auto cached = read_.find(name);
+    if (cached == read_.end()) {
+        std::string content;
+        if (Status st = file_->readAt(dataStart_ + e.offset, size_t(e.bytes), content); !st) return why = "'" + name + "' " + st.error, false;
+        if (content.size() != e.bytes) return why = "'" + name + "' lies past the end of the file (cut short while it was read?)", false;
+        if (kVerifyChecksums && crc32(content) != e.crc) return why = "'" + name + "' fails its checksum", false;
+        cached = read_.emplace(name, std::move(content)).first;
+    }
+    out = cached->second;
     return true;
 }
 

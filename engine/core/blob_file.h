@@ -16,6 +16,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/file_io.h"
+
 namespace seeker {
 
 uint32_t crc32(std::string_view data);
@@ -43,14 +45,30 @@ public:
     // False with a reason (a sentence fragment) when the bytes are not a sound file of this
     // magic: cut short, checksums that do not match, a header that is not what it must be.
     bool parse(std::string_view bytes, std::string_view magic, std::string& why);
+    // The same checks of an open file's header and table of contents, its arrays left on disk:
+    // get() reads one when asked and checks its checksum then. `file` must outlive this object.
+    bool parseHeaderOf(const InputFile& file, std::string_view magic, std::string& why);
     const nlohmann::json& header() const { return header_; }
-    bool has(const std::string& name) const { return blobs_.count(name) != 0; }
-    // The blob's bytes when it exists with this type and exactly `count` elements.
+    bool has(const std::string& name) const { return entries_.count(name) != 0; }
+    // The blob's bytes when it exists with this type and exactly `count` elements (and, read from
+    // a file, when it can be read and matches its checksum).
     bool get(const std::string& name, BlobType type, size_t count, std::string_view& out, std::string& why) const;
 
 private:
+    struct Entry {
+        BlobType type;
+        uint64_t offset, bytes;
+        uint32_t crc;
+    };
+    // The header and table of a file of fileSize bytes whose first bytes are `head` (at least
+    // the magic, the header and its checksum).
+    bool parseHead(std::string_view head, uint64_t fileSize, std::string_view magic, std::string& why);
     nlohmann::json header_;
-    std::map<std::string, std::pair<BlobType, std::string_view>> blobs_;
+    std::map<std::string, Entry> entries_;
+    uint64_t dataStart_ = 0;
+    std::string_view bytes_;                           // parse(): the whole file
+    const InputFile* file_ = nullptr;                  // parseHeaderOf(): the file
+    mutable std::map<std::string, std::string> read_;  // the blobs read from file_
 };
 
 }  // namespace seeker

@@ -61,28 +61,39 @@ Status checkRegularFile(const std::string& path, size_t maxBytes) {
     return status;
 }
 
-Status readFileLimited(const std::string& path, size_t maxBytes, std::string& out) {
+InputFile::~InputFile() {
+    if (fd_ >= 0) ::close(fd_);
+}
+
+Status InputFile::open(const std::string& path, size_t maxBytes) {
+    if (fd_ >= 0) ::close(fd_);
     struct stat st {};
     Status status;
-    const int fd = openRegular(path, maxBytes, st, status);
-    if (fd < 0) return status;
+    fd_ = openRegular(path, maxBytes, st, status);
+    size_ = fd_ >= 0 ? uint64_t(st.st_size) : 0;
+    return status;
+}
+
+Status InputFile::readAt(uint64_t offset, size_t n, std::string& out) const {
     out.clear();
-    out.resize(size_t(st.st_size));
+    if (fd_ < 0) return Status::failure("read failed: the file is not open", ErrorKind::Io);
+    out.resize(n);
     size_t got = 0;
-    while (got < out.size()) {
-        ssize_t n = ::read(fd, &out[got], out.size() - got);
-        if (n < 0 && errno == EINTR) continue;
-        if (n < 0) {
-            status = Status::fromErrno("read failed: ", errno);
-            ::close(fd);
-            return status;
-        }
-        if (n == 0) break;
-        got += size_t(n);
+    while (got < n) {
+        const ssize_t r = ::pread(fd_, &out[got], n - got, off_t(offset + got));
+        if (r < 0 && errno == EINTR) continue;
+        if (r < 0) return out.clear(), Status::fromErrno("read failed: ", errno);
+        if (r == 0) break;
+        got += size_t(r);
     }
     out.resize(got);
-    ::close(fd);
-    return status;
+    return {};
+}
+
+Status readFileLimited(const std::string& path, size_t maxBytes, std::string& out) {
+    InputFile f;
+    if (Status st = f.open(path, maxBytes); !st) return st;
+    return f.readAt(0, size_t(f.size()), out);
 }
 
 namespace {

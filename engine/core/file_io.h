@@ -12,6 +12,25 @@ namespace seeker {
 // Reads a whole file, refusing anything over maxBytes before reading it.
 Status readFileLimited(const std::string& path, size_t maxBytes, std::string& out);
 
+// A regular file of at most maxBytes opened for reading (what readFileLimited checks), read in
+// pieces: for containers whose parts are read only when needed (a policy out of a checkpoint
+// that also holds its replay buffer).
+class InputFile {
+public:
+    InputFile() = default;
+    ~InputFile();
+    InputFile(const InputFile&) = delete;
+    InputFile& operator=(const InputFile&) = delete;
+    Status open(const std::string& path, size_t maxBytes);
+    uint64_t size() const { return size_; }
+    // Up to n bytes from offset into out; fewer only where the file ends (it shrank since open).
+    Status readAt(uint64_t offset, size_t n, std::string& out) const;
+
+private:
+    int fd_ = -1;
+    uint64_t size_ = 0;
+};
+
 // Whether path is a regular file of at most maxBytes, checked without opening it for reading in a
 // way that could block (for inputs read by a stream rather than readFileLimited).
 Status checkRegularFile(const std::string& path, size_t maxBytes);

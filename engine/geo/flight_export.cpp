@@ -2,10 +2,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
+#include "geo/preflight.h"
 #include "scenario_io/field_io.h"
 #include "scenario_io/scenario_io.h"
 #include "scenario/obstacle.h"
@@ -30,12 +32,6 @@ const char* flightFormatName(FlightFormat f) {
 }
 
 const char* flightFormatNames() { return "plan, wpl, kml, geojson"; }
-
-FlownEpisode flyEpisode(Environment& env, Policy& policy, uint64_t seed) {
-    EpisodeTrace trace;
-    const EpisodeOutcome o = runEpisode(env, policy, seed, &trace);
-    return {policy.name(), seed, std::move(trace.uav), o.targets, o.visited, o.obstacleHits, o.distance, o.lost};
-}
 
 namespace {
 // The endurance sentence (empty when the mission sets neither endurance nor a return).
@@ -224,11 +220,11 @@ ojson lineGeometry(const std::vector<LatLon>& pts, double alt) {
     return g;
 }
 
-std::string geoJson(const Scenario& s, const GeoTransform& t, const FlownEpisode& e) {
+std::string geoJson(const Scenario& s, const GeoTransform& t, const FlownEpisode& e, const std::string& description) {
     ojson fc = ojson::object();
     fc["type"] = "FeatureCollection";
     fc["name"] = s.name;
-    fc["description"] = flightDescription(s, e);
+    fc["description"] = description;
     ojson feats = ojson::array();
     for (const auto& f : mapFeatures(s, t, e)) {
         ojson g = ojson::object();
@@ -276,10 +272,10 @@ std::string kmlCoords(const std::vector<LatLon>& pts, double alt, bool close) {
     return o;
 }
 
-std::string kml(const Scenario& s, const GeoTransform& t, const FlownEpisode& e) {
+std::string kml(const Scenario& s, const GeoTransform& t, const FlownEpisode& e, const std::string& description) {
     std::ostringstream o;
     o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n"
-      << "<name>" << xmlEscape(s.name) << "</name>\n<description>" << xmlEscape(flightDescription(s, e)) << "</description>\n";
+      << "<name>" << xmlEscape(s.name) << "</name>\n<description>" << xmlEscape(description) << "</description>\n";
     const std::pair<const char*, const char*> styles[] = {{"obstacle", "b0404040"},  {"prior", "5000a5ff"},    {"goal", "5000c000"},
                                                           {"uav_start", "50ff8000"}, {"take_off", "ffff8000"}, {"flown_path", "ff0000e0"}};
     for (const auto& [id, colour] : styles)
@@ -317,11 +313,23 @@ ojson simpleItem(int seq, int command, int frame, const ojson& params, double al
     return it;
 }
 
+// A closed outline with each side cut into pieces of at most 2 km on the ground, so that the
+// fence's straight lines in latitude and longitude follow the map's straight edges.
+std::vector<Vec2> densified(const std::vector<Vec2>& outline, double metresPerUnit) {
+    std::vector<Vec2> out;
+    for (size_t k = 0; k < outline.size(); ++k) {
+        const Vec2 a = outline[k], b = outline[(k + 1) % outline.size()];
+        const int pieces = std::clamp(int(std::ceil((b - a).norm() * metresPerUnit / 2000.0)), 1, 256);
+        for (int i = 0; i < pieces; ++i) out.push_back(a + (b - a) * (double(i) / pieces));
+    }
+    return out;
+}
+
 ojson planFence(const Scenario& s, const GeoTransform& t) {
     ojson circles = ojson::array(), polygons = ojson::array();
     auto polygon = [&](const std::vector<Vec2>& pts, bool inclusion) {
         ojson poly = ojson::array();
-        for (const auto& p : pts) {
+        for (const auto& p : densified(pts, s.geo->metresPerUnit)) {
             const LatLon ll = t.toWgs84(p);
             poly.push_back({ll.lat, ll.lon});
         }
@@ -336,11 +344,11 @@ ojson planFence(const Scenario& s, const GeoTransform& t) {
             polygon(obstacleOutline(o), false);
         }
     }
-    polygon(s.targets.prior.outline(), true);
+    polygon(flightArea(s), true);
     return {{"circles", circles}, {"polygons", polygons}, {"version", 2}};
 }
 
-std::string plan(const Scenario& s, const GeoTransform& t, const FlownEpisode& e) {
+std::string plan(const Scenario& s, const GeoTransform& t, const FlownEpisode& e, const std::string& description, const FlightOptions& o) {
     const double alt = s.geo->altitude;
     ojson items = ojson::array();
     const LatLon home = t.toWgs84(e.path.front());
@@ -351,7 +359,7 @@ std::string plan(const Scenario& s, const GeoTransform& t, const FlownEpisode& e
     }
     items.push_back(simpleItem(int(e.path.size()) + 1, MavCommand::ReturnToLaunch, MavFrame::Mission, {0, 0, 0, 0, 0, 0, 0}, 0));
     ojson mission = ojson::object();
-    mission["cruiseSpeed"] = 15;
+    mission["cruiseSpeed"] = o.cruiseSpeed;
     mission["firmwareType"] = 12;  // PX4; ArduPilot reads the same items
     mission["globalPlanAltitudeMode"] = 1;
     mission["hoverSpeed"] = 5;
@@ -367,7 +375,7 @@ std::string plan(const Scenario& s, const GeoTransform& t, const FlownEpisode& e
     root["rallyPoints"] = {{"points", ojson::array()}, {"version", 2}};
     root["version"] = 1;
     // Not read by QGroundControl (it ignores keys it does not know): what the plan is.
-    root["description"] = flightDescription(s, e);
+    root["description"] = description;
     return root.dump(4) + "\n";
 }
 
@@ -389,12 +397,16 @@ std::string wpl(const Scenario& s, const GeoTransform& t, const FlownEpisode& e)
 
 }  // namespace
 
-std::string exportFlight(const Scenario& s, const GeoTransform& t, const FlownEpisode& e, FlightFormat f) {
+std::string exportFlight(const Scenario& s, const GeoTransform& t, const FlownEpisode& e, FlightFormat f, const FlightOptions& options) {
+    const Preflight checks = preflightChecks(s, t, e, options);
+    const std::string description = flightDescription(s, e) + " Pre-flight checks " +
+                                    (checks.passed() ? std::string("passed") : "FAILED (" + std::to_string(checks.failures()) + ")") + ": " +
+                                    checks.summary() + ".";
     switch (f) {
-        case FlightFormat::Plan: return plan(s, t, e);
+        case FlightFormat::Plan: return plan(s, t, e, description, options);
         case FlightFormat::Wpl: return wpl(s, t, e);
-        case FlightFormat::Kml: return kml(s, t, e);
-        default: return geoJson(s, t, e);
+        case FlightFormat::Kml: return kml(s, t, e, description);
+        default: return geoJson(s, t, e, description);
     }
 }
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/vec.h"
-#include "env/rollout.h"
+#include "geo/flown_episode.h"
 #include "geo/geo_transform.h"
 #include "scenario/scenario.h"
 
@@ -19,19 +19,6 @@ enum class FlightFormat { Plan, Wpl, Kml, GeoJson };
 std::optional<FlightFormat> flightFormatNamed(const std::string& s);  // "plan", "wpl", "kml", "geojson"
 const char* flightFormatName(FlightFormat f);
 const char* flightFormatNames();  // "plan, wpl, kml, geojson"
-
-// One flown episode: the UAV's position at steps 0..n and what it achieved.
-struct FlownEpisode {
-    std::string planner;
-    uint64_t seed = 0;
-    std::vector<Vec2> path;
-    int targets = 0, visited = 0, obstacleHits = 0;
-    double flown = 0.0;  // path length, world units
-    bool lost = false;   // a return to launch was required and not made
-};
-
-// One episode of policy on env from seed, as the exporters take it (the CLI's export, the GUI's).
-FlownEpisode flyEpisode(Environment& env, Policy& policy, uint64_t seed);
 
 // The sentence every exported file carries about what it is; with uav.endurance or uav.return,
 // also the endurance, the path flown, the margin left and whether the last leg is the return.
@@ -46,7 +33,8 @@ struct MavFrame {
 };
 
 // The file's text. The scenario must carry a geo-reference (t is made from it).
-std::string exportFlight(const Scenario& s, const GeoTransform& t, const FlownEpisode& e, FlightFormat f);
+// Every file's description ends with the pre-flight checks (geo/preflight.h) under `options`.
+std::string exportFlight(const Scenario& s, const GeoTransform& t, const FlownEpisode& e, FlightFormat f, const FlightOptions& options = {});
 
 // Circles as polygons for the formats without circles: this many vertices, on the circle.
 constexpr int kCircleVertices = 72;

@@ -185,6 +185,20 @@ bool collectParts(OGRGeometryH g, std::vector<Part>& parts, std::string& why) {
     return false;
 }
 
+// Empty when every vertex is a place on Earth (latitude within [-90, 90], longitude within
+// [-180, 180], after the transformation to WGS 84), else which one is not.
+std::string offTheEarth(const std::vector<Part>& parts) {
+    for (const auto& p : parts) {
+        const std::vector<LatLon> one{p.point};
+        for (const LatLon& q : p.isPoint ? one : p.ring) {
+            if (std::isfinite(q.lat) && std::isfinite(q.lon) && std::abs(q.lat) <= 90 && std::abs(q.lon) <= 180) continue;
+            return "has a vertex at longitude " + fmtNumber(q.lon) + ", latitude " + fmtNumber(q.lat) +
+                   ", which is not a place on Earth (longitude -180 to 180, latitude -90 to 90 in WGS 84)";
+        }
+    }
+    return "";
+}
+
 std::optional<FeatureRole> roleOf(Context& c, OGRFeatureH f, const std::optional<FeatureRole>& layerRole, const std::string& where, bool& bad) {
     if (layerRole) return layerRole;
     int i = OGR_FD_GetFieldIndex(OGR_F_GetDefnRef(f), c.opt.roleField.c_str());
@@ -219,6 +233,7 @@ void readFeature(Context& c, OGRLayerH layer, OGRFeatureH f, const std::optional
     if (OGR_G_Transform(wgs.h, ct) != OGRERR_NONE) return c.fail(rf.where, "cannot be transformed to WGS 84: " + gdalReason());
     std::string why;
     if (!collectParts(wgs.h, rf.parts, why)) return c.fail(rf.where, why);
+    if (const std::string off = offTheEarth(rf.parts); !off.empty()) return c.fail(rf.where, off);
     const bool points = !rf.parts.empty() && rf.parts[0].isPoint;
     for (const auto& p : rf.parts)
         if (p.isPoint != points) return c.fail(rf.where, "mixes points and polygons; give them as separate features");

@@ -16,6 +16,12 @@ bool jsonSeed(const nlohmann::json& v, uint64_t& out) {
 
 std::string jsonPathJoin(const std::string& parent, const std::string& key) { return parent.empty() ? key : parent + "." + key; }
 
+std::string jsonStringField(const nlohmann::json& j, const char* key, const std::string& otherwise) {
+    if (!j.is_object()) return otherwise;
+    const auto it = j.find(key);
+    return it != j.end() && it->is_string() ? it->get<std::string>() : otherwise;
+}
+
 std::string jsonPathIndex(const std::string& parent, size_t index) { return parent + "[" + std::to_string(index) + "]"; }
 
 void placeDiagnostics(std::vector<Diagnostic>& ds, const JsonDocument& doc, const std::string& label) {
@@ -212,13 +218,19 @@ private:
         }
     }
 
-    // Length of a valid UTF-8 sequence starting at i_, or 0.
+    // Length of a valid UTF-8 sequence starting at i_, or 0 (RFC 3629, 4: no lead byte above
+    // 0xF4, no overlong form, no surrogate, nothing past U+10FFFF; nlohmann::json refuses to
+    // write anything else, so nothing else may be read).
     size_t utf8Length() const {
         auto b = [&](size_t k) { return static_cast<unsigned char>(s_[i_ + k]); };
-        unsigned char c = b(0);
-        size_t n = c >= 0xF0 && c <= 0xF4 ? 4 : c >= 0xE0 ? 3 : c >= 0xC2 && c < 0xE0 ? 2 : 0;
+        const unsigned char c = b(0);
+        const size_t n = c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
         if (n == 0 || i_ + n > s_.size()) return 0;
-        for (size_t k = 1; k < n; ++k)
+        // The second byte's range depends on the first; the others are 0x80 to 0xBF.
+        const unsigned char lo = c == 0xE0 ? 0xA0 : c == 0xF0 ? 0x90 : 0x80;
+        const unsigned char hi = c == 0xED ? 0x9F : c == 0xF4 ? 0x8F : 0xBF;
+        if (b(1) < lo || b(1) > hi) return 0;
+        for (size_t k = 2; k < n; ++k)
             if ((b(k) & 0xC0) != 0x80) return 0;
         return n;
     }

@@ -44,6 +44,9 @@ std::string jsonPathJoin(const std::string& parent, const std::string& key);
 // A seed: an integer from 0 to 2^63 - 1, what the results database stores (signed or unsigned in
 // the document); false otherwise.
 bool jsonSeed(const nlohmann::json& v, uint64_t& out);
+// j[key] when j is an object holding a string there, else `otherwise`: for the checks that
+// compare a field ("format") and must not throw when a crafted file gives it another type.
+std::string jsonStringField(const nlohmann::json& j, const char* key, const std::string& otherwise = "");
 std::string jsonPathIndex(const std::string& parent, size_t index);
 
 }  // namespace seeker

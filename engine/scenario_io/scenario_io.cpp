@@ -339,7 +339,7 @@ Loaded<std::vector<Obstacle>> parseObstacles(std::string_view text, const std::s
     std::vector<Diagnostic> errs;
     std::vector<Obstacle> obs;
     const json& root = doc.root;
-    if (!root.is_object() || root.value("format", "") != "seeker-obstacles" || !root.contains("obstacles") || !root["obstacles"].is_array()) {
+    if (!root.is_object() || jsonStringField(root, "format") != "seeker-obstacles" || !root.contains("obstacles") || !root["obstacles"].is_array()) {
         Diagnostic d;
         d.message = "not a Seeker obstacle list";
         errs.push_back(d);

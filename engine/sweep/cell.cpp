@@ -80,12 +80,9 @@ Status compareCell(const SweepSpec& spec, const SweepCell& cell, const std::stri
     return recordEvaluation(store, s, RunKind::Compare, ec.seed, config.dump(), results, runId);
 }
 
-// A cell folder whose done.json cannot be read (a disk that filled, a hand edit) is moved aside
-// so the cell can run again; what it held stays for inspection.
-Status setAsideDamaged(const SweepSpec& spec, const SweepCell& cell) {
-    CellResult r;
-    const Status st = readCellResult(spec, cell, r);
-    if (st.kind != ErrorKind::Damaged) return {};
+// A cell folder whose done.json is damaged (`why`: a disk that filled, a hand edit) is moved
+// aside so the cell can run again; what it held stays for inspection.
+Status setAsideDamaged(const SweepSpec& spec, const SweepCell& cell, const Status& why) {
     const std::string dir = cellDirectory(spec, cell);
     std::error_code ec;
     for (int n = 1; n < 1000; ++n) {
@@ -93,7 +90,7 @@ Status setAsideDamaged(const SweepSpec& spec, const SweepCell& cell) {
         if (fs::exists(aside, ec)) continue;
         fs::rename(dir, aside, ec);
         if (ec) return Status::failure(dir + ": cannot move the damaged cell aside: " + ec.message(), errnoKind(ec.value()));
-        std::ofstream(cellAttemptsFile(spec, cell), std::ios::app) << isoNow() << " moved aside to " << aside << ": " << st.error << "\n";
+        std::ofstream(cellAttemptsFile(spec, cell), std::ios::app) << isoNow() << " moved aside to " << aside << ": " << why.error << "\n";
         return {};
     }
     return Status::failure(dir + ": 999 damaged copies are already set aside", ErrorKind::NoSpace);
@@ -125,8 +122,12 @@ Status runSweepCell(const SweepSpec& spec, const SweepCell& cell, const std::fun
     if (ec) return Status::failure(spec.resultsDir + "/cells: " + ec.message(), errnoKind(ec.value()));
     FileLock lock;
     if (Status st = lock.acquire(cellLockFile(spec, cell), "cell " + cell.key); !st) return st;
-    if (cellFinished(spec, cell)) return {};  // finished by the process that held the lock
-    if (Status st = setAsideDamaged(spec, cell); !st) return st;
+    // Read once under the lock: finished by the process that held it, damaged, or still to run.
+    CellResult finished;
+    const Status read = readCellResult(spec, cell, finished);
+    if (read) return {};
+    if (read.kind == ErrorKind::Damaged)
+        if (Status st = setAsideDamaged(spec, cell, read); !st) return st;
     noteAttempt(spec, cell);
     removeStaleWork(spec, cell);
     const std::string work = spec.resultsDir + "/cells/.tmp-" + cell.key + "-" + std::to_string(getpid());

@@ -244,7 +244,7 @@ Loaded<SweepSpec> parseSweep(std::string_view text, const std::string& path) {
     const json& root = doc.root;
     SweepSpec s;
     s.file = path;
-    if (!root.is_object() || root.value("format", "") != kSweepFormat) {
+    if (jsonStringField(root, "format") != kSweepFormat) {
         r.fail("format", std::string("not a sweep file (expected \"format\": \"") + kSweepFormat + "\")");
     } else if (!root.contains("version") || root["version"] != 1) {
         r.fail("version", "must be 1 (this Seeker reads sweep files of version 1)");
@@ -255,7 +255,8 @@ Loaded<SweepSpec> parseSweep(std::string_view text, const std::string& path) {
             if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return it.key() == k; }) == std::end(known))
                 r.fail(it.key(), "unknown field");
         const std::string dir = fs::path(path).parent_path().string();
-        s.name = root.value("name", fs::path(path).stem().string());
+        s.name = jsonStringField(root, "name", fs::path(path).stem().string());
+        if (root.contains("name") && !root["name"].is_string()) r.fail("name", "must be a string");
         readScenarios(r, root, dir, s);
         readSeeds(r, root, s);
         if (const auto t = root.find("train"); t != root.end()) {

@@ -308,6 +308,44 @@ TEST(Checkpoint, DamagedAndForeignFilesAreRefused) {
     EXPECT_NE(err.error.find("beyond its last array"), std::string::npos) << err;
 }
 
+// Flying a per-map checkpoint reads its header and its policy, not the critic, the optimizers or
+// the replay buffer (a checkpoint may hold up to kMaxCheckpointBytes): damage elsewhere does
+// not stop the policy flying, damage to the policy does, and resuming still checks every array.
+TEST(Checkpoint, FlyingReadsOnlyThePolicy) {
+    TempDir d;
+    Trainer t(loadShipped("env1.json"), smallConfig(5), d.path + "/good.ckpt");
+    t.run();
+    std::ifstream in(d.path + "/good.ckpt", std::ios::binary);
+    const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    uint64_t headerBytes = 0;
+    for (int k = 7; k >= 0; --k) headerBytes = (headerBytes << 8) | uint8_t(good[8 + size_t(k)]);
+    const auto header = nlohmann::json::parse(good.substr(16, size_t(headerBytes)));
+    const size_t data = 20 + size_t(headerBytes);
+    auto damaged = [&](const std::string& blob) {
+        for (const auto& b : header["blobs"]) {
+            if (b["name"] != blob || b["bytes"].get<size_t>() == 0) continue;
+            std::string bytes = good;
+            bytes[data + b["offset"].get<size_t>() + b["bytes"].get<size_t>() / 2] ^= 0x5A;
+            const std::string path = d.path + "/" + blob + ".ckpt";
+            std::ofstream(path, std::ios::binary) << bytes;
+            return path;
+        }
+        ADD_FAILURE() << "no blob " << blob;
+        return std::string();
+    };
+    Environment env(loadShipped("env1.json"));
+    Status err;
+    const std::string critic = damaged("critic");
+    EXPECT_TRUE(makeTrainedPolicy(critic, env, err)) << err;
+    Trainer resumed(loadShipped("env1.json"), smallConfig(10), d.path + "/r.ckpt");
+    err = resumed.resume(critic);
+    EXPECT_NE(err.error.find("'critic' fails its checksum"), std::string::npos) << err;
+    EXPECT_EQ(err.kind, ErrorKind::Damaged) << err;
+    EXPECT_FALSE(makeTrainedPolicy(damaged("policy"), env, err));
+    EXPECT_NE(err.error.find("'policy' fails its checksum"), std::string::npos) << err;
+    EXPECT_EQ(err.kind, ErrorKind::Damaged) << err;
+}
+
 // Trains with the disk full (no file may grow past 4 KB) from the given episode on.
 TrainOutcome runWithDiskFullFrom(Trainer& t, int episode) {
     std::unique_ptr<FileSizeCap> disk;

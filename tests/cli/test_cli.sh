@@ -326,6 +326,17 @@ done
 contains "plan is a plan" "$tmp/flight.plan" '"fileType": "Plan"'
 contains "plan says what it is" "$tmp/flight.plan" "open-loop replay"
 contains "wpl header" "$tmp/flight.wpl" "QGC WPL 110"
+contains "export prints the pre-flight checks" "$tmp/out" "pre-flight checks passed:"
+contains "plan carries the pre-flight checks" "$tmp/flight.plan" "Pre-flight checks passed: distance"
+# A plan that fails a pre-flight check is not written unless --force; the failure is named.
+check "export refuses a failed check" 1 "$cli" export "$root/scenarios/geo-tempelhof.json" --planner belief-greedy --max-altitude 40 --format plan -o "$tmp/high.plan"
+contains "failed check named" "$tmp/err" "FAILED  altitude 50 m above take-off, above the 40 m allowed"
+[ ! -e "$tmp/high.plan" ] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: a plan that failed its checks was written"; }
+check "export --force writes it" 0 "$cli" export "$root/scenarios/geo-tempelhof.json" --planner belief-greedy --max-altitude 40 --force --format plan -o "$tmp/high.plan"
+contains "forced plan says what failed" "$tmp/high.plan" "Pre-flight checks FAILED (1)"
+check "export cruise speed" 0 "$cli" export "$root/scenarios/geo-tempelhof.json" --planner lawnmower --cruise-speed 8 --format plan -o "$tmp/slow.plan"
+contains "plan's cruise speed" "$tmp/slow.plan" '"cruiseSpeed": 8'
+check "export bad cruise speed" 2 "$cli" export "$root/scenarios/geo-tempelhof.json" --planner lawnmower --cruise-speed 0 --format plan -o "$tmp/no.plan"
 check "export needs geo" 1 "$cli" export "$root/scenarios/search1.json" --planner lawnmower --format plan -o "$tmp/no.plan"
 contains "export needs geo says so" "$tmp/err" "has no geo-reference"
 check "export bad format" 2 "$cli" export "$root/scenarios/geo-tempelhof.json" --planner lawnmower --format gpx -o "$tmp/no.gpx"

@@ -52,6 +52,25 @@ TEST(JsonReader, Utf8AndEscapes) {
     EXPECT_FALSE(parseJson("{\"s\": \"\xff\"}", doc, err));
 }
 
+// Only well-formed UTF-8 is read (RFC 3629): whatever is read can be written again, so a key of
+// bytes 0xFF 0xBB 0xBF (a byte order mark with a flipped bit, found by fuzzing the trajectory
+// reader) no longer makes nlohmann::json throw when the scenario inside is written out.
+TEST(JsonReader, OnlyWellFormedUtf8IsRead) {
+    JsonDocument doc;
+    Diagnostic err;
+    for (const char* bad : {"\xff\xbb\xbf", "\xf5\x80\x80\x80", "\xc0\xaf", "\xe0\x80\xaf", "\xed\xa0\x80", "\xf0\x8f\xbf\xbf", "\xf4\x90\x80\x80",
+                            "\xe2\x82", "\x80"}) {
+        const std::string text = std::string("{\"") + bad + "k\": 1}";
+        EXPECT_FALSE(parseJson(text, doc, err)) << text;
+        EXPECT_NE(err.message.find("invalid UTF-8"), std::string::npos) << err.message;
+    }
+    for (const char* good : {"\xc2\x80", "\xdf\xbf", "\xe0\xa0\x80", "\xed\x9f\xbf", "\xee\x80\x80", "\xf0\x90\x80\x80", "\xf4\x8f\xbf\xbf"}) {
+        const std::string text = std::string("{\"") + good + "\": 1}";
+        ASSERT_TRUE(parseJson(text, doc, err)) << err.message;
+        EXPECT_NO_THROW((void)doc.root.dump()) << text;
+    }
+}
+
 // The container of Seeker's checkpoints (core/blob_file.h).
 TEST(BlobFile, RoundTripAndEveryDamageRefused) {
     EXPECT_EQ(seeker::crc32("123456789"), 0xCBF43926u);

@@ -19,12 +19,12 @@ if(TARGET seeker_agent)
   target_link_options(fuzz_checkpoint PRIVATE ${SEEKER_FUZZ_FLAGS})
 endif()
 
-# The sweep's files and the flight-plan export: they need the sweep (and so LibTorch) and geo libraries.
+# The sweep's files, GIS files and the flight-plan export: they need the sweep (and so LibTorch) and geo libraries.
 if(TARGET seeker_sweep)
-  foreach(target sweep cell_result flight_export)
+  foreach(target sweep cell_result flight_export gis)
     add_executable(fuzz_${target} fuzz_${target}.cpp fuzz_target_sweep.cpp)
     target_link_libraries(fuzz_${target} PRIVATE seeker_sweep seeker_geo)
-    target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR}/engine)
+    target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR}/tests)
     target_compile_definitions(fuzz_${target} PRIVATE SEEKER_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
     target_compile_options(fuzz_${target} PRIVATE ${SEEKER_FUZZ_FLAGS})
     target_link_options(fuzz_${target} PRIVATE ${SEEKER_FUZZ_FLAGS})

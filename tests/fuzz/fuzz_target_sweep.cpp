@@ -1,13 +1,20 @@
-// The sweep's inputs and the flight-plan export under fuzzing (they need the sweep and geo
+// The sweep's inputs, GIS files and the flight-plan export under fuzzing (they need the sweep and geo
 // libraries, as the checkpoint needs LibTorch).
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <set>
+
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include "fuzz_targets.h"
+#include "geo/plan_checks.h"
 #include "geo/flight_export.h"
+#include "geo/gis_import.h"
 #include "scenario_io/scenario_io.h"
+#include "scenario_io/validate.h"
 #include "sweep/sweep.h"
 
 namespace seeker::fuzz {
@@ -38,16 +45,6 @@ void cellResult(std::string_view bytes) {
             if (!std::isfinite(v)) __builtin_trap();
 }
 
-namespace {
-bool finiteCoordinates(const nlohmann::json& j) {
-    if (j.is_number()) return std::isfinite(j.get<double>());
-    if (!j.is_array() || j.empty()) return false;
-    for (const auto& v : j)
-        if (!finiteCoordinates(v)) return false;
-    return true;
-}
-}  // namespace
-
 void flightExport(std::string_view bytes) {
     auto r = parseScenario(bytes, "fuzz.json");
     if (!r.ok() || !r.value->geo) return;
@@ -68,18 +65,46 @@ void flightExport(std::string_view bytes) {
     // Every coordinate that leaves the program is finite: a plan's home and waypoints, GeoJSON's
     // geometries; the text formats carry no inf or nan.
     const auto plan = nlohmann::json::parse(exportFlight(s, *t, e, FlightFormat::Plan), nullptr, false);
-    if (plan.is_discarded() || !finiteCoordinates(plan["mission"]["plannedHomePosition"])) __builtin_trap();
-    for (const auto& it : plan["mission"]["items"])
-        if (it["command"] != 20 && !(finiteCoordinates(it["params"][4]) && finiteCoordinates(it["params"][5]))) __builtin_trap();
+    if (plan.is_discarded() || !plan_checks::planPlaced(plan)) __builtin_trap();
+    // Every waypoint inside the inclusion fence and outside the exclusions (a UAV with no body
+    // may stop on an obstacle's outline: within a millionth of the map's size counts as outside).
+    const double tolerance = 1e-6 * std::max({1.0, s.world.width, s.world.height});
+    if (!plan_checks::fenceViolation(plan, *t, s.geo->metresPerUnit, tolerance).empty()) __builtin_trap();
     const auto gj = nlohmann::json::parse(exportFlight(s, *t, e, FlightFormat::GeoJson), nullptr, false);
-    if (gj.is_discarded()) __builtin_trap();
-    for (const auto& f : gj["features"])
-        if (!finiteCoordinates(f["geometry"]["coordinates"])) __builtin_trap();
+    if (gj.is_discarded() || !plan_checks::geoJsonPlaced(gj)) __builtin_trap();
     for (FlightFormat f : {FlightFormat::Kml, FlightFormat::Wpl}) {
         const std::string text = exportFlight(s, *t, e, f);
         for (const char* bad : {"inf\t", "nan\t", "inf,", "nan,", "-inf", "-nan", ">inf", ">nan"})
             if (text.find(bad) != std::string::npos) __builtin_trap();
     }
+}
+
+void gisInput(std::string_view bytes) {
+    // GDAL opens files by name: the bytes go to one file of this process (GDAL tells the
+    // format by its content: GeoJSON, KML, GPX, GML, a GeoPackage's SQLite, ...).
+    static const std::string path = "/tmp/seeker-fuzz-gis-" + std::to_string(::getpid()) + ".geojson";
+    {
+        std::ofstream f(path, std::ios::binary | std::ios::trunc);
+        f.write(bytes.data(), std::streamsize(bytes.size()));
+        if (!f) __builtin_trap();
+    }
+    std::vector<GisLayerInfo> layers;
+    if (Status st = listGisLayers(path, layers); !st && st.error.empty()) __builtin_trap();  // a sentence (the caller names the file)
+    const GisImport r = importGis(path, GisImportOptions{});
+    if (!r.ok()) {
+        // Refused with a reason that names the file; nothing half-made.
+        if (r.errors.empty() || r.scenario) __builtin_trap();
+        for (const auto& d : r.errors)
+            if (d.file != path || d.message.empty()) __builtin_trap();
+        return;
+    }
+    // An imported mission is a valid, placed scenario that saves and reloads equal.
+    const Scenario& s = *r.scenario;
+    if (!s.geo || !validateScenario(s, 2).empty()) __builtin_trap();
+    Status err;
+    if (!GeoTransform::make(*s.geo, err)) __builtin_trap();
+    auto back = parseScenario(scenarioToText(s), "again.json");
+    if (!back.ok() || !(*back.value == s)) __builtin_trap();
 }
 
 }  // namespace seeker::fuzz

@@ -30,3 +30,4 @@ TEST(FuzzCorpus, SweepFile) { EXPECT_GT(replay("sweep", seeker::fuzz::sweepFile)
 TEST(FuzzCorpus, CellResult) { EXPECT_GT(replay("cell_result", seeker::fuzz::cellResult), 4); }
 // The scenario corpus again, through the flight-plan export (the geo-referenced ones export).
 TEST(FuzzCorpus, FlightExport) { EXPECT_GT(replay("scenario", seeker::fuzz::flightExport), 10); }
+TEST(FuzzCorpus, GisInput) { EXPECT_GT(replay("gis", seeker::fuzz::gisInput), 4); }

@@ -15,6 +15,7 @@
 
 #include "env/rollout.h"
 #include "eval/evaluate.h"
+#include "geo/plan_checks.h"
 #include "geo/flight_export.h"
 #include "geo/geo_image.h"
 #include "geo/gis_import.h"
@@ -25,6 +26,9 @@
 using namespace seeker;
 
 namespace {
+using plan_checks::geoJsonPlaced;
+using plan_checks::insidePolygon;
+using plan_checks::planPlaced;
 
 const std::string kGis = std::string(SEEKER_TEST_DATA_DIR) + "/gis/tempelhof.geojson";
 
@@ -108,16 +112,6 @@ FlownEpisode fly(const Scenario& s, const std::string& planner, uint64_t seed) {
     Environment env(s);
     auto p = makePlanner(planner, env);
     return flyEpisode(env, *p, seed);
-}
-
-bool insidePolygon(const std::vector<std::pair<double, double>>& poly, double x, double y) {
-    bool in = false;
-    for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-        const auto [xi, yi] = poly[i];
-        const auto [xj, yj] = poly[j];
-        if ((yi > y) != (yj > y) && x < (xj - xi) * (y - yi) / (yj - yi) + xi) in = !in;
-    }
-    return in;
 }
 
 }  // namespace
@@ -311,12 +305,21 @@ TEST(GisImport, BadInputRefusedQuicklyWithASentence) {
     }
     std::ofstream(d / "empty.geojson")
         << R"({"type":"FeatureCollection","features":[{"type":"Feature","properties":{"name":"ghost"},"geometry":{"type":"Polygon","coordinates":[]}}]})";
+    // Coordinates that are no place on Earth (before: "fewer than 3 distinct vertices").
+    std::ofstream(d / "offearth.geojson")
+        << R"({"type":"FeatureCollection","features":[{"type":"Feature","properties":{"name":"far"},"geometry":{"type":"Polygon","coordinates":[[[0,0],[1e308,0],[0,1],[0,0]]]}}]})";
+    std::ofstream(d / "pole.geojson")
+        << R"({"type":"FeatureCollection","features":[{"type":"Feature","properties":{},"geometry":{"type":"Polygon","coordinates":[[[0,89],[1,91],[0,90],[0,89]]]}}]})";
     mkfifo((d / "fifo.geojson").c_str(), 0600);
-    const std::pair<std::string, std::string> cases[] = {
-        {"broken.geojson", "GDAL cannot read it"}, {"points.kml", "holds no polygons"},
-        {"nodbf/a.shp", "a.dbf is missing"},       {"noproj/a.shp", "cannot be transformed to WGS 84"},
-        {"huge.geojson", "100001 vertices"},       {"empty.geojson", "'ghost'"},
-        {"fifo.geojson", "not a regular file"}};
+    const std::pair<std::string, std::string> cases[] = {{"offearth.geojson", "('far'): has a vertex at longitude 1e+308"},
+                                                         {"pole.geojson", "latitude 91, which is not a place on Earth"},
+                                                         {"broken.geojson", "GDAL cannot read it"},
+                                                         {"points.kml", "holds no polygons"},
+                                                         {"nodbf/a.shp", "a.dbf is missing"},
+                                                         {"noproj/a.shp", "cannot be transformed to WGS 84"},
+                                                         {"huge.geojson", "100001 vertices"},
+                                                         {"empty.geojson", "'ghost'"},
+                                                         {"fifo.geojson", "not a regular file"}};
     for (const auto& [file, says] : cases) {
         const auto t0 = std::chrono::steady_clock::now();
 #ifdef SEEKER_CLI
@@ -388,21 +391,22 @@ TEST(FlightExport, PlanFollowsQgcSchema) {
     EXPECT_EQ(m["plannedHomePosition"].size(), 3u);
     const auto& items = m["items"];
     ASSERT_EQ(items.size(), e.path.size() + 1);  // take-off, one waypoint per step, return
-    // Exclusion polygons (lat, lon) and circles, and the prior as the one inclusion polygon.
+    // Exclusion polygons (lat, lon) and circles, and the world's outline as the one inclusion
+    // polygon: every waypoint lies inside it and outside every exclusion.
     const auto& fence = j["geoFence"];
     EXPECT_EQ(fence["version"], 2);
-    std::vector<std::vector<std::pair<double, double>>> exclusions;
-    int inclusions = 0;
+    std::vector<std::vector<std::pair<double, double>>> exclusions, inclusions;
     for (const auto& p : fence["polygons"]) {
         EXPECT_EQ(p["version"], 1);
         std::vector<std::pair<double, double>> poly;
         for (const auto& v : p["polygon"]) poly.push_back({v[1].get<double>(), v[0].get<double>()});
-        if (p["inclusion"].get<bool>())
-            ++inclusions;
-        else
-            exclusions.push_back(poly);
+        (p["inclusion"].get<bool>() ? inclusions : exclusions).push_back(poly);
     }
-    EXPECT_EQ(inclusions, 1);
+    ASSERT_EQ(inclusions.size(), 1u);
+    for (const Vec2 corner : {Vec2(0, 0), Vec2(s.world.width, 0), Vec2(s.world.width, s.world.height), Vec2(0, s.world.height)}) {
+        const LatLon c = t->toWgs84(corner);
+        EXPECT_TRUE(insidePolygon(inclusions[0], c.lon, c.lat)) << "the world's corner " << corner.transpose();
+    }
     EXPECT_EQ(exclusions.size(), 6u);
     ASSERT_EQ(fence["circles"].size(), 1u);
     EXPECT_DOUBLE_EQ(fence["circles"][0]["circle"]["radius"].get<double>(), 25.0);
@@ -431,6 +435,7 @@ TEST(FlightExport, PlanFollowsQgcSchema) {
         EXPECT_NEAR(lat, expect.lat, 1e-12);
         EXPECT_NEAR(lon, expect.lon, 1e-12);
         for (const auto& poly : exclusions) EXPECT_FALSE(insidePolygon(poly, lon, lat)) << "waypoint " << k;
+        EXPECT_TRUE(insidePolygon(inclusions[0], lon, lat)) << "waypoint " << k;
         const auto& c = fence["circles"][0]["circle"];
         const Vec2 centre = t->toMap({c["center"][0].get<double>(), c["center"][1].get<double>()});
         EXPECT_GT((t->toMap({lat, lon}) - centre).norm() * s.geo->metresPerUnit, c["radius"].get<double>()) << "waypoint " << k;
@@ -535,35 +540,6 @@ TEST(FlightExport, EndsWithTheReturnLegAndStatesTheEnduranceMargin) {
     EXPECT_EQ(flightDescription(imported(kGis), e).find("endurance"), std::string::npos);
 }
 
-namespace {
-// Every coordinate finite: JSON writes a non-finite number as null.
-bool finiteCoordinates(const nlohmann::json& j) {
-    if (j.is_number()) return std::isfinite(j.get<double>());
-    if (!j.is_array() || j.empty()) return false;
-    for (const auto& v : j)
-        if (!finiteCoordinates(v)) return false;
-    return true;
-}
-
-// The positions a plan carries: home, each waypoint's latitude and longitude, the fences.
-bool planPlaced(const nlohmann::json& plan) {
-    if (!finiteCoordinates(plan["mission"]["plannedHomePosition"])) return false;
-    for (const auto& it : plan["mission"]["items"])
-        if (it["command"] != 20 && !(finiteCoordinates(it["params"][4]) && finiteCoordinates(it["params"][5]))) return false;
-    for (const auto& c : plan["geoFence"]["circles"])
-        if (!finiteCoordinates(c["circle"]["center"])) return false;
-    for (const auto& p : plan["geoFence"]["polygons"])
-        if (!finiteCoordinates(p["polygon"])) return false;
-    return true;
-}
-
-bool geoJsonPlaced(const nlohmann::json& fc) {
-    for (const auto& f : fc["features"])
-        if (!finiteCoordinates(f["geometry"]["coordinates"])) return false;
-    return !fc["features"].empty();
-}
-}  // namespace
-
 // A geo-referenced map too large to place, or reaching a pole, is refused where the
 // geo-reference is checked (before: a 10 000-unit world at 10 000 m per unit exported null
 // waypoints and inf); every map the validator accepts exports finite numbers, at its limits too.
@@ -594,7 +570,9 @@ TEST(FlightExport, EveryAcceptedMapExportsFiniteNumbersAndTooLargeOnesAreRefused
         auto t = GeoTransform::make(*edge.geo, err);
         ASSERT_TRUE(t) << err;
         const FlownEpisode e = fly(edge, "lawnmower", 1);
-        EXPECT_TRUE(planPlaced(nlohmann::json::parse(exportFlight(edge, *t, e, FlightFormat::Plan)))) << lat << ", " << lon;
+        const auto plan = nlohmann::json::parse(exportFlight(edge, *t, e, FlightFormat::Plan));
+        EXPECT_TRUE(planPlaced(plan)) << lat << ", " << lon;
+        EXPECT_EQ(plan_checks::fenceViolation(plan, *t, edge.geo->metresPerUnit, 1e-6), "") << lat << ", " << lon;
         EXPECT_TRUE(geoJsonPlaced(nlohmann::json::parse(exportFlight(edge, *t, e, FlightFormat::GeoJson)))) << lat << ", " << lon;
         for (FlightFormat f : {FlightFormat::Kml, FlightFormat::Wpl}) {
             const std::string text = exportFlight(edge, *t, e, f);

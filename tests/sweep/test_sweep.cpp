@@ -67,12 +67,20 @@ TEST(SweepFile, RefusedBeforeAnythingRunsWithTheFieldNamed) {
         // Never the filesystem's root: an empty results name wrote /cells and /logs.
         {kScenario + R"(, "training_seeds": [1], "results": "")", "results: must be a folder name"},
         {kScenario + R"(, "training_seeds": [1], "results": "/")", "results: must not be the filesystem's root"},
-        {kScenario + R"(, "training_seeds": [1], "results": 7)", "results: must be a folder name"}};
+        {kScenario + R"(, "training_seeds": [1], "results": 7)", "results: must be a folder name"},
+        // Fields of the wrong type are named, not thrown (found by fuzzing: "internal error").
+        {kScenario + R"(, "training_seeds": [1], "name": 4)", "name: must be a string"}};
     for (const auto& [body, says] : cases) {
         const auto l = loadSweepFile(write(d, body));
         EXPECT_FALSE(l.ok()) << body;
         EXPECT_NE(problems(l).find(says), std::string::npos) << body << "\n" << problems(l);
         EXPECT_FALSE(fs::exists(d.path / "s.results")) << body;
+    }
+    for (const char* format : {"[\"seeker-sweep\"]", "7", "null"}) {
+        const std::string p = (d.path / "f.json").string();
+        std::ofstream(p) << "{\"format\": " << format << ", \"version\": 1}";
+        const auto l = loadSweepFile(p);
+        EXPECT_NE(problems(l).find("not a sweep file"), std::string::npos) << format << ": " << problems(l);
     }
 }
 

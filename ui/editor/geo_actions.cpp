@@ -25,24 +25,37 @@
 #include "geo/flight_export.h"
 #include "geo/geo_image.h"
 #include "geo/gis_import.h"
+#include "geo/preflight.h"
 #include "scenario_io/validate.h"
 
 namespace seeker::ui {
 
 namespace {
 
-// One simulated flight written as a flight plan: thread-safe (everything is its own).
-QString writeFlight(Scenario s, QString path, QString planner, quint64 seed, QString format) {
+// One simulated flight as a flight plan's text and its pre-flight checks: thread-safe
+// (everything is its own); written afterwards on the GUI thread.
+struct FlightFile {
+    QString error;  // nothing flown
+    std::string text;
+    Preflight checks;
+};
+
+FlightFile flyFlight(Scenario s, QString planner, quint64 seed, QString format) {
     Status err;
     auto t = GeoTransform::make(*s.geo, err);
-    if (!t) return QString::fromStdString(err.error);
+    if (!t) return {QString::fromStdString(err.error), {}, {}};
     Environment env(s);
     auto p = makePlanner(planner.toStdString(), env);
-    if (!p) return "unknown planner " + planner;
+    if (!p) return {"unknown planner " + planner, {}, {}};
     const FlownEpisode e = flyEpisode(env, *p, seed);
     const auto f = flightFormatNamed(format.toStdString());
-    if (Status st = writeFileAtomic(path.toStdString(), exportFlight(s, *t, e, *f)); !st) return path + ": " + QString::fromStdString(st.error);
-    return {};
+    return {{}, exportFlight(s, *t, e, *f), preflightChecks(s, *t, e, FlightOptions{})};
+}
+
+QString checksText(const Preflight& p) {
+    QString out;
+    for (const auto& i : p.items) out += QString(i.passed ? "\u2713  " : "\u2717  FAILED: ") + QString::fromStdString(i.text) + "\n";
+    return out;
 }
 
 QDoubleSpinBox* spin(double lo, double hi, double value, int decimals, const QString& suffix = {}) {
@@ -170,8 +183,10 @@ bool GeoActions::exportFlight(const QString& path, const QString& planner, quint
     if (!s.geo)
         return error = "The map has no geo-reference: import it from a GIS file (File > Import GIS) or set one (File > Geo-reference).", false;
     if (!doc_->isValid()) return error = "The map has problems (see the Validation panel): fix them before exporting a flight.", false;
-    error = writeFlight(s, path, planner, seed, format);
-    return error.isEmpty();
+    const FlightFile f = flyFlight(s, planner, seed, format);
+    if (!f.error.isEmpty()) return error = f.error, false;
+    if (Status st = writeFileAtomic(path.toStdString(), f.text); !st) return error = path + ": " + QString::fromStdString(st.error), false;
+    return true;
 }
 
 void GeoActions::exportDialog() {
@@ -208,16 +223,30 @@ void GeoActions::exportDialog() {
     const QString path = QFileDialog::getSaveFileName(window_, "Export flight plan", QString::fromStdString(doc_->scenario().name) + "." + ext);
     if (path.isEmpty()) return;
     emit status("Flying seed " + QString::number(seed->value()) + " with " + planner->currentText() + "...");
-    auto* watcher = new QFutureWatcher<QString>(this);
-    connect(watcher, &QFutureWatcher<QString>::finished, this, [this, watcher, path] {
-        const QString e = watcher->result();
+    auto* watcher = new QFutureWatcher<FlightFile>(this);
+    connect(watcher, &QFutureWatcher<FlightFile>::finished, this, [this, watcher, path] {
+        const FlightFile f = watcher->result();
         watcher->deleteLater();
-        if (e.isEmpty())
-            emit status("Wrote " + path);
-        else
-            QMessageBox::critical(window_, "Flight plan not written", e);
+        if (!f.error.isEmpty()) return void(QMessageBox::critical(window_, "Flight plan not written", f.error));
+        // The pre-flight checks before anything is written; a failed one asks first.
+        const QString checks = checksText(f.checks);
+        if (!f.checks.passed()) {
+            QMessageBox ask(QMessageBox::Warning, "Pre-flight checks failed",
+                            QString::number(f.checks.failures()) + " pre-flight check(s) failed for " + QFileInfo(path).fileName() + ":\n\n" +
+                                checks + "\nWrite the plan anyway? Its description will say what failed.",
+                            QMessageBox::NoButton, window_);
+            QPushButton* write = ask.addButton("Write anyway", QMessageBox::AcceptRole);
+            ask.addButton(QMessageBox::Cancel);
+            ask.setDefaultButton(QMessageBox::Cancel);
+            ask.exec();
+            if (ask.clickedButton() != write) return void(emit status("Flight plan not written: pre-flight checks failed"));
+        }
+        if (Status st = writeFileAtomic(path.toStdString(), f.text); !st)
+            return void(QMessageBox::critical(window_, "Flight plan not written", path + ": " + QString::fromStdString(st.error)));
+        emit status("Wrote " + path + (f.checks.passed() ? ": pre-flight checks passed" : ": pre-flight checks FAILED"));
+        if (f.checks.passed()) QMessageBox::information(window_, "Flight plan written", "Wrote " + path + "\n\nPre-flight checks:\n" + checks);
     });
-    watcher->setFuture(QtConcurrent::run(writeFlight, doc_->scenario(), path, planner->currentText(), quint64(seed->value()), fmt));
+    watcher->setFuture(QtConcurrent::run(flyFlight, doc_->scenario(), planner->currentText(), quint64(seed->value()), fmt));
 }
 
 bool GeoActions::loadBackground(const QString& path, QString& error) {
