@@ -22,7 +22,8 @@ if(SEEKER_SANITIZE STREQUAL "address")
   set_tests_properties(engine.asan PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0;UBSAN_OPTIONS=print_stacktrace=1")
   # The GIS import, the exporters and the image reader on hostile files (GDAL itself is not
   # instrumented; Seeker's code around it is).
-  add_executable(seeker_geo_tests_asan ${PROJECT_SOURCE_DIR}/tests/geo/test_geo.cpp)
+  add_executable(seeker_geo_tests_asan ${PROJECT_SOURCE_DIR}/tests/geo/test_geo.cpp ${PROJECT_SOURCE_DIR}/tests/geo/test_preflight.cpp)
+  target_include_directories(seeker_geo_tests_asan PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(seeker_geo_tests_asan PRIVATE seeker_geo GTest::gtest_main Threads::Threads)
   target_compile_definitions(seeker_geo_tests_asan PRIVATE ${SEEKER_TEST_DEFINITIONS})
   add_test(NAME geo.asan COMMAND seeker_geo_tests_asan)

@@ -81,6 +81,7 @@ MainWindow::MainWindow(const MainWindowOptions& opt, QWidget* parent) : QMainWin
         if (maybeSave()) openFile(path);
     });
     connect(scene_, &MapScene::statusMessage, this, [this](const QString& m) { statusBar()->showMessage(m, 6000); });
+    doc_->setReplaceGuard([this] { return maybeSave(); });
     connect(doc_, &ScenarioDocument::changed, this, &MainWindow::updateValidation);
     connect(doc_, &ScenarioDocument::modifiedChanged, this, &MainWindow::updateTitle);
     connect(doc_, &ScenarioDocument::filePathChanged, this, &MainWindow::updateTitle);

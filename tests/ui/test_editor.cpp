@@ -4,6 +4,9 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QListWidget>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QLabel>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -273,6 +276,62 @@ private slots:
         QVERIFY(loadScenarioFile(out.toStdString()).value == loadScenarioFile(shipped("env1.json").toStdString()).value);
         QVERIFY(lib->openEntry(env1, err));
         QCOMPARE(QString::fromStdString(w_->document()->scenario().name), QString("env1"));
+    }
+
+    // Issue 29: opening a library scenario after editing another asks first; the previous
+    // mission's training trail and background image are not shown over the next one; saving an
+    // untitled map into the library is said and makes it saved work.
+    void oneDocumentAtATime() {
+        ScenarioDocument* doc = w_->document();
+        QVERIFY(w_->openFile(shipped("env1.json"), false));
+        w_->scene()->addObstacle(CircleObstacle{Vec2(40, 30), 1.25}, "unsaved work");
+        const Scenario edited = doc->scenario();
+        w_->scene()->setTrail({Vec2(1, 1), Vec2(5, 5)});
+        QImage img(4, 4, QImage::Format_RGBA8888);
+        img.fill(Qt::green);
+        w_->scene()->setBackgroundImage(img, QTransform());
+        QStringList refused;
+        w_->library()->importFiles({shipped("env2.json")}, refused);  // there already, or now
+        w_->library()->setFilter("");
+        auto* list = w_->library()->findChild<QListWidget*>();
+        QVERIFY(list);
+        QListWidgetItem* env2 = nullptr;
+        for (int i = 0; i < list->count(); ++i)
+            if (list->item(i)->text() == "env2") env2 = list->item(i);
+        QVERIFY(env2);
+        auto answer = [](QMessageBox::StandardButton b) {
+            QTimer::singleShot(0, [b] {
+                auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+                QVERIFY(box);
+                QVERIFY(box->text().contains("unsaved changes"));
+                box->button(b)->click();
+            });
+        };
+        answer(QMessageBox::Cancel);
+        emit list->itemDoubleClicked(env2);
+        QVERIFY(doc->scenario() == edited);  // kept, as asked
+        QVERIFY(doc->isModified());
+        QCOMPARE(w_->scene()->trail().size(), size_t(2));
+        answer(QMessageBox::Discard);
+        emit list->itemDoubleClicked(env2);
+        QCOMPARE(QString::fromStdString(doc->scenario().name), QString("env2"));
+        QVERIFY(!doc->isModified());
+        QVERIFY(w_->scene()->trail().empty());
+        QVERIFY(!w_->scene()->hasBackgroundImage());
+        // An untitled map saved into the library: said, no longer unsaved, titled with its name.
+        doc->reset(Scenario{}, {});
+        w_->scene()->addObstacle(CircleObstacle{Vec2(10, 10), 1.0}, "work");
+        QVERIFY(doc->isModified());
+        QString err;
+        QVERIFY2(w_->library()->saveCurrent("my field", err), qPrintable(err));
+        QVERIFY(!doc->isModified());
+        QCOMPARE(QString::fromStdString(doc->scenario().name), QString("my field"));
+        QVERIFY2(w_->windowTitle().contains("my field") && !w_->windowTitle().contains("untitled"), qPrintable(w_->windowTitle()));
+        bool said = false;
+        for (auto* l : w_->library()->findChildren<QLabel*>()) said = said || l->text().contains("Saved \u201cmy field\u201d into the library");
+        QVERIFY(said);
+        doc->undoStack()->undo();  // the rename is an edit like any other
+        QVERIFY(doc->isModified());
     }
 
     void autosaveIsRecoveredAfterACrash() {
@@ -547,6 +606,22 @@ private slots:
             QCOMPARE(after.readAll(), old);
             QVERIFY(!QFile::exists(tmp_.filePath(name) + ".tmp-" + QString::number(QCoreApplication::applicationPid())));
         }
+        // Another mission opened: the comparison of env1 is not shown over it (issue 29: the last
+        // comparison's replays and verdict stayed on screen for a different map).
+        QVERIFY(w_->openFile(shipped("env2.json"), false));
+        QVERIFY(!v->result().has_value());
+        QCOMPARE(v->summaryTable()->rowCount(), 0);
+        QCOMPARE(v->episodeTable()->rowCount(), 0);
+        QVERIFY(v->verdictText().isEmpty());
+        // One still running when another mission opens is stored, not shown.
+        QVERIFY(w_->openFile(shipped("env1.json"), false));
+        QVERIFY2(v->compare(policy, 9, 2, err), qPrintable(err));
+        QVERIFY(w_->openFile(shipped("env2.json"), false));
+        QSignalSpy finished(v, &CompareView::comparisonFinished);
+        QTRY_VERIFY_WITH_TIMEOUT(!v->running(), 120000);
+        QVERIFY(!v->result().has_value());
+        QCOMPARE(finished.count(), 0);
+        QVERIFY2(v->statusText().contains("The previous mission's comparison finished, stored as run"), qPrintable(v->statusText()));
         // A read-only folder: refused with the system's reason, the older report untouched.
         QDir().mkpath(tmp_.filePath("ro"));
         QVERIFY2(writeReport(tmp_.filePath("seeker.db"), compareRun, tmp_.filePath("ro/r.pdf"), err), qPrintable(err));

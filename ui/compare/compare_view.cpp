@@ -204,6 +204,24 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
         setStep(step_ + 1);
     });
     connect(episodes_, &QTableWidget::cellClicked, this, [this](int row, int) { showEpisode(row); });
+    // Another mission: the previous one's comparison is not shown over it.
+    connect(doc_, &ScenarioDocument::replaced, this,
+            [this] { clearResult(watcher_ ? "A comparison of the previous mission is still running: it will be stored, not shown here." : ""); });
+}
+
+void CompareView::clearResult(const QString& status) {
+    player_.stop();
+    result_.reset();
+    summary_->setRowCount(0);
+    episodes_->setRowCount(0);
+    verdict_->setText({});
+    left_->clear();
+    right_->clear();
+    step_ = 0;
+    timeline_->blockSignals(true);
+    timeline_->setRange(0, 0);
+    timeline_->blockSignals(false);
+    status_->setText(status);
 }
 
 CompareView::~CompareView() {
@@ -216,26 +234,32 @@ bool CompareView::compare(const QString& policyFile, uint64_t seed, int episodes
     if (policyFile.isEmpty()) return error = "choose a trained policy", false;
     policy_->setText(policyFile);
     const Scenario s = doc_->scenario();
+    const quint64 generation = doc_->generation();
     if (wait) {
-        onFinished(runComparison(s, policyFile.toStdString(), planner().toStdString(), seed, episodes));
+        onFinished(runComparison(s, policyFile.toStdString(), planner().toStdString(), seed, episodes), generation);
         return result_ && result_->error.empty() ? true : (error = QString::fromStdString(result_ ? result_->error : "failed"), false);
     }
     status_->setText(QString("Flying %1 episodes with both planners...").arg(episodes));
     run_->setEnabled(false);
     watcher_ = new QFutureWatcher<ComparisonResult>(this);
-    connect(watcher_, &QFutureWatcher<ComparisonResult>::finished, this, [this] {
+    connect(watcher_, &QFutureWatcher<ComparisonResult>::finished, this, [this, generation] {
         ComparisonResult r = watcher_->result();
         watcher_->deleteLater();
         watcher_ = nullptr;
         run_->setEnabled(true);
-        if (!r.error.empty()) QMessageBox::warning(this, "Comparison", QString::fromStdString(r.error));
-        onFinished(std::move(r));
+        if (!r.error.empty() && generation == doc_->generation()) QMessageBox::warning(this, "Comparison", QString::fromStdString(r.error));
+        onFinished(std::move(r), generation);
     });
     watcher_->setFuture(QtConcurrent::run(runComparison, s, policyFile.toStdString(), planner().toStdString(), seed, episodes));
     return true;
 }
 
-void CompareView::onFinished(ComparisonResult r) {
+void CompareView::onFinished(ComparisonResult r, quint64 generation) {
+    if (generation != doc_->generation()) {
+        // Flown on a mission no longer open: stored with its own scenario, not shown over this one.
+        if (r.error.empty()) status_->setText("The previous mission's comparison finished" + storeResult(r) + "; open that mission to see it.");
+        return;
+    }
     if (!r.error.empty()) {
         status_->setText("Comparison failed: " + QString::fromStdString(r.error));
         result_ = std::move(r);
@@ -244,22 +268,20 @@ void CompareView::onFinished(ComparisonResult r) {
     result_ = std::move(r);
     left_->setTitle(QString::fromStdString(result_->ddpg.planner));  // "generalist", "ddpg", ...
     fillTables();
-    QString stored;
-    if (!databasePath_.isEmpty()) {
-        Status err;
-        auto store = Store::open(databasePath_.toStdString(), Store::Mode::ReadWrite, err);
-        int64_t runId = 0;
-        const std::string cfg = nlohmann::json{{"policy", policy_->text().toStdString()}, {"source", "gui"}}.dump();
-        if (store)
-            err = recordEvaluation(*store, result_->scenario, RunKind::Compare, result_->ddpg.seed, cfg, {result_->ddpg, result_->bench}, runId);
-        if (err)
-            stored = QString(", stored as run %1").arg(runId);
-        else
-            stored = ", not stored: " + QString::fromStdString(err.error);
-    }
+    const QString stored = storeResult(*result_);
     status_->setText(QString("%1 episodes compared%2. Click an episode to replay it.").arg(result_->ddpg.episodes.size()).arg(stored));
     showEpisode(0);
     emit comparisonFinished();
+}
+
+QString CompareView::storeResult(const ComparisonResult& r) const {
+    if (databasePath_.isEmpty()) return {};
+    Status err;
+    auto store = Store::open(databasePath_.toStdString(), Store::Mode::ReadWrite, err);
+    int64_t runId = 0;
+    const std::string cfg = nlohmann::json{{"policy", policy_->text().toStdString()}, {"source", "gui"}}.dump();
+    if (store) err = recordEvaluation(*store, r.scenario, RunKind::Compare, r.ddpg.seed, cfg, {r.ddpg, r.bench}, runId);
+    return err ? QString(", stored as run %1").arg(runId) : ", not stored: " + QString::fromStdString(err.error);
 }
 
 void CompareView::fillTables() {
@@ -328,6 +350,7 @@ void CompareView::setPlanner(const QString& name) {
 QString CompareView::planner() const { return planner_->currentData().toString(); }
 
 QString CompareView::verdictText() const { return verdict_->text(); }
+QString CompareView::statusText() const { return status_->text(); }
 QString CompareView::policyFile() const { return policy_->text(); }
 
 int CompareView::stepCount() const { return std::max(left_->steps(), right_->steps()); }

@@ -58,6 +58,8 @@ public:
     void setPlanner(const QString& name);
     QString planner() const;
     QString verdictText() const;
+    QString statusText() const;
+    bool running() const { return watcher_ != nullptr; }
     QString policyFile() const;
     void setStep(int t);
     int step() const { return step_; }
@@ -71,7 +73,10 @@ signals:
     void comparisonFinished();
 
 private:
-    void onFinished(ComparisonResult r);
+    // A finished comparison of the document of `generation`: shown only if that is still the open one.
+    void onFinished(ComparisonResult r, quint64 generation);
+    QString storeResult(const ComparisonResult& r) const;  // ", stored as run N" or why not
+    void clearResult(const QString& status);
     void fillTables();
 
     ScenarioDocument* doc_;

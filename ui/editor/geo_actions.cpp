@@ -151,6 +151,7 @@ bool GeoActions::importGis(const QString& path, double metresPerUnit, int target
 }
 
 void GeoActions::importDialog() {
+    if (!doc_->mayReplace()) return;  // an import replaces the mission: unsaved edits first
     const QString path =
         QFileDialog::getOpenFileName(window_, "Import GIS", {}, "GIS files (*.geojson *.json *.kml *.kmz *.shp *.gpkg *.gml);;All files (*)");
     if (path.isEmpty()) return;

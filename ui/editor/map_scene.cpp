@@ -57,6 +57,11 @@ QColor ramp(double t) {
 }  // namespace
 
 MapScene::MapScene(ScenarioDocument* doc, QObject* parent) : QGraphicsScene(parent), doc_(doc) {
+    // Another mission: the previous one's training trail and background image go with it.
+    connect(doc_, &ScenarioDocument::replaced, this, [this] {
+        setTrail({});
+        setBackgroundImage({}, {});
+    });
     connect(doc_, &ScenarioDocument::changed, this, [this] {
         // Drop selected indices that no longer exist (after undo of an addition, say).
         std::set<Selected> keep;

@@ -67,6 +67,7 @@ public:
 
     // A flown path drawn over the map (the training run's current episode); empty hides it.
     void setTrail(const std::vector<Vec2>& points);
+    const std::vector<Vec2>& trail() const { return trail_; }
 
     const std::set<Selected>& selection() const { return selection_; }
     std::vector<int> selectedObstacles() const;

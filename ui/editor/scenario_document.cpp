@@ -52,7 +52,9 @@ void ScenarioDocument::reset(const Scenario& s, const QString& filePath, bool mo
     undo_.clear();
     forcedModified_ = modified;
     filePath_ = filePath;
+    ++generation_;
     setScenario(s);
+    emit replaced();
     emit filePathChanged(filePath_);
     emit modifiedChanged(isModified());
 }
@@ -86,6 +88,14 @@ bool ScenarioDocument::saveAs(const QString& path, QString& error) {
     emit filePathChanged(filePath_);
     emit modifiedChanged(isModified());
     return true;
+}
+
+void ScenarioDocument::markSavedAs(const Scenario& saved) {
+    if (!(saved == scenario_)) apply("Rename to " + QString::fromStdString(saved.name), saved);
+    forcedModified_ = false;
+    undo_.setClean();
+    emit filePathChanged(filePath_);
+    emit modifiedChanged(isModified());
 }
 
 QString ScenarioDocument::displayName() const {

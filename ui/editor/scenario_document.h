@@ -6,6 +6,7 @@
 #include <QString>
 #include <QUndoStack>
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -28,13 +29,24 @@ public:
     // A fresh merge id for one continuous gesture (drag, wheel on a spin box).
     int newMergeId() { return ++mergeSerial_; }
 
-    // Replaces the whole document (new, open, recover): history cleared.
+    // Replaces the whole document (new, open, recover): history cleared, generation() advanced,
+    // replaced() emitted so that whatever showed the previous mission (a training trail, a
+    // background image, a comparison) lets go of it.
     void reset(const Scenario& s, const QString& filePath, bool modified = false);
+    // Which mission this is: a new number on every reset, never on an edit.
+    quint64 generation() const { return generation_; }
+    // Asked before a mission replaces this one from anywhere (library, GIS import, menus): the
+    // main window's "Save the unsaved changes?". True when there is none, or it says go on.
+    void setReplaceGuard(std::function<bool()> guard) { replaceGuard_ = std::move(guard); }
+    bool mayReplace() const { return !replaceGuard_ || replaceGuard_(); }
     // Opens a file; on failure the current document is untouched and error holds the engine's
     // messages (file, line, column, field, problem), one per line.
     bool open(const QString& path, QString& error);
     bool saveAs(const QString& path, QString& error);
     bool save(QString& error) { return saveAs(filePath_, error); }
+    // Saved somewhere that is not a file (the library) as `saved` (this scenario, perhaps
+    // renamed): the rename is an edit, and the document is no longer modified.
+    void markSavedAs(const Scenario& saved);
 
     const QString& filePath() const { return filePath_; }
     QString displayName() const;
@@ -54,6 +66,7 @@ signals:
     void changed();
     void modifiedChanged(bool modified);
     void filePathChanged(const QString& path);
+    void replaced();
 
 private:
     void analyse();
@@ -66,6 +79,8 @@ private:
     std::vector<Diagnostic> problems_;
     std::optional<TargetPlan> routes_;
     uint64_t previewSeed_ = 1;
+    quint64 generation_ = 0;
+    std::function<bool()> replaceGuard_;
 };
 
 }  // namespace seeker::ui

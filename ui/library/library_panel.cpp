@@ -70,11 +70,14 @@ LibraryPanel::LibraryPanel(ScenarioDocument* doc, QWidget* parent) : QWidget(par
     status_->setWordWrap(true);
     v->addWidget(status_);
     connect(search_, &QLineEdit::textChanged, this, &LibraryPanel::setFilter);
-    connect(list_, &QListWidget::itemDoubleClicked, this, [this](QListWidgetItem* it) {
-        QString err;
-        report(openEntry(it->data(Qt::UserRole).toLongLong(), err), err);
-    });
+    connect(list_, &QListWidget::itemDoubleClicked, this, [this](QListWidgetItem* it) { openAsked(it->data(Qt::UserRole).toLongLong()); });
     connect(list_, &QListWidget::customContextMenuRequested, this, &LibraryPanel::showEntryMenu);
+}
+
+void LibraryPanel::openAsked(qint64 id) {
+    if (!doc_->mayReplace()) return;  // unsaved edits kept, as the user chose
+    QString err;
+    report(openEntry(id, err), err);
 }
 
 void LibraryPanel::report(bool ok, const QString& err) {
@@ -98,8 +101,7 @@ QHBoxLayout* LibraryPanel::buildButtons() {
         if (ok) report(saveCurrent(name, err), err);
     });
     button("Open", "Open the selected scenario", [this] {
-        QString err;
-        if (currentId() > 0) report(openEntry(currentId(), err), err);
+        if (currentId() > 0) openAsked(currentId());
     });
     button("Import", "Import scenario files", [this] {
         const QStringList files = QFileDialog::getOpenFileNames(this, "Import scenarios", {}, "Seeker scenarios (*.json);;All files (*)");
@@ -116,10 +118,7 @@ void LibraryPanel::showEntryMenu(const QPoint& pos) {
     const qint64 id = currentId();
     if (id <= 0) return;
     QMenu m;
-    m.addAction("Open", [=] {
-        QString err;
-        report(openEntry(id, err), err);
-    });
+    m.addAction("Open", [=] { openAsked(id); });
     m.addAction("Duplicate", [=] {
         QString err;
         report(duplicateEntry(id, entryName(id) + " copy", err), err);
@@ -229,6 +228,9 @@ bool LibraryPanel::saveCurrent(const QString& name, QString& error) {
     Status st = store_->saveToLibrary(s.name, scenarioHash(s), scenarioToText(s), thumbnail(s).toStdString(), id);
     if (!st) return error = QString::fromStdString(st.error), false;
     refresh();
+    // Said, and an untitled map saved under that name is no longer unsaved work.
+    status_->setText("Saved \u201c" + name.trimmed() + "\u201d into the library.");
+    if (doc_->filePath().isEmpty()) doc_->markSavedAs(s);
     return true;
 }
 

@@ -52,6 +52,8 @@ public:
 
 private:
     qint64 currentId() const;
+    // Opens an entry from the panel (double-click, Open): first asks about unsaved edits.
+    void openAsked(qint64 id);
     // The constructor's parts: the Save / Open / Import buttons and an entry's context menu.
     QHBoxLayout* buildButtons();
     void showEntryMenu(const QPoint& pos);

@@ -243,6 +243,14 @@ QGridLayout* TrainingPanel::buildCharts() {
     grid->addWidget(makeChart("Losses", "loss", {critic_s_, actor_s_}, false), 1, 0);
     grid->addWidget(makeChart("Exploration", "epsilon", {eps_s_}, false), 1, 1);
     // The training episodes flown again, the belief over the targets as a heat map.
+    // Another mission: a finished run's charts and replay go with the previous one; a running
+    // one keeps training its own map (the panel says which) but no longer draws on this one.
+    connect(doc_, &ScenarioDocument::replaced, this, [this] {
+        if (!thread_) {
+            clearCharts();
+            live_->clear();
+        }
+    });
     live_ = new ReplayPane("Training episode", 3);
     live_->setObjectName("training.live");
     live_->setMinimumWidth(220);
@@ -352,6 +360,7 @@ bool TrainingPanel::start(const TrainConfig& cfg, const QString& checkpoint, QSt
     if (checkpoint.isEmpty()) return error = "choose a policy file", false;
     setMode(TrainMode::ThisMap);
     trainingScenario_ = doc_->scenario();
+    trainingGeneration_ = doc_->generation();
     launch(new TrainingWorker(doc_->scenario(), cfg, checkpoint, databasePath_), cfg.episodes, checkpoint);
     return true;
 }
@@ -536,7 +545,8 @@ void TrainingPanel::onProgress(const TrainProgress& p) {
                          .arg(p.visited)
                          .arg(p.targets)
                          .arg(p.bestEvalSuccess >= 0 ? QString::number(p.bestEvalSuccess, 'f', 1) + " %" : QString("not yet")));
-    if (!p.trajectory.empty()) emit trailChanged(p.trajectory);
+    // The trail is drawn on the map only while the map is the one being trained on.
+    if (!p.trajectory.empty() && trainingGeneration_ == doc_->generation()) emit trailChanged(p.trajectory);
     if (offerLive(trainingScenario_, p.episodeSeed, p.actions, QString("Training episode %1").arg(p.episode)))
         live_->setToolTip("An episode of this map's training, flown again");
 }

@@ -113,7 +113,8 @@ private:
     std::unique_ptr<Store> reader_;
     QThread* thread_ = nullptr;
     TrainingWorkerBase* worker_ = nullptr;
-    Scenario trainingScenario_;  // the open map as it was when its training started
+    Scenario trainingScenario_;       // the open map as it was when its training started
+    quint64 trainingGeneration_ = 0;  // and which document it was (ScenarioDocument::generation)
 
     QSpinBox *episodes_, *seed_, *hidden_;
     QComboBox *algorithm_, *reward_;
