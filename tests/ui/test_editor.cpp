@@ -193,8 +193,15 @@ private slots:
             QTest::mouseClick(viewport(), Qt::LeftButton, {}, at(p.x(), p.y()));
         QString err;
         QVERIFY(!w_->scene()->finishPolygon(err));
-        QVERIFY2(err.contains("crosses itself"), qPrintable(err));
+        QVERIFY2(err.startsWith("the polygon crosses itself (edge from point") && err.count("crosses itself") == 1, qPrintable(err));
         QCOMPARE(doc->scenario().obstacles.size(), size_t(0));
+        // The properties number obstacles as the Validation panel does: from 1.
+        w_->scene()->addObstacle(CircleObstacle{Vec2(10, 10), 1}, "first");
+        w_->scene()->setSelection({Selected{Part::Obstacle, 0}});
+        QApplication::processEvents();
+        auto* title = w_->properties()->findChild<QLabel*>("properties.obstacle");
+        QVERIFY(title);
+        QCOMPARE(title->text(), QString("Obstacle 1: circle"));
     }
 
     void parametersEditAndReset() {

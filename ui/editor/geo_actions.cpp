@@ -11,6 +11,7 @@
 #include <QFutureWatcher>
 #include <QLabel>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QMenu>
 #include <QMessageBox>
 #include <QSpinBox>
@@ -55,7 +56,16 @@ FlightFile flyFlight(Scenario s, QString planner, quint64 seed, QString format) 
 QString checksText(const Preflight& p) {
     QString out;
     for (const auto& i : p.items) out += QString(i.passed ? "\u2713  " : "\u2717  FAILED: ") + QString::fromStdString(i.text) + "\n";
-    return out;
+    // Obstacles numbered as the Validation panel and the properties number them (from 1).
+    static const QRegularExpression field("obstacles\\[(\\d+)\\]");
+    QString words;
+    qsizetype from = 0;
+    for (auto it = field.globalMatch(out); it.hasNext();) {
+        const auto m = it.next();
+        words += out.mid(from, m.capturedStart() - from) + "obstacle " + QString::number(m.captured(1).toLongLong() + 1);
+        from = m.capturedEnd();
+    }
+    return words + out.mid(from);
 }
 
 QDoubleSpinBox* spin(double lo, double hi, double value, int decimals, const QString& suffix = {}) {

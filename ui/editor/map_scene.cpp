@@ -331,7 +331,7 @@ bool MapScene::finishPolygon(QString& error) {
     }
     std::string why;
     if (!isSimplePolygon(pts, &why)) {
-        error = "the polygon crosses itself (" + QString::fromStdString(why) + "): move or remove a point";
+        error = "the polygon " + QString::fromStdString(why) + ": move or remove a point";  // "crosses itself (edge from point 1 ...)"
         return false;
     }
     polygon_.clear();

@@ -360,7 +360,11 @@ void PropertyPanel::rebuildSelection() {
     auto* w = new QWidget;
     auto* f = new QFormLayout(w);
     f->setContentsMargins(0, 0, 0, 0);
-    f->addRow(new QLabel(QString("obstacles[%1]: %2").arg(idx).arg(obstacleTypeName(o))));
+    // Numbered as the Validation panel numbers them (from 1); the file's obstacles[i] in the tooltip.
+    auto* title = new QLabel(QString("Obstacle %1: %2").arg(idx + 1).arg(obstacleTypeName(o)));
+    title->setObjectName("properties.obstacle");
+    title->setToolTip(QString("obstacles[%1] in the scenario file").arg(idx));
+    f->addRow(title);
     const int merge = doc_->newMergeId();
     auto field = [&](const QString& label, double value, double lo, double hi, std::function<void(Obstacle&, double)> set) {
         auto* sb = new QDoubleSpinBox;

@@ -16,6 +16,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QLoggingCategory>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
@@ -38,6 +39,9 @@
 #include "store/store.h"
 #include "training/chart_frame.h"
 #include "training/training_worker.h"
+
+// Developer figures, off unless asked for: QT_LOGGING_RULES="seeker.ui.latency.info=true".
+Q_LOGGING_CATEGORY(lcLatency, "seeker.ui.latency", QtWarningMsg)
 
 namespace seeker::ui {
 
@@ -387,12 +391,16 @@ void TrainingPanel::onStartClicked() {
         bool resume = genResume_->isChecked();
         if (!resume && QFileInfo::exists(ckpt)) {
             // An earlier run's checkpoint: nothing is replaced without the operator's word.
-            const auto answer =
-                QMessageBox::question(this, "Train the generalist",
-                                      "A checkpoint of an earlier run is at\n" + ckpt + "\n\nContinue that run, or start afresh and replace it?",
-                                      QMessageBox::Yes | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Yes);
-            if (answer == QMessageBox::Cancel) return;
-            resume = answer == QMessageBox::Yes;
+            QMessageBox ask(QMessageBox::Question, "Train the generalist",
+                            "A checkpoint of an earlier run is at\n" + ckpt + "\n\nContinue that run, or start afresh and replace it?",
+                            QMessageBox::NoButton, this);
+            QPushButton* continueRun = ask.addButton("Continue that run", QMessageBox::AcceptRole);
+            QPushButton* afresh = ask.addButton("Start afresh, replace it", QMessageBox::DestructiveRole);
+            ask.addButton(QMessageBox::Cancel);
+            ask.setDefaultButton(continueRun);
+            ask.exec();
+            if (ask.clickedButton() != continueRun && ask.clickedButton() != afresh) return;
+            resume = ask.clickedButton() == continueRun;
         }
         ok = startGeneralist(generalistConfigFromForm(), genPolicy_->text(), resume, err);
     }
@@ -579,7 +587,7 @@ void TrainingPanel::onFinished(const TrainOutcome& o) {
     liveTimer_.stop();
     mode_->setEnabled(true);
     // A developer's figure: to the log, not in front of the operator.
-    if (!latency_.empty()) qInfo("training panel: event-loop lateness p99 %.1f ms", latencyP99Ms());
+    if (!latency_.empty()) qCInfo(lcLatency, "training panel: event-loop lateness p99 %.1f ms", latencyP99Ms());
     if (thread_) {
         thread_->quit();
         thread_->wait();
