@@ -128,9 +128,10 @@ bool BlobFile::parse(std::string_view b, std::string_view magic, std::string& wh
     if (!parseHead(b, b.size(), magic, why)) return false;
     for (const auto& [name, e] : entries_) {
         if (kVerifyChecksums && crc32(b.substr(size_t(dataStart_ + e.offset), size_t(e.bytes))) != e.crc) {
+            why = "'" + name + "' fails its checksum";  // before the entries (and name) go
             header_ = nlohmann::json();
             entries_.clear();
-            return why = "'" + name + "' fails its checksum", false;
+            return false;
         }
     }
     bytes_ = b;

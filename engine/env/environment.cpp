@@ -97,17 +97,20 @@ int Environment::visitedCount() const {
     return int(std::count_if(visitedStep_.begin(), visitedStep_.end(), [](int v) { return v >= 0; }));
 }
 
+Vec2 uavStartFor(const Scenario& s, const World& world, uint64_t seed) {
+    if (!s.uav.startArea) return s.uav.start;
+    Rng rng = Rng::derived(seed, kStreamUavStart);
+    if (auto p = sampleFreeIn(world, *s.uav.startArea, s.uav.bodyRadius, rng)) return *p;
+    return s.uav.start;
+}
+
 void Environment::reset(uint64_t seed) {
     const Scenario& s = scenario();
     seed_ = seed;
     plan_ = planner_.plan(seed);
     motion_.reset(plan_, s.targets.motion);
     detectionRng_ = Rng::derived(seed, kStreamDetection);
-    uavStart_ = s.uav.start;
-    if (s.uav.startArea) {
-        Rng rng = Rng::derived(seed, kStreamUavStart);
-        if (auto p = sampleFreeIn(world(), *s.uav.startArea, s.uav.bodyRadius, rng)) uavStart_ = *p;
-    }
+    uavStart_ = uavStartFor(s, world(), seed);
     uav_ = uavStart_;
     t_ = 0;
     hits_ = 0;

@@ -78,6 +78,11 @@ struct StepResult {
     StepInfo info;
 };
 
+// Where the UAV takes off in episode `seed`: uav.start, or a free point of uav.start's area
+// drawn from the seed's own stream (what Environment::reset does; the editor shows the preview
+// episode's, never the area's reference point, which may lie in an obstacle).
+Vec2 uavStartFor(const Scenario& s, const World& world, uint64_t seed);
+
 // One episode of a mission (MuJoCo's mjData beside the mission's mjModel): reset(seed) and
 // step(action). Copying an environment copies the episode and shares the mission.
 class Environment {

@@ -34,6 +34,8 @@
 #include <QTableWidget>
 #include "scenario_io/scenario_io.h"
 #include "store/store.h"
+#include "env/environment.h"
+#include "world/world.h"
 #include "engine/fs_faults.h"
 #include "agent/train_config.h"
 
@@ -339,6 +341,36 @@ private slots:
         QVERIFY(said);
         doc->undoStack()->undo();  // the rename is an edit like any other
         QVERIFY(doc->isModified());
+    }
+
+    // Issue 29: on search3 (a start area) the UAV was drawn at the area's reference point, inside
+    // obstacle 11, and the properties offered a start point and the goal's mean and sigma.
+    void anAreaMissionShowsItsAreasNotPoints() {
+        QVERIFY(w_->openFile(shipped("search3.json"), false));
+        ScenarioDocument* doc = w_->document();
+        const Scenario& s = doc->scenario();
+        QVERIFY(s.uav.startArea && s.goal.isArea);
+        World world(s);
+        QVERIFY(world.isFree(doc->previewStart(), s.uav.bodyRadius));
+        Environment env(s);
+        env.reset(doc->previewSeed());
+        QVERIFY((env.uavStart() - doc->previewStart()).norm() < 1e-12);  // where the preview episode takes off
+        QApplication::processEvents();
+        auto* start = w_->properties()->findChild<QLabel*>("area:uav.start");
+        auto* goal = w_->properties()->findChild<QLabel*>("area:goal");
+        QVERIFY(start && goal);
+        QVERIFY2(start->text().startsWith("an area: ") && start->text().contains("free point"), qPrintable(start->text()));
+        QVERIFY(goal->text().startsWith("an area: "));
+        QVERIFY(!w_->properties()->findChild<QWidget*>("param:uav.start")->isVisibleTo(w_->properties()));
+        QVERIFY(!w_->properties()->findChild<QWidget*>("param:goal.sigma")->isVisibleTo(w_->properties()));
+        // A point placed with the UAV start tool replaces the area; the fields come back.
+        Scenario fixed = s;
+        fixed.uav.startArea.reset();
+        doc->apply("fixed start", fixed);
+        QApplication::processEvents();
+        QVERIFY(!start->isVisibleTo(w_->properties()));
+        QVERIFY(w_->properties()->findChild<QWidget*>("param:uav.start")->isVisibleTo(w_->properties()));
+        QCOMPARE(doc->previewStart(), fixed.uav.start);
     }
 
     void autosaveIsRecoveredAfterACrash() {

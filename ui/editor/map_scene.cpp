@@ -77,6 +77,7 @@ MapScene::MapScene(ScenarioDocument* doc, QObject* parent) : QGraphicsScene(pare
 
 void MapScene::setTool(Tool t) {
     tool_ = t;
+    if (!polygon_.empty()) emit statusMessage("Polygon cancelled");
     polygon_.clear();
     drag_ = Drag::None;
     rebuild();
@@ -169,6 +170,8 @@ void MapScene::addSceneDrawing() {
     seeker::SceneLayers layers;  // not QGraphicsScene's
     layers.worldFill = false;
     layers.fieldOfObservation = showFo_;
+    layers.uavGiven = true;  // the preview episode's take-off point (a start area's free point)
+    layers.uav = doc_->previewStart();
     auto* item = new SceneItem(doc_->scenario(), layers);
     item->setMarks(marks());
     if (showRoutes_) item->setRoutes(doc_->routes());
@@ -178,6 +181,7 @@ void MapScene::addSceneDrawing() {
 void MapScene::addConfidenceMap() {
     // Fig. 2: D around the UAV start, as the detector sees it (occlusion included).
     const Scenario& s = doc_->scenario();
+    const Vec2 u = doc_->previewStart();
     const Detector det(s.sensing);
     World w(s);
     const double r = det.radius();
@@ -187,9 +191,9 @@ void MapScene::addConfidenceMap() {
     const double dmax = det.dMax();
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i) {
-            const Vec2 p = s.uav.start + Vec2((i + 0.5) / n * 2 * r - r, r - (j + 0.5) / n * 2 * r);
-            if ((p - s.uav.start).norm() > r || !w.inside(p)) continue;
-            const double D = det.sense(w, s.uav.start, p);
+            const Vec2 p = u + Vec2((i + 0.5) / n * 2 * r - r, r - (j + 0.5) / n * 2 * r);
+            if ((p - u).norm() > r || !w.inside(p)) continue;
+            const double D = det.sense(w, u, p);
             // A log scale: D spans four decades inside the FO.
             const double t = D > 0 ? std::clamp(std::log10(D / dmax) / 4.0 + 1.0, 0.0, 1.0) : 0.0;
             QColor c = ramp(t);
@@ -199,11 +203,11 @@ void MapScene::addConfidenceMap() {
     auto* pix = addPixmap(QPixmap::fromImage(img));
     pix->setTransformationMode(Qt::SmoothTransformation);
     pix->setScale(2 * r / n);
-    pix->setPos(s.uav.start.x() - r, s.uav.start.y() - r);
+    pix->setPos(u.x() - r, u.y() - r);
     pix->setZValue(1);
     // The visit boundary D = D_min.
     const double vd = det.visitDistance();
-    addEllipse(QRectF(s.uav.start.x() - vd, s.uav.start.y() - vd, 2 * vd, 2 * vd), QPen(Qt::white, 0, Qt::DashLine))->setZValue(1);
+    addEllipse(QRectF(u.x() - vd, u.y() - vd, 2 * vd, 2 * vd), QPen(Qt::white, 0, Qt::DashLine))->setZValue(1);
 }
 
 void MapScene::addPolygonInProgress() {
@@ -307,7 +311,10 @@ Scenario MapScene::translated(const Scenario& s0, const std::set<Selected>& sel,
                 break;
             case Part::StartZone: s.targets.prior.translate(Vec2(dx, dy)); break;
             case Part::Goal: s.goal.mean += Vec2(dx, dy); break;
-            case Part::Uav: s.uav.start += Vec2(dx, dy); break;
+            case Part::Uav:  // the start, or its area with it
+                s.uav.start += Vec2(dx, dy);
+                if (s.uav.startArea) s.uav.startArea->translate(Vec2(dx, dy));
+                break;
         }
     }
     return s;
@@ -355,6 +362,8 @@ bool MapScene::finishPolygon(QString& error) {
         default: addObstacle(PolygonObstacle{pts}, "Add polygon"); break;
     }
     rebuild();
+    // The drawing's "Polygon: N points" hint does not outlive it.
+    emit statusMessage(QString("Polygon closed: %1 points").arg(pts.size()));
     return true;
 }
 
@@ -445,7 +454,7 @@ MapScene::Drag MapScene::handleAt(const QPointF& p) const {
 
 std::optional<Selected> MapScene::partAt(const QPointF& p) const {
     const Scenario& s = doc_->scenario();
-    if ((vp(p) - s.uav.start).norm() < 0.9) return Selected{Part::Uav, -1};
+    if ((vp(p) - doc_->previewStart()).norm() < 0.9) return Selected{Part::Uav, -1};
     if (int i = obstacleAt(p, 0.05); i >= 0) return Selected{Part::Obstacle, i};
     if ((vp(p) - s.goal.mean).norm() < std::max(3 * s.goal.sigma, 0.5)) return Selected{Part::Goal, -1};
     if (s.targets.prior.contains(vp(p))) return Selected{Part::StartZone, -1};
@@ -496,7 +505,9 @@ void MapScene::mousePressEvent(QGraphicsSceneMouseEvent* e) {
     } else if (tool_ == Tool::Uav) {
         Scenario n = doc_->scenario();
         n.uav.start = vp(snapped(p));
-        doc_->apply("Place UAV start", n);
+        const bool hadArea = n.uav.startArea.has_value();
+        n.uav.startArea.reset();  // a point placed is a fixed start: it replaces a start area
+        doc_->apply(hadArea ? "Place UAV start (instead of its area)" : "Place UAV start", n);
     } else {
         drag_ = Drag::Create;
     }

@@ -35,6 +35,7 @@ struct FieldAccess : FieldVisitorDefaults<FieldAccess> {
     double gotNumber = 0;
     Vec2 gotVec{0, 0};
     std::string gotChoice;
+    std::optional<Area> gotArea;  // a place's or a goal's area, when it has one
     bool found = false;
 
     bool here(const char* key) const { return jsonPathJoin(prefix, key) == target; }
@@ -71,7 +72,23 @@ struct FieldAccess : FieldVisitorDefaults<FieldAccess> {
         g.fields(*this);
         prefix = saved;
     }
+    void place(const char* key, Vec2& point, std::optional<Area>& area, const char* help) {
+        if (here(key)) gotArea = area;
+        vec(key, point, help);
+    }
+    void goal(const char* key, GoalArea& g) {
+        if (here(key) && g.isArea) gotArea = g.area;
+        group(key, g);
+    }
 };
+
+// The area a place or goal field holds in s, if any.
+std::optional<Area> areaAt(const Scenario& s, const std::string& path) {
+    Scenario c = s;
+    FieldAccess a{path};
+    c.groups(a);
+    return a.gotArea;
+}
 
 double getNumber(const Scenario& s, const std::string& path) {
     Scenario c = s;
@@ -208,6 +225,34 @@ struct FormBuilder : FieldVisitorDefaults<FormBuilder> {
                          s.groups(a);
                          d->apply("Reset " + QString::fromStdString(path), s, -1);
                      }));
+    }
+    // A place (the UAV start) shows its point, or, when it is an area, the area in words: the
+    // point is then only the area's reference, not where the UAV takes off.
+    void place(const char* key, Vec2& point, std::optional<Area>&, const char* help) {
+        vec(key, point, help);
+        QWidget* pointRow = form->itemAt(form->rowCount() - 1, QFormLayout::FieldRole)->widget();
+        areaRow(jsonPathJoin(prefix, key), labelFor(key), {pointRow}, "each episode takes off from a free point of it");
+    }
+    // A goal is a Gaussian (mean, sigma) or an area (roaming targets' end points drawn from it).
+    void goal(const char* key, GoalArea& g) {
+        group(key, g);
+        QWidget* box = form->itemAt(form->rowCount() - 1, QFormLayout::SpanningRole)
+                           ? form->itemAt(form->rowCount() - 1, QFormLayout::SpanningRole)->widget()
+                           : form->itemAt(form->rowCount() - 1, QFormLayout::FieldRole)->widget();
+        areaRow(jsonPathJoin(prefix, key), labelFor(key), {box}, "the leader's end point is drawn from it");
+    }
+    void areaRow(const std::string& path, const QString& label, std::vector<QWidget*> pointRows, const QString& meaning) {
+        auto* text = new QLabel;
+        text->setWordWrap(true);
+        text->setObjectName(QString::fromStdString("area:" + path));
+        form->addRow(label, text);
+        QFormLayout* f = form;
+        (*refreshers)[path + "#area"] = [f, text, pointRows, path, meaning](const Scenario& s) {
+            const auto a = areaAt(s, path);
+            if (a) text->setText("an area: " + QString::fromStdString(describeArea(*a)) + "; " + meaning + " (move it on the map)");
+            f->setRowVisible(text, a.has_value());
+            for (QWidget* w : pointRows) f->setRowVisible(w, !a.has_value());
+        };
     }
     template <class E> void choice(const char* key, E&, std::initializer_list<std::pair<const char*, E>> opts, const char* help) {
         const std::string path = jsonPathJoin(prefix, key);

@@ -2,6 +2,7 @@
 
 #include <QFileInfo>
 
+#include "env/environment.h"
 #include "scenario_io/scenario_io.h"
 #include "scenario_io/validate.h"
 #include "world/world.h"
@@ -112,10 +113,12 @@ void ScenarioDocument::setPreviewSeed(uint64_t s) {
 void ScenarioDocument::analyse() {
     problems_ = validateScenario(scenario_);
     routes_.reset();
+    previewStart_ = scenario_.uav.startArea ? scenario_.uav.startArea->centroid() : scenario_.uav.start;
     if (!problems_.empty()) return;
     World world(scenario_);
     TargetPlanner planner(scenario_, world);
     routes_ = planner.plan(previewSeed_);
+    previewStart_ = uavStartFor(scenario_, world, previewSeed_);
 }
 
 }  // namespace seeker::ui

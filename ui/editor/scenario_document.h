@@ -57,6 +57,9 @@ public:
     // The preview routes (targets of episode seed previewSeed()); empty when invalid.
     const std::optional<TargetPlan>& routes() const { return routes_; }
     uint64_t previewSeed() const { return previewSeed_; }
+    // Where the UAV takes off in the preview episode: uav.start, or the free point of its start
+    // area that episode draws (the area's centre while the mission is invalid).
+    Vec2 previewStart() const { return previewStart_; }
     void setPreviewSeed(uint64_t s);
 
     // Internal: sets the scenario (used by the undo commands).
@@ -79,6 +82,7 @@ private:
     std::vector<Diagnostic> problems_;
     std::optional<TargetPlan> routes_;
     uint64_t previewSeed_ = 1;
+    Vec2 previewStart_{0, 0};
     quint64 generation_ = 0;
     std::function<bool()> replaceGuard_;
 };
