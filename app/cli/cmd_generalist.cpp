@@ -44,7 +44,8 @@ in turn, MIN to MAX targets), validated every 20 000 steps on 24 held-out missio
                    critic; 1: SAC with the imitation term)
   --updates-per-step U
                    learner updates per environment step (default 1)
-  --checkpoint F   the training state (default ~/.cache/seeker-train/POLICYNAME.gckpt), written at
+  --checkpoint F   the training state (default $XDG_CACHE_HOME/seeker-train/POLICYNAME.gckpt, else
+                   ~/.cache/seeker-train/POLICYNAME.gckpt), written at
                    each validation; --resume continues from it (same --seed)
   --db PATH        the database the run is recorded in (default ~/.local/share/seeker/seeker.db;
                    kind train-generalist: settings, curves, status, the files); --no-store: none

@@ -6,6 +6,7 @@
 #include "agent/generalist_trainer.h"
 #include "agent/policy_file.h"
 #include "agent/trainer.h"
+#include "core/install_paths.h"
 
 #include <torch/version.h>
 
@@ -43,8 +44,7 @@ TrainOutcome trainGeneralist(const GeneralistConfig& cfg, const std::string& out
 }
 
 std::string defaultGeneralistCheckpoint(const std::string& policy) {
-    const char* home = std::getenv("HOME");
-    const std::string dir = std::string(home && *home ? home : "/tmp") + "/.cache/seeker-train";
+    const std::string dir = userFolder(UserFolder::TrainingCache);
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     return dir + "/" + std::filesystem::path(policy).stem().string() + ".gckpt";

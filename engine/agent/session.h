@@ -52,7 +52,8 @@ TrainOutcome trainGeneralist(const GeneralistConfig& cfg, const std::string& out
                              const std::function<bool()>& cancel);
 TrainOutcome trainGeneralist(const GeneralistConfig& cfg, const std::string& out, const std::string& checkpoint, bool resume,
                              const std::string& command, const GeneralistHooks& hooks);
-// Where a generalist's checkpoint goes by default: ~/.cache/seeker-train/<policy's stem>.gckpt
+// Where a generalist's checkpoint goes by default: <policy's stem>.gckpt in
+// userFolder(UserFolder::TrainingCache), $XDG_CACHE_HOME/seeker-train or ~/.cache/seeker-train
 // (the folder made), outside any repository or shared folder.
 std::string defaultGeneralistCheckpoint(const std::string& policy);
 // What a generalist file says of itself (its header); a failure when path is not one (or is damaged).

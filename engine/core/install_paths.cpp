@@ -40,4 +40,18 @@ std::string shippedDirectory(ShippedData what) {
 
 std::string shippedGeneralistPolicy() { return shippedDirectory(ShippedData::Policies) + "/generalist.policy"; }
 
+std::string userFolder(UserFolder which) {
+    auto base = [](const char* var, const char* fallback) {
+        const char* v = std::getenv(var);
+        if (v && *v == '/') return std::string(v);
+        const char* home = std::getenv("HOME");
+        return std::string(home && *home ? home : "/tmp") + fallback;
+    };
+    switch (which) {
+        case UserFolder::Data: return base("XDG_DATA_HOME", "/.local/share") + "/seeker";
+        case UserFolder::Policies: return base("XDG_DATA_HOME", "/.local/share") + "/seeker/policies";
+        default: return base("XDG_CACHE_HOME", "/.cache") + "/seeker-train";
+    }
+}
+
 }  // namespace seeker

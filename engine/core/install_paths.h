@@ -16,4 +16,11 @@ std::string shippedDirectory(ShippedData what);
 // The shipped generalist policy file (it may be missing in a source checkout without it).
 std::string shippedGeneralistPolicy();
 
+// Where the user's own files go (XDG Base Directory): the data folder, $XDG_DATA_HOME/seeker
+// (else ~/.local/share/seeker: the results database, trained policies under policies/), and the
+// cache, $XDG_CACHE_HOME/seeker-train (else ~/.cache/seeker-train: training checkpoints). A
+// relative XDG variable is ignored, as the specification says. Nothing is created.
+enum class UserFolder { Data, Policies, TrainingCache };
+std::string userFolder(UserFolder which);
+
 }  // namespace seeker

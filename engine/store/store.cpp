@@ -1,6 +1,7 @@
 #include "store/store.h"
 
 #include "core/file_io.h"
+#include "core/install_paths.h"
 
 #include <algorithm>
 #include <cctype>
@@ -316,12 +317,7 @@ const std::vector<const char*>& Store::migrations() {
 
 std::string Store::sqliteVersion() { return sqlite3_libversion(); }
 
-std::string Store::defaultPath() {
-    const char* xdg = std::getenv("XDG_DATA_HOME");
-    if (xdg && *xdg == '/') return std::string(xdg) + "/seeker/seeker.db";
-    const char* home = std::getenv("HOME");
-    return std::string(home && *home ? home : ".") + "/.local/share/seeker/seeker.db";
-}
+std::string Store::defaultPath() { return userFolder(UserFolder::Data) + "/seeker.db"; }
 
 std::unique_ptr<Store> Store::open(const std::string& path, Mode mode, Status& error) {
     auto failWith = [&](sqlite3* db, const std::string& why, ErrorKind kind) -> std::unique_ptr<Store> {

@@ -90,7 +90,8 @@ TEST(Preflight, ContactInSimulationFails) {
     Checked c;
     FlownEpisode e = flight({{20, 20}, {20, 30}, {20, 40}, {20, 50}, {30, 50}});
     e.hitSteps = {3};
-    const auto& o = item(c.run(e), PreflightCheck::Obstacles);
+    const Preflight p = c.run(e);  // kept: item() returns a reference into it
+    const auto& o = item(p, PreflightCheck::Obstacles);
     EXPECT_FALSE(o.passed);
     EXPECT_NE(o.text.find("met an obstacle 1 time (at waypoint 3)"), std::string::npos) << o.text;
 }
@@ -122,7 +123,8 @@ TEST(Preflight, AWaypointOffTheMapAndTooHighAnAltitudeFail) {
     // On the world's edge is inside (the fence is widened by the body radius, at least 2 m).
     EXPECT_TRUE(item(c.run(flight({{20, 20}, {0, 20}, {0, 0}, {100, 100}})), PreflightCheck::Fence).passed);
     c.s.geo->altitude = 150;
-    const auto& a = item(c.run(flight({{20, 20}, {20, 30}})), PreflightCheck::Altitude);
+    const Preflight high = c.run(flight({{20, 20}, {20, 30}}));
+    const auto& a = item(high, PreflightCheck::Altitude);
     EXPECT_FALSE(a.passed);
     EXPECT_NE(a.text.find("above the 120 m allowed"), std::string::npos) << a.text;
 }

@@ -3,6 +3,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QDockWidget>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QMessageBox>
 #include <QPushButton>
@@ -34,6 +35,7 @@
 #include <QTableWidget>
 #include "scenario_io/scenario_io.h"
 #include "store/store.h"
+#include "core/install_paths.h"
 #include "env/environment.h"
 #include "world/world.h"
 #include "engine/fs_faults.h"
@@ -371,6 +373,40 @@ private slots:
         QVERIFY(!start->isVisibleTo(w_->properties()));
         QVERIFY(w_->properties()->findChild<QWidget*>("param:uav.start")->isVisibleTo(w_->properties()));
         QCOMPARE(doc->previewStart(), fixed.uav.start);
+    }
+
+    // Issue 29: the policy went loose into $HOME and a second Start overwrote it.
+    void trainingAsksBeforeReplacingAPolicy() {
+        QVERIFY(w_->openFile(shipped("env1.json"), false));
+        QLineEdit* field = nullptr;
+        for (auto* e : w_->training()->findChildren<QLineEdit*>())
+            if (e->text().endsWith("seeker-policy.ckpt")) field = e;
+        QVERIFY(field);
+        QCOMPARE(QFileInfo(field->text()).absolutePath(), QString::fromStdString(userFolder(UserFolder::Policies)));
+        const QString existing = tmp_.filePath("existing.ckpt");
+        {
+            QFile f(existing);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("keep");
+        }
+        field->setText(existing);
+        QPushButton* start = nullptr;
+        for (auto* b : w_->training()->findChildren<QPushButton*>())
+            if (b->text() == "Start") start = b;
+        QVERIFY(start);
+        QString asked;
+        QTimer::singleShot(0, [&asked] {
+            auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+            QVERIFY(box);
+            asked = box->text();
+            box->button(QMessageBox::Cancel)->click();
+        });
+        start->click();
+        QVERIFY2(asked.contains("A policy is already at") && asked.contains("existing.ckpt"), qPrintable(asked));
+        QVERIFY(!w_->training()->isRunning());
+        QFile f(existing);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll(), QByteArray("keep"));
     }
 
     void autosaveIsRecoveredAfterACrash() {

@@ -34,6 +34,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/install_paths.h"
 #include "editor/scenario_document.h"
 #include "replay/replay_pane.h"
 #include "store/store.h"
@@ -134,7 +135,9 @@ QFormLayout* TrainingPanel::buildSettings() {
     evalEvery_ = new QSpinBox;
     evalEvery_->setRange(1, 1000000);
     evalEvery_->setValue(def.evalEvery);
-    checkpoint_ = new QLineEdit(QDir::home().filePath("seeker-policy.ckpt"));
+    // Trained policies go to the user's data folder (XDG), not loose into $HOME.
+    const QString policies = QString::fromStdString(userFolder(UserFolder::Policies));
+    checkpoint_ = new QLineEdit(QDir(policies).filePath("seeker-policy.ckpt"));
     form->addRow("Episodes", episodes_);
     form->addRow("Training seed", seed_);
     form->addRow("Algorithm", algorithm_);
@@ -178,7 +181,7 @@ QWidget* TrainingPanel::buildGeneralistSettings() {
     genThreads_->setRange(1, 2);
     genThreads_->setValue(def.threads);
     genThreads_->setToolTip("2: one thread flies the missions while the other learns");
-    genPolicy_ = new QLineEdit(QDir::home().filePath("seeker-generalist.policy"));
+    genPolicy_ = new QLineEdit(QDir(QString::fromStdString(userFolder(UserFolder::Policies))).filePath("seeker-generalist.policy"));
     genCheckpoint_ = new LinesLabel("", 2);
     genResume_ = new QCheckBox("Continue from the checkpoint");
     genResume_->setToolTip("Resume a stopped run of the same seed from its checkpoint");
@@ -384,7 +387,22 @@ bool TrainingPanel::startGeneralist(const GeneralistConfig& cfg, const QString& 
 void TrainingPanel::onStartClicked() {
     QString err;
     bool ok = false;
+    // The policies folder is made when first used; any other folder must exist (the trainer says so).
+    const QString policies = QString::fromStdString(userFolder(UserFolder::Policies));
+    for (const QString& f : {checkpoint_->text(), genPolicy_->text()})
+        if (QFileInfo(f).absolutePath() == QDir(policies).absolutePath()) QDir().mkpath(policies);
     if (mode() == TrainMode::ThisMap) {
+        // A policy file already there is replaced only when the operator says so.
+        if (QFileInfo::exists(checkpoint_->text())) {
+            QMessageBox ask(QMessageBox::Question, "Train a policy for this map",
+                            "A policy is already at\n" + checkpoint_->text() + "\n\nReplace it with the one this training makes?",
+                            QMessageBox::NoButton, this);
+            QPushButton* replace = ask.addButton("Replace it", QMessageBox::DestructiveRole);
+            ask.addButton(QMessageBox::Cancel);
+            ask.setDefaultButton(QMessageBox::Cancel);
+            ask.exec();
+            if (ask.clickedButton() != replace) return;
+        }
         ok = start(configFromForm(), checkpoint_->text(), err);
     } else {
         const QString ckpt = QString::fromStdString(defaultGeneralistCheckpoint(genPolicy_->text().toStdString()));
