@@ -79,7 +79,7 @@ double trainingStepsPerSecond(int threads, double seconds) {
 int sacBench(double seconds) {
     SacConfig cfg;
     torch::manual_seed(1);
-    SacAgent agent(cfg);
+    SacAgent agent(cfg, 2);  // seeker-obs/2: the shapes bench/sac_update.py builds in PyTorch
     const int B = 128, D = SearchObservationLayout::kSize;
     auto obs = torch::rand({B, D}), next = torch::rand({B, D}), act = torch::rand({B, 2}) * 2 - 1, rew = torch::rand({B, 1}) - 0.5,
          nd = torch::ones({B, 1});

@@ -24,21 +24,27 @@ namespace {
 
 const char* kHelp = R"(Usage: seeker-cli train-generalist -o POLICY [--steps N] [--hours H] [--seed S]
                                  [--threads 1|2] [--checkpoint FILE] [--resume]
-                                 [--targets MIN,MAX] [--max-level L] [--demonstrations SHARE]
+                                 [--targets MIN,MAX] [--max-level L] [--family F] [--teacher P]
+                                 [--observation 2|3] [--demonstrations SHARE]
                                  [--imitation W] [--rl W] [--updates-per-step U]
                                  [--db PATH] [--no-store]
 
-Trains the generalist: one soft actor-critic policy on the search observation (seeker-obs/2),
-on a stream of random missions (training seeds below 1 000 000, clutter levels 1 to L unlocked
-in turn, MIN to MAX targets), validated every 20 000 steps on 24 held-out missions (seeds from
-1 500 000); POLICY is the best validated policy so far, written atomically. With --threads 2
-(default) a collector thread steps the missions while the learner updates.
+Trains the generalist: one soft actor-critic policy on the search observation, on a stream of
+random missions (training seeds below 1 000 000, clutter levels 1 to L unlocked in turn, MIN to
+MAX targets), validated every 20 000 steps on 24 held-out missions of the same family (seeds
+from 1 500 000); POLICY is the best validated policy so far, written atomically. With
+--threads 2 (default) a collector thread steps the missions while the learner updates.
   --steps N        environment steps (default 400000)
   --hours H        wall-time cap (default 3)
+  --family F       classic (55 x 55), field (real-scale, 150 to 400 units) or mixed, one of
+                   each in turn (default mixed)
+  --teacher P      the planner that labels the states: belief-lookahead (default) or
+                   belief-greedy
+  --observation V  3: scale-free, egocentric maps of r/2, 2r and 8r cells (default); 2: the
+                   round-2 observation, reaching 2.5 r around the UAV
   --demonstrations SHARE
-                   the share of early episodes the belief-greedy planner flies, falling to a
-                   fifth of it by half-way; the planner labels every state met (default 0.5;
-                   0: no planner at all)
+                   the share of early episodes the teacher flies, falling to a fifth of it by
+                   half-way; the teacher labels every state met (default 0.5; 0: no teacher)
   --imitation W    weight of imitating the labels in the actor's loss (default 1)
   --rl W           weight of SAC's own objective beside it (default 0: imitation alone, no
                    critic; 1: SAC with the imitation term)
@@ -82,6 +88,27 @@ std::string settingProblem(const Diagnostic& d) {
     return std::string(flag) + " " + m;
 }
 
+// --family, --teacher and --observation, by name.
+bool parseChoices(const Args& args, GeneralistConfig& cfg, std::string& err) {
+    if (auto f = args.value("--family")) {
+        bool known = false;
+        for (GeneralistFamily x : {GeneralistFamily::Classic, GeneralistFamily::Field, GeneralistFamily::Mixed})
+            if (*f == generalistFamilyName(x)) cfg.family = x, known = true;
+        if (!known) return err = "--family must be classic, field or mixed, not '" + *f + "'", false;
+    }
+    if (auto t = args.value("--teacher")) {
+        bool known = false;
+        for (GeneralistTeacher x : {GeneralistTeacher::BeliefGreedy, GeneralistTeacher::BeliefLookahead})
+            if (*t == generalistTeacherName(x)) cfg.teacher = x, known = true;
+        if (!known) return err = "--teacher must be belief-lookahead or belief-greedy, not '" + *t + "'", false;
+    }
+    if (auto o = args.value("--observation")) {
+        if (*o != "2" && *o != "3") return err = "--observation must be 2 or 3, not '" + *o + "'", false;
+        cfg.observation = *o == "2" ? 2 : 3;
+    }
+    return true;
+}
+
 }  // namespace
 
 int cmdTrainGeneralist(const Argv& a) {
@@ -97,6 +124,9 @@ int cmdTrainGeneralist(const Argv& a) {
                                  {"--resume", "", false},
                                  {"--targets", "", true},
                                  {"--max-level", "", true},
+                                 {"--family", "", true},
+                                 {"--teacher", "", true},
+                                 {"--observation", "", true},
                                  {"--demonstrations", "", true},
                                  {"--imitation", "", true},
                                  {"--rl", "", true},
@@ -115,6 +145,7 @@ int cmdTrainGeneralist(const Argv& a) {
     if (!args.integer("--steps", steps, 0, wide, err) || !args.number("--hours", cfg.maxHours, err) || !args.unsignedInt("--seed", seed, err) ||
         !args.integer("--threads", threads, -wide, wide, err) || !args.integer("--max-level", level, -wide, wide, err))
         return usageError("train-generalist", err);
+    if (!parseChoices(args, cfg, err)) return usageError("train-generalist", err);
     if (auto t = args.value("--targets"); t && !parseRange(*t, cfg.minTargets, cfg.maxTargets))
         return usageError("train-generalist", "--targets must be MIN,MAX (two integers)");
     if (!args.number("--demonstrations", cfg.demoShare, err) || !args.number("--imitation", cfg.bcWeight, err) ||

@@ -18,6 +18,14 @@ std::vector<Diagnostic> validateGeneralistConfig(const GeneralistConfig& c) {
     return errs;
 }
 
+GeneralistConfig legacyGeneralistConfig() {
+    GeneralistConfig c;
+    c.observation = 2;
+    c.teacher = GeneralistTeacher::BeliefGreedy;
+    c.family = GeneralistFamily::Classic;
+    return c;
+}
+
 nlohmann::ordered_json generalistConfigJson(const GeneralistConfig& c) {
     nlohmann::ordered_json j = nlohmann::ordered_json::object();
     GeneralistConfig copy = c;

@@ -55,6 +55,19 @@ struct GeneralistReward {
     }
 };
 
+// Who labels the states (and flies the demonstrated episodes): a planner that sees only what the
+// UAV may know (planners/search_planners.h).
+enum class GeneralistTeacher { BeliefGreedy, BeliefLookahead };
+inline const char* generalistTeacherName(GeneralistTeacher t) { return t == GeneralistTeacher::BeliefGreedy ? "belief-greedy" : "belief-lookahead"; }
+
+// Which random missions it trains on (gen/mission_generator.h): SEARCH.md's 55 x 55 ones, SCALE.md's
+// real-scale fields (150 to 400 units, probabilistic detection and endurance on a third each), or
+// both, one mission in two of each.
+enum class GeneralistFamily { Classic, Field, Mixed };
+inline const char* generalistFamilyName(GeneralistFamily f) {
+    return f == GeneralistFamily::Classic ? "classic" : f == GeneralistFamily::Field ? "field" : "mixed";
+}
+
 struct GeneralistConfig {
     uint64_t seed = 1;
     int64_t steps = 400000;  // environment steps to train for
@@ -66,7 +79,7 @@ struct GeneralistConfig {
     double updatesPerStep = 1.0;  // learner updates per environment step (both modes)
     int64_t evalEvery = 20000;    // environment steps between evaluations
     int evalMissions = 24;
-    // Demonstrations (DAgger): the belief-greedy planner labels every state the collector meets
+    // Demonstrations (DAgger): the teacher (a planner) labels every state the collector meets
     // with its own action, kept in a demonstration buffer; it also flies a share of the episodes
     // (all of them during the warm-up), from demoShare at the start down to demoFinal by demoUntil
     // of the run. Each update adds bcWeight x the squared distance of the actor's action to
@@ -80,8 +93,11 @@ struct GeneralistConfig {
     int64_t checkpointEvery = 20000;
     int episodesPerMission = 4;
     int minTargets = 1, maxTargets = 5;
-    int maxLevel = 4;  // clutter levels 1..maxLevel, the top level unlocked in turn (curriculum)
-    double worldSize = 55.0;
+    int maxLevel = 4;         // clutter levels 1..maxLevel, the top level unlocked in turn (curriculum)
+    double worldSize = 55.0;  // of the classic family's missions
+    int observation = 3;      // the search observation's version (env/search_observation.h)
+    GeneralistTeacher teacher = GeneralistTeacher::BeliefLookahead;
+    GeneralistFamily family = GeneralistFamily::Mixed;
     GeneralistReward reward;
     SacConfig sac;
 
@@ -104,7 +120,12 @@ struct GeneralistConfig {
         v.integer("episodes_per_mission", episodesPerMission, 1, 100000, "episodes flown on each training mission");
         v.intRange("targets", minTargets, maxTargets, 1, 16, "targets per training mission [min, max]");
         v.integer("max_level", maxLevel, 1, 4, "clutter levels 1..max unlocked in turn");
-        v.num("world_size", worldSize, Range::closed(10, 100000), "side of the training missions' worlds");
+        v.num("world_size", worldSize, Range::closed(10, 100000), "side of the classic training missions' worlds");
+        v.integer("observation", observation, 2, 3, "the search observation's version: 2 (55 x 55 reach) or 3 (scale-free)");
+        v.choice("teacher", teacher, {{"belief-greedy", GeneralistTeacher::BeliefGreedy}, {"belief-lookahead", GeneralistTeacher::BeliefLookahead}},
+                 "the planner that labels the states");
+        v.choice("family", family, {{"classic", GeneralistFamily::Classic}, {"field", GeneralistFamily::Field}, {"mixed", GeneralistFamily::Mixed}},
+                 "the random missions trained on: 55 x 55, real-scale fields, or both");
         v.group("reward", reward);
         v.group("sac", sac);
     }
@@ -122,6 +143,10 @@ private:
         }
     };
 };
+
+// The settings of a file written before they could be chosen (observation 2, taught by
+// belief-greedy on the classic family): what a file's missing fields default to.
+GeneralistConfig legacyGeneralistConfig();
 
 // Problems with a configuration: each field's range, and that imitation alone (rl_weight 0)
 // has a teacher and a weight to imitate it by. Paths as the file writes them ("sac.hidden").
@@ -149,7 +174,7 @@ struct GeneralistEpisode {
     std::shared_ptr<const Scenario> mission;
     uint64_t seed = 0;
     std::vector<Action> actions;
-    bool demonstrated = false;  // flown by the belief-greedy teacher, not the actor
+    bool demonstrated = false;  // flown by the teacher, not the actor
     int visited = 0, targets = 0;
 };
 

@@ -37,11 +37,16 @@ bool readHeader(const nlohmann::json& h, GeneralistFileHeader& out, std::string&
     }
     if (!h.contains("config") || !h["config"].is_object()) return error = "the generalist file's settings are missing", false;
     std::vector<Diagnostic> errs;
+    out.config = legacyGeneralistConfig();  // a field a file does not have was not a choice then
     FieldReader r(h["config"], "config", errs);
     out.config.fields(r);
     r.finish();
     for (auto& d : validateGeneralistConfig(out.config)) errs.push_back(std::move(d));
     if (!errs.empty()) return error = "the generalist file's settings are damaged: " + errs.front().path + " " + errs.front().message, false;
+    if (searchObservationVersionOf(out.observation) != out.config.observation)
+        return error = "the generalist file's settings name observation " + std::to_string(out.config.observation) + " but its layout is " +
+                       out.observation,
+               false;
     return true;
 }
 
@@ -52,7 +57,7 @@ nlohmann::json generalistHeaderJson(const GeneralistFileHeader& h) {
     return {{"format", kFormat},
             {"version", kVersion},
             {"kind", kindName(h.kind)},
-            {"observation", SearchObservationLayout::layout().signature()},
+            {"observation", searchObservationShape(h.config.observation).layout.signature()},
             {"program_version", h.programVersion},
             {"command", h.command},
             {"steps", h.steps},
@@ -76,9 +81,10 @@ std::unique_ptr<GeneralistFile> GeneralistFile::parse(std::string bytes, Status&
     const auto version = h.is_object() ? h.find("version") : h.end();
     if (jsonStringField(h, "format") != kFormat || version == h.end() || !version->is_number_integer() || *version != kVersion)
         return error = Status::failure("not a Seeker generalist file of version 1", ErrorKind::Unsupported), nullptr;
-    if (jsonStringField(h, "observation") != SearchObservationLayout::layout().signature())
+    if (searchObservationVersionOf(jsonStringField(h, "observation")) == 0)
         return error = Status::failure("the generalist was trained on observation layout " + jsonStringField(h, "observation", "?") +
-                                           ", this Seeker builds " + SearchObservationLayout::layout().signature(),
+                                           ", which this Seeker does not build (it builds " + searchObservationShape(2).layout.signature() + " and " +
+                                           searchObservationShape(3).layout.signature() + ")",
                                        ErrorKind::Unsupported),
                nullptr;
     if (!readHeader(h, f->header_, why)) return error = Status::failure(why, ErrorKind::Damaged), nullptr;
@@ -92,9 +98,11 @@ std::unique_ptr<GeneralistFile> GeneralistFile::read(const std::string& path, St
 }
 
 GeneralistPolicy::GeneralistPolicy(SacActor actor, const Environment& env, bool shield)
-    : actor_(std::move(actor)), obs_(UavKnowledge(env)), env_(env), shield_(shield), maxStep_(env.scenario().uav.maxStep) {
-    in_ = torch::empty({1, SearchObservationLayout::kSize});
+    : actor_(std::move(actor)), obs_(UavKnowledge(env), observationOf(actor_)), env_(env), shield_(shield), maxStep_(env.scenario().uav.maxStep) {
+    in_ = torch::empty({1, actor_->enc->inputs()});
 }
+
+int GeneralistPolicy::observationOf(const SacActor& a) { return a->enc->observation; }
 
 Action GeneralistPolicy::act(const std::vector<float>&) {
     torch::NoGradGuard ng;
@@ -109,7 +117,7 @@ Action GeneralistPolicy::act(const std::vector<float>&) {
 std::unique_ptr<Policy> makeGeneralistPolicy(const GeneralistFile& f, const Environment& env, Status& error) {
     if (!env.mission()->belief())
         return error = Status::failure("the generalist needs the belief, and this mission was built without it", ErrorKind::BadInput), nullptr;
-    SacActor actor(f.header().config.sac.hidden);  // in range: the file was checked
+    SacActor actor(f.header().config.sac.hidden, f.header().config.observation);  // in range: the file was checked
     std::string why;
     if (!SacAgent::readModule(f.blobs(), "actor", *actor, why))
         return error = Status::failure("the generalist's actor cannot be read: " + why, ErrorKind::Damaged), nullptr;

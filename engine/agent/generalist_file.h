@@ -23,7 +23,7 @@ namespace seeker {
 constexpr const char* kGeneralistMagic = "SEEKGENL";  // 8 bytes
 constexpr size_t kMaxGeneralistFileBytes = size_t(256) << 20;
 
-// The header as written (format "seeker-generalist" version 1, this build's observation layout).
+// The header as written (format "seeker-generalist" version 1, the settings' observation layout).
 nlohmann::json generalistHeaderJson(const GeneralistFileHeader& h);
 
 // A file read and checked once: its bytes, the container over them, the header.
@@ -31,8 +31,8 @@ class GeneralistFile {
 public:
     GeneralistFile(const GeneralistFile&) = delete;
     GeneralistFile& operator=(const GeneralistFile&) = delete;
-    // Null with a sentence when the bytes are not a sound generalist file of this build's
-    // observation layout with settings in range; path only names them.
+    // Null with a sentence when the bytes are not a sound generalist file of an observation layout
+    // this build knows (2 or 3) with settings in range; path only names them.
     static std::unique_ptr<GeneralistFile> parse(std::string bytes, Status& error);
     static std::unique_ptr<GeneralistFile> read(const std::string& path, Status& error);
     const GeneralistFileHeader& header() const { return header_; }
@@ -57,6 +57,7 @@ public:
     Action act(const std::vector<float>& observation) override;
 
 private:
+    static int observationOf(const SacActor& a);
     SacActor actor_;
     SearchObservation obs_;
     const Environment& env_;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -16,6 +17,7 @@
 #include "core/hash.h"
 #include "eval/evaluate.h"
 #include "gen/mission_generator.h"
+#include "planners/endurance_guard.h"
 #include "planners/flight.h"
 #include "planners/search_planners.h"
 #include "seeker_version.h"
@@ -29,6 +31,13 @@ using clock_type = std::chrono::steady_clock;
 namespace {
 
 constexpr uint64_t kStreamMissions = 21, kStreamSampler = 22;
+
+// The family of a training or validation mission: the configured one, or for mixed one in two of each.
+MissionFamily trainingFamily(GeneralistFamily f, uint64_t pick) {
+    if (f == GeneralistFamily::Classic) return MissionFamily::Classic;
+    if (f == GeneralistFamily::Field) return MissionFamily::Field;
+    return pick % 2 ? MissionFamily::Field : MissionFamily::Classic;
+}
 
 // Uniform in the disk of unit actions (as the DDPG trainer's warm-up draws).
 std::array<float, 2> randomUnit(Rng& rng) {
@@ -55,7 +64,8 @@ struct GeneralistTrainer::Collector {
     uint64_t episodeSeed = 0;
     std::vector<Action> applied;  // this episode's moves as applied
 
-    Collector(GeneralistTrainer& tr, uint64_t stream) : t(tr), actor(tr.cfg_.sac.hidden), rng(Rng::derived(tr.cfg_.seed, stream)) {}
+    Collector(GeneralistTrainer& tr, uint64_t stream)
+        : t(tr), actor(tr.cfg_.sac.hidden, tr.cfg_.observation), rng(Rng::derived(tr.cfg_.seed, stream)) {}
 
     int levelCap() const {
         const double p = double(t.steps_.load()) / double(std::max<int64_t>(1, t.cfg_.steps));
@@ -69,6 +79,7 @@ struct GeneralistTrainer::Collector {
             m.seed = rng.below(kFirstEvaluationMissionSeed);  // training seeds only
             m.targets = t.cfg_.minTargets + int(rng.below(uint64_t(t.cfg_.maxTargets - t.cfg_.minTargets + 1)));
             m.worldSize = t.cfg_.worldSize;
+            m.family = trainingFamily(t.cfg_.family, rng.below(2));
             if (auto s = generateMission(m)) {
                 env = std::make_unique<Environment>(*s);
                 if (t.liveEpisodes_) mission = std::make_shared<const Scenario>(*s);
@@ -87,11 +98,11 @@ struct GeneralistTrainer::Collector {
         env->reset(seed);
         episodeSeed = seed;
         applied.clear();
-        obs = std::make_unique<SearchObservation>(UavKnowledge(*env));
+        obs = std::make_unique<SearchObservation>(UavKnowledge(*env), t.cfg_.observation);
         cur = obs->build();
         teacher.reset();
         if (t.demos_) {
-            teacher = makeSearchPlanner("belief-greedy", *env);
+            teacher = makeSearchPlanner(generalistTeacherName(t.cfg_.teacher), *env);
             teacher->beginEpisode(seed);
         }
         teacherFlies = teacher && rng.uniform() < demoShare();
@@ -118,7 +129,7 @@ struct GeneralistTrainer::Collector {
     std::array<float, 2> policyAction() {
         if (t.steps_.load() < t.cfg_.warmup) return randomUnit(rng);
         torch::NoGradGuard ng;
-        auto in = torch::from_blob(cur.data(), {1, SearchObservationLayout::kSize}).clone();
+        auto in = torch::from_blob(cur.data(), {1, int64_t(cur.size())}).clone();
         auto [mean, logStd] = actor->forward(in);
         torch::Tensor x;
         if (t.cfg_.rlWeight > 0)
@@ -216,23 +227,23 @@ GeneralistTrainer::GeneralistTrainer(const GeneralistConfig& cfg, std::string ou
       samplerRng_(Rng::derived(cfg.seed, kStreamSampler)) {
     useSingleThreadedMath();
     torch::manual_seed(cfg.seed);
-    agent_ = std::make_unique<SacAgent>(cfg.sac);
-    if (cfg.demoShare > 0 && cfg.bcWeight > 0 && cfg.demoBatch > 0)
-        demos_ = std::make_unique<ReplayBuffer>(cfg.buffer, SearchObservationLayout::kSize, 2);
+    agent_ = std::make_unique<SacAgent>(cfg.sac, cfg.observation);
+    const int O = searchObservationShape(cfg.observation).size;
+    if (cfg.demoShare > 0 && cfg.bcWeight > 0 && cfg.demoBatch > 0) demos_ = std::make_unique<ReplayBuffer>(cfg.buffer, O, 2);
     imitating_ = cfg.rlWeight <= 0 && demos_;
     // The actor's own transitions feed SAC only: imitation alone keeps none (0.9 GB saved).
-    if (!imitating_) buffer_ = std::make_unique<ReplayBuffer>(cfg.buffer, SearchObservationLayout::kSize, 2);
+    if (!imitating_) buffer_ = std::make_unique<ReplayBuffer>(cfg.buffer, O, 2);
     const int D = std::max(1, cfg.demoBatch);
-    dObs_ = torch::empty({D, SearchObservationLayout::kSize});
+    dObs_ = torch::empty({D, O});
     dAct_ = torch::empty({D, 2});
     dRew_ = torch::empty({D, 1});
-    dNext_ = torch::empty({D, SearchObservationLayout::kSize});
+    dNext_ = torch::empty({D, O});
     dNotDone_ = torch::empty({D, 1});
     const int B = cfg.batch;
-    bObs_ = torch::empty({B, SearchObservationLayout::kSize});
+    bObs_ = torch::empty({B, O});
     bAct_ = torch::empty({B, 2});
     bRew_ = torch::empty({B, 1});
-    bNext_ = torch::empty({B, SearchObservationLayout::kSize});
+    bNext_ = torch::empty({B, O});
     bNotDone_ = torch::empty({B, 1});
 }
 
@@ -240,7 +251,7 @@ GeneralistTrainer::~GeneralistTrainer() = default;
 
 GeneralistProgress GeneralistTrainer::validate() {
     GeneralistProgress p;
-    SacActor copy(cfg_.sac.hidden);
+    SacActor copy(cfg_.sac.hidden, cfg_.observation);
     {
         std::lock_guard<std::mutex> lock(weightsMutex_);
         torch::NoGradGuard ng;
@@ -256,11 +267,13 @@ GeneralistProgress GeneralistTrainer::validate() {
         m.seed = kFirstValidationMissionSeed + uint64_t(k);
         m.targets = 3;
         m.worldSize = cfg_.worldSize;
+        m.family = trainingFamily(cfg_.family, uint64_t(k / 4));
         auto s = generateMission(m);
         if (!s) continue;
         Environment env(*s);
-        GeneralistPolicy policy(copy, env);
-        const EpisodeOutcome o = runEpisode(env, policy, uint64_t(k) + 1);
+        // Flown as the product flies it: home in time where the mission requires a return.
+        const auto policy = withEndurance(std::make_unique<GeneralistPolicy>(copy, env), env);
+        const EpisodeOutcome o = runEpisode(env, *policy, uint64_t(k) + 1);
         found += o.success ? 1 : 0;
         hits += o.obstacleHits;
         steps.push_back(o.stepsToLastVisit);
@@ -301,15 +314,16 @@ Status GeneralistTrainer::resume() {
     const GeneralistFileHeader& h = f->header();
     if (h.kind != GeneralistFileKind::Checkpoint)
         return Status::failure(checkpoint_ + " is a policy, not a training checkpoint", ErrorKind::BadInput);
-    if (h.config.seed != cfg_.seed || h.config.sac.hidden != cfg_.sac.hidden)
-        return Status::failure("the checkpoint was made with seed " + std::to_string(h.config.seed) + " and " + std::to_string(h.config.sac.hidden) +
-                                   " hidden units; give the same to resume",
+    if (h.config.seed != cfg_.seed || h.config.sac.hidden != cfg_.sac.hidden || h.config.observation != cfg_.observation)
+        return Status::failure("the checkpoint was made with seed " + std::to_string(h.config.seed) + ", " + std::to_string(h.config.sac.hidden) +
+                                   " hidden units and observation " + std::to_string(h.config.observation) + "; give the same to resume",
                                ErrorKind::BadInput);
     // The missions it learnt from: resuming on another family would mix two trainings unsaid.
     auto family = [](const GeneralistConfig& c) {
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "targets %d-%d, clutter levels 1-%d, worlds of %g, %d episodes per mission", c.minTargets, c.maxTargets,
-                      c.maxLevel, c.worldSize, c.episodesPerMission);
+        char buf[240];
+        std::snprintf(buf, sizeof buf, "%s missions, targets %d-%d, clutter levels 1-%d, classic worlds of %g, %d episodes per mission, taught by %s",
+                      generalistFamilyName(c.family), c.minTargets, c.maxTargets, c.maxLevel, c.worldSize, c.episodesPerMission,
+                      generalistTeacherName(c.teacher));
         return std::string(buf);
     };
     if (family(h.config) != family(cfg_))
@@ -430,6 +444,10 @@ TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
     const int64_t startUpdates = updates_.load();
     std::atomic<bool> stop{false}, holding{false};
     Collector collector(*this, kStreamMissions + uint64_t(startSteps_) * 7919);
+    // With two threads the learner's thread steps missions of its own whenever no update is owed
+    // (the teacher's labels, not the updates, are what a step costs): both cores collect.
+    std::optional<Collector> second;
+    if (cfg_.threads >= 2) second.emplace(*this, kStreamMissions + 1 + uint64_t(startSteps_) * 7919);
     std::thread worker;
     if (cfg_.threads >= 2)
         worker = std::thread([&] {
@@ -466,6 +484,8 @@ TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
             collector.step();
         else if (owed > 0 && learnableSize() >= size_t(cfg_.batch))
             diverged = !learnOnce(p);
+        else if (second && owed <= 0)
+            second->step();
         else
             std::this_thread::sleep_for(std::chrono::microseconds(100));
         maybeEvaluate(p, nextEval, out);
@@ -504,7 +524,7 @@ Status GeneralistTrainer::beginRecord(Store* store) {
     if (s)
         s = store_->setParams(runId_, {{"policy", out_},
                                        {"checkpoint", checkpoint_},
-                                       {"observation", SearchObservationLayout::layout().signature()},
+                                       {"observation", searchObservationShape(cfg_.observation).layout.signature()},
                                        {"command", command_},
                                        {"steps", std::to_string(cfg_.steps)},
                                        {"resumed_at_step", std::to_string(steps_.load())}});

@@ -8,8 +8,6 @@
 namespace seeker {
 
 namespace {
-using L = SearchObservationLayout;
-constexpr int kConvOut = 32 * 7 * 7;  // 15 -> 15 (pad 1) -> 7 (stride 2)
 constexpr int kEncoded = 128;
 
 void copyParams(torch::nn::Module& to, const torch::nn::Module& from) {
@@ -25,25 +23,31 @@ void softUpdate(torch::nn::Module& target, const torch::nn::Module& source, doub
 }
 }  // namespace
 
-EncoderImpl::EncoderImpl() {
-    conv1 = register_module("conv1", torch::nn::Conv2d(torch::nn::Conv2dOptions(L::kCropChannels, 16, 3).padding(1)));
+EncoderImpl::EncoderImpl(int observation) {
+    const SearchObservationShape& s = searchObservationShape(observation);
+    this->observation = s.version;
+    channels = s.channels, cells = s.cells, image = s.imageSize, rest = s.restSize;
+    const int out = (cells - 3) / 2 + 1;  // 15 -> 15 (pad 1) -> 7 (stride 2); 11 -> 5
+    convOut = 32 * out * out;
+    conv1 = register_module("conv1", torch::nn::Conv2d(torch::nn::Conv2dOptions(channels, 16, 3).padding(1)));
     conv2 = register_module("conv2", torch::nn::Conv2d(torch::nn::Conv2dOptions(16, 32, 3).stride(2)));
-    fc = register_module("fc", torch::nn::Linear(kConvOut, kEncoded));
+    fc = register_module("fc", torch::nn::Linear(convOut, kEncoded));
 }
 
-int EncoderImpl::features() { return kEncoded + L::kCoarseSize + L::kVectorSize; }
+int EncoderImpl::features() const { return kEncoded + rest; }
+int EncoderImpl::inputs() const { return image + rest; }
 
 torch::Tensor EncoderImpl::forward(const torch::Tensor& obs) {
     const int64_t B = obs.size(0);
-    auto img = obs.narrow(1, 0, L::kImageSize).reshape({B, L::kCropChannels, L::kCrop, L::kCrop});
+    auto img = obs.narrow(1, 0, image).reshape({B, channels, cells, cells});
     auto x = torch::relu(conv2(torch::relu(conv1(img))));
-    x = torch::relu(fc(x.reshape({B, kConvOut})));
-    return torch::cat({x, obs.narrow(1, L::kImageSize, L::kCoarseSize + L::kVectorSize)}, 1);
+    x = torch::relu(fc(x.reshape({B, convOut})));
+    return torch::cat({x, obs.narrow(1, image, rest)}, 1);
 }
 
-SacActorImpl::SacActorImpl(int hidden) {
-    enc = register_module("enc", Encoder());
-    l1 = register_module("l1", torch::nn::Linear(EncoderImpl::features(), hidden));
+SacActorImpl::SacActorImpl(int hidden, int observation) {
+    enc = register_module("enc", Encoder(observation));
+    l1 = register_module("l1", torch::nn::Linear(enc->features(), hidden));
     l2 = register_module("l2", torch::nn::Linear(hidden, hidden));
     out = register_module("out", torch::nn::Linear(hidden, 4));
 }
@@ -54,9 +58,9 @@ std::pair<torch::Tensor, torch::Tensor> SacActorImpl::forward(const torch::Tenso
     return {o.narrow(1, 0, 2), o.narrow(1, 2, 2).clamp(-5.0, 2.0)};
 }
 
-SacCriticImpl::SacCriticImpl(int hidden) {
-    enc = register_module("enc", Encoder());
-    l1 = register_module("l1", torch::nn::Linear(EncoderImpl::features() + 2, hidden));
+SacCriticImpl::SacCriticImpl(int hidden, int observation) {
+    enc = register_module("enc", Encoder(observation));
+    l1 = register_module("l1", torch::nn::Linear(enc->features() + 2, hidden));
     l2 = register_module("l2", torch::nn::Linear(hidden, hidden));
     out = register_module("out", torch::nn::Linear(hidden, 1));
 }
@@ -66,7 +70,13 @@ torch::Tensor SacCriticImpl::forward(const torch::Tensor& obs, const torch::Tens
     return out(torch::relu(l2(h)));
 }
 
-SacAgent::SacAgent(const SacConfig& c) : cfg_(c), actor_(c.hidden), q1_(c.hidden), q2_(c.hidden), q1t_(c.hidden), q2t_(c.hidden) {
+SacAgent::SacAgent(const SacConfig& c, int observation)
+    : cfg_(c),
+      actor_(c.hidden, observation),
+      q1_(c.hidden, observation),
+      q2_(c.hidden, observation),
+      q1t_(c.hidden, observation),
+      q2t_(c.hidden, observation) {
     copyParams(*q1t_, *q1_);
     copyParams(*q2t_, *q2_);
     logAlpha_ = torch::full({1}, std::log(c.initialAlpha), torch::requires_grad());
@@ -75,7 +85,7 @@ SacAgent::SacAgent(const SacConfig& c) : cfg_(c), actor_(c.hidden), q1_(c.hidden
     for (auto& p : q2_->parameters()) qs.push_back(p);
     criticOpt_ = std::make_unique<torch::optim::Adam>(qs, torch::optim::AdamOptions(c.criticLr));
     alphaOpt_ = std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{logAlpha_}, torch::optim::AdamOptions(c.alphaLr));
-    in1_ = torch::empty({1, L::kSize});
+    in1_ = torch::empty({1, actor_->enc->inputs()});
 }
 
 std::pair<torch::Tensor, torch::Tensor> SacAgent::sample(SacActor& net, const torch::Tensor& obs) {
@@ -91,7 +101,7 @@ std::pair<torch::Tensor, torch::Tensor> SacAgent::sample(SacActor& net, const to
 
 std::array<float, 2> SacAgent::act(const float* obs, bool deterministic) {
     torch::NoGradGuard ng;
-    std::memcpy(in1_.data_ptr<float>(), obs, sizeof(float) * L::kSize);
+    std::memcpy(in1_.data_ptr<float>(), obs, sizeof(float) * size_t(actor_->enc->inputs()));
     torch::Tensor u;
     if (deterministic)
         u = torch::tanh(actor_->forward(in1_).first);

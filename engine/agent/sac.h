@@ -14,17 +14,21 @@
 
 namespace seeker {
 
+// For the search observation of that version (env/search_observation.h): its image through the
+// convolutions, its flat rest beside them.
 struct EncoderImpl : torch::nn::Module {
-    EncoderImpl();
+    explicit EncoderImpl(int observation);
     torch::Tensor forward(const torch::Tensor& obs);  // [B, obs] -> [B, features()]
-    static int features();
+    int features() const;
+    int inputs() const;  // the observation's size
+    int observation, channels, cells, image, rest, convOut;
     torch::nn::Conv2d conv1{nullptr}, conv2{nullptr};
     torch::nn::Linear fc{nullptr};
 };
 TORCH_MODULE(Encoder);
 
 struct SacActorImpl : torch::nn::Module {
-    explicit SacActorImpl(int hidden);
+    SacActorImpl(int hidden, int observation);
     // Mean and log standard deviation (clamped to [-5, 2]) of the pre-tanh Gaussian.
     std::pair<torch::Tensor, torch::Tensor> forward(const torch::Tensor& obs);
     Encoder enc{nullptr};
@@ -33,7 +37,7 @@ struct SacActorImpl : torch::nn::Module {
 TORCH_MODULE(SacActor);
 
 struct SacCriticImpl : torch::nn::Module {
-    explicit SacCriticImpl(int hidden);
+    SacCriticImpl(int hidden, int observation);
     torch::Tensor forward(const torch::Tensor& obs, const torch::Tensor& act);  // [B, 1]
     Encoder enc{nullptr};
     torch::nn::Linear l1{nullptr}, l2{nullptr}, out{nullptr};
@@ -47,7 +51,7 @@ struct SacLosses {
 class SacAgent {
 public:
     // Initialises from torch's generator: seed it (torch::manual_seed) first.
-    explicit SacAgent(const SacConfig& c);
+    SacAgent(const SacConfig& c, int observation);
 
     // u in [-1, 1]^2: the mean's tanh (deterministic) or a sample.
     std::array<float, 2> act(const float* obs, bool deterministic);

@@ -70,9 +70,11 @@ void AgentEnvironment::bind(std::shared_ptr<const Mission> m) {
     // The observation is built from the first reset on (an environment holds no episode before).
     static const std::vector<float> kNone;
     obs_ = &kNone;
-    if (obsKind_ == ObservationKind::Search) search_ = std::make_unique<SearchObservation>(UavKnowledge(*env_));
-    if (obsSize_ == 0) obsSize_ = obsKind_ == ObservationKind::Search ? SearchObservationLayout::kSize : env_->layout().size();
+    if (obsKind_ != ObservationKind::Paper) search_ = std::make_unique<SearchObservation>(UavKnowledge(*env_), searchVersion());
+    if (obsSize_ == 0) obsSize_ = obsKind_ != ObservationKind::Paper ? searchObservationShape(searchVersion()).size : env_->layout().size();
 }
+
+int AgentEnvironment::searchVersion() const { return obsKind_ == ObservationKind::ScaleFree ? 3 : 2; }
 
 ObservationBounds AgentEnvironment::observationBounds() const {
     constexpr float inf = std::numeric_limits<float>::infinity();
@@ -82,18 +84,9 @@ ObservationBounds AgentEnvironment::observationBounds() const {
         b.high.assign(size_t(obsSize_), inf);
         return b;
     }
-    using L = SearchObservationLayout;
-    b.low.assign(size_t(obsSize_), 0.0f);
-    b.high.assign(size_t(obsSize_), 1.0f);
-    const size_t v = size_t(L::kImageSize + L::kCoarseSize);
-    b.high[v + 3] = 4.0f;  // step length over the sensing radius, capped at 4
-    const size_t peak = v + 4 + size_t(L::kRays);
-    b.low[peak] = b.low[peak + 1] = -1.0f;  // the direction to the belief's peak
-    for (int slot = 0; slot < L::kTargetSlots; ++slot) {
-        const size_t o = peak + 4 + size_t(slot * L::kPerTarget);
-        b.low[o + 2] = b.low[o + 3] = -4.0f;  // the last sighting's offset, capped at 4 radii
-        b.high[o + 2] = b.high[o + 3] = 4.0f;
-    }
+    const SearchObservationShape& shape = searchObservationShape(searchVersion());
+    b.low = shape.low;
+    b.high = shape.high;
     return b;
 }
 
@@ -106,7 +99,7 @@ std::array<double, 2> AgentEnvironment::actionHigh() const {
 }
 
 std::string AgentEnvironment::observationSignature() const {
-    return obsKind_ == ObservationKind::Search ? SearchObservationLayout::layout().signature() : env_->layout().signature();
+    return obsKind_ != ObservationKind::Paper ? searchObservationShape(searchVersion()).layout.signature() : env_->layout().signature();
 }
 
 Status AgentEnvironment::reset(uint64_t seed) {

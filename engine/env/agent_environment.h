@@ -19,8 +19,9 @@
 namespace seeker {
 
 // The observations on offer, with their names (as MuJoCo's enum tables: mjtTimer, mjTIMERSTRING).
-enum class ObservationKind { Paper, Search, Count };
-constexpr std::array<const char*, size_t(ObservationKind::Count)> kObservationKindNames{"seeker-obs/1", "seeker-obs/2"};
+// The paper's (version 1), the search observation of round 2 (2) and the scale-free one (3).
+enum class ObservationKind { Paper, Search, ScaleFree, Count };
+constexpr std::array<const char*, size_t(ObservationKind::Count)> kObservationKindNames{"seeker-obs/1", "seeker-obs/2", "seeker-obs/3"};
 std::optional<ObservationKind> observationKindFromName(const std::string& name);
 
 // Unit: u in [-1, 1]^2 mapped by actionFromUnit (what the engine's networks output).
@@ -106,6 +107,7 @@ private:
     void buildObservation();
 
     MissionSource source_;
+    int searchVersion() const;  // the search observation's version (2 or 3)
     ObservationKind obsKind_;
     ActionKind actKind_;
     std::unique_ptr<Environment> env_;

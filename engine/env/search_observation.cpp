@@ -6,6 +6,53 @@
 namespace seeker {
 
 using L = SearchObservationLayout;
+using F = ScaleFreeObservationLayout;
+
+namespace {
+
+// A share of the belief's mass on a log scale: 0 for none, 1 for all of it, 0.1 for 0.1 %.
+float logShare(double s) {
+    static const double kNorm = std::log1p(1000.0);
+    return float(std::min(1.0, std::log1p(1000.0 * std::max(0.0, s)) / kNorm));
+}
+
+// A distance in units of r on a log scale: 0 at 0, 1 at 200 r and beyond.
+float logRadii(double d, double r) {
+    static const double kNorm = std::log1p(200.0);
+    return float(std::min(1.0, std::log1p(std::max(0.0, d) / r) / kNorm));
+}
+
+SearchObservationShape makeShape(int version) {
+    SearchObservationShape s;
+    s.version = version;
+    if (version == 2) {
+        s.channels = L::kCropChannels, s.cells = L::kCrop, s.imageSize = L::kImageSize, s.size = L::kSize;
+        s.layout = L::layout();
+    } else {
+        s.channels = F::kChannels, s.cells = F::kCells, s.imageSize = F::kImageSize, s.size = F::kSize;
+        s.layout = F::layout();
+    }
+    s.restSize = s.size - s.imageSize;
+    s.low.assign(size_t(s.size), 0.0f);
+    s.high.assign(size_t(s.size), 1.0f);
+    // The signed values: the peak's direction, the home direction (v3) and the sightings' offsets.
+    const int uav = s.layout.offset("uav"), peak = s.layout.offset("belief_peak"), targets = s.layout.offset("targets");
+    s.high[size_t(uav + 3)] = 4.0f;  // the step length over the sensing radius, capped at 4
+    s.low[size_t(peak)] = s.low[size_t(peak + 1)] = -1.0f;
+    if (version != 2) {
+        const int e = s.layout.offset("endurance");
+        s.low[size_t(e + 2)] = s.low[size_t(e + 3)] = -1.0f;
+    }
+    const int per = version == 2 ? L::kPerTarget : F::kPerTarget;
+    for (int slot = 0; slot < L::kTargetSlots; ++slot) {
+        const size_t o = size_t(targets + slot * per);
+        s.low[o + 2] = s.low[o + 3] = -4.0f;  // the last sighting's offset, capped at 4 radii
+        s.high[o + 2] = s.high[o + 3] = 4.0f;
+    }
+    return s;
+}
+
+}  // namespace
 
 ObservationLayout SearchObservationLayout::layout() {
     ObservationLayout l;
@@ -21,15 +68,52 @@ ObservationLayout SearchObservationLayout::layout() {
     return l;
 }
 
+ObservationLayout ScaleFreeObservationLayout::layout() {
+    ObservationLayout l;
+    l.version = 3;
+    l.perTarget = kPerTarget;
+    l.blocks = {{"scales", kImageSize, "3 egocentric maps 11 x 11 of r/2, 2r, 8r: belief share (log), blocked share"},
+                {"coarse_belief", kCoarseSize, "whole-map belief 8 x 8, share (log)"},
+                {"uav", 5, "x / W, y / H, t / T, L / r, side / r (log)"},
+                {"rays", kRays, "obstacle and wall distance over 2 L"},
+                {"belief_peak", 3, "unit direction, distance / r (log) to the discounted peak"},
+                {"mass_in_maps", kScales, "share of the belief inside each egocentric map"},
+                {"visited", 1, "share of targets visited"},
+                {"endurance", kEndurance, "limited, share left, unit direction home, way home / range left"},
+                {"targets", kTargetSlots * kPerTarget, "8 slots: unvisited, in sight, last offset / r, age / T"}};
+    return l;
+}
+
+const SearchObservationShape& searchObservationShape(int version) {
+    static const SearchObservationShape v2 = makeShape(2), v3 = makeShape(3);
+    return version == 2 ? v2 : v3;
+}
+
+int searchObservationVersionOf(const std::string& signature) {
+    for (int v : {2, 3})
+        if (signature == searchObservationShape(v).layout.signature()) return v;
+    return 0;
+}
+
+SearchObservation::SearchObservation(UavKnowledge k, int version) : k_(k), version_(version == 2 ? 2 : 3) {}
+
 const std::vector<float>& SearchObservation::build() {
-    obs_.assign(size_t(L::kSize), 0.0f);
+    const SearchObservationShape& shape = searchObservationShape(version_);
+    obs_.assign(size_t(shape.size), 0.0f);
     const Belief* b = k_.belief();
     belief_ = b ? b->combined() : std::vector<float>();
     mass_ = 0;
     for (float v : belief_) mass_ += v;
-    crop(obs_.data());
-    coarse(obs_.data() + L::kImageSize);
-    vector(obs_.data() + L::kImageSize + L::kCoarseSize);
+    float* o = obs_.data();
+    if (version_ == 2) {
+        crop(o);
+        coarse(o + L::kImageSize, L::kCoarse, false);
+        vector(o + L::kImageSize + L::kCoarseSize);
+    } else {
+        scaleMaps(o);
+        coarse(o + F::kImageSize, F::kCoarse, true);
+        scaleFreeVector(o + F::kImageSize + F::kCoarseSize);
+    }
     return obs_;
 }
 
@@ -57,48 +141,51 @@ void SearchObservation::crop(float* out) {
         }
 }
 
-void SearchObservation::coarse(float* out) {
+void SearchObservation::coarse(float* out, int cells, bool logScale) {
     const BeliefModel* m = k_.mission().belief();
     if (!m || mass_ <= 0) return;
     const Scenario& s = k_.scenario();
     for (size_t idx = 0; idx < belief_.size(); ++idx) {
         if (belief_[idx] <= 0) continue;
         const Vec2 p = m->center(int(idx));
-        const int i = std::clamp(int(p.x() / s.world.width * L::kCoarse), 0, L::kCoarse - 1);
-        const int j = std::clamp(int(p.y() / s.world.height * L::kCoarse), 0, L::kCoarse - 1);
-        out[j * L::kCoarse + i] += float(belief_[idx] / mass_);
+        const int i = std::clamp(int(p.x() / s.world.width * cells), 0, cells - 1);
+        const int j = std::clamp(int(p.y() / s.world.height * cells), 0, cells - 1);
+        out[j * cells + i] += float(belief_[idx] / mass_);
     }
-    for (int k = 0; k < L::kCoarseSize; ++k) out[k] = std::min(1.0f, 8.0f * out[k]);
+    for (int k = 0; k < cells * cells; ++k) out[k] = logScale ? logShare(out[k]) : std::min(1.0f, 8.0f * out[k]);
 }
 
-void SearchObservation::vector(float* o) {
-    const Scenario& s = k_.scenario();
+float* SearchObservation::rays(float* o) {
     const Vec2 u = k_.uav();
-    const double r = k_.detector().radius(), Lm = s.uav.maxStep, T = s.episode.maxSteps;
-    *o++ = float(u.x() / s.world.width);
-    *o++ = float(u.y() / s.world.height);
-    *o++ = float(k_.t() / T);
-    *o++ = float(std::min(4.0, Lm / r));
+    const double Lm = k_.scenario().uav.maxStep;
     for (int k = 0; k < L::kRays; ++k) {
         const double a = 2.0 * kPi * k / L::kRays;
         *o++ = float(k_.world().rayWithWalls(u, Vec2(std::cos(a), std::sin(a)), 2 * Lm) / (2 * Lm));
     }
+    return o;
+}
+
+// The direction to the belief's distance-discounted peak and its distance: over the world's side
+// (version 2) or over r on a log scale (version 3).
+float* SearchObservation::peak(float* o, bool scaleFree) {
+    const Scenario& s = k_.scenario();
+    const Vec2 u = k_.uav();
     const BeliefModel* m = k_.mission().belief();
-    const int peak = m && mass_ > 0 ? beliefPeak(*m, belief_, u, 0.05) : -1;
-    if (peak >= 0) {
-        const Vec2 d = m->center(peak) - u;
-        const double n = d.norm();
-        *o++ = n > 1e-9 ? float(d.x() / n) : 0.0f;
-        *o++ = n > 1e-9 ? float(d.y() / n) : 0.0f;
-        *o++ = float(std::min(1.0, n / std::max(s.world.width, s.world.height)));
-    } else {
-        o += 3;
-    }
+    const int at = m && mass_ > 0 ? beliefPeak(*m, belief_, u, 0.05) : -1;
+    if (at < 0) return o + 3;
+    const Vec2 d = m->center(at) - u;
+    const double n = d.norm();
+    *o++ = n > 1e-9 ? float(d.x() / n) : 0.0f;
+    *o++ = n > 1e-9 ? float(d.y() / n) : 0.0f;
+    *o++ = scaleFree ? logRadii(n, k_.detector().radius()) : float(std::min(1.0, n / std::max(s.world.width, s.world.height)));
+    return o;
+}
+
+// Slots: unvisited targets first, those in sight before those not, then the rest.
+float* SearchObservation::targetSlots(float* o) {
+    const Vec2 u = k_.uav();
+    const double r = k_.detector().radius(), T = k_.scenario().episode.maxSteps;
     const size_t H = k_.targetCount();
-    int visited = 0;
-    for (size_t i = 0; i < H; ++i) visited += k_.visited(i);
-    *o++ = H ? float(visited) / float(H) : 0.0f;
-    // Slots: unvisited targets first, those in sight before those not, then the rest.
     std::vector<size_t> order;
     for (size_t i = 0; i < H; ++i)
         if (!k_.visited(i)) order.push_back(i);
@@ -113,6 +200,141 @@ void SearchObservation::vector(float* o) {
         *o++ = known ? float(std::clamp(d.y(), -4.0, 4.0)) : 0.0f;
         *o++ = known ? float(std::min(1.0, (k_.t() - k_.lastSeenStep(i)) / T)) : 1.0f;
     }
+    return o + L::kPerTarget * std::max(0, L::kTargetSlots - int(order.size()));
+}
+
+void SearchObservation::vector(float* o) {
+    const Scenario& s = k_.scenario();
+    const Vec2 u = k_.uav();
+    *o++ = float(u.x() / s.world.width);
+    *o++ = float(u.y() / s.world.height);
+    *o++ = float(k_.t() / double(s.episode.maxSteps));
+    *o++ = float(std::min(4.0, s.uav.maxStep / k_.detector().radius()));
+    o = rays(o);
+    o = peak(o, false);
+    const size_t H = k_.targetCount();
+    int visited = 0;
+    for (size_t i = 0; i < H; ++i) visited += k_.visited(i);
+    *o++ = H ? float(visited) / float(H) : 0.0f;
+    targetSlots(o);
+}
+
+// ---- seeker-obs/3 ----
+
+// The blocked cells at about r/2 a side (at most 512 per side), as a summed-area table.
+void SearchObservation::buildBlockedRaster() {
+    const Scenario& s = k_.scenario();
+    const World& w = k_.world();
+    rasterCell_ = std::max(F::kFirstCell * k_.detector().radius(), std::max(s.world.width, s.world.height) / 512.0);
+    nx_ = std::max(1, int(std::ceil(s.world.width / rasterCell_)));
+    ny_ = std::max(1, int(std::ceil(s.world.height / rasterCell_)));
+    sat_.assign(size_t(nx_ + 1) * size_t(ny_ + 1), 0);
+    const auto at = [&](int i, int j) -> int& { return sat_[size_t(j) * size_t(nx_ + 1) + size_t(i)]; };
+    for (int j = 0; j < ny_; ++j)
+        for (int i = 0; i < nx_; ++i) {
+            const Vec2 p((i + 0.5) * rasterCell_, (j + 0.5) * rasterCell_);
+            const int blocked = !w.inside(p) || !w.isFree(p, 0.0) ? 1 : 0;
+            at(i + 1, j + 1) = blocked + at(i, j + 1) + at(i + 1, j) - at(i, j);
+        }
+}
+
+// The share of the box [x0, x1] x [y0, y1] blocked: raster cells by their centre, outside the
+// world blocked.
+double SearchObservation::blockedShare(double x0, double y0, double x1, double y1) const {
+    const int i0 = int(std::floor(x0 / rasterCell_ + 0.5)), i1 = int(std::floor(x1 / rasterCell_ + 0.5));
+    const int j0 = int(std::floor(y0 / rasterCell_ + 0.5)), j1 = int(std::floor(y1 / rasterCell_ + 0.5));
+    const double total = double(std::max(1, i1 - i0)) * double(std::max(1, j1 - j0));
+    const int a0 = std::clamp(i0, 0, nx_), a1 = std::clamp(std::max(i1, i0 + 1), 0, nx_);
+    const int b0 = std::clamp(j0, 0, ny_), b1 = std::clamp(std::max(j1, j0 + 1), 0, ny_);
+    const auto at = [&](int i, int j) { return sat_[size_t(j) * size_t(nx_ + 1) + size_t(i)]; };
+    const double inside = double(a1 - a0) * double(b1 - b0);
+    const double blockedInside = double(at(a1, b1) - at(a0, b1) - at(a1, b0) + at(a0, b0));
+    return std::clamp((total - inside + blockedInside) / total, 0.0, 1.0);
+}
+
+// Each scale's blocked channel: the finest by the cell's centre point, the others by the raster.
+void SearchObservation::blockedChannel(float* out, double cell, int scale) {
+    const World& w = k_.world();
+    const Vec2 u = k_.uav();
+    const double half = 0.5 * F::kCells;
+    for (int j = 0; j < F::kCells; ++j)
+        for (int i = 0; i < F::kCells; ++i) {
+            const double x0 = u.x() + (i - half) * cell, y0 = u.y() + (j - half) * cell;
+            if (scale == 0) {
+                const Vec2 p(x0 + 0.5 * cell, y0 + 0.5 * cell);
+                out[j * F::kCells + i] = !w.inside(p) || !w.isFree(p, 0.0) ? 1.0f : 0.0f;
+            } else {
+                out[j * F::kCells + i] = float(blockedShare(x0, y0, x0 + cell, y0 + cell));
+            }
+        }
+}
+
+void SearchObservation::scaleMaps(float* out) {
+    if (sat_.empty()) buildBlockedRaster();
+    const BeliefModel* m = k_.mission().belief();
+    const double r = k_.detector().radius(), half = 0.5 * F::kCells;
+    const Vec2 u = k_.uav();
+    const int plane = F::kCells * F::kCells;
+    double cells[F::kScales];
+    for (int sc = 0; sc < F::kScales; ++sc) {
+        cells[sc] = F::kFirstCell * r * std::pow(double(F::kScaleStep), sc);
+        inMap_[sc] = 0;
+    }
+    if (m && mass_ > 0) {
+        for (size_t idx = 0; idx < belief_.size(); ++idx) {
+            if (belief_[idx] <= 0) continue;
+            const Vec2 p = m->center(int(idx)) - u;
+            const double share = belief_[idx] / mass_;
+            for (int sc = 0; sc < F::kScales; ++sc) {
+                const int i = int(std::floor(p.x() / cells[sc] + half)), j = int(std::floor(p.y() / cells[sc] + half));
+                if (i < 0 || j < 0 || i >= F::kCells || j >= F::kCells) continue;
+                out[2 * sc * plane + j * F::kCells + i] += float(share);
+                inMap_[sc] += share;
+            }
+        }
+        for (int sc = 0; sc < F::kScales; ++sc)
+            for (int k = 0; k < plane; ++k) out[2 * sc * plane + k] = logShare(out[2 * sc * plane + k]);
+    }
+    for (int sc = 0; sc < F::kScales; ++sc) blockedChannel(out + (2 * sc + 1) * plane, cells[sc], sc);
+}
+
+// Limited or not, the share of the range left, the unit direction home and the straight way
+// home over the range left (1 when it is beyond it). Unlimited: 0, 1, the direction, 0.
+float* SearchObservation::endurance(float* o) {
+    const Scenario& s = k_.scenario();
+    const bool limited = std::isfinite(s.uav.endurance) || s.uav.mustReturn();
+    const double stepsLeft = std::max(0.0, double(s.episode.maxSteps - k_.t()));
+    const double byTime = s.uav.mustReturn() ? stepsLeft * s.uav.maxStep : std::numeric_limits<double>::infinity();
+    const double left = std::min(std::max(0.0, k_.enduranceLeft()), byTime);
+    const double full = std::isfinite(s.uav.endurance) ? s.uav.endurance : s.episode.maxSteps * s.uav.maxStep;
+    const Vec2 home = k_.launch() - k_.uav();
+    const double way = home.norm();
+    *o++ = limited ? 1.0f : 0.0f;
+    *o++ = limited ? float(std::clamp(left / std::max(1e-9, full), 0.0, 1.0)) : 1.0f;
+    *o++ = way > 1e-9 ? float(home.x() / way) : 0.0f;
+    *o++ = way > 1e-9 ? float(home.y() / way) : 0.0f;
+    *o++ = limited ? float(left > 1e-9 ? std::min(1.0, way / left) : 1.0) : 0.0f;
+    return o;
+}
+
+void SearchObservation::scaleFreeVector(float* o) {
+    const Scenario& s = k_.scenario();
+    const Vec2 u = k_.uav();
+    const double r = k_.detector().radius();
+    *o++ = float(u.x() / s.world.width);
+    *o++ = float(u.y() / s.world.height);
+    *o++ = float(k_.t() / double(s.episode.maxSteps));
+    *o++ = float(std::min(4.0, s.uav.maxStep / r));
+    *o++ = logRadii(std::max(s.world.width, s.world.height), r);
+    o = rays(o);
+    o = peak(o, true);
+    for (int sc = 0; sc < F::kScales; ++sc) *o++ = float(std::clamp(inMap_[sc], 0.0, 1.0));
+    const size_t H = k_.targetCount();
+    int visited = 0;
+    for (size_t i = 0; i < H; ++i) visited += k_.visited(i);
+    *o++ = H ? float(visited) / float(H) : 0.0f;
+    o = endurance(o);
+    targetSlots(o);
 }
 
 }  // namespace seeker

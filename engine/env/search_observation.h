@@ -1,8 +1,10 @@
 #pragma once
-// The observation for unknown maps and unknown targets ("seeker-obs/2", docs/agent.md): of fixed
-// size whatever the map, its size or the number of targets, built only from what the UAV may
-// know (UavKnowledge: the map, its own state, the belief, what it has sensed). Version 1
+// The observations for unknown maps and unknown targets (docs/agent.md), of fixed size whatever
+// the map, its size or the number of targets, built only from what the UAV may know
+// (UavKnowledge: the map, its own state, the belief, what it has sensed). Version 1
 // (Environment::observation) stays for the paper's tables.
+//
+// "seeker-obs/2" (the generalist of rounds 1-2, tied to a 55 x 55 world by its reach):
 //  - an egocentric crop, 15 x 15 cells of a third of the field-of-observation radius around the
 //    UAV, two channels: the belief's mass in each cell (a share of the whole mass, x 30, capped
 //    at 1) and occupancy (an obstacle or outside the world);
@@ -13,6 +15,18 @@
 //    slots (present and unvisited, in sight now, offset of the last sighting over the sensing
 //    radius (capped at 4), steps since over T); targets beyond 8 are left out of the slots, and
 //    a mission with more is still flown (their belief is in the maps).
+//
+// "seeker-obs/3" (scale-free: every length in units of the sensing radius r or the step L):
+//  - three egocentric maps of 11 x 11 cells around the UAV, of r/2, 2 r and 8 r a side (so they
+//    reach 2.75 r, 11 r and 44 r each way), two channels each: the belief's share of the whole
+//    mass in the cell on a log scale (log(1 + 1000 s) / log 1001) and the share of the cell
+//    blocked (an obstacle or outside the world);
+//  - the whole map's belief coarsened to 8 x 8, on the same log scale;
+//  - a vector: x / W, y / H, t / T, L / r (capped at 4), the world's side over r (log), 16 rays,
+//    the direction to the belief's discounted peak and its distance over r (log), the share of
+//    the mass inside each egocentric map, the share of targets visited, the endurance (limited,
+//    the share left, the unit direction home and the straight way home over the range left), and
+//    the same 8 target slots as version 2.
 #include <string>
 #include <vector>
 
@@ -21,7 +35,7 @@
 
 namespace seeker {
 
-struct SearchObservationLayout {
+struct SearchObservationLayout {       // seeker-obs/2
     static constexpr int kCrop = 15;   // egocentric cells per side
     static constexpr int kCoarse = 8;  // whole-map belief cells per side
     static constexpr int kRays = 16;
@@ -35,11 +49,46 @@ struct SearchObservationLayout {
     static ObservationLayout layout();  // its blocks and signature ("seeker-obs/2 ...")
 };
 
+struct ScaleFreeObservationLayout {  // seeker-obs/3
+    static constexpr int kScales = 3;
+    static constexpr int kCells = 11;          // per side of each egocentric map
+    static constexpr double kFirstCell = 0.5;  // the first map's cell over r; each next one 4 x larger
+    static constexpr int kScaleStep = 4;
+    static constexpr int kChannels = 2 * kScales;  // belief and blocked per scale
+    static constexpr int kImageSize = kChannels * kCells * kCells;
+    static constexpr int kCoarse = 8;
+    static constexpr int kCoarseSize = kCoarse * kCoarse;
+    static constexpr int kRays = 16;
+    static constexpr int kEndurance = 5;
+    static constexpr int kTargetSlots = 8;
+    static constexpr int kPerTarget = 5;
+    static constexpr int kVectorSize = 2 + 1 + 1 + 1 + kRays + 3 + kScales + 1 + kEndurance + kTargetSlots * kPerTarget;
+    static constexpr int kSize = kImageSize + kCoarseSize + kVectorSize;
+    static ObservationLayout layout();  // "seeker-obs/3 ..."
+};
+
+constexpr int kLatestSearchObservation = 3;
+
+// What a network needs to know of a search observation's version: its image (channels x cells x
+// cells, channel-major, first), then the flat rest; and each value's bounds.
+struct SearchObservationShape {
+    int version = kLatestSearchObservation;
+    int channels = 0, cells = 0;
+    int imageSize = 0, restSize = 0, size = 0;
+    ObservationLayout layout;
+    std::vector<float> low, high;
+};
+// The shape of version 2 or 3 (another version: version 3's).
+const SearchObservationShape& searchObservationShape(int version);
+// The version whose signature that is; 0 for none this build knows.
+int searchObservationVersionOf(const std::string& signature);
+
 // Builds the observation for the UAV's current state. Reuses its buffers between calls.
 class SearchObservation {
 public:
-    explicit SearchObservation(UavKnowledge k) : k_(k) {}
+    explicit SearchObservation(UavKnowledge k, int version = kLatestSearchObservation);
     const std::vector<float>& build();
+    int version() const { return version_; }
     // The combined belief and its mass as the last build() read them (the episode's current
     // belief until the next step): for callers that need it too, without combining it again.
     const std::vector<float>& belief() const { return belief_; }
@@ -47,11 +96,29 @@ public:
 
 private:
     void crop(float* out);
-    void coarse(float* out);
+    void coarse(float* out, int cells, bool logScale);
     void vector(float* out);
+    // Version 3.
+    void scaleMaps(float* out);
+    void blockedChannel(float* out, double cell, int scale);
+    void scaleFreeVector(float* out);
+    float* rays(float* o);
+    float* peak(float* o, bool scaleFree);
+    float* targetSlots(float* o);
+    float* endurance(float* o);
+    void buildBlockedRaster();
+    double blockedShare(double x0, double y0, double x1, double y1) const;
+
     UavKnowledge k_;
+    int version_;
     std::vector<float> obs_, belief_;
     double mass_ = 0;
+    // Version 3: the world's blocked cells (raster_ of rasterCell_ a side, nx_ x ny_) as a
+    // summed-area table, built at the first build.
+    std::vector<int> sat_;
+    double rasterCell_ = 0;
+    int nx_ = 0, ny_ = 0;
+    double inMap_[ScaleFreeObservationLayout::kScales] = {};
 };
 
 }  // namespace seeker

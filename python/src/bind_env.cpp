@@ -26,7 +26,8 @@ MissionSource sourceFrom(const pyb::handle& h, bool belief) {
 
 ObservationKind observationFrom(const std::string& name) {
     if (auto k = observationKindFromName(name)) return *k;
-    throw pyb::value_error("unknown observation '" + name + "': seeker-obs/1 (the paper's) or seeker-obs/2 (the search one)");
+    throw pyb::value_error("unknown observation '" + name +
+                           "': seeker-obs/1 (the paper's), seeker-obs/2 (the search one) or seeker-obs/3 (scale-free)");
 }
 
 ActionKind actionFrom(const std::string& name) {

@@ -39,6 +39,7 @@ GeneralistConfig tinyFamily(int64_t steps) {
     c.minTargets = c.maxTargets = 1;
     c.maxLevel = 1;
     c.worldSize = 45.0;
+    c.family = GeneralistFamily::Classic;  // small worlds: seconds, not minutes
     c.sac.hidden = 64;
     return c;
 }
@@ -70,7 +71,7 @@ TEST(SearchObservation, FixedSizeOnEveryMapAndBuiltFromWhatTheUavKnows) {
     for (const char* name : {"env1.json", "search3-targets-12.json", "search4.json"}) {
         Environment env(loadShipped(name));
         env.reset(3);
-        SearchObservation o{UavKnowledge(env)};
+        SearchObservation o(UavKnowledge(env), 2);
         const auto& v = o.build();
         ASSERT_EQ(int(v.size()), SearchObservationLayout::kSize) << name;
         for (float x : v) ASSERT_TRUE(std::isfinite(x) && x >= -4.0f && x <= 4.0f) << name;
@@ -83,6 +84,69 @@ TEST(SearchObservation, FixedSizeOnEveryMapAndBuiltFromWhatTheUavKnows) {
     EXPECT_EQ(SearchObservationLayout::layout().signature().rfind("seeker-obs/2 crop:450 coarse_belief:64", 0), 0u)
         << SearchObservationLayout::layout().signature();
     EXPECT_EQ(SearchObservationLayout::layout().size(), SearchObservationLayout::kSize);
+}
+
+// seeker-obs/3: the same size on a 55 x 55 map and on a real-scale field of up to 400 units,
+// every value within the bounds its shape gives (what Gymnasium's observation space says), the
+// blocked share of each egocentric cell a share, and the egocentric maps nested: the largest map
+// holds at least the mass the smaller ones hold.
+TEST(SearchObservation, ScaleFreeOnAnyWorldSizeWithinItsBounds) {
+    using F = ScaleFreeObservationLayout;
+    const SearchObservationShape& shape = searchObservationShape(3);
+    ASSERT_EQ(shape.size, F::kSize);
+    ASSERT_EQ(shape.layout.size(), F::kSize);
+    EXPECT_EQ(shape.layout.signature().rfind("seeker-obs/3 scales:726 coarse_belief:64", 0), 0u) << shape.layout.signature();
+    EXPECT_EQ(searchObservationVersionOf(shape.layout.signature()), 3);
+    EXPECT_EQ(searchObservationVersionOf(SearchObservationLayout::layout().signature()), 2);
+    EXPECT_EQ(searchObservationVersionOf("seeker-obs/9 x:1"), 0);
+    std::vector<Scenario> missions = {loadShipped("search3.json"), loadShipped("field2-endurance.json")};
+    for (uint64_t seed : {1000001u, 1000002u}) {
+        MissionConfig m;
+        m.seed = seed;
+        m.family = MissionFamily::Field;
+        m.level = 4;
+        auto s = generateMission(m);
+        ASSERT_TRUE(s);
+        missions.push_back(*s);
+    }
+    for (const Scenario& sc : missions) {
+        Environment env(sc);
+        env.reset(5);
+        SearchObservation o(UavKnowledge(env), 3);
+        for (int step = 0; step < 30 && !env.done(); ++step) {
+            const auto& v = o.build();
+            ASSERT_EQ(int(v.size()), F::kSize) << sc.name;
+            for (size_t i = 0; i < v.size(); ++i)
+                ASSERT_TRUE(std::isfinite(v[i]) && v[i] >= shape.low[i] && v[i] <= shape.high[i])
+                    << sc.name << " value " << i << " = " << v[i] << " outside [" << shape.low[i] << ", " << shape.high[i] << "]";
+            const int plane = F::kCells * F::kCells, masses = shape.layout.offset("mass_in_maps");
+            for (int k = 0; k < plane; ++k) EXPECT_TRUE(v[size_t(plane + k)] == 0.0f || v[size_t(plane + k)] == 1.0f);
+            EXPECT_LE(v[size_t(masses)], v[size_t(masses + 1)] + 1e-6f);
+            EXPECT_LE(v[size_t(masses + 1)], v[size_t(masses + 2)] + 1e-6f);
+            env.step(Action{0.5 * env.scenario().uav.maxStep, 0.3 * step});
+        }
+        // The endurance block says whether the flight is limited.
+        const auto& v = o.build();
+        const bool limited = std::isfinite(sc.uav.endurance) || sc.uav.mustReturn();
+        EXPECT_EQ(v[size_t(shape.layout.offset("endurance"))], limited ? 1.0f : 0.0f) << sc.name;
+    }
+}
+
+// Outside the world every cell is blocked, whatever its size: on the largest map (8 r cells) of
+// a 55 x 55 world most cells are outside it, and each counts as blocked.
+TEST(SearchObservation, ScaleFreeMapsBlockWhatIsOutsideTheWorld) {
+    using F = ScaleFreeObservationLayout;
+    Scenario sc = loadShipped("search1.json");
+    Environment env(sc);
+    env.reset(1);
+    SearchObservation o(UavKnowledge(env), 3);
+    const auto& v = o.build();
+    const int plane = F::kCells * F::kCells;
+    double largest = 0;
+    for (int k = 0; k < plane; ++k) largest += v[size_t(5 * plane + k)];
+    // 8 r cells around the UAV (r = the sensing radius): the world covers at most (55 / 8 r)^2 of them.
+    const double r = env.detector().radius(), inside = std::pow(std::min(11.0, 55.0 / (8 * r) + 1), 2);
+    EXPECT_GE(largest, plane - inside - 1e-6) << "blocked cells of the 8 r map: " << largest;
 }
 
 // Seconds of imitation (the default method) on the tiny family fly held-out missions of it far
@@ -122,7 +186,8 @@ TEST(Generalist, AShortTrainingWritesAPolicyThatFliesAnyMapAndResumes) {
     GeneralistFileHeader info;
     ASSERT_TRUE((err = readGeneralistInfo(out, info))) << err;
     EXPECT_EQ(info.kind, GeneralistFileKind::Policy);
-    EXPECT_EQ(info.observation, SearchObservationLayout::layout().signature());
+    EXPECT_EQ(info.observation, searchObservationShape(3).layout.signature());
+    EXPECT_EQ(info.config.observation, 3);
     EXPECT_EQ(info.steps, 3000);
     EXPECT_GT(info.updates, 1500);
     // The same file flies maps of other sizes and target counts, finitely.

@@ -135,6 +135,16 @@ def test_paper_observation_and_action(scenarios):
     assert obs.shape == env.observation_space.shape
 
 
+def test_scale_free_observation_stays_in_its_space_on_a_field(scenarios):
+    env = seeker.SearchEnv(scenarios / "field2-endurance.json", observation="seeker-obs/3")
+    assert env.observation_space.shape == (863,)
+    obs, _ = env.reset(seed=3)
+    for _ in range(20):
+        assert obs.shape == (863,) and obs.dtype == np.float32
+        assert env.observation_space.contains(obs)
+        obs, *_ = env.step(env.action_space.sample())
+
+
 def test_unknown_kinds_are_refused(scenarios):
     with pytest.raises(ValueError, match="seeker-obs/2"):
         seeker.SearchEnv(scenarios / "search1.json", observation="pixels")

@@ -596,7 +596,8 @@ void TrainingPanel::onGeneralistProgress(const GeneralistProgress& p) {
     if (p.live && p.live->mission &&
         offerLive(*p.live->mission, p.live->seed, p.live->actions,
                   QString("Episode %1 (%2)").arg(p.episodes).arg(p.live->demonstrated ? "teacher" : "policy")))
-        live_->setToolTip(p.live->demonstrated ? "A random training mission, flown by the belief-greedy teacher the policy learns from"
+        live_->setToolTip(p.live->demonstrated ? QString("A random training mission, flown by the teacher the policy learns from (%1)")
+                                                     .arg(generalistTeacherName(generalistConfigFromForm().teacher))
                                                : "A random training mission, flown by the policy being trained");
 }
 
