@@ -10,6 +10,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "agent/session.h"
 #include "cli/args.h"
 #include "report/png.h"
 #include "cli/commands.h"
@@ -25,7 +26,8 @@ namespace seeker::cli {
 namespace {
 
 const char* kBenchmarkHelp = R"(Usage: seeker-cli benchmark SCENARIO... [--planners LIST] [--policy CHECKPOINT]
-                            [--episodes N] [--seed S] [--json | --csv] [--plot FILE.svg|FILE.png]
+                            [--generalist FILE] [--episodes N] [--seed S] [--json | --csv]
+                            [--plot FILE.svg|FILE.png]
                             [--db PATH | --no-store]
 
 Flies every planner on the same seeds (episode k uses seed S + k) of each scenario and prints
@@ -39,10 +41,13 @@ high and median steps lower than every other. --json adds each row's curves: fou
 (P(all found by t), % per step 0..T) and pos_curve (POS(t): the mean % of targets found by t).
 
   --planners LIST   comma-separated (default oracle,dijkstra,lawnmower,expanding-square,belief-greedy,
-                    random; belief-lookahead, tours over the belief, is there to add); oracle knows
-                    everything and takes the fewest steps (a lower bound where its plan is exact),
-                    dijkstra is the paper's perfect-knowledge benchmark
+                    random; belief-lookahead, tours over the belief, is there to add, and the
+                    learned generalist and generalist-lookahead, the look-ahead planner guided by
+                    it); oracle knows everything and takes the fewest steps (a lower bound where
+                    its plan is exact), dijkstra is the paper's perfect-knowledge benchmark
   --policy FILE     adds a trained policy (a checkpoint) as a row
+  --generalist FILE the generalist file that generalist and generalist-lookahead fly (default the
+                    shipped one)
   --episodes N      seeds per scenario (default 200)
   --plot FILE       per planner, P(all found by t) (solid) and POS(t) (dashed), as SVG or PNG by the name's ending
                     (one file per scenario: with several scenarios, FILE-NAME.svg or .png)
@@ -166,6 +171,7 @@ int cmdBenchmark(const Argv& a) {
     if (auto done = openCommand(a, "benchmark", kBenchmarkHelp,
                                 {{"--planners", "", true},
                                  {"--policy", "", true},
+                                 {"--generalist", "", true},
                                  {"--episodes", "-n", true},
                                  {"--seed", "", true},
                                  {"--json", "", false},
@@ -206,12 +212,17 @@ int cmdBenchmark(const Argv& a) {
         if (reportFailure(loaded)) return kExitFailure;
         scenarios.push_back(*loaded.value);
     }
+    const std::string generalist = args.value("--generalist").value_or("");
     {
         Environment probe(scenarios.front());
-        for (const auto& n : names)
-            if (!makePlanner(n, probe))
-                return usageError("benchmark",
-                                  "unknown planner '" + n + "' (available: " + plannerNameList() + "; trained policies with --policy FILE)");
+        for (const auto& n : names) {
+            Status why;
+            if (!makeAnyPlanner(n, probe, why, generalist)) {
+                if (isLearnedPlanner(n)) return fail("benchmark", why.error);
+                return usageError("benchmark", "unknown planner '" + n + "' (available: " + plannerNameList() +
+                                                   ", generalist, generalist-lookahead; trained policies with --policy FILE)");
+            }
+        }
     }
     std::unique_ptr<Store> store;
     if (!openStoreUnlessNoStore(args, "benchmark", store)) return kExitFailure;
@@ -229,7 +240,10 @@ int cmdBenchmark(const Argv& a) {
         cfg.episodes = int(episodes);
         cfg.seed = seed;
         std::vector<std::unique_ptr<Policy>> policies;
-        for (const auto& n : names) policies.push_back(makePlanner(n, env));
+        for (const auto& n : names) {
+            Status why;
+            policies.push_back(makeAnyPlanner(n, env, why, generalist));  // each was made on the probe above
+        }
         if (auto pf = args.value("--policy")) {
             Status opened;
             auto p = plannerFor("", *pf, env, opened);

@@ -2,6 +2,7 @@
 #include <iostream>
 #include <map>
 
+#include "agent/session.h"
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/file_io.h"
@@ -35,7 +36,7 @@ const char* kPlannerColorNames[] = {"red", "green", "orange", "brown", "pink"};
 // the targets' true positions into opt.
 bool drawBeliefAt(const Scenario& s, uint64_t seed, int step, const std::string& policyName, SvgOptions& opt, std::string& err) {
     Environment env(s);
-    const bool known = policyName == "random" || makePlanner(policyName, env) != nullptr;
+    const bool known = policyName == "random" || makePlanner(policyName, env) != nullptr || isLearnedPlanner(policyName);
     Status opened;
     auto policy = plannerFor(policyName, known ? std::string() : policyName, env, opened);
     err = opened.error;

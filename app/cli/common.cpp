@@ -98,9 +98,7 @@ void printTable(std::ostream& os, const std::vector<EvalResult>& results) {
 
 std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& policyFile, const Environment& env, Status& error) {
     if (!policyFile.empty()) return makeTrainedPolicy(policyFile, env, error);
-    auto p = makePlanner(name, env);
-    if (!p) error = Status::failure("unknown planner '" + name + "' (available: " + plannerNameList() + ", or --policy FILE)", ErrorKind::BadInput);
-    return p;
+    return makeAnyPlanner(name, env, error);
 }
 
 bool openStoreUnlessNoStore(const Args& args, const std::string& command, std::unique_ptr<Store>& store) {

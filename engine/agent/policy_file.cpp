@@ -4,6 +4,7 @@
 
 #include "agent/trainer.h"
 #include "core/file_io.h"
+#include "planners/belief_lookahead.h"
 #include "planners/endurance_guard.h"
 
 namespace seeker {
@@ -42,6 +43,15 @@ std::unique_ptr<Policy> makePolicy(const PolicyFile& file, const std::string& pa
     if (error = policyFits(p, env).at(path); !error) return nullptr;
     return withEndurance(std::make_unique<ActorPolicy>(p.actor, env.scenario().uav.maxStep, p.config.algorithm == Algorithm::Td3 ? "td3" : "ddpg"),
                          env);
+}
+
+std::unique_ptr<Policy> makeGuidedSearch(const PolicyFile& file, const std::string& path, const Environment& env, Status& error) {
+    if (file.kind != PolicyFileKind::Generalist)
+        return error = Status::failure(path + ": a policy for one map cannot guide the search; give a generalist file", ErrorKind::BadInput), nullptr;
+    auto prior = makeGeneralistPolicy(*file.generalist, env, error);
+    if (!prior) return error = error.at(path), nullptr;
+    auto search = std::make_unique<BeliefLookaheadPlanner>(UavKnowledge(env), BeliefLookaheadPlanner::Config{}, std::move(prior));
+    return withEndurance(std::move(search), env);
 }
 
 }  // namespace seeker

@@ -28,5 +28,8 @@ std::unique_ptr<PolicyFile> readPolicyFile(const std::string& path, Status& erro
 
 // A Policy flying the file's actor on env; null with "PATH: why" (bad-input) when it cannot fly it.
 std::unique_ptr<Policy> makePolicy(const PolicyFile& file, const std::string& path, const Environment& env, Status& error);
+// The look-ahead planner guided by a generalist file's policy ("generalist-lookahead"); null with
+// "PATH: why" for a per-map checkpoint or when it cannot fly env.
+std::unique_ptr<Policy> makeGuidedSearch(const PolicyFile& file, const std::string& path, const Environment& env, Status& error);
 
 }  // namespace seeker

@@ -1,5 +1,6 @@
 #include "agent/session.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
@@ -7,6 +8,7 @@
 #include "agent/policy_file.h"
 #include "agent/trainer.h"
 #include "core/install_paths.h"
+#include "eval/evaluate.h"
 
 #include <torch/version.h>
 
@@ -78,6 +80,34 @@ Status readPolicyInfo(const std::string& path, PolicyInfo& info) {
 std::unique_ptr<Policy> makeTrainedPolicy(const std::string& path, const Environment& env, Status& error) {
     auto f = readPolicyFile(path, error);
     return f ? makePolicy(*f, path, env, error) : nullptr;
+}
+
+const std::vector<std::string>& learnedPlannerNames() {
+    static const std::vector<std::string> names{"generalist", "generalist-lookahead"};
+    return names;
+}
+
+bool isLearnedPlanner(const std::string& name) {
+    const auto& n = learnedPlannerNames();
+    return std::find(n.begin(), n.end(), name) != n.end();
+}
+
+std::unique_ptr<Policy> makeLearnedPlanner(const std::string& name, const Environment& env, const std::string& policyFile, Status& error) {
+    if (!isLearnedPlanner(name)) return error = Status::failure("'" + name + "' is not a learned planner", ErrorKind::BadInput), nullptr;
+    const std::string path = policyFile.empty() ? shippedGeneralistPolicy() : policyFile;
+    auto f = readPolicyFile(path, error);
+    if (!f) return nullptr;
+    if (name == "generalist") return makePolicy(*f, path, env, error);
+    return makeGuidedSearch(*f, path, env, error);
+}
+
+std::unique_ptr<Policy> makeAnyPlanner(const std::string& name, const Environment& env, Status& error, const std::string& generalistFile) {
+    if (isLearnedPlanner(name)) return makeLearnedPlanner(name, env, generalistFile, error);
+    auto p = makePlanner(name, env);
+    if (!p)
+        error = Status::failure("unknown planner '" + name + "' (available: " + plannerNameList() + ", generalist, generalist-lookahead)",
+                                ErrorKind::BadInput);
+    return p;
 }
 
 }  // namespace seeker

@@ -66,4 +66,16 @@ std::string torchVersion();
 // (agent/policy_file.h's kinds) in error, when it cannot be read or its layout does not fit env.
 std::unique_ptr<Policy> makeTrainedPolicy(const std::string& path, const Environment& env, Status& error);
 
+// The learned planners by name, beside the classical ones (eval/evaluate.h, makePlanner):
+// "generalist" (a generalist file's policy alone) and "generalist-lookahead" (the look-ahead
+// planner guided by it: the policy's heading adds root candidates and weighs the root tours,
+// planners/belief_lookahead.h). policyFile empty: the shipped generalist.
+const std::vector<std::string>& learnedPlannerNames();
+bool isLearnedPlanner(const std::string& name);
+// Null with the reason when the name is not a learned planner or its file cannot fly env.
+std::unique_ptr<Policy> makeLearnedPlanner(const std::string& name, const Environment& env, const std::string& policyFile, Status& error);
+// A classical planner or a learned one (flying generalistFile, empty: the shipped generalist);
+// null with the reason.
+std::unique_ptr<Policy> makeAnyPlanner(const std::string& name, const Environment& env, Status& error, const std::string& generalistFile = "");
+
 }  // namespace seeker

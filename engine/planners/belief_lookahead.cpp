@@ -18,18 +18,60 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr double kTiny = 1e-7;
 }  // namespace
 
-BeliefLookaheadPlanner::BeliefLookaheadPlanner(UavKnowledge k, Config c)
+BeliefLookaheadPlanner::BeliefLookaheadPlanner(UavKnowledge k, Config c, std::unique_ptr<Policy> prior)
     : k_(k),
       c_(c),
       flight_(k.scenario(), k.world()),
       pursuit_(k.scenario()),
       pSeen_(k.detector().probabilityByTenths()),
-      particles_(k, particleCount(k.scenario(), c.particles)) {}
+      particles_(k, particleCount(k.scenario(), c.particles)),
+      prior_(std::move(prior)) {}
 
 void BeliefLookaheadPlanner::beginEpisode(uint64_t seed) {
     pursuit_.beginEpisode();
     target_ = -1;
     if (c_.particles > 0) particles_.reset(seed);
+    if (prior_) prior_->beginEpisode(seed);
+}
+
+bool BeliefLookaheadPlanner::priorHeading(const std::vector<float>& observation) {
+    guided_ = false;
+    if (!prior_) return false;
+    const Action a = prior_->act(observation);
+    if (!(a.length > 1e-9) || !std::isfinite(a.heading)) return false;
+    heading_ = Vec2(std::cos(a.heading), std::sin(a.heading));
+    return guided_ = true;
+}
+
+double BeliefLookaheadPlanner::priorBonus(int node) const {
+    if (!guided_) return 1.0;
+    const Vec2 d = nodes_[size_t(node)].at - k_.uav();
+    const double n = d.norm();
+    if (n <= 1e-9) return 1.0;
+    return 1.0 + c_.priorWeight * std::max(0.0, d.dot(heading_) / n);
+}
+
+// The reachable viewpoints with mass whose bearing is nearest the prior's heading (within 45
+// degrees), the nearest first among equals.
+void BeliefLookaheadPlanner::addPriorCandidates(std::vector<int>& cands) const {
+    if (!guided_ || c_.priorCandidates <= 0) return;
+    std::vector<std::pair<double, int>> near;
+    for (size_t n = 0; n < nodes_.size(); ++n) {
+        if (!std::isfinite(fromUav_[n])) continue;
+        bool any = false;
+        for (const auto& v : value_) any = any || v[n] > kTiny;
+        if (!any) continue;
+        const Vec2 d = nodes_[n].at - k_.uav();
+        const double len = d.norm();
+        if (len <= 1e-9) continue;
+        const double c = d.dot(heading_) / len;
+        if (c < std::cos(kPi / 4)) continue;
+        near.emplace_back(-c + 1e-6 * len, int(n));
+    }
+    const size_t keep = std::min(near.size(), size_t(c_.priorCandidates));
+    std::partial_sort(near.begin(), near.begin() + long(keep), near.end());
+    for (size_t k = 0; k < keep; ++k)
+        if (std::find(cands.begin(), cands.end(), near[k].second) == cands.end()) cands.push_back(near[k].second);
 }
 
 float BeliefLookaheadPlanner::pSeen(double d) const { return pSeen_[std::min(pSeen_.size() - 1, size_t(std::max(0.0, d) * 10.0))]; }
@@ -257,6 +299,7 @@ double BeliefLookaheadPlanner::search(int from, double steps, int depth, int* fi
     std::vector<int> cands = candidates(dist, steps);
     if (first && target_ >= 0 && std::find(cands.begin(), cands.end(), target_) == cands.end() && std::isfinite(dist[size_t(target_)]))
         cands.push_back(target_);
+    if (first) addPriorCandidates(cands);
     double best = 0.0, kept = -1.0;
     int bestFirst = -1;
     std::vector<std::pair<int, float>> undo;
@@ -265,7 +308,7 @@ double BeliefLookaheadPlanner::search(int from, double steps, int depth, int* fi
         const double g = gain(n, t) * std::pow(c_.discount, t);
         undo.clear();
         look(n, t, undo);
-        const double total = g + search(n, t, depth - 1, nullptr);
+        const double total = (g + search(n, t, depth - 1, nullptr)) * (first ? priorBonus(n) : 1.0);
         std::vector<float>& rem = c_.particles > 0 ? prem_ : rem_;
         for (auto it = undo.rbegin(); it != undo.rend(); ++it) rem[size_t(it->first)] = it->second;
         if (total > best) best = total, bestFirst = n;
@@ -276,7 +319,8 @@ double BeliefLookaheadPlanner::search(int from, double steps, int depth, int* fi
     return best;
 }
 
-Action BeliefLookaheadPlanner::act(const std::vector<float>&) {
+Action BeliefLookaheadPlanner::act(const std::vector<float>& observation) {
+    priorHeading(observation);  // every step, as the prior flies itself
     if (auto a = pursuit_.act(k_, flight_)) return *a;
     if (!built_) build();
     const Belief* b = k_.belief();

@@ -10,6 +10,7 @@
 // gain, depth `depth`) and fly toward the best tour's first viewpoint, keeping the current
 // one unless another tour is `hysteresis` better. It sees only what the UAV may know.
 #include <cstdint>
+#include <memory>
 #include <unordered_map>
 #include <vector>
 
@@ -35,10 +36,16 @@ public:
         // 4 000), predicted to each viewpoint's arrival step; 0: the belief grid as it is now.
         int particles = 600;
         int horizon = 120;  // steps the particles are predicted ahead
+        // With a prior (a policy guiding the search, as in generalist-lookahead): the root also
+        // weighs the `priorCandidates` viewpoints nearest the prior's heading, and each root tour
+        // scores (1 + priorWeight x max(0, cos of the angle between its first leg and that
+        // heading)) times its gain.
+        int priorCandidates = 2;
+        double priorWeight = 0.25;
     };
-    BeliefLookaheadPlanner(UavKnowledge k, Config c);
+    BeliefLookaheadPlanner(UavKnowledge k, Config c, std::unique_ptr<Policy> prior = nullptr);
     explicit BeliefLookaheadPlanner(UavKnowledge k) : BeliefLookaheadPlanner(k, Config{}) {}
-    std::string name() const override { return "belief-lookahead"; }
+    std::string name() const override { return prior_ ? prior_->name() + "-lookahead" : "belief-lookahead"; }
     void beginEpisode(uint64_t seed) override;
     Action act(const std::vector<float>& observation) override;
     double planningSeconds() const override { return setupSeconds_; }
@@ -73,6 +80,11 @@ private:
     // The best tour's score from `from` (a node, or -1 for the UAV) after `steps`, `depth` legs left.
     double search(int from, double steps, int depth, int* first);
     std::vector<int> candidates(const std::vector<float>& dist, double steps);
+    // The prior's heading this step (false without a prior or when it stays), and its root
+    // candidates and bonus.
+    bool priorHeading(const std::vector<float>& observation);
+    void addPriorCandidates(std::vector<int>& cands) const;
+    double priorBonus(int node) const;
 
     UavKnowledge k_;
     Config c_;
@@ -94,6 +106,9 @@ private:
     int horizon_ = 0;
     int target_ = -1;
     std::vector<std::pair<double, int>> scratch_;
+    std::unique_ptr<Policy> prior_;
+    bool guided_ = false;  // the prior gave a heading this step
+    Vec2 heading_{1, 0};
 };
 
 }  // namespace seeker

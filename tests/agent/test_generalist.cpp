@@ -305,3 +305,24 @@ TEST(Generalist, TheShippedPolicyLoadsChecksItsLayoutAndFindsTargets) {
     EXPECT_GE(found, episodes * 85 / 100) << found << " of " << episodes << " episodes found every target";
     EXPECT_EQ(hits, 0);
 }
+
+// The learned planners by name: the shipped generalist alone and guiding the look-ahead search,
+// both finding the targets of a search mission; what cannot guide is refused with a sentence.
+TEST(Generalist, TheLearnedPlannersFlyByNameAndRefuseWhatCannotGuide) {
+    Environment env(loadShipped("search1.json"));
+    for (const std::string name : {"generalist", "generalist-lookahead"}) {
+        Status err;
+        auto p = makeAnyPlanner(name, env, err);
+        ASSERT_TRUE(p) << name << ": " << err;
+        EXPECT_EQ(p->name(), name);
+        int found = 0;
+        for (uint64_t seed = 1; seed <= 5; ++seed) found += runEpisode(env, *p, seed).success ? 1 : 0;
+        EXPECT_GE(found, 4) << name;
+    }
+    Status err;
+    EXPECT_FALSE(makeAnyPlanner("generalist-lookahead", env, err, tmpPath("missing.policy")));
+    EXPECT_NE(err.error.find("missing.policy"), std::string::npos) << err;
+    EXPECT_FALSE(makeAnyPlanner("no-such-planner", env, err));
+    EXPECT_NE(err.error.find("generalist-lookahead"), std::string::npos) << err;  // the list names the learned ones
+    EXPECT_FALSE(makeLearnedPlanner("belief-greedy", env, "", err));
+}

@@ -139,6 +139,65 @@ TEST(BeliefLookahead, FindsTheTargetsOfASearchMissionAndCoversAField) {
     EXPECT_GT(la.viewpoints(), 16u);
 }
 
+namespace {
+// A prior that always heads one way (a stand-in for the generalist's policy).
+class FixedHeading : public Policy {
+public:
+    explicit FixedHeading(double heading) : heading_(heading) {}
+    std::string name() const override { return "fixed"; }
+    Action act(const std::vector<float>&) override { return {1.0, heading_}; }
+
+private:
+    double heading_;
+};
+
+std::vector<Action> flyGuided(const Scenario& s, std::unique_ptr<Policy> prior, BeliefLookaheadPlanner::Config c, int steps) {
+    Environment env(s);
+    BeliefLookaheadPlanner p(UavKnowledge(env), c, std::move(prior));
+    env.reset(7);
+    p.beginEpisode(7);
+    std::vector<Action> out;
+    for (int k = 0; k < steps && !env.done(); ++k) {
+        out.push_back(p.act(env.observation()));
+        env.step(out.back());
+    }
+    return out;
+}
+}  // namespace
+
+// The policy-guided search (generalist-lookahead): a prior without weight and without candidates
+// changes nothing; a heavy one turns the first legs toward its heading.
+TEST(BeliefLookahead, APriorGuidesTheRootOnlyAsMuchAsItWeighs) {
+    // Taking off amid the prior, so there is mass to find whichever way the prior heads.
+    Scenario s = loadShipped("field1.json");
+    s.uav.startArea.reset();
+    s.uav.start = s.targets.prior.centroid();
+    const double bearing = 0.5;
+    BeliefLookaheadPlanner::Config none;
+    none.priorWeight = 0;
+    none.priorCandidates = 0;
+    const auto plain = flyGuided(s, nullptr, BeliefLookaheadPlanner::Config{}, 40);
+    const auto weightless = flyGuided(s, std::make_unique<FixedHeading>(bearing + 1.0), none, 40);
+    ASSERT_EQ(plain.size(), weightless.size());
+    for (size_t k = 0; k < plain.size(); ++k) {
+        EXPECT_EQ(plain[k].length, weightless[k].length) << k;
+        EXPECT_EQ(plain[k].heading, weightless[k].heading) << k;
+    }
+    BeliefLookaheadPlanner::Config heavy;
+    heavy.priorWeight = 100;
+    heavy.priorCandidates = 4;
+    // The mean heading of the first 10 moves, as a unit vector, for a prior turned either way.
+    auto meanHeading = [&](double prior) {
+        Vec2 sum(0, 0);
+        for (const Action& a : flyGuided(s, std::make_unique<FixedHeading>(prior), heavy, 10)) sum += Vec2(std::cos(a.heading), std::sin(a.heading));
+        return Vec2(sum / sum.norm());
+    };
+    const Vec2 left = meanHeading(bearing + 1.5), right = meanHeading(bearing - 1.5);
+    const Vec2 l(std::cos(bearing + 1.5), std::sin(bearing + 1.5)), r(std::cos(bearing - 1.5), std::sin(bearing - 1.5));
+    EXPECT_GT(left.dot(l), left.dot(r));
+    EXPECT_GT(right.dot(r), right.dot(l));
+}
+
 TEST(Generator, ClutterPerAreaKeepsTheDensityAndTheClassicFamilyIsUnchanged) {
     EXPECT_EQ(obstacleCountForLevel(4, 55.0 * 55.0), 24);
     EXPECT_EQ(obstacleCountForLevel(4, 165.0 * 165.0), 216);
