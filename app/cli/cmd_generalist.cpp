@@ -38,8 +38,10 @@ from 1 500 000); POLICY is the best validated policy so far, written atomically.
   --hours H        wall-time cap (default 3)
   --family F       classic (55 x 55), field (real-scale, 150 to 400 units) or mixed, one of
                    each in turn (default mixed)
-  --teacher P      the planner that labels the states: belief-lookahead (default) or
-                   belief-greedy
+  --teacher P      the planner that labels the states: belief-lookahead (default),
+                   belief-greedy, or generalist-lookahead (expert iteration: the look-ahead
+                   search guided by the policy being trained; meant for --resume of a run that
+                   imitated belief-lookahead, whose checkpoint accepts another teacher)
   --observation V  3: scale-free, egocentric maps of r/2, 2r and 8r cells (default); 2: the
                    round-2 observation, reaching 2.5 r around the UAV
   --demonstrations SHARE
@@ -98,9 +100,9 @@ bool parseChoices(const Args& args, GeneralistConfig& cfg, std::string& err) {
     }
     if (auto t = args.value("--teacher")) {
         bool known = false;
-        for (GeneralistTeacher x : {GeneralistTeacher::BeliefGreedy, GeneralistTeacher::BeliefLookahead})
+        for (GeneralistTeacher x : {GeneralistTeacher::BeliefGreedy, GeneralistTeacher::BeliefLookahead, GeneralistTeacher::GuidedLookahead})
             if (*t == generalistTeacherName(x)) cfg.teacher = x, known = true;
-        if (!known) return err = "--teacher must be belief-lookahead or belief-greedy, not '" + *t + "'", false;
+        if (!known) return err = "--teacher must be belief-lookahead, belief-greedy or generalist-lookahead, not '" + *t + "'", false;
     }
     if (auto o = args.value("--observation")) {
         if (*o != "2" && *o != "3") return err = "--observation must be 2 or 3, not '" + *o + "'", false;

@@ -56,9 +56,14 @@ struct GeneralistReward {
 };
 
 // Who labels the states (and flies the demonstrated episodes): a planner that sees only what the
-// UAV may know (planners/search_planners.h).
-enum class GeneralistTeacher { BeliefGreedy, BeliefLookahead };
-inline const char* generalistTeacherName(GeneralistTeacher t) { return t == GeneralistTeacher::BeliefGreedy ? "belief-greedy" : "belief-lookahead"; }
+// UAV may know (planners/search_planners.h), or (expert iteration) the look-ahead planner guided
+// by the policy being trained, whose choices become the policy's next labels.
+enum class GeneralistTeacher { BeliefGreedy, BeliefLookahead, GuidedLookahead };
+inline const char* generalistTeacherName(GeneralistTeacher t) {
+    return t == GeneralistTeacher::BeliefGreedy      ? "belief-greedy"
+           : t == GeneralistTeacher::BeliefLookahead ? "belief-lookahead"
+                                                     : "generalist-lookahead";
+}
 
 // Which random missions it trains on (gen/mission_generator.h): SEARCH.md's 55 x 55 ones, SCALE.md's
 // real-scale fields (150 to 400 units, probabilistic detection and endurance on a third each), or
@@ -122,8 +127,11 @@ struct GeneralistConfig {
         v.integer("max_level", maxLevel, 1, 4, "clutter levels 1..max unlocked in turn");
         v.num("world_size", worldSize, Range::closed(10, 100000), "side of the classic training missions' worlds");
         v.integer("observation", observation, 2, 3, "the search observation's version: 2 (55 x 55 reach) or 3 (scale-free)");
-        v.choice("teacher", teacher, {{"belief-greedy", GeneralistTeacher::BeliefGreedy}, {"belief-lookahead", GeneralistTeacher::BeliefLookahead}},
-                 "the planner that labels the states");
+        v.choice("teacher", teacher,
+                 {{"belief-greedy", GeneralistTeacher::BeliefGreedy},
+                  {"belief-lookahead", GeneralistTeacher::BeliefLookahead},
+                  {"generalist-lookahead", GeneralistTeacher::GuidedLookahead}},
+                 "the planner that labels the states (generalist-lookahead: guided by the policy itself)");
         v.choice("family", family, {{"classic", GeneralistFamily::Classic}, {"field", GeneralistFamily::Field}, {"mixed", GeneralistFamily::Mixed}},
                  "the random missions trained on: 55 x 55, real-scale fields, or both");
         v.group("reward", reward);

@@ -17,6 +17,7 @@
 #include "core/hash.h"
 #include "eval/evaluate.h"
 #include "gen/mission_generator.h"
+#include "planners/belief_lookahead.h"
 #include "planners/endurance_guard.h"
 #include "planners/flight.h"
 #include "planners/search_planners.h"
@@ -102,7 +103,7 @@ struct GeneralistTrainer::Collector {
         cur = obs->build();
         teacher.reset();
         if (t.demos_) {
-            teacher = makeSearchPlanner(generalistTeacherName(t.cfg_.teacher), *env);
+            teacher = makeTeacher();
             teacher->beginEpisode(seed);
         }
         teacherFlies = teacher && rng.uniform() < demoShare();
@@ -117,6 +118,14 @@ struct GeneralistTrainer::Collector {
         if (s < c.warmup) return 1.0;
         const double p = double(s) / double(std::max<int64_t>(1, c.steps)) / std::max(1e-9, c.demoUntil);
         return std::max(c.demoFinal, c.demoShare + (c.demoFinal - c.demoShare) * std::min(1.0, p));
+    }
+
+    // A planner, or for expert iteration the look-ahead search guided by this collector's actor
+    // (refreshed with the learner's weights every 1 000 steps).
+    std::unique_ptr<Policy> makeTeacher() {
+        if (t.cfg_.teacher != GeneralistTeacher::GuidedLookahead) return makeSearchPlanner(generalistTeacherName(t.cfg_.teacher), *env);
+        return std::make_unique<BeliefLookaheadPlanner>(UavKnowledge(*env), BeliefLookaheadPlanner::Config{},
+                                                        std::make_unique<GeneralistPolicy>(actor, *env));
     }
 
     // The teacher's action for the current state, in unit coordinates.
@@ -319,11 +328,11 @@ Status GeneralistTrainer::resume() {
                                    " hidden units and observation " + std::to_string(h.config.observation) + "; give the same to resume",
                                ErrorKind::BadInput);
     // The missions it learnt from: resuming on another family would mix two trainings unsaid.
+    // The teacher may change (expert iteration continues an imitation of the look-ahead planner).
     auto family = [](const GeneralistConfig& c) {
         char buf[240];
-        std::snprintf(buf, sizeof buf, "%s missions, targets %d-%d, clutter levels 1-%d, classic worlds of %g, %d episodes per mission, taught by %s",
-                      generalistFamilyName(c.family), c.minTargets, c.maxTargets, c.maxLevel, c.worldSize, c.episodesPerMission,
-                      generalistTeacherName(c.teacher));
+        std::snprintf(buf, sizeof buf, "%s missions, targets %d-%d, clutter levels 1-%d, classic worlds of %g, %d episodes per mission",
+                      generalistFamilyName(c.family), c.minTargets, c.maxTargets, c.maxLevel, c.worldSize, c.episodesPerMission);
         return std::string(buf);
     };
     if (family(h.config) != family(cfg_))

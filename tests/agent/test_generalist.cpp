@@ -213,6 +213,14 @@ TEST(Generalist, AShortTrainingWritesAPolicyThatFliesAnyMapAndResumes) {
     const TrainOutcome otherFamily = trainGeneralist(others, out, ckpt, true, "test", {}, {});
     EXPECT_EQ(otherFamily.status, TrainStatus::Failed);
     EXPECT_NE(otherFamily.message.find("give the same missions to resume"), std::string::npos) << otherFamily.message;
+    // Expert iteration continues it: the look-ahead search guided by the policy itself teaches.
+    GeneralistConfig guided = tinyFamily(4000);
+    guided.teacher = GeneralistTeacher::GuidedLookahead;
+    const TrainOutcome iterated = trainGeneralist(guided, out, ckpt, true, "test", {}, {});
+    EXPECT_EQ(iterated.status, TrainStatus::Completed) << iterated.message;
+    EXPECT_EQ(iterated.steps, 4000);
+    ASSERT_TRUE((err = readGeneralistInfo(ckpt, info))) << err;
+    EXPECT_EQ(info.config.teacher, GeneralistTeacher::GuidedLookahead);
     // A damaged file is refused with a sentence, not flown.
     {
         std::fstream f(out, std::ios::in | std::ios::out | std::ios::binary);
