@@ -52,6 +52,7 @@ add_library(seeker_engine STATIC
     eval/seed_table.cpp
     eval/consistency.cpp
     eval/stored_run.cpp
+    eval/planner_choice.cpp
     store/store.cpp
     store/records.cpp
 )

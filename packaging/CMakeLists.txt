@@ -5,6 +5,7 @@ file(GLOB SEEKER_SHIPPED_SCENARIOS ${PROJECT_SOURCE_DIR}/scenarios/*.json)
 install(FILES ${SEEKER_SHIPPED_SCENARIOS} DESTINATION ${CMAKE_INSTALL_DATADIR}/seeker/scenarios)
 # The shipped generalist policy and the user guide (Help > User Guide), found by core/install_paths.h.
 install(FILES ${PROJECT_SOURCE_DIR}/resources/policies/generalist.policy DESTINATION ${CMAKE_INSTALL_DATADIR}/seeker/policies OPTIONAL)
+install(FILES ${PROJECT_SOURCE_DIR}/resources/policies/planner-choice.json DESTINATION ${CMAKE_INSTALL_DATADIR}/seeker/policies)
 install(FILES ${PROJECT_SOURCE_DIR}/docs/user-guide.md DESTINATION ${CMAKE_INSTALL_DATADIR}/seeker/docs)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/img DESTINATION ${CMAKE_INSTALL_DATADIR}/seeker/docs)
 install(FILES seeker.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)

@@ -33,6 +33,7 @@ add_executable(seeker_engine_tests
     engine/test_describe.cpp
     engine/test_agent_environment.cpp
     engine/test_install_paths.cpp
+    engine/test_planner_choice.cpp
 )
 target_link_libraries(seeker_engine_tests PRIVATE seeker_engine SQLite::SQLite3 GTest::gtest_main Threads::Threads)
 target_compile_definitions(seeker_engine_tests PRIVATE

@@ -1,3 +1,4 @@
+#include "run_time.h"
 #include "main_window.h"
 
 #include <QActionGroup>
@@ -207,7 +208,7 @@ bool MainWindow::openExample(const QString& path) {
 
 QString MainWindow::runLabel(const RunRecord& r) {
     const QString kind = QString::fromStdString(runKindInWords(r.kind));
-    const QString when = QString::fromStdString(r.startedAt).left(16).replace('T', ' ');
+    const QString when = runTimeText(r.startedAt);
     const QString name = r.label.empty() ? kind : QString::fromStdString(r.label);
     return QString("%1 of %2, %3 (%4, run %5)").arg(name, QString::fromStdString(r.scenarioName), when, QString::fromStdString(r.status)).arg(r.id);
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "agent/session.h"
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/file_io.h"
@@ -17,7 +18,7 @@ namespace seeker::cli {
 
 namespace {
 
-const char* kExportHelp = R"(Usage: seeker-cli export SCENARIO (--planner NAME | --policy FILE) [--seed S]
+const char* kExportHelp = R"(Usage: seeker-cli export SCENARIO [--planner NAME | --policy FILE] [--seed S]
                           --format plan|wpl|kml|geojson -o FILE
                           [--cruise-speed M/S] [--max-altitude M] [--force]
 
@@ -37,8 +38,10 @@ plan's cruise speed), the endurance margin (uav.endurance), every waypoint insid
 fence, every leg clear of the obstacles (and no contact in simulation), the return to launch
 clear of obstacles, and the altitude at most --max-altitude (default 120 m). A plan that fails
 one is not written (exit 1, each failure named with its waypoint) unless --force is given.
-Planners: the benchmark's (oracle, dijkstra, lawnmower, expanding-square, belief-greedy, random),
-or a trained policy with --policy.
+Planners: the benchmark's (lawnmower, expanding-square, belief-greedy, belief-lookahead, generalist,
+generalist-lookahead, ...), or a trained policy with --policy. Without either: the best planner
+measured for the mission's scale (the highest found-all, then the fewest steps, on the shipped
+maps of that scale), said with its figures.
 )";
 
 void printChecks(std::ostream& o, const Preflight& checks) {
@@ -62,7 +65,7 @@ int cmdExport(const Argv& a) {
                                 args))
         return *done;
     if (args.positional().size() != 1) return usageError("export", "give one SCENARIO file");
-    if (args.has("--planner") == args.has("--policy")) return usageError("export", "give --planner NAME or --policy FILE (one of them)");
+    if (args.has("--planner") && args.has("--policy")) return usageError("export", "give --planner NAME or --policy FILE, not both");
     if (!args.has("--output")) return usageError("export", "-o FILE is required");
     const auto format = flightFormatNamed(args.value("--format").value_or(""));
     if (!format) return usageError("export", std::string("--format must be one of ") + flightFormatNames());
@@ -95,7 +98,14 @@ int cmdExport(const Argv& a) {
     }
     Environment env(s);
     Status opened;
-    auto planner = plannerFor(args.value("--planner").value_or(""), args.value("--policy").value_or(""), env, opened);
+    std::string plannerName = args.value("--planner").value_or("");
+    if (plannerName.empty() && !args.has("--policy")) {
+        const auto choice = recommendedPlanner(s, opened);
+        if (!choice) return fail("export", "no planner given and none recommended: ", opened.error, " (give --planner NAME)");
+        plannerName = choice->planner;
+        std::cerr << "seeker-cli export: flying " << choice->why() << "\n";
+    }
+    auto planner = plannerFor(plannerName, args.value("--policy").value_or(""), env, opened);
     if (!planner) {
         std::cerr << "seeker-cli export: error: " << opened.error << "\n";
         return args.has("--planner") ? kExitUsage : kExitFailure;

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "agent/session.h"
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "env/environment.h"
@@ -76,6 +77,13 @@ std::string fmtNum(double v) {
     return os.str();
 }
 
+// The best planner measured for the mission's scale, and why (eval/planner_choice.h).
+std::string recommendation(const Scenario& s) {
+    Status why;
+    const auto c = recommendedPlanner(s, why);
+    return c ? c->why() : "none recommended: " + why.error;
+}
+
 int info(const Argv& a) {
     Args args;
     std::string err;
@@ -113,6 +121,13 @@ int info(const Argv& a) {
         j["visit_distance"] = det.visitDistance();
         j["sweep_width"] = det.sweepWidth(s.uav.maxStep);
         j["d_max"] = det.dMax();
+        j["endurance"] = std::isfinite(s.uav.endurance) ? nlohmann::ordered_json(s.uav.endurance) : nlohmann::ordered_json(nullptr);
+        j["return"] = s.uav.mustReturn() ? "launch" : "none";
+        Status why;
+        if (const auto c = recommendedPlanner(s, why))
+            j["recommended_planner"] = {{"planner", c->planner}, {"why", c->why()}};
+        else
+            j["recommended_planner"] = {{"planner", nullptr}, {"why", why.error}};
         j["observation_size"] = env.layout().size();
         j["observation_signature"] = env.layout().signature();
         if (s.geo)
@@ -150,6 +165,9 @@ int info(const Argv& a) {
               << "sensing:      " << det.confidenceText() << "; sweep width W = " << fmtNum(std::round(det.sweepWidth(s.uav.maxStep) * 100) / 100)
               << " per pass of step L\n"
               << "episode:      T = " << s.episode.maxSteps << " steps\n"
+              << "endurance:    " << (std::isfinite(s.uav.endurance) ? fmtNum(s.uav.endurance) + " units of path" : std::string("unlimited"))
+              << (s.uav.mustReturn() ? ", return to launch required" : ", no return required") << "\n"
+              << "planner:      " << recommendation(s) << "\n"
               << "observation:  " << env.layout().size() << " values: " << env.layout().signature() << "\n";
     if (s.geo)
         std::cout << "geo:          (0, 0) at " << formatLatLon({s.geo->latitude, s.geo->longitude}) << ", x axis bearing "

@@ -101,6 +101,18 @@ std::unique_ptr<Policy> makeLearnedPlanner(const std::string& name, const Enviro
     return makeGuidedSearch(*f, path, env, error);
 }
 
+std::optional<PlannerChoice> recommendedPlanner(const Scenario& s, Status& error) {
+    const PlannerMeasurements* m = shippedPlannerMeasurements(&error);
+    if (!m) return std::nullopt;
+    const bool learned = std::filesystem::is_regular_file(shippedGeneralistPolicy());
+    const auto& classical = plannerNames();
+    auto c = choosePlanner(*m, s, [&](const std::string& name) {
+        return isLearnedPlanner(name) ? learned : std::find(classical.begin(), classical.end(), name) != classical.end();
+    });
+    if (!c) error = Status::failure("no planner measured on " + missionScaleWords(missionScaleOf(s)) + " can fly here", ErrorKind::NotFound);
+    return c;
+}
+
 std::unique_ptr<Policy> makeAnyPlanner(const std::string& name, const Environment& env, Status& error, const std::string& generalistFile) {
     if (isLearnedPlanner(name)) return makeLearnedPlanner(name, env, generalistFile, error);
     auto p = makePlanner(name, env);

@@ -9,6 +9,7 @@
 #include "agent/train_config.h"
 #include "agent/train_types.h"
 #include "core/error.h"
+#include "eval/planner_choice.h"
 #include "env/rollout.h"
 
 namespace seeker {
@@ -74,6 +75,10 @@ const std::vector<std::string>& learnedPlannerNames();
 bool isLearnedPlanner(const std::string& name);
 // Null with the reason when the name is not a learned planner or its file cannot fly env.
 std::unique_ptr<Policy> makeLearnedPlanner(const std::string& name, const Environment& env, const std::string& policyFile, Status& error);
+// The best measured planner for the mission's scale (eval/planner_choice.h) among those this
+// installation can fly (the learned ones need the shipped generalist); nullopt with the reason.
+std::optional<PlannerChoice> recommendedPlanner(const Scenario& s, Status& error);
+
 // A classical planner or a learned one (flying generalistFile, empty: the shipped generalist);
 // null with the reason.
 std::unique_ptr<Policy> makeAnyPlanner(const std::string& name, const Environment& env, Status& error, const std::string& generalistFile = "");

@@ -21,6 +21,14 @@ Vec2 mapFromProjected(const GeoReference& g, const Vec2& en) {
     return {(en.x() * std::sin(b) + en.y() * std::cos(b)) / m, (-en.x() * std::cos(b) + en.y() * std::sin(b)) / m};
 }
 
+double bearingOf(const GeoReference& g, const Vec2& d) {
+    const double b = g.xAxisBearing * kDeg;
+    const double e = d.x() * std::sin(b) - d.y() * std::cos(b), n = d.x() * std::cos(b) + d.y() * std::sin(b);
+    const double deg = std::atan2(e, n) / kDeg;
+    const double r = std::fmod(deg + 360.0, 360.0);  // -1e-15 reads 0, not 360
+    return r >= 360.0 ? 0.0 : r;
+}
+
 std::string localProjString(const GeoReference& g) {
     char buf[200];
     std::snprintf(buf, sizeof buf, "+proj=tmerc +lat_0=%.12g +lon_0=%.12g +k=1 +x_0=0 +y_0=0 +datum=WGS84 +units=m +no_defs +type=crs", g.latitude,

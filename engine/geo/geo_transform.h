@@ -23,6 +23,9 @@ struct LatLon {
 // and scale of the geo-reference, nothing spherical.
 Vec2 mapFromProjected(const GeoReference& g, const Vec2& en);
 Vec2 projectedFromMap(const GeoReference& g, const Vec2& xy);
+// The compass bearing of a direction on the map (degrees clockwise from grid north of the local
+// projection, [0, 360)): the +x axis points at g.xAxisBearing, +y 90 degrees to its left.
+double bearingOf(const GeoReference& g, const Vec2& mapDirection);
 
 // The PROJ string of the local transverse Mercator of g (a CRS, metres, WGS 84 datum).
 std::string localProjString(const GeoReference& g);

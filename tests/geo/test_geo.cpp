@@ -641,3 +641,26 @@ TEST(GisImport, AnUnknownCrsIsRefusedNotGuessed) {
     std::ofstream(d / "known-crs.geojson") << g.dump();
     EXPECT_TRUE(importGis(d / "known-crs.geojson", {}).ok());
 }
+
+// Compass bearings of map directions: +x points at the x axis bearing, +y a quarter turn to its
+// left, whatever the bearing; [0, 360).
+TEST(GeoTransform, BearingsOfMapDirections) {
+    GeoReference g;
+    g.latitude = 52.47;
+    g.longitude = 13.40;
+    g.metresPerUnit = 10.0;
+    g.xAxisBearing = 90.0;  // x east, y north
+    EXPECT_NEAR(bearingOf(g, Vec2(1, 0)), 90.0, 1e-9);
+    EXPECT_NEAR(bearingOf(g, Vec2(0, 1)), 0.0, 1e-9);
+    EXPECT_NEAR(bearingOf(g, Vec2(-1, 0)), 270.0, 1e-9);
+    EXPECT_NEAR(bearingOf(g, Vec2(1, 1)), 45.0, 1e-9);
+    g.xAxisBearing = 30.0;
+    EXPECT_NEAR(bearingOf(g, Vec2(1, 0)), 30.0, 1e-9);
+    EXPECT_NEAR(bearingOf(g, Vec2(0, 1)), 300.0, 1e-9);
+    EXPECT_NEAR(bearingOf(g, Vec2(0, -3)), 120.0, 1e-9);
+    // The same as the projected metres say.
+    const Vec2 d(3, -7), en = projectedFromMap(g, d);
+    double expect = std::atan2(en.x(), en.y()) * 180.0 / kPi;
+    if (expect < 0) expect += 360.0;
+    EXPECT_NEAR(bearingOf(g, d), expect, 1e-9);
+}

@@ -31,6 +31,7 @@
 #include "main_window.h"
 #include "replay/replay_pane.h"
 #include "report/report.h"
+#include "run_time.h"
 #include "render/axis.h"
 #include "training/chart_frame.h"
 #include "training/train_metatypes.h"
@@ -399,6 +400,17 @@ private slots:
         const auto o = finished.takeFirst().at(0).value<seeker::TrainOutcome>();
         QCOMPARE(int(o.status), int(TrainStatus::Failed));
         QVERIFY2(QString::fromStdString(o.message).contains("/proc/seeker-nowhere"), o.message.c_str());
+    }
+
+    // Stored UTC times read as the user's local time in the user's format, never as raw ISO text.
+    void runTimesAreLocalNotRawIso() {
+        const QString shown = runTimeText("2026-12-22T06:05:01.508Z");
+        const QDateTime local = QDateTime(QDate(2026, 12, 22), QTime(6, 5, 1, 508), Qt::UTC).toLocalTime();
+        QCOMPARE(shown, QLocale().toString(local, QLocale::ShortFormat));
+        QVERIFY2(!shown.contains('T') && !shown.contains('Z'), qPrintable(shown));
+        QCOMPARE(runTimeText("2026-12-22T06:05:01Z"),
+                 QLocale().toString(QDateTime(QDate(2026, 12, 22), QTime(6, 5, 1), Qt::UTC).toLocalTime(), QLocale::ShortFormat));
+        QCOMPARE(runTimeText("not a time"), QString("not a time"));  // what the database holds, when it cannot be read
     }
 };
 

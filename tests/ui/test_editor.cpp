@@ -18,6 +18,7 @@
 #include <QTimer>
 #include <csignal>
 
+#include "geo/geo_transform.h"
 #include "editor/generator_dialog.h"
 #include "editor/geo_actions.h"
 #include "editor/map_scene.h"
@@ -783,6 +784,11 @@ private slots:
         const QString said = measured.at(0).at(0).toString();  // "Distance: 499.7 m (49.97 units)": 50 units, to a pixel
         const double metres = said.section(' ', 1, 1).toDouble();
         QVERIFY2(std::fabs(metres - 500.0) < 5.0 && said.contains(" m (") && said.contains(" units)"), qPrintable(said));
+        // and the compass bearing of the line, as the geo-reference turns the map's axes.
+        const QString bearing = said.section("bearing ", 1, 1).left(3);
+        const double expect = bearingOf(*s.geo, Vec2(30, 40));
+        QVERIFY2(std::fabs(bearing.toDouble() - expect) <= 1.0 || std::fabs(bearing.toDouble() - expect) >= 359.0,
+                 qPrintable(said + " against " + QString::number(expect)));
         QCOMPARE(s.obstacles.size(), size_t(7));  // measuring edits nothing
         w_->view()->setMeasuring(false);
         QCOMPARE(w_->view()->dragMode(), QGraphicsView::RubberBandDrag);

@@ -22,6 +22,7 @@
 #include "editor/map_view.h"
 #include "editor/scenario_document.h"
 #include "env/rollout.h"
+#include "agent/session.h"
 #include "eval/evaluate.h"
 #include "geo/flight_export.h"
 #include "geo/geo_image.h"
@@ -46,8 +47,8 @@ FlightFile flyFlight(Scenario s, QString planner, quint64 seed, QString format) 
     auto t = GeoTransform::make(*s.geo, err);
     if (!t) return {QString::fromStdString(err.error), {}, {}};
     Environment env(s);
-    auto p = makePlanner(planner.toStdString(), env);
-    if (!p) return {"unknown planner " + planner, {}, {}};
+    auto p = makeAnyPlanner(planner.toStdString(), env, err);
+    if (!p) return {QString::fromStdString(err.error), {}, {}};
     const FlownEpisode e = flyEpisode(env, *p, seed);
     const auto f = flightFormatNamed(format.toStdString());
     return {{}, exportFlight(s, *t, e, *f), preflightChecks(s, *t, e, FlightOptions{})};
@@ -106,7 +107,7 @@ void GeoActions::syncGeo() {
         transform_ = GeoTransform::make(*g, err);
         ref_ = std::make_unique<GeoReference>(*g);
     }
-    view_->setMetresPerUnit(g ? g->metresPerUnit : 0.0);
+    view_->setGeoReference(g ? &*g : nullptr);
 }
 
 QString GeoActions::cursorText(const QPointF& p) const {
@@ -212,7 +213,15 @@ void GeoActions::exportDialog() {
     auto* form = new QFormLayout(&dlg);
     auto* planner = new QComboBox;
     for (const auto& n : plannerNames()) planner->addItem(QString::fromStdString(n));
-    planner->setCurrentText("belief-lookahead");
+    for (const auto& n : learnedPlannerNames()) planner->addItem(QString::fromStdString(n));
+    // The best measured for the mission's scale, and why; belief-lookahead without the table.
+    Status why;
+    const auto choice = recommendedPlanner(doc_->scenario(), why);
+    planner->setCurrentText(choice ? QString::fromStdString(choice->planner) : QString("belief-lookahead"));
+    auto* reason =
+        new QLabel(choice ? "Recommended: " + QString::fromStdString(choice->why()) : "No recommendation: " + QString::fromStdString(why.error));
+    reason->setWordWrap(true);
+    reason->setMaximumWidth(520);
     auto* seed = new QSpinBox;
     seed->setRange(0, 2000000000);
     seed->setValue(1);
@@ -222,6 +231,7 @@ void GeoActions::exportDialog() {
     format->addItem("KML (.kml)", "kml");
     format->addItem("GeoJSON (.geojson)", "geojson");
     form->addRow("Planner:", planner);
+    form->addRow("", reason);
     form->addRow("Episode seed:", seed);
     form->addRow("Format:", format);
     form->addRow(

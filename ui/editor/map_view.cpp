@@ -6,6 +6,7 @@
 #include <QScrollBar>
 #include <QWheelEvent>
 
+#include "geo/geo_transform.h"
 #include "editor/map_scene.h"
 
 namespace seeker::ui {
@@ -72,6 +73,22 @@ void MapView::setMeasuring(bool on) {
     viewport()->update();
 }
 
+void MapView::setGeoReference(const GeoReference* g) {
+    geo_.reset();
+    if (g) geo_ = *g;
+    setMetresPerUnit(g ? g->metresPerUnit : 0.0);
+}
+
+QString MapView::measureText(const QPointF& from, const QPointF& to) const {
+    const QLineF l(from, to);
+    const QString d = distanceText(l.length());
+    if (l.length() <= 1e-9) return d;
+    const Vec2 dir(to.x() - from.x(), to.y() - from.y());
+    if (geo_) return QString("%1, bearing %2\u00b0").arg(d).arg(std::lround(bearingOf(*geo_, dir)) % 360, 3, 10, QChar('0'));
+    const double deg = std::atan2(dir.y(), dir.x()) * 180.0 / kPi;
+    return QString("%1, %2\u00b0 from the x axis").arg(d).arg(deg < 0 ? deg + 360.0 : deg, 0, 'f', 0);
+}
+
 QString MapView::distanceText(double units) const {
     if (metresPerUnit_ <= 0) return QString("%1 units").arg(units, 0, 'f', 2);
     const double m = units * metresPerUnit_;
@@ -131,8 +148,7 @@ void MapView::drawMeasure(QPainter* p) {
     p->setBrush(QColor(200, 30, 120));
     p->drawEllipse(a, 3.5, 3.5);
     p->drawEllipse(b, 3.5, 3.5);
-    const QLineF l(measureFrom_, measureTo_);
-    const QString text = distanceText(l.length());
+    const QString text = measureText(measureFrom_, measureTo_);
     const QRectF box(b + QPointF(10, -26), QSizeF(p->fontMetrics().horizontalAdvance(text) + 12, 22));
     p->setPen(Qt::NoPen);
     p->setBrush(QColor(255, 255, 255, 230));
@@ -182,7 +198,7 @@ void MapView::mouseMoveEvent(QMouseEvent* e) {
 void MapView::mouseReleaseEvent(QMouseEvent* e) {
     if (measureDrag_ && e->button() == Qt::LeftButton) {
         measureDrag_ = false;
-        emit measured("Distance: " + distanceText(QLineF(measureFrom_, measureTo_).length()));
+        emit measured("Distance: " + measureText(measureFrom_, measureTo_));
         e->accept();
         return;
     }

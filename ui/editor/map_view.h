@@ -3,6 +3,9 @@
 // middle button (or Space + drag), fit to the world, rubber-band selection, file drops; a scale
 // bar (in metres when the map is geo-referenced) and a distance-measuring mode.
 #include <QGraphicsView>
+#include <optional>
+
+#include "scenario/scenario.h"
 
 namespace seeker::ui {
 
@@ -16,12 +19,17 @@ public:
     void zoomBy(double factor);
     // Ground metres per map unit (0: the map is in abstract units): the scale bar and measures.
     void setMetresPerUnit(double m);
+    // The map's geo-reference (null: none): metres and compass bearings in the measure.
+    void setGeoReference(const GeoReference* g);
     double metresPerUnit() const { return metresPerUnit_; }
     // Measuring: a left drag draws a line and its length (the editor's tools pause meanwhile).
     void setMeasuring(bool on);
     bool measuring() const { return measuring_; }
     // "123.4 m (12.34 units)", or "12.34 units" without a geo-reference.
     QString distanceText(double units) const;
+    // A measured line: "123.4 m (12.34 units), bearing 047 deg" with a geo-reference, else
+    // "12.34 units, 37 deg from the x axis" (counter-clockwise, as the model's headings).
+    QString measureText(const QPointF& from, const QPointF& to) const;
     // The scale bar's length in map units and its label, for a view scale in pixels per unit.
     static double scaleBarUnits(double pixelsPerUnit, double metresPerUnit, QString& label);
 
@@ -49,6 +57,7 @@ private:
     QPoint panFrom_;
     QRectF band_;
     double metresPerUnit_ = 0.0;
+    std::optional<GeoReference> geo_;
     bool measuring_ = false, measureDrag_ = false;
     QPointF measureFrom_, measureTo_;
     bool hasMeasure_ = false;

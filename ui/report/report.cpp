@@ -1,3 +1,4 @@
+#include "run_time.h"
 #include "report/report.h"
 
 #include <QBuffer>
@@ -355,9 +356,7 @@ const char* kNewPage = " style=\"page-break-before: always\"";
 QString titlePage(const RunData& d, const std::function<QString(const QString&, int)>& img) {
     const QString name = esc(d.scenario.name.empty() ? d.run.scenarioName : d.scenario.name);
     QString h = QString("<h1>%1 of %2</h1>").arg(kindInWords(d.run.kind), name);
-    h += QString("<p>Seeker report of run %1, %2 (%3).</p>")
-             .arg(d.run.id)
-             .arg(esc(d.run.startedAt.substr(0, 16)).replace('T', ' '), esc(d.run.status));
+    h += QString("<p>Seeker report of run %1, %2 (%3).</p>").arg(d.run.id).arg(esc(runTimeText(d.run.startedAt)), esc(d.run.status));
     h += "<p>" + img("scenario", 380) + "</p>";
     h += QString("<p>The mission: a %1 x %2 world with %3 obstacles, %4 targets, episodes of at most %5 steps.</p>")
              .arg(d.scenario.world.width)

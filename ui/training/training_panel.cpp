@@ -1,3 +1,4 @@
+#include "run_time.h"
 #include "training/training_panel.h"
 
 #include "label_lines.h"
@@ -644,8 +645,7 @@ void TrainingPanel::refreshRuns() {
     for (const auto& r : reader_->runs()) {
         if (!r.is(RunKind::Train) && !r.is(RunKind::TrainGeneralist)) continue;
         const QString what = r.is(RunKind::Train) ? QString::fromStdString(r.scenarioName) : QString("generalist");
-        auto* it = new QListWidgetItem(
-            QString("#%1 %2 %3 (%4)").arg(r.id).arg(what, QString::fromStdString(r.startedAt.substr(0, 16)), QString::fromStdString(r.status)));
+        auto* it = new QListWidgetItem(QString("#%1 %2 %3 (%4)").arg(r.id).arg(what, runTimeText(r.startedAt), QString::fromStdString(r.status)));
         it->setData(Qt::UserRole, qint64(r.id));
         runs_->insertItem(0, it);
     }
