@@ -69,6 +69,7 @@ MainWindow::MainWindow(const MainWindowOptions& opt, QWidget* parent) : QMainWin
     connect(training_, &TrainingPanel::trailChanged, scene_, &MapScene::setTrail);
     compare_ = new CompareView(doc_, dbPath);
     connect(training_, &TrainingPanel::policyChosen, compare_, &CompareView::setPolicyFile);
+    connect(training_, &TrainingPanel::policyTrained, compare_, &CompareView::offerPolicy);
     geo_ = new GeoActions(this, doc_, scene_, view_);
     connect(geo_, &GeoActions::status, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
     buildDocks();

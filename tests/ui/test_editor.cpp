@@ -524,7 +524,14 @@ private slots:
         QVERIFY(t->showRun(o.runId));
         QCOMPARE(t->pointCount("episode reward"), 12);
         QCOMPARE(t->policyOfRun(o.runId), tmp_.filePath("panel.ckpt"));
-        QCOMPARE(w_->comparison()->policyFile(), tmp_.filePath("panel.ckpt"));  // handed over when training ended
+        // Offered to the comparison when training ended, not swapped in: the field keeps what it had
+        // until the operator accepts.
+        QVERIFY(w_->comparison()->policyFile() != tmp_.filePath("panel.ckpt"));
+        QCOMPARE(w_->comparison()->offeredPolicy(), tmp_.filePath("panel.ckpt"));
+        QVERIFY(w_->comparison()->offerButton()->isVisibleTo(w_->comparison()));
+        w_->comparison()->offerButton()->click();
+        QCOMPARE(w_->comparison()->policyFile(), tmp_.filePath("panel.ckpt"));
+        QVERIFY(!w_->comparison()->offerButton()->isVisibleTo(w_->comparison()));
     }
 
     void cancelAndPauseAreCleanAndPrompt() {

@@ -113,6 +113,28 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
     top->addWidget(count_);
     top->addWidget(run_);
     v->addLayout(top);
+    // A policy just trained is offered, not swapped in (issue 29).
+    offerBar_ = new QWidget;
+    offerBar_->setObjectName("compare.offer");
+    auto* offer = new QHBoxLayout(offerBar_);
+    offer->setContentsMargins(0, 0, 0, 0);
+    offerText_ = new QLabel;
+    offerUse_ = new QPushButton("Compare with it");
+    auto* dismiss = new QPushButton("Dismiss");
+    offer->addWidget(offerText_, 1);
+    offer->addWidget(offerUse_);
+    offer->addWidget(dismiss);
+    offerBar_->hide();
+    v->addWidget(offerBar_);
+    connect(offerUse_, &QPushButton::clicked, this, [this] {
+        policy_->setText(offered_);
+        offered_.clear();
+        offerBar_->hide();
+    });
+    connect(dismiss, &QPushButton::clicked, this, [this] {
+        offered_.clear();
+        offerBar_->hide();
+    });
     // The replay's controls and the verdict above the maps: in sight in a short dock.
     auto* player = new QHBoxLayout;
     play_ = new QPushButton("Play");
@@ -341,6 +363,15 @@ void CompareView::showEpisode(int index) {
 }
 
 void CompareView::setPolicyFile(const QString& path) { policy_->setText(path); }
+
+void CompareView::offerPolicy(const QString& path) {
+    if (path == policy_->text()) return;  // already the one compared
+    offered_ = path;
+    offerText_->setText("Training finished: " + QFileInfo(path).fileName() + ". The comparison still flies " +
+                        (policy_->text().isEmpty() ? QString("no policy") : QFileInfo(policy_->text()).fileName()) + ".");
+    offerText_->setToolTip(path);
+    offerBar_->show();
+}
 
 void CompareView::setPlanner(const QString& name) {
     const int i = planner_->findData(name);

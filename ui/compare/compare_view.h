@@ -54,6 +54,11 @@ public:
     const std::optional<ComparisonResult>& result() const { return result_; }
     void showEpisode(int index);
     void setPolicyFile(const QString& path);
+    // A policy just trained: offered above the comparison ("Compare with it"), the policy field
+    // left as the operator set it until they accept.
+    void offerPolicy(const QString& path);
+    QString offeredPolicy() const { return offered_; }
+    QPushButton* offerButton() const { return offerUse_; }
     // The planner the policy is measured against (a name makePlanner knows); dijkstra by default.
     void setPlanner(const QString& name);
     QString planner() const;
@@ -77,6 +82,10 @@ private:
     void onFinished(ComparisonResult r, quint64 generation);
     QString storeResult(const ComparisonResult& r) const;  // ", stored as run N" or why not
     void clearResult(const QString& status);
+    QWidget* offerBar_ = nullptr;
+    QLabel* offerText_ = nullptr;
+    QPushButton* offerUse_ = nullptr;
+    QString offered_;
     void fillTables();
 
     ScenarioDocument* doc_;

@@ -627,8 +627,8 @@ void TrainingPanel::onFinished(const TrainOutcome& o) {
                          .arg(g && o.bestEvalSuccess >= 0 ? QString("; best validation %1 % found all").arg(o.bestEvalSuccess, 0, 'f', 1) : QString())
                          .arg(QString::fromStdString(o.message)));
     refreshRuns();
-    // Only a finished training's policy goes to the comparison (a cancelled one stays in the runs).
-    if (o.status == TrainStatus::Completed) emit policyChosen(runningCheckpoint_);
+    // Only a finished training's policy is offered to the comparison (a cancelled one stays in the runs).
+    if (o.status == TrainStatus::Completed) emit policyTrained(runningCheckpoint_);
     emit trainingFinished(o);
 }
 

@@ -83,8 +83,10 @@ public:
 signals:
     void trailChanged(const std::vector<Vec2>& uavPath);
     void trainingFinished(const seeker::TrainOutcome& outcome);
-    // A policy file chosen to fly elsewhere (a past run's, or the one just trained).
+    // A past run's policy file, chosen to fly elsewhere (double-click in the past runs).
     void policyChosen(const QString& path);
+    // The policy a training just completed: offered to the comparison, not swapped in.
+    void policyTrained(const QString& path);
     void progressed(const seeker::TrainProgress& p);
     void generalistProgressed(const seeker::GeneralistProgress& p);
 
