@@ -511,6 +511,10 @@ private slots:
         // Its episodes were flown again in the live view (env1 has no belief to draw).
         QTRY_VERIFY_WITH_TIMEOUT(t->liveView()->hasEpisode(), 10000);
         QVERIFY(t->liveView()->readout().startsWith("step "));
+        // When the run ends the episode on show plays to its end and says so (it stayed on a
+        // half-shown "episode 1" before).
+        QTRY_VERIFY_WITH_TIMEOUT(t->liveView()->title().endsWith("(training completed)"), 10000);
+        QCOMPARE(t->liveView()->shownStep(), t->liveView()->steps());
         QVERIFY(!t->isRunning());
         QVERIFY(QFile::exists(tmp_.filePath("panel.ckpt")));
         Status serr;

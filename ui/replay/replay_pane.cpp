@@ -31,6 +31,7 @@ protected:
 ReplayPane::ReplayPane(const QString& title, int readoutLines, QWidget* parent) : QWidget(parent) {
     auto* v = new QVBoxLayout(this);
     v->setContentsMargins(0, 0, 0, 0);
+    titleText_ = title;
     title_ = new QLabel("<b>" + title.toHtmlEscaped() + "</b>");
     v->addWidget(title_);
     scene_ = new QGraphicsScene(this);
@@ -46,7 +47,10 @@ ReplayPane::ReplayPane(const QString& title, int readoutLines, QWidget* parent) 
     v->addWidget(readout_);
 }
 
-void ReplayPane::setTitle(const QString& title) { title_->setText("<b>" + title.toHtmlEscaped() + "</b>"); }
+void ReplayPane::setTitle(const QString& title) {
+    titleText_ = title;
+    title_->setText("<b>" + title.toHtmlEscaped() + "</b>");
+}
 
 int ReplayPane::steps() const { return trace_.uav.empty() ? 0 : int(trace_.uav.size()) - 1; }
 

@@ -36,6 +36,7 @@ public:
     // What the pane says while it has no episode.
     void setPlaceholder(const QString& text);
     void setTitle(const QString& title);
+    QString title() const { return titleText_; }
     void showStep(int t);
     // The belief over the targets as a heat map under the paths (on by default).
     void setShowBelief(bool on);
@@ -58,6 +59,7 @@ private:
     QGraphicsScene* scene_;
     QGraphicsView* view_;
     QLabel* title_;
+    QString titleText_;
     QLabel* readout_;
     Scenario scenario_;
     EpisodeOutcome outcome_;

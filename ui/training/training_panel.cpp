@@ -273,7 +273,10 @@ void TrainingPanel::connectSignals() {
     connect(mode_, &QComboBox::currentIndexChanged, this, [this] { applyMode(); });
     liveTimer_.setInterval(70);
     connect(&liveTimer_, &QTimer::timeout, this, &TrainingPanel::advanceLive);
-    connect(live_, &ReplayPane::episodeReady, this, [this] { liveHold_ = 0; });
+    connect(live_, &ReplayPane::episodeReady, this, [this] {
+        liveHold_ = 0;
+        if (!liveEndNote_.isEmpty()) finishLive();
+    });
     connect(pauseButton_, &QPushButton::clicked, this, [this] { setPaused(pauseButton_->text() == "Pause"); });
     connect(cancelButton_, &QPushButton::clicked, this, &TrainingPanel::cancel);
     connect(runs_, &QListWidget::itemClicked, this, [this](QListWidgetItem* it) { showRun(it->data(Qt::UserRole).toLongLong()); });
@@ -431,6 +434,7 @@ void TrainingPanel::launch(TrainingWorkerBase* worker, int64_t total, const QStr
     latency_.clear();
     live_->clear();
     liveIdle_ = true;
+    liveEndNote_.clear();
     runningCheckpoint_ = policy;
     thread_ = new QThread(this);
     worker_ = worker;
@@ -503,6 +507,10 @@ void TrainingPanel::applyMode() {
     if (!thread_) clearCharts();
 }
 
+namespace {
+constexpr int kLiveTicksPerEpisode = 45;  // of 70 ms: about three seconds an episode
+}  // namespace
+
 bool TrainingPanel::offerLive(const Scenario& s, uint64_t seed, const std::vector<Action>& actions, const QString& title) {
     if (!liveIdle_ || live_->busy() || actions.empty()) return false;
     liveIdle_ = false;
@@ -511,10 +519,21 @@ bool TrainingPanel::offerLive(const Scenario& s, uint64_t seed, const std::vecto
     return true;
 }
 
+void TrainingPanel::finishLive() {
+    if (live_->hasEpisode()) {
+        live_->showStep(live_->steps());
+        live_->setTitle(live_->title() + liveEndNote_);
+    }
+    liveEndNote_.clear();
+}
+
 void TrainingPanel::advanceLive() {
     if (liveIdle_ || live_->busy() || !live_->hasEpisode()) return;
     if (live_->shownStep() < live_->steps()) {
-        live_->showStep(live_->shownStep() + 1);
+        // About three seconds an episode whatever its length (a 2 000-step field episode at one
+        // step a tick would take minutes while training runs on by hundreds of episodes).
+        const int stride = std::max(1, (live_->steps() + kLiveTicksPerEpisode - 1) / kLiveTicksPerEpisode);
+        live_->showStep(std::min(live_->steps(), live_->shownStep() + stride));
         return;
     }
     if (++liveHold_ >= 10) liveIdle_ = true;  // the end held for a moment, then the next episode
@@ -605,6 +624,10 @@ void TrainingPanel::onGeneralistProgress(const GeneralistProgress& p) {
 void TrainingPanel::onFinished(const TrainOutcome& o) {
     ticker_.stop();
     liveTimer_.stop();
+    // The episode being shown, to its end and said to be the last one: not frozen half-way (one
+    // still being flown again is finished when it is ready).
+    liveEndNote_ = " (training " + QString(trainStatusName(o.status)) + ")";
+    if (!live_->busy()) finishLive();
     mode_->setEnabled(true);
     // A developer's figure: to the log, not in front of the operator.
     if (!latency_.empty()) qCInfo(lcLatency, "training panel: event-loop lateness p99 %.1f ms", latencyP99Ms());

@@ -133,6 +133,8 @@ private:
     ReplayPane* live_ = nullptr;
     QTimer liveTimer_;
     bool liveIdle_ = true;
+    QString liveEndNote_;  // set when the run ends: the live view's last episode is shown to its end
+    void finishLive();
     int liveHold_ = 0;
     QString runningCheckpoint_;  // the policy file of the run in progress
     QPushButton *startButton_, *pauseButton_, *cancelButton_;
