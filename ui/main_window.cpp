@@ -42,6 +42,7 @@
 #include "editor/scenario_document.h"
 #include "library/library_panel.h"
 #include "training/training_panel.h"
+#include "compare/benchmark_view.h"
 #include "compare/compare_view.h"
 #include "report/report.h"
 #include "scenario/describe.h"
@@ -68,6 +69,7 @@ MainWindow::MainWindow(const MainWindowOptions& opt, QWidget* parent) : QMainWin
     training_ = new TrainingPanel(doc_, dbPath);
     connect(training_, &TrainingPanel::trailChanged, scene_, &MapScene::setTrail);
     compare_ = new CompareView(doc_, dbPath);
+    benchmark_ = new BenchmarkView(doc_, dbPath);
     connect(training_, &TrainingPanel::policyChosen, compare_, &CompareView::setPolicyFile);
     connect(training_, &TrainingPanel::policyTrained, compare_, &CompareView::offerPolicy);
     geo_ = new GeoActions(this, doc_, scene_, view_);
@@ -155,6 +157,9 @@ void MainWindow::buildDocks() {
     auto* compareDock = dock("Comparison", "dock.comparison", scrolling(compare_), Qt::BottomDockWidgetArea);
     refitOnShow(compareDock);
     tabifyDockWidget(trainDock, compareDock);
+    auto* plannersDock = dock("Planners", "dock.planners", scrolling(benchmark_), Qt::BottomDockWidgetArea);
+    refitOnShow(plannersDock);
+    tabifyDockWidget(compareDock, plannersDock);
     findChild<QDockWidget*>("dock.validation")->raise();
     connect(problems_, &QListWidget::itemActivated, this, [this](QListWidgetItem* it) {
         // Select what the problem is about.

@@ -24,6 +24,7 @@ class PropertyPanel;
 class LibraryPanel;
 class TrainingPanel;
 class CompareView;
+class BenchmarkView;
 class GeoActions;
 
 struct MainWindowOptions {
@@ -45,6 +46,7 @@ public:
     LibraryPanel* library() const { return library_; }
     TrainingPanel* training() const { return training_; }
     CompareView* comparison() const { return compare_; }
+    BenchmarkView* benchmark() const { return benchmark_; }
     GeoActions* geo() const { return geo_; }
 
     // Opens a file; a bad file opens nothing and shows the engine's message.
@@ -92,6 +94,7 @@ private:
     LibraryPanel* library_;
     TrainingPanel* training_;
     CompareView* compare_;
+    BenchmarkView* benchmark_;
     GeoActions* geo_;
     QListWidget* problems_;
     QLabel* cursorLabel_;

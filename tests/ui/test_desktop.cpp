@@ -5,6 +5,7 @@
 #include <QFileInfo>
 #include <QListWidget>
 #include <QTabWidget>
+#include <QTableWidget>
 
 #include <algorithm>
 #include <QDockWidget>
@@ -21,6 +22,7 @@
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 
+#include "compare/benchmark_view.h"
 #include "compare/compare_view.h"
 #include "core/install_paths.h"
 #include "sensing/detection.h"
@@ -400,6 +402,42 @@ private slots:
         const auto o = finished.takeFirst().at(0).value<seeker::TrainOutcome>();
         QCOMPARE(int(o.status), int(TrainStatus::Failed));
         QVERIFY2(QString::fromStdString(o.message).contains("/proc/seeker-nowhere"), o.message.c_str());
+    }
+
+    // Several planners at once (the Planners dock): the benchmark's rows for the checked planners on
+    // the same seeds, the best marked, stored as a run; any two replayed side by side; a run of a
+    // mission no longer open is not shown over the new one.
+    void severalPlannersAtOnceWithTwoReplayedSideBySide() {
+        auto w = window("planners.db", QSize(1280, 720));
+        QVERIFY(w);
+        QVERIFY(w->openExample(QString(SEEKER_SCENARIO_DIR) + "/search1.json"));
+        BenchmarkView* b = w->benchmark();
+        b->setPlanners({"lawnmower", "belief-greedy", "generalist"});
+        QCOMPARE(b->planners(), QStringList({"lawnmower", "belief-greedy", "generalist"}));
+        QString err;
+        QVERIFY2(b->run(1000000, 4, err, true), qPrintable(err));
+        QCOMPARE(b->table()->rowCount(), 3);
+        int best = 0;
+        for (int r = 0; r < 3; ++r) best += b->table()->item(r, 0)->text().endsWith(" *");
+        QCOMPARE(best, 1);
+        QVERIFY2(b->statusText().contains("stored as run"), qPrintable(b->statusText()));
+        // The same figures as the engine's benchmark for the same seeds (one implementation).
+        QCOMPARE(b->table()->item(1, 1)->text(), QString::number(b->outcome()->table.rows[1].foundAllPercent, 'f', 1));
+        QVERIFY(b->replay(2, 0, 3));
+        QVERIFY(b->pane(0)->hasEpisode() && b->pane(1)->hasEpisode());
+        QVERIFY2(b->pane(0)->title().startsWith("generalist, seed 1000003"), qPrintable(b->pane(0)->title()));
+        QVERIFY(!b->replay(0, 7, 0));  // no such row
+        // Nothing checked: said, not run.
+        b->setPlanners({});
+        QVERIFY(!b->run(1, 2, err, true));
+        QVERIFY2(err.contains("check at least one planner"), qPrintable(err));
+        // A run still flying when another mission opens lands stored, not shown over it.
+        b->setPlanners({"belief-greedy"});
+        QVERIFY2(b->run(1000000, 30, err), qPrintable(err));
+        QVERIFY(w->openExample(QString(SEEKER_SCENARIO_DIR) + "/search2.json"));
+        QTRY_VERIFY_WITH_TIMEOUT(!b->running(), 60000);
+        QCOMPARE(b->table()->rowCount(), 0);
+        QVERIFY2(b->statusText().contains("previous mission"), qPrintable(b->statusText()));
     }
 
     // Stored UTC times read as the user's local time in the user's format, never as raw ISO text.
