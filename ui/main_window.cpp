@@ -212,6 +212,16 @@ bool MainWindow::openExample(const QString& path) {
     return true;
 }
 
+void MainWindow::openStartingMission() {
+    if (doc_->isModified() || !doc_->filePath().isEmpty()) return;  // recovered work, or a file already open
+    for (const QString& p : QSettings().value("recent").toStringList())
+        if (QFileInfo(p).isFile() && openFile(p, false)) {
+            statusBar()->showMessage("Opened the last mission, " + QFileInfo(p).fileName() + ".", 8000);
+            return;
+        }
+    openExample(QString::fromStdString(shippedDirectory(ShippedData::Scenarios)) + "/search1.json");
+}
+
 QString MainWindow::runLabel(const RunRecord& r) {
     const QString kind = QString::fromStdString(runKindInWords(r.kind));
     const QString when = runTimeText(r.startedAt);
@@ -223,9 +233,13 @@ void MainWindow::applyDefaultLayout() {
     // The map in the middle, properties and library at the sides, the bottom panels tall enough
     // for Start, the charts and the replay controls (about 40 % of the window).
     for (QDockWidget* d : findChildren<QDockWidget*>()) d->show();
+    // On a small screen (1024 x 600) the panels give up some of their share: the map keeps half
+    // the width and more than half the height; they scroll.
+    const bool small = width() < 1200 || height() < 700;
     resizeDocks({findChild<QDockWidget*>("dock.properties"), findChild<QDockWidget*>("dock.library")},
-                {std::clamp(width() * 3 / 10, 380, 460), std::clamp(width() / 8, 150, 240)}, Qt::Horizontal);
-    resizeDocks({findChild<QDockWidget*>("dock.training")}, {std::max(290, height() * 40 / 100)}, Qt::Vertical);
+                {std::clamp(width() * 3 / 10, small ? 300 : 380, 460), std::clamp(width() / 8, small ? 130 : 150, 240)}, Qt::Horizontal);
+    resizeDocks({findChild<QDockWidget*>("dock.training")}, {small ? std::max(220, height() * 36 / 100) : std::max(290, height() * 40 / 100)},
+                Qt::Vertical);
     findChild<QDockWidget*>("dock.training")->raise();  // the problems count stays in the status bar
     QTimer::singleShot(0, view_, &MapView::fitWorld);   // the map's final size is known now
 }

@@ -53,6 +53,9 @@ public:
     bool openFile(const QString& path, bool showErrors = true);
     // A shipped example as a new, untitled document (File > Open example).
     bool openExample(const QString& path);
+    // The first mission on screen when none was named: the last one opened (the recent list's
+    // first that still opens), else the shipped search1; nothing when work was recovered.
+    void openStartingMission();
     // The default layout: every panel shown, the map, the controls and the charts in sight.
     void applyDefaultLayout();
     // "training of search3, 2026-12-15 10:20 (completed, run 12)": a run as the operator reads it.

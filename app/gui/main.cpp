@@ -30,7 +30,10 @@ int main(int argc, char** argv) {
     opt.offerRecovery = !p.isSet(noRecovery);
     seeker::ui::MainWindow w(opt);
     w.show();
-    if (!p.positionalArguments().isEmpty()) w.openFile(p.positionalArguments().front());
+    if (!p.positionalArguments().isEmpty())
+        w.openFile(p.positionalArguments().front());
+    else
+        w.openStartingMission();
     if (p.isSet(background)) {
         QString err;
         if (!w.geo()->loadBackground(p.value(background), err))

@@ -5,6 +5,7 @@
 #include <QFileInfo>
 #include <QListWidget>
 #include <QTabWidget>
+#include <QSettings>
 #include <QTableWidget>
 
 #include <algorithm>
@@ -34,6 +35,7 @@
 #include "replay/replay_pane.h"
 #include "report/report.h"
 #include "run_time.h"
+#include "scenario_io/scenario_io.h"
 #include "render/axis.h"
 #include "training/chart_frame.h"
 #include "training/train_metatypes.h"
@@ -402,6 +404,40 @@ private slots:
         const auto o = finished.takeFirst().at(0).value<seeker::TrainOutcome>();
         QCOMPARE(int(o.status), int(TrainStatus::Failed));
         QVERIFY2(QString::fromStdString(o.message).contains("/proc/seeker-nowhere"), o.message.c_str());
+    }
+
+    // The first start shows a mission, not an empty untitled map: the last one opened, else the
+    // shipped search1; a missing recent file is passed over.
+    void theFirstStartOpensTheLastMissionOrAnExample() {
+        QSettings settings;
+        const QVariant before = settings.value("recent");
+        const QString mine = tmp_.filePath("mine.json");
+        {
+            QFile f(mine);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            auto loaded = loadScenarioFile(std::string(SEEKER_SCENARIO_DIR) + "/search2.json");
+            QVERIFY(loaded.ok());
+            Scenario s = *loaded.value;
+            s.name = "my-mission";
+            f.write(QByteArray::fromStdString(scenarioToText(s)));
+        }
+        settings.setValue("recent", QStringList{tmp_.filePath("gone.json"), mine});
+        {
+            auto w = window("start1.db", QSize(1024, 600));
+            QVERIFY(w);
+            w->openStartingMission();
+            QCOMPARE(QString::fromStdString(w->document()->scenario().name), QString("my-mission"));
+            QCOMPARE(w->document()->filePath(), mine);
+        }
+        settings.setValue("recent", QStringList{});
+        {
+            auto w = window("start2.db", QSize(1024, 600));
+            QVERIFY(w);
+            w->openStartingMission();
+            QCOMPARE(QString::fromStdString(w->document()->scenario().name), QString("search1"));
+            QVERIFY(!w->document()->isModified());
+        }
+        settings.setValue("recent", before);
     }
 
     // Several planners at once (the Planners dock): the benchmark's rows for the checked planners on
