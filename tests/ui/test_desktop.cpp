@@ -308,8 +308,14 @@ private slots:
         QChart chart;
         ChartFrame percent(&chart, "episode", "targets visited (%)", true);
         for (double v : {0.0, 33.3, 100.0}) percent.include(12, v);
-        QCOMPARE(percent.y()->min(), 0.0);
-        QCOMPARE(percent.y()->max(), 100.0);
+        // Labelled 0 to 100, with a margin so that a curve at 0 % or 100 % is not hidden by the frame.
+        QVERIFY(percent.y()->min() < 0.0 && percent.y()->min() > -10.0);
+        QVERIFY(percent.y()->max() > 100.0 && percent.y()->max() < 110.0);
+        QCOMPARE(percent.y()->categoriesLabels(), QStringList({"0", "50", "100"}));
+        // As many x labels as the plot's width holds (five read "..." in a narrow one).
+        QCOMPARE(ChartFrame::xTicksFor(100), 2);
+        QCOMPARE(ChartFrame::xTicksFor(180), 3);
+        QCOMPARE(ChartFrame::xTicksFor(600), 5);
         QChart other;
         ChartFrame loss(&other, "episode", "loss", false);
         for (double v : {-1e-9, -3.33e-10, 2e-9, 190000.0}) loss.include(1500, v);

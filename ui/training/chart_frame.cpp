@@ -3,6 +3,7 @@
 #include <QtCharts/QCategoryAxis>
 #include <QtCharts/QChart>
 
+#include <algorithm>
 #include <cmath>
 
 #include "render/axis.h"
@@ -32,7 +33,28 @@ ChartFrame::ChartFrame(QChart* chart, const QString& xTitle, const QString& yTit
     y_ = make(yTitle);
     chart->addAxis(x_, Qt::AlignBottom);
     chart->addAxis(y_, Qt::AlignLeft);
+    // Room on the right for half of the last x label, which sits on the plot's edge ("10" read "1").
+    QMargins m = chart->margins();
+    m.setRight(m.right() + 12);
+    chart->setMargins(m);
     reset();
+    // As many x labels as the plot's width holds, re-labelled when it changes.
+    QObject::connect(chart, &QChart::plotAreaChanged, x_, [this](const QRectF& plot) {
+        const int target = xTicksFor(plot.width());
+        if (target == xTarget_) return;
+        xTarget_ = target;
+        shownX_ = -1;
+        apply();
+    });
+}
+
+int ChartFrame::xTicksFor(double plotWidth) { return std::clamp(int(plotWidth / 55.0), 2, 5); }
+
+// 0, 50 and 100 with a margin either side, so a curve at 0 % or 100 % is drawn inside the frame,
+// not on it.
+void ChartFrame::setPercentTicks() {
+    setNiceTicks(y_, 0, 100, 3);
+    y_->setRange(-4, 104);
 }
 
 void ChartFrame::setTitles(const QString& xTitle, const QString& yTitle, bool percent) {
@@ -54,9 +76,9 @@ void ChartFrame::include(double x, double y) {
 void ChartFrame::reset() {
     any_ = false;
     shownX_ = -1, shownY0_ = 1, shownY1_ = -1;
-    setNiceTicks(x_, 0, 10, 5);
+    setNiceTicks(x_, 0, 10, xTarget_);
     if (percent_)
-        setNiceTicks(y_, 0, 100, 3);
+        setPercentTicks();
     else
         setNiceTicks(y_, 0, 1, 4);
 }
@@ -65,7 +87,7 @@ void ChartFrame::apply() {
     // Episodes from 0 to at least 10; re-labelled only when the data leave the shown range.
     const double xHi = std::max(10.0, x1_);
     if (xHi > shownX_) {
-        setNiceTicks(x_, 0, xHi, 5);
+        setNiceTicks(x_, 0, xHi, xTarget_);
         shownX_ = x_->max();
     }
     if (percent_) return;

@@ -21,9 +21,15 @@ public:
     // What the chart shows changes (the generalist's curves instead of a map's): new axis titles.
     void setTitles(const QString& xTitle, const QString& yTitle, bool percent);
 
+    // Ticks along x for a plot this many pixels wide: one label per 55 px, 2 to 5 of them (at
+    // 1024 x 600 five labels did not fit and read "...").
+    static int xTicksFor(double plotWidth);
+
 private:
     void apply();
+    void setPercentTicks();
     QCategoryAxis *x_, *y_;
+    int xTarget_ = 5;
     bool percent_;
     bool any_ = false;
     double x0_ = 0, x1_ = 0, y0_ = 0, y1_ = 0;
