@@ -43,6 +43,7 @@
 #include "library/library_panel.h"
 #include "training/training_panel.h"
 #include "compare/benchmark_view.h"
+#include "guide_browser.h"
 #include "compare/compare_view.h"
 #include "report/report.h"
 #include "scenario/describe.h"
@@ -255,7 +256,7 @@ void MainWindow::showUserGuide() {
     dlg->setAttribute(Qt::WA_DeleteOnClose);
     dlg->setObjectName("dialog.userGuide");
     dlg->setWindowTitle("Seeker user guide");
-    auto* text = new QTextBrowser(dlg);
+    auto* text = new GuideBrowser(dlg);
     text->setOpenExternalLinks(true);
     text->setSearchPaths({docs.absolutePath()});
     text->setMarkdown(QString::fromUtf8(f.readAll()));

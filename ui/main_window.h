@@ -56,6 +56,8 @@ public:
     // The first mission on screen when none was named: the last one opened (the recent list's
     // first that still opens), else the shipped search1; nothing when work was recovered.
     void openStartingMission();
+    // Help > User guide (F1): the guide in a dialog, its screenshots fitted to its width.
+    void showUserGuide();
     // The default layout: every panel shown, the map, the controls and the charts in sight.
     void applyDefaultLayout();
     // "training of search3, 2026-12-15 10:20 (completed, run 12)": a run as the operator reads it.
@@ -77,7 +79,6 @@ private:
     void buildToolsMenu(QAction* snap);
     void buildHelpMenu();
     void exportReport();
-    void showUserGuide();
     void buildDocks();
     void updateTitle();
     void updateValidation();

@@ -2,6 +2,7 @@
 // back, a layout with everything in sight at 1280 x 720, and charts that read like figures.
 #include <QApplication>
 #include <QComboBox>
+#include <QDialog>
 #include <QFileInfo>
 #include <QListWidget>
 #include <QTabWidget>
@@ -35,6 +36,7 @@
 #include "replay/replay_pane.h"
 #include "report/report.h"
 #include "run_time.h"
+#include "guide_browser.h"
 #include "scenario_io/scenario_io.h"
 #include "render/axis.h"
 #include "training/chart_frame.h"
@@ -333,6 +335,17 @@ private slots:
         QVERIFY(w);
         for (auto* view : w->training()->findChildren<QChartView*>())
             for (auto* axis : view->chart()->axes()) QVERIFY2(!axis->titleText().isEmpty(), qPrintable(view->chart()->objectName()));
+        // Before any data, at any size, the empty charts keep plain ticks: no "-0" (a resize of an
+        // empty chart re-labelled its y axis around nothing).
+        for (const QSize size : {QSize(1024, 600), QSize(1280, 720)}) {
+            auto small = window(QString("charts-%1.db").arg(size.width()), size);
+            QVERIFY(small);
+            QTest::qWait(100);
+            for (auto* view : small->training()->findChildren<QChartView*>())
+                for (auto* axis : view->chart()->axes())
+                    if (auto* c = qobject_cast<QCategoryAxis*>(axis))
+                        for (const QString& l : c->categoriesLabels()) QVERIFY2(l != "-0" && readsAsPlainNumber(l), qPrintable(l));
+        }
         QCOMPARE(QString::fromStdString(tickLabel(2.5, 0.5)), QString("2.5"));
         QCOMPARE(QString::fromStdString(tickLabel(-1e-12, 0.2)), QString("0"));
         QCOMPARE(QString::fromStdString(tickLabel(1.2e6, 2e5)), QString("1.2M"));
@@ -410,6 +423,23 @@ private slots:
         const auto o = finished.takeFirst().at(0).value<seeker::TrainOutcome>();
         QCOMPARE(int(o.status), int(TrainStatus::Failed));
         QVERIFY2(QString::fromStdString(o.message).contains("/proc/seeker-nowhere"), o.message.c_str());
+    }
+
+    // Help > User guide: the screenshots (1280 and 1920 pixels wide) fit the dialog's width.
+    void theUserGuidesImagesFitItsWindow() {
+        auto w = window("guide.db", QSize(1280, 720));
+        QVERIFY(w);
+        w->showUserGuide();
+        auto* dlg = w->findChild<QDialog*>("dialog.userGuide");
+        QVERIFY(dlg);
+        QTest::qWait(100);
+        auto* text = dlg->findChild<QTextBrowser*>();
+        QVERIFY(text);
+        auto* guide = static_cast<GuideBrowser*>(text);
+        const double widest = guide->fitImages();
+        QVERIFY2(widest > 200, qPrintable(QString::number(widest)));  // the images were found
+        QVERIFY2(widest <= text->viewport()->width(), qPrintable(QString("%1 > %2").arg(widest).arg(text->viewport()->width())));
+        dlg->close();
     }
 
     // The first start shows a mission, not an empty untitled map: the last one opened, else the

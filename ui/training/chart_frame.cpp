@@ -44,7 +44,10 @@ ChartFrame::ChartFrame(QChart* chart, const QString& xTitle, const QString& yTit
         if (target == xTarget_) return;
         xTarget_ = target;
         shownX_ = -1;
-        apply();
+        if (any_)
+            apply();
+        else
+            setNiceTicks(x_, 0, 10, xTarget_);  // no data yet: the y axis keeps its empty range
     });
 }
 
