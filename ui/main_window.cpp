@@ -28,12 +28,15 @@
 #include <QUndoView>
 
 #include <algorithm>
+
+#include <nlohmann/json.hpp>
 #include <signal.h>
 #include <unistd.h>
 
 #include "agent/session.h"
 #include "core/file_io.h"
 #include "core/install_paths.h"
+#include "json/json_reader.h"
 #include "editor/generator_dialog.h"
 #include "editor/map_scene.h"
 #include "editor/geo_actions.h"
@@ -226,7 +229,22 @@ void MainWindow::openStartingMission() {
 QString MainWindow::runLabel(const RunRecord& r) {
     const QString kind = QString::fromStdString(runKindInWords(r.kind));
     const QString when = runTimeText(r.startedAt);
-    const QString name = r.label.empty() ? kind : QString::fromStdString(r.label);
+    QString name = r.label.empty() ? kind : QString::fromStdString(r.label);
+    // Who flew against whom: a comparison's policy and planner, a benchmark's planners.
+    const auto cfg = nlohmann::json::parse(r.config, nullptr, false);
+    if (cfg.is_object()) {
+        const std::string policy = jsonStringField(cfg, "policy"), planner = jsonStringField(cfg, "planner");
+        if (r.is(RunKind::Compare) && !planner.empty())
+            name += QString(" (%1 against %2)")
+                        .arg(policy.empty() ? QString("a policy") : QFileInfo(QString::fromStdString(policy)).fileName(),
+                             QString::fromStdString(planner));
+        else if (r.is(RunKind::Benchmark) && cfg.contains("planners") && cfg["planners"].is_array()) {
+            QStringList names;
+            for (const auto& p : cfg["planners"])
+                if (p.is_string()) names << QString::fromStdString(p.get<std::string>());
+            if (!names.isEmpty()) name += " (" + names.join(", ") + ")";
+        }
+    }
     return QString("%1 of %2, %3 (%4, run %5)").arg(name, QString::fromStdString(r.scenarioName), when, QString::fromStdString(r.status)).arg(r.id);
 }
 

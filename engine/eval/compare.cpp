@@ -51,19 +51,34 @@ std::optional<PaperRow> paperRowFor(const Scenario& s) {
     return row;
 }
 
-std::string seedNoiseClause(const EvalResult& a, const EvalResult& b) {
-    const size_t n = std::min(a.episodes.size(), b.episodes.size());
+namespace {
+// The clause from the paired differences in steps (a minus b), seed by seed.
+std::string seedNoiseText(const std::string& a, const std::string& b, const std::vector<double>& d) {
+    const size_t n = d.size();
     if (n < 2) return {};
-    // Paired by seed: the same target trajectories for both.
-    std::vector<double> d;
-    for (size_t k = 0; k < n; ++k) d.push_back(double(a.episodes[k].outcome.stepsToLastVisit - b.episodes[k].outcome.stepsToLastVisit));
     const SeedStatistics st = seedStatistics(d);
     char buf[256];
     const bool beyond = st.meanCi.lo > 0 || st.meanCi.hi < 0;
     std::snprintf(buf, sizeof buf, " Per seed, %s takes %+.1f steps to the last visit against %s (95 %% interval %+.1f to %+.1f over %zu seeds): %s.",
-                  a.planner.c_str(), st.mean, b.planner.c_str(), st.meanCi.lo, st.meanCi.hi, n,
+                  a.c_str(), st.mean, b.c_str(), st.meanCi.lo, st.meanCi.hi, n,
                   beyond ? "beyond seed noise" : "within seed noise, not a difference these seeds can tell");
     return buf;
+}
+}  // namespace
+
+std::string seedNoiseClause(const EvalResult& a, const EvalResult& b) {
+    // Paired by seed: the same target trajectories for both.
+    std::vector<double> d;
+    for (size_t k = 0; k < std::min(a.episodes.size(), b.episodes.size()); ++k)
+        d.push_back(double(a.episodes[k].outcome.stepsToLastVisit - b.episodes[k].outcome.stepsToLastVisit));
+    return seedNoiseText(a.planner, b.planner, d);
+}
+
+std::string seedNoiseClause(const std::string& a, const std::vector<EpisodeMetrics>& ea, const std::string& b,
+                            const std::vector<EpisodeMetrics>& eb) {
+    std::vector<double> d;
+    for (size_t k = 0; k < std::min(ea.size(), eb.size()); ++k) d.push_back(ea[k].steps - eb[k].steps);
+    return seedNoiseText(a, b, d);
 }
 
 Comparison compareOnSameSeeds(const Scenario& s, Environment& env, Policy& first, Policy& second, const EvalConfig& cfg,

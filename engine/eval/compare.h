@@ -36,6 +36,8 @@ Comparison compareOnSameSeeds(const Scenario& s, Environment& env, Policy& first
 // noise.": the paired difference in steps to the last visit with its bootstrap interval
 // (eval/statistics.h); empty with fewer than two seeds.
 std::string seedNoiseClause(const EvalResult& a, const EvalResult& b);
+// The same from the episodes' metrics by seed (a stored run's, as the report reads them).
+std::string seedNoiseClause(const std::string& a, const std::vector<EpisodeMetrics>& ea, const std::string& b, const std::vector<EpisodeMetrics>& eb);
 
 // The paper's row for a scenario: only for the paper's own maps, unedited (same content hash).
 std::optional<PaperRow> paperRowFor(const Scenario& s);

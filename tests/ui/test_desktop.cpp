@@ -36,6 +36,7 @@
 #include "replay/replay_pane.h"
 #include "report/report.h"
 #include "run_time.h"
+#include "store/store.h"
 #include "guide_browser.h"
 #include "scenario_io/scenario_io.h"
 #include "render/axis.h"
@@ -521,6 +522,20 @@ private slots:
         QCOMPARE(runTimeText("2026-12-22T06:05:01Z"),
                  QLocale().toString(QDateTime(QDate(2026, 12, 22), QTime(6, 5, 1), Qt::UTC).toLocalTime(), QLocale::ShortFormat));
         QCOMPARE(runTimeText("not a time"), QString("not a time"));  // what the database holds, when it cannot be read
+        // The run list names who flew against whom.
+        RunRecord r;
+        r.id = 7;
+        r.kind = runKindName(RunKind::Compare);
+        r.status = "completed";
+        r.scenarioName = "search3";
+        r.startedAt = "2026-12-22T06:05:01Z";
+        r.config = R"({"policy": "/home/op/policies/g.policy", "planner": "belief-greedy", "episodes": 20})";
+        QVERIFY2(MainWindow::runLabel(r).contains("(g.policy against belief-greedy) of search3"), qPrintable(MainWindow::runLabel(r)));
+        r.kind = runKindName(RunKind::Benchmark);
+        r.config = R"({"planners": ["lawnmower", "belief-lookahead"], "episodes": 20})";
+        QVERIFY2(MainWindow::runLabel(r).contains("(lawnmower, belief-lookahead) of search3"), qPrintable(MainWindow::runLabel(r)));
+        r.config = "{not json";
+        QVERIFY(MainWindow::runLabel(r).contains("of search3"));  // a damaged config: the label without it
     }
 };
 

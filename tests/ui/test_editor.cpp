@@ -652,6 +652,12 @@ private slots:
         QVERIFY(text.contains("paper DDPG"));
         QVERIFY(text.contains("<h2>Verdict</h2>"));  // the title page says who did better
         QVERIFY(text.contains("did better") || text.contains("Neither"));
+        // The same verdict as the dock's, with its seed-noise interval, and the settings say which
+        // planner it was measured against and on how many episodes.
+        QVERIFY2(text.contains("95 % interval") && text.contains("seed noise"), qPrintable(text.left(4000)));
+        QVERIFY2(text.contains(v->verdictText().toHtmlEscaped()), qPrintable(v->verdictText()));
+        QVERIFY2(text.contains("<tr><td>planner</td><td>" + v->planner() + "</td></tr>"), qPrintable(text.left(4000)));
+        QVERIFY(text.contains(QString("<tr><td>evaluation episodes</td><td>%1</td></tr>").arg(v->result()->ddpg.episodes.size())));
         QVERIFY2(writeReport(tmp_.filePath("seeker.db"), compareRun, tmp_.filePath("r.pdf"), err), qPrintable(err));
         QFile pdf(tmp_.filePath("r.pdf"));
         QVERIFY(pdf.open(QIODevice::ReadOnly));

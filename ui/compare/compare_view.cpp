@@ -301,7 +301,14 @@ QString CompareView::storeResult(const ComparisonResult& r) const {
     Status err;
     auto store = Store::open(databasePath_.toStdString(), Store::Mode::ReadWrite, err);
     int64_t runId = 0;
-    const std::string cfg = nlohmann::json{{"policy", policy_->text().toStdString()}, {"source", "gui"}}.dump();
+    // What the report's settings read: the policy, the planner it was measured against, how many
+    // episodes from which seed.
+    const std::string cfg = nlohmann::json{
+        {"policy", policy_->text().toStdString()},
+        {"planner", r.bench.planner},
+        {"episodes", r.ddpg.episodes.size()},
+        {"seed", r.ddpg.seed},
+        {"source", "gui"}}.dump();
     if (store) err = recordEvaluation(*store, r.scenario, RunKind::Compare, r.ddpg.seed, cfg, {r.ddpg, r.bench}, runId);
     return err ? QString(", stored as run %1").arg(runId) : ", not stored: " + QString::fromStdString(err.error);
 }

@@ -227,8 +227,11 @@ QString verdictParagraph(const RunData& d) {
             .arg(a.medianSteps, 0, 'f', 1)
             .arg(a.hitsPerEpisode, 0, 'f', 2);
     }
+    // The same sentence as the comparison's: the judge, then the per-seed difference with its interval.
     const Verdict v = judge(storedSummary(d, d.planners[0]), storedSummary(d, d.planners[1]));
-    return esc(v.sentence);
+    const std::string noise =
+        seedNoiseClause(d.planners[0], d.stored.find(d.planners[0])->episodes, d.planners[1], d.stored.find(d.planners[1])->episodes);
+    return esc(v.sentence + noise);
 }
 
 // The run's settings as words an operator reads ("training episodes", not "episodes").
