@@ -281,30 +281,35 @@ QImage foundAllCurve(const RunData& d, int w = 620, int h = 300) {
     img.fill(Qt::white);
     QPainter p(&img);
     p.setRenderHint(QPainter::Antialiasing);
-    const QRectF area(70, 30, w - 200, h - 76);
+    // Text in pixels of the image, readable once the image is scaled to the page (the point
+    // size of the screen's font read 5 pt in the PDF).
+    QFont titleFont = p.font();
+    titleFont.setPixelSize(17);
+    p.setFont(titleFont);
+    const QRectF area(70, 34, w - 220, h - 90);
     int T = std::max(1, d.scenario.episode.maxSteps);
     const AxisTicks xs = niceAxis(0, T, 6), ys = niceAxis(0, 100, 5);
     auto map = [&](double x, double y) {
         return QPointF(area.left() + (x - xs.min) / (xs.max - xs.min) * area.width(), area.bottom() - y / 100.0 * area.height());
     };
-    p.drawText(QRect(0, 4, w, 18), Qt::AlignHCenter, "Episodes with every target found, by step");
+    p.drawText(QRect(0, 4, w, 24), Qt::AlignHCenter, "Episodes with every target found, by step");
     QFont small = p.font();
-    small.setPointSizeF(small.pointSizeF() * 0.85);
+    small.setPixelSize(15);
     p.setFont(small);
     for (double v : ys.values) {
         p.setPen(QColor(230, 230, 230));
         p.drawLine(map(xs.min, v), map(xs.max, v));
         p.setPen(Qt::black);
-        p.drawText(QRectF(0, map(0, v).y() - 7, area.left() - 6, 14), Qt::AlignRight | Qt::AlignVCenter,
+        p.drawText(QRectF(0, map(0, v).y() - 10, area.left() - 6, 20), Qt::AlignRight | Qt::AlignVCenter,
                    QString::fromStdString(tickLabel(v, ys.step)));
     }
     for (double v : xs.values)
-        p.drawText(QRectF(map(v, 0).x() - 30, area.bottom() + 3, 60, 14), Qt::AlignHCenter, QString::fromStdString(tickLabel(v, xs.step)));
-    p.drawText(QRectF(area.left(), area.bottom() + 18, area.width(), 16), Qt::AlignHCenter, "step");
+        p.drawText(QRectF(map(v, 0).x() - 30, area.bottom() + 4, 60, 20), Qt::AlignHCenter, QString::fromStdString(tickLabel(v, xs.step)));
+    p.drawText(QRectF(area.left(), area.bottom() + 26, area.width(), 20), Qt::AlignHCenter, "step");
     p.save();
     p.translate(14, area.center().y());
     p.rotate(-90);
-    p.drawText(QRectF(-area.height() / 2, -8, area.height(), 16), Qt::AlignHCenter, "all found (%)");
+    p.drawText(QRectF(-area.height() / 2, -10, area.height(), 20), Qt::AlignHCenter, "all found (%)");
     p.restore();
     int k = 0;
     for (const auto& planner : d.planners) {
@@ -320,7 +325,7 @@ QImage foundAllCurve(const RunData& d, int w = 620, int h = 300) {
         const QColor col = qcolor(palette::paths[k % 4]);  // as the flights are drawn
         p.setPen(QPen(col, 2));
         p.drawPath(path);
-        p.drawText(QRectF(area.right() + 10, area.top() + 18 * k, 120, 16), Qt::AlignLeft, QString::fromStdString(planner));
+        p.drawText(QRectF(area.right() + 10, area.top() + 22 * k, 140, 20), Qt::AlignLeft, QString::fromStdString(planner));
         ++k;
     }
     return img;
@@ -353,7 +358,8 @@ QString kindInWords(const std::string& kind) {
     return w;
 }
 
-// Each section starts a page, so no heading is left at the foot of one.
+// The training curves start a page, so no heading is left at the foot of one; the results follow
+// the verdict on the title page, the settings the flights.
 const char* kNewPage = " style=\"page-break-before: always\"";
 
 QString titlePage(const RunData& d, const std::function<QString(const QString&, int)>& img) {
@@ -373,7 +379,8 @@ QString titlePage(const RunData& d, const std::function<QString(const QString&, 
 
 QString resultsSection(const RunData& d, const Table& table, const std::function<QString(const QString&, int)>& img) {
     if (table.rows.empty()) return {};
-    QString h = QString("<h2%1>Results</h2><table><tr>").arg(kNewPage);
+    // On the title page after the verdict (it left page 1 two-thirds blank on a page of its own).
+    QString h = "<h2>Results</h2><table><tr>";
     for (const auto& c : table.header) h += "<th>" + esc(c) + "</th>";
     h += "</tr>";
     for (const auto& r : table.rows) {
@@ -418,7 +425,8 @@ QString seedsSection(const RunData& d) {
 }
 
 QString settingsSection(const RunData& d) {
-    QString h = QString("<h2%1>Settings</h2><table><tr><th>setting</th><th>value</th></tr>").arg(kNewPage);
+    // After the flights' picture (a page of its own otherwise, with one line of text).
+    QString h = "<h2>Settings</h2><table><tr><th>setting</th><th>value</th></tr>";
     for (const auto& [k, v] : settingsInWords(d)) h += "<tr><td>" + esc(k) + "</td><td>" + esc(v) + "</td></tr>";
     return h + "</table>";
 }
