@@ -80,7 +80,8 @@ struct GeneralistTrainer::Collector {
             m.seed = rng.below(kFirstEvaluationMissionSeed);  // training seeds only
             m.targets = t.cfg_.minTargets + int(rng.below(uint64_t(t.cfg_.maxTargets - t.cfg_.minTargets + 1)));
             m.worldSize = t.cfg_.worldSize;
-            m.family = trainingFamily(t.cfg_.family, rng.below(2));
+            // Drawn only for the mixed family: a classic run draws its missions as round 2's did.
+            m.family = trainingFamily(t.cfg_.family, t.cfg_.family == GeneralistFamily::Mixed ? rng.below(2) : 0);
             if (auto s = generateMission(m)) {
                 env = std::make_unique<Environment>(*s);
                 if (t.liveEpisodes_) mission = std::make_shared<const Scenario>(*s);
