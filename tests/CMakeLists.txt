@@ -64,6 +64,10 @@ set_tests_properties(sweep.slurm PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 # The headless CLI links neither Qt Widgets nor Qt Charts (a cluster node needs no desktop).
 add_test(NAME cli.headless COMMAND sh -c "! ldd \"$1\" | grep -E 'libQt6(Widgets|Charts)' && ldd \"$1\" | grep -q libQt6Gui" headless $<TARGET_FILE:seeker-cli>)
 add_test(NAME cli.seeker_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:seeker-cli> ${PROJECT_SOURCE_DIR})
+# The exported QGroundControl plans read independently: waypoints inside the inclusion fence,
+# outside every exclusion (issue 29).
+add_test(NAME geo.qgc_reading COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/geo/test_qgc_reading.py $<TARGET_FILE:seeker-cli>
+         ${PROJECT_SOURCE_DIR})
 
 add_executable(seeker_agent_tests
     engine/test_util.cpp
