@@ -1,5 +1,5 @@
-#include "run_time.h"
 #include "main_window.h"
+#include "run_time.h"
 
 #include <QActionGroup>
 #include <QApplication>

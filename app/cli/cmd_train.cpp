@@ -6,6 +6,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "core/format.h"
 #include "agent/session.h"
 #include "cli/args.h"
 #include "cli/commands.h"
@@ -42,18 +43,7 @@ void onInterrupt(int) {
     gInterrupted = true;
 }
 
-std::string duration(double s) {
-    if (!(s >= 0) || s > 1e7) return "?";
-    std::ostringstream os;
-    const long t = long(s + 0.5);
-    if (t >= 3600)
-        os << t / 3600 << "h" << std::setw(2) << std::setfill('0') << (t % 3600) / 60 << "m";
-    else if (t >= 60)
-        os << t / 60 << "m" << std::setw(2) << std::setfill('0') << t % 60 << "s";
-    else
-        os << t << "s";
-    return os.str();
-}
+std::string duration(double s) { return durationText(s); }
 
 }  // namespace
 

@@ -116,9 +116,11 @@ std::optional<PlannerChoice> recommendedPlanner(const Scenario& s, Status& error
 std::unique_ptr<Policy> makeAnyPlanner(const std::string& name, const Environment& env, Status& error, const std::string& generalistFile) {
     if (isLearnedPlanner(name)) return makeLearnedPlanner(name, env, generalistFile, error);
     auto p = makePlanner(name, env);
-    if (!p)
-        error = Status::failure("unknown planner '" + name + "' (available: " + plannerNameList() + ", generalist, generalist-lookahead)",
-                                ErrorKind::BadInput);
+    if (!p) {
+        std::string learned;
+        for (const std::string& n : learnedPlannerNames()) learned += ", " + n;
+        error = Status::failure("unknown planner '" + name + "' (available: " + plannerNameList() + learned + ")", ErrorKind::BadInput);
+    }
     return p;
 }
 

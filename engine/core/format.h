@@ -18,4 +18,19 @@ inline std::string fmtNumber(double v) {
     return buf;
 }
 
+// A duration for progress lines and ETAs: "42s", "3m07s", "1h05m"; "?" when unknown (negative,
+// not finite or over a hundred days). The pre-flight checks word theirs for a plan's reader.
+inline std::string durationText(double seconds) {
+    if (!(seconds >= 0) || seconds > 1e7) return "?";
+    const long t = long(seconds + 0.5);
+    char buf[32];
+    if (t >= 3600)
+        std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t % 3600) / 60);
+    else if (t >= 60)
+        std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+    else
+        std::snprintf(buf, sizeof buf, "%lds", t);
+    return buf;
+}
+
 }  // namespace seeker

@@ -1,4 +1,5 @@
 #include "compare/benchmark_view.h"
+#include "core/format.h"
 
 #include <QComboBox>
 #include <QElapsedTimer>
@@ -60,11 +61,7 @@ BenchmarkOutcome flyBenchmark(Scenario s, std::vector<std::string> names, uint64
     return o;
 }
 
-QString timeLeft(double seconds) {
-    if (!(seconds >= 0) || !std::isfinite(seconds)) return "?";
-    if (seconds < 60) return QString("%1 s").arg(std::ceil(seconds));
-    return QString("%1 min").arg(std::ceil(seconds / 60));
-}
+QString timeLeft(double seconds) { return QString::fromStdString(durationText(seconds)); }
 
 }  // namespace
 

@@ -1,5 +1,5 @@
-#include "run_time.h"
 #include "report/report.h"
+#include "run_time.h"
 
 #include <QBuffer>
 #include <QDateTime>

@@ -1,5 +1,6 @@
-#include "run_time.h"
 #include "training/training_panel.h"
+#include "core/format.h"
+#include "run_time.h"
 
 #include "label_lines.h"
 
@@ -48,13 +49,7 @@ Q_LOGGING_CATEGORY(lcLatency, "seeker.ui.latency", QtWarningMsg)
 namespace seeker::ui {
 
 namespace {
-QString duration(double s) {
-    if (!(s >= 0) || s > 1e7) return "?";
-    const long t = long(s + 0.5);
-    if (t >= 3600) return QString("%1h%2m").arg(t / 3600).arg((t % 3600) / 60, 2, 10, QChar('0'));
-    if (t >= 60) return QString("%1m%2s").arg(t / 60).arg(t % 60, 2, 10, QChar('0'));
-    return QString("%1s").arg(t);
-}
+QString duration(double s) { return QString::fromStdString(durationText(s)); }
 }  // namespace
 
 TrainingPanel::TrainingPanel(ScenarioDocument* doc, QString databasePath, QWidget* parent)
