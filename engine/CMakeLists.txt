@@ -36,12 +36,14 @@ add_library(seeker_engine STATIC
     oracle/oracle.cpp
     oracle/dijkstra_planner.cpp
     oracle/time_optimal.cpp
+    oracle/team_bound.cpp
     planners/endurance_guard.cpp
     planners/belief_lookahead.cpp
     planners/flight.cpp
     planners/pursuit.cpp
     planners/search_planners.cpp
     planners/target_particles.cpp
+    planners/team_planners.cpp
     eval/evaluate.cpp
     eval/benchmark.cpp
     eval/compare.cpp

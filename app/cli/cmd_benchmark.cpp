@@ -6,6 +6,7 @@
 #include <QGuiApplication>
 
 #include <iostream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <unistd.h>
@@ -52,6 +53,15 @@ high and median steps lower than every other. --json adds each row's curves: fou
   --plot FILE       per planner, P(all found by t) (solid) and POS(t) (dashed), as SVG or PNG by the name's ending
                     (one file per scenario: with several scenarios, FILE-NAME.svg or .png)
   --db, --no-store  where the runs are recorded (one run per scenario, kind "benchmark")
+
+A team mission (a scenario with "uavs") is flown by the team planners (default lawnmower,
+expanding-square, belief-greedy, belief-lookahead; also random, generalist and
+generalist-lookahead, each UAV on its own observation): the lawnmower and expanding square on a
+partition of the area, the belief planners with sequential allocation. Its table adds the
+episodes without a separation hit (two UAVs closer than their body radii plus 0.5), the speed-up
+over the first UAV alone (the same planner, the same seeds) and the median ratio to the team
+lower bound (exact over assignments of targets to UAVs up to 8 targets on the oracle's fine
+grid, else a straight-line relaxation; the table says how many seeds were exact).
 )";
 
 std::vector<std::string> splitList(const std::string& s) {
@@ -81,7 +91,47 @@ constexpr Column kColumns[] = {{"found-all", 10}, {"success", 9}, {"median", 8},
 
 void cellOut(std::ostream& os, const std::string& text, int width) { os << ' ' << std::right << std::setw(width - 1) << text; }
 
+constexpr Column kTeamColumns[] = {{"found-all", 10}, {"success", 9}, {"median", 8}, {"p90", 8},     {"path", 8}, {"hits", 8},
+                                   {"no sep.", 9},    {"x solo", 8},  {"/bound", 8}, {"ms/step", 9}, {"lost", 6}};
+
+void printTeamBenchmark(std::ostream& os, const BenchmarkTable& t) {
+    os << "scenario " << t.scenario << ", a team of " << t.uavs << " UAVs, " << t.episodes << " seeds from " << t.seed << ", T = " << t.maxSteps
+       << "\n";
+    os << "  " << std::left << std::setw(23) << "planner";
+    for (const Column& c : kTeamColumns) cellOut(os, c.title, c.width);
+    os << "\n";
+    for (size_t k = 0; k < t.rows.size(); ++k) {
+        const PlannerSummary& r = t.rows[k];
+        os << "  " << std::left << std::setw(23) << (r.planner + (int(k) == t.best ? " *" : ""));
+        const std::string cells[] = {num(r.foundAllPercent, 1),
+                                     num(r.successPercent, 1),
+                                     num(r.medianSteps, 1),
+                                     num(r.p90Steps, 1),
+                                     num(r.meanPath, 1),
+                                     num(r.hitsPerEpisode, 2),
+                                     num(r.separationFreePercent, 1),
+                                     num(r.speedUp, 2),
+                                     num(r.medianRatioToBound, 2),
+                                     num(r.decisionMsPerStep, 3),
+                                     num(r.lostPercent, 1)};
+        for (size_t c = 0; c < std::size(kTeamColumns); ++c) cellOut(os, cells[c], kTeamColumns[c].width);
+        os << "\n";
+    }
+    std::vector<double> bounds;
+    for (int b : t.teamBound)
+        if (b >= 0) bounds.push_back(b);
+    std::sort(bounds.begin(), bounds.end());
+    if (!bounds.empty())
+        os << "  team lower bound: median " << num(bounds[bounds.size() / 2], 1) << " steps, exact on " << t.exactBounds << " of "
+           << t.teamBound.size() << " seeds (the rest: every target's straight-line reach by its nearest UAV)\n";
+    os << "  (path: every UAV's, summed; no sep.: % of episodes without a separation hit; x solo: the first UAV alone's median steps over the "
+          "team's)\n";
+    if (t.best < 0) os << "  (no planner found every target on any seed: none is the best)\n";
+    os << "  (* the best team planner; wall time " << num(t.wallSeconds, 1) << " s)\n";
+}
+
 void printBenchmark(std::ostream& os, const BenchmarkTable& t) {
+    if (t.uavs > 1) return printTeamBenchmark(os, t);
     os << "scenario " << t.scenario << ", " << t.episodes << " seeds from " << t.seed << ", T = " << t.maxSteps << "\n";
     os << "  " << std::left << std::setw(23) << "planner";
     for (const Column& c : kColumns) cellOut(os, c.title, c.width);
@@ -137,6 +187,7 @@ bool writePlot(const BenchmarkTable& t, const Scenario& s, const std::string& ou
 }
 
 nlohmann::ordered_json tableJson(const BenchmarkTable& t, const Scenario& s, uint64_t seed, long long episodes) {
+    const bool team = t.uavs > 1;
     nlohmann::ordered_json j = {{"scenario", s.name},
                                 {"scenario_hash", scenarioHash(s)},
                                 {"seed", seed},
@@ -145,22 +196,57 @@ nlohmann::ordered_json tableJson(const BenchmarkTable& t, const Scenario& s, uin
                                 {"wall_seconds", t.wallSeconds},
                                 {"rows", nlohmann::ordered_json::array()}};
     for (size_t k = 0; k < t.rows.size(); ++k) {
-        nlohmann::ordered_json row = plannerSummaryJson(t.rows[k], int(k) == t.best);
+        nlohmann::ordered_json row = plannerSummaryJson(t.rows[k], int(k) == t.best, team);
         row["found_all_curve"] = foundAllCurve(t.rows[k], t.maxSteps);
         row["pos_curve"] = posCurve(t.rows[k], t.maxSteps);
         j["rows"].push_back(std::move(row));
     }
+    if (team) {
+        j["uavs"] = t.uavs;
+        j["team_bound"] = t.teamBound;
+        j["exact_bounds"] = t.exactBounds;
+    }
     return j;
 }
 
-void printCsvRows(const BenchmarkTable& t, const Scenario& s) {
+// team: the team columns on every row (when any scenario of the run is a team mission).
+void printCsvRows(const BenchmarkTable& t, const Scenario& s, bool team) {
     for (size_t k = 0; k < t.rows.size(); ++k) {
-        const auto j = plannerSummaryJson(t.rows[k], int(k) == t.best);
+        const auto j = plannerSummaryJson(t.rows[k], int(k) == t.best, team);
         std::cout << s.name;
         for (auto it = j.begin(); it != j.end(); ++it)
             std::cout << "," << (it.value().is_string() ? it.value().get<std::string>() : it.value().dump());
         std::cout << "\n";
     }
+}
+
+// A team mission's table: the team planners, the same planners flown by the first UAV alone on
+// the same seeds (the speed-up), and the team lower bound on every seed.
+BenchmarkTable teamBenchmark(const Scenario& s, Environment& env, const std::vector<std::string>& names, const std::string& generalist,
+                             const EvalConfig& cfg, const BenchmarkProgress& progress) {
+    std::vector<std::unique_ptr<TeamPolicy>> teams;
+    std::vector<TeamPolicy*> flying;
+    for (const auto& n : names) {
+        Status why;
+        teams.push_back(makeAnyTeamPlanner(n, env, why, generalist));  // each was made on the probe
+        flying.push_back(teams.back().get());
+    }
+    BenchmarkTable t = runTeamBenchmark(s, env, flying, cfg, {}, progress);
+    const Scenario solo = s.memberView(0);
+    Environment soloEnv(solo);
+    std::vector<std::unique_ptr<Policy>> alone;
+    std::vector<Policy*> soloFlying;
+    for (const auto& n : names) {
+        Status why;
+        if (auto p = makeAnyPlanner(n, soloEnv, why, generalist)) alone.push_back(std::move(p)), soloFlying.push_back(alone.back().get());
+    }
+    const BenchmarkTable one = runBenchmark(solo, soloEnv, soloFlying, cfg, {}, [&](const std::string& planner, int done, int total) {
+        if (progress) progress(planner + " (UAV 1 alone)", done, total);
+    });
+    addSpeedUps(t, one);
+    if (progress) progress("team lower bound", 0, cfg.episodes);
+    addTeamBounds(t, s);
+    return t;
 }
 
 }  // namespace
@@ -198,8 +284,11 @@ int cmdBenchmark(const Argv& a) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
         gui = std::make_unique<QGuiApplication>(qargc, qargv);
     }
-    const std::vector<std::string> names =
+    const std::vector<std::string> soloNames =
         splitList(args.value("--planners").value_or("oracle,dijkstra,lawnmower,expanding-square,belief-greedy,random"));
+    const std::vector<std::string> teamNames =
+        splitList(args.value("--planners").value_or("lawnmower,expanding-square,belief-greedy,belief-lookahead"));
+    const std::vector<std::string>& names = soloNames;
     if (names.empty()) return usageError("benchmark", "--planners is empty");
     // Before anything runs: a planner listed twice would fly twice and then fail to be stored.
     for (size_t i = 0; i < names.size(); ++i)
@@ -213,8 +302,18 @@ int cmdBenchmark(const Argv& a) {
         scenarios.push_back(*loaded.value);
     }
     const std::string generalist = args.value("--generalist").value_or("");
-    {
-        Environment probe(scenarios.front());
+    for (const Scenario& sc : scenarios) {
+        Environment probe(sc);
+        if (sc.teamSize() > 1) {
+            if (args.has("--policy"))
+                return usageError("benchmark", sc.name + " is a team mission: a team flies generalist files (--generalist FILE), not --policy");
+            for (const auto& n : teamNames) {
+                Status why;
+                if (!makeAnyTeamPlanner(n, probe, why, generalist))
+                    return isLearnedPlanner(n) ? fail("benchmark", why.error) : usageError("benchmark", sc.name + ": " + why.error);
+            }
+            continue;
+        }
         for (const auto& n : names) {
             Status why;
             if (!makeAnyPlanner(n, probe, why, generalist)) {
@@ -229,9 +328,11 @@ int cmdBenchmark(const Argv& a) {
     const bool tty = ::isatty(2);
     int status = kExitOk;
     nlohmann::ordered_json all = nlohmann::ordered_json::array();
+    const bool anyTeam = std::any_of(scenarios.begin(), scenarios.end(), [](const Scenario& sc) { return sc.teamSize() > 1; });
     if (args.has("--csv"))
         std::cout << "scenario,planner,perfect_knowledge,best,episodes,found_all_percent,success_percent,median_steps,p90_steps,mean_path,"
-                     "hits_per_episode,first_sighting_median,median_ratio_to_oracle,decision_ms_per_step\n";
+                     "hits_per_episode,first_sighting_median,median_ratio_to_oracle,decision_ms_per_step,discounted_score,lost_percent"
+                  << (anyTeam ? ",separation_free_percent,speed_up,median_ratio_to_bound" : "") << "\n";
     std::set<std::string> plotLabels;
     for (size_t si = 0; si < scenarios.size(); ++si) {
         const Scenario& s = scenarios[si];
@@ -239,12 +340,18 @@ int cmdBenchmark(const Argv& a) {
         EvalConfig cfg;
         cfg.episodes = int(episodes);
         cfg.seed = seed;
+        auto progress = [&](const std::string& planner, int done, int total) {
+            if (tty) std::cerr << "\r" << s.name << ": " << planner << " " << done << "/" << total << "\033[K" << std::flush;
+        };
+        std::optional<BenchmarkTable> teamTable;
+        if (s.teamSize() > 1) teamTable = teamBenchmark(s, env, teamNames, generalist, cfg, progress);
         std::vector<std::unique_ptr<Policy>> policies;
         for (const auto& n : names) {
+            if (teamTable) break;
             Status why;
             policies.push_back(makeAnyPlanner(n, env, why, generalist));  // each was made on the probe above
         }
-        if (auto pf = args.value("--policy")) {
+        if (auto pf = args.value("--policy"); pf && !teamTable) {
             Status opened;
             auto p = plannerFor("", *pf, env, opened);
             if (!p) {
@@ -254,15 +361,14 @@ int cmdBenchmark(const Argv& a) {
         }
         std::vector<Policy*> flying;
         for (auto& p : policies) flying.push_back(p.get());
-        BenchmarkTable t = runBenchmark(s, env, flying, cfg, {}, [&](const std::string& planner, int done, int total) {
-            if (tty) std::cerr << "\r" << s.name << ": " << planner << " " << done << "/" << total << "\033[K" << std::flush;
-        });
+        BenchmarkTable t = teamTable ? std::move(*teamTable) : runBenchmark(s, env, flying, cfg, {}, progress);
         if (tty) std::cerr << "\r\033[K";
         for (Policy* p : flying)
             if (const std::string n = p->notice(); !n.empty()) std::cerr << "seeker-cli benchmark: note: " << s.name << ": " << n << "\n";
         if (store) {
             int64_t runId = 0;
-            nlohmann::ordered_json config = {{"planners", names}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[si]}};
+            nlohmann::ordered_json config = {
+                {"planners", s.teamSize() > 1 ? teamNames : names}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[si]}};
             if (Status st = recordEvaluation(*store, s, RunKind::Benchmark, seed, config.dump(), t.results, runId); !st) {
                 std::cerr << "seeker-cli benchmark: error: results not fully stored: " << st.error << "\n";
                 status = kExitFailure;
@@ -274,7 +380,7 @@ int cmdBenchmark(const Argv& a) {
         if (args.has("--json"))
             all.push_back(tableJson(t, s, seed, episodes));
         else if (args.has("--csv"))
-            printCsvRows(t, s);
+            printCsvRows(t, s, anyTeam);
         else
             printBenchmark(std::cout, t), std::cout << "\n";
     }

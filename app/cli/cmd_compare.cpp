@@ -67,6 +67,7 @@ int cmdCompare(const Argv& a) {
     auto loaded = loadScenarioFile(args.positional()[0]);
     if (reportFailure(loaded)) return kExitFailure;
     const Scenario& s = *loaded.value;
+    if (refusesTeam("compare", s)) return kExitFailure;
     Environment env(s);
     const std::string plannerName = args.value("--planner").value_or("dijkstra");
     auto bench = makePlanner(plannerName, env);

@@ -43,6 +43,7 @@ int cmdDemo(const Argv& a) {
     const std::string out = args.value("--output").value_or("out/demo-env1.svg");
     auto r = loadScenarioFile(file);
     if (reportFailure(r)) return kExitFailure;
+    if (refusesTeam("demo", *r.value)) return kExitFailure;
     Environment env(*r.value);
     auto policyPtr = makePlanner(policyName, env);
     Policy& policy = *policyPtr;

@@ -42,10 +42,69 @@ Planners: the benchmark's (lawnmower, expanding-square, belief-greedy, belief-lo
 generalist-lookahead, ...), or a trained policy with --policy. Without either: the best planner
 measured for the mission's scale (the highest found-all, then the fewest steps, on the shipped
 maps of that scale), said with its figures.
+
+A team mission (a scenario with "uavs") is flown by a team planner (default belief-lookahead with
+sequential allocation) and written as one file per vehicle: FILE with -uav1, -uav2, ... before its
+extension, each with its own take-off, waypoints and return; the checks add every pair of UAVs
+kept their separation apart at every step, and a team that fails any check writes no file.
 )";
 
 void printChecks(std::ostream& o, const Preflight& checks) {
     for (const auto& i : checks.items) o << "  " << (i.passed ? "ok    " : "FAILED") << "  " << i.text << "\n";
+}
+
+}  // namespace
+
+namespace {
+
+// FILE.plan -> FILE-uav2.plan.
+std::string vehicleFile(const std::string& out, int k) {
+    const size_t slash = out.find_last_of('/');
+    const size_t dot = out.rfind('.');
+    const bool ext = dot != std::string::npos && (slash == std::string::npos || dot > slash + 1);
+    const std::string tag = "-uav" + std::to_string(k + 1);
+    return ext ? out.substr(0, dot) + tag + out.substr(dot) : out + tag;
+}
+
+// A team's export: every vehicle's plan, all checked before any is written.
+int exportTeam(const Args& args, const Scenario& s, const GeoTransform& transform, FlightFormat format, const FlightOptions& options, uint64_t seed,
+               const std::string& out) {
+    if (args.has("--policy"))
+        return usageError("export", s.name + " is a team mission: give --planner NAME (a team flies generalist files as generalist)");
+    Environment env(s);
+    Status opened;
+    const std::string name = args.value("--planner").value_or("belief-lookahead");
+    auto team = makeAnyTeamPlanner(name, env, opened);
+    if (!team) return fail("export", opened.error);
+    const std::vector<FlownEpisode> flights = flyTeamEpisode(env, *team, seed);
+    const PreflightItem apart = teamSeparationCheck(s, transform, flights);
+    std::vector<Preflight> checks;
+    int failures = apart.passed ? 0 : 1;
+    for (int k = 0; k < s.teamSize(); ++k) {
+        checks.push_back(preflightChecks(s.memberView(k), transform, flights[size_t(k)], options));
+        checks.back().items.push_back(apart);
+        failures += checks.back().failures() - (apart.passed ? 0 : 1);
+        if (Status st = checkOutputWritable(vehicleFile(out, k)); !st) return fail("export", vehicleFile(out, k), ": ", st.error);
+    }
+    if (failures > 0 && !args.has("--force")) {
+        std::cerr << "seeker-cli export: error: " << failures << " pre-flight check" << (failures > 1 ? "s" : "")
+                  << " failed; no vehicle's plan written:\n";
+        for (int k = 0; k < s.teamSize(); ++k) std::cerr << "UAV " << k + 1 << ":\n", printChecks(std::cerr, checks[size_t(k)]);
+        std::cerr << "(another planner or --seed may pass them; --force writes the plans anyway, their descriptions saying what failed)\n";
+        return kExitFailure;
+    }
+    for (int k = 0; k < s.teamSize(); ++k) {
+        const std::string file = vehicleFile(out, k);
+        if (Status st = writeFileAtomic(file, exportFlight(s.memberView(k), transform, flights[size_t(k)], format, options)); !st)
+            return fail("export", file, ": ", st.error);
+        std::cout << "wrote " << file << ": " << flightFormatName(format) << ", UAV " << k + 1 << " of " << s.teamSize() << ", "
+                  << flights[size_t(k)].path.size() - 1 << " steps\n";
+    }
+    const FlownEpisode& e = flights.front();
+    std::cout << e.visited << " of " << e.targets << " targets found by the team in simulation (seed " << seed << ", " << team->name() << ")\n"
+              << "pre-flight checks " << (failures == 0 ? "passed" : "FAILED (written with --force)") << ":\n";
+    for (int k = 0; k < s.teamSize(); ++k) std::cout << "UAV " << k + 1 << ":\n", printChecks(std::cout, checks[size_t(k)]);
+    return kExitOk;
 }
 
 }  // namespace
@@ -88,7 +147,7 @@ int cmdExport(const Argv& a) {
         return kExitFailure;
     }
     const std::string out = *args.value("--output");
-    if (Status st = checkOutputWritable(out); !st) {
+    if (Status st = s.teamSize() > 1 ? Status{} : checkOutputWritable(out); !st) {
         return fail("export", out, ": ", st.error);
     }
     Status placed;
@@ -96,6 +155,7 @@ int cmdExport(const Argv& a) {
     if (!transform) {
         return fail("export", placed.error);
     }
+    if (s.teamSize() > 1) return exportTeam(args, s, *transform, *format, options, seed, out);
     Environment env(s);
     Status opened;
     std::string plannerName = args.value("--planner").value_or("");

@@ -29,14 +29,16 @@ const char* kScenarioHelp = R"(Usage: seeker-cli scenario SUBCOMMAND ...
                                    observation layout, content hash)
   generate --level N --seed S -o FILE [--targets H] [--name NAME] [--detection MODE]
            [--steps T] [--base FILE] [--clutter-prior] [--clutter-per-area]
-           [--endurance E] [--return none|launch]
+           [--endurance E] [--return none|launch] [--uavs N]
                                    make a map of clutter level N (1-4) and save it: the model's
                                    defaults for everything else, or those of the --base scenario
                                    (its obstacles replaced); --clutter-prior lets obstacles fall
                                    in the targets' prior area (draws are made in its free space);
                                    --clutter-per-area keeps the level's density on a larger world
                                    (its obstacle count is for 55 x 55); --endurance and --return
-                                   set uav.endurance (world units) and uav.return (SCALE.md)
+                                   set uav.endurance (world units) and uav.return (SCALE.md);
+                                   --uavs N (1-8) makes it a team flying from the one launch area
+                                   (with --mission too)
   needs-search FILE [--train-seeds N] [--test-seeds N] [--horizon H] [--json]
                                    does the mission need search? The best of a family of blind
                                    paths (chosen on training seeds) against lawnmower,
@@ -82,6 +84,25 @@ std::string recommendation(const Scenario& s) {
     Status why;
     const auto c = recommendedPlanner(s, why);
     return c ? c->why() : "none recommended: " + why.error;
+}
+
+std::string enduranceText(const UavConfig& u) {
+    return (std::isfinite(u.endurance) ? fmtNum(u.endurance) + " units of path" : std::string("unlimited")) +
+           (u.mustReturn() ? ", return to launch required" : ", no return required");
+}
+
+// "UAV:" for one; for a team its size, then each UAV's start, step, body and endurance.
+std::string uavLines(const Scenario& s, const World& world) {
+    auto start = [&](const UavConfig& u) {
+        return u.startArea ? describeArea(*u.startArea) + " (free area " + fmtNum(freeArea(world, *u.startArea, u.bodyRadius)) + " unit^2)"
+                           : "(" + fmtNum(u.start.x()) + ", " + fmtNum(u.start.y()) + ")";
+    };
+    auto line = [&](const UavConfig& u) { return "start " + start(u) + ", L = " + fmtNum(u.maxStep) + ", body radius " + fmtNum(u.bodyRadius); };
+    if (s.teamSize() == 1) return "UAV:          " + line(s.uav) + "\n";
+    std::string out = "UAVs:         a team of " + std::to_string(s.teamSize()) + ", moving at once, sightings shared\n";
+    for (int k = 0; k < s.teamSize(); ++k)
+        out += "  UAV " + std::to_string(k + 1) + ":       " + line(s.uavAt(k)) + "; endurance " + enduranceText(s.uavAt(k)) + "\n";
+    return out;
 }
 
 int info(const Argv& a) {
@@ -154,20 +175,18 @@ int info(const Argv& a) {
                       ? describeArea(s.goal.area) + ", free area " + fmtNum(freeArea(world, s.goal.area, s.targets.route.clearance)) + " unit^2"
                       : "N((" + fmtNum(s.goal.mean.x()) + ", " + fmtNum(s.goal.mean.y()) + "), " + fmtNum(s.goal.sigma) + "^2)")
               << ", motion " << (s.targets.motion.mode == MotionMode::Roam ? "roam" : "goal") << "\n"
-              << "UAV:          start "
-              << (s.uav.startArea
-                      ? describeArea(*s.uav.startArea) + " (free area " + fmtNum(freeArea(world, *s.uav.startArea, s.uav.bodyRadius)) + " unit^2)"
-                      : "(" + fmtNum(s.uav.start.x()) + ", " + fmtNum(s.uav.start.y()) + ")")
-              << ", L = " << s.uav.maxStep << ", body radius " << s.uav.bodyRadius << "\n"
-              << "detection:    occlusion " << det.occlusionText() << ", " << det.detectionText() << "\n"
+              << uavLines(s, world) << "detection:    occlusion " << det.occlusionText() << ", " << det.detectionText() << "\n"
               << "targets:      " << s.targets.count << " (alpha " << s.targets.motion.alpha << ", beta " << s.targets.motion.beta << ", speed cap "
               << (std::isinf(s.targets.motion.maxSpeed) ? std::string("none") : fmtNum(s.targets.motion.maxSpeed)) << ")\n"
               << "sensing:      " << det.confidenceText() << "; sweep width W = " << fmtNum(std::round(det.sweepWidth(s.uav.maxStep) * 100) / 100)
               << " per pass of step L\n"
               << "episode:      T = " << s.episode.maxSteps << " steps\n"
-              << "endurance:    " << (std::isfinite(s.uav.endurance) ? fmtNum(s.uav.endurance) + " units of path" : std::string("unlimited"))
-              << (s.uav.mustReturn() ? ", return to launch required" : ", no return required") << "\n"
-              << "planner:      " << recommendation(s) << "\n"
+              << "endurance:    " << enduranceText(s.uav) << (s.teamSize() > 1 ? " (UAV 1)" : "") << "\n"
+              << "planner:      "
+              << (s.teamSize() > 1 ? "a team flies lawnmower and expanding-square on a partition of the area, belief-greedy and belief-lookahead "
+                                     "with sequential allocation (benchmark measures them); UAV 1 alone: "
+                                   : "")
+              << recommendation(s.memberView(0)) << "\n"
               << "observation:  " << env.layout().size() << " values: " << env.layout().signature() << "\n";
     if (s.geo)
         std::cout << "geo:          (0, 0) at " << formatLatLon({s.geo->latitude, s.geo->longitude}) << ", x axis bearing "
@@ -194,7 +213,8 @@ int generate(const Argv& a) {
                      {"--return", "", true},
                      {"--family", "", true},
                      {"--detection", "", true},
-                     {"--steps", "", true}},
+                     {"--steps", "", true},
+                     {"--uavs", "", true}},
                     err))
         return usageError("scenario generate", err);
     if (!args.positional().empty()) return usageError("scenario generate", "unexpected argument '" + args.positional()[0] + "'");
@@ -217,6 +237,8 @@ int generate(const Argv& a) {
     const auto detection = args.value("--detection");
     if (detection && *detection != "deterministic" && *detection != "probabilistic")
         return usageError("scenario generate", "--detection must be deterministic or probabilistic");
+    long long uavs = 1;
+    if (!args.integer("--uavs", uavs, 1, ScenarioLimits::maxUavs, err)) return usageError("scenario generate", err);
     std::optional<Scenario> s;
     Status made;
     if (args.has("--mission")) {
@@ -254,6 +276,8 @@ int generate(const Argv& a) {
     if (args.has("--endurance")) s->uav.endurance = endurance;
     if (returnTo) s->uav.returnTo = *returnTo == "launch" ? ReturnMode::Launch : ReturnMode::None;
     if (auto n = args.value("--name")) s->name = *n;
+    // A team from one launch area: every UAV as the first.
+    s->otherUavs.assign(size_t(uavs - 1), s->uav);
     const std::string out = *args.value("--output");
     if (Status st = saveScenarioFile(out, *s); !st) {
         return fail("scenario generate", st.error);

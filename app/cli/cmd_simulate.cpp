@@ -71,6 +71,7 @@ int cmdSimulate(const Argv& a) {
         return usageError("simulate", "unknown policy '" + policyName + "' (available: random, dijkstra)");
     auto r = loadScenarioFile(args.positional()[0]);
     if (reportFailure(r)) return kExitFailure;
+    if (refusesTeam("simulate", *r.value)) return kExitFailure;
     Environment env(*r.value);
     auto policyPtr = makePlanner(policyName, env);
     Policy& policy = *policyPtr;

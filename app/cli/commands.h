@@ -43,6 +43,9 @@ int scenarioImport(const Argv& args);
 void printTable(std::ostream& os, const std::vector<EvalResult>& results);
 // "dijkstra", "dijkstra-exact", "random", or a trained policy from a checkpoint file.
 std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& policyFile, const Environment& env, Status& error);
+// A command that flies one UAV given a team mission: says so on stderr (true) rather than fly
+// its first UAV alone.
+bool refusesTeam(const std::string& command, const Scenario& s);
 
 // Prints every diagnostic of a failed load on stderr; true when the load failed.
 template <class T> bool reportFailure(const Loaded<T>& loaded) {

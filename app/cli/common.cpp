@@ -96,7 +96,19 @@ void printTable(std::ostream& os, const std::vector<EvalResult>& results) {
     }
 }
 
+std::string teamRefusal(const Scenario& s, const std::string& command) {
+    return s.name + " is a team of " + std::to_string(s.teamSize()) + " UAVs, and " + command +
+           " flies one UAV; benchmark flies a team (its planners, the speed-up over one UAV and the team lower bound)";
+}
+
+bool refusesTeam(const std::string& command, const Scenario& s) {
+    if (s.teamSize() == 1) return false;
+    std::cerr << "seeker-cli " << command << ": error: " << teamRefusal(s, command) << "\n";
+    return true;
+}
+
 std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& policyFile, const Environment& env, Status& error) {
+    if (env.teamSize() > 1) return error = Status::failure(teamRefusal(env.scenario(), "this command"), ErrorKind::BadInput), nullptr;
     if (!policyFile.empty()) return makeTrainedPolicy(policyFile, env, error);
     return makeAnyPlanner(name, env, error);
 }

@@ -97,8 +97,13 @@ std::unique_ptr<GeneralistFile> GeneralistFile::read(const std::string& path, St
     return parse(std::move(bytes), error);
 }
 
-GeneralistPolicy::GeneralistPolicy(SacActor actor, const Environment& env, bool shield)
-    : actor_(std::move(actor)), obs_(UavKnowledge(env), observationOf(actor_)), env_(env), shield_(shield), maxStep_(env.scenario().uav.maxStep) {
+GeneralistPolicy::GeneralistPolicy(SacActor actor, const Environment& env, bool shield, int uav)
+    : actor_(std::move(actor)),
+      obs_(UavKnowledge(env, uav), observationOf(actor_)),
+      env_(env),
+      shield_(shield),
+      uav_(uav),
+      maxStep_(env.memberScenario(uav).uav.maxStep) {
     in_ = torch::empty({1, actor_->enc->inputs()});
 }
 
@@ -111,10 +116,10 @@ Action GeneralistPolicy::act(const std::vector<float>&) {
     const torch::Tensor u = torch::tanh(actor_->forward(in_).first);
     const float* p = u.data_ptr<float>();
     const Action a = actionFromUnit(p[0], p[1], maxStep_);
-    return shield_ ? shieldAction(env_.world(), env_.uav(), a, env_.scenario().uav.bodyRadius) : a;
+    return shield_ ? shieldAction(env_.world(), env_.uav(uav_), a, env_.memberScenario(uav_).uav.bodyRadius) : a;
 }
 
-std::unique_ptr<Policy> makeGeneralistPolicy(const GeneralistFile& f, const Environment& env, Status& error) {
+std::unique_ptr<Policy> makeGeneralistPolicy(const GeneralistFile& f, const Environment& env, Status& error, int uav) {
     if (!env.mission()->belief())
         return error = Status::failure("the generalist needs the belief, and this mission was built without it", ErrorKind::BadInput), nullptr;
     SacActor actor(f.header().config.sac.hidden, f.header().config.observation);  // in range: the file was checked
@@ -123,7 +128,7 @@ std::unique_ptr<Policy> makeGeneralistPolicy(const GeneralistFile& f, const Envi
         return error = Status::failure("the generalist's actor cannot be read: " + why, ErrorKind::Damaged), nullptr;
     actor->eval();
     useSingleThreadedMath();
-    return std::make_unique<GeneralistPolicy>(actor, env);
+    return std::make_unique<GeneralistPolicy>(actor, env, true, uav);
 }
 
 }  // namespace seeker

@@ -52,7 +52,8 @@ class GeneralistPolicy : public Policy {
 public:
     // shield: the actor's moves pass through shieldAction (planners/flight.h), as flown in the
     // product; false flies the bare actor (its figures are reported beside).
-    GeneralistPolicy(SacActor actor, const Environment& env, bool shield = true);
+    // uav: which UAV of a team it flies, on that UAV's own observation (decentralised execution).
+    GeneralistPolicy(SacActor actor, const Environment& env, bool shield = true, int uav = 0);
     std::string name() const override { return "generalist"; }
     Action act(const std::vector<float>& observation) override;
 
@@ -62,9 +63,10 @@ private:
     SearchObservation obs_;
     const Environment& env_;
     bool shield_;
+    int uav_;
     double maxStep_;
     torch::Tensor in_;
 };
-std::unique_ptr<Policy> makeGeneralistPolicy(const GeneralistFile& f, const Environment& env, Status& error);
+std::unique_ptr<Policy> makeGeneralistPolicy(const GeneralistFile& f, const Environment& env, Status& error, int uav = 0);
 
 }  // namespace seeker

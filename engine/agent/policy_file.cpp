@@ -33,25 +33,27 @@ std::unique_ptr<PolicyFile> readPolicyFile(const std::string& path, Status& erro
     return out;
 }
 
-std::unique_ptr<Policy> makePolicy(const PolicyFile& file, const std::string& path, const Environment& env, Status& error) {
+std::unique_ptr<Policy> makePolicy(const PolicyFile& file, const std::string& path, const Environment& env, Status& error, int uav) {
     if (file.kind == PolicyFileKind::Generalist) {
-        auto g = makeGeneralistPolicy(*file.generalist, env, error);
+        auto g = makeGeneralistPolicy(*file.generalist, env, error, uav);
         if (!g) error = error.at(path);
-        return withEndurance(std::move(g), env);
+        return withEndurance(std::move(g), env, uav);
     }
+    if (env.teamSize() > 1)
+        return error = Status::failure(path + ": a policy for one map flies one UAV; a team flies a generalist file", ErrorKind::BadInput), nullptr;
     const LoadedPolicy& p = *file.perMap;
     if (error = policyFits(p, env).at(path); !error) return nullptr;
     return withEndurance(std::make_unique<ActorPolicy>(p.actor, env.scenario().uav.maxStep, p.config.algorithm == Algorithm::Td3 ? "td3" : "ddpg"),
                          env);
 }
 
-std::unique_ptr<Policy> makeGuidedSearch(const PolicyFile& file, const std::string& path, const Environment& env, Status& error) {
+std::unique_ptr<Policy> makeGuidedSearch(const PolicyFile& file, const std::string& path, const Environment& env, Status& error, int uav) {
     if (file.kind != PolicyFileKind::Generalist)
         return error = Status::failure(path + ": a policy for one map cannot guide the search; give a generalist file", ErrorKind::BadInput), nullptr;
-    auto prior = makeGeneralistPolicy(*file.generalist, env, error);
+    auto prior = makeGeneralistPolicy(*file.generalist, env, error, uav);
     if (!prior) return error = error.at(path), nullptr;
-    auto search = std::make_unique<BeliefLookaheadPlanner>(UavKnowledge(env), BeliefLookaheadPlanner::Config{}, std::move(prior));
-    return withEndurance(std::move(search), env);
+    auto search = std::make_unique<BeliefLookaheadPlanner>(UavKnowledge(env, uav), BeliefLookaheadPlanner::Config{}, std::move(prior));
+    return withEndurance(std::move(search), env, uav);
 }
 
 }  // namespace seeker

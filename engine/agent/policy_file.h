@@ -27,9 +27,11 @@ struct PolicyFile {
 std::unique_ptr<PolicyFile> readPolicyFile(const std::string& path, Status& error);
 
 // A Policy flying the file's actor on env; null with "PATH: why" (bad-input) when it cannot fly it.
-std::unique_ptr<Policy> makePolicy(const PolicyFile& file, const std::string& path, const Environment& env, Status& error);
+// uav: the UAV of a team it flies (a generalist only: a per-map policy reads the paper's
+// observation, which is UAV 1's).
+std::unique_ptr<Policy> makePolicy(const PolicyFile& file, const std::string& path, const Environment& env, Status& error, int uav = 0);
 // The look-ahead planner guided by a generalist file's policy ("generalist-lookahead"); null with
 // "PATH: why" for a per-map checkpoint or when it cannot fly env.
-std::unique_ptr<Policy> makeGuidedSearch(const PolicyFile& file, const std::string& path, const Environment& env, Status& error);
+std::unique_ptr<Policy> makeGuidedSearch(const PolicyFile& file, const std::string& path, const Environment& env, Status& error, int uav = 0);
 
 }  // namespace seeker

@@ -9,6 +9,7 @@
 #include "agent/trainer.h"
 #include "core/install_paths.h"
 #include "eval/evaluate.h"
+#include "planners/team_planners.h"
 
 #include <torch/version.h>
 
@@ -92,13 +93,13 @@ bool isLearnedPlanner(const std::string& name) {
     return std::find(n.begin(), n.end(), name) != n.end();
 }
 
-std::unique_ptr<Policy> makeLearnedPlanner(const std::string& name, const Environment& env, const std::string& policyFile, Status& error) {
+std::unique_ptr<Policy> makeLearnedPlanner(const std::string& name, const Environment& env, const std::string& policyFile, Status& error, int uav) {
     if (!isLearnedPlanner(name)) return error = Status::failure("'" + name + "' is not a learned planner", ErrorKind::BadInput), nullptr;
     const std::string path = policyFile.empty() ? shippedGeneralistPolicy() : policyFile;
     auto f = readPolicyFile(path, error);
     if (!f) return nullptr;
-    if (name == "generalist") return makePolicy(*f, path, env, error);
-    return makeGuidedSearch(*f, path, env, error);
+    if (name == "generalist") return makePolicy(*f, path, env, error, uav);
+    return makeGuidedSearch(*f, path, env, error, uav);
 }
 
 std::optional<PlannerChoice> recommendedPlanner(const Scenario& s, Status& error) {
@@ -122,6 +123,32 @@ std::unique_ptr<Policy> makeAnyPlanner(const std::string& name, const Environmen
         error = Status::failure("unknown planner '" + name + "' (available: " + plannerNameList() + learned + ")", ErrorKind::BadInput);
     }
     return p;
+}
+
+std::vector<std::string> teamPlannerNames() {
+    std::vector<std::string> names{"lawnmower", "expanding-square", "belief-greedy", "belief-lookahead", "random"};
+    for (const std::string& n : learnedPlannerNames()) names.push_back(n);
+    return names;
+}
+
+std::unique_ptr<TeamPolicy> makeAnyTeamPlanner(const std::string& name, const Environment& env, Status& error, const std::string& generalistFile) {
+    const auto& names = teamPlannerNames();
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+        std::string list;
+        for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+        const bool perfect = name == "oracle" || name.rfind("dijkstra", 0) == 0;
+        error = Status::failure("'" + name + "' " +
+                                    (perfect ? "knows everything and flies one UAV; a team is measured against its lower bound instead"
+                                             : "is not a planner a team flies") +
+                                    " (a team flies " + list + ")",
+                                ErrorKind::BadInput);
+        return nullptr;
+    }
+    MemberFactory member;
+    if (isLearnedPlanner(name)) member = [&](const Environment& e, int uav) { return makeLearnedPlanner(name, e, generalistFile, error, uav); };
+    auto team = makeTeamPlanner(name, env, member);
+    if (!team && error) error = Status::failure("'" + name + "' needs the belief, and this mission was built without it", ErrorKind::BadInput);
+    return team;
 }
 
 }  // namespace seeker

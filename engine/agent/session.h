@@ -74,7 +74,8 @@ std::unique_ptr<Policy> makeTrainedPolicy(const std::string& path, const Environ
 const std::vector<std::string>& learnedPlannerNames();
 bool isLearnedPlanner(const std::string& name);
 // Null with the reason when the name is not a learned planner or its file cannot fly env.
-std::unique_ptr<Policy> makeLearnedPlanner(const std::string& name, const Environment& env, const std::string& policyFile, Status& error);
+std::unique_ptr<Policy> makeLearnedPlanner(const std::string& name, const Environment& env, const std::string& policyFile, Status& error,
+                                           int uav = 0);
 // The best measured planner for the mission's scale (eval/planner_choice.h) among those this
 // installation can fly (the learned ones need the shipped generalist); nullopt with the reason.
 std::optional<PlannerChoice> recommendedPlanner(const Scenario& s, Status& error);
@@ -82,5 +83,13 @@ std::optional<PlannerChoice> recommendedPlanner(const Scenario& s, Status& error
 // A classical planner or a learned one (flying generalistFile, empty: the shipped generalist);
 // null with the reason.
 std::unique_ptr<Policy> makeAnyPlanner(const std::string& name, const Environment& env, Status& error, const std::string& generalistFile = "");
+// A team's planner of that name (planners/team_planners.h), the learned ones flown per UAV on
+// each UAV's own observation; null with the reason in error. Perfect-knowledge planners fly one
+// UAV: a team is measured against its lower bound (oracle/team_bound.h) instead.
+std::unique_ptr<TeamPolicy> makeAnyTeamPlanner(const std::string& name, const Environment& env, Status& error,
+                                               const std::string& generalistFile = "");
+// The planners a team flies: lawnmower, expanding-square, belief-greedy, belief-lookahead,
+// random, then the learned ones.
+std::vector<std::string> teamPlannerNames();
 
 }  // namespace seeker

@@ -67,21 +67,28 @@ struct StepInfo {
     bool nearBoundary = false;
     bool clampedAtEdge = false;
     std::vector<int> newlyVisited;
-    double distance = 0.0;  // flown this step
+    double distance = 0.0;       // flown this step
+    bool separationHit = false;  // a team: closer to another UAV than their separation during the move
 };
 
 struct StepResult {
     double reward = 0.0;
     RewardTerms terms;
-    bool terminated = false;  // every target visited (and, with uav.return, the UAV home)
-    bool truncated = false;   // time limit T reached, or the endurance flown
-    StepInfo info;
+    bool terminated = false;       // every target visited (and, with uav.return, the UAV home)
+    bool truncated = false;        // time limit T reached, or the endurance flown
+    StepInfo info;                 // UAV 1's move (newlyVisited: the team's)
+    std::vector<StepInfo> others;  // a team: UAVs 2..N's moves; empty for a team of one
 };
 
 // Where the UAV takes off in episode `seed`: uav.start, or a free point of uav.start's area
 // drawn from the seed's own stream (what Environment::reset does; the editor shows the preview
 // episode's, never the area's reference point, which may lie in an obstacle).
 Vec2 uavStartFor(const Scenario& s, const World& world, uint64_t seed);
+// Every UAV's take-off point in episode `seed` (UAV 1's is uavStartFor's): a UAV drawing from an
+// area draws from its own stream until it stands its separation clear of the UAVs before it.
+std::vector<Vec2> teamStartsFor(const Scenario& s, const World& world, uint64_t seed);
+// The least distance between two UAVs moving at once in straight lines from a0 to a1 and b0 to b1.
+double closestApproach(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b1);
 
 // One episode of a mission (MuJoCo's mjData beside the mission's mjModel): reset(seed) and
 // step(action). Copying an environment copies the episode and shares the mission.
@@ -100,14 +107,18 @@ public:
     const ObservationLayout& layout() const { return layout_; }
 
     void reset(uint64_t seed);
-    StepResult step(const Action& a);
+    StepResult step(const Action& a);  // a team of one; a team's other UAVs hold still
+    // A team's step: one action per UAV, all moving at once (SCALE.md, "Teams"). Missing actions
+    // hold still.
+    StepResult step(const std::vector<Action>& actions);
     const std::vector<float>& observation() const { return obs_; }
 
     // State, for recording and drawing.
     int t() const { return t_; }
     uint64_t seed() const { return seed_; }
-    const Vec2& uav() const { return uav_; }
-    const Vec2& uavStart() const { return uavStart_; }  // this episode's start (drawn from an area or fixed)
+    const Vec2& uav(int k = 0) const { return uavs_[size_t(k)]; }
+    const Vec2& uavStart(int k = 0) const { return starts_[size_t(k)]; }  // this episode's start (drawn from an area or fixed)
+    int teamSize() const { return scenario().teamSize(); }
     size_t targetCount() const { return motion_.count(); }
     Vec2 target(size_t i) const { return motion_.position(i); }
     bool visited(size_t i) const { return visitedStep_[i] >= 0; }
@@ -119,14 +130,19 @@ public:
     int lastSeenStep(size_t i) const { return lastSeenStep_[i]; }
     const Vec2& lastSeenPosition(size_t i) const { return lastSeenPos_[i]; }
     bool done() const { return done_; }
-    int obstacleHits() const { return hits_; }
+    int obstacleHits() const { return hits_; }  // the team's hits (obstacles and separation; a collision of two counts two)
+    int uavHits(int k) const { return uavHits_[size_t(k)]; }
+    int separationHits() const { return separationHits_; }  // pairs of UAVs that came too close, step by step
     // Endurance and return to launch (SCALE.md): the path flown so far, what is left of the
     // endurance (infinity without one), whether the UAV is within the return radius of its
     // take-off point, and whether the episode ended with a return required and the UAV not home.
-    double pathFlown() const { return path_; }
-    double enduranceLeft() const { return scenario().uav.endurance - path_; }
-    bool home() const { return (uav_ - uavStart_).norm() <= scenario().uav.homeRadius(); }
-    bool lost() const { return done_ && scenario().uav.mustReturn() && !home(); }
+    double pathFlown(int k = 0) const { return paths_[size_t(k)]; }
+    double enduranceLeft(int k = 0) const { return scenario().uavAt(k).endurance - paths_[size_t(k)]; }
+    bool home(int k = 0) const { return (uavs_[size_t(k)] - starts_[size_t(k)]).norm() <= scenario().uavAt(k).homeRadius(); }
+    bool lost(int k) const { return done_ && scenario().uavAt(k).mustReturn() && !home(k); }
+    bool lost() const;  // any UAV of the team
+    // UAV k's view of the mission (Scenario::memberView): what a planner flying it reads.
+    const Scenario& memberScenario(int k) const { return mission_->memberScenario(k); }
     // The belief over the unvisited targets (null when the mission was built without it).
     const Belief* belief() const { return mission_->belief() ? &belief_ : nullptr; }
 
@@ -145,7 +161,8 @@ public:
 private:
     void buildLayout();
     // The phases of one step, in order.
-    StepInfo moveUav(const Action& a);
+    StepInfo moveUav(int k, const Action& a);
+    void checkSeparation(const std::vector<Vec2>& before, StepResult& r);
     void moveTargets();
     void sense();
     void recordVisits(StepInfo& info);
@@ -165,12 +182,14 @@ private:
     TargetMotion motion_;
     Rng detectionRng_;
     Belief belief_;
-    Vec2 uav_{0, 0};
-    Vec2 uavStart_{0, 0};
+    std::vector<Vec2> uavs_{Vec2(0, 0)};
+    std::vector<Vec2> starts_{Vec2(0, 0)};
+    std::vector<double> paths_{0.0};
+    std::vector<int> uavHits_{0};
     int t_ = 0;
     bool done_ = true;
     int hits_ = 0;
-    double path_ = 0.0;
+    int separationHits_ = 0;
     std::vector<double> conf_;
     std::vector<int> visitedStep_;
     std::vector<int> lastSeenStep_;

@@ -8,19 +8,25 @@ namespace seeker {
 
 class UavKnowledge {
 public:
-    explicit UavKnowledge(const Environment& env) : env_(env) {}
+    // UAV k of the team (0: the first, or the only one). Sightings are the team's: one shared
+    // belief, every UAV's sensing (SCALE.md, "Teams").
+    explicit UavKnowledge(const Environment& env, int k = 0) : env_(env), k_(k) {}
 
-    const Scenario& scenario() const { return env_.scenario(); }
+    // UAV k's view: its own start, step, body and endurance as `uav` (Scenario::memberView).
+    const Scenario& scenario() const { return env_.memberScenario(k_); }
+    int index() const { return k_; }
+    int teamSize() const { return env_.teamSize(); }
+    const Vec2& teammate(int j) const { return env_.uav(j); }  // where UAV j is now
     const Mission& mission() const { return *env_.mission(); }
     const World& world() const { return env_.world(); }
     const Detector& detector() const { return env_.detector(); }
     const Belief* belief() const { return env_.belief(); }
 
     int t() const { return env_.t(); }
-    const Vec2& uav() const { return env_.uav(); }
-    const Vec2& launch() const { return env_.uavStart(); }  // where it took off
-    double pathFlown() const { return env_.pathFlown(); }
-    double enduranceLeft() const { return env_.enduranceLeft(); }
+    const Vec2& uav() const { return env_.uav(k_); }
+    const Vec2& launch() const { return env_.uavStart(k_); }  // where it took off
+    double pathFlown() const { return env_.pathFlown(k_); }
+    double enduranceLeft() const { return env_.enduranceLeft(k_); }
     bool allVisited() const { return env_.visitedCount() == int(targetCount()); }
     size_t targetCount() const { return size_t(env_.scenario().targets.count); }
     bool visited(size_t i) const { return env_.visited(i); }
@@ -31,6 +37,7 @@ public:
 
 private:
     const Environment& env_;
+    int k_ = 0;
 };
 
 }  // namespace seeker

@@ -9,6 +9,7 @@
 
 #include "core/rng.h"
 #include "env/environment.h"
+#include "env/team_board.h"
 
 namespace seeker {
 
@@ -25,6 +26,9 @@ public:
     // What a user should know about how it flies this mission (e.g. a grid coarsened to stay in
     // its memory budget on a large world); empty when nothing.
     virtual std::string notice() const { return {}; }
+    // Flying one UAV of a team with sequential allocation (env/team_board.h): planners that
+    // allocate read and write the board; the rest ignore it.
+    virtual void joinTeam(const std::shared_ptr<TeamBoard>& board) { (void)board; }
 };
 
 // Uniform random actions: l in [0, L], theta in [0, 2 pi).
@@ -65,7 +69,11 @@ struct EpisodeTrace {
     std::vector<std::vector<Vec2>> targets;  // [step][target]
     std::vector<double> rewards;             // [step-1]
     std::vector<Action> actions;             // [step-1], as applied
-    std::vector<int> hitSteps;               // steps whose move hit an obstacle
+    std::vector<int> hitSteps;               // steps whose move hit an obstacle (or, in a team, another UAV)
+    // A team: every UAV's position [step][UAV] and applied move [step-1][UAV] (uav and actions
+    // hold UAV 1's); empty for a team of one.
+    std::vector<std::vector<Vec2>> team;
+    std::vector<std::vector<Action>> teamActions;
 };
 
 struct EpisodeOutcome {
@@ -78,7 +86,7 @@ struct EpisodeOutcome {
     bool truncated = false;
     int obstacleHits = 0;
     int boundarySteps = 0;
-    double distance = 0.0;     // whole flown path
+    double distance = 0.0;     // whole flown path (a team: every UAV's, summed)
     int stepsToLastVisit = 0;  // MODEL.md's "time steps": until the last visit, or T
     double pathToLastVisit = 0.0;
     double returnSum = 0.0;
@@ -90,6 +98,11 @@ struct EpisodeOutcome {
     int firstSightingStep = -1;                                        // first step at which any target was sensed; -1 if none was
     double decisionSeconds = 0.0;                                      // total time inside Policy::act
     double planningSeconds = 0.0;                                      // as the policy reports it
+    // A team (SCALE.md, "Teams"): its size, each UAV's path, and the steps at which two UAVs came
+    // closer than their separation (each such pair also counts a hit for both in obstacleHits).
+    int uavs = 1;
+    std::vector<double> uavDistance;
+    int separationHits = 0;
 };
 
 // The bookkeeping of one episode's outcome as it is flown: runEpisode's, and that of any loop
@@ -113,6 +126,40 @@ private:
 
 EpisodeOutcome runEpisode(Environment& env, Policy& policy, uint64_t seed, EpisodeTrace* trace = nullptr);
 
+// A team's planner: one move per UAV each step, all flown at once (SCALE.md, "Teams").
+class TeamPolicy {
+public:
+    virtual ~TeamPolicy() = default;
+    virtual std::string name() const = 0;
+    virtual void beginEpisode(uint64_t seed) { (void)seed; }
+    // One action per UAV of the team, in order; `actions` is sized to the team.
+    virtual void act(const Environment& env, std::vector<Action>& actions) = 0;
+    virtual double planningSeconds() const { return 0.0; }
+    virtual std::string notice() const { return {}; }
+};
+
+// Each UAV flown by a single-UAV policy of its own, in order (decentralised execution): the
+// policies read their own UAV's knowledge (UavKnowledge(env, k)); the observation passed is the
+// environment's, which is UAV 1's.
+class MemberTeam : public TeamPolicy {
+public:
+    MemberTeam(std::string name, std::vector<std::unique_ptr<Policy>> members);
+    std::string name() const override { return name_; }
+    void beginEpisode(uint64_t seed) override;
+    void act(const Environment& env, std::vector<Action>& actions) override;
+    double planningSeconds() const override;
+    std::string notice() const override;
+    Policy& member(int k) { return *members_[size_t(k)]; }
+
+private:
+    std::string name_;
+    std::vector<std::unique_ptr<Policy>> members_;
+};
+
+// An episode flown by a team's planner: the outcome (with the team's size, per-UAV paths and
+// separation hits) and, when asked, the trace with every UAV's positions.
+EpisodeOutcome runTeamEpisode(Environment& env, TeamPolicy& team, uint64_t seed, EpisodeTrace* trace = nullptr);
+
 // The belief over the targets, step by step, of a recorded episode: the episode flown again
 // from its seed with its applied actions (the environment is deterministic), the combined map
 // kept after the reset and after each step. Empty frames when the mission has no belief.
@@ -131,5 +178,7 @@ struct ReplayedEpisode {
     BeliefFrames belief;
 };
 ReplayedEpisode replayEpisode(const Scenario& s, uint64_t seed, const std::vector<Action>& actions);
+// A recorded team episode flown again from its seed and its applied moves ([step][UAV]).
+ReplayedEpisode replayTeamEpisode(const Scenario& s, uint64_t seed, const std::vector<std::vector<Action>>& actions);
 
 }  // namespace seeker

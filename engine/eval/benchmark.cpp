@@ -4,6 +4,8 @@
 #include <cmath>
 #include <optional>
 
+#include "oracle/team_bound.h"
+
 namespace seeker {
 
 namespace {
@@ -32,7 +34,7 @@ PlannerSummary summarizePlanner(const std::string& planner, const std::vector<Ep
     s.episodes = int(episodes.size());
     if (episodes.empty()) return s;
     std::vector<double> steps, sightings, ratios;
-    double found = 0, success = 0, path = 0, hits = 0, decisionMs = 0, decisions = 0, score = 0, lost = 0;
+    double found = 0, success = 0, path = 0, hits = 0, decisionMs = 0, decisions = 0, score = 0, lost = 0, apart = 0;
     for (size_t k = 0; k < episodes.size(); ++k) {
         const EpisodeMetrics& m = episodes[k];
         const bool all = m.episodeSuccess > 0.5;
@@ -44,6 +46,7 @@ PlannerSummary summarizePlanner(const std::string& planner, const std::vector<Ep
         decisions += m.stepsTotal;
         score += m.discountedScore;
         lost += m.lost > 0.5 ? 1 : 0;
+        apart += m.separationHits > 0 ? 0 : 1;
         steps.push_back(m.steps);
         s.stepsToAll.push_back(all ? int(m.steps) : -1);
         if (!m.visitSteps.empty()) s.visitSteps.push_back(m.visitSteps);
@@ -62,6 +65,7 @@ PlannerSummary summarizePlanner(const std::string& planner, const std::vector<Ep
     s.decisionMsPerStep = decisions > 0 ? decisionMs / decisions : 0;
     s.discountedScore = score / n;
     s.lostPercent = 100.0 * lost / n;
+    s.separationFreePercent = 100.0 * apart / n;
     return s;
 }
 
@@ -89,23 +93,28 @@ void summarizeRows(const std::vector<std::pair<std::string, std::vector<EpisodeM
     if (best >= 0 && !(rows[size_t(best)].foundAllPercent > 0)) best = -1;
 }
 
-nlohmann::ordered_json plannerSummaryJson(const PlannerSummary& r, bool best) {
+nlohmann::ordered_json plannerSummaryJson(const PlannerSummary& r, bool best, bool team) {
     auto n = [](double v) { return std::isnan(v) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(v); };
-    return {{"planner", r.planner},
-            {"perfect_knowledge", isPerfectKnowledge(r.planner)},
-            {"best", best},
-            {"episodes", r.episodes},
-            {"found_all_percent", r.foundAllPercent},
-            {"success_percent", r.successPercent},
-            {"median_steps", r.medianSteps},
-            {"p90_steps", r.p90Steps},
-            {"mean_path", r.meanPath},
-            {"hits_per_episode", r.hitsPerEpisode},
-            {"first_sighting_median", n(r.firstSightingMedian)},
-            {"median_ratio_to_oracle", n(r.medianRatioToOracle)},
-            {"decision_ms_per_step", r.decisionMsPerStep},
-            {"discounted_score", r.discountedScore},
-            {"lost_percent", r.lostPercent}};
+    nlohmann::ordered_json j = {{"planner", r.planner},
+                                {"perfect_knowledge", isPerfectKnowledge(r.planner)},
+                                {"best", best},
+                                {"episodes", r.episodes},
+                                {"found_all_percent", r.foundAllPercent},
+                                {"success_percent", r.successPercent},
+                                {"median_steps", r.medianSteps},
+                                {"p90_steps", r.p90Steps},
+                                {"mean_path", r.meanPath},
+                                {"hits_per_episode", r.hitsPerEpisode},
+                                {"first_sighting_median", n(r.firstSightingMedian)},
+                                {"median_ratio_to_oracle", n(r.medianRatioToOracle)},
+                                {"decision_ms_per_step", r.decisionMsPerStep},
+                                {"discounted_score", r.discountedScore},
+                                {"lost_percent", r.lostPercent}};
+    if (!team) return j;
+    j["separation_free_percent"] = r.separationFreePercent;
+    j["speed_up"] = n(r.speedUp);
+    j["median_ratio_to_bound"] = n(r.medianRatioToBound);
+    return j;
 }
 
 void summarizeTable(BenchmarkTable& t) {
@@ -114,14 +123,16 @@ void summarizeTable(BenchmarkTable& t) {
     summarizeRows(planners, t.rows, t.best);
 }
 
-BenchmarkTable runBenchmark(const Scenario& s, Environment& env, const std::vector<Policy*>& policies, const EvalConfig& cfg,
-                            const CancelPredicate& cancel, const BenchmarkProgress& progress) {
+namespace {
+template <class P> BenchmarkTable benchmarkOf(const Scenario& s, Environment& env, const std::vector<P*>& policies, const EvalConfig& cfg,
+                                              const CancelPredicate& cancel, const BenchmarkProgress& progress) {
     BenchmarkTable t;
     t.scenario = s.name;
     t.seed = cfg.seed;
     t.episodes = cfg.episodes;
     t.maxSteps = s.episode.maxSteps;
-    for (Policy* p : policies) {
+    t.uavs = s.teamSize();
+    for (P* p : policies) {
         const std::string name = p->name();
         t.results.push_back(evaluate(env, *p, cfg, cancel, [&](int done, int total) {
             if (progress) progress(name, done, total);
@@ -131,6 +142,43 @@ BenchmarkTable runBenchmark(const Scenario& s, Environment& env, const std::vect
     }
     summarizeTable(t);
     return t;
+}
+}  // namespace
+
+BenchmarkTable runBenchmark(const Scenario& s, Environment& env, const std::vector<Policy*>& policies, const EvalConfig& cfg,
+                            const CancelPredicate& cancel, const BenchmarkProgress& progress) {
+    return benchmarkOf(s, env, policies, cfg, cancel, progress);
+}
+
+BenchmarkTable runTeamBenchmark(const Scenario& s, Environment& env, const std::vector<TeamPolicy*>& teams, const EvalConfig& cfg,
+                                const CancelPredicate& cancel, const BenchmarkProgress& progress) {
+    return benchmarkOf(s, env, teams, cfg, cancel, progress);
+}
+
+void addTeamBounds(BenchmarkTable& t, const Scenario& s, const CancelPredicate& cancel) {
+    Environment env(s, MissionOptions{false});
+    t.teamBound.clear();
+    t.exactBounds = 0;
+    for (int k = 0; k < t.episodes; ++k) {
+        if (cancel && cancel()) break;
+        env.reset(t.seed + uint64_t(k));
+        const TeamBound b = teamLowerBound(env);
+        t.teamBound.push_back(b.steps);
+        t.exactBounds += b.exact ? 1 : 0;
+    }
+    for (size_t r = 0; r < t.rows.size() && r < t.results.size(); ++r) {
+        std::vector<double> ratios;
+        const auto& eps = t.results[r].episodes;
+        for (size_t k = 0; k < eps.size() && k < t.teamBound.size(); ++k)
+            if (eps[k].outcome.success && t.teamBound[k] > 0) ratios.push_back(eps[k].metrics.steps / double(t.teamBound[k]));
+        t.rows[r].medianRatioToBound = quantile(ratios, 0.5);
+    }
+}
+
+void addSpeedUps(BenchmarkTable& team, const BenchmarkTable& solo) {
+    for (PlannerSummary& row : team.rows)
+        for (const PlannerSummary& one : solo.rows)
+            if (one.planner == row.planner && row.medianSteps > 0) row.speedUp = one.medianSteps / row.medianSteps;
 }
 
 std::vector<double> foundAllCurve(const PlannerSummary& s, int maxSteps) {

@@ -23,8 +23,14 @@ struct PlannerSummary {
     double firstSightingMedian = std::numeric_limits<double>::quiet_NaN();  // over episodes with a sighting
     double medianRatioToOracle = std::numeric_limits<double>::quiet_NaN();  // when an oracle ran
     double decisionMsPerStep = 0;
-    double discountedScore = 0;                // mean over seeds of SCALE.md's time-discounted score (0..1)
-    double lostPercent = 0;                    // episodes where a required return to launch failed
+    double discountedScore = 0;  // mean over seeds of SCALE.md's time-discounted score (0..1)
+    double lostPercent = 0;      // episodes where a required return to launch failed
+    // A team (SCALE.md, "Teams"): episodes without a UAV-UAV separation hit, the first UAV
+    // alone's median steps over the team's with the same planner on the same seeds (addSpeedUps),
+    // and the median over seeds of the steps over the team lower bound (addTeamBounds).
+    double separationFreePercent = 100.0;
+    double speedUp = std::numeric_limits<double>::quiet_NaN();
+    double medianRatioToBound = std::numeric_limits<double>::quiet_NaN();
     std::vector<int> stepsToAll;               // per seed: step of the last visit, -1 when not all within T
     std::vector<std::vector<int>> visitSteps;  // per seed (when stored): each target's visit step, -1 never
 };
@@ -42,6 +48,9 @@ struct BenchmarkTable {
     std::vector<EvalResult> results;  // the episodes behind the rows (for the store and trajectories)
     int best = -1;                    // the best row that is not a perfect-knowledge planner; -1 when none found all on any seed
     double wallSeconds = 0;
+    int uavs = 1;                // the team's size
+    std::vector<int> teamBound;  // a team, per seed: no team visits every target sooner (-1: not within T)
+    int exactBounds = 0;         // seeds whose bound is exact over assignments (the rest: the straight-line relaxation)
 };
 
 // One planner's row from its episodes' metrics, in seed order (the live benchmark and a stored
@@ -60,12 +69,21 @@ bool isPerfectKnowledge(const std::string& planner);  // "oracle", "dijkstra", "
 using BenchmarkProgress = std::function<void(const std::string& planner, int done, int total)>;
 BenchmarkTable runBenchmark(const Scenario& s, Environment& env, const std::vector<Policy*>& policies, const EvalConfig& cfg,
                             const CancelPredicate& cancel = {}, const BenchmarkProgress& progress = {});
+// A team's planners on the same seeds (a team mission: TeamPolicy, runTeamEpisode).
+BenchmarkTable runTeamBenchmark(const Scenario& s, Environment& env, const std::vector<TeamPolicy*>& teams, const EvalConfig& cfg,
+                                const CancelPredicate& cancel = {}, const BenchmarkProgress& progress = {});
+// The team lower bound (oracle/team_bound.h) on each seed of the table, and each row's median
+// ratio of its steps to it over the seeds where it found every target.
+void addTeamBounds(BenchmarkTable& t, const Scenario& s, const CancelPredicate& cancel = {});
+// Each row's speed-up over the row of the same planner in `solo` (the first UAV alone).
+void addSpeedUps(BenchmarkTable& team, const BenchmarkTable& solo);
 // Rows and the best row from t.results (runBenchmark calls it; exposed for stored results).
 void summarizeTable(BenchmarkTable& t);
 
 // One row as JSON, named as `benchmark --json` and `--csv` print it (NaN as null); best marks
 // the table's best row.
-nlohmann::ordered_json plannerSummaryJson(const PlannerSummary& s, bool best);
+// A team's row adds separation_free_percent, speed_up and median_ratio_to_bound.
+nlohmann::ordered_json plannerSummaryJson(const PlannerSummary& s, bool best, bool team = false);
 
 // Share of episodes with all targets found by each step 0..T (the cumulative curve): P(all
 // found by t), in percent.

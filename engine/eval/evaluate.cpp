@@ -28,9 +28,9 @@ Stat summarize(const std::vector<double>& v) {
 }
 
 const char* const kMetricNames[kMetricCount] = {
-    "success_rate",    "episode_success", "path_length", "steps",  "obstacle_hits",       "hit_percent_steps", "decision_ms_per_step",
-    "planning_ms",     "distance_total",  "steps_total", "return", "first_sighting_step", "discounted_score",  "lost",
-    "endurance_margin"};
+    "success_rate",     "episode_success", "path_length", "steps",  "obstacle_hits",       "hit_percent_steps", "decision_ms_per_step",
+    "planning_ms",      "distance_total",  "steps_total", "return", "first_sighting_step", "discounted_score",  "lost",
+    "endurance_margin", "separation_hits"};
 
 const char* metricName(Metric m) { return kMetricNames[int(m)]; }
 
@@ -58,6 +58,7 @@ double& EpisodeMetrics::operator[](Metric m) {
         case Metric::FirstSightingStep: return firstSightingStep;
         case Metric::DiscountedScore: return discountedScore;
         case Metric::Lost: return lost;
+        case Metric::SeparationHits: return separationHits;
         default: return enduranceMargin;
     }
 }
@@ -80,6 +81,7 @@ EpisodeMetrics EpisodeMetrics::from(const EpisodeOutcome& o) {
     m.discountedScore = seeker::discountedScore(o.visitedStep, o.horizon);
     m.lost = o.lost ? 1.0 : 0.0;
     m.enduranceMargin = o.enduranceMargin;
+    m.separationHits = o.separationHits;
     return m;
 }
 
@@ -177,10 +179,14 @@ nlohmann::ordered_json EvalResult::json() const {
     return j;
 }
 
-EvalResult evaluate(Environment& env, Policy& policy, const EvalConfig& cfg, const CancelPredicate& cancel, const EvalProgress& progress) {
+namespace {
+using FlyEpisode = std::function<EpisodeOutcome(uint64_t seed, EpisodeTrace* trace)>;
+
+EvalResult evaluateWith(const std::string& planner, const FlyEpisode& fly, const EvalConfig& cfg, const CancelPredicate& cancel,
+                        const EvalProgress& progress) {
     const auto t0 = std::chrono::steady_clock::now();
     EvalResult r;
-    r.planner = policy.name();
+    r.planner = planner;
     r.seed = cfg.seed;
     for (int k = 0; k < cfg.episodes; ++k) {
         if (cancel && cancel()) {
@@ -190,7 +196,7 @@ EvalResult evaluate(Environment& env, Policy& policy, const EvalConfig& cfg, con
         EvaluatedEpisode e;
         const bool kept = cfg.keepTraces || k < cfg.tracesKept;
         const bool trace = kept || cfg.onEpisode;
-        e.outcome = runEpisode(env, policy, cfg.seed + uint64_t(k), trace ? &e.trace : nullptr);
+        e.outcome = fly(cfg.seed + uint64_t(k), trace ? &e.trace : nullptr);
         e.metrics = EpisodeMetrics::from(e.outcome);
         if (cfg.onEpisode && !cfg.onEpisode(r.planner, e)) {
             r.cancelled = true;
@@ -202,6 +208,17 @@ EvalResult evaluate(Environment& env, Policy& policy, const EvalConfig& cfg, con
     }
     r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
+}
+}  // namespace
+
+EvalResult evaluate(Environment& env, Policy& policy, const EvalConfig& cfg, const CancelPredicate& cancel, const EvalProgress& progress) {
+    return evaluateWith(
+        policy.name(), [&](uint64_t seed, EpisodeTrace* trace) { return runEpisode(env, policy, seed, trace); }, cfg, cancel, progress);
+}
+
+EvalResult evaluate(Environment& env, TeamPolicy& team, const EvalConfig& cfg, const CancelPredicate& cancel, const EvalProgress& progress) {
+    return evaluateWith(
+        team.name(), [&](uint64_t seed, EpisodeTrace* trace) { return runTeamEpisode(env, team, seed, trace); }, cfg, cancel, progress);
 }
 
 const std::vector<std::string>& plannerNames() {

@@ -38,6 +38,7 @@ enum class Metric : int {
     DiscountedScore,    // the mean over targets of 1 - t_found / T (0 when not found), SCALE.md
     Lost,               // 1 when a return to launch was required and the UAV did not make it
     EnduranceMargin,    // endurance left at the end (infinity without one)
+    SeparationHits,     // a team: steps at which two UAVs came closer than their separation (pairs counted)
     Count
 };
 constexpr int kMetricCount = int(Metric::Count);
@@ -62,6 +63,7 @@ struct EpisodeMetrics {
     double discountedScore = 0;
     double lost = 0;
     double enduranceMargin = std::numeric_limits<double>::infinity();
+    double separationHits = 0;
     // Not a number: the step each target was visited at (-1: never), for POS(t) curves; empty in
     // rows stored before it existed. Stored as "visit_steps".
     std::vector<int> visitSteps;
@@ -134,6 +136,8 @@ using CancelPredicate = std::function<bool()>;
 using EvalProgress = std::function<void(int done, int total)>;
 
 EvalResult evaluate(Environment& env, Policy& policy, const EvalConfig& cfg, const CancelPredicate& cancel = {}, const EvalProgress& progress = {});
+// The same for a team's planner on a team mission (runTeamEpisode per seed).
+EvalResult evaluate(Environment& env, TeamPolicy& team, const EvalConfig& cfg, const CancelPredicate& cancel = {}, const EvalProgress& progress = {});
 
 // The planners available by name (plannerNames()); nullptr for an unknown name.
 std::unique_ptr<Policy> makePlanner(const std::string& name, const Environment& env);

@@ -30,5 +30,8 @@ struct FlightOptions {
 
 // One episode of policy on env from seed, as the exporters take it (the CLI's export, the GUI's).
 FlownEpisode flyEpisode(Environment& env, Policy& policy, uint64_t seed);
+// A team's episode, one flight per UAV (each UAV's own path and distance; the targets, visits
+// and hit steps are the team's).
+std::vector<FlownEpisode> flyTeamEpisode(Environment& env, TeamPolicy& team, uint64_t seed);
 
 }  // namespace seeker

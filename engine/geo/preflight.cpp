@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "scenario_io/field_io.h"
 #include "world/world.h"
@@ -10,7 +11,7 @@
 namespace seeker {
 
 const char* const kPreflightCheckNames[int(PreflightCheck::Count)] = {"distance",  "flight time",      "endurance", "fence",
-                                                                      "obstacles", "return to launch", "altitude"};
+                                                                      "obstacles", "return to launch", "altitude",  "separation"};
 
 std::vector<Vec2> flightArea(const Scenario& s) {
     const double m = std::max(s.uav.bodyRadius, 2.0 / s.geo->metresPerUnit);
@@ -169,6 +170,37 @@ Preflight preflightChecks(const Scenario& s, const GeoTransform& t, const FlownE
     out.items = {distanceItem(r),        timeItem(r, options), enduranceItem(r, e),     fenceItem(r),
                  obstaclesItem(r, w, e), returnItem(r, w),     altitudeItem(s, options)};
     return out;
+}
+
+PreflightItem teamSeparationCheck(const Scenario& team, const GeoTransform& t, const std::vector<FlownEpisode>& flights) {
+    (void)t;
+    PreflightItem it;
+    it.check = PreflightCheck::Separation;
+    const double mpu = team.geo ? team.geo->metresPerUnit : 1.0;
+    double worst = std::numeric_limits<double>::infinity(), worstNeed = 0.0;
+    int wa = 0, wb = 1, wt = 0;
+    for (size_t a = 0; a < flights.size(); ++a)
+        for (size_t b = a + 1; b < flights.size(); ++b) {
+            const auto &pa = flights[a].path, &pb = flights[b].path;
+            const double need = teamSeparation(team.uavAt(int(a)), team.uavAt(int(b)));
+            const size_t n = std::min(pa.size(), pb.size());
+            for (size_t k = 0; k + 1 < n || (n == 1 && k == 0); ++k) {
+                const double d = n == 1 ? (pa[0] - pb[0]).norm() : closestApproach(pa[k], pa[k + 1], pb[k], pb[k + 1]);
+                if (d - need < worst - worstNeed || std::isinf(worst)) worst = d, worstNeed = need, wa = int(a), wb = int(b), wt = int(k);
+                if (n == 1) break;
+            }
+        }
+    if (!std::isfinite(worst)) {
+        it.text = "one UAV: no separation to keep";
+        return it;
+    }
+    it.passed = worst >= worstNeed;
+    const std::string pair = "UAV " + std::to_string(wa + 1) + " and UAV " + std::to_string(wb + 1);
+    const std::string when = " at step " + std::to_string(wt + 1);
+    it.text = it.passed
+                  ? "every pair of UAVs at least " + metres(worstNeed * mpu) + " apart (closest: " + pair + ", " + metres(worst * mpu) + when + ")"
+                  : pair + " come within " + metres(worst * mpu) + when + ", closer than their separation " + metres(worstNeed * mpu);
+    return it;
 }
 
 }  // namespace seeker

@@ -12,7 +12,7 @@
 
 namespace seeker {
 
-enum class PreflightCheck { Distance, FlightTime, Endurance, Fence, Obstacles, Return, Altitude, Count };
+enum class PreflightCheck { Distance, FlightTime, Endurance, Fence, Obstacles, Return, Altitude, Separation, Count };
 // "distance", "flight time", ...: kPreflightCheckNames[int(c)].
 extern const char* const kPreflightCheckNames[int(PreflightCheck::Count)];
 
@@ -23,7 +23,7 @@ struct PreflightItem {
 };
 
 struct Preflight {
-    std::vector<PreflightItem> items;  // one per check, in PreflightCheck's order
+    std::vector<PreflightItem> items;  // one per check, in PreflightCheck's order (separation: a team's plans only)
     bool passed() const;
     int failures() const;
     // One line: "distance 2.41 km; flight time 2 min 41 s at 15 m/s; ...".
@@ -40,5 +40,8 @@ std::vector<Vec2> flightArea(const Scenario& s);
 // radius, the return to launch clear of obstacles (a vehicle flies it straight), and the
 // altitude within options.maxAltitude.
 Preflight preflightChecks(const Scenario& s, const GeoTransform& t, const FlownEpisode& e, const FlightOptions& options);
+// A team's plans flown together, step by step: every pair of UAVs at least their separation
+// (the body radii plus 0.5) apart at every moment (straight legs flown at once), in metres.
+PreflightItem teamSeparationCheck(const Scenario& team, const GeoTransform& t, const std::vector<FlownEpisode>& flights);
 
 }  // namespace seeker

@@ -24,6 +24,8 @@ public:
     static std::shared_ptr<const Mission> build(Scenario s, MissionOptions options = {});
 
     const Scenario& scenario() const { return s_; }
+    // UAV k's view (Scenario::memberView); the scenario itself for a team of one.
+    const Scenario& memberScenario(int k) const { return members_.empty() ? s_ : members_[size_t(k)]; }
     const World& world() const { return *world_; }
     const std::shared_ptr<const OccupancyGrid>& routeGrid() const { return routeGrid_; }
     const Detector& detector() const { return detector_; }
@@ -37,6 +39,7 @@ public:
 private:
     Mission(Scenario s, MissionOptions options);
     Scenario s_;
+    std::vector<Scenario> members_;  // a team: each UAV's view; empty for a team of one
     MissionOptions options_;
     std::unique_ptr<World> world_;
     std::shared_ptr<const OccupancyGrid> routeGrid_;

@@ -145,11 +145,11 @@ struct TimeOptimalPlanner::Impl {
     clock_type::time_point deadline = clock_type::time_point::max();
     bool late() const { return clock_type::now() > deadline; }
 
-    explicit Impl(const Environment& e, OracleConfig c)
+    explicit Impl(const Environment& e, OracleConfig c, int uav)
         : env(e),
           cfg(c),
-          L(e.scenario().uav.maxStep),
-          body(e.scenario().uav.bodyRadius),
+          L(e.memberScenario(uav).uav.maxStep),
+          body(e.memberScenario(uav).uav.bodyRadius),
           visitRange(e.detector().visitDistance()),
           H(e.scenario().targets.count),
           T(e.scenario().episode.maxSteps) {}
@@ -176,6 +176,8 @@ struct TimeOptimalPlanner::Impl {
     void applyCovers(Layer& layer, int t);
     void keepBest(Layer& layer) const;
     OraclePlan search(const Vec2& from, int t0, Mask visited);
+    std::vector<int> earliest(const Vec2& from, int t0, Mask visited, bool& bound);
+    void dashEarlier(const Vec2& from, int t0, std::vector<int>& first);
     struct Candidate {
         double d;
         int i, j;
@@ -396,6 +398,62 @@ OraclePlan TimeOptimalPlanner::Impl::search(const Vec2& from, int t0, Mask visit
     return plan;
 }
 
+// The first step of every visit set, as search() finds the full set's: the reachable sets step by
+// step (only the last kept), a set reached also reaching its subsets, then straight dashes tried
+// just before each set's step (the slivers the grid's cells miss).
+std::vector<int> TimeOptimalPlanner::Impl::earliest(const Vec2& from, int t0, Mask visited, bool& bound) {
+    bound = H <= cfg.exactTargets && H < 31;
+    if (!bound) return {};
+    const Mask full = (Mask(1) << H) - 1;
+    std::vector<int> first(size_t(full) + 1, -1);
+    first[size_t(visited)] = t0;
+    start = t0;
+    if (visited != full && t0 < T) {
+        if (!buildGrid(from, t0)) {
+            bound = false;
+            return first;
+        }
+        if (cell > std::min(cfg.cell, L / 4.0) * 1.0001) bound = false;  // coarse: not a bound
+        Layer layer;
+        for (int t = t0 + 1; t <= T; ++t) {
+            layer = t == t0 + 1 ? firstStep(from, visited, t) : propagate(layer, t);
+            for (const VisitSet& v : layer)
+                if (first[size_t(v.mask)] < 0) first[size_t(v.mask)] = t;
+            if (first[size_t(full)] >= 0 || layer.empty()) break;
+            if (late()) {
+                bound = false;
+                break;
+            }
+        }
+    }
+    auto close = [&] {
+        for (Mask m = full;; --m) {
+            for (int k = 0; k < H; ++k) {
+                const int sup = first[size_t(m | (Mask(1) << k))];
+                if (sup >= 0 && (first[size_t(m)] < 0 || sup < first[size_t(m)])) first[size_t(m)] = sup;
+            }
+            if (m == 0) break;
+        }
+    };
+    close();
+    dashEarlier(from, t0, first);
+    close();
+    return first;
+}
+
+void TimeOptimalPlanner::Impl::dashEarlier(const Vec2& from, int t0, std::vector<int>& first) {
+    const Mask full = (Mask(1) << H) - 1;
+    OraclePlan scratch;
+    for (Mask m = 1; m <= full; ++m) {
+        const int known = first[size_t(m)] < 0 ? T + 1 : first[size_t(m)];
+        for (int t = std::max(t0 + 1, known - 3); t < known; ++t)
+            if (dash(from, t, full & ~m, scratch)) {
+                first[size_t(m)] = t;
+                break;
+            }
+    }
+}
+
 // The point nearest p of the intersection of disks (Dykstra's alternating projections); the
 // disks are shrunk by a hair so the answer lies inside each.
 static Vec2 nearestInDisks(const Vec2& p, const std::vector<Vec2>& centres, double r) {
@@ -570,7 +628,20 @@ std::vector<TimeOptimalPlanner::Impl::Candidate> TimeOptimalPlanner::Impl::befor
     return out;
 }
 
-TimeOptimalPlanner::TimeOptimalPlanner(const Environment& env, OracleConfig cfg) : env_(env), cfg_(cfg), impl_(std::make_unique<Impl>(env, cfg)) {}
+TimeOptimalPlanner::TimeOptimalPlanner(const Environment& env, OracleConfig cfg, int uav)
+    : env_(env), cfg_(cfg), impl_(std::make_unique<Impl>(env, cfg, uav)) {}
+
+void TimeOptimalPlanner::prepare() {
+    impl_->oracle = std::make_unique<TargetOracle>(env_);
+    impl_->draws = env_.detectionDrawsForOracle();
+}
+
+std::vector<int> TimeOptimalPlanner::earliestVisits(const Vec2& from, int t0, uint64_t visited, bool& bound) {
+    impl_->deadline = clock_type::now() + std::chrono::duration_cast<clock_type::duration>(std::chrono::duration<double>(cfg_.planSeconds));
+    auto out = impl_->earliest(from, t0, visited, bound);
+    impl_->deadline = clock_type::time_point::max();
+    return out;
+}
 
 TimeOptimalPlanner::~TimeOptimalPlanner() = default;
 

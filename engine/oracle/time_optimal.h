@@ -66,7 +66,8 @@ struct OraclePlan {
 
 class TimeOptimalPlanner : public Policy {
 public:
-    explicit TimeOptimalPlanner(const Environment& env, OracleConfig cfg = {});
+    // Flies UAV 1 (of a team, `uav`: its step and body, for earliestVisits; the flight itself is UAV 1's).
+    explicit TimeOptimalPlanner(const Environment& env, OracleConfig cfg = {}, int uav = 0);
     ~TimeOptimalPlanner() override;
     std::string name() const override { return "oracle"; }
     void beginEpisode(uint64_t seed) override;
@@ -77,6 +78,13 @@ public:
     // The fewest-steps plan from the UAV at `from` at step t0 with `visited` already visited
     // (bit i = target i), for the episode begun last. Exposed for tests and the bench.
     OraclePlan plan(const Vec2& from, int t0, uint64_t visited);
+    // For every visit set m (bit i = target i; up to exactTargets targets), the first step at
+    // which the UAV at `from` at step t0 with `visited` visited can have visited every target of
+    // m (-1: not by T). bound is true when every one is a lower bound (exact, the fine grid,
+    // within the time budget). Call after beginEpisode or prepare.
+    std::vector<int> earliestVisits(const Vec2& from, int t0, uint64_t visited, bool& bound);
+    // The episode's perfect knowledge read without planning a flight (for earliestVisits).
+    void prepare();
     // The first plan of the episode: its steps are the episode's lower bound.
     const OraclePlan& firstPlan() const { return first_; }
     int replans() const { return replans_; }

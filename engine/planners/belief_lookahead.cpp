@@ -268,7 +268,7 @@ void BeliefLookaheadPlanner::scoreViewpoints() {
                     const int n = nodeAt_[size_t(j) * size_t(gx_) + size_t(ci)];
                     if (n < 0) continue;
                     const double d = (nodes_[size_t(n)].at - at[i]).norm();
-                    if (d <= r && sees(nodes_[size_t(n)], at[i])) v[size_t(n)] += w[i] * pSeen(d) * float(k_.targetCount());
+                    if (d <= r && sees(nodes_[size_t(n)], at[i])) v[size_t(n)] += w[i] * prem_[i] * pSeen(d) * float(k_.targetCount());
                 }
         }
     }
@@ -292,7 +292,7 @@ std::vector<int> BeliefLookaheadPlanner::candidates(const std::vector<float>& di
     return out;
 }
 
-double BeliefLookaheadPlanner::search(int from, double steps, int depth, int* first) {
+double BeliefLookaheadPlanner::search(int from, double steps, int depth, int* first, Tour* tour) {
     if (depth <= 0) return 0.0;
     const double L = k_.scenario().uav.maxStep;
     const std::vector<float>& dist = from < 0 ? fromUav_ : distancesFrom(from);
@@ -303,15 +303,23 @@ double BeliefLookaheadPlanner::search(int from, double steps, int depth, int* fi
     double best = 0.0, kept = -1.0;
     int bestFirst = -1;
     std::vector<std::pair<int, float>> undo;
+    Tour rest;
     for (const int n : cands) {
         const double t = steps + std::max(1.0, double(dist[size_t(n)]) / L);
         const double g = gain(n, t) * std::pow(c_.discount, t);
         undo.clear();
         look(n, t, undo);
-        const double total = (g + search(n, t, depth - 1, nullptr)) * (first ? priorBonus(n) : 1.0);
+        rest.clear();
+        const double total = (g + search(n, t, depth - 1, nullptr, tour ? &rest : nullptr)) * (first ? priorBonus(n) : 1.0);
         std::vector<float>& rem = c_.particles > 0 ? prem_ : rem_;
         for (auto it = undo.rbegin(); it != undo.rend(); ++it) rem[size_t(it->first)] = it->second;
-        if (total > best) best = total, bestFirst = n;
+        if (total > best) {
+            best = total, bestFirst = n;
+            if (tour) {
+                tour->assign(1, {n, t});
+                tour->insert(tour->end(), rest.begin(), rest.end());
+            }
+        }
         if (n == target_) kept = total;
     }
     // Keep flying to the current viewpoint unless another tour is clearly better.
@@ -334,6 +342,7 @@ Action BeliefLookaheadPlanner::act(const std::vector<float>& observation) {
         particles_.predict(horizon_, future_);
         prem_.assign(particles_.size(), 1.0f);
     }
+    if (board_) applyTeamLooks();
     scoreViewpoints();
     if (target_ >= 0) {
         bool any = false;
@@ -342,7 +351,8 @@ Action BeliefLookaheadPlanner::act(const std::vector<float>& observation) {
     }
     distancesFromUav();
     int first = -1;
-    const double best = search(-1, 0.0, c_.depth, &first);
+    Tour tour;
+    const double best = search(-1, 0.0, c_.depth, &first, board_ ? &tour : nullptr);
     if (first < 0 || best <= kTiny) {
         // Nothing the graph reaches holds mass: head for the belief's peak.
         target_ = -1;
@@ -352,7 +362,38 @@ Action BeliefLookaheadPlanner::act(const std::vector<float>& observation) {
         return flight_.toward(k_.uav(), flight_.nearestFree(m->center(peak)));
     }
     target_ = first;
+    if (board_) claimTour(tour);
     return flight_.toward(k_.uav(), nodes_[size_t(first)].at);
+}
+
+// What the earlier UAVs of the team will look at is looked at: the particles (or grid cells) in
+// their tours' sight at the steps they get there keep only the share a miss leaves.
+void BeliefLookaheadPlanner::applyTeamLooks() {
+    const std::vector<TeamBoard::Look>& looks = board_->looks(k_.t());
+    if (looks.empty()) return;
+    const BeliefModel& m = *k_.mission().belief();
+    const double r = k_.detector().radius();
+    if (c_.particles <= 0) {
+        std::vector<std::pair<int, float>> cells;
+        for (const TeamBoard::Look& l : looks) {
+            m.visibleCells(
+                l.at, r, [&](int idx) { return map_[size_t(idx)] > 0; }, cells);
+            for (const auto& [idx, d] : cells) map_[size_t(idx)] *= 1.0f - pSeen(d);
+        }
+        return;
+    }
+    const size_t np = particles_.size();
+    for (const TeamBoard::Look& l : looks) {
+        const Vec2* at = &future_[size_t(stepOf(l.steps)) * np];
+        for (size_t i = 0; i < np; ++i) {
+            const double d = (at[i] - l.at).norm();
+            if (d <= r && prem_[i] > 0 && m.lineOfSight(l.at, at[i])) prem_[i] *= 1.0f - pSeen(d);
+        }
+    }
+}
+
+void BeliefLookaheadPlanner::claimTour(const Tour& tour) {
+    for (const auto& [n, steps] : tour) board_->claim({nodes_[size_t(n)].at, steps});
 }
 
 }  // namespace seeker

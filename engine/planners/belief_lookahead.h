@@ -19,6 +19,7 @@
 #include "planners/flight.h"
 #include "planners/pursuit.h"
 #include "planners/target_particles.h"
+#include "env/team_board.h"
 
 namespace seeker {
 
@@ -52,6 +53,9 @@ public:
     static constexpr int kSliceSteps = 4;  // particle values are kept per slice of this many steps
 
     size_t viewpoints() const { return nodes_.size(); }
+    // Flies as one UAV of a team: what earlier UAVs' tours look at (the board) is taken as
+    // looked at, and this UAV's best tour is claimed for the ones after it.
+    void joinTeam(const std::shared_ptr<TeamBoard>& board) override { board_ = board; }
     double spacing() const { return spacing_; }
 
 private:
@@ -78,7 +82,10 @@ private:
     int stepOf(double steps) const;
     float pSeen(double d) const;
     // The best tour's score from `from` (a node, or -1 for the UAV) after `steps`, `depth` legs left.
-    double search(int from, double steps, int depth, int* first);
+    using Tour = std::vector<std::pair<int, double>>;  // viewpoints and the steps to reach them
+    double search(int from, double steps, int depth, int* first, Tour* tour = nullptr);
+    void applyTeamLooks();
+    void claimTour(const Tour& tour);
     std::vector<int> candidates(const std::vector<float>& dist, double steps);
     // The prior's heading this step (false without a prior or when it stays), and its root
     // candidates and bonus.
@@ -107,6 +114,7 @@ private:
     int target_ = -1;
     std::vector<std::pair<double, int>> scratch_;
     std::unique_ptr<Policy> prior_;
+    std::shared_ptr<TeamBoard> board_;
     bool guided_ = false;  // the prior gave a heading this step
     Vec2 heading_{1, 0};
 };

@@ -31,9 +31,9 @@ Action EnduranceGuard::act(const std::vector<float>& observation) {
     return flight_.toward(k_.uav(), k_.launch());
 }
 
-std::unique_ptr<Policy> withEndurance(std::unique_ptr<Policy> policy, const Environment& env) {
-    if (!policy || !env.scenario().uav.mustReturn()) return policy;
-    return std::make_unique<EnduranceGuard>(std::move(policy), UavKnowledge(env));
+std::unique_ptr<Policy> withEndurance(std::unique_ptr<Policy> policy, const Environment& env, int uav) {
+    if (!policy || !env.memberScenario(uav).uav.mustReturn()) return policy;
+    return std::make_unique<EnduranceGuard>(std::move(policy), UavKnowledge(env, uav));
 }
 
 }  // namespace seeker

@@ -21,6 +21,7 @@ public:
     Action act(const std::vector<float>& observation) override;
     double planningSeconds() const override { return inner_->planningSeconds(); }
     std::string notice() const override { return inner_->notice(); }
+    void joinTeam(const std::shared_ptr<TeamBoard>& board) override { inner_->joinTeam(board); }
     bool returning() const { return returning_; }
     // The slack kept on top of the path home: two steps and 5 % of the way (the flown path
     // follows the grid's, and the last step may fall short of the return radius).
@@ -34,7 +35,8 @@ private:
     bool returning_ = false;
 };
 
-// The policy itself when the mission requires no return to launch; else the policy guarded.
-std::unique_ptr<Policy> withEndurance(std::unique_ptr<Policy> policy, const Environment& env);
+// The policy itself when the mission requires no return to launch; else the policy guarded
+// (for UAV `uav` of a team).
+std::unique_ptr<Policy> withEndurance(std::unique_ptr<Policy> policy, const Environment& env, int uav = 0);
 
 }  // namespace seeker

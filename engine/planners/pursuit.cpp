@@ -41,6 +41,20 @@ Vec2 Pursuit::predict(size_t i, int t) const {
     return tr.pos + v * double(t - tr.step);
 }
 
+namespace {
+// In a team, a seen target is chased by the UAV nearest it (the lower index on a tie): the rest
+// keep searching.
+bool nearerTeammate(const UavKnowledge& k, const Vec2& target) {
+    const double mine = (k.uav() - target).norm();
+    for (int j = 0; j < k.teamSize(); ++j) {
+        if (j == k.index()) continue;
+        const double theirs = (k.teammate(j) - target).norm();
+        if (theirs < mine || (theirs == mine && j < k.index())) return true;
+    }
+    return false;
+}
+}  // namespace
+
 std::optional<Action> Pursuit::act(const UavKnowledge& k, FlightPlanner& flight) {
     record(k);
     const int t = k.t();
@@ -49,6 +63,7 @@ std::optional<Action> Pursuit::act(const UavKnowledge& k, FlightPlanner& flight)
     Vec2 aim(0, 0);
     for (size_t i = 0; i < tracks_.size(); ++i) {
         if (k.visited(i) || !tracking(i, t)) continue;
+        if (k.teamSize() > 1 && nearerTeammate(k, tracks_[i].pos)) continue;
         // The first step at which the predicted position is within reach (straight-line bound).
         for (int s = 1; s <= c_.lookahead; ++s) {
             const Vec2 q = predict(i, t + s);

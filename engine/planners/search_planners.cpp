@@ -36,7 +36,7 @@ std::vector<std::pair<double, double>> spans(const Area& a, double y) {
 
 }  // namespace
 
-std::vector<Vec2> lawnmowerWaypoints(const Area& area, double spacing, const Vec2& from, int maxLanes) {
+std::vector<std::vector<Vec2>> lawnmowerRows(const Area& area, double spacing, int maxLanes) {
     const Aabb b = area.bounds();
     const double h = b.hi.y() - b.lo.y();
     // In doubles first: h / spacing can exceed any int for a tiny sensor.
@@ -54,6 +54,10 @@ std::vector<Vec2> lawnmowerWaypoints(const Area& area, double spacing, const Vec
         }
         if (!row.empty()) rows.push_back(row);
     }
+    return rows;
+}
+
+std::vector<Vec2> boustrophedon(const std::vector<std::vector<Vec2>>& rows, const Vec2& from) {
     // Four ways to fly it (bottom or top first, left or right first): the one starting nearest.
     std::vector<Vec2> best;
     double bestDist = std::numeric_limits<double>::infinity();
@@ -68,6 +72,10 @@ std::vector<Vec2> lawnmowerWaypoints(const Area& area, double spacing, const Vec
         if (!pts.empty() && (pts.front() - from).norm() < bestDist) bestDist = (pts.front() - from).norm(), best = pts;
     }
     return best;
+}
+
+std::vector<Vec2> lawnmowerWaypoints(const Area& area, double spacing, const Vec2& from, int maxLanes) {
+    return boustrophedon(lawnmowerRows(area, spacing, maxLanes), from);
 }
 
 std::vector<Vec2> expandingSquareWaypoints(const Vec2& centre, double spacing, const Aabb& bounds) {
@@ -159,23 +167,22 @@ std::vector<Waypoint> noWaits(const std::vector<Vec2>& pts) {
 
 std::vector<Waypoint> LawnmowerPlanner::pattern() { return noWaits(lawnmowerPattern(k_.scenario(), trackSpacing(k_.scenario()), k_.uav())); }
 
-namespace {
-// How many lanes the UAV can reach within its episode: going from one lane to the next costs at
-// least the spacing, so lanes past budget / spacing are never flown. More than that spread wider.
+// Going from one lane to the next costs at least the spacing, so lanes past budget / spacing are
+// never flown. More than that spread wider.
 int reachableLanes(const Scenario& s, double spacing) {
     const double budget = std::min(double(s.episode.maxSteps) * s.uav.maxStep, s.uav.endurance);  // endurance: infinite when unlimited
     return int(std::min(double(kMaxLawnmowerLanes), std::floor(budget / std::max(spacing, 1e-12)) + 2.0));
 }
-}  // namespace
+
+Area goalSweepArea(const Scenario& s) {
+    if (s.goal.isArea) return s.goal.area;
+    const Vec2 reach = Vec2::Constant(3 * s.goal.sigma + s.targets.formation.radius + 1);
+    return Area::rect((s.goal.mean - reach).cwiseMax(Vec2(0, 0)), (s.goal.mean + reach).cwiseMin(Vec2(s.world.width, s.world.height)));
+}
 
 std::vector<Vec2> lawnmowerPattern(const Scenario& s, double spacing, const Vec2& from) {
     std::vector<Vec2> pts = lawnmowerWaypoints(s.targets.prior, spacing, from, reachableLanes(s, spacing));
-    const Area goal =
-        s.goal.isArea
-            ? s.goal.area
-            : Area::rect(
-                  (s.goal.mean - Vec2::Constant(3 * s.goal.sigma + s.targets.formation.radius + 1)).cwiseMax(Vec2(0, 0)),
-                  (s.goal.mean + Vec2::Constant(3 * s.goal.sigma + s.targets.formation.radius + 1)).cwiseMin(Vec2(s.world.width, s.world.height)));
+    const Area goal = goalSweepArea(s);
     const std::vector<Vec2> g = lawnmowerWaypoints(goal, spacing, pts.empty() ? from : pts.back(), reachableLanes(s, spacing));
     pts.insert(pts.end(), g.begin(), g.end());
     return pts;
@@ -218,7 +225,10 @@ Action BeliefGreedyPlanner::act(const std::vector<float>&) {
     const Belief* b = k_.belief();
     const BeliefModel* m = k_.mission().belief();
     if (!b || !m) return {};
-    map_ = b->combined();
+    if (board_)
+        map_ = board_->map(k_.t(), *b);
+    else
+        map_ = b->combined();
     const Scenario& s = k_.scenario();
     const double L = s.uav.maxStep;
     const World& w = k_.world();
@@ -226,7 +236,7 @@ Action BeliefGreedyPlanner::act(const std::vector<float>&) {
     // Candidates: a heading and a length, held for the horizon (where obstacles allow).
     double bestScore = -1;
     Action best{};
-    std::vector<Vec2> pts;
+    std::vector<Vec2> pts, bestPts;
     for (int hd = 0; hd < c_.headings; ++hd) {
         const double th = 2 * kPi * hd / c_.headings;
         const Vec2 dir(std::cos(th), std::sin(th));
@@ -242,21 +252,52 @@ Action BeliefGreedyPlanner::act(const std::vector<float>&) {
             }
             if (hit) continue;
             const double score = seenMass(pts);
-            if (score > bestScore + 1e-9) bestScore = score, best = {len, th};
+            if (score > bestScore + 1e-9) {
+                bestScore = score, best = {len, th};
+                if (board_) bestPts = pts;
+            }
         }
     }
-    if (bestScore > 1e-6) return best;
+    if (bestScore > 1e-6) {
+        if (board_) claim(bestPts);
+        return best;
+    }
     // Nothing in reach: head for the belief's peak (discounted by distance).
     const int peak = beliefPeak(*m, map_, k_.uav(), 0.05);
     if (peak < 0) return {};
+    if (board_) claimPeak(peak);
     return flight_.toward(k_.uav(), flight_.nearestFree(m->center(peak)));
 }
 
-std::unique_ptr<Policy> makeSearchPlanner(const std::string& name, const Environment& env) {
-    if (name == "lawnmower") return std::make_unique<LawnmowerPlanner>(UavKnowledge(env));
-    if (name == "expanding-square") return std::make_unique<ExpandingSquarePlanner>(UavKnowledge(env));
-    if (name == "belief-greedy" && env.belief()) return std::make_unique<BeliefGreedyPlanner>(UavKnowledge(env));
-    if (name == "belief-lookahead" && env.belief()) return std::make_unique<BeliefLookaheadPlanner>(UavKnowledge(env));
+// Takes out of the team's map what this UAV's move will see (the share a miss leaves stays).
+void BeliefGreedyPlanner::claim(const std::vector<Vec2>& points) {
+    const BeliefModel& m = *k_.mission().belief();
+    std::vector<float>& team = board_->mutableMap();
+    const double r = k_.detector().radius();
+    for (const Vec2& p : points) {
+        m.visibleCells(
+            p, r, [&](int idx) { return team[size_t(idx)] > 0; }, cells_);
+        for (const auto& [idx, d] : cells_) team[size_t(idx)] *= 1.0f - pSeen_[std::min(pSeen_.size() - 1, size_t(d * 10.0f))];
+    }
+}
+
+// The peak this UAV heads for, and the mass about it within two sensor radii, are its own: the
+// next UAV heads elsewhere.
+void BeliefGreedyPlanner::claimPeak(int peak) {
+    const BeliefModel& m = *k_.mission().belief();
+    std::vector<float>& team = board_->mutableMap();
+    const Vec2 c = m.center(peak);
+    const double r2 = 4.0 * k_.detector().radius() * k_.detector().radius();
+    for (size_t idx = 0; idx < team.size(); ++idx)
+        if (team[idx] > 0 && (m.center(int(idx)) - c).squaredNorm() <= r2) team[idx] = 0.0f;
+}
+
+std::unique_ptr<Policy> makeSearchPlanner(const std::string& name, const Environment& env, int uav) {
+    const UavKnowledge k(env, uav);
+    if (name == "lawnmower") return std::make_unique<LawnmowerPlanner>(k);
+    if (name == "expanding-square") return std::make_unique<ExpandingSquarePlanner>(k);
+    if (name == "belief-greedy" && env.belief()) return std::make_unique<BeliefGreedyPlanner>(k);
+    if (name == "belief-lookahead" && env.belief()) return std::make_unique<BeliefLookaheadPlanner>(k);
     return nullptr;
 }
 

@@ -14,6 +14,7 @@
 #include "planners/flight.h"
 #include "env/knowledge.h"
 #include "planners/pursuit.h"
+#include "env/team_board.h"
 
 namespace seeker {
 
@@ -30,6 +31,14 @@ struct Waypoint {
 // the area spreads them wider (memory and time stay bounded for any sensor the validator takes).
 constexpr int kMaxLawnmowerLanes = 100000;
 std::vector<Vec2> lawnmowerWaypoints(const Area& area, double spacing, const Vec2& from, int maxLanes = kMaxLawnmowerLanes);
+// The lanes themselves, bottom to top: each row the ends of its spans inside the area.
+std::vector<std::vector<Vec2>> lawnmowerRows(const Area& area, double spacing, int maxLanes = kMaxLawnmowerLanes);
+// Rows flown in turn, alternating direction, in whichever of the four ways starts nearest `from`.
+std::vector<Vec2> boustrophedon(const std::vector<std::vector<Vec2>>& rows, const Vec2& from);
+// The area lawnmowerPattern sweeps after the prior: the goal area, or a Gaussian goal's box.
+Area goalSweepArea(const Scenario& s);
+// How many lanes the UAV can reach within its episode (lawnmowerPattern's budget).
+int reachableLanes(const Scenario& s, double spacing);
 // The expanding square from `centre` (legs s, s, 2s, 2s, ...) until it encloses `bounds`.
 std::vector<Vec2> expandingSquareWaypoints(const Vec2& centre, double spacing, const Aabb& bounds);
 
@@ -109,8 +118,14 @@ public:
     std::string name() const override { return "belief-greedy"; }
     void beginEpisode(uint64_t seed) override;
     Action act(const std::vector<float>& observation) override;
+    // Flies as one UAV of a team (sequential allocation): it chooses on the team's belief less
+    // what earlier UAVs' moves will see, and takes out what its own move will see.
+    void joinTeam(const std::shared_ptr<TeamBoard>& board) override { board_ = board; }
 
 private:
+    void claim(const std::vector<Vec2>& points);
+    void claimPeak(int peak);
+    std::shared_ptr<TeamBoard> board_;
     double seenMass(const std::vector<Vec2>& points);
     UavKnowledge k_;
     Config c_;
@@ -123,7 +138,8 @@ private:
     std::vector<float> pSeen_;  // detection probability by distance, in tenths of a unit
 };
 
-// "lawnmower", "expanding-square", "belief-greedy", "belief-lookahead"; nullptr for another name.
-std::unique_ptr<Policy> makeSearchPlanner(const std::string& name, const Environment& env);
+// "lawnmower", "expanding-square", "belief-greedy", "belief-lookahead" flying UAV `uav` (of a
+// team; alone, each flies as if no other UAV were there); nullptr for another name.
+std::unique_ptr<Policy> makeSearchPlanner(const std::string& name, const Environment& env, int uav = 0);
 
 }  // namespace seeker

@@ -49,6 +49,7 @@ struct ScenarioLimits {
     static constexpr int maxSteps = 100000;
     static constexpr int maxRays = 360;
     static constexpr size_t maxRouteGridCells = 4'000'000;
+    static constexpr int maxUavs = 8;  // a team (SCALE.md, "Teams")
     // A geo-referenced map's ground extent (width or height x metres_per_unit): a transverse
     // Mercator about the map's origin places it within centimetres up to here, and far beyond
     // it PROJ gives no finite position at all.
@@ -148,6 +149,9 @@ struct UavConfig {
     bool mustReturn() const { return returnTo == ReturnMode::Launch; }
     double homeRadius() const { return std::isfinite(returnRadius) ? returnRadius : 2.0 * maxStep; }
 };
+
+// Two UAVs of a team closer than this count as a collision, a hit for both (SCALE.md, "Teams").
+inline double teamSeparation(const UavConfig& a, const UavConfig& b) { return a.bodyRadius + b.bodyRadius + 0.5; }
 
 struct FormationConfig {
     double radius = 1.5;           // followers' end points on a ring around the leader's
@@ -298,6 +302,21 @@ struct Scenario {
     RewardConfig reward;
     EpisodeConfig episode;
     std::optional<GeoReference> geo;  // version 2 only; absent: abstract units
+    // A team (SCALE.md, "Teams"; version 2 files' "uavs"): UAVs 2..N, `uav` being the first. Empty
+    // for a team of one (a file with "uav"), which flies exactly as before.
+    std::vector<UavConfig> otherUavs;
+
+    int teamSize() const { return 1 + int(otherUavs.size()); }
+    const UavConfig& uavAt(int k) const { return k == 0 ? uav : otherUavs[size_t(k - 1)]; }
+    UavConfig& uavAt(int k) { return k == 0 ? uav : otherUavs[size_t(k - 1)]; }
+    // UAV k's view of the mission: this scenario with `uav` set to UAV k and no other UAV (what
+    // a planner flying one UAV of a team reads).
+    Scenario memberView(int k) const {
+        Scenario m = *this;
+        m.uav = uavAt(k);
+        m.otherUavs.clear();
+        return m;
+    }
 
     // Everything but obstacles and texts, in file order (version 1's start_zone is its loader's).
     template <class V> void groups(V& v) {

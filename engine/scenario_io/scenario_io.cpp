@@ -86,6 +86,36 @@ void readObstacles(FieldReader& r, std::vector<Diagnostic>& errs, std::vector<Ob
     }
 }
 
+// A team (version 2): "uavs", a list of 1 to 8 UAVs in the fields of "uav"; the first becomes
+// `uav`, the rest `otherUavs`. A file gives "uav" or "uavs", never both.
+void readTeam(FieldReader& r, const json& root, std::vector<Diagnostic>& errs, Scenario& s) {
+    const json* team = r.find("uavs");
+    if (!team) return;
+    if (root.contains("uav")) return r.error("uavs", "give either \"uav\" (one UAV) or \"uavs\" (a team), not both");
+    if (!team->is_array()) return r.error("uavs", "must be an array of UAVs such as [{\"start\": [10, 10]}, ...], found " + typeName(*team));
+    if (team->empty() || team->size() > size_t(ScenarioLimits::maxUavs))
+        return r.error("uavs", "has " + std::to_string(team->size()) + " UAVs; a team has 1 to " + std::to_string(ScenarioLimits::maxUavs));
+    for (size_t k = 0; k < team->size(); ++k) {
+        const std::string path = jsonPathIndex("uavs", k);
+        const json& u = (*team)[k];
+        if (!u.is_object()) {
+            Diagnostic d;
+            d.path = path;
+            d.message = "must be an object with the fields of \"uav\", found " + typeName(u);
+            errs.push_back(d);
+            continue;
+        }
+        UavConfig c;
+        FieldReader sub(u, path, errs, 2);
+        c.fields(sub);
+        sub.finish();
+        if (k == 0)
+            s.uav = c;
+        else
+            s.otherUavs.push_back(c);
+    }
+}
+
 // After a read with problems: the range problems of the fields that did read, so one pass
 // shows them all; a field with a type error holds its default and adds nothing here.
 void addRangeProblems(const Scenario& s, std::vector<Diagnostic>& errs) {
@@ -130,6 +160,7 @@ std::optional<Scenario> loadV2(const json& root, std::vector<Diagnostic>& errs) 
     r.text("name", s.name);
     r.text("description", s.description);
     s.groups(r);
+    readTeam(r, root, errs, s);
     readObstacles(r, errs, s.obstacles, 2);
     if (const json* gj = r.find("geo")) {
         if (gj->is_object() && (!gj->contains("latitude") || !gj->contains("longitude")))
@@ -240,7 +271,18 @@ ojson scenarioToJson(const Scenario& sc) {
     }
     j["obstacles"] = obs;
     w.goal("goal", s.goal);
-    w.group("uav", s.uav);
+    if (s.otherUavs.empty()) {
+        w.group("uav", s.uav);
+    } else {
+        ojson team = ojson::array();
+        for (int k = 0; k < s.teamSize(); ++k) {
+            ojson u = ojson::object();
+            FieldWriter uw(u);
+            s.uavAt(k).fields(uw);
+            team.push_back(std::move(u));
+        }
+        j["uavs"] = std::move(team);
+    }
     w.group("targets", s.targets);
     w.group("sensing", s.sensing);
     w.group("reward", s.reward);

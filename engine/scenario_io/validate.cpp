@@ -59,6 +59,15 @@ std::vector<Diagnostic> validateFieldRanges(const Scenario& sc) {
     RangeChecker rc("", errs);
     s.groups(rc);
     if (s.geo) rc.group("geo", *s.geo);
+    if (!s.otherUavs.empty()) {
+        // A team's first UAV is the file's uavs[0], not "uav".
+        for (Diagnostic& d : errs)
+            if (d.path.rfind("uav.", 0) == 0) d.path = "uavs[0]" + d.path.substr(3);
+        for (int k = 1; k < s.teamSize(); ++k) {
+            RangeChecker uc(jsonPathIndex("uavs", size_t(k)), errs);
+            s.uavAt(k).fields(uc);
+        }
+    }
     return errs;
 }
 
@@ -118,6 +127,8 @@ std::vector<Diagnostic> validateDraft(const Scenario& s) {
         add(errs, "obstacles", "more than " + std::to_string(ScenarioLimits::maxObstacles) + " obstacles");
     for (size_t i = 0; i < s.obstacles.size() && i < ScenarioLimits::maxObstacles; ++i) checkObstacle(s.obstacles[i], i, errs);
     checkGeoExtent(s, errs);
+    if (s.teamSize() > ScenarioLimits::maxUavs)
+        add(errs, "uavs", "has " + std::to_string(s.teamSize()) + " UAVs; a team has 1 to " + std::to_string(ScenarioLimits::maxUavs));
     return errs;
 }
 
@@ -153,24 +164,46 @@ bool checkAreaPlace(Checked& c, const World& world, const Area& a, const std::st
     return true;
 }
 
-void checkUavStart(Checked& c, const World& world, const std::vector<Shape>& shapes, const std::vector<int>& owner) {
+// Where UAV k's fields sit in the file: "uav" for a team of one, "uavs[k]" for a team.
+std::string uavPath(const Scenario& s, int k) { return s.otherUavs.empty() ? std::string("uav") : jsonPathIndex("uavs", size_t(k)); }
+
+void checkUavStart(Checked& c, const World& world, const std::vector<Shape>& shapes, const std::vector<int>& owner, int k) {
     const Scenario& s = c.s;
-    if (s.uav.startArea) {
-        checkAreaPlace(c, world, *s.uav.startArea, "uav.start", s.uav.bodyRadius, "the body radius");
+    const UavConfig& uav = s.uavAt(k);
+    const std::string path = uavPath(s, k) + ".start";
+    if (uav.startArea) {
+        checkAreaPlace(c, world, *uav.startArea, path, uav.bodyRadius, "the body radius");
         return;
     }
-    const Vec2& u = s.uav.start;
+    const Vec2& u = uav.start;
     if (u.x() < 0 || u.y() < 0 || u.x() > s.world.width || u.y() > s.world.height) {
-        add(c.errs, "uav.start", "must lie inside the world " + c.worldText);
+        add(c.errs, path, "must lie inside the world " + c.worldText);
         return;
     }
     std::set<int> reported;
-    for (size_t k = 0; k < shapes.size(); ++k) {
-        const double d = signedDistance(shapes[k], u);
-        if (d < s.uav.bodyRadius && reported.insert(owner[k]).second)
-            add(c.errs, "uav.start", std::string(d < 0 ? "lies inside " : "is within the body radius of ") + obstaclePath(size_t(owner[k])),
-                obstaclePath(size_t(owner[k])));
+    for (size_t i = 0; i < shapes.size(); ++i) {
+        const double d = signedDistance(shapes[i], u);
+        if (d < uav.bodyRadius && reported.insert(owner[i]).second)
+            add(c.errs, path, std::string(d < 0 ? "lies inside " : "is within the body radius of ") + obstaclePath(size_t(owner[i])),
+                obstaclePath(size_t(owner[i])));
     }
+}
+
+// Two UAVs of a team starting at fixed points closer than their separation would collide at
+// the start; UAVs sharing a launch area are placed apart each episode (teamStartsFor).
+void checkTeamSeparation(Checked& c) {
+    const Scenario& s = c.s;
+    for (int a = 0; a < s.teamSize(); ++a)
+        for (int b = a + 1; b < s.teamSize(); ++b) {
+            const UavConfig &ua = s.uavAt(a), &ub = s.uavAt(b);
+            if (ua.startArea || ub.startArea) continue;
+            const double need = teamSeparation(ua, ub);
+            if ((ua.start - ub.start).norm() < need)
+                add(c.errs, uavPath(s, b) + ".start",
+                    "is " + fmtNumber((ua.start - ub.start).norm()) + " from UAV " + std::to_string(a + 1) +
+                        "'s start, closer than their separation " + fmtNumber(need) + " (the body radii plus 0.5)",
+                    uavPath(s, a) + ".start");
+        }
 }
 
 // Free route-grid cells whose centres lie in the area (the cell nearest its centre if none does).
@@ -255,7 +288,8 @@ std::vector<Diagnostic> validateScenario(const Scenario& s, int rules) {
             goalOk = false;
         }
     }
-    checkUavStart(c, world, shapes, owner);
+    for (int k = 0; k < s.teamSize(); ++k) checkUavStart(c, world, shapes, owner, k);
+    checkTeamSeparation(c);
     if (!errs.empty() || !priorOk || !goalOk) return errs;
     checkRoutes(c, world);
     return errs;
