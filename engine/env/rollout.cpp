@@ -63,6 +63,10 @@ void EpisodeRecorder::step(const Environment& env, const StepResult& r) {
             std::vector<Action> moves{r.info.applied};
             for (const StepInfo& o : r.others) moves.push_back(o.applied);
             trace_->teamActions.push_back(std::move(moves));
+            for (int k = 0; k < env.teamSize(); ++k) {
+                const StepInfo& i = k == 0 ? r.info : r.others[size_t(k - 1)];
+                if (i.obstacleHit || i.separationHit) trace_->teamHits.emplace_back(env.t(), k);
+            }
         }
     }
     record(env);

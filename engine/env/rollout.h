@@ -74,6 +74,7 @@ struct EpisodeTrace {
     // hold UAV 1's); empty for a team of one.
     std::vector<std::vector<Vec2>> team;
     std::vector<std::vector<Action>> teamActions;
+    std::vector<std::pair<int, int>> teamHits;  // (step, UAV) of every hit of a team's UAV
 };
 
 struct EpisodeOutcome {

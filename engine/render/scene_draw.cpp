@@ -46,6 +46,15 @@ void areas(const Scenario& s, ScenePainter& p, const SceneMarks& m) {
     else
         p.circle(s.goal.mean, std::max(3 * s.goal.sigma, 0.3), goal, {palette::goal.withAlpha(0.18)});
     if (s.uav.startArea) p.polygon(s.uav.startArea->outline(), {palette::uav, 0}, {palette::uav.withAlpha(0.15)}, "UAV start area");
+    // A team's other UAVs' start areas, each in its colour (a shared launch area drawn once).
+    for (int k = 1; k < s.teamSize(); ++k) {
+        const UavConfig& u = s.uavAt(k);
+        if (!u.startArea) continue;
+        bool drawn = false;
+        for (int j = 0; j < k && !drawn; ++j) drawn = s.uavAt(j).startArea && s.uavAt(j).startArea->outline() == u.startArea->outline();
+        const Rgba c = palette::team[size_t(k) % 8];
+        if (!drawn) p.polygon(u.startArea->outline(), {c, 0}, {c.withAlpha(0.15)}, "UAV " + std::to_string(k + 1) + " start area");
+    }
 }
 
 void obstacles(const Scenario& s, ScenePainter& p, const SceneMarks& m) {
@@ -64,6 +73,8 @@ void obstacles(const Scenario& s, ScenePainter& p, const SceneMarks& m) {
 }  // namespace
 
 void drawUav(ScenePainter& p, const Vec2& u) { uavTriangle(p, u, {palette::uavEdge, 0}, {palette::uav}); }
+
+void drawTeamUav(ScenePainter& p, const Vec2& u, int k) { uavTriangle(p, u, {palette::teamEdge[size_t(k) % 8], 0}, {palette::team[size_t(k) % 8]}); }
 
 void drawRoutes(ScenePainter& p, const TargetPlan& plan) {
     for (size_t i = 0; i < plan.routes.size(); ++i) {
@@ -95,6 +106,10 @@ void drawScene(const Scenario& s, ScenePainter& p, const SceneLayers& l) {
     const Vec2 u = l.uavGiven ? l.uav : s.uav.start;
     if (l.fieldOfObservation) drawFieldOfObservation(p, u, Detector(s.sensing).radius());
     if (!l.uavMarker) return;
+    for (int k = 1; k < s.teamSize(); ++k) {  // a team's other UAVs where they take off (an area's reference point)
+        const UavConfig& o = s.uavAt(k);
+        drawTeamUav(p, o.startArea ? o.startArea->centroid() : o.start, k);
+    }
     if (!l.marks) return drawUav(p, u);
     uavTriangle(p, u, {m.uavInvalid ? palette::invalid : palette::uavEdge, m.uavSelected ? 0.2 : 0.0},
                 {m.uavInvalid ? palette::invalid : palette::uav});
@@ -118,6 +133,22 @@ void drawEpisode(ScenePainter& p, const EpisodeTrace& tr, const std::vector<int>
         const int vs = i < visitedStep.size() ? visitedStep[i] : -1;
         const bool visited = vs >= 0 && vs <= t;
         p.circle(trail.back(), 0.5, {c, 0}, visited ? Brush{{255, 255, 255}} : Brush{c});  // hollow once visited
+    }
+    if (!tr.team.empty() && tr.team.size() == tr.uav.size()) {
+        // A team: every UAV's path, sensor and marker in its colour.
+        const size_t m = tr.team[0].size();
+        for (size_t k = 0; k < m; ++k) {
+            std::vector<Vec2> path;
+            for (size_t s = 0; s < n; ++s) path.push_back(tr.team[s][k]);
+            if (path.size() >= 2) p.polyline(path, {palette::team[k % 8], 0.3});
+        }
+        for (const auto& [hs, k] : tr.teamHits)
+            if (hs <= t && hs < int(tr.team.size()) && size_t(k) < m) drawHit(p, tr.team[size_t(hs)][size_t(k)]);
+        for (size_t k = 0; k < m; ++k) {
+            drawFieldOfObservation(p, tr.team[size_t(t)][k], foRadius);
+            drawTeamUav(p, tr.team[size_t(t)][k], int(k));
+        }
+        return;
     }
     drawPath(p, std::vector<Vec2>(tr.uav.begin(), tr.uav.begin() + std::ptrdiff_t(n)), pathIndex, 0.3);
     for (int hs : tr.hitSteps)

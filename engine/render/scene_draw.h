@@ -42,6 +42,10 @@ constexpr Rgba route{31, 119, 180}, route2{23, 190, 207};
 constexpr Rgba path{214, 39, 40}, hit{120, 0, 120}, belief{148, 40, 189};
 constexpr Rgba paths[] = {{214, 39, 40}, {44, 160, 44}, {31, 119, 180}, {255, 127, 14}};
 constexpr Rgba selected{70, 110, 190}, invalid{214, 39, 40}, invalidFill{230, 140, 140};  // the editor's states
+// A team's UAVs, one colour each (UAV 1 the single UAV's orange), and their paths.
+constexpr Rgba team[] = {{255, 127, 14},  {31, 119, 180}, {44, 160, 44},   {214, 39, 40},
+                         {148, 103, 189}, {140, 86, 75},  {227, 119, 194}, {23, 190, 207}};
+constexpr Rgba teamEdge[] = {{160, 64, 0}, {16, 60, 110}, {20, 90, 20}, {130, 20, 20}, {80, 50, 120}, {80, 45, 40}, {140, 60, 115}, {10, 110, 120}};
 }  // namespace palette
 
 class ScenePainter {
@@ -93,6 +97,8 @@ void drawRoutes(ScenePainter& p, const TargetPlan& plan);
 
 // The field of observation around the UAV.
 void drawFieldOfObservation(ScenePainter& p, const Vec2& uav, double radius);
+// UAV k of a team (k = 0: as drawUav), in its colour.
+void drawTeamUav(ScenePainter& p, const Vec2& uav, int k);
 
 // A hit: a cross at the position, in the hit colour (not a path's).
 void drawHit(ScenePainter& p, const Vec2& at);

@@ -57,7 +57,7 @@ TEST(Preflight, AClearFlightPassesWithItsFiguresInMetresAndSeconds) {
     // 40 units of legs (400 m), then 28.3 units (283 m) straight back to launch.
     const Preflight p = c.run(flight({{20, 20}, {20, 40}, {40, 40}}), o);
     EXPECT_TRUE(p.passed()) << p.summary();
-    ASSERT_EQ(p.items.size(), size_t(PreflightCheck::Count));
+    ASSERT_EQ(p.items.size(), size_t(PreflightCheck::Count) - 1);  // all but separation, a team's
     EXPECT_EQ(item(p, PreflightCheck::Distance).text, "distance 683 m (400 m of waypoints, 283 m back to launch)");
     EXPECT_EQ(item(p, PreflightCheck::FlightTime).text, "flight time 1 min 08 s at 10 m/s");
     EXPECT_NE(item(p, PreflightCheck::Endurance).text.find("not set"), std::string::npos);
@@ -143,4 +143,19 @@ TEST(Preflight, TheExportedFilesSayWhatTheChecksFound) {
     const std::string good = nlohmann::json::parse(exportFlight(c.s, *c.t, flight({{20, 20}, {20, 40}}), FlightFormat::GeoJson))["description"];
     EXPECT_NE(good.find("Pre-flight checks passed: distance 400 m"), std::string::npos) << good;
     EXPECT_NE(exportFlight(c.s, *c.t, bad, FlightFormat::Kml).find("Pre-flight checks FAILED"), std::string::npos);
+}
+
+TEST(Preflight, ATeamsPlansKeepTheirSeparationOrSayWhereTheyDoNot) {
+    Checked c;
+    ASSERT_TRUE(c.t) << c.err;
+    Scenario team = c.s;
+    team.otherUavs = {team.uav};  // separation 0.3 + 0.3 + 0.5 = 1.1 units, 11 m
+    const PreflightItem apart = teamSeparationCheck(team, *c.t, {flight({{10, 10}, {10, 20}}), flight({{20, 10}, {20, 20}})});
+    EXPECT_TRUE(apart.passed) << apart.text;
+    EXPECT_EQ(apart.check, PreflightCheck::Separation);
+    EXPECT_NE(apart.text.find("100 m"), std::string::npos) << apart.text;
+    // Crossing legs flown at once: they meet half way through the first step.
+    const PreflightItem met = teamSeparationCheck(team, *c.t, {flight({{10, 10}, {20, 10}}), flight({{20, 10}, {10, 10}})});
+    EXPECT_FALSE(met.passed);
+    EXPECT_NE(met.text.find("UAV 1 and UAV 2 come within 0 m at step 1"), std::string::npos) << met.text;
 }

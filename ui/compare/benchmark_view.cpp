@@ -31,8 +31,46 @@ namespace {
 
 // Every named planner on the same seeds, in whatever thread calls it; progress(done, total)
 // counts episodes over all planners.
+// A team mission: the team planners among the names (perfect-knowledge ones fly one UAV; the
+// team lower bound is computed instead), on the same seeds.
+BenchmarkOutcome flyTeamBenchmark(Scenario s, std::vector<std::string> names, uint64_t seed, int episodes, std::shared_ptr<std::atomic<bool>> cancel,
+                                  std::function<void(int, int)> progress) {
+    BenchmarkOutcome o;
+    o.scenario = s;
+    Environment env(s);
+    std::vector<std::unique_ptr<TeamPolicy>> owned;
+    std::vector<TeamPolicy*> flying;
+    for (const std::string& n : names) {
+        if (isPerfectKnowledge(n)) continue;
+        Status why;
+        auto p = makeAnyTeamPlanner(n, env, why);
+        if (!p) return o.error = why.error, o;
+        flying.push_back(p.get());
+        owned.push_back(std::move(p));
+    }
+    if (flying.empty())
+        return o.error = "a team flies lawnmower, expanding-square, belief-greedy, belief-lookahead or a learned planner: tick one", o;
+    EvalConfig cfg;
+    cfg.episodes = episodes;
+    cfg.seed = seed;
+    cfg.tracesKept = episodes;
+    cfg.tracesKeptMaxSteps = 5000;
+    int index = -1;
+    std::string last;
+    const int total = int(flying.size()) + 1;  // the bound counts as one more
+    o.table = runTeamBenchmark(
+        s, env, flying, cfg, [cancel] { return cancel->load(); },
+        [&](const std::string& planner, int done, int each) {
+            if (planner != last) ++index, last = planner;
+            if (progress) progress(index * each + done, total * each);
+        });
+    addTeamBounds(o.table, s, [cancel] { return cancel->load(); });
+    return o;
+}
+
 BenchmarkOutcome flyBenchmark(Scenario s, std::vector<std::string> names, uint64_t seed, int episodes, std::shared_ptr<std::atomic<bool>> cancel,
                               std::function<void(int, int)> progress) {
+    if (s.teamSize() > 1) return flyTeamBenchmark(std::move(s), std::move(names), seed, episodes, std::move(cancel), std::move(progress));
     BenchmarkOutcome o;
     o.scenario = s;
     Environment env(s);
@@ -287,6 +325,11 @@ void BenchmarkView::fillTable() {
     const BenchmarkTable& t = outcome_->table;
     table_->setRowCount(0);
     auto num = [](double v, int d) { return std::isfinite(v) ? QString::number(v, 'f', d) : QString("-"); };
+    // A team's table: the ratio to the team lower bound where a UAV alone's table has its score.
+    const bool team = t.uavs > 1;
+    table_->setHorizontalHeaderItem(6, new QTableWidgetItem(team ? "/bound" : "score"));
+    table_->horizontalHeaderItem(6)->setToolTip(team ? "median over seeds of the steps over the team lower bound (no team does better)"
+                                                     : "the time-discounted score: the mean over targets of 1 - t_found / T");
     for (size_t i = 0; i < t.rows.size(); ++i) {
         const PlannerSummary& r = t.rows[i];
         const int row = table_->rowCount();
@@ -298,7 +341,7 @@ void BenchmarkView::fillTable() {
                                    num(r.p90Steps, 1),
                                    num(r.meanPath, 1),
                                    num(r.hitsPerEpisode, 2),
-                                   num(r.discountedScore, 3),
+                                   team ? num(r.medianRatioToBound, 2) : num(r.discountedScore, 3),
                                    num(r.lostPercent, 1),
                                    num(r.decisionMsPerStep, 2)};
         for (int c = 0; c < cells.size(); ++c) {

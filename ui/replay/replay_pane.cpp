@@ -102,7 +102,11 @@ void ReplayPane::setEpisode(const Scenario& s, const EpisodeOutcome& outcome, co
     belief_ = BeliefFrames{};
     build();
     // The belief frames: the episode flown again from its seed and moves, in the background.
-    watch(QtConcurrent::run([s, seed = outcome.seed, actions = trace.actions] { return replayEpisode(s, seed, actions); }), std::nullopt);
+    // A team's: every UAV's moves.
+    if (!trace.teamActions.empty())
+        watch(QtConcurrent::run([s, seed = outcome.seed, moves = trace.teamActions] { return replayTeamEpisode(s, seed, moves); }), std::nullopt);
+    else
+        watch(QtConcurrent::run([s, seed = outcome.seed, actions = trace.actions] { return replayEpisode(s, seed, actions); }), std::nullopt);
 }
 
 void ReplayPane::setRecordedEpisode(const Scenario& s, uint64_t seed, const std::vector<Action>& actions) {
