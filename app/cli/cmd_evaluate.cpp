@@ -37,6 +37,10 @@ spread of every metric and per-episode rows.
   --trajectories FILE   write every episode's trajectory as it ends (format: docs/trajectories.md)
   --db PATH             results database (default $XDG_DATA_HOME/seeker/seeker.db)
   --no-store            do not record the run in the database
+
+A team mission (a scenario with "uavs") is flown by a team planner: lawnmower, expanding-square,
+belief-greedy (default), belief-lookahead, random, generalist, generalist-lookahead (docs/team.md);
+its trajectory file (version 2) holds every UAV's positions and moves.
 )";
 
 }  // namespace
@@ -60,18 +64,24 @@ int cmdEvaluate(const Argv& a) {
     long long episodes = 20;
     unsigned long long seed = 1;
     if (!args.integer("--episodes", episodes, 1, 100000, err) || !args.unsignedInt("--seed", seed, err)) return usageError("evaluate", err);
-    const std::string plannerName = args.value("--planner").value_or("dijkstra");
     auto loaded = loadScenarioFile(args.positional()[0]);
     if (reportFailure(loaded)) return kExitFailure;
     const Scenario& s = *loaded.value;
+    const bool isTeam = s.teamSize() > 1;
+    // A team mission: a team planner (default belief-greedy with sequential allocation).
+    const std::string plannerName = args.value("--planner").value_or(isTeam ? "belief-greedy" : "dijkstra");
     Environment env(s);
     const std::string policyFile = args.value("--policy").value_or("");
     Status opened;
-    auto planner = plannerFor(plannerName, policyFile, env, opened);
-    if (!planner && policyFile.empty()) return usageError("evaluate", opened.error);
-    if (!planner) {
+    if (isTeam && !policyFile.empty())
+        return usageError("evaluate", s.name + " is a team mission: give --planner NAME (a team flies generalist files as generalist)");
+    std::unique_ptr<TeamPolicy> team = isTeam ? makeAnyTeamPlanner(plannerName, env, opened) : nullptr;
+    auto planner = isTeam ? nullptr : plannerFor(plannerName, policyFile, env, opened);
+    if (!planner && !team && policyFile.empty()) return usageError("evaluate", opened.error);
+    if (!planner && !team) {
         return fail("evaluate", opened.error);
     }
+    const std::string flying = team ? team->name() : planner->name();
     std::unique_ptr<Store> store;
     if (!openStoreUnlessNoStore(args, "evaluate", store)) return kExitFailure;
     TrajectoryOutput trajectories("evaluate");
@@ -83,17 +93,17 @@ int cmdEvaluate(const Argv& a) {
     cfg.tracesKeptMaxSteps = kMaxStoredTrajectorySteps;
     trajectories.attach(cfg);
     const bool tty = ::isatty(2);
-    EvalResult r = evaluate(env, *planner, cfg, {}, [&](int done, int total) {
-        if (tty) std::cerr << "\r" << planner->name() << ": episode " << done << "/" << total << std::flush;
-    });
+    auto progress = [&](int done, int total) {
+        if (tty) std::cerr << "\r" << flying << ": episode " << done << "/" << total << std::flush;
+    };
+    EvalResult r = team ? evaluate(env, *team, cfg, {}, progress) : evaluate(env, *planner, cfg, {}, progress);
     if (tty) std::cerr << "\r\033[K";
-    if (const std::string n = planner->notice(); !n.empty()) std::cerr << "seeker-cli evaluate: note: " << n << "\n";
+    if (const std::string n = team ? team->notice() : planner->notice(); !n.empty()) std::cerr << "seeker-cli evaluate: note: " << n << "\n";
     int status = kExitOk;
     if (!trajectories.finish()) status = kExitFailure;
     int64_t runId = 0;
     if (store) {
-        nlohmann::ordered_json config = {
-            {"planner", planner->name()}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[0]}};
+        nlohmann::ordered_json config = {{"planner", flying}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[0]}};
         if (!policyFile.empty()) config["policy"] = policyFile;
         if (Status st = recordEvaluation(*store, s, RunKind::Evaluate, seed, config.dump(), {r}, runId, trajectories.failure()); !st) {
             std::cerr << "seeker-cli evaluate: error: results not fully stored: " << st.error

@@ -23,6 +23,8 @@ TrajectoryEpisode trajectoryFromEpisode(const std::string& planner, const Evalua
     t.actions = e.trace.actions;
     t.hitSteps = e.trace.hitSteps;
     t.obstacleHits = e.outcome.obstacleHits;
+    t.team = e.trace.team;
+    t.teamActions = e.trace.teamActions;
     t.metrics = json::parse(e.metrics.json().dump());
     return t;
 }
@@ -53,6 +55,21 @@ ojson trajectoryEpisodeJson(const TrajectoryEpisode& e) {
     ojson acts = ojson::array();
     for (const auto& a : e.actions) acts.push_back(ojson::array({a.length, a.heading}));
     j["actions"] = acts;
+    if (!e.team.empty()) {
+        ojson team = ojson::array(), moves = ojson::array();
+        for (const auto& step : e.team) {
+            ojson row = ojson::array();
+            for (const auto& p : step) row.push_back(point(p));
+            team.push_back(row);
+        }
+        for (const auto& step : e.teamActions) {
+            ojson row = ojson::array();
+            for (const auto& a : step) row.push_back(ojson::array({a.length, a.heading}));
+            moves.push_back(row);
+        }
+        j["team"] = team;
+        j["team_actions"] = moves;
+    }
     j["metrics"] = e.metrics;
     return j;
 }
@@ -62,7 +79,7 @@ namespace {
 std::string headerLine(const Scenario& s) {
     ojson j;
     j["format"] = kTrajectoriesFormat;
-    j["version"] = kTrajectoriesVersion;
+    j["version"] = s.teamSize() > 1 ? 2 : 1;
     j["scenario"] = scenarioToJson(s);
     j["episodes"] = ojson::array();
     std::string text = j.dump();
@@ -184,7 +201,7 @@ bool readPaths(const json& e, const std::string& p, size_t h, TrajectoryEpisode&
 }
 
 // Visits, actions, hits: each must be what an episode of this many steps can hold.
-bool readEvents(const json& e, const std::string& p, size_t h, TrajectoryEpisode& t, Reader& r) {
+bool readEvents(const json& e, const std::string& p, size_t h, TrajectoryEpisode& t, Reader& r, int uavs) {
     const long long taken = (long long)t.uav.size() - 1;
     if (!e.contains("visited_step") || !e["visited_step"].is_array() || e["visited_step"].size() != h) {
         r.fail(jsonPathJoin(p, "visited_step"), "must hold one entry per target");
@@ -211,8 +228,8 @@ bool readEvents(const json& e, const std::string& p, size_t h, TrajectoryEpisode
     }
     if (e.contains("obstacle_hits")) {
         const auto& v = e["obstacle_hits"];
-        if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > taken) {
-            r.fail(jsonPathJoin(p, "obstacle_hits"), "must be a count from 0 to " + std::to_string(taken) + ", found " + v.dump());
+        if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > taken * uavs) {
+            r.fail(jsonPathJoin(p, "obstacle_hits"), "must be a count from 0 to " + std::to_string(taken * uavs) + ", found " + v.dump());
             return false;
         }
         t.obstacleHits = v.get<int>();
@@ -220,8 +237,55 @@ bool readEvents(const json& e, const std::string& p, size_t h, TrajectoryEpisode
     return true;
 }
 
-// One episode at path p (its fields' paths are jsonPathJoin(p, "uav") and so on), for h targets.
-std::optional<TrajectoryEpisode> readEpisode(const json& e, const std::string& p, size_t h, Reader& r) {
+// A team's rows at p: one per step (or step taken), each of `uavs` points ([x, y] or [l, theta]).
+bool readTeamRows(const json& e, const std::string& p, const char* key, size_t rows, int uavs, std::vector<std::vector<Vec2>>& out, Reader& r) {
+    const std::string kp = jsonPathJoin(p, key);
+    if (!e.contains(key) || !e[key].is_array() || e[key].size() != rows) {
+        r.fail(kp, "must hold " + std::to_string(rows) + " rows (one per step" + (std::string(key) == "team" ? "" : " taken") + ") for a team of " +
+                       std::to_string(uavs));
+        return false;
+    }
+    for (size_t s = 0; s < rows; ++s) {
+        const json& row = e[key][s];
+        const std::string rp = jsonPathIndex(kp, s);
+        if (!row.is_array() || row.size() != size_t(uavs)) {
+            r.fail(rp, "must hold one entry per UAV (" + std::to_string(uavs) + ")");
+            return false;
+        }
+        std::vector<Vec2> pts(static_cast<size_t>(uavs));
+        for (size_t k = 0; k < pts.size(); ++k) {
+            if (!r.point(row[k], jsonPathIndex(rp, k), pts[k])) return false;
+            if (!isFinite(pts[k])) {
+                r.fail(jsonPathIndex(rp, k), "holds a non-finite number");
+                return false;
+            }
+        }
+        out.push_back(std::move(pts));
+    }
+    return true;
+}
+
+// Version 2: a team's positions (UAV 1's the same as `uav`) and moves.
+bool readTeam(const json& e, const std::string& p, int uavs, TrajectoryEpisode& t, Reader& r) {
+    if (!readTeamRows(e, p, "team", t.uav.size(), uavs, t.team, r)) return false;
+    for (size_t s = 0; s < t.team.size(); ++s)
+        if (t.team[s][0] != t.uav[s]) {
+            r.fail(jsonPathIndex(jsonPathIndex(jsonPathJoin(p, "team"), s), 0), "must be UAV 1's point, the same as uav[" + std::to_string(s) + "]");
+            return false;
+        }
+    std::vector<std::vector<Vec2>> moves;
+    if (!readTeamRows(e, p, "team_actions", t.uav.size() - 1, uavs, moves, r)) return false;
+    for (const auto& row : moves) {
+        std::vector<Action> a;
+        for (const Vec2& m : row) a.push_back(Action{m.x(), m.y()});
+        t.teamActions.push_back(std::move(a));
+    }
+    return true;
+}
+
+// One episode at path p (its fields' paths are jsonPathJoin(p, "uav") and so on), for h targets
+// and a team of `uavs`.
+std::optional<TrajectoryEpisode> readEpisode(const json& e, const std::string& p, size_t h, Reader& r, int uavs) {
     TrajectoryEpisode t;
     const size_t before = r.errs.size();
     if (!e.is_object()) {
@@ -236,7 +300,8 @@ std::optional<TrajectoryEpisode> readEpisode(const json& e, const std::string& p
         r.fail(jsonPathJoin(p, "seed"), "must be a non-negative integer");
     else
         t.seed = uint64_t(e["seed"].get<long long>());
-    if (!readPaths(e, p, h, t, r) || !readEvents(e, p, h, t, r)) return std::nullopt;
+    if (!readPaths(e, p, h, t, r) || !readEvents(e, p, h, t, r, uavs)) return std::nullopt;
+    if (uavs > 1 && !readTeam(e, p, uavs, t, r)) return std::nullopt;
     if (e.contains("metrics")) t.metrics = e["metrics"];
     if (r.errs.size() != before) return std::nullopt;
     return t;
@@ -255,7 +320,7 @@ std::optional<TrajectoryFile> readV1(const json& root, const std::string& label,
         return std::nullopt;
     }
     for (size_t k = 0; k < eps->size() && errs.empty(); ++k) {
-        auto t = readEpisode((*eps)[k], jsonPathIndex("episodes", k), h, r);
+        auto t = readEpisode((*eps)[k], jsonPathIndex("episodes", k), h, r, f.scenario.teamSize());
         if (!t) break;
         f.episodes.push_back(std::move(*t));
     }
@@ -288,8 +353,8 @@ Loaded<TrajectoryFile> parseTrajectories(std::string_view text, const std::strin
         return fail("format", std::string("not a Seeker trajectory file (expected \"format\": \"") + kTrajectoriesFormat + "\")");
     if (!root.contains("version") || !root["version"].is_number_integer()) return fail("version", "must be an integer");
     const long long v = root["version"].get<long long>();
-    if (v > kTrajectoriesVersion) return fail("version", "version " + std::to_string(v) + " is newer than this Seeker reads (up to 1)");
-    if (v != 1) return fail("version", "unknown version " + std::to_string(v));
+    if (v > kTrajectoriesVersion) return fail("version", "version " + std::to_string(v) + " is newer than this Seeker reads (up to 2)");
+    if (v != 1 && v != 2) return fail("version", "unknown version " + std::to_string(v));
     std::vector<Diagnostic> errs;
     auto f = readV1(root, label, errs);
     placeDiagnostics(errs, doc, label);
@@ -312,8 +377,8 @@ bool checkFormat(const json& root, Reader& r) {
     }
     const long long v = root["version"].get<long long>();
     if (v > kTrajectoriesVersion)
-        r.fail("version", "version " + std::to_string(v) + " is newer than this Seeker reads (up to 1)");
-    else if (v != 1)
+        r.fail("version", "version " + std::to_string(v) + " is newer than this Seeker reads (up to 2)");
+    else if (v != 1 && v != 2)
         r.fail("version", "unknown version " + std::to_string(v));
     return r.errs.empty();
 }
@@ -398,7 +463,7 @@ bool streamLines(std::istream& in, const std::string& label, const TrajectorySce
         JsonDocument doc;
         if (!parseLine(line, lineNo, label, doc, errs)) return true;
         const size_t before = errs.size();
-        auto t = readEpisode(doc.root, "", h, r);
+        auto t = readEpisode(doc.root, "", h, r, sc->teamSize());
         if (!t) {
             placeAt(errs, before, doc, label, lineNo, jsonPathIndex("episodes", k));
             return true;

@@ -1,6 +1,7 @@
 #pragma once
-// Trajectory files ("format": "seeker-trajectories", "version": 1): everything a third party
-// needs to recompute path length, visits and collisions from scratch. See docs/trajectories.md.
+// Trajectory files ("format": "seeker-trajectories", version 1, or 2 for a team's episodes):
+// everything a third party needs to recompute path length, visits and collisions from scratch.
+// See docs/trajectories.md.
 #include <functional>
 #include <istream>
 #include <optional>
@@ -17,7 +18,7 @@
 namespace seeker {
 
 constexpr const char* kTrajectoriesFormat = "seeker-trajectories";
-constexpr int kTrajectoriesVersion = 1;
+constexpr int kTrajectoriesVersion = 2;                           // the newest read; a team of one's files are written as version 1
 constexpr size_t kMaxTrajectoryFileBytes = 512u << 20;            // read whole; and one episode's line
 constexpr size_t kMaxStreamedTrajectoryBytes = size_t(64) << 30;  // read episode by episode
 
@@ -31,6 +32,10 @@ struct TrajectoryEpisode {
     std::vector<int> hitSteps;
     int obstacleHits = 0;
     nlohmann::json metrics;
+    // Version 2, a team: every UAV's position per step ("team", [step][UAV], UAV 1's being `uav`)
+    // and applied move per step taken ("team_actions").
+    std::vector<std::vector<Vec2>> team;
+    std::vector<std::vector<Action>> teamActions;
 };
 
 struct TrajectoryFile {

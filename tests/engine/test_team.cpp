@@ -2,9 +2,13 @@
 // shared sensing, UAV-UAV separation), the team planners and the team lower bound.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include <nlohmann/json.hpp>
+
 #include "eval/benchmark.h"
+#include "eval/trajectories.h"
 #include "oracle/team_bound.h"
 #include "oracle/time_optimal.h"
 #include "planners/search_planners.h"
@@ -201,4 +205,65 @@ TEST(TeamBound, NoTeamPlannerBeatsItAndItIsNoMoreThanOneUavsBound) {
         }
         EXPECT_GE(exact, 3) << file;
     }
+}
+
+TEST(TeamTrajectories, ReadBackAndTheirVisitsPathsAndSeparationRecompute) {
+    Scenario s = teamOf(loadShipped("env3.json"), 2);  // no occlusion: visits from distances alone
+    s.otherUavs[0].start = Vec2(35, 10);
+    ASSERT_TRUE(validateScenario(s).empty());
+    Environment env(s);
+    std::vector<TrajectoryEpisode> eps;
+    for (const char* name : {"lawnmower", "expanding-square", "belief-greedy", "belief-lookahead", "random"}) {
+        auto team = makeTeamPlanner(name, env);
+        ASSERT_TRUE(team) << name;
+        EvalConfig cfg;
+        cfg.episodes = 3;
+        cfg.keepTraces = true;
+        for (const auto& e : evaluate(env, *team, cfg).episodes) eps.push_back(trajectoryFromEpisode(name, e));
+    }
+    const std::string text = trajectoriesToText(s, eps);
+    auto back = parseTrajectories(text, "t.json");
+    ASSERT_TRUE(back.ok()) << back.errors.front().str();
+    ASSERT_EQ(back.value->episodes.size(), eps.size());
+    EXPECT_EQ(back.value->episodes[0].team, eps[0].team);
+    const nlohmann::json j = nlohmann::json::parse(text);
+    EXPECT_EQ(j["version"], 2);
+    const auto& sc = j["scenario"];
+    const double k = sc["sensing"]["k"], d0 = sc["sensing"]["d0"], r = sc["sensing"]["fo_radius"], dmin = sc["sensing"]["d_min"];
+    const double apart = double(sc["uavs"][0]["body_radius"]) + double(sc["uavs"][1]["body_radius"]) + 0.5;
+    for (const auto& e : j["episodes"]) {
+        const auto& team = e["team"];
+        const auto& tg = e["targets"];
+        const size_t h = tg[0].size(), n = team[0].size();
+        std::vector<int> visited(h, -1);
+        for (size_t t = 0; t < team.size(); ++t)
+            for (size_t u = 0; u < n; ++u)
+                for (size_t i = 0; i < h; ++i) {
+                    const double d = std::hypot(double(tg[t][i][0]) - double(team[t][u][0]), double(tg[t][i][1]) - double(team[t][u][1]));
+                    if (visited[i] < 0 && d <= r && k / std::pow(std::max(d, d0), 4) >= dmin) visited[i] = int(t);
+                }
+        for (size_t i = 0; i < h; ++i) EXPECT_EQ(e["visited_step"][i].is_null() ? -1 : e["visited_step"][i].get<int>(), visited[i]);
+        double path = 0;
+        int together = 0;
+        for (size_t t = 0; t + 1 < team.size(); ++t) {
+            for (size_t u = 0; u < n; ++u)
+                path += std::hypot(double(team[t + 1][u][0]) - double(team[t][u][0]), double(team[t + 1][u][1]) - double(team[t][u][1]));
+            // Two UAVs moving at once in straight lines: the least distance between them in the step.
+            const double px = double(team[t][1][0]) - double(team[t][0][0]), py = double(team[t][1][1]) - double(team[t][0][1]);
+            const double vx = (double(team[t + 1][1][0]) - double(team[t][1][0])) - (double(team[t + 1][0][0]) - double(team[t][0][0]));
+            const double vy = (double(team[t + 1][1][1]) - double(team[t][1][1])) - (double(team[t + 1][0][1]) - double(team[t][0][1]));
+            const double vv = vx * vx + vy * vy;
+            const double tau = vv > 0 ? std::clamp(-(px * vx + py * vy) / vv, 0.0, 1.0) : 0.0;
+            if (std::hypot(px + tau * vx, py + tau * vy) < apart) ++together;
+        }
+        EXPECT_NEAR(path, double(e["metrics"]["distance_total"]), 1e-6);
+        EXPECT_EQ(double(together), double(e["metrics"]["separation_hits"]));
+        ASSERT_EQ(e["team_actions"].size() + 1, team.size());
+    }
+    // A team file without its team rows is refused where they are missing.
+    nlohmann::json bad = j;
+    bad["episodes"][0].erase("team");
+    auto refused = parseTrajectories(bad.dump(), "bad.json");
+    ASSERT_FALSE(refused.ok());
+    EXPECT_EQ(refused.errors.front().path, "episodes[0].team");
 }
