@@ -93,22 +93,33 @@ const EpisodeOutcome& EpisodeRecorder::finish(const Environment& env, double pla
     return out_;
 }
 
-EpisodeOutcome runEpisode(Environment& env, Policy& policy, uint64_t seed, EpisodeTrace* trace) {
+namespace {
+// The loop of every episode: reset, begin, then decide (timed) and apply until done.
+template <class Begin, class Decide, class Apply, class Planning>
+EpisodeOutcome flyLoop(Environment& env, uint64_t seed, EpisodeTrace* trace, Begin&& begin, Decide&& decide, Apply&& apply, Planning&& planning) {
     using clock = std::chrono::steady_clock;
     env.reset(seed);
-    policy.beginEpisode(seed);
+    begin();
     EpisodeRecorder rec;
     rec.begin(env, seed, trace);
     double decision = 0.0;
     while (!env.done()) {
         const auto t0 = clock::now();
-        const Action a = policy.act(env.observation());
+        decide();
         decision += std::chrono::duration<double>(clock::now() - t0).count();
-        rec.step(env, env.step(a));
+        rec.step(env, apply());
     }
-    EpisodeOutcome out = rec.finish(env, policy.planningSeconds());
+    EpisodeOutcome out = rec.finish(env, planning());
     out.decisionSeconds = decision;
     return out;
+}
+}  // namespace
+
+EpisodeOutcome runEpisode(Environment& env, Policy& policy, uint64_t seed, EpisodeTrace* trace) {
+    Action a;
+    return flyLoop(
+        env, seed, trace, [&] { policy.beginEpisode(seed); }, [&] { a = policy.act(env.observation()); }, [&] { return env.step(a); },
+        [&] { return policy.planningSeconds(); });
 }
 
 MemberTeam::MemberTeam(std::string name, std::vector<std::unique_ptr<Policy>> members) : name_(std::move(name)), members_(std::move(members)) {}
@@ -130,23 +141,14 @@ double MemberTeam::planningSeconds() const {
 std::string MemberTeam::notice() const { return members_.empty() ? std::string() : members_[0]->notice(); }
 
 EpisodeOutcome runTeamEpisode(Environment& env, TeamPolicy& team, uint64_t seed, EpisodeTrace* trace) {
-    using clock = std::chrono::steady_clock;
-    env.reset(seed);
-    team.beginEpisode(seed);
-    EpisodeRecorder rec;
-    rec.begin(env, seed, trace);
-    double decision = 0.0;
     std::vector<Action> actions(size_t(env.teamSize()));
-    while (!env.done()) {
-        const auto t0 = clock::now();
-        std::fill(actions.begin(), actions.end(), Action{});
-        team.act(env, actions);
-        decision += std::chrono::duration<double>(clock::now() - t0).count();
-        rec.step(env, env.step(actions));
-    }
-    EpisodeOutcome out = rec.finish(env, team.planningSeconds());
-    out.decisionSeconds = decision;
-    return out;
+    return flyLoop(
+        env, seed, trace, [&] { team.beginEpisode(seed); },
+        [&] {
+            std::fill(actions.begin(), actions.end(), Action{});
+            team.act(env, actions);
+        },
+        [&] { return env.step(actions); }, [&] { return team.planningSeconds(); });
 }
 
 namespace {

@@ -29,8 +29,6 @@ namespace seeker::ui {
 
 namespace {
 
-// Every named planner on the same seeds, in whatever thread calls it; progress(done, total)
-// counts episodes over all planners.
 // A team mission: the team planners among the names (perfect-knowledge ones fly one UAV; the
 // team lower bound is computed instead), on the same seeds.
 BenchmarkOutcome flyTeamBenchmark(Scenario s, std::vector<std::string> names, uint64_t seed, int episodes, std::shared_ptr<std::atomic<bool>> cancel,
@@ -68,6 +66,8 @@ BenchmarkOutcome flyTeamBenchmark(Scenario s, std::vector<std::string> names, ui
     return o;
 }
 
+// Every named planner on the same seeds, in whatever thread calls it; progress(done, total)
+// counts episodes over all planners.
 BenchmarkOutcome flyBenchmark(Scenario s, std::vector<std::string> names, uint64_t seed, int episodes, std::shared_ptr<std::atomic<bool>> cancel,
                               std::function<void(int, int)> progress) {
     if (s.teamSize() > 1) return flyTeamBenchmark(std::move(s), std::move(names), seed, episodes, std::move(cancel), std::move(progress));

@@ -342,6 +342,10 @@ PropertyPanel::PropertyPanel(ScenarioDocument* doc, MapScene* scene, QWidget* pa
     auto* params = new QWidget;
     auto* form = new QFormLayout(params);
     form->setContentsMargins(0, 0, 0, 0);
+    team_ = new QLabel;
+    team_->setObjectName("properties.team");
+    team_->setWordWrap(true);
+    v->addWidget(team_);
     v->addWidget(params);
     v->addStretch(1);
     scroll->setWidget(inner);
@@ -364,6 +368,11 @@ void PropertyPanel::refreshParameters() {
     for (auto& [path, f] : refreshers_) f(s);
     if (!name_->hasFocus()) name_->setText(QString::fromStdString(s.name));
     if (!description_->hasFocus()) description_->setText(QString::fromStdString(s.description));
+    team_->setVisible(s.teamSize() > 1);
+    if (s.teamSize() > 1)
+        team_->setText(QString("A team of %1 UAVs: the uav fields below are UAV 1's (orange on the map); UAVs 2 to %1 take off from "
+                               "their own start areas, drawn in their colours, and are edited in the file's \"uavs\" list.")
+                           .arg(s.teamSize()));
     refreshing_ = false;
 }
 

@@ -13,6 +13,7 @@
 class QFormLayout;
 class QVBoxLayout;
 class QLineEdit;
+class QLabel;
 
 namespace seeker::ui {
 
@@ -38,6 +39,7 @@ private:
     QVBoxLayout* selectionLayout_;
     QLineEdit* name_;
     QLineEdit* description_;
+    QLabel* team_;  // a team mission: which UAV the fields below are
     // One entry per parameter: how to show the document's value in its editor.
     std::map<std::string, std::function<void(const Scenario&)>> refreshers_;
     bool refreshing_ = false;
