@@ -110,6 +110,12 @@ Status AgentEnvironment::reset(uint64_t seed) {
         if (!m) return Status::failure(error, ErrorKind::BadInput);
         bind(std::move(m));
     }
+    // One agent, one UAV (Gymnasium's single-agent API): a team mission is flown by the CLI's and
+    // the desktop's team planners.
+    if (env_->teamSize() > 1)
+        return Status::failure(env_->scenario().name + " is a team of " + std::to_string(env_->teamSize()) +
+                                   " UAVs; this environment flies one UAV (team search: seeker-cli benchmark, evaluate, export)",
+                               ErrorKind::BadInput);
     env_->reset(seed);
     buildObservation();
     ready_ = int(obs_->size()) == obsSize_;

@@ -63,9 +63,13 @@ void TargetParticles::observe(const UavKnowledge& k) {
     const double r = det.radius();
     double sum = 0;
     for (size_t i = 0; i < p_.size(); ++i) {
-        const double d = (p_[i] - k.uav()).norm();
-        if (d <= r && (!det.blockedByObstacles() || !m || m->lineOfSight(k.uav(), p_[i])))
-            w_[i] *= float(1.0 - det.detectionProbability(det.confidence(d)));
+        // Every UAV of a team looked (the team's sightings are shared): each one's miss counts.
+        for (int j = 0; j < k.teamSize(); ++j) {
+            const Vec2& at = k.teammate(j);
+            const double d = (p_[i] - at).norm();
+            if (d <= r && (!det.blockedByObstacles() || !m || m->lineOfSight(at, p_[i])))
+                w_[i] *= float(1.0 - det.detectionProbability(det.confidence(d)));
+        }
         sum += w_[i];
     }
     if (sum <= 1e-12) return fromBelief(k);

@@ -5,8 +5,8 @@
 // toward it in a straight line at min(alpha x distance left, max_speed) per step, drawing a new
 // end point on arrival when the formation roams. (Turning particles round obstacles, as routes
 // bend, was tried: 92.4 % found-all against 94.0 % straight, over 100 seeds of five fields, and
-// twice the decision time.) A step where the UAV looks and sees nothing
-// scales the weight of each particle in sight by 1 - p_detect; resampled (with jitter) when the
+// twice the decision time.) A step where the UAV looks and sees nothing (every UAV of a team,
+// whose sightings are shared) scales the weight of each particle in sight by 1 - p_detect; resampled (with jitter) when the
 // weights have collapsed onto few, redrawn from the grid belief when none is left, and re-seeded
 // around a sighting. The belief grid says where a target may be; the particles add where it is
 // heading, which a planner that looks ahead needs on a large field.

@@ -101,3 +101,10 @@ def test_sizes_out_of_range(scenarios):
         seeker.SearchEnv(scenarios / "search1.json", render_mode="rgb_array", render_size=10**6)
     with pytest.raises(ValueError, match="num_envs"):
         seeker.VectorEnv(scenarios / "search1.json", 10**6)
+
+
+def test_a_team_mission_is_refused_with_a_sentence(scenarios):
+    # Gymnasium's API is one agent: a team of UAVs is flown by the CLI's team planners.
+    with pytest.raises(Exception, match="is a team of 2 UAVs; this environment flies one UAV"):
+        env = seeker.SearchEnv(scenarios / "field-team2.json")
+        env.reset(seed=1)
