@@ -22,6 +22,7 @@ add_library(seeker_engine STATIC
     belief/belief.cpp
     mission/mission.cpp
     env/environment.cpp
+    env/team_comms.cpp
     env/rollout.cpp
     env/search_observation.cpp
     env/agent_environment.cpp

@@ -28,6 +28,7 @@ add_executable(seeker_engine_tests
     engine/test_planners.cpp
     engine/test_scale.cpp
     engine/test_team.cpp
+    engine/test_team_comms.cpp
     engine/test_oracle.cpp
     engine/test_outputs.cpp
     engine/test_statistics.cpp

@@ -172,7 +172,11 @@ void MainWindow::buildDocks() {
             scene_->setSelection({{Part::Obstacle, std::atoi(path.c_str() + 10)}});
         else if (path.rfind("start_zone", 0) == 0)
             scene_->setSelection({{Part::StartZone, -1}});
-        else if (path.rfind("uav", 0) == 0)
+        else if (path.rfind("uavs[", 0) == 0) {
+            const int k = std::atoi(path.c_str() + 5);
+            doc_->setActiveUav(k);
+            scene_->setSelection({{Part::Uav, k == 0 ? -1 : k}});
+        } else if (path.rfind("uav", 0) == 0)
             scene_->setSelection({{Part::Uav, -1}});
         else if (path.rfind("goal", 0) == 0)
             scene_->setSelection({{Part::Goal, -1}});

@@ -77,7 +77,7 @@ int exportTeam(const Args& args, const Scenario& s, const GeoTransform& transfor
     auto team = makeAnyTeamPlanner(name, env, opened);
     if (!team) return fail("export", opened.error);
     const std::vector<FlownEpisode> flights = flyTeamEpisode(env, *team, seed);
-    const PreflightItem apart = teamSeparationCheck(s, transform, flights);
+    const PreflightItem apart = teamSeparationCheck(s, flights);
     std::vector<Preflight> checks;
     int failures = apart.passed ? 0 : 1;
     for (int k = 0; k < s.teamSize(); ++k) {

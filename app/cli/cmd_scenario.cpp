@@ -29,7 +29,7 @@ const char* kScenarioHelp = R"(Usage: seeker-cli scenario SUBCOMMAND ...
                                    observation layout, content hash)
   generate --level N --seed S -o FILE [--targets H] [--name NAME] [--detection MODE]
            [--steps T] [--base FILE] [--clutter-prior] [--clutter-per-area]
-           [--endurance E] [--return none|launch] [--uavs N]
+           [--endurance E] [--return none|launch] [--uavs N] [--comms R]
                                    make a map of clutter level N (1-4) and save it: the model's
                                    defaults for everything else, or those of the --base scenario
                                    (its obstacles replaced); --clutter-prior lets obstacles fall
@@ -38,7 +38,8 @@ const char* kScenarioHelp = R"(Usage: seeker-cli scenario SUBCOMMAND ...
                                    (its obstacle count is for 55 x 55); --endurance and --return
                                    set uav.endurance (world units) and uav.return (SCALE.md);
                                    --uavs N (1-8) makes it a team flying from the one launch area
-                                   (with --mission too)
+                                   (with --mission too); --comms R limits its sharing of
+                                   sightings to UAVs within R units (docs/team.md)
   needs-search FILE [--train-seeds N] [--test-seeds N] [--horizon H] [--json]
                                    does the mission need search? The best of a family of blind
                                    paths (chosen on training seeds) against lawnmower,
@@ -99,7 +100,9 @@ std::string uavLines(const Scenario& s, const World& world) {
     };
     auto line = [&](const UavConfig& u) { return "start " + start(u) + ", L = " + fmtNum(u.maxStep) + ", body radius " + fmtNum(u.bodyRadius); };
     if (s.teamSize() == 1) return "UAV:          " + line(s.uav) + "\n";
-    std::string out = "UAVs:         a team of " + std::to_string(s.teamSize()) + ", moving at once, sightings shared\n";
+    std::string out = "UAVs:         a team of " + std::to_string(s.teamSize()) + ", moving at once, sightings shared" +
+                      (s.comms ? " with teammates within " + fmtNum(s.comms->range) + " units (comms), merged on contact" : std::string(" at once")) +
+                      "\n";
     for (int k = 0; k < s.teamSize(); ++k)
         out += "  UAV " + std::to_string(k + 1) + ":       " + line(s.uavAt(k)) + "; endurance " + enduranceText(s.uavAt(k)) + "\n";
     return out;
@@ -127,6 +130,8 @@ int info(const Argv& a) {
         j["world"] = {s.world.width, s.world.height};
         j["obstacles"] = {{"circle", circles}, {"rect", rects}, {"polygon", polys}};
         j["targets"] = s.targets.count;
+        j["uavs"] = s.teamSize();
+        j["comms_range"] = s.comms ? nlohmann::ordered_json(s.comms->range) : nlohmann::ordered_json(nullptr);
         j["prior"] = {{"area", areaJson(s.targets.prior)}, {"free_area", freeArea(world, s.targets.prior, s.targets.route.clearance)}};
         if (s.goal.isArea)
             j["goal"] = {{"area", areaJson(s.goal.area)}, {"free_area", freeArea(world, s.goal.area, s.targets.route.clearance)}};
@@ -214,7 +219,8 @@ int generate(const Argv& a) {
                      {"--family", "", true},
                      {"--detection", "", true},
                      {"--steps", "", true},
-                     {"--uavs", "", true}},
+                     {"--uavs", "", true},
+                     {"--comms", "", true}},
                     err))
         return usageError("scenario generate", err);
     if (!args.positional().empty()) return usageError("scenario generate", "unexpected argument '" + args.positional()[0] + "'");
@@ -239,6 +245,11 @@ int generate(const Argv& a) {
         return usageError("scenario generate", "--detection must be deterministic or probabilistic");
     long long uavs = 1;
     if (!args.integer("--uavs", uavs, 1, ScenarioLimits::maxUavs, err)) return usageError("scenario generate", err);
+    double comms = 0;
+    if (!args.number("--comms", comms, err)) return usageError("scenario generate", err);
+    if (args.has("--comms") && !(comms > 0 && comms <= 2 * ScenarioLimits::maxWorldSize))
+        return usageError("scenario generate", "--comms must be > 0 and <= " + fmtNum(2 * ScenarioLimits::maxWorldSize) + " (world units)");
+    if (args.has("--comms") && uavs < 2) return usageError("scenario generate", "--comms is a team's radio: give --uavs 2 or more");
     std::optional<Scenario> s;
     Status made;
     if (args.has("--mission")) {
@@ -278,6 +289,7 @@ int generate(const Argv& a) {
     if (auto n = args.value("--name")) s->name = *n;
     // A team from one launch area: every UAV as the first.
     s->otherUavs.assign(size_t(uavs - 1), s->uav);
+    if (args.has("--comms")) s->comms = CommsConfig{comms};
     const std::string out = *args.value("--output");
     if (Status st = saveScenarioFile(out, *s); !st) {
         return fail("scenario generate", st.error);

@@ -361,6 +361,31 @@ void Belief::observe(const BeliefModel& m, const Detector& det, const Vec2& uav,
     }
 }
 
+void Belief::merge(const BeliefModel& m, const Belief& other, const std::vector<int>& lastSeen, const std::vector<int>& otherLastSeen) {
+    for (size_t i = 0; i < grids_.size() && i < other.grids_.size(); ++i) {
+        active_[i] = active_[i] && other.active_[i];
+        if (!active_[i]) continue;
+        const int mine = i < lastSeen.size() ? lastSeen[i] : -1, theirs = i < otherLastSeen.size() ? otherLastSeen[i] : -1;
+        if (theirs > mine) {
+            grids_[i] = other.grids_[i];
+            boxes_[i] = other.boxes_[i];
+            continue;
+        }
+        if (mine > theirs) continue;
+        std::vector<float>& g = grids_[i];
+        const std::vector<float>& o = other.grids_[i];
+        double sum = 0;
+        for (size_t c = 0; c < g.size(); ++c) sum += std::min(g[c], o[c]);
+        if (sum > 0) {
+            for (size_t c = 0; c < g.size(); ++c) g[c] = std::min(g[c], o[c]);
+        } else {
+            for (size_t c = 0; c < g.size(); ++c) g[c] = 0.5f * (g[c] + o[c]);
+        }
+        normalise(g);
+        refit(m, i);
+    }
+}
+
 int beliefPeak(const BeliefModel& m, const std::vector<float>& map, const Vec2& from, double discount) {
     int best = -1;
     double bestScore = -1;

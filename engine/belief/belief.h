@@ -85,6 +85,14 @@ public:
     // The UAV at uav sensed this step: who was seen where, and which targets are done.
     void observe(const BeliefModel& m, const Detector& det, const Vec2& uav, const std::vector<Sighting>& seen, const std::vector<int>& visitedStep);
 
+    // What another UAV group's belief knows, merged into this one when the groups meet (comms;
+    // SCALE.md, "Teams"). Per target: the one that sighted it later (lastSeen: the step of each
+    // one's last sighting, -1 for never) knows where it is and wins; otherwise the cellwise
+    // minimum, renormalised, so each keeps the other's misses and their common prior counts once
+    // (exact under deterministic detection, conservative under probabilistic); where the two
+    // rule each other out everywhere, their average. A target either marks done is done.
+    void merge(const BeliefModel& m, const Belief& other, const std::vector<int>& lastSeen, const std::vector<int>& otherLastSeen);
+
     size_t targets() const { return grids_.size(); }
     bool active(size_t i) const { return active_[i] != 0; }
     const std::vector<float>& grid(size_t i) const { return grids_[i]; }

@@ -81,6 +81,9 @@ Environment::Environment(const Environment& o)
       lastSeenStep_(o.lastSeenStep_),
       lastSeenPos_(o.lastSeenPos_),
       prevSeenDist_(o.prevSeenDist_),
+      comms_(o.comms_),
+      uavConf_(o.uavConf_),
+      targetPos_(o.targetPos_),
       obs_(o.obs_) {}
 
 void Environment::buildLayout() {
@@ -175,6 +178,7 @@ void Environment::reset(uint64_t seed) {
         if (visitedStep_[i] < 0 && conf_[i] > 0) prevSeenDist_[i] = (motion_.position(i) - uavs_[0]).norm();
     if (const BeliefModel* bm = mission_->belief()) belief_.reset(*bm, h);
     updateBelief(false);
+    comms_.reset(*mission_, uavs_, sensed());
     buildObservation();
 }
 
@@ -198,14 +202,22 @@ std::vector<double> Environment::detectionDrawsForOracle() const {
 
 void Environment::sense() {
     const bool probabilistic = detector().probabilistic();
+    const bool perUav = teamSize() > 1 && scenario().comms;
+    const size_t h = conf_.size();
     sightings_.clear();
-    for (size_t i = 0; i < conf_.size(); ++i) {
+    if (perUav) uavConf_.assign(uavs_.size() * h, 0.0), targetPos_.resize(h);
+    for (size_t i = 0; i < h; ++i) {
         const Vec2 p = motion_.position(i);
         const double u = probabilistic ? detectionRng_.uniform() : 0.0;
         // A team senses with every UAV; the target's one draw is shared, so it is detected when
         // the best-placed UAV detects it.
         double D = 0.0;
-        for (const Vec2& at : uavs_) D = std::max(D, sensedConfidence(*mission_, at, p, u));
+        for (size_t k = 0; k < uavs_.size(); ++k) {
+            const double Dk = sensedConfidence(*mission_, uavs_[k], p, u);
+            D = std::max(D, Dk);
+            if (perUav) uavConf_[k * h + i] = Dk;
+        }
+        if (perUav) targetPos_[i] = p;
         conf_[i] = D;
         if (D > 0) {
             lastSeenStep_[i] = t_;
@@ -327,6 +339,7 @@ StepResult Environment::step(const std::vector<Action>& actions) {
     sense();
     recordVisits(r.info);
     updateBelief(true);
+    comms_.step(*mission_, uavs_, sensed());
     r.terms = reward(r.info);
     r.reward = r.terms.total();
     r.terminated = finished();

@@ -8,6 +8,7 @@
 #include "belief/belief.h"
 #include "core/rng.h"
 #include "core/vec.h"
+#include "env/team_comms.h"
 #include "mission/mission.h"
 #include "scenario/scenario.h"
 #include "sensing/detection.h"
@@ -146,6 +147,19 @@ public:
     // The belief over the unvisited targets (null when the mission was built without it).
     const Belief* belief() const { return mission_->belief() ? &belief_ : nullptr; }
 
+    // A team with comms (Scenario::comms; env/team_comms.h): UAV k's group this step (the
+    // smallest index in it; 0 for everyone without comms) and what k knows: its group's belief,
+    // sightings now and last sightings. Without comms, the team's (the accessors above).
+    bool commsLimited() const { return comms_.active(); }
+    int commsGroup(int k) const { return comms_.active() ? comms_.group(k) : 0; }
+    bool linked(int a, int b) const { return commsGroup(a) == commsGroup(b); }
+    int commsMerges() const { return comms_.active() ? comms_.groupsMet() : 0; }
+    const Belief* belief(int k) const { return comms_.active() && mission_->belief() ? &comms_.of(k).belief : belief(); }
+    double confidence(size_t i, int k) const { return comms_.active() ? comms_.of(k).conf[i] : conf_[i]; }
+    bool seen(size_t i, int k) const { return confidence(i, k) > 0; }
+    int lastSeenStep(size_t i, int k) const { return comms_.active() ? comms_.of(k).lastSeenStep[i] : lastSeenStep_[i]; }
+    const Vec2& lastSeenPosition(size_t i, int k) const { return comms_.active() ? comms_.of(k).lastSeenPos[i] : lastSeenPos_[i]; }
+
     // The targets' whole future: for oracles (the benchmark) and drawing. A learning policy
     // must never be given this.
     const TargetPlan& targetPlanForOracle() const { return plan_; }
@@ -167,6 +181,7 @@ private:
     void sense();
     void recordVisits(StepInfo& info);
     void updateBelief(bool predict);
+    TeamComms::Sensed sensed() const { return {&uavConf_, &targetPos_, &visitedStep_, t_}; }
     RewardTerms reward(const StepInfo& info);
     void buildObservation();
     // Every target visited and, with a return required, the UAV home: the episode's success end.
@@ -196,6 +211,9 @@ private:
     std::vector<Vec2> lastSeenPos_;
     std::vector<double> prevSeenDist_;
     std::vector<Sighting> sightings_;
+    TeamComms comms_;
+    std::vector<double> uavConf_;  // with comms: D of target i from UAV k at [k * targets + i]
+    std::vector<Vec2> targetPos_;  // with comms: where each target was at sensing
     std::vector<float> obs_;
 };
 

@@ -9,7 +9,8 @@ namespace seeker {
 class UavKnowledge {
 public:
     // UAV k of the team (0: the first, or the only one). Sightings are the team's: one shared
-    // belief, every UAV's sensing (SCALE.md, "Teams").
+    // belief, every UAV's sensing (SCALE.md, "Teams"); with comms, those of k's group, which
+    // it shares with the teammates linked to it now.
     explicit UavKnowledge(const Environment& env, int k = 0) : env_(env), k_(k) {}
 
     // UAV k's view: its own start, step, body and endurance as `uav` (Scenario::memberView).
@@ -17,10 +18,13 @@ public:
     int index() const { return k_; }
     int teamSize() const { return env_.teamSize(); }
     const Vec2& teammate(int j) const { return env_.uav(j); }  // where UAV j is now
+    bool linked(int j) const { return env_.linked(k_, j); }    // in k's comms group now (always, without comms)
+    int group() const { return env_.commsGroup(k_); }          // k's comms group (0 without comms)
+    int commsMerges() const { return env_.commsMerges(); }     // times comms groups met so far
     const Mission& mission() const { return *env_.mission(); }
     const World& world() const { return env_.world(); }
     const Detector& detector() const { return env_.detector(); }
-    const Belief* belief() const { return env_.belief(); }
+    const Belief* belief() const { return env_.belief(k_); }
 
     int t() const { return env_.t(); }
     const Vec2& uav() const { return env_.uav(k_); }
@@ -30,10 +34,10 @@ public:
     bool allVisited() const { return env_.visitedCount() == int(targetCount()); }
     size_t targetCount() const { return size_t(env_.scenario().targets.count); }
     bool visited(size_t i) const { return env_.visited(i); }
-    bool seenNow(size_t i) const { return env_.seen(i); }
-    double confidence(size_t i) const { return env_.confidence(i); }
-    int lastSeenStep(size_t i) const { return env_.lastSeenStep(i); }
-    const Vec2& lastSeenPosition(size_t i) const { return env_.lastSeenPosition(i); }
+    bool seenNow(size_t i) const { return env_.seen(i, k_); }
+    double confidence(size_t i) const { return env_.confidence(i, k_); }
+    int lastSeenStep(size_t i) const { return env_.lastSeenStep(i, k_); }
+    const Vec2& lastSeenPosition(size_t i) const { return env_.lastSeenPosition(i, k_); }
 
 private:
     const Environment& env_;

@@ -70,7 +70,7 @@ EpisodeMetrics EpisodeMetrics::from(const EpisodeOutcome& o) {
     m.pathLength = o.pathToLastVisit;
     m.steps = o.stepsToLastVisit;
     m.obstacleHits = o.obstacleHits;
-    m.hitPercentSteps = o.steps > 0 ? 100.0 * o.obstacleHits / o.steps : 0.0;
+    m.hitPercentSteps = o.steps > 0 ? 100.0 * o.obstacleHits / (double(o.steps) * std::max(1, o.uavs)) : 0.0;  // of UAV-steps
     m.decisionMsPerStep = o.steps > 0 ? 1e3 * o.decisionSeconds / o.steps : 0.0;
     m.planningMs = 1e3 * o.planningSeconds;
     m.distanceTotal = o.distance;

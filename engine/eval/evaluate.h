@@ -28,7 +28,7 @@ enum class Metric : int {
     PathLength,      // flown until the last visit (or T)
     Steps,           // until the last visit (or T)
     ObstacleHits,
-    HitPercentSteps,  // % of steps with a hit
+    HitPercentSteps,  // % of steps with a hit (of UAV-steps, for a team)
     DecisionMsPerStep,
     PlanningMs,
     DistanceTotal,
@@ -85,7 +85,7 @@ struct EvalSummary {
     Stat pathLength;          // flown until the last visit (or T)
     Stat steps;               // until the last visit (or T)
     Stat obstacleHits;        // per episode
-    Stat hitPercentSteps;     // % of steps with a hit
+    Stat hitPercentSteps;     // % of steps with a hit (of UAV-steps, for a team)
     Stat decisionMsPerStep;
     Stat planningMs;  // per episode
     // Each metric with the name it has in JSON and the database.

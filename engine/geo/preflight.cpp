@@ -172,8 +172,7 @@ Preflight preflightChecks(const Scenario& s, const GeoTransform& t, const FlownE
     return out;
 }
 
-PreflightItem teamSeparationCheck(const Scenario& team, const GeoTransform& t, const std::vector<FlownEpisode>& flights) {
-    (void)t;
+PreflightItem teamSeparationCheck(const Scenario& team, const std::vector<FlownEpisode>& flights) {
     PreflightItem it;
     it.check = PreflightCheck::Separation;
     const double mpu = team.geo ? team.geo->metresPerUnit : 1.0;

@@ -42,6 +42,6 @@ std::vector<Vec2> flightArea(const Scenario& s);
 Preflight preflightChecks(const Scenario& s, const GeoTransform& t, const FlownEpisode& e, const FlightOptions& options);
 // A team's plans flown together, step by step: every pair of UAVs at least their separation
 // (the body radii plus 0.5) apart at every moment (straight legs flown at once), in metres.
-PreflightItem teamSeparationCheck(const Scenario& team, const GeoTransform& t, const std::vector<FlownEpisode>& flights);
+PreflightItem teamSeparationCheck(const Scenario& team, const std::vector<FlownEpisode>& flights);
 
 }  // namespace seeker

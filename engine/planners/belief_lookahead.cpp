@@ -19,18 +19,19 @@ constexpr double kTiny = 1e-7;
 }  // namespace
 
 BeliefLookaheadPlanner::BeliefLookaheadPlanner(UavKnowledge k, Config c, std::unique_ptr<Policy> prior)
-    : k_(k),
-      c_(c),
-      flight_(k.scenario(), k.world()),
-      pursuit_(k.scenario()),
-      pSeen_(k.detector().probabilityByTenths()),
-      particles_(k, particleCount(k.scenario(), c.particles)),
-      prior_(std::move(prior)) {}
+    : k_(k), c_(c), flight_(k.scenario(), k.world()), pursuit_(k.scenario()), pSeen_(k.detector().probabilityByTenths()), prior_(std::move(prior)) {
+    own_.particles.emplace(k, particleCount(k.scenario(), c.particles));
+}
 
 void BeliefLookaheadPlanner::beginEpisode(uint64_t seed) {
     pursuit_.beginEpisode();
     target_ = -1;
-    if (c_.particles > 0) particles_.reset(seed);
+    if (c_.particles > 0) {
+        // A shared forecast is reset by every member with the same seed: the same particles.
+        fc_ = &forecast();
+        fc_->particles->reset(seed);
+        fc_->step = -1;
+    }
     if (prior_) prior_->beginEpisode(seed);
 }
 
@@ -211,9 +212,9 @@ double BeliefLookaheadPlanner::gain(int node, double steps) const {
         return g;
     }
     const double r2 = k_.detector().radius() * k_.detector().radius();
-    const size_t np = particles_.size();
-    const Vec2* at = &future_[size_t(stepOf(steps)) * np];
-    const std::vector<float>& w = particles_.weights();
+    const size_t np = fc_->particles->size();
+    const Vec2* at = &fc_->future[size_t(stepOf(steps)) * np];
+    const std::vector<float>& w = fc_->particles->weights();
     for (size_t i = 0; i < np; ++i) {
         const double d2 = (at[i] - n.at).squaredNorm();
         if (d2 <= r2 && prem_[i] > 0 && sees(n, at[i])) g += double(w[i]) * double(prem_[i]) * double(pSeen(std::sqrt(d2)));
@@ -233,8 +234,8 @@ void BeliefLookaheadPlanner::look(int node, double steps, std::vector<std::pair<
         return;
     }
     const double r2 = k_.detector().radius() * k_.detector().radius();
-    const size_t np = particles_.size();
-    const Vec2* at = &future_[size_t(stepOf(steps)) * np];
+    const size_t np = fc_->particles->size();
+    const Vec2* at = &fc_->future[size_t(stepOf(steps)) * np];
     for (size_t i = 0; i < np; ++i) {
         const double d2 = (at[i] - n.at).squaredNorm();
         if (d2 > r2 || prem_[i] <= 0 || !sees(n, at[i])) continue;
@@ -243,34 +244,57 @@ void BeliefLookaheadPlanner::look(int node, double steps, std::vector<std::pair<
     }
 }
 
+template <class F> void BeliefLookaheadPlanner::forEachNodeInReach(const Vec2& p, double r, F&& fn) const {
+    const int i0 = std::max(0, int(std::floor((p.x() - r) / spacing_))), i1 = std::min(gx_ - 1, int(std::floor((p.x() + r) / spacing_)));
+    const int j0 = std::max(0, int(std::floor((p.y() - r) / spacing_))), j1 = std::min(gy_ - 1, int(std::floor((p.y() + r) / spacing_)));
+    for (int j = j0; j <= j1; ++j)
+        for (int ci = i0; ci <= i1; ++ci) {
+            const int n = nodeAt_[size_t(j) * size_t(gx_) + size_t(ci)];
+            if (n < 0) continue;
+            const double d = (nodes_[size_t(n)].at - p).norm();
+            if (d <= r && sees(nodes_[size_t(n)], p)) fn(n, d);
+        }
+}
+
 // Each viewpoint's value alone: the grid's mass in its sight now, or (particles) the weight in
-// its reach at each slice of the horizon.
+// its reach at each slice of the horizon: the forecast's value with nothing looked at, less what
+// earlier UAVs of the team look at (prem_ below 1).
 void BeliefLookaheadPlanner::scoreViewpoints() {
     if (c_.particles <= 0) {
         value_.assign(1, std::vector<float>(nodes_.size(), 0.0f));
         for (size_t n = 0; n < nodes_.size(); ++n) value_[0][n] = float(gain(int(n), 0.0));
         return;
     }
+    if (fc_->bodyRadius == k_.scenario().uav.bodyRadius && fc_->spacing == spacing_ && !fc_->value.empty())
+        value_ = fc_->value;
+    else
+        baseValue(*fc_, value_);  // a graph of its own: the value on it
     const double r = k_.detector().radius();
-    const size_t np = particles_.size();
-    const std::vector<float>& w = particles_.weights();
-    value_.assign(size_t(horizon_ / kSliceSteps + 1), std::vector<float>(nodes_.size(), 0.0f));
+    const size_t np = fc_->particles->size();
+    const std::vector<float>& w = fc_->particles->weights();
     for (size_t sl = 0; sl < value_.size(); ++sl) {
-        const Vec2* at = &future_[std::min(size_t(horizon_), sl * size_t(kSliceSteps)) * np];
-        std::vector<float>& v = value_[sl];
+        const Vec2* at = &fc_->future[std::min(size_t(horizon_), sl * size_t(kSliceSteps)) * np];
         for (size_t i = 0; i < np; ++i) {
-            const int i0 = std::max(0, int(std::floor((at[i].x() - r) / spacing_))),
-                      i1 = std::min(gx_ - 1, int(std::floor((at[i].x() + r) / spacing_)));
-            const int j0 = std::max(0, int(std::floor((at[i].y() - r) / spacing_))),
-                      j1 = std::min(gy_ - 1, int(std::floor((at[i].y() + r) / spacing_)));
-            for (int j = j0; j <= j1; ++j)
-                for (int ci = i0; ci <= i1; ++ci) {
-                    const int n = nodeAt_[size_t(j) * size_t(gx_) + size_t(ci)];
-                    if (n < 0) continue;
-                    const double d = (nodes_[size_t(n)].at - at[i]).norm();
-                    if (d <= r && sees(nodes_[size_t(n)], at[i])) v[size_t(n)] += w[i] * prem_[i] * pSeen(d) * float(k_.targetCount());
-                }
+            if (prem_[i] >= 1.0f) continue;
+            const float lost = w[i] * (1.0f - prem_[i]) * float(k_.targetCount());
+            forEachNodeInReach(at[i], r, [&](int n, double d) {
+                float& v = value_[sl][size_t(n)];
+                v = std::max(0.0f, v - lost * pSeen(d));
+            });
         }
+    }
+}
+
+void BeliefLookaheadPlanner::baseValue(const Forecast& f, std::vector<std::vector<float>>& out) const {
+    const double r = k_.detector().radius();
+    const size_t np = f.particles->size();
+    const std::vector<float>& w = f.particles->weights();
+    out.assign(size_t(f.horizon / kSliceSteps + 1), std::vector<float>(nodes_.size(), 0.0f));
+    for (size_t sl = 0; sl < out.size(); ++sl) {
+        const Vec2* at = &f.future[std::min(size_t(f.horizon), sl * size_t(kSliceSteps)) * np];
+        std::vector<float>& v = out[sl];
+        for (size_t i = 0; i < np; ++i)
+            forEachNodeInReach(at[i], r, [&](int n, double d) { v[size_t(n)] += w[i] * pSeen(d) * float(k_.targetCount()); });
     }
 }
 
@@ -337,10 +361,10 @@ Action BeliefLookaheadPlanner::act(const std::vector<float>& observation) {
     if (dist_.size() > 4096) dist_.clear();       // a bound on the cache, between decisions (distances are cheap to redo)
     if (c_.particles <= 0) map_ = b->combined();  // the grid scores tours; particles need no map
     if (c_.particles > 0) {
-        particles_.update(k_);
-        horizon_ = std::clamp(std::min(c_.horizon, k_.scenario().episode.maxSteps - k_.t()), 1, std::max(1, c_.horizon));
-        particles_.predict(horizon_, future_);
-        prem_.assign(particles_.size(), 1.0f);
+        fc_ = &forecast();
+        if (fc_->step != k_.t()) updateForecast(*fc_);
+        horizon_ = fc_->horizon;
+        prem_.assign(fc_->particles->size(), 1.0f);
     }
     if (board_) applyTeamLooks();
     scoreViewpoints();
@@ -369,7 +393,7 @@ Action BeliefLookaheadPlanner::act(const std::vector<float>& observation) {
 // What the earlier UAVs of the team will look at is looked at: the particles (or grid cells) in
 // their tours' sight at the steps they get there keep only the share a miss leaves.
 void BeliefLookaheadPlanner::applyTeamLooks() {
-    const std::vector<TeamBoard::Look>& looks = board_->looks(k_.t());
+    const std::vector<TeamBoard::Look>& looks = board_->looks(k_.t(), k_.group());
     if (looks.empty()) return;
     const BeliefModel& m = *k_.mission().belief();
     const double r = k_.detector().radius();
@@ -382,9 +406,9 @@ void BeliefLookaheadPlanner::applyTeamLooks() {
         }
         return;
     }
-    const size_t np = particles_.size();
+    const size_t np = fc_->particles->size();
     for (const TeamBoard::Look& l : looks) {
-        const Vec2* at = &future_[size_t(stepOf(l.steps)) * np];
+        const Vec2* at = &fc_->future[size_t(stepOf(l.steps)) * np];
         for (size_t i = 0; i < np; ++i) {
             const double d = (at[i] - l.at).norm();
             if (d <= r && prem_[i] > 0 && m.lineOfSight(l.at, at[i])) prem_[i] *= 1.0f - pSeen(d);
@@ -392,8 +416,27 @@ void BeliefLookaheadPlanner::applyTeamLooks() {
     }
 }
 
+BeliefLookaheadPlanner::Forecast& BeliefLookaheadPlanner::forecast() {
+    // Shared only when every UAV knows what every other senses (no comms limit): the same inputs.
+    if (!board_ || k_.scenario().comms) return own_;
+    Forecast& f = board_->shared<Forecast>();
+    if (!f.particles) f.particles.emplace(k_, particleCount(k_.scenario(), c_.particles));
+    return f;
+}
+
+void BeliefLookaheadPlanner::updateForecast(Forecast& f) {
+    f.particles->update(k_);
+    f.horizon = std::clamp(std::min(c_.horizon, k_.scenario().episode.maxSteps - k_.t()), 1, std::max(1, c_.horizon));
+    horizon_ = f.horizon;
+    f.particles->predict(f.horizon, f.future);
+    f.step = k_.t();
+    f.bodyRadius = k_.scenario().uav.bodyRadius;
+    f.spacing = spacing_;
+    baseValue(f, f.value);
+}
+
 void BeliefLookaheadPlanner::claimTour(const Tour& tour) {
-    for (const auto& [n, steps] : tour) board_->claim({nodes_[size_t(n)].at, steps});
+    for (const auto& [n, steps] : tour) board_->claim({nodes_[size_t(n)].at, steps}, k_.group());
 }
 
 }  // namespace seeker

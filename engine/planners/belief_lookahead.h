@@ -11,6 +11,7 @@
 // one unless another tour is `hysteresis` better. It sees only what the UAV may know.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -86,6 +87,22 @@ private:
     double search(int from, double steps, int depth, int* first, Tour* tour = nullptr);
     void applyTeamLooks();
     void claimTour(const Tour& tour);
+    // The particles, their forecast and each viewpoint's value with nothing looked at, made once
+    // a step: by this planner alone, or, in a team sharing every sighting, by the first of the
+    // team to plan that step, for all (the team board keeps it; the others read it). The value
+    // is shared only between UAVs whose viewpoint graphs are the same (body radius, spacing).
+    struct Forecast {
+        std::optional<TargetParticles> particles;
+        std::vector<Vec2> future;               // [step * particles + i]
+        std::vector<std::vector<float>> value;  // [slice][node], nothing looked at
+        int step = -1, horizon = 0;
+        double bodyRadius = 0.0, spacing = 0.0;  // whose graph the value is on
+    };
+    Forecast& forecast();
+    void updateForecast(Forecast& f);
+    void baseValue(const Forecast& f, std::vector<std::vector<float>>& out) const;
+    // fn(node, distance) for each viewpoint within r of p that sees p.
+    template <class F> void forEachNodeInReach(const Vec2& p, double r, F&& fn) const;
     std::vector<int> candidates(const std::vector<float>& dist, double steps);
     // The prior's heading this step (false without a prior or when it stays), and its root
     // candidates and bonus.
@@ -107,9 +124,9 @@ private:
     std::vector<int> nodeAt_;                // node of each coarse cell, -1 for none
     int gx_ = 0, gy_ = 0;
     std::vector<float> pSeen_;  // detection probability by distance, in tenths of a unit
-    TargetParticles particles_;
-    std::vector<Vec2> future_;  // [step * particles + i]
-    std::vector<float> prem_;   // the share of each particle's weight the tour has not looked at
+    Forecast own_;
+    Forecast* fc_ = &own_;     // the forecast this step plans on (own_, or the team's)
+    std::vector<float> prem_;  // the share of each particle's weight the tour has not looked at
     int horizon_ = 0;
     int target_ = -1;
     std::vector<std::pair<double, int>> scratch_;

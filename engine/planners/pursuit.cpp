@@ -47,7 +47,7 @@ namespace {
 bool nearerTeammate(const UavKnowledge& k, const Vec2& target) {
     const double mine = (k.uav() - target).norm();
     for (int j = 0; j < k.teamSize(); ++j) {
-        if (j == k.index()) continue;
+        if (j == k.index() || !k.linked(j)) continue;  // one out of range does not know of the target
         const double theirs = (k.teammate(j) - target).norm();
         if (theirs < mine || (theirs == mine && j < k.index())) return true;
     }

@@ -226,7 +226,7 @@ Action BeliefGreedyPlanner::act(const std::vector<float>&) {
     const BeliefModel* m = k_.mission().belief();
     if (!b || !m) return {};
     if (board_)
-        map_ = board_->map(k_.t(), *b);
+        map_ = board_->map(k_.t(), *b, k_.group());
     else
         map_ = b->combined();
     const Scenario& s = k_.scenario();
@@ -272,7 +272,7 @@ Action BeliefGreedyPlanner::act(const std::vector<float>&) {
 // Takes out of the team's map what this UAV's move will see (the share a miss leaves stays).
 void BeliefGreedyPlanner::claim(const std::vector<Vec2>& points) {
     const BeliefModel& m = *k_.mission().belief();
-    std::vector<float>& team = board_->mutableMap();
+    std::vector<float>& team = board_->mutableMap(k_.group());
     const double r = k_.detector().radius();
     for (const Vec2& p : points) {
         m.visibleCells(
@@ -285,7 +285,7 @@ void BeliefGreedyPlanner::claim(const std::vector<Vec2>& points) {
 // next UAV heads elsewhere.
 void BeliefGreedyPlanner::claimPeak(int peak) {
     const BeliefModel& m = *k_.mission().belief();
-    std::vector<float>& team = board_->mutableMap();
+    std::vector<float>& team = board_->mutableMap(k_.group());
     const Vec2 c = m.center(peak);
     const double r2 = 4.0 * k_.detector().radius() * k_.detector().radius();
     for (size_t idx = 0; idx < team.size(); ++idx)

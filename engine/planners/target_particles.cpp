@@ -63,8 +63,10 @@ void TargetParticles::observe(const UavKnowledge& k) {
     const double r = det.radius();
     double sum = 0;
     for (size_t i = 0; i < p_.size(); ++i) {
-        // Every UAV of a team looked (the team's sightings are shared): each one's miss counts.
+        // Every UAV of a team looked (the team's sightings are shared): each one's miss counts;
+        // with comms, every UAV linked to this one.
         for (int j = 0; j < k.teamSize(); ++j) {
+            if (!k.linked(j)) continue;
             const Vec2& at = k.teammate(j);
             const double d = (p_[i] - at).norm();
             if (d <= r && (!det.blockedByObstacles() || !m || m->lineOfSight(at, p_[i])))
@@ -136,6 +138,10 @@ void TargetParticles::update(const UavKnowledge& k) {
         for (int t = latest; t < k.t(); ++t)
             for (size_t i = 0; i < p_.size(); ++i) move(i);
         if (k.t() == latest) return;  // seen now: nothing to scale
+    }
+    if (k.commsMerges() > merges_) {
+        merges_ = k.commsMerges();
+        return fromBelief(k);
     }
     observe(k);
 }

@@ -46,6 +46,7 @@ private:
     Rng rng_;
     int t_ = 0;
     int lastSighting_ = -1;
+    int merges_ = 0;  // comms merges seen: a merge brings teammates' misses, so the grid re-seeds them
     std::vector<Vec2> p_, goal_;
     std::vector<float> w_;
 };

@@ -52,8 +52,10 @@ void areas(const Scenario& s, ScenePainter& p, const SceneMarks& m) {
         if (!u.startArea) continue;
         bool drawn = false;
         for (int j = 0; j < k && !drawn; ++j) drawn = s.uavAt(j).startArea && s.uavAt(j).startArea->outline() == u.startArea->outline();
-        const Rgba c = palette::team[size_t(k) % 8];
-        if (!drawn) p.polygon(u.startArea->outline(), {c, 0}, {c.withAlpha(0.15)}, "UAV " + std::to_string(k + 1) + " start area");
+        const Rgba c = has(m.invalidTeam, k) ? palette::invalid : palette::team[size_t(k) % 8];
+        if (!drawn || has(m.selectedTeam, k))
+            p.polygon(u.startArea->outline(), {c, has(m.selectedTeam, k) ? 0.2 : 0.0}, {c.withAlpha(0.15)},
+                      "UAV " + std::to_string(k + 1) + " start area");
     }
 }
 
@@ -108,7 +110,10 @@ void drawScene(const Scenario& s, ScenePainter& p, const SceneLayers& l) {
     if (!l.uavMarker) return;
     for (int k = 1; k < s.teamSize(); ++k) {  // a team's other UAVs where they take off (an area's reference point)
         const UavConfig& o = s.uavAt(k);
-        drawTeamUav(p, o.startArea ? o.startArea->centroid() : o.start, k);
+        const Vec2 at = o.startArea ? o.startArea->centroid() : o.start;
+        const bool bad = has(m.invalidTeam, k);
+        uavTriangle(p, at, {bad ? palette::invalid : palette::teamEdge[size_t(k) % 8], has(m.selectedTeam, k) ? 0.2 : 0.0},
+                    {bad ? palette::invalid : palette::team[size_t(k) % 8]});
     }
     if (!l.marks) return drawUav(p, u);
     uavTriangle(p, u, {m.uavInvalid ? palette::invalid : palette::uavEdge, m.uavSelected ? 0.2 : 0.0},

@@ -67,6 +67,7 @@ struct SceneMarks {
     bool priorSelected = false, priorInvalid = false;
     bool goalSelected = false, goalInvalid = false;
     bool uavSelected = false, uavInvalid = false;
+    std::vector<int> selectedTeam, invalidTeam;  // a team's UAVs 2..N by index k (1..N-1)
 };
 
 struct SceneLayers {

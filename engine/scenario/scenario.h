@@ -290,6 +290,19 @@ struct GeoReference {
     }
 };
 
+// A team's radio (SCALE.md, "Teams"; version 2 files' "comms"): UAVs share sightings only
+// with teammates within `range` (directly or through teammates in range, a relay), each group
+// keeping its own belief, merged when they meet. Absent: every sighting is shared at once.
+struct CommsConfig {
+    double range = 50.0;
+
+    template <class V> void fields(V& v) {
+        v.num("range", range, Range::positive(2 * ScenarioLimits::maxWorldSize),
+              "UAVs share what they sense only with teammates this close (map units), relayed through teammates in range");
+    }
+    bool operator==(const CommsConfig& o) const { return range == o.range; }
+};
+
 struct Scenario {
     std::string name;
     std::string description;
@@ -305,6 +318,7 @@ struct Scenario {
     // A team (SCALE.md, "Teams"; version 2 files' "uavs"): UAVs 2..N, `uav` being the first. Empty
     // for a team of one (a file with "uav"), which flies exactly as before.
     std::vector<UavConfig> otherUavs;
+    std::optional<CommsConfig> comms;  // version 2 only; absent: one team belief, sightings shared at once
 
     int teamSize() const { return 1 + int(otherUavs.size()); }
     const UavConfig& uavAt(int k) const { return k == 0 ? uav : otherUavs[size_t(k - 1)]; }

@@ -169,6 +169,11 @@ std::optional<Scenario> loadV2(const json& root, std::vector<Diagnostic>& errs) 
         r.group("geo", g);
         s.geo = g;
     }
+    if (r.find("comms")) {
+        CommsConfig c;
+        r.group("comms", c);
+        s.comms = c;
+    }
     r.finish();
     if (!errs.empty()) {
         addRangeProblems(s, errs);
@@ -289,6 +294,7 @@ ojson scenarioToJson(const Scenario& sc) {
     w.group("episode", s.episode);
     // Only when present: a scenario without one keeps its content hash.
     if (s.geo) w.group("geo", *s.geo);
+    if (s.comms) w.group("comms", *s.comms);
     return j;
 }
 

@@ -59,6 +59,7 @@ std::vector<Diagnostic> validateFieldRanges(const Scenario& sc) {
     RangeChecker rc("", errs);
     s.groups(rc);
     if (s.geo) rc.group("geo", *s.geo);
+    if (s.comms) rc.group("comms", *s.comms);
     if (!s.otherUavs.empty()) {
         // A team's first UAV is the file's uavs[0], not "uav".
         for (Diagnostic& d : errs)

@@ -150,12 +150,12 @@ TEST(Preflight, ATeamsPlansKeepTheirSeparationOrSayWhereTheyDoNot) {
     ASSERT_TRUE(c.t) << c.err;
     Scenario team = c.s;
     team.otherUavs = {team.uav};  // separation 0.3 + 0.3 + 0.5 = 1.1 units, 11 m
-    const PreflightItem apart = teamSeparationCheck(team, *c.t, {flight({{10, 10}, {10, 20}}), flight({{20, 10}, {20, 20}})});
+    const PreflightItem apart = teamSeparationCheck(team, {flight({{10, 10}, {10, 20}}), flight({{20, 10}, {20, 20}})});
     EXPECT_TRUE(apart.passed) << apart.text;
     EXPECT_EQ(apart.check, PreflightCheck::Separation);
     EXPECT_NE(apart.text.find("100 m"), std::string::npos) << apart.text;
     // Crossing legs flown at once: they meet half way through the first step.
-    const PreflightItem met = teamSeparationCheck(team, *c.t, {flight({{10, 10}, {20, 10}}), flight({{20, 10}, {10, 10}})});
+    const PreflightItem met = teamSeparationCheck(team, {flight({{10, 10}, {20, 10}}), flight({{20, 10}, {10, 10}})});
     EXPECT_FALSE(met.passed);
     EXPECT_NE(met.text.find("UAV 1 and UAV 2 come within 0 m at step 1"), std::string::npos) << met.text;
 }

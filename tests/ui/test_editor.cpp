@@ -1,7 +1,9 @@
 // The editor as a user drives it, offscreen: tools by mouse, commands, undo, files, library,
 // autosave recovery.
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QDockWidget>
 #include <QLineEdit>
 #include <QListWidget>
@@ -225,6 +227,68 @@ private slots:
         QCOMPARE(doc->scenario().uav.endurance, 400.0);
         doc->undoStack()->undo();
         QVERIFY(std::isinf(doc->scenario().uav.endurance));
+    }
+
+    // A team is made, edited UAV by UAV, and undone in the editor (issue 28): Add UAV, the UAV
+    // picker, the uav fields and the map's UAV tool acting on the UAV shown, picking a UAV on the
+    // map, Remove, and every step undoable.
+    void teamEditedUavByUav() {
+        ScenarioDocument* doc = w_->document();
+        PropertyPanel* props = w_->properties();
+        useTool(Tool::Uav);
+        QTest::mouseClick(viewport(), Qt::LeftButton, {}, at(20, 12));
+        QCOMPARE(doc->scenario().uav.start, Vec2(20, 12));
+        QString err;
+        QVERIFY2(props->addUav(err), qPrintable(err));
+        QCOMPARE(doc->scenario().teamSize(), 2);
+        QCOMPARE(doc->activeUav(), 1);
+        const Vec2 second = doc->scenario().uavAt(1).start;
+        QVERIFY((second - Vec2(20, 12)).norm() >= 2 * teamSeparation(doc->scenario().uav, doc->scenario().uav) - 1e-9);
+        QVERIFY2(doc->isValid(), doc->problems().empty() ? "" : doc->problems().front().str().c_str());
+        // The uav fields are UAV 2's now: its step changes, UAV 1's does not.
+        const double l1 = doc->scenario().uav.maxStep;
+        QVERIFY(props->setParameter("uav.max_step", 3.5));
+        QCOMPARE(doc->scenario().uavAt(1).maxStep, 3.5);
+        QCOMPARE(doc->scenario().uav.maxStep, l1);
+        auto* pick = props->findChild<QComboBox*>("properties.uav");
+        QVERIFY(pick);
+        QCOMPARE(pick->count(), 2);
+        QCOMPARE(pick->currentIndex(), 1);
+        auto* step = props->findChild<QDoubleSpinBox*>("param:uav.max_step");
+        QVERIFY(step);
+        QCOMPARE(step->value(), 3.5);
+        // The UAV tool places the UAV shown; the file keeps UAV 1 where it was.
+        QTest::mouseClick(viewport(), Qt::LeftButton, {}, at(30, 40));
+        QCOMPARE(doc->scenario().uavAt(1).start, Vec2(30, 40));
+        QCOMPARE(doc->scenario().uav.start, Vec2(20, 12));
+        // Picking UAV 1 in the list shows its fields.
+        pick->setCurrentIndex(0);
+        QCOMPARE(doc->activeUav(), 0);
+        QCOMPARE(step->value(), l1);
+        // Clicking UAV 2 on the map (Select tool) shows it again.
+        useTool(Tool::Select);
+        QTest::mouseClick(viewport(), Qt::LeftButton, {}, at(30, 40));
+        QCOMPARE(doc->activeUav(), 1);
+        QVERIFY(w_->scene()->selection().count(Selected{Part::Uav, 1}));
+        // Saved and read back: the "uavs" list.
+        const QString out = tmp_.filePath("team.json");
+        QVERIFY(doc->saveAs(out, err));
+        auto back = loadScenarioFile(out.toStdString());
+        QVERIFY(back.ok());
+        QCOMPARE(back.value->teamSize(), 2);
+        QCOMPARE(back.value->uavAt(1).start, Vec2(30, 40));
+        // Remove UAV 2; undo brings it back, undo again takes the team back to one UAV.
+        QVERIFY(props->removeUav(err));
+        QCOMPARE(doc->scenario().teamSize(), 1);
+        QCOMPARE(doc->activeUav(), 0);
+        QVERIFY(!props->removeUav(err));
+        QVERIFY(!err.isEmpty());
+        doc->undoStack()->undo();
+        QCOMPARE(doc->scenario().teamSize(), 2);
+        for (int i = 0; i < 3; ++i) doc->undoStack()->undo();  // the move, the step, the added UAV
+        QCOMPARE(doc->scenario().teamSize(), 1);
+        QCOMPARE(doc->activeUav(), 0);
+        QCOMPARE(pick->count(), 1);
     }
 
     void saveReloadAndBadFiles() {

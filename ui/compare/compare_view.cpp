@@ -59,6 +59,11 @@ const std::pair<const char*, const char*> kPlanners[] = {
 ComparisonResult runComparison(Scenario s, std::string policy, std::string planner, uint64_t seed, int episodes) {
     ComparisonResult r;
     r.scenario = s;
+    if (s.teamSize() > 1) {
+        r.error = s.name + " is a team of " + std::to_string(s.teamSize()) +
+                  " UAVs: a comparison flies one UAV; the Planners dock flies the team planners side by side";
+        return r;
+    }
     Environment env(s);
     Status err;
     auto ddpg = makeTrainedPolicy(policy, env, err);
@@ -66,9 +71,9 @@ ComparisonResult runComparison(Scenario s, std::string policy, std::string plann
         r.error = err.error;
         return r;
     }
-    auto bench = makePlanner(planner, env);
+    auto bench = makeAnyPlanner(planner, env, err);  // refuses a team mission with a sentence
     if (!bench) {
-        r.error = "unknown planner " + planner;
+        r.error = err.error;
         return r;
     }
     EvalConfig cfg;

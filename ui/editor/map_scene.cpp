@@ -66,7 +66,9 @@ MapScene::MapScene(ScenarioDocument* doc, QObject* parent) : QGraphicsScene(pare
         // Drop selected indices that no longer exist (after undo of an addition, say).
         std::set<Selected> keep;
         for (const auto& s : selection_)
-            if (s.part != Part::Obstacle || s.index < int(doc_->scenario().obstacles.size())) keep.insert(s);
+            if ((s.part != Part::Obstacle || s.index < int(doc_->scenario().obstacles.size())) &&
+                (s.part != Part::Uav || s.index < doc_->scenario().teamSize()))
+                keep.insert(s);
         const bool changedSel = keep.size() != selection_.size();
         selection_ = keep;
         rebuild();
@@ -159,8 +161,13 @@ SceneMarks MapScene::marks() const {
     m.priorInvalid = problemAt("start_zone") || problemAt("targets.prior");
     m.goalSelected = selection_.count({Part::Goal, -1}) > 0;
     m.goalInvalid = problemAt("goal");
-    m.uavSelected = selection_.count({Part::Uav, -1}) > 0;
-    m.uavInvalid = problemAt("uav");
+    const Scenario& s = doc_->scenario();
+    m.uavSelected = selection_.count({Part::Uav, -1}) > 0 || selection_.count({Part::Uav, 0}) > 0;
+    m.uavInvalid = s.teamSize() > 1 ? problemAt("uavs[0]") : problemAt("uav");
+    for (int k = 1; k < s.teamSize(); ++k) {
+        if (selection_.count({Part::Uav, k})) m.selectedTeam.push_back(k);
+        if (problemAt(jsonPathIndex("uavs", size_t(k)))) m.invalidTeam.push_back(k);
+    }
     return m;
 }
 
@@ -311,10 +318,13 @@ Scenario MapScene::translated(const Scenario& s0, const std::set<Selected>& sel,
                 break;
             case Part::StartZone: s.targets.prior.translate(Vec2(dx, dy)); break;
             case Part::Goal: s.goal.mean += Vec2(dx, dy); break;
-            case Part::Uav:  // the start, or its area with it
-                s.uav.start += Vec2(dx, dy);
-                if (s.uav.startArea) s.uav.startArea->translate(Vec2(dx, dy));
+            case Part::Uav: {  // the start, or its area with it (index: the team's UAV k; -1 the first)
+                if (std::max(0, e.index) >= s.teamSize()) break;
+                UavConfig& u = s.uavAt(std::max(0, e.index));
+                u.start += Vec2(dx, dy);
+                if (u.startArea) u.startArea->translate(Vec2(dx, dy));
                 break;
+            }
         }
     }
     return s;
@@ -354,11 +364,13 @@ bool MapScene::finishPolygon(QString& error) {
             s.goal.mean = s.goal.area.centroid();
             doc_->apply("Set the goal area", s);
             break;
-        case Tool::UavArea:
-            s.uav.startArea = Area::polygon(pts);
-            if (!s.uav.startArea->contains(s.uav.start)) s.uav.start = s.uav.startArea->centroid();
-            doc_->apply("Set the UAV start area", s);
+        case Tool::UavArea: {
+            UavConfig& u = s.uavAt(doc_->activeUav());
+            u.startArea = Area::polygon(pts);
+            if (!u.startArea->contains(u.start)) u.start = u.startArea->centroid();
+            doc_->apply(s.teamSize() > 1 ? QString("Set UAV %1's start area").arg(doc_->activeUav() + 1) : QString("Set the UAV start area"), s);
             break;
+        }
         default: addObstacle(PolygonObstacle{pts}, "Add polygon"); break;
     }
     rebuild();
@@ -455,6 +467,10 @@ MapScene::Drag MapScene::handleAt(const QPointF& p) const {
 std::optional<Selected> MapScene::partAt(const QPointF& p) const {
     const Scenario& s = doc_->scenario();
     if ((vp(p) - doc_->previewStart()).norm() < 0.9) return Selected{Part::Uav, -1};
+    for (int k = 1; k < s.teamSize(); ++k) {  // a team's other UAVs, at their markers
+        const UavConfig& u = s.uavAt(k);
+        if ((vp(p) - (u.startArea ? u.startArea->centroid() : u.start)).norm() < 0.9) return Selected{Part::Uav, k};
+    }
     if (int i = obstacleAt(p, 0.05); i >= 0) return Selected{Part::Obstacle, i};
     if ((vp(p) - s.goal.mean).norm() < std::max(3 * s.goal.sigma, 0.5)) return Selected{Part::Goal, -1};
     if (s.targets.prior.contains(vp(p))) return Selected{Part::StartZone, -1};
@@ -487,6 +503,7 @@ void MapScene::pressSelect(QGraphicsSceneMouseEvent* e) {
         setSelection({*hit});
     }
     if (selection_.count(*hit)) drag_ = Drag::Move;
+    if (hit->part == Part::Uav) doc_->setActiveUav(std::max(0, hit->index));  // the properties show the UAV picked
     e->accept();
 }
 
@@ -504,10 +521,12 @@ void MapScene::mousePressEvent(QGraphicsSceneMouseEvent* e) {
         emit statusMessage(QString("Polygon: %1 points; double-click to close, Backspace removes the last, Esc cancels").arg(polygon_.size()));
     } else if (tool_ == Tool::Uav) {
         Scenario n = doc_->scenario();
-        n.uav.start = vp(snapped(p));
-        const bool hadArea = n.uav.startArea.has_value();
-        n.uav.startArea.reset();  // a point placed is a fixed start: it replaces a start area
-        doc_->apply(hadArea ? "Place UAV start (instead of its area)" : "Place UAV start", n);
+        UavConfig& u = n.uavAt(doc_->activeUav());
+        u.start = vp(snapped(p));
+        const bool hadArea = u.startArea.has_value();
+        u.startArea.reset();  // a point placed is a fixed start: it replaces a start area
+        const QString which = n.teamSize() > 1 ? QString("UAV %1's start").arg(doc_->activeUav() + 1) : QString("UAV start");
+        doc_->apply("Place " + which + (hadArea ? " (instead of its area)" : ""), n);
     } else {
         drag_ = Drag::Create;
     }

@@ -19,6 +19,7 @@
 #include "editor/map_scene.h"
 #include "json/json_reader.h"
 #include "scenario/obstacle.h"
+#include "world/world.h"
 
 namespace seeker::ui {
 
@@ -82,18 +83,27 @@ struct FieldAccess : FieldVisitorDefaults<FieldAccess> {
     }
 };
 
-// The area a place or goal field holds in s, if any.
-std::optional<Area> areaAt(const Scenario& s, const std::string& path) {
+// The fields of s visited with UAV k of a team as `uav` (what the uav group's rows edit): k's
+// config is swapped into `uav` for the visit and back.
+template <class V> void visitAs(Scenario& s, int k, V& v) {
+    k = std::clamp(k, 0, s.teamSize() - 1);
+    if (k > 0) std::swap(s.uav, s.uavAt(k));
+    s.groups(v);
+    if (k > 0) std::swap(s.uav, s.uavAt(k));
+}
+
+// The area a place or goal field holds in s (UAV k's, for the uav group), if any.
+std::optional<Area> areaAt(const Scenario& s, const std::string& path, int k = 0) {
     Scenario c = s;
     FieldAccess a{path};
-    c.groups(a);
+    visitAs(c, k, a);
     return a.gotArea;
 }
 
-double getNumber(const Scenario& s, const std::string& path) {
+double getNumber(const Scenario& s, const std::string& path, int k = 0) {
     Scenario c = s;
     FieldAccess a{path};
-    c.groups(a);
+    visitAs(c, k, a);
     return a.gotNumber;
 }
 
@@ -140,7 +150,7 @@ struct FormBuilder : FieldVisitorDefaults<FormBuilder> {
         Scenario s = doc->scenario();
         FieldAccess a{path};
         a.setNumber = &v;
-        s.groups(a);
+        visitAs(s, doc->activeUav(), a);
         doc->apply(text, s, -1);
     }
 
@@ -159,8 +169,8 @@ struct FormBuilder : FieldVisitorDefaults<FormBuilder> {
             const double value = noneAllowed && v == 0.0 ? std::numeric_limits<double>::infinity() : v;
             setValue(path, value, QString("Set %1").arg(QString::fromStdString(path)));
         });
-        (*refreshers)[path] = [sb, path, noneAllowed](const Scenario& s) {
-            const double v = getNumber(s, path);
+        (*refreshers)[path] = [sb, path, noneAllowed, d](const Scenario& s) {
+            const double v = getNumber(s, path, d->activeUav());
             sb->setValue(noneAllowed && std::isinf(v) ? 0.0 : v);
         };
         form->addRow(labelFor(key), withReset(sb, path, [this, path, def, d] {
@@ -176,11 +186,12 @@ struct FormBuilder : FieldVisitorDefaults<FormBuilder> {
         sb->setKeyboardTracking(false);
         const double def = getNumber(Scenario{}, path);
         auto* rf = refreshing;
+        auto* d = doc;
         QObject::connect(sb, qOverload<int>(&QSpinBox::valueChanged), sb, [this, path, rf](int v) {
             if (*rf) return;
             setValue(path, v, QString("Set %1").arg(QString::fromStdString(path)));
         });
-        (*refreshers)[path] = [sb, path](const Scenario& s) { sb->setValue(int(getNumber(s, path))); };
+        (*refreshers)[path] = [sb, path, d](const Scenario& s) { sb->setValue(int(getNumber(s, path, d->activeUav()))); };
         form->addRow(labelFor(key), withReset(sb, path, [this, path, def] { setValue(path, def, "Reset " + QString::fromStdString(path)); }));
     }
     void vec(const char* key, Vec2&, const char* help) {
@@ -202,15 +213,15 @@ struct FormBuilder : FieldVisitorDefaults<FormBuilder> {
             const Vec2 v(x->value(), y->value());
             FieldAccess a{path};
             a.setVec = &v;
-            s.groups(a);
+            visitAs(s, d->activeUav(), a);
             d->apply(text, s, -1);
         };
         QObject::connect(x, qOverload<double>(&QDoubleSpinBox::valueChanged), x, [push, path] { push("Set " + QString::fromStdString(path)); });
         QObject::connect(y, qOverload<double>(&QDoubleSpinBox::valueChanged), y, [push, path] { push("Set " + QString::fromStdString(path)); });
-        (*refreshers)[path] = [x, y, path](const Scenario& s) {
+        (*refreshers)[path] = [x, y, path, d](const Scenario& s) {
             Scenario c = s;
             FieldAccess a{path};
-            c.groups(a);
+            visitAs(c, d->activeUav(), a);
             x->setValue(a.gotVec.x());
             y->setValue(a.gotVec.y());
         };
@@ -222,7 +233,7 @@ struct FormBuilder : FieldVisitorDefaults<FormBuilder> {
                          Scenario s = d->scenario();
                          FieldAccess a{path};
                          a.setVec = &def;
-                         s.groups(a);
+                         visitAs(s, d->activeUav(), a);
                          d->apply("Reset " + QString::fromStdString(path), s, -1);
                      }));
     }
@@ -247,8 +258,9 @@ struct FormBuilder : FieldVisitorDefaults<FormBuilder> {
         text->setObjectName(QString::fromStdString("area:" + path));
         form->addRow(label, text);
         QFormLayout* f = form;
-        (*refreshers)[path + "#area"] = [f, text, pointRows, path, meaning](const Scenario& s) {
-            const auto a = areaAt(s, path);
+        auto* d = doc;
+        (*refreshers)[path + "#area"] = [f, text, pointRows, path, meaning, d](const Scenario& s) {
+            const auto a = areaAt(s, path, d->activeUav());
             if (a) text->setText("an area: " + QString::fromStdString(describeArea(*a)) + "; " + meaning + " (move it on the map)");
             f->setRowVisible(text, a.has_value());
             for (QWidget* w : pointRows) f->setRowVisible(w, !a.has_value());
@@ -267,13 +279,13 @@ struct FormBuilder : FieldVisitorDefaults<FormBuilder> {
             const std::string v = t.toStdString();
             FieldAccess a{path};
             a.setChoice = &v;
-            s.groups(a);
+            visitAs(s, d->activeUav(), a);
             d->apply("Set " + QString::fromStdString(path), s, -1);
         });
-        (*refreshers)[path] = [cb, path](const Scenario& s) {
+        (*refreshers)[path] = [cb, path, d](const Scenario& s) {
             Scenario c = s;
             FieldAccess a{path};
-            c.groups(a);
+            visitAs(c, d->activeUav(), a);
             cb->setCurrentText(QString::fromStdString(a.gotChoice));
         };
         Scenario defaults;
@@ -284,7 +296,7 @@ struct FormBuilder : FieldVisitorDefaults<FormBuilder> {
                          Scenario s = d->scenario();
                          FieldAccess a{path};
                          a.setChoice = &def;
-                         s.groups(a);
+                         visitAs(s, d->activeUav(), a);
                          d->apply("Reset " + QString::fromStdString(path), s, -1);
                      }));
     }
@@ -342,10 +354,7 @@ PropertyPanel::PropertyPanel(ScenarioDocument* doc, MapScene* scene, QWidget* pa
     auto* params = new QWidget;
     auto* form = new QFormLayout(params);
     form->setContentsMargins(0, 0, 0, 0);
-    team_ = new QLabel;
-    team_->setObjectName("properties.team");
-    team_->setWordWrap(true);
-    v->addWidget(team_);
+    v->addWidget(buildTeamRow());
     v->addWidget(params);
     v->addStretch(1);
     scroll->setWidget(inner);
@@ -358,6 +367,7 @@ PropertyPanel::PropertyPanel(ScenarioDocument* doc, MapScene* scene, QWidget* pa
         rebuildSelection();
     });
     connect(scene_, &MapScene::selectionChanged, this, &PropertyPanel::rebuildSelection);
+    connect(doc_, &ScenarioDocument::activeUavChanged, this, &PropertyPanel::refreshParameters);
     refreshParameters();
     rebuildSelection();
 }
@@ -368,19 +378,126 @@ void PropertyPanel::refreshParameters() {
     for (auto& [path, f] : refreshers_) f(s);
     if (!name_->hasFocus()) name_->setText(QString::fromStdString(s.name));
     if (!description_->hasFocus()) description_->setText(QString::fromStdString(s.description));
-    team_->setVisible(s.teamSize() > 1);
-    if (s.teamSize() > 1)
-        team_->setText(QString("A team of %1 UAVs: the uav fields below are UAV 1's (orange on the map); UAVs 2 to %1 take off from "
-                               "their own start areas, drawn in their colours, and are edited in the file's \"uavs\" list.")
-                           .arg(s.teamSize()));
+    refreshTeam();
     refreshing_ = false;
+}
+
+QWidget* PropertyPanel::buildTeamRow() {
+    auto* box = new QGroupBox("Team");
+    box->setObjectName("properties.teamBox");
+    auto* v = new QVBoxLayout(box);
+    auto* row = new QHBoxLayout;
+    teamPick_ = new QComboBox;
+    teamPick_->setObjectName("properties.uav");
+    teamPick_->setToolTip("The UAV whose fields the uav group below shows, and whose start the map's UAV tools place");
+    addUav_ = new QToolButton;
+    addUav_->setText("Add UAV");
+    addUav_->setObjectName("properties.addUav");
+    addUav_->setToolTip("Add a UAV like the one shown (same start area, or a start point clear of the others)");
+    removeUav_ = new QToolButton;
+    removeUav_->setText("Remove");
+    removeUav_->setObjectName("properties.removeUav");
+    removeUav_->setToolTip("Remove the UAV shown from the team");
+    row->addWidget(teamPick_, 1);
+    row->addWidget(addUav_);
+    row->addWidget(removeUav_);
+    v->addLayout(row);
+    team_ = new QLabel;
+    team_->setObjectName("properties.team");
+    team_->setWordWrap(true);
+    v->addWidget(team_);
+    connect(teamPick_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int k) {
+        if (!refreshing_ && k >= 0) doc_->setActiveUav(k);
+    });
+    auto report = [this](bool ok, const QString& error) {
+        if (!ok) team_->setText(error);
+    };
+    connect(addUav_, &QToolButton::clicked, this, [this, report] {
+        QString error;
+        report(addUav(error), error);
+    });
+    connect(removeUav_, &QToolButton::clicked, this, [this, report] {
+        QString error;
+        report(removeUav(error), error);
+    });
+    return box;
+}
+
+void PropertyPanel::refreshTeam() {
+    const Scenario& s = doc_->scenario();
+    const int n = s.teamSize(), k = doc_->activeUav();
+    teamPick_->clear();
+    for (int j = 0; j < n; ++j) teamPick_->addItem(QString("UAV %1").arg(j + 1));
+    teamPick_->setCurrentIndex(k);
+    teamPick_->setEnabled(n > 1);
+    removeUav_->setEnabled(n > 1);
+    addUav_->setEnabled(n < ScenarioLimits::maxUavs);
+    team_->setText(
+        n == 1 ? QString("One UAV. Add UAV makes a team that moves at once and shares what it senses (up to %1).").arg(ScenarioLimits::maxUavs)
+               : QString("A team of %1. The uav fields below are UAV %2's, drawn in its colour; the map's UAV tools "
+                         "place its start. Click a UAV on the map to show it.")
+                     .arg(n)
+                     .arg(k + 1));
+}
+
+bool PropertyPanel::addUav(QString& error) {
+    Scenario s = doc_->scenario();
+    if (s.teamSize() >= ScenarioLimits::maxUavs) {
+        error = QString("A team has at most %1 UAVs.").arg(ScenarioLimits::maxUavs);
+        return false;
+    }
+    UavConfig u = s.uavAt(doc_->activeUav());
+    if (!u.startArea) {
+        // A fixed start: the free place nearest the copied one, clear of every UAV's start.
+        const World world(s);
+        const double step = 2 * teamSeparation(u, u);
+        bool placed = false;
+        for (int ring = 1; ring <= 40 && !placed; ++ring)
+            for (int a = 0; a < 8 * ring && !placed; ++a) {
+                const double th = 2 * kPi * a / (8 * ring);
+                const Vec2 q = u.start + ring * step * Vec2(std::cos(th), std::sin(th));
+                const double m = u.boundaryMargin;
+                if (q.x() < m || q.y() < m || q.x() > s.world.width - m || q.y() > s.world.height - m || !world.isFree(q, u.bodyRadius + 0.1))
+                    continue;
+                bool clear = true;
+                for (int j = 0; j < s.teamSize() && clear; ++j) clear = (s.uavAt(j).start - q).norm() >= 2 * teamSeparation(u, s.uavAt(j));
+                if (clear) u.start = q, placed = true;
+            }
+        if (!placed) {
+            error = "No free place for another UAV near this one's start: give it a start area, or move it.";
+            return false;
+        }
+    }
+    s.otherUavs.push_back(u);
+    const int k = s.teamSize() - 1;
+    doc_->apply(QString("Add UAV %1").arg(k + 1), s);
+    doc_->setActiveUav(k);
+    return true;
+}
+
+bool PropertyPanel::removeUav(QString& error) {
+    Scenario s = doc_->scenario();
+    if (s.teamSize() < 2) {
+        error = "The mission's only UAV cannot be removed.";
+        return false;
+    }
+    const int k = doc_->activeUav();
+    if (k == 0) {
+        s.uav = s.otherUavs.front();
+        s.otherUavs.erase(s.otherUavs.begin());
+    } else {
+        s.otherUavs.erase(s.otherUavs.begin() + (k - 1));
+    }
+    doc_->apply(QString("Remove UAV %1").arg(k + 1), s);
+    doc_->setActiveUav(std::min(k, s.teamSize() - 1));
+    return true;
 }
 
 bool PropertyPanel::setParameter(const std::string& path, double value) {
     Scenario s = doc_->scenario();
     FieldAccess a{path};
     a.setNumber = &value;
-    s.groups(a);
+    visitAs(s, doc_->activeUav(), a);
     if (!a.found) return false;
     doc_->apply("Set " + QString::fromStdString(path), s);
     return true;

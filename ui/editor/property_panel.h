@@ -14,6 +14,8 @@ class QFormLayout;
 class QVBoxLayout;
 class QLineEdit;
 class QLabel;
+class QComboBox;
+class QToolButton;
 
 namespace seeker::ui {
 
@@ -25,13 +27,21 @@ public:
     PropertyPanel(ScenarioDocument* doc, MapScene* scene, QWidget* parent = nullptr);
 
     // Sets a parameter by its file path ("sensing.fo_radius") as one undoable edit; for tests.
+    // The uav group's paths ("uav.max_step") are the active UAV's (ScenarioDocument::activeUav).
     bool setParameter(const std::string& path, double value);
     bool resetParameter(const std::string& path);
+    // The team's edits, each one undoable command: a new UAV like the active one (its start
+    // area shared, or its start point set clear of the others), made active; the active one
+    // removed (a team keeps at least one UAV).
+    bool addUav(QString& error);
+    bool removeUav(QString& error);
 
 private:
     void buildParameters();
     void refreshParameters();
     void rebuildSelection();
+    QWidget* buildTeamRow();
+    void refreshTeam();
 
     ScenarioDocument* doc_;
     MapScene* scene_;
@@ -39,7 +49,10 @@ private:
     QVBoxLayout* selectionLayout_;
     QLineEdit* name_;
     QLineEdit* description_;
-    QLabel* team_;  // a team mission: which UAV the fields below are
+    QLabel* team_;         // which UAV the uav fields below are
+    QComboBox* teamPick_;  // the active UAV
+    QToolButton* addUav_;
+    QToolButton* removeUav_;
     // One entry per parameter: how to show the document's value in its editor.
     std::map<std::string, std::function<void(const Scenario&)>> refreshers_;
     bool refreshing_ = false;

@@ -2,6 +2,8 @@
 
 #include <QFileInfo>
 
+#include <algorithm>
+
 #include "env/environment.h"
 #include "scenario_io/scenario_io.h"
 #include "scenario_io/validate.h"
@@ -45,8 +47,18 @@ void ScenarioDocument::apply(const QString& text, const Scenario& after, int mer
 
 void ScenarioDocument::setScenario(const Scenario& s) {
     scenario_ = s;
+    const bool shrunk = activeUav_ >= scenario_.teamSize();
+    if (shrunk) activeUav_ = scenario_.teamSize() - 1;
     analyse();
     emit changed();
+    if (shrunk) emit activeUavChanged(activeUav_);
+}
+
+void ScenarioDocument::setActiveUav(int k) {
+    k = std::clamp(k, 0, scenario_.teamSize() - 1);
+    if (k == activeUav_) return;
+    activeUav_ = k;
+    emit activeUavChanged(k);
 }
 
 void ScenarioDocument::reset(const Scenario& s, const QString& filePath, bool modified) {

@@ -62,6 +62,11 @@ public:
     Vec2 previewStart() const { return previewStart_; }
     void setPreviewSeed(uint64_t s);
 
+    // The UAV of a team that the properties' uav fields and the map's UAV tools edit (0: UAV 1,
+    // always 0 for one UAV; kept within the team when undo shrinks it). Not part of the history.
+    int activeUav() const { return activeUav_; }
+    void setActiveUav(int k);
+
     // Internal: sets the scenario (used by the undo commands).
     void setScenario(const Scenario& s);
 
@@ -70,6 +75,7 @@ signals:
     void modifiedChanged(bool modified);
     void filePathChanged(const QString& path);
     void replaced();
+    void activeUavChanged(int k);
 
 private:
     void analyse();
@@ -83,6 +89,7 @@ private:
     std::optional<TargetPlan> routes_;
     uint64_t previewSeed_ = 1;
     Vec2 previewStart_{0, 0};
+    int activeUav_ = 0;
     quint64 generation_ = 0;
     std::function<bool()> replaceGuard_;
 };
