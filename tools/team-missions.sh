@@ -4,16 +4,18 @@
 # seeds 1000000 + k (clutter level 1 + k % 4), flown by teams of each size in SIZES (default 2 4)
 # from the mission's one launch area; each benchmark also flies UAV 1 alone on the same seeds and
 # computes the team lower bound. Prints one JSON line per mission and team size (benchmark
-# --json, with "uavs"). Usage: tools/team-missions.sh MISSIONS EPISODES [CLI] [SIZES] [PLANNERS]
+# --json, with "uavs"). Usage: tools/team-missions.sh MISSIONS EPISODES [CLI] [SIZES] [PLANNERS] [FIRST]
+# (FIRST: the index of the first mission, default 0, so two runs can share the work.)
 set -euo pipefail
 missions=${1:-40}
 episodes=${2:-1}
 cli=${3:-build/app/seeker-cli}
 sizes=${4:-2 4}
 planners=${5:-lawnmower,expanding-square,belief-greedy,belief-lookahead}
+first=${6:-0}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-for ((k = 0; k < missions; k++)); do
+for ((k = first; k < first + missions; k++)); do
   seed=$((1000000 + k))
   for n in $sizes; do
     "$cli" scenario generate --mission --family field --level $((1 + k % 4)) --seed "$seed" --uavs "$n" -o "$tmp/m.json" >/dev/null

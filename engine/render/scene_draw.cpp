@@ -45,7 +45,10 @@ void areas(const Scenario& s, ScenePainter& p, const SceneMarks& m) {
         p.polygon(s.goal.area.outline(), goal, {palette::goal.withAlpha(0.08)}, "goal area");
     else
         p.circle(s.goal.mean, std::max(3 * s.goal.sigma, 0.3), goal, {palette::goal.withAlpha(0.18)});
-    if (s.uav.startArea) p.polygon(s.uav.startArea->outline(), {palette::uav, 0}, {palette::uav.withAlpha(0.15)}, "UAV start area");
+    // A selected UAV's start area is outlined in the selection's colour.
+    if (s.uav.startArea)
+        p.polygon(s.uav.startArea->outline(), m.uavSelected ? Pen{palette::selected, 0.8} : Pen{palette::uav, 0}, {palette::uav.withAlpha(0.15)},
+                  "UAV start area");
     // A team's other UAVs' start areas, each in its colour (a shared launch area drawn once).
     for (int k = 1; k < s.teamSize(); ++k) {
         const UavConfig& u = s.uavAt(k);
@@ -54,7 +57,7 @@ void areas(const Scenario& s, ScenePainter& p, const SceneMarks& m) {
         for (int j = 0; j < k && !drawn; ++j) drawn = s.uavAt(j).startArea && s.uavAt(j).startArea->outline() == u.startArea->outline();
         const Rgba c = has(m.invalidTeam, k) ? palette::invalid : palette::team[size_t(k) % 8];
         if (!drawn || has(m.selectedTeam, k))
-            p.polygon(u.startArea->outline(), {c, has(m.selectedTeam, k) ? 0.2 : 0.0}, {c.withAlpha(0.15)},
+            p.polygon(u.startArea->outline(), has(m.selectedTeam, k) ? Pen{palette::selected, 0.8} : Pen{c, 0}, {c.withAlpha(0.15)},
                       "UAV " + std::to_string(k + 1) + " start area");
     }
 }

@@ -296,7 +296,7 @@ TEST(Generalist, TheShippedPolicyLoadsChecksItsLayoutAndFindsTargets) {
     GeneralistFileHeader info;
     ASSERT_TRUE((err = readGeneralistInfo(path, info))) << err;
     EXPECT_EQ(info.kind, GeneralistFileKind::Policy);
-    EXPECT_EQ(info.observation, SearchObservationLayout::layout().signature());
+    EXPECT_EQ(info.observation, ScaleFreeObservationLayout::layout().signature());  // round 3's scale-free observation
     EXPECT_NE(info.command.find("train-generalist"), std::string::npos);
     int found = 0, episodes = 0, hits = 0;
     for (const char* name : {"search1.json", "search2.json", "search3.json", "search4.json"}) {

@@ -154,6 +154,14 @@ check "report csv" 0 "$cli" report "$cmp_run" -o "$tmp/r.csv" --db "$db"
 contains "report csv row" "$tmp/r.csv" "dijkstra,100.0"
 check "report bad extension" 1 "$cli" report "$cmp_run" -o "$tmp/r.doc" --db "$db"
 check "report missing run" 1 "$cli" report 999 -o "$tmp/x.pdf" --db "$db"
+# A team's benchmark, stored and reported: the team named, separation hits a column of their own.
+team_db="$tmp/team.db"
+check "team benchmark stored" 0 "$cli" benchmark "$root/scenarios/field-team2.json" --episodes 1 --seed 1000000 --planners lawnmower --db "$team_db"
+team_run=$("$cli" runs list --db "$team_db" | awk '$2 == "benchmark" {print $1}' | tail -1)
+check "team report csv" 0 "$cli" report "$team_run" -o "$tmp/team.csv" --db "$team_db"
+contains "team report separation column" "$tmp/team.csv" "separation hits / episode"
+check "team report html" 0 env -u DISPLAY "$cli" report "$team_run" -o "$tmp/team.html" --db "$team_db"
+contains "team report names the team" "$tmp/team.html" "a team of 2 UAVs"
 check "report usage" 2 "$cli" report
 
 # A hard kill in the middle of training loses nothing that was committed.

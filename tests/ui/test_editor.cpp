@@ -270,6 +270,18 @@ private slots:
         QTest::mouseClick(viewport(), Qt::LeftButton, {}, at(30, 40));
         QCOMPARE(doc->activeUav(), 1);
         QVERIFY(w_->scene()->selection().count(Selected{Part::Uav, 1}));
+        // The team's radio: a range, then back to sharing at once, each undoable.
+        auto* comms = props->findChild<QDoubleSpinBox*>("param:comms.range");
+        QVERIFY(comms);
+        QVERIFY(comms->isEnabled());
+        comms->setValue(40);
+        QVERIFY(doc->scenario().comms.has_value());
+        QCOMPARE(doc->scenario().comms->range, 40.0);
+        comms->setValue(0);
+        QVERIFY(!doc->scenario().comms.has_value());
+        doc->undoStack()->undo();
+        QCOMPARE(doc->scenario().comms->range, 40.0);
+        QCOMPARE(comms->value(), 40.0);
         // Saved and read back: the "uavs" list.
         const QString out = tmp_.filePath("team.json");
         QVERIFY(doc->saveAs(out, err));
@@ -277,6 +289,7 @@ private slots:
         QVERIFY(back.ok());
         QCOMPARE(back.value->teamSize(), 2);
         QCOMPARE(back.value->uavAt(1).start, Vec2(30, 40));
+        QCOMPARE(back.value->comms->range, 40.0);
         // Remove UAV 2; undo brings it back, undo again takes the team back to one UAV.
         QVERIFY(props->removeUav(err));
         QCOMPARE(doc->scenario().teamSize(), 1);
@@ -285,7 +298,7 @@ private slots:
         QVERIFY(!err.isEmpty());
         doc->undoStack()->undo();
         QCOMPARE(doc->scenario().teamSize(), 2);
-        for (int i = 0; i < 3; ++i) doc->undoStack()->undo();  // the move, the step, the added UAV
+        for (int i = 0; i < 4; ++i) doc->undoStack()->undo();  // the range, the move, the step, the added UAV
         QCOMPARE(doc->scenario().teamSize(), 1);
         QCOMPARE(doc->activeUav(), 0);
         QCOMPARE(pick->count(), 1);

@@ -473,6 +473,8 @@ std::optional<Selected> MapScene::partAt(const QPointF& p) const {
     }
     if (int i = obstacleAt(p, 0.05); i >= 0) return Selected{Part::Obstacle, i};
     if ((vp(p) - s.goal.mean).norm() < std::max(3 * s.goal.sigma, 0.5)) return Selected{Part::Goal, -1};
+    for (int k = 0; k < s.teamSize(); ++k)  // inside a start area: its UAV (a shared one: the first)
+        if (s.uavAt(k).startArea && s.uavAt(k).startArea->contains(vp(p))) return Selected{Part::Uav, k == 0 ? -1 : k};
     if (s.targets.prior.contains(vp(p))) return Selected{Part::StartZone, -1};
     return std::nullopt;
 }

@@ -402,6 +402,27 @@ QWidget* PropertyPanel::buildTeamRow() {
     row->addWidget(addUav_);
     row->addWidget(removeUav_);
     v->addLayout(row);
+    auto* radio = new QFormLayout;
+    comms_ = new QDoubleSpinBox;
+    comms_->setObjectName("param:comms.range");
+    comms_->setRange(0, 2 * ScenarioLimits::maxWorldSize);
+    comms_->setDecimals(1);
+    comms_->setKeyboardTracking(false);
+    comms_->setSpecialValueText("unlimited (one team belief)");
+    comms_->setToolTip(
+        "UAVs share what they sense only with teammates this close (map units), relayed through teammates in range; "
+        "each group keeps its own belief, merged when they meet. At 0: every sighting is shared at once");
+    radio->addRow("comms range", comms_);
+    v->addLayout(radio);
+    connect(comms_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double r) {
+        if (refreshing_) return;
+        Scenario s = doc_->scenario();
+        if (r > 0)
+            s.comms = CommsConfig{r};
+        else
+            s.comms.reset();
+        doc_->apply(r > 0 ? QString("Set comms range %1").arg(r) : QString("Share sightings at once (no comms range)"), s);
+    });
     team_ = new QLabel;
     team_->setObjectName("properties.team");
     team_->setWordWrap(true);
@@ -432,6 +453,8 @@ void PropertyPanel::refreshTeam() {
     teamPick_->setEnabled(n > 1);
     removeUav_->setEnabled(n > 1);
     addUav_->setEnabled(n < ScenarioLimits::maxUavs);
+    comms_->setValue(s.comms ? s.comms->range : 0.0);
+    comms_->setEnabled(n > 1 || s.comms);
     team_->setText(
         n == 1 ? QString("One UAV. Add UAV makes a team that moves at once and shares what it senses (up to %1).").arg(ScenarioLimits::maxUavs)
                : QString("A team of %1. The uav fields below are UAV %2's, drawn in its colour; the map's UAV tools "

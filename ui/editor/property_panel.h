@@ -15,6 +15,7 @@ class QVBoxLayout;
 class QLineEdit;
 class QLabel;
 class QComboBox;
+class QDoubleSpinBox;
 class QToolButton;
 
 namespace seeker::ui {
@@ -53,6 +54,7 @@ private:
     QComboBox* teamPick_;  // the active UAV
     QToolButton* addUav_;
     QToolButton* removeUav_;
+    QDoubleSpinBox* comms_;  // the team's radio range; 0: sightings shared at once
     // One entry per parameter: how to show the document's value in its editor.
     std::map<std::string, std::function<void(const Scenario&)>> refreshers_;
     bool refreshing_ = false;

@@ -185,6 +185,8 @@ bool loadRun(const QString& databasePath, qint64 runId, RunData& d, QString& err
 Table resultsTable(const RunData& d) {
     Table table;
     table.header = {"planner", "success %", "all found %", "path length", "steps", "hits / episode", "hit % steps", "episodes"};
+    const bool team = d.scenario.teamSize() > 1;
+    if (team) table.header.insert(table.header.end() - 1, "separation hits / episode");
     for (const auto& p : d.planners) {
         const auto& eps = d.stored.find(p)->episodes;
         auto col = [&](Metric m) {
@@ -196,6 +198,7 @@ Table resultsTable(const RunData& d) {
                               QString::number(100 * col(Metric::EpisodeSuccess), 'f', 1), QString::number(col(Metric::PathLength), 'f', 2),
                               QString::number(col(Metric::Steps), 'f', 1), QString::number(col(Metric::ObstacleHits), 'f', 2),
                               QString::number(col(Metric::HitPercentSteps), 'f', 2), QString::number(eps.size())});
+        if (team) table.rows.back().insert(table.rows.back().end() - 1, QString::number(col(Metric::SeparationHits), 'f', 2));
     }
     if (d.paper && !d.planners.empty()) {
         const auto& p = *d.paper;
@@ -373,6 +376,13 @@ QString titlePage(const RunData& d, const std::function<QString(const QString&, 
              .arg(d.scenario.obstacles.size())
              .arg(d.scenario.targets.count)
              .arg(d.scenario.episode.maxSteps);
+    if (const int n = d.scenario.teamSize(); n > 1)
+        h += QString(
+                 "<p>Flown by a team of %1 UAVs moving at once (%2): path length is every UAV's, summed; a hit counts for each "
+                 "UAV hit, and two UAVs closer than their separation are a hit for both.</p>")
+                 .arg(n)
+                 .arg(d.scenario.comms ? QString("sharing sightings within %1 units").arg(d.scenario.comms->range)
+                                       : QString("sharing every sighting"));
     h += "<h2>Verdict</h2><p>" + verdictParagraph(d) + "</p>";
     return h;
 }
