@@ -20,6 +20,7 @@ add_library(seeker_ui STATIC
     editor/property_panel.cpp
     editor/generator_dialog.cpp
     editor/geo_actions.cpp
+    editor/flight_panel.cpp
     library/library_panel.cpp
     training/training_worker.cpp
     training/training_panel.cpp

@@ -39,6 +39,7 @@
 #include "json/json_reader.h"
 #include "editor/generator_dialog.h"
 #include "editor/map_scene.h"
+#include "editor/flight_panel.h"
 #include "editor/geo_actions.h"
 #include "editor/map_view.h"
 #include "editor/property_panel.h"
@@ -78,6 +79,8 @@ MainWindow::MainWindow(const MainWindowOptions& opt, QWidget* parent) : QMainWin
     connect(training_, &TrainingPanel::policyTrained, compare_, &CompareView::offerPolicy);
     geo_ = new GeoActions(this, doc_, scene_, view_);
     connect(geo_, &GeoActions::status, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
+    flight_ = new FlightPanel(doc_, scene_, geo_);
+    connect(flight_, &FlightPanel::status, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
     buildDocks();
     buildActions();
     cursorLabel_ = new QLabel;
@@ -133,7 +136,6 @@ void MainWindow::buildDocks() {
     auto* propDock = dock("Properties", "dock.properties", props_, Qt::RightDockWidgetArea);
     auto* history = dock("History", "dock.history", new QUndoView(doc_->undoStack()), Qt::RightDockWidgetArea);
     tabifyDockWidget(propDock, history);
-    propDock->raise();
     problems_ = new QListWidget;
     problems_->setObjectName("problems");
     dock("Validation", "dock.validation", problems_, Qt::BottomDockWidgetArea);
@@ -155,6 +157,10 @@ void MainWindow::buildDocks() {
             if (visible) QTimer::singleShot(0, area, [area] { area->setWidgetResizable(true); });
         });
     };
+    auto* flightDock = dock("Flight", "dock.flight", scrolling(flight_), Qt::RightDockWidgetArea);
+    refitOnShow(flightDock);
+    tabifyDockWidget(history, flightDock);
+    propDock->raise();
     auto* trainDock = dock("Training", "dock.training", scrolling(training_), Qt::BottomDockWidgetArea);
     refitOnShow(trainDock);
     tabifyDockWidget(findChild<QDockWidget*>("dock.validation"), trainDock);
@@ -316,6 +322,12 @@ void MainWindow::buildFileMenu() {
     act(file, "&Export report...", QKeySequence("Ctrl+E"), [this] { exportReport(); });
     file->addSeparator();
     geo_->addFileActions(file);
+    act(file, "&Plan flight...", QKeySequence(), [this] {
+        auto* d = findChild<QDockWidget*>("dock.flight");
+        d->show();
+        d->raise();
+    });
+    act(file, "Export &flight plan...", QKeySequence(), [this] { flight_->exportPlan(); });
     file->addSeparator();
     act(file, "&Quit", QKeySequence::Quit, [this] { close(); });
 }

@@ -26,6 +26,7 @@ class TrainingPanel;
 class CompareView;
 class BenchmarkView;
 class GeoActions;
+class FlightPanel;
 
 struct MainWindowOptions {
     QString databasePath;       // empty: the default database
@@ -100,6 +101,7 @@ private:
     CompareView* compare_;
     BenchmarkView* benchmark_;
     GeoActions* geo_;
+    FlightPanel* flight_ = nullptr;
     QListWidget* problems_;
     QLabel* cursorLabel_;
     QLabel* validityLabel_;

@@ -60,7 +60,12 @@ std::string flightDescription(const Scenario& s, const FlownEpisode& e) {
            " simulated targets found" + (e.obstacleHits ? ", " + std::to_string(e.obstacleHits) + " obstacle hits" : std::string()) +
            "). The waypoints are where the UAV flew in simulation against simulated targets; this is not the closed-loop policy, "
            "which reacts to what it sees, and real targets will move differently. Altitude " +
-           fmtNumber(s.geo ? s.geo->altitude : 0.0) + " m above the take-off point." + enduranceText(s, e);
+           fmtNumber(s.geo ? s.geo->altitude : 0.0) + " m above the take-off point" +
+           (e.altitude.empty() && e.speed.empty() ? std::string() : " where a waypoint does not set its own") + "." +
+           (e.edits ? " Edited by the operator after the simulation (" + std::to_string(e.edits) + " edit" + (e.edits > 1 ? "s" : "") +
+                          "): the simulated figures are the flight's before the edits; the pre-flight checks are this plan's."
+                    : std::string()) +
+           enduranceText(s, e);
 }
 
 namespace {
@@ -83,7 +88,8 @@ struct GeoFeature {
     std::vector<LatLon> ring;  // polygon: closed on writing
     std::vector<LatLon> line;  // the flown path
     std::optional<LatLon> point;
-    double radiusMetres = 0.0;  // circles
+    double radiusMetres = 0.0;         // circles
+    std::vector<double> lineAltitude;  // the line's points' altitudes (empty: the geo-reference's)
 };
 
 std::vector<LatLon> toWgs(const GeoTransform& t, const std::vector<Vec2>& pts) {
@@ -111,7 +117,12 @@ std::vector<GeoFeature> mapFeatures(const Scenario& s, const GeoTransform& t, co
     if (s.uav.startArea) fs.push_back({"uav_start", "UAV start area", toWgs(t, s.uav.startArea->outline()), {}, {}, 0});
     if (!e.path.empty()) {
         fs.push_back({"take_off", "take-off (this episode's UAV start)", {}, {}, t.toWgs84(e.path.front()), 0});
-        fs.push_back({"flown_path", "flown path (" + e.planner + ", seed " + std::to_string(e.seed) + ")", {}, toWgs(t, e.path), {}, 0});
+        GeoFeature f{
+            "flown_path", std::string(e.edits ? "planned path, edited" : "flown path") + " (" + e.planner + ", seed " + std::to_string(e.seed) + ")",
+            {},           toWgs(t, e.path),
+            {},           0};
+        for (size_t k = 0; k < e.path.size(); ++k) f.lineAltitude.push_back(waypointAltitude(e, k, s.geo->altitude));
+        fs.push_back(std::move(f));
     }
     return fs;
 }
@@ -188,14 +199,15 @@ ojson polygonGeometry(const std::vector<LatLon>& pts) {
     g["coordinates"] = parts;
     return g;
 }
-ojson lineGeometry(const std::vector<LatLon>& pts, double alt) {
+ojson lineGeometry(const std::vector<LatLon>& pts, const std::vector<double>& alt) {
     const Unwrapped u = unwrap(pts);
     const double b = crossedBoundary(u);
-    auto at = [&](double x, double y) { return ojson::array({x, y, alt}); };
+    size_t i = 0;  // the point whose altitude a coordinate takes (a cut's point: the one after it)
+    auto at = [&](double x, double y) { return ojson::array({x, y, alt[std::min(i, alt.size() - 1)]}); };
     ojson g = ojson::object();
     if (b == 0.0) {
         ojson line = ojson::array();
-        for (size_t i = 0; i < u.x.size(); ++i) line.push_back(at(u.x[i], u.y[i]));
+        for (i = 0; i < u.x.size(); ++i) line.push_back(at(u.x[i], u.y[i]));
         g["type"] = "LineString";
         g["coordinates"] = line;
         return g;
@@ -204,7 +216,7 @@ ojson lineGeometry(const std::vector<LatLon>& pts, double alt) {
     ojson pieces = ojson::array(), piece = ojson::array();
     auto beyond = [&](double x) { return b > 0 ? x > b : x < b; };
     auto shifted = [&](double x) { return beyond(x) ? x - std::copysign(360.0, b) : x; };
-    for (size_t i = 0; i < u.x.size(); ++i) {
+    for (i = 0; i < u.x.size(); ++i) {
         if (i > 0 && beyond(u.x[i]) != beyond(u.x[i - 1])) {
             const double f = (b - u.x[i - 1]) / (u.x[i] - u.x[i - 1]);
             const double y = u.y[i - 1] + f * (u.y[i] - u.y[i - 1]);
@@ -231,7 +243,7 @@ std::string geoJson(const Scenario& s, const GeoTransform& t, const FlownEpisode
         if (!f.ring.empty()) {
             g = polygonGeometry(f.ring);
         } else if (!f.line.empty()) {
-            g = lineGeometry(f.line, s.geo->altitude);
+            g = lineGeometry(f.line, f.lineAltitude.empty() ? std::vector<double>{s.geo->altitude} : f.lineAltitude);
         } else {
             g["type"] = "Point";
             g["coordinates"] = lonLat({f.point->lat, std::remainder(f.point->lon, 360.0)});
@@ -261,12 +273,12 @@ std::string xmlEscape(const std::string& s) {
     return o;
 }
 
-std::string kmlCoords(const std::vector<LatLon>& pts, double alt, bool close) {
+std::string kmlCoords(const std::vector<LatLon>& pts, const std::vector<double>& alt, bool close) {
     std::string o;
     char buf[96];
     for (size_t i = 0; i < pts.size() + (close ? 1 : 0); ++i) {
         const LatLon& p = pts[i % pts.size()];
-        std::snprintf(buf, sizeof buf, "%.10f,%.10f,%.3f ", p.lon, p.lat, alt);
+        std::snprintf(buf, sizeof buf, "%.10f,%.10f,%.3f ", p.lon, p.lat, alt.empty() ? 0.0 : alt[std::min(i % pts.size(), alt.size() - 1)]);
         o += buf;
     }
     return o;
@@ -285,13 +297,14 @@ std::string kml(const Scenario& s, const GeoTransform& t, const FlownEpisode& e,
         o << "<Placemark><name>" << xmlEscape(f.name) << "</name><styleUrl>#" << f.role << "</styleUrl>";
         o << "<ExtendedData><Data name=\"role\"><value>" << f.role << "</value></Data></ExtendedData>";
         if (!f.ring.empty())
-            o << "<Polygon><outerBoundaryIs><LinearRing><coordinates>" << kmlCoords(f.ring, 0, true)
+            o << "<Polygon><outerBoundaryIs><LinearRing><coordinates>" << kmlCoords(f.ring, {}, true)
               << "</coordinates></LinearRing></outerBoundaryIs></Polygon>";
         else if (!f.line.empty())
-            o << "<LineString><altitudeMode>relativeToGround</altitudeMode><coordinates>" << kmlCoords(f.line, s.geo->altitude, false)
+            o << "<LineString><altitudeMode>relativeToGround</altitudeMode><coordinates>"
+              << kmlCoords(f.line, f.lineAltitude.empty() ? std::vector<double>{s.geo->altitude} : f.lineAltitude, false)
               << "</coordinates></LineString>";
         else
-            o << "<Point><coordinates>" << kmlCoords({*f.point}, 0, false) << "</coordinates></Point>";
+            o << "<Point><coordinates>" << kmlCoords({*f.point}, {}, false) << "</coordinates></Point>";
         o << "</Placemark>\n";
     }
     o << "</Document>\n</kml>\n";
@@ -352,12 +365,19 @@ std::string plan(const Scenario& s, const GeoTransform& t, const FlownEpisode& e
     const double alt = s.geo->altitude;
     ojson items = ojson::array();
     const LatLon home = t.toWgs84(e.path.front());
-    items.push_back(simpleItem(1, MavCommand::Takeoff, MavFrame::GlobalRelativeAltitude, {0, 0, 0, nullptr, home.lat, home.lon, alt}, alt));
+    const double a0 = waypointAltitude(e, 0, alt);
+    items.push_back(simpleItem(1, MavCommand::Takeoff, MavFrame::GlobalRelativeAltitude, {0, 0, 0, nullptr, home.lat, home.lon, a0}, a0));
+    double speed = o.cruiseSpeed;
     for (size_t k = 1; k < e.path.size(); ++k) {
+        // A leg at its own speed: MAV_CMD_DO_CHANGE_SPEED (ground speed) before its waypoint.
+        if (const double v = legSpeed(e, k, o.cruiseSpeed); v != speed)
+            items.push_back(simpleItem(int(items.size()) + 1, MavCommand::ChangeSpeed, MavFrame::Mission, {1, v, -1, 0, 0, 0, 0}, 0)), speed = v;
         const LatLon p = t.toWgs84(e.path[k]);
-        items.push_back(simpleItem(int(k) + 1, MavCommand::Waypoint, MavFrame::GlobalRelativeAltitude, {0, 0, 0, nullptr, p.lat, p.lon, alt}, alt));
+        const double a = waypointAltitude(e, k, alt);
+        items.push_back(
+            simpleItem(int(items.size()) + 1, MavCommand::Waypoint, MavFrame::GlobalRelativeAltitude, {0, 0, 0, nullptr, p.lat, p.lon, a}, a));
     }
-    items.push_back(simpleItem(int(e.path.size()) + 1, MavCommand::ReturnToLaunch, MavFrame::Mission, {0, 0, 0, 0, 0, 0, 0}, 0));
+    items.push_back(simpleItem(int(items.size()) + 1, MavCommand::ReturnToLaunch, MavFrame::Mission, {0, 0, 0, 0, 0, 0, 0}, 0));
     ojson mission = ojson::object();
     mission["cruiseSpeed"] = o.cruiseSpeed;
     mission["firmwareType"] = 12;  // PX4; ArduPilot reads the same items
@@ -379,19 +399,26 @@ std::string plan(const Scenario& s, const GeoTransform& t, const FlownEpisode& e
     return root.dump(4) + "\n";
 }
 
-std::string wpl(const Scenario& s, const GeoTransform& t, const FlownEpisode& e) {
+std::string wpl(const Scenario& s, const GeoTransform& t, const FlownEpisode& e, const FlightOptions& opt) {
     const double alt = s.geo->altitude;
     std::string o = "QGC WPL 110\n";
     char buf[256];
-    auto line = [&](int idx, int current, int frame, int cmd, const LatLon& p, double z) {
-        std::snprintf(buf, sizeof buf, "%d\t%d\t%d\t%d\t0\t0\t0\t0\t%.10f\t%.10f\t%.3f\t1\n", idx, current, frame, cmd, p.lat, p.lon, z);
+    int idx = 0;
+    auto line = [&](int current, int frame, int cmd, double p1, double p2, const LatLon& p, double z) {
+        std::snprintf(buf, sizeof buf, "%d\t%d\t%d\t%d\t%.10g\t%.10g\t0\t0\t%.10f\t%.10f\t%.3f\t1\n", idx++, current, frame, cmd, p1, p2, p.lat,
+                      p.lon, z);
         o += buf;
     };
     const LatLon home = t.toWgs84(e.path.front());
-    line(0, 1, MavFrame::Global, MavCommand::Waypoint, home, 0.0);  // home (the launch point)
-    line(1, 0, MavFrame::GlobalRelativeAltitude, MavCommand::Takeoff, home, alt);
-    for (size_t k = 1; k < e.path.size(); ++k) line(int(k) + 1, 0, MavFrame::GlobalRelativeAltitude, MavCommand::Waypoint, t.toWgs84(e.path[k]), alt);
-    line(int(e.path.size()) + 1, 0, MavFrame::Mission, MavCommand::ReturnToLaunch, {0, 0}, 0.0);
+    line(1, MavFrame::Global, MavCommand::Waypoint, 0, 0, home, 0.0);  // home (the launch point)
+    line(0, MavFrame::GlobalRelativeAltitude, MavCommand::Takeoff, 0, 0, home, waypointAltitude(e, 0, alt));
+    double speed = opt.cruiseSpeed;
+    for (size_t k = 1; k < e.path.size(); ++k) {
+        if (const double v = legSpeed(e, k, opt.cruiseSpeed); v != speed)
+            line(0, MavFrame::Mission, MavCommand::ChangeSpeed, 1, v, {0, 0}, 0.0), speed = v;
+        line(0, MavFrame::GlobalRelativeAltitude, MavCommand::Waypoint, 0, 0, t.toWgs84(e.path[k]), waypointAltitude(e, k, alt));
+    }
+    line(0, MavFrame::Mission, MavCommand::ReturnToLaunch, 0, 0, {0, 0}, 0.0);
     return o;
 }
 
@@ -404,7 +431,7 @@ std::string exportFlight(const Scenario& s, const GeoTransform& t, const FlownEp
                                     checks.summary() + ".";
     switch (f) {
         case FlightFormat::Plan: return plan(s, t, e, description, options);
-        case FlightFormat::Wpl: return wpl(s, t, e);
+        case FlightFormat::Wpl: return wpl(s, t, e, options);
         case FlightFormat::Kml: return kml(s, t, e, description);
         default: return geoJson(s, t, e, description);
     }

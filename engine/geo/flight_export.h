@@ -26,7 +26,7 @@ std::string flightDescription(const Scenario& s, const FlownEpisode& e);
 
 // The QGroundControl mission commands and frames used (MAVLink's MAV_CMD and MAV_FRAME).
 struct MavCommand {
-    static constexpr int Waypoint = 16, ReturnToLaunch = 20, Takeoff = 22;
+    static constexpr int Waypoint = 16, ReturnToLaunch = 20, Takeoff = 22, ChangeSpeed = 178;
 };
 struct MavFrame {
     static constexpr int Global = 0, Mission = 2, GlobalRelativeAltitude = 3;

@@ -19,7 +19,28 @@ struct FlownEpisode {
     double flown = 0.0;         // path length, world units
     bool lost = false;          // a return to launch was required and not made
     std::vector<int> hitSteps;  // steps whose move met an obstacle (the UAV's body touched it)
+    // Per waypoint (path's size when set, empty while nothing was set): the altitude in m above
+    // take-off and the speed in m/s on the leg into the waypoint; NaN: the plan's own (the
+    // geo-reference's altitude, the cruise speed). [0] is the take-off point's.
+    std::vector<double> altitude, speed;
+    // Edits made after the simulation (the desktop's flight on the map): the simulated figures
+    // (targets found, hits, lost) describe the flight before them, not the plan.
+    int edits = 0;
 };
+
+// The altitude of waypoint k (m above take-off) and the speed of the leg into it (m/s), or the
+// fallback where none was set.
+double waypointAltitude(const FlownEpisode& e, size_t k, double fallback);
+double legSpeed(const FlownEpisode& e, size_t k, double fallback);
+
+// An operator's edits of the plan, each counted in edits. The take-off point (waypoint 0) is
+// where the UAV starts: it is not moved or deleted, and one waypoint after it always remains.
+// False (nothing changed) for an index these rules do not allow or a point that is not finite.
+bool moveWaypoint(FlownEpisode& e, size_t k, const Vec2& to);
+bool insertWaypoint(FlownEpisode& e, size_t k, const Vec2& at);  // becomes waypoint k (1..size)
+bool deleteWaypoint(FlownEpisode& e, size_t k);
+// NaN for either keeps the plan's own; altitude and speed are checked by the pre-flight checks.
+bool setWaypointLeg(FlownEpisode& e, size_t k, double altitude, double speed);
 
 // What the export is told beyond the episode: the plan's cruise speed and the highest altitude
 // the pre-flight checks accept.

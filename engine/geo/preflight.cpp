@@ -56,6 +56,7 @@ std::string duration(double seconds) {
 struct PlannedRoute {
     const Scenario& s;
     const GeoTransform& t;
+    const FlownEpisode& e;
     const std::vector<Vec2>& path;  // [0] the take-off point
     double m;                       // metres per unit
     std::string waypoint(size_t k) const {
@@ -83,17 +84,25 @@ PreflightItem distanceItem(const PlannedRoute& r) {
         "distance " + metres(r.legs() + r.returnLeg()) + " (" + metres(r.legs()) + " of waypoints, " + metres(r.returnLeg()) + " back to launch)"};
 }
 
+// Each leg at its own speed (the cruise speed where none was set), the return at the cruise speed.
 PreflightItem timeItem(const PlannedRoute& r, const FlightOptions& o) {
-    const bool ok = std::isfinite(o.cruiseSpeed) && o.cruiseSpeed > 0;
-    return {PreflightCheck::FlightTime, ok,
-            ok ? "flight time " + duration((r.legs() + r.returnLeg()) / o.cruiseSpeed) + " at " + fmtNumber(o.cruiseSpeed) + " m/s"
-               : "no flight time: the cruise speed must be a positive number of m/s"};
+    auto fine = [](double v) { return std::isfinite(v) && v > 0; };
+    if (!fine(o.cruiseSpeed)) return {PreflightCheck::FlightTime, false, "no flight time: the cruise speed must be a positive number of m/s"};
+    double seconds = r.returnLeg() / o.cruiseSpeed, lo = o.cruiseSpeed, hi = o.cruiseSpeed;
+    for (size_t k = 1; k < r.path.size(); ++k) {
+        const double v = legSpeed(r.e, k, o.cruiseSpeed);
+        if (!fine(v)) return {PreflightCheck::FlightTime, false, "the leg to " + r.waypoint(k) + " has no speed: give it a positive number of m/s"};
+        seconds += (r.path[k] - r.path[k - 1]).norm() * r.m / v;
+        lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+    const std::string at = lo == hi ? fmtNumber(o.cruiseSpeed) + " m/s" : fmtNumber(lo) + " to " + fmtNumber(hi) + " m/s";
+    return {PreflightCheck::FlightTime, true, "flight time " + duration(seconds) + " at " + at};
 }
 
 PreflightItem enduranceItem(const PlannedRoute& r, const FlownEpisode& e) {
     const UavConfig& u = r.s.uav;
     PreflightItem it{PreflightCheck::Endurance, true, ""};
-    if (u.mustReturn() && e.lost)
+    if (u.mustReturn() && e.lost && e.edits == 0)
         return it.passed = false,
                it.text = "in simulation the UAV did not get back within " + metres(u.homeRadius() * r.m) + " of the take-off point", it;
     if (!std::isfinite(u.endurance)) return it.text = "endurance not set (uav.endurance): the battery is not checked", it;
@@ -147,14 +156,28 @@ PreflightItem returnItem(const PlannedRoute& r, const World& w) {
                 " (set uav.return to \"launch\" to plan the way back, or raise the vehicle's return altitude above it)"};
 }
 
-PreflightItem altitudeItem(const Scenario& s, const FlightOptions& o) {
-    const double a = s.geo->altitude;
-    const bool ok = a > 0 && a <= o.maxAltitude;
-    return {PreflightCheck::Altitude, ok,
-            "altitude " + fmtNumber(a) + " m above take-off" +
-                (ok       ? " (at most " + fmtNumber(o.maxAltitude) + " m)"
-                 : a <= 0 ? ", which is not above the ground"
-                          : ", above the " + fmtNumber(o.maxAltitude) + " m allowed (open category: 120 m)")};
+// Every waypoint's altitude (the geo-reference's where none was set) above the ground and within
+// the limit; the first one that is not named.
+PreflightItem altitudeItem(const PlannedRoute& r, const FlightOptions& o) {
+    const double base = r.s.geo->altitude;
+    double lo = base, hi = base;
+    for (size_t k = 0; k < r.path.size(); ++k) {
+        const double a = waypointAltitude(r.e, k, base);
+        const bool ok = std::isfinite(a) && a > 0 && a <= o.maxAltitude;
+        if (!ok) {
+            // The plan's own altitude is everywhere's; a waypoint's own is named.
+            const bool own = k < r.e.altitude.size() && std::isfinite(r.e.altitude[k]);
+            const std::string who = !own ? std::string() : k == 0 ? " at the take-off point" : " at " + r.waypoint(k);
+            return {
+                PreflightCheck::Altitude, false,
+                "altitude " + fmtNumber(a) + " m above take-off" + who +
+                    (!(a > 0) ? ", which is not above the ground" : ", above the " + fmtNumber(o.maxAltitude) + " m allowed (open category: 120 m)")};
+        }
+        lo = std::min(lo, a), hi = std::max(hi, a);
+    }
+    return {PreflightCheck::Altitude, true,
+            "altitude " + (lo == hi ? fmtNumber(lo) : fmtNumber(lo) + " to " + fmtNumber(hi)) + " m above take-off (at most " +
+                fmtNumber(o.maxAltitude) + " m)"};
 }
 
 }  // namespace
@@ -165,10 +188,10 @@ Preflight preflightChecks(const Scenario& s, const GeoTransform& t, const FlownE
         out.items.push_back({PreflightCheck::Distance, false, "no flight to check"});
         return out;
     }
-    const PlannedRoute r{s, t, e.path, s.geo->metresPerUnit};
+    const PlannedRoute r{s, t, e, e.path, s.geo->metresPerUnit};
     const World w(s);
     out.items = {distanceItem(r),        timeItem(r, options), enduranceItem(r, e),     fenceItem(r),
-                 obstaclesItem(r, w, e), returnItem(r, w),     altitudeItem(s, options)};
+                 obstaclesItem(r, w, e), returnItem(r, w),     altitudeItem(r, options)};
     return out;
 }
 

@@ -159,3 +159,64 @@ TEST(Preflight, ATeamsPlansKeepTheirSeparationOrSayWhereTheyDoNot) {
     EXPECT_FALSE(met.passed);
     EXPECT_NE(met.text.find("UAV 1 and UAV 2 come within 0 m at step 1"), std::string::npos) << met.text;
 }
+
+// The desktop's flight on the map: a plan edited after the simulation, exported as edited.
+TEST(Preflight, EditsKeepTheTakeOffAndOneWaypointAndCountThemselves) {
+    FlownEpisode e = flight({{20, 20}, {20, 40}, {40, 40}});
+    e.hitSteps = {2};
+    e.lost = true;
+    EXPECT_FALSE(moveWaypoint(e, 0, {1, 1}));  // the take-off is where the UAV starts
+    EXPECT_FALSE(moveWaypoint(e, 3, {1, 1}));
+    EXPECT_FALSE(moveWaypoint(e, 1, {std::nan(""), 1}));
+    EXPECT_EQ(e.edits, 0);
+    ASSERT_TRUE(moveWaypoint(e, 1, {30, 20}));
+    EXPECT_TRUE(e.hitSteps.empty());  // the simulated hits were on legs that are gone
+    EXPECT_NEAR(e.flown, 10 + std::hypot(10.0, 20.0), 1e-9);
+    ASSERT_TRUE(setWaypointLeg(e, 2, 80, 5));
+    ASSERT_TRUE(insertWaypoint(e, 2, {35, 30}));  // splits the leg into waypoint 2: its altitude and speed
+    ASSERT_EQ(e.path.size(), 4u);
+    EXPECT_EQ(waypointAltitude(e, 2, 50), 80);
+    EXPECT_EQ(legSpeed(e, 2, 15), 5);
+    EXPECT_EQ(waypointAltitude(e, 1, 50), 50);  // not set: the plan's own
+    EXPECT_TRUE(deleteWaypoint(e, 1));
+    EXPECT_TRUE(deleteWaypoint(e, 1));
+    EXPECT_FALSE(deleteWaypoint(e, 1));  // one waypoint after the take-off remains
+    EXPECT_EQ(e.path.size(), 2u);
+    EXPECT_EQ(e.altitude.size(), 2u);
+    EXPECT_EQ(e.edits, 5);
+}
+
+TEST(Preflight, AnEditedPlanIsCheckedAndWrittenAsEdited) {
+    Checked c;
+    FlownEpisode e = flight({{20, 20}, {20, 40}, {40, 40}});
+    FlightOptions o;
+    o.cruiseSpeed = 10;
+    ASSERT_TRUE(setWaypointLeg(e, 2, 60, 5));  // 200 m at 5 m/s: 40 s instead of 20
+    Preflight p = c.run(e, o);
+    EXPECT_TRUE(p.passed()) << p.summary();
+    EXPECT_EQ(item(p, PreflightCheck::FlightTime).text, "flight time 1 min 28 s at 5 to 10 m/s");
+    EXPECT_NE(item(p, PreflightCheck::Altitude).text.find("50 to 60 m above take-off"), std::string::npos) << item(p, PreflightCheck::Altitude).text;
+    // The plan: the speed change before waypoint 2, each waypoint at its altitude, numbered in order.
+    const auto plan = nlohmann::json::parse(exportFlight(c.s, *c.t, e, FlightFormat::Plan, o));
+    const auto& items = plan["mission"]["items"];
+    ASSERT_EQ(items.size(), 5u);  // take-off, waypoint 1, speed, waypoint 2, return
+    EXPECT_EQ(items[2]["command"], MavCommand::ChangeSpeed);
+    EXPECT_EQ(items[2]["params"][1], 5.0);
+    EXPECT_EQ(items[3]["Altitude"], 60.0);
+    EXPECT_EQ(items[1]["Altitude"], 50.0);
+    for (size_t i = 0; i < items.size(); ++i) EXPECT_EQ(items[i]["doJumpId"], int(i) + 1);
+    const std::string wpl = exportFlight(c.s, *c.t, e, FlightFormat::Wpl, o);
+    EXPECT_NE(wpl.find("\t178\t1\t5\t"), std::string::npos) << wpl;
+    // A waypoint moved onto the obstacle and one too high: named.
+    ASSERT_TRUE(moveWaypoint(e, 1, {50, 50}));
+    ASSERT_TRUE(setWaypointLeg(e, 2, 150, 5));
+    p = c.run(e, o);
+    EXPECT_FALSE(item(p, PreflightCheck::Obstacles).passed);
+    EXPECT_NE(item(p, PreflightCheck::Obstacles).text.find("waypoint 1 of 2"), std::string::npos) << item(p, PreflightCheck::Obstacles).text;
+    EXPECT_FALSE(item(p, PreflightCheck::Altitude).passed);
+    EXPECT_NE(item(p, PreflightCheck::Altitude).text.find("150 m above take-off at waypoint 2 of 2"), std::string::npos)
+        << item(p, PreflightCheck::Altitude).text;
+    const std::string kml = exportFlight(c.s, *c.t, e, FlightFormat::Kml, o);
+    EXPECT_NE(kml.find("Edited by the operator after the simulation (3 edits)"), std::string::npos);
+    EXPECT_NE(kml.find(",150.000 "), std::string::npos);  // the path's altitude per point
+}

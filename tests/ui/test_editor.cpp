@@ -38,6 +38,9 @@
 #include <QTableWidget>
 #include "scenario_io/scenario_io.h"
 #include "store/store.h"
+#include "editor/flight_panel.h"
+#include <nlohmann/json.hpp>
+#include "geo/geo_transform.h"
 #include "core/install_paths.h"
 #include "env/environment.h"
 #include "world/world.h"
@@ -894,6 +897,82 @@ private slots:
         QVERIFY(!geo->exportFlight(tmp_.filePath("n.plan"), "lawnmower", 1, "plan", err));
         QVERIFY(err.contains("Import GIS"));
         QVERIFY(!QFile::exists(tmp_.filePath("n.plan")));
+    }
+
+    // Issue 29: the flight on the map before export, its waypoints dragged, inserted, deleted and
+    // given their altitude, every edit undoable, the checks kept up to date, written as edited.
+    void theFlightOnTheMapIsEditedUndoneAndExportedAsEdited() {
+        QVERIFY(w_->openFile(shipped("geo-tempelhof.json"), false));
+        ScenarioDocument* doc = w_->document();
+        auto* panel = w_->findChild<FlightPanel*>();
+        QVERIFY(panel);
+        auto* table = w_->findChild<QTableWidget*>("flight.waypoints");
+        auto* checks = w_->findChild<QLabel*>("flight.checks");
+        QVERIFY(table && checks);
+        QString err;
+        QVERIFY2(w_->geo()->planFlight("lawnmower", 1, err), qPrintable(err));
+        QVERIFY(doc->flight().has_value());
+        const FlownEpisode planned = *doc->flight();
+        QVERIFY(planned.path.size() > 8);
+        QCOMPARE(table->rowCount(), int(planned.path.size()));
+        QVERIFY2(checks->text().contains("Pre-flight checks"), qPrintable(checks->text()));
+        const int base = doc->undoStack()->index();
+        // Zoomed in so that the waypoints are far apart on screen, as an operator would.
+        useTool(Tool::Select, QGraphicsView::RubberBandDrag);
+        w_->view()->setTransform(QTransform::fromScale(40, -40));
+        const Vec2 w3 = planned.path[3];
+        w_->view()->centerOn(w3.x(), w3.y());
+        QApplication::processEvents();
+        const QPointF to = w_->scene()->snapped(QPointF(w3.x() + 1.0, w3.y() + 1.5));  // the grid's snap, as any drag
+        drag(QPointF(w3.x(), w3.y()), to);
+        QCOMPARE(doc->undoStack()->index(), base + 1);  // the drag is one command
+        QCOMPARE(doc->flight()->path[3], Vec2(to.x(), to.y()));
+        QCOMPARE(w_->scene()->selectedWaypoint(), 3);
+        QCOMPARE(table->currentRow(), 3);  // the table follows the map
+        // A double-click on a leg inserts a waypoint there; Delete removes the selected one.
+        const Vec2 a = doc->flight()->path[3], b = doc->flight()->path[4], mid = 0.5 * (a + b);
+        QVERIFY((b - a).norm() * 40 > 20);
+        QTest::mouseDClick(viewport(), Qt::LeftButton, {}, at(mid.x(), mid.y()));
+        QCOMPARE(doc->flight()->path.size(), planned.path.size() + 1);
+        QCOMPARE(w_->scene()->selectedWaypoint(), 4);
+        QVERIFY((doc->flight()->path[4] - mid).norm() < 0.5);  // snapped to the grid
+        QTest::keyClick(viewport(), Qt::Key_Delete);
+        QCOMPARE(doc->flight()->path.size(), planned.path.size());
+        // An altitude typed into the table: the checks say the range; too high a one names its waypoint.
+        table->item(2, 2)->setData(Qt::EditRole, 80.0);
+        QCOMPARE(waypointAltitude(*doc->flight(), 2, 0), 80.0);
+        QVERIFY2(checks->text().contains("50 to 80 m above take-off"), qPrintable(checks->text()));
+        table->item(5, 2)->setData(Qt::EditRole, 300.0);
+        QVERIFY2(checks->text().contains("FAILED") && checks->text().contains("at waypoint 5 of"), qPrintable(checks->text()));
+        doc->undoStack()->undo();
+        QVERIFY2(!checks->text().contains("FAILED"), qPrintable(checks->text()));
+        // The plan as edited: the moved waypoint where it was dragged, the altitude given.
+        const QString plan = tmp_.filePath("edited.plan");
+        QVERIFY2(w_->geo()->writeFlight(plan, "plan", panel->options(), err), qPrintable(err));
+        QFile f(plan);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const auto j = nlohmann::json::parse(f.readAll().toStdString());
+        const auto& items = j["mission"]["items"];
+        Status st;
+        const auto t = GeoTransform::make(*doc->scenario().geo, st);
+        const LatLon want = t->toWgs84(Vec2(to.x(), to.y()));
+        QCOMPARE(double(items[3]["params"][4]), want.lat);
+        QCOMPARE(double(items[3]["params"][5]), want.lon);
+        QCOMPARE(double(items[2]["Altitude"]), 80.0);
+        QVERIFY(std::string(j["description"]).find("Edited by the operator") != std::string::npos);
+        // Every edit undone: the flight as planned; the planning itself undone: no flight.
+        while (doc->undoStack()->index() > base) doc->undoStack()->undo();
+        QCOMPARE(doc->flight()->path, planned.path);
+        QCOMPARE(doc->flight()->edits, 0);
+        doc->undoStack()->undo();
+        QVERIFY(!doc->flight().has_value());
+        QCOMPARE(table->rowCount(), 0);
+        // Another mission lets the flight go.
+        doc->undoStack()->redo();
+        QVERIFY(doc->flight().has_value());
+        QVERIFY(w_->openFile(shipped("field1.json"), false));
+        QVERIFY(!doc->flight().has_value());
+        QCOMPARE(table->rowCount(), 0);
     }
 };
 

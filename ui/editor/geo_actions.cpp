@@ -34,27 +34,27 @@ namespace seeker::ui {
 
 namespace {
 
-// One simulated flight as a flight plan's text and its pre-flight checks: thread-safe
-// (everything is its own); written afterwards on the GUI thread.
-struct FlightFile {
+// One simulated flight: thread-safe (everything is its own); put on the map afterwards on the
+// GUI thread.
+struct PlannedFlight {
     QString error;  // nothing flown
-    std::string text;
-    Preflight checks;
+    FlownEpisode flight;
+    quint64 generation = 0;  // the mission it was flown on
 };
 
-FlightFile flyFlight(Scenario s, QString planner, quint64 seed, QString format) {
+PlannedFlight flyFlight(Scenario s, QString planner, quint64 seed, quint64 generation) {
     Status err;
-    auto t = GeoTransform::make(*s.geo, err);
-    if (!t) return {QString::fromStdString(err.error), {}, {}};
     Environment env(s);
     auto p = makeAnyPlanner(planner.toStdString(), env, err);
-    if (!p) return {QString::fromStdString(err.error), {}, {}};
-    const FlownEpisode e = flyEpisode(env, *p, seed);
-    const auto f = flightFormatNamed(format.toStdString());
-    return {{}, exportFlight(s, *t, e, *f), preflightChecks(s, *t, e, FlightOptions{})};
+    if (!p) return {QString::fromStdString(err.error), {}, generation};
+    return {{}, flyEpisode(env, *p, seed), generation};
 }
 
-QString checksText(const Preflight& p) {
+QString planText(const FlownEpisode& e) { return QString("Plan flight: %1, seed %2").arg(QString::fromStdString(e.planner)).arg(e.seed); }
+
+}  // namespace
+
+QString GeoActions::checksText(const Preflight& p) {
     QString out;
     for (const auto& i : p.items) out += QString(i.passed ? "\u2713  " : "\u2717  FAILED: ") + QString::fromStdString(i.text) + "\n";
     // Obstacles numbered as the Validation panel and the properties number them (from 1).
@@ -68,6 +68,8 @@ QString checksText(const Preflight& p) {
     }
     return words + out.mid(from);
 }
+
+namespace {
 
 QDoubleSpinBox* spin(double lo, double hi, double value, int decimals, const QString& suffix = {}) {
     auto* b = new QDoubleSpinBox;
@@ -116,9 +118,13 @@ QString GeoActions::cursorText(const QPointF& p) const {
     return t;
 }
 
+QString GeoActions::placeText(const QPointF& p) const {
+    if (transform_) return QString::fromStdString(formatLatLon(transform_->toWgs84(Vec2(p.x(), p.y()))));
+    return QString("x %1, y %2").arg(p.x(), 0, 'f', 2).arg(p.y(), 0, 'f', 2);
+}
+
 void GeoActions::addFileActions(QMenu* file) {
     file->addAction("&Import GIS...", this, &GeoActions::importDialog);
-    file->addAction("Export &flight plan...", this, &GeoActions::exportDialog);
     file->addAction("&Geo-reference...", this, &GeoActions::georeferenceDialog);
 }
 
@@ -190,84 +196,105 @@ void GeoActions::importDialog() {
     emit status("Imported " + QFileInfo(path).fileName() + (notes.isEmpty() ? "" : ": " + notes.section('\n', 0, 0)));
 }
 
-bool GeoActions::exportFlight(const QString& path, const QString& planner, quint64 seed, const QString& format, QString& error) {
-    const Scenario& s = doc_->scenario();
-    if (!s.geo)
-        return error = "The map has no geo-reference: import it from a GIS file (File > Import GIS) or set one (File > Geo-reference).", false;
-    if (!doc_->isValid()) return error = "The map has problems (see the Validation panel): fix them before exporting a flight.", false;
-    const FlightFile f = flyFlight(s, planner, seed, format);
+QString GeoActions::flightRefusal() const {
+    if (!doc_->scenario().geo)
+        return "The map has no geo-reference: import it from a GIS file (File > Import GIS) or set one (File > Geo-reference).";
+    if (!transform_) return "The map's geo-reference cannot be placed on the Earth: correct it (File > Geo-reference).";
+    if (!doc_->isValid()) return "The map has problems (see the Validation panel): fix them before planning a flight.";
+    return {};
+}
+
+bool GeoActions::planFlight(const QString& planner, quint64 seed, QString& error) {
+    if (error = flightRefusal(); !error.isEmpty()) return false;
+    const PlannedFlight f = flyFlight(doc_->scenario(), planner, seed, doc_->generation());
     if (!f.error.isEmpty()) return error = f.error, false;
-    if (Status st = writeFileAtomic(path.toStdString(), f.text); !st) return error = path + ": " + QString::fromStdString(st.error), false;
+    doc_->applyFlight(planText(f.flight), f.flight);
     return true;
 }
 
-void GeoActions::exportDialog() {
-    QString err;
-    if (!doc_->scenario().geo || !doc_->isValid()) {
-        exportFlight({}, {}, 0, {}, err);
-        QMessageBox::information(window_, "Export flight plan", err);
-        return;
-    }
+void GeoActions::planFlightInBackground(const QString& planner, quint64 seed) {
+    if (const QString why = flightRefusal(); !why.isEmpty()) return void(emit flightPlanned(false, why));
+    emit status("Flying seed " + QString::number(seed) + " with " + planner + "...");
+    auto* watcher = new QFutureWatcher<PlannedFlight>(this);
+    connect(watcher, &QFutureWatcher<PlannedFlight>::finished, this, [this, watcher] {
+        const PlannedFlight f = watcher->result();
+        watcher->deleteLater();
+        // A flight of a mission no longer open is not drawn over the new one.
+        if (f.generation != doc_->generation())
+            return void(emit flightPlanned(false, "The mission changed while the flight was planned: plan it again."));
+        if (!f.error.isEmpty()) return void(emit flightPlanned(false, f.error));
+        doc_->applyFlight(planText(f.flight), f.flight);
+        emit flightPlanned(true, planText(f.flight));
+    });
+    watcher->setFuture(QtConcurrent::run(flyFlight, doc_->scenario(), planner, seed, doc_->generation()));
+}
+
+Preflight GeoActions::flightChecks(const FlightOptions& options) const {
+    const auto& f = doc_->flight();
+    if (!f || !transform_ || !doc_->scenario().geo) return Preflight{{{PreflightCheck::Distance, false, "no flight to check"}}};
+    return preflightChecks(doc_->scenario(), *transform_, *f, options);
+}
+
+bool GeoActions::writeFlight(const QString& path, const QString& format, const FlightOptions& options, QString& error) {
+    if (error = flightRefusal(); !error.isEmpty()) return false;
+    const auto& f = doc_->flight();
+    if (!f) return error = "No flight planned: plan one in the Flight panel first.", false;
+    const auto fmt = flightFormatNamed(format.toStdString());
+    if (!fmt) return error = "unknown flight format '" + format + "' (one of " + flightFormatNames() + ")", false;
+    const std::string text = seeker::exportFlight(doc_->scenario(), *transform_, *f, *fmt, options);
+    if (Status st = writeFileAtomic(path.toStdString(), text); !st) return error = path + ": " + QString::fromStdString(st.error), false;
+    return true;
+}
+
+bool GeoActions::exportFlight(const QString& path, const QString& planner, quint64 seed, const QString& format, QString& error) {
+    return planFlight(planner, seed, error) && writeFlight(path, format, FlightOptions{}, error);
+}
+
+void GeoActions::exportDialog(const FlightOptions& options) {
+    QString err = flightRefusal();
+    if (err.isEmpty() && !doc_->flight())
+        err = "No flight planned yet: plan one in the Flight panel (File > Plan flight), look at it on the map, then export it.";
+    if (!err.isEmpty()) return void(QMessageBox::information(window_, "Export flight plan", err));
     QDialog dlg(window_);
     dlg.setWindowTitle("Export flight plan");
     auto* form = new QFormLayout(&dlg);
-    auto* planner = new QComboBox;
-    for (const auto& n : plannerNames()) planner->addItem(QString::fromStdString(n));
-    for (const auto& n : learnedPlannerNames()) planner->addItem(QString::fromStdString(n));
-    // The best measured for the mission's scale, and why; belief-lookahead without the table.
-    Status why;
-    const auto choice = recommendedPlanner(doc_->scenario(), why);
-    planner->setCurrentText(choice ? QString::fromStdString(choice->planner) : QString("belief-lookahead"));
-    auto* reason =
-        new QLabel(choice ? "Recommended: " + QString::fromStdString(choice->why()) : "No recommendation: " + QString::fromStdString(why.error));
-    reason->setWordWrap(true);
-    reason->setMaximumWidth(520);
-    auto* seed = new QSpinBox;
-    seed->setRange(0, 2000000000);
-    seed->setValue(1);
     auto* format = new QComboBox;
     format->addItem("QGroundControl plan (.plan)", "plan");
     format->addItem("QGC WPL 110 (.waypoints)", "wpl");
     format->addItem("KML (.kml)", "kml");
     format->addItem("GeoJSON (.geojson)", "geojson");
-    form->addRow("Planner:", planner);
-    form->addRow("", reason);
-    form->addRow("Episode seed:", seed);
     form->addRow("Format:", format);
-    form->addRow(
-        new QLabel("The plan replays one simulated episode, open loop: where the UAV flew\n"
-                   "against simulated targets, not the closed-loop planner."));
+    const FlownEpisode& f = *doc_->flight();
+    form->addRow(new QLabel(QString("The flight on the map: %1, seed %2, %3 waypoints%4.\n"
+                                    "It replays one simulated episode, open loop: where the UAV flew\n"
+                                    "against simulated targets, not the closed-loop planner.")
+                                .arg(QString::fromStdString(f.planner))
+                                .arg(f.seed)
+                                .arg(f.path.size() - 1)
+                                .arg(f.edits ? QString(", edited (%1 edits)").arg(f.edits) : QString())));
     addOkCancel(form, dlg);
     if (dlg.exec() != QDialog::Accepted) return;
     const QString fmt = format->currentData().toString();
     const QString ext = fmt == "wpl" ? "waypoints" : fmt;
     const QString path = QFileDialog::getSaveFileName(window_, "Export flight plan", QString::fromStdString(doc_->scenario().name) + "." + ext);
     if (path.isEmpty()) return;
-    emit status("Flying seed " + QString::number(seed->value()) + " with " + planner->currentText() + "...");
-    auto* watcher = new QFutureWatcher<FlightFile>(this);
-    connect(watcher, &QFutureWatcher<FlightFile>::finished, this, [this, watcher, path] {
-        const FlightFile f = watcher->result();
-        watcher->deleteLater();
-        if (!f.error.isEmpty()) return void(QMessageBox::critical(window_, "Flight plan not written", f.error));
-        // The pre-flight checks before anything is written; a failed one asks first.
-        const QString checks = checksText(f.checks);
-        if (!f.checks.passed()) {
-            QMessageBox ask(QMessageBox::Warning, "Pre-flight checks failed",
-                            QString::number(f.checks.failures()) + " pre-flight check(s) failed for " + QFileInfo(path).fileName() + ":\n\n" +
-                                checks + "\nWrite the plan anyway? Its description will say what failed.",
-                            QMessageBox::NoButton, window_);
-            QPushButton* write = ask.addButton("Write anyway", QMessageBox::AcceptRole);
-            ask.addButton(QMessageBox::Cancel);
-            ask.setDefaultButton(QMessageBox::Cancel);
-            ask.exec();
-            if (ask.clickedButton() != write) return void(emit status("Flight plan not written: pre-flight checks failed"));
-        }
-        if (Status st = writeFileAtomic(path.toStdString(), f.text); !st)
-            return void(QMessageBox::critical(window_, "Flight plan not written", path + ": " + QString::fromStdString(st.error)));
-        emit status("Wrote " + path + (f.checks.passed() ? ": pre-flight checks passed" : ": pre-flight checks FAILED"));
-        if (f.checks.passed()) QMessageBox::information(window_, "Flight plan written", "Wrote " + path + "\n\nPre-flight checks:\n" + checks);
-    });
-    watcher->setFuture(QtConcurrent::run(flyFlight, doc_->scenario(), planner->currentText(), quint64(seed->value()), fmt));
+    // The pre-flight checks before anything is written; a failed one asks first.
+    const Preflight p = flightChecks(options);
+    const QString checks = checksText(p);
+    if (!p.passed()) {
+        QMessageBox ask(QMessageBox::Warning, "Pre-flight checks failed",
+                        QString::number(p.failures()) + " pre-flight check(s) failed for " + QFileInfo(path).fileName() + ":\n\n" + checks +
+                            "\nWrite the plan anyway? Its description will say what failed.",
+                        QMessageBox::NoButton, window_);
+        QPushButton* write = ask.addButton("Write anyway", QMessageBox::AcceptRole);
+        ask.addButton(QMessageBox::Cancel);
+        ask.setDefaultButton(QMessageBox::Cancel);
+        ask.exec();
+        if (ask.clickedButton() != write) return void(emit status("Flight plan not written: pre-flight checks failed"));
+    }
+    if (QString e; !writeFlight(path, fmt, options, e)) return void(QMessageBox::critical(window_, "Flight plan not written", e));
+    emit status("Wrote " + path + (p.passed() ? ": pre-flight checks passed" : ": pre-flight checks FAILED"));
+    if (p.passed()) QMessageBox::information(window_, "Flight plan written", "Wrote " + path + "\n\nPre-flight checks:\n" + checks);
 }
 
 bool GeoActions::loadBackground(const QString& path, QString& error) {

@@ -17,6 +17,8 @@ template <typename T> class QFutureWatcher;
 namespace seeker {
 class GeoTransform;
 struct GeoReference;
+struct FlightOptions;
+struct Preflight;
 }  // namespace seeker
 
 namespace seeker::ui {
@@ -37,19 +39,35 @@ public:
 
     // "x 12.34  y 56.78" and, when geo-referenced, "  52.471234 N, 13.401234 E".
     QString cursorText(const QPointF& world) const;
+    // A point as an operator reads it: latitude and longitude when geo-referenced, else x, y.
+    QString placeText(const QPointF& world) const;
+
+    // The flight on the map (the document's flight()): planned by flying one simulated episode
+    // of a planner, checked, written as edited. Planning is an undoable command.
+    bool planFlight(const QString& planner, quint64 seed, QString& error);
+    void planFlightInBackground(const QString& planner, quint64 seed);  // flightPlanned when done
+    // Why no flight can be planned or exported now (no geo-reference, an invalid map); empty when one can.
+    QString flightRefusal() const;
+    Preflight flightChecks(const FlightOptions& options) const;
+    bool writeFlight(const QString& path, const QString& format, const FlightOptions& options, QString& error);
+    // File > Export flight plan: the format and file asked, the checks shown, the plan written.
+    void exportDialog(const FlightOptions& options);
+    // The pre-flight checks as lines ("✓  distance ..."), obstacles numbered from 1.
+    static QString checksText(const Preflight& p);
 
     // The steps behind the menu items, for tests: false with the sentence in error.
     bool importGis(const QString& path, double metresPerUnit, int targets, double simplifyMetres, QString& error, QString& notes);
     bool loadBackground(const QString& path, QString& error);
+    // planFlight, then writeFlight at the default cruise speed.
     bool exportFlight(const QString& path, const QString& planner, quint64 seed, const QString& format, QString& error);
 
 signals:
     void status(const QString& text);
+    void flightPlanned(bool ok, const QString& message);
 
 private:
     void syncGeo();
     void importDialog();
-    void exportDialog();
     void backgroundDialog();
     void georeferenceDialog();
 

@@ -6,6 +6,7 @@
 #include <QGraphicsRectItem>
 #include <QGraphicsSceneHelpEvent>
 #include <QGraphicsSceneMouseEvent>
+#include <QGraphicsView>
 #include <QToolTip>
 #include <QKeyEvent>
 #include <QPainter>
@@ -61,6 +62,11 @@ MapScene::MapScene(ScenarioDocument* doc, QObject* parent) : QGraphicsScene(pare
     connect(doc_, &ScenarioDocument::replaced, this, [this] {
         setTrail({});
         setBackgroundImage({}, {});
+    });
+    connect(doc_, &ScenarioDocument::flightChanged, this, [this] {
+        const auto& f = doc_->flight();
+        if (waypoint_ >= 0 && (!f || waypoint_ >= int(f->path.size()))) setSelectedWaypoint(-1);
+        rebuild();
     });
     connect(doc_, &ScenarioDocument::changed, this, [this] {
         // Drop selected indices that no longer exist (after undo of an addition, say).
@@ -148,7 +154,92 @@ void MapScene::rebuild() {
     if (showConfidence_) addConfidenceMap();
     addPolygonInProgress();
     addHandles();
+    addFlight();
     drawTrail();
+}
+
+double MapScene::pixels(double n) const {
+    if (views().isEmpty()) return n * 0.1;
+    const double scale = std::abs(views().first()->transform().m11());
+    return scale > 0 ? n / scale : n * 0.1;
+}
+
+void MapScene::addFlight() {
+    const auto& f = doc_->flight();
+    if (!showFlight_ || !f || f->path.empty()) return;
+    QPainterPath path;
+    path.moveTo(qp(f->path[0]));
+    for (size_t k = 1; k < f->path.size(); ++k) path.lineTo(qp(f->path[k]));
+    QPen line(qcolor(palette::path), 2);
+    line.setCosmetic(true);
+    addPath(path, line)->setZValue(10);
+    // Waypoints as squares of a few pixels whatever the zoom; the selected one larger, filled.
+    for (size_t k = 0; k < f->path.size(); ++k) {
+        const bool sel = int(k) == waypoint_;
+        const double h = sel ? 5.0 : 3.0;
+        auto* r = addRect(QRectF(-h, -h, 2 * h, 2 * h), QPen(qcolor(palette::path), 1),
+                          QBrush(k == 0 ? kUav
+                                 : sel  ? kObstacleSelected
+                                        : QColor(Qt::white)));
+        r->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+        r->setPos(qp(f->path[k]));
+        r->setZValue(sel ? 12 : 11);
+        r->setToolTip(k == 0 ? QString("take-off") : QString("waypoint %1 of %2").arg(k).arg(f->path.size() - 1));
+    }
+}
+
+void MapScene::setSelectedWaypoint(int k) {
+    if (k == waypoint_) return;
+    waypoint_ = k;
+    rebuild();
+    emit waypointSelected(k);
+}
+
+int MapScene::waypointAt(const QPointF& p) const {
+    const auto& f = doc_->flight();
+    if (!showFlight_ || !f) return -1;
+    const double tol = pixels(6);
+    int best = -1;
+    double bestD = tol;
+    for (size_t k = 1; k < f->path.size(); ++k)
+        if (const double d = (f->path[k] - vp(p)).norm(); d <= bestD) best = int(k), bestD = d;
+    return best;
+}
+
+int MapScene::legAt(const QPointF& p) const {
+    const auto& f = doc_->flight();
+    if (!showFlight_ || !f) return -1;
+    const double tol = pixels(5);
+    for (size_t k = 1; k < f->path.size(); ++k) {
+        const Vec2 a = f->path[k - 1], b = f->path[k], d = b - a;
+        const double t = d.squaredNorm() > 0 ? std::clamp((vp(p) - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+        if ((a + t * d - vp(p)).norm() <= tol) return int(k);
+    }
+    return -1;
+}
+
+void MapScene::moveWaypointTo(int k, const QPointF& p, int mergeId) {
+    auto f = doc_->flight();
+    if (!f || !moveWaypoint(*f, size_t(k), vp(p))) return;
+    doc_->applyFlight(QString("Move waypoint %1").arg(k), f, mergeId);
+}
+
+void MapScene::insertWaypointAt(int k, const QPointF& p) {
+    auto f = doc_->flight();
+    if (!f || !insertWaypoint(*f, size_t(k), vp(p))) return;
+    doc_->applyFlight(QString("Insert waypoint %1").arg(k), f);
+    setSelectedWaypoint(k);
+}
+
+void MapScene::deleteSelectedWaypoint() {
+    auto f = doc_->flight();
+    const int k = waypoint_;
+    if (!f || k < 1 || !deleteWaypoint(*f, size_t(k))) {
+        if (f && k >= 1) emit statusMessage("The take-off and one waypoint after it stay: waypoint not deleted");
+        return;
+    }
+    doc_->applyFlight(QString("Delete waypoint %1").arg(k), f);
+    setSelectedWaypoint(std::min(k, int(f->path.size()) - 1));
 }
 
 SceneMarks MapScene::marks() const {
@@ -380,6 +471,7 @@ bool MapScene::finishPolygon(QString& error) {
 }
 
 void MapScene::deleteSelection() {
+    if (waypoint_ >= 1) return deleteSelectedWaypoint();  // a waypoint picked on the map goes first
     const auto sel = selectedObstacles();
     if (sel.empty()) return;
     Scenario s = doc_->scenario();
@@ -481,6 +573,14 @@ std::optional<Selected> MapScene::partAt(const QPointF& p) const {
 
 void MapScene::pressSelect(QGraphicsSceneMouseEvent* e) {
     const QPointF p = e->scenePos();
+    // The flight's waypoints over everything (they are drawn on top).
+    if (const int k = waypointAt(p); k >= 1) {
+        setSelectedWaypoint(k);
+        drag_ = Drag::Waypoint;
+        e->accept();
+        return;
+    }
+    if (waypoint_ >= 0) setSelectedWaypoint(-1);
     // Handles of a single selected obstacle first.
     if (const Drag d = handleAt(p); d != Drag::None) {
         drag_ = d;
@@ -569,6 +669,7 @@ void MapScene::mouseMoveEvent(QGraphicsSceneMouseEvent* e) {
             break;
         }
         case Drag::Create: updatePreview(p); break;
+        case Drag::Waypoint: moveWaypointTo(waypoint_, b, mergeId_); break;
         default: break;
     }
     e->accept();
@@ -628,6 +729,12 @@ void MapScene::mouseDoubleClickEvent(QGraphicsSceneMouseEvent* e) {
         e->accept();
         return;
     }
+    if (tool_ == Tool::Select && waypointAt(e->scenePos()) < 0)
+        if (const int k = legAt(e->scenePos()); k >= 1) {
+            insertWaypointAt(k, snapped(e->scenePos()));
+            e->accept();
+            return;
+        }
     QGraphicsScene::mouseDoubleClickEvent(e);
 }
 
@@ -653,6 +760,7 @@ void MapScene::keyPressEvent(QKeyEvent* e) {
                 rebuild();
                 emit statusMessage("Polygon cancelled");
             } else {
+                setSelectedWaypoint(-1);
                 setSelection({});
             }
             break;

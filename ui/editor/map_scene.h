@@ -69,13 +69,31 @@ public:
     void setTrail(const std::vector<Vec2>& points);
     const std::vector<Vec2>& trail() const { return trail_; }
 
+    // The planned flight (the document's): drawn over the map, its waypoints dragged with the
+    // Select tool, a double-click on a leg inserts one, Delete removes the one selected.
+    void setShowFlight(bool on) {
+        showFlight_ = on;
+        rebuild();
+    }
+    bool showFlight() const { return showFlight_; }
+    int selectedWaypoint() const { return waypoint_; }
+    void setSelectedWaypoint(int k);
+    // The waypoint (1..) within a few pixels of p, or the leg (its end waypoint) under p; -1.
+    int waypointAt(const QPointF& p) const;
+    int legAt(const QPointF& p) const;
+    // The edits behind the gestures (undoable commands on the document).
+    void moveWaypointTo(int k, const QPointF& p, int mergeId = -1);
+    void insertWaypointAt(int k, const QPointF& p);
+    void deleteSelectedWaypoint();
+
     const std::set<Selected>& selection() const { return selection_; }
     std::vector<int> selectedObstacles() const;
     void setSelection(const std::set<Selected>& s);
     void selectInRect(const QRectF& worldRect, bool add);
     void selectAll();
 
-    // Edits on the selection and the clipboard (each one undoable command).
+    // Edits on the selection and the clipboard (each one undoable command); Delete takes the
+    // selected waypoint of the flight when there is one.
     void deleteSelection();
     void nudgeSelection(double dx, double dy);
     QString copySelection() const;  // obstacle list text, empty when nothing is selected
@@ -93,6 +111,7 @@ public:
 
 signals:
     void selectionChanged();
+    void waypointSelected(int k);
     void statusMessage(const QString& text);
 
 protected:
@@ -105,7 +124,7 @@ protected:
     void helpEvent(QGraphicsSceneHelpEvent* e) override;
 
 private:
-    enum class Drag { None, Move, Radius, RectCorner, RectRotate, Create };
+    enum class Drag { None, Move, Radius, RectCorner, RectRotate, Create, Waypoint };
     void rebuild();
     // rebuild's parts: the scene through drawScene, then the editor's own overlays.
     SceneMarks marks() const;
@@ -113,6 +132,8 @@ private:
     void addConfidenceMap();
     void addPolygonInProgress();
     void addHandles();
+    void addFlight();
+    double pixels(double n) const;  // n screen pixels in world units (the first view's scale)
     bool problemAt(const std::string& pathPrefix) const;
     Scenario translated(const Scenario& s, const std::set<Selected>& sel, double dx, double dy) const;
     void updatePreview(const QPointF& p);
@@ -125,7 +146,8 @@ private:
     Tool tool_ = Tool::Select;
     bool snap_ = true;
     double grid_ = 0.5;
-    bool showFo_ = true, showConfidence_ = false, showRoutes_ = true;
+    bool showFo_ = true, showConfidence_ = false, showRoutes_ = true, showFlight_ = true;
+    int waypoint_ = -1;
     std::set<Selected> selection_;
 
     Drag drag_ = Drag::None;

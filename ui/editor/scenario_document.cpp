@@ -13,26 +13,43 @@ namespace seeker::ui {
 
 namespace {
 
-class SnapshotCommand : public QUndoCommand {
+// An edit of one of the document's values (the scenario, the flight): before and after, set
+// through the document so that it says what changed. One gesture's edits merge by id.
+template <typename T, void (ScenarioDocument::*Set)(const T&)> class SnapshotCommand : public QUndoCommand {
 public:
-    SnapshotCommand(ScenarioDocument* doc, const QString& text, Scenario before, Scenario after, int mergeId)
+    SnapshotCommand(ScenarioDocument* doc, const QString& text, T before, T after, int mergeId)
         : QUndoCommand(text), doc_(doc), before_(std::move(before)), after_(std::move(after)), mergeId_(mergeId) {}
-    void redo() override { doc_->setScenario(after_); }
-    void undo() override { doc_->setScenario(before_); }
+    void redo() override { (doc_->*Set)(after_); }
+    void undo() override { (doc_->*Set)(before_); }
     int id() const override { return mergeId_; }
     bool mergeWith(const QUndoCommand* other) override {
-        if (other->id() != id()) return false;
-        after_ = static_cast<const SnapshotCommand*>(other)->after_;
+        // Ids are unique per gesture, and a gesture edits one kind of value.
+        const auto* same = dynamic_cast<const SnapshotCommand*>(other);
+        if (!same || other->id() != id()) return false;
+        after_ = same->after_;
         return true;
     }
 
 private:
     ScenarioDocument* doc_;
-    Scenario before_, after_;
+    T before_, after_;
     int mergeId_;
 };
 
+using ScenarioCommand = SnapshotCommand<Scenario, &ScenarioDocument::setScenario>;
+using FlightCommand = SnapshotCommand<std::optional<FlownEpisode>, &ScenarioDocument::setFlight>;
+
 }  // namespace
+
+void ScenarioDocument::applyFlight(const QString& text, const std::optional<FlownEpisode>& after, int mergeId) {
+    if (!after && !flight_) return;
+    undo_.push(new FlightCommand(this, text, flight_, after, mergeId));
+}
+
+void ScenarioDocument::setFlight(const std::optional<FlownEpisode>& f) {
+    flight_ = f;
+    emit flightChanged();
+}
 
 ScenarioDocument::ScenarioDocument(QObject* parent) : QObject(parent) {
     connect(&undo_, &QUndoStack::cleanChanged, this, [this](bool) { emit modifiedChanged(isModified()); });
@@ -42,7 +59,7 @@ ScenarioDocument::ScenarioDocument(QObject* parent) : QObject(parent) {
 
 void ScenarioDocument::apply(const QString& text, const Scenario& after, int mergeId) {
     if (after == scenario_) return;
-    undo_.push(new SnapshotCommand(this, text, scenario_, after, mergeId));
+    undo_.push(new ScenarioCommand(this, text, scenario_, after, mergeId));
 }
 
 void ScenarioDocument::setScenario(const Scenario& s) {
@@ -63,6 +80,7 @@ void ScenarioDocument::setActiveUav(int k) {
 
 void ScenarioDocument::reset(const Scenario& s, const QString& filePath, bool modified) {
     undo_.clear();
+    if (flight_) setFlight(std::nullopt);  // the previous mission's flight goes with it
     forcedModified_ = modified;
     filePath_ = filePath;
     ++generation_;

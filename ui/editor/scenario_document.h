@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/diagnostic.h"
+#include "geo/flown_episode.h"
 #include "scenario/scenario.h"
 #include "targets/targets.h"
 
@@ -67,8 +68,16 @@ public:
     int activeUav() const { return activeUav_; }
     void setActiveUav(int k);
 
-    // Internal: sets the scenario (used by the undo commands).
+    // The flight planned on the map (the Flight panel): one simulated episode's waypoints, edited
+    // on the map and in the panel, every edit an undoable command beside the mission's (a
+    // drag with one merge id is one command). A new mission lets it go; saving the mission does
+    // not store it (the exported plan does).
+    const std::optional<FlownEpisode>& flight() const { return flight_; }
+    void applyFlight(const QString& text, const std::optional<FlownEpisode>& after, int mergeId = -1);
+
+    // Internal: sets the scenario and the flight (used by the undo commands).
     void setScenario(const Scenario& s);
+    void setFlight(const std::optional<FlownEpisode>& f);
 
 signals:
     void changed();
@@ -76,11 +85,13 @@ signals:
     void filePathChanged(const QString& path);
     void replaced();
     void activeUavChanged(int k);
+    void flightChanged();
 
 private:
     void analyse();
 
     Scenario scenario_;
+    std::optional<FlownEpisode> flight_;
     QUndoStack undo_;
     QString filePath_;
     bool forcedModified_ = false;

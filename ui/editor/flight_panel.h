@@ -1,0 +1,63 @@
+#pragma once
+// The Flight panel: the flight of a planner or policy planned over the mission (one simulated
+// episode), drawn on the map, its waypoints listed with their altitude and speed (editable),
+// inserted and deleted here or on the map, every edit undoable, and the pre-flight checks in
+// real units kept up to date; File > Export flight plan writes the plan as edited.
+#include <QWidget>
+
+#include "geo/flown_episode.h"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QSpinBox;
+class QTableWidget;
+
+namespace seeker::ui {
+
+class ScenarioDocument;
+class MapScene;
+class GeoActions;
+
+class FlightPanel : public QWidget {
+    Q_OBJECT
+public:
+    FlightPanel(ScenarioDocument* doc, MapScene* scene, GeoActions* geo, QWidget* parent = nullptr);
+
+    // The plan's options: the cruise speed set here, the altitude limit of the open category.
+    FlightOptions options() const;
+    // File > Export flight plan (the checks shown, the plan written as edited).
+    void exportPlan();
+    // The buttons' steps, for tests.
+    void plan();
+    void insertAfterSelected();
+    void deleteSelected();
+    void discard();
+
+signals:
+    void status(const QString& text);
+
+private:
+    void recommend();  // the planner measured best for the mission's scale, selected
+    void refresh();    // the table, the summary and the checks from the document's flight
+    void updateChecks();
+    void updateAvailability();
+    void cellEdited(int row, int column);
+
+    ScenarioDocument* doc_;
+    MapScene* scene_;
+    GeoActions* geo_;
+    QComboBox* planner_ = nullptr;
+    QLabel* reason_ = nullptr;
+    QSpinBox* seed_ = nullptr;
+    QDoubleSpinBox* cruise_ = nullptr;
+    QPushButton* planButton_ = nullptr;
+    QLabel* summary_ = nullptr;
+    QTableWidget* table_ = nullptr;
+    QPushButton *insert_ = nullptr, *delete_ = nullptr, *discard_ = nullptr, *export_ = nullptr;
+    QLabel* checks_ = nullptr;
+    bool filling_ = false;
+};
+
+}  // namespace seeker::ui
