@@ -425,7 +425,11 @@ std::string wpl(const Scenario& s, const GeoTransform& t, const FlownEpisode& e,
 }  // namespace
 
 std::string exportFlight(const Scenario& s, const GeoTransform& t, const FlownEpisode& e, FlightFormat f, const FlightOptions& options) {
-    const Preflight checks = preflightChecks(s, t, e, options);
+    return exportFlight(s, t, e, f, options, preflightChecks(s, t, e, options));
+}
+
+std::string exportFlight(const Scenario& s, const GeoTransform& t, const FlownEpisode& e, FlightFormat f, const FlightOptions& options,
+                         const Preflight& checks) {
     const std::string description = flightDescription(s, e) + " Pre-flight checks " +
                                     (checks.passed() ? std::string("passed") : "FAILED (" + std::to_string(checks.failures()) + ")") + ": " +
                                     checks.summary() + ".";

@@ -15,6 +15,8 @@
 
 namespace seeker {
 
+struct Preflight;
+
 enum class FlightFormat { Plan, Wpl, Kml, GeoJson };
 std::optional<FlightFormat> flightFormatNamed(const std::string& s);  // "plan", "wpl", "kml", "geojson"
 const char* flightFormatName(FlightFormat f);
@@ -35,6 +37,9 @@ struct MavFrame {
 // The file's text. The scenario must carry a geo-reference (t is made from it).
 // Every file's description ends with the pre-flight checks (geo/preflight.h) under `options`.
 std::string exportFlight(const Scenario& s, const GeoTransform& t, const FlownEpisode& e, FlightFormat f, const FlightOptions& options = {});
+// The same with the checks already made (preflightChecks(s, t, e, options), as shown to the operator).
+std::string exportFlight(const Scenario& s, const GeoTransform& t, const FlownEpisode& e, FlightFormat f, const FlightOptions& options,
+                         const Preflight& checks);
 
 // Circles as polygons for the formats without circles: this many vertices, on the circle.
 constexpr int kCircleVertices = 72;

@@ -925,7 +925,8 @@ private slots:
         QApplication::processEvents();
         const QPointF to = w_->scene()->snapped(QPointF(w3.x() + 1.0, w3.y() + 1.5));  // the grid's snap, as any drag
         drag(QPointF(w3.x(), w3.y()), to);
-        QCOMPARE(doc->undoStack()->index(), base + 1);  // the drag is one command
+        QCOMPARE(doc->undoStack()->index(), base + 1);  // the drag is one command, and one edit
+        QCOMPARE(doc->flight()->edits, 1);
         QCOMPARE(doc->flight()->path[3], Vec2(to.x(), to.y()));
         QCOMPARE(w_->scene()->selectedWaypoint(), 3);
         QCOMPARE(table->currentRow(), 3);  // the table follows the map

@@ -58,9 +58,14 @@ FlightPanel::FlightPanel(ScenarioDocument* doc, MapScene* scene, GeoActions* geo
     summary_->setWordWrap(true);
     summary_->setObjectName("flight.summary");
     top->addWidget(summary_);
+    checks_ = new QLabel;
+    checks_->setObjectName("flight.checks");
+    checks_->setWordWrap(true);
+    checks_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    top->addWidget(checks_);
     table_ = new QTableWidget(0, kColumns);
     table_->setObjectName("flight.waypoints");
-    table_->setHorizontalHeaderLabels({"#", "Position", "Alt. (m)", "Speed (m/s)"});
+    table_->setHorizontalHeaderLabels({"#", "Lat, lon", "Alt (m)", "m/s"});
     table_->verticalHeader()->hide();
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
@@ -81,11 +86,6 @@ FlightPanel::FlightPanel(ScenarioDocument* doc, MapScene* scene, GeoActions* geo
     export_->setObjectName("flight.export");
     for (auto* b : {insert_, delete_, discard_, export_}) buttons->addWidget(b);
     top->addLayout(buttons);
-    checks_ = new QLabel;
-    checks_->setObjectName("flight.checks");
-    checks_->setWordWrap(true);
-    checks_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    top->addWidget(checks_);
 
     connect(planButton_, &QPushButton::clicked, this, &FlightPanel::plan);
     connect(insert_, &QPushButton::clicked, this, &FlightPanel::insertAfterSelected);
@@ -168,6 +168,7 @@ void FlightPanel::discard() { doc_->applyFlight("Discard the flight", std::nullo
 void FlightPanel::refresh() {
     const auto& f = doc_->flight();
     filling_ = true;
+    table_->horizontalHeaderItem(kPosition)->setText(doc_->scenario().geo ? "Lat, lon" : "x, y (units)");
     table_->setRowCount(f ? int(f->path.size()) : 0);
     if (f) {
         const double alt = doc_->scenario().geo ? doc_->scenario().geo->altitude : 0.0;
@@ -179,7 +180,8 @@ void FlightPanel::refresh() {
                 it->setFlags(editable ? it->flags() | Qt::ItemIsEditable : it->flags() & ~Qt::ItemIsEditable);
             };
             const Vec2& p = f->path[size_t(k)];
-            cell(kWaypoint, k == 0 ? QVariant("take-off") : QVariant(k), false);
+            cell(kWaypoint, k, false);
+            table_->item(k, kWaypoint)->setToolTip(k == 0 ? "the take-off point" : QString("waypoint %1").arg(k));
             cell(kPosition, geo_->placeText(QPointF(p.x(), p.y())), false);
             table_->item(k, kPosition)->setToolTip(geo_->cursorText(QPointF(p.x(), p.y())));
             cell(kAltitude, waypointAltitude(*f, size_t(k), alt), true);
@@ -187,15 +189,15 @@ void FlightPanel::refresh() {
         }
         const int sel = scene_->selectedWaypoint();
         if (sel >= 0 && sel < table_->rowCount()) table_->selectRow(sel);
-        summary_->setText(
-            QString("%1, seed %2: %3 waypoints, %4 of %5 simulated targets found%6.")
-                .arg(QString::fromStdString(f->planner))
-                .arg(f->seed)
-                .arg(f->path.size() - 1)
-                .arg(f->visited)
-                .arg(f->targets)
-                .arg(f->edits ? QString("; edited %1 times since (drag waypoints on the map, double-click a leg to insert one)").arg(f->edits)
-                              : QString("; drag waypoints on the map, double-click a leg to insert one")));
+        summary_->setText(QString("%1, seed %2: %3 waypoints, %4 of %5 simulated targets found%6.")
+                              .arg(QString::fromStdString(f->planner))
+                              .arg(f->seed)
+                              .arg(f->path.size() - 1)
+                              .arg(f->visited)
+                              .arg(f->targets)
+                              .arg(f->edits ? QString("; edited %1 since (drag waypoints on the map, double-click a leg to insert one)")
+                                                  .arg(f->edits == 1 ? QString("once") : QString("%1 times").arg(f->edits))
+                                            : QString("; drag waypoints on the map, double-click a leg to insert one")));
     }
     filling_ = false;
     updateChecks();

@@ -119,8 +119,11 @@ QString GeoActions::cursorText(const QPointF& p) const {
 }
 
 QString GeoActions::placeText(const QPointF& p) const {
-    if (transform_) return QString::fromStdString(formatLatLon(transform_->toWgs84(Vec2(p.x(), p.y()))));
-    return QString("x %1, y %2").arg(p.x(), 0, 'f', 2).arg(p.y(), 0, 'f', 2);
+    if (transform_) {
+        const LatLon ll = transform_->toWgs84(Vec2(p.x(), p.y()));
+        return QString("%1, %2").arg(ll.lat, 0, 'f', 5).arg(ll.lon, 0, 'f', 5);  // 1 m
+    }
+    return QString("%1, %2").arg(p.x(), 0, 'f', 2).arg(p.y(), 0, 'f', 2);
 }
 
 void GeoActions::addFileActions(QMenu* file) {
@@ -235,13 +238,14 @@ Preflight GeoActions::flightChecks(const FlightOptions& options) const {
     return preflightChecks(doc_->scenario(), *transform_, *f, options);
 }
 
-bool GeoActions::writeFlight(const QString& path, const QString& format, const FlightOptions& options, QString& error) {
+bool GeoActions::writeFlight(const QString& path, const QString& format, const FlightOptions& options, QString& error, const Preflight* checks) {
     if (error = flightRefusal(); !error.isEmpty()) return false;
     const auto& f = doc_->flight();
     if (!f) return error = "No flight planned: plan one in the Flight panel first.", false;
     const auto fmt = flightFormatNamed(format.toStdString());
     if (!fmt) return error = "unknown flight format '" + format + "' (one of " + flightFormatNames() + ")", false;
-    const std::string text = seeker::exportFlight(doc_->scenario(), *transform_, *f, *fmt, options);
+    const std::string text = checks ? seeker::exportFlight(doc_->scenario(), *transform_, *f, *fmt, options, *checks)
+                                    : seeker::exportFlight(doc_->scenario(), *transform_, *f, *fmt, options);
     if (Status st = writeFileAtomic(path.toStdString(), text); !st) return error = path + ": " + QString::fromStdString(st.error), false;
     return true;
 }
@@ -292,7 +296,7 @@ void GeoActions::exportDialog(const FlightOptions& options) {
         ask.exec();
         if (ask.clickedButton() != write) return void(emit status("Flight plan not written: pre-flight checks failed"));
     }
-    if (QString e; !writeFlight(path, fmt, options, e)) return void(QMessageBox::critical(window_, "Flight plan not written", e));
+    if (QString e; !writeFlight(path, fmt, options, e, &p)) return void(QMessageBox::critical(window_, "Flight plan not written", e));
     emit status("Wrote " + path + (p.passed() ? ": pre-flight checks passed" : ": pre-flight checks FAILED"));
     if (p.passed()) QMessageBox::information(window_, "Flight plan written", "Wrote " + path + "\n\nPre-flight checks:\n" + checks);
 }

@@ -39,7 +39,8 @@ public:
 
     // "x 12.34  y 56.78" and, when geo-referenced, "  52.471234 N, 13.401234 E".
     QString cursorText(const QPointF& world) const;
-    // A point as an operator reads it: latitude and longitude when geo-referenced, else x, y.
+    // A point in a table's few characters: "52.46935, 13.39621" (latitude, longitude in
+    // degrees, south and west negative) when geo-referenced, else "x, y" in map units.
     QString placeText(const QPointF& world) const;
 
     // The flight on the map (the document's flight()): planned by flying one simulated episode
@@ -49,7 +50,8 @@ public:
     // Why no flight can be planned or exported now (no geo-reference, an invalid map); empty when one can.
     QString flightRefusal() const;
     Preflight flightChecks(const FlightOptions& options) const;
-    bool writeFlight(const QString& path, const QString& format, const FlightOptions& options, QString& error);
+    // checks: the ones shown to the operator (made here when not given).
+    bool writeFlight(const QString& path, const QString& format, const FlightOptions& options, QString& error, const Preflight* checks = nullptr);
     // File > Export flight plan: the format and file asked, the checks shown, the plan written.
     void exportDialog(const FlightOptions& options);
     // The pre-flight checks as lines ("✓  distance ..."), obstacles numbered from 1.

@@ -219,7 +219,8 @@ int MapScene::legAt(const QPointF& p) const {
 }
 
 void MapScene::moveWaypointTo(int k, const QPointF& p, int mergeId) {
-    auto f = doc_->flight();
+    // A drag moves the waypoint from where it was at the press: one edit, however many moves.
+    auto f = mergeId >= 0 && mergeId == mergeId_ && dragFlight_ ? dragFlight_ : doc_->flight();
     if (!f || !moveWaypoint(*f, size_t(k), vp(p))) return;
     doc_->applyFlight(QString("Move waypoint %1").arg(k), f, mergeId);
 }
@@ -576,6 +577,7 @@ void MapScene::pressSelect(QGraphicsSceneMouseEvent* e) {
     // The flight's waypoints over everything (they are drawn on top).
     if (const int k = waypointAt(p); k >= 1) {
         setSelectedWaypoint(k);
+        dragFlight_ = doc_->flight();
         drag_ = Drag::Waypoint;
         e->accept();
         return;

@@ -153,6 +153,7 @@ private:
     Drag drag_ = Drag::None;
     QPointF dragStart_;
     Scenario dragScenario_;
+    std::optional<FlownEpisode> dragFlight_;  // the flight at the press of a waypoint's drag
     int mergeId_ = -1;
     std::vector<QPointF> polygon_;
     QGraphicsItem* preview_ = nullptr;
