@@ -6,7 +6,10 @@
 #include <ogr_srs_api.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 
 #include "core/file_io.h"
 
@@ -28,41 +31,99 @@ std::string lastError() { return gdal::lastError("not a raster format GDAL reads
 // Georeferenced coordinates of pixel (px, py) by the affine geotransform gt.
 Vec2 georef(const double* gt, double px, double py) { return {gt[0] + px * gt[1] + py * gt[2], gt[3] + px * gt[4] + py * gt[5]}; }
 
-// The corners on the map: through WGS 84 and t when the image has a CRS, else as map units.
-bool placeCorners(GDALDatasetH ds, const double* gt, const GeoTransform* t, GeoImage& out, std::string& error) {
-    const double W = GDALGetRasterXSize(ds), H = GDALGetRasterYSize(ds);
-    Vec2 c[3] = {georef(gt, 0, 0), georef(gt, W, 0), georef(gt, 0, H)};
-    OGRSpatialReferenceH srs = GDALGetSpatialRef(ds);
-    if (!srs) {
-        out.crs = "map units";
-    } else {
-        if (!t) {
-            error =
-                "the image is geo-referenced, but the map is not: give the scenario a geo-reference first (File > Import GIS, or \"geo\" in the "
-                "file)";
-            return false;
-        }
+// Between the image's CRS and the map: through WGS 84 and t when the image has one, else the
+// image's coordinates are map units.
+class ImageToMap {
+public:
+    ImageToMap(GDALDatasetH ds, const GeoTransform* t) : t_(t) {
+        OGRSpatialReferenceH srs = GDALGetSpatialRef(ds);
+        if (!srs) return;
         const char* name = OSRGetName(srs);
-        out.crs = name ? name : "unnamed CRS";
-        OGRSpatialReferenceH src = OSRClone(srs), wgs = OSRNewSpatialReference(nullptr);
-        OSRImportFromEPSG(wgs, 4326);
-        OSRSetAxisMappingStrategy(src, OAMS_TRADITIONAL_GIS_ORDER);
-        OSRSetAxisMappingStrategy(wgs, OAMS_TRADITIONAL_GIS_ORDER);
-        OGRCoordinateTransformationH ct = OCTNewCoordinateTransformation(src, wgs);
-        bool ok = ct != nullptr;
-        for (int k = 0; ok && k < 3; ++k) {
-            double x = c[k].x(), y = c[k].y();
-            ok = OCTTransform(ct, 1, &x, &y, nullptr) != 0;
-            if (ok) c[k] = t->toMap({y, x});
-        }
-        if (ct) OCTDestroyCoordinateTransformation(ct);
-        OSRDestroySpatialReference(src);
-        OSRDestroySpatialReference(wgs);
-        if (!ok) {
-            error = "the image's coordinate reference system (" + out.crs + ") cannot be transformed to WGS 84";
-            return false;
-        }
+        crs_ = name ? name : "unnamed CRS";
+        src_ = OSRClone(srs);
+        wgs_ = OSRNewSpatialReference(nullptr);
+        OSRImportFromEPSG(wgs_, 4326);
+        OSRSetAxisMappingStrategy(src_, OAMS_TRADITIONAL_GIS_ORDER);
+        OSRSetAxisMappingStrategy(wgs_, OAMS_TRADITIONAL_GIS_ORDER);
+        toWgs_ = OCTNewCoordinateTransformation(src_, wgs_);
+        fromWgs_ = OCTNewCoordinateTransformation(wgs_, src_);
     }
+    ~ImageToMap() {
+        if (toWgs_) OCTDestroyCoordinateTransformation(toWgs_);
+        if (fromWgs_) OCTDestroyCoordinateTransformation(fromWgs_);
+        if (src_) OSRDestroySpatialReference(src_);
+        if (wgs_) OSRDestroySpatialReference(wgs_);
+    }
+    ImageToMap(const ImageToMap&) = delete;
+    ImageToMap& operator=(const ImageToMap&) = delete;
+
+    const std::string& crs() const { return crs_; }
+    // Why the image cannot be placed on this map; empty when it can.
+    std::string refusal() const {
+        if (!src_) return {};
+        if (!t_)
+            return "the image is geo-referenced, but the map is not: give the scenario a geo-reference first (File > Import GIS, or \"geo\" in the "
+                   "file)";
+        if (!toWgs_ || !fromWgs_) return "the image's coordinate reference system (" + crs_ + ") cannot be transformed to WGS 84";
+        return {};
+    }
+    bool toMap(Vec2& p) const {
+        if (!src_) return true;
+        double x = p.x(), y = p.y();
+        if (!OCTTransform(toWgs_, 1, &x, &y, nullptr)) return false;
+        p = t_->toMap({y, x});
+        return std::isfinite(p.x()) && std::isfinite(p.y());
+    }
+    bool fromMap(Vec2& p) const {
+        if (!src_) return true;
+        const LatLon ll = t_->toWgs84(p);
+        double x = ll.lon, y = ll.lat;
+        if (!OCTTransform(fromWgs_, 1, &x, &y, nullptr)) return false;
+        p = {x, y};
+        return std::isfinite(x) && std::isfinite(y);
+    }
+
+private:
+    const GeoTransform* t_;
+    std::string crs_ = "map units";
+    OGRSpatialReferenceH src_ = nullptr, wgs_ = nullptr;
+    OGRCoordinateTransformationH toWgs_ = nullptr, fromWgs_ = nullptr;
+};
+
+// The pixels read: a window of the raster (all of it by default).
+struct PixelWindow {
+    int x = 0, y = 0, w = 0, h = 0;
+};
+
+// The raster's pixels over the map window (its outline sampled, so a rotated or curved fit is
+// covered), widened by a pixel and clamped to the raster; empty when they do not meet.
+bool windowOver(GDALDatasetH ds, const double* gt, const ImageToMap& link, const MapWindow& m, PixelWindow& out, std::string& error) {
+    double inv[6];
+    if (!GDALInvGeoTransform(const_cast<double*>(gt), inv)) return error = "the image's georeferencing cannot be inverted", false;
+    const int W = GDALGetRasterXSize(ds), H = GDALGetRasterYSize(ds);
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    constexpr int kSamples = 16;
+    for (int i = 0; i <= kSamples; ++i)
+        for (int j = 0; j <= kSamples; ++j) {
+            if (i != 0 && i != kSamples && j != 0 && j != kSamples) continue;  // the outline
+            Vec2 p(m.lo.x() + (m.hi.x() - m.lo.x()) * i / kSamples, m.lo.y() + (m.hi.y() - m.lo.y()) * j / kSamples);
+            if (!link.fromMap(p)) continue;
+            const double px = inv[0] + p.x() * inv[1] + p.y() * inv[2], py = inv[3] + p.x() * inv[4] + p.y() * inv[5];
+            x0 = std::min(x0, px), x1 = std::max(x1, px), y0 = std::min(y0, py), y1 = std::max(y1, py);
+        }
+    const double cx0 = std::max(0.0, std::floor(x0) - 1), cy0 = std::max(0.0, std::floor(y0) - 1);
+    const double cx1 = std::min(double(W), std::ceil(x1) + 1), cy1 = std::min(double(H), std::ceil(y1) + 1);
+    if (!(cx1 > cx0 && cy1 > cy0)) return error = "the image does not cover any of the map", false;
+    out = {int(cx0), int(cy0), int(cx1 - cx0), int(cy1 - cy0)};
+    return true;
+}
+
+// The window's corners on the map.
+bool placeCorners(const double* gt, const ImageToMap& link, const PixelWindow& w, GeoImage& out, std::string& error) {
+    Vec2 c[3] = {georef(gt, w.x, w.y), georef(gt, w.x + w.w, w.y), georef(gt, w.x, w.y + w.h)};
+    for (auto& p : c)
+        if (!link.toMap(p)) return error = "the image's coordinate reference system (" + link.crs() + ") cannot be transformed to WGS 84", false;
+    out.crs = link.crs();
     out.topLeft = c[0];
     out.topRight = c[1];
     out.bottomLeft = c[2];
@@ -70,8 +131,8 @@ bool placeCorners(GDALDatasetH ds, const double* gt, const GeoTransform* t, GeoI
 }
 
 // The pixels as RGBA at most kMaxGeoImageSide a side: grey, grey + alpha, RGB or RGBA bands.
-bool readPixels(GDALDatasetH ds, GeoImage& out, std::string& error) {
-    const int W = GDALGetRasterXSize(ds), H = GDALGetRasterYSize(ds), bands = GDALGetRasterCount(ds);
+bool readPixels(GDALDatasetH ds, const PixelWindow& win, GeoImage& out, std::string& error) {
+    const int W = win.w, H = win.h, bands = GDALGetRasterCount(ds);
     if (bands < 1 || bands > 4) {
         error = "the image has " + std::to_string(bands) + " bands; Seeker shows grey, RGB and RGBA images";
         return false;
@@ -90,8 +151,8 @@ bool readPixels(GDALDatasetH ds, GeoImage& out, std::string& error) {
         int src = bands >= 3 ? b + 1 : 1;
         if (b == 3) src = bands == 4 ? 4 : bands == 2 ? 2 : 0;
         if (src == 0) continue;
-        if (GDALRasterIO(GDALGetRasterBand(ds, src), GF_Read, 0, 0, W, H, out.rgba.data() + b, out.width, out.height, GDT_Byte, 4, out.width * 4) !=
-            CE_None) {
+        if (GDALRasterIO(GDALGetRasterBand(ds, src), GF_Read, win.x, win.y, W, H, out.rgba.data() + b, out.width, out.height, GDT_Byte, 4,
+                         out.width * 4) != CE_None) {
             error = "cannot read the image's pixels: " + lastError();
             return false;
         }
@@ -99,20 +160,96 @@ bool readPixels(GDALDatasetH ds, GeoImage& out, std::string& error) {
     return true;
 }
 
+namespace fs = std::filesystem;
+
+// A name of digits only, as a tile folder's levels and columns are; -1 otherwise.
+int numberNamed(const std::string& s) {
+    if (s.empty() || s.size() > 9 || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; })) return -1;
+    return std::stoi(s);
+}
+
+// A path as a file:// URL: everything but unreserved characters and '/' percent-encoded.
+std::string fileUrl(const std::string& path) {
+    std::string out = "file://";
+    for (unsigned char c : path) {
+        if (std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') {
+            out += char(c);
+        } else {
+            char buf[4];
+            std::snprintf(buf, sizeof buf, "%%%02X", c);
+            out += buf;
+        }
+    }
+    return out;
+}
+
 }  // namespace
 
-Status readGeoImage(const std::string& path, const GeoTransform* t, GeoImage& out) {
-    if (Status st = checkRegularFile(path, kMaxImageFileBytes); !st) return st;
+Status tileFolderSource(const std::string& folder, std::string& xml) {
+    std::error_code ec;
+    const fs::path root = fs::absolute(fs::path(folder), ec);
+    if (ec || !fs::is_directory(root, ec)) return Status::failure("not a folder of tiles", ErrorKind::BadInput);
+    int zoom = -1;
+    for (const auto& e : fs::directory_iterator(root, ec))
+        if (const int z = numberNamed(e.path().filename().string()); z >= 0 && z <= 24 && e.is_directory(ec)) zoom = std::max(zoom, z);
+    if (zoom < 0)
+        return Status::failure("no zoom level folder (0 to 24) in it: a tile folder holds z/x/y.png (or .jpg, .webp), as web maps number them",
+                               ErrorKind::BadInput);
+    // The tiles' file type, from the first tile of the deepest level.
+    std::string ext;
+    for (const auto& x : fs::directory_iterator(root / std::to_string(zoom), ec)) {
+        if (numberNamed(x.path().filename().string()) < 0 || !x.is_directory(ec)) continue;
+        for (const auto& y : fs::directory_iterator(x.path(), ec)) {
+            const std::string e = y.path().extension().string();
+            if (numberNamed(y.path().stem().string()) >= 0 && (e == ".png" || e == ".jpg" || e == ".jpeg" || e == ".webp")) {
+                ext = e;
+                break;
+            }
+        }
+        if (!ext.empty()) break;
+    }
+    if (ext.empty()) return Status::failure("level " + std::to_string(zoom) + " holds no tile (x/y.png, .jpg or .webp)", ErrorKind::BadInput);
+    // gdal2tiles writes TMS (y from the bottom) with a tilemapresource.xml; web maps count from the top.
+    const bool tms = fs::exists(root / "tilemapresource.xml", ec);
+    constexpr double kHalf = 20037508.342789244;  // EPSG:3857's half width, metres
+    char window[512];
+    std::snprintf(window, sizeof window,
+                  "<DataWindow><UpperLeftX>%.9f</UpperLeftX><UpperLeftY>%.9f</UpperLeftY><LowerRightX>%.9f</LowerRightX>"
+                  "<LowerRightY>%.9f</LowerRightY><TileLevel>%d</TileLevel><TileCountX>1</TileCountX><TileCountY>1</TileCountY>"
+                  "<YOrigin>%s</YOrigin></DataWindow>",
+                  -kHalf, kHalf, kHalf, -kHalf, zoom, tms ? "bottom" : "top");
+    std::string url = fileUrl(root.string()) + "/${z}/${x}/${y}" + ext;
+    for (std::string::size_type k = 0; (k = url.find('&', k)) != std::string::npos; k += 5) url.replace(k, 1, "&amp;");
+    xml = "<GDAL_WMS><Service name=\"TMS\"><ServerUrl>" + url + "</ServerUrl></Service>" + window +
+          "<Projection>EPSG:3857</Projection><BlockSizeX>256</BlockSizeX><BlockSizeY>256</BlockSizeY><BandsCount>4</BandsCount>"
+          "<ZeroBlockHttpCodes>204,404</ZeroBlockHttpCodes><ZeroBlockOnServerException>true</ZeroBlockOnServerException></GDAL_WMS>";
+    return {};
+}
+
+Status readGeoImage(const std::string& path, const GeoTransform* t, GeoImage& out, const MapWindow* window) {
+    std::error_code ec;
+    const bool folder = fs::is_directory(path, ec);
+    std::string source = path;
+    if (folder) {
+        if (Status st = tileFolderSource(path, source); !st) return st;
+        if (!window) return Status::failure("a tile folder covers the Earth: it is read for a map's window only", ErrorKind::BadInput);
+    } else if (Status st = checkRegularFile(path, kMaxImageFileBytes); !st) {
+        return st;
+    }
     gdal::registerDrivers();
     gdal::QuietErrors quiet;
-    Raster ds{GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr)};
+    Raster ds{GDALOpenEx(source.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr)};
     if (!ds.h) return Status::failure("GDAL cannot read it as an image: " + lastError(), ErrorKind::BadInput);
     double gt[6];
     if (GDALGetGeoTransform(ds.h, gt) != CE_None)
         return Status::failure("the image has no georeferencing: give a GeoTIFF, or a PNG/JPEG with its world file (.pgw, .jgw or .wld) beside it",
                                ErrorKind::BadInput);
+    const ImageToMap link(ds.h, t);
+    if (const std::string why = link.refusal(); !why.empty()) return Status::failure(why, ErrorKind::BadInput);
+    PixelWindow win{0, 0, GDALGetRasterXSize(ds.h), GDALGetRasterYSize(ds.h)};
     std::string error;
-    if (!placeCorners(ds.h, gt, t, out, error) || !readPixels(ds.h, out, error)) return Status::failure(error, ErrorKind::BadInput);
+    if (window && !windowOver(ds.h, gt, link, *window, win, error)) return Status::failure(error, ErrorKind::BadInput);
+    if (!placeCorners(gt, link, win, out, error) || !readPixels(ds.h, win, out, error)) return Status::failure(error, ErrorKind::BadInput);
     return {};
 }
 

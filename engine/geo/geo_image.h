@@ -21,9 +21,24 @@ struct GeoImage {
 // The most pixels read along each side; larger images are read reduced.
 constexpr int kMaxGeoImageSide = 4096;
 
-// Reads path. With a CRS the image is placed through WGS 84 and t (required then: a map without a
-// geo-reference cannot place it); without one, its world-file coordinates are taken as map units.
-// False with a sentence when the file cannot be read or placed.
-Status readGeoImage(const std::string& path, const GeoTransform* t, GeoImage& out);
+// The part of the map an image is wanted for (map units): only the pixels over it are read, so
+// that a base map of a city or a country shows the map at its own resolution.
+struct MapWindow {
+    Vec2 lo, hi;
+};
+
+// Reads path: a GeoTIFF or another raster GDAL reads (a PNG/JPEG with its world file), an MBTiles
+// file, or a folder of XYZ tiles (z/x/y.png, .jpg or .webp, numbered as web maps are, y from
+// the top; a folder written by gdal2tiles with its tilemapresource.xml, y from the bottom),
+// read at its deepest zoom level, missing tiles transparent. With a CRS the image is placed
+// through WGS 84 and t (required then: a map without a geo-reference cannot place it); without
+// one, its world-file coordinates are taken as map units. With a window only the pixels over it
+// are read (a tile folder needs one: it covers the Earth). False with a sentence when the source
+// cannot be read or placed, or does not reach the window.
+Status readGeoImage(const std::string& path, const GeoTransform* t, GeoImage& out, const MapWindow* window = nullptr);
+
+// The GDAL description of a folder of XYZ tiles (its WMS driver's XML, file:// URLs), or a
+// sentence saying why the folder is not one.
+Status tileFolderSource(const std::string& folder, std::string& xml);
 
 }  // namespace seeker

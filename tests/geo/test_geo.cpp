@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -483,6 +484,92 @@ TEST(ScenarioGeo, WrittenReadAndRangeChecked) {
     std::string all;
     for (const auto& d : bad.errors) all += d.str() + "\n";
     EXPECT_NE(all.find("latitude"), std::string::npos) << all;
+}
+
+namespace {
+// The image's colour (r, g, b, a) at map point q, by its three corners.
+std::array<int, 4> colourAt(const GeoImage& img, const Vec2& q) {
+    const Vec2 ex = (img.topRight - img.topLeft) / img.width, ey = (img.bottomLeft - img.topLeft) / img.height, d = q - img.topLeft;
+    const double det = ex.x() * ey.y() - ex.y() * ey.x();
+    const int i = int((d.x() * ey.y() - d.y() * ey.x()) / det), j = int((ex.x() * d.y() - ex.y() * d.x()) / det);
+    if (i < 0 || j < 0 || i >= img.width || j >= img.height) return {-1, -1, -1, -1};
+    const uint8_t* px = img.rgba.data() + (size_t(j) * size_t(img.width) + size_t(i)) * 4;
+    return {px[0], px[1], px[2], px[3]};
+}
+
+// Web map tile numbers (x, y from the top) of a latitude and longitude at zoom z, and a tile's centre.
+std::pair<int, int> tileOf(const LatLon& p, int z) {
+    const double n = std::ldexp(1.0, z), lat = p.lat * kPi / 180;
+    return {int((p.lon + 180) / 360 * n), int((1 - std::log(std::tan(lat) + 1 / std::cos(lat)) / kPi) / 2 * n)};
+}
+LatLon tileCentre(int x, int y, int z) {
+    const double n = std::ldexp(1.0, z);
+    return {std::atan(std::sinh(kPi * (1 - 2 * (y + 0.5) / n))) * 180 / kPi, (x + 0.5) / n * 360 - 180};
+}
+}  // namespace
+
+// Offline base maps (issue 29): an MBTiles file and a folder of XYZ tiles, read over the map only.
+TEST(GeoImage, MbtilesAndTileFoldersAreReadOverTheMapOnly) {
+    const Scenario s = imported(kGis);
+    Status err;
+    auto t = GeoTransform::make(*s.geo, err);
+    ASSERT_TRUE(t) << err;
+    const MapWindow world{{0, 0}, {s.world.width, s.world.height}};
+    TempDir d;
+    // MBTiles (EPSG:3857) made from the GeoTIFF: placed where the GeoTIFF is.
+    run("gdal_translate -q -of MBTiles '" + std::string(SEEKER_TEST_DATA_DIR) + "/gis/tempelhof-basemap.tif' '" + d / "b.mbtiles" + "'");
+    GeoImage img;
+    ASSERT_TRUE((err = readGeoImage(d / "b.mbtiles", t.get(), img, &world))) << err;
+    EXPECT_NE(img.crs.find("Pseudo-Mercator"), std::string::npos) << img.crs;
+    EXPECT_NEAR(img.topLeft.x(), 0.0, 6.0);
+    EXPECT_NEAR(img.bottomLeft.y(), 0.0, 6.0);
+    EXPECT_NEAR(img.topRight.x(), 174.4, 6.0);
+    // A window of a quarter of the map reads about a quarter of the pixels, placed over it.
+    GeoImage whole, part;
+    const std::string tif = std::string(SEEKER_TEST_DATA_DIR) + "/gis/tempelhof-basemap.tif";
+    ASSERT_TRUE((err = readGeoImage(tif, t.get(), whole)));
+    const MapWindow quarter{{0, 0}, {s.world.width / 2, s.world.height / 2}};
+    ASSERT_TRUE((err = readGeoImage(tif, t.get(), part, &quarter))) << err;
+    EXPECT_LT(part.width, whole.width * 0.6);
+    EXPECT_LT(part.height, whole.height * 0.6);
+    EXPECT_NEAR(part.bottomLeft.x(), 0.0, 6.0);
+    EXPECT_NEAR(part.topRight.x(), s.world.width / 2, 6.0);
+    EXPECT_EQ(colourAt(part, {20, 20}), colourAt(whole, {20, 20}));
+    const MapWindow away{{5000, 5000}, {5100, 5100}};
+    EXPECT_FALSE((err = readGeoImage(tif, t.get(), part, &away)));
+    EXPECT_NE(err.error.find("does not cover"), std::string::npos) << err;
+    // A tile folder at zoom 16 over the map: red and blue tiles like a chessboard, one missing.
+    const int z = 16;
+    const auto [x0, y0] = tileOf(t->toWgs84({0, s.world.height}), z);
+    const auto [x1, y1] = tileOf(t->toWgs84({s.world.width, 0}), z);
+    ASSERT_LE((x1 - x0 + 1) * (y1 - y0 + 1), 64);
+    run("gdal_create -q -of PNG -outsize 256 256 -bands 4 -burn 255 -burn 0 -burn 0 -burn 255 '" + d / "red.png" + "'");
+    run("gdal_create -q -of PNG -outsize 256 256 -bands 4 -burn 0 -burn 0 -burn 255 -burn 255 '" + d / "blue.png" + "'");
+    const std::string tiles = d / "tiles & more";  // a name a URL must encode
+    for (int x = x0; x <= x1; ++x) {
+        run("mkdir -p '" + tiles + "/" + std::to_string(z) + "/" + std::to_string(x) + "'");
+        for (int y = y0; y <= y1; ++y)
+            if (!(x == x0 && y == y0))
+                run("cp '" + d / ((x + y) % 2 ? "red.png" : "blue.png") + "' '" + tiles + "/" + std::to_string(z) + "/" + std::to_string(x) + "/" +
+                    std::to_string(y) + ".png'");
+    }
+    run("mkdir -p '" + tiles + "/3'");  // a shallower level: the deepest is read
+    ASSERT_TRUE((err = readGeoImage(tiles, t.get(), img, &world))) << err;
+    for (int x = x0; x <= x1; ++x)
+        for (int y = y0; y <= y1; ++y) {
+            const Vec2 q = t->toMap(tileCentre(x, y, z));
+            if (q.x() < 0 || q.y() < 0 || q.x() > s.world.width || q.y() > s.world.height) continue;
+            const auto c = colourAt(img, q);
+            if (x == x0 && y == y0)
+                EXPECT_EQ(c[3], 0) << "a missing tile is transparent";
+            else
+                EXPECT_EQ(c, ((x + y) % 2 ? std::array<int, 4>{255, 0, 0, 255} : std::array<int, 4>{0, 0, 255, 255})) << x << ", " << y;
+        }
+    EXPECT_FALSE((err = readGeoImage(tiles, t.get(), img)));  // the Earth at once: refused
+    EXPECT_NE(err.error.find("window"), std::string::npos) << err;
+    run("mkdir -p '" + d / "empty/x" + "'");
+    EXPECT_FALSE((err = readGeoImage(d / "empty", t.get(), img, &world)));
+    EXPECT_NE(err.error.find("no zoom level folder"), std::string::npos) << err;
 }
 
 TEST(GeoImage, PlacedThroughItsCrsOrRefusedWithASentence) {

@@ -899,6 +899,39 @@ private slots:
         QVERIFY(!QFile::exists(tmp_.filePath("n.plan")));
     }
 
+    // Issue 29: offline base maps (an MBTiles file here; tile folders share the reader, tested in
+    // the geo tests) remembered for the mission's file and brought back when it opens again.
+    void aBaseMapIsRememberedWithItsMission() {
+        const QString mission = tmp_.filePath("base.json"), tiles = tmp_.filePath("base.mbtiles");
+        QFile::remove(mission);
+        QVERIFY(QFile::copy(shipped("geo-tempelhof.json"), mission));
+        QProcess gdal;
+        gdal.start("gdal_translate", {"-q", "-of", "MBTiles", QString(SEEKER_TEST_DATA_DIR) + "/gis/tempelhof-basemap.tif", tiles});
+        QVERIFY(gdal.waitForFinished(60000) && gdal.exitCode() == 0);
+        QVERIFY(w_->openFile(mission, false));
+        QString err;
+        QVERIFY2(w_->geo()->loadBackground(tiles, err), qPrintable(err));
+        QVERIFY(w_->scene()->hasBackgroundImage());
+        QVERIFY(w_->openFile(shipped("field1.json"), false));
+        QVERIFY(!w_->scene()->hasBackgroundImage());  // not carried over to another mission
+        QVERIFY(w_->openFile(mission, false));
+        QVERIFY(w_->scene()->hasBackgroundImage());  // and back with its own
+        QCOMPARE(w_->geo()->backgroundPath(), QFileInfo(tiles).absoluteFilePath());
+        // A base map that is not there on opening: said, and still remembered for when it is.
+        QVERIFY(QFile::rename(tiles, tiles + ".away"));
+        QSignalSpy said(w_->geo(), &GeoActions::status);
+        QVERIFY(w_->openFile(mission, false));
+        QVERIFY(!w_->scene()->hasBackgroundImage());
+        QVERIFY(!said.isEmpty() && said.last().at(0).toString().contains("was not shown"));
+        QVERIFY(QFile::rename(tiles + ".away", tiles));
+        QVERIFY(w_->openFile(mission, false));
+        QVERIFY(w_->scene()->hasBackgroundImage());
+        // Cleared: forgotten.
+        w_->geo()->clearBackground();
+        QVERIFY(w_->openFile(mission, false));
+        QVERIFY(!w_->scene()->hasBackgroundImage());
+    }
+
     // Issue 29: the flight on the map before export, its waypoints dragged, inserted, deleted and
     // given their altitude, every edit undoable, the checks kept up to date, written as edited.
     void theFlightOnTheMapIsEditedUndoneAndExportedAsEdited() {

@@ -12,6 +12,8 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QSettings>
+#include <QCryptographicHash>
 #include <QMenu>
 #include <QMessageBox>
 #include <QSpinBox>
@@ -94,6 +96,10 @@ GeoActions::GeoActions(QWidget* window, ScenarioDocument* doc, MapScene* scene, 
     : QObject(window), window_(window), doc_(doc), scene_(scene), view_(view) {
     connect(doc_, &ScenarioDocument::changed, this, &GeoActions::syncGeo);
     connect(view_, &MapView::measured, this, &GeoActions::status);
+    // The scene lets the previous mission's base map go first (it connected before); then the
+    // one remembered for the mission opened comes back.
+    connect(doc_, &ScenarioDocument::replaced, this, &GeoActions::restoreBackground);
+    connect(doc_, &ScenarioDocument::filePathChanged, this, &GeoActions::rememberBackground);
     syncGeo();
 }
 
@@ -132,8 +138,9 @@ void GeoActions::addFileActions(QMenu* file) {
 }
 
 void GeoActions::addViewActions(QMenu* view) {
-    view->addAction("&Background image...", this, &GeoActions::backgroundDialog);
-    view->addAction("&Clear background image", this, [this] { scene_->setBackgroundImage({}, {}); });
+    view->addAction("&Background image...", this, [this] { backgroundDialog(false); });
+    view->addAction("Background &tile folder (XYZ)...", this, [this] { backgroundDialog(true); });
+    view->addAction("&Clear background image", this, &GeoActions::clearBackground);
 }
 
 QAction* GeoActions::addToolActions(QMenu* tools) {
@@ -301,19 +308,61 @@ void GeoActions::exportDialog(const FlightOptions& options) {
     if (p.passed()) QMessageBox::information(window_, "Flight plan written", "Wrote " + path + "\n\nPre-flight checks:\n" + checks);
 }
 
+namespace {
+// Where the base map of a mission's file is remembered
+// (this computer's settings; keys hold no slashes, so the file's path is hashed).
+QString backgroundKey(const QString& missionFile) {
+    const QByteArray path = QFileInfo(missionFile).absoluteFilePath().toUtf8();
+    return "backgrounds/" + QString::fromLatin1(QCryptographicHash::hash(path, QCryptographicHash::Sha1).toHex());
+}
+}  // namespace
+
+void GeoActions::rememberBackground() {
+    // Only the base map shown is written: one that did not open stays remembered (its drive may
+    // come back); Clear background image forgets it.
+    if (!doc_->filePath().isEmpty() && !backgroundPath_.isEmpty()) QSettings().setValue(backgroundKey(doc_->filePath()), backgroundPath_);
+}
+
+void GeoActions::restoreBackground() {
+    backgroundPath_.clear();
+    if (doc_->filePath().isEmpty()) return;
+    const QString remembered = QSettings().value(backgroundKey(doc_->filePath())).toString();
+    if (remembered.isEmpty()) return;
+    QString err;
+    if (!loadBackground(remembered, err)) {
+        backgroundPath_.clear();  // kept in the settings: the drive may come back
+        emit status("The mission's base map " + remembered + " was not shown: " + err);
+    } else {
+        emit status("Base map: " + QFileInfo(remembered).fileName());
+    }
+}
+
+void GeoActions::clearBackground() {
+    scene_->setBackgroundImage({}, {});
+    backgroundPath_.clear();
+    if (!doc_->filePath().isEmpty()) QSettings().remove(backgroundKey(doc_->filePath()));
+}
+
 bool GeoActions::loadBackground(const QString& path, QString& error) {
     GeoImage img;
-    if (Status st = readGeoImage(path.toStdString(), transform_.get(), img); !st) return error = QString::fromStdString(st.error), false;
+    // The map and a tenth of it around: a city's tiles are read for this map, not whole.
+    const Scenario& s = doc_->scenario();
+    const Vec2 margin(0.1 * s.world.width, 0.1 * s.world.height);
+    const MapWindow window{-margin, Vec2(s.world.width, s.world.height) + margin};
+    if (Status st = readGeoImage(path.toStdString(), transform_.get(), img, &window); !st) return error = QString::fromStdString(st.error), false;
     QImage q(img.rgba.data(), img.width, img.height, img.width * 4, QImage::Format_RGBA8888);
     // Pixel (i, j) -> topLeft + i/w (topRight - topLeft) + j/h (bottomLeft - topLeft).
     const Vec2 ex = (img.topRight - img.topLeft) / img.width, ey = (img.bottomLeft - img.topLeft) / img.height;
     scene_->setBackgroundImage(q.copy(), QTransform(ex.x(), ex.y(), ey.x(), ey.y(), img.topLeft.x(), img.topLeft.y()));
+    backgroundPath_ = QFileInfo(path).absoluteFilePath();
+    rememberBackground();
     return true;
 }
 
-void GeoActions::backgroundDialog() {
-    const QString path =
-        QFileDialog::getOpenFileName(window_, "Background image", {}, "Geo-referenced images (*.tif *.tiff *.png *.jpg *.jpeg);;All files (*)");
+void GeoActions::backgroundDialog(bool folder) {
+    const QString path = folder ? QFileDialog::getExistingDirectory(window_, "Background tile folder (z/x/y.png)")
+                                : QFileDialog::getOpenFileName(window_, "Background image", {},
+                                                               "Base maps (*.tif *.tiff *.mbtiles *.png *.jpg *.jpeg);;All files (*)");
     if (path.isEmpty()) return;
     QString err;
     if (!loadBackground(path, err))

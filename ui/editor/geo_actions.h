@@ -59,7 +59,11 @@ public:
 
     // The steps behind the menu items, for tests: false with the sentence in error.
     bool importGis(const QString& path, double metresPerUnit, int targets, double simplifyMetres, QString& error, QString& notes);
+    // A base map under the map: a GeoTIFF, an MBTiles file or a folder of XYZ tiles (read over the
+    // map and a margin only), remembered for the mission's file and brought back when it opens.
     bool loadBackground(const QString& path, QString& error);
+    void clearBackground();
+    const QString& backgroundPath() const { return backgroundPath_; }
     // planFlight, then writeFlight at the default cruise speed.
     bool exportFlight(const QString& path, const QString& planner, quint64 seed, const QString& format, QString& error);
 
@@ -70,7 +74,9 @@ signals:
 private:
     void syncGeo();
     void importDialog();
-    void backgroundDialog();
+    void backgroundDialog(bool folder);
+    void rememberBackground();
+    void restoreBackground();
     void georeferenceDialog();
 
     QWidget* window_;
@@ -79,6 +85,7 @@ private:
     MapView* view_;
     std::unique_ptr<GeoTransform> transform_;
     std::unique_ptr<GeoReference> ref_;
+    QString backgroundPath_;  // the base map shown, empty for none
 };
 
 }  // namespace seeker::ui
