@@ -266,7 +266,7 @@ void MainWindow::applyDefaultLayout() {
     // the width and more than half the height; they scroll.
     const bool small = width() < 1200 || height() < 700;
     resizeDocks({findChild<QDockWidget*>("dock.properties"), findChild<QDockWidget*>("dock.library")},
-                {std::clamp(width() * 3 / 10, small ? 300 : 380, 460), std::clamp(width() / 8, small ? 130 : 150, 240)}, Qt::Horizontal);
+                {std::clamp(width() * 3 / 10, small ? 325 : 380, 460), std::clamp(width() / 8, small ? 130 : 150, 240)}, Qt::Horizontal);
     resizeDocks({findChild<QDockWidget*>("dock.training")}, {small ? std::max(220, height() * 36 / 100) : std::max(290, height() * 40 / 100)},
                 Qt::Vertical);
     findChild<QDockWidget*>("dock.training")->raise();  // the problems count stays in the status bar

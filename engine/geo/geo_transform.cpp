@@ -2,6 +2,8 @@
 
 #include <proj.h>
 
+#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -92,6 +94,38 @@ Vec2 GeoTransform::toMap(const LatLon& ll) const {
     PJ_COORD c = proj_coord(ll.lon, ll.lat, 0, 0);
     c = proj_trans(proj_->pj, PJ_FWD, c);
     return mapFromProjected(ref_, Vec2(c.xy.x, c.xy.y));
+}
+
+namespace {
+// One coordinate: a decimal number, then an optional hemisphere letter; advances i.
+std::optional<double> coordinate(const std::string& t, size_t& i, char plus, char minus) {
+    while (i < t.size() && std::isspace(static_cast<unsigned char>(t[i]))) ++i;
+    double v = 0;  // from_chars: the same in every locale (a desktop's may write 52,47)
+    const auto [end, ec] = std::from_chars(t.data() + i, t.data() + t.size(), v);
+    if (ec != std::errc() || !std::isfinite(v)) return std::nullopt;
+    i = size_t(end - t.data());
+    while (i < t.size() && std::isspace(static_cast<unsigned char>(t[i]))) ++i;
+    if (i < t.size()) {
+        const char h = char(std::toupper(static_cast<unsigned char>(t[i])));
+        if (h == plus || h == minus) {
+            if (v < 0) return std::nullopt;  // "-52 S" says it twice
+            ++i;
+            return h == minus ? -v : v;
+        }
+    }
+    return v;
+}
+}  // namespace
+
+std::optional<LatLon> parseLatLon(const std::string& t) {
+    size_t i = 0;
+    const auto lat = coordinate(t, i, 'N', 'S');
+    if (!lat) return std::nullopt;
+    while (i < t.size() && (std::isspace(static_cast<unsigned char>(t[i])) || t[i] == ',' || t[i] == ';')) ++i;
+    const auto lon = coordinate(t, i, 'E', 'W');
+    while (i < t.size() && std::isspace(static_cast<unsigned char>(t[i]))) ++i;
+    if (!lon || i != t.size() || std::fabs(*lat) > 90 || std::fabs(*lon) > 180) return std::nullopt;
+    return LatLon{*lat, *lon};
 }
 
 std::string formatLatLon(const LatLon& ll, int decimals) {

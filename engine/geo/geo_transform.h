@@ -53,5 +53,9 @@ private:
 
 // "52.473012 N, 13.401023 E"
 std::string formatLatLon(const LatLon& ll, int decimals = 6);
+// What an operator types for a place, latitude first: "52.473012 N, 13.401023 E" (formatLatLon's
+// text), "52.473012, 13.401023" (south and west negative), "52.473012N 13.401023W"; decimal
+// degrees, latitude within +-90 and longitude within +-180. Nothing for anything else.
+std::optional<LatLon> parseLatLon(const std::string& text);
 
 }  // namespace seeker

@@ -751,3 +751,24 @@ TEST(GeoTransform, BearingsOfMapDirections) {
     if (expect < 0) expect += 360.0;
     EXPECT_NEAR(bearingOf(g, d), expect, 1e-9);
 }
+
+TEST(GeoTransform, APlaceIsReadAsAnOperatorTypesIt) {
+    const auto a = parseLatLon("52.473012 N, 13.401023 E");
+    ASSERT_TRUE(a);
+    EXPECT_DOUBLE_EQ(a->lat, 52.473012);
+    EXPECT_DOUBLE_EQ(a->lon, 13.401023);
+    const auto b = parseLatLon(" -33.5, -70.25 ");
+    ASSERT_TRUE(b);
+    EXPECT_DOUBLE_EQ(b->lat, -33.5);
+    EXPECT_DOUBLE_EQ(b->lon, -70.25);
+    const auto c = parseLatLon("33.5S 70.25w");
+    ASSERT_TRUE(c);
+    EXPECT_DOUBLE_EQ(c->lat, -33.5);
+    EXPECT_DOUBLE_EQ(c->lon, -70.25);
+    const auto round = parseLatLon(formatLatLon({-12.345678, 123.456789}));
+    ASSERT_TRUE(round);
+    EXPECT_NEAR(round->lat, -12.345678, 1e-9);
+    EXPECT_NEAR(round->lon, 123.456789, 1e-9);
+    for (const char* bad : {"", "52.47", "91, 10", "10, 181", "52.47 E, 13.4 N", "-52 S, 13 E", "52.4, 13.4 x", "nan, 1", "52,47; 13,40"})
+        EXPECT_FALSE(parseLatLon(bad)) << bad;
+}

@@ -1,7 +1,10 @@
 // The desktop as an operator meets it (issue 15): the first start, the menus that bring things
 // back, a layout with everything in sight at 1280 x 720, and charts that read like figures.
 #include <QApplication>
+#include <QAbstractSpinBox>
 #include <QComboBox>
+#include <QLineEdit>
+#include <QToolButton>
 #include <QDialog>
 #include <QFileInfo>
 #include <QListWidget>
@@ -152,6 +155,42 @@ private slots:
             toggle->trigger();
             QVERIFY2(d->isVisible(), qPrintable(d->windowTitle()));
         }
+    }
+
+    void everyPropertyFieldFitsTheDockOnAGeoMission_data() {
+        QTest::addColumn<QSize>("size");
+        QTest::newRow("1024x600") << QSize(1024, 600);
+        QTest::newRow("1280x720") << QSize(1280, 720);
+        QTest::newRow("1920x1080") << QSize(1920, 1080);
+    }
+
+    // Issue 29, item 9: at the default width no field, spin-box arrow or reset button of the
+    // properties runs off the dock's right edge (geo-tempelhof's widened the panel past it).
+    void everyPropertyFieldFitsTheDockOnAGeoMission() {
+        QFETCH(QSize, size);
+        auto w = window("props.db", size);
+        QVERIFY(w);
+        QVERIFY(w->openFile(QString(SEEKER_SCENARIO_DIR) + "/geo-tempelhof.json", false));
+        w->scene()->setSelection({{Part::Obstacle, 2}});
+        QTest::qWait(50);
+        auto* dock = w->findChild<QDockWidget*>("dock.properties");
+        QVERIFY(dock);
+        int checked = 0;
+        for (QWidget* c : dock->findChildren<QWidget*>()) {
+            if (!c->isVisible() || !(qobject_cast<QAbstractSpinBox*>(c) || qobject_cast<QLineEdit*>(c) || qobject_cast<QToolButton*>(c))) continue;
+            if (qobject_cast<QLineEdit*>(c) && qobject_cast<QAbstractSpinBox*>(c->parentWidget())) continue;  // a spin box's own editor
+            for (QWidget* p = c->parentWidget(); p; p = p->parentWidget())
+                if (auto* area = qobject_cast<QScrollArea*>(p)) {
+                    const int right = c->mapTo(area->viewport(), QPoint(c->width(), 0)).x();
+                    QVERIFY2(right <= area->viewport()->width(), qPrintable(QString("%1 '%2' ends at %3 in a %4 px wide dock")
+                                                                                .arg(c->metaObject()->className(), c->objectName())
+                                                                                .arg(right)
+                                                                                .arg(area->viewport()->width())));
+                    ++checked;
+                    break;
+                }
+        }
+        QVERIFY(checked > 20);
     }
 
     void theDefaultLayoutKeepsStartChartsAndReplayInSight_data() { bothScreenSizes(); }

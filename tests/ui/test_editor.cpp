@@ -899,6 +899,51 @@ private slots:
         QVERIFY(!QFile::exists(tmp_.filePath("n.plan")));
     }
 
+    // Issue 29: a geo mission's selection in real units: lengths in metres, the centre in
+    // latitude and longitude, typed to move it (one undoable edit); nonsense refused in place.
+    void aGeoMissionsObstacleIsEditedInMetresAndLatitudeLongitude() {
+        QVERIFY(w_->openFile(shipped("geo-tempelhof.json"), false));
+        ScenarioDocument* doc = w_->document();
+        const Scenario& s = doc->scenario();
+        int circle = -1;
+        for (int i = 0; i < int(s.obstacles.size()) && circle < 0; ++i)
+            if (std::holds_alternative<CircleObstacle>(s.obstacles[size_t(i)])) circle = i;
+        QVERIFY(circle >= 0);
+        w_->scene()->setSelection({{Part::Obstacle, circle}});
+        QApplication::processEvents();
+        const double mpu = s.geo->metresPerUnit, r = std::get<CircleObstacle>(s.obstacles[size_t(circle)]).radius;
+        auto* radius = w_->findChild<QDoubleSpinBox*>("selection:radius");
+        QVERIFY(radius);
+        QCOMPARE(radius->suffix(), QString(" m"));
+        QVERIFY(std::fabs(radius->value() - r * mpu) < 0.06);
+        radius->setValue(r * mpu + 20);  // 20 m more
+        QVERIFY(std::fabs(std::get<CircleObstacle>(doc->scenario().obstacles[size_t(circle)]).radius - (r + 20 / mpu)) < 1e-6);
+        QApplication::processEvents();
+        auto* place = w_->findChild<QLineEdit*>("selection:position");
+        QVERIFY(place);
+        QVERIFY2(place->text().contains(" N, ") && place->text().contains(" E"), qPrintable(place->text()));
+        const int before = doc->undoStack()->index();
+        place->setText("52.4712, 13.4031");
+        emit place->editingFinished();
+        Status err;
+        const auto t = GeoTransform::make(*doc->scenario().geo, err);
+        const Vec2 want = t->toMap({52.4712, 13.4031});
+        QVERIFY((std::get<CircleObstacle>(doc->scenario().obstacles[size_t(circle)]).center - want).norm() < 1e-6);
+        QCOMPARE(doc->undoStack()->index(), before + 1);
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
+        place = w_->findChild<QLineEdit*>("selection:position");
+        place->setText("north of here");
+        emit place->editingFinished();
+        QCOMPARE(doc->undoStack()->index(), before + 1);  // nothing moved
+        QVERIFY(place->toolTip().contains("Not a place"));
+        // A map without a geo-reference: map units, no place row.
+        QVERIFY(w_->openFile(shipped("env1.json"), false));
+        w_->scene()->setSelection({{Part::Obstacle, 0}});
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);  // the previous selection's editors
+        QVERIFY(!w_->findChild<QLineEdit*>("selection:position"));
+        QCOMPARE(w_->findChild<QDoubleSpinBox*>("selection:centre x")->suffix(), QString());
+    }
+
     // Issue 29: offline base maps (an MBTiles file here; tile folders share the reader, tested in
     // the geo tests) remembered for the mission's file and brought back when it opens again.
     void aBaseMapIsRememberedWithItsMission() {

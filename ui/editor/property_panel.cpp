@@ -15,8 +15,10 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "editor/map_scene.h"
+#include "geo/geo_transform.h"
 #include "json/json_reader.h"
 #include "scenario/obstacle.h"
 #include "world/world.h"
@@ -199,8 +201,12 @@ struct FormBuilder : FieldVisitorDefaults<FormBuilder> {
         auto* box = new QWidget;
         auto* h = new QHBoxLayout(box);
         h->setContentsMargins(0, 0, 0, 0);
-        auto* x = spin(-1e6, 1e6);
-        auto* y = spin(-1e6, 1e6);
+        // A point within twice the largest world of the origin, to the millimetre of a unit: a spin
+        // box is as wide as its range's longest number, and two side by side fit a laptop's dock.
+        auto* x = spin(-2 * ScenarioLimits::maxWorldSize, 2 * ScenarioLimits::maxWorldSize);
+        auto* y = spin(-2 * ScenarioLimits::maxWorldSize, 2 * ScenarioLimits::maxWorldSize);
+        x->setDecimals(3);
+        y->setDecimals(3);
         x->setToolTip(help);
         y->setToolTip(help);
         h->addWidget(x);
@@ -308,6 +314,7 @@ struct FormBuilder : FieldVisitorDefaults<FormBuilder> {
             auto* box = new QGroupBox(labelFor(key));
             auto* f = new QFormLayout(box);
             f->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+            f->setRowWrapPolicy(QFormLayout::WrapLongRows);  // a narrow dock puts a label above its field, never cuts the field off
             QFormLayout* outer = form;
             form = f;
             g.fields(*this);
@@ -335,6 +342,7 @@ PropertyPanel::PropertyPanel(ScenarioDocument* doc, MapScene* scene, QWidget* pa
     v->addWidget(selectionBox_);
     auto* meta = new QGroupBox("Scenario");
     auto* mf = new QFormLayout(meta);
+    mf->setRowWrapPolicy(QFormLayout::WrapLongRows);
     name_ = new QLineEdit;
     name_->setObjectName("param:name");
     description_ = new QLineEdit;
@@ -531,6 +539,47 @@ bool PropertyPanel::resetParameter(const std::string& path) {
     return setParameter(path, def);
 }
 
+namespace {
+// An obstacle's centre (a polygon's: its vertices' mean) and the obstacle moved to put it at c.
+Vec2 centreOf(const Obstacle& o) {
+    if (const auto* c = std::get_if<CircleObstacle>(&o)) return c->center;
+    if (const auto* r = std::get_if<RectObstacle>(&o)) return r->center;
+    const auto& pts = std::get<PolygonObstacle>(o).points;
+    Vec2 m(0, 0);
+    for (const auto& p : pts) m += p;
+    return m / double(pts.size());
+}
+void centreAt(Obstacle& o, const Vec2& c) {
+    if (auto* ci = std::get_if<CircleObstacle>(&o)) return void(ci->center = c);
+    if (auto* r = std::get_if<RectObstacle>(&o)) return void(r->center = c);
+    const Vec2 d = c - centreOf(o);
+    for (auto& p : std::get<PolygonObstacle>(o).points) p += d;
+}
+}  // namespace
+
+void PropertyPanel::addPlaceRow(QFormLayout* f, int idx) {
+    const auto& geo = doc_->scenario().geo;
+    if (!geo) return;
+    Status err;
+    auto t = std::shared_ptr<GeoTransform>(GeoTransform::make(*geo, err));
+    if (!t) return;
+    auto* place = new QLineEdit(QString::fromStdString(formatLatLon(t->toWgs84(centreOf(doc_->scenario().obstacles[size_t(idx)])))));
+    place->setObjectName("selection:position");
+    place->setToolTip("The centre's latitude and longitude: type a place as 52.4730 N, 13.4010 E or 52.4730, 13.4010 (south and west negative)");
+    connect(place, &QLineEdit::editingFinished, this, [this, place, idx, t] {
+        const auto ll = parseLatLon(place->text().toStdString());
+        Scenario s = doc_->scenario();
+        if (!ll || idx >= int(s.obstacles.size())) {
+            place->setStyleSheet("border: 1px solid #b00000");
+            place->setToolTip("Not a place: type latitude, longitude, as 52.4730 N, 13.4010 E or 52.4730, 13.4010");
+            return;
+        }
+        centreAt(s.obstacles[size_t(idx)], t->toMap(*ll));
+        doc_->apply("Move obstacle " + QString::number(idx + 1) + " to " + QString::fromStdString(formatLatLon(*ll)), s);
+    });
+    f->addRow("centre at", place);
+}
+
 void PropertyPanel::rebuildSelection() {
     // Editors are rebuilt for the current selection (cheap, and always in step with undo).
     while (QLayoutItem* it = selectionLayout_->takeAt(0)) {
@@ -554,38 +603,50 @@ void PropertyPanel::rebuildSelection() {
     auto* w = new QWidget;
     auto* f = new QFormLayout(w);
     f->setContentsMargins(0, 0, 0, 0);
+    f->setRowWrapPolicy(QFormLayout::WrapLongRows);
     // Numbered as the Validation panel numbers them (from 1); the file's obstacles[i] in the tooltip.
     auto* title = new QLabel(QString("Obstacle %1: %2").arg(idx + 1).arg(obstacleTypeName(o)));
     title->setObjectName("properties.obstacle");
     title->setToolTip(QString("obstacles[%1] in the scenario file").arg(idx));
     f->addRow(title);
     const int merge = doc_->newMergeId();
-    auto field = [&](const QString& label, double value, double lo, double hi, std::function<void(Obstacle&, double)> set) {
+    // On a geo-referenced map lengths and positions are in metres on the ground (and the centre
+    // in latitude and longitude below); on another, in map units.
+    const double mpu = doc_->scenario().geo ? doc_->scenario().geo->metresPerUnit : 1.0;
+    const QString unit = doc_->scenario().geo ? " m" : "";
+    auto field = [&](const QString& label, double value, double lo, double hi, std::function<void(Obstacle&, double)> set, bool length = true) {
+        const double k = length ? mpu : 1.0;
         auto* sb = new QDoubleSpinBox;
-        sb->setRange(lo, hi);
-        sb->setDecimals(3);
-        sb->setSingleStep(0.1);
-        sb->setValue(value);
+        sb->setRange(lo * k, hi * k);
+        sb->setDecimals(mpu >= 10 && length ? 1 : 3);
+        sb->setSingleStep(0.1 * k);
+        sb->setValue(value * k);
+        if (length) sb->setSuffix(unit);
         sb->setKeyboardTracking(false);
         sb->setObjectName("selection:" + label);
-        connect(sb, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, idx, set, label, merge](double v) {
+        connect(sb, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, idx, set, label, merge, k](double v) {
             Scenario s = doc_->scenario();
             if (idx >= int(s.obstacles.size())) return;
-            set(s.obstacles[size_t(idx)], v);
+            set(s.obstacles[size_t(idx)], v / k);
             doc_->apply("Edit obstacle " + label, s, merge);
         });
         f->addRow(label, sb);
     };
+    addPlaceRow(f, idx);
+    // Ranges from the world's size (a spin box is as wide as its range's longest number).
+    const double reach = 3.0 * std::max(doc_->scenario().world.width, doc_->scenario().world.height);
     if (auto c = std::get_if<CircleObstacle>(&o)) {
-        field("centre x", c->center.x(), -1e6, 1e6, [](Obstacle& ob, double v) { std::get<CircleObstacle>(ob).center.x() = v; });
-        field("centre y", c->center.y(), -1e6, 1e6, [](Obstacle& ob, double v) { std::get<CircleObstacle>(ob).center.y() = v; });
-        field("radius", c->radius, 0.01, 1e6, [](Obstacle& ob, double v) { std::get<CircleObstacle>(ob).radius = v; });
+        field("centre x", c->center.x(), -reach, reach, [](Obstacle& ob, double v) { std::get<CircleObstacle>(ob).center.x() = v; });
+        field("centre y", c->center.y(), -reach, reach, [](Obstacle& ob, double v) { std::get<CircleObstacle>(ob).center.y() = v; });
+        field("radius", c->radius, 0.01, reach, [](Obstacle& ob, double v) { std::get<CircleObstacle>(ob).radius = v; });
     } else if (auto r = std::get_if<RectObstacle>(&o)) {
-        field("centre x", r->center.x(), -1e6, 1e6, [](Obstacle& ob, double v) { std::get<RectObstacle>(ob).center.x() = v; });
-        field("centre y", r->center.y(), -1e6, 1e6, [](Obstacle& ob, double v) { std::get<RectObstacle>(ob).center.y() = v; });
-        field("half width", r->halfSize.x(), 0.01, 1e6, [](Obstacle& ob, double v) { std::get<RectObstacle>(ob).halfSize.x() = v; });
-        field("half height", r->halfSize.y(), 0.01, 1e6, [](Obstacle& ob, double v) { std::get<RectObstacle>(ob).halfSize.y() = v; });
-        field("angle (deg)", r->angle * 180.0 / kPi, -360, 360, [](Obstacle& ob, double v) { std::get<RectObstacle>(ob).angle = v * kPi / 180.0; });
+        field("centre x", r->center.x(), -reach, reach, [](Obstacle& ob, double v) { std::get<RectObstacle>(ob).center.x() = v; });
+        field("centre y", r->center.y(), -reach, reach, [](Obstacle& ob, double v) { std::get<RectObstacle>(ob).center.y() = v; });
+        field("half width", r->halfSize.x(), 0.01, reach, [](Obstacle& ob, double v) { std::get<RectObstacle>(ob).halfSize.x() = v; });
+        field("half height", r->halfSize.y(), 0.01, reach, [](Obstacle& ob, double v) { std::get<RectObstacle>(ob).halfSize.y() = v; });
+        field(
+            "angle (deg)", r->angle * 180.0 / kPi, -360, 360, [](Obstacle& ob, double v) { std::get<RectObstacle>(ob).angle = v * kPi / 180.0; },
+            false);
     } else {
         const auto& pts = std::get<PolygonObstacle>(o).points;
         Vec2 c(0, 0);
@@ -602,8 +663,8 @@ void PropertyPanel::rebuildSelection() {
                 for (auto& p : ps) p[axis] += d;
             };
         };
-        field("centre x", c.x(), -1e6, 1e6, shift(0));
-        field("centre y", c.y(), -1e6, 1e6, shift(1));
+        field("centre x", c.x(), -reach, reach, shift(0));
+        field("centre y", c.y(), -reach, reach, shift(1));
     }
     selectionLayout_->addWidget(w);
 }

@@ -41,6 +41,9 @@ private:
     void buildParameters();
     void refreshParameters();
     void rebuildSelection();
+    // A geo-referenced map's "centre at" row: the obstacle's centre in latitude and longitude,
+    // typed to move it there.
+    void addPlaceRow(QFormLayout* f, int idx);
     QWidget* buildTeamRow();
     void refreshTeam();
 
