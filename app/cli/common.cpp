@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "agent/session.h"
+#include "scenario/describe.h"
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/install_paths.h"
@@ -97,8 +98,7 @@ void printTable(std::ostream& os, const std::vector<EvalResult>& results) {
 }
 
 std::string teamRefusal(const Scenario& s, const std::string& command) {
-    return s.name + " is a team of " + std::to_string(s.teamSize()) + " UAVs, and " + command +
-           " flies one UAV; benchmark flies a team (its planners, the speed-up over one UAV and the team lower bound)";
+    return oneUavRefusal(s, command, "benchmark flies a team: its planners, the speed-up over one UAV and the team lower bound");
 }
 
 bool refusesTeam(const std::string& command, const Scenario& s) {

@@ -1,4 +1,5 @@
 #include "agent/session.h"
+#include "scenario/describe.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -117,9 +118,9 @@ std::optional<PlannerChoice> recommendedPlanner(const Scenario& s, Status& error
 std::unique_ptr<Policy> makeAnyPlanner(const std::string& name, const Environment& env, Status& error, const std::string& generalistFile) {
     // A planner for one UAV on a team mission would fly UAV 1 with the rest standing still.
     if (env.teamSize() > 1)
-        return error = Status::failure(env.scenario().name + " is a team of " + std::to_string(env.teamSize()) +
-                                           " UAVs: it is flown by a team planner (seeker-cli export writes one plan per vehicle)",
-                                       ErrorKind::BadInput),
+        return error = Status::failure(
+                   oneUavRefusal(env.scenario(), "'" + name + "'", "a team planner flies it; seeker-cli export writes one plan per vehicle"),
+                   ErrorKind::BadInput),
                nullptr;
     if (isLearnedPlanner(name)) return makeLearnedPlanner(name, env, generalistFile, error);
     auto p = makePlanner(name, env);

@@ -1,4 +1,5 @@
 #include "agent/trainer.h"
+#include "scenario/describe.h"
 
 #include <chrono>
 #include <cmath>
@@ -135,8 +136,7 @@ bool Trainer::beginRun(RunState& st) {
     // A policy for one map flies one UAV: a team mission would train UAV 1 with the rest standing still.
     if (scenario_.teamSize() > 1) {
         st.out.status = TrainStatus::Failed;
-        st.out.message = scenario_.name + " is a team of " + std::to_string(scenario_.teamSize()) +
-                         " UAVs; a policy for one map is trained for one UAV (a team flies the generalist, each UAV on its own observation)";
+        st.out.message = oneUavRefusal(scenario_, "a policy for one map", "a team flies the generalist, each UAV on its own observation");
         return false;
     }
     // A checkpoint that cannot be written fails the run before it starts, not after hours.

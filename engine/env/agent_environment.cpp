@@ -1,4 +1,5 @@
 #include "env/agent_environment.h"
+#include "scenario/describe.h"
 
 #include <algorithm>
 #include <cmath>
@@ -113,8 +114,7 @@ Status AgentEnvironment::reset(uint64_t seed) {
     // One agent, one UAV (Gymnasium's single-agent API): a team mission is flown by the CLI's and
     // the desktop's team planners.
     if (env_->teamSize() > 1)
-        return Status::failure(env_->scenario().name + " is a team of " + std::to_string(env_->teamSize()) +
-                                   " UAVs; this environment flies one UAV (team search: seeker-cli benchmark, evaluate, export)",
+        return Status::failure(oneUavRefusal(env_->scenario(), "this environment", "team search: seeker-cli benchmark, evaluate, export"),
                                ErrorKind::BadInput);
     env_->reset(seed);
     buildObservation();

@@ -57,21 +57,20 @@ void TeamComms::regroup(const std::vector<Vec2>& uavs, double range) {
 
 void TeamComms::mergeGroups(const Mission& m, const std::vector<int>& old) {
     const size_t n = leader_.size();
-    // How many new groups draw on each old group: one may take it over, more must copy it.
+    // The old groups each new group draws on (sorted), and how many new groups draw on each old
+    // one: one may take it over, more must copy it.
+    std::vector<std::vector<int>> sources(n);
     std::vector<int> users(n, 0);
-    for (size_t g = 0; g < n; ++g) {
-        if (leader_[g] != int(g)) continue;
-        std::vector<int> from;
-        for (size_t k = 0; k < n; ++k)
-            if (leader_[k] == int(g) && std::find(from.begin(), from.end(), old[k]) == from.end()) from.push_back(old[k]);
-        for (int o : from) ++users[size_t(o)];
+    for (size_t k = 0; k < n; ++k) {
+        auto& from = sources[size_t(leader_[k])];
+        if (std::find(from.begin(), from.end(), old[k]) != from.end()) continue;
+        from.push_back(old[k]);
+        ++users[size_t(old[k])];
     }
     std::vector<Knowledge> next(n);
     for (size_t g = 0; g < n; ++g) {
         if (leader_[g] != int(g)) continue;
-        std::vector<int> from;
-        for (size_t k = 0; k < n; ++k)
-            if (leader_[k] == int(g) && std::find(from.begin(), from.end(), old[k]) == from.end()) from.push_back(old[k]);
+        std::vector<int>& from = sources[g];
         std::sort(from.begin(), from.end());
         Knowledge& v = next[g];
         v = users[size_t(from[0])] == 1 ? std::move(views_[size_t(from[0])]) : views_[size_t(from[0])];

@@ -427,7 +427,7 @@ BeliefLookaheadPlanner::Forecast& BeliefLookaheadPlanner::forecast() {
 void BeliefLookaheadPlanner::updateForecast(Forecast& f) {
     f.particles->update(k_);
     f.horizon = std::clamp(std::min(c_.horizon, k_.scenario().episode.maxSteps - k_.t()), 1, std::max(1, c_.horizon));
-    horizon_ = f.horizon;
+    horizon_ = f.horizon;  // baseValue reads it (stepOf)
     f.particles->predict(f.horizon, f.future);
     f.step = k_.t();
     f.bodyRadius = k_.scenario().uav.bodyRadius;

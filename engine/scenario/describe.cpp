@@ -80,4 +80,8 @@ std::string operatorMessage(const Scenario& s, const Diagnostic& d) {
     return what + ": " + msg;
 }
 
+std::string oneUavRefusal(const Scenario& s, const std::string& what, const std::string& instead) {
+    return s.name + " is a team of " + std::to_string(s.teamSize()) + " UAVs; " + what + " flies one UAV (" + instead + ")";
+}
+
 }  // namespace seeker

@@ -17,4 +17,9 @@ std::string describeField(const Scenario& s, const std::string& path);
 // The problem as one sentence: what, where, then the message with any field it names in words.
 std::string operatorMessage(const Scenario& s, const Diagnostic& d);
 
+// What every command, panel or trainer that flies one UAV says of a team mission, in one form:
+// "field-team2 is a team of 2 UAVs; a comparison flies one UAV (the Planners dock flies the team
+// planners side by side)". `what` names the one-UAV thing, `instead` what flies a team.
+std::string oneUavRefusal(const Scenario& s, const std::string& what, const std::string& instead);
+
 }  // namespace seeker

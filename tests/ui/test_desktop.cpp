@@ -321,6 +321,19 @@ private slots:
             QVERIFY(w->grab().save(QString::fromUtf8(dir) + QString("/comparison-search3-%1.png").arg(size.width())));
     }
 
+    // A comparison flies one UAV: on a team mission it says so, in the engine's one sentence, and
+    // points to the Planners dock (it flew UAV 1 alone before round 3).
+    void aComparisonOfATeamMissionSaysWhatFliesATeam() {
+        auto w = window("compare-team.db", QSize(1280, 720));
+        QVERIFY(w);
+        QVERIFY(w->openFile(QString(SEEKER_SCENARIO_DIR) + "/field-team2.json", false));
+        w->comparison()->setPlanner("belief-greedy");
+        QString err;
+        QVERIFY(!w->comparison()->compare(w->comparison()->policyFile(), 1, 4, err, true));
+        QVERIFY2(err.contains("is a team of 2 UAVs; a comparison flies one UAV") && err.contains("Planners dock"), qPrintable(err));
+        QVERIFY(!w->comparison()->result() || w->comparison()->result()->ddpg.episodes.empty());  // nothing flown
+    }
+
     // Hovering an obstacle names it in words, with its problem; the drawing marks the problem.
     void obstaclesReadInWordsUnderThePointer() {
         auto w = window("hover.db", QSize(1280, 720));

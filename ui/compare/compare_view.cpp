@@ -1,4 +1,5 @@
 #include "compare/compare_view.h"
+#include "scenario/describe.h"
 
 #include "label_lines.h"
 
@@ -60,8 +61,7 @@ ComparisonResult runComparison(Scenario s, std::string policy, std::string plann
     ComparisonResult r;
     r.scenario = s;
     if (s.teamSize() > 1) {
-        r.error = s.name + " is a team of " + std::to_string(s.teamSize()) +
-                  " UAVs: a comparison flies one UAV; the Planners dock flies the team planners side by side";
+        r.error = oneUavRefusal(s, "a comparison", "the Planners dock flies the team planners side by side");
         return r;
     }
     Environment env(s);
