@@ -147,6 +147,8 @@ check "report html" 0 env -u DISPLAY "$cli" report "$cmp_run" -o "$tmp/r.html" -
 contains "report has the table" "$tmp/r.html" "<td>dijkstra</td>"
 contains "report has the paper" "$tmp/r.html" "paper benchmark"
 contains "report has versions" "$tmp/r.html" "LibTorch"
+# When it was written: the reader's local time, then exactly in UTC (ISO 8601).
+if grep -qE "report written [^<]* \([0-9]{4}-[0-9]{2}-[0-9]{2}T[0-9:]{8}Z\)" "$tmp/r.html"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL report written time: $(grep -o 'report written[^<]*' "$tmp/r.html")"; fi
 check "report pdf" 0 env -u DISPLAY "$cli" report "$cmp_run" -o "$tmp/r.pdf" --db "$db"
 pages=$(grep -a -c "/Type /Page\b" "$tmp/r.pdf" || true)
 if [ "${pages:-0}" -ge 2 ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL report pdf has ${pages:-0} pages"; fi

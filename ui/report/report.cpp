@@ -452,6 +452,11 @@ QString curvesSection(const std::function<QString(const QString&, int)>& img) {
     return h;
 }
 
+// When the report was written: for its reader in their time zone and locale, and exactly (UTC).
+QString writtenAt(const QDateTime& utc) {
+    return QLocale().toString(utc.toLocalTime(), QLocale::ShortFormat) + " (" + utc.toString(Qt::ISODate) + ")";
+}
+
 // Provenance closes the last section (no heading of its own to strand).
 QString provenance(const RunData& d, const QString& databasePath) {
     return QString(
@@ -460,7 +465,7 @@ QString provenance(const RunData& d, const QString& databasePath) {
         .arg(SEEKER_VERSION, esc(d.run.programVersion), qVersion(), QString::fromStdString(torchVersion()), QString::fromStdString(box2dVersion()),
              QString::fromStdString(Store::sqliteVersion()), QString::fromStdString(scenarioHash(d.scenario)).left(16))
         .arg(d.run.seed)
-        .arg(QDateTime::currentDateTimeUtc().toString(Qt::ISODate), esc(databasePath));
+        .arg(esc(writtenAt(QDateTime::currentDateTimeUtc())), esc(databasePath));
 }
 
 bool writePdf(const QString& html, const std::vector<std::pair<QString, QImage>>& images, qint64 runId, const QString& outPath, QString& error) {
