@@ -936,12 +936,28 @@ private slots:
         emit place->editingFinished();
         QCOMPARE(doc->undoStack()->index(), before + 1);  // nothing moved
         QVERIFY(place->toolTip().contains("Not a place"));
+        // A point parameter (the UAV's start, once it is a point): its latitude and longitude typed.
+        Scenario point = doc->scenario();
+        point.uav.startArea.reset();
+        point.uav.start = Vec2(10, 10);
+        doc->apply("UAV start as a point", point);
+        QApplication::processEvents();
+        auto* start = w_->findChild<QLineEdit*>("place:uav.start");
+        QVERIFY(start && start->isVisibleTo(w_.get()));
+        QCOMPARE(start->text(), QString::fromStdString(formatLatLon(t->toWgs84(Vec2(10, 10)))));
+        start->setText("52.4701 N, 13.3990 E");
+        emit start->editingFinished();
+        QVERIFY((doc->scenario().uav.start - t->toMap({52.4701, 13.3990})).norm() < 1e-6);
+        doc->undoStack()->undo();
+        QCOMPARE(doc->scenario().uav.start, Vec2(10, 10));
+        QCOMPARE(start->text(), QString::fromStdString(formatLatLon(t->toWgs84(Vec2(10, 10)))));
         // A map without a geo-reference: map units, no place row.
         QVERIFY(w_->openFile(shipped("env1.json"), false));
         w_->scene()->setSelection({{Part::Obstacle, 0}});
         QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);  // the previous selection's editors
         QVERIFY(!w_->findChild<QLineEdit*>("selection:position"));
         QCOMPARE(w_->findChild<QDoubleSpinBox*>("selection:centre x")->suffix(), QString());
+        QVERIFY(!w_->findChild<QLineEdit*>("place:uav.start")->isVisibleTo(w_.get()));
     }
 
     // Issue 29: offline base maps (an MBTiles file here; tile folders share the reader, tested in

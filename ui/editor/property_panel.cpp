@@ -123,6 +123,7 @@ struct FormBuilder : FieldVisitorDefaults<FormBuilder> {
     bool* refreshing;
     QFormLayout* form = nullptr;
     std::string prefix;
+    QWidget* vecRow = nullptr;  // the last point's row (x, y and its reset)
 
     QWidget* withReset(QWidget* editor, const std::string& path, std::function<void()> reset) {
         auto* row = new QWidget;
@@ -242,13 +243,58 @@ struct FormBuilder : FieldVisitorDefaults<FormBuilder> {
                          visitAs(s, d->activeUav(), a);
                          d->apply("Reset " + QString::fromStdString(path), s, -1);
                      }));
+        vecRow = form->itemAt(form->rowCount() - 1, QFormLayout::FieldRole)->widget();
+        placeRow(key, path);
+    }
+    // On a geo-referenced map, a point's latitude and longitude under its x and y, typed to move
+    // it (one undoable edit); hidden on other maps and while the point stands for an area.
+    void placeRow(const char* key, const std::string& path) {
+        auto* place = new QLineEdit;
+        place->setObjectName(QString::fromStdString("place:" + path));
+        place->setToolTip("Latitude and longitude: type a place as 52.4730 N, 13.4010 E or 52.4730, 13.4010 (south and west negative)");
+        form->addRow(labelFor(key) + " at", place);
+        auto* d = doc;
+        auto* f = form;
+        auto geo = std::make_shared<std::pair<GeoReference, std::unique_ptr<GeoTransform>>>();
+        auto transform = [geo](const Scenario& s) -> const GeoTransform* {
+            if (!s.geo) return nullptr;
+            if (!geo->second || !(geo->first == *s.geo)) {
+                Status err;
+                geo->first = *s.geo;
+                geo->second = GeoTransform::make(*s.geo, err);
+            }
+            return geo->second.get();
+        };
+        (*refreshers)[path + "#place"] = [f, place, path, d, transform](const Scenario& s) {
+            const GeoTransform* t = transform(s);
+            f->setRowVisible(place, t && !areaAt(s, path, d->activeUav()));
+            if (!t || place->hasFocus()) return;
+            Scenario c = s;
+            FieldAccess a{path};
+            visitAs(c, d->activeUav(), a);
+            place->setText(QString::fromStdString(formatLatLon(t->toWgs84(a.gotVec))));
+            place->setStyleSheet({});
+        };
+        QObject::connect(place, &QLineEdit::editingFinished, place, [place, path, d, transform] {
+            const GeoTransform* t = transform(d->scenario());
+            const auto ll = parseLatLon(place->text().toStdString());
+            if (!t || !ll) {
+                place->setStyleSheet("border: 1px solid #b00000");
+                return;
+            }
+            Scenario s = d->scenario();
+            const Vec2 v = t->toMap(*ll);
+            FieldAccess a{path};
+            a.setVec = &v;
+            visitAs(s, d->activeUav(), a);
+            d->apply("Place " + QString::fromStdString(path) + " at " + QString::fromStdString(formatLatLon(*ll)), s, -1);
+        });
     }
     // A place (the UAV start) shows its point, or, when it is an area, the area in words: the
     // point is then only the area's reference, not where the UAV takes off.
     void place(const char* key, Vec2& point, std::optional<Area>&, const char* help) {
         vec(key, point, help);
-        QWidget* pointRow = form->itemAt(form->rowCount() - 1, QFormLayout::FieldRole)->widget();
-        areaRow(jsonPathJoin(prefix, key), labelFor(key), {pointRow}, "each episode takes off from a free point of it");
+        areaRow(jsonPathJoin(prefix, key), labelFor(key), {vecRow}, "each episode takes off from a free point of it");
     }
     // A goal is a Gaussian (mean, sigma) or an area (roaming targets' end points drawn from it).
     void goal(const char* key, GoalArea& g) {
