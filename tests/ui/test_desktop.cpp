@@ -321,6 +321,41 @@ private slots:
             QVERIFY(w->grab().save(QString::fromUtf8(dir) + QString("/comparison-search3-%1.png").arg(size.width())));
     }
 
+    // Issue 29, item 5: the replays as large as the operator wants, in a window of their own that
+    // follows the dock's episode and step (the dock's are as tall as a short dock).
+    void theReplaysOpenLargeAndFollowTheDock() {
+        auto w = window("compare-large.db", QSize(1280, 720));
+        QVERIFY(w);
+        QVERIFY(w->openExample(QString(SEEKER_SCENARIO_DIR) + "/search3.json"));
+        w->comparison()->setPlanner("belief-greedy");
+        QString err;
+        QVERIFY2(w->comparison()->compare(w->comparison()->policyFile(), 1, 3, err, true), qPrintable(err));
+        w->comparison()->openLargeReplays();
+        QWidget* large = w->comparison()->largeReplays();
+        QVERIFY(large && large->isVisible() && large->isWindow());
+        QTest::qWait(50);
+        for (int i : {0, 1}) {
+            QVERIFY(w->comparison()->largePane(i)->hasEpisode());
+            QCOMPARE(w->comparison()->largePane(i)->title(), w->comparison()->pane(i)->title());
+            QVERIFY2(w->comparison()->largePane(i)->height() > 2 * w->comparison()->pane(i)->height(),
+                     qPrintable(QString("%1 against %2 px").arg(w->comparison()->largePane(i)->height()).arg(w->comparison()->pane(i)->height())));
+        }
+        w->comparison()->setStep(5);
+        QCOMPARE(w->comparison()->largePane(0)->shownStep(), 5);
+        QCOMPARE(w->comparison()->largePane(1)->shownStep(), 5);
+        QVERIFY(large->windowTitle().contains("search3"));
+        // Another mission lets the replays go, there too.
+        QVERIFY(w->openExample(QString(SEEKER_SCENARIO_DIR) + "/search1.json"));
+        QVERIFY(!w->comparison()->largePane(0)->hasEpisode());
+        if (const QByteArray dir = qgetenv("SEEKER_SCREENSHOT_DIR"); !dir.isEmpty()) {
+            QVERIFY(w->openExample(QString(SEEKER_SCENARIO_DIR) + "/search3.json"));
+            QVERIFY(w->comparison()->compare(w->comparison()->policyFile(), 1, 3, err, true));
+            QTRY_VERIFY_WITH_TIMEOUT(w->comparison()->largePane(0)->hasBelief(), 10000);
+            w->comparison()->setStep(8);
+            QVERIFY(large->grab().save(QString::fromUtf8(dir) + "/replays-large-1280.png"));
+        }
+    }
+
     // A comparison flies one UAV: on a team mission it says so, in the engine's one sentence, and
     // points to the Planners dock (it flew UAV 1 alone before round 3).
     void aComparisonOfATeamMissionSaysWhatFliesATeam() {

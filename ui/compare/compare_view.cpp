@@ -20,6 +20,7 @@
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScreen>
 #include <QSlider>
 #include <QSplitter>
 #include <QSpinBox>
@@ -159,10 +160,14 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
     belief->setChecked(true);
     belief->setToolTip("Show where the targets may be, as the UAV believed at each step (a heat map)");
     connect(belief, &QCheckBox::toggled, this, [this](bool on) {
-        left_->setShowBelief(on);
-        right_->setShowBelief(on);
+        for (ReplayPane* p : panes()) p->setShowBelief(on);
     });
     player->addWidget(belief);
+    auto* enlarge = new QPushButton("Large");
+    enlarge->setObjectName("replay.large");
+    enlarge->setToolTip("The two replays in a window of their own, as large as you make it");
+    connect(enlarge, &QPushButton::clicked, this, &CompareView::openLargeReplays);
+    player->addWidget(enlarge);
     v->addLayout(player);
     verdict_ = new LinesLabel({}, 3);
     verdict_->setStyleSheet("font-weight: bold");
@@ -242,8 +247,7 @@ void CompareView::clearResult(const QString& status) {
     summary_->setRowCount(0);
     episodes_->setRowCount(0);
     verdict_->setText({});
-    left_->clear();
-    right_->clear();
+    for (ReplayPane* p : panes()) p->clear();
     step_ = 0;
     timeline_->blockSignals(true);
     timeline_->setRange(0, 0);
@@ -294,6 +298,7 @@ void CompareView::onFinished(ComparisonResult r, quint64 generation) {
     }
     result_ = std::move(r);
     left_->setTitle(QString::fromStdString(result_->ddpg.planner));  // "generalist", "ddpg", ...
+    if (bigLeft_) bigLeft_->setTitle(left_->title()), bigRight_->setTitle(right_->title());
     fillTables();
     const QString stored = storeResult(*result_);
     status_->setText(QString("%1 episodes compared%2. Click an episode to replay it.").arg(result_->ddpg.episodes.size()).arg(stored));
@@ -365,8 +370,9 @@ void CompareView::showEpisode(int index) {
     episode_ = index;
     const EvaluatedEpisode& a = result_->ddpg.episodes[size_t(index)];
     const EvaluatedEpisode& b = result_->bench.episodes[size_t(index)];
-    left_->setEpisode(result_->scenario, a.outcome, a.trace);
-    right_->setEpisode(result_->scenario, b.outcome, b.trace);
+    for (ReplayPane* p : panes())
+        p->setEpisode(result_->scenario, p == left_ || p == bigLeft_ ? a.outcome : b.outcome, p == left_ || p == bigLeft_ ? a.trace : b.trace);
+    if (large_) large_->setWindowTitle(QString("Replays: %1, seed %2").arg(QString::fromStdString(result_->scenario.name)).arg(a.outcome.seed));
     timeline_->blockSignals(true);
     timeline_->setRange(0, stepCount());
     timeline_->setValue(0);
@@ -396,12 +402,41 @@ QString CompareView::verdictText() const { return verdict_->text(); }
 QString CompareView::statusText() const { return status_->text(); }
 QString CompareView::policyFile() const { return policy_->text(); }
 
+std::vector<ReplayPane*> CompareView::panes() const {
+    std::vector<ReplayPane*> out{left_, right_};
+    if (bigLeft_) out.push_back(bigLeft_), out.push_back(bigRight_);
+    return out;
+}
+
+void CompareView::openLargeReplays() {
+    if (!large_) {
+        large_ = new QWidget(this, Qt::Window);
+        large_->setObjectName("replay.largeWindow");
+        large_->setWindowTitle("Replays");
+        auto* h = new QHBoxLayout(large_);
+        bigLeft_ = new ReplayPane(left_->title(), 2);
+        bigRight_ = new ReplayPane(right_->title(), 2);
+        h->addWidget(bigLeft_);
+        h->addWidget(bigRight_);
+        const QRect screen = window()->screen() ? window()->screen()->availableGeometry() : QRect(0, 0, 1280, 720);
+        large_->resize(screen.width() * 8 / 10, screen.height() * 7 / 10);
+        auto* belief = findChild<QCheckBox*>("replay.belief");
+        for (ReplayPane* p : {bigLeft_, bigRight_}) p->setShowBelief(!belief || belief->isChecked());
+        if (result_ && result_->error.empty()) {
+            const int t = step_;
+            showEpisode(episode_);
+            setStep(t);
+        }
+    }
+    large_->show();
+    large_->raise();
+}
+
 int CompareView::stepCount() const { return std::max(left_->steps(), right_->steps()); }
 
 void CompareView::setStep(int t) {
     step_ = std::clamp(t, 0, stepCount());
-    left_->showStep(step_);
-    right_->showStep(step_);
+    for (ReplayPane* p : panes()) p->showStep(step_);
     if (timeline_->value() != step_) {
         timeline_->blockSignals(true);
         timeline_->setValue(step_);

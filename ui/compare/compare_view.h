@@ -72,6 +72,11 @@ public:
     QString readout(int pane) const;
     QTableWidget* summaryTable() const { return summary_; }
     ReplayPane* pane(int i) const { return i == 0 ? left_ : right_; }
+    // The two replays in a window of their own, as large as the operator makes it (the dock's
+    // are as tall as the dock); they follow the dock's episode, step and belief. Null until opened.
+    void openLargeReplays();
+    QWidget* largeReplays() const { return large_; }
+    ReplayPane* largePane(int i) const { return i == 0 ? bigLeft_ : bigRight_; }
     QTableWidget* episodeTable() const { return episodes_; }
 
 signals:
@@ -97,6 +102,10 @@ private:
     QComboBox *speed_, *planner_;
     QLabel *frame_, *status_, *verdict_;
     ReplayPane *left_, *right_;
+    QWidget* large_ = nullptr;
+    ReplayPane *bigLeft_ = nullptr, *bigRight_ = nullptr;
+    // The dock's two panes and, when open, the large window's.
+    std::vector<ReplayPane*> panes() const;
     QTableWidget *summary_, *episodes_;
     QTimer player_;
     int step_ = 0;
