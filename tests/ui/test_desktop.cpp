@@ -15,9 +15,11 @@
 #include <algorithm>
 #include <QDockWidget>
 #include <QMenu>
+#include <QLabel>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSlider>
+#include <QSplitter>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QSignalSpy>
@@ -35,6 +37,7 @@
 #include "editor/map_view.h"
 #include "editor/scenario_document.h"
 #include "library/library_panel.h"
+#include "editor/geo_actions.h"
 #include "main_window.h"
 #include "replay/replay_pane.h"
 #include "report/report.h"
@@ -84,6 +87,14 @@ QString outOfSight(QWidget* w, QWidget* window) {
 // The data rows of a test run at the two screen sizes the layout is checked at.
 void bothScreenSizes() {
     QTest::addColumn<QSize>("size");
+    QTest::newRow("1280x720") << QSize(1280, 720);
+    QTest::newRow("1920x1080") << QSize(1920, 1080);
+}
+
+// The sizes the user guide shows: a laptop's 1024 x 600 too.
+void threeScreenSizes() {
+    QTest::addColumn<QSize>("size");
+    QTest::newRow("1024x600") << QSize(1024, 600);
     QTest::newRow("1280x720") << QSize(1280, 720);
     QTest::newRow("1920x1080") << QSize(1920, 1080);
 }
@@ -230,7 +241,7 @@ private slots:
         QVERIFY2(w->view()->height() >= size.height() / 3, qPrintable(QString::number(w->view()->height())));
     }
 
-    void searchMissionAreasAreDrawnWithTheMouse_data() { bothScreenSizes(); }
+    void searchMissionAreasAreDrawnWithTheMouse_data() { threeScreenSizes(); }
 
     void searchMissionAreasAreDrawnWithTheMouse() {
         QFETCH(QSize, size);
@@ -288,7 +299,7 @@ private slots:
     // The shipped generalist is the comparison's default and flies a search mission beside
     // belief-greedy; the verdict names both and says whether the difference is beyond seed
     // noise; the replay shows the belief. With SEEKER_SCREENSHOT_DIR set, the window is saved.
-    void theComparisonFliesTheShippedGeneralistWithAVerdict_data() { bothScreenSizes(); }
+    void theComparisonFliesTheShippedGeneralistWithAVerdict_data() { threeScreenSizes(); }
 
     void theComparisonFliesTheShippedGeneralistWithAVerdict() {
         QFETCH(QSize, size);
@@ -317,6 +328,13 @@ private slots:
                 (r.contains("nearest target to find") &&
                  r.contains(QString("(a visit within %1)").arg(Detector(w->comparison()->result()->scenario.sensing).visitDistance(), 0, 'f', 1))),
             qPrintable(r));
+        // The divider between the summary and the per-episode table moves (item 5: it did not).
+        auto* tables = w->comparison()->findChild<QSplitter*>("compare.tables");
+        QVERIFY(tables && tables->count() == 2);
+        const int total = tables->sizes()[0] + tables->sizes()[1];
+        tables->setSizes({total / 5, total - total / 5});
+        QApplication::processEvents();
+        QVERIFY2(tables->sizes()[1] > tables->sizes()[0], qPrintable(QString("%1 / %2").arg(tables->sizes()[0]).arg(tables->sizes()[1])));
         if (const QByteArray dir = qgetenv("SEEKER_SCREENSHOT_DIR"); !dir.isEmpty())
             QVERIFY(w->grab().save(QString::fromUtf8(dir) + QString("/comparison-search3-%1.png").arg(size.width())));
     }
@@ -354,6 +372,31 @@ private slots:
             w->comparison()->setStep(8);
             QVERIFY(large->grab().save(QString::fromUtf8(dir) + "/replays-large-1280.png"));
         }
+    }
+
+    void theFlightOnTheMapAndItsChecksAreInSight_data() { threeScreenSizes(); }
+
+    // Issue 29: the planned flight on the map with its pre-flight checks, at every size: the Plan
+    // button, the checks and the waypoint table in the Flight tab's sight (it scrolls).
+    void theFlightOnTheMapAndItsChecksAreInSight() {
+        QFETCH(QSize, size);
+        auto w = window(QString("flight-%1.db").arg(size.width()), size);
+        QVERIFY(w);
+        QVERIFY(w->openFile(QString(SEEKER_SCENARIO_DIR) + "/geo-tempelhof.json", false));
+        auto* dock = w->findChild<QDockWidget*>("dock.flight");
+        QVERIFY(dock);
+        dock->raise();
+        QString err;
+        QVERIFY2(w->geo()->planFlight("belief-lookahead", 1, err), qPrintable(err));
+        QTest::qWait(100);
+        auto* checks = w->findChild<QLabel*>("flight.checks");
+        auto* plan = w->findChild<QPushButton*>("flight.plan");
+        QVERIFY(checks && plan);
+        QVERIFY2(checks->text().contains("Pre-flight checks: passed"), qPrintable(checks->text()));
+        QVERIFY(plan->isVisible() && checks->isVisible());
+        QVERIFY2(checks->width() <= dock->width(), qPrintable(QString("%1 in %2").arg(checks->width()).arg(dock->width())));
+        if (const QByteArray dir = qgetenv("SEEKER_SCREENSHOT_DIR"); !dir.isEmpty())
+            QVERIFY(w->grab().save(QString::fromUtf8(dir) + QString("/flight-plan-%1.png").arg(size.width())));
     }
 
     // A comparison flies one UAV: on a team mission it says so, in the engine's one sentence, and
@@ -440,7 +483,7 @@ private slots:
     }
 
     void trainingTheGeneralistShowsItsEpisodesWithTheBelief() {
-        for (const QSize size : {QSize(1280, 720), QSize(1920, 1080)}) {
+        for (const QSize size : {QSize(1024, 600), QSize(1280, 720), QSize(1920, 1080)}) {
             auto w = window(QString("generalist-%1.db").arg(size.width()), size);
             QVERIFY(w);
             QVERIFY(w->openExample(QString(SEEKER_SCENARIO_DIR) + "/search3.json"));
@@ -464,8 +507,22 @@ private slots:
             for (const char* y : {"found (%)", "found all (%)", "imitation loss", "teacher (%)"})
                 QVERIFY2(yTitles.contains(y), qPrintable(yTitles.join(", ")));
             QVERIFY2(t->liveView()->readout().startsWith("step "), qPrintable(t->liveView()->readout()));
-            QVERIFY(outOfSight(t->liveView(), w.get()).isEmpty());
             QVERIFY2(outOfSight(t->findChild<QComboBox*>("training.mode"), w.get()).isEmpty(), "the mode");
+            // On a 1024 x 600 screen the bottom panels scroll (the map keeps half the window): scrolled
+            // to, most of the live view is in sight (its map and readout); at larger sizes all of it.
+            if (size.height() < 700) {
+                QScrollArea* area = nullptr;
+                for (QWidget* p = t->liveView()->parentWidget(); p && !area; p = p->parentWidget()) area = qobject_cast<QScrollArea*>(p);
+                QVERIFY(area);
+                area->ensureWidgetVisible(t->liveView(), 0, 0);
+                QApplication::processEvents();
+                const QRect in(t->liveView()->mapTo(area->viewport(), QPoint(0, 0)), t->liveView()->size());
+                const QRect seen = in.intersected(area->viewport()->rect());
+                QVERIFY2(seen.height() >= in.height() * 7 / 10 && seen.width() == in.width(),
+                         qPrintable(QString("%1 of %2 px in sight").arg(seen.height()).arg(in.height())));
+            } else {
+                QVERIFY2(outOfSight(t->liveView(), w.get()).isEmpty(), qPrintable(outOfSight(t->liveView(), w.get())));
+            }
             if (const QByteArray dir = qgetenv("SEEKER_SCREENSHOT_DIR"); !dir.isEmpty())
                 QVERIFY(w->grab().save(QString::fromUtf8(dir) + QString("/training-generalist-%1.png").arg(size.width())));
             // Paused: no step is taken until it resumes.
@@ -567,8 +624,11 @@ private slots:
     // Several planners at once (the Planners dock): the benchmark's rows for the checked planners on
     // the same seeds, the best marked, stored as a run; any two replayed side by side; a run of a
     // mission no longer open is not shown over the new one.
+    void severalPlannersAtOnceWithTwoReplayedSideBySide_data() { threeScreenSizes(); }
+
     void severalPlannersAtOnceWithTwoReplayedSideBySide() {
-        auto w = window("planners.db", QSize(1280, 720));
+        QFETCH(QSize, size);
+        auto w = window(QString("planners-%1.db").arg(size.width()), size);
         QVERIFY(w);
         QVERIFY(w->openExample(QString(SEEKER_SCENARIO_DIR) + "/search1.json"));
         BenchmarkView* b = w->benchmark();
@@ -586,6 +646,13 @@ private slots:
         QVERIFY(b->replay(2, 0, 3));
         QVERIFY(b->pane(0)->hasEpisode() && b->pane(1)->hasEpisode());
         QVERIFY2(b->pane(0)->title().startsWith("generalist, seed 1000003"), qPrintable(b->pane(0)->title()));
+        if (const QByteArray dir = qgetenv("SEEKER_SCREENSHOT_DIR"); !dir.isEmpty()) {
+            w->findChild<QDockWidget*>("dock.planners")->raise();
+            QTRY_VERIFY_WITH_TIMEOUT(b->pane(0)->hasBelief(), 10000);
+            b->pane(0)->showStep(6), b->pane(1)->showStep(6);
+            QTest::qWait(100);
+            QVERIFY(w->grab().save(QString::fromUtf8(dir) + QString("/planners-search1-%1.png").arg(size.width())));
+        }
         QVERIFY(!b->replay(0, 7, 0));  // no such row
         // Nothing checked: said, not run.
         b->setPlanners({});

@@ -180,9 +180,10 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
     right_ = new ReplayPane(QString(kPlanners[0].second));
     maps->addWidget(left_);
     maps->addWidget(right_);
-    auto* tablesWidget = new QWidget;
-    auto* tables = new QVBoxLayout(tablesWidget);
-    tables->setContentsMargins(0, 0, 0, 0);
+    // The summary over the per-episode table, the divider the operator's to drag.
+    auto* tables = new QSplitter(Qt::Vertical);
+    tables->setObjectName("compare.tables");
+    tables->setChildrenCollapsible(false);
     summary_ = new QTableWidget(0, 7);
     summary_->setHorizontalHeaderLabels({"planner", "success %", "all found %", "path", "steps", "hits/ep", "hit % steps"});
     summary_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -193,8 +194,9 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
     episodes_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     episodes_->setSelectionBehavior(QAbstractItemView::SelectRows);
     tables->addWidget(summary_);
-    tables->addWidget(episodes_, 1);
-    maps->addWidget(tablesWidget);
+    tables->addWidget(episodes_);
+    tables->setStretchFactor(0, 1), tables->setStretchFactor(1, 2);
+    maps->addWidget(tables);
     maps->setStretchFactor(0, 2), maps->setStretchFactor(1, 2), maps->setStretchFactor(2, 3);
     maps->setSizes({2000, 2000, 3000});  // scaled to the width it gets
     v->addWidget(maps, 1);

@@ -3,6 +3,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -75,7 +76,7 @@ FlightPanel::FlightPanel(ScenarioDocument* doc, MapScene* scene, GeoActions* geo
     table_->setTextElideMode(Qt::ElideMiddle);
     table_->setMinimumHeight(140);
     top->addWidget(table_, 1);
-    auto* buttons = new QHBoxLayout;
+    auto* buttons = new QGridLayout;  // two by two: they fit a laptop's narrow dock
     insert_ = new QPushButton("Insert after");
     insert_->setToolTip("A waypoint halfway along the next leg (on the map: double-click a leg)");
     delete_ = new QPushButton("Delete");
@@ -84,7 +85,10 @@ FlightPanel::FlightPanel(ScenarioDocument* doc, MapScene* scene, GeoActions* geo
     discard_->setToolTip("Take the flight off the map (undoable)");
     export_ = new QPushButton("Export...");
     export_->setObjectName("flight.export");
-    for (auto* b : {insert_, delete_, discard_, export_}) buttons->addWidget(b);
+    buttons->addWidget(insert_, 0, 0);
+    buttons->addWidget(delete_, 0, 1);
+    buttons->addWidget(discard_, 1, 0);
+    buttons->addWidget(export_, 1, 1);
     top->addLayout(buttons);
 
     connect(planButton_, &QPushButton::clicked, this, &FlightPanel::plan);
