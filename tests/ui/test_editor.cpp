@@ -899,6 +899,35 @@ private slots:
         QVERIFY(!QFile::exists(tmp_.filePath("n.plan")));
     }
 
+    // Issue 29, item 9: a polygon's vertices are edited after drawing: an obstacle's and an
+    // area's, each drag one undoable command.
+    void aPolygonsVerticesAreDraggedAfterDrawing() {
+        w_->document()->reset(Scenario{}, {});
+        w_->view()->fitWorld();
+        QApplication::processEvents();
+        useTool(Tool::Select, QGraphicsView::RubberBandDrag);
+        w_->scene()->addObstacle(PolygonObstacle{{{20, 20}, {30, 20}, {30, 28}, {22, 30}}}, "Add polygon");
+        w_->scene()->setSelection({{Part::Obstacle, 0}});
+        ScenarioDocument* doc = w_->document();
+        const int before = doc->undoStack()->index();
+        drag(QPointF(30, 28), QPointF(34, 31));
+        const auto& pts = std::get<PolygonObstacle>(doc->scenario().obstacles[0]).points;
+        QCOMPARE(pts[2], Vec2(34, 31));
+        QCOMPARE(pts[0], Vec2(20, 20));  // the others stay
+        QCOMPARE(doc->undoStack()->index(), before + 1);
+        doc->undoStack()->undo();
+        QCOMPARE(std::get<PolygonObstacle>(doc->scenario().obstacles[0]).points[2], Vec2(30, 28));
+        // The targets' prior area drawn as a polygon: its vertex dragged the same way.
+        Scenario s = doc->scenario();
+        s.targets.prior = Area::polygon({{5, 40}, {15, 40}, {15, 50}, {5, 50}});
+        doc->apply("Set the prior", s);
+        w_->scene()->setSelection({{Part::StartZone, -1}});
+        drag(QPointF(15, 50), QPointF(18, 52));
+        QCOMPARE(doc->scenario().targets.prior.points[2], Vec2(18, 52));
+        // A rectangle has no vertices to drag: pressing its corner moves it as before.
+        QCOMPARE(w_->scene()->vertexAt(QPointF(1000, 1000)), -1);
+    }
+
     // Issue 29: a geo mission's selection in real units: lengths in metres, the centre in
     // latitude and longitude, typed to move it (one undoable edit); nonsense refused in place.
     void aGeoMissionsObstacleIsEditedInMetresAndLatitudeLongitude() {

@@ -355,7 +355,55 @@ void MapScene::drawTrail() {
     trailItem_->setZValue(7);
 }
 
+std::vector<Vec2>* MapScene::verticesOf(Scenario& s) const {
+    if (selection_.size() != 1) return nullptr;
+    const Selected& one = *selection_.begin();
+    auto polygonOf = [](Area& a) { return a.isRect() ? nullptr : &a.points; };
+    switch (one.part) {
+        case Part::Obstacle:
+            if (one.index < 0 || one.index >= int(s.obstacles.size())) return nullptr;
+            if (auto* p = std::get_if<PolygonObstacle>(&s.obstacles[size_t(one.index)])) return &p->points;
+            return nullptr;
+        case Part::StartZone: return polygonOf(s.targets.prior);
+        case Part::Goal: return s.goal.isArea ? polygonOf(s.goal.area) : nullptr;
+        case Part::Uav: {
+            const int k = std::max(0, one.index);
+            if (k >= s.teamSize() || !s.uavAt(k).startArea) return nullptr;
+            return polygonOf(*s.uavAt(k).startArea);
+        }
+    }
+    return nullptr;
+}
+
+int MapScene::vertexAt(const QPointF& p) const {
+    Scenario s = doc_->scenario();
+    const std::vector<Vec2>* v = verticesOf(s);
+    if (!v || tool_ != Tool::Select) return -1;
+    for (size_t k = 0; k < v->size(); ++k)
+        if (((*v)[k] - vp(p)).norm() <= pixels(6)) return int(k);
+    return -1;
+}
+
+void MapScene::moveVertexTo(int k, const QPointF& p, int mergeId) {
+    Scenario s = mergeId >= 0 && mergeId == mergeId_ ? dragScenario_ : doc_->scenario();
+    std::vector<Vec2>* v = verticesOf(s);
+    if (!v || k < 0 || k >= int(v->size())) return;
+    (*v)[size_t(k)] = vp(p);
+    doc_->apply(QString("Move vertex %1").arg(k + 1), s, mergeId);
+}
+
 void MapScene::addHandles() {
+    if (tool_ == Tool::Select) {
+        // A selected polygon's vertices (an obstacle's or an area's), dragged one at a time.
+        Scenario s = doc_->scenario();
+        if (const std::vector<Vec2>* v = verticesOf(s))
+            for (const Vec2& at : *v) {
+                auto* r = addRect(QRectF(-4, -4, 8, 8), QPen(Qt::white, 1), QBrush(kObstacleSelected));
+                r->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+                r->setPos(qp(at));
+                r->setZValue(9);
+            }
+    }
     const auto sel = selectedObstacles();
     if (sel.size() != 1 || tool_ != Tool::Select) return;
     const Obstacle& o = doc_->scenario().obstacles[size_t(sel[0])];
@@ -583,7 +631,13 @@ void MapScene::pressSelect(QGraphicsSceneMouseEvent* e) {
         return;
     }
     if (waypoint_ >= 0) setSelectedWaypoint(-1);
-    // Handles of a single selected obstacle first.
+    // A selected polygon's vertices, then the handles of a single selected obstacle.
+    if (const int k = vertexAt(p); k >= 0) {
+        vertex_ = k;
+        drag_ = Drag::Vertex;
+        e->accept();
+        return;
+    }
     if (const Drag d = handleAt(p); d != Drag::None) {
         drag_ = d;
         e->accept();
@@ -672,6 +726,7 @@ void MapScene::mouseMoveEvent(QGraphicsSceneMouseEvent* e) {
         }
         case Drag::Create: updatePreview(p); break;
         case Drag::Waypoint: moveWaypointTo(waypoint_, b, mergeId_); break;
+        case Drag::Vertex: moveVertexTo(vertex_, b, mergeId_); break;
         default: break;
     }
     e->accept();

@@ -85,6 +85,11 @@ public:
     void moveWaypointTo(int k, const QPointF& p, int mergeId = -1);
     void insertWaypointAt(int k, const QPointF& p);
     void deleteSelectedWaypoint();
+    // A single selected polygon's vertices (a polygon obstacle, or a polygon prior, goal or UAV
+    // start area), dragged with the Select tool: the vertex within a few pixels of p, or -1; the
+    // move as a command (a drag's moves merge into one).
+    int vertexAt(const QPointF& p) const;
+    void moveVertexTo(int k, const QPointF& p, int mergeId = -1);
 
     const std::set<Selected>& selection() const { return selection_; }
     std::vector<int> selectedObstacles() const;
@@ -124,7 +129,7 @@ protected:
     void helpEvent(QGraphicsSceneHelpEvent* e) override;
 
 private:
-    enum class Drag { None, Move, Radius, RectCorner, RectRotate, Create, Waypoint };
+    enum class Drag { None, Move, Radius, RectCorner, RectRotate, Create, Waypoint, Vertex };
     void rebuild();
     // rebuild's parts: the scene through drawScene, then the editor's own overlays.
     SceneMarks marks() const;
@@ -133,7 +138,8 @@ private:
     void addPolygonInProgress();
     void addHandles();
     void addFlight();
-    double pixels(double n) const;  // n screen pixels in world units (the first view's scale)
+    std::vector<Vec2>* verticesOf(Scenario& s) const;  // the single selected polygon's, in s
+    double pixels(double n) const;                     // n screen pixels in world units (the first view's scale)
     bool problemAt(const std::string& pathPrefix) const;
     Scenario translated(const Scenario& s, const std::set<Selected>& sel, double dx, double dy) const;
     void updatePreview(const QPointF& p);
@@ -148,6 +154,7 @@ private:
     double grid_ = 0.5;
     bool showFo_ = true, showConfidence_ = false, showRoutes_ = true, showFlight_ = true;
     int waypoint_ = -1;
+    int vertex_ = -1;  // the vertex being dragged
     std::set<Selected> selection_;
 
     Drag drag_ = Drag::None;
