@@ -185,44 +185,111 @@ std::string fileUrl(const std::string& path) {
 
 }  // namespace
 
-Status tileFolderSource(const std::string& folder, std::string& xml) {
+namespace {
+
+// The numbered level folders (0 to 24) of a tile folder, shallowest first.
+std::vector<int> tileLevels(const fs::path& root) {
+    std::vector<int> out;
     std::error_code ec;
-    const fs::path root = fs::absolute(fs::path(folder), ec);
-    if (ec || !fs::is_directory(root, ec)) return Status::failure("not a folder of tiles", ErrorKind::BadInput);
-    int zoom = -1;
     for (const auto& e : fs::directory_iterator(root, ec))
-        if (const int z = numberNamed(e.path().filename().string()); z >= 0 && z <= 24 && e.is_directory(ec)) zoom = std::max(zoom, z);
-    if (zoom < 0)
-        return Status::failure("no zoom level folder (0 to 24) in it: a tile folder holds z/x/y.png (or .jpg, .webp), as web maps number them",
-                               ErrorKind::BadInput);
-    // The tiles' file type, from the first tile of the deepest level.
-    std::string ext;
-    for (const auto& x : fs::directory_iterator(root / std::to_string(zoom), ec)) {
+        if (const int z = numberNamed(e.path().filename().string()); z >= 0 && z <= 24 && e.is_directory(ec)) out.push_back(z);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+// The tiles' file type, from the first tile of level z; empty when it holds none.
+std::string tileExtension(const fs::path& level) {
+    std::error_code ec;
+    for (const auto& x : fs::directory_iterator(level, ec)) {
         if (numberNamed(x.path().filename().string()) < 0 || !x.is_directory(ec)) continue;
         for (const auto& y : fs::directory_iterator(x.path(), ec)) {
             const std::string e = y.path().extension().string();
-            if (numberNamed(y.path().stem().string()) >= 0 && (e == ".png" || e == ".jpg" || e == ".jpeg" || e == ".webp")) {
-                ext = e;
+            if (numberNamed(y.path().stem().string()) >= 0 && (e == ".png" || e == ".jpg" || e == ".jpeg" || e == ".webp")) return e;
+        }
+    }
+    return {};
+}
+
+// The window's extent in web map pixels at zoom z (256 a tile, y from the top).
+struct TileSpan {
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+};
+TileSpan spanAt(const GeoTransform& t, const MapWindow& w, int z) {
+    TileSpan s;
+    const double n = 256.0 * std::ldexp(1.0, z);
+    for (int i = 0; i <= 8; ++i)
+        for (int j = 0; j <= 8; ++j) {
+            const LatLon ll = t.toWgs84({w.lo.x() + (w.hi.x() - w.lo.x()) * i / 8, w.lo.y() + (w.hi.y() - w.lo.y()) * j / 8});
+            const double lat = std::clamp(ll.lat, -85.05, 85.05) * kPi / 180;
+            const double x = (ll.lon + 180) / 360 * n, y = (1 - std::log(std::tan(lat) + 1 / std::cos(lat)) / kPi) / 2 * n;
+            s.x0 = std::min(s.x0, x), s.x1 = std::max(s.x1, x), s.y0 = std::min(s.y0, y), s.y1 = std::max(s.y1, y);
+        }
+    return s;
+}
+
+// A tile the window needs that is there but is no regular file (a FIFO would block the reader).
+std::string oddTile(const fs::path& root, int z, const TileSpan& s, bool tms, const std::string& ext) {
+    const long long count = 1LL << z;
+    const long long tx0 = std::max(0LL, (long long)(s.x0 / 256)), tx1 = std::min(count - 1, (long long)(s.x1 / 256));
+    const long long ty0 = std::max(0LL, (long long)(s.y0 / 256)), ty1 = std::min(count - 1, (long long)(s.y1 / 256));
+    if ((tx1 - tx0 + 1) * (ty1 - ty0 + 1) > 65536) return {};  // beyond any window read at 4 096 px (never chosen)
+    std::error_code ec;
+    for (long long x = tx0; x <= tx1; ++x)
+        for (long long y = ty0; y <= ty1; ++y) {
+            const fs::path tile = root / std::to_string(z) / std::to_string(x) / (std::to_string(tms ? count - 1 - y : y) + ext);
+            const auto st = fs::symlink_status(tile, ec);
+            if (ec || st.type() == fs::file_type::not_found) continue;
+            const auto target = fs::status(tile, ec);
+            if (ec || target.type() != fs::file_type::regular) return std::to_string(z) + "/" + std::to_string(x) + "/" + tile.filename().string();
+        }
+    return {};
+}
+
+}  // namespace
+
+Status tileFolderSource(const std::string& folder, std::string& xml, const GeoTransform* t, const MapWindow* window) {
+    std::error_code ec;
+    const fs::path root = fs::absolute(fs::path(folder), ec);
+    if (ec || !fs::is_directory(root, ec)) return Status::failure("not a folder of tiles", ErrorKind::BadInput);
+    const std::vector<int> levels = tileLevels(root);
+    if (levels.empty())
+        return Status::failure("no zoom level folder (0 to 24) in it: a tile folder holds z/x/y.png (or .jpg, .webp), as web maps number them",
+                               ErrorKind::BadInput);
+    // The deepest level at which the window is at most kMaxGeoImageSide pixels a side (read at full
+    // resolution: the levels above it need not be there), else the shallowest, read reduced.
+    int zoom = levels.back();
+    if (t && window) {
+        zoom = levels.front();
+        for (auto it = levels.rbegin(); it != levels.rend(); ++it) {
+            const TileSpan s = spanAt(*t, *window, *it);
+            if (s.x1 - s.x0 <= kMaxGeoImageSide && s.y1 - s.y0 <= kMaxGeoImageSide) {
+                zoom = *it;
                 break;
             }
         }
-        if (!ext.empty()) break;
     }
+    const std::string ext = tileExtension(root / std::to_string(zoom));
     if (ext.empty()) return Status::failure("level " + std::to_string(zoom) + " holds no tile (x/y.png, .jpg or .webp)", ErrorKind::BadInput);
     // gdal2tiles writes TMS (y from the bottom) with a tilemapresource.xml; web maps count from the top.
     const bool tms = fs::exists(root / "tilemapresource.xml", ec);
+    if (t && window)
+        if (const std::string odd = oddTile(root, zoom, spanAt(*t, *window, zoom), tms, ext); !odd.empty())
+            return Status::failure("tile " + odd + " is not a regular file (a FIFO, a device or a folder): the tile folder was not read",
+                                   ErrorKind::BadInput);
     constexpr double kHalf = 20037508.342789244;  // EPSG:3857's half width, metres
-    char window[512];
-    std::snprintf(window, sizeof window,
+    char dataWindow[512];
+    std::snprintf(dataWindow, sizeof dataWindow,
                   "<DataWindow><UpperLeftX>%.9f</UpperLeftX><UpperLeftY>%.9f</UpperLeftY><LowerRightX>%.9f</LowerRightX>"
                   "<LowerRightY>%.9f</LowerRightY><TileLevel>%d</TileLevel><TileCountX>1</TileCountX><TileCountY>1</TileCountY>"
                   "<YOrigin>%s</YOrigin></DataWindow>",
                   -kHalf, kHalf, kHalf, -kHalf, zoom, tms ? "bottom" : "top");
     std::string url = fileUrl(root.string()) + "/${z}/${x}/${y}" + ext;
     for (std::string::size_type k = 0; (k = url.find('&', k)) != std::string::npos; k += 5) url.replace(k, 1, "&amp;");
-    xml = "<GDAL_WMS><Service name=\"TMS\"><ServerUrl>" + url + "</ServerUrl></Service>" + window +
+    // No overviews: the levels above the one read need not be in the folder.
+    xml = "<GDAL_WMS><Service name=\"TMS\"><ServerUrl>" + url + "</ServerUrl></Service>" + dataWindow +
           "<Projection>EPSG:3857</Projection><BlockSizeX>256</BlockSizeX><BlockSizeY>256</BlockSizeY><BandsCount>4</BandsCount>"
-          "<ZeroBlockHttpCodes>204,404</ZeroBlockHttpCodes><ZeroBlockOnServerException>true</ZeroBlockOnServerException></GDAL_WMS>";
+          "<OverviewCount>0</OverviewCount><ZeroBlockHttpCodes>204,404</ZeroBlockHttpCodes>"
+          "<ZeroBlockOnServerException>true</ZeroBlockOnServerException></GDAL_WMS>";
     return {};
 }
 
@@ -231,8 +298,13 @@ Status readGeoImage(const std::string& path, const GeoTransform* t, GeoImage& ou
     const bool folder = fs::is_directory(path, ec);
     std::string source = path;
     if (folder) {
-        if (Status st = tileFolderSource(path, source); !st) return st;
         if (!window) return Status::failure("a tile folder covers the Earth: it is read for a map's window only", ErrorKind::BadInput);
+        if (!t)
+            return Status::failure(
+                "a tile folder is geo-referenced, but the map is not: give the scenario a geo-reference first (File > Import GIS, or \"geo\" in the "
+                "file)",
+                ErrorKind::BadInput);
+        if (Status st = tileFolderSource(path, source, t, window); !st) return st;
     } else if (Status st = checkRegularFile(path, kMaxImageFileBytes); !st) {
         return st;
     }

@@ -37,8 +37,10 @@ struct MapWindow {
 // cannot be read or placed, or does not reach the window.
 Status readGeoImage(const std::string& path, const GeoTransform* t, GeoImage& out, const MapWindow* window = nullptr);
 
-// The GDAL description of a folder of XYZ tiles (its WMS driver's XML, file:// URLs), or a
-// sentence saying why the folder is not one.
-Status tileFolderSource(const std::string& folder, std::string& xml);
+// The GDAL description of a folder of XYZ tiles (its WMS driver's XML, file:// URLs, no
+// overviews), or a sentence saying why the folder is not one. With the map's transform and a
+// window: the deepest level at which the window fits kMaxGeoImageSide pixels (else the
+// shallowest), and refused when a tile it needs is not a regular file (a FIFO would block).
+Status tileFolderSource(const std::string& folder, std::string& xml, const GeoTransform* t = nullptr, const MapWindow* window = nullptr);
 
 }  // namespace seeker

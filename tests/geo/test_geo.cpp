@@ -553,7 +553,9 @@ TEST(GeoImage, MbtilesAndTileFoldersAreReadOverTheMapOnly) {
                 run("cp '" + d / ((x + y) % 2 ? "red.png" : "blue.png") + "' '" + tiles + "/" + std::to_string(z) + "/" + std::to_string(x) + "/" +
                     std::to_string(y) + ".png'");
     }
-    run("mkdir -p '" + tiles + "/3'");  // a shallower level: the deepest is read
+    run("mkdir -p '" + tiles + "/3'");  // a shallower level
+    // and a deeper one, at which the map would be 20 000 px wide: the deepest that fits is read.
+    run("mkdir -p '" + tiles + "/20/1' && cp '" + d / "red.png" + "' '" + tiles + "/20/1/1.png'");
     ASSERT_TRUE((err = readGeoImage(tiles, t.get(), img, &world))) << err;
     for (int x = x0; x <= x1; ++x)
         for (int y = y0; y <= y1; ++y) {
@@ -565,7 +567,15 @@ TEST(GeoImage, MbtilesAndTileFoldersAreReadOverTheMapOnly) {
             else
                 EXPECT_EQ(c, ((x + y) % 2 ? std::array<int, 4>{255, 0, 0, 255} : std::array<int, 4>{0, 0, 255, 255})) << x << ", " << y;
         }
-    EXPECT_FALSE((err = readGeoImage(tiles, t.get(), img)));  // the Earth at once: refused
+    // A tile the map needs that is a FIFO would block the reader: refused, named.
+    const std::string fifo = tiles + "/16/" + std::to_string(x0 + 1) + "/" + std::to_string(y0 + 1) + ".png";
+    run("rm -f '" + fifo + "'");
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    EXPECT_FALSE((err = readGeoImage(tiles, t.get(), img, &world)));
+    EXPECT_NE(err.error.find("is not a regular file"), std::string::npos) << err;
+    EXPECT_NE(err.error.find("16/" + std::to_string(x0 + 1) + "/"), std::string::npos) << err;
+    EXPECT_FALSE((err = readGeoImage(tiles, nullptr, img, &world)));  // a map without a geo-reference
+    EXPECT_FALSE((err = readGeoImage(tiles, t.get(), img)));          // the Earth at once: refused
     EXPECT_NE(err.error.find("window"), std::string::npos) << err;
     run("mkdir -p '" + d / "empty/x" + "'");
     EXPECT_FALSE((err = readGeoImage(d / "empty", t.get(), img, &world)));
