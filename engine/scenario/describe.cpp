@@ -1,5 +1,7 @@
 #include "scenario/describe.h"
 
+#include <algorithm>
+
 #include <cstdio>
 #include <regex>
 
@@ -82,6 +84,31 @@ std::string operatorMessage(const Scenario& s, const Diagnostic& d) {
 
 std::string oneUavRefusal(const Scenario& s, const std::string& what, const std::string& instead) {
     return s.name + " is a team of " + std::to_string(s.teamSize()) + " UAVs; " + what + " flies one UAV (" + instead + ")";
+}
+
+const std::vector<std::string>& lengthFieldPaths() {
+    static const std::vector<std::string> paths = {"world.width",
+                                                   "world.height",
+                                                   "goal.sigma",
+                                                   "uav.body_radius",
+                                                   "uav.max_step",
+                                                   "uav.boundary_margin",
+                                                   "uav.endurance",
+                                                   "uav.return_radius",
+                                                   "targets.formation.radius",
+                                                   "targets.formation.start_separation",
+                                                   "targets.formation.start_radius",
+                                                   "targets.route.clearance",
+                                                   "targets.route.smoothing",
+                                                   "targets.route.grid_cell",
+                                                   "sensing.d0",
+                                                   "sensing.fo_radius"};
+    return paths;
+}
+
+bool isLengthField(const std::string& path) {
+    const auto& p = lengthFieldPaths();
+    return std::find(p.begin(), p.end(), path) != p.end();
 }
 
 }  // namespace seeker

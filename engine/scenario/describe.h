@@ -3,6 +3,7 @@
 // instead of "obstacles[24]: overlaps uav.start". Field paths stay in the files' FILE:LINE:COL
 // messages (for scripts and editors); the desktop shows these.
 #include <string>
+#include <vector>
 
 #include "core/diagnostic.h"
 #include "scenario/scenario.h"
@@ -16,6 +17,11 @@ std::string describeField(const Scenario& s, const std::string& path);
 
 // The problem as one sentence: what, where, then the message with any field it names in words.
 std::string operatorMessage(const Scenario& s, const Diagnostic& d);
+
+// The parameters (fields() paths, "sensing.fo_radius") that are lengths in world units, which a
+// geo-referenced map shows in metres; the rest are counts, gains, factors or degrees.
+const std::vector<std::string>& lengthFieldPaths();
+bool isLengthField(const std::string& path);
 
 // What every command, panel or trainer that flies one UAV says of a team mission, in one form:
 // "field-team2 is a team of 2 UAVs; a comparison flies one UAV (the Planners dock flies the team

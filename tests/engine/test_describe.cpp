@@ -85,3 +85,35 @@ TEST(SceneDraw, OneDrawingInAFixedOrderForEveryFrontEnd) {
     EXPECT_EQ(std::count(h.calls.begin(), h.calls.end(), "cell"), 2);
     EXPECT_EQ(h.calls[1], "cell");
 }
+
+namespace {
+// Every number field's path, as the visitor walks them.
+struct NumberPaths : FieldVisitorDefaults<NumberPaths> {
+    std::vector<std::string> paths;
+    std::string prefix;
+    void add(const char* key) { paths.push_back(prefix.empty() ? key : prefix + "." + key); }
+    void num(const char* key, double&, Range, const char*) { add(key); }
+    void numOrNone(const char* key, double&, Range, const char*) { add(key); }
+    void integer(const char* key, int&, int, int, const char*) { add(key); }
+    void vec(const char*, Vec2&, const char*) {}
+    template <class E> void choice(const char*, E&, std::initializer_list<std::pair<const char*, E>>, const char*) {}
+    template <class G> void group(const char* key, G& g) {
+        const std::string saved = prefix;
+        prefix = prefix.empty() ? key : prefix + "." + key;
+        g.fields(*this);
+        prefix = saved;
+    }
+};
+}  // namespace
+
+// The desktop shows these in metres on a geo mission: each must be a number field there is.
+TEST(Describe, EveryLengthFieldIsANumberField) {
+    Scenario s;
+    NumberPaths v;
+    s.groups(v);
+    for (const std::string& p : lengthFieldPaths())
+        EXPECT_NE(std::find(v.paths.begin(), v.paths.end(), p), v.paths.end()) << p << " is not a number field of the scenario";
+    EXPECT_TRUE(isLengthField("sensing.fo_radius"));
+    EXPECT_FALSE(isLengthField("sensing.k"));
+    EXPECT_FALSE(isLengthField("targets.motion.alpha"));
+}

@@ -965,6 +965,16 @@ private slots:
         emit place->editingFinished();
         QCOMPARE(doc->undoStack()->index(), before + 1);  // nothing moved
         QVERIFY(place->toolTip().contains("Not a place"));
+        // A length parameter in metres: the sensor's radius, typed in metres, stored in units.
+        auto* fo = w_->findChild<QDoubleSpinBox*>("param:sensing.fo_radius");
+        QVERIFY(fo);
+        QCOMPARE(fo->suffix(), QString(" m"));
+        QVERIFY(std::fabs(fo->value() - doc->scenario().sensing.foRadius * mpu) < 1e-3);
+        fo->setValue(300.0);
+        QVERIFY(std::fabs(doc->scenario().sensing.foRadius - 300.0 / mpu) < 1e-9);
+        auto* k = w_->findChild<QDoubleSpinBox*>("param:sensing.d_min");
+        QVERIFY(k);
+        QCOMPARE(k->suffix(), QString());  // not a length
         // A point parameter (the UAV's start, once it is a point): its latitude and longitude typed.
         Scenario point = doc->scenario();
         point.uav.startArea.reset();
@@ -987,6 +997,10 @@ private slots:
         QVERIFY(!w_->findChild<QLineEdit*>("selection:position"));
         QCOMPARE(w_->findChild<QDoubleSpinBox*>("selection:centre x")->suffix(), QString());
         QVERIFY(!w_->findChild<QLineEdit*>("place:uav.start")->isVisibleTo(w_.get()));
+        fo = w_->findChild<QDoubleSpinBox*>("param:sensing.fo_radius");
+        QVERIFY(fo);
+        QCOMPARE(fo->suffix(), QString());
+        QVERIFY(std::fabs(fo->value() - w_->document()->scenario().sensing.foRadius) < 1e-4);
     }
 
     // Issue 29: offline base maps (an MBTiles file here; tile folders share the reader, tested in

@@ -19,6 +19,7 @@
 
 #include "editor/map_scene.h"
 #include "geo/geo_transform.h"
+#include "scenario/describe.h"
 #include "json/json_reader.h"
 #include "scenario/obstacle.h"
 #include "world/world.h"
@@ -149,7 +150,9 @@ struct FormBuilder : FieldVisitorDefaults<FormBuilder> {
         return sb;
     }
 
-    void setValue(const std::string& path, double v, const QString& text) {
+    // Static: the rows' slots outlive the builder (a stack object of the panel's constructor), so
+    // they capture the document, never the builder.
+    static void setValue(ScenarioDocument* doc, const std::string& path, double v, const QString& text) {
         Scenario s = doc->scenario();
         FieldAccess a{path};
         a.setNumber = &v;
@@ -161,25 +164,30 @@ struct FormBuilder : FieldVisitorDefaults<FormBuilder> {
     void numOrNone(const char* key, double& v, Range r, const char* help) { numImpl(key, v, r, help, true); }
     void numImpl(const char* key, double&, Range r, const char* help, bool noneAllowed) {
         const std::string path = jsonPathJoin(prefix, key);
-        auto* sb = spin(noneAllowed ? 0.0 : (r.loOpen ? r.lo + 1e-4 : r.lo), r.hi);
+        const double lo = noneAllowed ? 0.0 : (r.loOpen ? r.lo + 1e-4 : r.lo);
+        auto* sb = spin(lo, r.hi);
         if (noneAllowed) sb->setSpecialValueText("none");
         sb->setToolTip(help);
         const double def = getNumber(Scenario{}, path);
         auto* d = doc;
         auto* rf = refreshing;
-        QObject::connect(sb, qOverload<double>(&QDoubleSpinBox::valueChanged), sb, [this, path, noneAllowed, rf](double v) {
+        // A length on a geo-referenced map is shown and typed in metres on the ground.
+        const bool length = isLengthField(path);
+        auto scale = [d, length] { return length && d->scenario().geo ? d->scenario().geo->metresPerUnit : 1.0; };
+        QObject::connect(sb, qOverload<double>(&QDoubleSpinBox::valueChanged), sb, [d, path, noneAllowed, rf, scale](double v) {
             if (*rf) return;
-            const double value = noneAllowed && v == 0.0 ? std::numeric_limits<double>::infinity() : v;
-            setValue(path, value, QString("Set %1").arg(QString::fromStdString(path)));
+            const double value = noneAllowed && v == 0.0 ? std::numeric_limits<double>::infinity() : v / scale();
+            setValue(d, path, value, QString("Set %1").arg(QString::fromStdString(path)));
         });
-        (*refreshers)[path] = [sb, path, noneAllowed, d](const Scenario& s) {
+        (*refreshers)[path] = [sb, path, noneAllowed, d, lo, hi = r.hi, scale](const Scenario& s) {
+            const double k = scale();
+            sb->setRange(lo * k, std::isfinite(hi) ? hi * k : 1e9);
+            sb->setSuffix(k != 1.0 ? " m" : "");
             const double v = getNumber(s, path, d->activeUav());
-            sb->setValue(noneAllowed && std::isinf(v) ? 0.0 : v);
+            sb->setValue(noneAllowed && std::isinf(v) ? 0.0 : v * k);
         };
-        form->addRow(labelFor(key), withReset(sb, path, [this, path, def, d] {
-                         (void)d;
-                         setValue(path, def, QString("Reset %1").arg(QString::fromStdString(path)));
-                     }));
+        form->addRow(labelFor(key),
+                     withReset(sb, path, [path, def, d] { setValue(d, path, def, QString("Reset %1").arg(QString::fromStdString(path))); }));
     }
     void integer(const char* key, int&, int lo, int hi, const char* help) {
         const std::string path = jsonPathJoin(prefix, key);
@@ -190,12 +198,12 @@ struct FormBuilder : FieldVisitorDefaults<FormBuilder> {
         const double def = getNumber(Scenario{}, path);
         auto* rf = refreshing;
         auto* d = doc;
-        QObject::connect(sb, qOverload<int>(&QSpinBox::valueChanged), sb, [this, path, rf](int v) {
+        QObject::connect(sb, qOverload<int>(&QSpinBox::valueChanged), sb, [d, path, rf](int v) {
             if (*rf) return;
-            setValue(path, v, QString("Set %1").arg(QString::fromStdString(path)));
+            setValue(d, path, v, QString("Set %1").arg(QString::fromStdString(path)));
         });
         (*refreshers)[path] = [sb, path, d](const Scenario& s) { sb->setValue(int(getNumber(s, path, d->activeUav()))); };
-        form->addRow(labelFor(key), withReset(sb, path, [this, path, def] { setValue(path, def, "Reset " + QString::fromStdString(path)); }));
+        form->addRow(labelFor(key), withReset(sb, path, [d, path, def] { setValue(d, path, def, "Reset " + QString::fromStdString(path)); }));
     }
     void vec(const char* key, Vec2&, const char* help) {
         const std::string path = jsonPathJoin(prefix, key);
