@@ -28,6 +28,7 @@
 #include <QtCharts/QCategoryAxis>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
+#include <QtCharts/QLineSeries>
 
 #include "compare/benchmark_view.h"
 #include "compare/compare_view.h"
@@ -466,6 +467,18 @@ private slots:
         QVERIFY(w);
         for (auto* view : w->training()->findChildren<QChartView*>())
             for (auto* axis : view->chart()->axes()) QVERIFY2(!axis->titleText().isEmpty(), qPrintable(view->chart()->objectName()));
+        // The evaluation series is sparse: drawn as markers, so that a single evaluation shows
+        // (item 4: "best validation 91.7 %" beside an empty chart).
+        {
+            auto w = window("eval-points.db", QSize(1280, 720));
+            QVERIFY(w);
+            QLineSeries* eval = nullptr;
+            for (auto* view : w->training()->findChildren<QChartView*>())
+                for (auto* series : view->chart()->series())
+                    if (series->name().startsWith("evaluation")) eval = qobject_cast<QLineSeries*>(series);
+            QVERIFY(eval);
+            QVERIFY(eval->pointsVisible());
+        }
         // Before any data, at any size, the empty charts keep plain ticks: no "-0" (a resize of an
         // empty chart re-labelled its y axis around nothing).
         for (const QSize size : {QSize(1024, 600), QSize(1280, 720)}) {

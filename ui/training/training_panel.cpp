@@ -234,6 +234,9 @@ QGridLayout* TrainingPanel::buildCharts() {
     rewardAvg_s_->setName("moving average (20)");
     eval_s_ = new QLineSeries;
     eval_s_->setName("evaluation success %");
+    // Evaluations are sparse: each one a marker, so that the first (or only) one is seen, not an
+    // empty chart beside "best validation 91.7 %" (a line needs two points).
+    eval_s_->setPointsVisible(true);
     critic_s_ = new QLineSeries;
     critic_s_->setName("critic loss");
     actor_s_ = new QLineSeries;
