@@ -122,7 +122,7 @@ FlightPanel::FlightPanel(ScenarioDocument* doc, MapScene* scene, GeoActions* geo
     });
     connect(doc_, &ScenarioDocument::replaced, this, &FlightPanel::recommend);
     connect(geo_, &GeoActions::flightPlanned, this, [this](bool ok, const QString& message) {
-        planButton_->setEnabled(true);
+        planning_ = false;
         planButton_->setText("Plan flight");
         emit status(ok ? message : "No flight planned: " + message);
         if (!ok) summary_->setText("No flight planned: " + message);
@@ -149,6 +149,7 @@ FlightOptions FlightPanel::options() const {
 }
 
 void FlightPanel::plan() {
+    planning_ = true;
     planButton_->setEnabled(false);
     planButton_->setText("Planning...");
     geo_->planFlightInBackground(planner_->currentText(), quint64(seed_->value()));
@@ -220,7 +221,7 @@ void FlightPanel::updateChecks() {
 void FlightPanel::updateAvailability() {
     const QString why = geo_->flightRefusal();
     const bool has = doc_->flight().has_value();
-    if (planButton_->text() == "Plan flight") planButton_->setEnabled(why.isEmpty());
+    planButton_->setEnabled(!planning_ && why.isEmpty());
     planButton_->setToolTip(why.isEmpty() ? "Fly one simulated episode of the planner and put its waypoints on the map" : why);
     if (!has) summary_->setText(why.isEmpty() ? "No flight planned: choose a planner and plan one to see it on the map before export." : why);
     insert_->setEnabled(has);

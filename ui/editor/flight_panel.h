@@ -58,6 +58,7 @@ private:
     QPushButton *insert_ = nullptr, *delete_ = nullptr, *discard_ = nullptr, *export_ = nullptr;
     QLabel* checks_ = nullptr;
     bool filling_ = false;
+    bool planning_ = false;  // a flight being flown in the background: Plan waits for it
 };
 
 }  // namespace seeker::ui
