@@ -403,6 +403,7 @@ QAction* MainWindow::buildEditAndViewMenus() {
     toggle("Field of &observation", "view/fo", true, QKeySequence("Ctrl+1"), [this](bool on) { scene_->setShowFieldOfObservation(on); });
     toggle("Detection &confidence map", "view/confidence", false, QKeySequence("Ctrl+2"), [this](bool on) { scene_->setShowConfidenceMap(on); });
     toggle("Target &routes", "view/routes", true, QKeySequence("Ctrl+3"), [this](bool on) { scene_->setShowRoutes(on); });
+    toggle("Planned &flight", "view/flight", true, QKeySequence("Ctrl+4"), [this](bool on) { scene_->setShowFlight(on); });
     QAction* snap = toggle("&Snap to grid", "view/snap", true, QKeySequence("Ctrl+G"), [this](bool on) {
         scene_->setSnap(on);
         scene_->update();

@@ -1079,11 +1079,12 @@ private slots:
         // An altitude typed into the table: the checks say the range; too high a one names its waypoint.
         table->item(2, 2)->setData(Qt::EditRole, 80.0);
         QCOMPARE(waypointAltitude(*doc->flight(), 2, 0), 80.0);
-        QVERIFY2(checks->text().contains("50 to 80 m above take-off"), qPrintable(checks->text()));
+        // Edits in quick succession are checked at most every 150 ms (the last one always).
+        QTRY_VERIFY2(checks->text().contains("50 to 80 m above take-off"), qPrintable(checks->text()));
         table->item(5, 2)->setData(Qt::EditRole, 300.0);
-        QVERIFY2(checks->text().contains("FAILED") && checks->text().contains("at waypoint 5 of"), qPrintable(checks->text()));
+        QTRY_VERIFY2(checks->text().contains("FAILED") && checks->text().contains("at waypoint 5 of"), qPrintable(checks->text()));
         doc->undoStack()->undo();
-        QVERIFY2(!checks->text().contains("FAILED"), qPrintable(checks->text()));
+        QTRY_VERIFY2(!checks->text().contains("FAILED"), qPrintable(checks->text()));
         // The plan as edited: the moved waypoint where it was dragged, the altitude given.
         const QString plan = tmp_.filePath("edited.plan");
         QVERIFY2(w_->geo()->writeFlight(plan, "plan", panel->options(), err), qPrintable(err));

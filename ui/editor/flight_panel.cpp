@@ -30,6 +30,20 @@ enum Column { kWaypoint, kPosition, kAltitude, kSpeed, kColumns };
 FlightPanel::FlightPanel(ScenarioDocument* doc, MapScene* scene, GeoActions* geo, QWidget* parent)
     : QWidget(parent), doc_(doc), scene_(scene), geo_(geo) {
     auto* top = new QVBoxLayout(this);
+    top->addLayout(buildForm());
+    buildResults(top);
+    top->addLayout(buildButtons());
+    checksTimer_.setSingleShot(true);
+    connect(&checksTimer_, &QTimer::timeout, this, &FlightPanel::updateChecks);
+    connectButtons();
+    connectSelection();
+    connectDocument();
+    recommend();
+    refresh();
+}
+
+// The planner, its recommendation, the seed and the cruise speed.
+QFormLayout* FlightPanel::buildForm() {
     auto* form = new QFormLayout;
     planner_ = new QComboBox;
     planner_->setObjectName("flight.planner");
@@ -50,7 +64,11 @@ FlightPanel::FlightPanel(ScenarioDocument* doc, MapScene* scene, GeoActions* geo
     form->addRow(reason_);
     form->addRow("Episode seed:", seed_);
     form->addRow("Cruise speed:", cruise_);
-    top->addLayout(form);
+    return form;
+}
+
+// Plan, what the flight is, its checks and its waypoints.
+void FlightPanel::buildResults(QVBoxLayout* top) {
     planButton_ = new QPushButton("Plan flight");
     planButton_->setObjectName("flight.plan");
     planButton_->setToolTip("Fly one simulated episode of the planner and put its waypoints on the map");
@@ -76,6 +94,9 @@ FlightPanel::FlightPanel(ScenarioDocument* doc, MapScene* scene, GeoActions* geo
     table_->setTextElideMode(Qt::ElideMiddle);
     table_->setMinimumHeight(140);
     top->addWidget(table_, 1);
+}
+
+QGridLayout* FlightPanel::buildButtons() {
     auto* buttons = new QGridLayout;  // two by two: they fit a laptop's narrow dock
     insert_ = new QPushButton("Insert after");
     insert_->setToolTip("A waypoint halfway along the next leg (on the map: double-click a leg)");
@@ -89,8 +110,10 @@ FlightPanel::FlightPanel(ScenarioDocument* doc, MapScene* scene, GeoActions* geo
     buttons->addWidget(delete_, 0, 1);
     buttons->addWidget(discard_, 1, 0);
     buttons->addWidget(export_, 1, 1);
-    top->addLayout(buttons);
+    return buttons;
+}
 
+void FlightPanel::connectButtons() {
     connect(planButton_, &QPushButton::clicked, this, &FlightPanel::plan);
     connect(insert_, &QPushButton::clicked, this, &FlightPanel::insertAfterSelected);
     connect(delete_, &QPushButton::clicked, this, &FlightPanel::deleteSelected);
@@ -98,6 +121,10 @@ FlightPanel::FlightPanel(ScenarioDocument* doc, MapScene* scene, GeoActions* geo
     connect(export_, &QPushButton::clicked, this, &FlightPanel::exportPlan);
     connect(cruise_, &QDoubleSpinBox::valueChanged, this, &FlightPanel::refresh);
     connect(table_, &QTableWidget::cellChanged, this, &FlightPanel::cellEdited);
+}
+
+// A waypoint selected in the table is selected on the map, and the other way round.
+void FlightPanel::connectSelection() {
     connect(table_, &QTableWidget::itemSelectionChanged, this, [this] {
         if (filling_) return;
         const auto rows = table_->selectionModel()->selectedRows();
@@ -115,9 +142,12 @@ FlightPanel::FlightPanel(ScenarioDocument* doc, MapScene* scene, GeoActions* geo
         filling_ = false;
         updateAvailability();
     });
+}
+
+void FlightPanel::connectDocument() {
     connect(doc_, &ScenarioDocument::flightChanged, this, &FlightPanel::refresh);
     connect(doc_, &ScenarioDocument::changed, this, [this] {
-        updateChecks();  // the mission edited under the flight: checked against the mission as it is
+        scheduleChecks();  // the mission edited under the flight: checked against the mission as it is
         updateAvailability();
     });
     connect(doc_, &ScenarioDocument::replaced, this, &FlightPanel::recommend);
@@ -128,8 +158,6 @@ FlightPanel::FlightPanel(ScenarioDocument* doc, MapScene* scene, GeoActions* geo
         if (!ok) summary_->setText("No flight planned: " + message);
         updateAvailability();
     });
-    recommend();
-    refresh();
 }
 
 void FlightPanel::recommend() {
@@ -205,11 +233,21 @@ void FlightPanel::refresh() {
                                             : QString("; drag waypoints on the map, double-click a leg to insert one")));
     }
     filling_ = false;
-    updateChecks();
+    if (!f || f->edits == 0)
+        updateChecks();  // a flight as planned is checked at once, its edits at most every kChecksMs
+    else
+        scheduleChecks();
     updateAvailability();
 }
 
+void FlightPanel::scheduleChecks() {
+    if (!checksClock_.isValid() || checksClock_.elapsed() >= kChecksMs) return updateChecks();
+    if (!checksTimer_.isActive()) checksTimer_.start(int(kChecksMs - checksClock_.elapsed()));
+}
+
 void FlightPanel::updateChecks() {
+    checksTimer_.stop();
+    checksClock_.start();
     if (!doc_->flight()) return checks_->clear();
     const Preflight p = geo_->flightChecks(options());
     QString html = QString("<b>Pre-flight checks: %1</b><br>").arg(p.passed() ? "passed" : QString("%1 FAILED").arg(p.failures()));

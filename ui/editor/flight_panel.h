@@ -3,16 +3,21 @@
 // episode), drawn on the map, its waypoints listed with their altitude and speed (editable),
 // inserted and deleted here or on the map, every edit undoable, and the pre-flight checks in
 // real units kept up to date; File > Export flight plan writes the plan as edited.
+#include <QElapsedTimer>
+#include <QTimer>
 #include <QWidget>
 
 #include "geo/flown_episode.h"
 
 class QComboBox;
 class QDoubleSpinBox;
+class QFormLayout;
+class QGridLayout;
 class QLabel;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
+class QVBoxLayout;
 
 namespace seeker::ui {
 
@@ -39,9 +44,19 @@ signals:
     void status(const QString& text);
 
 private:
+    QFormLayout* buildForm();
+    void buildResults(QVBoxLayout* top);
+    QGridLayout* buildButtons();
+    void connectButtons();
+    void connectSelection();
+    void connectDocument();
     void recommend();  // the planner measured best for the mission's scale, selected
     void refresh();    // the table, the summary and the checks from the document's flight
     void updateChecks();
+    // The checks (a World built and the flight checked against it) at most every kChecksMs while
+    // waypoints are dragged: at once when the last ran longer ago, else when the interval ends.
+    void scheduleChecks();
+    static constexpr int kChecksMs = 150;
     void updateAvailability();
     void cellEdited(int row, int column);
 
@@ -58,6 +73,8 @@ private:
     QPushButton *insert_ = nullptr, *delete_ = nullptr, *discard_ = nullptr, *export_ = nullptr;
     QLabel* checks_ = nullptr;
     bool filling_ = false;
+    QTimer checksTimer_;
+    QElapsedTimer checksClock_;
     bool planning_ = false;  // a flight being flown in the background: Plan waits for it
 };
 
