@@ -1,5 +1,6 @@
 #include "planners/target_particles.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "targets/targets.h"
@@ -11,7 +12,12 @@ constexpr uint64_t kStreamParticles = 0x5EC0;  // the planner's own draws, indep
 }  // namespace
 
 TargetParticles::TargetParticles(const UavKnowledge& k, int count)
-    : s_(k.scenario()), world_(k.world()), p_(size_t(std::max(1, count))), goal_(p_.size()), w_(p_.size(), 1.0f / float(p_.size())) {}
+    : s_(k.scenario()),
+      world_(k.world()),
+      formation_(std::isfinite(k.scenario().targets.formation.startRadius) && k.scenario().targets.count > 1),
+      p_(size_t(std::max(1, count))),
+      goal_(p_.size()),
+      w_(p_.size(), 1.0f / float(p_.size())) {}
 
 Vec2 TargetParticles::drawGoal() {
     const GoalArea& g = s_.goal;
@@ -23,9 +29,10 @@ Vec2 TargetParticles::drawGoal() {
 }
 
 // A fresh particle: from the prior (or near a point), with an end point from the goal.
-void TargetParticles::draw(size_t i, const Vec2* near) {
+void TargetParticles::draw(size_t i, const Vec2* near, double spread) {
     if (near) {
-        p_[i] = *near + Vec2(rng_.normal(), rng_.normal());
+        const Vec2 p = *near + spread * Vec2(rng_.normal(), rng_.normal());
+        p_[i] = Vec2(std::clamp(p.x(), 0.0, s_.world.width), std::clamp(p.y(), 0.0, s_.world.height));
     } else if (auto q = sampleFreeIn(world_, s_.targets.prior, s_.targets.route.clearance, rng_)) {
         p_[i] = *q;
     } else {
@@ -38,6 +45,7 @@ void TargetParticles::reset(uint64_t seed) {
     rng_ = Rng::derived(seed, kStreamParticles);
     t_ = 0;
     lastSighting_ = -1;
+    visitedKnown_.clear();
     for (size_t i = 0; i < p_.size(); ++i) draw(i, nullptr);
     std::fill(w_.begin(), w_.end(), 1.0f / float(p_.size()));
 }
@@ -74,7 +82,7 @@ void TargetParticles::observe(const UavKnowledge& k) {
         }
         sum += w_[i];
     }
-    if (sum <= 1e-12) return fromBelief(k);
+    if (sum <= 1e-12) return formation_ && lastSighting_ >= 0 && k.t() - lastSighting_ <= kFormationMemory ? aroundSighting(k) : fromBelief(k);
     double sq = 0;
     for (float& w : w_) {
         w = float(w / sum);
@@ -123,17 +131,36 @@ void TargetParticles::fromBelief(const UavKnowledge& k) {
     std::fill(w_.begin(), w_.end(), 1.0f / float(p_.size()));
 }
 
+// Every particle seen empty since the last sighting of a formation's member: the unvisited ones
+// are within the formation's radius of it, plus what they may have flown since (a missed or
+// hidden member, which the grid belief, one target at a time, does not know is near).
+void TargetParticles::aroundSighting(const UavKnowledge& k) {
+    const MotionConfig& m = s_.targets.motion;
+    const double speed = std::isfinite(m.maxSpeed) ? m.maxSpeed : k.scenario().uav.maxStep;
+    const double spread = 1.0 + s_.targets.formation.radius + speed * double(k.t() - lastSighting_);
+    for (size_t i = 0; i < p_.size(); ++i) draw(i, &sightingAt_, spread);
+    std::fill(w_.begin(), w_.end(), 1.0f / float(p_.size()));
+}
+
 void TargetParticles::update(const UavKnowledge& k) {
     for (; t_ < k.t(); ++t_)
         for (size_t i = 0; i < p_.size(); ++i) move(i);
-    // A sighting re-seeds them around the freshest one.
+    // A sighting re-seeds them around the freshest one: of a target still to visit, or in a
+    // formation the visit of a member (once: where the rest fly with it).
+    bool left = false;
+    for (size_t i = 0; i < k.targetCount(); ++i) left = left || !k.visited(i);
+    visitedKnown_.resize(k.targetCount(), 0);
     int latest = -1;
     Vec2 at(0, 0);
-    for (size_t i = 0; i < k.targetCount(); ++i)
-        if (!k.visited(i) && k.lastSeenStep(i) > latest) latest = k.lastSeenStep(i), at = k.lastSeenPosition(i);
+    for (size_t i = 0; i < k.targetCount(); ++i) {
+        const bool visit = formation_ && left && k.visited(i) && !visitedKnown_[i];
+        if (k.visited(i)) visitedKnown_[i] = 1;
+        if ((!k.visited(i) || visit) && k.lastSeenStep(i) > latest) latest = k.lastSeenStep(i), at = k.lastSeenPosition(i);
+    }
     if (latest > lastSighting_) {
         lastSighting_ = latest;
-        for (size_t i = 0; i < p_.size(); ++i) draw(i, &at);
+        sightingAt_ = at;
+        for (size_t i = 0; i < p_.size(); ++i) draw(i, &at, formation_ ? 1.0 + s_.targets.formation.radius : 1.0);
         std::fill(w_.begin(), w_.end(), 1.0f / float(p_.size()));
         for (int t = latest; t < k.t(); ++t)
             for (size_t i = 0; i < p_.size(); ++i) move(i);

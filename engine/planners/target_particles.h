@@ -8,8 +8,11 @@
 // twice the decision time.) A step where the UAV looks and sees nothing (every UAV of a team,
 // whose sightings are shared) scales the weight of each particle in sight by 1 - p_detect; resampled (with jitter) when the
 // weights have collapsed onto few, redrawn from the grid belief when none is left, and re-seeded
-// around a sighting. The belief grid says where a target may be; the particles add where it is
-// heading, which a planner that looks ahead needs on a large field.
+// around a sighting. In a formation a member's visit re-seeds them as well (the rest fly beside
+// it), and a cloud seen empty within 60 steps of a sighting is redrawn around that sighting, as
+// far as the formation may have flown since, not from the grid (one target at a time there).
+// The belief grid says where a target may be; the particles add where it is heading, which a
+// planner that looks ahead needs on a large field.
 #include <cstdint>
 #include <vector>
 
@@ -33,7 +36,9 @@ public:
     const std::vector<float>& weights() const { return w_; }  // summing to 1
 
 private:
-    void draw(size_t i, const Vec2* near);
+    void draw(size_t i, const Vec2* near, double spread = 1.0);
+    // Around the freshest sighting, as far as the formation may have gone since.
+    void aroundSighting(const UavKnowledge& k);
     Vec2 drawGoal();
     void advance(Vec2& p, const Vec2& goal) const;  // one step of the motion law
     void move(size_t i);                            // advance, and a new end point on arrival (roam)
@@ -46,7 +51,14 @@ private:
     Rng rng_;
     int t_ = 0;
     int lastSighting_ = -1;
-    int merges_ = 0;  // comms merges seen: a merge brings teammates' misses, so the grid re-seeds them
+    Vec2 sightingAt_{0, 0};
+    // The targets fly as one formation (a finite start ring): a member seen or visited says
+    // where the unvisited ones are, within about the formation's radius.
+    bool formation_ = false;
+    // Steps after a sighting while a wiped cloud is redrawn around it; later, from the grid belief.
+    static constexpr int kFormationMemory = 60;
+    std::vector<uint8_t> visitedKnown_;  // targets whose visit was taken as a sighting (once)
+    int merges_ = 0;                     // comms merges seen: a merge brings teammates' misses, so the grid re-seeds them
     std::vector<Vec2> p_, goal_;
     std::vector<float> w_;
 };
