@@ -66,7 +66,9 @@ bool FlightPlanner::plan(const Vec2& from, const Vec2& goal) {
 Action FlightPlanner::toward(const Vec2& from, const Vec2& goal, bool* reachable) {
     const bool ok = plan(from, goal);
     if (reachable) *reachable = ok;
-    if (!ok || path_.size() < 2) return stepToward(from, goal, maxStep_);
+    // No path on the grid (the goal, or the UAV in a gap the grid's clearance closes): the
+    // straight step, turned aside where it would touch an obstacle.
+    if (!ok || path_.size() < 2) return shieldAction(world_, from, stepToward(from, goal, maxStep_), inflate_, 0.0);
     // Follow the polyline for up to L, cutting to the farthest point still in clear sight.
     double left = maxStep_;
     Vec2 along = from, best = path_[1];

@@ -179,3 +179,31 @@ TEST(SearchPatterns, ATinySensorGivesABoundedLawnmower) {
         EXPECT_EQ(r.episodes.size(), 1u);
     }
 }
+
+TEST(Flight, AGoalThatCannotBeReachedIsFlownTowardWithoutTouchingTheWall) {
+    // The goal inside a closed box of walls: no path; the straight step from just outside would
+    // run into the wall, so the planner turns it aside (field3-noisy seed 1000195 hit one so).
+    Scenario s;
+    s.name = "boxed";
+    s.world.width = s.world.height = 40;
+    for (const auto& [cx, cy, hx, hy] :
+         {std::tuple{20.0, 14.0, 6.0, 0.5}, std::tuple{20.0, 26.0, 6.0, 0.5}, std::tuple{14.0, 20.0, 0.5, 6.0}, std::tuple{26.0, 20.0, 0.5, 6.0}}) {
+        RectObstacle w;
+        w.center = Vec2(cx, cy);
+        w.halfSize = Vec2(hx, hy);
+        s.obstacles.push_back(w);
+    }
+    s.uav.start = Vec2(20, 11);
+    Environment env(s);
+    FlightPlanner flight(s, env.world());
+    const Vec2 from(20, 12.2), goal(20, 20);
+    bool reachable = true;
+    const Action a = flight.toward(from, goal, &reachable);
+    EXPECT_FALSE(reachable);
+    const Vec2 to = from + a.length * Vec2(std::cos(a.heading), std::sin(a.heading));
+    EXPECT_FALSE(env.world().sweep(from, to, s.uav.bodyRadius).hit) << "to (" << to.x() << ", " << to.y() << ")";
+    // Where the straight step is clear, it is the straight step.
+    const Action free = flight.toward(Vec2(5, 5), Vec2(5, 9), &reachable);
+    EXPECT_TRUE(reachable);
+    EXPECT_NEAR(free.length, 4.0, 1e-9);
+}
