@@ -1076,6 +1076,19 @@ private slots:
         QVERIFY((doc->flight()->path[4] - mid).norm() < 0.5);  // snapped to the grid
         QTest::keyClick(viewport(), Qt::Key_Delete);
         QCOMPARE(doc->flight()->path.size(), planned.path.size());
+        // View > Planned flight hides it (nothing to drag then) and shows it again.
+        QAction* show = nullptr;
+        for (QAction* act : w_->findChildren<QAction*>())
+            if (act->text() == "Planned &flight") show = act;
+        QVERIFY(show && show->isChecked());
+        const QPointF w2(doc->flight()->path[2].x(), doc->flight()->path[2].y());
+        QCOMPARE(w_->scene()->waypointAt(w2), 2);
+        show->trigger();
+        QVERIFY(!w_->scene()->showFlight());
+        QCOMPARE(w_->scene()->waypointAt(w2), -1);
+        show->trigger();
+        QVERIFY(w_->scene()->showFlight());
+        QCOMPARE(w_->scene()->waypointAt(w2), 2);
         // An altitude typed into the table: the checks say the range; too high a one names its waypoint.
         table->item(2, 2)->setData(Qt::EditRole, 80.0);
         QCOMPARE(waypointAltitude(*doc->flight(), 2, 0), 80.0);
