@@ -3,6 +3,10 @@
 // seeker-bench-learner sac [SECONDS]: the generalist's SAC update (convolutional encoder, batch
 // 128) likewise, beside the same update in PyTorch from Python, and the generalist's training
 // throughput in environment steps per second with one and with two threads, in one run.
+// seeker-bench-learner decide [EPISODES]: the decision time per step of the learned planners
+// (the shipped generalist alone and guiding the search) beside belief-lookahead's on the same
+// seeds of search4, field1 and field-large, and the generalist's ratio to it (issue 25's bar:
+// at most 1/10).
 // JSON on stdout.
 #include <chrono>
 #include <cstdio>
@@ -15,6 +19,8 @@
 #include "agent/generalist_trainer.h"
 #include "agent/session.h"
 #include "agent/torch_setup.h"
+#include "eval/evaluate.h"
+#include "scenario_io/scenario_io.h"
 
 using namespace seeker;
 using clock_type = std::chrono::steady_clock;
@@ -165,10 +171,51 @@ int ddpgBench(double seconds) {
     return 0;
 }
 
+// Median and p99 decision time of belief-lookahead and the two learned planners on one map,
+// episodes seeded 1..N, and the generalist's median over belief-lookahead's.
+bool decideOn(const std::string& name, int episodes, nlohmann::ordered_json& out) {
+    auto r = loadScenarioFile(std::string(SEEKER_SCENARIO_DIR) + "/" + name);
+    if (!r.ok()) {
+        for (const auto& d : r.errors) std::cerr << d.str() << "\n";
+        return false;
+    }
+    Environment env(*r.value);
+    out["scenario"] = name;
+    out["episodes"] = episodes;
+    std::map<std::string, double> median;
+    for (const char* planner : {"belief-lookahead", "generalist", "generalist-lookahead"}) {
+        Status error;
+        auto p = makeAnyPlanner(planner, env, error);
+        if (!p) {
+            std::cerr << planner << ": " << error << "\n";
+            return false;
+        }
+        const DecisionTimes d = timeDecisions(env, *p, episodes);
+        median[planner] = d.quantile(0.5);
+        out["planners"].push_back({{"planner", planner}, {"decisions", d.ms.size()}, {"median_ms", d.quantile(0.5)}, {"p99_ms", d.quantile(0.99)}});
+    }
+    out["generalist_over_lookahead"] = median["generalist"] / std::max(1e-9, median["belief-lookahead"]);
+    out["requirement_generalist_over_lookahead"] = 0.1;
+    return true;
+}
+
+int decideBench(int episodes) {
+    nlohmann::ordered_json j;
+    j["benchmark"] = "learned-planner-decisions";
+    for (const char* map : {"search4.json", "field1.json", "field-large.json"}) {
+        nlohmann::ordered_json m;
+        if (!decideOn(map, std::string(map) == "field-large.json" ? std::max(1, episodes / 4) : episodes, m)) return 1;
+        j["scenarios"].push_back(m);
+    }
+    std::cout << j.dump(2) << "\n";
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     useSingleThreadedMath();
+    if (argc > 1 && std::string(argv[1]) == "decide") return decideBench(argc > 2 ? std::max(1, std::atoi(argv[2])) : 8);
     if (argc > 1 && std::string(argv[1]) == "sac") return sacBench(argc > 2 ? std::atof(argv[2]) : 3.0);
     return ddpgBench(argc > 1 ? std::atof(argv[1]) : 3.0);
 }

@@ -203,27 +203,13 @@ nlohmann::ordered_json benchPlannersOn(const std::string& name, int episodes, co
     out["planners"] = nlohmann::ordered_json::array();
     for (const std::string& planner : planners) {
         auto p = makePlanner(planner, env);
-        std::vector<double> ms;
-        double planning = 0;
-        for (int k = 0; k < episodes; ++k) {
-            const uint64_t seed = uint64_t(k + 1);
-            env.reset(seed);
-            p->beginEpisode(seed);
-            while (!env.done()) {
-                const auto t0 = clock_type::now();
-                const Action a = p->act(env.observation());
-                ms.push_back(std::chrono::duration<double, std::milli>(clock_type::now() - t0).count());
-                env.step(a);
-            }
-            planning += p->planningSeconds() * 1e3;
-        }
-        std::sort(ms.begin(), ms.end());
+        const DecisionTimes d = timeDecisions(env, *p, episodes);
         nlohmann::ordered_json j;
         j["planner"] = planner;
-        j["decisions"] = ms.size();
-        j["median_ms"] = ms.empty() ? 0.0 : ms[ms.size() / 2];
-        j["p99_ms"] = ms.empty() ? 0.0 : ms[std::min(ms.size() - 1, size_t(double(ms.size()) * 0.99))];
-        j["planning_ms_per_episode"] = planning / episodes;  // planners that plan ahead (oracle, dijkstra)
+        j["decisions"] = d.ms.size();
+        j["median_ms"] = d.quantile(0.5);
+        j["p99_ms"] = d.quantile(0.99);
+        j["planning_ms_per_episode"] = d.planningMsPerEpisode;  // planners that plan ahead (oracle, dijkstra)
         if (auto bar = bars.find(planner); bar != bars.end()) {
             j["requirement_median_ms"] = bar->second;
             j["ratio_to_requirement"] = j["median_ms"].get<double>() / bar->second;

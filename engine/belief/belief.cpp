@@ -387,12 +387,21 @@ void Belief::merge(const BeliefModel& m, const Belief& other, const std::vector<
 }
 
 int beliefPeak(const BeliefModel& m, const std::vector<float>& map, const Vec2& from, double discount) {
+    const auto scoreOf = [&](int c) { return double(map[size_t(c)]) / (1.0 + discount * (m.center(c) - from).norm()); };
+    // The first cell of the highest score. A score is at most its cell's mass (the discount only
+    // divides it), so the heaviest cell's score bounds the search from the start: a cell with
+    // less mass cannot beat it, and its distance is not needed.
     int best = -1;
     double bestScore = -1;
+    if (discount >= 0) {
+        const auto heaviest = std::max_element(map.begin(), map.end());
+        if (heaviest == map.end() || *heaviest <= 0) return -1;
+        best = int(heaviest - map.begin()), bestScore = scoreOf(best);
+    }
     for (int c = 0; c < int(map.size()); ++c) {
-        if (map[size_t(c)] <= 0) continue;
-        const double score = double(map[size_t(c)]) / (1.0 + discount * (m.center(c) - from).norm());
-        if (score > bestScore) bestScore = score, best = c;
+        if (map[size_t(c)] <= 0 || double(map[size_t(c)]) < bestScore) continue;
+        const double score = scoreOf(c);
+        if (score > bestScore || (score == bestScore && c < best)) bestScore = score, best = c;
     }
     return best;
 }

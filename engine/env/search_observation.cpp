@@ -145,13 +145,15 @@ void SearchObservation::coarse(float* out, int cells, bool logScale) {
     const BeliefModel* m = k_.mission().belief();
     if (!m || mass_ <= 0) return;
     const Scenario& s = k_.scenario();
-    for (size_t idx = 0; idx < belief_.size(); ++idx) {
-        if (belief_[idx] <= 0) continue;
-        const Vec2 p = m->center(int(idx));
-        const int i = std::clamp(int(p.x() / s.world.width * cells), 0, cells - 1);
-        const int j = std::clamp(int(p.y() / s.world.height * cells), 0, cells - 1);
-        out[j * cells + i] += float(belief_[idx] / mass_);
-    }
+    // The coarse cell of each belief column and row (the centre's, as BeliefModel::center puts
+    // it), found once per column and row rather than per belief cell.
+    const auto index = [&](int k, double side) { return std::clamp(int((k + 0.5) * m->cell() / side * cells), 0, cells - 1); };
+    colOf_.resize(size_t(m->nx()));
+    rowOf_.resize(size_t(m->ny()));
+    for (int c = 0; c < m->nx(); ++c) colOf_[size_t(c)] = index(c, s.world.width);
+    for (int r = 0; r < m->ny(); ++r) rowOf_[size_t(r)] = index(r, s.world.height);
+    forEachBeliefCell(m->nx(),
+                      [&](size_t idx, int col, int row) { out[rowOf_[size_t(row)] * cells + colOf_[size_t(col)]] += float(belief_[idx] / mass_); });
     for (int k = 0; k < cells * cells; ++k) out[k] = logScale ? logShare(out[k]) : std::min(1.0f, 8.0f * out[k]);
 }
 
@@ -281,17 +283,29 @@ void SearchObservation::scaleMaps(float* out) {
         inMap_[sc] = 0;
     }
     if (m && mass_ > 0) {
-        for (size_t idx = 0; idx < belief_.size(); ++idx) {
-            if (belief_[idx] <= 0) continue;
-            const Vec2 p = m->center(int(idx)) - u;
+        // The map cell of each belief column and row at each scale (-1 outside the map): the
+        // cell of a belief cell's centre relative to the UAV, the same arithmetic as
+        // BeliefModel::center's, found once per column and row rather than per belief cell.
+        const auto index = [&](int k, double from, double cell) {
+            const int i = int(std::floor(((k + 0.5) * m->cell() - from) / cell + half));
+            return i < 0 || i >= F::kCells ? -1 : i;
+        };
+        const size_t nx = size_t(m->nx()), ny = size_t(m->ny());
+        colOf_.resize(F::kScales * nx);
+        rowOf_.resize(F::kScales * ny);
+        for (int sc = 0; sc < F::kScales; ++sc) {
+            for (size_t c = 0; c < nx; ++c) colOf_[sc * nx + c] = index(int(c), u.x(), cells[sc]);
+            for (size_t r = 0; r < ny; ++r) rowOf_[sc * ny + r] = index(int(r), u.y(), cells[sc]);
+        }
+        forEachBeliefCell(m->nx(), [&](size_t idx, int col, int row) {
             const double share = belief_[idx] / mass_;
             for (int sc = 0; sc < F::kScales; ++sc) {
-                const int i = int(std::floor(p.x() / cells[sc] + half)), j = int(std::floor(p.y() / cells[sc] + half));
-                if (i < 0 || j < 0 || i >= F::kCells || j >= F::kCells) continue;
+                const int i = colOf_[sc * nx + size_t(col)], j = rowOf_[sc * ny + size_t(row)];
+                if (i < 0 || j < 0) continue;
                 out[2 * sc * plane + j * F::kCells + i] += float(share);
                 inMap_[sc] += share;
             }
-        }
+        });
         for (int sc = 0; sc < F::kScales; ++sc)
             for (int k = 0; k < plane; ++k) out[2 * sc * plane + k] = logShare(out[2 * sc * plane + k]);
     }

@@ -108,6 +108,14 @@ private:
     float* endurance(float* o);
     void buildBlockedRaster();
     double blockedShare(double x0, double y0, double x1, double y1) const;
+    // f(idx, column, row) for every belief cell with mass, in the belief's order.
+    template <class Fn> void forEachBeliefCell(int nx, Fn&& f) const {
+        int col = 0, row = 0;
+        for (size_t idx = 0; idx < belief_.size(); ++idx) {
+            if (belief_[idx] > 0) f(idx, col, row);
+            if (++col == nx) col = 0, ++row;
+        }
+    }
 
     UavKnowledge k_;
     int version_;
@@ -119,6 +127,8 @@ private:
     double rasterCell_ = 0;
     int nx_ = 0, ny_ = 0;
     double inMap_[ScaleFreeObservationLayout::kScales] = {};
+    // The map cell of each belief column and row (per scale in version 3), rebuilt every build.
+    std::vector<int> colOf_, rowOf_;
 };
 
 }  // namespace seeker

@@ -221,6 +221,31 @@ EvalResult evaluate(Environment& env, TeamPolicy& team, const EvalConfig& cfg, c
         team.name(), [&](uint64_t seed, EpisodeTrace* trace) { return runTeamEpisode(env, team, seed, trace); }, cfg, cancel, progress);
 }
 
+double DecisionTimes::quantile(double q) const {
+    return ms.empty() ? 0.0 : ms[std::min(ms.size() - 1, size_t(double(ms.size()) * std::clamp(q, 0.0, 1.0)))];
+}
+
+DecisionTimes timeDecisions(Environment& env, Policy& policy, int episodes, uint64_t firstSeed) {
+    using clock = std::chrono::steady_clock;
+    DecisionTimes out;
+    double planning = 0;
+    for (int k = 0; k < episodes; ++k) {
+        const uint64_t seed = firstSeed + uint64_t(k);
+        env.reset(seed);
+        policy.beginEpisode(seed);
+        while (!env.done()) {
+            const auto t0 = clock::now();
+            const Action a = policy.act(env.observation());
+            out.ms.push_back(std::chrono::duration<double, std::milli>(clock::now() - t0).count());
+            env.step(a);
+        }
+        planning += policy.planningSeconds() * 1e3;
+    }
+    std::sort(out.ms.begin(), out.ms.end());
+    out.planningMsPerEpisode = episodes > 0 ? planning / episodes : 0.0;
+    return out;
+}
+
 const std::vector<std::string>& plannerNames() {
     static const std::vector<std::string> names{"oracle",           "dijkstra",      "dijkstra-exact",   "lawnmower",
                                                 "expanding-square", "belief-greedy", "belief-lookahead", "random"};

@@ -139,6 +139,16 @@ EvalResult evaluate(Environment& env, Policy& policy, const EvalConfig& cfg, con
 // The same for a team's planner on a team mission (runTeamEpisode per seed).
 EvalResult evaluate(Environment& env, TeamPolicy& team, const EvalConfig& cfg, const CancelPredicate& cancel = {}, const EvalProgress& progress = {});
 
+// Every decision's wall time (act() alone, in ms, sorted) over episodes seeded firstSeed..
+// firstSeed + episodes - 1, and the planning time per episode (planners that plan ahead): what
+// the benchmarks (bench/) report of a planner's speed.
+struct DecisionTimes {
+    std::vector<double> ms;
+    double planningMsPerEpisode = 0;
+    double quantile(double q) const;  // 0 when there was no decision
+};
+DecisionTimes timeDecisions(Environment& env, Policy& policy, int episodes, uint64_t firstSeed = 1);
+
 // The planners available by name (plannerNames()); nullptr for an unknown name.
 std::unique_ptr<Policy> makePlanner(const std::string& name, const Environment& env);
 // Every name makePlanner knows, and the same as one line for messages ("oracle, dijkstra, ...").
