@@ -172,7 +172,7 @@ int ddpgBench(double seconds) {
 }
 
 // Median and p99 decision time of belief-lookahead and the two learned planners on one map,
-// episodes seeded 1..N, and the generalist's median over belief-lookahead's.
+// episodes seeded 1..N, and the generalist's median (and mean) over belief-lookahead's.
 bool decideOn(const std::string& name, int episodes, nlohmann::ordered_json& out) {
     auto r = loadScenarioFile(std::string(SEEKER_SCENARIO_DIR) + "/" + name);
     if (!r.ok()) {
@@ -182,7 +182,7 @@ bool decideOn(const std::string& name, int episodes, nlohmann::ordered_json& out
     Environment env(*r.value);
     out["scenario"] = name;
     out["episodes"] = episodes;
-    std::map<std::string, double> median;
+    std::map<std::string, double> median, mean;
     for (const char* planner : {"belief-lookahead", "generalist", "generalist-lookahead"}) {
         Status error;
         auto p = makeAnyPlanner(planner, env, error);
@@ -191,10 +191,17 @@ bool decideOn(const std::string& name, int episodes, nlohmann::ordered_json& out
             return false;
         }
         const DecisionTimes d = timeDecisions(env, *p, episodes);
-        median[planner] = d.quantile(0.5);
-        out["planners"].push_back({{"planner", planner}, {"decisions", d.ms.size()}, {"median_ms", d.quantile(0.5)}, {"p99_ms", d.quantile(0.99)}});
+        double sum = 0;
+        for (double v : d.ms) sum += v;
+        median[planner] = d.quantile(0.5), mean[planner] = d.ms.empty() ? 0.0 : sum / double(d.ms.size());
+        out["planners"].push_back({{"planner", planner},
+                                   {"decisions", d.ms.size()},
+                                   {"median_ms", d.quantile(0.5)},
+                                   {"mean_ms", mean[planner]},
+                                   {"p99_ms", d.quantile(0.99)}});
     }
     out["generalist_over_lookahead"] = median["generalist"] / std::max(1e-9, median["belief-lookahead"]);
+    out["generalist_over_lookahead_mean"] = mean["generalist"] / std::max(1e-9, mean["belief-lookahead"]);
     out["requirement_generalist_over_lookahead"] = 0.1;
     return true;
 }

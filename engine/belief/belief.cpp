@@ -399,7 +399,14 @@ int beliefPeak(const BeliefModel& m, const std::vector<float>& map, const Vec2& 
         best = int(heaviest - map.begin()), bestScore = scoreOf(best);
     }
     for (int c = 0; c < int(map.size()); ++c) {
-        if (map[size_t(c)] <= 0 || double(map[size_t(c)]) < bestScore) continue;
+        const double mass = map[size_t(c)];
+        if (mass <= 0 || mass < bestScore) continue;
+        // Nor can a cell whose mass over 1 + discount x its larger coordinate offset (at most
+        // its distance) is clearly below the best: the square root is needed only near it.
+        if (discount >= 0) {
+            const Vec2 d = m.center(c) - from;
+            if (mass < bestScore * (1.0 + discount * std::max(std::abs(d.x()), std::abs(d.y()))) * (1.0 - 1e-9)) continue;
+        }
         const double score = scoreOf(c);
         if (score > bestScore || (score == bestScore && c < best)) bestScore = score, best = c;
     }
