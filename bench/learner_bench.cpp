@@ -191,9 +191,7 @@ bool decideOn(const std::string& name, int episodes, nlohmann::ordered_json& out
             return false;
         }
         const DecisionTimes d = timeDecisions(env, *p, episodes);
-        double sum = 0;
-        for (double v : d.ms) sum += v;
-        median[planner] = d.quantile(0.5), mean[planner] = d.ms.empty() ? 0.0 : sum / double(d.ms.size());
+        median[planner] = d.quantile(0.5), mean[planner] = d.mean();
         out["planners"].push_back({{"planner", planner},
                                    {"decisions", d.ms.size()},
                                    {"median_ms", d.quantile(0.5)},

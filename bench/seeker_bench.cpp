@@ -208,6 +208,7 @@ nlohmann::ordered_json benchPlannersOn(const std::string& name, int episodes, co
         j["planner"] = planner;
         j["decisions"] = d.ms.size();
         j["median_ms"] = d.quantile(0.5);
+        j["mean_ms"] = d.mean();
         j["p99_ms"] = d.quantile(0.99);
         j["planning_ms_per_episode"] = d.planningMsPerEpisode;  // planners that plan ahead (oracle, dijkstra)
         if (auto bar = bars.find(planner); bar != bars.end()) {

@@ -10,6 +10,8 @@ add_test(NAME engine.layers COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/t
 # Every C++ file in the style of .clang-format (docs/style.md).
 add_test(NAME style.clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_format.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME tools.check_layers COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_check_layers.py)
+# The result tables' pooling (tools/field_results.py), shared by planner_choice.py and learned_proof.py.
+add_test(NAME tools.result_tables COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_result_tables.py)
 
 add_executable(seeker_engine_tests
     engine/test_util.cpp

@@ -45,25 +45,66 @@ def table(t):
               f"{'-' if ratio is None else f'{ratio:.2f}'} | {r['discounted_score']:.3f} | {r['lost_percent']:.1f} | {q(0.25)} | {q(0.5)} |")
 
 
-def pooled(tables, label):
-    steps, found, n = {}, {}, {}
+class Pool:
+    """One planner's episodes gathered over benchmark rows: their count, how many found every
+    target, each one's steps (from the curve), and the sums of hits, decision ms and score."""
+
+    def __init__(self):
+        self.episodes, self.found, self.steps, self.hits, self.ms, self.score = 0, 0.0, [], 0.0, 0.0, 0.0
+
+    def add(self, row, T):
+        n = row["episodes"]
+        self.episodes += n
+        self.found += row["found_all_percent"] * n / 100.0
+        self.steps += steps_of(row, T)
+        self.hits += row.get("hits_per_episode", 0.0) * n
+        self.ms += row.get("decision_ms_per_step", 0.0) * n
+        self.score += row.get("discounted_score", 0.0) * n
+
+    def merge(self, other):
+        self.episodes += other.episodes
+        self.found += other.found
+        self.steps += other.steps
+        self.hits += other.hits
+        self.ms += other.ms
+        self.score += other.score
+
+    def found_all(self):
+        return 100.0 * self.found / self.episodes
+
+    def median_steps(self):
+        return median(self.steps)
+
+
+def pool_tables(tables):
+    """Planner -> Pool over every row of the tables (benchmark --json tables), in first-seen order."""
+    out = {}
     for t in tables:
         for r in t["rows"]:
-            p = r["planner"]
-            steps.setdefault(p, []).extend(steps_of(r, t["max_steps"]))
-            found[p] = found.get(p, 0.0) + r["found_all_percent"] * r["episodes"] / 100.0
-            n[p] = n.get(p, 0) + r["episodes"]
+            out.setdefault(r["planner"], Pool()).add(r, t["max_steps"])
+    return out
+
+
+def read_tables(path):
+    """The tables of one `seeker-cli benchmark --json` file (a list, or one table)."""
+    with open(path) as fh:
+        tables = json.load(fh)
+    return tables if isinstance(tables, list) else [tables]
+
+
+def pooled(tables, label):
+    pools = pool_tables(tables)
     print(f"\n**Pooled: {label}** ({len(tables)} scenarios)\n")
     print("| planner | episodes | found-all % | median steps |")
     print("|---|---|---|---|")
-    for p in steps:
-        print(f"| {p} | {n[p]} | {100.0 * found[p] / n[p]:.1f} | {median(steps[p]):.1f} |")
-    if "belief-lookahead" in steps:
-        best = min((median(steps[h]), h) for h in HEURISTICS if h in steps)
-        la = median(steps["belief-lookahead"])
+    for p, q in pools.items():
+        print(f"| {p} | {q.episodes} | {q.found_all():.1f} | {q.median_steps():.1f} |")
+    if "belief-lookahead" in pools:
+        best = min((pools[h].median_steps(), h) for h in HEURISTICS if h in pools)
+        la = pools["belief-lookahead"].median_steps()
         line = f"\nbelief-lookahead's pooled median {la:.1f} is {la / best[0]:.2f}x the best heuristic's ({best[1]}, {best[0]:.1f})"
-        if "oracle" in steps:
-            line += f" and {la / median(steps['oracle']):.2f}x the oracle's ({median(steps['oracle']):.1f})"
+        if "oracle" in pools:
+            line += f" and {la / pools['oracle'].median_steps():.2f}x the oracle's ({pools['oracle'].median_steps():.1f})"
         print(line + ".")
 
 
@@ -78,8 +119,7 @@ def main(argv):
             i += 1
     tables = []
     for f in files:
-        with open(f) as fh:
-            tables += json.load(fh)
+        tables += read_tables(f)
     for t in tables:
         table(t)
     if tables:

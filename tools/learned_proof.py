@@ -11,38 +11,32 @@ are about: found-all % over all episodes, the median of all episodes' steps, eac
 over belief-lookahead's, the share of episodes without a hit (at least 1 - hits / episodes: an
 episode with a hit has one or more) and the decision time over belief-lookahead's.
 """
-import json
 import sys
 
-from field_results import median, steps_of
+from field_results import Pool, pool_tables, read_tables
 
 REFERENCE = "belief-lookahead"
 
 
 def merged(files):
-    """Scenario -> planner -> {episodes, found, steps, hits, decision_ms x episodes}, in order."""
+    """Scenario -> {T, seed runs, planner -> Pool}, in order: a scenario's tables from several
+    files (seed ranges flown apart) pooled together."""
     out = {}
     for f in files:
-        with open(f) as fh:
-            tables = json.load(fh)
-        for t in tables if isinstance(tables, list) else [tables]:
+        for t in read_tables(f):
             s = out.setdefault(t["scenario"], {"T": t["max_steps"], "seeds": [], "rows": {}})
             s["seeds"].append((t["seed"], t["episodes"]))
-            for r in t["rows"]:
-                p = s["rows"].setdefault(r["planner"], {"episodes": 0, "found": 0.0, "steps": [], "hits": 0.0, "ms": 0.0})
-                n = r["episodes"]
-                p["episodes"] += n
-                p["found"] += r["found_all_percent"] * n / 100.0
-                p["steps"] += steps_of(r, t["max_steps"])
-                p["hits"] += r["hits_per_episode"] * n
-                p["ms"] += r["decision_ms_per_step"] * n
+            for p, q in pool_tables([t]).items():
+                s["rows"].setdefault(p, Pool()).merge(q)
     return out
 
 
 def seeds_of(s):
+    """"N seeds from S" when the runs' seed ranges follow on from each other, else "N seeds"."""
     runs = sorted(s["seeds"])
-    first, total = runs[0][0], sum(n for _, n in runs)
-    return f"{total} seeds from {first}" if len(runs) == 1 or all(runs[i][0] + runs[i][1] == runs[i + 1][0] for i in range(len(runs) - 1)) else f"{total} seeds"
+    total = sum(n for _, n in runs)
+    contiguous = all(seed + n == next_seed for (seed, n), (next_seed, _) in zip(runs, runs[1:]))
+    return f"{total} seeds from {runs[0][0]}" if contiguous else f"{total} seeds"
 
 
 def is_random(name):
@@ -59,30 +53,26 @@ def per_scenario(group):
     for name, s in group.items():
         cells = []
         for p in planners:
-            r = s["rows"].get(p)
-            cells.append("" if not r else "%.1f, %g, %.2f, %.2f ms" % (100.0 * r["found"] / r["episodes"], median(r["steps"]),
-                                                                       r["hits"] / r["episodes"], r["ms"] / r["episodes"]))
+            q = s["rows"].get(p)
+            cells.append("" if not q else "%.1f, %g, %.2f, %.2f ms" % (q.found_all(), q.median_steps(), q.hits / q.episodes, q.ms / q.episodes))
         print(f"| {name} ({seeds_of(s)}, T = {s['T']}) | " + " | ".join(cells) + " |")
 
 
 def pooled(group, label):
     tot = {}
     for s in group.values():
-        for p, r in s["rows"].items():
-            t = tot.setdefault(p, {"episodes": 0, "found": 0.0, "steps": [], "hits": 0.0, "ms": 0.0})
-            for k in ("episodes", "found", "hits", "ms"):
-                t[k] += r[k]
-            t["steps"] += r["steps"]
+        for p, q in s["rows"].items():
+            tot.setdefault(p, Pool()).merge(q)
     ref = tot.get(REFERENCE)
     print(f"\n**Pooled: {label}** ({len(group)} scenarios)\n")
     print("| planner | episodes | found-all % | median steps | / belief-lookahead's | no hit, at least | decision ms | / belief-lookahead's |")
     print("|---|---|---|---|---|---|---|---|")
     for p, t in tot.items():
-        m, ms = median(t["steps"]), t["ms"] / t["episodes"]
-        ratio = "%.2f" % (m / median(ref["steps"])) if ref else ""
-        dratio = "%.3f" % (ms / (ref["ms"] / ref["episodes"])) if ref else ""
-        print(f"| {p} | {t['episodes']} | {100.0 * t['found'] / t['episodes']:.1f} | {m:g} | {ratio} | "
-              f"{100.0 * max(0.0, 1.0 - t['hits'] / t['episodes']):.1f} % | {ms:.2f} | {dratio} |")
+        m, ms = t.median_steps(), t.ms / t.episodes
+        ratio = "%.2f" % (m / ref.median_steps()) if ref else ""
+        dratio = "%.3f" % (ms / (ref.ms / ref.episodes)) if ref else ""
+        print(f"| {p} | {t.episodes} | {t.found_all():.1f} | {m:g} | {ratio} | "
+              f"{100.0 * max(0.0, 1.0 - t.hits / t.episodes):.1f} % | {ms:.2f} | {dratio} |")
 
 
 def main(argv):

@@ -16,23 +16,13 @@ scale (engine/eval/planner_choice.h).
 import json
 import sys
 
-from field_results import median, steps_of
+from field_results import pool_tables, read_tables
 
 
 def pool(files):
-    steps, found, n, score = {}, {}, {}, {}
-    for f in files:
-        with open(f) as fh:
-            tables = json.load(fh)
-        for t in tables if isinstance(tables, list) else [tables]:
-            for r in t["rows"]:
-                p = r["planner"]
-                steps.setdefault(p, []).extend(steps_of(r, t["max_steps"]))
-                found[p] = found.get(p, 0.0) + r["found_all_percent"] * r["episodes"] / 100.0
-                n[p] = n.get(p, 0) + r["episodes"]
-                score[p] = score.get(p, 0.0) + r["discounted_score"] * r["episodes"]
-    return [{"planner": p, "episodes": n[p], "found_all": round(100.0 * found[p] / n[p], 1), "median_steps": median(steps[p]),
-             "score": round(score[p] / n[p], 3)} for p in steps]
+    pools = pool_tables([t for f in files for t in read_tables(f)])
+    return [{"planner": p, "episodes": q.episodes, "found_all": round(q.found_all(), 1), "median_steps": q.median_steps(),
+             "score": round(q.score / q.episodes, 3)} for p, q in pools.items()]
 
 
 def main(argv):

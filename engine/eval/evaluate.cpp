@@ -225,6 +225,12 @@ double DecisionTimes::quantile(double q) const {
     return ms.empty() ? 0.0 : ms[std::min(ms.size() - 1, size_t(double(ms.size()) * std::clamp(q, 0.0, 1.0)))];
 }
 
+double DecisionTimes::mean() const {
+    double sum = 0;
+    for (const double v : ms) sum += v;
+    return ms.empty() ? 0.0 : sum / double(ms.size());
+}
+
 DecisionTimes timeDecisions(Environment& env, Policy& policy, int episodes, uint64_t firstSeed) {
     using clock = std::chrono::steady_clock;
     DecisionTimes out;

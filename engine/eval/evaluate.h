@@ -146,6 +146,7 @@ struct DecisionTimes {
     std::vector<double> ms;
     double planningMsPerEpisode = 0;
     double quantile(double q) const;  // 0 when there was no decision
+    double mean() const;              // 0 when there was no decision
 };
 DecisionTimes timeDecisions(Environment& env, Policy& policy, int episodes, uint64_t firstSeed = 1);
 

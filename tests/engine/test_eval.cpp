@@ -113,6 +113,32 @@ TEST(Evaluate, CancelStopsBetweenEpisodes) {
     EXPECT_EQ(r.episodes.size(), 3u);
 }
 
+TEST(Evaluate, DecisionTimesSummarizeEveryDecision) {
+    DecisionTimes none;
+    EXPECT_EQ(none.quantile(0.5), 0.0);
+    EXPECT_EQ(none.mean(), 0.0);
+    DecisionTimes d;
+    d.ms = {1.0, 2.0, 3.0, 10.0};  // sorted, as timeDecisions leaves them
+    EXPECT_DOUBLE_EQ(d.mean(), 4.0);
+    EXPECT_DOUBLE_EQ(d.quantile(0.0), 1.0);
+    EXPECT_DOUBLE_EQ(d.quantile(0.5), 3.0);
+    EXPECT_DOUBLE_EQ(d.quantile(1.0), 10.0);
+    // One time per decision of every episode, as many as the episodes' steps.
+    Environment env(loadShipped("search2.json"));
+    auto p = makePlanner("belief-greedy", env);
+    EvalConfig cfg;
+    cfg.episodes = 3;
+    const EvalResult r = evaluate(env, *p, cfg);
+    double steps = 0;
+    for (const auto& e : r.episodes) steps += e.outcome.steps;
+    const DecisionTimes t = timeDecisions(env, *p, 3);
+    EXPECT_EQ(double(t.ms.size()), steps);
+    EXPECT_TRUE(std::is_sorted(t.ms.begin(), t.ms.end()));
+    EXPECT_GE(t.ms.front(), 0.0);
+    EXPECT_GE(t.mean(), t.ms.front());
+    EXPECT_LE(t.mean(), t.ms.back());
+}
+
 // A reader of the file alone (JSON and the model's formulas, no engine code) gets our numbers.
 TEST(Trajectories, RoundTripAndIndependentRecomputation) {
     const Scenario s = loadShipped("env3.json");
