@@ -890,12 +890,14 @@ private slots:
         w_->view()->setMeasuring(false);
         QCOMPARE(w_->view()->dragMode(), QGraphicsView::RubberBandDrag);
         const QString plan = tmp_.filePath("t.plan");
-        QVERIFY2(geo->exportFlight(plan, "expanding-square", 2, "plan", err), qPrintable(err));
+        QVERIFY2(geo->planFlight("expanding-square", 2, err), qPrintable(err));
+        QVERIFY2(geo->writeFlight(plan, "plan", FlightOptions{}, err), qPrintable(err));
         QVERIFY(QFile(plan).size() > 1000);
         // Without a geo-reference there is nothing to export, and the user is told how to add one.
         w_->document()->reset(Scenario{}, {});
-        QVERIFY(!geo->exportFlight(tmp_.filePath("n.plan"), "lawnmower", 1, "plan", err));
+        QVERIFY(!geo->planFlight("lawnmower", 1, err));
         QVERIFY(err.contains("Import GIS"));
+        QVERIFY(!geo->writeFlight(tmp_.filePath("n.plan"), "plan", FlightOptions{}, err));
         QVERIFY(!QFile::exists(tmp_.filePath("n.plan")));
     }
 
@@ -1098,6 +1100,16 @@ private slots:
         QTRY_VERIFY2(checks->text().contains("FAILED") && checks->text().contains("at waypoint 5 of"), qPrintable(checks->text()));
         doc->undoStack()->undo();
         QTRY_VERIFY2(!checks->text().contains("FAILED"), qPrintable(checks->text()));
+        // The throttle itself, its interval made long enough to watch: an edit within it of the
+        // last checks is not checked at once (a check on every edit would show it now), but when
+        // the interval ends.
+        panel->setChecksInterval(2000);
+        table->item(5, 2)->setData(Qt::EditRole, 300.0);
+        QVERIFY2(!checks->text().contains("FAILED"), qPrintable(checks->text()));
+        QTRY_VERIFY2_WITH_TIMEOUT(checks->text().contains("at waypoint 5 of"), qPrintable(checks->text()), 10000);
+        doc->undoStack()->undo();
+        QTRY_VERIFY2_WITH_TIMEOUT(!checks->text().contains("FAILED"), qPrintable(checks->text()), 10000);
+        panel->setChecksInterval(150);
         // The plan as edited: the moved waypoint where it was dragged, the altitude given.
         const QString plan = tmp_.filePath("edited.plan");
         QVERIFY2(w_->geo()->writeFlight(plan, "plan", panel->options(), err), qPrintable(err));

@@ -234,15 +234,15 @@ void FlightPanel::refresh() {
     }
     filling_ = false;
     if (!f || f->edits == 0)
-        updateChecks();  // a flight as planned is checked at once, its edits at most every kChecksMs
+        updateChecks();  // a flight as planned is checked at once, its edits at most every checksMs_
     else
         scheduleChecks();
     updateAvailability();
 }
 
 void FlightPanel::scheduleChecks() {
-    if (!checksClock_.isValid() || checksClock_.elapsed() >= kChecksMs) return updateChecks();
-    if (!checksTimer_.isActive()) checksTimer_.start(int(kChecksMs - checksClock_.elapsed()));
+    if (!checksClock_.isValid() || checksClock_.elapsed() >= checksMs_) return updateChecks();
+    if (!checksTimer_.isActive()) checksTimer_.start(int(checksMs_ - checksClock_.elapsed()));
 }
 
 void FlightPanel::updateChecks() {

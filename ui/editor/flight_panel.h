@@ -39,6 +39,8 @@ public:
     void insertAfterSelected();
     void deleteSelected();
     void discard();
+    // The checks' interval while a flight is edited (kChecksMs), longer in a test that watches it.
+    void setChecksInterval(int ms) { checksMs_ = ms; }
 
 signals:
     void status(const QString& text);
@@ -53,7 +55,7 @@ private:
     void recommend();  // the planner measured best for the mission's scale, selected
     void refresh();    // the table, the summary and the checks from the document's flight
     void updateChecks();
-    // The checks (a World built and the flight checked against it) at most every kChecksMs while
+    // The checks (a World built and the flight checked against it) at most every checksMs_ while
     // waypoints are dragged: at once when the last ran longer ago, else when the interval ends.
     void scheduleChecks();
     static constexpr int kChecksMs = 150;
@@ -73,6 +75,7 @@ private:
     QPushButton *insert_ = nullptr, *delete_ = nullptr, *discard_ = nullptr, *export_ = nullptr;
     QLabel* checks_ = nullptr;
     bool filling_ = false;
+    int checksMs_ = kChecksMs;
     QTimer checksTimer_;
     QElapsedTimer checksClock_;
     bool planning_ = false;  // a flight being flown in the background: Plan waits for it

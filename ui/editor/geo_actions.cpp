@@ -257,10 +257,6 @@ bool GeoActions::writeFlight(const QString& path, const QString& format, const F
     return true;
 }
 
-bool GeoActions::exportFlight(const QString& path, const QString& planner, quint64 seed, const QString& format, QString& error) {
-    return planFlight(planner, seed, error) && writeFlight(path, format, FlightOptions{}, error);
-}
-
 void GeoActions::exportDialog(const FlightOptions& options) {
     QString err = flightRefusal();
     if (err.isEmpty() && !doc_->flight())

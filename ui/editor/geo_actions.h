@@ -64,8 +64,6 @@ public:
     bool loadBackground(const QString& path, QString& error);
     void clearBackground();
     const QString& backgroundPath() const { return backgroundPath_; }
-    // planFlight, then writeFlight at the default cruise speed.
-    bool exportFlight(const QString& path, const QString& planner, quint64 seed, const QString& format, QString& error);
 
 signals:
     void status(const QString& text);
