@@ -4,7 +4,10 @@
 //   generalist: the generalist trains on random missions (its episodes flown again in the live
 //               view with the belief) while the comparison replays search3's episodes with the
 //               belief overlay at 25 steps/s, a new episode (its belief flown again) at each end.
-// Bars: p99 under 50 ms (map) and under 16 ms, one frame at 60 Hz (generalist).
+//   drag:       a waypoint of a 60-waypoint flight dragged over geo-tempelhof (the Flight panel's
+//               table, the map and the throttled pre-flight checks following every move): the
+//               time from one move to the next once its events are handled.
+// Bars: p99 under 50 ms (map) and under 16 ms, one frame at 60 Hz (generalist, drag).
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QTemporaryDir>
@@ -18,6 +21,7 @@
 
 #include "compare/compare_view.h"
 #include "core/install_paths.h"
+#include "editor/map_scene.h"
 #include "editor/scenario_document.h"
 #include "main_window.h"
 #include "replay/replay_pane.h"
@@ -114,6 +118,42 @@ bool generalistLoad(QApplication& app, const QString& dir, double seconds, nlohm
     return true;
 }
 
+// Each move of a waypoint's drag as the map scene makes it (the document's flight edited under one
+// merge id, its events handled), timed.
+bool dragLoad(const QString& dir, int moves, nlohmann::ordered_json& out) {
+    auto win = window(dir + "/drag.db", "geo-tempelhof.json");
+    if (!win) return false;
+    seeker::ui::ScenarioDocument* doc = win->document();
+    const seeker::Scenario& s = doc->scenario();
+    seeker::FlownEpisode f;
+    f.planner = "bench";
+    for (int k = 0; k < 60; ++k)  // a lawnmower's rows over the map
+        f.path.push_back(seeker::Vec2(s.world.width * (0.1 + 0.8 * (k % 10) / 9.0), s.world.height * (0.1 + 0.8 * (k / 10) / 5.0)));
+    doc->applyFlight("Plan", f);
+    QApplication::processEvents();
+    std::vector<double> ms;
+    QElapsedTimer t;
+    for (int k = 0; k < moves; ++k) {
+        t.start();
+        seeker::FlownEpisode g = *doc->flight();
+        g.path[5] += seeker::Vec2(0.05, 0.03);
+        doc->applyFlight("Move waypoint 5", g, 1);
+        QApplication::processEvents();
+        ms.push_back(double(t.nsecsElapsed()) / 1e6);
+    }
+    std::sort(ms.begin(), ms.end());
+    auto pct = [&](double q) { return ms[std::min(ms.size() - 1, size_t(q * double(ms.size())))]; };
+    out["scenario"] = "geo-tempelhof, 60 waypoints";
+    out["moves"] = moves;
+    out["move_ms_p50"] = pct(0.5);
+    out["move_ms_p99"] = pct(0.99);
+    out["move_ms_max"] = ms.back();
+    out["requirement_p99_ms"] = 16;
+    out["ratio_requirement_to_p99"] = 16 / std::max(pct(0.99), 0.01);
+    out["undo_commands"] = doc->undoStack()->count();  // the drag is one edit
+    return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -124,7 +164,7 @@ int main(int argc, char** argv) {
     QTemporaryDir tmp;
     nlohmann::ordered_json j;
     j["benchmark"] = "gui_latency";
-    nlohmann::ordered_json m, g;
+    nlohmann::ordered_json m, g, d;
     if (only.empty() || only == "map") {
         if (!mapLoad(app, tmp.path(), seconds, m)) return 1;
         j["map_training"] = m;
@@ -132,6 +172,10 @@ int main(int argc, char** argv) {
     if (only.empty() || only == "generalist") {
         if (!generalistLoad(app, tmp.path(), seconds, g)) return 1;
         j["generalist_training_and_belief_replay"] = g;
+    }
+    if (only.empty() || only == "drag") {
+        if (!dragLoad(tmp.path(), 300, d)) return 1;
+        j["waypoint_drag"] = d;
     }
     std::cout << j.dump(2) << "\n";
     return 0;

@@ -35,6 +35,7 @@
 #include "eval/compare.h"
 #include "report/report.h"
 #include "agent/session.h"
+#include <QHeaderView>
 #include <QTableWidget>
 #include "scenario_io/scenario_io.h"
 #include "store/store.h"
@@ -1054,6 +1055,13 @@ private slots:
         const FlownEpisode planned = *doc->flight();
         QVERIFY(planned.path.size() > 8);
         QCOMPARE(table->rowCount(), int(planned.path.size()));
+        // The narrow columns fit their contents once filled (sized once a refresh, not at each cell).
+        for (int c : {0, 2, 3}) {
+            QCOMPARE(table->horizontalHeader()->sectionResizeMode(c), QHeaderView::ResizeToContents);
+            int widest = 0;
+            for (int r = 0; r < table->rowCount(); ++r) widest = std::max(widest, table->fontMetrics().horizontalAdvance(table->item(r, c)->text()));
+            QVERIFY(table->horizontalHeader()->sectionSize(c) > widest);
+        }
         QVERIFY2(checks->text().contains("Pre-flight checks"), qPrintable(checks->text()));
         const int base = doc->undoStack()->index();
         // Zoomed in so that the waypoints are far apart on screen, as an operator would.

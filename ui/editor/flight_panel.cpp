@@ -89,7 +89,7 @@ void FlightPanel::buildResults(QVBoxLayout* top) {
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
     table_->horizontalHeader()->setSectionResizeMode(kPosition, QHeaderView::Stretch);
-    for (int c : {kWaypoint, kAltitude, kSpeed}) table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+    sizeColumnsToContents(true);
     table_->setWordWrap(false);  // one row a waypoint; the position in full in its tooltip
     table_->setTextElideMode(Qt::ElideMiddle);
     table_->setMinimumHeight(140);
@@ -198,9 +198,17 @@ void FlightPanel::deleteSelected() { scene_->deleteSelectedWaypoint(); }
 
 void FlightPanel::discard() { doc_->applyFlight("Discard the flight", std::nullopt); }
 
+void FlightPanel::sizeColumnsToContents(bool on) {
+    for (int c : {kWaypoint, kAltitude, kSpeed})
+        table_->horizontalHeader()->setSectionResizeMode(c, on ? QHeaderView::ResizeToContents : QHeaderView::Interactive);
+}
+
 void FlightPanel::refresh() {
     const auto& f = doc_->flight();
     filling_ = true;
+    // Columns sized to their contents while the cells are set would measure every row at each
+    // cell (a waypoint's drag refreshes at every mouse move): sized once, when they are all set.
+    sizeColumnsToContents(false);
     table_->horizontalHeaderItem(kPosition)->setText(doc_->scenario().geo ? "Lat, lon" : "x, y (units)");
     table_->setRowCount(f ? int(f->path.size()) : 0);
     if (f) {
@@ -232,6 +240,7 @@ void FlightPanel::refresh() {
                                                   .arg(f->edits == 1 ? QString("once") : QString("%1 times").arg(f->edits))
                                             : QString("; drag waypoints on the map, double-click a leg to insert one")));
     }
+    sizeColumnsToContents(true);
     filling_ = false;
     if (!f || f->edits == 0)
         updateChecks();  // a flight as planned is checked at once, its edits at most every checksMs_

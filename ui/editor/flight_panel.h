@@ -52,8 +52,9 @@ private:
     void connectButtons();
     void connectSelection();
     void connectDocument();
-    void recommend();  // the planner measured best for the mission's scale, selected
-    void refresh();    // the table, the summary and the checks from the document's flight
+    void recommend();                     // the planner measured best for the mission's scale, selected
+    void refresh();                       // the table, the summary and the checks from the document's flight
+    void sizeColumnsToContents(bool on);  // the narrow columns' width: their contents' (on), or kept
     void updateChecks();
     // The checks (a World built and the flight checked against it) at most every checksMs_ while
     // waypoints are dragged: at once when the last ran longer ago, else when the interval ends.

@@ -63,10 +63,11 @@ MapScene::MapScene(ScenarioDocument* doc, QObject* parent) : QGraphicsScene(pare
         setTrail({});
         setBackgroundImage({}, {});
     });
+    // The flight edited (a waypoint's drag: every mouse move): its own items drawn again, not the map.
     connect(doc_, &ScenarioDocument::flightChanged, this, [this] {
         const auto& f = doc_->flight();
         if (waypoint_ >= 0 && (!f || waypoint_ >= int(f->path.size()))) setSelectedWaypoint(-1);
-        rebuild();
+        redrawFlight();
     });
     connect(doc_, &ScenarioDocument::changed, this, [this] {
         // Drop selected indices that no longer exist (after undo of an addition, say).
@@ -147,6 +148,7 @@ bool MapScene::problemAt(const std::string& prefix) const {
 void MapScene::rebuild() {
     preview_ = nullptr;
     trailItem_ = nullptr;
+    flightItems_.clear();
     clear();
     const Scenario& s = doc_->scenario();
     setSceneRect(-0.1 * s.world.width, -0.1 * s.world.height, 1.2 * s.world.width, 1.2 * s.world.height);
@@ -172,7 +174,8 @@ void MapScene::addFlight() {
     for (size_t k = 1; k < f->path.size(); ++k) path.lineTo(qp(f->path[k]));
     QPen line(qcolor(palette::path), 2);
     line.setCosmetic(true);
-    addPath(path, line)->setZValue(10);
+    flightItems_.push_back(addPath(path, line));
+    flightItems_.back()->setZValue(10);
     // Waypoints as squares of a few pixels whatever the zoom; the selected one larger, filled.
     for (size_t k = 0; k < f->path.size(); ++k) {
         const bool sel = int(k) == waypoint_;
@@ -185,13 +188,23 @@ void MapScene::addFlight() {
         r->setPos(qp(f->path[k]));
         r->setZValue(sel ? 12 : 11);
         r->setToolTip(k == 0 ? QString("take-off") : QString("waypoint %1 of %2").arg(k).arg(f->path.size() - 1));
+        flightItems_.push_back(r);
     }
+}
+
+void MapScene::redrawFlight() {
+    for (QGraphicsItem* item : flightItems_) {
+        removeItem(item);
+        delete item;
+    }
+    flightItems_.clear();
+    addFlight();
 }
 
 void MapScene::setSelectedWaypoint(int k) {
     if (k == waypoint_) return;
     waypoint_ = k;
-    rebuild();
+    redrawFlight();
     emit waypointSelected(k);
 }
 

@@ -137,7 +137,8 @@ private:
     void addConfidenceMap();
     void addPolygonInProgress();
     void addHandles();
-    void addFlight();
+    void addFlight();                                  // the flight's line and waypoints, kept in flightItems_
+    void redrawFlight();                               // those alone drawn again (a waypoint dragged or picked), the rest kept
     std::vector<Vec2>* verticesOf(Scenario& s) const;  // the single selected polygon's, in s
     double pixels(double n) const;                     // n screen pixels in world units (the first view's scale)
     bool problemAt(const std::string& pathPrefix) const;
@@ -168,6 +169,7 @@ private:
     QImage background_;
     QTransform backgroundTransform_;
     class QGraphicsPathItem* trailItem_ = nullptr;
+    std::vector<QGraphicsItem*> flightItems_;
     void drawTrail();
 };
 
