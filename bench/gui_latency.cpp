@@ -5,8 +5,8 @@
 //               view with the belief) while the comparison replays search3's episodes with the
 //               belief overlay at 25 steps/s, a new episode (its belief flown again) at each end.
 //   drag:       a waypoint of a 60-waypoint flight dragged over geo-tempelhof (the Flight panel's
-//               table, the map and the throttled pre-flight checks following every move): the
-//               time from one move to the next once its events are handled.
+//               table, the map and the throttled pre-flight checks following every move): each
+//               move's time, its events handled.
 // Bars: p99 under 50 ms (map) and under 16 ms, one frame at 60 Hz (generalist, drag).
 #include <QApplication>
 #include <QElapsedTimer>
@@ -21,7 +21,6 @@
 
 #include "compare/compare_view.h"
 #include "core/install_paths.h"
-#include "editor/map_scene.h"
 #include "editor/scenario_document.h"
 #include "main_window.h"
 #include "replay/replay_pane.h"
@@ -31,9 +30,14 @@ namespace {
 
 using seeker::ui::MainWindow;
 
+// The q-quantile of sorted samples (0 without any).
+double quantile(const std::vector<double>& sorted, double q) {
+    return sorted.empty() ? 0.0 : sorted[std::min(sorted.size() - 1, size_t(q * double(sorted.size())))];
+}
+
 nlohmann::ordered_json summary(std::vector<double> s, double seconds, double bar) {
     std::sort(s.begin(), s.end());
-    auto pct = [&](double q) { return s.empty() ? 0.0 : s[std::min(s.size() - 1, size_t(q * double(s.size())))]; };
+    auto pct = [&](double q) { return quantile(s, q); };
     nlohmann::ordered_json j;
     j["seconds"] = seconds;
     j["timer_interval_ms"] = 10;
@@ -142,7 +146,7 @@ bool dragLoad(const QString& dir, int moves, nlohmann::ordered_json& out) {
         ms.push_back(double(t.nsecsElapsed()) / 1e6);
     }
     std::sort(ms.begin(), ms.end());
-    auto pct = [&](double q) { return ms[std::min(ms.size() - 1, size_t(q * double(ms.size())))]; };
+    auto pct = [&](double q) { return quantile(ms, q); };
     out["scenario"] = "geo-tempelhof, 60 waypoints";
     out["moves"] = moves;
     out["move_ms_p50"] = pct(0.5);

@@ -1117,7 +1117,7 @@ private slots:
         QTRY_VERIFY2_WITH_TIMEOUT(checks->text().contains("at waypoint 5 of"), qPrintable(checks->text()), 10000);
         doc->undoStack()->undo();
         QTRY_VERIFY2_WITH_TIMEOUT(!checks->text().contains("FAILED"), qPrintable(checks->text()), 10000);
-        panel->setChecksInterval(150);
+        panel->setChecksInterval(FlightPanel::kChecksMs);
         // The plan as edited: the moved waypoint where it was dragged, the altitude given.
         const QString plan = tmp_.filePath("edited.plan");
         QVERIFY2(w_->geo()->writeFlight(plan, "plan", panel->options(), err), qPrintable(err));

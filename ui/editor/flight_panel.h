@@ -40,6 +40,7 @@ public:
     void deleteSelected();
     void discard();
     // The checks' interval while a flight is edited (kChecksMs), longer in a test that watches it.
+    static constexpr int kChecksMs = 150;
     void setChecksInterval(int ms) { checksMs_ = ms; }
 
 signals:
@@ -59,7 +60,6 @@ private:
     // The checks (a World built and the flight checked against it) at most every checksMs_ while
     // waypoints are dragged: at once when the last ran longer ago, else when the interval ends.
     void scheduleChecks();
-    static constexpr int kChecksMs = 150;
     void updateAvailability();
     void cellEdited(int row, int column);
 
