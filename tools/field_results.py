@@ -10,6 +10,7 @@ belief-greedy. Each planner's steps per episode are read back from its found_all
 share of episodes with every target found by each step; T where not all were found).
 """
 import json
+import os
 import sys
 
 HEURISTICS = ("lawnmower", "expanding-square", "belief-greedy")
@@ -86,10 +87,21 @@ def pool_tables(tables):
 
 
 def read_tables(path):
-    """The tables of one `seeker-cli benchmark --json` file (a list, or one table)."""
-    with open(path) as fh:
-        tables = json.load(fh)
-    return tables if isinstance(tables, list) else [tables]
+    """The tables of one `seeker-cli benchmark --json` file (a list, or one table). A file that is
+    not one (empty: a run still writing it or stopped; damaged; another program's) ends the tool
+    with a sentence naming it, not a traceback."""
+    try:
+        with open(path) as fh:
+            tables = json.load(fh)
+    except OSError as e:
+        raise SystemExit(f"{path}: cannot be read: {e.strerror}")
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        why = "empty (a run still writing it, or stopped?)" if os.path.getsize(path) == 0 else f"not JSON ({e})"
+        raise SystemExit(f"{path}: not a benchmark table: {why}")
+    tables = tables if isinstance(tables, list) else [tables]
+    if not all(isinstance(t, dict) and isinstance(t.get("rows"), list) and "max_steps" in t for t in tables):
+        raise SystemExit(f"{path}: not a benchmark table: no rows and max_steps (seeker-cli benchmark --json writes them)")
+    return tables
 
 
 def pooled(tables, label):

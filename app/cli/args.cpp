@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
 namespace seeker::cli {
 
@@ -80,7 +81,9 @@ bool Args::integer(const std::string& name, long long& out, long long lo, long l
     char* end = nullptr;
     long long x = std::strtoll(v->c_str(), &end, 10);
     if (v->empty() || *end || errno == ERANGE || x < lo || x > hi) {
-        error = name + " must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got '" + *v + "'";
+        // Unbounded here (the settings' own check names the range): say only what was wrong.
+        const bool any = lo <= -std::numeric_limits<long long>::max() && hi == std::numeric_limits<long long>::max();
+        error = name + " must be an integer" + (any ? "" : " from " + std::to_string(lo) + " to " + std::to_string(hi)) + ", got '" + *v + "'";
         return false;
     }
     out = x;

@@ -27,11 +27,11 @@ const char* kHelp = R"(Usage: seeker-cli train-generalist -o POLICY [--steps N] 
                                  [--targets MIN,MAX] [--max-level L] [--family F] [--teacher P]
                                  [--observation 2|3] [--demonstrations SHARE]
                                  [--imitation W] [--rl W] [--updates-per-step U]
-                                 [--db PATH] [--no-store]
+                                 [--validation N] [--db PATH] [--no-store]
 
 Trains the generalist: one soft actor-critic policy on the search observation, on a stream of
 random missions (training seeds below 1 000 000, clutter levels 1 to L unlocked in turn, MIN to
-MAX targets), validated every 20 000 steps on 24 held-out missions of the same family (seeds
+MAX targets), validated every 20 000 steps on held-out missions of the same family (seeds
 from 1 500 000); POLICY is the best validated policy so far, written atomically. With
 --threads 2 (default) a collector thread steps the missions while the learner updates.
   --steps N        environment steps (default 400000)
@@ -52,6 +52,9 @@ from 1 500 000); POLICY is the best validated policy so far, written atomically.
                    critic; 1: SAC with the imitation term)
   --updates-per-step U
                    learner updates per environment step (default 1)
+  --validation N   held-out missions each validation flies, one episode each, the families
+                   in turn by fours when mixed (default 24; one mission moves found-all by
+                   100/N points); a resumed run keeps its count
   --checkpoint F   the training state (default $XDG_CACHE_HOME/seeker-train/POLICYNAME.gckpt, else
                    ~/.cache/seeker-train/POLICYNAME.gckpt), written at
                    each validation; --resume continues from it (same --seed)
@@ -76,6 +79,7 @@ std::string settingProblem(const Diagnostic& d) {
                                                                  {"targets", "--targets"},
                                                                  {"max_level", "--max-level"},
                                                                  {"updates_per_step", "--updates-per-step"},
+                                                                 {"eval_missions", "--validation"},
                                                                  {"demonstrations.share", "--demonstrations"},
                                                                  {"demonstrations.bc_weight", "--imitation"},
                                                                  {"demonstrations.rl_weight", "--rl"}};
@@ -133,6 +137,7 @@ int cmdTrainGeneralist(const Argv& a) {
                                  {"--imitation", "", true},
                                  {"--rl", "", true},
                                  {"--updates-per-step", "", true},
+                                 {"--validation", "", true},
                                  {"--db", "", true},
                                  {"--no-store", "", false}},
                                 args))
@@ -140,12 +145,13 @@ int cmdTrainGeneralist(const Argv& a) {
     if (!args.positional().empty()) return usageError("train-generalist", "unexpected argument '" + args.positional()[0] + "'");
     if (!args.has("--output")) return usageError("train-generalist", "-o POLICY is required");
     GeneralistConfig cfg;
-    long long steps = cfg.steps, threads = cfg.threads, level = cfg.maxLevel;
+    long long steps = cfg.steps, threads = cfg.threads, level = cfg.maxLevel, validation = cfg.evalMissions;
     unsigned long long seed = cfg.seed;
     // Types here; ranges and rules are the settings' own (validateGeneralistConfig), named by flag.
     const long long wide = std::numeric_limits<long long>::max();
     if (!args.integer("--steps", steps, 0, wide, err) || !args.number("--hours", cfg.maxHours, err) || !args.unsignedInt("--seed", seed, err) ||
-        !args.integer("--threads", threads, -wide, wide, err) || !args.integer("--max-level", level, -wide, wide, err))
+        !args.integer("--threads", threads, -wide, wide, err) || !args.integer("--max-level", level, -wide, wide, err) ||
+        !args.integer("--validation", validation, -wide, wide, err))
         return usageError("train-generalist", err);
     if (!parseChoices(args, cfg, err)) return usageError("train-generalist", err);
     if (auto t = args.value("--targets"); t && !parseRange(*t, cfg.minTargets, cfg.maxTargets))
@@ -153,12 +159,14 @@ int cmdTrainGeneralist(const Argv& a) {
     if (!args.number("--demonstrations", cfg.demoShare, err) || !args.number("--imitation", cfg.bcWeight, err) ||
         !args.number("--rl", cfg.rlWeight, err) || !args.number("--updates-per-step", cfg.updatesPerStep, err))
         return usageError("train-generalist", err);
-    if (steps > std::numeric_limits<int64_t>::max() || threads < INT_MIN || threads > INT_MAX || level < INT_MIN || level > INT_MAX)
-        return usageError("train-generalist", "--steps, --threads and --max-level must be integers in range");
+    if (steps > std::numeric_limits<int64_t>::max() || threads < INT_MIN || threads > INT_MAX || level < INT_MIN || level > INT_MAX ||
+        validation < INT_MIN || validation > INT_MAX)
+        return usageError("train-generalist", "--steps, --threads, --max-level and --validation must be integers in range");
     cfg.steps = steps;
     cfg.seed = seed;
     cfg.threads = int(threads);
     cfg.maxLevel = int(level);
+    cfg.evalMissions = int(validation);
     cfg.demoFinal = cfg.demoShare / 5;
     if (cfg.rlWeight > 0) cfg.demoBatch = cfg.batch / 2;  // beside SAC's batch, half as many labels
     if (const auto problems = validateGeneralistConfig(cfg); !problems.empty())

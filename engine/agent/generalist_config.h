@@ -83,7 +83,7 @@ struct GeneralistConfig {
     int warmup = 5000;            // uniform random actions first
     double updatesPerStep = 1.0;  // learner updates per environment step (both modes)
     int64_t evalEvery = 20000;    // environment steps between evaluations
-    int evalMissions = 24;
+    int evalMissions = 24;        // validation missions (seeds 1 500 000 + k; the final test uses 1 000 000 + k)
     // Demonstrations (DAgger): the teacher (a planner) labels every state the collector meets
     // with its own action, kept in a demonstration buffer; it also flies a share of the episodes
     // (all of them during the warm-up), from demoShare at the start down to demoFinal by demoUntil
@@ -94,7 +94,7 @@ struct GeneralistConfig {
     // The default is imitation alone (docs/agent.md, "The generalist": measured against SAC with
     // and without the imitation term).
     double bcWeight = 1.0, rlWeight = 0.0;
-    int demoBatch = 128;  // validation missions (seeds 1 500 000 + k; the final test uses 1 000 000 + k)
+    int demoBatch = 128;  // labelled states per update
     int64_t checkpointEvery = 20000;
     int episodesPerMission = 4;
     int minTargets = 1, maxTargets = 5;

@@ -340,6 +340,11 @@ Status GeneralistTrainer::resume() {
         return Status::failure("the checkpoint trained on " + family(h.config) + "; this run asks for " + family(cfg_) +
                                    ": give the same missions to resume, or train anew",
                                ErrorKind::BadInput);
+    // The best validation so far is a found-all over these missions: another count would not compare.
+    if (h.config.evalMissions != cfg_.evalMissions)
+        return Status::failure("the checkpoint validated on " + std::to_string(h.config.evalMissions) + " missions; this run asks for " +
+                                   std::to_string(cfg_.evalMissions) + ": give the same --validation to resume",
+                               ErrorKind::BadInput);
     std::string why;
     if (!agent_->readBlobs(f->blobs(), h.updates, h.adamSteps, why))
         return Status::failure("the checkpoint cannot be read: " + why, ErrorKind::Damaged);

@@ -213,6 +213,12 @@ TEST(Generalist, AShortTrainingWritesAPolicyThatFliesAnyMapAndResumes) {
     const TrainOutcome otherFamily = trainGeneralist(others, out, ckpt, true, "test", {}, {});
     EXPECT_EQ(otherFamily.status, TrainStatus::Failed);
     EXPECT_NE(otherFamily.message.find("give the same missions to resume"), std::string::npos) << otherFamily.message;
+    // So is another validation count: its best found-all would not compare with the new one's.
+    GeneralistConfig otherValidation = tinyFamily(3500);
+    otherValidation.evalMissions += 4;
+    const TrainOutcome otherCount = trainGeneralist(otherValidation, out, ckpt, true, "test", {}, {});
+    EXPECT_EQ(otherCount.status, TrainStatus::Failed);
+    EXPECT_NE(otherCount.message.find("give the same --validation to resume"), std::string::npos) << otherCount.message;
     // Expert iteration continues it: the look-ahead search guided by the policy itself teaches.
     GeneralistConfig guided = tinyFamily(4000);
     guided.teacher = GeneralistTeacher::GuidedLookahead;

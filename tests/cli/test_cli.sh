@@ -257,6 +257,10 @@ if grep -E '^  random' "$tmp/out" | grep -qE '[0-9][0-9]*\.[0-9]+[0-9]+\.[0-9]';
 # An output that cannot be written is named, and refused before the trainer is set up.
 check "train-generalist to a device" 1 "$cli" train-generalist -o /dev/full --steps 1000 --no-store
 contains "train-generalist names the device" "$tmp/err" "/dev/full: is a device"
+check "train-generalist with no validation missions" 2 "$cli" train-generalist -o "$tmp/v.policy" --validation 0 --no-store
+contains "train-generalist names --validation's range" "$tmp/err" "--validation must be an integer from 1 to 100000, found 0"
+check "train-generalist with a word for a count" 2 "$cli" train-generalist -o "$tmp/v.policy" --threads x --no-store
+contains "train-generalist says what a count must be" "$tmp/err" "--threads must be an integer, got 'x'"
 # A run id past 2^63 - 1 is not taken as the largest id.
 check "report of a too large id" 2 "$cli" report 18446744073709551616 -o "$tmp/never.pdf"
 contains "report names the id it refuses" "$tmp/err" "RUN must be a run id (1 to 9223372036854775807), got '18446744073709551616'"

@@ -77,6 +77,22 @@ class Pooling(unittest.TestCase):
         self.assertEqual(scales["field"], [{"planner": "a", "episodes": 3, "found_all": 66.7, "median_steps": 4, "score": 0.2},
                                            {"planner": "b", "episodes": 3, "found_all": 100.0, "median_steps": 3, "score": 0.8}])
 
+    def test_a_file_that_is_no_table_is_named(self):
+        with tempfile.TemporaryDirectory() as d:
+            cases = {"empty.json": ("", "empty"), "half.json": ('[{"rows": [', "not JSON"),
+                     "other.json": ('{"format": "seeker-planner-choice"}', "no rows and max_steps")}
+            for name, (text, why) in cases.items():
+                path = os.path.join(d, name)
+                with open(path, "w") as f:
+                    f.write(text)
+                with self.assertRaises(SystemExit) as e:
+                    field_results.read_tables(path)
+                self.assertIn(path, str(e.exception.code))
+                self.assertIn(why, str(e.exception.code))
+            with self.assertRaises(SystemExit) as e:
+                field_results.read_tables(os.path.join(d, "missing.json"))
+            self.assertIn("cannot be read", str(e.exception.code))
+
 
 if __name__ == "__main__":
     unittest.main()
