@@ -79,6 +79,7 @@ add_executable(seeker_agent_tests
     engine/test_util.cpp
     agent/test_agent.cpp
     agent/test_generalist.cpp
+    agent/test_sac.cpp
     fuzz/fuzz_targets.cpp
     fuzz/fuzz_target_checkpoint.cpp
     fuzz/fuzz_target_sweep.cpp

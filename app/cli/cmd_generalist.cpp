@@ -26,8 +26,9 @@ const char* kHelp = R"(Usage: seeker-cli train-generalist -o POLICY [--steps N] 
                                  [--threads 1|2] [--checkpoint FILE] [--resume]
                                  [--targets MIN,MAX] [--max-level L] [--family F] [--teacher P]
                                  [--observation 2|3] [--demonstrations SHARE]
-                                 [--imitation W] [--rl W] [--updates-per-step U]
-                                 [--validation N] [--db PATH] [--no-store]
+                                 [--imitation W] [--rl W] [--critic-warmup N]
+                                 [--updates-per-step U] [--validation N] [--db PATH]
+                                 [--no-store]
 
 Trains the generalist: one soft actor-critic policy on the search observation, on a stream of
 random missions (training seeds below 1 000 000, clutter levels 1 to L unlocked in turn, MIN to
@@ -50,6 +51,10 @@ from 1 500 000); POLICY is the best validated policy so far, written atomically.
   --imitation W    weight of imitating the labels in the actor's loss (default 1)
   --rl W           weight of SAC's own objective beside it (default 0: imitation alone, no
                    critic; 1: SAC with the imitation term)
+  --critic-warmup N
+                   with --rl above 0: for N updates after the start or a resume the critics
+                   learn while the actor only imitates and the temperature rests (default 0),
+                   so a resumed imitation is not pulled by critics that have not learnt yet
   --updates-per-step U
                    learner updates per environment step (default 1)
   --validation N   held-out missions each validation flies, one episode each, the families
@@ -82,7 +87,8 @@ std::string settingProblem(const Diagnostic& d) {
                                                                  {"eval_missions", "--validation"},
                                                                  {"demonstrations.share", "--demonstrations"},
                                                                  {"demonstrations.bc_weight", "--imitation"},
-                                                                 {"demonstrations.rl_weight", "--rl"}};
+                                                                 {"demonstrations.rl_weight", "--rl"},
+                                                                 {"demonstrations.critic_warmup", "--critic-warmup"}};
     const char* flag = nullptr;
     for (const auto& [p, f] : kFlags)
         if (d.path == p) flag = f;
@@ -121,37 +127,23 @@ int cmdTrainGeneralist(const Argv& a) {
     Args args;
     std::string err;
     if (auto done = openCommand(a, "train-generalist", kHelp,
-                                {{"--output", "-o", true},
-                                 {"--steps", "", true},
-                                 {"--hours", "", true},
-                                 {"--seed", "", true},
-                                 {"--threads", "", true},
-                                 {"--checkpoint", "", true},
-                                 {"--resume", "", false},
-                                 {"--targets", "", true},
-                                 {"--max-level", "", true},
-                                 {"--family", "", true},
-                                 {"--teacher", "", true},
-                                 {"--observation", "", true},
-                                 {"--demonstrations", "", true},
-                                 {"--imitation", "", true},
-                                 {"--rl", "", true},
-                                 {"--updates-per-step", "", true},
-                                 {"--validation", "", true},
-                                 {"--db", "", true},
-                                 {"--no-store", "", false}},
+                                {{"--output", "-o", true},         {"--steps", "", true},      {"--hours", "", true},   {"--seed", "", true},
+                                 {"--threads", "", true},          {"--checkpoint", "", true}, {"--resume", "", false}, {"--targets", "", true},
+                                 {"--max-level", "", true},        {"--family", "", true},     {"--teacher", "", true}, {"--observation", "", true},
+                                 {"--demonstrations", "", true},   {"--imitation", "", true},  {"--rl", "", true},      {"--critic-warmup", "", true},
+                                 {"--updates-per-step", "", true}, {"--validation", "", true}, {"--db", "", true},      {"--no-store", "", false}},
                                 args))
         return *done;
     if (!args.positional().empty()) return usageError("train-generalist", "unexpected argument '" + args.positional()[0] + "'");
     if (!args.has("--output")) return usageError("train-generalist", "-o POLICY is required");
     GeneralistConfig cfg;
-    long long steps = cfg.steps, threads = cfg.threads, level = cfg.maxLevel, validation = cfg.evalMissions;
+    long long steps = cfg.steps, threads = cfg.threads, level = cfg.maxLevel, validation = cfg.evalMissions, warmup = cfg.criticWarmup;
     unsigned long long seed = cfg.seed;
     // Types here; ranges and rules are the settings' own (validateGeneralistConfig), named by flag.
     const long long wide = std::numeric_limits<long long>::max();
     if (!args.integer("--steps", steps, 0, wide, err) || !args.number("--hours", cfg.maxHours, err) || !args.unsignedInt("--seed", seed, err) ||
         !args.integer("--threads", threads, -wide, wide, err) || !args.integer("--max-level", level, -wide, wide, err) ||
-        !args.integer("--validation", validation, -wide, wide, err))
+        !args.integer("--validation", validation, -wide, wide, err) || !args.integer("--critic-warmup", warmup, -wide, wide, err))
         return usageError("train-generalist", err);
     if (!parseChoices(args, cfg, err)) return usageError("train-generalist", err);
     if (auto t = args.value("--targets"); t && !parseRange(*t, cfg.minTargets, cfg.maxTargets))
@@ -167,6 +159,7 @@ int cmdTrainGeneralist(const Argv& a) {
     cfg.threads = int(threads);
     cfg.maxLevel = int(level);
     cfg.evalMissions = int(validation);
+    cfg.criticWarmup = warmup;
     cfg.demoFinal = cfg.demoShare / 5;
     if (cfg.rlWeight > 0) cfg.demoBatch = cfg.batch / 2;  // beside SAC's batch, half as many labels
     if (const auto problems = validateGeneralistConfig(cfg); !problems.empty())

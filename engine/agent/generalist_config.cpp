@@ -15,6 +15,12 @@ std::vector<Diagnostic> validateGeneralistConfig(const GeneralistConfig& c) {
         d.message = "must be above 0 when demonstrations.rl_weight is 0 (the actor learns by imitation only)";
         errs.push_back(std::move(d));
     }
+    if (c.rlWeight == 0 && c.criticWarmup > 0) {
+        Diagnostic d;
+        d.path = "demonstrations.critic_warmup";
+        d.message = "must be 0 when demonstrations.rl_weight is 0 (no critic learns)";
+        errs.push_back(std::move(d));
+    }
     return errs;
 }
 

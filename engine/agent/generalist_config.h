@@ -94,6 +94,10 @@ struct GeneralistConfig {
     // The default is imitation alone (docs/agent.md, "The generalist": measured against SAC with
     // and without the imitation term).
     double bcWeight = 1.0, rlWeight = 0.0;
+    // With rlWeight above 0: for this many updates after the start or a resume the critics learn
+    // SAC's objective while the actor still imitates alone and the temperature rests, so a resumed
+    // imitation's actor is not pulled by critics that have not yet learnt (docs/agent.md).
+    int64_t criticWarmup = 0;
     int demoBatch = 128;  // labelled states per update
     int64_t checkpointEvery = 20000;
     int episodesPerMission = 4;
@@ -148,6 +152,8 @@ private:
             v.num("bc_weight", c.bcWeight, Range::closed(0, 100), "weight of imitating the teacher's labels");
             v.num("rl_weight", c.rlWeight, Range::closed(0, 100), "weight of SAC's own objective (0: imitation alone)");
             v.integer("batch", c.demoBatch, 1, 65536, "labelled states per update");
+            v.count("critic_warmup", c.criticWarmup, int64_t(0), int64_t(1) << 50,
+                    "updates after the start or a resume in which the critics learn and the actor only imitates");
         }
     };
 };

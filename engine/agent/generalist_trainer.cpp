@@ -372,14 +372,21 @@ bool GeneralistTrainer::learnOnce(GeneralistProgress& p) {
                            dNotDone_.data_ptr<float>());
         }
     }
+    // A critic warm-up: the critics learn SAC's objective, the actor only imitates (before any
+    // label is there, as after a resume, it rests) and the temperature rests.
+    const bool warming = !imitating_ && updates_.load() < warmupUntil_;
     SacLosses l;
     {
         std::lock_guard<std::mutex> lock(weightsMutex_);
         if (imitating_)
             l.cloning = cloning ? agent_->imitate(dObs_, dAct_) : 0.0, l.alpha = agent_->alpha();
+        else if (warming)
+            l = agent_->update(bObs_, bAct_, bRew_, bNext_, bNotDone_, cloning ? dObs_ : torch::Tensor(), cloning ? dAct_ : torch::Tensor(),
+                               cfg_.bcWeight, 0.0, false);
+        else if (cloning)
+            l = agent_->update(bObs_, bAct_, bRew_, bNext_, bNotDone_, dObs_, dAct_, cfg_.bcWeight, cfg_.rlWeight);
         else
-            l = cloning ? agent_->update(bObs_, bAct_, bRew_, bNext_, bNotDone_, dObs_, dAct_, cfg_.bcWeight, cfg_.rlWeight)
-                        : agent_->update(bObs_, bAct_, bRew_, bNext_, bNotDone_);
+            l = agent_->update(bObs_, bAct_, bRew_, bNext_, bNotDone_);
     }
     p.cloningLoss = 0.99 * p.cloningLoss + 0.01 * l.cloning;
     ++updates_;
@@ -457,6 +464,7 @@ TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
     startSteps_ = steps_.load();
     updates_ = agent_->updates();
     const int64_t startUpdates = updates_.load();
+    warmupUntil_ = startUpdates + cfg_.criticWarmup;
     std::atomic<bool> stop{false}, holding{false};
     Collector collector(*this, kStreamMissions + uint64_t(startSteps_) * 7919);
     // With two threads the learner's thread steps missions of its own whenever no update is owed

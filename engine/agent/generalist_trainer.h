@@ -64,6 +64,7 @@ private:
     std::mutex bufferMutex_, weightsMutex_;
     std::atomic<int64_t> steps_{0}, episodes_{0}, updates_{0};  // updates_: the learner's, readable by the collector
     int64_t startSteps_ = 0;
+    int64_t warmupUntil_ = 0;  // updates: until then the critics learn and the actor only imitates
     Rng samplerRng_;
     double bestFoundAll_ = -1, bestSteps_ = 1e300;
     std::vector<int> idx_;

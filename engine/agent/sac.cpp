@@ -112,8 +112,8 @@ std::array<float, 2> SacAgent::act(const float* obs, bool deterministic) {
 }
 
 SacLosses SacAgent::update(const torch::Tensor& obs, const torch::Tensor& act, const torch::Tensor& rew, const torch::Tensor& next,
-                           const torch::Tensor& notDone, const torch::Tensor& demoObs, const torch::Tensor& demoAct, double bcWeight,
-                           double rlWeight) {
+                           const torch::Tensor& notDone, const torch::Tensor& demoObs, const torch::Tensor& demoAct, double bcWeight, double rlWeight,
+                           bool tuneTemperature) {
     SacLosses out;
     const auto alpha = logAlpha_.exp().detach();
     torch::Tensor y;
@@ -132,21 +132,27 @@ SacLosses SacAgent::update(const torch::Tensor& obs, const torch::Tensor& act, c
     auto [a, logp] = sample(actor_, obs);
     auto qa = torch::min(q1_->forward(obs, a), q2_->forward(obs, a));
     auto actorLoss = rlWeight * (alpha * logp - qa).mean();
-    if (demoObs.defined() && bcWeight > 0) {
+    const bool imitates = demoObs.defined() && bcWeight > 0;
+    if (imitates) {
         auto cloning = torch::mse_loss(torch::tanh(actor_->forward(demoObs).first), demoAct);
         out.cloning = cloning.item<double>();
         actorLoss = actorLoss + bcWeight * cloning;
     }
-    actorOpt_->zero_grad();
-    actorLoss.backward();
-    actorOpt_->step();
+    // Nothing to learn (no SAC weight, no labels): no step, which Adam's moments would still move.
+    if (rlWeight > 0 || imitates) {
+        actorOpt_->zero_grad();
+        actorLoss.backward();
+        actorOpt_->step();
+    }
     out.actor = actorLoss.item<double>();
     out.entropy = -logp.mean().item<double>();
 
-    auto alphaLoss = -(logAlpha_ * (logp.detach() + cfg_.targetEntropy)).mean();
-    alphaOpt_->zero_grad();
-    alphaLoss.backward();
-    alphaOpt_->step();
+    if (tuneTemperature) {
+        auto alphaLoss = -(logAlpha_ * (logp.detach() + cfg_.targetEntropy)).mean();
+        alphaOpt_->zero_grad();
+        alphaLoss.backward();
+        alphaOpt_->step();
+    }
     out.alpha = logAlpha_.exp().item<double>();
 
     softUpdate(*q1t_, *q1_, cfg_.tau);

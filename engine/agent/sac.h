@@ -58,9 +58,11 @@ public:
     // One gradient step on a batch (rewards and not-done as [B, 1] columns).
     // With demonstrations (demoObs defined), the actor's loss is rlWeight x SAC's plus bcWeight x
     // the mean squared distance of its deterministic action to the demonstrated one.
+    // tuneTemperature false holds the temperature (a critic warm-up: the actor imitates only);
+    // with rlWeight 0 and no labels the actor takes no step.
     SacLosses update(const torch::Tensor& obs, const torch::Tensor& act, const torch::Tensor& rew, const torch::Tensor& next,
                      const torch::Tensor& notDone, const torch::Tensor& demoObs = {}, const torch::Tensor& demoAct = {}, double bcWeight = 0.0,
-                     double rlWeight = 1.0);
+                     double rlWeight = 1.0, bool tuneTemperature = true);
     // Imitation only: one step of the actor's deterministic action toward the demonstrated one
     // (mean squared distance); the critics and the temperature rest. Returns the loss.
     double imitate(const torch::Tensor& demoObs, const torch::Tensor& demoAct);

@@ -243,6 +243,25 @@ TEST(Generalist, AShortTrainingWritesAPolicyThatFliesAnyMapAndResumes) {
 // (docs/results.md: found-all of at least 90 % on search1..search4, 200 seeds each, no hit).
 // The live view's episodes: the collector's last finished one, with its mission, flown again
 // to the same visits; imitation alone keeps no transition of the actor's own.
+// RL fine-tuning's critic warm-up (--critic-warmup): while it lasts the temperature rests (and
+// the actor only imitates, tests/agent/test_sac.cpp); without it SAC tunes the temperature.
+TEST(Generalist, ACriticWarmUpHoldsTheTemperatureOfAnRlRun) {
+    auto finalAlpha = [](int64_t warmup, const std::string& name) {
+        GeneralistConfig c = tinyFamily(1500);
+        c.rlWeight = 1.0;
+        c.demoBatch = 32;
+        c.criticWarmup = warmup;
+        double alpha = -1;
+        const TrainOutcome o = trainGeneralist(c, tmpPath(name + ".policy"), tmpPath(name + ".gckpt"), false, "test",
+                                               [&](const GeneralistProgress& p) { alpha = p.alpha; }, {});
+        EXPECT_EQ(o.status, TrainStatus::Completed) << o.message;
+        return alpha;
+    };
+    const double initial = SacConfig{}.initialAlpha;
+    EXPECT_NEAR(finalAlpha(1000000, "warm"), initial, 1e-6);
+    EXPECT_GT(std::abs(finalAlpha(0, "cold") - initial), 1e-4);
+}
+
 TEST(Generalist, ItsLiveEpisodesFlyAgainToTheSameVisits) {
     const std::string out = tmpPath("live.policy"), ckpt = tmpPath("live.gckpt");
     GeneralistHooks hooks;

@@ -261,6 +261,8 @@ check "train-generalist with no validation missions" 2 "$cli" train-generalist -
 contains "train-generalist names --validation's range" "$tmp/err" "--validation must be an integer from 1 to 100000, found 0"
 check "train-generalist with a word for a count" 2 "$cli" train-generalist -o "$tmp/v.policy" --threads x --no-store
 contains "train-generalist says what a count must be" "$tmp/err" "--threads must be an integer, got 'x'"
+check "train-generalist warms critics it has not" 2 "$cli" train-generalist -o "$tmp/v.policy" --critic-warmup 100 --no-store
+contains "train-generalist says a warm-up needs --rl" "$tmp/err" "--critic-warmup must be 0 when --rl is 0 (no critic learns)"
 # A run id past 2^63 - 1 is not taken as the largest id.
 check "report of a too large id" 2 "$cli" report 18446744073709551616 -o "$tmp/never.pdf"
 contains "report names the id it refuses" "$tmp/err" "RUN must be a run id (1 to 9223372036854775807), got '18446744073709551616'"

@@ -1,0 +1,79 @@
+// engine/agent/sac.cpp: what a critic warm-up (GeneralistConfig::criticWarmup) relies on in one
+// update: without SAC's weight and labels the actor takes no step, a held temperature stays, the
+// critics learn all the same; with labels the actor imitates them.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "agent/generalist_config.h"
+#include "agent/sac.h"
+
+namespace seeker {
+namespace {
+
+struct Batch {
+    torch::Tensor obs, act, rew, next, notDone;
+};
+
+Batch randomBatch(int n, int inputs) {
+    return {torch::rand({n, inputs}), torch::rand({n, 2}) * 2 - 1, torch::rand({n, 1}), torch::rand({n, inputs}), torch::ones({n, 1})};
+}
+
+std::vector<torch::Tensor> copyOf(torch::nn::Module& m) {
+    std::vector<torch::Tensor> out;
+    for (const auto& p : m.parameters()) out.push_back(p.detach().clone());
+    return out;
+}
+
+bool unchanged(const std::vector<torch::Tensor>& before, torch::nn::Module& m) {
+    const auto now = m.parameters();
+    for (size_t k = 0; k < now.size(); ++k)
+        if (!torch::equal(before[k], now[k].detach())) return false;
+    return true;
+}
+
+struct SacUpdate : ::testing::Test {
+    void SetUp() override {
+        torch::manual_seed(11);
+        SacConfig c;
+        c.hidden = 32;
+        agent = std::make_unique<SacAgent>(c, 3);
+        inputs = agent->actor()->enc->inputs();
+        b = randomBatch(16, inputs);
+    }
+    std::unique_ptr<SacAgent> agent;
+    int inputs = 0;
+    Batch b;
+};
+
+TEST_F(SacUpdate, AWarmUpWithoutLabelsTeachesTheCriticsAndHoldsTheActorAndTheTemperature) {
+    const auto actor = copyOf(*agent->actor());
+    const double alpha = agent->alpha();
+    double first = 0, last = 0;
+    for (int k = 0; k < 60; ++k) {
+        const SacLosses l = agent->update(b.obs, b.act, b.rew, b.next, b.notDone, {}, {}, 1.0, 0.0, false);
+        (k == 0 ? first : last) = l.critic;
+    }
+    EXPECT_TRUE(unchanged(actor, *agent->actor()));
+    EXPECT_EQ(agent->alpha(), alpha);
+    EXPECT_LT(last, 0.5 * first);  // the critics fit the batch's targets
+    // SAC's own update moves both: the warm-up's holding is the flags', not the batch's.
+    agent->update(b.obs, b.act, b.rew, b.next, b.notDone);
+    EXPECT_FALSE(unchanged(actor, *agent->actor()));
+    EXPECT_NE(agent->alpha(), alpha);
+}
+
+TEST_F(SacUpdate, AWarmUpWithLabelsImitatesThemAndHoldsTheTemperature) {
+    const torch::Tensor labels = torch::full({16, 2}, 0.5);
+    const double alpha = agent->alpha();
+    double first = 0, last = 0;
+    for (int k = 0; k < 60; ++k) {
+        const SacLosses l = agent->update(b.obs, b.act, b.rew, b.next, b.notDone, b.obs, labels, 1.0, 0.0, false);
+        (k == 0 ? first : last) = l.cloning;
+    }
+    EXPECT_EQ(agent->alpha(), alpha);
+    EXPECT_LT(last, 0.25 * first);
+}
+
+}  // namespace
+}  // namespace seeker
