@@ -50,7 +50,8 @@ from 1 500 000); POLICY is the best validated policy so far, written atomically.
                    half-way; the teacher labels every state met (default 0.5; 0: no teacher)
   --imitation W    weight of imitating the labels in the actor's loss (default 1)
   --rl W           weight of SAC's own objective beside it (default 0: imitation alone, no
-                   critic; 1: SAC with the imitation term)
+                   critic; 1: SAC with the imitation term); beside labels, SAC's term is taken
+                   over the batch's mean |Q|, so W compares with the imitation's weight
   --critic-warmup N
                    with --rl above 0: for N updates after the start or a resume the critics
                    learn while the actor only imitates and the temperature rests (default 0),

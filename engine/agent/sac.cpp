@@ -131,8 +131,13 @@ SacLosses SacAgent::update(const torch::Tensor& obs, const torch::Tensor& act, c
 
     auto [a, logp] = sample(actor_, obs);
     auto qa = torch::min(q1_->forward(obs, a), q2_->forward(obs, a));
-    auto actorLoss = rlWeight * (alpha * logp - qa).mean();
     const bool imitates = demoObs.defined() && bcWeight > 0;
+    auto objective = alpha * logp - qa;
+    // Beside imitation, SAC's term is taken over the batch's mean |Q| (TD3+BC's normalization),
+    // so its weight compares with the imitation's whatever the rewards' scale: raw, values in the
+    // hundreds outweighed a cloning loss near 0.04 and pulled the actor off its labels.
+    if (imitates && rlWeight > 0) objective = objective / qa.abs().mean().detach().clamp_min(1e-6);
+    auto actorLoss = rlWeight * objective.mean();
     if (imitates) {
         auto cloning = torch::mse_loss(torch::tanh(actor_->forward(demoObs).first), demoAct);
         out.cloning = cloning.item<double>();

@@ -1,8 +1,10 @@
 // engine/agent/sac.cpp: what a critic warm-up (GeneralistConfig::criticWarmup) relies on in one
 // update: without SAC's weight and labels the actor takes no step, a held temperature stays, the
-// critics learn all the same; with labels the actor imitates them.
+// critics learn all the same; with labels the actor imitates them, and SAC's term beside them is
+// normalized.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "agent/generalist_config.h"
@@ -73,6 +75,21 @@ TEST_F(SacUpdate, AWarmUpWithLabelsImitatesThemAndHoldsTheTemperature) {
     }
     EXPECT_EQ(agent->alpha(), alpha);
     EXPECT_LT(last, 0.25 * first);
+}
+
+// Beside imitation, SAC's term is over the batch's mean |Q|: with rewards in the thousands the
+// labels still lead (raw, the critics' values outweigh a cloning loss near 0.04).
+TEST_F(SacUpdate, BesideImitationLargeRewardsDoNotOutweighTheLabels) {
+    const torch::Tensor labels = torch::full({16, 2}, 0.5);
+    const torch::Tensor large = b.rew * 1000.0;
+    SacLosses first, last;
+    for (int k = 0; k < 200; ++k) {
+        const SacLosses l = agent->update(b.obs, b.act, large, b.next, b.notDone, b.obs, labels, 1.0, 1.0);
+        (k == 0 ? first : last) = l;
+    }
+    EXPECT_LT(last.cloning, 0.25 * first.cloning);
+    // What the actor's loss holds beyond the cloning term: SAC's, normalized to about 1.
+    EXPECT_LT(std::abs(last.actor - last.cloning), 2.0);
 }
 
 }  // namespace
