@@ -134,9 +134,9 @@ SacLosses SacAgent::update(const torch::Tensor& obs, const torch::Tensor& act, c
     const bool imitates = demoObs.defined() && bcWeight > 0;
     auto objective = alpha * logp - qa;
     // Beside imitation, SAC's term is taken over the batch's mean |Q| (TD3+BC's normalization),
-    // so its weight compares with the imitation's whatever the rewards' scale: raw, values on the
-    // reward's scale (a visit is worth 200) outweighed a cloning loss near 0.04 and pulled the
-    // actor off its labels.
+    // so its weight compares with the imitation's whatever the rewards' scale: raw, the critics'
+    // values (the generalist's reward, up to +2 a step and +1 a visit, summed over about 33 steps
+    // at gamma 0.97) outweighed a cloning loss near 0.04 and pulled the actor off its labels.
     if (imitates && rlWeight > 0) objective = objective / qa.abs().mean().detach().clamp_min(1e-6);
     auto actorLoss = rlWeight * objective.mean();
     if (imitates) {
