@@ -56,8 +56,9 @@ public:
     // u in [-1, 1]^2: the mean's tanh (deterministic) or a sample.
     std::array<float, 2> act(const float* obs, bool deterministic);
     // One gradient step on a batch (rewards and not-done as [B, 1] columns).
-    // With demonstrations (demoObs defined), the actor's loss is rlWeight x SAC's plus bcWeight x
-    // the mean squared distance of its deterministic action to the demonstrated one.
+    // With demonstrations (demoObs defined), the actor's loss is rlWeight x SAC's over the batch's
+    // mean |Q| plus bcWeight x the mean squared distance of its deterministic action to the
+    // demonstrated one.
     // tuneTemperature false holds the temperature (a critic warm-up: the actor imitates only);
     // with rlWeight 0 and no labels the actor takes no step.
     SacLosses update(const torch::Tensor& obs, const torch::Tensor& act, const torch::Tensor& rew, const torch::Tensor& next,

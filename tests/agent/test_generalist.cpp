@@ -238,11 +238,6 @@ TEST(Generalist, AShortTrainingWritesAPolicyThatFliesAnyMapAndResumes) {
     EXPECT_NE(err.error.find("not a sound Seeker generalist file"), std::string::npos) << err;
 }
 
-// The shipped policy (resources/policies/generalist.policy): its checksum is the one beside it,
-// it is a policy of this observation layout, and it finds the targets of the search scenarios
-// (docs/results.md: found-all of at least 90 % on search1..search4, 200 seeds each, no hit).
-// The live view's episodes: the collector's last finished one, with its mission, flown again
-// to the same visits; imitation alone keeps no transition of the actor's own.
 // RL fine-tuning's critic warm-up (--critic-warmup): while it lasts the temperature rests (and
 // the actor only imitates, tests/agent/test_sac.cpp); without it SAC tunes the temperature.
 TEST(Generalist, ACriticWarmUpHoldsTheTemperatureOfAnRlRun) {
@@ -262,6 +257,8 @@ TEST(Generalist, ACriticWarmUpHoldsTheTemperatureOfAnRlRun) {
     EXPECT_GT(std::abs(finalAlpha(0, "cold") - initial), 1e-4);
 }
 
+// The live view's episodes: the collector's last finished one, with its mission, flown again
+// to the same visits; imitation alone keeps no transition of the actor's own.
 TEST(Generalist, ItsLiveEpisodesFlyAgainToTheSameVisits) {
     const std::string out = tmpPath("live.policy"), ckpt = tmpPath("live.gckpt");
     GeneralistHooks hooks;
@@ -308,6 +305,9 @@ TEST(Generalist, ItsLiveEpisodesFlyAgainToTheSameVisits) {
     std::remove(ckpt.c_str());
 }
 
+// The shipped policy (resources/policies/generalist.policy): its checksum is the one beside it,
+// it is a policy of this observation layout, and it finds the targets of the search scenarios
+// (docs/results.md: found-all of at least 90 % on search1..search4, 200 seeds each, no hit).
 TEST(Generalist, TheShippedPolicyLoadsChecksItsLayoutAndFindsTargets) {
     const std::string path = shippedGeneralistPolicy();
     ASSERT_TRUE(std::filesystem::exists(path)) << path;
