@@ -24,6 +24,7 @@ add_library(seeker_engine STATIC
     env/environment.cpp
     env/team_comms.cpp
     env/rollout.cpp
+    env/target_particles.cpp
     env/search_observation.cpp
     env/agent_environment.cpp
     env/vector_environment.cpp
@@ -43,7 +44,6 @@ add_library(seeker_engine STATIC
     planners/flight.cpp
     planners/pursuit.cpp
     planners/search_planners.cpp
-    planners/target_particles.cpp
     planners/team_planners.cpp
     eval/evaluate.cpp
     eval/benchmark.cpp

@@ -27,6 +27,7 @@ public:
     const Belief* belief() const { return env_.belief(k_); }
 
     int t() const { return env_.t(); }
+    uint64_t episodeSeed() const { return env_.seed(); }  // what the episode was reset with (for a planner's own draws)
     const Vec2& uav() const { return env_.uav(k_); }
     const Vec2& launch() const { return env_.uavStart(k_); }  // where it took off
     double pathFlown() const { return env_.pathFlown(k_); }

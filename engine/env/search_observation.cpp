@@ -7,6 +7,7 @@ namespace seeker {
 
 using L = SearchObservationLayout;
 using F = ScaleFreeObservationLayout;
+using F4 = ForecastObservationLayout;
 
 namespace {
 
@@ -28,6 +29,9 @@ SearchObservationShape makeShape(int version) {
     if (version == 2) {
         s.channels = L::kCropChannels, s.cells = L::kCrop, s.imageSize = L::kImageSize, s.size = L::kSize;
         s.layout = L::layout();
+    } else if (version == 4) {
+        s.channels = F4::kChannels, s.cells = F4::kCells, s.imageSize = F4::kImageSize, s.size = F4::kSize;
+        s.layout = F4::layout();
     } else {
         s.channels = F::kChannels, s.cells = F::kCells, s.imageSize = F::kImageSize, s.size = F::kSize;
         s.layout = F::layout();
@@ -84,18 +88,27 @@ ObservationLayout ScaleFreeObservationLayout::layout() {
     return l;
 }
 
+ObservationLayout ForecastObservationLayout::layout() {
+    ObservationLayout l = ScaleFreeObservationLayout::layout();
+    l.version = 4;
+    l.blocks[0] = {"scales", kImageSize, "3 egocentric maps 11 x 11 of r/2, 2r, 8r: belief share (log), blocked share, forecast share (log)"};
+    return l;
+}
+
 const SearchObservationShape& searchObservationShape(int version) {
-    static const SearchObservationShape v2 = makeShape(2), v3 = makeShape(3);
-    return version == 2 ? v2 : v3;
+    static const SearchObservationShape v2 = makeShape(2), v3 = makeShape(3), v4 = makeShape(4);
+    return version == 2 ? v2 : version == 4 ? v4 : v3;
 }
 
 int searchObservationVersionOf(const std::string& signature) {
-    for (int v : {2, 3})
+    for (int v : {2, 3, 4})
         if (signature == searchObservationShape(v).layout.signature()) return v;
     return 0;
 }
 
-SearchObservation::SearchObservation(UavKnowledge k, int version) : k_(k), version_(version == 2 ? 2 : 3) {}
+SearchObservation::SearchObservation(UavKnowledge k, int version) : k_(k), version_(version == 2 || version == 4 ? version : 3) {}
+SearchObservation::~SearchObservation() = default;
+SearchObservation::SearchObservation(SearchObservation&&) noexcept = default;
 
 const std::vector<float>& SearchObservation::build() {
     const SearchObservationShape& shape = searchObservationShape(version_);
@@ -111,8 +124,8 @@ const std::vector<float>& SearchObservation::build() {
         vector(o + L::kImageSize + L::kCoarseSize);
     } else {
         scaleMaps(o);
-        coarse(o + F::kImageSize, F::kCoarse, true);
-        scaleFreeVector(o + F::kImageSize + F::kCoarseSize);
+        coarse(o + shape.imageSize, F::kCoarse, true);
+        scaleFreeVector(o + shape.imageSize + F::kCoarseSize);
     }
     return obs_;
 }
@@ -277,6 +290,7 @@ void SearchObservation::scaleMaps(float* out) {
     const double r = k_.detector().radius(), half = 0.5 * F::kCells;
     const Vec2 u = k_.uav();
     const int plane = F::kCells * F::kCells;
+    const int per = version_ == 4 ? F4::kPerScale : 2;  // channels per scale: belief, blocked (, forecast)
     double cells[F::kScales];
     for (int sc = 0; sc < F::kScales; ++sc) {
         cells[sc] = F::kFirstCell * r * std::pow(double(F::kScaleStep), sc);
@@ -302,14 +316,46 @@ void SearchObservation::scaleMaps(float* out) {
             for (int sc = 0; sc < F::kScales; ++sc) {
                 const int i = colOf_[sc * nx + size_t(col)], j = rowOf_[sc * ny + size_t(row)];
                 if (i < 0 || j < 0) continue;
-                out[2 * sc * plane + j * F::kCells + i] += float(share);
+                out[per * sc * plane + j * F::kCells + i] += float(share);
                 inMap_[sc] += share;
             }
         });
         for (int sc = 0; sc < F::kScales; ++sc)
-            for (int k = 0; k < plane; ++k) out[2 * sc * plane + k] = logShare(out[2 * sc * plane + k]);
+            for (int k = 0; k < plane; ++k) out[per * sc * plane + k] = logShare(out[per * sc * plane + k]);
     }
-    for (int sc = 0; sc < F::kScales; ++sc) blockedChannel(out + (2 * sc + 1) * plane, cells[sc], sc);
+    for (int sc = 0; sc < F::kScales; ++sc) blockedChannel(out + (per * sc + 1) * plane, cells[sc], sc);
+    if (version_ == 4) forecastChannels(out, cells);
+}
+
+// Each map's third channel: the particles' weight share in its cells, predicted to the steps the
+// UAV needs to fly half the map's reach.
+void SearchObservation::forecastChannels(float* out, const double* cells) {
+    const uint64_t seed = k_.episodeSeed();
+    if (!particles_) particles_ = std::make_unique<TargetParticles>(k_, TargetParticles::countFor(k_.scenario(), F4::kParticles));
+    if (particlesT_ < 0 || seed != particlesSeed_ || k_.t() < particlesT_) {
+        particles_->reset(seed);
+        particlesSeed_ = seed, particlesT_ = -1;
+    }
+    if (k_.t() != particlesT_) particles_->update(k_);
+    particlesT_ = k_.t();
+    const double L = std::max(1e-9, k_.scenario().uav.maxStep), half = 0.5 * F::kCells;
+    std::vector<int> steps(F::kScales);
+    for (int sc = 0; sc < F::kScales; ++sc) steps[size_t(sc)] = std::clamp(int(std::ceil(0.5 * half * cells[sc] / L)), 0, F4::kMaxForecast);
+    particles_->predictAt(steps, forecast_);
+    const size_t n = particles_->size();
+    const std::vector<float>& w = particles_->weights();
+    const Vec2 u = k_.uav();
+    const int plane = F::kCells * F::kCells;
+    for (int sc = 0; sc < F::kScales; ++sc) {
+        float* ch = out + (F4::kPerScale * sc + 2) * plane;
+        for (size_t i = 0; i < n; ++i) {
+            const Vec2 p = forecast_[size_t(sc) * n + i] - u;
+            const int ci = int(std::floor(p.x() / cells[sc] + half)), cj = int(std::floor(p.y() / cells[sc] + half));
+            if (ci < 0 || cj < 0 || ci >= F::kCells || cj >= F::kCells) continue;
+            ch[cj * F::kCells + ci] += w[i];
+        }
+        for (int k = 0; k < plane; ++k) ch[k] = logShare(ch[k]);
+    }
 }
 
 // Limited or not, the share of the range left, the unit direction home and the straight way

@@ -27,11 +27,18 @@
 //    the mass inside each egocentric map, the share of targets visited, the endurance (limited,
 //    the share left, the unit direction home and the straight way home over the range left), and
 //    the same 8 target slots as version 2.
+//
+// "seeker-obs/4" (version 3 and where the targets are heading): each egocentric map has a third
+// channel, the motion law's particles (env/target_particles.h, the cloud belief-lookahead plans
+// on) predicted to the steps the UAV needs to fly half that map's reach (at most 60), their
+// weight's share in the cell on the same log scale. The rest is version 3's.
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "env/environment.h"
 #include "env/knowledge.h"
+#include "env/target_particles.h"
 
 namespace seeker {
 
@@ -67,7 +74,18 @@ struct ScaleFreeObservationLayout {  // seeker-obs/3
     static ObservationLayout layout();  // "seeker-obs/3 ..."
 };
 
+struct ForecastObservationLayout : ScaleFreeObservationLayout {  // seeker-obs/4
+    static constexpr int kPerScale = 3;                          // belief, blocked, forecast
+    static constexpr int kChannels = kPerScale * kScales;
+    static constexpr int kImageSize = kChannels * kCells * kCells;
+    static constexpr int kSize = kImageSize + kCoarseSize + kVectorSize;
+    static constexpr int kMaxForecast = 60;  // steps
+    static constexpr int kParticles = 600;   // on a prior of 3 600 unit^2 (TargetParticles::countFor)
+    static ObservationLayout layout();       // "seeker-obs/4 ..."
+};
+
 constexpr int kLatestSearchObservation = 3;
+constexpr int kNewestSearchObservation = 4;
 
 // What a network needs to know of a search observation's version: its image (channels x cells x
 // cells, channel-major, first), then the flat rest; and each value's bounds.
@@ -78,7 +96,7 @@ struct SearchObservationShape {
     ObservationLayout layout;
     std::vector<float> low, high;
 };
-// The shape of version 2 or 3 (another version: version 3's).
+// The shape of version 2, 3 or 4 (another version: version 3's).
 const SearchObservationShape& searchObservationShape(int version);
 // The version whose signature that is; 0 for none this build knows.
 int searchObservationVersionOf(const std::string& signature);
@@ -87,6 +105,8 @@ int searchObservationVersionOf(const std::string& signature);
 class SearchObservation {
 public:
     explicit SearchObservation(UavKnowledge k, int version = kLatestSearchObservation);
+    ~SearchObservation();
+    SearchObservation(SearchObservation&&) noexcept;
     const std::vector<float>& build();
     int version() const { return version_; }
     // The combined belief and its mass as the last build() read them (the episode's current
@@ -100,6 +120,8 @@ private:
     void vector(float* out);
     // Version 3.
     void scaleMaps(float* out);
+    // Version 4: the particles brought to this step (reset at an episode's start), predicted.
+    void forecastChannels(float* out, const double* cells);
     void blockedChannel(float* out, double cell, int scale);
     void scaleFreeVector(float* out);
     float* rays(float* o);
@@ -129,6 +151,11 @@ private:
     double inMap_[ScaleFreeObservationLayout::kScales] = {};
     // The map cell of each belief column and row (per scale in version 3), rebuilt every build.
     std::vector<int> colOf_, rowOf_;
+    // Version 4: the cloud, the episode and step it was last brought to, its forecast.
+    std::unique_ptr<TargetParticles> particles_;
+    uint64_t particlesSeed_ = 0;
+    int particlesT_ = -1;
+    std::vector<Vec2> forecast_;
 };
 
 }  // namespace seeker

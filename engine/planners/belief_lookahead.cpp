@@ -8,19 +8,13 @@
 
 namespace seeker {
 namespace {
-// The configured count on a prior of up to 3 600 unit^2 (a 60 x 60 box), more on larger ones
-// (the same density), at most 4 000.
-int particleCount(const Scenario& s, int base) {
-    if (base <= 0) return 1;
-    return int(std::clamp(std::round(base * s.targets.prior.area() / 3600.0), double(base), 4000.0));
-}
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr double kTiny = 1e-7;
 }  // namespace
 
 BeliefLookaheadPlanner::BeliefLookaheadPlanner(UavKnowledge k, Config c, std::unique_ptr<Policy> prior)
     : k_(k), c_(c), flight_(k.scenario(), k.world()), pursuit_(k.scenario()), pSeen_(k.detector().probabilityByTenths()), prior_(std::move(prior)) {
-    own_.particles.emplace(k, particleCount(k.scenario(), c.particles));
+    own_.particles.emplace(k, TargetParticles::countFor(k.scenario(), c.particles));
 }
 
 void BeliefLookaheadPlanner::beginEpisode(uint64_t seed) {
@@ -420,7 +414,7 @@ BeliefLookaheadPlanner::Forecast& BeliefLookaheadPlanner::forecast() {
     // Shared only when every UAV knows what every other senses (no comms limit): the same inputs.
     if (!board_ || k_.scenario().comms) return own_;
     Forecast& f = board_->shared<Forecast>();
-    if (!f.particles) f.particles.emplace(k_, particleCount(k_.scenario(), c_.particles));
+    if (!f.particles) f.particles.emplace(k_, TargetParticles::countFor(k_.scenario(), c_.particles));
     return f;
 }
 

@@ -19,7 +19,7 @@
 #include "env/rollout.h"
 #include "planners/flight.h"
 #include "planners/pursuit.h"
-#include "planners/target_particles.h"
+#include "env/target_particles.h"
 #include "env/team_board.h"
 
 namespace seeker {

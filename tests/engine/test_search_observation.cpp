@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "belief/belief.h"
 #include "test_util.h"
 #include "env/environment.h"
 #include "env/search_observation.h"
 #include "gen/mission_generator.h"
+#include "scenario_io/validate.h"
 
 using namespace seeker;
 using seeker::test::loadShipped;
@@ -135,4 +137,105 @@ TEST(SearchObservation, TheBeliefPeakIsTheBestScoredCell) {
     const Environment env(loadShipped("search1.json"));
     std::vector<float> flat(env.mission()->belief()->size(), 0.25f);
     EXPECT_EQ(beliefPeak(*env.mission()->belief(), flat, Vec2(0, 0), 0.0), referencePeak(*env.mission()->belief(), flat, Vec2(0, 0), 0.0));
+}
+
+namespace {
+using F4 = ForecastObservationLayout;
+
+// The forecast channels by definition: a cloud of its own with the same seed and count, brought to
+// the step, its positions predicted to each map's steps and binned by hand.
+std::vector<float> referenceForecast(TargetParticles& cloud, const UavKnowledge& k) {
+    std::vector<float> out(size_t(F::kScales * F::kCells * F::kCells), 0.0f);
+    cloud.update(k);
+    const double r = k.detector().radius(), L = k.scenario().uav.maxStep, half = 0.5 * F::kCells;
+    for (int sc = 0; sc < F::kScales; ++sc) {
+        const double cell = F::kFirstCell * r * std::pow(double(F::kScaleStep), sc);
+        const int steps = std::clamp(int(std::ceil(0.5 * half * cell / L)), 0, F4::kMaxForecast);
+        std::vector<Vec2> at;
+        cloud.predictAt({steps}, at);
+        for (size_t i = 0; i < cloud.size(); ++i) {
+            const Vec2 p = at[i] - k.uav();
+            const int ci = int(std::floor(p.x() / cell + half)), cj = int(std::floor(p.y() / cell + half));
+            if (ci < 0 || cj < 0 || ci >= F::kCells || cj >= F::kCells) continue;
+            out[size_t(sc * F::kCells * F::kCells + cj * F::kCells + ci)] += cloud.weights()[i];
+        }
+    }
+    for (float& v : out) v = logShareOf(v);
+    return out;
+}
+}  // namespace
+
+// Version 4 is version 3 with a third channel per map: the belief and blocked channels, the
+// coarse map and the vector are version 3's bit for bit (at the wider stride), and the third is the
+// motion law's cloud predicted to each map's steps, by definition, over 30 steps of each mission
+// and a second episode (the cloud starts again).
+TEST(SearchObservation, VersionFourIsVersionThreeWithTheCloudsForecast) {
+    const int plane = F::kCells * F::kCells;
+    ASSERT_EQ(searchObservationShape(4).size, searchObservationShape(3).size + F::kScales * plane);
+    ASSERT_EQ(searchObservationVersionOf(searchObservationShape(4).layout.signature()), 4);
+    int compared = 0;
+    for (const Scenario& sc : missions()) {
+        Environment env(sc);
+        SearchObservation o3(UavKnowledge(env), 3), o4(UavKnowledge(env), 4);
+        for (uint64_t seed : {5u, 6u}) {
+            env.reset(seed);
+            TargetParticles cloud(UavKnowledge(env), TargetParticles::countFor(sc, F4::kParticles));
+            cloud.reset(seed);
+            for (int step = 0; step < 30 && !env.done(); ++step) {
+                const std::vector<float> v3 = o3.build();
+                const std::vector<float>& v4 = o4.build();
+                ASSERT_EQ(v4.size(), size_t(F4::kSize));
+                const std::vector<float> ref = referenceForecast(cloud, UavKnowledge(env));
+                for (int s = 0; s < F::kScales; ++s)
+                    for (int k = 0; k < plane; ++k) {
+                        ASSERT_EQ(v4[size_t((3 * s) * plane + k)], v3[size_t((2 * s) * plane + k)]) << sc.name << " belief " << s;
+                        ASSERT_EQ(v4[size_t((3 * s + 1) * plane + k)], v3[size_t((2 * s + 1) * plane + k)]) << sc.name << " blocked " << s;
+                        ASSERT_EQ(v4[size_t((3 * s + 2) * plane + k)], ref[size_t(s * plane + k)])
+                            << sc.name << " step " << step << " forecast " << s;
+                    }
+                for (size_t k = size_t(F::kImageSize); k < v3.size(); ++k) ASSERT_EQ(v4[k - F::kImageSize + F4::kImageSize], v3[k]) << sc.name;
+                for (size_t k = 0; k < v4.size(); ++k) {
+                    ASSERT_GE(v4[k], searchObservationShape(4).low[k]);
+                    ASSERT_LE(v4[k], searchObservationShape(4).high[k]);
+                }
+                ++compared;
+                env.step(Action{env.scenario().uav.maxStep, 0.9 * step});
+            }
+        }
+    }
+    EXPECT_GT(compared, 250);
+}
+
+// Where the targets are heading shows: a prior on the right of a long corridor, a goal on its left,
+// targets at 5 units a step. The belief's mass in the 2 r map lies where they started; the
+// forecast's (11 steps ahead, 55 units) to the left of it, toward the goal.
+TEST(SearchObservation, TheForecastLeadsTheBeliefTowardTheGoal) {
+    Scenario s = loadShipped("search1.json");
+    s.world.width = 200, s.world.height = 60;
+    s.obstacles.clear();
+    s.targets.prior = Area::rect({150, 20}, {190, 40});
+    s.goal.isArea = true, s.goal.area = Area::rect({0, 20}, {10, 40});
+    s.targets.motion.mode = MotionMode::Goal;
+    s.targets.motion.maxSpeed = 5.0;
+    s.uav.start = {100, 30}, s.uav.startArea.reset();
+    for (const Diagnostic& d : validateScenario(s)) ADD_FAILURE() << d.message;
+    Environment env(s);
+    env.reset(1);
+    SearchObservation o(UavKnowledge(env), 4);
+    const std::vector<float>& v = o.build();
+    const int plane = F::kCells * F::kCells;
+    const double cell = F::kFirstCell * env.detector().radius() * F::kScaleStep;  // the 2 r map
+    const auto centroidX = [&](int channel) {
+        double sum = 0, wx = 0;
+        for (int j = 0; j < F::kCells; ++j)
+            for (int i = 0; i < F::kCells; ++i) {
+                const double share = std::expm1(double(v[size_t(channel * plane + j * F::kCells + i)]) * std::log1p(1000.0)) / 1000.0;
+                sum += share, wx += share * (env.uav().x() + (i + 0.5 - 0.5 * F::kCells) * cell);
+            }
+        return sum > 0 ? wx / sum : std::numeric_limits<double>::quiet_NaN();
+    };
+    const double belief = centroidX(3), forecast = centroidX(5);
+    EXPECT_NEAR(belief, 170.0, 8.0);
+    EXPECT_LT(forecast, belief - 35.0);
+    EXPECT_GT(forecast, 90.0);
 }

@@ -1,11 +1,11 @@
-// The motion law's particles that belief-lookahead scores its tours on (planners/target_particles.h):
+// The motion law's particles that belief-lookahead scores its tours on (env/target_particles.h):
 // in a formation, a member's visit says where the members still to visit are.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "planners/search_planners.h"
-#include "planners/target_particles.h"
+#include "env/target_particles.h"
 #include "test_util.h"
 
 using namespace seeker;

@@ -25,12 +25,17 @@ namespace seeker {
 class TargetParticles {
 public:
     TargetParticles(const UavKnowledge& k, int count);
+    // How many on this mission's prior: `base` on up to 3 600 unit^2 (a 60 x 60 box), as many
+    // more as keep that density on a larger one, at most 4 000.
+    static int countFor(const Scenario& s, int base);
 
     void reset(uint64_t seed);
     // Brings the particles to the UAV's present step and applies what it sensed.
     void update(const UavKnowledge& k);
     // Each particle's position 0..horizon steps from now ([t * size() + i]), its weight fixed.
     void predict(int horizon, std::vector<Vec2>& out) const;
+    // Their positions only at the given steps from now (ascending): [k * size() + i] for steps[k].
+    void predictAt(const std::vector<int>& steps, std::vector<Vec2>& out) const;
 
     size_t size() const { return p_.size(); }
     const std::vector<float>& weights() const { return w_; }  // summing to 1

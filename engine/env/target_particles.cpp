@@ -1,4 +1,4 @@
-#include "planners/target_particles.h"
+#include "env/target_particles.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,6 +18,11 @@ TargetParticles::TargetParticles(const UavKnowledge& k, int count)
       p_(size_t(std::max(1, count))),
       goal_(p_.size()),
       w_(p_.size(), 1.0f / float(p_.size())) {}
+
+int TargetParticles::countFor(const Scenario& s, int base) {
+    if (base <= 0) return 1;
+    return int(std::clamp(std::round(base * s.targets.prior.area() / 3600.0), double(base), 4000.0));
+}
 
 Vec2 TargetParticles::drawGoal() {
     const GoalArea& g = s_.goal;
@@ -46,6 +51,7 @@ void TargetParticles::reset(uint64_t seed) {
     t_ = 0;
     lastSighting_ = -1;
     visitedKnown_.clear();
+    merges_ = 0;  // an episode's comms merges count from 0
     for (size_t i = 0; i < p_.size(); ++i) draw(i, nullptr);
     std::fill(w_.begin(), w_.end(), 1.0f / float(p_.size()));
 }
@@ -182,6 +188,19 @@ void TargetParticles::predict(int horizon, std::vector<Vec2>& out) const {
         for (int t = 1; t <= horizon; ++t) {
             advance(p, goal_[i]);  // no draws: a particle stays at its end point
             out[size_t(t) * n + i] = p;
+        }
+    }
+}
+
+void TargetParticles::predictAt(const std::vector<int>& steps, std::vector<Vec2>& out) const {
+    const size_t n = p_.size();
+    out.resize(steps.size() * n);
+    for (size_t i = 0; i < n; ++i) {
+        Vec2 p = p_[i];
+        int t = 0;
+        for (size_t k = 0; k < steps.size(); ++k) {
+            for (; t < steps[k]; ++t) advance(p, goal_[i]);
+            out[k * n + i] = p;
         }
     }
 }
