@@ -71,3 +71,40 @@ TEST(TargetParticles, AVisitedMemberOfAFormationSaysWhereTheRestAre) {
     }
     EXPECT_GT(cases, 0) << "no episode left a member unseen after a visit: the test saw nothing";
 }
+
+// A cloud started again flies its episode again: with a team's radio, the groups' meetings of
+// the last episode do not carry over (the first meeting of the next one redraws the cloud from the
+// merged belief, as it did the first time).
+TEST(TargetParticles, StartedAgainItRepeatsAnEpisodeWithCommsMeetings) {
+    Scenario s = loadShipped("search1.json");
+    s.uav.startArea.reset();
+    s.uav.start = {12, 45};
+    s.otherUavs.assign(1, s.uav);
+    s.otherUavs[0].start = {12, 12};
+    s.comms = CommsConfig{10.0};
+    Environment env(s);
+    const UavKnowledge k(env, 0);
+    TargetParticles tp(k, 300);
+    std::vector<std::vector<Vec2>> ends;
+    std::vector<std::vector<float>> weights;
+    for (int run = 0; run < 2; ++run) {
+        env.reset(3);
+        tp.reset(3);
+        // UAV 1 flies to UAV 2 and back, and again: the groups meet (and part).
+        for (int t = 0; t < 40 && !env.done(); ++t) {
+            const Vec2 to = (t / 10) % 2 == 0 ? env.uav(1) : Vec2(12, 45);
+            const Vec2 d = to - env.uav(0);
+            env.step(std::vector<Action>{{std::min(5.0, std::max(0.0, d.norm() - 3.0)), std::atan2(d.y(), d.x())}, {}});
+            tp.update(k);
+        }
+        ASSERT_GE(env.commsMerges(), 1) << "the groups never met";
+        std::vector<Vec2> now;
+        tp.predict(0, now);
+        ends.push_back(now);
+        weights.push_back(tp.weights());
+    }
+    for (size_t i = 0; i < ends[0].size(); ++i) {
+        ASSERT_EQ(ends[0][i], ends[1][i]) << "particle " << i;
+        ASSERT_EQ(weights[0][i], weights[1][i]) << "particle " << i;
+    }
+}

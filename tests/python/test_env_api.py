@@ -145,6 +145,24 @@ def test_scale_free_observation_stays_in_its_space_on_a_field(scenarios):
         obs, *_ = env.step(env.action_space.sample())
 
 
+def test_forecast_observation_stays_in_its_space_and_repeats_with_its_seed(scenarios):
+    env = seeker.SearchEnv(scenarios / "field2-endurance.json", observation="seeker-obs/4")
+    assert env.observation_space.shape == (863 + 3 * 11 * 11,)
+    runs = []
+    for _ in range(2):
+        obs, _ = env.reset(seed=4)
+        seen = [obs.copy()]
+        for k in range(15):
+            assert obs.dtype == np.float32 and env.observation_space.contains(obs)
+            obs, *_ = env.step(np.array([env.scenario.max_step_length, 0.4 * k]))
+            seen.append(obs.copy())
+        runs.append(np.stack(seen))
+    assert np.array_equal(runs[0], runs[1])
+    # the third channel of each map (the forecast) holds mass at the start
+    first = runs[0][0][: 9 * 121].reshape(9, 121)
+    assert first[2].sum() + first[5].sum() + first[8].sum() > 0
+
+
 def test_unknown_kinds_are_refused(scenarios):
     with pytest.raises(ValueError, match="seeker-obs/2"):
         seeker.SearchEnv(scenarios / "search1.json", observation="pixels")
