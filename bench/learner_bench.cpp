@@ -3,10 +3,10 @@
 // seeker-bench-learner sac [SECONDS]: the generalist's SAC update (convolutional encoder, batch
 // 128) likewise, beside the same update in PyTorch from Python, and the generalist's training
 // throughput in environment steps per second with one and with two threads, in one run.
-// seeker-bench-learner decide [EPISODES]: the decision time per step of the learned planners
-// (the shipped generalist alone and guiding the search) beside belief-lookahead's on the same
-// seeds of search4, field1 and field-large, and the generalist's ratio to it (issue 25's bar:
-// at most 1/10).
+// seeker-bench-learner decide [EPISODES] [GENERALIST]: the decision time per step of the learned
+// planners (the shipped generalist, or that file, alone and guiding the search) beside
+// belief-lookahead's on the same seeds of search4, field1 and field-large, and the generalist's
+// ratio to it (issue 25's bar: at most 1/10).
 // JSON on stdout.
 #include <chrono>
 #include <cstdio>
@@ -173,7 +173,7 @@ int ddpgBench(double seconds) {
 
 // Median and p99 decision time of belief-lookahead and the two learned planners on one map,
 // episodes seeded 1..N, and the generalist's median (and mean) over belief-lookahead's.
-bool decideOn(const std::string& name, int episodes, nlohmann::ordered_json& out) {
+bool decideOn(const std::string& name, int episodes, const std::string& generalist, nlohmann::ordered_json& out) {
     auto r = loadScenarioFile(std::string(SEEKER_SCENARIO_DIR) + "/" + name);
     if (!r.ok()) {
         for (const auto& d : r.errors) std::cerr << d.str() << "\n";
@@ -185,7 +185,7 @@ bool decideOn(const std::string& name, int episodes, nlohmann::ordered_json& out
     std::map<std::string, double> median, mean;
     for (const char* planner : {"belief-lookahead", "generalist", "generalist-lookahead"}) {
         Status error;
-        auto p = makeAnyPlanner(planner, env, error);
+        auto p = makeAnyPlanner(planner, env, error, generalist);
         if (!p) {
             std::cerr << planner << ": " << error << "\n";
             return false;
@@ -204,12 +204,13 @@ bool decideOn(const std::string& name, int episodes, nlohmann::ordered_json& out
     return true;
 }
 
-int decideBench(int episodes) {
+int decideBench(int episodes, const std::string& generalist) {
     nlohmann::ordered_json j;
     j["benchmark"] = "learned-planner-decisions";
+    j["generalist"] = generalist.empty() ? "shipped" : generalist;
     for (const char* map : {"search4.json", "field1.json", "field-large.json"}) {
         nlohmann::ordered_json m;
-        if (!decideOn(map, std::string(map) == "field-large.json" ? std::max(1, episodes / 4) : episodes, m)) return 1;
+        if (!decideOn(map, std::string(map) == "field-large.json" ? std::max(1, episodes / 4) : episodes, generalist, m)) return 1;
         j["scenarios"].push_back(m);
     }
     std::cout << j.dump(2) << "\n";
@@ -220,7 +221,7 @@ int decideBench(int episodes) {
 
 int main(int argc, char** argv) {
     useSingleThreadedMath();
-    if (argc > 1 && std::string(argv[1]) == "decide") return decideBench(argc > 2 ? std::max(1, std::atoi(argv[2])) : 8);
+    if (argc > 1 && std::string(argv[1]) == "decide") return decideBench(argc > 2 ? std::max(1, std::atoi(argv[2])) : 8, argc > 3 ? argv[3] : "");
     if (argc > 1 && std::string(argv[1]) == "sac") return sacBench(argc > 2 ? std::atof(argv[2]) : 3.0);
     return ddpgBench(argc > 1 ? std::atof(argv[1]) : 3.0);
 }

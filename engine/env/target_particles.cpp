@@ -192,15 +192,32 @@ void TargetParticles::predict(int horizon, std::vector<Vec2>& out) const {
     }
 }
 
+// The law in closed form: a particle stays on its line to the end point, closing max_speed a step
+// while alpha x the distance left is at least that, then a share alpha of what is left.
 void TargetParticles::predictAt(const std::vector<int>& steps, std::vector<Vec2>& out) const {
+    const MotionConfig& m = s_.targets.motion;
+    const bool capped = std::isfinite(m.maxSpeed);
     const size_t n = p_.size();
     out.resize(steps.size() * n);
+    int most = 0;
+    for (const int t : steps) most = std::max(most, t);
+    std::vector<double> decay(size_t(most) + 1, 1.0);  // (1 - alpha)^j
+    for (size_t j = 1; j < decay.size(); ++j) decay[j] = decay[j - 1] * (1.0 - m.alpha);
     for (size_t i = 0; i < n; ++i) {
-        Vec2 p = p_[i];
-        int t = 0;
+        const Vec2 d = goal_[i] - p_[i];
+        const double left = d.norm();
+        // Steps at full speed: those that start at least max_speed / alpha from the end point.
+        const double full = !capped || left < m.maxSpeed / m.alpha ? 0.0 : std::floor((left - m.maxSpeed / m.alpha) / m.maxSpeed) + 1.0;
         for (size_t k = 0; k < steps.size(); ++k) {
-            for (; t < steps[k]; ++t) advance(p, goal_[i]);
-            out[k * n + i] = p;
+            if (left <= 1e-9) {
+                out[k * n + i] = p_[i];
+                continue;
+            }
+            const double t = double(std::max(0, steps[k]));
+            const double rest = !capped ? left * decay[size_t(t)]
+                                : t <= full ? left - t * m.maxSpeed
+                                            : (left - full * m.maxSpeed) * decay[size_t(t - full)];
+            out[k * n + i] = goal_[i] - d * (std::max(0.0, rest) / left);
         }
     }
 }

@@ -34,7 +34,8 @@ public:
     void update(const UavKnowledge& k);
     // Each particle's position 0..horizon steps from now ([t * size() + i]), its weight fixed.
     void predict(int horizon, std::vector<Vec2>& out) const;
-    // Their positions only at the given steps from now (ascending): [k * size() + i] for steps[k].
+    // Their positions only at the given steps from now: [k * size() + i] for steps[k], predict's
+    // (to rounding) without its steps in between.
     void predictAt(const std::vector<int>& steps, std::vector<Vec2>& out) const;
 
     size_t size() const { return p_.size(); }

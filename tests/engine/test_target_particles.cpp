@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "planners/search_planners.h"
 #include "env/target_particles.h"
@@ -106,5 +107,33 @@ TEST(TargetParticles, StartedAgainItRepeatsAnEpisodeWithCommsMeetings) {
     for (size_t i = 0; i < ends[0].size(); ++i) {
         ASSERT_EQ(ends[0][i], ends[1][i]) << "particle " << i;
         ASSERT_EQ(weights[0][i], weights[1][i]) << "particle " << i;
+    }
+}
+
+// The forecast at chosen steps is the step-by-step prediction's, on a field's cloud before and after
+// it has learnt from what the UAV saw, with and without a speed cap.
+TEST(TargetParticles, TheForecastAtChosenStepsIsTheStepByStepOnes) {
+    for (const bool capped : {true, false}) {
+        Scenario s = loadShipped("field3-noisy.json");
+        if (!capped) s.targets.motion.maxSpeed = std::numeric_limits<double>::infinity();
+        Environment env(s);
+        const UavKnowledge k(env);
+        TargetParticles tp(k, 500);
+        env.reset(2);
+        tp.reset(2);
+        const std::vector<int> steps = {0, 1, 3, 11, 44, 60};
+        for (int t = 0; t < 30 && !env.done(); ++t) {
+            if (t % 10 == 0) {
+                std::vector<Vec2> each, at;
+                tp.predict(60, each);
+                tp.predictAt(steps, at);
+                for (size_t j = 0; j < steps.size(); ++j)
+                    for (size_t i = 0; i < tp.size(); ++i)
+                        ASSERT_LT((at[j * tp.size() + i] - each[size_t(steps[j]) * tp.size() + i]).norm(), 1e-6)
+                            << "capped " << capped << " step " << t << " +" << steps[j] << " particle " << i;
+            }
+            env.step(Action{env.scenario().uav.maxStep, 0.5 * t});
+            tp.update(k);
+        }
     }
 }
