@@ -43,9 +43,9 @@ from 1 500 000); POLICY is the best validated policy so far, written atomically.
                    belief-greedy, or generalist-lookahead (expert iteration: the look-ahead
                    search guided by the policy being trained; meant for --resume of a run that
                    imitated belief-lookahead, whose checkpoint accepts another teacher)
-  --observation V  3: scale-free, egocentric maps of r/2, 2r and 8r cells (default); 4: the
-                   same with where the motion law's particles are heading in each map; 2: the
-                   round-2 observation, reaching 2.5 r around the UAV
+  --observation V  4: scale-free, egocentric maps of r/2, 2r and 8r cells with where the motion
+                   law's particles are heading in each (default); 3: the same without the
+                   heading; 2: the round-2 observation, reaching 2.5 r around the UAV
   --demonstrations SHARE
                    the share of early episodes the teacher flies, falling to a fifth of it by
                    half-way; the teacher labels every state met (default 0.5; 0: no teacher)

@@ -104,7 +104,7 @@ struct GeneralistConfig {
     int minTargets = 1, maxTargets = 5;
     int maxLevel = 4;         // clutter levels 1..maxLevel, the top level unlocked in turn (curriculum)
     double worldSize = 55.0;  // of the classic family's missions
-    int observation = 3;      // the search observation's version (env/search_observation.h)
+    int observation = 4;      // the search observation's version (env/search_observation.h: kLatestSearchObservation)
     GeneralistTeacher teacher = GeneralistTeacher::BeliefLookahead;
     GeneralistFamily family = GeneralistFamily::Mixed;
     GeneralistReward reward;

@@ -84,8 +84,7 @@ struct ForecastObservationLayout : ScaleFreeObservationLayout {  // seeker-obs/4
     static ObservationLayout layout();       // "seeker-obs/4 ..."
 };
 
-constexpr int kLatestSearchObservation = 3;
-constexpr int kNewestSearchObservation = 4;
+constexpr int kLatestSearchObservation = 4;  // the shipped generalist's (since 2026-12-24)
 
 // What a network needs to know of a search observation's version: its image (channels x cells x
 // cells, channel-major, first), then the flat rest; and each value's bounds.

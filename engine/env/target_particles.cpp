@@ -214,7 +214,7 @@ void TargetParticles::predictAt(const std::vector<int>& steps, std::vector<Vec2>
                 continue;
             }
             const double t = double(std::max(0, steps[k]));
-            const double rest = !capped ? left * decay[size_t(t)]
+            const double rest = !capped     ? left * decay[size_t(t)]
                                 : t <= full ? left - t * m.maxSpeed
                                             : (left - full * m.maxSpeed) * decay[size_t(t - full)];
             out[k * n + i] = goal_[i] - d * (std::max(0.0, rest) / left);

@@ -186,8 +186,8 @@ TEST(Generalist, AShortTrainingWritesAPolicyThatFliesAnyMapAndResumes) {
     GeneralistFileHeader info;
     ASSERT_TRUE((err = readGeneralistInfo(out, info))) << err;
     EXPECT_EQ(info.kind, GeneralistFileKind::Policy);
-    EXPECT_EQ(info.observation, searchObservationShape(3).layout.signature());
-    EXPECT_EQ(info.config.observation, 3);
+    EXPECT_EQ(info.observation, searchObservationShape(4).layout.signature());  // the default
+    EXPECT_EQ(info.config.observation, 4);
     EXPECT_EQ(info.steps, 3000);
     EXPECT_GT(info.updates, 1500);
     // The same file flies maps of other sizes and target counts, finitely.
@@ -321,7 +321,7 @@ TEST(Generalist, TheShippedPolicyLoadsChecksItsLayoutAndFindsTargets) {
     GeneralistFileHeader info;
     ASSERT_TRUE((err = readGeneralistInfo(path, info))) << err;
     EXPECT_EQ(info.kind, GeneralistFileKind::Policy);
-    EXPECT_EQ(info.observation, ScaleFreeObservationLayout::layout().signature());  // round 3's scale-free observation
+    EXPECT_EQ(info.observation, ForecastObservationLayout::layout().signature());  // round 3's scale-free observation with the forecast
     EXPECT_NE(info.command.find("train-generalist"), std::string::npos);
     int found = 0, episodes = 0, hits = 0;
     for (const char* name : {"search1.json", "search2.json", "search3.json", "search4.json"}) {
