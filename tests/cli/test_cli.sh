@@ -263,6 +263,19 @@ check "train-generalist with a word for a count" 2 "$cli" train-generalist -o "$
 contains "train-generalist says what a count must be" "$tmp/err" "--threads must be an integer, got 'x'"
 check "train-generalist warms critics it has not" 2 "$cli" train-generalist -o "$tmp/v.policy" --critic-warmup 100 --no-store
 contains "train-generalist says a warm-up needs --rl" "$tmp/err" "--critic-warmup must be 0 when --rl is 0 (no critic learns)"
+check "train-generalist with an observation it has not" 2 "$cli" train-generalist -o "$tmp/v.policy" --observation 5 --no-store
+contains "train-generalist names the observations it has" "$tmp/err" "--observation must be 2, 3 or 4, not '5'"
+# A short run on seeker-obs/4 as a user makes one: its policy flies a benchmark, and its checkpoint
+# refuses to resume on another observation.
+check "train-generalist on seeker-obs/4" 0 "$cli" train-generalist -o "$tmp/g4.policy" --checkpoint "$tmp/g4.gckpt" \
+  --steps 1000 --validation 1 --observation 4 --threads 1 --no-store
+contains "train-generalist names its policy" "$tmp/out" "policy: $tmp/g4.policy"
+check "the trained generalist flies" 0 "$cli" benchmark "$root/scenarios/search1.json" --episodes 1 --planners generalist \
+  --generalist "$tmp/g4.policy" --no-store
+contains "the trained generalist's row" "$tmp/out" "generalist"
+check "resume on another observation" 1 "$cli" train-generalist -o "$tmp/g4.policy" --checkpoint "$tmp/g4.gckpt" --resume \
+  --steps 2000 --validation 1 --observation 3 --threads 1 --no-store
+contains "the resume refusal names the observation" "$tmp/err" "observation 4; give the same to resume"
 # A run id past 2^63 - 1 is not taken as the largest id.
 check "report of a too large id" 2 "$cli" report 18446744073709551616 -o "$tmp/never.pdf"
 contains "report names the id it refuses" "$tmp/err" "RUN must be a run id (1 to 9223372036854775807), got '18446744073709551616'"
