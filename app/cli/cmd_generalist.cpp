@@ -25,7 +25,7 @@ namespace {
 const char* kHelp = R"(Usage: seeker-cli train-generalist -o POLICY [--steps N] [--hours H] [--seed S]
                                  [--threads 1|2] [--checkpoint FILE] [--resume]
                                  [--targets MIN,MAX] [--max-level L] [--family F] [--teacher P]
-                                 [--observation 2|3|4] [--demonstrations SHARE]
+                                 [--observation 2|3|4|5] [--demonstrations SHARE]
                                  [--imitation W] [--rl W] [--critic-warmup N]
                                  [--updates-per-step U] [--validation N] [--db PATH]
                                  [--no-store]
@@ -44,8 +44,9 @@ from 1 500 000); POLICY is the best validated policy so far, written atomically.
                    search guided by the policy being trained; meant for --resume of a run that
                    imitated belief-lookahead, whose checkpoint accepts another teacher)
   --observation V  4: scale-free, egocentric maps of r/2, 2r and 8r cells with where the motion
-                   law's particles are heading in each (default); 3: the same without the
-                   heading; 2: the round-2 observation, reaching 2.5 r around the UAV
+                   law's particles are heading in each (default); 5: the same with the UAV's
+                   last move; 3: version 4 without the heading; 2: the round-2 observation,
+                   reaching 2.5 r around the UAV
   --demonstrations SHARE
                    the share of early episodes the teacher flies, falling to a fifth of it by
                    half-way; the teacher labels every state met (default 0.5; 0: no teacher)
@@ -117,7 +118,7 @@ bool parseChoices(const Args& args, GeneralistConfig& cfg, std::string& err) {
         if (!known) return err = "--teacher must be belief-lookahead, belief-greedy or generalist-lookahead, not '" + *t + "'", false;
     }
     if (auto o = args.value("--observation")) {
-        if (*o != "2" && *o != "3" && *o != "4") return err = "--observation must be 2, 3 or 4, not '" + *o + "'", false;
+        if (*o != "2" && *o != "3" && *o != "4" && *o != "5") return err = "--observation must be 2, 3, 4 or 5, not '" + *o + "'", false;
         cfg.observation = std::stoi(*o);
     }
     return true;

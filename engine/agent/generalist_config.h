@@ -130,8 +130,9 @@ struct GeneralistConfig {
         v.intRange("targets", minTargets, maxTargets, 1, 16, "targets per training mission [min, max]");
         v.integer("max_level", maxLevel, 1, 4, "clutter levels 1..max unlocked in turn");
         v.num("world_size", worldSize, Range::closed(10, 100000), "side of the classic training missions' worlds");
-        v.integer("observation", observation, 2, 4,
-                  "the search observation's version: 2 (55 x 55 reach), 3 (scale-free) or 4 (scale-free with the motion law's forecast)");
+        v.integer("observation", observation, 2, 5,
+                  "the search observation's version: 2 (55 x 55 reach), 3 (scale-free), 4 (scale-free with the motion law's forecast) or 5 "
+                  "(4 with the UAV's last move)");
         v.choice("teacher", teacher,
                  {{"belief-greedy", GeneralistTeacher::BeliefGreedy},
                   {"belief-lookahead", GeneralistTeacher::BeliefLookahead},

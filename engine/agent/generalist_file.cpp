@@ -82,11 +82,11 @@ std::unique_ptr<GeneralistFile> GeneralistFile::parse(std::string bytes, Status&
     if (jsonStringField(h, "format") != kFormat || version == h.end() || !version->is_number_integer() || *version != kVersion)
         return error = Status::failure("not a Seeker generalist file of version 1", ErrorKind::Unsupported), nullptr;
     if (searchObservationVersionOf(jsonStringField(h, "observation")) == 0)
-        return error =
-                   Status::failure("the generalist was trained on observation layout " + jsonStringField(h, "observation", "?") +
-                                       ", which this Seeker does not build (it builds " + searchObservationShape(2).layout.signature() + ", " +
-                                       searchObservationShape(3).layout.signature() + " and " + searchObservationShape(4).layout.signature() + ")",
-                                   ErrorKind::Unsupported),
+        return error = Status::failure("the generalist was trained on observation layout " + jsonStringField(h, "observation", "?") +
+                                           ", which this Seeker does not build (it builds " + searchObservationShape(2).layout.signature() + ", " +
+                                           searchObservationShape(3).layout.signature() + ", " + searchObservationShape(4).layout.signature() +
+                                           " and " + searchObservationShape(5).layout.signature() + ")",
+                                       ErrorKind::Unsupported),
                nullptr;
     if (!readHeader(h, f->header_, why)) return error = Status::failure(why, ErrorKind::Damaged), nullptr;
     return f;

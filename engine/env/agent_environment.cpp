@@ -75,7 +75,7 @@ void AgentEnvironment::bind(std::shared_ptr<const Mission> m) {
     if (obsSize_ == 0) obsSize_ = obsKind_ != ObservationKind::Paper ? searchObservationShape(searchVersion()).size : env_->layout().size();
 }
 
-int AgentEnvironment::searchVersion() const { return obsKind_ == ObservationKind::Forecast ? 4 : obsKind_ == ObservationKind::ScaleFree ? 3 : 2; }
+int AgentEnvironment::searchVersion() const { return std::max(2, int(obsKind_) + 1); }
 
 ObservationBounds AgentEnvironment::observationBounds() const {
     constexpr float inf = std::numeric_limits<float>::infinity();

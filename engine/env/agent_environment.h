@@ -19,11 +19,11 @@
 namespace seeker {
 
 // The observations on offer, with their names (as MuJoCo's enum tables: mjtTimer, mjTIMERSTRING).
-// The paper's (version 1), the search observation of round 2 (2), the scale-free one (3) and it
-// with the motion law's forecast (4).
-enum class ObservationKind { Paper, Search, ScaleFree, Forecast, Count };
+// The paper's (version 1), the search observation of round 2 (2), the scale-free one (3), it
+// with the motion law's forecast (4) and that with the UAV's last move (5): kind k is version k + 1.
+enum class ObservationKind { Paper, Search, ScaleFree, Forecast, LastMove, Count };
 constexpr std::array<const char*, size_t(ObservationKind::Count)> kObservationKindNames{"seeker-obs/1", "seeker-obs/2", "seeker-obs/3",
-                                                                                        "seeker-obs/4"};
+                                                                                        "seeker-obs/4", "seeker-obs/5"};
 std::optional<ObservationKind> observationKindFromName(const std::string& name);
 
 // Unit: u in [-1, 1]^2 mapped by actionFromUnit (what the engine's networks output).
@@ -109,7 +109,7 @@ private:
     void buildObservation();
 
     MissionSource source_;
-    int searchVersion() const;  // the search observation's version (2, 3 or 4)
+    int searchVersion() const;  // the search observation's version (2 to 5)
     ObservationKind obsKind_;
     ActionKind actKind_;
     std::unique_ptr<Environment> env_;

@@ -71,6 +71,7 @@ Environment::Environment(const Environment& o)
       uavs_(o.uavs_),
       starts_(o.starts_),
       paths_(o.paths_),
+      lastMoves_(o.lastMoves_),
       uavHits_(o.uavHits_),
       t_(o.t_),
       done_(o.done_),
@@ -92,6 +93,7 @@ void Environment::buildLayout() {
     starts_.assign(size_t(s.teamSize()), Vec2(0, 0));
     uavs_ = starts_;
     paths_.assign(starts_.size(), 0.0);
+    lastMoves_.assign(starts_.size(), Vec2(0, 0));
     uavHits_.assign(starts_.size(), 0);
     const int h = s.targets.count;
     layout_.blocks = {
@@ -159,6 +161,7 @@ void Environment::reset(uint64_t seed) {
     starts_ = teamStartsFor(s, world(), seed);
     uavs_ = starts_;
     paths_.assign(starts_.size(), 0.0);
+    lastMoves_.assign(starts_.size(), Vec2(0, 0));
     uavHits_.assign(starts_.size(), 0);
     t_ = 0;
     hits_ = 0;
@@ -239,6 +242,7 @@ StepInfo Environment::moveUav(int k, const Action& a) {
     const Vec2 wanted = at + l * Vec2(std::cos(th), std::sin(th));
     const SweepResult mv = world().sweep(at, wanted, u.bodyRadius);
     info.distance = (mv.end - at).norm();
+    lastMoves_[size_t(k)] = mv.end - at;
     info.obstacleHit = mv.hit;
     info.obstacle = mv.obstacle;
     info.clampedAtEdge = mv.clamped;

@@ -138,6 +138,9 @@ public:
     // endurance (infinity without one), whether the UAV is within the return radius of its
     // take-off point, and whether the episode ended with a return required and the UAV not home.
     double pathFlown(int k = 0) const { return paths_[size_t(k)]; }
+    // UAV k's displacement over the last step (zero at the start of an episode): the move as
+    // flown, after any obstacle or edge stopped it.
+    const Vec2& lastMove(int k = 0) const { return lastMoves_[size_t(k)]; }
     double enduranceLeft(int k = 0) const { return scenario().uavAt(k).endurance - paths_[size_t(k)]; }
     bool home(int k = 0) const { return (uavs_[size_t(k)] - starts_[size_t(k)]).norm() <= scenario().uavAt(k).homeRadius(); }
     bool lost(int k) const { return done_ && scenario().uavAt(k).mustReturn() && !home(k); }
@@ -200,6 +203,7 @@ private:
     std::vector<Vec2> uavs_{Vec2(0, 0)};
     std::vector<Vec2> starts_{Vec2(0, 0)};
     std::vector<double> paths_{0.0};
+    std::vector<Vec2> lastMoves_{Vec2(0, 0)};
     std::vector<int> uavHits_{0};
     int t_ = 0;
     bool done_ = true;

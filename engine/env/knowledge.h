@@ -31,6 +31,7 @@ public:
     const Vec2& uav() const { return env_.uav(k_); }
     const Vec2& launch() const { return env_.uavStart(k_); }  // where it took off
     double pathFlown() const { return env_.pathFlown(k_); }
+    const Vec2& lastMove() const { return env_.lastMove(k_); }  // its displacement over the last step
     double enduranceLeft() const { return env_.enduranceLeft(k_); }
     bool allVisited() const { return env_.visitedCount() == int(targetCount()); }
     size_t targetCount() const { return size_t(env_.scenario().targets.count); }

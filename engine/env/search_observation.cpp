@@ -8,6 +8,7 @@ namespace seeker {
 using L = SearchObservationLayout;
 using F = ScaleFreeObservationLayout;
 using F4 = ForecastObservationLayout;
+using F5 = LastMoveObservationLayout;
 
 namespace {
 
@@ -32,6 +33,9 @@ SearchObservationShape makeShape(int version) {
     } else if (version == 4) {
         s.channels = F4::kChannels, s.cells = F4::kCells, s.imageSize = F4::kImageSize, s.size = F4::kSize;
         s.layout = F4::layout();
+    } else if (version == 5) {
+        s.channels = F5::kChannels, s.cells = F5::kCells, s.imageSize = F5::kImageSize, s.size = F5::kSize;
+        s.layout = F5::layout();
     } else {
         s.channels = F::kChannels, s.cells = F::kCells, s.imageSize = F::kImageSize, s.size = F::kSize;
         s.layout = F::layout();
@@ -52,6 +56,10 @@ SearchObservationShape makeShape(int version) {
         const size_t o = size_t(targets + slot * per);
         s.low[o + 2] = s.low[o + 3] = -4.0f;  // the last sighting's offset, capped at 4 radii
         s.high[o + 2] = s.high[o + 3] = 4.0f;
+    }
+    if (version == 5) {
+        const int m = s.layout.offset("last_move");
+        s.low[size_t(m)] = s.low[size_t(m + 1)] = -1.0f;
     }
     return s;
 }
@@ -95,18 +103,25 @@ ObservationLayout ForecastObservationLayout::layout() {
     return l;
 }
 
+ObservationLayout LastMoveObservationLayout::layout() {
+    ObservationLayout l = ForecastObservationLayout::layout();
+    l.version = 5;
+    l.blocks.push_back({"last_move", kLastMove, "the UAV's displacement over its last step / L (x, y)"});
+    return l;
+}
+
 const SearchObservationShape& searchObservationShape(int version) {
-    static const SearchObservationShape v2 = makeShape(2), v3 = makeShape(3), v4 = makeShape(4);
-    return version == 2 ? v2 : version == 4 ? v4 : v3;
+    static const SearchObservationShape v2 = makeShape(2), v3 = makeShape(3), v4 = makeShape(4), v5 = makeShape(5);
+    return version == 2 ? v2 : version == 4 ? v4 : version == 5 ? v5 : v3;
 }
 
 int searchObservationVersionOf(const std::string& signature) {
-    for (int v : {2, 3, 4})
+    for (int v : {2, 3, 4, 5})
         if (signature == searchObservationShape(v).layout.signature()) return v;
     return 0;
 }
 
-SearchObservation::SearchObservation(UavKnowledge k, int version) : k_(k), version_(version == 2 || version == 4 ? version : 3) {}
+SearchObservation::SearchObservation(UavKnowledge k, int version) : k_(k), version_(version >= 2 && version <= 5 ? version : 3) {}
 SearchObservation::~SearchObservation() = default;
 SearchObservation::SearchObservation(SearchObservation&&) noexcept = default;
 
@@ -290,7 +305,7 @@ void SearchObservation::scaleMaps(float* out) {
     const double r = k_.detector().radius(), half = 0.5 * F::kCells;
     const Vec2 u = k_.uav();
     const int plane = F::kCells * F::kCells;
-    const int per = version_ == 4 ? F4::kPerScale : 2;  // channels per scale: belief, blocked (, forecast)
+    const int per = version_ >= 4 ? F4::kPerScale : 2;  // channels per scale: belief, blocked (, forecast)
     double cells[F::kScales];
     for (int sc = 0; sc < F::kScales; ++sc) {
         cells[sc] = F::kFirstCell * r * std::pow(double(F::kScaleStep), sc);
@@ -324,7 +339,7 @@ void SearchObservation::scaleMaps(float* out) {
             for (int k = 0; k < plane; ++k) out[per * sc * plane + k] = logShare(out[per * sc * plane + k]);
     }
     for (int sc = 0; sc < F::kScales; ++sc) blockedChannel(out + (per * sc + 1) * plane, cells[sc], sc);
-    if (version_ == 4) forecastChannels(out, cells);
+    if (version_ >= 4) forecastChannels(out, cells);
 }
 
 // Each map's third channel: the particles' weight share in its cells, predicted to the steps the
@@ -394,7 +409,13 @@ void SearchObservation::scaleFreeVector(float* o) {
     for (size_t i = 0; i < H; ++i) visited += k_.visited(i);
     *o++ = H ? float(visited) / float(H) : 0.0f;
     o = endurance(o);
-    targetSlots(o);
+    o = targetSlots(o);
+    if (version_ == 5) {
+        const double L = std::max(1e-9, s.uav.maxStep);
+        const Vec2 m = k_.lastMove();
+        *o++ = float(std::clamp(m.x() / L, -1.0, 1.0));
+        *o++ = float(std::clamp(m.y() / L, -1.0, 1.0));
+    }
 }
 
 }  // namespace seeker

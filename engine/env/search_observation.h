@@ -32,6 +32,11 @@
 // channel, the motion law's particles (env/target_particles.h, the cloud belief-lookahead plans
 // on) predicted to the steps the UAV needs to fly half that map's reach (at most 60), their
 // weight's share in the cell on the same log scale. The rest is version 3's.
+//
+// "seeker-obs/5" (version 4 and the UAV's own last move): version 4 with two values more at the
+// end, the UAV's displacement over its last step over L (x, y; zero at the start). The teacher
+// keeps flying to the viewpoint it chose unless another is clearly better; a student that sees
+// only the present cannot tell which of two near-equal choices it was flying to.
 #include <memory>
 #include <string>
 #include <vector>
@@ -84,6 +89,13 @@ struct ForecastObservationLayout : ScaleFreeObservationLayout {  // seeker-obs/4
     static ObservationLayout layout();       // "seeker-obs/4 ..."
 };
 
+struct LastMoveObservationLayout : ForecastObservationLayout {  // seeker-obs/5
+    static constexpr int kLastMove = 2;
+    static constexpr int kVectorSize = ScaleFreeObservationLayout::kVectorSize + kLastMove;
+    static constexpr int kSize = kImageSize + kCoarseSize + kVectorSize;
+    static ObservationLayout layout();  // "seeker-obs/5 ..."
+};
+
 constexpr int kLatestSearchObservation = 4;  // the shipped generalist's (since 2026-12-24)
 
 // What a network needs to know of a search observation's version: its image (channels x cells x
@@ -95,7 +107,7 @@ struct SearchObservationShape {
     ObservationLayout layout;
     std::vector<float> low, high;
 };
-// The shape of version 2, 3 or 4 (another version: version 3's).
+// The shape of version 2, 3, 4 or 5 (another version: version 3's).
 const SearchObservationShape& searchObservationShape(int version);
 // The version whose signature that is; 0 for none this build knows.
 int searchObservationVersionOf(const std::string& signature);

@@ -64,7 +64,8 @@ class SearchEnv(_EnvBase):
     observation: ``"seeker-obs/2"`` (the search observation, any map, docs/agent.md),
     ``"seeker-obs/3"`` (the scale-free one: egocentric maps of r/2, 2r and 8r cells, the endurance
     and the way home), ``"seeker-obs/4"`` (version 3 with a third channel in each map: the motion
-    law's particles predicted ahead) or ``"seeker-obs/1"`` (the paper's). action: ``"unit"`` (u in [-1, 1]^2, length ``L*min(1,|u|)``,
+    law's particles predicted ahead), ``"seeker-obs/5"`` (version 4 and the UAV's last move over L,
+    two values at the end) or ``"seeker-obs/1"`` (the paper's). action: ``"unit"`` (u in [-1, 1]^2, length ``L*min(1,|u|)``,
     heading ``atan2(u_y, u_x)``) or ``"paper"`` ((l, theta) in [0, L] x [-pi, 2 pi], float64: the
     model's [0, 2 pi) and atan2's [-pi, pi] both).
     render_mode: None, ``"rgb_array"`` (an H x W x 3 uint8 image through the engine's drawing)

@@ -27,8 +27,8 @@ MissionSource sourceFrom(const pyb::handle& h, bool belief) {
 ObservationKind observationFrom(const std::string& name) {
     if (auto k = observationKindFromName(name)) return *k;
     throw pyb::value_error("unknown observation '" + name +
-                           "': seeker-obs/1 (the paper's), seeker-obs/2 (the search one), seeker-obs/3 (scale-free) or seeker-obs/4 (scale-free with "
-                           "the motion law's forecast)");
+                           "': seeker-obs/1 (the paper's), seeker-obs/2 (the search one), seeker-obs/3 (scale-free), seeker-obs/4 (scale-free with "
+                           "the motion law's forecast) or seeker-obs/5 (seeker-obs/4 with the UAV's last move)");
 }
 
 ActionKind actionFrom(const std::string& name) {

@@ -263,8 +263,8 @@ check "train-generalist with a word for a count" 2 "$cli" train-generalist -o "$
 contains "train-generalist says what a count must be" "$tmp/err" "--threads must be an integer, got 'x'"
 check "train-generalist warms critics it has not" 2 "$cli" train-generalist -o "$tmp/v.policy" --critic-warmup 100 --no-store
 contains "train-generalist says a warm-up needs --rl" "$tmp/err" "--critic-warmup must be 0 when --rl is 0 (no critic learns)"
-check "train-generalist with an observation it has not" 2 "$cli" train-generalist -o "$tmp/v.policy" --observation 5 --no-store
-contains "train-generalist names the observations it has" "$tmp/err" "--observation must be 2, 3 or 4, not '5'"
+check "train-generalist with an observation it has not" 2 "$cli" train-generalist -o "$tmp/v.policy" --observation 6 --no-store
+contains "train-generalist names the observations it has" "$tmp/err" "--observation must be 2, 3, 4 or 5, not '6'"
 # A short run on seeker-obs/4 as a user makes one: its policy flies a benchmark, and its checkpoint
 # refuses to resume on another observation.
 check "train-generalist on seeker-obs/4" 0 "$cli" train-generalist -o "$tmp/g4.policy" --checkpoint "$tmp/g4.gckpt" \

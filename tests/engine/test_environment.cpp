@@ -69,6 +69,28 @@ TEST(Environment, ObstacleHitAndBoundaryPenalties) {
     EXPECT_DOUBLE_EQ(out.terms.boundary, -800.0);
 }
 
+// The last move is the displacement as flown (an obstacle stops it short), zero after a reset,
+// and a copy of the environment keeps it.
+TEST(Environment, TheLastMoveIsTheDisplacementFlown) {
+    Scenario s = openField();
+    s.obstacles.push_back(CircleObstacle{Vec2(27, 15), 1.0});
+    Environment env(s);
+    env.reset(1);
+    EXPECT_EQ(env.lastMove(), Vec2(0, 0));
+    const Vec2 start = env.uav();
+    env.step(Action{5.0, kPi / 2});  // into the obstacle: stopped short of 5
+    EXPECT_EQ(env.lastMove(), env.uav() - start);
+    EXPECT_LT(env.lastMove().norm(), 4.0);
+    const Environment copy(env);
+    EXPECT_EQ(copy.lastMove(), env.lastMove());
+    const Vec2 before = env.uav();
+    env.step(Action{3.0, kPi});
+    EXPECT_NEAR((env.lastMove() - Vec2(-3.0, 0.0)).norm(), 0.0, 1e-12);
+    EXPECT_EQ(env.lastMove(), env.uav() - before);
+    env.reset(2);
+    EXPECT_EQ(env.lastMove(), Vec2(0, 0));
+}
+
 TEST(Environment, TerminatesWhenEveryTargetIsVisited) {
     Scenario s = openField();
     s.targets.count = 2;

@@ -206,6 +206,43 @@ TEST(SearchObservation, VersionFourIsVersionThreeWithTheCloudsForecast) {
     EXPECT_GT(compared, 250);
 }
 
+// Version 5 is version 4 bit for bit and then the UAV's last move over L: zero after a reset, the
+// displacement as flown after each step, shorter than the command where an obstacle or the
+// world's edge stopped it.
+TEST(SearchObservation, VersionFiveIsVersionFourWithTheLastMove) {
+    using F5 = LastMoveObservationLayout;
+    ASSERT_EQ(searchObservationShape(5).size, searchObservationShape(4).size + 2);
+    ASSERT_EQ(searchObservationVersionOf(searchObservationShape(5).layout.signature()), 5);
+    int compared = 0, stopped = 0;
+    for (const Scenario& sc : missions()) {
+        Environment env(sc);
+        SearchObservation o4(UavKnowledge(env), 4), o5(UavKnowledge(env), 5);
+        const double L = sc.uav.maxStep;
+        for (uint64_t seed : {5u, 6u}) {
+            env.reset(seed);
+            Vec2 before = env.uav(), move(0, 0);
+            for (int step = 0; step < 30 && !env.done(); ++step) {
+                const std::vector<float> v4 = o4.build();
+                const std::vector<float>& v5 = o5.build();
+                ASSERT_EQ(v5.size(), size_t(F5::kSize));
+                for (size_t k = 0; k < v4.size(); ++k) ASSERT_EQ(v5[k], v4[k]) << sc.name << " step " << step << " value " << k;
+                EXPECT_FLOAT_EQ(v5[v4.size()], float(move.x() / L)) << sc.name << " step " << step;
+                EXPECT_FLOAT_EQ(v5[v4.size() + 1], float(move.y() / L)) << sc.name << " step " << step;
+                for (size_t k = v4.size(); k < v5.size(); ++k) {
+                    ASSERT_GE(v5[k], searchObservationShape(5).low[k]);
+                    ASSERT_LE(v5[k], searchObservationShape(5).high[k]);
+                }
+                ++compared;
+                env.step(Action{L, 0.9 * step});
+                move = env.uav() - before, before = env.uav();
+                if (move.norm() < 0.99 * L) ++stopped;
+            }
+        }
+    }
+    EXPECT_GT(compared, 250);
+    EXPECT_GT(stopped, 0) << "no move was stopped short: the case of a move that is not the command was not met";
+}
+
 // Where the targets are heading shows: a prior on the right of a long corridor, a goal on its left,
 // targets at 5 units a step. The belief's mass in the 2 r map lies where they started; the
 // forecast's (11 steps ahead, 55 units) to the left of it, toward the goal.

@@ -145,6 +145,24 @@ def test_scale_free_observation_stays_in_its_space_on_a_field(scenarios):
         obs, *_ = env.step(env.action_space.sample())
 
 
+def test_last_move_observation_ends_with_the_move_flown(scenarios):
+    env = seeker.SearchEnv(scenarios / "field2-endurance.json", observation="seeker-obs/5", action="paper")
+    four = seeker.SearchEnv(scenarios / "field2-endurance.json", observation="seeker-obs/4", action="paper")
+    assert env.observation_space.shape == (863 + 3 * 11 * 11 + 2,)
+    L = env.scenario.max_step_length
+    obs, info = env.reset(seed=4)
+    obs4, _ = four.reset(seed=4)
+    assert np.array_equal(obs[-2:], [0.0, 0.0]) and np.array_equal(obs[:-2], obs4)
+    for k in range(10):
+        before = np.array(info["uav"], dtype=np.float64)
+        action = np.array([0.6 * L, 0.5 * k])
+        obs, *_, info = env.step(action)
+        obs4, *_ = four.step(action)
+        moved = (np.array(info["uav"], dtype=np.float64) - before) / L
+        assert env.observation_space.contains(obs) and np.array_equal(obs[:-2], obs4)
+        assert np.allclose(obs[-2:], moved, atol=1e-6)
+
+
 def test_forecast_observation_stays_in_its_space_and_repeats_with_its_seed(scenarios):
     env = seeker.SearchEnv(scenarios / "field2-endurance.json", observation="seeker-obs/4")
     assert env.observation_space.shape == (863 + 3 * 11 * 11,)
