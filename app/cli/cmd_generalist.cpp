@@ -16,6 +16,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/file_io.h"
+#include "env/search_observation.h"
 #include "store/store.h"
 
 namespace seeker::cli {
@@ -118,8 +119,10 @@ bool parseChoices(const Args& args, GeneralistConfig& cfg, std::string& err) {
         if (!known) return err = "--teacher must be belief-lookahead, belief-greedy or generalist-lookahead, not '" + *t + "'", false;
     }
     if (auto o = args.value("--observation")) {
-        if (*o != "2" && *o != "3" && *o != "4" && *o != "5") return err = "--observation must be 2, 3, 4 or 5, not '" + *o + "'", false;
-        cfg.observation = std::stoi(*o);
+        bool known = false;
+        for (int v = kOldestSearchObservation; v <= kNewestSearchObservation; ++v)
+            if (*o == std::to_string(v)) cfg.observation = v, known = true;
+        if (!known) return err = "--observation must be " + searchObservationVersions() + ", not '" + *o + "'", false;
     }
     return true;
 }

@@ -12,6 +12,7 @@
 
 #include "core/diagnostic.h"
 #include "env/environment.h"
+#include "env/search_observation.h"
 #include "scenario/scenario.h"
 
 namespace seeker {
@@ -130,7 +131,7 @@ struct GeneralistConfig {
         v.intRange("targets", minTargets, maxTargets, 1, 16, "targets per training mission [min, max]");
         v.integer("max_level", maxLevel, 1, 4, "clutter levels 1..max unlocked in turn");
         v.num("world_size", worldSize, Range::closed(10, 100000), "side of the classic training missions' worlds");
-        v.integer("observation", observation, 2, 5,
+        v.integer("observation", observation, kOldestSearchObservation, kNewestSearchObservation,
                   "the search observation's version: 2 (55 x 55 reach), 3 (scale-free), 4 (scale-free with the motion law's forecast) or 5 "
                   "(4 with the UAV's last move)");
         v.choice("teacher", teacher,

@@ -50,6 +50,14 @@ bool readHeader(const nlohmann::json& h, GeneralistFileHeader& out, std::string&
     return true;
 }
 
+// Every layout this build knows, for a message: "seeker-obs/2 ..., ... and seeker-obs/5 ...".
+std::string knownLayouts() {
+    std::string out;
+    for (int v = kOldestSearchObservation; v <= kNewestSearchObservation; ++v)
+        out += (v == kOldestSearchObservation ? "" : v == kNewestSearchObservation ? " and " : ", ") + searchObservationShape(v).layout.signature();
+    return out;
+}
+
 }  // namespace
 
 nlohmann::json generalistHeaderJson(const GeneralistFileHeader& h) {
@@ -83,9 +91,7 @@ std::unique_ptr<GeneralistFile> GeneralistFile::parse(std::string bytes, Status&
         return error = Status::failure("not a Seeker generalist file of version 1", ErrorKind::Unsupported), nullptr;
     if (searchObservationVersionOf(jsonStringField(h, "observation")) == 0)
         return error = Status::failure("the generalist was trained on observation layout " + jsonStringField(h, "observation", "?") +
-                                           ", which this Seeker does not build (it builds " + searchObservationShape(2).layout.signature() + ", " +
-                                           searchObservationShape(3).layout.signature() + ", " + searchObservationShape(4).layout.signature() +
-                                           " and " + searchObservationShape(5).layout.signature() + ")",
+                                           ", which this Seeker does not build (it builds " + knownLayouts() + ")",
                                        ErrorKind::Unsupported),
                nullptr;
     if (!readHeader(h, f->header_, why)) return error = Status::failure(why, ErrorKind::Damaged), nullptr;

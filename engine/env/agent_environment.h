@@ -109,7 +109,7 @@ private:
     void buildObservation();
 
     MissionSource source_;
-    int searchVersion() const;  // the search observation's version (2 to 5)
+    int searchVersion() const;  // the search observation's version (a known one: env/search_observation.h)
     ObservationKind obsKind_;
     ActionKind actKind_;
     std::unique_ptr<Environment> env_;

@@ -241,8 +241,8 @@ StepInfo Environment::moveUav(int k, const Action& a) {
     info.applied = Action{l, th};
     const Vec2 wanted = at + l * Vec2(std::cos(th), std::sin(th));
     const SweepResult mv = world().sweep(at, wanted, u.bodyRadius);
-    info.distance = (mv.end - at).norm();
     lastMoves_[size_t(k)] = mv.end - at;
+    info.distance = lastMoves_[size_t(k)].norm();
     info.obstacleHit = mv.hit;
     info.obstacle = mv.obstacle;
     info.clampedAtEdge = mv.clamped;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <string>
 
 namespace seeker {
 
@@ -24,43 +26,40 @@ float logRadii(double d, double r) {
     return float(std::min(1.0, std::log1p(std::max(0.0, d) / r) / kNorm));
 }
 
+// Each version's image and size, in version order from kOldestSearchObservation.
+struct LayoutSizes {
+    int channels, cells, imageSize, size;
+    ObservationLayout (*layout)();
+};
+constexpr LayoutSizes kSizes[] = {{L::kCropChannels, L::kCrop, L::kImageSize, L::kSize, &L::layout},
+                                  {F::kChannels, F::kCells, F::kImageSize, F::kSize, &F::layout},
+                                  {F4::kChannels, F4::kCells, F4::kImageSize, F4::kSize, &F4::layout},
+                                  {F5::kChannels, F5::kCells, F5::kImageSize, F5::kSize, &F5::layout}};
+static_assert(std::size(kSizes) == size_t(kNewestSearchObservation - kOldestSearchObservation + 1), "one row per known version");
+
+// The bounds of a value pair both signed, at +-bound.
+void signedPair(SearchObservationShape& s, int offset, float bound) {
+    s.low[size_t(offset)] = s.low[size_t(offset + 1)] = -bound;
+    s.high[size_t(offset)] = s.high[size_t(offset + 1)] = bound;
+}
+
 SearchObservationShape makeShape(int version) {
+    const LayoutSizes& z = kSizes[version - kOldestSearchObservation];
     SearchObservationShape s;
     s.version = version;
-    if (version == 2) {
-        s.channels = L::kCropChannels, s.cells = L::kCrop, s.imageSize = L::kImageSize, s.size = L::kSize;
-        s.layout = L::layout();
-    } else if (version == 4) {
-        s.channels = F4::kChannels, s.cells = F4::kCells, s.imageSize = F4::kImageSize, s.size = F4::kSize;
-        s.layout = F4::layout();
-    } else if (version == 5) {
-        s.channels = F5::kChannels, s.cells = F5::kCells, s.imageSize = F5::kImageSize, s.size = F5::kSize;
-        s.layout = F5::layout();
-    } else {
-        s.channels = F::kChannels, s.cells = F::kCells, s.imageSize = F::kImageSize, s.size = F::kSize;
-        s.layout = F::layout();
-    }
+    s.channels = z.channels, s.cells = z.cells, s.imageSize = z.imageSize, s.size = z.size;
+    s.layout = z.layout();
     s.restSize = s.size - s.imageSize;
     s.low.assign(size_t(s.size), 0.0f);
     s.high.assign(size_t(s.size), 1.0f);
-    // The signed values: the peak's direction, the home direction (v3) and the sightings' offsets.
-    const int uav = s.layout.offset("uav"), peak = s.layout.offset("belief_peak"), targets = s.layout.offset("targets");
-    s.high[size_t(uav + 3)] = 4.0f;  // the step length over the sensing radius, capped at 4
-    s.low[size_t(peak)] = s.low[size_t(peak + 1)] = -1.0f;
-    if (version != 2) {
-        const int e = s.layout.offset("endurance");
-        s.low[size_t(e + 2)] = s.low[size_t(e + 3)] = -1.0f;
-    }
-    const int per = version == 2 ? L::kPerTarget : F::kPerTarget;
-    for (int slot = 0; slot < L::kTargetSlots; ++slot) {
-        const size_t o = size_t(targets + slot * per);
-        s.low[o + 2] = s.low[o + 3] = -4.0f;  // the last sighting's offset, capped at 4 radii
-        s.high[o + 2] = s.high[o + 3] = 4.0f;
-    }
-    if (version == 5) {
-        const int m = s.layout.offset("last_move");
-        s.low[size_t(m)] = s.low[size_t(m + 1)] = -1.0f;
-    }
+    // The signed values, by block: the peak's direction, the home direction (v3 on), the
+    // sightings' offsets (capped at 4 radii) and the last move (v5).
+    s.high[size_t(s.layout.offset("uav") + 3)] = 4.0f;  // the step length over the sensing radius, capped at 4
+    signedPair(s, s.layout.offset("belief_peak"), 1.0f);
+    if (const int e = s.layout.offset("endurance"); e >= 0) signedPair(s, e + 2, 1.0f);
+    if (const int m = s.layout.offset("last_move"); m >= 0) signedPair(s, m, 1.0f);
+    const int targets = s.layout.offset("targets"), per = version == 2 ? L::kPerTarget : F::kPerTarget;
+    for (int slot = 0; slot < L::kTargetSlots; ++slot) signedPair(s, targets + slot * per + 2, 4.0f);
     return s;
 }
 
@@ -111,17 +110,31 @@ ObservationLayout LastMoveObservationLayout::layout() {
 }
 
 const SearchObservationShape& searchObservationShape(int version) {
-    static const SearchObservationShape v2 = makeShape(2), v3 = makeShape(3), v4 = makeShape(4), v5 = makeShape(5);
-    return version == 2 ? v2 : version == 4 ? v4 : version == 5 ? v5 : v3;
+    static const std::vector<SearchObservationShape> shapes = [] {
+        std::vector<SearchObservationShape> v;
+        for (int k = kOldestSearchObservation; k <= kNewestSearchObservation; ++k) v.push_back(makeShape(k));
+        return v;
+    }();
+    return shapes[size_t((knownSearchObservation(version) ? version : 3) - kOldestSearchObservation)];
 }
 
 int searchObservationVersionOf(const std::string& signature) {
-    for (int v : {2, 3, 4, 5})
+    for (int v = kOldestSearchObservation; v <= kNewestSearchObservation; ++v)
         if (signature == searchObservationShape(v).layout.signature()) return v;
     return 0;
 }
 
-SearchObservation::SearchObservation(UavKnowledge k, int version) : k_(k), version_(version >= 2 && version <= 5 ? version : 3) {}
+std::string searchObservationVersions(const char* last) {
+    std::string out;
+    for (int v = kOldestSearchObservation; v <= kNewestSearchObservation; ++v)
+        out += (v == kOldestSearchObservation   ? ""
+                : v == kNewestSearchObservation ? std::string(" ") + last + " "
+                                                : std::string(", ")) +
+               std::to_string(v);
+    return out;
+}
+
+SearchObservation::SearchObservation(UavKnowledge k, int version) : k_(k), version_(knownSearchObservation(version) ? version : 3) {}
 SearchObservation::~SearchObservation() = default;
 SearchObservation::SearchObservation(SearchObservation&&) noexcept = default;
 

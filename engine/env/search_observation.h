@@ -96,7 +96,13 @@ struct LastMoveObservationLayout : ForecastObservationLayout {  // seeker-obs/5
     static ObservationLayout layout();  // "seeker-obs/5 ..."
 };
 
-constexpr int kLatestSearchObservation = 4;  // the shipped generalist's (since 2026-12-24)
+// The versions this build knows: every one from the oldest to the newest.
+constexpr int kOldestSearchObservation = 2;
+constexpr int kNewestSearchObservation = 5;
+constexpr int kLatestSearchObservation = 4;  // the default: the shipped generalist's (since 2026-12-24)
+constexpr bool knownSearchObservation(int version) { return version >= kOldestSearchObservation && version <= kNewestSearchObservation; }
+// Them in words for messages: "2, 3, 4 or 5" (or "and" in place of "or").
+std::string searchObservationVersions(const char* last = "or");
 
 // What a network needs to know of a search observation's version: its image (channels x cells x
 // cells, channel-major, first), then the flat rest; and each value's bounds.
@@ -107,7 +113,7 @@ struct SearchObservationShape {
     ObservationLayout layout;
     std::vector<float> low, high;
 };
-// The shape of version 2, 3, 4 or 5 (another version: version 3's).
+// The shape of a known version (another version: version 3's).
 const SearchObservationShape& searchObservationShape(int version);
 // The version whose signature that is; 0 for none this build knows.
 int searchObservationVersionOf(const std::string& signature);

@@ -276,6 +276,13 @@ contains "the trained generalist's row" "$tmp/out" "generalist"
 check "resume on another observation" 1 "$cli" train-generalist -o "$tmp/g4.policy" --checkpoint "$tmp/g4.gckpt" --resume \
   --steps 2000 --validation 1 --observation 3 --threads 1 --no-store
 contains "the resume refusal names the observation" "$tmp/err" "observation 4; give the same to resume"
+# seeker-obs/5 (version 4 and the last move): the file records that layout, and its policy flies.
+check "train-generalist on seeker-obs/5" 0 "$cli" train-generalist -o "$tmp/g5.policy" --checkpoint "$tmp/g5.gckpt" --steps 1000 --validation 1 \
+  --observation 5 --threads 1 --no-store
+contains "the seeker-obs/5 file names its layout" "$tmp/g5.policy" '"observation":"seeker-obs/5 '
+check "the seeker-obs/5 generalist flies" 0 "$cli" benchmark "$root/scenarios/field1.json" --episodes 1 --planners generalist \
+  --generalist "$tmp/g5.policy" --no-store
+contains "the seeker-obs/5 generalist's row" "$tmp/out" "generalist"
 # A run id past 2^63 - 1 is not taken as the largest id.
 check "report of a too large id" 2 "$cli" report 18446744073709551616 -o "$tmp/never.pdf"
 contains "report names the id it refuses" "$tmp/err" "RUN must be a run id (1 to 9223372036854775807), got '18446744073709551616'"

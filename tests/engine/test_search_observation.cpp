@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
+#include <string>
 
 #include "belief/belief.h"
 #include "test_util.h"
@@ -275,4 +277,28 @@ TEST(SearchObservation, TheForecastLeadsTheBeliefTowardTheGoal) {
     EXPECT_NEAR(belief, 170.0, 8.0);
     EXPECT_LT(forecast, belief - 35.0);
     EXPECT_GT(forecast, 90.0);
+}
+
+// The known versions are one run from the oldest to the newest: each has its own shape and
+// signature, found again from it; another version builds version 3's; the messages list them all.
+TEST(SearchObservation, TheKnownVersionsAreOneRun) {
+    std::set<std::string> signatures;
+    for (int v = kOldestSearchObservation; v <= kNewestSearchObservation; ++v) {
+        ASSERT_TRUE(knownSearchObservation(v));
+        const SearchObservationShape& s = searchObservationShape(v);
+        EXPECT_EQ(s.version, v);
+        EXPECT_EQ(s.layout.version, v);
+        EXPECT_EQ(s.layout.size(), s.size);
+        EXPECT_EQ(s.low.size(), size_t(s.size));
+        EXPECT_EQ(searchObservationVersionOf(s.layout.signature()), v);
+        signatures.insert(s.layout.signature());
+    }
+    EXPECT_EQ(signatures.size(), size_t(kNewestSearchObservation - kOldestSearchObservation + 1));
+    EXPECT_TRUE(knownSearchObservation(kLatestSearchObservation));
+    for (int v : {kOldestSearchObservation - 1, kNewestSearchObservation + 1, -3}) {
+        EXPECT_FALSE(knownSearchObservation(v));
+        EXPECT_EQ(searchObservationShape(v).version, 3);
+    }
+    EXPECT_EQ(searchObservationVersions(), "2, 3, 4 or 5");
+    EXPECT_EQ(searchObservationVersions("and"), "2, 3, 4 and 5");
 }
