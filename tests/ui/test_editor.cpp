@@ -1039,6 +1039,41 @@ private slots:
         QVERIFY(!w_->scene()->hasBackgroundImage());
     }
 
+    // A trained policy file flies the flight as a planner does: chosen as "Policy file: NAME" (one
+    // entry, the newest choice), flown in the background, named in the summary with its file; a
+    // file that is not a policy plans nothing and says why.
+    void theFlightPanelFliesAPolicyFile() {
+        QVERIFY(w_->openFile(shipped("geo-tempelhof.json"), false));
+        ScenarioDocument* doc = w_->document();
+        auto* panel = w_->findChild<FlightPanel*>();
+        auto* planner = w_->findChild<QComboBox*>("flight.planner");
+        auto* summary = w_->findChild<QLabel*>("flight.summary");
+        QVERIFY(panel && planner && summary);
+        QVERIFY(planner->findText("Trained policy file...") >= 0);
+        QVERIFY(panel->policyFile().isEmpty());
+        const QString policy = QString::fromStdString(shippedGeneralistPolicy());
+        panel->setPolicyFile(policy);
+        QCOMPARE(planner->currentText(), QString("Policy file: generalist.policy"));
+        QCOMPARE(panel->policyFile(), policy);
+        panel->plan();
+        QTRY_VERIFY_WITH_TIMEOUT(doc->flight().has_value(), 60000);
+        QCOMPARE(QString::fromStdString(doc->flight()->planner), QString("generalist from generalist.policy"));
+        QTRY_VERIFY_WITH_TIMEOUT(summary->text().startsWith("generalist from generalist.policy, seed 1:"), 10000);
+        // Another file replaces the entry; a scenario is no policy: nothing flown, the reason said.
+        const QString scenario = shipped("geo-tempelhof.json");
+        panel->setPolicyFile(scenario);
+        QCOMPARE(planner->findText("Policy file: generalist.policy"), -1);
+        QCOMPARE(planner->currentText(), QString("Policy file: geo-tempelhof.json"));
+        const int before = doc->undoStack()->index();
+        panel->plan();
+        QTRY_VERIFY_WITH_TIMEOUT(summary->text().startsWith("No flight planned: "), 30000);
+        QCOMPARE(doc->undoStack()->index(), before);  // the flight before it stays
+        QVERIFY(doc->flight().has_value());
+        // A planner by name again: no file passed.
+        planner->setCurrentText("lawnmower");
+        QVERIFY(panel->policyFile().isEmpty());
+    }
+
     // Issue 29: the flight on the map before export, its waypoints dragged, inserted, deleted and
     // given their altitude, every edit undoable, the checks kept up to date, written as edited.
     void theFlightOnTheMapIsEditedUndoneAndExportedAsEdited() {

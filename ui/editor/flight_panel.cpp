@@ -2,6 +2,8 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -25,7 +27,10 @@ namespace seeker::ui {
 
 namespace {
 enum Column { kWaypoint, kPosition, kAltitude, kSpeed, kColumns };
-}
+// The planner list's entries that are not planners by name, told apart by their data.
+const QString kChooseFile = "choose-file";
+constexpr int kPathRole = Qt::UserRole + 1;  // a policy file entry's path
+}  // namespace
 
 FlightPanel::FlightPanel(ScenarioDocument* doc, MapScene* scene, GeoActions* geo, QWidget* parent)
     : QWidget(parent), doc_(doc), scene_(scene), geo_(geo) {
@@ -49,6 +54,13 @@ QFormLayout* FlightPanel::buildForm() {
     planner_->setObjectName("flight.planner");
     for (const auto& n : plannerNames()) planner_->addItem(QString::fromStdString(n));
     for (const auto& n : learnedPlannerNames()) planner_->addItem(QString::fromStdString(n));
+    planner_->insertSeparator(planner_->count());
+    planner_->addItem("Trained policy file...", kChooseFile);
+    planner_->setItemData(planner_->count() - 1,
+                          "Fly a policy trained in the Training dock or by seeker-cli train (.ckpt), or a generalist file (.policy)",
+                          Qt::ToolTipRole);
+    planner_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);  // a long file name does not widen the dock
+    planner_->setMinimumContentsLength(18);
     reason_ = new QLabel;
     reason_->setWordWrap(true);
     seed_ = new QSpinBox;
@@ -114,6 +126,10 @@ QGridLayout* FlightPanel::buildButtons() {
 }
 
 void FlightPanel::connectButtons() {
+    connect(planner_, &QComboBox::activated, this, [this](int k) {
+        if (planner_->itemData(k).toString() == kChooseFile) return choosePolicyFile();
+        lastPlanner_ = k;
+    });
     connect(planButton_, &QPushButton::clicked, this, &FlightPanel::plan);
     connect(insert_, &QPushButton::clicked, this, &FlightPanel::insertAfterSelected);
     connect(delete_, &QPushButton::clicked, this, &FlightPanel::deleteSelected);
@@ -165,10 +181,34 @@ void FlightPanel::recommend() {
     Status why;
     const auto choice = recommendedPlanner(doc_->scenario(), why);
     planner_->setCurrentText(choice ? QString::fromStdString(choice->planner) : QString("belief-lookahead"));
+    lastPlanner_ = planner_->currentIndex();
     // One line; the measurement behind it in the tooltip.
     reason_->setText(choice ? "Recommended for this scale: " + QString::fromStdString(choice->planner) : "No recommendation (hover for why)");
     reason_->setToolTip(QString::fromStdString(choice ? choice->why() : why.error));
 }
+
+void FlightPanel::choosePolicyFile() {
+    const QString f = QFileDialog::getOpenFileName(this, "Trained policy to fly", policyFile(), "Trained policies (*.ckpt *.policy);;All files (*)");
+    if (f.isEmpty()) return planner_->setCurrentIndex(lastPlanner_);
+    setPolicyFile(f);
+}
+
+void FlightPanel::setPolicyFile(const QString& path) {
+    int k = planner_->findData(QVariant(path), kPathRole);
+    if (k < 0) {
+        // One file entry at a time, after "Trained policy file...": the newest choice replaces it.
+        const int last = planner_->count() - 1;
+        if (!planner_->itemData(last, kPathRole).toString().isEmpty()) planner_->removeItem(last);
+        planner_->addItem("Policy file: " + QFileInfo(path).fileName());
+        k = planner_->count() - 1;
+        planner_->setItemData(k, path, kPathRole);
+        planner_->setItemData(k, path, Qt::ToolTipRole);
+    }
+    planner_->setCurrentIndex(k);
+    lastPlanner_ = k;
+}
+
+QString FlightPanel::policyFile() const { return planner_->currentData(kPathRole).toString(); }
 
 FlightOptions FlightPanel::options() const {
     FlightOptions o;
@@ -177,10 +217,11 @@ FlightOptions FlightPanel::options() const {
 }
 
 void FlightPanel::plan() {
+    if (planner_->currentData().toString() == kChooseFile) return choosePolicyFile();  // no file yet: ask for one
     planning_ = true;
     planButton_->setEnabled(false);
     planButton_->setText("Planning...");
-    geo_->planFlightInBackground(planner_->currentText(), quint64(seed_->value()));
+    geo_->planFlightInBackground(planner_->currentText(), quint64(seed_->value()), policyFile());
 }
 
 void FlightPanel::exportPlan() { geo_->exportDialog(options()); }

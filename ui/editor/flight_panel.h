@@ -34,6 +34,10 @@ public:
     FlightOptions options() const;
     // File > Export flight plan (the checks shown, the plan written as edited).
     void exportPlan();
+    // A trained policy file (a per-map checkpoint or a generalist file) as the planner to fly: the
+    // planner list's last entry, "Policy file: NAME" (what "Trained policy file..." asks for).
+    void setPolicyFile(const QString& path);
+    QString policyFile() const;  // the chosen one's path while it is selected; else empty
     // The buttons' steps, for tests.
     void plan();
     void insertAfterSelected();
@@ -54,6 +58,7 @@ private:
     void connectSelection();
     void connectDocument();
     void recommend();                     // the planner measured best for the mission's scale, selected
+    void choosePolicyFile();              // "Trained policy file...": a file dialog, then setPolicyFile
     void refresh();                       // the table, the summary and the checks from the document's flight
     void sizeColumnsToContents(bool on);  // the narrow columns' width: their contents' (on), or kept
     void updateChecks();
@@ -80,6 +85,7 @@ private:
     QTimer checksTimer_;
     QElapsedTimer checksClock_;
     bool planning_ = false;  // a flight being flown in the background: Plan waits for it
+    int lastPlanner_ = 0;    // the entry selected before "Trained policy file..." (kept if the dialog is cancelled)
 };
 
 }  // namespace seeker::ui

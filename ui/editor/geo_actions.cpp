@@ -44,12 +44,14 @@ struct PlannedFlight {
     quint64 generation = 0;  // the mission it was flown on
 };
 
-PlannedFlight flyFlight(Scenario s, QString planner, quint64 seed, quint64 generation) {
+PlannedFlight flyFlight(Scenario s, QString planner, QString policyFile, quint64 seed, quint64 generation) {
     Status err;
     Environment env(s);
-    auto p = makeAnyPlanner(planner.toStdString(), env, err);
+    auto p = policyFile.isEmpty() ? makeAnyPlanner(planner.toStdString(), env, err) : makeTrainedPolicy(policyFile.toStdString(), env, err);
     if (!p) return {QString::fromStdString(err.error), {}, generation};
-    return {{}, flyEpisode(env, *p, seed), generation};
+    FlownEpisode f = flyEpisode(env, *p, seed);
+    if (!policyFile.isEmpty()) f.planner += " from " + QFileInfo(policyFile).fileName().toStdString();  // which file flew it
+    return {{}, std::move(f), generation};
 }
 
 QString planText(const FlownEpisode& e) { return QString("Plan flight: %1, seed %2").arg(QString::fromStdString(e.planner)).arg(e.seed); }
@@ -214,17 +216,17 @@ QString GeoActions::flightRefusal() const {
     return {};
 }
 
-bool GeoActions::planFlight(const QString& planner, quint64 seed, QString& error) {
+bool GeoActions::planFlight(const QString& planner, quint64 seed, QString& error, const QString& policyFile) {
     if (error = flightRefusal(); !error.isEmpty()) return false;
-    const PlannedFlight f = flyFlight(doc_->scenario(), planner, seed, doc_->generation());
+    const PlannedFlight f = flyFlight(doc_->scenario(), planner, policyFile, seed, doc_->generation());
     if (!f.error.isEmpty()) return error = f.error, false;
     doc_->applyFlight(planText(f.flight), f.flight);
     return true;
 }
 
-void GeoActions::planFlightInBackground(const QString& planner, quint64 seed) {
+void GeoActions::planFlightInBackground(const QString& planner, quint64 seed, const QString& policyFile) {
     if (const QString why = flightRefusal(); !why.isEmpty()) return void(emit flightPlanned(false, why));
-    emit status("Flying seed " + QString::number(seed) + " with " + planner + "...");
+    emit status("Flying seed " + QString::number(seed) + " with " + (policyFile.isEmpty() ? planner : QFileInfo(policyFile).fileName()) + "...");
     auto* watcher = new QFutureWatcher<PlannedFlight>(this);
     connect(watcher, &QFutureWatcher<PlannedFlight>::finished, this, [this, watcher] {
         const PlannedFlight f = watcher->result();
@@ -236,7 +238,7 @@ void GeoActions::planFlightInBackground(const QString& planner, quint64 seed) {
         doc_->applyFlight(planText(f.flight), f.flight);
         emit flightPlanned(true, planText(f.flight));
     });
-    watcher->setFuture(QtConcurrent::run(flyFlight, doc_->scenario(), planner, seed, doc_->generation()));
+    watcher->setFuture(QtConcurrent::run(flyFlight, doc_->scenario(), planner, policyFile, seed, doc_->generation()));
 }
 
 Preflight GeoActions::flightChecks(const FlightOptions& options) const {

@@ -45,8 +45,10 @@ public:
 
     // The flight on the map (the document's flight()): planned by flying one simulated episode
     // of a planner, checked, written as edited. Planning is an undoable command.
-    bool planFlight(const QString& planner, quint64 seed, QString& error);
-    void planFlightInBackground(const QString& planner, quint64 seed);  // flightPlanned when done
+    // The flight of a planner by name, or with policyFile given, of that trained policy (a per-map
+    // checkpoint or a generalist file) under the name shown.
+    bool planFlight(const QString& planner, quint64 seed, QString& error, const QString& policyFile = {});
+    void planFlightInBackground(const QString& planner, quint64 seed, const QString& policyFile = {});  // flightPlanned when done
     // Why no flight can be planned or exported now (no geo-reference, an invalid map); empty when one can.
     QString flightRefusal() const;
     Preflight flightChecks(const FlightOptions& options) const;
