@@ -35,18 +35,22 @@ double quantile(const std::vector<double>& sorted, double q) {
     return sorted.empty() ? 0.0 : sorted[std::min(sorted.size() - 1, size_t(q * double(sorted.size())))];
 }
 
-nlohmann::ordered_json summary(std::vector<double> s, double seconds, double bar) {
+// Samples in ms against a bar on their p99: NAME_ms_p50, _p99 and _max, the bar and the bar over p99.
+void putLatencies(nlohmann::ordered_json& j, const std::string& name, std::vector<double> s, double bar) {
     std::sort(s.begin(), s.end());
-    auto pct = [&](double q) { return quantile(s, q); };
+    j[name + "_ms_p50"] = quantile(s, 0.5);
+    j[name + "_ms_p99"] = quantile(s, 0.99);
+    j[name + "_ms_max"] = s.empty() ? 0.0 : s.back();
+    j["requirement_p99_ms"] = bar;
+    j["ratio_requirement_to_p99"] = bar / std::max(quantile(s, 0.99), 0.01);
+}
+
+nlohmann::ordered_json summary(const std::vector<double>& s, double seconds, double bar) {
     nlohmann::ordered_json j;
     j["seconds"] = seconds;
     j["timer_interval_ms"] = 10;
     j["samples"] = s.size();
-    j["lateness_ms_p50"] = pct(0.5);
-    j["lateness_ms_p99"] = pct(0.99);
-    j["lateness_ms_max"] = s.empty() ? 0.0 : s.back();
-    j["requirement_p99_ms"] = bar;
-    j["ratio_requirement_to_p99"] = bar / std::max(pct(0.99), 0.01);
+    putLatencies(j, "lateness", s, bar);
     return j;
 }
 
@@ -145,15 +149,9 @@ bool dragLoad(const QString& dir, int moves, nlohmann::ordered_json& out) {
         QApplication::processEvents();
         ms.push_back(double(t.nsecsElapsed()) / 1e6);
     }
-    std::sort(ms.begin(), ms.end());
-    auto pct = [&](double q) { return quantile(ms, q); };
     out["scenario"] = "geo-tempelhof, 60 waypoints";
     out["moves"] = moves;
-    out["move_ms_p50"] = pct(0.5);
-    out["move_ms_p99"] = pct(0.99);
-    out["move_ms_max"] = ms.back();
-    out["requirement_p99_ms"] = 16;
-    out["ratio_requirement_to_p99"] = 16 / std::max(pct(0.99), 0.01);
+    putLatencies(out, "move", ms, 16);
     out["undo_commands"] = doc->undoStack()->count();  // the drag is one edit
     return true;
 }
