@@ -251,9 +251,135 @@ BenchmarkTable teamBenchmark(const Scenario& s, Environment& env, const std::vec
 
 }  // namespace
 
+namespace {
+
+// What a benchmark run was asked for, read and checked before anything flies.
+struct BenchmarkRequest {
+    std::vector<std::string> names, teamNames;  // the planners of a one-UAV mission and of a team's
+    std::string generalist;                     // --generalist (empty: the shipped file)
+    std::optional<std::string> policy, plot;
+    bool png = false, json = false, csv = false;
+    long long episodes = 200;
+    unsigned long long seed = 1;
+    std::vector<Scenario> scenarios;
+    bool anyTeam() const {
+        return std::any_of(scenarios.begin(), scenarios.end(), [](const Scenario& sc) { return sc.teamSize() > 1; });
+    }
+};
+
+// The flags into r; an exit status when they are not usable.
+std::optional<int> readRequest(const Args& args, BenchmarkRequest& r) {
+    std::string err;
+    if (args.positional().empty()) return usageError("benchmark", "give one or more SCENARIO files");
+    if (args.has("--json") && args.has("--csv")) return usageError("benchmark", "give --json or --csv, not both");
+    if (!args.integer("--episodes", r.episodes, 1, 100000, err) || !args.unsignedInt("--seed", r.seed, err)) return usageError("benchmark", err);
+    r.json = args.has("--json"), r.csv = args.has("--csv");
+    r.plot = args.value("--plot");
+    r.png = r.plot && r.plot->size() >= 5 && r.plot->substr(r.plot->size() - 4) == ".png";
+    if (r.plot && !r.png && (r.plot->size() < 5 || r.plot->substr(r.plot->size() - 4) != ".svg"))
+        return usageError("benchmark", "--plot takes FILE.svg or FILE.png");
+    r.names = splitList(args.value("--planners").value_or("oracle,dijkstra,lawnmower,expanding-square,belief-greedy,random"));
+    r.teamNames = splitList(args.value("--planners").value_or("lawnmower,expanding-square,belief-greedy,belief-lookahead"));
+    if (r.names.empty()) return usageError("benchmark", "--planners is empty");
+    // Before anything runs: a planner listed twice would fly twice and then fail to be stored.
+    for (size_t i = 0; i < r.names.size(); ++i)
+        if (std::find(r.names.begin(), r.names.begin() + std::ptrdiff_t(i), r.names[i]) != r.names.begin() + std::ptrdiff_t(i))
+            return usageError("benchmark", "planner '" + r.names[i] + "' is listed twice in --planners: each flies once");
+    r.generalist = args.value("--generalist").value_or("");
+    r.policy = args.value("--policy");
+    return std::nullopt;
+}
+
+// Every scenario loads, and every planner can fly it, before anything runs.
+std::optional<int> loadAndProbe(const Args& args, BenchmarkRequest& r) {
+    for (const auto& f : args.positional()) {
+        auto loaded = loadScenarioFile(f);
+        if (reportFailure(loaded)) return kExitFailure;
+        r.scenarios.push_back(*loaded.value);
+    }
+    for (const Scenario& sc : r.scenarios) {
+        Environment probe(sc);
+        if (sc.teamSize() > 1) {
+            if (r.policy)
+                return usageError("benchmark", sc.name + " is a team mission: a team flies generalist files (--generalist FILE), not --policy");
+            for (const auto& n : r.teamNames) {
+                Status why;
+                if (!makeAnyTeamPlanner(n, probe, why, r.generalist))
+                    return isLearnedPlanner(n) ? fail("benchmark", why.error) : usageError("benchmark", sc.name + ": " + why.error);
+            }
+            continue;
+        }
+        for (const auto& n : r.names) {
+            Status why;
+            if (!makeAnyPlanner(n, probe, why, r.generalist)) {
+                if (isLearnedPlanner(n)) return fail("benchmark", why.error);
+                return usageError("benchmark", "unknown planner '" + n + "' (available: " + plannerNameList() +
+                                                   ", generalist, generalist-lookahead; trained policies with --policy FILE)");
+            }
+        }
+    }
+    return std::nullopt;
+}
+
+void printCsvHeader(bool team) {
+    std::cout << "scenario,planner,perfect_knowledge,best,episodes,found_all_percent,success_percent,median_steps,p90_steps,mean_path,"
+                 "hits_per_episode,first_sighting_median,median_ratio_to_oracle,decision_ms_per_step,discounted_score,lost_percent"
+              << (team ? ",separation_free_percent,speed_up,median_ratio_to_bound" : "") << "\n";
+}
+
+// One scenario's table: its planners (or a team's) on the request's seeds; null with the exit
+// status when the --policy file cannot fly it.
+std::optional<BenchmarkTable> flyScenario(const BenchmarkRequest& r, const Scenario& s, int& status) {
+    Environment env(s);
+    EvalConfig cfg;
+    cfg.episodes = int(r.episodes);
+    cfg.seed = r.seed;
+    const bool tty = ::isatty(2);
+    auto progress = [&](const std::string& planner, int done, int total) {
+        if (tty) std::cerr << "\r" << s.name << ": " << planner << " " << done << "/" << total << "\033[K" << std::flush;
+    };
+    if (s.teamSize() > 1) {
+        BenchmarkTable t = teamBenchmark(s, env, r.teamNames, r.generalist, cfg, progress);
+        if (tty) std::cerr << "\r\033[K";
+        return t;
+    }
+    std::vector<std::unique_ptr<Policy>> policies;
+    for (const auto& n : r.names) {
+        Status why;
+        policies.push_back(makeAnyPlanner(n, env, why, r.generalist));  // each was made on the probe
+    }
+    if (r.policy) {
+        Status opened;
+        auto p = plannerFor("", *r.policy, env, opened);
+        if (!p) return status = fail("benchmark", opened.error), std::nullopt;
+        policies.push_back(std::move(p));
+    }
+    std::vector<Policy*> flying;
+    for (auto& p : policies) flying.push_back(p.get());
+    BenchmarkTable t = runBenchmark(s, env, flying, cfg, {}, progress);
+    if (tty) std::cerr << "\r\033[K";
+    for (Policy* p : flying)
+        if (const std::string n = p->notice(); !n.empty()) std::cerr << "seeker-cli benchmark: note: " << s.name << ": " << n << "\n";
+    return t;
+}
+
+// The table stored as a run; false (said on stderr) when it is not fully stored.
+bool storeTable(Store& store, const BenchmarkRequest& r, const Scenario& s, const std::string& file, const BenchmarkTable& t) {
+    int64_t runId = 0;
+    nlohmann::ordered_json config = {
+        {"planners", s.teamSize() > 1 ? r.teamNames : r.names}, {"episodes", r.episodes}, {"seed", r.seed}, {"scenario_file", file}};
+    if (Status st = recordEvaluation(store, s, RunKind::Benchmark, r.seed, config.dump(), t.results, runId); !st) {
+        std::cerr << "seeker-cli benchmark: error: results not fully stored: " << st.error << "\n";
+        return false;
+    }
+    if (!r.json && !r.csv) std::cout << "stored as run " << runId << "\n";
+    return true;
+}
+
+}  // namespace
+
 int cmdBenchmark(const Argv& a) {
     Args args;
-    std::string err;
     if (auto done = openCommand(a, "benchmark", kBenchmarkHelp,
                                 {{"--planners", "", true},
                                  {"--policy", "", true},
@@ -267,124 +393,37 @@ int cmdBenchmark(const Argv& a) {
                                  {"--no-store", "", false}},
                                 args))
         return *done;
-    if (args.positional().empty()) return usageError("benchmark", "give one or more SCENARIO files");
-    if (args.has("--json") && args.has("--csv")) return usageError("benchmark", "give --json or --csv, not both");
-    long long episodes = 200;
-    unsigned long long seed = 1;
-    if (!args.integer("--episodes", episodes, 1, 100000, err) || !args.unsignedInt("--seed", seed, err)) return usageError("benchmark", err);
-    const auto plot = args.value("--plot");
-    const bool png = plot && plot->size() >= 5 && plot->substr(plot->size() - 4) == ".png";
-    if (plot && !png && (plot->size() < 5 || plot->substr(plot->size() - 4) != ".svg"))
-        return usageError("benchmark", "--plot takes FILE.svg or FILE.png");
+    BenchmarkRequest r;
+    if (auto exit = readRequest(args, r)) return *exit;
     std::unique_ptr<QGuiApplication> gui;  // PNG drawing needs one
     int qargc = 1;
     char qname[] = "seeker-cli";
     char* qargv[] = {qname, nullptr};
-    if (png) {
+    if (r.png) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
         gui = std::make_unique<QGuiApplication>(qargc, qargv);
     }
-    const std::vector<std::string> soloNames =
-        splitList(args.value("--planners").value_or("oracle,dijkstra,lawnmower,expanding-square,belief-greedy,random"));
-    const std::vector<std::string> teamNames =
-        splitList(args.value("--planners").value_or("lawnmower,expanding-square,belief-greedy,belief-lookahead"));
-    const std::vector<std::string>& names = soloNames;
-    if (names.empty()) return usageError("benchmark", "--planners is empty");
-    // Before anything runs: a planner listed twice would fly twice and then fail to be stored.
-    for (size_t i = 0; i < names.size(); ++i)
-        if (std::find(names.begin(), names.begin() + std::ptrdiff_t(i), names[i]) != names.begin() + std::ptrdiff_t(i))
-            return usageError("benchmark", "planner '" + names[i] + "' is listed twice in --planners: each flies once");
-    // Every scenario loads, and every planner exists, before anything runs.
-    std::vector<Scenario> scenarios;
-    for (const auto& f : args.positional()) {
-        auto loaded = loadScenarioFile(f);
-        if (reportFailure(loaded)) return kExitFailure;
-        scenarios.push_back(*loaded.value);
-    }
-    const std::string generalist = args.value("--generalist").value_or("");
-    for (const Scenario& sc : scenarios) {
-        Environment probe(sc);
-        if (sc.teamSize() > 1) {
-            if (args.has("--policy"))
-                return usageError("benchmark", sc.name + " is a team mission: a team flies generalist files (--generalist FILE), not --policy");
-            for (const auto& n : teamNames) {
-                Status why;
-                if (!makeAnyTeamPlanner(n, probe, why, generalist))
-                    return isLearnedPlanner(n) ? fail("benchmark", why.error) : usageError("benchmark", sc.name + ": " + why.error);
-            }
-            continue;
-        }
-        for (const auto& n : names) {
-            Status why;
-            if (!makeAnyPlanner(n, probe, why, generalist)) {
-                if (isLearnedPlanner(n)) return fail("benchmark", why.error);
-                return usageError("benchmark", "unknown planner '" + n + "' (available: " + plannerNameList() +
-                                                   ", generalist, generalist-lookahead; trained policies with --policy FILE)");
-            }
-        }
-    }
+    if (auto exit = loadAndProbe(args, r)) return *exit;
     std::unique_ptr<Store> store;
     if (!openStoreUnlessNoStore(args, "benchmark", store)) return kExitFailure;
-    const bool tty = ::isatty(2);
     int status = kExitOk;
     nlohmann::ordered_json all = nlohmann::ordered_json::array();
-    const bool anyTeam = std::any_of(scenarios.begin(), scenarios.end(), [](const Scenario& sc) { return sc.teamSize() > 1; });
-    if (args.has("--csv"))
-        std::cout << "scenario,planner,perfect_knowledge,best,episodes,found_all_percent,success_percent,median_steps,p90_steps,mean_path,"
-                     "hits_per_episode,first_sighting_median,median_ratio_to_oracle,decision_ms_per_step,discounted_score,lost_percent"
-                  << (anyTeam ? ",separation_free_percent,speed_up,median_ratio_to_bound" : "") << "\n";
+    if (r.csv) printCsvHeader(r.anyTeam());
     std::set<std::string> plotLabels;
-    for (size_t si = 0; si < scenarios.size(); ++si) {
-        const Scenario& s = scenarios[si];
-        Environment env(s);
-        EvalConfig cfg;
-        cfg.episodes = int(episodes);
-        cfg.seed = seed;
-        auto progress = [&](const std::string& planner, int done, int total) {
-            if (tty) std::cerr << "\r" << s.name << ": " << planner << " " << done << "/" << total << "\033[K" << std::flush;
-        };
-        std::optional<BenchmarkTable> teamTable;
-        if (s.teamSize() > 1) teamTable = teamBenchmark(s, env, teamNames, generalist, cfg, progress);
-        std::vector<std::unique_ptr<Policy>> policies;
-        for (const auto& n : names) {
-            if (teamTable) break;
-            Status why;
-            policies.push_back(makeAnyPlanner(n, env, why, generalist));  // each was made on the probe above
-        }
-        if (auto pf = args.value("--policy"); pf && !teamTable) {
-            Status opened;
-            auto p = plannerFor("", *pf, env, opened);
-            if (!p) {
-                return fail("benchmark", opened.error);
-            }
-            policies.push_back(std::move(p));
-        }
-        std::vector<Policy*> flying;
-        for (auto& p : policies) flying.push_back(p.get());
-        BenchmarkTable t = teamTable ? std::move(*teamTable) : runBenchmark(s, env, flying, cfg, {}, progress);
-        if (tty) std::cerr << "\r\033[K";
-        for (Policy* p : flying)
-            if (const std::string n = p->notice(); !n.empty()) std::cerr << "seeker-cli benchmark: note: " << s.name << ": " << n << "\n";
-        if (store) {
-            int64_t runId = 0;
-            nlohmann::ordered_json config = {
-                {"planners", s.teamSize() > 1 ? teamNames : names}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[si]}};
-            if (Status st = recordEvaluation(*store, s, RunKind::Benchmark, seed, config.dump(), t.results, runId); !st) {
-                std::cerr << "seeker-cli benchmark: error: results not fully stored: " << st.error << "\n";
-                status = kExitFailure;
-            } else if (!args.has("--json") && !args.has("--csv")) {
-                std::cout << "stored as run " << runId << "\n";
-            }
-        }
-        if (plot && !writePlot(t, s, plotPath(*plot, s.name, scenarios.size() > 1, plotLabels), png, episodes)) status = kExitFailure;
-        if (args.has("--json"))
-            all.push_back(tableJson(t, s, seed, episodes));
-        else if (args.has("--csv"))
-            printCsvRows(t, s, anyTeam);
+    for (size_t si = 0; si < r.scenarios.size(); ++si) {
+        const Scenario& s = r.scenarios[si];
+        const std::optional<BenchmarkTable> t = flyScenario(r, s, status);
+        if (!t) return status;
+        if (store && !storeTable(*store, r, s, args.positional()[si], *t)) status = kExitFailure;
+        if (r.plot && !writePlot(*t, s, plotPath(*r.plot, s.name, r.scenarios.size() > 1, plotLabels), r.png, r.episodes)) status = kExitFailure;
+        if (r.json)
+            all.push_back(tableJson(*t, s, r.seed, r.episodes));
+        else if (r.csv)
+            printCsvRows(*t, s, r.anyTeam());
         else
-            printBenchmark(std::cout, t), std::cout << "\n";
+            printBenchmark(std::cout, *t), std::cout << "\n";
     }
-    if (args.has("--json")) std::cout << all.dump(2) << "\n";
+    if (r.json) std::cout << all.dump(2) << "\n";
     return status;
 }
 

@@ -108,67 +108,69 @@ std::string uavLines(const Scenario& s, const World& world) {
     return out;
 }
 
-int info(const Argv& a) {
-    Args args;
-    std::string err;
-    if (!args.parse(a, {{"--json", "", false}}, err)) return usageError("scenario info", err);
-    if (args.positional().size() != 1) return usageError("scenario info", "give exactly one FILE");
-    const std::string& f = args.positional()[0];
-    auto r = loadScenarioFile(f);
-    if (reportFailure(r)) return kExitFailure;
-    const Scenario& s = *r.value;
+// Its obstacles by shape: circles, rectangles, polygons.
+struct ShapeCounts {
     int circles = 0, rects = 0, polys = 0;
-    for (const auto& o : s.obstacles) (o.index() == 0 ? circles : o.index() == 1 ? rects : polys)++;
-    Environment env(s, MissionOptions{false});
+    explicit ShapeCounts(const Scenario& s) {
+        for (const auto& o : s.obstacles) (o.index() == 0 ? circles : o.index() == 1 ? rects : polys)++;
+    }
+};
+
+nlohmann::ordered_json infoJson(const std::string& f, const Scenario& s, const Environment& env) {
+    const ShapeCounts n(s);
     const World& world = env.world();
     const Detector det(s.sensing);
-    if (args.has("--json")) {
-        nlohmann::ordered_json j;
-        j["file"] = f;
-        j["name"] = s.name;
-        j["hash"] = scenarioHash(s);
-        j["world"] = {s.world.width, s.world.height};
-        j["obstacles"] = {{"circle", circles}, {"rect", rects}, {"polygon", polys}};
-        j["targets"] = s.targets.count;
-        j["uavs"] = s.teamSize();
-        j["comms_range"] = s.comms ? nlohmann::ordered_json(s.comms->range) : nlohmann::ordered_json(nullptr);
-        j["prior"] = {{"area", areaJson(s.targets.prior)}, {"free_area", freeArea(world, s.targets.prior, s.targets.route.clearance)}};
-        if (s.goal.isArea)
-            j["goal"] = {{"area", areaJson(s.goal.area)}, {"free_area", freeArea(world, s.goal.area, s.targets.route.clearance)}};
-        else
-            j["goal"] = {{"mean", {s.goal.mean.x(), s.goal.mean.y()}}, {"sigma", s.goal.sigma}};
-        if (s.uav.startArea)
-            j["uav_start"] = {{"area", areaJson(*s.uav.startArea)}, {"free_area", freeArea(world, *s.uav.startArea, s.uav.bodyRadius)}};
-        else
-            j["uav_start"] = {{"point", {s.uav.start.x(), s.uav.start.y()}}};
-        j["motion_mode"] = s.targets.motion.mode == MotionMode::Roam ? "roam" : "goal";
-        j["occlusion"] = det.occlusionName();
-        j["detection"] = det.detectionName();
-        j["visit_distance"] = det.visitDistance();
-        j["sweep_width"] = det.sweepWidth(s.uav.maxStep);
-        j["d_max"] = det.dMax();
-        j["endurance"] = std::isfinite(s.uav.endurance) ? nlohmann::ordered_json(s.uav.endurance) : nlohmann::ordered_json(nullptr);
-        j["return"] = s.uav.mustReturn() ? "launch" : "none";
-        Status why;
-        if (const auto c = recommendedPlanner(s, why))
-            j["recommended_planner"] = {{"planner", c->planner}, {"why", c->why()}};
-        else
-            j["recommended_planner"] = {{"planner", nullptr}, {"why", why.error}};
-        j["observation_size"] = env.layout().size();
-        j["observation_signature"] = env.layout().signature();
-        if (s.geo)
-            j["geo"] = {{"latitude", s.geo->latitude},           {"longitude", s.geo->longitude},
-                        {"x_axis_bearing", s.geo->xAxisBearing}, {"metres_per_unit", s.geo->metresPerUnit},
-                        {"altitude", s.geo->altitude},           {"projection", localProjString(*s.geo)}};
-        std::cout << j.dump(2) << "\n";
-        return kExitOk;
-    }
+    nlohmann::ordered_json j;
+    j["file"] = f;
+    j["name"] = s.name;
+    j["hash"] = scenarioHash(s);
+    j["world"] = {s.world.width, s.world.height};
+    j["obstacles"] = {{"circle", n.circles}, {"rect", n.rects}, {"polygon", n.polys}};
+    j["targets"] = s.targets.count;
+    j["uavs"] = s.teamSize();
+    j["comms_range"] = s.comms ? nlohmann::ordered_json(s.comms->range) : nlohmann::ordered_json(nullptr);
+    j["prior"] = {{"area", areaJson(s.targets.prior)}, {"free_area", freeArea(world, s.targets.prior, s.targets.route.clearance)}};
+    if (s.goal.isArea)
+        j["goal"] = {{"area", areaJson(s.goal.area)}, {"free_area", freeArea(world, s.goal.area, s.targets.route.clearance)}};
+    else
+        j["goal"] = {{"mean", {s.goal.mean.x(), s.goal.mean.y()}}, {"sigma", s.goal.sigma}};
+    if (s.uav.startArea)
+        j["uav_start"] = {{"area", areaJson(*s.uav.startArea)}, {"free_area", freeArea(world, *s.uav.startArea, s.uav.bodyRadius)}};
+    else
+        j["uav_start"] = {{"point", {s.uav.start.x(), s.uav.start.y()}}};
+    j["motion_mode"] = s.targets.motion.mode == MotionMode::Roam ? "roam" : "goal";
+    j["occlusion"] = det.occlusionName();
+    j["detection"] = det.detectionName();
+    j["visit_distance"] = det.visitDistance();
+    j["sweep_width"] = det.sweepWidth(s.uav.maxStep);
+    j["d_max"] = det.dMax();
+    j["endurance"] = std::isfinite(s.uav.endurance) ? nlohmann::ordered_json(s.uav.endurance) : nlohmann::ordered_json(nullptr);
+    j["return"] = s.uav.mustReturn() ? "launch" : "none";
+    Status why;
+    if (const auto c = recommendedPlanner(s, why))
+        j["recommended_planner"] = {{"planner", c->planner}, {"why", c->why()}};
+    else
+        j["recommended_planner"] = {{"planner", nullptr}, {"why", why.error}};
+    j["observation_size"] = env.layout().size();
+    j["observation_signature"] = env.layout().signature();
+    if (s.geo)
+        j["geo"] = {{"latitude", s.geo->latitude},           {"longitude", s.geo->longitude},
+                    {"x_axis_bearing", s.geo->xAxisBearing}, {"metres_per_unit", s.geo->metresPerUnit},
+                    {"altitude", s.geo->altitude},           {"projection", localProjString(*s.geo)}};
+    return j;
+}
+
+void printInfo(const std::string& f, const Scenario& s, const Environment& env) {
+    const ShapeCounts n(s);
+    const World& world = env.world();
+    const Detector det(s.sensing);
     std::cout << "file:         " << f << "\n"
               << "name:         " << s.name << "\n";
     if (!s.description.empty()) std::cout << "description:  " << s.description << "\n";
     std::cout << "hash:         " << scenarioHash(s) << "\n"
               << "world:        " << s.world.width << " x " << s.world.height << "\n"
-              << "obstacles:    " << s.obstacles.size() << " (" << circles << " circles, " << rects << " rectangles, " << polys << " polygons)\n"
+              << "obstacles:    " << s.obstacles.size() << " (" << n.circles << " circles, " << n.rects << " rectangles, " << n.polys
+              << " polygons)\n"
               << "prior:        " << describeArea(s.targets.prior) << ", free area "
               << fmtNum(freeArea(world, s.targets.prior, s.targets.route.clearance)) << " unit^2\n"
               << "formation:    "
@@ -198,7 +200,102 @@ int info(const Argv& a) {
                   << fmtNum(s.geo->xAxisBearing) << " deg, " << fmtNum(s.geo->metresPerUnit) << " m per unit (world "
                   << fmtNum(s.world.width * s.geo->metresPerUnit) << " x " << fmtNum(s.world.height * s.geo->metresPerUnit) << " m), altitude "
                   << fmtNum(s.geo->altitude) << " m\n";
+}
+
+int info(const Argv& a) {
+    Args args;
+    std::string err;
+    if (!args.parse(a, {{"--json", "", false}}, err)) return usageError("scenario info", err);
+    if (args.positional().size() != 1) return usageError("scenario info", "give exactly one FILE");
+    const std::string& f = args.positional()[0];
+    auto r = loadScenarioFile(f);
+    if (reportFailure(r)) return kExitFailure;
+    Environment env(*r.value, MissionOptions{false});
+    if (args.has("--json"))
+        std::cout << infoJson(f, *r.value, env).dump(2) << "\n";
+    else
+        printInfo(f, *r.value, env);
     return kExitOk;
+}
+
+// scenario generate's settings, each checked against its range.
+struct GenerateOptions {
+    long long level = 1, targets = 3, steps = 0, uavs = 1;
+    unsigned long long seed = 1;
+    double endurance = 0, comms = 0;
+    std::optional<std::string> returnTo, detection;
+};
+
+std::optional<int> readGenerateOptions(const Args& args, GenerateOptions& o) {
+    std::string err;
+    const auto usage = [](const std::string& why) { return usageError("scenario generate", why); };
+    if (!args.positional().empty()) return usage("unexpected argument '" + args.positional()[0] + "'");
+    if (!args.has("--level")) return usage("--level is required");
+    if (!args.has("--output")) return usage("-o FILE is required");
+    if (args.has("--mission") && args.has("--base")) return usage("--mission draws its own layout: drop --base");
+    if (!args.integer("--level", o.level, 1, 4, err) || !args.unsignedInt("--seed", o.seed, err) ||
+        !args.integer("--targets", o.targets, 1, ScenarioLimits::maxTargets, err))
+        return usage(err);
+    if (!args.integer("--steps", o.steps, 1, ScenarioLimits::maxSteps, err)) return usage(err);
+    if (!args.number("--endurance", o.endurance, err)) return usage(err);
+    if (args.has("--endurance") && !(o.endurance > 0 && o.endurance <= 1e7)) return usage("--endurance must be > 0 and <= 10000000 (world units)");
+    o.returnTo = args.value("--return");
+    if (o.returnTo && *o.returnTo != "none" && *o.returnTo != "launch") return usage("--return must be none or launch");
+    o.detection = args.value("--detection");
+    if (o.detection && *o.detection != "deterministic" && *o.detection != "probabilistic")
+        return usage("--detection must be deterministic or probabilistic");
+    if (!args.integer("--uavs", o.uavs, 1, ScenarioLimits::maxUavs, err)) return usage(err);
+    if (!args.number("--comms", o.comms, err)) return usage(err);
+    if (args.has("--comms") && !(o.comms > 0 && o.comms <= 2 * ScenarioLimits::maxWorldSize))
+        return usage("--comms must be > 0 and <= " + fmtNum(2 * ScenarioLimits::maxWorldSize) + " (world units)");
+    if (args.has("--comms") && o.uavs < 2) return usage("--comms is a team's radio: give --uavs 2 or more");
+    return std::nullopt;
+}
+
+// The map or whole mission drawn (--mission), before the options that override its parts; an
+// exit status when it cannot be.
+std::optional<int> drawGenerated(const Args& args, const GenerateOptions& o, std::optional<Scenario>& s) {
+    Status made;
+    if (args.has("--mission")) {
+        MissionConfig m;
+        m.level = int(o.level);
+        m.seed = o.seed;
+        m.targets = int(o.targets);
+        if (auto f = args.value("--family")) {
+            const auto family = missionFamilyNamed(*f);
+            if (!family) return usageError("scenario generate", "--family must be classic or field, found '" + *f + "'");
+            m.family = *family;
+        }
+        s = generateMission(m, &made);
+    } else {
+        Scenario base;
+        if (auto b = args.value("--base")) {
+            auto loaded = loadScenarioFile(*b, ScenarioChecks::Draft);
+            if (reportFailure(loaded)) return kExitFailure;
+            base = *loaded.value;
+            base.obstacles.clear();
+        }
+        if (args.has("--targets")) base.targets.count = int(o.targets);
+        GeneratorConfig g;
+        g.level = int(o.level);
+        g.seed = o.seed;
+        g.keepPriorFree = !args.has("--clutter-prior");
+        g.perArea = args.has("--clutter-per-area");
+        s = generateScenario(g, base, &made);
+    }
+    if (!s) return fail("scenario generate", made.error);
+    return std::nullopt;
+}
+
+void applyOverrides(const Args& args, const GenerateOptions& o, Scenario& s) {
+    if (o.detection) s.sensing.detection = *o.detection == "probabilistic" ? Detection::Probabilistic : Detection::Deterministic;
+    if (args.has("--steps")) s.episode.maxSteps = int(o.steps);
+    if (args.has("--endurance")) s.uav.endurance = o.endurance;
+    if (o.returnTo) s.uav.returnTo = *o.returnTo == "launch" ? ReturnMode::Launch : ReturnMode::None;
+    if (auto n = args.value("--name")) s.name = *n;
+    // A team from one launch area: every UAV as the first.
+    s.otherUavs.assign(size_t(o.uavs - 1), s.uav);
+    if (args.has("--comms")) s.comms = CommsConfig{o.comms};
 }
 
 int generate(const Argv& a) {
@@ -223,79 +320,15 @@ int generate(const Argv& a) {
                      {"--comms", "", true}},
                     err))
         return usageError("scenario generate", err);
-    if (!args.positional().empty()) return usageError("scenario generate", "unexpected argument '" + args.positional()[0] + "'");
-    if (!args.has("--level")) return usageError("scenario generate", "--level is required");
-    if (!args.has("--output")) return usageError("scenario generate", "-o FILE is required");
-    if (args.has("--mission") && args.has("--base")) return usageError("scenario generate", "--mission draws its own layout: drop --base");
-    long long level = 1, targets = 3;
-    unsigned long long seed = 1;
-    if (!args.integer("--level", level, 1, 4, err) || !args.unsignedInt("--seed", seed, err) ||
-        !args.integer("--targets", targets, 1, ScenarioLimits::maxTargets, err))
-        return usageError("scenario generate", err);
-    long long steps = 0;
-    if (!args.integer("--steps", steps, 1, ScenarioLimits::maxSteps, err)) return usageError("scenario generate", err);
-    double endurance = 0;
-    if (!args.number("--endurance", endurance, err)) return usageError("scenario generate", err);
-    if (args.has("--endurance") && !(endurance > 0 && endurance <= 1e7))
-        return usageError("scenario generate", "--endurance must be > 0 and <= 10000000 (world units)");
-    const auto returnTo = args.value("--return");
-    if (returnTo && *returnTo != "none" && *returnTo != "launch") return usageError("scenario generate", "--return must be none or launch");
-    const auto detection = args.value("--detection");
-    if (detection && *detection != "deterministic" && *detection != "probabilistic")
-        return usageError("scenario generate", "--detection must be deterministic or probabilistic");
-    long long uavs = 1;
-    if (!args.integer("--uavs", uavs, 1, ScenarioLimits::maxUavs, err)) return usageError("scenario generate", err);
-    double comms = 0;
-    if (!args.number("--comms", comms, err)) return usageError("scenario generate", err);
-    if (args.has("--comms") && !(comms > 0 && comms <= 2 * ScenarioLimits::maxWorldSize))
-        return usageError("scenario generate", "--comms must be > 0 and <= " + fmtNum(2 * ScenarioLimits::maxWorldSize) + " (world units)");
-    if (args.has("--comms") && uavs < 2) return usageError("scenario generate", "--comms is a team's radio: give --uavs 2 or more");
+    GenerateOptions o;
+    if (auto exit = readGenerateOptions(args, o)) return *exit;
     std::optional<Scenario> s;
-    Status made;
-    if (args.has("--mission")) {
-        MissionConfig m;
-        m.level = int(level);
-        m.seed = seed;
-        m.targets = int(targets);
-        if (auto f = args.value("--family")) {
-            const auto family = missionFamilyNamed(*f);
-            if (!family) return usageError("scenario generate", "--family must be classic or field, found '" + *f + "'");
-            m.family = *family;
-        }
-        s = generateMission(m, &made);
-    } else {
-        Scenario base;
-        if (auto b = args.value("--base")) {
-            auto loaded = loadScenarioFile(*b, ScenarioChecks::Draft);
-            if (reportFailure(loaded)) return kExitFailure;
-            base = *loaded.value;
-            base.obstacles.clear();
-        }
-        if (args.has("--targets")) base.targets.count = int(targets);
-        GeneratorConfig g;
-        g.level = int(level);
-        g.seed = seed;
-        g.keepPriorFree = !args.has("--clutter-prior");
-        g.perArea = args.has("--clutter-per-area");
-        s = generateScenario(g, base, &made);
-    }
-    if (!s) {
-        return fail("scenario generate", made.error);
-    }
-    if (detection) s->sensing.detection = *detection == "probabilistic" ? Detection::Probabilistic : Detection::Deterministic;
-    if (args.has("--steps")) s->episode.maxSteps = int(steps);
-    if (args.has("--endurance")) s->uav.endurance = endurance;
-    if (returnTo) s->uav.returnTo = *returnTo == "launch" ? ReturnMode::Launch : ReturnMode::None;
-    if (auto n = args.value("--name")) s->name = *n;
-    // A team from one launch area: every UAV as the first.
-    s->otherUavs.assign(size_t(uavs - 1), s->uav);
-    if (args.has("--comms")) s->comms = CommsConfig{comms};
+    if (auto exit = drawGenerated(args, o, s)) return *exit;
+    applyOverrides(args, o, *s);
     const std::string out = *args.value("--output");
-    if (Status st = saveScenarioFile(out, *s); !st) {
-        return fail("scenario generate", st.error);
-    }
-    std::cout << "wrote " << out << " (" << s->obstacles.size() << " obstacles, level " << level << ", seed " << seed;
-    if (args.has("--mission")) std::cout << ", " << missionSeedSetName(missionSeedSet(seed)) << " seed, T = " << s->episode.maxSteps;
+    if (Status st = saveScenarioFile(out, *s); !st) return fail("scenario generate", st.error);
+    std::cout << "wrote " << out << " (" << s->obstacles.size() << " obstacles, level " << o.level << ", seed " << o.seed;
+    if (args.has("--mission")) std::cout << ", " << missionSeedSetName(missionSeedSet(o.seed)) << " seed, T = " << s->episode.maxSteps;
     std::cout << ")\n";
     return kExitOk;
 }

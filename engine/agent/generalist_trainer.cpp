@@ -442,19 +442,22 @@ TrainOutcome GeneralistTrainer::run(const std::function<void(const GeneralistPro
     return run(hooks);
 }
 
+Status GeneralistTrainer::checkBeforeRun(const GeneralistHooks& hooks) {
+    if (cfg_.rlWeight <= 0 && !demos_)
+        return Status::failure("imitation alone (no reinforcement) needs demonstrations: give a demonstration share above 0", ErrorKind::BadInput);
+    for (const std::string* f : {&out_, &checkpoint_})
+        if (Status st = checkOutputWritable(*f); !st) return st.at(*f);
+    liveEpisodes_ = hooks.liveEpisodes;
+    return beginRecord(hooks.store);
+}
+
+int64_t GeneralistTrainer::owedUpdates(int64_t startUpdates) const {
+    return int64_t((steps_.load() - startSteps_ - cfg_.warmup) * cfg_.updatesPerStep) - (updates_.load() - startUpdates);
+}
+
 TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
     TrainOutcome out;
-    std::string err;
-    if (cfg_.rlWeight <= 0 && !demos_) err = "imitation alone (no reinforcement) needs demonstrations: give a demonstration share above 0";
-    for (const std::string* f : {&out_, &checkpoint_})
-        if (Status st = checkOutputWritable(*f); err.empty() && !st) err = st.at(*f).error;
-    if (!err.empty()) {
-        out.status = TrainStatus::Failed;
-        out.message = err;
-        return out;
-    }
-    liveEpisodes_ = hooks.liveEpisodes;
-    if (Status st = beginRecord(hooks.store); !st) {
+    if (Status st = checkBeforeRun(hooks); !st) {
         out.status = TrainStatus::Failed;
         out.message = st.error;
         return out;
@@ -477,8 +480,7 @@ TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
             useSingleThreadedMath();
             while (!stop.load()) {
                 // Not too far ahead of the learner: the buffer should hold what the current policy does.
-                if (holding.load() ||
-                    updates_.load() - startUpdates + 2000 < int64_t((steps_.load() - startSteps_ - cfg_.warmup) * cfg_.updatesPerStep))
+                if (holding.load() || owedUpdates(startUpdates) > 2000)
                     std::this_thread::sleep_for(std::chrono::microseconds(200));
                 else
                     collector.step();
@@ -502,7 +504,7 @@ TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
         holding = false;
         const double elapsed = std::chrono::duration<double>(clock_type::now() - t0).count() - pausedSeconds;
         if (elapsed > cfg_.maxHours * 3600.0) break;
-        const int64_t owed = int64_t((steps_.load() - startSteps_ - cfg_.warmup) * cfg_.updatesPerStep) - (updates_.load() - startUpdates);
+        const int64_t owed = owedUpdates(startUpdates);
         if (cfg_.threads < 2 && owed <= 0)
             collector.step();
         else if (owed > 0 && learnableSize() >= size_t(cfg_.batch))
@@ -522,22 +524,27 @@ TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
     stop = true;
     if (worker.joinable()) worker.join();
     out.wallSeconds = std::chrono::duration<double>(clock_type::now() - t0).count();
+    finishRun(out, p, collector, out.wallSeconds - pausedSeconds, startUpdates, diverged, cancelled());
+    if (hooks.progress) hooks.progress(p);  // the closing validation's figures
+    endRecord(out);
+    return out;
+}
+
+void GeneralistTrainer::finishRun(TrainOutcome& out, GeneralistProgress& p, const Collector& c, double activeSeconds, int64_t startUpdates,
+                                  bool diverged, bool cancelled) {
     out.steps = steps_.load();
     out.episodes = int(episodes_.load());
     // A last validation, then the checkpoint: the run resumes from here.
-    nextEval = 0;
-    maybeEvaluate(p, nextEval, out);
-    fillProgress(p, collector, out.wallSeconds - pausedSeconds, startUpdates);
+    int64_t now = 0;
+    maybeEvaluate(p, now, out);
+    fillProgress(p, c, activeSeconds, startUpdates);
     recordProgress(p);
-    if (hooks.progress) hooks.progress(p);  // the closing validation's figures
     out.bestEvalSuccess = bestFoundAll_;
     if (diverged)
         out.status = TrainStatus::Diverged, out.message = "training diverged (a loss is not finite); lower the learning rates";
-    else if (cancelled())
+    else if (cancelled)
         out.status = TrainStatus::Cancelled;
     if (!out.message.empty() && out.status == TrainStatus::Completed) out.status = TrainStatus::Failed;
-    endRecord(out);
-    return out;
 }
 
 Status GeneralistTrainer::beginRecord(Store* store) {

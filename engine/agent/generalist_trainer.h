@@ -42,6 +42,13 @@ private:
     void fillProgress(GeneralistProgress& p, const Collector& c, double elapsed, int64_t startUpdates);
     Status writeFile(const std::string& path, bool full);
     void maybeEvaluate(GeneralistProgress& p, int64_t& nextEval, TrainOutcome& out);
+    // run()'s phases: what must hold before it starts (writable files, demonstrations where
+    // imitation alone learns, the run recorded), the updates owed to the steps taken since it
+    // started, and its end (a last validation, the checkpoint, the status recorded).
+    Status checkBeforeRun(const GeneralistHooks& hooks);
+    int64_t owedUpdates(int64_t startUpdates) const;
+    void finishRun(TrainOutcome& out, GeneralistProgress& p, const Collector& c, double activeSeconds, int64_t startUpdates, bool diverged,
+                   bool cancelled);
     // The run in the database (GeneralistHooks::store): begun, its series as they come, ended.
     Status beginRecord(Store* store);
     void recordProgress(const GeneralistProgress& p);

@@ -319,109 +319,120 @@ std::string Store::sqliteVersion() { return sqlite3_libversion(); }
 
 std::string Store::defaultPath() { return userFolder(UserFolder::Data) + "/seeker.db"; }
 
-std::unique_ptr<Store> Store::open(const std::string& path, Mode mode, Status& error) {
-    auto failWith = [&](sqlite3* db, const std::string& why, ErrorKind kind) -> std::unique_ptr<Store> {
-        error = Status::failure(path + ": " + why, kind);
-        if (db) sqlite3_close_v2(db);  // _v2: a statement still open in this scope is finalised after
-        return nullptr;
-    };
+namespace {
+
+// What the path is, before SQLite opens it: a FIFO, device or socket is refused (opening a FIFO
+// waits for a writer), and recording needs its folder (the journal lives beside the file).
+Status checkDatabasePath(const std::string& path, Store::Mode mode) {
     struct stat st {};
     const bool exists = ::stat(path.c_str(), &st) == 0;
-    if (mode == Mode::ReadOnly && !exists) return failWith(nullptr, "no database here", ErrorKind::NotFound);
-    if (exists && S_ISDIR(st.st_mode)) return failWith(nullptr, "is a directory, not a database file", ErrorKind::BadInput);
-    // A FIFO, device or socket is refused before SQLite opens it (opening a FIFO waits for a writer).
-    if (Status why = exists && !S_ISREG(st.st_mode) ? checkRegularFile(path, size_t(-1)) : Status{}; !why)
-        return failWith(nullptr, why.error, why.kind);
-    if (mode == Mode::ReadWrite && !makeParentDirs(path)) return failWith(nullptr, "cannot create its directory", ErrorKind::Denied);
-    // Recording needs the folder (the journal lives beside the file): a read-only one is refused, root included.
-    if (Status why = mode == Mode::ReadWrite ? checkOutputFolder(path) : Status{}; !why)
-        return failWith(nullptr, "the database is read-only here: " + why.error + "; cannot record runs", ErrorKind::ReadOnly);
-    sqlite3* db = nullptr;
-    int flags = (mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) | SQLITE_OPEN_NOMUTEX;
+    if (mode == Store::Mode::ReadOnly && !exists) return Status::failure("no database here", ErrorKind::NotFound);
+    if (exists && S_ISDIR(st.st_mode)) return Status::failure("is a directory, not a database file", ErrorKind::BadInput);
+    if (Status why = exists && !S_ISREG(st.st_mode) ? checkRegularFile(path, size_t(-1)) : Status{}; !why) return why;
+    if (mode == Store::Mode::ReadWrite && !makeParentDirs(path)) return Status::failure("cannot create its directory", ErrorKind::Denied);
+    // A read-only folder is refused, root included.
+    if (Status why = mode == Store::Mode::ReadWrite ? checkOutputFolder(path) : Status{}; !why)
+        return Status::failure("the database is read-only here: " + why.error + "; cannot record runs", ErrorKind::ReadOnly);
+    return {};
+}
+
+// The connection, checked sound (quick_check) and Seeker's; db is set (to close) even on a failure.
+Status openConnection(const std::string& path, Store::Mode mode, sqlite3*& db) {
+    int flags = (mode == Store::Mode::ReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) | SQLITE_OPEN_NOMUTEX;
     // Reading in a folder this user may not write: SQLite could not create the journal's shared
     // memory beside the file, so the file is opened as immutable (what the last writer
     // checkpointed is read; nothing is locked or written).
     std::string name = path;
-    if (mode == Mode::ReadOnly && !folderWritable(path)) {
+    if (mode == Store::Mode::ReadOnly && !folderWritable(path)) {
         name = "file:" + uriPath(path) + "?immutable=1";
         flags |= SQLITE_OPEN_URI;
     }
     int rc = sqlite3_open_v2(name.c_str(), &db, flags, nullptr);
-    if (rc != SQLITE_OK) return failWith(db, explain(db, rc), errorKindOf(rc));
+    if (rc != SQLITE_OK) return Status::failure(explain(db, rc), errorKindOf(rc));
     sqlite3_extended_result_codes(db, 1);
     sqlite3_busy_timeout(db, 5000);
-    if (mode == Mode::ReadWrite && sqlite3_db_readonly(db, "main") == 1)
-        return failWith(db, "the database is read-only (no permission to write it or its folder): cannot record runs", ErrorKind::ReadOnly);
+    if (mode == Store::Mode::ReadWrite && sqlite3_db_readonly(db, "main") == 1)
+        return Status::failure("the database is read-only (no permission to write it or its folder): cannot record runs", ErrorKind::ReadOnly);
     {
         Stmt q(db, "PRAGMA quick_check");
-        if (!q.ok()) return failWith(db, explain(db, sqlite3_errcode(db)), errorKindOf(sqlite3_errcode(db)));
+        if (!q.ok()) return Status::failure(explain(db, sqlite3_errcode(db)), errorKindOf(sqlite3_errcode(db)));
         rc = q.step();
-        if (rc != SQLITE_ROW) return failWith(db, explain(db, rc), errorKindOf(rc));
+        if (rc != SQLITE_ROW) return Status::failure(explain(db, rc), errorKindOf(rc));
         const std::string verdict = q.text(0);
-        if (verdict != "ok") return failWith(db, "the database is damaged (quick_check: " + verdict + ")", ErrorKind::Damaged);
+        if (verdict != "ok") return Status::failure("the database is damaged (quick_check: " + verdict + ")", ErrorKind::Damaged);
     }
     // Another program's database is refused before anything in it changes.
-    if (std::string why = foreignDatabase(db); !why.empty()) return failWith(db, why + ": not opened, not changed", ErrorKind::BadInput);
+    if (std::string why = foreignDatabase(db); !why.empty()) return Status::failure(why + ": not opened, not changed", ErrorKind::BadInput);
+    return {};
+}
+
+}  // namespace
+
+std::unique_ptr<Store> Store::open(const std::string& path, Mode mode, Status& error) {
+    sqlite3* db = nullptr;
+    Status opened = checkDatabasePath(path, mode);
+    if (opened) opened = openConnection(path, mode, db);
+    if (!opened) {
+        error = Status::failure(path + ": " + opened.error, opened.kind);
+        if (db) sqlite3_close_v2(db);  // _v2: a statement still open in this scope is finalised after
+        return nullptr;
+    }
     std::unique_ptr<Store> s(new Store(db, path, mode));
-    if (Status fk = s->exec("PRAGMA foreign_keys = ON"); !fk) {
-        error = fk;
-        return nullptr;
-    }
+    if (Status fk = s->exec("PRAGMA foreign_keys = ON"); !fk) return error = fk, nullptr;
     const int version = s->schemaVersion();
-    if (version > kSchemaVersion) {
-        error = Status::failure(path + ": made by a newer Seeker (schema version " + std::to_string(version) + "; this Seeker knows up to " +
-                                    std::to_string(kSchemaVersion) + "): not opened, not changed",
-                                ErrorKind::Unsupported);
-        return nullptr;
-    }
+    if (version > kSchemaVersion)
+        return error = Status::failure(path + ": made by a newer Seeker (schema version " + std::to_string(version) + "; this Seeker knows up to " +
+                                           std::to_string(kSchemaVersion) + "): not opened, not changed",
+                                       ErrorKind::Unsupported),
+               nullptr;
     if (mode == Mode::ReadOnly) {
-        if (version < kSchemaVersion) {
-            error = Status::failure(path + ": schema version " + std::to_string(version) + " is older than this Seeker's (" +
-                                        std::to_string(kSchemaVersion) + "); open it once for writing to upgrade it",
-                                    ErrorKind::Unsupported);
-            return nullptr;
-        }
+        if (version < kSchemaVersion)
+            return error = Status::failure(path + ": schema version " + std::to_string(version) + " is older than this Seeker's (" +
+                                               std::to_string(kSchemaVersion) + "); open it once for writing to upgrade it",
+                                           ErrorKind::Unsupported),
+                   nullptr;
         return s;
     }
     {
         Stmt wal(db, "PRAGMA journal_mode = WAL");
-        if (wal.step() != SQLITE_ROW) {
-            error = Status::failure(path + ": cannot switch to WAL journaling: " + explain(db, wal.rc()), errorKindOf(wal.rc()));
-            return nullptr;
-        }
+        if (wal.step() != SQLITE_ROW)
+            return error = Status::failure(path + ": cannot switch to WAL journaling: " + explain(db, wal.rc()), errorKindOf(wal.rc())), nullptr;
     }
-    // Foreign keys are off while the schema changes (a rebuilt table must not cascade), checked
-    // inside each migration's transaction, and on again after.
-    if (version < kSchemaVersion) s->exec("PRAGMA foreign_keys = OFF");
+    if (Status up = s->upgradeFrom(version); !up) return error = Status::failure(path + ": " + up.error, up.kind), nullptr;
+    if (Status fk = s->exec("PRAGMA foreign_keys = ON"); !fk) return error = fk.at(path), nullptr;
+    s->interruptDeadRuns();
+    return s;
+}
+
+// Foreign keys are off while the schema changes (a rebuilt table must not cascade), checked
+// inside each migration's transaction; the caller turns them on again.
+Status Store::upgradeFrom(int version) {
+    if (version < kSchemaVersion) exec("PRAGMA foreign_keys = OFF");
     for (int v = version; v < kSchemaVersion; ++v) {
-        Status m = s->inTransaction([&]() -> Status {
-            if (s->schemaVersion() != v) return {};  // another process migrated meanwhile
-            if (Status e = s->exec(migrations()[size_t(v)]); !e) return e;
+        Status m = inTransaction([&]() -> Status {
+            if (schemaVersion() != v) return {};  // another process migrated meanwhile
+            if (Status e = exec(migrations()[size_t(v)]); !e) return e;
             {
-                Stmt fk(s->db_, "PRAGMA foreign_key_check");
+                Stmt fk(db_, "PRAGMA foreign_key_check");
                 if (fk.step() == SQLITE_ROW) return Status::failure("the upgrade would break a reference between tables", ErrorKind::Damaged);
             }
-            return s->exec(("PRAGMA user_version = " + std::to_string(v + 1)).c_str());
+            return exec(("PRAGMA user_version = " + std::to_string(v + 1)).c_str());
         });
-        if (!m) {
-            error = Status::failure(path + ": cannot upgrade the schema to version " + std::to_string(v + 1) + ": " + m.error, m.kind);
-            return nullptr;
-        }
+        if (!m) return Status::failure("cannot upgrade the schema to version " + std::to_string(v + 1) + ": " + m.error, m.kind);
     }
-    if (Status fk = s->exec("PRAGMA foreign_keys = ON"); !fk) {
-        error = fk.at(path);
-        return nullptr;
-    }
-    // Runs left "running" by a process on this machine that no longer exists were interrupted.
+    return {};
+}
+
+// Runs left "running" by a process on this machine that no longer exists were interrupted.
+void Store::interruptDeadRuns() {
     std::vector<int64_t> dead;
     {
-        Stmt q(db, "SELECT id, pid FROM runs WHERE status = 'running' AND host = ?1");
+        Stmt q(db_, "SELECT id, pid FROM runs WHERE status = 'running' AND host = ?1");
         q.bind(1, hostName());
         while (q.step() == SQLITE_ROW)
             if (!processAlive(q.i64(1))) dead.push_back(q.i64(0));
     }
-    for (int64_t id : dead) s->finishRun(id, RunStatus::Interrupted, "the process recording this run ended before it finished");
-    return s;
+    for (int64_t id : dead) finishRun(id, RunStatus::Interrupted, "the process recording this run ended before it finished");
 }
 
 Store::~Store() {

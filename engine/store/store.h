@@ -141,6 +141,10 @@ private:
     Status exec(const char* sql);
     Status inTransaction(const std::function<Status()>& body);
     Status fail(const char* what) const;
+    // Store::open's phases once the file is open: the schema brought up to this Seeker's, in one
+    // transaction per version, and runs whose recording process is gone marked interrupted.
+    Status upgradeFrom(int version);
+    void interruptDeadRuns();
 
     sqlite3* db_;
     std::string path_;
