@@ -368,10 +368,7 @@ bool storeTable(Store& store, const BenchmarkRequest& r, const Scenario& s, cons
     int64_t runId = 0;
     nlohmann::ordered_json config = {
         {"planners", s.teamSize() > 1 ? r.teamNames : r.names}, {"episodes", r.episodes}, {"seed", r.seed}, {"scenario_file", file}};
-    if (Status st = recordEvaluation(store, s, RunKind::Benchmark, r.seed, config.dump(), t.results, runId); !st) {
-        std::cerr << "seeker-cli benchmark: error: results not fully stored: " << st.error << "\n";
-        return false;
-    }
+    if (!storeEvaluation("benchmark", store, s, RunKind::Benchmark, r.seed, config.dump(), t.results, runId)) return false;
     if (!r.json && !r.csv) std::cout << "stored as run " << runId << "\n";
     return true;
 }

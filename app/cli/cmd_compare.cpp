@@ -43,6 +43,24 @@ void printPaper(std::ostream& os, const std::optional<PaperRow>& p) {
        << p->hitsBench << "  (DDPG / benchmark)\n";
 }
 
+nlohmann::ordered_json comparisonJson(const Scenario& s, const Comparison& c, long long episodes, uint64_t seed, int64_t runId) {
+    nlohmann::ordered_json j;
+    j["scenario"] = s.name;
+    j["episodes"] = episodes;
+    j["seed"] = seed;
+    j["ddpg"] = c.first.json();
+    j["benchmark"] = c.second.json();
+    j["verdict"] = {{"better", c.verdict.better < 0 ? "neither" : c.verdict.better == 0 ? "policy" : "planner"}, {"sentence", c.verdict.sentence}};
+    if (const auto& p = c.paper)
+        j["paper"] = {{"table", p->table},
+                      {"success", {p->successDdpg, p->successBench}},
+                      {"path_length", {p->pathDdpg, p->pathBench}},
+                      {"steps", {p->stepsDdpg, p->stepsBench}},
+                      {"obstacle_hits_per_episode", {p->hitsDdpg, p->hitsBench}}};
+    if (runId) j["run_id"] = runId;
+    return j;
+}
+
 }  // namespace
 
 int cmdCompare(const Argv& a) {
@@ -99,32 +117,11 @@ int cmdCompare(const Argv& a) {
                                          {"episodes", episodes},
                                          {"seed", seed},
                                          {"scenario_file", args.positional()[0]}};
-        if (Status st = recordEvaluation(*store, s, RunKind::Compare, seed, config.dump(), results, runId, trajectories.failure()); !st) {
-            std::cerr << "seeker-cli compare: error: results not fully stored: " << st.error
-                      << (runId ? "; run " + std::to_string(runId) + " is marked failed" : std::string()) << "\n";
+        if (!storeEvaluation("compare", *store, s, RunKind::Compare, seed, config.dump(), results, runId, trajectories.failure()))
             status = kExitFailure;
-            runId = 0;  // nothing to point at as stored
-        }
     }
     if (args.has("--json")) {
-        nlohmann::ordered_json j;
-        j["scenario"] = s.name;
-        j["episodes"] = episodes;
-        j["seed"] = seed;
-        j["ddpg"] = c.first.json();
-        j["benchmark"] = c.second.json();
-        j["verdict"] = {{"better", c.verdict.better < 0    ? "neither"
-                                   : c.verdict.better == 0 ? "policy"
-                                                           : "planner"},
-                        {"sentence", c.verdict.sentence}};
-        if (const auto& p = c.paper)
-            j["paper"] = {{"table", p->table},
-                          {"success", {p->successDdpg, p->successBench}},
-                          {"path_length", {p->pathDdpg, p->pathBench}},
-                          {"steps", {p->stepsDdpg, p->stepsBench}},
-                          {"obstacle_hits_per_episode", {p->hitsDdpg, p->hitsBench}}};
-        if (runId) j["run_id"] = runId;
-        std::cout << j.dump(2) << "\n";
+        std::cout << comparisonJson(s, c, episodes, seed, runId).dump(2) << "\n";
         return status;
     }
     std::cout << "scenario " << s.name << ", " << episodes << " episodes, seeds " << seed << ".." << seed + uint64_t(episodes) - 1 << "\n\n";

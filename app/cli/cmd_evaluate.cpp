@@ -43,6 +43,22 @@ belief-greedy (default), belief-lookahead, random, generalist, generalist-lookah
 its trajectory file (version 2) holds every UAV's positions and moves.
 )";
 
+void printEvaluationJson(const EvalResult& r, const Scenario& s, int64_t runId) {
+    nlohmann::ordered_json j = r.json();
+    j["scenario"] = s.name;
+    j["scenario_hash"] = scenarioHash(s);
+    if (runId) j["run_id"] = runId;
+    std::cout << j.dump(2) << "\n";
+}
+
+void printEvaluation(const EvalResult& r, const Scenario& s, const std::string& file, uint64_t seed, const std::string& db, int64_t runId) {
+    std::cout << "scenario " << s.name << " (" << file << "), " << r.episodes.size() << " episodes, seeds " << seed << ".."
+              << seed + r.episodes.size() - 1 << "\n\n";
+    printTable(std::cout, {r});
+    std::cout << "\n(mean ±sample standard deviation; path length and steps until the last visit, or T)\n";
+    if (runId) std::cout << "stored as run " << runId << " in " << db << "\n";
+}
+
 }  // namespace
 
 int cmdEvaluate(const Argv& a) {
@@ -105,26 +121,13 @@ int cmdEvaluate(const Argv& a) {
     if (store) {
         nlohmann::ordered_json config = {{"planner", flying}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[0]}};
         if (!policyFile.empty()) config["policy"] = policyFile;
-        if (Status st = recordEvaluation(*store, s, RunKind::Evaluate, seed, config.dump(), {r}, runId, trajectories.failure()); !st) {
-            std::cerr << "seeker-cli evaluate: error: results not fully stored: " << st.error
-                      << (runId ? "; run " + std::to_string(runId) + " is marked failed" : std::string()) << "\n";
+        if (!storeEvaluation("evaluate", *store, s, RunKind::Evaluate, seed, config.dump(), {r}, runId, trajectories.failure()))
             status = kExitFailure;
-            runId = 0;  // nothing to point at as stored
-        }
     }
-    if (args.has("--json")) {
-        nlohmann::ordered_json j = r.json();
-        j["scenario"] = s.name;
-        j["scenario_hash"] = scenarioHash(s);
-        if (runId) j["run_id"] = runId;
-        std::cout << j.dump(2) << "\n";
-    } else {
-        std::cout << "scenario " << s.name << " (" << args.positional()[0] << "), " << r.episodes.size() << " episodes, seeds " << seed << ".."
-                  << seed + r.episodes.size() - 1 << "\n\n";
-        printTable(std::cout, {r});
-        std::cout << "\n(mean ±sample standard deviation; path length and steps until the last visit, or T)\n";
-        if (runId) std::cout << "stored as run " << runId << " in " << store->path() << "\n";
-    }
+    if (args.has("--json"))
+        printEvaluationJson(r, s, runId);
+    else
+        printEvaluation(r, s, args.positional()[0], seed, runId ? store->path() : std::string(), runId);
     return status;
 }
 

@@ -55,6 +55,10 @@ template <class T> bool reportFailure(const Loaded<T>& loaded) {
 // Opens the results database unless the command was given --no-store (then store stays null);
 // false, with the reason and the --no-store hint on stderr, when it cannot.
 bool openStoreUnlessNoStore(const Args& args, const std::string& command, std::unique_ptr<Store>& store);
+// An evaluation's results stored as a run (eval/record.h); false when not fully stored, said on
+// stderr with the run marked failed, runId then 0 (nothing to point at as stored).
+bool storeEvaluation(const std::string& command, Store& store, const Scenario& s, RunKind kind, uint64_t seed, const std::string& configJson,
+                     const std::vector<EvalResult>& results, int64_t& runId, const std::string& failure = {});
 // --trajectories FILE: opened before any episode runs, each episode written as it ends (memory:
 // one episode), the file in place at finish(). Errors are reported on stderr as they happen.
 class TrajectoryOutput {

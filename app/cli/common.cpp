@@ -122,6 +122,17 @@ bool openStoreUnlessNoStore(const Args& args, const std::string& command, std::u
     return false;
 }
 
+bool storeEvaluation(const std::string& command, Store& store, const Scenario& s, RunKind kind, uint64_t seed, const std::string& configJson,
+                     const std::vector<EvalResult>& results, int64_t& runId, const std::string& failure) {
+    if (Status st = recordEvaluation(store, s, kind, seed, configJson, results, runId, failure); !st) {
+        std::cerr << "seeker-cli " << command << ": error: results not fully stored: " << st.error
+                  << (runId ? "; run " + std::to_string(runId) + " is marked failed" : std::string()) << "\n";
+        runId = 0;
+        return false;
+    }
+    return true;
+}
+
 bool TrajectoryOutput::open(const std::optional<std::string>& path, const Scenario& s) {
     if (!path) return true;
     path_ = *path;

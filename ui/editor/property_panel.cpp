@@ -634,8 +634,7 @@ void PropertyPanel::addPlaceRow(QFormLayout* f, int idx) {
     f->addRow("centre at", place);
 }
 
-void PropertyPanel::rebuildSelection() {
-    // Editors are rebuilt for the current selection (cheap, and always in step with undo).
+void PropertyPanel::clearSelectionEditors() {
     while (QLayoutItem* it = selectionLayout_->takeAt(0)) {
         // Later, not now: the editor being changed may be the one asking for this rebuild.
         if (QWidget* w = it->widget()) {
@@ -644,49 +643,35 @@ void PropertyPanel::rebuildSelection() {
         }
         delete it;
     }
-    const auto sel = scene_->selectedObstacles();
-    if (sel.size() != 1) {
-        auto* l = new QLabel(sel.empty() ? "Nothing selected: click an obstacle, or drag a box around several."
-                                         : QString("%1 obstacles selected (arrow keys move them, Delete removes them)").arg(sel.size()));
-        l->setWordWrap(true);
-        selectionLayout_->addWidget(l);
-        return;
-    }
-    const int idx = sel[0];
-    const Obstacle& o = doc_->scenario().obstacles[size_t(idx)];
-    auto* w = new QWidget;
-    auto* f = new QFormLayout(w);
-    f->setContentsMargins(0, 0, 0, 0);
-    f->setRowWrapPolicy(QFormLayout::WrapLongRows);
-    // Numbered as the Validation panel numbers them (from 1); the file's obstacles[i] in the tooltip.
-    auto* title = new QLabel(QString("Obstacle %1: %2").arg(idx + 1).arg(obstacleTypeName(o)));
-    title->setObjectName("properties.obstacle");
-    title->setToolTip(QString("obstacles[%1] in the scenario file").arg(idx));
-    f->addRow(title);
-    const int merge = doc_->newMergeId();
+}
+
+void PropertyPanel::addObstacleField(QFormLayout* f, int idx, int merge, const QString& label, double value, double lo, double hi,
+                                     std::function<void(Obstacle&, double)> set, bool length) {
     // On a geo-referenced map lengths and positions are in metres on the ground (and the centre
-    // in latitude and longitude below); on another, in map units.
+    // in latitude and longitude, addPlaceRow); on another, in map units.
     const double mpu = doc_->scenario().geo ? doc_->scenario().geo->metresPerUnit : 1.0;
-    const QString unit = doc_->scenario().geo ? " m" : "";
+    const double k = length ? mpu : 1.0;
+    auto* sb = new QDoubleSpinBox;
+    sb->setRange(lo * k, hi * k);
+    sb->setDecimals(mpu >= 10 && length ? 1 : 3);
+    sb->setSingleStep(0.1 * k);
+    sb->setValue(value * k);
+    if (length) sb->setSuffix(doc_->scenario().geo ? " m" : "");
+    sb->setKeyboardTracking(false);
+    sb->setObjectName("selection:" + label);
+    connect(sb, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, idx, set, label, merge, k](double v) {
+        Scenario s = doc_->scenario();
+        if (idx >= int(s.obstacles.size())) return;
+        set(s.obstacles[size_t(idx)], v / k);
+        doc_->apply("Edit obstacle " + label, s, merge);
+    });
+    f->addRow(label, sb);
+}
+
+void PropertyPanel::addShapeFields(QFormLayout* f, int idx, int merge, const Obstacle& o) {
     auto field = [&](const QString& label, double value, double lo, double hi, std::function<void(Obstacle&, double)> set, bool length = true) {
-        const double k = length ? mpu : 1.0;
-        auto* sb = new QDoubleSpinBox;
-        sb->setRange(lo * k, hi * k);
-        sb->setDecimals(mpu >= 10 && length ? 1 : 3);
-        sb->setSingleStep(0.1 * k);
-        sb->setValue(value * k);
-        if (length) sb->setSuffix(unit);
-        sb->setKeyboardTracking(false);
-        sb->setObjectName("selection:" + label);
-        connect(sb, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, idx, set, label, merge, k](double v) {
-            Scenario s = doc_->scenario();
-            if (idx >= int(s.obstacles.size())) return;
-            set(s.obstacles[size_t(idx)], v / k);
-            doc_->apply("Edit obstacle " + label, s, merge);
-        });
-        f->addRow(label, sb);
+        addObstacleField(f, idx, merge, label, value, lo, hi, std::move(set), length);
     };
-    addPlaceRow(f, idx);
     // Ranges from the world's size (a spin box is as wide as its range's longest number).
     const double reach = 3.0 * std::max(doc_->scenario().world.width, doc_->scenario().world.height);
     if (auto c = std::get_if<CircleObstacle>(&o)) {
@@ -707,8 +692,8 @@ void PropertyPanel::rebuildSelection() {
         for (const auto& p : pts) c += p;
         c /= double(pts.size());
         f->addRow(new QLabel(QString("%1 vertices").arg(pts.size())));
-        auto shift = [c](int axis) {
-            return [c, axis](Obstacle& ob, double v) {
+        auto shift = [](int axis) {
+            return [axis](Obstacle& ob, double v) {
                 auto& ps = std::get<PolygonObstacle>(ob).points;
                 Vec2 now(0, 0);
                 for (const auto& p : ps) now += p;
@@ -720,6 +705,33 @@ void PropertyPanel::rebuildSelection() {
         field("centre x", c.x(), -reach, reach, shift(0));
         field("centre y", c.y(), -reach, reach, shift(1));
     }
+}
+
+void PropertyPanel::rebuildSelection() {
+    // Editors are rebuilt for the current selection (cheap, and always in step with undo).
+    clearSelectionEditors();
+    const auto sel = scene_->selectedObstacles();
+    if (sel.size() != 1) {
+        auto* l = new QLabel(sel.empty() ? "Nothing selected: click an obstacle, or drag a box around several."
+                                         : QString("%1 obstacles selected (arrow keys move them, Delete removes them)").arg(sel.size()));
+        l->setWordWrap(true);
+        selectionLayout_->addWidget(l);
+        return;
+    }
+    const int idx = sel[0];
+    const Obstacle& o = doc_->scenario().obstacles[size_t(idx)];
+    auto* w = new QWidget;
+    auto* f = new QFormLayout(w);
+    f->setContentsMargins(0, 0, 0, 0);
+    f->setRowWrapPolicy(QFormLayout::WrapLongRows);
+    // Numbered as the Validation panel numbers them (from 1); the file's obstacles[i] in the tooltip.
+    auto* title = new QLabel(QString("Obstacle %1: %2").arg(idx + 1).arg(obstacleTypeName(o)));
+    title->setObjectName("properties.obstacle");
+    title->setToolTip(QString("obstacles[%1] in the scenario file").arg(idx));
+    f->addRow(title);
+    const int merge = doc_->newMergeId();
+    addPlaceRow(f, idx);
+    addShapeFields(f, idx, merge, o);
     selectionLayout_->addWidget(w);
 }
 

@@ -44,6 +44,13 @@ private:
     // A geo-referenced map's "centre at" row: the obstacle's centre in latitude and longitude,
     // typed to move it there.
     void addPlaceRow(QFormLayout* f, int idx);
+    // rebuildSelection's parts: the old editors taken away, one number of obstacle idx as a spin
+    // box (a length in metres on a geo-referenced map; each change one undoable edit, merged
+    // under merge), and the numbers of its shape.
+    void clearSelectionEditors();
+    void addObstacleField(QFormLayout* f, int idx, int merge, const QString& label, double value, double lo, double hi,
+                          std::function<void(Obstacle&, double)> set, bool length = true);
+    void addShapeFields(QFormLayout* f, int idx, int merge, const Obstacle& o);
     QWidget* buildTeamRow();
     void refreshTeam();
 
