@@ -131,6 +131,63 @@ std::string csvField(const std::string& s) {
     return o + "\"";
 }
 
+// A run's episodes as CSV: one row each, a column for every metric any of them has.
+void writeRunCsv(std::ostream& out, const RunRecord& run, const std::vector<EpisodeRecord>& eps) {
+    std::vector<std::string> keys;
+    for (const auto& e : eps) {
+        const auto m = nlohmann::ordered_json::parse(e.metrics, nullptr, false);
+        for (auto it = m.begin(); m.is_object() && it != m.end(); ++it)
+            if (std::find(keys.begin(), keys.end(), it.key()) == keys.end()) keys.push_back(it.key());
+    }
+    out << "run_id,planner,episode,seed";
+    for (const auto& k : keys) out << "," << k;
+    out << "\n";
+    for (const auto& e : eps) {
+        const auto m = nlohmann::json::parse(e.metrics, nullptr, false);
+        out << run.id << "," << csvField(e.planner) << "," << e.index << "," << e.seed;
+        for (const auto& k : keys) {
+            out << ",";
+            if (m.is_object() && m.contains(k)) out << (m[k].is_string() ? m[k].get<std::string>() : m[k].dump());
+        }
+        out << "\n";
+    }
+}
+
+// A run whole as JSON (format seeker-run 1): the run, its parameters, episodes and metric series.
+void writeRunJson(std::ostream& out, Store& store, int64_t id, const RunRecord& run, const std::vector<EpisodeRecord>& eps) {
+    nlohmann::ordered_json j;
+    j["format"] = "seeker-run";
+    j["version"] = 1;
+    j["run"] = {{"id", run.id},
+                {"kind", run.kind},
+                {"status", run.status},
+                {"scenario", run.scenarioName},
+                {"seed", run.seed},
+                {"started_at", run.startedAt},
+                {"finished_at", run.finishedAt},
+                {"program_version", run.programVersion},
+                {"config", nlohmann::json::parse(run.config, nullptr, false)},
+                {"message", run.message}};
+    j["params"] = store.params(id);
+    nlohmann::ordered_json e = nlohmann::ordered_json::array();
+    for (const auto& ep : eps)
+        e.push_back(
+            {{"planner", ep.planner}, {"episode", ep.index}, {"seed", ep.seed}, {"metrics", nlohmann::json::parse(ep.metrics, nullptr, false)}});
+    j["episodes"] = e;
+    nlohmann::ordered_json series = nlohmann::ordered_json::object();
+    for (const auto& k : store.metricKeys(id)) {
+        nlohmann::ordered_json pts = nlohmann::ordered_json::array();
+        for (const auto& p : store.metricSeries(id, k))
+            pts.push_back({p.step, std::isfinite(p.value) ? nlohmann::ordered_json(p.value)
+                                                          : nlohmann::ordered_json(std::isnan(p.value) ? "nan"
+                                                                                   : p.value > 0       ? "inf"
+                                                                                                       : "-inf")});
+        series[k] = pts;
+    }
+    j["metric_series"] = series;
+    out << j.dump(2) << "\n";
+}
+
 int exportRun(const Argv& a) {
     Args args;
     std::string err;
@@ -150,58 +207,10 @@ int exportRun(const Argv& a) {
     }
     const auto eps = store->episodes(id);
     std::ostringstream out;
-    if (args.has("--csv")) {
-        std::vector<std::string> keys;
-        for (const auto& e : eps) {
-            const auto m = nlohmann::ordered_json::parse(e.metrics, nullptr, false);
-            for (auto it = m.begin(); m.is_object() && it != m.end(); ++it)
-                if (std::find(keys.begin(), keys.end(), it.key()) == keys.end()) keys.push_back(it.key());
-        }
-        out << "run_id,planner,episode,seed";
-        for (const auto& k : keys) out << "," << k;
-        out << "\n";
-        for (const auto& e : eps) {
-            const auto m = nlohmann::json::parse(e.metrics, nullptr, false);
-            out << r->id << "," << csvField(e.planner) << "," << e.index << "," << e.seed;
-            for (const auto& k : keys) {
-                out << ",";
-                if (m.is_object() && m.contains(k)) out << (m[k].is_string() ? m[k].get<std::string>() : m[k].dump());
-            }
-            out << "\n";
-        }
-    } else {
-        nlohmann::ordered_json j;
-        j["format"] = "seeker-run";
-        j["version"] = 1;
-        j["run"] = {{"id", r->id},
-                    {"kind", r->kind},
-                    {"status", r->status},
-                    {"scenario", r->scenarioName},
-                    {"seed", r->seed},
-                    {"started_at", r->startedAt},
-                    {"finished_at", r->finishedAt},
-                    {"program_version", r->programVersion},
-                    {"config", nlohmann::json::parse(r->config, nullptr, false)},
-                    {"message", r->message}};
-        j["params"] = store->params(id);
-        nlohmann::ordered_json e = nlohmann::ordered_json::array();
-        for (const auto& ep : eps)
-            e.push_back(
-                {{"planner", ep.planner}, {"episode", ep.index}, {"seed", ep.seed}, {"metrics", nlohmann::json::parse(ep.metrics, nullptr, false)}});
-        j["episodes"] = e;
-        nlohmann::ordered_json series = nlohmann::ordered_json::object();
-        for (const auto& k : store->metricKeys(id)) {
-            nlohmann::ordered_json pts = nlohmann::ordered_json::array();
-            for (const auto& p : store->metricSeries(id, k))
-                pts.push_back({p.step, std::isfinite(p.value) ? nlohmann::ordered_json(p.value)
-                                                              : nlohmann::ordered_json(std::isnan(p.value) ? "nan"
-                                                                                       : p.value > 0       ? "inf"
-                                                                                                           : "-inf")});
-            series[k] = pts;
-        }
-        j["metric_series"] = series;
-        out << j.dump(2) << "\n";
-    }
+    if (args.has("--csv"))
+        writeRunCsv(out, *r, eps);
+    else
+        writeRunJson(out, *store, id, *r, eps);
     if (auto file = args.value("--output")) {
         if (Status st = writeFileAtomic(*file, out.str()); !st) {
             return fail("runs export", *file, ": ", st.error);

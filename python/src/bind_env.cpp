@@ -348,7 +348,9 @@ AgentEnvironment& agentOf(const pyb::handle& core, int index) {
     throw pyb::type_error("a planner or policy flies a seeker.SearchEnv or a sub-environment of a seeker.VectorEnv");
 }
 
-void bindEnvironments(pyb::module_& m) {
+namespace {
+
+void bindRandomMissions(pyb::module_& m) {
     pyb::class_<RandomMissionFamily>(m, "RandomMissions",
                                      "A family of random search missions, a new one drawn for every episode from training mission seeds only.")
         .def(pyb::init([](std::pair<int, int> levels, std::pair<int, int> targets, std::pair<double, double> worldSize) {
@@ -376,7 +378,9 @@ void bindEnvironments(pyb::module_& m) {
             return "<seeker.RandomMissions levels " + std::to_string(f.levelMin) + ".." + std::to_string(f.levelMax) + ", targets " +
                    std::to_string(f.targetsMin) + ".." + std::to_string(f.targetsMax) + ">";
         });
+}
 
+void bindEnvCore(pyb::module_& m) {
     pyb::class_<EnvCore> env(m, "_EnvCore");
     env.def(pyb::init<const pyb::handle&, const std::string&, const std::string&, bool, bool, bool>(), pyb::arg("source"), pyb::arg("observation"),
             pyb::arg("action"), pyb::arg("belief"), pyb::arg("info_belief"), pyb::arg("keep_trace"))
@@ -402,7 +406,9 @@ void bindEnvironments(pyb::module_& m) {
             return uav;
         });
     bindSpacesOf(env);
+}
 
+void bindVectorCore(pyb::module_& m) {
     pyb::class_<VectorCore>(m, "_VectorCore")
         .def(pyb::init<const std::vector<pyb::object>&, const std::string&, const std::string&, bool, int>(), pyb::arg("sources"),
              pyb::arg("observation"), pyb::arg("action"), pyb::arg("belief"), pyb::arg("threads"))
@@ -428,6 +434,14 @@ void bindEnvironments(pyb::module_& m) {
                 return v.vec().at(i).scenario();
             },
             pyb::arg("index"));
+}
+
+}  // namespace
+
+void bindEnvironments(pyb::module_& m) {
+    bindRandomMissions(m);
+    bindEnvCore(m);
+    bindVectorCore(m);
 }
 
 }  // namespace seeker::py
