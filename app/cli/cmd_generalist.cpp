@@ -187,9 +187,13 @@ int cmdTrainGeneralist(const Argv& a) {
         std::fprintf(stderr, "%s%lld/%lld steps, %lld episodes, %.0f steps/s, %.0f updates/s, levels 1-%d, alpha %.3f, imitation %.3f, ETA %.0f min",
                      tty ? "\r" : "", (long long)std::min(p.steps, p.totalSteps), (long long)p.totalSteps, (long long)p.episodes, p.stepsPerSecond,
                      p.updatesPerSecond, p.maxLevel, p.alpha, p.cloningLoss, std::max(0.0, p.etaSeconds) / 60);
-        if (p.evaluated)
-            std::fprintf(stderr, "\n  validation: found all %.1f %% (best %.1f), median steps %.0f, hits %.2f / episode\n", p.evalFoundAll,
+        if (p.evaluated) {
+            std::fprintf(stderr, "\n  validation: found all %.1f %% (best %.1f), median steps %.0f, hits %.2f / episode", p.evalFoundAll,
                          p.bestFoundAll, p.evalMedianSteps, p.evalHits);
+            if (p.evalFoundAllClassic >= 0 && p.evalFoundAllField >= 0)
+                std::fprintf(stderr, "; found all on 55 x 55 %.1f %%, real-scale %.1f %%", p.evalFoundAllClassic, p.evalFoundAllField);
+            std::fputc('\n', stderr);
+        }
         std::fflush(stderr);
     };
     std::unique_ptr<Store> store;

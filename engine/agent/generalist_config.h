@@ -205,6 +205,9 @@ struct GeneralistProgress {
     int maxLevel = 1;
     bool evaluated = false;
     double evalFoundAll = -1, evalMedianSteps = 0, evalHits = 0, bestFoundAll = -1;
+    // The validation's found-all over each family's missions alone (-1: none of that family):
+    // the real-scale share moves least with the classic maps' near-certain finds.
+    double evalFoundAllClassic = -1, evalFoundAllField = -1;
 };
 
 class Store;

@@ -1,6 +1,7 @@
 #include "agent/generalist_trainer.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -271,6 +272,7 @@ GeneralistProgress GeneralistTrainer::validate() {
     std::vector<double> steps;
     double found = 0, hits = 0;
     int n = 0;
+    std::array<int, 2> familyMissions{0, 0}, familyFound{0, 0};  // classic, field
     for (int k = 0; k < cfg_.evalMissions; ++k) {
         MissionConfig m;
         m.level = 1 + k % 4;
@@ -285,6 +287,9 @@ GeneralistProgress GeneralistTrainer::validate() {
         const auto policy = withEndurance(std::make_unique<GeneralistPolicy>(copy, env), env);
         const EpisodeOutcome o = runEpisode(env, *policy, uint64_t(k) + 1);
         found += o.success ? 1 : 0;
+        const size_t family = m.family == MissionFamily::Field ? 1 : 0;
+        ++familyMissions[family];
+        familyFound[family] += o.success ? 1 : 0;
         hits += o.obstacleHits;
         steps.push_back(o.stepsToLastVisit);
         ++n;
@@ -293,6 +298,9 @@ GeneralistProgress GeneralistTrainer::validate() {
     p.evalFoundAll = n ? 100.0 * found / n : 0.0;
     p.evalHits = n ? hits / n : 0.0;
     p.evalMedianSteps = steps.empty() ? 0.0 : steps[steps.size() / 2];
+    const auto share = [&](size_t f) { return familyMissions[f] ? 100.0 * familyFound[f] / familyMissions[f] : -1.0; };
+    p.evalFoundAllClassic = share(0);
+    p.evalFoundAllField = share(1);
     return p;
 }
 
@@ -406,6 +414,8 @@ void GeneralistTrainer::maybeEvaluate(GeneralistProgress& p, int64_t& nextEval, 
     p.evalFoundAll = v.evalFoundAll;
     p.evalMedianSteps = v.evalMedianSteps;
     p.evalHits = v.evalHits;
+    p.evalFoundAllClassic = v.evalFoundAllClassic;
+    p.evalFoundAllField = v.evalFoundAllField;
     if (v.evalFoundAll > bestFoundAll_ || (v.evalFoundAll == bestFoundAll_ && v.evalMedianSteps < bestSteps_)) {
         bestFoundAll_ = v.evalFoundAll;
         bestSteps_ = v.evalMedianSteps;
@@ -574,6 +584,8 @@ void GeneralistTrainer::recordProgress(const GeneralistProgress& p) {
         put(Series::EvalFoundAll, p.evalFoundAll);
         put(Series::EvalMedianSteps, p.evalMedianSteps);
         put(Series::EvalHits, p.evalHits);
+        if (p.evalFoundAllClassic >= 0) put(Series::EvalFoundAllClassic, p.evalFoundAllClassic);
+        if (p.evalFoundAllField >= 0) put(Series::EvalFoundAllField, p.evalFoundAllField);
     }
     // A kill loses at most 20 reports' points; a failed write is told at the run's end (endRecord).
     if (++reportsSinceFlush_ >= 20 || p.evaluated) flushRecord();

@@ -4,10 +4,11 @@ namespace seeker {
 
 const char* const kRunKindNames[int(RunKind::Count)] = {"train", "train-generalist", "eval", "compare", "benchmark"};
 const char* const kRunStatusNames[int(RunStatus::Count)] = {"running", "completed", "failed", "cancelled", "interrupted"};
-const char* const kSeriesNames[int(Series::Count)] = {"episode_reward",       "episode_steps",  "episode_visited",  "critic_loss",
-                                                      "actor_loss",           "epsilon",        "steps_per_second", "eval_success",
-                                                      "eval_episode_success", "eval_steps",     "eval_hits",        "training_found_share",
-                                                      "demo_share",           "imitation_loss", "eval_found_all",   "eval_median_steps"};
+const char* const kSeriesNames[int(Series::Count)] = {
+    "episode_reward",    "episode_steps",          "episode_visited",     "critic_loss",          "actor_loss",
+    "epsilon",           "steps_per_second",       "eval_success",        "eval_episode_success", "eval_steps",
+    "eval_hits",         "training_found_share",   "demo_share",          "imitation_loss",       "eval_found_all",
+    "eval_median_steps", "eval_found_all_classic", "eval_found_all_field"};
 
 namespace {
 template <class E, int N> bool fromName(const char* const (&names)[N], const std::string& name, E& out) {

@@ -37,6 +37,8 @@ enum class Series : int {
     ImitationLoss,
     EvalFoundAll,  // the generalist's validation: found-all %
     EvalMedianSteps,
+    EvalFoundAllClassic,  // the same over its 55 x 55 missions only (a mixed family's validation)
+    EvalFoundAllField,    // and over its real-scale ones
     Count
 };
 extern const char* const kSeriesNames[int(Series::Count)];

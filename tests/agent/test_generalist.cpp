@@ -359,3 +359,34 @@ TEST(Generalist, TheLearnedPlannersFlyByNameAndRefuseWhatCannotGuide) {
     EXPECT_NE(err.error.find("generalist-lookahead"), std::string::npos) << err;  // the list names the learned ones
     EXPECT_FALSE(makeLearnedPlanner("belief-greedy", env, "", err));
 }
+
+// A validation reports found-all over each family's missions as well: a mixed family's is the
+// mean of its two (as many missions of each), a classic family's has no real-scale figure.
+TEST(Generalist, TheValidationGivesEachFamilysFoundAll) {
+    for (GeneralistFamily family : {GeneralistFamily::Classic, GeneralistFamily::Mixed}) {
+        const std::string out = tmpPath("family.gen"), ckpt = tmpPath("family.gckpt");
+        std::filesystem::remove(out);
+        std::filesystem::remove(ckpt);
+        GeneralistConfig c = tinyFamily(1200);
+        c.family = family;
+        c.evalMissions = 8;  // mixed: 4 of each, by fours
+        GeneralistProgress last;
+        const TrainOutcome o = trainGeneralist(c, out, ckpt, false, "test",
+                                               [&](const GeneralistProgress& p) {
+                                                   if (p.evaluated) last = p;
+                                               },
+                                               {});
+        ASSERT_EQ(o.status, TrainStatus::Completed) << o.message;
+        ASSERT_TRUE(last.evaluated);
+        EXPECT_GE(last.evalFoundAllClassic, 0.0);
+        EXPECT_LE(last.evalFoundAllClassic, 100.0);
+        if (family == GeneralistFamily::Classic) {
+            EXPECT_EQ(last.evalFoundAllField, -1.0);
+            EXPECT_DOUBLE_EQ(last.evalFoundAllClassic, last.evalFoundAll);
+        } else {
+            EXPECT_GE(last.evalFoundAllField, 0.0);
+            EXPECT_LE(last.evalFoundAllField, 100.0);
+            EXPECT_DOUBLE_EQ(0.5 * (last.evalFoundAllClassic + last.evalFoundAllField), last.evalFoundAll);
+        }
+    }
+}

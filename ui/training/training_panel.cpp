@@ -224,6 +224,7 @@ void TrainingPanel::buildControls(QVBoxLayout* v) {
     progress_ = new QProgressBar;
     v->addWidget(progress_);
     status_ = new LinesLabel("Not training.", 3);
+    status_->setObjectName("training.status");
     v->addWidget(status_);
 }
 
@@ -334,6 +335,7 @@ void TrainingPanel::clearCharts() {
     for (auto* s : {reward_s_, rewardAvg_s_, eval_s_, critic_s_, actor_s_, eps_s_}) s->clear();
     for (const auto& f : frames_) f->reset();  // a new run starts from its own range
     recentRewards_.clear();
+    lastValidation_.clear();
 }
 
 int TrainingPanel::pointCount(const QString& name) const {
@@ -599,7 +601,13 @@ void TrainingPanel::onGeneralistProgress(const GeneralistProgress& p) {
     emit generalistProgressed(p);
     const double x = double(p.episodes);
     append(reward_s_, x, p.trainingFoundShare);
-    if (p.evaluated) append(eval_s_, x, p.evalFoundAll);
+    if (p.evaluated) {
+        append(eval_s_, x, p.evalFoundAll);
+        lastValidation_ = QString("; last validation %1 %").arg(p.evalFoundAll, 0, 'f', 1);
+        if (p.evalFoundAllClassic >= 0 && p.evalFoundAllField >= 0)
+            lastValidation_ +=
+                QString(" (55 x 55 missions %1 %, real-scale %2 %)").arg(p.evalFoundAllClassic, 0, 'f', 1).arg(p.evalFoundAllField, 0, 'f', 1);
+    }
     append(actor_s_, x, p.cloningLoss);
     append(eps_s_, x, p.demoShare);
     progress_->setValue(int(std::min<int64_t>(p.steps, progress_->maximum())));
@@ -610,7 +618,7 @@ void TrainingPanel::onGeneralistProgress(const GeneralistProgress& p) {
                          .arg(p.maxLevel)
                          .arg(p.stepsPerSecond, 0, 'f', 0)
                          .arg(duration(p.elapsedSeconds), duration(p.etaSeconds))
-                         .arg(p.bestFoundAll >= 0 ? QString::number(p.bestFoundAll, 'f', 1) + " % found all" : QString("not yet")));
+                         .arg(p.bestFoundAll >= 0 ? QString::number(p.bestFoundAll, 'f', 1) + " % found all" + lastValidation_ : QString("not yet")));
     if (p.live && p.live->mission &&
         offerLive(*p.live->mission, p.live->seed, p.live->actions,
                   QString("Episode %1 (%2)").arg(p.episodes).arg(p.live->demonstrated ? "teacher" : "policy")))
@@ -641,11 +649,13 @@ void TrainingPanel::onFinished(const TrainOutcome& o) {
     pauseButton_->setEnabled(false);
     cancelButton_->setEnabled(false);
     const bool g = mode() == TrainMode::Generalist;
-    status_->setText(QString("Training %1 after %2 episodes in %3%4. %5")
+    status_->setText(QString("Training %1 after %2 in %3%4. %5")
                          .arg(trainStatusName(o.status))
-                         .arg(o.episodes)
+                         .arg(o.episodes == 1 ? QString("1 episode") : QString("%1 episodes").arg(o.episodes))
                          .arg(duration(o.wallSeconds))
-                         .arg(g && o.bestEvalSuccess >= 0 ? QString("; best validation %1 % found all").arg(o.bestEvalSuccess, 0, 'f', 1) : QString())
+                         .arg(g && o.bestEvalSuccess >= 0
+                                  ? QString("; best validation %1 % found all").arg(o.bestEvalSuccess, 0, 'f', 1) + lastValidation_
+                                  : QString())
                          .arg(QString::fromStdString(o.message)));
     refreshRuns();
     // Only a finished training's policy is offered to the comparison (a cancelled one stays in the runs).
