@@ -555,7 +555,8 @@ private slots:
             QVERIFY(QFileInfo::exists(ckpt));
             // The closing validation, by family (the mixed family's two).
             const QString said = t->findChild<QLabel*>("training.status")->text();
-            QVERIFY2(said.contains("; last validation ") && said.contains("55 x 55 ") && said.contains("real-scale "), qPrintable(said));
+            QVERIFY2(said.contains("; best validation ") && said.contains("; last ") && said.contains("(55 x 55 ") && said.contains("real-scale "),
+                     qPrintable(said));
             // The run is in the list of past runs, its curves come back, its policy flies.
             auto* runs = t->findChild<QTabWidget*>("training.tabs")->widget(1)->findChild<QListWidget*>();
             if (!runs) runs = qobject_cast<QListWidget*>(t->findChild<QTabWidget*>("training.tabs")->widget(1));

@@ -603,10 +603,9 @@ void TrainingPanel::onGeneralistProgress(const GeneralistProgress& p) {
     append(reward_s_, x, p.trainingFoundShare);
     if (p.evaluated) {
         append(eval_s_, x, p.evalFoundAll);
-        lastValidation_ = QString("; last validation %1 %").arg(p.evalFoundAll, 0, 'f', 1);
+        lastValidation_ = QString("; last %1 %").arg(p.evalFoundAll, 0, 'f', 1);
         if (p.evalFoundAllClassic >= 0 && p.evalFoundAllField >= 0)
-            lastValidation_ +=
-                QString(" (55 x 55 missions %1 %, real-scale %2 %)").arg(p.evalFoundAllClassic, 0, 'f', 1).arg(p.evalFoundAllField, 0, 'f', 1);
+            lastValidation_ += QString(" (55 x 55 %1 %, real-scale %2 %)").arg(p.evalFoundAllClassic, 0, 'f', 1).arg(p.evalFoundAllField, 0, 'f', 1);
     }
     append(actor_s_, x, p.cloningLoss);
     append(eps_s_, x, p.demoShare);
@@ -618,7 +617,10 @@ void TrainingPanel::onGeneralistProgress(const GeneralistProgress& p) {
                          .arg(p.maxLevel)
                          .arg(p.stepsPerSecond, 0, 'f', 0)
                          .arg(duration(p.elapsedSeconds), duration(p.etaSeconds))
-                         .arg(p.bestFoundAll >= 0 ? QString::number(p.bestFoundAll, 'f', 1) + " % found all" + lastValidation_ : QString("not yet")));
+                         .arg(p.bestFoundAll >= 0 ? QString::number(p.bestFoundAll, 'f', 1) + " % found all" : QString("not yet")));
+    // Three lines hold the progress; the last validation by family is in the tooltip (and in the
+    // closing status).
+    status_->setToolTip(lastValidation_.isEmpty() ? QString() : "Validation" + lastValidation_.mid(1));
     if (p.live && p.live->mission &&
         offerLive(*p.live->mission, p.live->seed, p.live->actions,
                   QString("Episode %1 (%2)").arg(p.episodes).arg(p.live->demonstrated ? "teacher" : "policy")))
@@ -657,6 +659,7 @@ void TrainingPanel::onFinished(const TrainOutcome& o) {
                                   ? QString("; best validation %1 % found all").arg(o.bestEvalSuccess, 0, 'f', 1) + lastValidation_
                                   : QString())
                          .arg(QString::fromStdString(o.message)));
+    status_->setToolTip(status_->text());  // in full, should three lines not hold it
     refreshRuns();
     // Only a finished training's policy is offered to the comparison (a cancelled one stays in the runs).
     if (o.status == TrainStatus::Completed) emit policyTrained(runningCheckpoint_);

@@ -143,7 +143,7 @@ private:
     QListWidget* runs_;
     QLineSeries *reward_s_, *rewardAvg_s_, *eval_s_, *critic_s_, *actor_s_, *eps_s_;
     std::vector<double> recentRewards_;
-    QString lastValidation_;  // the generalist's last validation, by family: "; last validation 82.3 % (55 x 55 missions 97.9 %, real-scale 66.7 %)"
+    QString lastValidation_;  // the generalist's last validation, by family: "; last 82.3 % (55 x 55 97.9 %, real-scale 66.7 %)"
     std::vector<std::unique_ptr<ChartFrame>> frames_;  // one per chart
 
     QTimer ticker_;  // measures the event loop's lateness while training
