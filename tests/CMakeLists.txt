@@ -15,6 +15,7 @@ add_test(NAME tools.result_tables COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_S
 
 add_executable(seeker_engine_tests
     engine/test_util.cpp
+    engine/test_format.cpp
     engine/test_json_reader.cpp
     engine/test_geometry.cpp
     engine/test_detection.cpp

@@ -405,7 +405,8 @@ int cmdBenchmark(const Argv& a) {
     if (!openStoreUnlessNoStore(args, "benchmark", store)) return kExitFailure;
     int status = kExitOk;
     nlohmann::ordered_json all = nlohmann::ordered_json::array();
-    if (r.csv) printCsvHeader(r.anyTeam());
+    const bool teamColumns = r.anyTeam();  // the CSV's columns, one header for every scenario
+    if (r.csv) printCsvHeader(teamColumns);
     std::set<std::string> plotLabels;
     for (size_t si = 0; si < r.scenarios.size(); ++si) {
         const Scenario& s = r.scenarios[si];
@@ -416,7 +417,7 @@ int cmdBenchmark(const Argv& a) {
         if (r.json)
             all.push_back(tableJson(*t, s, r.seed, r.episodes));
         else if (r.csv)
-            printCsvRows(*t, s, r.anyTeam());
+            printCsvRows(*t, s, teamColumns);
         else
             printBenchmark(std::cout, *t), std::cout << "\n";
     }

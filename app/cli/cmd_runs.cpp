@@ -9,6 +9,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/file_io.h"
+#include "core/format.h"
 #include "eval/evaluate.h"
 #include "eval/stored_run.h"
 #include "store/store.h"
@@ -178,10 +179,7 @@ void writeRunJson(std::ostream& out, Store& store, int64_t id, const RunRecord& 
     for (const auto& k : store.metricKeys(id)) {
         nlohmann::ordered_json pts = nlohmann::ordered_json::array();
         for (const auto& p : store.metricSeries(id, k))
-            pts.push_back({p.step, std::isfinite(p.value) ? nlohmann::ordered_json(p.value)
-                                                          : nlohmann::ordered_json(std::isnan(p.value) ? "nan"
-                                                                                   : p.value > 0       ? "inf"
-                                                                                                       : "-inf")});
+            pts.push_back({p.step, std::isfinite(p.value) ? nlohmann::ordered_json(p.value) : nlohmann::ordered_json(nonFiniteWord(p.value))});
         series[k] = pts;
     }
     j["metric_series"] = series;

@@ -4,6 +4,7 @@
 
 #include "agent/torch_setup.h"
 #include "core/file_io.h"
+#include "core/format.h"
 #include "json/json_reader.h"
 #include "planners/flight.h"
 #include "scenario_io/field_io.h"
@@ -52,10 +53,9 @@ bool readHeader(const nlohmann::json& h, GeneralistFileHeader& out, std::string&
 
 // Every layout this build knows, for a message: "seeker-obs/2 ..., ... and seeker-obs/5 ...".
 std::string knownLayouts() {
-    std::string out;
-    for (int v = kOldestSearchObservation; v <= kNewestSearchObservation; ++v)
-        out += (v == kOldestSearchObservation ? "" : v == kNewestSearchObservation ? " and " : ", ") + searchObservationShape(v).layout.signature();
-    return out;
+    std::vector<std::string> layouts;
+    for (int v = kOldestSearchObservation; v <= kNewestSearchObservation; ++v) layouts.push_back(searchObservationShape(v).layout.signature());
+    return wordList(layouts, "and");
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 namespace seeker {
 
@@ -31,6 +32,18 @@ inline std::string durationText(double seconds) {
     else
         std::snprintf(buf, sizeof buf, "%lds", t);
     return buf;
+}
+
+// A number JSON cannot hold, in the words Seeker's files and database store it as: "nan", "inf"
+// or "-inf" (for a finite number, "nan": callers write finite numbers as numbers).
+inline const char* nonFiniteWord(double v) { return v == v && v > 0 ? "inf" : v == v && v < 0 ? "-inf" : "nan"; }
+
+// Items in words for a message: "a", "a or b", "a, b or c" ("and" in place of "or" on request).
+inline std::string wordList(const std::vector<std::string>& items, const char* last = "or") {
+    std::string out;
+    for (size_t i = 0; i < items.size(); ++i)
+        out += (i == 0 ? std::string() : i + 1 == items.size() ? std::string(" ") + last + " " : std::string(", ")) + items[i];
+    return out;
 }
 
 }  // namespace seeker

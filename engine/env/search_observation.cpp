@@ -1,5 +1,7 @@
 #include "env/search_observation.h"
 
+#include "core/format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -124,14 +126,10 @@ int searchObservationVersionOf(const std::string& signature) {
     return 0;
 }
 
-std::string searchObservationVersions(const char* last) {
-    std::string out;
-    for (int v = kOldestSearchObservation; v <= kNewestSearchObservation; ++v)
-        out += (v == kOldestSearchObservation   ? ""
-                : v == kNewestSearchObservation ? std::string(" ") + last + " "
-                                                : std::string(", ")) +
-               std::to_string(v);
-    return out;
+std::string searchObservationVersions() {
+    std::vector<std::string> versions;
+    for (int v = kOldestSearchObservation; v <= kNewestSearchObservation; ++v) versions.push_back(std::to_string(v));
+    return wordList(versions);
 }
 
 SearchObservation::SearchObservation(UavKnowledge k, int version) : k_(k), version_(knownSearchObservation(version) ? version : 3) {}

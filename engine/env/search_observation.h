@@ -101,8 +101,8 @@ constexpr int kOldestSearchObservation = 2;
 constexpr int kNewestSearchObservation = 5;
 constexpr int kLatestSearchObservation = 4;  // the default: the shipped generalist's (since 2026-12-24)
 constexpr bool knownSearchObservation(int version) { return version >= kOldestSearchObservation && version <= kNewestSearchObservation; }
-// Them in words for messages: "2, 3, 4 or 5" (or "and" in place of "or").
-std::string searchObservationVersions(const char* last = "or");
+// Them in words for messages: "2, 3, 4 or 5".
+std::string searchObservationVersions();
 
 // What a network needs to know of a search observation's version: its image (channels x cells x
 // cells, channel-major, first), then the flat rest; and each value's bounds.

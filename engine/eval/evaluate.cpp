@@ -1,5 +1,6 @@
 #include "eval/evaluate.h"
 
+#include "core/format.h"
 #include "planners/search_planners.h"
 
 #include <algorithm>
@@ -93,7 +94,7 @@ nlohmann::ordered_json EpisodeMetrics::json() const {
         if (std::isfinite(v))
             j[kMetricNames[k]] = v;
         else
-            j[kMetricNames[k]] = std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf";
+            j[kMetricNames[k]] = nonFiniteWord(v);
     }
     j["visit_steps"] = visitSteps;
     return j;

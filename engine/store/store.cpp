@@ -1,6 +1,7 @@
 #include "store/store.h"
 
 #include "core/file_io.h"
+#include "core/format.h"
 #include "core/install_paths.h"
 
 #include <algorithm>
@@ -303,8 +304,7 @@ std::string foreignDatabase(sqlite3* db) {
 }  // namespace
 
 std::string encodeNumberJson(double v) {
-    if (std::isnan(v)) return "\"nan\"";
-    if (std::isinf(v)) return v > 0 ? "\"inf\"" : "\"-inf\"";
+    if (!std::isfinite(v)) return std::string("\"") + nonFiniteWord(v) + "\"";
     char buf[40];
     std::snprintf(buf, sizeof buf, "%.17g", v);
     return buf;
@@ -530,7 +530,7 @@ Status Store::appendMetrics(int64_t runId, const std::string& key, const std::ve
             if (std::isfinite(p.value)) {
                 ins.bind(4, p.value).bindNull(5);
             } else {
-                ins.bindNull(4).bind(5, std::string(std::isnan(p.value) ? "nan" : p.value > 0 ? "inf" : "-inf"));
+                ins.bindNull(4).bind(5, std::string(nonFiniteWord(p.value)));
             }
             if (ins.step() != SQLITE_DONE) return fail("saving metrics");
         }

@@ -300,5 +300,4 @@ TEST(SearchObservation, TheKnownVersionsAreOneRun) {
         EXPECT_EQ(searchObservationShape(v).version, 3);
     }
     EXPECT_EQ(searchObservationVersions(), "2, 3, 4 or 5");
-    EXPECT_EQ(searchObservationVersions("and"), "2, 3, 4 and 5");
 }
