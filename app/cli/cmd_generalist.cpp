@@ -1,5 +1,6 @@
 // seeker-cli train-generalist: one policy for any map (docs/agent.md, "The generalist").
 #include <algorithm>
+#include <chrono>
 #include <unistd.h>
 
 #include <climits>
@@ -181,9 +182,13 @@ int cmdTrainGeneralist(const Argv& a) {
     for (const auto& s : a) command += " " + s;
     std::signal(SIGINT, [](int) { interrupted = 1; });
     std::signal(SIGTERM, [](int) { interrupted = 1; });
+    // On a terminal one line redrawn; into a log, a line a minute and each validation's.
     const bool tty = ::isatty(2);
+    auto lastLine = std::chrono::steady_clock::now();
     auto progress = [&](const GeneralistProgress& p) {
-        if (!tty && !p.evaluated) return;
+        const auto now = std::chrono::steady_clock::now();
+        if (!tty && !p.evaluated && now - lastLine < std::chrono::minutes(1)) return;
+        lastLine = now;
         std::fprintf(stderr, "%s%lld/%lld steps, %lld episodes, %.0f steps/s, %.0f updates/s, levels 1-%d, alpha %.3f, imitation %.3f, ETA %.0f min",
                      tty ? "\r" : "", (long long)std::min(p.steps, p.totalSteps), (long long)p.totalSteps, (long long)p.episodes, p.stepsPerSecond,
                      p.updatesPerSecond, p.maxLevel, p.alpha, p.cloningLoss, std::max(0.0, p.etaSeconds) / 60);
@@ -192,6 +197,8 @@ int cmdTrainGeneralist(const Argv& a) {
                          p.bestFoundAll, p.evalMedianSteps, p.evalHits);
             if (p.evalFoundAllClassic >= 0 && p.evalFoundAllField >= 0)
                 std::fprintf(stderr, "; found all on 55 x 55 %.1f %%, real-scale %.1f %%", p.evalFoundAllClassic, p.evalFoundAllField);
+            std::fputc('\n', stderr);
+        } else if (!tty) {
             std::fputc('\n', stderr);
         }
         std::fflush(stderr);
@@ -203,7 +210,7 @@ int cmdTrainGeneralist(const Argv& a) {
     hooks.cancel = [] { return interrupted != 0; };
     hooks.store = store.get();
     const TrainOutcome o = trainGeneralist(cfg, out, ckpt, args.has("--resume"), command, hooks);
-    std::fprintf(stderr, "\n");
+    if (tty) std::fprintf(stderr, "\n");  // below the redrawn line
     if (o.status == TrainStatus::Failed || o.status == TrainStatus::Diverged) {
         return fail("train-generalist", o.message);
     }

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <optional>
 #include <thread>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -457,6 +458,10 @@ Status GeneralistTrainer::checkBeforeRun(const GeneralistHooks& hooks) {
         return Status::failure("imitation alone (no reinforcement) needs demonstrations: give a demonstration share above 0", ErrorKind::BadInput);
     for (const std::string* f : {&out_, &checkpoint_})
         if (Status st = checkOutputWritable(*f); !st) return st.at(*f);
+    // Another training writing the same files would overwrite this one's (and it this's).
+    for (auto [path, what, lock] : {std::tuple{&out_, "the policy ", &outLock_}, std::tuple{&checkpoint_, "the checkpoint ", &checkpointLock_}})
+        if (Status st = lockOutputFile(*path, what + *path, *lock); !st)
+            return Status::failure(st.error + ": wait for that training to end, or train to another file", st.kind);
     liveEpisodes_ = hooks.liveEpisodes;
     return beginRecord(hooks.store);
 }

@@ -17,6 +17,7 @@
 #include "agent/sac.h"
 #include "agent/train_types.h"
 #include "env/rollout.h"
+#include "core/file_io.h"
 #include "env/search_observation.h"
 #include "store/store.h"
 
@@ -57,6 +58,7 @@ private:
 
     GeneralistConfig cfg_;
     std::string out_, checkpoint_, command_;
+    FileLock outLock_, checkpointLock_;  // on out_ and checkpoint_ while a run writes them
     std::unique_ptr<SacAgent> agent_;
     std::unique_ptr<ReplayBuffer> buffer_, demos_;  // buffer_: SAC's (none when imitating); demos_: the labelled states
     bool imitating_ = false;                        // rlWeight 0: the actor fitted to the labels alone

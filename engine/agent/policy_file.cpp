@@ -27,6 +27,10 @@ std::unique_ptr<PolicyFile> readPolicyFile(const std::string& path, Status& erro
         if (!out->generalist) return error = error.at(path), nullptr;
         return out;
     }
+    // Neither kind (a LibTorch archive is named by the checkpoint's reader).
+    if (bytes.compare(0, 8, kCheckpointMagic) != 0 && bytes.compare(0, 4, "PK\x03\x04") != 0)
+        return error = Status::failure(path + ": not a Seeker policy file (neither a per-map checkpoint nor a generalist file)", ErrorKind::BadInput),
+               nullptr;
     // A per-map checkpoint: only its header and the policy are read (not the replay buffer).
     out->perMap = loadPolicyFile(in, path, error);  // its messages name the path
     if (!out->perMap) return nullptr;

@@ -145,6 +145,12 @@ bool Trainer::beginRun(RunState& st) {
         st.out.message = "cannot write the checkpoint " + checkpointPath_ + ": " + w.error;
         return false;
     }
+    // Another training writing the same checkpoint would overwrite this one's (and it this's).
+    if (Status l = lockOutputFile(checkpointPath_, "the checkpoint " + checkpointPath_, lock_); !l) {
+        st.out.status = TrainStatus::Failed;
+        st.out.message = l.error + ": wait for that training to end, or train to another file";
+        return false;
+    }
     if (!store_) return true;
     int64_t sid = 0;
     Status s = store_->upsertScenario(scenario_.name, scenarioHash(scenario_), scenarioToText(scenario_), sid);

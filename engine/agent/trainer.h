@@ -15,6 +15,7 @@
 #include "agent/replay_buffer.h"
 #include "agent/train_config.h"
 #include "core/error.h"
+#include "core/file_io.h"
 #include "agent/train_types.h"
 #include "env/environment.h"
 #include "eval/evaluate.h"
@@ -70,6 +71,7 @@ private:
     Scenario scenario_;
     TrainConfig cfg_;
     std::string checkpointPath_;
+    FileLock lock_;  // on checkpointPath_ while a run writes it
     Store* store_;
     std::unique_ptr<Environment> env_, evalEnv_;
     std::unique_ptr<DdpgAgent> agent_;

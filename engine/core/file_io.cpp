@@ -1,10 +1,14 @@
 #include "core/file_io.h"
 
+#include "core/hash.h"
+#include "core/install_paths.h"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
+#include <filesystem>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -194,6 +198,21 @@ Status FileLock::acquire(const std::string& path, const std::string& what) {
     }
     fd_ = fd;
     return {};
+}
+
+Status lockOutputFile(const std::string& path, const std::string& what, FileLock& lock) {
+    std::string target;
+    unsigned mode = 0;
+    if (!resolveOutputPath(path, target, mode)) target = path;  // the writer itself says what is wrong with it
+    std::error_code ec;
+    const std::filesystem::path full = std::filesystem::weakly_canonical(std::filesystem::absolute(target, ec), ec);
+    const std::string dir = userFolder(UserFolder::TrainingCache) + "/locks";
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir, ec)) return {};
+    Fnv1a64 h;
+    h.str(full.string());
+    const Status st = lock.acquire(dir + "/" + full.filename().string().substr(0, 100) + "-" + h.hex() + ".lock", what);
+    return st.kind == ErrorKind::Busy ? st : Status{};
 }
 
 AtomicFile::~AtomicFile() { discard(); }

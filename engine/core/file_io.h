@@ -89,6 +89,14 @@ private:
     int fd_ = -1;
 };
 
+// The lock a long job (a training) holds on a file it will write again and again (its policy, its
+// checkpoint), so that a second job given the same file is refused instead of the two overwriting
+// each other's work. The lock file is named by the file's full path (symbolic links followed) in
+// the user's training cache, userFolder(TrainingCache)/locks, so no file appears beside the
+// user's; `what` names the file in the refusal ("the checkpoint g.gckpt"). Where that folder
+// cannot be made (a read-only home) the job goes on unlocked: the lock is a guard, not a need.
+Status lockOutputFile(const std::string& path, const std::string& what, FileLock& lock);
+
 // Success when a file may be created in path's folder, else why not: a folder that is missing,
 // not a folder, or not writable by its permissions, root included (Seeker does not use root's
 // override to write where the owner made a folder read-only).

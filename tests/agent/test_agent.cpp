@@ -245,6 +245,23 @@ TEST(Checkpoint, RoundTripBitForBitAndResumeContinuesTheSameRun) {
     EXPECT_EQ(resumed.totalSteps(), straight.totalSteps());
 }
 
+TEST(Checkpoint, ASecondTrainingToTheSameCheckpointIsRefusedWhileTheFirstRuns) {
+    TempDir d;
+    const std::string path = d.path + "/p.ckpt";
+    {
+        FileLock first;  // what the first training holds while it runs
+        ASSERT_TRUE(lockOutputFile(path, "the checkpoint " + path, first));
+        Trainer second(loadShipped("env1.json"), smallConfig(2), path);
+        const TrainOutcome o = second.run();
+        EXPECT_EQ(o.status, TrainStatus::Failed);
+        EXPECT_NE(o.message.find("the checkpoint " + path + " is in use by another process"), std::string::npos) << o.message;
+        EXPECT_FALSE(std::filesystem::exists(path));  // the first's checkpoint is not written over
+    }
+    Trainer after(loadShipped("env1.json"), smallConfig(2), path);
+    EXPECT_EQ(after.run().status, TrainStatus::Completed);
+    EXPECT_TRUE(std::filesystem::exists(path));
+}
+
 TEST(Checkpoint, PolicyLoadsAndRefusesAMismatchedLayout) {
     TempDir d;
     Trainer t(loadShipped("env1.json"), smallConfig(10), d.path + "/p.ckpt");
@@ -290,7 +307,7 @@ TEST(Checkpoint, DamagedAndForeignFilesAreRefused) {
         EXPECT_EQ(err.kind, cut < 8 ? ErrorKind::BadInput : ErrorKind::Damaged) << err;
     }
     EXPECT_FALSE(makeTrainedPolicy(write("scenario.ckpt", "{\"format\": \"seeker-scenario\"}"), env, err));
-    EXPECT_NE(err.error.find("not a Seeker checkpoint"), std::string::npos);
+    EXPECT_NE(err.error.find("not a Seeker policy file (neither a per-map checkpoint nor a generalist file)"), std::string::npos);
     EXPECT_EQ(err.kind, ErrorKind::BadInput) << err;
     std::string flipped = good;
     for (size_t k = 200; k < flipped.size(); k += 997) flipped[k] = char(flipped[k] ^ 0x5A);

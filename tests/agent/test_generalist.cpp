@@ -390,3 +390,25 @@ TEST(Generalist, TheValidationGivesEachFamilysFoundAll) {
         }
     }
 }
+
+TEST(Generalist, ASecondTrainingOfTheSameFilesIsRefusedWhileTheFirstRuns) {
+    const std::string out = tmpPath("locked.gen"), ckpt = tmpPath("locked.gckpt");
+    std::filesystem::remove(out);
+    std::filesystem::remove(ckpt);
+    const GeneralistConfig c = tinyFamily(1000);
+    for (const std::string& held : {out, ckpt}) {
+        FileLock first;  // what the first training holds while it runs
+        ASSERT_TRUE(lockOutputFile(held, "the file " + held, first));
+        ASSERT_TRUE(first.held());
+        const TrainOutcome o = trainGeneralist(c, out, ckpt, false, "test", {}, {});
+        EXPECT_EQ(o.status, TrainStatus::Failed);
+        EXPECT_NE(o.message.find(held + " is in use by another process"), std::string::npos) << o.message;
+        EXPECT_NE(o.message.find("wait for that training to end"), std::string::npos) << o.message;
+        EXPECT_FALSE(std::filesystem::exists(out));  // nothing written over the first's files
+        EXPECT_FALSE(std::filesystem::exists(ckpt));
+    }
+    // Once it has ended, the same files train.
+    const TrainOutcome o = trainGeneralist(c, out, ckpt, false, "test", {}, {});
+    EXPECT_EQ(o.status, TrainStatus::Completed) << o.message;
+    EXPECT_TRUE(std::filesystem::exists(out));
+}

@@ -127,7 +127,7 @@ check "evaluate policy" 0 "$cli" evaluate "$root/scenarios/env1.json" --policy "
 contains "evaluate policy row" "$tmp/out" "ddpg"
 check "evaluate policy wrong layout" 1 "$cli" evaluate "$root/scenarios/env3-targets-5.json" --policy "$tmp/p.ckpt" --no-store
 check "evaluate damaged policy" 1 "$cli" evaluate "$root/scenarios/env1.json" --policy "$root/scenarios/env1.json" --no-store
-contains "damaged policy message" "$tmp/err" "not a Seeker checkpoint"
+contains "damaged policy message" "$tmp/err" "not a Seeker policy file (neither a per-map checkpoint nor a generalist file)"
 check "compare" 0 "$cli" compare "$root/scenarios/env1.json" --policy "$tmp/p.ckpt" --episodes 4 --db "$db" --trajectories "$tmp/c.json"
 grep -qE "did better|^Neither did better" "$tmp/out" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL compare verdict"; }
 contains "compare ddpg row" "$tmp/out" "ddpg"
@@ -191,6 +191,19 @@ check "resume after kill" 0 "$cli" train "$root/scenarios/env4.json" -o "$tmp/ki
 contains "resumed after kill" "$tmp/err" "resuming"
 done_at=$(sed -n 's/.* at episode \([0-9]*\)$/\1/p' "$tmp/err")
 contains "resume trained three more" "$tmp/out" "training completed: $((done_at + 3)) episodes"
+
+# Two trainings of one checkpoint: the second is refused while the first holds its lock.
+XDG_CACHE_HOME="$tmp/cache" "$cli" train "$root/scenarios/env1.json" -o "$tmp/lk.ckpt" --episodes 1 --no-store >/dev/null 2>&1
+lockfile=$(ls "$tmp"/cache/seeker-train/locks/lk.ckpt-*.lock 2>/dev/null | head -1)
+if [ -n "$lockfile" ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL no lock file for lk.ckpt"; fi
+(exec 9>>"$lockfile" && flock -n 9 && exec sleep 60) &  # the holder is sleep itself, with the lock's descriptor
+holder=$!
+for _ in $(seq 1 100); do flock -n "$lockfile" true || break; sleep 0.1; done  # until the holder has it
+check "a second training of a locked checkpoint" 1 env XDG_CACHE_HOME="$tmp/cache" "$cli" train "$root/scenarios/env1.json" -o "$tmp/lk.ckpt" --episodes 1 --no-store
+contains "the refusal says who holds it" "$tmp/err" "the checkpoint $tmp/lk.ckpt is in use by another process"
+kill "$holder" 2>/dev/null
+wait "$holder" 2>/dev/null
+check "the same training once it is free" 0 env XDG_CACHE_HOME="$tmp/cache" "$cli" train "$root/scenarios/env1.json" -o "$tmp/lk.ckpt" --episodes 1 --no-store
 
 # Search missions: generator, needs-search, the belief picture, the benchmark table.
 check "generate mission" 0 "$cli" scenario generate --mission --level 2 --seed 1000003 -o "$tmp/mission.json"
