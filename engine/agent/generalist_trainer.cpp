@@ -458,7 +458,7 @@ Status GeneralistTrainer::checkBeforeRun(const GeneralistHooks& hooks) {
         return Status::failure("imitation alone (no reinforcement) needs demonstrations: give a demonstration share above 0", ErrorKind::BadInput);
     for (const std::string* f : {&out_, &checkpoint_})
         if (Status st = checkOutputWritable(*f); !st) return st.at(*f);
-    // Another training writing the same files would overwrite this one's (and it this's).
+    // Two trainings writing the same files would overwrite each other's work: the second is refused.
     for (auto [path, what, lock] : {std::tuple{&out_, "the policy ", &outLock_}, std::tuple{&checkpoint_, "the checkpoint ", &checkpointLock_}})
         if (Status st = lockOutputFile(*path, what + *path, *lock); !st)
             return Status::failure(st.error + ": wait for that training to end, or train to another file", st.kind);

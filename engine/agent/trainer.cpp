@@ -145,7 +145,7 @@ bool Trainer::beginRun(RunState& st) {
         st.out.message = "cannot write the checkpoint " + checkpointPath_ + ": " + w.error;
         return false;
     }
-    // Another training writing the same checkpoint would overwrite this one's (and it this's).
+    // Two trainings writing the same checkpoint would overwrite each other's work: the second is refused.
     if (Status l = lockOutputFile(checkpointPath_, "the checkpoint " + checkpointPath_, lock_); !l) {
         st.out.status = TrainStatus::Failed;
         st.out.message = l.error + ": wait for that training to end, or train to another file";
