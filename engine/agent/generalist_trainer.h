@@ -16,8 +16,8 @@
 #include "agent/replay_buffer.h"
 #include "agent/sac.h"
 #include "agent/train_types.h"
-#include "env/rollout.h"
 #include "core/file_io.h"
+#include "env/rollout.h"
 #include "env/search_observation.h"
 #include "store/store.h"
 

@@ -201,11 +201,8 @@ Status FileLock::acquire(const std::string& path, const std::string& what) {
 }
 
 Status lockOutputFile(const std::string& path, const std::string& what, FileLock& lock) {
-    std::string target;
-    unsigned mode = 0;
-    if (!resolveOutputPath(path, target, mode)) target = path;  // the writer itself says what is wrong with it
-    std::error_code ec;
-    const std::filesystem::path full = std::filesystem::weakly_canonical(std::filesystem::absolute(target, ec), ec);
+    std::error_code ec;  // weakly_canonical follows symbolic links; the writer itself says what else is wrong with the path
+    const std::filesystem::path full = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
     const std::string dir = userFolder(UserFolder::TrainingCache) + "/locks";
     std::filesystem::create_directories(dir, ec);
     if (ec || !std::filesystem::is_directory(dir, ec)) return {};
