@@ -36,7 +36,7 @@ bool rngFromJson(const nlohmann::json& j, Rng& r) {
 namespace {
 // A LibTorch archive or a file of another kind, told by its first bytes.
 Status checkLeadingBytes(std::string_view first, const std::string& path) {
-    if (first.substr(0, 4) == "PK\x03\x04") {
+    if (first.substr(0, 4) == kTorchArchiveMagic) {
         // LibTorch/PyTorch archives, including an early development build's checkpoints, are
         // refused unread: their loader compiles code from the file and crashes on bad input.
         return Status::failure(path + ": not a Seeker checkpoint (a LibTorch/PyTorch archive; Seeker reads only its own checkpoint format)",

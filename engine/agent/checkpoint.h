@@ -21,6 +21,7 @@ namespace seeker {
 
 constexpr const char* kCheckpointFormat = "seeker-checkpoint";
 constexpr const char* kCheckpointMagic = "SEEKCKPT";
+constexpr const char* kTorchArchiveMagic = "PK\x03\x04";  // a LibTorch/PyTorch archive (a zip)
 // Version 1, a LibTorch archive, was never released: its loader (LibTorch's) compiles code
 // from the file and crashed under fuzzing, so such files are refused unread.
 constexpr int kCheckpointVersion = 2;

@@ -460,8 +460,7 @@ Status GeneralistTrainer::checkBeforeRun(const GeneralistHooks& hooks) {
         if (Status st = checkOutputWritable(*f); !st) return st.at(*f);
     // Two trainings writing the same files would overwrite each other's work: the second is refused.
     for (auto [path, what, lock] : {std::tuple{&out_, "the policy ", &outLock_}, std::tuple{&checkpoint_, "the checkpoint ", &checkpointLock_}})
-        if (Status st = lockOutputFile(*path, what + *path, *lock); !st)
-            return Status::failure(st.error + ": wait for that training to end, or train to another file", st.kind);
+        if (Status st = lockOutputFile(*path, what + *path, *lock); !st) return st;
     liveEpisodes_ = hooks.liveEpisodes;
     return beginRecord(hooks.store);
 }

@@ -28,7 +28,7 @@ std::unique_ptr<PolicyFile> readPolicyFile(const std::string& path, Status& erro
         return out;
     }
     // Neither kind (a LibTorch archive is named by the checkpoint's reader).
-    if (bytes.compare(0, 8, kCheckpointMagic) != 0 && bytes.compare(0, 4, "PK\x03\x04") != 0)
+    if (bytes.compare(0, 8, kCheckpointMagic) != 0 && bytes.compare(0, 4, kTorchArchiveMagic) != 0)
         return error = Status::failure(path + ": not a Seeker policy file (neither a per-map checkpoint nor a generalist file)", ErrorKind::BadInput),
                nullptr;
     // A per-map checkpoint: only its header and the policy are read (not the replay buffer).

@@ -148,7 +148,7 @@ bool Trainer::beginRun(RunState& st) {
     // Two trainings writing the same checkpoint would overwrite each other's work: the second is refused.
     if (Status l = lockOutputFile(checkpointPath_, "the checkpoint " + checkpointPath_, lock_); !l) {
         st.out.status = TrainStatus::Failed;
-        st.out.message = l.error + ": wait for that training to end, or train to another file";
+        st.out.message = l.error;
         return false;
     }
     if (!store_) return true;

@@ -202,14 +202,17 @@ Status FileLock::acquire(const std::string& path, const std::string& what) {
 
 Status lockOutputFile(const std::string& path, const std::string& what, FileLock& lock) {
     std::error_code ec;  // weakly_canonical follows symbolic links; the writer itself says what else is wrong with the path
-    const std::filesystem::path full = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec), ec);
+    const std::filesystem::path absolute = std::filesystem::absolute(path, ec);
+    std::filesystem::path full = std::filesystem::weakly_canonical(absolute, ec);
+    if (ec || full.empty()) full = absolute.lexically_normal();  // unresolvable: still this file's own lock
     const std::string dir = userFolder(UserFolder::TrainingCache) + "/locks";
     std::filesystem::create_directories(dir, ec);
     if (ec || !std::filesystem::is_directory(dir, ec)) return {};
     Fnv1a64 h;
     h.str(full.string());
     const Status st = lock.acquire(dir + "/" + full.filename().string().substr(0, 100) + "-" + h.hex() + ".lock", what);
-    return st.kind == ErrorKind::Busy ? st : Status{};
+    if (st.kind != ErrorKind::Busy) return {};
+    return Status::failure(st.error + ": wait for that training to end, or train to another file", st.kind);
 }
 
 AtomicFile::~AtomicFile() { discard(); }

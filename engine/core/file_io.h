@@ -93,7 +93,8 @@ private:
 // checkpoint), so that a second job given the same file is refused instead of the two overwriting
 // each other's work. The lock file is named by the file's full path (symbolic links followed) in
 // the user's training cache, userFolder(TrainingCache)/locks, so no file appears beside the
-// user's; `what` names the file in the refusal ("the checkpoint g.gckpt"). Where that folder
+// user's; `what` names the file in the refusal ("the checkpoint g.gckpt ... is in use by another
+// process (LOCK is locked): wait for that training to end, or train to another file"). Where that folder
 // cannot be made (a read-only home) the job goes on unlocked: the lock is a guard, not a need.
 Status lockOutputFile(const std::string& path, const std::string& what, FileLock& lock);
 

@@ -286,3 +286,32 @@ TEST(Errors, AFullDiskIsReportedAsNoSpaceAndTheOldFileKept) {
     EXPECT_EQ(st.kind, ErrorKind::NoSpace) << st;
     EXPECT_EQ(st.error.rfind(p + ": ", 0), 0u) << st;
 }
+
+// A long job's lock on its output (core/file_io.h, lockOutputFile): a second holder of the same
+// file is refused, by its own name or through a symbolic link to it (to a file there: the writers
+// refuse a link to a missing one before they lock), with what to do; another file, or the same
+// one once the first lock is gone, is not.
+TEST(Outputs, AnOutputsLockRefusesASecondHolderOfThatFileAlone) {
+    TempDir d;
+    const std::string out = d.path + "/run.gckpt", link = d.path + "/alias.gckpt", other = d.path + "/other.gckpt";
+    std::ofstream(out) << "a checkpoint being resumed";
+    ASSERT_EQ(::symlink(out.c_str(), link.c_str()), 0) << std::strerror(errno);
+    {
+        FileLock first;
+        ASSERT_TRUE(lockOutputFile(out, "the checkpoint " + out, first));
+        ASSERT_TRUE(first.held());
+        for (const std::string& same : {out, link, d.path + "/./run.gckpt"}) {
+            FileLock second;
+            const Status st = lockOutputFile(same, "the checkpoint " + same, second);
+            EXPECT_EQ(st.kind, ErrorKind::Busy) << same;
+            EXPECT_NE(st.error.find("the checkpoint " + same + " is in use by another process"), std::string::npos) << st.error;
+            EXPECT_NE(st.error.find("wait for that training to end, or train to another file"), std::string::npos) << st.error;
+            EXPECT_FALSE(second.held()) << same;
+        }
+        FileLock elsewhere;
+        EXPECT_TRUE(lockOutputFile(other, "the checkpoint " + other, elsewhere));
+    }
+    FileLock after;
+    EXPECT_TRUE(lockOutputFile(link, "the checkpoint " + link, after));
+    EXPECT_TRUE(after.held());
+}
