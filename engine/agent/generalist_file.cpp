@@ -1,5 +1,6 @@
 #include "agent/generalist_file.h"
 
+#include <cmath>
 #include <cstring>
 
 #include "agent/torch_setup.h"
@@ -104,8 +105,27 @@ std::unique_ptr<GeneralistFile> GeneralistFile::read(const std::string& path, St
     return parse(std::move(bytes), error);
 }
 
-GeneralistPolicy::GeneralistPolicy(SacActor actor, const Environment& env, bool shield, int uav)
-    : actor_(std::move(actor)),
+Action flyActorOutput(double ux, double uy, double maxStep, const ActorFlight& flight, std::optional<Vec2>& lastMove) {
+    Vec2 u(ux, uy);
+    if (!(flight.momentum > 0) && !flight.fullStep) {  // raw: the output as it is
+        const double n = u.norm();
+        lastMove = n > 1.0 ? Vec2(u / n) : u;
+        return actionFromUnit(ux, uy, maxStep);
+    }
+    if (lastMove) u += flight.momentum * *lastMove;
+    const double n = u.norm();
+    if (!(n > 1e-9) || !std::isfinite(n)) {
+        lastMove = Vec2(0, 0);
+        return actionFromUnit(0.0, 0.0, maxStep);
+    }
+    if (flight.fullStep || n > 1.0) u /= n;
+    lastMove = u;
+    return actionFromUnit(u.x(), u.y(), maxStep);
+}
+
+GeneralistPolicy::GeneralistPolicy(SacActor actor, const Environment& env, bool shield, int uav, ActorFlight flight)
+    : flight_(flight),
+      actor_(std::move(actor)),
       obs_(UavKnowledge(env, uav), observationOf(actor_)),
       env_(env),
       shield_(shield),
@@ -122,11 +142,11 @@ Action GeneralistPolicy::act(const std::vector<float>&) {
     std::memcpy(in_.data_ptr<float>(), o.data(), sizeof(float) * o.size());
     const torch::Tensor u = torch::tanh(actor_->forward(in_).first);
     const float* p = u.data_ptr<float>();
-    const Action a = actionFromUnit(p[0], p[1], maxStep_);
+    const Action a = flyActorOutput(p[0], p[1], maxStep_, flight_, lastMove_);
     return shield_ ? shieldAction(env_.world(), env_.uav(uav_), a, env_.memberScenario(uav_).uav.bodyRadius) : a;
 }
 
-std::unique_ptr<Policy> makeGeneralistPolicy(const GeneralistFile& f, const Environment& env, Status& error, int uav) {
+std::unique_ptr<Policy> makeGeneralistPolicy(const GeneralistFile& f, const Environment& env, Status& error, int uav, ActorFlight flight) {
     if (!env.mission()->belief())
         return error = Status::failure("the generalist needs the belief, and this mission was built without it", ErrorKind::BadInput), nullptr;
     SacActor actor(f.header().config.sac.hidden, f.header().config.observation);  // in range: the file was checked
@@ -135,7 +155,7 @@ std::unique_ptr<Policy> makeGeneralistPolicy(const GeneralistFile& f, const Envi
         return error = Status::failure("the generalist's actor cannot be read: " + why, ErrorKind::Damaged), nullptr;
     actor->eval();
     useSingleThreadedMath();
-    return std::make_unique<GeneralistPolicy>(actor, env, true, uav);
+    return std::make_unique<GeneralistPolicy>(actor, env, true, uav, flight);
 }
 
 }  // namespace seeker

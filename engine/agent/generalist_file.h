@@ -6,6 +6,7 @@
 // float arrays. No LibTorch archive is read, so a hostile file meets only fuzzed code.
 // GeneralistPolicy flies a file's actor.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,17 +49,38 @@ private:
 // True when the bytes begin with the generalist's magic.
 bool hasGeneralistMagic(std::string_view bytes);
 
+// How the actor's output becomes a move when the generalist flies alone (docs/agent.md, "How the
+// generalist flies"). A student of a teacher whose choice jumps (belief-lookahead's best tour)
+// outputs about the mean of two choices that score alike: a short vector whose direction swings
+// from step to step, and the UAV dithers at part speed in the middle of the prior. Flown with
+// momentum, the last move (in units of the step L) is added, times `momentum`, to the output
+// before it is read as a heading; with fullStep the move is the whole step L, as most of the
+// teacher's are. raw() is the actor's output as it is (what the guided search reads, and what
+// the trainer's collector flies).
+struct ActorFlight {
+    double momentum = 0.5;
+    bool fullStep = true;
+    static constexpr ActorFlight raw() { return {0.0, false}; }
+};
+// One step of it: the move for the actor's output (ux, uy), given the last move in units of L
+// (none at an episode's start), which becomes this one's.
+Action flyActorOutput(double ux, double uy, double maxStep, const ActorFlight& flight, std::optional<Vec2>& lastMove);
+
 class GeneralistPolicy : public Policy {
 public:
     // shield: the actor's moves pass through shieldAction (planners/flight.h), as flown in the
     // product; false flies the bare actor (its figures are reported beside).
     // uav: which UAV of a team it flies, on that UAV's own observation (decentralised execution).
-    GeneralistPolicy(SacActor actor, const Environment& env, bool shield = true, int uav = 0);
+    // flight: how its output is flown (ActorFlight; raw() for a prior that only lends its heading).
+    GeneralistPolicy(SacActor actor, const Environment& env, bool shield = true, int uav = 0, ActorFlight flight = {});
     std::string name() const override { return "generalist"; }
+    void beginEpisode(uint64_t) override { lastMove_.reset(); }
     Action act(const std::vector<float>& observation) override;
 
 private:
     static int observationOf(const SacActor& a);
+    ActorFlight flight_;
+    std::optional<Vec2> lastMove_;
     SacActor actor_;
     SearchObservation obs_;
     const Environment& env_;
@@ -67,6 +89,6 @@ private:
     double maxStep_;
     torch::Tensor in_;
 };
-std::unique_ptr<Policy> makeGeneralistPolicy(const GeneralistFile& f, const Environment& env, Status& error, int uav = 0);
+std::unique_ptr<Policy> makeGeneralistPolicy(const GeneralistFile& f, const Environment& env, Status& error, int uav = 0, ActorFlight flight = {});
 
 }  // namespace seeker

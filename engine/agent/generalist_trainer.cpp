@@ -128,7 +128,7 @@ struct GeneralistTrainer::Collector {
     std::unique_ptr<Policy> makeTeacher() {
         if (t.cfg_.teacher != GeneralistTeacher::GuidedLookahead) return makeSearchPlanner(generalistTeacherName(t.cfg_.teacher), *env);
         return std::make_unique<BeliefLookaheadPlanner>(UavKnowledge(*env), BeliefLookaheadPlanner::Config{},
-                                                        std::make_unique<GeneralistPolicy>(actor, *env));
+                                                        std::make_unique<GeneralistPolicy>(actor, *env, true, 0, ActorFlight::raw()));
     }
 
     // The teacher's action for the current state, in unit coordinates.

@@ -54,7 +54,7 @@ std::unique_ptr<Policy> makePolicy(const PolicyFile& file, const std::string& pa
 std::unique_ptr<Policy> makeGuidedSearch(const PolicyFile& file, const std::string& path, const Environment& env, Status& error, int uav) {
     if (file.kind != PolicyFileKind::Generalist)
         return error = Status::failure(path + ": a policy for one map cannot guide the search; give a generalist file", ErrorKind::BadInput), nullptr;
-    auto prior = makeGeneralistPolicy(*file.generalist, env, error, uav);
+    auto prior = makeGeneralistPolicy(*file.generalist, env, error, uav, ActorFlight::raw());  // its heading alone
     if (!prior) return error = error.at(path), nullptr;
     auto search = std::make_unique<BeliefLookaheadPlanner>(UavKnowledge(env, uav), BeliefLookaheadPlanner::Config{}, std::move(prior));
     return withEndurance(std::move(search), env, uav);

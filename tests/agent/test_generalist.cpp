@@ -5,9 +5,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <set>
 #include <fstream>
 
+#include "agent/generalist_file.h"
 #include "agent/generalist_trainer.h"
 #include "agent/session.h"
 #include "core/file_io.h"
@@ -341,6 +343,62 @@ TEST(Generalist, TheShippedPolicyLoadsChecksItsLayoutAndFindsTargets) {
 
 // The learned planners by name: the shipped generalist alone and guiding the look-ahead search,
 // both finding the targets of a search mission; what cannot guide is refused with a sentence.
+// How the actor's output is flown (ActorFlight): raw, as it is; by default at the whole step, the
+// last move added at half weight before the heading is read.
+TEST(Generalist, ItsOutputIsFlownAtTheWholeStepWithTheLastMoveAdded) {
+    std::optional<Vec2> last;
+    Action a = flyActorOutput(0.3, 0.4, 5.0, ActorFlight::raw(), last);
+    EXPECT_NEAR(a.length, 2.5, 1e-12);
+    EXPECT_NEAR(a.heading, std::atan2(0.4, 0.3), 1e-12);
+    a = flyActorOutput(-0.3, 0.4, 5.0, ActorFlight::raw(), last);  // no momentum: the output alone
+    EXPECT_NEAR(a.heading, std::atan2(0.4, -0.3), 1e-12);
+    last.reset();
+    a = flyActorOutput(0.3, 0.4, 5.0, ActorFlight{}, last);
+    EXPECT_NEAR(a.length, 5.0, 1e-12);  // the whole step
+    ASSERT_TRUE(last);
+    EXPECT_NEAR(last->x(), 0.6, 1e-12);
+    EXPECT_NEAR(last->y(), 0.8, 1e-12);
+    a = flyActorOutput(-0.3, 0.4, 5.0, ActorFlight{}, last);  // (-0.3, 0.4) + 0.5 (0.6, 0.8) = (0, 0.8)
+    EXPECT_NEAR(a.length, 5.0, 1e-12);
+    EXPECT_NEAR(a.heading, kPi / 2, 1e-12);
+    a = flyActorOutput(0.0, -0.5, 5.0, ActorFlight{}, last);  // cancels the last move: no move
+    EXPECT_EQ(a.length, 0.0);
+    a = flyActorOutput(0.0, -0.5, 5.0, ActorFlight{}, last);  // and then the output alone
+    EXPECT_NEAR(a.heading, 1.5 * kPi, 1e-12);
+    EXPECT_EQ(flyActorOutput(std::nan(""), 0.5, 5.0, ActorFlight{}, last).length, 0.0);
+    EXPECT_EQ(flyActorOutput(0.0, 0.0, 5.0, ActorFlight{}, last).length, 0.0);
+}
+
+// The shipped file flies alone at the whole step wherever the shield lets it, and the guided
+// search's prior (raw) flies its output as it is; each episode starts without a last move.
+TEST(Generalist, TheShippedFileFliesAloneAtTheWholeStep) {
+    Status err;
+    auto file = GeneralistFile::read(shippedGeneralistPolicy(), err);
+    ASSERT_TRUE(file) << err;
+    Environment env(loadShipped("search4.json"));
+    const double L = env.scenario().uav.maxStep;
+    auto alone = makeGeneralistPolicy(*file, env, err);
+    auto raw = makeGeneralistPolicy(*file, env, err, 0, ActorFlight::raw());
+    ASSERT_TRUE(alone && raw) << err;
+    int steps = 0, whole = 0, rawWhole = 0;
+    for (uint64_t seed = 1; seed <= 3; ++seed) {
+        env.reset(seed);
+        alone->beginEpisode(seed);
+        raw->beginEpisode(seed);
+        for (int t = 0; t < 30 && !env.done(); ++t) {
+            const Action r = raw->act(env.observation());
+            const Action a = alone->act(env.observation());
+            ++steps;
+            whole += std::abs(a.length - L) < 1e-9 ? 1 : 0;
+            rawWhole += std::abs(r.length - L) < 1e-9 ? 1 : 0;
+            env.step(a);
+        }
+    }
+    ASSERT_GT(steps, 20);
+    EXPECT_GE(whole, steps * 9 / 10) << whole << " of " << steps << " moves at the whole step";
+    EXPECT_LT(rawWhole, whole);
+}
+
 TEST(Generalist, TheLearnedPlannersFlyByNameAndRefuseWhatCannotGuide) {
     Environment env(loadShipped("search1.json"));
     for (const std::string name : {"generalist", "generalist-lookahead"}) {
