@@ -27,7 +27,7 @@ namespace {
 const char* kHelp = R"(Usage: seeker-cli train-generalist -o POLICY [--steps N] [--hours H] [--seed S]
                                  [--threads 1|2] [--checkpoint FILE] [--resume]
                                  [--targets MIN,MAX] [--max-level L] [--family F] [--teacher P]
-                                 [--observation 2|3|4|5] [--demonstrations SHARE]
+                                 [--observation 2|3|4|5] [--collector raw|flown] [--demonstrations SHARE]
                                  [--imitation W] [--rl W] [--critic-warmup N]
                                  [--updates-per-step U] [--validation N] [--db PATH]
                                  [--no-store]
@@ -49,6 +49,9 @@ from 1 500 000); POLICY is the best validated policy so far, written atomically.
                    law's particles are heading in each (default); 5: the same with the UAV's
                    last move; 3: version 4 without the heading; 2: the round-2 observation,
                    reaching 2.5 r around the UAV
+  --collector C    how the episodes the teacher does not fly are flown: raw, the actor's output
+                   as it is (default), or flown, as the generalist flies alone (the whole step,
+                   its last move added at half weight), so the labels are of the states it meets
   --demonstrations SHARE
                    the share of early episodes the teacher flies, falling to a fifth of it by
                    half-way; the teacher labels every state met (default 0.5; 0: no teacher)
@@ -105,7 +108,7 @@ std::string settingProblem(const Diagnostic& d) {
     return std::string(flag) + " " + m;
 }
 
-// --family, --teacher and --observation, by name.
+// --family, --teacher, --observation and --collector, by name.
 bool parseChoices(const Args& args, GeneralistConfig& cfg, std::string& err) {
     if (auto f = args.value("--family")) {
         bool known = false;
@@ -125,6 +128,10 @@ bool parseChoices(const Args& args, GeneralistConfig& cfg, std::string& err) {
             if (*o == std::to_string(v)) cfg.observation = v, known = true;
         if (!known) return err = "--observation must be " + searchObservationVersions() + ", not '" + *o + "'", false;
     }
+    if (auto c = args.value("--collector")) {
+        if (*c != "raw" && *c != "flown") return err = "--collector must be raw or flown, not '" + *c + "'", false;
+        cfg.collectorFlight = *c == "flown" ? CollectorFlight::Flown : CollectorFlight::Raw;
+    }
     return true;
 }
 
@@ -133,12 +140,17 @@ bool parseChoices(const Args& args, GeneralistConfig& cfg, std::string& err) {
 int cmdTrainGeneralist(const Argv& a) {
     Args args;
     std::string err;
-    if (auto done = openCommand(a, "train-generalist", kHelp,
-                                {{"--output", "-o", true},         {"--steps", "", true},      {"--hours", "", true},   {"--seed", "", true},
-                                 {"--threads", "", true},          {"--checkpoint", "", true}, {"--resume", "", false}, {"--targets", "", true},
-                                 {"--max-level", "", true},        {"--family", "", true},     {"--teacher", "", true}, {"--observation", "", true},
-                                 {"--demonstrations", "", true},   {"--imitation", "", true},  {"--rl", "", true},      {"--critic-warmup", "", true},
-                                 {"--updates-per-step", "", true}, {"--validation", "", true}, {"--db", "", true},      {"--no-store", "", false}},
+    if (auto done = openCommand(a, "train-generalist", kHelp, {{"--output", "-o", true},      {"--steps", "", true},
+                                                               {"--hours", "", true},         {"--seed", "", true},
+                                                               {"--threads", "", true},       {"--checkpoint", "", true},
+                                                               {"--resume", "", false},       {"--targets", "", true},
+                                                               {"--max-level", "", true},     {"--family", "", true},
+                                                               {"--teacher", "", true},       {"--observation", "", true},
+                                                               {"--collector", "", true},     {"--demonstrations", "", true},
+                                                               {"--imitation", "", true},     {"--rl", "", true},
+                                                               {"--critic-warmup", "", true}, {"--updates-per-step", "", true},
+                                                               {"--validation", "", true},    {"--db", "", true},
+                                                               {"--no-store", "", false}},
                                 args))
         return *done;
     if (!args.positional().empty()) return usageError("train-generalist", "unexpected argument '" + args.positional()[0] + "'");

@@ -74,6 +74,12 @@ inline const char* generalistFamilyName(GeneralistFamily f) {
     return f == GeneralistFamily::Classic ? "classic" : f == GeneralistFamily::Field ? "field" : "mixed";
 }
 
+// How the collector flies the actor's output in the episodes the teacher does not fly: as it is
+// (through the shield), or as the product flies the generalist alone (agent/generalist_file.h's
+// ActorFlight: the whole step with the last move added), so that DAgger labels the states the
+// flown file meets.
+enum class CollectorFlight { Raw, Flown };
+
 struct GeneralistConfig {
     uint64_t seed = 1;
     int64_t steps = 400000;  // environment steps to train for
@@ -108,6 +114,7 @@ struct GeneralistConfig {
     int observation = 4;      // the search observation's version (env/search_observation.h: kLatestSearchObservation)
     GeneralistTeacher teacher = GeneralistTeacher::BeliefLookahead;
     GeneralistFamily family = GeneralistFamily::Mixed;
+    CollectorFlight collectorFlight = CollectorFlight::Raw;
     GeneralistReward reward;
     SacConfig sac;
 
@@ -141,6 +148,8 @@ struct GeneralistConfig {
                  "the planner that labels the states (generalist-lookahead: guided by the policy itself)");
         v.choice("family", family, {{"classic", GeneralistFamily::Classic}, {"field", GeneralistFamily::Field}, {"mixed", GeneralistFamily::Mixed}},
                  "the random missions trained on: 55 x 55, real-scale fields, or both");
+        v.choice("collector_flight", collectorFlight, {{"raw", CollectorFlight::Raw}, {"flown", CollectorFlight::Flown}},
+                 "how the collector flies the actor's output: as it is, or as the generalist flies alone");
         v.group("reward", reward);
         v.group("sac", sac);
     }

@@ -56,7 +56,7 @@ bool hasGeneralistMagic(std::string_view bytes);
 // momentum, the last move (in units of the step L) is added, times `momentum`, to the output
 // before it is read as a heading; with fullStep the move is the whole step L, as most of the
 // teacher's are. raw() is the actor's output as it is (what the guided search reads, and what
-// the trainer's collector flies).
+// the trainer's collector flies unless told otherwise: CollectorFlight).
 struct ActorFlight {
     double momentum = 0.5;
     bool fullStep = true;

@@ -63,6 +63,7 @@ struct GeneralistTrainer::Collector {
     int64_t lastSync = -1;
     std::unique_ptr<Policy> teacher;  // labels every state (and flies when teacherFlies)
     bool teacherFlies = false;
+    std::optional<Vec2> lastMove;             // the actor's last move (ActorFlight), none at an episode's start
     std::shared_ptr<const Scenario> mission;  // for the live view: the mission being flown
     uint64_t episodeSeed = 0;
     std::vector<Action> applied;  // this episode's moves as applied
@@ -110,6 +111,7 @@ struct GeneralistTrainer::Collector {
             teacher->beginEpisode(seed);
         }
         teacherFlies = teacher && rng.uniform() < demoShare();
+        lastMove.reset();
     }
 
     // The share of episodes a demonstrator flies now: all during the warm-up, then demoShare
@@ -177,7 +179,8 @@ struct GeneralistTrainer::Collector {
         std::array<float, 2> u = teacherFlies ? taught : policyAction();
         if (!teacherFlies) {  // the actor flies through the shield, as in the product
             const double L = env->scenario().uav.maxStep;
-            const Action a = shieldAction(env->world(), env->uav(), actionFromUnit(u[0], u[1], L), env->scenario().uav.bodyRadius);
+            const ActorFlight flight = t.cfg_.collectorFlight == CollectorFlight::Flown ? ActorFlight{} : ActorFlight::raw();
+            const Action a = shieldAction(env->world(), env->uav(), flyActorOutput(u[0], u[1], L, flight, lastMove), env->scenario().uav.bodyRadius);
             u = {float(a.length / L * std::cos(a.heading)), float(a.length / L * std::sin(a.heading))};
         }
         // Imitation alone reads only the labels: no reward, no transition of the actor's own.

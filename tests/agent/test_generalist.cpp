@@ -307,6 +307,39 @@ TEST(Generalist, ItsLiveEpisodesFlyAgainToTheSameVisits) {
     std::remove(ckpt.c_str());
 }
 
+// --collector flown: the actor's own episodes (past the warm-up's random moves) are flown as the
+// generalist flies alone, at the whole step wherever the shield lets it; raw ones are not.
+TEST(Generalist, AFlownCollectorFliesTheActorsEpisodesAtTheWholeStep) {
+    auto wholeShare = [](CollectorFlight flight) {
+        GeneralistConfig c = tinyFamily(1600);
+        c.collectorFlight = flight;
+        GeneralistHooks hooks;
+        hooks.liveEpisodes = true;
+        hooks.reportEvery = 50;
+        std::set<const GeneralistEpisode*> seen;
+        int moves = 0, whole = 0;
+        hooks.progress = [&](const GeneralistProgress& p) {
+            if (!p.live || p.live->demonstrated || p.steps < c.warmup + 100 || !seen.insert(p.live.get()).second) return;
+            const double L = p.live->mission->uav.maxStep;
+            for (const Action& a : p.live->actions) {
+                ++moves;
+                whole += std::abs(a.length - L) < 1e-6 ? 1 : 0;
+            }
+        };
+        const std::string out = tmpPath("collector.policy"), ckpt = tmpPath("collector.gckpt");
+        const TrainOutcome o = trainGeneralist(c, out, ckpt, false, "test", hooks);
+        EXPECT_EQ(int(o.status), int(TrainStatus::Completed)) << o.message;
+        std::remove(out.c_str());
+        std::remove(ckpt.c_str());
+        EXPECT_GT(moves, 20);
+        return moves ? double(whole) / moves : 0.0;
+    };
+    const double flown = wholeShare(CollectorFlight::Flown), raw = wholeShare(CollectorFlight::Raw);
+    EXPECT_GE(flown, 0.9);
+    EXPECT_LT(raw, flown);
+    EXPECT_EQ(generalistConfigJson(GeneralistConfig{})["collector_flight"], "raw");  // the default, and a legacy file's
+}
+
 // The shipped policy (resources/policies/generalist.policy): its checksum is the one beside it,
 // it is a policy of this observation layout, and it finds the targets of the search scenarios
 // (docs/results.md: found-all of at least 90 % on search1..search4, 200 seeds each, no hit).

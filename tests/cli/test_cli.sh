@@ -196,7 +196,9 @@ contains "resume trained three more" "$tmp/out" "training completed: $((done_at 
 XDG_CACHE_HOME="$tmp/cache" "$cli" train "$root/scenarios/env1.json" -o "$tmp/lk.ckpt" --episodes 1 --no-store >/dev/null 2>&1
 lockfile=$(ls "$tmp"/cache/seeker-train/locks/lk.ckpt-*.lock 2>/dev/null | head -1)
 if [ -n "$lockfile" ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL no lock file for lk.ckpt"; fi
-(exec 9>>"$lockfile" && flock -n 9 && exec sleep 60) &  # the holder is sleep itself, with the lock's descriptor
+# The holder is sleep itself, with the lock's descriptor; it waits for the lock (the probe below
+# takes it for an instant, and a holder that gave up then would leave the second training free).
+(exec 9>>"$lockfile" && flock 9 && exec sleep 60) &
 holder=$!
 for _ in $(seq 1 100); do flock -n "$lockfile" true || break; sleep 0.1; done  # until the holder has it
 check "a second training of a locked checkpoint" 1 env XDG_CACHE_HOME="$tmp/cache" "$cli" train "$root/scenarios/env1.json" -o "$tmp/lk.ckpt" --episodes 1 --no-store
@@ -278,6 +280,8 @@ check "train-generalist warms critics it has not" 2 "$cli" train-generalist -o "
 contains "train-generalist says a warm-up needs --rl" "$tmp/err" "--critic-warmup must be 0 when --rl is 0 (no critic learns)"
 check "train-generalist with an observation it has not" 2 "$cli" train-generalist -o "$tmp/v.policy" --observation 6 --no-store
 contains "train-generalist names the observations it has" "$tmp/err" "--observation must be 2, 3, 4 or 5, not '6'"
+check "train-generalist with a collector it has not" 2 "$cli" train-generalist -o "$tmp/v.policy" --collector sideways --no-store
+contains "train-generalist names the collectors it has" "$tmp/err" "--collector must be raw or flown, not 'sideways'"
 # A short run on seeker-obs/4 as a user makes one: its policy flies a benchmark, and its checkpoint
 # refuses to resume on another observation.
 check "train-generalist on seeker-obs/4" 0 "$cli" train-generalist -o "$tmp/g4.policy" --checkpoint "$tmp/g4.gckpt" \
@@ -289,10 +293,12 @@ contains "the trained generalist's row" "$tmp/out" "generalist"
 check "resume on another observation" 1 "$cli" train-generalist -o "$tmp/g4.policy" --checkpoint "$tmp/g4.gckpt" --resume \
   --steps 2000 --validation 1 --observation 3 --threads 1 --no-store
 contains "the resume refusal names the observation" "$tmp/err" "observation 4; give the same to resume"
-# seeker-obs/5 (version 4 and the last move): the file records that layout, and its policy flies.
+# seeker-obs/5 (version 4 and the last move), its collector flying as the product flies: the file
+# records both, and its policy flies.
 check "train-generalist on seeker-obs/5" 0 "$cli" train-generalist -o "$tmp/g5.policy" --checkpoint "$tmp/g5.gckpt" --steps 1000 --validation 1 \
-  --observation 5 --threads 1 --no-store
+  --observation 5 --collector flown --threads 1 --no-store
 contains "the seeker-obs/5 file names its layout" "$tmp/g5.policy" '"observation":"seeker-obs/5 '
+contains "the file names its collector's flight" "$tmp/g5.policy" '"collector_flight":"flown"'
 check "the seeker-obs/5 generalist flies" 0 "$cli" benchmark "$root/scenarios/field1.json" --episodes 1 --planners generalist \
   --generalist "$tmp/g5.policy" --no-store
 contains "the seeker-obs/5 generalist's row" "$tmp/out" "generalist"
