@@ -106,12 +106,8 @@ std::unique_ptr<GeneralistFile> GeneralistFile::read(const std::string& path, St
 }
 
 Action flyActorOutput(double ux, double uy, double maxStep, const ActorFlight& flight, std::optional<Vec2>& lastMove) {
+    if (!(flight.momentum > 0) && !flight.fullStep) return actionFromUnit(ux, uy, maxStep);  // raw: the output as it is
     Vec2 u(ux, uy);
-    if (!(flight.momentum > 0) && !flight.fullStep) {  // raw: the output as it is
-        const double n = u.norm();
-        lastMove = n > 1.0 ? Vec2(u / n) : u;
-        return actionFromUnit(ux, uy, maxStep);
-    }
     if (lastMove) u += flight.momentum * *lastMove;
     const double n = u.norm();
     if (!(n > 1e-9) || !std::isfinite(n)) {

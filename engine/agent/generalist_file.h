@@ -63,7 +63,7 @@ struct ActorFlight {
     static constexpr ActorFlight raw() { return {0.0, false}; }
 };
 // One step of it: the move for the actor's output (ux, uy), given the last move in units of L
-// (none at an episode's start), which becomes this one's.
+// (none at an episode's start), which becomes this one's (raw neither reads nor keeps it).
 Action flyActorOutput(double ux, double uy, double maxStep, const ActorFlight& flight, std::optional<Vec2>& lastMove);
 
 class GeneralistPolicy : public Policy {

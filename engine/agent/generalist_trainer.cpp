@@ -177,7 +177,7 @@ struct GeneralistTrainer::Collector {
         if (lastSync < 0 || t.steps_.load() - lastSync >= 1000) syncActor();
         const std::array<float, 2> taught = teacher ? label() : std::array<float, 2>{0, 0};
         std::array<float, 2> u = teacherFlies ? taught : policyAction();
-        if (!teacherFlies) {  // the actor flies through the shield, as in the product
+        if (!teacherFlies) {  // the actor flies through the shield, as in the product (and, flown, as the product flies it)
             const double L = env->scenario().uav.maxStep;
             const ActorFlight flight = t.cfg_.collectorFlight == CollectorFlight::Flown ? ActorFlight{} : ActorFlight::raw();
             const Action a = shieldAction(env->world(), env->uav(), flyActorOutput(u[0], u[1], L, flight, lastMove), env->scenario().uav.bodyRadius);

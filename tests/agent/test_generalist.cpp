@@ -374,8 +374,6 @@ TEST(Generalist, TheShippedPolicyLoadsChecksItsLayoutAndFindsTargets) {
     EXPECT_EQ(hits, 0);
 }
 
-// The learned planners by name: the shipped generalist alone and guiding the look-ahead search,
-// both finding the targets of a search mission; what cannot guide is refused with a sentence.
 // How the actor's output is flown (ActorFlight): raw, as it is; by default at the whole step, the
 // last move added at half weight before the heading is read.
 TEST(Generalist, ItsOutputIsFlownAtTheWholeStepWithTheLastMoveAdded) {
@@ -432,6 +430,8 @@ TEST(Generalist, TheShippedFileFliesAloneAtTheWholeStep) {
     EXPECT_LT(rawWhole, whole);
 }
 
+// The learned planners by name: the shipped generalist alone and guiding the look-ahead search,
+// both finding the targets of a search mission; what cannot guide is refused with a sentence.
 TEST(Generalist, TheLearnedPlannersFlyByNameAndRefuseWhatCannotGuide) {
     Environment env(loadShipped("search1.json"));
     for (const std::string name : {"generalist", "generalist-lookahead"}) {
