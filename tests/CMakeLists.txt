@@ -12,6 +12,9 @@ add_test(NAME style.clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_
 add_test(NAME tools.check_layers COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_check_layers.py)
 # The result tables' pooling (tools/field_results.py), shared by planner_choice.py and learned_proof.py.
 add_test(NAME tools.result_tables COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_result_tables.py)
+# The open-loop headroom (tools/open_loop_headroom.py): its pieces, and one small run through the CLI.
+add_test(NAME tools.open_loop_headroom COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_open_loop_headroom.py)
+set_tests_properties(tools.open_loop_headroom PROPERTIES ENVIRONMENT "SEEKER_CLI=$<TARGET_FILE:seeker-cli>")
 
 add_executable(seeker_engine_tests
     engine/test_util.cpp
