@@ -9,18 +9,20 @@ open-loop path's chance of that, counted without occlusion, obstacles in the UAV
 endurance or missed detections (each of which only lowers it).
 
 This tool estimates that chance. It samples the formation's trails from the mission's own motion
-model (a blind copy of the scenario flown by `seeker-cli evaluate`: the targets move as they
-would, the copy's sensor never sees them), then:
-  - flies the planner on the mission and keeps its open-loop paths (episodes that never sighted
-    anything, so flown on "nothing yet" throughout), scored on the sampled trails,
-  - optimises each such path against half the trails (waypoints every EVERY steps, moved one at
-    a time or a stretch at once, kept when no fewer training trails are sighted; flown at L a
-    step) and scores it on the other half.
-The held-out figure is an estimate from below of the best open-loop path (the optimiser finds a
-good path, not provably the best); the training figure is biased upwards by the fit.
+model (`seeker-cli evaluate --sensor-off` on a copy without endurance: the targets move as they
+would and are never seen), then:
+  - flies the planner K times as it flies (its found-all), and K times with the sensor off
+    (`--sensor-off`: its search plans, each the path it flies up to its first sighting, flown on
+    to T), and scores every plan on the sampled trails,
+  - picks the plan that sights most trails of one half and scores it on the other half (what
+    choosing among the planner's own plans before the flight would give),
+  - moves that plan's waypoints (every EVERY steps, one at a time or a stretch at once, kept when
+    no fewer training trails are sighted; flown at L a step) and scores it on the other half.
+The held-out figures are estimates from below of the best open-loop path (the search finds a good
+path, not provably the best); the training figures are biased upwards by the fit.
 
 Usage: tools/open_loop_headroom.py SCENARIO [--cli build/app/seeker-cli] [--planner NAME]
-           [--trails N] [--planner-episodes K] [--iterations I] [--every S] [--starts N] [--json]
+           [--trails N] [--planner-episodes K] [--iterations I] [--every S] [--json]
 """
 import argparse
 import json
@@ -31,20 +33,18 @@ import tempfile
 
 import numpy as np
 
-TRAIL_SEED = 2_000_000  # the blind copy's episode seeds (never the proof's, which start at 1 000 000)
+TRAIL_SEED = 2_000_000  # the trails' episode seeds (never the proof's, which start at 1 000 000)
 PLANNER_SEED = 1_000_000
 
 
-def blind_copy(scenario):
-    """The mission whose targets move as before and are never seen: the copy's sensor reaches
-    half a unit, detects deterministically, and the UAV has no endurance to end the flight."""
+def trails_copy(scenario):
+    """The mission whose targets move as before, flown with the sensor off to sample their
+    trails: its UAV has no endurance to end the flight before T."""
     s = json.loads(json.dumps(scenario))
-    s["sensing"]["fo_radius"] = 0.5
-    s["sensing"]["detection"] = "deterministic"
     s["uav"].pop("endurance", None)
     s["uav"].pop("return", None)
     s["uav"].pop("return_radius", None)
-    s["name"] = s.get("name", "mission") + "-blind"
+    s["name"] = s.get("name", "mission") + "-trails"
     return s
 
 
@@ -53,10 +53,15 @@ def read_episodes(path):
         return json.load(f)["episodes"]
 
 
-def evaluate(cli, scenario_path, planner, episodes, seed, out):
-    subprocess.run([cli, "evaluate", scenario_path, "--planner", planner, "--episodes", str(episodes),
-                    "--seed", str(seed), "--trajectories", out, "--no-store", "--json"],
-                   check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+def evaluate(cli, scenario_path, planner, episodes, seed, out, sensor_off):
+    cmd = [cli, "evaluate", scenario_path, "--planner", planner, "--episodes", str(episodes), "--seed", str(seed),
+           "--trajectories", out, "--no-store", "--json"] + (["--sensor-off"] if sensor_off else [])
+    try:
+        r = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    except OSError as e:
+        sys.exit(f"open_loop_headroom: cannot run {cli}: {e.strerror}")
+    if r.returncode != 0:
+        sys.exit(f"open_loop_headroom: {' '.join(cmd[1:4])} failed (exit {r.returncode}):\n{r.stderr.strip()}")
     return read_episodes(out)
 
 
@@ -105,6 +110,12 @@ def optimise(start, waypoints, train, T, step, radius, size, iterations, rng):
     return wp, best
 
 
+def padded(path, T):
+    """A flight's positions at steps 0..T: one that ended sooner (its endurance flown) stays put."""
+    p = np.asarray(path[:T + 1], dtype=np.float64)
+    return np.vstack([p, np.repeat(p[-1:], T + 1 - len(p), axis=0)]) if len(p) < T + 1 else p
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("scenario")
@@ -114,51 +125,56 @@ def main(argv=None):
     ap.add_argument("--planner-episodes", type=int, default=40)
     ap.add_argument("--iterations", type=int, default=12000)
     ap.add_argument("--every", type=int, default=6)
-    ap.add_argument("--starts", type=int, default=2, help="never-sighted flights of the planner to optimise from")
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args(argv)
+    try:
+        r = subprocess.run([a.cli, "scenario", "validate", a.scenario], capture_output=True, text=True)
+    except OSError as e:
+        sys.exit(f"open_loop_headroom: cannot run {a.cli}: {e.strerror}")
+    if r.returncode != 0:
+        sys.exit((r.stdout + r.stderr).strip())
     with open(a.scenario) as f:
         scenario = json.load(f)
     T = int(scenario["episode"]["max_steps"])
     radius, step = float(scenario["sensing"]["fo_radius"]), float(scenario["uav"]["max_step"])
     size = (float(scenario["world"]["width"]), float(scenario["world"]["height"]))
+    k = a.planner_episodes
     with tempfile.TemporaryDirectory() as tmp:
-        blind = os.path.join(tmp, "blind.json")
-        with open(blind, "w") as f:
-            json.dump(blind_copy(scenario), f)
-        sampled = evaluate(a.cli, blind, "lawnmower", a.trails, TRAIL_SEED, os.path.join(tmp, "trails.json"))
-        flown = evaluate(a.cli, a.scenario, a.planner, a.planner_episodes, PLANNER_SEED, os.path.join(tmp, "planner.json"))
+        mission = os.path.join(tmp, "trails-mission.json")
+        with open(mission, "w") as f:
+            json.dump(trails_copy(scenario), f)
+        sampled = evaluate(a.cli, mission, "lawnmower", a.trails, TRAIL_SEED, os.path.join(tmp, "trails.json"), True)
+        flown = evaluate(a.cli, a.scenario, a.planner, k, PLANNER_SEED, os.path.join(tmp, "flown.json"), False)
+        plans = evaluate(a.cli, a.scenario, a.planner, k, PLANNER_SEED, os.path.join(tmp, "plans.json"), True)
     trails = leader_trails(sampled, T)
     if len(trails) < 20:
         sys.exit(f"{a.scenario}: only {len(trails)} of {len(sampled)} sampled trails lasted {T} steps")
     train, test = trails[: len(trails) // 2], trails[len(trails) // 2:]
     found = float(np.mean([e["metrics"]["episode_success"] >= 1.0 for e in flown]))
-    blind_paths = [np.asarray(e["uav"][:T + 1], dtype=np.float64) for e in flown
-                   if e["metrics"].get("first_sighting_step", -1) < 0 and len(e["uav"]) > T]
-    rng = np.random.default_rng(1)
-    result = {"scenario": scenario.get("name", a.scenario), "steps": T, "trails": len(trails),
-              "planner": a.planner, "planner_episodes": len(flown), "planner_found_all": found,
-              "planner_open_loop_episodes": len(blind_paths), "paths": []}
-    for k, path in enumerate(blind_paths[: a.starts]):
-        wp, train_score = optimise(path[0], path[a.every::a.every], train, T, step, radius, size, a.iterations, rng)
-        best = path_from_waypoints(path[0], wp, T, step)
-        flown_train = sighted(path, train, radius)
-        if train_score < flown_train:  # the waypoints' polyline started below the flight itself
-            best, train_score = path, flown_train
-        result["paths"].append({"from": f"{a.planner} #{k + 1}", "flown_train": flown_train,
-                                "flown_test": sighted(path, test, radius), "optimised_train": train_score,
-                                "optimised_test": sighted(best, test, radius)})
+    paths = [padded(e["uav"], T) for e in plans]
+    on_train = [sighted(p, train, radius) for p in paths]
+    on_test = [sighted(p, test, radius) for p in paths]
+    c = int(np.argmax(on_train))
+    wp, opt_train = optimise(paths[c][0], paths[c][a.every::a.every], train, T, step, radius, size, a.iterations,
+                             np.random.default_rng(1))
+    best = path_from_waypoints(paths[c][0], wp, T, step)
+    if opt_train < on_train[c]:  # the waypoints' polyline started below the plan itself
+        best, opt_train = paths[c], on_train[c]
+    result = {"scenario": scenario.get("name", a.scenario), "steps": T, "trails": len(trails), "planner": a.planner,
+              "episodes": k, "found_all": found,
+              "plans_test": on_test, "plans_test_mean": float(np.mean(on_test)),
+              "chosen": c, "chosen_train": on_train[c], "chosen_test": on_test[c],
+              "optimised_train": opt_train, "optimised_test": sighted(best, test, radius)}
     if a.json:
         print(json.dumps(result))
     else:
-        print(f"{result['scenario']}: T {T}, {len(trails)} trails; {a.planner} found all on "
-              f"{100 * found:.1f} % of {len(flown)} episodes ({len(blind_paths)} never sighted anything)")
-        if not blind_paths:
-            print(f"  it sighted the formation on every episode: no open-loop flight to start from")
-        for p in result["paths"]:
-            print(f"  from {p['from']}: its path sights {100 * p['flown_test']:.1f} % of held-out trails; "
-                  f"optimised {100 * p['optimised_train']:.1f} % on the training half, "
-                  f"{100 * p['optimised_test']:.1f} % held out")
+        pct = lambda x: f"{100 * x:.1f} %"  # noqa: E731
+        print(f"{result['scenario']}: T {T}, {len(trails)} trails, {a.planner} on {k} episodes")
+        print(f"  found all (sensor on): {pct(found)}")
+        print(f"  its plans (sensor off) sight {pct(result['plans_test_mean'])} of the held-out trails "
+              f"({pct(min(on_test))} to {pct(max(on_test))})")
+        print(f"  the plan that sights most training trails ({pct(on_train[c])}): {pct(on_test[c])} held out")
+        print(f"  that plan optimised: {pct(opt_train)} on the training half, {pct(result['optimised_test'])} held out")
     return 0
 
 

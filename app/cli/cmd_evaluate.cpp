@@ -20,7 +20,7 @@ namespace {
 
 const char* kEvaluateHelp = R"(Usage: seeker-cli evaluate SCENARIO [--planner NAME | --policy POLICY]
                            [--episodes N] [--seed S] [--json] [--trajectories OUT.json]
-                           [--db PATH] [--no-store]
+                           [--db PATH] [--no-store] [--sensor-off]
 
 Runs N episodes (default 20) of the planner on SCENARIO with seeds S, S+1, ... (default S = 1),
 so planners evaluated with the same S face the same target trajectories. Prints the paper's
@@ -37,6 +37,9 @@ spread of every metric and per-episode rows.
   --trajectories FILE   write every episode's trajectory as it ends (format: docs/trajectories.md)
   --db PATH             results database (default $XDG_DATA_HOME/seeker/seeker.db)
   --no-store            do not record the run in the database
+  --sensor-off          the UAV's sensor sees nothing (the belief still learns that nothing was
+                        seen where it looked): the planner flies its search plan to T, as it would
+                        up to its first sighting (tools/open_loop_headroom.py); with --no-store
 
 A team mission (a scenario with "uavs") is flown by a team planner: lawnmower, expanding-square,
 belief-greedy (default), belief-lookahead, random, generalist, generalist-lookahead (docs/team.md);
@@ -72,11 +75,14 @@ int cmdEvaluate(const Argv& a) {
                                  {"--trajectories", "", true},
                                  {"--db", "", true},
                                  {"--no-store", "", false},
-                                 {"--policy", "", true}},
+                                 {"--policy", "", true},
+                                 {"--sensor-off", "", false}},
                                 args))
         return *done;
     if (args.has("--policy") && args.has("--planner")) return usageError("evaluate", "give --planner or --policy, not both");
     if (args.positional().size() != 1) return usageError("evaluate", "give exactly one SCENARIO file");
+    if (args.has("--sensor-off") && !args.has("--no-store"))
+        return usageError("evaluate", "--sensor-off flies a UAV that cannot see, which is no evaluation to store: add --no-store");
     long long episodes = 20;
     unsigned long long seed = 1;
     if (!args.integer("--episodes", episodes, 1, 100000, err) || !args.unsignedInt("--seed", seed, err)) return usageError("evaluate", err);
@@ -87,6 +93,7 @@ int cmdEvaluate(const Argv& a) {
     // A team mission: a team planner (default belief-greedy with sequential allocation).
     const std::string plannerName = args.value("--planner").value_or(isTeam ? "belief-greedy" : "dijkstra");
     Environment env(s);
+    env.setSensorOff(args.has("--sensor-off"));
     const std::string policyFile = args.value("--policy").value_or("");
     Status opened;
     if (isTeam && !policyFile.empty())

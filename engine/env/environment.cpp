@@ -75,6 +75,7 @@ Environment::Environment(const Environment& o)
       uavHits_(o.uavHits_),
       t_(o.t_),
       done_(o.done_),
+      sensorOff_(o.sensorOff_),
       hits_(o.hits_),
       separationHits_(o.separationHits_),
       conf_(o.conf_),
@@ -216,7 +217,7 @@ void Environment::sense() {
         // the best-placed UAV detects it.
         double D = 0.0;
         for (size_t k = 0; k < uavs_.size(); ++k) {
-            const double Dk = sensedConfidence(*mission_, uavs_[k], p, u);
+            const double Dk = sensorOff_ ? 0.0 : sensedConfidence(*mission_, uavs_[k], p, u);
             D = std::max(D, Dk);
             if (perUav) uavConf_[k * h + i] = Dk;
         }

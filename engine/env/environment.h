@@ -108,6 +108,11 @@ public:
     const ObservationLayout& layout() const { return layout_; }
 
     void reset(uint64_t seed);
+    // With the sensor off the UAV sees nothing: no sighting, no visit, while the belief still
+    // learns that nothing was seen where it looked. A planner then flies its search plan to the
+    // end, as it would fly it up to its first sighting (tools/open_loop_headroom.py).
+    void setSensorOff(bool off) { sensorOff_ = off; }
+    bool sensorOff() const { return sensorOff_; }
     StepResult step(const Action& a);  // a team of one; a team's other UAVs hold still
     // A team's step: one action per UAV, all moving at once (SCALE.md, "Teams"). Missing actions
     // hold still.
@@ -207,6 +212,7 @@ private:
     std::vector<int> uavHits_{0};
     int t_ = 0;
     bool done_ = true;
+    bool sensorOff_ = false;
     int hits_ = 0;
     int separationHits_ = 0;
     std::vector<double> conf_;

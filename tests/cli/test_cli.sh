@@ -312,6 +312,14 @@ contains "benchmark oracle row" "$tmp/out" "oracle"
 check "benchmark plot of another kind refused" 2 "$cli" benchmark "$root/scenarios/search1.json" --plot "$tmp/c.gif" --no-store
 check "benchmark bad scenario" 1 "$cli" benchmark "$root/tests/data/bad/v2-prior-outside.json" --no-store
 check "evaluate lawnmower" 0 "$cli" evaluate "$root/scenarios/search2.json" --planner lawnmower --episodes 3 --no-store
+# With the sensor off nothing is seen or visited and the plan is flown to T (search2: T = 40);
+# such a flight is no evaluation to store.
+check "evaluate sensor off" 0 "$cli" evaluate "$root/scenarios/search2.json" --planner belief-greedy --episodes 2 --sensor-off --no-store --json
+contains "sensor off sees nothing" "$tmp/out" '"episode_success_rate": 0.0'
+contains "sensor off never sights" "$tmp/out" '"first_sighting_step": -1.0'
+contains "sensor off flies to T" "$tmp/out" '"steps_total": 40.0'
+check "sensor off is not stored" 2 "$cli" evaluate "$root/scenarios/search2.json" --planner belief-greedy --episodes 1 --sensor-off --db "$tmp/so.db"
+contains "sensor off says why" "$tmp/err" "add --no-store"
 
 # Outputs and inputs that are not regular files (issue 16).
 mkfifo "$tmp/in.fifo"

@@ -3,6 +3,7 @@
 // belief-lookahead; the real-scale mission family and clutter per area.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -137,6 +138,43 @@ TEST(BeliefLookahead, FindsTheTargetsOfASearchMissionAndCoversAField) {
     la.act(env.observation());
     EXPECT_NEAR(la.spacing(), 0.85 * 10.0 * std::sqrt(2.0), 1e-9);
     EXPECT_GT(la.viewpoints(), 16u);
+}
+
+TEST(SensorOff, APlannerFliesItsSearchPlanToTheEndAsItFliesItUntilItsFirstSighting) {
+    // Before its first sighting a planner that looks has seen "nothing yet", so with the sensor
+    // off it flies the very path it flies with the sensor on, up to that sighting, and then on
+    // to T without ever seeing or visiting a target; the belief still learns where it looked.
+    for (const char* name : {"belief-lookahead", "belief-greedy"}) {
+        Environment on(loadShipped("search3.json"));
+        Environment off(loadShipped("search3.json"));
+        off.setSensorOff(true);
+        auto a = makePlanner(name, on);
+        auto b = makePlanner(name, off);
+        ASSERT_TRUE(a && b);
+        int compared = 0;
+        for (uint64_t seed = 1000000; seed < 1000004; ++seed) {
+            EpisodeTrace ta, tb;
+            const EpisodeOutcome oa = runEpisode(on, *a, seed, &ta);
+            const EpisodeOutcome ob = runEpisode(off, *b, seed, &tb);
+            ASSERT_GE(oa.firstSightingStep, 1) << name << " " << seed;  // search3's targets start out of sight
+            for (int t = 0; t <= oa.firstSightingStep; ++t) EXPECT_EQ(ta.uav[size_t(t)], tb.uav[size_t(t)]) << name << " " << seed << " step " << t;
+            const long common = long(std::min(ta.targets.size(), tb.targets.size()));
+            EXPECT_TRUE(std::equal(ta.targets.begin(), ta.targets.begin() + common, tb.targets.begin())) << "the targets move as they did";
+            EXPECT_EQ(ob.firstSightingStep, -1);
+            EXPECT_EQ(ob.visited, 0);
+            EXPECT_EQ(int(tb.uav.size()) - 1, off.scenario().episode.maxSteps) << "flown to T";
+            ++compared;
+        }
+        EXPECT_EQ(compared, 4);
+        // The belief has learned that nothing was where the UAV looked last, and holds the
+        // targets' mass elsewhere.
+        ASSERT_TRUE(off.belief() && off.mission()->belief());
+        const std::vector<float> map = off.belief()->combined();
+        double total = 0;
+        for (float v : map) total += v;
+        EXPECT_GT(total, 1.0) << name;
+        EXPECT_LT(map[size_t(off.mission()->belief()->cellOf(off.uav()))], 1e-6) << name;
+    }
 }
 
 namespace {

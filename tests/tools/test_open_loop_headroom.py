@@ -1,7 +1,8 @@
-"""tools/open_loop_headroom.py: the blind copy keeps the targets' motion and sees nothing, paths
+"""tools/open_loop_headroom.py: the trails' copy keeps the targets' motion and flies to T, paths
 fly at L a step, sightings are counted at the step positions, the local search never loses a
 training trail it had, and a whole run through seeker-cli on a small generated mission (with
-SEEKER_CLI set, as CTest sets it) reports figures that are fractions of its trails."""
+SEEKER_CLI set, as CTest sets it) reports figures that are fractions of its trails, its chosen
+plan among them."""
 import json
 import os
 import subprocess
@@ -18,16 +19,20 @@ import open_loop_headroom as olh  # noqa: E402
 
 
 class Pieces(unittest.TestCase):
-    def test_the_blind_copy_moves_the_same_targets_and_cannot_see(self):
+    def test_the_trails_copy_moves_the_same_targets_and_flies_to_the_end(self):
         s = {"name": "m", "sensing": {"fo_radius": 10.0, "detection": "probabilistic"},
              "uav": {"max_step": 5.0, "endurance": 900.0, "return": "launch"}, "targets": {"count": 3}}
-        b = olh.blind_copy(s)
-        self.assertEqual(b["sensing"]["fo_radius"], 0.5)
-        self.assertEqual(b["sensing"]["detection"], "deterministic")
+        b = olh.trails_copy(s)
         self.assertNotIn("endurance", b["uav"])
         self.assertNotIn("return", b["uav"])
         self.assertEqual(b["targets"], s["targets"])
-        self.assertEqual(s["sensing"]["fo_radius"], 10.0)  # the mission itself is untouched
+        self.assertEqual(b["sensing"], s["sensing"])
+        self.assertIn("endurance", s["uav"])  # the mission itself is untouched
+
+    def test_a_flight_that_ended_sooner_stays_where_it_ended(self):
+        p = olh.padded([[0.0, 0.0], [1.0, 0.0]], 3)
+        np.testing.assert_allclose(p, [[0, 0], [1, 0], [1, 0], [1, 0]])
+        self.assertEqual(olh.padded([[0.0, 0.0]] * 6, 3).shape, (4, 2))
 
     def test_a_path_flies_at_most_a_step_apart_along_its_waypoints(self):
         p = olh.path_from_waypoints(np.array([0.0, 0.0]), np.array([[10.0, 0.0], [10.0, 7.0]]), 6, 5.0)
@@ -81,23 +86,18 @@ class WholeRun(unittest.TestCase):
             m = os.path.join(tmp, "m.json")
             subprocess.run([cli, "scenario", "generate", "--mission", "--level", "1", "--seed", "7", "-o", m],
                            check=True, stdout=subprocess.DEVNULL)
-            with open(m) as f:
-                s = json.load(f)
-            s["sensing"]["fo_radius"] = 2.0  # a short sight, so that some episodes never sight the formation
-            with open(m, "w") as f:
-                json.dump(s, f)
             out = subprocess.run([sys.executable, os.path.join(TOOLS, "open_loop_headroom.py"), m, "--cli", cli,
-                                  "--planner", "lawnmower", "--trails", "40", "--planner-episodes", "4",
+                                  "--planner", "belief-greedy", "--trails", "40", "--planner-episodes", "4",
                                   "--iterations", "50", "--json"], check=True, capture_output=True, text=True).stdout
         r = json.loads(out)
         self.assertEqual(r["trails"], 40)
-        self.assertEqual(r["planner_episodes"], 4)
-        self.assertGreater(r["planner_open_loop_episodes"], 0, r)
-        self.assertEqual(len(r["paths"]), min(2, r["planner_open_loop_episodes"]))
-        for p in r["paths"]:
-            for k in ("flown_train", "flown_test", "optimised_train", "optimised_test"):
-                self.assertTrue(0.0 <= p[k] <= 1.0, p)
-            self.assertGreaterEqual(p["optimised_train"], p["flown_train"])
+        self.assertEqual(r["episodes"], 4)
+        self.assertEqual(len(r["plans_test"]), 4)
+        for k in ("found_all", "plans_test_mean", "chosen_train", "chosen_test", "optimised_train", "optimised_test"):
+            self.assertTrue(0.0 <= r[k] <= 1.0, r)
+        self.assertAlmostEqual(r["plans_test_mean"], sum(r["plans_test"]) / 4)
+        self.assertEqual(r["chosen_test"], r["plans_test"][r["chosen"]])
+        self.assertGreaterEqual(r["optimised_train"], r["chosen_train"])
 
 if __name__ == "__main__":
     unittest.main()
