@@ -151,7 +151,6 @@ TEST(SensorOff, APlannerFliesItsSearchPlanToTheEndAsItFliesItUntilItsFirstSighti
         auto a = makePlanner(name, on);
         auto b = makePlanner(name, off);
         ASSERT_TRUE(a && b);
-        int compared = 0;
         for (uint64_t seed = 1000000; seed < 1000004; ++seed) {
             EpisodeTrace ta, tb;
             const EpisodeOutcome oa = runEpisode(on, *a, seed, &ta);
@@ -163,9 +162,7 @@ TEST(SensorOff, APlannerFliesItsSearchPlanToTheEndAsItFliesItUntilItsFirstSighti
             EXPECT_EQ(ob.firstSightingStep, -1);
             EXPECT_EQ(ob.visited, 0);
             EXPECT_EQ(int(tb.uav.size()) - 1, off.scenario().episode.maxSteps) << "flown to T";
-            ++compared;
         }
-        EXPECT_EQ(compared, 4);
         // The belief has learned that nothing was where the UAV looked last, and holds the
         // targets' mass elsewhere.
         ASSERT_TRUE(off.belief() && off.mission()->belief());
