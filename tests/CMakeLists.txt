@@ -15,6 +15,7 @@ add_test(NAME tools.result_tables COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_S
 # The open-loop headroom (tools/open_loop_headroom.py): its pieces, and one small run through the CLI.
 add_test(NAME tools.open_loop_headroom COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_open_loop_headroom.py)
 set_tests_properties(tools.open_loop_headroom PROPERTIES ENVIRONMENT "SEEKER_CLI=$<TARGET_FILE:seeker-cli>")
+add_test(NAME tools.hindsight_union COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_hindsight_union.py)
 
 add_executable(seeker_engine_tests
     engine/test_util.cpp
