@@ -110,6 +110,15 @@ def optimise(start, waypoints, train, T, step, radius, size, iterations, rng):
     return wp, best
 
 
+def found_all(episodes):
+    """The share of `evaluate --trajectories` episodes that found every target and were not lost
+    (a flight that found all but did not make its required return counts as not found, as in the
+    benchmark)."""
+    if not episodes:
+        return 0.0
+    return float(np.mean([e["metrics"]["episode_success"] >= 1.0 and not e["metrics"].get("lost", 0) for e in episodes]))
+
+
 def padded(path, T):
     """A flight's positions at steps 0..T: one that ended sooner (its endurance flown) stays put."""
     p = np.asarray(path[:T + 1], dtype=np.float64)
@@ -150,7 +159,7 @@ def main(argv=None):
     if len(trails) < 20:
         sys.exit(f"{a.scenario}: only {len(trails)} of {len(sampled)} sampled trails lasted {T} steps")
     train, test = trails[: len(trails) // 2], trails[len(trails) // 2:]
-    found = float(np.mean([e["metrics"]["episode_success"] >= 1.0 for e in flown]))
+    found = found_all(flown)
     paths = [padded(e["uav"], T) for e in plans]
     on_train = [sighted(p, train, radius) for p in paths]
     on_test = [sighted(p, test, radius) for p in paths]
