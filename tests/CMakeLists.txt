@@ -16,6 +16,9 @@ add_test(NAME tools.result_tables COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_S
 add_test(NAME tools.open_loop_headroom COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_open_loop_headroom.py)
 set_tests_properties(tools.open_loop_headroom PROPERTIES ENVIRONMENT "SEEKER_CLI=$<TARGET_FILE:seeker-cli>")
 add_test(NAME tools.hindsight_union COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_hindsight_union.py)
+# The proofs' random evaluation missions (tools/eval-missions.sh): one rule, every proof's.
+add_test(NAME tools.eval_missions COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_eval_missions.py)
+set_tests_properties(tools.eval_missions PROPERTIES ENVIRONMENT "SEEKER_CLI=$<TARGET_FILE:seeker-cli>")
 
 add_executable(seeker_engine_tests
     engine/test_util.cpp

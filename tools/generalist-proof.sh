@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The generalist's proof figures (docs/results.md, "The generalist"): the shipped policy beside the
 # classical search planners and the oracle on the same seeds of
-#   - 200 held-out random missions (evaluation seeds 1 000 000 + k, clutter level 1 + k mod 4,
-#     3 targets; one episode each, seed 1),
+#   - 200 held-out random missions (tools/eval-missions.sh classic: evaluation seeds
+#     1 000 000 + k, clutter level 1 + k mod 4, 3 targets; one episode each, seed 1),
 #   - search1..search4 (200 seeds each, from 1),
 #   - env1..env4, the paper's maps, on seeds 1..20 (those of Table II, whose DDPG rows are the
 #     per-map policies) and 1..200.
@@ -13,12 +13,8 @@ cli="${SEEKER_CLI:-$here/build/app/seeker-cli}"
 policy="${1:-$here/resources/policies/generalist.policy}"
 out="${2:-/tmp/seeker-proof}"
 missions="${MISSIONS:-200}"
-mkdir -p "$out/missions"
 planners=oracle,lawnmower,expanding-square,belief-greedy
-for ((k = 0; k < missions; k++)); do
-    f="$out/missions/m$k.json"
-    [[ -s "$f" ]] || "$cli" scenario generate --mission --level $((1 + k % 4)) --seed $((1000000 + k)) --targets 3 -o "$f" >/dev/null
-done
+bash "$here/tools/eval-missions.sh" classic "$out/missions" 0 "$missions" "$cli"
 "$cli" benchmark "$out"/missions/m*.json --planners "$planners" --policy "$policy" --episodes 1 --json --no-store >"$out/missions.json"
 "$cli" benchmark "$here"/scenarios/search{1,2,3,4}.json --planners "$planners" --policy "$policy" --episodes 200 --json --no-store >"$out/search.json"
 "$cli" benchmark "$here"/scenarios/env{1,2,3,4}.json --planners "$planners" --policy "$policy" --episodes 200 --json --no-store >"$out/env.json"

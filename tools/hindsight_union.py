@@ -9,7 +9,7 @@ all on it (lost flights count as not found, as in the benchmark).
                                 [--maps M1,M2,...] [--missions N]
       flies `seeker-cli evaluate --json --no-store` for every unit and planner into OUT (a unit
       whose file is there is not flown again, so a stopped run resumes; the random missions are
-      generated into OUT/rs as tools/learned-proof.sh does);
+      generated into OUT/rs by tools/eval-missions.sh, as tools/learned-proof.sh's);
   tools/hindsight_union.py table OUT [--planners A,B,...] [--json]
       prints each planner's found-all, the unions of the first 2, 3, ... planners, and how many of
       one planner's failures another shares.
@@ -43,15 +43,10 @@ def found(path):
 
 
 def fly(args):
-    os.makedirs(os.path.join(args.out, "rs"), exist_ok=True)
     scenarios = os.path.join(HERE, "..", "scenarios")
-    for k in range(args.missions):
-        p = os.path.join(args.out, "rs", f"m{k}.json")
-        if not os.path.exists(p) or os.path.getsize(p) == 0:
-            cmd = [args.cli, "scenario", "generate", "--mission", "--family", "field", "--level", str(1 + k % 4), "--seed",
-                   str(SEED + k), "-o", p]
-            if subprocess.run(cmd, stdout=subprocess.DEVNULL).returncode != 0:
-                sys.exit(f"hindsight_union: {' '.join(cmd[1:])} failed")
+    cmd = ["bash", os.path.join(HERE, "eval-missions.sh"), "field", os.path.join(args.out, "rs"), "0", str(args.missions), args.cli]
+    if subprocess.run(cmd, stdout=subprocess.DEVNULL).returncode != 0:
+        sys.exit("hindsight_union: the random real-scale missions could not be generated (above)")
     jobs = []
     for p in args.planners:
         for name, (where, file), episodes in units(args.maps, args.missions):

@@ -3,12 +3,13 @@
 # and belief-lookahead on the same seeds, on missions never trained on (evaluation seeds from
 # 1 000 000), two units at a time (both cores):
 #   - the nine real-scale maps, 200 seeds from 1000000 each (field-large in two halves),
-#   - 200 random real-scale missions (scenario generate --mission --family field, seeds
-#     1000000 + k, clutter level 1 + k mod 4; one episode each, seed 1000000, as
-#     tools/field-missions.sh flies them), in four units of 50,
+#   - 200 random real-scale missions (tools/eval-missions.sh field: seeds 1000000 + k, clutter
+#     level 1 + k mod 4; one episode each, seed 1000000, as tools/field-missions.sh flies them),
+#     in four units of 50,
 #   - search1..4 and search3-noisy, 200 seeds from 1000000, with the lawnmower and expanding square,
-#   - 200 random 55 x 55 missions (seeds 1000000 + k, level 1 + k mod 4, 3 targets; one episode
-#     each, seed 1, as tools/generalist-proof.sh flies them), with the oracle,
+#   - 200 random 55 x 55 missions (tools/eval-missions.sh classic: seeds 1000000 + k, level
+#     1 + k mod 4, 3 targets; one episode each, seed 1, as tools/generalist-proof.sh flies them),
+#     with the oracle,
 #   - env1..env4, the paper's maps, seeds 1..20 (those of Table II), with the oracle.
 # Then tools/learned_proof.py prints the tables. A unit whose JSON is there is not flown again,
 # so a stopped run resumes. Usage: tools/learned-proof.sh [OUT_DIR] [CLI] [GENERALIST]
@@ -50,11 +51,8 @@ if [[ -n "$only" ]]; then
     exit
 fi
 
-mkdir -p "$out/rs" "$out/cl"
-for ((k = 0; k < 200; k++)); do
-    [[ -s "$out/rs/m$k.json" ]] || "$cli" scenario generate --mission --family field --level $((1 + k % 4)) --seed $((1000000 + k)) -o "$out/rs/m$k.json" >/dev/null
-    [[ -s "$out/cl/m$k.json" ]] || "$cli" scenario generate --mission --level $((1 + k % 4)) --seed $((1000000 + k)) --targets 3 -o "$out/cl/m$k.json" >/dev/null
-done
+bash "$here/tools/eval-missions.sh" field "$out/rs" 0 200 "$cli"
+bash "$here/tools/eval-missions.sh" classic "$out/cl" 0 200 "$cli"
 units=(field-large-a field-large-b rs-0 rs-50 rs-100 rs-150 field3-noisy field1 field2 field3 field4 field3-targets-12
     field2-endurance geo-tempelhof search classic-random env)
 printf '%s\n' "${units[@]}" | xargs -P 2 -I{} bash "$0" --unit "$out" "$cli" "$gen" {}

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The team planners on random real-scale evaluation missions (SCALE.md, "Teams"; issue 28's
-# proof): missions drawn by 'scenario generate --mission --family field --uavs N' from evaluation
-# seeds 1000000 + k (clutter level 1 + k % 4), flown by teams of each size in SIZES (default 2 4)
+# proof): missions drawn by tools/eval-missions.sh field with --uavs N (evaluation seeds
+# 1000000 + k, clutter level 1 + k % 4), flown by teams of each size in SIZES (default 2 4)
 # from the mission's one launch area; each benchmark also flies UAV 1 alone on the same seeds and
 # computes the team lower bound. Prints one JSON line per mission and team size (benchmark
 # --json, with "uavs"). Usage: tools/team-missions.sh MISSIONS EPISODES [CLI] [SIZES] [PLANNERS] [FIRST]
@@ -16,10 +16,9 @@ first=${6:-0}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for ((k = first; k < first + missions; k++)); do
-  seed=$((1000000 + k))
   for n in $sizes; do
-    "$cli" scenario generate --mission --family field --level $((1 + k % 4)) --seed "$seed" --uavs "$n" -o "$tmp/m.json" >/dev/null
-    "$cli" benchmark "$tmp/m.json" --episodes "$episodes" --seed 1000000 --no-store --planners "$planners" --json | tr -d "\n"
+    bash "$(dirname "$0")/eval-missions.sh" field "$tmp/$n" "$k" 1 "$cli" --uavs "$n"
+    "$cli" benchmark "$tmp/$n/m$k.json" --episodes "$episodes" --seed 1000000 --no-store --planners "$planners" --json | tr -d "\n"
     echo
   done
 done
