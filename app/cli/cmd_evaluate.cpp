@@ -18,7 +18,7 @@ namespace seeker::cli {
 
 namespace {
 
-const char* kEvaluateHelp = R"(Usage: seeker-cli evaluate SCENARIO [--planner NAME | --policy POLICY]
+const char* kEvaluateHelp = R"(Usage: seeker-cli evaluate SCENARIO [--planner NAME | --policy POLICY] [--generalist FILE]
                            [--episodes N] [--seed S] [--json] [--trajectories OUT.json]
                            [--db PATH] [--no-store] [--sensor-off]
 
@@ -32,8 +32,12 @@ spread of every metric and per-episode rows.
                         dijkstra-exact (best visit order by dynamic programming, H <= 8),
                         oracle (perfect knowledge, the fewest steps: a lower bound),
                         lawnmower, expanding-square, belief-greedy, belief-lookahead
-                        (search planners that see only what the UAV may know), random
+                        (search planners that see only what the UAV may know), random,
+                        generalist (the learned policy alone) and generalist-lookahead (the
+                        look-ahead planner guided by it)
   --policy POLICY       a trained policy (checkpoint from seeker-cli train)
+  --generalist FILE     the generalist file generalist and generalist-lookahead fly (from
+                        seeker-cli train-generalist; default the shipped one)
   --trajectories FILE   write every episode's trajectory as it ends (format: docs/trajectories.md)
   --db PATH             results database (default $XDG_DATA_HOME/seeker/seeker.db)
   --no-store            do not record the run in the database
@@ -76,6 +80,7 @@ int cmdEvaluate(const Argv& a) {
                                  {"--db", "", true},
                                  {"--no-store", "", false},
                                  {"--policy", "", true},
+                                 {"--generalist", "", true},
                                  {"--sensor-off", "", false}},
                                 args))
         return *done;
@@ -92,15 +97,17 @@ int cmdEvaluate(const Argv& a) {
     const bool isTeam = s.teamSize() > 1;
     // A team mission: a team planner (default belief-greedy with sequential allocation).
     const std::string plannerName = args.value("--planner").value_or(isTeam ? "belief-greedy" : "dijkstra");
+    if (const std::string e = generalistFileMisuse(args, args.value("--planner").value_or("")); !e.empty()) return usageError("evaluate", e);
+    const std::string generalistFile = args.value("--generalist").value_or("");
     Environment env(s);
     env.setSensorOff(args.has("--sensor-off"));
     const std::string policyFile = args.value("--policy").value_or("");
     Status opened;
     if (isTeam && !policyFile.empty())
         return usageError("evaluate", s.name + " is a team mission: give --planner NAME (a team flies generalist files as generalist)");
-    std::unique_ptr<TeamPolicy> team = isTeam ? makeAnyTeamPlanner(plannerName, env, opened) : nullptr;
-    auto planner = isTeam ? nullptr : plannerFor(plannerName, policyFile, env, opened);
-    if (!planner && !team && policyFile.empty()) return usageError("evaluate", opened.error);
+    std::unique_ptr<TeamPolicy> team = isTeam ? makeAnyTeamPlanner(plannerName, env, opened, generalistFile) : nullptr;
+    auto planner = isTeam ? nullptr : plannerFor(plannerName, policyFile, env, opened, generalistFile);
+    if (!planner && !team && policyFile.empty() && generalistFile.empty()) return usageError("evaluate", opened.error);
     if (!planner && !team) {
         return fail("evaluate", opened.error);
     }
@@ -128,6 +135,7 @@ int cmdEvaluate(const Argv& a) {
     if (store) {
         nlohmann::ordered_json config = {{"planner", flying}, {"episodes", episodes}, {"seed", seed}, {"scenario_file", args.positional()[0]}};
         if (!policyFile.empty()) config["policy"] = policyFile;
+        if (!generalistFile.empty()) config["generalist"] = generalistFile;
         if (!storeEvaluation("evaluate", *store, s, RunKind::Evaluate, seed, config.dump(), {r}, runId, trajectories.failure()))
             status = kExitFailure;
     }

@@ -18,7 +18,7 @@ namespace seeker::cli {
 
 namespace {
 
-const char* kExportHelp = R"(Usage: seeker-cli export SCENARIO [--planner NAME | --policy FILE] [--seed S]
+const char* kExportHelp = R"(Usage: seeker-cli export SCENARIO [--planner NAME | --policy FILE] [--generalist FILE] [--seed S]
                           --format plan|wpl|kml|geojson -o FILE
                           [--cruise-speed M/S] [--max-altitude M] [--force]
 
@@ -41,7 +41,8 @@ one is not written (exit 1, each failure named with its waypoint) unless --force
 Planners: the benchmark's (lawnmower, expanding-square, belief-greedy, belief-lookahead, generalist,
 generalist-lookahead, ...), or a trained policy with --policy. Without either: the best planner
 measured for the mission's scale (the highest found-all, then the fewest steps, on the shipped
-maps of that scale), said with its figures.
+maps of that scale), said with its figures. --generalist FILE: the generalist file (from
+seeker-cli train-generalist) that generalist and generalist-lookahead fly, default the shipped one.
 
 A team mission (a scenario with "uavs") is flown by a team planner (default belief-lookahead with
 sequential allocation) and written as one file per vehicle: FILE with -uav1, -uav2, ... before its
@@ -74,7 +75,7 @@ int exportTeam(const Args& args, const Scenario& s, const GeoTransform& transfor
     Environment env(s);
     Status opened;
     const std::string name = args.value("--planner").value_or("belief-lookahead");
-    auto team = makeAnyTeamPlanner(name, env, opened);
+    auto team = makeAnyTeamPlanner(name, env, opened, args.value("--generalist").value_or(""));
     if (!team) return fail("export", opened.error);
     const std::vector<FlownEpisode> flights = flyTeamEpisode(env, *team, seed);
     const PreflightItem apart = teamSeparationCheck(s, flights);
@@ -115,6 +116,7 @@ int cmdExport(const Argv& a) {
     if (auto done = openCommand(a, "export", kExportHelp,
                                 {{"--planner", "", true},
                                  {"--policy", "", true},
+                                 {"--generalist", "", true},
                                  {"--seed", "", true},
                                  {"--format", "", true},
                                  {"--output", "-o", true},
@@ -126,6 +128,7 @@ int cmdExport(const Argv& a) {
     if (args.positional().size() != 1) return usageError("export", "give one SCENARIO file");
     if (args.has("--planner") && args.has("--policy")) return usageError("export", "give --planner NAME or --policy FILE, not both");
     if (!args.has("--output")) return usageError("export", "-o FILE is required");
+    if (const std::string e = generalistFileMisuse(args, args.value("--planner").value_or("")); !e.empty()) return usageError("export", e);
     const auto format = flightFormatNamed(args.value("--format").value_or(""));
     if (!format) return usageError("export", std::string("--format must be one of ") + flightFormatNames());
     unsigned long long seed = 1;
@@ -165,10 +168,10 @@ int cmdExport(const Argv& a) {
         plannerName = choice->planner;
         std::cerr << "seeker-cli export: flying " << choice->why() << "\n";
     }
-    auto planner = plannerFor(plannerName, args.value("--policy").value_or(""), env, opened);
+    auto planner = plannerFor(plannerName, args.value("--policy").value_or(""), env, opened, args.value("--generalist").value_or(""));
     if (!planner) {
         std::cerr << "seeker-cli export: error: " << opened.error << "\n";
-        return args.has("--planner") ? kExitUsage : kExitFailure;
+        return args.has("--planner") && !args.has("--generalist") ? kExitUsage : kExitFailure;
     }
     const FlownEpisode e = flyEpisode(env, *planner, seed);
     const Preflight checks = preflightChecks(s, *transform, e, options);

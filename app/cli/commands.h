@@ -42,7 +42,11 @@ int scenarioImport(const Argv& args);
 // Table II's layout, one row per result.
 void printTable(std::ostream& os, const std::vector<EvalResult>& results);
 // "dijkstra", "dijkstra-exact", "random", or a trained policy from a checkpoint file.
-std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& policyFile, const Environment& env, Status& error);
+std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& policyFile, const Environment& env, Status& error,
+                                   const std::string& generalistFile = "");
+// --generalist FILE is flown by the learned planners only: the usage error when `name` (the
+// planner given, empty when none) is not one of them, empty when the pair is fine.
+std::string generalistFileMisuse(const Args& args, const std::string& name);
 // A command that flies one UAV given a team mission: says so on stderr (true) rather than fly
 // its first UAV alone.
 bool refusesTeam(const std::string& command, const Scenario& s);

@@ -107,10 +107,21 @@ bool refusesTeam(const std::string& command, const Scenario& s) {
     return true;
 }
 
-std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& policyFile, const Environment& env, Status& error) {
+std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& policyFile, const Environment& env, Status& error,
+                                   const std::string& generalistFile) {
     if (env.teamSize() > 1) return error = Status::failure(teamRefusal(env.scenario(), "this command"), ErrorKind::BadInput), nullptr;
     if (!policyFile.empty()) return makeTrainedPolicy(policyFile, env, error);
-    return makeAnyPlanner(name, env, error);
+    return makeAnyPlanner(name, env, error, generalistFile);
+}
+
+std::string generalistFileMisuse(const Args& args, const std::string& name) {
+    if (!args.has("--generalist")) return {};
+    if (args.value("--generalist")->empty()) return "--generalist needs a file";
+    if (args.has("--policy"))
+        return "give --policy FILE (a file's policy flown alone) or --generalist FILE (the file the learned planners fly), not both";
+    if (isLearnedPlanner(name)) return {};
+    return "--generalist FILE is flown by the learned planners: add --planner generalist or --planner generalist-lookahead" +
+           (name.empty() ? std::string() : " (" + name + " flies no generalist file)");
 }
 
 bool openStoreUnlessNoStore(const Args& args, const std::string& command, std::unique_ptr<Store>& store) {

@@ -290,6 +290,22 @@ contains "train-generalist names its policy" "$tmp/out" "policy: $tmp/g4.policy"
 check "the trained generalist flies" 0 "$cli" benchmark "$root/scenarios/search1.json" --episodes 1 --planners generalist \
   --generalist "$tmp/g4.policy" --no-store
 contains "the trained generalist's row" "$tmp/out" "generalist"
+# evaluate and export fly a generalist file by name too, and refuse it where no planner flies it.
+check "evaluate flies the trained generalist" 0 "$cli" evaluate "$root/scenarios/search1.json" --planner generalist-lookahead \
+  --generalist "$tmp/g4.policy" --episodes 2 --db "$tmp/gen.db"
+check "the stored run names the generalist file" 0 "$cli" runs show 1 --db "$tmp/gen.db"
+contains "its configuration holds the file" "$tmp/out" "g4.policy"
+check "evaluate: a generalist file for a planner that flies none" 2 "$cli" evaluate "$root/scenarios/search1.json" \
+  --planner belief-greedy --generalist "$tmp/g4.policy" --no-store
+contains "the refusal names the planners that fly one" "$tmp/err" "add --planner generalist or --planner generalist-lookahead (belief-greedy flies no generalist file)"
+check "evaluate: a damaged generalist file" 1 "$cli" evaluate "$root/scenarios/search1.json" --planner generalist \
+  --generalist "$tmp/random.json" --no-store
+contains "the damaged file is named" "$tmp/err" "random.json: not a Seeker policy file"
+check "export flies a generalist file" 0 "$cli" export "$root/scenarios/geo-tempelhof.json" --planner generalist \
+  --generalist "$root/resources/policies/generalist.policy" --format plan -o "$tmp/gen.plan"
+contains "export names the learned planner" "$tmp/out" "generalist)"
+check "export: a generalist file without a learned planner" 2 "$cli" export "$root/scenarios/geo-tempelhof.json" \
+  --generalist "$tmp/g4.policy" --format plan -o "$tmp/gen2.plan"
 check "resume on another observation" 1 "$cli" train-generalist -o "$tmp/g4.policy" --checkpoint "$tmp/g4.gckpt" --resume \
   --steps 2000 --validation 1 --observation 3 --threads 1 --no-store
 contains "the resume refusal names the observation" "$tmp/err" "observation 4; give the same to resume"
