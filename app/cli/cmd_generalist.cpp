@@ -70,7 +70,8 @@ from 1 500 000); POLICY is the best validated policy so far, written atomically.
                    100/N points); a resumed run keeps its count
   --checkpoint F   the training state (default $XDG_CACHE_HOME/seeker-train/POLICYNAME.gckpt, else
                    ~/.cache/seeker-train/POLICYNAME.gckpt), written at
-                   each validation; --resume continues from it (same --seed)
+                   each validation, every 5 minutes of training between them and at the end
+                   (a kill loses at most 5 minutes); --resume continues from it (same --seed)
   --db PATH        the database the run is recorded in (default ~/.local/share/seeker/seeker.db;
                    kind train-generalist: settings, curves, status, the files); --no-store: none
 The policy flies any scenario: seeker-cli evaluate|compare|benchmark ... --policy POLICY.

@@ -227,6 +227,9 @@ struct GeneralistHooks {
     std::function<bool()> paused;                             // while true both threads wait
     bool liveEpisodes = false;                                // fill GeneralistProgress::live
     int64_t reportEvery = 1000;                               // environment steps
+    // Between validations the checkpoint is also written every this many seconds of training
+    // (not counting pauses), so a kill or a crash loses at most that much of the run.
+    double checkpointSeconds = 300.0;
     // Where the run is recorded (kind "train-generalist": its settings, its series by episode,
     // its status, the policy and checkpoint files), on the thread that calls run; nullptr: nowhere.
     Store* store = nullptr;

@@ -508,7 +508,8 @@ TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
     const int64_t every = std::max<int64_t>(1, hooks.reportEvery);
     int64_t nextEval = (steps_.load() / cfg_.evalEvery + 1) * cfg_.evalEvery, nextReport = steps_.load() + every;
     bool diverged = false;
-    double pausedSeconds = 0;  // not counted in the elapsed time, the speed or the hour limit
+    double pausedSeconds = 0;   // not counted in the elapsed time, the speed or the hour limit
+    double lastCheckpoint = 0;  // the elapsed time of the last checkpoint written
     while (steps_.load() < cfg_.steps && !diverged) {
         if (cancelled()) break;
         if (hooks.paused && hooks.paused()) {
@@ -531,6 +532,12 @@ TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
         else
             std::this_thread::sleep_for(std::chrono::microseconds(100));
         maybeEvaluate(p, nextEval, out);
+        if (p.evaluated) lastCheckpoint = elapsed;
+        // Validations are 20 000 steps apart (minutes to an hour): the checkpoint on a timer too.
+        if (elapsed - lastCheckpoint >= hooks.checkpointSeconds) {
+            lastCheckpoint = elapsed;
+            if (Status st = writeFile(checkpoint_, true); !st) out.message = "cannot write the checkpoint " + checkpoint_ + ": " + st.error;
+        }
         if (steps_.load() >= nextReport || p.evaluated) {
             nextReport = steps_.load() + every;
             fillProgress(p, collector, elapsed, startUpdates);

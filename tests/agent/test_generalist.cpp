@@ -482,6 +482,40 @@ TEST(Generalist, TheValidationGivesEachFamilysFoundAll) {
     }
 }
 
+// Between validations the checkpoint is written on a timer: a run killed there resumes from a
+// state minutes old, not from its last validation (20 000 steps back) or from nothing.
+TEST(Generalist, TheCheckpointIsWrittenBetweenValidationsOnATimer) {
+    const std::string out = tmpPath("timed.gen"), ckpt = tmpPath("timed.gckpt");
+    std::filesystem::remove(out);
+    std::filesystem::remove(ckpt);
+    GeneralistConfig c = tinyFamily(1600);  // no validation before the end (evalEvery 10^6)
+    std::vector<int64_t> seen;              // the checkpoint's steps at each progress report
+    GeneralistHooks hooks;
+    hooks.reportEvery = 200;
+    hooks.checkpointSeconds = 0.3;
+    hooks.progress = [&](const GeneralistProgress& p) {
+        GeneralistFileHeader info;
+        if (p.steps < 1600 && readGeneralistInfo(ckpt, info)) seen.push_back(info.steps);
+    };
+    const TrainOutcome o = trainGeneralist(c, out, ckpt, false, "test", hooks);
+    ASSERT_EQ(o.status, TrainStatus::Completed) << o.message;
+    ASSERT_GE(seen.size(), 2u);
+    EXPECT_GT(seen.front(), 0);
+    EXPECT_GT(seen.back(), seen.front());  // written again as the run went on
+    // The timed checkpoint resumes as a validation's does.
+    const TrainOutcome resumed = trainGeneralist(tinyFamily(1800), out, ckpt, true, "test", {}, {});
+    EXPECT_EQ(resumed.status, TrainStatus::Completed) << resumed.message;
+    EXPECT_EQ(resumed.steps, 1800);
+    // With the default timer, a run this short writes it only at its end.
+    std::filesystem::remove(ckpt);
+    std::filesystem::remove(out);
+    seen.clear();
+    hooks.checkpointSeconds = GeneralistHooks{}.checkpointSeconds;
+    ASSERT_EQ(trainGeneralist(c, out, ckpt, false, "test", hooks).status, TrainStatus::Completed);
+    EXPECT_TRUE(seen.empty());
+    EXPECT_TRUE(std::filesystem::exists(ckpt));
+}
+
 TEST(Generalist, ASecondTrainingOfTheSameFilesIsRefusedWhileTheFirstRuns) {
     const std::string out = tmpPath("locked.gen"), ckpt = tmpPath("locked.gckpt");
     std::filesystem::remove(out);
