@@ -154,8 +154,8 @@ class SearchEnv(_EnvBase):
         """The UAV's positions this episode, one row per step (with render_mode='rgb_array')."""
         return self._core.trajectory()
 
-    def planner(self, name: str) -> "Planner":
-        return Planner(name, self)
+    def planner(self, name: str, generalist=None) -> "Planner":
+        return Planner(name, self, generalist=generalist)
 
     def __repr__(self) -> str:
         return f"<SearchEnv {self._core.scenario!r} observation={self.observation_kind} action={self.action_kind}>"
@@ -164,6 +164,8 @@ class SearchEnv(_EnvBase):
 class Planner:
     """A planner of the engine (``seeker.planner_names()``) flying one SearchEnv, or sub-environment
     ``index`` of a VectorEnv (the planner then starts each episode that sub-environment starts).
+    The learned planners, ``generalist`` and ``generalist-lookahead``, fly the shipped generalist
+    file, or ``generalist`` (a path, from ``seeker-cli train-generalist``).
 
     ``act(observation=None)`` returns the planner's action for the environment's current step, in
     the environment's action form. The search planners decide from what the UAV may know, read
@@ -171,9 +173,9 @@ class Planner:
     measure, they are not searchers). The observation argument is accepted so that a planner can
     stand where an agent stands; it is not read."""
 
-    def __init__(self, name: str, env, index: Optional[int] = None):
+    def __init__(self, name: str, env, index: Optional[int] = None, generalist=None):
         self._env = env
-        self._p = _seeker._planner(_core_of(env, index), name, -1 if index is None else int(index))
+        self._p = _seeker._planner(_core_of(env, index), name, -1 if index is None else int(index), generalist)
 
     @property
     def name(self) -> str:
@@ -275,8 +277,8 @@ class VectorEnv(_VectorBase):
     def belief(self, index: int):
         return self._core.belief(index)
 
-    def planner(self, name: str, index: int) -> Planner:
-        return Planner(name, self, index)
+    def planner(self, name: str, index: int, generalist=None) -> Planner:
+        return Planner(name, self, index, generalist=generalist)
 
     def scenario(self, index: int):
         return self._core.scenario(index)

@@ -15,7 +15,7 @@ namespace seeker::py {
 
 namespace {
 
-std::unique_ptr<Policy> plannerOrThrow(const std::string& name, const Environment& env);
+std::unique_ptr<Policy> plannerOrThrow(const std::string& name, const Environment& env, const std::string& generalist = "");
 std::unique_ptr<Policy> policyOrThrow(const std::string& path, const Environment& env);
 
 // A policy flying one environment: it starts each episode when the environment has a new one,
@@ -62,9 +62,25 @@ private:
     int episode_ = 0;
 };
 
-std::unique_ptr<Policy> plannerOrThrow(const std::string& name, const Environment& env) {
+// Every planner by name: the engine's (plannerNames()), then the learned ones.
+std::vector<std::string> allPlannerNames() {
+    std::vector<std::string> names = plannerNames();
+    names.insert(names.end(), learnedPlannerNames().begin(), learnedPlannerNames().end());
+    return names;
+}
+
+// A classical planner, or a learned one flying `generalist` (empty: the shipped file).
+std::unique_ptr<Policy> plannerOrThrow(const std::string& name, const Environment& env, const std::string& generalist) {
+    if (isLearnedPlanner(name)) {
+        Status error;
+        auto p = makeLearnedPlanner(name, env, generalist, error);
+        if (!p) throw EngineError{error};
+        return p;
+    }
+    if (!generalist.empty())
+        throw pyb::value_error("generalist= is flown by the learned planners (generalist, generalist-lookahead); '" + name + "' flies none");
     auto p = makePlanner(name, env);
-    if (!p) throw pyb::value_error("unknown planner '" + name + "': one of " + plannerNameList());
+    if (!p) throw pyb::value_error("unknown planner '" + name + "': one of " + plannerNameList() + ", generalist, generalist-lookahead");
     return p;
 }
 
@@ -81,10 +97,22 @@ bool looksLikePath(const std::string& s) {
     return s.find('/') != std::string::npos || ends(".policy") || ends(".ckpt");
 }
 
-std::unique_ptr<Policy> anyPolicy(const pyb::handle& h, const Environment& env) {
+std::unique_ptr<Policy> anyPolicy(const pyb::handle& h, const Environment& env, const std::string& generalist) {
     const std::string s = pyb::module_::import("os").attr("fspath")(h).cast<std::string>();
-    return looksLikePath(s) ? policyOrThrow(s, env) : plannerOrThrow(s, env);
+    return looksLikePath(s) ? policyOrThrow(s, env) : plannerOrThrow(s, env, isLearnedPlanner(s) ? generalist : std::string());
 }
+
+// generalist= names the file the learned planners fly: refused where none of them is flown.
+std::string generalistPath(const pyb::object& generalist, const std::vector<std::string>& names) {
+    if (generalist.is_none()) return {};
+    const std::string g = pyb::module_::import("os").attr("fspath")(generalist).cast<std::string>();
+    if (g.empty()) throw pyb::value_error("generalist= needs a file");
+    for (const std::string& n : names)
+        if (isLearnedPlanner(n)) return g;
+    throw pyb::value_error("generalist= is flown by the learned planners: add generalist or generalist-lookahead to the planners");
+}
+
+std::string nameOf(const pyb::handle& h) { return pyb::module_::import("os").attr("fspath")(h).cast<std::string>(); }
 
 pyb::dict statDict(const Stat& s) {
     pyb::dict d;
@@ -129,10 +157,12 @@ EvalConfig evalConfig(int episodes, uint64_t seed) {
     return cfg;
 }
 
-pyb::dict evaluatePy(const pyb::handle& scenario, const pyb::object& planner, int episodes, uint64_t seed, bool belief) {
+pyb::dict evaluatePy(const pyb::handle& scenario, const pyb::object& planner, int episodes, uint64_t seed, bool belief,
+                     const pyb::object& generalist) {
     const EvalConfig cfg = evalConfig(episodes, seed);
+    const std::string g = generalistPath(generalist, {nameOf(planner)});
     Environment env(scenarioFrom(scenario), MissionOptions{belief});
-    auto p = anyPolicy(planner, env);
+    auto p = anyPolicy(planner, env, g);
     EvalResult r;
     {
         pyb::gil_scoped_release release;
@@ -149,17 +179,21 @@ pyb::dict summaryDict(const PlannerSummary& s, bool best, int maxSteps) {
     return d;
 }
 
-pyb::dict benchmarkPy(const pyb::handle& scenario, const std::vector<pyb::object>& planners, int episodes, uint64_t seed, bool belief) {
+pyb::dict benchmarkPy(const pyb::handle& scenario, const std::vector<pyb::object>& planners, int episodes, uint64_t seed, bool belief,
+                      const pyb::object& generalist) {
     if (planners.empty()) throw pyb::value_error("a benchmark needs at least one planner");
     const EvalConfig cfg = evalConfig(episodes, seed);
+    std::vector<std::string> listed;
+    for (const pyb::object& o : planners) listed.push_back(nameOf(o));
+    const std::string g = generalistPath(generalist, listed);
     const Scenario s = scenarioFrom(scenario);
     Environment env(s, MissionOptions{belief});
     std::vector<std::unique_ptr<Policy>> owned;
     std::vector<Policy*> ps;
     std::set<std::string> names;
     for (const pyb::object& o : planners) {
-        owned.push_back(anyPolicy(o, env));
-        const std::string n = pyb::module_::import("os").attr("fspath")(o).cast<std::string>();
+        owned.push_back(anyPolicy(o, env, g));
+        const std::string n = nameOf(o);
         if (!names.insert(n).second) throw pyb::value_error("'" + n + "' is listed twice: each planner flies once");
         ps.push_back(owned.back().get());
     }
@@ -191,11 +225,12 @@ void bindPlanners(pyb::module_& m) {
     // core: a SearchEnv's, or a VectorEnv's with the sub-environment's index.
     m.def(
         "_planner",
-        [](pyb::object core, const std::string& name, int index) {
+        [](pyb::object core, const std::string& name, int index, const pyb::object& generalist) {
+            const std::string g = generalistPath(generalist, {name});
             AgentEnvironment& a = agentOf(core, index);
-            return BoundPolicy(core, a, [name](const Environment& env) { return plannerOrThrow(name, env); });
+            return BoundPolicy(core, a, [name, g](const Environment& env) { return plannerOrThrow(name, env, g); });
         },
-        pyb::arg("core"), pyb::arg("name"), pyb::arg("index") = -1);
+        pyb::arg("core"), pyb::arg("name"), pyb::arg("index") = -1, pyb::arg("generalist") = pyb::none());
     m.def(
         "_policy",
         [](pyb::object core, const pyb::object& path, int index) {
@@ -204,13 +239,15 @@ void bindPlanners(pyb::module_& m) {
             return BoundPolicy(core, a, [p](const Environment& env) { return policyOrThrow(p, env); });
         },
         pyb::arg("core"), pyb::arg("path"), pyb::arg("index") = -1);
-    m.def("planner_names", &plannerNames, "Every planner the engine knows by name.");
+    m.def("planner_names", &allPlannerNames, "Every planner the engine knows by name, the learned ones (generalist, generalist-lookahead) last.");
     m.def("evaluate", &evaluatePy, pyb::arg("scenario"), pyb::arg("planner"), pyb::kw_only(), pyb::arg("episodes") = 20, pyb::arg("seed") = 1,
-          pyb::arg("belief") = true,
-          "Flies a planner (by name) or a trained policy (by path) on episodes seeds seed, seed + 1, ... as `seeker-cli evaluate` does.");
+          pyb::arg("belief") = true, pyb::arg("generalist") = pyb::none(),
+          "Flies a planner (by name) or a trained policy (by path) on episodes seeds seed, seed + 1, ... as `seeker-cli evaluate` does; "
+          "generalist= the file the learned planners fly (default the shipped one).");
     m.def("benchmark", &benchmarkPy, pyb::arg("scenario"), pyb::arg("planners"), pyb::kw_only(), pyb::arg("episodes") = 20, pyb::arg("seed") = 1,
-          pyb::arg("belief") = true,
-          "Every planner on the same seeds, one row each, the best that does not know everything named (as `seeker-cli benchmark`).");
+          pyb::arg("belief") = true, pyb::arg("generalist") = pyb::none(),
+          "Every planner on the same seeds, one row each, the best that does not know everything named (as `seeker-cli benchmark`); "
+          "generalist= the file the learned planners fly (default the shipped one).");
 }
 
 }  // namespace seeker::py

@@ -61,6 +61,40 @@ def test_the_shipped_generalist_flies_from_python(scenarios):
     assert info["metrics"]["success_rate"] > 0
 
 
+def test_the_learned_planners_by_name_as_the_cli_flies_them(cli, scenarios, tmp_path):
+    names = seeker.planner_names()
+    assert names[-2:] == ["generalist", "generalist-lookahead"]
+    policy = scenarios.parent / "resources" / "policies" / "generalist.policy"
+    # The guided search from Python flies the episodes `seeker-cli evaluate` flies, the shipped file
+    # by default and a file named by generalist= (here a copy of it) alike.
+    copy = tmp_path / "mine.policy"
+    copy.write_bytes(policy.read_bytes())
+    r = seeker.evaluate(scenarios / "search2.json", "generalist-lookahead", episodes=3, seed=5)
+    mine = seeker.evaluate(scenarios / "search2.json", "generalist-lookahead", episodes=3, seed=5, generalist=copy)
+    run = subprocess.run([cli, "evaluate", str(scenarios / "search2.json"), "--planner", "generalist-lookahead",
+                          "--generalist", str(copy), "--episodes", "3", "--seed", "5", "--json", "--no-store"],
+                         capture_output=True, text=True, check=True)
+    steps = [row["steps"] for row in json.loads(run.stdout)["episodes"]]
+    assert list(r["per_episode"]["steps"]) == steps == list(mine["per_episode"]["steps"])
+    t = seeker.benchmark(scenarios / "search1.json", ["belief-greedy", "generalist"], episodes=2, generalist=copy)
+    assert [row["planner"] for row in t["rows"]] == ["belief-greedy", "generalist"]
+    env = seeker.SearchEnv(scenarios / "search1.json")
+    p = env.planner("generalist", generalist=copy)
+    obs, _ = env.reset(seed=1)
+    assert env.action_space.contains(p.act(obs))
+    # A file where no learned planner flies, a damaged file and a device are refused with a sentence.
+    with pytest.raises(ValueError, match="flown by the learned planners"):
+        seeker.evaluate(scenarios / "search1.json", "belief-greedy", episodes=1, generalist=copy)
+    with pytest.raises(ValueError, match="flown by the learned planners"):
+        env.planner("lawnmower", generalist=copy)
+    bad = tmp_path / "bad.policy"
+    bad.write_bytes(policy.read_bytes()[:4000])
+    with pytest.raises(seeker.SeekerError, match="bad.policy"):
+        seeker.evaluate(scenarios / "search1.json", "generalist", episodes=1, generalist=bad)
+    with pytest.raises(seeker.SeekerError, match="is a device"):
+        env.planner("generalist-lookahead", generalist="/dev/zero")
+
+
 def test_the_store_as_rows(cli, scenarios, tmp_path):
     db = tmp_path / "runs.db"
     subprocess.run([cli, "evaluate", str(scenarios / "search1.json"), "--planner", "lawnmower", "--episodes", "3",
