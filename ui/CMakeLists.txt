@@ -29,6 +29,7 @@ add_library(seeker_ui STATIC
     replay/replay_pane.cpp
     compare/compare_view.cpp
     compare/benchmark_view.cpp
+    generalist_setting.cpp
     main_window.cpp
 )
 target_include_directories(seeker_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -42,6 +42,7 @@
 #include "editor/flight_panel.h"
 #include "editor/geo_actions.h"
 #include "editor/map_view.h"
+#include "generalist_setting.h"
 #include "editor/property_panel.h"
 #include "editor/scenario_document.h"
 #include "library/library_panel.h"
@@ -483,6 +484,41 @@ void MainWindow::buildToolsMenu(QAction* snap) {
         }
     });
     bar->addAction(gen);
+    toolsMenu->addSeparator();
+    buildGeneralistEntries(toolsMenu);
+}
+
+// Which generalist file the learned planners fly (as the CLI's --generalist FILE): the shipped one,
+// or one the user chose; said in the menu, the Flight panel's tooltips and the status bar.
+void MainWindow::buildGeneralistEntries(QMenu* menu) {
+    QAction* choose = menu->addAction("Generalist &file for the learned planners...");
+    choose->setObjectName("tools.generalistFile");
+    QAction* shipped = menu->addAction("Learned planners fly the &shipped generalist");
+    shipped->setObjectName("tools.shippedGeneralist");
+    auto said = [this, choose, shipped] {
+        const bool own = !generalistFileSetting().isEmpty();
+        choose->setToolTip("generalist and generalist-lookahead fly " + generalistLabel() + (own ? " (" + generalistFileSetting() + ")" : QString()));
+        shipped->setEnabled(own);
+        if (flight_) flight_->learnedFileChanged();
+    };
+    connect(choose, &QAction::triggered, this, [this, said] {
+        const QString f = QFileDialog::getOpenFileName(this, "The generalist file the learned planners fly", generalistFileSetting(),
+                                                       "Generalist files (*.policy *.gckpt);;All files (*)");
+        if (f.isEmpty()) return;
+        QString why;
+        if (!chooseGeneralistFile(f, why))
+            return void(QMessageBox::warning(
+                this, "Not a generalist file",
+                QFileInfo(f).fileName() + " cannot be flown by the learned planners:\n\n" + why + "\n\nThey still fly " + generalistLabel() + "."));
+        said();
+        statusBar()->showMessage("generalist and generalist-lookahead now fly " + generalistLabel(), 8000);
+    });
+    connect(shipped, &QAction::triggered, this, [this, said] {
+        useShippedGeneralist();
+        said();
+        statusBar()->showMessage("generalist and generalist-lookahead fly the shipped generalist again", 8000);
+    });
+    said();
 }
 
 void MainWindow::buildHelpMenu() {

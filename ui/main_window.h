@@ -78,6 +78,7 @@ private:
     void buildFileMenu();
     QAction* buildEditAndViewMenus();  // returns the snap toggle (the tool bar shows it)
     void buildToolsMenu(QAction* snap);
+    void buildGeneralistEntries(QMenu* menu);
     void buildHelpMenu();
     void exportReport();
     void buildDocks();

@@ -31,6 +31,8 @@
 #include <QtCharts/QLineSeries>
 
 #include "compare/benchmark_view.h"
+#include "editor/flight_panel.h"
+#include "generalist_setting.h"
 #include "compare/compare_view.h"
 #include "core/install_paths.h"
 #include "sensing/detection.h"
@@ -682,6 +684,62 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(!b->running(), 60000);
         QCOMPARE(b->table()->rowCount(), 0);
         QVERIFY2(b->statusText().contains("previous mission"), qPrintable(b->statusText()));
+    }
+
+    // The learned planners fly the generalist file the user chose (Tools > Generalist file..., as the
+    // CLI's --generalist FILE): a file that is not one is refused and nothing kept; the benchmark
+    // flies the chosen one to its end and says so, the Flight panel's entries name it, a file gone
+    // since is said, not flown; back to the shipped file, the same episodes as the copy's.
+    void theLearnedPlannersFlyTheChosenGeneralistFile() {
+        QSettings settings;  // the user's choice, put back at the end
+        const QVariant before = settings.value("planners/generalist");
+        useShippedGeneralist();
+        auto w = window("generalist.db", QSize(1280, 720));
+        QVERIFY(w);
+        QVERIFY(w->findChild<QAction*>("tools.generalistFile"));
+        QString why;
+        const QString junk = tmp_.filePath("junk.policy");
+        {
+            QFile f(junk);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(QByteArray(3000, 'x'));
+        }
+        QVERIFY(!chooseGeneralistFile(junk, why));
+        QVERIFY2(why.contains("not a Seeker policy file"), qPrintable(why));
+        QVERIFY(generalistFileSetting().isEmpty());  // nothing kept
+        const QString mine = tmp_.filePath("mine.policy");
+        QFile::remove(mine);
+        QVERIFY(QFile::copy(QString::fromStdString(shippedGeneralistPolicy()), mine));
+        QVERIFY2(chooseGeneralistFile(mine, why), qPrintable(why));
+        QCOMPARE(generalistLabel(), QString("mine.policy"));
+        auto* flight = w->findChild<FlightPanel*>();
+        QVERIFY(flight);
+        flight->learnedFileChanged();
+        auto* planners = w->findChild<QComboBox*>("flight.planner");
+        QVERIFY(planners);
+        const QString tip = planners->itemData(planners->findText("generalist-lookahead"), Qt::ToolTipRole).toString();
+        QVERIFY2(tip.contains("flies mine.policy"), qPrintable(tip));
+        QVERIFY(w->openExample(QString(SEEKER_SCENARIO_DIR) + "/search1.json"));
+        BenchmarkView* b = w->benchmark();
+        b->setPlanners({"belief-greedy", "generalist-lookahead"});
+        QVERIFY2(b->run(1, 3, why, true), qPrintable(why));
+        QCOMPARE(QString::fromStdString(b->outcome()->generalist), QFileInfo(mine).absoluteFilePath());
+        QVERIFY2(b->statusText().contains("the learned planners flying mine.policy"), qPrintable(b->statusText()));
+        const std::vector<int> steps = b->outcome()->table.rows[1].stepsToAll;
+        QFile::remove(mine);
+        QVERIFY(!b->run(1, 3, why, true));
+        QVERIFY2(why.contains("mine.policy") && why.contains("cannot open"), qPrintable(why));
+        useShippedGeneralist();
+        QVERIFY(generalistFileSetting().isEmpty());
+        b->setPlanners({"lawnmower"});  // no learned planner: no file read, none recorded
+        QVERIFY2(b->run(1, 3, why, true), qPrintable(why));
+        QVERIFY(b->outcome()->generalist.empty());
+        b->setPlanners({"belief-greedy", "generalist-lookahead"});
+        QVERIFY2(b->run(1, 3, why, true), qPrintable(why));
+        QVERIFY(b->outcome()->generalist.empty());
+        QVERIFY2(!b->statusText().contains("flying"), qPrintable(b->statusText()));
+        QVERIFY(b->outcome()->table.rows[1].stepsToAll == steps);
+        if (before.isValid()) settings.setValue("planners/generalist", before);
     }
 
     // Stored UTC times read as the user's local time in the user's format, never as raw ISO text.

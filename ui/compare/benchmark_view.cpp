@@ -3,6 +3,7 @@
 
 #include <QComboBox>
 #include <QElapsedTimer>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -15,6 +16,7 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrent>
 
+#include <algorithm>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
@@ -22,6 +24,7 @@
 #include "agent/session.h"
 #include "editor/scenario_document.h"
 #include "eval/record.h"
+#include "generalist_setting.h"
 #include "label_lines.h"
 #include "store/store.h"
 
@@ -31,17 +34,18 @@ namespace {
 
 // A team mission: the team planners among the names (perfect-knowledge ones fly one UAV; the
 // team lower bound is computed instead), on the same seeds.
-BenchmarkOutcome flyTeamBenchmark(Scenario s, std::vector<std::string> names, uint64_t seed, int episodes, std::shared_ptr<std::atomic<bool>> cancel,
-                                  std::function<void(int, int)> progress) {
+BenchmarkOutcome flyTeamBenchmark(Scenario s, std::vector<std::string> names, std::string generalist, uint64_t seed, int episodes,
+                                  std::shared_ptr<std::atomic<bool>> cancel, std::function<void(int, int)> progress) {
     BenchmarkOutcome o;
     o.scenario = s;
+    o.generalist = generalist;
     Environment env(s);
     std::vector<std::unique_ptr<TeamPolicy>> owned;
     std::vector<TeamPolicy*> flying;
     for (const std::string& n : names) {
         if (isPerfectKnowledge(n)) continue;
         Status why;
-        auto p = makeAnyTeamPlanner(n, env, why);
+        auto p = makeAnyTeamPlanner(n, env, why, generalist);
         if (!p) return o.error = why.error, o;
         flying.push_back(p.get());
         owned.push_back(std::move(p));
@@ -66,19 +70,21 @@ BenchmarkOutcome flyTeamBenchmark(Scenario s, std::vector<std::string> names, ui
     return o;
 }
 
-// Every named planner on the same seeds, in whatever thread calls it; progress(done, total)
-// counts episodes over all planners.
-BenchmarkOutcome flyBenchmark(Scenario s, std::vector<std::string> names, uint64_t seed, int episodes, std::shared_ptr<std::atomic<bool>> cancel,
-                              std::function<void(int, int)> progress) {
-    if (s.teamSize() > 1) return flyTeamBenchmark(std::move(s), std::move(names), seed, episodes, std::move(cancel), std::move(progress));
+// Every named planner on the same seeds, the learned ones flying `generalist` (empty: the shipped
+// file), in whatever thread calls it; progress(done, total) counts episodes over all planners.
+BenchmarkOutcome flyBenchmark(Scenario s, std::vector<std::string> names, std::string generalist, uint64_t seed, int episodes,
+                              std::shared_ptr<std::atomic<bool>> cancel, std::function<void(int, int)> progress) {
+    if (s.teamSize() > 1)
+        return flyTeamBenchmark(std::move(s), std::move(names), std::move(generalist), seed, episodes, std::move(cancel), std::move(progress));
     BenchmarkOutcome o;
     o.scenario = s;
+    o.generalist = generalist;
     Environment env(s);
     std::vector<std::unique_ptr<Policy>> owned;
     std::vector<Policy*> flying;
     for (const std::string& n : names) {
         Status why;
-        auto p = makeAnyPlanner(n, env, why);
+        auto p = makeAnyPlanner(n, env, why, generalist);
         if (!p) return o.error = why.error, o;
         flying.push_back(p.get());
         owned.push_back(std::move(p));
@@ -241,10 +247,15 @@ bool BenchmarkView::run(uint64_t seed, int episodes, QString& error, bool wait) 
     for (const QString& n : names) list.push_back(n.toStdString());
     const Scenario s = doc_->scenario();
     const quint64 generation = doc_->generation();
+    // The learned planners fly the file chosen now (Tools > Generalist file...) to the run's end.
+    const bool learned = std::any_of(list.begin(), list.end(), [](const std::string& n) { return isLearnedPlanner(n); });
+    const std::string generalist = learned ? generalistFileSetting().toStdString() : std::string();
     cancelled_ = std::make_shared<std::atomic<bool>>(false);
     if (wait) {
-        onFinished(flyBenchmark(s, list, seed, episodes, cancelled_, {}), generation);
-        return outcome_ && outcome_->error.empty() ? true : (error = QString::fromStdString(outcome_ ? outcome_->error : "failed"), false);
+        BenchmarkOutcome o = flyBenchmark(s, list, generalist, seed, episodes, cancelled_, {});
+        const std::string failed = o.error;  // a failed run keeps the last table shown: its error is this run's
+        onFinished(std::move(o), generation);
+        return failed.empty() ? true : (error = QString::fromStdString(failed), false);
     }
     auto clock = std::make_shared<QElapsedTimer>();
     clock->start();
@@ -271,7 +282,7 @@ bool BenchmarkView::run(uint64_t seed, int episodes, QString& error, bool wait) 
         cancel_->setEnabled(false);
         onFinished(std::move(o), generation);
     });
-    watcher_->setFuture(QtConcurrent::run(flyBenchmark, s, list, seed, episodes, cancelled_, progress));
+    watcher_->setFuture(QtConcurrent::run(flyBenchmark, s, list, generalist, seed, episodes, cancelled_, progress));
     return true;
 }
 
@@ -289,13 +300,17 @@ void BenchmarkView::onFinished(BenchmarkOutcome o, quint64 generation) {
     outcome_ = std::move(o);
     fillTable();
     fillReplayChoices();
-    status_->setText(QString("%1 planners on %2 episodes (seeds %3 to %4) in %5 s%6%7.")
+    const QString learned = outcome_->generalist.empty()
+                                ? QString()
+                                : ", the learned planners flying " + QFileInfo(QString::fromStdString(outcome_->generalist)).fileName();
+    status_->setText(QString("%1 planners on %2 episodes (seeds %3 to %4) in %5 s%6%7%8.")
                          .arg(outcome_->table.rows.size())
                          .arg(outcome_->table.episodes)
                          .arg(outcome_->table.seed)
                          .arg(outcome_->table.seed + uint64_t(std::max(0, outcome_->table.episodes - 1)))
                          .arg(outcome_->table.wallSeconds, 0, 'f', 1)
                          .arg(cancelled ? ", cancelled part-way" : "")
+                         .arg(learned)
                          .arg(stored));
     // The best planner beside the next one that could fly (not one that knows everything).
     const auto& rows = outcome_->table.rows;
@@ -316,7 +331,9 @@ QString BenchmarkView::storeResult(const BenchmarkOutcome& o) const {
     int64_t runId = 0;
     nlohmann::json planners = nlohmann::json::array();
     for (const auto& r : o.table.rows) planners.push_back(r.planner);
-    const std::string cfg = nlohmann::json{{"planners", planners}, {"episodes", o.table.episodes}, {"seed", o.table.seed}, {"source", "gui"}}.dump();
+    nlohmann::json config = {{"planners", planners}, {"episodes", o.table.episodes}, {"seed", o.table.seed}, {"source", "gui"}};
+    if (!o.generalist.empty()) config["generalist"] = o.generalist;
+    const std::string cfg = config.dump();
     if (store) err = recordEvaluation(*store, o.scenario, RunKind::Benchmark, o.table.seed, cfg, o.table.results, runId);
     return err ? QString(", stored as run %1").arg(runId) : ", not stored: " + QString::fromStdString(err.error);
 }

@@ -28,6 +28,7 @@ class ScenarioDocument;
 struct BenchmarkOutcome {
     Scenario scenario;
     BenchmarkTable table;
+    std::string generalist;  // the file the learned planners flew (empty: the shipped one)
     std::string error;
 };
 

@@ -21,6 +21,7 @@
 #include "editor/map_scene.h"
 #include "editor/scenario_document.h"
 #include "eval/evaluate.h"
+#include "generalist_setting.h"
 #include "geo/preflight.h"
 
 namespace seeker::ui {
@@ -54,6 +55,7 @@ QFormLayout* FlightPanel::buildForm() {
     planner_->setObjectName("flight.planner");
     for (const auto& n : plannerNames()) planner_->addItem(QString::fromStdString(n));
     for (const auto& n : learnedPlannerNames()) planner_->addItem(QString::fromStdString(n));
+    learnedFileChanged();
     planner_->insertSeparator(planner_->count());
     planner_->addItem("Trained policy file...", kChooseFile);
     planner_->setItemData(planner_->count() - 1,
@@ -206,6 +208,15 @@ void FlightPanel::setPolicyFile(const QString& path) {
     }
     planner_->setCurrentIndex(k);
     lastPlanner_ = k;
+}
+
+void FlightPanel::learnedFileChanged() {
+    for (const auto& n : learnedPlannerNames()) {
+        const int k = planner_->findText(QString::fromStdString(n));
+        if (k >= 0)
+            planner_->setItemData(k, QString::fromStdString(n) + " flies " + generalistLabel() + " (Tools > Generalist file... to fly another)",
+                                  Qt::ToolTipRole);
+    }
 }
 
 QString FlightPanel::policyFile() const { return planner_->currentData(kPathRole).toString(); }

@@ -38,6 +38,8 @@ public:
     // planner list's last entry, "Policy file: NAME" (what "Trained policy file..." asks for).
     void setPolicyFile(const QString& path);
     QString policyFile() const;  // the chosen one's path while it is selected; else empty
+    // The learned planners' entries say which generalist file they fly (Tools > Generalist file...).
+    void learnedFileChanged();
     // The buttons' steps, for tests.
     void plan();
     void insertAfterSelected();

@@ -29,6 +29,7 @@
 #include "geo/flight_export.h"
 #include "geo/geo_image.h"
 #include "geo/gis_import.h"
+#include "generalist_setting.h"
 #include "geo/preflight.h"
 #include "scenario_io/validate.h"
 
@@ -44,15 +45,21 @@ struct PlannedFlight {
     quint64 generation = 0;  // the mission it was flown on
 };
 
-PlannedFlight flyFlight(Scenario s, QString planner, QString policyFile, quint64 seed, quint64 generation) {
+// generalist: the file a learned planner flies (empty: the shipped one).
+PlannedFlight flyFlight(Scenario s, QString planner, QString policyFile, QString generalist, quint64 seed, quint64 generation) {
     Status err;
     Environment env(s);
-    auto p = policyFile.isEmpty() ? makeAnyPlanner(planner.toStdString(), env, err) : makeTrainedPolicy(policyFile.toStdString(), env, err);
+    auto p = policyFile.isEmpty() ? makeAnyPlanner(planner.toStdString(), env, err, generalist.toStdString())
+                                  : makeTrainedPolicy(policyFile.toStdString(), env, err);
     if (!p) return {QString::fromStdString(err.error), {}, generation};
     FlownEpisode f = flyEpisode(env, *p, seed);
     if (!policyFile.isEmpty()) f.planner += " from " + QFileInfo(policyFile).fileName().toStdString();  // which file flew it
+    if (policyFile.isEmpty() && !generalist.isEmpty()) f.planner += " with " + QFileInfo(generalist).fileName().toStdString();
     return {{}, std::move(f), generation};
 }
+
+// The generalist file the named planner flies when it is a learned one (Tools > Generalist file...).
+QString learnedFile(const QString& planner) { return isLearnedPlanner(planner.toStdString()) ? generalistFileSetting() : QString(); }
 
 QString planText(const FlownEpisode& e) { return QString("Plan flight: %1, seed %2").arg(QString::fromStdString(e.planner)).arg(e.seed); }
 
@@ -218,7 +225,7 @@ QString GeoActions::flightRefusal() const {
 
 bool GeoActions::planFlight(const QString& planner, quint64 seed, QString& error, const QString& policyFile) {
     if (error = flightRefusal(); !error.isEmpty()) return false;
-    const PlannedFlight f = flyFlight(doc_->scenario(), planner, policyFile, seed, doc_->generation());
+    const PlannedFlight f = flyFlight(doc_->scenario(), planner, policyFile, learnedFile(planner), seed, doc_->generation());
     if (!f.error.isEmpty()) return error = f.error, false;
     doc_->applyFlight(planText(f.flight), f.flight);
     return true;
@@ -238,7 +245,7 @@ void GeoActions::planFlightInBackground(const QString& planner, quint64 seed, co
         doc_->applyFlight(planText(f.flight), f.flight);
         emit flightPlanned(true, planText(f.flight));
     });
-    watcher->setFuture(QtConcurrent::run(flyFlight, doc_->scenario(), planner, policyFile, seed, doc_->generation()));
+    watcher->setFuture(QtConcurrent::run(flyFlight, doc_->scenario(), planner, policyFile, learnedFile(planner), seed, doc_->generation()));
 }
 
 Preflight GeoActions::flightChecks(const FlightOptions& options) const {
