@@ -99,6 +99,9 @@ std::unique_ptr<Policy> makeLearnedPlanner(const std::string& name, const Enviro
     const std::string path = policyFile.empty() ? shippedGeneralistPolicy() : policyFile;
     auto f = readPolicyFile(path, error);
     if (!f) return nullptr;
+    if (name == "generalist" && f->kind != PolicyFileKind::Generalist)  // it would fly under the generalist's name
+        return error = Status::failure(path + ": a policy for one map, not a generalist file; fly it as a trained policy", ErrorKind::BadInput),
+               nullptr;
     if (name == "generalist") return makePolicy(*f, path, env, error, uav);
     return makeGuidedSearch(*f, path, env, error, uav);
 }

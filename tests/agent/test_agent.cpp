@@ -582,3 +582,21 @@ TEST(Trainer, WhatTheDatabaseKeepsPerRunIsBounded) {
     EXPECT_LE(kept, 280000);
     EXPECT_TRUE(keptInSeries(1) && keptInSeries(100000) && keptInSeries(100010) && !keptInSeries(100011));
 }
+
+// A per-map policy is not a generalist: the learned planners refuse it by name (it would fly
+// under the generalist's name, or guide a search it was never trained for), with the file named.
+TEST(Trainer, APerMapPolicyIsRefusedByTheLearnedPlanners) {
+    const Scenario s = loadShipped("search1.json");
+    const std::string path = "/tmp/seeker-permap-learned.ckpt";
+    Trainer t(s, smallConfig(1), path);
+    t.run();
+    ASSERT_TRUE(std::filesystem::exists(path));
+    Environment env(s);
+    Status err;
+    EXPECT_TRUE(makeTrainedPolicy(path, env, err)) << err;  // it flies as the trained policy it is
+    EXPECT_FALSE(makeAnyPlanner("generalist", env, err, path));
+    EXPECT_NE(err.error.find(path + ": a policy for one map, not a generalist file"), std::string::npos) << err;
+    EXPECT_FALSE(makeAnyPlanner("generalist-lookahead", env, err, path));
+    EXPECT_NE(err.error.find("cannot guide the search"), std::string::npos) << err;
+    std::filesystem::remove(path);
+}
