@@ -501,6 +501,11 @@ void MainWindow::buildGeneralistEntries(QMenu* menu) {
         shipped->setEnabled(own);
         if (flight_) flight_->learnedFileChanged();
     };
+    // A generalist just trained, taken from the Comparison dock's offer.
+    connect(compare_, &CompareView::learnedFileChosen, this, [this, said] {
+        said();
+        statusBar()->showMessage("generalist and generalist-lookahead now fly " + generalistLabel(), 8000);
+    });
     connect(choose, &QAction::triggered, this, [this, said] {
         const QString f = QFileDialog::getOpenFileName(this, "The generalist file the learned planners fly", generalistFileSetting(),
                                                        "Generalist files (*.policy *.gckpt);;All files (*)");

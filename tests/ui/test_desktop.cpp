@@ -10,6 +10,7 @@
 #include <QListWidget>
 #include <QTabWidget>
 #include <QSettings>
+#include <QStatusBar>
 #include <QTableWidget>
 
 #include <algorithm>
@@ -739,6 +740,18 @@ private slots:
         QVERIFY(b->outcome()->generalist.empty());
         QVERIFY2(!b->statusText().contains("flying"), qPrintable(b->statusText()));
         QVERIFY(b->outcome()->table.rows[1].stepsToAll == steps);
+        // A generalist just trained is offered to the learned planners too (a per-map one is not:
+        // tests/ui/test_editor.cpp); taking it is the menu's choice.
+        QVERIFY(QFile::copy(QString::fromStdString(shippedGeneralistPolicy()), mine));
+        QSignalSpy chosen(w->comparison(), &CompareView::learnedFileChosen);
+        w->comparison()->offerPolicy(mine);
+        QVERIFY(w->comparison()->offerLearnedButton()->isVisibleTo(w->comparison()));
+        w->comparison()->offerLearnedButton()->click();
+        QCOMPARE(chosen.count(), 1);
+        QCOMPARE(generalistFileSetting(), QFileInfo(mine).absoluteFilePath());
+        QVERIFY(!w->comparison()->offerLearnedButton()->isVisibleTo(w->comparison()));
+        QVERIFY2(w->statusBar()->currentMessage().contains("now fly mine.policy"), qPrintable(w->statusBar()->currentMessage()));
+        useShippedGeneralist();
         if (before.isValid()) settings.setValue("planners/generalist", before);
     }
 

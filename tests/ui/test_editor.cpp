@@ -614,6 +614,7 @@ private slots:
         QVERIFY(w_->comparison()->policyFile() != tmp_.filePath("panel.ckpt"));
         QCOMPARE(w_->comparison()->offeredPolicy(), tmp_.filePath("panel.ckpt"));
         QVERIFY(w_->comparison()->offerButton()->isVisibleTo(w_->comparison()));
+        QVERIFY(!w_->comparison()->offerLearnedButton()->isVisibleTo(w_->comparison()));  // a per-map policy: not for the learned planners
         w_->comparison()->offerButton()->click();
         QCOMPARE(w_->comparison()->policyFile(), tmp_.filePath("panel.ckpt"));
         QVERIFY(!w_->comparison()->offerButton()->isVisibleTo(w_->comparison()));

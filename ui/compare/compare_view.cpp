@@ -1,6 +1,7 @@
 #include "compare/compare_view.h"
 #include "scenario/describe.h"
 
+#include "generalist_setting.h"
 #include "label_lines.h"
 
 #include <QCheckBox>
@@ -126,9 +127,14 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
     offer->setContentsMargins(0, 0, 0, 0);
     offerText_ = new QLabel;
     offerUse_ = new QPushButton("Compare with it");
+    offerLearned_ = new QPushButton("Learned planners fly it");
+    offerLearned_->setToolTip(
+        "generalist and generalist-lookahead fly this file from now on, in the Flight panel and the Planners dock "
+        "(Tools > Generalist file...)");
     auto* dismiss = new QPushButton("Dismiss");
     offer->addWidget(offerText_, 1);
     offer->addWidget(offerUse_);
+    offer->addWidget(offerLearned_);
     offer->addWidget(dismiss);
     offerBar_->hide();
     v->addWidget(offerBar_);
@@ -136,6 +142,13 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
         policy_->setText(offered_);
         offered_.clear();
         offerBar_->hide();
+    });
+    connect(offerLearned_, &QPushButton::clicked, this, [this] {
+        QString why;
+        if (!chooseGeneralistFile(offered_, why)) return void(offerText_->setText("Not taken by the learned planners: " + why));
+        offerLearned_->hide();
+        offerText_->setText("The learned planners now fly " + QFileInfo(offered_).fileName() + ".");
+        emit learnedFileChosen(offered_);
     });
     connect(dismiss, &QPushButton::clicked, this, [this] {
         offered_.clear();
@@ -390,6 +403,8 @@ void CompareView::offerPolicy(const QString& path) {
     offerText_->setText("Training finished: " + QFileInfo(path).fileName() + ". The comparison still flies " +
                         (policy_->text().isEmpty() ? QString("no policy") : QFileInfo(policy_->text()).fileName()) + ".");
     offerText_->setToolTip(path);
+    GeneralistFileHeader info;
+    offerLearned_->setVisible(readGeneralistInfo(path.toStdString(), info) && QFileInfo(path).absoluteFilePath() != generalistFileSetting());
     offerBar_->show();
 }
 

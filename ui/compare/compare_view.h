@@ -59,6 +59,9 @@ public:
     void offerPolicy(const QString& path);
     QString offeredPolicy() const { return offered_; }
     QPushButton* offerButton() const { return offerUse_; }
+    // Shown beside it when the file is a generalist: the learned planners fly it from now on
+    // (Tools > Generalist file...), and learnedFileChosen is emitted.
+    QPushButton* offerLearnedButton() const { return offerLearned_; }
     // The planner the policy is measured against (a name makePlanner knows); dijkstra by default.
     void setPlanner(const QString& name);
     QString planner() const;
@@ -81,6 +84,7 @@ public:
 
 signals:
     void comparisonFinished();
+    void learnedFileChosen(const QString& path);
 
 private:
     // A finished comparison of the document of `generation`: shown only if that is still the open one.
@@ -90,6 +94,7 @@ private:
     QWidget* offerBar_ = nullptr;
     QLabel* offerText_ = nullptr;
     QPushButton* offerUse_ = nullptr;
+    QPushButton* offerLearned_ = nullptr;
     QString offered_;
     void fillTables();
 
