@@ -74,7 +74,9 @@ from 1 500 000); POLICY is the best validated policy so far, written atomically.
                    (a kill loses at most 5 minutes); --resume continues from it (same --seed)
   --db PATH        the database the run is recorded in (default ~/.local/share/seeker/seeker.db;
                    kind train-generalist: settings, curves, status, the files); --no-store: none
-The policy flies any scenario: seeker-cli evaluate|compare|benchmark ... --policy POLICY.
+The policy flies any scenario: seeker-cli evaluate|compare|benchmark ... --policy POLICY, and
+guides the look-ahead search: seeker-cli evaluate|export ... --planner generalist-lookahead
+--generalist POLICY (benchmark: --planners ...,generalist-lookahead --generalist POLICY).
 )";
 
 volatile std::sig_atomic_t interrupted = 0;
