@@ -48,7 +48,7 @@ high and median steps lower than every other. --json adds each row's curves: fou
                     its plan is exact), dijkstra is the paper's perfect-knowledge benchmark
   --policy FILE     adds a trained policy (a checkpoint) as a row
   --generalist FILE the generalist file that generalist and generalist-lookahead fly (default the
-                    shipped one)
+                    shipped one; refused when --planners lists neither)
   --episodes N      seeds per scenario (default 200)
   --plot FILE       per planner, P(all found by t) (solid) and POS(t) (dashed), as SVG or PNG by the name's ending
                     (one file per scenario: with several scenarios, FILE-NAME.svg or .png)
@@ -286,6 +286,13 @@ std::optional<int> readRequest(const Args& args, BenchmarkRequest& r) {
         if (std::find(r.names.begin(), r.names.begin() + std::ptrdiff_t(i), r.names[i]) != r.names.begin() + std::ptrdiff_t(i))
             return usageError("benchmark", "planner '" + r.names[i] + "' is listed twice in --planners: each flies once");
     r.generalist = args.value("--generalist").value_or("");
+    if (args.has("--generalist")) {  // a file no listed planner flies would be taken silently
+        if (r.generalist.empty()) return usageError("benchmark", "--generalist needs a file");
+        const auto learned = [](const std::vector<std::string>& names) { return std::any_of(names.begin(), names.end(), isLearnedPlanner); };
+        if (!learned(r.names) && !learned(r.teamNames))
+            return usageError("benchmark",
+                              "--generalist FILE is flown by the learned planners: add generalist or generalist-lookahead to --planners");
+    }
     r.policy = args.value("--policy");
     return std::nullopt;
 }

@@ -304,6 +304,9 @@ contains "the damaged file is named" "$tmp/err" "random.json: not a Seeker polic
 check "export flies a generalist file" 0 "$cli" export "$root/scenarios/geo-tempelhof.json" --planner generalist \
   --generalist "$root/resources/policies/generalist.policy" --format plan -o "$tmp/gen.plan"
 contains "export names the learned planner" "$tmp/out" "generalist)"
+check "benchmark: a generalist file no listed planner flies" 2 "$cli" benchmark "$root/scenarios/search1.json" --episodes 1 \
+  --planners lawnmower,belief-greedy --generalist "$tmp/g4.policy" --no-store
+contains "benchmark names the planners that fly one" "$tmp/err" "add generalist or generalist-lookahead to --planners"
 check "export: a generalist file without a learned planner" 2 "$cli" export "$root/scenarios/geo-tempelhof.json" \
   --generalist "$tmp/g4.policy" --format plan -o "$tmp/gen2.plan"
 check "resume on another observation" 1 "$cli" train-generalist -o "$tmp/g4.policy" --checkpoint "$tmp/g4.gckpt" --resume \
