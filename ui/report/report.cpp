@@ -257,6 +257,7 @@ std::vector<std::pair<QString, QString>> settingsInWords(const RunData& d) {
                                                              {"tau", "target network update rate"},
                                                              {"planner", "planner"},
                                                              {"policy", "policy file"},
+                                                             {"generalist", "generalist file the learned planners flew"},
                                                              {"origin", "merged from"},
                                                              {"sweep", "sweep"}};
     auto params = d.store->params(d.run.id);
