@@ -114,6 +114,21 @@ std::string generalistPath(const pyb::object& generalist, const std::vector<std:
 
 std::string nameOf(const pyb::handle& h) { return pyb::module_::import("os").attr("fspath")(h).cast<std::string>(); }
 
+// A team mission is flown by team planners, as seeker-cli evaluate and benchmark fly it (a planner
+// for one UAV would fly UAV 1 while the others stood still): by name, the learned ones flying
+// `generalist` on each UAV's own observation.
+std::unique_ptr<TeamPolicy> teamOrThrow(const pyb::handle& h, const Environment& env, const std::string& generalist) {
+    const std::string s = nameOf(h);
+    if (looksLikePath(s))
+        throw pyb::value_error(env.scenario().name +
+                               " is a team mission: give a team planner by name (a team flies a generalist file as "
+                               "'generalist' with generalist=PATH), not a policy file");
+    Status error;
+    auto t = makeAnyTeamPlanner(s, env, error, isLearnedPlanner(s) ? generalist : std::string());
+    if (!t) throw EngineError{error};
+    return t;
+}
+
 pyb::dict statDict(const Stat& s) {
     pyb::dict d;
     d["mean"] = s.mean, d["std"] = s.stddev, d["min"] = s.min, d["max"] = s.max, d["n"] = s.n;
@@ -162,9 +177,13 @@ pyb::dict evaluatePy(const pyb::handle& scenario, const pyb::object& planner, in
     const EvalConfig cfg = evalConfig(episodes, seed);
     const std::string g = generalistPath(generalist, {nameOf(planner)});
     Environment env(scenarioFrom(scenario), MissionOptions{belief});
-    auto p = anyPolicy(planner, env, g);
     EvalResult r;
-    {
+    if (env.teamSize() > 1) {
+        auto team = teamOrThrow(planner, env, g);
+        pyb::gil_scoped_release release;
+        r = evaluate(env, *team, cfg);
+    } else {
+        auto p = anyPolicy(planner, env, g);
         pyb::gil_scoped_release release;
         r = evaluate(env, *p, cfg);
     }
@@ -172,8 +191,8 @@ pyb::dict evaluatePy(const pyb::handle& scenario, const pyb::object& planner, in
 }
 
 // A row as `benchmark --json` names it, with the per-seed steps and the found-all curve as arrays.
-pyb::dict summaryDict(const PlannerSummary& s, bool best, int maxSteps) {
-    pyb::dict d = toPython(plannerSummaryJson(s, best)).cast<pyb::dict>();
+pyb::dict summaryDict(const PlannerSummary& s, bool best, int maxSteps, bool team) {
+    pyb::dict d = toPython(plannerSummaryJson(s, best, team)).cast<pyb::dict>();
     d["steps_to_all"] = arrayOf(s.stepsToAll);
     d["found_all_curve"] = arrayOf(foundAllCurve(s, maxSteps));
     return d;
@@ -188,17 +207,21 @@ pyb::dict benchmarkPy(const pyb::handle& scenario, const std::vector<pyb::object
     const std::string g = generalistPath(generalist, listed);
     const Scenario s = scenarioFrom(scenario);
     Environment env(s, MissionOptions{belief});
-    std::vector<std::unique_ptr<Policy>> owned;
-    std::vector<Policy*> ps;
     std::set<std::string> names;
-    for (const pyb::object& o : planners) {
-        owned.push_back(anyPolicy(o, env, g));
-        const std::string n = nameOf(o);
+    for (const std::string& n : listed)
         if (!names.insert(n).second) throw pyb::value_error("'" + n + "' is listed twice: each planner flies once");
-        ps.push_back(owned.back().get());
-    }
     BenchmarkTable t;
-    {
+    if (env.teamSize() > 1) {  // the team planners, and the team lower bound on every seed
+        std::vector<std::unique_ptr<TeamPolicy>> owned;
+        std::vector<TeamPolicy*> ts;
+        for (const pyb::object& o : planners) owned.push_back(teamOrThrow(o, env, g)), ts.push_back(owned.back().get());
+        pyb::gil_scoped_release release;
+        t = runTeamBenchmark(s, env, ts, cfg);
+        addTeamBounds(t, s);
+    } else {
+        std::vector<std::unique_ptr<Policy>> owned;
+        std::vector<Policy*> ps;
+        for (const pyb::object& o : planners) owned.push_back(anyPolicy(o, env, g)), ps.push_back(owned.back().get());
         pyb::gil_scoped_release release;
         t = runBenchmark(s, env, ps, cfg);
     }
@@ -208,8 +231,13 @@ pyb::dict benchmarkPy(const pyb::handle& scenario, const std::vector<pyb::object
     d["episodes"] = t.episodes;
     d["max_steps"] = t.maxSteps;
     d["wall_seconds"] = t.wallSeconds;
+    if (t.uavs > 1) {  // as benchmark --json has them
+        d["uavs"] = t.uavs;
+        d["team_bound"] = arrayOf(t.teamBound);
+        d["exact_bounds"] = t.exactBounds;
+    }
     pyb::list rows;
-    for (size_t k = 0; k < t.rows.size(); ++k) rows.append(summaryDict(t.rows[k], int(k) == t.best, t.maxSteps));
+    for (size_t k = 0; k < t.rows.size(); ++k) rows.append(summaryDict(t.rows[k], int(k) == t.best, t.maxSteps, t.uavs > 1));
     d["rows"] = rows;
     d["best"] = t.best >= 0 ? pyb::object(pyb::str(t.rows[size_t(t.best)].planner)) : pyb::none();
     return d;

@@ -95,6 +95,21 @@ def test_the_learned_planners_by_name_as_the_cli_flies_them(cli, scenarios, tmp_
         env.planner("generalist-lookahead", generalist="/dev/zero")
 
 
+def test_a_team_mission_is_flown_by_the_team_planners_as_the_cli_flies_it(cli, scenarios):
+    team = scenarios / "field-team2.json"
+    r = seeker.evaluate(team, "belief-greedy", episodes=2, seed=1)
+    run = subprocess.run([cli, "evaluate", str(team), "--planner", "belief-greedy", "--episodes", "2", "--seed", "1",
+                          "--json", "--no-store"], capture_output=True, text=True, check=True)
+    assert list(r["per_episode"]["steps"]) == [row["steps"] for row in json.loads(run.stdout)["episodes"]]
+    t = seeker.benchmark(team, ["lawnmower", "belief-greedy"], episodes=2, seed=1)
+    assert t["uavs"] == 2 and t["team_bound"].shape == (2,)
+    assert all(row["median_ratio_to_bound"] >= 1.0 for row in t["rows"])
+    with pytest.raises(seeker.SeekerError, match="lower bound"):
+        seeker.evaluate(team, "oracle", episodes=1)  # one UAV's planner: the team has its bound instead
+    with pytest.raises(ValueError, match="team mission"):
+        seeker.evaluate(team, scenarios.parent / "resources" / "policies" / "generalist.policy", episodes=1)
+
+
 def test_the_store_as_rows(cli, scenarios, tmp_path):
     db = tmp_path / "runs.db"
     subprocess.run([cli, "evaluate", str(scenarios / "search1.json"), "--planner", "lawnmower", "--episodes", "3",
