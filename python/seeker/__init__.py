@@ -22,6 +22,7 @@ from ._seeker import (  # noqa: F401  (the engine's face, re-exported)
     load,
     loads,
     planner_names,
+    recommended_planner,
     validate,
 )
 from ._spaces import Box  # noqa: F401
@@ -46,5 +47,6 @@ __all__ = [
     "load_policy",
     "loads",
     "planner_names",
+    "recommended_planner",
     "validate",
 ]

@@ -243,6 +243,29 @@ pyb::dict benchmarkPy(const pyb::handle& scenario, const std::vector<pyb::object
     return d;
 }
 
+pyb::dict measuredDict(const MeasuredPlanner& m) {
+    pyb::dict d;
+    d["planner"] = m.planner, d["episodes"] = m.episodes, d["found_all_percent"] = m.foundAll, d["median_steps"] = m.medianSteps;
+    d["discounted_score"] = m.score;
+    return d;
+}
+
+// The best measured planner for the mission's scale, as the CLI's export and the desktop's Flight
+// panel choose it, with the figures behind the choice.
+pyb::dict recommendedPy(const pyb::handle& scenario) {
+    Status error;
+    const auto c = recommendedPlanner(scenarioFrom(scenario), error);
+    if (!c) throw EngineError{error};
+    pyb::dict d;
+    d["planner"] = c->planner;
+    d["scale"] = kMissionScaleNames[size_t(c->scale)];
+    d["why"] = c->why();
+    d["figures"] = measuredDict(c->figures);
+    d["runner_up"] = c->runnerUp ? pyb::object(measuredDict(*c->runnerUp)) : pyb::none();
+    d["source"] = c->source;
+    return d;
+}
+
 }  // namespace
 
 void bindPlanners(pyb::module_& m) {
@@ -267,6 +290,9 @@ void bindPlanners(pyb::module_& m) {
             return BoundPolicy(core, a, [p](const Environment& env) { return policyOrThrow(p, env); });
         },
         pyb::arg("core"), pyb::arg("path"), pyb::arg("index") = -1);
+    m.def("recommended_planner", &recommendedPy, pyb::arg("scenario"),
+          "The best measured planner for the mission's scale (found-all, then median steps), with its figures and why, as seeker-cli "
+          "export and the desktop choose it.");
     m.def("planner_names", &allPlannerNames, "Every planner the engine knows by name, the learned ones (generalist, generalist-lookahead) last.");
     m.def("evaluate", &evaluatePy, pyb::arg("scenario"), pyb::arg("planner"), pyb::kw_only(), pyb::arg("episodes") = 20, pyb::arg("seed") = 1,
           pyb::arg("belief") = true, pyb::arg("generalist") = pyb::none(),

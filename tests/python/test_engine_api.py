@@ -95,6 +95,19 @@ def test_the_learned_planners_by_name_as_the_cli_flies_them(cli, scenarios, tmp_
         env.planner("generalist-lookahead", generalist="/dev/zero")
 
 
+def test_the_recommended_planner_is_the_clis(cli, scenarios):
+    for name in ("search1.json", "field1.json"):
+        c = seeker.recommended_planner(scenarios / name)
+        assert c["planner"] in seeker.planner_names()
+        assert c["scale"] == ("classic" if name.startswith("search") else "field")
+        assert 0 < c["figures"]["found_all_percent"] <= 100 and c["figures"]["episodes"] > 0
+        assert c["planner"] in c["why"] and c["source"]
+        run = subprocess.run([cli, "scenario", "info", str(scenarios / name)], capture_output=True, text=True, check=True)
+        assert c["why"].split(":")[0] in run.stdout  # the same choice, in the same words
+    with pytest.raises(TypeError):
+        seeker.recommended_planner(42)  # not a mission
+
+
 def test_a_team_mission_is_flown_by_the_team_planners_as_the_cli_flies_it(cli, scenarios):
     team = scenarios / "field-team2.json"
     r = seeker.evaluate(team, "belief-greedy", episodes=2, seed=1)
