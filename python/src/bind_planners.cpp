@@ -97,26 +97,26 @@ bool looksLikePath(const std::string& s) {
     return s.find('/') != std::string::npos || ends(".policy") || ends(".ckpt");
 }
 
+std::string nameOf(const pyb::handle& h) { return pyb::module_::import("os").attr("fspath")(h).cast<std::string>(); }
+
 std::unique_ptr<Policy> anyPolicy(const pyb::handle& h, const Environment& env, const std::string& generalist) {
-    const std::string s = pyb::module_::import("os").attr("fspath")(h).cast<std::string>();
+    const std::string s = nameOf(h);
     return looksLikePath(s) ? policyOrThrow(s, env) : plannerOrThrow(s, env, isLearnedPlanner(s) ? generalist : std::string());
 }
 
 // generalist= names the file the learned planners fly: refused where none of them is flown.
 std::string generalistPath(const pyb::object& generalist, const std::vector<std::string>& names) {
     if (generalist.is_none()) return {};
-    const std::string g = pyb::module_::import("os").attr("fspath")(generalist).cast<std::string>();
+    const std::string g = nameOf(generalist);
     if (g.empty()) throw pyb::value_error("generalist= needs a file");
     for (const std::string& n : names)
         if (isLearnedPlanner(n)) return g;
     throw pyb::value_error("generalist= is flown by the learned planners: add generalist or generalist-lookahead to the planners");
 }
 
-std::string nameOf(const pyb::handle& h) { return pyb::module_::import("os").attr("fspath")(h).cast<std::string>(); }
-
-// A team mission is flown by team planners, as seeker-cli evaluate and benchmark fly it (a planner
-// for one UAV would fly UAV 1 while the others stood still): by name, the learned ones flying
-// `generalist` on each UAV's own observation.
+// A team mission is flown by team planners, as seeker-cli evaluate and benchmark fly it (one UAV's
+// planner on it is not the team's flight): by name, the learned ones flying `generalist` on each
+// UAV's own observation.
 std::unique_ptr<TeamPolicy> teamOrThrow(const pyb::handle& h, const Environment& env, const std::string& generalist) {
     const std::string s = nameOf(h);
     if (looksLikePath(s))
@@ -285,7 +285,7 @@ void bindPlanners(pyb::module_& m) {
     m.def(
         "_policy",
         [](pyb::object core, const pyb::object& path, int index) {
-            const std::string p = pyb::module_::import("os").attr("fspath")(path).cast<std::string>();
+            const std::string p = nameOf(path);
             AgentEnvironment& a = agentOf(core, index);
             return BoundPolicy(core, a, [p](const Environment& env) { return policyOrThrow(p, env); });
         },
