@@ -24,14 +24,17 @@ namespace seeker::cli {
 
 namespace {
 
-const char* kCompareHelp = R"(Usage: seeker-cli compare SCENARIO --policy POLICY [--planner NAME] [--episodes N] [--seed S]
-                          [--json] [--trajectories OUT.json] [--db PATH] [--no-store]
+const char* kCompareHelp = R"(Usage: seeker-cli compare SCENARIO --policy POLICY [--planner NAME] [--generalist FILE]
+                          [--episodes N] [--seed S] [--json] [--trajectories OUT.json]
+                          [--db PATH] [--no-store]
 
 Flies the trained POLICY (DDPG) and a planner on the same N episodes (default 20, seeds S,
 S+1, ...; S = 1), prints one row each in Table II's layout and a sentence saying which did
 better (more episodes with every target found, then fewer median steps). The planner is the
 paper's Dijkstra benchmark unless --planner names another (oracle, dijkstra-exact, lawnmower,
-expanding-square, belief-greedy, random); beside the benchmark, the paper's numbers are printed
+expanding-square, belief-greedy, belief-lookahead, random, or the learned generalist and
+generalist-lookahead, flying the shipped generalist or --generalist FILE); beside the benchmark,
+the paper's numbers are printed
 for the paper's own maps as shipped (an edited env4 is not the paper's). The comparison is
 stored as one run. Every planner at once: seeker-cli benchmark.
 )";
@@ -69,6 +72,7 @@ int cmdCompare(const Argv& a) {
     if (auto done = openCommand(a, "compare", kCompareHelp,
                                 {{"--policy", "", true},
                                  {"--planner", "", true},
+                                 {"--generalist", "", true},
                                  {"--episodes", "-n", true},
                                  {"--seed", "", true},
                                  {"--json", "", false},
@@ -88,9 +92,15 @@ int cmdCompare(const Argv& a) {
     if (refusesTeam("compare", s)) return kExitFailure;
     Environment env(s);
     const std::string plannerName = args.value("--planner").value_or("dijkstra");
-    auto bench = makePlanner(plannerName, env);
-    if (!bench) return usageError("compare", "unknown planner '" + plannerName + "' (available: " + plannerNameList() + ")");
+    const std::string generalist = args.value("--generalist").value_or("");
+    if (args.has("--generalist") && generalist.empty()) return usageError("compare", "--generalist needs a file");
+    if (args.has("--generalist") && !isLearnedPlanner(plannerName))
+        return usageError("compare",
+                          "--generalist FILE is flown by the learned planners: add --planner generalist or --planner generalist-lookahead");
     Status opened;
+    auto bench = makeAnyPlanner(plannerName, env, opened, generalist);
+    if (!bench && isLearnedPlanner(plannerName)) return fail("compare", opened.error);  // its file cannot fly here
+    if (!bench) return usageError("compare", opened.error);
     auto ddpg = makeTrainedPolicy(*args.value("--policy"), env, opened);
     if (!ddpg) {
         return fail("compare", opened.error);
@@ -117,6 +127,7 @@ int cmdCompare(const Argv& a) {
                                          {"episodes", episodes},
                                          {"seed", seed},
                                          {"scenario_file", args.positional()[0]}};
+        if (!generalist.empty()) config["generalist"] = generalist;
         if (!storeEvaluation("compare", *store, s, RunKind::Compare, seed, config.dump(), results, runId, trajectories.failure()))
             status = kExitFailure;
     }

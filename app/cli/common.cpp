@@ -1,5 +1,6 @@
 // What the commands share: the opening (help, options, usage errors), error lines, the results
 // table, the store and trajectory outputs, the shipped scenarios' folder.
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -87,11 +88,13 @@ std::string fixed(double v, int precision) {
 }  // namespace
 
 void printTable(std::ostream& os, const std::vector<EvalResult>& results) {
-    os << pad("planner", 16) << pad("success %", 13) << pad("all found %", 13) << pad("path length", 16) << pad("steps", 13) << pad("hits/ep", 13)
+    size_t name = 16;  // as wide as the longest planner's name ("generalist-lookahead") and a space
+    for (const auto& r : results) name = std::max(name, r.planner.size() + 2);
+    os << pad("planner", name) << pad("success %", 13) << pad("all found %", 13) << pad("path length", 16) << pad("steps", 13) << pad("hits/ep", 13)
        << pad("hit % steps", 13) << pad("decide ms/st", 14) << "plan ms/ep\n";
     for (const auto& r : results) {
         const auto s = r.summary();
-        os << pad(r.planner, 16) << pad(cell(s.successRate, 1), 13) << pad(cell(s.episodeSuccessRate, 1), 13) << pad(cell(s.pathLength, 2), 16)
+        os << pad(r.planner, name) << pad(cell(s.successRate, 1), 13) << pad(cell(s.episodeSuccessRate, 1), 13) << pad(cell(s.pathLength, 2), 16)
            << pad(cell(s.steps, 1), 13) << pad(cell(s.obstacleHits, 2), 13) << pad(cell(s.hitPercentSteps, 2), 13)
            << pad(fixed(s.decisionMsPerStep.mean, 4), 14) << fixed(s.planningMs.mean, 2) << "\n";
     }

@@ -304,6 +304,11 @@ contains "the damaged file is named" "$tmp/err" "random.json: not a Seeker polic
 check "export flies a generalist file" 0 "$cli" export "$root/scenarios/geo-tempelhof.json" --planner generalist \
   --generalist "$root/resources/policies/generalist.policy" --format plan -o "$tmp/gen.plan"
 contains "export names the learned planner" "$tmp/out" "generalist)"
+check "compare a trained generalist with the search it guides" 0 "$cli" compare "$root/scenarios/search1.json" --policy "$tmp/g4.policy" \
+  --planner generalist-lookahead --generalist "$tmp/g4.policy" --episodes 2 --no-store
+contains "compare's table keeps its columns for the long name" "$tmp/out" "generalist-lookahead  "
+check "compare: a generalist file for a planner that flies none" 2 "$cli" compare "$root/scenarios/search1.json" --policy "$tmp/g4.policy" \
+  --planner lawnmower --generalist "$tmp/g4.policy" --no-store
 check "benchmark: a generalist file no listed planner flies" 2 "$cli" benchmark "$root/scenarios/search1.json" --episodes 1 \
   --planners lawnmower,belief-greedy --generalist "$tmp/g4.policy" --no-store
 contains "benchmark names the planners that fly one" "$tmp/err" "add generalist or generalist-lookahead to --planners"

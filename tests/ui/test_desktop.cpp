@@ -727,6 +727,13 @@ private slots:
         QCOMPARE(QString::fromStdString(b->outcome()->generalist), QFileInfo(mine).absoluteFilePath());
         QVERIFY2(b->statusText().contains("the learned planners flying mine.policy"), qPrintable(b->statusText()));
         const std::vector<int> steps = b->outcome()->table.rows[1].stepsToAll;
+        // The Comparison dock measures a policy against the learned planners too, flying the same file.
+        CompareView* c = w->comparison();
+        c->setPlanner("generalist-lookahead");
+        QCOMPARE(c->planner(), QString("generalist-lookahead"));
+        QVERIFY2(c->compare(QString::fromStdString(shippedGeneralistPolicy()), 1, 2, why, true), qPrintable(why));
+        QCOMPARE(QString::fromStdString(c->result()->bench.planner), QString("generalist-lookahead"));
+        QCOMPARE(QString::fromStdString(c->result()->generalist), QFileInfo(mine).absoluteFilePath());
         QFile::remove(mine);
         QVERIFY(!b->run(1, 3, why, true));
         QVERIFY2(why.contains("mine.policy") && why.contains("cannot open"), qPrintable(why));

@@ -57,11 +57,15 @@ const std::pair<const char*, const char*> kPlanners[] = {
     {"belief-greedy", "Belief-greedy"},
     {"belief-lookahead", "Belief look-ahead (tours across the field)"},
     {"random", "Random flight"},
+    {"generalist", "Generalist (learned, alone)"},
+    {"generalist-lookahead", "Generalist look-ahead (guided search)"},
 };
 
-ComparisonResult runComparison(Scenario s, std::string policy, std::string planner, uint64_t seed, int episodes) {
+// generalist: the file a learned planner flies (empty: the shipped one).
+ComparisonResult runComparison(Scenario s, std::string policy, std::string planner, std::string generalist, uint64_t seed, int episodes) {
     ComparisonResult r;
     r.scenario = s;
+    r.generalist = generalist;
     if (s.teamSize() > 1) {
         r.error = oneUavRefusal(s, "a comparison", "the Planners dock flies the team planners side by side");
         return r;
@@ -73,7 +77,7 @@ ComparisonResult runComparison(Scenario s, std::string policy, std::string plann
         r.error = err.error;
         return r;
     }
-    auto bench = makeAnyPlanner(planner, env, err);  // refuses a team mission with a sentence
+    auto bench = makeAnyPlanner(planner, env, err, generalist);  // refuses a team mission with a sentence
     if (!bench) {
         r.error = err.error;
         return r;
@@ -281,8 +285,10 @@ bool CompareView::compare(const QString& policyFile, uint64_t seed, int episodes
     policy_->setText(policyFile);
     const Scenario s = doc_->scenario();
     const quint64 generation = doc_->generation();
+    // A learned planner flies the file chosen now (Tools > Generalist file...) to the comparison's end.
+    const std::string generalist = isLearnedPlanner(planner().toStdString()) ? generalistFileSetting().toStdString() : std::string();
     if (wait) {
-        onFinished(runComparison(s, policyFile.toStdString(), planner().toStdString(), seed, episodes), generation);
+        onFinished(runComparison(s, policyFile.toStdString(), planner().toStdString(), generalist, seed, episodes), generation);
         return result_ && result_->error.empty() ? true : (error = QString::fromStdString(result_ ? result_->error : "failed"), false);
     }
     status_->setText(QString("Flying %1 episodes with both planners...").arg(episodes));
@@ -296,7 +302,7 @@ bool CompareView::compare(const QString& policyFile, uint64_t seed, int episodes
         if (!r.error.empty() && generation == doc_->generation()) QMessageBox::warning(this, "Comparison", QString::fromStdString(r.error));
         onFinished(std::move(r), generation);
     });
-    watcher_->setFuture(QtConcurrent::run(runComparison, s, policyFile.toStdString(), planner().toStdString(), seed, episodes));
+    watcher_->setFuture(QtConcurrent::run(runComparison, s, policyFile.toStdString(), planner().toStdString(), generalist, seed, episodes));
     return true;
 }
 
@@ -328,12 +334,13 @@ QString CompareView::storeResult(const ComparisonResult& r) const {
     int64_t runId = 0;
     // What the report's settings read: the policy, the planner it was measured against, how many
     // episodes from which seed.
-    const std::string cfg = nlohmann::json{
-        {"policy", policy_->text().toStdString()},
-        {"planner", r.bench.planner},
-        {"episodes", r.ddpg.episodes.size()},
-        {"seed", r.ddpg.seed},
-        {"source", "gui"}}.dump();
+    nlohmann::json config = {{"policy", policy_->text().toStdString()},
+                             {"planner", r.bench.planner},
+                             {"episodes", r.ddpg.episodes.size()},
+                             {"seed", r.ddpg.seed},
+                             {"source", "gui"}};
+    if (!r.generalist.empty()) config["generalist"] = r.generalist;
+    const std::string cfg = config.dump();
     if (store) err = recordEvaluation(*store, r.scenario, RunKind::Compare, r.ddpg.seed, cfg, {r.ddpg, r.bench}, runId);
     return err ? QString(", stored as run %1").arg(runId) : ", not stored: " + QString::fromStdString(err.error);
 }

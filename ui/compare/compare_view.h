@@ -36,6 +36,7 @@ class ScenarioDocument;
 struct ComparisonResult {
     Scenario scenario;
     EvalResult ddpg, bench;         // the policy, then the planner it is measured against
+    std::string generalist;         // the file a learned planner flew (empty: the shipped one, or none)
     std::optional<PaperRow> paper;  // the paper's row for its benchmark on its own map, unedited
     Verdict verdict;
     std::string error;
