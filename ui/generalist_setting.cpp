@@ -1,6 +1,7 @@
 #include "generalist_setting.h"
 
 #include <QFileInfo>
+#include <algorithm>
 #include <QSettings>
 
 #include "agent/session.h"
@@ -12,6 +13,11 @@ const char* kKey = "planners/generalist";
 }
 
 QString generalistFileSetting() { return QSettings().value(kKey).toString(); }
+
+std::string generalistFileFor(const std::vector<std::string>& planners) {
+    const bool learned = std::any_of(planners.begin(), planners.end(), isLearnedPlanner);
+    return learned ? generalistFileSetting().toStdString() : std::string();
+}
 
 bool chooseGeneralistFile(const QString& path, QString& why) {
     if (path.isEmpty()) return why = "no file chosen", false;

@@ -286,13 +286,9 @@ std::optional<int> readRequest(const Args& args, BenchmarkRequest& r) {
         if (std::find(r.names.begin(), r.names.begin() + std::ptrdiff_t(i), r.names[i]) != r.names.begin() + std::ptrdiff_t(i))
             return usageError("benchmark", "planner '" + r.names[i] + "' is listed twice in --planners: each flies once");
     r.generalist = args.value("--generalist").value_or("");
-    if (args.has("--generalist")) {  // a file no listed planner flies would be taken silently
-        if (r.generalist.empty()) return usageError("benchmark", "--generalist needs a file");
-        const auto learned = [](const std::vector<std::string>& names) { return std::any_of(names.begin(), names.end(), isLearnedPlanner); };
-        if (!learned(r.names) && !learned(r.teamNames))
-            return usageError("benchmark",
-                              "--generalist FILE is flown by the learned planners: add generalist or generalist-lookahead to --planners");
-    }
+    std::vector<std::string> listed = r.names;  // a file no listed planner flies would be taken silently
+    listed.insert(listed.end(), r.teamNames.begin(), r.teamNames.end());
+    if (const std::string e = generalistFileMisuse(args, listed, "--planners", false); !e.empty()) return usageError("benchmark", e);
     r.policy = args.value("--policy");
     return std::nullopt;
 }

@@ -93,10 +93,8 @@ int cmdCompare(const Argv& a) {
     Environment env(s);
     const std::string plannerName = args.value("--planner").value_or("dijkstra");
     const std::string generalist = args.value("--generalist").value_or("");
-    if (args.has("--generalist") && generalist.empty()) return usageError("compare", "--generalist needs a file");
-    if (args.has("--generalist") && !isLearnedPlanner(plannerName))
-        return usageError("compare",
-                          "--generalist FILE is flown by the learned planners: add --planner generalist or --planner generalist-lookahead");
+    if (const std::string e = generalistFileMisuse(args, {args.value("--planner").value_or("")}, "--planner", false); !e.empty())
+        return usageError("compare", e);
     Status opened;
     auto bench = makeAnyPlanner(plannerName, env, opened, generalist);
     if (!bench && isLearnedPlanner(plannerName)) return fail("compare", opened.error);  // its file cannot fly here

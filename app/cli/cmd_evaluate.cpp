@@ -97,7 +97,8 @@ int cmdEvaluate(const Argv& a) {
     const bool isTeam = s.teamSize() > 1;
     // A team mission: a team planner (default belief-greedy with sequential allocation).
     const std::string plannerName = args.value("--planner").value_or(isTeam ? "belief-greedy" : "dijkstra");
-    if (const std::string e = generalistFileMisuse(args, args.value("--planner").value_or("")); !e.empty()) return usageError("evaluate", e);
+    if (const std::string e = generalistFileMisuse(args, {args.value("--planner").value_or("")}, "--planner", true); !e.empty())
+        return usageError("evaluate", e);
     const std::string generalistFile = args.value("--generalist").value_or("");
     Environment env(s);
     env.setSensorOff(args.has("--sensor-off"));

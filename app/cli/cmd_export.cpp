@@ -128,7 +128,8 @@ int cmdExport(const Argv& a) {
     if (args.positional().size() != 1) return usageError("export", "give one SCENARIO file");
     if (args.has("--planner") && args.has("--policy")) return usageError("export", "give --planner NAME or --policy FILE, not both");
     if (!args.has("--output")) return usageError("export", "-o FILE is required");
-    if (const std::string e = generalistFileMisuse(args, args.value("--planner").value_or("")); !e.empty()) return usageError("export", e);
+    if (const std::string e = generalistFileMisuse(args, {args.value("--planner").value_or("")}, "--planner", true); !e.empty())
+        return usageError("export", e);
     const auto format = flightFormatNamed(args.value("--format").value_or(""));
     if (!format) return usageError("export", std::string("--format must be one of ") + flightFormatNames());
     unsigned long long seed = 1;

@@ -41,12 +41,15 @@ int scenarioImport(const Argv& args);
 
 // Table II's layout, one row per result.
 void printTable(std::ostream& os, const std::vector<EvalResult>& results);
-// "dijkstra", "dijkstra-exact", "random", or a trained policy from a checkpoint file.
+// A planner by name (the learned ones flying generalistFile, empty: the shipped one), or a trained
+// policy from its file when policyFile is given.
 std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& policyFile, const Environment& env, Status& error,
                                    const std::string& generalistFile = "");
-// --generalist FILE is flown by the learned planners only: the usage error when `name` (the
-// planner given, empty when none) is not one of them, empty when the pair is fine.
-std::string generalistFileMisuse(const Args& args, const std::string& name);
+// --generalist FILE is flown by the learned planners only: the usage error when none of
+// `planners` (those the command was given, by `option`: "--planner" or "--planners") is one of
+// them, or when --generalist comes beside a --policy that replaces the planner (evaluate,
+// export); empty when the use is fine.
+std::string generalistFileMisuse(const Args& args, const std::vector<std::string>& planners, const std::string& option, bool policyReplacesPlanner);
 // A command that flies one UAV given a team mission: says so on stderr (true) rather than fly
 // its first UAV alone.
 bool refusesTeam(const std::string& command, const Scenario& s);

@@ -117,14 +117,15 @@ std::unique_ptr<Policy> plannerFor(const std::string& name, const std::string& p
     return makeAnyPlanner(name, env, error, generalistFile);
 }
 
-std::string generalistFileMisuse(const Args& args, const std::string& name) {
+std::string generalistFileMisuse(const Args& args, const std::vector<std::string>& planners, const std::string& option, bool policyReplacesPlanner) {
     if (!args.has("--generalist")) return {};
     if (args.value("--generalist")->empty()) return "--generalist needs a file";
-    if (args.has("--policy"))
+    if (policyReplacesPlanner && args.has("--policy"))
         return "give --policy FILE (a file's policy flown alone) or --generalist FILE (the file the learned planners fly), not both";
-    if (isLearnedPlanner(name)) return {};
-    return "--generalist FILE is flown by the learned planners: add --planner generalist or --planner generalist-lookahead" +
-           (name.empty() ? std::string() : " (" + name + " flies no generalist file)");
+    if (std::any_of(planners.begin(), planners.end(), isLearnedPlanner)) return {};
+    if (option == "--planners") return "--generalist FILE is flown by the learned planners: add generalist or generalist-lookahead to --planners";
+    const std::string given = planners.size() == 1 && !planners[0].empty() ? " (" + planners[0] + " flies no generalist file)" : "";
+    return "--generalist FILE is flown by the learned planners: add --planner generalist or --planner generalist-lookahead" + given;
 }
 
 bool openStoreUnlessNoStore(const Args& args, const std::string& command, std::unique_ptr<Store>& store) {

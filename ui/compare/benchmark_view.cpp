@@ -16,7 +16,6 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrent>
 
-#include <algorithm>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
@@ -248,8 +247,7 @@ bool BenchmarkView::run(uint64_t seed, int episodes, QString& error, bool wait) 
     const Scenario s = doc_->scenario();
     const quint64 generation = doc_->generation();
     // The learned planners fly the file chosen now (Tools > Generalist file...) to the run's end.
-    const bool learned = std::any_of(list.begin(), list.end(), [](const std::string& n) { return isLearnedPlanner(n); });
-    const std::string generalist = learned ? generalistFileSetting().toStdString() : std::string();
+    const std::string generalist = generalistFileFor(list);
     cancelled_ = std::make_shared<std::atomic<bool>>(false);
     if (wait) {
         BenchmarkOutcome o = flyBenchmark(s, list, generalist, seed, episodes, cancelled_, {});

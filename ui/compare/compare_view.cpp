@@ -286,7 +286,7 @@ bool CompareView::compare(const QString& policyFile, uint64_t seed, int episodes
     const Scenario s = doc_->scenario();
     const quint64 generation = doc_->generation();
     // A learned planner flies the file chosen now (Tools > Generalist file...) to the comparison's end.
-    const std::string generalist = isLearnedPlanner(planner().toStdString()) ? generalistFileSetting().toStdString() : std::string();
+    const std::string generalist = generalistFileFor({planner().toStdString()});
     if (wait) {
         onFinished(runComparison(s, policyFile.toStdString(), planner().toStdString(), generalist, seed, episodes), generation);
         return result_ && result_->error.empty() ? true : (error = QString::fromStdString(result_ ? result_->error : "failed"), false);

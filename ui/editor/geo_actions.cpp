@@ -59,7 +59,7 @@ PlannedFlight flyFlight(Scenario s, QString planner, QString policyFile, QString
 }
 
 // The generalist file the named planner flies when it is a learned one (Tools > Generalist file...).
-QString learnedFile(const QString& planner) { return isLearnedPlanner(planner.toStdString()) ? generalistFileSetting() : QString(); }
+QString learnedFile(const QString& planner) { return QString::fromStdString(generalistFileFor({planner.toStdString()})); }
 
 QString planText(const FlownEpisode& e) { return QString("Plan flight: %1, seed %2").arg(QString::fromStdString(e.planner)).arg(e.seed); }
 
