@@ -3,7 +3,8 @@
 (the nine maps, 200 seeds from 1 000 000 each, and the 200 random real-scale evaluation missions,
 one episode each, seed 1 000 000: tools/learned-proof.sh's), each planner's episodes side by side,
 and the found-all of the pool when an episode counts as found if any of a set of planners found
-all on it (lost flights count as not found, as in the benchmark).
+all on it (found-all as the benchmark counts it: every target visited; a lost return is
+measured apart, SCALE.md).
 
   tools/hindsight_union.py fly OUT [--cli build/app/seeker-cli] [--planners A,B,...] [--jobs 2]
                                 [--maps M1,M2,...] [--missions N]
@@ -36,10 +37,11 @@ def units(maps=None, missions=MISSIONS):
 
 
 def found(path):
-    """One bool per episode of an `evaluate --json` file: all targets found and not lost."""
+    """One bool per episode of an `evaluate --json` file: every target visited (the engine's
+    episode_success; a flight lost on its way home after that still found all, as in the benchmark)."""
     with open(path) as f:
         eps = json.load(f)["episodes"]
-    return [bool(e["episode_success"] >= 1 and not e.get("lost", 0)) for e in eps]
+    return [bool(e["episode_success"] >= 1) for e in eps]
 
 
 def fly(args):

@@ -111,12 +111,12 @@ def optimise(start, waypoints, train, T, step, radius, size, iterations, rng):
 
 
 def found_all(episodes):
-    """The share of `evaluate --trajectories` episodes that found every target and were not lost
-    (a flight that found all but did not make its required return counts as not found, as in the
-    benchmark)."""
+    """The share of `evaluate --trajectories` episodes that found every target, as the benchmark
+    counts found-all (the engine's episode_success; a required return not made is measured apart,
+    SCALE.md)."""
     if not episodes:
         return 0.0
-    return float(np.mean([e["metrics"]["episode_success"] >= 1.0 and not e["metrics"].get("lost", 0) for e in episodes]))
+    return float(np.mean([e["metrics"]["episode_success"] >= 1.0 for e in episodes]))
 
 
 def padded(path, T):

@@ -1,7 +1,6 @@
 #include "generalist_setting.h"
 
 #include <QFileInfo>
-#include <algorithm>
 #include <QSettings>
 
 #include "agent/session.h"
@@ -15,8 +14,7 @@ const char* kKey = "planners/generalist";
 QString generalistFileSetting() { return QSettings().value(kKey).toString(); }
 
 std::string generalistFileFor(const std::vector<std::string>& planners) {
-    const bool learned = std::any_of(planners.begin(), planners.end(), isLearnedPlanner);
-    return learned ? generalistFileSetting().toStdString() : std::string();
+    return fliesGeneralistFile(planners) ? generalistFileSetting().toStdString() : std::string();
 }
 
 bool chooseGeneralistFile(const QString& path, QString& why) {

@@ -122,7 +122,7 @@ std::string generalistFileMisuse(const Args& args, const std::vector<std::string
     if (args.value("--generalist")->empty()) return "--generalist needs a file";
     if (policyReplacesPlanner && args.has("--policy"))
         return "give --policy FILE (a file's policy flown alone) or --generalist FILE (the file the learned planners fly), not both";
-    if (std::any_of(planners.begin(), planners.end(), isLearnedPlanner)) return {};
+    if (fliesGeneralistFile(planners)) return {};
     if (option == "--planners") return "--generalist FILE is flown by the learned planners: add generalist or generalist-lookahead to --planners";
     const std::string given = planners.size() == 1 && !planners[0].empty() ? " (" + planners[0] + " flies no generalist file)" : "";
     return "--generalist FILE is flown by the learned planners: add --planner generalist or --planner generalist-lookahead" + given;

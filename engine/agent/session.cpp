@@ -94,6 +94,8 @@ bool isLearnedPlanner(const std::string& name) {
     return std::find(n.begin(), n.end(), name) != n.end();
 }
 
+bool fliesGeneralistFile(const std::vector<std::string>& planners) { return std::any_of(planners.begin(), planners.end(), isLearnedPlanner); }
+
 std::unique_ptr<Policy> makeLearnedPlanner(const std::string& name, const Environment& env, const std::string& policyFile, Status& error, int uav) {
     if (!isLearnedPlanner(name)) return error = Status::failure("'" + name + "' is not a learned planner", ErrorKind::BadInput), nullptr;
     const std::string path = policyFile.empty() ? shippedGeneralistPolicy() : policyFile;

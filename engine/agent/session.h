@@ -73,6 +73,10 @@ std::unique_ptr<Policy> makeTrainedPolicy(const std::string& path, const Environ
 // planners/belief_lookahead.h). policyFile empty: the shipped generalist.
 const std::vector<std::string>& learnedPlannerNames();
 bool isLearnedPlanner(const std::string& name);
+// Whether a generalist file given beside these planners is flown: some of them is a learned
+// planner (the CLI's --generalist, Python's generalist= and the desktop's setting are refused or
+// left out otherwise).
+bool fliesGeneralistFile(const std::vector<std::string>& planners);
 // Null with the reason when the name is not a learned planner or its file cannot fly env.
 std::unique_ptr<Policy> makeLearnedPlanner(const std::string& name, const Environment& env, const std::string& policyFile, Status& error,
                                            int uav = 0);

@@ -109,8 +109,7 @@ std::string generalistPath(const pyb::object& generalist, const std::vector<std:
     if (generalist.is_none()) return {};
     const std::string g = nameOf(generalist);
     if (g.empty()) throw pyb::value_error("generalist= needs a file");
-    for (const std::string& n : names)
-        if (isLearnedPlanner(n)) return g;
+    if (fliesGeneralistFile(names)) return g;
     throw pyb::value_error("generalist= is flown by the learned planners: add generalist or generalist-lookahead to the planners");
 }
 

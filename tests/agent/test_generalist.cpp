@@ -449,6 +449,11 @@ TEST(Generalist, TheLearnedPlannersFlyByNameAndRefuseWhatCannotGuide) {
     EXPECT_FALSE(makeAnyPlanner("no-such-planner", env, err));
     EXPECT_NE(err.error.find("generalist-lookahead"), std::string::npos) << err;  // the list names the learned ones
     EXPECT_FALSE(makeLearnedPlanner("belief-greedy", env, "", err));
+    // A generalist file is flown where some planner is a learned one, not otherwise.
+    EXPECT_TRUE(fliesGeneralistFile({"lawnmower", "generalist-lookahead"}));
+    EXPECT_TRUE(fliesGeneralistFile({"generalist"}));
+    EXPECT_FALSE(fliesGeneralistFile({"belief-greedy", "belief-lookahead", "generalists"}));
+    EXPECT_FALSE(fliesGeneralistFile({}));
 }
 
 // A validation reports found-all over each family's missions as well: a mixed family's is the

@@ -1,5 +1,6 @@
 """tools/hindsight_union.py on evaluate files of its own: each planner's found-all, the unions of
-the first k planners, the failures two planners share, lost flights counted as not found, units
+the first k planners, the failures two planners share, lost flights counted as found as the
+benchmark counts them, units
 missing a planner left out, and files of different episode counts refused."""
 import io
 import json
@@ -46,12 +47,12 @@ class HindsightUnion(unittest.TestCase):
         self.assertEqual(r["units"], 2)
         pool = r["groups"]["pool"]
         self.assertAlmostEqual(pool["single"]["a"]["found_all_percent"], 40.0)
-        self.assertAlmostEqual(pool["single"]["b"]["found_all_percent"], 40.0)  # the lost flight is not found
-        self.assertEqual([u["missed"] for u in pool["unions"]], [2, 0])  # a or b: episodes 3 of field1 and rs0
+        self.assertAlmostEqual(pool["single"]["b"]["found_all_percent"], 60.0)  # the lost flight found all
+        self.assertEqual([u["missed"] for u in pool["unions"]], [1, 0])  # a or b: field1's episode 2
         self.assertEqual(r["groups"]["nine maps"]["unions"][0]["missed"], 1)
         self.assertEqual(r["groups"]["random missions"]["unions"][1]["missed"], 0)
         ab = next(s for s in r["shared"] if s["planner"] == "a" and s["also"] == "b")
-        self.assertEqual((ab["failures"], ab["shared"]), (3, 2))
+        self.assertEqual((ab["failures"], ab["shared"]), (3, 1))
         ca = next(s for s in r["shared"] if s["planner"] == "c" and s["also"] == "a")
         self.assertEqual((ca["failures"], ca["shared"]), (3, 1))
 

@@ -1,6 +1,6 @@
 """tools/open_loop_headroom.py: the trails' copy keeps the targets' motion and flies to T, paths
 fly at L a step, sightings are counted at the step positions, the local search never loses a
-training trail it had, a flight lost after finding all is not found, and a whole run through seeker-cli on a small generated mission (with
+training trail it had, a flight lost after finding all counts as found (as in the benchmark), and a whole run through seeker-cli on a small generated mission (with
 SEEKER_CLI set, as CTest sets it) reports figures that are fractions of its trails, its chosen
 plan among them."""
 import json
@@ -70,12 +70,12 @@ class Pieces(unittest.TestCase):
         self.assertGreater(score, before)  # a UAV hovering at its start sees almost none of them
         self.assertTrue(((wp2 >= 0) & (wp2 <= 60)).all())
 
-    def test_a_flight_lost_after_finding_all_is_not_found(self):
+    def test_found_all_is_the_benchmarks(self):
         eps = [{"metrics": {"episode_success": 1.0, "lost": 0.0}},
                {"metrics": {"episode_success": 1.0, "lost": 1.0}},   # found all, then not home in time
                {"metrics": {"episode_success": 0.5, "lost": 0.0}},
                {"metrics": {"episode_success": 1.0}}]                # a mission without a return
-        self.assertAlmostEqual(olh.found_all(eps), 0.5)
+        self.assertAlmostEqual(olh.found_all(eps), 0.75)
         self.assertEqual(olh.found_all([]), 0.0)
 
     def test_leader_trails_keep_only_whole_episodes(self):
