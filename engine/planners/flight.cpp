@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace seeker {
 
@@ -19,19 +20,32 @@ Action stepToward(const Vec2& from, const Vec2& to, double maxStep) {
     return {std::min(n, maxStep), h};
 }
 
-Action shieldAction(const World& world, const Vec2& from, const Action& a, double radius, double margin) {
-    auto clear = [&](double l, double h) {
-        const Vec2 to = from + l * Vec2(std::cos(h), std::sin(h));
-        return !world.sweep(from, to, radius).hit && world.segmentClear(from, to, radius + margin);
-    };
-    if (a.length <= 1e-9 || clear(a.length, a.heading)) return a;
+namespace {
+// The clear move nearest the action (its own, then pi/16 steps either side at its length, half and
+// a quarter of it) under `clear`; none when no such move is clear.
+template <class Clear> std::optional<Action> nearestClear(const Action& a, Clear&& clear) {
+    if (clear(a.length, a.heading)) return a;
     for (const double l : {a.length, a.length / 2, a.length / 4})
         for (int k = 1; k <= 16; ++k)
             for (const int side : {1, -1}) {
                 double h = a.heading + side * k * kPi / 16;
                 h = std::fmod(h + 4 * kPi, 2 * kPi);
-                if (clear(l, h)) return {l, h};
+                if (clear(l, h)) return Action{l, h};
             }
+    return std::nullopt;
+}
+}  // namespace
+
+Action shieldAction(const World& world, const Vec2& from, const Action& a, double radius, double margin) {
+    if (a.length <= 1e-9) return a;
+    auto to = [&](double l, double h) { return Vec2(from + l * Vec2(std::cos(h), std::sin(h))); };
+    auto unhit = [&](double l, double h) { return !world.sweep(from, to(l, h), radius).hit; };
+    // From a point already nearer an obstacle than radius + margin (a start beside one), every
+    // segment fails the clearance test at its first point: keep the margin where there is one,
+    // then the body's radius alone, then only the sweep's contact, so the UAV can leave.
+    for (const double inflate : {radius + margin, radius})
+        if (auto m = nearestClear(a, [&](double l, double h) { return unhit(l, h) && world.segmentClear(from, to(l, h), inflate); })) return *m;
+    if (auto m = nearestClear(a, unhit)) return *m;
     return {0.0, a.heading};
 }
 

@@ -47,8 +47,10 @@ Action stepToward(const Vec2& from, const Vec2& to, double maxStep);
 
 // A collision shield for a policy's action: the action itself when the UAV's disk (radius plus
 // margin) sweeps clear of every obstacle; else the clear move of the same length nearest in
-// heading (steps of pi/16 either side), then of half and a quarter the length; else no move.
-// Only the map is read, as a UAV with the map on board would.
+// heading (steps of pi/16 either side), then of half and a quarter the length; where none is (the
+// UAV already nearer an obstacle than radius plus margin, as a start beside one may be), the same
+// with the radius alone, then with no more than the sweep's contact; else no move. Only the map is
+// read, as a UAV with the map on board would.
 Action shieldAction(const World& world, const Vec2& from, const Action& a, double radius, double margin = 0.05);
 
 }  // namespace seeker

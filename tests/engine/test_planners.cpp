@@ -207,3 +207,33 @@ TEST(Flight, AGoalThatCannotBeReachedIsFlownTowardWithoutTouchingTheWall) {
     EXPECT_TRUE(reachable);
     EXPECT_NEAR(free.length, 4.0, 1e-9);
 }
+
+TEST(Flight, TheShieldLetsAUavStartingBesideAnObstacleLeave) {
+    // A start nearer a wall than the body's radius plus the shield's margin (search4 seeds 1000067,
+    // 1000142 and 1000158 start so): every segment from it failed the margin's test at its first
+    // point, the shield answered no move, and the generalist hovered there to T. It now keeps what
+    // clearance there is and moves; into the wall it still does not.
+    Scenario s;
+    s.name = "beside";
+    s.world.width = s.world.height = 40;
+    RectObstacle w;
+    w.center = Vec2(20, 20);
+    w.halfSize = Vec2(5, 5);
+    s.obstacles.push_back(w);
+    s.uav.start = Vec2(10, 10);
+    Environment env(s);
+    const double r = s.uav.bodyRadius;
+    const Vec2 from(20, 25 + r + 0.02);  // 0.02 beyond the body's radius, within the 0.05 margin
+    for (const double heading : {kPi / 2, 0.0, kPi, 3 * kPi / 2}) {
+        const Action a = shieldAction(env.world(), from, {4.0, heading}, r);
+        ASSERT_GT(a.length, 0.5) << "heading " << heading;
+        const Vec2 to = from + a.length * Vec2(std::cos(a.heading), std::sin(a.heading));
+        EXPECT_FALSE(env.world().sweep(from, to, r).hit) << "heading " << heading;
+        EXPECT_GE(to.y(), from.y() - 1e-9) << "heading " << heading;    // not toward the wall below
+        if (heading == kPi / 2) EXPECT_NEAR(a.heading, kPi / 2, 1e-9);  // away from it: as asked
+    }
+    // With the margin to spare, as before: the move itself where it is clear.
+    const Action free = shieldAction(env.world(), Vec2(5, 5), {4.0, 0.0}, r);
+    EXPECT_NEAR(free.length, 4.0, 1e-9);
+    EXPECT_NEAR(free.heading, 0.0, 1e-9);
+}
