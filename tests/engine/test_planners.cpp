@@ -223,14 +223,17 @@ TEST(Flight, TheShieldLetsAUavStartingBesideAnObstacleLeave) {
     s.uav.start = Vec2(10, 10);
     Environment env(s);
     const double r = s.uav.bodyRadius;
-    const Vec2 from(20, 25 + r + 0.02);  // 0.02 beyond the body's radius, within the 0.05 margin
-    for (const double heading : {kPi / 2, 0.0, kPi, 3 * kPi / 2}) {
-        const Action a = shieldAction(env.world(), from, {4.0, heading}, r);
-        ASSERT_GT(a.length, 0.5) << "heading " << heading;
-        const Vec2 to = from + a.length * Vec2(std::cos(a.heading), std::sin(a.heading));
-        EXPECT_FALSE(env.world().sweep(from, to, r).hit) << "heading " << heading;
-        EXPECT_GE(to.y(), from.y() - 1e-9) << "heading " << heading;    // not toward the wall below
-        if (heading == kPi / 2) EXPECT_NEAR(a.heading, kPi / 2, 1e-9);  // away from it: as asked
+    // 0.02 beyond the body's radius (within the 0.05 margin), and touching the wall.
+    for (const double gap : {0.02, 0.0}) {
+        const Vec2 from(20, 25 + r + gap);
+        for (const double heading : {kPi / 2, 0.0, kPi, 3 * kPi / 2}) {
+            const Action a = shieldAction(env.world(), from, {4.0, heading}, r);
+            ASSERT_GT(a.length, 0.5) << "gap " << gap << ", heading " << heading;
+            const Vec2 to = from + a.length * Vec2(std::cos(a.heading), std::sin(a.heading));
+            EXPECT_FALSE(env.world().sweep(from, to, r).hit) << "gap " << gap << ", heading " << heading;
+            EXPECT_GE(to.y(), from.y() - 1e-9) << "gap " << gap << ", heading " << heading;  // not toward the wall
+            if (heading == kPi / 2) EXPECT_NEAR(a.heading, kPi / 2, 1e-9);                   // away from it: as asked
+        }
     }
     // With the margin to spare, as before: the move itself where it is clear.
     const Action free = shieldAction(env.world(), Vec2(5, 5), {4.0, 0.0}, r);
