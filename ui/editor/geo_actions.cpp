@@ -26,10 +26,10 @@
 #include "env/rollout.h"
 #include "agent/session.h"
 #include "eval/evaluate.h"
+#include "generalist_setting.h"
 #include "geo/flight_export.h"
 #include "geo/geo_image.h"
 #include "geo/gis_import.h"
-#include "generalist_setting.h"
 #include "geo/preflight.h"
 #include "scenario_io/validate.h"
 
