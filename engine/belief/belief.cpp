@@ -387,30 +387,79 @@ void Belief::merge(const BeliefModel& m, const Belief& other, const std::vector<
 }
 
 int beliefPeak(const BeliefModel& m, const std::vector<float>& map, const Vec2& from, double discount) {
+    return beliefPeak(m, map, from, discount, Belief::Box{0, m.nx() - 1, 0, m.ny() - 1});
+}
+
+int beliefPeak(const BeliefModel& m, const std::vector<float>& map, const Vec2& from, double discount, const Belief::Box& within,
+               const float* rowMax) {
     const auto scoreOf = [&](int c) { return double(map[size_t(c)]) / (1.0 + discount * (m.center(c) - from).norm()); };
+    const int nx = m.nx();
+    const Belief::Box b{std::max(0, within.i0), std::min(nx - 1, within.i1), std::max(0, within.j0), std::min(m.ny() - 1, within.j1)};
+    if (b.empty() || map.size() < size_t(nx) * size_t(m.ny())) return -1;
+    const auto rowMaxOf = [&](int j) {
+        if (rowMax) return rowMax[j];
+        return *std::max_element(map.begin() + ptrdiff_t(j * nx + b.i0), map.begin() + ptrdiff_t(j * nx + b.i1 + 1));
+    };
     // The first cell of the highest score. A score is at most its cell's mass (the discount only
     // divides it), so the heaviest cell's score bounds the search from the start: a cell with
     // less mass cannot beat it, and its distance is not needed.
     int best = -1;
     double bestScore = -1;
     if (discount >= 0) {
-        const auto heaviest = std::max_element(map.begin(), map.end());
-        if (heaviest == map.end() || *heaviest <= 0) return -1;
-        best = int(heaviest - map.begin()), bestScore = scoreOf(best);
+        float heaviest = 0;
+        int row = -1;
+        for (int j = b.j0; j <= b.j1; ++j)
+            if (const float x = rowMaxOf(j); x > heaviest) heaviest = x, row = j;
+        if (row < 0) return -1;
+        for (int i = b.i0; i <= b.i1 && best < 0; ++i)
+            if (map[size_t(row * nx + i)] == heaviest) best = row * nx + i;
+        bestScore = scoreOf(best);
     }
-    for (int c = 0; c < int(map.size()); ++c) {
-        const double mass = map[size_t(c)];
-        if (mass <= 0 || mass < bestScore) continue;
-        // Nor can a cell whose mass over 1 + discount x its larger coordinate offset (at most
-        // its distance) is clearly below the best: the square root is needed only near it.
-        if (discount >= 0) {
-            const Vec2 d = m.center(c) - from;
-            if (mass < bestScore * (1.0 + discount * std::max(std::abs(d.x()), std::abs(d.y()))) * (1.0 - 1e-9)) continue;
+    for (int j = b.j0; j <= b.j1; ++j) {
+        // A row whose heaviest cell over 1 + discount x the row's offset (at most each cell's
+        // larger coordinate offset) is clearly below the best holds no cell the test below keeps.
+        if (discount >= 0 && rowMax) {
+            const double dy = std::abs(m.center(j * nx).y() - from.y());
+            if (double(rowMax[j]) < bestScore * (1.0 + discount * dy) * (1.0 - 1e-9)) continue;
         }
-        const double score = scoreOf(c);
-        if (score > bestScore || (score == bestScore && c < best)) bestScore = score, best = c;
+        for (int i = b.i0; i <= b.i1; ++i) {
+            const int c = j * nx + i;
+            const double mass = map[size_t(c)];
+            if (mass <= 0 || mass < bestScore) continue;
+            // Nor can a cell whose mass over 1 + discount x its larger coordinate offset (at most
+            // its distance) is clearly below the best: the square root is needed only near it.
+            if (discount >= 0) {
+                const Vec2 d = m.center(c) - from;
+                if (mass < bestScore * (1.0 + discount * std::max(std::abs(d.x()), std::abs(d.y()))) * (1.0 - 1e-9)) continue;
+            }
+            const double score = scoreOf(c);
+            if (score > bestScore || (score == bestScore && c < best)) bestScore = score, best = c;
+        }
     }
     return best;
+}
+
+Belief::Box Belief::combineInto(const BeliefModel& m, std::vector<float>& out, const Box& previous) const {
+    const size_t n = grids_.empty() ? 0 : grids_[0].size();
+    const size_t nx = size_t(m.nx());
+    if (out.size() != n) {
+        out.assign(n, 0.0f);
+    } else if (!previous.empty()) {
+        for (int j = previous.j0; j <= previous.j1; ++j)
+            std::fill_n(out.begin() + ptrdiff_t(size_t(j) * nx + size_t(previous.i0)), previous.i1 - previous.i0 + 1, 0.0f);
+    }
+    Box all{m.nx(), -1, m.ny(), -1};
+    for (size_t t = 0; t < grids_.size(); ++t) {
+        const Box& b = boxes_[t];
+        if (!active_[t] || b.empty()) continue;
+        all = {std::min(all.i0, b.i0), std::max(all.i1, b.i1), std::min(all.j0, b.j0), std::max(all.j1, b.j1)};
+        const std::vector<float>& g = grids_[t];
+        for (int j = b.j0; j <= b.j1; ++j) {
+            const size_t row = size_t(j) * nx;
+            for (int i = b.i0; i <= b.i1; ++i) out[row + size_t(i)] += g[row + size_t(i)];
+        }
+    }
+    return all;
 }
 
 std::vector<float> Belief::combined() const {

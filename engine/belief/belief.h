@@ -105,7 +105,14 @@ public:
     // Cells outside a target's box hold no mass (inclusive cell ranges).
     struct Box {
         int i0 = 0, i1 = -1, j0 = 0, j1 = -1;
+        bool empty() const { return i1 < i0 || j1 < j0; }
     };
+    const Box& box(size_t i) const { return boxes_[i]; }
+    // combined() written into out, the same values to the bit, touching only the active
+    // targets' boxes and `previous` (the box out held mass in, from the last call; any box when
+    // out is not the grid's size, which it then is, all zeros first). Returns the union of the
+    // active targets' boxes: out holds no mass outside it.
+    Box combineInto(const BeliefModel& m, std::vector<float>& out, const Box& previous) const;
 
 private:
     void spread(const BeliefModel& m, size_t target);
@@ -118,6 +125,12 @@ private:
     std::vector<std::pair<int, float>> visible_;
     int resets_ = 0;
 };
+
+// beliefPeak over the cells of `within` alone: the same cell when the map holds no mass outside
+// it. rowMax, when given, holds each row's largest value over within's columns (indexed by row,
+// the map's height long): rows that cannot hold the peak are then passed over, the same cell found.
+int beliefPeak(const BeliefModel& m, const std::vector<float>& map, const Vec2& from, double discount, const Belief::Box& within,
+               const float* rowMax = nullptr);
 
 template <class Interest>
 void BeliefModel::visibleCells(const Vec2& p, double radius, Interest&& interest, std::vector<std::pair<int, float>>& out) const {

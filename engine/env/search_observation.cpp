@@ -140,20 +140,120 @@ const std::vector<float>& SearchObservation::build() {
     const SearchObservationShape& shape = searchObservationShape(version_);
     obs_.assign(size_t(shape.size), 0.0f);
     const Belief* b = k_.belief();
-    belief_ = b ? b->combined() : std::vector<float>();
-    mass_ = 0;
-    for (float v : belief_) mass_ += v;
+    const BeliefModel* m = k_.mission().belief();
+    if (b && m) {
+        support_ = b->combineInto(*m, belief_, support_);
+    } else {
+        belief_.clear();
+        support_ = {};
+    }
     float* o = obs_.data();
     if (version_ == 2) {
+        mass_ = 0;
+        forEachBeliefCell(m ? m->nx() : 0, [&](size_t idx, int, int) { mass_ += belief_[idx]; });
         crop(o);
         coarse(o + L::kImageSize, L::kCoarse, false);
         vector(o + L::kImageSize + L::kCoarseSize);
     } else {
+        binBelief();
         scaleMaps(o);
-        coarse(o + shape.imageSize, F::kCoarse, true);
+        coarseSummary(o + shape.imageSize);
         scaleFreeVector(o + shape.imageSize + F::kCoarseSize);
     }
     return obs_;
+}
+
+double SearchObservation::scaleCell(int scale) const { return F::kFirstCell * k_.detector().radius() * std::pow(double(F::kScaleStep), scale); }
+
+// The mass first, the support's cells in the belief's order (as a plain sum over the whole grid
+// adds them: the cells outside hold none), then each row's shares, each divided once: every map
+// cell and each map's share sum the same values in the same order as binning every belief cell on
+// its own does, to the bit (tests/engine/test_search_observation.cpp).
+void SearchObservation::binBelief() {
+    constexpr int plane = F::kCells * F::kCells;
+    binned_.assign(size_t(F::kScales * plane + F::kCoarseSize), 0.0f);
+    for (double& v : inMap_) v = 0;
+    mass_ = 0;
+    const BeliefModel* m = k_.mission().belief();
+    if (!m || support_.empty()) return;
+    const size_t nx = size_t(m->nx()), ny = size_t(m->ny());
+    const int i0 = support_.i0, i1 = support_.i1;
+    double mass = 0;
+    for (int j = support_.j0; j <= support_.j1; ++j) {
+        const float* row = &belief_[size_t(j) * nx];
+        for (int i = i0; i <= i1; ++i) mass += row[i];
+    }
+    mass_ = mass;
+    if (mass <= 0) return;
+    mapIndices(*m);
+    // The support's columns cut where any map's cell changes: within a segment each map's cell
+    // is one (or none), so its sums run in registers.
+    segments_.clear();
+    for (int c = i0; c <= i1; ++c) {
+        bool same = c > i0;
+        for (int g = 0; g < kBinnedMaps && same; ++g) same = colOf_[size_t(g) * nx + size_t(c)] == colOf_[size_t(g) * nx + size_t(c) - 1];
+        if (!same) segments_.push_back({c, c});
+        segments_.back().last = c;
+    }
+    rowMax_.assign(ny, 0.0f);
+    for (int j = support_.j0; j <= support_.j1; ++j) {
+        const float* row = &belief_[size_t(j) * nx];
+        float largest = 0;
+        for (const Segment& seg : segments_) {
+            // Each map's bin for this segment and row, or none.
+            float* bin[kBinnedMaps];
+            float acc[kBinnedMaps];
+            for (int g = 0; g < kBinnedMaps; ++g) {
+                const int ci = colOf_[size_t(g) * nx + size_t(seg.first)], cj = rowOf_[size_t(g) * ny + size_t(j)];
+                const int cells = g < F::kScales ? F::kCells : F::kCoarse;
+                bin[g] = ci >= 0 && cj >= 0 ? &binned_[size_t(g * plane + cj * cells + ci)] : nullptr;
+                acc[g] = bin[g] ? *bin[g] : 0.0f;
+            }
+            double in[F::kScales] = {inMap_[0], inMap_[1], inMap_[2]};
+            for (int i = seg.first; i <= seg.last; ++i) {
+                const float b = row[i];
+                if (b <= 0) continue;
+                largest = std::max(largest, b);
+                const double share = b / mass;
+                for (int sc = 0; sc < F::kScales; ++sc)
+                    if (bin[sc]) acc[sc] += float(share), in[sc] += share;
+                if (bin[F::kScales]) acc[F::kScales] += float(share);
+            }
+            for (int g = 0; g < kBinnedMaps; ++g)
+                if (bin[g]) *bin[g] = acc[g];
+            for (int sc = 0; sc < F::kScales; ++sc) inMap_[sc] = in[sc];
+        }
+        rowMax_[size_t(j)] = largest;
+    }
+}
+
+// The map cell of each belief column and row (-1 outside the map): for the egocentric maps the
+// cell of a belief cell's centre relative to the UAV (BeliefModel::center's arithmetic), for the
+// summary its share of the world's side, found once per column and row.
+void SearchObservation::mapIndices(const BeliefModel& m) {
+    const size_t nx = size_t(m.nx()), ny = size_t(m.ny());
+    const Vec2 u = k_.uav();
+    const Scenario& s = k_.scenario();
+    colOf_.resize(kBinnedMaps * nx);
+    rowOf_.resize(kBinnedMaps * ny);
+    for (int sc = 0; sc < F::kScales; ++sc) {
+        const double cell = scaleCell(sc), half = 0.5 * F::kCells;
+        const auto index = [&](size_t k, double from) {
+            const int i = int(std::floor(((double(k) + 0.5) * m.cell() - from) / cell + half));
+            return i < 0 || i >= F::kCells ? -1 : i;
+        };
+        for (size_t c = 0; c < nx; ++c) colOf_[size_t(sc) * nx + c] = index(c, u.x());
+        for (size_t r = 0; r < ny; ++r) rowOf_[size_t(sc) * ny + r] = index(r, u.y());
+    }
+    const auto summary = [&](size_t k, double side) { return std::clamp(int((double(k) + 0.5) * m.cell() / side * F::kCoarse), 0, F::kCoarse - 1); };
+    for (size_t c = 0; c < nx; ++c) colOf_[size_t(F::kScales) * nx + c] = summary(c, s.world.width);
+    for (size_t r = 0; r < ny; ++r) rowOf_[size_t(F::kScales) * ny + r] = summary(r, s.world.height);
+}
+
+void SearchObservation::coarseSummary(float* out) const {
+    if (mass_ <= 0) return;
+    const float* bins = &binned_[size_t(F::kScales * F::kCells * F::kCells)];
+    for (int k = 0; k < F::kCoarseSize; ++k) out[k] = logShare(bins[k]);
 }
 
 void SearchObservation::crop(float* out) {
@@ -212,7 +312,7 @@ float* SearchObservation::peak(float* o, bool scaleFree) {
     const Scenario& s = k_.scenario();
     const Vec2 u = k_.uav();
     const BeliefModel* m = k_.mission().belief();
-    const int at = m && mass_ > 0 ? beliefPeak(*m, belief_, u, 0.05) : -1;
+    const int at = m && mass_ > 0 ? beliefPeak(*m, belief_, u, 0.05, support_, version_ == 2 ? nullptr : rowMax_.data()) : -1;
     if (at < 0) return o + 3;
     const Vec2 d = m->center(at) - u;
     const double n = d.norm();
@@ -312,42 +412,15 @@ void SearchObservation::blockedChannel(float* out, double cell, int scale) {
 
 void SearchObservation::scaleMaps(float* out) {
     if (sat_.empty()) buildBlockedRaster();
-    const BeliefModel* m = k_.mission().belief();
-    const double r = k_.detector().radius(), half = 0.5 * F::kCells;
-    const Vec2 u = k_.uav();
     const int plane = F::kCells * F::kCells;
     const int per = version_ >= 4 ? F4::kPerScale : 2;  // channels per scale: belief, blocked (, forecast)
     double cells[F::kScales];
     for (int sc = 0; sc < F::kScales; ++sc) {
-        cells[sc] = F::kFirstCell * r * std::pow(double(F::kScaleStep), sc);
-        inMap_[sc] = 0;
-    }
-    if (m && mass_ > 0) {
-        // The map cell of each belief column and row at each scale (-1 outside the map): the
-        // cell of a belief cell's centre relative to the UAV, the same arithmetic as
-        // BeliefModel::center's, found once per column and row rather than per belief cell.
-        const auto index = [&](int k, double from, double cell) {
-            const int i = int(std::floor(((k + 0.5) * m->cell() - from) / cell + half));
-            return i < 0 || i >= F::kCells ? -1 : i;
-        };
-        const size_t nx = size_t(m->nx()), ny = size_t(m->ny());
-        colOf_.resize(F::kScales * nx);
-        rowOf_.resize(F::kScales * ny);
-        for (int sc = 0; sc < F::kScales; ++sc) {
-            for (size_t c = 0; c < nx; ++c) colOf_[sc * nx + c] = index(int(c), u.x(), cells[sc]);
-            for (size_t r = 0; r < ny; ++r) rowOf_[sc * ny + r] = index(int(r), u.y(), cells[sc]);
-        }
-        forEachBeliefCell(m->nx(), [&](size_t idx, int col, int row) {
-            const double share = belief_[idx] / mass_;
-            for (int sc = 0; sc < F::kScales; ++sc) {
-                const int i = colOf_[sc * nx + size_t(col)], j = rowOf_[sc * ny + size_t(row)];
-                if (i < 0 || j < 0) continue;
-                out[per * sc * plane + j * F::kCells + i] += float(share);
-                inMap_[sc] += share;
-            }
-        });
-        for (int sc = 0; sc < F::kScales; ++sc)
-            for (int k = 0; k < plane; ++k) out[per * sc * plane + k] = logShare(out[per * sc * plane + k]);
+        cells[sc] = scaleCell(sc);
+        if (mass_ <= 0) continue;
+        const float* bins = &binned_[size_t(sc * plane)];
+        float* map = out + per * sc * plane;
+        for (int k = 0; k < plane; ++k) map[k] = logShare(bins[k]);
     }
     for (int sc = 0; sc < F::kScales; ++sc) blockedChannel(out + (per * sc + 1) * plane, cells[sc], sc);
     if (version_ >= 4) forecastChannels(out, cells);

@@ -145,20 +145,28 @@ private:
     float* peak(float* o, bool scaleFree);
     float* targetSlots(float* o);
     float* endurance(float* o);
+    // Version 3 on: the belief's mass in each cell of the egocentric maps and the whole-map
+    // summary, its whole mass and each row's heaviest cell, in one pass over the support.
+    void binBelief();
+    void mapIndices(const BeliefModel& m);
+    void coarseSummary(float* out) const;
+    double scaleCell(int scale) const;
     void buildBlockedRaster();
     double blockedShare(double x0, double y0, double x1, double y1) const;
-    // f(idx, column, row) for every belief cell with mass, in the belief's order.
+    // f(idx, column, row) for every belief cell with mass (all inside the support), in the
+    // belief's order.
     template <class Fn> void forEachBeliefCell(int nx, Fn&& f) const {
-        int col = 0, row = 0;
-        for (size_t idx = 0; idx < belief_.size(); ++idx) {
-            if (belief_[idx] > 0) f(idx, col, row);
-            if (++col == nx) col = 0, ++row;
-        }
+        for (int row = support_.j0; row <= support_.j1; ++row)
+            for (int col = support_.i0; col <= support_.i1; ++col) {
+                const size_t idx = size_t(row) * size_t(nx) + size_t(col);
+                if (belief_[idx] > 0) f(idx, col, row);
+            }
     }
 
     UavKnowledge k_;
     int version_;
     std::vector<float> obs_, belief_;
+    Belief::Box support_;  // belief_ holds no mass outside it
     double mass_ = 0;
     // Version 3: the world's blocked cells (raster_ of rasterCell_ a side, nx_ x ny_) as a
     // summed-area table, built at the first build.
@@ -168,6 +176,15 @@ private:
     double inMap_[ScaleFreeObservationLayout::kScales] = {};
     // The map cell of each belief column and row (per scale in version 3), rebuilt every build.
     std::vector<int> colOf_, rowOf_;
+    // Version 3 on, binBelief's: the shares summed per map cell (the scales' maps, then the
+    // summary), the support's columns cut where a map's cell changes, each row's heaviest cell.
+    static constexpr int kBinnedMaps = ScaleFreeObservationLayout::kScales + 1;
+    std::vector<float> binned_;
+    struct Segment {
+        int first, last;
+    };
+    std::vector<Segment> segments_;
+    std::vector<float> rowMax_;
     // Version 4: the cloud, the episode and step it was last brought to, its forecast.
     std::unique_ptr<TargetParticles> particles_;
     uint64_t particlesSeed_ = 0;

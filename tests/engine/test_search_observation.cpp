@@ -121,17 +121,43 @@ TEST(SearchObservation, ItsBeliefMapsAreTheDefinitionsBitForBit) {
 
 // The peak with its pruning (a cell with no more mass than the best score cannot beat it) is the
 // cell every cell's score picks, for the discounts the planners use and none, from anywhere.
+// So is it over the combined belief's support alone (Belief::combineInto, the same map to the bit
+// while the buffer is reused from step to step), with the rows' maxima passing rows over, and the
+// observation's peak block points at it.
 TEST(SearchObservation, TheBeliefPeakIsTheBestScoredCell) {
+    const size_t peakAt = size_t(searchObservationShape(4).layout.offset("belief_peak"));
     for (const Scenario& sc : missions()) {
         Environment env(sc);
         env.reset(3);
         const BeliefModel& m = *env.mission()->belief();
+        SearchObservation o(UavKnowledge(env), 4);
+        std::vector<float> into;
+        Belief::Box support;
         for (int step = 0; step < 25 && !env.done(); ++step) {
-            const std::vector<float> map = UavKnowledge(env).belief()->combined();
+            const Belief& belief = *UavKnowledge(env).belief();
+            const std::vector<float> map = belief.combined();
+            support = belief.combineInto(m, into, support);
+            ASSERT_EQ(into, map) << sc.name << " step " << step;
+            std::vector<float> rowMax(size_t(m.ny()), 0.0f);
+            for (int j = support.j0; j <= support.j1; ++j)
+                for (int i = support.i0; i <= support.i1; ++i) rowMax[size_t(j)] = std::max(rowMax[size_t(j)], map[size_t(j * m.nx() + i)]);
+            for (size_t c = 0; c < map.size(); ++c) {
+                const int i = int(c) % m.nx(), j = int(c) / m.nx();
+                if (i < support.i0 || i > support.i1 || j < support.j0 || j > support.j1) ASSERT_EQ(map[c], 0.0f) << sc.name << " cell " << c;
+            }
             for (double discount : {0.0, 0.02, 0.05, 1.0})
-                for (const Vec2& from : {env.uav(), Vec2(0, 0), Vec2(sc.world.width, sc.world.height), Vec2(0.5 * sc.world.width, 0)})
-                    ASSERT_EQ(beliefPeak(m, map, from, discount), referencePeak(m, map, from, discount))
-                        << sc.name << " step " << step << " discount " << discount;
+                for (const Vec2& from : {env.uav(), Vec2(0, 0), Vec2(sc.world.width, sc.world.height), Vec2(0.5 * sc.world.width, 0)}) {
+                    const int expected = referencePeak(m, map, from, discount);
+                    ASSERT_EQ(beliefPeak(m, map, from, discount), expected) << sc.name << " step " << step << " discount " << discount;
+                    ASSERT_EQ(beliefPeak(m, map, from, discount, support), expected) << sc.name << " step " << step;
+                    ASSERT_EQ(beliefPeak(m, map, from, discount, support, rowMax.data()), expected) << sc.name << " step " << step;
+                }
+            const auto& v = o.build();
+            const Vec2 d = m.center(referencePeak(m, map, env.uav(), 0.05)) - env.uav();
+            if (d.norm() > 1e-9) {
+                EXPECT_EQ(v[peakAt], float(d.x() / d.norm())) << sc.name << " step " << step;
+                EXPECT_EQ(v[peakAt + 1], float(d.y() / d.norm())) << sc.name << " step " << step;
+            }
             env.step(Action{env.scenario().uav.maxStep, 1.3 * step});
         }
     }
