@@ -107,7 +107,6 @@ public:
         int i0 = 0, i1 = -1, j0 = 0, j1 = -1;
         bool empty() const { return i1 < i0 || j1 < j0; }
     };
-    const Box& box(size_t i) const { return boxes_[i]; }
     // combined() written into out, the same values to the bit, touching only the active
     // targets' boxes and `previous` (the box out held mass in, from the last call; any box when
     // out is not the grid's size, which it then is, all zeros first). Returns the union of the
