@@ -28,6 +28,12 @@ float logRadii(double d, double r) {
     return float(std::min(1.0, std::log1p(std::max(0.0, d) / r) / kNorm));
 }
 
+// The whole-map summary's cell (of cells a side) of belief column or row k: its centre's, as
+// BeliefModel::center puts it, over the world's side.
+int summaryCell(const BeliefModel& m, size_t k, double side, int cells) {
+    return std::clamp(int((double(k) + 0.5) * m.cell() / side * cells), 0, cells - 1);
+}
+
 // Each version's image and size, in version order from kOldestSearchObservation.
 struct LayoutSizes {
     int channels, cells, imageSize, size;
@@ -149,10 +155,9 @@ const std::vector<float>& SearchObservation::build() {
     }
     float* o = obs_.data();
     if (version_ == 2) {
-        mass_ = 0;
-        forEachBeliefCell(m ? m->nx() : 0, [&](size_t idx, int, int) { mass_ += belief_[idx]; });
+        mass_ = supportMass();
         crop(o);
-        coarse(o + L::kImageSize, L::kCoarse, false);
+        coarse(o + L::kImageSize);
         vector(o + L::kImageSize + L::kCoarseSize);
     } else {
         binBelief();
@@ -163,10 +168,23 @@ const std::vector<float>& SearchObservation::build() {
     return obs_;
 }
 
+// The combined belief's mass: the support's cells in the belief's order, as a plain sum over the
+// whole grid adds them (the cells outside hold none), so the same to the bit.
+double SearchObservation::supportMass() const {
+    const BeliefModel* m = k_.mission().belief();
+    if (!m) return 0;
+    const size_t nx = size_t(m->nx());
+    double mass = 0;
+    for (int j = support_.j0; j <= support_.j1; ++j) {
+        const float* row = &belief_[size_t(j) * nx];
+        for (int i = support_.i0; i <= support_.i1; ++i) mass += row[i];
+    }
+    return mass;
+}
+
 double SearchObservation::scaleCell(int scale) const { return F::kFirstCell * k_.detector().radius() * std::pow(double(F::kScaleStep), scale); }
 
-// The mass first, the support's cells in the belief's order (as a plain sum over the whole grid
-// adds them: the cells outside hold none), then each row's shares, each divided once: every map
+// The mass first (supportMass), then each row's shares, each divided once: every map
 // cell and each map's share sum the same values in the same order as binning every belief cell on
 // its own does, to the bit (tests/engine/test_search_observation.cpp).
 void SearchObservation::binBelief() {
@@ -178,12 +196,7 @@ void SearchObservation::binBelief() {
     if (!m || support_.empty()) return;
     const size_t nx = size_t(m->nx()), ny = size_t(m->ny());
     const int i0 = support_.i0, i1 = support_.i1;
-    double mass = 0;
-    for (int j = support_.j0; j <= support_.j1; ++j) {
-        const float* row = &belief_[size_t(j) * nx];
-        for (int i = i0; i <= i1; ++i) mass += row[i];
-    }
-    mass_ = mass;
+    const double mass = mass_ = supportMass();
     if (mass <= 0) return;
     mapIndices(*m);
     // The support's columns cut where any map's cell changes: within a segment each map's cell
@@ -209,7 +222,8 @@ void SearchObservation::binBelief() {
                 bin[g] = ci >= 0 && cj >= 0 ? &binned_[size_t(g * plane + cj * cells + ci)] : nullptr;
                 acc[g] = bin[g] ? *bin[g] : 0.0f;
             }
-            double in[F::kScales] = {inMap_[0], inMap_[1], inMap_[2]};
+            double in[F::kScales];
+            std::copy(std::begin(inMap_), std::end(inMap_), in);
             for (int i = seg.first; i <= seg.last; ++i) {
                 const float b = row[i];
                 if (b <= 0) continue;
@@ -245,9 +259,8 @@ void SearchObservation::mapIndices(const BeliefModel& m) {
         for (size_t c = 0; c < nx; ++c) colOf_[size_t(sc) * nx + c] = index(c, u.x());
         for (size_t r = 0; r < ny; ++r) rowOf_[size_t(sc) * ny + r] = index(r, u.y());
     }
-    const auto summary = [&](size_t k, double side) { return std::clamp(int((double(k) + 0.5) * m.cell() / side * F::kCoarse), 0, F::kCoarse - 1); };
-    for (size_t c = 0; c < nx; ++c) colOf_[size_t(F::kScales) * nx + c] = summary(c, s.world.width);
-    for (size_t r = 0; r < ny; ++r) rowOf_[size_t(F::kScales) * ny + r] = summary(r, s.world.height);
+    for (size_t c = 0; c < nx; ++c) colOf_[size_t(F::kScales) * nx + c] = summaryCell(m, c, s.world.width, F::kCoarse);
+    for (size_t r = 0; r < ny; ++r) rowOf_[size_t(F::kScales) * ny + r] = summaryCell(m, r, s.world.height, F::kCoarse);
 }
 
 void SearchObservation::coarseSummary(float* out) const {
@@ -280,20 +293,20 @@ void SearchObservation::crop(float* out) {
         }
 }
 
-void SearchObservation::coarse(float* out, int cells, bool logScale) {
+// Version 2's whole-map belief: the share in each coarse cell, times 8, capped at 1.
+void SearchObservation::coarse(float* out) {
     const BeliefModel* m = k_.mission().belief();
     if (!m || mass_ <= 0) return;
     const Scenario& s = k_.scenario();
-    // The coarse cell of each belief column and row (the centre's, as BeliefModel::center puts
-    // it), found once per column and row rather than per belief cell.
-    const auto index = [&](int k, double side) { return std::clamp(int((k + 0.5) * m->cell() / side * cells), 0, cells - 1); };
+    // The coarse cell of each belief column and row, found once per column and row.
+    constexpr int cells = L::kCoarse;
     colOf_.resize(size_t(m->nx()));
     rowOf_.resize(size_t(m->ny()));
-    for (int c = 0; c < m->nx(); ++c) colOf_[size_t(c)] = index(c, s.world.width);
-    for (int r = 0; r < m->ny(); ++r) rowOf_[size_t(r)] = index(r, s.world.height);
+    for (size_t c = 0; c < colOf_.size(); ++c) colOf_[c] = summaryCell(*m, c, s.world.width, cells);
+    for (size_t r = 0; r < rowOf_.size(); ++r) rowOf_[r] = summaryCell(*m, r, s.world.height, cells);
     forEachBeliefCell(m->nx(),
                       [&](size_t idx, int col, int row) { out[rowOf_[size_t(row)] * cells + colOf_[size_t(col)]] += float(belief_[idx] / mass_); });
-    for (int k = 0; k < cells * cells; ++k) out[k] = logScale ? logShare(out[k]) : std::min(1.0f, 8.0f * out[k]);
+    for (int k = 0; k < cells * cells; ++k) out[k] = std::min(1.0f, 8.0f * out[k]);
 }
 
 float* SearchObservation::rays(float* o) {

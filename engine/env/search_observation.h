@@ -133,7 +133,7 @@ public:
 
 private:
     void crop(float* out);
-    void coarse(float* out, int cells, bool logScale);
+    void coarse(float* out);
     void vector(float* out);
     // Version 3.
     void scaleMaps(float* out);
@@ -151,6 +151,7 @@ private:
     void mapIndices(const BeliefModel& m);
     void coarseSummary(float* out) const;
     double scaleCell(int scale) const;
+    double supportMass() const;
     void buildBlockedRaster();
     double blockedShare(double x0, double y0, double x1, double y1) const;
     // f(idx, column, row) for every belief cell with mass (all inside the support), in the
@@ -174,7 +175,8 @@ private:
     double rasterCell_ = 0;
     int nx_ = 0, ny_ = 0;
     double inMap_[ScaleFreeObservationLayout::kScales] = {};
-    // The map cell of each belief column and row (per scale in version 3), rebuilt every build.
+    // The map cell of each belief column and row (version 2: the coarse map's; version 3 on: each
+    // scale's, then the summary's), rebuilt every build.
     std::vector<int> colOf_, rowOf_;
     // Version 3 on, binBelief's: the shares summed per map cell (the scales' maps, then the
     // summary), the support's columns cut where a map's cell changes, each row's heaviest cell.
