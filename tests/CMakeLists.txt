@@ -10,6 +10,9 @@ add_test(NAME engine.layers COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/t
 # Every C++ file in the style of .clang-format (docs/style.md).
 add_test(NAME style.clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_format.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME tools.check_layers COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_check_layers.py)
+# No function of the product longer than a screen (docs/style.md), and the checker's own test.
+add_test(NAME style.function_length COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_function_length.py ${PROJECT_SOURCE_DIR})
+add_test(NAME tools.check_function_length COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_check_function_length.py)
 # The result tables' pooling (tools/field_results.py), shared by planner_choice.py and learned_proof.py.
 add_test(NAME tools.result_tables COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_result_tables.py)
 # The open-loop headroom (tools/open_loop_headroom.py): its pieces, and one small run through the CLI.

@@ -108,6 +108,42 @@ int exportTeam(const Args& args, const Scenario& s, const GeoTransform& transfor
     return kExitOk;
 }
 
+// One UAV's flight: the planner named or recommended, flown once, checked and written.
+int exportOne(const Args& args, const Scenario& s, const GeoTransform& transform, FlightFormat format, const FlightOptions& options, uint64_t seed,
+              const std::string& out) {
+    Environment env(s);
+    Status opened;
+    std::string plannerName = args.value("--planner").value_or("");
+    if (plannerName.empty() && !args.has("--policy")) {
+        const auto choice = recommendedPlanner(s, opened);
+        if (!choice) return fail("export", "no planner given and none recommended: ", opened.error, " (give --planner NAME)");
+        plannerName = choice->planner;
+        std::cerr << "seeker-cli export: flying " << choice->why() << "\n";
+    }
+    auto planner = plannerFor(plannerName, args.value("--policy").value_or(""), env, opened, args.value("--generalist").value_or(""));
+    if (!planner) {
+        std::cerr << "seeker-cli export: error: " << opened.error << "\n";
+        return args.has("--planner") && !args.has("--generalist") ? kExitUsage : kExitFailure;
+    }
+    const FlownEpisode e = flyEpisode(env, *planner, seed);
+    const Preflight checks = preflightChecks(s, transform, e, options);
+    if (!checks.passed() && !args.has("--force")) {
+        std::cerr << "seeker-cli export: error: " << checks.failures() << " pre-flight check" << (checks.failures() > 1 ? "s" : "")
+                  << " failed; nothing written to " << out << ":\n";
+        printChecks(std::cerr, checks);
+        std::cerr << "(another planner or --seed may pass them; --force writes the plan anyway, its description saying what failed)\n";
+        return kExitFailure;
+    }
+    if (Status st = writeFileAtomic(out, exportFlight(s, transform, e, format, options)); !st) {
+        return fail("export", out, ": ", st.error);
+    }
+    std::cout << "wrote " << out << ": " << flightFormatName(format) << ", " << e.path.size() - 1 << " steps, " << e.visited << " of " << e.targets
+              << " targets found in simulation (seed " << seed << ", " << planner->name() << ")\n"
+              << "pre-flight checks " << (checks.passed() ? "passed" : "FAILED (written with --force)") << ":\n";
+    printChecks(std::cout, checks);
+    return kExitOk;
+}
+
 }  // namespace
 
 int cmdExport(const Argv& a) {
@@ -160,37 +196,7 @@ int cmdExport(const Argv& a) {
         return fail("export", placed.error);
     }
     if (s.teamSize() > 1) return exportTeam(args, s, *transform, *format, options, seed, out);
-    Environment env(s);
-    Status opened;
-    std::string plannerName = args.value("--planner").value_or("");
-    if (plannerName.empty() && !args.has("--policy")) {
-        const auto choice = recommendedPlanner(s, opened);
-        if (!choice) return fail("export", "no planner given and none recommended: ", opened.error, " (give --planner NAME)");
-        plannerName = choice->planner;
-        std::cerr << "seeker-cli export: flying " << choice->why() << "\n";
-    }
-    auto planner = plannerFor(plannerName, args.value("--policy").value_or(""), env, opened, args.value("--generalist").value_or(""));
-    if (!planner) {
-        std::cerr << "seeker-cli export: error: " << opened.error << "\n";
-        return args.has("--planner") && !args.has("--generalist") ? kExitUsage : kExitFailure;
-    }
-    const FlownEpisode e = flyEpisode(env, *planner, seed);
-    const Preflight checks = preflightChecks(s, *transform, e, options);
-    if (!checks.passed() && !args.has("--force")) {
-        std::cerr << "seeker-cli export: error: " << checks.failures() << " pre-flight check" << (checks.failures() > 1 ? "s" : "")
-                  << " failed; nothing written to " << out << ":\n";
-        printChecks(std::cerr, checks);
-        std::cerr << "(another planner or --seed may pass them; --force writes the plan anyway, its description saying what failed)\n";
-        return kExitFailure;
-    }
-    if (Status st = writeFileAtomic(out, exportFlight(s, *transform, e, *format, options)); !st) {
-        return fail("export", out, ": ", st.error);
-    }
-    std::cout << "wrote " << out << ": " << flightFormatName(*format) << ", " << e.path.size() - 1 << " steps, " << e.visited << " of " << e.targets
-              << " targets found in simulation (seed " << seed << ", " << planner->name() << ")\n"
-              << "pre-flight checks " << (checks.passed() ? "passed" : "FAILED (written with --force)") << ":\n";
-    printChecks(std::cout, checks);
-    return kExitOk;
+    return exportOne(args, s, *transform, *format, options, seed, out);
 }
 
 }  // namespace seeker::cli

@@ -138,6 +138,60 @@ bool parseChoices(const Args& args, GeneralistConfig& cfg, std::string& err) {
     return true;
 }
 
+// The flags' values into the settings (types here; ranges and rules are the settings' own,
+// validateGeneralistConfig's, named by flag).
+bool parseSettings(const Args& args, GeneralistConfig& cfg, std::string& err) {
+    long long steps = cfg.steps, threads = cfg.threads, level = cfg.maxLevel, validation = cfg.evalMissions, warmup = cfg.criticWarmup;
+    unsigned long long seed = cfg.seed;
+    const long long wide = std::numeric_limits<long long>::max();
+    if (!args.integer("--steps", steps, 0, wide, err) || !args.number("--hours", cfg.maxHours, err) || !args.unsignedInt("--seed", seed, err) ||
+        !args.integer("--threads", threads, -wide, wide, err) || !args.integer("--max-level", level, -wide, wide, err) ||
+        !args.integer("--validation", validation, -wide, wide, err) || !args.integer("--critic-warmup", warmup, -wide, wide, err))
+        return false;
+    if (!parseChoices(args, cfg, err)) return false;
+    if (auto t = args.value("--targets"); t && !parseRange(*t, cfg.minTargets, cfg.maxTargets))
+        return err = "--targets must be MIN,MAX (two integers)", false;
+    if (!args.number("--demonstrations", cfg.demoShare, err) || !args.number("--imitation", cfg.bcWeight, err) ||
+        !args.number("--rl", cfg.rlWeight, err) || !args.number("--updates-per-step", cfg.updatesPerStep, err))
+        return false;
+    if (steps > std::numeric_limits<int64_t>::max() || threads < INT_MIN || threads > INT_MAX || level < INT_MIN || level > INT_MAX ||
+        validation < INT_MIN || validation > INT_MAX)
+        return err = "--steps, --threads, --max-level and --validation must be integers in range", false;
+    cfg.steps = steps;
+    cfg.seed = seed;
+    cfg.threads = int(threads);
+    cfg.maxLevel = int(level);
+    cfg.evalMissions = int(validation);
+    cfg.criticWarmup = warmup;
+    cfg.demoFinal = cfg.demoShare / 5;
+    if (cfg.rlWeight > 0) cfg.demoBatch = cfg.batch / 2;  // beside SAC's batch, half as many labels
+    return true;
+}
+
+// On a terminal one line redrawn; into a log, a line a minute and each validation's.
+struct ProgressLines {
+    bool tty = false;
+    std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
+    void operator()(const GeneralistProgress& p) {
+        const auto now = std::chrono::steady_clock::now();
+        if (!tty && !p.evaluated && now - last < std::chrono::minutes(1)) return;
+        last = now;
+        std::fprintf(stderr, "%s%lld/%lld steps, %lld episodes, %.0f steps/s, %.0f updates/s, levels 1-%d, alpha %.3f, imitation %.3f, ETA %.0f min",
+                     tty ? "\r" : "", (long long)std::min(p.steps, p.totalSteps), (long long)p.totalSteps, (long long)p.episodes, p.stepsPerSecond,
+                     p.updatesPerSecond, p.maxLevel, p.alpha, p.cloningLoss, std::max(0.0, p.etaSeconds) / 60);
+        if (p.evaluated) {
+            std::fprintf(stderr, "\n  validation: found all %.1f %% (best %.1f), median steps %.0f, hits %.2f / episode", p.evalFoundAll,
+                         p.bestFoundAll, p.evalMedianSteps, p.evalHits);
+            if (p.evalFoundAllClassic >= 0 && p.evalFoundAllField >= 0)
+                std::fprintf(stderr, "; found all on 55 x 55 %.1f %%, real-scale %.1f %%", p.evalFoundAllClassic, p.evalFoundAllField);
+            std::fputc('\n', stderr);
+        } else if (!tty) {
+            std::fputc('\n', stderr);
+        }
+        std::fflush(stderr);
+    }
+};
+
 }  // namespace
 
 int cmdTrainGeneralist(const Argv& a) {
@@ -159,31 +213,7 @@ int cmdTrainGeneralist(const Argv& a) {
     if (!args.positional().empty()) return usageError("train-generalist", "unexpected argument '" + args.positional()[0] + "'");
     if (!args.has("--output")) return usageError("train-generalist", "-o POLICY is required");
     GeneralistConfig cfg;
-    long long steps = cfg.steps, threads = cfg.threads, level = cfg.maxLevel, validation = cfg.evalMissions, warmup = cfg.criticWarmup;
-    unsigned long long seed = cfg.seed;
-    // Types here; ranges and rules are the settings' own (validateGeneralistConfig), named by flag.
-    const long long wide = std::numeric_limits<long long>::max();
-    if (!args.integer("--steps", steps, 0, wide, err) || !args.number("--hours", cfg.maxHours, err) || !args.unsignedInt("--seed", seed, err) ||
-        !args.integer("--threads", threads, -wide, wide, err) || !args.integer("--max-level", level, -wide, wide, err) ||
-        !args.integer("--validation", validation, -wide, wide, err) || !args.integer("--critic-warmup", warmup, -wide, wide, err))
-        return usageError("train-generalist", err);
-    if (!parseChoices(args, cfg, err)) return usageError("train-generalist", err);
-    if (auto t = args.value("--targets"); t && !parseRange(*t, cfg.minTargets, cfg.maxTargets))
-        return usageError("train-generalist", "--targets must be MIN,MAX (two integers)");
-    if (!args.number("--demonstrations", cfg.demoShare, err) || !args.number("--imitation", cfg.bcWeight, err) ||
-        !args.number("--rl", cfg.rlWeight, err) || !args.number("--updates-per-step", cfg.updatesPerStep, err))
-        return usageError("train-generalist", err);
-    if (steps > std::numeric_limits<int64_t>::max() || threads < INT_MIN || threads > INT_MAX || level < INT_MIN || level > INT_MAX ||
-        validation < INT_MIN || validation > INT_MAX)
-        return usageError("train-generalist", "--steps, --threads, --max-level and --validation must be integers in range");
-    cfg.steps = steps;
-    cfg.seed = seed;
-    cfg.threads = int(threads);
-    cfg.maxLevel = int(level);
-    cfg.evalMissions = int(validation);
-    cfg.criticWarmup = warmup;
-    cfg.demoFinal = cfg.demoShare / 5;
-    if (cfg.rlWeight > 0) cfg.demoBatch = cfg.batch / 2;  // beside SAC's batch, half as many labels
+    if (!parseSettings(args, cfg, err)) return usageError("train-generalist", err);
     if (const auto problems = validateGeneralistConfig(cfg); !problems.empty())
         return usageError("train-generalist", settingProblem(problems.front()));
     const std::string out = *args.value("--output");
@@ -197,27 +227,7 @@ int cmdTrainGeneralist(const Argv& a) {
     for (const auto& s : a) command += " " + s;
     std::signal(SIGINT, [](int) { interrupted = 1; });
     std::signal(SIGTERM, [](int) { interrupted = 1; });
-    // On a terminal one line redrawn; into a log, a line a minute and each validation's.
-    const bool tty = ::isatty(2);
-    auto lastLine = std::chrono::steady_clock::now();
-    auto progress = [&](const GeneralistProgress& p) {
-        const auto now = std::chrono::steady_clock::now();
-        if (!tty && !p.evaluated && now - lastLine < std::chrono::minutes(1)) return;
-        lastLine = now;
-        std::fprintf(stderr, "%s%lld/%lld steps, %lld episodes, %.0f steps/s, %.0f updates/s, levels 1-%d, alpha %.3f, imitation %.3f, ETA %.0f min",
-                     tty ? "\r" : "", (long long)std::min(p.steps, p.totalSteps), (long long)p.totalSteps, (long long)p.episodes, p.stepsPerSecond,
-                     p.updatesPerSecond, p.maxLevel, p.alpha, p.cloningLoss, std::max(0.0, p.etaSeconds) / 60);
-        if (p.evaluated) {
-            std::fprintf(stderr, "\n  validation: found all %.1f %% (best %.1f), median steps %.0f, hits %.2f / episode", p.evalFoundAll,
-                         p.bestFoundAll, p.evalMedianSteps, p.evalHits);
-            if (p.evalFoundAllClassic >= 0 && p.evalFoundAllField >= 0)
-                std::fprintf(stderr, "; found all on 55 x 55 %.1f %%, real-scale %.1f %%", p.evalFoundAllClassic, p.evalFoundAllField);
-            std::fputc('\n', stderr);
-        } else if (!tty) {
-            std::fputc('\n', stderr);
-        }
-        std::fflush(stderr);
-    };
+    const ProgressLines progress{::isatty(2) != 0};
     std::unique_ptr<Store> store;
     if (!openStoreUnlessNoStore(args, "train-generalist", store)) return kExitFailure;
     GeneralistHooks hooks;
@@ -225,7 +235,7 @@ int cmdTrainGeneralist(const Argv& a) {
     hooks.cancel = [] { return interrupted != 0; };
     hooks.store = store.get();
     const TrainOutcome o = trainGeneralist(cfg, out, ckpt, args.has("--resume"), command, hooks);
-    if (tty) std::fprintf(stderr, "\n");  // below the redrawn line
+    if (progress.tty) std::fprintf(stderr, "\n");  // below the redrawn line
     if (o.status == TrainStatus::Failed || o.status == TrainStatus::Diverged) {
         return fail("train-generalist", o.message);
     }

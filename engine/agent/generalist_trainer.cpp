@@ -472,6 +472,18 @@ int64_t GeneralistTrainer::owedUpdates(int64_t startUpdates) const {
     return int64_t((steps_.load() - startSteps_ - cfg_.warmup) * cfg_.updatesPerStep) - (updates_.load() - startUpdates);
 }
 
+// The collector's thread: steps missions until stopped, resting while the run is paused or the
+// learner owes more than 2 000 updates (the buffer should hold what the current policy does).
+void GeneralistTrainer::collectBeside(Collector& collector, const std::atomic<bool>& stop, const std::atomic<bool>& holding, int64_t startUpdates) {
+    useSingleThreadedMath();
+    while (!stop.load()) {
+        if (holding.load() || owedUpdates(startUpdates) > 2000)
+            std::this_thread::sleep_for(std::chrono::microseconds(200));
+        else
+            collector.step();
+    }
+}
+
 TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
     TrainOutcome out;
     if (Status st = checkBeforeRun(hooks); !st) {
@@ -492,17 +504,7 @@ TrainOutcome GeneralistTrainer::run(const GeneralistHooks& hooks) {
     std::optional<Collector> second;
     if (cfg_.threads >= 2) second.emplace(*this, kStreamMissions + 1 + uint64_t(startSteps_) * 7919);
     std::thread worker;
-    if (cfg_.threads >= 2)
-        worker = std::thread([&] {
-            useSingleThreadedMath();
-            while (!stop.load()) {
-                // Not too far ahead of the learner: the buffer should hold what the current policy does.
-                if (holding.load() || owedUpdates(startUpdates) > 2000)
-                    std::this_thread::sleep_for(std::chrono::microseconds(200));
-                else
-                    collector.step();
-            }
-        });
+    if (cfg_.threads >= 2) worker = std::thread([&] { collectBeside(collector, stop, holding, startUpdates); });
     GeneralistProgress p;
     p.totalSteps = cfg_.steps;
     const int64_t every = std::max<int64_t>(1, hooks.reportEvery);

@@ -48,6 +48,7 @@ private:
     // started, and its end (a last validation, the checkpoint, the status recorded).
     Status checkBeforeRun(const GeneralistHooks& hooks);
     int64_t owedUpdates(int64_t startUpdates) const;
+    void collectBeside(Collector& collector, const std::atomic<bool>& stop, const std::atomic<bool>& holding, int64_t startUpdates);
     void finishRun(TrainOutcome& out, GeneralistProgress& p, const Collector& c, double activeSeconds, int64_t startUpdates, bool diverged,
                    bool cancelled);
     // The run in the database (GeneralistHooks::store): begun, its series as they come, ended.

@@ -77,11 +77,8 @@ struct CheckpointIo {
         return writeFileAtomic(path, bytes).at(path);
     }
 
-    static Status read(Trainer& t, const std::string& path) {
-        BlobFile file;
-        std::string bytes;
-        nlohmann::json meta;
-        if (Status st = openCheckpoint(path, file, bytes, meta); !st) return st;
+    // Whether the file continues this trainer's run: the same observation, map, seed and networks.
+    static Status compatible(const Trainer& t, const nlohmann::json& meta, const std::string& path) {
         std::string why;
         TrainConfig cfg;
         if (!configFromMeta(meta, cfg, why)) return Status::failure(path + ": " + why, ErrorKind::Damaged);
@@ -107,6 +104,16 @@ struct CheckpointIo {
                 path + ": its networks or buffer (algorithm, hidden layers and units, buffer size) differ from this configuration's",
                 ErrorKind::BadInput);
         }
+        return {};
+    }
+
+    static Status read(Trainer& t, const std::string& path) {
+        BlobFile file;
+        std::string bytes;
+        nlohmann::json meta;
+        if (Status st = openCheckpoint(path, file, bytes, meta); !st) return st;
+        if (Status st = compatible(t, meta, path); !st) return st;
+        std::string why;
         // Everything is checked before anything is copied: a refused file leaves the trainer as it was.
         DdpgAgent& a = *t.agent_;
         torch::Tensor policy = torch::empty_like(a.actor().flat());

@@ -111,6 +111,34 @@ QString timeLeft(double seconds) { return QString::fromStdString(durationText(se
 BenchmarkView::BenchmarkView(ScenarioDocument* doc, QString databasePath, QWidget* parent)
     : QWidget(parent), doc_(doc), databasePath_(std::move(databasePath)) {
     auto* v = new QVBoxLayout(this);
+    v->addLayout(buildControls());
+    status_ = new LinesLabel("Check the planners and press Run: each flies the same episodes of this mission.", 2);
+    v->addWidget(status_);
+    v->addWidget(buildResults(), 1);
+    connect(run_, &QPushButton::clicked, this, [this] {
+        QString err;
+        if (!run(uint64_t(seed_->value()), count_->value(), err)) status_->setText("Not started: " + err);
+    });
+    connect(cancel_, &QPushButton::clicked, this, &BenchmarkView::cancel);
+    connect(replayButton_, &QPushButton::clicked, this, [this] { replay(rowA_->currentIndex(), rowB_->currentIndex(), episode_->value() - 1); });
+    connect(timeline_, &QSlider::valueChanged, this, &BenchmarkView::showStep);
+    // A new mission: the last table was flown on another.
+    connect(doc_, &ScenarioDocument::replaced, this, [this] {
+        outcome_.reset();
+        table_->setRowCount(0);
+        left_->clear();
+        right_->clear();
+        rowA_->clear();
+        rowB_->clear();
+        replayButton_->setEnabled(false);
+        // A run still flying lands stored, not shown over this mission (its generation differs).
+        status_->setText(running() ? "The previous mission's benchmark is still flying; it will be stored, not shown here."
+                                   : "Check the planners and press Run: each flies the same episodes of this mission.");
+    });
+}
+
+// The planners to fly, the seeds and the Run and Cancel buttons.
+QLayout* BenchmarkView::buildControls() {
     auto* top = new QHBoxLayout;
     list_ = new QListWidget;
     list_->setObjectName("benchmark.planners");
@@ -150,9 +178,11 @@ BenchmarkView::BenchmarkView(ScenarioDocument* doc, QString databasePath, QWidge
     buttons->addWidget(cancel_);
     side->addLayout(buttons);
     top->addLayout(side);
-    v->addLayout(top);
-    status_ = new LinesLabel("Check the planners and press Run: each flies the same episodes of this mission.", 2);
-    v->addWidget(status_);
+    return top;
+}
+
+// The table of results beside the replay of two of its rows.
+QWidget* BenchmarkView::buildResults() {
     auto* split = new QSplitter(Qt::Horizontal);
     split->setChildrenCollapsible(false);
     table_ = new QTableWidget(0, 9);
@@ -190,27 +220,7 @@ BenchmarkView::BenchmarkView(ScenarioDocument* doc, QString databasePath, QWidge
     rv->addWidget(timeline_);
     split->addWidget(replayBox);
     split->setStretchFactor(0, 2), split->setStretchFactor(1, 3);
-    v->addWidget(split, 1);
-    connect(run_, &QPushButton::clicked, this, [this] {
-        QString err;
-        if (!run(uint64_t(seed_->value()), count_->value(), err)) status_->setText("Not started: " + err);
-    });
-    connect(cancel_, &QPushButton::clicked, this, &BenchmarkView::cancel);
-    connect(replayButton_, &QPushButton::clicked, this, [this] { replay(rowA_->currentIndex(), rowB_->currentIndex(), episode_->value() - 1); });
-    connect(timeline_, &QSlider::valueChanged, this, &BenchmarkView::showStep);
-    // A new mission: the last table was flown on another.
-    connect(doc_, &ScenarioDocument::replaced, this, [this] {
-        outcome_.reset();
-        table_->setRowCount(0);
-        left_->clear();
-        right_->clear();
-        rowA_->clear();
-        rowB_->clear();
-        replayButton_->setEnabled(false);
-        // A run still flying lands stored, not shown over this mission (its generation differs).
-        status_->setText(running() ? "The previous mission's benchmark is still flying; it will be stored, not shown here."
-                                   : "Check the planners and press Run: each flies the same episodes of this mission.");
-    });
+    return split;
 }
 
 BenchmarkView::~BenchmarkView() {

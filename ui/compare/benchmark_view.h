@@ -15,6 +15,7 @@
 
 class QComboBox;
 class QLabel;
+class QLayout;
 class QListWidget;
 class QPushButton;
 class QSlider;
@@ -57,6 +58,8 @@ signals:
     void benchmarkFinished();
 
 private:
+    QLayout* buildControls();  // the constructor's parts, top to bottom
+    QWidget* buildResults();
     void onFinished(BenchmarkOutcome o, quint64 generation);
     void fillTable();
     void fillReplayChoices();

@@ -95,9 +95,31 @@ ComparisonResult runComparison(Scenario s, std::string policy, std::string plann
 }
 }  // namespace
 
+namespace {
+constexpr int kReplayRates[] = {2, 5, 10, 25};  // steps a second, as the speed box lists them
+}  // namespace
+
 CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* parent)
     : QWidget(parent), doc_(doc), databasePath_(std::move(databasePath)) {
     auto* v = new QVBoxLayout(this);
+    v->addLayout(buildControls());
+    v->addWidget(buildOfferBar());
+    v->addLayout(buildPlayer());
+    verdict_ = new LinesLabel({}, 3);
+    verdict_->setStyleSheet("font-weight: bold");
+    v->addWidget(verdict_);
+    v->addWidget(buildPanes(), 1);
+    status_ = new LinesLabel("Choose a trained policy and press Compare.", 2);
+    v->addWidget(status_);
+    connectPlayer();
+    connect(episodes_, &QTableWidget::cellClicked, this, [this](int row, int) { showEpisode(row); });
+    // Another mission: the previous one's comparison is not shown over it.
+    connect(doc_, &ScenarioDocument::replaced, this,
+            [this] { clearResult(watcher_ ? "A comparison of the previous mission is still running: it will be stored, not shown here." : ""); });
+}
+
+// The policy, the planner it is compared with, the seeds and the Compare button.
+QLayout* CompareView::buildControls() {
     auto* top = new QHBoxLayout;
     policy_ = new QLineEdit;
     policy_->setPlaceholderText("a trained policy file");
@@ -123,8 +145,19 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
     top->addWidget(new QLabel("episodes"));
     top->addWidget(count_);
     top->addWidget(run_);
-    v->addLayout(top);
-    // A policy just trained is offered, not swapped in (issue 29).
+    connect(browse, &QPushButton::clicked, this, [this] {
+        const QString f = QFileDialog::getOpenFileName(this, "Trained policy", {}, "Seeker checkpoints (*.ckpt);;All files (*)");
+        if (!f.isEmpty()) policy_->setText(f);
+    });
+    connect(run_, &QPushButton::clicked, this, [this] {
+        QString err;
+        if (!compare(policy_->text(), uint64_t(seed_->value()), count_->value(), err)) QMessageBox::warning(this, "Comparison", err);
+    });
+    return top;
+}
+
+// A policy just trained is offered, not swapped in (issue 29).
+QWidget* CompareView::buildOfferBar() {
     offerBar_ = new QWidget;
     offerBar_->setObjectName("compare.offer");
     auto* offer = new QHBoxLayout(offerBar_);
@@ -141,7 +174,6 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
     offer->addWidget(offerLearned_);
     offer->addWidget(dismiss);
     offerBar_->hide();
-    v->addWidget(offerBar_);
     connect(offerUse_, &QPushButton::clicked, this, [this] {
         policy_->setText(offered_);
         offered_.clear();
@@ -158,13 +190,17 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
         offered_.clear();
         offerBar_->hide();
     });
-    // The replay's controls and the verdict above the maps: in sight in a short dock.
+    return offerBar_;
+}
+
+// The replay's controls, in sight in a short dock.
+QLayout* CompareView::buildPlayer() {
     auto* player = new QHBoxLayout;
     play_ = new QPushButton("Play");
     stepButton_ = new QPushButton("Step");
     timeline_ = new QSlider(Qt::Horizontal);
     speed_ = new QComboBox;
-    speed_->addItems({"2 steps/s", "5 steps/s", "10 steps/s", "25 steps/s"});
+    for (int rate : kReplayRates) speed_->addItem(QString("%1 steps/s").arg(rate));
     speed_->setCurrentIndex(1);
     frame_ = new QLabel("step 0");
     player->addWidget(play_);
@@ -185,11 +221,11 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
     enlarge->setToolTip("The two replays in a window of their own, as large as you make it");
     connect(enlarge, &QPushButton::clicked, this, &CompareView::openLargeReplays);
     player->addWidget(enlarge);
-    v->addLayout(player);
-    verdict_ = new LinesLabel({}, 3);
-    verdict_->setStyleSheet("font-weight: bold");
-    v->addWidget(verdict_);
-    // The two replays and the tables side by side, the shares the operator's to drag.
+    return player;
+}
+
+// The two replays and the tables side by side, the shares the operator's to drag.
+QWidget* CompareView::buildPanes() {
     auto* maps = new QSplitter(Qt::Horizontal);
     maps->setObjectName("compare.splitter");
     maps->setChildrenCollapsible(false);
@@ -197,6 +233,7 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
     right_ = new ReplayPane(QString(kPlanners[0].second));
     maps->addWidget(left_);
     maps->addWidget(right_);
+    connect(planner_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int) { right_->setTitle(planner_->currentText()); });
     // The summary over the per-episode table, the divider the operator's to drag.
     auto* tables = new QSplitter(Qt::Vertical);
     tables->setObjectName("compare.tables");
@@ -216,19 +253,11 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
     maps->addWidget(tables);
     maps->setStretchFactor(0, 2), maps->setStretchFactor(1, 2), maps->setStretchFactor(2, 3);
     maps->setSizes({2000, 2000, 3000});  // scaled to the width it gets
-    v->addWidget(maps, 1);
-    status_ = new LinesLabel("Choose a trained policy and press Compare.", 2);
-    v->addWidget(status_);
-    connect(planner_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int) { right_->setTitle(planner_->currentText()); });
+    return maps;
+}
 
-    connect(browse, &QPushButton::clicked, this, [this] {
-        const QString f = QFileDialog::getOpenFileName(this, "Trained policy", {}, "Seeker checkpoints (*.ckpt);;All files (*)");
-        if (!f.isEmpty()) policy_->setText(f);
-    });
-    connect(run_, &QPushButton::clicked, this, [this] {
-        QString err;
-        if (!compare(policy_->text(), uint64_t(seed_->value()), count_->value(), err)) QMessageBox::warning(this, "Comparison", err);
-    });
+// Play, pause, step and the speed: the timer walks the timeline.
+void CompareView::connectPlayer() {
     connect(timeline_, &QSlider::valueChanged, this, &CompareView::setStep);
     connect(stepButton_, &QPushButton::clicked, this, [this] { setStep(step_ + 1); });
     connect(play_, &QPushButton::clicked, this, [this] {
@@ -237,14 +266,12 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
             play_->setText("Play");
         } else {
             if (step_ >= stepCount()) setStep(0);
-            const int rates[] = {2, 5, 10, 25};
-            player_.start(1000 / rates[speed_->currentIndex()]);
+            player_.start(1000 / kReplayRates[speed_->currentIndex()]);
             play_->setText("Pause");
         }
     });
     connect(speed_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int i) {
-        const int rates[] = {2, 5, 10, 25};
-        if (player_.isActive()) player_.setInterval(1000 / rates[i]);
+        if (player_.isActive()) player_.setInterval(1000 / kReplayRates[i]);
     });
     connect(&player_, &QTimer::timeout, this, [this] {
         if (step_ >= stepCount()) {
@@ -254,10 +281,6 @@ CompareView::CompareView(ScenarioDocument* doc, QString databasePath, QWidget* p
         }
         setStep(step_ + 1);
     });
-    connect(episodes_, &QTableWidget::cellClicked, this, [this](int row, int) { showEpisode(row); });
-    // Another mission: the previous one's comparison is not shown over it.
-    connect(doc_, &ScenarioDocument::replaced, this,
-            [this] { clearResult(watcher_ ? "A comparison of the previous mission is still running: it will be stored, not shown here." : ""); });
 }
 
 void CompareView::clearResult(const QString& status) {

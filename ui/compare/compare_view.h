@@ -18,6 +18,7 @@
 class QGraphicsView;
 class QGraphicsScene;
 class QLabel;
+class QLayout;
 class QLineEdit;
 class QPushButton;
 class QSlider;
@@ -92,6 +93,12 @@ private:
     void onFinished(ComparisonResult r, quint64 generation);
     QString storeResult(const ComparisonResult& r) const;  // ", stored as run N" or why not
     void clearResult(const QString& status);
+    // The constructor's parts, top to bottom.
+    QLayout* buildControls();
+    QWidget* buildOfferBar();
+    QLayout* buildPlayer();
+    QWidget* buildPanes();
+    void connectPlayer();
     QWidget* offerBar_ = nullptr;
     QLabel* offerText_ = nullptr;
     QPushButton* offerUse_ = nullptr;
