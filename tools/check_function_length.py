@@ -105,7 +105,7 @@ def main(argv):
                 for first, lines, head in long_functions(text):
                     rel = os.path.relpath(path, root)
                     print(f"{rel}:{first}: a function of {lines} lines, more than {LIMIT}: "
-                          f"'{head[-70:]}' (split it into named steps)")
+                          f"'{head[:70]}' (split it into named steps)")
                     problems += 1
     return 1 if problems else 0
 
